@@ -1,0 +1,65 @@
+# eggshade: build of the core library, the executable, the tests and the benchmarks.
+cmake_minimum_required(VERSION 3.25)
+project(eggshade VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(EGGSHADE_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
+option(EGGSHADE_BUILD_TESTS "Build the test suite" ON)
+
+# Warnings are a property of our own targets, never of third-party code.
+add_library(eggshade_warnings INTERFACE)
+target_compile_options(eggshade_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+                       $<$<BOOL:${EGGSHADE_WERROR}>:-Werror>)
+
+include(cmake/Dependencies.cmake)
+include(cmake/EmbedShaders.cmake)
+
+# --- Core library: geometry and scene maths (no GL), renderer (GL only), headless platform ----
+eggshade_embed_shaders(eggshade_shaders_embedded ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
+
+add_library(eggshade_core STATIC
+  src/core/egg.cpp
+  src/core/scene.cpp
+  src/core/scene_json.cpp
+  src/core/camera.cpp
+  src/core/lighting.cpp
+  src/core/raycast.cpp
+  src/core/image.cpp
+  src/core/atomic_file.cpp
+  src/core/obj_export.cpp
+  src/gl/debug.cpp
+  src/gl/shader_library.cpp
+  src/gl/program.cpp
+  src/gl/mesh_buffers.cpp
+  src/gl/offscreen_target.cpp
+  src/gl/renderer.cpp
+  src/platform/egl_context.cpp
+  ${eggshade_shaders_embedded}
+)
+target_include_directories(eggshade_core PUBLIC src)
+target_link_libraries(eggshade_core
+  PUBLIC glad_gl glm::glm
+  PRIVATE eggshade_warnings nlohmann_json::nlohmann_json stb::stb EGL::EGL)
+target_compile_definitions(eggshade_core PUBLIC GLM_FORCE_XYZW_ONLY
+  EGGSHADE_VERSION="${PROJECT_VERSION}")
+
+# --- The executable: CLI, headless commands and (when GLFW and ImGui are found) the viewer ----
+add_executable(eggshade
+  src/app/main.cpp
+  src/app/cli.cpp
+  src/app/commands.cpp
+  src/app/view_unavailable.cpp
+)
+target_link_libraries(eggshade PRIVATE eggshade_core eggshade_warnings CLI11::CLI11)
+
+if(EGGSHADE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,154 @@
+// CLI11 set-up: subcommands, their options and validators, help text, and exit codes.
+#include "app/cli.hpp"
+
+#include <cstdio>
+#include <iostream>
+#include <map>
+
+#include <CLI/CLI.hpp>
+
+#include "core/egg.hpp"
+
+namespace eggshade {
+namespace {
+
+constexpr int kMaxImageSide = 16384;
+
+const char* kControlsHelp = R"(Viewer controls:
+  left drag        orbit the camera        scroll       zoom
+  right drag       move the selected light ctrl+scroll  its distance
+  1-8              select a light          G / P / F    Gouraud / Phong / Flat
+  C                side-by-side comparison W            wireframe overlay
+  N                normals                 L            light markers
+  R                reset the camera        F12          screenshot
+  H                hide the panel          Esc          quit)";
+
+// Names of the enumerations, for CLI11's transformers.
+const std::map<std::string, Shading> kShadings = {
+    {"gouraud", Shading::Gouraud}, {"phong", Shading::Phong}, {"flat", Shading::Flat}};
+const std::map<std::string, SpecularModel> kSpeculars = {{"blinn", SpecularModel::Blinn},
+                                                         {"phong", SpecularModel::Phong}};
+const std::map<std::string, int> kTerms = {{"all", 7}, {"ambient", 1}, {"diffuse", 2}, {"specular", 4}};
+
+const CLI::Validator kSubdivisions(
+    [](std::string& value) -> std::string {
+      long long n = 0;
+      if (!CLI::detail::lexical_cast(value, n) || !isValidSubdivisions(n))
+        return "must be an even integer 4-2048 (got " + value + ")";
+      return {};
+    },
+    "EVEN 4-2048");
+
+struct CommonFlags {
+  std::string shading, specular, terms;
+};
+
+void addCommon(CLI::App& app, CommonOptions& o, CommonFlags& f) {
+  app.add_option("--scene", o.scenePath, "Scene file (JSON); default: the built-in scene")->type_name("FILE");
+  app.add_option("--width", o.width, "Image width in pixels (default 1280)")
+      ->check(CLI::Range(1, kMaxImageSide));
+  app.add_option("--height", o.height, "Image height in pixels (default 800)")
+      ->check(CLI::Range(1, kMaxImageSide));
+  app.add_option("--shading", f.shading, "gouraud | phong | flat")
+      ->check(CLI::IsMember({"gouraud", "phong", "flat"}));
+  app.add_option("--specular", f.specular, "blinn (half vector) | phong (reflection vector)")
+      ->check(CLI::IsMember({"blinn", "phong"}));
+  app.add_option("--subdivisions", o.subdivisions, "Egg subdivisions N, even, 4-2048")->check(kSubdivisions);
+  app.add_option("--samples", o.samples, "MSAA samples: 1 (off), 2, 4, 8 or 16 (default 4)")
+      ->check(CLI::IsMember({1, 2, 4, 8, 16}));
+  app.add_option("--shaders", o.shaderDirectory, "Read the GLSL files from DIR instead of the embedded copies")
+      ->type_name("DIR")
+      ->check(CLI::ExistingDirectory);
+  app.add_option("--terms", f.terms, "all | ambient | diffuse | specular: which part of the equation is drawn")
+      ->check(CLI::IsMember({"all", "ambient", "diffuse", "specular"}));
+}
+
+void finishCommon(CommonOptions& o, const CommonFlags& f) {
+  if (!f.shading.empty()) o.shading = kShadings.at(f.shading);
+  if (!f.specular.empty()) o.specular = kSpeculars.at(f.specular);
+  if (!f.terms.empty()) o.termMask = kTerms.at(f.terms);
+}
+
+// CLI11's messages may span lines; the contract wants one.
+std::string oneLine(std::string text) {
+  for (char& c : text)
+    if (c == '\n') c = ' ';
+  while (!text.empty() && text.back() == ' ') text.pop_back();
+  return text;
+}
+
+}  // namespace
+
+ParseResult parseCommandLine(int argc, char** argv) {
+  CLI::App app{"eggshade " EGGSHADE_VERSION
+               " - Gouraud and Phong shading of the lab's Bezier egg, live and headless.\n"
+               "Without a subcommand: the interactive viewer on the built-in default scene.",
+               "eggshade"};
+  app.set_version_flag("--version", "eggshade " EGGSHADE_VERSION);
+  app.footer(std::string(kControlsHelp) +
+             "\n\nExit status: 0 success, 2 usage error, 1 any other failure.\n"
+             "Scene files and conventions: see README.md (eggshade scene prints the defaults).");
+  app.require_subcommand(0, 1);
+
+  Invocation inv;
+  CommonFlags flags;
+  CLI::App* view = app.add_subcommand("view", "The interactive viewer (window + panel)");
+  addCommon(*view, inv.common, flags);
+  view->add_option("--frames", inv.frames, "Draw K frames, then exit (with --screenshot)")
+      ->check(CLI::Range(1, 1000000));
+  view->add_option("--screenshot", inv.screenshot, "After the frames, save the window's image to OUT.png")
+      ->type_name("OUT.png");
+  view->footer(kControlsHelp);
+
+  CLI::App* render = app.add_subcommand("render", "Render the scene headless (EGL) into a PNG");
+  addCommon(*render, inv.common, flags);
+  render->add_option("--output,-o", inv.output, "Output PNG (written atomically)")->required()->type_name("OUT.png");
+
+  CLI::App* bench = app.add_subcommand("bench", "Time K headless frames; prints one JSON object");
+  addCommon(*bench, inv.common, flags);
+  inv.frames = 0;
+  int benchFrames = 200;
+  bench->add_option("--frames", benchFrames, "Frames to draw (default 200)")->check(CLI::Range(1, 1000000));
+
+  CLI::App* mesh = app.add_subcommand("mesh", "Write the egg mesh as a Wavefront OBJ file");
+  mesh->add_option("--subdivisions", inv.meshSubdivisions, "Egg subdivisions N, even, 4-2048 (default 64)")
+      ->check(kSubdivisions);
+  mesh->add_option("--output,-o", inv.output, "Output OBJ (written atomically)")->required()->type_name("OUT.obj");
+
+  app.add_subcommand("scene", "Print the default scene file (JSON) to stdout");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    // Help of the subcommand that was asked about, or of the whole program.
+    CLI::App* asked = &app;
+    for (CLI::App* sub : app.get_subcommands()) asked = sub;
+    std::cout << asked->help();
+    return {std::nullopt, 0};
+  } catch (const CLI::CallForVersion&) {
+    std::cout << "eggshade " EGGSHADE_VERSION "\n";
+    return {std::nullopt, 0};
+  } catch (const CLI::ParseError& e) {
+    std::string where;
+    for (CLI::App* sub : app.get_subcommands()) where = " " + sub->get_name();
+    std::cerr << "eggshade: error: " << oneLine(e.what()) << " (see eggshade" << where << " --help)\n";
+    return {std::nullopt, 2};
+  }
+
+  finishCommon(inv.common, flags);
+  if (render->parsed()) inv.command = Command::Render;
+  else if (bench->parsed()) inv.command = Command::Bench, inv.frames = benchFrames;
+  else if (mesh->parsed()) inv.command = Command::Mesh;
+  else if (app.got_subcommand("scene")) inv.command = Command::PrintScene;
+  else inv.command = Command::View;
+  if (inv.command == Command::View && inv.screenshot && inv.frames == 0) inv.frames = 1;
+  return {inv, 0};
+}
+
+void applyOverrides(const CommonOptions& o, Scene& scene) {
+  if (o.shading) scene.shading = *o.shading;
+  if (o.specular) scene.specular = *o.specular;
+  if (o.subdivisions) scene.subdivisions = *o.subdivisions;
+}
+
+}  // namespace eggshade

@@ -1,0 +1,45 @@
+// The command line of CONTRACT 2, parsed into plain options (CLI11 does the parsing).
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "core/scene.hpp"
+
+namespace eggshade {
+
+enum class Command { View, Render, Bench, Mesh, PrintScene };
+
+// Options every rendering command shares; unset ones leave the scene file's value.
+struct CommonOptions {
+  std::optional<std::string> scenePath;
+  int width = 1280, height = 800;
+  std::optional<Shading> shading;
+  std::optional<SpecularModel> specular;
+  std::optional<int> subdivisions;
+  std::optional<int> samples;  // unset: 4, or fewer when the GL cannot
+  std::optional<std::string> shaderDirectory;
+  int termMask = 7;  // TermMask bits
+};
+
+struct Invocation {
+  Command command = Command::View;
+  CommonOptions common;
+  std::string output;                 // render, mesh
+  int frames = 0;                     // bench (default 200), view (0: run until closed)
+  std::optional<std::string> screenshot;  // view
+  int meshSubdivisions = 64;          // mesh
+};
+
+// Outcome of parsing: either an invocation to run, or an exit code after printing help, the
+// version or a usage error (one line on stderr, exit 2).
+struct ParseResult {
+  std::optional<Invocation> invocation;
+  int exitCode = 0;
+};
+ParseResult parseCommandLine(int argc, char** argv);
+
+// Command-line options override the scene file (CONTRACT 2).
+void applyOverrides(const CommonOptions& options, Scene& scene);
+
+}  // namespace eggshade

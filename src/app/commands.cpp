@@ -1,0 +1,152 @@
+// Headless commands: a context, the renderer and an offscreen target, in that order of lifetime.
+#include "app/commands.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/atomic_file.hpp"
+#include "core/image.hpp"
+#include "core/obj_export.hpp"
+#include "core/scene_json.hpp"
+#include "gl/debug.hpp"
+#include "gl/offscreen_target.hpp"
+#include "gl/renderer.hpp"
+#include "platform/egl_context.hpp"
+
+namespace eggshade {
+namespace {
+
+constexpr int kDefaultSamples = 4;
+
+// EGGSHADE_GL_DEBUG=1 asks for a debug context whose messages go to stderr; any GL error then
+// fails the command (the tests run the CLI this way).
+bool glDebugRequested() {
+  const char* value = std::getenv("EGGSHADE_GL_DEBUG");
+  return value && *value && std::string(value) != "0";
+}
+
+Scene loadScene(const CommonOptions& options) {
+  Scene scene = options.scenePath ? loadSceneFile(*options.scenePath) : defaultScene();
+  applyOverrides(options, scene);
+  return scene;
+}
+
+// Everything a headless command needs; members are destroyed in reverse order, so every GL
+// object goes before the context.
+class HeadlessSession {
+ public:
+  explicit HeadlessSession(const CommonOptions& options)
+      : context_(HeadlessOptions{glDebugRequested(), false}) {
+    if (!loadGlFunctions(&HeadlessContext::getProcAddress))
+      throw std::runtime_error("the headless EGL context does not provide OpenGL 3.3 core");
+    messenger_.emplace(glDebugRequested());
+    const FramebufferLimits limits = queryFramebufferLimits();
+    const int samples = options.samples.value_or(std::min(kDefaultSamples, std::max(limits.maxSamples, 1)));
+    renderer_.emplace(options.shaderDirectory ? ShaderLibrary(*options.shaderDirectory) : ShaderLibrary());
+    renderer_->setTermMask(options.termMask);
+    target_.emplace(options.width, options.height, samples);
+  }
+
+  Renderer& renderer() { return *renderer_; }
+  OffscreenTarget& target() { return *target_; }
+  // Throws when GL reported an error in a debug run.
+  void checkGl(const char* where) {
+    messenger_->checkErrors(where);
+    const std::vector<std::string> errors = messenger_->takeErrors();
+    if (!errors.empty() && glDebugRequested()) throw std::runtime_error("GL error: " + errors.front());
+  }
+
+ private:
+  HeadlessContext context_;
+  std::optional<GlDebugMessenger> messenger_;
+  std::optional<Renderer> renderer_;
+  std::optional<OffscreenTarget> target_;
+};
+
+// Runs `body`, turning the user-facing failures into one error line and exit 1.
+template <typename F>
+int guarded(F body) {
+  try {
+    return body();
+  } catch (const std::exception& e) {
+    reportError(e.what());
+    return 1;
+  }
+}
+
+}  // namespace
+
+void reportError(const std::string& text) {
+  // Multi-line texts (a GLSL compiler log) keep their first line on the error line.
+  const std::size_t newline = text.find('\n');
+  std::cerr << "eggshade: error: " << text.substr(0, newline) << "\n";
+  if (newline != std::string::npos) std::cerr << text.substr(newline + 1) << "\n";
+}
+
+int runRender(const Invocation& inv) {
+  return guarded([&] {
+    const Scene scene = loadScene(inv.common);
+    HeadlessSession session(inv.common);
+    session.renderer().render(scene, session.target().target());
+    const Image image = session.target().read();
+    session.checkGl("render");
+    writePng(inv.output, image);
+    return 0;
+  });
+}
+
+int runBench(const Invocation& inv) {
+  return guarded([&] {
+    const Scene scene = loadScene(inv.common);
+    HeadlessSession session(inv.common);
+    session.renderer().prepareMesh(scene.subdivisions);  // mesh generation is not a frame's cost
+    std::vector<double> ms;
+    ms.reserve(static_cast<std::size_t>(inv.frames));
+    for (int k = 0; k < inv.frames; ++k) {
+      const auto start = std::chrono::steady_clock::now();
+      session.renderer().render(scene, session.target().target());
+      glFinish();  // a frame's time includes its completion, not only its submission
+      ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    }
+    session.checkGl("bench");
+    std::vector<double> sorted = ms;
+    std::sort(sorted.begin(), sorted.end());
+    auto quantile = [&](double q) {
+      return sorted[std::min(sorted.size() - 1, static_cast<std::size_t>(q * (sorted.size() - 1) + 0.5))];
+    };
+    nlohmann::ordered_json out;
+    out["frames"] = inv.frames;
+    out["width"] = inv.common.width;
+    out["height"] = inv.common.height;
+    out["subdivisions"] = scene.subdivisions;
+    out["shading"] = toString(scene.shading);
+    out["triangles"] = session.renderer().triangleCount();
+    out["ms_median"] = quantile(0.5);
+    out["ms_p95"] = quantile(0.95);
+    out["renderer"] = glRendererString();
+    std::cout << out.dump() << "\n";
+    return 0;
+  });
+}
+
+int runMesh(const Invocation& inv) {
+  return guarded([&] {
+    writeFileAtomically(inv.output, meshToObj(buildEggMesh(inv.meshSubdivisions)));
+    return 0;
+  });
+}
+
+int runPrintScene() {
+  std::cout << sceneToJson(defaultScene());
+  return 0;
+}
+
+}  // namespace eggshade

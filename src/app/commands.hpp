@@ -1,0 +1,17 @@
+// The subcommands: each returns the process exit status (0, 1; usage errors are the parser's).
+#pragma once
+
+#include "app/cli.hpp"
+
+namespace eggshade {
+
+int runRender(const Invocation& invocation);
+int runBench(const Invocation& invocation);
+int runMesh(const Invocation& invocation);
+int runPrintScene();
+int runView(const Invocation& invocation);
+
+// "eggshade: error: TEXT" on stderr, one line.
+void reportError(const std::string& text);
+
+}  // namespace eggshade

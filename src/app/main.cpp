@@ -1,0 +1,18 @@
+// eggshade's entry point: parse the command line, run the chosen command.
+#include "app/cli.hpp"
+#include "app/commands.hpp"
+
+int main(int argc, char** argv) {
+  using namespace eggshade;
+  const ParseResult parsed = parseCommandLine(argc, argv);
+  if (!parsed.invocation) return parsed.exitCode;
+  const Invocation& invocation = *parsed.invocation;
+  switch (invocation.command) {
+    case Command::Render: return runRender(invocation);
+    case Command::Bench: return runBench(invocation);
+    case Command::Mesh: return runMesh(invocation);
+    case Command::PrintScene: return runPrintScene();
+    case Command::View: return runView(invocation);
+  }
+  return 1;
+}

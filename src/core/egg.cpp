@@ -1,0 +1,144 @@
+// The report's egg: polynomials in u evaluated once per row, cos/sin of πv once per column.
+#include "core/egg.hpp"
+
+#include <cassert>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+namespace eggshade {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kCentreShift = 5.0;  // half the egg's height: centres it on the origin
+
+// r(u) = −90u⁵+225u⁴−270u³+180u²−45u: the signed radius (x = r cos πv, z = r sin πv).
+double radius(double u) { return (((-90.0 * u + 225.0) * u - 270.0) * u + 180.0) * u * u - 45.0 * u; }
+double radiusDerivative(double u) {
+  return (((-450.0 * u + 900.0) * u - 810.0) * u + 360.0) * u - 45.0;
+}
+// y(u) = 160u⁴−320u³+160u²
+double height(double u) { return ((160.0 * u - 320.0) * u + 160.0) * u * u; }
+double heightDerivative(double u) { return ((640.0 * u - 960.0) * u + 320.0) * u; }
+
+// Everything about one row of constant u that the vertices of that row need.
+struct RowTerms {
+  double r, y, drdu, dydu;
+};
+RowTerms rowTerms(double u) { return {radius(u), height(u), radiusDerivative(u), heightDerivative(u)}; }
+
+// The report's cross product is p_u × p_v = π·r(u)·(y'·cos πv, −r', y'·sin πv). The scalar π·r(u)
+// is negative for u < 1/2 (where the report's normal points outward) and positive for u > 1/2
+// (where it points inward), so dividing it out leaves (−y' cos πv, r', −y' sin πv), the outward
+// direction on both halves — and one that stays well defined at the poles, where r = 0 and the
+// report's product vanishes: there y' = 0 and the normal is (0, sign r', 0), exactly ±y.
+glm::dvec3 outwardDirection(const RowTerms& row, double cosv, double sinv) {
+  return {-row.dydu * cosv, row.drdu, -row.dydu * sinv};
+}
+
+}  // namespace
+
+bool isValidSubdivisions(long long n) {
+  return n >= kMinSubdivisions && n <= kMaxSubdivisions && n % 2 == 0;
+}
+
+glm::dvec3 eggPosition(double u, double v) {
+  const double r = radius(u);
+  return {r * std::cos(kPi * v), height(u) - kCentreShift, r * std::sin(kPi * v)};
+}
+
+glm::dvec3 eggReportCrossProduct(double u, double v) {
+  const double c = std::cos(kPi * v), s = std::sin(kPi * v);
+  const double r = radius(u), dr = radiusDerivative(u), dy = heightDerivative(u);
+  const glm::dvec3 pu{dr * c, dy, dr * s};
+  const glm::dvec3 pv{-kPi * r * s, 0.0, kPi * r * c};
+  // The report's determinants, term by term.
+  return {pu.y * pv.z - pu.z * pv.y, pu.z * pv.x - pu.x * pv.z, pu.x * pv.y - pu.y * pv.x};
+}
+
+glm::dvec3 eggNormal(double u, double v) {
+  return glm::normalize(outwardDirection(rowTerms(u), std::cos(kPi * v), std::sin(kPi * v)));
+}
+
+std::size_t eggVertexCount(int n) { return 2 + static_cast<std::size_t>(n - 2) * n; }
+std::size_t eggTriangleCount(int n) { return 2 * static_cast<std::size_t>(n) * (n - 2); }
+
+EggMesh buildEggMesh(int n) {
+  EggMesh mesh;
+  buildEggMesh(n, mesh);
+  return mesh;
+}
+
+void buildEggMesh(int n, EggMesh& mesh) {
+  assert(isValidSubdivisions(n));
+  const int half = n / 2;
+  mesh.subdivisions = n;
+  mesh.vertices.resize(eggVertexCount(n));
+  mesh.indices.clear();
+  mesh.indices.reserve(3 * eggTriangleCount(n));
+
+  // Vertex layout: 0 = bottom pole (u = 0 and u = 1), 1 = top pole (u = 1/2), then each ring
+  // row i ∉ {0, n/2, n} as n vertices for j = 0…n−1. Column j = n is the seam: p(u, 1) equals
+  // p(1 − u, 0), so it reuses the vertex of row n − i, column 0.
+  constexpr std::uint32_t kBottom = 0, kTop = 1;
+  auto ringBase = [&](int i) -> std::uint32_t {
+    const int ring = i < half ? i - 1 : i - 2;  // rows 1…half−1, then half+1…n−1
+    return 2 + static_cast<std::uint32_t>(ring) * n;
+  };
+  auto index = [&](int i, int j) -> std::uint32_t {
+    if (i == 0 || i == n) return kBottom;
+    if (i == half) return kTop;
+    if (j == n) return ringBase(n - i);
+    return ringBase(i) + static_cast<std::uint32_t>(j);
+  };
+
+  const float bottomY = static_cast<float>(-kCentreShift);
+  mesh.vertices[kBottom] = {{0.0f, bottomY, 0.0f}, {0.0f, -1.0f, 0.0f}};
+  mesh.vertices[kTop] = {{0.0f, static_cast<float>(height(0.5) - kCentreShift), 0.0f},
+                         {0.0f, 1.0f, 0.0f}};
+
+  std::vector<double> cosv(n), sinv(n);
+  for (int j = 0; j < n; ++j) {
+    const double v = static_cast<double>(j) / n;
+    cosv[j] = std::cos(kPi * v);
+    sinv[j] = std::sin(kPi * v);
+  }
+  for (int i = 1; i < n; ++i) {
+    if (i == half) continue;
+    const RowTerms row = rowTerms(static_cast<double>(i) / n);
+    EggVertex* out = &mesh.vertices[ringBase(i)];
+    const float y = static_cast<float>(row.y - kCentreShift);
+    for (int j = 0; j < n; ++j) {
+      const glm::dvec3 d = outwardDirection(row, cosv[j], sinv[j]);
+      const glm::dvec3 normal = d / std::sqrt(glm::dot(d, d));
+      out[j].position = {static_cast<float>(row.r * cosv[j]), y, static_cast<float>(row.r * sinv[j])};
+      out[j].normal = glm::vec3(normal);
+    }
+  }
+
+  // Two triangles per cell (a, b, c, d) = (i, j), (i+1, j), (i+1, j+1), (i, j+1). For u < 1/2,
+  // p_u × p_v points outward, so (a, b, c) is counter-clockwise seen from outside; for u > 1/2 the
+  // order flips. Cells touching a pole row lose the triangle whose two corners are that pole.
+  auto triangle = [&](std::uint32_t p, std::uint32_t q, std::uint32_t r) {
+    mesh.indices.insert(mesh.indices.end(), {p, q, r});
+  };
+  for (int i = 0; i < n; ++i) {
+    const bool lowerHalf = i < half;
+    const bool firstRowIsPole = (i == 0 || i == half);
+    const bool secondRowIsPole = (i + 1 == half || i + 1 == n);
+    for (int j = 0; j < n; ++j) {
+      const std::uint32_t a = index(i, j), b = index(i + 1, j), c = index(i + 1, j + 1),
+                          d = index(i, j + 1);
+      if (lowerHalf) {
+        if (!secondRowIsPole) triangle(a, b, c);
+        if (!firstRowIsPole) triangle(a, c, d);
+      } else {
+        if (!secondRowIsPole) triangle(a, c, b);
+        if (!firstRowIsPole) triangle(a, d, c);
+      }
+    }
+  }
+  assert(mesh.indices.size() == 3 * eggTriangleCount(n));
+}
+
+}  // namespace eggshade

@@ -1,0 +1,61 @@
+// OpenGL 2.1 fixed-function lighting with a local viewer, term by term.
+#include "core/lighting.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "core/camera.hpp"
+
+namespace eggshade {
+
+LightingBreakdown evaluateLighting(const Scene& scene, const glm::dvec3& P, const glm::dvec3& N,
+                                   const glm::dvec3& eye) {
+  const Material& m = scene.material;
+  LightingBreakdown out;
+  out.emission = m.emission;
+  out.globalAmbient = scene.ambient * m.ambient;
+  out.total = out.emission + out.globalAmbient;
+  const glm::dvec3 V = glm::normalize(eye - P);
+  for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+    const Light& light = scene.lights[i];
+    if (!light.enabled) continue;
+    LightContribution c;
+    c.index = static_cast<int>(i);
+    const glm::dvec3 toLight = lightPosition(light) - P;
+    c.distance = glm::length(toLight);
+    c.attenuation = light.attenuation.factor(c.distance);
+    c.toLight = toLight / c.distance;
+    c.nDotL = glm::dot(N, c.toLight);
+    if (scene.specular == SpecularModel::Blinn) {
+      c.specularVector = glm::normalize(c.toLight + V);
+      c.specularBase = std::max(glm::dot(N, c.specularVector), 0.0);
+    } else {
+      c.specularVector = glm::reflect(-c.toLight, N);
+      c.specularBase = std::max(glm::dot(c.specularVector, V), 0.0);
+    }
+    // GL defines x^0 = 1 even for x = 0 (GLSL's pow leaves it undefined, so the shader special-cases it).
+    const double spec = m.shininess == 0 ? 1.0 : std::pow(c.specularBase, m.shininess);
+    const bool facing = c.nDotL > 0;
+    c.ambient = c.attenuation * light.ambient * m.ambient;
+    c.diffuse = c.attenuation * std::max(c.nDotL, 0.0) * light.diffuse * m.diffuse;
+    c.specular = facing ? c.attenuation * spec * light.specular * m.specular : Colour(0);
+    out.total += c.ambient + c.diffuse + c.specular;
+    out.lights.push_back(c);
+  }
+  return out;
+}
+
+double srgbEncode(double x) {
+  return x <= 0.0031308 ? 12.92 * x : 1.055 * std::pow(x, 1.0 / 2.4) - 0.055;
+}
+
+Colour outputColour(const Scene& scene, const Colour& linear) {
+  Colour c = glm::clamp(linear, 0.0, 1.0);
+  if (scene.srgb)
+    for (int k = 0; k < 3; ++k) c[k] = srgbEncode(c[k]);
+  return c;
+}
+
+}  // namespace eggshade

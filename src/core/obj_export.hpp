@@ -1,0 +1,13 @@
+// Wavefront OBJ export of the egg mesh (CONTRACT 2, `eggshade mesh`).
+#pragma once
+
+#include <string>
+
+#include "core/egg.hpp"
+
+namespace eggshade {
+
+// "v", "vn" and "f a//a b//b c//c" lines (1-based), counter-clockwise seen from outside.
+std::string meshToObj(const EggMesh& mesh);
+
+}  // namespace eggshade

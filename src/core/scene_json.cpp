@@ -1,0 +1,355 @@
+// Strict scene-file reader: every key known, every type and range checked, nothing clamped.
+#include "core/scene_json.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <initializer_list>
+#include <set>
+#include <sstream>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/atomic_file.hpp"
+#include "core/egg.hpp"
+
+namespace eggshade {
+namespace {
+
+using nlohmann::json;
+
+std::string describe(const json& value) {
+  std::string text = value.dump();
+  if (text.size() > 40) text = text.substr(0, 37) + "...";
+  return text;
+}
+
+std::string formatNumber(double x) { return json(x).dump(); }
+
+// Walks the parsed document with the JSON path of the current value, for error messages.
+class Reader {
+ public:
+  Reader(const std::string& source) : source_(source) {}
+
+  [[noreturn]] void fail(const std::string& path, const std::string& detail) const {
+    throw SceneError(source_, path.empty() ? "(top level)" : path, detail);
+  }
+
+  void requireObject(const json& value, const std::string& path,
+                     std::initializer_list<const char*> keys) const {
+    if (!value.is_object()) fail(path, "must be an object (got " + describe(value) + ")");
+    for (const auto& item : value.items()) {
+      bool known = false;
+      for (const char* key : keys) known = known || item.key() == key;
+      if (!known) {
+        std::string allowed;
+        for (const char* key : keys) allowed += std::string(allowed.empty() ? "" : ", ") + key;
+        fail(join(path, item.key()), "unknown key (allowed here: " + allowed + ")");
+      }
+    }
+  }
+
+  static std::string join(const std::string& path, const std::string& key) {
+    return path.empty() ? key : path + "." + key;
+  }
+
+  double number(const json& value, const std::string& path, double min, double max,
+                const std::string& allowed) const {
+    if (!value.is_number()) fail(path, "must be a number, " + allowed + " (got " + describe(value) + ")");
+    const double x = value.get<double>();
+    if (!std::isfinite(x) || x < min || x > max)
+      fail(path, "must be " + allowed + " (got " + describe(value) + ")");
+    return x;
+  }
+
+  double positive(const json& value, const std::string& path) const {
+    const double x = number(value, path, 0, HUGE_VAL, "a finite number > 0");
+    if (x <= 0) fail(path, "must be a finite number > 0 (got " + describe(value) + ")");
+    return x;
+  }
+
+  double angle(const json& value, const std::string& path) const {
+    return number(value, path, -HUGE_VAL, HUGE_VAL, "a finite angle in degrees");
+  }
+
+  Colour colour(const json& value, const std::string& path) const {
+    const std::string allowed = "three finite numbers >= 0, as [r, g, b]";
+    if (!value.is_array() || value.size() != 3)
+      fail(path, "must be " + allowed + " (got " + describe(value) + ")");
+    Colour c;
+    for (int k = 0; k < 3; ++k)
+      c[k] = number(value[k], path + "[" + std::to_string(k) + "]", 0, HUGE_VAL,
+                    "a finite number >= 0");
+    return c;
+  }
+
+  bool boolean(const json& value, const std::string& path) const {
+    if (!value.is_boolean()) fail(path, "must be true or false (got " + describe(value) + ")");
+    return value.get<bool>();
+  }
+
+  std::string string(const json& value, const std::string& path, const std::string& allowed) const {
+    if (!value.is_string()) fail(path, "must be " + allowed + " (got " + describe(value) + ")");
+    return value.get<std::string>();
+  }
+
+ private:
+  const std::string& source_;
+};
+
+// Calls `read(value, path)` for key `key` of `object` when it is present.
+template <typename F>
+void optional(const json& object, const std::string& path, const char* key, F read) {
+  auto it = object.find(key);
+  if (it != object.end()) read(*it, Reader::join(path, key));
+}
+
+void readMaterial(const Reader& r, const json& j, const std::string& path, Material& m) {
+  r.requireObject(j, path, {"ambient", "diffuse", "specular", "emission", "shininess"});
+  optional(j, path, "ambient", [&](const json& v, const std::string& p) { m.ambient = r.colour(v, p); });
+  optional(j, path, "diffuse", [&](const json& v, const std::string& p) { m.diffuse = r.colour(v, p); });
+  optional(j, path, "specular", [&](const json& v, const std::string& p) { m.specular = r.colour(v, p); });
+  optional(j, path, "emission", [&](const json& v, const std::string& p) { m.emission = r.colour(v, p); });
+  optional(j, path, "shininess", [&](const json& v, const std::string& p) {
+    m.shininess = r.number(v, p, limits::kShininessMin, limits::kShininessMax, "a number 0-128");
+  });
+}
+
+void readLight(const Reader& r, const json& j, const std::string& path, Light& l) {
+  r.requireObject(j, path, {"enabled", "ambient", "diffuse", "specular", "azimuth", "elevation",
+                            "distance", "attenuation"});
+  optional(j, path, "enabled", [&](const json& v, const std::string& p) { l.enabled = r.boolean(v, p); });
+  optional(j, path, "ambient", [&](const json& v, const std::string& p) { l.ambient = r.colour(v, p); });
+  optional(j, path, "diffuse", [&](const json& v, const std::string& p) { l.diffuse = r.colour(v, p); });
+  optional(j, path, "specular", [&](const json& v, const std::string& p) { l.specular = r.colour(v, p); });
+  optional(j, path, "azimuth", [&](const json& v, const std::string& p) { l.azimuth = r.angle(v, p); });
+  optional(j, path, "elevation", [&](const json& v, const std::string& p) {
+    l.elevation = r.number(v, p, -limits::kLightElevationMax, limits::kLightElevationMax,
+                           "a number of degrees -90 to 90");
+  });
+  optional(j, path, "distance", [&](const json& v, const std::string& p) { l.distance = r.positive(v, p); });
+  optional(j, path, "attenuation", [&](const json& a, const std::string& ap) {
+    r.requireObject(a, ap, {"constant", "linear", "quadratic"});
+    const char* allowed = "a finite number >= 0 (the three not all zero)";
+    optional(a, ap, "constant", [&](const json& v, const std::string& p) {
+      l.attenuation.constant = r.number(v, p, 0, HUGE_VAL, allowed);
+    });
+    optional(a, ap, "linear", [&](const json& v, const std::string& p) {
+      l.attenuation.linear = r.number(v, p, 0, HUGE_VAL, allowed);
+    });
+    optional(a, ap, "quadratic", [&](const json& v, const std::string& p) {
+      l.attenuation.quadratic = r.number(v, p, 0, HUGE_VAL, allowed);
+    });
+  });
+  const Attenuation& att = l.attenuation;
+  if (att.constant == 0 && att.linear == 0 && att.quadratic == 0)
+    r.fail(Reader::join(path, "attenuation"),
+           "constant, linear and quadratic must not all be zero (the light would be infinitely bright)");
+}
+
+void readCamera(const Reader& r, const json& j, const std::string& path, Camera& c) {
+  r.requireObject(j, path, {"azimuth", "elevation", "distance", "fov"});
+  optional(j, path, "azimuth", [&](const json& v, const std::string& p) { c.azimuth = r.angle(v, p); });
+  optional(j, path, "elevation", [&](const json& v, const std::string& p) {
+    c.elevation = r.number(v, p, -limits::kCameraElevationMax, limits::kCameraElevationMax,
+                           "a number of degrees -89 to 89");
+  });
+  optional(j, path, "distance", [&](const json& v, const std::string& p) {
+    c.distance = r.number(v, p, limits::kCameraDistanceMin, limits::kCameraDistanceMax,
+                          "a number 1-200");
+  });
+  optional(j, path, "fov", [&](const json& v, const std::string& p) {
+    c.fov = r.number(v, p, limits::kFovMin, limits::kFovMax, "a number of degrees 10-120");
+  });
+}
+
+Scene readScene(const Reader& r, const json& j) {
+  Scene s = defaultScene();
+  r.requireObject(j, "", {"format", "version", "shading", "specular", "srgb", "egg", "material",
+                          "ambient", "lights", "camera", "background"});
+  optional(j, "", "format", [&](const json& v, const std::string& p) {
+    if (r.string(v, p, "\"eggshade-scene\"") != "eggshade-scene")
+      r.fail(p, "must be \"eggshade-scene\" (got " + describe(v) + ")");
+  });
+  optional(j, "", "version", [&](const json& v, const std::string& p) {
+    if (!v.is_number_integer() || v.get<long long>() != 1)
+      r.fail(p, "must be 1, the only version this eggshade reads (got " + describe(v) + ")");
+  });
+  optional(j, "", "shading", [&](const json& v, const std::string& p) {
+    const char* allowed = "one of \"gouraud\", \"phong\", \"flat\"";
+    if (!parseShading(r.string(v, p, allowed), s.shading))
+      r.fail(p, std::string("must be ") + allowed + " (got " + describe(v) + ")");
+  });
+  optional(j, "", "specular", [&](const json& v, const std::string& p) {
+    const char* allowed = "one of \"blinn\", \"phong\"";
+    if (!parseSpecularModel(r.string(v, p, allowed), s.specular))
+      r.fail(p, std::string("must be ") + allowed + " (got " + describe(v) + ")");
+  });
+  optional(j, "", "srgb", [&](const json& v, const std::string& p) { s.srgb = r.boolean(v, p); });
+  optional(j, "", "egg", [&](const json& egg, const std::string& ep) {
+    r.requireObject(egg, ep, {"subdivisions"});
+    optional(egg, ep, "subdivisions", [&](const json& v, const std::string& p) {
+      const char* allowed = "an even integer 4-2048";
+      if (!v.is_number_integer() || !isValidSubdivisions(v.get<long long>()))
+        r.fail(p, std::string("must be ") + allowed + " (got " + describe(v) + ")");
+      s.subdivisions = v.get<int>();
+    });
+  });
+  optional(j, "", "material", [&](const json& v, const std::string& p) { readMaterial(r, v, p, s.material); });
+  optional(j, "", "ambient", [&](const json& v, const std::string& p) { s.ambient = r.colour(v, p); });
+  optional(j, "", "lights", [&](const json& v, const std::string& p) {
+    if (!v.is_array() || v.size() > kMaxLights)
+      r.fail(p, "must be an array of 0 to 8 lights (got " +
+                    (v.is_array() ? std::to_string(v.size()) + " lights" : describe(v)) + ")");
+    s.lights.clear();
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      Light light = defaultLight(static_cast<int>(i));
+      readLight(r, v[i], p + "[" + std::to_string(i) + "]", light);
+      s.lights.push_back(light);
+    }
+  });
+  optional(j, "", "camera", [&](const json& v, const std::string& p) { readCamera(r, v, p, s.camera); });
+  optional(j, "", "background", [&](const json& v, const std::string& p) { s.background = r.colour(v, p); });
+  return s;
+}
+
+// "line L, column C" of a byte offset, for syntax errors.
+std::string locate(std::string_view text, std::size_t byte) {
+  std::size_t line = 1, column = 1;
+  for (std::size_t k = 0; k + 1 < byte && k < text.size(); ++k) {
+    if (text[k] == '\n') ++line, column = 1;
+    else ++column;
+  }
+  return "line " + std::to_string(line) + ", column " + std::to_string(column);
+}
+
+// nlohmann's messages start with "[json.exception.parse_error.101] parse error at line 1,
+// column 2: "; keep only what follows, we say where ourselves.
+std::string syntaxDetail(const std::string& what) {
+  const std::size_t colon = what.find(": ");
+  return colon == std::string::npos ? what : what.substr(colon + 2);
+}
+
+}  // namespace
+
+SceneError::SceneError(std::string source, std::string field, std::string detail)
+    : std::runtime_error(source + ": " + field + ": " + detail),
+      source_(std::move(source)),
+      field_(std::move(field)),
+      detail_(std::move(detail)) {}
+
+Scene parseScene(std::string_view text, const std::string& sourceName) {
+  // Duplicate keys and nesting depth are checked while parsing: nlohmann would otherwise keep the
+  // last duplicate silently, and deep nesting costs stack when the document is destroyed.
+  std::vector<std::set<std::string>> keysPerObject;
+  std::string duplicate;
+  int depth = 0;
+  bool tooDeep = false;
+  const json::parser_callback_t check = [&](int, json::parse_event_t event, json& parsed) {
+    switch (event) {
+      case json::parse_event_t::object_start:
+      case json::parse_event_t::array_start:
+        if (++depth > kMaxJsonDepth) tooDeep = true;
+        if (event == json::parse_event_t::object_start) keysPerObject.emplace_back();
+        break;
+      case json::parse_event_t::object_end:
+      case json::parse_event_t::array_end:
+        --depth;
+        if (event == json::parse_event_t::object_end) keysPerObject.pop_back();
+        break;
+      case json::parse_event_t::key:
+        if (!keysPerObject.empty() && !keysPerObject.back().insert(parsed.get<std::string>()).second &&
+            duplicate.empty())
+          duplicate = parsed.get<std::string>();
+        break;
+      case json::parse_event_t::value: break;
+    }
+    return !tooDeep;  // discarding keeps a too-deep document from being built at all
+  };
+  json document;
+  try {
+    document = json::parse(text.begin(), text.end(), check, /*allow_exceptions=*/true,
+                           /*ignore_comments=*/false);
+  } catch (const json::parse_error& e) {
+    throw SceneError(sourceName, locate(text, e.byte), "invalid JSON: " + syntaxDetail(e.what()));
+  }
+  if (tooDeep)
+    throw SceneError(sourceName, "(top level)",
+                     "nested more than " + std::to_string(kMaxJsonDepth) + " levels deep");
+  if (!duplicate.empty())
+    throw SceneError(sourceName, duplicate, "key appears twice in the same object (each key once)");
+  return readScene(Reader(sourceName), document);
+}
+
+Scene loadSceneFile(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw SceneError(path, "(file)", "is a directory, not a scene file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw SceneError(path, "(file)", std::string("cannot be read: ") + std::strerror(errno));
+  std::string text;
+  char buffer[65536];
+  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
+    text.append(buffer, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > kMaxSceneFileBytes)
+      throw SceneError(path, "(file)", "is larger than 1 MiB, the most a scene file may be");
+  }
+  if (in.bad()) throw SceneError(path, "(file)", "read failed");
+  return parseScene(text, path);
+}
+
+std::string sceneToJson(const Scene& s) {
+  std::ostringstream o;
+  auto colour = [](const Colour& c) {
+    return "[" + formatNumber(c.x) + ", " + formatNumber(c.y) + ", " + formatNumber(c.z) + "]";
+  };
+  auto quoted = [](const char* text) { return json(text).dump(); };
+  o << "{\n"
+    << "  \"format\": \"eggshade-scene\",\n"
+    << "  \"version\": 1,\n"
+    << "  \"shading\": " << quoted(toString(s.shading)) << ",\n"
+    << "  \"specular\": " << quoted(toString(s.specular)) << ",\n"
+    << "  \"srgb\": " << (s.srgb ? "true" : "false") << ",\n"
+    << "  \"egg\": { \"subdivisions\": " << s.subdivisions << " },\n"
+    << "  \"material\": {\n"
+    << "    \"ambient\": " << colour(s.material.ambient) << ",\n"
+    << "    \"diffuse\": " << colour(s.material.diffuse) << ",\n"
+    << "    \"specular\": " << colour(s.material.specular) << ",\n"
+    << "    \"emission\": " << colour(s.material.emission) << ",\n"
+    << "    \"shininess\": " << formatNumber(s.material.shininess) << "\n"
+    << "  },\n"
+    << "  \"ambient\": " << colour(s.ambient) << ",\n"
+    << "  \"lights\": [";
+  for (std::size_t i = 0; i < s.lights.size(); ++i) {
+    const Light& l = s.lights[i];
+    o << (i ? ",\n" : "\n") << "    {\n"
+      << "      \"enabled\": " << (l.enabled ? "true" : "false") << ",\n"
+      << "      \"ambient\": " << colour(l.ambient) << ",\n"
+      << "      \"diffuse\": " << colour(l.diffuse) << ",\n"
+      << "      \"specular\": " << colour(l.specular) << ",\n"
+      << "      \"azimuth\": " << formatNumber(l.azimuth) << ",\n"
+      << "      \"elevation\": " << formatNumber(l.elevation) << ",\n"
+      << "      \"distance\": " << formatNumber(l.distance) << ",\n"
+      << "      \"attenuation\": { \"constant\": " << formatNumber(l.attenuation.constant)
+      << ", \"linear\": " << formatNumber(l.attenuation.linear)
+      << ", \"quadratic\": " << formatNumber(l.attenuation.quadratic) << " }\n"
+      << "    }";
+  }
+  o << (s.lights.empty() ? "],\n" : "\n  ],\n")
+    << "  \"camera\": { \"azimuth\": " << formatNumber(s.camera.azimuth)
+    << ", \"elevation\": " << formatNumber(s.camera.elevation)
+    << ", \"distance\": " << formatNumber(s.camera.distance)
+    << ", \"fov\": " << formatNumber(s.camera.fov) << " },\n"
+    << "  \"background\": " << colour(s.background) << "\n"
+    << "}\n";
+  return o.str();
+}
+
+void saveSceneFile(const std::string& path, const Scene& scene) {
+  writeFileAtomically(path, sceneToJson(scene));
+}
+
+}  // namespace eggshade

@@ -1,0 +1,37 @@
+// Scene files (CONTRACT 3): strict parsing and validation with precise messages, and writing.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+#include "core/scene.hpp"
+
+namespace eggshade {
+
+// A user's mistake in a scene: what() is "FILE: FIELD: WHAT IS ALLOWED (got …)", one line.
+class SceneError : public std::runtime_error {
+ public:
+  SceneError(std::string source, std::string field, std::string detail);
+  const std::string& source() const { return source_; }
+  const std::string& field() const { return field_; }  // JSON path such as lights[1].distance
+  const std::string& detail() const { return detail_; }
+
+ private:
+  std::string source_, field_, detail_;
+};
+
+inline constexpr std::size_t kMaxSceneFileBytes = 1 << 20;  // 1 MiB: scenes are a few KiB
+inline constexpr int kMaxJsonDepth = 16;                     // the format nests 3 deep
+
+// Parses and validates `text`; `sourceName` names it in errors. Throws SceneError.
+Scene parseScene(std::string_view text, const std::string& sourceName);
+// Reads and parses a file. Throws SceneError (unreadable, too large, invalid).
+Scene loadSceneFile(const std::string& path);
+// The scene as a scene file: every field written, numbers in shortest round-trip form, so that
+// parseScene(sceneToJson(s)) == s.
+std::string sceneToJson(const Scene& scene);
+// Writes atomically (see atomic_file.hpp). Throws std::runtime_error naming the file.
+void saveSceneFile(const std::string& path, const Scene& scene);
+
+}  // namespace eggshade

@@ -1,0 +1,88 @@
+// Colour RGBA8 + depth 24 renderbuffers; a multisampled pair resolved by a blit.
+#include "gl/offscreen_target.hpp"
+
+#include <algorithm>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+
+namespace eggshade {
+namespace {
+
+void attach(GLuint framebuffer, GLuint colour, GLuint depth, const char* label) {
+  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour);
+  if (depth) glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);
+  const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  if (status != GL_FRAMEBUFFER_COMPLETE)
+    throw std::runtime_error(std::string("offscreen framebuffer incomplete (") + label + ")");
+  labelObject(GL_FRAMEBUFFER, framebuffer, label);
+}
+
+Renderbuffer storage(GLenum format, int samples, int width, int height, const char* label) {
+  Renderbuffer rb = makeRenderbuffer();
+  glBindRenderbuffer(GL_RENDERBUFFER, rb.get());
+  if (samples > 1)
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, format, width, height);
+  else
+    glRenderbufferStorage(GL_RENDERBUFFER, format, width, height);
+  glBindRenderbuffer(GL_RENDERBUFFER, 0);
+  labelObject(GL_RENDERBUFFER, rb.get(), label);
+  return rb;
+}
+
+}  // namespace
+
+FramebufferLimits queryFramebufferLimits() {
+  FramebufferLimits l;
+  glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &l.maxRenderbufferSize);
+  glGetIntegerv(GL_MAX_SAMPLES, &l.maxSamples);
+  glGetIntegerv(GL_MAX_VIEWPORT_DIMS, l.maxViewport);
+  return l;
+}
+
+OffscreenTarget::OffscreenTarget(int width, int height, int samples)
+    : width_(width), height_(height), samples_(samples), multisampled_(samples > 1) {
+  const FramebufferLimits limits = queryFramebufferLimits();
+  const int maxSize = std::min({limits.maxRenderbufferSize, limits.maxViewport[0], limits.maxViewport[1]});
+  if (width > maxSize || height > maxSize)
+    throw std::runtime_error(std::to_string(width) + "x" + std::to_string(height) +
+                             " is larger than this GL supports (at most " + std::to_string(maxSize) +
+                             " pixels a side)");
+  if (samples > std::max(limits.maxSamples, 1))
+    throw std::runtime_error("--samples " + std::to_string(samples) + " is more than this GL supports (at most " +
+                             std::to_string(limits.maxSamples) + ")");
+  colour_ = storage(GL_RGBA8, 1, width, height, "offscreen colour");
+  resolveFramebuffer_ = makeFramebuffer();
+  if (multisampled_) {
+    msaaColour_ = storage(GL_RGBA8, samples, width, height, "offscreen colour (multisampled)");
+    msaaDepth_ = storage(GL_DEPTH_COMPONENT24, samples, width, height, "offscreen depth (multisampled)");
+    msaaFramebuffer_ = makeFramebuffer();
+    attach(msaaFramebuffer_.get(), msaaColour_.get(), msaaDepth_.get(), "offscreen (multisampled)");
+    attach(resolveFramebuffer_.get(), colour_.get(), 0, "offscreen (resolved)");
+  } else {
+    depth_ = storage(GL_DEPTH_COMPONENT24, 1, width, height, "offscreen depth");
+    attach(resolveFramebuffer_.get(), colour_.get(), depth_.get(), "offscreen");
+  }
+}
+
+Image OffscreenTarget::read() {
+  if (multisampled_) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, msaaFramebuffer_.get());
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolveFramebuffer_.get());
+    glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  }
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, resolveFramebuffer_.get());
+  Image bottomUp(width_, height_);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, bottomUp.rgba.data());
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  Image image(width_, height_);
+  const std::size_t row = static_cast<std::size_t>(width_) * 4;
+  for (int y = 0; y < height_; ++y)
+    std::memcpy(image.pixel(0, y), bottomUp.pixel(0, height_ - 1 - y), row);
+  return image;
+}
+
+}  // namespace eggshade

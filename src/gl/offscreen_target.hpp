@@ -1,0 +1,36 @@
+// An offscreen framebuffer (optionally multisampled) with read-back into an Image.
+#pragma once
+
+#include "core/image.hpp"
+#include "gl/objects.hpp"
+#include "gl/renderer.hpp"
+
+namespace eggshade {
+
+class OffscreenTarget {
+ public:
+  // Throws std::runtime_error when the size or sample count exceeds what the GL supports.
+  OffscreenTarget(int width, int height, int samples);
+  FrameTarget target() const { return {drawFramebuffer(), width_, height_}; }
+  // Resolves multisampling (if any) and reads the colour back, top row first.
+  Image read();
+  int width() const { return width_; }
+  int height() const { return height_; }
+
+ private:
+  GLuint drawFramebuffer() const { return multisampled_ ? msaaFramebuffer_.get() : resolveFramebuffer_.get(); }
+  int width_, height_, samples_;
+  bool multisampled_;
+  Framebuffer msaaFramebuffer_, resolveFramebuffer_;
+  Renderbuffer msaaColour_, msaaDepth_, colour_, depth_;
+};
+
+// The limits that decide whether a W×H×S target can be made: checked before trying.
+struct FramebufferLimits {
+  int maxRenderbufferSize = 0;
+  int maxSamples = 0;
+  int maxViewport[2] = {0, 0};
+};
+FramebufferLimits queryFramebufferLimits();
+
+}  // namespace eggshade

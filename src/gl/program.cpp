@@ -1,0 +1,82 @@
+// Compile, link, and report failures with the files behind GLSL's source-string numbers.
+#include "gl/program.hpp"
+
+#include <stdexcept>
+
+#include <glm/gtc/type_ptr.hpp>
+
+namespace eggshade {
+namespace {
+
+std::string infoLog(GLuint object, bool isProgram) {
+  GLint length = 0;
+  isProgram ? glGetProgramiv(object, GL_INFO_LOG_LENGTH, &length)
+            : glGetShaderiv(object, GL_INFO_LOG_LENGTH, &length);
+  std::string log(static_cast<std::size_t>(std::max(length, 1)), '\0');
+  isProgram ? glGetProgramInfoLog(object, length, nullptr, log.data())
+            : glGetShaderInfoLog(object, length, nullptr, log.data());
+  log.resize(log.find('\0') == std::string::npos ? log.size() : log.find('\0'));
+  while (!log.empty() && (log.back() == '\n' || log.back() == ' ')) log.pop_back();
+  return log;
+}
+
+Shader compile(GLenum stage, const ShaderLibrary& library, const std::string& file) {
+  const ResolvedSource source = library.resolve(file);
+  Shader shader(glCreateShader(stage));
+  const char* text = source.text.c_str();
+  glShaderSource(shader.get(), 1, &text, nullptr);
+  glCompileShader(shader.get());
+  GLint ok = GL_FALSE;
+  glGetShaderiv(shader.get(), GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    std::string files;
+    for (std::size_t k = 0; k < source.files.size(); ++k)
+      files += (k ? ", " : "") + std::to_string(k) + " = " + source.files[k];
+    const std::string where = library.fromDisk() ? *library.directory() + "/" + file : file;
+    throw std::runtime_error(where + ": GLSL compile error (source numbers: " + files + "):\n" +
+                             infoLog(shader.get(), false));
+  }
+  labelObject(GL_SHADER, shader.get(), file.c_str());
+  return shader;
+}
+
+}  // namespace
+
+Program::Program(const ShaderLibrary& library, const std::string& vertexFile,
+                 const std::string& fragmentFile, const char* label) {
+  const Shader vertex = compile(GL_VERTEX_SHADER, library, vertexFile);
+  const Shader fragment = compile(GL_FRAGMENT_SHADER, library, fragmentFile);
+  name_ = ProgramName(glCreateProgram());
+  glAttachShader(name_.get(), vertex.get());
+  glAttachShader(name_.get(), fragment.get());
+  // Attribute locations are fixed here so every program shares one vertex array layout.
+  glBindAttribLocation(name_.get(), 0, "a_position");
+  glBindAttribLocation(name_.get(), 1, "a_normal");
+  glLinkProgram(name_.get());
+  GLint ok = GL_FALSE;
+  glGetProgramiv(name_.get(), GL_LINK_STATUS, &ok);
+  if (!ok)
+    throw std::runtime_error(vertexFile + " + " + fragmentFile + ": GLSL link error:\n" +
+                             infoLog(name_.get(), true));
+  glDetachShader(name_.get(), vertex.get());
+  glDetachShader(name_.get(), fragment.get());
+  labelObject(GL_PROGRAM, name_.get(), label);
+}
+
+GLint Program::location(const char* uniform) const {
+  auto it = locations_.find(uniform);
+  if (it == locations_.end()) it = locations_.emplace(uniform, glGetUniformLocation(name_.get(), uniform)).first;
+  return it->second;
+}
+
+void Program::set(const char* u, int v) const { glUniform1i(location(u), v); }
+void Program::set(const char* u, float v) const { glUniform1f(location(u), v); }
+void Program::set(const char* u, const glm::vec3& v) const { glUniform3fv(location(u), 1, glm::value_ptr(v)); }
+void Program::set(const char* u, const glm::mat3& v) const {
+  glUniformMatrix3fv(location(u), 1, GL_FALSE, glm::value_ptr(v));
+}
+void Program::set(const char* u, const glm::mat4& v) const {
+  glUniformMatrix4fv(location(u), 1, GL_FALSE, glm::value_ptr(v));
+}
+
+}  // namespace eggshade

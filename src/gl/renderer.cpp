@@ -1,0 +1,103 @@
+// Uniforms from the scene, the matching program, depth test and back-face culling, one draw.
+#include "gl/renderer.hpp"
+
+#include <cassert>
+#include <string>
+
+#include "core/camera.hpp"
+
+namespace eggshade {
+
+Renderer::Programs Renderer::build(const ShaderLibrary& library) {
+  return Programs{Program(library, "gouraud.vert", "gouraud.frag", "gouraud program"),
+                  Program(library, "phong.vert", "phong.frag", "phong program"),
+                  Program(library, "phong.vert", "flat.frag", "flat program")};
+}
+
+Renderer::Renderer(ShaderLibrary library) : library_(std::move(library)), programs_(build(library_)) {}
+
+std::string Renderer::reloadShaders() {
+  try {
+    programs_.emplace(build(library_));
+    return {};
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+}
+
+void Renderer::prepareMesh(int subdivisions) {
+  if (buffers_.subdivisions() == subdivisions) return;
+  buildEggMesh(subdivisions, mesh_);
+  buffers_.upload(mesh_);
+}
+
+void Renderer::render(const Scene& scene, const FrameTarget& target) {
+  renderRegion(scene, target, scene.shading, {0, 0, target.width, target.height});
+}
+
+void Renderer::renderRegion(const Scene& scene, const FrameTarget& target, Shading shading,
+                            PixelRect region) {
+  assert(target.width > 0 && target.height > 0);
+  glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
+  glViewport(0, 0, target.width, target.height);
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(region.x, region.y, region.width, region.height);
+  glClearColor(float(scene.background.x), float(scene.background.y), float(scene.background.z), 1.0f);
+  glClearDepth(1.0);
+  glDepthMask(GL_TRUE);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  draw(scene, target, shading);
+  glDisable(GL_SCISSOR_TEST);
+}
+
+void Renderer::draw(const Scene& scene, const FrameTarget& target, Shading shading) {
+  prepareMesh(scene.subdivisions);
+  const ViewProjection vp = viewProjection(scene.camera, target.width, target.height);
+  const Program& program = shading == Shading::Gouraud ? programs_->gouraud
+                           : shading == Shading::Phong ? programs_->phong
+                                                       : programs_->flat;
+  program.use();
+  program.set("u_viewProjection", glm::mat4(vp.projection * vp.view));
+  program.set("u_eye", glm::vec3(vp.eye));
+  const Material& m = scene.material;
+  program.set("u_material.ambient", glm::vec3(m.ambient));
+  program.set("u_material.diffuse", glm::vec3(m.diffuse));
+  program.set("u_material.specular", glm::vec3(m.specular));
+  program.set("u_material.emission", glm::vec3(m.emission));
+  program.set("u_material.shininess", float(m.shininess));
+  program.set("u_sceneAmbient", glm::vec3(scene.ambient));
+  program.set("u_specularModel", scene.specular == SpecularModel::Blinn ? 0 : 1);
+  program.set("u_srgb", scene.srgb ? 1 : 0);
+  program.set("u_termMask", termMask_);
+  int count = 0;
+  for (const Light& light : scene.lights) {
+    if (!light.enabled) continue;
+    const std::string prefix = "u_lights[" + std::to_string(count++) + "].";
+    program.set((prefix + "position").c_str(), glm::vec3(lightPosition(light)));
+    program.set((prefix + "ambient").c_str(), glm::vec3(light.ambient));
+    program.set((prefix + "diffuse").c_str(), glm::vec3(light.diffuse));
+    program.set((prefix + "specular").c_str(), glm::vec3(light.specular));
+    program.set((prefix + "attenuation").c_str(),
+                glm::vec3(light.attenuation.constant, light.attenuation.linear, light.attenuation.quadratic));
+  }
+  program.set("u_lightCount", count);
+
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glEnable(GL_CULL_FACE);
+  glCullFace(GL_BACK);
+  glFrontFace(GL_CCW);
+  buffers_.draw();
+  glUseProgram(0);
+}
+
+std::string glRendererString() {
+  const GLubyte* s = glGetString(GL_RENDERER);
+  return s ? reinterpret_cast<const char*>(s) : "unknown";
+}
+std::string glVersionString() {
+  const GLubyte* s = glGetString(GL_VERSION);
+  return s ? reinterpret_cast<const char*>(s) : "unknown";
+}
+
+}  // namespace eggshade

@@ -1,0 +1,71 @@
+// Draws a Scene into a target it is given (a window's default framebuffer or an FBO). GL only:
+// it never touches the window system.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <string>
+
+#include "core/egg.hpp"
+#include "core/scene.hpp"
+#include "gl/mesh_buffers.hpp"
+#include "gl/program.hpp"
+#include "gl/shader_library.hpp"
+
+namespace eggshade {
+
+struct FrameTarget {
+  GLuint framebuffer = 0;  // 0: the default framebuffer
+  int width = 0, height = 0;
+};
+
+// A rectangle of the target in GL's convention (pixels, origin at the bottom-left).
+struct PixelRect {
+  int x = 0, y = 0, width = 0, height = 0;
+};
+
+// Which parts of the equation are drawn (CONTRACT 2, --terms): ambient includes emission and the
+// global ambient term.
+enum TermMask : int { kAmbientTerm = 1, kDiffuseTerm = 2, kSpecularTerm = 4, kAllTerms = 7 };
+
+class Renderer {
+ public:
+  // Compiles the programs (throws std::runtime_error with the compiler log on failure).
+  explicit Renderer(ShaderLibrary library = {});
+
+  // Recompiles from the library. On failure the previous programs stay in use and the compiler's
+  // log is returned; on success an empty string.
+  std::string reloadShaders();
+
+  // Clears the whole target to the background and draws the egg with the scene's shading.
+  void render(const Scene& scene, const FrameTarget& target);
+  // Draws the egg with `shading` inside `region` only (scissored), after clearing that region:
+  // the split comparison view calls this twice with the same scene.
+  void renderRegion(const Scene& scene, const FrameTarget& target, Shading shading, PixelRect region);
+
+  void setTermMask(int mask) { termMask_ = mask; }
+  // Regenerates and uploads the mesh when the scene's subdivisions differ from the current one.
+  void prepareMesh(int subdivisions);
+  const EggMesh& mesh() const { return mesh_; }
+  std::size_t triangleCount() const { return mesh_.triangleCount(); }
+  const ShaderLibrary& library() const { return library_; }
+
+ private:
+  struct Programs {
+    Program gouraud, phong, flat;
+  };
+  static Programs build(const ShaderLibrary& library);
+  void draw(const Scene& scene, const FrameTarget& target, Shading shading);
+
+  ShaderLibrary library_;
+  std::optional<Programs> programs_;
+  EggMesh mesh_;
+  MeshBuffers buffers_;
+  int termMask_ = kAllTerms;
+};
+
+// GL_RENDERER and GL_VERSION of the current context, for reports.
+std::string glRendererString();
+std::string glVersionString();
+
+}  // namespace eggshade

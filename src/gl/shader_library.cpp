@@ -1,0 +1,58 @@
+// Textual includes with #line bookkeeping: the first line of every file must be #version or an
+// include target, and #version stays first in the resolved text.
+#include "gl/shader_library.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace eggshade {
+
+std::string ShaderLibrary::read(const std::string& name) const {
+  if (directory_) {
+    const std::string path = *directory_ + "/" + name;
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw std::runtime_error(path + ": cannot read shader file");
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+  }
+  for (const ShaderFile& f : embeddedShaders())
+    if (name == f.name) return f.text;
+  throw std::runtime_error(name + ": no such embedded shader");
+}
+
+ResolvedSource ShaderLibrary::resolve(const std::string& name) const {
+  ResolvedSource out;
+  append(name, out, 0);
+  return out;
+}
+
+void ShaderLibrary::append(const std::string& name, ResolvedSource& out, int depth) const {
+  if (depth > 8) throw std::runtime_error(name + ": #include nested too deep (a cycle?)");
+  const int fileNumber = static_cast<int>(out.files.size());
+  out.files.push_back(name);
+  std::istringstream lines(read(name));
+  std::string line;
+  int lineNumber = 0;
+  while (std::getline(lines, line)) {
+    ++lineNumber;
+    const std::string trimmed = line.substr(std::min(line.size(), line.find_first_not_of(" \t")));
+    if (trimmed.rfind("#include", 0) == 0) {
+      const std::size_t open = trimmed.find('"'), close = trimmed.rfind('"');
+      if (open == std::string::npos || close <= open)
+        throw std::runtime_error(name + ":" + std::to_string(lineNumber) + ": malformed #include");
+      out.text += "#line 1 " + std::to_string(out.files.size()) + "\n";
+      append(trimmed.substr(open + 1, close - open - 1), out, depth + 1);
+      out.text += "#line " + std::to_string(lineNumber + 1) + " " + std::to_string(fileNumber) + "\n";
+      continue;
+    }
+    out.text += line;
+    out.text += '\n';
+    if (trimmed.rfind("#version", 0) == 0)  // the file's own numbering starts after #version
+      out.text += "#line " + std::to_string(lineNumber + 1) + " " + std::to_string(fileNumber) + "\n";
+  }
+}
+
+}  // namespace eggshade

@@ -1,0 +1,43 @@
+// Where the GLSL sources come from: the copies embedded at build time, or a directory on disk
+// (--shaders DIR). Resolves our `#include "file"` lines, which GLSL 330 itself lacks.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace eggshade {
+
+struct ShaderFile {
+  const char* name;
+  const char* text;
+};
+// Generated from shaders/ by cmake/EmbedShaders.cmake.
+const std::vector<ShaderFile>& embeddedShaders();
+
+// A shader stage's source after includes, with the list of files it came from: file k of the
+// list is GLSL source-string number k in `#line` directives, so compiler logs can be mapped back.
+struct ResolvedSource {
+  std::string text;
+  std::vector<std::string> files;
+};
+
+class ShaderLibrary {
+ public:
+  // Embedded sources.
+  ShaderLibrary() = default;
+  // Sources read from `directory` at each resolve() (so edits are picked up).
+  explicit ShaderLibrary(std::string directory) : directory_(std::move(directory)) {}
+
+  bool fromDisk() const { return directory_.has_value(); }
+  const std::optional<std::string>& directory() const { return directory_; }
+  // Throws std::runtime_error naming the file when it is missing or an include recurses.
+  ResolvedSource resolve(const std::string& name) const;
+
+ private:
+  std::string read(const std::string& name) const;
+  void append(const std::string& name, ResolvedSource& out, int depth) const;
+  std::optional<std::string> directory_;
+};
+
+}  // namespace eggshade
