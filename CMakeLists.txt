@@ -55,9 +55,14 @@ add_executable(eggshade
   src/app/main.cpp
   src/app/cli.cpp
   src/app/commands.cpp
-  src/app/view_unavailable.cpp
 )
 target_link_libraries(eggshade PRIVATE eggshade_core eggshade_warnings CLI11::CLI11)
+if(EGGSHADE_HAVE_VIEWER)
+  include(cmake/Viewer.cmake)  # defines eggshade_viewer: the window, the panel, runView()
+  target_link_libraries(eggshade PRIVATE eggshade_viewer)
+else()
+  target_sources(eggshade PRIVATE src/app/view_unavailable.cpp)
+endif()
 
 if(EGGSHADE_BUILD_TESTS)
   enable_testing()

@@ -87,7 +87,7 @@ ParseResult parseCommandLine(int argc, char** argv) {
   app.set_version_flag("--version", "eggshade " EGGSHADE_VERSION);
   app.footer(std::string(kControlsHelp) +
              "\n\nExit status: 0 success, 2 usage error, 1 any other failure.\n"
-             "Scene files and conventions: see README.md (eggshade scene prints the defaults).");
+             "Scene files and conventions: see README.md (eggshade scene prints the defaults).\n");
   app.require_subcommand(0, 1);
 
   Invocation inv;
