@@ -1,1 +1,85 @@
+// The C++ lighting equation, term by term, on hand-worked cases.
 #include <gtest/gtest.h>
+
+#include <glm/geometric.hpp>
+
+#include "core/camera.hpp"
+#include "core/lighting.hpp"
+
+namespace eggshade {
+namespace {
+
+// One white light straight above a point at the origin with normal +y, the eye at 45°.
+Scene singleLight() {
+  Scene s = defaultScene();
+  s.lights = {defaultLight(0)};
+  Light& l = s.lights[0];
+  l.diffuse = {1, 1, 1};
+  l.ambient = {0.1, 0.2, 0.3};
+  l.azimuth = 0;
+  l.elevation = 90;
+  l.distance = 4;
+  l.attenuation = {1, 0.5, 0.25};
+  s.material.emission = {0.01, 0.02, 0.03};
+  s.ambient = {0.2, 0.2, 0.2};
+  return s;
+}
+
+TEST(Lighting, TermsAndAttenuation) {
+  const Scene s = singleLight();
+  const glm::dvec3 P(0), N(0, 1, 0), eye(0, 5, 5);
+  const LightingBreakdown b = evaluateLighting(s, P, N, eye);
+  ASSERT_EQ(b.lights.size(), 1u);
+  const LightContribution& c = b.lights[0];
+  EXPECT_NEAR(c.distance, 4, 1e-12);
+  EXPECT_NEAR(c.attenuation, 1.0 / (1 + 0.5 * 4 + 0.25 * 16), 1e-12);
+  EXPECT_NEAR(c.nDotL, 1, 1e-12);
+  EXPECT_NEAR(c.diffuse.x, c.attenuation, 1e-12);
+  EXPECT_NEAR(c.ambient.y, c.attenuation * 0.2, 1e-12);
+  // Blinn: H halfway between L = +y and V = (0, 1, 1)/√2; N·H = cos 22.5°.
+  EXPECT_NEAR(c.specularBase, std::cos(M_PI / 8), 1e-12);
+  EXPECT_NEAR(c.specular.x, c.attenuation * std::pow(std::cos(M_PI / 8), 20), 1e-12);
+  EXPECT_NEAR(b.total.x, 0.01 + 0.2 + c.ambient.x + c.diffuse.x + c.specular.x, 1e-12);
+}
+
+TEST(Lighting, PhongReflectionModel) {
+  Scene s = singleLight();
+  s.specular = SpecularModel::Phong;
+  const LightingBreakdown b = evaluateLighting(s, glm::dvec3(0), {0, 1, 0}, {0, 5, 5});
+  // R = reflect(−L, N) = +y; R·V = cos 45°.
+  EXPECT_NEAR(b.lights[0].specularBase, std::cos(M_PI / 4), 1e-12);
+}
+
+TEST(Lighting, SpecularIsGatedOnNDotLAndShininessZeroMeansOne) {
+  Scene s = singleLight();
+  s.material.shininess = 0;
+  // Light behind the surface: no diffuse, no specular, ambient remains.
+  const LightingBreakdown behind = evaluateLighting(s, glm::dvec3(0), {0, -1, 0}, {0, -5, 5});
+  EXPECT_EQ(behind.lights[0].diffuse, Colour(0));
+  EXPECT_EQ(behind.lights[0].specular, Colour(0));
+  EXPECT_GT(behind.lights[0].ambient.x, 0);
+  // In front: spec = x^0 = 1 even where N·H is 0.
+  const LightingBreakdown front = evaluateLighting(s, glm::dvec3(0), {0, 1, 0}, {0, 5, 5});
+  EXPECT_NEAR(front.lights[0].specular.x, front.lights[0].attenuation, 1e-12);
+}
+
+TEST(Lighting, DisabledLightsContributeNothing) {
+  Scene s = singleLight();
+  s.lights[0].enabled = false;
+  const LightingBreakdown b = evaluateLighting(s, glm::dvec3(0), {0, 1, 0}, {0, 5, 5});
+  EXPECT_TRUE(b.lights.empty());
+  EXPECT_NEAR(b.total.x, 0.01 + 0.2, 1e-12);
+}
+
+TEST(Lighting, OutputClampsAndEncodesSrgb) {
+  Scene s = defaultScene();
+  EXPECT_EQ(outputColour(s, {2, -1, 0.5}), Colour(1, 0, 0.5));
+  s.srgb = true;
+  const Colour c = outputColour(s, {0.5, 0.001, 1});
+  EXPECT_NEAR(c.x, 0.735356983, 1e-6);
+  EXPECT_NEAR(c.y, 0.01292, 1e-9);
+  EXPECT_NEAR(c.z, 1.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace eggshade

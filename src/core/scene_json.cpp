@@ -275,6 +275,8 @@ Scene parseScene(std::string_view text, const std::string& sourceName) {
                            /*ignore_comments=*/false);
   } catch (const json::parse_error& e) {
     throw SceneError(sourceName, locate(text, e.byte), "invalid JSON: " + syntaxDetail(e.what()));
+  } catch (const json::out_of_range& e) {  // a number beyond double's range, such as 1e999
+    throw SceneError(sourceName, "(number)", "a number is too large for a finite double: " + syntaxDetail(e.what()));
   }
   if (tooDeep)
     throw SceneError(sourceName, "(top level)",
