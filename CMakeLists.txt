@@ -40,6 +40,7 @@ add_library(eggshade_core STATIC
   src/gl/mesh_buffers.cpp
   src/gl/offscreen_target.cpp
   src/gl/renderer.cpp
+  src/gl/lighting_probe.cpp
   src/platform/egl_context.cpp
   ${eggshade_shaders_embedded}
 )

@@ -10,3 +10,17 @@ add_executable(unit_tests
 )
 target_link_libraries(unit_tests PRIVATE eggshade_core eggshade_warnings GTest::gtest_main)
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60)
+
+# GL image tests on the headless EGL context (llvmpipe here), with Mesa's fixed-function
+# pipeline as an independent oracle. A KHR_debug error fails the test.
+add_library(gl_test_support STATIC support/gl_test.cpp support/fixed_function.cpp)
+target_include_directories(gl_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gl_test_support PUBLIC eggshade_core GTest::gtest OpenGL::OpenGL OpenGL::EGL
+                      PRIVATE eggshade_warnings)
+
+add_executable(image_tests
+  test_fixed_function_parity.cpp
+)
+target_link_libraries(image_tests PRIVATE gl_test_support eggshade_warnings GTest::gtest_main)
+gtest_discover_tests(image_tests DISCOVERY_TIMEOUT 60
+  PROPERTIES ENVIRONMENT "EGGSHADE_TEST_FAILURES=${CMAKE_BINARY_DIR}/test-failures")

@@ -8,6 +8,32 @@
 
 namespace eggshade {
 
+void setLightingUniforms(const Program& program, const Scene& scene, const glm::dvec3& eye, int termMask) {
+  program.set("u_eye", glm::vec3(eye));
+  const Material& m = scene.material;
+  program.set("u_material.ambient", glm::vec3(m.ambient));
+  program.set("u_material.diffuse", glm::vec3(m.diffuse));
+  program.set("u_material.specular", glm::vec3(m.specular));
+  program.set("u_material.emission", glm::vec3(m.emission));
+  program.set("u_material.shininess", float(m.shininess));
+  program.set("u_sceneAmbient", glm::vec3(scene.ambient));
+  program.set("u_specularModel", scene.specular == SpecularModel::Blinn ? 0 : 1);
+  program.set("u_srgb", scene.srgb ? 1 : 0);
+  program.set("u_termMask", termMask);
+  int count = 0;
+  for (const Light& light : scene.lights) {
+    if (!light.enabled) continue;
+    const std::string prefix = "u_lights[" + std::to_string(count++) + "].";
+    program.set((prefix + "position").c_str(), glm::vec3(lightPosition(light)));
+    program.set((prefix + "ambient").c_str(), glm::vec3(light.ambient));
+    program.set((prefix + "diffuse").c_str(), glm::vec3(light.diffuse));
+    program.set((prefix + "specular").c_str(), glm::vec3(light.specular));
+    program.set((prefix + "attenuation").c_str(),
+                glm::vec3(light.attenuation.constant, light.attenuation.linear, light.attenuation.quadratic));
+  }
+  program.set("u_lightCount", count);
+}
+
 Renderer::Programs Renderer::build(const ShaderLibrary& library) {
   return Programs{Program(library, "gouraud.vert", "gouraud.frag", "gouraud program"),
                   Program(library, "phong.vert", "phong.frag", "phong program"),
@@ -58,30 +84,7 @@ void Renderer::draw(const Scene& scene, const FrameTarget& target, Shading shadi
                                                        : programs_->flat;
   program.use();
   program.set("u_viewProjection", glm::mat4(vp.projection * vp.view));
-  program.set("u_eye", glm::vec3(vp.eye));
-  const Material& m = scene.material;
-  program.set("u_material.ambient", glm::vec3(m.ambient));
-  program.set("u_material.diffuse", glm::vec3(m.diffuse));
-  program.set("u_material.specular", glm::vec3(m.specular));
-  program.set("u_material.emission", glm::vec3(m.emission));
-  program.set("u_material.shininess", float(m.shininess));
-  program.set("u_sceneAmbient", glm::vec3(scene.ambient));
-  program.set("u_specularModel", scene.specular == SpecularModel::Blinn ? 0 : 1);
-  program.set("u_srgb", scene.srgb ? 1 : 0);
-  program.set("u_termMask", termMask_);
-  int count = 0;
-  for (const Light& light : scene.lights) {
-    if (!light.enabled) continue;
-    const std::string prefix = "u_lights[" + std::to_string(count++) + "].";
-    program.set((prefix + "position").c_str(), glm::vec3(lightPosition(light)));
-    program.set((prefix + "ambient").c_str(), glm::vec3(light.ambient));
-    program.set((prefix + "diffuse").c_str(), glm::vec3(light.diffuse));
-    program.set((prefix + "specular").c_str(), glm::vec3(light.specular));
-    program.set((prefix + "attenuation").c_str(),
-                glm::vec3(light.attenuation.constant, light.attenuation.linear, light.attenuation.quadratic));
-  }
-  program.set("u_lightCount", count);
-
+  setLightingUniforms(program, scene, vp.eye, termMask_);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glEnable(GL_CULL_FACE);

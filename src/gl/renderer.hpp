@@ -64,6 +64,9 @@ class Renderer {
   int termMask_ = kAllTerms;
 };
 
+// Sets the uniforms of shaders/lighting.glsl on `program` (in use) from the scene.
+void setLightingUniforms(const Program& program, const Scene& scene, const glm::dvec3& eye, int termMask);
+
 // GL_RENDERER and GL_VERSION of the current context, for reports.
 std::string glRendererString();
 std::string glVersionString();

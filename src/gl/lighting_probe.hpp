@@ -1,0 +1,30 @@
+// Runs shaders/lighting.glsl on the GPU at chosen points and reads the unclamped result back:
+// how the tests keep the GLSL equation and the C++ one in agreement, without rasterisation.
+#pragma once
+
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "core/scene.hpp"
+#include "gl/program.hpp"
+
+namespace eggshade {
+
+struct SurfaceSample {
+  glm::vec3 position;
+  glm::vec3 normal;
+};
+
+class GpuLightingProbe {
+ public:
+  explicit GpuLightingProbe(const ShaderLibrary& library = {});
+  // lightingUnclamped(P, N, eye) of each sample, with the scene's uniforms and `termMask`.
+  std::vector<glm::vec3> evaluate(const Scene& scene, const std::vector<SurfaceSample>& samples,
+                                  const glm::dvec3& eye, int termMask = 7);
+
+ private:
+  Program program_;
+};
+
+}  // namespace eggshade
