@@ -1,0 +1,108 @@
+// Image test 2: per-fragment (Phong) shading at a moderate N against a near-exact ground truth —
+// Mesa's fixed-function Gouraud at N = 1024, where triangles are smaller than a pixel so that
+// per-vertex lighting is per-pixel lighting of the true surface — and against Gouraud at the same
+// N. Then the report's own argument: a highlight in the middle of coarse triangles, which
+// Gouraud loses and Phong keeps.
+#include "support/gl_test.hpp"
+
+#include <algorithm>
+
+namespace eggshade::testing {
+namespace {
+
+constexpr int kWidth = 640, kHeight = 400;
+constexpr int kTruthSubdivisions = 1024;
+
+Scene shinyScene() {
+  Scene s = defaultScene();
+  s.material.shininess = 100;
+  s.lights = {defaultLight(0)};
+  s.lights[0].diffuse = {0.7, 0.7, 0.7};
+  s.lights[0].azimuth = 10;
+  s.lights[0].elevation = 15;
+  return s;
+}
+
+struct Errors {
+  ImageDifference phong, gouraud;
+};
+
+class PhongAccuracy : public GlTest {
+ protected:
+  Errors measure(const std::string& name, Scene scene, int n) {
+    Scene truthScene = scene;
+    truthScene.subdivisions = kTruthSubdivisions;
+    truthScene.shading = Shading::Gouraud;
+    const Image truth = renderFixedFunction(truthScene, kWidth, kHeight);
+    scene.subdivisions = n;
+    // Compare where both the coarse mesh and the fine one cover the pixel (the coarse silhouette
+    // is a polygon inside the true outline), minus a 2-pixel border.
+    const Image mask = intersect(coverage(scene, kWidth, kHeight, 2), coverage(truthScene, kWidth, kHeight, 2, true));
+    scene.shading = Shading::Phong;
+    const Image phong = render(scene, kWidth, kHeight);
+    scene.shading = Shading::Gouraud;
+    const Image gouraud = render(scene, kWidth, kHeight);
+    Errors e{compareImages(phong, truth, 16, &mask), compareImages(gouraud, truth, 16, &mask)};
+    std::printf("[%s N=%d] Phong: mean %.3f max %d over16 %.3f%% | Gouraud: mean %.3f max %d over16 %.3f%%\n",
+                name.c_str(), n, e.phong.meanDifference, e.phong.maxDifference, 100 * e.phong.shareOver,
+                e.gouraud.meanDifference, e.gouraud.maxDifference, 100 * e.gouraud.shareOver);
+    const double maxMean = n <= 16 ? 3.0 : 1.0;
+    if (e.phong.meanDifference > maxMean || e.phong.shareOver > kPhongMaxShare)
+      ADD_FAILURE() << name << ": Phong too far from the ground truth; " << writeFailureImages(name + "_phong", phong, truth);
+    if (!(2 * e.phong.meanDifference < e.gouraud.meanDifference &&
+          10 * std::max(e.phong.shareOver, 1e-4) < e.gouraud.shareOver))
+      ADD_FAILURE() << name << ": Phong not clearly better than Gouraud; "
+                    << writeFailureImages(name + "_gouraud", gouraud, truth);
+    return e;
+  }
+  // What Phong cannot remove at moderate N is the coarse mesh's geometric error: its facets lie
+  // inside the true surface, so the lit points differ slightly (measured mean 2.7 steps at N = 16
+  // and 0.76 at N = 32 for the default scene, falling about as 1/N²). Allowed: mean <= 3 steps at
+  // N = 16 and <= 1 at N = 32, at most 0.1% of pixels off by more than 16. "Far better than
+  // Gouraud": Gouraud's mean is at least twice Phong's and its share of pixels off by more than
+  // 16 at least ten times Phong's (measured: 16% against 0% for the default scene at N = 16).
+  static constexpr double kPhongMaxShare = 0.001;
+};
+
+TEST_F(PhongAccuracy, DefaultSceneAtModerateN) {
+  measure("accuracy_default", defaultScene(), 16);
+  measure("accuracy_default", defaultScene(), 32);
+}
+
+TEST_F(PhongAccuracy, ShinySceneAtModerateN) {
+  measure("accuracy_shiny", shinyScene(), 16);
+  measure("accuracy_shiny", shinyScene(), 32);
+}
+
+// The brightest pixel of an image within the mask.
+int peak(const Image& image, const Image& mask, int c) {
+  int best = 0;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x)
+      if (mask.pixel(x, y)[0]) best = std::max(best, channel(image, x, y, c));
+  return best;
+}
+
+TEST_F(PhongAccuracy, CoarseMeshHighlightIsLostByGouraudAndKeptByPhong) {
+  Scene scene = shinyScene();
+  scene.material.diffuse = {0.3, 0.3, 0.3};  // so that the highlight stands out
+  scene.subdivisions = 8;
+  Scene truthScene = scene;
+  truthScene.subdivisions = kTruthSubdivisions;
+  truthScene.shading = Shading::Gouraud;
+  const Image truth = renderFixedFunction(truthScene, kWidth, kHeight);
+  const Image mask = intersect(coverage(scene, kWidth, kHeight, 2), coverage(truthScene, kWidth, kHeight, 2, true));
+  scene.shading = Shading::Phong;
+  const Image phong = render(scene, kWidth, kHeight);
+  scene.shading = Shading::Gouraud;
+  const Image gouraud = render(scene, kWidth, kHeight);
+  // Green: the white light's specular and diffuse only (no coloured light to confuse it).
+  const int truthPeak = peak(truth, mask, 1), phongPeak = peak(phong, mask, 1), gouraudPeak = peak(gouraud, mask, 1);
+  std::printf("[highlight N=8] peak green: truth %d, Phong %d, Gouraud %d\n", truthPeak, phongPeak, gouraudPeak);
+  EXPECT_GE(truthPeak, 250) << "the scene should have a saturated highlight";
+  EXPECT_GE(phongPeak, truthPeak - 8) << writeFailureImages("highlight_phong", phong, truth);
+  EXPECT_LE(gouraudPeak, truthPeak - 60) << writeFailureImages("highlight_gouraud", gouraud, truth);
+}
+
+}  // namespace
+}  // namespace eggshade::testing
