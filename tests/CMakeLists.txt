@@ -27,3 +27,6 @@ add_executable(image_tests
 target_link_libraries(image_tests PRIVATE gl_test_support eggshade_warnings GTest::gtest_main)
 gtest_discover_tests(image_tests DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "EGGSHADE_TEST_FAILURES=${CMAKE_BINARY_DIR}/test-failures")
+
+# The command line as users and scripts call it (exit codes, one-line errors, atomic output).
+add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:eggshade>)
