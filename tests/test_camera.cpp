@@ -4,9 +4,8 @@
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
 
-#include "core/egg.hpp"
-
 #include "core/camera.hpp"
+#include "core/egg.hpp"
 #include "core/raycast.hpp"
 
 namespace eggshade {
@@ -18,13 +17,13 @@ void expectNear(const glm::dvec3& a, const glm::dvec3& b, double eps = 1e-12) {
 }
 
 TEST(Spherical, ContractConvention) {
-  expectNear(sphericalPosition(0, 0, 1), {0, 0, 1});     // azimuth 0, elevation 0: +z
-  expectNear(sphericalPosition(90, 0, 2), {2, 0, 0});    // azimuth 90: +x
+  expectNear(sphericalPosition(0, 0, 1), {0, 0, 1});   // azimuth 0, elevation 0: +z
+  expectNear(sphericalPosition(90, 0, 2), {2, 0, 0});  // azimuth 90: +x
   expectNear(sphericalPosition(-90, 0, 1), {-1, 0, 0});
   expectNear(sphericalPosition(180, 0, 1), {0, 0, -1});
   expectNear(sphericalPosition(0, 90, 3), {0, 3, 0});
-  expectNear(sphericalPosition(45, 30, 10),
-             10.0 * glm::dvec3(std::cos(M_PI / 6) * std::sin(M_PI / 4), 0.5, std::cos(M_PI / 6) * std::cos(M_PI / 4)));
+  expectNear(sphericalPosition(45, 30, 10), 10.0 * glm::dvec3(std::cos(M_PI / 6) * std::sin(M_PI / 4), 0.5,
+                                                              std::cos(M_PI / 6) * std::cos(M_PI / 4)));
   expectNear(sphericalPosition(360 + 45, 30, 10), sphericalPosition(45, 30, 10), 1e-9);
 }
 

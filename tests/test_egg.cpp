@@ -1,12 +1,11 @@
 // Geometry tests: analytic normals against finite differences, poles, seam, closedness, winding.
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <algorithm>
-#include <vector>
-#include <tuple>
-
+#include <cmath>
 #include <glm/geometric.hpp>
+#include <tuple>
+#include <vector>
 
 #include "core/egg.hpp"
 
@@ -19,7 +18,8 @@ TEST(EggSurface, PositionsMatchTheReportShiftedDownByFive) {
   // The report: x = (−90u⁵+225u⁴−270u³+180u²−45u)·cos πv, y = 160u⁴−320u³+160u², z = … sin πv.
   for (double u : {0.0, 0.1, 0.3, 0.5, 0.77, 1.0})
     for (double v : {0.0, 0.25, 0.6, 1.0}) {
-      const double r = -90 * std::pow(u, 5) + 225 * std::pow(u, 4) - 270 * std::pow(u, 3) + 180 * u * u - 45 * u;
+      const double r =
+          -90 * std::pow(u, 5) + 225 * std::pow(u, 4) - 270 * std::pow(u, 3) + 180 * u * u - 45 * u;
       const double y = 160 * std::pow(u, 4) - 320 * std::pow(u, 3) + 160 * u * u;
       const glm::dvec3 p = eggPosition(u, v);
       EXPECT_NEAR(p.x, r * std::cos(M_PI * v), 1e-12);
@@ -153,15 +153,16 @@ TEST_P(EggMeshTest, MeshIsClosedConsistentlyWoundAndHasNoDegenerateTriangles) {
   for (std::size_t t = 0; t < mesh.indices.size(); t += 3) {
     const std::uint32_t a = canonical[mesh.indices[t]], b = canonical[mesh.indices[t + 1]],
                         c = canonical[mesh.indices[t + 2]];
-    const glm::dvec3 pa(mesh.vertices[mesh.indices[t]].position), pb(mesh.vertices[mesh.indices[t + 1]].position),
-        pc(mesh.vertices[mesh.indices[t + 2]].position);
+    const glm::dvec3 pa(mesh.vertices[mesh.indices[t]].position),
+        pb(mesh.vertices[mesh.indices[t + 1]].position), pc(mesh.vertices[mesh.indices[t + 2]].position);
     if (a == b || b == c || a == c || glm::length(glm::cross(pb - pa, pc - pa)) <= 0.0) ++degenerate;
     directed.insert(directed.end(), {edge(a, b), edge(b, c), edge(c, a)});
   }
   EXPECT_EQ(degenerate, 0u);
   std::sort(directed.begin(), directed.end());
-  const std::size_t repeated = directed.size() - static_cast<std::size_t>(
-                                   std::unique(directed.begin(), directed.end()) - directed.begin());
+  const std::size_t repeated =
+      directed.size() -
+      static_cast<std::size_t>(std::unique(directed.begin(), directed.end()) - directed.begin());
   EXPECT_EQ(repeated, 0u) << "a directed edge used twice: inconsistent winding or a non-manifold edge";
   std::size_t unmatched = 0;
   for (std::uint64_t e : directed)
@@ -202,7 +203,8 @@ TEST(EggMesh, RebuildingInPlaceGivesTheSameMesh) {
   const EggMesh fresh = buildEggMesh(16);
   ASSERT_EQ(mesh.vertices.size(), fresh.vertices.size());
   EXPECT_EQ(mesh.indices, fresh.indices);
-  for (std::size_t k = 0; k < fresh.vertices.size(); ++k) EXPECT_EQ(mesh.vertices[k].position, fresh.vertices[k].position);
+  for (std::size_t k = 0; k < fresh.vertices.size(); ++k)
+    EXPECT_EQ(mesh.vertices[k].position, fresh.vertices[k].position);
 }
 
 }  // namespace

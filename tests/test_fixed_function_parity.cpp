@@ -45,8 +45,11 @@ std::vector<ParityCase> parityCases() {
   // seen from the side and below.
   Scene brass = gouraud(defaultScene());
   brass.subdivisions = 16;
-  brass.material = {{0.329412, 0.223529, 0.027451}, {0.780392, 0.568627, 0.113725},
-                    {0.992157, 0.941176, 0.807843}, {0.05, 0.02, 0.0}, 27.8974};
+  brass.material = {{0.329412, 0.223529, 0.027451},
+                    {0.780392, 0.568627, 0.113725},
+                    {0.992157, 0.941176, 0.807843},
+                    {0.05, 0.02, 0.0},
+                    27.8974};
   brass.lights.push_back(defaultLight(2));
   brass.lights[2].diffuse = {0.2, 1.0, 0.3};
   brass.lights[2].azimuth = 160;
@@ -86,16 +89,21 @@ std::vector<ParityCase> parityCases() {
   return cases;
 }
 
+void PrintTo(const ParityCase& c, std::ostream* os) { *os << c.name; }
+
 class FixedFunctionParity : public GlTest, public ::testing::WithParamInterface<ParityCase> {};
 
 TEST_P(FixedFunctionParity, GouraudMatchesMesaFixedFunction) {
   const Scene& scene = GetParam().scene;
   const Image ours = render(scene, kWidth, kHeight);
   const Image reference = renderFixedFunction(scene, kWidth, kHeight);
-  const Image mask = intersect(coverage(scene, kWidth, kHeight, 2), coverage(scene, kWidth, kHeight, 2, true));
-  const ImageDifference d = expectSimilar(std::string("parity_") + GetParam().name, ours, reference, mask, kParity);
+  const Image mask =
+      intersect(coverage(scene, kWidth, kHeight, 2), coverage(scene, kWidth, kHeight, 2, true));
+  const ImageDifference d =
+      expectSimilar(std::string("parity_") + GetParam().name, ours, reference, mask, kParity);
   EXPECT_GT(d.comparedPixels, 15000u) << "the egg should cover a good part of the image";
-  EXPECT_LE(d.maxDifference, kParityMaxDifference) << writeFailureImages(std::string("parity_max_") + GetParam().name, ours, reference);
+  EXPECT_LE(d.maxDifference, kParityMaxDifference)
+      << writeFailureImages(std::string("parity_max_") + GetParam().name, ours, reference);
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, FixedFunctionParity, ::testing::ValuesIn(parityCases()),

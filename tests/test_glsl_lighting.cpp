@@ -17,8 +17,11 @@ Scene randomScene(std::mt19937& rng) {
   std::uniform_real_distribution<double> unit(0, 1), angle(-180, 180), elevation(-90, 90);
   Scene s = defaultScene();
   s.specular = unit(rng) < 0.5 ? SpecularModel::Blinn : SpecularModel::Phong;
-  s.material = {{unit(rng), unit(rng), unit(rng)}, {unit(rng), unit(rng), unit(rng)},
-                {unit(rng), unit(rng), unit(rng)}, {0.1 * unit(rng), 0, 0.1 * unit(rng)}, 128 * unit(rng)};
+  s.material = {{unit(rng), unit(rng), unit(rng)},
+                {unit(rng), unit(rng), unit(rng)},
+                {unit(rng), unit(rng), unit(rng)},
+                {0.1 * unit(rng), 0, 0.1 * unit(rng)},
+                128 * unit(rng)};
   s.ambient = {0.3 * unit(rng), 0.3 * unit(rng), 0.3 * unit(rng)};
   s.lights.clear();
   const int count = static_cast<int>(unit(rng) * 9);  // 0…8
@@ -91,7 +94,8 @@ TEST_F(GlslLighting, AgreesWithTheCppEquationOnRandomScenesAndPoints) {
 TEST_F(GlslLighting, DetectsADifferentShininess) {
   GpuLightingProbe probe;
   Scene scene = defaultScene();
-  const std::vector<SurfaceSample> samples = {{glm::vec3(eggPosition(0.7, 0.45)), glm::vec3(eggNormal(0.7, 0.45))}};
+  const std::vector<SurfaceSample> samples = {
+      {glm::vec3(eggPosition(0.7, 0.45)), glm::vec3(eggNormal(0.7, 0.45))}};
   const glm::dvec3 eye(0, 2, 25);
   const glm::vec3 gpu = probe.evaluate(scene, samples, eye)[0];
   scene.material.shininess = 21;

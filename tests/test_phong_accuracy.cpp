@@ -3,9 +3,9 @@
 // per-vertex lighting is per-pixel lighting of the true surface — and against Gouraud at the same
 // N. Then the report's own argument: a highlight in the middle of coarse triangles, which
 // Gouraud loses and Phong keeps.
-#include "support/gl_test.hpp"
-
 #include <algorithm>
+
+#include "support/gl_test.hpp"
 
 namespace eggshade::testing {
 namespace {
@@ -37,7 +37,8 @@ class PhongAccuracy : public GlTest {
     scene.subdivisions = n;
     // Compare where both the coarse mesh and the fine one cover the pixel (the coarse silhouette
     // is a polygon inside the true outline), minus a 2-pixel border.
-    const Image mask = intersect(coverage(scene, kWidth, kHeight, 2), coverage(truthScene, kWidth, kHeight, 2, true));
+    const Image mask =
+        intersect(coverage(scene, kWidth, kHeight, 2), coverage(truthScene, kWidth, kHeight, 2, true));
     scene.shading = Shading::Phong;
     const Image phong = render(scene, kWidth, kHeight);
     scene.shading = Shading::Gouraud;
@@ -48,7 +49,8 @@ class PhongAccuracy : public GlTest {
                 e.gouraud.meanDifference, e.gouraud.maxDifference, 100 * e.gouraud.shareOver);
     const double maxMean = n <= 16 ? 3.0 : 1.0;
     if (e.phong.meanDifference > maxMean || e.phong.shareOver > kPhongMaxShare)
-      ADD_FAILURE() << name << ": Phong too far from the ground truth; " << writeFailureImages(name + "_phong", phong, truth);
+      ADD_FAILURE() << name << ": Phong too far from the ground truth; "
+                    << writeFailureImages(name + "_phong", phong, truth);
     if (!(2 * e.phong.meanDifference < e.gouraud.meanDifference &&
           10 * std::max(e.phong.shareOver, 1e-4) < e.gouraud.shareOver))
       ADD_FAILURE() << name << ": Phong not clearly better than Gouraud; "
@@ -91,14 +93,17 @@ TEST_F(PhongAccuracy, CoarseMeshHighlightIsLostByGouraudAndKeptByPhong) {
   truthScene.subdivisions = kTruthSubdivisions;
   truthScene.shading = Shading::Gouraud;
   const Image truth = renderFixedFunction(truthScene, kWidth, kHeight);
-  const Image mask = intersect(coverage(scene, kWidth, kHeight, 2), coverage(truthScene, kWidth, kHeight, 2, true));
+  const Image mask =
+      intersect(coverage(scene, kWidth, kHeight, 2), coverage(truthScene, kWidth, kHeight, 2, true));
   scene.shading = Shading::Phong;
   const Image phong = render(scene, kWidth, kHeight);
   scene.shading = Shading::Gouraud;
   const Image gouraud = render(scene, kWidth, kHeight);
   // Green: the white light's specular and diffuse only (no coloured light to confuse it).
-  const int truthPeak = peak(truth, mask, 1), phongPeak = peak(phong, mask, 1), gouraudPeak = peak(gouraud, mask, 1);
-  std::printf("[highlight N=8] peak green: truth %d, Phong %d, Gouraud %d\n", truthPeak, phongPeak, gouraudPeak);
+  const int truthPeak = peak(truth, mask, 1), phongPeak = peak(phong, mask, 1),
+            gouraudPeak = peak(gouraud, mask, 1);
+  std::printf("[highlight N=8] peak green: truth %d, Phong %d, Gouraud %d\n", truthPeak, phongPeak,
+              gouraudPeak);
   EXPECT_GE(truthPeak, 250) << "the scene should have a saturated highlight";
   EXPECT_GE(phongPeak, truthPeak - 8) << writeFailureImages("highlight_phong", phong, truth);
   EXPECT_LE(gouraudPeak, truthPeak - 60) << writeFailureImages("highlight_gouraud", gouraud, truth);

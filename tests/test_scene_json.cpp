@@ -1,6 +1,7 @@
 // Scene files: defaults, overrides, round trips, and one precise message per kind of mistake.
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -98,9 +99,17 @@ TEST(SceneJson, SaveAndLoadAFile) {
 
 struct BadCase {
   const char* text;
-  const char* field;   // the JSON path the message must name
-  const char* allowed; // a fragment of the message that says what is allowed
+  const char* field;    // the JSON path the message must name
+  const char* allowed;  // a fragment of the message that says what is allowed
 };
+
+// Names the case in test listings (CTest shows the parameter).
+void PrintTo(const BadCase& c, std::ostream* os) {
+  std::string name = c.text;
+  for (char& ch : name)
+    if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+  *os << name.substr(0, 60);
+}
 
 class BadScene : public ::testing::TestWithParam<BadCase> {};
 
@@ -142,10 +151,12 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{R"({"lights": [{}, {"distance": 0}]})", "lights[1].distance", "> 0"},
         BadCase{R"({"lights": [{"elevation": 91}]})", "lights[0].elevation", "-90 to 90"},
         BadCase{R"({"lights": [{"enabled": "yes"}]})", "lights[0].enabled", "true or false"},
-        BadCase{R"({"lights": [{}, {"attenuation": {"linear": -1}}]})", "lights[1].attenuation.linear", ">= 0"},
+        BadCase{R"({"lights": [{}, {"attenuation": {"linear": -1}}]})", "lights[1].attenuation.linear",
+                ">= 0"},
         BadCase{R"({"lights": [{"attenuation": {"constant": 0, "linear": 0, "quadratic": 0}}]})",
                 "lights[0].attenuation", "not all be zero"},
-        BadCase{R"({"lights": [{"attenuation": {"cubic": 1}}]})", "lights[0].attenuation.cubic", "allowed here"},
+        BadCase{R"({"lights": [{"attenuation": {"cubic": 1}}]})", "lights[0].attenuation.cubic",
+                "allowed here"},
         BadCase{R"({"lights": [7]})", "lights[0]", "an object"},
         BadCase{R"({"camera": {"elevation": 90}})", "camera.elevation", "-89 to 89"},
         BadCase{R"({"camera": {"distance": 0.5}})", "camera.distance", "1-200"},
@@ -163,7 +174,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{R"({"shading": "phong",})", "line 1, column 21", "invalid JSON"},
         BadCase{"", "line 1, column 1", "invalid JSON"},
         BadCase{"{\"shading\": \"ph\xffong\"}", "line 1, column 16", "invalid JSON"},
-        BadCase{R"({"a": [[[[[[[[[[[[[[[[[[[[1]]]]]]]]]]]]]]]]]]]]})", "(top level)", "nested more than 16"}));
+        BadCase{R"({"a": [[[[[[[[[[[[[[[[[[[[1]]]]]]]]]]]]]]]]]]]]})", "(top level)",
+                "nested more than 16"}));
 
 TEST(SceneJson, VeryDeepNestingIsRejectedWithoutExhaustingTheStack) {
   const std::string deep = "{\"a\": " + std::string(100000, '[') + std::string(100000, ']') + "}";
@@ -180,13 +192,12 @@ TEST(SceneFile, MissingFileIsReportedWithItsName) {
     loadSceneFile("/nonexistent/scene.json");
     FAIL();
   } catch (const SceneError& e) {
-    EXPECT_EQ(std::string(e.what()).rfind("/nonexistent/scene.json: (file): cannot be read", 0), 0u) << e.what();
+    EXPECT_EQ(std::string(e.what()).rfind("/nonexistent/scene.json: (file): cannot be read", 0), 0u)
+        << e.what();
   }
 }
 
-TEST(SceneFile, DirectoryIsRejected) {
-  EXPECT_THROW(loadSceneFile(testing::TempDir()), SceneError);
-}
+TEST(SceneFile, DirectoryIsRejected) { EXPECT_THROW(loadSceneFile(testing::TempDir()), SceneError); }
 
 TEST(SceneFile, OversizedFileIsRejectedBeforeParsing) {
   const std::string path = testing::TempDir() + "/eggshade_big.json";

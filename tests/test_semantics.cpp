@@ -30,9 +30,9 @@ glm::ivec3 pixelAt(const Image& image, int x, int y) {
 ::testing::AssertionResult near(const glm::ivec3& actual, const glm::ivec3& expected, int tolerance) {
   const glm::ivec3 d = glm::abs(actual - expected);
   if (d.x <= tolerance && d.y <= tolerance && d.z <= tolerance) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "pixel (" << actual.x << "," << actual.y << "," << actual.z
-                                       << ") expected (" << expected.x << "," << expected.y << "," << expected.z
-                                       << ") within " << tolerance;
+  return ::testing::AssertionFailure()
+         << "pixel (" << actual.x << "," << actual.y << "," << actual.z << ") expected (" << expected.x << ","
+         << expected.y << "," << expected.z << ") within " << tolerance;
 }
 
 Scene phongScene() {
@@ -72,7 +72,8 @@ TEST_F(Semantics, LightsOffLeavesOnlyEmissionAndGlobalAmbient) {
   scene.material.emission = {0.05, 0.0, 0.1};
   scene.ambient = {0.2, 0.3, 0.4};
   scene.material.ambient = {1, 0.5, 0.25};
-  const glm::ivec3 expected = glm::ivec3(glm::round(255.0 * (scene.material.emission + scene.ambient * scene.material.ambient)));
+  const glm::ivec3 expected =
+      glm::ivec3(glm::round(255.0 * (scene.material.emission + scene.ambient * scene.material.ambient)));
   const Image image = render(scene, kWidth, kHeight);
   const Image mask = coverage(scene, kWidth, kHeight, 1);
   std::size_t inside = 0, wrong = 0;
@@ -113,7 +114,8 @@ TEST_F(Semantics, AttenuationFollowsOneOverConstantLinearQuadratic) {
     ASSERT_TRUE(expected.has_value());
     EXPECT_TRUE(near(actual, *expected, kPixelTolerance)) << "light distance " << d;
     // Independently of the C++ equation: N·L is 1 here, so the value is att(d − front) · 255.
-    const auto hit = intersectEgg(pixelRay(viewProjection(scene.camera, kWidth, kHeight), kWidth, kHeight, x, y));
+    const auto hit =
+        intersectEgg(pixelRay(viewProjection(scene.camera, kWidth, kHeight), kWidth, kHeight, x, y));
     const double att = light.attenuation.factor(d - hit->position.z);
     EXPECT_NEAR(actual.x, std::min(1.0, att) * 255, kPixelTolerance + 1) << "light distance " << d;
     EXPECT_LT(actual.x, previous) << "brightness must fall as the light moves away";
@@ -156,7 +158,8 @@ TEST_F(Semantics, BlinnAndPhongSpecularDiffer) {
   const Image phong = render(scene, kWidth, kHeight);
   const Image mask = coverage(scene, kWidth, kHeight, 1);
   const ImageDifference d = compareImages(blinn, phong, 16, &mask);
-  std::printf("[blinn vs phong] max %d, mean %.3f, over 16: %.2f%%\n", d.maxDifference, d.meanDifference, 100 * d.shareOver);
+  std::printf("[blinn vs phong] max %d, mean %.3f, over 16: %.2f%%\n", d.maxDifference, d.meanDifference,
+              100 * d.shareOver);
   // For the same shininess the reflection-vector highlight is tighter (R·V falls twice as fast
   // as N·H near the peak), so many highlight pixels differ strongly.
   EXPECT_GT(d.maxDifference, 60);
@@ -174,8 +177,10 @@ TEST_F(Semantics, CameraAzimuth180ShowsTheBack) {
   for (int x = 0; x < kWidth; ++x) {
     if (!expectedPixel(scene, x, kHeight / 2)) continue;
     const glm::ivec3 p = pixelAt(image, x, kHeight / 2);
-    if (x > kWidth / 2) rightRed = std::max(rightRed, p.x - p.z);
-    else leftBlue = std::max(leftBlue, p.z - p.x);
+    if (x > kWidth / 2)
+      rightRed = std::max(rightRed, p.x - p.z);
+    else
+      leftBlue = std::max(leftBlue, p.z - p.x);
   }
   EXPECT_GT(rightRed, 15);
   EXPECT_GT(leftBlue, 15);
@@ -194,7 +199,8 @@ TEST_F(Semantics, BackgroundColourIsHonoured) {
   Scene scene = phongScene();
   scene.background = {0.25, 0.5, 0.75};
   const Image image = render(scene, kWidth, kHeight);
-  for (const auto& [x, y] : {std::pair{0, 0}, {kWidth - 1, 0}, {0, kHeight - 1}, {kWidth - 1, kHeight - 1}, {10, kHeight / 2}})
+  for (const auto& [x, y] :
+       {std::pair{0, 0}, {kWidth - 1, 0}, {0, kHeight - 1}, {kWidth - 1, kHeight - 1}, {10, kHeight / 2}})
     EXPECT_TRUE(near(pixelAt(image, x, y), {64, 128, 191}, 1)) << "at " << x << "," << y;
   EXPECT_EQ(channel(image, 0, 0, 3), 255);
 }

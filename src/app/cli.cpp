@@ -1,11 +1,10 @@
 // CLI11 set-up: subcommands, their options and validators, help text, and exit codes.
 #include "app/cli.hpp"
 
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <iostream>
 #include <map>
-
-#include <CLI/CLI.hpp>
 
 #include "core/egg.hpp"
 
@@ -56,10 +55,12 @@ void addCommon(CLI::App& app, CommonOptions& o, CommonFlags& f) {
   app.add_option("--subdivisions", o.subdivisions, "Egg subdivisions N, even, 4-2048")->check(kSubdivisions);
   app.add_option("--samples", o.samples, "MSAA samples: 1 (off), 2, 4, 8 or 16 (default 4)")
       ->check(CLI::IsMember({1, 2, 4, 8, 16}));
-  app.add_option("--shaders", o.shaderDirectory, "Read the GLSL files from DIR instead of the embedded copies")
+  app.add_option("--shaders", o.shaderDirectory,
+                 "Read the GLSL files from DIR instead of the embedded copies")
       ->type_name("DIR")
       ->check(CLI::ExistingDirectory);
-  app.add_option("--terms", f.terms, "all | ambient | diffuse | specular: which part of the equation is drawn")
+  app.add_option("--terms", f.terms,
+                 "all | ambient | diffuse | specular: which part of the equation is drawn")
       ->check(CLI::IsMember({"all", "ambient", "diffuse", "specular"}));
 }
 
@@ -102,7 +103,9 @@ ParseResult parseCommandLine(int argc, char** argv) {
 
   CLI::App* render = app.add_subcommand("render", "Render the scene headless (EGL) into a PNG");
   addCommon(*render, inv.common, flags);
-  render->add_option("--output,-o", inv.output, "Output PNG (written atomically)")->required()->type_name("OUT.png");
+  render->add_option("--output,-o", inv.output, "Output PNG (written atomically)")
+      ->required()
+      ->type_name("OUT.png");
 
   CLI::App* bench = app.add_subcommand("bench", "Time K headless frames; prints one JSON object");
   addCommon(*bench, inv.common, flags);
@@ -113,7 +116,9 @@ ParseResult parseCommandLine(int argc, char** argv) {
   CLI::App* mesh = app.add_subcommand("mesh", "Write the egg mesh as a Wavefront OBJ file");
   mesh->add_option("--subdivisions", inv.meshSubdivisions, "Egg subdivisions N, even, 4-2048 (default 64)")
       ->check(kSubdivisions);
-  mesh->add_option("--output,-o", inv.output, "Output OBJ (written atomically)")->required()->type_name("OUT.obj");
+  mesh->add_option("--output,-o", inv.output, "Output OBJ (written atomically)")
+      ->required()
+      ->type_name("OUT.obj");
 
   app.add_subcommand("scene", "Print the default scene file (JSON) to stdout");
 
@@ -136,11 +141,16 @@ ParseResult parseCommandLine(int argc, char** argv) {
   }
 
   finishCommon(inv.common, flags);
-  if (render->parsed()) inv.command = Command::Render;
-  else if (bench->parsed()) inv.command = Command::Bench, inv.frames = benchFrames;
-  else if (mesh->parsed()) inv.command = Command::Mesh;
-  else if (app.got_subcommand("scene")) inv.command = Command::PrintScene;
-  else inv.command = Command::View;
+  if (render->parsed())
+    inv.command = Command::Render;
+  else if (bench->parsed())
+    inv.command = Command::Bench, inv.frames = benchFrames;
+  else if (mesh->parsed())
+    inv.command = Command::Mesh;
+  else if (app.got_subcommand("scene"))
+    inv.command = Command::PrintScene;
+  else
+    inv.command = Command::View;
   if (inv.command == Command::View && inv.screenshot && inv.frames == 0) inv.frames = 1;
   return {inv, 0};
 }

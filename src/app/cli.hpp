@@ -25,10 +25,10 @@ struct CommonOptions {
 struct Invocation {
   Command command = Command::View;
   CommonOptions common;
-  std::string output;                 // render, mesh
-  int frames = 0;                     // bench (default 200), view (0: run until closed)
+  std::string output;                     // render, mesh
+  int frames = 0;                         // bench (default 200), view (0: run until closed)
   std::optional<std::string> screenshot;  // view
-  int meshSubdivisions = 64;          // mesh
+  int meshSubdivisions = 64;              // mesh
 };
 
 // Outcome of parsing: either an invocation to run, or an exit code after printing help, the

@@ -7,10 +7,9 @@
 #include <cstdlib>
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "core/atomic_file.hpp"
 #include "core/image.hpp"
@@ -114,7 +113,8 @@ int runBench(const Invocation& inv) {
       const auto start = std::chrono::steady_clock::now();
       session.renderer().render(scene, session.target().target());
       glFinish();  // a frame's time includes its completion, not only its submission
-      ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+      ms.push_back(
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
     }
     session.checkGl("bench");
     std::vector<double> sorted = ms;

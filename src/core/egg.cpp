@@ -3,7 +3,6 @@
 
 #include <cassert>
 #include <cmath>
-
 #include <glm/geometric.hpp>
 
 namespace eggshade {
@@ -14,9 +13,7 @@ constexpr double kCentreShift = 5.0;  // half the egg's height: centres it on th
 
 // r(u) = −90u⁵+225u⁴−270u³+180u²−45u: the signed radius (x = r cos πv, z = r sin πv).
 double radius(double u) { return (((-90.0 * u + 225.0) * u - 270.0) * u + 180.0) * u * u - 45.0 * u; }
-double radiusDerivative(double u) {
-  return (((-450.0 * u + 900.0) * u - 810.0) * u + 360.0) * u - 45.0;
-}
+double radiusDerivative(double u) { return (((-450.0 * u + 900.0) * u - 810.0) * u + 360.0) * u - 45.0; }
 // y(u) = 160u⁴−320u³+160u²
 double height(double u) { return ((160.0 * u - 320.0) * u + 160.0) * u * u; }
 double heightDerivative(double u) { return ((640.0 * u - 960.0) * u + 320.0) * u; }
@@ -38,9 +35,7 @@ glm::dvec3 outwardDirection(const RowTerms& row, double cosv, double sinv) {
 
 }  // namespace
 
-bool isValidSubdivisions(long long n) {
-  return n >= kMinSubdivisions && n <= kMaxSubdivisions && n % 2 == 0;
-}
+bool isValidSubdivisions(long long n) { return n >= kMinSubdivisions && n <= kMaxSubdivisions && n % 2 == 0; }
 
 glm::dvec3 eggPosition(double u, double v) {
   const double r = radius(u);
@@ -94,8 +89,7 @@ void buildEggMesh(int n, EggMesh& mesh) {
 
   const float bottomY = static_cast<float>(-kCentreShift);
   mesh.vertices[kBottom] = {{0.0f, bottomY, 0.0f}, {0.0f, -1.0f, 0.0f}};
-  mesh.vertices[kTop] = {{0.0f, static_cast<float>(height(0.5) - kCentreShift), 0.0f},
-                         {0.0f, 1.0f, 0.0f}};
+  mesh.vertices[kTop] = {{0.0f, static_cast<float>(height(0.5) - kCentreShift), 0.0f}, {0.0f, 1.0f, 0.0f}};
 
   std::vector<double> cosv(n), sinv(n);
   for (int j = 0; j < n; ++j) {
@@ -127,8 +121,7 @@ void buildEggMesh(int n, EggMesh& mesh) {
     const bool firstRowIsPole = (i == 0 || i == half);
     const bool secondRowIsPole = (i + 1 == half || i + 1 == n);
     for (int j = 0; j < n; ++j) {
-      const std::uint32_t a = index(i, j), b = index(i + 1, j), c = index(i + 1, j + 1),
-                          d = index(i, j + 1);
+      const std::uint32_t a = index(i, j), b = index(i + 1, j), c = index(i + 1, j + 1), d = index(i, j + 1);
       if (lowerHalf) {
         if (!secondRowIsPole) triangle(a, b, c);
         if (!firstRowIsPole) triangle(a, c, d);

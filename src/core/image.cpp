@@ -1,13 +1,13 @@
 // PNG in and out through stb (Debian's libstb), and the statistics the image tests state.
 #include "core/image.hpp"
 
+#include <stb_image.h>
+#include <stb_image_write.h>
+
 #include <algorithm>
 #include <cassert>
 #include <cstdlib>
 #include <stdexcept>
-
-#include <stb_image.h>
-#include <stb_image_write.h>
 
 #include "core/atomic_file.hpp"
 
@@ -38,9 +38,7 @@ std::string encodePng(const Image& image) {
   return out;
 }
 
-void writePng(const std::string& path, const Image& image) {
-  writeFileAtomically(path, encodePng(image));
-}
+void writePng(const std::string& path, const Image& image) { writeFileAtomically(path, encodePng(image)); }
 
 Image readPng(const std::string& path) {
   int w = 0, h = 0, n = 0;
@@ -81,8 +79,8 @@ Image differenceImage(const Image& a, const Image& b, int gain) {
   Image out(a.width, a.height);
   for (std::size_t k = 0; k < a.rgba.size(); k += 4) {
     for (int c = 0; c < 3; ++c)
-      out.rgba[k + c] = static_cast<std::uint8_t>(
-          std::min(255, gain * std::abs(int(a.rgba[k + c]) - int(b.rgba[k + c]))));
+      out.rgba[k + c] =
+          static_cast<std::uint8_t>(std::min(255, gain * std::abs(int(a.rgba[k + c]) - int(b.rgba[k + c]))));
     out.rgba[k + 3] = 255;
   }
   return out;

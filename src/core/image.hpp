@@ -28,13 +28,12 @@ Image readPng(const std::string& path);
 // Per-channel absolute differences of RGB over the pixels where `mask` (if given, same size, any
 // non-zero R) is set.
 struct ImageDifference {
-  int maxDifference = 0;           // 0–255
-  double meanDifference = 0;       // mean over compared pixels of the max channel difference
-  double shareOver = 0;            // share of compared pixels whose max channel difference > threshold
+  int maxDifference = 0;      // 0–255
+  double meanDifference = 0;  // mean over compared pixels of the max channel difference
+  double shareOver = 0;       // share of compared pixels whose max channel difference > threshold
   std::size_t comparedPixels = 0;
 };
-ImageDifference compareImages(const Image& a, const Image& b, int threshold,
-                              const Image* mask = nullptr);
+ImageDifference compareImages(const Image& a, const Image& b, int threshold, const Image* mask = nullptr);
 // |a − b| per channel, amplified by `gain`, for looking at failures.
 Image differenceImage(const Image& a, const Image& b, int gain = 4);
 

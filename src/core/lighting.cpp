@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-
 #include <glm/geometric.hpp>
 
 #include "core/camera.hpp"
@@ -47,9 +46,7 @@ LightingBreakdown evaluateLighting(const Scene& scene, const glm::dvec3& P, cons
   return out;
 }
 
-double srgbEncode(double x) {
-  return x <= 0.0031308 ? 12.92 * x : 1.055 * std::pow(x, 1.0 / 2.4) - 0.055;
-}
+double srgbEncode(double x) { return x <= 0.0031308 ? 12.92 * x : 1.055 * std::pow(x, 1.0 / 2.4) - 0.055; }
 
 Colour outputColour(const Scene& scene, const Colour& linear) {
   Colour c = glm::clamp(linear, 0.0, 1.0);

@@ -16,14 +16,13 @@ static bool operator==(const Light& a, const Light& b) {
          a.distance == b.distance && a.attenuation == b.attenuation;
 }
 static bool operator==(const Camera& a, const Camera& b) {
-  return a.azimuth == b.azimuth && a.elevation == b.elevation && a.distance == b.distance &&
-         a.fov == b.fov;
+  return a.azimuth == b.azimuth && a.elevation == b.elevation && a.distance == b.distance && a.fov == b.fov;
 }
 
 bool Scene::operator==(const Scene& o) const {
-  return shading == o.shading && specular == o.specular && srgb == o.srgb &&
-         subdivisions == o.subdivisions && material == o.material && ambient == o.ambient &&
-         lights == o.lights && camera == o.camera && background == o.background;
+  return shading == o.shading && specular == o.specular && srgb == o.srgb && subdivisions == o.subdivisions &&
+         material == o.material && ambient == o.ambient && lights == o.lights && camera == o.camera &&
+         background == o.background;
 }
 
 Light defaultLight(int index) {

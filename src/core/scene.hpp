@@ -2,10 +2,9 @@
 // scene files, read by the renderer as const&. Holds no GL handles.
 #pragma once
 
+#include <glm/vec3.hpp>
 #include <string>
 #include <vector>
-
-#include <glm/vec3.hpp>
 
 namespace eggshade {
 
@@ -36,17 +35,17 @@ struct Light {
   Colour ambient{0.1, 0.1, 0.1};
   Colour diffuse{1, 1, 1};
   Colour specular{1, 1, 1};
-  double azimuth = 0;    // degrees, see CONTRACT 4 for the convention
-  double elevation = 30; // degrees, −90…90
-  double distance = 10;  // from the origin, > 0
+  double azimuth = 0;     // degrees, see CONTRACT 4 for the convention
+  double elevation = 30;  // degrees, −90…90
+  double distance = 10;   // from the origin, > 0
   Attenuation attenuation;
 };
 
 struct Camera {
-  double azimuth = 0;    // degrees
-  double elevation = 15; // degrees, −89…89
-  double distance = 25;  // 1…200
-  double fov = 45;       // vertical, degrees, 10…120
+  double azimuth = 0;     // degrees
+  double elevation = 15;  // degrees, −89…89
+  double distance = 25;   // 1…200
+  double fov = 45;        // vertical, degrees, 10…120
 };
 
 struct Scene {

@@ -7,11 +7,10 @@
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "core/atomic_file.hpp"
 #include "core/egg.hpp"
@@ -81,8 +80,7 @@ class Reader {
       fail(path, "must be " + allowed + " (got " + describe(value) + ")");
     Colour c;
     for (int k = 0; k < 3; ++k)
-      c[k] = number(value[k], path + "[" + std::to_string(k) + "]", 0, HUGE_VAL,
-                    "a finite number >= 0");
+      c[k] = number(value[k], path + "[" + std::to_string(k) + "]", 0, HUGE_VAL, "a finite number >= 0");
     return c;
   }
 
@@ -119,8 +117,9 @@ void readMaterial(const Reader& r, const json& j, const std::string& path, Mater
 }
 
 void readLight(const Reader& r, const json& j, const std::string& path, Light& l) {
-  r.requireObject(j, path, {"enabled", "ambient", "diffuse", "specular", "azimuth", "elevation",
-                            "distance", "attenuation"});
+  r.requireObject(
+      j, path,
+      {"enabled", "ambient", "diffuse", "specular", "azimuth", "elevation", "distance", "attenuation"});
   optional(j, path, "enabled", [&](const json& v, const std::string& p) { l.enabled = r.boolean(v, p); });
   optional(j, path, "ambient", [&](const json& v, const std::string& p) { l.ambient = r.colour(v, p); });
   optional(j, path, "diffuse", [&](const json& v, const std::string& p) { l.diffuse = r.colour(v, p); });
@@ -158,8 +157,7 @@ void readCamera(const Reader& r, const json& j, const std::string& path, Camera&
                            "a number of degrees -89 to 89");
   });
   optional(j, path, "distance", [&](const json& v, const std::string& p) {
-    c.distance = r.number(v, p, limits::kCameraDistanceMin, limits::kCameraDistanceMax,
-                          "a number 1-200");
+    c.distance = r.number(v, p, limits::kCameraDistanceMin, limits::kCameraDistanceMax, "a number 1-200");
   });
   optional(j, path, "fov", [&](const json& v, const std::string& p) {
     c.fov = r.number(v, p, limits::kFovMin, limits::kFovMax, "a number of degrees 10-120");
@@ -168,8 +166,9 @@ void readCamera(const Reader& r, const json& j, const std::string& path, Camera&
 
 Scene readScene(const Reader& r, const json& j) {
   Scene s = defaultScene();
-  r.requireObject(j, "", {"format", "version", "shading", "specular", "srgb", "egg", "material",
-                          "ambient", "lights", "camera", "background"});
+  r.requireObject(j, "",
+                  {"format", "version", "shading", "specular", "srgb", "egg", "material", "ambient", "lights",
+                   "camera", "background"});
   optional(j, "", "format", [&](const json& v, const std::string& p) {
     if (r.string(v, p, "\"eggshade-scene\"") != "eggshade-scene")
       r.fail(p, "must be \"eggshade-scene\" (got " + describe(v) + ")");
@@ -198,7 +197,8 @@ Scene readScene(const Reader& r, const json& j) {
       s.subdivisions = v.get<int>();
     });
   });
-  optional(j, "", "material", [&](const json& v, const std::string& p) { readMaterial(r, v, p, s.material); });
+  optional(j, "", "material",
+           [&](const json& v, const std::string& p) { readMaterial(r, v, p, s.material); });
   optional(j, "", "ambient", [&](const json& v, const std::string& p) { s.ambient = r.colour(v, p); });
   optional(j, "", "lights", [&](const json& v, const std::string& p) {
     if (!v.is_array() || v.size() > kMaxLights)
@@ -220,8 +220,10 @@ Scene readScene(const Reader& r, const json& j) {
 std::string locate(std::string_view text, std::size_t byte) {
   std::size_t line = 1, column = 1;
   for (std::size_t k = 0; k + 1 < byte && k < text.size(); ++k) {
-    if (text[k] == '\n') ++line, column = 1;
-    else ++column;
+    if (text[k] == '\n')
+      ++line, column = 1;
+    else
+      ++column;
   }
   return "line " + std::to_string(line) + ", column " + std::to_string(column);
 }
@@ -276,7 +278,8 @@ Scene parseScene(std::string_view text, const std::string& sourceName) {
   } catch (const json::parse_error& e) {
     throw SceneError(sourceName, locate(text, e.byte), "invalid JSON: " + syntaxDetail(e.what()));
   } catch (const json::out_of_range& e) {  // a number beyond double's range, such as 1e999
-    throw SceneError(sourceName, "(number)", "a number is too large for a finite double: " + syntaxDetail(e.what()));
+    throw SceneError(sourceName, "(number)",
+                     "a number is too large for a finite double: " + syntaxDetail(e.what()));
   }
   if (tooDeep)
     throw SceneError(sourceName, "(top level)",
@@ -343,8 +346,8 @@ std::string sceneToJson(const Scene& s) {
   o << (s.lights.empty() ? "],\n" : "\n  ],\n")
     << "  \"camera\": { \"azimuth\": " << formatNumber(s.camera.azimuth)
     << ", \"elevation\": " << formatNumber(s.camera.elevation)
-    << ", \"distance\": " << formatNumber(s.camera.distance)
-    << ", \"fov\": " << formatNumber(s.camera.fov) << " },\n"
+    << ", \"distance\": " << formatNumber(s.camera.distance) << ", \"fov\": " << formatNumber(s.camera.fov)
+    << " },\n"
     << "  \"background\": " << colour(s.background) << "\n"
     << "}\n";
   return o.str();

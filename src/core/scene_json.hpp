@@ -22,7 +22,7 @@ class SceneError : public std::runtime_error {
 };
 
 inline constexpr std::size_t kMaxSceneFileBytes = 1 << 20;  // 1 MiB: scenes are a few KiB
-inline constexpr int kMaxJsonDepth = 16;                     // the format nests 3 deep
+inline constexpr int kMaxJsonDepth = 16;                    // the format nests 3 deep
 
 // Parses and validates `text`; `sourceName` names it in errors. Throws SceneError.
 Scene parseScene(std::string_view text, const std::string& sourceName);

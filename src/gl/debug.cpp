@@ -38,10 +38,11 @@ GlDebugMessenger::~GlDebugMessenger() {
 void GlDebugMessenger::callback(unsigned, unsigned type, unsigned id, unsigned severity, int length,
                                 const char* message, const void* self) {
   auto* messenger = static_cast<GlDebugMessenger*>(const_cast<void*>(self));
-  const std::string text(message, length >= 0 ? static_cast<std::size_t>(length) : std::string(message).size());
+  const std::string text(message,
+                         length >= 0 ? static_cast<std::size_t>(length) : std::string(message).size());
   if (messenger->verbose_)
-    std::fprintf(stderr, "eggshade: GL debug (type 0x%x, id %u, severity 0x%x): %s\n", type, id,
-                 severity, text.c_str());
+    std::fprintf(stderr, "eggshade: GL debug (type 0x%x, id %u, severity 0x%x): %s\n", type, id, severity,
+                 text.c_str());
   if (type == GL_DEBUG_TYPE_ERROR) messenger->errors_.push_back(text);
 }
 

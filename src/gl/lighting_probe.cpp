@@ -10,7 +10,8 @@ namespace eggshade {
 GpuLightingProbe::GpuLightingProbe(const ShaderLibrary& library)
     : program_(library, "lighting_probe.vert", "lighting_probe.frag", "lighting probe program") {}
 
-std::vector<glm::vec3> GpuLightingProbe::evaluate(const Scene& scene, const std::vector<SurfaceSample>& samples,
+std::vector<glm::vec3> GpuLightingProbe::evaluate(const Scene& scene,
+                                                  const std::vector<SurfaceSample>& samples,
                                                   const glm::dvec3& eye, int termMask) {
   assert(!samples.empty());
   const int width = 256, height = static_cast<int>((samples.size() + width - 1) / width);
@@ -29,8 +30,8 @@ std::vector<glm::vec3> GpuLightingProbe::evaluate(const Scene& scene, const std:
   VertexArray vertexArray = makeVertexArray();
   glBindVertexArray(vertexArray.get());
   glBindBuffer(GL_ARRAY_BUFFER, vertices.get());
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(samples.size() * sizeof(SurfaceSample)), samples.data(),
-               GL_STREAM_DRAW);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(samples.size() * sizeof(SurfaceSample)),
+               samples.data(), GL_STREAM_DRAW);
   labelObject(GL_BUFFER, vertices.get(), "lighting probe samples");
   labelObject(GL_VERTEX_ARRAY, vertexArray.get(), "lighting probe vertex array");
   glEnableVertexAttribArray(0);

@@ -2,9 +2,8 @@
 // how the tests keep the GLSL equation and the C++ one in agreement, without rasterisation.
 #pragma once
 
-#include <vector>
-
 #include <glm/vec3.hpp>
+#include <vector>
 
 #include "core/scene.hpp"
 #include "gl/program.hpp"

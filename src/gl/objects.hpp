@@ -57,10 +57,30 @@ using Shader = GlName<detail::deleteShader>;
 using ProgramName = GlName<detail::deleteProgram>;
 using Texture = GlName<detail::deleteTexture>;
 
-inline Buffer makeBuffer() { GLuint n = 0; glGenBuffers(1, &n); return Buffer(n); }
-inline VertexArray makeVertexArray() { GLuint n = 0; glGenVertexArrays(1, &n); return VertexArray(n); }
-inline Framebuffer makeFramebuffer() { GLuint n = 0; glGenFramebuffers(1, &n); return Framebuffer(n); }
-inline Renderbuffer makeRenderbuffer() { GLuint n = 0; glGenRenderbuffers(1, &n); return Renderbuffer(n); }
-inline Texture makeTexture() { GLuint n = 0; glGenTextures(1, &n); return Texture(n); }
+inline Buffer makeBuffer() {
+  GLuint n = 0;
+  glGenBuffers(1, &n);
+  return Buffer(n);
+}
+inline VertexArray makeVertexArray() {
+  GLuint n = 0;
+  glGenVertexArrays(1, &n);
+  return VertexArray(n);
+}
+inline Framebuffer makeFramebuffer() {
+  GLuint n = 0;
+  glGenFramebuffers(1, &n);
+  return Framebuffer(n);
+}
+inline Renderbuffer makeRenderbuffer() {
+  GLuint n = 0;
+  glGenRenderbuffers(1, &n);
+  return Renderbuffer(n);
+}
+inline Texture makeTexture() {
+  GLuint n = 0;
+  glGenTextures(1, &n);
+  return Texture(n);
+}
 
 }  // namespace eggshade

@@ -51,8 +51,9 @@ OffscreenTarget::OffscreenTarget(int width, int height, int samples)
                              " is larger than this GL supports (at most " + std::to_string(maxSize) +
                              " pixels a side)");
   if (samples > std::max(limits.maxSamples, 1))
-    throw std::runtime_error("--samples " + std::to_string(samples) + " is more than this GL supports (at most " +
-                             std::to_string(limits.maxSamples) + ")");
+    throw std::runtime_error("--samples " + std::to_string(samples) +
+                             " is more than this GL supports (at most " + std::to_string(limits.maxSamples) +
+                             ")");
   colour_ = storage(GL_RGBA8, 1, width, height, "offscreen colour");
   resolveFramebuffer_ = makeFramebuffer();
   if (multisampled_) {
@@ -80,8 +81,7 @@ Image OffscreenTarget::read() {
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   Image image(width_, height_);
   const std::size_t row = static_cast<std::size_t>(width_) * 4;
-  for (int y = 0; y < height_; ++y)
-    std::memcpy(image.pixel(0, y), bottomUp.pixel(0, height_ - 1 - y), row);
+  for (int y = 0; y < height_; ++y) std::memcpy(image.pixel(0, y), bottomUp.pixel(0, height_ - 1 - y), row);
   return image;
 }
 

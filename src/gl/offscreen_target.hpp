@@ -18,7 +18,9 @@ class OffscreenTarget {
   int height() const { return height_; }
 
  private:
-  GLuint drawFramebuffer() const { return multisampled_ ? msaaFramebuffer_.get() : resolveFramebuffer_.get(); }
+  GLuint drawFramebuffer() const {
+    return multisampled_ ? msaaFramebuffer_.get() : resolveFramebuffer_.get();
+  }
   int width_, height_, samples_;
   bool multisampled_;
   Framebuffer msaaFramebuffer_, resolveFramebuffer_;

@@ -1,9 +1,8 @@
 // Compile, link, and report failures with the files behind GLSL's source-string numbers.
 #include "gl/program.hpp"
 
-#include <stdexcept>
-
 #include <glm/gtc/type_ptr.hpp>
+#include <stdexcept>
 
 namespace eggshade {
 namespace {
@@ -42,8 +41,8 @@ Shader compile(GLenum stage, const ShaderLibrary& library, const std::string& fi
 
 }  // namespace
 
-Program::Program(const ShaderLibrary& library, const std::string& vertexFile,
-                 const std::string& fragmentFile, const char* label) {
+Program::Program(const ShaderLibrary& library, const std::string& vertexFile, const std::string& fragmentFile,
+                 const char* label) {
   const Shader vertex = compile(GL_VERTEX_SHADER, library, vertexFile);
   const Shader fragment = compile(GL_FRAGMENT_SHADER, library, fragmentFile);
   name_ = ProgramName(glCreateProgram());
@@ -65,13 +64,16 @@ Program::Program(const ShaderLibrary& library, const std::string& vertexFile,
 
 GLint Program::location(const char* uniform) const {
   auto it = locations_.find(uniform);
-  if (it == locations_.end()) it = locations_.emplace(uniform, glGetUniformLocation(name_.get(), uniform)).first;
+  if (it == locations_.end())
+    it = locations_.emplace(uniform, glGetUniformLocation(name_.get(), uniform)).first;
   return it->second;
 }
 
 void Program::set(const char* u, int v) const { glUniform1i(location(u), v); }
 void Program::set(const char* u, float v) const { glUniform1f(location(u), v); }
-void Program::set(const char* u, const glm::vec3& v) const { glUniform3fv(location(u), 1, glm::value_ptr(v)); }
+void Program::set(const char* u, const glm::vec3& v) const {
+  glUniform3fv(location(u), 1, glm::value_ptr(v));
+}
 void Program::set(const char* u, const glm::mat3& v) const {
   glUniformMatrix3fv(location(u), 1, GL_FALSE, glm::value_ptr(v));
 }

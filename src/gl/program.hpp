@@ -1,12 +1,11 @@
 // A linked GLSL program built from a vertex and a fragment file of a ShaderLibrary.
 #pragma once
 
-#include <string>
-#include <unordered_map>
-
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
+#include <string>
+#include <unordered_map>
 
 #include "gl/objects.hpp"
 #include "gl/shader_library.hpp"
@@ -16,8 +15,8 @@ namespace eggshade {
 class Program {
  public:
   // Compiles and links; throws std::runtime_error with the file names and the compiler's log.
-  Program(const ShaderLibrary& library, const std::string& vertexFile,
-          const std::string& fragmentFile, const char* label);
+  Program(const ShaderLibrary& library, const std::string& vertexFile, const std::string& fragmentFile,
+          const char* label);
   Program(Program&&) = default;
   Program& operator=(Program&&) = default;
 

@@ -105,7 +105,8 @@ HeadlessContext::HeadlessContext(const HeadlessOptions& options) : state_(std::m
   const EGLint configAttributes[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
   EGLConfig config = nullptr;
   EGLint configs = 0;
-  const bool noConfig = hasExtension(eglQueryString(state_->display, EGL_EXTENSIONS), "EGL_KHR_no_config_context");
+  const bool noConfig =
+      hasExtension(eglQueryString(state_->display, EGL_EXTENSIONS), "EGL_KHR_no_config_context");
   if (!eglChooseConfig(state_->display, configAttributes, &config, 1, &configs) || configs == 0) {
     if (!noConfig) throw std::runtime_error("no EGL config with desktop OpenGL: " + eglErrorText());
     config = nullptr;  // EGL_NO_CONFIG_KHR
@@ -113,12 +114,14 @@ HeadlessContext::HeadlessContext(const HeadlessOptions& options) : state_(std::m
   std::vector<EGLint> attributes = {EGL_CONTEXT_MAJOR_VERSION, options.compatibility ? 2 : 3,
                                     EGL_CONTEXT_MINOR_VERSION, options.compatibility ? 1 : 3};
   if (!options.compatibility)
-    attributes.insert(attributes.end(), {EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT});
+    attributes.insert(attributes.end(),
+                      {EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT});
   if (options.debug) attributes.insert(attributes.end(), {EGL_CONTEXT_OPENGL_DEBUG, EGL_TRUE});
   attributes.push_back(EGL_NONE);
   state_->context = eglCreateContext(state_->display, config, EGL_NO_CONTEXT, attributes.data());
   if (state_->context == EGL_NO_CONTEXT)
-    throw std::runtime_error(std::string("cannot create an OpenGL ") + (options.compatibility ? "2.1" : "3.3 core") +
+    throw std::runtime_error(std::string("cannot create an OpenGL ") +
+                             (options.compatibility ? "2.1" : "3.3 core") +
                              " context through EGL: " + eglErrorText());
   makeCurrent();
 }

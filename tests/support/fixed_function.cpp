@@ -37,7 +37,8 @@ void colour4(GLenum face, GLenum parameter, const Colour& c, bool material) {
   material ? glMaterialfv(face, parameter, v) : glLightfv(face, parameter, v);
 }
 
-void GLAPIENTRY onDebugMessage(GLenum, GLenum type, GLuint, GLenum, GLsizei, const GLchar* message, const void*) {
+void GLAPIENTRY onDebugMessage(GLenum, GLenum type, GLuint, GLenum, GLsizei, const GLchar* message,
+                               const void*) {
   if (type == GL_DEBUG_TYPE_ERROR) std::fprintf(stderr, "fixed-function oracle: GL error: %s\n", message);
 }
 
@@ -80,7 +81,8 @@ Image FixedFunctionOracle::render(const Scene& scene, const EggMesh& mesh, int w
   glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, GL_TRUE);
   glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_FALSE);
   glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SINGLE_COLOR);
-  const GLfloat globalAmbient[4] = {float(scene.ambient.x), float(scene.ambient.y), float(scene.ambient.z), 1};
+  const GLfloat globalAmbient[4] = {float(scene.ambient.x), float(scene.ambient.y), float(scene.ambient.z),
+                                    1};
   glLightModelfv(GL_LIGHT_MODEL_AMBIENT, globalAmbient);
   const Material& m = scene.material;
   colour4(GL_FRONT_AND_BACK, GL_AMBIENT, m.ambient, true);
@@ -115,7 +117,8 @@ Image FixedFunctionOracle::render(const Scene& scene, const EggMesh& mesh, int w
   glEnableClientState(GL_NORMAL_ARRAY);
   glVertexPointer(3, GL_FLOAT, sizeof(EggVertex), &mesh.vertices[0].position);
   glNormalPointer(GL_FLOAT, sizeof(EggVertex), &mesh.vertices[0].normal);
-  glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(mesh.indices.size()), GL_UNSIGNED_INT, mesh.indices.data());
+  glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(mesh.indices.size()), GL_UNSIGNED_INT,
+                 mesh.indices.data());
   glDisableClientState(GL_VERTEX_ARRAY);
   glDisableClientState(GL_NORMAL_ARRAY);
   checkGl("draw");
@@ -126,7 +129,8 @@ Image FixedFunctionOracle::render(const Scene& scene, const EggMesh& mesh, int w
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   checkGl("read");
   Image image(width, height);
-  for (int y = 0; y < height; ++y) std::memcpy(image.pixel(0, y), bottomUp.pixel(0, height - 1 - y), width * 4);
+  for (int y = 0; y < height; ++y)
+    std::memcpy(image.pixel(0, y), bottomUp.pixel(0, height - 1 - y), width * 4);
   return image;
 }
 

@@ -3,8 +3,8 @@
 #include "gl_test.hpp"
 
 #include <cstdio>
-#include <cstring>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <optional>
 
@@ -127,12 +127,15 @@ std::string writeFailureImages(const std::string& name, const Image& actual, con
 ImageDifference expectSimilar(const std::string& name, const Image& actual, const Image& expected,
                               const Image& mask, const Tolerance& t) {
   const ImageDifference d = compareImages(actual, expected, t.threshold, &mask);
-  std::printf("[%s] compared %zu pixels: max %d, mean %.4f, share over %d: %.5f%% (allowed: mean <= %.3f, "
-              "share <= %.3f%%)\n",
-              name.c_str(), d.comparedPixels, d.maxDifference, d.meanDifference, t.threshold, 100 * d.shareOver,
-              t.maxMean, 100 * t.maxShareOver);
+  std::printf(
+      "[%s] compared %zu pixels: max %d, mean %.4f, share over %d: %.5f%% (allowed: mean <= %.3f, "
+      "share <= %.3f%%)\n",
+      name.c_str(), d.comparedPixels, d.maxDifference, d.meanDifference, t.threshold, 100 * d.shareOver,
+      t.maxMean, 100 * t.maxShareOver);
   const bool ok = d.comparedPixels > 0 && d.meanDifference <= t.maxMean && d.shareOver <= t.maxShareOver;
-  if (!ok) ADD_FAILURE() << name << ": images differ beyond the tolerance; " << writeFailureImages(name, actual, expected);
+  if (!ok)
+    ADD_FAILURE() << name << ": images differ beyond the tolerance; "
+                  << writeFailureImages(name, actual, expected);
   return d;
 }
 

@@ -35,9 +35,9 @@ class GlTest : public ::testing::Test {
 };
 
 struct Tolerance {
-  double maxMean;      // mean of the per-pixel max channel difference, in 0–255 steps
-  int threshold;       // a pixel "differs" when a channel differs by more than this
-  double maxShareOver; // the share of pixels that may differ
+  double maxMean;       // mean of the per-pixel max channel difference, in 0–255 steps
+  int threshold;        // a pixel "differs" when a channel differs by more than this
+  double maxShareOver;  // the share of pixels that may differ
 };
 
 // Compares inside `mask`; on failure writes NAME-{actual,expected,diff}.png under the failure
