@@ -31,6 +31,7 @@ add_library(eggshade_core STATIC
   src/core/camera.cpp
   src/core/lighting.cpp
   src/core/raycast.cpp
+  src/core/probe.cpp
   src/core/image.cpp
   src/core/atomic_file.cpp
   src/core/obj_export.cpp

@@ -23,6 +23,7 @@ add_executable(image_tests
   test_glsl_lighting.cpp
   test_phong_accuracy.cpp
   test_semantics.cpp
+  test_probe_and_terms.cpp
 )
 target_link_libraries(image_tests PRIVATE gl_test_support eggshade_warnings GTest::gtest_main)
 gtest_discover_tests(image_tests DISCOVERY_TIMEOUT 60

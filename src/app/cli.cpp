@@ -113,6 +113,11 @@ ParseResult parseCommandLine(int argc, char** argv) {
   int benchFrames = 200;
   bench->add_option("--frames", benchFrames, "Frames to draw (default 200)")->check(CLI::Range(1, 1000000));
 
+  CLI::App* probe = app.add_subcommand("probe", "Explain one pixel of the render: the lighting terms there, as JSON");
+  addCommon(*probe, inv.common, flags);
+  probe->add_option("--x", inv.probeX, "Pixel column, from the left (0 to width-1)")->required()->check(CLI::NonNegativeNumber);
+  probe->add_option("--y", inv.probeY, "Pixel row, from the top (0 to height-1)")->required()->check(CLI::NonNegativeNumber);
+
   CLI::App* mesh = app.add_subcommand("mesh", "Write the egg mesh as a Wavefront OBJ file");
   mesh->add_option("--subdivisions", inv.meshSubdivisions, "Egg subdivisions N, even, 4-2048 (default 64)")
       ->check(kSubdivisions);
@@ -141,10 +146,18 @@ ParseResult parseCommandLine(int argc, char** argv) {
   }
 
   finishCommon(inv.common, flags);
+  if (probe->parsed() && (inv.probeX >= inv.common.width || inv.probeY >= inv.common.height)) {
+    std::cerr << "eggshade: error: --x " << inv.probeX << " --y " << inv.probeY << ": the pixel must lie in the "
+              << inv.common.width << "x" << inv.common.height << " image (x 0-" << inv.common.width - 1 << ", y 0-"
+              << inv.common.height - 1 << ") (see eggshade probe --help)\n";
+    return {std::nullopt, 2};
+  }
   if (render->parsed())
     inv.command = Command::Render;
   else if (bench->parsed())
     inv.command = Command::Bench, inv.frames = benchFrames;
+  else if (probe->parsed())
+    inv.command = Command::Probe;
   else if (mesh->parsed())
     inv.command = Command::Mesh;
   else if (app.got_subcommand("scene"))

@@ -8,7 +8,7 @@
 
 namespace eggshade {
 
-enum class Command { View, Render, Bench, Mesh, PrintScene };
+enum class Command { View, Render, Bench, Probe, Mesh, PrintScene };
 
 // Options every rendering command shares; unset ones leave the scene file's value.
 struct CommonOptions {
@@ -29,6 +29,7 @@ struct Invocation {
   int frames = 0;                         // bench (default 200), view (0: run until closed)
   std::optional<std::string> screenshot;  // view
   int meshSubdivisions = 64;              // mesh
+  int probeX = 0, probeY = 0;             // probe: the pixel, from the top-left
 };
 
 // Outcome of parsing: either an invocation to run, or an exit code after printing help, the

@@ -14,6 +14,7 @@
 #include "core/atomic_file.hpp"
 #include "core/image.hpp"
 #include "core/obj_export.hpp"
+#include "core/probe.hpp"
 #include "core/scene_json.hpp"
 #include "gl/debug.hpp"
 #include "gl/offscreen_target.hpp"
@@ -132,6 +133,61 @@ int runBench(const Invocation& inv) {
     out["ms_median"] = quantile(0.5);
     out["ms_p95"] = quantile(0.95);
     out["renderer"] = glRendererString();
+    std::cout << out.dump() << "\n";
+    return 0;
+  });
+}
+
+namespace {
+nlohmann::ordered_json toJson(const glm::dvec3& v) { return {v.x, v.y, v.z}; }
+}  // namespace
+
+int runProbe(const Invocation& inv) {
+  return guarded([&] {
+    const Scene scene = loadScene(inv.common);
+    HeadlessSession session(inv.common);
+    session.renderer().render(scene, session.target().target());
+    const Image image = session.target().read();
+    session.checkGl("probe");
+    const std::uint8_t* px = image.pixel(inv.probeX, inv.probeY);
+    const nlohmann::ordered_json pixel = {px[0], px[1], px[2]};
+    nlohmann::ordered_json out;
+    const auto probe = probePixel(scene, session.renderer().mesh(), inv.common.width, inv.common.height,
+                                  inv.probeX, inv.probeY, inv.common.termMask);
+    out["hit"] = probe.has_value();
+    if (probe) {
+      out["u"] = probe->u;
+      out["v"] = probe->v;
+      out["position"] = toJson(probe->position);
+      out["normal"] = toJson(probe->normal);
+      nlohmann::ordered_json lights = nlohmann::ordered_json::array();
+      for (const LightContribution& c : probe->lighting.lights) {
+        nlohmann::ordered_json l;
+        l["index"] = c.index;
+        l["distance"] = c.distance;
+        l["attenuation"] = c.attenuation;
+        l["n_dot_l"] = c.nDotL;
+        l["ambient"] = toJson(c.ambient);
+        l["diffuse"] = toJson(c.diffuse);
+        l["specular"] = toJson(c.specular);
+        l["l"] = toJson(c.toLight);
+        l[scene.specular == SpecularModel::Blinn ? "h" : "r"] = toJson(c.specularVector);
+        l[scene.specular == SpecularModel::Blinn ? "n_dot_h" : "r_dot_v"] = c.specularBase;
+        lights.push_back(l);
+      }
+      out["lights"] = lights;
+      out["total"] = toJson(probe->total);
+      out["pixel"] = pixel;
+      // Beyond the contract's keys: what explains the pixel in each mode.
+      out["shading"] = toString(scene.shading);
+      const glm::ivec3 expected(glm::round(probe->shaded * 255.0));
+      out["expected_pixel"] = {expected.x, expected.y, expected.z};
+      out["surface_normal"] = toJson(probe->surfaceNormal);
+      out["emission"] = toJson(probe->lighting.emission);
+      out["global_ambient"] = toJson(probe->lighting.globalAmbient);
+    } else {
+      out["pixel"] = pixel;
+    }
     std::cout << out.dump() << "\n";
     return 0;
   });
