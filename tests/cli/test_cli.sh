@@ -40,7 +40,7 @@ expect_exit "--help" 0 "$EGGSHADE" --help
 for word in render bench mesh scene view "left drag" "Exit status"; do
   [[ $out == *"$word"* ]] && pass || fail "--help lacks '$word'"
 done
-for sub in view render bench mesh scene; do
+for sub in view render bench probe mesh scene; do
   expect_exit "$sub --help" 0 "$EGGSHADE" "$sub" --help
   [[ $out == *"$sub"* ]] && pass || fail "$sub --help does not describe $sub"
 done
@@ -87,6 +87,37 @@ assert d["frames"] == 5 and d["width"] == 160 and d["height"] == 100 and d["subd
 assert d["shading"] == "gouraud" and d["triangles"] == 2 * 32 * 30
 assert 0 < d["ms_median"] <= d["ms_p95"] and d["renderer"]
 PY
+
+# --- probe: the JSON breakdown of the pixel that render makes with the same options
+probe_opts=(--width 320 --height 200 --samples 1 --subdivisions 32)
+expect_exit "render for probe" 0 "$EGGSHADE" render "${probe_opts[@]}" -o "$work/probe.png"
+for xy in "160 100" "150 80" "175 120"; do
+  set -- $xy
+  expect_exit "probe $xy" 0 "$EGGSHADE" probe "${probe_opts[@]}" --x "$1" --y "$2"
+  rendered=$(convert "$work/probe.png" -format "%[fx:int(255*p{$1,$2}.r)],%[fx:int(255*p{$1,$2}.g)],%[fx:int(255*p{$1,$2}.b)]" info:)
+  python3 - "$out" "$rendered" <<'PY' && pass || fail "probe $xy: $out vs rendered $rendered"
+import json, sys
+d = json.loads(sys.argv[1])
+rendered = [int(v) for v in sys.argv[2].split(",")]
+assert d["hit"] is True and len(d["lights"]) == 2
+for key in ["u", "v", "position", "normal", "total", "pixel"]:
+    assert key in d, key
+for l in d["lights"]:
+    for key in ["index", "distance", "attenuation", "n_dot_l", "ambient", "diffuse", "specular"]:
+        assert key in l, key
+assert all(abs(a - b) <= 1 for a, b in zip(d["pixel"], rendered)), (d["pixel"], rendered)
+# In Phong mode the breakdown explains the pixel within one 8-bit step.
+assert all(abs(min(1, max(0, t)) * 255 - p) <= 1 for t, p in zip(d["total"], d["pixel"])), (d["total"], d["pixel"])
+PY
+done
+expect_exit "probe background" 0 "$EGGSHADE" probe "${probe_opts[@]}" --x 2 --y 2
+python3 -c 'import json,sys; d=json.loads(sys.argv[1]); assert d["hit"] is False and len(d["pixel"])==3' "$out" \
+  && pass || fail "probe background: $out"
+expect_exit "probe outside the image" 2 "$EGGSHADE" probe "${probe_opts[@]}" --x 320 --y 10
+expect_one_error_line "probe outside the image" 'x 0-319'
+expect_exit "render --terms specular" 0 "$EGGSHADE" render "${probe_opts[@]}" --terms specular -o "$work/spec.png"
+[[ $(compare -metric AE "$work/spec.png" "$work/probe.png" null: 2>&1) -gt 1000 ]] && pass || fail "--terms specular changed nothing"
+expect_exit "--terms bogus" 2 "$EGGSHADE" render --terms bogus -o "$work/x.png"
 
 # --- usage errors: exit 2, one line
 expect_exit "unknown flag" 2 "$EGGSHADE" render --bogus -o "$work/x.png"
