@@ -31,3 +31,6 @@ gtest_discover_tests(image_tests DISCOVERY_TIMEOUT 60
 
 # The command line as users and scripts call it (exit codes, one-line errors, atomic output).
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:eggshade>)
+
+# Malformed and hostile scene files: exit 1 and one precise line each, no crash, no output.
+add_test(NAME scene_corpus COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corpus/run_corpus.sh $<TARGET_FILE:eggshade>)

@@ -3,6 +3,7 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -229,10 +230,24 @@ std::string locate(std::string_view text, std::size_t byte) {
 }
 
 // nlohmann's messages start with "[json.exception.parse_error.101] parse error at line 1,
-// column 2: "; keep only what follows, we say where ourselves.
+// column 2: "; keep only what follows (we say where ourselves), and escape the bytes it quotes
+// from the file so that invalid UTF-8 or control characters never reach the terminal raw.
 std::string syntaxDetail(const std::string& what) {
-  const std::size_t colon = what.find(": ");
-  return colon == std::string::npos ? what : what.substr(colon + 2);
+  std::string detail = what;
+  if (detail.rfind("[json.exception.", 0) == 0) detail = detail.substr(detail.find("] ") + 2);
+  if (detail.rfind("parse error", 0) == 0 && detail.find(": ") != std::string::npos)
+    detail = detail.substr(detail.find(": ") + 2);
+  std::string safe;
+  for (unsigned char c : detail) {
+    if (c >= 0x20 && c < 0x7f) {
+      safe += static_cast<char>(c);
+    } else {
+      char escaped[8];
+      std::snprintf(escaped, sizeof escaped, "\\x%02x", c);
+      safe += escaped;
+    }
+  }
+  return safe;
 }
 
 }  // namespace
@@ -245,29 +260,51 @@ SceneError::SceneError(std::string source, std::string field, std::string detail
 
 Scene parseScene(std::string_view text, const std::string& sourceName) {
   // Duplicate keys and nesting depth are checked while parsing: nlohmann would otherwise keep the
-  // last duplicate silently, and deep nesting costs stack when the document is destroyed.
-  std::vector<std::set<std::string>> keysPerObject;
+  // last duplicate silently, and deep nesting costs stack when the document is destroyed. The
+  // frames track the JSON path, so that a duplicate is named as lights[1].distance.
+  struct Frame {
+    bool isArray = false;
+    std::string key;             // objects: the key being read
+    std::set<std::string> keys;  // objects: the keys seen
+    int completed = 0;           // arrays: elements finished so far
+  };
+  std::vector<Frame> frames;
   std::string duplicate;
-  int depth = 0;
   bool tooDeep = false;
+  auto path = [&]() {
+    std::string out;
+    for (std::size_t k = 1; k < frames.size(); ++k) {  // the parent's key or index names frame k
+      const Frame& parent = frames[k - 1];
+      out += parent.isArray ? "[" + std::to_string(parent.completed) + "]"
+                            : (out.empty() ? "" : ".") + parent.key;
+    }
+    return out;
+  };
+  auto elementDone = [&]() {
+    if (!frames.empty() && frames.back().isArray) ++frames.back().completed;
+  };
   const json::parser_callback_t check = [&](int, json::parse_event_t event, json& parsed) {
     switch (event) {
       case json::parse_event_t::object_start:
       case json::parse_event_t::array_start:
-        if (++depth > kMaxJsonDepth) tooDeep = true;
-        if (event == json::parse_event_t::object_start) keysPerObject.emplace_back();
+        frames.push_back(Frame{event == json::parse_event_t::array_start, {}, {}, 0});
+        if (static_cast<int>(frames.size()) > kMaxJsonDepth) tooDeep = true;
         break;
       case json::parse_event_t::object_end:
       case json::parse_event_t::array_end:
-        --depth;
-        if (event == json::parse_event_t::object_end) keysPerObject.pop_back();
+        if (!frames.empty()) frames.pop_back();
+        elementDone();
         break;
-      case json::parse_event_t::key:
-        if (!keysPerObject.empty() && !keysPerObject.back().insert(parsed.get<std::string>()).second &&
-            duplicate.empty())
-          duplicate = parsed.get<std::string>();
+      case json::parse_event_t::key: {
+        Frame& object = frames.back();
+        object.key = parsed.get<std::string>();
+        if (!object.keys.insert(object.key).second && duplicate.empty()) {
+          const std::string container = path();
+          duplicate = container.empty() ? object.key : container + "." + object.key;
+        }
         break;
-      case json::parse_event_t::value: break;
+      }
+      case json::parse_event_t::value: elementDone(); break;
     }
     return !tooDeep;  // discarding keeps a too-deep document from being built at all
   };
@@ -279,7 +316,7 @@ Scene parseScene(std::string_view text, const std::string& sourceName) {
     throw SceneError(sourceName, locate(text, e.byte), "invalid JSON: " + syntaxDetail(e.what()));
   } catch (const json::out_of_range& e) {  // a number beyond double's range, such as 1e999
     throw SceneError(sourceName, "(number)",
-                     "a number is too large for a finite double: " + syntaxDetail(e.what()));
+                     "numbers must be finite doubles (about ±1.8e308 at most): " + syntaxDetail(e.what()));
   }
   if (tooDeep)
     throw SceneError(sourceName, "(top level)",
