@@ -2,6 +2,7 @@
 #include "gl/offscreen_target.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <cstring>
 #include <stdexcept>
 #include <string>
@@ -16,7 +17,14 @@ void attach(GLuint framebuffer, GLuint colour, GLuint depth, const char* label) 
   const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   if (status != GL_FRAMEBUFFER_COMPLETE)
-    throw std::runtime_error(std::string("offscreen framebuffer incomplete (") + label + ")");
+    throw std::runtime_error(std::string("the GL cannot make this offscreen framebuffer (") + label +
+                             ", status 0x" +
+                             [&] {
+                               char hex[8];
+                               std::snprintf(hex, sizeof hex, "%04x", status);
+                               return std::string(hex);
+                             }() +
+                             ")");
   labelObject(GL_FRAMEBUFFER, framebuffer, label);
 }
 
@@ -28,6 +36,11 @@ Renderbuffer storage(GLenum format, int samples, int width, int height, const ch
   else
     glRenderbufferStorage(GL_RENDERBUFFER, format, width, height);
   glBindRenderbuffer(GL_RENDERBUFFER, 0);
+  // A size within GL_MAX_RENDERBUFFER_SIZE may still not fit in memory: say so, do not go on.
+  if (glGetError() == GL_OUT_OF_MEMORY)
+    throw std::runtime_error("not enough memory for a " + std::to_string(width) + "x" +
+                             std::to_string(height) + " image with " + std::to_string(samples) +
+                             " sample(s): try a smaller --width/--height or --samples");
   labelObject(GL_RENDERBUFFER, rb.get(), label);
   return rb;
 }
@@ -54,17 +67,25 @@ OffscreenTarget::OffscreenTarget(int width, int height, int samples)
     throw std::runtime_error("--samples " + std::to_string(samples) +
                              " is more than this GL supports (at most " + std::to_string(limits.maxSamples) +
                              ")");
-  colour_ = storage(GL_RGBA8, 1, width, height, "offscreen colour");
-  resolveFramebuffer_ = makeFramebuffer();
-  if (multisampled_) {
-    msaaColour_ = storage(GL_RGBA8, samples, width, height, "offscreen colour (multisampled)");
-    msaaDepth_ = storage(GL_DEPTH_COMPONENT24, samples, width, height, "offscreen depth (multisampled)");
-    msaaFramebuffer_ = makeFramebuffer();
-    attach(msaaFramebuffer_.get(), msaaColour_.get(), msaaDepth_.get(), "offscreen (multisampled)");
-    attach(resolveFramebuffer_.get(), colour_.get(), 0, "offscreen (resolved)");
-  } else {
-    depth_ = storage(GL_DEPTH_COMPONENT24, 1, width, height, "offscreen depth");
-    attach(resolveFramebuffer_.get(), colour_.get(), depth_.get(), "offscreen");
+  try {
+    colour_ = storage(GL_RGBA8, 1, width, height, "offscreen colour");
+    resolveFramebuffer_ = makeFramebuffer();
+    if (multisampled_) {
+      msaaColour_ = storage(GL_RGBA8, samples, width, height, "offscreen colour (multisampled)");
+      msaaDepth_ = storage(GL_DEPTH_COMPONENT24, samples, width, height, "offscreen depth (multisampled)");
+      msaaFramebuffer_ = makeFramebuffer();
+      attach(msaaFramebuffer_.get(), msaaColour_.get(), msaaDepth_.get(), "offscreen (multisampled)");
+      attach(resolveFramebuffer_.get(), colour_.get(), 0, "offscreen (resolved)");
+    } else {
+      depth_ = storage(GL_DEPTH_COMPONENT24, 1, width, height, "offscreen depth");
+      attach(resolveFramebuffer_.get(), colour_.get(), depth_.get(), "offscreen");
+    }
+  } catch (const std::runtime_error& e) {
+    // llvmpipe reports an allocation it cannot make as an incomplete framebuffer, not as
+    // GL_OUT_OF_MEMORY: either way the user needs the size and what to change.
+    throw std::runtime_error("cannot make a " + std::to_string(width) + "x" + std::to_string(height) +
+                             " image with " + std::to_string(samples) + " sample(s) (" + e.what() +
+                             "; probably out of memory): try a smaller --width/--height or --samples");
   }
 }
 
