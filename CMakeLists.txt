@@ -24,7 +24,8 @@ include(cmake/EmbedShaders.cmake)
 # --- Core library: geometry and scene maths (no GL), renderer (GL only), headless platform ----
 eggshade_embed_shaders(eggshade_shaders_embedded ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
 
-add_library(eggshade_core STATIC
+# Geometry, scene, scene files, camera and lighting maths, images: pure C++, no GL.
+add_library(eggshade_model STATIC
   src/core/egg.cpp
   src/core/scene.cpp
   src/core/scene_json.cpp
@@ -35,6 +36,13 @@ add_library(eggshade_core STATIC
   src/core/image.cpp
   src/core/atomic_file.cpp
   src/core/obj_export.cpp
+)
+target_include_directories(eggshade_model PUBLIC src)
+target_link_libraries(eggshade_model PUBLIC glm::glm PRIVATE eggshade_warnings nlohmann_json::nlohmann_json stb::stb)
+target_compile_definitions(eggshade_model PUBLIC GLM_FORCE_XYZW_ONLY EGGSHADE_VERSION="${PROJECT_VERSION}")
+
+# The renderer (GL only) and the headless EGL platform, over the model.
+add_library(eggshade_core STATIC
   src/gl/debug.cpp
   src/gl/shader_library.cpp
   src/gl/program.cpp
@@ -45,12 +53,7 @@ add_library(eggshade_core STATIC
   src/platform/egl_context.cpp
   ${eggshade_shaders_embedded}
 )
-target_include_directories(eggshade_core PUBLIC src)
-target_link_libraries(eggshade_core
-  PUBLIC glad_gl glm::glm
-  PRIVATE eggshade_warnings nlohmann_json::nlohmann_json stb::stb EGL::EGL)
-target_compile_definitions(eggshade_core PUBLIC GLM_FORCE_XYZW_ONLY
-  EGGSHADE_VERSION="${PROJECT_VERSION}")
+target_link_libraries(eggshade_core PUBLIC eggshade_model glad_gl PRIVATE eggshade_warnings EGL::EGL)
 
 # --- The executable: CLI, headless commands and (when GLFW and ImGui are found) the viewer ----
 add_executable(eggshade

@@ -8,7 +8,7 @@ add_executable(unit_tests
   test_camera.cpp
   test_lighting.cpp
 )
-target_link_libraries(unit_tests PRIVATE eggshade_core eggshade_warnings GTest::gtest_main)
+target_link_libraries(unit_tests PRIVATE eggshade_model eggshade_warnings GTest::gtest_main)  # no GL
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60)
 
 # GL image tests on the headless EGL context (llvmpipe here), with Mesa's fixed-function
