@@ -18,6 +18,17 @@ add_library(eggshade_warnings INTERFACE)
 target_compile_options(eggshade_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
                        $<$<BOOL:${EGGSHADE_WERROR}>:-Werror>)
 
+# Sanitizers (make check-deep): carried by the same interface target, so exactly our own code is
+# instrumented and every executable of ours links the runtimes.
+option(EGGSHADE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(EGGSHADE_SANITIZE)
+  target_compile_options(eggshade_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+                         -fno-sanitize-recover=undefined)
+  target_link_options(eggshade_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+# libFuzzer target for the scene parser (needs clang): tests/fuzz.
+option(EGGSHADE_FUZZ "Build the libFuzzer target fuzz_scene (configure with CXX=clang++)" OFF)
+
 include(cmake/Dependencies.cmake)
 include(cmake/EmbedShaders.cmake)
 

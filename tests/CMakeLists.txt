@@ -34,3 +34,12 @@ add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_F
 
 # Malformed and hostile scene files: exit 1 and one precise line each, no crash, no output.
 add_test(NAME scene_corpus COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corpus/run_corpus.sh $<TARGET_FILE:eggshade>)
+
+if(EGGSHADE_FUZZ)
+  add_subdirectory(fuzz)
+endif()
+
+# Long run: thousands of changing frames, memory and GL object counts stable (a few seconds).
+add_executable(soak_test test_soak.cpp)
+target_link_libraries(soak_test PRIVATE gl_test_support eggshade_warnings GTest::gtest_main)
+gtest_discover_tests(soak_test DISCOVERY_TIMEOUT 60)
