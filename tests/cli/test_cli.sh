@@ -119,6 +119,18 @@ expect_exit "render --terms specular" 0 "$EGGSHADE" render "${probe_opts[@]}" --
 [[ $(compare -metric AE "$work/spec.png" "$work/probe.png" null: 2>&1) -gt 1000 ]] && pass || fail "--terms specular changed nothing"
 expect_exit "--terms bogus" 2 "$EGGSHADE" render --terms bogus -o "$work/x.png"
 
+# --- --shaders DIR: the same files from disk give the same image; a broken one fails with the log
+SHADERS=$(cd "$(dirname "$0")/../../shaders" && pwd)
+cp -r "$SHADERS" "$work/shaders"
+expect_exit "render --shaders" 0 "$EGGSHADE" render "${probe_opts[@]}" --shaders "$work/shaders" -o "$work/disk.png"
+cmp -s "$work/disk.png" "$work/probe.png" && pass || fail "--shaders with unchanged files rendered a different image"
+printf 'this is not GLSL;\n' >>"$work/shaders/lighting.glsl"
+expect_exit "render --shaders broken" 1 "$EGGSHADE" render "${probe_opts[@]}" --shaders "$work/shaders" -o "$work/broken.png"
+[[ $(printf '%s' "$err" | grep -v '^eggshade: GL debug' | head -n 1) =~ ^eggshade:\ error:\ .*shaders/gouraud.vert:\ GLSL\ compile\ error ]] && pass \
+  || fail "broken shader: first line should name the file: $err"
+[[ $err == *"lighting.glsl"* && $(printf '%s' "$err" | grep -c '') -ge 2 ]] && pass || fail "broken shader: no compiler log: $err"
+[[ ! -e $work/broken.png ]] && pass || fail "broken shader: output written"
+
 # --- usage errors: exit 2, one line
 expect_exit "unknown flag" 2 "$EGGSHADE" render --bogus -o "$work/x.png"
 expect_one_error_line "unknown flag" 'bogus'
