@@ -43,3 +43,6 @@ endif()
 add_executable(soak_test test_soak.cpp)
 target_link_libraries(soak_test PRIVATE gl_test_support eggshade_warnings GTest::gtest_main)
 gtest_discover_tests(soak_test DISCOVERY_TIMEOUT 60)
+
+# Atomic output under a full disk, a killed process and a read-only directory.
+add_test(NAME atomic_output COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/atomic/test_atomic_output.sh $<TARGET_FILE:eggshade>)
