@@ -24,8 +24,10 @@ add_executable(image_tests
   test_phong_accuracy.cpp
   test_semantics.cpp
   test_probe_and_terms.cpp
+  test_shader_reload.cpp
 )
 target_link_libraries(image_tests PRIVATE gl_test_support eggshade_warnings GTest::gtest_main)
+target_compile_definitions(image_tests PRIVATE EGGSHADE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
 gtest_discover_tests(image_tests DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "EGGSHADE_TEST_FAILURES=${CMAKE_BINARY_DIR}/test-failures")
 

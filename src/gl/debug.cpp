@@ -35,7 +35,7 @@ GlDebugMessenger::~GlDebugMessenger() {
   if (available_) glDebugMessageCallback(nullptr, nullptr);
 }
 
-void GlDebugMessenger::callback(unsigned, unsigned type, unsigned id, unsigned severity, int length,
+void GlDebugMessenger::callback(unsigned source, unsigned type, unsigned id, unsigned severity, int length,
                                 const char* message, const void* self) {
   auto* messenger = static_cast<GlDebugMessenger*>(const_cast<void*>(self));
   const std::string text(message,
@@ -43,7 +43,11 @@ void GlDebugMessenger::callback(unsigned, unsigned type, unsigned id, unsigned s
   if (messenger->verbose_)
     std::fprintf(stderr, "eggshade: GL debug (type 0x%x, id %u, severity 0x%x): %s\n", type, id, severity,
                  text.c_str());
-  if (type == GL_DEBUG_TYPE_ERROR) messenger->errors_.push_back(text);
+  // A shader that fails to compile is reported by Program with its log (and, for shaders read
+  // from disk, is the user's edit rather than our bug), so the compiler's own message about it
+  // is not counted as a GL error.
+  if (type == GL_DEBUG_TYPE_ERROR && source != GL_DEBUG_SOURCE_SHADER_COMPILER)
+    messenger->errors_.push_back(text);
 }
 
 std::vector<std::string> GlDebugMessenger::takeErrors() { return std::exchange(errors_, {}); }
