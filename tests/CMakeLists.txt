@@ -37,6 +37,10 @@ add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_F
 # Malformed and hostile scene files: exit 1 and one precise line each, no crash, no output.
 add_test(NAME scene_corpus COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corpus/run_corpus.sh $<TARGET_FILE:eggshade>)
 
+if(EGGSHADE_HAVE_VIEWER)
+  add_subdirectory(window)  # the viewer: state logic, and the real window under Xvfb
+endif()
+
 if(EGGSHADE_FUZZ)
   add_subdirectory(fuzz)
 endif()

@@ -1,0 +1,134 @@
+// The viewer's state and its pure logic: input events to camera and light changes, view options,
+// the scene file's name and unsaved mark, redraw tracking. No GL, no GLFW: unit-tested alone.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/scene.hpp"
+#include "platform/input_events.hpp"
+
+namespace eggshade {
+
+// How the mouse maps to the scene (window coordinates, i.e. screen points).
+namespace controls {
+inline constexpr double kOrbitDegreesPerPoint = 0.4;
+inline constexpr double kLightDegreesPerPoint = 0.4;
+inline constexpr double kZoomPerNotch = 0.9;    // distance × this per wheel notch towards the scene
+inline constexpr double kLightDistanceMin = 0.5, kLightDistanceMax = 1000;  // for the mouse and sliders
+inline constexpr double kDividerGrabPoints = 6;  // half-width of the split divider's handle
+inline constexpr double kSplitMin = 0.05, kSplitMax = 0.95;
+inline constexpr double kAnimationDegreesPerSecond = 30;  // "animate lights": one turn in 12 s
+}  // namespace controls
+
+// What is shown besides the scene itself; not saved in scene files.
+struct ViewOptions {
+  bool wireframe = false;
+  bool normals = false;
+  bool lightMarkers = true;
+  bool compare = false;       // split view: compareLeft | compareRight
+  Shading compareLeft = Shading::Gouraud;
+  Shading compareRight = Shading::Phong;
+  double split = 0.5;         // divider position, share of the width from the left
+  bool panelVisible = true;
+  bool animateLights = false;
+};
+
+class ViewerState {
+ public:
+  // `scenePath`: the file the scene came from, empty for the built-in default.
+  explicit ViewerState(Scene scene, std::string scenePath = {});
+
+  Scene scene;       // the one scene: the panel edits it, the renderer reads it
+  ViewOptions view;
+
+  // --- input; `captured`: Dear ImGui wants the mouse (or keyboard) in the current frame -------
+  void handle(const InputEvent& event, bool mouseCaptured, bool keyboardCaptured);
+  void onMouseButton(const MouseButtonEvent& e, bool captured);
+  void onCursor(const CursorEvent& e);
+  void onScroll(const ScrollEvent& e, bool captured);
+  void onKey(const KeyEvent& e, bool captured);
+  // Window size in screen coordinates, for the divider's position.
+  void setWindowSize(double width, double height);
+  bool dragging() const { return drag_ != Drag::None && drag_ != Drag::Ignored; }
+  // True while the pointer is over (or dragging) the split divider: the cursor shape changes.
+  bool overDivider(double x) const;
+  double dividerX() const { return view.split * windowWidth_; }
+
+  // --- lights --------------------------------------------------------------------------------
+  int selectedLight() const { return selected_; }  // −1 when there are no lights
+  void selectLight(int index);
+  bool addLight();               // false at kMaxLights
+  void removeLight(int index);
+  // Advances the light orbit by `seconds` when view.animateLights is on.
+  void animate(double seconds);
+
+  // --- commands ------------------------------------------------------------------------------
+  void resetCamera();
+  void resetAll();  // the built-in default scene and view; the file name stays
+  bool takeScreenshotRequest();
+  void requestScreenshot() { screenshotRequested_ = true; redraw_ = true; }
+  bool quitRequested() const { return quit_; }
+  void requestQuit() { quit_ = true; }
+
+  // --- redraw tracking: any change to what is drawn sets it; the loop clears it after drawing --
+  void markChanged() { redraw_ = true; }
+  bool needsRedraw() const { return redraw_ || view.animateLights; }
+  void clearRedraw() { redraw_ = false; }
+
+  // --- the scene file --------------------------------------------------------------------------
+  const std::string& scenePath() const { return scenePath_; }
+  bool unsaved() const { return scene != saved_; }
+  // After a successful load or save: `path` is now the scene's file and nothing is unsaved.
+  void setSaved(const std::string& path);
+  void loaded(Scene newScene, const std::string& path);
+  // "eggshade - NAME" with " *" when there are unsaved changes; NAME is the file's name or
+  // "default scene".
+  std::string windowTitle() const;
+
+  // Most recent first, no duplicates, at most kMaxRecent.
+  static constexpr std::size_t kMaxRecent = 8;
+  const std::vector<std::string>& recentFiles() const { return recent_; }
+  void setRecentFiles(std::vector<std::string> files);
+  void addRecentFile(const std::string& path);
+
+  // A line the panel shows until the next one (a value brought into range, a file error...).
+  const std::string& notice() const { return notice_; }
+  void setNotice(std::string text) { notice_ = std::move(text); redraw_ = true; }
+
+ private:
+  enum class Drag { None, Orbit, Light, Divider, Ignored };
+  Drag drag_ = Drag::None;
+  MouseButton dragButton_ = MouseButton::Left;
+  double lastX_ = 0, lastY_ = 0;
+  double windowWidth_ = 1, windowHeight_ = 1;
+  int selected_ = 0;
+  bool redraw_ = true;
+  bool screenshotRequested_ = false;
+  bool quit_ = false;
+  std::string scenePath_;
+  Scene saved_;
+  std::vector<std::string> recent_;
+  std::string notice_;
+};
+
+// --- bringing edited values into the contract's ranges (CONTRACT 3, scene.hpp limits) ---------
+// Each returns a message saying what it changed, or nothing when the value was already allowed;
+// the panel shows the message, so a typed value is never clamped silently.
+std::optional<std::string> enforceRange(const std::string& field, double& value, double lo, double hi);
+std::optional<std::string> enforceAtLeast(const std::string& field, double& value, double lo);
+std::optional<std::string> enforceFinite(const std::string& field, double& value, double fallback);
+std::optional<std::string> enforceColour(const std::string& field, Colour& colour);
+// Even, 4–2048; an odd value is rounded up to the next even one.
+std::optional<std::string> enforceSubdivisions(int& n);
+// Coefficients ≥ 0 and not all zero: an all-zero edit is undone (back to `before`).
+std::optional<std::string> enforceAttenuation(const std::string& field, Attenuation& value,
+                                              const Attenuation& before);
+// Every field of the scene, for a scene that did not come through the panel's widgets.
+std::vector<std::string> enforceScene(Scene& scene);
+
+// Wraps an angle into [−180, 180): azimuths are any angle, this keeps the sliders readable.
+double wrapDegrees(double degrees);
+
+}  // namespace eggshade

@@ -1,0 +1,194 @@
+// Overlay geometry (a UV sphere, normal segments) and the GL state each overlay needs.
+#include "gl/overlays.hpp"
+
+#include <cmath>
+#include <vector>
+
+#include <glm/common.hpp>
+
+#include "core/camera.hpp"
+
+namespace eggshade {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// A unit sphere as rings × segments quads; positions double as normals.
+void buildSphere(int rings, int segments, std::vector<glm::vec3>& vertices,
+                 std::vector<std::uint32_t>& indices) {
+  for (int i = 0; i <= rings; ++i) {
+    const double theta = kPi * i / rings;
+    for (int j = 0; j <= segments; ++j) {
+      const double phi = 2 * kPi * j / segments;
+      vertices.emplace_back(std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi));
+    }
+  }
+  const auto at = [&](int i, int j) { return static_cast<std::uint32_t>(i * (segments + 1) + j); };
+  for (int i = 0; i < rings; ++i)
+    for (int j = 0; j < segments; ++j) {
+      // Counter-clockwise seen from outside, so back-face culling keeps the near half.
+      indices.insert(indices.end(), {at(i, j), at(i, j + 1), at(i + 1, j)});
+      indices.insert(indices.end(), {at(i + 1, j), at(i, j + 1), at(i + 1, j + 1)});
+    }
+}
+
+void useTarget(const FrameTarget& target) {
+  glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
+  glViewport(0, 0, target.width, target.height);
+  glDisable(GL_SCISSOR_TEST);
+  glEnable(GL_DEPTH_TEST);
+}
+
+glm::mat4 viewProjectionMatrix(const Scene& scene, const FrameTarget& target, glm::vec3* eye = nullptr) {
+  const ViewProjection vp = viewProjection(scene.camera, target.width, target.height);
+  if (eye) *eye = glm::vec3(vp.eye);
+  return glm::mat4(vp.projection * vp.view);
+}
+
+}  // namespace
+
+Overlays::Overlays(const ShaderLibrary& library)
+    : lines_(library, "overlay_line.vert", "overlay_line.frag", "overlay line program"),
+      markers_(library, "overlay_marker.vert", "overlay_marker.frag", "light marker program"),
+      normalsArray_(makeVertexArray()),
+      normalsBuffer_(makeBuffer()),
+      sphereArray_(makeVertexArray()),
+      sphereVertices_(makeBuffer()),
+      sphereIndices_(makeBuffer()) {
+  glBindVertexArray(normalsArray_.get());
+  glBindBuffer(GL_ARRAY_BUFFER, normalsBuffer_.get());
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
+
+  std::vector<glm::vec3> vertices;
+  std::vector<std::uint32_t> indices;
+  buildSphere(12, 24, vertices, indices);
+  sphereIndexCount_ = indices.size();
+  glBindVertexArray(sphereArray_.get());
+  glBindBuffer(GL_ARRAY_BUFFER, sphereVertices_.get());
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(glm::vec3)),
+               vertices.data(), GL_STATIC_DRAW);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, sphereIndices_.get());
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)),
+               indices.data(), GL_STATIC_DRAW);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
+  glBindVertexArray(0);
+
+  labelObject(GL_VERTEX_ARRAY, normalsArray_.get(), "normals vertex array");
+  labelObject(GL_BUFFER, normalsBuffer_.get(), "normals lines");
+  labelObject(GL_VERTEX_ARRAY, sphereArray_.get(), "light marker vertex array");
+  labelObject(GL_BUFFER, sphereVertices_.get(), "light marker vertices");
+  labelObject(GL_BUFFER, sphereIndices_.get(), "light marker indices");
+}
+
+void Overlays::drawWireframe(const Scene& scene, const FrameTarget& target, const EggMesh& mesh) {
+  if (wireMesh_.subdivisions() != mesh.subdivisions) wireMesh_.upload(mesh);
+  useTarget(target);
+  lines_.use();
+  lines_.set("u_viewProjection", viewProjectionMatrix(scene, target));
+  lines_.set("u_colour", glm::vec3(1.0f));
+  lines_.set("u_alpha", 0.35f);
+  glDepthFunc(GL_LEQUAL);
+  glDepthMask(GL_FALSE);
+  glEnable(GL_CULL_FACE);  // only the edges of the visible side
+  glCullFace(GL_BACK);
+  glFrontFace(GL_CCW);
+  // Lines lie on the surface they outline: pull them forward so the depth test keeps them.
+  glEnable(GL_POLYGON_OFFSET_LINE);
+  glPolygonOffset(-1.0f, -1.0f);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+  wireMesh_.draw();
+  glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  glDisable(GL_BLEND);
+  glDisable(GL_POLYGON_OFFSET_LINE);
+  glDepthMask(GL_TRUE);
+  glDepthFunc(GL_LESS);
+  glUseProgram(0);
+}
+
+void Overlays::updateNormals(const EggMesh& mesh) {
+  if (normalsSubdivisions_ == mesh.subdivisions) return;
+  std::vector<glm::vec3> lines;
+  auto segment = [&](const glm::vec3& p, const glm::vec3& n) {
+    lines.push_back(p);
+    lines.push_back(p + kNormalLength * n);
+  };
+  if (mesh.subdivisions <= kMaxNormalGrid) {
+    lines.reserve(2 * mesh.vertices.size());
+    for (const EggVertex& v : mesh.vertices) segment(v.position, v.normal);
+  } else {
+    // The same surface and normals as the mesh (core/egg), on a coarser grid.
+    const int n = kMaxNormalGrid;
+    segment(glm::vec3(eggPosition(0, 0)), glm::vec3(eggNormal(0, 0)));
+    segment(glm::vec3(eggPosition(0.5, 0)), glm::vec3(eggNormal(0.5, 0)));
+    for (int i = 1; i < n; ++i) {
+      if (i == n / 2) continue;
+      for (int j = 0; j < n; ++j) {
+        const double u = double(i) / n, v = double(j) / n;
+        segment(glm::vec3(eggPosition(u, v)), glm::vec3(eggNormal(u, v)));
+      }
+    }
+  }
+  glBindBuffer(GL_ARRAY_BUFFER, normalsBuffer_.get());
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(lines.size() * sizeof(glm::vec3)), lines.data(),
+               GL_STATIC_DRAW);
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  normalsVertexCount_ = lines.size();
+  normalsSubdivisions_ = mesh.subdivisions;
+}
+
+void Overlays::drawNormals(const Scene& scene, const FrameTarget& target, const EggMesh& mesh) {
+  updateNormals(mesh);
+  useTarget(target);
+  lines_.use();
+  lines_.set("u_viewProjection", viewProjectionMatrix(scene, target));
+  lines_.set("u_colour", glm::vec3(1.0f, 0.85f, 0.2f));
+  lines_.set("u_alpha", 1.0f);
+  glDepthFunc(GL_LEQUAL);
+  glBindVertexArray(normalsArray_.get());
+  glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(normalsVertexCount_));
+  glBindVertexArray(0);
+  glDepthFunc(GL_LESS);
+  glUseProgram(0);
+}
+
+void Overlays::drawLightMarkers(const Scene& scene, const FrameTarget& target, int selected) {
+  useTarget(target);
+  glm::vec3 eye;
+  const glm::mat4 viewProj = viewProjectionMatrix(scene, target, &eye);
+  markers_.use();
+  markers_.set("u_viewProjection", viewProj);
+  markers_.set("u_eye", eye);
+  glDepthFunc(GL_LESS);
+  glEnable(GL_CULL_FACE);
+  glFrontFace(GL_CCW);
+  glBindVertexArray(sphereArray_.get());
+  for (std::size_t k = 0; k < scene.lights.size(); ++k) {
+    const Light& light = scene.lights[k];
+    if (!light.enabled) continue;
+    const glm::vec3 centre(lightPosition(light));
+    markers_.set("u_centre", centre);
+    if (static_cast<int>(k) == selected) {
+      // The rim: a larger sphere's inside, visible only around the marker's silhouette.
+      glCullFace(GL_FRONT);
+      markers_.set("u_radius", 1.4f * kMarkerRadius);
+      markers_.set("u_colour", glm::vec3(1.0f));
+      glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(sphereIndexCount_), GL_UNSIGNED_INT, nullptr);
+    }
+    glCullFace(GL_BACK);
+    // Above-1 colours are allowed in scenes; a marker can only show the clamped colour, and a
+    // black diffuse light would be invisible on the dark background, so it is drawn grey.
+    glm::vec3 colour = glm::clamp(glm::vec3(light.diffuse), 0.0f, 1.0f);
+    if (glm::max(colour.x, glm::max(colour.y, colour.z)) < 0.05f) colour = glm::vec3(0.5f);
+    markers_.set("u_radius", kMarkerRadius);
+    markers_.set("u_colour", colour);
+    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(sphereIndexCount_), GL_UNSIGNED_INT, nullptr);
+  }
+  glBindVertexArray(0);
+  glUseProgram(0);
+}
+
+}  // namespace eggshade

@@ -1,0 +1,51 @@
+// What the viewer draws over the egg: light markers, the wireframe and the normals. GL only, into
+// a target it is given, with the same camera maths as the renderer.
+#pragma once
+
+#include <cstddef>
+#include <string>
+
+#include "core/egg.hpp"
+#include "core/scene.hpp"
+#include "gl/mesh_buffers.hpp"
+#include "gl/objects.hpp"
+#include "gl/program.hpp"
+#include "gl/renderer.hpp"
+#include "gl/shader_library.hpp"
+
+namespace eggshade {
+
+class Overlays {
+ public:
+  // Compiles the overlay programs from `library`; throws std::runtime_error on failure.
+  explicit Overlays(const ShaderLibrary& library);
+
+  // Each draws over the whole target with depth testing against what the renderer left in the
+  // depth buffer, so hidden parts stay hidden. `mesh` is the renderer's current egg mesh.
+  void drawWireframe(const Scene& scene, const FrameTarget& target, const EggMesh& mesh);
+  void drawNormals(const Scene& scene, const FrameTarget& target, const EggMesh& mesh);
+  // A small sphere in each enabled light's diffuse colour; `selected` (index into scene.lights,
+  // −1 for none) gets a light rim around it.
+  void drawLightMarkers(const Scene& scene, const FrameTarget& target, int selected);
+
+  // The finest grid whose normals are drawn one by one; a finer mesh is sampled on this grid
+  // (denser lines would hide the surface).
+  static constexpr int kMaxNormalGrid = 128;
+  static constexpr float kNormalLength = 0.4f;
+  static constexpr float kMarkerRadius = 0.3f;
+
+ private:
+  void updateNormals(const EggMesh& mesh);
+
+  Program lines_, markers_;
+  MeshBuffers wireMesh_;  // a copy of the egg mesh, uploaded only while the wireframe is shown
+  VertexArray normalsArray_;
+  Buffer normalsBuffer_;
+  int normalsSubdivisions_ = 0;
+  std::size_t normalsVertexCount_ = 0;
+  VertexArray sphereArray_;
+  Buffer sphereVertices_, sphereIndices_;
+  std::size_t sphereIndexCount_ = 0;
+};
+
+}  // namespace eggshade

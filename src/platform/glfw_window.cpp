@@ -1,0 +1,165 @@
+// GLFW initialisation, window and context hints, and the callbacks that queue InputEvents.
+#include "platform/glfw_window.hpp"
+
+#include <cctype>
+#include <cstring>
+#include <utility>
+
+#define GLFW_INCLUDE_NONE  // glad provides the GL declarations; GLFW must not include GL/gl.h
+#include <GLFW/glfw3.h>
+
+namespace eggshade {
+namespace {
+
+// GLFW reports errors through a callback; the last one explains a failed call.
+std::string& lastGlfwError() {
+  static std::string text;
+  return text;
+}
+
+void onGlfwError(int, const char* description) { lastGlfwError() = description ? description : "?"; }
+
+Modifiers modifiers(int mods) {
+  return {(mods & GLFW_MOD_CONTROL) != 0, (mods & GLFW_MOD_SHIFT) != 0, (mods & GLFW_MOD_ALT) != 0};
+}
+
+std::string withReason(const std::string& what) {
+  return lastGlfwError().empty() ? what : what + " (" + lastGlfwError() + ")";
+}
+
+}  // namespace
+
+GlfwWindow::GlfwWindow(const WindowOptions& options) {
+  glfwSetErrorCallback(&onGlfwError);
+  lastGlfwError().clear();
+  if (!glfwInit())
+    throw NoDisplayError(withReason("cannot open a window: no display server (X11 or Wayland) found"));
+
+  auto hints = [&](int samples) {
+    glfwDefaultWindowHints();
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);  // macOS only gives core this way
+    glfwWindowHint(GLFW_OPENGL_DEBUG_CONTEXT, options.debug ? GLFW_TRUE : GLFW_FALSE);
+    glfwWindowHint(GLFW_SAMPLES, samples > 1 ? samples : 0);
+    glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);  // the requested size is in "standard" points
+    glfwWindowHint(GLFW_SRGB_CAPABLE, GLFW_FALSE);     // the lab writes colours as computed
+  };
+  // A display may not offer multisampled visuals (some X servers): fall back to none.
+  for (int samples : {options.samples, 0}) {
+    hints(samples);
+    lastGlfwError().clear();
+    window_ = glfwCreateWindow(options.width, options.height, options.title.c_str(), nullptr, nullptr);
+    samples_ = samples > 1 ? samples : 0;
+    if (window_ || samples <= 1) break;
+  }
+  if (!window_) {
+    const std::string message = withReason("cannot create a window with an OpenGL 3.3 core context");
+    glfwTerminate();
+    throw std::runtime_error(message);
+  }
+  glfwSetWindowUserPointer(window_, this);
+  glfwMakeContextCurrent(window_);
+  glfwSwapInterval(options.vsync ? 1 : 0);
+
+  glfwSetMouseButtonCallback(window_, &onMouseButton);
+  glfwSetCursorPosCallback(window_, &onCursor);
+  glfwSetScrollCallback(window_, &onScroll);
+  glfwSetKeyCallback(window_, &onKey);
+  glfwSetFramebufferSizeCallback(window_, &onResize);
+  glfwSetWindowSizeCallback(window_, &onResize);
+  glfwSetWindowCloseCallback(window_, &onClose);
+}
+
+GlfwWindow::~GlfwWindow() {
+  glfwDestroyWindow(window_);
+  glfwTerminate();
+}
+
+GlfwWindow& GlfwWindow::from(GLFWwindow* window) {
+  return *static_cast<GlfwWindow*>(glfwGetWindowUserPointer(window));
+}
+
+Size GlfwWindow::framebufferSize() const {
+  Size s;
+  glfwGetFramebufferSize(window_, &s.width, &s.height);
+  return s;
+}
+
+Size GlfwWindow::windowSize() const {
+  Size s;
+  glfwGetWindowSize(window_, &s.width, &s.height);
+  return s;
+}
+
+float GlfwWindow::contentScale() const {
+  float x = 1, y = 1;
+  glfwGetWindowContentScale(window_, &x, &y);
+  return x > 0 ? x : 1.0f;
+}
+
+void GlfwWindow::setTitle(const std::string& title) { glfwSetWindowTitle(window_, title.c_str()); }
+void GlfwWindow::swapBuffers() { glfwSwapBuffers(window_); }
+void GlfwWindow::waitEvents() { glfwWaitEvents(); }
+void GlfwWindow::waitEvents(double seconds) { glfwWaitEventsTimeout(seconds); }
+void GlfwWindow::pollEvents() { glfwPollEvents(); }
+std::vector<InputEvent> GlfwWindow::takeEvents() { return std::exchange(events_, {}); }
+bool GlfwWindow::closeRequested() const { return glfwWindowShouldClose(window_) != 0; }
+
+void (*GlfwWindow::getProcAddress(const char* name))() { return glfwGetProcAddress(name); }
+
+void GlfwWindow::onMouseButton(GLFWwindow* w, int button, int action, int mods) {
+  MouseButtonEvent e;
+  if (button == GLFW_MOUSE_BUTTON_LEFT) e.button = MouseButton::Left;
+  else if (button == GLFW_MOUSE_BUTTON_RIGHT) e.button = MouseButton::Right;
+  else if (button == GLFW_MOUSE_BUTTON_MIDDLE) e.button = MouseButton::Middle;
+  else return;
+  e.pressed = action == GLFW_PRESS;
+  glfwGetCursorPos(w, &e.x, &e.y);
+  e.mods = modifiers(mods);
+  from(w).events_.push_back(e);
+}
+
+void GlfwWindow::onCursor(GLFWwindow* w, double x, double y) { from(w).events_.push_back(CursorEvent{x, y}); }
+
+void GlfwWindow::onScroll(GLFWwindow* w, double dx, double dy) {
+  // GLFW passes no modifiers with scrolling; Ctrl+scroll needs the keyboard's state.
+  const bool ctrl = glfwGetKey(w, GLFW_KEY_LEFT_CONTROL) == GLFW_PRESS ||
+                    glfwGetKey(w, GLFW_KEY_RIGHT_CONTROL) == GLFW_PRESS;
+  const bool shift = glfwGetKey(w, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS ||
+                     glfwGetKey(w, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS;
+  from(w).events_.push_back(ScrollEvent{dx, dy, Modifiers{ctrl, shift, false}});
+}
+
+void GlfwWindow::onKey(GLFWwindow* w, int key, int scancode, int action, int mods) {
+  if (action == GLFW_RELEASE) return;
+  KeyEvent e;
+  e.repeat = action == GLFW_REPEAT;
+  e.mods = modifiers(mods);
+  if (key == GLFW_KEY_ESCAPE) e.key = Key::Escape;
+  else if (key == GLFW_KEY_F12) e.key = Key::F12;
+  else {
+    // The layout's character for the key, so shortcuts follow the printed key caps.
+    const char* name = glfwGetKeyName(key, scancode);
+    if (name && std::strlen(name) == 1 && std::isalnum(static_cast<unsigned char>(name[0]))) {
+      e.key = Key::Character;
+      e.character = static_cast<char>(std::tolower(static_cast<unsigned char>(name[0])));
+    } else if (key >= GLFW_KEY_A && key <= GLFW_KEY_Z) {
+      e.key = Key::Character;
+      e.character = static_cast<char>('a' + (key - GLFW_KEY_A));
+    } else if (key >= GLFW_KEY_0 && key <= GLFW_KEY_9) {
+      e.key = Key::Character;
+      e.character = static_cast<char>('0' + (key - GLFW_KEY_0));
+    } else {
+      e.key = Key::Other;
+    }
+  }
+  from(w).events_.push_back(e);
+}
+
+void GlfwWindow::onResize(GLFWwindow* w, int, int) { from(w).events_.push_back(ResizeEvent{}); }
+
+void GlfwWindow::onClose(GLFWwindow* w) { from(w).events_.push_back(CloseEvent{}); }
+
+}  // namespace eggshade

@@ -1,0 +1,77 @@
+// The viewer's window: GLFW set-up, a GL 3.3 core context, and its input turned into InputEvents.
+// The header is free of GLFW and GL headers so the app layer sees neither.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "platform/input_events.hpp"
+
+struct GLFWwindow;
+
+namespace eggshade {
+
+// No X11 or Wayland server could be reached: the caller says so and points to `eggshade render`.
+class NoDisplayError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct WindowOptions {
+  int width = 1280, height = 800;  // window size in screen coordinates
+  std::string title = "eggshade";
+  int samples = 4;                 // MSAA of the default framebuffer; 0 or 1: off
+  bool debug = false;              // a KHR_debug context
+  bool vsync = true;
+};
+
+struct Size {
+  int width = 0, height = 0;
+};
+
+class GlfwWindow {
+ public:
+  // Initialises GLFW, opens the window and makes its context current. Throws NoDisplayError when
+  // there is no display server, std::runtime_error (one line) for any other failure.
+  explicit GlfwWindow(const WindowOptions& options);
+  ~GlfwWindow();
+  GlfwWindow(const GlfwWindow&) = delete;
+  GlfwWindow& operator=(const GlfwWindow&) = delete;
+
+  GLFWwindow* handle() const { return window_; }
+  Size framebufferSize() const;  // pixels: what glViewport wants
+  Size windowSize() const;       // screen coordinates: what the mouse reports
+  // The monitor's content scale (1 on a standard screen, 2 on a HiDPI one).
+  float contentScale() const;
+  int samples() const { return samples_; }  // what was granted
+
+  void setTitle(const std::string& title);
+  void swapBuffers();
+  // Sleeps until an event arrives (no CPU used while idle).
+  void waitEvents();
+  // Sleeps until an event arrives or `seconds` pass.
+  void waitEvents(double seconds);
+  void pollEvents();
+  // The events since the last call, in arrival order.
+  std::vector<InputEvent> takeEvents();
+  bool closeRequested() const;
+
+  // glfwGetProcAddress, in the shape loadGlFunctions() takes.
+  static void (*getProcAddress(const char* name))();
+
+ private:
+  static GlfwWindow& from(GLFWwindow* window);
+  static void onMouseButton(GLFWwindow*, int button, int action, int mods);
+  static void onCursor(GLFWwindow*, double x, double y);
+  static void onScroll(GLFWwindow*, double dx, double dy);
+  static void onKey(GLFWwindow*, int key, int scancode, int action, int mods);
+  static void onResize(GLFWwindow*, int width, int height);
+  static void onClose(GLFWwindow*);
+
+  GLFWwindow* window_ = nullptr;
+  int samples_ = 0;
+  std::vector<InputEvent> events_;
+};
+
+}  // namespace eggshade

@@ -1,0 +1,41 @@
+# The viewer's tests: its state logic without a window (GoogleTest), and the real window under
+# Xvfb driven with xdotool (needs xvfb, xdotool, imagemagick: `make deps` installs them).
+if(NOT TARGET eggshade_viewer)
+  # Not skipped quietly: a build without the viewer fails this test and says why.
+  add_test(NAME window_viewer_built
+           COMMAND sh -c "echo 'eggshade was built without the viewer (run make deps)'; exit 1")
+  return()
+endif()
+
+add_executable(viewer_state_tests test_viewer_state.cpp)
+target_link_libraries(viewer_state_tests PRIVATE eggshade_viewer_state eggshade_core eggshade_warnings
+                      GTest::gtest_main)
+gtest_discover_tests(viewer_state_tests DISCOVERY_TIMEOUT 60)
+
+add_executable(window_image_check window_image_check.cpp)
+target_link_libraries(window_image_check PRIVATE eggshade_core eggshade_warnings)
+
+set(_tools_missing "")
+foreach(tool Xvfb xdotool import)
+  find_program(EGGSHADE_TOOL_${tool} ${tool})
+  if(NOT EGGSHADE_TOOL_${tool})
+    list(APPEND _tools_missing ${tool})
+  endif()
+endforeach()
+
+add_test(NAME window_no_display
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_no_display.sh $<TARGET_FILE:eggshade>)
+
+foreach(case opens shading_keys drag scroll light_drag screenshot_option)
+  if(_tools_missing)
+    add_test(NAME window_${case}
+             COMMAND sh -c "echo 'missing ${_tools_missing} (run make deps)'; exit 1")
+    message(WARNING "eggshade: window tests fail: missing ${_tools_missing} (run make deps)")
+  else()
+    add_test(NAME window_${case}
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_window_test.sh ${case} $<TARGET_FILE:eggshade>
+                     $<TARGET_FILE:window_image_check> ${CMAKE_CURRENT_BINARY_DIR}/work/${case})
+  endif()
+  # One window test at a time: each draws with llvmpipe on a 2-core machine, and they time input.
+  set_tests_properties(window_${case} PROPERTIES RESOURCE_LOCK xvfb TIMEOUT 300 LABELS window)
+endforeach()

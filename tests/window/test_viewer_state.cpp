@@ -1,0 +1,355 @@
+// The viewer's state logic without a window: input to camera and light changes, capture by the
+// panel, selection, dirty tracking, the title's unsaved mark and the range checks.
+#include <gtest/gtest.h>
+
+#include "app/viewer_presets.hpp"
+#include "app/viewer_state.hpp"
+#include "core/scene_json.hpp"
+
+namespace eggshade {
+
+// Scene has operator==; its parts' are private to scene.cpp, so the tests compare parts this way.
+bool operator==(const Light& a, const Light& b) {
+  Scene x, y;
+  x.lights = {a};
+  y.lights = {b};
+  return x == y;
+}
+bool operator==(const Camera& a, const Camera& b) {
+  Scene x, y;
+  x.camera = a;
+  y.camera = b;
+  return x == y;
+}
+
+namespace {
+
+MouseButtonEvent press(MouseButton b, double x, double y) { return {b, true, x, y, {}}; }
+MouseButtonEvent release(MouseButton b, double x, double y) { return {b, false, x, y, {}}; }
+KeyEvent character(char c) {
+  KeyEvent e;
+  e.key = Key::Character;
+  e.character = c;
+  return e;
+}
+
+class ViewerStateTest : public ::testing::Test {
+ protected:
+  ViewerStateTest() : state(defaultScene()) {
+    state.setWindowSize(1000, 700);
+    state.clearRedraw();
+  }
+  void dragBy(MouseButton b, double dx, double dy, bool captured = false) {
+    state.handle(press(b, 500, 300), captured, false);
+    state.handle(CursorEvent{500 + dx / 2, 300 + dy / 2}, captured, false);
+    state.handle(CursorEvent{500 + dx, 300 + dy}, captured, false);
+    state.handle(release(b, 500 + dx, 300 + dy), captured, false);
+  }
+  ViewerState state;
+};
+
+TEST_F(ViewerStateTest, StartsCleanWithTheDefaultScene) {
+  EXPECT_EQ(state.scene, defaultScene());
+  EXPECT_FALSE(state.unsaved());
+  EXPECT_FALSE(state.needsRedraw());
+  EXPECT_EQ(state.selectedLight(), 0);
+  EXPECT_EQ(state.windowTitle(), "eggshade - default scene");
+}
+
+TEST_F(ViewerStateTest, LeftDragOrbitsTheCamera) {
+  dragBy(MouseButton::Left, 100, 50);
+  EXPECT_DOUBLE_EQ(state.scene.camera.azimuth, -100 * controls::kOrbitDegreesPerPoint);
+  EXPECT_DOUBLE_EQ(state.scene.camera.elevation, 15 + 50 * controls::kOrbitDegreesPerPoint);
+  EXPECT_DOUBLE_EQ(state.scene.camera.distance, 25);
+  EXPECT_EQ(state.scene.lights, defaultScene().lights);  // lights stay fixed in the world
+  EXPECT_TRUE(state.needsRedraw());
+  EXPECT_TRUE(state.unsaved());
+  EXPECT_EQ(state.windowTitle(), "eggshade - default scene *");
+}
+
+TEST_F(ViewerStateTest, OrbitElevationStaysInsideTheContractRange) {
+  dragBy(MouseButton::Left, 0, 10000);
+  EXPECT_DOUBLE_EQ(state.scene.camera.elevation, limits::kCameraElevationMax);
+  dragBy(MouseButton::Left, 0, -20000);
+  EXPECT_DOUBLE_EQ(state.scene.camera.elevation, -limits::kCameraElevationMax);
+}
+
+TEST_F(ViewerStateTest, AzimuthWrapsInsteadOfGrowing) {
+  dragBy(MouseButton::Left, -1000, 0);  // +400 degrees
+  EXPECT_NEAR(state.scene.camera.azimuth, 40, 1e-9);
+}
+
+TEST_F(ViewerStateTest, APressOnThePanelNeverStartsAnOrbit) {
+  // Pressed while ImGui wants the mouse, then moved over the scene where ImGui no longer does.
+  state.handle(press(MouseButton::Left, 100, 300), true, false);
+  state.handle(CursorEvent{600, 350}, false, false);
+  state.handle(CursorEvent{800, 400}, false, false);
+  state.handle(release(MouseButton::Left, 800, 400), false, false);
+  EXPECT_EQ(state.scene, defaultScene());
+  EXPECT_FALSE(state.needsRedraw());
+  // The next press on the scene works as usual.
+  dragBy(MouseButton::Left, 10, 0);
+  EXPECT_NE(state.scene.camera.azimuth, 0);
+}
+
+TEST_F(ViewerStateTest, ADragStartedOnTheSceneContinuesOverThePanel) {
+  state.handle(press(MouseButton::Left, 500, 300), false, false);
+  state.handle(CursorEvent{100, 300}, true, false);  // now over the panel
+  state.handle(release(MouseButton::Left, 100, 300), true, false);
+  EXPECT_DOUBLE_EQ(state.scene.camera.azimuth, 400 * controls::kOrbitDegreesPerPoint);  // -(-400) points
+}
+
+TEST_F(ViewerStateTest, MovesWithoutAPressChangeNothing) {
+  state.handle(CursorEvent{10, 10}, false, false);
+  state.handle(CursorEvent{900, 600}, false, false);
+  EXPECT_EQ(state.scene, defaultScene());
+  EXPECT_FALSE(state.needsRedraw());
+}
+
+TEST_F(ViewerStateTest, ScrollZoomsWithinTheCameraRange) {
+  state.handle(ScrollEvent{0, 1, {}}, false, false);
+  EXPECT_DOUBLE_EQ(state.scene.camera.distance, 25 * controls::kZoomPerNotch);
+  for (int k = 0; k < 200; ++k) state.handle(ScrollEvent{0, 1, {}}, false, false);
+  EXPECT_DOUBLE_EQ(state.scene.camera.distance, limits::kCameraDistanceMin);
+  for (int k = 0; k < 400; ++k) state.handle(ScrollEvent{0, -1, {}}, false, false);
+  EXPECT_DOUBLE_EQ(state.scene.camera.distance, limits::kCameraDistanceMax);
+}
+
+TEST_F(ViewerStateTest, ScrollOverThePanelIsThePanels) {
+  state.handle(ScrollEvent{0, 3, {}}, true, false);
+  EXPECT_EQ(state.scene, defaultScene());
+  EXPECT_FALSE(state.needsRedraw());
+}
+
+TEST_F(ViewerStateTest, RightDragMovesTheSelectedLightOnly) {
+  state.handle(character('2'), false, false);
+  EXPECT_EQ(state.selectedLight(), 1);
+  dragBy(MouseButton::Right, 100, -50);
+  const Light& blue = state.scene.lights[1];
+  EXPECT_DOUBLE_EQ(blue.azimuth, 45 + 100 * controls::kLightDegreesPerPoint);
+  EXPECT_DOUBLE_EQ(blue.elevation, 30 + 50 * controls::kLightDegreesPerPoint);
+  EXPECT_EQ(state.scene.lights[0], defaultScene().lights[0]);
+  EXPECT_EQ(state.scene.camera, defaultScene().camera);
+}
+
+TEST_F(ViewerStateTest, LightElevationIsClampedToItsRange) {
+  dragBy(MouseButton::Right, 0, -10000);
+  EXPECT_DOUBLE_EQ(state.scene.lights[0].elevation, limits::kLightElevationMax);
+}
+
+TEST_F(ViewerStateTest, CtrlScrollChangesTheSelectedLightsDistance) {
+  ScrollEvent e{0, -1, {}};
+  e.mods.ctrl = true;
+  state.handle(e, false, false);
+  EXPECT_DOUBLE_EQ(state.scene.lights[0].distance, 10 / controls::kZoomPerNotch);
+  EXPECT_DOUBLE_EQ(state.scene.camera.distance, 25);
+}
+
+TEST_F(ViewerStateTest, KeysSelectOnlyExistingLights) {
+  state.handle(character('5'), false, false);
+  EXPECT_EQ(state.selectedLight(), 0);
+  state.handle(character('2'), false, false);
+  EXPECT_EQ(state.selectedLight(), 1);
+}
+
+TEST_F(ViewerStateTest, ShortcutsChangeShadingAndToggles) {
+  state.handle(character('g'), false, false);
+  EXPECT_EQ(state.scene.shading, Shading::Gouraud);
+  EXPECT_TRUE(state.needsRedraw());
+  state.handle(character('f'), false, false);
+  EXPECT_EQ(state.scene.shading, Shading::Flat);
+  state.handle(character('p'), false, false);
+  EXPECT_EQ(state.scene.shading, Shading::Phong);
+  for (char c : {'c', 'w', 'n', 'l', 'h'}) state.handle(character(c), false, false);
+  EXPECT_TRUE(state.view.compare);
+  EXPECT_TRUE(state.view.wireframe);
+  EXPECT_TRUE(state.view.normals);
+  EXPECT_FALSE(state.view.lightMarkers);
+  EXPECT_FALSE(state.view.panelVisible);
+}
+
+TEST_F(ViewerStateTest, KeyRepeatDoesNotFlickerAToggle) {
+  KeyEvent w = character('w');
+  state.handle(w, false, false);
+  w.repeat = true;
+  state.handle(w, false, false);
+  state.handle(w, false, false);
+  EXPECT_TRUE(state.view.wireframe);
+}
+
+TEST_F(ViewerStateTest, KeysTypedIntoThePanelAreIgnored) {
+  state.handle(character('g'), false, true);
+  KeyEvent esc;
+  esc.key = Key::Escape;
+  state.handle(esc, false, true);
+  EXPECT_EQ(state.scene.shading, Shading::Phong);
+  EXPECT_FALSE(state.quitRequested());
+  EXPECT_FALSE(state.needsRedraw());
+}
+
+TEST_F(ViewerStateTest, CtrlLettersAreNotShortcuts) {
+  KeyEvent e = character('g');
+  e.mods.ctrl = true;
+  state.handle(e, false, false);
+  EXPECT_EQ(state.scene.shading, Shading::Phong);
+}
+
+TEST_F(ViewerStateTest, EscapeQuitsAndF12AsksForAScreenshot) {
+  KeyEvent f12;
+  f12.key = Key::F12;
+  state.handle(f12, false, false);
+  EXPECT_TRUE(state.takeScreenshotRequest());
+  EXPECT_FALSE(state.takeScreenshotRequest());
+  KeyEvent esc;
+  esc.key = Key::Escape;
+  state.handle(esc, false, false);
+  EXPECT_TRUE(state.quitRequested());
+}
+
+TEST_F(ViewerStateTest, ResetCameraRestoresTheDefaultCamera) {
+  dragBy(MouseButton::Left, 100, 100);
+  state.handle(ScrollEvent{0, 2, {}}, false, false);
+  state.handle(character('r'), false, false);
+  EXPECT_EQ(state.scene.camera, Camera{});
+}
+
+TEST_F(ViewerStateTest, DividerDragMovesTheSplitNotTheCamera) {
+  state.handle(character('c'), false, false);
+  state.handle(press(MouseButton::Left, 502, 300), false, false);  // within the grab width of 500
+  state.handle(CursorEvent{750, 300}, false, false);
+  state.handle(release(MouseButton::Left, 750, 300), false, false);
+  EXPECT_DOUBLE_EQ(state.view.split, 0.75);
+  EXPECT_DOUBLE_EQ(state.scene.camera.azimuth, 0);
+  state.handle(press(MouseButton::Left, 748, 300), false, false);
+  state.handle(CursorEvent{5000, 300}, false, false);
+  EXPECT_DOUBLE_EQ(state.view.split, controls::kSplitMax);
+}
+
+TEST_F(ViewerStateTest, AddAndRemoveLightsKeepTheSelectionValid) {
+  while (state.addLight()) {
+  }
+  EXPECT_EQ(state.scene.lights.size(), static_cast<std::size_t>(kMaxLights));
+  EXPECT_EQ(state.selectedLight(), kMaxLights - 1);
+  EXPECT_FALSE(state.addLight());
+  state.removeLight(kMaxLights - 1);
+  EXPECT_EQ(state.selectedLight(), kMaxLights - 2);
+  while (!state.scene.lights.empty()) state.removeLight(0);
+  EXPECT_EQ(state.selectedLight(), -1);
+  dragBy(MouseButton::Right, 50, 50);  // no light to move: nothing happens, nothing breaks
+  ScrollEvent e{0, 1, {}};
+  e.mods.ctrl = true;
+  state.handle(e, false, false);
+  EXPECT_TRUE(state.scene.lights.empty());
+}
+
+TEST_F(ViewerStateTest, AnimationTurnsTheLightsOnlyWhenOn) {
+  state.animate(1.0);
+  EXPECT_EQ(state.scene.lights, defaultScene().lights);
+  EXPECT_FALSE(state.needsRedraw());
+  state.view.animateLights = true;
+  EXPECT_TRUE(state.needsRedraw());  // the one continuous redraw
+  state.animate(1.0);
+  EXPECT_DOUBLE_EQ(state.scene.lights[0].azimuth, -45 + controls::kAnimationDegreesPerSecond);
+  EXPECT_DOUBLE_EQ(state.scene.lights[1].azimuth, 45 + controls::kAnimationDegreesPerSecond);
+}
+
+TEST_F(ViewerStateTest, SavingClearsTheUnsavedMarkAndNamesTheFile) {
+  state.handle(character('g'), false, false);
+  EXPECT_TRUE(state.unsaved());
+  state.setSaved("/tmp/some dir/egg.json");
+  EXPECT_FALSE(state.unsaved());
+  EXPECT_EQ(state.windowTitle(), "eggshade - egg.json");
+  EXPECT_EQ(state.recentFiles().front(), "/tmp/some dir/egg.json");
+  state.handle(character('p'), false, false);
+  EXPECT_EQ(state.windowTitle(), "eggshade - egg.json *");
+  state.handle(character('g'), false, false);  // back to the saved state: nothing unsaved
+  EXPECT_EQ(state.windowTitle(), "eggshade - egg.json");
+}
+
+TEST_F(ViewerStateTest, LoadingReplacesTheSceneAndResetsTheSelection) {
+  state.handle(character('2'), false, false);
+  Scene one = defaultScene();
+  one.lights.resize(1);
+  state.loaded(one, "one.json");
+  EXPECT_EQ(state.scene, one);
+  EXPECT_EQ(state.selectedLight(), 0);
+  EXPECT_FALSE(state.unsaved());
+}
+
+TEST_F(ViewerStateTest, RecentFilesAreMostRecentFirstWithoutDuplicates) {
+  state.setRecentFiles({"a", "b", "c"});
+  EXPECT_EQ(state.recentFiles(), (std::vector<std::string>{"a", "b", "c"}));
+  state.addRecentFile("c");
+  EXPECT_EQ(state.recentFiles(), (std::vector<std::string>{"c", "a", "b"}));
+  for (int k = 0; k < 20; ++k) state.addRecentFile("f" + std::to_string(k));
+  EXPECT_EQ(state.recentFiles().size(), ViewerState::kMaxRecent);
+  EXPECT_EQ(state.recentFiles().front(), "f19");
+}
+
+TEST(RangeChecks, SayWhatTheyChange) {
+  double shininess = 300;
+  auto m = enforceRange("material.shininess", shininess, 0, 128);
+  ASSERT_TRUE(m);
+  EXPECT_EQ(shininess, 128);
+  EXPECT_NE(m->find("300"), std::string::npos);
+  EXPECT_NE(m->find("128"), std::string::npos);
+  double ok = 20;
+  EXPECT_FALSE(enforceRange("material.shininess", ok, 0, 128));
+  EXPECT_EQ(ok, 20);
+}
+
+TEST(RangeChecks, SubdivisionsAreEvenAndBounded) {
+  int n = 65;
+  EXPECT_TRUE(enforceSubdivisions(n));
+  EXPECT_EQ(n, 66);
+  n = 2;
+  EXPECT_TRUE(enforceSubdivisions(n));
+  EXPECT_EQ(n, 4);
+  n = 5000;
+  EXPECT_TRUE(enforceSubdivisions(n));
+  EXPECT_EQ(n, 2048);
+  n = 64;
+  EXPECT_FALSE(enforceSubdivisions(n));
+}
+
+TEST(RangeChecks, ColoursAreNonNegative) {
+  Colour c{-1, 0.5, 3};
+  EXPECT_TRUE(enforceColour("material.diffuse", c));
+  EXPECT_EQ(c, Colour(0, 0.5, 3));  // above 1 is allowed
+  EXPECT_FALSE(enforceColour("material.diffuse", c));
+}
+
+TEST(RangeChecks, AllZeroAttenuationIsUndone) {
+  const Attenuation before{};
+  Attenuation a{0, 0, 0};
+  EXPECT_TRUE(enforceAttenuation("lights[0].attenuation", a, before));
+  EXPECT_EQ(a.constant, before.constant);
+  Attenuation negative{-1, 0.1, 0};
+  EXPECT_TRUE(enforceAttenuation("lights[0].attenuation", negative, before));
+  EXPECT_EQ(negative.constant, 0);
+  EXPECT_EQ(negative.linear, 0.1);
+}
+
+TEST(RangeChecks, TheDefaultSceneNeedsNoChange) {
+  Scene s = defaultScene();
+  EXPECT_TRUE(enforceScene(s).empty());
+  EXPECT_EQ(s, defaultScene());
+}
+
+TEST(MaterialPresets, AreValidSceneMaterialsAndStartWithTheReportsDefault) {
+  const auto& presets = materialPresets();
+  ASSERT_GE(presets.size(), 4u);
+  EXPECT_STREQ(presets.front().name, "report default");
+  Scene reference = defaultScene();
+  EXPECT_TRUE(presets.front().material.shininess == reference.material.shininess);
+  for (const MaterialPreset& p : presets) {
+    Scene s = defaultScene();
+    s.material = p.material;
+    EXPECT_TRUE(enforceScene(s).empty()) << p.name;
+    // A preset survives a scene file round trip, so a saved preset reloads as itself.
+    EXPECT_EQ(parseScene(sceneToJson(s), "preset"), s) << p.name;
+  }
+}
+
+}  // namespace
+}  // namespace eggshade

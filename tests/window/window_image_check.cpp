@@ -1,0 +1,111 @@
+// A small image checker for the window tests: region differences, coverage and colour centroids
+// of PNG captures, with exit status 0 when the stated condition holds.
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <stdexcept>
+#include <string>
+
+#include "core/image.hpp"
+
+using eggshade::Image;
+
+namespace {
+
+// The default scene's background (0.08, 0.08, 0.1) written as 8-bit values.
+constexpr int kBackground[3] = {20, 20, 26};
+
+struct Region {
+  int x = 0, y = 0, w = 0, h = 0;
+};
+
+Image crop(const Image& image, Region r) {
+  if (r.w <= 0) r = {0, 0, image.width, image.height};
+  if (r.x < 0 || r.y < 0 || r.x + r.w > image.width || r.y + r.h > image.height)
+    throw std::runtime_error("region outside the " + std::to_string(image.width) + "x" +
+                             std::to_string(image.height) + " image");
+  Image out(r.w, r.h);
+  for (int y = 0; y < r.h; ++y)
+    for (int x = 0; x < r.w; ++x)
+      for (int c = 0; c < 4; ++c) out.pixel(x, y)[c] = image.pixel(r.x + x, r.y + y)[c];
+  return out;
+}
+
+Region region(char** argv, int at) {
+  return {std::atoi(argv[at]), std::atoi(argv[at + 1]), std::atoi(argv[at + 2]), std::atoi(argv[at + 3])};
+}
+
+bool isBackground(const std::uint8_t* p) {
+  for (int c = 0; c < 3; ++c)
+    if (std::abs(int(p[c]) - kBackground[c]) > 24) return false;
+  return true;
+}
+
+int usage() {
+  std::fprintf(stderr,
+               "usage: window_image_check size A.png\n"
+               "       window_image_check differ A.png B.png X Y W H MIN_SHARE   (exit 0: share of pixels\n"
+               "                          differing by more than 16 in the region >= MIN_SHARE)\n"
+               "       window_image_check same A.png B.png X Y W H MAX_SHARE     (exit 0: share <= MAX_SHARE)\n"
+               "       window_image_check coverage A.png X Y W H                 (prints non-background pixels)\n"
+               "       window_image_check centroid A.png X Y W H                 (prints red and blue x centroids)\n"
+               "       window_image_check pixel A.png X Y                        (prints R G B)\n");
+  return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 3) return usage();
+  const std::string command = argv[1];
+  try {
+    if (command == "size" && argc == 3) {
+      const Image a = eggshade::readPng(argv[2]);
+      std::printf("%d %d\n", a.width, a.height);
+      return 0;
+    }
+    if ((command == "differ" || command == "same") && argc == 9) {
+      const Region r = region(argv, 4);
+      const Image a = crop(eggshade::readPng(argv[2]), r), b = crop(eggshade::readPng(argv[3]), r);
+      const eggshade::ImageDifference d = eggshade::compareImages(a, b, 16);
+      const double limit = std::atof(argv[8]);
+      std::printf("%s: share over 16 = %.5f (limit %.5f), mean = %.3f, max = %d\n", command.c_str(), d.shareOver,
+                  limit, d.meanDifference, d.maxDifference);
+      return command == "differ" ? (d.shareOver >= limit ? 0 : 1) : (d.shareOver <= limit ? 0 : 1);
+    }
+    if (command == "coverage" && argc == 7) {
+      const Image a = crop(eggshade::readPng(argv[2]), region(argv, 3));
+      long count = 0;
+      for (int y = 0; y < a.height; ++y)
+        for (int x = 0; x < a.width; ++x) count += !isBackground(a.pixel(x, y));
+      std::printf("%ld\n", count);
+      return 0;
+    }
+    if (command == "centroid" && argc == 7) {
+      const Region r = region(argv, 3);
+      const Image a = crop(eggshade::readPng(argv[2]), r);
+      // Weighted by how much a channel stands out over the other two: where each light shines.
+      double red = 0, redX = 0, blue = 0, blueX = 0;
+      for (int y = 0; y < a.height; ++y)
+        for (int x = 0; x < a.width; ++x) {
+          const std::uint8_t* p = a.pixel(x, y);
+          const double wr = std::max(0, int(p[0]) - std::max(int(p[1]), int(p[2])));
+          const double wb = std::max(0, int(p[2]) - std::max(int(p[0]), int(p[1])));
+          red += wr, redX += wr * (r.x + x), blue += wb, blueX += wb * (r.x + x);
+        }
+      std::printf("%.1f %.1f\n", red > 0 ? redX / red : -1.0, blue > 0 ? blueX / blue : -1.0);
+      return 0;
+    }
+    if (command == "pixel" && argc == 5) {
+      const Image a = eggshade::readPng(argv[2]);
+      const std::uint8_t* p = a.pixel(std::atoi(argv[3]), std::atoi(argv[4]));
+      std::printf("%d %d %d\n", p[0], p[1], p[2]);
+      return 0;
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "window_image_check: %s\n", e.what());
+    return 2;
+  }
+  return usage();
+}
