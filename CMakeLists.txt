@@ -84,3 +84,8 @@ if(EGGSHADE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+option(EGGSHADE_BUILD_BENCH "Build the benchmarks (make bench; needs libbenchmark-dev)" ON)
+if(EGGSHADE_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

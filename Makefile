@@ -5,7 +5,7 @@ BUILD_TYPE ?= RelWithDebInfo
 CMAKE_FLAGS ?=
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 
-.PHONY: all deps build run test check-deep clean
+.PHONY: all deps build run test check-deep bench bench-deps clean
 
 all: build
 
@@ -26,6 +26,18 @@ test: build
 # Sanitizer build of the whole suite, then a bounded libFuzzer run (tools/check-deep).
 check-deep: deps
 	tools/check-deep
+
+# Benchmarks (bench/README.md): runs them, then writes $(BENCH_OUT)/results.md and the plots.
+# Not part of `make test`: speed is measured here, never asserted in a test.
+BENCH_OUT ?= bench/results
+BENCH_FLAGS ?=
+
+bench-deps:
+	@tools/install-deps bench-packages.txt
+
+bench: build bench-deps
+	bench/run.py --build $(BUILD_DIR) --out $(BENCH_OUT) $(BENCH_FLAGS)
+	bench/plot.py $(BENCH_OUT)
 
 clean:
 	rm -rf $(BUILD_DIR) build-asan build-fuzz

@@ -69,8 +69,6 @@ void buildEggMesh(int n, EggMesh& mesh) {
   const int half = n / 2;
   mesh.subdivisions = n;
   mesh.vertices.resize(eggVertexCount(n));
-  mesh.indices.clear();
-  mesh.indices.reserve(3 * eggTriangleCount(n));
 
   // Vertex layout: 0 = bottom pole (u = 0 and u = 1), 1 = top pole (u = 1/2), then each ring
   // row i ∉ {0, n/2, n} as n vertices for j = 0…n−1. Column j = n is the seam: p(u, 1) equals
@@ -79,12 +77,6 @@ void buildEggMesh(int n, EggMesh& mesh) {
   auto ringBase = [&](int i) -> std::uint32_t {
     const int ring = i < half ? i - 1 : i - 2;  // rows 1…half−1, then half+1…n−1
     return 2 + static_cast<std::uint32_t>(ring) * n;
-  };
-  auto index = [&](int i, int j) -> std::uint32_t {
-    if (i == 0 || i == n) return kBottom;
-    if (i == half) return kTop;
-    if (j == n) return ringBase(n - i);
-    return ringBase(i) + static_cast<std::uint32_t>(j);
   };
 
   const float bottomY = static_cast<float>(-kCentreShift);
@@ -102,26 +94,48 @@ void buildEggMesh(int n, EggMesh& mesh) {
     const RowTerms row = rowTerms(static_cast<double>(i) / n);
     EggVertex* out = &mesh.vertices[ringBase(i)];
     const float y = static_cast<float>(row.y - kCentreShift);
+    // |outwardDirection|² = y'²(cos² + sin²) + r'² = y'² + r'² whatever v is, so the row is
+    // normalised with one square root instead of one per vertex (the hot loop at large N).
+    const double inverseLength = 1.0 / std::sqrt(row.dydu * row.dydu + row.drdu * row.drdu);
+    const double radial = -row.dydu * inverseLength;
+    const float normalY = static_cast<float>(row.drdu * inverseLength);
     for (int j = 0; j < n; ++j) {
-      const glm::dvec3 d = outwardDirection(row, cosv[j], sinv[j]);
-      const glm::dvec3 normal = d / std::sqrt(glm::dot(d, d));
       out[j].position = {static_cast<float>(row.r * cosv[j]), y, static_cast<float>(row.r * sinv[j])};
-      out[j].normal = glm::vec3(normal);
+      out[j].normal = {static_cast<float>(radial * cosv[j]), normalY, static_cast<float>(radial * sinv[j])};
     }
   }
 
   // Two triangles per cell (a, b, c, d) = (i, j), (i+1, j), (i+1, j+1), (i, j+1). For u < 1/2,
   // p_u × p_v points outward, so (a, b, c) is counter-clockwise seen from outside; for u > 1/2 the
   // order flips. Cells touching a pole row lose the triangle whose two corners are that pole.
-  auto triangle = [&](std::uint32_t p, std::uint32_t q, std::uint32_t r) {
-    mesh.indices.insert(mesh.indices.end(), {p, q, r});
+  // Written through a pointer with each row's indices as first + step·j (step 0 on a pole row)
+  // rather than index(i, j) per corner: the index array is half of the mesh's bytes.
+  struct RowIndices {
+    std::uint32_t first, step, seam;  // index(i, j) = first + step·j for j < n; seam for j = n
+  };
+  auto rowIndices = [&](int i) -> RowIndices {
+    if (i == 0 || i == n || i == half) {
+      const std::uint32_t pole = i == half ? kTop : kBottom;
+      return {pole, 0, pole};
+    }
+    return {ringBase(i), 1, ringBase(n - i)};
+  };
+  mesh.indices.resize(3 * eggTriangleCount(n));
+  std::uint32_t* out = mesh.indices.data();
+  auto triangle = [&out](std::uint32_t p, std::uint32_t q, std::uint32_t r) {
+    out[0] = p, out[1] = q, out[2] = r;
+    out += 3;
   };
   for (int i = 0; i < n; ++i) {
     const bool lowerHalf = i < half;
     const bool firstRowIsPole = (i == 0 || i == half);
     const bool secondRowIsPole = (i + 1 == half || i + 1 == n);
+    const RowIndices lo = rowIndices(i), hi = rowIndices(i + 1);
     for (int j = 0; j < n; ++j) {
-      const std::uint32_t a = index(i, j), b = index(i + 1, j), c = index(i + 1, j + 1), d = index(i, j + 1);
+      const bool seam = j + 1 == n;
+      const std::uint32_t column = static_cast<std::uint32_t>(j);
+      const std::uint32_t a = lo.first + lo.step * column, b = hi.first + hi.step * column;
+      const std::uint32_t c = seam ? hi.seam : b + hi.step, d = seam ? lo.seam : a + lo.step;
       if (lowerHalf) {
         if (!secondRowIsPole) triangle(a, b, c);
         if (!firstRowIsPole) triangle(a, c, d);
@@ -131,6 +145,7 @@ void buildEggMesh(int n, EggMesh& mesh) {
       }
     }
   }
+  assert(out == mesh.indices.data() + mesh.indices.size());
   assert(mesh.indices.size() == 3 * eggTriangleCount(n));
 }
 

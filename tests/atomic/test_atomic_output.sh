@@ -12,8 +12,15 @@ pass() { passed=$((passed + 1)); }
 fail() { failed=$((failed + 1)); echo "FAIL: $*"; }
 
 # 1. A full disk: a 256 KiB tmpfs, an existing file in it, a 30 MB OBJ that cannot fit. As root
-# the tmpfs is mounted in a private mount namespace; otherwise in a user namespace.
-if [[ $(id -u) == 0 ]]; then ns=(unshare --mount --propagation private); else ns=(unshare --user --map-root-user --mount); fi
+# the tmpfs is mounted in a private mount namespace (inside a chroot, where / is no mount point,
+# propagation cannot be changed: then the namespace keeps it and the trap unmounts); otherwise
+# in a user namespace.
+if [[ $(id -u) == 0 ]]; then
+  ns=(unshare --mount --propagation private)
+  "${ns[@]}" true 2>/dev/null || ns=(unshare --mount --propagation unchanged)
+else
+  ns=(unshare --user --map-root-user --mount)
+fi
 mkdir "$work/small"
 "${ns[@]}" bash -c '
   set -u; dir=$1; eggshade=$2

@@ -1,0 +1,19 @@
+# Benchmarks (`make bench`): mesh generation against memset/memcpy (Google Benchmark), the frame
+# baselines (legacy fixed-function pipeline, constant-colour floor) and the image-error tool.
+# Nothing here is a test: speed is measured here, never asserted in CTest.
+find_package(benchmark REQUIRED)  # libbenchmark-dev
+
+add_executable(eggshade_mesh_bench mesh_bench.cpp)
+target_link_libraries(eggshade_mesh_bench PRIVATE eggshade_core eggshade_warnings benchmark::benchmark)
+
+# legacy_pipeline.cpp uses GL/gl.h with libOpenGL (GLVND) directly; frame_bench.cpp uses glad.
+add_executable(eggshade_frame_bench frame_bench.cpp legacy_pipeline.cpp)
+target_link_libraries(eggshade_frame_bench PRIVATE eggshade_core eggshade_warnings OpenGL::OpenGL
+                      nlohmann_json::nlohmann_json)
+# The floor's shaders are bench-only, read from the source tree (not embedded in eggshade).
+target_compile_definitions(eggshade_frame_bench PRIVATE
+  EGGSHADE_BENCH_SHADER_DIR="${CMAKE_CURRENT_SOURCE_DIR}/shaders")
+
+add_executable(eggshade_image_error image_error.cpp)
+target_link_libraries(eggshade_image_error PRIVATE eggshade_core eggshade_warnings
+                      nlohmann_json::nlohmann_json)

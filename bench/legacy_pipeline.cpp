@@ -1,0 +1,191 @@
+// Legacy GL through the system's GL/gl.h and GLVND's libOpenGL (not glad), as the fixed-function
+// oracle in tests/support does: the report's way of drawing, kept apart from the renderer.
+#define GL_GLEXT_PROTOTYPES 1
+#include "legacy_pipeline.hpp"
+
+#include <GL/gl.h>
+#include <GL/glext.h>
+
+#include <cstring>
+#include <stdexcept>
+#include <vector>
+
+#include "core/camera.hpp"
+#include "core/egg.hpp"
+#include "platform/egl_context.hpp"
+
+namespace eggshade::bench {
+namespace {
+
+// One owner for each GL object of the baseline (bench code, like the test oracle's guards).
+struct RenderbufferGuard {
+  GLuint name = 0;
+  RenderbufferGuard() { glGenRenderbuffers(1, &name); }
+  ~RenderbufferGuard() { glDeleteRenderbuffers(1, &name); }
+  RenderbufferGuard(const RenderbufferGuard&) = delete;
+  RenderbufferGuard& operator=(const RenderbufferGuard&) = delete;
+};
+struct FramebufferGuard {
+  GLuint name = 0;
+  FramebufferGuard() { glGenFramebuffers(1, &name); }
+  ~FramebufferGuard() { glDeleteFramebuffers(1, &name); }
+  FramebufferGuard(const FramebufferGuard&) = delete;
+  FramebufferGuard& operator=(const FramebufferGuard&) = delete;
+};
+
+void storage(GLuint renderbuffer, int samples, GLenum format, int width, int height) {
+  glBindRenderbuffer(GL_RENDERBUFFER, renderbuffer);
+  if (samples > 1)
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, format, width, height);
+  else
+    glRenderbufferStorage(GL_RENDERBUFFER, format, width, height);
+}
+
+void attach(GLuint framebuffer, GLuint colour, GLuint depth) {
+  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour);
+  if (depth) glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    throw std::runtime_error("legacy pipeline: framebuffer incomplete");
+}
+
+void colour4(GLenum face, GLenum parameter, const Colour& c, bool material) {
+  const GLfloat v[4] = {float(c.x), float(c.y), float(c.z), 1.0f};
+  material ? glMaterialfv(face, parameter, v) : glLightfv(face, parameter, v);
+}
+
+struct GridPoint {
+  GLfloat position[3];
+  GLfloat normal[3];
+};
+
+}  // namespace
+
+struct LegacyPipeline::State {
+  HeadlessContext context{HeadlessOptions{false, true}};
+  int width, height, samples;
+  // Declared after the context: destroyed first, while it is still current.
+  RenderbufferGuard colour, depth, resolvedColour;
+  FramebufferGuard framebuffer, resolved;
+  int n = 0;
+  std::vector<GridPoint> grid;  // (n+1)² points, row i = u = i/n
+
+  State(int w, int h, int s) : width(w), height(h), samples(s) {
+    storage(colour.name, samples, GL_RGBA8, width, height);
+    storage(depth.name, samples, GL_DEPTH_COMPONENT24, width, height);
+    attach(framebuffer.name, colour.name, depth.name);
+    storage(resolvedColour.name, 1, GL_RGBA8, width, height);
+    attach(resolved.name, resolvedColour.name, 0);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  }
+  const GridPoint& at(int i, int j) const { return grid[static_cast<std::size_t>(i) * (n + 1) + j]; }
+};
+
+LegacyPipeline::LegacyPipeline(int width, int height, int samples)
+    : state_(std::make_unique<State>(width, height, samples)) {}
+LegacyPipeline::~LegacyPipeline() { state_->context.makeCurrent(); }
+
+void LegacyPipeline::setSubdivisions(int n) {
+  State& s = *state_;
+  s.n = n;
+  s.grid.resize(static_cast<std::size_t>(n + 1) * (n + 1));
+  for (int i = 0; i <= n; ++i)
+    for (int j = 0; j <= n; ++j) {
+      const double u = double(i) / n, v = double(j) / n;
+      const glm::dvec3 p = eggPosition(u, v), q = eggNormal(u, v);
+      s.grid[static_cast<std::size_t>(i) * (n + 1) + j] = {{float(p.x), float(p.y), float(p.z)},
+                                                           {float(q.x), float(q.y), float(q.z)}};
+    }
+}
+
+std::size_t LegacyPipeline::triangleCount() const {
+  return 2 * static_cast<std::size_t>(state_->n) * state_->n;
+}
+
+void LegacyPipeline::drawFrame(const Scene& scene) {
+  const State& s = *state_;
+  glBindFramebuffer(GL_FRAMEBUFFER, s.framebuffer.name);
+  glViewport(0, 0, s.width, s.height);
+  glClearColor(float(scene.background.x), float(scene.background.y), float(scene.background.z), 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+
+  const ViewProjection vp = viewProjection(scene.camera, s.width, s.height);
+  glMatrixMode(GL_PROJECTION);
+  glLoadMatrixd(&vp.projection[0][0]);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadMatrixd(&vp.view[0][0]);  // light positions below are then given in world space
+
+  glEnable(GL_LIGHTING);
+  glShadeModel(GL_SMOOTH);
+  glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, GL_TRUE);
+  const GLfloat globalAmbient[4] = {float(scene.ambient.x), float(scene.ambient.y), float(scene.ambient.z),
+                                    1};
+  glLightModelfv(GL_LIGHT_MODEL_AMBIENT, globalAmbient);
+  const Material& m = scene.material;
+  colour4(GL_FRONT, GL_AMBIENT, m.ambient, true);
+  colour4(GL_FRONT, GL_DIFFUSE, m.diffuse, true);
+  colour4(GL_FRONT, GL_SPECULAR, m.specular, true);
+  colour4(GL_FRONT, GL_EMISSION, m.emission, true);
+  glMaterialf(GL_FRONT, GL_SHININESS, float(m.shininess));
+  for (int i = 0; i < 8; ++i) glDisable(GL_LIGHT0 + i);
+  int slot = 0;
+  for (const Light& light : scene.lights) {
+    if (!light.enabled) continue;
+    const GLenum id = GL_LIGHT0 + slot++;
+    glEnable(id);
+    colour4(id, GL_AMBIENT, light.ambient, false);
+    colour4(id, GL_DIFFUSE, light.diffuse, false);
+    colour4(id, GL_SPECULAR, light.specular, false);
+    const glm::dvec3 p = lightPosition(light);
+    const GLfloat position[4] = {float(p.x), float(p.y), float(p.z), 1.0f};  // w = 1: a point light
+    glLightfv(id, GL_POSITION, position);
+    glLightf(id, GL_CONSTANT_ATTENUATION, float(light.attenuation.constant));
+    glLightf(id, GL_LINEAR_ATTENUATION, float(light.attenuation.linear));
+    glLightf(id, GL_QUADRATIC_ATTENUATION, float(light.attenuation.quadratic));
+  }
+  // The report enables the depth test only: no back-face culling, as in its code.
+  glEnable(GL_DEPTH_TEST);
+  glDisable(GL_CULL_FACE);
+
+  // Each cell (i, j)…(i+1, j+1) of the grid as two triangles, every vertex sent with its normal,
+  // in one glBegin/glEnd (the cheapest way to issue the report's triangles in immediate mode).
+  auto vertex = [&](int i, int j) {
+    const GridPoint& g = s.at(i, j);
+    glNormal3fv(g.normal);
+    glVertex3fv(g.position);
+  };
+  glBegin(GL_TRIANGLES);
+  for (int i = 0; i < s.n; ++i)
+    for (int j = 0; j < s.n; ++j) {
+      vertex(i, j), vertex(i + 1, j), vertex(i + 1, j + 1);
+      vertex(i, j), vertex(i + 1, j + 1), vertex(i, j + 1);
+    }
+  glEnd();
+}
+
+void LegacyPipeline::finish() { glFinish(); }
+
+Image LegacyPipeline::read() {
+  const State& s = *state_;
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, s.framebuffer.name);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, s.resolved.name);
+  glBlitFramebuffer(0, 0, s.width, s.height, 0, 0, s.width, s.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, s.resolved.name);
+  Image bottomUp(s.width, s.height);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, s.width, s.height, GL_RGBA, GL_UNSIGNED_BYTE, bottomUp.rgba.data());
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  if (glGetError() != GL_NO_ERROR) throw std::runtime_error("legacy pipeline: GL error");
+  Image image(s.width, s.height);
+  for (int y = 0; y < s.height; ++y)
+    std::memcpy(image.pixel(0, y), bottomUp.pixel(0, s.height - 1 - y),
+                static_cast<std::size_t>(s.width) * 4);
+  return image;
+}
+
+std::string LegacyPipeline::renderer() const {
+  const GLubyte* r = glGetString(GL_RENDERER);
+  return r ? reinterpret_cast<const char*>(r) : "unknown";
+}
+
+}  // namespace eggshade::bench

@@ -1,0 +1,247 @@
+#!/usr/bin/env python3
+"""Turns bench/run.py's OUT/results.json into OUT/results.md (tables, ratios, the issue's
+targets met or missed) and, with gnuplot, OUT/frame-time.png and OUT/image-error.png.
+
+Usage: bench/plot.py [OUT] [--no-plots]      (OUT defaults to bench/results)
+Standard library and gnuplot (Debian: gnuplot-nox) only.
+"""
+
+import argparse
+import json
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+MODES = ["gouraud", "phong", "legacy", "floor"]
+LABELS = {"gouraud": "Gouraud", "phong": "Phong", "legacy": "legacy (glLight + glBegin/glEnd)",
+          "floor": "floor (constant colour)"}
+
+
+def frame_table(frames):
+    """{(mode, N): result} for the main modes; the variants separately."""
+    return {(f["mode"], f["subdivisions"]): f for f in frames}
+
+
+def fmt(x, digits=1):
+    return "–" if x is None else f"{x:.{digits}f}"
+
+
+def ratio(a, b):
+    return None if a is None or b in (None, 0) else a / b
+
+
+def markdown(r):
+    m, lines = r["machine"], []
+    add = lines.append
+    add("# eggshade benchmarks\n")
+    add(f"Machine: {m['cpu']}, {m['cores']} cores, {m['memory']}, Linux {m['kernel']}; "
+        f"GL: {m['renderer']}; load average {m['load_average_start']:.2f} at the start and "
+        f"{m['load_average_end']:.2f} at the end (the machine is shared: wall times move with "
+        f"other load, the CPU columns much less); {m['date']}; the whole run took "
+        f"{r['run_seconds'] / 60:.1f} min{' (--quick)' if r.get('quick') else ''}.\n")
+    add("Reproduce: `make bench` (or `bench/run.py --build build --out bench/results && "
+        "bench/plot.py bench/results`).\n")
+
+    # --- Frames ------------------------------------------------------------------------------
+    table = frame_table(r["frames"])
+    ns = sorted({n for (_, n) in table})
+    add(f"## Frame time at {r['width']}×{r['height']}, 4× MSAA, default scene\n")
+    add("Wall time of a frame up to `glFinish` (`eggshade bench` for Gouraud and Phong, "
+        "`eggshade_frame_bench` for the baselines): each N runs every mode in 2-3 rounds of K "
+        "frames, in alternating order, and the table gives the median of the rounds' medians "
+        "(\"frames\" counts all rounds). \"CPU\" is CPU time per frame over all threads, the "
+        "rasteriser's included.\n")
+    add("| N | triangles | frames | Gouraud ms | Phong ms | legacy ms | floor ms | "
+        "Gouraud ÷ legacy | Phong ÷ legacy | Gouraud ÷ floor | Phong ÷ floor | "
+        "CPU ms: Gouraud / Phong / legacy / floor |")
+    add("|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|")
+    for n in ns:
+        ms = {mode: table.get((mode, n), {}).get("ms_median") for mode in MODES}
+        cpu = {mode: table.get((mode, n), {}).get("cpu_ms_per_frame") for mode in MODES}
+        tri = table.get(("phong", n), {}).get("triangles")
+        add(f"| {n} | {tri} | {table[('phong', n)]['frames']} | {fmt(ms['gouraud'])} | "
+            f"{fmt(ms['phong'])} | {fmt(ms['legacy'])} | {fmt(ms['floor'])} | "
+            f"{fmt(ratio(ms['gouraud'], ms['legacy']), 2)} | {fmt(ratio(ms['phong'], ms['legacy']), 2)} | "
+            f"{fmt(ratio(ms['gouraud'], ms['floor']), 2)} | {fmt(ratio(ms['phong'], ms['floor']), 2)} | "
+            f"{' / '.join(fmt(cpu[mode], 0) for mode in MODES)} |")
+    add("\nlegacy draws the report's 2N² triangles of the (N+1)² grid (the pole cells included) in "
+        "one glBegin/glEnd per frame with precomputed points, depth test and no culling, as the "
+        "report does; eggshade draws 2N(N−2) indexed triangles from buffers uploaded once, "
+        "back faces culled. Both into the same 4× MSAA 1280×800 target.\n")
+
+    variants = [f for f in r["frames"] if f["mode"] not in MODES]
+    if variants:
+        base = {mode: table.get((mode, 64), {}) for mode in MODES}
+        add("### Where Phong's time goes at N = 64 (profiling variants, same run)\n")
+        add("| program | ms | ÷ floor | CPU ms |")
+        add("|---|---:|---:|---:|")
+        rows = [("floor (constant colour)", base["floor"]), ("Phong, shipped", base["phong"])]
+        rows += [(f"Phong variant: {v['mode']}", v) for v in variants]
+        for name, v in rows:
+            add(f"| {name} | {fmt(v.get('ms_median'))} | "
+                f"{fmt(ratio(v.get('ms_median'), base['floor'].get('ms_median')), 2)} | "
+                f"{fmt(v.get('cpu_ms_per_frame'), 1)} |")
+        add("\nphong-unlit: Phong's vertex stage and interpolation, the normal renormalised, no "
+            "lighting at all. phong-2-lights-fixed: the shipped equation with the light loop's "
+            "bound fixed at 2 at compile time.\n")
+
+    # --- Mesh ----------------------------------------------------------------------------------
+    mesh = r["mesh"]
+    add("## Mesh generation (Google Benchmark, medians)\n")
+    add("`buildEggMesh(N, mesh)` reusing its storage, against `memset` and `memcpy` of the same "
+        "bytes (vertices + indices). CPU time of the benchmark thread.\n")
+    add("| N | vertices | MB | generation ms | Mvertices/s | GB/s | memset ms | memcpy ms | "
+        "generation ÷ memset | upload ms (N → N+2, generation + glBufferData + glFinish) |")
+    add("|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
+    for key in sorted(mesh["MeshGeneration"], key=int):
+        g = mesh["MeshGeneration"][key]
+        s, c = mesh["Memset"].get(key, {}), mesh["Memcpy"].get(key, {})
+        up = mesh.get("SubdivisionChange", {}).get(key, {})
+        vertices = 2 + (int(key) - 2) * int(key)
+        add(f"| {key} | {vertices} | {g['MB']:.1f} | {g['cpu_ms']:.3f} | "
+            f"{g['vertices_per_second'] / 1e6:.0f} | {g['bytes_per_second'] / 1e9:.1f} | "
+            f"{s.get('cpu_ms', 0):.3f} | {c.get('cpu_ms', 0):.3f} | "
+            f"{fmt(ratio(g['cpu_ms'], s.get('cpu_ms')), 2)} | "
+            f"{fmt(up.get('real_ms'), 2) if up else '–'} |")
+    extra = {k: v for k, v in mesh.get("SubdivisionChange", {}).items() if k not in mesh["MeshGeneration"]}
+    for key in sorted(extra, key=int):
+        add(f"| {key} | | | | | | | | | {extra[key]['real_ms']:.2f} |")
+    add("")
+
+    # --- Image error ---------------------------------------------------------------------------
+    err = r["image_error"]
+    add(f"## Image error against a high-N ground truth ({err['truth']})\n")
+    add("Inside the silhouette both images share (2 pixels along each outline left out: the "
+        "coarse egg's polygonal outline is the same for both modes); mean of the per-pixel max "
+        "channel difference in 8-bit steps, and the share of pixels off by more than 16.\n")
+    add("| N | triangles | Gouraud mean | Gouraud > 16 | Gouraud max | Phong mean | Phong > 16 | Phong max |")
+    add("|---:|---:|---:|---:|---:|---:|---:|---:|")
+    by = {(row["shading"], row["subdivisions"]): row for row in err["rows"]}
+    for n in sorted({row["subdivisions"] for row in err["rows"]}):
+        g, p = by[("gouraud", n)], by[("phong", n)]
+        add(f"| {n} | {2 * n * (n - 2)} | {g['mean']:.2f} | {100 * g['share_over_16']:.2f} % | {g['max']} | "
+            f"{p['mean']:.2f} | {100 * p['share_over_16']:.2f} % | {p['max']} |")
+    add("")
+
+    # --- Viewer --------------------------------------------------------------------------------
+    v = r["viewer"]
+    add("## Viewer under Xvfb\n")
+    if not v.get("available"):
+        add(f"Not measured: `eggshade view` is not available ({v.get('why', '?')}).\n")
+    else:
+        if "startup_s_median" in v:
+            add(f"- `eggshade view --frames 1 --screenshot`: median {v['startup_s_median']:.3f} s "
+                f"over {len(v['startup_s_all'])} runs "
+                f"({', '.join(f'{t:.2f}' for t in v['startup_s_all'])}).")
+        if "idle_cpu_percent" in v:
+            add(f"- Idle `eggshade view`, 5 s with no input: {v['idle_cpu_percent']:.2f} % of one core.")
+        if "failure" in v:
+            add(f"- Failed: `{v['failure']}`")
+        add("")
+
+    # --- Targets -------------------------------------------------------------------------------
+    add("## Targets (issue 5)\n")
+    add("| target | measured | |")
+    add("|---|---|---|")
+    for name, measured, ok in targets(r, table):
+        add(f"| {name} | {measured} | {'met' if ok else ('–' if ok is None else '**missed**')} |")
+    add("")
+    return "\n".join(lines)
+
+
+def targets(r, table):
+    def ms(mode, n):
+        return table.get((mode, n), {}).get("ms_median")
+
+    out = []
+    q = ratio(ms("phong", 64), ms("floor", 64))
+    out.append(("N = 64 Phong ≤ 1.15 × floor", f"{fmt(q, 2)} × ({fmt(ms('phong', 64))} vs {fmt(ms('floor', 64))} ms)",
+                None if q is None else q <= 1.15))
+    q = ratio(ms("phong", 1024), ms("legacy", 1024))
+    f = ratio(ms("floor", 1024), ms("legacy", 1024))
+    out.append(("N = 1024 Phong ≤ 0.4 × legacy",
+                f"{fmt(q, 2)} × ({fmt(ms('phong', 1024), 0)} vs {fmt(ms('legacy', 1024), 0)} ms; "
+                f"the floor itself is {fmt(f, 2)} × legacy)", None if q is None else q <= 0.4))
+    g = r["mesh"]["MeshGeneration"].get("2048", r["mesh"]["MeshGeneration"].get(2048))
+    s = r["mesh"]["Memset"].get("2048", r["mesh"]["Memset"].get(2048))
+    q = ratio(g["cpu_ms"], s["cpu_ms"])
+    out.append(("mesh generation at N = 2048 ≤ 2 × memset of the same bytes",
+                f"{fmt(q, 2)} × ({g['cpu_ms']:.1f} vs {s['cpu_ms']:.1f} ms)", q <= 2))
+    change = r["mesh"].get("SubdivisionChange", {})
+    worst = max((v["real_ms"] for k, v in change.items() if int(k) <= 256), default=None)
+    out.append(("subdivision change at N ≤ 256: generation + upload ≤ 10 ms",
+                f"{fmt(worst, 2)} ms at worst", None if worst is None else worst <= 10))
+    v = r["viewer"]
+    idle, start = v.get("idle_cpu_percent"), v.get("startup_s_median")
+    out.append(("idle viewer < 1 % of one core", "not measured" if idle is None else f"{idle:.2f} %",
+                None if idle is None else idle < 1))
+    out.append(("`view --frames 1 --screenshot` ≤ 0.5 s", "not measured" if start is None else f"{start:.3f} s",
+                None if start is None else start <= 0.5))
+    return out
+
+
+def gnuplot(out, r):
+    table = frame_table(r["frames"])
+    data = out / "frame-time.dat"
+    with data.open("w") as f:
+        f.write("# N " + " ".join(MODES) + " (median ms)\n")
+        for n in sorted({n for (_, n) in table}):
+            f.write(f"{n} " + " ".join(fmt(table.get((m, n), {}).get("ms_median"), 3).replace("–", "NaN")
+                                       for m in MODES) + "\n")
+    errors = out / "image-error.dat"
+    by = {(row["shading"], row["subdivisions"]): row for row in r["image_error"]["rows"]}
+    with errors.open("w") as f:
+        f.write("# N gouraud_mean phong_mean gouraud_share_over_16_percent phong_share_percent\n")
+        for n in sorted({row["subdivisions"] for row in r["image_error"]["rows"]}):
+            g, p = by[("gouraud", n)], by[("phong", n)]
+            f.write(f"{n} {g['mean']} {p['mean']} {100 * g['share_over_16']} {100 * p['share_over_16']}\n")
+    machine = f"{r['machine']['renderer']}, {r['machine']['cores']} cores".replace('"', "'")
+    script = f"""
+set terminal pngcairo size 900,560 enhanced font 'Sans,11'
+set grid
+set key top left
+set logscale xy
+set xlabel 'subdivisions N (2N(N-2) triangles)'
+set output '{out / "frame-time.png"}'
+set title 'Frame time at {r["width"]}x{r["height"]}, 4x MSAA ({machine})'
+set ylabel 'median frame time (ms)'
+set xtics (16, 64, 256, 1024, 2048)
+set xrange [12:2800]
+plot '{data}' using 1:2 with linespoints lw 2 pt 7 title 'Gouraud', \\
+     '' using 1:3 with linespoints lw 2 pt 5 title 'Phong', \\
+     '' using 1:4 with linespoints lw 2 pt 9 title 'legacy: glLight + glBegin/glEnd', \\
+     '' using 1:5 with linespoints lw 2 pt 13 dt 2 title 'floor: constant colour'
+set output '{out / "image-error.png"}'
+set title 'Image error against Phong at N = 2048 (inside the silhouette)'
+set ylabel 'mean error (8-bit steps)'
+set key top right
+set xtics (8, 16, 32, 64, 128, 256, 512)
+set xrange [6:700]
+plot '{errors}' using 1:2 with linespoints lw 2 pt 7 title 'Gouraud', \\
+     '' using 1:3 with linespoints lw 2 pt 5 title 'Phong'
+"""
+    subprocess.run(["gnuplot"], input=script, text=True, check=True)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("out", nargs="?", default=str(ROOT / "bench/results"))
+    parser.add_argument("--no-plots", action="store_true", help="the markdown only")
+    args = parser.parse_args()
+    out = Path(args.out).resolve()
+    r = json.loads((out / "results.json").read_text())
+    text = markdown(r)
+    (out / "results.md").write_text(text)
+    print(text)
+    if not args.no_plots:
+        if not shutil.which("gnuplot"):
+            sys.exit("bench/plot.py: gnuplot is missing (Debian: gnuplot-nox; `make bench` installs it), "
+                     "or pass --no-plots")
+        gnuplot(out, r)
+        print(f"plots: {out / 'frame-time.png'}, {out / 'image-error.png'}")
+
+
+if __name__ == "__main__":
+    main()

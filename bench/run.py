@@ -1,0 +1,274 @@
+#!/usr/bin/env python3
+"""Runs eggshade's benchmarks and writes OUT/results.json (bench/plot.py turns it into tables and
+plots): mesh generation against memset/memcpy (Google Benchmark), frame times of Gouraud and
+Phong (`eggshade bench`) against the legacy pipeline and the rasteriser floor
+(eggshade_frame_bench) at 1280x800, image error against a high-N ground truth, and the viewer's
+start-up and idle CPU under Xvfb when the viewer is built.
+
+Usage: bench/run.py [--build DIR] [--out DIR] [--quick]
+Standard library only. Takes about 6-8 minutes on 2 cores (--quick: about 3).
+"""
+
+import argparse
+import json
+import os
+import platform
+import re
+import resource
+import shutil
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+WIDTH, HEIGHT = 1280, 800
+FRAME_NS = [16, 64, 256, 1024, 2048]
+# Frames per process and rounds per N: enough for a stable median, few enough that N = 2048
+# (seconds a frame for the legacy pipeline) keeps the whole run within minutes. Each round runs
+# every mode once, in alternating order, so that a change in the machine's load (it is shared)
+# hits all modes alike; the reported median is the median of the rounds' medians.
+FRAMES = {16: 40, 64: 40, 256: 15, 1024: 5, 2048: 3}
+ROUNDS = {16: 3, 64: 3, 256: 3, 1024: 3, 2048: 2}
+QUICK_FRAMES = {16: 20, 64: 20, 256: 8, 1024: 3, 2048: 2}
+QUICK_ROUNDS = {16: 1, 64: 1, 256: 1, 1024: 1, 2048: 1}
+ERROR_NS = [8, 12, 16, 24, 32, 48, 64, 128, 256, 512]
+TRUTH_N = 2048
+
+
+def log(text):
+    print(f"bench: {text}", file=sys.stderr, flush=True)
+
+
+def run_json(command):
+    """Runs a command that prints one JSON object; returns it with the child's CPU seconds."""
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    start = time.monotonic()
+    result = subprocess.run(command, capture_output=True, text=True)
+    wall = time.monotonic() - start
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    if result.returncode != 0:
+        raise RuntimeError(f"{' '.join(map(str, command))} failed:\n{result.stderr}")
+    parsed = json.loads(result.stdout.strip().splitlines()[-1])
+    parsed["_cpu_s"] = (after.ru_utime + after.ru_stime) - (before.ru_utime + before.ru_stime)
+    parsed["_wall_s"] = wall
+    return parsed
+
+
+def machine():
+    cpu = "unknown"
+    for line in Path("/proc/cpuinfo").read_text().splitlines():
+        if line.startswith("model name"):
+            cpu = line.split(":", 1)[1].strip()
+            break
+    memory = "unknown"
+    for line in Path("/proc/meminfo").read_text().splitlines():
+        if line.startswith("MemTotal"):
+            memory = f"{int(line.split()[1]) / 1048576:.0f} GiB"
+    return {"cpu": cpu, "cores": os.cpu_count(), "memory": memory, "kernel": platform.release(),
+            "load_average_start": os.getloadavg()[0],
+            "date": time.strftime("%Y-%m-%d %H:%M %Z")}
+
+
+def mesh_benchmarks(build, out, quick):
+    log("mesh generation vs memset/memcpy, subdivision change (Google Benchmark)")
+    path = out / "mesh-benchmark.json"
+    command = [build / "bench/eggshade_mesh_bench", f"--benchmark_out={path}",
+               "--benchmark_out_format=json", "--benchmark_format=console"]
+    if quick:
+        command.append("--benchmark_min_time=0.1")
+    else:
+        # Repetitions randomly interleaved: generation and memset/memcpy see the same memory
+        # bandwidth (it moves a lot on a shared machine) instead of each its own moment.
+        command += ["--benchmark_repetitions=6", "--benchmark_enable_random_interleaving=true",
+                    "--benchmark_report_aggregates_only=true"]
+    subprocess.run(command, check=True, stdout=sys.stderr)
+    rows = {}
+    for b in json.loads(path.read_text())["benchmarks"]:
+        if b.get("run_type") == "aggregate" and b.get("aggregate_name") != "median":
+            continue
+        match = re.match(r"BM_(\w+)/(\d+)", b["name"])
+        rows.setdefault(match.group(1), {})[int(match.group(2))] = {
+            "real_ms": b["real_time"], "cpu_ms": b["cpu_time"],
+            "bytes_per_second": b.get("bytes_per_second"),
+            "vertices_per_second": b.get("items_per_second"), "MB": b.get("MB")}
+    return rows
+
+
+def frame_benchmarks(build, frames, rounds, shader_variants):
+    eggshade = build / "eggshade"
+    frame_bench = build / "bench/eggshade_frame_bench"
+    results = []
+    for n in FRAME_NS:
+        k = frames[n]
+        runs = [("floor", [frame_bench, "--mode", "floor"]),
+                ("phong", [eggshade, "bench", "--shading", "phong"]),
+                ("gouraud", [eggshade, "bench", "--shading", "gouraud"]),
+                ("legacy", [frame_bench, "--mode", "legacy"])]
+        if n == 64:
+            for name, directory in shader_variants.items():
+                runs.append((name, [eggshade, "bench", "--shading", "phong", "--shaders", directory]))
+        common = ["--subdivisions", str(n), "--width", str(WIDTH), "--height", str(HEIGHT)]
+        per_mode = {mode: [] for mode, _ in runs}
+        for r in range(rounds[n]):
+            for mode, command in (runs if r % 2 == 0 else runs[::-1]):
+                log(f"frames: N = {n}, {mode}, round {r + 1}/{rounds[n]}, {k} frames")
+                per_mode[mode].append(run_json(command + common + ["--frames", str(k)]))
+        for mode, command in runs:
+            # CPU time per frame over all threads (the rasteriser's included): a run of one frame
+            # gives the start-up to subtract. Less sensitive to other load than wall time.
+            one = run_json(command + common + ["--frames", "1"])
+            done = per_mode[mode]
+            result = dict(done[0])
+            result["ms_median"] = statistics.median(d["ms_median"] for d in done)
+            result["ms_p95"] = statistics.median(d["ms_p95"] for d in done)
+            result["round_medians"] = [d["ms_median"] for d in done]
+            result["frames"] = k * len(done)
+            cpu = statistics.median(d["_cpu_s"] for d in done)
+            result["cpu_ms_per_frame"] = max(0.0, (cpu - one["_cpu_s"]) * 1000 / (k - 1))
+            result["mode"] = mode
+            results.append(result)
+    return results
+
+
+def shader_variants(work):
+    """Profiling variants of the Phong program at N = 64, built from shaders/ for --shaders DIR:
+    what the lighting costs on this rasteriser apart from everything else a frame does."""
+    variants = {}
+    # 1. No lighting: the normal interpolated and renormalised, nothing else.
+    unlit = work / "phong-unlit"
+    shutil.copytree(ROOT / "shaders", unlit)
+    (unlit / "phong.frag").write_text(
+        "#version 330 core\n// Bench variant: Phong's inputs with no lighting.\n"
+        "in vec3 v_position;\nin vec3 v_normal;\nout vec4 fragColour;\n"
+        "void main() { fragColour = vec4(normalize(v_normal) * 0.5 + 0.5, 1.0); }\n")
+    variants["phong-unlit"] = unlit
+    # 2. The same equation with the light count fixed at 2 at compile time (unrolled loop,
+    # constant uniform indices): what a per-light-count program could gain.
+    fixed = work / "phong-2-lights-fixed"
+    shutil.copytree(ROOT / "shaders", fixed)
+    lighting = (fixed / "lighting.glsl").read_text()
+    loop = "for (int i = 0; i < u_lightCount; ++i)"
+    if loop in lighting:
+        (fixed / "lighting.glsl").write_text(lighting.replace(loop, "for (int i = 0; i < 2; ++i)"))
+        variants["phong-2-lights-fixed"] = fixed
+    else:
+        log("lighting.glsl has no light loop as expected: skipping the fixed-count variant")
+    return variants
+
+
+def image_error(build, out):
+    log(f"image error against Phong at N = {TRUTH_N}")
+    images = build / "bench-images"  # 21 renders: kept for looking at, not beside the results
+    images.mkdir(exist_ok=True)
+    eggshade = build / "eggshade"
+
+    def render(shading, n):
+        path = images / f"{shading}-{n}.png"
+        subprocess.run([eggshade, "render", "--shading", shading, "--subdivisions", str(n),
+                        "--width", str(WIDTH), "--height", str(HEIGHT), "--output", path], check=True)
+        return path
+
+    truth = render("phong", TRUTH_N)
+    rows = []
+    for shading in ("gouraud", "phong"):
+        paths = [render(shading, n) for n in ERROR_NS]
+        output = subprocess.run([build / "bench/eggshade_image_error", truth] + paths, check=True,
+                                capture_output=True, text=True).stdout
+        for n, line in zip(ERROR_NS, output.strip().splitlines()):
+            row = json.loads(line)
+            row.update({"shading": shading, "subdivisions": n,
+                        "image": Path(row["image"]).name})
+            rows.append(row)
+    return {"truth": f"phong, N = {TRUTH_N}", "rows": rows}
+
+
+def viewer(build, out, quick):
+    """Start-up of `eggshade view --frames 1 --screenshot` and idle CPU, under Xvfb."""
+    eggshade = build / "eggshade"
+    if not shutil.which("xvfb-run"):
+        return {"available": False, "why": "xvfb-run is not installed"}
+    probe = subprocess.run([eggshade, "view", "--help"], capture_output=True, text=True)
+    if probe.returncode != 0:
+        return {"available": False, "why": (probe.stderr or probe.stdout).strip()[:300]}
+    log("viewer start-up and idle CPU under Xvfb")
+    script = out / "viewer-measure.sh"
+    repeats = 3 if quick else 7
+    # One Xvfb for all measurements; a private config directory so nothing of the user's is
+    # read or written. Idle: CPU ticks of the viewer's process over 5 s with no input, after a
+    # 2 s settling time.
+    script.write_text(f"""#!/bin/sh
+set -u
+export XDG_CONFIG_HOME="$1/config" HOME="$1/home"
+mkdir -p "$XDG_CONFIG_HOME" "$HOME"
+for k in $(seq {repeats}); do
+  s=$(date +%s.%N)
+  "{eggshade}" view --frames 1 --screenshot "$1/shot.png" >/dev/null 2>"$1/view.err" || {{ echo "startup_failed $?"; cat "$1/view.err"; exit 0; }}
+  e=$(date +%s.%N)
+  echo "startup $s $e"
+done
+"{eggshade}" view >/dev/null 2>"$1/idle.err" &
+pid=$!
+sleep 2
+kill -0 $pid 2>/dev/null || {{ echo "idle_failed"; cat "$1/idle.err"; exit 0; }}
+a=$(awk '{{print $14 + $15}}' /proc/$pid/stat); ta=$(date +%s.%N)
+sleep 5
+b=$(awk '{{print $14 + $15}}' /proc/$pid/stat); tb=$(date +%s.%N)
+kill $pid; wait $pid 2>/dev/null
+echo "idle $a $b $ta $tb $(getconf CLK_TCK)"
+""")
+    with tempfile.TemporaryDirectory() as work:
+        result = subprocess.run(["xvfb-run", "-a", "-s", f"-screen 0 {WIDTH}x{HEIGHT}x24 -nolisten tcp",
+                                 "sh", script, work], capture_output=True, text=True, timeout=300)
+        shot = Path(work) / "shot.png"
+        if shot.exists():
+            shutil.copy(shot, out / "viewer-screenshot.png")
+    script.unlink()
+    startups, report = [], {"available": True}
+    for line in result.stdout.splitlines():
+        words = line.split()
+        if words[0] == "startup":
+            startups.append(float(words[2]) - float(words[1]))
+        elif words[0] == "idle":
+            a, b, ta, tb, hz = map(float, words[1:])
+            report["idle_cpu_percent"] = 100 * (b - a) / hz / (tb - ta)
+        elif words[0].endswith("_failed"):
+            report["failure"] = result.stdout.strip()[:500]
+    if startups:
+        report["startup_s_median"] = statistics.median(startups)
+        report["startup_s_all"] = startups
+    return report
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--build", default=str(ROOT / "build"), help="CMake build directory")
+    parser.add_argument("--out", default=str(ROOT / "bench/results"), help="where results go")
+    parser.add_argument("--quick", action="store_true", help="fewer frames and repetitions")
+    args = parser.parse_args()
+    build, out = Path(args.build).resolve(), Path(args.out).resolve()
+    for tool in ("eggshade", "bench/eggshade_mesh_bench", "bench/eggshade_frame_bench",
+                 "bench/eggshade_image_error"):
+        if not (build / tool).exists():
+            sys.exit(f"bench: {build / tool} is missing: build with -DEGGSHADE_BUILD_BENCH=ON first")
+    out.mkdir(parents=True, exist_ok=True)
+    started = time.monotonic()
+    results = {"machine": machine(), "width": WIDTH, "height": HEIGHT, "quick": args.quick}
+    results["mesh"] = mesh_benchmarks(build, out, args.quick)
+    with tempfile.TemporaryDirectory() as work:
+        variants = shader_variants(Path(work))
+        results["frames"] = frame_benchmarks(build, QUICK_FRAMES if args.quick else FRAMES,
+                                              QUICK_ROUNDS if args.quick else ROUNDS, variants)
+    results["image_error"] = image_error(build, out)
+    results["viewer"] = viewer(build, out, args.quick)
+    results["machine"]["renderer"] = results["frames"][0]["renderer"]
+    results["machine"]["load_average_end"] = os.getloadavg()[0]
+    results["run_seconds"] = time.monotonic() - started
+    (out / "results.json").write_text(json.dumps(results, indent=1, default=str) + "\n")
+    log(f"wrote {out / 'results.json'} in {results['run_seconds']:.0f} s")
+
+
+if __name__ == "__main__":
+    main()
