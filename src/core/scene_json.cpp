@@ -58,7 +58,7 @@ class Reader {
 
   double number(const json& value, const std::string& path, double min, double max,
                 const std::string& allowed) const {
-    if (!value.is_number()) fail(path, "must be a number, " + allowed + " (got " + describe(value) + ")");
+    if (!value.is_number()) fail(path, "must be " + allowed + " (got " + describe(value) + ")");
     const double x = value.get<double>();
     if (!std::isfinite(x) || x < min || x > max)
       fail(path, "must be " + allowed + " (got " + describe(value) + ")");
@@ -315,8 +315,16 @@ Scene parseScene(std::string_view text, const std::string& sourceName) {
   } catch (const json::parse_error& e) {
     throw SceneError(sourceName, locate(text, e.byte), "invalid JSON: " + syntaxDetail(e.what()));
   } catch (const json::out_of_range& e) {  // a number beyond double's range, such as 1e999
-    throw SceneError(sourceName, "(number)",
-                     "numbers must be finite doubles (about ±1.8e308 at most): " + syntaxDetail(e.what()));
+    // nlohmann names the number ("number overflow parsing '1e400'") but not where it is: find it.
+    const std::string what = e.what();
+    const std::size_t open = what.find('\''), close = what.rfind('\'');
+    std::string where = "(number)";
+    if (open != std::string::npos && close > open + 1) {
+      const std::size_t at = text.find(what.substr(open + 1, close - open - 1));
+      if (at != std::string_view::npos) where = locate(text, at + 1);
+    }
+    throw SceneError(sourceName, where,
+                     "numbers must be finite doubles (about ±1.8e308 at most): " + syntaxDetail(what));
   }
   if (tooDeep)
     throw SceneError(sourceName, "(top level)",
