@@ -16,11 +16,14 @@ constexpr int kMaxImageSide = 16384;
 const char* kControlsHelp = R"(Viewer controls:
   left drag        orbit the camera        scroll       zoom
   right drag       move the selected light ctrl+scroll  its distance
-  1-8              select a light          G / P / F    Gouraud / Phong / Flat
+  1-8              select a light          shift+1-8    solo a light (again: all)
+  G / P / F        Gouraud / Phong / Flat  T            terms: all/ambient/diffuse/specular
+  ctrl+click       probe the lighting      V            normals as colours (N*0.5+0.5)
   C                side-by-side comparison W            wireframe overlay
   N                normals                 L            light markers
   R                reset the camera        F12          screenshot
-  H                hide the panel          Esc          quit)";
+  O                open a scene (path)     H            hide the panel
+  Esc              quit)";
 
 // Names of the enumerations, for CLI11's transformers.
 const std::map<std::string, Shading> kShadings = {

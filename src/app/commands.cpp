@@ -108,6 +108,10 @@ int runBench(const Invocation& inv) {
     const Scene scene = loadScene(inv.common);
     HeadlessSession session(inv.common);
     session.renderer().prepareMesh(scene.subdivisions);  // mesh generation is not a frame's cost
+    // One untimed frame first: llvmpipe compiles each program's code at its first draw, a
+    // one-off cost (tens of milliseconds) that would otherwise show as the p95.
+    session.renderer().render(scene, session.target().target());
+    glFinish();
     std::vector<double> ms;
     ms.reserve(static_cast<std::size_t>(inv.frames));
     for (int k = 0; k < inv.frames; ++k) {
@@ -150,47 +154,52 @@ int runProbe(const Invocation& inv) {
     const Image image = session.target().read();
     session.checkGl("probe");
     const std::uint8_t* px = image.pixel(inv.probeX, inv.probeY);
-    const nlohmann::ordered_json pixel = {px[0], px[1], px[2]};
-    nlohmann::ordered_json out;
     const auto probe = probePixel(scene, session.renderer().mesh(), inv.common.width, inv.common.height,
                                   inv.probeX, inv.probeY, inv.common.termMask);
-    out["hit"] = probe.has_value();
-    if (probe) {
-      out["u"] = probe->u;
-      out["v"] = probe->v;
-      out["position"] = toJson(probe->position);
-      out["normal"] = toJson(probe->normal);
-      nlohmann::ordered_json lights = nlohmann::ordered_json::array();
-      for (const LightContribution& c : probe->lighting.lights) {
-        nlohmann::ordered_json l;
-        l["index"] = c.index;
-        l["distance"] = c.distance;
-        l["attenuation"] = c.attenuation;
-        l["n_dot_l"] = c.nDotL;
-        l["ambient"] = toJson(c.ambient);
-        l["diffuse"] = toJson(c.diffuse);
-        l["specular"] = toJson(c.specular);
-        l["l"] = toJson(c.toLight);
-        l[scene.specular == SpecularModel::Blinn ? "h" : "r"] = toJson(c.specularVector);
-        l[scene.specular == SpecularModel::Blinn ? "n_dot_h" : "r_dot_v"] = c.specularBase;
-        lights.push_back(l);
-      }
-      out["lights"] = lights;
-      out["total"] = toJson(probe->total);
-      out["pixel"] = pixel;
-      // Beyond the contract's keys: what explains the pixel in each mode.
-      out["shading"] = toString(scene.shading);
-      const glm::ivec3 expected(glm::round(probe->shaded * 255.0));
-      out["expected_pixel"] = {expected.x, expected.y, expected.z};
-      out["surface_normal"] = toJson(probe->surfaceNormal);
-      out["emission"] = toJson(probe->lighting.emission);
-      out["global_ambient"] = toJson(probe->lighting.globalAmbient);
-    } else {
-      out["pixel"] = pixel;
-    }
-    std::cout << out.dump() << "\n";
+    std::cout << probeJson(scene, probe, {px[0], px[1], px[2]}) << "\n";
     return 0;
   });
+}
+
+std::string probeJson(const Scene& scene, const std::optional<ProbeResult>& probe,
+                      const std::array<int, 3>& px) {
+  const nlohmann::ordered_json pixel = {px[0], px[1], px[2]};
+  nlohmann::ordered_json out;
+  out["hit"] = probe.has_value();
+  if (probe) {
+    out["u"] = probe->u;
+    out["v"] = probe->v;
+    out["position"] = toJson(probe->position);
+    out["normal"] = toJson(probe->normal);
+    nlohmann::ordered_json lights = nlohmann::ordered_json::array();
+    for (const LightContribution& c : probe->lighting.lights) {
+      nlohmann::ordered_json l;
+      l["index"] = c.index;
+      l["distance"] = c.distance;
+      l["attenuation"] = c.attenuation;
+      l["n_dot_l"] = c.nDotL;
+      l["ambient"] = toJson(c.ambient);
+      l["diffuse"] = toJson(c.diffuse);
+      l["specular"] = toJson(c.specular);
+      l["l"] = toJson(c.toLight);
+      l[scene.specular == SpecularModel::Blinn ? "h" : "r"] = toJson(c.specularVector);
+      l[scene.specular == SpecularModel::Blinn ? "n_dot_h" : "r_dot_v"] = c.specularBase;
+      lights.push_back(l);
+    }
+    out["lights"] = lights;
+    out["total"] = toJson(probe->total);
+    out["pixel"] = pixel;
+    // Beyond the contract's keys: what explains the pixel in each mode.
+    out["shading"] = toString(scene.shading);
+    const glm::ivec3 expected(glm::round(probe->shaded * 255.0));
+    out["expected_pixel"] = {expected.x, expected.y, expected.z};
+    out["surface_normal"] = toJson(probe->surfaceNormal);
+    out["emission"] = toJson(probe->lighting.emission);
+    out["global_ambient"] = toJson(probe->lighting.globalAmbient);
+  } else {
+    out["pixel"] = pixel;
+  }
+  return out.dump();
 }
 
 int runMesh(const Invocation& inv) {

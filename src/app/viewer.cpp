@@ -6,6 +6,7 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -17,7 +18,10 @@
 #include "app/viewer_panel.hpp"
 #include "app/viewer_state.hpp"
 #include "core/atomic_file.hpp"
+#include "core/camera.hpp"
 #include "core/image.hpp"
+#include "core/lighting.hpp"
+#include "core/probe.hpp"
 #include "core/scene_json.hpp"
 #include "gl/debug.hpp"
 #include "gl/framebuffer_read.hpp"
@@ -36,6 +40,39 @@ constexpr int kDefaultSamples = 4;
 // ImGui updates hover and active highlights from the state of the previous frame, so after an
 // input the panel is drawn a couple more times before the loop sleeps again.
 constexpr int kSettleFrames = 2;
+// --shaders DIR is polled this often: an edit shows within a second, and only a watching viewer
+// wakes up while idle.
+constexpr double kShaderPollSeconds = 0.25;
+// The probe follows its point while the point shows at its projected pixel: the surface found
+// there may lie a little off the kept point (another mesh, or the pixel's centre), but a point
+// turned to the back of the egg is a whole egg's depth away.
+constexpr double kProbeVisibleTolerance = 0.25;
+
+static_assert(terms::kAmbient == kAmbientTerm && terms::kDiffuse == kDiffuseTerm &&
+                  terms::kSpecular == kSpecularTerm && terms::kAll == kAllTerms,
+              "the viewer's term bits are the renderer's");
+
+// Name → (modification time, size) of the regular files of a directory: any difference is an edit.
+using FileStamps = std::map<std::string, std::pair<fs::file_time_type, std::uintmax_t>>;
+FileStamps stampFiles(const std::string& directory) {
+  FileStamps stamps;
+  std::error_code error;
+  for (fs::directory_iterator it(directory, error), end; !error && it != end; it.increment(error)) {
+    std::error_code e1, e2;
+    if (!it->is_regular_file(e1) || e1) continue;
+    const auto time = it->last_write_time(e1);
+    const auto size = it->file_size(e2);
+    if (!e1 && !e2) stamps[it->path().filename().string()] = {time, size};
+  }
+  return stamps;
+}
+
+// EGGSHADE_PROBE_LOG=FILE: a debugging and testing hook; each new probe result is written there
+// in the JSON of `eggshade probe`.
+std::string probeLogPath() {
+  const char* value = std::getenv("EGGSHADE_PROBE_LOG");
+  return value ? value : "";
+}
 
 bool glDebugRequested() {
   const char* value = std::getenv("EGGSHADE_GL_DEBUG");
@@ -103,7 +140,11 @@ class Viewer {
     const ShaderLibrary library =
         inv.common.shaderDirectory ? ShaderLibrary(*inv.common.shaderDirectory) : ShaderLibrary();
     renderer_.emplace(library);
-    renderer_->setTermMask(inv.common.termMask);
+    state_.view.terms = inv.common.termMask;
+    if (inv.common.shaderDirectory) {
+      stats_.shaderDirectory = *inv.common.shaderDirectory;
+      shaderStamps_ = stampFiles(*inv.common.shaderDirectory);
+    }
     try {
       overlays_.emplace(library);
     } catch (const std::exception&) {
@@ -146,6 +187,11 @@ class Viewer {
   // Draws one frame; returns how many input events it handled.
   std::size_t frame(bool fixedRun, bool lastFixedFrame, double seconds);
   void drawScene(const FrameTarget& target);
+  // After the scene render, before anything is drawn over it: a new pick, then the breakdown at
+  // the probed point's current pixel and the colour written there.
+  void updateProbe(const Scene& scene, const FrameTarget& target);
+  // --shaders DIR: reloads the programs when a file there changed since the last look.
+  void pollShaders();
   void saveScreenshot(const FrameTarget& target, const std::string& path, bool fromCommandLine);
   // GL errors so far: reported once each; in a debug run they make the exit status 1.
   void checkGl(const char* where);
@@ -164,7 +210,110 @@ class Viewer {
   std::string configDir_, recentPath_, title_;
   bool glFailed_ = false;
   std::optional<std::string> screenshotError_;
+  FileStamps shaderStamps_;
+  Clock::time_point nextShaderPoll_ = Clock::now();
+  std::optional<ProbeRequest> pendingProbe_;
+  ProbeDisplay probeDisplay_;
+  std::string probeSignature_;  // the last probe JSON: a change redraws the panel (and is logged)
+  std::string probeLog_ = probeLogPath();
 };
+
+void Viewer::pollShaders() {
+  if (!inv_.common.shaderDirectory || Clock::now() < nextShaderPoll_) return;
+  nextShaderPoll_ = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                       std::chrono::duration<double>(kShaderPollSeconds));
+  FileStamps now = stampFiles(*inv_.common.shaderDirectory);
+  if (now == shaderStamps_) return;
+  shaderStamps_ = std::move(now);
+  // On failure the renderer keeps its last good programs; the log stays in the panel until a
+  // later edit compiles.
+  stats_.shaderLog = renderer_->reloadShaders();
+  state_.markChanged();
+}
+
+void Viewer::updateProbe(const Scene& scene, const FrameTarget& target) {
+  const Size win = window_.windowSize();
+  const int terms = state_.view.terms;
+  if (const std::optional<ProbeRequest> request = std::exchange(pendingProbe_, std::nullopt)) {
+    int px = 0, py = 0;
+    if (framebufferPixel(request->x, request->y, win.width, win.height, target.width, target.height, px,
+                         py)) {
+      Scene shaded = scene;
+      shaded.shading = state_.shadingAtPixel(px, target.width);
+      const auto hit = probePixel(shaded, renderer_->mesh(), target.width, target.height, px, py, terms);
+      if (hit) {
+        state_.setProbe({hit->position, hit->normal, hit->u, hit->v});
+      } else {
+        state_.clearProbe();  // a probe click on the background ends the probe
+        if (!probeLog_.empty()) {
+          int rgb[3];
+          readPixel(target, px, py, rgb);
+          probeSignature_ = probeJson(shaded, std::nullopt, {rgb[0], rgb[1], rgb[2]});
+          writeFileAtomically(probeLog_, probeSignature_ + "\n");
+        }
+      }
+    }
+  }
+  if (!state_.probe()) {
+    probeDisplay_ = ProbeDisplay{};
+    return;
+  }
+  const ProbeAnchor& anchor = *state_.probe();
+  const ViewProjection vp = viewProjection(scene.camera, target.width, target.height);
+  ProbeDisplay d;
+  d.active = true;
+  d.eye = vp.eye;
+  d.specular = scene.specular;
+  d.terms = terms;
+  d.shading = scene.shading;
+  // Where the kept point is on screen now: the probe is re-run at that pixel, so the numbers are
+  // those of the pixel that shows the point (and comparable with what was written there).
+  const glm::dvec4 clip = vp.projection * vp.view * glm::dvec4(anchor.position, 1.0);
+  if (clip.w > 0) {
+    const double sx = (clip.x / clip.w * 0.5 + 0.5) * target.width;
+    const double sy = (0.5 - clip.y / clip.w * 0.5) * target.height;
+    if (sx >= 0 && sx < target.width && sy >= 0 && sy < target.height) {
+      const int px = static_cast<int>(sx), py = static_cast<int>(sy);
+      Scene shaded = scene;
+      shaded.shading = state_.shadingAtPixel(px, target.width);
+      const auto hit = probePixel(shaded, renderer_->mesh(), target.width, target.height, px, py, terms);
+      if (hit && glm::length(hit->position - anchor.position) <= kProbeVisibleTolerance) {
+        d.visible = true;
+        d.result = *hit;
+        d.shading = shaded.shading;
+        d.x = px;
+        d.y = py;
+        int rgb[3];
+        readPixel(target, px, py, rgb);
+        d.pixel = {rgb[0], rgb[1], rgb[2]};
+        const glm::dvec3 expected = glm::round(hit->shaded * 255.0);
+        d.expected = {int(expected.x), int(expected.y), int(expected.z)};
+        d.normalsView = state_.view.normalsView;
+      }
+    }
+  }
+  if (!d.visible) {
+    // Turned away or out of the frame: the equation at the kept point, but no pixel to compare.
+    ProbeResult& r = d.result;
+    r.u = anchor.u;
+    r.v = anchor.v;
+    r.position = anchor.position;
+    r.normal = anchor.normal;
+    r.surfaceNormal = eggNormal(anchor.u, anchor.v);
+    r.lighting = evaluateLighting(scene, anchor.position, anchor.normal, vp.eye);
+    r.total = selectedTerms(r.lighting, terms);
+    r.shaded = outputColour(scene, r.total);
+  }
+  probeDisplay_ = d;
+  Scene shaded = scene;
+  shaded.shading = d.shading;
+  std::string signature = probeJson(shaded, d.result, d.pixel);
+  if (!d.visible) signature = "hidden " + signature;
+  if (signature == probeSignature_) return;
+  probeSignature_ = std::move(signature);
+  state_.markChanged();  // the panel was built before these numbers: one more frame shows them
+  if (!probeLog_.empty() && d.visible) writeFileAtomically(probeLog_, probeSignature_ + "\n");
+}
 
 void Viewer::checkGl(const char* where) {
   messenger_->checkErrors(where);
@@ -175,19 +324,39 @@ void Viewer::checkGl(const char* where) {
 }
 
 void Viewer::drawScene(const FrameTarget& target) {
-  const Scene& scene = state_.scene;
+  // A copy with the solo applied: the user's scene (and its unsaved mark) is left alone.
+  const Scene scene = state_.drawnScene();
   const ViewOptions& view = state_.view;
+  renderer_->setTermMask(view.terms);
+  renderer_->setSurfaceView(view.normalsView ? SurfaceView::Normals : SurfaceView::Lit);
   if (view.compare) {
     // The divider is placed in window coordinates; the framebuffer may have more pixels.
-    const int split = std::clamp(static_cast<int>(std::lround(view.split * target.width)), 1, target.width - 1);
+    const int split = state_.splitPixel(target.width);
     renderer_->renderRegion(scene, target, view.compareLeft, {0, 0, split, target.height});
     renderer_->renderRegion(scene, target, view.compareRight, {split, 0, target.width - split, target.height});
   } else {
     renderer_->render(scene, target);
   }
+  updateProbe(scene, target);
   if (view.wireframe) overlays_->drawWireframe(scene, target, renderer_->mesh());
   if (view.normals) overlays_->drawNormals(scene, target, renderer_->mesh());
   if (view.lightMarkers) overlays_->drawLightMarkers(scene, target, state_.selectedLight());
+  if (probeDisplay_.active) {
+    // Arrows from the kept point: N, V, then each light's L (in its colour) and H or R.
+    const ProbeResult& r = probeDisplay_.result;
+    std::vector<ProbeArrow> arrows;
+    arrows.push_back({glm::vec3(r.normal), glm::vec3(1.0f)});
+    arrows.push_back(
+        {glm::vec3(glm::normalize(probeDisplay_.eye - r.position)), glm::vec3(0.3f, 1.0f, 0.3f)});
+    for (const LightContribution& c : r.lighting.lights) {
+      glm::vec3 colour =
+          glm::clamp(glm::vec3(scene.lights[static_cast<std::size_t>(c.index)].diffuse), 0.0f, 1.0f);
+      if (glm::max(colour.x, glm::max(colour.y, colour.z)) < 0.05f) colour = glm::vec3(0.5f);
+      arrows.push_back({glm::vec3(c.toLight), colour});
+      arrows.push_back({glm::vec3(c.specularVector), glm::vec3(1.0f, 0.4f, 1.0f)});
+    }
+    overlays_->drawProbe(scene, target, glm::vec3(state_.probe()->position), arrows);
+  }
 }
 
 void Viewer::saveScreenshot(const FrameTarget& target, const std::string& path, bool fromCommandLine) {
@@ -210,11 +379,12 @@ std::size_t Viewer::frame(bool fixedRun, bool lastFixedFrame, double seconds) {
   state_.setWindowSize(win.width, win.height);
   const std::vector<InputEvent> events = window_.takeEvents();
   for (const InputEvent& e : events) state_.handle(e, mouseCaptured, keyboardCaptured);
+  if (auto request = state_.takeProbeRequest()) pendingProbe_ = request;
   state_.animate(seconds);
   if (!mouseCaptured && (state_.overDivider(io.MousePos.x) || (state_.dragging() && state_.view.compare &&
                                                                state_.overDivider(state_.dividerX()))))
     ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeEW);
-  if (state_.view.panelVisible) panel_->build(state_, stats_);
+  if (state_.view.panelVisible) panel_->build(state_, stats_, probeDisplay_);
   panel_->drawSplitDecorations(state_, win.width, win.height);
   if (panel_->takeRecentChanged() && !recentPath_.empty()) writeRecentFiles(recentPath_, state_.recentFiles());
 
@@ -240,22 +410,27 @@ int Viewer::run() {
   // frame, and even `--frames 1` must show the panel as a user sees it.
   for (int k = 0; k < 2; ++k) {
     imgui_->newFrame();
-    if (state_.view.panelVisible) panel_->build(state_, stats_);
+    if (state_.view.panelVisible) panel_->build(state_, stats_, probeDisplay_);
     ImGui::EndFrame();
   }
   int drawn = 0, settle = kSettleFrames;
   auto last = Clock::now();
+  const bool watching = inv_.common.shaderDirectory.has_value();
   while (!state_.quitRequested()) {
     const Size fb = window_.framebufferSize();
     const bool minimised = fb.width <= 0 || fb.height <= 0;
     if (fixedRun || (!minimised && (settle > 0 || state_.needsRedraw()))) {
       window_.pollEvents();
     } else if (ImGui::GetIO().WantTextInput) {
-      window_.waitEvents(0.5);  // while a text field is edited: its cursor blinks, slowly
+      // While a text field is edited: its cursor blinks, slowly.
+      window_.waitEvents(watching ? kShaderPollSeconds : 0.5);
+    } else if (watching) {
+      window_.waitEvents(kShaderPollSeconds);  // the shader directory is looked at while idle
     } else {
       window_.waitEvents();  // idle: no CPU until the next event
     }
     if (window_.closeRequested()) state_.requestQuit();
+    pollShaders();
     if (window_.framebufferSize().width <= 0 || window_.framebufferSize().height <= 0) {
       // Minimised: nothing to draw into. Close requests still count.
       for (const InputEvent& e : window_.takeEvents())

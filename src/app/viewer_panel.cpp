@@ -2,13 +2,18 @@
 // an edit, so an untouched value is never rounded; every edit goes through the range checks.
 #include "app/viewer_panel.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <vector>
 
+#include <glm/geometric.hpp>
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
 #include "app/viewer_presets.hpp"
+#include "core/camera.hpp"
 #include "core/egg.hpp"
 #include "core/scene_json.hpp"
 
@@ -62,6 +67,80 @@ void help(const char* text) {
   }
 }
 
+// "( 0.123, -0.456,  0.789)" with a fixed width, so that columns of vectors line up.
+std::string vec(const glm::dvec3& v, const char* format = "%6.3f") {
+  char x[24], y[24], z[24];
+  std::snprintf(x, sizeof x, format, v.x);
+  std::snprintf(y, sizeof y, format, v.y);
+  std::snprintf(z, sizeof z, format, v.z);
+  return std::string("(") + x + ", " + y + ", " + z + ")";
+}
+
+void swatch(const char* id, const glm::dvec3& c) {
+  ImGui::SameLine();
+  const ImVec4 colour(float(std::clamp(c.x, 0.0, 1.0)), float(std::clamp(c.y, 0.0, 1.0)),
+                      float(std::clamp(c.z, 0.0, 1.0)), 1.0f);
+  ImGui::ColorButton(id, colour, ImGuiColorEditFlags_NoTooltip | ImGuiColorEditFlags_NoDragDrop,
+                     ImVec2(ImGui::GetFontSize(), ImGui::GetFontSize()));
+}
+
+const char* shadingName(Shading s) {
+  return s == Shading::Gouraud ? "Gouraud" : s == Shading::Phong ? "Phong" : "Flat";
+}
+
+// Points of the analytic egg on a coarse (u,v) grid: enough for its nearest and farthest points
+// from a light to within a fraction of a unit, at no cost per frame worth caching further.
+const std::vector<glm::dvec3>& eggSamples() {
+  static const std::vector<glm::dvec3> points = [] {
+    std::vector<glm::dvec3> p;
+    constexpr int kGrid = 48;
+    for (int i = 0; i <= kGrid; ++i)
+      for (int j = 0; j < kGrid; ++j) p.push_back(eggPosition(double(i) / kGrid, double(j) / kGrid));
+    return p;
+  }();
+  return points;
+}
+
+// The attenuation curve 1/(kc + kl·d + kq·d²) of a light against distance, with vertical marks at
+// the egg's nearest (green) and farthest (orange) points from it.
+void attenuationPlot(const Light& light) {
+  const glm::dvec3 at = lightPosition(light);
+  double nearest = 1e300, farthest = 0;
+  for (const glm::dvec3& p : eggSamples()) {
+    const double d = glm::length(p - at);
+    nearest = std::min(nearest, d);
+    farthest = std::max(farthest, d);
+  }
+  constexpr int kSamples = 96;
+  const double range = std::max(1.0, 1.25 * farthest);
+  float values[kSamples];
+  float top = 0;
+  for (int k = 0; k < kSamples; ++k) {
+    values[k] = static_cast<float>(light.attenuation.factor(range * k / (kSamples - 1)));
+    top = std::max(top, values[k]);
+  }
+  char overlay[64];
+  std::snprintf(overlay, sizeof overlay, "attenuation, d = 0 to %.1f", range);
+  ImGui::PlotLines("##attenuation", values, kSamples, 0, overlay, 0.0f, top * 1.05f,
+                   ImVec2(0, ImGui::GetFontSize() * 4.5f));
+  const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
+  const ImVec2 pad = ImGui::GetStyle().FramePadding;
+  const auto xOf = [&](double d) { return float(lo.x + pad.x + (hi.x - lo.x - 2 * pad.x) * d / range); };
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  draw->AddLine(ImVec2(xOf(nearest), lo.y + pad.y), ImVec2(xOf(nearest), hi.y - pad.y),
+                IM_COL32(90, 230, 90, 255), 2);
+  draw->AddLine(ImVec2(xOf(farthest), lo.y + pad.y), ImVec2(xOf(farthest), hi.y - pad.y),
+                IM_COL32(255, 160, 50, 255), 2);
+  ImGui::SameLine();
+  ImGui::TextDisabled("(?)");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip(
+        "1 / (constant + linear d + quadratic d^2) against the distance d.\n"
+        "Green: the egg's nearest point from this light; orange: its farthest.");
+  ImGui::Text("egg near %.2f: %.3f, far %.2f: %.3f", nearest, light.attenuation.factor(nearest), farthest,
+              light.attenuation.factor(farthest));
+}
+
 const char* lightColourName(const Light& l) {
   const Colour& d = l.diffuse;
   if (d.x > 0.5 && d.y < 0.3 && d.z < 0.3) return "red";
@@ -73,7 +152,7 @@ const char* lightColourName(const Light& l) {
 
 }  // namespace
 
-void ViewerPanel::build(ViewerState& state, const PanelStats& stats) {
+void ViewerPanel::build(ViewerState& state, const PanelStats& stats, const ProbeDisplay& probe) {
   if (!pathInitialised_) {
     path_ = state.scenePath().empty() ? "scene.json" : state.scenePath();
     pathInitialised_ = true;
@@ -92,16 +171,20 @@ void ViewerPanel::build(ViewerState& state, const PanelStats& stats) {
     if (ImGui::SmallButton("dismiss")) state.setNotice({});
     ImGui::Separator();
   }
+  const bool focusPath = state.takeOpenFocusRequest();
+  shadersSection(stats);
   shadingSection(state);
+  probeSection(state, probe);
   comparisonSection(state);
   materialSection(state);
   lightsSection(state);
   cameraSection(state);
-  sceneSection(state);
+  sceneSection(state, focusPath);
   statsSection(stats);
   controlsSection();
   ImGui::PopItemWidth();
   ImGui::End();
+  probeWindow(state, probe);
 }
 
 void ViewerPanel::shadingSection(ViewerState& state) {
@@ -124,6 +207,24 @@ void ViewerPanel::shadingSection(ViewerState& state) {
     s.specular = static_cast<SpecularModel>(specular);
     changed = true;
   }
+  int termIndex = state.view.terms == terms::kAmbient    ? 1
+                  : state.view.terms == terms::kDiffuse  ? 2
+                  : state.view.terms == terms::kSpecular ? 3
+                                                         : 0;
+  const char* termNames[] = {"all", "ambient", "diffuse", "specular"};
+  if (ImGui::Combo("terms (T)", &termIndex, termNames, 4)) {
+    const int masks[] = {terms::kAll, terms::kAmbient, terms::kDiffuse, terms::kSpecular};
+    state.view.terms = masks[termIndex];
+    changed = true;
+  }
+  help(
+      "Which part of the equation is drawn, summed over the lights, in every shading mode: ambient "
+      "(with emission and the scene ambient), diffuse or specular. The three add up to all. A view "
+      "option: not saved in the scene.");
+  changed |= ImGui::Checkbox("normals as colours (V)", &state.view.normalsView);
+  help(
+      "Replaces the lighting by the shading normal as a colour, RGB = N*0.5+0.5 (+x red, +y green, "
+      "+z blue): a wrong normal at a pole or along the seam shows as a jump in hue.");
   changed |= ImGui::Checkbox("sRGB output", &s.srgb);
   help("Encodes the final colour with the sRGB curve, as GL_FRAMEBUFFER_SRGB does. Off, like the "
        "legacy pipeline of the lab.");
@@ -150,6 +251,125 @@ void ViewerPanel::shadingSection(ViewerState& state) {
   colour("background", "background", s.background, state);
   colour("scene ambient", "ambient", s.ambient, state);
   if (changed) state.markChanged();
+}
+
+void ViewerPanel::shadersSection(const PanelStats& stats) {
+  if (stats.shaderDirectory.empty()) return;
+  if (!ImGui::CollapsingHeader("Shaders", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  ImGui::TextWrapped("watching %s (checked 4 times a second)", stats.shaderDirectory.c_str());
+  if (stats.shaderLog.empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, kOkColour);
+    ImGui::TextUnformatted("compiled: the programs in use are the files there");
+    ImGui::PopStyleColor();
+    return;
+  }
+  ImGui::PushStyleColor(ImGuiCol_Text, kErrorColour);
+  ImGui::TextWrapped("the last edit does not compile: the last good programs stay in use");
+  ImGui::PopStyleColor();
+  // The log as the compiler wrote it, in the (monospace) default font, scrollable both ways.
+  ImGui::BeginChild("shader log", ImVec2(0, ImGui::GetTextLineHeightWithSpacing() * 8), true,
+                    ImGuiWindowFlags_HorizontalScrollbar);
+  ImGui::TextUnformatted(stats.shaderLog.c_str());
+  ImGui::EndChild();
+}
+
+void ViewerPanel::probeSection(ViewerState& state, const ProbeDisplay& probe) {
+  if (!ImGui::CollapsingHeader("Probe", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  if (ImGui::Checkbox("probe mode: a click picks", &state.view.probeMode)) state.markChanged();
+  if (state.probe()) {
+    ImGui::SameLine();
+    if (ImGui::SmallButton("clear##probe")) state.clearProbe();
+  }
+  if (!probe.active)
+    ImGui::TextDisabled("Ctrl+click the egg to explain a pixel");
+  else
+    ImGui::TextDisabled("the numbers are in the Probe window");
+}
+
+void ViewerPanel::probeWindow(ViewerState& state, const ProbeDisplay& probe) {
+  if (!probe.active) return;
+  // Its own window at the right, so the panel keeps its layout and the egg stays in view.
+  const ImGuiViewport* viewport = ImGui::GetMainViewport();
+  const float width = 330 * uiScale_;
+  ImGui::SetNextWindowPos(
+      ImVec2(viewport->WorkPos.x + viewport->WorkSize.x - width - 8, viewport->WorkPos.y + 8),
+      ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(
+      ImVec2(width, std::max(200.0f, std::min(viewport->WorkSize.y - 16, 640 * uiScale_))),
+      ImGuiCond_FirstUseEver);
+  bool open = true;
+  if (!ImGui::Begin("Probe", &open)) {
+    ImGui::End();
+    return;
+  }
+  if (!open) state.clearProbe();  // closing the window ends the probe
+  probeDetails(state, probe);
+  ImGui::End();
+}
+
+void ViewerPanel::probeDetails(const ViewerState& state, const ProbeDisplay& probe) {
+  const ProbeResult& r = probe.result;
+  const bool blinn = probe.specular == SpecularModel::Blinn;
+  if (probe.visible)
+    ImGui::Text("pixel (%d, %d), %s%s, terms %s", probe.x, probe.y, shadingName(probe.shading),
+                state.view.compare ? " half" : "", termsName(probe.terms));
+  else
+    ImGui::TextColored(kNoticeColour, "the point is hidden from this camera: no pixel shows it");
+  ImGui::Text("u %.4f  v %.4f", r.u, r.v);
+  ImGui::Text("P %s", vec(r.position).c_str());
+  ImGui::Text("N %s", vec(r.normal).c_str());
+  ImGui::TextDisabled("  analytic %s", vec(r.surfaceNormal).c_str());
+  const glm::dvec3 V = glm::normalize(probe.eye - r.position);
+  ImGui::Text("V %s", vec(V).c_str());
+  for (const LightContribution& c : r.lighting.lights) {
+    ImGui::PushID(c.index);
+    ImGui::Separator();
+    ImGui::Text("light %d   d %.3f   att %.4f", c.index + 1, c.distance, c.attenuation);
+    ImGui::Text(" L %s", vec(c.toLight).c_str());
+    ImGui::Text(" %s %s", blinn ? "H" : "R", vec(c.specularVector).c_str());
+    ImGui::Text(" N.L %.4f   %s %.4f", c.nDotL, blinn ? "N.H" : "R.V", c.specularBase);
+    ImGui::Text(" amb  %s", vec(c.ambient, "%5.3f").c_str());
+    ImGui::Text(" dif  %s", vec(c.diffuse, "%5.3f").c_str());
+    ImGui::Text(" spec %s", vec(c.specular, "%5.3f").c_str());
+    ImGui::PopID();
+  }
+  ImGui::Separator();
+  ImGui::Text("emis+glob %s", vec(r.lighting.emission + r.lighting.globalAmbient, "%5.3f").c_str());
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("material emission + scene ambient x material ambient");
+  ImGui::Text("total     %s", vec(r.total, "%5.3f").c_str());
+  swatch("##total", r.total);
+  if (!probe.visible) return;
+  if (probe.normalsView) {
+    const glm::dvec3 n = glm::round((r.normal * 0.5 + 0.5) * 255.0);
+    ImGui::Text("written   (%3d, %3d, %3d)", probe.pixel[0], probe.pixel[1], probe.pixel[2]);
+    ImGui::TextWrapped("normals view: the pixel shows N*0.5+0.5 = (%.0f, %.0f, %.0f), not the lighting", n.x,
+                       n.y, n.z);
+    return;
+  }
+  const glm::dvec3 perPixel = glm::round(glm::clamp(r.total, 0.0, 1.0) * 255.0);
+  ImGui::Text("per pixel (%3.0f, %3.0f, %3.0f) = total x 255", perPixel.x, perPixel.y, perPixel.z);
+  ImGui::Text("written   (%3d, %3d, %3d) read back", probe.pixel[0], probe.pixel[1], probe.pixel[2]);
+  swatch("##pixel", glm::dvec3(probe.pixel[0], probe.pixel[1], probe.pixel[2]) / 255.0);
+  int worst = 0;
+  for (int k = 0; k < 3; ++k) worst = std::max(worst, std::abs(probe.pixel[k] - int(perPixel[k])));
+  if (probe.shading == Shading::Gouraud) {
+    ImGui::Text("vertices  (%3d, %3d, %3d) interpolated", probe.expected[0], probe.expected[1],
+                probe.expected[2]);
+    ImGui::PushStyleColor(ImGuiCol_Text, kNoticeColour);
+    ImGui::TextWrapped(
+        "Gouraud writes the colours lit at the triangle's three vertices, clamped and "
+        "interpolated, not the equation at this pixel: the per-pixel value is what Phong "
+        "would write here (%d steps apart).",
+        worst);
+    ImGui::PopStyleColor();
+  } else {
+    ImGui::PushStyleColor(ImGuiCol_Text, worst <= 1 ? kOkColour : kErrorColour);
+    if (worst <= 1)
+      ImGui::TextWrapped("agree within one 8-bit step: the shader wrote this equation");
+    else
+      ImGui::TextWrapped("differ by %d steps (the pixel straddles the egg's outline?)", worst);
+    ImGui::PopStyleColor();
+  }
 }
 
 void ViewerPanel::comparisonSection(ViewerState& state) {
@@ -200,8 +420,17 @@ void ViewerPanel::lightsSection(ViewerState& state) {
   if (!ImGui::CollapsingHeader("Lights", ImGuiTreeNodeFlags_DefaultOpen)) return;
   Scene& s = state.scene;
   ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
-  ImGui::TextWrapped("1-8 select a light; right drag moves it, Ctrl+scroll changes its distance");
+  ImGui::TextWrapped(
+      "1-8 select a light, Shift+1-8 solo it; right drag moves it, Ctrl+scroll changes "
+      "its distance");
   ImGui::PopStyleColor();
+  if (state.view.solo >= 0) {
+    ImGui::PushStyleColor(ImGuiCol_Text, kNoticeColour);
+    ImGui::Text("solo: light %d only, the others drawn off", state.view.solo + 1);
+    ImGui::PopStyleColor();
+    ImGui::SameLine();
+    if (ImGui::SmallButton("all lights")) state.toggleSolo(state.view.solo);
+  }
   int remove = -1;
   for (int i = 0; i < static_cast<int>(s.lights.size()); ++i) {
     Light& l = s.lights[static_cast<std::size_t>(i)];
@@ -220,6 +449,13 @@ void ViewerPanel::lightsSection(ViewerState& state) {
       if (!selected && ImGui::SmallButton("select")) state.selectLight(i);
       ImGui::SameLine();
       if (ImGui::SmallButton("remove")) remove = i;
+      ImGui::SameLine();
+      const bool solo = state.view.solo == i;
+      if (solo) ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_ButtonActive));
+      if (ImGui::SmallButton(solo ? "solo (on)" : "solo")) state.toggleSolo(i);
+      if (solo) ImGui::PopStyleColor();
+      if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("Shift+%d: draw this light alone (the scene is not changed)", i + 1);
       colour("ambient", f + ".ambient", l.ambient, state);
       colour("diffuse", f + ".diffuse", l.diffuse, state);
       colour("specular", f + ".specular", l.specular, state);
@@ -252,6 +488,7 @@ void ViewerPanel::lightsSection(ViewerState& state) {
       ImGui::Text("attenuation at the egg's centre: %.4f", l.attenuation.factor(l.distance));
       help("1 / (constant + linear d + quadratic d^2), d = the light's distance to the egg's centre. "
            "Each surface point uses its own distance.");
+      attenuationPlot(l);
       ImGui::TreePop();
     }
     ImGui::PopID();
@@ -284,16 +521,15 @@ void ViewerPanel::cameraSection(ViewerState& state) {
 }
 
 void ViewerPanel::openScene(ViewerState& state, const std::string& path) {
-  try {
-    Scene loaded = loadSceneFile(path);
-    state.loaded(std::move(loaded), path);
+  if (auto error = state.openFile(path)) {
+    fileMessage_ = *error;  // one line: FILE: FIELD: what is allowed; the current scene stays
+    fileFailed_ = true;
+    showFileMessage_ = true;
+  } else {
     path_ = path;
     fileMessage_ = "opened " + path;
     fileFailed_ = false;
     recentChanged_ = true;
-  } catch (const std::exception& e) {
-    fileMessage_ = e.what();  // one line: FILE: FIELD: what is allowed
-    fileFailed_ = true;
   }
   state.markChanged();
 }
@@ -317,11 +553,16 @@ void ViewerPanel::setScreenshotResult(std::string text, bool failed) {
   fileFailed_ = failed;
 }
 
-void ViewerPanel::sceneSection(ViewerState& state) {
+void ViewerPanel::sceneSection(ViewerState& state, bool focusPath) {
+  if (focusPath) ImGui::SetNextItemOpen(true);
   if (!ImGui::CollapsingHeader("Scene")) return;
+  if (focusPath) ImGui::SetScrollHereY(0.2f);
   ImGui::TextWrapped("file: %s%s", state.scenePath().empty() ? "(built-in default)" : state.scenePath().c_str(),
                      state.unsaved() ? "  (unsaved changes)" : "");
-  bool enter = ImGui::InputText("path", &path_, ImGuiInputTextFlags_EnterReturnsTrue);
+  if (focusPath) ImGui::SetKeyboardFocusHere();  // the path field: type a name, Enter opens it
+  // AutoSelectAll: a path is usually replaced as a whole, and O then needs no Ctrl+A.
+  bool enter = ImGui::InputText("path", &path_,
+                                ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_AutoSelectAll);
   if (ImGui::BeginCombo("recent", nullptr, ImGuiComboFlags_NoPreview)) {
     if (state.recentFiles().empty()) ImGui::TextDisabled("no recent files");
     for (const std::string& f : state.recentFiles())
@@ -337,6 +578,8 @@ void ViewerPanel::sceneSection(ViewerState& state) {
     ImGui::PushStyleColor(ImGuiCol_Text, fileFailed_ ? kErrorColour : kOkColour);
     ImGui::TextWrapped("%s", fileMessage_.c_str());
     ImGui::PopStyleColor();
+    // A new outcome of Open or Save is scrolled into view: it may be an error to read.
+    if (std::exchange(showFileMessage_, false)) ImGui::SetScrollHereY(1.0f);
   }
   if (ImGui::Button("reset all to defaults")) state.resetAll();
   help("The built-in default scene and view; the file on disk is not touched until you save.");
@@ -360,6 +603,11 @@ void ViewerPanel::controlsSection() {
       "right drag     move the selected light\n"
       "ctrl+scroll    the selected light's distance\n"
       "1-8            select a light\n"
+      "shift+1-8      solo a light (again: all lights)\n"
+      "ctrl+click     probe the lighting at a point\n"
+      "T              terms: all/ambient/diffuse/specular\n"
+      "V              normals as colours (RGB = N*0.5+0.5)\n"
+      "O              open a scene: focus the path field\n"
       "G / P / F      Gouraud / Phong / Flat\n"
       "C              side-by-side comparison\n"
       "W / N / L      wireframe / normals / light markers\n"

@@ -9,6 +9,7 @@
 #include <variant>
 
 #include "core/egg.hpp"
+#include "core/scene_json.hpp"
 
 namespace eggshade {
 namespace {
@@ -67,7 +68,13 @@ void ViewerState::onMouseButton(const MouseButtonEvent& e, bool captured) {
   // Decided once, at the press: a press on the panel never becomes an orbit, even when the
   // pointer later leaves the panel.
   if (captured) drag_ = Drag::Ignored;
-  else if (e.button == MouseButton::Left && overDivider(e.x)) drag_ = Drag::Divider;
+  else if (e.button == MouseButton::Left && (e.mods.ctrl || view.probeMode) && !overDivider(e.x)) {
+    // A probe click picks a point; it is not the start of an orbit.
+    probeRequest_ = ProbeRequest{e.x, e.y};
+    drag_ = Drag::Ignored;
+    redraw_ = true;
+  } else if (e.button == MouseButton::Left && overDivider(e.x))
+    drag_ = Drag::Divider;
   else if (e.button == MouseButton::Left) drag_ = Drag::Orbit;
   else if (e.button == MouseButton::Right && selected_ >= 0) drag_ = Drag::Light;
   else drag_ = Drag::Ignored;
@@ -136,7 +143,11 @@ void ViewerState::onKey(const KeyEvent& e, bool captured) {
   const char c = e.character;
   if (c >= '1' && c <= '8') {
     const int index = c - '1';
-    if (index < static_cast<int>(scene.lights.size())) selectLight(index);
+    if (index >= static_cast<int>(scene.lights.size())) return;
+    if (e.mods.shift)
+      toggleSolo(index);  // the key's own character: Shift+1 arrives as '1'
+    else
+      selectLight(index);
     return;
   }
   switch (c) {
@@ -149,6 +160,12 @@ void ViewerState::onKey(const KeyEvent& e, bool captured) {
     case 'l': view.lightMarkers = !view.lightMarkers; break;
     case 'r': resetCamera(); break;
     case 'h': view.panelVisible = !view.panelVisible; break;
+    case 't': cycleTerms(); break;
+    case 'v': view.normalsView = !view.normalsView; break;
+    case 'o':
+      view.panelVisible = true;
+      openFocusRequested_ = true;
+      break;
     default: return;
   }
   redraw_ = true;
@@ -172,9 +189,40 @@ bool ViewerState::addLight() {
   return true;
 }
 
+void ViewerState::toggleSolo(int index) {
+  if (index < 0 || index >= static_cast<int>(scene.lights.size())) return;
+  view.solo = view.solo == index ? -1 : index;
+  redraw_ = true;
+}
+
+void ViewerState::cycleTerms() {
+  switch (view.terms) {
+    case terms::kAll: view.terms = terms::kAmbient; break;
+    case terms::kAmbient: view.terms = terms::kDiffuse; break;
+    case terms::kDiffuse: view.terms = terms::kSpecular; break;
+    default: view.terms = terms::kAll; break;
+  }
+  redraw_ = true;
+}
+
+int ViewerState::splitPixel(int framebufferWidth) const {
+  if (framebufferWidth < 2) return framebufferWidth;
+  return std::clamp(static_cast<int>(std::lround(view.split * framebufferWidth)), 1, framebufferWidth - 1);
+}
+
+Shading ViewerState::shadingAtPixel(int px, int framebufferWidth) const {
+  if (!view.compare) return scene.shading;
+  return px < splitPixel(framebufferWidth) ? view.compareLeft : view.compareRight;
+}
+
 void ViewerState::removeLight(int index) {
   if (index < 0 || index >= static_cast<int>(scene.lights.size())) return;
   scene.lights.erase(scene.lights.begin() + index);
+  // The solo follows its light; soloing a removed light ends the solo.
+  if (view.solo == index)
+    view.solo = -1;
+  else if (view.solo > index)
+    --view.solo;
   const int count = static_cast<int>(scene.lights.size());
   if (selected_ >= count) selected_ = count - 1;
   if (drag_ == Drag::Light) drag_ = Drag::Ignored;
@@ -195,6 +243,8 @@ void ViewerState::resetCamera() {
 void ViewerState::resetAll() {
   scene = defaultScene();
   view = ViewOptions{};
+  probe_.reset();
+  probeRequest_.reset();
   selected_ = 0;
   drag_ = Drag::None;
   redraw_ = true;
@@ -212,8 +262,23 @@ void ViewerState::setSaved(const std::string& path) {
 void ViewerState::loaded(Scene newScene, const std::string& path) {
   scene = std::move(newScene);
   selected_ = scene.lights.empty() ? -1 : 0;
+  // Another egg: the solo's light and the probed point belonged to the old scene.
+  view.solo = -1;
+  probe_.reset();
   drag_ = Drag::None;
   setSaved(path);
+}
+
+std::optional<std::string> ViewerState::openFile(const std::string& path) {
+  Scene next;
+  try {
+    next = loadSceneFile(path);  // parsed and validated in full before anything is replaced
+  } catch (const std::exception& e) {
+    redraw_ = true;  // the panel shows the message
+    return std::string(e.what());
+  }
+  loaded(std::move(next), path);
+  return std::nullopt;
 }
 
 std::string ViewerState::windowTitle() const {
@@ -231,6 +296,34 @@ void ViewerState::addRecentFile(const std::string& path) {
   recent_.erase(std::remove(recent_.begin(), recent_.end(), path), recent_.end());
   recent_.insert(recent_.begin(), path);
   if (recent_.size() > kMaxRecent) recent_.resize(kMaxRecent);
+}
+
+const char* termsName(int mask) {
+  switch (mask) {
+    case terms::kAll: return "all";
+    case terms::kAmbient: return "ambient";
+    case terms::kDiffuse: return "diffuse";
+    case terms::kSpecular: return "specular";
+    default: return "custom";
+  }
+}
+
+bool framebufferPixel(double x, double y, double windowWidth, double windowHeight, int framebufferWidth,
+                      int framebufferHeight, int& px, int& py) {
+  if (!(windowWidth > 0) || !(windowHeight > 0) || framebufferWidth <= 0 || framebufferHeight <= 0)
+    return false;
+  if (!(x >= 0 && x < windowWidth && y >= 0 && y < windowHeight)) return false;
+  px = std::min(framebufferWidth - 1, static_cast<int>(std::floor(x * framebufferWidth / windowWidth)));
+  py = std::min(framebufferHeight - 1, static_cast<int>(std::floor(y * framebufferHeight / windowHeight)));
+  return true;
+}
+
+Scene soloScene(const Scene& scene, int solo) {
+  Scene copy = scene;
+  if (solo < 0 || solo >= static_cast<int>(copy.lights.size())) return copy;
+  for (int i = 0; i < static_cast<int>(copy.lights.size()); ++i)
+    if (i != solo) copy.lights[static_cast<std::size_t>(i)].enabled = false;
+  return copy;
 }
 
 double wrapDegrees(double degrees) {

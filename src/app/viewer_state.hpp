@@ -4,7 +4,10 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
+
+#include <glm/vec3.hpp>
 
 #include "core/scene.hpp"
 #include "platform/input_events.hpp"
@@ -22,8 +25,20 @@ inline constexpr double kSplitMin = 0.05, kSplitMax = 0.95;
 inline constexpr double kAnimationDegreesPerSecond = 30;  // "animate lights": one turn in 12 s
 }  // namespace controls
 
+// Which parts of the lighting equation are drawn: the same bits as the renderer's TermMask and
+// `--terms` (ambient includes emission and the global ambient).
+namespace terms {
+inline constexpr int kAmbient = 1, kDiffuse = 2, kSpecular = 4, kAll = 7;
+}  // namespace terms
+// "all", "ambient", "diffuse", "specular" (or "custom" for any other mask).
+const char* termsName(int mask);
+
 // What is shown besides the scene itself; not saved in scene files.
 struct ViewOptions {
+  int terms = terms::kAll;
+  bool normalsView = false;  // the egg coloured by its shading normal (RGB = N*0.5+0.5)
+  int solo = -1;             // index of the one light drawn, −1: all enabled lights
+  bool probeMode = false;    // a plain left click probes (Ctrl+click always does)
   bool wireframe = false;
   bool normals = false;
   bool lightMarkers = true;
@@ -34,6 +49,28 @@ struct ViewOptions {
   bool panelVisible = true;
   bool animateLights = false;
 };
+
+// A click that asks for the lighting probe, in window coordinates (screen points).
+struct ProbeRequest {
+  double x = 0, y = 0;
+};
+
+// The surface point the probe follows once picked: kept in world space (not as a pixel), so the
+// breakdown follows the point as the camera and the lights move.
+struct ProbeAnchor {
+  glm::dvec3 position{0};  // on the mesh, world space
+  glm::dvec3 normal{0};    // the shading normal found there at the pick
+  double u = 0, v = 0;
+};
+
+// Window coordinates → the framebuffer pixel under them, counted from the top-left (a HiDPI
+// framebuffer has more pixels than the window has points). False outside the framebuffer.
+bool framebufferPixel(double x, double y, double windowWidth, double windowHeight, int framebufferWidth,
+                      int framebufferHeight, int& px, int& py);
+
+// The scene as drawn: a copy in which every light but `solo` is disabled (solo < 0 or out of
+// range: the scene unchanged). The user's scene is never edited, so its unsaved mark stays.
+Scene soloScene(const Scene& scene, int solo);
 
 class ViewerState {
  public:
@@ -61,6 +98,34 @@ class ViewerState {
   void selectLight(int index);
   bool addLight();               // false at kMaxLights
   void removeLight(int index);
+  // Shows only light `index` (again: all lights); ignored for a light that does not exist.
+  void toggleSolo(int index);
+  // The scene the renderer draws: with the solo applied.
+  Scene drawnScene() const { return soloScene(scene, view.solo); }
+
+  // --- view modes ----------------------------------------------------------------------------
+  void cycleTerms();  // all → ambient → diffuse → specular → all
+  // The framebuffer column where the split view's right half starts (the renderer and the
+  // probe must agree on it).
+  int splitPixel(int framebufferWidth) const;
+  // The shading that framebuffer column shows: one of the split view's halves, or the scene's.
+  Shading shadingAtPixel(int px, int framebufferWidth) const;
+
+  // --- lighting probe ------------------------------------------------------------------------
+  // The latest probe click since the last call (Ctrl+left click, or a left click in probe mode).
+  std::optional<ProbeRequest> takeProbeRequest() { return std::exchange(probeRequest_, std::nullopt); }
+  const std::optional<ProbeAnchor>& probe() const { return probe_; }
+  void setProbe(const ProbeAnchor& anchor) {
+    probe_ = anchor;
+    redraw_ = true;
+  }
+  void clearProbe() {
+    probe_.reset();
+    redraw_ = true;
+  }
+  // O: the panel opens the Scene section with its path field focused.
+  bool takeOpenFocusRequest() { return std::exchange(openFocusRequested_, false); }
+
   // Advances the light orbit by `seconds` when view.animateLights is on.
   void animate(double seconds);
 
@@ -83,6 +148,10 @@ class ViewerState {
   // After a successful load or save: `path` is now the scene's file and nothing is unsaved.
   void setSaved(const std::string& path);
   void loaded(Scene newScene, const std::string& path);
+  // Opens a scene file: on success it replaces the scene (as loaded()); on failure the scene,
+  // its file name and its unsaved mark stay as they were and the one-line error is returned
+  // (FILE: FIELD: what is allowed), for the panel to show.
+  std::optional<std::string> openFile(const std::string& path);
   // "eggshade - NAME" with " *" when there are unsaved changes; NAME is the file's name or
   // "default scene".
   std::string windowTitle() const;
@@ -107,6 +176,9 @@ class ViewerState {
   bool redraw_ = true;
   bool screenshotRequested_ = false;
   bool quit_ = false;
+  bool openFocusRequested_ = false;
+  std::optional<ProbeRequest> probeRequest_;
+  std::optional<ProbeAnchor> probe_;
   std::string scenePath_;
   Scene saved_;
   std::vector<std::string> recent_;

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include <glm/common.hpp>
+#include <glm/geometric.hpp>
 
 #include "core/camera.hpp"
 
@@ -54,9 +55,16 @@ Overlays::Overlays(const ShaderLibrary& library)
       normalsBuffer_(makeBuffer()),
       sphereArray_(makeVertexArray()),
       sphereVertices_(makeBuffer()),
-      sphereIndices_(makeBuffer()) {
+      sphereIndices_(makeBuffer()),
+      probeArray_(makeVertexArray()),
+      probeBuffer_(makeBuffer()) {
   glBindVertexArray(normalsArray_.get());
   glBindBuffer(GL_ARRAY_BUFFER, normalsBuffer_.get());
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
+
+  glBindVertexArray(probeArray_.get());
+  glBindBuffer(GL_ARRAY_BUFFER, probeBuffer_.get());
   glEnableVertexAttribArray(0);
   glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
 
@@ -80,6 +88,8 @@ Overlays::Overlays(const ShaderLibrary& library)
   labelObject(GL_VERTEX_ARRAY, sphereArray_.get(), "light marker vertex array");
   labelObject(GL_BUFFER, sphereVertices_.get(), "light marker vertices");
   labelObject(GL_BUFFER, sphereIndices_.get(), "light marker indices");
+  labelObject(GL_VERTEX_ARRAY, probeArray_.get(), "probe arrows vertex array");
+  labelObject(GL_BUFFER, probeBuffer_.get(), "probe arrows");
 }
 
 void Overlays::drawWireframe(const Scene& scene, const FrameTarget& target, const EggMesh& mesh) {
@@ -188,6 +198,57 @@ void Overlays::drawLightMarkers(const Scene& scene, const FrameTarget& target, i
     glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(sphereIndexCount_), GL_UNSIGNED_INT, nullptr);
   }
   glBindVertexArray(0);
+  glUseProgram(0);
+}
+
+void Overlays::drawProbe(const Scene& scene, const FrameTarget& target, const glm::vec3& point,
+                         const std::vector<ProbeArrow>& arrows) {
+  useTarget(target);
+  glm::vec3 eye;
+  const glm::mat4 viewProj = viewProjectionMatrix(scene, target, &eye);
+  // Each arrow: a shaft and a two-stroke head, the head opened in the plane that faces the
+  // camera so it reads as an arrow from any side.
+  std::vector<glm::vec3> lines;
+  lines.reserve(6 * arrows.size());
+  const glm::vec3 toEye = glm::normalize(eye - point);
+  for (const ProbeArrow& a : arrows) {
+    const glm::vec3 tip = point + kProbeArrowLength * a.direction;
+    glm::vec3 side = glm::cross(a.direction, toEye);
+    if (glm::length(side) < 1e-4f) side = glm::cross(a.direction, glm::vec3(0, 1, 0));
+    if (glm::length(side) < 1e-4f) side = glm::vec3(1, 0, 0);
+    side = glm::normalize(side);
+    const glm::vec3 back = tip - 0.22f * kProbeArrowLength * a.direction;
+    const float spread = 0.09f * kProbeArrowLength;
+    lines.insert(lines.end(), {point, tip, tip, back + spread * side, tip, back - spread * side});
+  }
+  glBindBuffer(GL_ARRAY_BUFFER, probeBuffer_.get());
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(lines.size() * sizeof(glm::vec3)), lines.data(),
+               GL_STREAM_DRAW);
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+
+  glDepthFunc(GL_LEQUAL);
+  lines_.use();
+  lines_.set("u_viewProjection", viewProj);
+  lines_.set("u_alpha", 1.0f);
+  glBindVertexArray(probeArray_.get());
+  for (std::size_t k = 0; k < arrows.size(); ++k) {
+    lines_.set("u_colour", arrows[k].colour);
+    glDrawArrays(GL_LINES, static_cast<GLint>(6 * k), 6);
+  }
+
+  markers_.use();
+  markers_.set("u_viewProjection", viewProj);
+  markers_.set("u_eye", eye);
+  markers_.set("u_centre", point);
+  markers_.set("u_radius", kProbeMarkerRadius);
+  markers_.set("u_colour", glm::vec3(1.0f));
+  glEnable(GL_CULL_FACE);
+  glCullFace(GL_BACK);
+  glFrontFace(GL_CCW);
+  glBindVertexArray(sphereArray_.get());
+  glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(sphereIndexCount_), GL_UNSIGNED_INT, nullptr);
+  glBindVertexArray(0);
+  glDepthFunc(GL_LESS);
   glUseProgram(0);
 }
 

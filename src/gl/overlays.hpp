@@ -4,6 +4,9 @@
 
 #include <cstddef>
 #include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
 
 #include "core/egg.hpp"
 #include "core/scene.hpp"
@@ -14,6 +17,12 @@
 #include "gl/shader_library.hpp"
 
 namespace eggshade {
+
+// One arrow of the probe's marker: a unit direction from the probed point, and its colour.
+struct ProbeArrow {
+  glm::vec3 direction{0};
+  glm::vec3 colour{1};
+};
 
 class Overlays {
  public:
@@ -27,12 +36,18 @@ class Overlays {
   // A small sphere in each enabled light's diffuse colour; `selected` (index into scene.lights,
   // −1 for none) gets a light rim around it.
   void drawLightMarkers(const Scene& scene, const FrameTarget& target, int selected);
+  // The lighting probe's marker: a small white sphere at `point` and an arrow per entry
+  // (N, V, each light's L, H or R), depth-tested so a point turned away from the camera hides.
+  void drawProbe(const Scene& scene, const FrameTarget& target, const glm::vec3& point,
+                 const std::vector<ProbeArrow>& arrows);
 
   // The finest grid whose normals are drawn one by one; a finer mesh is sampled on this grid
   // (denser lines would hide the surface).
   static constexpr int kMaxNormalGrid = 128;
   static constexpr float kNormalLength = 0.4f;
   static constexpr float kMarkerRadius = 0.3f;
+  static constexpr float kProbeArrowLength = 2.5f;  // world units; the egg is 10 tall
+  static constexpr float kProbeMarkerRadius = 0.12f;
 
  private:
   void updateNormals(const EggMesh& mesh);
@@ -46,6 +61,8 @@ class Overlays {
   VertexArray sphereArray_;
   Buffer sphereVertices_, sphereIndices_;
   std::size_t sphereIndexCount_ = 0;
+  VertexArray probeArray_;
+  Buffer probeBuffer_;  // the arrows' segments, rewritten at each draw (a few dozen vertices)
 };
 
 }  // namespace eggshade

@@ -2,6 +2,7 @@
 #include "gl/renderer.hpp"
 
 #include <cassert>
+#include <filesystem>
 #include <string>
 
 #include "core/camera.hpp"
@@ -35,9 +36,15 @@ void setLightingUniforms(const Program& program, const Scene& scene, const glm::
 }
 
 Renderer::Programs Renderer::build(const ShaderLibrary& library) {
+  // A --shaders directory copied before the normals view existed lacks normals.frag: that
+  // debug view then uses the embedded copy rather than making the lesson's shaders unusable.
+  const bool ownNormals =
+      !library.directory() || std::filesystem::exists(*library.directory() + "/normals.frag");
   return Programs{Program(library, "gouraud.vert", "gouraud.frag", "gouraud program"),
                   Program(library, "phong.vert", "phong.frag", "phong program"),
-                  Program(library, "phong.vert", "flat.frag", "flat program")};
+                  Program(library, "phong.vert", "flat.frag", "flat program"),
+                  ownNormals ? Program(library, "phong.vert", "normals.frag", "normals program")
+                             : Program(ShaderLibrary(), "phong.vert", "normals.frag", "normals program")};
 }
 
 Renderer::Renderer(ShaderLibrary library) : library_(std::move(library)), programs_(build(library_)) {}
@@ -79,12 +86,16 @@ void Renderer::renderRegion(const Scene& scene, const FrameTarget& target, Shadi
 void Renderer::draw(const Scene& scene, const FrameTarget& target, Shading shading) {
   prepareMesh(scene.subdivisions);
   const ViewProjection vp = viewProjection(scene.camera, target.width, target.height);
-  const Program& program = shading == Shading::Gouraud ? programs_->gouraud
-                           : shading == Shading::Phong ? programs_->phong
-                                                       : programs_->flat;
+  const Program& program = surfaceView_ == SurfaceView::Normals ? programs_->normals
+                           : shading == Shading::Gouraud        ? programs_->gouraud
+                           : shading == Shading::Phong          ? programs_->phong
+                                                                : programs_->flat;
   program.use();
   program.set("u_viewProjection", glm::mat4(vp.projection * vp.view));
-  setLightingUniforms(program, scene, vp.eye, termMask_);
+  if (surfaceView_ == SurfaceView::Normals)
+    program.set("u_facet", shading == Shading::Flat ? 1 : 0);
+  else
+    setLightingUniforms(program, scene, vp.eye, termMask_);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glEnable(GL_CULL_FACE);

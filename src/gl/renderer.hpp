@@ -28,6 +28,10 @@ struct PixelRect {
 // global ambient term.
 enum TermMask : int { kAmbientTerm = 1, kDiffuseTerm = 2, kSpecularTerm = 4, kAllTerms = 7 };
 
+// What the egg's pixels show: the lit colour, or (a viewer's debug view) the shading normal as a
+// colour, RGB = N·0.5+0.5 (the interpolated normal; the facet's for Flat).
+enum class SurfaceView { Lit, Normals };
+
 class Renderer {
  public:
   // Compiles the programs (throws std::runtime_error with the compiler log on failure).
@@ -44,6 +48,7 @@ class Renderer {
   void renderRegion(const Scene& scene, const FrameTarget& target, Shading shading, PixelRect region);
 
   void setTermMask(int mask) { termMask_ = mask; }
+  void setSurfaceView(SurfaceView view) { surfaceView_ = view; }
   // Regenerates and uploads the mesh when the scene's subdivisions differ from the current one.
   void prepareMesh(int subdivisions);
   const EggMesh& mesh() const { return mesh_; }
@@ -52,7 +57,7 @@ class Renderer {
 
  private:
   struct Programs {
-    Program gouraud, phong, flat;
+    Program gouraud, phong, flat, normals;
   };
   static Programs build(const ShaderLibrary& library);
   void draw(const Scene& scene, const FrameTarget& target, Shading shading);
@@ -62,6 +67,7 @@ class Renderer {
   EggMesh mesh_;
   MeshBuffers buffers_;
   int termMask_ = kAllTerms;
+  SurfaceView surfaceView_ = SurfaceView::Lit;
 };
 
 // Sets the uniforms of shaders/lighting.glsl on `program` (in use) from the scene.

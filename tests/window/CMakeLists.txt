@@ -13,7 +13,7 @@ target_link_libraries(viewer_state_tests PRIVATE eggshade_viewer_state eggshade_
 gtest_discover_tests(viewer_state_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(window_image_check window_image_check.cpp)
-target_link_libraries(window_image_check PRIVATE eggshade_core eggshade_warnings)
+target_link_libraries(window_image_check PRIVATE eggshade_core eggshade_warnings nlohmann_json::nlohmann_json)
 
 set(_tools_missing "")
 foreach(tool Xvfb xdotool import)
@@ -26,7 +26,8 @@ endforeach()
 add_test(NAME window_no_display
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_no_display.sh $<TARGET_FILE:eggshade>)
 
-foreach(case opens shading_keys drag scroll light_drag screenshot_option)
+foreach(case opens shading_keys drag scroll light_drag screenshot_option
+        terms_solo_normals probe shader_watch open_bad_scene window_survival)
   if(_tools_missing)
     add_test(NAME window_${case}
              COMMAND sh -c "echo 'missing ${_tools_missing} (run make deps)'; exit 1")

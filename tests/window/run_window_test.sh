@@ -2,13 +2,15 @@
 # Runs one window test case in its own Xvfb server: run_window_test.sh CASE EGGSHADE CHECKER WORKDIR
 # Xvfb picks a free display itself and reports it once it accepts clients (-displayfd), which
 # `xvfb-run -a` does not: it guesses a number and can hand over a server that is still dying.
+# -noreset: a case that runs the viewer twice must not connect while the server resets after
+# the first one's exit (seen: "Failed to open display" on the second start).
 set -u
 here=$(cd "$(dirname "$0")" && pwd)
 work=$4
 mkdir -p "$work.x"
 numberfile="$work.x/display"
 : >"$numberfile"
-Xvfb -displayfd 3 -screen 0 1280x800x24 -nolisten tcp 3>"$numberfile" 2>"$work.x/xvfb.log" &
+Xvfb -displayfd 3 -screen 0 1280x800x24 -nolisten tcp -noreset 3>"$numberfile" 2>"$work.x/xvfb.log" &
 xvfb=$!
 trap 'kill $xvfb 2>/dev/null; wait $xvfb 2>/dev/null' EXIT
 for _ in $(seq 1 300); do

@@ -1,6 +1,11 @@
 // The viewer's state logic without a window: input to camera and light changes, capture by the
-// panel, selection, dirty tracking, the title's unsaved mark and the range checks.
+// panel, selection, dirty tracking, the title's unsaved mark and the range checks; the teaching
+// views (terms, solo, probe picks) and Open of a bad file.
 #include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <string>
 
 #include "app/viewer_presets.hpp"
 #include "app/viewer_state.hpp"
@@ -284,6 +289,196 @@ TEST_F(ViewerStateTest, RecentFilesAreMostRecentFirstWithoutDuplicates) {
   for (int k = 0; k < 20; ++k) state.addRecentFile("f" + std::to_string(k));
   EXPECT_EQ(state.recentFiles().size(), ViewerState::kMaxRecent);
   EXPECT_EQ(state.recentFiles().front(), "f19");
+}
+
+KeyEvent shifted(char c) {
+  KeyEvent e = character(c);
+  e.mods.shift = true;
+  return e;
+}
+MouseButtonEvent ctrlPress(double x, double y) {
+  MouseButtonEvent e = press(MouseButton::Left, x, y);
+  e.mods.ctrl = true;
+  return e;
+}
+
+TEST_F(ViewerStateTest, TCyclesTheTermsThroughAllFour) {
+  EXPECT_EQ(state.view.terms, terms::kAll);
+  const int expected[] = {terms::kAmbient, terms::kDiffuse, terms::kSpecular, terms::kAll};
+  for (int mask : expected) {
+    state.clearRedraw();
+    state.handle(character('t'), false, false);
+    EXPECT_EQ(state.view.terms, mask);
+    EXPECT_TRUE(state.needsRedraw());
+  }
+  EXPECT_STREQ(termsName(terms::kDiffuse), "diffuse");
+  EXPECT_STREQ(termsName(terms::kAll), "all");
+  EXPECT_STREQ(termsName(3), "custom");
+  EXPECT_EQ(state.scene, defaultScene()) << "terms are a view option, not part of the scene";
+  EXPECT_FALSE(state.unsaved());
+}
+
+TEST_F(ViewerStateTest, VTogglesTheNormalsViewWithoutTouchingTheScene) {
+  state.handle(character('v'), false, false);
+  EXPECT_TRUE(state.view.normalsView);
+  state.handle(character('v'), false, false);
+  EXPECT_FALSE(state.view.normalsView);
+  EXPECT_FALSE(state.unsaved());
+}
+
+TEST_F(ViewerStateTest, ShiftDigitSolosALightAndAgainShowsAll) {
+  state.handle(shifted('2'), false, false);
+  EXPECT_EQ(state.view.solo, 1);
+  EXPECT_EQ(state.selectedLight(), 0) << "solo is not selection";
+  const Scene drawn = state.drawnScene();
+  ASSERT_EQ(drawn.lights.size(), 2u);
+  EXPECT_FALSE(drawn.lights[0].enabled);
+  EXPECT_TRUE(drawn.lights[1].enabled);
+  // The user's scene is untouched: no unsaved mark, the other light still on.
+  EXPECT_TRUE(state.scene.lights[0].enabled);
+  EXPECT_FALSE(state.unsaved());
+  EXPECT_EQ(state.windowTitle(), "eggshade - default scene");
+  state.handle(shifted('1'), false, false);
+  EXPECT_EQ(state.view.solo, 0) << "another light's solo replaces it";
+  state.handle(shifted('1'), false, false);
+  EXPECT_EQ(state.view.solo, -1);
+  EXPECT_EQ(state.drawnScene(), state.scene);
+  state.handle(shifted('5'), false, false);  // no fifth light
+  EXPECT_EQ(state.view.solo, -1);
+  state.handle(character('2'), false, false);  // without Shift: selection, as before
+  EXPECT_EQ(state.selectedLight(), 1);
+  EXPECT_EQ(state.view.solo, -1);
+}
+
+TEST_F(ViewerStateTest, SoloFollowsItsLightWhenLightsAreRemoved) {
+  state.addLight();  // three lights
+  state.toggleSolo(2);
+  state.removeLight(0);
+  EXPECT_EQ(state.view.solo, 1) << "the soloed light moved down one place";
+  state.removeLight(1);
+  EXPECT_EQ(state.view.solo, -1) << "its light is gone";
+  state.toggleSolo(0);
+  state.loaded(defaultScene(), "x.json");
+  EXPECT_EQ(state.view.solo, -1) << "a loaded scene starts with all its lights";
+}
+
+TEST(SoloScene, LeavesADisabledSoloLightOffAndIgnoresBadIndices) {
+  Scene s = defaultScene();
+  s.lights[1].enabled = false;
+  const Scene solo = soloScene(s, 1);
+  EXPECT_FALSE(solo.lights[0].enabled);
+  EXPECT_FALSE(solo.lights[1].enabled) << "solo shows a light's contribution; it does not switch it on";
+  EXPECT_EQ(soloScene(s, -1), s);
+  EXPECT_EQ(soloScene(s, 7), s);
+}
+
+TEST_F(ViewerStateTest, CtrlClickAsksForAProbeAndDoesNotOrbit) {
+  const Camera before = state.scene.camera;
+  state.handle(ctrlPress(420, 310), false, false);
+  state.handle(CursorEvent{500, 400}, false, false);
+  state.handle(release(MouseButton::Left, 500, 400), false, false);
+  EXPECT_EQ(state.scene.camera, before);
+  const auto request = state.takeProbeRequest();
+  ASSERT_TRUE(request);
+  EXPECT_EQ(request->x, 420);
+  EXPECT_EQ(request->y, 310);
+  EXPECT_FALSE(state.takeProbeRequest()) << "taken once";
+  // A plain click orbits and probes nothing, unless probe mode is on.
+  state.handle(press(MouseButton::Left, 420, 310), false, false);
+  state.handle(release(MouseButton::Left, 420, 310), false, false);
+  EXPECT_FALSE(state.takeProbeRequest());
+  state.view.probeMode = true;
+  state.handle(press(MouseButton::Left, 430, 320), false, false);
+  state.handle(release(MouseButton::Left, 430, 320), false, false);
+  EXPECT_TRUE(state.takeProbeRequest());
+}
+
+TEST_F(ViewerStateTest, AProbeClickOnThePanelIsThePanels) {
+  state.handle(ctrlPress(100, 100), true, false);
+  EXPECT_FALSE(state.takeProbeRequest());
+}
+
+TEST_F(ViewerStateTest, TheProbedPointIsViewStateAndEndsWithTheScene) {
+  state.setProbe({glm::dvec3(1, 2, 3), glm::dvec3(0, 0, 1), 0.25, 0.5});
+  ASSERT_TRUE(state.probe());
+  EXPECT_FALSE(state.unsaved());
+  // Moving the camera or a light keeps the point: the panel re-probes it.
+  dragBy(MouseButton::Left, 50, 0);
+  dragBy(MouseButton::Right, 50, 0);
+  ASSERT_TRUE(state.probe());
+  EXPECT_EQ(state.probe()->position, glm::dvec3(1, 2, 3));
+  state.loaded(defaultScene(), "other.json");
+  EXPECT_FALSE(state.probe());
+  state.setProbe({});
+  state.resetAll();
+  EXPECT_FALSE(state.probe());
+}
+
+TEST(FramebufferPixel, ScalesWindowPointsToHiDpiPixels) {
+  int x = -1, y = -1;
+  ASSERT_TRUE(framebufferPixel(10.6, 20.2, 1000, 700, 1000, 700, x, y));
+  EXPECT_EQ(x, 10);
+  EXPECT_EQ(y, 20);
+  ASSERT_TRUE(framebufferPixel(10.6, 20.2, 1000, 700, 2000, 1400, x, y));  // a 2x screen
+  EXPECT_EQ(x, 21);
+  EXPECT_EQ(y, 40);
+  ASSERT_TRUE(framebufferPixel(999.99, 699.99, 1000, 700, 2000, 1400, x, y));
+  EXPECT_EQ(x, 1999);
+  EXPECT_EQ(y, 1399);
+  EXPECT_FALSE(framebufferPixel(-1, 5, 1000, 700, 1000, 700, x, y));
+  EXPECT_FALSE(framebufferPixel(5, 700, 1000, 700, 1000, 700, x, y));
+  EXPECT_FALSE(framebufferPixel(5, 5, 1000, 700, 0, 0, x, y)) << "minimised";
+}
+
+TEST_F(ViewerStateTest, TheProbeUsesTheShadingOfTheHalfUnderIt) {
+  state.scene.shading = Shading::Flat;
+  EXPECT_EQ(state.shadingAtPixel(10, 2000), Shading::Flat);
+  state.view.compare = true;
+  state.view.split = 0.25;
+  EXPECT_EQ(state.splitPixel(2000), 500);
+  EXPECT_EQ(state.shadingAtPixel(499, 2000), Shading::Gouraud);
+  EXPECT_EQ(state.shadingAtPixel(500, 2000), Shading::Phong);
+  state.view.split = 0.0;  // never an empty half
+  EXPECT_EQ(state.splitPixel(2000), 1);
+}
+
+TEST_F(ViewerStateTest, OFocusesTheOpenFieldAndShowsThePanel) {
+  state.view.panelVisible = false;
+  state.handle(character('o'), false, false);
+  EXPECT_TRUE(state.view.panelVisible);
+  EXPECT_TRUE(state.takeOpenFocusRequest());
+  EXPECT_FALSE(state.takeOpenFocusRequest());
+}
+
+TEST_F(ViewerStateTest, OpeningABadFileKeepsTheSceneAndSaysWhy) {
+  const std::string path = ::testing::TempDir() + "eggshade-bad-open.json";
+  {
+    std::ofstream out(path);
+    out << R"({"lights":[{"attenuation":{"linear":-1}}]})";
+  }
+  state.scene.camera.azimuth = 33;  // an unsaved edit that must survive
+  const Scene before = state.scene;
+  const auto error = state.openFile(path);
+  ASSERT_TRUE(error);
+  EXPECT_NE(error->find(path), std::string::npos) << *error;
+  EXPECT_NE(error->find("lights[0].attenuation.linear"), std::string::npos) << *error;
+  EXPECT_EQ(error->find('\n'), std::string::npos) << "one line";
+  EXPECT_EQ(state.scene, before);
+  EXPECT_TRUE(state.unsaved());
+  EXPECT_EQ(state.scenePath(), "");
+  EXPECT_TRUE(state.recentFiles().empty());
+  EXPECT_TRUE(state.openFile(path + ".missing")) << "an unreadable file too";
+  EXPECT_EQ(state.scene, before);
+  // And a good file is opened.
+  {
+    std::ofstream out(path);
+    out << R"({"material":{"shininess":64}})";
+  }
+  EXPECT_FALSE(state.openFile(path));
+  EXPECT_EQ(state.scene.material.shininess, 64);
+  EXPECT_EQ(state.scenePath(), path);
+  EXPECT_FALSE(state.unsaved());
+  std::remove(path.c_str());
 }
 
 TEST(RangeChecks, SayWhatTheyChange) {

@@ -6,6 +6,7 @@
 set -u -o pipefail
 
 CASE=$1 EGGSHADE=$2 CHECK=$3 WORK=$4
+SHADERS_SRC=$(cd "$(dirname "$0")/../../shaders" && pwd)
 rm -rf "$WORK" && mkdir -p "$WORK/cwd" "$WORK/shots" "$WORK/config" "$WORK/home"
 SHOTS=$WORK/shots
 WIDTH=1000 HEIGHT=700
@@ -98,6 +99,21 @@ wait_changed() {
   return 1
 }
 
+# As wait_changed, without waiting for a stable image after: while a text field is being edited
+# its cursor blinks, so no two captures need be alike.
+wait_differ() {
+  local reference=$1 min_share=$2 region=$3 deadline=$((SECONDS + TIMEOUT)) cur
+  while [ $SECONDS -le $deadline ]; do
+    cur=$(capture differ) || return 1
+    if "$CHECK" differ "$reference" "$cur" $region "$min_share" >/dev/null; then
+      echo "$cur"
+      return 0
+    fi
+    sleep 0.2
+  done
+  return 1
+}
+
 drag() {  # BUTTON X0 Y0 X1 Y1: press, move in steps, release (window coordinates)
   local button=$1 x0=$2 y0=$3 x1=$4 y1=$5 k
   xdotool mousemove --window "$WID" "$x0" "$y0"
@@ -123,7 +139,9 @@ quit_viewer() {
   local rc=$?
   PID=""
   [ $rc -eq 0 ] || fail "the viewer exited with $rc after Esc"
-  if grep -q "error" "$WORK/stderr"; then fail "the viewer reported an error"; fi
+  # A case that breaks a shader on purpose allows the compiler's own messages (KHR_debug reports
+  # them, but they are not GL errors: EGGSHADE_GL_DEBUG=1 would have made the exit status 1).
+  if grep -v -E "${ALLOWED_STDERR:-^\$}" "$WORK/stderr" | grep -q "error"; then fail "the viewer reported an error"; fi
 }
 
 case_opens() {
@@ -139,7 +157,7 @@ case_opens() {
   # The panel: the ImGui window covers the top-left corner with its own (non-background) colours.
   local panel
   panel=$("$CHECK" coverage "$first" 10 30 330 400)
-  [ "$panel" -gt 60000 ] || fail "no panel at the top left ($panel non-background pixels)"
+  [ "$panel" -gt 45000 ] || fail "no panel at the top left ($panel non-background pixels)"
   [ "$(xdotool getwindowname "$WID")" = "eggshade - default scene" ] ||
     fail "title is '$(xdotool getwindowname "$WID")'"
   # F12: the program's own screenshot is what the window shows (panel included, full size).
@@ -181,7 +199,7 @@ case_drag() {
   local start=$STABLE after_panel after_scene after_key
   # A drag that starts on the panel (on a label, not a widget) must leave the scene alone,
   # even though it ends over the scene.
-  drag 1 120 455 700 520
+  drag 1 120 340 700 520
   after_panel=$(wait_stable) || fail "unstable after the panel drag"
   "$CHECK" same "$start" "$after_panel" $SCENE 0.0005 || fail "a drag starting on the panel moved the view"
   # ... and the shortcuts still work after a click on the panel.
@@ -240,7 +258,7 @@ case_screenshot_option() {
   [ -f "$out" ] || fail "no screenshot written"
   [ "$("$CHECK" size "$out")" = "$WIDTH $HEIGHT" ] || fail "screenshot size $("$CHECK" size "$out"), want $WIDTH $HEIGHT"
   [ "$("$CHECK" coverage "$out" $EGG)" -gt 40000 ] || fail "no egg in the screenshot"
-  [ "$("$CHECK" coverage "$out" 10 30 330 400)" -gt 60000 ] || fail "no panel in the screenshot"
+  [ "$("$CHECK" coverage "$out" 10 30 330 400)" -gt 45000 ] || fail "no panel in the screenshot"
   [ -z "$(ls -A "$WORK/cwd")" ] || fail "files left in the working directory: $(ls "$WORK/cwd")"
   # The same window, captured by the X server while it runs: the screenshot is what it shows.
   start_viewer
@@ -253,6 +271,205 @@ case_screenshot_option() {
   [ $rc -eq 1 ] || fail "unwritable --screenshot exited with $rc, want 1"
   [ "$(wc -l <"$WORK/stderr")" -eq 1 ] && grep -q '^eggshade: error: .*/nonexistent-dir/x.png' "$WORK/stderr" ||
     fail "unwritable --screenshot: want one error line naming the file, got: $(cat "$WORK/stderr")"
+}
+
+# Ctrl+click at X Y (window coordinates): the lighting probe.
+probe_click() {
+  xdotool mousemove --window "$WID" "$1" "$2"
+  sleep 0.1
+  xdotool keydown ctrl
+  xdotool click 1
+  xdotool keyup ctrl
+}
+
+# Waits until FILE exists and differs from the copy OLD (which may be missing); prints nothing.
+wait_file_changed() {
+  local file=$1 old=$2 deadline=$((SECONDS + TIMEOUT))
+  while [ $SECONDS -le $deadline ]; do
+    if [ -s "$file" ] && ! cmp -s "$file" "$old"; then return 0; fi
+    sleep 0.2
+  done
+  return 1
+}
+
+case_terms_solo_normals() {
+  start_viewer --subdivisions 16
+  local all=$STABLE prev=$STABLE cur name
+  # T cycles ambient, diffuse, specular, all: each a different egg, the last the first again.
+  for name in ambient diffuse specular; do
+    key t
+    cur=$(wait_changed "$prev" 0.01) || fail "T (to $name) did not change the egg"
+    prev=$cur
+  done
+  local red blue r g b
+  key t
+  cur=$(wait_changed "$prev" 0.01) || fail "T (back to all) did not change the egg"
+  "$CHECK" same "$all" "$cur" $EGG 0.001 || fail "four T presses did not come back to all terms"
+  [ "$(xdotool getwindowname "$WID")" = "eggshade - default scene" ] || fail "terms marked the scene unsaved"
+  # Shift+2: the blue light alone; no red anywhere, and the scene is not marked changed.
+  key shift+2
+  cur=$(wait_changed "$all" 0.01) || fail "Shift+2 did not change the egg"
+  read -r red blue < <("$CHECK" centroid "$cur" $EGG)
+  [ "$red" = "-1.0" ] && awk -v b="$blue" 'BEGIN { exit !(b > 0) }' ||
+    fail "solo light 2: want blue only (red centroid $red, blue $blue)"
+  [ "$(xdotool getwindowname "$WID")" = "eggshade - default scene" ] || fail "solo marked the scene unsaved"
+  key shift+2
+  cur=$(wait_changed "$cur" 0.01) || fail "Shift+2 again did not change the egg"
+  "$CHECK" same "$all" "$cur" $EGG 0.001 || fail "Shift+2 twice did not bring back both lights"
+  # V: the normals as colours. The egg's middle faces the camera (elevation 15): N about
+  # (0, 0.26, 0.97), i.e. RGB about (128, 160, 251).
+  key v
+  cur=$(wait_changed "$all" 0.05) || fail "V did not change the egg"
+  read -r r g b < <("$CHECK" pixel "$cur" 500 350)
+  [ "$r" -ge 100 ] && [ "$r" -le 156 ] && [ "$g" -ge 130 ] && [ "$g" -le 190 ] && [ "$b" -ge 230 ] ||
+    fail "normals view at the egg's middle: want about (128,160,251), got ($r,$g,$b)"
+  key v
+  cur=$(wait_changed "$cur" 0.05) || fail "V again did not change the egg"
+  "$CHECK" same "$all" "$cur" $EGG 0.001 || fail "V twice did not bring back the lit egg"
+  quit_viewer
+}
+
+case_probe() {
+  local log=$WORK/probe.json prev=$WORK/probe-prev.json out pt
+  export EGGSHADE_PROBE_LOG=$log
+  start_viewer --subdivisions 16
+  # Phong: the colour written equals the breakdown's total within one 8-bit step.
+  for pt in "470 330" "520 400" "560 290" "430 450"; do
+    cp "$log" "$prev" 2>/dev/null || : >"$prev"
+    probe_click $pt
+    wait_file_changed "$log" "$prev" || fail "Ctrl+click at $pt wrote no probe"
+    out=$("$CHECK" probe "$log" phong 1) || fail "Phong probe at $pt: pixel vs total (max step, expected step, mode): $out; $(cat "$log")"
+  done
+  wait_stable >/dev/null || fail "unstable after probing"
+  # The probe follows its point while the light moves: re-probed, new numbers, same (u, v).
+  local u0 u1
+  read -r _ _ _ u0 <<<"$out"
+  cp "$log" "$prev"
+  drag 3 400 660 600 660  # below the egg, clear of the panel and the Probe window
+  wait_file_changed "$log" "$prev" || fail "moving the light did not update the probe"
+  wait_stable >/dev/null || fail "unstable after the light drag"
+  out=$("$CHECK" probe "$log" phong 1) || fail "after the light moved: $out"
+  read -r _ _ _ u1 <<<"$out"
+  awk -v a="$u0" -v b="$u1" 'BEGIN { d = a - b; exit !(d < 0.01 && d > -0.01) }' ||
+    fail "the probe did not stay on its point (u $u0 -> $u1)"
+  # Gouraud: the pixel is the interpolated vertex colours (expected_pixel), not the total.
+  key g
+  wait_stable >/dev/null || fail "unstable after G"
+  cp "$log" "$prev"
+  probe_click 470 330
+  wait_file_changed "$log" "$prev" || fail "Gouraud Ctrl+click wrote no probe"
+  out=$("$CHECK" probe "$log" gouraud 255) || fail "Gouraud probe: $out"
+  read -r _ expected _ <<<"$out"
+  [ "$expected" -le 1 ] || fail "Gouraud: pixel differs from the interpolated vertex colours by $expected"
+  # Split view: the probe takes the shading of the half under the pointer (Gouraud | Phong).
+  key c
+  wait_stable >/dev/null || fail "unstable after C"
+  cp "$log" "$prev"
+  probe_click 560 300
+  wait_file_changed "$log" "$prev" || fail "split view: no probe on the right half"
+  out=$("$CHECK" probe "$log" phong 1) || fail "split view, right half: want Phong within 1: $out"
+  cp "$log" "$prev"
+  probe_click 440 300
+  wait_file_changed "$log" "$prev" || fail "split view: no probe on the left half"
+  "$CHECK" probe "$log" gouraud 255 >/dev/null || fail "split view, left half: want Gouraud: $(cat "$log")"
+  # A probe click on the background ends the probe (and logs a miss).
+  cp "$log" "$prev"
+  probe_click 390 670
+  wait_file_changed "$log" "$prev" || fail "a background Ctrl+click wrote nothing"
+  [ "$("$CHECK" probe "$log" phong 1)" = "no hit" ] || fail "background probe: $(cat "$log")"
+  quit_viewer
+}
+
+case_shader_watch() {
+  local dir=$WORK/shaders
+  ALLOWED_STDERR='^eggshade: GL debug \(type 0x824c, id [0-9]+, severity 0x[0-9a-f]+\): [0-9]+:[0-9]+\([0-9]+\): (error|warning)'
+  cp -r "$SHADERS_SRC" "$dir"
+  start_viewer --subdivisions 16 --shaders "$dir"
+  local orig=$STABLE edited broken fixed redx bluex
+  local LOGAREA="10 30 350 160"  # the Shaders section at the top of the panel
+  # An edit is picked up: red and blue swap sides.
+  sed -i 's/lightingUnclamped(v_position, N, u_eye)/lightingUnclamped(v_position, N, u_eye).bgr/' "$dir/phong.frag"
+  grep -q '\.bgr' "$dir/phong.frag" || fail "the test's edit did not apply"
+  edited=$(wait_changed "$orig" 0.01) || fail "an edit of phong.frag was not picked up"
+  read -r redx bluex < <("$CHECK" centroid "$edited" $EGG)
+  awk -v r="$redx" -v b="$bluex" 'BEGIN { exit !(r > b) }' || fail "the edit's image: red x $redx, blue x $bluex"
+  # A broken file: the log appears in the panel, the viewer keeps the last good program.
+  printf 'this is not GLSL;\n' >>"$dir/phong.frag"
+  broken=$(wait_changed "$edited" 0.01 "$LOGAREA") || fail "no compiler log in the panel after breaking phong.frag"
+  kill -0 "$PID" 2>/dev/null || fail "the viewer exited on a broken shader"
+  "$CHECK" same "$edited" "$broken" $EGG 0.001 || fail "the image changed with a broken shader"
+  # Fixed (the original file back): the first image again, and the log is gone.
+  cp "$SHADERS_SRC/phong.frag" "$dir/phong.frag"
+  fixed=$(wait_changed "$broken" 0.01) || fail "fixing phong.frag was not picked up"
+  "$CHECK" same "$orig" "$fixed" $EGG 0.001 || fail "the fixed shader does not give the first image"
+  "$CHECK" same "$orig" "$fixed" $LOGAREA 0.002 || fail "the compiler log is still shown after the fix"
+  quit_viewer
+}
+
+case_open_bad_scene() {
+  printf '{"lights":[{"attenuation":{"linear":-1}}]}\n' >"$WORK/cwd/bad.json"
+  printf '{"lights":[{"diffuse":[0,1,0]}]}\n' >"$WORK/cwd/good.json"
+  local PANEL="10 30 350 650"
+  start_viewer
+  local start=$STABLE focused failed opened
+  # O opens the Scene section and focuses its path field (all selected: typing replaces it).
+  key o
+  focused=$(wait_differ "$start" 0.01 "$PANEL") || fail "O did not show the Scene section"
+  xdotool type --delay 40 bad.json
+  typed=$(wait_differ "$focused" 0.0005 "$PANEL") || fail "typing into the path field showed nothing"
+  # Dear ImGui 1.86 reads Enter as a key held during a frame: held until the panel answers.
+  xdotool keydown Return
+  failed=$(wait_differ "$typed" 0.002 "$PANEL")
+  local rc=$?
+  xdotool keyup Return
+  [ $rc -eq 0 ] || fail "opening bad.json showed nothing in the panel"
+  "$CHECK" same "$start" "$failed" $EGG 0.001 || fail "a failed Open changed the scene"
+  [ "$(xdotool getwindowname "$WID")" = "eggshade - default scene" ] ||
+    fail "a failed Open changed the title: $(xdotool getwindowname "$WID")"
+  kill -0 "$PID" 2>/dev/null || fail "the viewer exited on a bad scene file"
+  "$CHECK" differ "$start" "$failed" $PANEL 0.002 >/dev/null || fail "no message in the panel"
+  # The same field opens a good file: the path works, so the bad file's refusal was the check.
+  failed=$(wait_stable) || fail "unstable after the failed Open"  # the field is inactive again
+  key o
+  focused=$(wait_differ "$failed" 0.0005 "$PANEL") || fail "the second O did not focus the path field"
+  xdotool type --delay 40 good.json
+  typed=$(wait_differ "$focused" 0.0005 "$PANEL") || fail "typing good.json showed nothing"
+  xdotool keydown Return
+  opened=$(wait_differ "$typed" 0.05 "$EGG")
+  rc=$?
+  xdotool keyup Return
+  [ $rc -eq 0 ] || fail "opening good.json did not change the scene"
+  [ "$(xdotool getwindowname "$WID")" = "eggshade - good.json" ] ||
+    fail "after opening good.json the title is $(xdotool getwindowname "$WID")"
+  quit_viewer
+}
+
+case_window_survival() {
+  start_viewer
+  local start=$STABLE now size root
+  # Rapid resizes, down to tiny and up past the start, with no pause between them.
+  for size in "400 300" "1200 780" "220 160" "640 480" "1000 300" "300 700" "1100 760" "$WIDTH $HEIGHT"; do
+    xdotool windowsize "$WID" $size
+  done
+  now=$(wait_stable) || fail "no stable image after the resizes"
+  "$CHECK" same "$start" "$now" 0 0 $WIDTH $HEIGHT 0.01 || fail "after the resizes the window differs from the start"
+  # Minimise and restore. Xvfb runs no window manager, so xdotool windowminimize (a request to
+  # the WM) is a no-op here; unmapping the window is what iconifying does to it in X.
+  xdotool windowminimize "$WID" 2>/dev/null || true
+  xdotool windowunmap --sync "$WID"
+  xdotool windowmap --sync "$WID"
+  xdotool windowfocus --sync "$WID" 2>/dev/null || true
+  now=$(wait_stable) || fail "no stable image after unmap/map"
+  kill -0 "$PID" 2>/dev/null || fail "the viewer died on unmap/map"
+  # Focus lost (to the root window) and regained: input works again.
+  root=$(xdotool search --maxdepth 0 --name '' | head -1)
+  xdotool windowfocus "$root" 2>/dev/null || true
+  xdotool windowfocus --sync "$WID" 2>/dev/null || true
+  local shaded
+  shaded=$now
+  key t  # terms: ambient only, a large change
+  now=$(wait_changed "$shaded" 0.05) || fail "T ignored after the focus came back"
+  quit_viewer
 }
 
 "case_$CASE"

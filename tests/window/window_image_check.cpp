@@ -1,11 +1,15 @@
 // A small image checker for the window tests: region differences, coverage and colour centroids
 // of PNG captures, with exit status 0 when the stated condition holds.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <fstream>
 #include <stdexcept>
 #include <string>
+
+#include <nlohmann/json.hpp>
 
 #include "core/image.hpp"
 
@@ -43,14 +47,19 @@ bool isBackground(const std::uint8_t* p) {
 }
 
 int usage() {
-  std::fprintf(stderr,
-               "usage: window_image_check size A.png\n"
-               "       window_image_check differ A.png B.png X Y W H MIN_SHARE   (exit 0: share of pixels\n"
-               "                          differing by more than 16 in the region >= MIN_SHARE)\n"
-               "       window_image_check same A.png B.png X Y W H MAX_SHARE     (exit 0: share <= MAX_SHARE)\n"
-               "       window_image_check coverage A.png X Y W H                 (prints non-background pixels)\n"
-               "       window_image_check centroid A.png X Y W H                 (prints red and blue x centroids)\n"
-               "       window_image_check pixel A.png X Y                        (prints R G B)\n");
+  std::fprintf(
+      stderr,
+      "usage: window_image_check size A.png\n"
+      "       window_image_check differ A.png B.png X Y W H MIN_SHARE   (exit 0: share of pixels\n"
+      "                          differing by more than 16 in the region >= MIN_SHARE)\n"
+      "       window_image_check same A.png B.png X Y W H MAX_SHARE     (exit 0: share <= MAX_SHARE)\n"
+      "       window_image_check coverage A.png X Y W H                 (prints non-background pixels)\n"
+      "       window_image_check centroid A.png X Y W H                 (prints red and blue x centroids)\n"
+      "       window_image_check pixel A.png X Y                        (prints R G B)\n"
+      "       window_image_check probe PROBE.json SHADING MAX_STEPS     (exit 0: a hit in SHADING whose\n"
+      "                          written pixel is within MAX_STEPS of round(clamp(total)*255) in\n"
+      "                          each channel; prints the largest difference, expected_pixel's, the mode, "
+      "u)\n");
   return 2;
 }
 
@@ -102,6 +111,25 @@ int main(int argc, char** argv) {
       const std::uint8_t* p = a.pixel(std::atoi(argv[3]), std::atoi(argv[4]));
       std::printf("%d %d %d\n", p[0], p[1], p[2]);
       return 0;
+    }
+    if (command == "probe" && argc == 5) {
+      // The viewer's EGGSHADE_PROBE_LOG file: the breakdown against the pixel it read back.
+      std::ifstream in(argv[2]);
+      const nlohmann::json j = nlohmann::json::parse(in);
+      if (!j.at("hit").get<bool>()) {
+        std::printf("no hit\n");
+        return 1;
+      }
+      int total = 0, expected = 0;
+      for (int c = 0; c < 3; ++c) {
+        const double t = std::clamp(j.at("total").at(c).get<double>(), 0.0, 1.0);
+        const int pixel = j.at("pixel").at(c).get<int>();
+        total = std::max(total, std::abs(pixel - int(std::lround(t * 255))));
+        expected = std::max(expected, std::abs(pixel - j.at("expected_pixel").at(c).get<int>()));
+      }
+      const std::string shading = j.at("shading").get<std::string>();
+      std::printf("%d %d %s %.6f\n", total, expected, shading.c_str(), j.at("u").get<double>());
+      return shading == argv[3] && total <= std::atoi(argv[4]) ? 0 : 1;
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "window_image_check: %s\n", e.what());

@@ -1,0 +1,13 @@
+#version 330 core
+// The normals view: the shading normal as a colour (RGB = N*0.5+0.5), so a wrong normal at a
+// pole or along the seam shows at once as a change of hue.
+
+in vec3 v_position;
+in vec3 v_normal;
+uniform bool u_facet;  // Flat: the triangle's own normal, as flat.frag computes it
+out vec4 fragColour;
+
+void main() {
+    vec3 N = u_facet ? normalize(cross(dFdx(v_position), dFdy(v_position))) : normalize(v_normal);
+    fragColour = vec4(N * 0.5 + 0.5, 1.0);
+}
