@@ -73,7 +73,11 @@ wait_stable() {
   while [ $SECONDS -le $deadline ]; do
     sleep 0.3
     cur=$(capture stable) || return 1
+    # The viewer's background in a free corner of the scene proves it has drawn: before the first
+    # swap an X window shows whatever the server left there (white, under load), which is stable
+    # too and would pass for an egg.
     if "$CHECK" same "$prev" "$cur" 0 0 $WIDTH $HEIGHT 0 >/dev/null &&
+       [ "$("$CHECK" coverage "$cur" 380 $((HEIGHT - 20)) 16 16)" -eq 0 ] &&
        [ "$("$CHECK" coverage "$cur" $EGG)" -gt 20000 ]; then
       echo "$cur"
       return 0
