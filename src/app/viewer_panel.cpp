@@ -2,15 +2,16 @@
 // an edit, so an untouched value is never rounded; every edit goes through the range checks.
 #include "app/viewer_panel.hpp"
 
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <vector>
-
 #include <glm/geometric.hpp>
-#include <imgui.h>
-#include <imgui_stdlib.h>
+#include <vector>
 
 #include "app/viewer_presets.hpp"
 #include "core/camera.hpp"
@@ -30,7 +31,8 @@ template <typename Check>
 bool slider(const char* label, double& value, double lo, double hi, const char* format, ViewerState& state,
             Check check, ImGuiSliderFlags flags = 0) {
   float f = static_cast<float>(value);
-  if (!ImGui::SliderFloat(label, &f, static_cast<float>(lo), static_cast<float>(hi), format, flags)) return false;
+  if (!ImGui::SliderFloat(label, &f, static_cast<float>(lo), static_cast<float>(hi), format, flags))
+    return false;
   value = f;
   if (auto message = check(value)) state.setNotice(*message);
   state.markChanged();
@@ -161,6 +163,10 @@ void ViewerPanel::build(ViewerState& state, const PanelStats& stats, const Probe
   ImGui::SetNextWindowPos(ImVec2(viewport->WorkPos.x + 8, viewport->WorkPos.y + 8), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize(ImVec2(360 * uiScale_, std::max(200.0f, viewport->WorkSize.y - 16)),
                            ImGuiCond_FirstUseEver);
+  // A sidebar as tall as the window, whatever size imgui.ini kept from an earlier (bigger)
+  // window: its scroll bar then reaches every section, and it grows back with the window.
+  const float height = std::max(120.0f, viewport->WorkSize.y - 16);
+  ImGui::SetNextWindowSizeConstraints(ImVec2(200 * uiScale_, height), ImVec2(FLT_MAX, height));
   ImGui::Begin("eggshade");
   // Widgets fill the panel's width but leave room for their labels on the right.
   ImGui::PushItemWidth(-ImGui::GetFontSize() * 8.5f);
@@ -197,8 +203,9 @@ void ViewerPanel::shadingSection(ViewerState& state) {
   changed |= ImGui::RadioButton("Phong", &shading, int(Shading::Phong));
   ImGui::SameLine();
   changed |= ImGui::RadioButton("Flat", &shading, int(Shading::Flat));
-  help("G / P / F. Gouraud: the equation at the vertices, colours interpolated. Phong: normals "
-       "interpolated, the equation per pixel. Flat: one normal per triangle.");
+  help(
+      "G / P / F. Gouraud: the equation at the vertices, colours interpolated. Phong: normals "
+      "interpolated, the equation per pixel. Flat: one normal per triangle.");
   s.shading = static_cast<Shading>(shading);
 
   int specular = static_cast<int>(s.specular);
@@ -226,8 +233,9 @@ void ViewerPanel::shadingSection(ViewerState& state) {
       "Replaces the lighting by the shading normal as a colour, RGB = N*0.5+0.5 (+x red, +y green, "
       "+z blue): a wrong normal at a pole or along the seam shows as a jump in hue.");
   changed |= ImGui::Checkbox("sRGB output", &s.srgb);
-  help("Encodes the final colour with the sRGB curve, as GL_FRAMEBUFFER_SRGB does. Off, like the "
-       "legacy pipeline of the lab.");
+  help(
+      "Encodes the final colour with the sRGB curve, as GL_FRAMEBUFFER_SRGB does. Off, like the "
+      "legacy pipeline of the lab.");
 
   int n = s.subdivisions;
   if (ImGui::SliderInt("subdivisions", &n, kMinSubdivisions, kMaxSubdivisions, "%d",
@@ -239,8 +247,9 @@ void ViewerPanel::shadingSection(ViewerState& state) {
     s.subdivisions = n;
     changed = true;
   }
-  help("The (u,v) square split into N x N steps; the mesh is rebuilt at once. Even, 4 to 2048 "
-       "(Ctrl+click to type).");
+  help(
+      "The (u,v) square split into N x N steps; the mesh is rebuilt at once. Even, 4 to 2048 "
+      "(Ctrl+click to type).");
   changed |= ImGui::Checkbox("wireframe (W)", &state.view.wireframe);
   ImGui::SameLine();
   changed |= ImGui::Checkbox("normals (N)", &state.view.normals);
@@ -297,6 +306,8 @@ void ViewerPanel::probeWindow(ViewerState& state, const ProbeDisplay& probe) {
   ImGui::SetNextWindowSize(
       ImVec2(width, std::max(200.0f, std::min(viewport->WorkSize.y - 16, 640 * uiScale_))),
       ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSizeConstraints(ImVec2(200 * uiScale_, 120),
+                                      ImVec2(FLT_MAX, std::max(120.0f, viewport->WorkSize.y - 16)));
   bool open = true;
   if (!ImGui::Begin("Probe", &open)) {
     ImGui::End();
@@ -380,8 +391,9 @@ void ViewerPanel::comparisonSection(ViewerState& state) {
   changed |= shadingCombo("left", v.compareLeft);
   changed |= shadingCombo("right", v.compareRight);
   float split = static_cast<float>(v.split * 100);
-  if (ImGui::SliderFloat("divider", &split, float(controls::kSplitMin * 100), float(controls::kSplitMax * 100),
-                         "%.0f %%", ImGuiSliderFlags_AlwaysClamp | ImGuiSliderFlags_NoInput)) {
+  if (ImGui::SliderFloat("divider", &split, float(controls::kSplitMin * 100),
+                         float(controls::kSplitMax * 100), "%.0f %%",
+                         ImGuiSliderFlags_AlwaysClamp | ImGuiSliderFlags_NoInput)) {
     v.split = split / 100.0;
     changed = true;
   }
@@ -411,9 +423,10 @@ void ViewerPanel::materialSection(ViewerState& state) {
   colour("diffuse", "material.diffuse", m.diffuse, state);
   colour("specular", "material.specular", m.specular, state);
   colour("emission", "material.emission", m.emission, state);
-  slider("shininess", m.shininess, limits::kShininessMin, limits::kShininessMax, "%.1f", state, [](double& v) {
-    return enforceRange("material.shininess", v, limits::kShininessMin, limits::kShininessMax);
-  });
+  slider("shininess", m.shininess, limits::kShininessMin, limits::kShininessMax, "%.1f", state,
+         [](double& v) {
+           return enforceRange("material.shininess", v, limits::kShininessMin, limits::kShininessMax);
+         });
 }
 
 void ViewerPanel::lightsSection(ViewerState& state) {
@@ -463,31 +476,38 @@ void ViewerPanel::lightsSection(ViewerState& state) {
              [&](double& v) { return enforceFinite(f + ".azimuth", v, 0); });
       slider("elevation", l.elevation, -limits::kLightElevationMax, limits::kLightElevationMax, "%.1f deg",
              state, [&](double& v) {
-               return enforceRange(f + ".elevation", v, -limits::kLightElevationMax, limits::kLightElevationMax);
+               return enforceRange(f + ".elevation", v, -limits::kLightElevationMax,
+                                   limits::kLightElevationMax);
              });
-      slider("distance", l.distance, controls::kLightDistanceMin, 100, "%.2f", state,
-             [&](double& v) -> std::optional<std::string> {
-               if (std::isfinite(v) && v > 0) return std::nullopt;
-               v = controls::kLightDistanceMin;
-               return f + ".distance: must be above 0; set to " + std::to_string(v).substr(0, 4);
-             },
-             ImGuiSliderFlags_Logarithmic);
+      slider(
+          "distance", l.distance, controls::kLightDistanceMin, 100, "%.2f", state,
+          [&](double& v) -> std::optional<std::string> {
+            if (std::isfinite(v) && v > 0) return std::nullopt;
+            v = controls::kLightDistanceMin;
+            return f + ".distance: must be above 0; set to " + std::to_string(v).substr(0, 4);
+          },
+          ImGuiSliderFlags_Logarithmic);
       const Attenuation before = l.attenuation;
       bool att = false;
-      float k[3] = {float(l.attenuation.constant), float(l.attenuation.linear), float(l.attenuation.quadratic)};
+      float k[3] = {float(l.attenuation.constant), float(l.attenuation.linear),
+                    float(l.attenuation.quadratic)};
       // Drags, not sliders: the coefficients have no upper bound, only >= 0.
-      if (ImGui::DragFloat("constant", &k[0], 0.01f, 0.0f, 10.0f, "%.3f")) att = true, l.attenuation.constant = k[0];
-      if (ImGui::DragFloat("linear", &k[1], 0.001f, 0.0f, 2.0f, "%.4f")) att = true, l.attenuation.linear = k[1];
+      if (ImGui::DragFloat("constant", &k[0], 0.01f, 0.0f, 10.0f, "%.3f"))
+        att = true, l.attenuation.constant = k[0];
+      if (ImGui::DragFloat("linear", &k[1], 0.001f, 0.0f, 2.0f, "%.4f"))
+        att = true, l.attenuation.linear = k[1];
       if (ImGui::DragFloat("quadratic", &k[2], 0.0001f, 0.0f, 0.5f, "%.5f"))
         att = true, l.attenuation.quadratic = k[2];
       if (att) {
-        if (auto message = enforceAttenuation(f + ".attenuation", l.attenuation, before)) state.setNotice(*message);
+        if (auto message = enforceAttenuation(f + ".attenuation", l.attenuation, before))
+          state.setNotice(*message);
         state.markChanged();
       }
       // The egg is centred on the origin, so the light's distance is its distance to the centre.
       ImGui::Text("attenuation at the egg's centre: %.4f", l.attenuation.factor(l.distance));
-      help("1 / (constant + linear d + quadratic d^2), d = the light's distance to the egg's centre. "
-           "Each surface point uses its own distance.");
+      help(
+          "1 / (constant + linear d + quadratic d^2), d = the light's distance to the egg's centre. "
+          "Each surface point uses its own distance.");
       attenuationPlot(l);
       ImGui::TreePop();
     }
@@ -506,15 +526,17 @@ void ViewerPanel::cameraSection(ViewerState& state) {
   Camera& c = state.scene.camera;
   slider("azimuth##camera", c.azimuth, -180, 180, "%.1f deg", state,
          [](double& v) { return enforceFinite("camera.azimuth", v, 0); });
-  slider("elevation##camera", c.elevation, -limits::kCameraElevationMax, limits::kCameraElevationMax, "%.1f deg",
-         state, [](double& v) {
-           return enforceRange("camera.elevation", v, -limits::kCameraElevationMax, limits::kCameraElevationMax);
+  slider("elevation##camera", c.elevation, -limits::kCameraElevationMax, limits::kCameraElevationMax,
+         "%.1f deg", state, [](double& v) {
+           return enforceRange("camera.elevation", v, -limits::kCameraElevationMax,
+                               limits::kCameraElevationMax);
          });
-  slider("distance##camera", c.distance, limits::kCameraDistanceMin, limits::kCameraDistanceMax, "%.2f", state,
-         [](double& v) {
-           return enforceRange("camera.distance", v, limits::kCameraDistanceMin, limits::kCameraDistanceMax);
-         },
-         ImGuiSliderFlags_Logarithmic);
+  slider(
+      "distance##camera", c.distance, limits::kCameraDistanceMin, limits::kCameraDistanceMax, "%.2f", state,
+      [](double& v) {
+        return enforceRange("camera.distance", v, limits::kCameraDistanceMin, limits::kCameraDistanceMax);
+      },
+      ImGuiSliderFlags_Logarithmic);
   slider("fov", c.fov, limits::kFovMin, limits::kFovMax, "%.1f deg", state,
          [](double& v) { return enforceRange("camera.fov", v, limits::kFovMin, limits::kFovMax); });
   if (ImGui::Button("reset camera (R)")) state.resetCamera();
@@ -557,7 +579,8 @@ void ViewerPanel::sceneSection(ViewerState& state, bool focusPath) {
   if (focusPath) ImGui::SetNextItemOpen(true);
   if (!ImGui::CollapsingHeader("Scene")) return;
   if (focusPath) ImGui::SetScrollHereY(0.2f);
-  ImGui::TextWrapped("file: %s%s", state.scenePath().empty() ? "(built-in default)" : state.scenePath().c_str(),
+  ImGui::TextWrapped("file: %s%s",
+                     state.scenePath().empty() ? "(built-in default)" : state.scenePath().c_str(),
                      state.unsaved() ? "  (unsaved changes)" : "");
   if (focusPath) ImGui::SetKeyboardFocusHere();  // the path field: type a name, Enter opens it
   // AutoSelectAll: a path is usually replaced as a whole, and O then needs no Ctrl+A.
@@ -623,7 +646,9 @@ void ViewerPanel::drawSplitDecorations(const ViewerState& state, double windowWi
   ImDrawList* draw = ImGui::GetBackgroundDrawList();
   const float x = static_cast<float>(state.dividerX());
   draw->AddLine(ImVec2(x, 0), ImVec2(x, float(windowHeight)), IM_COL32(230, 230, 230, 200), 2.0f * uiScale_);
-  const auto name = [](Shading s) { return s == Shading::Gouraud ? "Gouraud" : s == Shading::Phong ? "Phong" : "Flat"; };
+  const auto name = [](Shading s) {
+    return s == Shading::Gouraud ? "Gouraud" : s == Shading::Phong ? "Phong" : "Flat";
+  };
   const float y = float(windowHeight) - ImGui::GetFontSize() * 1.8f;
   const char* left = name(state.view.compareLeft);
   const char* right = name(state.view.compareRight);

@@ -36,12 +36,18 @@ void ViewerState::handle(const InputEvent& event, bool mouseCaptured, bool keybo
   std::visit(
       [&](const auto& e) {
         using T = std::decay_t<decltype(e)>;
-        if constexpr (std::is_same_v<T, MouseButtonEvent>) onMouseButton(e, mouseCaptured);
-        else if constexpr (std::is_same_v<T, CursorEvent>) onCursor(e);
-        else if constexpr (std::is_same_v<T, ScrollEvent>) onScroll(e, mouseCaptured);
-        else if constexpr (std::is_same_v<T, KeyEvent>) onKey(e, keyboardCaptured);
-        else if constexpr (std::is_same_v<T, ResizeEvent>) redraw_ = true;
-        else if constexpr (std::is_same_v<T, CloseEvent>) quit_ = true;
+        if constexpr (std::is_same_v<T, MouseButtonEvent>)
+          onMouseButton(e, mouseCaptured);
+        else if constexpr (std::is_same_v<T, CursorEvent>)
+          onCursor(e);
+        else if constexpr (std::is_same_v<T, ScrollEvent>)
+          onScroll(e, mouseCaptured);
+        else if constexpr (std::is_same_v<T, KeyEvent>)
+          onKey(e, keyboardCaptured);
+        else if constexpr (std::is_same_v<T, ResizeEvent>)
+          redraw_ = true;
+        else if constexpr (std::is_same_v<T, CloseEvent>)
+          quit_ = true;
       },
       event);
 }
@@ -67,7 +73,8 @@ void ViewerState::onMouseButton(const MouseButtonEvent& e, bool captured) {
   lastY_ = e.y;
   // Decided once, at the press: a press on the panel never becomes an orbit, even when the
   // pointer later leaves the panel.
-  if (captured) drag_ = Drag::Ignored;
+  if (captured)
+    drag_ = Drag::Ignored;
   else if (e.button == MouseButton::Left && (e.mods.ctrl || view.probeMode) && !overDivider(e.x)) {
     // A probe click picks a point; it is not the start of an orbit.
     probeRequest_ = ProbeRequest{e.x, e.y};
@@ -75,9 +82,12 @@ void ViewerState::onMouseButton(const MouseButtonEvent& e, bool captured) {
     redraw_ = true;
   } else if (e.button == MouseButton::Left && overDivider(e.x))
     drag_ = Drag::Divider;
-  else if (e.button == MouseButton::Left) drag_ = Drag::Orbit;
-  else if (e.button == MouseButton::Right && selected_ >= 0) drag_ = Drag::Light;
-  else drag_ = Drag::Ignored;
+  else if (e.button == MouseButton::Left)
+    drag_ = Drag::Orbit;
+  else if (e.button == MouseButton::Right && selected_ >= 0)
+    drag_ = Drag::Light;
+  else
+    drag_ = Drag::Ignored;
 }
 
 void ViewerState::onCursor(const CursorEvent& e) {
@@ -109,8 +119,7 @@ void ViewerState::onCursor(const CursorEvent& e) {
       redraw_ = true;
       break;
     case Drag::None:
-    case Drag::Ignored:
-      break;
+    case Drag::Ignored: break;
   }
 }
 
@@ -131,6 +140,12 @@ void ViewerState::onScroll(const ScrollEvent& e, bool captured) {
 void ViewerState::onKey(const KeyEvent& e, bool captured) {
   if (captured) return;
   if (e.key == Key::Escape) {
+    // Unsaved edits are not thrown away by one key press: the first Esc says so, a second quits.
+    if (unsaved() && !quitWarned_) {
+      quitWarned_ = true;
+      setNotice("unsaved changes: press Esc again to quit without saving (Save is in the Scene section)");
+      return;
+    }
     quit_ = true;
     return;
   }
@@ -231,7 +246,8 @@ void ViewerState::removeLight(int index) {
 
 void ViewerState::animate(double seconds) {
   if (!view.animateLights || seconds <= 0) return;
-  for (Light& l : scene.lights) l.azimuth = wrapDegrees(l.azimuth + controls::kAnimationDegreesPerSecond * seconds);
+  for (Light& l : scene.lights)
+    l.azimuth = wrapDegrees(l.azimuth + controls::kAnimationDegreesPerSecond * seconds);
   redraw_ = true;
 }
 
@@ -344,8 +360,8 @@ std::optional<std::string> enforceRange(const std::string& field, double& value,
   if (value >= lo && value <= hi) return std::nullopt;
   const double typed = value;
   value = std::clamp(value, lo, hi);
-  return field + ": " + number(typed) + " is outside " + number(lo) + " to " + number(hi) +
-         "; set to " + number(value);
+  return field + ": " + number(typed) + " is outside " + number(lo) + " to " + number(hi) + "; set to " +
+         number(value);
 }
 
 std::optional<std::string> enforceAtLeast(const std::string& field, double& value, double lo) {
@@ -388,8 +404,9 @@ std::optional<std::string> enforceAttenuation(const std::string& field, Attenuat
   if (a.constant == 0 && a.linear == 0 && a.quadratic == 0) {
     a = before;
     if (a.constant == 0 && a.linear == 0 && a.quadratic == 0) a.constant = 1;
-    message = field + ": the coefficients cannot all be 0 (the light would be infinitely bright); "
-                      "change undone";
+    message = field +
+              ": the coefficients cannot all be 0 (the light would be infinitely bright); "
+              "change undone";
   }
   return message;
 }
@@ -404,7 +421,8 @@ std::vector<std::string> enforceScene(Scene& s) {
   keep(enforceColour("material.diffuse", s.material.diffuse));
   keep(enforceColour("material.specular", s.material.specular));
   keep(enforceColour("material.emission", s.material.emission));
-  keep(enforceRange("material.shininess", s.material.shininess, limits::kShininessMin, limits::kShininessMax));
+  keep(
+      enforceRange("material.shininess", s.material.shininess, limits::kShininessMin, limits::kShininessMax));
   keep(enforceColour("ambient", s.ambient));
   keep(enforceColour("background", s.background));
   if (s.lights.size() > static_cast<std::size_t>(kMaxLights)) {
@@ -418,7 +436,8 @@ std::vector<std::string> enforceScene(Scene& s) {
     keep(enforceColour(f + ".diffuse", l.diffuse));
     keep(enforceColour(f + ".specular", l.specular));
     keep(enforceFinite(f + ".azimuth", l.azimuth, 0));
-    keep(enforceRange(f + ".elevation", l.elevation, -limits::kLightElevationMax, limits::kLightElevationMax));
+    keep(
+        enforceRange(f + ".elevation", l.elevation, -limits::kLightElevationMax, limits::kLightElevationMax));
     if (!(l.distance > 0) || !std::isfinite(l.distance)) {
       l.distance = controls::kLightDistanceMin;
       messages.push_back(f + ".distance: must be above 0; set to " + number(l.distance));
@@ -427,7 +446,8 @@ std::vector<std::string> enforceScene(Scene& s) {
   }
   Camera& c = s.camera;
   keep(enforceFinite("camera.azimuth", c.azimuth, 0));
-  keep(enforceRange("camera.elevation", c.elevation, -limits::kCameraElevationMax, limits::kCameraElevationMax));
+  keep(enforceRange("camera.elevation", c.elevation, -limits::kCameraElevationMax,
+                    limits::kCameraElevationMax));
   keep(enforceRange("camera.distance", c.distance, limits::kCameraDistanceMin, limits::kCameraDistanceMax));
   keep(enforceRange("camera.fov", c.fov, limits::kFovMin, limits::kFovMax));
   return messages;

@@ -2,12 +2,11 @@
 // the scene file's name and unsaved mark, redraw tracking. No GL, no GLFW: unit-tested alone.
 #pragma once
 
+#include <glm/vec3.hpp>
 #include <optional>
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <glm/vec3.hpp>
 
 #include "core/scene.hpp"
 #include "platform/input_events.hpp"
@@ -18,7 +17,7 @@ namespace eggshade {
 namespace controls {
 inline constexpr double kOrbitDegreesPerPoint = 0.4;
 inline constexpr double kLightDegreesPerPoint = 0.4;
-inline constexpr double kZoomPerNotch = 0.9;    // distance × this per wheel notch towards the scene
+inline constexpr double kZoomPerNotch = 0.9;  // distance × this per wheel notch towards the scene
 inline constexpr double kLightDistanceMin = 0.5, kLightDistanceMax = 1000;  // for the mouse and sliders
 inline constexpr double kDividerGrabPoints = 6;  // half-width of the split divider's handle
 inline constexpr double kSplitMin = 0.05, kSplitMax = 0.95;
@@ -42,10 +41,10 @@ struct ViewOptions {
   bool wireframe = false;
   bool normals = false;
   bool lightMarkers = true;
-  bool compare = false;       // split view: compareLeft | compareRight
+  bool compare = false;  // split view: compareLeft | compareRight
   Shading compareLeft = Shading::Gouraud;
   Shading compareRight = Shading::Phong;
-  double split = 0.5;         // divider position, share of the width from the left
+  double split = 0.5;  // divider position, share of the width from the left
   bool panelVisible = true;
   bool animateLights = false;
 };
@@ -77,7 +76,7 @@ class ViewerState {
   // `scenePath`: the file the scene came from, empty for the built-in default.
   explicit ViewerState(Scene scene, std::string scenePath = {});
 
-  Scene scene;       // the one scene: the panel edits it, the renderer reads it
+  Scene scene;  // the one scene: the panel edits it, the renderer reads it
   ViewOptions view;
 
   // --- input; `captured`: Dear ImGui wants the mouse (or keyboard) in the current frame -------
@@ -96,7 +95,7 @@ class ViewerState {
   // --- lights --------------------------------------------------------------------------------
   int selectedLight() const { return selected_; }  // −1 when there are no lights
   void selectLight(int index);
-  bool addLight();               // false at kMaxLights
+  bool addLight();  // false at kMaxLights
   void removeLight(int index);
   // Shows only light `index` (again: all lights); ignored for a light that does not exist.
   void toggleSolo(int index);
@@ -133,7 +132,11 @@ class ViewerState {
   void resetCamera();
   void resetAll();  // the built-in default scene and view; the file name stays
   bool takeScreenshotRequest();
-  void requestScreenshot() { screenshotRequested_ = true; redraw_ = true; }
+  void requestScreenshot() {
+    screenshotRequested_ = true;
+    redraw_ = true;
+  }
+  // Esc quits; with unsaved changes only a second Esc does (the first puts a notice up).
   bool quitRequested() const { return quit_; }
   void requestQuit() { quit_ = true; }
 
@@ -164,7 +167,10 @@ class ViewerState {
 
   // A line the panel shows until the next one (a value brought into range, a file error...).
   const std::string& notice() const { return notice_; }
-  void setNotice(std::string text) { notice_ = std::move(text); redraw_ = true; }
+  void setNotice(std::string text) {
+    notice_ = std::move(text);
+    redraw_ = true;
+  }
 
  private:
   enum class Drag { None, Orbit, Light, Divider, Ignored };
@@ -176,6 +182,7 @@ class ViewerState {
   bool redraw_ = true;
   bool screenshotRequested_ = false;
   bool quit_ = false;
+  bool quitWarned_ = false;  // the unsaved-changes notice of the first Esc was shown
   bool openFocusRequested_ = false;
   std::optional<ProbeRequest> probeRequest_;
   std::optional<ProbeAnchor> probe_;

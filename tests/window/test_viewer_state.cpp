@@ -211,6 +211,18 @@ TEST_F(ViewerStateTest, EscapeQuitsAndF12AsksForAScreenshot) {
   EXPECT_TRUE(state.quitRequested());
 }
 
+TEST_F(ViewerStateTest, EscapeWithUnsavedChangesAsksOnceThenQuits) {
+  state.handle(character('g'), false, false);  // an edit: the scene is now unsaved
+  ASSERT_TRUE(state.unsaved());
+  KeyEvent esc;
+  esc.key = Key::Escape;
+  state.handle(esc, false, false);
+  EXPECT_FALSE(state.quitRequested());
+  EXPECT_NE(state.notice().find("unsaved changes"), std::string::npos);
+  state.handle(esc, false, false);
+  EXPECT_TRUE(state.quitRequested());
+}
+
 TEST_F(ViewerStateTest, ResetCameraRestoresTheDefaultCamera) {
   dragBy(MouseButton::Left, 100, 100);
   state.handle(ScrollEvent{0, 2, {}}, false, false);

@@ -133,11 +133,14 @@ drag() {  # BUTTON X0 Y0 X1 Y1: press, move in steps, release (window coordinate
 key() { xdotool key --clearmodifiers "$@"; }
 
 quit_viewer() {
+  # With unsaved changes the first Esc only warns; Esc again quits (a viewer already gone
+  # after the first one never sees the second).
   key Escape
-  local deadline=$((SECONDS + TIMEOUT))
+  local deadline=$((SECONDS + TIMEOUT)) pressed=1
   while kill -0 "$PID" 2>/dev/null; do
     [ $SECONDS -gt $deadline ] && fail "Esc did not close the viewer"
-    sleep 0.2
+    sleep 0.3
+    if [ $pressed -lt 2 ] && kill -0 "$PID" 2>/dev/null; then key Escape; pressed=2; fi
   done
   wait "$PID"
   local rc=$?
