@@ -41,16 +41,33 @@ const CLI::Validator kSubdivisions(
     },
     "EVEN 4-2048");
 
+// An integer in [min, max], with a message that says so (CLI11's Range prints doubles).
+CLI::Validator integerIn(long long min, long long max) {
+  return CLI::Validator(
+      [min, max](std::string& value) -> std::string {
+        long long n = 0;
+        if (!CLI::detail::lexical_cast(value, n) || n < min || n > max)
+          return "must be an integer " + std::to_string(min) + "-" + std::to_string(max) + " (got " + value +
+                 ")";
+        return {};
+      },
+      "");  // the option's help text states the range
+}
+
+constexpr const char* kExitStatus = "Exit status: 0 success, 2 usage error, 1 any other failure.";
+
 struct CommonFlags {
   std::string shading, specular, terms;
 };
 
 void addCommon(CLI::App& app, CommonOptions& o, CommonFlags& f) {
   app.add_option("--scene", o.scenePath, "Scene file (JSON); default: the built-in scene")->type_name("FILE");
-  app.add_option("--width", o.width, "Image width in pixels (default 1280)")
-      ->check(CLI::Range(1, kMaxImageSide));
-  app.add_option("--height", o.height, "Image height in pixels (default 800)")
-      ->check(CLI::Range(1, kMaxImageSide));
+  app.add_option("--width", o.width, "Image width in pixels, 1-16384 (default 1280)")
+      ->check(integerIn(1, kMaxImageSide))
+      ->type_name("W");
+  app.add_option("--height", o.height, "Image height in pixels, 1-16384 (default 800)")
+      ->check(integerIn(1, kMaxImageSide))
+      ->type_name("H");
   app.add_option("--shading", f.shading, "gouraud | phong | flat")
       ->check(CLI::IsMember({"gouraud", "phong", "flat"}));
   app.add_option("--specular", f.specular, "blinn (half vector) | phong (reflection vector)")
@@ -60,8 +77,8 @@ void addCommon(CLI::App& app, CommonOptions& o, CommonFlags& f) {
       ->check(CLI::IsMember({1, 2, 4, 8, 16}));
   app.add_option("--shaders", o.shaderDirectory,
                  "Read the GLSL files from DIR instead of the embedded copies")
-      ->type_name("DIR")
-      ->check(CLI::ExistingDirectory);
+      ->check(CLI::Validator(CLI::ExistingDirectory).description(""))
+      ->type_name("DIR");
   app.add_option("--terms", f.terms,
                  "all | ambient | diffuse | specular: which part of the equation is drawn")
       ->check(CLI::IsMember({"all", "ambient", "diffuse", "specular"}));
@@ -89,9 +106,8 @@ ParseResult parseCommandLine(int argc, char** argv) {
                "Without a subcommand: the interactive viewer on the built-in default scene.",
                "eggshade"};
   app.set_version_flag("--version", "eggshade " EGGSHADE_VERSION);
-  app.footer(std::string(kControlsHelp) +
-             "\n\nExit status: 0 success, 2 usage error, 1 any other failure.\n"
-             "Scene files and conventions: see README.md (eggshade scene prints the defaults).\n");
+  app.footer(std::string(kControlsHelp) + "\n\n" + kExitStatus +
+             "\nScene files and conventions: see README.md (eggshade scene prints the defaults).\n");
   app.require_subcommand(0, 1);
 
   Invocation inv;
@@ -102,7 +118,7 @@ ParseResult parseCommandLine(int argc, char** argv) {
       ->check(CLI::Range(1, 1000000));
   view->add_option("--screenshot", inv.screenshot, "After the frames, save the window's image to OUT.png")
       ->type_name("OUT.png");
-  view->footer(kControlsHelp);
+  view->footer(std::string(kControlsHelp) + "\n\n" + kExitStatus + "\n");
 
   CLI::App* render = app.add_subcommand("render", "Render the scene headless (EGL) into a PNG");
   addCommon(*render, inv.common, flags);
@@ -116,10 +132,17 @@ ParseResult parseCommandLine(int argc, char** argv) {
   int benchFrames = 200;
   bench->add_option("--frames", benchFrames, "Frames to draw (default 200)")->check(CLI::Range(1, 1000000));
 
-  CLI::App* probe = app.add_subcommand("probe", "Explain one pixel of the render: the lighting terms there, as JSON");
+  CLI::App* probe =
+      app.add_subcommand("probe", "Explain one pixel of the render: the lighting terms there, as JSON");
   addCommon(*probe, inv.common, flags);
-  probe->add_option("--x", inv.probeX, "Pixel column, from the left (0 to width-1)")->required()->check(CLI::NonNegativeNumber);
-  probe->add_option("--y", inv.probeY, "Pixel row, from the top (0 to height-1)")->required()->check(CLI::NonNegativeNumber);
+  probe->add_option("--x", inv.probeX, "Pixel column, from the left (0 to width-1)")
+      ->required()
+      ->check(integerIn(0, kMaxImageSide - 1))
+      ->type_name("X");
+  probe->add_option("--y", inv.probeY, "Pixel row, from the top (0 to height-1)")
+      ->required()
+      ->check(integerIn(0, kMaxImageSide - 1))
+      ->type_name("Y");
 
   CLI::App* mesh = app.add_subcommand("mesh", "Write the egg mesh as a Wavefront OBJ file");
   mesh->add_option("--subdivisions", inv.meshSubdivisions, "Egg subdivisions N, even, 4-2048 (default 64)")
@@ -128,7 +151,9 @@ ParseResult parseCommandLine(int argc, char** argv) {
       ->required()
       ->type_name("OUT.obj");
 
-  app.add_subcommand("scene", "Print the default scene file (JSON) to stdout");
+  CLI::App* scene = app.add_subcommand("scene", "Print the default scene file (JSON) to stdout");
+  // Subcommands inherit the program's footer; only the viewer's help needs its controls.
+  for (CLI::App* sub : {render, bench, probe, mesh, scene}) sub->footer(std::string(kExitStatus) + "\n");
 
   try {
     app.parse(argc, argv);
@@ -150,9 +175,10 @@ ParseResult parseCommandLine(int argc, char** argv) {
 
   finishCommon(inv.common, flags);
   if (probe->parsed() && (inv.probeX >= inv.common.width || inv.probeY >= inv.common.height)) {
-    std::cerr << "eggshade: error: --x " << inv.probeX << " --y " << inv.probeY << ": the pixel must lie in the "
-              << inv.common.width << "x" << inv.common.height << " image (x 0-" << inv.common.width - 1 << ", y 0-"
-              << inv.common.height - 1 << ") (see eggshade probe --help)\n";
+    std::cerr << "eggshade: error: --x " << inv.probeX << " --y " << inv.probeY
+              << ": the pixel must lie in the " << inv.common.width << "x" << inv.common.height
+              << " image (x 0-" << inv.common.width - 1 << ", y 0-" << inv.common.height - 1
+              << ") (see eggshade probe --help)\n";
     return {std::nullopt, 2};
   }
   if (render->parsed())

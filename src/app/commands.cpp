@@ -156,16 +156,22 @@ int runProbe(const Invocation& inv) {
     const std::uint8_t* px = image.pixel(inv.probeX, inv.probeY);
     const auto probe = probePixel(scene, session.renderer().mesh(), inv.common.width, inv.common.height,
                                   inv.probeX, inv.probeY, inv.common.termMask);
-    std::cout << probeJson(scene, probe, {px[0], px[1], px[2]}) << "\n";
+    std::cout << probeJson(scene, probe, {px[0], px[1], px[2]}, inv.common.termMask) << "\n";
     return 0;
   });
 }
 
 std::string probeJson(const Scene& scene, const std::optional<ProbeResult>& probe,
-                      const std::array<int, 3>& px) {
+                      const std::array<int, 3>& px, int termMask) {
   const nlohmann::ordered_json pixel = {px[0], px[1], px[2]};
   nlohmann::ordered_json out;
   out["hit"] = probe.has_value();
+  // Beyond the contract's keys, on hits and misses alike: how the pixel was drawn.
+  out["shading"] = toString(scene.shading);
+  out["terms"] = termMask == kAllTerms      ? "all"
+                 : termMask == kAmbientTerm ? "ambient"
+                 : termMask == kDiffuseTerm ? "diffuse"
+                                            : "specular";
   if (probe) {
     out["u"] = probe->u;
     out["v"] = probe->v;
@@ -189,8 +195,7 @@ std::string probeJson(const Scene& scene, const std::optional<ProbeResult>& prob
     out["lights"] = lights;
     out["total"] = toJson(probe->total);
     out["pixel"] = pixel;
-    // Beyond the contract's keys: what explains the pixel in each mode.
-    out["shading"] = toString(scene.shading);
+    // What explains the pixel in each mode.
     const glm::ivec3 expected(glm::round(probe->shaded * 255.0));
     out["expected_pixel"] = {expected.x, expected.y, expected.z};
     out["surface_normal"] = toJson(probe->surfaceNormal);

@@ -21,7 +21,7 @@ int runView(const Invocation& invocation);
 // and specular model name keys), `probe` empty for the background, `pixel` the 8-bit colour
 // read at the pixel. The viewer's EGGSHADE_PROBE_LOG writes the same.
 std::string probeJson(const Scene& scene, const std::optional<ProbeResult>& probe,
-                      const std::array<int, 3>& pixel);
+                      const std::array<int, 3>& pixel, int termMask = 7);
 
 // "eggshade: error: TEXT" on stderr, one line.
 void reportError(const std::string& text);

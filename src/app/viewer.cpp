@@ -1,5 +1,7 @@
 // `eggshade view`: the window, the renderer, the overlays and the panel, and the event loop that
 // draws only when something changed.
+#include <imgui.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
@@ -11,8 +13,6 @@
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <imgui.h>
 
 #include "app/commands.hpp"
 #include "app/viewer_panel.hpp"
@@ -115,7 +115,8 @@ std::string screenshotName() {
   char stamp[32];
   std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", &local);
   std::string name = std::string("eggshade-") + stamp + ".png";
-  for (int k = 2; fs::exists(name); ++k) name = std::string("eggshade-") + stamp + "-" + std::to_string(k) + ".png";
+  for (int k = 2; fs::exists(name); ++k)
+    name = std::string("eggshade-") + stamp + "-" + std::to_string(k) + ".png";
   return name;
 }
 
@@ -307,7 +308,7 @@ void Viewer::updateProbe(const Scene& scene, const FrameTarget& target) {
   probeDisplay_ = d;
   Scene shaded = scene;
   shaded.shading = d.shading;
-  std::string signature = probeJson(shaded, d.result, d.pixel);
+  std::string signature = probeJson(shaded, d.result, d.pixel, state_.view.terms);
   if (!d.visible) signature = "hidden " + signature;
   if (signature == probeSignature_) return;
   probeSignature_ = std::move(signature);
@@ -333,7 +334,8 @@ void Viewer::drawScene(const FrameTarget& target) {
     // The divider is placed in window coordinates; the framebuffer may have more pixels.
     const int split = state_.splitPixel(target.width);
     renderer_->renderRegion(scene, target, view.compareLeft, {0, 0, split, target.height});
-    renderer_->renderRegion(scene, target, view.compareRight, {split, 0, target.width - split, target.height});
+    renderer_->renderRegion(scene, target, view.compareRight,
+                            {split, 0, target.width - split, target.height});
   } else {
     renderer_->render(scene, target);
   }
@@ -364,8 +366,10 @@ void Viewer::saveScreenshot(const FrameTarget& target, const std::string& path, 
     writePng(path, readFramebuffer(target));  // atomic: a failed write leaves no file
     if (!fromCommandLine) panel_->setScreenshotResult("screenshot saved: " + absolute(path), false);
   } catch (const std::exception& e) {
-    if (fromCommandLine) screenshotError_ = e.what();
-    else panel_->setScreenshotResult(e.what(), true);
+    if (fromCommandLine)
+      screenshotError_ = e.what();
+    else
+      panel_->setScreenshotResult(e.what(), true);
   }
 }
 
@@ -381,12 +385,13 @@ std::size_t Viewer::frame(bool fixedRun, bool lastFixedFrame, double seconds) {
   for (const InputEvent& e : events) state_.handle(e, mouseCaptured, keyboardCaptured);
   if (auto request = state_.takeProbeRequest()) pendingProbe_ = request;
   state_.animate(seconds);
-  if (!mouseCaptured && (state_.overDivider(io.MousePos.x) || (state_.dragging() && state_.view.compare &&
-                                                               state_.overDivider(state_.dividerX()))))
+  if (!mouseCaptured && (state_.overDivider(io.MousePos.x) ||
+                         (state_.dragging() && state_.view.compare && state_.overDivider(state_.dividerX()))))
     ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeEW);
   if (state_.view.panelVisible) panel_->build(state_, stats_, probeDisplay_);
   panel_->drawSplitDecorations(state_, win.width, win.height);
-  if (panel_->takeRecentChanged() && !recentPath_.empty()) writeRecentFiles(recentPath_, state_.recentFiles());
+  if (panel_->takeRecentChanged() && !recentPath_.empty())
+    writeRecentFiles(recentPath_, state_.recentFiles());
 
   const FrameTarget target{0, fb.width, fb.height};
   drawScene(target);
@@ -444,8 +449,10 @@ int Viewer::run() {
     last = now;
     const std::size_t events = frame(fixedRun, fixedRun && drawn + 1 == inv_.frames, seconds);
     ++drawn;
-    if (events > 0 || state_.needsRedraw()) settle = kSettleFrames;
-    else if (settle > 0) --settle;
+    if (events > 0 || state_.needsRedraw())
+      settle = kSettleFrames;
+    else if (settle > 0)
+      --settle;
     state_.clearRedraw();
     if (fixedRun && drawn >= inv_.frames) break;
   }
