@@ -3,19 +3,19 @@
 
 namespace eggshade {
 
-static bool operator==(const Material& a, const Material& b) {
+bool operator==(const Material& a, const Material& b) {
   return a.ambient == b.ambient && a.diffuse == b.diffuse && a.specular == b.specular &&
          a.emission == b.emission && a.shininess == b.shininess;
 }
-static bool operator==(const Attenuation& a, const Attenuation& b) {
+bool operator==(const Attenuation& a, const Attenuation& b) {
   return a.constant == b.constant && a.linear == b.linear && a.quadratic == b.quadratic;
 }
-static bool operator==(const Light& a, const Light& b) {
+bool operator==(const Light& a, const Light& b) {
   return a.enabled == b.enabled && a.ambient == b.ambient && a.diffuse == b.diffuse &&
          a.specular == b.specular && a.azimuth == b.azimuth && a.elevation == b.elevation &&
          a.distance == b.distance && a.attenuation == b.attenuation;
 }
-static bool operator==(const Camera& a, const Camera& b) {
+bool operator==(const Camera& a, const Camera& b) {
   return a.azimuth == b.azimuth && a.elevation == b.elevation && a.distance == b.distance && a.fov == b.fov;
 }
 

@@ -63,6 +63,14 @@ struct Scene {
   bool operator!=(const Scene& other) const { return !(*this == other); }
 };
 
+// Exact comparisons (a saved scene loads back equal). Declared here, once, for every user: a
+// private copy per file would make std::vector<Light>'s comparison differ between files (an ODR
+// violation that AddressSanitizer caught as endless recursion).
+bool operator==(const Material&, const Material&);
+bool operator==(const Attenuation&, const Attenuation&);
+bool operator==(const Light&, const Light&);
+bool operator==(const Camera&, const Camera&);
+
 inline constexpr int kMaxLights = 8;
 
 // Ranges of CONTRACT 3, shared by the scene validator, the CLI and the panel.

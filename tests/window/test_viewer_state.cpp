@@ -13,20 +13,6 @@
 
 namespace eggshade {
 
-// Scene has operator==; its parts' are private to scene.cpp, so the tests compare parts this way.
-bool operator==(const Light& a, const Light& b) {
-  Scene x, y;
-  x.lights = {a};
-  y.lights = {b};
-  return x == y;
-}
-bool operator==(const Camera& a, const Camera& b) {
-  Scene x, y;
-  x.camera = a;
-  y.camera = b;
-  return x == y;
-}
-
 namespace {
 
 MouseButtonEvent press(MouseButton b, double x, double y) { return {b, true, x, y, {}}; }
