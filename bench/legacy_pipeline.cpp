@@ -13,6 +13,7 @@
 #include "core/camera.hpp"
 #include "core/egg.hpp"
 #include "platform/egl_context.hpp"
+#include "support/fixed_function_lighting.hpp"
 
 namespace eggshade::bench {
 namespace {
@@ -47,11 +48,6 @@ void attach(GLuint framebuffer, GLuint colour, GLuint depth) {
   if (depth) glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);
   if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
     throw std::runtime_error("legacy pipeline: framebuffer incomplete");
-}
-
-void colour4(GLenum face, GLenum parameter, const Colour& c, bool material) {
-  const GLfloat v[4] = {float(c.x), float(c.y), float(c.z), 1.0f};
-  material ? glMaterialfv(face, parameter, v) : glLightfv(face, parameter, v);
 }
 
 struct GridPoint {
@@ -115,34 +111,7 @@ void LegacyPipeline::drawFrame(const Scene& scene) {
   glMatrixMode(GL_MODELVIEW);
   glLoadMatrixd(&vp.view[0][0]);  // light positions below are then given in world space
 
-  glEnable(GL_LIGHTING);
-  glShadeModel(GL_SMOOTH);
-  glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, GL_TRUE);
-  const GLfloat globalAmbient[4] = {float(scene.ambient.x), float(scene.ambient.y), float(scene.ambient.z),
-                                    1};
-  glLightModelfv(GL_LIGHT_MODEL_AMBIENT, globalAmbient);
-  const Material& m = scene.material;
-  colour4(GL_FRONT, GL_AMBIENT, m.ambient, true);
-  colour4(GL_FRONT, GL_DIFFUSE, m.diffuse, true);
-  colour4(GL_FRONT, GL_SPECULAR, m.specular, true);
-  colour4(GL_FRONT, GL_EMISSION, m.emission, true);
-  glMaterialf(GL_FRONT, GL_SHININESS, float(m.shininess));
-  for (int i = 0; i < 8; ++i) glDisable(GL_LIGHT0 + i);
-  int slot = 0;
-  for (const Light& light : scene.lights) {
-    if (!light.enabled) continue;
-    const GLenum id = GL_LIGHT0 + slot++;
-    glEnable(id);
-    colour4(id, GL_AMBIENT, light.ambient, false);
-    colour4(id, GL_DIFFUSE, light.diffuse, false);
-    colour4(id, GL_SPECULAR, light.specular, false);
-    const glm::dvec3 p = lightPosition(light);
-    const GLfloat position[4] = {float(p.x), float(p.y), float(p.z), 1.0f};  // w = 1: a point light
-    glLightfv(id, GL_POSITION, position);
-    glLightf(id, GL_CONSTANT_ATTENUATION, float(light.attenuation.constant));
-    glLightf(id, GL_LINEAR_ATTENUATION, float(light.attenuation.linear));
-    glLightf(id, GL_QUADRATIC_ATTENUATION, float(light.attenuation.quadratic));
-  }
+  eggshade::testing::setFixedFunctionLighting(scene);  // the same state as the test oracle's
   // The report enables the depth test only: no back-face culling, as in its code.
   glEnable(GL_DEPTH_TEST);
   glDisable(GL_CULL_FACE);

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "core/camera.hpp"
+#include "fixed_function_lighting.hpp"
 
 namespace eggshade::testing {
 namespace {
@@ -30,11 +31,6 @@ struct FramebufferGuard {
 void checkGl(const char* where) {
   const GLenum e = glGetError();
   if (e != GL_NO_ERROR) throw std::runtime_error(std::string("fixed-function oracle: GL error at ") + where);
-}
-
-void colour4(GLenum face, GLenum parameter, const Colour& c, bool material) {
-  const GLfloat v[4] = {float(c.x), float(c.y), float(c.z), 1.0f};
-  material ? glMaterialfv(face, parameter, v) : glLightfv(face, parameter, v);
 }
 
 void GLAPIENTRY onDebugMessage(GLenum, GLenum type, GLuint, GLenum, GLsizei, const GLchar* message,
@@ -75,38 +71,8 @@ Image FixedFunctionOracle::render(const Scene& scene, const EggMesh& mesh, int w
   glMatrixMode(GL_MODELVIEW);
   glLoadMatrixd(&vp.view[0][0]);  // light positions below are transformed by the view, as world
 
-  glEnable(GL_LIGHTING);
-  glShadeModel(GL_SMOOTH);
-  glEnable(GL_NORMALIZE);
-  glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, GL_TRUE);
-  glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_FALSE);
-  glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SINGLE_COLOR);
-  const GLfloat globalAmbient[4] = {float(scene.ambient.x), float(scene.ambient.y), float(scene.ambient.z),
-                                    1};
-  glLightModelfv(GL_LIGHT_MODEL_AMBIENT, globalAmbient);
-  const Material& m = scene.material;
-  colour4(GL_FRONT_AND_BACK, GL_AMBIENT, m.ambient, true);
-  colour4(GL_FRONT_AND_BACK, GL_DIFFUSE, m.diffuse, true);
-  colour4(GL_FRONT_AND_BACK, GL_SPECULAR, m.specular, true);
-  colour4(GL_FRONT_AND_BACK, GL_EMISSION, m.emission, true);
-  glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, float(m.shininess));
-  for (int i = 0; i < 8; ++i) glDisable(GL_LIGHT0 + i);
-  int slot = 0;
-  for (const Light& light : scene.lights) {
-    if (!light.enabled) continue;
-    const GLenum id = GL_LIGHT0 + slot++;
-    glEnable(id);
-    colour4(id, GL_AMBIENT, light.ambient, false);
-    colour4(id, GL_DIFFUSE, light.diffuse, false);
-    colour4(id, GL_SPECULAR, light.specular, false);
-    const glm::dvec3 p = lightPosition(light);
-    const GLfloat position[4] = {float(p.x), float(p.y), float(p.z), 1.0f};  // w = 1: a point light
-    glLightfv(id, GL_POSITION, position);
-    glLightf(id, GL_CONSTANT_ATTENUATION, float(light.attenuation.constant));
-    glLightf(id, GL_LINEAR_ATTENUATION, float(light.attenuation.linear));
-    glLightf(id, GL_QUADRATIC_ATTENUATION, float(light.attenuation.quadratic));
-    glLightf(id, GL_SPOT_CUTOFF, 180.0f);
-  }
+  setFixedFunctionLighting(scene);
+  glEnable(GL_NORMALIZE);  // the mesh's normals are unit and the view rigid: a safeguard only
   glEnable(GL_DEPTH_TEST);
   glEnable(GL_CULL_FACE);
   glCullFace(GL_BACK);
