@@ -29,20 +29,30 @@ struct Errors {
 
 class PhongAccuracy : public GlTest {
  protected:
-  Errors measure(const std::string& name, Scene scene, int n) {
+  // The ground truth, the compared region and both shadings of `scene` at its subdivisions.
+  struct Renders {
+    Image truth, mask, phong, gouraud;
+  };
+  Renders renderAgainstTruth(Scene scene) {
     Scene truthScene = scene;
     truthScene.subdivisions = kTruthSubdivisions;
     truthScene.shading = Shading::Gouraud;
-    const Image truth = renderFixedFunction(truthScene, kWidth, kHeight);
-    scene.subdivisions = n;
+    Renders r;
+    r.truth = renderFixedFunction(truthScene, kWidth, kHeight);
     // Compare where both the coarse mesh and the fine one cover the pixel (the coarse silhouette
     // is a polygon inside the true outline), minus a 2-pixel border.
-    const Image mask =
-        intersect(coverage(scene, kWidth, kHeight, 2), coverage(truthScene, kWidth, kHeight, 2, true));
+    r.mask = intersect(coverage(scene, kWidth, kHeight, 2), coverage(truthScene, kWidth, kHeight, 2, true));
     scene.shading = Shading::Phong;
-    const Image phong = render(scene, kWidth, kHeight);
+    r.phong = render(scene, kWidth, kHeight);
     scene.shading = Shading::Gouraud;
-    const Image gouraud = render(scene, kWidth, kHeight);
+    r.gouraud = render(scene, kWidth, kHeight);
+    return r;
+  }
+
+  Errors measure(const std::string& name, Scene scene, int n) {
+    scene.subdivisions = n;
+    const Renders r = renderAgainstTruth(scene);
+    const Image &truth = r.truth, &mask = r.mask, &phong = r.phong, &gouraud = r.gouraud;
     Errors e{compareImages(phong, truth, 16, &mask), compareImages(gouraud, truth, 16, &mask)};
     std::printf("[%s N=%d] Phong: mean %.3f max %d over16 %.3f%% | Gouraud: mean %.3f max %d over16 %.3f%%\n",
                 name.c_str(), n, e.phong.meanDifference, e.phong.maxDifference, 100 * e.phong.shareOver,
@@ -89,16 +99,8 @@ TEST_F(PhongAccuracy, CoarseMeshHighlightIsLostByGouraudAndKeptByPhong) {
   Scene scene = shinyScene();
   scene.material.diffuse = {0.3, 0.3, 0.3};  // so that the highlight stands out
   scene.subdivisions = 8;
-  Scene truthScene = scene;
-  truthScene.subdivisions = kTruthSubdivisions;
-  truthScene.shading = Shading::Gouraud;
-  const Image truth = renderFixedFunction(truthScene, kWidth, kHeight);
-  const Image mask =
-      intersect(coverage(scene, kWidth, kHeight, 2), coverage(truthScene, kWidth, kHeight, 2, true));
-  scene.shading = Shading::Phong;
-  const Image phong = render(scene, kWidth, kHeight);
-  scene.shading = Shading::Gouraud;
-  const Image gouraud = render(scene, kWidth, kHeight);
+  const Renders r = renderAgainstTruth(scene);
+  const Image &truth = r.truth, &mask = r.mask, &phong = r.phong, &gouraud = r.gouraud;
   // Green: the white light's specular and diffuse only (no coloured light to confuse it).
   const int truthPeak = peak(truth, mask, 1), phongPeak = peak(phong, mask, 1),
             gouraudPeak = peak(gouraud, mask, 1);
