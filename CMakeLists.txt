@@ -62,6 +62,7 @@ add_library(eggshade_core STATIC
   src/gl/renderer.cpp
   src/gl/lighting_probe.cpp
   src/platform/egl_context.cpp
+  src/platform/allocator_policy.cpp
   ${eggshade_shaders_embedded}
 )
 target_link_libraries(eggshade_core PUBLIC eggshade_model glad_gl PRIVATE eggshade_warnings EGL::EGL)

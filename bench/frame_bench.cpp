@@ -24,6 +24,7 @@
 #include "gl/offscreen_target.hpp"
 #include "gl/program.hpp"
 #include "legacy_pipeline.hpp"
+#include "platform/allocator_policy.hpp"
 #include "platform/egl_context.hpp"
 
 namespace {
@@ -165,6 +166,9 @@ int runFloor(const Options& o, const Scene& scene) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // The same heap policy as eggshade's main, so that both baselines run in the process
+  // conditions eggshade itself runs in.
+  eggshade::useReusingHeapPolicy();
   const Options o = parse(argc, argv);
   Scene scene = defaultScene();
   scene.subdivisions = o.subdivisions;
