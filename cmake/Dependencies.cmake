@@ -5,8 +5,10 @@ find_package(glm REQUIRED CONFIG)                 # libglm-dev
 find_package(nlohmann_json 3.10 REQUIRED CONFIG)  # nlohmann-json3-dev
 find_package(CLI11 REQUIRED CONFIG)               # libcli11-dev
 find_package(OpenGL REQUIRED COMPONENTS EGL OpenGL) # libegl-dev, libopengl-dev (GLVND)
+find_package(ZLIB REQUIRED)                       # zlib1g-dev
 
-# stb (libstb-dev): stb_image_write is compiled into libstb, only headers are ours to include.
+# stb (libstb-dev): stb_image (PNG reading) is compiled into libstb, only headers are ours to
+# include. PNG writing uses zlib (zlib1g-dev) directly: see src/core/image.cpp for why.
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 add_library(stb::stb ALIAS PkgConfig::STB)
 add_library(EGL::EGL ALIAS OpenGL::EGL)

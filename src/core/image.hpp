@@ -1,4 +1,4 @@
-// 8-bit RGBA images in memory, PNG encoding (stb_image_write), and image comparison statistics.
+// 8-bit RGBA images in memory, PNG encoding (zlib) and decoding (stb_image), and image comparison statistics.
 #pragma once
 
 #include <cstdint>
