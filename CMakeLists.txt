@@ -57,6 +57,7 @@ add_library(eggshade_core STATIC
   src/gl/debug.cpp
   src/gl/shader_library.cpp
   src/gl/program.cpp
+  src/gl/lighting_variant.cpp
   src/gl/mesh_buffers.cpp
   src/gl/offscreen_target.cpp
   src/gl/renderer.cpp

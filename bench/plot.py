@@ -84,8 +84,8 @@ def markdown(r):
                 f"{fmt(ratio(v.get('ms_median'), base['floor'].get('ms_median')), 2)} | "
                 f"{fmt(v.get('cpu_ms_per_frame'), 1)} |")
         add("\nphong-unlit: Phong's vertex stage and interpolation, the normal renormalised, no "
-            "lighting at all. phong-2-lights-fixed: the shipped equation with the light loop's "
-            "bound fixed at 2 at compile time.\n")
+            "lighting at all. phong-no-pow: the shipped equation (compiled for the scene's 2 lights, "
+            "Blinn, all terms) with pow(N·H, shininess) replaced by N·H.\n")
 
     # --- Mesh ----------------------------------------------------------------------------------
     mesh = r["mesh"]

@@ -145,17 +145,17 @@ def shader_variants(work):
         "in vec3 v_position;\nin vec3 v_normal;\nout vec4 fragColour;\n"
         "void main() { fragColour = vec4(normalize(v_normal) * 0.5 + 0.5, 1.0); }\n")
     variants["phong-unlit"] = unlit
-    # 2. The same equation with the light count fixed at 2 at compile time (unrolled loop,
-    # constant uniform indices): what a per-light-count program could gain.
-    fixed = work / "phong-2-lights-fixed"
-    shutil.copytree(ROOT / "shaders", fixed)
-    lighting = (fixed / "lighting.glsl").read_text()
-    loop = "for (int i = 0; i < u_lightCount; ++i)"
-    if loop in lighting:
-        (fixed / "lighting.glsl").write_text(lighting.replace(loop, "for (int i = 0; i < 2; ++i)"))
-        variants["phong-2-lights-fixed"] = fixed
+    # 2. The shipped equation with the specular power left out (N·H instead of pow(N·H, s)):
+    # what llvmpipe's pow, an exp2 of a log2, costs per fragment.
+    no_pow = work / "phong-no-pow"
+    shutil.copytree(ROOT / "shaders", no_pow)
+    lighting = (no_pow / "lighting.glsl").read_text()
+    power = "pow(base, u_material.shininess)"
+    if power in lighting:
+        (no_pow / "lighting.glsl").write_text(lighting.replace(power, "base"))
+        variants["phong-no-pow"] = no_pow
     else:
-        log("lighting.glsl has no light loop as expected: skipping the fixed-count variant")
+        log("lighting.glsl has no pow(base, u_material.shininess) as expected: skipping phong-no-pow")
     return variants
 
 

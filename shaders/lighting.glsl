@@ -1,6 +1,16 @@
 // The lighting equation of CONTRACT 4, written once for the Gouraud, Phong and Flat programs.
 // Its twin in C++ is src/core/lighting.cpp; tests/test_glsl_lighting.cpp keeps them in step.
 
+// The light count, the specular model, the terms drawn, the sRGB encoding and whether shininess is
+// 0 are compile-time constants (#defines that src/gl/lighting_variant.cpp puts after #version): the
+// renderer builds one program per combination in use. With them the light loop has a constant
+// bound and constant array indices, and no term is decided per fragment; on llvmpipe that
+// roughly halved the cost of Phong's per-fragment equation against a loop over uniforms.
+// (One line: GLSL before 4.20 has no line continuation.)
+#if !defined(LIGHT_COUNT) || !defined(SPECULAR_MODEL) || !defined(TERM_MASK) || !defined(SRGB_OUTPUT) || !defined(SHININESS_ZERO)
+#error "lighting.glsl needs the LightingVariant #defines (src/gl/lighting_variant.hpp)"
+#endif
+
 #define MAX_LIGHTS 8
 
 struct Light {
@@ -19,13 +29,11 @@ struct Material {
     float shininess;
 };
 
-uniform Light u_lights[MAX_LIGHTS];  // the enabled lights, packed
-uniform int u_lightCount;
+uniform Light u_lights[MAX_LIGHTS];  // the enabled lights, packed: LIGHT_COUNT of them
 uniform Material u_material;
 uniform vec3 u_sceneAmbient;
-uniform int u_specularModel;  // 0: Blinn (N·H), 1: Phong (R·V)
-uniform int u_termMask;       // 1: ambient (with emission and global ambient), 2: diffuse, 4: specular
-uniform bool u_srgb;
+// SPECULAR_MODEL 0: Blinn (N·H), 1: Phong (R·V). TERM_MASK: 1 ambient (with emission and the
+// global ambient), 2 diffuse, 4 specular. SRGB_OUTPUT 1: encodeOutput applies sRGB's curve.
 
 // The colour at world-space point P with unit normal N seen from `eye`, before clamping.
 vec3 lightingUnclamped(vec3 P, vec3 N, vec3 eye) {
@@ -33,33 +41,46 @@ vec3 lightingUnclamped(vec3 P, vec3 N, vec3 eye) {
     vec3 diffuseSum = vec3(0.0);
     vec3 specularSum = vec3(0.0);
     vec3 V = normalize(eye - P);
-    for (int i = 0; i < u_lightCount; ++i) {
+    for (int i = 0; i < LIGHT_COUNT; ++i) {
         vec3 toLight = u_lights[i].position - P;
         float d = length(toLight);
         vec3 L = toLight / d;
         vec3 k = u_lights[i].attenuation;
         float att = 1.0 / (k.x + k.y * d + k.z * d * d);
         float nDotL = dot(N, L);
-        float base = u_specularModel == 0 ? max(dot(N, normalize(L + V)), 0.0)
-                                          : max(dot(reflect(-L, N), V), 0.0);
-        // GL defines x^0 = 1; GLSL leaves pow(0, 0) undefined, so shininess 0 is special.
-        float spec = u_material.shininess == 0.0 ? 1.0 : pow(base, u_material.shininess);
+#if SPECULAR_MODEL == 0
+        float base = max(dot(N, normalize(L + V)), 0.0);
+#else
+        float base = max(dot(reflect(-L, N), V), 0.0);
+#endif
+#if SHININESS_ZERO
+        float spec = 1.0;  // GL defines x^0 = 1; GLSL leaves pow(0, 0) undefined
+#else
+        float spec = pow(base, u_material.shininess);
+#endif
         ambientSum += att * u_lights[i].ambient * u_material.ambient;
         diffuseSum += att * max(nDotL, 0.0) * u_lights[i].diffuse * u_material.diffuse;
         if (nDotL > 0.0)
             specularSum += att * spec * u_lights[i].specular * u_material.specular;
     }
     vec3 colour = vec3(0.0);
-    if ((u_termMask & 1) != 0) colour += ambientSum;
-    if ((u_termMask & 2) != 0) colour += diffuseSum;
-    if ((u_termMask & 4) != 0) colour += specularSum;
+#if (TERM_MASK & 1) != 0
+    colour += ambientSum;
+#endif
+#if (TERM_MASK & 2) != 0
+    colour += diffuseSum;
+#endif
+#if (TERM_MASK & 4) != 0
+    colour += specularSum;
+#endif
     return colour;
 }
 
 // Clamping as the legacy pipeline does, then the sRGB transfer function when asked for.
 vec3 encodeOutput(vec3 colour) {
     vec3 c = clamp(colour, 0.0, 1.0);
-    if (u_srgb)
-        c = mix(12.92 * c, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), c));
+#if SRGB_OUTPUT
+    c = mix(12.92 * c, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), c));
+#endif
     return c;
 }

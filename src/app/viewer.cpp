@@ -339,6 +339,8 @@ void Viewer::drawScene(const FrameTarget& target) {
   } else {
     renderer_->render(scene, target);
   }
+  // A combination first drawn after a --shaders edit that did not compile: shown like a reload's log.
+  if (std::string log = renderer_->takeFallbackLog(); !log.empty()) stats_.shaderLog = std::move(log);
   updateProbe(scene, target);
   if (view.wireframe) overlays_->drawWireframe(scene, target, renderer_->mesh());
   if (view.normals) overlays_->drawNormals(scene, target, renderer_->mesh());

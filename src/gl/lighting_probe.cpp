@@ -7,8 +7,7 @@
 
 namespace eggshade {
 
-GpuLightingProbe::GpuLightingProbe(const ShaderLibrary& library)
-    : program_(library, "lighting_probe.vert", "lighting_probe.frag", "lighting probe program") {}
+GpuLightingProbe::GpuLightingProbe(const ShaderLibrary& library) : library_(library) {}
 
 std::vector<glm::vec3> GpuLightingProbe::evaluate(const Scene& scene,
                                                   const std::vector<SurfaceSample>& samples,
@@ -46,11 +45,19 @@ std::vector<glm::vec3> GpuLightingProbe::evaluate(const Scene& scene,
   glDisable(GL_SCISSOR_TEST);
   glClearColor(0, 0, 0, 0);
   glClear(GL_COLOR_BUFFER_BIT);
-  program_.use();
-  setLightingUniforms(program_, scene, eye, termMask);
-  program_.set("u_srgb", 0);
-  program_.set("u_targetWidth", width);
-  program_.set("u_targetHeight", height);
+  LightingVariant variant = lightingVariant(scene, termMask);
+  variant.srgbOutput = false;  // lightingUnclamped is before the output encoding
+  auto found = programs_.find(variant);
+  if (found == programs_.end())
+    found = programs_
+                .emplace(variant, Program(library_, "lighting_probe.vert", "lighting_probe.frag",
+                                          "lighting probe program", variant.defines()))
+                .first;
+  const Program& program = found->second;
+  program.use();
+  setLightingUniforms(program, scene, eye, termMask);
+  program.set("u_targetWidth", width);
+  program.set("u_targetHeight", height);
   glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(samples.size()));
   glUseProgram(0);
   glBindVertexArray(0);

@@ -3,9 +3,11 @@
 #pragma once
 
 #include <glm/vec3.hpp>
+#include <map>
 #include <vector>
 
 #include "core/scene.hpp"
+#include "gl/lighting_variant.hpp"
 #include "gl/program.hpp"
 
 namespace eggshade {
@@ -18,12 +20,14 @@ struct SurfaceSample {
 class GpuLightingProbe {
  public:
   explicit GpuLightingProbe(const ShaderLibrary& library = {});
-  // lightingUnclamped(P, N, eye) of each sample, with the scene's uniforms and `termMask`.
+  // lightingUnclamped(P, N, eye) of each sample, with the scene's uniforms and `termMask`: the
+  // program is the same LightingVariant the renderer would draw the scene with.
   std::vector<glm::vec3> evaluate(const Scene& scene, const std::vector<SurfaceSample>& samples,
                                   const glm::dvec3& eye, int termMask = 7);
 
  private:
-  Program program_;
+  ShaderLibrary library_;
+  std::map<LightingVariant, Program> programs_;
 };
 
 }  // namespace eggshade

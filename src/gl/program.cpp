@@ -19,8 +19,9 @@ std::string infoLog(GLuint object, bool isProgram) {
   return log;
 }
 
-Shader compile(GLenum stage, const ShaderLibrary& library, const std::string& file) {
-  const ResolvedSource source = library.resolve(file);
+Shader compile(GLenum stage, const ShaderLibrary& library, const std::string& file,
+               const std::string& defines) {
+  const ResolvedSource source = library.resolve(file, defines);
   Shader shader(glCreateShader(stage));
   const char* text = source.text.c_str();
   glShaderSource(shader.get(), 1, &text, nullptr);
@@ -42,9 +43,9 @@ Shader compile(GLenum stage, const ShaderLibrary& library, const std::string& fi
 }  // namespace
 
 Program::Program(const ShaderLibrary& library, const std::string& vertexFile, const std::string& fragmentFile,
-                 const char* label) {
-  const Shader vertex = compile(GL_VERTEX_SHADER, library, vertexFile);
-  const Shader fragment = compile(GL_FRAGMENT_SHADER, library, fragmentFile);
+                 const std::string& label, const std::string& defines) {
+  const Shader vertex = compile(GL_VERTEX_SHADER, library, vertexFile, defines);
+  const Shader fragment = compile(GL_FRAGMENT_SHADER, library, fragmentFile, defines);
   name_ = ProgramName(glCreateProgram());
   glAttachShader(name_.get(), vertex.get());
   glAttachShader(name_.get(), fragment.get());
@@ -59,7 +60,7 @@ Program::Program(const ShaderLibrary& library, const std::string& vertexFile, co
                              infoLog(name_.get(), true));
   glDetachShader(name_.get(), vertex.get());
   glDetachShader(name_.get(), fragment.get());
-  labelObject(GL_PROGRAM, name_.get(), label);
+  labelObject(GL_PROGRAM, name_.get(), label.c_str());
 }
 
 GLint Program::location(const char* uniform) const {

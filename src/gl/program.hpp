@@ -15,8 +15,9 @@ namespace eggshade {
 class Program {
  public:
   // Compiles and links; throws std::runtime_error with the file names and the compiler's log.
+  // `defines` (#define lines) are put after #version in both stages.
   Program(const ShaderLibrary& library, const std::string& vertexFile, const std::string& fragmentFile,
-          const char* label);
+          const std::string& label, const std::string& defines = {});
   Program(Program&&) = default;
   Program& operator=(Program&&) = default;
 

@@ -18,6 +18,8 @@ void setLightingUniforms(const Program& program, const Scene& scene, const glm::
   program.set("u_material.emission", glm::vec3(m.emission));
   program.set("u_material.shininess", float(m.shininess));
   program.set("u_sceneAmbient", glm::vec3(scene.ambient));
+  // The shipped lighting.glsl takes these four as #defines (LightingVariant); they are still set
+  // for a --shaders directory whose lighting.glsl predates that and reads them as uniforms.
   program.set("u_specularModel", scene.specular == SpecularModel::Blinn ? 0 : 1);
   program.set("u_srgb", scene.srgb ? 1 : 0);
   program.set("u_termMask", termMask);
@@ -35,26 +37,59 @@ void setLightingUniforms(const Program& program, const Scene& scene, const glm::
   program.set("u_lightCount", count);
 }
 
-Renderer::Programs Renderer::build(const ShaderLibrary& library) {
-  // A --shaders directory copied before the normals view existed lacks normals.frag: that
-  // debug view then uses the embedded copy rather than making the lesson's shaders unusable.
-  const bool ownNormals =
-      !library.directory() || std::filesystem::exists(*library.directory() + "/normals.frag");
-  return Programs{Program(library, "gouraud.vert", "gouraud.frag", "gouraud program"),
-                  Program(library, "phong.vert", "phong.frag", "phong program"),
-                  Program(library, "phong.vert", "flat.frag", "flat program"),
-                  ownNormals ? Program(library, "phong.vert", "normals.frag", "normals program")
-                             : Program(ShaderLibrary(), "phong.vert", "normals.frag", "normals program")};
+namespace {
+
+const char* fragmentFile(int kind) {
+  static const char* const files[] = {"gouraud.frag", "phong.frag", "flat.frag", "normals.frag"};
+  return files[kind];
 }
 
-Renderer::Renderer(ShaderLibrary library) : library_(std::move(library)), programs_(build(library_)) {}
+// The variant the default scene draws with: what a --shaders directory is checked against.
+LightingVariant defaultVariant() { return lightingVariant(defaultScene(), kAllTerms); }
+
+}  // namespace
+
+Program Renderer::build(const ShaderLibrary& library, const ProgramKey& key) {
+  const auto [kind, variant] = key;
+  const int k = static_cast<int>(kind);
+  const char* vertex = kind == Kind::Gouraud ? "gouraud.vert" : "phong.vert";
+  // A --shaders directory copied before the normals view existed lacks normals.frag: that
+  // debug view then uses the embedded copy rather than making the lesson's shaders unusable.
+  const bool ownFile =
+      !library.directory() || std::filesystem::exists(*library.directory() + "/" + fragmentFile(k));
+  const std::string label =
+      std::string(fragmentFile(k)) + " program, " + std::to_string(variant.lightCount) + " lights";
+  return Program(ownFile ? library : ShaderLibrary(), vertex, fragmentFile(k), label, variant.defines());
+}
+
+Renderer::Renderer(ShaderLibrary library) : library_(std::move(library)) {
+  if (!library_.fromDisk()) return;  // the embedded sources are checked by the tests
+  for (Kind kind : {Kind::Gouraud, Kind::Phong, Kind::Flat, Kind::Normals}) {
+    const ProgramKey key{kind, kind == Kind::Normals ? LightingVariant{} : defaultVariant()};
+    programs_.emplace(key, build(library_, key));
+  }
+}
 
 std::string Renderer::reloadShaders() {
   try {
-    programs_.emplace(build(library_));
+    ProgramCache rebuilt;
+    for (const auto& entry : programs_) rebuilt.emplace(entry.first, build(library_, entry.first));
+    programs_ = std::move(rebuilt);
     return {};
   } catch (const std::exception& e) {
     return e.what();
+  }
+}
+
+const Program& Renderer::program(const ProgramKey& key) {
+  auto found = programs_.find(key);
+  if (found != programs_.end()) return found->second;
+  try {
+    return programs_.emplace(key, build(library_, key)).first->second;
+  } catch (const std::exception& e) {
+    if (!library_.fromDisk()) throw;  // the embedded sources always compile: the tests say so
+    fallbackLog_ = std::string(e.what()) + "\n(the embedded shaders draw this combination instead)";
+    return programs_.emplace(key, build(ShaderLibrary(), key)).first->second;
   }
 }
 
@@ -86,10 +121,12 @@ void Renderer::renderRegion(const Scene& scene, const FrameTarget& target, Shadi
 void Renderer::draw(const Scene& scene, const FrameTarget& target, Shading shading) {
   prepareMesh(scene.subdivisions);
   const ViewProjection vp = viewProjection(scene.camera, target.width, target.height);
-  const Program& program = surfaceView_ == SurfaceView::Normals ? programs_->normals
-                           : shading == Shading::Gouraud        ? programs_->gouraud
-                           : shading == Shading::Phong          ? programs_->phong
-                                                                : programs_->flat;
+  const Kind kind = surfaceView_ == SurfaceView::Normals ? Kind::Normals
+                    : shading == Shading::Gouraud        ? Kind::Gouraud
+                    : shading == Shading::Phong          ? Kind::Phong
+                                                         : Kind::Flat;
+  const Program& program =
+      this->program({kind, kind == Kind::Normals ? LightingVariant{} : lightingVariant(scene, termMask_)});
   program.use();
   program.set("u_viewProjection", glm::mat4(vp.projection * vp.view));
   if (surfaceView_ == SurfaceView::Normals)

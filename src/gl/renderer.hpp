@@ -3,11 +3,13 @@
 #pragma once
 
 #include <cstddef>
-#include <optional>
+#include <map>
 #include <string>
+#include <utility>
 
 #include "core/egg.hpp"
 #include "core/scene.hpp"
+#include "gl/lighting_variant.hpp"
 #include "gl/mesh_buffers.hpp"
 #include "gl/program.hpp"
 #include "gl/shader_library.hpp"
@@ -34,12 +36,19 @@ enum class SurfaceView { Lit, Normals };
 
 class Renderer {
  public:
-  // Compiles the programs (throws std::runtime_error with the compiler log on failure).
+  // Programs are compiled when a frame first needs them (one per shading and LightingVariant,
+  // kept for the next time). Sources read from disk (--shaders) are compiled here at once, with
+  // the default scene's variant, so that a broken file is reported before anything is drawn:
+  // throws std::runtime_error with the compiler log.
   explicit Renderer(ShaderLibrary library = {});
 
-  // Recompiles from the library. On failure the previous programs stay in use and the compiler's
-  // log is returned; on success an empty string.
+  // Recompiles every program built so far from the library. On failure the previous programs
+  // stay in use and the compiler's log is returned; on success an empty string.
   std::string reloadShaders();
+  // When a variant first needed after a reload does not compile from disk (the files compiled
+  // for the variants tried), the embedded sources stand in for it and its log is kept here:
+  // returns it once, then an empty string.
+  std::string takeFallbackLog() { return std::exchange(fallbackLog_, {}); }
 
   // Clears the whole target to the background and draws the egg with the scene's shading.
   void render(const Scene& scene, const FrameTarget& target);
@@ -56,14 +65,18 @@ class Renderer {
   const ShaderLibrary& library() const { return library_; }
 
  private:
-  struct Programs {
-    Program gouraud, phong, flat, normals;
-  };
-  static Programs build(const ShaderLibrary& library);
+  // Which program: the three shadings, and the normals view (Shading::Flat's facet normals or
+  // the interpolated ones; its variant is always the default one: it does no lighting).
+  enum class Kind { Gouraud, Phong, Flat, Normals };
+  using ProgramKey = std::pair<Kind, LightingVariant>;
+  using ProgramCache = std::map<ProgramKey, Program>;
+  static Program build(const ShaderLibrary& library, const ProgramKey& key);
+  const Program& program(const ProgramKey& key);
   void draw(const Scene& scene, const FrameTarget& target, Shading shading);
 
   ShaderLibrary library_;
-  std::optional<Programs> programs_;
+  ProgramCache programs_;
+  std::string fallbackLog_;
   EggMesh mesh_;
   MeshBuffers buffers_;
   int termMask_ = kAllTerms;

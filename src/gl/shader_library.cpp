@@ -23,13 +23,14 @@ std::string ShaderLibrary::read(const std::string& name) const {
   throw std::runtime_error(name + ": no such embedded shader");
 }
 
-ResolvedSource ShaderLibrary::resolve(const std::string& name) const {
+ResolvedSource ShaderLibrary::resolve(const std::string& name, const std::string& defines) const {
   ResolvedSource out;
-  append(name, out, 0);
+  append(name, defines, out, 0);
   return out;
 }
 
-void ShaderLibrary::append(const std::string& name, ResolvedSource& out, int depth) const {
+void ShaderLibrary::append(const std::string& name, const std::string& defines, ResolvedSource& out,
+                           int depth) const {
   if (depth > 8) throw std::runtime_error(name + ": #include nested too deep (a cycle?)");
   const int fileNumber = static_cast<int>(out.files.size());
   out.files.push_back(name);
@@ -44,14 +45,15 @@ void ShaderLibrary::append(const std::string& name, ResolvedSource& out, int dep
       if (open == std::string::npos || close <= open)
         throw std::runtime_error(name + ":" + std::to_string(lineNumber) + ": malformed #include");
       out.text += "#line 1 " + std::to_string(out.files.size()) + "\n";
-      append(trimmed.substr(open + 1, close - open - 1), out, depth + 1);
+      append(trimmed.substr(open + 1, close - open - 1), {}, out, depth + 1);
       out.text += "#line " + std::to_string(lineNumber + 1) + " " + std::to_string(fileNumber) + "\n";
       continue;
     }
     out.text += line;
     out.text += '\n';
-    if (trimmed.rfind("#version", 0) == 0)  // the file's own numbering starts after #version
-      out.text += "#line " + std::to_string(lineNumber + 1) + " " + std::to_string(fileNumber) + "\n";
+    if (trimmed.rfind("#version", 0) != 0) continue;
+    out.text += defines;  // the file's own numbering starts after #version and the defines
+    out.text += "#line " + std::to_string(lineNumber + 1) + " " + std::to_string(fileNumber) + "\n";
   }
 }
 

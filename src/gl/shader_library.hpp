@@ -32,11 +32,12 @@ class ShaderLibrary {
   bool fromDisk() const { return directory_.has_value(); }
   const std::optional<std::string>& directory() const { return directory_; }
   // Throws std::runtime_error naming the file when it is missing or an include recurses.
-  ResolvedSource resolve(const std::string& name) const;
+  // `defines` (whole lines) go right after the top file's #version, line numbers unchanged.
+  ResolvedSource resolve(const std::string& name, const std::string& defines = {}) const;
 
  private:
   std::string read(const std::string& name) const;
-  void append(const std::string& name, ResolvedSource& out, int depth) const;
+  void append(const std::string& name, const std::string& defines, ResolvedSource& out, int depth) const;
   std::optional<std::string> directory_;
 };
 
