@@ -58,5 +58,57 @@ TEST_F(ShaderReload, BrokenFileKeepsTheLastGoodProgramAndFixingItRecovers) {
   fs::remove_all(dir);
 }
 
+// Programs are built per LightingVariant when first needed. A file that compiles for the variants
+// built so far but not for one needed later: that combination is drawn from the embedded sources
+// and the log is handed over once (the viewer shows it like a reload's).
+TEST_F(ShaderReload, AVariantThatFailsFromDiskFallsBackToTheEmbeddedSourcesWithItsLog) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "eggshade-shader-variant";
+  fs::remove_all(dir);
+  fs::copy(EGGSHADE_SHADER_DIR, dir);
+  std::string lighting;
+  {
+    std::ifstream in(dir / "lighting.glsl");
+    lighting.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  // Broken only when compiled for one light: the default scene (two lights) checks out.
+  std::ofstream(dir / "lighting.glsl", std::ios::trunc)
+      << lighting << "\n#if LIGHT_COUNT == 1\nbroken;\n#endif\n";
+  Renderer fromDisk{ShaderLibrary(dir.string())};
+  Scene scene = defaultScene();
+  draw(fromDisk, scene);
+  EXPECT_EQ(fromDisk.takeFallbackLog(), "");
+
+  scene.lights[1].enabled = false;
+  const Image oneLight = draw(fromDisk, scene);
+  const std::string log = fromDisk.takeFallbackLog();
+  EXPECT_NE(log.find("lighting.glsl"), std::string::npos) << log;
+  EXPECT_NE(log.find("embedded"), std::string::npos) << log;
+  EXPECT_EQ(fromDisk.takeFallbackLog(), "") << "the log is handed over once";
+  EXPECT_EQ(compareImages(oneLight, render(scene, 160, 120), 0).maxDifference, 0)
+      << "the fallback is not the embedded program";
+  fs::remove_all(dir);
+}
+
+TEST_F(ShaderReload, ProgramsAreBuiltPerVariantAndDrawWhatTheirSceneAsks) {
+  // Switching the light count, the specular model, the terms and sRGB back and forth through one
+  // renderer gives each combination's own image every time (a cache keyed wrongly would not).
+  Renderer renderer;
+  std::vector<Scene> scenes(5, defaultScene());
+  scenes[1].lights[0].enabled = false;
+  scenes[2].specular = SpecularModel::Phong;
+  scenes[3].srgb = true;
+  scenes[4].material.shininess = 0.0;
+  std::vector<Image> first;
+  for (const Scene& s : scenes) first.push_back(draw(renderer, s));
+  for (std::size_t a = 0; a < scenes.size(); ++a)
+    for (std::size_t b = a + 1; b < scenes.size(); ++b)
+      EXPECT_GT(compareImages(first[a], first[b], 2).shareOver, 0.001)
+          << a << " vs " << b << " look the same";
+  for (std::size_t k = scenes.size(); k-- > 0;)
+    EXPECT_EQ(compareImages(draw(renderer, scenes[k]), first[k], 0).maxDifference, 0) << k;
+  renderer.setTermMask(kSpecularTerm);
+  EXPECT_GT(compareImages(draw(renderer, scenes[0]), first[0], 16).shareOver, 0.01) << "terms ignored";
+}
+
 }  // namespace
 }  // namespace eggshade::testing
