@@ -49,7 +49,7 @@ add_library(eggshade_model STATIC
   src/core/obj_export.cpp
 )
 target_include_directories(eggshade_model PUBLIC src)
-target_link_libraries(eggshade_model PUBLIC glm::glm PRIVATE eggshade_warnings nlohmann_json::nlohmann_json stb::stb ZLIB::ZLIB)
+target_link_libraries(eggshade_model PUBLIC glm::glm PRIVATE eggshade_warnings nlohmann_json::nlohmann_json stb::stb ZLIB::ZLIB Threads::Threads)
 target_compile_definitions(eggshade_model PUBLIC GLM_FORCE_XYZW_ONLY EGGSHADE_VERSION="${PROJECT_VERSION}")
 
 # The renderer (GL only) and the headless EGL platform, over the model.

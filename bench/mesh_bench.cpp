@@ -1,10 +1,13 @@
 // Google Benchmark: egg mesh generation against the memory-bandwidth floor (memset/memcpy of the
-// same bytes), and a subdivision change (generation + upload) on the headless GL context.
+// same bytes, memset on one core and on all), and a subdivision change (generation + upload) on the headless
+// GL context.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cstring>
 #include <optional>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 
 #include "core/egg.hpp"
@@ -56,6 +59,28 @@ void BM_Memset(benchmark::State& state) {
   setCounters(state, n);
 }
 
+// memset split over the same threads buildEggMesh uses from N = 512: the floor of writing the
+// bytes with every core, to set the parallel generation against.
+void BM_MemsetAllCores(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  std::vector<unsigned char> buffer(meshBytes(n), 1);
+  const std::size_t threads = std::clamp(std::thread::hardware_concurrency(), 1u, 8u);
+  unsigned char value = 0;
+  for (auto _ : state) {
+    ++value;
+    std::vector<std::thread> workers;
+    for (std::size_t t = 0; t < threads; ++t)
+      workers.emplace_back([&, t] {
+        const std::size_t first = buffer.size() * t / threads, last = buffer.size() * (t + 1) / threads;
+        std::memset(buffer.data() + first, value, last - first);
+      });
+    for (std::thread& worker : workers) worker.join();
+    benchmark::DoNotOptimize(buffer.data());
+    benchmark::ClobberMemory();
+  }
+  setCounters(state, n);
+}
+
 void BM_Memcpy(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   std::vector<unsigned char> source(meshBytes(n), 1), destination(meshBytes(n), 2);
@@ -100,9 +125,17 @@ void BM_SubdivisionChange(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_MeshGeneration)->Arg(64)->Arg(256)->Arg(1024)->Arg(2048)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Memset)->Arg(64)->Arg(256)->Arg(1024)->Arg(2048)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Memcpy)->Arg(64)->Arg(256)->Arg(1024)->Arg(2048)->Unit(benchmark::kMillisecond);
+// Wall time throughout: the generation runs on several threads from N = 512.
+BENCHMARK(BM_MeshGeneration)
+    ->Arg(64)
+    ->Arg(256)
+    ->Arg(1024)
+    ->Arg(2048)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_Memset)->Arg(64)->Arg(256)->Arg(1024)->Arg(2048)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_MemsetAllCores)->Arg(1024)->Arg(2048)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Memcpy)->Arg(64)->Arg(256)->Arg(1024)->Arg(2048)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_SubdivisionChange)->Arg(64)->Arg(128)->Arg(256)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 BENCHMARK_MAIN();

@@ -91,23 +91,25 @@ def markdown(r):
     mesh = r["mesh"]
     add("## Mesh generation (Google Benchmark, medians)\n")
     add("`buildEggMesh(N, mesh)` reusing its storage, against `memset` and `memcpy` of the same "
-        "bytes (vertices + indices). CPU time of the benchmark thread.\n")
-    add("| N | vertices | MB | generation ms | Mvertices/s | GB/s | memset ms | memcpy ms | "
-        "generation ÷ memset | upload ms (N → N+2, generation + glBufferData + glFinish) |")
-    add("|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
+        "bytes (vertices + indices). Wall time: from N = 512 the generation runs on every core "
+        "(2 here), so `memset` is given on one core and split over all of them.\n")
+    add("| N | vertices | MB | generation ms | Mvertices/s | GB/s | memset ms | memset ms, all cores | memcpy ms | "
+        "generation ÷ memset | generation ÷ memset on all cores | upload ms (N → N+2, generation + glBufferData + glFinish) |")
+    add("|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     for key in sorted(mesh["MeshGeneration"], key=int):
         g = mesh["MeshGeneration"][key]
         s, c = mesh["Memset"].get(key, {}), mesh["Memcpy"].get(key, {})
+        a = mesh.get("MemsetAllCores", {}).get(key, {})
         up = mesh.get("SubdivisionChange", {}).get(key, {})
         vertices = 2 + (int(key) - 2) * int(key)
-        add(f"| {key} | {vertices} | {g['MB']:.1f} | {g['cpu_ms']:.3f} | "
+        add(f"| {key} | {vertices} | {g['MB']:.1f} | {g['real_ms']:.3f} | "
             f"{g['vertices_per_second'] / 1e6:.0f} | {g['bytes_per_second'] / 1e9:.1f} | "
-            f"{s.get('cpu_ms', 0):.3f} | {c.get('cpu_ms', 0):.3f} | "
-            f"{fmt(ratio(g['cpu_ms'], s.get('cpu_ms')), 2)} | "
+            f"{s.get('real_ms', 0):.3f} | {fmt(a.get('real_ms'), 3)} | {c.get('real_ms', 0):.3f} | "
+            f"{fmt(ratio(g['real_ms'], s.get('real_ms')), 2)} | {fmt(ratio(g['real_ms'], a.get('real_ms')), 2)} | "
             f"{fmt(up.get('real_ms'), 2) if up else '–'} |")
     extra = {k: v for k, v in mesh.get("SubdivisionChange", {}).items() if k not in mesh["MeshGeneration"]}
     for key in sorted(extra, key=int):
-        add(f"| {key} | | | | | | | | | {extra[key]['real_ms']:.2f} |")
+        add(f"| {key} | | | | | | | | | | | {extra[key]['real_ms']:.2f} |")
     add("")
 
     # --- Image error ---------------------------------------------------------------------------
@@ -166,9 +168,12 @@ def targets(r, table):
                 f"the floor itself is {fmt(f, 2)} × legacy)", None if q is None else q <= 0.4))
     g = r["mesh"]["MeshGeneration"].get("2048", r["mesh"]["MeshGeneration"].get(2048))
     s = r["mesh"]["Memset"].get("2048", r["mesh"]["Memset"].get(2048))
-    q = ratio(g["cpu_ms"], s["cpu_ms"])
+    a = r["mesh"].get("MemsetAllCores", {}).get("2048", r["mesh"].get("MemsetAllCores", {}).get(2048, {}))
+    q = ratio(g["real_ms"], s["real_ms"])
+    qa = ratio(g["real_ms"], a.get("real_ms"))
     out.append(("mesh generation at N = 2048 ≤ 2 × memset of the same bytes",
-                f"{fmt(q, 2)} × ({g['cpu_ms']:.1f} vs {s['cpu_ms']:.1f} ms)", q <= 2))
+                f"{fmt(q, 2)} × ({g['real_ms']:.1f} vs {s['real_ms']:.1f} ms, wall; "
+                f"{fmt(qa, 2)} × memset split over all cores)", q <= 2 and (qa is None or qa <= 2)))
     change = r["mesh"].get("SubdivisionChange", {})
     worst = max((v["real_ms"] for k, v in change.items() if int(k) <= 256), default=None)
     out.append(("subdivision change at N ≤ 256: generation + upload ≤ 10 ms",

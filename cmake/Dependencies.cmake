@@ -6,6 +6,7 @@ find_package(nlohmann_json 3.10 REQUIRED CONFIG)  # nlohmann-json3-dev
 find_package(CLI11 REQUIRED CONFIG)               # libcli11-dev
 find_package(OpenGL REQUIRED COMPONENTS EGL OpenGL) # libegl-dev, libopengl-dev (GLVND)
 find_package(ZLIB REQUIRED)                       # zlib1g-dev
+find_package(Threads REQUIRED)                    # the mesh is generated on all cores at large N
 
 # stb (libstb-dev): stb_image (PNG reading) is compiled into libstb, only headers are ours to
 # include. PNG writing uses zlib (zlib1g-dev) directly: see src/core/image.cpp for why.
