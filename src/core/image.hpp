@@ -18,6 +18,8 @@ struct Image {
   }
 };
 
+// Reverses the order of the rows in place (GL reads bottom row first).
+void flipRows(Image& image);
 // Encodes as PNG (RGB when every alpha is 255, RGBA otherwise).
 std::string encodePng(const Image& image);
 // Encodes and writes atomically. Throws std::runtime_error naming the file.

@@ -1,10 +1,6 @@
 // glReadPixels with tight packing, rows flipped to the image's top-first order.
 #include "gl/framebuffer_read.hpp"
 
-#include <algorithm>
-#include <cstring>
-#include <vector>
-
 namespace eggshade {
 
 Image readFramebuffer(const FrameTarget& target) {
@@ -12,11 +8,8 @@ Image readFramebuffer(const FrameTarget& target) {
   glBindFramebuffer(GL_READ_FRAMEBUFFER, target.framebuffer);
   if (target.framebuffer == 0) glReadBuffer(GL_BACK);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  std::vector<std::uint8_t> rows(image.rgba.size());
-  glReadPixels(0, 0, target.width, target.height, GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
-  const std::size_t stride = static_cast<std::size_t>(target.width) * 4;
-  for (int y = 0; y < target.height; ++y)  // GL's row 0 is the bottom one
-    std::memcpy(image.pixel(0, y), &rows[static_cast<std::size_t>(target.height - 1 - y) * stride], stride);
+  glReadPixels(0, 0, target.width, target.height, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
+  flipRows(image);  // GL's row 0 is the bottom one; in place: no second image-sized buffer
   // The window's alpha channel means nothing on screen; the PNG shows what the user sees.
   for (std::size_t k = 3; k < image.rgba.size(); k += 4) image.rgba[k] = 255;
   glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);

@@ -96,13 +96,11 @@ Image OffscreenTarget::read() {
     glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   }
   glBindFramebuffer(GL_READ_FRAMEBUFFER, resolveFramebuffer_.get());
-  Image bottomUp(width_, height_);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, bottomUp.rgba.data());
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
   Image image(width_, height_);
-  const std::size_t row = static_cast<std::size_t>(width_) * 4;
-  for (int y = 0; y < height_; ++y) std::memcpy(image.pixel(0, y), bottomUp.pixel(0, height_ - 1 - y), row);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  flipRows(image);  // GL's row 0 is the bottom one
   return image;
 }
 
