@@ -403,7 +403,10 @@ std::size_t Viewer::frame(bool fixedRun, bool lastFixedFrame, double seconds) {
   const std::string title = state_.windowTitle();
   if (title != title_) window_.setTitle(title_ = title);
   checkGl("the viewer's frame");
-  window_.swapBuffers();
+  // The last frame of `--frames K` is not presented: the window closes right after it, so
+  // nobody could see it, and on llvmpipe the present (MSAA resolve, copy to the X server) was
+  // 30-40 ms of `view --frames 1 --screenshot`'s start-up. The screenshot has its pixels.
+  if (!(fixedRun && lastFixedFrame)) window_.swapBuffers();
   stats_.frameMs = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
   stats_.triangles = renderer_->triangleCount();
   stats_.framebufferWidth = fb.width;
