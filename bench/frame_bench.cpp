@@ -151,7 +151,7 @@ int runFloor(const Options& o, const Scene& scene) {
       glEnable(GL_CULL_FACE);
       glCullFace(GL_BACK);
       glFrontFace(GL_CCW);
-      buffers.draw();
+      buffers.draw(trianglesPerFlush());  // split as the renderer splits its draws
       glUseProgram(0);
       glDisable(GL_SCISSOR_TEST);
       glFinish();

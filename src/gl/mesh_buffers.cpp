@@ -1,6 +1,10 @@
 // Interleaved position + normal, 32-bit indices (N = 2048 has 4 million vertices).
 #include "gl/mesh_buffers.hpp"
 
+#include <algorithm>
+#include <cstdint>
+#include <string>
+
 namespace eggshade {
 
 MeshBuffers::MeshBuffers()
@@ -32,10 +36,24 @@ void MeshBuffers::upload(const EggMesh& mesh) {
   subdivisions_ = mesh.subdivisions;
 }
 
-void MeshBuffers::draw() const {
+void MeshBuffers::draw(std::size_t trianglesPerFlush) const {
   glBindVertexArray(vertexArray_.get());
-  glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(indexCount_), GL_UNSIGNED_INT, nullptr);
+  const std::size_t chunk = trianglesPerFlush > 0 ? 3 * trianglesPerFlush : indexCount_;
+  for (std::size_t first = 0; first < indexCount_; first += chunk) {
+    const std::size_t count = std::min(chunk, indexCount_ - first);
+    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(count), GL_UNSIGNED_INT,
+                   reinterpret_cast<const void*>(first * sizeof(std::uint32_t)));
+    if (first + count < indexCount_) glFlush();
+  }
   glBindVertexArray(0);
+}
+
+std::size_t trianglesPerFlush() {
+  const GLubyte* renderer = glGetString(GL_RENDERER);
+  const std::string name = renderer ? reinterpret_cast<const char*>(renderer) : "";
+  const bool software =
+      name.find("llvmpipe") != std::string::npos || name.find("softpipe") != std::string::npos;
+  return software ? 256 * 1024 : 0;
 }
 
 }  // namespace eggshade

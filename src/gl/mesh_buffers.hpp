@@ -13,7 +13,9 @@ class MeshBuffers {
   MeshBuffers();
   // Replaces the contents (buffer storage is respecified, so the driver can orphan the old one).
   void upload(const EggMesh& mesh);
-  void draw() const;  // the triangles, with whatever program is in use
+  // The triangles, with whatever program is in use; with trianglesPerFlush > 0 in draws of that
+  // many triangles with a glFlush after each (see trianglesPerFlush()).
+  void draw(std::size_t trianglesPerFlush = 0) const;
   std::size_t indexCount() const { return indexCount_; }
   int subdivisions() const { return subdivisions_; }
 
@@ -23,5 +25,12 @@ class MeshBuffers {
   std::size_t indexCount_ = 0;
   int subdivisions_ = 0;
 };
+
+// How many triangles a large draw should send between glFlush calls on the current context: 0
+// (one draw) on a GPU. On Mesa's software rasterisers a flush hands the triangles binned so far
+// to the rasteriser threads while the main thread goes on transforming and binning the rest, so
+// the two overlap instead of taking turns: at N = 1024 one draw in chunks of 256k triangles
+// measured ~15-25 % faster. Smaller chunks cost more per-scene overhead than they overlap.
+std::size_t trianglesPerFlush();
 
 }  // namespace eggshade

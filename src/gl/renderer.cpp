@@ -138,7 +138,7 @@ void Renderer::draw(const Scene& scene, const FrameTarget& target, Shading shadi
   glEnable(GL_CULL_FACE);
   glCullFace(GL_BACK);
   glFrontFace(GL_CCW);
-  buffers_.draw();
+  buffers_.draw(trianglesPerFlush_);
   glUseProgram(0);
 }
 

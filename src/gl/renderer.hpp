@@ -75,6 +75,7 @@ class Renderer {
   void draw(const Scene& scene, const FrameTarget& target, Shading shading);
 
   ShaderLibrary library_;
+  std::size_t trianglesPerFlush_ = trianglesPerFlush();  // of the context current at construction
   ProgramCache programs_;
   std::string fallbackLog_;
   EggMesh mesh_;
