@@ -2,10 +2,9 @@
 #include "gl/overlays.hpp"
 
 #include <cmath>
-#include <vector>
-
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
+#include <vector>
 
 #include "core/camera.hpp"
 
@@ -21,7 +20,8 @@ void buildSphere(int rings, int segments, std::vector<glm::vec3>& vertices,
     const double theta = kPi * i / rings;
     for (int j = 0; j <= segments; ++j) {
       const double phi = 2 * kPi * j / segments;
-      vertices.emplace_back(std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi));
+      vertices.emplace_back(std::sin(theta) * std::cos(phi), std::cos(theta),
+                            std::sin(theta) * std::sin(phi));
     }
   }
   const auto at = [&](int i, int j) { return static_cast<std::uint32_t>(i * (segments + 1) + j); };
@@ -49,7 +49,7 @@ glm::mat4 viewProjectionMatrix(const Scene& scene, const FrameTarget& target, gl
 }  // namespace
 
 Overlays::Overlays(const ShaderLibrary& library)
-    : lines_(library, "overlay_line.vert", "overlay_line.frag", "overlay line program"),
+    : library_(library),
       markers_(library, "overlay_marker.vert", "overlay_marker.frag", "light marker program"),
       normalsArray_(makeVertexArray()),
       normalsBuffer_(makeBuffer()),
@@ -74,8 +74,8 @@ Overlays::Overlays(const ShaderLibrary& library)
   sphereIndexCount_ = indices.size();
   glBindVertexArray(sphereArray_.get());
   glBindBuffer(GL_ARRAY_BUFFER, sphereVertices_.get());
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(glm::vec3)),
-               vertices.data(), GL_STATIC_DRAW);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(glm::vec3)), vertices.data(),
+               GL_STATIC_DRAW);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, sphereIndices_.get());
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)),
                indices.data(), GL_STATIC_DRAW);
@@ -92,13 +92,27 @@ Overlays::Overlays(const ShaderLibrary& library)
   labelObject(GL_BUFFER, probeBuffer_.get(), "probe arrows");
 }
 
+const Program& Overlays::lines() {
+  if (!lines_) {
+    try {
+      lines_.emplace(library_, "overlay_line.vert", "overlay_line.frag", "overlay line program");
+    } catch (const std::exception&) {
+      if (!library_.fromDisk()) throw;
+      // A --shaders directory holds the lesson's shaders; the overlays' own may be missing there.
+      lines_.emplace(ShaderLibrary(), "overlay_line.vert", "overlay_line.frag", "overlay line program");
+    }
+  }
+  return *lines_;
+}
+
 void Overlays::drawWireframe(const Scene& scene, const FrameTarget& target, const EggMesh& mesh) {
   if (wireMesh_.subdivisions() != mesh.subdivisions) wireMesh_.upload(mesh);
   useTarget(target);
-  lines_.use();
-  lines_.set("u_viewProjection", viewProjectionMatrix(scene, target));
-  lines_.set("u_colour", glm::vec3(1.0f));
-  lines_.set("u_alpha", 0.35f);
+  const Program& lines = this->lines();
+  lines.use();
+  lines.set("u_viewProjection", viewProjectionMatrix(scene, target));
+  lines.set("u_colour", glm::vec3(1.0f));
+  lines.set("u_alpha", 0.35f);
   glDepthFunc(GL_LEQUAL);
   glDepthMask(GL_FALSE);
   glEnable(GL_CULL_FACE);  // only the edges of the visible side
@@ -153,10 +167,11 @@ void Overlays::updateNormals(const EggMesh& mesh) {
 void Overlays::drawNormals(const Scene& scene, const FrameTarget& target, const EggMesh& mesh) {
   updateNormals(mesh);
   useTarget(target);
-  lines_.use();
-  lines_.set("u_viewProjection", viewProjectionMatrix(scene, target));
-  lines_.set("u_colour", glm::vec3(1.0f, 0.85f, 0.2f));
-  lines_.set("u_alpha", 1.0f);
+  const Program& lines = this->lines();
+  lines.use();
+  lines.set("u_viewProjection", viewProjectionMatrix(scene, target));
+  lines.set("u_colour", glm::vec3(1.0f, 0.85f, 0.2f));
+  lines.set("u_alpha", 1.0f);
   glDepthFunc(GL_LEQUAL);
   glBindVertexArray(normalsArray_.get());
   glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(normalsVertexCount_));
@@ -227,12 +242,13 @@ void Overlays::drawProbe(const Scene& scene, const FrameTarget& target, const gl
   glBindBuffer(GL_ARRAY_BUFFER, 0);
 
   glDepthFunc(GL_LEQUAL);
-  lines_.use();
-  lines_.set("u_viewProjection", viewProj);
-  lines_.set("u_alpha", 1.0f);
+  const Program& lineProgram = this->lines();
+  lineProgram.use();
+  lineProgram.set("u_viewProjection", viewProj);
+  lineProgram.set("u_alpha", 1.0f);
   glBindVertexArray(probeArray_.get());
   for (std::size_t k = 0; k < arrows.size(); ++k) {
-    lines_.set("u_colour", arrows[k].colour);
+    lineProgram.set("u_colour", arrows[k].colour);
     glDrawArrays(GL_LINES, static_cast<GLint>(6 * k), 6);
   }
 

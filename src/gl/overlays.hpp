@@ -3,10 +3,10 @@
 #pragma once
 
 #include <cstddef>
+#include <glm/vec3.hpp>
+#include <optional>
 #include <string>
 #include <vector>
-
-#include <glm/vec3.hpp>
 
 #include "core/egg.hpp"
 #include "core/scene.hpp"
@@ -26,7 +26,9 @@ struct ProbeArrow {
 
 class Overlays {
  public:
-  // Compiles the overlay programs from `library`; throws std::runtime_error on failure.
+  // Compiles the light markers' program from `library` (throws std::runtime_error on failure);
+  // the line program (wireframe, normals, probe arrows) when first drawn, which keeps a
+  // compile out of start-up.
   explicit Overlays(const ShaderLibrary& library);
 
   // Each draws over the whole target with depth testing against what the renderer left in the
@@ -52,7 +54,11 @@ class Overlays {
  private:
   void updateNormals(const EggMesh& mesh);
 
-  Program lines_, markers_;
+  const Program& lines();
+
+  ShaderLibrary library_;
+  std::optional<Program> lines_;
+  Program markers_;
   MeshBuffers wireMesh_;  // a copy of the egg mesh, uploaded only while the wireframe is shown
   VertexArray normalsArray_;
   Buffer normalsBuffer_;
