@@ -8,6 +8,7 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <future>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -174,6 +175,8 @@ class Viewer {
   }
 
   int run();
+  // The --screenshot write still under way when run() returns (invalid when there is none).
+  std::future<void> takeCommandLineScreenshot() { return std::move(commandLineScreenshot_); }
 
  private:
   static WindowOptions windowOptions(const Invocation& inv, bool debug) {
@@ -211,6 +214,7 @@ class Viewer {
   std::string configDir_, recentPath_, title_;
   bool glFailed_ = false;
   std::optional<std::string> screenshotError_;
+  std::future<void> commandLineScreenshot_;  // --screenshot: encoded and written off this thread
   FileStamps shaderStamps_;
   Clock::time_point nextShaderPoll_ = Clock::now();
   std::optional<ProbeRequest> pendingProbe_;
@@ -365,6 +369,14 @@ void Viewer::drawScene(const FrameTarget& target) {
 
 void Viewer::saveScreenshot(const FrameTarget& target, const std::string& path, bool fromCommandLine) {
   try {
+    if (fromCommandLine) {
+      // The last frame of --frames K: the PNG is encoded and written while the window and the GL
+      // context are torn down (runView waits for it and reports its error).
+      commandLineScreenshot_ = std::async(std::launch::async, [image = readFramebuffer(target), path] {
+        writePng(path, image);  // atomic: a failed write leaves no file
+      });
+      return;
+    }
     writePng(path, readFramebuffer(target));  // atomic: a failed write leaves no file
     if (!fromCommandLine) panel_->setScreenshotResult("screenshot saved: " + absolute(path), false);
   } catch (const std::exception& e) {
@@ -475,8 +487,22 @@ int runView(const Invocation& inv) {
   try {
     Scene scene = inv.common.scenePath ? loadSceneFile(*inv.common.scenePath) : defaultScene();
     applyOverrides(inv.common, scene);
-    Viewer viewer(inv, std::move(scene));
-    return viewer.run();
+    std::future<void> screenshot;
+    int status = 0;
+    {
+      Viewer viewer(inv, std::move(scene));
+      status = viewer.run();
+      screenshot = viewer.takeCommandLineScreenshot();
+    }  // the window and the GL context go while the screenshot is written
+    if (screenshot.valid()) {
+      try {
+        screenshot.get();
+      } catch (const std::exception& e) {
+        reportError(e.what());
+        return 1;
+      }
+    }
+    return status;
   } catch (const NoDisplayError& e) {
     reportError(std::string(e.what()) +
                 "; the viewer needs a display: use `eggshade render --output OUT.png` to draw the scene "
