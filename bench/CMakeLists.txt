@@ -20,3 +20,9 @@ target_compile_definitions(eggshade_frame_bench PRIVATE
 add_executable(eggshade_image_error image_error.cpp)
 target_link_libraries(eggshade_image_error PRIVATE eggshade_core eggshade_warnings
                       nlohmann_json::nlohmann_json)
+
+# The viewer's start-up floor: a bare GLFW window like the viewer's (only with the viewer).
+if(EGGSHADE_HAVE_VIEWER)
+  add_executable(eggshade_window_floor window_floor.cpp)
+  target_link_libraries(eggshade_window_floor PRIVATE eggshade_core eggshade_warnings glfw)
+endif()

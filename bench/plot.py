@@ -137,6 +137,11 @@ def markdown(r):
             add(f"- `eggshade view --frames 1 --screenshot`: median {v['startup_s_median']:.3f} s "
                 f"over {len(v['startup_s_all'])} runs "
                 f"({', '.join(f'{t:.2f}' for t in v['startup_s_all'])}).")
+        if "window_floor_s_median" in v:
+            add(f"- The start-up floor, `eggshade_window_floor` (a bare GLFW program opening the same "
+                f"1280×800 GL 3.3 core window with 4× MSAA, clearing and reading it back, nothing "
+                f"else), timed alternately with the viewer: median {v['window_floor_s_median']:.3f} s "
+                f"({', '.join(f'{t:.2f}' for t in v['window_floor_s_all'])}).")
         if "idle_cpu_percent" in v:
             add(f"- Idle `eggshade view`, 5 s with no input: {v['idle_cpu_percent']:.2f} % of one core.")
         if "failure" in v:
@@ -182,7 +187,10 @@ def targets(r, table):
     idle, start = v.get("idle_cpu_percent"), v.get("startup_s_median")
     out.append(("idle viewer < 1 % of one core", "not measured" if idle is None else f"{idle:.2f} %",
                 None if idle is None else idle < 1))
-    out.append(("`view --frames 1 --screenshot` ≤ 0.5 s", "not measured" if start is None else f"{start:.3f} s",
+    floor = v.get("window_floor_s_median")
+    start_text = "not measured" if start is None else f"{start:.3f} s" + (
+        "" if floor is None else f" (a bare window with the same MSAA: {floor:.3f} s)")
+    out.append(("`view --frames 1 --screenshot` ≤ 0.5 s", start_text,
                 None if start is None else start <= 0.5))
     return out
 

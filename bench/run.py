@@ -188,6 +188,8 @@ def image_error(build, out):
 def viewer(build, out, quick):
     """Start-up of `eggshade view --frames 1 --screenshot` and idle CPU, under Xvfb."""
     eggshade = build / "eggshade"
+    # The same window opened, cleared and read back by a bare GLFW program: the start-up floor.
+    window_floor = build / "bench/eggshade_window_floor"
     if not shutil.which("xvfb-run"):
         return {"available": False, "why": "xvfb-run is not installed"}
     probe = subprocess.run([eggshade, "view", "--help"], capture_output=True, text=True)
@@ -208,6 +210,10 @@ for k in $(seq {repeats}); do
   "{eggshade}" view --frames 1 --screenshot "$1/shot.png" >/dev/null 2>"$1/view.err" || {{ echo "startup_failed $?"; cat "$1/view.err"; exit 0; }}
   e=$(date +%s.%N)
   echo "startup $s $e"
+  if [ -x "{window_floor}" ]; then
+    s=$(date +%s.%N)
+    "{window_floor}" >/dev/null 2>&1 && echo "floor $s $(date +%s.%N)"
+  fi
 done
 "{eggshade}" view >/dev/null 2>"$1/idle.err" &
 pid=$!
@@ -226,11 +232,13 @@ echo "idle $a $b $ta $tb $(getconf CLK_TCK)"
         if shot.exists():
             shutil.copy(shot, out / "viewer-screenshot.png")
     script.unlink()
-    startups, report = [], {"available": True}
+    startups, floors, report = [], [], {"available": True}
     for line in result.stdout.splitlines():
         words = line.split()
         if words[0] == "startup":
             startups.append(float(words[2]) - float(words[1]))
+        elif words[0] == "floor":
+            floors.append(float(words[2]) - float(words[1]))
         elif words[0] == "idle":
             a, b, ta, tb, hz = map(float, words[1:])
             report["idle_cpu_percent"] = 100 * (b - a) / hz / (tb - ta)
@@ -239,6 +247,9 @@ echo "idle $a $b $ta $tb $(getconf CLK_TCK)"
     if startups:
         report["startup_s_median"] = statistics.median(startups)
         report["startup_s_all"] = startups
+    if floors:
+        report["window_floor_s_median"] = statistics.median(floors)
+        report["window_floor_s_all"] = floors
     return report
 
 
