@@ -7,6 +7,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <fstream>
 #include <stdexcept>
 #include <string>
 
@@ -23,6 +24,22 @@ std::string directoryOf(const std::string& path) {
   throw std::runtime_error(path + ": " + what + ": " + std::strerror(error));
 }
 
+// The process's umask without changing it: umask(2) can only read it by setting it, and setting
+// it, even for an instant, races with files other threads create (the viewer writes its
+// screenshot on one thread while another may write imgui.ini). Linux shows it in
+// /proc/self/status; elsewhere the set-and-restore is done once, at the first call.
+mode_t processUmask() {
+  static const mode_t mask = [] {
+    std::ifstream status("/proc/self/status");
+    for (std::string line; std::getline(status, line);)
+      if (line.rfind("Umask:", 0) == 0) return static_cast<mode_t>(std::stoul(line.substr(6), nullptr, 8));
+    const mode_t m = ::umask(0);
+    ::umask(m);
+    return m;
+  }();
+  return mask;
+}
+
 }  // namespace
 
 void writeFileAtomically(const std::string& path, std::string_view bytes) {
@@ -36,9 +53,7 @@ void writeFileAtomically(const std::string& path, std::string_view bytes) {
     fail(path, what, error);
   };
   // mkstemp creates the file 0600; an output file gets the usual permissions under the umask.
-  const mode_t mask = ::umask(0);
-  ::umask(mask);
-  if (::fchmod(fd, 0666 & ~mask) != 0) abandon("cannot set permissions");
+  if (::fchmod(fd, 0666 & ~processUmask()) != 0) abandon("cannot set permissions");
   for (std::size_t done = 0; done < bytes.size();) {
     const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
     if (n < 0 && errno == EINTR) continue;
