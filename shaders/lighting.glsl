@@ -1,14 +1,14 @@
 // The lighting equation of CONTRACT 4, written once for the Gouraud, Phong and Flat programs.
 // Its twin in C++ is src/core/lighting.cpp; tests/test_glsl_lighting.cpp keeps them in step.
 
-// The light count, the specular model, the terms drawn, the sRGB encoding and whether shininess is
-// 0 are compile-time constants (#defines that src/gl/lighting_variant.cpp puts after #version): the
-// renderer builds one program per combination in use. With them the light loop has a constant
+// The light count, the specular model, the terms drawn and the sRGB encoding are compile-time
+// constants (#defines that src/gl/lighting_variant.cpp puts after #version): the renderer builds
+// one program per combination in use. With them the light loop has a constant
 // bound and constant array indices, and no term is decided per fragment; on llvmpipe that
 // roughly halved the cost of Phong's per-fragment equation against a loop over uniforms.
 // (One line: GLSL before 4.20 has no line continuation.)
-#if !defined(LIGHT_COUNT) || !defined(SPECULAR_MODEL) || !defined(TERM_MASK) || !defined(SRGB_OUTPUT) || !defined(SHININESS_ZERO)
-#error "lighting.glsl needs the LightingVariant #defines (src/gl/lighting_variant.hpp)"
+#if !defined(LIGHT_COUNT) || !defined(SPECULAR_MODEL) || !defined(TERM_MASK) || !defined(SRGB_OUTPUT)
+#error lighting.glsl needs the LightingVariant defines of src/gl/lighting_variant.hpp
 #endif
 
 #define MAX_LIGHTS 8
@@ -53,11 +53,9 @@ vec3 lightingUnclamped(vec3 P, vec3 N, vec3 eye) {
 #else
         float base = max(dot(reflect(-L, N), V), 0.0);
 #endif
-#if SHININESS_ZERO
-        float spec = 1.0;  // GL defines x^0 = 1; GLSL leaves pow(0, 0) undefined
-#else
-        float spec = pow(base, u_material.shininess);
-#endif
+        // GL defines x^0 = 1; GLSL leaves pow(0, 0) undefined, so shininess 0 is special (a
+        // uniform, not a #define: the shininess slider reaches 0 and must not recompile).
+        float spec = u_material.shininess == 0.0 ? 1.0 : pow(base, u_material.shininess);
         ambientSum += att * u_lights[i].ambient * u_material.ambient;
         diffuseSum += att * max(nDotL, 0.0) * u_lights[i].diffuse * u_material.diffuse;
         if (nDotL > 0.0)

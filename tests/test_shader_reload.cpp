@@ -58,10 +58,10 @@ TEST_F(ShaderReload, BrokenFileKeepsTheLastGoodProgramAndFixingItRecovers) {
   fs::remove_all(dir);
 }
 
-// Programs are built per LightingVariant when first needed. A file that compiles for the variants
-// built so far but not for one needed later: that combination is drawn from the embedded sources
-// and the log is handed over once (the viewer shows it like a reload's).
-TEST_F(ShaderReload, AVariantThatFailsFromDiskFallsBackToTheEmbeddedSourcesWithItsLog) {
+// Programs are built per LightingVariant when first needed. A file that compiles for the default
+// combination but not for one needed later: the viewer's renderer draws that combination from
+// the embedded sources and hands the log over once; the command line's renderer fails.
+TEST_F(ShaderReload, AVariantThatFailsFromDiskFallsBackOnlyWhereAskedTo) {
   const fs::path dir = fs::path(::testing::TempDir()) / "eggshade-shader-variant";
   fs::remove_all(dir);
   fs::copy(EGGSHADE_SHADER_DIR, dir);
@@ -73,19 +73,41 @@ TEST_F(ShaderReload, AVariantThatFailsFromDiskFallsBackToTheEmbeddedSourcesWithI
   // Broken only when compiled for one light: the default scene (two lights) checks out.
   std::ofstream(dir / "lighting.glsl", std::ios::trunc)
       << lighting << "\n#if LIGHT_COUNT == 1\nbroken;\n#endif\n";
-  Renderer fromDisk{ShaderLibrary(dir.string())};
-  Scene scene = defaultScene();
-  draw(fromDisk, scene);
-  EXPECT_EQ(fromDisk.takeFallbackLog(), "");
+  Scene oneLight = defaultScene();
+  oneLight.lights[1].enabled = false;
 
-  scene.lights[1].enabled = false;
-  const Image oneLight = draw(fromDisk, scene);
-  const std::string log = fromDisk.takeFallbackLog();
+  Renderer viewerLike{ShaderLibrary(dir.string()), ShaderFallback::Embedded};
+  draw(viewerLike, defaultScene());
+  EXPECT_EQ(viewerLike.takeFallbackLog(), "");
+  const Image fallback = draw(viewerLike, oneLight);
+  const std::string log = viewerLike.takeFallbackLog();
   EXPECT_NE(log.find("lighting.glsl"), std::string::npos) << log;
+  EXPECT_NE(log.find("1 light"), std::string::npos) << "the log names the combination: " << log;
   EXPECT_NE(log.find("embedded"), std::string::npos) << log;
-  EXPECT_EQ(fromDisk.takeFallbackLog(), "") << "the log is handed over once";
-  EXPECT_EQ(compareImages(oneLight, render(scene, 160, 120), 0).maxDifference, 0)
+  EXPECT_EQ(viewerLike.takeFallbackLog(), "") << "the log is handed over once";
+  EXPECT_EQ(compareImages(fallback, render(oneLight, 160, 120), 0).maxDifference, 0)
       << "the fallback is not the embedded program";
+
+  Renderer commandLike{ShaderLibrary(dir.string())};
+  draw(commandLike, defaultScene());
+  EXPECT_THROW(draw(commandLike, oneLight), std::runtime_error) << "render --shaders drew other shaders";
+  fs::remove_all(dir);
+}
+
+// After a reload that failed, a combination drawn for the first time is compiled from the last
+// sources that compiled, not from the broken file; a reload rebuilds what is on screen.
+TEST_F(ShaderReload, NewCombinationsAfterAFailedReloadUseTheLastGoodSources) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "eggshade-shader-snapshot";
+  fs::remove_all(dir);
+  fs::copy(EGGSHADE_SHADER_DIR, dir);
+  Renderer renderer{ShaderLibrary(dir.string()), ShaderFallback::Embedded};
+  draw(renderer, defaultScene());
+  std::ofstream(dir / "lighting.glsl", std::ios::app) << "\nthis does not compile;\n";
+  EXPECT_NE(renderer.reloadShaders(), "");
+  Scene oneLight = defaultScene();
+  oneLight.lights[1].enabled = false;
+  EXPECT_EQ(compareImages(draw(renderer, oneLight), render(oneLight, 160, 120), 0).maxDifference, 0);
+  EXPECT_EQ(renderer.takeFallbackLog(), "") << "compiled from the broken file, not the last good one";
   fs::remove_all(dir);
 }
 

@@ -141,18 +141,13 @@ class Viewer {
     messenger_.emplace(debug_);
     const ShaderLibrary library =
         inv.common.shaderDirectory ? ShaderLibrary(*inv.common.shaderDirectory) : ShaderLibrary();
-    renderer_.emplace(library);
+    renderer_.emplace(library, ShaderFallback::Embedded);  // the viewer goes on with a broken file
     state_.view.terms = inv.common.termMask;
     if (inv.common.shaderDirectory) {
       stats_.shaderDirectory = *inv.common.shaderDirectory;
       shaderStamps_ = stampFiles(*inv.common.shaderDirectory);
     }
-    try {
-      overlays_.emplace(library);
-    } catch (const std::exception&) {
-      // A --shaders directory holds the lesson's shaders; the overlays' own may be missing there.
-      overlays_.emplace(ShaderLibrary());
-    }
+    overlays_.emplace(library);
     configDir_ = configDirectory();
     std::string iniPath;
     if (!configDir_.empty()) {
@@ -378,7 +373,7 @@ void Viewer::saveScreenshot(const FrameTarget& target, const std::string& path, 
       return;
     }
     writePng(path, readFramebuffer(target));  // atomic: a failed write leaves no file
-    if (!fromCommandLine) panel_->setScreenshotResult("screenshot saved: " + absolute(path), false);
+    panel_->setScreenshotResult("screenshot saved: " + absolute(path), false);
   } catch (const std::exception& e) {
     if (fromCommandLine)
       screenshotError_ = e.what();

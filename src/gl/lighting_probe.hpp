@@ -21,7 +21,8 @@ class GpuLightingProbe {
  public:
   explicit GpuLightingProbe(const ShaderLibrary& library = {});
   // lightingUnclamped(P, N, eye) of each sample, with the scene's uniforms and `termMask`: the
-  // program is the same LightingVariant the renderer would draw the scene with.
+  // program is compiled for the scene's LightingVariant as the renderer's is (sRGB aside, which
+  // comes after lightingUnclamped).
   std::vector<glm::vec3> evaluate(const Scene& scene, const std::vector<SurfaceSample>& samples,
                                   const glm::dvec3& eye, int termMask = 7);
 

@@ -9,8 +9,13 @@ std::string LightingVariant::defines() const {
   assert(lightCount >= 0 && lightCount <= 8 && termMask >= 0 && termMask <= 7);
   return "#define LIGHT_COUNT " + std::to_string(lightCount) + "\n#define SPECULAR_MODEL " +
          (phongSpecular ? "1" : "0") + "\n#define TERM_MASK " + std::to_string(termMask) +
-         "\n#define SRGB_OUTPUT " + (srgbOutput ? "1" : "0") + "\n#define SHININESS_ZERO " +
-         (shininessZero ? "1" : "0") + "\n";
+         "\n#define SRGB_OUTPUT " + (srgbOutput ? "1" : "0") + "\n";
+}
+
+std::string LightingVariant::describe() const {
+  return std::to_string(lightCount) + (lightCount == 1 ? " light, " : " lights, ") +
+         (phongSpecular ? "Phong" : "Blinn") + " specular, terms " + std::to_string(termMask) +
+         (srgbOutput ? ", sRGB output" : ", linear output");
 }
 
 LightingVariant lightingVariant(const Scene& scene, int termMask) {
@@ -19,7 +24,6 @@ LightingVariant lightingVariant(const Scene& scene, int termMask) {
   v.phongSpecular = scene.specular == SpecularModel::Phong;
   v.termMask = termMask;
   v.srgbOutput = scene.srgb;
-  v.shininessZero = scene.material.shininess == 0.0;
   return v;
 }
 

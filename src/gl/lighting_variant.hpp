@@ -16,13 +16,14 @@ struct LightingVariant {
   bool phongSpecular = false;  // false: Blinn (N·H); true: Phong (R·V)
   int termMask = 7;            // TermMask bits: 1 ambient, 2 diffuse, 4 specular
   bool srgbOutput = false;
-  bool shininessZero = false;  // x^0 = 1 (GL's rule), not pow(0, 0)
 
   // "#define LIGHT_COUNT 2\n..." for the lines after #version.
   std::string defines() const;
+  // "2 lights, Blinn, terms 7, linear output": which combination, for labels and error messages.
+  std::string describe() const;
   friend bool operator<(const LightingVariant& a, const LightingVariant& b) {
-    return std::tie(a.lightCount, a.phongSpecular, a.termMask, a.srgbOutput, a.shininessZero) <
-           std::tie(b.lightCount, b.phongSpecular, b.termMask, b.srgbOutput, b.shininessZero);
+    return std::tie(a.lightCount, a.phongSpecular, a.termMask, a.srgbOutput) <
+           std::tie(b.lightCount, b.phongSpecular, b.termMask, b.srgbOutput);
   }
   friend bool operator==(const LightingVariant& a, const LightingVariant& b) { return !(a < b) && !(b < a); }
 };

@@ -1,8 +1,9 @@
 // Uniforms from the scene, the matching program, depth test and back-face culling, one draw.
 #include "gl/renderer.hpp"
 
+#include <algorithm>
+#include <stdexcept>
 #include <cassert>
-#include <filesystem>
 #include <string>
 
 #include "core/camera.hpp"
@@ -55,25 +56,37 @@ Program Renderer::build(const ShaderLibrary& library, const ProgramKey& key) {
   const char* vertex = kind == Kind::Gouraud ? "gouraud.vert" : "phong.vert";
   // A --shaders directory copied before the normals view existed lacks normals.frag: that
   // debug view then uses the embedded copy rather than making the lesson's shaders unusable.
-  const bool ownFile =
-      !library.directory() || std::filesystem::exists(*library.directory() + "/" + fragmentFile(k));
-  const std::string label =
-      std::string(fragmentFile(k)) + " program, " + std::to_string(variant.lightCount) + " lights";
-  return Program(ownFile ? library : ShaderLibrary(), vertex, fragmentFile(k), label, variant.defines());
+  const bool ownFile = kind != Kind::Normals || library.has(fragmentFile(k));
+  const std::string label = std::string(fragmentFile(k)) + " program (" +
+                            (kind == Kind::Normals ? "no lighting" : variant.describe()) + ")";
+  try {
+    return Program(ownFile ? library : ShaderLibrary(), vertex, fragmentFile(k), label, variant.defines());
+  } catch (const std::exception& e) {
+    throw std::runtime_error(std::string(e.what()) + "\n(compiled for " + label + ")");
+  }
 }
 
-Renderer::Renderer(ShaderLibrary library) : library_(std::move(library)) {
-  if (!library_.fromDisk()) return;  // the embedded sources are checked by the tests
-  for (Kind kind : {Kind::Gouraud, Kind::Phong, Kind::Flat, Kind::Normals}) {
-    const ProgramKey key{kind, kind == Kind::Normals ? LightingVariant{} : defaultVariant()};
-    programs_.emplace(key, build(library_, key));
-  }
+std::vector<Renderer::ProgramKey> Renderer::defaultKeys() {
+  std::vector<ProgramKey> keys;
+  for (Kind kind : {Kind::Gouraud, Kind::Phong, Kind::Flat, Kind::Normals})
+    keys.emplace_back(kind, kind == Kind::Normals ? LightingVariant{} : defaultVariant());
+  return keys;
+}
+
+Renderer::Renderer(ShaderLibrary library, ShaderFallback fallback)
+    : source_(std::move(library)), compiled_(source_.snapshot()), fallback_(fallback) {
+  if (!source_.fromDisk()) return;  // the embedded sources are checked by the tests
+  for (const ProgramKey& key : defaultKeys()) programs_.emplace(key, build(compiled_, key));
 }
 
 std::string Renderer::reloadShaders() {
   try {
+    const ShaderLibrary sources = source_.snapshot();
     ProgramCache rebuilt;
-    for (const auto& entry : programs_) rebuilt.emplace(entry.first, build(library_, entry.first));
+    for (const ProgramKey& key : defaultKeys()) rebuilt.emplace(key, build(sources, key));
+    for (const ProgramKey& key : recent_)
+      if (!rebuilt.count(key)) rebuilt.emplace(key, build(sources, key));
+    compiled_ = sources;
     programs_ = std::move(rebuilt);
     return {};
   } catch (const std::exception& e) {
@@ -82,12 +95,20 @@ std::string Renderer::reloadShaders() {
 }
 
 const Program& Renderer::program(const ProgramKey& key) {
+  constexpr std::size_t kRecent = 4;  // the split view draws two; a few more for switching back
+  const auto seen = std::find(recent_.begin(), recent_.end(), key);
+  if (seen != recent_.begin()) {
+    if (seen != recent_.end()) recent_.erase(seen);
+    recent_.push_front(key);
+    if (recent_.size() > kRecent) recent_.pop_back();
+  }
   auto found = programs_.find(key);
   if (found != programs_.end()) return found->second;
   try {
-    return programs_.emplace(key, build(library_, key)).first->second;
+    return programs_.emplace(key, build(compiled_, key)).first->second;
   } catch (const std::exception& e) {
-    if (!library_.fromDisk()) throw;  // the embedded sources always compile: the tests say so
+    // The embedded sources always compile (the tests say so): only a directory gets here.
+    if (!compiled_.fromDisk() || fallback_ == ShaderFallback::Fail) throw;
     fallbackLog_ = std::string(e.what()) + "\n(the embedded shaders draw this combination instead)";
     return programs_.emplace(key, build(ShaderLibrary(), key)).first->second;
   }

@@ -3,9 +3,11 @@
 #pragma once
 
 #include <cstddef>
+#include <deque>
 #include <map>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "core/egg.hpp"
 #include "core/scene.hpp"
@@ -34,23 +36,28 @@ enum TermMask : int { kAmbientTerm = 1, kDiffuseTerm = 2, kSpecularTerm = 4, kAl
 // colour, RGB = N·0.5+0.5 (the interpolated normal; the facet's for Flat).
 enum class SurfaceView { Lit, Normals };
 
+// What to do when a combination first needed later does not compile from a --shaders directory:
+// fail (render, bench, probe: an image from other shaders than asked would be a lie), or draw
+// it from the embedded sources and hand over the log (the viewer, which must go on).
+enum class ShaderFallback { Fail, Embedded };
+
 class Renderer {
  public:
   // Programs are compiled when a frame first needs them (one per shading and LightingVariant,
   // kept for the next time). Sources read from disk (--shaders) are compiled here at once, with
   // the default scene's variant, so that a broken file is reported before anything is drawn:
   // throws std::runtime_error with the compiler log.
-  explicit Renderer(ShaderLibrary library = {});
+  explicit Renderer(ShaderLibrary library = {}, ShaderFallback fallback = ShaderFallback::Fail);
 
-  // Recompiles every program built so far from the library. On failure the previous programs
-  // stay in use and the compiler's log is returned; on success an empty string.
+  // Reads the library's files again and recompiles the programs of the last few combinations
+  // drawn (and the default ones); the others are dropped and built again when needed. On failure
+  // everything stays as it was, the last good sources included, and the compiler's log is
+  // returned; on success an empty string.
   std::string reloadShaders();
-  // When a variant first needed after a reload does not compile from disk (the files compiled
-  // for the variants tried), the embedded sources stand in for it and its log is kept here:
-  // returns it once, then an empty string.
+  // ShaderFallback::Embedded: the log of a combination that did not compile from disk and is
+  // drawn from the embedded sources instead; returned once, then an empty string.
   std::string takeFallbackLog() { return std::exchange(fallbackLog_, {}); }
 
-  // Clears the whole target to the background and draws the egg with the scene's shading.
   void render(const Scene& scene, const FrameTarget& target);
   // Draws the egg with `shading` inside `region` only (scissored), after clearing that region:
   // the split comparison view calls this twice with the same scene.
@@ -62,7 +69,7 @@ class Renderer {
   void prepareMesh(int subdivisions);
   const EggMesh& mesh() const { return mesh_; }
   std::size_t triangleCount() const { return mesh_.triangleCount(); }
-  const ShaderLibrary& library() const { return library_; }
+  const ShaderLibrary& library() const { return source_; }
 
  private:
   // Which program: the three shadings, and the normals view (Shading::Flat's facet normals or
@@ -71,10 +78,15 @@ class Renderer {
   using ProgramKey = std::pair<Kind, LightingVariant>;
   using ProgramCache = std::map<ProgramKey, Program>;
   static Program build(const ShaderLibrary& library, const ProgramKey& key);
+  // The four kinds with the default scene's variant: what a --shaders directory is checked with.
+  static std::vector<ProgramKey> defaultKeys();
   const Program& program(const ProgramKey& key);
   void draw(const Scene& scene, const FrameTarget& target, Shading shading);
 
-  ShaderLibrary library_;
+  ShaderLibrary source_;    // the embedded sources or a directory, read again by reloadShaders()
+  ShaderLibrary compiled_;  // the sources programs are built from: the last that compiled
+  ShaderFallback fallback_;
+  std::deque<ProgramKey> recent_;  // the last combinations drawn, newest first: what a reload checks
   std::size_t trianglesPerFlush_ = trianglesPerFlush();  // of the context current at construction
   ProgramCache programs_;
   std::string fallbackLog_;

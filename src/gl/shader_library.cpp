@@ -3,6 +3,7 @@
 #include "gl/shader_library.hpp"
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -10,6 +11,12 @@
 namespace eggshade {
 
 std::string ShaderLibrary::read(const std::string& name) const {
+  if (snapshot_) {
+    const auto found = snapshot_->find(name);
+    if (found == snapshot_->end())
+      throw std::runtime_error(*directory_ + "/" + name + ": cannot read shader file");
+    return found->second;
+  }
   if (directory_) {
     const std::string path = *directory_ + "/" + name;
     std::ifstream in(path, std::ios::binary);
@@ -21,6 +28,29 @@ std::string ShaderLibrary::read(const std::string& name) const {
   for (const ShaderFile& f : embeddedShaders())
     if (name == f.name) return f.text;
   throw std::runtime_error(name + ": no such embedded shader");
+}
+
+ShaderLibrary ShaderLibrary::snapshot() const {
+  if (!directory_ || snapshot_) return *this;
+  auto files = std::make_shared<std::map<std::string, std::string>>();
+  std::error_code error;
+  for (const auto& entry : std::filesystem::directory_iterator(*directory_, error)) {
+    if (!entry.is_regular_file(error)) continue;
+    const std::string name = entry.path().filename().string();
+    (*files)[name] = read(name);
+  }
+  if (error) throw std::runtime_error(*directory_ + ": cannot list the shader directory: " + error.message());
+  ShaderLibrary copy = *this;
+  copy.snapshot_ = std::move(files);
+  return copy;
+}
+
+bool ShaderLibrary::has(const std::string& name) const {
+  if (snapshot_) return snapshot_->count(name) > 0;
+  if (directory_) return std::filesystem::is_regular_file(*directory_ + "/" + name);
+  for (const ShaderFile& f : embeddedShaders())
+    if (name == f.name) return true;
+  return false;
 }
 
 ResolvedSource ShaderLibrary::resolve(const std::string& name, const std::string& defines) const {

@@ -2,6 +2,8 @@
 // (--shaders DIR). Resolves our `#include "file"` lines, which GLSL 330 itself lacks.
 #pragma once
 
+#include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -31,6 +33,12 @@ class ShaderLibrary {
 
   bool fromDisk() const { return directory_.has_value(); }
   const std::optional<std::string>& directory() const { return directory_; }
+  // The directory's files as they are now, served from memory from then on: what compiled stays
+  // compilable (for combinations built later) while the files on disk are being edited. The
+  // embedded library is returned as it is. Throws std::runtime_error when the directory is gone.
+  ShaderLibrary snapshot() const;
+  // Whether `name` exists (on disk, in the snapshot, or embedded).
+  bool has(const std::string& name) const;
   // Throws std::runtime_error naming the file when it is missing or an include recurses.
   // `defines` (whole lines) go right after the top file's #version, line numbers unchanged.
   ResolvedSource resolve(const std::string& name, const std::string& defines = {}) const;
@@ -39,6 +47,7 @@ class ShaderLibrary {
   std::string read(const std::string& name) const;
   void append(const std::string& name, const std::string& defines, ResolvedSource& out, int depth) const;
   std::optional<std::string> directory_;
+  std::shared_ptr<const std::map<std::string, std::string>> snapshot_;  // set by snapshot()
 };
 
 }  // namespace eggshade
