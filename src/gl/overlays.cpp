@@ -46,11 +46,24 @@ glm::mat4 viewProjectionMatrix(const Scene& scene, const FrameTarget& target, gl
   return glm::mat4(vp.projection * vp.view);
 }
 
+// A --shaders directory holds the lesson's shaders; the overlays' own files may be missing or
+// older there, and the overlays are not what is being taught: the embedded copies stand in.
+Program overlayProgram(const ShaderLibrary& library, const char* vertex, const char* fragment,
+                       const char* label) {
+  if (library.fromDisk() && library.has(vertex) && library.has(fragment)) {
+    try {
+      return Program(library, vertex, fragment, label);
+    } catch (const std::exception&) {
+    }
+  }
+  return Program(ShaderLibrary(), vertex, fragment, label);
+}
+
 }  // namespace
 
 Overlays::Overlays(const ShaderLibrary& library)
     : library_(library),
-      markers_(library, "overlay_marker.vert", "overlay_marker.frag", "light marker program"),
+      markers_(overlayProgram(library, "overlay_marker.vert", "overlay_marker.frag", "light marker program")),
       normalsArray_(makeVertexArray()),
       normalsBuffer_(makeBuffer()),
       sphereArray_(makeVertexArray()),
@@ -93,15 +106,9 @@ Overlays::Overlays(const ShaderLibrary& library)
 }
 
 const Program& Overlays::lines() {
-  if (!lines_) {
-    try {
-      lines_.emplace(library_, "overlay_line.vert", "overlay_line.frag", "overlay line program");
-    } catch (const std::exception&) {
-      if (!library_.fromDisk()) throw;
-      // A --shaders directory holds the lesson's shaders; the overlays' own may be missing there.
-      lines_.emplace(ShaderLibrary(), "overlay_line.vert", "overlay_line.frag", "overlay line program");
-    }
-  }
+  if (!lines_)
+    lines_.emplace(
+        overlayProgram(library_, "overlay_line.vert", "overlay_line.frag", "overlay line program"));
   return *lines_;
 }
 

@@ -26,9 +26,9 @@ struct ProbeArrow {
 
 class Overlays {
  public:
-  // Compiles the light markers' program from `library` (throws std::runtime_error on failure);
-  // the line program (wireframe, normals, probe arrows) when first drawn, which keeps a
-  // compile out of start-up.
+  // Compiles the light markers' program from `library` now and the line program (wireframe,
+  // normals, probe arrows) when first drawn, which keeps a compile out of start-up. A program
+  // that does not compile from a --shaders directory is taken from the embedded sources.
   explicit Overlays(const ShaderLibrary& library);
 
   // Each draws over the whole target with depth testing against what the renderer left in the
