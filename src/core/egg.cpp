@@ -5,6 +5,7 @@
 #include <cassert>
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -69,19 +70,25 @@ EggMesh buildEggMesh(int n) {
 
 namespace {
 
-// Runs rows(first, last) over [0, count) in parallel slices when the mesh is large enough for
-// threads to pay: the generation writes twice as many bytes as it computes, so one core leaves
-// memory bandwidth unused (at N = 2048 two threads measured ~1.7x faster than one). Below that
-// size a thread costs more than the rows.
+// Runs rows(first, last) over the rows 0…n−1 in parallel slices when the mesh is large enough
+// for threads to pay: the generation is bound by its memory writes, and one core leaves
+// bandwidth unused (at N = 2048 two threads measured ~1.7x faster than one). Below that size a
+// thread costs more than the rows.
 template <class Rows>
-void forRowSlices(int n, int count, Rows rows) {
+void forRowSlices(int n, Rows rows) {
+  const int count = n;  // rows 0…n−1
   constexpr int kParallelFrom = 512;
   const int threads =
       n < kParallelFrom ? 1 : static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 8u));
   if (threads == 1) return rows(0, count);
   std::vector<std::thread> workers;
-  for (int t = 1; t < threads; ++t)
-    workers.emplace_back(rows, count * t / threads, count * (t + 1) / threads);
+  int t = 1;
+  try {
+    for (; t < threads; ++t) workers.emplace_back(rows, count * t / threads, count * (t + 1) / threads);
+  } catch (const std::system_error&) {
+    // No thread to be had (a process limit): this one does the slices that have none.
+    rows(count * t / threads, count);
+  }
   rows(0, count / threads);
   for (std::thread& worker : workers) worker.join();
 }
@@ -130,7 +137,7 @@ void buildEggMesh(int n, EggMesh& mesh) {
       }
     }
   };
-  forRowSlices(n, n, ringRows);
+  forRowSlices(n, ringRows);
 
   // Two triangles per cell (a, b, c, d) = (i, j), (i+1, j), (i+1, j+1), (i, j+1). For u < 1/2,
   // p_u × p_v points outward, so (a, b, c) is counter-clockwise seen from outside; for u > 1/2 the
@@ -182,7 +189,7 @@ void buildEggMesh(int n, EggMesh& mesh) {
     assert(out == mesh.indices.data() + rowStart(last));
   };
   assert(rowStart(n) == mesh.indices.size());
-  forRowSlices(n, n, indexRows);
+  forRowSlices(n, indexRows);
 }
 
 }  // namespace eggshade

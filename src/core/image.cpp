@@ -33,9 +33,10 @@ void appendChunk(std::string& out, const char (&type)[5], const std::string& dat
 
 // PNG written here rather than by stb_image_write: with zlib at a fast level and the "Up" filter
 // (each row minus the row above: the egg's smooth shading and flat background turn into runs of
-// small values) a 1280x800 frame takes about 8 ms instead of stb's 60, and the file is smaller.
-// Rows are filtered and deflated one at a time, so no whole-image copy is made: on a virtual
-// machine every fresh page costs a fault (~11 µs here), and the screenshot is part of start-up.
+// small values) a 1280x800 frame takes about 9 ms instead of stb's 60, and the file is smaller.
+// Rows are filtered and deflated one at a time, so the only buffers as large as the output are
+// the compressed bytes themselves (a tenth of the image): on a virtual machine every fresh page
+// costs a fault (~11 µs here), and the screenshot is part of the viewer's start-up.
 std::string encodePng(const Image& image) {
   assert(image.rgba.size() == static_cast<std::size_t>(image.width) * image.height * 4);
   bool opaque = true;
@@ -46,6 +47,10 @@ std::string encodePng(const Image& image) {
   z_stream zlib{};
   constexpr int kFastLevel = 3;  // measured on a default frame: 9 ms, 10 % smaller than level 1 (7 ms)
   if (deflateInit(&zlib, kFastLevel) != Z_OK) throw std::runtime_error("PNG encoding failed (zlib)");
+  struct EndDeflate {
+    z_stream* stream;
+    ~EndDeflate() { deflateEnd(stream); }
+  } endDeflate{&zlib};  // on every way out, exceptions included
   std::string compressed;
   std::vector<std::uint8_t> row(1 + width * channels);  // the filter type byte, then the pixels
   row[0] = 2;  // Up; on the first row the row above counts as zeros, so it is the pixels as they are
@@ -62,10 +67,7 @@ std::string encodePng(const Image& image) {
       compressed.append(reinterpret_cast<const char*>(chunk.data()), chunk.size() - zlib.avail_out);
     } while (status == Z_OK && (zlib.avail_out == 0 || flush == Z_FINISH));
     const bool ok = flush == Z_FINISH ? status == Z_STREAM_END : status == Z_OK || status == Z_BUF_ERROR;
-    if (!ok) {
-      deflateEnd(&zlib);
-      throw std::runtime_error("PNG encoding failed (zlib)");
-    }
+    if (!ok) throw std::runtime_error("PNG encoding failed (zlib)");
   };
   for (std::size_t y = 0; y < static_cast<std::size_t>(image.height); ++y) {
     const std::uint8_t* pixel = &image.rgba[y * width * 4];
@@ -77,7 +79,6 @@ std::string encodePng(const Image& image) {
     deflateSome(row.data(), row.size(), Z_NO_FLUSH);
   }
   deflateSome(nullptr, 0, Z_FINISH);
-  deflateEnd(&zlib);
 
   std::string header;
   appendBigEndian32(header, static_cast<std::uint32_t>(image.width));
