@@ -9,6 +9,7 @@
 
 #include "gl/gl.hpp"
 #include "gl/offscreen_target.hpp"
+#include "platform/allocator_policy.hpp"
 #include "support/gl_test.hpp"
 
 namespace eggshade::testing {
@@ -36,6 +37,10 @@ int liveObjects() {
              glIsVertexArray(name) + glIsProgram(name) + glIsShader(name);
   return count;
 }
+
+// The heap policy eggshade's main sets (freed blocks kept for reuse), in force from before the
+// first allocation of the test, so the bound below holds for the process as shipped.
+const bool kHeapPolicy = (useReusingHeapPolicy(), true);
 
 class Soak : public GlTest {};
 
