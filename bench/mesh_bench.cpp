@@ -68,12 +68,13 @@ void BM_MemsetAllCores(benchmark::State& state) {
   unsigned char value = 0;
   for (auto _ : state) {
     ++value;
-    std::vector<std::thread> workers;
-    for (std::size_t t = 0; t < threads; ++t)
-      workers.emplace_back([&, t] {
-        const std::size_t first = buffer.size() * t / threads, last = buffer.size() * (t + 1) / threads;
-        std::memset(buffer.data() + first, value, last - first);
-      });
+    auto slice = [&](std::size_t t) {
+      const std::size_t first = buffer.size() * t / threads, last = buffer.size() * (t + 1) / threads;
+      std::memset(buffer.data() + first, value, last - first);
+    };
+    std::vector<std::thread> workers;  // this thread and threads − 1 more, as buildEggMesh
+    for (std::size_t t = 1; t < threads; ++t) workers.emplace_back(slice, t);
+    slice(0);
     for (std::thread& worker : workers) worker.join();
     benchmark::DoNotOptimize(buffer.data());
     benchmark::ClobberMemory();

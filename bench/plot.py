@@ -92,7 +92,8 @@ def markdown(r):
     add("## Mesh generation (Google Benchmark, medians)\n")
     add("`buildEggMesh(N, mesh)` reusing its storage, against `memset` and `memcpy` of the same "
         "bytes (vertices + indices). Wall time: from N = 512 the generation runs on every core "
-        "(2 here), so `memset` is given on one core and split over all of them.\n")
+        f"({min(8, r['machine'].get('cores') or 1)} here), so `memset` is given on one core and split "
+        "over all of them.\n")
     add("| N | vertices | MB | generation ms | Mvertices/s | GB/s | memset ms | memset ms, all cores | memcpy ms | "
         "generation ÷ memset | generation ÷ memset on all cores | upload ms (N → N+2, generation + glBufferData + glFinish) |")
     add("|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")

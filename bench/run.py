@@ -205,15 +205,19 @@ def viewer(build, out, quick):
 set -u
 export XDG_CONFIG_HOME="$1/config" HOME="$1/home"
 mkdir -p "$XDG_CONFIG_HOME" "$HOME"
-for k in $(seq {repeats}); do
+viewer_run() {{
   s=$(date +%s.%N)
   "{eggshade}" view --frames 1 --screenshot "$1/shot.png" >/dev/null 2>"$1/view.err" || {{ echo "startup_failed $?"; cat "$1/view.err"; exit 0; }}
-  e=$(date +%s.%N)
-  echo "startup $s $e"
-  if [ -x "{window_floor}" ]; then
-    s=$(date +%s.%N)
-    "{window_floor}" >/dev/null 2>&1 && echo "floor $s $(date +%s.%N)"
-  fi
+  echo "startup $s $(date +%s.%N)"
+}}
+floor_run() {{
+  [ -x "{window_floor}" ] || return 0
+  s=$(date +%s.%N)
+  "{window_floor}" >/dev/null 2>&1 && echo "floor $s $(date +%s.%N)"
+}}
+# Alternately, the order swapped every round (ABBA), so neither always goes first.
+for k in $(seq {repeats}); do
+  if [ $((k % 2)) -eq 1 ]; then viewer_run "$1"; floor_run; else floor_run; viewer_run "$1"; fi
 done
 "{eggshade}" view >/dev/null 2>"$1/idle.err" &
 pid=$!

@@ -11,7 +11,10 @@
 #include <string>
 #include <vector>
 
+#include "platform/allocator_policy.hpp"
+
 int main(int argc, char** argv) {
+  eggshade::useReusingHeapPolicy();  // as the viewer's main does
   int samples = 4;
   if (argc == 3 && std::string(argv[1]) == "--samples") samples = std::atoi(argv[2]);
   if (!glfwInit()) {
@@ -23,6 +26,8 @@ int main(int argc, char** argv) {
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
   glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
   glfwWindowHint(GLFW_SAMPLES, samples > 1 ? samples : 0);
+  glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);  // the viewer's other hints
+  glfwWindowHint(GLFW_SRGB_CAPABLE, GLFW_FALSE);
   GLFWwindow* window = glfwCreateWindow(1280, 800, "eggshade window floor", nullptr, nullptr);
   if (!window) {
     std::fprintf(stderr, "eggshade_window_floor: no window\n");
@@ -30,7 +35,12 @@ int main(int argc, char** argv) {
     return 1;
   }
   glfwMakeContextCurrent(window);
-  if (!eggshade::loadGlFunctions(&glfwGetProcAddress)) return 1;
+  if (!eggshade::loadGlFunctions(&glfwGetProcAddress)) {
+    std::fprintf(stderr, "eggshade_window_floor: no OpenGL 3.3 core\n");
+    glfwDestroyWindow(window);
+    glfwTerminate();
+    return 1;
+  }
   int width = 0, height = 0;
   glfwGetFramebufferSize(window, &width, &height);
   glClearColor(0.08f, 0.08f, 0.1f, 1.0f);
