@@ -36,9 +36,9 @@ void MeshBuffers::upload(const EggMesh& mesh) {
   subdivisions_ = mesh.subdivisions;
 }
 
-void MeshBuffers::draw(std::size_t trianglesPerFlush) const {
+void MeshBuffers::draw(std::size_t chunkTriangles) const {
   glBindVertexArray(vertexArray_.get());
-  const std::size_t chunk = trianglesPerFlush > 0 ? 3 * trianglesPerFlush : indexCount_;
+  const std::size_t chunk = chunkTriangles > 0 ? 3 * chunkTriangles : indexCount_;
   for (std::size_t first = 0; first < indexCount_; first += chunk) {
     const std::size_t count = std::min(chunk, indexCount_ - first);
     glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(count), GL_UNSIGNED_INT,

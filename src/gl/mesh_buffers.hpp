@@ -13,9 +13,9 @@ class MeshBuffers {
   MeshBuffers();
   // Replaces the contents (buffer storage is respecified, so the driver can orphan the old one).
   void upload(const EggMesh& mesh);
-  // The triangles, with whatever program is in use; with trianglesPerFlush > 0 in draws of that
+  // The triangles, with whatever program is in use; with chunkTriangles > 0 in draws of that
   // many triangles with a glFlush after each (see trianglesPerFlush()).
-  void draw(std::size_t trianglesPerFlush = 0) const;
+  void draw(std::size_t chunkTriangles = 0) const;
   std::size_t indexCount() const { return indexCount_; }
   int subdivisions() const { return subdivisions_; }
 
