@@ -7,9 +7,11 @@ add_executable(eggshade_mesh_bench mesh_bench.cpp)
 target_link_libraries(eggshade_mesh_bench PRIVATE eggshade_core eggshade_warnings benchmark::benchmark)
 
 # legacy_pipeline.cpp uses GL/gl.h with libOpenGL (GLVND) directly; frame_bench.cpp uses glad.
-# The fixed-function light set-up is the test oracle's own (tests/support), compiled in here too.
+# The fixed-function light set-up and the target are the test oracle's own (tests/support),
+# compiled in here too.
 add_executable(eggshade_frame_bench frame_bench.cpp legacy_pipeline.cpp
-               ${PROJECT_SOURCE_DIR}/tests/support/fixed_function_lighting.cpp)
+               ${PROJECT_SOURCE_DIR}/tests/support/fixed_function_lighting.cpp
+               ${PROJECT_SOURCE_DIR}/tests/support/legacy_target.cpp)
 target_include_directories(eggshade_frame_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(eggshade_frame_bench PRIVATE eggshade_core eggshade_warnings OpenGL::OpenGL
                       nlohmann_json::nlohmann_json)

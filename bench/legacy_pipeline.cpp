@@ -6,49 +6,16 @@
 #include <GL/gl.h>
 #include <GL/glext.h>
 
-#include <cstring>
-#include <stdexcept>
 #include <vector>
 
 #include "core/camera.hpp"
 #include "core/egg.hpp"
 #include "platform/egl_context.hpp"
 #include "support/fixed_function_lighting.hpp"
+#include "support/legacy_target.hpp"
 
 namespace eggshade::bench {
 namespace {
-
-// One owner for each GL object of the baseline (bench code, like the test oracle's guards).
-struct RenderbufferGuard {
-  GLuint name = 0;
-  RenderbufferGuard() { glGenRenderbuffers(1, &name); }
-  ~RenderbufferGuard() { glDeleteRenderbuffers(1, &name); }
-  RenderbufferGuard(const RenderbufferGuard&) = delete;
-  RenderbufferGuard& operator=(const RenderbufferGuard&) = delete;
-};
-struct FramebufferGuard {
-  GLuint name = 0;
-  FramebufferGuard() { glGenFramebuffers(1, &name); }
-  ~FramebufferGuard() { glDeleteFramebuffers(1, &name); }
-  FramebufferGuard(const FramebufferGuard&) = delete;
-  FramebufferGuard& operator=(const FramebufferGuard&) = delete;
-};
-
-void storage(GLuint renderbuffer, int samples, GLenum format, int width, int height) {
-  glBindRenderbuffer(GL_RENDERBUFFER, renderbuffer);
-  if (samples > 1)
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, format, width, height);
-  else
-    glRenderbufferStorage(GL_RENDERBUFFER, format, width, height);
-}
-
-void attach(GLuint framebuffer, GLuint colour, GLuint depth) {
-  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour);
-  if (depth) glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);
-  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-    throw std::runtime_error("legacy pipeline: framebuffer incomplete");
-}
 
 struct GridPoint {
   GLfloat position[3];
@@ -59,21 +26,13 @@ struct GridPoint {
 
 struct LegacyPipeline::State {
   HeadlessContext context{HeadlessOptions{false, true}};
-  int width, height, samples;
+  int width, height;
   // Declared after the context: destroyed first, while it is still current.
-  RenderbufferGuard colour, depth, resolvedColour;
-  FramebufferGuard framebuffer, resolved;
+  eggshade::testing::LegacyTarget target;
   int n = 0;
   std::vector<GridPoint> grid;  // (n+1)² points, row i = u = i/n
 
-  State(int w, int h, int s) : width(w), height(h), samples(s) {
-    storage(colour.name, samples, GL_RGBA8, width, height);
-    storage(depth.name, samples, GL_DEPTH_COMPONENT24, width, height);
-    attach(framebuffer.name, colour.name, depth.name);
-    storage(resolvedColour.name, 1, GL_RGBA8, width, height);
-    attach(resolved.name, resolvedColour.name, 0);
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  }
+  State(int w, int h, int s) : width(w), height(h), target(w, h, s, "legacy pipeline") {}
   const GridPoint& at(int i, int j) const { return grid[static_cast<std::size_t>(i) * (n + 1) + j]; }
 };
 
@@ -100,8 +59,7 @@ std::size_t LegacyPipeline::triangleCount() const {
 
 void LegacyPipeline::drawFrame(const Scene& scene) {
   const State& s = *state_;
-  glBindFramebuffer(GL_FRAMEBUFFER, s.framebuffer.name);
-  glViewport(0, 0, s.width, s.height);
+  s.target.bind();
   glClearColor(float(scene.background.x), float(scene.background.y), float(scene.background.z), 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
@@ -134,23 +92,7 @@ void LegacyPipeline::drawFrame(const Scene& scene) {
 
 void LegacyPipeline::finish() { glFinish(); }
 
-Image LegacyPipeline::read() {
-  const State& s = *state_;
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, s.framebuffer.name);
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, s.resolved.name);
-  glBlitFramebuffer(0, 0, s.width, s.height, 0, 0, s.width, s.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, s.resolved.name);
-  Image bottomUp(s.width, s.height);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, s.width, s.height, GL_RGBA, GL_UNSIGNED_BYTE, bottomUp.rgba.data());
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  if (glGetError() != GL_NO_ERROR) throw std::runtime_error("legacy pipeline: GL error");
-  Image image(s.width, s.height);
-  for (int y = 0; y < s.height; ++y)
-    std::memcpy(image.pixel(0, y), bottomUp.pixel(0, s.height - 1 - y),
-                static_cast<std::size_t>(s.width) * 4);
-  return image;
-}
+Image LegacyPipeline::read() { return state_->target.read(); }
 
 std::string LegacyPipeline::renderer() const {
   const GLubyte* r = glGetString(GL_RENDERER);

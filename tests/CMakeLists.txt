@@ -15,7 +15,7 @@ gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60)
 # GL image tests on the headless EGL context (llvmpipe here), with Mesa's fixed-function
 # pipeline as an independent oracle. A KHR_debug error fails the test.
 add_library(gl_test_support STATIC support/gl_test.cpp support/fixed_function.cpp
-            support/fixed_function_lighting.cpp)
+            support/fixed_function_lighting.cpp support/legacy_target.cpp)
 target_include_directories(gl_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gl_test_support PUBLIC eggshade_core GTest::gtest OpenGL::OpenGL OpenGL::EGL
                       PRIVATE eggshade_warnings)

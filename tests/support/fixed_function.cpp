@@ -6,27 +6,15 @@
 #include <GL/gl.h>
 #include <GL/glext.h>
 
-#include <cstring>
 #include <stdexcept>
 #include <string>
 
 #include "core/camera.hpp"
 #include "fixed_function_lighting.hpp"
+#include "legacy_target.hpp"
 
 namespace eggshade::testing {
 namespace {
-
-// Owners for the few GL objects of one oracle render (test code; same rule: one owner each).
-struct RenderbufferGuard {
-  GLuint name = 0;
-  RenderbufferGuard() { glGenRenderbuffers(1, &name); }
-  ~RenderbufferGuard() { glDeleteRenderbuffers(1, &name); }
-};
-struct FramebufferGuard {
-  GLuint name = 0;
-  FramebufferGuard() { glGenFramebuffers(1, &name); }
-  ~FramebufferGuard() { glDeleteFramebuffers(1, &name); }
-};
 
 void checkGl(const char* where) {
   const GLenum e = glGetError();
@@ -49,19 +37,8 @@ FixedFunctionOracle::FixedFunctionOracle() : context_(HeadlessOptions{true, true
 Image FixedFunctionOracle::render(const Scene& scene, const EggMesh& mesh, int width, int height,
                                   const Colour& background) {
   context_.makeCurrent();
-  RenderbufferGuard colour, depth;
-  FramebufferGuard framebuffer;
-  glBindRenderbuffer(GL_RENDERBUFFER, colour.name);
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
-  glBindRenderbuffer(GL_RENDERBUFFER, depth.name);
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
-  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer.name);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour.name);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth.name);
-  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-    throw std::runtime_error("fixed-function oracle: framebuffer incomplete");
-
-  glViewport(0, 0, width, height);
+  const LegacyTarget target(width, height, 1, "fixed-function oracle");
+  target.bind();
   glClearColor(float(background.x), float(background.y), float(background.z), 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
@@ -89,15 +66,7 @@ Image FixedFunctionOracle::render(const Scene& scene, const EggMesh& mesh, int w
   glDisableClientState(GL_NORMAL_ARRAY);
   checkGl("draw");
 
-  Image bottomUp(width, height);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, bottomUp.rgba.data());
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  checkGl("read");
-  Image image(width, height);
-  for (int y = 0; y < height; ++y)
-    std::memcpy(image.pixel(0, y), bottomUp.pixel(0, height - 1 - y), width * 4);
-  return image;
+  return target.read();
 }
 
 }  // namespace eggshade::testing
