@@ -32,62 +32,23 @@ option(EGGSHADE_FUZZ "Build the libFuzzer target fuzz_scene (configure with CXX=
 include(cmake/Dependencies.cmake)
 include(cmake/EmbedShaders.cmake)
 
-# --- Core library: geometry and scene maths (no GL), renderer (GL only), headless platform ----
-eggshade_embed_shaders(eggshade_shaders_embedded ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
+# --- The layers, each a library of its own folder, depending one way: core <- gl <- app, and
+# platform <- app (docs/architecture.md) -------------------------------------------------------
+add_subdirectory(src/core)
+add_subdirectory(src/gl)
+add_subdirectory(src/platform)
+add_subdirectory(src/app)
 
-# Geometry, scene, scene files, camera and lighting maths, images: pure C++, no GL.
-add_library(eggshade_model STATIC
-  src/core/egg.cpp
-  src/core/scene.cpp
-  src/core/scene_json.cpp
-  src/core/camera.cpp
-  src/core/lighting.cpp
-  src/core/raycast.cpp
-  src/core/probe.cpp
-  src/core/image.cpp
-  src/core/atomic_file.cpp
-  src/core/obj_export.cpp
-)
-target_include_directories(eggshade_model PUBLIC src)
-target_link_libraries(eggshade_model PUBLIC glm::glm PRIVATE eggshade_warnings nlohmann_json::nlohmann_json stb::stb ZLIB::ZLIB Threads::Threads)
-target_compile_definitions(eggshade_model PUBLIC GLM_FORCE_XYZW_ONLY EGGSHADE_VERSION="${PROJECT_VERSION}")
-
-# The renderer (GL only) and the headless EGL platform, over the model.
-add_library(eggshade_core STATIC
-  src/gl/debug.cpp
-  src/gl/shader_library.cpp
-  src/gl/program.cpp
-  src/gl/lighting_variant.cpp
-  src/gl/mesh_buffers.cpp
-  src/gl/offscreen_target.cpp
-  src/gl/renderer.cpp
-  src/gl/lighting_probe.cpp
-  src/platform/egl_context.cpp
-  src/platform/allocator_policy.cpp
-  ${eggshade_shaders_embedded}
-)
-target_link_libraries(eggshade_core PUBLIC eggshade_model glad_gl PRIVATE eggshade_warnings EGL::EGL)
-
-# --- The executable: CLI, headless commands and (when GLFW and ImGui are found) the viewer ----
-add_executable(eggshade
-  src/app/main.cpp
-  src/app/cli.cpp
-  src/app/commands.cpp
-)
-target_link_libraries(eggshade PRIVATE eggshade_core eggshade_warnings CLI11::CLI11)
-if(EGGSHADE_HAVE_VIEWER)
-  include(cmake/Viewer.cmake)  # defines eggshade_viewer: the window, the panel, runView()
-  target_link_libraries(eggshade PRIVATE eggshade_viewer)
-else()
-  target_sources(eggshade PRIVATE src/app/view_unavailable.cpp)
-endif()
+# The executable: one file that glues the layers together.
+add_executable(eggshade src/main.cpp)
+target_link_libraries(eggshade PRIVATE eggshade_app eggshade_warnings)
 
 if(EGGSHADE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
 
-option(EGGSHADE_BUILD_BENCH "Build the benchmarks (make bench; needs libbenchmark-dev)" ON)
-if(EGGSHADE_BUILD_BENCH)
+option(EGGSHADE_BUILD_BENCH "Build the benchmarks (make bench; needs libbenchmark-dev and the tests)" ON)
+if(EGGSHADE_BUILD_BENCH AND EGGSHADE_BUILD_TESTS)
   add_subdirectory(bench)
 endif()

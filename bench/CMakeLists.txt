@@ -4,16 +4,14 @@
 find_package(benchmark REQUIRED)  # libbenchmark-dev
 
 add_executable(eggshade_mesh_bench mesh_bench.cpp)
-target_link_libraries(eggshade_mesh_bench PRIVATE eggshade_core eggshade_warnings benchmark::benchmark)
+target_link_libraries(eggshade_mesh_bench PRIVATE eggshade_gl eggshade_platform eggshade_warnings
+                      benchmark::benchmark)
 
 # legacy_pipeline.cpp uses GL/gl.h with libOpenGL (GLVND) directly; frame_bench.cpp uses glad.
-# The fixed-function light set-up and the target are the test oracle's own (tests/support),
-# compiled in here too.
-add_executable(eggshade_frame_bench frame_bench.cpp legacy_pipeline.cpp
-               ${PROJECT_SOURCE_DIR}/tests/support/fixed_function_lighting.cpp
-               ${PROJECT_SOURCE_DIR}/tests/support/legacy_target.cpp)
-target_include_directories(eggshade_frame_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-target_link_libraries(eggshade_frame_bench PRIVATE eggshade_core eggshade_warnings OpenGL::OpenGL
+# The fixed-function light set-up and the target are the test oracle's own: the test support
+# library (tests/CMakeLists.txt), so the benchmarks need the tests configured.
+add_executable(eggshade_frame_bench frame_bench.cpp legacy_pipeline.cpp)
+target_link_libraries(eggshade_frame_bench PRIVATE eggshade_test_support eggshade_warnings OpenGL::OpenGL
                       nlohmann_json::nlohmann_json)
 # The floor's shaders are bench-only, read from the source tree (not embedded in eggshade).
 target_compile_definitions(eggshade_frame_bench PRIVATE
@@ -26,5 +24,5 @@ target_link_libraries(eggshade_image_error PRIVATE eggshade_core eggshade_warnin
 # The viewer's start-up floor: a bare GLFW window like the viewer's (only with the viewer).
 if(EGGSHADE_HAVE_VIEWER)
   add_executable(eggshade_window_floor window_floor.cpp)
-  target_link_libraries(eggshade_window_floor PRIVATE eggshade_core eggshade_warnings glfw)
+  target_link_libraries(eggshade_window_floor PRIVATE eggshade_gl eggshade_platform eggshade_warnings glfw)
 endif()

@@ -22,7 +22,10 @@
 #include "core/scene.hpp"
 #include "gl/mesh_buffers.hpp"
 #include "gl/offscreen_target.hpp"
+#include "gl/lighting_uniforms.hpp"
+#include "gl/pass_state.hpp"
 #include "gl/program.hpp"
+#include "gl/renderer.hpp"
 #include "legacy_pipeline.hpp"
 #include "platform/allocator_policy.hpp"
 #include "platform/egl_context.hpp"
@@ -129,32 +132,21 @@ int runFloor(const Options& o, const Scene& scene) {
     MeshBuffers buffers;
     const EggMesh mesh = buildEggMesh(o.subdivisions);
     buffers.upload(mesh);  // once, as the renderer does: no per-frame uploads
-    const Program floor(ShaderLibrary(EGGSHADE_BENCH_SHADER_DIR), "floor.vert", "floor.frag",
-                        "floor program");
+    Program floor(ShaderLibrary(EGGSHADE_BENCH_SHADER_DIR), "floor.vert", "floor.frag", "floor program");
+    const GLint viewProjectionAt = floor.location("u_viewProjection");
+    floor.checkEveryUniformIsSet();
     const ViewProjection vp = viewProjection(scene.camera, o.width, o.height);
     const FrameTarget t = target.target();
-    // The renderer's per-frame state changes, with the constant-colour program in place of the
-    // lighting ones (and no lighting uniforms).
+    const PixelRect whole{0, 0, t.width, t.height};
+    // The renderer's per-frame work (its pass state, the clear, the chunked draw), with the
+    // constant-colour program in place of the lighting ones (and no lighting uniforms).
     const std::vector<double> ms = timeFrames(o.frames, [&] {
-      glBindFramebuffer(GL_FRAMEBUFFER, t.framebuffer);
-      glViewport(0, 0, t.width, t.height);
-      glEnable(GL_SCISSOR_TEST);
-      glScissor(0, 0, t.width, t.height);
-      glClearColor(float(scene.background.x), float(scene.background.y), float(scene.background.z), 1.0f);
-      glClearDepth(1.0);
-      glDepthMask(GL_TRUE);
-      glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+      applyPass(t, whole, whole, PassState{});
+      clearPass(scene.background);
       floor.use();
-      floor.set("u_viewProjection", glm::mat4(vp.projection * vp.view));
-      glEnable(GL_DEPTH_TEST);
-      glDepthFunc(GL_LESS);
-      glEnable(GL_CULL_FACE);
-      glCullFace(GL_BACK);
-      glFrontFace(GL_CCW);
+      setUniform(viewProjectionAt, glm::mat4(vp.projection * vp.view));
       buffers.draw(trianglesPerFlush());  // split as the renderer splits its draws
-      glUseProgram(0);
-      glDisable(GL_SCISSOR_TEST);
-      glFinish();
+      Renderer::finish();
     });
     if (o.output) writePng(*o.output, target.read());
     if (glGetError() != GL_NO_ERROR) throw std::runtime_error("GL error in the floor benchmark");

@@ -69,7 +69,7 @@ void LegacyPipeline::drawFrame(const Scene& scene) {
   glMatrixMode(GL_MODELVIEW);
   glLoadMatrixd(&vp.view[0][0]);  // light positions below are then given in world space
 
-  eggshade::testing::setFixedFunctionLighting(scene);  // the same state as the test oracle's
+  eggshade::testing::setFixedFunctionLighting(lightingInputs(scene));  // the same state as the test oracle's
   // The report enables the depth test only: no back-face culling, as in its code.
   glEnable(GL_DEPTH_TEST);
   glDisable(GL_CULL_FACE);

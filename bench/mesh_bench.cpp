@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/egg.hpp"
+#include "gl/mesh_buffers.hpp"
 #include "gl/renderer.hpp"
 #include "platform/egl_context.hpp"
 
@@ -93,32 +94,33 @@ void BM_Memcpy(benchmark::State& state) {
   setCounters(state, n);
 }
 
-// One core context and renderer for the GL benchmarks; the renderer goes before the context.
+// One core context and the egg's GPU buffers for the GL benchmarks; the buffers go before the context.
 struct GlFixture {
   eggshade::HeadlessContext context;
-  std::optional<eggshade::Renderer> renderer;
+  std::optional<eggshade::MeshBuffers> buffers;
   GlFixture() {
     if (!eggshade::loadGlFunctions(&eggshade::HeadlessContext::getProcAddress))
       throw std::runtime_error("no GL 3.3 core context");
-    renderer.emplace();
+    buffers.emplace();
   }
-  ~GlFixture() { renderer.reset(); }
+  ~GlFixture() { buffers.reset(); }
 };
 GlFixture& gl() {
   static GlFixture fixture;
   return fixture;
 }
 
-// The subdivisions slider moving by one step: a new mesh generated and uploaded, finished. The
-// renderer skips work when N is unchanged, so iterations alternate between N and N + 2.
+// The subdivisions slider moving by one step: a new mesh generated (into the storage of the last
+// one, as EggMeshCache does) and uploaded, finished. Iterations alternate between N and N + 2.
 void BM_SubdivisionChange(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
-  eggshade::Renderer& renderer = *gl().renderer;
-  renderer.prepareMesh(n + 2);
+  eggshade::MeshBuffers& buffers = *gl().buffers;
+  eggshade::EggMesh mesh = eggshade::buildEggMesh(n + 2);
   int next = n;
   for (auto _ : state) {
-    renderer.prepareMesh(next);
-    glFinish();
+    eggshade::buildEggMesh(next, mesh);
+    buffers.upload(mesh);
+    eggshade::Renderer::finish();
     next = next == n ? n + 2 : n;
   }
   setCounters(state, n);

@@ -3,7 +3,6 @@
 #include "lighting.glsl"
 
 in vec3 v_position;
-uniform vec3 u_eye;
 out vec4 fragColour;
 
 void main() {

@@ -5,7 +5,6 @@
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 uniform mat4 u_viewProjection;
-uniform vec3 u_eye;
 out vec3 v_colour;
 
 void main() {

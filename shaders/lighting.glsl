@@ -1,17 +1,16 @@
-// The lighting equation of CONTRACT 4, written once for the Gouraud, Phong and Flat programs.
-// Its twin in C++ is src/core/lighting.cpp; tests/test_glsl_lighting.cpp keeps them in step.
+// The lighting equation (README "Conventions"), written once for the Gouraud, Phong and Flat
+// programs. Its twin in C++ is src/core/lighting.cpp; both read the same inputs (LightingInputs),
+// and tests/gl/test_glsl_lighting.cpp keeps them in step.
 
 // The light count, the specular model, the terms drawn and the sRGB encoding are compile-time
-// constants (#defines that src/gl/lighting_variant.cpp puts after #version): the renderer builds
-// one program per combination in use. With them the light loop has a constant
-// bound and constant array indices, and no term is decided per fragment; on llvmpipe that
-// roughly halved the cost of Phong's per-fragment equation against a loop over uniforms.
+// constants (#defines that src/gl/lighting_variant.cpp puts after #version), and so is the size
+// of the light array, the scene's limit: the renderer builds one program per combination in use.
+// With them the light loop has a constant bound and constant array indices, and no term is
+// decided per fragment, which is what a software rasteriser pays for most.
 // (One line: GLSL before 4.20 has no line continuation.)
-#if !defined(LIGHT_COUNT) || !defined(SPECULAR_MODEL) || !defined(TERM_MASK) || !defined(SRGB_OUTPUT)
+#if !defined(MAX_LIGHTS) || !defined(LIGHT_COUNT) || !defined(SPECULAR_MODEL) || !defined(TERM_MASK) || !defined(SRGB_OUTPUT)
 #error lighting.glsl needs the LightingVariant defines of src/gl/lighting_variant.hpp
 #endif
-
-#define MAX_LIGHTS 8
 
 struct Light {
     vec3 position;     // world space
@@ -29,15 +28,16 @@ struct Material {
     float shininess;
 };
 
-uniform Light u_lights[MAX_LIGHTS];  // the enabled lights, packed: LIGHT_COUNT of them
+uniform Light u_lights[MAX_LIGHTS];  // the lights drawn, packed: LIGHT_COUNT of them
 uniform Material u_material;
-uniform vec3 u_sceneAmbient;
+uniform vec3 u_globalAmbient;
+uniform vec3 u_eye;  // the camera, world space: what the programs pass as `eye`
 // SPECULAR_MODEL 0: Blinn (N·H), 1: Phong (R·V). TERM_MASK: 1 ambient (with emission and the
 // global ambient), 2 diffuse, 4 specular. SRGB_OUTPUT 1: encodeOutput applies sRGB's curve.
 
 // The colour at world-space point P with unit normal N seen from `eye`, before clamping.
 vec3 lightingUnclamped(vec3 P, vec3 N, vec3 eye) {
-    vec3 ambientSum = u_material.emission + u_sceneAmbient * u_material.ambient;
+    vec3 ambientSum = u_material.emission + u_globalAmbient * u_material.ambient;
     vec3 diffuseSum = vec3(0.0);
     vec3 specularSum = vec3(0.0);
     vec3 V = normalize(eye - P);

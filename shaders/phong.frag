@@ -4,7 +4,6 @@
 
 in vec3 v_position;
 in vec3 v_normal;
-uniform vec3 u_eye;
 out vec4 fragColour;
 
 void main() {

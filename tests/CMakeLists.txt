@@ -1,37 +1,50 @@
-# Tests: CPU unit tests, GL image tests (headless EGL, llvmpipe), CLI tests. See tests/README.md.
+# Tests, in folders by what they need (docs/architecture.md, "Tests"):
+#   unit/    CPU only: geometry, scene files, camera, lighting, frame plans, images, viewer state
+#   gl/      a headless GL context (EGL, llvmpipe here): image tests against oracles, soak
+#   window/  the real viewer under Xvfb;  cli/, corpus/, atomic/: the installed command's behaviour
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_executable(unit_tests
-  test_egg.cpp
-  test_scene_json.cpp
-  test_camera.cpp
-  test_lighting.cpp
-  test_image.cpp
+  unit/test_camera.cpp
+  unit/test_egg.cpp
+  unit/test_frame_plan.cpp
+  unit/test_image.cpp
+  unit/test_lighting.cpp
+  unit/test_scene_json.cpp
+  unit/test_terms_and_names.cpp
 )
-target_link_libraries(unit_tests PRIVATE eggshade_model eggshade_warnings GTest::gtest_main)  # no GL
+target_link_libraries(unit_tests PRIVATE eggshade_core eggshade_warnings GTest::gtest_main)  # no GL
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60)
 
-# GL image tests on the headless EGL context (llvmpipe here), with Mesa's fixed-function
-# pipeline as an independent oracle. A KHR_debug error fails the test.
-add_library(gl_test_support STATIC support/gl_test.cpp support/fixed_function.cpp
-            support/fixed_function_lighting.cpp support/legacy_target.cpp)
-target_include_directories(gl_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(gl_test_support PUBLIC eggshade_core GTest::gtest OpenGL::OpenGL OpenGL::EGL
-                      PRIVATE eggshade_warnings)
+# Shared by the GL tests and the benchmarks: one debug GL context per test program, comparisons
+# that write images on failure, Mesa's fixed-function pipeline as an independent oracle, and a
+# harness that runs lighting.glsl at chosen points.
+add_library(eggshade_test_support STATIC support/gl_test.cpp support/fixed_function.cpp
+            support/fixed_function_lighting.cpp support/glsl_lighting.cpp support/legacy_target.cpp)
+target_include_directories(eggshade_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(eggshade_test_support PUBLIC eggshade_gl eggshade_platform GTest::gtest OpenGL::OpenGL
+                      OpenGL::EGL PRIVATE eggshade_warnings)
+target_compile_definitions(eggshade_test_support PRIVATE
+  EGGSHADE_TEST_SUPPORT_SHADERS="${CMAKE_CURRENT_SOURCE_DIR}/support/shaders")
 
 add_executable(image_tests
-  test_fixed_function_parity.cpp
-  test_glsl_lighting.cpp
-  test_phong_accuracy.cpp
-  test_semantics.cpp
-  test_probe_and_terms.cpp
-  test_shader_reload.cpp
+  gl/test_fixed_function_parity.cpp
+  gl/test_glsl_lighting.cpp
+  gl/test_phong_accuracy.cpp
+  gl/test_semantics.cpp
+  gl/test_probe_and_terms.cpp
+  gl/test_shader_reload.cpp
 )
-target_link_libraries(image_tests PRIVATE gl_test_support eggshade_warnings GTest::gtest_main)
+target_link_libraries(image_tests PRIVATE eggshade_test_support eggshade_warnings GTest::gtest_main)
 target_compile_definitions(image_tests PRIVATE EGGSHADE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
 gtest_discover_tests(image_tests DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "EGGSHADE_TEST_FAILURES=${CMAKE_BINARY_DIR}/test-failures")
+
+# Long run: thousands of changing frames, memory and GL object counts stable (a few seconds).
+add_executable(soak_test gl/test_soak.cpp)
+target_link_libraries(soak_test PRIVATE eggshade_test_support eggshade_warnings GTest::gtest_main)
+gtest_discover_tests(soak_test DISCOVERY_TIMEOUT 60)
 
 # The command line as users and scripts call it (exit codes, one-line errors, atomic output).
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:eggshade>)
@@ -39,18 +52,21 @@ add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_F
 # Malformed and hostile scene files: exit 1 and one precise line each, no crash, no output.
 add_test(NAME scene_corpus COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corpus/run_corpus.sh $<TARGET_FILE:eggshade>)
 
+# Atomic output under a full disk, a killed process and a read-only directory.
+add_test(NAME atomic_output COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/atomic/test_atomic_output.sh $<TARGET_FILE:eggshade>)
+
+# The viewer's state logic without a window (CPU only), then the real window under Xvfb.
+add_executable(viewer_state_tests unit/test_viewer_state.cpp)
+target_link_libraries(viewer_state_tests PRIVATE eggshade_app eggshade_warnings GTest::gtest_main)
+gtest_discover_tests(viewer_state_tests DISCOVERY_TIMEOUT 60)
 if(EGGSHADE_HAVE_VIEWER)
-  add_subdirectory(window)  # the viewer: state logic, and the real window under Xvfb
+  add_subdirectory(window)
+else()
+  # Not skipped quietly: a build without the viewer fails this test and says why.
+  add_test(NAME window_viewer_built
+           COMMAND sh -c "echo 'eggshade was built without the viewer (run make deps)'; exit 1")
 endif()
 
 if(EGGSHADE_FUZZ)
   add_subdirectory(fuzz)
 endif()
-
-# Long run: thousands of changing frames, memory and GL object counts stable (a few seconds).
-add_executable(soak_test test_soak.cpp)
-target_link_libraries(soak_test PRIVATE gl_test_support eggshade_warnings GTest::gtest_main)
-gtest_discover_tests(soak_test DISCOVERY_TIMEOUT 60)
-
-# Atomic output under a full disk, a killed process and a read-only directory.
-add_test(NAME atomic_output COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/atomic/test_atomic_output.sh $<TARGET_FILE:eggshade>)

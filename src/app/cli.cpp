@@ -4,33 +4,37 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <iostream>
-#include <map>
+#include <string>
+#include <vector>
 
+#include "app/controls.hpp"
 #include "core/egg.hpp"
+#include "core/terms.hpp"
 
 namespace eggshade {
 namespace {
 
 constexpr int kMaxImageSide = 16384;
 
-const char* kControlsHelp = R"(Viewer controls:
-  left drag        orbit the camera        scroll       zoom
-  right drag       move the selected light ctrl+scroll  its distance
-  1-8              select a light          shift+1-8    solo a light (again: all)
-  G / P / F        Gouraud / Phong / Flat  T            terms: all/ambient/diffuse/specular
-  ctrl+click       probe the lighting      V            normals as colours (N*0.5+0.5)
-  C                side-by-side comparison W            wireframe overlay
-  N                normals                 L            light markers
-  R                reset the camera        F12          screenshot
-  O                open a scene (path)     H            hide the panel
-  Esc              quit)";
+// The names of the choices, from their tables.
+template <typename Names>
+std::vector<std::string> keysOf(const Names& names) {
+  std::vector<std::string> keys;
+  for (const auto& n : names) keys.push_back(n.key);
+  return keys;
+}
+std::vector<std::string> termNames() {
+  std::vector<std::string> names;
+  for (const TermChoice& choice : kTermChoices) names.push_back(choice.name);
+  return names;
+}
+std::string joined(const std::vector<std::string>& words) {
+  std::string text;
+  for (const std::string& w : words) text += (text.empty() ? "" : " | ") + w;
+  return text;
+}
 
-// Names of the enumerations, for CLI11's transformers.
-const std::map<std::string, Shading> kShadings = {
-    {"gouraud", Shading::Gouraud}, {"phong", Shading::Phong}, {"flat", Shading::Flat}};
-const std::map<std::string, SpecularModel> kSpeculars = {{"blinn", SpecularModel::Blinn},
-                                                         {"phong", SpecularModel::Phong}};
-const std::map<std::string, int> kTerms = {{"all", 7}, {"ambient", 1}, {"diffuse", 2}, {"specular", 4}};
+std::string controlsHelp() { return "Viewer controls:\n" + controlsText(2); }
 
 const CLI::Validator kSubdivisions(
     [](std::string& value) -> std::string {
@@ -68,10 +72,9 @@ void addCommon(CLI::App& app, CommonOptions& o, CommonFlags& f) {
   app.add_option("--height", o.height, "Image height in pixels, 1-16384 (default 800)")
       ->check(integerIn(1, kMaxImageSide))
       ->type_name("H");
-  app.add_option("--shading", f.shading, "gouraud | phong | flat")
-      ->check(CLI::IsMember({"gouraud", "phong", "flat"}));
+  app.add_option("--shading", f.shading, joined(keysOf(kShadingNames)))->check(CLI::IsMember(keysOf(kShadingNames)));
   app.add_option("--specular", f.specular, "blinn (half vector) | phong (reflection vector)")
-      ->check(CLI::IsMember({"blinn", "phong"}));
+      ->check(CLI::IsMember(keysOf(kSpecularModelNames)));
   app.add_option("--subdivisions", o.subdivisions, "Egg subdivisions N, even, 4-2048")->check(kSubdivisions);
   app.add_option("--samples", o.samples, "MSAA samples: 1 (off), 2, 4, 8 or 16 (default 4)")
       ->check(CLI::IsMember({1, 2, 4, 8, 16}));
@@ -79,15 +82,15 @@ void addCommon(CLI::App& app, CommonOptions& o, CommonFlags& f) {
                  "Read the GLSL files from DIR instead of the embedded copies")
       ->check(CLI::Validator(CLI::ExistingDirectory).description(""))
       ->type_name("DIR");
-  app.add_option("--terms", f.terms,
-                 "all | ambient | diffuse | specular: which part of the equation is drawn")
-      ->check(CLI::IsMember({"all", "ambient", "diffuse", "specular"}));
+  app.add_option("--terms", f.terms, joined(termNames()) + ": which part of the equation is drawn")
+      ->check(CLI::IsMember(termNames()));
 }
 
 void finishCommon(CommonOptions& o, const CommonFlags& f) {
-  if (!f.shading.empty()) o.shading = kShadings.at(f.shading);
-  if (!f.specular.empty()) o.specular = kSpeculars.at(f.specular);
-  if (!f.terms.empty()) o.termMask = kTerms.at(f.terms);
+  // The validators above have accepted only the tables' names.
+  if (!f.shading.empty()) parseShading(f.shading, o.shading.emplace());
+  if (!f.specular.empty()) parseSpecularModel(f.specular, o.specular.emplace());
+  if (!f.terms.empty()) o.termMask = parseTerms(f.terms).value_or(kAllTerms);
 }
 
 // CLI11's messages may span lines; the contract wants one.
@@ -106,7 +109,7 @@ ParseResult parseCommandLine(int argc, char** argv) {
                "Without a subcommand: the interactive viewer on the built-in default scene.",
                "eggshade"};
   app.set_version_flag("--version", "eggshade " EGGSHADE_VERSION);
-  app.footer(std::string(kControlsHelp) + "\n\n" + kExitStatus +
+  app.footer(controlsHelp() + "\n" + kExitStatus +
              "\nScene files and conventions: see README.md (eggshade scene prints the defaults).\n");
   app.require_subcommand(0, 1);
 
@@ -118,7 +121,7 @@ ParseResult parseCommandLine(int argc, char** argv) {
       ->check(CLI::Range(1, 1000000));
   view->add_option("--screenshot", inv.screenshot, "After the frames, save the window's image to OUT.png")
       ->type_name("OUT.png");
-  view->footer(std::string(kControlsHelp) + "\n\n" + kExitStatus + "\n");
+  view->footer(controlsHelp() + "\n" + kExitStatus + "\n");
 
   CLI::App* render = app.add_subcommand("render", "Render the scene headless (EGL) into a PNG");
   addCommon(*render, inv.common, flags);
@@ -199,7 +202,7 @@ ParseResult parseCommandLine(int argc, char** argv) {
 
 void applyOverrides(const CommonOptions& o, Scene& scene) {
   if (o.shading) scene.shading = *o.shading;
-  if (o.specular) scene.specular = *o.specular;
+  if (o.specular) scene.specularModel = *o.specular;
   if (o.subdivisions) scene.subdivisions = *o.subdivisions;
 }
 

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/scene.hpp"
+#include "core/terms.hpp"
 
 namespace eggshade {
 
@@ -19,7 +20,7 @@ struct CommonOptions {
   std::optional<int> subdivisions;
   std::optional<int> samples;  // unset: 4, or fewer when the GL cannot
   std::optional<std::string> shaderDirectory;
-  int termMask = 7;  // TermMask bits
+  int termMask = kAllTerms;  // TermBits (--terms)
 };
 
 struct Invocation {

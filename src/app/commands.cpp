@@ -11,7 +11,10 @@
 #include <optional>
 #include <vector>
 
+#include "app/errors.hpp"
+#include "app/probe_json.hpp"
 #include "core/atomic_file.hpp"
+#include "core/frame_plan.hpp"
 #include "core/image.hpp"
 #include "core/obj_export.hpp"
 #include "core/probe.hpp"
@@ -44,18 +47,24 @@ Scene loadScene(const CommonOptions& options) {
 class HeadlessSession {
  public:
   explicit HeadlessSession(const CommonOptions& options)
-      : context_(HeadlessOptions{glDebugRequested(), false}) {
+      : options_(options), context_(HeadlessOptions{glDebugRequested(), false}) {
     if (!loadGlFunctions(&HeadlessContext::getProcAddress))
       throw std::runtime_error("the headless EGL context does not provide OpenGL 3.3 core");
     messenger_.emplace(glDebugRequested());
     const FramebufferLimits limits = queryFramebufferLimits();
     const int samples = options.samples.value_or(std::min(kDefaultSamples, std::max(limits.maxSamples, 1)));
     renderer_.emplace(options.shaderDirectory ? ShaderLibrary(*options.shaderDirectory) : ShaderLibrary());
-    renderer_->setTermMask(options.termMask);
     target_.emplace(options.width, options.height, samples);
   }
 
-  Renderer& renderer() { return *renderer_; }
+  // The frame the command line asks for: the whole image, with --terms.
+  FramePlan plan(const Scene& scene) const {
+    FrameOptions frame;
+    frame.terms = options_.termMask;
+    return planFrame(scene, frame, options_.width, options_.height);
+  }
+  const EggMesh& mesh(const FramePlan& plan) { return meshes_.get(plan.subdivisions); }
+  void draw(const FramePlan& plan) { renderer_->draw(plan, mesh(plan), target_->target()); }
   OffscreenTarget& target() { return *target_; }
   // Throws when GL reported an error in a debug run.
   void checkGl(const char* where) {
@@ -65,8 +74,10 @@ class HeadlessSession {
   }
 
  private:
+  const CommonOptions& options_;
   HeadlessContext context_;
   std::optional<GlDebugMessenger> messenger_;
+  EggMeshCache meshes_;
   std::optional<Renderer> renderer_;
   std::optional<OffscreenTarget> target_;
 };
@@ -84,18 +95,11 @@ int guarded(F body) {
 
 }  // namespace
 
-void reportError(const std::string& text) {
-  // Multi-line texts (a GLSL compiler log) keep their first line on the error line.
-  const std::size_t newline = text.find('\n');
-  std::cerr << "eggshade: error: " << text.substr(0, newline) << "\n";
-  if (newline != std::string::npos) std::cerr << text.substr(newline + 1) << "\n";
-}
-
 int runRender(const Invocation& inv) {
   return guarded([&] {
     const Scene scene = loadScene(inv.common);
     HeadlessSession session(inv.common);
-    session.renderer().render(scene, session.target().target());
+    session.draw(session.plan(scene));
     const Image image = session.target().read();
     session.checkGl("render");
     writePng(inv.output, image);
@@ -107,17 +111,18 @@ int runBench(const Invocation& inv) {
   return guarded([&] {
     const Scene scene = loadScene(inv.common);
     HeadlessSession session(inv.common);
-    session.renderer().prepareMesh(scene.subdivisions);  // mesh generation is not a frame's cost
-    // One untimed frame first: llvmpipe compiles each program's code at its first draw, a
-    // one-off cost (tens of milliseconds) that would otherwise show as the p95.
-    session.renderer().render(scene, session.target().target());
-    glFinish();
+    const FramePlan plan = session.plan(scene);
+    // One untimed frame first: the mesh is made and uploaded (not a frame's cost), and llvmpipe
+    // compiles each program's code at its first draw, a one-off cost that would otherwise show
+    // as the p95.
+    session.draw(plan);
+    Renderer::finish();
     std::vector<double> ms;
     ms.reserve(static_cast<std::size_t>(inv.frames));
     for (int k = 0; k < inv.frames; ++k) {
       const auto start = std::chrono::steady_clock::now();
-      session.renderer().render(scene, session.target().target());
-      glFinish();  // a frame's time includes its completion, not only its submission
+      session.draw(plan);
+      Renderer::finish();  // a frame's time includes its completion, not only its submission
       ms.push_back(
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
     }
@@ -133,7 +138,7 @@ int runBench(const Invocation& inv) {
     out["height"] = inv.common.height;
     out["subdivisions"] = scene.subdivisions;
     out["shading"] = toString(scene.shading);
-    out["triangles"] = session.renderer().triangleCount();
+    out["triangles"] = session.mesh(plan).triangleCount();
     out["ms_median"] = quantile(0.5);
     out["ms_p95"] = quantile(0.95);
     out["renderer"] = glRendererString();
@@ -142,69 +147,19 @@ int runBench(const Invocation& inv) {
   });
 }
 
-namespace {
-nlohmann::ordered_json toJson(const glm::dvec3& v) { return {v.x, v.y, v.z}; }
-}  // namespace
-
 int runProbe(const Invocation& inv) {
   return guarded([&] {
     const Scene scene = loadScene(inv.common);
     HeadlessSession session(inv.common);
-    session.renderer().render(scene, session.target().target());
+    const FramePlan plan = session.plan(scene);
+    session.draw(plan);
     const Image image = session.target().read();
     session.checkGl("probe");
     const std::uint8_t* px = image.pixel(inv.probeX, inv.probeY);
-    const auto probe = probePixel(scene, session.renderer().mesh(), inv.common.width, inv.common.height,
-                                  inv.probeX, inv.probeY, inv.common.termMask);
-    std::cout << probeJson(scene, probe, {px[0], px[1], px[2]}, inv.common.termMask) << "\n";
+    const auto probe = probePixel(plan, session.mesh(plan), inv.probeX, inv.probeY);
+    std::cout << probeJson(plan, inv.probeX, inv.probeY, probe, {px[0], px[1], px[2]}) << "\n";
     return 0;
   });
-}
-
-std::string probeJson(const Scene& scene, const std::optional<ProbeResult>& probe,
-                      const std::array<int, 3>& px, int termMask) {
-  const nlohmann::ordered_json pixel = {px[0], px[1], px[2]};
-  nlohmann::ordered_json out;
-  out["hit"] = probe.has_value();
-  // Beyond the contract's keys, on hits and misses alike: how the pixel was drawn.
-  out["shading"] = toString(scene.shading);
-  out["terms"] = termMask == kAllTerms      ? "all"
-                 : termMask == kAmbientTerm ? "ambient"
-                 : termMask == kDiffuseTerm ? "diffuse"
-                                            : "specular";
-  if (probe) {
-    out["u"] = probe->u;
-    out["v"] = probe->v;
-    out["position"] = toJson(probe->position);
-    out["normal"] = toJson(probe->normal);
-    nlohmann::ordered_json lights = nlohmann::ordered_json::array();
-    for (const LightContribution& c : probe->lighting.lights) {
-      nlohmann::ordered_json l;
-      l["index"] = c.index;
-      l["distance"] = c.distance;
-      l["attenuation"] = c.attenuation;
-      l["n_dot_l"] = c.nDotL;
-      l["ambient"] = toJson(c.ambient);
-      l["diffuse"] = toJson(c.diffuse);
-      l["specular"] = toJson(c.specular);
-      l["l"] = toJson(c.toLight);
-      l[scene.specular == SpecularModel::Blinn ? "h" : "r"] = toJson(c.specularVector);
-      l[scene.specular == SpecularModel::Blinn ? "n_dot_h" : "r_dot_v"] = c.specularBase;
-      lights.push_back(l);
-    }
-    out["lights"] = lights;
-    out["total"] = toJson(probe->total);
-    out["pixel"] = pixel;
-    // What explains the pixel in each mode.
-    const glm::ivec3 expected(glm::round(probe->shaded * 255.0));
-    out["expected_pixel"] = {expected.x, expected.y, expected.z};
-    out["surface_normal"] = toJson(probe->surfaceNormal);
-    out["emission"] = toJson(probe->lighting.emission);
-    out["global_ambient"] = toJson(probe->lighting.globalAmbient);
-  } else {
-    out["pixel"] = pixel;
-  }
-  return out.dump();
 }
 
 int runMesh(const Invocation& inv) {

@@ -1,5 +1,6 @@
 // `eggshade view` in a build without GLFW or Dear ImGui: says what is missing.
 #include "app/commands.hpp"
+#include "app/errors.hpp"
 
 namespace eggshade {
 

@@ -1,9 +1,8 @@
-// Input to scene changes, selection, dirty tracking and range enforcement for the viewer.
+// Input to scene changes, selection, the unsaved mark and the checks of typed values.
 #include "app/viewer_state.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <type_traits>
 #include <utility>
 #include <variant>
@@ -13,12 +12,6 @@
 
 namespace eggshade {
 namespace {
-
-std::string number(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", v);
-  return text;
-}
 
 std::string baseName(const std::string& path) {
   const std::size_t slash = path.find_last_of('/');
@@ -44,10 +37,9 @@ void ViewerState::handle(const InputEvent& event, bool mouseCaptured, bool keybo
           onScroll(e, mouseCaptured);
         else if constexpr (std::is_same_v<T, KeyEvent>)
           onKey(e, keyboardCaptured);
-        else if constexpr (std::is_same_v<T, ResizeEvent>)
-          redraw_ = true;
         else if constexpr (std::is_same_v<T, CloseEvent>)
           quit_ = true;
+        // A ResizeEvent changes nothing here: the loop reads the new sizes.
       },
       event);
 }
@@ -79,7 +71,6 @@ void ViewerState::onMouseButton(const MouseButtonEvent& e, bool captured) {
     // A probe click picks a point; it is not the start of an orbit.
     probeRequest_ = ProbeRequest{e.x, e.y};
     drag_ = Drag::Ignored;
-    redraw_ = true;
   } else if (e.button == MouseButton::Left && overDivider(e.x))
     drag_ = Drag::Divider;
   else if (e.button == MouseButton::Left)
@@ -101,8 +92,7 @@ void ViewerState::onCursor(const CursorEvent& e) {
       Camera& c = scene.camera;
       c.azimuth = wrapDegrees(c.azimuth - dx * controls::kOrbitDegreesPerPoint);
       c.elevation = std::clamp(c.elevation + dy * controls::kOrbitDegreesPerPoint,
-                               -limits::kCameraElevationMax, limits::kCameraElevationMax);
-      redraw_ = true;
+                               rules::kCameraElevation.min, rules::kCameraElevation.max);
       break;
     }
     case Drag::Light: {
@@ -110,13 +100,11 @@ void ViewerState::onCursor(const CursorEvent& e) {
       Light& l = scene.lights[static_cast<std::size_t>(selected_)];
       l.azimuth = wrapDegrees(l.azimuth + dx * controls::kLightDegreesPerPoint);
       l.elevation = std::clamp(l.elevation - dy * controls::kLightDegreesPerPoint,
-                               -limits::kLightElevationMax, limits::kLightElevationMax);
-      redraw_ = true;
+                               rules::kLightElevation.min, rules::kLightElevation.max);
       break;
     }
     case Drag::Divider:
       view.split = std::clamp(e.x / windowWidth_, controls::kSplitMin, controls::kSplitMax);
-      redraw_ = true;
       break;
     case Drag::None:
     case Drag::Ignored: break;
@@ -132,9 +120,8 @@ void ViewerState::onScroll(const ScrollEvent& e, bool captured) {
     l.distance = std::clamp(l.distance * factor, controls::kLightDistanceMin, controls::kLightDistanceMax);
   } else {
     Camera& c = scene.camera;
-    c.distance = std::clamp(c.distance * factor, limits::kCameraDistanceMin, limits::kCameraDistanceMax);
+    c.distance = std::clamp(c.distance * factor, rules::kCameraDistance.min, rules::kCameraDistance.max);
   }
-  redraw_ = true;
 }
 
 void ViewerState::onKey(const KeyEvent& e, bool captured) {
@@ -183,13 +170,11 @@ void ViewerState::onKey(const KeyEvent& e, bool captured) {
       break;
     default: return;
   }
-  redraw_ = true;
 }
 
 void ViewerState::selectLight(int index) {
   if (index < 0 || index >= static_cast<int>(scene.lights.size())) return;
   selected_ = index;
-  redraw_ = true;  // the marker's rim and the panel's highlight move
 }
 
 bool ViewerState::addLight() {
@@ -200,34 +185,37 @@ bool ViewerState::addLight() {
   light.azimuth = wrapDegrees(-45 + 90.0 * index + (index >= 4 ? 45 : 0));
   scene.lights.push_back(light);
   selected_ = index;
-  redraw_ = true;
   return true;
 }
 
 void ViewerState::toggleSolo(int index) {
   if (index < 0 || index >= static_cast<int>(scene.lights.size())) return;
   view.solo = view.solo == index ? -1 : index;
-  redraw_ = true;
 }
 
-void ViewerState::cycleTerms() {
-  switch (view.terms) {
-    case terms::kAll: view.terms = terms::kAmbient; break;
-    case terms::kAmbient: view.terms = terms::kDiffuse; break;
-    case terms::kDiffuse: view.terms = terms::kSpecular; break;
-    default: view.terms = terms::kAll; break;
-  }
-  redraw_ = true;
+void ViewerState::cycleTerms() { view.terms = nextTerms(view.terms); }
+
+FrameOptions ViewerState::frameOptions() const {
+  FrameOptions o;
+  o.terms = view.terms;
+  o.surface = view.normalsView ? SurfaceView::Normals : SurfaceView::Lit;
+  o.solo = view.solo;
+  o.wipe = view.compare;
+  o.left = view.compareLeft;
+  o.right = view.compareRight;
+  o.wipeSplit = view.split;
+  return o;
 }
 
-int ViewerState::splitPixel(int framebufferWidth) const {
-  if (framebufferWidth < 2) return framebufferWidth;
-  return std::clamp(static_cast<int>(std::lround(view.split * framebufferWidth)), 1, framebufferWidth - 1);
+bool ViewOptions::operator==(const ViewOptions& o) const {
+  return terms == o.terms && normalsView == o.normalsView && solo == o.solo && probeMode == o.probeMode &&
+         wireframe == o.wireframe && normals == o.normals && lightMarkers == o.lightMarkers &&
+         compare == o.compare && compareLeft == o.compareLeft && compareRight == o.compareRight &&
+         split == o.split && panelVisible == o.panelVisible && animateLights == o.animateLights;
 }
 
-Shading ViewerState::shadingAtPixel(int px, int framebufferWidth) const {
-  if (!view.compare) return scene.shading;
-  return px < splitPixel(framebufferWidth) ? view.compareLeft : view.compareRight;
+ViewerState::Snapshot ViewerState::snapshot() const {
+  return {scene, view, selected_, probe_, notice_, windowTitle()};
 }
 
 void ViewerState::removeLight(int index) {
@@ -241,19 +229,16 @@ void ViewerState::removeLight(int index) {
   const int count = static_cast<int>(scene.lights.size());
   if (selected_ >= count) selected_ = count - 1;
   if (drag_ == Drag::Light) drag_ = Drag::Ignored;
-  redraw_ = true;
 }
 
 void ViewerState::animate(double seconds) {
   if (!view.animateLights || seconds <= 0) return;
   for (Light& l : scene.lights)
     l.azimuth = wrapDegrees(l.azimuth + controls::kAnimationDegreesPerSecond * seconds);
-  redraw_ = true;
 }
 
 void ViewerState::resetCamera() {
   scene.camera = Camera{};
-  redraw_ = true;
 }
 
 void ViewerState::resetAll() {
@@ -263,7 +248,6 @@ void ViewerState::resetAll() {
   probeRequest_.reset();
   selected_ = 0;
   drag_ = Drag::None;
-  redraw_ = true;
 }
 
 bool ViewerState::takeScreenshotRequest() { return std::exchange(screenshotRequested_, false); }
@@ -272,7 +256,6 @@ void ViewerState::setSaved(const std::string& path) {
   scenePath_ = path;
   saved_ = scene;
   addRecentFile(path);
-  redraw_ = true;
 }
 
 void ViewerState::loaded(Scene newScene, const std::string& path) {
@@ -290,7 +273,6 @@ std::optional<std::string> ViewerState::openFile(const std::string& path) {
   try {
     next = loadSceneFile(path);  // parsed and validated in full before anything is replaced
   } catch (const std::exception& e) {
-    redraw_ = true;  // the panel shows the message
     return std::string(e.what());
   }
   loaded(std::move(next), path);
@@ -314,16 +296,6 @@ void ViewerState::addRecentFile(const std::string& path) {
   if (recent_.size() > kMaxRecent) recent_.resize(kMaxRecent);
 }
 
-const char* termsName(int mask) {
-  switch (mask) {
-    case terms::kAll: return "all";
-    case terms::kAmbient: return "ambient";
-    case terms::kDiffuse: return "diffuse";
-    case terms::kSpecular: return "specular";
-    default: return "custom";
-  }
-}
-
 bool framebufferPixel(double x, double y, double windowWidth, double windowHeight, int framebufferWidth,
                       int framebufferHeight, int& px, int& py) {
   if (!(windowWidth > 0) || !(windowHeight > 0) || framebufferWidth <= 0 || framebufferHeight <= 0)
@@ -334,14 +306,6 @@ bool framebufferPixel(double x, double y, double windowWidth, double windowHeigh
   return true;
 }
 
-Scene soloScene(const Scene& scene, int solo) {
-  Scene copy = scene;
-  if (solo < 0 || solo >= static_cast<int>(copy.lights.size())) return copy;
-  for (int i = 0; i < static_cast<int>(copy.lights.size()); ++i)
-    if (i != solo) copy.lights[static_cast<std::size_t>(i)].enabled = false;
-  return copy;
-}
-
 double wrapDegrees(double degrees) {
   if (!std::isfinite(degrees)) return 0;
   double a = std::fmod(degrees + 180.0, 360.0);
@@ -349,108 +313,57 @@ double wrapDegrees(double degrees) {
   return a - 180.0;
 }
 
-std::optional<std::string> enforceFinite(const std::string& field, double& value, double fallback) {
-  if (std::isfinite(value)) return std::nullopt;
-  value = fallback;
-  return field + ": must be a finite number; set to " + number(fallback);
+namespace {
+
+// "FIELD: must be ALLOWED (got TYPED); kept PREVIOUS".
+std::string refused(const std::string& field, const std::string& allowed, const std::string& typed,
+                    const std::string& kept) {
+  return field + ": " + mustBe(allowed, typed) + "; kept " + kept;
 }
 
-std::optional<std::string> enforceRange(const std::string& field, double& value, double lo, double hi) {
-  if (auto m = enforceFinite(field, value, lo)) return m;
-  if (value >= lo && value <= hi) return std::nullopt;
+std::string colourText(const Colour& c) {
+  return "[" + formatValue(c.x) + ", " + formatValue(c.y) + ", " + formatValue(c.z) + "]";
+}
+
+}  // namespace
+
+std::optional<std::string> acceptEdit(const std::string& field, const NumberRule& rule, double& value,
+                                      double previous) {
+  if (rule.allows(value)) return std::nullopt;
   const double typed = value;
-  value = std::clamp(value, lo, hi);
-  return field + ": " + number(typed) + " is outside " + number(lo) + " to " + number(hi) + "; set to " +
-         number(value);
+  value = previous;
+  return refused(field, rule.allowed, formatValue(typed), formatValue(previous));
 }
 
-std::optional<std::string> enforceAtLeast(const std::string& field, double& value, double lo) {
-  if (auto m = enforceFinite(field, value, lo)) return m;
-  if (value >= lo) return std::nullopt;
-  const double typed = value;
-  value = lo;
-  return field + ": " + number(typed) + " is below the least allowed, " + number(lo) + "; set to " +
-         number(lo);
-}
-
-std::optional<std::string> enforceColour(const std::string& field, Colour& colour) {
-  bool changed = false;
-  for (int k = 0; k < 3; ++k) {
-    if (!std::isfinite(colour[k]) || colour[k] < 0) {
-      colour[k] = 0;
-      changed = true;
+std::optional<std::string> acceptColourEdit(const std::string& field, Colour& colour, const Colour& previous) {
+  for (int k = 0; k < 3; ++k)
+    if (!rules::kColourComponent.allows(colour[k])) {
+      const Colour typed = colour;
+      colour = previous;
+      return refused(field, rules::kColourAllowed, colourText(typed), colourText(previous));
     }
-  }
-  if (!changed) return std::nullopt;
-  return field + ": colour components must be finite and at least 0; negative ones set to 0";
+  return std::nullopt;
 }
 
-std::optional<std::string> enforceSubdivisions(int& n) {
+std::optional<std::string> acceptSubdivisionsEdit(int& n, int previous) {
   if (isValidSubdivisions(n)) return std::nullopt;
   const int typed = n;
-  n = std::clamp(n, kMinSubdivisions, kMaxSubdivisions);
-  if (n % 2) ++n;
-  return "subdivisions: " + std::to_string(typed) + " is not an even number from " +
-         std::to_string(kMinSubdivisions) + " to " + std::to_string(kMaxSubdivisions) + "; set to " +
-         std::to_string(n);
+  n = previous;
+  return refused("egg.subdivisions", rules::kSubdivisionsAllowed, std::to_string(typed), std::to_string(previous));
 }
 
-std::optional<std::string> enforceAttenuation(const std::string& field, Attenuation& a,
-                                              const Attenuation& before) {
-  std::optional<std::string> message;
-  for (auto [name, value] : {std::pair{"constant", &a.constant}, std::pair{"linear", &a.linear},
-                             std::pair{"quadratic", &a.quadratic}})
-    if (auto m = enforceAtLeast(field + "." + name, *value, 0)) message = m;
-  if (a.constant == 0 && a.linear == 0 && a.quadratic == 0) {
-    a = before;
-    if (a.constant == 0 && a.linear == 0 && a.quadratic == 0) a.constant = 1;
-    message = field +
-              ": the coefficients cannot all be 0 (the light would be infinitely bright); "
-              "change undone";
-  }
-  return message;
-}
-
-std::vector<std::string> enforceScene(Scene& s) {
-  std::vector<std::string> messages;
-  auto keep = [&](std::optional<std::string> m) {
-    if (m) messages.push_back(*m);
-  };
-  keep(enforceSubdivisions(s.subdivisions));
-  keep(enforceColour("material.ambient", s.material.ambient));
-  keep(enforceColour("material.diffuse", s.material.diffuse));
-  keep(enforceColour("material.specular", s.material.specular));
-  keep(enforceColour("material.emission", s.material.emission));
-  keep(
-      enforceRange("material.shininess", s.material.shininess, limits::kShininessMin, limits::kShininessMax));
-  keep(enforceColour("ambient", s.ambient));
-  keep(enforceColour("background", s.background));
-  if (s.lights.size() > static_cast<std::size_t>(kMaxLights)) {
-    s.lights.resize(kMaxLights);
-    messages.push_back("lights: at most " + std::to_string(kMaxLights) + "; the others removed");
-  }
-  for (std::size_t i = 0; i < s.lights.size(); ++i) {
-    Light& l = s.lights[i];
-    const std::string f = "lights[" + std::to_string(i) + "]";
-    keep(enforceColour(f + ".ambient", l.ambient));
-    keep(enforceColour(f + ".diffuse", l.diffuse));
-    keep(enforceColour(f + ".specular", l.specular));
-    keep(enforceFinite(f + ".azimuth", l.azimuth, 0));
-    keep(
-        enforceRange(f + ".elevation", l.elevation, -limits::kLightElevationMax, limits::kLightElevationMax));
-    if (!(l.distance > 0) || !std::isfinite(l.distance)) {
-      l.distance = controls::kLightDistanceMin;
-      messages.push_back(f + ".distance: must be above 0; set to " + number(l.distance));
+std::optional<std::string> acceptAttenuationEdit(const std::string& field, Attenuation& a,
+                                                 const Attenuation& previous) {
+  const std::pair<const char*, double Attenuation::*> parts[] = {
+      {"constant", &Attenuation::constant}, {"linear", &Attenuation::linear}, {"quadratic", &Attenuation::quadratic}};
+  for (const auto& [name, member] : parts)
+    if (auto message = acceptEdit(field + "." + name, rules::kAttenuationCoefficient, a.*member, previous.*member)) {
+      a = previous;
+      return message;
     }
-    keep(enforceAttenuation(f + ".attenuation", l.attenuation, Attenuation{}));
-  }
-  Camera& c = s.camera;
-  keep(enforceFinite("camera.azimuth", c.azimuth, 0));
-  keep(enforceRange("camera.elevation", c.elevation, -limits::kCameraElevationMax,
-                    limits::kCameraElevationMax));
-  keep(enforceRange("camera.distance", c.distance, limits::kCameraDistanceMin, limits::kCameraDistanceMax));
-  keep(enforceRange("camera.fov", c.fov, limits::kFovMin, limits::kFovMax));
-  return messages;
+  if (isValidAttenuation(a)) return std::nullopt;
+  a = previous;
+  return field + ": " + rules::kAttenuationNotAllZero + "; kept the previous coefficients";
 }
 
 }  // namespace eggshade

@@ -1,5 +1,5 @@
 // The viewer's state and its pure logic: input events to camera and light changes, view options,
-// the scene file's name and unsaved mark, redraw tracking. No GL, no GLFW: unit-tested alone.
+// the scene file's name and unsaved mark. No GL, no GLFW: unit-tested alone.
 #pragma once
 
 #include <glm/vec3.hpp>
@@ -8,7 +8,10 @@
 #include <utility>
 #include <vector>
 
+#include "core/frame_plan.hpp"
 #include "core/scene.hpp"
+#include "core/scene_rules.hpp"
+#include "core/terms.hpp"
 #include "platform/input_events.hpp"
 
 namespace eggshade {
@@ -24,17 +27,9 @@ inline constexpr double kSplitMin = 0.05, kSplitMax = 0.95;
 inline constexpr double kAnimationDegreesPerSecond = 30;  // "animate lights": one turn in 12 s
 }  // namespace controls
 
-// Which parts of the lighting equation are drawn: the same bits as the renderer's TermMask and
-// `--terms` (ambient includes emission and the global ambient).
-namespace terms {
-inline constexpr int kAmbient = 1, kDiffuse = 2, kSpecular = 4, kAll = 7;
-}  // namespace terms
-// "all", "ambient", "diffuse", "specular" (or "custom" for any other mask).
-const char* termsName(int mask);
-
 // What is shown besides the scene itself; not saved in scene files.
 struct ViewOptions {
-  int terms = terms::kAll;
+  int terms = kAllTerms;
   bool normalsView = false;  // the egg coloured by its shading normal (RGB = N*0.5+0.5)
   int solo = -1;             // index of the one light drawn, −1: all enabled lights
   bool probeMode = false;    // a plain left click probes (Ctrl+click always does)
@@ -47,6 +42,8 @@ struct ViewOptions {
   double split = 0.5;  // divider position, share of the width from the left
   bool panelVisible = true;
   bool animateLights = false;
+  bool operator==(const ViewOptions& o) const;
+  bool operator!=(const ViewOptions& o) const { return !(*this == o); }
 };
 
 // A click that asks for the lighting probe, in window coordinates (screen points).
@@ -60,16 +57,15 @@ struct ProbeAnchor {
   glm::dvec3 position{0};  // on the mesh, world space
   glm::dvec3 normal{0};    // the shading normal found there at the pick
   double u = 0, v = 0;
+  bool operator==(const ProbeAnchor& o) const {
+    return position == o.position && normal == o.normal && u == o.u && v == o.v;
+  }
 };
 
 // Window coordinates → the framebuffer pixel under them, counted from the top-left (a HiDPI
 // framebuffer has more pixels than the window has points). False outside the framebuffer.
 bool framebufferPixel(double x, double y, double windowWidth, double windowHeight, int framebufferWidth,
                       int framebufferHeight, int& px, int& py);
-
-// The scene as drawn: a copy in which every light but `solo` is disabled (solo < 0 or out of
-// range: the scene unchanged). The user's scene is never edited, so its unsaved mark stays.
-Scene soloScene(const Scene& scene, int solo);
 
 class ViewerState {
  public:
@@ -97,31 +93,21 @@ class ViewerState {
   void selectLight(int index);
   bool addLight();  // false at kMaxLights
   void removeLight(int index);
-  // Shows only light `index` (again: all lights); ignored for a light that does not exist.
+  // Shows only light `index` (again: all lights); ignored for a light that does not exist. The
+  // solo is a view option: the frame draws the other lights off, the scene is not changed.
   void toggleSolo(int index);
-  // The scene the renderer draws: with the solo applied.
-  Scene drawnScene() const { return soloScene(scene, view.solo); }
 
   // --- view modes ----------------------------------------------------------------------------
   void cycleTerms();  // all → ambient → diffuse → specular → all
-  // The framebuffer column where the split view's right half starts (the renderer and the
-  // probe must agree on it).
-  int splitPixel(int framebufferWidth) const;
-  // The shading that framebuffer column shows: one of the split view's halves, or the scene's.
-  Shading shadingAtPixel(int px, int framebufferWidth) const;
+  // What the frame plan needs from the view: terms, normals view, solo, the split.
+  FrameOptions frameOptions() const;
 
   // --- lighting probe ------------------------------------------------------------------------
   // The latest probe click since the last call (Ctrl+left click, or a left click in probe mode).
   std::optional<ProbeRequest> takeProbeRequest() { return std::exchange(probeRequest_, std::nullopt); }
   const std::optional<ProbeAnchor>& probe() const { return probe_; }
-  void setProbe(const ProbeAnchor& anchor) {
-    probe_ = anchor;
-    redraw_ = true;
-  }
-  void clearProbe() {
-    probe_.reset();
-    redraw_ = true;
-  }
+  void setProbe(const ProbeAnchor& anchor) { probe_ = anchor; }
+  void clearProbe() { probe_.reset(); }
   // O: the panel opens the Scene section with its path field focused.
   bool takeOpenFocusRequest() { return std::exchange(openFocusRequested_, false); }
 
@@ -132,18 +118,26 @@ class ViewerState {
   void resetCamera();
   void resetAll();  // the built-in default scene and view; the file name stays
   bool takeScreenshotRequest();
-  void requestScreenshot() {
-    screenshotRequested_ = true;
-    redraw_ = true;
-  }
+  void requestScreenshot() { screenshotRequested_ = true; }
   // Esc quits; with unsaved changes only a second Esc does (the first puts a notice up).
   bool quitRequested() const { return quit_; }
   void requestQuit() { quit_ = true; }
 
-  // --- redraw tracking: any change to what is drawn sets it; the loop clears it after drawing --
-  void markChanged() { redraw_ = true; }
-  bool needsRedraw() const { return redraw_ || view.animateLights; }
-  void clearRedraw() { redraw_ = false; }
+  // Everything of this state that what is on screen depends on: the loop draws again when it
+  // differs from what the last frame showed, so no edit has to remember to ask for a redraw.
+  struct Snapshot {
+    Scene scene;
+    ViewOptions view;
+    int selected;
+    std::optional<ProbeAnchor> probe;
+    std::string notice, title;
+    bool operator==(const Snapshot& o) const {
+      return scene == o.scene && view == o.view && selected == o.selected && probe == o.probe &&
+             notice == o.notice && title == o.title;
+    }
+    bool operator!=(const Snapshot& o) const { return !(*this == o); }
+  };
+  Snapshot snapshot() const;
 
   // --- the scene file --------------------------------------------------------------------------
   const std::string& scenePath() const { return scenePath_; }
@@ -167,10 +161,7 @@ class ViewerState {
 
   // A line the panel shows until the next one (a value brought into range, a file error...).
   const std::string& notice() const { return notice_; }
-  void setNotice(std::string text) {
-    notice_ = std::move(text);
-    redraw_ = true;
-  }
+  void setNotice(std::string text) { notice_ = std::move(text); }
 
  private:
   enum class Drag { None, Orbit, Light, Divider, Ignored };
@@ -179,7 +170,6 @@ class ViewerState {
   double lastX_ = 0, lastY_ = 0;
   double windowWidth_ = 1, windowHeight_ = 1;
   int selected_ = 0;
-  bool redraw_ = true;
   bool screenshotRequested_ = false;
   bool quit_ = false;
   bool quitWarned_ = false;  // the unsaved-changes notice of the first Esc was shown
@@ -192,20 +182,16 @@ class ViewerState {
   std::string notice_;
 };
 
-// --- bringing edited values into the contract's ranges (CONTRACT 3, scene.hpp limits) ---------
-// Each returns a message saying what it changed, or nothing when the value was already allowed;
-// the panel shows the message, so a typed value is never clamped silently.
-std::optional<std::string> enforceRange(const std::string& field, double& value, double lo, double hi);
-std::optional<std::string> enforceAtLeast(const std::string& field, double& value, double lo);
-std::optional<std::string> enforceFinite(const std::string& field, double& value, double fallback);
-std::optional<std::string> enforceColour(const std::string& field, Colour& colour);
-// Even, 4–2048; an odd value is rounded up to the next even one.
-std::optional<std::string> enforceSubdivisions(int& n);
-// Coefficients ≥ 0 and not all zero: an all-zero edit is undone (back to `before`).
-std::optional<std::string> enforceAttenuation(const std::string& field, Attenuation& value,
-                                              const Attenuation& before);
-// Every field of the scene, for a scene that did not come through the panel's widgets.
-std::vector<std::string> enforceScene(Scene& scene);
+// --- checking what is typed into the panel ---------------------------------------------------
+// A value typed into the panel is checked by the scene's own rules (core/scene_rules.hpp), as a
+// scene file's is: one that breaks them is refused, `value` goes back to `previous`, and the
+// message says which field, what is allowed, what was typed and what was kept.
+std::optional<std::string> acceptEdit(const std::string& field, const NumberRule& rule, double& value,
+                                      double previous);
+std::optional<std::string> acceptColourEdit(const std::string& field, Colour& colour, const Colour& previous);
+std::optional<std::string> acceptSubdivisionsEdit(int& subdivisions, int previous);
+std::optional<std::string> acceptAttenuationEdit(const std::string& field, Attenuation& attenuation,
+                                                 const Attenuation& previous);
 
 // Wraps an angle into [−180, 180): azimuths are any angle, this keeps the sliders readable.
 double wrapDegrees(double degrees);

@@ -9,6 +9,8 @@
 #include <glm/matrix.hpp>
 #include <glm/trigonometric.hpp>
 
+#include "core/egg.hpp"
+
 namespace eggshade {
 
 glm::dvec3 sphericalPosition(double azimuthDeg, double elevationDeg, double distance) {
@@ -23,10 +25,9 @@ ViewProjection viewProjection(const Camera& camera, int width, int height) {
   ViewProjection vp;
   vp.eye = cameraPosition(camera);
   vp.view = glm::lookAt(vp.eye, glm::dvec3(0), glm::dvec3(0, 1, 0));
-  // The egg fits in a sphere of radius 5.5 about the origin; light markers may lie farther out.
-  // A near plane close to the egg keeps depth precision; far leaves room for markers.
-  const double kEggRadius = 5.5;
-  const double nearPlane = std::max(0.05, 0.5 * (camera.distance - kEggRadius));
+  // A near plane close to the egg's bounding sphere keeps depth precision; far leaves room for the
+  // light markers, which may lie farther out.
+  const double nearPlane = std::max(0.05, 0.5 * (camera.distance - kEggBoundingRadius));
   const double farPlane = camera.distance + 500.0;
   vp.projection = glm::perspective(glm::radians(camera.fov), double(width) / height, nearPlane, farPlane);
   return vp;

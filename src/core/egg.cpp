@@ -5,6 +5,8 @@
 #include <cassert>
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <glm/gtc/constants.hpp>
+#include <iterator>
 #include <system_error>
 #include <thread>
 #include <vector>
@@ -12,8 +14,7 @@
 namespace eggshade {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kCentreShift = 5.0;  // half the egg's height: centres it on the origin
+constexpr double kPi = glm::pi<double>();
 
 // r(u) = −90u⁵+225u⁴−270u³+180u²−45u: the signed radius (x = r cos πv, z = r sin πv).
 double radius(double u) { return (((-90.0 * u + 225.0) * u - 270.0) * u + 180.0) * u * u - 45.0 * u; }
@@ -43,7 +44,7 @@ bool isValidSubdivisions(long long n) { return n >= kMinSubdivisions && n <= kMa
 
 glm::dvec3 eggPosition(double u, double v) {
   const double r = radius(u);
-  return {r * std::cos(kPi * v), height(u) - kCentreShift, r * std::sin(kPi * v)};
+  return {r * std::cos(kPi * v), height(u) - kEggCentreShift, r * std::sin(kPi * v)};
 }
 
 glm::dvec3 eggReportCrossProduct(double u, double v) {
@@ -110,9 +111,9 @@ void buildEggMesh(int n, EggMesh& mesh) {
     return 2 + static_cast<std::uint32_t>(ring) * n;
   };
 
-  const float bottomY = static_cast<float>(-kCentreShift);
+  const float bottomY = static_cast<float>(-kEggCentreShift);
   mesh.vertices[kBottom] = {{0.0f, bottomY, 0.0f}, {0.0f, -1.0f, 0.0f}};
-  mesh.vertices[kTop] = {{0.0f, static_cast<float>(height(0.5) - kCentreShift), 0.0f}, {0.0f, 1.0f, 0.0f}};
+  mesh.vertices[kTop] = {{0.0f, static_cast<float>(height(0.5) - kEggCentreShift), 0.0f}, {0.0f, 1.0f, 0.0f}};
 
   std::vector<double> cosv(n), sinv(n);
   for (int j = 0; j < n; ++j) {
@@ -125,7 +126,7 @@ void buildEggMesh(int n, EggMesh& mesh) {
       if (i == half) continue;
       const RowTerms row = rowTerms(static_cast<double>(i) / n);
       EggVertex* out = &mesh.vertices[ringBase(i)];
-      const float y = static_cast<float>(row.y - kCentreShift);
+      const float y = static_cast<float>(row.y - kEggCentreShift);
       // |outwardDirection|² = y'²(cos² + sin²) + r'² = y'² + r'² whatever v is, so the row is
       // normalised with one square root instead of one per vertex (the hot loop at large N).
       const double inverseLength = 1.0 / std::sqrt(row.dydu * row.dydu + row.drdu * row.drdu);
@@ -190,6 +191,20 @@ void buildEggMesh(int n, EggMesh& mesh) {
   };
   assert(rowStart(n) == mesh.indices.size());
   forRowSlices(n, indexRows);
+}
+
+const EggMesh& EggMeshCache::get(int subdivisions) {
+  for (auto it = meshes_.begin(); it != meshes_.end(); ++it)
+    if (it->subdivisions == subdivisions) {
+      meshes_.splice(meshes_.begin(), meshes_, it);
+      return meshes_.front();
+    }
+  if (meshes_.size() >= kKept)
+    meshes_.splice(meshes_.begin(), meshes_, std::prev(meshes_.end()));  // its storage is reused
+  else
+    meshes_.emplace_front();
+  buildEggMesh(subdivisions, meshes_.front());
+  return meshes_.front();
 }
 
 }  // namespace eggshade

@@ -2,18 +2,26 @@
 #pragma once
 
 #include <cstdint>
+#include <list>
 #include <glm/vec3.hpp>
 #include <vector>
 
 namespace eggshade {
 
-// Limits of the `subdivisions` parameter (CONTRACT 3): even so that u = 1/2, the top pole, is a
-// grid row.
+// The egg's size (README "Conventions"): the report's y spans 0 to 10; the surface is moved down
+// by half of that so that it is centred on the origin, and a sphere of this radius about the
+// origin holds all of it (the poles are 5 away, the widest ring about 3.5).
+inline constexpr double kEggHeight = 10.0;
+inline constexpr double kEggCentreShift = kEggHeight / 2;
+inline constexpr double kEggBoundingRadius = 5.5;
+
+// Limits of the `subdivisions` parameter (README "Scene files"): even so that u = 1/2, the top
+// pole, is a grid row.
 inline constexpr int kMinSubdivisions = 4;
 inline constexpr int kMaxSubdivisions = 2048;
 bool isValidSubdivisions(long long n);
 
-// The report's surface shifted down by 5 so that the egg is centred on the origin (CONTRACT 4).
+// The report's surface shifted down by kEggCentreShift so that the egg is centred on the origin.
 glm::dvec3 eggPosition(double u, double v);
 // The report's cross product p_u × p_v, not normalised (points inward for u > 1/2, zero at the
 // poles). Kept for tests that check eggNormal against the report's own formula.
@@ -43,5 +51,19 @@ std::size_t eggTriangleCount(int n);
 EggMesh buildEggMesh(int n);
 // Same, reusing the storage of `mesh` (no allocation when the size does not grow).
 void buildEggMesh(int n, EggMesh& mesh);
+
+// The one owner of the CPU meshes of a session: the renderer (which mirrors a mesh on the GPU),
+// the probe and the overlays are all given the mesh from here, so they cannot disagree about
+// it. Keeps the few meshes asked for last; a mesh that falls out gives its storage to the next.
+class EggMeshCache {
+ public:
+  // The mesh of `subdivisions` (isValidSubdivisions), built when not kept. The reference stays
+  // valid until kKept other subdivisions have been asked for.
+  const EggMesh& get(int subdivisions);
+  static constexpr std::size_t kKept = 3;  // a frame's mesh, a reference mesh, and the last one
+
+ private:
+  std::list<EggMesh> meshes_;  // most recently asked for first; a list, so moves keep references
+};
 
 }  // namespace eggshade

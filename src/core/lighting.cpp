@@ -2,6 +2,7 @@
 #include "core/lighting.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <glm/geometric.hpp>
 
@@ -9,25 +10,41 @@
 
 namespace eggshade {
 
-LightingBreakdown evaluateLighting(const Scene& scene, const glm::dvec3& P, const glm::dvec3& N,
-                                   const glm::dvec3& eye) {
-  const Material& m = scene.material;
-  LightingBreakdown out;
-  out.emission = m.emission;
-  out.globalAmbient = scene.ambient * m.ambient;
-  out.total = out.emission + out.globalAmbient;
-  const glm::dvec3 V = glm::normalize(eye - P);
+LightingInputs lightingInputs(const Scene& scene, int terms, int solo) {
+  LightingInputs in;
   for (std::size_t i = 0; i < scene.lights.size(); ++i) {
     const Light& light = scene.lights[i];
-    if (!light.enabled) continue;
+    const bool drawn = light.enabled && (solo < 0 || solo >= static_cast<int>(scene.lights.size()) ||
+                                         static_cast<int>(i) == solo);
+    if (drawn) in.lights.push_back({static_cast<int>(i), lightPosition(light), light});
+  }
+  assert(in.lights.size() <= static_cast<std::size_t>(kMaxLights));
+  in.material = scene.material;
+  in.globalAmbient = scene.globalAmbient;
+  in.specularModel = scene.specularModel;
+  in.terms = terms;
+  in.srgb = scene.srgb;
+  return in;
+}
+
+LightingBreakdown evaluateLighting(const LightingInputs& in, const glm::dvec3& P, const glm::dvec3& N,
+                                   const glm::dvec3& eye) {
+  const Material& m = in.material;
+  LightingBreakdown out;
+  out.emission = m.emission;
+  out.globalAmbient = in.globalAmbient * m.ambient;
+  Colour ambient = out.emission + out.globalAmbient, diffuse(0), specular(0);
+  const glm::dvec3 V = glm::normalize(eye - P);
+  for (const LitLight& lit : in.lights) {
+    const Light& light = lit.light;
     LightContribution c;
-    c.index = static_cast<int>(i);
-    const glm::dvec3 toLight = lightPosition(light) - P;
+    c.index = lit.sceneIndex;
+    const glm::dvec3 toLight = lit.position - P;
     c.distance = glm::length(toLight);
     c.attenuation = light.attenuation.factor(c.distance);
     c.toLight = toLight / c.distance;
     c.nDotL = glm::dot(N, c.toLight);
-    if (scene.specular == SpecularModel::Blinn) {
+    if (in.specularModel == SpecularModel::Blinn) {
       c.specularVector = glm::normalize(c.toLight + V);
       c.specularBase = std::max(glm::dot(N, c.specularVector), 0.0);
     } else {
@@ -40,17 +57,22 @@ LightingBreakdown evaluateLighting(const Scene& scene, const glm::dvec3& P, cons
     c.ambient = c.attenuation * light.ambient * m.ambient;
     c.diffuse = c.attenuation * std::max(c.nDotL, 0.0) * light.diffuse * m.diffuse;
     c.specular = facing ? c.attenuation * spec * light.specular * m.specular : Colour(0);
-    out.total += c.ambient + c.diffuse + c.specular;
+    ambient += c.ambient;
+    diffuse += c.diffuse;
+    specular += c.specular;
     out.lights.push_back(c);
   }
+  if (in.terms & kAmbientTerm) out.total += ambient;
+  if (in.terms & kDiffuseTerm) out.total += diffuse;
+  if (in.terms & kSpecularTerm) out.total += specular;
   return out;
 }
 
 double srgbEncode(double x) { return x <= 0.0031308 ? 12.92 * x : 1.055 * std::pow(x, 1.0 / 2.4) - 0.055; }
 
-Colour outputColour(const Scene& scene, const Colour& linear) {
+Colour outputColour(const LightingInputs& in, const Colour& linear) {
   Colour c = glm::clamp(linear, 0.0, 1.0);
-  if (scene.srgb)
+  if (in.srgb)
     for (int k = 0; k < 3; ++k) c[k] = srgbEncode(c[k]);
   return c;
 }

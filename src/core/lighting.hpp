@@ -1,17 +1,48 @@
-// The lighting equation of CONTRACT 4 in C++ (GLM): the reference the shaders are tested against.
-// Its twin in GLSL is shaders/lighting.glsl; tests/test_glsl_lighting.cpp keeps the two in step.
+// The lighting equation (README "Conventions") in C++ (GLM): the reference the shaders are tested
+// against. Its twin in GLSL is shaders/lighting.glsl; both read the same LightingInputs, and
+// tests/gl/test_glsl_lighting.cpp keeps the two in step.
 #pragma once
 
 #include <glm/vec3.hpp>
 #include <vector>
 
 #include "core/scene.hpp"
+#include "core/terms.hpp"
 
 namespace eggshade {
 
+// A light the equation uses: one of the scene's enabled lights, with its world-space position.
+struct LitLight {
+  int sceneIndex = 0;      // position in Scene::lights, for labels
+  glm::dvec3 position{0};  // world space (README "Conventions")
+  Light light;             // colours and attenuation
+  bool operator==(const LitLight& o) const {
+    return sceneIndex == o.sceneIndex && position == o.position && light == o.light;
+  }
+};
+
+// Everything the equation reads, exactly as both twins read it: the C++ evaluateLighting below
+// and lighting.glsl, whose uniforms and compile-time constants src/gl sets from this.
+struct LightingInputs {
+  std::vector<LitLight> lights;  // packed: the shaders' u_lights[0 … LIGHT_COUNT)
+  Material material;
+  Colour globalAmbient{0};
+  SpecularModel specularModel = SpecularModel::Blinn;
+  int terms = kAllTerms;  // TermBits: the parts of the equation in the result
+  bool srgb = false;      // the output encoding (after clamping)
+  bool operator==(const LightingInputs& o) const {
+    return lights == o.lights && material == o.material && globalAmbient == o.globalAmbient &&
+           specularModel == o.specularModel && terms == o.terms && srgb == o.srgb;
+  }
+};
+
+// The scene's enabled lights packed first, in scene order; with `solo` naming a light, only that
+// one (if it is enabled): the solo view draws a copy, the scene itself is not changed.
+LightingInputs lightingInputs(const Scene& scene, int terms = kAllTerms, int solo = -1);
+
 // One light's share at a surface point, already multiplied by its attenuation.
 struct LightContribution {
-  int index = 0;                 // position in Scene::lights
+  int index = 0;                 // the light's position in Scene::lights
   double distance = 0;           // surface point → light
   double attenuation = 0;        // 1 / (kc + kl·d + kq·d²)
   double nDotL = 0;              // unclamped N·L
@@ -23,16 +54,16 @@ struct LightContribution {
 
 struct LightingBreakdown {
   Colour emission{0};                     // material emission
-  Colour globalAmbient{0};                // scene ambient · material ambient
-  std::vector<LightContribution> lights;  // enabled lights only
-  Colour total{0};                        // the sum, before clamping
+  Colour globalAmbient{0};                // global ambient · material ambient
+  std::vector<LightContribution> lights;  // one per LightingInputs::lights
+  Colour total{0};                        // the sum of the selected terms, before clamping
 };
 
 // P: surface point, N: unit normal, eye: camera position, all in world space.
-LightingBreakdown evaluateLighting(const Scene& scene, const glm::dvec3& P, const glm::dvec3& N,
+LightingBreakdown evaluateLighting(const LightingInputs& inputs, const glm::dvec3& P, const glm::dvec3& N,
                                    const glm::dvec3& eye);
-// The colour written (clamped to [0,1], sRGB-encoded when the scene asks for it).
-Colour outputColour(const Scene& scene, const Colour& linearUnclamped);
+// The colour written: clamped to [0,1], sRGB-encoded when the inputs ask for it.
+Colour outputColour(const LightingInputs& inputs, const Colour& linearUnclamped);
 // The sRGB transfer function of one channel in [0,1].
 double srgbEncode(double linear);
 

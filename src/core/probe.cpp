@@ -35,21 +35,10 @@ std::optional<TriangleHit> intersect(const Ray& ray, const glm::dvec3& a, const 
 
 }  // namespace
 
-Colour selectedTerms(const LightingBreakdown& lighting, int termMask) {
-  Colour sum(0);
-  if (termMask & 1) sum += lighting.emission + lighting.globalAmbient;
-  for (const LightContribution& c : lighting.lights) {
-    if (termMask & 1) sum += c.ambient;
-    if (termMask & 2) sum += c.diffuse;
-    if (termMask & 4) sum += c.specular;
-  }
-  return sum;
-}
-
-std::optional<ProbeResult> probePixel(const Scene& scene, const EggMesh& mesh, int width, int height, int x, int y,
-                                      int termMask) {
-  const ViewProjection vp = viewProjection(scene.camera, width, height);
-  const Ray ray = pixelRay(vp, width, height, x, y);
+std::optional<ProbeResult> probePixel(const FramePlan& plan, const EggMesh& mesh, int x, int y) {
+  const ViewRegion* region = plan.regionAt(x, y);
+  if (!region) return std::nullopt;
+  const Ray ray = regionRay(*region, x, y);
   std::optional<TriangleHit> best;
   std::size_t bestTriangle = 0;
   for (std::size_t t = 0; t < mesh.triangleCount(); ++t) {
@@ -64,31 +53,33 @@ std::optional<ProbeResult> probePixel(const Scene& scene, const EggMesh& mesh, i
   const EggVertex& vb = mesh.vertices[mesh.indices[3 * bestTriangle + 1]];
   const EggVertex& vc = mesh.vertices[mesh.indices[3 * bestTriangle + 2]];
   const double w0 = 1 - best->b1 - best->b2, w1 = best->b1, w2 = best->b2;
+  const LightingInputs& lighting = plan.lighting;
   ProbeResult r;
   r.triangle = bestTriangle;
+  r.eye = region->camera.eye;
+  r.shading = region->shading;
   r.position = ray.origin + best->t * ray.direction;
-  if (scene.shading == Shading::Flat) {
+  if (r.shading == Shading::Flat) {
     r.normal = glm::normalize(glm::cross(glm::dvec3(vb.position - va.position), glm::dvec3(vc.position - va.position)));
   } else {
     r.normal = glm::normalize(w0 * glm::dvec3(va.normal) + w1 * glm::dvec3(vb.normal) + w2 * glm::dvec3(vc.normal));
   }
   eggParameters(r.position, r.u, r.v);
   r.surfaceNormal = eggNormal(r.u, r.v);
-  r.lighting = evaluateLighting(scene, r.position, r.normal, vp.eye);
-  r.total = selectedTerms(r.lighting, termMask);
-  if (scene.shading == Shading::Gouraud) {
+  r.lighting = evaluateLighting(lighting, r.position, r.normal, r.eye);
+  if (r.shading == Shading::Gouraud) {
     // The Gouraud program lights each vertex, clamps, and the rasteriser interpolates.
     Colour shaded(0);
     const EggVertex* corners[3] = {&va, &vb, &vc};
     const double weights[3] = {w0, w1, w2};
     for (int k = 0; k < 3; ++k) {
-      const LightingBreakdown at = evaluateLighting(scene, glm::dvec3(corners[k]->position),
-                                                    glm::normalize(glm::dvec3(corners[k]->normal)), vp.eye);
-      shaded += weights[k] * glm::clamp(selectedTerms(at, termMask), 0.0, 1.0);
+      const LightingBreakdown at = evaluateLighting(lighting, glm::dvec3(corners[k]->position),
+                                                    glm::normalize(glm::dvec3(corners[k]->normal)), r.eye);
+      shaded += weights[k] * glm::clamp(at.total, 0.0, 1.0);
     }
-    r.shaded = outputColour(scene, shaded);
+    r.shaded = outputColour(lighting, shaded);
   } else {
-    r.shaded = outputColour(scene, r.total);
+    r.shaded = outputColour(lighting, r.lighting.total);
   }
   return r;
 }

@@ -5,25 +5,25 @@
 #include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <glm/gtc/constants.hpp>
 
 #include "core/egg.hpp"
 
 namespace eggshade {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kHeight = 10.0;  // the report's y spans 0…10; the egg is shifted down by 5
+constexpr double kPi = glm::pi<double>();
 
 // The u ∈ [0, 1/2] whose height is h: y = 160·(u(1−u))², so u(1−u) = sqrt(h/160).
 double lowerU(double h) {
-  const double q = std::sqrt(std::clamp(h, 0.0, kHeight) / 160.0);  // u(1−u) ∈ [0, 1/4]
+  const double q = std::sqrt(std::clamp(h, 0.0, kEggHeight) / 160.0);  // u(1−u) ∈ [0, 1/4]
   return 0.5 * (1.0 - std::sqrt(std::max(0.0, 1.0 - 4.0 * q)));
 }
 
 // Distance from the axis minus the profile radius at the point's height (negative inside).
 double insideMeasure(const glm::dvec3& p) {
-  const double h = p.y + 5.0;
-  if (h < 0.0 || h > kHeight) return 1.0;
+  const double h = p.y + kEggCentreShift;
+  if (h < 0.0 || h > kEggHeight) return 1.0;
   const double u = lowerU(h);
   const double profile = std::abs(eggPosition(u, 0.0).x);
   return std::hypot(p.x, p.z) - profile;
@@ -33,7 +33,7 @@ double insideMeasure(const glm::dvec3& p) {
 
 void eggParameters(const glm::dvec3& p, double& u, double& v) {
   // x = r cos πv, z = r sin πv with v ∈ [0,1]: r > 0 (u > 1/2) covers z ≥ 0, r < 0 covers z ≤ 0.
-  const double ul = lowerU(p.y + 5.0);
+  const double ul = lowerU(p.y + kEggCentreShift);
   if (p.z > 0 || (p.z == 0 && p.x >= 0)) {
     u = 1.0 - ul;
     v = std::atan2(p.z, p.x) / kPi;
@@ -45,8 +45,8 @@ void eggParameters(const glm::dvec3& p, double& u, double& v) {
 }
 
 std::optional<SurfaceHit> intersectEgg(const Ray& ray) {
-  // Clip the ray to the bounding sphere of radius 5.5 about the origin.
-  const double kBound = 5.5;
+  // Clip the ray to the egg's bounding sphere.
+  const double kBound = kEggBoundingRadius;
   const double b = glm::dot(ray.origin, ray.direction);
   const double c = glm::dot(ray.origin, ray.origin) - kBound * kBound;
   const double disc = b * b - c;

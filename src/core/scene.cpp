@@ -20,9 +20,9 @@ bool operator==(const Camera& a, const Camera& b) {
 }
 
 bool Scene::operator==(const Scene& o) const {
-  return shading == o.shading && specular == o.specular && srgb == o.srgb && subdivisions == o.subdivisions &&
-         material == o.material && ambient == o.ambient && lights == o.lights && camera == o.camera &&
-         background == o.background;
+  return shading == o.shading && specularModel == o.specularModel && srgb == o.srgb &&
+         subdivisions == o.subdivisions && material == o.material && globalAmbient == o.globalAmbient &&
+         lights == o.lights && camera == o.camera && background == o.background;
 }
 
 Light defaultLight(int index) {
@@ -39,26 +39,32 @@ Scene defaultScene() {
   return scene;
 }
 
-const char* toString(Shading s) {
-  switch (s) {
-    case Shading::Gouraud: return "gouraud";
-    case Shading::Phong: return "phong";
-    case Shading::Flat: return "flat";
-  }
-  return "?";
+namespace {
+const ShadingName& nameOf(Shading s) {
+  for (const ShadingName& n : kShadingNames)
+    if (n.shading == s) return n;
+  return kShadingNames[0];  // unreachable: every enumerator has a row
+}
+}  // namespace
+
+const char* toString(Shading s) { return nameOf(s).key; }
+const char* displayName(Shading s) { return nameOf(s).name; }
+
+const char* toString(SpecularModel m) {
+  for (const SpecularModelName& n : kSpecularModelNames)
+    if (n.model == m) return n.key;
+  return kSpecularModelNames[0].key;
 }
 
-const char* toString(SpecularModel s) { return s == SpecularModel::Blinn ? "blinn" : "phong"; }
-
-bool parseShading(const std::string& name, Shading& out) {
-  for (Shading s : {Shading::Gouraud, Shading::Phong, Shading::Flat})
-    if (name == toString(s)) return out = s, true;
+bool parseShading(const std::string& key, Shading& out) {
+  for (const ShadingName& n : kShadingNames)
+    if (key == n.key) return out = n.shading, true;
   return false;
 }
 
-bool parseSpecularModel(const std::string& name, SpecularModel& out) {
-  for (SpecularModel s : {SpecularModel::Blinn, SpecularModel::Phong})
-    if (name == toString(s)) return out = s, true;
+bool parseSpecularModel(const std::string& key, SpecularModel& out) {
+  for (const SpecularModelName& n : kSpecularModelNames)
+    if (key == n.key) return out = n.model, true;
   return false;
 }
 

@@ -30,32 +30,35 @@ struct Attenuation {
   }
 };
 
+// A point light. Its position is given on a sphere about the origin (README "Conventions":
+// azimuth 0, elevation 0 is on +z) and is fixed in world space.
 struct Light {
   bool enabled = true;
   Colour ambient{0.1, 0.1, 0.1};
   Colour diffuse{1, 1, 1};
   Colour specular{1, 1, 1};
-  double azimuth = 0;     // degrees, see CONTRACT 4 for the convention
-  double elevation = 30;  // degrees, −90…90
-  double distance = 10;   // from the origin, > 0
+  double azimuth = 0;     // degrees
+  double elevation = 30;  // degrees
+  double distance = 10;   // from the origin
   Attenuation attenuation;
 };
 
 struct Camera {
   double azimuth = 0;     // degrees
-  double elevation = 15;  // degrees, −89…89
-  double distance = 25;   // 1…200
-  double fov = 45;        // vertical, degrees, 10…120
+  double elevation = 15;  // degrees
+  double distance = 25;   // from the origin
+  double fov = 45;        // vertical, degrees
 };
 
+// The ranges of every value are in core/scene_rules.hpp.
 struct Scene {
   Shading shading = Shading::Phong;
-  SpecularModel specular = SpecularModel::Blinn;
+  SpecularModel specularModel = SpecularModel::Blinn;  // the file's "specular"
   bool srgb = false;
   int subdivisions = 64;
   Material material;
-  Colour ambient{0.2, 0.2, 0.2};  // global (scene) ambient
-  std::vector<Light> lights;      // 0…kMaxLights
+  Colour globalAmbient{0.2, 0.2, 0.2};  // the file's "ambient": lights every point, with no light
+  std::vector<Light> lights;            // 0…kMaxLights
   Camera camera;
   Colour background{0.08, 0.08, 0.1};
 
@@ -71,25 +74,42 @@ bool operator==(const Attenuation&, const Attenuation&);
 bool operator==(const Light&, const Light&);
 bool operator==(const Camera&, const Camera&);
 
+// The most lights a scene may have: the scene files, the panel and the shaders' light array
+// (src/gl/lighting_variant.cpp puts it into the GLSL) all take it from here.
 inline constexpr int kMaxLights = 8;
-
-// Ranges of CONTRACT 3, shared by the scene validator, the CLI and the panel.
-namespace limits {
-inline constexpr double kShininessMin = 0, kShininessMax = 128;
-inline constexpr double kCameraElevationMax = 89;
-inline constexpr double kLightElevationMax = 90;
-inline constexpr double kCameraDistanceMin = 1, kCameraDistanceMax = 200;
-inline constexpr double kFovMin = 10, kFovMax = 120;
-}  // namespace limits
 
 // Default light i: the report's red light (even i) or blue light (odd i).
 Light defaultLight(int index);
-// The built-in default scene (CONTRACT 3).
+// The built-in default scene (README "Scene files").
 Scene defaultScene();
 
-const char* toString(Shading);
-const char* toString(SpecularModel);
-// Parse the names used in scene files and on the command line; false when unknown.
+// The names of the shadings and specular models: `key` in scene files, on the command line and
+// in probe JSON; `name` for labels over the egg; `label` for the panel's choices.
+struct ShadingName {
+  Shading shading;
+  const char* key;
+  const char* name;
+  const char* label;
+};
+inline constexpr ShadingName kShadingNames[] = {
+    {Shading::Gouraud, "gouraud", "Gouraud", "Gouraud (per vertex)"},
+    {Shading::Phong, "phong", "Phong", "Phong (per fragment)"},
+    {Shading::Flat, "flat", "Flat", "Flat (per face)"},
+};
+struct SpecularModelName {
+  SpecularModel model;
+  const char* key;
+  const char* label;
+};
+inline constexpr SpecularModelName kSpecularModelNames[] = {
+    {SpecularModel::Blinn, "blinn", "Blinn (half vector N.H)"},
+    {SpecularModel::Phong, "phong", "Phong (reflection R.V)"},
+};
+
+const char* toString(Shading);        // the key: "gouraud"
+const char* displayName(Shading);     // "Gouraud"
+const char* toString(SpecularModel);  // the key: "blinn"
+// Parse the keys; false when unknown.
 bool parseShading(const std::string&, Shading&);
 bool parseSpecularModel(const std::string&, SpecularModel&);
 

@@ -15,6 +15,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/egg.hpp"
+#include "core/scene_rules.hpp"
 
 namespace eggshade {
 namespace {
@@ -26,8 +27,6 @@ std::string describe(const json& value) {
   if (text.size() > 40) text = text.substr(0, 37) + "...";
   return text;
 }
-
-std::string formatNumber(double x) { return json(x).dump(); }
 
 // Walks the parsed document with the JSON path of the current value, for error messages.
 class Reader {
@@ -56,32 +55,16 @@ class Reader {
     return path.empty() ? key : path + "." + key;
   }
 
-  double number(const json& value, const std::string& path, double min, double max,
-                const std::string& allowed) const {
-    if (!value.is_number()) fail(path, "must be " + allowed + " (got " + describe(value) + ")");
-    const double x = value.get<double>();
-    if (!std::isfinite(x) || x < min || x > max)
-      fail(path, "must be " + allowed + " (got " + describe(value) + ")");
-    return x;
-  }
-
-  double positive(const json& value, const std::string& path) const {
-    const double x = number(value, path, 0, HUGE_VAL, "a finite number > 0");
-    if (x <= 0) fail(path, "must be a finite number > 0 (got " + describe(value) + ")");
-    return x;
-  }
-
-  double angle(const json& value, const std::string& path) const {
-    return number(value, path, -HUGE_VAL, HUGE_VAL, "a finite angle in degrees");
+  double number(const json& value, const std::string& path, const NumberRule& rule) const {
+    if (!value.is_number() || !rule.allows(value.get<double>())) fail(path, mustBe(rule.allowed, describe(value)));
+    return value.get<double>();
   }
 
   Colour colour(const json& value, const std::string& path) const {
-    const std::string allowed = "three finite numbers >= 0, as [r, g, b]";
-    if (!value.is_array() || value.size() != 3)
-      fail(path, "must be " + allowed + " (got " + describe(value) + ")");
+    if (!value.is_array() || value.size() != 3) fail(path, mustBe(rules::kColourAllowed, describe(value)));
     Colour c;
     for (int k = 0; k < 3; ++k)
-      c[k] = number(value[k], path + "[" + std::to_string(k) + "]", 0, HUGE_VAL, "a finite number >= 0");
+      c[k] = number(value[k], path + "[" + std::to_string(k) + "]", rules::kColourComponent);
     return c;
   }
 
@@ -91,7 +74,7 @@ class Reader {
   }
 
   std::string string(const json& value, const std::string& path, const std::string& allowed) const {
-    if (!value.is_string()) fail(path, "must be " + allowed + " (got " + describe(value) + ")");
+    if (!value.is_string()) fail(path, mustBe(allowed, describe(value)));
     return value.get<std::string>();
   }
 
@@ -113,7 +96,7 @@ void readMaterial(const Reader& r, const json& j, const std::string& path, Mater
   optional(j, path, "specular", [&](const json& v, const std::string& p) { m.specular = r.colour(v, p); });
   optional(j, path, "emission", [&](const json& v, const std::string& p) { m.emission = r.colour(v, p); });
   optional(j, path, "shininess", [&](const json& v, const std::string& p) {
-    m.shininess = r.number(v, p, limits::kShininessMin, limits::kShininessMax, "a number 0-128");
+    m.shininess = r.number(v, p, rules::kShininess);
   });
 }
 
@@ -125,44 +108,34 @@ void readLight(const Reader& r, const json& j, const std::string& path, Light& l
   optional(j, path, "ambient", [&](const json& v, const std::string& p) { l.ambient = r.colour(v, p); });
   optional(j, path, "diffuse", [&](const json& v, const std::string& p) { l.diffuse = r.colour(v, p); });
   optional(j, path, "specular", [&](const json& v, const std::string& p) { l.specular = r.colour(v, p); });
-  optional(j, path, "azimuth", [&](const json& v, const std::string& p) { l.azimuth = r.angle(v, p); });
-  optional(j, path, "elevation", [&](const json& v, const std::string& p) {
-    l.elevation = r.number(v, p, -limits::kLightElevationMax, limits::kLightElevationMax,
-                           "a number of degrees -90 to 90");
-  });
-  optional(j, path, "distance", [&](const json& v, const std::string& p) { l.distance = r.positive(v, p); });
+  optional(j, path, "azimuth",
+           [&](const json& v, const std::string& p) { l.azimuth = r.number(v, p, rules::kAngle); });
+  optional(j, path, "elevation",
+           [&](const json& v, const std::string& p) { l.elevation = r.number(v, p, rules::kLightElevation); });
+  optional(j, path, "distance",
+           [&](const json& v, const std::string& p) { l.distance = r.number(v, p, rules::kLightDistance); });
   optional(j, path, "attenuation", [&](const json& a, const std::string& ap) {
     r.requireObject(a, ap, {"constant", "linear", "quadratic"});
-    const char* allowed = "a finite number >= 0 (the three not all zero)";
-    optional(a, ap, "constant", [&](const json& v, const std::string& p) {
-      l.attenuation.constant = r.number(v, p, 0, HUGE_VAL, allowed);
-    });
-    optional(a, ap, "linear", [&](const json& v, const std::string& p) {
-      l.attenuation.linear = r.number(v, p, 0, HUGE_VAL, allowed);
-    });
-    optional(a, ap, "quadratic", [&](const json& v, const std::string& p) {
-      l.attenuation.quadratic = r.number(v, p, 0, HUGE_VAL, allowed);
-    });
+    const NumberRule& rule = rules::kAttenuationCoefficient;
+    optional(a, ap, "constant",
+             [&](const json& v, const std::string& p) { l.attenuation.constant = r.number(v, p, rule); });
+    optional(a, ap, "linear",
+             [&](const json& v, const std::string& p) { l.attenuation.linear = r.number(v, p, rule); });
+    optional(a, ap, "quadratic",
+             [&](const json& v, const std::string& p) { l.attenuation.quadratic = r.number(v, p, rule); });
   });
-  const Attenuation& att = l.attenuation;
-  if (att.constant == 0 && att.linear == 0 && att.quadratic == 0)
-    r.fail(Reader::join(path, "attenuation"),
-           "constant, linear and quadratic must not all be zero (the light would be infinitely bright)");
+  if (!isValidAttenuation(l.attenuation)) r.fail(Reader::join(path, "attenuation"), rules::kAttenuationNotAllZero);
 }
 
 void readCamera(const Reader& r, const json& j, const std::string& path, Camera& c) {
   r.requireObject(j, path, {"azimuth", "elevation", "distance", "fov"});
-  optional(j, path, "azimuth", [&](const json& v, const std::string& p) { c.azimuth = r.angle(v, p); });
-  optional(j, path, "elevation", [&](const json& v, const std::string& p) {
-    c.elevation = r.number(v, p, -limits::kCameraElevationMax, limits::kCameraElevationMax,
-                           "a number of degrees -89 to 89");
-  });
-  optional(j, path, "distance", [&](const json& v, const std::string& p) {
-    c.distance = r.number(v, p, limits::kCameraDistanceMin, limits::kCameraDistanceMax, "a number 1-200");
-  });
-  optional(j, path, "fov", [&](const json& v, const std::string& p) {
-    c.fov = r.number(v, p, limits::kFovMin, limits::kFovMax, "a number of degrees 10-120");
-  });
+  optional(j, path, "azimuth",
+           [&](const json& v, const std::string& p) { c.azimuth = r.number(v, p, rules::kAngle); });
+  optional(j, path, "elevation",
+           [&](const json& v, const std::string& p) { c.elevation = r.number(v, p, rules::kCameraElevation); });
+  optional(j, path, "distance",
+           [&](const json& v, const std::string& p) { c.distance = r.number(v, p, rules::kCameraDistance); });
+  optional(j, path, "fov", [&](const json& v, const std::string& p) { c.fov = r.number(v, p, rules::kFov); });
 }
 
 Scene readScene(const Reader& r, const json& j) {
@@ -179,32 +152,28 @@ Scene readScene(const Reader& r, const json& j) {
       r.fail(p, "must be 1, the only version this eggshade reads (got " + describe(v) + ")");
   });
   optional(j, "", "shading", [&](const json& v, const std::string& p) {
-    const char* allowed = "one of \"gouraud\", \"phong\", \"flat\"";
-    if (!parseShading(r.string(v, p, allowed), s.shading))
-      r.fail(p, std::string("must be ") + allowed + " (got " + describe(v) + ")");
+    const std::string allowed = shadingsAllowed();
+    if (!parseShading(r.string(v, p, allowed), s.shading)) r.fail(p, mustBe(allowed, describe(v)));
   });
   optional(j, "", "specular", [&](const json& v, const std::string& p) {
-    const char* allowed = "one of \"blinn\", \"phong\"";
-    if (!parseSpecularModel(r.string(v, p, allowed), s.specular))
-      r.fail(p, std::string("must be ") + allowed + " (got " + describe(v) + ")");
+    const std::string allowed = specularModelsAllowed();
+    if (!parseSpecularModel(r.string(v, p, allowed), s.specularModel)) r.fail(p, mustBe(allowed, describe(v)));
   });
   optional(j, "", "srgb", [&](const json& v, const std::string& p) { s.srgb = r.boolean(v, p); });
   optional(j, "", "egg", [&](const json& egg, const std::string& ep) {
     r.requireObject(egg, ep, {"subdivisions"});
     optional(egg, ep, "subdivisions", [&](const json& v, const std::string& p) {
-      const char* allowed = "an even integer 4-2048";
       if (!v.is_number_integer() || !isValidSubdivisions(v.get<long long>()))
-        r.fail(p, std::string("must be ") + allowed + " (got " + describe(v) + ")");
+        r.fail(p, mustBe(rules::kSubdivisionsAllowed, describe(v)));
       s.subdivisions = v.get<int>();
     });
   });
   optional(j, "", "material",
            [&](const json& v, const std::string& p) { readMaterial(r, v, p, s.material); });
-  optional(j, "", "ambient", [&](const json& v, const std::string& p) { s.ambient = r.colour(v, p); });
+  optional(j, "", "ambient", [&](const json& v, const std::string& p) { s.globalAmbient = r.colour(v, p); });
   optional(j, "", "lights", [&](const json& v, const std::string& p) {
     if (!v.is_array() || v.size() > kMaxLights)
-      r.fail(p, "must be an array of 0 to 8 lights (got " +
-                    (v.is_array() ? std::to_string(v.size()) + " lights" : describe(v)) + ")");
+      r.fail(p, mustBe(rules::kLightsAllowed, v.is_array() ? std::to_string(v.size()) + " lights" : describe(v)));
     s.lights.clear();
     for (std::size_t i = 0; i < v.size(); ++i) {
       Light light = defaultLight(static_cast<int>(i));
@@ -361,7 +330,7 @@ std::string sceneToJson(const Scene& s) {
     << "  \"format\": \"eggshade-scene\",\n"
     << "  \"version\": 1,\n"
     << "  \"shading\": " << quoted(toString(s.shading)) << ",\n"
-    << "  \"specular\": " << quoted(toString(s.specular)) << ",\n"
+    << "  \"specular\": " << quoted(toString(s.specularModel)) << ",\n"
     << "  \"srgb\": " << (s.srgb ? "true" : "false") << ",\n"
     << "  \"egg\": { \"subdivisions\": " << s.subdivisions << " },\n"
     << "  \"material\": {\n"
@@ -371,7 +340,7 @@ std::string sceneToJson(const Scene& s) {
     << "    \"emission\": " << colour(s.material.emission) << ",\n"
     << "    \"shininess\": " << formatNumber(s.material.shininess) << "\n"
     << "  },\n"
-    << "  \"ambient\": " << colour(s.ambient) << ",\n"
+    << "  \"ambient\": " << colour(s.globalAmbient) << ",\n"
     << "  \"lights\": [";
   for (std::size_t i = 0; i < s.lights.size(); ++i) {
     const Light& l = s.lights[i];

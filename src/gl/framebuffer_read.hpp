@@ -2,7 +2,7 @@
 #pragma once
 
 #include "core/image.hpp"
-#include "gl/renderer.hpp"
+#include "gl/pass_state.hpp"
 
 namespace eggshade {
 

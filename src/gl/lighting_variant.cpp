@@ -1,4 +1,4 @@
-// Scene → lighting.glsl's compile-time constants.
+// LightingInputs → lighting.glsl's compile-time constants.
 #include "gl/lighting_variant.hpp"
 
 #include <cassert>
@@ -6,10 +6,12 @@
 namespace eggshade {
 
 std::string LightingVariant::defines() const {
-  assert(lightCount >= 0 && lightCount <= 8 && termMask >= 0 && termMask <= 7);
-  return "#define LIGHT_COUNT " + std::to_string(lightCount) + "\n#define SPECULAR_MODEL " +
-         (phongSpecular ? "1" : "0") + "\n#define TERM_MASK " + std::to_string(termMask) +
-         "\n#define SRGB_OUTPUT " + (srgbOutput ? "1" : "0") + "\n";
+  assert(lightCount >= 0 && lightCount <= kMaxLights && termMask >= 0 && termMask <= kAllTerms);
+  // MAX_LIGHTS sizes the uniform array: the scene's limit, not a number written in the GLSL.
+  return "#define MAX_LIGHTS " + std::to_string(kMaxLights) + "\n#define LIGHT_COUNT " +
+         std::to_string(lightCount) + "\n#define SPECULAR_MODEL " + (phongSpecular ? "1" : "0") +
+         "\n#define TERM_MASK " + std::to_string(termMask) + "\n#define SRGB_OUTPUT " + (srgbOutput ? "1" : "0") +
+         "\n";
 }
 
 std::string LightingVariant::describe() const {
@@ -18,12 +20,12 @@ std::string LightingVariant::describe() const {
          (srgbOutput ? ", sRGB output" : ", linear output");
 }
 
-LightingVariant lightingVariant(const Scene& scene, int termMask) {
+LightingVariant lightingVariant(const LightingInputs& in) {
   LightingVariant v;
-  for (const Light& light : scene.lights) v.lightCount += light.enabled ? 1 : 0;
-  v.phongSpecular = scene.specular == SpecularModel::Phong;
-  v.termMask = termMask;
-  v.srgbOutput = scene.srgb;
+  v.lightCount = static_cast<int>(in.lights.size());
+  v.phongSpecular = in.specularModel == SpecularModel::Phong;
+  v.termMask = in.terms;
+  v.srgbOutput = in.srgb;
   return v;
 }
 

@@ -1,10 +1,10 @@
-// The compile-time constants of shaders/lighting.glsl: which program variant a scene needs.
+// The compile-time constants of shaders/lighting.glsl: which program variant a frame needs.
 #pragma once
 
 #include <string>
 #include <tuple>
 
-#include "core/scene.hpp"
+#include "core/lighting.hpp"
 
 namespace eggshade {
 
@@ -12,12 +12,12 @@ namespace eggshade {
 // are built per variant (and kept: switching back costs nothing); the light data, the material's
 // colours and shininess, the camera stay uniforms, so dragging a slider never recompiles.
 struct LightingVariant {
-  int lightCount = 0;          // enabled lights, packed first: 0-8
+  int lightCount = 0;          // LightingInputs::lights.size(): 0 to kMaxLights
   bool phongSpecular = false;  // false: Blinn (N·H); true: Phong (R·V)
-  int termMask = 7;            // TermMask bits: 1 ambient, 2 diffuse, 4 specular
+  int termMask = kAllTerms;    // TermBits
   bool srgbOutput = false;
 
-  // "#define LIGHT_COUNT 2\n..." for the lines after #version.
+  // "#define MAX_LIGHTS 8\n#define LIGHT_COUNT 2\n..." for the lines after #version.
   std::string defines() const;
   // "2 lights, Blinn, terms 7, linear output": which combination, for labels and error messages.
   std::string describe() const;
@@ -28,7 +28,7 @@ struct LightingVariant {
   friend bool operator==(const LightingVariant& a, const LightingVariant& b) { return !(a < b) && !(b < a); }
 };
 
-// The variant that draws `scene` with `termMask`.
-LightingVariant lightingVariant(const Scene& scene, int termMask);
+// The variant that evaluates `inputs`.
+LightingVariant lightingVariant(const LightingInputs& inputs);
 
 }  // namespace eggshade

@@ -89,6 +89,8 @@ OffscreenTarget::OffscreenTarget(int width, int height, int samples)
 }
 
 Image OffscreenTarget::read() {
+  // A blit is clipped by the scissor test like a draw; the read covers the whole image.
+  glDisable(GL_SCISSOR_TEST);
   if (multisampled_) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, msaaFramebuffer_.get());
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolveFramebuffer_.get());

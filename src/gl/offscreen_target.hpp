@@ -3,7 +3,7 @@
 
 #include "core/image.hpp"
 #include "gl/objects.hpp"
-#include "gl/renderer.hpp"
+#include "gl/pass_state.hpp"
 
 namespace eggshade {
 

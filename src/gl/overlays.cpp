@@ -4,14 +4,13 @@
 #include <cmath>
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
+#include <glm/gtc/constants.hpp>
 #include <vector>
-
-#include "core/camera.hpp"
 
 namespace eggshade {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = glm::pi<double>();
 
 // A unit sphere as rings × segments quads; positions double as normals.
 void buildSphere(int rings, int segments, std::vector<glm::vec3>& vertices,
@@ -33,37 +32,49 @@ void buildSphere(int rings, int segments, std::vector<glm::vec3>& vertices,
     }
 }
 
-void useTarget(const FrameTarget& target) {
-  glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
-  glViewport(0, 0, target.width, target.height);
-  glDisable(GL_SCISSOR_TEST);
-  glEnable(GL_DEPTH_TEST);
+glm::mat4 viewProjectionMatrix(const ViewRegion& region) {
+  return glm::mat4(region.camera.projection * region.camera.view);
 }
 
-glm::mat4 viewProjectionMatrix(const Scene& scene, const FrameTarget& target, glm::vec3* eye = nullptr) {
-  const ViewProjection vp = viewProjection(scene.camera, target.width, target.height);
-  if (eye) *eye = glm::vec3(vp.eye);
-  return glm::mat4(vp.projection * vp.view);
-}
+bool drawable(const ViewRegion& region) { return region.scissor.width > 0 && region.scissor.height > 0; }
 
 // A --shaders directory holds the lesson's shaders; the overlays' own files may be missing or
 // older there, and the overlays are not what is being taught: the embedded copies stand in.
-Program overlayProgram(const ShaderLibrary& library, const char* vertex, const char* fragment,
-                       const char* label) {
+// Typed: the program with its uniforms located (a --shaders copy may also declare others).
+template <typename Typed>
+Typed overlayProgram(const ShaderLibrary& library, const char* vertex, const char* fragment, const char* label) {
   if (library.fromDisk() && library.has(vertex) && library.has(fragment)) {
     try {
-      return Program(library, vertex, fragment, label);
+      return Typed(Program(library, vertex, fragment, label));
     } catch (const std::exception&) {
     }
   }
-  return Program(ShaderLibrary(), vertex, fragment, label);
+  return Typed(Program(ShaderLibrary(), vertex, fragment, label));
 }
 
 }  // namespace
 
+Overlays::LineProgram::LineProgram(Program built)
+    : program(std::move(built)),
+      viewProjection(program.location("u_viewProjection")),
+      colour(program.location("u_colour")),
+      alpha(program.location("u_alpha")) {
+  program.checkEveryUniformIsSet();
+}
+
+Overlays::SphereProgram::SphereProgram(Program built)
+    : program(std::move(built)),
+      viewProjection(program.location("u_viewProjection")),
+      eye(program.location("u_eye")),
+      centre(program.location("u_centre")),
+      radius(program.location("u_radius")),
+      colour(program.location("u_colour")) {
+  program.checkEveryUniformIsSet();
+}
+
 Overlays::Overlays(const ShaderLibrary& library)
     : library_(library),
-      markers_(overlayProgram(library, "overlay_marker.vert", "overlay_marker.frag", "light marker program")),
+      spheres_(overlayProgram<SphereProgram>(library, "overlay_marker.vert", "overlay_marker.frag", "light marker program")),
       normalsArray_(makeVertexArray()),
       normalsBuffer_(makeBuffer()),
       sphereArray_(makeVertexArray()),
@@ -105,39 +116,32 @@ Overlays::Overlays(const ShaderLibrary& library)
   labelObject(GL_BUFFER, probeBuffer_.get(), "probe arrows");
 }
 
-const Program& Overlays::lines() {
+const Overlays::LineProgram& Overlays::lines() {
   if (!lines_)
-    lines_.emplace(
-        overlayProgram(library_, "overlay_line.vert", "overlay_line.frag", "overlay line program"));
+    lines_.emplace(overlayProgram<LineProgram>(library_, "overlay_line.vert", "overlay_line.frag", "overlay line program"));
   return *lines_;
 }
 
-void Overlays::drawWireframe(const Scene& scene, const FrameTarget& target, const EggMesh& mesh) {
+void Overlays::drawWireframe(const FramePlan& plan, const FrameTarget& target, const EggMesh& mesh) {
   if (wireMesh_.subdivisions() != mesh.subdivisions) wireMesh_.upload(mesh);
-  useTarget(target);
-  const Program& lines = this->lines();
-  lines.use();
-  lines.set("u_viewProjection", viewProjectionMatrix(scene, target));
-  lines.set("u_colour", glm::vec3(1.0f));
-  lines.set("u_alpha", 0.35f);
-  glDepthFunc(GL_LEQUAL);
-  glDepthMask(GL_FALSE);
-  glEnable(GL_CULL_FACE);  // only the edges of the visible side
-  glCullFace(GL_BACK);
-  glFrontFace(GL_CCW);
-  // Lines lie on the surface they outline: pull them forward so the depth test keeps them.
-  glEnable(GL_POLYGON_OFFSET_LINE);
-  glPolygonOffset(-1.0f, -1.0f);
-  glEnable(GL_BLEND);
-  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-  glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
-  wireMesh_.draw();
-  glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
-  glDisable(GL_BLEND);
-  glDisable(GL_POLYGON_OFFSET_LINE);
-  glDepthMask(GL_TRUE);
-  glDepthFunc(GL_LESS);
-  glUseProgram(0);
+  const LineProgram& lines = this->lines();
+  PassState state;
+  state.depthFunc = GL_LEQUAL;
+  state.depthWrite = false;
+  state.cull = Cull::Back;  // only the edges of the visible side
+  // Lines lie on the surface they outline: pulled forward so the depth test keeps them.
+  state.pullLinesForward = true;
+  state.alphaBlend = true;
+  state.wireframe = true;
+  for (const ViewRegion& region : plan.regions) {
+    if (!drawable(region)) continue;
+    applyPass(target, region.viewport, region.scissor, state);
+    lines.program.use();
+    setUniform(lines.viewProjection, viewProjectionMatrix(region));
+    setUniform(lines.colour, glm::vec3(1.0f));
+    setUniform(lines.alpha, 0.35f);
+    wireMesh_.draw();
+  }
 }
 
 void Overlays::updateNormals(const EggMesh& mesh) {
@@ -171,108 +175,104 @@ void Overlays::updateNormals(const EggMesh& mesh) {
   normalsSubdivisions_ = mesh.subdivisions;
 }
 
-void Overlays::drawNormals(const Scene& scene, const FrameTarget& target, const EggMesh& mesh) {
+void Overlays::drawNormals(const FramePlan& plan, const FrameTarget& target, const EggMesh& mesh) {
   updateNormals(mesh);
-  useTarget(target);
-  const Program& lines = this->lines();
-  lines.use();
-  lines.set("u_viewProjection", viewProjectionMatrix(scene, target));
-  lines.set("u_colour", glm::vec3(1.0f, 0.85f, 0.2f));
-  lines.set("u_alpha", 1.0f);
-  glDepthFunc(GL_LEQUAL);
-  glBindVertexArray(normalsArray_.get());
-  glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(normalsVertexCount_));
-  glBindVertexArray(0);
-  glDepthFunc(GL_LESS);
-  glUseProgram(0);
-}
-
-void Overlays::drawLightMarkers(const Scene& scene, const FrameTarget& target, int selected) {
-  useTarget(target);
-  glm::vec3 eye;
-  const glm::mat4 viewProj = viewProjectionMatrix(scene, target, &eye);
-  markers_.use();
-  markers_.set("u_viewProjection", viewProj);
-  markers_.set("u_eye", eye);
-  glDepthFunc(GL_LESS);
-  glEnable(GL_CULL_FACE);
-  glFrontFace(GL_CCW);
-  glBindVertexArray(sphereArray_.get());
-  for (std::size_t k = 0; k < scene.lights.size(); ++k) {
-    const Light& light = scene.lights[k];
-    if (!light.enabled) continue;
-    const glm::vec3 centre(lightPosition(light));
-    markers_.set("u_centre", centre);
-    if (static_cast<int>(k) == selected) {
-      // The rim: a larger sphere's inside, visible only around the marker's silhouette.
-      glCullFace(GL_FRONT);
-      markers_.set("u_radius", 1.4f * kMarkerRadius);
-      markers_.set("u_colour", glm::vec3(1.0f));
-      glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(sphereIndexCount_), GL_UNSIGNED_INT, nullptr);
-    }
-    glCullFace(GL_BACK);
-    // Above-1 colours are allowed in scenes; a marker can only show the clamped colour, and a
-    // black diffuse light would be invisible on the dark background, so it is drawn grey.
-    glm::vec3 colour = glm::clamp(glm::vec3(light.diffuse), 0.0f, 1.0f);
-    if (glm::max(colour.x, glm::max(colour.y, colour.z)) < 0.05f) colour = glm::vec3(0.5f);
-    markers_.set("u_radius", kMarkerRadius);
-    markers_.set("u_colour", colour);
-    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(sphereIndexCount_), GL_UNSIGNED_INT, nullptr);
+  const LineProgram& lines = this->lines();
+  PassState state;
+  state.depthFunc = GL_LEQUAL;
+  for (const ViewRegion& region : plan.regions) {
+    if (!drawable(region)) continue;
+    applyPass(target, region.viewport, region.scissor, state);
+    lines.program.use();
+    setUniform(lines.viewProjection, viewProjectionMatrix(region));
+    setUniform(lines.colour, glm::vec3(1.0f, 0.85f, 0.2f));
+    setUniform(lines.alpha, 1.0f);
+    glBindVertexArray(normalsArray_.get());
+    glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(normalsVertexCount_));
   }
   glBindVertexArray(0);
-  glUseProgram(0);
 }
 
-void Overlays::drawProbe(const Scene& scene, const FrameTarget& target, const glm::vec3& point,
-                         const std::vector<ProbeArrow>& arrows) {
-  useTarget(target);
-  glm::vec3 eye;
-  const glm::mat4 viewProj = viewProjectionMatrix(scene, target, &eye);
-  // Each arrow: a shaft and a two-stroke head, the head opened in the plane that faces the
-  // camera so it reads as an arrow from any side.
-  std::vector<glm::vec3> lines;
-  lines.reserve(6 * arrows.size());
-  const glm::vec3 toEye = glm::normalize(eye - point);
-  for (const ProbeArrow& a : arrows) {
-    const glm::vec3 tip = point + kProbeArrowLength * a.direction;
-    glm::vec3 side = glm::cross(a.direction, toEye);
-    if (glm::length(side) < 1e-4f) side = glm::cross(a.direction, glm::vec3(0, 1, 0));
-    if (glm::length(side) < 1e-4f) side = glm::vec3(1, 0, 0);
-    side = glm::normalize(side);
-    const glm::vec3 back = tip - 0.22f * kProbeArrowLength * a.direction;
-    const float spread = 0.09f * kProbeArrowLength;
-    lines.insert(lines.end(), {point, tip, tip, back + spread * side, tip, back - spread * side});
-  }
-  glBindBuffer(GL_ARRAY_BUFFER, probeBuffer_.get());
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(lines.size() * sizeof(glm::vec3)), lines.data(),
-               GL_STREAM_DRAW);
-  glBindBuffer(GL_ARRAY_BUFFER, 0);
-
-  glDepthFunc(GL_LEQUAL);
-  const Program& lineProgram = this->lines();
-  lineProgram.use();
-  lineProgram.set("u_viewProjection", viewProj);
-  lineProgram.set("u_alpha", 1.0f);
-  glBindVertexArray(probeArray_.get());
-  for (std::size_t k = 0; k < arrows.size(); ++k) {
-    lineProgram.set("u_colour", arrows[k].colour);
-    glDrawArrays(GL_LINES, static_cast<GLint>(6 * k), 6);
-  }
-
-  markers_.use();
-  markers_.set("u_viewProjection", viewProj);
-  markers_.set("u_eye", eye);
-  markers_.set("u_centre", point);
-  markers_.set("u_radius", kProbeMarkerRadius);
-  markers_.set("u_colour", glm::vec3(1.0f));
-  glEnable(GL_CULL_FACE);
-  glCullFace(GL_BACK);
-  glFrontFace(GL_CCW);
+void Overlays::drawSphere(const glm::vec3& centre, float radius, const glm::vec3& colour) const {
+  setUniform(spheres_.centre, centre);
+  setUniform(spheres_.radius, radius);
+  setUniform(spheres_.colour, colour);
   glBindVertexArray(sphereArray_.get());
   glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(sphereIndexCount_), GL_UNSIGNED_INT, nullptr);
   glBindVertexArray(0);
-  glDepthFunc(GL_LESS);
-  glUseProgram(0);
+}
+
+void Overlays::drawLightMarkers(const FramePlan& plan, const FrameTarget& target, int selected) {
+  PassState outside, rim;
+  rim.cull = Cull::Front;  // a larger sphere's inside: visible only around the marker's silhouette
+  for (const ViewRegion& region : plan.regions) {
+    if (!drawable(region)) continue;
+    for (const LitLight& lit : plan.lighting.lights) {
+      const glm::vec3 centre(lit.position);
+      auto begin = [&](const PassState& state) {
+        applyPass(target, region.viewport, region.scissor, state);
+        spheres_.program.use();
+        setUniform(spheres_.viewProjection, viewProjectionMatrix(region));
+        setUniform(spheres_.eye, glm::vec3(region.camera.eye));
+      };
+      if (lit.sceneIndex == selected) {
+        begin(rim);
+        drawSphere(centre, 1.4f * kMarkerRadius, glm::vec3(1.0f));
+      }
+      begin(outside);
+      // Above-1 colours are allowed in scenes; a marker can only show the clamped colour, and a
+      // black diffuse light would be invisible on the dark background, so it is drawn grey.
+      glm::vec3 colour = glm::clamp(glm::vec3(lit.light.diffuse), 0.0f, 1.0f);
+      if (glm::max(colour.x, glm::max(colour.y, colour.z)) < 0.05f) colour = glm::vec3(0.5f);
+      drawSphere(centre, kMarkerRadius, colour);
+    }
+  }
+}
+
+void Overlays::drawProbe(const FramePlan& plan, const FrameTarget& target, const glm::vec3& point,
+                         const std::vector<ProbeArrow>& arrows) {
+  PassState state;
+  state.depthFunc = GL_LEQUAL;
+  for (const ViewRegion& region : plan.regions) {
+    if (!drawable(region)) continue;
+    const glm::vec3 eye(region.camera.eye);
+    // Each arrow: a shaft and a two-stroke head, the head opened in the plane that faces the
+    // camera so it reads as an arrow from any side.
+    std::vector<glm::vec3> lines;
+    lines.reserve(6 * arrows.size());
+    const glm::vec3 toEye = glm::normalize(eye - point);
+    for (const ProbeArrow& a : arrows) {
+      const glm::vec3 tip = point + kProbeArrowLength * a.direction;
+      glm::vec3 side = glm::cross(a.direction, toEye);
+      if (glm::length(side) < 1e-4f) side = glm::cross(a.direction, glm::vec3(0, 1, 0));
+      if (glm::length(side) < 1e-4f) side = glm::vec3(1, 0, 0);
+      side = glm::normalize(side);
+      const glm::vec3 back = tip - 0.22f * kProbeArrowLength * a.direction;
+      const float spread = 0.09f * kProbeArrowLength;
+      lines.insert(lines.end(), {point, tip, tip, back + spread * side, tip, back - spread * side});
+    }
+    glBindBuffer(GL_ARRAY_BUFFER, probeBuffer_.get());
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(lines.size() * sizeof(glm::vec3)), lines.data(),
+                 GL_STREAM_DRAW);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+
+    applyPass(target, region.viewport, region.scissor, state);
+    const LineProgram& lineProgram = this->lines();
+    lineProgram.program.use();
+    setUniform(lineProgram.viewProjection, viewProjectionMatrix(region));
+    setUniform(lineProgram.alpha, 1.0f);
+    glBindVertexArray(probeArray_.get());
+    for (std::size_t k = 0; k < arrows.size(); ++k) {
+      setUniform(lineProgram.colour, arrows[k].colour);
+      glDrawArrays(GL_LINES, static_cast<GLint>(6 * k), 6);
+    }
+    glBindVertexArray(0);
+
+    spheres_.program.use();
+    setUniform(spheres_.viewProjection, viewProjectionMatrix(region));
+    setUniform(spheres_.eye, eye);
+    drawSphere(point, kProbeMarkerRadius, glm::vec3(1.0f));
+  }
 }
 
 }  // namespace eggshade

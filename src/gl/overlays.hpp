@@ -1,5 +1,6 @@
-// What the viewer draws over the egg: light markers, the wireframe and the normals. GL only, into
-// a target it is given, with the same camera maths as the renderer.
+// What the viewer draws over the egg: light markers, the wireframe, the normals and the probe's
+// arrows. GL only, into a target it is given, in every region of the frame plan the egg was drawn
+// with, through each region's camera.
 #pragma once
 
 #include <cstddef>
@@ -9,11 +10,12 @@
 #include <vector>
 
 #include "core/egg.hpp"
-#include "core/scene.hpp"
+#include "core/frame_plan.hpp"
+#include "gl/lighting_uniforms.hpp"
 #include "gl/mesh_buffers.hpp"
 #include "gl/objects.hpp"
+#include "gl/pass_state.hpp"
 #include "gl/program.hpp"
-#include "gl/renderer.hpp"
 #include "gl/shader_library.hpp"
 
 namespace eggshade {
@@ -31,16 +33,16 @@ class Overlays {
   // that does not compile from a --shaders directory is taken from the embedded sources.
   explicit Overlays(const ShaderLibrary& library);
 
-  // Each draws over the whole target with depth testing against what the renderer left in the
-  // depth buffer, so hidden parts stay hidden. `mesh` is the renderer's current egg mesh.
-  void drawWireframe(const Scene& scene, const FrameTarget& target, const EggMesh& mesh);
-  void drawNormals(const Scene& scene, const FrameTarget& target, const EggMesh& mesh);
-  // A small sphere in each enabled light's diffuse colour; `selected` (index into scene.lights,
-  // −1 for none) gets a light rim around it.
-  void drawLightMarkers(const Scene& scene, const FrameTarget& target, int selected);
+  // Each draws with depth testing against what the renderer left in the depth buffer, so hidden
+  // parts stay hidden. `mesh` is the mesh the renderer drew `plan` with.
+  void drawWireframe(const FramePlan& plan, const FrameTarget& target, const EggMesh& mesh);
+  void drawNormals(const FramePlan& plan, const FrameTarget& target, const EggMesh& mesh);
+  // A small sphere in the diffuse colour of each light drawn; the light at scene index
+  // `selected` (−1 for none) gets a light rim around it.
+  void drawLightMarkers(const FramePlan& plan, const FrameTarget& target, int selected);
   // The lighting probe's marker: a small white sphere at `point` and an arrow per entry
   // (N, V, each light's L, H or R), depth-tested so a point turned away from the camera hides.
-  void drawProbe(const Scene& scene, const FrameTarget& target, const glm::vec3& point,
+  void drawProbe(const FramePlan& plan, const FrameTarget& target, const glm::vec3& point,
                  const std::vector<ProbeArrow>& arrows);
 
   // The finest grid whose normals are drawn one by one; a finer mesh is sampled on this grid
@@ -52,13 +54,24 @@ class Overlays {
   static constexpr float kProbeMarkerRadius = 0.12f;
 
  private:
+  // The line program (wireframe, normals, arrows) and the sphere program (markers), located.
+  struct LineProgram {
+    explicit LineProgram(Program built);
+    Program program;
+    GLint viewProjection, colour, alpha;
+  };
+  struct SphereProgram {
+    explicit SphereProgram(Program built);
+    Program program;
+    GLint viewProjection, eye, centre, radius, colour;
+  };
   void updateNormals(const EggMesh& mesh);
-
-  const Program& lines();
+  const LineProgram& lines();
+  void drawSphere(const glm::vec3& centre, float radius, const glm::vec3& colour) const;
 
   ShaderLibrary library_;
-  std::optional<Program> lines_;
-  Program markers_;
+  std::optional<LineProgram> lines_;
+  SphereProgram spheres_;
   MeshBuffers wireMesh_;  // a copy of the egg mesh, uploaded only while the wireframe is shown
   VertexArray normalsArray_;
   Buffer normalsBuffer_;

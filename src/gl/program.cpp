@@ -1,8 +1,9 @@
 // Compile, link, and report failures with the files behind GLSL's source-string numbers.
 #include "gl/program.hpp"
 
-#include <glm/gtc/type_ptr.hpp>
 #include <stdexcept>
+
+#include "gl/debug.hpp"
 
 namespace eggshade {
 namespace {
@@ -43,7 +44,8 @@ Shader compile(GLenum stage, const ShaderLibrary& library, const std::string& fi
 }  // namespace
 
 Program::Program(const ShaderLibrary& library, const std::string& vertexFile, const std::string& fragmentFile,
-                 const std::string& label, const std::string& defines) {
+                 const std::string& label, const std::string& defines)
+    : label_(label) {
   const Shader vertex = compile(GL_VERTEX_SHADER, library, vertexFile, defines);
   const Shader fragment = compile(GL_FRAGMENT_SHADER, library, fragmentFile, defines);
   name_ = ProgramName(glCreateProgram());
@@ -61,25 +63,35 @@ Program::Program(const ShaderLibrary& library, const std::string& vertexFile, co
   glDetachShader(name_.get(), vertex.get());
   glDetachShader(name_.get(), fragment.get());
   labelObject(GL_PROGRAM, name_.get(), label.c_str());
+
+  GLint count = 0, longest = 0;
+  glGetProgramiv(name_.get(), GL_ACTIVE_UNIFORMS, &count);
+  glGetProgramiv(name_.get(), GL_ACTIVE_UNIFORM_MAX_LENGTH, &longest);
+  for (GLint k = 0; k < count; ++k) {
+    std::string text(static_cast<std::size_t>(std::max(longest, 1)), '\0');
+    GLsizei length = 0;
+    GLint size = 0;
+    GLenum type = 0;
+    glGetActiveUniform(name_.get(), static_cast<GLuint>(k), longest, &length, &size, &type, text.data());
+    text.resize(static_cast<std::size_t>(length));
+    // A uniform array of basic types is named "u_x[0]"; every element is asked for by its own name.
+    activeUniforms_.push_back(text);
+  }
+  claimed_.assign(activeUniforms_.size(), false);
 }
 
-GLint Program::location(const char* uniform) const {
-  auto it = locations_.find(uniform);
-  if (it == locations_.end())
-    it = locations_.emplace(uniform, glGetUniformLocation(name_.get(), uniform)).first;
-  return it->second;
+GLint Program::location(const char* uniform) {
+  for (std::size_t k = 0; k < activeUniforms_.size(); ++k)
+    if (activeUniforms_[k] == uniform) claimed_[k] = true;
+  return glGetUniformLocation(name_.get(), uniform);
 }
 
-void Program::set(const char* u, int v) const { glUniform1i(location(u), v); }
-void Program::set(const char* u, float v) const { glUniform1f(location(u), v); }
-void Program::set(const char* u, const glm::vec3& v) const {
-  glUniform3fv(location(u), 1, glm::value_ptr(v));
-}
-void Program::set(const char* u, const glm::mat3& v) const {
-  glUniformMatrix3fv(location(u), 1, GL_FALSE, glm::value_ptr(v));
-}
-void Program::set(const char* u, const glm::mat4& v) const {
-  glUniformMatrix4fv(location(u), 1, GL_FALSE, glm::value_ptr(v));
+void Program::checkEveryUniformIsSet() const {
+  if (!isDebugContext()) return;
+  for (std::size_t k = 0; k < activeUniforms_.size(); ++k)
+    if (!claimed_[k])
+      throw std::runtime_error(label_ + ": the shaders declare uniform " + activeUniforms_[k] +
+                               ", which nothing sets (a renamed uniform?)");
 }
 
 }  // namespace eggshade

@@ -1,11 +1,9 @@
-// A linked GLSL program built from a vertex and a fragment file of a ShaderLibrary.
+// A linked GLSL program built from a vertex and a fragment file of a ShaderLibrary, and the
+// locations of its uniforms, each resolved once by the typed uniform sets of its users.
 #pragma once
 
-#include <glm/mat3x3.hpp>
-#include <glm/mat4x4.hpp>
-#include <glm/vec3.hpp>
 #include <string>
-#include <unordered_map>
+#include <vector>
 
 #include "gl/objects.hpp"
 #include "gl/shader_library.hpp"
@@ -23,17 +21,22 @@ class Program {
 
   void use() const { glUseProgram(name_.get()); }
   GLuint name() const { return name_.get(); }
-  // Uniform setters for the program in use; an unknown (or optimised away) name is ignored.
-  void set(const char* uniform, int value) const;
-  void set(const char* uniform, float value) const;
-  void set(const char* uniform, const glm::vec3& value) const;
-  void set(const char* uniform, const glm::mat3& value) const;
-  void set(const char* uniform, const glm::mat4& value) const;
+  const std::string& label() const { return label_; }
+
+  // The location of `uniform`, which the caller will set: −1 when the program has no active
+  // uniform of that name (declared but unused, which GL then ignores when set). Call it once
+  // per uniform, when the program is made: the typed uniform sets (gl/uniforms.hpp) do.
+  GLint location(const char* uniform);
+  // After every location was asked for: an active uniform nobody asked for would stay at its
+  // default, silently; in a debug context (the tests, EGGSHADE_GL_DEBUG) that throws
+  // std::runtime_error naming it.
+  void checkEveryUniformIsSet() const;
 
  private:
-  GLint location(const char* uniform) const;
   ProgramName name_;
-  mutable std::unordered_map<std::string, GLint> locations_;
+  std::string label_;
+  std::vector<std::string> activeUniforms_;  // as glGetActiveUniform names them
+  std::vector<bool> claimed_;
 };
 
 }  // namespace eggshade

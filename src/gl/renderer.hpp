@@ -1,5 +1,6 @@
-// Draws a Scene into a target it is given (a window's default framebuffer or an FBO). GL only:
-// it never touches the window system.
+// Draws a frame plan into a target it is given (a window's default framebuffer or an FBO). GL
+// only: it never touches the window system. It keeps no modes between frames: what a frame shows
+// is all in its FramePlan.
 #pragma once
 
 #include <cstddef>
@@ -10,31 +11,15 @@
 #include <vector>
 
 #include "core/egg.hpp"
-#include "core/scene.hpp"
+#include "core/frame_plan.hpp"
+#include "gl/lighting_uniforms.hpp"
 #include "gl/lighting_variant.hpp"
 #include "gl/mesh_buffers.hpp"
+#include "gl/pass_state.hpp"
 #include "gl/program.hpp"
 #include "gl/shader_library.hpp"
 
 namespace eggshade {
-
-struct FrameTarget {
-  GLuint framebuffer = 0;  // 0: the default framebuffer
-  int width = 0, height = 0;
-};
-
-// A rectangle of the target in GL's convention (pixels, origin at the bottom-left).
-struct PixelRect {
-  int x = 0, y = 0, width = 0, height = 0;
-};
-
-// Which parts of the equation are drawn (CONTRACT 2, --terms): ambient includes emission and the
-// global ambient term.
-enum TermMask : int { kAmbientTerm = 1, kDiffuseTerm = 2, kSpecularTerm = 4, kAllTerms = 7 };
-
-// What the egg's pixels show: the lit colour, or (a viewer's debug view) the shading normal as a
-// colour, RGB = N·0.5+0.5 (the interpolated normal; the facet's for Flat).
-enum class SurfaceView { Lit, Normals };
 
 // What to do when a combination first needed later does not compile from a --shaders directory:
 // fail (render, bench, probe: an image from other shaders than asked would be a lie), or draw
@@ -58,30 +43,29 @@ class Renderer {
   // drawn from the embedded sources instead; returned once, then an empty string.
   std::string takeFallbackLog() { return std::exchange(fallbackLog_, {}); }
 
-  void render(const Scene& scene, const FrameTarget& target);
-  // Draws the egg with `shading` inside `region` only (scissored), after clearing that region:
-  // the split comparison view calls this twice with the same scene.
-  void renderRegion(const Scene& scene, const FrameTarget& target, Shading shading, PixelRect region);
-
-  void setTermMask(int mask) { termMask_ = mask; }
-  void setSurfaceView(SurfaceView view) { surfaceView_ = view; }
-  // Regenerates and uploads the mesh when the scene's subdivisions differ from the current one.
-  void prepareMesh(int subdivisions);
-  const EggMesh& mesh() const { return mesh_; }
-  std::size_t triangleCount() const { return mesh_.triangleCount(); }
+  // Clears every region of `plan` to its background and draws the egg there, `mesh` being
+  // plan.subdivisions' mesh (uploaded when it is not the one on the GPU).
+  void draw(const FramePlan& plan, const EggMesh& mesh, const FrameTarget& target);
+  // Returns once the GL has finished everything asked of it (a benchmark's frame ends there).
+  static void finish();
   const ShaderLibrary& library() const { return source_; }
 
  private:
-  // Which program: the three shadings, and the normals view (Shading::Flat's facet normals or
-  // the interpolated ones; its variant is always the default one: it does no lighting).
+  // Which program: the three shadings, and the normals view (which does no lighting).
   enum class Kind { Gouraud, Phong, Flat, Normals };
   using ProgramKey = std::pair<Kind, LightingVariant>;
-  using ProgramCache = std::map<ProgramKey, Program>;
-  static Program build(const ShaderLibrary& library, const ProgramKey& key);
+  // A program with its uniforms located.
+  struct SurfaceProgram {
+    explicit SurfaceProgram(Program built);
+    Program program;
+    GLint viewProjection, facet;
+    LightingUniforms lighting;
+  };
+  using ProgramCache = std::map<ProgramKey, SurfaceProgram>;
+  static SurfaceProgram build(const ShaderLibrary& library, const ProgramKey& key);
   // The four kinds with the default scene's variant: what a --shaders directory is checked with.
   static std::vector<ProgramKey> defaultKeys();
-  const Program& program(const ProgramKey& key);
-  void draw(const Scene& scene, const FrameTarget& target, Shading shading);
+  const SurfaceProgram& program(const ProgramKey& key);
 
   ShaderLibrary source_;    // the embedded sources or a directory, read again by reloadShaders()
   ShaderLibrary compiled_;  // the sources programs are built from: the last that compiled
@@ -90,14 +74,8 @@ class Renderer {
   std::size_t trianglesPerFlush_ = trianglesPerFlush();  // of the context current at construction
   ProgramCache programs_;
   std::string fallbackLog_;
-  EggMesh mesh_;
   MeshBuffers buffers_;
-  int termMask_ = kAllTerms;
-  SurfaceView surfaceView_ = SurfaceView::Lit;
 };
-
-// Sets the uniforms of shaders/lighting.glsl on `program` (in use) from the scene.
-void setLightingUniforms(const Program& program, const Scene& scene, const glm::dvec3& eye, int termMask);
 
 // GL_RENDERER and GL_VERSION of the current context, for reports.
 std::string glRendererString();

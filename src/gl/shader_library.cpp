@@ -10,7 +10,17 @@
 
 namespace eggshade {
 
+ShaderLibrary ShaderLibrary::embeddedWith(std::map<std::string, std::string> files) {
+  ShaderLibrary library;
+  library.extra_ = std::make_shared<const std::map<std::string, std::string>>(std::move(files));
+  return library;
+}
+
 std::string ShaderLibrary::read(const std::string& name) const {
+  if (extra_) {
+    const auto found = extra_->find(name);
+    if (found != extra_->end()) return found->second;
+  }
   if (snapshot_) {
     const auto found = snapshot_->find(name);
     if (found == snapshot_->end())
@@ -46,6 +56,7 @@ ShaderLibrary ShaderLibrary::snapshot() const {
 }
 
 bool ShaderLibrary::has(const std::string& name) const {
+  if (extra_ && extra_->count(name)) return true;
   if (snapshot_) return snapshot_->count(name) > 0;
   if (directory_) return std::filesystem::is_regular_file(*directory_ + "/" + name);
   for (const ShaderFile& f : embeddedShaders())

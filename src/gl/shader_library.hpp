@@ -30,6 +30,9 @@ class ShaderLibrary {
   ShaderLibrary() = default;
   // Sources read from `directory` at each resolve() (so edits are picked up).
   explicit ShaderLibrary(std::string directory) : directory_(std::move(directory)) {}
+  // The embedded sources plus `files` (name → text), which come first: how a program that is
+  // not part of eggshade (a test's) includes the shipped lighting.glsl.
+  static ShaderLibrary embeddedWith(std::map<std::string, std::string> files);
 
   bool fromDisk() const { return directory_.has_value(); }
   const std::optional<std::string>& directory() const { return directory_; }
@@ -48,6 +51,7 @@ class ShaderLibrary {
   void append(const std::string& name, const std::string& defines, ResolvedSource& out, int depth) const;
   std::optional<std::string> directory_;
   std::shared_ptr<const std::map<std::string, std::string>> snapshot_;  // set by snapshot()
+  std::shared_ptr<const std::map<std::string, std::string>> extra_;     // set by embeddedWith()
 };
 
 }  // namespace eggshade

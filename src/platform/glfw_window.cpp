@@ -70,6 +70,8 @@ GlfwWindow::GlfwWindow(const WindowOptions& options) {
   glfwSetFramebufferSizeCallback(window_, &onResize);
   glfwSetWindowSizeCallback(window_, &onResize);
   glfwSetWindowCloseCallback(window_, &onClose);
+  glfwSetWindowRefreshCallback(window_, &onRefresh);
+  glfwSetWindowFocusCallback(window_, &onFocus);
 }
 
 GlfwWindow::~GlfwWindow() {
@@ -161,5 +163,9 @@ void GlfwWindow::onKey(GLFWwindow* w, int key, int scancode, int action, int mod
 void GlfwWindow::onResize(GLFWwindow* w, int, int) { from(w).events_.push_back(ResizeEvent{}); }
 
 void GlfwWindow::onClose(GLFWwindow* w) { from(w).events_.push_back(CloseEvent{}); }
+
+void GlfwWindow::onRefresh(GLFWwindow* w) { from(w).events_.push_back(RefreshEvent{}); }
+
+void GlfwWindow::onFocus(GLFWwindow* w, int focused) { from(w).events_.push_back(FocusEvent{focused != 0}); }
 
 }  // namespace eggshade

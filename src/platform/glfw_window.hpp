@@ -55,6 +55,7 @@ class GlfwWindow {
   void pollEvents();
   // The events since the last call, in arrival order.
   std::vector<InputEvent> takeEvents();
+  bool hasEvents() const { return !events_.empty(); }
   bool closeRequested() const;
 
   // glfwGetProcAddress, in the shape loadGlFunctions() takes.
@@ -68,6 +69,8 @@ class GlfwWindow {
   static void onKey(GLFWwindow*, int key, int scancode, int action, int mods);
   static void onResize(GLFWwindow*, int width, int height);
   static void onClose(GLFWwindow*);
+  static void onRefresh(GLFWwindow*);
+  static void onFocus(GLFWwindow*, int focused);
 
   GLFWwindow* window_ = nullptr;
   int samples_ = 0;

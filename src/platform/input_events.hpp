@@ -40,8 +40,14 @@ struct KeyEvent {
 struct ResizeEvent {};
 // The window manager asked us to close (the close button).
 struct CloseEvent {};
+// The window's contents were damaged (uncovered, say) and must be drawn again.
+struct RefreshEvent {};
+// The window gained or lost the keyboard focus.
+struct FocusEvent {
+  bool focused = true;
+};
 
-using InputEvent =
-    std::variant<MouseButtonEvent, CursorEvent, ScrollEvent, KeyEvent, ResizeEvent, CloseEvent>;
+using InputEvent = std::variant<MouseButtonEvent, CursorEvent, ScrollEvent, KeyEvent, ResizeEvent, CloseEvent,
+                                RefreshEvent, FocusEvent>;
 
 }  // namespace eggshade

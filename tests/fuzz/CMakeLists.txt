@@ -3,6 +3,6 @@
 add_executable(fuzz_scene fuzz_scene.cpp)
 target_compile_options(fuzz_scene PRIVATE -fsanitize=fuzzer,address,undefined)
 target_link_options(fuzz_scene PRIVATE -fsanitize=fuzzer,address,undefined)
-# The model library itself is instrumented for coverage too.
-target_compile_options(eggshade_model PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
-target_link_libraries(fuzz_scene PRIVATE eggshade_model)
+# The core library itself is instrumented for coverage too.
+target_compile_options(eggshade_core PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
+target_link_libraries(fuzz_scene PRIVATE eggshade_core)

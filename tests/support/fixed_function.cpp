@@ -48,7 +48,7 @@ Image FixedFunctionOracle::render(const Scene& scene, const EggMesh& mesh, int w
   glMatrixMode(GL_MODELVIEW);
   glLoadMatrixd(&vp.view[0][0]);  // light positions below are transformed by the view, as world
 
-  setFixedFunctionLighting(scene);
+  setFixedFunctionLighting(lightingInputs(scene));
   glEnable(GL_NORMALIZE);  // the mesh's normals are unit and the view rigid: a safeguard only
   glEnable(GL_DEPTH_TEST);
   glEnable(GL_CULL_FACE);

@@ -17,6 +17,7 @@ struct Environment : ::testing::Environment {
   std::unique_ptr<HeadlessContext> context;
   std::optional<GlDebugMessenger> messenger;
   std::optional<Renderer> renderer;
+  EggMeshCache meshes;
   std::unique_ptr<FixedFunctionOracle> oracle;
 
   void SetUp() override {
@@ -63,12 +64,18 @@ void GlTest::TearDown() {
 
 Renderer& GlTest::renderer() { return *environment->renderer; }
 
+EggMeshCache& GlTest::meshes() { return environment->meshes; }
+
 Image GlTest::render(const Scene& scene, int width, int height, int termMask) {
+  FrameOptions options;
+  options.terms = termMask;
+  return render(planFrame(scene, options, width, height));
+}
+
+Image GlTest::render(const FramePlan& plan) {
   environment->context->makeCurrent();
-  OffscreenTarget target(width, height, 1);
-  environment->renderer->setTermMask(termMask);
-  environment->renderer->render(scene, target.target());
-  environment->renderer->setTermMask(kAllTerms);
+  OffscreenTarget target(plan.width, plan.height, 1);
+  environment->renderer->draw(plan, environment->meshes.get(plan.subdivisions), target.target());
   Image image = target.read();
   environment->messenger->checkErrors("render");
   return image;

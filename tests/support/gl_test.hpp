@@ -26,12 +26,16 @@ class GlTest : public ::testing::Test {
 
   // The scene rendered by eggshade's renderer (no MSAA, so pixels are exactly comparable).
   Image render(const Scene& scene, int width, int height, int termMask = kAllTerms);
+  // A plan rendered by eggshade's renderer, into a target of the plan's size without MSAA.
+  Image render(const FramePlan& plan);
   // The scene rendered by Mesa's fixed-function pipeline from the same mesh.
   Image renderFixedFunction(const Scene& scene, int width, int height);
   // Pixels covered by the egg (drawn once with a black and once with a white background; a
   // pixel that changes is background), eroded by `margin` pixels to leave out the silhouette.
   Image coverage(const Scene& scene, int width, int height, int margin, bool fixedFunction = false);
   Renderer& renderer();
+  // The test program's meshes: the ones the renderer draws and the probe explains.
+  EggMeshCache& meshes();
 };
 
 struct Tolerance {

@@ -1,17 +1,5 @@
-# The viewer's tests: its state logic without a window (GoogleTest), and the real window under
-# Xvfb driven with xdotool (needs xvfb, xdotool, imagemagick: `make deps` installs them).
-if(NOT TARGET eggshade_viewer)
-  # Not skipped quietly: a build without the viewer fails this test and says why.
-  add_test(NAME window_viewer_built
-           COMMAND sh -c "echo 'eggshade was built without the viewer (run make deps)'; exit 1")
-  return()
-endif()
-
-add_executable(viewer_state_tests test_viewer_state.cpp)
-target_link_libraries(viewer_state_tests PRIVATE eggshade_viewer_state eggshade_core eggshade_warnings
-                      GTest::gtest_main)
-gtest_discover_tests(viewer_state_tests DISCOVERY_TIMEOUT 60)
-
+# The real viewer under Xvfb driven with xdotool (needs xvfb, xdotool, imagemagick: `make deps`
+# installs them).
 add_executable(window_image_check window_image_check.cpp)
 target_link_libraries(window_image_check PRIVATE eggshade_core eggshade_warnings nlohmann_json::nlohmann_json)
 

@@ -16,7 +16,7 @@ TEST(SceneJson, EmptyObjectIsTheDefaultScene) { EXPECT_EQ(parseScene("{}", "t.js
 TEST(SceneJson, DefaultsAreTheContractsValues) {
   const Scene s = defaultScene();
   EXPECT_EQ(s.shading, Shading::Phong);
-  EXPECT_EQ(s.specular, SpecularModel::Blinn);
+  EXPECT_EQ(s.specularModel, SpecularModel::Blinn);
   EXPECT_FALSE(s.srgb);
   EXPECT_EQ(s.subdivisions, 64);
   EXPECT_EQ(s.material.shininess, 20);
@@ -69,7 +69,7 @@ TEST(SceneJson, MissingLightFieldsTakeDefaultLightIModTwo) {
 TEST(SceneJson, RoundTripIsExact) {
   Scene s = defaultScene();
   s.shading = Shading::Flat;
-  s.specular = SpecularModel::Phong;
+  s.specularModel = SpecularModel::Phong;
   s.srgb = true;
   s.subdivisions = 2048;
   s.material.diffuse = {0.1, 1.0 / 3.0, 2.5};

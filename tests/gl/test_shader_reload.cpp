@@ -13,9 +13,12 @@ namespace fs = std::filesystem;
 
 class ShaderReload : public GlTest {
  protected:
-  Image draw(Renderer& r, const Scene& scene) {
+  Image draw(Renderer& r, const Scene& scene, int terms = kAllTerms) {
     OffscreenTarget target(160, 120, 1);
-    r.render(scene, target.target());
+    FrameOptions options;
+    options.terms = terms;
+    const FramePlan plan = planFrame(scene, options, 160, 120);
+    r.draw(plan, meshes().get(plan.subdivisions), target.target());
     return target.read();
   }
 };
@@ -117,7 +120,7 @@ TEST_F(ShaderReload, ProgramsAreBuiltPerVariantAndDrawWhatTheirSceneAsks) {
   Renderer renderer;
   std::vector<Scene> scenes(5, defaultScene());
   scenes[1].lights[0].enabled = false;
-  scenes[2].specular = SpecularModel::Phong;
+  scenes[2].specularModel = SpecularModel::Phong;
   scenes[3].srgb = true;
   scenes[4].material.shininess = 0.0;
   std::vector<Image> first;
@@ -128,8 +131,8 @@ TEST_F(ShaderReload, ProgramsAreBuiltPerVariantAndDrawWhatTheirSceneAsks) {
           << a << " vs " << b << " look the same";
   for (std::size_t k = scenes.size(); k-- > 0;)
     EXPECT_EQ(compareImages(draw(renderer, scenes[k]), first[k], 0).maxDifference, 0) << k;
-  renderer.setTermMask(kSpecularTerm);
-  EXPECT_GT(compareImages(draw(renderer, scenes[0]), first[0], 16).shareOver, 0.01) << "terms ignored";
+  EXPECT_GT(compareImages(draw(renderer, scenes[0], kSpecularTerm), first[0], 16).shareOver, 0.01)
+      << "terms ignored";
 }
 
 }  // namespace

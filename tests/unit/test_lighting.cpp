@@ -21,14 +21,14 @@ Scene singleLight() {
   l.distance = 4;
   l.attenuation = {1, 0.5, 0.25};
   s.material.emission = {0.01, 0.02, 0.03};
-  s.ambient = {0.2, 0.2, 0.2};
+  s.globalAmbient = {0.2, 0.2, 0.2};
   return s;
 }
 
 TEST(Lighting, TermsAndAttenuation) {
   const Scene s = singleLight();
   const glm::dvec3 P(0), N(0, 1, 0), eye(0, 5, 5);
-  const LightingBreakdown b = evaluateLighting(s, P, N, eye);
+  const LightingBreakdown b = evaluateLighting(lightingInputs(s), P, N, eye);
   ASSERT_EQ(b.lights.size(), 1u);
   const LightContribution& c = b.lights[0];
   EXPECT_NEAR(c.distance, 4, 1e-12);
@@ -44,8 +44,8 @@ TEST(Lighting, TermsAndAttenuation) {
 
 TEST(Lighting, PhongReflectionModel) {
   Scene s = singleLight();
-  s.specular = SpecularModel::Phong;
-  const LightingBreakdown b = evaluateLighting(s, glm::dvec3(0), {0, 1, 0}, {0, 5, 5});
+  s.specularModel = SpecularModel::Phong;
+  const LightingBreakdown b = evaluateLighting(lightingInputs(s), glm::dvec3(0), {0, 1, 0}, {0, 5, 5});
   // R = reflect(−L, N) = +y; R·V = cos 45°.
   EXPECT_NEAR(b.lights[0].specularBase, std::cos(M_PI / 4), 1e-12);
 }
@@ -54,28 +54,28 @@ TEST(Lighting, SpecularIsGatedOnNDotLAndShininessZeroMeansOne) {
   Scene s = singleLight();
   s.material.shininess = 0;
   // Light behind the surface: no diffuse, no specular, ambient remains.
-  const LightingBreakdown behind = evaluateLighting(s, glm::dvec3(0), {0, -1, 0}, {0, -5, 5});
+  const LightingBreakdown behind = evaluateLighting(lightingInputs(s), glm::dvec3(0), {0, -1, 0}, {0, -5, 5});
   EXPECT_EQ(behind.lights[0].diffuse, Colour(0));
   EXPECT_EQ(behind.lights[0].specular, Colour(0));
   EXPECT_GT(behind.lights[0].ambient.x, 0);
   // In front: spec = x^0 = 1 even where N·H is 0.
-  const LightingBreakdown front = evaluateLighting(s, glm::dvec3(0), {0, 1, 0}, {0, 5, 5});
+  const LightingBreakdown front = evaluateLighting(lightingInputs(s), glm::dvec3(0), {0, 1, 0}, {0, 5, 5});
   EXPECT_NEAR(front.lights[0].specular.x, front.lights[0].attenuation, 1e-12);
 }
 
 TEST(Lighting, DisabledLightsContributeNothing) {
   Scene s = singleLight();
   s.lights[0].enabled = false;
-  const LightingBreakdown b = evaluateLighting(s, glm::dvec3(0), {0, 1, 0}, {0, 5, 5});
+  const LightingBreakdown b = evaluateLighting(lightingInputs(s), glm::dvec3(0), {0, 1, 0}, {0, 5, 5});
   EXPECT_TRUE(b.lights.empty());
   EXPECT_NEAR(b.total.x, 0.01 + 0.2, 1e-12);
 }
 
 TEST(Lighting, OutputClampsAndEncodesSrgb) {
   Scene s = defaultScene();
-  EXPECT_EQ(outputColour(s, {2, -1, 0.5}), Colour(1, 0, 0.5));
+  EXPECT_EQ(outputColour(lightingInputs(s), {2, -1, 0.5}), Colour(1, 0, 0.5));
   s.srgb = true;
-  const Colour c = outputColour(s, {0.5, 0.001, 1});
+  const Colour c = outputColour(lightingInputs(s), {0.5, 0.001, 1});
   EXPECT_NEAR(c.x, 0.735356983, 1e-6);
   EXPECT_NEAR(c.y, 0.01292, 1e-9);
   EXPECT_NEAR(c.z, 1.0, 1e-12);

@@ -19,7 +19,8 @@ std::optional<glm::ivec3> expectedPixel(const Scene& scene, int x, int y) {
   const ViewProjection vp = viewProjection(scene.camera, kWidth, kHeight);
   const auto hit = intersectEgg(pixelRay(vp, kWidth, kHeight, x, y));
   if (!hit) return std::nullopt;
-  const Colour c = outputColour(scene, evaluateLighting(scene, hit->position, hit->normal, vp.eye).total);
+  const LightingInputs inputs = lightingInputs(scene);
+  const Colour c = outputColour(inputs, evaluateLighting(inputs, hit->position, hit->normal, vp.eye).total);
   return glm::ivec3(glm::round(c * 255.0));
 }
 
@@ -47,7 +48,7 @@ TEST_F(Semantics, RenderedPixelsMatchTheCppEquationOnTheAnalyticSurface) {
   for (SpecularModel model : {SpecularModel::Blinn, SpecularModel::Phong})
     for (bool srgb : {false, true}) {
       Scene scene = phongScene();
-      scene.specular = model;
+      scene.specularModel = model;
       scene.srgb = srgb;
       const Image image = render(scene, kWidth, kHeight);
       int checked = 0;
@@ -70,10 +71,10 @@ TEST_F(Semantics, LightsOffLeavesOnlyEmissionAndGlobalAmbient) {
   Scene scene = phongScene();
   for (Light& l : scene.lights) l.enabled = false;
   scene.material.emission = {0.05, 0.0, 0.1};
-  scene.ambient = {0.2, 0.3, 0.4};
+  scene.globalAmbient = {0.2, 0.3, 0.4};
   scene.material.ambient = {1, 0.5, 0.25};
   const glm::ivec3 expected =
-      glm::ivec3(glm::round(255.0 * (scene.material.emission + scene.ambient * scene.material.ambient)));
+      glm::ivec3(glm::round(255.0 * (scene.material.emission + scene.globalAmbient * scene.material.ambient)));
   const Image image = render(scene, kWidth, kHeight);
   const Image mask = coverage(scene, kWidth, kHeight, 1);
   std::size_t inside = 0, wrong = 0;
@@ -95,7 +96,7 @@ TEST_F(Semantics, AttenuationFollowsOneOverConstantLinearQuadratic) {
   // egg's front, lit head-on. As the light moves away the brightness must follow att(d).
   Scene scene = phongScene();
   scene.camera.elevation = 0;
-  scene.ambient = {0, 0, 0};
+  scene.globalAmbient = {0, 0, 0};
   scene.material.specular = {0, 0, 0};
   scene.lights = {defaultLight(0)};
   Light& light = scene.lights[0];
@@ -152,9 +153,9 @@ TEST_F(Semantics, EachLightsColourReachesOnlyItsSide) {
 
 TEST_F(Semantics, BlinnAndPhongSpecularDiffer) {
   Scene scene = phongScene();
-  scene.specular = SpecularModel::Blinn;
+  scene.specularModel = SpecularModel::Blinn;
   const Image blinn = render(scene, kWidth, kHeight);
-  scene.specular = SpecularModel::Phong;
+  scene.specularModel = SpecularModel::Phong;
   const Image phong = render(scene, kWidth, kHeight);
   const Image mask = coverage(scene, kWidth, kHeight, 1);
   const ImageDifference d = compareImages(blinn, phong, 16, &mask);

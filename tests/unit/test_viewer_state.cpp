@@ -1,6 +1,7 @@
 // The viewer's state logic without a window: input to camera and light changes, capture by the
-// panel, selection, dirty tracking, the title's unsaved mark and the range checks; the teaching
-// views (terms, solo, probe picks) and Open of a bad file.
+// panel, selection, what changes the picture (the loop redraws on a changed snapshot), the title's
+// unsaved mark and the checks of typed values; the teaching views (terms, solo, probe picks) and
+// Open of a bad file.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -9,6 +10,7 @@
 
 #include "app/viewer_presets.hpp"
 #include "app/viewer_state.hpp"
+#include "core/frame_plan.hpp"
 #include "core/scene_json.hpp"
 
 namespace eggshade {
@@ -28,8 +30,10 @@ class ViewerStateTest : public ::testing::Test {
  protected:
   ViewerStateTest() : state(defaultScene()) {
     state.setWindowSize(1000, 700);
-    state.clearRedraw();
+    start = state.snapshot();
   }
+  // What the loop compares: a changed snapshot is a new picture to draw.
+  bool pictureChanged() const { return state.snapshot() != start; }
   void dragBy(MouseButton b, double dx, double dy, bool captured = false) {
     state.handle(press(b, 500, 300), captured, false);
     state.handle(CursorEvent{500 + dx / 2, 300 + dy / 2}, captured, false);
@@ -37,12 +41,13 @@ class ViewerStateTest : public ::testing::Test {
     state.handle(release(b, 500 + dx, 300 + dy), captured, false);
   }
   ViewerState state;
+  ViewerState::Snapshot start;
 };
 
 TEST_F(ViewerStateTest, StartsCleanWithTheDefaultScene) {
   EXPECT_EQ(state.scene, defaultScene());
   EXPECT_FALSE(state.unsaved());
-  EXPECT_FALSE(state.needsRedraw());
+  EXPECT_FALSE(pictureChanged());
   EXPECT_EQ(state.selectedLight(), 0);
   EXPECT_EQ(state.windowTitle(), "eggshade - default scene");
 }
@@ -53,16 +58,16 @@ TEST_F(ViewerStateTest, LeftDragOrbitsTheCamera) {
   EXPECT_DOUBLE_EQ(state.scene.camera.elevation, 15 + 50 * controls::kOrbitDegreesPerPoint);
   EXPECT_DOUBLE_EQ(state.scene.camera.distance, 25);
   EXPECT_EQ(state.scene.lights, defaultScene().lights);  // lights stay fixed in the world
-  EXPECT_TRUE(state.needsRedraw());
+  EXPECT_TRUE(pictureChanged());
   EXPECT_TRUE(state.unsaved());
   EXPECT_EQ(state.windowTitle(), "eggshade - default scene *");
 }
 
 TEST_F(ViewerStateTest, OrbitElevationStaysInsideTheContractRange) {
   dragBy(MouseButton::Left, 0, 10000);
-  EXPECT_DOUBLE_EQ(state.scene.camera.elevation, limits::kCameraElevationMax);
+  EXPECT_DOUBLE_EQ(state.scene.camera.elevation, rules::kCameraElevation.max);
   dragBy(MouseButton::Left, 0, -20000);
-  EXPECT_DOUBLE_EQ(state.scene.camera.elevation, -limits::kCameraElevationMax);
+  EXPECT_DOUBLE_EQ(state.scene.camera.elevation, -rules::kCameraElevation.max);
 }
 
 TEST_F(ViewerStateTest, AzimuthWrapsInsteadOfGrowing) {
@@ -77,7 +82,7 @@ TEST_F(ViewerStateTest, APressOnThePanelNeverStartsAnOrbit) {
   state.handle(CursorEvent{800, 400}, false, false);
   state.handle(release(MouseButton::Left, 800, 400), false, false);
   EXPECT_EQ(state.scene, defaultScene());
-  EXPECT_FALSE(state.needsRedraw());
+  EXPECT_FALSE(pictureChanged());
   // The next press on the scene works as usual.
   dragBy(MouseButton::Left, 10, 0);
   EXPECT_NE(state.scene.camera.azimuth, 0);
@@ -94,22 +99,22 @@ TEST_F(ViewerStateTest, MovesWithoutAPressChangeNothing) {
   state.handle(CursorEvent{10, 10}, false, false);
   state.handle(CursorEvent{900, 600}, false, false);
   EXPECT_EQ(state.scene, defaultScene());
-  EXPECT_FALSE(state.needsRedraw());
+  EXPECT_FALSE(pictureChanged());
 }
 
 TEST_F(ViewerStateTest, ScrollZoomsWithinTheCameraRange) {
   state.handle(ScrollEvent{0, 1, {}}, false, false);
   EXPECT_DOUBLE_EQ(state.scene.camera.distance, 25 * controls::kZoomPerNotch);
   for (int k = 0; k < 200; ++k) state.handle(ScrollEvent{0, 1, {}}, false, false);
-  EXPECT_DOUBLE_EQ(state.scene.camera.distance, limits::kCameraDistanceMin);
+  EXPECT_DOUBLE_EQ(state.scene.camera.distance, rules::kCameraDistance.min);
   for (int k = 0; k < 400; ++k) state.handle(ScrollEvent{0, -1, {}}, false, false);
-  EXPECT_DOUBLE_EQ(state.scene.camera.distance, limits::kCameraDistanceMax);
+  EXPECT_DOUBLE_EQ(state.scene.camera.distance, rules::kCameraDistance.max);
 }
 
 TEST_F(ViewerStateTest, ScrollOverThePanelIsThePanels) {
   state.handle(ScrollEvent{0, 3, {}}, true, false);
   EXPECT_EQ(state.scene, defaultScene());
-  EXPECT_FALSE(state.needsRedraw());
+  EXPECT_FALSE(pictureChanged());
 }
 
 TEST_F(ViewerStateTest, RightDragMovesTheSelectedLightOnly) {
@@ -125,7 +130,7 @@ TEST_F(ViewerStateTest, RightDragMovesTheSelectedLightOnly) {
 
 TEST_F(ViewerStateTest, LightElevationIsClampedToItsRange) {
   dragBy(MouseButton::Right, 0, -10000);
-  EXPECT_DOUBLE_EQ(state.scene.lights[0].elevation, limits::kLightElevationMax);
+  EXPECT_DOUBLE_EQ(state.scene.lights[0].elevation, rules::kLightElevation.max);
 }
 
 TEST_F(ViewerStateTest, CtrlScrollChangesTheSelectedLightsDistance) {
@@ -146,7 +151,7 @@ TEST_F(ViewerStateTest, KeysSelectOnlyExistingLights) {
 TEST_F(ViewerStateTest, ShortcutsChangeShadingAndToggles) {
   state.handle(character('g'), false, false);
   EXPECT_EQ(state.scene.shading, Shading::Gouraud);
-  EXPECT_TRUE(state.needsRedraw());
+  EXPECT_TRUE(pictureChanged());
   state.handle(character('f'), false, false);
   EXPECT_EQ(state.scene.shading, Shading::Flat);
   state.handle(character('p'), false, false);
@@ -175,7 +180,7 @@ TEST_F(ViewerStateTest, KeysTypedIntoThePanelAreIgnored) {
   state.handle(esc, false, true);
   EXPECT_EQ(state.scene.shading, Shading::Phong);
   EXPECT_FALSE(state.quitRequested());
-  EXPECT_FALSE(state.needsRedraw());
+  EXPECT_FALSE(pictureChanged());
 }
 
 TEST_F(ViewerStateTest, CtrlLettersAreNotShortcuts) {
@@ -248,10 +253,12 @@ TEST_F(ViewerStateTest, AddAndRemoveLightsKeepTheSelectionValid) {
 TEST_F(ViewerStateTest, AnimationTurnsTheLightsOnlyWhenOn) {
   state.animate(1.0);
   EXPECT_EQ(state.scene.lights, defaultScene().lights);
-  EXPECT_FALSE(state.needsRedraw());
+  EXPECT_FALSE(pictureChanged());
   state.view.animateLights = true;
-  EXPECT_TRUE(state.needsRedraw());  // the one continuous redraw
+  EXPECT_TRUE(pictureChanged());  // and every animate() below changes it again: the one continuous redraw
+  start = state.snapshot();
   state.animate(1.0);
+  EXPECT_TRUE(pictureChanged());
   EXPECT_DOUBLE_EQ(state.scene.lights[0].azimuth, -45 + controls::kAnimationDegreesPerSecond);
   EXPECT_DOUBLE_EQ(state.scene.lights[1].azimuth, 45 + controls::kAnimationDegreesPerSecond);
 }
@@ -301,16 +308,16 @@ MouseButtonEvent ctrlPress(double x, double y) {
 }
 
 TEST_F(ViewerStateTest, TCyclesTheTermsThroughAllFour) {
-  EXPECT_EQ(state.view.terms, terms::kAll);
-  const int expected[] = {terms::kAmbient, terms::kDiffuse, terms::kSpecular, terms::kAll};
+  EXPECT_EQ(state.view.terms, kAllTerms);
+  const int expected[] = {kAmbientTerm, kDiffuseTerm, kSpecularTerm, kAllTerms};
   for (int mask : expected) {
-    state.clearRedraw();
+    start = state.snapshot();
     state.handle(character('t'), false, false);
     EXPECT_EQ(state.view.terms, mask);
-    EXPECT_TRUE(state.needsRedraw());
+    EXPECT_TRUE(pictureChanged());
   }
-  EXPECT_STREQ(termsName(terms::kDiffuse), "diffuse");
-  EXPECT_STREQ(termsName(terms::kAll), "all");
+  EXPECT_STREQ(termsName(kDiffuseTerm), "diffuse");
+  EXPECT_STREQ(termsName(kAllTerms), "all");
   EXPECT_STREQ(termsName(3), "custom");
   EXPECT_EQ(state.scene, defaultScene()) << "terms are a view option, not part of the scene";
   EXPECT_FALSE(state.unsaved());
@@ -328,10 +335,9 @@ TEST_F(ViewerStateTest, ShiftDigitSolosALightAndAgainShowsAll) {
   state.handle(shifted('2'), false, false);
   EXPECT_EQ(state.view.solo, 1);
   EXPECT_EQ(state.selectedLight(), 0) << "solo is not selection";
-  const Scene drawn = state.drawnScene();
-  ASSERT_EQ(drawn.lights.size(), 2u);
-  EXPECT_FALSE(drawn.lights[0].enabled);
-  EXPECT_TRUE(drawn.lights[1].enabled);
+  const FramePlan drawn = planFrame(state.scene, state.frameOptions(), 100, 100);
+  ASSERT_EQ(drawn.lighting.lights.size(), 1u) << "the other light is drawn off";
+  EXPECT_EQ(drawn.lighting.lights[0].sceneIndex, 1);
   // The user's scene is untouched: no unsaved mark, the other light still on.
   EXPECT_TRUE(state.scene.lights[0].enabled);
   EXPECT_FALSE(state.unsaved());
@@ -340,7 +346,7 @@ TEST_F(ViewerStateTest, ShiftDigitSolosALightAndAgainShowsAll) {
   EXPECT_EQ(state.view.solo, 0) << "another light's solo replaces it";
   state.handle(shifted('1'), false, false);
   EXPECT_EQ(state.view.solo, -1);
-  EXPECT_EQ(state.drawnScene(), state.scene);
+  EXPECT_EQ(planFrame(state.scene, state.frameOptions(), 100, 100), planFrame(state.scene, {}, 100, 100));
   state.handle(shifted('5'), false, false);  // no fifth light
   EXPECT_EQ(state.view.solo, -1);
   state.handle(character('2'), false, false);  // without Shift: selection, as before
@@ -358,16 +364,6 @@ TEST_F(ViewerStateTest, SoloFollowsItsLightWhenLightsAreRemoved) {
   state.toggleSolo(0);
   state.loaded(defaultScene(), "x.json");
   EXPECT_EQ(state.view.solo, -1) << "a loaded scene starts with all its lights";
-}
-
-TEST(SoloScene, LeavesADisabledSoloLightOffAndIgnoresBadIndices) {
-  Scene s = defaultScene();
-  s.lights[1].enabled = false;
-  const Scene solo = soloScene(s, 1);
-  EXPECT_FALSE(solo.lights[0].enabled);
-  EXPECT_FALSE(solo.lights[1].enabled) << "solo shows a light's contribution; it does not switch it on";
-  EXPECT_EQ(soloScene(s, -1), s);
-  EXPECT_EQ(soloScene(s, 7), s);
 }
 
 TEST_F(ViewerStateTest, CtrlClickAsksForAProbeAndDoesNotOrbit) {
@@ -429,15 +425,16 @@ TEST(FramebufferPixel, ScalesWindowPointsToHiDpiPixels) {
 }
 
 TEST_F(ViewerStateTest, TheProbeUsesTheShadingOfTheHalfUnderIt) {
+  auto shadingAt = [&](int x) { return planFrame(state.scene, state.frameOptions(), 2000, 10).regionAt(x, 5)->shading; };
   state.scene.shading = Shading::Flat;
-  EXPECT_EQ(state.shadingAtPixel(10, 2000), Shading::Flat);
+  EXPECT_EQ(shadingAt(10), Shading::Flat);
   state.view.compare = true;
   state.view.split = 0.25;
-  EXPECT_EQ(state.splitPixel(2000), 500);
-  EXPECT_EQ(state.shadingAtPixel(499, 2000), Shading::Gouraud);
-  EXPECT_EQ(state.shadingAtPixel(500, 2000), Shading::Phong);
+  EXPECT_EQ(shadingAt(499), Shading::Gouraud);
+  EXPECT_EQ(shadingAt(500), Shading::Phong);
   state.view.split = 0.0;  // never an empty half
-  EXPECT_EQ(state.splitPixel(2000), 1);
+  EXPECT_EQ(shadingAt(0), Shading::Gouraud);
+  EXPECT_EQ(shadingAt(1), Shading::Phong);
 }
 
 TEST_F(ViewerStateTest, OFocusesTheOpenFieldAndShowsThePanel) {
@@ -479,54 +476,60 @@ TEST_F(ViewerStateTest, OpeningABadFileKeepsTheSceneAndSaysWhy) {
   std::remove(path.c_str());
 }
 
-TEST(RangeChecks, SayWhatTheyChange) {
+TEST(TypedValues, AreCheckedByTheScenesRulesAndRefusedWithTheirMessage) {
   double shininess = 300;
-  auto m = enforceRange("material.shininess", shininess, 0, 128);
+  auto m = acceptEdit("material.shininess", rules::kShininess, shininess, 20);
   ASSERT_TRUE(m);
-  EXPECT_EQ(shininess, 128);
-  EXPECT_NE(m->find("300"), std::string::npos);
-  EXPECT_NE(m->find("128"), std::string::npos);
-  double ok = 20;
-  EXPECT_FALSE(enforceRange("material.shininess", ok, 0, 128));
-  EXPECT_EQ(ok, 20);
+  EXPECT_EQ(shininess, 20) << "refused: the previous value stays";
+  EXPECT_EQ(*m, "material.shininess: must be a number 0-128 (got 300); kept 20");
+  double ok = 128;
+  EXPECT_FALSE(acceptEdit("material.shininess", rules::kShininess, ok, 20));
+  EXPECT_EQ(ok, 128);
+  double distance = 0;
+  EXPECT_TRUE(acceptEdit("lights[0].distance", rules::kLightDistance, distance, 10));
+  EXPECT_EQ(distance, 10);
+  double azimuth = std::numeric_limits<double>::infinity();
+  EXPECT_TRUE(acceptEdit("camera.azimuth", rules::kAngle, azimuth, -45));
+  EXPECT_EQ(azimuth, -45);
 }
 
-TEST(RangeChecks, SubdivisionsAreEvenAndBounded) {
-  int n = 65;
-  EXPECT_TRUE(enforceSubdivisions(n));
+TEST(TypedValues, SubdivisionsAreEvenAndBounded) {
+  for (int typed : {65, 2, 5000, -4}) {
+    int n = typed;
+    const auto m = acceptSubdivisionsEdit(n, 64);
+    ASSERT_TRUE(m) << typed;
+    EXPECT_EQ(n, 64) << typed;
+    EXPECT_NE(m->find("an even integer 4-2048 (got " + std::to_string(typed) + ")"), std::string::npos) << *m;
+  }
+  int n = 66;
+  EXPECT_FALSE(acceptSubdivisionsEdit(n, 64));
   EXPECT_EQ(n, 66);
-  n = 2;
-  EXPECT_TRUE(enforceSubdivisions(n));
-  EXPECT_EQ(n, 4);
-  n = 5000;
-  EXPECT_TRUE(enforceSubdivisions(n));
-  EXPECT_EQ(n, 2048);
-  n = 64;
-  EXPECT_FALSE(enforceSubdivisions(n));
 }
 
-TEST(RangeChecks, ColoursAreNonNegative) {
+TEST(TypedValues, ColoursAreNonNegative) {
   Colour c{-1, 0.5, 3};
-  EXPECT_TRUE(enforceColour("material.diffuse", c));
-  EXPECT_EQ(c, Colour(0, 0.5, 3));  // above 1 is allowed
-  EXPECT_FALSE(enforceColour("material.diffuse", c));
+  const auto m = acceptColourEdit("material.diffuse", c, Colour(1, 1, 1));
+  ASSERT_TRUE(m);
+  EXPECT_EQ(c, Colour(1, 1, 1));
+  EXPECT_NE(m->find("material.diffuse: must be three finite numbers >= 0"), std::string::npos) << *m;
+  Colour bright{0, 0.5, 3};  // above 1 is allowed
+  EXPECT_FALSE(acceptColourEdit("material.diffuse", bright, Colour(1, 1, 1)));
+  EXPECT_EQ(bright, Colour(0, 0.5, 3));
 }
 
-TEST(RangeChecks, AllZeroAttenuationIsUndone) {
+TEST(TypedValues, AllZeroOrNegativeAttenuationIsRefused) {
   const Attenuation before{};
   Attenuation a{0, 0, 0};
-  EXPECT_TRUE(enforceAttenuation("lights[0].attenuation", a, before));
-  EXPECT_EQ(a.constant, before.constant);
+  const auto m = acceptAttenuationEdit("lights[0].attenuation", a, before);
+  ASSERT_TRUE(m);
+  EXPECT_EQ(a, before);
+  EXPECT_NE(m->find("must not all be zero"), std::string::npos) << *m;
   Attenuation negative{-1, 0.1, 0};
-  EXPECT_TRUE(enforceAttenuation("lights[0].attenuation", negative, before));
-  EXPECT_EQ(negative.constant, 0);
-  EXPECT_EQ(negative.linear, 0.1);
-}
-
-TEST(RangeChecks, TheDefaultSceneNeedsNoChange) {
-  Scene s = defaultScene();
-  EXPECT_TRUE(enforceScene(s).empty());
-  EXPECT_EQ(s, defaultScene());
+  EXPECT_TRUE(acceptAttenuationEdit("lights[0].attenuation", negative, before));
+  EXPECT_EQ(negative, before);
+  Attenuation quadraticOnly{0, 0, 0.01};
+  EXPECT_FALSE(acceptAttenuationEdit("lights[0].attenuation", quadraticOnly, before));
+  EXPECT_EQ(quadraticOnly.quadratic, 0.01);
 }
 
 TEST(MaterialPresets, AreValidSceneMaterialsAndStartWithTheReportsDefault) {
@@ -538,8 +541,8 @@ TEST(MaterialPresets, AreValidSceneMaterialsAndStartWithTheReportsDefault) {
   for (const MaterialPreset& p : presets) {
     Scene s = defaultScene();
     s.material = p.material;
-    EXPECT_TRUE(enforceScene(s).empty()) << p.name;
-    // A preset survives a scene file round trip, so a saved preset reloads as itself.
+    // Valid by the scene's rules (the parser checks them), and it survives a scene file round
+    // trip, so a saved preset reloads as itself.
     EXPECT_EQ(parseScene(sceneToJson(s), "preset"), s) << p.name;
   }
 }

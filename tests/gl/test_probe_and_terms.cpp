@@ -16,7 +16,7 @@ std::vector<Scene> probeScenes() {
   Scene a = defaultScene();
   Scene b = defaultScene();
   b.subdivisions = 16;
-  b.specular = SpecularModel::Phong;
+  b.specularModel = SpecularModel::Phong;
   b.material.shininess = 60;
   b.camera = {140, -20, 18, 40};
   Scene c = defaultScene();
@@ -33,12 +33,13 @@ TEST_F(ProbeAndTerms, PhongPixelsAreReproducedByTheProbeWithinOneStep) {
   std::uniform_int_distribution<int> px(0, kWidth - 1), py(0, kHeight - 1);
   for (Scene scene : probeScenes()) {
     scene.shading = Shading::Phong;
-    const Image image = render(scene, kWidth, kHeight);
-    const EggMesh mesh = buildEggMesh(scene.subdivisions);
+    const FramePlan plan = planFrame(scene, {}, kWidth, kHeight);
+    const Image image = render(plan);
+    const EggMesh& mesh = meshes().get(plan.subdivisions);
     int hits = 0;
     for (int k = 0; k < 400 && hits < 60; ++k) {
       const int x = px(rng), y = py(rng);
-      const auto probe = probePixel(scene, mesh, kWidth, kHeight, x, y);
+      const auto probe = probePixel(plan, mesh, x, y);
       if (!probe) continue;
       ++hits;
       for (int c = 0; c < 3; ++c)
@@ -53,12 +54,13 @@ TEST_F(ProbeAndTerms, GouraudAndFlatPixelsAreExplainedToo) {
     Scene scene = defaultScene();
     scene.subdivisions = 12;
     scene.shading = shading;
-    const Image image = render(scene, kWidth, kHeight);
-    const EggMesh mesh = buildEggMesh(scene.subdivisions);
+    const FramePlan plan = planFrame(scene, {}, kWidth, kHeight);
+    const Image image = render(plan);
+    const EggMesh& mesh = meshes().get(plan.subdivisions);
     int hits = 0;
     for (int y = 3; y < kHeight; y += 11)
       for (int x = 3; x < kWidth; x += 11) {
-        const auto probe = probePixel(scene, mesh, kWidth, kHeight, x, y);
+        const auto probe = probePixel(plan, mesh, x, y);
         if (!probe) continue;
         ++hits;
         // Flat's normal comes from screen-space derivatives, which round a little differently.
@@ -74,14 +76,15 @@ TEST_F(ProbeAndTerms, GouraudAndFlatPixelsAreExplainedToo) {
 TEST_F(ProbeAndTerms, ProbeNormalApproachesTheAnalyticNormal) {
   Scene scene = defaultScene();
   scene.subdivisions = 512;
-  const EggMesh mesh = buildEggMesh(scene.subdivisions);
+  const FramePlan plan = planFrame(scene, {}, kWidth, kHeight);
+  const EggMesh& mesh = meshes().get(plan.subdivisions);
   for (const auto& [x, y] : {std::pair{160, 120}, {140, 90}, {175, 160}, {160, 80}}) {
-    const auto probe = probePixel(scene, mesh, kWidth, kHeight, x, y);
+    const auto probe = probePixel(plan, mesh, x, y);
     ASSERT_TRUE(probe.has_value());
     EXPECT_LT(glm::length(probe->normal - probe->surfaceNormal), 1e-3) << x << "," << y;
     EXPECT_LT(glm::length(probe->position - eggPosition(probe->u, probe->v)), 1e-3);
   }
-  EXPECT_FALSE(probePixel(scene, mesh, kWidth, kHeight, 2, 2).has_value());
+  EXPECT_FALSE(probePixel(plan, mesh, 2, 2).has_value());
 }
 
 TEST_F(ProbeAndTerms, AmbientPlusDiffusePlusSpecularEqualsAll) {
@@ -91,7 +94,7 @@ TEST_F(ProbeAndTerms, AmbientPlusDiffusePlusSpecularEqualsAll) {
     l.diffuse *= 0.4;
     l.specular = {0.3, 0.3, 0.3};
   }
-  scene.ambient = {0.1, 0.1, 0.1};
+  scene.globalAmbient = {0.1, 0.1, 0.1};
   for (Shading shading : {Shading::Gouraud, Shading::Phong, Shading::Flat}) {
     scene.shading = shading;
     const Image all = render(scene, kWidth, kHeight, kAllTerms);

@@ -63,7 +63,7 @@ std::vector<ParityCase> parityCases() {
   // Eight lights around the egg, strong quadratic attenuation, a bright global ambient.
   Scene eight = gouraud(defaultScene());
   eight.subdivisions = 48;
-  eight.ambient = {0.05, 0.1, 0.05};
+  eight.globalAmbient = {0.05, 0.1, 0.05};
   eight.lights.clear();
   for (int i = 0; i < kMaxLights; ++i) {
     Light l = defaultLight(i);

@@ -52,7 +52,7 @@ TEST_F(Soak, ThousandsOfChangingFramesLeakNothing) {
   int objectsAfterWarmUp = 0;
   for (int frame = 0; frame < kFrames; ++frame) {
     scene.shading = static_cast<Shading>(frame % 3);
-    scene.specular = frame % 2 ? SpecularModel::Phong : SpecularModel::Blinn;
+    scene.specularModel = frame % 2 ? SpecularModel::Phong : SpecularModel::Blinn;
     scene.subdivisions = 4 + 2 * static_cast<int>(unit(rng) * 126);  // 4…254: a new mesh nearly every frame
     scene.material.shininess = 128 * unit(rng);
     scene.material.diffuse = {unit(rng), unit(rng), unit(rng)};
@@ -61,7 +61,8 @@ TEST_F(Soak, ThousandsOfChangingFramesLeakNothing) {
     const int width = 32 + static_cast<int>(unit(rng) * 96), height = 32 + static_cast<int>(unit(rng) * 96);
     {
       OffscreenTarget target(width, height, frame % 4 == 0 ? 4 : 1);
-      renderer().render(scene, target.target());
+      const FramePlan plan = planFrame(scene, {}, width, height);
+      renderer().draw(plan, meshes().get(plan.subdivisions), target.target());
       target.read();
     }
     if (frame == kWarmUpFrames) {

@@ -1,18 +1,17 @@
-// ImGui context, backends and the default font rasterised at the monitor's scale.
-#include "platform/imgui_backend.hpp"
-
-#include <algorithm>
-#include <stdexcept>
+// ImGui context, the GLFW backend and the default font rasterised at the monitor's scale.
+#include "platform/imgui_platform.hpp"
 
 #include <imgui.h>
 #include <imgui_impl_glfw.h>
-#include <imgui_impl_opengl3.h>
+
+#include <algorithm>
+#include <stdexcept>
 
 #include "platform/glfw_window.hpp"
 
 namespace eggshade {
 
-ImGuiBackend::ImGuiBackend(GlfwWindow& window, std::string iniPath) : iniPath_(std::move(iniPath)) {
+ImGuiPlatform::ImGuiPlatform(GlfwWindow& window, std::string iniPath) : iniPath_(std::move(iniPath)) {
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   ImGuiIO& io = ImGui::GetIO();
@@ -40,27 +39,20 @@ ImGuiBackend::ImGuiBackend(GlfwWindow& window, std::string iniPath) : iniPath_(s
   io.Fonts->AddFontDefault(&font);
   io.FontGlobalScale = 1.0f / pixelRatio;
 
-  if (!ImGui_ImplGlfw_InitForOpenGL(window.handle(), true))
+  if (!ImGui_ImplGlfw_InitForOpenGL(window.handle(), true)) {
+    ImGui::DestroyContext();
     throw std::runtime_error("Dear ImGui: the GLFW backend failed to start");
-  if (!ImGui_ImplOpenGL3_Init("#version 330"))
-    throw std::runtime_error("Dear ImGui: the OpenGL 3 backend failed to start");
+  }
 }
 
-ImGuiBackend::~ImGuiBackend() {
-  ImGui_ImplOpenGL3_Shutdown();
+ImGuiPlatform::~ImGuiPlatform() {
   ImGui_ImplGlfw_Shutdown();
   ImGui::DestroyContext();
 }
 
-void ImGuiBackend::newFrame() {
-  ImGui_ImplOpenGL3_NewFrame();
+void ImGuiPlatform::newFrame() {
   ImGui_ImplGlfw_NewFrame();
   ImGui::NewFrame();
-}
-
-void ImGuiBackend::render() {
-  ImGui::Render();
-  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 }
 
 }  // namespace eggshade

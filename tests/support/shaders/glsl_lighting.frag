@@ -1,5 +1,5 @@
 #version 330 core
-// Writes the unclamped colour computed by lighting_probe.vert into a float target.
+// Writes the unclamped colour computed by glsl_lighting.vert into a float target.
 flat in vec3 v_colour;
 out vec4 fragColour;
 

@@ -1,11 +1,10 @@
 #version 330 core
 // Evaluates the lighting equation at given points: point k is drawn at pixel (k mod width, k / width)
-// of a float target, so the exact shader result can be read back (tests and the probe use it).
+// of a float target, so the exact shader result can be read back (tests/gl/test_glsl_lighting.cpp).
 #include "lighting.glsl"
 
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
-uniform vec3 u_eye;
 uniform int u_targetWidth;
 uniform int u_targetHeight;
 flat out vec3 v_colour;

@@ -1,0 +1,28 @@
+# eggshade_app: the application. The command line and the headless commands, and the viewer: its
+# state logic (no GL, unit-tested alone), the panel, the probe tracker and the frame loop.
+add_library(eggshade_app STATIC
+  cli.cpp
+  commands.cpp
+  controls.cpp
+  errors.cpp
+  probe_json.cpp
+  viewer_presets.cpp
+  viewer_state.cpp
+)
+target_link_libraries(eggshade_app PUBLIC eggshade_core eggshade_gl eggshade_platform
+                      PRIVATE eggshade_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)
+if(EGGSHADE_HAVE_VIEWER)
+  target_sources(eggshade_app PRIVATE
+    panel_lights.cpp
+    panel_probe.cpp
+    panel_scene.cpp
+    panel_widgets.cpp
+    probe_tracker.cpp
+    shader_watcher.cpp
+    viewer.cpp
+    viewer_config.cpp
+    viewer_panel.cpp)
+  target_link_libraries(eggshade_app PRIVATE imgui_backends)
+else()
+  target_sources(eggshade_app PRIVATE view_unavailable.cpp)
+endif()

@@ -1,0 +1,39 @@
+// The viewer's mouse and keyboard controls as one table: the command line's --help, the panel's
+// Controls section and the README's table all show this list.
+#pragma once
+
+#include <string>
+
+namespace eggshade {
+
+struct Control {
+  const char* input;   // "left drag", "G / P / F"
+  const char* action;  // "orbit the camera"
+};
+
+inline constexpr Control kControls[] = {
+    {"left drag", "orbit the camera"},
+    {"scroll", "zoom"},
+    {"right drag", "move the selected light"},
+    {"ctrl+scroll", "the selected light's distance"},
+    {"1-8", "select a light"},
+    {"shift+1-8", "solo a light (again: all lights)"},
+    {"G / P / F", "Gouraud / Phong / Flat"},
+    {"T", "terms: all/ambient/diffuse/specular"},
+    {"ctrl+click", "probe the lighting at a point"},
+    {"V", "normals as colours (N*0.5+0.5)"},
+    {"C", "side-by-side comparison"},
+    {"W", "wireframe overlay"},
+    {"N", "normals"},
+    {"L", "light markers"},
+    {"R", "reset the camera"},
+    {"F12", "screenshot (PNG in the working directory)"},
+    {"O", "open a scene: focus the path field"},
+    {"H", "hide the panel"},
+    {"Esc", "quit (with unsaved changes: press it twice)"},
+};
+
+// The table as text: "  INPUT  ACTION" lines, `columns` entries side by side (2 for --help).
+std::string controlsText(int columns);
+
+}  // namespace eggshade

@@ -1,0 +1,12 @@
+// How every command reports a failure: one line on stderr that starts with "eggshade: error: ".
+#pragma once
+
+#include <string>
+
+namespace eggshade {
+
+// "eggshade: error: TEXT" on stderr; a multi-line TEXT (a GLSL compiler log) keeps its first line
+// on the error line and the rest below it.
+void reportError(const std::string& text);
+
+}  // namespace eggshade

@@ -1,0 +1,165 @@
+// The panel's Lights section: each light's colours, position and attenuation, with the
+// attenuation curve against distance.
+#include <imgui.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <glm/geometric.hpp>
+#include <vector>
+
+#include "app/panel_widgets.hpp"
+#include "app/viewer_panel.hpp"
+#include "core/camera.hpp"
+#include "core/egg.hpp"
+
+namespace eggshade {
+namespace {
+
+using namespace panel;
+
+// Points of the analytic egg on a coarse (u,v) grid: enough for its nearest and farthest points
+// from a light to within a fraction of a unit, at no cost per frame worth caching further.
+const std::vector<glm::dvec3>& eggSamples() {
+  static const std::vector<glm::dvec3> points = [] {
+    std::vector<glm::dvec3> p;
+    constexpr int kGrid = 48;
+    for (int i = 0; i <= kGrid; ++i)
+      for (int j = 0; j < kGrid; ++j) p.push_back(eggPosition(double(i) / kGrid, double(j) / kGrid));
+    return p;
+  }();
+  return points;
+}
+
+// The attenuation curve 1/(kc + kl·d + kq·d²) of a light against distance, with vertical marks at
+// the egg's nearest (green) and farthest (orange) points from it.
+void attenuationPlot(const Light& light) {
+  const glm::dvec3 at = lightPosition(light);
+  double nearest = 1e300, farthest = 0;
+  for (const glm::dvec3& p : eggSamples()) {
+    const double d = glm::length(p - at);
+    nearest = std::min(nearest, d);
+    farthest = std::max(farthest, d);
+  }
+  constexpr int kSamples = 96;
+  const double range = std::max(1.0, 1.25 * farthest);
+  float values[kSamples];
+  float top = 0;
+  for (int k = 0; k < kSamples; ++k) {
+    values[k] = static_cast<float>(light.attenuation.factor(range * k / (kSamples - 1)));
+    top = std::max(top, values[k]);
+  }
+  char overlay[64];
+  std::snprintf(overlay, sizeof overlay, "attenuation, d = 0 to %.1f", range);
+  ImGui::PlotLines("##attenuation", values, kSamples, 0, overlay, 0.0f, top * 1.05f,
+                   ImVec2(0, ImGui::GetFontSize() * 4.5f));
+  const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
+  const ImVec2 pad = ImGui::GetStyle().FramePadding;
+  const auto xOf = [&](double d) { return float(lo.x + pad.x + (hi.x - lo.x - 2 * pad.x) * d / range); };
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  draw->AddLine(ImVec2(xOf(nearest), lo.y + pad.y), ImVec2(xOf(nearest), hi.y - pad.y),
+                IM_COL32(90, 230, 90, 255), 2);
+  draw->AddLine(ImVec2(xOf(farthest), lo.y + pad.y), ImVec2(xOf(farthest), hi.y - pad.y),
+                IM_COL32(255, 160, 50, 255), 2);
+  ImGui::SameLine();
+  ImGui::TextDisabled("(?)");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip(
+        "1 / (constant + linear d + quadratic d^2) against the distance d.\n"
+        "Green: the egg's nearest point from this light; orange: its farthest.");
+  ImGui::Text("egg near %.2f: %.3f, far %.2f: %.3f", nearest, light.attenuation.factor(nearest), farthest,
+              light.attenuation.factor(farthest));
+}
+
+const char* lightColourName(const Light& l) {
+  const Colour& d = l.diffuse;
+  if (d.x > 0.5 && d.y < 0.3 && d.z < 0.3) return "red";
+  if (d.z > 0.5 && d.x < 0.3 && d.y < 0.3) return "blue";
+  if (d.y > 0.5 && d.x < 0.3 && d.z < 0.3) return "green";
+  if (d.x > 0.5 && d.y > 0.5 && d.z > 0.5) return "white";
+  return "mixed";
+}
+
+}  // namespace
+
+void ViewerPanel::lightsSection(ViewerState& state) {
+  if (!ImGui::CollapsingHeader("Lights", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  Scene& s = state.scene;
+  ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+  ImGui::TextWrapped(
+      "1-8 select a light, Shift+1-8 solo it; right drag moves it, Ctrl+scroll changes "
+      "its distance");
+  ImGui::PopStyleColor();
+  if (state.view.solo >= 0) {
+    ImGui::PushStyleColor(ImGuiCol_Text, kNoticeColour);
+    ImGui::Text("solo: light %d only, the others drawn off", state.view.solo + 1);
+    ImGui::PopStyleColor();
+    ImGui::SameLine();
+    if (ImGui::SmallButton("all lights")) state.toggleSolo(state.view.solo);
+  }
+  int remove = -1;
+  for (int i = 0; i < static_cast<int>(s.lights.size()); ++i) {
+    const Light& l = s.lights[static_cast<std::size_t>(i)];
+    ImGui::PushID(i);
+    const bool selected = i == state.selectedLight();
+    ImGuiTreeNodeFlags flags = ImGuiTreeNodeFlags_OpenOnArrow | ImGuiTreeNodeFlags_SpanAvailWidth;
+    if (selected) flags |= ImGuiTreeNodeFlags_Selected;
+    if (i < 2) flags |= ImGuiTreeNodeFlags_DefaultOpen;
+    const bool open = ImGui::TreeNodeEx("light", flags, "Light %d (%s)%s%s", i + 1, lightColourName(l),
+                                        l.enabled ? "" : ", off", selected ? "  [selected]" : "");
+    if (ImGui::IsItemClicked() && !ImGui::IsItemToggledOpen()) state.selectLight(i);
+    if (open) {
+      ImGui::Checkbox("enabled", &s.lights[static_cast<std::size_t>(i)].enabled);
+      ImGui::SameLine();
+      if (!selected && ImGui::SmallButton("select")) state.selectLight(i);
+      ImGui::SameLine();
+      if (ImGui::SmallButton("remove")) remove = i;
+      ImGui::SameLine();
+      const bool solo = state.view.solo == i;
+      if (solo) ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_ButtonActive));
+      if (ImGui::SmallButton(solo ? "solo (on)" : "solo")) state.toggleSolo(i);
+      if (solo) ImGui::PopStyleColor();
+      if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("Shift+%d: draw this light alone (the scene is not changed)", i + 1);
+      lightEditor(state, i);
+      ImGui::TreePop();
+    }
+    ImGui::PopID();
+  }
+  if (remove >= 0) state.removeLight(remove);
+  ImGui::BeginDisabled(static_cast<int>(s.lights.size()) >= kMaxLights);
+  if (ImGui::Button("add light")) state.addLight();
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  ImGui::TextDisabled("%d of %d", static_cast<int>(s.lights.size()), kMaxLights);
+}
+
+void ViewerPanel::lightEditor(ViewerState& state, int index) {
+  Light& l = state.scene.lights[static_cast<std::size_t>(index)];
+  const std::string f = "lights[" + std::to_string(index) + "]";
+  colour("ambient", f + ".ambient", l.ambient, state);
+  colour("diffuse", f + ".diffuse", l.diffuse, state);
+  colour("specular", f + ".specular", l.specular, state);
+  slider("azimuth", f + ".azimuth", l.azimuth, -180, 180, "%.1f deg", rules::kAngle, state);
+  slider("elevation", f + ".elevation", l.elevation, rules::kLightElevation.min, rules::kLightElevation.max,
+         "%.1f deg", rules::kLightElevation, state);
+  slider("distance", f + ".distance", l.distance, controls::kLightDistanceMin, 100, "%.2f", rules::kLightDistance,
+         state, ImGuiSliderFlags_Logarithmic);
+  const Attenuation before = l.attenuation;
+  bool edited = false;
+  float k[3] = {float(l.attenuation.constant), float(l.attenuation.linear), float(l.attenuation.quadratic)};
+  // Drags, not sliders: the coefficients have no upper bound, only >= 0.
+  if (ImGui::DragFloat("constant", &k[0], 0.01f, 0.0f, 10.0f, "%.3f")) edited = true, l.attenuation.constant = k[0];
+  if (ImGui::DragFloat("linear", &k[1], 0.001f, 0.0f, 2.0f, "%.4f")) edited = true, l.attenuation.linear = k[1];
+  if (ImGui::DragFloat("quadratic", &k[2], 0.0001f, 0.0f, 0.5f, "%.5f"))
+    edited = true, l.attenuation.quadratic = k[2];
+  if (edited)
+    if (auto message = acceptAttenuationEdit(f + ".attenuation", l.attenuation, before)) state.setNotice(*message);
+  // The egg is centred on the origin, so the light's distance is its distance to the centre.
+  ImGui::Text("attenuation at the egg's centre: %.4f", l.attenuation.factor(l.distance));
+  help(
+      "1 / (constant + linear d + quadratic d^2), d = the light's distance to the egg's centre. "
+      "Each surface point uses its own distance.");
+  attenuationPlot(l);
+}
+
+}  // namespace eggshade

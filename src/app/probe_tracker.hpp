@@ -1,0 +1,65 @@
+// The lighting probe in the viewer: a pick turned into a point kept in world space, followed as
+// the camera and the lights move, explained at the pixel that shows it now, and logged.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/viewer_state.hpp"
+#include "core/egg.hpp"
+#include "core/frame_plan.hpp"
+#include "core/probe.hpp"
+#include "gl/overlays.hpp"
+#include "gl/pass_state.hpp"
+
+namespace eggshade {
+
+// What the Probe window shows.
+struct ProbeDisplay {
+  bool active = false;   // a point is probed
+  bool visible = false;  // the point is in view: `result` is the probe of its pixel, `pixel` read there
+  ProbeResult result;    // when not visible: the equation at the kept point and normal
+  SpecularModel specular = SpecularModel::Blinn;
+  int x = 0, y = 0;               // framebuffer pixel, from the top-left
+  std::array<int, 3> pixel{};     // what the scene render wrote there (before overlays, panel)
+  std::array<int, 3> expected{};  // what the shading mode writes by the probe's reckoning
+  int terms = kAllTerms;
+  bool normalsView = false;  // the pixel shows the normal as a colour, not the lighting
+  bool wipe = false;         // the pixel lies in one part of a wipe
+};
+
+class ProbeTracker {
+ public:
+  // EGGSHADE_PROBE_LOG=FILE: each new probe result is written there in the JSON of `eggshade
+  // probe` (a debugging and testing hook; a file that cannot be written is reported once).
+  ProbeTracker();
+
+  // After the scene is drawn into `target` and before anything is drawn over it: a pending
+  // pick (window coordinates) becomes the state's probe point (or ends it, on the background),
+  // then the kept point is explained at the pixel that shows it now, with the colour read there.
+  void update(ViewerState& state, const FramePlan& plan, const EggMesh& mesh, const FrameTarget& target,
+              double windowWidth, double windowHeight);
+  void pick(const ProbeRequest& request) { pending_ = request; }
+  const ProbeDisplay& display() const { return display_; }
+  // The arrows of the marker: N, V, then each light's L (in its colour) and H or R.
+  std::vector<ProbeArrow> arrows(const FramePlan& plan) const;
+  // The JSON of the last result, "hidden …" while the point is out of view: what the panel
+  // shows changes with it.
+  const std::string& signature() const { return signature_; }
+  // A failure to write the log, once, for the panel's notice.
+  std::optional<std::string> takeLogError() { return std::exchange(logError_, std::nullopt); }
+
+ private:
+  void log(const std::string& json);
+
+  std::optional<ProbeRequest> pending_;
+  ProbeDisplay display_;
+  std::string signature_;
+  std::string logPath_;
+  std::optional<std::string> logError_;
+  bool logFailed_ = false;
+};
+
+}  // namespace eggshade

@@ -1,0 +1,21 @@
+# eggshade_core: geometry, the scene and its files, camera, lighting, frame plans, probe, images,
+# atomic files. Pure C++ (GLM, nlohmann/json, zlib, stb_image): no GL.
+add_library(eggshade_core STATIC
+  atomic_file.cpp
+  camera.cpp
+  egg.cpp
+  frame_plan.cpp
+  image.cpp
+  lighting.cpp
+  obj_export.cpp
+  probe.cpp
+  raycast.cpp
+  scene.cpp
+  scene_json.cpp
+  scene_rules.cpp
+  terms.cpp
+)
+target_include_directories(eggshade_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(eggshade_core PUBLIC glm::glm
+                      PRIVATE eggshade_warnings nlohmann_json::nlohmann_json stb::stb ZLIB::ZLIB Threads::Threads)
+target_compile_definitions(eggshade_core PUBLIC GLM_FORCE_XYZW_ONLY EGGSHADE_VERSION="${PROJECT_VERSION}")

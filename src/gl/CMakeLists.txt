@@ -1,0 +1,22 @@
+# eggshade_gl: the renderer. GL only (the glad loader): programs and the shaders embedded from
+# shaders/, RAII GL objects, pass state, mesh buffers, targets, overlays, and ImGui's GL side.
+eggshade_embed_shaders(eggshade_shaders_embedded ${PROJECT_SOURCE_DIR}/shaders)
+add_library(eggshade_gl STATIC
+  debug.cpp
+  framebuffer_read.cpp
+  lighting_uniforms.cpp
+  lighting_variant.cpp
+  mesh_buffers.cpp
+  offscreen_target.cpp
+  overlays.cpp
+  pass_state.cpp
+  program.cpp
+  renderer.cpp
+  shader_library.cpp
+  ${eggshade_shaders_embedded}
+)
+target_link_libraries(eggshade_gl PUBLIC eggshade_core glad_gl PRIVATE eggshade_warnings)
+if(EGGSHADE_HAVE_VIEWER)
+  target_sources(eggshade_gl PRIVATE imgui_renderer.cpp)
+  target_link_libraries(eggshade_gl PRIVATE imgui_backends)
+endif()

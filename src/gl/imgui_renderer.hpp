@@ -1,0 +1,24 @@
+// Dear ImGui's GL side: its OpenGL 3 backend drawing the panel's draw data into a target.
+#pragma once
+
+#include "gl/pass_state.hpp"
+
+namespace eggshade {
+
+class ImGuiRenderer {
+ public:
+  // Needs the ImGui context (platform/imgui_platform.hpp) and a current GL 3.3 context.
+  ImGuiRenderer();
+  // Deletes the backend's GL objects: must run while the GL context still exists.
+  ~ImGuiRenderer();
+  ImGuiRenderer(const ImGuiRenderer&) = delete;
+  ImGuiRenderer& operator=(const ImGuiRenderer&) = delete;
+
+  // Before ImGui::NewFrame (the first one makes the font texture).
+  void newFrame();
+  // Ends the frame (ImGui::Render) and draws it into `target`. The backend saves and restores
+  // the GL state it changes.
+  void render(const FrameTarget& target);
+};
+
+}  // namespace eggshade

@@ -1,0 +1,12 @@
+# eggshade_platform: contexts and windows. The headless EGL context, the process's heap policy,
+# and (with GLFW and Dear ImGui) the window, its input events and ImGui's platform side.
+add_library(eggshade_platform STATIC
+  allocator_policy.cpp
+  egl_context.cpp
+)
+target_include_directories(eggshade_platform PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(eggshade_platform PRIVATE eggshade_warnings EGL::EGL)
+if(EGGSHADE_HAVE_VIEWER)
+  target_sources(eggshade_platform PRIVATE glfw_window.cpp imgui_platform.cpp)
+  target_link_libraries(eggshade_platform PRIVATE imgui_backends glfw)
+endif()
