@@ -1,4 +1,4 @@
-// The command line of CONTRACT 2, parsed into plain options (CLI11 does the parsing).
+// The command line (README "Command line"), parsed into plain options (CLI11 does the parsing).
 #pragma once
 
 #include <optional>
@@ -41,7 +41,7 @@ struct ParseResult {
 };
 ParseResult parseCommandLine(int argc, char** argv);
 
-// Command-line options override the scene file (CONTRACT 2).
+// Command-line options override the scene file, which overrides the defaults.
 void applyOverrides(const CommonOptions& options, Scene& scene);
 
 }  // namespace eggshade

@@ -29,12 +29,6 @@ namespace {
 
 constexpr int kDefaultSamples = 4;
 
-// EGGSHADE_GL_DEBUG=1 asks for a debug context whose messages go to stderr; any GL error then
-// fails the command (the tests run the CLI this way).
-bool glDebugRequested() {
-  const char* value = std::getenv("EGGSHADE_GL_DEBUG");
-  return value && *value && std::string(value) != "0";
-}
 
 Scene loadScene(const CommonOptions& options) {
   Scene scene = options.scenePath ? loadSceneFile(*options.scenePath) : defaultScene();

@@ -17,16 +17,9 @@ namespace {
 
 using namespace panel;
 
-// Points of the analytic egg on a coarse (u,v) grid: enough for its nearest and farthest points
-// from a light to within a fraction of a unit, at no cost per frame worth caching further.
+// Enough of the egg for its nearest and farthest points from a light, made once.
 const std::vector<glm::dvec3>& eggSamples() {
-  static const std::vector<glm::dvec3> points = [] {
-    std::vector<glm::dvec3> p;
-    constexpr int kGrid = 48;
-    for (int i = 0; i <= kGrid; ++i)
-      for (int j = 0; j < kGrid; ++j) p.push_back(eggPosition(double(i) / kGrid, double(j) / kGrid));
-    return p;
-  }();
+  static const std::vector<glm::dvec3> points = eggSurfaceSamples(48);
   return points;
 }
 

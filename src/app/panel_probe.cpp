@@ -45,6 +45,8 @@ void ViewerPanel::probeWindow(ViewerState& state, const ProbeDisplay& probe) {
     return;
   }
   if (!open) state.clearProbe();  // closing the window ends the probe
+  const ImVec2 pos = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
+  probeRect_ = ScreenRect{pos.x, pos.y, size.x, size.y};
   probeDetails(probe);
   ImGui::End();
 }

@@ -14,11 +14,13 @@
 
 #include "app/commands.hpp"
 #include "app/errors.hpp"
+#include "app/layout_log.hpp"
 #include "app/probe_tracker.hpp"
 #include "app/shader_watcher.hpp"
 #include "app/viewer_config.hpp"
 #include "app/viewer_panel.hpp"
 #include "app/viewer_state.hpp"
+#include "core/atomic_file.hpp"
 #include "core/frame_plan.hpp"
 #include "core/image.hpp"
 #include "core/scene_json.hpp"
@@ -43,10 +45,6 @@ constexpr int kSettleFrames = 2;
 // While a text field is edited its cursor blinks: the loop wakes this often to draw it.
 constexpr double kCursorBlinkSeconds = 0.5;
 
-bool glDebugRequested() {
-  const char* value = std::getenv("EGGSHADE_GL_DEBUG");
-  return value && *value && std::string(value) != "0";
-}
 
 // eggshade-YYYYmmdd-HHMMSS.png in the working directory, with -2, -3… if taken.
 std::string screenshotName() {
@@ -109,6 +107,8 @@ class Viewer {
   void frame(bool fixedRun, bool lastFixedFrame, double seconds);
   void drawScene(const FramePlan& plan, const FrameTarget& target);
   void saveScreenshot(const FrameTarget& target, const std::string& path, bool fromCommandLine);
+  // EGGSHADE_LAYOUT_LOG=FILE: where the panel and the egg are, written when it changes.
+  void writeLayout(const FramePlan& plan, const Size& window);
   // GL errors so far: reported once each; in a debug run they make the exit status 1.
   void checkGl(const char* where);
 
@@ -132,6 +132,7 @@ class Viewer {
   Picture lastDrawn_;
   int settle_ = kSettleFrames;
   std::string title_;
+  std::string layoutLogPath_, lastLayout_;
   bool glFailed_ = false;
   std::optional<std::string> screenshotError_;
   std::future<void> commandLineScreenshot_;  // --screenshot: encoded and written off this thread
@@ -144,6 +145,7 @@ Viewer::Viewer(const Invocation& inv, Scene scene)
       glVersion_(loadGlFunctions(&GlfwWindow::getProcAddress)),
       state_(std::move(scene), inv.common.scenePath.value_or("")),
       shaders_(inv.common.shaderDirectory) {
+  if (const char* path = std::getenv("EGGSHADE_LAYOUT_LOG")) layoutLogPath_ = path;
   if (!glVersion_) throw std::runtime_error("the window's context does not provide OpenGL 3.3 core");
   messenger_.emplace(debug_);
   const ShaderLibrary library =
@@ -201,6 +203,22 @@ void Viewer::drawScene(const FramePlan& plan, const FrameTarget& target) {
     overlays_->drawProbe(plan, target, glm::vec3(state_.probe()->position), probe_.arrows(plan));
 }
 
+void Viewer::writeLayout(const FramePlan& plan, const Size& window) {
+  if (layoutLogPath_.empty()) return;
+  ScreenLayout layout = screenLayout(plan, window.width, window.height);
+  layout.panel = panel_->panelRect();
+  layout.probeWindow = panel_->probeWindowRect();
+  std::string json = layoutJson(layout);
+  if (json == lastLayout_) return;
+  try {
+    writeFileAtomically(layoutLogPath_, json + "\n");
+    lastLayout_ = std::move(json);
+  } catch (const std::exception& e) {
+    state_.setNotice(std::string("EGGSHADE_LAYOUT_LOG: ") + e.what() + "; the layout log is off");
+    layoutLogPath_.clear();
+  }
+}
+
 void Viewer::saveScreenshot(const FrameTarget& target, const std::string& path, bool fromCommandLine) {
   try {
     if (fromCommandLine) {
@@ -237,7 +255,7 @@ void Viewer::frame(bool fixedRun, bool lastFixedFrame, double seconds) {
   if (!mouseCaptured && (state_.overDivider(io.MousePos.x) ||
                          (state_.dragging() && state_.view.compare && state_.overDivider(state_.dividerX()))))
     ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeEW);
-  if (state_.view.panelVisible) panel_->build(state_, stats_, probe_.display());
+  panel_->build(state_, stats_, probe_.display());
   panel_->drawSplitDecorations(state_, win.height);
   if (panel_->takeRecentChanged()) config_.writeRecentFiles(state_.recentFiles());
 
@@ -250,6 +268,7 @@ void Viewer::frame(bool fixedRun, bool lastFixedFrame, double seconds) {
   if (fixedRun && lastFixedFrame && inv_.screenshot) saveScreenshot(target, *inv_.screenshot, true);
   const std::string title = state_.windowTitle();
   if (title != title_) window_.setTitle(title_ = title);
+  writeLayout(plan, win);
   checkGl("the viewer's frame");
   // The last frame of `--frames K` is not presented: the window closes right after it, so
   // nobody could see it, and presenting costs a resolve and a copy. The screenshot has its pixels.
@@ -268,7 +287,7 @@ int Viewer::run() {
   for (int k = 0; k < 2; ++k) {
     imguiRenderer_->newFrame();
     imguiPlatform_->newFrame();
-    if (state_.view.panelVisible) panel_->build(state_, stats_, probe_.display());
+    panel_->build(state_, stats_, probe_.display());
     ImGui::EndFrame();
   }
   int drawn = 0;

@@ -17,7 +17,17 @@ namespace eggshade {
 
 using namespace panel;
 
+namespace {
+ScreenRect currentWindowRect() {
+  const ImVec2 pos = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
+  return {pos.x, pos.y, size.x, size.y};
+}
+}  // namespace
+
 void ViewerPanel::build(ViewerState& state, const PanelStats& stats, const ProbeDisplay& probe) {
+  panelRect_.reset();
+  probeRect_.reset();
+  if (!state.view.panelVisible) return;
   if (!pathInitialised_) {
     path_ = state.scenePath().empty() ? "scene.json" : state.scenePath();
     pathInitialised_ = true;
@@ -31,6 +41,7 @@ void ViewerPanel::build(ViewerState& state, const PanelStats& stats, const Probe
   const float height = std::max(120.0f, viewport->WorkSize.y - 16);
   ImGui::SetNextWindowSizeConstraints(ImVec2(200 * uiScale_, height), ImVec2(FLT_MAX, height));
   ImGui::Begin("eggshade");
+  panelRect_ = currentWindowRect();
   // Widgets fill the panel's width but leave room for their labels on the right.
   ImGui::PushItemWidth(-ImGui::GetFontSize() * 8.5f);
   if (!state.notice().empty()) {

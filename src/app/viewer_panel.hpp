@@ -4,10 +4,12 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "app/layout_log.hpp"
 #include "app/probe_tracker.hpp"
 #include "app/viewer_state.hpp"
 
@@ -41,6 +43,10 @@ class ViewerPanel {
   bool takeRecentChanged() { return std::exchange(recentChanged_, false); }
   // The outcome of the last Open, Save or screenshot: part of what the panel shows.
   const std::string& fileMessage() const { return fileMessage_; }
+  // Where the panel and the Probe window were drawn in the last frame built (window
+  // coordinates); empty when not drawn.
+  const std::optional<ScreenRect>& panelRect() const { return panelRect_; }
+  const std::optional<ScreenRect>& probeWindowRect() const { return probeRect_; }
 
  private:
   void shadingSection(ViewerState& state);
@@ -66,6 +72,7 @@ class ViewerPanel {
   bool fileFailed_ = false;
   bool showFileMessage_ = false;
   bool recentChanged_ = false;
+  std::optional<ScreenRect> panelRect_, probeRect_;
 };
 
 }  // namespace eggshade

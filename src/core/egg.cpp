@@ -60,6 +60,14 @@ glm::dvec3 eggNormal(double u, double v) {
   return glm::normalize(outwardDirection(rowTerms(u), std::cos(kPi * v), std::sin(kPi * v)));
 }
 
+std::vector<glm::dvec3> eggSurfaceSamples(int grid) {
+  std::vector<glm::dvec3> points;
+  points.reserve(static_cast<std::size_t>(grid + 1) * grid);
+  for (int i = 0; i <= grid; ++i)
+    for (int j = 0; j < grid; ++j) points.push_back(eggPosition(double(i) / grid, double(j) / grid));
+  return points;
+}
+
 std::size_t eggVertexCount(int n) { return 2 + static_cast<std::size_t>(n - 2) * n; }
 std::size_t eggTriangleCount(int n) { return 2 * static_cast<std::size_t>(n) * (n - 2); }
 
@@ -73,8 +81,8 @@ namespace {
 
 // Runs rows(first, last) over the rows 0…n−1 in parallel slices when the mesh is large enough
 // for threads to pay: the generation is bound by its memory writes, and one core leaves
-// bandwidth unused (at N = 2048 two threads measured ~1.7x faster than one). Below that size a
-// thread costs more than the rows.
+// bandwidth unused (bench/results has the measurements). Below that size a thread costs more
+// than the rows.
 template <class Rows>
 void forRowSlices(int n, Rows rows) {
   const int count = n;  // rows 0…n−1

@@ -29,6 +29,10 @@ glm::dvec3 eggReportCrossProduct(double u, double v);
 // The unit outward normal. Exact (0,-1,0) at u = 0 and 1 and (0,1,0) at u = 1/2.
 glm::dvec3 eggNormal(double u, double v);
 
+// Points of the analytic egg on a (grid+1)×grid lattice of (u, v): for the egg's extent seen from
+// a light or a camera (nearest and farthest points, its outline on screen) to a fraction of a unit.
+std::vector<glm::dvec3> eggSurfaceSamples(int grid);
+
 struct EggVertex {
   glm::vec3 position;
   glm::vec3 normal;

@@ -33,10 +33,10 @@ void appendChunk(std::string& out, const char (&type)[5], const std::string& dat
 
 // PNG written here rather than by stb_image_write: with zlib at a fast level and the "Up" filter
 // (each row minus the row above: the egg's smooth shading and flat background turn into runs of
-// small values) a 1280x800 frame takes about 9 ms instead of stb's 60, and the file is smaller.
-// Rows are filtered and deflated one at a time, so the only buffers as large as the output are
-// the compressed bytes themselves (a tenth of the image): on a virtual machine every fresh page
-// costs a fault (~11 µs here), and the screenshot is part of the viewer's start-up.
+// small values) a frame is encoded several times faster than by stb, and the file is smaller
+// (README "Performance"). Rows are filtered and deflated one at a time, so the only buffers as
+// large as the output are the compressed bytes themselves: on a virtual machine every fresh page
+// costs a fault, and the screenshot is part of the viewer's start-up.
 std::string encodePng(const Image& image) {
   assert(image.rgba.size() == static_cast<std::size_t>(image.width) * image.height * 4);
   bool opaque = true;
@@ -45,7 +45,7 @@ std::string encodePng(const Image& image) {
   const std::size_t width = static_cast<std::size_t>(image.width);
 
   z_stream zlib{};
-  constexpr int kFastLevel = 3;  // measured on a default frame: 9 ms, 10 % smaller than level 1 (7 ms)
+  constexpr int kFastLevel = 3;  // on a default frame: a little slower than level 1, and smaller
   if (deflateInit(&zlib, kFastLevel) != Z_OK) throw std::runtime_error("PNG encoding failed (zlib)");
   struct EndDeflate {
     z_stream* stream;

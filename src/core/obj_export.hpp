@@ -1,4 +1,4 @@
-// Wavefront OBJ export of the egg mesh (CONTRACT 2, `eggshade mesh`).
+// Wavefront OBJ export of the egg mesh (`eggshade mesh`, README "Command line").
 #pragma once
 
 #include <string>

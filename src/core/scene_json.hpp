@@ -1,4 +1,4 @@
-// Scene files (CONTRACT 3): strict parsing and validation with precise messages, and writing.
+// Scene files (README "Scene files"): strict parsing and validation with precise messages, and writing.
 #pragma once
 
 #include <stdexcept>

@@ -2,6 +2,7 @@
 #include "gl/debug.hpp"
 
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <utility>
 
@@ -14,6 +15,11 @@ int loadGlFunctions(GlProcLoader loader) {
   if (!version) return 0;
   const int major = GLAD_VERSION_MAJOR(version), minor = GLAD_VERSION_MINOR(version);
   return (major > 3 || (major == 3 && minor >= 3)) ? major * 10 + minor : 0;
+}
+
+bool glDebugRequested() {
+  const char* value = std::getenv("EGGSHADE_GL_DEBUG");
+  return value && *value && std::string(value) != "0";
 }
 
 bool isDebugContext() {

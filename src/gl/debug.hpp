@@ -32,4 +32,8 @@ class GlDebugMessenger {
 // True when the current context was created with the debug flag.
 bool isDebugContext();
 
+// EGGSHADE_GL_DEBUG=1 (any value but empty and 0) asks for a KHR_debug context whose messages go
+// to stderr, and makes any GL error fail the command (README "Command line").
+bool glDebugRequested();
+
 }  // namespace eggshade

@@ -57,30 +57,20 @@ using Shader = GlName<detail::deleteShader>;
 using ProgramName = GlName<detail::deleteProgram>;
 using Texture = GlName<detail::deleteTexture>;
 
-inline Buffer makeBuffer() {
-  GLuint n = 0;
-  glGenBuffers(1, &n);
-  return Buffer(n);
+namespace detail {
+// A new name from a glGen* entry point, handed to its owner.
+template <typename Owner, typename Generate>
+Owner generate(Generate generateNames) {
+  GLuint name = 0;
+  generateNames(1, &name);
+  return Owner(name);
 }
-inline VertexArray makeVertexArray() {
-  GLuint n = 0;
-  glGenVertexArrays(1, &n);
-  return VertexArray(n);
-}
-inline Framebuffer makeFramebuffer() {
-  GLuint n = 0;
-  glGenFramebuffers(1, &n);
-  return Framebuffer(n);
-}
-inline Renderbuffer makeRenderbuffer() {
-  GLuint n = 0;
-  glGenRenderbuffers(1, &n);
-  return Renderbuffer(n);
-}
-inline Texture makeTexture() {
-  GLuint n = 0;
-  glGenTextures(1, &n);
-  return Texture(n);
-}
+}  // namespace detail
+
+inline Buffer makeBuffer() { return detail::generate<Buffer>(glGenBuffers); }
+inline VertexArray makeVertexArray() { return detail::generate<VertexArray>(glGenVertexArrays); }
+inline Framebuffer makeFramebuffer() { return detail::generate<Framebuffer>(glGenFramebuffers); }
+inline Renderbuffer makeRenderbuffer() { return detail::generate<Renderbuffer>(glGenRenderbuffers); }
+inline Texture makeTexture() { return detail::generate<Texture>(glGenTextures); }
 
 }  // namespace eggshade

@@ -1,6 +1,6 @@
 #!/bin/bash
 # CLI test: every subcommand as a user or a script calls it, the exit codes and one-line errors
-# of CONTRACT 2, and atomic output (no file left behind by a failed run, none damaged).
+# of README "Command line", and atomic output (no file left behind by a failed run, none damaged).
 # Usage: test_cli.sh PATH/TO/eggshade
 set -u
 EGGSHADE=$1

@@ -10,12 +10,15 @@ SHADERS_SRC=$(cd "$(dirname "$0")/../../shaders" && pwd)
 rm -rf "$WORK" && mkdir -p "$WORK/cwd" "$WORK/shots" "$WORK/config" "$WORK/home"
 SHOTS=$WORK/shots
 WIDTH=1000 HEIGHT=700
-# Where things are in a 1000x700 window with the default layout: the panel is at the left
-# (x 8..368), the egg in the middle (about x 375..625, y 180..520).
-EGG="380 170 240 360"      # X Y W H: the egg and a margin, clear of the panel
-SCENE="372 0 628 700"      # everything right of the panel (x 8..368)
 TIMEOUT=${EGGSHADE_WINDOW_TEST_TIMEOUT:-60}
 PID="" WID=""
+# Where things are: the viewer says where it drew the panel and the egg (EGGSHADE_LAYOUT_LOG,
+# README "Tests"), and read_layout turns that into the boxes the cases look at, all X Y W H in
+# window coordinates: EGG (the egg and a margin), EGGBOX (the egg's own box), SCENE (the window
+# right of the panel), PANEL (inside the panel's frame).
+LAYOUT=$WORK/layout.json
+EGG="" EGGBOX="" SCENE="" PANEL=""
+export EGGSHADE_LAYOUT_LOG=$LAYOUT
 
 fail() {
   echo "FAIL ($CASE): $*" >&2
@@ -23,6 +26,50 @@ fail() {
   echo "captures kept in $SHOTS" >&2
   [ -n "$PID" ] && kill "$PID" 2>/dev/null
   exit 1
+}
+
+where() { "$CHECK" layout "$LAYOUT" "$@"; }
+
+# Waits for the viewer's layout file and reads the boxes from it.
+read_layout() {
+  local deadline=$((SECONDS + TIMEOUT))
+  until [ -s "$LAYOUT" ] && EGGBOX=$(where egg) && SCENE=$(where free); do
+    [ $SECONDS -gt $deadline ] && fail "the viewer wrote no layout with an egg ($LAYOUT)"
+    sleep 0.2
+  done
+  EGG=$(where egg 10)
+  PANEL=$(where panel -4) || PANEL=""
+}
+
+# A point of the egg's box at fractions FX FY of its width and height (window coordinates).
+egg_point() {
+  local x y w h
+  read -r x y w h <<<"$EGGBOX"
+  awk -v x="$x" -v y="$y" -v w="$w" -v h="$h" -v fx="$1" -v fy="$2" \
+    'BEGIN { printf "%d %d\n", x + fx * w, y + fy * h }'
+}
+
+# A point OFFSET points below the egg (kept inside the window), at fraction FX of its width.
+below_egg() {
+  local x y w h
+  read -r x y w h <<<"$EGGBOX"
+  awk -v x="$x" -v y="$y" -v w="$w" -v h="$h" -v fx="$1" -v d="$2" -v H=$HEIGHT \
+    'BEGIN { b = y + h + d; if (b > H - 10) b = H - 10; printf "%d %d\n", x + fx * w, b }'
+}
+
+# A point of the panel at OFFSET_X OFFSET_Y from its top-left corner.
+panel_point() {
+  local x y w h
+  read -r x y w h <<<"$(where panel)"
+  echo $((x + $1)) $((y + $2))
+}
+
+# The non-background share of the panel's box in a capture is at least MIN (the panel shows).
+panel_shown() {
+  local x y w h cover
+  read -r x y w h <<<"$PANEL"
+  cover=$("$CHECK" coverage "$1" $PANEL)
+  awk -v c="$cover" -v a=$((w * h)) -v m="$2" 'BEGIN { exit !(c >= m * a) }'
 }
 
 # The X server answers (xvfb-run may hand over a display a moment before it accepts clients).
@@ -49,6 +96,7 @@ start_viewer() {
   done
   # No window manager runs under Xvfb: give the window the focus ourselves, as a click would.
   xdotool windowfocus --sync "$WID" 2>/dev/null || true
+  read_layout
   STABLE=$(wait_stable) || fail "the window never showed a stable image"
 }
 
@@ -161,10 +209,9 @@ case_opens() {
   read -r redx bluex < <("$CHECK" centroid "$first" $EGG)
   awk -v r="$redx" -v b="$bluex" 'BEGIN { exit !(r > 0 && b > 0 && r < b) }' ||
     fail "red light not left of blue light (red x $redx, blue x $bluex)"
-  # The panel: the ImGui window covers the top-left corner with its own (non-background) colours.
-  local panel
-  panel=$("$CHECK" coverage "$first" 10 30 330 400)
-  [ "$panel" -gt 45000 ] || fail "no panel at the top left ($panel non-background pixels)"
+  # The panel: the ImGui window covers its box with its own (non-background) colours.
+  [ -n "$PANEL" ] || fail "the viewer says it shows no panel"
+  panel_shown "$first" 0.3 || fail "no panel where the viewer says it is ($PANEL)"
   [ "$(xdotool getwindowname "$WID")" = "eggshade - default scene" ] ||
     fail "title is '$(xdotool getwindowname "$WID")'"
   # F12: the program's own screenshot is what the window shows (panel included, full size).
@@ -206,7 +253,7 @@ case_drag() {
   local start=$STABLE after_panel after_scene after_key
   # A drag that starts on the panel (on a label, not a widget) must leave the scene alone,
   # even though it ends over the scene.
-  drag 1 120 340 700 520
+  drag 1 $(panel_point 112 332) $(egg_point 1.3 1.0)
   after_panel=$(wait_stable) || fail "unstable after the panel drag"
   "$CHECK" same "$start" "$after_panel" $SCENE 0.0005 || fail "a drag starting on the panel moved the view"
   # ... and the shortcuts still work after a click on the panel.
@@ -215,7 +262,7 @@ case_drag() {
   key p
   after_panel=$(wait_changed "$after_key" 0.003) || fail "P ignored after a click on the panel"
   # A drag on the scene orbits the camera.
-  drag 1 700 300 820 360
+  drag 1 $(egg_point 0.5 0.4) $(egg_point 1.0 0.6)
   after_scene=$(wait_changed "$after_panel" 0.05) || fail "a left drag on the scene did not change the view"
   quit_viewer
 }
@@ -224,7 +271,7 @@ case_scroll() {
   start_viewer
   local start=$STABLE zoomed before after
   before=$("$CHECK" coverage "$start" $SCENE)
-  xdotool mousemove --window "$WID" 700 350
+  xdotool mousemove --window "$WID" $(egg_point 0.5 0.5)
   xdotool click --repeat 5 --delay 60 4   # wheel away from the user: zoom in
   zoomed=$(wait_changed "$start" 0.05 "$SCENE") || fail "scrolling did not change the view"
   after=$("$CHECK" coverage "$zoomed" $SCENE)
@@ -246,7 +293,8 @@ case_light_drag() {
   read -r red0 _ < <("$CHECK" centroid "$start" $EGG)
   key 1   # the red light (selected by default anyway)
   # Right drag to the right by 300 points: azimuth -45 -> about +75, the red light goes right.
-  drag 3 600 350 900 350
+  read -r cx cy <<<"$(egg_point 0.5 0.5)"
+  drag 3 "$cx" "$cy" $((cx + 300)) "$cy"
   moved=$(wait_changed "$start" 0.05) || fail "a right drag did not change the lighting"
   read -r red1 _ < <("$CHECK" centroid "$moved" $EGG)
   awk -v a="$red0" -v b="$red1" 'BEGIN { exit !(b > a + 40) }' ||
@@ -264,8 +312,9 @@ case_screenshot_option() {
   [ $rc -eq 0 ] || fail "view --frames 3 --screenshot exited with $rc"
   [ -f "$out" ] || fail "no screenshot written"
   [ "$("$CHECK" size "$out")" = "$WIDTH $HEIGHT" ] || fail "screenshot size $("$CHECK" size "$out"), want $WIDTH $HEIGHT"
+  read_layout  # the --frames run wrote its layout too
   [ "$("$CHECK" coverage "$out" $EGG)" -gt 40000 ] || fail "no egg in the screenshot"
-  [ "$("$CHECK" coverage "$out" 10 30 330 400)" -gt 45000 ] || fail "no panel in the screenshot"
+  panel_shown "$out" 0.3 || fail "no panel in the screenshot"
   [ -z "$(ls -A "$WORK/cwd")" ] || fail "files left in the working directory: $(ls "$WORK/cwd")"
   # The same window, captured by the X server while it runs: the screenshot is what it shows.
   start_viewer
@@ -327,7 +376,7 @@ case_terms_solo_normals() {
   # (0, 0.26, 0.97), i.e. RGB about (128, 160, 251).
   key v
   cur=$(wait_changed "$all" 0.05) || fail "V did not change the egg"
-  read -r r g b < <("$CHECK" pixel "$cur" 500 350)
+  read -r r g b < <("$CHECK" pixel "$cur" $(egg_point 0.5 0.5))
   [ "$r" -ge 100 ] && [ "$r" -le 156 ] && [ "$g" -ge 130 ] && [ "$g" -le 190 ] && [ "$b" -ge 230 ] ||
     fail "normals view at the egg's middle: want about (128,160,251), got ($r,$g,$b)"
   key v
@@ -341,7 +390,7 @@ case_probe() {
   export EGGSHADE_PROBE_LOG=$log
   start_viewer --subdivisions 16
   # Phong: the colour written equals the breakdown's total within one 8-bit step.
-  for pt in "470 330" "520 400" "560 290" "430 450"; do
+  for pt in "$(egg_point 0.38 0.44)" "$(egg_point 0.58 0.65)" "$(egg_point 0.74 0.32)" "$(egg_point 0.22 0.79)"; do
     cp "$log" "$prev" 2>/dev/null || : >"$prev"
     probe_click $pt
     wait_file_changed "$log" "$prev" || fail "Ctrl+click at $pt wrote no probe"
@@ -352,7 +401,8 @@ case_probe() {
   local u0 u1
   read -r _ _ _ u0 <<<"$out"
   cp "$log" "$prev"
-  drag 3 400 660 600 660  # below the egg, clear of the panel and the Probe window
+  read -r bx by <<<"$(below_egg 0.1 140)"  # below the egg, clear of the panel and the Probe window
+  drag 3 "$bx" "$by" $((bx + 200)) "$by"
   wait_file_changed "$log" "$prev" || fail "moving the light did not update the probe"
   wait_stable >/dev/null || fail "unstable after the light drag"
   out=$("$CHECK" probe "$log" phong 1) || fail "after the light moved: $out"
@@ -363,7 +413,7 @@ case_probe() {
   key g
   wait_stable >/dev/null || fail "unstable after G"
   cp "$log" "$prev"
-  probe_click 470 330
+  probe_click $(egg_point 0.38 0.44)
   wait_file_changed "$log" "$prev" || fail "Gouraud Ctrl+click wrote no probe"
   out=$("$CHECK" probe "$log" gouraud 255) || fail "Gouraud probe: $out"
   read -r _ expected _ <<<"$out"
@@ -372,16 +422,16 @@ case_probe() {
   key c
   wait_stable >/dev/null || fail "unstable after C"
   cp "$log" "$prev"
-  probe_click 560 300
+  probe_click $(egg_point 0.74 0.35)
   wait_file_changed "$log" "$prev" || fail "split view: no probe on the right half"
   out=$("$CHECK" probe "$log" phong 1) || fail "split view, right half: want Phong within 1: $out"
   cp "$log" "$prev"
-  probe_click 440 300
+  probe_click $(egg_point 0.26 0.35)
   wait_file_changed "$log" "$prev" || fail "split view: no probe on the left half"
   "$CHECK" probe "$log" gouraud 255 >/dev/null || fail "split view, left half: want Gouraud: $(cat "$log")"
   # A probe click on the background ends the probe (and logs a miss).
   cp "$log" "$prev"
-  probe_click 390 670
+  probe_click $(below_egg 0.06 150)
   wait_file_changed "$log" "$prev" || fail "a background Ctrl+click wrote nothing"
   [ "$("$CHECK" probe "$log" phong 1)" = "no hit" ] || fail "background probe: $(cat "$log")"
   quit_viewer
@@ -393,7 +443,9 @@ case_shader_watch() {
   cp -r "$SHADERS_SRC" "$dir"
   start_viewer --subdivisions 16 --shaders "$dir"
   local orig=$STABLE edited broken fixed redx bluex
-  local LOGAREA="10 30 350 160"  # the Shaders section at the top of the panel
+  local px py pw ph
+  read -r px py pw ph <<<"$PANEL"
+  local LOGAREA="$px $py $pw 130"  # the Shaders section at the top of the panel
   # An edit is picked up: red and blue swap sides.
   sed -i 's/lightingUnclamped(v_position, N, u_eye)/lightingUnclamped(v_position, N, u_eye).bgr/' "$dir/phong.frag"
   grep -q '\.bgr' "$dir/phong.frag" || fail "the test's edit did not apply"
@@ -416,7 +468,6 @@ case_shader_watch() {
 case_open_bad_scene() {
   printf '{"lights":[{"attenuation":{"linear":-1}}]}\n' >"$WORK/cwd/bad.json"
   printf '{"lights":[{"diffuse":[0,1,0]}]}\n' >"$WORK/cwd/good.json"
-  local PANEL="10 30 350 650"
   start_viewer
   local start=$STABLE focused failed opened
   # O opens the Scene section and focuses its path field (all selected: typing replaces it).

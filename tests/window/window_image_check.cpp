@@ -59,7 +59,11 @@ int usage() {
       "       window_image_check probe PROBE.json SHADING MAX_STEPS     (exit 0: a hit in SHADING whose\n"
       "                          written pixel is within MAX_STEPS of round(clamp(total)*255) in\n"
       "                          each channel; prints the largest difference, expected_pixel's, the mode, "
-      "u)\n");
+      "u)\n"
+      "       window_image_check layout LAYOUT.json WHAT [MARGIN]        (prints X Y W H, whole pixels,\n"
+      "                          grown by MARGIN and kept inside the window: WHAT is egg (all regions'),\n"
+      "                          eggN (region N's), panel, probe_window, or free (the window right of the\n"
+      "                          panel); exit 1 when it is not shown)\n");
   return 2;
 }
 
@@ -110,6 +114,40 @@ int main(int argc, char** argv) {
       const Image a = eggshade::readPng(argv[2]);
       const std::uint8_t* p = a.pixel(std::atoi(argv[3]), std::atoi(argv[4]));
       std::printf("%d %d %d\n", p[0], p[1], p[2]);
+      return 0;
+    }
+    if (command == "layout" && (argc == 4 || argc == 5)) {
+      // The viewer's EGGSHADE_LAYOUT_LOG file: where it drew the panel and the egg.
+      std::ifstream in(argv[2]);
+      const nlohmann::json j = nlohmann::json::parse(in);
+      const std::string what = argv[3];
+      const double margin = argc == 5 ? std::atof(argv[4]) : 0;
+      const double width = j.at("window").at(0).get<double>(), height = j.at("window").at(1).get<double>();
+      double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+      auto add = [&](const nlohmann::json& r) {
+        if (r.is_null()) return;
+        const double x = r.at(0).get<double>(), y = r.at(1).get<double>();
+        x0 = std::min(x0, x), y0 = std::min(y0, y);
+        x1 = std::max(x1, x + r.at(2).get<double>()), y1 = std::max(y1, y + r.at(3).get<double>());
+      };
+      if (what == "egg") {
+        for (const auto& region : j.at("regions")) add(region.at("egg"));
+      } else if (what.rfind("egg", 0) == 0) {
+        add(j.at("regions").at(std::stoul(what.substr(3))).at("egg"));
+      } else if (what == "panel" || what == "probe_window") {
+        add(j.at(what));
+      } else if (what == "free") {
+        const nlohmann::json& panel = j.at("panel");
+        const double left = panel.is_null() ? 0 : panel.at(0).get<double>() + panel.at(2).get<double>() + 1;
+        add(nlohmann::json::array({left, 0, width - left, height}));
+      } else {
+        return usage();
+      }
+      if (x1 <= x0 || y1 <= y0) return 1;
+      const int left = std::max(0, int(std::floor(x0 - margin))), top = std::max(0, int(std::floor(y0 - margin)));
+      const int right = std::min(int(width), int(std::ceil(x1 + margin)));
+      const int bottom = std::min(int(height), int(std::ceil(y1 + margin)));
+      std::printf("%d %d %d %d\n", left, top, right - left, bottom - top);
       return 0;
     }
     if (command == "probe" && argc == 5) {

@@ -1,0 +1,39 @@
+// Where things are on the viewer's screen: the panel, the Probe window, each region of the frame
+// and the egg's outline in it, in window coordinates. EGGSHADE_LAYOUT_LOG=FILE makes the viewer
+// write this as JSON whenever it changes, so the window tests ask the viewer where to look
+// instead of hard-coding pixel boxes.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/frame_plan.hpp"
+
+namespace eggshade {
+
+// A rectangle in window coordinates (screen points, from the top-left).
+struct ScreenRect {
+  double x = 0, y = 0, width = 0, height = 0;
+  bool operator==(const ScreenRect& o) const {
+    return x == o.x && y == o.y && width == o.width && height == o.height;
+  }
+};
+
+struct ScreenLayout {
+  double windowWidth = 0, windowHeight = 0;
+  int framebufferWidth = 0, framebufferHeight = 0;
+  std::optional<ScreenRect> panel, probeWindow;  // when shown
+  struct Region {
+    ScreenRect rect;  // the region's part of the window
+    Shading shading;
+    std::optional<ScreenRect> egg;  // the egg's bounding box in it, when any of it shows
+  };
+  std::vector<Region> regions;
+};
+
+// The regions of `plan` (framebuffer pixels) in window coordinates, with the egg's outline.
+ScreenLayout screenLayout(const FramePlan& plan, double windowWidth, double windowHeight);
+std::string layoutJson(const ScreenLayout& layout);
+
+}  // namespace eggshade
