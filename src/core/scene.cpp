@@ -3,28 +3,6 @@
 
 namespace eggshade {
 
-bool operator==(const Material& a, const Material& b) {
-  return a.ambient == b.ambient && a.diffuse == b.diffuse && a.specular == b.specular &&
-         a.emission == b.emission && a.shininess == b.shininess;
-}
-bool operator==(const Attenuation& a, const Attenuation& b) {
-  return a.constant == b.constant && a.linear == b.linear && a.quadratic == b.quadratic;
-}
-bool operator==(const Light& a, const Light& b) {
-  return a.enabled == b.enabled && a.ambient == b.ambient && a.diffuse == b.diffuse &&
-         a.specular == b.specular && a.azimuth == b.azimuth && a.elevation == b.elevation &&
-         a.distance == b.distance && a.attenuation == b.attenuation;
-}
-bool operator==(const Camera& a, const Camera& b) {
-  return a.azimuth == b.azimuth && a.elevation == b.elevation && a.distance == b.distance && a.fov == b.fov;
-}
-
-bool Scene::operator==(const Scene& o) const {
-  return shading == o.shading && specularModel == o.specularModel && srgb == o.srgb &&
-         subdivisions == o.subdivisions && material == o.material && globalAmbient == o.globalAmbient &&
-         lights == o.lights && camera == o.camera && background == o.background;
-}
-
 Light defaultLight(int index) {
   Light light;
   const bool red = index % 2 == 0;

@@ -4,6 +4,7 @@
 
 #include <glm/vec3.hpp>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace eggshade {
@@ -19,6 +20,7 @@ struct Material {
   Colour specular{1, 1, 1};
   Colour emission{0, 0, 0};
   double shininess = 20;
+  auto fields() const { return std::tie(ambient, diffuse, specular, emission, shininess); }
 };
 
 struct Attenuation {
@@ -28,6 +30,7 @@ struct Attenuation {
   double factor(double distance) const {
     return 1.0 / (constant + linear * distance + quadratic * distance * distance);
   }
+  auto fields() const { return std::tie(constant, linear, quadratic); }
 };
 
 // A point light. Its position is given on a sphere about the origin (README "Conventions":
@@ -41,6 +44,9 @@ struct Light {
   double elevation = 30;  // degrees
   double distance = 10;   // from the origin
   Attenuation attenuation;
+  auto fields() const {
+    return std::tie(enabled, ambient, diffuse, specular, azimuth, elevation, distance, attenuation);
+  }
 };
 
 struct Camera {
@@ -48,6 +54,7 @@ struct Camera {
   double elevation = 15;  // degrees
   double distance = 25;   // from the origin
   double fov = 45;        // vertical, degrees
+  auto fields() const { return std::tie(azimuth, elevation, distance, fov); }
 };
 
 // The ranges of every value are in core/scene_rules.hpp.
@@ -61,18 +68,24 @@ struct Scene {
   std::vector<Light> lights;            // 0…kMaxLights
   Camera camera;
   Colour background{0.08, 0.08, 0.1};
+  auto fields() const {
+    return std::tie(shading, specularModel, srgb, subdivisions, material, globalAmbient, lights, camera,
+                    background);
+  }
 
   bool operator==(const Scene&) const;
   bool operator!=(const Scene& other) const { return !(*this == other); }
 };
 
-// Exact comparisons (a saved scene loads back equal). Declared here, once, for every user: a
+// Exact comparisons (a saved scene loads back equal), each over the fields listed in the struct's
+// fields() — the one place a new field is added to. Declared here, once, for every user: a
 // private copy per file would make std::vector<Light>'s comparison differ between files (an ODR
 // violation that AddressSanitizer caught as endless recursion).
-bool operator==(const Material&, const Material&);
-bool operator==(const Attenuation&, const Attenuation&);
-bool operator==(const Light&, const Light&);
-bool operator==(const Camera&, const Camera&);
+inline bool operator==(const Material& a, const Material& b) { return a.fields() == b.fields(); }
+inline bool operator==(const Attenuation& a, const Attenuation& b) { return a.fields() == b.fields(); }
+inline bool operator==(const Light& a, const Light& b) { return a.fields() == b.fields(); }
+inline bool operator==(const Camera& a, const Camera& b) { return a.fields() == b.fields(); }
+inline bool Scene::operator==(const Scene& o) const { return fields() == o.fields(); }
 
 // The most lights a scene may have: the scene files, the panel and the shaders' light array
 // (src/gl/lighting_variant.cpp puts it into the GLSL) all take it from here.

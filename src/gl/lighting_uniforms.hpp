@@ -1,10 +1,11 @@
 // The uniforms of shaders/lighting.glsl, located once per program and set from LightingInputs:
-// the GPU side of the equation reads exactly what the C++ side (core/lighting) reads.
+// the GPU side of the equation reads exactly what the C++ side (core/lighting) reads. Which
+// uniform carries which input is one table in lighting_uniforms.cpp.
 #pragma once
 
-#include <array>
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
+#include <vector>
 
 #include "core/lighting.hpp"
 #include "gl/program.hpp"
@@ -25,12 +26,8 @@ class LightingUniforms {
   void set(const LightingInputs& inputs, const glm::dvec3& eye) const;
 
  private:
-  struct LightLocations {
-    GLint position, ambient, diffuse, specular, attenuation;
-  };
-  GLint eye_, materialAmbient_, materialDiffuse_, materialSpecular_, materialEmission_, materialShininess_,
-      globalAmbient_;
-  std::array<LightLocations, kMaxLights> lights_;
+  std::vector<GLint> scene_;   // one per row of the scene table
+  std::vector<GLint> lights_;  // kMaxLights × the rows of the light table
 };
 
 }  // namespace eggshade
