@@ -2,6 +2,8 @@
 #include "app/cli.hpp"
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <iostream>
 #include <string>
@@ -58,6 +60,20 @@ CLI::Validator integerIn(long long min, long long max) {
       "");  // the option's help text states the range
 }
 
+// An output file named for what is written into it (README "Command line"): a PNG's name ends in
+// .png, an OBJ's in .obj (either case), so `-o x.jpg` never gets PNG bytes under a JPEG's name.
+CLI::Validator outputEndingIn(const std::string& extension) {
+  return CLI::Validator(
+      [extension](std::string& value) -> std::string {
+        std::string end = value.size() >= extension.size() ? value.substr(value.size() - extension.size()) : "";
+        for (char& c : end) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+        if (end != extension || value.size() == extension.size() || value.back() == '/')
+          return "must be a file name ending in " + extension + " (got " + value + ")";
+        return {};
+      },
+      "");
+}
+
 constexpr const char* kExitStatus = "Exit status: 0 success, 2 usage error, 1 any other failure.";
 
 struct CommonFlags {
@@ -101,12 +117,34 @@ std::string oneLine(std::string text) {
   return text;
 }
 
+// "…: c b a" (CLI11's extras, last first) as "…: a b c", in the order of argv.
+std::string inTypedOrder(const std::string& message, int argc, char** argv) {
+  const std::size_t colon = message.rfind(": ");
+  if (colon == std::string::npos) return message;
+  std::vector<std::string> listed;
+  for (std::size_t at = colon + 2; at <= message.size();) {
+    const std::size_t space = std::min(message.find(' ', at), message.size());
+    if (space > at) listed.push_back(message.substr(at, space - at));
+    at = space + 1;
+  }
+  std::string ordered;
+  for (int k = 1; k < argc; ++k)
+    for (auto it = listed.begin(); it != listed.end(); ++it)
+      if (*it == argv[k]) {
+        ordered += (ordered.empty() ? "" : " ") + *it;
+        listed.erase(it);
+        break;
+      }
+  return listed.empty() ? message.substr(0, colon + 2) + ordered : message;
+}
+
 }  // namespace
 
 ParseResult parseCommandLine(int argc, char** argv) {
   CLI::App app{"eggshade " EGGSHADE_VERSION
                " - Gouraud and Phong shading of the lab's Bezier egg, live and headless.\n"
-               "Without a subcommand: the interactive viewer on the built-in default scene.",
+               "Without a subcommand: the interactive viewer, which also takes the view options\n"
+               "(eggshade --scene F is eggshade view --scene F).",
                "eggshade"};
   app.set_version_flag("--version", "eggshade " EGGSHADE_VERSION);
   app.footer(controlsHelp() + "\n" + kExitStatus +
@@ -115,18 +153,26 @@ ParseResult parseCommandLine(int argc, char** argv) {
 
   Invocation inv;
   CommonFlags flags;
+  // The viewer's options, for `view` and for the program itself: options without a subcommand
+  // open the viewer (README "Command line").
+  const auto addViewOptions = [&](CLI::App& to) {
+    addCommon(to, inv.common, flags);
+    to.add_option("--frames", inv.frames, "Draw K frames, then exit (with --screenshot)")
+        ->check(CLI::Range(1, 1000000));
+    to.add_option("--screenshot", inv.screenshot, "After the frames, save the window's image to OUT.png")
+        ->check(outputEndingIn(".png"))
+        ->type_name("OUT.png");
+  };
+  addViewOptions(app);
   CLI::App* view = app.add_subcommand("view", "The interactive viewer (window + panel)");
-  addCommon(*view, inv.common, flags);
-  view->add_option("--frames", inv.frames, "Draw K frames, then exit (with --screenshot)")
-      ->check(CLI::Range(1, 1000000));
-  view->add_option("--screenshot", inv.screenshot, "After the frames, save the window's image to OUT.png")
-      ->type_name("OUT.png");
+  addViewOptions(*view);
   view->footer(controlsHelp() + "\n" + kExitStatus + "\n");
 
   CLI::App* render = app.add_subcommand("render", "Render the scene headless (EGL) into a PNG");
   addCommon(*render, inv.common, flags);
   render->add_option("--output,-o", inv.output, "Output PNG (written atomically)")
       ->required()
+      ->check(outputEndingIn(".png"))
       ->type_name("OUT.png");
 
   CLI::App* bench = app.add_subcommand("bench", "Time K headless frames; prints one JSON object");
@@ -152,6 +198,7 @@ ParseResult parseCommandLine(int argc, char** argv) {
       ->check(kSubdivisions);
   mesh->add_option("--output,-o", inv.output, "Output OBJ (written atomically)")
       ->required()
+      ->check(outputEndingIn(".obj"))
       ->type_name("OUT.obj");
 
   CLI::App* scene = app.add_subcommand("scene", "Print the default scene file (JSON) to stdout");
@@ -170,12 +217,24 @@ ParseResult parseCommandLine(int argc, char** argv) {
     std::cout << "eggshade " EGGSHADE_VERSION "\n";
     return {std::nullopt, 0};
   } catch (const CLI::ParseError& e) {
+    std::string message = oneLine(e.what());
+    // CLI11 lists unexpected arguments last to first: they are named in the order typed.
+    if (dynamic_cast<const CLI::ExtrasError*>(&e)) message = inTypedOrder(message, argc, argv);
     std::string where;
     for (CLI::App* sub : app.get_subcommands()) where = " " + sub->get_name();
-    std::cerr << "eggshade: error: " << oneLine(e.what()) << " (see eggshade" << where << " --help)\n";
+    std::cerr << "eggshade: error: " << message << " (see eggshade" << where << " --help)\n";
     return {std::nullopt, 2};
   }
 
+  // The program's own options are the viewer's: before a subcommand they would be ignored.
+  if (!app.get_subcommands().empty())
+    for (const CLI::Option* option : app.get_options())
+      if (option->count() > 0) {
+        const std::string sub = app.get_subcommands().front()->get_name();
+        std::cerr << "eggshade: error: " << option->get_name() << ": options go after the subcommand (eggshade "
+                  << sub << " " << option->get_name() << " ...) (see eggshade " << sub << " --help)\n";
+        return {std::nullopt, 2};
+      }
   finishCommon(inv.common, flags);
   if (probe->parsed() && (inv.probeX >= inv.common.width || inv.probeY >= inv.common.height)) {
     std::cerr << "eggshade: error: --x " << inv.probeX << " --y " << inv.probeY

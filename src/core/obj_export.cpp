@@ -5,6 +5,11 @@
 
 namespace eggshade {
 
+namespace {
+// −0 (a sine at the seam, a pole's zero x) written as 0: x + 0.0f is +0 for both zeros.
+float unsignedZero(float x) { return x + 0.0f; }
+}  // namespace
+
 std::string meshToObj(const EggMesh& mesh) {
   std::string out;
   out.reserve(mesh.vertices.size() * 80 + mesh.indices.size() * 12);
@@ -13,11 +18,13 @@ std::string meshToObj(const EggMesh& mesh) {
                 mesh.subdivisions, mesh.vertices.size(), mesh.triangleCount());
   out += line;
   for (const EggVertex& v : mesh.vertices) {
-    std::snprintf(line, sizeof line, "v %.9g %.9g %.9g\n", v.position.x, v.position.y, v.position.z);
+    std::snprintf(line, sizeof line, "v %.9g %.9g %.9g\n", unsignedZero(v.position.x), unsignedZero(v.position.y),
+                  unsignedZero(v.position.z));
     out += line;
   }
   for (const EggVertex& v : mesh.vertices) {
-    std::snprintf(line, sizeof line, "vn %.9g %.9g %.9g\n", v.normal.x, v.normal.y, v.normal.z);
+    std::snprintf(line, sizeof line, "vn %.9g %.9g %.9g\n", unsignedZero(v.normal.x), unsignedZero(v.normal.y),
+                  unsignedZero(v.normal.z));
     out += line;
   }
   for (std::size_t k = 0; k < mesh.indices.size(); k += 3) {

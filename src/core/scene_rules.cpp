@@ -28,11 +28,12 @@ std::string mustBe(const std::string& allowed, const std::string& got) {
   return "must be " + allowed + " (got " + got + ")";
 }
 
-std::string formatNumber(double x) { return nlohmann::json(x).dump(); }
+// x + 0.0 turns −0 into +0 (IEEE: −0 + +0 = +0): a file never says "-0.0" (README "Scene files").
+std::string formatNumber(double x) { return nlohmann::json(x + 0.0).dump(); }
 
 std::string formatValue(double x) {
   char text[32];
-  const auto [end, error] = std::to_chars(text, text + sizeof text, x);
+  const auto [end, error] = std::to_chars(text, text + sizeof text, x + 0.0);  // no "-0"
   return error == std::errc() ? std::string(text, end) : formatNumber(x);
 }
 

@@ -154,6 +154,37 @@ expect_one_error_line "render without --output" 'output'
 expect_exit "--shaders missing dir" 2 "$EGGSHADE" render --shaders "$work/nope" -o "$work/x.png"
 expect_no_leftovers "usage errors" "$work" "$work/x.png"
 
+# --- output names say what is written: .png for images, .obj for meshes (exit 2 naming the option)
+expect_exit "render -o x.jpg" 2 "$EGGSHADE" render --width 16 --height 16 -o "$work/x.jpg"
+expect_one_error_line "render -o x.jpg" '--output: .*\.png.*x\.jpg'
+[[ ! -e $work/x.jpg ]] && pass || fail "render -o x.jpg wrote a file"
+expect_exit "mesh -o x.png" 2 "$EGGSHADE" mesh -o "$work/x.png"
+expect_one_error_line "mesh -o x.png" '--output: .*\.obj'
+expect_exit "view --screenshot x.bmp" 2 "$EGGSHADE" view --frames 1 --screenshot "$work/x.bmp"
+expect_one_error_line "view --screenshot x.bmp" '--screenshot: .*\.png'
+expect_exit "render -o .png" 2 "$EGGSHADE" render -o .png
+expect_exit "render -o X.PNG" 0 "$EGGSHADE" render --width 16 --height 16 -o "$work/X.PNG"
+expect_no_leftovers "wrong output names" "$work" "$work/x.png"
+
+# --- options without a subcommand are the viewer's (eggshade --scene F = eggshade view --scene F)
+printf '{"lights": [{"distance": 0}]}' >"$work/zero.json"
+expect_exit "eggshade --scene F" 1 env -u DISPLAY -u WAYLAND_DISPLAY "$EGGSHADE" --scene "$work/zero.json"
+expect_one_error_line "eggshade --scene F" 'zero\.json: lights\[0\]\.distance'  # read as view reads it
+expect_exit "eggshade --width --height" 1 env -u DISPLAY -u WAYLAND_DISPLAY "$EGGSHADE" --width 900 --height 600
+expect_one_error_line "eggshade --width --height" 'display.*eggshade render'  # the viewer, not a usage error
+expect_exit "eggshade --width 0" 2 "$EGGSHADE" --width 0
+expect_one_error_line "eggshade --width 0" '--width'
+expect_exit "options before a subcommand" 2 "$EGGSHADE" --width 64 render -o "$work/x.png"
+expect_one_error_line "options before a subcommand" '--width: options go after the subcommand \(eggshade render --width'
+expect_exit "extra arguments in order" 2 "$EGGSHADE" view one two
+[[ $err != *"two one"* ]] && pass || fail "extra arguments listed backwards: $err"
+
+# --- no -0 in scene or OBJ files
+expect_exit "mesh N=8" 0 "$EGGSHADE" mesh --subdivisions 8 -o "$work/zero.obj"
+! grep -qE '(^| )-0( |$)' "$work/zero.obj" && pass || fail "the OBJ file has -0: $(grep -m1 -E '(^| )-0( |$)' "$work/zero.obj")"
+expect_exit "scene" 0 "$EGGSHADE" scene
+[[ $out != *"-0.0"* && $out != *"-0,"* ]] && pass || fail "the scene has -0: $out"
+
 # --- other failures: exit 1, one line naming file and field; nothing left behind
 printf '{"lights": [{}, {"attenuation": {"linear": -1}}]}' >"$work/bad.json"
 expect_exit "invalid scene" 1 "$EGGSHADE" render --scene "$work/bad.json" -o "$work/x.png"
