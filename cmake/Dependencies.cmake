@@ -35,9 +35,10 @@ set_target_properties(glad_gl PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # clearly (`eggshade view` then says what is missing) instead of failing the whole build.
 find_package(glfw3 3.3 CONFIG QUIET)              # libglfw3-dev
 pkg_check_modules(IMGUI QUIET IMPORTED_TARGET imgui)  # libimgui-dev (requires stb)
+pkg_check_modules(FONTCONFIG QUIET IMPORTED_TARGET fontconfig)  # libfontconfig-dev: finds the panel's font
 set(IMGUI_BACKENDS_DIR /usr/share/doc/libimgui-dev/examples/backends
     CACHE PATH "Where Debian's libimgui-dev ships the backend sources")
-if(glfw3_FOUND AND IMGUI_FOUND AND EXISTS ${IMGUI_BACKENDS_DIR}/imgui_impl_glfw.cpp)
+if(glfw3_FOUND AND IMGUI_FOUND AND FONTCONFIG_FOUND AND EXISTS ${IMGUI_BACKENDS_DIR}/imgui_impl_glfw.cpp)
   set(EGGSHADE_HAVE_VIEWER ON)
   # Debian ships the backends as sources only; we compile them with our loader and GLFW.
   add_library(imgui_backends STATIC
@@ -47,6 +48,6 @@ if(glfw3_FOUND AND IMGUI_FOUND AND EXISTS ${IMGUI_BACKENDS_DIR}/imgui_impl_glfw.
   target_link_libraries(imgui_backends PUBLIC PkgConfig::IMGUI glfw)
 else()
   set(EGGSHADE_HAVE_VIEWER OFF)
-  message(WARNING "eggshade: the viewer needs libglfw3-dev and libimgui-dev (run `make deps`); "
+  message(WARNING "eggshade: the viewer needs libglfw3-dev, libimgui-dev and libfontconfig-dev (run `make deps`); "
                   "building the headless commands only")
 endif()

@@ -26,4 +26,10 @@ void readPixel(const FrameTarget& target, int x, int y, int rgb[3]) {
   for (int k = 0; k < 3; ++k) rgb[k] = p[k];
 }
 
+int boundFramebufferSamples() {
+  GLint samples = 0;
+  glGetIntegerv(GL_SAMPLES, &samples);
+  return samples;
+}
+
 }  // namespace eggshade

@@ -12,5 +12,8 @@ Image readFramebuffer(const FrameTarget& target);
 // One pixel (x, y from the top-left) of `target` as 8-bit RGB: the lighting probe reads what the
 // scene render wrote there before anything is drawn over it.
 void readPixel(const FrameTarget& target, int x, int y, int rgb[3]);
+// The samples per pixel of the framebuffer bound for drawing (GL_SAMPLES; 0 when not
+// multisampled): what the window was really given, which may be less than asked for.
+int boundFramebufferSamples();
 
 }  // namespace eggshade

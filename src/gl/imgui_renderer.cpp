@@ -17,6 +17,12 @@ ImGuiRenderer::~ImGuiRenderer() { ImGui_ImplOpenGL3_Shutdown(); }
 
 void ImGuiRenderer::newFrame() { ImGui_ImplOpenGL3_NewFrame(); }
 
+void ImGuiRenderer::reloadFonts() {
+  ImGui_ImplOpenGL3_DestroyFontsTexture();
+  if (!ImGui_ImplOpenGL3_CreateFontsTexture())
+    throw std::runtime_error("Dear ImGui: the font texture could not be made");
+}
+
 void ImGuiRenderer::render(const FrameTarget& target) {
   ImGui::Render();
   glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);

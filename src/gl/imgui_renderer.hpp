@@ -19,6 +19,8 @@ class ImGuiRenderer {
   // Ends the frame (ImGui::Render) and draws it into `target`. The backend saves and restores
   // the GL state it changes.
   void render(const FrameTarget& target);
+  // Uploads the font atlas again after the platform side rebuilt it (a new UI scale); between frames.
+  void reloadFonts();
 };
 
 }  // namespace eggshade

@@ -27,7 +27,7 @@ struct PassState {
   Cull cull = Cull::Back;
   bool alphaBlend = false;   // source alpha over what is there
   bool pullLinesForward = false;  // lines drawn on a surface win its depth test
-  bool wireframe = false;    // polygons drawn as their edges
+  bool wireframe = false;         // polygons drawn as their edges
 };
 
 // Binds the target, maps the viewport to `viewport` and limits drawing (and clearing) to

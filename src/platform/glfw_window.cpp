@@ -23,6 +23,16 @@ Modifiers modifiers(int mods) {
   return {(mods & GLFW_MOD_CONTROL) != 0, (mods & GLFW_MOD_SHIFT) != 0, (mods & GLFW_MOD_ALT) != 0};
 }
 
+// '=', '-' or '+' for the keys of Ctrl+= / Ctrl+- (the layout's own, or the keypad's), else 0.
+char zoomCharacter(int key, const char* name) {
+  if (name && std::strlen(name) == 1 && std::strchr("=-+", name[0])) return name[0];
+  if (key == GLFW_KEY_KP_ADD) return '+';
+  if (key == GLFW_KEY_KP_SUBTRACT) return '-';
+  if (!name && key == GLFW_KEY_EQUAL) return '=';
+  if (!name && key == GLFW_KEY_MINUS) return '-';
+  return 0;
+}
+
 std::string withReason(const std::string& what) {
   return lastGlfwError().empty() ? what : what + " (" + lastGlfwError() + ")";
 }
@@ -72,6 +82,7 @@ GlfwWindow::GlfwWindow(const WindowOptions& options) {
   glfwSetWindowCloseCallback(window_, &onClose);
   glfwSetWindowRefreshCallback(window_, &onRefresh);
   glfwSetWindowFocusCallback(window_, &onFocus);
+  glfwSetDropCallback(window_, &onDrop);
 }
 
 GlfwWindow::~GlfwWindow() {
@@ -107,6 +118,8 @@ void GlfwWindow::waitEvents() { glfwWaitEvents(); }
 void GlfwWindow::waitEvents(double seconds) { glfwWaitEventsTimeout(seconds); }
 void GlfwWindow::pollEvents() { glfwPollEvents(); }
 std::vector<InputEvent> GlfwWindow::takeEvents() { return std::exchange(events_, {}); }
+std::vector<int> GlfwWindow::takeKeyPresses() { return std::exchange(keyPresses_, {}); }
+bool GlfwWindow::keyDown(int key) const { return glfwGetKey(window_, key) == GLFW_PRESS; }
 bool GlfwWindow::closeRequested() const { return glfwWindowShouldClose(window_) != 0; }
 
 void (*GlfwWindow::getProcAddress(const char* name))() { return glfwGetProcAddress(name); }
@@ -135,6 +148,7 @@ void GlfwWindow::onScroll(GLFWwindow* w, double dx, double dy) {
 }
 
 void GlfwWindow::onKey(GLFWwindow* w, int key, int scancode, int action, int mods) {
+  if (action == GLFW_PRESS) from(w).keyPresses_.push_back(key);
   if (action == GLFW_RELEASE) return;
   KeyEvent e;
   e.repeat = action == GLFW_REPEAT;
@@ -153,6 +167,9 @@ void GlfwWindow::onKey(GLFWwindow* w, int key, int scancode, int action, int mod
     } else if (key >= GLFW_KEY_0 && key <= GLFW_KEY_9) {
       e.key = Key::Character;
       e.character = static_cast<char>('0' + (key - GLFW_KEY_0));
+    } else if (const char c = zoomCharacter(key, name)) {
+      e.key = Key::Character;
+      e.character = c;
     } else {
       e.key = Key::Other;
     }
@@ -162,7 +179,19 @@ void GlfwWindow::onKey(GLFWwindow* w, int key, int scancode, int action, int mod
 
 void GlfwWindow::onResize(GLFWwindow* w, int, int) { from(w).events_.push_back(ResizeEvent{}); }
 
-void GlfwWindow::onClose(GLFWwindow* w) { from(w).events_.push_back(CloseEvent{}); }
+void GlfwWindow::onClose(GLFWwindow* w) {
+  // Closing is the viewer's decision (it may ask about unsaved changes first): cancelled here,
+  // and asked for as an event.
+  glfwSetWindowShouldClose(w, GLFW_FALSE);
+  from(w).events_.push_back(CloseEvent{});
+}
+
+void GlfwWindow::onDrop(GLFWwindow* w, int count, const char** paths) {
+  DropEvent e;
+  for (int k = 0; k < count; ++k)
+    if (paths[k]) e.paths.emplace_back(paths[k]);
+  from(w).events_.push_back(std::move(e));
+}
 
 void GlfwWindow::onRefresh(GLFWwindow* w) { from(w).events_.push_back(RefreshEvent{}); }
 

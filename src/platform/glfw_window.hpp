@@ -56,6 +56,10 @@ class GlfwWindow {
   // The events since the last call, in arrival order.
   std::vector<InputEvent> takeEvents();
   bool hasEvents() const { return !events_.empty(); }
+  // GLFW key codes pressed since the last call (for ImGui's platform side: a key pressed and
+  // released between two frames must still reach Dear ImGui 1.86, which samples keys per frame).
+  std::vector<int> takeKeyPresses();
+  bool keyDown(int glfwKey) const;
   bool closeRequested() const;
 
   // glfwGetProcAddress, in the shape loadGlFunctions() takes.
@@ -71,10 +75,12 @@ class GlfwWindow {
   static void onClose(GLFWwindow*);
   static void onRefresh(GLFWwindow*);
   static void onFocus(GLFWwindow*, int focused);
+  static void onDrop(GLFWwindow*, int count, const char** paths);
 
   GLFWwindow* window_ = nullptr;
   int samples_ = 0;
   std::vector<InputEvent> events_;
+  std::vector<int> keyPresses_;
 };
 
 }  // namespace eggshade

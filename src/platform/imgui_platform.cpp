@@ -1,17 +1,80 @@
-// ImGui context, the GLFW backend and the default font rasterised at the monitor's scale.
+// ImGui context, the GLFW backend, the TrueType fonts at the UI scale, and key presses that last
+// less than a frame.
 #include "platform/imgui_platform.hpp"
 
+#include <fontconfig/fontconfig.h>
 #include <imgui.h>
 #include <imgui_impl_glfw.h>
 
 #include <algorithm>
+#include <cstring>
+#include <filesystem>
 #include <stdexcept>
+#include <utility>
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
 
 #include "platform/glfw_window.hpp"
 
 namespace eggshade {
+namespace {
 
-ImGuiPlatform::ImGuiPlatform(GlfwWindow& window, std::string iniPath) : iniPath_(std::move(iniPath)) {
+// Sizes in layout pixels at scale 1: DejaVu Sans at 15 px reads like a desktop's 10 pt UI text.
+constexpr float kTextPixels = 15.0f, kMonospacePixels = 14.0f, kBuiltInPixels = 13.0f;
+
+// Latin-1 and Latin Extended-A (Polish: ą ć ę ł ń ó ś ź ż), Greek, and the punctuation, arrows
+// and maths signs the panel writes (– — ‘ ’ “ ” • … ← → ↑ ↓ − ≤ ≥).
+constexpr ImWchar kGlyphRanges[] = {0x0020, 0x017F, 0x0370, 0x03FF, 0x2013, 0x2026, 0x2190,
+                                    0x2193, 0x2212, 0x2212, 0x2264, 0x2265, 0};
+
+// The font file fontconfig gives for `family`, if it really is that family (fontconfig always
+// answers with something); empty otherwise.
+std::string fontconfigFile(const char* family) {
+  std::string file;
+  FcConfig* config = FcInitLoadConfigAndFonts();
+  if (!config) return file;
+  FcPattern* pattern = FcNameParse(reinterpret_cast<const FcChar8*>(family));
+  if (pattern) {
+    FcConfigSubstitute(config, pattern, FcMatchPattern);
+    FcDefaultSubstitute(pattern);
+    FcResult result = FcResultNoMatch;
+    if (FcPattern* match = FcFontMatch(config, pattern, &result)) {
+      FcChar8 *path = nullptr, *matched = nullptr;
+      if (FcPatternGetString(match, FC_FILE, 0, &path) == FcResultMatch &&
+          FcPatternGetString(match, FC_FAMILY, 0, &matched) == FcResultMatch &&
+          std::strcmp(reinterpret_cast<const char*>(matched), family) == 0)
+        file = reinterpret_cast<const char*>(path);
+      FcPatternDestroy(match);
+    }
+    FcPatternDestroy(pattern);
+  }
+  FcConfigDestroy(config);
+  return file;
+}
+
+// fontconfig first, then where Debian's fonts-dejavu-core puts the file.
+std::string findFont(const char* family, const char* debianPath) {
+  std::string file = fontconfigFile(family);
+  std::error_code error;
+  if (file.empty() && std::filesystem::is_regular_file(debianPath, error)) file = debianPath;
+  return file;
+}
+
+void applyStyle(float scale) {
+  ImGuiStyle& style = ImGui::GetStyle();
+  style = ImGuiStyle();
+  ImGui::StyleColorsDark(&style);
+  style.WindowRounding = 4;
+  style.FrameRounding = 3;
+  style.GrabRounding = 2;
+  style.ScaleAllSizes(scale);
+}
+
+}  // namespace
+
+ImGuiPlatform::ImGuiPlatform(GlfwWindow& window, std::string iniPath, float userScale)
+    : window_(window), iniPath_(std::move(iniPath)), userScale_(userScale) {
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   ImGuiIO& io = ImGui::GetIO();
@@ -24,20 +87,11 @@ ImGuiPlatform::ImGuiPlatform(GlfwWindow& window, std::string iniPath) : iniPath_
   // much bigger things must be drawn; on macOS the framebuffer itself is bigger (ImGui's
   // DisplayFramebufferScale handles that), so only the remaining factor scales the layout.
   const Size fb = window.framebufferSize(), win = window.windowSize();
-  const float pixelRatio = win.width > 0 ? std::max(1.0f, float(fb.width) / float(win.width)) : 1.0f;
-  const float contentScale = window.contentScale();
-  uiScale_ = std::clamp(contentScale / pixelRatio, 1.0f, 4.0f);
-
-  ImGui::StyleColorsDark();
-  ImGuiStyle& style = ImGui::GetStyle();
-  style.WindowRounding = 4;
-  style.FrameRounding = 3;
-  style.ScaleAllSizes(uiScale_);
-  ImFontConfig font;
-  // Rasterise at the real pixel size so text stays sharp, then draw it at the layout size.
-  font.SizePixels = 13.0f * uiScale_ * pixelRatio;
-  io.Fonts->AddFontDefault(&font);
-  io.FontGlobalScale = 1.0f / pixelRatio;
+  pixelRatio_ = win.width > 0 ? std::max(1.0f, float(fb.width) / float(win.width)) : 1.0f;
+  contentScale_ = std::clamp(window.contentScale() / pixelRatio_, 1.0f, 4.0f);
+  textFontFile_ = findFont("DejaVu Sans", "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf");
+  monospaceFontFile_ = findFont("DejaVu Sans Mono", "/usr/share/fonts/truetype/dejavu/DejaVuSansMono.ttf");
+  buildFontsAndStyle();
 
   if (!ImGui_ImplGlfw_InitForOpenGL(window.handle(), true)) {
     ImGui::DestroyContext();
@@ -50,7 +104,55 @@ ImGuiPlatform::~ImGuiPlatform() {
   ImGui::DestroyContext();
 }
 
+void ImGuiPlatform::setUserScale(float userScale) {
+  userScale_ = userScale;
+  buildFontsAndStyle();
+}
+
+void ImGuiPlatform::buildFontsAndStyle() {
+  ImGuiIO& io = ImGui::GetIO();
+  const float scale = uiScale();
+  applyStyle(scale);
+  io.Fonts->Clear();
+  // Rasterised at the real pixel size so text stays sharp, then drawn at the layout size.
+  const float pixels = scale * pixelRatio_;
+  io.FontGlobalScale = 1.0f / pixelRatio_;
+  const std::string& text = textFontFile_;
+  const std::string& mono = monospaceFontFile_;
+  ImFontConfig config;
+  config.OversampleH = 2;  // the atlas stays small at large scales; 2 is sharp enough for UI text
+  ImFont* textFont =
+      text.empty() ? nullptr
+                   : io.Fonts->AddFontFromFileTTF(text.c_str(), kTextPixels * pixels, &config, kGlyphRanges);
+  if (textFont) {
+    fontDescription_ = "DejaVu Sans (" + text + ")";
+  } else {
+    ImFontConfig builtIn;
+    builtIn.SizePixels = kBuiltInPixels * pixels;
+    io.Fonts->AddFontDefault(&builtIn);
+    fontDescription_ = "Dear ImGui's built-in font (DejaVu Sans not found: install fonts-dejavu-core)";
+  }
+  monospace_ =
+      mono.empty() || !textFont
+          ? io.Fonts->Fonts[0]  // the built-in font is monospaced itself
+          : io.Fonts->AddFontFromFileTTF(mono.c_str(), kMonospacePixels * pixels, &config, kGlyphRanges);
+  if (!monospace_) monospace_ = io.Fonts->Fonts[0];
+}
+
 void ImGuiPlatform::newFrame() {
+  // Dear ImGui 1.86 sees a key only if it is down when a frame starts: a key pressed and released
+  // while the loop slept (a quick tap on a slow frame, xdotool) is held for this one frame.
+  ImGuiIO& io = ImGui::GetIO();
+  const int keyCount = static_cast<int>(IM_ARRAYSIZE(io.KeysDown));
+  for (int key : std::exchange(forcedKeys_, {})) io.KeysDown[key] = window_.keyDown(key);
+  for (int key : window_.takeKeyPresses())
+    if (key >= 0 && key < keyCount && !io.KeysDown[key]) {
+      io.KeysDown[key] = true;
+      forcedKeys_.push_back(key);
+    }
+  io.KeyCtrl = io.KeysDown[GLFW_KEY_LEFT_CONTROL] || io.KeysDown[GLFW_KEY_RIGHT_CONTROL];
+  io.KeyShift = io.KeysDown[GLFW_KEY_LEFT_SHIFT] || io.KeysDown[GLFW_KEY_RIGHT_SHIFT];
+  io.KeyAlt = io.KeysDown[GLFW_KEY_LEFT_ALT] || io.KeysDown[GLFW_KEY_RIGHT_ALT];
   ImGui_ImplGlfw_NewFrame();
   ImGui::NewFrame();
 }

@@ -1,9 +1,13 @@
 // Dear ImGui's context and its platform side: the GLFW backend (input, sizes, time), the style
-// and the font rasterised at the monitor's scale. Drawing the panel is the GL layer's
-// (gl/imgui_renderer.hpp).
+// and the fonts (DejaVu Sans from fonts-dejavu-core, found with fontconfig or at Debian's path,
+// ImGui's built-in font when neither is there) rasterised at the monitor's content scale times
+// the user's UI scale. Drawing the panel is the GL layer's (gl/imgui_renderer.hpp).
 #pragma once
 
 #include <string>
+#include <vector>
+
+struct ImFont;
 
 namespace eggshade {
 
@@ -12,8 +16,9 @@ class GlfwWindow;
 class ImGuiPlatform {
  public:
   // Creates the ImGui context for `window` and installs the GLFW backend's callbacks (chained to
-  // the window's own). `iniPath`: where ImGui keeps its layout; empty for nowhere.
-  ImGuiPlatform(GlfwWindow& window, std::string iniPath);
+  // the window's own). `iniPath`: where ImGui keeps its layout; empty for nowhere. `userScale`:
+  // the UI scale setting (1 = the content scale alone).
+  ImGuiPlatform(GlfwWindow& window, std::string iniPath, float userScale = 1);
   ~ImGuiPlatform();
   ImGuiPlatform(const ImGuiPlatform&) = delete;
   ImGuiPlatform& operator=(const ImGuiPlatform&) = delete;
@@ -21,12 +26,27 @@ class ImGuiPlatform {
   // Reads the mouse, sizes and time, then ImGui::NewFrame() (which decides io.WantCaptureMouse /
   // WantCaptureKeyboard for this frame). The renderer's newFrame() comes first.
   void newFrame();
-  // The factor applied to sizes and fonts (the monitor's content scale).
-  float uiScale() const { return uiScale_; }
+  // The factor applied to sizes and fonts: the monitor's content scale times the user's scale.
+  float uiScale() const { return contentScale_ * userScale_; }
+  float userScale() const { return userScale_; }
+  // A new UI scale setting: the fonts are rasterised again and the style scaled. Only between
+  // frames; the GL side then has to upload the new font texture (ImGuiRenderer::reloadFonts).
+  void setUserScale(float userScale);
+  // The monospaced font (logs, columns of numbers); the proportional one is ImGui's default.
+  ImFont* monospaceFont() const { return monospace_; }
+  // "DejaVu Sans (/usr/share/fonts/...)" or "Dear ImGui's built-in font": for the Stats section.
+  const std::string& fontDescription() const { return fontDescription_; }
 
  private:
+  void buildFontsAndStyle();
+
+  GlfwWindow& window_;
   std::string iniPath_;  // ImGui keeps a pointer to it for its lifetime
-  float uiScale_ = 1;
+  float contentScale_ = 1, pixelRatio_ = 1, userScale_ = 1;
+  std::string textFontFile_, monospaceFontFile_;  // found once; empty when missing
+  ImFont* monospace_ = nullptr;
+  std::string fontDescription_;
+  std::vector<int> forcedKeys_;  // held down for one frame after a press and release between frames
 };
 
 }  // namespace eggshade

@@ -1,14 +1,17 @@
 // Window input as plain data (no GLFW types), so the viewer's state logic can be tested without a window.
 #pragma once
 
+#include <string>
 #include <variant>
+#include <vector>
 
 namespace eggshade {
 
 enum class MouseButton { Left, Right, Middle };
 
 // Keys the viewer's shortcuts use; printable keys arrive as `Character` with the character the
-// keyboard layout gives (so G is G on an AZERTY keyboard too), lower case.
+// keyboard layout gives (so G is G on an AZERTY keyboard too), lower case; '=' and '-' (and the
+// keypad's '+' and '-') arrive as characters too, for Ctrl+= / Ctrl+-.
 enum class Key { Character, Escape, F12, Other };
 
 struct Modifiers {
@@ -32,7 +35,7 @@ struct ScrollEvent {
 };
 struct KeyEvent {
   Key key = Key::Other;
-  char character = 0;  // for Key::Character: 'a'…'z', '0'…'9'
+  char character = 0;  // for Key::Character: 'a'…'z', '0'…'9', '=', '-', '+'
   bool repeat = false;
   Modifiers mods;
 };
@@ -42,12 +45,16 @@ struct ResizeEvent {};
 struct CloseEvent {};
 // The window's contents were damaged (uncovered, say) and must be drawn again.
 struct RefreshEvent {};
+// Files dropped onto the window (absolute paths, in the order the system gives them).
+struct DropEvent {
+  std::vector<std::string> paths;
+};
 // The window gained or lost the keyboard focus.
 struct FocusEvent {
   bool focused = true;
 };
 
 using InputEvent = std::variant<MouseButtonEvent, CursorEvent, ScrollEvent, KeyEvent, ResizeEvent, CloseEvent,
-                                RefreshEvent, FocusEvent>;
+                                RefreshEvent, FocusEvent, DropEvent>;
 
 }  // namespace eggshade
