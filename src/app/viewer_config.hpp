@@ -1,9 +1,12 @@
-// Where the viewer keeps what it remembers between runs: ImGui's layout and the recent scene
-// files, in $XDG_CONFIG_HOME/eggshade (or ~/.config/eggshade); nothing when neither is known.
+// Where the viewer keeps what it remembers between runs: ImGui's layout, the recent scene files
+// and the UI scale, in $XDG_CONFIG_HOME/eggshade (or ~/.config/eggshade); nothing when neither
+// is known.
 #pragma once
 
 #include <string>
 #include <vector>
+
+#include "app/viewer_state.hpp"  // kUiScales
 
 namespace eggshade {
 
@@ -13,12 +16,17 @@ class ViewerConfig {
   ViewerConfig();
   // imgui.ini's path, empty when nothing is kept.
   const std::string& imguiIniPath() const { return iniPath_; }
+  // Absolute paths only: a relative one (kept by an older version) named a file relative to
+  // wherever that viewer was started, which is not known any more.
   std::vector<std::string> readRecentFiles() const;
   // Best effort: a read-only configuration directory must not disturb the viewer.
   void writeRecentFiles(const std::vector<std::string>& files) const;
+  // The UI scale setting (settings.txt, "ui-scale=1.5"); 1 when none is kept.
+  float readUiScale() const;
+  void writeUiScale(float scale) const;
 
  private:
-  std::string directory_, iniPath_, recentPath_;
+  std::string directory_, iniPath_, recentPath_, settingsPath_;
 };
 
 }  // namespace eggshade

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <type_traits>
 #include <utility>
 #include <variant>
@@ -13,6 +14,13 @@
 namespace eggshade {
 namespace {
 
+// `path` made absolute against the working directory and normalised ("a/../b" is "b").
+std::string absolutePath(const std::string& path) {
+  std::error_code error;
+  const std::filesystem::path p = std::filesystem::absolute(path, error);
+  return error ? path : p.lexically_normal().string();
+}
+
 std::string baseName(const std::string& path) {
   const std::size_t slash = path.find_last_of('/');
   return slash == std::string::npos ? path : path.substr(slash + 1);
@@ -21,7 +29,7 @@ std::string baseName(const std::string& path) {
 }  // namespace
 
 ViewerState::ViewerState(Scene s, std::string path)
-    : scene(std::move(s)), scenePath_(std::move(path)), saved_(scene) {
+    : scene(std::move(s)), scenePath_(std::move(path)), saved_(scene), history_(scene) {
   selected_ = scene.lights.empty() ? -1 : 0;
 }
 
@@ -38,7 +46,10 @@ void ViewerState::handle(const InputEvent& event, bool mouseCaptured, bool keybo
         else if constexpr (std::is_same_v<T, KeyEvent>)
           onKey(e, keyboardCaptured);
         else if constexpr (std::is_same_v<T, CloseEvent>)
-          quit_ = true;
+          requestClose();  // the close button asks as Esc does
+        else if constexpr (std::is_same_v<T, DropEvent>) {
+          if (!e.paths.empty()) requestOpen(e.paths.front());  // a scene file dropped on the window
+        }
         // A ResizeEvent changes nothing here: the loop reads the new sizes.
       },
       event);
@@ -73,11 +84,14 @@ void ViewerState::onMouseButton(const MouseButtonEvent& e, bool captured) {
     drag_ = Drag::Ignored;
   } else if (e.button == MouseButton::Left && overDivider(e.x))
     drag_ = Drag::Divider;
-  else if (e.button == MouseButton::Left)
+  else if (e.button == MouseButton::Left) {
     drag_ = Drag::Orbit;
-  else if (e.button == MouseButton::Right && selected_ >= 0)
+    dragAzimuth_ = scene.camera.azimuth, dragElevation_ = scene.camera.elevation;
+  } else if (e.button == MouseButton::Right && selected_ >= 0) {
     drag_ = Drag::Light;
-  else
+    const Light& l = scene.lights[static_cast<std::size_t>(selected_)];
+    dragAzimuth_ = l.azimuth, dragElevation_ = l.elevation;
+  } else
     drag_ = Drag::Ignored;
 }
 
@@ -90,17 +104,21 @@ void ViewerState::onCursor(const CursorEvent& e) {
       // Dragging right turns the egg to the right (the camera goes left); dragging down shows
       // more of its top (the camera goes up), as a grabbed object would move.
       Camera& c = scene.camera;
-      c.azimuth = wrapDegrees(c.azimuth - dx * controls::kOrbitDegreesPerPoint);
-      c.elevation = std::clamp(c.elevation + dy * controls::kOrbitDegreesPerPoint,
-                               rules::kCameraElevation.min, rules::kCameraElevation.max);
+      dragAzimuth_ = wrapDegrees(dragAzimuth_ - dx * controls::kOrbitDegreesPerPoint);
+      dragElevation_ = std::clamp(dragElevation_ + dy * controls::kOrbitDegreesPerPoint,
+                                  rules::kCameraElevation.min, rules::kCameraElevation.max);
+      c.azimuth = roundToDecimals(dragAzimuth_, controls::kAngleDecimals);
+      c.elevation = roundToDecimals(dragElevation_, controls::kAngleDecimals);
       break;
     }
     case Drag::Light: {
       // The light follows the pointer on screen when it is in front of the camera.
       Light& l = scene.lights[static_cast<std::size_t>(selected_)];
-      l.azimuth = wrapDegrees(l.azimuth + dx * controls::kLightDegreesPerPoint);
-      l.elevation = std::clamp(l.elevation - dy * controls::kLightDegreesPerPoint,
-                               rules::kLightElevation.min, rules::kLightElevation.max);
+      dragAzimuth_ = wrapDegrees(dragAzimuth_ + dx * controls::kLightDegreesPerPoint);
+      dragElevation_ = std::clamp(dragElevation_ - dy * controls::kLightDegreesPerPoint,
+                                  rules::kLightElevation.min, rules::kLightElevation.max);
+      l.azimuth = roundToDecimals(dragAzimuth_, controls::kAngleDecimals);
+      l.elevation = roundToDecimals(dragElevation_, controls::kAngleDecimals);
       break;
     }
     case Drag::Divider:
@@ -114,32 +132,33 @@ void ViewerState::onCursor(const CursorEvent& e) {
 void ViewerState::onScroll(const ScrollEvent& e, bool captured) {
   if (captured || e.dy == 0) return;
   const double factor = std::pow(controls::kZoomPerNotch, e.dy);  // wheel away: closer
+  const int decimals = controls::kDistanceDecimals;
   if (e.mods.ctrl) {
     if (selected_ < 0) return;
     Light& l = scene.lights[static_cast<std::size_t>(selected_)];
-    l.distance = std::clamp(l.distance * factor, controls::kLightDistanceMin, controls::kLightDistanceMax);
+    l.distance = roundToDecimals(
+        std::clamp(l.distance * factor, controls::kLightDistanceMin, controls::kLightDistanceMax), decimals);
   } else {
     Camera& c = scene.camera;
-    c.distance = std::clamp(c.distance * factor, rules::kCameraDistance.min, rules::kCameraDistance.max);
+    c.distance = roundToDecimals(
+        std::clamp(c.distance * factor, rules::kCameraDistance.min, rules::kCameraDistance.max), decimals);
   }
+  scrolled_ = true;
 }
 
 void ViewerState::onKey(const KeyEvent& e, bool captured) {
   if (captured) return;
+  if (dialog_) return onDialogKey(e);  // the dialog takes every key until it is answered
   if (e.key == Key::Escape) {
-    // Unsaved edits are not thrown away by one key press: the first Esc says so, a second quits.
-    if (unsaved() && !quitWarned_) {
-      quitWarned_ = true;
-      setNotice("unsaved changes: press Esc again to quit without saving (Save is in the Scene section)");
-      return;
-    }
-    quit_ = true;
+    // The loop has already given Esc to an open popup, menu or text edit (the innermost first).
+    if (!e.repeat) requestClose();
     return;
   }
   if (e.key == Key::F12) {
     if (!e.repeat) requestScreenshot();
     return;
   }
+  if (e.key == Key::Character && e.mods.ctrl && !e.mods.alt) return onCommandKey(e);
   if (e.key != Key::Character || e.mods.ctrl || e.mods.alt) return;
   if (e.repeat) return;  // holding a toggle key must not make it flicker
   const char c = e.character;
@@ -160,7 +179,7 @@ void ViewerState::onKey(const KeyEvent& e, bool captured) {
     case 'w': view.wireframe = !view.wireframe; break;
     case 'n': view.normals = !view.normals; break;
     case 'l': view.lightMarkers = !view.lightMarkers; break;
-    case 'r': resetCamera(); break;
+    case 'r': e.mods.shift ? resetLights() : resetCamera(); break;
     case 'h': view.panelVisible = !view.panelVisible; break;
     case 't': cycleTerms(); break;
     case 'v': view.normalsView = !view.normalsView; break;
@@ -215,7 +234,17 @@ bool ViewOptions::operator==(const ViewOptions& o) const {
 }
 
 ViewerState::Snapshot ViewerState::snapshot() const {
-  return {scene, view, selected_, probe_, notice_, windowTitle()};
+  return {scene,
+          view,
+          selected_,
+          probe_,
+          notice_,
+          windowTitle(),
+          dialog_,
+          history_.undoCount(),
+          history_.redoCount(),
+          toasts,
+          view.animateLights ? lightOrbit_ : 0.0};
 }
 
 void ViewerState::removeLight(int index) {
@@ -232,9 +261,9 @@ void ViewerState::removeLight(int index) {
 }
 
 void ViewerState::animate(double seconds) {
+  if (!view.animateLights) lightOrbit_ = 0;  // stopped: the lights are back where they were
   if (!view.animateLights || seconds <= 0) return;
-  for (Light& l : scene.lights)
-    l.azimuth = wrapDegrees(l.azimuth + controls::kAnimationDegreesPerSecond * seconds);
+  lightOrbit_ = wrapDegrees(lightOrbit_ + controls::kAnimationDegreesPerSecond * seconds);
 }
 
 void ViewerState::resetCamera() {
@@ -256,6 +285,8 @@ void ViewerState::setSaved(const std::string& path) {
   scenePath_ = path;
   saved_ = scene;
   addRecentFile(path);
+  // "Save" in the unsaved-changes dialog: what waited for the save goes ahead now.
+  if (auto action = std::exchange(afterSave_, std::nullopt)) perform(*action);
 }
 
 void ViewerState::loaded(Scene newScene, const std::string& path) {
@@ -265,6 +296,8 @@ void ViewerState::loaded(Scene newScene, const std::string& path) {
   view.solo = -1;
   probe_.reset();
   drag_ = Drag::None;
+  history_.reset(scene);  // another document: its own history
+  changeName_.clear();
   setSaved(path);
 }
 
@@ -289,8 +322,9 @@ void ViewerState::setRecentFiles(std::vector<std::string> files) {
   for (auto it = files.rbegin(); it != files.rend(); ++it) addRecentFile(*it);
 }
 
-void ViewerState::addRecentFile(const std::string& path) {
-  if (path.empty()) return;
+void ViewerState::addRecentFile(const std::string& relativeOrAbsolute) {
+  if (relativeOrAbsolute.empty()) return;
+  const std::string path = absolutePath(relativeOrAbsolute);
   recent_.erase(std::remove(recent_.begin(), recent_.end(), path), recent_.end());
   recent_.insert(recent_.begin(), path);
   if (recent_.size() > kMaxRecent) recent_.resize(kMaxRecent);
@@ -335,7 +369,8 @@ std::optional<std::string> acceptEdit(const std::string& field, const NumberRule
   return refused(field, rule.allowed, formatValue(typed), formatValue(previous));
 }
 
-std::optional<std::string> acceptColourEdit(const std::string& field, Colour& colour, const Colour& previous) {
+std::optional<std::string> acceptColourEdit(const std::string& field, Colour& colour,
+                                            const Colour& previous) {
   for (int k = 0; k < 3; ++k)
     if (!rules::kColourComponent.allows(colour[k])) {
       const Colour typed = colour;
@@ -349,15 +384,18 @@ std::optional<std::string> acceptSubdivisionsEdit(int& n, int previous) {
   if (isValidSubdivisions(n)) return std::nullopt;
   const int typed = n;
   n = previous;
-  return refused("egg.subdivisions", rules::kSubdivisionsAllowed, std::to_string(typed), std::to_string(previous));
+  return refused("egg.subdivisions", rules::kSubdivisionsAllowed, std::to_string(typed),
+                 std::to_string(previous));
 }
 
 std::optional<std::string> acceptAttenuationEdit(const std::string& field, Attenuation& a,
                                                  const Attenuation& previous) {
-  const std::pair<const char*, double Attenuation::*> parts[] = {
-      {"constant", &Attenuation::constant}, {"linear", &Attenuation::linear}, {"quadratic", &Attenuation::quadratic}};
+  const std::pair<const char*, double Attenuation::*> parts[] = {{"constant", &Attenuation::constant},
+                                                                 {"linear", &Attenuation::linear},
+                                                                 {"quadratic", &Attenuation::quadratic}};
   for (const auto& [name, member] : parts)
-    if (auto message = acceptEdit(field + "." + name, rules::kAttenuationCoefficient, a.*member, previous.*member)) {
+    if (auto message =
+            acceptEdit(field + "." + name, rules::kAttenuationCoefficient, a.*member, previous.*member)) {
       a = previous;
       return message;
     }

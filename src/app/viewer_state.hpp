@@ -8,6 +8,8 @@
 #include <utility>
 #include <vector>
 
+#include "app/toasts.hpp"
+#include "app/undo_history.hpp"
 #include "core/frame_plan.hpp"
 #include "core/scene.hpp"
 #include "core/scene_rules.hpp"
@@ -25,6 +27,8 @@ inline constexpr double kLightDistanceMin = 0.5, kLightDistanceMax = 1000;  // f
 inline constexpr double kDividerGrabPoints = 6;  // half-width of the split divider's handle
 inline constexpr double kSplitMin = 0.05, kSplitMax = 0.95;
 inline constexpr double kAnimationDegreesPerSecond = 30;  // "animate lights": one turn in 12 s
+// What the panel's sliders show, and so what a mouse drag or the wheel stores (README "The viewer").
+inline constexpr int kAngleDecimals = 1, kDistanceDecimals = 2, kColourDecimals = 3;
 }  // namespace controls
 
 // What is shown besides the scene itself; not saved in scene files.
@@ -111,17 +115,72 @@ class ViewerState {
   // O: the panel opens the Scene section with its path field focused.
   bool takeOpenFocusRequest() { return std::exchange(openFocusRequested_, false); }
 
-  // Advances the light orbit by `seconds` when view.animateLights is on.
+  // Advances the light orbit by `seconds` when view.animateLights is on. The orbit is a view
+  // state: the scene's lights stay where they are (nothing unsaved) and come back when it stops.
   void animate(double seconds);
+  // The scene as the frame draws it: the lights turned by the animation while it runs.
+  Scene drawnScene() const;
 
   // --- commands ------------------------------------------------------------------------------
   void resetCamera();
+  void resetLights();  // Shift+R: the report's red and blue lights
   void resetAll();  // the built-in default scene and view; the file name stays
   bool takeScreenshotRequest();
   void requestScreenshot() { screenshotRequested_ = true; }
-  // Esc quits; with unsaved changes only a second Esc does (the first puts a notice up).
+  // Esc (with no popup, menu or text edit open) and the window's close button ask requestClose():
+  // it quits, or with unsaved changes opens the unsaved-changes dialog first.
   bool quitRequested() const { return quit_; }
   void requestQuit() { quit_ = true; }
+  void requestClose();
+
+  // --- undo and redo (app/undo_history.hpp) ----------------------------------------------------
+  // Called by the loop once a frame, after the input and the panel: a change of the scene that is
+  // finished (no drag under way, no widget held: `interacting` false) becomes one undo step.
+  void commitChange(bool interacting, double now);
+  // Names the change being made (a preset, a rig): its step is called this instead of the part
+  // of the scene that changed.
+  void nameChange(std::string name) { changeName_ = std::move(name); }
+  // Ctrl+Z, Ctrl+Shift+Z / Ctrl+Y: false when there is nothing to take back (or a drag is under way).
+  bool undo();
+  bool redo();
+  const UndoHistory& history() const { return history_; }
+
+  // --- the unsaved-changes dialog and the file commands ------------------------------------------
+  // What waits for the dialog's answer: quitting, or opening another file.
+  struct PendingAction {
+    enum class Kind { Quit, Open } kind = Kind::Quit;
+    std::string path;  // Open
+    bool operator==(const PendingAction& o) const { return kind == o.kind && path == o.path; }
+  };
+  enum class DialogAnswer { Save, Discard, Cancel };
+  const std::optional<PendingAction>& unsavedDialog() const { return dialog_; }
+  // S, D and Esc while the dialog is open, or its buttons. Save saves first (Save As when the scene
+  // has no file) and goes on once the save succeeded (saveFailed() drops the action).
+  void answerUnsavedDialog(DialogAnswer answer);
+  // Opens `path` (dropped on the window, a recent file, the file browser's choice): at once, or
+  // through the dialog when there are unsaved changes.
+  void requestOpen(const std::string& path);
+  // What the panel is asked to do with files (it shows the outcome): Ctrl+S, Ctrl+Shift+S, Ctrl+O,
+  // a requested open.
+  struct FileRequest {
+    enum class Kind { Save, SaveAs, Browse, Open } kind = Kind::Save;
+    std::string path;  // Open
+  };
+  std::optional<FileRequest> takeFileRequest() { return std::exchange(fileRequest_, std::nullopt); }
+  void requestFile(FileRequest request) { fileRequest_ = std::move(request); }
+  // A save (or Save As) failed or was cancelled: an action waiting for it does not happen.
+  void saveFailed() { afterSave_.reset(); }
+  // Ctrl+= / Ctrl+- / Ctrl+0: the UI scale steps asked for since the last call (+1 bigger, −1
+  // smaller; `reset`: from 100 %), several presses between two frames adding up.
+  struct UiScaleRequest {
+    bool reset = false;
+    int steps = 0;
+  };
+  std::optional<UiScaleRequest> takeUiScaleRequest() { return std::exchange(uiScaleRequest_, std::nullopt); }
+  void requestUiScale(int step);  // 0: back to 100 %
+
+  // Notifications in the window's corner (app/toasts.hpp).
+  Toasts toasts;
 
   // Everything of this state that what is on screen depends on: the loop draws again when it
   // differs from what the last frame showed, so no edit has to remember to ask for a redraw.
@@ -131,9 +190,15 @@ class ViewerState {
     int selected;
     std::optional<ProbeAnchor> probe;
     std::string notice, title;
+    // What the panel's menus, the dialog and the toasts show.
+    std::optional<PendingAction> dialog;
+    std::size_t undoSteps = 0, redoSteps = 0;
+    Toasts toasts;
+    double lightOrbit = 0;
     bool operator==(const Snapshot& o) const {
       return scene == o.scene && view == o.view && selected == o.selected && probe == o.probe &&
-             notice == o.notice && title == o.title;
+             notice == o.notice && title == o.title && dialog == o.dialog && undoSteps == o.undoSteps &&
+             redoSteps == o.redoSteps && toasts == o.toasts && lightOrbit == o.lightOrbit;
     }
     bool operator!=(const Snapshot& o) const { return !(*this == o); }
   };
@@ -153,26 +218,33 @@ class ViewerState {
   // "default scene".
   std::string windowTitle() const;
 
-  // Most recent first, no duplicates, at most kMaxRecent.
+  // Most recent first, no duplicates, at most kMaxRecent; absolute paths (a relative one is made
+  // absolute against the working directory when added, so the list works from anywhere).
   static constexpr std::size_t kMaxRecent = 8;
   const std::vector<std::string>& recentFiles() const { return recent_; }
   void setRecentFiles(std::vector<std::string> files);
   void addRecentFile(const std::string& path);
 
-  // A line the panel shows until the next one (a value brought into range, a file error...).
+  // The last warning (a log that cannot be written...): shown as a toast, without moving the panel.
   const std::string& notice() const { return notice_; }
-  void setNotice(std::string text) { notice_ = std::move(text); }
+  void setNotice(std::string text);
 
  private:
   enum class Drag { None, Orbit, Light, Divider, Ignored };
+  void onCommandKey(const KeyEvent& e);  // Ctrl+letter: files, undo, UI scale
+  void onDialogKey(const KeyEvent& e);   // while the unsaved-changes dialog is open
+  void perform(const PendingAction& action);
+  void afterHistoryJump(const Scene& scene);
   Drag drag_ = Drag::None;
+  // A drag's angles before rounding: the scene gets them rounded to what the sliders show
+  // (controls::kDragDecimals), and the rounding never accumulates.
+  double dragAzimuth_ = 0, dragElevation_ = 0;
   MouseButton dragButton_ = MouseButton::Left;
   double lastX_ = 0, lastY_ = 0;
   double windowWidth_ = 1, windowHeight_ = 1;
   int selected_ = 0;
   bool screenshotRequested_ = false;
   bool quit_ = false;
-  bool quitWarned_ = false;  // the unsaved-changes notice of the first Esc was shown
   bool openFocusRequested_ = false;
   std::optional<ProbeRequest> probeRequest_;
   std::optional<ProbeAnchor> probe_;
@@ -180,6 +252,13 @@ class ViewerState {
   Scene saved_;
   std::vector<std::string> recent_;
   std::string notice_;
+  UndoHistory history_;
+  std::string changeName_;
+  bool scrolled_ = false;  // wheel steps since the last commit (they merge into one step)
+  std::optional<PendingAction> dialog_, afterSave_;
+  std::optional<FileRequest> fileRequest_;
+  std::optional<UiScaleRequest> uiScaleRequest_;
+  double lightOrbit_ = 0;  // degrees the animation has turned the lights (a view state)
 };
 
 // --- checking what is typed into the panel ---------------------------------------------------
@@ -195,5 +274,13 @@ std::optional<std::string> acceptAttenuationEdit(const std::string& field, Atten
 
 // Wraps an angle into [−180, 180): azimuths are any angle, this keeps the sliders readable.
 double wrapDegrees(double degrees);
+// The UI scale settings Ctrl+= and Ctrl+- step through (README "The viewer"), 75 % to 300 %.
+inline constexpr float kUiScales[] = {0.75f, 0.875f, 1.0f, 1.25f, 1.5f, 1.75f, 2.0f, 2.5f, 3.0f};
+// The setting `step` steps from `current` (+1 bigger, −1 smaller, 0: back to 1), kept in range.
+float steppedUiScale(float current, int step);
+
+// `value` rounded to `decimals` places, as the nearest double to that decimal (so a scene file
+// says 12.3, not 12.300000000000011), never −0.
+double roundToDecimals(double value, int decimals);
 
 }  // namespace eggshade

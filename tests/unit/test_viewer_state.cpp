@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <string>
 
@@ -137,7 +138,8 @@ TEST_F(ViewerStateTest, CtrlScrollChangesTheSelectedLightsDistance) {
   ScrollEvent e{0, -1, {}};
   e.mods.ctrl = true;
   state.handle(e, false, false);
-  EXPECT_DOUBLE_EQ(state.scene.lights[0].distance, 10 / controls::kZoomPerNotch);
+  // Stored as the distance slider shows it (two decimals): 11.11, not 11.111111111111111.
+  EXPECT_EQ(state.scene.lights[0].distance, 11.11);
   EXPECT_DOUBLE_EQ(state.scene.camera.distance, 25);
 }
 
@@ -202,15 +204,23 @@ TEST_F(ViewerStateTest, EscapeQuitsAndF12AsksForAScreenshot) {
   EXPECT_TRUE(state.quitRequested());
 }
 
-TEST_F(ViewerStateTest, EscapeWithUnsavedChangesAsksOnceThenQuits) {
+TEST_F(ViewerStateTest, EscapeWithUnsavedChangesOpensTheDialogAndASecondEscCancelsIt) {
   state.handle(character('g'), false, false);  // an edit: the scene is now unsaved
   ASSERT_TRUE(state.unsaved());
   KeyEvent esc;
   esc.key = Key::Escape;
   state.handle(esc, false, false);
   EXPECT_FALSE(state.quitRequested());
-  EXPECT_NE(state.notice().find("unsaved changes"), std::string::npos);
+  ASSERT_TRUE(state.unsavedDialog());
+  EXPECT_EQ(state.unsavedDialog()->kind, ViewerState::PendingAction::Kind::Quit);
+  EXPECT_TRUE(pictureChanged());  // the dialog is part of what is drawn
+  // Esc is the dialog's Cancel: the innermost thing open closes first, nothing quits.
   state.handle(esc, false, false);
+  EXPECT_FALSE(state.unsavedDialog());
+  EXPECT_FALSE(state.quitRequested());
+  // D is "quit without saving".
+  state.handle(esc, false, false);
+  state.handle(character('d'), false, false);
   EXPECT_TRUE(state.quitRequested());
 }
 
@@ -250,17 +260,26 @@ TEST_F(ViewerStateTest, AddAndRemoveLightsKeepTheSelectionValid) {
   EXPECT_TRUE(state.scene.lights.empty());
 }
 
-TEST_F(ViewerStateTest, AnimationTurnsTheLightsOnlyWhenOn) {
+TEST_F(ViewerStateTest, AnimationTurnsTheDrawnLightsOnlyWhenOnAndLeavesTheSceneAlone) {
   state.animate(1.0);
-  EXPECT_EQ(state.scene.lights, defaultScene().lights);
+  EXPECT_EQ(state.drawnScene().lights, defaultScene().lights);
   EXPECT_FALSE(pictureChanged());
   state.view.animateLights = true;
   EXPECT_TRUE(pictureChanged());  // and every animate() below changes it again: the one continuous redraw
   start = state.snapshot();
   state.animate(1.0);
   EXPECT_TRUE(pictureChanged());
-  EXPECT_DOUBLE_EQ(state.scene.lights[0].azimuth, -45 + controls::kAnimationDegreesPerSecond);
-  EXPECT_DOUBLE_EQ(state.scene.lights[1].azimuth, 45 + controls::kAnimationDegreesPerSecond);
+  EXPECT_DOUBLE_EQ(state.drawnScene().lights[0].azimuth, -45 + controls::kAnimationDegreesPerSecond);
+  EXPECT_DOUBLE_EQ(state.drawnScene().lights[1].azimuth, 45 + controls::kAnimationDegreesPerSecond);
+  // A view state: the scene's lights, its file and its unsaved mark are untouched...
+  EXPECT_EQ(state.scene.lights, defaultScene().lights);
+  EXPECT_FALSE(state.unsaved());
+  // ... and stopping brings the lights back where they were.
+  state.view.animateLights = false;
+  state.animate(0.1);
+  EXPECT_EQ(state.drawnScene().lights, defaultScene().lights);
+  state.view.animateLights = true;
+  EXPECT_EQ(state.drawnScene().lights, defaultScene().lights);  // a new start begins from there
 }
 
 TEST_F(ViewerStateTest, SavingClearsTheUnsavedMarkAndNamesTheFile) {
@@ -287,13 +306,21 @@ TEST_F(ViewerStateTest, LoadingReplacesTheSceneAndResetsTheSelection) {
 }
 
 TEST_F(ViewerStateTest, RecentFilesAreMostRecentFirstWithoutDuplicates) {
-  state.setRecentFiles({"a", "b", "c"});
-  EXPECT_EQ(state.recentFiles(), (std::vector<std::string>{"a", "b", "c"}));
-  state.addRecentFile("c");
-  EXPECT_EQ(state.recentFiles(), (std::vector<std::string>{"c", "a", "b"}));
-  for (int k = 0; k < 20; ++k) state.addRecentFile("f" + std::to_string(k));
+  state.setRecentFiles({"/s/a", "/s/b", "/s/c"});
+  EXPECT_EQ(state.recentFiles(), (std::vector<std::string>{"/s/a", "/s/b", "/s/c"}));
+  state.addRecentFile("/s/c");
+  EXPECT_EQ(state.recentFiles(), (std::vector<std::string>{"/s/c", "/s/a", "/s/b"}));
+  for (int k = 0; k < 20; ++k) state.addRecentFile("/s/f" + std::to_string(k));
   EXPECT_EQ(state.recentFiles().size(), ViewerState::kMaxRecent);
-  EXPECT_EQ(state.recentFiles().front(), "f19");
+  EXPECT_EQ(state.recentFiles().front(), "/s/f19");
+}
+
+TEST_F(ViewerStateTest, RecentFilesAreKeptAbsoluteSoTheyOpenFromAnywhere) {
+  const std::string cwd = std::filesystem::current_path().string();
+  state.addRecentFile("scenes/../egg.json");
+  EXPECT_EQ(state.recentFiles().front(), cwd + "/egg.json");
+  state.addRecentFile(cwd + "/egg.json");  // the same file: no duplicate
+  EXPECT_EQ(state.recentFiles().size(), 1u);
 }
 
 KeyEvent shifted(char c) {
@@ -425,7 +452,9 @@ TEST(FramebufferPixel, ScalesWindowPointsToHiDpiPixels) {
 }
 
 TEST_F(ViewerStateTest, TheProbeUsesTheShadingOfTheHalfUnderIt) {
-  auto shadingAt = [&](int x) { return planFrame(state.scene, state.frameOptions(), 2000, 10).regionAt(x, 5)->shading; };
+  auto shadingAt = [&](int x) {
+    return planFrame(state.scene, state.frameOptions(), 2000, 10).regionAt(x, 5)->shading;
+  };
   state.scene.shading = Shading::Flat;
   EXPECT_EQ(shadingAt(10), Shading::Flat);
   state.view.compare = true;

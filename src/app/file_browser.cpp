@@ -1,0 +1,119 @@
+// Listing a folder for the file browser, and its selection and choices.
+#include "app/file_browser.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+
+namespace eggshade {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string lower(std::string text) {
+  for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return text;
+}
+
+bool isSceneFileName(const std::string& name) {
+  return name.size() > 5 && lower(name.substr(name.size() - 5)) == ".json";
+}
+
+fs::path normalised(const fs::path& path) {
+  std::error_code error;
+  const fs::path absolute = fs::absolute(path, error);
+  fs::path p = (error ? path : absolute).lexically_normal();
+  if (p.has_filename() || p == p.root_path()) return p;
+  return p.parent_path();  // "dir/" is "dir"
+}
+
+}  // namespace
+
+std::vector<BrowserEntry> listSceneFolder(const std::string& folder, std::string& error) {
+  error.clear();
+  std::vector<BrowserEntry> entries;
+  std::error_code ec;
+  fs::directory_iterator it(folder, fs::directory_options::skip_permission_denied, ec);
+  if (ec) {
+    error = folder + ": cannot be listed: " + ec.message();
+    return entries;
+  }
+  for (const fs::directory_entry& entry : it) {
+    const std::string name = entry.path().filename().string();
+    if (name.empty() || name.front() == '.') continue;
+    std::error_code typeError;
+    if (entry.is_directory(typeError))
+      entries.push_back({name, true});
+    else if (isSceneFileName(name))
+      entries.push_back({name, false});
+  }
+  std::sort(entries.begin(), entries.end(), [](const BrowserEntry& a, const BrowserEntry& b) {
+    if (a.folder != b.folder) return a.folder;
+    const std::string la = lower(a.name), lb = lower(b.name);
+    return la != lb ? la < lb : a.name < b.name;
+  });
+  return entries;
+}
+
+void FileBrowser::start(Mode mode, const std::string& folder, const std::string& initialName) {
+  mode_ = mode;
+  name = initialName;
+  folder_ = normalised(folder.empty() ? "." : folder).string();
+  reload();
+}
+
+void FileBrowser::reload() {
+  entries_ = listSceneFolder(folder_, listError_);
+  selected_ = -1;
+}
+
+void FileBrowser::select(int index) {
+  if (index < 0 || index >= static_cast<int>(entries_.size())) return;
+  selected_ = index;
+  if (!entries_[static_cast<std::size_t>(index)].folder)
+    name = entries_[static_cast<std::size_t>(index)].name;
+}
+
+void FileBrowser::moveSelection(int step) {
+  if (entries_.empty()) return;
+  const int last = static_cast<int>(entries_.size()) - 1;
+  select(selected_ < 0 ? (step > 0 ? 0 : last) : std::clamp(selected_ + step, 0, last));
+}
+
+void FileBrowser::enter(const std::string& folder) {
+  folder_ = normalised(fs::path(folder_) / folder).string();  // an absolute `folder` replaces it
+  name.clear();
+  reload();
+}
+
+void FileBrowser::up() {
+  folder_ = normalised(fs::path(folder_).parent_path()).string();
+  reload();
+}
+
+std::optional<std::string> FileBrowser::accept(bool selectedEntry) {
+  std::string typed = name;
+  while (!typed.empty() && std::isspace(static_cast<unsigned char>(typed.back()))) typed.pop_back();
+  if (selectedEntry || typed.empty()) {
+    if (selected_ < 0) return std::nullopt;
+    const BrowserEntry& entry = entries_[static_cast<std::size_t>(selected_)];
+    if (entry.folder) {
+      const std::string keep = mode_ == Mode::Save ? name : std::string();
+      enter(entry.name);
+      name = keep;  // Save: the name to save under stays while folders are chosen
+      return std::nullopt;
+    }
+    typed = entry.name;
+  }
+  const fs::path path = normalised(fs::path(folder_) / typed);
+  std::error_code error;
+  if (fs::is_directory(path, error)) {
+    enter(path.string());
+    return std::nullopt;
+  }
+  std::string chosen = path.string();
+  if (mode_ == Mode::Save && !path.has_extension()) chosen += ".json";
+  return chosen;
+}
+
+}  // namespace eggshade

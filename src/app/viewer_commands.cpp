@@ -1,0 +1,175 @@
+// The viewer state's commands beyond single edits: undo and redo, closing with unsaved changes,
+// the file shortcuts, the UI scale keys, the lights' reset and their animation as a view state.
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+#include <utility>
+
+#include "app/viewer_state.hpp"
+
+namespace eggshade {
+
+void ViewerState::requestClose() {
+  if (unsaved())
+    dialog_ = PendingAction{PendingAction::Kind::Quit, {}};
+  else
+    quit_ = true;
+}
+
+void ViewerState::requestOpen(const std::string& path) {
+  const PendingAction open{PendingAction::Kind::Open, path};
+  if (unsaved())
+    dialog_ = open;
+  else
+    perform(open);
+}
+
+void ViewerState::perform(const PendingAction& action) {
+  if (action.kind == PendingAction::Kind::Quit)
+    quit_ = true;
+  else
+    fileRequest_ = FileRequest{FileRequest::Kind::Open, action.path};
+}
+
+void ViewerState::answerUnsavedDialog(DialogAnswer answer) {
+  if (!dialog_) return;
+  const PendingAction action = *std::exchange(dialog_, std::nullopt);
+  switch (answer) {
+    case DialogAnswer::Save:
+      afterSave_ = action;  // setSaved() performs it; saveFailed() drops it
+      fileRequest_ =
+          FileRequest{scenePath_.empty() ? FileRequest::Kind::SaveAs : FileRequest::Kind::Save, {}};
+      break;
+    case DialogAnswer::Discard: perform(action); break;
+    case DialogAnswer::Cancel: break;
+  }
+}
+
+void ViewerState::onDialogKey(const KeyEvent& e) {
+  if (e.repeat) return;
+  if (e.key == Key::Escape)
+    answerUnsavedDialog(DialogAnswer::Cancel);
+  else if (e.key == Key::Character && !e.mods.ctrl && !e.mods.alt && e.character == 's')
+    answerUnsavedDialog(DialogAnswer::Save);
+  else if (e.key == Key::Character && !e.mods.ctrl && !e.mods.alt && e.character == 'd')
+    answerUnsavedDialog(DialogAnswer::Discard);
+}
+
+void ViewerState::onCommandKey(const KeyEvent& e) {
+  using Kind = FileRequest::Kind;
+  switch (e.character) {
+    case 'z': e.mods.shift ? redo() : undo(); return;  // held down, it goes on stepping
+    case 'y': redo(); return;
+    default: break;
+  }
+  if (e.repeat) return;
+  switch (e.character) {
+    case 's':
+      fileRequest_ = FileRequest{e.mods.shift || scenePath_.empty() ? Kind::SaveAs : Kind::Save, {}};
+      break;
+    case 'o': fileRequest_ = FileRequest{Kind::Browse, {}}; break;
+    case '=':
+    case '+': requestUiScale(+1); break;
+    case '-': requestUiScale(-1); break;
+    case '0': requestUiScale(0); break;
+    default: break;
+  }
+}
+
+void ViewerState::requestUiScale(int step) {
+  UiScaleRequest& r = uiScaleRequest_ ? *uiScaleRequest_ : uiScaleRequest_.emplace();
+  if (step == 0)
+    r = UiScaleRequest{true, 0};
+  else
+    r.steps += step;
+}
+
+void ViewerState::commitChange(bool interacting, double now) {
+  // A drag (or a widget held) is one step, recorded when it ends.
+  if (interacting || dragging()) return;
+  if (scene == history_.recorded()) {
+    changeName_.clear();
+    scrolled_ = false;
+    return;
+  }
+  const std::string name = changeName_.empty() ? describeChange(history_.recorded(), scene) : changeName_;
+  history_.record(scene, name, scrolled_ && changeName_.empty(), now);
+  changeName_.clear();
+  scrolled_ = false;
+}
+
+bool ViewerState::undo() {
+  if (dragging()) return false;
+  commitChange(false, -1e300);  // an edit not yet recorded is the step to take back (never merged)
+  const std::string name = history_.undoName();
+  const std::optional<Scene> before = history_.undo();
+  if (!before) {
+    toasts.post("nothing to undo");
+    return false;
+  }
+  afterHistoryJump(*before);
+  toasts.post("undo: " + name);
+  return true;
+}
+
+bool ViewerState::redo() {
+  if (dragging()) return false;
+  commitChange(false, -1e300);
+  const std::string name = history_.redoName();
+  const std::optional<Scene> after = history_.redo();
+  if (!after) {
+    toasts.post("nothing to redo");
+    return false;
+  }
+  afterHistoryJump(*after);
+  toasts.post("redo: " + name);
+  return true;
+}
+
+void ViewerState::afterHistoryJump(const Scene& s) {
+  scene = s;
+  changeName_.clear();
+  scrolled_ = false;
+  // The selection and the solo name lights by index: keep them on lights that exist.
+  const int count = static_cast<int>(scene.lights.size());
+  if (selected_ >= count) selected_ = count - 1;
+  if (selected_ < 0 && count > 0) selected_ = 0;
+  if (view.solo >= count) view.solo = -1;
+}
+
+void ViewerState::resetLights() {
+  scene.lights = defaultScene().lights;
+  nameChange("reset lights");
+  if (selected_ >= static_cast<int>(scene.lights.size())) selected_ = 0;
+  if (view.solo >= static_cast<int>(scene.lights.size())) view.solo = -1;
+}
+
+Scene ViewerState::drawnScene() const {
+  Scene drawn = scene;
+  if (view.animateLights)
+    for (Light& l : drawn.lights) l.azimuth = wrapDegrees(l.azimuth + lightOrbit_);
+  return drawn;
+}
+
+void ViewerState::setNotice(std::string text) {
+  if (!text.empty()) toasts.post(text, ToastKind::Error);
+  notice_ = std::move(text);
+}
+
+double roundToDecimals(double value, int decimals) {
+  const double scale = std::pow(10.0, decimals);
+  // n / 10^d with n and 10^d exact is the double nearest to the decimal n·10^−d; + 0.0 drops −0.
+  return std::round(value * scale) / scale + 0.0;
+}
+
+float steppedUiScale(float current, int step) {
+  if (step == 0) return 1.0f;
+  const int count = static_cast<int>(std::size(kUiScales));
+  int at = 0;  // the nearest setting to `current`
+  for (int k = 0; k < count; ++k)
+    if (std::abs(kUiScales[k] - current) < std::abs(kUiScales[at] - current)) at = k;
+  at = std::clamp(at + step, 0, count - 1);
+  return kUiScales[at];
+}
+
+}  // namespace eggshade

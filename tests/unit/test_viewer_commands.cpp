@@ -1,0 +1,460 @@
+// The viewer's commands without a window: undo and redo (a drag is one step, the unsaved mark
+// follows the history, a bounded list, wheel steps merged), light rigs, the unsaved-changes dialog
+// for quitting, closing and opening, the file shortcuts, values from a drag rounded to what the
+// sliders show (and no -0 in scene or OBJ files), the UI scale steps, toasts and the file browser.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <string>
+
+#include "app/file_browser.hpp"
+#include "app/light_rigs.hpp"
+#include "app/toasts.hpp"
+#include "app/undo_history.hpp"
+#include "app/viewer_state.hpp"
+#include "core/egg.hpp"
+#include "core/obj_export.hpp"
+#include "core/scene_json.hpp"
+#include "core/scene_rules.hpp"
+
+namespace eggshade {
+namespace {
+
+MouseButtonEvent press(MouseButton b, double x, double y) { return {b, true, x, y, {}}; }
+MouseButtonEvent release(MouseButton b, double x, double y) { return {b, false, x, y, {}}; }
+KeyEvent character(char c, bool ctrl = false, bool shift = false) {
+  KeyEvent e;
+  e.key = Key::Character;
+  e.character = c;
+  e.mods.ctrl = ctrl;
+  e.mods.shift = shift;
+  return e;
+}
+KeyEvent escape() {
+  KeyEvent e;
+  e.key = Key::Escape;
+  return e;
+}
+
+class ViewerCommandsTest : public ::testing::Test {
+ protected:
+  ViewerCommandsTest() : state(defaultScene()) { state.setWindowSize(1000, 700); }
+  // A drag as the loop sees it: the loop commits after every frame, and a frame may fall
+  // between any two of the drag's events.
+  void dragBy(MouseButton b, double dx, double dy, int steps = 10) {
+    state.handle(press(b, 500, 300), false, false);
+    commit();
+    for (int k = 1; k <= steps; ++k) {
+      state.handle(CursorEvent{500 + dx * k / steps, 300 + dy * k / steps}, false, false);
+      commit();
+    }
+    state.handle(release(b, 500 + dx, 300 + dy), false, false);
+    commit();
+  }
+  void key(const KeyEvent& e) {
+    state.handle(e, false, false);
+    commit();
+  }
+  void commit(bool interacting = false) { state.commitChange(interacting, clock += 2.0); }
+  ViewerState state;
+  double clock = 0;
+};
+
+TEST_F(ViewerCommandsTest, AnOrbitIsOneStepAndUndoGivesBackTheSceneExactly) {
+  const Scene before = state.scene;
+  dragBy(MouseButton::Left, 137, -41, 25);
+  const Scene after = state.scene;
+  ASSERT_NE(after, before);
+  EXPECT_EQ(state.history().undoCount(), 1u);
+  EXPECT_EQ(state.history().undoName(), "camera");
+  EXPECT_TRUE(state.undo());
+  EXPECT_EQ(state.scene, before);  // exactly: the same doubles, so the same image
+  EXPECT_FALSE(state.unsaved());
+  EXPECT_EQ(state.windowTitle(), "eggshade - default scene");
+  EXPECT_TRUE(state.redo());
+  EXPECT_EQ(state.scene, after);
+  EXPECT_FALSE(state.redo());  // nothing more to redo
+}
+
+TEST_F(ViewerCommandsTest, KeysUndoAndRedo) {
+  key(character('g'));
+  key(character('f'));
+  key(character('z', true));  // Ctrl+Z
+  EXPECT_EQ(state.scene.shading, Shading::Gouraud);
+  key(character('z', true));
+  EXPECT_EQ(state.scene.shading, Shading::Phong);
+  key(character('z', true, true));  // Ctrl+Shift+Z
+  EXPECT_EQ(state.scene.shading, Shading::Gouraud);
+  key(character('y', true));  // Ctrl+Y
+  EXPECT_EQ(state.scene.shading, Shading::Flat);
+  EXPECT_NE(state.toasts.shown().back().text.find("redo"), std::string::npos);  // said on screen
+}
+
+TEST_F(ViewerCommandsTest, AWidgetHeldIsOneStepWhenReleased) {
+  // A slider dragged in the panel: many values while it is held, one step at the release.
+  for (int k = 1; k <= 30; ++k) {
+    state.scene.material.shininess = 20 + k;
+    commit(true);
+  }
+  EXPECT_EQ(state.history().undoCount(), 0u);
+  commit(false);
+  EXPECT_EQ(state.history().undoCount(), 1u);
+  EXPECT_EQ(state.history().undoName(), "material");
+  state.undo();
+  EXPECT_EQ(state.scene.material.shininess, 20);
+}
+
+TEST_F(ViewerCommandsTest, UndoWaitsForADragToEnd) {
+  state.handle(press(MouseButton::Left, 500, 300), false, false);
+  state.handle(CursorEvent{520, 300}, false, false);
+  EXPECT_FALSE(state.undo());
+  state.handle(release(MouseButton::Left, 520, 300), false, false);
+  EXPECT_TRUE(state.undo());  // the drag, not yet committed, is the step taken back
+  EXPECT_EQ(state.scene, defaultScene());
+}
+
+TEST_F(ViewerCommandsTest, TheUnsavedMarkFollowsTheHistory) {
+  key(character('g'));
+  EXPECT_TRUE(state.unsaved());
+  state.setSaved("/tmp/egg.json");  // saved as Gouraud
+  EXPECT_FALSE(state.unsaved());
+  key(character('f'));
+  EXPECT_TRUE(state.unsaved());
+  state.undo();  // back to what was saved: no mark
+  EXPECT_FALSE(state.unsaved());
+  EXPECT_EQ(state.windowTitle(), "eggshade - egg.json");
+  state.undo();  // before the save: differs from the file again
+  EXPECT_TRUE(state.unsaved());
+  EXPECT_EQ(state.windowTitle(), "eggshade - egg.json *");
+  state.redo();
+  EXPECT_FALSE(state.unsaved());
+}
+
+TEST_F(ViewerCommandsTest, ANewChangeDropsTheRedoStepsAndTheHistoryIsBounded) {
+  key(character('g'));
+  state.undo();
+  EXPECT_TRUE(state.history().canRedo());
+  key(character('f'));
+  EXPECT_FALSE(state.history().canRedo());
+  for (int k = 0; k < 500; ++k) {
+    state.scene.material.shininess = k % 100 + 1;
+    commit();
+  }
+  EXPECT_EQ(state.history().undoCount(), UndoHistory::kDefaultLimit);
+  while (state.history().canUndo()) state.undo();
+  EXPECT_NE(state.scene, defaultScene());  // the oldest steps went
+}
+
+TEST_F(ViewerCommandsTest, WheelNotchesCloseTogetherAreOneStep) {
+  for (int k = 0; k < 5; ++k) {
+    state.handle(ScrollEvent{0, 1, {}}, false, false);
+    state.commitChange(false, 10.0 + 0.1 * k);
+  }
+  EXPECT_EQ(state.history().undoCount(), 1u);
+  state.handle(ScrollEvent{0, 1, {}}, false, false);
+  state.commitChange(false, 20.0);  // after a pause: a step of its own
+  EXPECT_EQ(state.history().undoCount(), 2u);
+  state.undo();
+  state.undo();
+  EXPECT_EQ(state.scene.camera.distance, 25);
+}
+
+TEST_F(ViewerCommandsTest, ViewOptionsAndTheAnimationAreNotSteps) {
+  for (char c : {'w', 'n', 'l', 'v', 't', 'c', 'h'}) key(character(c));
+  state.view.animateLights = true;
+  for (int k = 0; k < 10; ++k) {
+    state.animate(0.1);
+    commit();
+  }
+  EXPECT_FALSE(state.history().canUndo());
+  EXPECT_FALSE(state.unsaved());
+}
+
+TEST_F(ViewerCommandsTest, ARigIsOneNamedStep) {
+  const LightRig& threePoint = lightRigs()[2];
+  state.scene.lights = threePoint.lights;
+  state.nameChange(std::string("light rig: ") + threePoint.name);
+  commit();
+  EXPECT_EQ(state.history().undoCount(), 1u);
+  EXPECT_EQ(state.history().undoName(), "light rig: three-point");
+  EXPECT_EQ(matchingRig(state.scene.lights), &threePoint);
+  state.undo();
+  EXPECT_EQ(state.scene.lights, defaultScene().lights);
+  EXPECT_EQ(matchingRig(state.scene.lights), &lightRigs()[0]);  // the report's red and blue
+}
+
+TEST_F(ViewerCommandsTest, ShiftRResetsTheLightsAndRTheCamera) {
+  dragBy(MouseButton::Right, 80, 30);
+  dragBy(MouseButton::Left, 50, 20);
+  key(character('r', false, true));
+  EXPECT_EQ(state.scene.lights, defaultScene().lights);
+  EXPECT_FALSE(state.scene.camera == Camera{});
+  EXPECT_EQ(state.history().undoName(), "reset lights");
+  key(character('r'));
+  EXPECT_EQ(state.scene.camera, Camera{});
+  state.undo();
+  state.undo();
+  EXPECT_NE(state.scene.lights, defaultScene().lights);  // both resets taken back
+}
+
+TEST_F(ViewerCommandsTest, UndoKeepsTheSelectionAndSoloOnLightsThatExist) {
+  state.addLight();
+  commit();
+  state.selectLight(2);
+  state.toggleSolo(2);
+  state.undo();
+  EXPECT_EQ(state.scene.lights.size(), 2u);
+  EXPECT_EQ(state.selectedLight(), 1);
+  EXPECT_EQ(state.view.solo, -1);
+}
+
+TEST_F(ViewerCommandsTest, ARightDragStoresAngleSlidersValues) {
+  // -45 + 80 points × 0.4° = -13: stored as -13, not -13.000000000000114 (the file says -13.0).
+  dragBy(MouseButton::Right, 80, 0, 7);
+  EXPECT_EQ(state.scene.lights[0].azimuth, -13.0);
+  EXPECT_EQ(formatNumber(state.scene.lights[0].azimuth), "-13.0");
+  // Many small moves do not accumulate rounding: each value is a 0.1° step.
+  dragBy(MouseButton::Right, 333, -77, 333);
+  for (double v : {state.scene.lights[0].azimuth, state.scene.lights[0].elevation})
+    EXPECT_EQ(v, roundToDecimals(v, 1)) << formatNumber(v);
+  EXPECT_EQ(state.scene.lights[0].elevation, roundToDecimals(30 + 77 * controls::kLightDegreesPerPoint, 1));
+}
+
+TEST_F(ViewerCommandsTest, AnOrbitAndTheWheelStoreWhatTheirSlidersShow) {
+  state.scene.camera.azimuth = 12.345;  // typed: kept exactly until dragged
+  dragBy(MouseButton::Left, 3, 1, 3);
+  EXPECT_EQ(state.scene.camera.azimuth, 11.1);  // 12.345 - 1.2 = 11.145, shown as 11.1
+  EXPECT_EQ(state.scene.camera.elevation, 15.4);
+  for (int k = 0; k < 7; ++k) state.handle(ScrollEvent{0, 1, {}}, false, false);
+  EXPECT_EQ(state.scene.camera.distance, roundToDecimals(state.scene.camera.distance, 2));
+  const std::string json = sceneToJson(state.scene);
+  EXPECT_EQ(json.find("0000000"), std::string::npos) << json;
+  EXPECT_EQ(json.find("9999999"), std::string::npos) << json;
+}
+
+TEST(Rounding, NearestDecimalAndNoNegativeZero) {
+  EXPECT_EQ(roundToDecimals(-13.000000000000114, 1), -13.0);
+  EXPECT_EQ(roundToDecimals(0.1234, 3), 0.123);
+  EXPECT_EQ(formatNumber(roundToDecimals(0.30000000000000004, 1)), "0.3");
+  EXPECT_FALSE(std::signbit(roundToDecimals(-0.04, 1)));
+  EXPECT_EQ(formatNumber(-0.0), "0.0");
+  EXPECT_EQ(formatValue(-0.0), "0");
+  Scene s = defaultScene();
+  s.camera.azimuth = -0.0;
+  s.lights[0].ambient = Colour(-0.0, 0, 0);
+  EXPECT_EQ(sceneToJson(s).find("-0"), std::string::npos);
+}
+
+TEST(Rounding, ObjFilesHaveNoNegativeZero) {
+  const std::string obj = meshToObj(buildEggMesh(8));
+  EXPECT_FALSE(std::regex_search(obj, std::regex("(^|\\s)-0(\\s|$)"))) << "an OBJ component is written as -0";
+  EXPECT_NE(obj.find(" 0 "), std::string::npos);  // the zeros are there, without a sign
+}
+
+TEST_F(ViewerCommandsTest, TheCloseButtonQuitsACleanSceneAndAsksForAnUnsavedOne) {
+  state.handle(CloseEvent{}, false, false);
+  EXPECT_TRUE(state.quitRequested());
+  ViewerState edited(defaultScene());
+  edited.scene.shading = Shading::Flat;
+  edited.handle(CloseEvent{}, false, false);
+  EXPECT_FALSE(edited.quitRequested());
+  ASSERT_TRUE(edited.unsavedDialog());
+  edited.answerUnsavedDialog(ViewerState::DialogAnswer::Discard);
+  EXPECT_TRUE(edited.quitRequested());
+}
+
+TEST_F(ViewerCommandsTest, TheDialogTakesEveryKeyUntilAnswered) {
+  key(character('g'));
+  key(escape());
+  ASSERT_TRUE(state.unsavedDialog());
+  key(character('f'));  // not a shading key now
+  key(character('z', true));
+  EXPECT_EQ(state.scene.shading, Shading::Gouraud);
+  EXPECT_TRUE(state.unsavedDialog());
+}
+
+TEST_F(ViewerCommandsTest, SaveInTheDialogSavesFirstAndQuitsOnceSaved) {
+  key(character('g'));
+  key(escape());
+  key(character('s'));  // Save: the scene has no file yet, so Save As
+  EXPECT_FALSE(state.unsavedDialog());
+  auto request = state.takeFileRequest();
+  ASSERT_TRUE(request);
+  EXPECT_EQ(request->kind, ViewerState::FileRequest::Kind::SaveAs);
+  EXPECT_FALSE(state.quitRequested());
+  state.setSaved("/tmp/saved.json");  // the panel saved it
+  EXPECT_TRUE(state.quitRequested());
+  // A save that fails (or a Save As cancelled) drops the quit.
+  ViewerState other(defaultScene(), "/tmp/x.json");
+  other.scene.srgb = true;
+  other.requestClose();
+  other.answerUnsavedDialog(ViewerState::DialogAnswer::Save);
+  EXPECT_EQ(other.takeFileRequest()->kind, ViewerState::FileRequest::Kind::Save);
+  other.saveFailed();
+  other.setSaved("/tmp/x.json");  // a later, unrelated save
+  EXPECT_FALSE(other.quitRequested());
+}
+
+TEST_F(ViewerCommandsTest, ADroppedFileOpensAtOnceOrAfterTheDialog) {
+  state.handle(DropEvent{{"/tmp/dropped.json", "/tmp/other.json"}}, false, false);
+  auto request = state.takeFileRequest();
+  ASSERT_TRUE(request);
+  EXPECT_EQ(request->kind, ViewerState::FileRequest::Kind::Open);
+  EXPECT_EQ(request->path, "/tmp/dropped.json");
+  key(character('g'));
+  state.handle(DropEvent{{"/tmp/dropped.json"}}, false, false);
+  EXPECT_FALSE(state.takeFileRequest());
+  ASSERT_TRUE(state.unsavedDialog());
+  EXPECT_EQ(state.unsavedDialog()->kind, ViewerState::PendingAction::Kind::Open);
+  state.answerUnsavedDialog(ViewerState::DialogAnswer::Discard);
+  request = state.takeFileRequest();
+  ASSERT_TRUE(request);
+  EXPECT_EQ(request->path, "/tmp/dropped.json");
+  EXPECT_FALSE(state.quitRequested());
+}
+
+TEST_F(ViewerCommandsTest, FileAndScaleShortcuts) {
+  using Kind = ViewerState::FileRequest::Kind;
+  key(character('s', true));
+  EXPECT_EQ(state.takeFileRequest()->kind, Kind::SaveAs);  // no file yet
+  state.setSaved("/tmp/egg.json");
+  key(character('s', true));
+  EXPECT_EQ(state.takeFileRequest()->kind, Kind::Save);
+  key(character('s', true, true));
+  EXPECT_EQ(state.takeFileRequest()->kind, Kind::SaveAs);
+  key(character('o', true));
+  EXPECT_EQ(state.takeFileRequest()->kind, Kind::Browse);
+  key(character('=', true));
+  key(character('=', true));  // two presses before the loop applies them: two steps
+  auto scale = state.takeUiScaleRequest();
+  ASSERT_TRUE(scale);
+  EXPECT_FALSE(scale->reset);
+  EXPECT_EQ(scale->steps, 2);
+  key(character('-', true));
+  EXPECT_EQ(state.takeUiScaleRequest()->steps, -1);
+  key(character('0', true));
+  key(character('+', true));  // 100 %, then one step up
+  scale = state.takeUiScaleRequest();
+  EXPECT_TRUE(scale->reset);
+  EXPECT_EQ(scale->steps, 1);
+  EXPECT_FALSE(state.takeUiScaleRequest());
+  EXPECT_EQ(state.scene.shading, Shading::Phong);  // Ctrl+letters are no scene shortcuts
+}
+
+TEST(UiScale, StepsThroughTheSettings) {
+  EXPECT_EQ(steppedUiScale(1.0f, +1), 1.25f);
+  EXPECT_EQ(steppedUiScale(steppedUiScale(1.0f, +1), +1), 1.5f);  // Ctrl+= twice: 150 %
+  EXPECT_EQ(steppedUiScale(1.25f, +2), 1.75f);
+  EXPECT_EQ(steppedUiScale(1.0f, -1), 0.875f);
+  EXPECT_EQ(steppedUiScale(0.75f, -1), 0.75f);
+  EXPECT_EQ(steppedUiScale(3.0f, +1), 3.0f);
+  EXPECT_EQ(steppedUiScale(2.5f, 0), 1.0f);
+}
+
+TEST(Toasts, ComeAndGoInTime) {
+  Toasts t;
+  t.post("saved a.json", ToastKind::Success);
+  EXPECT_EQ(t.shown().size(), 1u);
+  EXPECT_FALSE(t.nextExpiry());  // its time starts at the next update
+  t.update(100);
+  EXPECT_DOUBLE_EQ(*t.nextExpiry(), 100 + Toasts::kInfoSeconds);
+  t.post("cannot read b.json", ToastKind::Error);
+  t.update(101);
+  EXPECT_FALSE(t.update(102));
+  EXPECT_TRUE(t.update(100 + Toasts::kInfoSeconds));  // the first one goes
+  ASSERT_EQ(t.shown().size(), 1u);
+  EXPECT_EQ(t.shown()[0].kind, ToastKind::Error);  // errors stay longer
+  t.post("cannot read b.json", ToastKind::Error);  // the same again: once, with a new time
+  t.update(105);
+  EXPECT_EQ(t.shown().size(), 1u);
+  EXPECT_DOUBLE_EQ(*t.nextExpiry(), 105 + Toasts::kErrorSeconds);
+  for (int k = 0; k < 10; ++k) t.post("n" + std::to_string(k));
+  EXPECT_EQ(t.shown().size(), Toasts::kMaxShown);
+  EXPECT_EQ(t.shown().back().text, "n9");
+}
+
+TEST(UndoHistory, NamesTheChange) {
+  Scene a = defaultScene(), b = a;
+  b.lights[1].diffuse = Colour(0, 1, 0);
+  EXPECT_EQ(describeChange(a, b), "light 2");
+  b.camera.fov = 30;
+  EXPECT_EQ(describeChange(a, b), "scene");
+  Scene c = a;
+  c.lights.pop_back();
+  EXPECT_EQ(describeChange(a, c), "lights");
+  c = a;
+  c.subdivisions = 8;
+  EXPECT_EQ(describeChange(a, c), "subdivisions");
+}
+
+TEST(LightRigs, AreValidScenesAndStartWithTheReports) {
+  ASSERT_EQ(lightRigs().size(), 4u);
+  EXPECT_EQ(lightRigs()[0].lights, defaultScene().lights);
+  for (const LightRig& rig : lightRigs()) {
+    Scene s = defaultScene();
+    s.lights = rig.lights;
+    // Every value within the scene file's rules: the rig saves and loads back the same.
+    EXPECT_EQ(parseScene(sceneToJson(s), rig.name), s) << rig.name;
+    EXPECT_EQ(matchingRig(rig.lights), &rig);
+  }
+  for (std::size_t k = 1; k < lightRigs().size(); ++k)
+    for (const Light& l : lightRigs()[k].lights)
+      EXPECT_TRUE(l.diffuse.x == l.diffuse.y && l.diffuse.y == l.diffuse.z)
+          << lightRigs()[k].name << ": white";
+}
+
+class FileBrowserTest : public ::testing::Test {
+ protected:
+  FileBrowserTest() {
+    root = std::filesystem::temp_directory_path() / ("eggshade-browser-" + std::to_string(::getpid()));
+    std::filesystem::remove_all(root);
+    std::filesystem::create_directories(root / "Scenes");
+    std::filesystem::create_directories(root / "art");
+    std::filesystem::create_directories(root / ".hidden");
+    for (const char* f : {"b.json", "A.JSON", "notes.txt", ".secret.json", "Scenes/inner.json"})
+      std::ofstream(root / f) << "{}";
+  }
+  ~FileBrowserTest() override { std::filesystem::remove_all(root); }
+  std::filesystem::path root;
+};
+
+TEST_F(FileBrowserTest, ListsFoldersFirstThenSceneFiles) {
+  std::string error;
+  const std::vector<BrowserEntry> entries = listSceneFolder(root.string(), error);
+  EXPECT_TRUE(error.empty());
+  const std::vector<BrowserEntry> expected = {
+      {"art", true}, {"Scenes", true}, {"A.JSON", false}, {"b.json", false}};
+  EXPECT_EQ(entries, expected);
+  listSceneFolder((root / "missing").string(), error);
+  EXPECT_NE(error.find("cannot be listed"), std::string::npos);
+}
+
+TEST_F(FileBrowserTest, KeysAndChoices) {
+  FileBrowser b;
+  b.start(FileBrowser::Mode::Open, root.string());
+  b.moveSelection(+1);           // art/
+  b.moveSelection(+1);           // Scenes/
+  EXPECT_FALSE(b.accept(true));  // a folder is entered, nothing chosen
+  EXPECT_EQ(b.folder(), (root / "Scenes").string());
+  b.moveSelection(+1);
+  EXPECT_EQ(b.name, "inner.json");
+  EXPECT_EQ(b.accept(), (root / "Scenes" / "inner.json").string());
+  b.up();
+  EXPECT_EQ(b.folder(), root.string());
+  b.name = "Scenes/../b.json";  // a typed path, relative to the folder
+  EXPECT_EQ(b.accept(), (root / "b.json").string());
+  FileBrowser save;
+  save.start(FileBrowser::Mode::Save, root.string(), "scene.json");
+  save.name = "new";
+  EXPECT_EQ(save.accept(), (root / "new.json").string());  // a scene file's extension added
+  save.name = "art";
+  EXPECT_FALSE(save.accept());  // a folder's name: it is entered
+  EXPECT_EQ(save.folder(), (root / "art").string());
+}
+
+}  // namespace
+}  // namespace eggshade
