@@ -5,7 +5,12 @@ add_library(eggshade_app STATIC
   commands.cpp
   controls.cpp
   errors.cpp
+  file_browser.cpp
+  light_rigs.cpp
   probe_json.cpp
+  toasts.cpp
+  undo_history.cpp
+  viewer_commands.cpp
   viewer_presets.cpp
   viewer_state.cpp
 )
@@ -14,9 +19,13 @@ target_link_libraries(eggshade_app PUBLIC eggshade_core eggshade_gl eggshade_pla
 if(EGGSHADE_HAVE_VIEWER)
   target_sources(eggshade_app PRIVATE
     layout_log.cpp
+    panel_dialogs.cpp
+    panel_files.cpp
     panel_lights.cpp
+    panel_menu.cpp
     panel_probe.cpp
     panel_scene.cpp
+    panel_toasts.cpp
     panel_widgets.cpp
     probe_tracker.cpp
     shader_watcher.cpp

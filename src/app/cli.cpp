@@ -65,7 +65,8 @@ CLI::Validator integerIn(long long min, long long max) {
 CLI::Validator outputEndingIn(const std::string& extension) {
   return CLI::Validator(
       [extension](std::string& value) -> std::string {
-        std::string end = value.size() >= extension.size() ? value.substr(value.size() - extension.size()) : "";
+        std::string end =
+            value.size() >= extension.size() ? value.substr(value.size() - extension.size()) : "";
         for (char& c : end) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
         if (end != extension || value.size() == extension.size() || value.back() == '/')
           return "must be a file name ending in " + extension + " (got " + value + ")";
@@ -231,8 +232,9 @@ ParseResult parseCommandLine(int argc, char** argv) {
     for (const CLI::Option* option : app.get_options())
       if (option->count() > 0) {
         const std::string sub = app.get_subcommands().front()->get_name();
-        std::cerr << "eggshade: error: " << option->get_name() << ": options go after the subcommand (eggshade "
-                  << sub << " " << option->get_name() << " ...) (see eggshade " << sub << " --help)\n";
+        std::cerr << "eggshade: error: " << option->get_name()
+                  << ": options go after the subcommand (eggshade " << sub << " " << option->get_name()
+                  << " ...) (see eggshade " << sub << " --help)\n";
         return {std::nullopt, 2};
       }
   finishCommon(inv.common, flags);

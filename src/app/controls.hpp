@@ -26,11 +26,16 @@ inline constexpr Control kControls[] = {
     {"W", "wireframe overlay"},
     {"N", "normals"},
     {"L", "light markers"},
-    {"R", "reset the camera"},
+    {"R / shift+R", "reset the camera / the lights"},
     {"F12", "screenshot (PNG in the working directory)"},
     {"O", "open a scene: focus the path field"},
     {"H", "hide the panel"},
-    {"Esc", "quit (with unsaved changes: press it twice)"},
+    {"ctrl+z", "undo (ctrl+shift+z, ctrl+y: redo)"},
+    {"ctrl+s", "save (ctrl+shift+s: save as)"},
+    {"ctrl+o", "open a scene file (file browser)"},
+    {"ctrl+= / ctrl+-", "UI scale (ctrl+0: 100 %)"},
+    {"drop a file", "open that scene file"},
+    {"Esc", "close a popup or menu, else quit (asks if unsaved)"},
 };
 
 // The table as text: "  INPUT  ACTION" lines, `columns` entries side by side (2 for --help).

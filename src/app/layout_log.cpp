@@ -61,6 +61,15 @@ std::string layoutJson(const ScreenLayout& layout) {
     regions.push_back(region);
   }
   out["regions"] = regions;
+  out["dialog"] = layout.dialog ? toJson(*layout.dialog) : nlohmann::ordered_json();
+  nlohmann::ordered_json widgets = nlohmann::ordered_json::object();
+  for (const auto& [name, rect] : layout.widgets) widgets[name] = toJson(rect);
+  out["widgets"] = widgets;
+  out["toasts"] = layout.toasts;
+  nlohmann::ordered_json overflow = nlohmann::ordered_json::object();
+  for (const auto& [window, points] : layout.overflow) overflow[window] = points;
+  out["overflow"] = overflow;
+  out["ui_scale"] = layout.uiScale;
   return out.dump();
 }
 

@@ -4,6 +4,7 @@
 // instead of hard-coding pixel boxes.
 #pragma once
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -30,6 +31,15 @@ struct ScreenLayout {
     std::optional<ScreenRect> egg;  // the egg's bounding box in it, when any of it shows
   };
   std::vector<Region> regions;
+  // What the panel draws besides itself: a modal dialog (the unsaved-changes dialog, the file
+  // browser), named widgets the tests click ("menu.file", "dialog.discard"...), the toasts'
+  // texts, how far each window's content reached past its right edge (0: no text cut), the UI
+  // scale.
+  std::optional<ScreenRect> dialog;
+  std::map<std::string, ScreenRect> widgets;
+  std::vector<std::string> toasts;
+  std::map<std::string, double> overflow;
+  double uiScale = 1;
 };
 
 // The regions of `plan` (framebuffer pixels) in window coordinates, with the egg's outline.

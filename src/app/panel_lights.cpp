@@ -7,6 +7,7 @@
 #include <glm/geometric.hpp>
 #include <vector>
 
+#include "app/light_rigs.hpp"
 #include "app/panel_widgets.hpp"
 #include "app/viewer_panel.hpp"
 #include "core/camera.hpp"
@@ -59,8 +60,8 @@ void attenuationPlot(const Light& light) {
     ImGui::SetTooltip(
         "1 / (constant + linear d + quadratic d^2) against the distance d.\n"
         "Green: the egg's nearest point from this light; orange: its farthest.");
-  ImGui::Text("egg near %.2f: %.3f, far %.2f: %.3f", nearest, light.attenuation.factor(nearest), farthest,
-              light.attenuation.factor(farthest));
+  ImGui::TextWrapped("egg near %.2f: %.3f, far %.2f: %.3f", nearest, light.attenuation.factor(nearest),
+                     farthest, light.attenuation.factor(farthest));
 }
 
 const char* lightColourName(const Light& l) {
@@ -84,9 +85,8 @@ void ViewerPanel::lightsSection(ViewerState& state) {
   ImGui::PopStyleColor();
   if (state.view.solo >= 0) {
     ImGui::PushStyleColor(ImGuiCol_Text, kNoticeColour);
-    ImGui::Text("solo: light %d only, the others drawn off", state.view.solo + 1);
+    ImGui::TextWrapped("solo: light %d only, the others drawn off", state.view.solo + 1);
     ImGui::PopStyleColor();
-    ImGui::SameLine();
     if (ImGui::SmallButton("all lights")) state.toggleSolo(state.view.solo);
   }
   int remove = -1;
@@ -98,16 +98,18 @@ void ViewerPanel::lightsSection(ViewerState& state) {
     if (selected) flags |= ImGuiTreeNodeFlags_Selected;
     if (i < 2) flags |= ImGuiTreeNodeFlags_DefaultOpen;
     const bool open = ImGui::TreeNodeEx("light", flags, "Light %d (%s)%s%s", i + 1, lightColourName(l),
-                                        l.enabled ? "" : ", off", selected ? "  [selected]" : "");
+                                        l.enabled ? "" : ", off", selected ? ", selected" : "");
     if (ImGui::IsItemClicked() && !ImGui::IsItemToggledOpen()) state.selectLight(i);
     if (open) {
       ImGui::Checkbox("enabled", &s.lights[static_cast<std::size_t>(i)].enabled);
-      ImGui::SameLine();
-      if (!selected && ImGui::SmallButton("select")) state.selectLight(i);
-      ImGui::SameLine();
+      if (!selected) {
+        sameLineIfFits(buttonWidth("select"));
+        if (ImGui::SmallButton("select")) state.selectLight(i);
+      }
+      sameLineIfFits(buttonWidth("remove"));
       if (ImGui::SmallButton("remove")) remove = i;
-      ImGui::SameLine();
       const bool solo = state.view.solo == i;
+      sameLineIfFits(buttonWidth(solo ? "solo (on)" : "solo"));
       if (solo) ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_ButtonActive));
       if (ImGui::SmallButton(solo ? "solo (on)" : "solo")) state.toggleSolo(i);
       if (solo) ImGui::PopStyleColor();
@@ -132,27 +134,49 @@ void ViewerPanel::lightEditor(ViewerState& state, int index) {
   colour("ambient", f + ".ambient", l.ambient, state);
   colour("diffuse", f + ".diffuse", l.diffuse, state);
   colour("specular", f + ".specular", l.specular, state);
-  slider("azimuth", f + ".azimuth", l.azimuth, -180, 180, "%.1f deg", rules::kAngle, state);
+  slider("azimuth", f + ".azimuth", l.azimuth, -180, 180, "%.1f°", rules::kAngle, state);
   slider("elevation", f + ".elevation", l.elevation, rules::kLightElevation.min, rules::kLightElevation.max,
-         "%.1f deg", rules::kLightElevation, state);
+         "%.1f°", rules::kLightElevation, state);
   slider("distance", f + ".distance", l.distance, controls::kLightDistanceMin, 100, "%.2f", rules::kLightDistance,
          state, ImGuiSliderFlags_Logarithmic);
   const Attenuation before = l.attenuation;
   bool edited = false;
-  float k[3] = {float(l.attenuation.constant), float(l.attenuation.linear), float(l.attenuation.quadratic)};
   // Drags, not sliders: the coefficients have no upper bound, only >= 0.
-  if (ImGui::DragFloat("constant", &k[0], 0.01f, 0.0f, 10.0f, "%.3f")) edited = true, l.attenuation.constant = k[0];
-  if (ImGui::DragFloat("linear", &k[1], 0.001f, 0.0f, 2.0f, "%.4f")) edited = true, l.attenuation.linear = k[1];
-  if (ImGui::DragFloat("quadratic", &k[2], 0.0001f, 0.0f, 0.5f, "%.5f"))
-    edited = true, l.attenuation.quadratic = k[2];
-  if (edited)
-    if (auto message = acceptAttenuationEdit(f + ".attenuation", l.attenuation, before)) state.setNotice(*message);
+  const NumberRule& rule = rules::kAttenuationCoefficient;
+  const std::string a = f + ".attenuation";
+  edited |= drag("constant", a + ".constant", l.attenuation.constant, 0.01, 0, 10, "%.3f", rule);
+  edited |= drag("linear", a + ".linear", l.attenuation.linear, 0.001, 0, 2, "%.4f", rule);
+  edited |= drag("quadratic", a + ".quadratic", l.attenuation.quadratic, 0.0001, 0, 0.5, "%.5f", rule);
+  // Each coefficient may be 0, not all three: the refusal is said under them.
+  static std::string refused;
+  if (edited) refused = acceptAttenuationEdit(a, l.attenuation, before).value_or("");
+  if (!refused.empty() && refused.rfind(a, 0) == 0) refuse(refused);
   // The egg is centred on the origin, so the light's distance is its distance to the centre.
-  ImGui::Text("attenuation at the egg's centre: %.4f", l.attenuation.factor(l.distance));
+  ImGui::TextWrapped("attenuation at the egg's centre: %.4f", l.attenuation.factor(l.distance));
   help(
       "1 / (constant + linear d + quadratic d^2), d = the light's distance to the egg's centre. "
       "Each surface point uses its own distance.");
   attenuationPlot(l);
+}
+
+void ViewerPanel::lightRigCombo(ViewerState& state) {
+  const LightRig* current = matchingRig(state.scene.lights);
+  markNext("light rig", ImGui::CalcItemWidth());
+  if (ImGui::BeginCombo("light rig", current ? current->name : "custom")) {
+    for (const LightRig& rig : lightRigs()) {
+      if (ImGui::Selectable(rig.name, &rig == current)) {
+        state.scene.lights = rig.lights;  // one change: one undo step
+        state.nameChange(std::string("light rig: ") + rig.name);
+        if (state.selectedLight() >= static_cast<int>(rig.lights.size())) state.selectLight(0);
+        if (state.view.solo >= static_cast<int>(rig.lights.size())) state.toggleSolo(state.view.solo);
+      }
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", rig.description);
+    }
+    ImGui::EndCombo();
+  }
+  help(
+      "Replaces every light. Judge a material under white light; the report's red and blue show the "
+      "equation's sum over the lights. Ctrl+Z takes it back.");
 }
 
 }  // namespace eggshade

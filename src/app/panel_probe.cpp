@@ -32,11 +32,20 @@ void ViewerPanel::probeWindow(ViewerState& state, const ProbeDisplay& probe) {
   if (!probe.active) return;
   // Its own window at the right, so the panel keeps its layout and the egg stays in view.
   const ImGuiViewport* viewport = ImGui::GetMainViewport();
-  const float width = 330 * uiScale_;
+  const float width = 360 * uiScale_;
   ImGui::SetNextWindowPos(ImVec2(viewport->WorkPos.x + viewport->WorkSize.x - width - 8, viewport->WorkPos.y + 8),
                           ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(width, std::max(200.0f, std::min(viewport->WorkSize.y - 16, 640 * uiScale_))),
-                           ImGuiCond_FirstUseEver);
+  const float height = std::max(200.0f, std::min(viewport->WorkSize.y - 16, 640 * uiScale_));
+  ImGui::SetNextWindowSize(ImVec2(width, height), ImGuiCond_FirstUseEver);
+  if (lastProbeRect_) {
+    const float w = float(lastProbeRect_->width) * resizeBy_;
+    if (resizeBy_ != 1) ImGui::SetNextWindowSize(ImVec2(w, height), ImGuiCond_Always);  // a new UI scale
+    // Kept inside the window when the window shrank or the probe grew: no text cut at the edge.
+    const float right = viewport->WorkPos.x + viewport->WorkSize.x - 8;
+    if (float(lastProbeRect_->x) + w > right + 0.5f)
+      ImGui::SetNextWindowPos(ImVec2(std::max(viewport->WorkPos.x, right - w), float(lastProbeRect_->y)),
+                              ImGuiCond_Always);
+  }
   ImGui::SetNextWindowSizeConstraints(ImVec2(200 * uiScale_, 120),
                                       ImVec2(FLT_MAX, std::max(120.0f, viewport->WorkSize.y - 16)));
   bool open = true;
@@ -47,7 +56,12 @@ void ViewerPanel::probeWindow(ViewerState& state, const ProbeDisplay& probe) {
   if (!open) state.clearProbe();  // closing the window ends the probe
   const ImVec2 pos = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
   probeRect_ = ScreenRect{pos.x, pos.y, size.x, size.y};
+  // Columns of numbers: a monospaced font lines them up.
+  if (monospace_) ImGui::PushFont(monospace_);
   probeDetails(probe);
+  if (monospace_) ImGui::PopFont();
+  overflow_["probe_window"] =
+      std::max(contentOverflow(), pos.x + size.x - (viewport->WorkPos.x + viewport->WorkSize.x));
   ImGui::End();
 }
 

@@ -1,4 +1,5 @@
-// The panel's Scene section: the scene file's path, recent files, Open, Save and the screenshot.
+// The panel's Scene section: the scene file's path, recent files, Open, Save and the screenshot;
+// opening and saving with their outcome in the section and as a toast.
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
@@ -17,24 +18,31 @@ void ViewerPanel::openScene(ViewerState& state, const std::string& path) {
     fileMessage_ = *error;  // one line: FILE: FIELD: what is allowed; the current scene stays
     fileFailed_ = true;
     showFileMessage_ = true;
+    state.toasts.post(*error, ToastKind::Error);
   } else {
     path_ = path;
     fileMessage_ = "opened " + path;
     fileFailed_ = false;
     recentChanged_ = true;
+    state.toasts.post(fileMessage_, ToastKind::Success);
   }
 }
 
 void ViewerPanel::saveScene(ViewerState& state, const std::string& path) {
   try {
     saveSceneFile(path, state.scene);  // atomic: a failed save leaves the old file intact
-    state.setSaved(path);
     fileMessage_ = "saved " + path;
     fileFailed_ = false;
     recentChanged_ = true;
+    path_ = path;
+    state.toasts.post(fileMessage_, ToastKind::Success);
+    state.setSaved(path);  // last: an action waiting for the save (quit, open) goes ahead
   } catch (const std::exception& e) {
     fileMessage_ = e.what();
     fileFailed_ = true;
+    showFileMessage_ = true;
+    state.toasts.post(e.what(), ToastKind::Error);
+    state.saveFailed();
   }
 }
 
@@ -53,16 +61,20 @@ void ViewerPanel::sceneSection(ViewerState& state, bool focusPath) {
   // AutoSelectAll: a path is usually replaced as a whole, and O then needs no Ctrl+A.
   const bool enter =
       ImGui::InputText("path", &path_, ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_AutoSelectAll);
-  if (ImGui::BeginCombo("recent", nullptr, ImGuiComboFlags_NoPreview)) {
-    if (state.recentFiles().empty()) ImGui::TextDisabled("no recent files");
-    for (const std::string& f : state.recentFiles())
-      if (ImGui::Selectable(f.c_str())) path_ = f;
+  help("Type a path and press Enter to open it (O focuses this field).");
+  if (enter) state.requestOpen(path_);
+  if (ImGui::BeginCombo("recent", "open a recent file")) {
+    recentMenu(state);  // one click opens
     ImGui::EndCombo();
   }
-  if (ImGui::Button("open") || enter) openScene(state, path_);
-  ImGui::SameLine();
-  if (ImGui::Button("save")) saveScene(state, path_);
-  ImGui::SameLine();
+  mark("recent");
+  using Kind = ViewerState::FileRequest::Kind;
+  if (ImGui::Button("Open...")) state.requestFile({Kind::Browse, {}});
+  sameLineIfFits(buttonWidth("Save"));
+  if (ImGui::Button("Save")) state.requestFile({state.scenePath().empty() ? Kind::SaveAs : Kind::Save, {}});
+  sameLineIfFits(buttonWidth("Save As..."));
+  if (ImGui::Button("Save As...")) state.requestFile({Kind::SaveAs, {}});
+  sameLineIfFits(buttonWidth("screenshot (F12)"));
   if (ImGui::Button("screenshot (F12)")) state.requestScreenshot();
   if (!fileMessage_.empty()) {
     ImGui::PushStyleColor(ImGuiCol_Text, fileFailed_ ? kErrorColour : kOkColour);
@@ -71,8 +83,13 @@ void ViewerPanel::sceneSection(ViewerState& state, bool focusPath) {
     // A new outcome of Open or Save is scrolled into view: it may be an error to read.
     if (std::exchange(showFileMessage_, false)) ImGui::SetScrollHereY(1.0f);
   }
-  if (ImGui::Button("reset all to defaults")) state.resetAll();
-  help("The built-in default scene and view; the file on disk is not touched until you save.");
+  if (ImGui::Button("reset all to defaults")) {
+    state.resetAll();
+    state.nameChange("reset all");
+  }
+  help(
+      "The built-in default scene and view; the file on disk is not touched until you save, and Ctrl+Z "
+      "takes the reset back.");
 }
 
 }  // namespace eggshade

@@ -27,6 +27,7 @@
 #include "gl/debug.hpp"
 #include "gl/framebuffer_read.hpp"
 #include "gl/imgui_renderer.hpp"
+#include "gl/offscreen_target.hpp"
 #include "gl/overlays.hpp"
 #include "gl/renderer.hpp"
 #include "platform/glfw_window.hpp"
@@ -111,6 +112,12 @@ class Viewer {
   void writeLayout(const FramePlan& plan, const Size& window);
   // GL errors so far: reported once each; in a debug run they make the exit status 1.
   void checkGl(const char* where);
+  // Between frames: a UI scale step asked for (Ctrl+= / Ctrl+- / Ctrl+0) rasterises the fonts again.
+  void applyUiScaleRequest();
+  // How long the loop may sleep while idle: the cursor's blink, the shader watch, the next toast
+  // to go; nullopt: until the next event.
+  std::optional<double> idleTimeout(bool typing) const;
+  double now() const { return std::chrono::duration<double>(Clock::now() - started_).count(); }
 
   const Invocation& inv_;
   bool debug_;
@@ -136,6 +143,7 @@ class Viewer {
   bool glFailed_ = false;
   std::optional<std::string> screenshotError_;
   std::future<void> commandLineScreenshot_;  // --screenshot: encoded and written off this thread
+  Clock::time_point started_ = Clock::now();
 };
 
 Viewer::Viewer(const Invocation& inv, Scene scene)
@@ -147,6 +155,11 @@ Viewer::Viewer(const Invocation& inv, Scene scene)
       shaders_(inv.common.shaderDirectory) {
   if (const char* path = std::getenv("EGGSHADE_LAYOUT_LOG")) layoutLogPath_ = path;
   if (!glVersion_) throw std::runtime_error("the window's context does not provide OpenGL 3.3 core");
+  // --samples as render checks it (README "Command line"): more than the GL can do is an error.
+  const int maxSamples = std::max(queryFramebufferLimits().maxSamples, 1);
+  if (inv.common.samples && *inv.common.samples > maxSamples)
+    throw std::runtime_error("--samples " + std::to_string(*inv.common.samples) +
+                             " is more than this GL supports (at most " + std::to_string(maxSamples) + ")");
   messenger_.emplace(debug_);
   const ShaderLibrary library =
       inv.common.shaderDirectory ? ShaderLibrary(*inv.common.shaderDirectory) : ShaderLibrary();
@@ -154,25 +167,58 @@ Viewer::Viewer(const Invocation& inv, Scene scene)
   overlays_.emplace(library);
   state_.view.terms = inv.common.termMask;
   state_.setRecentFiles(config_.readRecentFiles());
-  if (inv.common.scenePath) state_.addRecentFile(*inv.common.scenePath);
-  imguiPlatform_.emplace(window_, config_.imguiIniPath());
+  if (inv.common.scenePath) {  // opened: a recent file from now on, kept with its absolute path
+    state_.addRecentFile(*inv.common.scenePath);
+    config_.writeRecentFiles(state_.recentFiles());
+  }
+  imguiPlatform_.emplace(window_, config_.imguiIniPath(), config_.readUiScale());
   imguiRenderer_.emplace();
   panel_.emplace(imguiPlatform_->uiScale());
+  panel_->setMonospaceFont(imguiPlatform_->monospaceFont());
+  stats_.font = imguiPlatform_->fontDescription();
   if (shaders_.watching()) stats_.shaderDirectory = shaders_.directory();
   stats_.glRenderer = glRendererString();
   stats_.glVersion = glVersionString();
-  stats_.samples = window_.samples();
+  stats_.samples = boundFramebufferSamples();  // what the window got, not what was asked for
   stats_.debugContext = isDebugContext();
+}
+
+void Viewer::applyUiScaleRequest() {
+  const std::optional<ViewerState::UiScaleRequest> request = state_.takeUiScaleRequest();
+  if (!request) return;
+  const float from = request->reset ? 1.0f : imguiPlatform_->userScale();
+  const float scale = request->steps == 0 ? from : steppedUiScale(from, request->steps);
+  if (scale != imguiPlatform_->userScale()) {
+    imguiPlatform_->setUserScale(scale);
+    imguiRenderer_->reloadFonts();
+    panel_->setUiScale(imguiPlatform_->uiScale());
+    panel_->setMonospaceFont(imguiPlatform_->monospaceFont());
+    config_.writeUiScale(scale);
+  }
+  state_.toasts.post("UI scale " + std::to_string(static_cast<int>(scale * 100 + 0.5f)) + " %");
+  settle_ = kSettleFrames;  // ImGui lays the windows out again at the new size
+}
+
+std::optional<double> Viewer::idleTimeout(bool typing) const {
+  std::optional<double> timeout;
+  const auto sooner = [&](double seconds) { timeout = timeout ? std::min(*timeout, seconds) : seconds; };
+  if (typing) sooner(kCursorBlinkSeconds);
+  if (shaders_.watching()) sooner(ShaderWatcher::kPollSeconds);  // the directory is looked at while idle
+  if (const std::optional<double> expiry = state_.toasts.nextExpiry())
+    sooner(std::max(0.0, *expiry - now()) + 0.01);
+  return timeout;
 }
 
 FramePlan Viewer::plan() const {
   const Size fb = window_.framebufferSize();
-  return planFrame(state_.scene, state_.frameOptions(), std::max(1, fb.width), std::max(1, fb.height));
+  return planFrame(state_.drawnScene(), state_.frameOptions(), std::max(1, fb.width), std::max(1, fb.height));
 }
 
 Picture Viewer::picture(const FramePlan& plan) const {
-  return {state_.snapshot(), plan,          window_.windowSize(), shaderGeneration_, probe_.signature(),
-          stats_.shaderLog,  panel_->fileMessage()};
+  return {state_.snapshot(),    plan,
+          window_.windowSize(), shaderGeneration_,
+          probe_.signature(),   stats_.shaderLog,
+          panel_->fileMessage()};
 }
 
 bool Viewer::wantsFrame() const {
@@ -208,6 +254,11 @@ void Viewer::writeLayout(const FramePlan& plan, const Size& window) {
   ScreenLayout layout = screenLayout(plan, window.width, window.height);
   layout.panel = panel_->panelRect();
   layout.probeWindow = panel_->probeWindowRect();
+  layout.dialog = panel_->dialogRect();
+  layout.widgets = panel_->widgets();
+  for (const Toasts::Toast& t : state_.toasts.shown()) layout.toasts.push_back(t.text);
+  layout.overflow = panel_->overflow();
+  layout.uiScale = imguiPlatform_->userScale();
   std::string json = layoutJson(layout);
   if (json == lastLayout_) return;
   try {
@@ -231,11 +282,14 @@ void Viewer::saveScreenshot(const FrameTarget& target, const std::string& path, 
     }
     writePng(path, readFramebuffer(target));  // atomic: a failed write leaves no file
     panel_->setScreenshotResult("screenshot saved: " + absolute(path), false);
+    state_.toasts.post("screenshot saved: " + absolute(path), ToastKind::Success);
   } catch (const std::exception& e) {
-    if (fromCommandLine)
+    if (fromCommandLine) {
       screenshotError_ = e.what();
-    else
+    } else {
       panel_->setScreenshotResult(e.what(), true);
+      state_.toasts.post(e.what(), ToastKind::Error);
+    }
   }
 }
 
@@ -246,10 +300,10 @@ void Viewer::frame(bool fixedRun, bool lastFixedFrame, double seconds) {
   imguiPlatform_->newFrame();
   // Decided now, after NewFrame: ImGui has seen this frame's presses and pointer position.
   const ImGuiIO& io = ImGui::GetIO();
-  const bool mouseCaptured = io.WantCaptureMouse, keyboardCaptured = io.WantCaptureKeyboard;
+  const bool mouseCaptured = io.WantCaptureMouse;
   state_.setWindowSize(win.width, win.height);
   const std::vector<InputEvent> events = window_.takeEvents();
-  for (const InputEvent& e : events) state_.handle(e, mouseCaptured, keyboardCaptured);
+  panel_->handleInput(state_, events);  // Esc and the keys go to the innermost popup first
   if (auto request = state_.takeProbeRequest()) probe_.pick(*request);
   state_.animate(seconds);
   if (!mouseCaptured && (state_.overDivider(io.MousePos.x) ||
@@ -258,6 +312,8 @@ void Viewer::frame(bool fixedRun, bool lastFixedFrame, double seconds) {
   panel_->build(state_, stats_, probe_.display());
   panel_->drawSplitDecorations(state_, win.height);
   if (panel_->takeRecentChanged()) config_.writeRecentFiles(state_.recentFiles());
+  // A finished change (not a drag still under way, not a widget still held) is one undo step.
+  state_.commitChange(ImGui::IsAnyItemActive(), now());
 
   const FramePlan plan = this->plan();
   lastDrawn_ = picture(plan);  // what this frame shows; the probe's numbers below may add to it
@@ -293,18 +349,18 @@ int Viewer::run() {
   int drawn = 0;
   auto last = Clock::now();
   while (!state_.quitRequested()) {
+    applyUiScaleRequest();
+    state_.toasts.update(now());
     const Size fb = window_.framebufferSize();
     const bool minimised = fb.width <= 0 || fb.height <= 0;
     const bool typing = ImGui::GetIO().WantTextInput;
     if (fixedRun || (!minimised && wantsFrame()))
       window_.pollEvents();
-    else if (typing)
-      window_.waitEvents(shaders_.watching() ? ShaderWatcher::kPollSeconds : kCursorBlinkSeconds);
-    else if (shaders_.watching())
-      window_.waitEvents(ShaderWatcher::kPollSeconds);  // the shader directory is looked at while idle
+    else if (const std::optional<double> timeout = idleTimeout(typing))
+      window_.waitEvents(*timeout);
     else
       window_.waitEvents();  // idle: no CPU until the next event
-    if (window_.closeRequested()) state_.requestQuit();
+    state_.toasts.update(now());  // one whose time is up is gone in the frame drawn now
     if (shaders_.changed()) {
       // On failure the renderer keeps its last good programs; the log stays in the panel until a
       // later edit compiles.
@@ -314,7 +370,7 @@ int Viewer::run() {
     if (window_.framebufferSize().width <= 0 || window_.framebufferSize().height <= 0) {
       // Minimised: nothing to draw into. Close requests still count.
       for (const InputEvent& e : window_.takeEvents())
-        if (std::holds_alternative<CloseEvent>(e)) state_.requestQuit();
+        if (std::holds_alternative<CloseEvent>(e)) state_.requestClose();
       last = Clock::now();
       continue;
     }

@@ -25,9 +25,15 @@ ScreenRect currentWindowRect() {
 }  // namespace
 
 void ViewerPanel::build(ViewerState& state, const PanelStats& stats, const ProbeDisplay& probe) {
+  if (panelRect_) lastPanelWidth_ = float(panelRect_->width);
+  lastProbeRect_ = probeRect_;
   panelRect_.reset();
   probeRect_.reset();
-  if (!state.view.panelVisible) return;
+  dialogRect_.reset();
+  widgets_.clear();
+  overflow_.clear();
+  recordWidgetsIn(&widgets_);
+  if (!state.view.panelVisible) return endFrame(state);
   if (!pathInitialised_) {
     path_ = state.scenePath().empty() ? "scene.json" : state.scenePath();
     pathInitialised_ = true;
@@ -40,17 +46,14 @@ void ViewerPanel::build(ViewerState& state, const PanelStats& stats, const Probe
   // window: its scroll bar then reaches every section, and it grows back with the window.
   const float height = std::max(120.0f, viewport->WorkSize.y - 16);
   ImGui::SetNextWindowSizeConstraints(ImVec2(200 * uiScale_, height), ImVec2(FLT_MAX, height));
-  ImGui::Begin("eggshade");
+  if (resizeBy_ != 1 && lastPanelWidth_ > 0)
+    ImGui::SetNextWindowSize(ImVec2(lastPanelWidth_ * resizeBy_, height), ImGuiCond_Always);
+  ImGui::Begin("eggshade", nullptr, ImGuiWindowFlags_MenuBar);
   panelRect_ = currentWindowRect();
+  menuBar(state);
+  if (openSections_) openAllSections(*openSections_);
   // Widgets fill the panel's width but leave room for their labels on the right.
   ImGui::PushItemWidth(-ImGui::GetFontSize() * 8.5f);
-  if (!state.notice().empty()) {
-    ImGui::PushStyleColor(ImGuiCol_Text, kNoticeColour);
-    ImGui::TextWrapped("%s", state.notice().c_str());
-    ImGui::PopStyleColor();
-    if (ImGui::SmallButton("dismiss")) state.setNotice({});
-    ImGui::Separator();
-  }
   const bool focusPath = state.takeOpenFocusRequest();
   shadersSection(stats);
   shadingSection(state);
@@ -63,8 +66,11 @@ void ViewerPanel::build(ViewerState& state, const PanelStats& stats, const Probe
   statsSection(stats);
   controlsSection();
   ImGui::PopItemWidth();
+  overflow_["panel"] = std::max(double(contentOverflow()), panelRect_->x + panelRect_->width -
+                                                               (viewport->WorkPos.x + viewport->WorkSize.x));
   ImGui::End();
   probeWindow(state, probe);
+  endFrame(state);
 }
 
 void ViewerPanel::shadingSection(ViewerState& state) {
@@ -106,25 +112,21 @@ void ViewerPanel::shadingSection(ViewerState& state) {
       "Encodes the final colour with the sRGB curve, as GL_FRAMEBUFFER_SRGB does. Off, like the "
       "legacy pipeline of the lab.");
 
-  int n = s.subdivisions;
-  if (ImGui::SliderInt("subdivisions", &n, kMinSubdivisions, kMaxSubdivisions, "%d",
-                       ImGuiSliderFlags_Logarithmic)) {
-    // Dragging snaps to the even values the mesh needs; a typed odd value is refused.
-    const bool dragging = ImGui::IsItemActive() && ImGui::IsMouseDown(ImGuiMouseButton_Left);
-    if (dragging && n % 2 && n < kMaxSubdivisions) ++n;
-    if (auto message = acceptSubdivisionsEdit(n, s.subdivisions)) state.setNotice(*message);
-    s.subdivisions = n;
-  }
+  // Dragging snaps to the even values the mesh needs; a typed odd value is refused.
+  subdivisionsSlider("subdivisions", s.subdivisions);
   help(
       "The (u,v) square split into N x N steps; the mesh is rebuilt at once. Even, 4 to 2048 "
-      "(Ctrl+click to type).");
+      "(click the number to type one, Enter applies it).");
   ImGui::Checkbox("wireframe (W)", &state.view.wireframe);
   ImGui::SameLine();
   ImGui::Checkbox("normals (N)", &state.view.normals);
   ImGui::Checkbox("light markers (L)", &state.view.lightMarkers);
-  ImGui::SameLine();
+  sameLineIfFits(ImGui::GetFrameHeight() + ImGui::CalcTextSize("animate lights").x +
+                 4 * ImGui::GetStyle().ItemInnerSpacing.x);
   ImGui::Checkbox("animate lights", &state.view.animateLights);
-  help("The lights orbit the egg; the only time the viewer redraws without input.");
+  help(
+      "The lights orbit the egg (the only time the viewer redraws without input). A view: the scene "
+      "is not changed, and the lights are back where they were when it stops.");
   colour("background", "background", s.background, state);
   colour("global ambient", "ambient", s.globalAmbient, state);
 }
@@ -142,10 +144,14 @@ void ViewerPanel::shadersSection(const PanelStats& stats) {
   ImGui::PushStyleColor(ImGuiCol_Text, kErrorColour);
   ImGui::TextWrapped("the last edit does not compile: the last good programs stay in use");
   ImGui::PopStyleColor();
-  // The log as the compiler wrote it, in the (monospace) default font, scrollable both ways.
-  ImGui::BeginChild("shader log", ImVec2(0, ImGui::GetTextLineHeightWithSpacing() * 8), true,
-                    ImGuiWindowFlags_HorizontalScrollbar);
+  // The log as the compiler wrote it, monospaced, its long lines wrapped (none is cut at the
+  // panel's edge), scrollable.
+  ImGui::BeginChild("shader log", ImVec2(0, ImGui::GetTextLineHeightWithSpacing() * 8), true);
+  if (monospace_) ImGui::PushFont(monospace_);
+  ImGui::PushTextWrapPos(0.0f);
   ImGui::TextUnformatted(stats.shaderLog.c_str());
+  ImGui::PopTextWrapPos();
+  if (monospace_) ImGui::PopFont();
   ImGui::EndChild();
 }
 
@@ -157,8 +163,9 @@ void ViewerPanel::comparisonSection(ViewerState& state) {
   shadingCombo("left", v.compareLeft);
   shadingCombo("right", v.compareRight);
   float split = static_cast<float>(v.split * 100);
-  if (ImGui::SliderFloat("divider", &split, float(controls::kSplitMin * 100), float(controls::kSplitMax * 100),
-                         "%.0f %%", ImGuiSliderFlags_AlwaysClamp | ImGuiSliderFlags_NoInput))
+  if (ImGui::SliderFloat("divider", &split, float(controls::kSplitMin * 100),
+                         float(controls::kSplitMax * 100), "%.0f %%",
+                         ImGuiSliderFlags_AlwaysClamp | ImGuiSliderFlags_NoInput))
     v.split = split / 100.0;
 }
 
@@ -171,10 +178,14 @@ void ViewerPanel::materialSection(ViewerState& state) {
     if (p.material == m) current = p.name;
   if (ImGui::BeginCombo("preset", current)) {
     for (const MaterialPreset& p : presets)
-      if (ImGui::Selectable(p.name, current == p.name)) m = p.material;
+      if (ImGui::Selectable(p.name, current == p.name)) {
+        m = p.material;
+        state.nameChange(std::string("material: ") + p.name);
+      }
     ImGui::EndCombo();
   }
   help(kMaterialPresetSource);
+  lightRigCombo(state);
   colour("ambient", "material.ambient", m.ambient, state);
   colour("diffuse", "material.diffuse", m.diffuse, state);
   colour("specular", "material.specular", m.specular, state);
@@ -186,28 +197,42 @@ void ViewerPanel::materialSection(ViewerState& state) {
 void ViewerPanel::cameraSection(ViewerState& state) {
   if (!ImGui::CollapsingHeader("Camera")) return;
   Camera& c = state.scene.camera;
-  slider("azimuth##camera", "camera.azimuth", c.azimuth, -180, 180, "%.1f deg", rules::kAngle, state);
+  slider("azimuth##camera", "camera.azimuth", c.azimuth, -180, 180, "%.1f°", rules::kAngle, state);
   slider("elevation##camera", "camera.elevation", c.elevation, rules::kCameraElevation.min,
-         rules::kCameraElevation.max, "%.1f deg", rules::kCameraElevation, state);
+         rules::kCameraElevation.max, "%.1f°", rules::kCameraElevation, state);
   slider("distance##camera", "camera.distance", c.distance, rules::kCameraDistance.min, rules::kCameraDistance.max,
          "%.2f", rules::kCameraDistance, state, ImGuiSliderFlags_Logarithmic);
-  slider("fov", "camera.fov", c.fov, rules::kFov.min, rules::kFov.max, "%.1f deg", rules::kFov, state);
+  slider("fov", "camera.fov", c.fov, rules::kFov.min, rules::kFov.max, "%.1f°", rules::kFov, state);
   if (ImGui::Button("reset camera (R)")) state.resetCamera();
 }
 
 void ViewerPanel::statsSection(const PanelStats& stats) {
   if (!ImGui::CollapsingHeader("Stats", ImGuiTreeNodeFlags_DefaultOpen)) return;
-  ImGui::Text("frame: %.2f ms (drawn only when something changes)", stats.frameMs);
-  ImGui::Text("triangles: %zu", stats.triangles);
-  ImGui::Text("framebuffer: %d x %d, MSAA %s", stats.framebufferWidth, stats.framebufferHeight,
-              stats.samples > 1 ? std::to_string(stats.samples).c_str() : "off");
+  ImGui::TextWrapped("frame: %.2f ms (drawn only when something changes)", stats.frameMs);
+  ImGui::TextWrapped("triangles: %zu", stats.triangles);
+  ImGui::TextWrapped("framebuffer: %d x %d, MSAA %s", stats.framebufferWidth, stats.framebufferHeight,
+                     stats.samples > 1 ? std::to_string(stats.samples).c_str() : "off");
   ImGui::TextWrapped("GL_RENDERER: %s", stats.glRenderer.c_str());
   ImGui::TextWrapped("GL_VERSION: %s%s", stats.glVersion.c_str(), stats.debugContext ? " (debug)" : "");
+  if (!stats.font.empty()) ImGui::TextWrapped("font: %s", stats.font.c_str());
 }
 
 void ViewerPanel::controlsSection() {
   if (!ImGui::CollapsingHeader("Controls")) return;
-  ImGui::TextUnformatted((controlsText(1) + "Ctrl+click a slider to type a value.").c_str());
+  // Two columns, the actions wrapped in theirs: nothing is cut at the panel's edge.
+  if (ImGui::BeginTable("controls", 2, ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_RowBg)) {
+    ImGui::TableSetupColumn("input", ImGuiTableColumnFlags_WidthFixed);
+    ImGui::TableSetupColumn("action", ImGuiTableColumnFlags_WidthStretch);
+    for (const Control& c : kControls) {
+      ImGui::TableNextRow();
+      ImGui::TableSetColumnIndex(0);
+      ImGui::TextUnformatted(c.input);
+      ImGui::TableSetColumnIndex(1);
+      ImGui::TextWrapped("%s", c.action);
+    }
+    ImGui::EndTable();
+  }
+  ImGui::TextWrapped("Click a slider's number (or Ctrl+click the slider) to type a value; Enter applies it.");
 }
 
 void ViewerPanel::drawSplitDecorations(const ViewerState& state, double windowHeight) {

@@ -1,17 +1,23 @@
 // The Dear ImGui panel: edits the one Scene and the view options of a ViewerState live. Its
 // sections are spread over viewer_panel.cpp (layout, shading, material, camera, stats),
-// panel_lights.cpp, panel_probe.cpp and panel_scene.cpp.
+// panel_lights.cpp, panel_probe.cpp and panel_scene.cpp; its menu bar is panel_menu.cpp, the
+// unsaved-changes dialog panel_dialogs.cpp, the file browser panel_files.cpp and the toasts
+// panel_toasts.cpp.
 #pragma once
 
 #include <cstddef>
+#include <map>
 #include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "app/file_browser.hpp"
 #include "app/layout_log.hpp"
 #include "app/probe_tracker.hpp"
 #include "app/viewer_state.hpp"
+
+struct ImFont;
 
 namespace eggshade {
 
@@ -25,16 +31,34 @@ struct PanelStats {
   bool debugContext = false;
   std::string shaderDirectory;  // --shaders DIR (watched), empty: the embedded shaders
   std::string shaderLog;        // the last failed reload's compiler log; empty once it compiles
+  std::string font;             // the panel's font file, or the built-in font
 };
 
 class ViewerPanel {
  public:
   // `uiScale`: the monitor's content scale, for the panel's first size.
   explicit ViewerPanel(float uiScale) : uiScale_(uiScale) {}
+  // A new UI scale (Ctrl+= / Ctrl+-): the panel and the Probe window are resized to match.
+  void setUiScale(float uiScale);
+  // The font for logs and columns of numbers (it changes with the UI scale).
+  void setMonospaceFont(ImFont* font) { monospace_ = font; }
 
   // Builds this frame's panel (between ImGui::NewFrame and Render). Opening and saving scene
   // files happens here; their errors show in the panel.
   void build(ViewerState& state, const PanelStats& stats, const ProbeDisplay& probe);
+  // Whether a popup, menu or the file browser is open (the unsaved-changes dialog aside, which
+  // the state answers): Esc then closes the innermost one, and the scene ignores the keys.
+  bool popupOpen() const;
+  // Esc with a popup open: closes the innermost one (the file browser as its Cancel does).
+  void closeInnermostPopup(ViewerState& state);
+  // This frame's input (after ImGui::NewFrame): Esc to the innermost popup, the rest to the state
+  // unless the panel has the keyboard or the mouse.
+  void handleInput(ViewerState& state, const std::vector<InputEvent>& events);
+  // Where the last frame drew what the window tests click, by name ("menu.file", "recent.0",
+  // "dialog.discard"...), and how far each window's content reached past its right edge.
+  const std::map<std::string, ScreenRect>& widgets() const { return widgets_; }
+  const std::map<std::string, double>& overflow() const { return overflow_; }
+  const std::optional<ScreenRect>& dialogRect() const { return dialogRect_; }
   // What the scene shows over the wipe view: the divider and the two shadings' names.
   void drawSplitDecorations(const ViewerState& state, double windowHeight);
   // A screenshot's outcome, shown in the Scene section.
@@ -64,6 +88,24 @@ class ViewerPanel {
   void controlsSection();
   void openScene(ViewerState& state, const std::string& path);
   void saveScene(ViewerState& state, const std::string& path);
+  // panel_files.cpp: the state's file requests (Ctrl+S, Ctrl+O, a dropped file...) and the browser.
+  void fileRequests(ViewerState& state);
+  void fileBrowser(ViewerState& state);
+  void recentMenu(ViewerState& state);
+  // panel_menu.cpp, panel_dialogs.cpp, panel_toasts.cpp.
+  void menuBar(ViewerState& state);
+  void unsavedDialog(ViewerState& state);
+  void toasts(const ViewerState& state);
+  void lightRigCombo(ViewerState& state);
+  // Sets every section of the panel open (or closed) in the next frame: View > Expand all.
+  void openAllSections(bool open);
+  // Records where the last item was drawn under `name` (widgets()).
+  void mark(const std::string& name);
+  // Records where the next item, `width` wide and a frame high, will be drawn (a combo: once open,
+  // its popup is the last item).
+  void markNext(const std::string& name, float width);
+  // After the panel (shown or hidden): the dialogs, the browser, the toasts, the keyboard focus.
+  void endFrame(ViewerState& state);
 
   float uiScale_;
   std::string path_;  // the Scene section's path field
@@ -72,7 +114,17 @@ class ViewerPanel {
   bool fileFailed_ = false;
   bool showFileMessage_ = false;
   bool recentChanged_ = false;
-  std::optional<ScreenRect> panelRect_, probeRect_;
+  std::optional<ScreenRect> panelRect_, probeRect_, dialogRect_;
+  std::map<std::string, ScreenRect> widgets_;
+  std::map<std::string, double> overflow_;
+  float resizeBy_ = 1;  // the UI scale changed by this factor: the windows follow once
+  float lastPanelWidth_ = 0;
+  std::optional<ScreenRect> lastProbeRect_;
+  std::optional<bool> openSections_;
+  ImFont* monospace_ = nullptr;
+  FileBrowser browser_;
+  bool browserOpen_ = false, browserFocus_ = false;
+  std::string browserError_, overwrite_;  // overwrite_: the file a Save would replace, awaiting "Replace"
 };
 
 }  // namespace eggshade

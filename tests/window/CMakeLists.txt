@@ -2,6 +2,10 @@
 # installs them).
 add_executable(window_image_check window_image_check.cpp)
 target_link_libraries(window_image_check PRIVATE eggshade_core eggshade_warnings nlohmann_json::nlohmann_json)
+# The window manager's close button, which Xvfb has none of (libx11-dev).
+find_package(X11 REQUIRED)
+add_executable(window_close window_close.cpp)
+target_link_libraries(window_close PRIVATE X11::X11 eggshade_warnings)
 
 set(_tools_missing "")
 foreach(tool Xvfb xdotool import)
@@ -15,7 +19,9 @@ add_test(NAME window_no_display
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_no_display.sh $<TARGET_FILE:eggshade>)
 
 foreach(case opens shading_keys drag scroll light_drag screenshot_option
-        terms_solo_normals probe shader_watch open_bad_scene window_survival)
+        terms_solo_normals probe shader_watch open_bad_scene window_survival
+        escape_popups unsaved_dialog save_keys undo_orbit tab_focus no_subcommand recent_elsewhere
+        legible_panel typed_value)
   if(_tools_missing)
     add_test(NAME window_${case}
              COMMAND sh -c "echo 'missing ${_tools_missing} (run make deps)'; exit 1")

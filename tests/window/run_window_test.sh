@@ -10,7 +10,7 @@ work=$4
 mkdir -p "$work.x"
 numberfile="$work.x/display"
 : >"$numberfile"
-Xvfb -displayfd 3 -screen 0 1280x800x24 -nolisten tcp -noreset 3>"$numberfile" 2>"$work.x/xvfb.log" &
+Xvfb -displayfd 3 -screen 0 1920x1080x24 -nolisten tcp -noreset 3>"$numberfile" 2>"$work.x/xvfb.log" &
 xvfb=$!
 trap 'kill $xvfb 2>/dev/null; wait $xvfb 2>/dev/null' EXIT
 for _ in $(seq 1 300); do

@@ -6,6 +6,7 @@
 set -u -o pipefail
 
 CASE=$1 EGGSHADE=$2 CHECK=$3 WORK=$4
+CLOSE=$(dirname "$CHECK")/window_close  # the window manager's close button (WM_DELETE_WINDOW)
 SHADERS_SRC=$(cd "$(dirname "$0")/../../shaders" && pwd)
 rm -rf "$WORK" && mkdir -p "$WORK/cwd" "$WORK/shots" "$WORK/config" "$WORK/home"
 SHOTS=$WORK/shots
@@ -81,11 +82,14 @@ wait_display() {
   done
 }
 
+# start_viewer [ARGS]: `eggshade view --width W --height H ARGS` in $CWD (default $WORK/cwd);
+# SUBCOMMAND= (empty) starts it without `view`.
 start_viewer() {
   wait_display
+  WID=""
   # A fresh config directory and HOME: the test also checks where the viewer writes.
-  (cd "$WORK/cwd" && exec env XDG_CONFIG_HOME="$WORK/config" HOME="$WORK/home" EGGSHADE_GL_DEBUG=1 \
-     "$EGGSHADE" view --width $WIDTH --height $HEIGHT "$@" 2>"$WORK/stderr") &
+  (cd "${CWD:-$WORK/cwd}" && exec env XDG_CONFIG_HOME="$WORK/config" HOME="$WORK/home" EGGSHADE_GL_DEBUG=1 \
+     "$EGGSHADE" ${SUBCOMMAND-view} --width $WIDTH --height $HEIGHT "$@" 2>"$WORK/stderr") &
   PID=$!
   local deadline=$((SECONDS + TIMEOUT))
   while [ -z "$WID" ]; do
@@ -125,11 +129,33 @@ wait_stable() {
     # swap an X window shows whatever the server left there (white, under load), which is stable
     # too and would pass for an egg.
     if "$CHECK" same "$prev" "$cur" 0 0 $WIDTH $HEIGHT 0 >/dev/null &&
-       [ "$("$CHECK" coverage "$cur" 380 $((HEIGHT - 20)) 16 16)" -eq 0 ] &&
+       [ "$("$CHECK" coverage "$cur" $(free_corner))" -eq 0 ] &&
        [ "$("$CHECK" coverage "$cur" $EGG)" -gt 20000 ]; then
       echo "$cur"
       return 0
     fi
+    prev=$cur
+  done
+  return 1
+}
+
+# A 16x16 square at the bottom left of the window's part right of the panel, clear of the egg, the
+# Probe window and the toasts (bottom right): only the background shows there.
+free_corner() {
+  local x y w h
+  read -r x y w h <<<"$(where free)"
+  echo $((x + 10)) $((HEIGHT - 26)) 16 16
+}
+
+# Waits until two captures in a row are alike (the viewer has drawn its last input), whatever
+# they show: when the panel and the Probe window cover the whole window no background is left.
+wait_settled() {
+  local deadline=$((SECONDS + TIMEOUT)) prev cur
+  prev=$(capture settled) || return 1
+  while [ $SECONDS -le $deadline ]; do
+    sleep 0.4
+    cur=$(capture settled) || return 1
+    "$CHECK" same "$prev" "$cur" 0 0 $WIDTH $HEIGHT 0 >/dev/null && return 0
     prev=$cur
   done
   return 1
@@ -180,20 +206,84 @@ drag() {  # BUTTON X0 Y0 X1 Y1: press, move in steps, release (window coordinate
 
 key() { xdotool key --clearmodifiers "$@"; }
 
+# Waits until the viewer says it draws the widget NAME (layout log) and prints its box.
+wait_widget() {
+  local deadline=$((SECONDS + TIMEOUT)) box
+  until box=$(where "w:$1"); do
+    [ $SECONDS -gt $deadline ] && fail "the viewer never showed the widget $1"
+    sleep 0.2
+  done
+  echo "$box"
+}
+
+# Waits until the widget NAME is no longer drawn (a menu or popup closed).
+wait_widget_gone() {
+  local deadline=$((SECONDS + TIMEOUT))
+  while where "w:$1" >/dev/null; do
+    [ $SECONDS -gt $deadline ] && fail "the widget $1 is still shown"
+    sleep 0.2
+  done
+}
+
+# Moves the pointer to the middle of the widget NAME; with "click", clicks it.
+point_widget() {
+  local x y w h
+  read -r x y w h <<<"$(wait_widget "$1")"
+  xdotool mousemove --window "$WID" $((x + w / 2)) $((y + h / 2))
+  sleep 0.2
+  [ "${2:-}" = click ] && xdotool click 1
+  return 0
+}
+
+wait_title() {
+  local deadline=$((SECONDS + TIMEOUT))
+  until [ "$(xdotool getwindowname "$WID" 2>/dev/null)" = "$1" ]; do
+    [ $SECONDS -gt $deadline ] && fail "the title is '$(xdotool getwindowname "$WID")', want '$1'"
+    sleep 0.2
+  done
+}
+
+# Waits until no toast is shown (they go after a few seconds): whole-window comparisons after one.
+wait_no_toasts() {
+  local deadline=$((SECONDS + TIMEOUT))
+  while [ -n "$("$CHECK" json "$LAYOUT" /toasts)" ]; do
+    [ $SECONDS -gt $deadline ] && fail "toasts still shown: $("$CHECK" json "$LAYOUT" /toasts)"
+    sleep 0.3
+  done
+}
+
+# Waits until a toast containing TEXT is shown.
+wait_toast() {
+  local deadline=$((SECONDS + TIMEOUT))
+  until "$CHECK" json "$LAYOUT" /toasts | grep -qF -- "$1"; do
+    [ $SECONDS -gt $deadline ] && fail "no toast saying '$1' (shown: $("$CHECK" json "$LAYOUT" /toasts))"
+    sleep 0.2
+  done
+}
+
 quit_viewer() {
-  # With unsaved changes the first Esc only warns; Esc again quits (a viewer already gone
-  # after the first one never sees the second).
+  # With unsaved changes Esc opens the unsaved-changes dialog, whose D quits without saving.
   key Escape
-  local deadline=$((SECONDS + TIMEOUT)) pressed=1
+  local deadline=$((SECONDS + TIMEOUT))
   while kill -0 "$PID" 2>/dev/null; do
     [ $SECONDS -gt $deadline ] && fail "Esc did not close the viewer"
     sleep 0.3
-    if [ $pressed -lt 2 ] && kill -0 "$PID" 2>/dev/null; then key Escape; pressed=2; fi
+    if where dialog >/dev/null 2>&1 && kill -0 "$PID" 2>/dev/null; then key d; fi
+  done
+  wait_exit
+}
+
+# The viewer has exited (or exits within the timeout) with status 0 and no error on stderr.
+wait_exit() {
+  local deadline=$((SECONDS + TIMEOUT))
+  while kill -0 "$PID" 2>/dev/null; do
+    [ $SECONDS -gt $deadline ] && fail "the viewer did not exit"
+    sleep 0.2
   done
   wait "$PID"
   local rc=$?
   PID=""
-  [ $rc -eq 0 ] || fail "the viewer exited with $rc after Esc"
+  [ $rc -eq 0 ] || fail "the viewer exited with $rc"
   # A case that breaks a shader on purpose allows the compiler's own messages (KHR_debug reports
   # them, but they are not GL errors: EGGSHADE_GL_DEBUG=1 would have made the exit status 1).
   if grep -v -E "${ALLOWED_STDERR:-^\$}" "$WORK/stderr" | grep -q "error"; then fail "the viewer reported an error"; fi
@@ -223,7 +313,9 @@ case_opens() {
     shot=$(ls "$WORK/cwd"/eggshade-*.png 2>/dev/null | head -1)
     sleep 0.2
   done
-  sleep 0.5  # the file is renamed into place complete, the capture must show the same frame
+  # F12 says so in a toast (the panel's Scene section is closed), which then goes.
+  wait_toast "screenshot saved: $WORK/cwd/eggshade-"
+  wait_no_toasts
   local now
   now=$(wait_stable) || fail "unstable after F12"
   [ "$("$CHECK" size "$shot")" = "$WIDTH $HEIGHT" ] || fail "screenshot size $("$CHECK" size "$shot")"
@@ -320,6 +412,14 @@ case_screenshot_option() {
   start_viewer
   "$CHECK" same "$out" "$STABLE" 0 0 $WIDTH $HEIGHT 0.01 || fail "the --screenshot image differs from the window"
   quit_viewer
+  # More samples than the GL has: exit 1, one line, as `render --samples` (README "Command line").
+  (cd "$WORK/cwd" && env XDG_CONFIG_HOME="$WORK/config" HOME="$WORK/home" \
+     timeout $TIMEOUT "$EGGSHADE" view --samples 16 --frames 1 --screenshot "$WORK/shots/sixteen.png" 2>"$WORK/stderr")
+  rc=$?
+  [ $rc -eq 1 ] || fail "view --samples 16 exited with $rc, want 1"
+  [ "$(wc -l <"$WORK/stderr")" -eq 1 ] && grep -q '^eggshade: error: --samples 16 is more than this GL supports' "$WORK/stderr" ||
+    fail "view --samples 16: want one line naming --samples, got: $(cat "$WORK/stderr")"
+  [ ! -e "$WORK/shots/sixteen.png" ] || fail "view --samples 16 wrote a screenshot"
   # A failed write: exit 1, one error line, no file left behind.
   (cd "$WORK/cwd" && env XDG_CONFIG_HOME="$WORK/config" HOME="$WORK/home" \
      timeout $TIMEOUT "$EGGSHADE" view --frames 1 --screenshot /nonexistent-dir/x.png 2>"$WORK/stderr")
@@ -445,7 +545,7 @@ case_shader_watch() {
   local orig=$STABLE edited broken fixed redx bluex
   local px py pw ph
   read -r px py pw ph <<<"$PANEL"
-  local LOGAREA="$px $py $pw 130"  # the Shaders section at the top of the panel
+  local LOGAREA="$px $py $pw 260"  # the Shaders section at the top of the panel
   # An edit is picked up: red and blue swap sides.
   sed -i 's/lightingUnclamped(v_position, N, u_eye)/lightingUnclamped(v_position, N, u_eye).bgr/' "$dir/phong.frag"
   grep -q '\.bgr' "$dir/phong.frag" || fail "the test's edit did not apply"
@@ -527,6 +627,233 @@ case_window_survival() {
   shaded=$now
   key t  # terms: ambient only, a large change
   now=$(wait_changed "$shaded" 0.05) || fail "T ignored after the focus came back"
+  quit_viewer
+}
+
+# --- viewer polish (README "The viewer"): Esc, the unsaved-changes dialog, files, undo, focus ---
+
+case_escape_popups() {
+  start_viewer
+  local start=$STABLE open closed
+  # A combo's list open: Esc closes it, and only it.
+  point_widget "light rig" click
+  open=$(wait_changed "$start" 0.002 "$PANEL") || fail "clicking the light rig combo showed no list"
+  key Escape
+  closed=$(wait_changed "$open" 0.002 "$PANEL") || fail "Esc did not close the combo's list"
+  kill -0 "$PID" 2>/dev/null || fail "Esc with a combo open quit the viewer"
+  "$CHECK" same "$start" "$closed" $SCENE 0 || fail "closing the combo changed the scene"
+  # A menu open: the same.
+  point_widget menu.view click
+  wait_widget menu.expand_all >/dev/null
+  key Escape
+  wait_widget_gone menu.expand_all
+  sleep 0.5
+  kill -0 "$PID" 2>/dev/null || fail "Esc with a menu open quit the viewer"
+  # A text edit (the path field, O): Esc ends the edit first.
+  key o
+  wait_differ "$closed" 0.0005 "$PANEL" >/dev/null || fail "O did not focus the path field"
+  key Escape
+  sleep 1
+  kill -0 "$PID" 2>/dev/null || fail "Esc in a text field quit the viewer"
+  # Nothing open and nothing unsaved: Esc quits at once.
+  key Escape
+  wait_exit
+}
+
+case_unsaved_dialog() {
+  start_viewer --subdivisions 16
+  local start=$STABLE edited hidden dialog cancelled
+  key g
+  wait_title "eggshade - default scene *"
+  edited=$(wait_changed "$start" 0.003) || fail "G did not change the egg"
+  key h  # the panel hidden: the dialog must show anyway
+  hidden=$(wait_changed "$edited" 0.1 "$PANEL") || fail "H did not hide the panel"
+  where panel >/dev/null && fail "the viewer says it still shows the panel"
+  key Escape
+  # (wait_differ: a modal dialog dims the whole window, so the background is nowhere to be seen)
+  dialog=$(wait_differ "$hidden" 0.01 "0 0 $WIDTH $HEIGHT") || fail "Esc with unsaved changes showed nothing"
+  where dialog >/dev/null || fail "the viewer says it shows no dialog"
+  kill -0 "$PID" 2>/dev/null || fail "Esc with unsaved changes quit the viewer"
+  # Esc again is the dialog's Cancel: the dialog goes, the viewer stays, the scene is still unsaved.
+  key Escape
+  cancelled=$(wait_changed "$dialog" 0.01 "0 0 $WIDTH $HEIGHT") || fail "Esc did not close the dialog"
+  "$CHECK" same "$hidden" "$cancelled" 0 0 $WIDTH $HEIGHT 0 || fail "cancelling left something on screen"
+  [ "$(xdotool getwindowname "$WID")" = "eggshade - default scene *" ] || fail "cancelling changed the title"
+  # The window's close button asks the same; "Quit without saving" quits.
+  "$CLOSE" "$WID" || fail "could not send WM_DELETE_WINDOW"
+  wait_differ "$cancelled" 0.01 "0 0 $WIDTH $HEIGHT" >/dev/null || fail "the close button showed no dialog"
+  kill -0 "$PID" 2>/dev/null || fail "the close button quit with unsaved changes"
+  point_widget dialog.discard click
+  wait_exit
+  [ -z "$(ls -A "$WORK/cwd")" ] || fail "quitting without saving wrote $(ls "$WORK/cwd")"
+}
+
+case_save_keys() {
+  "$EGGSHADE" scene >"$WORK/cwd/egg.json"
+  start_viewer --scene egg.json
+  [ "$(xdotool getwindowname "$WID")" = "eggshade - egg.json" ] || fail "title $(xdotool getwindowname "$WID")"
+  key g
+  wait_title "eggshade - egg.json *"
+  key ctrl+s
+  wait_title "eggshade - egg.json"
+  grep -q '"shading": "gouraud"' "$WORK/cwd/egg.json" || fail "Ctrl+S did not write the edit: $(head -5 "$WORK/cwd/egg.json")"
+  wait_toast "saved egg.json"
+  # The unsaved mark follows undo and redo: back past the save, then forward to it.
+  key ctrl+z
+  wait_title "eggshade - egg.json *"
+  key ctrl+shift+z
+  wait_title "eggshade - egg.json"
+  [ -z "$(ls -A "$WORK/cwd" | grep -v '^egg.json$')" ] || fail "files left beside the scene: $(ls -A "$WORK/cwd")"
+  quit_viewer
+}
+
+case_undo_orbit() {
+  start_viewer --subdivisions 16
+  local first=$STABLE orbited undone redone
+  drag 1 $(egg_point 0.5 0.4) $(egg_point 1.0 0.7)
+  orbited=$(wait_changed "$first" 0.05) || fail "the orbit did not change the view"
+  wait_title "eggshade - default scene *"
+  key ctrl+z
+  wait_title "eggshade - default scene"
+  wait_toast "undo: camera"
+  wait_no_toasts
+  undone=$(wait_stable) || fail "unstable after Ctrl+Z"
+  # The same scene to the last bit: the same image, not one pixel differs.
+  "$CHECK" same "$first" "$undone" $SCENE 0 || fail "Ctrl+Z after an orbit did not give back the first image"
+  key ctrl+shift+z
+  wait_title "eggshade - default scene *"
+  wait_no_toasts
+  redone=$(wait_stable) || fail "unstable after Ctrl+Shift+Z"
+  "$CHECK" same "$orbited" "$redone" $SCENE 0 || fail "Ctrl+Shift+Z did not give back the orbit"
+  quit_viewer
+}
+
+case_tab_focus() {
+  start_viewer --subdivisions 16
+  local start=$STABLE wire flat
+  # The pointer over the scene: Tab must not reach into the panel, so W and F still work.
+  xdotool mousemove --window "$WID" $(egg_point 1.2 0.5)
+  sleep 0.5
+  key Tab
+  sleep 0.5
+  key w
+  wire=$(wait_changed "$start" 0.01) || fail "W after Tab did not show the wireframe"
+  key f
+  flat=$(wait_changed "$wire" 0.003) || fail "F after Tab did not change the shading"
+  quit_viewer
+}
+
+case_no_subcommand() {
+  printf '{"lights":[{"diffuse":[0,1,0]}]}\n' >"$WORK/cwd/green.json"
+  SUBCOMMAND="" start_viewer --scene green.json
+  [ "$(xdotool getwindowname "$WID")" = "eggshade - green.json" ] || fail "eggshade --scene F: title $(xdotool getwindowname "$WID")"
+  local r g b
+  read -r r g b < <("$CHECK" pixel "$STABLE" $(egg_point 0.35 0.45))
+  [ "$g" -gt $((r + 40)) ] && [ "$g" -gt $((b + 40)) ] || fail "the scene file's green light is not shown ($r,$g,$b)"
+  quit_viewer
+}
+
+case_recent_elsewhere() {
+  mkdir -p "$WORK/cwd/a" "$WORK/cwd/b"
+  printf '{"lights":[{"diffuse":[0,1,0]}]}\n' >"$WORK/cwd/a/green.json"
+  CWD=$WORK/cwd/a start_viewer --scene green.json  # a path relative to where it was started
+  quit_viewer
+  grep -qx "$WORK/cwd/a/green.json" "$WORK/config/eggshade/recent-scenes.txt" ||
+    fail "the recent file is not kept as an absolute path: $(cat "$WORK/config/eggshade/recent-scenes.txt")"
+  # From another working directory: File > Open Recent > the file, one click.
+  CWD=$WORK/cwd/b start_viewer
+  local start=$STABLE
+  point_widget menu.file click
+  point_widget menu.recent
+  point_widget recent.0 click
+  wait_title "eggshade - green.json"
+  wait_changed "$start" 0.01 >/dev/null || fail "opening the recent file did not change the egg"
+  quit_viewer
+}
+
+# Every window's content within its right edge, as the viewer measures it (overflow 0).
+no_text_cut() {
+  local name value
+  for name in panel probe_window; do
+    value=$("$CHECK" json "$LAYOUT" "/overflow/$name") || fail "the viewer did not measure the $name"
+    awk -v v="$value" 'BEGIN { exit !(v == 0) }' || fail "$1: text cut at the $name's edge ($value points past it)"
+  done
+}
+
+# The panel with the most text it shows: every section open (View > Expand all), the Probe window,
+# a solo banner.
+show_everything() {
+  point_widget menu.view click
+  point_widget menu.expand_all click
+  wait_widget_gone menu.expand_all
+  probe_click $(egg_point 0.4 0.4)
+  key shift+1
+  sleep 0.5
+}
+
+wait_ui_scale() {
+  local deadline=$((SECONDS + TIMEOUT))
+  until [ "$("$CHECK" json "$LAYOUT" /ui_scale)" = "$1" ]; do
+    [ $SECONDS -gt $deadline ] && fail "UI scale $("$CHECK" json "$LAYOUT" /ui_scale), want $1"
+    sleep 0.2
+  done
+}
+
+case_legible_panel() {
+  WIDTH=1920 HEIGHT=1080
+  start_viewer --subdivisions 16
+  show_everything
+  key ctrl+equal
+  key ctrl+equal
+  wait_ui_scale 1.5
+  wait_no_toasts
+  wait_settled || fail "unstable at UI scale 1.5"
+  no_text_cut "1920x1080 at UI scale 1.5"
+  grep -qx 'ui-scale=1.500000' "$WORK/config/eggshade/settings.txt" || fail "the UI scale is not kept in the config"
+  quit_viewer
+  # The next run starts at the scale kept; the smaller windows at 1.5, then all three at 1.
+  start_viewer --subdivisions 16
+  wait_ui_scale 1.5
+  show_everything
+  local size scale
+  for scale in 1.5 1.0; do
+    [ $scale = 1.0 ] && { key ctrl+0; wait_ui_scale 1.0; }
+    for size in "1280 800" "900 600" "1920 1080"; do
+      xdotool windowsize "$WID" $size
+      WIDTH=${size% *} HEIGHT=${size#* }
+      sleep 1
+      wait_settled || fail "unstable at $size"
+      no_text_cut "$size at UI scale $scale"
+    done
+  done
+  quit_viewer
+}
+
+# The pointer to the scene's bottom-left corner: no tooltip of the panel's over the egg.
+away_from_panel() {
+  xdotool mousemove --window "$WID" $(free_corner | awk '{ print $1, $2 }')
+  sleep 0.2
+}
+
+case_typed_value() {
+  start_viewer
+  local start=$STABLE typed applied refused
+  # Typing into the subdivisions box changes nothing until Enter: no "1" before the "16".
+  point_widget value:egg.subdivisions click
+  away_from_panel
+  xdotool type --delay 80 16
+  typed=$(wait_differ "$start" 0.0002 "$PANEL") || fail "typing showed nothing in the box"
+  sleep 1
+  "$CHECK" same "$start" "$(capture typing)" $EGG 0 || fail "the mesh changed before Enter"
+  key Return
+  applied=$(wait_changed "$start" 0.003) || fail "Enter did not apply N = 16"
+  # An odd value is refused under the slider, the mesh stays.
+  point_widget value:egg.subdivisions click
+  away_from_panel
+  xdotool type --delay 80 15
+  key Return
+  refused=$(wait_differ "$applied" 0.002 "$PANEL") || fail "no refusal shown for 15"
+  "$CHECK" same "$applied" "$refused" $EGG 0 || fail "an odd N changed the mesh"
   quit_viewer
 }
 

@@ -62,8 +62,12 @@ int usage() {
       "u)\n"
       "       window_image_check layout LAYOUT.json WHAT [MARGIN]        (prints X Y W H, whole pixels,\n"
       "                          grown by MARGIN and kept inside the window: WHAT is egg (all regions'),\n"
-      "                          eggN (region N's), panel, probe_window, or free (the window right of the\n"
-      "                          panel); exit 1 when it is not shown)\n");
+      "                          eggN (region N's), panel, probe_window, dialog, w:NAME (a widget the\n"
+      "                          viewer names, e.g. w:menu.file), or free (the window right of the\n"
+      "                          panel); exit 1 when it is not shown)\n"
+      "       window_image_check json FILE POINTER                      (prints the value at a JSON "
+      "pointer,\n"
+      "                          an array one element a line; exit 1 when missing or null)\n");
   return 2;
 }
 
@@ -134,8 +138,12 @@ int main(int argc, char** argv) {
         for (const auto& region : j.at("regions")) add(region.at("egg"));
       } else if (what.rfind("egg", 0) == 0) {
         add(j.at("regions").at(std::stoul(what.substr(3))).at("egg"));
-      } else if (what == "panel" || what == "probe_window") {
+      } else if (what == "panel" || what == "probe_window" || what == "dialog") {
         add(j.at(what));
+      } else if (what.rfind("w:", 0) == 0) {  // a named widget: w:menu.file, w:dialog.discard
+        const auto& widgets = j.at("widgets");
+        if (!widgets.contains(what.substr(2))) return 1;
+        add(widgets.at(what.substr(2)));
       } else if (what == "free") {
         const nlohmann::json& panel = j.at("panel");
         const double left = panel.is_null() ? 0 : panel.at(0).get<double>() + panel.at(2).get<double>() + 1;
@@ -148,6 +156,23 @@ int main(int argc, char** argv) {
       const int right = std::min(int(width), int(std::ceil(x1 + margin)));
       const int bottom = std::min(int(height), int(std::ceil(y1 + margin)));
       std::printf("%d %d %d %d\n", left, top, right - left, bottom - top);
+      return 0;
+    }
+    if (command == "json" && argc == 4) {
+      // One value of a JSON file (a JSON pointer such as /toasts or /overflow/panel): strings as
+      // they are, arrays one element a line, other values as JSON; exit 1 when missing or null.
+      std::ifstream in(argv[2]);
+      const nlohmann::json j = nlohmann::json::parse(in);
+      const nlohmann::json::json_pointer pointer(argv[3]);
+      if (!j.contains(pointer) || j.at(pointer).is_null()) return 1;
+      const nlohmann::json& v = j.at(pointer);
+      auto print = [](const nlohmann::json& e) {
+        std::printf("%s\n", e.is_string() ? e.get<std::string>().c_str() : e.dump().c_str());
+      };
+      if (v.is_array())
+        for (const auto& e : v) print(e);
+      else
+        print(v);
       return 0;
     }
     if (command == "probe" && argc == 5) {

@@ -1,0 +1,188 @@
+// Files from the panel: the state's requests (Ctrl+S, Ctrl+Shift+S, Ctrl+O, a dropped or recent
+// file), the recent files, and the in-window file browser (folders and scene files, by keyboard
+// and mouse; Save asks before replacing a file).
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <utility>
+
+#include "app/panel_widgets.hpp"
+#include "app/viewer_panel.hpp"
+
+namespace eggshade {
+
+using namespace panel;
+
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr const char* kBrowserPopup = "###file browser";
+
+bool keyPressed(ImGuiKey key) { return ImGui::IsKeyPressed(ImGui::GetKeyIndex(key)); }
+
+// Where the browser starts: the scene file's folder, else the working directory.
+std::string startFolder(const std::string& scenePath) {
+  std::error_code error;
+  if (!scenePath.empty()) {
+    const fs::path folder = fs::absolute(scenePath, error).parent_path();
+    if (!error && fs::is_directory(folder, error)) return folder.string();
+  }
+  const fs::path cwd = fs::current_path(error);
+  return error ? std::string(".") : cwd.string();
+}
+
+}  // namespace
+
+void ViewerPanel::fileRequests(ViewerState& state) {
+  using Kind = ViewerState::FileRequest::Kind;
+  const std::optional<ViewerState::FileRequest> request = state.takeFileRequest();
+  if (!request) return;
+  if (request->kind == Kind::Open) return openScene(state, request->path);
+  if (request->kind == Kind::Save && !state.scenePath().empty()) return saveScene(state, state.scenePath());
+  // Save As, a Save of a scene with no file yet, Open...: the browser.
+  const bool save = request->kind != Kind::Browse;
+  const std::string name = !save                       ? std::string()
+                           : state.scenePath().empty() ? "scene.json"
+                                                       : fs::path(state.scenePath()).filename().string();
+  browser_.start(save ? FileBrowser::Mode::Save : FileBrowser::Mode::Open, startFolder(state.scenePath()),
+                 name);
+  browserOpen_ = browserFocus_ = true;
+  browserError_.clear();
+  overwrite_.clear();
+}
+
+void ViewerPanel::recentMenu(ViewerState& state) {
+  if (state.recentFiles().empty()) ImGui::TextDisabled("no recent files");
+  int k = 0;
+  for (const std::string& f : state.recentFiles()) {
+    std::error_code error;
+    const bool exists = fs::is_regular_file(f, error);
+    ImGui::PushID(k);
+    // The name first (what one looks for), the folder after it, dimmed.
+    const std::string name = fs::path(f).filename().string();
+    if (ImGui::Selectable(name.c_str(), false, exists ? 0 : ImGuiSelectableFlags_Disabled))
+      state.requestOpen(f);
+    mark("recent." + std::to_string(k));
+    if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+      ImGui::SetTooltip("%s%s", f.c_str(), exists ? "" : "\n(no longer there)");
+    ImGui::SameLine();
+    ImGui::TextDisabled("%s", fs::path(f).parent_path().c_str());
+    ImGui::PopID();
+    ++k;
+  }
+}
+
+void ViewerPanel::fileBrowser(ViewerState& state) {
+  if (browserOpen_ && !ImGui::IsPopupOpen(kBrowserPopup)) ImGui::OpenPopup(kBrowserPopup);
+  const bool saving = browser_.mode() == FileBrowser::Mode::Save;
+  const ImGuiViewport* viewport = ImGui::GetMainViewport();
+  const ImVec2 size(std::min(viewport->WorkSize.x - 32, 640 * uiScale_),
+                    std::min(viewport->WorkSize.y - 32, 480 * uiScale_));
+  ImGui::SetNextWindowSize(size, ImGuiCond_Appearing);
+  ImGui::SetNextWindowPos(
+      ImVec2(viewport->WorkPos.x + viewport->WorkSize.x / 2, viewport->WorkPos.y + viewport->WorkSize.y / 2),
+      ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+  const std::string title = std::string(saving ? "Save scene as" : "Open scene") + kBrowserPopup;
+  if (!ImGui::BeginPopupModal(title.c_str(), nullptr, ImGuiWindowFlags_NoSavedSettings)) return;
+  if (!browserOpen_) {
+    ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+    return;
+  }
+  dialogRect_ = ScreenRect{ImGui::GetWindowPos().x, ImGui::GetWindowPos().y, ImGui::GetWindowSize().x,
+                           ImGui::GetWindowSize().y};
+  widgets_["browser"] = *dialogRect_;
+  std::optional<std::string> chosen;
+  bool cancel = false;
+  // The folder, and ways out of it.
+  if (ImGui::Button("Up")) browser_.up();
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("the parent folder (Backspace)");
+  sameLineIfFits(buttonWidth("Home"));
+  if (ImGui::Button("Home"))
+    if (const char* home = std::getenv("HOME")) browser_.enter(home);
+  sameLineIfFits(buttonWidth("Working folder"));
+  if (ImGui::Button("Working folder")) browser_.enter(startFolder({}));
+  ImGui::TextWrapped("%s", browser_.folder().c_str());
+  // The list: folders first, then scene files. Up/Down select, Enter or a double-click opens.
+  const int notes = (browserError_.empty() ? 0 : 2) + (overwrite_.empty() ? 0 : 3);  // lines below the name
+  const float footer = ImGui::GetFrameHeightWithSpacing() + ImGui::GetTextLineHeightWithSpacing() * notes;
+  ImGui::BeginChild("entries", ImVec2(0, -footer), true);
+  if (!browser_.listError().empty()) refuse(browser_.listError());
+  if (browser_.entries().empty() && browser_.listError().empty())
+    ImGui::TextDisabled("no folders or scene files here");
+  for (int k = 0; k < static_cast<int>(browser_.entries().size()); ++k) {
+    const BrowserEntry& e = browser_.entries()[static_cast<std::size_t>(k)];
+    const std::string text = e.folder ? e.name + "/" : e.name;
+    ImGui::PushID(k);
+    if (ImGui::Selectable(text.c_str(), browser_.selected() == k, ImGuiSelectableFlags_AllowDoubleClick)) {
+      browser_.select(k);
+      if (ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) chosen = browser_.accept(true);
+    }
+    if (browser_.selected() == k && (keyPressed(ImGuiKey_UpArrow) || keyPressed(ImGuiKey_DownArrow)))
+      ImGui::SetScrollHereY();
+    mark("browser." + text);
+    ImGui::PopID();
+  }
+  ImGui::EndChild();
+  // The name: typed, or filled in by the selection. Enter chooses it.
+  if (std::exchange(browserFocus_, false)) ImGui::SetKeyboardFocusHere();
+  ImGui::SetNextItemWidth(-buttonWidth(saving ? "Save" : "Open") - buttonWidth("Cancel") -
+                          ImGui::GetFontSize() * 4);
+  const bool typedEnter = ImGui::InputTextWithHint("name", saving ? "file name" : "a file name or path",
+                                                   &browser_.name, ImGuiInputTextFlags_EnterReturnsTrue);
+  const bool typing = ImGui::IsItemActive();
+  if (typedEnter) chosen = browser_.accept(false);
+  if (!typing && !typedEnter) {
+    if (keyPressed(ImGuiKey_DownArrow)) browser_.moveSelection(+1);
+    if (keyPressed(ImGuiKey_UpArrow)) browser_.moveSelection(-1);
+    if (keyPressed(ImGuiKey_Backspace)) browser_.up();
+    if (keyPressed(ImGuiKey_Enter) || keyPressed(ImGuiKey_KeyPadEnter)) chosen = browser_.accept(true);
+  } else if (typing && (keyPressed(ImGuiKey_DownArrow) || keyPressed(ImGuiKey_UpArrow))) {
+    browser_.moveSelection(keyPressed(ImGuiKey_DownArrow) ? +1 : -1);
+  }
+  ImGui::SameLine();
+  if (ImGui::Button(saving ? "Save" : "Open")) chosen = browser_.accept(false);
+  mark("browser.accept");
+  ImGui::SameLine();
+  if (ImGui::Button("Cancel")) cancel = true;
+  mark("browser.cancel");
+  if (!browserError_.empty()) refuse(browserError_);
+  // Save over an existing file only when asked to.
+  if (chosen && saving) {
+    std::error_code error;
+    if (fs::exists(*chosen, error) && overwrite_ != *chosen) {
+      overwrite_ = *chosen;
+      chosen.reset();
+    }
+  }
+  if (!overwrite_.empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, kNoticeColour);
+    ImGui::TextWrapped("%s exists: replace it?", fs::path(overwrite_).filename().c_str());
+    ImGui::PopStyleColor();
+    if (ImGui::Button("Replace")) chosen = overwrite_;
+    mark("browser.replace");
+    ImGui::SameLine();
+    if (ImGui::Button("Keep it")) overwrite_.clear();
+  }
+  overflow_["browser"] = contentOverflow();
+  if (cancel) {
+    browserOpen_ = false;
+    ImGui::CloseCurrentPopup();
+    if (saving) state.saveFailed();  // a quit waiting for this Save As does not happen
+  } else if (chosen) {
+    browserOpen_ = false;
+    ImGui::CloseCurrentPopup();
+    if (saving)
+      saveScene(state, *chosen);
+    else
+      state.requestOpen(*chosen);  // through the unsaved-changes dialog when needed
+  }
+  ImGui::EndPopup();
+}
+
+}  // namespace eggshade
