@@ -18,13 +18,13 @@ std::string meshToObj(const EggMesh& mesh) {
                 mesh.subdivisions, mesh.vertices.size(), mesh.triangleCount());
   out += line;
   for (const EggVertex& v : mesh.vertices) {
-    std::snprintf(line, sizeof line, "v %.9g %.9g %.9g\n", unsignedZero(v.position.x), unsignedZero(v.position.y),
-                  unsignedZero(v.position.z));
+    std::snprintf(line, sizeof line, "v %.9g %.9g %.9g\n", unsignedZero(v.position.x),
+                  unsignedZero(v.position.y), unsignedZero(v.position.z));
     out += line;
   }
   for (const EggVertex& v : mesh.vertices) {
-    std::snprintf(line, sizeof line, "vn %.9g %.9g %.9g\n", unsignedZero(v.normal.x), unsignedZero(v.normal.y),
-                  unsignedZero(v.normal.z));
+    std::snprintf(line, sizeof line, "vn %.9g %.9g %.9g\n", unsignedZero(v.normal.x),
+                  unsignedZero(v.normal.y), unsignedZero(v.normal.z));
     out += line;
   }
   for (std::size_t k = 0; k < mesh.indices.size(); k += 3) {
