@@ -1,11 +1,13 @@
-# The real viewer under Xvfb driven with xdotool (needs xvfb, xdotool, imagemagick: `make deps`
+# The real viewer under Xvfb driven with xdotool (needs xvfb, xdotool, imagemagick, libx11-dev: `make deps`
 # installs them).
 add_executable(window_image_check window_image_check.cpp)
 target_link_libraries(window_image_check PRIVATE eggshade_core eggshade_warnings nlohmann_json::nlohmann_json)
 # The window manager's close button, which Xvfb has none of (libx11-dev).
-find_package(X11 REQUIRED)
-add_executable(window_close window_close.cpp)
-target_link_libraries(window_close PRIVATE X11::X11 eggshade_warnings)
+find_package(X11)
+if(X11_FOUND)
+  add_executable(window_close window_close.cpp)
+  target_link_libraries(window_close PRIVATE X11::X11 eggshade_warnings)
+endif()
 
 set(_tools_missing "")
 foreach(tool Xvfb xdotool import)
@@ -14,6 +16,9 @@ foreach(tool Xvfb xdotool import)
     list(APPEND _tools_missing ${tool})
   endif()
 endforeach()
+if(NOT X11_FOUND)
+  list(APPEND _tools_missing libx11-dev)
+endif()
 
 add_test(NAME window_no_display
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_no_display.sh $<TARGET_FILE:eggshade>)
