@@ -146,10 +146,14 @@ bool commitTyped(ImGuiID id, const std::string& field, const std::string& typed,
   return true;
 }
 
-void showRefusal(ImGuiID id) {
+// The refusal of widget `id`, under it inside its group and wrapped at `width` (the widget's
+// own): a "(?)" after the group stays on the widget's line.
+void showRefusal(ImGuiID id, float width) {
   if (refusal.id != id || refusal.message.empty()) return;
   ImGui::PushStyleColor(ImGuiCol_Text, kErrorColour);
-  ImGui::TextWrapped("%s", refusal.message.c_str());
+  ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + width);
+  ImGui::TextUnformatted(refusal.message.c_str());
+  ImGui::PopTextWrapPos();
   ImGui::PopStyleColor();
 }
 
@@ -189,8 +193,8 @@ bool slider(const char* text, const std::string& field, double& value, double lo
     edited = commitTyped(id, field, *typed, format, rule, value) || edited;
   record("value:" + field);
   label(text);
+  showRefusal(id, total);
   ImGui::EndGroup();
-  showRefusal(id);
   ImGui::PopID();
   return edited;
 }
@@ -240,8 +244,8 @@ bool subdivisionsSlider(const char* text, int& subdivisions) {
     }
   }
   label(text);
+  showRefusal(id, total);
   ImGui::EndGroup();
-  showRefusal(id);
   ImGui::PopID();
   return edited;
 }
@@ -271,8 +275,8 @@ bool drag(const char* text, const std::string& field, double& value, double spee
     if (ImGui::IsItemHovered() && !ImGui::IsItemActive()) ImGui::SetTooltip("drag, or double-click to type");
   }
   label(text);
+  showRefusal(id, width);
   ImGui::EndGroup();
-  showRefusal(id);
   ImGui::PopID();
   return edited;
 }
@@ -328,9 +332,9 @@ bool colour(const char* text, const std::string& field, Colour& c, ViewerState&)
     ImGui::EndPopup();
   }
   label(text);
-  ImGui::EndGroup();
   if (edited && c != before && refusal.id == id) refusal = {};
-  showRefusal(id);
+  showRefusal(id, 3 * each + square + 3 * style.ItemInnerSpacing.x);
+  ImGui::EndGroup();
   ImGui::PopID();
   return edited;
 }
