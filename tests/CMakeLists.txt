@@ -29,6 +29,7 @@ target_compile_definitions(eggshade_test_support PRIVATE
   EGGSHADE_TEST_SUPPORT_SHADERS="${CMAKE_CURRENT_SOURCE_DIR}/support/shaders")
 
 add_executable(image_tests
+  gl/test_comparison.cpp
   gl/test_fixed_function_parity.cpp
   gl/test_glsl_lighting.cpp
   gl/test_phong_accuracy.cpp
@@ -36,7 +37,7 @@ add_executable(image_tests
   gl/test_probe_and_terms.cpp
   gl/test_shader_reload.cpp
 )
-target_link_libraries(image_tests PRIVATE eggshade_test_support eggshade_warnings GTest::gtest_main)
+target_link_libraries(image_tests PRIVATE eggshade_test_support eggshade_app eggshade_warnings GTest::gtest_main)
 target_compile_definitions(image_tests PRIVATE EGGSHADE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
 gtest_discover_tests(image_tests DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "EGGSHADE_TEST_FAILURES=${CMAKE_BINARY_DIR}/test-failures")

@@ -4,8 +4,11 @@ add_library(eggshade_app STATIC
   cli.cpp
   commands.cpp
   controls.cpp
+  error_curve.cpp
   errors.cpp
+  lessons.cpp
   probe_json.cpp
+  typed_values.cpp
   viewer_presets.cpp
   viewer_state.cpp
 )
@@ -14,11 +17,13 @@ target_link_libraries(eggshade_app PUBLIC eggshade_core eggshade_gl eggshade_pla
 if(EGGSHADE_HAVE_VIEWER)
   target_sources(eggshade_app PRIVATE
     layout_log.cpp
+    panel_comparison.cpp
     panel_lights.cpp
     panel_probe.cpp
     panel_scene.cpp
     panel_widgets.cpp
     probe_tracker.cpp
+    scene_decorations.cpp
     shader_watcher.cpp
     viewer.cpp
     viewer_config.cpp

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "app/controls.hpp"
+#include "app/lessons.hpp"
 #include "core/egg.hpp"
 #include "core/terms.hpp"
 
@@ -61,7 +62,7 @@ CLI::Validator integerIn(long long min, long long max) {
 constexpr const char* kExitStatus = "Exit status: 0 success, 2 usage error, 1 any other failure.";
 
 struct CommonFlags {
-  std::string shading, specular, terms;
+  std::string shading, specular, terms, layout, left, right;
 };
 
 void addCommon(CLI::App& app, CommonOptions& o, CommonFlags& f) {
@@ -86,11 +87,28 @@ void addCommon(CLI::App& app, CommonOptions& o, CommonFlags& f) {
       ->check(CLI::IsMember(termNames()));
 }
 
+// The comparison's options: view, render and probe (README "Command line").
+void addComparison(CLI::App& app, CommonOptions& o, CommonFlags& f) {
+  app.add_option("--layout", f.layout,
+                 joined(keysOf(kLayoutNames)) + ": one egg, two side by side, a wipe, or their difference")
+      ->check(CLI::IsMember(keysOf(kLayoutNames)));
+  app.add_option("--left", f.left, joined(keysOf(kSideShadingNames)) + " (default gouraud)")
+      ->check(CLI::IsMember(keysOf(kSideShadingNames)));
+  app.add_option("--right", f.right, joined(keysOf(kSideShadingNames)) + " (default phong)")
+      ->check(CLI::IsMember(keysOf(kSideShadingNames)));
+  app.add_option("--diff-gain", o.diffGain, "The difference view's gain, 1-32 (default 4)")
+      ->check(integerIn(kMinDiffGain, kMaxDiffGain))
+      ->type_name("G");
+}
+
 void finishCommon(CommonOptions& o, const CommonFlags& f) {
   // The validators above have accepted only the tables' names.
   if (!f.shading.empty()) parseShading(f.shading, o.shading.emplace());
   if (!f.specular.empty()) parseSpecularModel(f.specular, o.specular.emplace());
   if (!f.terms.empty()) o.termMask = parseTerms(f.terms).value_or(kAllTerms);
+  if (!f.layout.empty()) parseLayout(f.layout, o.layout);
+  if (!f.left.empty()) parseSideShading(f.left, o.left);
+  if (!f.right.empty()) parseSideShading(f.right, o.right);
 }
 
 // CLI11's messages may span lines; the contract wants one.
@@ -117,6 +135,12 @@ ParseResult parseCommandLine(int argc, char** argv) {
   CommonFlags flags;
   CLI::App* view = app.add_subcommand("view", "The interactive viewer (window + panel)");
   addCommon(*view, inv.common, flags);
+  addComparison(*view, inv.common, flags);
+  view->add_option("--lesson", inv.lesson, "Start in lesson K (1-" + std::to_string(lessonCount()) + ")")
+      ->check(integerIn(1, lessonCount()))
+      ->type_name("K");
+  view->add_option("--lang", inv.language, "The lessons' language: en | pl (default en)")
+      ->check(CLI::IsMember({"en", "pl"}));
   view->add_option("--frames", inv.frames, "Draw K frames, then exit (with --screenshot)")
       ->check(CLI::Range(1, 1000000));
   view->add_option("--screenshot", inv.screenshot, "After the frames, save the window's image to OUT.png")
@@ -125,6 +149,7 @@ ParseResult parseCommandLine(int argc, char** argv) {
 
   CLI::App* render = app.add_subcommand("render", "Render the scene headless (EGL) into a PNG");
   addCommon(*render, inv.common, flags);
+  addComparison(*render, inv.common, flags);
   render->add_option("--output,-o", inv.output, "Output PNG (written atomically)")
       ->required()
       ->type_name("OUT.png");
@@ -138,6 +163,7 @@ ParseResult parseCommandLine(int argc, char** argv) {
   CLI::App* probe =
       app.add_subcommand("probe", "Explain one pixel of the render: the lighting terms there, as JSON");
   addCommon(*probe, inv.common, flags);
+  addComparison(*probe, inv.common, flags);
   probe->add_option("--x", inv.probeX, "Pixel column, from the left (0 to width-1)")
       ->required()
       ->check(integerIn(0, kMaxImageSide - 1))
@@ -148,7 +174,8 @@ ParseResult parseCommandLine(int argc, char** argv) {
       ->type_name("Y");
 
   CLI::App* mesh = app.add_subcommand("mesh", "Write the egg mesh as a Wavefront OBJ file");
-  mesh->add_option("--subdivisions", inv.meshSubdivisions, "Egg subdivisions N, even, 4-2048 (default 64)")
+  mesh->add_option("--subdivisions", inv.meshSubdivisions,
+                   "Egg subdivisions N, even, 4-2048 (default " + std::to_string(Scene{}.subdivisions) + ")")
       ->check(kSubdivisions);
   mesh->add_option("--output,-o", inv.output, "Output OBJ (written atomically)")
       ->required()

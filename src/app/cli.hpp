@@ -4,6 +4,7 @@
 #include <optional>
 #include <string>
 
+#include "core/frame_plan.hpp"
 #include "core/scene.hpp"
 #include "core/terms.hpp"
 
@@ -21,6 +22,10 @@ struct CommonOptions {
   std::optional<int> samples;  // unset: 4, or fewer when the GL cannot
   std::optional<std::string> shaderDirectory;
   int termMask = kAllTerms;  // TermBits (--terms)
+  // The comparison (view, render, probe): layout, the two sides, the difference view's gain.
+  Layout layout = Layout::Single;
+  SideShading left = SideShading::Gouraud, right = SideShading::Phong;
+  int diffGain = kDefaultDiffGain;
 };
 
 struct Invocation {
@@ -29,8 +34,10 @@ struct Invocation {
   std::string output;                     // render, mesh
   int frames = 0;                         // bench (default 200), view (0: run until closed)
   std::optional<std::string> screenshot;  // view
-  int meshSubdivisions = 64;              // mesh
+  int meshSubdivisions = Scene{}.subdivisions;  // mesh
   int probeX = 0, probeY = 0;             // probe: the pixel, from the top-left
+  int lesson = 0;                         // view: the lesson to start in (1…), 0 none
+  std::string language = "en";            // view: the lessons' language, en or pl
 };
 
 // Outcome of parsing: either an invocation to run, or an exit code after printing help, the

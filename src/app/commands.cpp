@@ -51,14 +51,19 @@ class HeadlessSession {
     target_.emplace(options.width, options.height, samples);
   }
 
-  // The frame the command line asks for: the whole image, with --terms.
+  // The frame the command line asks for: the whole image, with --terms and the comparison's
+  // --layout, --left, --right and --diff-gain.
   FramePlan plan(const Scene& scene) const {
     FrameOptions frame;
     frame.terms = options_.termMask;
+    frame.layout = options_.layout;
+    frame.left = options_.left;
+    frame.right = options_.right;
+    frame.diffGain = options_.diffGain;
     return planFrame(scene, frame, options_.width, options_.height);
   }
-  const EggMesh& mesh(const FramePlan& plan) { return meshes_.get(plan.subdivisions); }
-  void draw(const FramePlan& plan) { renderer_->draw(plan, mesh(plan), target_->target()); }
+  EggMeshCache& meshes() { return meshes_; }
+  void draw(const FramePlan& plan) { renderer_->draw(plan, meshes_, target_->target()); }
   OffscreenTarget& target() { return *target_; }
   // Throws when GL reported an error in a debug run.
   void checkGl(const char* where) {
@@ -132,7 +137,7 @@ int runBench(const Invocation& inv) {
     out["height"] = inv.common.height;
     out["subdivisions"] = scene.subdivisions;
     out["shading"] = toString(scene.shading);
-    out["triangles"] = session.mesh(plan).triangleCount();
+    out["triangles"] = session.meshes().get(plan.subdivisions).triangleCount();
     out["ms_median"] = quantile(0.5);
     out["ms_p95"] = quantile(0.95);
     out["renderer"] = glRendererString();
@@ -150,7 +155,7 @@ int runProbe(const Invocation& inv) {
     const Image image = session.target().read();
     session.checkGl("probe");
     const std::uint8_t* px = image.pixel(inv.probeX, inv.probeY);
-    const auto probe = probePixel(plan, session.mesh(plan), inv.probeX, inv.probeY);
+    const auto probe = probePixel(plan, session.meshes(), inv.probeX, inv.probeY);
     std::cout << probeJson(plan, inv.probeX, inv.probeY, probe, {px[0], px[1], px[2]}) << "\n";
     return 0;
   });

@@ -27,7 +27,9 @@ ScreenLayout screenLayout(const FramePlan& plan, double windowWidth, double wind
     ScreenLayout::Region out;
     const PixelRect& s = region.scissor;
     out.rect = {s.x * sx, s.y * sy, s.width * sx, s.height * sy};
-    out.shading = region.shading;
+    out.shading = region.look.shading;
+    out.reference = region.look.reference;
+    out.difference = region.difference;
     const glm::dmat4 toClip = region.camera.projection * region.camera.view;
     double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
     for (const glm::dvec3& p : samples) {
@@ -56,11 +58,21 @@ std::string layoutJson(const ScreenLayout& layout) {
   for (const ScreenLayout::Region& r : layout.regions) {
     nlohmann::ordered_json region;
     region["rect"] = toJson(r.rect);
-    region["shading"] = toString(r.shading);
+    region["shading"] = r.reference ? "reference" : toString(r.shading);
+    region["difference"] = r.difference;
     region["egg"] = r.egg ? toJson(*r.egg) : nlohmann::ordered_json();
     regions.push_back(region);
   }
   out["regions"] = regions;
+  out["scene_area"] = layout.sceneArea ? toJson(*layout.sceneArea) : nlohmann::ordered_json();
+  if (layout.difference) {
+    const DifferenceStats& d = *layout.difference;
+    out["difference"] = {{"egg_pixels", d.eggPixels},  {"mean", d.mean},
+                         {"max", d.max},               {"share_over_4", d.shareOver4},
+                         {"share_over_16", d.shareOver16}};
+  } else {
+    out["difference"] = nullptr;
+  }
   return out.dump();
 }
 

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/difference.hpp"
 #include "core/frame_plan.hpp"
 
 namespace eggshade {
@@ -27,9 +28,12 @@ struct ScreenLayout {
   struct Region {
     ScreenRect rect;  // the region's part of the window
     Shading shading;
+    bool reference = false, difference = false;
     std::optional<ScreenRect> egg;  // the egg's bounding box in it, when any of it shows
   };
   std::vector<Region> regions;
+  std::optional<ScreenRect> sceneArea;  // where the egg is framed, beside the panel
+  std::optional<DifferenceStats> difference;  // the difference view's numbers, when shown
 };
 
 // The regions of `plan` (framebuffer pixels) in window coordinates, with the egg's outline.

@@ -50,13 +50,13 @@ void ProbeTracker::log(const std::string& json) {
   }
 }
 
-void ProbeTracker::update(ViewerState& state, const FramePlan& plan, const EggMesh& mesh,
+void ProbeTracker::update(ViewerState& state, const FramePlan& plan, EggMeshCache& meshes,
                           const FrameTarget& target, double windowWidth, double windowHeight) {
   if (const std::optional<ProbeRequest> request = std::exchange(pending_, std::nullopt)) {
     int px = 0, py = 0;
     if (framebufferPixel(request->x, request->y, windowWidth, windowHeight, target.width, target.height, px,
                          py)) {
-      if (const auto hit = probePixel(plan, mesh, px, py)) {
+      if (const auto hit = probePixel(plan, meshes, px, py)) {
         state.setProbe({hit->position, hit->normal, hit->u, hit->v});
       } else {
         state.clearProbe();  // a probe click on the background ends the probe
@@ -80,10 +80,10 @@ void ProbeTracker::update(ViewerState& state, const FramePlan& plan, const EggMe
   // those of the pixel that shows the point (and comparable with what was written there).
   for (const ViewRegion& region : plan.regions) {
     double sx = 0, sy = 0;
-    if (!project(region, anchor.position, sx, sy) || !region.scissor.contains(int(sx), int(sy))) continue;
+    if (!project(region, anchor.position, sx, sy) || !region.shows(int(sx), int(sy))) continue;
     if (sx < 0 || sy < 0) continue;
     const int px = static_cast<int>(sx), py = static_cast<int>(sy);
-    const auto hit = probePixel(plan, mesh, px, py);
+    const auto hit = probePixel(plan, meshes, px, py);
     if (!hit || glm::length(hit->position - anchor.position) > kVisibleTolerance) continue;
     d.visible = true;
     d.result = *hit;

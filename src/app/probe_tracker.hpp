@@ -39,7 +39,7 @@ class ProbeTracker {
   // After the scene is drawn into `target` and before anything is drawn over it: a pending
   // pick (window coordinates) becomes the state's probe point (or ends it, on the background),
   // then the kept point is explained at the pixel that shows it now, with the colour read there.
-  void update(ViewerState& state, const FramePlan& plan, const EggMesh& mesh, const FrameTarget& target,
+  void update(ViewerState& state, const FramePlan& plan, EggMeshCache& meshes, const FrameTarget& target,
               double windowWidth, double windowHeight);
   void pick(const ProbeRequest& request) { pending_ = request; }
   const ProbeDisplay& display() const { return display_; }

@@ -13,9 +13,11 @@
 #include <vector>
 
 #include "app/commands.hpp"
+#include "app/error_curve.hpp"
 #include "app/errors.hpp"
 #include "app/layout_log.hpp"
 #include "app/probe_tracker.hpp"
+#include "app/scene_decorations.hpp"
 #include "app/shader_watcher.hpp"
 #include "app/viewer_config.hpp"
 #include "app/viewer_panel.hpp"
@@ -81,10 +83,13 @@ struct Picture {
   Size window;
   int shaderGeneration = 0;
   std::string probe, shaderLog, fileMessage;
+  std::optional<DifferenceStats> difference;
+  std::size_t errorPoints = 0;
   bool operator==(const Picture& o) const {
     return state == o.state && plan == o.plan && window.width == o.window.width &&
            window.height == o.window.height && shaderGeneration == o.shaderGeneration && probe == o.probe &&
-           shaderLog == o.shaderLog && fileMessage == o.fileMessage;
+           shaderLog == o.shaderLog && fileMessage == o.fileMessage && difference == o.difference &&
+           errorPoints == o.errorPoints;
   }
   bool operator!=(const Picture& o) const { return !(*this == o); }
 };
@@ -101,6 +106,9 @@ class Viewer {
  private:
   // The frame the state asks for at the window's current size.
   FramePlan plan() const;
+  // Where the egg is framed: the window beside the panel (and beside the Probe window when it
+  // stands at the right edge).
+  void placeSceneArea(const Size& window);
   Picture picture(const FramePlan& plan) const;
   // Whether a frame drawn now would differ from the last one (or input is still settling).
   bool wantsFrame() const;
@@ -129,6 +137,7 @@ class Viewer {
   ShaderWatcher shaders_;
   int shaderGeneration_ = 0;  // counts reloads: the programs changed, so the picture did
   ProbeTracker probe_;
+  ErrorCurve errorCurve_;
   Picture lastDrawn_;
   int settle_ = kSettleFrames;
   std::string title_;
@@ -153,11 +162,17 @@ Viewer::Viewer(const Invocation& inv, Scene scene)
   renderer_.emplace(library, ShaderFallback::Embedded);  // the viewer goes on with a broken file
   overlays_.emplace(library);
   state_.view.terms = inv.common.termMask;
+  state_.view.layout = inv.common.layout;
+  state_.view.left = inv.common.left;
+  state_.view.right = inv.common.right;
+  state_.view.diffGain = inv.common.diffGain;
+  parseLanguage(inv.language, state_.view.language);
+  if (inv.lesson > 0) state_.startLesson(inv.lesson - 1);
   state_.setRecentFiles(config_.readRecentFiles());
   if (inv.common.scenePath) state_.addRecentFile(*inv.common.scenePath);
   imguiPlatform_.emplace(window_, config_.imguiIniPath());
   imguiRenderer_.emplace();
-  panel_.emplace(imguiPlatform_->uiScale());
+  panel_.emplace(imguiPlatform_->uiScale(), errorCurve_);
   if (shaders_.watching()) stats_.shaderDirectory = shaders_.directory();
   stats_.glRenderer = glRendererString();
   stats_.glVersion = glVersionString();
@@ -167,16 +182,31 @@ Viewer::Viewer(const Invocation& inv, Scene scene)
 
 FramePlan Viewer::plan() const {
   const Size fb = window_.framebufferSize();
-  return planFrame(state_.scene, state_.frameOptions(), std::max(1, fb.width), std::max(1, fb.height));
+  const int width = std::max(1, fb.width), height = std::max(1, fb.height);
+  return planFrame(state_.scene, state_.frameOptions(width, height), width, height);
+}
+
+void Viewer::placeSceneArea(const Size& window) {
+  // A little air between the panel and the egg's frame; an area narrower than kMinWidth would
+  // show too little of the egg, and the egg then takes the whole window (under the panel).
+  constexpr double kGap = 8, kMinWidth = 200;
+  double left = 0, right = window.width;
+  if (const auto& panel = panel_->panelRect()) left = panel->x + panel->width + kGap;
+  if (const auto& probe = panel_->probeWindowRect())
+    if (probe->x > window.width / 2 && probe->x - kGap - left >= kMinWidth) right = probe->x - kGap;
+  if (right - left < kMinWidth) left = 0, right = window.width;
+  state_.setSceneArea(left, 0, right - left, window.height);
 }
 
 Picture Viewer::picture(const FramePlan& plan) const {
-  return {state_.snapshot(), plan,          window_.windowSize(), shaderGeneration_, probe_.signature(),
-          stats_.shaderLog,  panel_->fileMessage()};
+  return {state_.snapshot(),     plan,           window_.windowSize(),
+          shaderGeneration_,     probe_.signature(), stats_.shaderLog,
+          panel_->fileMessage(), stats_.difference,  errorCurve_.points().size()};
 }
 
 bool Viewer::wantsFrame() const {
-  return window_.hasEvents() || settle_ > 0 || state_.view.animateLights || picture(plan()) != lastDrawn_;
+  return window_.hasEvents() || settle_ > 0 || state_.view.animateLights || errorCurve_.running() ||
+         picture(plan()) != lastDrawn_;
 }
 
 void Viewer::checkGl(const char* where) {
@@ -188,16 +218,15 @@ void Viewer::checkGl(const char* where) {
 }
 
 void Viewer::drawScene(const FramePlan& plan, const FrameTarget& target) {
-  const EggMesh& mesh = meshes_.get(plan.subdivisions);
-  renderer_->draw(plan, mesh, target);
+  renderer_->draw(plan, meshes_, target);
   // A combination first drawn after a --shaders edit that did not compile: shown like a reload's log.
   if (std::string log = renderer_->takeFallbackLog(); !log.empty()) stats_.shaderLog = std::move(log);
   const Size win = window_.windowSize();
-  probe_.update(state_, plan, mesh, target, win.width, win.height);
+  probe_.update(state_, plan, meshes_, target, win.width, win.height);
   if (auto error = probe_.takeLogError()) state_.setNotice(*error);
   const ViewOptions& view = state_.view;
-  if (view.wireframe) overlays_->drawWireframe(plan, target, mesh);
-  if (view.normals) overlays_->drawNormals(plan, target, mesh);
+  if (view.wireframe) overlays_->drawWireframe(plan, target, meshes_);
+  if (view.normals) overlays_->drawNormals(plan, target, meshes_);
   if (view.lightMarkers) overlays_->drawLightMarkers(plan, target, state_.selectedLight());
   if (probe_.display().active)
     overlays_->drawProbe(plan, target, glm::vec3(state_.probe()->position), probe_.arrows(plan));
@@ -208,6 +237,17 @@ void Viewer::writeLayout(const FramePlan& plan, const Size& window) {
   ScreenLayout layout = screenLayout(plan, window.width, window.height);
   layout.panel = panel_->panelRect();
   layout.probeWindow = panel_->probeWindowRect();
+  // The scene area: what the regions' viewports cover together.
+  int x0 = plan.width, y0 = plan.height, x1 = 0, y1 = 0;
+  for (const ViewRegion& r : plan.regions) {
+    x0 = std::min(x0, r.viewport.x), y0 = std::min(y0, r.viewport.y);
+    x1 = std::max(x1, r.viewport.x + r.viewport.width), y1 = std::max(y1, r.viewport.y + r.viewport.height);
+  }
+  if (x1 > x0 && y1 > y0) {
+    const double sx = double(window.width) / plan.width, sy = double(window.height) / plan.height;
+    layout.sceneArea = ScreenRect{x0 * sx, y0 * sy, (x1 - x0) * sx, (y1 - y0) * sy};
+  }
+  layout.difference = stats_.difference;
   std::string json = layoutJson(layout);
   if (json == lastLayout_) return;
   try {
@@ -253,16 +293,18 @@ void Viewer::frame(bool fixedRun, bool lastFixedFrame, double seconds) {
   if (auto request = state_.takeProbeRequest()) probe_.pick(*request);
   state_.animate(seconds);
   if (!mouseCaptured && (state_.overDivider(io.MousePos.x) ||
-                         (state_.dragging() && state_.view.compare && state_.overDivider(state_.dividerX()))))
+                         (state_.dragging() && state_.overDivider(state_.dividerX()))))
     ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeEW);
   panel_->build(state_, stats_, probe_.display());
-  panel_->drawSplitDecorations(state_, win.height);
+  placeSceneArea(win);
   if (panel_->takeRecentChanged()) config_.writeRecentFiles(state_.recentFiles());
 
   const FramePlan plan = this->plan();
   lastDrawn_ = picture(plan);  // what this frame shows; the probe's numbers below may add to it
-  const FrameTarget target{0, fb.width, fb.height};
+  const FrameTarget target{0, fb.width, fb.height, window_.samples()};
   drawScene(plan, target);
+  stats_.difference = renderer_->differenceStats();
+  drawSceneDecorations(plan, state_, win.width, win.height, imguiPlatform_->uiScale(), stats_.difference);
   imguiRenderer_->render(target);
   if (state_.takeScreenshotRequest()) saveScreenshot(target, screenshotName(), false);
   if (fixedRun && lastFixedFrame && inv_.screenshot) saveScreenshot(target, *inv_.screenshot, true);
@@ -278,6 +320,8 @@ void Viewer::frame(bool fixedRun, bool lastFixedFrame, double seconds) {
   stats_.framebufferWidth = fb.width;
   stats_.framebufferHeight = fb.height;
   settle_ = !events.empty() ? kSettleFrames : std::max(0, settle_ - 1);
+  // The error-against-N measurement: one image between frames, in the GL the frame used.
+  errorCurve_.step(*renderer_);
 }
 
 int Viewer::run() {

@@ -27,7 +27,23 @@ ScreenRect currentWindowRect() {
 void ViewerPanel::build(ViewerState& state, const PanelStats& stats, const ProbeDisplay& probe) {
   panelRect_.reset();
   probeRect_.reset();
-  if (!state.view.panelVisible) return;
+  const ViewerState::PanelMode mode = state.panelMode();
+  if (mode == ViewerState::PanelMode::Hidden) return;
+  if (mode == ViewerState::PanelMode::Bar) {
+    // A small window: a narrow bar at the left edge; a click (or H) opens the whole panel.
+    const ImGuiViewport* viewport = ImGui::GetMainViewport();
+    ImGui::SetNextWindowPos(viewport->WorkPos);
+    ImGui::SetNextWindowSize(ImVec2(ImGui::GetFrameHeight() + 2 * ImGui::GetStyle().WindowPadding.x, viewport->WorkSize.y));
+    ImGui::Begin("##panel bar", nullptr,
+                 ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings);
+    panelRect_ = currentWindowRect();
+    if (ImGui::ArrowButton("open the panel", ImGuiDir_Right)) state.expandPanel();
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("the panel (H)");
+    if (ImGui::IsWindowHovered() && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) state.expandPanel();
+    ImGui::End();
+    probeWindow(state, probe);
+    return;
+  }
   if (!pathInitialised_) {
     path_ = state.scenePath().empty() ? "scene.json" : state.scenePath();
     pathInitialised_ = true;
@@ -52,10 +68,11 @@ void ViewerPanel::build(ViewerState& state, const PanelStats& stats, const Probe
     ImGui::Separator();
   }
   const bool focusPath = state.takeOpenFocusRequest();
+  lessonsSection(state);
   shadersSection(stats);
   shadingSection(state);
+  comparisonSection(state, stats);
   probeSection(state, probe);
-  comparisonSection(state);
   materialSection(state);
   lightsSection(state);
   cameraSection(state);
@@ -71,13 +88,18 @@ void ViewerPanel::shadingSection(ViewerState& state) {
   if (!ImGui::CollapsingHeader("Shading", ImGuiTreeNodeFlags_DefaultOpen)) return;
   Scene& s = state.scene;
   int shading = static_cast<int>(s.shading);
+  // In a comparison the sides have their own shadings (Comparison section), and G, P, F set
+  // those: the scene's own is shown greyed, so nothing changes it unseen.
+  ImGui::BeginDisabled(state.comparing());
   for (const ShadingName& n : kShadingNames) {
     if (n.shading != kShadingNames[0].shading) ImGui::SameLine();
     ImGui::RadioButton(n.name, &shading, int(n.shading));
   }
+  ImGui::EndDisabled();
   help(
       "G / P / F. Gouraud: the equation at the vertices, colours interpolated. Phong: normals "
-      "interpolated, the equation per pixel. Flat: one normal per triangle.");
+      "interpolated, the equation per pixel. Flat: one normal per triangle. In a comparison G, P "
+      "and F set the side under the pointer (both sides when it is over neither).");
   s.shading = static_cast<Shading>(shading);
 
   int specular = static_cast<int>(s.specularModel);
@@ -149,19 +171,6 @@ void ViewerPanel::shadersSection(const PanelStats& stats) {
   ImGui::EndChild();
 }
 
-void ViewerPanel::comparisonSection(ViewerState& state) {
-  if (!ImGui::CollapsingHeader("Comparison")) return;
-  ViewOptions& v = state.view;
-  ImGui::Checkbox("side by side (C)", &v.compare);
-  help("The same camera and lights, two shadings: drag the divider in the scene to move it.");
-  shadingCombo("left", v.compareLeft);
-  shadingCombo("right", v.compareRight);
-  float split = static_cast<float>(v.split * 100);
-  if (ImGui::SliderFloat("divider", &split, float(controls::kSplitMin * 100), float(controls::kSplitMax * 100),
-                         "%.0f %%", ImGuiSliderFlags_AlwaysClamp | ImGuiSliderFlags_NoInput))
-    v.split = split / 100.0;
-}
-
 void ViewerPanel::materialSection(ViewerState& state) {
   if (!ImGui::CollapsingHeader("Material", ImGuiTreeNodeFlags_DefaultOpen)) return;
   Material& m = state.scene.material;
@@ -208,19 +217,6 @@ void ViewerPanel::statsSection(const PanelStats& stats) {
 void ViewerPanel::controlsSection() {
   if (!ImGui::CollapsingHeader("Controls")) return;
   ImGui::TextUnformatted((controlsText(1) + "Ctrl+click a slider to type a value.").c_str());
-}
-
-void ViewerPanel::drawSplitDecorations(const ViewerState& state, double windowHeight) {
-  if (!state.view.compare) return;
-  ImDrawList* draw = ImGui::GetBackgroundDrawList();
-  const float x = static_cast<float>(state.dividerX());
-  draw->AddLine(ImVec2(x, 0), ImVec2(x, float(windowHeight)), IM_COL32(230, 230, 230, 200), 2.0f * uiScale_);
-  const float y = float(windowHeight) - ImGui::GetFontSize() * 1.8f;
-  const char* left = displayName(state.view.compareLeft);
-  const char* right = displayName(state.view.compareRight);
-  const float pad = 8 * uiScale_;
-  draw->AddText(ImVec2(x - pad - ImGui::CalcTextSize(left).x, y), IM_COL32(240, 240, 240, 255), left);
-  draw->AddText(ImVec2(x + pad, y), IM_COL32(240, 240, 240, 255), right);
 }
 
 }  // namespace eggshade

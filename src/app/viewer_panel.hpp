@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "app/error_curve.hpp"
 #include "app/layout_log.hpp"
 #include "app/probe_tracker.hpp"
 #include "app/viewer_state.hpp"
@@ -25,18 +26,18 @@ struct PanelStats {
   bool debugContext = false;
   std::string shaderDirectory;  // --shaders DIR (watched), empty: the embedded shaders
   std::string shaderLog;        // the last failed reload's compiler log; empty once it compiles
+  std::optional<DifferenceStats> difference;  // of the difference view, when it is shown
 };
 
 class ViewerPanel {
  public:
-  // `uiScale`: the monitor's content scale, for the panel's first size.
-  explicit ViewerPanel(float uiScale) : uiScale_(uiScale) {}
+  // `uiScale`: the monitor's content scale, for the panel's first size. `errorCurve`: the
+  // measurement the Comparison section starts and plots.
+  ViewerPanel(float uiScale, ErrorCurve& errorCurve) : uiScale_(uiScale), errorCurve_(errorCurve) {}
 
   // Builds this frame's panel (between ImGui::NewFrame and Render). Opening and saving scene
   // files happens here; their errors show in the panel.
   void build(ViewerState& state, const PanelStats& stats, const ProbeDisplay& probe);
-  // What the scene shows over the wipe view: the divider and the two shadings' names.
-  void drawSplitDecorations(const ViewerState& state, double windowHeight);
   // A screenshot's outcome, shown in the Scene section.
   void setScreenshotResult(std::string text, bool failed);
   // Called when the recent-files list changed (to persist it).
@@ -54,7 +55,9 @@ class ViewerPanel {
   void probeSection(ViewerState& state, const ProbeDisplay& probe);
   void probeWindow(ViewerState& state, const ProbeDisplay& probe);
   void probeDetails(const ProbeDisplay& probe);
-  void comparisonSection(ViewerState& state);
+  void comparisonSection(ViewerState& state, const PanelStats& stats);
+  void errorCurveSection(ViewerState& state);
+  void lessonsSection(ViewerState& state);
   void materialSection(ViewerState& state);
   void lightsSection(ViewerState& state);
   void lightEditor(ViewerState& state, int index);
@@ -66,6 +69,7 @@ class ViewerPanel {
   void saveScene(ViewerState& state, const std::string& path);
 
   float uiScale_;
+  ErrorCurve& errorCurve_;
   std::string path_;  // the Scene section's path field
   bool pathInitialised_ = false;
   std::string fileMessage_;

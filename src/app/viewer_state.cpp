@@ -47,10 +47,60 @@ void ViewerState::handle(const InputEvent& event, bool mouseCaptured, bool keybo
 void ViewerState::setWindowSize(double width, double height) {
   windowWidth_ = std::max(1.0, width);
   windowHeight_ = std::max(1.0, height);
+  if (!sceneAreaSet_) sceneWidth_ = windowWidth_, sceneHeight_ = windowHeight_;
+  const bool small = windowWidth_ < controls::kPanelMinWindowWidth || windowHeight_ < controls::kPanelMinWindowHeight;
+  if (!small) panelExpanded_ = false;  // folded again next time the window gets small
+}
+
+ViewerState::PanelMode ViewerState::panelMode() const {
+  if (!view.panelVisible) return PanelMode::Hidden;
+  const bool small = windowWidth_ < controls::kPanelMinWindowWidth || windowHeight_ < controls::kPanelMinWindowHeight;
+  return small && !panelExpanded_ ? PanelMode::Bar : PanelMode::Whole;
+}
+
+void ViewerState::setSceneArea(double x, double y, double width, double height) {
+  sceneX_ = x, sceneY_ = y;
+  sceneWidth_ = std::max(1.0, width), sceneHeight_ = std::max(1.0, height);
+  sceneAreaSet_ = true;
 }
 
 bool ViewerState::overDivider(double x) const {
-  return view.compare && std::abs(x - dividerX()) <= controls::kDividerGrabPoints;
+  return view.layout == Layout::Wipe && std::abs(x - dividerX()) <= controls::kDividerGrabPoints;
+}
+
+int ViewerState::sideAt(double x) const {
+  if (view.layout == Layout::Side) {
+    if (x < sceneX_ || x >= sceneX_ + sceneWidth_) return -1;
+    return x < sceneX_ + sceneWidth_ / 2 ? 0 : 1;
+  }
+  if (view.layout == Layout::Wipe) {
+    if (x < sceneX_ || x >= sceneX_ + sceneWidth_) return -1;
+    return x < dividerX() ? 0 : 1;
+  }
+  return -1;
+}
+
+void ViewerState::setShading(Shading shading) {
+  if (!comparing()) {
+    scene.shading = shading;
+    return;
+  }
+  const int side = sideAt(lastX_);
+  if (side != 1) view.left = sideOf(shading);
+  if (side != 0) view.right = sideOf(shading);
+}
+
+void ViewerState::toggleLayout(Layout layout) {
+  if (layout == Layout::Difference) {
+    if (view.layout == Layout::Difference) {
+      view.layout = layoutBeforeDifference_;
+    } else {
+      layoutBeforeDifference_ = view.layout;
+      view.layout = Layout::Difference;
+    }
+    return;
+  }
+  view.layout = view.layout == layout ? Layout::Single : layout;
 }
 
 void ViewerState::onMouseButton(const MouseButtonEvent& e, bool captured) {
@@ -104,7 +154,7 @@ void ViewerState::onCursor(const CursorEvent& e) {
       break;
     }
     case Drag::Divider:
-      view.split = std::clamp(e.x / windowWidth_, controls::kSplitMin, controls::kSplitMax);
+      view.split = std::clamp((e.x - sceneX_) / sceneWidth_, controls::kSplitMin, controls::kSplitMax);
       break;
     case Drag::None:
     case Drag::Ignored: break;
@@ -153,19 +203,27 @@ void ViewerState::onKey(const KeyEvent& e, bool captured) {
     return;
   }
   switch (c) {
-    case 'g': scene.shading = Shading::Gouraud; break;
-    case 'p': scene.shading = Shading::Phong; break;
-    case 'f': scene.shading = Shading::Flat; break;
-    case 'c': view.compare = !view.compare; break;
+    case 'g': setShading(Shading::Gouraud); break;
+    case 'p': setShading(Shading::Phong); break;
+    case 'f': setShading(Shading::Flat); break;
+    case 'c': toggleLayout(Layout::Side); break;
+    case 'd': toggleLayout(Layout::Difference); break;
     case 'w': view.wireframe = !view.wireframe; break;
     case 'n': view.normals = !view.normals; break;
     case 'l': view.lightMarkers = !view.lightMarkers; break;
     case 'r': resetCamera(); break;
-    case 'h': view.panelVisible = !view.panelVisible; break;
+    case 'h':
+      // H opens a folded panel; otherwise it hides or shows it.
+      if (panelMode() == PanelMode::Bar)
+        expandPanel();
+      else
+        view.panelVisible = !view.panelVisible;
+      break;
     case 't': cycleTerms(); break;
     case 'v': view.normalsView = !view.normalsView; break;
     case 'o':
       view.panelVisible = true;
+      expandPanel();
       openFocusRequested_ = true;
       break;
     default: return;
@@ -195,27 +253,71 @@ void ViewerState::toggleSolo(int index) {
 
 void ViewerState::cycleTerms() { view.terms = nextTerms(view.terms); }
 
-FrameOptions ViewerState::frameOptions() const {
+FrameOptions ViewerState::frameOptions(int framebufferWidth, int framebufferHeight) const {
   FrameOptions o;
   o.terms = view.terms;
   o.surface = view.normalsView ? SurfaceView::Normals : SurfaceView::Lit;
   o.solo = view.solo;
-  o.wipe = view.compare;
-  o.left = view.compareLeft;
-  o.right = view.compareRight;
+  o.layout = view.layout;
+  o.left = view.left;
+  o.right = view.right;
   o.wipeSplit = view.split;
+  o.diffGain = view.diffGain;
+  if (sceneAreaSet_) {
+    // Window points to framebuffer pixels (a HiDPI framebuffer has more of them), rounded inwards.
+    const double sx = framebufferWidth / windowWidth_, sy = framebufferHeight / windowHeight_;
+    const int x0 = std::clamp(static_cast<int>(std::ceil(sceneX_ * sx)), 0, framebufferWidth);
+    const int y0 = std::clamp(static_cast<int>(std::ceil(sceneY_ * sy)), 0, framebufferHeight);
+    const int x1 = std::clamp(static_cast<int>(std::floor((sceneX_ + sceneWidth_) * sx)), x0, framebufferWidth);
+    const int y1 = std::clamp(static_cast<int>(std::floor((sceneY_ + sceneHeight_) * sy)), y0, framebufferHeight);
+    o.sceneArea = {x0, y0, x1 - x0, y1 - y0};
+  }
   return o;
 }
 
 bool ViewOptions::operator==(const ViewOptions& o) const {
   return terms == o.terms && normalsView == o.normalsView && solo == o.solo && probeMode == o.probeMode &&
          wireframe == o.wireframe && normals == o.normals && lightMarkers == o.lightMarkers &&
-         compare == o.compare && compareLeft == o.compareLeft && compareRight == o.compareRight &&
-         split == o.split && panelVisible == o.panelVisible && animateLights == o.animateLights;
+         layout == o.layout && left == o.left && right == o.right && split == o.split &&
+         diffGain == o.diffGain && panelVisible == o.panelVisible && animateLights == o.animateLights &&
+         language == o.language;
 }
 
 ViewerState::Snapshot ViewerState::snapshot() const {
-  return {scene, view, selected_, probe_, notice_, windowTitle()};
+  return {scene, view, selected_, probe_, notice_, windowTitle(), lesson_, panelMode()};
+}
+
+void ViewerState::startLesson(int index) {
+  if (index < 0 || index >= lessonCount()) return;
+  if (lesson_ < 0) {
+    beforeLesson_ = scene;
+    viewBeforeLesson_ = view;
+  }
+  lesson_ = index;
+  Scene s = defaultScene();
+  ViewOptions v;
+  v.panelVisible = view.panelVisible;  // the student's own choices stay
+  v.language = view.language;
+  eggshade::lesson(index).setUp(s, v);
+  scene = std::move(s);
+  view = v;
+  selected_ = scene.lights.empty() ? -1 : 0;
+  probe_.reset();
+  drag_ = Drag::None;
+}
+
+void ViewerState::leaveLesson() {
+  if (lesson_ < 0) return;
+  const bool panel = view.panelVisible;
+  const Language language = view.language;
+  scene = beforeLesson_;
+  view = viewBeforeLesson_;
+  view.panelVisible = panel;
+  view.language = language;
+  lesson_ = -1;
+  selected_ = scene.lights.empty() ? -1 : std::min<int>(selected_, static_cast<int>(scene.lights.size()) - 1);
+  probe_.reset();
+  drag_ = Drag::None;
 }
 
 void ViewerState::removeLight(int index) {
@@ -242,8 +344,11 @@ void ViewerState::resetCamera() {
 }
 
 void ViewerState::resetAll() {
+  const Language language = view.language;
   scene = defaultScene();
   view = ViewOptions{};
+  view.language = language;
+  lesson_ = -1;
   probe_.reset();
   probeRequest_.reset();
   selected_ = 0;
@@ -259,6 +364,7 @@ void ViewerState::setSaved(const std::string& path) {
 }
 
 void ViewerState::loaded(Scene newScene, const std::string& path) {
+  lesson_ = -1;  // an opened file ends the lesson: the file's scene is what the user asked for
   scene = std::move(newScene);
   selected_ = scene.lights.empty() ? -1 : 0;
   // Another egg: the solo's light and the probed point belonged to the old scene.
@@ -280,8 +386,11 @@ std::optional<std::string> ViewerState::openFile(const std::string& path) {
 }
 
 std::string ViewerState::windowTitle() const {
-  return "eggshade - " + (scenePath_.empty() ? std::string("default scene") : baseName(scenePath_)) +
-         (unsaved() ? " *" : "");
+  std::string title = "eggshade - " + (scenePath_.empty() ? std::string("default scene") : baseName(scenePath_)) +
+                      (unsaved() ? " *" : "");
+  if (lesson_ >= 0)
+    title += " - lesson " + std::to_string(lesson_ + 1) + ": " + eggshade::lesson(lesson_).title.in(view.language);
+  return title;
 }
 
 void ViewerState::setRecentFiles(std::vector<std::string> files) {
@@ -311,59 +420,6 @@ double wrapDegrees(double degrees) {
   double a = std::fmod(degrees + 180.0, 360.0);
   if (a < 0) a += 360.0;
   return a - 180.0;
-}
-
-namespace {
-
-// "FIELD: must be ALLOWED (got TYPED); kept PREVIOUS".
-std::string refused(const std::string& field, const std::string& allowed, const std::string& typed,
-                    const std::string& kept) {
-  return field + ": " + mustBe(allowed, typed) + "; kept " + kept;
-}
-
-std::string colourText(const Colour& c) {
-  return "[" + formatValue(c.x) + ", " + formatValue(c.y) + ", " + formatValue(c.z) + "]";
-}
-
-}  // namespace
-
-std::optional<std::string> acceptEdit(const std::string& field, const NumberRule& rule, double& value,
-                                      double previous) {
-  if (rule.allows(value)) return std::nullopt;
-  const double typed = value;
-  value = previous;
-  return refused(field, rule.allowed, formatValue(typed), formatValue(previous));
-}
-
-std::optional<std::string> acceptColourEdit(const std::string& field, Colour& colour, const Colour& previous) {
-  for (int k = 0; k < 3; ++k)
-    if (!rules::kColourComponent.allows(colour[k])) {
-      const Colour typed = colour;
-      colour = previous;
-      return refused(field, rules::kColourAllowed, colourText(typed), colourText(previous));
-    }
-  return std::nullopt;
-}
-
-std::optional<std::string> acceptSubdivisionsEdit(int& n, int previous) {
-  if (isValidSubdivisions(n)) return std::nullopt;
-  const int typed = n;
-  n = previous;
-  return refused("egg.subdivisions", rules::kSubdivisionsAllowed, std::to_string(typed), std::to_string(previous));
-}
-
-std::optional<std::string> acceptAttenuationEdit(const std::string& field, Attenuation& a,
-                                                 const Attenuation& previous) {
-  const std::pair<const char*, double Attenuation::*> parts[] = {
-      {"constant", &Attenuation::constant}, {"linear", &Attenuation::linear}, {"quadratic", &Attenuation::quadratic}};
-  for (const auto& [name, member] : parts)
-    if (auto message = acceptEdit(field + "." + name, rules::kAttenuationCoefficient, a.*member, previous.*member)) {
-      a = previous;
-      return message;
-    }
-  if (isValidAttenuation(a)) return std::nullopt;
-  a = previous;
-  return field + ": " + rules::kAttenuationNotAllZero + "; kept the previous coefficients";
 }
 
 }  // namespace eggshade

@@ -8,8 +8,10 @@
 #include <utility>
 #include <vector>
 
+#include "app/lessons.hpp"
 #include "core/frame_plan.hpp"
 #include "core/scene.hpp"
+#include "app/typed_values.hpp"
 #include "core/scene_rules.hpp"
 #include "core/terms.hpp"
 #include "platform/input_events.hpp"
@@ -25,6 +27,8 @@ inline constexpr double kLightDistanceMin = 0.5, kLightDistanceMax = 1000;  // f
 inline constexpr double kDividerGrabPoints = 6;  // half-width of the split divider's handle
 inline constexpr double kSplitMin = 0.05, kSplitMax = 0.95;
 inline constexpr double kAnimationDegreesPerSecond = 30;  // "animate lights": one turn in 12 s
+// Below this window size (screen points) the panel folds to a narrow bar, so the egg keeps room.
+inline constexpr double kPanelMinWindowWidth = 720, kPanelMinWindowHeight = 420;
 }  // namespace controls
 
 // What is shown besides the scene itself; not saved in scene files.
@@ -36,12 +40,14 @@ struct ViewOptions {
   bool wireframe = false;
   bool normals = false;
   bool lightMarkers = true;
-  bool compare = false;  // split view: compareLeft | compareRight
-  Shading compareLeft = Shading::Gouraud;
-  Shading compareRight = Shading::Phong;
-  double split = 0.5;  // divider position, share of the width from the left
+  // The comparison (README "The viewer"): how the frame is laid out and what each side shows.
+  Layout layout = Layout::Single;
+  SideShading left = SideShading::Gouraud, right = SideShading::Phong;
+  double split = 0.5;  // the wipe's divider, a share of the scene area's width from its left
+  int diffGain = kDefaultDiffGain;
   bool panelVisible = true;
   bool animateLights = false;
+  Language language = Language::English;  // of the lessons
   bool operator==(const ViewOptions& o) const;
   bool operator!=(const ViewOptions& o) const { return !(*this == o); }
 };
@@ -81,12 +87,25 @@ class ViewerState {
   void onCursor(const CursorEvent& e);
   void onScroll(const ScrollEvent& e, bool captured);
   void onKey(const KeyEvent& e, bool captured);
-  // Window size in screen coordinates, for the divider's position.
+  // Window size in screen coordinates.
   void setWindowSize(double width, double height);
+  // The part of the window (screen coordinates) where the egg is framed, beside the panel: the
+  // divider and the sides are placed in it. Until set, the whole window.
+  void setSceneArea(double x, double y, double width, double height);
   bool dragging() const { return drag_ != Drag::None && drag_ != Drag::Ignored; }
-  // True while the pointer is over (or dragging) the split divider: the cursor shape changes.
+  // The panel as shown: hidden (H), folded to a bar (a small window), or whole.
+  enum class PanelMode { Hidden, Bar, Whole };
+  PanelMode panelMode() const;
+  // The bar was clicked (or H pressed on it): the whole panel, even in a small window.
+  void expandPanel() { panelExpanded_ = true; }
+  // True while the pointer is over the wipe's divider: the cursor shape changes.
   bool overDivider(double x) const;
-  double dividerX() const { return view.split * windowWidth_; }
+  double dividerX() const { return sceneX_ + view.split * sceneWidth_; }
+  // Whether a comparison layout shows two sides (Side, Wipe, Difference).
+  bool comparing() const { return view.layout != Layout::Single; }
+  // The side of the comparison under window point x: 0 left, 1 right, −1 neither (outside the
+  // scene area, or the difference view, which shows one picture of both).
+  int sideAt(double x) const;
 
   // --- lights --------------------------------------------------------------------------------
   int selectedLight() const { return selected_; }  // −1 when there are no lights
@@ -99,8 +118,14 @@ class ViewerState {
 
   // --- view modes ----------------------------------------------------------------------------
   void cycleTerms();  // all → ambient → diffuse → specular → all
-  // What the frame plan needs from the view: terms, normals view, solo, the split.
-  FrameOptions frameOptions() const;
+  // G, P, F: the scene's shading, or in a comparison the shading of the side under the pointer
+  // (both sides when it is over neither).
+  void setShading(Shading shading);
+  // C: side by side ↔ single; D: difference ↔ the layout before it.
+  void toggleLayout(Layout layout);
+  // What the frame plan needs from the view: terms, normals view, solo, the layout and its
+  // sides, the scene area (converted to the framebuffer's pixels).
+  FrameOptions frameOptions(int framebufferWidth, int framebufferHeight) const;
 
   // --- lighting probe ------------------------------------------------------------------------
   // The latest probe click since the last call (Ctrl+left click, or a left click in probe mode).
@@ -110,6 +135,13 @@ class ViewerState {
   void clearProbe() { probe_.reset(); }
   // O: the panel opens the Scene section with its path field focused.
   bool takeOpenFocusRequest() { return std::exchange(openFocusRequested_, false); }
+
+  // --- lessons ---------------------------------------------------------------------------------
+  // Starts lesson `index` (0-based): its scene and view replace the current ones, which come back
+  // when the lesson is left (starting another lesson keeps the scene from before the first).
+  void startLesson(int index);
+  void leaveLesson();
+  int lesson() const { return lesson_; }  // −1: none
 
   // Advances the light orbit by `seconds` when view.animateLights is on.
   void animate(double seconds);
@@ -131,9 +163,11 @@ class ViewerState {
     int selected;
     std::optional<ProbeAnchor> probe;
     std::string notice, title;
+    int lesson;
+    PanelMode panel;
     bool operator==(const Snapshot& o) const {
       return scene == o.scene && view == o.view && selected == o.selected && probe == o.probe &&
-             notice == o.notice && title == o.title;
+             notice == o.notice && title == o.title && lesson == o.lesson && panel == o.panel;
     }
     bool operator!=(const Snapshot& o) const { return !(*this == o); }
   };
@@ -141,7 +175,8 @@ class ViewerState {
 
   // --- the scene file --------------------------------------------------------------------------
   const std::string& scenePath() const { return scenePath_; }
-  bool unsaved() const { return scene != saved_; }
+  // The user's own scene differs from the file's (in a lesson: the scene from before it).
+  bool unsaved() const { return (lesson_ >= 0 ? beforeLesson_ : scene) != saved_; }
   // After a successful load or save: `path` is now the scene's file and nothing is unsaved.
   void setSaved(const std::string& path);
   void loaded(Scene newScene, const std::string& path);
@@ -169,6 +204,13 @@ class ViewerState {
   MouseButton dragButton_ = MouseButton::Left;
   double lastX_ = 0, lastY_ = 0;
   double windowWidth_ = 1, windowHeight_ = 1;
+  double sceneX_ = 0, sceneY_ = 0, sceneWidth_ = 1, sceneHeight_ = 1;
+  bool sceneAreaSet_ = false;
+  bool panelExpanded_ = false;  // in a small window: the bar was opened
+  Layout layoutBeforeDifference_ = Layout::Single;
+  int lesson_ = -1;
+  Scene beforeLesson_;
+  ViewOptions viewBeforeLesson_;
   int selected_ = 0;
   bool screenshotRequested_ = false;
   bool quit_ = false;
@@ -181,17 +223,6 @@ class ViewerState {
   std::vector<std::string> recent_;
   std::string notice_;
 };
-
-// --- checking what is typed into the panel ---------------------------------------------------
-// A value typed into the panel is checked by the scene's own rules (core/scene_rules.hpp), as a
-// scene file's is: one that breaks them is refused, `value` goes back to `previous`, and the
-// message says which field, what is allowed, what was typed and what was kept.
-std::optional<std::string> acceptEdit(const std::string& field, const NumberRule& rule, double& value,
-                                      double previous);
-std::optional<std::string> acceptColourEdit(const std::string& field, Colour& colour, const Colour& previous);
-std::optional<std::string> acceptSubdivisionsEdit(int& subdivisions, int previous);
-std::optional<std::string> acceptAttenuationEdit(const std::string& field, Attenuation& attenuation,
-                                                 const Attenuation& previous);
 
 // Wraps an angle into [−180, 180): azimuths are any angle, this keeps the sliders readable.
 double wrapDegrees(double degrees);

@@ -3,6 +3,7 @@
 add_library(eggshade_core STATIC
   atomic_file.cpp
   camera.cpp
+  difference.cpp
   egg.cpp
   frame_plan.cpp
   image.cpp

@@ -1,21 +1,55 @@
-// Regions, cameras and lighting inputs of a frame.
+// Regions, cameras and lighting inputs of a frame, for each layout.
 #include "core/frame_plan.hpp"
 
 #include <algorithm>
 #include <cassert>
 #include <cmath>
 
+#include "core/name_table.hpp"
+
 namespace eggshade {
+
+const char* toString(Layout l) { return rowOf(kLayoutNames, l, &LayoutName::layout).key; }
+const char* toString(SideShading s) { return rowOf(kSideShadingNames, s, &SideShadingName::side).key; }
+const char* displayName(SideShading s) { return rowOf(kSideShadingNames, s, &SideShadingName::side).name; }
+
+bool parseLayout(const std::string& key, Layout& out) {
+  const LayoutName* row = rowWithKey(kLayoutNames, key);
+  return row && (out = row->layout, true);
+}
+bool parseSideShading(const std::string& key, SideShading& out) {
+  const SideShadingName* row = rowWithKey(kSideShadingNames, key);
+  return row && (out = row->side, true);
+}
+
+SideShading sideOf(Shading s) {
+  switch (s) {
+    case Shading::Gouraud: return SideShading::Gouraud;
+    case Shading::Flat: return SideShading::Flat;
+    case Shading::Phong: break;
+  }
+  return SideShading::Phong;
+}
+
+EggLook lookOf(SideShading side, int subdivisions) {
+  switch (side) {
+    case SideShading::Gouraud: return {Shading::Gouraud, subdivisions, false};
+    case SideShading::Phong: return {Shading::Phong, subdivisions, false};
+    case SideShading::Flat: return {Shading::Flat, subdivisions, false};
+    case SideShading::Reference: break;
+  }
+  return {Shading::Phong, kReferenceSubdivisions, true};
+}
 
 bool ViewRegion::operator==(const ViewRegion& o) const {
   return scissor == o.scissor && viewport == o.viewport && camera.view == o.camera.view &&
-         camera.projection == o.camera.projection && camera.eye == o.camera.eye && shading == o.shading &&
-         surface == o.surface;
+         camera.projection == o.camera.projection && camera.eye == o.camera.eye && look == o.look &&
+         surface == o.surface && difference == o.difference && compared == o.compared && gain == o.gain;
 }
 
 bool FramePlan::operator==(const FramePlan& o) const {
   return width == o.width && height == o.height && subdivisions == o.subdivisions &&
-         background == o.background && lighting == o.lighting && regions == o.regions;
+         background == o.background && lighting == o.lighting && regions == o.regions && layout == o.layout;
 }
 
 const ViewRegion* FramePlan::regionAt(int x, int y) const {
@@ -24,9 +58,9 @@ const ViewRegion* FramePlan::regionAt(int x, int y) const {
   return nullptr;
 }
 
-int wipeColumn(double split, int width) {
-  if (width < 2) return width;
-  return std::clamp(static_cast<int>(std::lround(split * width)), 1, width - 1);
+int wipeColumn(double split, const PixelRect& area) {
+  if (area.width < 2) return area.x + area.width;
+  return area.x + std::clamp(static_cast<int>(std::lround(split * area.width)), 1, area.width - 1);
 }
 
 FramePlan planFrame(const Scene& scene, const FrameOptions& options, int width, int height) {
@@ -37,22 +71,49 @@ FramePlan planFrame(const Scene& scene, const FrameOptions& options, int width, 
   plan.subdivisions = scene.subdivisions;
   plan.background = scene.background;
   plan.lighting = lightingInputs(scene, options.terms, options.solo);
-  ViewRegion whole;
-  whole.scissor = whole.viewport = {0, 0, width, height};
-  whole.camera = viewProjection(scene.camera, width, height);
-  whole.shading = scene.shading;
-  whole.surface = options.surface;
-  if (!options.wipe) {
-    plan.regions.push_back(whole);
-    return plan;
+  plan.layout = options.layout;
+  const PixelRect whole{0, 0, width, height};
+  const PixelRect area = options.sceneArea.empty() ? whole : options.sceneArea;
+  // A region framing the egg in `viewport`, owning `scissor`.
+  auto region = [&](const PixelRect& scissor, const PixelRect& viewport, const EggLook& look) {
+    ViewRegion r;
+    r.scissor = scissor;
+    r.viewport = viewport;
+    r.camera = viewProjection(scene.camera, viewport.width, viewport.height);
+    r.look = look;
+    r.surface = options.surface;
+    return r;
+  };
+  const EggLook left = lookOf(options.left, scene.subdivisions), right = lookOf(options.right, scene.subdivisions);
+  switch (options.layout) {
+    case Layout::Single:
+      plan.regions.push_back(region(whole, area, {scene.shading, scene.subdivisions, false}));
+      break;
+    case Layout::Side: {
+      // Two whole eggs, one in each half of the scene area, each framed in its half; the left
+      // region also owns what lies left of the area (under the panel), the right what lies right.
+      const int half = area.width / 2, middle = area.x + half;
+      plan.regions.push_back(region({0, 0, middle, height}, {area.x, area.y, half, area.height}, left));
+      plan.regions.push_back(region({middle, 0, width - middle, height},
+                                    {middle, area.y, area.width - half, area.height}, right));
+      break;
+    }
+    case Layout::Wipe: {
+      // One camera over the scene area; the divider splits it.
+      const int column = wipeColumn(options.wipeSplit, area);
+      plan.regions.push_back(region({0, 0, column, height}, area, left));
+      plan.regions.push_back(region({column, 0, width - column, height}, area, right));
+      break;
+    }
+    case Layout::Difference: {
+      ViewRegion r = region(whole, area, left);
+      r.difference = true;
+      r.compared = right;
+      r.gain = std::clamp(options.diffGain, kMinDiffGain, kMaxDiffGain);
+      plan.regions.push_back(r);
+      break;
+    }
   }
-  const int split = wipeColumn(options.wipeSplit, width);
-  ViewRegion left = whole, right = whole;
-  left.scissor = {0, 0, split, height};
-  left.shading = options.left;
-  right.scissor = {split, 0, width - split, height};
-  right.shading = options.right;
-  plan.regions = {left, right};
   return plan;
 }
 

@@ -13,47 +13,108 @@
 
 namespace eggshade {
 
-// What the egg's pixels show: the lit colour, or (a debug view) the shading normal as a colour,
-// RGB = N·0.5+0.5 (the interpolated normal; the facet's for Flat).
-enum class SurfaceView { Lit, Normals };
+// What the egg's pixels show: the lit colour, or a debug view: the shading normal as a colour,
+// RGB = N·0.5+0.5 (the interpolated normal; the facet's for Flat), or the egg's coverage alone
+// (white on black: which pixels are the egg's, for the difference view's statistics).
+enum class SurfaceView { Lit, Normals, Coverage };
 
 // A rectangle of a target in pixels, from its top-left corner (as images and windows count).
 struct PixelRect {
   int x = 0, y = 0, width = 0, height = 0;
   bool contains(int px, int py) const { return px >= x && px < x + width && py >= y && py < y + height; }
+  bool empty() const { return width <= 0 || height <= 0; }
   bool operator==(const PixelRect& o) const {
     return x == o.x && y == o.y && width == o.width && height == o.height;
   }
 };
 
-// How the view is split (not saved in scene files).
+// How a frame is laid out (README "The viewer", comparison; `--layout`).
+enum class Layout { Single, Side, Wipe, Difference };
+// What one side of a comparison shows: a shading of the scene's mesh, or the reference: Phong on
+// a mesh fine enough to be the ground truth (kReferenceSubdivisions).
+enum class SideShading { Gouraud, Phong, Flat, Reference };
+inline constexpr int kReferenceSubdivisions = 1024;
+
+// Names: `key` on the command line and in files, `name` for labels, `label` for the panel.
+struct LayoutName {
+  Layout layout;
+  const char* key;
+  const char* label;
+};
+inline constexpr LayoutName kLayoutNames[] = {
+    {Layout::Single, "single", "single view"},
+    {Layout::Side, "side", "side by side (C)"},
+    {Layout::Wipe, "wipe", "wipe (a divider)"},
+    {Layout::Difference, "diff", "difference (D)"},
+};
+struct SideShadingName {
+  SideShading side;
+  const char* key;
+  const char* name;
+  const char* label;
+};
+inline constexpr SideShadingName kSideShadingNames[] = {
+    {SideShading::Gouraud, "gouraud", "Gouraud", "Gouraud (per vertex)"},
+    {SideShading::Phong, "phong", "Phong", "Phong (per fragment)"},
+    {SideShading::Flat, "flat", "Flat", "Flat (per face)"},
+    {SideShading::Reference, "reference", "Reference", "reference (Phong, N = 1024)"},
+};
+const char* toString(Layout);
+const char* toString(SideShading);
+const char* displayName(SideShading);
+bool parseLayout(const std::string&, Layout&);
+bool parseSideShading(const std::string&, SideShading&);
+SideShading sideOf(Shading);
+
+// The gain of the difference view: |left − right| in 8-bit steps times this, 1 to 32.
+inline constexpr int kMinDiffGain = 1, kMaxDiffGain = 32, kDefaultDiffGain = 4;
+
+// What the view asks for beyond the scene (not saved in scene files).
 struct FrameOptions {
   int terms = kAllTerms;  // TermBits drawn
   SurfaceView surface = SurfaceView::Lit;
   int solo = -1;  // the one light drawn; −1: every enabled light
-  // Wipe: one camera over the whole target, the left part drawn with `left`, the rest with `right`.
-  bool wipe = false;
-  Shading left = Shading::Gouraud, right = Shading::Phong;
-  double wipeSplit = 0.5;  // where the right part starts, as a share of the width
+  Layout layout = Layout::Single;
+  SideShading left = SideShading::Gouraud, right = SideShading::Phong;  // Side, Wipe, Difference
+  double wipeSplit = 0.5;  // where the wipe's right part starts, a share of the scene area's width
+  int diffGain = kDefaultDiffGain;
+  // Where the egg is framed: the part of the target no panel covers. Empty: the whole target.
+  PixelRect sceneArea;
 };
 
-// A part of the target: it is cleared to the background and the egg is drawn into it with its
-// own shading, seen through its own camera.
+// What one egg image is made of.
+struct EggLook {
+  Shading shading = Shading::Phong;
+  int subdivisions = 0;
+  bool reference = false;  // the ground truth: its image is drawn once per change and kept
+  bool operator==(const EggLook& o) const {
+    return shading == o.shading && subdivisions == o.subdivisions && reference == o.reference;
+  }
+};
+
+// A part of the target: cleared, then the egg drawn into it with its own look through its own
+// camera, or (a difference region) the heat map of two looks' difference.
 struct ViewRegion {
   PixelRect scissor;      // the pixels this region owns (the regions do not overlap)
-  PixelRect viewport;     // where the camera's image lies: the whole target, or the region's own
+  PixelRect viewport;     // where the camera's image lies (the egg shows only inside it)
   ViewProjection camera;  // for the viewport's aspect
-  Shading shading = Shading::Phong;
+  EggLook look;
   SurfaceView surface = SurfaceView::Lit;
+  bool difference = false;  // the heat map of |look − compared| with `gain`
+  EggLook compared;
+  int gain = kDefaultDiffGain;
+  // The egg can show at (x, y): inside both the scissor and the viewport.
+  bool shows(int x, int y) const { return scissor.contains(x, y) && viewport.contains(x, y); }
   bool operator==(const ViewRegion& o) const;
 };
 
 struct FramePlan {
   int width = 0, height = 0;  // the target, pixels
-  int subdivisions = 0;       // of the egg mesh every region draws
+  int subdivisions = 0;       // the scene's mesh (the regions' looks say which each draws)
   Colour background{0};
   LightingInputs lighting;  // the same for every region (solo and terms applied)
   std::vector<ViewRegion> regions;
+  Layout layout = Layout::Single;
 
   // The region owning pixel (x, y) from the top-left; nullptr outside every region.
   const ViewRegion* regionAt(int x, int y) const;
@@ -64,8 +125,11 @@ struct FramePlan {
 // The plan of a width×height target showing `scene` as `options` ask.
 FramePlan planFrame(const Scene& scene, const FrameOptions& options, int width, int height);
 
-// The column where a wipe's right part starts: at least one column on each side.
-int wipeColumn(double split, int width);
+// The look of a comparison side at the scene's subdivisions.
+EggLook lookOf(SideShading side, int subdivisions);
+
+// The column where a wipe's right part starts in `area`: at least one column on each side.
+int wipeColumn(double split, const PixelRect& area);
 
 // The ray through the centre of pixel (x, y) of the target, through the region's camera.
 Ray regionRay(const ViewRegion& region, int x, int y);

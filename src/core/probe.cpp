@@ -35,9 +35,10 @@ std::optional<TriangleHit> intersect(const Ray& ray, const glm::dvec3& a, const 
 
 }  // namespace
 
-std::optional<ProbeResult> probePixel(const FramePlan& plan, const EggMesh& mesh, int x, int y) {
+std::optional<ProbeResult> probePixel(const FramePlan& plan, EggMeshCache& meshes, int x, int y) {
   const ViewRegion* region = plan.regionAt(x, y);
-  if (!region) return std::nullopt;
+  if (!region || !region->shows(x, y)) return std::nullopt;
+  const EggMesh& mesh = meshes.get(region->look.subdivisions);
   const Ray ray = regionRay(*region, x, y);
   std::optional<TriangleHit> best;
   std::size_t bestTriangle = 0;
@@ -57,7 +58,7 @@ std::optional<ProbeResult> probePixel(const FramePlan& plan, const EggMesh& mesh
   ProbeResult r;
   r.triangle = bestTriangle;
   r.eye = region->camera.eye;
-  r.shading = region->shading;
+  r.shading = region->look.shading;
   r.position = ray.origin + best->t * ray.direction;
   if (r.shading == Shading::Flat) {
     r.normal = glm::normalize(glm::cross(glm::dvec3(vb.position - va.position), glm::dvec3(vc.position - va.position)));

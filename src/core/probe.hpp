@@ -26,8 +26,9 @@ struct ProbeResult {
                                    // Phong and Flat, the interpolated clamped vertex colours for Gouraud
 };
 
-// The probe of pixel (x, y) from the top-left of the frame `plan` describes, drawn with `mesh`
-// (buildEggMesh(plan.subdivisions)). Empty when the pixel shows background.
-std::optional<ProbeResult> probePixel(const FramePlan& plan, const EggMesh& mesh, int x, int y);
+// The probe of pixel (x, y) from the top-left of the frame `plan` describes, with the mesh of
+// the look of the region there (from `meshes`, the meshes the frame was drawn with). Empty when
+// the pixel shows background. A difference region is explained with its left look.
+std::optional<ProbeResult> probePixel(const FramePlan& plan, EggMeshCache& meshes, int x, int y);
 
 }  // namespace eggshade

@@ -1,6 +1,8 @@
 // Defaults of the scene and the names of its enumerations.
 #include "core/scene.hpp"
 
+#include "core/name_table.hpp"
+
 namespace eggshade {
 
 Light defaultLight(int index) {
@@ -17,33 +19,18 @@ Scene defaultScene() {
   return scene;
 }
 
-namespace {
-const ShadingName& nameOf(Shading s) {
-  for (const ShadingName& n : kShadingNames)
-    if (n.shading == s) return n;
-  return kShadingNames[0];  // unreachable: every enumerator has a row
-}
-}  // namespace
-
-const char* toString(Shading s) { return nameOf(s).key; }
-const char* displayName(Shading s) { return nameOf(s).name; }
-
-const char* toString(SpecularModel m) {
-  for (const SpecularModelName& n : kSpecularModelNames)
-    if (n.model == m) return n.key;
-  return kSpecularModelNames[0].key;
-}
+const char* toString(Shading s) { return rowOf(kShadingNames, s, &ShadingName::shading).key; }
+const char* displayName(Shading s) { return rowOf(kShadingNames, s, &ShadingName::shading).name; }
+const char* toString(SpecularModel m) { return rowOf(kSpecularModelNames, m, &SpecularModelName::model).key; }
 
 bool parseShading(const std::string& key, Shading& out) {
-  for (const ShadingName& n : kShadingNames)
-    if (key == n.key) return out = n.shading, true;
-  return false;
+  const ShadingName* row = rowWithKey(kShadingNames, key);
+  return row && (out = row->shading, true);
 }
 
 bool parseSpecularModel(const std::string& key, SpecularModel& out) {
-  for (const SpecularModelName& n : kSpecularModelNames)
-    if (key == n.key) return out = n.model, true;
-  return false;
+  const SpecularModelName* row = rowWithKey(kSpecularModelNames, key);
+  return row && (out = row->model, true);
 }
 
 }  // namespace eggshade

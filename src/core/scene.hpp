@@ -62,7 +62,8 @@ struct Scene {
   Shading shading = Shading::Phong;
   SpecularModel specularModel = SpecularModel::Blinn;  // the file's "specular"
   bool srgb = false;
-  int subdivisions = 64;
+  // Coarse enough that Gouraud's lost highlights show at first sight (README "Scene files").
+  int subdivisions = 20;
   Material material;
   Colour globalAmbient{0.2, 0.2, 0.2};  // the file's "ambient": lights every point, with no light
   std::vector<Light> lights;            // 0…kMaxLights

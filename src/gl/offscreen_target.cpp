@@ -9,9 +9,13 @@
 namespace eggshade {
 namespace {
 
-void attach(GLuint framebuffer, GLuint colour, GLuint depth, const char* label) {
+// The colour is a renderbuffer, or (colour 0) the texture.
+void attach(GLuint framebuffer, GLuint colour, GLuint texture, GLuint depth, const char* label) {
   glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour);
+  if (colour)
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour);
+  else
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture, 0);
   if (depth) glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);
   const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
@@ -54,7 +58,7 @@ FramebufferLimits queryFramebufferLimits() {
   return l;
 }
 
-OffscreenTarget::OffscreenTarget(int width, int height, int samples)
+OffscreenTarget::OffscreenTarget(int width, int height, int samples, bool sampleable)
     : width_(width), height_(height), samples_(samples), multisampled_(samples > 1) {
   const FramebufferLimits limits = queryFramebufferLimits();
   const int maxSize = std::min({limits.maxRenderbufferSize, limits.maxViewport[0], limits.maxViewport[1]});
@@ -67,17 +71,27 @@ OffscreenTarget::OffscreenTarget(int width, int height, int samples)
                              " is more than this GL supports (at most " + std::to_string(limits.maxSamples) +
                              ")");
   try {
-    colour_ = storage(GL_RGBA8, 1, width, height, "offscreen colour");
     resolveFramebuffer_ = makeFramebuffer();
+    if (sampleable) {
+      colourTexture_ = makeTexture();
+      glBindTexture(GL_TEXTURE_2D, colourTexture_.get());
+      glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+      glBindTexture(GL_TEXTURE_2D, 0);
+      labelObject(GL_TEXTURE, colourTexture_.get(), "offscreen colour (sampleable)");
+    } else {
+      colour_ = storage(GL_RGBA8, 1, width, height, "offscreen colour");
+    }
     if (multisampled_) {
       msaaColour_ = storage(GL_RGBA8, samples, width, height, "offscreen colour (multisampled)");
       msaaDepth_ = storage(GL_DEPTH_COMPONENT24, samples, width, height, "offscreen depth (multisampled)");
       msaaFramebuffer_ = makeFramebuffer();
-      attach(msaaFramebuffer_.get(), msaaColour_.get(), msaaDepth_.get(), "offscreen (multisampled)");
-      attach(resolveFramebuffer_.get(), colour_.get(), 0, "offscreen (resolved)");
+      attach(msaaFramebuffer_.get(), msaaColour_.get(), 0, msaaDepth_.get(), "offscreen (multisampled)");
+      attach(resolveFramebuffer_.get(), colour_.get(), colourTexture_.get(), 0, "offscreen (resolved)");
     } else {
       depth_ = storage(GL_DEPTH_COMPONENT24, 1, width, height, "offscreen depth");
-      attach(resolveFramebuffer_.get(), colour_.get(), depth_.get(), "offscreen");
+      attach(resolveFramebuffer_.get(), colour_.get(), colourTexture_.get(), depth_.get(), "offscreen");
     }
   } catch (const std::runtime_error& e) {
     // llvmpipe reports an allocation it cannot make as an incomplete framebuffer, not as
@@ -88,14 +102,23 @@ OffscreenTarget::OffscreenTarget(int width, int height, int samples)
   }
 }
 
-Image OffscreenTarget::read() {
-  // A blit is clipped by the scissor test like a draw; the read covers the whole image.
+void OffscreenTarget::resolve() {
+  if (!multisampled_) return;
+  // A blit is clipped by the scissor test like a draw; the resolve covers the whole image.
   glDisable(GL_SCISSOR_TEST);
-  if (multisampled_) {
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, msaaFramebuffer_.get());
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolveFramebuffer_.get());
-    glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-  }
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, msaaFramebuffer_.get());
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolveFramebuffer_.get());
+  glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+GLuint OffscreenTarget::resolveToTexture() {
+  resolve();
+  return colourTexture_.get();
+}
+
+Image OffscreenTarget::read() {
+  resolve();
   glBindFramebuffer(GL_READ_FRAMEBUFFER, resolveFramebuffer_.get());
   Image image(width_, height_);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);

@@ -10,12 +10,17 @@ namespace eggshade {
 class OffscreenTarget {
  public:
   // Throws std::runtime_error when the size or sample count exceeds what the GL supports.
-  OffscreenTarget(int width, int height, int samples);
-  FrameTarget target() const { return {drawFramebuffer(), width_, height_}; }
+  // `sampleable`: the (resolved) colour is a texture that draws can read (colourTexture()).
+  OffscreenTarget(int width, int height, int samples, bool sampleable = false);
+  FrameTarget target() const { return {drawFramebuffer(), width_, height_, samples_}; }
   // Resolves multisampling (if any) and reads the colour back, top row first.
   Image read();
+  // Resolves multisampling (if any) into the colour texture of a sampleable target, whose row 0
+  // is the image's bottom row (GL's order).
+  GLuint resolveToTexture();
   int width() const { return width_; }
   int height() const { return height_; }
+  int samples() const { return samples_; }
 
  private:
   GLuint drawFramebuffer() const {
@@ -23,8 +28,10 @@ class OffscreenTarget {
   }
   int width_, height_, samples_;
   bool multisampled_;
+  void resolve();
   Framebuffer msaaFramebuffer_, resolveFramebuffer_;
   Renderbuffer msaaColour_, msaaDepth_, colour_, depth_;
+  Texture colourTexture_;  // instead of colour_ when sampleable
 };
 
 // The limits that decide whether a W×H×S target can be made: checked before trying.

@@ -36,7 +36,7 @@ glm::mat4 viewProjectionMatrix(const ViewRegion& region) {
   return glm::mat4(region.camera.projection * region.camera.view);
 }
 
-bool drawable(const ViewRegion& region) { return region.scissor.width > 0 && region.scissor.height > 0; }
+bool drawable(const ViewRegion& region) { return !region.scissor.empty() && !region.viewport.empty(); }
 
 // A --shaders directory holds the lesson's shaders; the overlays' own files may be missing or
 // older there, and the overlays are not what is being taught: the embedded copies stand in.
@@ -122,8 +122,7 @@ const Overlays::LineProgram& Overlays::lines() {
   return *lines_;
 }
 
-void Overlays::drawWireframe(const FramePlan& plan, const FrameTarget& target, const EggMesh& mesh) {
-  if (wireMesh_.subdivisions() != mesh.subdivisions) wireMesh_.upload(mesh);
+void Overlays::drawWireframe(const FramePlan& plan, const FrameTarget& target, EggMeshCache& meshes) {
   const LineProgram& lines = this->lines();
   PassState state;
   state.depthFunc = GL_LEQUAL;
@@ -134,7 +133,9 @@ void Overlays::drawWireframe(const FramePlan& plan, const FrameTarget& target, c
   state.alphaBlend = true;
   state.wireframe = true;
   for (const ViewRegion& region : plan.regions) {
-    if (!drawable(region)) continue;
+    if (!drawable(region) || region.look.reference || region.difference) continue;
+    const EggMesh& mesh = meshes.get(region.look.subdivisions);
+    if (wireMesh_.subdivisions() != mesh.subdivisions) wireMesh_.upload(mesh);
     applyPass(target, region.viewport, region.scissor, state);
     lines.program.use();
     setUniform(lines.viewProjection, viewProjectionMatrix(region));
@@ -175,13 +176,13 @@ void Overlays::updateNormals(const EggMesh& mesh) {
   normalsSubdivisions_ = mesh.subdivisions;
 }
 
-void Overlays::drawNormals(const FramePlan& plan, const FrameTarget& target, const EggMesh& mesh) {
-  updateNormals(mesh);
+void Overlays::drawNormals(const FramePlan& plan, const FrameTarget& target, EggMeshCache& meshes) {
   const LineProgram& lines = this->lines();
   PassState state;
   state.depthFunc = GL_LEQUAL;
   for (const ViewRegion& region : plan.regions) {
     if (!drawable(region)) continue;
+    updateNormals(meshes.get(region.look.subdivisions));
     applyPass(target, region.viewport, region.scissor, state);
     lines.program.use();
     setUniform(lines.viewProjection, viewProjectionMatrix(region));

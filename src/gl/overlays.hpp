@@ -34,9 +34,11 @@ class Overlays {
   explicit Overlays(const ShaderLibrary& library);
 
   // Each draws with depth testing against what the renderer left in the depth buffer, so hidden
-  // parts stay hidden. `mesh` is the mesh the renderer drew `plan` with.
-  void drawWireframe(const FramePlan& plan, const FrameTarget& target, const EggMesh& mesh);
-  void drawNormals(const FramePlan& plan, const FrameTarget& target, const EggMesh& mesh);
+  // parts stay hidden. The wireframe and the normals are those of each region's own mesh (from
+  // `meshes`, the renderer's); a reference or difference region shows no wireframe (a reference's
+  // triangles are smaller than its pixels).
+  void drawWireframe(const FramePlan& plan, const FrameTarget& target, EggMeshCache& meshes);
+  void drawNormals(const FramePlan& plan, const FrameTarget& target, EggMeshCache& meshes);
   // A small sphere in the diffuse colour of each light drawn; the light at scene index
   // `selected` (−1 for none) gets a light rim around it.
   void drawLightMarkers(const FramePlan& plan, const FrameTarget& target, int selected);

@@ -40,9 +40,12 @@ void applyPass(const FrameTarget& target, const PixelRect& viewport, const Pixel
     glDisable(GL_POLYGON_OFFSET_LINE);
   }
   glPolygonMode(GL_FRONT_AND_BACK, state.wireframe ? GL_LINE : GL_FILL);
+  const GLboolean colour = state.colourWrite ? GL_TRUE : GL_FALSE;
+  glColorMask(colour, colour, colour, colour);
 }
 
 void clearPass(const Colour& colour) {
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   glClearColor(float(colour.x), float(colour.y), float(colour.z), 1.0f);
   glClearDepth(1.0);
   glDepthMask(GL_TRUE);

@@ -12,10 +12,12 @@
 
 namespace eggshade {
 
-// What a pass draws into: a framebuffer (0: the window's) of a size in pixels.
+// What a pass draws into: a framebuffer (0: the window's) of a size in pixels, with its MSAA
+// samples (0 or 1: none).
 struct FrameTarget {
   GLuint framebuffer = 0;
   int width = 0, height = 0;
+  int samples = 0;
 };
 
 enum class Cull { None, Back, Front };
@@ -28,6 +30,7 @@ struct PassState {
   bool alphaBlend = false;   // source alpha over what is there
   bool pullLinesForward = false;  // lines drawn on a surface win its depth test
   bool wireframe = false;    // polygons drawn as their edges
+  bool colourWrite = true;   // false: depth only
 };
 
 // Binds the target, maps the viewport to `viewport` and limits drawing (and clearing) to

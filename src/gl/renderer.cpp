@@ -6,12 +6,20 @@
 #include <stdexcept>
 #include <string>
 
+#include "gl/debug.hpp"
+
 namespace eggshade {
 namespace {
 
 const char* fragmentFile(int kind) {
-  static const char* const files[] = {"gouraud.frag", "phong.frag", "flat.frag", "normals.frag"};
+  static const char* const files[] = {"gouraud.frag", "phong.frag", "flat.frag", "normals.frag", "coverage.frag"};
   return files[kind];
+}
+
+// The background of a difference region: the heat of no difference.
+Colour heatBackground() {
+  const auto zero = heatColour(0);
+  return Colour(zero[0], zero[1], zero[2]) / 255.0;
 }
 
 // The variant the default scene draws with: what a --shaders directory is checked against.
@@ -31,11 +39,12 @@ Renderer::SurfaceProgram Renderer::build(const ShaderLibrary& library, const Pro
   const auto [kind, variant] = key;
   const int k = static_cast<int>(kind);
   const char* vertex = kind == Kind::Gouraud ? "gouraud.vert" : "phong.vert";
-  // A --shaders directory copied before the normals view existed lacks normals.frag: that
-  // debug view then uses the embedded copy rather than making the lesson's shaders unusable.
-  const bool ownFile = kind != Kind::Normals || library.has(fragmentFile(k));
-  const std::string label = std::string(fragmentFile(k)) + " program (" +
-                            (kind == Kind::Normals ? "no lighting" : variant.describe()) + ")";
+  // A --shaders directory copied before a debug view existed lacks its file: that view then uses
+  // the embedded copy rather than making the lesson's shaders unusable.
+  const bool lit = kind == Kind::Gouraud || kind == Kind::Phong || kind == Kind::Flat;
+  const bool ownFile = lit || library.has(fragmentFile(k));
+  const std::string label =
+      std::string(fragmentFile(k)) + " program (" + (lit ? variant.describe() : "no lighting") + ")";
   try {
     return SurfaceProgram(
         Program(ownFile ? library : ShaderLibrary(), vertex, fragmentFile(k), label, variant.defines()));
@@ -48,6 +57,7 @@ std::vector<Renderer::ProgramKey> Renderer::defaultKeys() {
   std::vector<ProgramKey> keys;
   for (Kind kind : {Kind::Gouraud, Kind::Phong, Kind::Flat, Kind::Normals})
     keys.emplace_back(kind, kind == Kind::Normals ? LightingVariant{} : defaultVariant());
+  // Coverage is not checked here: it has no file of the lesson's to check.
   return keys;
 }
 
@@ -92,28 +102,173 @@ const Renderer::SurfaceProgram& Renderer::program(const ProgramKey& key) {
   }
 }
 
-void Renderer::draw(const FramePlan& plan, const EggMesh& mesh, const FrameTarget& target) {
-  assert(target.width == plan.width && target.height == plan.height);
-  assert(mesh.subdivisions == plan.subdivisions);
-  if (buffers_.subdivisions() != mesh.subdivisions) buffers_.upload(mesh);
-  const LightingVariant variant = lightingVariant(plan.lighting);
-  for (const ViewRegion& region : plan.regions) {
-    if (region.scissor.width <= 0 || region.scissor.height <= 0) continue;
-    applyPass(target, region.viewport, region.scissor, PassState{});
+MeshBuffers& Renderer::buffersFor(const EggMesh& mesh) {
+  for (std::size_t k = 0; k < buffers_.size(); ++k)
+    if (buffers_[k].subdivisions() == mesh.subdivisions) return buffers_[lastBuffers_ = k];
+  lastBuffers_ = (lastBuffers_ + 1) % buffers_.size();  // the one not used last
+  buffers_[lastBuffers_].upload(mesh);
+  return buffers_[lastBuffers_];
+}
+
+void Renderer::drawEgg(const FramePlan& plan, const ViewRegion& region, const EggLook& look, SurfaceView surface,
+                       EggMeshCache& meshes, const FrameTarget& target, const PassState& state) {
+  MeshBuffers& buffers = buffersFor(meshes.get(look.subdivisions));
+  applyPass(target, region.viewport, region.scissor, state);
+  const Kind kind = surface == SurfaceView::Normals    ? Kind::Normals
+                    : surface == SurfaceView::Coverage ? Kind::Coverage
+                    : look.shading == Shading::Gouraud ? Kind::Gouraud
+                    : look.shading == Shading::Phong   ? Kind::Phong
+                                                       : Kind::Flat;
+  const bool lit = kind == Kind::Gouraud || kind == Kind::Phong || kind == Kind::Flat;
+  const SurfaceProgram& p = program({kind, lit ? lightingVariant(plan.lighting) : LightingVariant{}});
+  p.program.use();
+  const ViewProjection& vp = region.camera;
+  setUniform(p.viewProjection, glm::mat4(vp.projection * vp.view));
+  if (kind == Kind::Normals) setUniform(p.facet, look.shading == Shading::Flat ? 1 : 0);
+  if (lit) p.lighting.set(plan.lighting, vp.eye);
+  buffers.draw(trianglesPerFlush_);
+}
+
+void Renderer::drawImage(GLuint texture, bool topRowFirst, const ViewRegion& region, const FrameTarget& target) {
+  if (!imageProgram_) {
+    imageProgram_.emplace(ShaderLibrary(), "image.vert", "image.frag", "kept image program");
+    imageAt_ = imageProgram_->location("u_image");
+    imageOrigin_ = imageProgram_->location("u_origin");
+    imageTopRowFirst_ = imageProgram_->location("u_topRowFirst");
+    imageProgram_->checkEveryUniformIsSet();
+    emptyArray_ = makeVertexArray();
+    glBindVertexArray(emptyArray_.get());
+    glBindVertexArray(0);
+    labelObject(GL_VERTEX_ARRAY, emptyArray_.get(), "kept image vertex array (empty)");
+  }
+  PassState state;
+  state.depthTest = false;
+  state.depthWrite = false;
+  state.cull = Cull::None;
+  applyPass(target, region.viewport, region.scissor, state);
+  imageProgram_->use();
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, texture);
+  setUniform(imageAt_, 0);
+  const PixelRect& v = region.viewport;
+  glUniform2i(imageOrigin_, v.x, target.height - v.y - v.height);
+  setUniform(imageTopRowFirst_, topRowFirst ? 1 : 0);
+  glBindVertexArray(emptyArray_.get());
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glBindVertexArray(0);
+  glBindTexture(GL_TEXTURE_2D, 0);
+}
+
+bool Renderer::KeptImage::sameInputs(const KeptImage& o) const {
+  return target && region == o.region && lighting == o.lighting && background == o.background &&
+         samples == o.samples;
+}
+
+namespace {
+
+// The region as drawn into an image of its own: its viewport at the image's origin.
+ViewRegion alone(const ViewRegion& region) {
+  ViewRegion r = region;
+  r.viewport.x = r.viewport.y = 0;
+  r.scissor = r.viewport;
+  return r;
+}
+
+}  // namespace
+
+GLuint Renderer::referenceImage(KeptImage& kept, const FramePlan& plan, const ViewRegion& region,
+                                EggMeshCache& meshes, int samples) {
+  KeptImage wanted;
+  wanted.region = alone(region);
+  wanted.lighting = plan.lighting;
+  wanted.background = plan.background;
+  wanted.samples = samples;
+  if (!kept.sameInputs(wanted)) {
+    const PixelRect& size = wanted.region.viewport;
+    if (!kept.target || kept.target->width() != size.width || kept.target->height() != size.height ||
+        kept.samples != samples || kept.heatMap)
+      kept.target.emplace(size.width, size.height, samples, /*sampleable=*/true);
+    kept.region = wanted.region, kept.lighting = wanted.lighting, kept.background = wanted.background;
+    kept.samples = samples;
+    kept.heatMap.reset();
+    const FrameTarget into = kept.target->target();
+    applyPass(into, size, size, PassState{});
     clearPass(plan.background);
-    const Kind kind = region.surface == SurfaceView::Normals ? Kind::Normals
-                      : region.shading == Shading::Gouraud   ? Kind::Gouraud
-                      : region.shading == Shading::Phong     ? Kind::Phong
-                                                             : Kind::Flat;
-    const SurfaceProgram& p = program({kind, kind == Kind::Normals ? LightingVariant{} : variant});
-    p.program.use();
-    const ViewProjection& vp = region.camera;
-    setUniform(p.viewProjection, glm::mat4(vp.projection * vp.view));
-    if (kind == Kind::Normals)
-      setUniform(p.facet, region.shading == Shading::Flat ? 1 : 0);
-    else
-      p.lighting.set(plan.lighting, vp.eye);
-    buffers_.draw(trianglesPerFlush_);
+    drawEgg(plan, kept.region, kept.region.look, kept.region.surface, meshes, into, PassState{});
+  }
+  return kept.target->resolveToTexture();
+}
+
+GLuint Renderer::differenceImage(KeptImage& kept, const FramePlan& plan, const ViewRegion& region,
+                                 EggMeshCache& meshes, int samples) {
+  KeptImage wanted;
+  wanted.region = alone(region);
+  wanted.lighting = plan.lighting;
+  wanted.background = plan.background;
+  wanted.samples = samples;
+  if (!kept.sameInputs(wanted) || !kept.heatMap) {
+    const PixelRect& size = wanted.region.viewport;
+    if (!kept.target || kept.target->width() != size.width || kept.target->height() != size.height ||
+        kept.samples != samples)
+      kept.target.emplace(size.width, size.height, samples);
+    kept.region = wanted.region, kept.lighting = wanted.lighting, kept.background = wanted.background;
+    kept.samples = samples;
+    const FrameTarget into = kept.target->target();
+    // Both sides as `render` would draw them at this size, and the egg's pixels on either side.
+    auto image = [&](const EggLook& look, SurfaceView surface, const Colour& background) {
+      applyPass(into, size, size, PassState{});
+      clearPass(background);
+      drawEgg(plan, kept.region, look, surface, meshes, into, PassState{});
+      return kept.target->read();
+    };
+    const Image left = image(kept.region.look, kept.region.surface, plan.background);
+    const Image right = image(kept.region.compared, kept.region.surface, plan.background);
+    Image mask = image(kept.region.look, SurfaceView::Coverage, Colour(0));
+    if (kept.region.compared.subdivisions != kept.region.look.subdivisions) {
+      const Image other = image(kept.region.compared, SurfaceView::Coverage, Colour(0));
+      for (std::size_t k = 0; k < mask.rgba.size(); ++k) mask.rgba[k] = std::max(mask.rgba[k], other.rgba[k]);
+    }
+    Image heat = differenceHeatMap(left, right, mask, kept.region.gain, kept.stats);
+    if (!kept.heatMap) {
+      kept.heatMap = makeTexture();
+      glBindTexture(GL_TEXTURE_2D, kept.heatMap.get());
+      labelObject(GL_TEXTURE, kept.heatMap.get(), "difference heat map");
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    }
+    glBindTexture(GL_TEXTURE_2D, kept.heatMap.get());
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, heat.width, heat.height, 0, GL_RGBA, GL_UNSIGNED_BYTE, heat.rgba.data());
+    glBindTexture(GL_TEXTURE_2D, 0);
+  }
+  differenceStats_ = kept.stats;
+  return kept.heatMap.get();
+}
+
+void Renderer::draw(const FramePlan& plan, EggMeshCache& meshes, const FrameTarget& target) {
+  assert(target.width == plan.width && target.height == plan.height);
+  differenceStats_.reset();
+  for (std::size_t k = 0; k < plan.regions.size(); ++k) {
+    const ViewRegion& region = plan.regions[k];
+    if (region.scissor.empty() || region.viewport.empty()) continue;
+    if (!region.difference && !region.look.reference) {
+      applyPass(target, region.viewport, region.scissor, PassState{});
+      clearPass(plan.background);
+      drawEgg(plan, region, region.look, region.surface, meshes, target, PassState{});
+      continue;
+    }
+    // A kept image (made offscreen first when its inputs changed), then the depth of the
+    // scene's own mesh, so that the overlays drawn over it hide behind the egg as elsewhere.
+    KeptImage& kept = kept_[std::min(k, kept_.size() - 1)];
+    const GLuint image = region.difference ? differenceImage(kept, plan, region, meshes, target.samples)
+                                           : referenceImage(kept, plan, region, meshes, target.samples);
+    applyPass(target, region.viewport, region.scissor, PassState{});
+    clearPass(region.difference ? heatBackground() : plan.background);
+    drawImage(image, region.difference, region, target);
+    PassState depthOnly;
+    depthOnly.colourWrite = false;
+    drawEgg(plan, region, {region.look.shading, plan.subdivisions, false}, SurfaceView::Lit, meshes, target,
+            depthOnly);
   }
 }
 

@@ -10,11 +10,16 @@
 #include <utility>
 #include <vector>
 
+#include <array>
+#include <optional>
+
+#include "core/difference.hpp"
 #include "core/egg.hpp"
 #include "core/frame_plan.hpp"
 #include "gl/lighting_uniforms.hpp"
 #include "gl/lighting_variant.hpp"
 #include "gl/mesh_buffers.hpp"
+#include "gl/offscreen_target.hpp"
 #include "gl/pass_state.hpp"
 #include "gl/program.hpp"
 #include "gl/shader_library.hpp"
@@ -43,16 +48,19 @@ class Renderer {
   // drawn from the embedded sources instead; returned once, then an empty string.
   std::string takeFallbackLog() { return std::exchange(fallbackLog_, {}); }
 
-  // Clears every region of `plan` to its background and draws the egg there, `mesh` being
-  // plan.subdivisions' mesh (uploaded when it is not the one on the GPU).
-  void draw(const FramePlan& plan, const EggMesh& mesh, const FrameTarget& target);
+  // Clears every region of `plan` to its background and draws the egg there with the meshes of
+  // its looks (taken from `meshes`, uploaded when not on the GPU yet). A reference region's image
+  // is drawn once for its inputs and then copied; a difference region's heat map likewise.
+  void draw(const FramePlan& plan, EggMeshCache& meshes, const FrameTarget& target);
+  // The numbers of the difference region last drawn (empty when none was).
+  const std::optional<DifferenceStats>& differenceStats() const { return differenceStats_; }
   // Returns once the GL has finished everything asked of it (a benchmark's frame ends there).
   static void finish();
   const ShaderLibrary& library() const { return source_; }
 
  private:
-  // Which program: the three shadings, and the normals view (which does no lighting).
-  enum class Kind { Gouraud, Phong, Flat, Normals };
+  // Which program: the three shadings, and the debug views (which do no lighting).
+  enum class Kind { Gouraud, Phong, Flat, Normals, Coverage };
   using ProgramKey = std::pair<Kind, LightingVariant>;
   // A program with its uniforms located.
   struct SurfaceProgram {
@@ -67,6 +75,30 @@ class Renderer {
   static std::vector<ProgramKey> defaultKeys();
   const SurfaceProgram& program(const ProgramKey& key);
 
+  // The egg of `look` with `surface` in `region`, through the pass `state`.
+  void drawEgg(const FramePlan& plan, const ViewRegion& region, const EggLook& look, SurfaceView surface,
+               EggMeshCache& meshes, const FrameTarget& target, const PassState& state);
+  // An image kept from an earlier frame, pixel for pixel into the region's viewport.
+  void drawImage(GLuint texture, bool topRowFirst, const ViewRegion& region, const FrameTarget& target);
+  // What a kept image was made from: when it changes, the image is made again.
+  struct KeptImage {
+    ViewRegion region;  // with its viewport at (0, 0)
+    LightingInputs lighting;
+    Colour background{0};
+    int samples = 0;
+    std::optional<OffscreenTarget> target;  // where it was drawn
+    Texture heatMap;                        // difference regions: the heat map
+    DifferenceStats stats;
+    bool sameInputs(const KeptImage& o) const;
+  };
+  // The reference region's image, drawn again only when its inputs changed.
+  GLuint referenceImage(KeptImage& kept, const FramePlan& plan, const ViewRegion& region, EggMeshCache& meshes,
+                        int samples);
+  // The difference region's heat map, likewise.
+  GLuint differenceImage(KeptImage& kept, const FramePlan& plan, const ViewRegion& region, EggMeshCache& meshes,
+                         int samples);
+  MeshBuffers& buffersFor(const EggMesh& mesh);
+
   ShaderLibrary source_;    // the embedded sources or a directory, read again by reloadShaders()
   ShaderLibrary compiled_;  // the sources programs are built from: the last that compiled
   ShaderFallback fallback_;
@@ -74,7 +106,13 @@ class Renderer {
   std::size_t trianglesPerFlush_ = trianglesPerFlush();  // of the context current at construction
   ProgramCache programs_;
   std::string fallbackLog_;
-  MeshBuffers buffers_;
+  std::array<MeshBuffers, 2> buffers_;  // the scene's mesh and a reference's, on the GPU
+  std::size_t lastBuffers_ = 0;         // the one used last (the other is replaced first)
+  std::optional<Program> imageProgram_;
+  GLint imageAt_ = -1, imageOrigin_ = -1, imageTopRowFirst_ = -1;
+  VertexArray emptyArray_;  // core profile draws need a vertex array, even with no attributes
+  std::array<KeptImage, 2> kept_;  // per region index: the layouts have at most two regions
+  std::optional<DifferenceStats> differenceStats_;
 };
 
 // GL_RENDERER and GL_VERSION of the current context, for reports.

@@ -74,8 +74,8 @@ expect_exit "mesh" 0 "$EGGSHADE" mesh --subdivisions 8 --output "$work/egg.obj"
 [[ $(grep -c '^v ' "$work/egg.obj") == 50 && $(grep -c '^vn ' "$work/egg.obj") == 50 && $(grep -c '^f ' "$work/egg.obj") == 96 ]] \
   && pass || fail "mesh: wrong counts in OBJ"
 grep -qE '^f [0-9]+//[0-9]+ [0-9]+//[0-9]+ [0-9]+//[0-9]+$' "$work/egg.obj" && pass || fail "mesh: faces not in a//a form"
-expect_exit "mesh default N" 0 "$EGGSHADE" mesh -o "$work/egg64.obj"
-[[ $(grep -c '^f ' "$work/egg64.obj") == $((2 * 64 * 62)) ]] && pass || fail "mesh: default subdivisions not 64"
+expect_exit "mesh default N" 0 "$EGGSHADE" mesh -o "$work/egg20.obj"
+[[ $(grep -c '^f ' "$work/egg20.obj") == $((2 * 20 * 18)) ]] && pass || fail "mesh: default subdivisions not 20 (the scene's default)"
 
 # --- bench: one JSON object with the contract's keys
 expect_exit "bench" 0 "$EGGSHADE" bench --frames 5 --width 160 --height 100 --shading gouraud --subdivisions 32

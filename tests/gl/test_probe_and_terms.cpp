@@ -35,11 +35,10 @@ TEST_F(ProbeAndTerms, PhongPixelsAreReproducedByTheProbeWithinOneStep) {
     scene.shading = Shading::Phong;
     const FramePlan plan = planFrame(scene, {}, kWidth, kHeight);
     const Image image = render(plan);
-    const EggMesh& mesh = meshes().get(plan.subdivisions);
     int hits = 0;
     for (int k = 0; k < 400 && hits < 60; ++k) {
       const int x = px(rng), y = py(rng);
-      const auto probe = probePixel(plan, mesh, x, y);
+      const auto probe = probePixel(plan, meshes(), x, y);
       if (!probe) continue;
       ++hits;
       for (int c = 0; c < 3; ++c)
@@ -56,11 +55,10 @@ TEST_F(ProbeAndTerms, GouraudAndFlatPixelsAreExplainedToo) {
     scene.shading = shading;
     const FramePlan plan = planFrame(scene, {}, kWidth, kHeight);
     const Image image = render(plan);
-    const EggMesh& mesh = meshes().get(plan.subdivisions);
     int hits = 0;
     for (int y = 3; y < kHeight; y += 11)
       for (int x = 3; x < kWidth; x += 11) {
-        const auto probe = probePixel(plan, mesh, x, y);
+        const auto probe = probePixel(plan, meshes(), x, y);
         if (!probe) continue;
         ++hits;
         // Flat's normal comes from screen-space derivatives, which round a little differently.
@@ -77,14 +75,13 @@ TEST_F(ProbeAndTerms, ProbeNormalApproachesTheAnalyticNormal) {
   Scene scene = defaultScene();
   scene.subdivisions = 512;
   const FramePlan plan = planFrame(scene, {}, kWidth, kHeight);
-  const EggMesh& mesh = meshes().get(plan.subdivisions);
   for (const auto& [x, y] : {std::pair{160, 120}, {140, 90}, {175, 160}, {160, 80}}) {
-    const auto probe = probePixel(plan, mesh, x, y);
+    const auto probe = probePixel(plan, meshes(), x, y);
     ASSERT_TRUE(probe.has_value());
     EXPECT_LT(glm::length(probe->normal - probe->surfaceNormal), 1e-3) << x << "," << y;
     EXPECT_LT(glm::length(probe->position - eggPosition(probe->u, probe->v)), 1e-3);
   }
-  EXPECT_FALSE(probePixel(plan, mesh, 2, 2).has_value());
+  EXPECT_FALSE(probePixel(plan, meshes(), 2, 2).has_value());
 }
 
 TEST_F(ProbeAndTerms, AmbientPlusDiffusePlusSpecularEqualsAll) {

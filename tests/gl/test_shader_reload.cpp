@@ -18,7 +18,7 @@ class ShaderReload : public GlTest {
     FrameOptions options;
     options.terms = terms;
     const FramePlan plan = planFrame(scene, options, 160, 120);
-    r.draw(plan, meshes().get(plan.subdivisions), target.target());
+    r.draw(plan, meshes(), target.target());
     return target.read();
   }
 };

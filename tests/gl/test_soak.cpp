@@ -62,7 +62,7 @@ TEST_F(Soak, ThousandsOfChangingFramesLeakNothing) {
     {
       OffscreenTarget target(width, height, frame % 4 == 0 ? 4 : 1);
       const FramePlan plan = planFrame(scene, {}, width, height);
-      renderer().draw(plan, meshes().get(plan.subdivisions), target.target());
+      renderer().draw(plan, meshes(), target.target());
       target.read();
     }
     if (frame == kWarmUpFrames) {

@@ -75,7 +75,7 @@ Image GlTest::render(const Scene& scene, int width, int height, int termMask) {
 Image GlTest::render(const FramePlan& plan) {
   environment->context->makeCurrent();
   OffscreenTarget target(plan.width, plan.height, 1);
-  environment->renderer->draw(plan, environment->meshes.get(plan.subdivisions), target.target());
+  environment->renderer->draw(plan, environment->meshes, target.target());
   Image image = target.read();
   environment->messenger->checkErrors("render");
   return image;

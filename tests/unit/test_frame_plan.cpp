@@ -15,7 +15,9 @@ TEST(FramePlan, ASingleViewIsOneRegionOverTheWholeTarget) {
   const ViewRegion& r = plan.regions[0];
   EXPECT_EQ(r.scissor, (PixelRect{0, 0, 640, 400}));
   EXPECT_EQ(r.viewport, r.scissor);
-  EXPECT_EQ(r.shading, scene.shading);
+  EXPECT_EQ(r.look.shading, scene.shading);
+  EXPECT_EQ(r.look.subdivisions, scene.subdivisions);
+  EXPECT_FALSE(r.look.reference);
   EXPECT_EQ(r.camera.eye, viewProjection(scene.camera, 640, 400).eye);
   EXPECT_EQ(plan.subdivisions, scene.subdivisions);
   EXPECT_EQ(plan.background, scene.background);
@@ -26,19 +28,79 @@ TEST(FramePlan, ASingleViewIsOneRegionOverTheWholeTarget) {
 
 TEST(FramePlan, AWipeSplitsTheTargetWithOneCamera) {
   FrameOptions o;
-  o.wipe = true;
-  o.left = Shading::Flat;
-  o.right = Shading::Gouraud;
+  o.layout = Layout::Wipe;
+  o.left = SideShading::Flat;
+  o.right = SideShading::Gouraud;
   o.wipeSplit = 0.25;
   const FramePlan plan = planFrame(defaultScene(), o, 2000, 100);
   ASSERT_EQ(plan.regions.size(), 2u);
   EXPECT_EQ(plan.regions[0].scissor, (PixelRect{0, 0, 500, 100}));
   EXPECT_EQ(plan.regions[1].scissor, (PixelRect{500, 0, 1500, 100}));
   EXPECT_EQ(plan.regions[0].viewport, plan.regions[1].viewport) << "one camera over both parts";
-  EXPECT_EQ(plan.regionAt(499, 0)->shading, Shading::Flat);
-  EXPECT_EQ(plan.regionAt(500, 0)->shading, Shading::Gouraud);
-  EXPECT_EQ(wipeColumn(0.0, 2000), 1) << "never an empty part";
-  EXPECT_EQ(wipeColumn(1.0, 2000), 1999);
+  EXPECT_EQ(plan.regions[0].camera.projection, plan.regions[1].camera.projection);
+  EXPECT_EQ(plan.regionAt(499, 0)->look.shading, Shading::Flat);
+  EXPECT_EQ(plan.regionAt(500, 0)->look.shading, Shading::Gouraud);
+  const PixelRect whole{0, 0, 2000, 100};
+  EXPECT_EQ(wipeColumn(0.0, whole), 1) << "never an empty part";
+  EXPECT_EQ(wipeColumn(1.0, whole), 1999);
+  EXPECT_EQ(wipeColumn(0.5, PixelRect{400, 0, 1000, 100}), 900) << "a share of the scene area";
+}
+
+TEST(FramePlan, SideBySideFramesAWholeEggInEachHalfOfTheSceneArea) {
+  FrameOptions o;
+  o.layout = Layout::Side;
+  o.right = SideShading::Reference;
+  o.sceneArea = {400, 0, 1200, 800};  // beside a 400-pixel panel
+  const Scene scene = defaultScene();
+  const FramePlan plan = planFrame(scene, o, 1600, 800);
+  ASSERT_EQ(plan.regions.size(), 2u);
+  const ViewRegion &left = plan.regions[0], &right = plan.regions[1];
+  EXPECT_EQ(left.viewport, (PixelRect{400, 0, 600, 800}));
+  EXPECT_EQ(right.viewport, (PixelRect{1000, 0, 600, 800}));
+  EXPECT_EQ(left.scissor, (PixelRect{0, 0, 1000, 800})) << "the left region owns what is under the panel";
+  EXPECT_EQ(right.scissor, (PixelRect{1000, 0, 600, 800}));
+  // Each half is the image `render` makes at the half's size: the same camera and aspect.
+  const ViewProjection half = viewProjection(scene.camera, 600, 800);
+  EXPECT_EQ(left.camera.projection, half.projection);
+  EXPECT_EQ(right.camera.view, half.view);
+  EXPECT_EQ(left.look.shading, Shading::Gouraud);
+  EXPECT_EQ(left.look.subdivisions, scene.subdivisions);
+  EXPECT_TRUE(right.look.reference);
+  EXPECT_EQ(right.look.shading, Shading::Phong);
+  EXPECT_EQ(right.look.subdivisions, kReferenceSubdivisions);
+  EXPECT_FALSE(left.shows(100, 400)) << "nothing of the egg under the panel";
+  EXPECT_TRUE(left.shows(700, 400));
+}
+
+TEST(FramePlan, TheDifferenceIsOneRegionComparingTwoLooks) {
+  FrameOptions o;
+  o.layout = Layout::Difference;
+  o.left = SideShading::Gouraud;
+  o.right = SideShading::Reference;
+  o.diffGain = 99;  // kept in range: the command line and the panel only give 1-32
+  const FramePlan plan = planFrame(defaultScene(), o, 640, 400);
+  ASSERT_EQ(plan.regions.size(), 1u);
+  EXPECT_TRUE(plan.regions[0].difference);
+  EXPECT_EQ(plan.regions[0].look.shading, Shading::Gouraud);
+  EXPECT_TRUE(plan.regions[0].compared.reference);
+  EXPECT_EQ(plan.regions[0].gain, kMaxDiffGain);
+}
+
+TEST(FramePlan, LayoutAndSideNamesRoundTrip) {
+  for (const LayoutName& n : kLayoutNames) {
+    Layout parsed = Layout::Single;
+    ASSERT_TRUE(parseLayout(n.key, parsed));
+    EXPECT_EQ(parsed, n.layout);
+    EXPECT_STREQ(toString(n.layout), n.key);
+  }
+  for (const SideShadingName& n : kSideShadingNames) {
+    SideShading parsed = SideShading::Phong;
+    ASSERT_TRUE(parseSideShading(n.key, parsed));
+    EXPECT_EQ(parsed, n.side);
+  }
+  Layout unused;
+  EXPECT_FALSE(parseLayout("split", unused));
+  EXPECT_EQ(sideOf(Shading::Flat), SideShading::Flat);
 }
 
 TEST(FramePlan, PlansCompareByWhatTheyShow) {

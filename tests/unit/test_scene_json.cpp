@@ -18,7 +18,7 @@ TEST(SceneJson, DefaultsAreTheContractsValues) {
   EXPECT_EQ(s.shading, Shading::Phong);
   EXPECT_EQ(s.specularModel, SpecularModel::Blinn);
   EXPECT_FALSE(s.srgb);
-  EXPECT_EQ(s.subdivisions, 64);
+  EXPECT_EQ(s.subdivisions, 20);
   EXPECT_EQ(s.material.shininess, 20);
   ASSERT_EQ(s.lights.size(), 2u);
   EXPECT_EQ(s.lights[0].diffuse, Colour(1, 0, 0));
@@ -36,7 +36,7 @@ TEST(SceneJson, TheContractsExampleParsesToTheDefaults) {
   const char* example = R"({
     "format": "eggshade-scene", "version": 1,
     "shading": "phong", "specular": "blinn", "srgb": false,
-    "egg": { "subdivisions": 64 },
+    "egg": { "subdivisions": 20 },
     "material": { "ambient": [1,1,1], "diffuse": [1,1,1], "specular": [1,1,1],
                   "emission": [0,0,0], "shininess": 20 },
     "ambient": [0.2, 0.2, 0.2],

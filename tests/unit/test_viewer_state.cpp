@@ -157,7 +157,7 @@ TEST_F(ViewerStateTest, ShortcutsChangeShadingAndToggles) {
   state.handle(character('p'), false, false);
   EXPECT_EQ(state.scene.shading, Shading::Phong);
   for (char c : {'c', 'w', 'n', 'l', 'h'}) state.handle(character(c), false, false);
-  EXPECT_TRUE(state.view.compare);
+  EXPECT_EQ(state.view.layout, Layout::Side);
   EXPECT_TRUE(state.view.wireframe);
   EXPECT_TRUE(state.view.normals);
   EXPECT_FALSE(state.view.lightMarkers);
@@ -222,7 +222,7 @@ TEST_F(ViewerStateTest, ResetCameraRestoresTheDefaultCamera) {
 }
 
 TEST_F(ViewerStateTest, DividerDragMovesTheSplitNotTheCamera) {
-  state.handle(character('c'), false, false);
+  state.view.layout = Layout::Wipe;  // the comparison with a divider
   state.handle(press(MouseButton::Left, 502, 300), false, false);  // within the grab width of 500
   state.handle(CursorEvent{750, 300}, false, false);
   state.handle(release(MouseButton::Left, 750, 300), false, false);
@@ -335,7 +335,7 @@ TEST_F(ViewerStateTest, ShiftDigitSolosALightAndAgainShowsAll) {
   state.handle(shifted('2'), false, false);
   EXPECT_EQ(state.view.solo, 1);
   EXPECT_EQ(state.selectedLight(), 0) << "solo is not selection";
-  const FramePlan drawn = planFrame(state.scene, state.frameOptions(), 100, 100);
+  const FramePlan drawn = planFrame(state.scene, state.frameOptions(100, 100), 100, 100);
   ASSERT_EQ(drawn.lighting.lights.size(), 1u) << "the other light is drawn off";
   EXPECT_EQ(drawn.lighting.lights[0].sceneIndex, 1);
   // The user's scene is untouched: no unsaved mark, the other light still on.
@@ -346,7 +346,7 @@ TEST_F(ViewerStateTest, ShiftDigitSolosALightAndAgainShowsAll) {
   EXPECT_EQ(state.view.solo, 0) << "another light's solo replaces it";
   state.handle(shifted('1'), false, false);
   EXPECT_EQ(state.view.solo, -1);
-  EXPECT_EQ(planFrame(state.scene, state.frameOptions(), 100, 100), planFrame(state.scene, {}, 100, 100));
+  EXPECT_EQ(planFrame(state.scene, state.frameOptions(100, 100), 100, 100), planFrame(state.scene, {}, 100, 100));
   state.handle(shifted('5'), false, false);  // no fifth light
   EXPECT_EQ(state.view.solo, -1);
   state.handle(character('2'), false, false);  // without Shift: selection, as before
@@ -425,16 +425,106 @@ TEST(FramebufferPixel, ScalesWindowPointsToHiDpiPixels) {
 }
 
 TEST_F(ViewerStateTest, TheProbeUsesTheShadingOfTheHalfUnderIt) {
-  auto shadingAt = [&](int x) { return planFrame(state.scene, state.frameOptions(), 2000, 10).regionAt(x, 5)->shading; };
+  auto shadingAt = [&](int x) {
+    return planFrame(state.scene, state.frameOptions(2000, 10), 2000, 10).regionAt(x, 5)->look.shading;
+  };
   state.scene.shading = Shading::Flat;
   EXPECT_EQ(shadingAt(10), Shading::Flat);
-  state.view.compare = true;
+  state.view.layout = Layout::Wipe;
   state.view.split = 0.25;
   EXPECT_EQ(shadingAt(499), Shading::Gouraud);
   EXPECT_EQ(shadingAt(500), Shading::Phong);
   state.view.split = 0.0;  // never an empty half
   EXPECT_EQ(shadingAt(0), Shading::Gouraud);
   EXPECT_EQ(shadingAt(1), Shading::Phong);
+}
+
+TEST_F(ViewerStateTest, CAndDSwitchTheLayoutsAndBack) {
+  state.handle(character('c'), false, false);
+  EXPECT_EQ(state.view.layout, Layout::Side);
+  state.handle(character('d'), false, false);
+  EXPECT_EQ(state.view.layout, Layout::Difference);
+  state.handle(character('d'), false, false);
+  EXPECT_EQ(state.view.layout, Layout::Side) << "D again: back to the layout before it";
+  state.handle(character('c'), false, false);
+  EXPECT_EQ(state.view.layout, Layout::Single);
+  EXPECT_FALSE(state.unsaved()) << "layouts are view options";
+}
+
+TEST_F(ViewerStateTest, InAComparisonGPFSetTheSideUnderThePointer) {
+  state.setSceneArea(400, 0, 600, 700);  // beside a panel: halves 400-700 and 700-1000
+  state.view.layout = Layout::Side;
+  state.handle(CursorEvent{500, 300}, false, false);  // over the left egg
+  state.handle(character('f'), false, false);
+  EXPECT_EQ(state.view.left, SideShading::Flat);
+  EXPECT_EQ(state.view.right, SideShading::Phong);
+  EXPECT_EQ(state.scene.shading, Shading::Phong) << "the scene's own shading is not changed unseen";
+  EXPECT_FALSE(state.unsaved());
+  state.handle(CursorEvent{900, 300}, false, false);  // over the right egg
+  state.handle(character('g'), false, false);
+  EXPECT_EQ(state.view.left, SideShading::Flat);
+  EXPECT_EQ(state.view.right, SideShading::Gouraud);
+  state.handle(CursorEvent{100, 300}, false, false);  // over the panel: both sides
+  state.handle(character('p'), false, false);
+  EXPECT_EQ(state.view.left, SideShading::Phong);
+  EXPECT_EQ(state.view.right, SideShading::Phong);
+  // In a wipe the divider decides.
+  state.view.layout = Layout::Wipe;
+  state.view.split = 0.25;  // at x = 550
+  state.handle(CursorEvent{560, 300}, false, false);
+  state.handle(character('g'), false, false);
+  EXPECT_EQ(state.view.left, SideShading::Phong);
+  EXPECT_EQ(state.view.right, SideShading::Gouraud);
+}
+
+TEST_F(ViewerStateTest, TheSceneAreaGoesToTheFrameInFramebufferPixels) {
+  state.setSceneArea(376, 0, 624, 700);
+  const FrameOptions o = state.frameOptions(2000, 1400);  // a 2x screen
+  EXPECT_EQ(o.sceneArea, (PixelRect{752, 0, 1248, 1400}));
+  EXPECT_DOUBLE_EQ(state.dividerX(), 376 + 0.5 * 624);
+}
+
+TEST_F(ViewerStateTest, ASmallWindowFoldsThePanelToABarThatHOpens) {
+  EXPECT_EQ(state.panelMode(), ViewerState::PanelMode::Whole);
+  state.setWindowSize(640, 480);
+  EXPECT_EQ(state.panelMode(), ViewerState::PanelMode::Bar);
+  state.handle(character('h'), false, false);
+  EXPECT_EQ(state.panelMode(), ViewerState::PanelMode::Whole) << "H opens the bar";
+  state.handle(character('h'), false, false);
+  EXPECT_EQ(state.panelMode(), ViewerState::PanelMode::Hidden);
+  state.handle(character('h'), false, false);
+  EXPECT_EQ(state.panelMode(), ViewerState::PanelMode::Whole) << "opened stays open while small";
+  state.setWindowSize(1000, 700);
+  state.setWindowSize(640, 480);
+  EXPECT_EQ(state.panelMode(), ViewerState::PanelMode::Bar) << "folded again the next time";
+  state.expandPanel();  // a click on the bar
+  EXPECT_EQ(state.panelMode(), ViewerState::PanelMode::Whole);
+}
+
+TEST_F(ViewerStateTest, ALessonSetsUpItsSceneAndLeavingItBringsTheOldOneBack) {
+  state.scene.camera.azimuth = 33;  // the user's own edit
+  state.view.wireframe = true;
+  const Scene mine = state.scene;
+  state.startLesson(3);  // Gouraud's lost highlight
+  EXPECT_EQ(state.lesson(), 3);
+  EXPECT_EQ(state.scene.subdivisions, 8);
+  EXPECT_EQ(state.view.layout, Layout::Side);
+  EXPECT_FALSE(state.view.wireframe);
+  EXPECT_NE(state.windowTitle().find("lesson 4"), std::string::npos) << state.windowTitle();
+  state.startLesson(4);  // another lesson keeps the scene from before the first
+  state.scene.subdivisions = 40;
+  state.leaveLesson();
+  EXPECT_EQ(state.lesson(), -1);
+  EXPECT_EQ(state.scene, mine);
+  EXPECT_TRUE(state.view.wireframe);
+  EXPECT_EQ(state.view.layout, Layout::Single);
+  EXPECT_TRUE(state.unsaved()) << "the user's own edit is still unsaved";
+  for (int k = 0; k < lessonCount(); ++k) {
+    state.startLesson(k);
+    EXPECT_NE(std::string(lesson(k).title.in(Language::Polish)), lesson(k).title.in(Language::English)) << k;
+    // A lesson's scene is a valid scene file.
+    EXPECT_EQ(parseScene(sceneToJson(state.scene), "lesson"), state.scene) << k;
+  }
 }
 
 TEST_F(ViewerStateTest, OFocusesTheOpenFieldAndShowsThePanel) {

@@ -1,0 +1,144 @@
+// The lessons' scenes and texts. Each setUp starts from the defaults and changes only what the
+// lesson is about, so what the student sees is explained by the text beside it.
+#include "app/lessons.hpp"
+
+#include <iterator>
+
+#include "app/viewer_state.hpp"
+
+namespace eggshade {
+namespace {
+
+Light whiteLight(double azimuth, double elevation, double distance) {
+  Light l = defaultLight(0);
+  l.diffuse = {1, 1, 1};
+  l.azimuth = azimuth;
+  l.elevation = elevation;
+  l.distance = distance;
+  return l;
+}
+
+const Lesson kLessons[] = {
+    {{"The three terms", "Trzy składowe oświetlenia"},
+     {"The egg is lit by ambient, diffuse and specular light. Press T to see each term alone (the "
+      "report's figures 1 to 3): ambient is flat, diffuse follows N·L, and the specular highlight "
+      "moves with the observer.",
+      "Jajko oświetla światło otoczenia, rozproszone i odbite. Naciśnij T, aby zobaczyć każdą "
+      "składową osobno (rysunki 1–3 ze sprawozdania): otoczenie jest płaskie, rozproszenie zależy "
+      "od N·L, a odblask przesuwa się razem z obserwatorem."},
+     {"Press T: all, then ambient, diffuse, specular, and all again.",
+      "Naciskaj T: wszystko, potem otoczenie, rozproszenie, odbicie i znów wszystko."},
+     [](Scene& s, ViewOptions&) {
+       s.subdivisions = 64;
+       s.camera.distance = 18;
+     }},
+    {{"Moving the observer and the lights", "Ruch obserwatora i świateł"},
+     {"Drag with the left button to orbit the camera: the diffuse shading stays where it is on the "
+      "egg, but the highlights slide across it, because the specular term depends on where you "
+      "stand. Drag with the right button to move the selected light: both terms follow it.",
+      "Przeciągnij lewym przyciskiem, aby obrócić kamerę: cieniowanie rozproszone zostaje na jajku, "
+      "ale odblaski się przesuwają, bo składowa zwierciadlana zależy od położenia obserwatora. "
+      "Przeciągnij prawym przyciskiem, aby przesunąć wybrane światło: obie składowe idą za nim."},
+     {"Select a light with 1 or 2, then drag with the right button; compare with a left drag.",
+      "Wybierz światło klawiszem 1 lub 2 i przeciągnij prawym przyciskiem; porównaj z lewym."},
+     [](Scene& s, ViewOptions& v) {
+       s.subdivisions = 64;
+       v.lightMarkers = true;
+     }},
+    {{"Attenuation with distance", "Tłumienie z odległością"},
+     {"A point light weakens with distance as 1 / (constant + linear·d + quadratic·d²). This white "
+      "light has strong linear and quadratic terms: the side of the egg nearer to it is brighter, "
+      "and the plot under the light in the Lights section marks the egg's nearest and farthest "
+      "points on the curve.",
+      "Światło punktowe słabnie z odległością jak 1 / (stały + liniowy·d + kwadratowy·d²). To białe "
+      "światło ma duże współczynniki liniowy i kwadratowy: bliższa mu strona jajka jest jaśniejsza, "
+      "a wykres pod światłem w sekcji Lights zaznacza na krzywej najbliższy i najdalszy punkt "
+      "jajka."},
+     {"Ctrl+scroll moves the light away and back; change the three coefficients and watch the curve.",
+      "Ctrl+kółko oddala i przybliża światło; zmieniaj trzy współczynniki i patrz na krzywą."},
+     [](Scene& s, ViewOptions& v) {
+       s.subdivisions = 64;
+       s.lights = {whiteLight(-60, 20, 9)};
+       s.lights[0].attenuation = {1, 0.15, 0.02};
+       v.lightMarkers = true;
+     }},
+    {{"Gouraud's lost highlight", "Zgubiony odblask Gourauda"},
+     {"Gouraud evaluates the lighting only at the vertices and interpolates the colours, so a "
+      "highlight that falls between vertices is lost; Phong interpolates the normal and lights every "
+      "pixel. On this coarse mesh (N = 8) the left egg has lost its highlights.",
+      "Gouraud liczy oświetlenie tylko w wierzchołkach i interpoluje kolory, więc odblask, który "
+      "wypada między wierzchołkami, znika; Phong interpoluje normalną i oświetla każdy piksel. Na tej "
+      "rzadkiej siatce (N = 8) lewe jajko straciło odblaski."},
+     {"Raise the subdivisions slider and watch them come back on the left; press D for the "
+      "difference, and make one side the reference.",
+      "Zwiększaj podział suwakiem subdivisions i patrz, jak wracają po lewej; D pokazuje różnicę, a "
+      "jedna ze stron może być wzorcem (reference)."},
+     [](Scene& s, ViewOptions& v) {
+       s.subdivisions = 8;
+       v.layout = Layout::Side;
+       v.left = SideShading::Gouraud;
+       v.right = SideShading::Phong;
+     }},
+    {{"Flat and Gouraud: Mach bands", "Flat i Gouraud: pasma Macha"},
+     {"Flat shading gives each triangle one normal, so the egg shows its facets. Gouraud "
+      "interpolates the colours across each triangle and the facets go, but where the slope of the "
+      "brightness changes at the edges the eye sees light and dark bands: Mach bands.",
+      "Cieniowanie płaskie (Flat) daje każdemu trójkątowi jedną normalną, więc widać ścianki. Gouraud "
+      "interpoluje kolory wewnątrz trójkątów i ścianki znikają, ale tam, gdzie na krawędziach zmienia "
+      "się nachylenie jasności, oko widzi jasne i ciemne pasma: pasma Macha."},
+     {"Look along the edges on the right; press P with the pointer over an egg to give that side "
+      "Phong shading, which has none.",
+      "Przyjrzyj się krawędziom po prawej; P ze wskaźnikiem nad jajkiem daje tej stronie cieniowanie "
+      "Phonga, które ich nie ma."},
+     [](Scene& s, ViewOptions& v) {
+       s.subdivisions = 12;
+       s.lights = {whiteLight(-30, 25, 12)};
+       s.material.shininess = 8;
+       s.material.specular = {0.3, 0.3, 0.3};
+       v.layout = Layout::Side;
+       v.left = SideShading::Flat;
+       v.right = SideShading::Gouraud;
+     }},
+    {{"Blinn and Phong specular, and shininess", "Odbicie Blinna i Phonga, połysk"},
+     {"The specular term is max(N·H, 0)^shininess with Blinn's half vector H, or "
+      "max(R·V, 0)^shininess with Phong's reflection vector R. At the same shininess Blinn's "
+      "highlight is wider; the higher the shininess, the smaller and sharper the highlight.",
+      "Składowa zwierciadlana to max(N·H, 0)^połysk z wektorem połówkowym H Blinna albo "
+      "max(R·V, 0)^połysk z wektorem odbicia R Phonga. Przy tym samym połysku odblask Blinna jest "
+      "szerszy; im większy połysk, tym mniejszy i ostrzejszy odblask."},
+     {"Switch the specular model in the Shading section; drag the material's shininess from 5 to 128.",
+      "Przełącz model odbicia (specular) w sekcji Shading; przeciągnij połysk materiału (shininess) "
+      "od 5 do 128."},
+     [](Scene& s, ViewOptions&) {
+       s.subdivisions = 64;
+       s.lights = {whiteLight(-25, 20, 10)};
+       s.camera.distance = 18;
+     }},
+};
+
+const LessonWords kWords = {
+    {"Lessons", "Lekcje"},
+    {"Lesson %d of %d", "Lekcja %d z %d"},
+    {"previous", "poprzednia"},
+    {"next", "następna"},
+    {"leave the lesson (the scene before it comes back)", "zakończ lekcję (wraca scena sprzed niej)"},
+    {"Try:", "Spróbuj:"},
+    {"language", "język"},
+    {"start", "zacznij"},
+    {"Six short lessons, each setting up the egg and the view for one idea of the lab.",
+     "Sześć krótkich lekcji; każda ustawia jajko i widok pod jedną myśl z laboratorium."},
+};
+
+}  // namespace
+
+bool parseLanguage(const std::string& key, Language& out) {
+  if (key == "en") return out = Language::English, true;
+  if (key == "pl") return out = Language::Polish, true;
+  return false;
+}
+
+int lessonCount() { return static_cast<int>(std::size(kLessons)); }
+const Lesson& lesson(int index) { return kLessons[index]; }
+const LessonWords& lessonWords() { return kWords; }
+
+}  // namespace eggshade

@@ -1,0 +1,40 @@
+// The guided lessons (README "Lessons"): short steps that reproduce the report's experiments and
+// the classic lessons of local illumination, each setting up the scene and the view, in English
+// and in Polish (the report's language).
+#pragma once
+
+#include <string>
+
+#include "core/scene.hpp"
+
+namespace eggshade {
+
+struct ViewOptions;
+
+enum class Language { English, Polish };
+// "en" or "pl"; false for anything else.
+bool parseLanguage(const std::string& key, Language& out);
+
+struct LessonText {
+  const char* en;
+  const char* pl;
+  const char* in(Language language) const { return language == Language::Polish ? pl : en; }
+};
+
+struct Lesson {
+  LessonText title, body, tryThis;
+  // Sets up the lesson from the built-in defaults (the caller keeps what it wants of the view).
+  void (*setUp)(Scene& scene, ViewOptions& view);
+};
+
+int lessonCount();
+// Lesson `index`, 0-based (the command line and the panel count from 1).
+const Lesson& lesson(int index);
+
+// The lesson section's own words.
+struct LessonWords {
+  LessonText section, step, previous, next, leave, tryThis, language, start, none;
+};
+const LessonWords& lessonWords();
+
+}  // namespace eggshade

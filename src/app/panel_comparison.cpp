@@ -1,0 +1,181 @@
+// The panel's Comparison section (layouts, the sides, the difference view's gain and numbers,
+// error against N) and its Lessons section.
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <iterator>
+
+#include "app/lessons.hpp"
+#include "app/panel_widgets.hpp"
+#include "app/viewer_panel.hpp"
+
+namespace eggshade {
+
+using namespace panel;
+
+namespace {
+
+bool sideCombo(const char* label, SideShading& side) {
+  bool changed = false;
+  const char* preview = "";
+  for (const SideShadingName& n : kSideShadingNames)
+    if (n.side == side) preview = n.label;
+  if (ImGui::BeginCombo(label, preview)) {
+    for (const SideShadingName& n : kSideShadingNames)
+      if (ImGui::Selectable(n.label, n.side == side)) {
+        changed = n.side != side;
+        side = n.side;
+      }
+    ImGui::EndCombo();
+  }
+  return changed;
+}
+
+// The two curves against N on a logarithmic axis, with a hover readout.
+void errorPlot(const std::vector<ErrorCurve::Point>& points, float scale) {
+  const ImVec2 origin = ImGui::GetCursorScreenPos();
+  const float width = std::max(120.0f, ImGui::GetContentRegionAvail().x), height = 130 * scale;
+  ImGui::InvisibleButton("error plot", ImVec2(width, height));
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  const float left = origin.x + 34 * scale, right = origin.x + width - 6 * scale;
+  const float top = origin.y + 6 * scale, bottom = origin.y + height - 18 * scale;
+  draw->AddRectFilled(ImVec2(left, top), ImVec2(right, bottom), IM_COL32(25, 25, 30, 255));
+  double peak = 1;
+  for (const auto& p : points) peak = std::max({peak, p.gouraud.mean, p.phong.mean});
+  const double lo = std::log2(double(ErrorCurve::kSubdivisions[0]));
+  const double hi = std::log2(double(ErrorCurve::kSubdivisions[std::size(ErrorCurve::kSubdivisions) - 1]));
+  auto x = [&](int n) { return float(left + (right - left) * (std::log2(double(n)) - lo) / (hi - lo)); };
+  auto y = [&](double v) { return float(bottom - (bottom - top) * v / peak); };
+  for (int n : {4, 16, 64, 256}) {
+    char text[8];
+    std::snprintf(text, sizeof text, "%d", n);
+    draw->AddLine(ImVec2(x(n), top), ImVec2(x(n), bottom), IM_COL32(60, 60, 70, 255));
+    draw->AddText(ImVec2(x(n) - ImGui::CalcTextSize(text).x / 2, bottom + 2 * scale), IM_COL32(180, 180, 180, 255), text);
+  }
+  char axis[16];
+  std::snprintf(axis, sizeof axis, "%.0f", peak);
+  draw->AddText(ImVec2(origin.x, top), IM_COL32(180, 180, 180, 255), axis);
+  draw->AddText(ImVec2(origin.x, bottom - ImGui::GetFontSize()), IM_COL32(180, 180, 180, 255), "0");
+  const ImU32 gouraudColour = IM_COL32(255, 160, 60, 255), phongColour = IM_COL32(90, 200, 255, 255);
+  for (std::size_t k = 1; k < points.size(); ++k) {
+    draw->AddLine(ImVec2(x(points[k - 1].subdivisions), y(points[k - 1].gouraud.mean)),
+                  ImVec2(x(points[k].subdivisions), y(points[k].gouraud.mean)), gouraudColour, 2 * scale);
+    draw->AddLine(ImVec2(x(points[k - 1].subdivisions), y(points[k - 1].phong.mean)),
+                  ImVec2(x(points[k].subdivisions), y(points[k].phong.mean)), phongColour, 2 * scale);
+  }
+  for (const auto& p : points) {
+    draw->AddCircleFilled(ImVec2(x(p.subdivisions), y(p.gouraud.mean)), 2.5f * scale, gouraudColour);
+    draw->AddCircleFilled(ImVec2(x(p.subdivisions), y(p.phong.mean)), 2.5f * scale, phongColour);
+  }
+  draw->AddText(ImVec2(right - 120 * scale, top + 2 * scale), gouraudColour, "Gouraud");
+  draw->AddText(ImVec2(right - 60 * scale, top + 2 * scale), phongColour, "Phong");
+  if (ImGui::IsItemHovered() && !points.empty()) {
+    const float mx = ImGui::GetIO().MousePos.x;
+    const auto nearest = std::min_element(points.begin(), points.end(), [&](const auto& a, const auto& b) {
+      return std::abs(x(a.subdivisions) - mx) < std::abs(x(b.subdivisions) - mx);
+    });
+    ImGui::SetTooltip("N = %d\nGouraud: mean %.2f, max %d steps, %.1f %% over 16\nPhong:   mean %.2f, max %d steps, %.1f %% over 16",
+                      nearest->subdivisions, nearest->gouraud.mean, nearest->gouraud.max,
+                      100 * nearest->gouraud.shareOver16, nearest->phong.mean, nearest->phong.max,
+                      100 * nearest->phong.shareOver16);
+  }
+}
+
+}  // namespace
+
+void ViewerPanel::comparisonSection(ViewerState& state, const PanelStats& stats) {
+  if (!ImGui::CollapsingHeader("Comparison", state.comparing() ? ImGuiTreeNodeFlags_DefaultOpen : 0)) return;
+  ViewOptions& v = state.view;
+  int layout = static_cast<int>(v.layout);
+  for (const LayoutName& n : kLayoutNames) {
+    if (n.layout == Layout::Side || n.layout == Layout::Difference) ImGui::SameLine();  // two a row
+    ImGui::RadioButton(n.label, &layout, int(n.layout));
+  }
+  v.layout = static_cast<Layout>(layout);
+  help(
+      "Two eggs with the same camera and lights (C), one egg split by a divider you can drag "
+      "(wipe), or |left - right| per pixel as a heat map (D). Reference: Phong on a mesh of "
+      "N = 1024, fine enough to be the ground truth: with it on one side the difference is the "
+      "other side's error.");
+  ImGui::BeginDisabled(!state.comparing());
+  sideCombo("left", v.left);
+  sideCombo("right", v.right);
+  ImGui::EndDisabled();
+  if (v.layout == Layout::Wipe) {
+    float split = static_cast<float>(v.split * 100);
+    if (ImGui::SliderFloat("divider", &split, float(controls::kSplitMin * 100), float(controls::kSplitMax * 100),
+                           "%.0f %%", ImGuiSliderFlags_AlwaysClamp | ImGuiSliderFlags_NoInput))
+      v.split = split / 100.0;
+  }
+  if (v.layout == Layout::Difference) {
+    ImGui::SliderInt("gain", &v.diffGain, kMinDiffGain, kMaxDiffGain, "x%d",
+                     ImGuiSliderFlags_AlwaysClamp | ImGuiSliderFlags_Logarithmic);
+    if (stats.difference) {
+      const DifferenceStats& d = *stats.difference;
+      ImGui::Text("mean %.2f, max %d steps (8-bit)", d.mean, d.max);
+      ImGui::Text("over 4: %.1f %%, over 16: %.1f %% of %zu egg pixels", 100 * d.shareOver4, 100 * d.shareOver16,
+                  d.eggPixels);
+    }
+  }
+  errorCurveSection(state);
+}
+
+void ViewerPanel::errorCurveSection(ViewerState& state) {
+  ImGui::Separator();
+  if (ImGui::Button(errorCurve_.running() ? "measuring error against N..." : "error against N"))
+    if (!errorCurve_.running()) errorCurve_.start(state.scene, state.view.terms, state.view.solo);
+  help(
+      "For this scene: the mean difference of Gouraud and of Phong from the reference (Phong at "
+      "N = 1024), in 8-bit steps, for N = 4 to 256. Phong converges much faster. Measured in the "
+      "background, one image between frames.");
+  if (errorCurve_.running()) ImGui::ProgressBar(float(errorCurve_.progress()), ImVec2(-1, 0));
+  if (errorCurve_.points().empty()) return;
+  if (!errorCurve_.measured(state.scene, state.view.terms, state.view.solo))
+    ImGui::TextColored(kNoticeColour, "measured for the scene as it was: press the button again");
+  errorPlot(errorCurve_.points(), uiScale_);
+}
+
+void ViewerPanel::lessonsSection(ViewerState& state) {
+  const LessonWords& words = lessonWords();
+  const Language language = state.view.language;
+  if (!ImGui::CollapsingHeader(words.section.in(language), ImGuiTreeNodeFlags_DefaultOpen)) return;
+  int chosen = language == Language::Polish ? 1 : 0;
+  const char* languages[] = {"English", "polski"};
+  if (ImGui::Combo(words.language.in(language), &chosen, languages, 2))
+    state.view.language = chosen == 1 ? Language::Polish : Language::English;
+  const int active = state.lesson();
+  if (active < 0) {
+    ImGui::TextWrapped("%s", words.none.in(language));
+    for (int k = 0; k < lessonCount(); ++k) {
+      ImGui::PushID(k);
+      char text[128];
+      std::snprintf(text, sizeof text, "%d. %s", k + 1, lesson(k).title.in(language));
+      if (ImGui::Selectable(text)) state.startLesson(k);
+      ImGui::PopID();
+    }
+    return;
+  }
+  const Lesson& l = lesson(active);
+  char heading[128];
+  std::snprintf(heading, sizeof heading, words.step.in(language), active + 1, lessonCount());
+  ImGui::TextDisabled("%s", heading);
+  ImGui::PushStyleColor(ImGuiCol_Text, kOkColour);
+  ImGui::TextWrapped("%s", l.title.in(language));
+  ImGui::PopStyleColor();
+  ImGui::TextWrapped("%s", l.body.in(language));
+  ImGui::PushStyleColor(ImGuiCol_Text, kNoticeColour);
+  ImGui::TextWrapped("%s %s", words.tryThis.in(language), l.tryThis.in(language));
+  ImGui::PopStyleColor();
+  ImGui::BeginDisabled(active == 0);
+  if (ImGui::Button(words.previous.in(language))) state.startLesson(active - 1);
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  ImGui::BeginDisabled(active + 1 >= lessonCount());
+  if (ImGui::Button(words.next.in(language))) state.startLesson(active + 1);
+  ImGui::EndDisabled();
+  if (ImGui::Button(words.leave.in(language))) state.leaveLesson();
+}
+
+}  // namespace eggshade

@@ -1,0 +1,141 @@
+// Labels, divider, legend and off-screen light arrows, on ImGui's background draw list.
+#include "app/scene_decorations.hpp"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <glm/common.hpp>
+#include <glm/mat4x4.hpp>
+#include <glm/vec4.hpp>
+
+namespace eggshade {
+namespace {
+
+const char* lookName(const EggLook& look) {
+  return look.reference ? "Reference (Phong, N = 1024)" : displayName(look.shading);
+}
+
+ImU32 lightColour(const Light& light) {
+  glm::dvec3 c = glm::clamp(light.diffuse, 0.0, 1.0);
+  if (std::max({c.x, c.y, c.z}) < 0.05) c = glm::dvec3(0.5);
+  return IM_COL32(int(c.x * 255), int(c.y * 255), int(c.z * 255), 255);
+}
+
+// A label in a dark box, so that it reads over any egg.
+void label(ImDrawList* draw, ImVec2 at, const char* text, float pad) {
+  const ImVec2 size = ImGui::CalcTextSize(text);
+  draw->AddRectFilled(ImVec2(at.x - pad, at.y - pad / 2), ImVec2(at.x + size.x + pad, at.y + size.y + pad / 2),
+                      IM_COL32(0, 0, 0, 150), pad);
+  draw->AddText(at, IM_COL32(240, 240, 240, 255), text);
+}
+
+// For each light drawn whose marker falls outside what the region shows: a triangle on the
+// region's edge, in the light's colour, pointing towards it.
+void lightArrows(ImDrawList* draw, const FramePlan& plan, const ViewRegion& region, double sx, double sy,
+                 float size) {
+  const PixelRect& v = region.viewport;
+  const double left = std::max(v.x, region.scissor.x), right = std::min(v.x + v.width, region.scissor.x + region.scissor.width);
+  const double top = v.y, bottom = v.y + v.height;
+  if (right <= left) return;
+  const double cx = (left + right) / 2, cy = (top + bottom) / 2;
+  const glm::dmat4 toClip = region.camera.projection * region.camera.view;
+  for (const LitLight& lit : plan.lighting.lights) {
+    const glm::dvec4 clip = toClip * glm::dvec4(lit.position, 1.0);
+    double dx, dy;
+    if (clip.w > 1e-9) {
+      const double px = v.x + (clip.x / clip.w * 0.5 + 0.5) * v.width;
+      const double py = v.y + (0.5 - clip.y / clip.w * 0.5) * v.height;
+      if (px >= left && px < right && py >= top && py < bottom) continue;  // its marker shows
+      dx = px - cx, dy = py - cy;
+    } else {
+      // Behind the camera: the direction on screen is the projection's, reversed.
+      dx = -(clip.x), dy = clip.y;
+    }
+    const double length = std::hypot(dx, dy);
+    if (length < 1e-9) continue;
+    dx /= length, dy /= length;
+    // Where the ray from the centre leaves the region, a little inside it.
+    const double inset = size * 1.5;
+    const double tx = dx > 0 ? (right - inset - cx) / dx : dx < 0 ? (left + inset - cx) / dx : 1e300;
+    const double ty = dy > 0 ? (bottom - inset - cy) / dy : dy < 0 ? (top + inset - cy) / dy : 1e300;
+    const double t = std::max(0.0, std::min(tx, ty));
+    const ImVec2 tip(float((cx + t * dx) * sx), float((cy + t * dy) * sy));
+    const ImVec2 d{float(dx), float(dy)}, n{float(-dy), float(dx)};
+    // A long, narrow head reads as pointing, whichever way it points.
+    const ImVec2 back(tip.x - d.x * size * 2.4f, tip.y - d.y * size * 2.4f);
+    const ImVec2 a(back.x + n.x * size * 0.85f, back.y + n.y * size * 0.85f);
+    const ImVec2 b(back.x - n.x * size * 0.85f, back.y - n.y * size * 0.85f);
+    draw->AddTriangleFilled(tip, a, b, lightColour(lit.light));
+    draw->AddTriangle(tip, a, b, IM_COL32(255, 255, 255, 200), 1.0f);
+  }
+}
+
+// The heat map's colour scale with its steps, and the numbers.
+void legend(ImDrawList* draw, const ViewRegion& region, double sx, double sy, float scale,
+            const std::optional<DifferenceStats>& stats) {
+  const PixelRect& v = region.viewport;
+  const float barWidth = 14 * scale, barHeight = float(std::min(v.height * sy * 0.5, 260.0 * scale));
+  const float x = float((v.x + v.width) * sx) - barWidth - 70 * scale, y = float((v.y + v.height) * sy) - barHeight - 90 * scale;
+  constexpr int kBands = 64;
+  for (int k = 0; k < kBands; ++k) {
+    const int h = 255 * (kBands - 1 - k) / (kBands - 1);
+    const auto c = heatColour(h);
+    const float y0 = y + barHeight * k / kBands, y1 = y + barHeight * (k + 1) / kBands;
+    draw->AddRectFilled(ImVec2(x, y0), ImVec2(x + barWidth, y1), IM_COL32(c[0], c[1], c[2], 255));
+  }
+  draw->AddRect(ImVec2(x, y), ImVec2(x + barWidth, y + barHeight), IM_COL32(200, 200, 200, 255));
+  // Ticks in 8-bit steps of |left − right|: the top of the bar is 255 / gain steps.
+  const double top = 255.0 / region.gain;
+  for (int k = 0; k <= 4; ++k) {
+    const double steps = top * k / 4;
+    const float ty = y + barHeight * float(1 - k / 4.0);
+    char text[32];
+    std::snprintf(text, sizeof text, k == 4 ? ">= %.0f" : "%.0f", steps);
+    draw->AddLine(ImVec2(x + barWidth, ty), ImVec2(x + barWidth + 4 * scale, ty), IM_COL32(220, 220, 220, 255));
+    draw->AddText(ImVec2(x + barWidth + 6 * scale, ty - ImGui::GetFontSize() / 2), IM_COL32(230, 230, 230, 255), text);
+  }
+  char heading[64];
+  std::snprintf(heading, sizeof heading, "|left - right|, steps (gain x%d)", region.gain);
+  label(draw, ImVec2(x - 150 * scale, y - ImGui::GetFontSize() * 2.2f), heading, 4 * scale);
+  if (!stats) return;
+  char lines[160];
+  std::snprintf(lines, sizeof lines, "mean %.2f  max %d steps\nover 4: %.1f %%  over 16: %.1f %%\nof %zu egg pixels",
+                stats->mean, stats->max, 100 * stats->shareOver4, 100 * stats->shareOver16, stats->eggPixels);
+  label(draw, ImVec2(x - 150 * scale, y + barHeight + 12 * scale), lines, 4 * scale);
+}
+
+}  // namespace
+
+std::string regionLabel(const ViewRegion& region) {
+  if (region.difference) return std::string(lookName(region.look)) + " - " + lookName(region.compared);
+  return lookName(region.look);
+}
+
+void drawSceneDecorations(const FramePlan& plan, const ViewerState& state, double windowWidth,
+                          double windowHeight, float uiScale, const std::optional<DifferenceStats>& difference) {
+  ImDrawList* draw = ImGui::GetBackgroundDrawList();
+  const double sx = windowWidth / plan.width, sy = windowHeight / plan.height;  // pixels → points
+  const float pad = 6 * uiScale;
+  for (const ViewRegion& region : plan.regions) {
+    if (region.viewport.empty() || region.scissor.empty()) continue;
+    if (state.view.lightMarkers && !region.difference) lightArrows(draw, plan, region, sx, sy, 7 * uiScale);
+    if (plan.layout == Layout::Single) continue;
+    const std::string text = regionLabel(region);
+    const ImVec2 size = ImGui::CalcTextSize(text.c_str());
+    const double left = std::max(region.viewport.x, region.scissor.x);
+    const double right = std::min(region.viewport.x + region.viewport.width, region.scissor.x + region.scissor.width);
+    const float x = plan.layout == Layout::Wipe
+                        ? (&region == &plan.regions.front() ? float(right * sx) - size.x - 3 * pad : float(left * sx) + 3 * pad)
+                        : float((left + right) / 2 * sx) - size.x / 2;
+    label(draw, ImVec2(x, float(region.viewport.y * sy) + 2 * pad), text.c_str(), pad);
+    if (region.difference) legend(draw, region, sx, sy, uiScale, difference);
+  }
+  if (plan.layout == Layout::Wipe) {
+    const float x = static_cast<float>(state.dividerX());
+    draw->AddLine(ImVec2(x, 0), ImVec2(x, float(windowHeight)), IM_COL32(230, 230, 230, 200), 2.0f * uiScale);
+  }
+}
+
+}  // namespace eggshade
