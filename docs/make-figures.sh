@@ -6,15 +6,17 @@ cd "$(dirname "$0")/.."
 eggshade=${1:-build/eggshade}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-# The lab's lesson: on a coarse mesh (N = 12) Gouraud loses the highlights that Phong keeps.
-echo '{"camera": {"distance": 15}}' >"$tmp/closeup.json"
-common=(--scene "$tmp/closeup.json" --subdivisions 12 --width 560 --height 480 --samples 4)
-"$eggshade" render "${common[@]}" --shading gouraud --output "$tmp/gouraud.png"
-"$eggshade" render "${common[@]}" --shading phong --output "$tmp/phong.png"
-convert "$tmp/gouraud.png" "$tmp/phong.png" +append -strip assets/gouraud-vs-phong.png
+# The first thing a newcomer sees: the default scene side by side (Gouraud | Phong) and their
+# difference, exactly as `eggshade render --layout side|diff` draws them at the defaults.
+"$eggshade" render --layout side --output "$tmp/side.png"
+convert "$tmp/side.png" -strip assets/gouraud-vs-phong.png
 echo "wrote assets/gouraud-vs-phong.png"
+"$eggshade" render --layout diff --output "$tmp/diff.png"
+convert "$tmp/diff.png" -strip assets/difference.png
+echo "wrote assets/difference.png"
 
-# The report's Figures 1-3: the diffuse term alone, the specular term alone, the full model.
+# The report's Figures 1-3: the diffuse term alone, the specular term alone, the full model, close up.
+echo '{"camera": {"distance": 15}}' >"$tmp/closeup.json"
 terms=(--scene "$tmp/closeup.json" --width 420 --height 480 --samples 4)
 for t in diffuse specular all; do
   "$eggshade" render "${terms[@]}" --terms "$t" --output "$tmp/terms-$t.png"

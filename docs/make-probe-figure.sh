@@ -24,6 +24,7 @@ export DISPLAY=":$(head -1 "$tmp/display")"
 echo '{"camera": {"azimuth": -35, "elevation": 25, "distance": 22}, "egg": {"subdivisions": 24}}' >"$tmp/scene.json"
 mkdir -p "$tmp/cwd" "$tmp/config"
 (cd "$tmp/cwd" && exec env XDG_CONFIG_HOME="$tmp/config" EGGSHADE_PROBE_LOG="$tmp/probe.json" \
+   EGGSHADE_LAYOUT_LOG="$tmp/layout.json" \
    "$eggshade" view --scene "$tmp/scene.json" --width 1280 --height 800 2>"$tmp/stderr") &
 viewer=$!
 wid=""
@@ -35,7 +36,10 @@ done
 xdotool windowfocus --sync "$wid" 2>/dev/null || true
 sleep 2  # the first frames (llvmpipe)
 # A point on the red-lit side, near the highlights: both lights reach it.
-xdotool mousemove --window "$wid" 600 330
+until [ -s "$tmp/layout.json" ]; do sleep 0.2; done
+# A point on the red-lit side of the egg, from where the viewer says the egg is.
+read -r px py < <(python3 -c 'import json,sys; e=json.load(open(sys.argv[1]))["regions"][0]["egg"]; print(int(e[0]+0.3*e[2]), int(e[1]+0.4*e[3]))' "$tmp/layout.json")
+xdotool mousemove --window "$wid" "$px" "$py"
 sleep 0.2
 xdotool keydown ctrl click 1 keyup ctrl
 until [ -s "$tmp/probe.json" ]; do sleep 0.2; done

@@ -39,9 +39,11 @@ ScreenLayout screenLayout(const FramePlan& plan, double windowWidth, double wind
       const double py = region.viewport.y + (0.5 - clip.y / clip.w * 0.5) * region.viewport.height;
       x0 = std::min(x0, px), y0 = std::min(y0, py), x1 = std::max(x1, px), y1 = std::max(y1, py);
     }
-    // Only the part inside the region's own pixels shows.
-    x0 = std::max(x0, double(s.x)), y0 = std::max(y0, double(s.y));
-    x1 = std::min(x1, double(s.x + s.width)), y1 = std::min(y1, double(s.y + s.height));
+    // Only the part inside both the region's own pixels and its viewport shows.
+    const PixelRect& v = region.viewport;
+    x0 = std::max({x0, double(s.x), double(v.x)}), y0 = std::max({y0, double(s.y), double(v.y)});
+    x1 = std::min({x1, double(s.x + s.width), double(v.x + v.width)});
+    y1 = std::min({y1, double(s.y + s.height), double(v.y + v.height)});
     if (x1 > x0 && y1 > y0) out.egg = ScreenRect{x0 * sx, y0 * sy, (x1 - x0) * sx, (y1 - y0) * sy};
     layout.regions.push_back(out);
   }

@@ -57,7 +57,9 @@ void ProbeTracker::update(ViewerState& state, const FramePlan& plan, EggMeshCach
     if (framebufferPixel(request->x, request->y, windowWidth, windowHeight, target.width, target.height, px,
                          py)) {
       if (const auto hit = probePixel(plan, meshes, px, py)) {
-        state.setProbe({hit->position, hit->normal, hit->u, hit->v});
+        const ViewRegion* picked = plan.regionAt(px, py);
+        state.setProbe({hit->position, hit->normal, hit->u, hit->v,
+                        static_cast<std::size_t>(picked - plan.regions.data())});
       } else {
         state.clearProbe();  // a probe click on the background ends the probe
         signature_ = probeJson(plan, px, py, std::nullopt, pixelAt(target, px, py));
@@ -78,7 +80,13 @@ void ProbeTracker::update(ViewerState& state, const FramePlan& plan, EggMeshCach
   d.wipe = plan.regions.size() > 1;
   // Where the kept point is on screen now: the probe is re-run at that pixel, so the numbers are
   // those of the pixel that shows the point (and comparable with what was written there).
-  for (const ViewRegion& region : plan.regions) {
+  // The region it was picked in first (the same point may show in another egg too).
+  std::vector<const ViewRegion*> order;
+  if (anchor.region < plan.regions.size()) order.push_back(&plan.regions[anchor.region]);
+  for (const ViewRegion& region : plan.regions)
+    if (order.empty() || &region != order.front()) order.push_back(&region);
+  for (const ViewRegion* candidate : order) {
+    const ViewRegion& region = *candidate;
     double sx = 0, sy = 0;
     if (!project(region, anchor.position, sx, sy) || !region.shows(int(sx), int(sy))) continue;
     if (sx < 0 || sy < 0) continue;

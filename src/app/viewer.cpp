@@ -187,8 +187,10 @@ FramePlan Viewer::plan() const {
 }
 
 void Viewer::placeSceneArea(const Size& window) {
-  // A little air between the panel and the egg's frame; an area narrower than kMinWidth would
-  // show too little of the egg, and the egg then takes the whole window (under the panel).
+  // A little air between the panel and the egg's frame. The Probe window is docked when it stands
+  // in the right half (where it opens): the area ends before it. An area narrower than kMinWidth
+  // would show too little of the egg: the Probe window then floats over the scene, and without
+  // room even beside the panel the egg takes the whole window (the panel over it).
   constexpr double kGap = 8, kMinWidth = 200;
   double left = 0, right = window.width;
   if (const auto& panel = panel_->panelRect()) left = panel->x + panel->width + kGap;

@@ -68,8 +68,8 @@ void ViewerPanel::build(ViewerState& state, const PanelStats& stats, const Probe
     ImGui::Separator();
   }
   const bool focusPath = state.takeOpenFocusRequest();
+  shadersSection(stats);  // first while --shaders is watched: a compiler log must be seen
   lessonsSection(state);
-  shadersSection(stats);
   shadingSection(state);
   comparisonSection(state, stats);
   probeSection(state, probe);

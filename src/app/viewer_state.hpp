@@ -63,8 +63,11 @@ struct ProbeAnchor {
   glm::dvec3 position{0};  // on the mesh, world space
   glm::dvec3 normal{0};    // the shading normal found there at the pick
   double u = 0, v = 0;
+  // The region it was picked in: side by side, the same point shows in both eggs, and it is
+  // explained where it was picked.
+  std::size_t region = 0;
   bool operator==(const ProbeAnchor& o) const {
-    return position == o.position && normal == o.normal && u == o.u && v == o.v;
+    return position == o.position && normal == o.normal && u == o.u && v == o.v && region == o.region;
   }
 };
 

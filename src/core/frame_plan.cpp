@@ -5,6 +5,8 @@
 #include <cassert>
 #include <cmath>
 
+#include <glm/trigonometric.hpp>
+
 #include "core/name_table.hpp"
 
 namespace eggshade {
@@ -58,6 +60,27 @@ const ViewRegion* FramePlan::regionAt(int x, int y) const {
   return nullptr;
 }
 
+namespace {
+
+// How wide the egg is in a viewport `height` pixels tall, seen by `camera`: the outline of a
+// sphere a little wider than the egg's widest ring (radius about 3.4), centred where the egg is.
+double eggWidthPixels(const Camera& camera, int height) {
+  constexpr double kRadius = 3.6;
+  const double d = std::max(camera.distance, kRadius * 1.01);
+  const double halfWidthTangent = kRadius / std::sqrt(d * d - kRadius * kRadius);
+  return height * halfWidthTangent / std::tan(glm::radians(camera.fov) / 2);
+}
+
+}  // namespace
+
+bool sideBySideFits(const Camera& camera, const PixelRect& area) {
+  return eggWidthPixels(camera, area.height) <= 0.95 * (area.width / 2);
+}
+
+bool stackedFits(const Camera& camera, const PixelRect& area) {
+  return eggWidthPixels(camera, area.height / 2) <= 0.95 * area.width;
+}
+
 int wipeColumn(double split, const PixelRect& area) {
   if (area.width < 2) return area.x + area.width;
   return area.x + std::clamp(static_cast<int>(std::lround(split * area.width)), 1, area.width - 1);
@@ -90,12 +113,21 @@ FramePlan planFrame(const Scene& scene, const FrameOptions& options, int width, 
       plan.regions.push_back(region(whole, area, {scene.shading, scene.subdivisions, false}));
       break;
     case Layout::Side: {
-      // Two whole eggs, one in each half of the scene area, each framed in its half; the left
-      // region also owns what lies left of the area (under the panel), the right what lies right.
-      const int half = area.width / 2, middle = area.x + half;
-      plan.regions.push_back(region({0, 0, middle, height}, {area.x, area.y, half, area.height}, left));
-      plan.regions.push_back(region({middle, 0, width - middle, height},
-                                    {middle, area.y, area.width - half, area.height}, right));
+      // Two whole eggs, one in each half of the scene area, each framed in its half. The halves
+      // are side by side, unless the egg would not fit across half the width and does fit across
+      // the whole of a half height: then one above the other (a tall, narrow area). The first
+      // region also owns what lies left of (or above) the area, the second what lies beyond.
+      if (sideBySideFits(scene.camera, area) || !stackedFits(scene.camera, area)) {
+        const int half = area.width / 2, middle = area.x + half;
+        plan.regions.push_back(region({0, 0, middle, height}, {area.x, area.y, half, area.height}, left));
+        plan.regions.push_back(region({middle, 0, width - middle, height},
+                                      {middle, area.y, area.width - half, area.height}, right));
+      } else {
+        const int half = area.height / 2, middle = area.y + half;
+        plan.regions.push_back(region({0, 0, width, middle}, {area.x, area.y, area.width, half}, left));
+        plan.regions.push_back(region({0, middle, width, height - middle},
+                                      {area.x, middle, area.width, area.height - half}, right));
+      }
       break;
     }
     case Layout::Wipe: {

@@ -125,6 +125,12 @@ struct FramePlan {
 // The plan of a width×height target showing `scene` as `options` ask.
 FramePlan planFrame(const Scene& scene, const FrameOptions& options, int width, int height);
 
+// Whether the egg, seen by `camera`, fits across half of `area`'s width in a viewport of its full
+// height (the side-by-side layout), or across its whole width in one of half its height (the
+// halves one above the other, which the layout takes for a tall, narrow area).
+bool sideBySideFits(const Camera& camera, const PixelRect& area);
+bool stackedFits(const Camera& camera, const PixelRect& area);
+
 // The look of a comparison side at the scene's subdivisions.
 EggLook lookOf(SideShading side, int subdivisions);
 

@@ -45,7 +45,8 @@ for sub in view render bench probe mesh scene; do
   [[ $out == *"$sub"* ]] && pass || fail "$sub --help does not describe $sub"
 done
 expect_exit "render --help lists common options" 0 "$EGGSHADE" render --help
-for opt in --scene --width --height --shading --specular --subdivisions --samples --shaders --terms --output; do
+for opt in --scene --width --height --shading --specular --subdivisions --samples --shaders --terms --output \
+  --layout --left --right --diff-gain; do
   [[ $out == *"$opt"* ]] && pass || fail "render --help lacks $opt"
 done
 
@@ -118,6 +119,35 @@ expect_one_error_line "probe outside the image" 'x 0-319'
 expect_exit "render --terms specular" 0 "$EGGSHADE" render "${probe_opts[@]}" --terms specular -o "$work/spec.png"
 [[ $(compare -metric AE "$work/spec.png" "$work/probe.png" null: 2>&1) -gt 1000 ]] && pass || fail "--terms specular changed nothing"
 expect_exit "--terms bogus" 2 "$EGGSHADE" render --terms bogus -o "$work/x.png"
+
+# --- the comparison: layouts, sides, the difference's gain; probe on a side takes its shading
+cmp_opts=(--width 320 --height 200 --samples 1)
+expect_exit "render --layout side" 0 "$EGGSHADE" render "${cmp_opts[@]}" --layout side -o "$work/side.png"
+expect_exit "render single gouraud half" 0 "$EGGSHADE" render --width 160 --height 200 --samples 1 --shading gouraud -o "$work/half-g.png"
+expect_exit "render single phong half" 0 "$EGGSHADE" render --width 160 --height 200 --samples 1 --shading phong -o "$work/half-p.png"
+convert "$work/half-g.png" "$work/half-p.png" +append "$work/halves.png"
+[[ $(compare -metric AE -fuzz 0.5% "$work/side.png" "$work/halves.png" null: 2>&1) == 0 ]] && pass \
+  || fail "render --layout side is not the two halves' single renders side by side"
+expect_exit "render --layout wipe --left flat --right reference" 0 "$EGGSHADE" render "${cmp_opts[@]}" --layout wipe --left flat --right reference -o "$work/wipe.png"
+expect_exit "render --layout diff --diff-gain 32" 0 "$EGGSHADE" render "${cmp_opts[@]}" --layout diff --diff-gain 32 -o "$work/diff.png"
+[[ $(compare -metric AE "$work/diff.png" "$work/side.png" null: 2>&1) -gt 1000 ]] && pass || fail "--layout diff drew no heat map"
+expect_exit "--layout bogus" 2 "$EGGSHADE" render --layout split -o "$work/x.png"
+expect_one_error_line "--layout bogus" 'layout'
+expect_exit "--left bogus" 2 "$EGGSHADE" render --left toon -o "$work/x.png"
+expect_one_error_line "--left bogus" 'left'
+expect_exit "--diff-gain 33" 2 "$EGGSHADE" render --diff-gain 33 -o "$work/x.png"
+expect_one_error_line "--diff-gain 33" 'integer 1-32'
+expect_exit "--diff-gain 0" 2 "$EGGSHADE" render --diff-gain 0 -o "$work/x.png"
+for side in "60 100 gouraud" "250 100 phong"; do
+  set -- $side
+  expect_exit "probe --layout side at $1 $2" 0 "$EGGSHADE" probe "${cmp_opts[@]}" --layout side --x "$1" --y "$2"
+  python3 -c 'import json,sys; d=json.loads(sys.argv[1]); assert d["hit"] is True and d["shading"]==sys.argv[2], d' "$out" "$3" \
+    && pass || fail "probe on the side-by-side image at $1 $2: want $3, got $out"
+done
+expect_exit "view --lesson 7" 2 "$EGGSHADE" view --lesson 7
+expect_one_error_line "view --lesson 7" 'integer 1-6'
+expect_exit "view --lang de" 2 "$EGGSHADE" view --lang de
+expect_one_error_line "view --lang de" 'lang'
 
 # --- --shaders DIR: the same files from disk give the same image; a broken one fails with the log
 SHADERS=$(cd "$(dirname "$0")/../../shaders" && pwd)

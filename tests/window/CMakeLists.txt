@@ -15,7 +15,8 @@ add_test(NAME window_no_display
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_no_display.sh $<TARGET_FILE:eggshade>)
 
 foreach(case opens shading_keys drag scroll light_drag screenshot_option
-        terms_solo_normals probe shader_watch open_bad_scene window_survival)
+        terms_solo_normals probe shader_watch open_bad_scene window_survival framing side_by_side
+        difference)
   if(_tools_missing)
     add_test(NAME window_${case}
              COMMAND sh -c "echo 'missing ${_tools_missing} (run make deps)'; exit 1")

@@ -41,10 +41,12 @@ read_layout() {
   PANEL=$(where panel -4) || PANEL=""
 }
 
-# A point of the egg's box at fractions FX FY of its width and height (window coordinates).
+# A point of the egg's box at fractions FX FY of its width and height (window coordinates); with
+# a third argument eggN, of region N's egg (the left one is egg0).
 egg_point() {
-  local x y w h
-  read -r x y w h <<<"$EGGBOX"
+  local x y w h box=$EGGBOX
+  [ -n "${3:-}" ] && box=$(where "$3")
+  read -r x y w h <<<"$box"
   awk -v x="$x" -v y="$y" -v w="$w" -v h="$h" -v fx="$1" -v fy="$2" \
     'BEGIN { printf "%d %d\n", x + fx * w, y + fy * h }'
 }
@@ -62,6 +64,19 @@ panel_point() {
   local x y w h
   read -r x y w h <<<"$(where panel)"
   echo $((x + $1)) $((y + $2))
+}
+
+# The viewer has drawn the scene into a capture: the background in a free corner, and the egg
+# where the viewer last said it is, at least a third of its box lit. (The difference view shows a
+# heat map, black where the sides agree: nothing to check there but that the layout says so.)
+scene_drawn() {
+  local box x y w h cover
+  grep -q '"difference":true' "$LAYOUT" 2>/dev/null && return 0
+  [ "$("$CHECK" coverage "$1" 380 $((HEIGHT - 20)) 16 16)" -eq 0 ] || return 1
+  box=$(where egg 2>/dev/null) || return 1
+  read -r x y w h <<<"$box"
+  cover=$("$CHECK" coverage "$1" $box)
+  [ "$cover" -gt $((w * h / 3)) ]
 }
 
 # The non-background share of the panel's box in a capture is at least MIN (the panel shows).
@@ -124,9 +139,7 @@ wait_stable() {
     # The viewer's background in a free corner of the scene proves it has drawn: before the first
     # swap an X window shows whatever the server left there (white, under load), which is stable
     # too and would pass for an egg.
-    if "$CHECK" same "$prev" "$cur" 0 0 $WIDTH $HEIGHT 0 >/dev/null &&
-       [ "$("$CHECK" coverage "$cur" 380 $((HEIGHT - 20)) 16 16)" -eq 0 ] &&
-       [ "$("$CHECK" coverage "$cur" $EGG)" -gt 20000 ]; then
+    if "$CHECK" same "$prev" "$cur" 0 0 $WIDTH $HEIGHT 0 >/dev/null && scene_drawn "$cur"; then
       echo "$cur"
       return 0
     fi
@@ -390,12 +403,18 @@ case_probe() {
   export EGGSHADE_PROBE_LOG=$log
   start_viewer --subdivisions 16
   # Phong: the colour written equals the breakdown's total within one 8-bit step.
-  for pt in "$(egg_point 0.38 0.44)" "$(egg_point 0.58 0.65)" "$(egg_point 0.74 0.32)" "$(egg_point 0.22 0.79)"; do
+  for pt in "0.38 0.44" "0.58 0.65" "0.74 0.32" "0.22 0.79"; do
+    # The Probe window opens at the right edge after the first probe and the egg is framed beside
+    # it: each point is taken from where the viewer says the egg is now.
+    wait_stable >/dev/null || fail "unstable before probing at $pt"
+    read_layout
+    pt=$(egg_point $pt)
     cp "$log" "$prev" 2>/dev/null || : >"$prev"
     probe_click $pt
     wait_file_changed "$log" "$prev" || fail "Ctrl+click at $pt wrote no probe"
     out=$("$CHECK" probe "$log" phong 1) || fail "Phong probe at $pt: pixel vs total (max step, expected step, mode): $out; $(cat "$log")"
   done
+  read_layout
   wait_stable >/dev/null || fail "unstable after probing"
   # The probe follows its point while the light moves: re-probed, new numbers, same (u, v).
   local u0 u1
@@ -418,17 +437,18 @@ case_probe() {
   out=$("$CHECK" probe "$log" gouraud 255) || fail "Gouraud probe: $out"
   read -r _ expected _ <<<"$out"
   [ "$expected" -le 1 ] || fail "Gouraud: pixel differs from the interpolated vertex colours by $expected"
-  # Split view: the probe takes the shading of the half under the pointer (Gouraud | Phong).
+  # Side by side (C): the probe takes the shading of the egg under the pointer (Gouraud | Phong).
   key c
   wait_stable >/dev/null || fail "unstable after C"
+  read_layout
   cp "$log" "$prev"
-  probe_click $(egg_point 0.74 0.35)
-  wait_file_changed "$log" "$prev" || fail "split view: no probe on the right half"
-  out=$("$CHECK" probe "$log" phong 1) || fail "split view, right half: want Phong within 1: $out"
+  probe_click $(egg_point 0.6 0.4 egg1)
+  wait_file_changed "$log" "$prev" || fail "side by side: no probe on the right egg"
+  out=$("$CHECK" probe "$log" phong 1) || fail "side by side, right egg: want Phong within 1: $out"
   cp "$log" "$prev"
-  probe_click $(egg_point 0.26 0.35)
-  wait_file_changed "$log" "$prev" || fail "split view: no probe on the left half"
-  "$CHECK" probe "$log" gouraud 255 >/dev/null || fail "split view, left half: want Gouraud: $(cat "$log")"
+  probe_click $(egg_point 0.4 0.4 egg0)
+  wait_file_changed "$log" "$prev" || fail "side by side: no probe on the left egg"
+  "$CHECK" probe "$log" gouraud 255 >/dev/null || fail "side by side, left egg: want Gouraud: $(cat "$log")"
   # A probe click on the background ends the probe (and logs a miss).
   cp "$log" "$prev"
   probe_click $(below_egg 0.06 150)
@@ -527,6 +547,101 @@ case_window_survival() {
   shaded=$now
   key t  # terms: ambient only, a large change
   now=$(wait_changed "$shaded" 0.05) || fail "T ignored after the focus came back"
+  quit_viewer
+}
+
+# The framing: the egg is centred in the area beside the panel and never drawn under it, at
+# 1280x800 and 900x600, zoomed in too.
+case_framing() {
+  local size
+  for size in "1280 800" "900 600"; do
+    read -r WIDTH HEIGHT <<<"$size"
+    rm -f "$LAYOUT"
+    start_viewer
+    local panel_right egg_left gap
+    read -r px _ pw _ <<<"$(where panel)"
+    read -r egg_left _ _ _ <<<"$(where egg)"
+    panel_right=$((px + pw))
+    [ "$egg_left" -ge "$panel_right" ] || fail "$size: the egg (from x $egg_left) reaches under the panel (to x $panel_right)"
+    # Zoomed in, the egg is larger than the area: it is cut at the area's edge, not drawn on.
+    xdotool mousemove --window "$WID" $(egg_point 0.5 0.5)
+    xdotool click --repeat 8 --delay 60 4
+    local zoomed
+    zoomed=$(wait_changed "$STABLE" 0.05 "$SCENE") || fail "$size: zooming did not change the view"
+    read -r sx _ _ _ <<<"$(where free)"
+    # The gap between the panel and the scene area shows no egg pixel (only the background).
+    gap=$("$CHECK" coverage "$zoomed" "$panel_right" 0 $((sx - panel_right > 2 ? sx - panel_right - 1 : 1)) "$HEIGHT")
+    [ "$gap" -eq 0 ] || fail "$size: zoomed in, $gap egg pixels between the panel and the scene area"
+    quit_viewer
+    WID=""
+  done
+}
+
+# C: two whole eggs of the same size, each with both lights' highlights; G over the left egg
+# changes the left egg only.
+case_side_by_side() {
+  WIDTH=1280 HEIGHT=800
+  start_viewer
+  key c
+  local side
+  side=$(wait_changed "$STABLE" 0.05 "$SCENE") || fail "C did not change the view"
+  read_layout
+  local e0 e1 x0 y0 w0 h0 x1 y1 w1 h1
+  e0=$(where egg0) && e1=$(where egg1) || fail "C: the viewer shows no two eggs: $(cat "$LAYOUT")"
+  read -r x0 y0 w0 h0 <<<"$e0"
+  read -r x1 y1 w1 h1 <<<"$e1"
+  [ $((w0 - w1)) -ge -1 ] && [ $((w0 - w1)) -le 1 ] && [ $((h0 - h1)) -ge -1 ] && [ $((h0 - h1)) -le 1 ] ||
+    fail "the two eggs differ in size: $e0 vs $e1"
+  [ $((x0 + w0)) -le "$x1" ] || [ $((y0 + h0)) -le "$y1" ] || fail "the two eggs overlap: $e0 and $e1"
+  local box red blue
+  for box in "$e0" "$e1"; do
+    read -r red blue < <("$CHECK" centroid "$side" $box)
+    awk -v r="$red" -v b="$blue" 'BEGIN { exit !(r > 0 && b > 0 && r < b) }' ||
+      fail "an egg ($box) without both lights, red left of blue (red x $red, blue x $blue)"
+    [ "$("$CHECK" highlights "$side" $box)" -gt 30 ] || fail "no highlight in the egg at $box"
+  done
+  xdotool mousemove --window "$WID" $(egg_point 0.5 0.5 egg0)
+  sleep 0.2
+  key f
+  local flat
+  flat=$(wait_changed "$side" 0.01 "$e0") || fail "F over the left egg did not change it"
+  "$CHECK" same "$side" "$flat" $e1 0.001 || fail "F over the left egg changed the right one"
+  [ "$(xdotool getwindowname "$WID")" = "eggshade - default scene" ] ||
+    fail "a side's shading marked the scene unsaved: $(xdotool getwindowname "$WID")"
+  quit_viewer
+}
+
+# D: the heat map of |left - right| and its numbers, against the difference of two `render` images.
+case_difference() {
+  start_viewer
+  key d
+  local heat
+  heat=$(wait_changed "$STABLE" 0.05 "$SCENE") || fail "D did not change the view"
+  read_layout
+  local ax ay aw ah
+  read -r ax ay aw ah <<<"$(python3 -c 'import json,sys; a=json.load(open(sys.argv[1]))["scene_area"]; print(*[round(v) for v in a])' "$LAYOUT")"
+  local r=(--width "$aw" --height "$ah" --samples 4)
+  "$EGGSHADE" render "${r[@]}" --shading gouraud -o "$WORK/left.png" &&
+    "$EGGSHADE" render "${r[@]}" --shading phong -o "$WORK/right.png" &&
+    printf '{"background":[0,0,0]}' >"$WORK/black.json" && printf '{"background":[1,1,1]}' >"$WORK/white.json" &&
+    "$EGGSHADE" render "${r[@]}" --scene "$WORK/black.json" -o "$WORK/on-black.png" &&
+    "$EGGSHADE" render "${r[@]}" --scene "$WORK/white.json" -o "$WORK/on-white.png" || fail "render failed"
+  "$CHECK" heat "$WORK/left.png" "$WORK/right.png" 4 $WIDTH $HEIGHT "$ax" "$ay" "$WORK/heat.png"
+  # The heat map shown is the documented scale of the two renders (overlays and labels aside:
+  # compared over the egg's box).
+  "$CHECK" same "$heat" "$WORK/heat.png" $EGGBOX 0.005 || fail "the heat map differs from |render left - render right|"
+  local expected shown
+  expected=$("$CHECK" diffstats "$WORK/left.png" "$WORK/right.png" "$WORK/on-black.png" "$WORK/on-white.png")
+  shown=$(python3 -c 'import json,sys; d=json.load(open(sys.argv[1]))["difference"]; print(d["egg_pixels"], d["mean"], d["max"], d["share_over_4"], d["share_over_16"])' "$LAYOUT")
+  python3 - "$expected" "$shown" <<'PY' || fail "the numbers shown ($shown) differ from the renders' ($expected)"
+import sys
+e = [float(v) for v in sys.argv[1].split()]
+s = [float(v) for v in sys.argv[2].split()]
+ok = abs(e[0] - s[0]) <= 0.005 * e[0] and abs(e[1] - s[1]) <= 0.05 and e[2] == s[2] \
+    and abs(e[3] - s[3]) <= 0.002 and abs(e[4] - s[4]) <= 0.002
+print("expected", e, "shown", s)
+sys.exit(0 if ok else 1)
+PY
   quit_viewer
 }
 

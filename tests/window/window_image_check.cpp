@@ -46,6 +46,25 @@ bool isBackground(const std::uint8_t* p) {
   return true;
 }
 
+// The difference view's colour scale as README "The viewer" documents it, written here again.
+void documentedHeat(int h, std::uint8_t out[3]) {
+  const int stops[][4] = {{0, 0, 0, 0}, {51, 40, 0, 120}, {102, 170, 0, 140}, {153, 240, 40, 40}, {204, 255, 180, 0},
+                          {255, 255, 255, 255}};
+  for (int k = 1; k < 6; ++k)
+    if (h <= stops[k][0]) {
+      const int span = stops[k][0] - stops[k - 1][0], t = h - stops[k - 1][0];
+      for (int i = 0; i < 3; ++i)
+        out[i] = static_cast<std::uint8_t>((stops[k - 1][i + 1] * (span - t) + stops[k][i + 1] * t + span / 2) / span);
+      return;
+    }
+}
+
+int largestChannelDifference(const std::uint8_t* p, const std::uint8_t* q) {
+  int d = 0;
+  for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(int(p[c]) - int(q[c])));
+  return d;
+}
+
 int usage() {
   std::fprintf(
       stderr,
@@ -63,7 +82,14 @@ int usage() {
       "       window_image_check layout LAYOUT.json WHAT [MARGIN]        (prints X Y W H, whole pixels,\n"
       "                          grown by MARGIN and kept inside the window: WHAT is egg (all regions'),\n"
       "                          eggN (region N's), panel, probe_window, or free (the window right of the\n"
-      "                          panel); exit 1 when it is not shown)\n");
+      "                          panel); exit 1 when it is not shown)\n"
+      "       window_image_check highlights A.png X Y W H               (prints near-white pixels: all\n"
+      "                          channels 235 or more)\n"
+      "       window_image_check heat LEFT.png RIGHT.png GAIN W H X Y OUT.png (the heat map of |left - right|\n"
+      "                          by the documented scale, placed at X Y in a W x H black image)\n"
+      "       window_image_check diffstats LEFT.png RIGHT.png ON_BLACK.png ON_WHITE.png (prints egg pixels,\n"
+      "                          mean, max, share over 4 and over 16 of |left - right|; the egg's pixels are\n"
+      "                          those more than half covered, from the egg drawn on black and on white)\n");
   return 2;
 }
 
@@ -148,6 +174,47 @@ int main(int argc, char** argv) {
       const int right = std::min(int(width), int(std::ceil(x1 + margin)));
       const int bottom = std::min(int(height), int(std::ceil(y1 + margin)));
       std::printf("%d %d %d %d\n", left, top, right - left, bottom - top);
+      return 0;
+    }
+    if (command == "highlights" && argc == 7) {
+      const Image a = crop(eggshade::readPng(argv[2]), region(argv, 3));
+      int count = 0;
+      for (std::size_t k = 0; k < a.rgba.size(); k += 4)
+        count += a.rgba[k] >= 235 && a.rgba[k + 1] >= 235 && a.rgba[k + 2] >= 235;
+      std::printf("%d\n", count);
+      return 0;
+    }
+    if (command == "heat" && argc == 10) {
+      const Image a = eggshade::readPng(argv[2]), b = eggshade::readPng(argv[3]);
+      const int gain = std::atoi(argv[4]), x0 = std::atoi(argv[7]), y0 = std::atoi(argv[8]);
+      Image out(std::atoi(argv[5]), std::atoi(argv[6]));
+      for (std::size_t k = 3; k < out.rgba.size(); k += 4) out.rgba[k] = 255;
+      for (int y = 0; y < a.height; ++y)
+        for (int x = 0; x < a.width; ++x) {
+          if (x0 + x >= out.width || y0 + y >= out.height) continue;
+          documentedHeat(std::min(255, gain * largestChannelDifference(a.pixel(x, y), b.pixel(x, y))),
+                         out.pixel(x0 + x, y0 + y));
+        }
+      eggshade::writePng(argv[9], out);
+      return 0;
+    }
+    if (command == "diffstats" && argc == 6) {
+      const Image a = eggshade::readPng(argv[2]), b = eggshade::readPng(argv[3]);
+      const Image black = eggshade::readPng(argv[4]), white = eggshade::readPng(argv[5]);
+      std::size_t pixels = 0, over4 = 0, over16 = 0;
+      double sum = 0;
+      int max = 0;
+      for (int y = 0; y < a.height; ++y)
+        for (int x = 0; x < a.width; ++x) {
+          // On black the egg's share alpha shows as alpha*E, on white as alpha*E + (1 - alpha)*255.
+          const double alpha = 1.0 - (int(white.pixel(x, y)[0]) - int(black.pixel(x, y)[0])) / 255.0;
+          if (alpha <= 0.53) continue;
+          const int d = largestChannelDifference(a.pixel(x, y), b.pixel(x, y));
+          ++pixels, sum += d, max = std::max(max, d), over4 += d > 4, over16 += d > 16;
+        }
+      if (!pixels) return 1;
+      std::printf("%zu %.6f %d %.6f %.6f\n", pixels, sum / pixels, max, double(over4) / pixels,
+                  double(over16) / pixels);
       return 0;
     }
     if (command == "probe" && argc == 5) {
