@@ -9,9 +9,11 @@ JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 
 all: build
 
-# Installs the Debian packages that the build and the tests need (only the missing ones).
+# Installs the Debian packages that the build and the tests need (only the missing ones), and
+# fetches Dear ImGui's core sources for the browser build from Debian's source package (once).
 deps:
 	@tools/install-deps
+	@tools/fetch-imgui-sources
 
 build: deps
 	cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) $(CMAKE_FLAGS)
