@@ -45,6 +45,7 @@ add_library(eggshade_model STATIC
   src/core/raycast.cpp
   src/core/probe.cpp
   src/core/image.cpp
+  src/core/png.cpp
   src/core/atomic_file.cpp
   src/core/obj_export.cpp
 )

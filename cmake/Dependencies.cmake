@@ -9,7 +9,7 @@ find_package(ZLIB REQUIRED)                       # zlib1g-dev
 find_package(Threads REQUIRED)                    # the mesh is generated on all cores at large N
 
 # stb (libstb-dev): stb_image (PNG reading) is compiled into libstb, only headers are ours to
-# include. PNG writing uses zlib (zlib1g-dev) directly: see src/core/image.cpp for why.
+# include. PNG writing uses zlib (zlib1g-dev) directly: see src/core/png.cpp for why.
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 add_library(stb::stb ALIAS PkgConfig::STB)
 add_library(EGL::EGL ALIAS OpenGL::EGL)

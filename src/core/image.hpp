@@ -1,4 +1,5 @@
-// 8-bit RGBA images in memory, PNG encoding (zlib) and decoding (stb_image), and image comparison statistics.
+// 8-bit RGBA images in memory, PNG encoding (zlib) and decoding (stb_image) in png.cpp, and image
+// comparison statistics.
 #pragma once
 
 #include <cstdint>
