@@ -1,5 +1,5 @@
 // Textual includes with #line bookkeeping: the first line of every file must be #version or an
-// include target, and #version stays first in the resolved text.
+// include target, and #version stays first in the resolved text (rewritten for the dialect).
 #include "gl/shader_library.hpp"
 
 #include <algorithm>
@@ -9,6 +9,15 @@
 #include <stdexcept>
 
 namespace eggshade {
+namespace {
+
+// What the shipped files start with, and what it becomes in GLSL ES 3.00. ES has no default
+// float precision in fragment shaders; highp everywhere gives the desktop's 32-bit floats (and the
+// same precision in both stages, which ES requires of uniforms they share).
+constexpr const char* kCoreVersion = "#version 330 core";
+constexpr const char* kEsPrefix = "#version 300 es\nprecision highp float;\nprecision highp int;\n";
+
+}  // namespace
 
 std::string ShaderLibrary::read(const std::string& name) const {
   if (snapshot_) {
@@ -79,9 +88,20 @@ void ShaderLibrary::append(const std::string& name, const std::string& defines, 
       out.text += "#line " + std::to_string(lineNumber + 1) + " " + std::to_string(fileNumber) + "\n";
       continue;
     }
-    out.text += line;
-    out.text += '\n';
-    if (trimmed.rfind("#version", 0) != 0) continue;
+    const bool isVersion = trimmed.rfind("#version", 0) == 0;
+    if (isVersion && dialect_ == GlslDialect::Es300) {
+      std::string version = trimmed;
+      while (!version.empty() && (version.back() == ' ' || version.back() == '\t' || version.back() == '\r'))
+        version.pop_back();
+      if (version != kCoreVersion)
+        throw std::runtime_error(name + ":" + std::to_string(lineNumber) + ": " + version + ": only `" +
+                                 kCoreVersion + "` sources can be compiled for WebGL 2 (GLSL ES 3.00)");
+      out.text += kEsPrefix;
+    } else {
+      out.text += line;
+      out.text += '\n';
+    }
+    if (!isVersion) continue;
     out.text += defines;  // the file's own numbering starts after #version and the defines
     out.text += "#line " + std::to_string(lineNumber + 1) + " " + std::to_string(fileNumber) + "\n";
   }

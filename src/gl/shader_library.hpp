@@ -1,5 +1,6 @@
 // Where the GLSL sources come from: the copies embedded at build time, or a directory on disk
-// (--shaders DIR). Resolves our `#include "file"` lines, which GLSL 330 itself lacks.
+// (--shaders DIR). Resolves our `#include "file"` lines, which GLSL 330 itself lacks, and writes
+// the sources in the GLSL dialect of the context they are compiled for.
 #pragma once
 
 #include <map>
@@ -24,12 +25,28 @@ struct ResolvedSource {
   std::vector<std::string> files;
 };
 
+// The GLSL a context compiles. The files under shaders/ are written once, as `#version 330 core`
+// bodies that are also valid GLSL ES 3.00; for WebGL 2 only their first line differs (README,
+// "The browser").
+enum class GlslDialect {
+  Core330,  // desktop OpenGL 3.3 core: the files as they are
+  Es300,    // OpenGL ES 3.0 / WebGL 2: `#version 300 es` and highp default precisions instead
+};
+
 class ShaderLibrary {
  public:
   // Embedded sources.
   ShaderLibrary() = default;
   // Sources read from `directory` at each resolve() (so edits are picked up).
   explicit ShaderLibrary(std::string directory) : directory_(std::move(directory)) {}
+
+  // The same sources, resolved for `dialect` (snapshots keep it).
+  ShaderLibrary withDialect(GlslDialect dialect) const {
+    ShaderLibrary copy = *this;
+    copy.dialect_ = dialect;
+    return copy;
+  }
+  GlslDialect dialect() const { return dialect_; }
 
   bool fromDisk() const { return directory_.has_value(); }
   const std::optional<std::string>& directory() const { return directory_; }
@@ -39,7 +56,8 @@ class ShaderLibrary {
   ShaderLibrary snapshot() const;
   // Whether `name` exists (on disk, in the snapshot, or embedded).
   bool has(const std::string& name) const;
-  // Throws std::runtime_error naming the file when it is missing or an include recurses.
+  // Throws std::runtime_error naming the file when it is missing or an include recurses, or when
+  // its #version line is not `#version 330 core` and the dialect must replace it.
   // `defines` (whole lines) go right after the top file's #version, line numbers unchanged.
   ResolvedSource resolve(const std::string& name, const std::string& defines = {}) const;
 
@@ -47,6 +65,7 @@ class ShaderLibrary {
   std::string read(const std::string& name) const;
   void append(const std::string& name, const std::string& defines, ResolvedSource& out, int depth) const;
   std::optional<std::string> directory_;
+  GlslDialect dialect_ = GlslDialect::Core330;
   std::shared_ptr<const std::map<std::string, std::string>> snapshot_;  // set by snapshot()
 };
 
