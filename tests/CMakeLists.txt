@@ -34,6 +34,12 @@ target_compile_definitions(image_tests PRIVATE EGGSHADE_SHADER_DIR="${PROJECT_SO
 gtest_discover_tests(image_tests DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "EGGSHADE_TEST_FAILURES=${CMAKE_BINARY_DIR}/test-failures")
 
+# The browser page's address (src/app/page_options.cpp, with the command line's parser): no GL.
+add_executable(page_options_tests test_page_options.cpp ${PROJECT_SOURCE_DIR}/src/app/page_options.cpp
+               ${PROJECT_SOURCE_DIR}/src/app/cli.cpp)
+target_link_libraries(page_options_tests PRIVATE eggshade_model eggshade_warnings CLI11::CLI11 GTest::gtest_main)
+gtest_discover_tests(page_options_tests DISCOVERY_TIMEOUT 60)
+
 # The command line as users and scripts call it (exit codes, one-line errors, atomic output).
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:eggshade>)
 

@@ -1,0 +1,41 @@
+// The browser page's settings from its address (README, "The browser"): query parameters that
+// mirror the command line's common options, checked by the command line's own parser, and
+// `#scene=` followed by a scene file in base64url. Pure C++, so the desktop tests cover it.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+#include "app/cli.hpp"
+#include "core/scene.hpp"
+
+namespace eggshade {
+
+// A mistake in the address: what() is the one line the page shows after "eggshade: error: ",
+// the command line's own message for an option's value.
+class PageAddressError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct PageOptions {
+  CommonOptions common;                          // as `eggshade view` would have parsed the same options
+  bool widthGiven = false, heightGiven = false;  // otherwise the canvas fills the window
+  bool panel = true;                             // ?panel=0|1 (phase 1 of the port has no panel)
+  Scene scene;  // the #scene (or the built-in default), with the options applied over it
+};
+
+// `search` is location.search ("" or "?a=b&c=d"), `hash` is location.hash ("" or "#scene=…").
+// Throws PageAddressError.
+PageOptions parsePageAddress(const std::string& search, const std::string& hash);
+
+// RFC 4648 §5 (URL- and file-name-safe alphabet), padding optional when decoding and never
+// written. decodeBase64Url throws std::invalid_argument on a character or length outside it.
+std::string encodeBase64Url(std::string_view bytes);
+std::string decodeBase64Url(std::string_view text);
+
+// The names of the query parameters the page understands, for messages and the README.
+extern const char* const kPageParameters;
+
+}  // namespace eggshade

@@ -1,0 +1,148 @@
+// The browser page's address: query parameters give the command line's values and messages,
+// #scene= carries a scene file in base64url with the scene parser's messages.
+#include <gtest/gtest.h>
+
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "app/cli.hpp"
+#include "app/page_options.hpp"
+#include "core/scene_json.hpp"
+
+namespace eggshade {
+namespace {
+
+// What `eggshade ARGS...` prints on stderr (one line, without its newline).
+std::string commandLineError(std::vector<std::string> args) {
+  args.insert(args.begin(), "eggshade");
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  std::ostringstream errors;
+  std::streambuf* const saved = std::cerr.rdbuf(errors.rdbuf());
+  const ParseResult parsed = parseCommandLine(static_cast<int>(argv.size()), argv.data());
+  std::cerr.rdbuf(saved);
+  EXPECT_FALSE(parsed.invocation.has_value());
+  std::string line = errors.str();
+  if (!line.empty() && line.back() == '\n') line.pop_back();
+  return line;
+}
+
+// The page's message for an address, with the prefix the page's title puts before it.
+std::string pageError(const std::string& search, const std::string& hash = "") {
+  try {
+    parsePageAddress(search, hash);
+  } catch (const std::exception& e) {
+    return std::string("eggshade: error: ") + e.what();
+  }
+  ADD_FAILURE() << search << hash << " was accepted";
+  return {};
+}
+
+TEST(PageOptions, AnEmptyAddressIsTheDefaultSceneFittedToTheWindow) {
+  for (const char* search : {"", "?", "?&"}) {
+    const PageOptions page = parsePageAddress(search, "");
+    EXPECT_EQ(page.scene, defaultScene());
+    EXPECT_FALSE(page.widthGiven);
+    EXPECT_FALSE(page.heightGiven);
+    EXPECT_TRUE(page.panel);
+    EXPECT_EQ(page.common.termMask, 7);
+    EXPECT_FALSE(page.common.samples.has_value());
+  }
+}
+
+TEST(PageOptions, QueryParametersAreTheCommonOptions) {
+  const PageOptions page = parsePageAddress(
+      "?shading=gouraud&subdivisions=12&width=640&height=400&samples=2&terms=specular&specular=phong&panel=0",
+      "");
+  EXPECT_EQ(page.scene.shading, Shading::Gouraud);
+  EXPECT_EQ(page.scene.subdivisions, 12);
+  EXPECT_EQ(page.scene.specular, SpecularModel::Phong);
+  EXPECT_EQ(page.common.width, 640);
+  EXPECT_EQ(page.common.height, 400);
+  EXPECT_TRUE(page.widthGiven && page.heightGiven);
+  EXPECT_EQ(page.common.samples, 2);
+  EXPECT_EQ(page.common.termMask, 4);
+  EXPECT_FALSE(page.panel);
+  // Percent-encoding and '+' are decoded as browsers write them.
+  EXPECT_EQ(parsePageAddress("?shading=gour%61ud", "").scene.shading, Shading::Gouraud);
+}
+
+TEST(PageOptions, BadValuesGetTheCommandLinesMessage) {
+  struct Case {
+    std::string search;
+    std::vector<std::string> args;
+  };
+  const std::vector<Case> cases = {{"?subdivisions=13", {"view", "--subdivisions", "13"}},
+                                   {"?width=0", {"view", "--width", "0"}},
+                                   {"?height=99999", {"view", "--height", "99999"}},
+                                   {"?width=12abc", {"view", "--width", "12abc"}},
+                                   {"?shading=toon", {"view", "--shading", "toon"}},
+                                   {"?samples=3", {"view", "--samples", "3"}},
+                                   {"?terms=glow", {"view", "--terms", "glow"}}};
+  for (const Case& c : cases) {
+    const std::string expected = commandLineError(c.args);
+    ASSERT_EQ(expected.rfind("eggshade: error: ", 0), 0u) << expected;
+    EXPECT_EQ(pageError(c.search), expected) << c.search;
+  }
+  // A value that looks like a flag stays a value.
+  EXPECT_EQ(pageError("?width=--help"), commandLineError({"view", "--width=--help"}));
+}
+
+TEST(PageOptions, OtherParametersAreRefusedWithWhatIsAllowed) {
+  EXPECT_EQ(pageError("?colour=red"),
+            "eggshade: error: ?colour: unknown parameter (allowed: width, height, shading, specular, "
+            "subdivisions, samples, terms, panel; and #scene= for a scene)");
+  EXPECT_EQ(pageError("?panel=2"), "eggshade: error: ?panel: must be 0 or 1 (got 2)");
+  EXPECT_NE(pageError("?shaders=/tmp").find("cannot read a shader directory"), std::string::npos);
+  EXPECT_NE(pageError("?scene=x").find("#scene="), std::string::npos);
+  EXPECT_NE(pageError("?shading=gour%6").find("malformed percent-encoding"), std::string::npos);
+  EXPECT_NE(pageError("", "#camera=1").find("unknown"), std::string::npos);
+}
+
+TEST(PageOptions, SceneInTheHashLoadsAndTheQueryOverridesIt) {
+  Scene scene = defaultScene();
+  scene.shading = Shading::Flat;
+  scene.camera.azimuth = 30;
+  scene.lights.pop_back();
+  const std::string hash = "#scene=" + encodeBase64Url(sceneToJson(scene));
+  EXPECT_EQ(parsePageAddress("", hash).scene, scene);
+  const PageOptions overridden = parsePageAddress("?shading=phong", hash);
+  EXPECT_EQ(overridden.scene.shading, Shading::Phong);
+  EXPECT_EQ(overridden.scene.camera.azimuth, 30);
+}
+
+TEST(PageOptions, ABadSceneGetsTheSceneParsersMessage) {
+  const std::string json = R"({"lights": [{}, {"attenuation": {"linear": -1}}]})";
+  std::string expected;
+  try {
+    parseScene(json, "#scene");
+  } catch (const SceneError& e) {
+    expected = std::string("eggshade: error: ") + e.what();
+  }
+  EXPECT_EQ(expected,
+            "eggshade: error: #scene: lights[1].attenuation.linear: must be a finite number >= 0 "
+            "(the three not all zero) (got -1)");
+  EXPECT_EQ(pageError("", "#scene=" + encodeBase64Url(json)), expected);
+  EXPECT_NE(pageError("", "#scene=e30+").find("plain base64"), std::string::npos);
+  EXPECT_NE(pageError("", "#scene=e").find("cannot be whole bytes"), std::string::npos);
+}
+
+TEST(Base64Url, Rfc4648VectorsAndTheUrlAlphabet) {
+  const std::vector<std::pair<std::string, std::string>> vectors = {
+      {"", ""},           {"f", "Zg"},          {"fo", "Zm8"},          {"foo", "Zm9v"},
+      {"foob", "Zm9vYg"}, {"fooba", "Zm9vYmE"}, {"foobar", "Zm9vYmFy"}, {"\xfb\xff", "-_8"}};
+  for (const auto& [bytes, text] : vectors) {
+    EXPECT_EQ(encodeBase64Url(bytes), text);
+    EXPECT_EQ(decodeBase64Url(text), bytes);
+  }
+  EXPECT_EQ(decodeBase64Url("Zm8="), "fo");  // padding is allowed
+  std::string all;
+  for (int b = 0; b < 256; ++b) all += static_cast<char>(b);
+  EXPECT_EQ(decodeBase64Url(encodeBase64Url(all)), all);
+  EXPECT_THROW(decodeBase64Url("Zm9v*"), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace eggshade
