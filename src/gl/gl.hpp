@@ -1,14 +1,21 @@
 // The one place the GL loader is included; the renderer layer includes this, nothing else does.
 #pragma once
 
+// The browser build (Emscripten, WebGL 2) has no loader: its GL is Emscripten's GLES 3.0
+// binding. This is the renderer's only platform switch (README, "The browser").
+#ifdef __EMSCRIPTEN__
+#include "gl/webgl2.hpp"
+#else
 #include <glad/gl.h>
+#endif
 
 namespace eggshade {
 
 using GlProcLoader = void (*(*)(const char*))();  // eglGetProcAddress / glfwGetProcAddress shape
 
 // Loads the GL 3.3 core entry points for the current context. Returns the GL version as
-// major*10+minor, or 0 when the context cannot provide GL 3.3.
+// major*10+minor, or 0 when the context cannot provide GL 3.3. (In the browser: 30 when the
+// current context is WebGL 2, whatever `loader` is.)
 int loadGlFunctions(GlProcLoader loader);
 
 }  // namespace eggshade

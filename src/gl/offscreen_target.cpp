@@ -88,12 +88,15 @@ OffscreenTarget::OffscreenTarget(int width, int height, int samples)
   }
 }
 
+void OffscreenTarget::resolve() {
+  if (!multisampled_) return;
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, msaaFramebuffer_.get());
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolveFramebuffer_.get());
+  glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+}
+
 Image OffscreenTarget::read() {
-  if (multisampled_) {
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, msaaFramebuffer_.get());
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolveFramebuffer_.get());
-    glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-  }
+  resolve();
   glBindFramebuffer(GL_READ_FRAMEBUFFER, resolveFramebuffer_.get());
   Image image(width_, height_);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
@@ -101,6 +104,14 @@ Image OffscreenTarget::read() {
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   flipRows(image);  // GL's row 0 is the bottom one
   return image;
+}
+
+void OffscreenTarget::blitTo(GLuint framebuffer) {
+  resolve();
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, resolveFramebuffer_.get());
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
+  glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
 }  // namespace eggshade

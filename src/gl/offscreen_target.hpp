@@ -14,10 +14,15 @@ class OffscreenTarget {
   FrameTarget target() const { return {drawFramebuffer(), width_, height_}; }
   // Resolves multisampling (if any) and reads the colour back, top row first.
   Image read();
+  // Resolves multisampling (if any) and copies the colour into `framebuffer` (0: the default
+  // one), which must be at least as large: how the browser page shows its frame.
+  void blitTo(GLuint framebuffer);
   int width() const { return width_; }
   int height() const { return height_; }
+  int samples() const { return samples_; }
 
  private:
+  void resolve();
   GLuint drawFramebuffer() const {
     return multisampled_ ? msaaFramebuffer_.get() : resolveFramebuffer_.get();
   }
