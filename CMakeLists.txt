@@ -29,6 +29,11 @@ endif()
 # libFuzzer target for the scene parser (needs clang): tests/fuzz.
 option(EGGSHADE_FUZZ "Build the libFuzzer target fuzz_scene (configure with CXX=clang++)" OFF)
 
+if(EMSCRIPTEN)  # the browser build (make web): all of it is in cmake/Web.cmake
+  include(cmake/Web.cmake)
+  return()
+endif()
+
 include(cmake/Dependencies.cmake)
 include(cmake/EmbedShaders.cmake)
 

@@ -5,7 +5,14 @@ BUILD_TYPE ?= RelWithDebInfo
 CMAKE_FLAGS ?=
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 
-.PHONY: all deps build run test check-deep bench bench-deps clean
+# The browser build (README, "The browser"): Debian's Emscripten needs Debian's node modules on
+# NODE_PATH and Debian's python3 (cmake/Web.cmake sets the same for every compile and link).
+WEB_DIR ?= build-web
+WEB_CMAKE_FLAGS ?=
+WEB_PORT ?= 8000
+EMSCRIPTEN_ENV = NODE_PATH=/usr/share/nodejs EMSDK_PYTHON=/usr/bin/python3
+
+.PHONY: all deps build run test check-deep bench bench-deps web serve-web clean
 
 all: build
 
@@ -18,6 +25,15 @@ deps:
 build: deps
 	cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) $(CMAKE_FLAGS)
 	cmake --build $(BUILD_DIR) -j $(JOBS)
+
+# The page and its .js and .wasm in $(WEB_DIR)/ (the CMake tree in $(WEB_DIR)/cmake/).
+web: deps
+	$(EMSCRIPTEN_ENV) emcmake cmake -S . -B $(WEB_DIR)/cmake -DCMAKE_BUILD_TYPE=Release $(WEB_CMAKE_FLAGS)
+	$(EMSCRIPTEN_ENV) cmake --build $(WEB_DIR)/cmake -j $(JOBS)
+
+serve-web: web
+	@echo "eggshade in the browser: http://127.0.0.1:$(WEB_PORT)/  (Ctrl+C stops the server)"
+	/usr/bin/python3 -m http.server $(WEB_PORT) --bind 127.0.0.1 --directory $(WEB_DIR)
 
 run: build
 	$(BUILD_DIR)/eggshade
@@ -42,4 +58,4 @@ bench: build bench-deps
 	bench/plot.py $(BENCH_OUT)
 
 clean:
-	rm -rf $(BUILD_DIR) build-asan build-fuzz
+	rm -rf $(BUILD_DIR) $(WEB_DIR) build-asan build-fuzz

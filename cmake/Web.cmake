@@ -1,0 +1,79 @@
+# The browser build (make web; README, "The browser"): the same core and renderer sources
+# compiled by Debian's Emscripten for WebGL 2, with the browser platform and the page's entry
+# point. Writes EGGSHADE_WEB_SITE (default: the parent of this build tree, build-web/) with
+# index.html, index.js and index.wasm, and test-pages/ in the build tree for the browser tests.
+set(EGGSHADE_WEB_SITE ${CMAKE_BINARY_DIR}/.. CACHE PATH "Where the page's files are written")
+get_filename_component(EGGSHADE_WEB_SITE ${EGGSHADE_WEB_SITE} ABSOLUTE)
+
+include(${CMAKE_CURRENT_LIST_DIR}/EmbedShaders.cmake)
+
+# Debian's Emscripten quirks, for every compile and link even when `cmake --build` is run by
+# hand: its JS optimiser needs Debian's node modules (acorn) on NODE_PATH, and emcc must run
+# under Debian's python3, not whichever python3 comes first on PATH.
+set(emscripten_env ${CMAKE_COMMAND} -E env NODE_PATH=/usr/share/nodejs EMSDK_PYTHON=/usr/bin/python3)
+set(CMAKE_C_COMPILER_LAUNCHER ${emscripten_env})
+set(CMAKE_CXX_COMPILER_LAUNCHER ${emscripten_env})
+set(CMAKE_CXX_LINKER_LAUNCHER ${emscripten_env})
+
+# -O2 rather than Release's -O3: the same frame time (the GPU work decides it), less build time.
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
+set(CMAKE_C_FLAGS_RELEASE "-O2 -DNDEBUG")
+
+# Header-only Debian packages, seen through links: /usr/include itself must not be on the path
+# (its glibc headers would shadow Emscripten's libc). Dear ImGui's headers are for phase 2.
+set(debian_headers ${CMAKE_BINARY_DIR}/debian-headers)
+foreach(dir glm nlohmann CLI imgui)
+  if(NOT EXISTS /usr/include/${dir})
+    message(FATAL_ERROR "eggshade web: /usr/include/${dir} is missing (run make deps)")
+  endif()
+  file(MAKE_DIRECTORY ${debian_headers})
+  file(CREATE_LINK /usr/include/${dir} ${debian_headers}/${dir} SYMBOLIC)
+endforeach()
+
+# Warnings as in the desktop build; C++ exceptions are how the core reports a user's mistake,
+# so they are caught (Emscripten's default is to abort on a throw).
+add_library(eggshade_web_flags INTERFACE)
+target_compile_options(eggshade_web_flags INTERFACE -Wall -Wextra -Wpedantic -Wshadow -fexceptions
+                       $<$<BOOL:${EGGSHADE_WERROR}>:-Werror>)
+target_link_options(eggshade_web_flags INTERFACE -fexceptions)
+target_include_directories(eggshade_web_flags SYSTEM INTERFACE ${debian_headers})
+target_include_directories(eggshade_web_flags INTERFACE ${PROJECT_SOURCE_DIR}/src)
+target_compile_definitions(eggshade_web_flags INTERFACE GLM_FORCE_XYZW_ONLY EGGSHADE_VERSION="${PROJECT_VERSION}")
+
+# src/core and src/gl as the desktop builds them, less what the browser cannot have: PNG files
+# (zlib), the GL loader and KHR_debug (gl/debug_webgl.cpp stands in for gl/debug.cpp), and the
+# viewer's overlays (glPolygonMode; phase 2). A new file there joins both builds by itself.
+file(GLOB web_core_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/core/*.cpp ${PROJECT_SOURCE_DIR}/src/gl/*.cpp)
+list(REMOVE_ITEM web_core_sources ${PROJECT_SOURCE_DIR}/src/core/png.cpp ${PROJECT_SOURCE_DIR}/src/gl/debug.cpp
+     ${PROJECT_SOURCE_DIR}/src/gl/overlays.cpp)
+eggshade_embed_shaders(eggshade_shaders_embedded ${PROJECT_SOURCE_DIR}/shaders)
+add_library(eggshade_web_core STATIC ${web_core_sources} ${eggshade_shaders_embedded})
+target_link_libraries(eggshade_web_core PUBLIC eggshade_web_flags)
+
+set(web_link_options
+  -sUSE_GLFW=3 -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2
+  -sALLOW_MEMORY_GROWTH=1 -sENVIRONMENT=web
+  -sEXPORTED_RUNTIME_METHODS=ccall  # for eggshade_frame_stats() and the other hooks of web_main.cpp
+  -sMINIFY_HTML=0  # Debian's emcc fails in minify_html at -O1 and above
+  --shell-file ${PROJECT_SOURCE_DIR}/src/platform/browser_shell.html)
+
+# The page's parts but its entry point: the address's options (with the command line's parser)
+# and the browser platform.
+add_library(eggshade_web_app STATIC ${PROJECT_SOURCE_DIR}/src/app/page_options.cpp ${PROJECT_SOURCE_DIR}/src/app/cli.cpp
+            ${PROJECT_SOURCE_DIR}/src/platform/browser_window.cpp)
+target_link_libraries(eggshade_web_app PUBLIC eggshade_web_core)
+
+# The page, and a page variant for the tests. Each is an executable named NAME.html in DIR.
+function(eggshade_web_page target name dir dialect_source)
+  add_executable(${target} ${PROJECT_SOURCE_DIR}/src/app/web_main.cpp ${dialect_source})
+  target_link_libraries(${target} PRIVATE eggshade_web_app)
+  target_link_options(${target} PRIVATE ${web_link_options})
+  set_target_properties(${target} PROPERTIES OUTPUT_NAME ${name} SUFFIX .html RUNTIME_OUTPUT_DIRECTORY ${dir}
+                        LINK_DEPENDS ${PROJECT_SOURCE_DIR}/src/platform/browser_shell.html)
+endfunction()
+
+eggshade_web_page(eggshade_web index ${EGGSHADE_WEB_SITE} ${PROJECT_SOURCE_DIR}/src/app/web_page_dialect.cpp)
+# The same page with the shaders left as desktop GLSL (#version 330 core): the browser tests
+# check that it fails with the compiler's message, i.e. that they would notice such a shader.
+eggshade_web_page(eggshade_web_glsl330 glsl330 ${CMAKE_BINARY_DIR}/test-pages
+                  ${PROJECT_SOURCE_DIR}/tests/web/glsl330_dialect.cpp)
