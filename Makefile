@@ -12,7 +12,7 @@ WEB_CMAKE_FLAGS ?=
 WEB_PORT ?= 8000
 EMSCRIPTEN_ENV = NODE_PATH=/usr/share/nodejs EMSDK_PYTHON=/usr/bin/python3
 
-.PHONY: all deps build run test check-deep bench bench-deps web serve-web clean
+.PHONY: all deps build run test check-deep bench bench-deps web serve-web bench-web clean
 
 all: build
 
@@ -23,7 +23,7 @@ deps:
 	@tools/fetch-imgui-sources
 
 build: deps
-	cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) $(CMAKE_FLAGS)
+	cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) -DEGGSHADE_WEB_DIR=$(abspath $(WEB_DIR)) $(CMAKE_FLAGS)
 	cmake --build $(BUILD_DIR) -j $(JOBS)
 
 # The page and its .js and .wasm in $(WEB_DIR)/ (the CMake tree in $(WEB_DIR)/cmake/).
@@ -35,10 +35,17 @@ serve-web: web
 	@echo "eggshade in the browser: http://127.0.0.1:$(WEB_PORT)/  (Ctrl+C stops the server)"
 	/usr/bin/python3 -m http.server $(WEB_PORT) --bind 127.0.0.1 --directory $(WEB_DIR)
 
+# The page's frame time in headless Chromium next to `eggshade bench` (a measurement, not a test).
+bench-web: build web
+	/usr/bin/python3 tests/web/browser_test.py frame_time --site $(WEB_DIR) --test-pages $(WEB_DIR)/cmake/test-pages \
+	  --eggshade $(BUILD_DIR)/eggshade --image-check $(BUILD_DIR)/tests/web/web_image_check \
+	  --chromium chromium --work $(BUILD_DIR)/bench-web
+
 run: build
 	$(BUILD_DIR)/eggshade
 
-test: build
+# The browser tests need the page: the web build comes first.
+test: build web
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
 
 # Sanitizer build of the whole suite, then a bounded libFuzzer run (tools/check-deep).

@@ -50,6 +50,8 @@ if(EGGSHADE_HAVE_VIEWER)
   add_subdirectory(window)  # the viewer: state logic, and the real window under Xvfb
 endif()
 
+add_subdirectory(web)  # the browser page (make web) in headless Chromium
+
 if(EGGSHADE_FUZZ)
   add_subdirectory(fuzz)
 endif()

@@ -1,0 +1,23 @@
+# The browser tests (make test builds the page first: `make web`): headless Chromium on
+# SwiftShader driven through the DevTools protocol by browser_test.py, the page's images
+# compared with `eggshade render` by web_image_check. Chromium and python3-websocket come from
+# `make deps`; a missing one fails these tests rather than skipping them.
+set(EGGSHADE_WEB_DIR ${PROJECT_SOURCE_DIR}/build-web CACHE PATH "The browser build (make web writes it)")
+
+add_executable(web_image_check web_image_check.cpp)
+target_link_libraries(web_image_check PRIVATE eggshade_model eggshade_warnings)
+
+find_program(EGGSHADE_CHROMIUM chromium)
+set(_browser_test /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/browser_test.py)
+foreach(case ready matches_render keys scene_hash bad_values glsl330 shaders)
+  if(NOT EGGSHADE_CHROMIUM)
+    add_test(NAME web_${case} COMMAND sh -c "echo 'chromium is missing (run make deps)'; exit 1")
+  else()
+    add_test(NAME web_${case}
+             COMMAND ${_browser_test} ${case} --site ${EGGSHADE_WEB_DIR} --test-pages ${EGGSHADE_WEB_DIR}/cmake/test-pages
+                     --eggshade $<TARGET_FILE:eggshade> --image-check $<TARGET_FILE:web_image_check>
+                     --chromium ${EGGSHADE_CHROMIUM} --work ${CMAKE_CURRENT_BINARY_DIR}/work/${case})
+  endif()
+  # One browser at a time: SwiftShader rasterises on the CPU, which the machine has two of.
+  set_tests_properties(web_${case} PROPERTIES RESOURCE_LOCK chromium TIMEOUT 180 LABELS web)
+endforeach()

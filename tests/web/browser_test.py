@@ -1,0 +1,456 @@
+#!/usr/bin/python3
+"""The browser tests of eggshade's web page (README, "The browser"; tests/web/CMakeLists.txt).
+
+Headless Chromium renders WebGL 2 on SwiftShader (software Vulkan under ANGLE); the tests drive it
+through the DevTools protocol: they serve the page on 127.0.0.1, wait for its title, read its
+console, press real keys (Input.dispatchKeyEvent) and take screenshots, which are compared with
+`eggshade render` of the same scene and size by web_image_check. Debian's python3 with
+python3-websocket; nothing else.
+
+usage: browser_test.py CASE --site DIR --test-pages DIR --eggshade BIN --image-check BIN
+                       --chromium BIN --work DIR
+CASE is a test (ready, matches_render, keys, scene_hash, bad_values, glsl330, shaders) or
+frame_time, a measurement (make bench-web), which asserts nothing.
+"""
+import argparse
+import base64
+import functools
+import http.server
+import json
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+import urllib.request
+
+import websocket
+
+# Tolerances of a page's egg against `eggshade render` (llvmpipe) over the egg's interior,
+# the silhouette eroded by 2 pixels: both evaluate the same GLSL in 32-bit floats, so only
+# rounding differs. Differences in 8-bit steps, the largest channel's per pixel.
+INTERIOR_ERODE = 2
+MAX_MEAN = 2.0        # the issue's bound
+MAX_MAX = 8           # no pixel of the interior off by more than this
+OVER_THRESHOLD = 4    # ...and at most MAX_SHARE_OVER of them by more than 4
+MAX_SHARE_OVER = 0.001
+# Two shadings at N = 12 differ visibly: at least this share of the interior by more than 16.
+MIN_SHARE_CHANGED = 0.05
+FLAT_EDGE_STEP = 8    # Flat: pixels next to a step over 8 in the reference are facet edges
+READY_TIMEOUT_S = 60
+
+
+class Failure(Exception):
+    pass
+
+
+def check(condition, message):
+    if not condition:
+        raise Failure(message)
+
+
+# --- The page's files on 127.0.0.1 ------------------------------------------------------------
+
+class SiteHandler(http.server.SimpleHTTPRequestHandler):
+    """build-web/ at /, the build tree's test pages at /test-pages/."""
+    site = test_pages = None
+
+    def translate_path(self, path):
+        path = path.split('?', 1)[0].split('#', 1)[0]
+        if path.startswith('/test-pages/'):
+            return os.path.join(self.test_pages, os.path.basename(path))
+        return os.path.join(self.site, os.path.basename(path) or 'index.html')
+
+    def end_headers(self):
+        self.send_header('Cache-Control', 'no-store')
+        super().end_headers()
+
+    def log_message(self, *args):
+        pass
+
+
+def serve(site, test_pages):
+    handler = type('Handler', (SiteHandler,), {'site': site, 'test_pages': test_pages})
+    server = http.server.ThreadingHTTPServer(('127.0.0.1', 0), handler)
+    threading.Thread(target=server.serve_forever, daemon=True).start()
+    return server
+
+
+# --- Chromium and the DevTools protocol -------------------------------------------------------
+
+class Browser:
+    """One headless Chromium with a fresh profile, and its one page over the DevTools protocol."""
+
+    FLAGS = ['--headless=new', '--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
+             '--disable-background-networking', '--disable-component-update', '--disable-default-apps',
+             '--disable-sync', '--disable-extensions', '--disable-client-side-phishing-detection',
+             '--no-first-run', '--no-default-browser-check', '--metrics-recording-only', '--mute-audio',
+             '--password-store=basic', '--window-size=1400,1000', '--remote-debugging-port=0']
+
+    def __init__(self, chromium):
+        self.profile = tempfile.mkdtemp(prefix='eggshade-chromium-')
+        self.process = subprocess.Popen([chromium, *self.FLAGS, '--user-data-dir=' + self.profile, 'about:blank'],
+                                        stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        port_file = os.path.join(self.profile, 'DevToolsActivePort')
+        deadline = time.time() + 30
+        while not (os.path.exists(port_file) and open(port_file).read().count('\n') >= 1):
+            check(self.process.poll() is None, 'chromium exited at start (status %s)' % self.process.returncode)
+            check(time.time() < deadline, 'chromium did not open its DevTools port in 30 s')
+            time.sleep(0.1)
+        port = int(open(port_file).read().split('\n')[0])
+        targets = json.load(urllib.request.urlopen('http://127.0.0.1:%d/json/list' % port))
+        page = next(t for t in targets if t['type'] == 'page')
+        self.socket = websocket.create_connection(page['webSocketDebuggerUrl'], timeout=60, suppress_origin=True)
+        self.next_id = 0
+        self.console = []  # (level, text) since the last open()
+        for domain in ('Page', 'Runtime', 'Log'):
+            self.call(domain + '.enable')
+        self.call('Emulation.setFocusEmulationEnabled', enabled=True)  # key events without a focused window
+
+    def close(self):
+        try:
+            self.socket.close()
+        finally:
+            self.process.terminate()
+            try:
+                self.process.wait(10)
+            except subprocess.TimeoutExpired:
+                self.process.kill()
+                self.process.wait()
+            shutil.rmtree(self.profile, ignore_errors=True)
+
+    def call(self, method, **params):
+        self.next_id += 1
+        self.socket.send(json.dumps({'id': self.next_id, 'method': method, 'params': params}))
+        while True:
+            message = json.loads(self.socket.recv())
+            if message.get('id') == self.next_id:
+                if 'error' in message:
+                    raise Failure('%s: %s' % (method, message['error']))
+                return message.get('result', {})
+            self.event(message)
+
+    def event(self, message):
+        method, params = message.get('method'), message.get('params', {})
+        if method == 'Runtime.consoleAPICalled':
+            text = ' '.join(str(a.get('value', a.get('description', ''))) for a in params.get('args', []))
+            self.console.append((params['type'], text))
+        elif method == 'Runtime.exceptionThrown':
+            details = params['exceptionDetails']
+            self.console.append(('exception', details.get('exception', {}).get('description', details['text'])))
+        elif method == 'Log.entryAdded':
+            self.console.append((params['entry']['level'], params['entry']['text']))
+
+    def evaluate(self, expression, await_promise=False):
+        result = self.call('Runtime.evaluate', expression=expression, returnByValue=True, awaitPromise=await_promise)
+        if 'exceptionDetails' in result:
+            raise Failure('%s: %s' % (expression, result['exceptionDetails']))
+        return result['result'].get('value')
+
+    def open(self, url):
+        """Loads `url` afresh and waits for its title: 'eggshade' (ready) or 'eggshade: error: …'."""
+        self.call('Page.navigate', url='about:blank')  # so that a change of the #fragment alone reloads
+        self.wait_title('about:blank', lambda title: True, 'location.href == "about:blank" && ')
+        self.console = []
+        self.call('Page.navigate', url=url)
+        return self.wait_title(url, self.settled, 'location.href != "about:blank" && ')
+
+    @staticmethod
+    def settled(title):
+        return title == 'eggshade' or title.startswith('eggshade: error:')
+
+    def set_hash(self, fragment):
+        """Changes location.hash on the open page, which loads itself again; returns the new title."""
+        self.console = []
+        self.evaluate('window.eggshadeTestMark = 1; location.hash = %s' % json.dumps(fragment))
+        return self.wait_title('the page with ' + fragment[:20], self.settled, 'window.eggshadeTestMark === undefined && ')
+
+    def wait_title(self, what, done, condition=''):
+        deadline = time.time() + READY_TIMEOUT_S
+        while True:
+            title = self.evaluate('%sdocument.readyState == "complete" ? document.title : null' % condition)
+            if title is not None and done(title):
+                return title
+            check(time.time() < deadline, '%s: no title after %d s (title %r, console %s)'
+                  % (what, READY_TIMEOUT_S, title, self.console))
+            time.sleep(0.1)
+
+    def next_frames(self, count=2):
+        self.evaluate('new Promise(done => { let n = %d; const step = () => --n ? requestAnimationFrame(step)'
+                      ' : done(); requestAnimationFrame(step); })' % count, await_promise=True)
+
+    def stats(self):
+        return json.loads(self.evaluate('Module.ccall("eggshade_frame_stats", "string", [], [])'))
+
+    def screenshot(self, path, width, height):
+        self.next_frames()
+        shot = self.call('Page.captureScreenshot', format='png', fromSurface=True,
+                         clip={'x': 0, 'y': 0, 'width': width, 'height': height, 'scale': 1})
+        with open(path, 'wb') as f:
+            f.write(base64.b64decode(shot['data']))
+        return path
+
+    def press(self, key):
+        """A real key press: keyDown with its text (so keydown and keypress fire), then keyUp."""
+        code = ord(key.upper())
+        common = {'key': key, 'code': 'Key' + key.upper(), 'windowsVirtualKeyCode': code, 'nativeVirtualKeyCode': code}
+        self.call('Input.dispatchKeyEvent', type='keyDown', text=key, unmodifiedText=key, **common)
+        self.call('Input.dispatchKeyEvent', type='keyUp', **common)
+
+    def problems(self):
+        """Console errors and warnings (WebGL reports its errors as warnings)."""
+        return [(level, text) for level, text in self.console if level in ('error', 'warning', 'exception', 'assert')]
+
+
+# --- The cases --------------------------------------------------------------------------------
+
+class Session:
+    def __init__(self, args):
+        self.args = args
+        os.makedirs(args.work, exist_ok=True)
+        self.server = serve(os.path.abspath(args.site), os.path.abspath(args.test_pages))
+        self.base = 'http://127.0.0.1:%d/' % self.server.server_address[1]
+        self.browser = Browser(args.chromium)
+
+    def close(self):
+        self.browser.close()
+        self.server.shutdown()
+
+    def path(self, name):
+        return os.path.join(self.args.work, name)
+
+    def render(self, name, *options):
+        """`eggshade render` of the same scene: the reference image."""
+        out = self.path(name)
+        run = subprocess.run([self.args.eggshade, 'render', *options, '--output', out], capture_output=True, text=True)
+        check(run.returncode == 0, 'eggshade render %s: %s' % (' '.join(options), run.stderr))
+        return out
+
+    def command_line_error(self, *args):
+        """The one line `eggshade ARGS` writes on stderr (it must fail)."""
+        run = subprocess.run([self.args.eggshade, *args], capture_output=True, text=True)
+        check(run.returncode != 0 and run.stderr.count('\n') == 1, 'eggshade %s: expected one error line, got '
+              'status %d and %r' % (' '.join(args), run.returncode, run.stderr))
+        return run.stderr.rstrip('\n')
+
+    def compare(self, reference, actual, label, threshold=OVER_THRESHOLD, steps=0, diff=None):
+        diff = diff or actual.replace('.png', '-diff.png')
+        run = subprocess.run([self.args.image_check, 'compare', reference, actual, str(INTERIOR_ERODE), str(steps),
+                              str(threshold), diff], capture_output=True, text=True)
+        check(run.returncode == 0, '%s: web_image_check: %s%s' % (label, run.stdout, run.stderr))
+        return json.loads(run.stdout)
+
+    def expect_match(self, reference, actual, label, shading='phong'):
+        # Flat's facet edges are left out like the silhouette: where two facets meet, each
+        # rasteriser's multisampling mixes them in its own proportions.
+        steps = FLAT_EDGE_STEP if shading == 'flat' else 0
+        d = self.compare(reference, actual, label, steps=steps)
+        print('%s: page vs render over %d interior pixels%s: mean %.3f, max %d, over %d: %.4f %%'
+              % (label, d['compared'], ' (facet edges left out)' if steps else '', d['mean'], d['max'],
+                 OVER_THRESHOLD, 100 * d['share_over']))
+        check(d['compared'] > 1000, '%s: the reference shows no egg' % label)
+        check(d['mean'] <= MAX_MEAN and d['max'] <= MAX_MAX and d['share_over'] <= MAX_SHARE_OVER,
+              '%s: the page differs from eggshade render (%s; allowed mean %.1f, max %d, share over %d %.3f %%); '
+              'images: %s %s and the difference x8 %s' % (label, d, MAX_MEAN, MAX_MAX, OVER_THRESHOLD,
+                                                          100 * MAX_SHARE_OVER, reference, actual,
+                                                          actual.replace('.png', '-diff.png')))
+
+    def expect_ready(self, url):
+        title = self.browser.open(self.base + url)
+        check(title == 'eggshade', '%s: the page failed: %s' % (url, title))
+        check(not self.browser.problems(), '%s: console errors or warnings: %s' % (url, self.browser.problems()))
+
+    def expect_error(self, url, expected):
+        title = self.browser.open(self.base + url)
+        print('%s -> %s' % (url, title))
+        check(title == expected, '%s: title %r, expected the command line\'s %r' % (url, title, expected))
+        status = self.browser.evaluate('document.getElementById("status").textContent')
+        check(status == expected, '%s: the page shows %r' % (url, status))
+        check(any(expected in text for _, text in self.browser.console), '%s: %r is not on the console' % (url, expected))
+
+
+def case_ready(s):
+    s.expect_ready('?width=640&height=400')
+    check(s.browser.evaluate('[canvas.width, canvas.height]') == [640, 400], 'the canvas is not 640x400')
+    check(s.browser.evaluate('document.getElementById("status").hidden'), 'the status line still shows')
+    renderer = s.browser.evaluate('(() => { const gl = document.createElement("canvas").getContext("webgl2");'
+                                  ' const info = gl.getExtension("WEBGL_debug_renderer_info");'
+                                  ' return gl.getParameter(info.UNMASKED_RENDERER_WEBGL); })()')
+    print('WebGL 2 renderer:', renderer)
+    check('SwiftShader' in renderer, 'not SwiftShader: %s' % renderer)
+    s.browser.screenshot(s.path('ready.png'), 640, 400)
+    # Without a size the canvas fills the window, in device pixels.
+    s.expect_ready('')
+    size = s.browser.evaluate('[canvas.width, canvas.height, innerWidth * devicePixelRatio, innerHeight * devicePixelRatio]')
+    check(size[0] == round(size[2]) and size[1] == round(size[3]), 'the canvas does not fill the window: %s' % size)
+
+
+def case_matches_render(s):
+    for label, query, options in [('default', 'width=640&height=400', []),
+                                  ('gouraud-n12', 'width=640&height=400&shading=gouraud&subdivisions=12',
+                                   ['--shading', 'gouraud', '--subdivisions', '12']),
+                                  ('specular-terms', 'width=480&height=300&terms=specular&specular=phong&samples=1',
+                                   ['--terms', 'specular', '--specular', 'phong', '--samples', '1'])]:
+        width, height = (640, 400) if 'width=640' in query else (480, 300)
+        s.expect_ready('?' + query)
+        actual = s.browser.screenshot(s.path(label + '-page.png'), width, height)
+        reference = s.render(label + '-render.png', '--width', str(width), '--height', str(height), *options)
+        s.expect_match(reference, actual, label)
+
+
+def case_keys(s):
+    s.expect_ready('?width=640&height=400&subdivisions=12')
+    shots = {'phong': s.browser.screenshot(s.path('keys-start.png'), 640, 400)}
+    for key, shading in [('g', 'gouraud'), ('f', 'flat'), ('p', 'phong')]:
+        drawn = s.browser.stats()['drawn']
+        s.browser.press(key)
+        deadline = time.time() + 10
+        while not (s.browser.stats()['shading'] == shading and s.browser.stats()['drawn'] > drawn):
+            check(time.time() < deadline, 'key %s: the page did not switch to %s (%s)' % (key, shading, s.browser.stats()))
+            time.sleep(0.05)
+        shot = s.browser.screenshot(s.path('keys-%s.png' % shading), 640, 400)
+        reference = s.render('keys-%s-render.png' % shading, '--width', '640', '--height', '400',
+                             '--subdivisions', '12', '--shading', shading)
+        s.expect_match(reference, shot, 'key %s' % key.upper(), shading)
+        if shading != 'phong':
+            changed = s.compare(shots['phong'], shot, 'key %s against the start' % key.upper(), threshold=16,
+                                diff=s.path('keys-%s-vs-start-diff.png' % shading))
+            print('key %s: %.1f %% of the interior changed by more than 16 from the start (Phong)'
+                  % (key.upper(), 100 * changed['share_over']))
+            check(changed['share_over'] >= MIN_SHARE_CHANGED, 'key %s did not change the egg enough: %s'
+                  % (key.upper(), changed))
+    check(not s.browser.problems(), 'console errors or warnings: %s' % s.browser.problems())
+
+
+SCENE = {"specular": "phong", "egg": {"subdivisions": 16},
+         "material": {"ambient": [0.33, 0.22, 0.03], "diffuse": [0.78, 0.57, 0.11], "specular": [0.99, 0.94, 0.81],
+                      "emission": [0.05, 0.02, 0], "shininess": 27.9},
+         "lights": [{"enabled": False}, {"diffuse": [1, 1, 1], "azimuth": 120, "elevation": -20, "distance": 14},
+                    {"diffuse": [0, 0.6, 0.2], "azimuth": -60}],
+         "camera": {"azimuth": 30, "elevation": -10, "distance": 18, "fov": 40}, "background": [0.2, 0.2, 0.25]}
+
+
+def scene_hash(scene_text):
+    return '#scene=' + base64.urlsafe_b64encode(scene_text.encode()).decode().rstrip('=')
+
+
+def case_scene_hash(s):
+    scene_file = s.path('scene.json')
+    with open(scene_file, 'w') as f:
+        json.dump(SCENE, f)
+    s.expect_ready('?width=480&height=300' + scene_hash(json.dumps(SCENE)))
+    actual = s.browser.screenshot(s.path('scene-page.png'), 480, 300)
+    s.expect_match(s.render('scene-render.png', '--scene', scene_file, '--width', '480', '--height', '300'),
+                   actual, '#scene')
+    # The query's options override the scene, as the command line's override the file.
+    s.expect_ready('?width=480&height=300&shading=flat' + scene_hash(json.dumps(SCENE)))
+    actual = s.browser.screenshot(s.path('scene-flat-page.png'), 480, 300)
+    s.expect_match(s.render('scene-flat-render.png', '--scene', scene_file, '--width', '480', '--height', '300',
+                            '--shading', 'flat'), actual, '#scene + ?shading=flat', 'flat')
+    # A new #scene= on the open page (typed into the address bar: a fragment change does not reload
+    # a page by itself); the query's ?shading=flat stays.
+    other = dict(SCENE, camera={"azimuth": -100, "elevation": 40, "distance": 20})
+    with open(scene_file, 'w') as f:
+        json.dump(other, f)
+    check(s.browser.set_hash(scene_hash(json.dumps(other))) == 'eggshade', 'the page failed with the new #scene')
+    check(not s.browser.problems(), 'console errors or warnings: %s' % s.browser.problems())
+    actual = s.browser.screenshot(s.path('scene-changed-page.png'), 480, 300)
+    s.expect_match(s.render('scene-changed-render.png', '--scene', scene_file, '--width', '480', '--height', '300',
+                            '--shading', 'flat'), actual, 'a new #scene on the open page', 'flat')
+
+
+def case_bad_values(s):
+    for query, args in [('?subdivisions=13', ['view', '--subdivisions', '13']),
+                        ('?width=0&height=400', ['view', '--width', '0', '--height', '400']),
+                        ('?shading=toon', ['view', '--shading', 'toon']),
+                        ('?terms=glow', ['view', '--terms', 'glow'])]:
+        s.expect_error(query, s.command_line_error(*args))
+    # A scene with a bad value, and one that is not JSON: the scene parser's line, "#scene" for the file.
+    for name, text in [('bad-value.json', json.dumps({"lights": [{}, {"attenuation": {"linear": -1}}]})),
+                       ('bad-syntax.json', '{"camera": {"fov": 45,}}'),
+                       ('bad-range.json', json.dumps({"camera": {"elevation": 95}, "egg": {"subdivisions": 20}}))]:
+        scene_file = s.path(name)
+        with open(scene_file, 'w') as f:
+            f.write(text)
+        expected = s.command_line_error('render', '--scene', scene_file, '--output', s.path('never.png'))
+        check(scene_file in expected, 'the command line does not name the file: %s' % expected)
+        s.expect_error('?width=64&height=64' + scene_hash(text), expected.replace(scene_file, '#scene'))
+        check(not os.path.exists(s.path('never.png')), 'a failed render left its output')
+    # Beyond what the GL can do: the renderer's own check, as `eggshade render` reports it on llvmpipe
+    # (both have GL_MAX_SAMPLES 4).
+    s.expect_error('?width=64&height=64&samples=8',
+                   s.command_line_error('render', '--samples', '8', '--width', '64', '--height', '64',
+                                        '--output', s.path('never.png')))
+    # What only the page has.
+    title = s.browser.open(s.base + '?colour=red')
+    check(title.startswith('eggshade: error: ?colour: unknown parameter (allowed: width, height,'), title)
+
+
+def case_glsl330(s):
+    # The same page, its shaders left as desktop GLSL: it must fail, with the compiler's message.
+    title = s.browser.open(s.base + 'test-pages/glsl330.html?width=64&height=64')
+    print('glsl330 page: %s' % title)
+    check(title.startswith('eggshade: error: phong.vert: GLSL compile error'), 'not a compile error: %s' % title)
+    log = '\n'.join(text for _, text in s.browser.console)
+    check('version' in log.lower(), 'the compiler log does not mention the version: %s' % log)
+    print('compiler log:', [line for line in log.split('\n') if 'version' in line.lower()][0])
+
+
+def case_shaders(s):
+    s.expect_ready('?width=64&height=64')
+    report = json.loads(s.browser.evaluate('Module.ccall("eggshade_check_shaders", "string", [], [])'))
+    print('shader stages compiled as GLSL ES 3.00: %d, failed: %s' % (report['stages'], report['failed']))
+    check(report['stages'] >= 10 and not report['failed'], 'shaders that WebGL 2 refuses: %s' % report['failed'])
+
+
+def case_frame_time(s):
+    """Not a test: the page's frame time at the bench's default size, next to `eggshade bench`."""
+    results = []
+    # The bench's default size and scene (N = 64, 4x MSAA), then one thing changed at a time.
+    for query in ['width=1280&height=800', 'width=1280&height=800&shading=gouraud',
+                  'width=1280&height=800&samples=1', 'width=640&height=400']:
+        s.expect_ready('?' + query)
+        s.browser.next_frames(10)
+        intervals = s.browser.evaluate('''new Promise(done => {
+            const times = []; Module.ccall("eggshade_time_frames", null, ["number"], [120]);
+            const step = t => { times.push(t); if (JSON.parse(Module.ccall("eggshade_frame_stats", "string", [], []))
+                .pending > 0) requestAnimationFrame(step); else done(times.slice(1).map((x, i) => x - times[i])); };
+            requestAnimationFrame(step); })''', await_promise=True)
+        stats = s.browser.stats()
+        intervals.sort()
+        stats['raf_interval_ms_median'] = intervals[len(intervals) // 2]
+        stats['raf_interval_ms_p95'] = intervals[int(0.95 * (len(intervals) - 1) + 0.5)]
+        bench = subprocess.run([s.args.eggshade, 'bench', '--frames', '120'] +
+                               [p for kv in query.split('&') for p in ('--' + kv.split('=')[0], kv.split('=')[1])],
+                               capture_output=True, text=True)
+        results.append({'page': stats, 'eggshade_bench': json.loads(bench.stdout)})
+    print(json.dumps(results, indent=1))
+    with open(s.path('frame-time.json'), 'w') as f:
+        json.dump(results, f, indent=1)
+
+
+CASES = {name[len('case_'):]: f for name, f in globals().items() if name.startswith('case_')}
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument('case', choices=sorted(CASES))
+    for option in ('--site', '--test-pages', '--eggshade', '--image-check', '--chromium', '--work'):
+        parser.add_argument(option, required=True)
+    args = parser.parse_args()
+    session = Session(args)
+    try:
+        CASES[args.case](session)
+    except Failure as e:
+        print('FAIL: %s' % e)
+        return 1
+    finally:
+        session.close()
+    print('ok: %s' % args.case)
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())
