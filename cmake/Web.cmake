@@ -77,3 +77,17 @@ eggshade_web_page(eggshade_web index ${EGGSHADE_WEB_SITE} ${PROJECT_SOURCE_DIR}/
 # check that it fails with the compiler's message, i.e. that they would notice such a shader.
 eggshade_web_page(eggshade_web_glsl330 glsl330 ${CMAKE_BINARY_DIR}/test-pages
                   ${PROJECT_SOURCE_DIR}/tests/web/glsl330_dialect.cpp)
+
+# Dear ImGui for the page's panel (phase 2 of the port; not built by default yet): the core
+# sources from Debian's source package (make deps: tools/fetch-imgui-sources), the GLFW and
+# OpenGL 3 backends as libimgui-dev ships them, the latter for GLSL ES 3.00 (1.86 picks ES 2 on
+# Emscripten unless told; initialise it with "#version 300 es").
+set(EGGSHADE_IMGUI_SOURCES ${PROJECT_SOURCE_DIR}/.cache/imgui-1.86 CACHE PATH "Dear ImGui's core sources (make deps)")
+set(imgui_backends /usr/share/doc/libimgui-dev/examples/backends)
+add_library(eggshade_web_imgui STATIC EXCLUDE_FROM_ALL
+  ${EGGSHADE_IMGUI_SOURCES}/imgui.cpp ${EGGSHADE_IMGUI_SOURCES}/imgui_draw.cpp
+  ${EGGSHADE_IMGUI_SOURCES}/imgui_tables.cpp ${EGGSHADE_IMGUI_SOURCES}/imgui_widgets.cpp
+  ${imgui_backends}/imgui_impl_glfw.cpp ${imgui_backends}/imgui_impl_opengl3.cpp)
+target_include_directories(eggshade_web_imgui SYSTEM PUBLIC ${debian_headers}/imgui ${debian_headers}/imgui/backends)
+target_compile_definitions(eggshade_web_imgui PUBLIC IMGUI_IMPL_OPENGL_ES3)
+target_compile_options(eggshade_web_imgui PRIVATE -fexceptions)
