@@ -40,12 +40,13 @@ target_include_directories(eggshade_web_flags SYSTEM INTERFACE ${debian_headers}
 target_include_directories(eggshade_web_flags INTERFACE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(eggshade_web_flags INTERFACE GLM_FORCE_XYZW_ONLY EGGSHADE_VERSION="${PROJECT_VERSION}")
 
-# src/core and src/gl as the desktop builds them, less what the browser cannot have: PNG files
-# (zlib), the GL loader and KHR_debug (gl/debug_webgl.cpp stands in for gl/debug.cpp), and the
-# viewer's overlays (glPolygonMode; phase 2). A new file there joins both builds by itself.
+# src/core and src/gl as the desktop builds them, less what the browser cannot have or does not
+# use yet: PNG files (zlib), the GL loader and KHR_debug (gl/debug_webgl.cpp stands in for
+# gl/debug.cpp), and the viewer's parts, for phase 2 of the port: its overlays (the wireframe is
+# drawn with glPolygonMode) and ImGui's GL side. A new file there joins both builds by itself.
 file(GLOB web_core_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/core/*.cpp ${PROJECT_SOURCE_DIR}/src/gl/*.cpp)
 list(REMOVE_ITEM web_core_sources ${PROJECT_SOURCE_DIR}/src/core/png.cpp ${PROJECT_SOURCE_DIR}/src/gl/debug.cpp
-     ${PROJECT_SOURCE_DIR}/src/gl/overlays.cpp)
+     ${PROJECT_SOURCE_DIR}/src/gl/overlays.cpp ${PROJECT_SOURCE_DIR}/src/gl/imgui_renderer.cpp)
 eggshade_embed_shaders(eggshade_shaders_embedded ${PROJECT_SOURCE_DIR}/shaders)
 add_library(eggshade_web_core STATIC ${web_core_sources} ${eggshade_shaders_embedded})
 target_link_libraries(eggshade_web_core PUBLIC eggshade_web_flags)
@@ -60,7 +61,7 @@ set(web_link_options
 # The page's parts but its entry point: the address's options (with the command line's parser)
 # and the browser platform.
 add_library(eggshade_web_app STATIC ${PROJECT_SOURCE_DIR}/src/app/page_options.cpp ${PROJECT_SOURCE_DIR}/src/app/cli.cpp
-            ${PROJECT_SOURCE_DIR}/src/platform/browser_window.cpp)
+            ${PROJECT_SOURCE_DIR}/src/app/controls.cpp ${PROJECT_SOURCE_DIR}/src/platform/browser_window.cpp)
 target_link_libraries(eggshade_web_app PUBLIC eggshade_web_core)
 
 # The page, and a page variant for the tests. Each is an executable named NAME.html in DIR.

@@ -1,10 +1,11 @@
-// The command line of CONTRACT 2, parsed into plain options (CLI11 does the parsing).
+// The command line (README "Command line"), parsed into plain options (CLI11 does the parsing).
 #pragma once
 
 #include <optional>
 #include <string>
 
 #include "core/scene.hpp"
+#include "core/terms.hpp"
 
 namespace eggshade {
 
@@ -19,7 +20,7 @@ struct CommonOptions {
   std::optional<int> subdivisions;
   std::optional<int> samples;  // unset: 4, or fewer when the GL cannot
   std::optional<std::string> shaderDirectory;
-  int termMask = 7;  // TermMask bits
+  int termMask = kAllTerms;  // TermBits (--terms)
 };
 
 struct Invocation {
@@ -40,7 +41,7 @@ struct ParseResult {
 };
 ParseResult parseCommandLine(int argc, char** argv);
 
-// Command-line options override the scene file (CONTRACT 2).
+// Command-line options override the scene file, which overrides the defaults.
 void applyOverrides(const CommonOptions& options, Scene& scene);
 
 }  // namespace eggshade

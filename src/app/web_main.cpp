@@ -15,6 +15,8 @@
 #include <vector>
 
 #include "app/page_options.hpp"
+#include "core/egg.hpp"
+#include "core/frame_plan.hpp"
 #include "gl/debug.hpp"
 #include "gl/offscreen_target.hpp"
 #include "gl/renderer.hpp"
@@ -42,7 +44,6 @@ class WebPage {
     const FramebufferLimits limits = queryFramebufferLimits();
     samples_ = options_.common.samples.value_or(std::min(kDefaultSamples, std::max(limits.maxSamples, 1)));
     renderer_.emplace(ShaderLibrary().withDialect(kPageGlslDialect));
-    renderer_->setTermMask(options_.common.termMask);
     makeTarget();
     window_->onKey([this](int key, int mods) { onKey(key, mods); });
     window_->onWindowResize([this] { refit(); });
@@ -54,7 +55,10 @@ class WebPage {
     if (!dirty_ && framesToTime_ == 0) return true;
     const bool timed = framesToTime_ > 0;
     const double start = emscripten_get_now();
-    renderer_->render(scene_, target_->target());
+    FrameOptions view;
+    view.terms = options_.common.termMask;
+    const FramePlan plan = planFrame(scene_, view, target_->width(), target_->height());
+    renderer_->draw(plan, meshes_.get(plan.subdivisions), target_->target());
     target_->blitTo(0);
     if (timed) {
       // As `eggshade bench`, a frame's time includes its completion. WebGL's glFinish returns
@@ -83,7 +87,7 @@ class WebPage {
     frameMs_.clear();
     framesToTime_ = std::max(0, count);
   }
-  std::string frameStats() const {
+  std::string frameStats() {
     nlohmann::ordered_json out;
     std::vector<double> sorted = frameMs_;
     std::sort(sorted.begin(), sorted.end());
@@ -100,7 +104,7 @@ class WebPage {
     out["samples"] = target_->samples();
     out["subdivisions"] = scene_.subdivisions;
     out["shading"] = toString(scene_.shading);
-    out["triangles"] = renderer_->triangleCount();
+    out["triangles"] = meshes_.get(scene_.subdivisions).triangleCount();
     out["ms_median"] = quantile(0.5);
     out["ms_p95"] = quantile(0.95);
     out["renderer"] = glRendererString();
@@ -145,6 +149,7 @@ class WebPage {
   // Destroyed in reverse order: every GL object before the window and its context.
   std::optional<browser::Window> window_;
   std::optional<GlDebugMessenger> messenger_;
+  EggMeshCache meshes_;
   std::optional<Renderer> renderer_;
   std::optional<OffscreenTarget> target_;
   bool dirty_ = true, ready_ = false;
@@ -190,7 +195,8 @@ extern "C" EMSCRIPTEN_KEEPALIVE const char* eggshade_check_shaders() {
   nlohmann::ordered_json out;
   if (!page) return "{\"error\":\"the page did not start\"}";
   const ShaderLibrary library = ShaderLibrary().withDialect(kPageGlslDialect);
-  const std::string defines = lightingVariant(defaultScene(), kAllTerms).defines();
+  const std::string defines =
+      lightingVariant(planFrame(defaultScene(), FrameOptions{}, 1, 1).lighting).defines();
   nlohmann::ordered_json failed = nlohmann::ordered_json::array();
   int stages = 0;
   for (const ShaderFile& file : embeddedShaders()) {

@@ -17,6 +17,9 @@ int loadGlFunctions(GlProcLoader) {
   return version && std::strncmp(reinterpret_cast<const char*>(version), "OpenGL ES 3.", 12) == 0 ? 30 : 0;
 }
 
+// A page has no environment: EGGSHADE_GL_DEBUG does not apply (it checks glGetError() anyway).
+bool glDebugRequested() { return false; }
+
 bool isDebugContext() { return false; }
 
 GlDebugMessenger::GlDebugMessenger(bool verbose) : verbose_(verbose) { available_ = false; }

@@ -11,6 +11,12 @@
 
 namespace eggshade {
 
+#ifndef __EMSCRIPTEN__
+// What this GL has that WebGL 2 lacks (gl/webgl2.hpp says false): glPolygonMode and the polygon
+// offset of lines. Code that needs them tests this with `if constexpr`.
+inline constexpr bool kGlHasPolygonMode = true;
+#endif
+
 using GlProcLoader = void (*(*)(const char*))();  // eglGetProcAddress / glfwGetProcAddress shape
 
 // Loads the GL 3.3 core entry points for the current context. Returns the GL version as

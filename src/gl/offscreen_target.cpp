@@ -89,6 +89,8 @@ OffscreenTarget::OffscreenTarget(int width, int height, int samples)
 }
 
 void OffscreenTarget::resolve() {
+  // A blit is clipped by the scissor test like a draw; the resolve and the copies cover the whole image.
+  glDisable(GL_SCISSOR_TEST);
   if (!multisampled_) return;
   glBindFramebuffer(GL_READ_FRAMEBUFFER, msaaFramebuffer_.get());
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolveFramebuffer_.get());

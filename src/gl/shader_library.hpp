@@ -39,6 +39,9 @@ class ShaderLibrary {
   ShaderLibrary() = default;
   // Sources read from `directory` at each resolve() (so edits are picked up).
   explicit ShaderLibrary(std::string directory) : directory_(std::move(directory)) {}
+  // The embedded sources plus `files` (name → text), which come first: how a program that is
+  // not part of eggshade (a test's) includes the shipped lighting.glsl.
+  static ShaderLibrary embeddedWith(std::map<std::string, std::string> files);
 
   // The same sources, resolved for `dialect` (snapshots keep it).
   ShaderLibrary withDialect(GlslDialect dialect) const {
@@ -67,6 +70,7 @@ class ShaderLibrary {
   std::optional<std::string> directory_;
   GlslDialect dialect_ = GlslDialect::Core330;
   std::shared_ptr<const std::map<std::string, std::string>> snapshot_;  // set by snapshot()
+  std::shared_ptr<const std::map<std::string, std::string>> extra_;     // set by embeddedWith()
 };
 
 }  // namespace eggshade

@@ -4,6 +4,8 @@
 
 #include <GLES3/gl3.h>
 
+#include <cstdlib>
+
 // The object identifiers of KHR_debug's glObjectLabel (gl/debug_webgl.cpp makes labels no-ops:
 // WebGL has no KHR_debug).
 #ifndef GL_BUFFER
@@ -21,3 +23,20 @@
 
 // Desktop GL's double-precision clear depth; ES has only the float one.
 inline void glClearDepth(double depth) { glClearDepthf(static_cast<float>(depth)); }
+
+// WebGL 2 has no polygon modes (the wireframe overlay needs another way: README, "The
+// browser"). Shared code tests kGlHasPolygonMode; these names only let it compile, and the
+// function stops the page if it is ever called.
+#ifndef GL_POLYGON_OFFSET_LINE
+#define GL_POLYGON_OFFSET_LINE 0x2A02
+#endif
+#ifndef GL_LINE
+#define GL_LINE 0x1B01
+#endif
+#ifndef GL_FILL
+#define GL_FILL 0x1B02
+#endif
+namespace eggshade {
+inline constexpr bool kGlHasPolygonMode = false;
+}
+inline void glPolygonMode(GLenum, GLenum) { std::abort(); }

@@ -5,7 +5,7 @@
 set(EGGSHADE_WEB_DIR ${PROJECT_SOURCE_DIR}/build-web CACHE PATH "The browser build (make web writes it)")
 
 add_executable(web_image_check web_image_check.cpp)
-target_link_libraries(web_image_check PRIVATE eggshade_model eggshade_warnings)
+target_link_libraries(web_image_check PRIVATE eggshade_core eggshade_warnings)
 
 find_program(EGGSHADE_CHROMIUM chromium)
 set(_browser_test /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/browser_test.py)
