@@ -33,7 +33,13 @@ TEST(GlslDialect, Es300ChangesOnlyTheVersionLineOfEveryShippedStage) {
     EXPECT_EQ(browser.text, kEsPrefix + desktop.text.substr(version.size())) << name;
     EXPECT_EQ(browser.files, desktop.files) << name;
   }
-  EXPECT_GE(stages, 10) << "every .vert and .frag under shaders/ is checked";
+  int files = 0;  // the stages under shaders/, from the directory itself
+  for (const auto& entry : std::filesystem::directory_iterator(EGGSHADE_SHADER_DIR)) {
+    const std::string ext = entry.path().extension().string();
+    files += ext == ".vert" || ext == ".frag";
+  }
+  EXPECT_GT(files, 0);
+  EXPECT_EQ(stages, files) << "every .vert and .frag under shaders/ is checked";
 }
 
 TEST(GlslDialect, Es300RefusesOtherVersionsAndNamesTheFile) {

@@ -401,8 +401,12 @@ def case_glsl330(s):
 def case_shaders(s):
     s.expect_ready('?width=64&height=64')
     report = json.loads(s.browser.evaluate('Module.ccall("eggshade_check_shaders", "string", [], [])'))
-    print('shader stages compiled as GLSL ES 3.00: %d, failed: %s' % (report['stages'], report['failed']))
-    check(report['stages'] >= 10 and not report['failed'], 'shaders that WebGL 2 refuses: %s' % report['failed'])
+    shaders = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..', 'shaders')
+    files = [f for f in os.listdir(shaders) if f.endswith(('.vert', '.frag'))]
+    print('shader stages compiled as GLSL ES 3.00: %d (shaders/ has %d), failed: %s'
+          % (report['stages'], len(files), report['failed']))
+    check(report['stages'] == len(files) > 0, 'the page checked %d stages, shaders/ has %d' % (report['stages'], len(files)))
+    check(not report['failed'], 'shaders that WebGL 2 refuses: %s' % report['failed'])
 
 
 def case_frame_time(s):
