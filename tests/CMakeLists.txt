@@ -2,6 +2,7 @@
 #   unit/    CPU only: geometry, scene files, camera, lighting, frame plans, images, viewer state
 #   gl/      a headless GL context (EGL, llvmpipe here): image tests against oracles, soak
 #   window/  the real viewer under Xvfb;  cli/, corpus/, atomic/: the installed command's behaviour
+#   web/     the browser page (make web) in headless Chromium
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -36,6 +37,7 @@ add_executable(image_tests
   gl/test_semantics.cpp
   gl/test_probe_and_terms.cpp
   gl/test_shader_reload.cpp
+  gl/test_glsl_dialect.cpp
 )
 target_link_libraries(image_tests PRIVATE eggshade_test_support eggshade_app eggshade_warnings GTest::gtest_main)
 target_compile_definitions(image_tests PRIVATE EGGSHADE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
@@ -46,6 +48,11 @@ gtest_discover_tests(image_tests DISCOVERY_TIMEOUT 60
 add_executable(soak_test gl/test_soak.cpp)
 target_link_libraries(soak_test PRIVATE eggshade_test_support eggshade_warnings GTest::gtest_main)
 gtest_discover_tests(soak_test DISCOVERY_TIMEOUT 60)
+
+# The browser page's address (src/app/page_options.cpp, with the command line's parser): CPU only.
+add_executable(page_options_tests unit/test_page_options.cpp)
+target_link_libraries(page_options_tests PRIVATE eggshade_app eggshade_warnings GTest::gtest_main)
+gtest_discover_tests(page_options_tests DISCOVERY_TIMEOUT 60)
 
 # The command line as users and scripts call it (exit codes, one-line errors, atomic output).
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:eggshade>)
@@ -67,6 +74,8 @@ else()
   add_test(NAME window_viewer_built
            COMMAND sh -c "echo 'eggshade was built without the viewer (run make deps)'; exit 1")
 endif()
+
+add_subdirectory(web)  # the browser page (make web) in headless Chromium
 
 if(EGGSHADE_FUZZ)
   add_subdirectory(fuzz)

@@ -7,6 +7,7 @@ add_library(eggshade_app STATIC
   error_curve.cpp
   errors.cpp
   lessons.cpp
+  page_options.cpp
   probe_json.cpp
   typed_values.cpp
   viewer_presets.cpp

@@ -1,5 +1,5 @@
 # eggshade_core: geometry, the scene and its files, camera, lighting, frame plans, probe, images,
-# atomic files. Pure C++ (GLM, nlohmann/json, zlib, stb_image): no GL.
+# atomic files. Pure C++ (GLM, nlohmann/json, zlib and stb_image for PNG files in png.cpp): no GL.
 add_library(eggshade_core STATIC
   atomic_file.cpp
   camera.cpp
@@ -7,6 +7,7 @@ add_library(eggshade_core STATIC
   egg.cpp
   frame_plan.cpp
   image.cpp
+  png.cpp
   lighting.cpp
   obj_export.cpp
   probe.cpp

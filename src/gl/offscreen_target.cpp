@@ -103,9 +103,9 @@ OffscreenTarget::OffscreenTarget(int width, int height, int samples, bool sample
 }
 
 void OffscreenTarget::resolve() {
-  if (!multisampled_) return;
-  // A blit is clipped by the scissor test like a draw; the resolve covers the whole image.
+  // A blit is clipped by the scissor test like a draw; the resolve and the copies cover the whole image.
   glDisable(GL_SCISSOR_TEST);
+  if (!multisampled_) return;
   glBindFramebuffer(GL_READ_FRAMEBUFFER, msaaFramebuffer_.get());
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolveFramebuffer_.get());
   glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
@@ -126,6 +126,14 @@ Image OffscreenTarget::read() {
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   flipRows(image);  // GL's row 0 is the bottom one
   return image;
+}
+
+void OffscreenTarget::blitTo(GLuint framebuffer) {
+  resolve();
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, resolveFramebuffer_.get());
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
+  glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
 }  // namespace eggshade

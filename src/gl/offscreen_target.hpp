@@ -18,17 +18,21 @@ class OffscreenTarget {
   // Resolves multisampling (if any) into the colour texture of a sampleable target, whose row 0
   // is the image's bottom row (GL's order).
   GLuint resolveToTexture();
+  // Resolves multisampling (if any) and copies the colour into `framebuffer` (0: the default
+  // one), which must be at least as large: how the browser page shows its frame.
+  void blitTo(GLuint framebuffer);
   int width() const { return width_; }
   int height() const { return height_; }
   int samples() const { return samples_; }
 
  private:
+  // Multisampled: the samples into the resolved colour; and the scissor test off.
+  void resolve();
   GLuint drawFramebuffer() const {
     return multisampled_ ? msaaFramebuffer_.get() : resolveFramebuffer_.get();
   }
   int width_, height_, samples_;
   bool multisampled_;
-  void resolve();
   Framebuffer msaaFramebuffer_, resolveFramebuffer_;
   Renderbuffer msaaColour_, msaaDepth_, colour_, depth_;
   Texture colourTexture_;  // instead of colour_ when sampleable
