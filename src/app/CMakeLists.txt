@@ -17,6 +17,7 @@ target_link_libraries(eggshade_app PUBLIC eggshade_core eggshade_gl eggshade_pla
                       PRIVATE eggshade_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)
 if(EGGSHADE_HAVE_VIEWER)
   target_sources(eggshade_app PRIVATE
+    frame_timings.cpp
     layout_log.cpp
     panel_comparison.cpp
     panel_lights.cpp

@@ -143,6 +143,10 @@ ParseResult parseCommandLine(int argc, char** argv) {
       ->check(CLI::IsMember({"en", "pl"}));
   view->add_option("--frames", inv.frames, "Draw K frames, then exit (with --screenshot)")
       ->check(CLI::Range(1, 1000000));
+  view->add_option("--timings", inv.timings,
+                   "With --frames K: the full frame K times (scene included, as during an orbit); "
+                   "per-phase medians and p95 to FILE (JSON)")
+      ->type_name("FILE");
   view->add_option("--screenshot", inv.screenshot, "After the frames, save the window's image to OUT.png")
       ->type_name("OUT.png");
   view->footer(controlsHelp() + "\n" + kExitStatus + "\n");
@@ -223,6 +227,10 @@ ParseResult parseCommandLine(int argc, char** argv) {
     inv.command = Command::PrintScene;
   else
     inv.command = Command::View;
+  if (inv.command == Command::View && inv.timings && inv.frames == 0) {
+    std::cerr << "eggshade: error: --timings: needs --frames K, the frames to time (see eggshade view --help)\n";
+    return {std::nullopt, 2};
+  }
   if (inv.command == Command::View && inv.screenshot && inv.frames == 0) inv.frames = 1;
   return {inv, 0};
 }

@@ -7,7 +7,6 @@
 
 #include "app/probe_json.hpp"
 #include "core/atomic_file.hpp"
-#include "gl/framebuffer_read.hpp"
 
 namespace eggshade {
 namespace {
@@ -17,10 +16,9 @@ namespace {
 // turned to the back of the egg is a whole egg's depth away.
 constexpr double kVisibleTolerance = 0.25;
 
-std::array<int, 3> pixelAt(const FrameTarget& target, int x, int y) {
-  int rgb[3];
-  readPixel(target, x, y, rgb);
-  return {rgb[0], rgb[1], rgb[2]};
+std::array<int, 3> pixelAt(OffscreenTarget& scene, int x, int y) {
+  scene.resolve();
+  return scene.resolvedPixel(x, y);
 }
 
 // Where a world-space point lies in the target, through the region's camera: false behind it.
@@ -50,8 +48,9 @@ void ProbeTracker::log(const std::string& json) {
   }
 }
 
-void ProbeTracker::update(ViewerState& state, const FramePlan& plan, EggMeshCache& meshes,
-                          const FrameTarget& target, double windowWidth, double windowHeight) {
+void ProbeTracker::update(ViewerState& state, const FramePlan& plan, EggMeshCache& meshes, OffscreenTarget& scene,
+                          double windowWidth, double windowHeight) {
+  const FrameTarget target = scene.target();
   if (const std::optional<ProbeRequest> request = std::exchange(pending_, std::nullopt)) {
     int px = 0, py = 0;
     if (framebufferPixel(request->x, request->y, windowWidth, windowHeight, target.width, target.height, px,
@@ -62,7 +61,7 @@ void ProbeTracker::update(ViewerState& state, const FramePlan& plan, EggMeshCach
                         static_cast<std::size_t>(picked - plan.regions.data())});
       } else {
         state.clearProbe();  // a probe click on the background ends the probe
-        signature_ = probeJson(plan, px, py, std::nullopt, pixelAt(target, px, py));
+        signature_ = probeJson(plan, px, py, std::nullopt, pixelAt(scene, px, py));
         log(signature_);
       }
     }
@@ -97,7 +96,7 @@ void ProbeTracker::update(ViewerState& state, const FramePlan& plan, EggMeshCach
     d.result = *hit;
     d.x = px;
     d.y = py;
-    d.pixel = pixelAt(target, px, py);
+    d.pixel = pixelAt(scene, px, py);
     const glm::dvec3 expected = glm::round(hit->shaded * 255.0);
     d.expected = {int(expected.x), int(expected.y), int(expected.z)};
     break;

@@ -11,6 +11,7 @@
 #include "core/egg.hpp"
 #include "core/frame_plan.hpp"
 #include "core/probe.hpp"
+#include "gl/offscreen_target.hpp"
 #include "gl/overlays.hpp"
 #include "gl/pass_state.hpp"
 
@@ -36,12 +37,15 @@ class ProbeTracker {
   // probe` (a debugging and testing hook; a file that cannot be written is reported once).
   ProbeTracker();
 
-  // After the scene is drawn into `target` and before anything is drawn over it: a pending
-  // pick (window coordinates) becomes the state's probe point (or ends it, on the background),
-  // then the kept point is explained at the pixel that shows it now, with the colour read there.
-  void update(ViewerState& state, const FramePlan& plan, EggMeshCache& meshes, const FrameTarget& target,
+  // After the scene is drawn into `scene` and before anything is drawn over it: a pending pick
+  // (window coordinates) becomes the state's probe point (or ends it, on the background), then
+  // the kept point is explained at the pixel that shows it now, with the colour read there (the
+  // scene is resolved for that when a pixel is read).
+  void update(ViewerState& state, const FramePlan& plan, EggMeshCache& meshes, OffscreenTarget& scene,
               double windowWidth, double windowHeight);
   void pick(const ProbeRequest& request) { pending_ = request; }
+  // A pick waits for the next scene drawn (the point is found in it).
+  bool pending() const { return pending_.has_value(); }
   const ProbeDisplay& display() const { return display_; }
   // The arrows of the marker: N, V, then each light's L (in its colour) and H or R.
   std::vector<ProbeArrow> arrows(const FramePlan& plan) const;

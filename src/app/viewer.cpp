@@ -8,6 +8,7 @@
 #include <ctime>
 #include <filesystem>
 #include <future>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -15,6 +16,7 @@
 #include "app/commands.hpp"
 #include "app/error_curve.hpp"
 #include "app/errors.hpp"
+#include "app/frame_timings.hpp"
 #include "app/layout_log.hpp"
 #include "app/probe_tracker.hpp"
 #include "app/scene_decorations.hpp"
@@ -70,11 +72,27 @@ WindowOptions windowOptions(const Invocation& inv, bool debug) {
   WindowOptions o;
   o.width = inv.common.width;
   o.height = inv.common.height;
-  o.samples = inv.common.samples.value_or(kDefaultSamples);
+  // The window's own framebuffer has one sample: the scene is drawn multisampled offscreen and
+  // resolved into it once, and the panel, drawn on top, pays for one sample a pixel, not four.
+  o.samples = 0;
   o.debug = debug;
   o.title = "eggshade";
   return o;
 }
+
+// What the scene's image depends on: when only the panel changes (a hover, a section opened,
+// typing), the frame shows the kept image again instead of drawing the scene.
+struct ScenePicture {
+  FramePlan plan;
+  bool wireframe, normals, lightMarkers;
+  int selected;
+  std::optional<ProbeAnchor> probe;
+  int shaderGeneration;
+  bool operator==(const ScenePicture& o) const {
+    return plan == o.plan && wireframe == o.wireframe && normals == o.normals && lightMarkers == o.lightMarkers &&
+           selected == o.selected && probe == o.probe && shaderGeneration == o.shaderGeneration;
+  }
+};
 
 // Everything a frame's pixels depend on: the loop draws when this differs from the last frame's.
 struct Picture {
@@ -93,6 +111,33 @@ struct Picture {
   }
   bool operator!=(const Picture& o) const { return !(*this == o); }
 };
+
+// What of the scene's image can change while its regions and background stay: the egg (its
+// bounding sphere, the normals' lines included), the light markers (a selected one's rim
+// included) and the probe's arrows. Everything else is the background.
+PixelRect changingPixels(const FramePlan& plan, const std::optional<ProbeAnchor>& probe) {
+  PixelRect box;
+  for (const ViewRegion& r : plan.regions) {
+    box = unite(box, sphereBox(r, glm::dvec3(0), kEggBoundingRadius + Overlays::kNormalLength));
+    for (const LitLight& lit : plan.lighting.lights)
+      box = unite(box, sphereBox(r, lit.position, 1.4 * Overlays::kMarkerRadius));
+    if (probe) box = unite(box, sphereBox(r, probe->position, Overlays::kProbeArrowLength));
+  }
+  return box;
+}
+
+// Whether two plans' images differ only where changingPixels says: the same regions, layout and
+// background.
+bool sameBackground(const FramePlan& a, const FramePlan& b) {
+  if (a.width != b.width || a.height != b.height || a.background != b.background || a.layout != b.layout ||
+      a.regions.size() != b.regions.size())
+    return false;
+  for (std::size_t k = 0; k < a.regions.size(); ++k)
+    if (!(a.regions[k].scissor == b.regions[k].scissor) || !(a.regions[k].viewport == b.regions[k].viewport) ||
+        a.regions[k].difference != b.regions[k].difference)
+      return false;
+  return true;
+}
 
 // Members are destroyed in reverse order: the panel's backends and every GL object go before
 // the window, which owns the context.
@@ -113,7 +158,11 @@ class Viewer {
   // Whether a frame drawn now would differ from the last one (or input is still settling).
   bool wantsFrame() const;
   void frame(bool fixedRun, bool lastFixedFrame, double seconds);
-  void drawScene(const FramePlan& plan, const FrameTarget& target);
+  // The scene (egg, probe, overlays) into the offscreen scene target, resolved where it can have
+  // changed since the last scene drawn.
+  void drawScene(const FramePlan& plan);
+  // The multisampled target of the framebuffer's size the scene is drawn into.
+  OffscreenTarget& sceneTarget(const Size& framebuffer);
   void saveScreenshot(const FrameTarget& target, const std::string& path, bool fromCommandLine);
   // EGGSHADE_LAYOUT_LOG=FILE: where the panel and the egg are, written when it changes.
   void writeLayout(const FramePlan& plan, const Size& window);
@@ -132,6 +181,11 @@ class Viewer {
   ViewerConfig config_;
   std::optional<ImGuiPlatform> imguiPlatform_;
   std::optional<ImGuiRenderer> imguiRenderer_;
+  std::unique_ptr<OffscreenTarget> scene_;    // the scene's image, multisampled and resolved
+  std::optional<ScenePicture> sceneDrawn_;    // what it shows
+  PixelRect resolvedLast_;                    // what changingPixels was for it
+  int sceneSamples_ = 0;
+  FrameTimings timings_;
   std::optional<ViewerPanel> panel_;
   PanelStats stats_;
   ShaderWatcher shaders_;
@@ -155,6 +209,7 @@ Viewer::Viewer(const Invocation& inv, Scene scene)
       state_(std::move(scene), inv.common.scenePath.value_or("")),
       shaders_(inv.common.shaderDirectory) {
   if (const char* path = std::getenv("EGGSHADE_LAYOUT_LOG")) layoutLogPath_ = path;
+  if (inv.timings) timings_.enable(*inv.timings);
   if (!glVersion_) throw std::runtime_error("the window's context does not provide OpenGL 3.3 core");
   messenger_.emplace(debug_);
   const ShaderLibrary library =
@@ -176,7 +231,9 @@ Viewer::Viewer(const Invocation& inv, Scene scene)
   if (shaders_.watching()) stats_.shaderDirectory = shaders_.directory();
   stats_.glRenderer = glRendererString();
   stats_.glVersion = glVersionString();
-  stats_.samples = window_.samples();
+  const FramebufferLimits limits = queryFramebufferLimits();
+  sceneSamples_ = std::min(inv.common.samples.value_or(kDefaultSamples), std::max(limits.maxSamples, 1));
+  stats_.samples = sceneSamples_ > 1 ? sceneSamples_ : 0;
   stats_.debugContext = isDebugContext();
 }
 
@@ -219,19 +276,41 @@ void Viewer::checkGl(const char* where) {
   }
 }
 
-void Viewer::drawScene(const FramePlan& plan, const FrameTarget& target) {
+OffscreenTarget& Viewer::sceneTarget(const Size& fb) {
+  if (!scene_ || scene_->width() != fb.width || scene_->height() != fb.height) {
+    scene_.reset();  // its memory goes before the new one's is asked for
+    scene_ = std::make_unique<OffscreenTarget>(fb.width, fb.height, sceneSamples_);
+    sceneDrawn_.reset();
+  }
+  return *scene_;
+}
+
+void Viewer::drawScene(const FramePlan& plan) {
+  OffscreenTarget& scene = *scene_;
+  const FrameTarget target = scene.target();
   renderer_->draw(plan, meshes_, target);
   // A combination first drawn after a --shaders edit that did not compile: shown like a reload's log.
   if (std::string log = renderer_->takeFallbackLog(); !log.empty()) stats_.shaderLog = std::move(log);
   const Size win = window_.windowSize();
-  probe_.update(state_, plan, meshes_, target, win.width, win.height);
+  probe_.update(state_, plan, meshes_, scene, win.width, win.height);
   if (auto error = probe_.takeLogError()) state_.setNotice(*error);
+  timings_.lap("scene");
   const ViewOptions& view = state_.view;
   if (view.wireframe) overlays_->drawWireframe(plan, target, meshes_);
   if (view.normals) overlays_->drawNormals(plan, target, meshes_);
   if (view.lightMarkers) overlays_->drawLightMarkers(plan, target, state_.selectedLight());
   if (probe_.display().active)
     overlays_->drawProbe(plan, target, glm::vec3(state_.probe()->position), probe_.arrows(plan));
+  timings_.lap("overlays");
+  // Only the pixels that can have changed are resolved: on a software rasteriser a whole
+  // multisampled frame's resolve costs as much as drawing the egg.
+  const PixelRect changing = changingPixels(plan, state_.probe());
+  if (sceneDrawn_ && sameBackground(sceneDrawn_->plan, plan))
+    scene.resolve(unite(changing, resolvedLast_));
+  else
+    scene.resolve();
+  resolvedLast_ = changing;
+  timings_.lap("resolve");
 }
 
 void Viewer::writeLayout(const FramePlan& plan, const Size& window) {
@@ -283,6 +362,7 @@ void Viewer::saveScreenshot(const FrameTarget& target, const std::string& path, 
 
 void Viewer::frame(bool fixedRun, bool lastFixedFrame, double seconds) {
   const auto start = Clock::now();
+  timings_.begin();
   const Size fb = window_.framebufferSize(), win = window_.windowSize();
   imguiRenderer_->newFrame();
   imguiPlatform_->newFrame();
@@ -300,23 +380,46 @@ void Viewer::frame(bool fixedRun, bool lastFixedFrame, double seconds) {
   panel_->build(state_, stats_, probe_.display());
   placeSceneArea(win);
   if (panel_->takeRecentChanged()) config_.writeRecentFiles(state_.recentFiles());
-
   const FramePlan plan = this->plan();
   lastDrawn_ = picture(plan);  // what this frame shows; the probe's numbers below may add to it
-  const FrameTarget target{0, fb.width, fb.height, window_.samples()};
-  drawScene(plan, target);
-  stats_.difference = renderer_->differenceStats();
+  timings_.lap("input and panel");
+
+  // The scene is drawn again only when what it shows changed (always in `--frames K`, which
+  // measures the frame of an orbit); otherwise its kept image is shown again.
+  sceneTarget(fb);
+  const ScenePicture scene{plan,
+                           state_.view.wireframe,
+                           state_.view.normals,
+                           state_.view.lightMarkers,
+                           state_.selectedLight(),
+                           state_.probe(),
+                           shaderGeneration_};
+  const bool drawn = fixedRun || !sceneDrawn_ || !(*sceneDrawn_ == scene) || probe_.pending();
+  if (drawn) {
+    drawScene(plan);
+    stats_.difference = renderer_->differenceStats();
+    sceneDrawn_ = scene;
+    sceneDrawn_->probe = state_.probe();  // a pick in this frame is part of what was drawn
+  }
+  const FrameTarget window{0, fb.width, fb.height, 0};
+  scene_->blitResolvedTo(window.framebuffer);
+  timings_.lap("composite");
   drawSceneDecorations(plan, state_, win.width, win.height, imguiPlatform_->uiScale(), stats_.difference);
-  imguiRenderer_->render(target);
-  if (state_.takeScreenshotRequest()) saveScreenshot(target, screenshotName(), false);
-  if (fixedRun && lastFixedFrame && inv_.screenshot) saveScreenshot(target, *inv_.screenshot, true);
+  imguiRenderer_->render(window);
+  timings_.lap("panel (ImGui)");
+  if (state_.takeScreenshotRequest()) saveScreenshot(window, screenshotName(), false);
+  if (fixedRun && lastFixedFrame && inv_.screenshot) saveScreenshot(window, *inv_.screenshot, true);
   const std::string title = state_.windowTitle();
   if (title != title_) window_.setTitle(title_ = title);
   writeLayout(plan, win);
   checkGl("the viewer's frame");
   // The last frame of `--frames K` is not presented: the window closes right after it, so
-  // nobody could see it, and presenting costs a resolve and a copy. The screenshot has its pixels.
-  if (!(fixedRun && lastFixedFrame)) window_.swapBuffers();
+  // nobody could see it. The screenshot has its pixels.
+  if (!(fixedRun && lastFixedFrame)) {
+    window_.swapBuffers();
+    timings_.lap("swap");
+  }
+  timings_.end();
   stats_.frameMs = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
   stats_.triangles = meshes_.get(plan.subdivisions).triangleCount();
   stats_.framebufferWidth = fb.width;
@@ -373,6 +476,11 @@ int Viewer::run() {
     ++drawn;
     if (fixedRun && drawn >= inv_.frames) break;
   }
+  const Size fb = window_.framebufferSize();
+  timings_.write({{"framebuffer", std::to_string(fb.width) + "x" + std::to_string(fb.height)},
+                  {"samples", std::to_string(sceneSamples_)},
+                  {"layout", toString(state_.view.layout)},
+                  {"renderer", stats_.glRenderer}});
   if (screenshotError_) {
     reportError(*screenshotError_);
     return 1;

@@ -149,6 +149,46 @@ FramePlan planFrame(const Scene& scene, const FrameOptions& options, int width, 
   return plan;
 }
 
+PixelRect unite(const PixelRect& a, const PixelRect& b) {
+  if (a.empty()) return b;
+  if (b.empty()) return a;
+  const int x0 = std::min(a.x, b.x), y0 = std::min(a.y, b.y);
+  const int x1 = std::max(a.x + a.width, b.x + b.width), y1 = std::max(a.y + a.height, b.y + b.height);
+  return {x0, y0, x1 - x0, y1 - y0};
+}
+
+PixelRect sphereBox(const ViewRegion& region, const glm::dvec3& centre, double radius) {
+  // The corners of the sphere's bounding cube, projected: their box holds the sphere's outline.
+  // A corner behind the camera: the sphere may cover anything the region shows.
+  const PixelRect& v = region.viewport;
+  const glm::dmat4 toClip = region.camera.projection * region.camera.view;
+  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+  bool behind = false;
+  for (int k = 0; k < 8; ++k) {
+    const glm::dvec3 corner = centre + radius * glm::dvec3(k & 1 ? 1 : -1, k & 2 ? 1 : -1, k & 4 ? 1 : -1);
+    const glm::dvec4 clip = toClip * glm::dvec4(corner, 1.0);
+    if (clip.w <= 1e-9) {
+      behind = true;
+      break;
+    }
+    const double px = v.x + (clip.x / clip.w * 0.5 + 0.5) * v.width;
+    const double py = v.y + (0.5 - clip.y / clip.w * 0.5) * v.height;
+    x0 = std::min(x0, px), y0 = std::min(y0, py), x1 = std::max(x1, px), y1 = std::max(y1, py);
+  }
+  // What the region shows: its viewport within its scissor.
+  const int sx0 = std::max(v.x, region.scissor.x), sy0 = std::max(v.y, region.scissor.y);
+  const int sx1 = std::min(v.x + v.width, region.scissor.x + region.scissor.width);
+  const int sy1 = std::min(v.y + v.height, region.scissor.y + region.scissor.height);
+  if (behind) return sx1 > sx0 && sy1 > sy0 ? PixelRect{sx0, sy0, sx1 - sx0, sy1 - sy0} : PixelRect{};
+  // A pixel's worth of margin on each side for antialiasing and rounding.
+  const int bx0 = std::max(sx0, static_cast<int>(std::floor(x0)) - 2);
+  const int by0 = std::max(sy0, static_cast<int>(std::floor(y0)) - 2);
+  const int bx1 = std::min(sx1, static_cast<int>(std::ceil(x1)) + 2);
+  const int by1 = std::min(sy1, static_cast<int>(std::ceil(y1)) + 2);
+  if (bx1 <= bx0 || by1 <= by0) return {};
+  return {bx0, by0, bx1 - bx0, by1 - by0};
+}
+
 Ray regionRay(const ViewRegion& region, int x, int y) {
   const PixelRect& v = region.viewport;
   return pixelRay(region.camera, v.width, v.height, x - v.x, y - v.y);

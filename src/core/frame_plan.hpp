@@ -137,6 +137,12 @@ EggLook lookOf(SideShading side, int subdivisions);
 // The column where a wipe's right part starts in `area`: at least one column on each side.
 int wipeColumn(double split, const PixelRect& area);
 
+// The pixels of the target a sphere can cover seen through `region` (a box a little larger than
+// its outline), clipped to what the region shows; empty when none of it shows.
+PixelRect sphereBox(const ViewRegion& region, const glm::dvec3& centre, double radius);
+// The smallest rectangle holding both (an empty one adds nothing).
+PixelRect unite(const PixelRect& a, const PixelRect& b);
+
 // The ray through the centre of pixel (x, y) of the target, through the region's camera.
 Ray regionRay(const ViewRegion& region, int x, int y);
 

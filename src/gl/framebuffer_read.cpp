@@ -16,14 +16,4 @@ Image readFramebuffer(const FrameTarget& target) {
   return image;
 }
 
-void readPixel(const FrameTarget& target, int x, int y, int rgb[3]) {
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, target.framebuffer);
-  if (target.framebuffer == 0) glReadBuffer(GL_BACK);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  std::uint8_t p[4] = {0, 0, 0, 0};
-  glReadPixels(x, target.height - 1 - y, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, p);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
-  for (int k = 0; k < 3; ++k) rgb[k] = p[k];
-}
-
 }  // namespace eggshade

@@ -9,8 +9,5 @@ namespace eggshade {
 // The colour of `target` (for the default framebuffer: its back buffer, read before the swap),
 // top row first, alpha 255. A multisampled window framebuffer is resolved by the read itself.
 Image readFramebuffer(const FrameTarget& target);
-// One pixel (x, y from the top-left) of `target` as 8-bit RGB: the lighting probe reads what the
-// scene render wrote there before anything is drawn over it.
-void readPixel(const FrameTarget& target, int x, int y, int rgb[3]);
 
 }  // namespace eggshade

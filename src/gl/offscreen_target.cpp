@@ -112,9 +112,29 @@ void OffscreenTarget::resolve() {
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
+void OffscreenTarget::resolve(const PixelRect& rect) {
+  glDisable(GL_SCISSOR_TEST);
+  if (!multisampled_ || rect.empty()) return;
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, msaaFramebuffer_.get());
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolveFramebuffer_.get());
+  const int x0 = rect.x, x1 = rect.x + rect.width;
+  const int y0 = height_ - rect.y - rect.height, y1 = height_ - rect.y;  // GL counts rows from the bottom
+  glBlitFramebuffer(x0, y0, x1, y1, x0, y0, x1, y1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
 GLuint OffscreenTarget::resolveToTexture() {
   resolve();
   return colourTexture_.get();
+}
+
+std::array<int, 3> OffscreenTarget::resolvedPixel(int x, int y) {
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, resolveFramebuffer_.get());
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  std::uint8_t p[4] = {0, 0, 0, 0};
+  glReadPixels(x, height_ - 1 - y, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, p);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+  return {p[0], p[1], p[2]};
 }
 
 Image OffscreenTarget::read() {
@@ -130,6 +150,11 @@ Image OffscreenTarget::read() {
 
 void OffscreenTarget::blitTo(GLuint framebuffer) {
   resolve();
+  blitResolvedTo(framebuffer);
+}
+
+void OffscreenTarget::blitResolvedTo(GLuint framebuffer) {
+  glDisable(GL_SCISSOR_TEST);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, resolveFramebuffer_.get());
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
   glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);

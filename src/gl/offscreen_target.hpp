@@ -1,6 +1,8 @@
 // An offscreen framebuffer (optionally multisampled) with read-back into an Image.
 #pragma once
 
+#include <array>
+
 #include "core/image.hpp"
 #include "gl/objects.hpp"
 #include "gl/pass_state.hpp"
@@ -21,13 +23,21 @@ class OffscreenTarget {
   // Resolves multisampling (if any) and copies the colour into `framebuffer` (0: the default
   // one), which must be at least as large: how the browser page shows its frame.
   void blitTo(GLuint framebuffer);
+  // Multisampled: the samples into the resolved colour (and the scissor test off). What was
+  // drawn since the last resolve is then in the resolved colour, which the two below read.
+  void resolve();
+  // Only the pixels of `rect` (from the top-left): what else the resolved colour holds stays.
+  void resolve(const PixelRect& rect);
+  // The resolved colour as it is (no new resolve) into `framebuffer`: the viewer shows a kept
+  // scene image this way when only its panel changed.
+  void blitResolvedTo(GLuint framebuffer);
+  // One pixel (x, y from the top-left) of the resolved colour, as 8-bit RGB.
+  std::array<int, 3> resolvedPixel(int x, int y);
   int width() const { return width_; }
   int height() const { return height_; }
   int samples() const { return samples_; }
 
  private:
-  // Multisampled: the samples into the resolved colour; and the scissor test off.
-  void resolve();
   GLuint drawFramebuffer() const {
     return multisampled_ ? msaaFramebuffer_.get() : resolveFramebuffer_.get();
   }
