@@ -36,6 +36,7 @@ endif()
 
 include(cmake/Dependencies.cmake)
 include(cmake/EmbedShaders.cmake)
+include(cmake/BuildInfo.cmake)  # version, commit, where the installed data lie: src/app's build_info.cpp
 
 # --- The layers, each a library of its own folder, depending one way: core <- gl <- app, and
 # platform <- app (docs/architecture.md) -------------------------------------------------------

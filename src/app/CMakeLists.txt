@@ -4,6 +4,8 @@ add_library(eggshade_app STATIC
   cli.cpp
   commands.cpp
   controls.cpp
+  data_paths.cpp
+  ${EGGSHADE_BUILD_INFO_SOURCE}
   error_curve.cpp
   errors.cpp
   lessons.cpp

@@ -7,7 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "app/build_info.hpp"
 #include "app/controls.hpp"
+#include "app/data_paths.hpp"
 #include "app/lessons.hpp"
 #include "core/egg.hpp"
 #include "core/terms.hpp"
@@ -60,6 +62,13 @@ CLI::Validator integerIn(long long min, long long max) {
 }
 
 constexpr const char* kExitStatus = "Exit status: 0 success, 2 usage error, 1 any other failure.";
+
+// Where the example scenes were found (data_paths.hpp), for the program's and the viewer's help.
+std::string exampleScenesHelp() {
+  const std::string dir = exampleScenesDirectory().string();
+  return "Example scenes: " + (dir.empty() ? std::string("none found (see FILES in man eggshade)")
+                                           : dir + " (open one with --scene, or in the viewer's Scene section)");
+}
 
 struct CommonFlags {
   std::string shading, specular, terms, layout, left, right;
@@ -126,9 +135,10 @@ ParseResult parseCommandLine(int argc, char** argv) {
                " - Gouraud and Phong shading of the lab's Bezier egg, live and headless.\n"
                "Without a subcommand: the interactive viewer on the built-in default scene.",
                "eggshade"};
-  app.set_version_flag("--version", "eggshade " EGGSHADE_VERSION);
+  app.set_version_flag("--version", build_info::versionLine());
   app.footer(controlsHelp() + "\n" + kExitStatus +
-             "\nScene files and conventions: see README.md (eggshade scene prints the defaults).\n");
+             "\nScene files and conventions: see README.md (eggshade scene prints the defaults).\n" +
+             exampleScenesHelp() + "\n");
   app.require_subcommand(0, 1);
 
   Invocation inv;
@@ -145,7 +155,7 @@ ParseResult parseCommandLine(int argc, char** argv) {
       ->check(CLI::Range(1, 1000000));
   view->add_option("--screenshot", inv.screenshot, "After the frames, save the window's image to OUT.png")
       ->type_name("OUT.png");
-  view->footer(controlsHelp() + "\n" + kExitStatus + "\n");
+  view->footer(controlsHelp() + "\n" + kExitStatus + "\n" + exampleScenesHelp() + "\n");
 
   CLI::App* render = app.add_subcommand("render", "Render the scene headless (EGL) into a PNG");
   addCommon(*render, inv.common, flags);
@@ -194,7 +204,7 @@ ParseResult parseCommandLine(int argc, char** argv) {
     std::cout << asked->help();
     return {std::nullopt, 0};
   } catch (const CLI::CallForVersion&) {
-    std::cout << "eggshade " EGGSHADE_VERSION "\n";
+    std::cout << build_info::versionLine() << "\n";
     return {std::nullopt, 0};
   } catch (const CLI::ParseError& e) {
     std::string where;

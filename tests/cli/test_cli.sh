@@ -35,7 +35,9 @@ expect_no_leftovers() {  # no output file and no temporary file in DIR
 
 # --- help and version
 expect_exit "--version" 0 "$EGGSHADE" --version
-[[ $out =~ ^eggshade\ [0-9]+\.[0-9]+\.[0-9]+$ ]] && pass || fail "--version printed: $out"
+# "eggshade 0.1.0 (commit 27ed164d4a8b, 2026-12-15)" from a clone, "eggshade 0.1.0" otherwise
+[[ $out =~ ^eggshade\ [0-9]+\.[0-9]+\.[0-9]+(\ \(commit\ [0-9a-f]{12},\ [0-9]{4}-[0-9]{2}-[0-9]{2}\))?$ ]] &&
+  pass || fail "--version printed: $out"
 expect_exit "--help" 0 "$EGGSHADE" --help
 for word in render bench mesh scene view "left drag" "Exit status"; do
   [[ $out == *"$word"* ]] && pass || fail "--help lacks '$word'"
