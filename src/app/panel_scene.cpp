@@ -1,9 +1,12 @@
-// The panel's Scene section: the scene file's path, recent files, Open, Save and the screenshot.
+// The panel's Scene section: the scene file's path, recent files, the example scenes, Open, Save
+// and the screenshot.
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
+#include <filesystem>
 #include <utility>
 
+#include "app/data_paths.hpp"
 #include "app/panel_widgets.hpp"
 #include "app/viewer_panel.hpp"
 #include "core/scene_json.hpp"
@@ -59,6 +62,19 @@ void ViewerPanel::sceneSection(ViewerState& state, bool focusPath) {
       if (ImGui::Selectable(f.c_str())) path_ = f;
     ImGui::EndCombo();
   }
+  // The example scenes open like any file; the path field then holds just the name, so that
+  // Save writes a copy in the working directory rather than over the installed example.
+  if (ImGui::BeginCombo("examples", nullptr, ImGuiComboFlags_NoPreview)) {
+    if (ImGui::IsWindowAppearing()) examples_ = exampleScenes();  // read again at each opening
+    if (examples_.empty()) ImGui::TextDisabled("no example scenes found (see man eggshade, FILES)");
+    for (const std::filesystem::path& f : examples_)
+      if (ImGui::Selectable(f.stem().string().c_str())) {
+        openScene(state, f.string());
+        if (!fileFailed_) path_ = f.filename().string();
+      }
+    ImGui::EndCombo();
+  }
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", exampleScenesDirectory().string().c_str());
   if (ImGui::Button("open") || enter) openScene(state, path_);
   ImGui::SameLine();
   if (ImGui::Button("save")) saveScene(state, path_);

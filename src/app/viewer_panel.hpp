@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <utility>
@@ -76,6 +77,7 @@ class ViewerPanel {
   bool fileFailed_ = false;
   bool showFileMessage_ = false;
   bool recentChanged_ = false;
+  std::vector<std::filesystem::path> examples_;  // listed when the Examples combo opens
   std::optional<ScreenRect> panelRect_, probeRect_;
 };
 
