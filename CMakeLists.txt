@@ -58,3 +58,6 @@ option(EGGSHADE_BUILD_BENCH "Build the benchmarks (make bench; needs libbenchmar
 if(EGGSHADE_BUILD_BENCH AND EGGSHADE_BUILD_TESTS)
   add_subdirectory(bench)
 endif()
+
+# What `cmake --install` installs, and the Debian package of it (`make package`).
+include(cmake/Install.cmake)
