@@ -42,3 +42,5 @@ foreach(_figure IN LISTS _figures)
   endif()
 endforeach()
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/README.md")
+
+include(cmake/Package.cmake)
