@@ -77,6 +77,9 @@ endif()
 
 add_subdirectory(web)  # the browser page (make web) in headless Chromium
 
+# The installed program: its data paths, and the tree of `cmake --install` (README "Install").
+add_subdirectory(install)
+
 if(EGGSHADE_FUZZ)
   add_subdirectory(fuzz)
 endif()

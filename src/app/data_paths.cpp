@@ -36,8 +36,10 @@ fs::path findExampleScenesDirectory(const fs::path& binary, const char* xdgDataD
     if (entry.is_absolute()) candidates.push_back(entry / "eggshade" / "scenes");
     start = end + 1;
   }
-  for (const fs::path& c : candidates)
-    if (isDirectory(c)) return c.lexically_normal();
+  for (const fs::path& c : candidates) {
+    const fs::path dir = c.lexically_normal();  // the binary's path has no symlinks: /proc/self/exe
+    if (isDirectory(dir)) return dir;
+  }
   return {};
 }
 
@@ -47,9 +49,10 @@ fs::path exampleScenesDirectory() {
   return findExampleScenesDirectory(ec ? fs::path() : binary, std::getenv("XDG_DATA_DIRS"));
 }
 
-std::vector<fs::path> exampleScenes() {
+std::vector<fs::path> exampleScenes() { return sceneFilesIn(exampleScenesDirectory()); }
+
+std::vector<fs::path> sceneFilesIn(const fs::path& dir) {
   std::vector<fs::path> scenes;
-  const fs::path dir = exampleScenesDirectory();
   if (dir.empty()) return scenes;
   std::error_code ec;
   for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {

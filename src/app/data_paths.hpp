@@ -19,6 +19,10 @@ std::filesystem::path exampleScenesDirectory();
 // The example scenes (the *.json files of that directory), sorted by name; empty without one.
 std::vector<std::filesystem::path> exampleScenes();
 
+// The scene files (regular files named *.json) in `dir`, sorted by name; empty when `dir` is
+// empty or cannot be read.
+std::vector<std::filesystem::path> sceneFilesIn(const std::filesystem::path& dir);
+
 // What exampleScenesDirectory() does, for a given binary and value of XDG_DATA_DIRS (nullptr:
 // unset); for the tests.
 std::filesystem::path findExampleScenesDirectory(const std::filesystem::path& binary, const char* xdgDataDirs);
