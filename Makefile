@@ -12,7 +12,7 @@ WEB_CMAKE_FLAGS ?=
 WEB_PORT ?= 8000
 EMSCRIPTEN_ENV = NODE_PATH=/usr/share/nodejs EMSDK_PYTHON=/usr/bin/python3
 
-.PHONY: all deps build run test check-deep bench bench-deps web serve-web bench-web clean
+.PHONY: all deps build run test check-deep bench bench-deps web serve-web bench-web package package-deps clean
 
 all: build
 
@@ -63,6 +63,17 @@ bench-deps:
 bench: build bench-deps
 	bench/run.py --build $(BUILD_DIR) --out $(BENCH_OUT) $(BENCH_FLAGS)
 	bench/plot.py $(BENCH_OUT)
+
+# The Debian package (README "Install"): $(BUILD_DIR)/eggshade_VERSION_ARCH.deb, made by CPack
+# from the install tree, then checked by lintian (an error fails). Earlier packages are removed
+# first, so that $(BUILD_DIR)/*.deb is the one just made.
+package: build package-deps
+	rm -f $(BUILD_DIR)/eggshade_*.deb
+	cd $(BUILD_DIR) && cpack -G DEB
+	lintian --fail-on error --display-info $(BUILD_DIR)/eggshade_*.deb
+
+package-deps:
+	@tools/install-deps package-packages.txt
 
 clean:
 	rm -rf $(BUILD_DIR) $(WEB_DIR) build-asan build-fuzz
