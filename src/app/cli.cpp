@@ -66,8 +66,9 @@ constexpr const char* kExitStatus = "Exit status: 0 success, 2 usage error, 1 an
 // Where the example scenes were found (data_paths.hpp), for the program's and the viewer's help.
 std::string exampleScenesHelp() {
   const std::string dir = exampleScenesDirectory().string();
-  return "Example scenes: " + (dir.empty() ? std::string("none found (see FILES in man eggshade)")
-                                           : dir + " (open one with --scene, or in the viewer's Scene section)");
+  return "Example scenes: " + (dir.empty()
+                                   ? std::string("none found (see FILES in man eggshade)")
+                                   : dir + " (open one with --scene, or in the viewer's Scene section)");
 }
 
 struct CommonFlags {

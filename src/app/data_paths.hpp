@@ -25,6 +25,7 @@ std::vector<std::filesystem::path> sceneFilesIn(const std::filesystem::path& dir
 
 // What exampleScenesDirectory() does, for a given binary and value of XDG_DATA_DIRS (nullptr:
 // unset); for the tests.
-std::filesystem::path findExampleScenesDirectory(const std::filesystem::path& binary, const char* xdgDataDirs);
+std::filesystem::path findExampleScenesDirectory(const std::filesystem::path& binary,
+                                                 const char* xdgDataDirs);
 
 }  // namespace eggshade

@@ -16,8 +16,8 @@ class DataPaths : public ::testing::Test {
  protected:
   void SetUp() override {
     root_ = fs::temp_directory_path() /
-            ("eggshade-data-paths-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "-" +
-             ::testing::UnitTest::GetInstance()->current_test_info()->name());
+            ("eggshade-data-paths-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+             "-" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(root_);
     fs::create_directories(root_);
   }
@@ -56,7 +56,8 @@ TEST_F(DataPaths, InstalledLayoutComesBeforeTheBuildTreeAndXdg) {
   const std::string xdg = (root_ / "xdg").string();
   EXPECT_EQ(findExampleScenesDirectory(root_ / "p/bin/eggshade", xdg.c_str()), installed);
   fs::remove_all(installed);
-  EXPECT_EQ(findExampleScenesDirectory(root_ / "p/bin/eggshade", xdg.c_str()), root_ / "p/bin/share/eggshade/scenes");
+  EXPECT_EQ(findExampleScenesDirectory(root_ / "p/bin/eggshade", xdg.c_str()),
+            root_ / "p/bin/share/eggshade/scenes");
   fs::remove_all(root_ / "p/bin/share");
   EXPECT_EQ(findExampleScenesDirectory(root_ / "p/bin/eggshade", xdg.c_str()), root_ / "xdg/eggshade/scenes");
 }
