@@ -47,10 +47,23 @@ if(GIT_FOUND)
         if(NOT _tagged EQUAL 0)
           set(EGGSHADE_PACKAGE_VERSION "${PROJECT_VERSION}+git${_stamp}.${EGGSHADE_GIT_COMMIT}")
         endif()
-        # HEAD's reflog changes whenever HEAD moves; HEAD itself when a branch is checked out.
-        foreach(_f HEAD logs/HEAD)
-          if(EXISTS "${_git_dir}/${_f}")
-            set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${_git_dir}/${_f}")
+        # HEAD's reflog changes whenever HEAD moves, HEAD itself when a branch is checked out,
+        # the branch's ref on a commit (the reflog may be switched off; refs may be packed).
+        set(_watch "${_git_dir}/HEAD" "${_git_dir}/logs/HEAD")
+        execute_process(COMMAND "${GIT_EXECUTABLE}" rev-parse --git-common-dir --symbolic-full-name HEAD
+                        WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}"
+                        OUTPUT_VARIABLE _refs ERROR_QUIET OUTPUT_STRIP_TRAILING_WHITESPACE)
+        string(REPLACE "\n" ";" _refs "${_refs}")
+        list(LENGTH _refs _n)
+        if(_n EQUAL 2)
+          list(GET _refs 0 _common)
+          list(GET _refs 1 _ref)
+          get_filename_component(_common "${_common}" ABSOLUTE BASE_DIR "${PROJECT_SOURCE_DIR}")
+          list(APPEND _watch "${_common}/${_ref}" "${_common}/packed-refs")
+        endif()
+        foreach(_f IN LISTS _watch)
+          if(EXISTS "${_f}")
+            set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${_f}")
           endif()
         endforeach()
       endif()
