@@ -47,34 +47,45 @@ def run(args, **kw):
 # --- what the help says ---------------------------------------------------------------------
 
 def parse_help(text):
-    """CLI11's help: {'options': {name: set(values)}, 'aliases': {short: long},
-    'subcommands': [names]}."""
-    options, aliases, subcommands = {}, {}, []
-    section = None
+    """CLI11's help: {'options': {name: set(values)}, 'defaults': {name: text}, 'aliases':
+    {short: long}, 'subcommands': [names]}. An option's line is "  -o,--output TYPE  text", its
+    text may go on in lines indented further; "{a,b}" in TYPE lists its values, "(default X)" in
+    its text gives its default."""
+    options, defaults, aliases, subcommands = {}, {}, {}, []
+    section, current = None, None
     for line in text.splitlines():
         if re.match(r"^\S.*:$", line):
-            section = line[:-1]
+            section, current = line[:-1], None
             continue
         if section == "Options":
-            m = re.match(r"^  (-\S+)(?:\s+(\S+))?", line)
+            m = re.match(r"^  (-\S+)(?:\s+(\S+))?(.*)$", line)
             if m:
                 names = m.group(1).split(",")
                 values = set()
-                if m.group(2):
-                    v = re.search(r"\{([^}]*)\}", m.group(2))
-                    if v:
-                        values = set(v.group(1).split(","))
+                v = re.search(r"\{([^}]*)\}", m.group(2) or "")
+                if v:
+                    values = set(v.group(1).split(","))
                 longs = [n for n in names if n.startswith("--")]
                 for n in names:
                     if not n.startswith("--") and longs:
                         aliases[n] = longs[0]
                 for n in longs:
                     options[n] = values
+                current = longs[0] if longs else None
+                description = m.group(3)
+            elif current and re.match(r"^\s{8,}\S", line):
+                description = line
+            else:
+                current = None
+                continue
+            d = re.search(r"\(default ([^),]+)", description)
+            if current and d:
+                defaults[current] = d.group(1).strip()
         elif section == "Subcommands":
             m = re.match(r"^  (\w+)\s", line)
             if m:
                 subcommands.append(m.group(1))
-    return {"options": options, "aliases": aliases, "subcommands": subcommands}
+    return {"options": options, "defaults": defaults, "aliases": aliases, "subcommands": subcommands}
 
 
 # --- the manual page --------------------------------------------------------------------------
@@ -95,11 +106,35 @@ def man_sections(source):
     return sections
 
 
-def mentions(text, option):
-    return re.search(r"(?<![\w-])" + re.escape(option) + r"(?![\w-])", text) is not None
+def mentions(text, word):
+    return re.search(r"(?<![\w-])" + re.escape(word) + r"(?![\w-])", text) is not None
+
+
+def tagged_paragraphs(section):
+    """The .TP paragraphs of a section: [(tag line, whole paragraph)]."""
+    paragraphs = []
+    for chunk in re.split(r"(?m)^\.TP\s*$", section)[1:]:
+        chunk = re.split(r"(?m)^\.(?:PP|SH|SS)\b", chunk)[0]
+        lines = chunk.strip("\n").splitlines()
+        paragraphs.append((lines[0] if lines else "", chunk))
+    return paragraphs
+
+
+def paragraph_of(section, option):
+    """The paragraph whose tag names `option` (or the whole section when none does)."""
+    for tag, paragraph in tagged_paragraphs(section):
+        if mentions(tag, option):
+            return paragraph
+    return section
 
 
 def check_man_page(man_path, helps, project_version):
+    """Each subcommand has a SYNOPSIS line and a '.SS NAME' in COMMANDS. Each option of a
+    subcommand's --help is documented in that subcommand's section or in an '... OPTIONS'
+    section whose first sentence names the subcommand; -h/--help and the program's own options
+    in any OPTIONS section. Where documented, the option's paragraph names its fixed values and
+    its default. Every option an OPTIONS section documents is in the help of each subcommand it
+    names, and every option the page names is in some --help."""
     source = open(man_path, encoding="utf-8").read()
     # Renders without a single warning (groff -ww: all of them), tables (tbl) included.
     r = run(["groff", "-t", "-man", "-Tutf8", "-ww", "-z", man_path])
@@ -109,16 +144,33 @@ def check_man_page(man_path, helps, project_version):
           f"man page .TH names version {th.group(1) if th else None}, the project is {project_version}")
     sections = man_sections(source)
     synopsis = sections.get("SH SYNOPSIS", "")
-    common_text = sections.get("SH COMMON OPTIONS", "")
-    check(common_text, "man page has no COMMON OPTIONS section")
     top = helps[""]
     subs = top["subcommands"]
     check(len(subs) >= 6, f"--help lists only {subs} as subcommands")
-    # The common options: those of every subcommand that renders (view, render, bench, probe).
-    renderers = [s for s in subs if "--scene" in helps[s]["options"]]
-    common = set.intersection(*(set(helps[s]["options"]) for s in renderers)) - {"--help"}
+    option_sections = {k: v for k, v in sections.items() if k.startswith("SH ") and k.endswith("OPTIONS")}
+    check(len(option_sections) >= 2, f"man page has OPTIONS sections {sorted(option_sections)}")
+    takers = {}  # OPTIONS section -> the subcommands its first sentence names
+    for key, text in option_sections.items():
+        intro = re.split(r"(?m)^\.TP\s*$", text)[0]
+        takers[key] = {s for s in subs if re.search(r"(?m)^\.BR?\s+" + re.escape(s) + r"\b", intro)}
+
+    def documented(option, values, default, sub, where_sub):
+        places = [(k, option_sections[k]) for k in option_sections if sub is None or sub in takers[k]]
+        if where_sub is not None:
+            places.insert(0, (f"'.SS {sub}'", where_sub))
+        for where, text in places:
+            if mentions(text, option):
+                paragraph = paragraph_of(text, option)
+                for value in sorted(values):
+                    check(mentions(paragraph, value), f"man page: {where}: {option} lacks its value {value}")
+                if default is not None:
+                    check(mentions(paragraph, default), f"man page: {where}: {option} lacks its default {default}")
+                return True
+        return False
+
     for option in sorted(top["options"]):
-        check(mentions(common_text, option), f"man page: COMMON OPTIONS lacks {option} (eggshade --help)")
+        check(documented(option, top["options"][option], top["defaults"].get(option), None, None),
+              f"man page: no OPTIONS section documents {option} (eggshade --help)")
     for sub in subs:
         section = sections.get("SS " + sub)
         if not check(section is not None, f"man page: no '.SS {sub}' for the subcommand {sub}"):
@@ -128,17 +180,22 @@ def check_man_page(man_path, helps, project_version):
         h = helps[sub]
         for option, values in sorted(h["options"].items()):
             if option == "--help":
-                where, text = "COMMON OPTIONS", common_text
-            elif sub in renderers and option in common:
-                where, text = "COMMON OPTIONS", common_text
+                ok = documented(option, values, None, None, None)
             else:
-                where, text = sub, section
-            check(mentions(text, option), f"man page: {where} lacks {option} (eggshade {sub} --help)")
-            for value in sorted(values):
-                check(mentions(text, value), f"man page: {where} lacks the value {value} of {option}")
+                ok = documented(option, values, h["defaults"].get(option), sub, section)
+            check(ok, f"man page: neither '.SS {sub}' nor an OPTIONS section naming {sub} documents "
+                      f"{option} (eggshade {sub} --help)")
         for short, long in sorted(h["aliases"].items()):
             if long != "--help":
-                check(mentions(section, short), f"man page: {sub} lacks {short} (= {long})")
+                check(mentions(section, short) or any(mentions(option_sections[k], short)
+                                                      for k in option_sections if sub in takers[k]),
+                      f"man page: {sub} lacks {short} (= {long})")
+    for key, subs_named in sorted(takers.items()):
+        for tag, _ in tagged_paragraphs(option_sections[key]):
+            for option in re.findall(r"(?<![\w-])--[a-z][a-z0-9-]*", tag):
+                for sub in sorted(subs_named):
+                    check(option in helps[sub]["options"],
+                          f"man page: {key[3:]} says {sub} takes {option}, which eggshade {sub} --help lacks")
     for key in sections:
         if key.startswith("SS ") and key[3:] not in subs and key[3:].isidentifier():
             fail(f"man page: '.{key}' is not a subcommand that --help lists")
