@@ -29,8 +29,14 @@ endif()
 # libFuzzer target for the scene parser (needs clang): tests/fuzz.
 option(EGGSHADE_FUZZ "Build the libFuzzer target fuzz_scene (configure with CXX=clang++)" OFF)
 
+if(EMSCRIPTEN)  # the browser build (make web): all of it is in cmake/Web.cmake
+  include(cmake/Web.cmake)
+  return()
+endif()
+
 include(cmake/Dependencies.cmake)
 include(cmake/EmbedShaders.cmake)
+include(cmake/BuildInfo.cmake)  # version, commit, where the installed data lie: src/app's build_info.cpp
 
 # --- The layers, each a library of its own folder, depending one way: core <- gl <- app, and
 # platform <- app (docs/architecture.md) -------------------------------------------------------
@@ -52,3 +58,6 @@ option(EGGSHADE_BUILD_BENCH "Build the benchmarks (make bench; needs libbenchmar
 if(EGGSHADE_BUILD_BENCH AND EGGSHADE_BUILD_TESTS)
   add_subdirectory(bench)
 endif()
+
+# What `cmake --install` installs, and the Debian package of it (`make package`).
+include(cmake/Install.cmake)

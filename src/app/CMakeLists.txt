@@ -4,11 +4,17 @@ add_library(eggshade_app STATIC
   cli.cpp
   commands.cpp
   controls.cpp
+  data_paths.cpp
+  ${EGGSHADE_BUILD_INFO_SOURCE}
+  error_curve.cpp
   errors.cpp
   file_browser.cpp
+  lessons.cpp
   light_rigs.cpp
+  page_options.cpp
   probe_json.cpp
   toasts.cpp
+  typed_values.cpp
   undo_history.cpp
   viewer_commands.cpp
   viewer_presets.cpp
@@ -18,7 +24,9 @@ target_link_libraries(eggshade_app PUBLIC eggshade_core eggshade_gl eggshade_pla
                       PRIVATE eggshade_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)
 if(EGGSHADE_HAVE_VIEWER)
   target_sources(eggshade_app PRIVATE
+    frame_timings.cpp
     layout_log.cpp
+    panel_comparison.cpp
     panel_dialogs.cpp
     panel_files.cpp
     panel_lights.cpp
@@ -28,6 +36,7 @@ if(EGGSHADE_HAVE_VIEWER)
     panel_toasts.cpp
     panel_widgets.cpp
     probe_tracker.cpp
+    scene_decorations.cpp
     shader_watcher.cpp
     viewer.cpp
     viewer_config.cpp

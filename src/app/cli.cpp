@@ -9,7 +9,10 @@
 #include <string>
 #include <vector>
 
+#include "app/build_info.hpp"
 #include "app/controls.hpp"
+#include "app/data_paths.hpp"
+#include "app/lessons.hpp"
 #include "core/egg.hpp"
 #include "core/terms.hpp"
 
@@ -77,8 +80,16 @@ CLI::Validator outputEndingIn(const std::string& extension) {
 
 constexpr const char* kExitStatus = "Exit status: 0 success, 2 usage error, 1 any other failure.";
 
+// Where the example scenes were found (data_paths.hpp), for the program's and the viewer's help.
+std::string exampleScenesHelp() {
+  const std::string dir = exampleScenesDirectory().string();
+  return "Example scenes: " + (dir.empty()
+                                   ? std::string("none found (see FILES in man eggshade)")
+                                   : dir + " (open one with --scene, or in the viewer's Scene section)");
+}
+
 struct CommonFlags {
-  std::string shading, specular, terms;
+  std::string shading, specular, terms, layout, left, right;
 };
 
 void addCommon(CLI::App& app, CommonOptions& o, CommonFlags& f) {
@@ -103,11 +114,28 @@ void addCommon(CLI::App& app, CommonOptions& o, CommonFlags& f) {
       ->check(CLI::IsMember(termNames()));
 }
 
+// The comparison's options: view, render and probe (README "Command line").
+void addComparison(CLI::App& app, CommonOptions& o, CommonFlags& f) {
+  app.add_option("--layout", f.layout,
+                 joined(keysOf(kLayoutNames)) + ": one egg, two side by side, a wipe, or their difference")
+      ->check(CLI::IsMember(keysOf(kLayoutNames)));
+  app.add_option("--left", f.left, joined(keysOf(kSideShadingNames)) + " (default gouraud)")
+      ->check(CLI::IsMember(keysOf(kSideShadingNames)));
+  app.add_option("--right", f.right, joined(keysOf(kSideShadingNames)) + " (default phong)")
+      ->check(CLI::IsMember(keysOf(kSideShadingNames)));
+  app.add_option("--diff-gain", o.diffGain, "The difference view's gain, 1-32 (default 4)")
+      ->check(integerIn(kMinDiffGain, kMaxDiffGain))
+      ->type_name("G");
+}
+
 void finishCommon(CommonOptions& o, const CommonFlags& f) {
   // The validators above have accepted only the tables' names.
   if (!f.shading.empty()) parseShading(f.shading, o.shading.emplace());
   if (!f.specular.empty()) parseSpecularModel(f.specular, o.specular.emplace());
   if (!f.terms.empty()) o.termMask = parseTerms(f.terms).value_or(kAllTerms);
+  if (!f.layout.empty()) parseLayout(f.layout, o.layout);
+  if (!f.left.empty()) parseSideShading(f.left, o.left);
+  if (!f.right.empty()) parseSideShading(f.right, o.right);
 }
 
 // CLI11's messages may span lines; the contract wants one.
@@ -147,9 +175,10 @@ ParseResult parseCommandLine(int argc, char** argv) {
                "Without a subcommand: the interactive viewer, which also takes the view options\n"
                "(eggshade --scene F is eggshade view --scene F).",
                "eggshade"};
-  app.set_version_flag("--version", "eggshade " EGGSHADE_VERSION);
+  app.set_version_flag("--version", build_info::versionLine());
   app.footer(controlsHelp() + "\n" + kExitStatus +
-             "\nScene files and conventions: see README.md (eggshade scene prints the defaults).\n");
+             "\nScene files and conventions: see README.md (eggshade scene prints the defaults).\n" +
+             exampleScenesHelp() + "\n");
   app.require_subcommand(0, 1);
 
   Invocation inv;
@@ -158,8 +187,18 @@ ParseResult parseCommandLine(int argc, char** argv) {
   // open the viewer (README "Command line").
   const auto addViewOptions = [&](CLI::App& to) {
     addCommon(to, inv.common, flags);
+    addComparison(to, inv.common, flags);
+    to.add_option("--lesson", inv.lesson, "Start in lesson K (1-" + std::to_string(lessonCount()) + ")")
+        ->check(integerIn(1, lessonCount()))
+        ->type_name("K");
+    to.add_option("--lang", inv.language, "The lessons' language: en | pl (default en)")
+        ->check(CLI::IsMember({"en", "pl"}));
     to.add_option("--frames", inv.frames, "Draw K frames, then exit (with --screenshot)")
         ->check(CLI::Range(1, 1000000));
+    to.add_option("--timings", inv.timings,
+                  "With --frames K: the full frame K times (scene included, as during an orbit); "
+                  "per-phase medians and p95 to FILE (JSON)")
+        ->type_name("FILE");
     to.add_option("--screenshot", inv.screenshot, "After the frames, save the window's image to OUT.png")
         ->check(outputEndingIn(".png"))
         ->type_name("OUT.png");
@@ -167,10 +206,11 @@ ParseResult parseCommandLine(int argc, char** argv) {
   addViewOptions(app);
   CLI::App* view = app.add_subcommand("view", "The interactive viewer (window + panel)");
   addViewOptions(*view);
-  view->footer(controlsHelp() + "\n" + kExitStatus + "\n");
+  view->footer(controlsHelp() + "\n" + kExitStatus + "\n" + exampleScenesHelp() + "\n");
 
   CLI::App* render = app.add_subcommand("render", "Render the scene headless (EGL) into a PNG");
   addCommon(*render, inv.common, flags);
+  addComparison(*render, inv.common, flags);
   render->add_option("--output,-o", inv.output, "Output PNG (written atomically)")
       ->required()
       ->check(outputEndingIn(".png"))
@@ -185,6 +225,7 @@ ParseResult parseCommandLine(int argc, char** argv) {
   CLI::App* probe =
       app.add_subcommand("probe", "Explain one pixel of the render: the lighting terms there, as JSON");
   addCommon(*probe, inv.common, flags);
+  addComparison(*probe, inv.common, flags);
   probe->add_option("--x", inv.probeX, "Pixel column, from the left (0 to width-1)")
       ->required()
       ->check(integerIn(0, kMaxImageSide - 1))
@@ -195,7 +236,8 @@ ParseResult parseCommandLine(int argc, char** argv) {
       ->type_name("Y");
 
   CLI::App* mesh = app.add_subcommand("mesh", "Write the egg mesh as a Wavefront OBJ file");
-  mesh->add_option("--subdivisions", inv.meshSubdivisions, "Egg subdivisions N, even, 4-2048 (default 64)")
+  mesh->add_option("--subdivisions", inv.meshSubdivisions,
+                   "Egg subdivisions N, even, 4-2048 (default " + std::to_string(Scene{}.subdivisions) + ")")
       ->check(kSubdivisions);
   mesh->add_option("--output,-o", inv.output, "Output OBJ (written atomically)")
       ->required()
@@ -215,7 +257,7 @@ ParseResult parseCommandLine(int argc, char** argv) {
     std::cout << asked->help();
     return {std::nullopt, 0};
   } catch (const CLI::CallForVersion&) {
-    std::cout << "eggshade " EGGSHADE_VERSION "\n";
+    std::cout << build_info::versionLine() << "\n";
     return {std::nullopt, 0};
   } catch (const CLI::ParseError& e) {
     std::string message = oneLine(e.what());
@@ -257,6 +299,10 @@ ParseResult parseCommandLine(int argc, char** argv) {
     inv.command = Command::PrintScene;
   else
     inv.command = Command::View;
+  if (inv.command == Command::View && inv.timings && inv.frames == 0) {
+    std::cerr << "eggshade: error: --timings: needs --frames K, the frames to time (see eggshade view --help)\n";
+    return {std::nullopt, 2};
+  }
   if (inv.command == Command::View && inv.screenshot && inv.frames == 0) inv.frames = 1;
   return {inv, 0};
 }

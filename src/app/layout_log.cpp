@@ -27,7 +27,9 @@ ScreenLayout screenLayout(const FramePlan& plan, double windowWidth, double wind
     ScreenLayout::Region out;
     const PixelRect& s = region.scissor;
     out.rect = {s.x * sx, s.y * sy, s.width * sx, s.height * sy};
-    out.shading = region.shading;
+    out.shading = region.look.shading;
+    out.reference = region.look.reference;
+    out.difference = region.difference;
     const glm::dmat4 toClip = region.camera.projection * region.camera.view;
     double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
     for (const glm::dvec3& p : samples) {
@@ -37,9 +39,11 @@ ScreenLayout screenLayout(const FramePlan& plan, double windowWidth, double wind
       const double py = region.viewport.y + (0.5 - clip.y / clip.w * 0.5) * region.viewport.height;
       x0 = std::min(x0, px), y0 = std::min(y0, py), x1 = std::max(x1, px), y1 = std::max(y1, py);
     }
-    // Only the part inside the region's own pixels shows.
-    x0 = std::max(x0, double(s.x)), y0 = std::max(y0, double(s.y));
-    x1 = std::min(x1, double(s.x + s.width)), y1 = std::min(y1, double(s.y + s.height));
+    // Only the part inside both the region's own pixels and its viewport shows.
+    const PixelRect& v = region.viewport;
+    x0 = std::max({x0, double(s.x), double(v.x)}), y0 = std::max({y0, double(s.y), double(v.y)});
+    x1 = std::min({x1, double(s.x + s.width), double(v.x + v.width)});
+    y1 = std::min({y1, double(s.y + s.height), double(v.y + v.height)});
     if (x1 > x0 && y1 > y0) out.egg = ScreenRect{x0 * sx, y0 * sy, (x1 - x0) * sx, (y1 - y0) * sy};
     layout.regions.push_back(out);
   }
@@ -56,11 +60,21 @@ std::string layoutJson(const ScreenLayout& layout) {
   for (const ScreenLayout::Region& r : layout.regions) {
     nlohmann::ordered_json region;
     region["rect"] = toJson(r.rect);
-    region["shading"] = toString(r.shading);
+    region["shading"] = r.reference ? "reference" : toString(r.shading);
+    region["difference"] = r.difference;
     region["egg"] = r.egg ? toJson(*r.egg) : nlohmann::ordered_json();
     regions.push_back(region);
   }
   out["regions"] = regions;
+  out["scene_area"] = layout.sceneArea ? toJson(*layout.sceneArea) : nlohmann::ordered_json();
+  if (layout.difference) {
+    const DifferenceStats& d = *layout.difference;
+    out["difference"] = {{"egg_pixels", d.eggPixels},  {"mean", d.mean},
+                         {"max", d.max},               {"share_over_4", d.shareOver4},
+                         {"share_over_16", d.shareOver16}};
+  } else {
+    out["difference"] = nullptr;
+  }
   out["dialog"] = layout.dialog ? toJson(*layout.dialog) : nlohmann::ordered_json();
   nlohmann::ordered_json widgets = nlohmann::ordered_json::object();
   for (const auto& [name, rect] : layout.widgets) widgets[name] = toJson(rect);

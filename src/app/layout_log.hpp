@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/difference.hpp"
 #include "core/frame_plan.hpp"
 
 namespace eggshade {
@@ -28,9 +29,12 @@ struct ScreenLayout {
   struct Region {
     ScreenRect rect;  // the region's part of the window
     Shading shading;
+    bool reference = false, difference = false;
     std::optional<ScreenRect> egg;  // the egg's bounding box in it, when any of it shows
   };
   std::vector<Region> regions;
+  std::optional<ScreenRect> sceneArea;  // where the egg is framed, beside the panel
+  std::optional<DifferenceStats> difference;  // the difference view's numbers, when shown
   // What the panel draws besides itself: a modal dialog (the unsaved-changes dialog, the file
   // browser), named widgets the tests click ("menu.file", "dialog.discard"...), the toasts'
   // texts, how far each window's content reached past its right edge (0: no text cut), the UI

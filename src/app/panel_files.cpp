@@ -10,6 +10,7 @@
 #include <string>
 #include <utility>
 
+#include "app/data_paths.hpp"
 #include "app/panel_widgets.hpp"
 #include "app/viewer_panel.hpp"
 
@@ -25,10 +26,21 @@ constexpr const char* kBrowserPopup = "###file browser";
 
 bool keyPressed(ImGuiKey key) { return ImGui::IsKeyPressed(ImGui::GetKeyIndex(key)); }
 
-// Where the browser starts: the scene file's folder, else the working directory.
+// Whether `path` is one of the installed example scenes (app/data_paths.hpp): Save does not write
+// over it, it asks where to put a copy.
+bool isExampleScene(const std::string& path) {
+  const fs::path examples = exampleScenesDirectory();
+  if (path.empty() || examples.empty()) return false;
+  std::error_code error;
+  const fs::path folder = fs::weakly_canonical(fs::absolute(path, error).parent_path(), error);
+  return !error && folder == fs::weakly_canonical(examples, error) && !error;
+}
+
+// Where the browser starts: the scene file's folder (the working directory for an example
+// scene), else the working directory.
 std::string startFolder(const std::string& scenePath) {
   std::error_code error;
-  if (!scenePath.empty()) {
+  if (!scenePath.empty() && !isExampleScene(scenePath)) {
     const fs::path folder = fs::absolute(scenePath, error).parent_path();
     if (!error && fs::is_directory(folder, error)) return folder.string();
   }
@@ -43,8 +55,9 @@ void ViewerPanel::fileRequests(ViewerState& state) {
   const std::optional<ViewerState::FileRequest> request = state.takeFileRequest();
   if (!request) return;
   if (request->kind == Kind::Open) return openScene(state, request->path);
-  if (request->kind == Kind::Save && !state.scenePath().empty()) return saveScene(state, state.scenePath());
-  // Save As, a Save of a scene with no file yet, Open...: the browser.
+  if (request->kind == Kind::Save && !state.scenePath().empty() && !isExampleScene(state.scenePath()))
+    return saveScene(state, state.scenePath());
+  // Save As, a Save of a scene with no file yet (or of an example scene), Open...: the browser.
   const bool save = request->kind != Kind::Browse;
   const std::string name = !save                       ? std::string()
                            : state.scenePath().empty() ? "scene.json"

@@ -1,10 +1,12 @@
-// The panel's Scene section: the scene file's path, recent files, Open, Save and the screenshot;
-// opening and saving with their outcome in the section and as a toast.
+// The panel's Scene section: the scene file's path, recent files, the example scenes, Open, Save
+// and the screenshot; opening and saving with their outcome in the section and as a toast.
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
+#include <filesystem>
 #include <utility>
 
+#include "app/data_paths.hpp"
 #include "app/panel_widgets.hpp"
 #include "app/viewer_panel.hpp"
 #include "core/scene_json.hpp"
@@ -68,6 +70,17 @@ void ViewerPanel::sceneSection(ViewerState& state, bool focusPath) {
     ImGui::EndCombo();
   }
   mark("recent");
+  // The example scenes open like any file (through the unsaved-changes dialog); Save then asks
+  // where to write a copy rather than writing over the installed example (panel_files.cpp).
+  if (ImGui::BeginCombo("examples", nullptr, ImGuiComboFlags_NoPreview)) {
+    if (ImGui::IsWindowAppearing()) examples_ = exampleScenes();  // read again at each opening
+    if (examples_.empty()) ImGui::TextDisabled("no example scenes found (see man eggshade, FILES)");
+    for (const std::filesystem::path& f : examples_)
+      if (ImGui::Selectable(f.stem().string().c_str())) state.requestOpen(f.string());
+    ImGui::EndCombo();
+  }
+  mark("examples");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", exampleScenesDirectory().string().c_str());
   using Kind = ViewerState::FileRequest::Kind;
   if (ImGui::Button("Open...")) state.requestFile({Kind::Browse, {}});
   sameLineIfFits(buttonWidth("Save"));

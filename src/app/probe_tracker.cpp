@@ -7,7 +7,6 @@
 
 #include "app/probe_json.hpp"
 #include "core/atomic_file.hpp"
-#include "gl/framebuffer_read.hpp"
 
 namespace eggshade {
 namespace {
@@ -17,10 +16,9 @@ namespace {
 // turned to the back of the egg is a whole egg's depth away.
 constexpr double kVisibleTolerance = 0.25;
 
-std::array<int, 3> pixelAt(const FrameTarget& target, int x, int y) {
-  int rgb[3];
-  readPixel(target, x, y, rgb);
-  return {rgb[0], rgb[1], rgb[2]};
+std::array<int, 3> pixelAt(OffscreenTarget& scene, int x, int y) {
+  scene.resolve();
+  return scene.resolvedPixel(x, y);
 }
 
 // Where a world-space point lies in the target, through the region's camera: false behind it.
@@ -50,17 +48,20 @@ void ProbeTracker::log(const std::string& json) {
   }
 }
 
-void ProbeTracker::update(ViewerState& state, const FramePlan& plan, const EggMesh& mesh,
-                          const FrameTarget& target, double windowWidth, double windowHeight) {
+void ProbeTracker::update(ViewerState& state, const FramePlan& plan, EggMeshCache& meshes, OffscreenTarget& scene,
+                          double windowWidth, double windowHeight) {
+  const FrameTarget target = scene.target();
   if (const std::optional<ProbeRequest> request = std::exchange(pending_, std::nullopt)) {
     int px = 0, py = 0;
     if (framebufferPixel(request->x, request->y, windowWidth, windowHeight, target.width, target.height, px,
                          py)) {
-      if (const auto hit = probePixel(plan, mesh, px, py)) {
-        state.setProbe({hit->position, hit->normal, hit->u, hit->v});
+      if (const auto hit = probePixel(plan, meshes, px, py)) {
+        const ViewRegion* picked = plan.regionAt(px, py);
+        state.setProbe({hit->position, hit->normal, hit->u, hit->v,
+                        static_cast<std::size_t>(picked - plan.regions.data())});
       } else {
         state.clearProbe();  // a probe click on the background ends the probe
-        signature_ = probeJson(plan, px, py, std::nullopt, pixelAt(target, px, py));
+        signature_ = probeJson(plan, px, py, std::nullopt, pixelAt(scene, px, py));
         log(signature_);
       }
     }
@@ -78,18 +79,24 @@ void ProbeTracker::update(ViewerState& state, const FramePlan& plan, const EggMe
   d.wipe = plan.regions.size() > 1;
   // Where the kept point is on screen now: the probe is re-run at that pixel, so the numbers are
   // those of the pixel that shows the point (and comparable with what was written there).
-  for (const ViewRegion& region : plan.regions) {
+  // The region it was picked in first (the same point may show in another egg too).
+  std::vector<const ViewRegion*> order;
+  if (anchor.region < plan.regions.size()) order.push_back(&plan.regions[anchor.region]);
+  for (const ViewRegion& region : plan.regions)
+    if (order.empty() || &region != order.front()) order.push_back(&region);
+  for (const ViewRegion* candidate : order) {
+    const ViewRegion& region = *candidate;
     double sx = 0, sy = 0;
-    if (!project(region, anchor.position, sx, sy) || !region.scissor.contains(int(sx), int(sy))) continue;
+    if (!project(region, anchor.position, sx, sy) || !region.shows(int(sx), int(sy))) continue;
     if (sx < 0 || sy < 0) continue;
     const int px = static_cast<int>(sx), py = static_cast<int>(sy);
-    const auto hit = probePixel(plan, mesh, px, py);
+    const auto hit = probePixel(plan, meshes, px, py);
     if (!hit || glm::length(hit->position - anchor.position) > kVisibleTolerance) continue;
     d.visible = true;
     d.result = *hit;
     d.x = px;
     d.y = py;
-    d.pixel = pixelAt(target, px, py);
+    d.pixel = pixelAt(scene, px, py);
     const glm::dvec3 expected = glm::round(hit->shaded * 255.0);
     d.expected = {int(expected.x), int(expected.y), int(expected.z)};
     break;

@@ -1,5 +1,6 @@
 // The viewer state's commands beyond single edits: undo and redo, closing with unsaved changes,
-// the file shortcuts, the UI scale keys, the lights' reset and their animation as a view state.
+// the file shortcuts, the UI scale keys, the lessons (with their own history), the lights' reset
+// and their animation as a view state.
 #include <algorithm>
 #include <cmath>
 #include <iterator>
@@ -135,6 +136,47 @@ void ViewerState::afterHistoryJump(const Scene& s) {
   if (selected_ >= count) selected_ = count - 1;
   if (selected_ < 0 && count > 0) selected_ = 0;
   if (view.solo >= count) view.solo = -1;
+}
+
+void ViewerState::startLesson(int index) {
+  if (index < 0 || index >= lessonCount()) return;
+  if (lesson_ < 0) {
+    commitChange(false, -1e300);  // an edit not yet recorded belongs to the user's history
+    beforeLesson_ = scene;
+    viewBeforeLesson_ = view;
+    historyBeforeLesson_ = history_;
+  }
+  lesson_ = index;
+  Scene s = defaultScene();
+  ViewOptions v;
+  v.panelVisible = view.panelVisible;  // the student's own choices stay
+  v.language = view.language;
+  eggshade::lesson(index).setUp(s, v);
+  scene = std::move(s);
+  view = v;
+  history_.reset(scene);  // the lesson's own steps: undo never leaves it for the user's scene
+  changeName_.clear();
+  scrolled_ = false;
+  selected_ = scene.lights.empty() ? -1 : 0;
+  probe_.reset();
+  drag_ = Drag::None;
+}
+
+void ViewerState::leaveLesson() {
+  if (lesson_ < 0) return;
+  const bool panel = view.panelVisible;
+  const Language language = view.language;
+  scene = beforeLesson_;
+  view = viewBeforeLesson_;
+  view.panelVisible = panel;
+  view.language = language;
+  lesson_ = -1;
+  if (historyBeforeLesson_) history_ = *std::exchange(historyBeforeLesson_, std::nullopt);
+  changeName_.clear();
+  scrolled_ = false;
+  selected_ = scene.lights.empty() ? -1 : std::min<int>(selected_, static_cast<int>(scene.lights.size()) - 1);
+  probe_.reset();
+  drag_ = Drag::None;
 }
 
 void ViewerState::resetLights() {

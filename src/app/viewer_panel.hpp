@@ -6,12 +6,14 @@
 #pragma once
 
 #include <cstddef>
+#include <filesystem>
 #include <map>
 #include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "app/error_curve.hpp"
 #include "app/file_browser.hpp"
 #include "app/layout_log.hpp"
 #include "app/probe_tracker.hpp"
@@ -32,12 +34,14 @@ struct PanelStats {
   std::string shaderDirectory;  // --shaders DIR (watched), empty: the embedded shaders
   std::string shaderLog;        // the last failed reload's compiler log; empty once it compiles
   std::string font;             // the panel's font file, or the built-in font
+  std::optional<DifferenceStats> difference;  // of the difference view, when it is shown
 };
 
 class ViewerPanel {
  public:
-  // `uiScale`: the monitor's content scale, for the panel's first size.
-  explicit ViewerPanel(float uiScale) : uiScale_(uiScale) {}
+  // `uiScale`: the monitor's content scale, for the panel's first size. `errorCurve`: the
+  // measurement the Comparison section starts and plots.
+  ViewerPanel(float uiScale, ErrorCurve& errorCurve) : uiScale_(uiScale), errorCurve_(errorCurve) {}
   // A new UI scale (Ctrl+= / Ctrl+-): the panel and the Probe window are resized to match.
   void setUiScale(float uiScale);
   // The font for logs and columns of numbers (it changes with the UI scale).
@@ -59,8 +63,8 @@ class ViewerPanel {
   const std::map<std::string, ScreenRect>& widgets() const { return widgets_; }
   const std::map<std::string, double>& overflow() const { return overflow_; }
   const std::optional<ScreenRect>& dialogRect() const { return dialogRect_; }
-  // What the scene shows over the wipe view: the divider and the two shadings' names.
-  void drawSplitDecorations(const ViewerState& state, double windowHeight);
+  // The panel's scale now (content scale times UI scale), for what is drawn over the scene.
+  float uiScale() const { return uiScale_; }
   // A screenshot's outcome, shown in the Scene section.
   void setScreenshotResult(std::string text, bool failed);
   // Called when the recent-files list changed (to persist it).
@@ -78,7 +82,9 @@ class ViewerPanel {
   void probeSection(ViewerState& state, const ProbeDisplay& probe);
   void probeWindow(ViewerState& state, const ProbeDisplay& probe);
   void probeDetails(const ProbeDisplay& probe);
-  void comparisonSection(ViewerState& state);
+  void comparisonSection(ViewerState& state, const PanelStats& stats);
+  void errorCurveSection(ViewerState& state);
+  void lessonsSection(ViewerState& state);
   void materialSection(ViewerState& state);
   void lightsSection(ViewerState& state);
   void lightEditor(ViewerState& state, int index);
@@ -108,12 +114,14 @@ class ViewerPanel {
   void endFrame(ViewerState& state);
 
   float uiScale_;
+  ErrorCurve& errorCurve_;
   std::string path_;  // the Scene section's path field
   bool pathInitialised_ = false;
   std::string fileMessage_;
   bool fileFailed_ = false;
   bool showFileMessage_ = false;
   bool recentChanged_ = false;
+  std::vector<std::filesystem::path> examples_;  // listed when the Examples combo opens
   std::optional<ScreenRect> panelRect_, probeRect_, dialogRect_;
   std::map<std::string, ScreenRect> widgets_;
   std::map<std::string, double> overflow_;

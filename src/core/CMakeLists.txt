@@ -1,11 +1,13 @@
 # eggshade_core: geometry, the scene and its files, camera, lighting, frame plans, probe, images,
-# atomic files. Pure C++ (GLM, nlohmann/json, zlib, stb_image): no GL.
+# atomic files. Pure C++ (GLM, nlohmann/json, zlib and stb_image for PNG files in png.cpp): no GL.
 add_library(eggshade_core STATIC
   atomic_file.cpp
   camera.cpp
+  difference.cpp
   egg.cpp
   frame_plan.cpp
   image.cpp
+  png.cpp
   lighting.cpp
   obj_export.cpp
   probe.cpp

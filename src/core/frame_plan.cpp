@@ -1,21 +1,57 @@
-// Regions, cameras and lighting inputs of a frame.
+// Regions, cameras and lighting inputs of a frame, for each layout.
 #include "core/frame_plan.hpp"
 
 #include <algorithm>
 #include <cassert>
 #include <cmath>
 
+#include <glm/trigonometric.hpp>
+
+#include "core/name_table.hpp"
+
 namespace eggshade {
+
+const char* toString(Layout l) { return rowOf(kLayoutNames, l, &LayoutName::layout).key; }
+const char* toString(SideShading s) { return rowOf(kSideShadingNames, s, &SideShadingName::side).key; }
+const char* displayName(SideShading s) { return rowOf(kSideShadingNames, s, &SideShadingName::side).name; }
+
+bool parseLayout(const std::string& key, Layout& out) {
+  const LayoutName* row = rowWithKey(kLayoutNames, key);
+  return row && (out = row->layout, true);
+}
+bool parseSideShading(const std::string& key, SideShading& out) {
+  const SideShadingName* row = rowWithKey(kSideShadingNames, key);
+  return row && (out = row->side, true);
+}
+
+SideShading sideOf(Shading s) {
+  switch (s) {
+    case Shading::Gouraud: return SideShading::Gouraud;
+    case Shading::Flat: return SideShading::Flat;
+    case Shading::Phong: break;
+  }
+  return SideShading::Phong;
+}
+
+EggLook lookOf(SideShading side, int subdivisions) {
+  switch (side) {
+    case SideShading::Gouraud: return {Shading::Gouraud, subdivisions, false};
+    case SideShading::Phong: return {Shading::Phong, subdivisions, false};
+    case SideShading::Flat: return {Shading::Flat, subdivisions, false};
+    case SideShading::Reference: break;
+  }
+  return {Shading::Phong, kReferenceSubdivisions, true};
+}
 
 bool ViewRegion::operator==(const ViewRegion& o) const {
   return scissor == o.scissor && viewport == o.viewport && camera.view == o.camera.view &&
-         camera.projection == o.camera.projection && camera.eye == o.camera.eye && shading == o.shading &&
-         surface == o.surface;
+         camera.projection == o.camera.projection && camera.eye == o.camera.eye && look == o.look &&
+         surface == o.surface && difference == o.difference && compared == o.compared && gain == o.gain;
 }
 
 bool FramePlan::operator==(const FramePlan& o) const {
   return width == o.width && height == o.height && subdivisions == o.subdivisions &&
-         background == o.background && lighting == o.lighting && regions == o.regions;
+         background == o.background && lighting == o.lighting && regions == o.regions && layout == o.layout;
 }
 
 const ViewRegion* FramePlan::regionAt(int x, int y) const {
@@ -24,9 +60,30 @@ const ViewRegion* FramePlan::regionAt(int x, int y) const {
   return nullptr;
 }
 
-int wipeColumn(double split, int width) {
-  if (width < 2) return width;
-  return std::clamp(static_cast<int>(std::lround(split * width)), 1, width - 1);
+namespace {
+
+// How wide the egg is in a viewport `height` pixels tall, seen by `camera`: the outline of a
+// sphere a little wider than the egg's widest ring (radius about 3.4), centred where the egg is.
+double eggWidthPixels(const Camera& camera, int height) {
+  constexpr double kRadius = 3.6;
+  const double d = std::max(camera.distance, kRadius * 1.01);
+  const double halfWidthTangent = kRadius / std::sqrt(d * d - kRadius * kRadius);
+  return height * halfWidthTangent / std::tan(glm::radians(camera.fov) / 2);
+}
+
+}  // namespace
+
+bool sideBySideFits(const Camera& camera, const PixelRect& area) {
+  return eggWidthPixels(camera, area.height) <= 0.95 * (area.width / 2);
+}
+
+bool stackedFits(const Camera& camera, const PixelRect& area) {
+  return eggWidthPixels(camera, area.height / 2) <= 0.95 * area.width;
+}
+
+int wipeColumn(double split, const PixelRect& area) {
+  if (area.width < 2) return area.x + area.width;
+  return area.x + std::clamp(static_cast<int>(std::lround(split * area.width)), 1, area.width - 1);
 }
 
 FramePlan planFrame(const Scene& scene, const FrameOptions& options, int width, int height) {
@@ -37,23 +94,99 @@ FramePlan planFrame(const Scene& scene, const FrameOptions& options, int width, 
   plan.subdivisions = scene.subdivisions;
   plan.background = scene.background;
   plan.lighting = lightingInputs(scene, options.terms, options.solo);
-  ViewRegion whole;
-  whole.scissor = whole.viewport = {0, 0, width, height};
-  whole.camera = viewProjection(scene.camera, width, height);
-  whole.shading = scene.shading;
-  whole.surface = options.surface;
-  if (!options.wipe) {
-    plan.regions.push_back(whole);
-    return plan;
+  plan.layout = options.layout;
+  const PixelRect whole{0, 0, width, height};
+  const PixelRect area = options.sceneArea.empty() ? whole : options.sceneArea;
+  // A region framing the egg in `viewport`, owning `scissor`.
+  auto region = [&](const PixelRect& scissor, const PixelRect& viewport, const EggLook& look) {
+    ViewRegion r;
+    r.scissor = scissor;
+    r.viewport = viewport;
+    r.camera = viewProjection(scene.camera, viewport.width, viewport.height);
+    r.look = look;
+    r.surface = options.surface;
+    return r;
+  };
+  const EggLook left = lookOf(options.left, scene.subdivisions), right = lookOf(options.right, scene.subdivisions);
+  switch (options.layout) {
+    case Layout::Single:
+      plan.regions.push_back(region(whole, area, {scene.shading, scene.subdivisions, false}));
+      break;
+    case Layout::Side: {
+      // Two whole eggs, one in each half of the scene area, each framed in its half. The halves
+      // are side by side, unless the egg would not fit across half the width and does fit across
+      // the whole of a half height: then one above the other (a tall, narrow area). The first
+      // region also owns what lies left of (or above) the area, the second what lies beyond.
+      if (sideBySideFits(scene.camera, area) || !stackedFits(scene.camera, area)) {
+        const int half = area.width / 2, middle = area.x + half;
+        plan.regions.push_back(region({0, 0, middle, height}, {area.x, area.y, half, area.height}, left));
+        plan.regions.push_back(region({middle, 0, width - middle, height},
+                                      {middle, area.y, area.width - half, area.height}, right));
+      } else {
+        const int half = area.height / 2, middle = area.y + half;
+        plan.regions.push_back(region({0, 0, width, middle}, {area.x, area.y, area.width, half}, left));
+        plan.regions.push_back(region({0, middle, width, height - middle},
+                                      {area.x, middle, area.width, area.height - half}, right));
+      }
+      break;
+    }
+    case Layout::Wipe: {
+      // One camera over the scene area; the divider splits it.
+      const int column = wipeColumn(options.wipeSplit, area);
+      plan.regions.push_back(region({0, 0, column, height}, area, left));
+      plan.regions.push_back(region({column, 0, width - column, height}, area, right));
+      break;
+    }
+    case Layout::Difference: {
+      ViewRegion r = region(whole, area, left);
+      r.difference = true;
+      r.compared = right;
+      r.gain = std::clamp(options.diffGain, kMinDiffGain, kMaxDiffGain);
+      plan.regions.push_back(r);
+      break;
+    }
   }
-  const int split = wipeColumn(options.wipeSplit, width);
-  ViewRegion left = whole, right = whole;
-  left.scissor = {0, 0, split, height};
-  left.shading = options.left;
-  right.scissor = {split, 0, width - split, height};
-  right.shading = options.right;
-  plan.regions = {left, right};
   return plan;
+}
+
+PixelRect unite(const PixelRect& a, const PixelRect& b) {
+  if (a.empty()) return b;
+  if (b.empty()) return a;
+  const int x0 = std::min(a.x, b.x), y0 = std::min(a.y, b.y);
+  const int x1 = std::max(a.x + a.width, b.x + b.width), y1 = std::max(a.y + a.height, b.y + b.height);
+  return {x0, y0, x1 - x0, y1 - y0};
+}
+
+PixelRect sphereBox(const ViewRegion& region, const glm::dvec3& centre, double radius) {
+  // The corners of the sphere's bounding cube, projected: their box holds the sphere's outline.
+  // A corner behind the camera: the sphere may cover anything the region shows.
+  const PixelRect& v = region.viewport;
+  const glm::dmat4 toClip = region.camera.projection * region.camera.view;
+  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+  bool behind = false;
+  for (int k = 0; k < 8; ++k) {
+    const glm::dvec3 corner = centre + radius * glm::dvec3(k & 1 ? 1 : -1, k & 2 ? 1 : -1, k & 4 ? 1 : -1);
+    const glm::dvec4 clip = toClip * glm::dvec4(corner, 1.0);
+    if (clip.w <= 1e-9) {
+      behind = true;
+      break;
+    }
+    const double px = v.x + (clip.x / clip.w * 0.5 + 0.5) * v.width;
+    const double py = v.y + (0.5 - clip.y / clip.w * 0.5) * v.height;
+    x0 = std::min(x0, px), y0 = std::min(y0, py), x1 = std::max(x1, px), y1 = std::max(y1, py);
+  }
+  // What the region shows: its viewport within its scissor.
+  const int sx0 = std::max(v.x, region.scissor.x), sy0 = std::max(v.y, region.scissor.y);
+  const int sx1 = std::min(v.x + v.width, region.scissor.x + region.scissor.width);
+  const int sy1 = std::min(v.y + v.height, region.scissor.y + region.scissor.height);
+  if (behind) return sx1 > sx0 && sy1 > sy0 ? PixelRect{sx0, sy0, sx1 - sx0, sy1 - sy0} : PixelRect{};
+  // A pixel's worth of margin on each side for antialiasing and rounding.
+  const int bx0 = std::max(sx0, static_cast<int>(std::floor(x0)) - 2);
+  const int by0 = std::max(sy0, static_cast<int>(std::floor(y0)) - 2);
+  const int bx1 = std::min(sx1, static_cast<int>(std::ceil(x1)) + 2);
+  const int by1 = std::min(sy1, static_cast<int>(std::ceil(y1)) + 2);
+  if (bx1 <= bx0 || by1 <= by0) return {};
+  return {bx0, by0, bx1 - bx0, by1 - by0};
 }
 
 Ray regionRay(const ViewRegion& region, int x, int y) {

@@ -1,7 +1,6 @@
 // The rules' shared texts and checks.
 #include "core/scene_rules.hpp"
 
-#include <charconv>
 #include <nlohmann/json.hpp>
 
 namespace eggshade {
@@ -28,13 +27,14 @@ std::string mustBe(const std::string& allowed, const std::string& got) {
   return "must be " + allowed + " (got " + got + ")";
 }
 
-// x + 0.0 turns −0 into +0 (IEEE: −0 + +0 = +0): a file never says "-0.0" (README "Scene files").
-std::string formatNumber(double x) { return nlohmann::json(x + 0.0).dump(); }
+std::string formatNumber(double x) { return nlohmann::json(x).dump(); }
 
+// From formatNumber rather than std::to_chars, which Emscripten's libc++ (the browser build's)
+// lacks for floating point: the same digits in both builds.
 std::string formatValue(double x) {
-  char text[32];
-  const auto [end, error] = std::to_chars(text, text + sizeof text, x + 0.0);  // no "-0"
-  return error == std::errc() ? std::string(text, end) : formatNumber(x);
+  std::string text = formatNumber(x);
+  if (text.size() > 2 && text.compare(text.size() - 2, 2, ".0") == 0) text.resize(text.size() - 2);
+  return text;
 }
 
 }  // namespace eggshade

@@ -1,6 +1,8 @@
 // An offscreen framebuffer (optionally multisampled) with read-back into an Image.
 #pragma once
 
+#include <array>
+
 #include "core/image.hpp"
 #include "gl/objects.hpp"
 #include "gl/pass_state.hpp"
@@ -10,12 +12,30 @@ namespace eggshade {
 class OffscreenTarget {
  public:
   // Throws std::runtime_error when the size or sample count exceeds what the GL supports.
-  OffscreenTarget(int width, int height, int samples);
-  FrameTarget target() const { return {drawFramebuffer(), width_, height_}; }
+  // `sampleable`: the (resolved) colour is a texture that draws can read (colourTexture()).
+  OffscreenTarget(int width, int height, int samples, bool sampleable = false);
+  FrameTarget target() const { return {drawFramebuffer(), width_, height_, samples_}; }
   // Resolves multisampling (if any) and reads the colour back, top row first.
   Image read();
+  // Resolves multisampling (if any) into the colour texture of a sampleable target, whose row 0
+  // is the image's bottom row (GL's order).
+  GLuint resolveToTexture();
+  // Resolves multisampling (if any) and copies the colour into `framebuffer` (0: the default
+  // one), which must be at least as large: how the browser page shows its frame.
+  void blitTo(GLuint framebuffer);
+  // Multisampled: the samples into the resolved colour (and the scissor test off). What was
+  // drawn since the last resolve is then in the resolved colour, which the two below read.
+  void resolve();
+  // Only the pixels of `rect` (from the top-left): what else the resolved colour holds stays.
+  void resolve(const PixelRect& rect);
+  // The resolved colour as it is (no new resolve) into `framebuffer`: the viewer shows a kept
+  // scene image this way when only its panel changed.
+  void blitResolvedTo(GLuint framebuffer);
+  // One pixel (x, y from the top-left) of the resolved colour, as 8-bit RGB.
+  std::array<int, 3> resolvedPixel(int x, int y);
   int width() const { return width_; }
   int height() const { return height_; }
+  int samples() const { return samples_; }
 
  private:
   GLuint drawFramebuffer() const {
@@ -25,6 +45,7 @@ class OffscreenTarget {
   bool multisampled_;
   Framebuffer msaaFramebuffer_, resolveFramebuffer_;
   Renderbuffer msaaColour_, msaaDepth_, colour_, depth_;
+  Texture colourTexture_;  // instead of colour_ when sampleable
 };
 
 // The limits that decide whether a W×H×S target can be made: checked before trying.

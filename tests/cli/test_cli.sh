@@ -35,7 +35,9 @@ expect_no_leftovers() {  # no output file and no temporary file in DIR
 
 # --- help and version
 expect_exit "--version" 0 "$EGGSHADE" --version
-[[ $out =~ ^eggshade\ [0-9]+\.[0-9]+\.[0-9]+$ ]] && pass || fail "--version printed: $out"
+# "eggshade 0.1.0 (commit 27ed164d4a8b, 2026-12-15)" from a clone, "eggshade 0.1.0" otherwise
+[[ $out =~ ^eggshade\ [0-9]+\.[0-9]+\.[0-9]+(\ \(commit\ [0-9a-f]{12},\ [0-9]{4}-[0-9]{2}-[0-9]{2}\))?$ ]] &&
+  pass || fail "--version printed: $out"
 expect_exit "--help" 0 "$EGGSHADE" --help
 for word in render bench mesh scene view "left drag" "Exit status"; do
   [[ $out == *"$word"* ]] && pass || fail "--help lacks '$word'"
@@ -45,7 +47,8 @@ for sub in view render bench probe mesh scene; do
   [[ $out == *"$sub"* ]] && pass || fail "$sub --help does not describe $sub"
 done
 expect_exit "render --help lists common options" 0 "$EGGSHADE" render --help
-for opt in --scene --width --height --shading --specular --subdivisions --samples --shaders --terms --output; do
+for opt in --scene --width --height --shading --specular --subdivisions --samples --shaders --terms --output \
+  --layout --left --right --diff-gain; do
   [[ $out == *"$opt"* ]] && pass || fail "render --help lacks $opt"
 done
 
@@ -74,8 +77,8 @@ expect_exit "mesh" 0 "$EGGSHADE" mesh --subdivisions 8 --output "$work/egg.obj"
 [[ $(grep -c '^v ' "$work/egg.obj") == 50 && $(grep -c '^vn ' "$work/egg.obj") == 50 && $(grep -c '^f ' "$work/egg.obj") == 96 ]] \
   && pass || fail "mesh: wrong counts in OBJ"
 grep -qE '^f [0-9]+//[0-9]+ [0-9]+//[0-9]+ [0-9]+//[0-9]+$' "$work/egg.obj" && pass || fail "mesh: faces not in a//a form"
-expect_exit "mesh default N" 0 "$EGGSHADE" mesh -o "$work/egg64.obj"
-[[ $(grep -c '^f ' "$work/egg64.obj") == $((2 * 64 * 62)) ]] && pass || fail "mesh: default subdivisions not 64"
+expect_exit "mesh default N" 0 "$EGGSHADE" mesh -o "$work/egg20.obj"
+[[ $(grep -c '^f ' "$work/egg20.obj") == $((2 * 20 * 18)) ]] && pass || fail "mesh: default subdivisions not 20 (the scene's default)"
 
 # --- bench: one JSON object with the contract's keys
 expect_exit "bench" 0 "$EGGSHADE" bench --frames 5 --width 160 --height 100 --shading gouraud --subdivisions 32
@@ -118,6 +121,35 @@ expect_one_error_line "probe outside the image" 'x 0-319'
 expect_exit "render --terms specular" 0 "$EGGSHADE" render "${probe_opts[@]}" --terms specular -o "$work/spec.png"
 [[ $(compare -metric AE "$work/spec.png" "$work/probe.png" null: 2>&1) -gt 1000 ]] && pass || fail "--terms specular changed nothing"
 expect_exit "--terms bogus" 2 "$EGGSHADE" render --terms bogus -o "$work/x.png"
+
+# --- the comparison: layouts, sides, the difference's gain; probe on a side takes its shading
+cmp_opts=(--width 320 --height 200 --samples 1)
+expect_exit "render --layout side" 0 "$EGGSHADE" render "${cmp_opts[@]}" --layout side -o "$work/side.png"
+expect_exit "render single gouraud half" 0 "$EGGSHADE" render --width 160 --height 200 --samples 1 --shading gouraud -o "$work/half-g.png"
+expect_exit "render single phong half" 0 "$EGGSHADE" render --width 160 --height 200 --samples 1 --shading phong -o "$work/half-p.png"
+convert "$work/half-g.png" "$work/half-p.png" +append "$work/halves.png"
+[[ $(compare -metric AE -fuzz 0.5% "$work/side.png" "$work/halves.png" null: 2>&1) == 0 ]] && pass \
+  || fail "render --layout side is not the two halves' single renders side by side"
+expect_exit "render --layout wipe --left flat --right reference" 0 "$EGGSHADE" render "${cmp_opts[@]}" --layout wipe --left flat --right reference -o "$work/wipe.png"
+expect_exit "render --layout diff --diff-gain 32" 0 "$EGGSHADE" render "${cmp_opts[@]}" --layout diff --diff-gain 32 -o "$work/diff.png"
+[[ $(compare -metric AE "$work/diff.png" "$work/side.png" null: 2>&1) -gt 1000 ]] && pass || fail "--layout diff drew no heat map"
+expect_exit "--layout bogus" 2 "$EGGSHADE" render --layout split -o "$work/x.png"
+expect_one_error_line "--layout bogus" 'layout'
+expect_exit "--left bogus" 2 "$EGGSHADE" render --left toon -o "$work/x.png"
+expect_one_error_line "--left bogus" 'left'
+expect_exit "--diff-gain 33" 2 "$EGGSHADE" render --diff-gain 33 -o "$work/x.png"
+expect_one_error_line "--diff-gain 33" 'integer 1-32'
+expect_exit "--diff-gain 0" 2 "$EGGSHADE" render --diff-gain 0 -o "$work/x.png"
+for side in "60 100 gouraud" "250 100 phong"; do
+  set -- $side
+  expect_exit "probe --layout side at $1 $2" 0 "$EGGSHADE" probe "${cmp_opts[@]}" --layout side --x "$1" --y "$2"
+  python3 -c 'import json,sys; d=json.loads(sys.argv[1]); assert d["hit"] is True and d["shading"]==sys.argv[2], d' "$out" "$3" \
+    && pass || fail "probe on the side-by-side image at $1 $2: want $3, got $out"
+done
+expect_exit "view --lesson 7" 2 "$EGGSHADE" view --lesson 7
+expect_one_error_line "view --lesson 7" 'integer 1-6'
+expect_exit "view --lang de" 2 "$EGGSHADE" view --lang de
+expect_one_error_line "view --lang de" 'lang'
 
 # --- --shaders DIR: the same files from disk give the same image; a broken one fails with the log
 SHADERS=$(cd "$(dirname "$0")/../../shaders" && pwd)

@@ -1,6 +1,6 @@
 // The viewer's commands without a window: undo and redo (a drag is one step, the unsaved mark
 // follows the history, a bounded list, wheel steps merged), light rigs, the unsaved-changes dialog
-// for quitting, closing and opening, the file shortcuts, values from a drag rounded to what the
+// for quitting, closing and opening, a lesson's own history, the file shortcuts, values from a drag rounded to what the
 // sliders show (and no -0 in scene or OBJ files), the UI scale steps, toasts and the file browser.
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -185,6 +185,47 @@ TEST_F(ViewerCommandsTest, ARigIsOneNamedStep) {
   state.undo();
   EXPECT_EQ(state.scene.lights, defaultScene().lights);
   EXPECT_EQ(matchingRig(state.scene.lights), &lightRigs()[0]);  // the report's red and blue
+}
+
+TEST_F(ViewerCommandsTest, ALessonHasItsOwnHistoryAndLeavingItGivesTheUsersBack) {
+  dragBy(MouseButton::Left, 80, 0);  // the user's own step
+  const Scene mine = state.scene;
+  ASSERT_EQ(state.history().undoCount(), 1u);
+  state.startLesson(3);
+  commit();
+  // Starting the lesson is no step, and undo in it never goes back to the user's scene.
+  EXPECT_EQ(state.history().undoCount(), 0u);
+  EXPECT_FALSE(state.undo());
+  const Scene lesson = state.scene;
+  dragBy(MouseButton::Left, 0, 40);  // an edit inside the lesson: one step of its own
+  EXPECT_EQ(state.history().undoCount(), 1u);
+  EXPECT_TRUE(state.undo());
+  EXPECT_EQ(state.scene, lesson);
+  EXPECT_EQ(state.lesson(), 3);
+  dragBy(MouseButton::Left, 0, 40);
+  state.leaveLesson();
+  commit();
+  EXPECT_EQ(state.scene, mine);
+  // The user's history is back as it was: its step undoes the orbit from before the lesson.
+  EXPECT_EQ(state.history().undoCount(), 1u);
+  EXPECT_EQ(state.history().redoCount(), 0u);
+  EXPECT_TRUE(state.undo());
+  EXPECT_EQ(state.scene, defaultScene());
+  EXPECT_FALSE(state.unsaved());
+}
+
+TEST_F(ViewerCommandsTest, ResetAllInALessonIsAStepOfTheUsersHistory) {
+  dragBy(MouseButton::Left, 80, 0);
+  const Scene mine = state.scene;
+  state.startLesson(1);
+  commit();
+  state.resetAll();
+  commit();
+  EXPECT_EQ(state.lesson(), -1);
+  EXPECT_EQ(state.scene, defaultScene());
+  EXPECT_EQ(state.history().undoCount(), 2u);  // the orbit, then the reset
+  EXPECT_TRUE(state.undo());
+  EXPECT_EQ(state.scene, mine);
 }
 
 TEST_F(ViewerCommandsTest, ShiftRResetsTheLightsAndRTheCamera) {
