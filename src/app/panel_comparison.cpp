@@ -93,7 +93,8 @@ void ViewerPanel::comparisonSection(ViewerState& state, const PanelStats& stats)
   for (const LayoutName& n : kLayoutNames) {
     // Two a row where they fit (a large UI scale in a narrow panel: one a row).
     if (n.layout == Layout::Side || n.layout == Layout::Difference)
-      sameLineIfFits(ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x + ImGui::CalcTextSize(n.label).x);
+      sameLineIfFits(ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x +
+                     ImGui::CalcTextSize(n.label).x);
     ImGui::RadioButton(n.label, &layout, int(n.layout));
     mark(std::string("layout.") + n.label);
   }

@@ -18,8 +18,8 @@ namespace {
 
 // The sections' headers, for View > Expand all (their open state is kept under their ids; the
 // Lessons section's header is in the lessons' language, app/lessons.cpp).
-constexpr const char* kSections[] = {"Shaders", "Lessons", "Lekcje", "Shading", "Comparison", "Probe",
-                                     "Material", "Lights", "Camera", "Scene",  "Stats",      "Controls"};
+constexpr const char* kSections[] = {"Shaders",  "Lessons", "Lekcje", "Shading", "Comparison", "Probe",
+                                     "Material", "Lights",  "Camera", "Scene",   "Stats",      "Controls"};
 
 // Where the menu title `label` is about to be drawn in the menu bar: BeginMenu makes a popup
 // window the last item when it is open, so the rectangle is taken before.

@@ -29,7 +29,7 @@ struct PanelStats {
   std::size_t triangles = 0;
   std::string glRenderer, glVersion;
   int framebufferWidth = 0, framebufferHeight = 0;
-  int samples = 0;  // MSAA of the window, 0: off
+  int samples = 0;  // MSAA of the scene's offscreen target, 0: off
   bool debugContext = false;
   std::string shaderDirectory;  // --shaders DIR (watched), empty: the embedded shaders
   std::string shaderLog;        // the last failed reload's compiler log; empty once it compiles

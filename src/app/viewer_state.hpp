@@ -236,8 +236,8 @@ class ViewerState {
     bool operator==(const Snapshot& o) const {
       return scene == o.scene && view == o.view && selected == o.selected && probe == o.probe &&
              notice == o.notice && title == o.title && lesson == o.lesson && panel == o.panel &&
-             dialog == o.dialog && undoSteps == o.undoSteps && redoSteps == o.redoSteps && toasts == o.toasts &&
-             lightOrbit == o.lightOrbit;
+             dialog == o.dialog && undoSteps == o.undoSteps && redoSteps == o.redoSteps &&
+             toasts == o.toasts && lightOrbit == o.lightOrbit;
     }
     bool operator!=(const Snapshot& o) const { return !(*this == o); }
   };

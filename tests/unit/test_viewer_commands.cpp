@@ -1,7 +1,8 @@
 // The viewer's commands without a window: undo and redo (a drag is one step, the unsaved mark
-// follows the history, a bounded list, wheel steps merged), light rigs, the unsaved-changes dialog
-// for quitting, closing and opening, a lesson's own history, the file shortcuts, values from a drag rounded to what the
-// sliders show (and no -0 in scene or OBJ files), the UI scale steps, toasts and the file browser.
+// follows the history, a bounded list, wheel steps merged, a lesson's own history), light rigs,
+// the unsaved-changes dialog for quitting, closing and opening, the file shortcuts, values from a
+// drag rounded to what the sliders show (and no -0 in scene or OBJ files), the UI scale steps,
+// toasts and the file browser.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
