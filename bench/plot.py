@@ -149,8 +149,44 @@ def markdown(r):
             add(f"- Failed: `{v['failure']}`")
         add("")
 
+    # --- Viewer frame --------------------------------------------------------------------------
+    vf = r.get("viewer_frames", {})
+    if vf.get("available"):
+        short, long = vf["frames"]
+        add("## The viewer's frame against the headless frame (1280×800, default scene)\n")
+        add(f"Each mode: (wall time of `--frames {long}` − wall time of `--frames {short}`) ÷ {long - short}, "
+            f"so that start-up and exit cancel; {vf['rounds']} round(s) in alternating order, the median of "
+            "the rounds. `headless` is `eggshade bench` (4× MSAA target, up to glFinish); the viewer's "
+            "modes are `eggshade view` under Xvfb (scene drawn 4× MSAA offscreen, resolved, copied to the "
+            "window, panel drawn, swapped); panel-only frames are `view` with EGGSHADE_BENCH_PANEL_ONLY=1 "
+            "(the scene drawn once, then its image reused as when only the panel changes).\n")
+        modes = vf["modes"]
+        head = modes["headless"]["ms_median"]
+        add("| mode | command | ms a frame | ÷ headless | rounds (ms) |")
+        add("|---|---|---:|---:|---|")
+        for name, m in modes.items():
+            base = modes["headless, 1 sample"]["ms_median"] if "1 sample" in name else head
+            add(f"| {name} | `{m['command']}` | {m['ms_median']:.1f} | {ratio(m['ms_median'], base):.2f} | "
+                f"{', '.join(f'{x:.1f}' for x in m['ms_rounds'])} |")
+        add("")
+        add("Where the viewer's frame goes (`view --frames K --timings FILE`: medians in ms; a glFinish "
+            "ends each phase, so the phases add up to more than the frame above):\n")
+        phases = vf["phases"]
+        names = []
+        for t in phases.values():
+            for ph in t["phases"]:
+                if ph["name"] not in names:
+                    names.append(ph["name"])
+        add("| mode | " + " | ".join(names) + " | frame |")
+        add("|---|" + "---:|" * (len(names) + 1))
+        for mode, t in phases.items():
+            by = {ph["name"]: ph["median_ms"] for ph in t["phases"]}
+            add(f"| {mode} | " + " | ".join(f"{by.get(n, 0):.1f}" for n in names) +
+                f" | {t['frame']['median_ms']:.1f} |")
+        add("")
+
     # --- Targets -------------------------------------------------------------------------------
-    add("## Targets (issue 5)\n")
+    add("## Targets (issues 5 and 14)\n")
     add("| target | measured | |")
     add("|---|---|---|")
     for name, measured, ok in targets(r, table):
@@ -193,6 +229,17 @@ def targets(r, table):
         "" if floor is None else f" (a bare window with the same MSAA: {floor:.3f} s)")
     out.append(("`view --frames 1 --screenshot` ≤ 0.5 s", start_text,
                 None if start is None else start <= 0.5))
+    vf = r.get("viewer_frames", {})
+    if vf.get("available"):
+        m = {name: mode["ms_median"] for name, mode in vf["modes"].items()}
+        for name, text, a, b, limit in [
+                ("viewer frame ≤ 1.25 × headless frame (4× MSAA)", "viewer ÷ headless", "viewer", "headless", 1.25),
+                ("panel-only frame ≤ 0.3 × scene frame", "panel-only ÷ viewer", "viewer, panel-only frames",
+                 "viewer", 0.3),
+                ("side by side ≤ 1.2 × single view", "side ÷ single", "viewer, side by side", "viewer", 1.2),
+                ("difference ≤ 1.2 × single view", "difference ÷ single", "viewer, difference", "viewer", 1.2)]:
+            q = ratio(m[a], m[b])
+            out.append((name, f"{fmt(q, 2)} × ({m[a]:.1f} vs {m[b]:.1f} ms)", q <= limit))
     return out
 
 

@@ -2,8 +2,9 @@
 """Runs eggshade's benchmarks and writes OUT/results.json (bench/plot.py turns it into tables and
 plots): mesh generation against memset/memcpy (Google Benchmark), frame times of Gouraud and
 Phong (`eggshade bench`) against the legacy pipeline and the rasteriser floor
-(eggshade_frame_bench) at 1280x800, image error against a high-N ground truth, and the viewer's
-start-up and idle CPU under Xvfb when the viewer is built.
+(eggshade_frame_bench) at 1280x800, image error against a high-N ground truth, and, when the
+viewer is built, its start-up, idle CPU and interactive frame under Xvfb next to the headless
+frame, timed in the same run.
 
 Usage: bench/run.py [--build DIR] [--out DIR] [--quick]
 Standard library only. Takes about 6-8 minutes on 2 cores (--quick: about 3).
@@ -257,13 +258,99 @@ echo "idle $a $b $ta $tb $(getconf CLK_TCK)"
     return report
 
 
+# The viewer's frame against the headless one (README "Performance"). Each mode is timed as the
+# issue that asked for it did: (wall time of K_LONG frames - wall time of K_SHORT frames) over
+# the difference, so that start-up and exit cancel and every frame counts whole (no glFinish
+# between phases, which --timings adds). `eggshade bench` is timed the same way, beside the
+# viewer, in alternating rounds.
+VIEWER_FRAME_MODES = [
+    ("headless", ["bench"], {}),
+    ("viewer", ["view"], {}),
+    ("viewer, side by side", ["view", "--layout", "side"], {}),
+    ("viewer, difference", ["view", "--layout", "diff"], {}),
+    ("viewer, panel-only frames", ["view"], {"EGGSHADE_BENCH_PANEL_ONLY": "1"}),
+    ("headless, 1 sample", ["bench", "--samples", "1"], {}),
+    ("viewer, 1 sample", ["view", "--samples", "1"], {}),
+]
+
+
+def viewer_frames_inside_xvfb(build, out_path, quick):
+    """Runs under xvfb-run (see viewer_frames): times every mode of VIEWER_FRAME_MODES."""
+    eggshade = build / "eggshade"
+    short, long = (10, 50) if quick else (10, 110)
+    rounds = 1 if quick else 3
+    env = dict(os.environ)
+    work = Path(tempfile.mkdtemp())
+    env.update({"XDG_CONFIG_HOME": str(work / "config"), "HOME": str(work / "home")})
+
+    def wall(args, extra_env, frames):
+        start = time.monotonic()
+        subprocess.run([eggshade] + args + ["--frames", str(frames)], check=True,
+                       stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, env={**env, **extra_env})
+        return time.monotonic() - start
+
+    per_mode = {name: [] for name, _, _ in VIEWER_FRAME_MODES}
+    for r in range(rounds):
+        modes = VIEWER_FRAME_MODES if r % 2 == 0 else VIEWER_FRAME_MODES[::-1]
+        for name, args, extra_env in modes:
+            log(f"viewer frame: {name}, round {r + 1}/{rounds}")
+            a = wall(args, extra_env, short)
+            b = wall(args, extra_env, long)
+            per_mode[name].append(1000 * (b - a) / (long - short))
+    result = {"frames": [short, long], "rounds": rounds, "modes": {}}
+    for name, args, _ in VIEWER_FRAME_MODES:
+        result["modes"][name] = {"command": "eggshade " + " ".join(args), "ms_median":
+                                 statistics.median(per_mode[name]), "ms_rounds": per_mode[name]}
+    # The phases (view --timings: a glFinish after each, so their sum exceeds the frame above).
+    result["phases"] = {}
+    for name, args, extra_env in VIEWER_FRAME_MODES:
+        if args[0] != "view":
+            continue
+        path = work / "timings.json"
+        subprocess.run([eggshade] + args + ["--frames", str(long), "--timings", str(path)], check=True,
+                       stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, env={**env, **extra_env})
+        result["phases"][name] = json.loads(path.read_text())
+    shutil.rmtree(work)
+    Path(out_path).write_text(json.dumps(result))
+
+
+def viewer_frames(build, out, quick):
+    if not shutil.which("xvfb-run") or not (build / "bench/eggshade_window_floor").exists():
+        return {"available": False, "why": "xvfb-run or the viewer is missing"}
+    log("the viewer's frame under Xvfb next to the headless frame")
+    with tempfile.TemporaryDirectory() as work:
+        path = Path(work) / "viewer-frames.json"
+        command = ["xvfb-run", "-a", "-s", f"-screen 0 {WIDTH}x{HEIGHT}x24 -nolisten tcp",
+                   sys.executable, __file__, "--build", str(build), "--viewer-frames-into", str(path)]
+        if quick:
+            command.append("--quick")
+        subprocess.run(command, check=True, timeout=1200)
+        result = json.loads(path.read_text())
+    result["available"] = True
+    return result
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--build", default=str(ROOT / "build"), help="CMake build directory")
     parser.add_argument("--out", default=str(ROOT / "bench/results"), help="where results go")
     parser.add_argument("--quick", action="store_true", help="fewer frames and repetitions")
+    parser.add_argument("--viewer-frames-into", help=argparse.SUPPRESS)  # run by viewer_frames
+    parser.add_argument("--only-viewer-frames", action="store_true",
+                        help="measure only the viewer's frame against the headless one")
     args = parser.parse_args()
     build, out = Path(args.build).resolve(), Path(args.out).resolve()
+    if args.viewer_frames_into:
+        viewer_frames_inside_xvfb(build, args.viewer_frames_into, args.quick)
+        return
+    if args.only_viewer_frames:
+        out.mkdir(parents=True, exist_ok=True)
+        previous = json.loads((out / "results.json").read_text())
+        previous["viewer_frames"] = viewer_frames(build, out, args.quick)
+        previous["viewer_frames"]["machine"] = machine()
+        (out / "results.json").write_text(json.dumps(previous, indent=1, default=str) + "\n")
+        log(f"updated {out / 'results.json'}")
+        return
     for tool in ("eggshade", "bench/eggshade_mesh_bench", "bench/eggshade_frame_bench",
                  "bench/eggshade_image_error"):
         if not (build / tool).exists():
@@ -278,6 +365,7 @@ def main():
                                               QUICK_ROUNDS if args.quick else ROUNDS, variants)
     results["image_error"] = image_error(build, out)
     results["viewer"] = viewer(build, out, args.quick)
+    results["viewer_frames"] = viewer_frames(build, out, args.quick)
     results["machine"]["renderer"] = results["frames"][0]["renderer"]
     results["machine"]["load_average_end"] = os.getloadavg()[0]
     results["run_seconds"] = time.monotonic() - started

@@ -185,6 +185,7 @@ class Viewer {
   std::optional<ScenePicture> sceneDrawn_;    // what it shows
   PixelRect resolvedLast_;                    // what changingPixels was for it
   int sceneSamples_ = 0;
+  bool panelOnlyFrames_ = false;  // EGGSHADE_BENCH_PANEL_ONLY=1
   FrameTimings timings_;
   std::optional<ViewerPanel> panel_;
   PanelStats stats_;
@@ -209,6 +210,9 @@ Viewer::Viewer(const Invocation& inv, Scene scene)
       state_(std::move(scene), inv.common.scenePath.value_or("")),
       shaders_(inv.common.shaderDirectory) {
   if (const char* path = std::getenv("EGGSHADE_LAYOUT_LOG")) layoutLogPath_ = path;
+  // bench/run.py times panel-only frames (a hover, a section opened) as `--frames K` with this
+  // set: the scene is drawn once and then reused, as when only the panel changes.
+  if (const char* v = std::getenv("EGGSHADE_BENCH_PANEL_ONLY")) panelOnlyFrames_ = std::string(v) == "1";
   if (inv.timings) timings_.enable(*inv.timings);
   if (!glVersion_) throw std::runtime_error("the window's context does not provide OpenGL 3.3 core");
   messenger_.emplace(debug_);
@@ -394,7 +398,7 @@ void Viewer::frame(bool fixedRun, bool lastFixedFrame, double seconds) {
                            state_.selectedLight(),
                            state_.probe(),
                            shaderGeneration_};
-  const bool drawn = fixedRun || !sceneDrawn_ || !(*sceneDrawn_ == scene) || probe_.pending();
+  const bool drawn = (fixedRun && !panelOnlyFrames_) || !sceneDrawn_ || !(*sceneDrawn_ == scene) || probe_.pending();
   if (drawn) {
     drawScene(plan);
     stats_.difference = renderer_->differenceStats();

@@ -248,12 +248,21 @@ GLuint Renderer::differenceImage(KeptImage& kept, const FramePlan& plan, const V
 void Renderer::draw(const FramePlan& plan, EggMeshCache& meshes, const FrameTarget& target) {
   assert(target.width == plan.width && target.height == plan.height);
   differenceStats_.reset();
+  // One clear of the whole target when no region has a background of its own (only the
+  // difference's heat map does): a software rasteriser clears a whole target by marking its tiles,
+  // a scissored part by a pass over its samples (side by side and wipe paid two such passes).
+  // The regions' scissors tile the target, so the pixels are the same.
+  const bool clearedWhole =
+      std::none_of(plan.regions.begin(), plan.regions.end(), [](const ViewRegion& r) { return r.difference; });
+  if (clearedWhole) {
+    const PixelRect whole{0, 0, target.width, target.height};
+    applyPass(target, whole, whole, PassState{});
+    clearPass(plan.background);
+  }
   for (std::size_t k = 0; k < plan.regions.size(); ++k) {
     const ViewRegion& region = plan.regions[k];
     if (region.scissor.empty() || region.viewport.empty()) continue;
     if (!region.difference && !region.look.reference) {
-      applyPass(target, region.viewport, region.scissor, PassState{});
-      clearPass(plan.background);
       drawEgg(plan, region, region.look, region.surface, meshes, target, PassState{});
       continue;
     }
@@ -262,8 +271,10 @@ void Renderer::draw(const FramePlan& plan, EggMeshCache& meshes, const FrameTarg
     KeptImage& kept = kept_[std::min(k, kept_.size() - 1)];
     const GLuint image = region.difference ? differenceImage(kept, plan, region, meshes, target.samples)
                                            : referenceImage(kept, plan, region, meshes, target.samples);
-    applyPass(target, region.viewport, region.scissor, PassState{});
-    clearPass(region.difference ? heatBackground() : plan.background);
+    if (region.difference) {
+      applyPass(target, region.viewport, region.scissor, PassState{});
+      clearPass(heatBackground());
+    }
     drawImage(image, region.difference, region, target);
     PassState depthOnly;
     depthOnly.colourWrite = false;
