@@ -83,7 +83,8 @@ void addCommon(CLI::App& app, CommonOptions& o, CommonFlags& f) {
   app.add_option("--height", o.height, "Image height in pixels, 1-16384 (default 800)")
       ->check(integerIn(1, kMaxImageSide))
       ->type_name("H");
-  app.add_option("--shading", f.shading, joined(keysOf(kShadingNames)))->check(CLI::IsMember(keysOf(kShadingNames)));
+  app.add_option("--shading", f.shading, joined(keysOf(kShadingNames)))
+      ->check(CLI::IsMember(keysOf(kShadingNames)));
   app.add_option("--specular", f.specular, "blinn (half vector) | phong (reflection vector)")
       ->check(CLI::IsMember(keysOf(kSpecularModelNames)));
   app.add_option("--subdivisions", o.subdivisions, "Egg subdivisions N, even, 4-2048")->check(kSubdivisions);
@@ -239,7 +240,8 @@ ParseResult parseCommandLine(int argc, char** argv) {
   else
     inv.command = Command::View;
   if (inv.command == Command::View && inv.timings && inv.frames == 0) {
-    std::cerr << "eggshade: error: --timings: needs --frames K, the frames to time (see eggshade view --help)\n";
+    std::cerr
+        << "eggshade: error: --timings: needs --frames K, the frames to time (see eggshade view --help)\n";
     return {std::nullopt, 2};
   }
   if (inv.command == Command::View && inv.screenshot && inv.frames == 0) inv.frames = 1;

@@ -31,14 +31,14 @@ struct CommonOptions {
 struct Invocation {
   Command command = Command::View;
   CommonOptions common;
-  std::string output;                     // render, mesh
-  int frames = 0;                         // bench (default 200), view (0: run until closed)
-  std::optional<std::string> screenshot;  // view
-  std::optional<std::string> timings;     // view: per-phase frame times, JSON
+  std::string output;                           // render, mesh
+  int frames = 0;                               // bench (default 200), view (0: run until closed)
+  std::optional<std::string> screenshot;        // view
+  std::optional<std::string> timings;           // view: per-phase frame times, JSON
   int meshSubdivisions = Scene{}.subdivisions;  // mesh
-  int probeX = 0, probeY = 0;             // probe: the pixel, from the top-left
-  int lesson = 0;                         // view: the lesson to start in (1…), 0 none
-  std::string language = "en";            // view: the lessons' language, en or pl
+  int probeX = 0, probeY = 0;                   // probe: the pixel, from the top-left
+  int lesson = 0;                               // view: the lesson to start in (1…), 0 none
+  std::string language = "en";                  // view: the lessons' language, en or pl
 };
 
 // Outcome of parsing: either an invocation to run, or an exit code after printing help, the

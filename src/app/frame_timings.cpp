@@ -15,7 +15,8 @@ nlohmann::ordered_json summary(std::vector<double> values) {
   if (values.size() > 1) values.erase(values.begin());
   std::sort(values.begin(), values.end());
   auto at = [&](double q) {
-    return values.empty() ? 0.0 : values[std::min(values.size() - 1, std::size_t(q * (values.size() - 1) + 0.5))];
+    return values.empty() ? 0.0
+                          : values[std::min(values.size() - 1, std::size_t(q * (values.size() - 1) + 0.5))];
   };
   return {{"median_ms", at(0.5)}, {"p95_ms", at(0.95)}, {"frames", values.size()}};
 }

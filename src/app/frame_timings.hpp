@@ -28,7 +28,7 @@ class FrameTimings {
   using Clock = std::chrono::steady_clock;
   std::string path_;
   Clock::time_point frameStart_, lapStart_;
-  std::vector<std::string> order_;                  // the phases in the order they ran
+  std::vector<std::string> order_;                 // the phases in the order they ran
   std::map<std::string, std::vector<double>> ms_;  // per phase, one entry a frame
   std::vector<double> total_;
 };

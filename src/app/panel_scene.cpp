@@ -50,12 +50,13 @@ void ViewerPanel::sceneSection(ViewerState& state, bool focusPath) {
   if (focusPath) ImGui::SetNextItemOpen(true);
   if (!ImGui::CollapsingHeader("Scene")) return;
   if (focusPath) ImGui::SetScrollHereY(0.2f);
-  ImGui::TextWrapped("file: %s%s", state.scenePath().empty() ? "(built-in default)" : state.scenePath().c_str(),
+  ImGui::TextWrapped("file: %s%s",
+                     state.scenePath().empty() ? "(built-in default)" : state.scenePath().c_str(),
                      state.unsaved() ? "  (unsaved changes)" : "");
   if (focusPath) ImGui::SetKeyboardFocusHere();  // the path field: type a name, Enter opens it
   // AutoSelectAll: a path is usually replaced as a whole, and O then needs no Ctrl+A.
-  const bool enter =
-      ImGui::InputText("path", &path_, ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_AutoSelectAll);
+  const bool enter = ImGui::InputText(
+      "path", &path_, ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_AutoSelectAll);
   if (ImGui::BeginCombo("recent", nullptr, ImGuiComboFlags_NoPreview)) {
     if (state.recentFiles().empty()) ImGui::TextDisabled("no recent files");
     for (const std::string& f : state.recentFiles())

@@ -48,8 +48,8 @@ void ProbeTracker::log(const std::string& json) {
   }
 }
 
-void ProbeTracker::update(ViewerState& state, const FramePlan& plan, EggMeshCache& meshes, OffscreenTarget& scene,
-                          double windowWidth, double windowHeight) {
+void ProbeTracker::update(ViewerState& state, const FramePlan& plan, EggMeshCache& meshes,
+                          OffscreenTarget& scene, double windowWidth, double windowHeight) {
   const FrameTarget target = scene.target();
   if (const std::optional<ProbeRequest> request = std::exchange(pending_, std::nullopt)) {
     int px = 0, py = 0;

@@ -49,7 +49,6 @@ constexpr int kSettleFrames = 2;
 // While a text field is edited its cursor blinks: the loop wakes this often to draw it.
 constexpr double kCursorBlinkSeconds = 0.5;
 
-
 // eggshade-YYYYmmdd-HHMMSS.png in the working directory, with -2, -3… if taken.
 std::string screenshotName() {
   const std::time_t now = std::time(nullptr);
@@ -58,7 +57,8 @@ std::string screenshotName() {
   char stamp[32];
   std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", &local);
   std::string name = std::string("eggshade-") + stamp + ".png";
-  for (int k = 2; fs::exists(name); ++k) name = std::string("eggshade-") + stamp + "-" + std::to_string(k) + ".png";
+  for (int k = 2; fs::exists(name); ++k)
+    name = std::string("eggshade-") + stamp + "-" + std::to_string(k) + ".png";
   return name;
 }
 
@@ -89,8 +89,9 @@ struct ScenePicture {
   std::optional<ProbeAnchor> probe;
   int shaderGeneration;
   bool operator==(const ScenePicture& o) const {
-    return plan == o.plan && wireframe == o.wireframe && normals == o.normals && lightMarkers == o.lightMarkers &&
-           selected == o.selected && probe == o.probe && shaderGeneration == o.shaderGeneration;
+    return plan == o.plan && wireframe == o.wireframe && normals == o.normals &&
+           lightMarkers == o.lightMarkers && selected == o.selected && probe == o.probe &&
+           shaderGeneration == o.shaderGeneration;
   }
 };
 
@@ -133,7 +134,8 @@ bool sameBackground(const FramePlan& a, const FramePlan& b) {
       a.regions.size() != b.regions.size())
     return false;
   for (std::size_t k = 0; k < a.regions.size(); ++k)
-    if (!(a.regions[k].scissor == b.regions[k].scissor) || !(a.regions[k].viewport == b.regions[k].viewport) ||
+    if (!(a.regions[k].scissor == b.regions[k].scissor) ||
+        !(a.regions[k].viewport == b.regions[k].viewport) ||
         a.regions[k].difference != b.regions[k].difference)
       return false;
   return true;
@@ -181,9 +183,9 @@ class Viewer {
   ViewerConfig config_;
   std::optional<ImGuiPlatform> imguiPlatform_;
   std::optional<ImGuiRenderer> imguiRenderer_;
-  std::unique_ptr<OffscreenTarget> scene_;    // the scene's image, multisampled and resolved
-  std::optional<ScenePicture> sceneDrawn_;    // what it shows
-  PixelRect resolvedLast_;                    // what changingPixels was for it
+  std::unique_ptr<OffscreenTarget> scene_;  // the scene's image, multisampled and resolved
+  std::optional<ScenePicture> sceneDrawn_;  // what it shows
+  PixelRect resolvedLast_;                  // what changingPixels was for it
   int sceneSamples_ = 0;
   bool panelOnlyFrames_ = false;  // EGGSHADE_BENCH_PANEL_ONLY=1
   FrameTimings timings_;
@@ -262,9 +264,11 @@ void Viewer::placeSceneArea(const Size& window) {
 }
 
 Picture Viewer::picture(const FramePlan& plan) const {
-  return {state_.snapshot(),     plan,           window_.windowSize(),
-          shaderGeneration_,     probe_.signature(), stats_.shaderLog,
-          panel_->fileMessage(), stats_.difference,  errorCurve_.points().size()};
+  return {state_.snapshot(),          plan,
+          window_.windowSize(),       shaderGeneration_,
+          probe_.signature(),         stats_.shaderLog,
+          panel_->fileMessage(),      stats_.difference,
+          errorCurve_.points().size()};
 }
 
 bool Viewer::wantsFrame() const {
@@ -378,8 +382,8 @@ void Viewer::frame(bool fixedRun, bool lastFixedFrame, double seconds) {
   for (const InputEvent& e : events) state_.handle(e, mouseCaptured, keyboardCaptured);
   if (auto request = state_.takeProbeRequest()) probe_.pick(*request);
   state_.animate(seconds);
-  if (!mouseCaptured && (state_.overDivider(io.MousePos.x) ||
-                         (state_.dragging() && state_.overDivider(state_.dividerX()))))
+  if (!mouseCaptured &&
+      (state_.overDivider(io.MousePos.x) || (state_.dragging() && state_.overDivider(state_.dividerX()))))
     ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeEW);
   panel_->build(state_, stats_, probe_.display());
   placeSceneArea(win);
@@ -398,7 +402,8 @@ void Viewer::frame(bool fixedRun, bool lastFixedFrame, double seconds) {
                            state_.selectedLight(),
                            state_.probe(),
                            shaderGeneration_};
-  const bool drawn = (fixedRun && !panelOnlyFrames_) || !sceneDrawn_ || !(*sceneDrawn_ == scene) || probe_.pending();
+  const bool drawn =
+      (fixedRun && !panelOnlyFrames_) || !sceneDrawn_ || !(*sceneDrawn_ == scene) || probe_.pending();
   if (drawn) {
     drawScene(plan);
     stats_.difference = renderer_->differenceStats();

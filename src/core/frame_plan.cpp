@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
-
 #include <glm/trigonometric.hpp>
 
 #include "core/name_table.hpp"
@@ -107,7 +106,8 @@ FramePlan planFrame(const Scene& scene, const FrameOptions& options, int width, 
     r.surface = options.surface;
     return r;
   };
-  const EggLook left = lookOf(options.left, scene.subdivisions), right = lookOf(options.right, scene.subdivisions);
+  const EggLook left = lookOf(options.left, scene.subdivisions),
+                right = lookOf(options.right, scene.subdivisions);
   switch (options.layout) {
     case Layout::Single:
       plan.regions.push_back(region(whole, area, {scene.shading, scene.subdivisions, false}));

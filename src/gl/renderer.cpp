@@ -12,7 +12,8 @@ namespace eggshade {
 namespace {
 
 const char* fragmentFile(int kind) {
-  static const char* const files[] = {"gouraud.frag", "phong.frag", "flat.frag", "normals.frag", "coverage.frag"};
+  static const char* const files[] = {"gouraud.frag", "phong.frag", "flat.frag", "normals.frag",
+                                      "coverage.frag"};
   return files[kind];
 }
 
@@ -110,8 +111,9 @@ MeshBuffers& Renderer::buffersFor(const EggMesh& mesh) {
   return buffers_[lastBuffers_];
 }
 
-void Renderer::drawEgg(const FramePlan& plan, const ViewRegion& region, const EggLook& look, SurfaceView surface,
-                       EggMeshCache& meshes, const FrameTarget& target, const PassState& state) {
+void Renderer::drawEgg(const FramePlan& plan, const ViewRegion& region, const EggLook& look,
+                       SurfaceView surface, EggMeshCache& meshes, const FrameTarget& target,
+                       const PassState& state) {
   MeshBuffers& buffers = buffersFor(meshes.get(look.subdivisions));
   applyPass(target, region.viewport, region.scissor, state);
   const Kind kind = surface == SurfaceView::Normals    ? Kind::Normals
@@ -129,7 +131,8 @@ void Renderer::drawEgg(const FramePlan& plan, const ViewRegion& region, const Eg
   buffers.draw(trianglesPerFlush_);
 }
 
-void Renderer::drawImage(GLuint texture, bool topRowFirst, const ViewRegion& region, const FrameTarget& target) {
+void Renderer::drawImage(GLuint texture, bool topRowFirst, const ViewRegion& region,
+                         const FrameTarget& target) {
   if (!imageProgram_) {
     imageProgram_.emplace(ShaderLibrary(), "image.vert", "image.frag", "kept image program");
     imageAt_ = imageProgram_->location("u_image");
@@ -238,7 +241,8 @@ GLuint Renderer::differenceImage(KeptImage& kept, const FramePlan& plan, const V
     }
     glBindTexture(GL_TEXTURE_2D, kept.heatMap.get());
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, heat.width, heat.height, 0, GL_RGBA, GL_UNSIGNED_BYTE, heat.rgba.data());
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, heat.width, heat.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                 heat.rgba.data());
     glBindTexture(GL_TEXTURE_2D, 0);
   }
   differenceStats_ = kept.stats;
@@ -252,8 +256,8 @@ void Renderer::draw(const FramePlan& plan, EggMeshCache& meshes, const FrameTarg
   // difference's heat map does): a software rasteriser clears a whole target by marking its tiles,
   // a scissored part by a pass over its samples (side by side and wipe paid two such passes).
   // The regions' scissors tile the target, so the pixels are the same.
-  const bool clearedWhole =
-      std::none_of(plan.regions.begin(), plan.regions.end(), [](const ViewRegion& r) { return r.difference; });
+  const bool clearedWhole = std::none_of(plan.regions.begin(), plan.regions.end(),
+                                         [](const ViewRegion& r) { return r.difference; });
   if (clearedWhole) {
     const PixelRect whole{0, 0, target.width, target.height};
     applyPass(target, whole, whole, PassState{});
