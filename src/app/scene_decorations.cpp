@@ -96,14 +96,18 @@ void legend(ImDrawList* draw, const ViewRegion& region, double sx, double sy, fl
     draw->AddLine(ImVec2(x + barWidth, ty), ImVec2(x + barWidth + 4 * scale, ty), IM_COL32(220, 220, 220, 255));
     draw->AddText(ImVec2(x + barWidth + 6 * scale, ty - ImGui::GetFontSize() / 2), IM_COL32(230, 230, 230, 255), text);
   }
+  // The heading and the numbers end at the region's right edge, measured in the panel's font
+  // (its width depends on the font and the UI scale): they stay beside the egg, not over it.
+  const float right = float((v.x + v.width) * sx) - 8 * scale;
   char heading[64];
-  std::snprintf(heading, sizeof heading, "|left - right|, steps (gain x%d)", region.gain);
-  label(draw, ImVec2(x - 150 * scale, y - ImGui::GetFontSize() * 2.2f), heading, 4 * scale);
+  std::snprintf(heading, sizeof heading, "|left - right|\nsteps, gain x%d", region.gain);
+  const ImVec2 headingSize = ImGui::CalcTextSize(heading);
+  label(draw, ImVec2(right - headingSize.x, y - headingSize.y - 12 * scale), heading, 4 * scale);
   if (!stats) return;
   char lines[160];
   std::snprintf(lines, sizeof lines, "mean %.2f  max %d steps\nover 4: %.1f %%  over 16: %.1f %%\nof %zu egg pixels",
                 stats->mean, stats->max, 100 * stats->shareOver4, 100 * stats->shareOver16, stats->eggPixels);
-  label(draw, ImVec2(x - 150 * scale, y + barHeight + 12 * scale), lines, 4 * scale);
+  label(draw, ImVec2(right - ImGui::CalcTextSize(lines).x, y + barHeight + 12 * scale), lines, 4 * scale);
 }
 
 }  // namespace

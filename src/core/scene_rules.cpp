@@ -27,7 +27,8 @@ std::string mustBe(const std::string& allowed, const std::string& got) {
   return "must be " + allowed + " (got " + got + ")";
 }
 
-std::string formatNumber(double x) { return nlohmann::json(x).dump(); }
+// x + 0.0 turns −0 into +0 (IEEE: −0 + +0 = +0): a file never says "-0.0" (README "Scene files").
+std::string formatNumber(double x) { return nlohmann::json(x + 0.0).dump(); }
 
 // From formatNumber rather than std::to_chars, which Emscripten's libc++ (the browser build's)
 // lacks for floating point: the same digits in both builds.

@@ -902,7 +902,15 @@ show_everything() {
   point_widget menu.view click
   point_widget menu.expand_all click
   wait_widget_gone menu.expand_all
+  # The egg is framed beside the panel: where it is now, not where it was when the viewer started.
+  wait_settled || fail "unstable after Expand all"
+  read_layout
   probe_click $(egg_point 0.4 0.4)
+  local deadline=$((SECONDS + TIMEOUT))
+  until where probe_window >/dev/null; do
+    [ $SECONDS -gt $deadline ] && fail "the probe click at $(egg_point 0.4 0.4) showed no Probe window"
+    sleep 0.2
+  done
   key shift+1
   sleep 0.5
 }
