@@ -8,10 +8,15 @@ add_library(eggshade_app STATIC
   ${EGGSHADE_BUILD_INFO_SOURCE}
   error_curve.cpp
   errors.cpp
+  file_browser.cpp
   lessons.cpp
+  light_rigs.cpp
   page_options.cpp
   probe_json.cpp
+  toasts.cpp
   typed_values.cpp
+  undo_history.cpp
+  viewer_commands.cpp
   viewer_presets.cpp
   viewer_state.cpp
 )
@@ -22,9 +27,13 @@ if(EGGSHADE_HAVE_VIEWER)
     frame_timings.cpp
     layout_log.cpp
     panel_comparison.cpp
+    panel_dialogs.cpp
+    panel_files.cpp
     panel_lights.cpp
+    panel_menu.cpp
     panel_probe.cpp
     panel_scene.cpp
+    panel_toasts.cpp
     panel_widgets.cpp
     probe_tracker.cpp
     scene_decorations.cpp

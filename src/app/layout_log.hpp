@@ -4,6 +4,7 @@
 // instead of hard-coding pixel boxes.
 #pragma once
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -34,6 +35,15 @@ struct ScreenLayout {
   std::vector<Region> regions;
   std::optional<ScreenRect> sceneArea;  // where the egg is framed, beside the panel
   std::optional<DifferenceStats> difference;  // the difference view's numbers, when shown
+  // What the panel draws besides itself: a modal dialog (the unsaved-changes dialog, the file
+  // browser), named widgets the tests click ("menu.file", "dialog.discard"...), the toasts'
+  // texts, how far each window's content reached past its right edge (0: no text cut), the UI
+  // scale.
+  std::optional<ScreenRect> dialog;
+  std::map<std::string, ScreenRect> widgets;
+  std::vector<std::string> toasts;
+  std::map<std::string, double> overflow;
+  double uiScale = 1;
 };
 
 // The regions of `plan` (framebuffer pixels) in window coordinates, with the egg's outline.

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iterator>
+#include <string>
 
 #include "app/lessons.hpp"
 #include "app/panel_widgets.hpp"
@@ -90,8 +91,12 @@ void ViewerPanel::comparisonSection(ViewerState& state, const PanelStats& stats)
   ViewOptions& v = state.view;
   int layout = static_cast<int>(v.layout);
   for (const LayoutName& n : kLayoutNames) {
-    if (n.layout == Layout::Side || n.layout == Layout::Difference) ImGui::SameLine();  // two a row
+    // Two a row where they fit (a large UI scale in a narrow panel: one a row).
+    if (n.layout == Layout::Side || n.layout == Layout::Difference)
+      sameLineIfFits(ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x +
+                     ImGui::CalcTextSize(n.label).x);
     ImGui::RadioButton(n.label, &layout, int(n.layout));
+    mark(std::string("layout.") + n.label);
   }
   v.layout = static_cast<Layout>(layout);
   help(
@@ -110,13 +115,24 @@ void ViewerPanel::comparisonSection(ViewerState& state, const PanelStats& stats)
       v.split = split / 100.0;
   }
   if (v.layout == Layout::Difference) {
-    ImGui::SliderInt("gain", &v.diffGain, kMinDiffGain, kMaxDiffGain, "x%d",
-                     ImGuiSliderFlags_AlwaysClamp | ImGuiSliderFlags_Logarithmic);
+    // The gains as a list (a slider's handle would cover its own "x4"); --diff-gain may have set
+    // one between the powers of two, shown as it is.
+    char preview[8];
+    std::snprintf(preview, sizeof preview, "x%d", v.diffGain);
+    if (ImGui::BeginCombo("gain", preview)) {
+      for (int gain = kMinDiffGain; gain <= kMaxDiffGain; gain *= 2) {
+        char text[8];
+        std::snprintf(text, sizeof text, "x%d", gain);
+        if (ImGui::Selectable(text, gain == v.diffGain)) v.diffGain = gain;
+      }
+      ImGui::EndCombo();
+    }
+    mark("gain");
     if (stats.difference) {
       const DifferenceStats& d = *stats.difference;
-      ImGui::Text("mean %.2f, max %d steps (8-bit)", d.mean, d.max);
-      ImGui::Text("over 4: %.1f %%, over 16: %.1f %% of %zu egg pixels", 100 * d.shareOver4, 100 * d.shareOver16,
-                  d.eggPixels);
+      ImGui::TextWrapped("mean %.2f, max %d steps (8-bit)", d.mean, d.max);
+      ImGui::TextWrapped("over 4: %.1f %%, over 16: %.1f %% of %zu egg pixels", 100 * d.shareOver4,
+                         100 * d.shareOver16, d.eggPixels);
     }
   }
   errorCurveSection(state);
@@ -171,7 +187,7 @@ void ViewerPanel::lessonsSection(ViewerState& state) {
   ImGui::BeginDisabled(active == 0);
   if (ImGui::Button(words.previous.in(language))) state.startLesson(active - 1);
   ImGui::EndDisabled();
-  ImGui::SameLine();
+  sameLineIfFits(buttonWidth(words.next.in(language)));
   ImGui::BeginDisabled(active + 1 >= lessonCount());
   if (ImGui::Button(words.next.in(language))) state.startLesson(active + 1);
   ImGui::EndDisabled();
