@@ -8,6 +8,7 @@ add_executable(unit_tests
   test_camera.cpp
   test_lighting.cpp
   test_image.cpp
+  test_terminal_text.cpp
 )
 target_link_libraries(unit_tests PRIVATE eggshade_model eggshade_warnings GTest::gtest_main)  # no GL
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60)

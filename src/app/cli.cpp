@@ -7,6 +7,7 @@
 #include <map>
 
 #include "core/egg.hpp"
+#include "core/terminal_text.hpp"
 
 namespace eggshade {
 namespace {
@@ -36,7 +37,7 @@ const CLI::Validator kSubdivisions(
     [](std::string& value) -> std::string {
       long long n = 0;
       if (!CLI::detail::lexical_cast(value, n) || !isValidSubdivisions(n))
-        return "must be an even integer 4-2048 (got " + value + ")";
+        return "must be an even integer 4-2048 (got " + terminalSafe(value) + ")";
       return {};
     },
     "EVEN 4-2048");
@@ -47,8 +48,8 @@ CLI::Validator integerIn(long long min, long long max) {
       [min, max](std::string& value) -> std::string {
         long long n = 0;
         if (!CLI::detail::lexical_cast(value, n) || n < min || n > max)
-          return "must be an integer " + std::to_string(min) + "-" + std::to_string(max) + " (got " + value +
-                 ")";
+          return "must be an integer " + std::to_string(min) + "-" + std::to_string(max) + " (got " +
+                 terminalSafe(value) + ")";
         return {};
       },
       "");  // the option's help text states the range
@@ -90,12 +91,13 @@ void finishCommon(CommonOptions& o, const CommonFlags& f) {
   if (!f.terms.empty()) o.termMask = kTerms.at(f.terms);
 }
 
-// CLI11's messages may span lines; the contract wants one.
+// CLI11's messages may span lines; the contract wants one. They quote what was typed (an
+// unknown flag, a value) unescaped, so the whole line goes through the terminal guard.
 std::string oneLine(std::string text) {
   for (char& c : text)
     if (c == '\n') c = ' ';
   while (!text.empty() && text.back() == ' ') text.pop_back();
-  return text;
+  return terminalSafe(text, kMessageLineBytes);
 }
 
 }  // namespace

@@ -16,6 +16,7 @@
 #include "core/obj_export.hpp"
 #include "core/probe.hpp"
 #include "core/scene_json.hpp"
+#include "core/terminal_text.hpp"
 #include "gl/debug.hpp"
 #include "gl/offscreen_target.hpp"
 #include "gl/renderer.hpp"
@@ -85,10 +86,18 @@ int guarded(F body) {
 }  // namespace
 
 void reportError(const std::string& text) {
-  // Multi-line texts (a GLSL compiler log) keep their first line on the error line.
+  // Multi-line texts (a GLSL compiler log) keep their first line on the error line. Every piece
+  // of user text in a message was escaped where it was quoted; the lines are guarded once more
+  // as a whole (an idempotent pass), so nothing raw reaches the terminal whatever its source.
   const std::size_t newline = text.find('\n');
-  std::cerr << "eggshade: error: " << text.substr(0, newline) << "\n";
-  if (newline != std::string::npos) std::cerr << text.substr(newline + 1) << "\n";
+  std::cerr << "eggshade: error: "
+            << terminalSafe(std::string_view(text).substr(0, newline), kMessageLineBytes) << "\n";
+  for (std::size_t start = newline; start != std::string::npos;) {
+    const std::size_t end = text.find('\n', start + 1);
+    std::cerr << terminalSafe(std::string_view(text).substr(start + 1, end - start - 1), kMessageLineBytes)
+              << "\n";
+    start = end;
+  }
 }
 
 int runRender(const Invocation& inv) {

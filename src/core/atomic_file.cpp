@@ -11,6 +11,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/terminal_text.hpp"
+
 namespace eggshade {
 namespace {
 
@@ -21,7 +23,7 @@ std::string directoryOf(const std::string& path) {
 }
 
 [[noreturn]] void fail(const std::string& path, const char* what, int error) {
-  throw std::runtime_error(path + ": " + what + ": " + std::strerror(error));
+  throw std::runtime_error(terminalSafe(path, kQuotedPathBytes) + ": " + what + ": " + std::strerror(error));
 }
 
 // The process's umask without changing it: umask(2) can only read it by setting it, and setting

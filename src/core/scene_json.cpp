@@ -15,17 +15,15 @@
 
 #include "core/atomic_file.hpp"
 #include "core/egg.hpp"
+#include "core/terminal_text.hpp"
 
 namespace eggshade {
 namespace {
 
 using nlohmann::json;
 
-std::string describe(const json& value) {
-  std::string text = value.dump();
-  if (text.size() > 40) text = text.substr(0, 37) + "...";
-  return text;
-}
+// A value as the message quotes it: JSON, escaped for the terminal, at most 40 bytes.
+std::string describe(const json& value) { return terminalSafe(value.dump(), 40); }
 
 std::string formatNumber(double x) { return json(x).dump(); }
 
@@ -52,8 +50,10 @@ class Reader {
     }
   }
 
+  // The key is the user's text (an unknown key is quoted as it was typed): escaped and bounded.
   static std::string join(const std::string& path, const std::string& key) {
-    return path.empty() ? key : path + "." + key;
+    const std::string safe = terminalSafe(key);
+    return path.empty() ? safe : path + "." + safe;
   }
 
   double number(const json& value, const std::string& path, double min, double max,
@@ -230,30 +230,21 @@ std::string locate(std::string_view text, std::size_t byte) {
 }
 
 // nlohmann's messages start with "[json.exception.parse_error.101] parse error at line 1,
-// column 2: "; keep only what follows (we say where ourselves), and escape the bytes it quotes
-// from the file so that invalid UTF-8 or control characters never reach the terminal raw.
+// column 2: "; keep only what follows (we say where ourselves). It quotes the token it stopped
+// at, which is the file's text and may be long: escaped and bounded like every quote.
 std::string syntaxDetail(const std::string& what) {
   std::string detail = what;
   if (detail.rfind("[json.exception.", 0) == 0) detail = detail.substr(detail.find("] ") + 2);
   if (detail.rfind("parse error", 0) == 0 && detail.find(": ") != std::string::npos)
     detail = detail.substr(detail.find(": ") + 2);
-  std::string safe;
-  for (unsigned char c : detail) {
-    if (c >= 0x20 && c < 0x7f) {
-      safe += static_cast<char>(c);
-    } else {
-      char escaped[8];
-      std::snprintf(escaped, sizeof escaped, "\\x%02x", c);
-      safe += escaped;
-    }
-  }
-  return safe;
+  return terminalSafe(detail, 160);
 }
 
 }  // namespace
 
 SceneError::SceneError(std::string source, std::string field, std::string detail)
-    : std::runtime_error(source + ": " + field + ": " + detail),
+    // The file name is the user's text; the field and the detail quote only escaped pieces.
+    : std::runtime_error(terminalSafe(source, kQuotedPathBytes) + ": " + field + ": " + detail),
       source_(std::move(source)),
       field_(std::move(field)),
       detail_(std::move(detail)) {}
@@ -276,7 +267,7 @@ Scene parseScene(std::string_view text, const std::string& sourceName) {
     for (std::size_t k = 1; k < frames.size(); ++k) {  // the parent's key or index names frame k
       const Frame& parent = frames[k - 1];
       out += parent.isArray ? "[" + std::to_string(parent.completed) + "]"
-                            : (out.empty() ? "" : ".") + parent.key;
+                            : (out.empty() ? "" : ".") + terminalSafe(parent.key);
     }
     return out;
   };
@@ -300,7 +291,7 @@ Scene parseScene(std::string_view text, const std::string& sourceName) {
         object.key = parsed.get<std::string>();
         if (!object.keys.insert(object.key).second && duplicate.empty()) {
           const std::string container = path();
-          duplicate = container.empty() ? object.key : container + "." + object.key;
+          duplicate = Reader::join(container, object.key);
         }
         break;
       }

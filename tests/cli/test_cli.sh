@@ -20,12 +20,34 @@ expect_exit() {
   out=$(cat "$work/out"); err=$(cat "$work/err")
   if [[ $got == "$rc" ]]; then pass; else fail "$name: exit $got, expected $rc; stderr: $err"; fi
 }
-# expect_one_error_line NAME PATTERN: stderr is exactly one line, "eggshade: error: ", matching PATTERN.
+# terminal_safe FILE: valid UTF-8, no control character but the final newline, no C1 control,
+# no bidirectional control or line separator, at most 4 KiB (README, "Robustness rules").
+terminal_safe() {
+  python3 - "$1" <<'PY'
+import sys
+data = open(sys.argv[1], 'rb').read()
+text = data.decode('utf-8')  # raises on invalid UTF-8
+body = text[:-1] if text.endswith('\n') else text
+bad = [c for c in body if ord(c) < 0x20 or 0x7f <= ord(c) <= 0x9f or c in '\u061c\u200e\u200f\u2028\u2029'
+       or 0x202a <= ord(c) <= 0x202e or 0x2066 <= ord(c) <= 0x2069]
+assert not bad, 'raw control characters: %r' % bad
+assert len(data) <= 4200, '%d bytes' % len(data)
+PY
+}
+# expect_one_error_line NAME PATTERN: stderr is exactly one line, "eggshade: error: ", matching
+# PATTERN, and safe to show on a terminal.
 expect_one_error_line() {
   local name=$1 pattern=$2
   local lines; lines=$(printf '%s' "$err" | grep -c '')
-  if [[ $lines == 1 && $err == "eggshade: error: "* && $err =~ $pattern ]]; then pass
-  else fail "$name: stderr should be one 'eggshade: error:' line matching /$pattern/, got: $err"; fi
+  if [[ $lines == 1 && $err == "eggshade: error: "* && $err =~ $pattern ]] && terminal_safe "$work/err" 2>/dev/null; then pass
+  else fail "$name: stderr should be one terminal-safe 'eggshade: error:' line matching /$pattern/, got: ${err:0:400}"; fi
+}
+# expect_one_error_line_containing NAME TEXT: as above, with TEXT as a literal part of the line.
+expect_one_error_line_containing() {
+  local name=$1 text=$2
+  local lines; lines=$(printf '%s' "$err" | grep -c '')
+  if [[ $lines == 1 && $err == "eggshade: error: "* && $err == *"$text"* ]] && terminal_safe "$work/err" 2>/dev/null; then pass
+  else fail "$name: stderr should be one terminal-safe 'eggshade: error:' line containing '$text', got: ${err:0:400}"; fi
 }
 expect_no_leftovers() {  # no output file and no temporary file in DIR
   local name=$1 dir=$2 file=$3
@@ -178,6 +200,22 @@ if [[ $(id -u) != 0 ]]; then  # root ignores directory permissions
   expect_no_leftovers "read-only directory" "$work/ro" "$work/ro/x.png"
 fi
 [[ -z $(ls -A "$work" | grep -F '.tmp-') ]] && pass || fail "temporary files left: $(ls -A "$work")"
+
+# --- user text in messages is escaped and bounded (README, "Robustness rules")
+expect_exit "escape sequence in a value" 2 "$EGGSHADE" render --shading $'\e]0;owned\a' -o "$work/x.png"
+expect_one_error_line_containing "escape sequence in a value" '\x1b]0;owned\x07'
+expect_exit "newline in a number" 2 "$EGGSHADE" render --width $'12\neggshade: error: forged' -o "$work/x.png"
+expect_one_error_line_containing "newline in a number" '(got 12\neggshade: error: forged)'
+expect_exit "C1 control in a value" 2 "$EGGSHADE" render --terms $'\xc2\x9b31m' -o "$work/x.png"
+expect_one_error_line_containing "C1 control in a value" '\u009b31m'
+expect_exit "invalid UTF-8 in a value" 2 "$EGGSHADE" render --specular $'\xff\xfe' -o "$work/x.png"
+expect_one_error_line_containing "invalid UTF-8 in a value" '\xff\xfe'
+expect_exit "a 100 kB value" 2 "$EGGSHADE" render --subdivisions "$(head -c 100000 /dev/zero | tr '\0' 7)" -o "$work/x.png"
+expect_one_error_line "a 100 kB value" 'subdivisions.*777\.\.\.'
+expect_exit "escape sequence in a scene name" 1 "$EGGSHADE" render --scene "$work/"$'\e[2J.json' -o "$work/x.png"
+expect_one_error_line_containing "escape sequence in a scene name" "$work/\x1b[2J.json: (file): cannot be read"
+expect_exit "escape sequence in an output name" 1 "$EGGSHADE" mesh --subdivisions 4 -o "$work/none/"$'\e[2J.obj'
+expect_one_error_line_containing "escape sequence in an output name" "$work/none/\x1b[2J.obj"
 
 echo "cli: $passed passed, $failed failed"
 [[ $failed == 0 ]]

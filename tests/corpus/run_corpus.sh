@@ -10,6 +10,20 @@ work=$(mktemp -d)
 trap 'chmod -R u+rwx "$work" 2>/dev/null; rm -rf "$work"' EXIT
 passed=0 failed=0
 fail() { failed=$((failed + 1)); echo "FAIL: $*"; }
+# terminal_safe FILE: valid UTF-8, no control character but the final newline, no C1 control,
+# no bidirectional control or line separator, at most 4 KiB (README, "Robustness rules").
+terminal_safe() {
+  python3 - "$1" <<'PY'
+import sys
+data = open(sys.argv[1], 'rb').read()
+text = data.decode('utf-8')  # raises on invalid UTF-8
+body = text[:-1] if text.endswith('\n') else text
+bad = [c for c in body if ord(c) < 0x20 or 0x7f <= ord(c) <= 0x9f or c in '\u061c\u200e\u200f\u2028\u2029'
+       or 0x202a <= ord(c) <= 0x202e or 0x2066 <= ord(c) <= 0x2069]
+assert not bad, 'raw control characters: %r' % bad
+assert len(data) <= 4200, '%d bytes' % len(data)
+PY
+}
 
 # check FILE FRAGMENT [RUNNER...]: one scene through `render`, then through `probe`.
 check() {
@@ -19,12 +33,13 @@ check() {
     local args=(--scene "$file" --width 8 --height 8)
     [[ $sub == render ]] && args+=(--output "$work/out.png") || args+=(--x 1 --y 1)
     timeout 20 "$@" "$EGGSHADE" "$sub" "${args[@]}" >"$work/stdout" 2>"$work/stderr"
-    local rc=$? err; err=$(cat "$work/stderr")
+    local rc=$? err; err=$(head -c 600 "$work/stderr")  # a failure shows the start, never a 1 MB line
     if [[ $rc != 1 ]]; then fail "$sub $file: exit $rc (expected 1): $err"; continue; fi
     if [[ $(grep -c '' "$work/stderr") != 1 || $err != "eggshade: error: $file: "* ]]; then
       fail "$sub $file: not one 'eggshade: error: $file: ...' line: $err"; continue
     fi
     if [[ $err != *"$fragment"* ]]; then fail "$sub $file: message lacks '$fragment': $err"; continue; fi
+    if ! terminal_safe "$work/stderr" 2>"$work/why"; then fail "$sub $file: message not terminal-safe: $(tail -n 1 "$work/why")"; continue; fi
     if [[ -e $work/out.png || -s $work/stdout ]]; then fail "$sub $file: output produced"; rm -f "$work/out.png"; continue; fi
     passed=$((passed + 1))
   done
@@ -54,6 +69,17 @@ else
   check "$work/unreadable.json" "cannot be read: Permission denied"
 fi
 count=$((count + 3))
+
+# A key of 900 kB (inside the 1 MiB limit): quoted cut to a bounded length, not as a 900 kB line.
+python3 -c 'import sys; open(sys.argv[1], "w").write("{\"" + "k" * 900000 + "\": 1}")' "$work/huge-key.json"
+check "$work/huge-key.json" "kkkk...: unknown key"
+# A path with an escape sequence and a newline in it, not there: the name is escaped too.
+weird="$work/"$'bad\e[31m\nname.json'
+timeout 20 "$EGGSHADE" render --scene "$weird" --output "$work/out.png" 2>"$work/stderr"
+rc=$? err=$(cat "$work/stderr")
+if [[ $rc == 1 && $(grep -c '' "$work/stderr") == 1 && $err == "eggshade: error: $work/bad\x1b[31m\nname.json: (file): cannot be read"* ]] &&
+  terminal_safe "$work/stderr"; then passed=$((passed + 1)); else fail "escaped file name: exit $rc: $err"; fi
+count=$((count + 2))
 
 echo "corpus: $count scene files, $passed passed, $failed failed"
 [[ $failed == 0 && $count -ge 40 ]]
