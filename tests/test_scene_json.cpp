@@ -164,6 +164,13 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{R"({"camera": {"distance": 201}})", "camera.distance", "1-200"},
         BadCase{R"({"camera": {"fov": 5}})", "camera.fov", "10-120"},
         BadCase{R"({"camera": {"azimuth": 1e999}})", "line 1, column 24", "finite doubles"},
+        // Located where the number is, not where its digits first appear (here in a string).
+        BadCase{"{\"shading\": \"1e400\",\n \"ambient\": [1e400, 0, 0]}", "line 2, column 14",
+                "finite doubles"},
+        BadCase{R"({"ambient": [0.2, 0.2, 1e-400]})", "line 1, column 24", "at least about 4.9e-324"},
+        BadCase{
+            R"({"ambient": [0.2, -0.0000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000001, 0]})",
+            "line 1, column 19", "which would silently become 0"},
         BadCase{R"({"background": [0, 0, NaN]})", "line 1, column 23", "invalid JSON"},
         BadCase{R"({"format": "other"})", "format", "\"eggshade-scene\""},
         BadCase{R"({"version": 2})", "version", "must be 1"},
@@ -179,6 +186,25 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"{\"shading\": \"ph\xffong\"}", "line 1, column 16", "invalid JSON"},
         BadCase{R"({"a": [[[[[[[[[[[[[[[[[[[[1]]]]]]]]]]]]]]]]]]]]})", "(top level)",
                 "nested more than 16"}));
+
+TEST(SceneJson, NumbersAtTheEdgesOfDoubleAreReadExactly) {
+  EXPECT_EQ(parseScene(R"({"camera": {"azimuth": 5e-324}})", "t.json").camera.azimuth, 5e-324);  // subnormal
+  EXPECT_EQ(parseScene(R"({"camera": {"azimuth": -0.0e-999}})", "t.json").camera.azimuth, 0.0);  // a zero
+  EXPECT_EQ(parseScene(R"({"camera": {"azimuth": 1.7976931348623157e308}})", "t.json").camera.azimuth,
+            1.7976931348623157e308);
+}
+
+TEST(SceneJson, NothingAfterANulByteIsIgnored) {
+  // nlohmann's lexer takes a NUL for the end of the input; the scene reader must not.
+  const std::string text("{\"shading\": \"flat\"}\0{\"shading\": [", 32);
+  try {
+    parseScene(text, "nul.json");
+    FAIL() << "accepted a scene with a NUL byte";
+  } catch (const SceneError& e) {
+    EXPECT_EQ(e.field(), "line 1, column 20");
+    EXPECT_NE(std::string(e.what()).find("NUL byte"), std::string::npos) << e.what();
+  }
+}
 
 TEST(SceneJson, VeryDeepNestingIsRejectedWithoutExhaustingTheStack) {
   const std::string deep = "{\"a\": " + std::string(100000, '[') + std::string(100000, ']') + "}";

@@ -9,7 +9,6 @@
 #include <fstream>
 #include <initializer_list>
 #include <nlohmann/json.hpp>
-#include <set>
 #include <sstream>
 #include <vector>
 
@@ -249,80 +248,189 @@ SceneError::SceneError(std::string source, std::string field, std::string detail
       field_(std::move(field)),
       detail_(std::move(detail)) {}
 
-Scene parseScene(std::string_view text, const std::string& sourceName) {
-  // Duplicate keys and nesting depth are checked while parsing: nlohmann would otherwise keep the
-  // last duplicate silently, and deep nesting costs stack when the document is destroyed. The
-  // frames track the JSON path, so that a duplicate is named as lights[1].distance.
+namespace {
+
+// The parser's input: the bytes of the text, with the furthest position read kept where the SAX
+// handler can see it (nlohmann tells a handler where it is only on errors).
+class TrackingIterator {
+ public:
+  using iterator_category = std::input_iterator_tag;
+  using value_type = char;
+  using difference_type = std::ptrdiff_t;
+  using pointer = const char*;
+  using reference = const char&;
+  TrackingIterator(const char* at, const char** furthest) : at_(at), furthest_(furthest) {}
+  reference operator*() const { return *at_; }
+  TrackingIterator& operator++() {
+    *furthest_ = ++at_;
+    return *this;
+  }
+  bool operator==(const TrackingIterator& other) const { return at_ == other.at_; }
+  bool operator!=(const TrackingIterator& other) const { return at_ != other.at_; }
+
+ private:
+  const char* at_;
+  const char** furthest_;
+};
+
+// Builds the document as nlohmann's own DOM parser does, in time linear in the input, and checks
+// while it parses what the document cannot show afterwards: duplicate keys (nlohmann keeps the
+// last one), the nesting depth (deep nesting costs stack when the document is destroyed), and
+// numbers too small for a double (strtod rounds 1e-400 to 0 without a word). The first problem
+// stops the parse. (nlohmann's callback parser, used before, scans the whole parent container
+// for discarded values at the end of every object: quadratic in `[{},{},…]`.)
+class SceneSax {
+ public:
+  enum class Problem { None, Syntax, NumberRange, TooSmall, TooDeep, Duplicate };
+
+  SceneSax(std::string_view text, const char* const* furthest) : text_(text), furthest_(furthest) {}
+
+  bool null() { return value(nullptr); }
+  bool boolean(bool b) { return value(b); }
+  bool number_integer(json::number_integer_t n) { return value(n); }
+  bool number_unsigned(json::number_unsigned_t n) { return value(n); }
+  bool number_float(json::number_float_t x, const std::string& token) {
+    if (x == 0 && token.find_first_of("123456789") < token.find_first_of("eE")) {
+      // The token ends where reading stopped, or one byte before (the lexer reads one ahead).
+      const std::size_t read = static_cast<std::size_t>(*furthest_ - text_.data());
+      std::size_t start = read >= token.size() ? read - token.size() : 0;
+      if (text_.substr(start, token.size()) != token && start > 0) --start;
+      return stop(Problem::TooSmall, start + 1, token);
+    }
+    return value(x);
+  }
+  bool string(std::string& text) { return value(std::move(text)); }
+  bool binary(json::binary_t&) { return stop(Problem::Syntax, 0, "binary value"); }  // not in JSON text
+  bool start_object(std::size_t) { return open(json::value_t::object); }
+  bool start_array(std::size_t) { return open(json::value_t::array); }
+  bool end_object() { return close(); }
+  bool end_array() { return close(); }
+  bool key(std::string& key) {
+    Frame& object = frames_.back();
+    if (object.container->find(key) != object.container->end()) {
+      detail_ = Reader::join(pathOfOpenContainer(), key);
+      problem_ = Problem::Duplicate;
+      return false;
+    }
+    object.key = std::move(key);
+    return true;
+  }
+  bool parse_error(std::size_t position, const std::string&, const nlohmann::detail::exception& e) {
+    // 406: a number beyond double's range; nlohmann's message names it, the position follows it.
+    if (e.id == 406) {
+      const std::string what = e.what();
+      const std::size_t open = what.find('\''), close = what.rfind('\'');
+      const std::string number =
+          open != std::string::npos && close > open + 1 ? what.substr(open + 1, close - open - 1) : "";
+      return stop(Problem::NumberRange, position >= number.size() ? position - number.size() + 1 : 1, number);
+    }
+    return stop(Problem::Syntax, position, e.what());
+  }
+
+  json& document() { return root_; }
+  Problem problem() const { return problem_; }
+  std::size_t byte() const { return byte_; }  // 1-based, as nlohmann counts
+  const std::string& detail() const { return detail_; }
+
+ private:
   struct Frame {
-    bool isArray = false;
-    std::string key;             // objects: the key being read
-    std::set<std::string> keys;  // objects: the keys seen
-    int completed = 0;           // arrays: elements finished so far
+    json* container;
+    std::size_t elements = 0;  // arrays: the elements so far (the open one is the last)
+    std::string key;           // objects: the key of the value being read
   };
-  std::vector<Frame> frames;
-  std::string duplicate;
-  bool tooDeep = false;
-  auto path = [&]() {
+
+  template <typename T>
+  bool value(T&& v) {
+    place(json(std::forward<T>(v)));
+    return true;
+  }
+  json* place(json&& v) {
+    if (frames_.empty()) {
+      root_ = std::move(v);
+      return &root_;
+    }
+    Frame& parent = frames_.back();
+    if (parent.container->is_array()) {
+      ++parent.elements;
+      parent.container->push_back(std::move(v));  // only the closed siblings move
+      return &parent.container->back();
+    }
+    json& slot = (*parent.container)[parent.key];
+    slot = std::move(v);
+    return &slot;
+  }
+  bool open(json::value_t type) {
+    if (static_cast<int>(frames_.size()) >= kMaxJsonDepth) {
+      problem_ = Problem::TooDeep;
+      return false;
+    }
+    frames_.push_back(Frame{place(json(type)), 0, {}});
+    return true;
+  }
+  bool close() {
+    frames_.pop_back();
+    return true;
+  }
+  bool stop(Problem problem, std::size_t byte, std::string detail) {
+    problem_ = problem;
+    byte_ = byte;
+    detail_ = std::move(detail);
+    return false;
+  }
+  // lights[1].attenuation: the JSON path of the innermost open container.
+  std::string pathOfOpenContainer() const {
     std::string out;
-    for (std::size_t k = 1; k < frames.size(); ++k) {  // the parent's key or index names frame k
-      const Frame& parent = frames[k - 1];
-      out += parent.isArray ? "[" + std::to_string(parent.completed) + "]"
-                            : (out.empty() ? "" : ".") + terminalSafe(parent.key);
+    for (std::size_t k = 0; k + 1 < frames_.size(); ++k) {
+      const Frame& parent = frames_[k];
+      out = parent.container->is_array() ? out + "[" + std::to_string(parent.elements - 1) + "]"
+                                         : Reader::join(out, parent.key);
     }
     return out;
-  };
-  auto elementDone = [&]() {
-    if (!frames.empty() && frames.back().isArray) ++frames.back().completed;
-  };
-  const json::parser_callback_t check = [&](int, json::parse_event_t event, json& parsed) {
-    switch (event) {
-      case json::parse_event_t::object_start:
-      case json::parse_event_t::array_start:
-        frames.push_back(Frame{event == json::parse_event_t::array_start, {}, {}, 0});
-        if (static_cast<int>(frames.size()) > kMaxJsonDepth) tooDeep = true;
-        break;
-      case json::parse_event_t::object_end:
-      case json::parse_event_t::array_end:
-        if (!frames.empty()) frames.pop_back();
-        elementDone();
-        break;
-      case json::parse_event_t::key: {
-        Frame& object = frames.back();
-        object.key = parsed.get<std::string>();
-        if (!object.keys.insert(object.key).second && duplicate.empty()) {
-          const std::string container = path();
-          duplicate = Reader::join(container, object.key);
-        }
-        break;
-      }
-      case json::parse_event_t::value: elementDone(); break;
-    }
-    return !tooDeep;  // discarding keeps a too-deep document from being built at all
-  };
-  json document;
-  try {
-    document = json::parse(text.begin(), text.end(), check, /*allow_exceptions=*/true,
-                           /*ignore_comments=*/false);
-  } catch (const json::parse_error& e) {
-    throw SceneError(sourceName, locate(text, e.byte), "invalid JSON: " + syntaxDetail(e.what()));
-  } catch (const json::out_of_range& e) {  // a number beyond double's range, such as 1e999
-    // nlohmann names the number ("number overflow parsing '1e400'") but not where it is: find it.
-    const std::string what = e.what();
-    const std::size_t open = what.find('\''), close = what.rfind('\'');
-    std::string where = "(number)";
-    if (open != std::string::npos && close > open + 1) {
-      const std::size_t at = text.find(what.substr(open + 1, close - open - 1));
-      if (at != std::string_view::npos) where = locate(text, at + 1);
-    }
-    throw SceneError(sourceName, where,
-                     "numbers must be finite doubles (about ±1.8e308 at most): " + syntaxDetail(what));
   }
-  if (tooDeep)
-    throw SceneError(sourceName, "(top level)",
-                     "nested more than " + std::to_string(kMaxJsonDepth) + " levels deep");
-  if (!duplicate.empty())
-    throw SceneError(sourceName, duplicate, "key appears twice in the same object (each key once)");
-  return readScene(Reader(sourceName), document);
+
+  std::string_view text_;
+  const char* const* furthest_;
+  json root_;
+  std::vector<Frame> frames_;
+  Problem problem_ = Problem::None;
+  std::size_t byte_ = 0;
+  std::string detail_;
+};
+
+}  // namespace
+
+Scene parseScene(std::string_view text, const std::string& sourceName) {
+  // nlohmann ends the input at a NUL byte, as if the text stopped there: whatever follows one
+  // would be ignored. JSON text has none (not even inside strings, where control characters
+  // must be escaped), so the first is an error.
+  if (const std::size_t nul = text.find('\0'); nul != std::string_view::npos)
+    throw SceneError(sourceName, locate(text, nul + 1),
+                     "invalid JSON: a NUL byte (a scene file is UTF-8 text, which has none)");
+  const char* furthest = text.data();
+  SceneSax sax(text, &furthest);
+  json::sax_parse(TrackingIterator(text.data(), &furthest),
+                  TrackingIterator(text.data() + text.size(), &furthest), &sax, json::input_format_t::json,
+                  /*strict=*/true, /*ignore_comments=*/false);
+  switch (sax.problem()) {
+    case SceneSax::Problem::None: break;
+    case SceneSax::Problem::Syntax:
+      throw SceneError(sourceName, locate(text, sax.byte()), "invalid JSON: " + syntaxDetail(sax.detail()));
+    case SceneSax::Problem::NumberRange:
+      throw SceneError(
+          sourceName, locate(text, sax.byte()),
+          "numbers must be finite doubles (about ±1.8e308 at most) (got " + terminalSafe(sax.detail()) + ")");
+    case SceneSax::Problem::TooSmall:
+      throw SceneError(
+          sourceName, locate(text, sax.byte()),
+          "numbers must be 0 or at least about 4.9e-324 in magnitude, the smallest double (got " +
+              terminalSafe(sax.detail()) + ", which would silently become 0)");
+    case SceneSax::Problem::TooDeep:
+      throw SceneError(sourceName, "(top level)",
+                       "nested more than " + std::to_string(kMaxJsonDepth) + " levels deep");
+    case SceneSax::Problem::Duplicate:
+      throw SceneError(sourceName, sax.detail(), "key appears twice in the same object (each key once)");
+  }
+  return readScene(Reader(sourceName), sax.document());
 }
 
 Scene loadSceneFile(const std::string& path) {

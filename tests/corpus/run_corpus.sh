@@ -70,6 +70,13 @@ else
 fi
 count=$((count + 3))
 
+# Shapes that took the old parser quadratic time (32 s for this one): refused at once, whole.
+python3 -c 'import sys; open(sys.argv[1], "w").write("[" + ",".join(["{}"] * 349000) + "]")' "$work/many-objects.json"
+check "$work/many-objects.json" "(top level): must be an object"
+python3 -c 'import sys; open(sys.argv[1], "w").write("{\"lights\": [" + ",".join(["{}"] * 349000) + "]}")' "$work/many-lights.json"
+check "$work/many-lights.json" "lights: must be an array of 0 to 8 lights (got 349000 lights)"
+count=$((count + 2))
+
 # A key of 900 kB (inside the 1 MiB limit): quoted cut to a bounded length, not as a 900 kB line.
 python3 -c 'import sys; open(sys.argv[1], "w").write("{\"" + "k" * 900000 + "\": 1}")' "$work/huge-key.json"
 check "$work/huge-key.json" "kkkk...: unknown key"
