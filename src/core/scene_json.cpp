@@ -1,12 +1,7 @@
 // Strict scene-file reader: every key known, every type and range checked, nothing clamped.
 #include "core/scene_json.hpp"
 
-#include <cerrno>
 #include <cmath>
-#include <cstdio>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <initializer_list>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -14,6 +9,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/egg.hpp"
+#include "core/file_input.hpp"
 #include "core/terminal_text.hpp"
 
 namespace eggshade {
@@ -434,19 +430,16 @@ Scene parseScene(std::string_view text, const std::string& sourceName) {
 }
 
 Scene loadSceneFile(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw SceneError(path, "(file)", "is a directory, not a scene file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw SceneError(path, "(file)", std::string("cannot be read: ") + std::strerror(errno));
+  // Not a regular file (a FIFO, a device, a socket): refused before it is opened, so Open in the
+  // viewer or --scene never blocks (README, "Robustness rules").
   std::string text;
-  char buffer[65536];
-  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
-    text.append(buffer, static_cast<std::size_t>(in.gcount()));
-    if (text.size() > kMaxSceneFileBytes)
-      throw SceneError(path, "(file)", "is larger than 1 MiB, the most a scene file may be");
+  try {
+    text = readRegularFile(path, kMaxSceneFileBytes, "is larger than 1 MiB, the most a scene file may be");
+  } catch (const FileInputError& e) {
+    if (e.kind() == FileInputError::Kind::Directory)
+      throw SceneError(path, "(file)", "is a directory, not a scene file");
+    throw SceneError(path, "(file)", e.what());
   }
-  if (in.bad()) throw SceneError(path, "(file)", "read failed");
   return parseScene(text, path);
 }
 

@@ -70,6 +70,17 @@ else
 fi
 count=$((count + 3))
 
+# Inputs that are not regular files are refused before they are opened: a FIFO with no writer
+# (open would block forever), a link to it, a character device that never ends, a socket.
+mkfifo "$work/fifo.json"
+check "$work/fifo.json" "(file): is a FIFO (named pipe), not a regular file"
+ln -s fifo.json "$work/link-to-fifo.json"
+check "$work/link-to-fifo.json" "(file): is a FIFO (named pipe), not a regular file"
+check /dev/zero "(file): is a character device, not a regular file"
+python3 -c 'import socket, sys; socket.socket(socket.AF_UNIX).bind(sys.argv[1])' "$work/socket.json"
+check "$work/socket.json" "(file): is a socket, not a regular file"
+count=$((count + 4))
+
 # Shapes that took the old parser quadratic time (32 s for this one): refused at once, whole.
 python3 -c 'import sys; open(sys.argv[1], "w").write("[" + ",".join(["{}"] * 349000) + "]")' "$work/many-objects.json"
 check "$work/many-objects.json" "(top level): must be an object"

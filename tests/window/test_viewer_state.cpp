@@ -1,10 +1,15 @@
 // The viewer's state logic without a window: input to camera and light changes, capture by the
 // panel, selection, dirty tracking, the title's unsaved mark and the range checks; the teaching
 // views (terms, solo, probe picks) and Open of a bad file.
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
+#include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <future>
 #include <string>
 
 #include "app/viewer_presets.hpp"
@@ -476,6 +481,27 @@ TEST_F(ViewerStateTest, OpeningABadFileKeepsTheSceneAndSaysWhy) {
   EXPECT_EQ(state.scene.material.shininess, 64);
   EXPECT_EQ(state.scenePath(), path);
   EXPECT_FALSE(state.unsaved());
+  std::remove(path.c_str());
+}
+
+TEST_F(ViewerStateTest, OpeningAFifoNeitherBlocksNorChangesTheScene) {
+  // open(2) of a FIFO blocks until a writer comes: the viewer's window would freeze (README,
+  // "Robustness rules"). It is refused before it is opened.
+  const std::string path = ::testing::TempDir() + "eggshade-open-fifo.json";
+  std::remove(path.c_str());
+  ASSERT_EQ(::mkfifo(path.c_str(), 0600), 0);
+  state.scene.camera.azimuth = 33;
+  const Scene before = state.scene;
+  auto opening = std::async(std::launch::async, [&] { return state.openFile(path); });
+  if (opening.wait_for(std::chrono::seconds(10)) != std::future_status::ready) {
+    ADD_FAILURE() << "Open of a FIFO blocked";
+    const int writer = ::open(path.c_str(), O_WRONLY | O_NONBLOCK);  // lets the reader go on
+    if (writer >= 0) ::close(writer);
+  }
+  const auto error = opening.get();
+  ASSERT_TRUE(error);
+  EXPECT_NE(error->find("is a FIFO (named pipe), not a regular file"), std::string::npos) << *error;
+  EXPECT_EQ(state.scene, before);
   std::remove(path.c_str());
 }
 
