@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/atomic_file.hpp"
+#include "core/file_input.hpp"
 #include "core/image.hpp"
 #include "core/obj_export.hpp"
 #include "core/probe.hpp"
@@ -85,6 +86,15 @@ int guarded(F body) {
 
 }  // namespace
 
+// An output never replaces one of the command's inputs (README, "Robustness rules"): the same
+// file by device and inode, as `cp` decides it, however the two are spelt (./, .., links).
+void refuseOutputOverInput(const std::string& output, const CommonOptions& options) {
+  if (options.scenePath && isSameFile(output, *options.scenePath))
+    throw std::runtime_error(
+        terminalSafe(output, kQuotedPathBytes) + ": is the scene file that --scene reads (" +
+        terminalSafe(*options.scenePath, kQuotedPathBytes) + "); an output never replaces an input");
+}
+
 void reportError(const std::string& text) {
   // Multi-line texts (a GLSL compiler log) keep their first line on the error line. Every piece
   // of user text in a message was escaped where it was quoted; the lines are guarded once more
@@ -102,6 +112,7 @@ void reportError(const std::string& text) {
 
 int runRender(const Invocation& inv) {
   return guarded([&] {
+    refuseOutputOverInput(inv.output, inv.common);
     const Scene scene = loadScene(inv.common);
     HeadlessSession session(inv.common);
     session.renderer().render(scene, session.target().target());

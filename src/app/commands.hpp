@@ -23,6 +23,10 @@ int runView(const Invocation& invocation);
 std::string probeJson(const Scene& scene, const std::optional<ProbeResult>& probe,
                       const std::array<int, 3>& pixel, int termMask = 7);
 
+// Throws when `output` is the same file as one of the inputs the options name (README,
+// "Robustness rules"): the scene file, and the --shaders files read.
+void refuseOutputOverInput(const std::string& output, const CommonOptions& options);
+
 // "eggshade: error: TEXT" on stderr, one line.
 void reportError(const std::string& text);
 

@@ -480,6 +480,7 @@ int Viewer::run() {
 
 int runView(const Invocation& inv) {
   try {
+    if (inv.screenshot) refuseOutputOverInput(*inv.screenshot, inv.common);
     Scene scene = inv.common.scenePath ? loadSceneFile(*inv.common.scenePath) : defaultScene();
     applyOverrides(inv.common, scene);
     std::future<void> screenshot;
