@@ -12,10 +12,12 @@
 #include <chrono>
 #include <cstring>
 #include <fstream>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
 #include "core/file_input.hpp"
+#include "core/signal_cleanup.hpp"
 #include "core/terminal_text.hpp"
 
 namespace eggshade {
@@ -160,19 +162,25 @@ void writeFileAtomically(const std::string& path, std::string_view bytes) {
   }
   const std::string target = followSymlinks(path);  // a link is followed: its target is replaced
 
+  // The temporary file is covered by the signal handler before it exists (README, "Robustness
+  // rules"): SIGINT, SIGTERM, SIGHUP or SIGXFSZ from here on leaves nothing behind.
+  std::optional<TemporaryFileGuard> guard;
   std::string temporary;
   int fd = -1;
   for (int attempt = 0; fd < 0; ++attempt) {
     temporary = temporaryName(target);
+    guard.emplace(temporary);
     fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOCTTY | O_CLOEXEC, 0600);
     if (fd < 0 && (errno != EEXIST || attempt == 100)) {
       const int error = errno;
+      guard.reset();
       fail(path, "cannot create a file in that directory", error);
     }
   }
   auto abandon = [&](const char* what, int error) {
     ::close(fd);
     ::unlink(temporary.c_str());
+    guard.reset();
     fail(path, what, error);
   };
   // A replaced file keeps its owner and group where the process may set them (root, or its own
@@ -196,13 +204,16 @@ void writeFileAtomically(const std::string& path, std::string_view bytes) {
   if (::close(fd) != 0) {
     const int error = errno;
     ::unlink(temporary.c_str());
+    guard.reset();
     fail(path, "close failed", error);
   }
   if (::rename(temporary.c_str(), target.c_str()) != 0) {
     const int error = errno;
     ::unlink(temporary.c_str());
+    guard.reset();
     fail(path, "cannot rename the finished file into place", error);
   }
+  guard.reset();
   // Make the rename itself durable; failing here does not undo a complete, renamed file.
   const int dir = ::open(directoryOf(target).c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (dir >= 0) {

@@ -4,7 +4,8 @@
 # OBJ, and the viewer's scene saves) goes through the same writer, writeFileAtomically().
 # Then what is at the path (README, "Robustness rules"): devices and FIFOs written in place,
 # never replaced; sockets and directories refused; links followed; mode and owner kept; hard
-# links and inputs never replaced; names up to NAME_MAX.
+# links and inputs never replaced; names up to NAME_MAX; and temporary files removed when
+# SIGINT, SIGTERM, SIGHUP or SIGXFSZ ends the write, the signal then ending the process.
 # Usage: test_atomic_output.sh PATH/TO/eggshade
 set -u
 EGGSHADE=$(realpath "$1")
@@ -181,6 +182,32 @@ name=$(head -c 248 /dev/zero | tr '\0' n)$'\xc3\xa9'.obj  # 254 bytes, a 2-byte 
 "$EGGSHADE" mesh --subdivisions 4 --output "$work/$name" 2>"$work/err"
 [[ $? == 0 && -s $work/$name ]] && pass || fail "a 254-byte name ending in UTF-8: $(cat "$work/err")"
 no_temporary "$work" && pass || fail "long names: temporary file left"
+
+# 12. Signals during a write: the temporary file is removed, then the signal ends the process
+# (exit status 128 + N). The write is held in fsync for 3 s by strace's fault injection, so the
+# signal always arrives while the temporary file exists. env --default-signal: a background job
+# of a script starts with SIGINT ignored, and an ignored signal is left ignored.
+if strace -o /dev/null -e trace=none true 2>/dev/null; then
+  for sig in INT TERM HUP; do
+    mkdir "$work/sig-$sig"
+    env --default-signal=INT,TERM,HUP strace -f -o /dev/null -e trace=fsync -e inject=fsync:delay_enter=3000000 \
+      "$EGGSHADE" mesh --subdivisions 64 --output "$work/sig-$sig/egg.obj" &
+    tracer=$!
+    for _ in $(seq 200); do ls -A "$work/sig-$sig" | grep -q .tmp- && break; sleep 0.05; done
+    kill -"$sig" "$(ps -o pid= --ppid "$tracer" | tr -d ' ')"
+    wait "$tracer" 2>/dev/null
+    rc=$?
+    [[ $rc == $((128 + $(kill -l "$sig"))) && -z $(ls -A "$work/sig-$sig") ]] && pass \
+      || fail "SIG$sig during a write: exit $rc, left: $(ls -A "$work/sig-$sig")"
+  done
+else
+  skip "signals during a write: strace cannot trace here (ptrace not permitted)"
+fi
+mkdir "$work/sig-XFSZ"
+{ (ulimit -f 64; exec "$EGGSHADE" mesh --subdivisions 256 --output "$work/sig-XFSZ/egg.obj"); } 2>/dev/null
+rc=$?
+[[ $rc == $((128 + $(kill -l XFSZ))) && -z $(ls -A "$work/sig-XFSZ") ]] && pass \
+  || fail "SIGXFSZ (ulimit -f) during a write: exit $rc, left: $(ls -A "$work/sig-XFSZ")"
 
 echo "atomic: $passed passed, $failed failed, $skipped skipped"
 [[ $failed == 0 ]]
