@@ -75,6 +75,7 @@ target_link_libraries(eggshade_core PUBLIC eggshade_model glad_gl PRIVATE eggsha
 add_executable(eggshade
   src/app/main.cpp
   src/app/cli.cpp
+  src/app/cli_numbers.cpp
   src/app/commands.cpp
 )
 target_link_libraries(eggshade PRIVATE eggshade_core eggshade_warnings CLI11::CLI11)

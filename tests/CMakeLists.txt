@@ -9,6 +9,8 @@ add_executable(unit_tests
   test_lighting.cpp
   test_image.cpp
   test_terminal_text.cpp
+  test_cli_numbers.cpp
+  ${PROJECT_SOURCE_DIR}/src/app/cli_numbers.cpp  # the command line's integers (no GL, no CLI11)
 )
 target_link_libraries(unit_tests PRIVATE eggshade_model eggshade_warnings GTest::gtest_main)  # no GL
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60)

@@ -2,10 +2,12 @@
 #include "app/cli.hpp"
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <map>
 
+#include "app/cli_numbers.hpp"
 #include "core/egg.hpp"
 #include "core/terminal_text.hpp"
 
@@ -33,27 +35,48 @@ const std::map<std::string, SpecularModel> kSpeculars = {{"blinn", SpecularModel
                                                          {"phong", SpecularModel::Phong}};
 const std::map<std::string, int> kTerms = {{"all", 7}, {"ambient", 1}, {"diffuse", 2}, {"specular", 4}};
 
-const CLI::Validator kSubdivisions(
-    [](std::string& value) -> std::string {
-      long long n = 0;
-      if (!CLI::detail::lexical_cast(value, n) || !isValidSubdivisions(n))
-        return "must be an even integer 4-2048 (got " + terminalSafe(value) + ")";
-      return {};
-    },
-    "EVEN 4-2048");
-
-// An integer in [min, max], with a message that says so (CLI11's Range prints doubles).
-CLI::Validator integerIn(long long min, long long max) {
+// Integer options are validated here, not by CLI11, whose conversion reads "064" as octal and
+// "0x40" as hex and skips leading spaces. A valid value is rewritten in canonical decimal before
+// CLI11 converts it (these validators are added with transform(), which may change the text;
+// check() would work on a copy), so that conversion can only agree. Every option, integer or
+// not, rejects an empty value.
+CLI::Validator decimal(long long min, long long max, bool even, const std::string& allowed) {
   return CLI::Validator(
-      [min, max](std::string& value) -> std::string {
-        long long n = 0;
-        if (!CLI::detail::lexical_cast(value, n) || n < min || n > max)
-          return "must be an integer " + std::to_string(min) + "-" + std::to_string(max) + " (got " +
-                 terminalSafe(value) + ")";
+      [=](std::string& value) -> std::string {
+        const std::optional<long long> n = parseDecimalInteger(value);
+        if (!n || *n < min || *n > max || (even && *n % 2 != 0))
+          return "must be " + allowed + " (got " + (value.empty() ? "an empty value" : terminalSafe(value)) +
+                 ")";
+        value = std::to_string(*n);
         return {};
       },
       "");  // the option's help text states the range
 }
+
+const CLI::Validator kSubdivisions =
+    decimal(kMinSubdivisions, kMaxSubdivisions, true, "an even integer 4-2048");
+
+// An integer in [min, max], with a message that says so (CLI11's Range prints doubles).
+CLI::Validator integerIn(long long min, long long max) {
+  return decimal(min, max, false, "an integer " + std::to_string(min) + "-" + std::to_string(max));
+}
+
+// One of a few integers (MSAA sample counts).
+CLI::Validator integerOneOf(std::vector<long long> values, const std::string& allowed) {
+  return CLI::Validator(
+      [=](std::string& value) -> std::string {
+        const std::optional<long long> n = parseDecimalInteger(value);
+        if (!n || std::find(values.begin(), values.end(), *n) == values.end())
+          return "must be " + allowed + " (got " + (value.empty() ? "an empty value" : terminalSafe(value)) +
+                 ")";
+        value = std::to_string(*n);
+        return {};
+      },
+      "");
+}
+
+const CLI::Validator kNonEmpty(
+    [](std::string& value) -> std::string { return value.empty() ? "must not be empty" : ""; }, "");
 
 constexpr const char* kExitStatus = "Exit status: 0 success, 2 usage error, 1 any other failure.";
 
@@ -62,26 +85,33 @@ struct CommonFlags {
 };
 
 void addCommon(CLI::App& app, CommonOptions& o, CommonFlags& f) {
-  app.add_option("--scene", o.scenePath, "Scene file (JSON); default: the built-in scene")->type_name("FILE");
+  app.add_option("--scene", o.scenePath, "Scene file (JSON); default: the built-in scene")
+      ->check(kNonEmpty)
+      ->type_name("FILE");
   app.add_option("--width", o.width, "Image width in pixels, 1-16384 (default 1280)")
-      ->check(integerIn(1, kMaxImageSide))
+      ->transform(integerIn(1, kMaxImageSide))
       ->type_name("W");
   app.add_option("--height", o.height, "Image height in pixels, 1-16384 (default 800)")
-      ->check(integerIn(1, kMaxImageSide))
+      ->transform(integerIn(1, kMaxImageSide))
       ->type_name("H");
   app.add_option("--shading", f.shading, "gouraud | phong | flat")
+      ->check(kNonEmpty)
       ->check(CLI::IsMember({"gouraud", "phong", "flat"}));
   app.add_option("--specular", f.specular, "blinn (half vector) | phong (reflection vector)")
+      ->check(kNonEmpty)
       ->check(CLI::IsMember({"blinn", "phong"}));
-  app.add_option("--subdivisions", o.subdivisions, "Egg subdivisions N, even, 4-2048")->check(kSubdivisions);
+  app.add_option("--subdivisions", o.subdivisions, "Egg subdivisions N, even, 4-2048")
+      ->transform(kSubdivisions);
   app.add_option("--samples", o.samples, "MSAA samples: 1 (off), 2, 4, 8 or 16 (default 4)")
-      ->check(CLI::IsMember({1, 2, 4, 8, 16}));
+      ->transform(integerOneOf({1, 2, 4, 8, 16}, "1, 2, 4, 8 or 16"));
   app.add_option("--shaders", o.shaderDirectory,
                  "Read the GLSL files from DIR instead of the embedded copies")
+      ->check(kNonEmpty)
       ->check(CLI::Validator(CLI::ExistingDirectory).description(""))
       ->type_name("DIR");
   app.add_option("--terms", f.terms,
                  "all | ambient | diffuse | specular: which part of the equation is drawn")
+      ->check(kNonEmpty)
       ->check(CLI::IsMember({"all", "ambient", "diffuse", "specular"}));
 }
 
@@ -117,8 +147,9 @@ ParseResult parseCommandLine(int argc, char** argv) {
   CLI::App* view = app.add_subcommand("view", "The interactive viewer (window + panel)");
   addCommon(*view, inv.common, flags);
   view->add_option("--frames", inv.frames, "Draw K frames, then exit (with --screenshot)")
-      ->check(CLI::Range(1, 1000000));
+      ->transform(integerIn(1, 1000000));
   view->add_option("--screenshot", inv.screenshot, "After the frames, save the window's image to OUT.png")
+      ->check(kNonEmpty)
       ->type_name("OUT.png");
   view->footer(std::string(kControlsHelp) + "\n\n" + kExitStatus + "\n");
 
@@ -126,31 +157,34 @@ ParseResult parseCommandLine(int argc, char** argv) {
   addCommon(*render, inv.common, flags);
   render->add_option("--output,-o", inv.output, "Output PNG (written atomically)")
       ->required()
+      ->check(kNonEmpty)
       ->type_name("OUT.png");
 
   CLI::App* bench = app.add_subcommand("bench", "Time K headless frames; prints one JSON object");
   addCommon(*bench, inv.common, flags);
   inv.frames = 0;
   int benchFrames = 200;
-  bench->add_option("--frames", benchFrames, "Frames to draw (default 200)")->check(CLI::Range(1, 1000000));
+  bench->add_option("--frames", benchFrames, "Frames to draw (default 200)")
+      ->transform(integerIn(1, 1000000));
 
   CLI::App* probe =
       app.add_subcommand("probe", "Explain one pixel of the render: the lighting terms there, as JSON");
   addCommon(*probe, inv.common, flags);
   probe->add_option("--x", inv.probeX, "Pixel column, from the left (0 to width-1)")
       ->required()
-      ->check(integerIn(0, kMaxImageSide - 1))
+      ->transform(integerIn(0, kMaxImageSide - 1))
       ->type_name("X");
   probe->add_option("--y", inv.probeY, "Pixel row, from the top (0 to height-1)")
       ->required()
-      ->check(integerIn(0, kMaxImageSide - 1))
+      ->transform(integerIn(0, kMaxImageSide - 1))
       ->type_name("Y");
 
   CLI::App* mesh = app.add_subcommand("mesh", "Write the egg mesh as a Wavefront OBJ file");
   mesh->add_option("--subdivisions", inv.meshSubdivisions, "Egg subdivisions N, even, 4-2048 (default 64)")
-      ->check(kSubdivisions);
+      ->transform(kSubdivisions);
   mesh->add_option("--output,-o", inv.output, "Output OBJ (written atomically)")
       ->required()
+      ->check(kNonEmpty)
       ->type_name("OUT.obj");
 
   CLI::App* scene = app.add_subcommand("scene", "Print the default scene file (JSON) to stdout");

@@ -201,6 +201,36 @@ if [[ $(id -u) != 0 ]]; then  # root ignores directory permissions
 fi
 [[ -z $(ls -A "$work" | grep -F '.tmp-') ]] && pass || fail "temporary files left: $(ls -A "$work")"
 
+# --- integers are decimal only, and no option takes an empty value (README, "Robustness rules")
+expect_exit "--width 064" 0 "$EGGSHADE" render --width 064 --height 010 --samples 04 -o "$work/octal.png"
+[[ $(identify -format '%w %h' "$work/octal.png") == "64 10" ]] && pass || fail "--width 064 --height 010 is not 64x10: $(identify -format '%w %h' "$work/octal.png")"
+expect_exit "bench --frames 010" 0 "$EGGSHADE" bench --frames 010 --width 16 --height 16 --subdivisions 8
+python3 -c 'import json,sys; assert json.loads(sys.argv[1])["frames"] == 10' "$out" && pass || fail "bench --frames 010: $out"
+expect_exit "probe --x 160" 0 "$EGGSHADE" probe "${probe_opts[@]}" --x 160 --y 100
+decimal=$out
+expect_exit "probe --x 0160" 0 "$EGGSHADE" probe "${probe_opts[@]}" --x 0160 --y 0100
+[[ $out == "$decimal" ]] && pass || fail "probe --x 0160 --y 0100 is not the pixel (160, 100)"
+expect_exit "mesh --subdivisions 010" 0 "$EGGSHADE" mesh --subdivisions 010 -o "$work/octal.obj"
+[[ $(grep -c '^f ' "$work/octal.obj") == $((2 * 10 * 8)) ]] && pass || fail "mesh --subdivisions 010 is not N = 10"
+for value in 0x40 0X40 ' 64' '64 ' 6_4 1e2 64.0 ++64 99999999999999999999; do
+  expect_exit "--width '$value'" 2 "$EGGSHADE" render --width "$value" -o "$work/x.png"
+  expect_one_error_line "--width '$value'" '--width: must be an integer 1-16384'
+done
+expect_exit "--subdivisions 0x10" 2 "$EGGSHADE" render --subdivisions 0x10 -o "$work/x.png"
+expect_exit "--frames 0x10" 2 "$EGGSHADE" bench --frames 0x10
+expect_exit "--x ' 5'" 2 "$EGGSHADE" probe --x ' 5' --y 5
+expect_exit "--samples 0x4" 2 "$EGGSHADE" render --samples 0x4 -o "$work/x.png"
+for option in --width --height --subdivisions --samples --scene --shading --specular --terms --shaders --output; do
+  expect_exit "render $option ''" 2 "$EGGSHADE" render -o "$work/x.png" "$option" ''
+  expect_one_error_line "render $option ''" "$option: must "
+done
+for args in "bench --frames" "probe --x" "probe --y" "mesh --subdivisions" "mesh --output" "view --frames" "view --screenshot"; do
+  set -- $args
+  expect_exit "$args ''" 2 "$EGGSHADE" "$1" "$2" ''
+  expect_one_error_line "$args ''" "$2: must "
+done
+expect_no_leftovers "integer and empty-value errors" "$work" "$work/x.png"
+
 # --- user text in messages is escaped and bounded (README, "Robustness rules")
 expect_exit "escape sequence in a value" 2 "$EGGSHADE" render --shading $'\e]0;owned\a' -o "$work/x.png"
 expect_one_error_line_containing "escape sequence in a value" '\x1b]0;owned\x07'
