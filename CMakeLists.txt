@@ -50,6 +50,7 @@ add_library(eggshade_model STATIC
   src/core/terminal_text.cpp
   src/core/file_input.cpp
   src/core/signal_cleanup.cpp
+  src/core/standard_output.cpp
 )
 target_include_directories(eggshade_model PUBLIC src)
 target_link_libraries(eggshade_model PUBLIC glm::glm PRIVATE eggshade_warnings nlohmann_json::nlohmann_json stb::stb ZLIB::ZLIB Threads::Threads)

@@ -9,6 +9,7 @@
 
 #include "app/cli_numbers.hpp"
 #include "core/egg.hpp"
+#include "core/standard_output.hpp"
 #include "core/terminal_text.hpp"
 
 namespace eggshade {
@@ -130,6 +131,17 @@ std::string oneLine(std::string text) {
   return terminalSafe(text, kMessageLineBytes);
 }
 
+// Help and the version on stdout; exit 0, or 1 with one error line when the write fails.
+int printed(const std::string& text) {
+  try {
+    writeStandardOutput(text);
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "eggshade: error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
 }  // namespace
 
 ParseResult parseCommandLine(int argc, char** argv) {
@@ -197,11 +209,9 @@ ParseResult parseCommandLine(int argc, char** argv) {
     // Help of the subcommand that was asked about, or of the whole program.
     CLI::App* asked = &app;
     for (CLI::App* sub : app.get_subcommands()) asked = sub;
-    std::cout << asked->help();
-    return {std::nullopt, 0};
+    return {std::nullopt, printed(asked->help())};
   } catch (const CLI::CallForVersion&) {
-    std::cout << "eggshade " EGGSHADE_VERSION "\n";
-    return {std::nullopt, 0};
+    return {std::nullopt, printed("eggshade " EGGSHADE_VERSION "\n")};
   } catch (const CLI::ParseError& e) {
     std::string where;
     for (CLI::App* sub : app.get_subcommands()) where = " " + sub->get_name();

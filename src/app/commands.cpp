@@ -17,6 +17,7 @@
 #include "core/obj_export.hpp"
 #include "core/probe.hpp"
 #include "core/scene_json.hpp"
+#include "core/standard_output.hpp"
 #include "core/terminal_text.hpp"
 #include "gl/debug.hpp"
 #include "gl/offscreen_target.hpp"
@@ -157,7 +158,7 @@ int runBench(const Invocation& inv) {
     out["ms_median"] = quantile(0.5);
     out["ms_p95"] = quantile(0.95);
     out["renderer"] = glRendererString();
-    std::cout << out.dump() << "\n";
+    writeStandardOutput(out.dump() + "\n");  // a failed write is an error (exit 1)
     return 0;
   });
 }
@@ -176,7 +177,7 @@ int runProbe(const Invocation& inv) {
     const std::uint8_t* px = image.pixel(inv.probeX, inv.probeY);
     const auto probe = probePixel(scene, session.renderer().mesh(), inv.common.width, inv.common.height,
                                   inv.probeX, inv.probeY, inv.common.termMask);
-    std::cout << probeJson(scene, probe, {px[0], px[1], px[2]}, inv.common.termMask) << "\n";
+    writeStandardOutput(probeJson(scene, probe, {px[0], px[1], px[2]}, inv.common.termMask) + "\n");
     return 0;
   });
 }
@@ -235,8 +236,10 @@ int runMesh(const Invocation& inv) {
 }
 
 int runPrintScene() {
-  std::cout << sceneToJson(defaultScene());
-  return 0;
+  return guarded([] {
+    writeStandardOutput(sceneToJson(defaultScene()));
+    return 0;
+  });
 }
 
 }  // namespace eggshade

@@ -1,11 +1,13 @@
 // eggshade's entry point: parse the command line, run the chosen command.
 #include "app/cli.hpp"
 #include "app/commands.hpp"
+#include "core/standard_output.hpp"
 #include "platform/allocator_policy.hpp"
 
 int main(int argc, char** argv) {
   using namespace eggshade;
-  useReusingHeapPolicy();  // before any GL context, so that llvmpipe reuses its frame buffers
+  reserveClosedStandardDescriptors();  // before anything opens a file that could take fd 1
+  useReusingHeapPolicy();              // before any GL context, so that llvmpipe reuses its frame buffers
   const ParseResult parsed = parseCommandLine(argc, argv);
   if (!parsed.invocation) return parsed.exitCode;
   const Invocation& invocation = *parsed.invocation;

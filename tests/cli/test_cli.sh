@@ -201,6 +201,19 @@ if [[ $(id -u) != 0 ]]; then  # root ignores directory permissions
 fi
 [[ -z $(ls -A "$work" | grep -F '.tmp-') ]] && pass || fail "temporary files left: $(ls -A "$work")"
 
+# --- every write to stdout is checked: a full device or a closed stdout is exit 1, one line
+for args in "scene" "--help" "--version" "render --help" "probe --width 64 --height 64 --x 32 --y 32" \
+  "bench --frames 1 --width 16 --height 16 --subdivisions 8"; do
+  "$EGGSHADE" $args >/dev/full 2>"$work/err"
+  rc=$? err=$(cat "$work/err")
+  [[ $rc == 1 ]] && pass || fail "$args >/dev/full: exit $rc"
+  expect_one_error_line "$args >/dev/full" 'standard output: write failed: No space left on device'
+  "$EGGSHADE" $args >&- 2>"$work/err"
+  rc=$? err=$(cat "$work/err")
+  [[ $rc == 1 ]] && pass || fail "$args with stdout closed: exit $rc"
+  expect_one_error_line "$args with stdout closed" 'standard output: write failed: Bad file descriptor'
+done
+
 # --- integers are decimal only, and no option takes an empty value (README, "Robustness rules")
 expect_exit "--width 064" 0 "$EGGSHADE" render --width 064 --height 010 --samples 04 -o "$work/octal.png"
 [[ $(identify -format '%w %h' "$work/octal.png") == "64 10" ]] && pass || fail "--width 064 --height 010 is not 64x10: $(identify -format '%w %h' "$work/octal.png")"
