@@ -29,8 +29,8 @@ namespace {
 
 constexpr int kDefaultSamples = 4;
 
-// EGGSHADE_GL_DEBUG=1 asks for a debug context whose messages go to stderr; any GL error then
-// fails the command (the tests run the CLI this way).
+// EGGSHADE_GL_DEBUG=1 asks for a debug context whose messages go to stderr (the tests run the
+// CLI this way). A GL error fails the command in every run (glGetError at the end of each).
 bool glDebugRequested() {
   const char* value = std::getenv("EGGSHADE_GL_DEBUG");
   return value && *value && std::string(value) != "0";
@@ -60,11 +60,13 @@ class HeadlessSession {
 
   Renderer& renderer() { return *renderer_; }
   OffscreenTarget& target() { return *target_; }
-  // Throws when GL reported an error in a debug run.
+  // Throws when GL reported an error (glGetError, or KHR_debug where the driver has it), debug
+  // context or not: a command whose GL calls failed must not report success (README,
+  // "Robustness rules").
   void checkGl(const char* where) {
     messenger_->checkErrors(where);
     const std::vector<std::string> errors = messenger_->takeErrors();
-    if (!errors.empty() && glDebugRequested()) throw std::runtime_error("GL error: " + errors.front());
+    if (!errors.empty()) throw std::runtime_error("GL error: " + errors.front());
   }
 
  private:

@@ -192,7 +192,7 @@ class Viewer {
   // --shaders DIR: reloads the programs when a file there changed since the last look.
   void pollShaders();
   void saveScreenshot(const FrameTarget& target, const std::string& path, bool fromCommandLine);
-  // GL errors so far: reported once each; in a debug run they make the exit status 1.
+  // GL errors so far: in a debug run reported as they come; any makes the exit status 1.
   void checkGl(const char* where);
 
   const Invocation& inv_;
@@ -208,6 +208,7 @@ class Viewer {
   PanelStats stats_;
   std::string configDir_, recentPath_, title_;
   bool glFailed_ = false;
+  std::string firstGlError_;
   std::optional<std::string> screenshotError_;
   std::future<void> commandLineScreenshot_;  // --screenshot: encoded and written off this thread
   FileStamps shaderStamps_;
@@ -319,6 +320,7 @@ void Viewer::checkGl(const char* where) {
   messenger_->checkErrors(where);
   for (const std::string& e : messenger_->takeErrors()) {
     if (debug_) reportError("GL error: " + e);
+    if (!glFailed_) firstGlError_ = e;
     glFailed_ = true;
   }
 }
@@ -472,7 +474,12 @@ int Viewer::run() {
     reportError(*screenshotError_);
     return 1;
   }
-  if (glFailed_ && debug_) return 1;
+  // A GL error during the session makes the exit status 1 in every run, said once at the end
+  // (in a debug run each was also reported as it came).
+  if (glFailed_) {
+    reportError("GL error during the session: " + firstGlError_);
+    return 1;
+  }
   return 0;
 }
 

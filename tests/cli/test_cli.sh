@@ -153,6 +153,24 @@ expect_exit "render --shaders broken" 1 "$EGGSHADE" render "${probe_opts[@]}" --
 [[ $err == *"lighting.glsl"* && $(printf '%s' "$err" | grep -c '') -ge 2 ]] && pass || fail "broken shader: no compiler log: $err"
 [[ ! -e $work/broken.png ]] && pass || fail "broken shader: output written"
 
+# A GL error fails the command in every run, not only under EGGSHADE_GL_DEBUG (README,
+# "Robustness rules"): u_sceneAmbient declared a float makes the renderer's glUniform3fv fail.
+cp -r "$SHADERS" "$work/glerror-shaders"
+sed -i 's/^uniform vec3 u_sceneAmbient;/uniform float u_sceneAmbient;/' "$work/glerror-shaders/lighting.glsl"
+grep -q 'uniform float u_sceneAmbient;' "$work/glerror-shaders/lighting.glsl" || fail "the GL-error shader edit did not apply"
+for sub in render probe bench; do
+  case $sub in
+    render) args=(-o "$work/glerror.png") ;;
+    probe) args=(--x 160 --y 100) ;;
+    bench) args=(--frames 2) ;;
+  esac
+  expect_exit "GL error in $sub without EGGSHADE_GL_DEBUG" 1 env -u EGGSHADE_GL_DEBUG "$EGGSHADE" "$sub" "${probe_opts[@]}" \
+    --shaders "$work/glerror-shaders" "${args[@]}"
+  expect_one_error_line "GL error in $sub without EGGSHADE_GL_DEBUG" '^eggshade: error: GL error: .*u_sceneAmbient'
+  [[ -z $out ]] && pass || fail "GL error in $sub: printed $out"
+done
+[[ ! -e $work/glerror.png ]] && pass || fail "GL error in render: the image was written"
+
 # --- usage errors: exit 2, one line
 expect_exit "unknown flag" 2 "$EGGSHADE" render --bogus -o "$work/x.png"
 expect_one_error_line "unknown flag" 'bogus'

@@ -278,6 +278,16 @@ case_screenshot_option() {
   [ $rc -eq 1 ] || fail "unwritable --screenshot exited with $rc, want 1"
   [ "$(wc -l <"$WORK/stderr")" -eq 1 ] && grep -q '^eggshade: error: .*/nonexistent-dir/x.png' "$WORK/stderr" ||
     fail "unwritable --screenshot: want one error line naming the file, got: $(cat "$WORK/stderr")"
+  # A GL error fails the session without EGGSHADE_GL_DEBUG too (README, "Robustness rules"):
+  # a --shaders lighting.glsl whose u_sceneAmbient is a float makes glUniform3fv fail.
+  cp -r "$SHADERS_SRC" "$WORK/glerror-shaders"
+  sed -i 's/^uniform vec3 u_sceneAmbient;/uniform float u_sceneAmbient;/' "$WORK/glerror-shaders/lighting.glsl"
+  (cd "$WORK/cwd" && env -u EGGSHADE_GL_DEBUG XDG_CONFIG_HOME="$WORK/config" HOME="$WORK/home" \
+     timeout $TIMEOUT "$EGGSHADE" view --frames 1 --screenshot "$WORK/glerror.png" --shaders "$WORK/glerror-shaders" \
+     2>"$WORK/stderr")
+  rc=$?
+  [ $rc -eq 1 ] && grep -q '^eggshade: error: GL error during the session: .*u_sceneAmbient' "$WORK/stderr" ||
+    fail "a GL error without EGGSHADE_GL_DEBUG: exit $rc, $(cat "$WORK/stderr")"
 }
 
 # Ctrl+click at X Y (window coordinates): the lighting probe.
