@@ -4,10 +4,10 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <ctime>
 #include <filesystem>
-#include <fstream>
 #include <future>
 #include <map>
 #include <optional>
@@ -20,10 +20,12 @@
 #include "app/viewer_state.hpp"
 #include "core/atomic_file.hpp"
 #include "core/camera.hpp"
+#include "core/file_input.hpp"
 #include "core/image.hpp"
 #include "core/lighting.hpp"
 #include "core/probe.hpp"
 #include "core/scene_json.hpp"
+#include "core/terminal_text.hpp"
 #include "gl/debug.hpp"
 #include "gl/framebuffer_read.hpp"
 #include "gl/overlays.hpp"
@@ -90,10 +92,21 @@ std::string configDirectory() {
   return {};
 }
 
+// The list holds ViewerState::kMaxRecent names: a file larger than that many PATH_MAX-long names
+// is not ours (or is damaged) and is not read at all (README, "Robustness rules"); it is
+// rewritten at the next change. A FIFO or a device there is not opened either.
+constexpr std::size_t kMaxRecentFileBytes = 64 * 1024;
+
 std::vector<std::string> readRecentFiles(const std::string& file) {
   std::vector<std::string> files;
-  std::ifstream in(file);
-  for (std::string line; std::getline(in, line);)
+  std::string text;
+  try {
+    text = readRegularFile(file, kMaxRecentFileBytes, "is larger than 64 KiB");
+  } catch (const FileInputError&) {
+    return files;  // missing, unreadable, not a regular file or too large: no recent files
+  }
+  std::istringstream in(text);
+  for (std::string line; files.size() < ViewerState::kMaxRecent && std::getline(in, line);)
     if (!line.empty()) files.push_back(line);
   return files;
 }
@@ -189,6 +202,8 @@ class Viewer {
   // After the scene render, before anything is drawn over it: a new pick, then the breakdown at
   // the probed point's current pixel and the colour written there.
   void updateProbe(const Scene& scene, const FrameTarget& target);
+  // EGGSHADE_PROBE_LOG: writes one probe's JSON; a failure is a notice, never the end.
+  void logProbe(const std::string& json);
   // --shaders DIR: reloads the programs when a file there changed since the last look.
   void pollShaders();
   void saveScreenshot(const FrameTarget& target, const std::string& path, bool fromCommandLine);
@@ -250,7 +265,7 @@ void Viewer::updateProbe(const Scene& scene, const FrameTarget& target) {
           int rgb[3];
           readPixel(target, px, py, rgb);
           probeSignature_ = probeJson(shaded, std::nullopt, {rgb[0], rgb[1], rgb[2]});
-          writeFileAtomically(probeLog_, probeSignature_ + "\n");
+          logProbe(probeSignature_);
         }
       }
     }
@@ -313,7 +328,21 @@ void Viewer::updateProbe(const Scene& scene, const FrameTarget& target) {
   if (signature == probeSignature_) return;
   probeSignature_ = std::move(signature);
   state_.markChanged();  // the panel was built before these numbers: one more frame shows them
-  if (!probeLog_.empty() && d.visible) writeFileAtomically(probeLog_, probeSignature_ + "\n");
+  if (!probeLog_.empty() && d.visible) logProbe(probeSignature_);
+}
+
+void Viewer::logProbe(const std::string& json) {
+  try {
+    writeFileAtomically(probeLog_, json + "\n");
+  } catch (const std::exception& e) {
+    // A debugging hook must not end the session (and lose unsaved work): said once, in the
+    // panel and on stderr, and the logging stops.
+    const std::string message =
+        "EGGSHADE_PROBE_LOG: " + std::string(e.what()) + "; probes are no longer logged";
+    std::fprintf(stderr, "eggshade: warning: %s\n", terminalSafe(message, kMessageLineBytes).c_str());
+    state_.setNotice(message);
+    probeLog_.clear();
+  }
 }
 
 void Viewer::checkGl(const char* where) {

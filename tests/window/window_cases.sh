@@ -288,6 +288,18 @@ case_screenshot_option() {
   rc=$?
   [ $rc -eq 1 ] && grep -q '^eggshade: error: GL error during the session: .*u_sceneAmbient' "$WORK/stderr" ||
     fail "a GL error without EGGSHADE_GL_DEBUG: exit $rc, $(cat "$WORK/stderr")"
+  # The recent-files list is read only when it is of the size 8 names can have: a 1 MB one is not
+  # even opened (strace shows every open).
+  mkdir -p "$WORK/config/eggshade"
+  seq -f "/scenes/scene-%g.json" 100000 >"$WORK/config/eggshade/recent-scenes.txt"
+  (cd "$WORK/cwd" && env XDG_CONFIG_HOME="$WORK/config" HOME="$WORK/home" EGGSHADE_GL_DEBUG=1 \
+     timeout $TIMEOUT strace -f -e trace=open,openat -o "$WORK/opens.txt" \
+     "$EGGSHADE" view --frames 1 --screenshot "$WORK/recent.png" 2>"$WORK/stderr")
+  rc=$?
+  [ $rc -eq 0 ] || fail "view with a 1 MB recent-files list: exit $rc, $(cat "$WORK/stderr")"
+  grep -q 'openat(.*eggshade/imgui.ini' "$WORK/opens.txt" || fail "strace did not see the viewer's opens: $(head -3 "$WORK/opens.txt")"
+  ! grep -q 'recent-scenes.txt' "$WORK/opens.txt" || fail "the 1 MB recent-files list was opened: $(grep recent-scenes "$WORK/opens.txt")"
+  rm -f "$WORK/config/eggshade/recent-scenes.txt"
 }
 
 # Ctrl+click at X Y (window coordinates): the lighting probe.
@@ -395,6 +407,23 @@ case_probe() {
   wait_file_changed "$log" "$prev" || fail "a background Ctrl+click wrote nothing"
   [ "$("$CHECK" probe "$log" phong 1)" = "no hit" ] || fail "background probe: $(cat "$log")"
   quit_viewer
+  # An EGGSHADE_PROBE_LOG that cannot be written is a warning, and the viewer goes on (it used
+  # to exit, losing unsaved work).
+  export EGGSHADE_PROBE_LOG=/nonexistent-dir/probe.json
+  WID=""  # a new viewer, a new window
+  start_viewer --subdivisions 16
+  probe_click 470 330
+  local deadline=$((SECONDS + TIMEOUT))
+  until grep -q '^eggshade: warning: EGGSHADE_PROBE_LOG: /nonexistent-dir/probe.json: .*no longer logged' "$WORK/stderr"; do
+    kill -0 "$PID" 2>/dev/null || fail "the viewer exited when the probe log could not be written"
+    [ $SECONDS -gt $deadline ] && fail "no warning about the unwritable probe log"
+    sleep 0.2
+  done
+  probe_click 520 400  # probing goes on, logged no more
+  wait_stable >/dev/null || fail "unstable after probing with an unwritable log"
+  kill -0 "$PID" 2>/dev/null || fail "the viewer exited after the warning"
+  quit_viewer
+  unset EGGSHADE_PROBE_LOG
 }
 
 case_shader_watch() {
