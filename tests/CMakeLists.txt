@@ -30,6 +30,7 @@ add_executable(image_tests
   test_semantics.cpp
   test_probe_and_terms.cpp
   test_shader_reload.cpp
+  test_shader_library.cpp
 )
 target_link_libraries(image_tests PRIVATE gl_test_support eggshade_warnings GTest::gtest_main)
 target_compile_definitions(image_tests PRIVATE EGGSHADE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")

@@ -96,6 +96,15 @@ void refuseOutputOverInput(const std::string& output, const CommonOptions& optio
     throw std::runtime_error(
         terminalSafe(output, kQuotedPathBytes) + ": is the scene file that --scene reads (" +
         terminalSafe(*options.scenePath, kQuotedPathBytes) + "); an output never replaces an input");
+  if (!options.shaderDirectory) return;
+  // The files --shaders reads (those a snapshot takes), not every file that happens to be in DIR.
+  for (const std::string& name : ShaderLibrary(*options.shaderDirectory).snapshot().files()) {
+    const std::string input = *options.shaderDirectory + "/" + name;
+    if (isSameFile(output, input))
+      throw std::runtime_error(terminalSafe(output, kQuotedPathBytes) + ": is the shader file " +
+                               terminalSafe(input, kQuotedPathBytes) +
+                               " that --shaders reads; an output never replaces an input");
+  }
 }
 
 void reportError(const std::string& text) {

@@ -26,26 +26,44 @@ struct ResolvedSource {
 
 class ShaderLibrary {
  public:
+  // Bounds on what a --shaders directory can make eggshade read and build (README, "Robustness
+  // rules"): every file is read whole before anything is compiled, so each is bounded.
+  static constexpr std::size_t kMaxShaderFileBytes = 256 * 1024;  // the embedded ones are < 8 KiB
+  static constexpr std::size_t kMaxShaderFiles = 64;              // in one snapshot
+  static constexpr std::size_t kMaxIncludes = 64;                 // inclusions in one resolve()
+  static constexpr int kMaxIncludeDepth = 8;
+  static constexpr std::size_t kMaxResolvedBytes = 1 << 20;  // one stage's source, included
+
   // Embedded sources.
   ShaderLibrary() = default;
   // Sources read from `directory` at each resolve() (so edits are picked up).
   explicit ShaderLibrary(std::string directory) : directory_(std::move(directory)) {}
+  // Sources held in memory, name -> text, as a directory's snapshot is (tests, fuzzing); `name`
+  // stands for the directory in messages.
+  explicit ShaderLibrary(std::map<std::string, std::string> files, std::string name = "(in memory)");
 
   bool fromDisk() const { return directory_.has_value(); }
   const std::optional<std::string>& directory() const { return directory_; }
   // The directory's files as they are now, served from memory from then on: what compiled stays
-  // compilable (for combinations built later) while the files on disk are being edited. The
-  // embedded library is returned as it is. Throws std::runtime_error when the directory is gone.
+  // compilable (for combinations built later) while the files on disk are being edited. Only
+  // the files a program can use are read: those named as an embedded shader, and the files they
+  // #include, transitively, each a regular file of at most kMaxShaderFileBytes without NUL. The
+  // embedded library is returned as it is. Throws std::runtime_error when the directory is gone
+  // or a file breaks a bound.
   ShaderLibrary snapshot() const;
+  // The names a snapshot (or an in-memory library) holds; empty otherwise.
+  std::vector<std::string> files() const;
   // Whether `name` exists (on disk, in the snapshot, or embedded).
   bool has(const std::string& name) const;
-  // Throws std::runtime_error naming the file when it is missing or an include recurses.
+  // Throws std::runtime_error naming the file when it is missing or holds a NUL byte, when an
+  // include is malformed, leaves the directory or recurses, or when the bounds above are passed.
   // `defines` (whole lines) go right after the top file's #version, line numbers unchanged.
   ResolvedSource resolve(const std::string& name, const std::string& defines = {}) const;
 
  private:
   std::string read(const std::string& name) const;
-  void append(const std::string& name, const std::string& defines, ResolvedSource& out, int depth) const;
+  void append(const std::string& name, const std::string& defines, ResolvedSource& out,
+              std::vector<std::string>& stack) const;
   std::optional<std::string> directory_;
   std::shared_ptr<const std::map<std::string, std::string>> snapshot_;  // set by snapshot()
 };

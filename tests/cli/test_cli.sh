@@ -42,6 +42,14 @@ expect_one_error_line() {
   if [[ $lines == 1 && $err == "eggshade: error: "* && $err =~ $pattern ]] && terminal_safe "$work/err" 2>/dev/null; then pass
   else fail "$name: stderr should be one terminal-safe 'eggshade: error:' line matching /$pattern/, got: ${err:0:400}"; fi
 }
+# expect_first_error_line NAME PATTERN: the first line of stderr is the error matching PATTERN;
+# what follows it (which program it was compiled for, a compiler log) is terminal-safe too.
+expect_first_error_line() {
+  local name=$1 pattern=$2 first; first=$(head -n 1 "$work/err")
+  if [[ $first == "eggshade: error: "* && $first =~ $pattern ]] &&
+    python3 -c 'import sys; t = open(sys.argv[1], "rb").read().decode(); assert all(c == "\n" or ord(c) >= 32 and not 127 <= ord(c) <= 159 for c in t)' "$work/err" 2>/dev/null
+  then pass; else fail "$name: first stderr line should match /$pattern/, got: ${err:0:400}"; fi
+}
 # expect_one_error_line_containing NAME TEXT: as above, with TEXT as a literal part of the line.
 expect_one_error_line_containing() {
   local name=$1 text=$2
@@ -152,6 +160,49 @@ expect_exit "render --shaders broken" 1 "$EGGSHADE" render "${probe_opts[@]}" --
   || fail "broken shader: first line should name the file: $err"
 [[ $err == *"lighting.glsl"* && $(printf '%s' "$err" | grep -c '') -ge 2 ]] && pass || fail "broken shader: no compiler log: $err"
 [[ ! -e $work/broken.png ]] && pass || fail "broken shader: output written"
+
+# --shaders DIR reads only the files programs use, each bounded (README, "Robustness rules").
+cp -r "$SHADERS" "$work/bounded"
+truncate -s 300M "$work/bounded/video.mp4"        # unrelated, large (sparse: no disk used)
+printf 'swap' >"$work/bounded/.phong.frag.swp" && chmod 000 "$work/bounded/.phong.frag.swp"
+mkfifo "$work/bounded/notes.glsl"                 # a FIFO that nobody writes
+if strace -o /dev/null -e trace=none true 2>/dev/null; then
+  expect_exit "--shaders with unrelated files" 0 strace -f -e trace=open,openat -o "$work/opens.txt" \
+    "$EGGSHADE" render "${probe_opts[@]}" --shaders "$work/bounded" -o "$work/bounded.png"
+  cmp -s "$work/bounded.png" "$work/probe.png" && pass || fail "--shaders with unrelated files: another image"
+  ! grep -q 'video.mp4\|phong.frag.swp\|notes.glsl' "$work/opens.txt" && pass \
+    || fail "--shaders opened files no program uses: $(grep -o '"[^"]*\(video.mp4\|swp\|notes.glsl\)"' "$work/opens.txt" | sort -u)"
+else
+  echo "SKIP: --shaders reads only what it needs: strace cannot trace here (ptrace not permitted)"
+fi
+rm -f "$work/bounded/video.mp4" "$work/bounded/.phong.frag.swp" "$work/bounded/notes.glsl"
+cp "$SHADERS/lighting.glsl" "$work/bounded/lighting.glsl" && head -c 300000 /dev/zero | tr '\0' '/' >>"$work/bounded/lighting.glsl"
+expect_exit "--shaders file over 256 KiB" 1 "$EGGSHADE" render "${probe_opts[@]}" --shaders "$work/bounded" -o "$work/x.png"
+expect_one_error_line "--shaders file over 256 KiB" 'lighting\.glsl: cannot read shader file: is larger than 256 KiB'
+{ cat "$SHADERS/lighting.glsl"; printf 'float hidden;\0 vec3 garbage(\n'; } >"$work/bounded/lighting.glsl"
+expect_exit "--shaders NUL byte" 1 "$EGGSHADE" render "${probe_opts[@]}" --shaders "$work/bounded" -o "$work/x.png"
+expect_one_error_line "--shaders NUL byte" "lighting\.glsl:$(($(grep -c '' "$SHADERS/lighting.glsl") + 1)): contains a NUL byte"
+# Tiny files, each including the next three times: 81 inclusions, more than the bound of 64
+# (unbounded, such a fan-out grows as a power of its width: 36 s and 5 GB for three files).
+{ cat "$SHADERS/lighting.glsl"; printf '#include "a.glsl"\n'; } >"$work/bounded/lighting.glsl"
+printf '#include "b.glsl"\n#include "b.glsl"\n#include "b.glsl"\n' >"$work/bounded/a.glsl"
+printf '#include "c.glsl"\n#include "c.glsl"\n#include "c.glsl"\n' >"$work/bounded/b.glsl"
+printf '#include "d.glsl"\n#include "d.glsl"\n#include "d.glsl"\n' >"$work/bounded/c.glsl"
+printf '#include "e.glsl"\n#include "e.glsl"\n#include "e.glsl"\n' >"$work/bounded/d.glsl"
+printf '// e\n' >"$work/bounded/e.glsl"
+expect_exit "--shaders include fan-out" 1 timeout 60 "$EGGSHADE" render "${probe_opts[@]}" --shaders "$work/bounded" -o "$work/x.png"
+expect_first_error_line "--shaders include fan-out" 'more than 64 #includes in one shader'
+printf '#include "a.glsl"\n' >"$work/bounded/c.glsl"
+expect_exit "--shaders include cycle" 1 timeout 60 "$EGGSHADE" render "${probe_opts[@]}" --shaders "$work/bounded" -o "$work/x.png"
+expect_first_error_line "--shaders include cycle" '#include cycle \(gouraud\.vert -> lighting\.glsl -> a\.glsl -> b\.glsl -> c\.glsl -> a\.glsl\)'
+{ cat "$SHADERS/lighting.glsl"; printf '#include "../../etc/passwd"\n'; } >"$work/bounded/lighting.glsl"
+expect_exit "--shaders include outside DIR" 1 "$EGGSHADE" render "${probe_opts[@]}" --shaders "$work/bounded" -o "$work/x.png"
+expect_one_error_line "--shaders include outside DIR" 'must name a file in the shader directory'
+cp "$SHADERS/lighting.glsl" "$work/bounded/lighting.glsl"
+expect_exit "--output over a --shaders file" 1 "$EGGSHADE" render "${probe_opts[@]}" --shaders "$work/bounded" -o "$work/bounded/./phong.frag"
+expect_one_error_line "--output over a --shaders file" 'is the shader file .*phong\.frag that --shaders reads'
+cmp -s "$work/bounded/phong.frag" "$SHADERS/phong.frag" && pass || fail "--output over a --shaders file changed it"
+expect_no_leftovers "--shaders bounds" "$work" "$work/x.png"
 
 # A GL error fails the command in every run, not only under EGGSHADE_GL_DEBUG (README,
 # "Robustness rules"): u_sceneAmbient declared a float makes the renderer's glUniform3fv fail.
