@@ -12,6 +12,16 @@
 #endif
 
 #define MAX_LIGHTS 8
+// d in the attenuation is at least this (limits::kMinLightingDistance in src/core/scene.hpp):
+// with the scene's ranges every accepted value then stays finite in float.
+#define MIN_LIGHTING_DISTANCE 1e-3
+
+// v / |v|, or 0 for a zero vector (a light at the point, the eye at the point, L = -V), where
+// normalize() is undefined; the C++ twin's directionOf() does the same.
+vec3 directionOf(vec3 v) {
+    float len = length(v);
+    return len > 0.0 ? v / len : vec3(0.0);
+}
 
 struct Light {
     vec3 position;     // world space
@@ -40,16 +50,16 @@ vec3 lightingUnclamped(vec3 P, vec3 N, vec3 eye) {
     vec3 ambientSum = u_material.emission + u_sceneAmbient * u_material.ambient;
     vec3 diffuseSum = vec3(0.0);
     vec3 specularSum = vec3(0.0);
-    vec3 V = normalize(eye - P);
+    vec3 V = directionOf(eye - P);
     for (int i = 0; i < LIGHT_COUNT; ++i) {
         vec3 toLight = u_lights[i].position - P;
-        float d = length(toLight);
-        vec3 L = toLight / d;
+        vec3 L = directionOf(toLight);
+        float d = max(length(toLight), MIN_LIGHTING_DISTANCE);
         vec3 k = u_lights[i].attenuation;
         float att = 1.0 / (k.x + k.y * d + k.z * d * d);
         float nDotL = dot(N, L);
 #if SPECULAR_MODEL == 0
-        float base = max(dot(N, normalize(L + V)), 0.0);
+        float base = max(dot(N, directionOf(L + V)), 0.0);
 #else
         float base = max(dot(reflect(-L, N), V), 0.0);
 #endif

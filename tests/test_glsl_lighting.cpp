@@ -2,6 +2,9 @@
 // this test runs the GLSL one on the GPU at random points and compares it with the C++ one.
 // No rasterisation is involved (one point per sample into a float target), so the only
 // difference is float versus double arithmetic: allowed 2e-5 relative plus 1e-5 absolute.
+#include <cfloat>
+#include <cmath>
+#include <glm/trigonometric.hpp>
 #include <random>
 
 #include "core/camera.hpp"
@@ -87,6 +90,75 @@ TEST_F(GlslLighting, AgreesWithTheCppEquationOnRandomScenesAndPoints) {
     compare(probe, scene, samples, eye, kAmbientTerm, (name + " ambient").c_str());
     compare(probe, scene, samples, eye, kDiffuseTerm, (name + " diffuse").c_str());
     compare(probe, scene, samples, eye, kSpecularTerm, (name + " specular").c_str());
+  }
+}
+
+// The ranges' edges (README, "Robustness rules"): colours at 1e6, the weakest and the strongest
+// attenuation a scene accepts, lights 1e6 away, and a light on the surface itself (at the bottom
+// pole, which is a sample). Every result is finite on both sides, and the two agree. The lights
+// lie on the axes at distances floats hold exactly, so that both sides light from the same
+// positions and the comparison sees only the arithmetic, as in the test above.
+TEST_F(GlslLighting, TheRangesEdgesStayFiniteAndAgree) {
+  GpuLightingProbe probe;
+  std::mt19937 rng(20261215);
+  std::uniform_real_distribution<double> unit(0, 1);
+  const double big = limits::kColourMax, far = limits::kLightDistanceMax,
+               weak = limits::kAttenuationLargestMin, strong = limits::kAttenuationMax;
+  struct Place {
+    double azimuth, elevation, distance;
+    Attenuation attenuation;
+  };
+  const Place places[] = {{0, 0, far, {strong, strong, strong}},
+                          {90, 0, far, {0, 0, weak}},
+                          {180, 0, 8, {0, weak, 0}},
+                          {-90, 0, 12, {0, 0, weak}},
+                          {0, 90, far, {0, weak, 0}},
+                          {0, -90, 5, {0, 0, weak}},  // at the pole
+                          {90, 90, 6.5, {weak, 0, 0}},
+                          {180, -90, 20, {0, 0, weak}}};
+  for (int sceneIndex = 0; sceneIndex < 6; ++sceneIndex) {
+    Scene s = defaultScene();
+    s.specular = sceneIndex % 2 ? SpecularModel::Phong : SpecularModel::Blinn;
+    s.material = {{big, 1, big}, {big, big, 0.5}, {1, big, big}, {big, 0, 0}, sceneIndex < 2 ? 0.0 : 128.0};
+    s.ambient = {big, 0, 1};
+    s.lights.clear();
+    for (int i = 0; i < 8; ++i) {
+      Light l = defaultLight(i);
+      l.ambient = {big, big, 0};
+      l.diffuse = {big, 0.001, big};
+      l.specular = {big, big, big};
+      l.azimuth = places[i].azimuth;
+      l.elevation = places[i].elevation;
+      l.distance = places[i].distance;
+      l.attenuation = places[i].attenuation;
+      s.lights.push_back(l);
+    }
+    std::vector<SurfaceSample> samples = {{glm::vec3(eggPosition(0, 0)), glm::vec3(eggNormal(0, 0))}};
+    for (int k = 0; k < 500; ++k) {
+      const double u = unit(rng), v = unit(rng);
+      samples.push_back({glm::vec3(eggPosition(u, v)), glm::vec3(eggNormal(u, v))});
+    }
+    const glm::dvec3 eye = sphericalPosition(360 * unit(rng), 178 * unit(rng) - 89, 5 + 100 * unit(rng));
+    const std::vector<glm::vec3> gpu = probe.evaluate(s, samples, eye, kAllTerms);
+    int failures = 0;
+    for (std::size_t k = 0; k < samples.size() && failures < 5; ++k) {
+      const LightingBreakdown b = evaluateLighting(s, samples[k].position, samples[k].normal, eye);
+      for (int c = 0; c < 3; ++c) {
+        const bool finite = std::isfinite(gpu[k][c]) && std::isfinite(b.total[c]);
+        // The test above's float-versus-double allowance, plus what pow adds: base (N·H or R·V)
+        // comes out of about eight float roundings (two normalisations, a sum, a dot product),
+        // so up to 8 ulps, and pow(base, s) multiplies a relative error by s. Beside colours of
+        // 1e6 the specular term is no longer small enough to hide it (up to 7e-5
+        // relative at s = 128, seen; this allows 1.4e-4).
+        const double relative = 2e-5 + 8 * s.material.shininess * FLT_EPSILON;
+        const double tolerance = 1e-5 + relative * std::abs(b.total[c]);
+        if (!finite || std::abs(gpu[k][c] - b.total[c]) > tolerance) {
+          ADD_FAILURE() << "scene " << sceneIndex << " sample " << k << " channel " << c << ": GLSL "
+                        << gpu[k][c] << " vs C++ " << b.total[c];
+          ++failures;
+        }
+      }
+    }
   }
 }
 

@@ -1,6 +1,7 @@
 // The C++ lighting equation, term by term, on hand-worked cases.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <glm/geometric.hpp>
 
 #include "core/camera.hpp"
@@ -69,6 +70,49 @@ TEST(Lighting, DisabledLightsContributeNothing) {
   const LightingBreakdown b = evaluateLighting(s, glm::dvec3(0), {0, 1, 0}, {0, 5, 5});
   EXPECT_TRUE(b.lights.empty());
   EXPECT_NEAR(b.total.x, 0.01 + 0.2, 1e-12);
+}
+
+// Every value the scene reader accepts gives finite numbers (README, "Robustness rules"): the
+// largest colours, the weakest attenuation, the farthest light, and the degenerate geometry of a
+// light or the eye exactly at the point, or a light exactly opposite the eye.
+bool finite(const glm::dvec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+void expectFinite(const LightingBreakdown& b, const char* what) {
+  EXPECT_TRUE(finite(b.total)) << what;
+  for (const LightContribution& c : b.lights) {
+    EXPECT_TRUE(std::isfinite(c.distance) && std::isfinite(c.attenuation) && std::isfinite(c.nDotL) &&
+                std::isfinite(c.specularBase))
+        << what;
+    EXPECT_TRUE(finite(c.toLight) && finite(c.specularVector) && finite(c.ambient) && finite(c.diffuse) &&
+                finite(c.specular))
+        << what;
+  }
+}
+
+TEST(Lighting, EveryAcceptedExtremeGivesFiniteNumbers) {
+  const double big = limits::kColourMax;
+  for (SpecularModel model : {SpecularModel::Blinn, SpecularModel::Phong}) {
+    Scene s = defaultScene();
+    s.specular = model;
+    s.material = {{big, big, big}, {big, big, big}, {big, big, big}, {big, big, big}, 128};
+    s.ambient = {big, big, big};
+    for (Light& l : s.lights) {
+      l.ambient = l.diffuse = l.specular = {big, big, big};
+      l.attenuation = {0, 0, limits::kAttenuationLargestMin};
+    }
+    s.lights[1].distance = limits::kLightDistanceMax;
+    const glm::dvec3 P = lightPosition(s.lights[0]);  // the light exactly at the point
+    expectFinite(evaluateLighting(s, P, {0, 1, 0}, {0, 0, 25}), "light at the point");
+    expectFinite(evaluateLighting(s, P, {0, 1, 0}, P), "light and eye at the point");
+    // L = -V: the light exactly behind the point as seen from the eye.
+    const glm::dvec3 Q(0, 0, 0), eye = -lightPosition(s.lights[0]);
+    expectFinite(evaluateLighting(s, Q, {0, 1, 0}, eye), "light opposite the eye");
+    expectFinite(evaluateLighting(s, Q, {0, 1, 0}, {0, 0, 25}), "the largest values");
+    // A light at the point: its attenuation is that at the smallest distance, not infinite.
+    EXPECT_DOUBLE_EQ(
+        evaluateLighting(s, P, {0, 1, 0}, {0, 0, 25}).lights[0].attenuation,
+        1 / (limits::kAttenuationLargestMin * limits::kMinLightingDistance * limits::kMinLightingDistance));
+  }
 }
 
 TEST(Lighting, OutputClampsAndEncodesSrgb) {

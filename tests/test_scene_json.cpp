@@ -143,8 +143,17 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{R"({"material": {"shininess": -1}})", "material.shininess", "0-128"},
         BadCase{R"({"material": {"diffuse": [1, 1]}})", "material.diffuse", "three finite numbers >= 0"},
         BadCase{R"({"material": {"diffuse": [1, -0.5, 1]}})", "material.diffuse[1]", ">= 0"},
-        BadCase{R"({"material": {"diffuse": [1, true, 1]}})", "material.diffuse[1]",
-                "a finite number >= 0 (got true)"},
+        BadCase{
+            R"({"material": {"diffuse": [1, true, 1]}})", "material.diffuse[1]",
+            "a finite number >= 0 and at most 1e6 (more overflows the renderer's 32-bit floats) (got true)"},
+        // The ranges that keep every accepted value finite in the renderer's floats.
+        BadCase{R"({"material": {"diffuse": [1e308, 1, 1]}})", "material.diffuse[0]", "at most 1e6"},
+        BadCase{R"({"ambient": [0, 0, 1000001]})", "ambient[2]", "at most 1e6"},
+        BadCase{R"({"lights": [{"distance": 1e308}]})", "lights[0].distance", "at most 1e6"},
+        BadCase{R"({"lights": [{"attenuation": {"constant": 1e7}}]})", "lights[0].attenuation.constant",
+                "at most 1e6"},
+        BadCase{R"({"lights": [{"attenuation": {"constant": 0, "linear": 5e-324, "quadratic": 0}}]})",
+                "lights[0].attenuation", "nor all below 1e-12"},
         BadCase{R"({"material": {"glossy": 1}})", "material.glossy", "allowed here: ambient"},
         BadCase{R"({"ambient": "grey"})", "ambient", "three finite numbers"},
         BadCase{R"({"lights": {}})", "lights", "array of 0 to 8 lights"},
@@ -192,6 +201,17 @@ TEST(SceneJson, NumbersAtTheEdgesOfDoubleAreReadExactly) {
   EXPECT_EQ(parseScene(R"({"camera": {"azimuth": -0.0e-999}})", "t.json").camera.azimuth, 0.0);  // a zero
   EXPECT_EQ(parseScene(R"({"camera": {"azimuth": 1.7976931348623157e308}})", "t.json").camera.azimuth,
             1.7976931348623157e308);
+}
+
+TEST(SceneJson, TheEdgesOfTheRangesAreAccepted) {
+  const Scene s = parseScene(R"({"material": {"diffuse": [1e6, 0, 1e6], "emission": [1e6, 1e6, 1e6]},
+      "lights": [{"distance": 1e6, "attenuation": {"constant": 0, "linear": 0, "quadratic": 1e-12}},
+                 {"distance": 5e-324, "attenuation": {"constant": 1e6, "linear": 1e6, "quadratic": 1e6}}]})",
+                             "t.json");
+  EXPECT_EQ(s.material.diffuse, Colour(1e6, 0, 1e6));
+  EXPECT_EQ(s.lights[0].distance, 1e6);
+  EXPECT_EQ(s.lights[0].attenuation.quadratic, 1e-12);
+  EXPECT_EQ(s.lights[1].distance, 5e-324);
 }
 
 TEST(SceneJson, NothingAfterANulByteIsIgnored) {

@@ -482,7 +482,11 @@ void ViewerPanel::lightsSection(ViewerState& state) {
       slider(
           "distance", l.distance, controls::kLightDistanceMin, 100, "%.2f", state,
           [&](double& v) -> std::optional<std::string> {
-            if (std::isfinite(v) && v > 0) return std::nullopt;
+            if (std::isfinite(v) && v > 0 && v <= limits::kLightDistanceMax) return std::nullopt;
+            if (std::isfinite(v) && v > 0) {  // typed (Ctrl+click) beyond what floats keep finite
+              v = limits::kLightDistanceMax;
+              return f + ".distance: must be at most 1e6; set to 1e6";
+            }
             v = controls::kLightDistanceMin;
             return f + ".distance: must be above 0; set to " + std::to_string(v).substr(0, 4);
           },

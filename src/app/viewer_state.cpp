@@ -374,14 +374,18 @@ std::optional<std::string> enforceAtLeast(const std::string& field, double& valu
 }
 
 std::optional<std::string> enforceColour(const std::string& field, Colour& colour) {
-  bool changed = false;
+  bool changed = false, large = false;
   for (int k = 0; k < 3; ++k) {
     if (!std::isfinite(colour[k]) || colour[k] < 0) {
       colour[k] = 0;
       changed = true;
+    } else if (colour[k] > limits::kColourMax) {  // the scene file's limit: floats overflow beyond
+      colour[k] = limits::kColourMax;
+      changed = large = true;
     }
   }
   if (!changed) return std::nullopt;
+  if (large) return field + ": colour components must be 0 to 1e6 (more overflows the renderer); set to 1e6";
   return field + ": colour components must be finite and at least 0; negative ones set to 0";
 }
 
@@ -400,13 +404,16 @@ std::optional<std::string> enforceAttenuation(const std::string& field, Attenuat
   std::optional<std::string> message;
   for (auto [name, value] : {std::pair{"constant", &a.constant}, std::pair{"linear", &a.linear},
                              std::pair{"quadratic", &a.quadratic}})
-    if (auto m = enforceAtLeast(field + "." + name, *value, 0)) message = m;
-  if (a.constant == 0 && a.linear == 0 && a.quadratic == 0) {
+    if (auto m = enforceRange(field + "." + name, *value, 0, limits::kAttenuationMax)) message = m;
+  auto tooWeak = [](const Attenuation& x) {
+    return std::max({x.constant, x.linear, x.quadratic}) < limits::kAttenuationLargestMin;
+  };
+  if (tooWeak(a)) {
     a = before;
-    if (a.constant == 0 && a.linear == 0 && a.quadratic == 0) a.constant = 1;
+    if (tooWeak(a)) a.constant = 1;
     message = field +
-              ": the coefficients cannot all be 0 (the light would be infinitely bright); "
-              "change undone";
+              ": the coefficients cannot all be 0, nor all below 1e-12 (the light would be infinitely "
+              "bright); change undone";
   }
   return message;
 }
@@ -441,6 +448,9 @@ std::vector<std::string> enforceScene(Scene& s) {
     if (!(l.distance > 0) || !std::isfinite(l.distance)) {
       l.distance = controls::kLightDistanceMin;
       messages.push_back(f + ".distance: must be above 0; set to " + number(l.distance));
+    } else if (l.distance > limits::kLightDistanceMax) {
+      l.distance = limits::kLightDistanceMax;
+      messages.push_back(f + ".distance: must be at most 1e6; set to 1e6");
     }
     keep(enforceAttenuation(f + ".attenuation", l.attenuation, Attenuation{}));
   }

@@ -8,6 +8,17 @@
 #include "core/camera.hpp"
 
 namespace eggshade {
+namespace {
+
+// v / |v|, or 0 for a zero vector: a light exactly at the surface point (L), an eye there (V), or
+// a light exactly opposite the eye (L + V) has no direction, and normalize() would give NaN.
+// The GLSL twin does the same (shaders/lighting.glsl).
+glm::dvec3 directionOf(const glm::dvec3& v) {
+  const double length = glm::length(v);
+  return length > 0 ? v / length : glm::dvec3(0);
+}
+
+}  // namespace
 
 LightingBreakdown evaluateLighting(const Scene& scene, const glm::dvec3& P, const glm::dvec3& N,
                                    const glm::dvec3& eye) {
@@ -16,7 +27,7 @@ LightingBreakdown evaluateLighting(const Scene& scene, const glm::dvec3& P, cons
   out.emission = m.emission;
   out.globalAmbient = scene.ambient * m.ambient;
   out.total = out.emission + out.globalAmbient;
-  const glm::dvec3 V = glm::normalize(eye - P);
+  const glm::dvec3 V = directionOf(eye - P);
   for (std::size_t i = 0; i < scene.lights.size(); ++i) {
     const Light& light = scene.lights[i];
     if (!light.enabled) continue;
@@ -24,11 +35,11 @@ LightingBreakdown evaluateLighting(const Scene& scene, const glm::dvec3& P, cons
     c.index = static_cast<int>(i);
     const glm::dvec3 toLight = lightPosition(light) - P;
     c.distance = glm::length(toLight);
-    c.attenuation = light.attenuation.factor(c.distance);
-    c.toLight = toLight / c.distance;
+    c.attenuation = light.attenuation.factor(c.distance);  // d at least kMinLightingDistance
+    c.toLight = directionOf(toLight);
     c.nDotL = glm::dot(N, c.toLight);
     if (scene.specular == SpecularModel::Blinn) {
-      c.specularVector = glm::normalize(c.toLight + V);
+      c.specularVector = directionOf(c.toLight + V);
       c.specularBase = std::max(glm::dot(N, c.specularVector), 0.0);
     } else {
       c.specularVector = glm::reflect(-c.toLight, N);

@@ -7,6 +7,11 @@ bool operator==(const Material& a, const Material& b) {
   return a.ambient == b.ambient && a.diffuse == b.diffuse && a.specular == b.specular &&
          a.emission == b.emission && a.shininess == b.shininess;
 }
+double Attenuation::factor(double distance) const {
+  const double d = distance > limits::kMinLightingDistance ? distance : limits::kMinLightingDistance;
+  return 1.0 / (constant + linear * d + quadratic * d * d);
+}
+
 bool operator==(const Attenuation& a, const Attenuation& b) {
   return a.constant == b.constant && a.linear == b.linear && a.quadratic == b.quadratic;
 }

@@ -25,9 +25,10 @@ struct Attenuation {
   double constant = 1.0;
   double linear = 0.05;
   double quadratic = 0.001;
-  double factor(double distance) const {
-    return 1.0 / (constant + linear * distance + quadratic * distance * distance);
-  }
+  // 1 / (constant + linear·d + quadratic·d²), with d at least limits::kMinLightingDistance: a
+  // light touching the surface (d → 0) with no constant term would be infinitely bright, and
+  // the renderer's floats overflow long before (README, "Robustness rules").
+  double factor(double distance) const;
 };
 
 struct Light {
@@ -80,6 +81,15 @@ inline constexpr double kCameraElevationMax = 89;
 inline constexpr double kLightElevationMax = 90;
 inline constexpr double kCameraDistanceMin = 1, kCameraDistanceMax = 200;
 inline constexpr double kFovMin = 10, kFovMax = 120;
+// What keeps every accepted scene finite in the renderer's 32-bit floats (README, "Robustness
+// rules"): with colours at most 1e6, the attenuation at most 1 / (1e-12 · 1e-3²) = 1e18, and
+// each term at most 1e18 · 1e6 · 1e6 = 1e30, the sum of 8 lights stays far below FLT_MAX
+// (3.4e38); a light at most 1e6 away keeps d² finite too.
+inline constexpr double kColourMax = 1e6;
+inline constexpr double kLightDistanceMax = 1e6;
+inline constexpr double kAttenuationMax = 1e6;           // each coefficient
+inline constexpr double kAttenuationLargestMin = 1e-12;  // the largest of the three at least this
+inline constexpr double kMinLightingDistance = 1e-3;     // d in the attenuation (shaders/lighting.glsl too)
 }  // namespace limits
 
 // Default light i: the report's red light (even i) or blue light (odd i).

@@ -1,6 +1,7 @@
 // Strict scene-file reader: every key known, every type and range checked, nothing clamped.
 #include "core/scene_json.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <initializer_list>
 #include <nlohmann/json.hpp>
@@ -60,9 +61,12 @@ class Reader {
     return x;
   }
 
-  double positive(const json& value, const std::string& path) const {
-    const double x = number(value, path, 0, HUGE_VAL, "a finite number > 0");
-    if (x <= 0) fail(path, "must be a finite number > 0 (got " + describe(value) + ")");
+  // A light's distance: > 0, and at most 1e6 so that d² stays finite in the renderer's floats.
+  double lightDistance(const json& value, const std::string& path) const {
+    const char* allowed =
+        "a finite number > 0 and at most 1e6 (farther overflows the renderer's 32-bit floats)";
+    const double x = number(value, path, 0, limits::kLightDistanceMax, allowed);
+    if (x <= 0) fail(path, std::string("must be ") + allowed + " (got " + describe(value) + ")");
     return x;
   }
 
@@ -70,13 +74,16 @@ class Reader {
     return number(value, path, -HUGE_VAL, HUGE_VAL, "a finite angle in degrees");
   }
 
+  // Above 1 is allowed (brighter than white); above 1e6 would overflow the renderer's floats
+  // once multiplied by another colour and the attenuation (limits::kColourMax).
   Colour colour(const json& value, const std::string& path) const {
-    const std::string allowed = "three finite numbers >= 0, as [r, g, b]";
+    const std::string allowed = "three finite numbers >= 0 and at most 1e6, as [r, g, b]";
     if (!value.is_array() || value.size() != 3)
       fail(path, "must be " + allowed + " (got " + describe(value) + ")");
     Colour c;
     for (int k = 0; k < 3; ++k)
-      c[k] = number(value[k], path + "[" + std::to_string(k) + "]", 0, HUGE_VAL, "a finite number >= 0");
+      c[k] = number(value[k], path + "[" + std::to_string(k) + "]", 0, limits::kColourMax,
+                    "a finite number >= 0 and at most 1e6 (more overflows the renderer's 32-bit floats)");
     return c;
   }
 
@@ -125,24 +132,26 @@ void readLight(const Reader& r, const json& j, const std::string& path, Light& l
     l.elevation = r.number(v, p, -limits::kLightElevationMax, limits::kLightElevationMax,
                            "a number of degrees -90 to 90");
   });
-  optional(j, path, "distance", [&](const json& v, const std::string& p) { l.distance = r.positive(v, p); });
+  optional(j, path, "distance",
+           [&](const json& v, const std::string& p) { l.distance = r.lightDistance(v, p); });
   optional(j, path, "attenuation", [&](const json& a, const std::string& ap) {
     r.requireObject(a, ap, {"constant", "linear", "quadratic"});
-    const char* allowed = "a finite number >= 0 (the three not all zero)";
+    const char* allowed = "a finite number >= 0 and at most 1e6 (the three not all zero)";
     optional(a, ap, "constant", [&](const json& v, const std::string& p) {
-      l.attenuation.constant = r.number(v, p, 0, HUGE_VAL, allowed);
+      l.attenuation.constant = r.number(v, p, 0, limits::kAttenuationMax, allowed);
     });
     optional(a, ap, "linear", [&](const json& v, const std::string& p) {
-      l.attenuation.linear = r.number(v, p, 0, HUGE_VAL, allowed);
+      l.attenuation.linear = r.number(v, p, 0, limits::kAttenuationMax, allowed);
     });
     optional(a, ap, "quadratic", [&](const json& v, const std::string& p) {
-      l.attenuation.quadratic = r.number(v, p, 0, HUGE_VAL, allowed);
+      l.attenuation.quadratic = r.number(v, p, 0, limits::kAttenuationMax, allowed);
     });
   });
   const Attenuation& att = l.attenuation;
-  if (att.constant == 0 && att.linear == 0 && att.quadratic == 0)
+  if (std::max({att.constant, att.linear, att.quadratic}) < limits::kAttenuationLargestMin)
     r.fail(Reader::join(path, "attenuation"),
-           "constant, linear and quadratic must not all be zero (the light would be infinitely bright)");
+           "constant, linear and quadratic must not all be zero, nor all below 1e-12 (the light would be "
+           "infinitely bright, or overflow the renderer's 32-bit floats)");
 }
 
 void readCamera(const Reader& r, const json& j, const std::string& path, Camera& c) {

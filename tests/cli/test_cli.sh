@@ -149,6 +149,38 @@ expect_exit "render --terms specular" 0 "$EGGSHADE" render "${probe_opts[@]}" --
 [[ $(compare -metric AE "$work/spec.png" "$work/probe.png" null: 2>&1) -gt 1000 ]] && pass || fail "--terms specular changed nothing"
 expect_exit "--terms bogus" 2 "$EGGSHADE" render --terms bogus -o "$work/x.png"
 
+# --- every accepted value gives finite numbers (README, "Robustness rules"): a light touching the
+# bottom pole with only a 1e-12 quadratic term made the GPU's floats overflow (inf * 0 = NaN,
+# pixel 31 where 255 was expected); and colours and distances at the ranges' ends.
+cat >"$work/pole.json" <<'JSON'
+{"shading": "gouraud", "egg": {"subdivisions": 16}, "camera": {"elevation": -60, "distance": 25},
+ "lights": [{"elevation": -90, "azimuth": 0, "distance": 5, "ambient": [0.1, 0.1, 0.1], "diffuse": [1, 0.5, 0.2],
+             "attenuation": {"constant": 0, "linear": 0, "quadratic": 1e-12}}]}
+JSON
+cat >"$work/edges.json" <<'JSON'
+{"material": {"diffuse": [1e6, 1e-6, 0], "specular": [1e6, 1e6, 1e6], "emission": [0, 0, 0.25], "shininess": 128},
+ "ambient": [0, 0, 0],
+ "lights": [{"distance": 1e6, "azimuth": 20, "ambient": [0, 0, 0], "diffuse": [1e6, 1e6, 0],
+             "attenuation": {"constant": 0, "linear": 0, "quadratic": 1e-12}},
+            {"distance": 1e-300, "ambient": [1e6, 0, 0], "attenuation": {"constant": 1e6, "linear": 1e6, "quadratic": 1e6}}]}
+JSON
+for spec in "pole.json gouraud 32 40" "pole.json gouraud 32 44" "pole.json phong 32 44" "edges.json phong 32 32" "edges.json gouraud 30 36"; do
+  set -- $spec
+  expect_exit "finite: $spec" 0 "$EGGSHADE" probe --scene "$work/$1" --shading "$2" --width 64 --height 64 --samples 1 --x "$3" --y "$4"
+  python3 - "$out" <<'PY' && pass || fail "finite: $spec: $out"
+import json, math, sys
+d = json.loads(sys.argv[1], parse_constant=lambda c: float("nan"))
+def numbers(v):
+    if isinstance(v, dict): return [x for w in v.values() for x in numbers(w)]
+    if isinstance(v, list): return [x for w in v for x in numbers(w)]
+    return [v] if isinstance(v, (int, float)) and not isinstance(v, bool) else []
+assert "null" not in sys.argv[1] and all(math.isfinite(x) for x in numbers(d)), "a non-finite number"
+assert d["hit"] is True
+# what the mode writes (Gouraud: the interpolated vertex colours) is what was drawn
+assert all(abs(p - e) <= 1 for p, e in zip(d["pixel"], d["expected_pixel"])), (d["pixel"], d["expected_pixel"])
+PY
+done
+
 # --- --shaders DIR: the same files from disk give the same image; a broken one fails with the log
 SHADERS=$(cd "$(dirname "$0")/../../shaders" && pwd)
 cp -r "$SHADERS" "$work/shaders"

@@ -549,6 +549,26 @@ TEST(RangeChecks, AllZeroAttenuationIsUndone) {
   EXPECT_EQ(negative.linear, 0.1);
 }
 
+TEST(RangeChecks, ValuesThatWouldOverflowTheRenderersFloatsAreBounded) {
+  // The scene file's limits (README, "Robustness rules"), applied to what the panel types.
+  Colour c{2e6, 0.5, 1e308};
+  const auto colour = enforceColour("material.diffuse", c);
+  ASSERT_TRUE(colour);
+  EXPECT_EQ(c, Colour(1e6, 0.5, 1e6));
+  EXPECT_NE(colour->find("1e6"), std::string::npos) << *colour;
+  const Attenuation before{};
+  Attenuation weak{0, 5e-324, 1e-13};
+  EXPECT_TRUE(enforceAttenuation("lights[0].attenuation", weak, before));
+  EXPECT_EQ(weak, before);
+  Attenuation strong{1e7, 0, 0};
+  EXPECT_TRUE(enforceAttenuation("lights[0].attenuation", strong, before));
+  EXPECT_EQ(strong.constant, 1e6);
+  Scene s = defaultScene();
+  s.lights[1].distance = 1e308;
+  EXPECT_FALSE(enforceScene(s).empty());
+  EXPECT_EQ(s.lights[1].distance, 1e6);
+}
+
 TEST(RangeChecks, TheDefaultSceneNeedsNoChange) {
   Scene s = defaultScene();
   EXPECT_TRUE(enforceScene(s).empty());
