@@ -6,6 +6,11 @@ find_package(benchmark REQUIRED)  # libbenchmark-dev
 add_executable(eggshade_mesh_bench mesh_bench.cpp)
 target_link_libraries(eggshade_mesh_bench PRIVATE eggshade_core eggshade_warnings benchmark::benchmark)
 
+# Scene parsing time against the input's size (linear; a 1 MiB file refused at once).
+add_executable(eggshade_parse_bench parse_bench.cpp)
+target_link_libraries(eggshade_parse_bench PRIVATE eggshade_model eggshade_warnings benchmark::benchmark
+                      nlohmann_json::nlohmann_json)
+
 # legacy_pipeline.cpp uses GL/gl.h with libOpenGL (GLVND) directly; frame_bench.cpp uses glad.
 # The fixed-function light set-up and the target are the test oracle's own (tests/support),
 # compiled in here too.
