@@ -201,7 +201,8 @@ std::optional<std::string> enforceFinite(const std::string& field, double& value
 std::optional<std::string> enforceColour(const std::string& field, Colour& colour);
 // Even, 4–2048; an odd value is rounded up to the next even one.
 std::optional<std::string> enforceSubdivisions(int& n);
-// Coefficients ≥ 0 and not all zero: an all-zero edit is undone (back to `before`).
+// Coefficients 0 to 1e6 and not all below 1e-12 (README, "Robustness rules"): an edit that
+// makes them all zero (or that small) is undone (back to `before`).
 std::optional<std::string> enforceAttenuation(const std::string& field, Attenuation& value,
                                               const Attenuation& before);
 // Every field of the scene, for a scene that did not come through the panel's widgets.

@@ -11,7 +11,7 @@ namespace eggshade {
 enum class Shading { Gouraud, Phong, Flat };
 enum class SpecularModel { Blinn, Phong };  // half-vector N·H, or reflection R·V
 
-using Colour = glm::dvec3;  // linear RGB, each ≥ 0 (above 1 allowed)
+using Colour = glm::dvec3;  // linear RGB, each 0 to 1e6 (above 1 allowed; limits::kColourMax)
 
 struct Material {
   Colour ambient{1, 1, 1};
