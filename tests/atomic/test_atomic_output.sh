@@ -190,7 +190,9 @@ no_temporary "$work" && pass || fail "long names: temporary file left"
 if strace -o /dev/null -e trace=none true 2>/dev/null; then
   for sig in INT TERM HUP; do
     mkdir "$work/sig-$sig"
-    env --default-signal=INT,TERM,HUP strace -f -o /dev/null -e trace=fsync -e inject=fsync:delay_enter=3000000 \
+    # (LeakSanitizer cannot run under ptrace: off, should this be a sanitizer build.)
+    env --default-signal=INT,TERM,HUP ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0" \
+      strace -f -o /dev/null -e trace=fsync -e inject=fsync:delay_enter=3000000 \
       "$EGGSHADE" mesh --subdivisions 64 --output "$work/sig-$sig/egg.obj" &
     tracer=$!
     for _ in $(seq 200); do ls -A "$work/sig-$sig" | grep -q .tmp- && break; sleep 0.05; done

@@ -199,7 +199,9 @@ truncate -s 300M "$work/bounded/video.mp4"        # unrelated, large (sparse: no
 printf 'swap' >"$work/bounded/.phong.frag.swp" && chmod 000 "$work/bounded/.phong.frag.swp"
 mkfifo "$work/bounded/notes.glsl"                 # a FIFO that nobody writes
 if strace -o /dev/null -e trace=none true 2>/dev/null; then
-  expect_exit "--shaders with unrelated files" 0 strace -f -e trace=open,openat -o "$work/opens.txt" \
+  # (LeakSanitizer cannot run under ptrace: off for this run of a sanitizer build.)
+  expect_exit "--shaders with unrelated files" 0 env ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0" \
+    strace -f -e trace=open,openat -o "$work/opens.txt" \
     "$EGGSHADE" render "${probe_opts[@]}" --shaders "$work/bounded" -o "$work/bounded.png"
   cmp -s "$work/bounded.png" "$work/probe.png" && pass || fail "--shaders with unrelated files: another image"
   ! grep -q 'video.mp4\|phong.frag.swp\|notes.glsl' "$work/opens.txt" && pass \

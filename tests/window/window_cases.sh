@@ -293,7 +293,7 @@ case_screenshot_option() {
   mkdir -p "$WORK/config/eggshade"
   seq -f "/scenes/scene-%g.json" 100000 >"$WORK/config/eggshade/recent-scenes.txt"
   (cd "$WORK/cwd" && env XDG_CONFIG_HOME="$WORK/config" HOME="$WORK/home" EGGSHADE_GL_DEBUG=1 \
-     timeout $TIMEOUT strace -f -e trace=open,openat -o "$WORK/opens.txt" \
+     ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0" timeout $TIMEOUT strace -f -e trace=open,openat -o "$WORK/opens.txt" \
      "$EGGSHADE" view --frames 1 --screenshot "$WORK/recent.png" 2>"$WORK/stderr")
   rc=$?
   [ $rc -eq 0 ] || fail "view with a 1 MB recent-files list: exit $rc, $(cat "$WORK/stderr")"
