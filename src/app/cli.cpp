@@ -5,36 +5,43 @@
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
-#include <map>
+#include <string>
+#include <vector>
 
+#include "app/build_info.hpp"
 #include "app/cli_numbers.hpp"
+#include "app/controls.hpp"
+#include "app/data_paths.hpp"
+#include "app/lessons.hpp"
 #include "core/egg.hpp"
 #include "core/standard_output.hpp"
 #include "core/terminal_text.hpp"
+#include "core/terms.hpp"
 
 namespace eggshade {
 namespace {
 
 constexpr int kMaxImageSide = 16384;
 
-const char* kControlsHelp = R"(Viewer controls:
-  left drag        orbit the camera        scroll       zoom
-  right drag       move the selected light ctrl+scroll  its distance
-  1-8              select a light          shift+1-8    solo a light (again: all)
-  G / P / F        Gouraud / Phong / Flat  T            terms: all/ambient/diffuse/specular
-  ctrl+click       probe the lighting      V            normals as colours (N*0.5+0.5)
-  C                side-by-side comparison W            wireframe overlay
-  N                normals                 L            light markers
-  R                reset the camera        F12          screenshot
-  O                open a scene (path)     H            hide the panel
-  Esc              quit)";
+// The names of the choices, from their tables.
+template <typename Names>
+std::vector<std::string> keysOf(const Names& names) {
+  std::vector<std::string> keys;
+  for (const auto& n : names) keys.push_back(n.key);
+  return keys;
+}
+std::vector<std::string> termNames() {
+  std::vector<std::string> names;
+  for (const TermChoice& choice : kTermChoices) names.push_back(choice.name);
+  return names;
+}
+std::string joined(const std::vector<std::string>& words) {
+  std::string text;
+  for (const std::string& w : words) text += (text.empty() ? "" : " | ") + w;
+  return text;
+}
 
-// Names of the enumerations, for CLI11's transformers.
-const std::map<std::string, Shading> kShadings = {
-    {"gouraud", Shading::Gouraud}, {"phong", Shading::Phong}, {"flat", Shading::Flat}};
-const std::map<std::string, SpecularModel> kSpeculars = {{"blinn", SpecularModel::Blinn},
-                                                         {"phong", SpecularModel::Phong}};
-const std::map<std::string, int> kTerms = {{"all", 7}, {"ambient", 1}, {"diffuse", 2}, {"specular", 4}};
+std::string controlsHelp() { return "Viewer controls:\n" + controlsText(2); }
 
 // Integer options are validated here, not by CLI11, whose conversion reads "064" as octal and
 // "0x40" as hex and skips leading spaces. A valid value is rewritten in canonical decimal before
@@ -81,8 +88,16 @@ const CLI::Validator kNonEmpty(
 
 constexpr const char* kExitStatus = "Exit status: 0 success, 2 usage error, 1 any other failure.";
 
+// Where the example scenes were found (data_paths.hpp), for the program's and the viewer's help.
+std::string exampleScenesHelp() {
+  const std::string dir = exampleScenesDirectory().string();
+  return "Example scenes: " + (dir.empty()
+                                   ? std::string("none found (see FILES in man eggshade)")
+                                   : dir + " (open one with --scene, or in the viewer's Scene section)");
+}
+
 struct CommonFlags {
-  std::string shading, specular, terms;
+  std::string shading, specular, terms, layout, left, right;
 };
 
 void addCommon(CLI::App& app, CommonOptions& o, CommonFlags& f) {
@@ -95,12 +110,12 @@ void addCommon(CLI::App& app, CommonOptions& o, CommonFlags& f) {
   app.add_option("--height", o.height, "Image height in pixels, 1-16384 (default 800)")
       ->transform(integerIn(1, kMaxImageSide))
       ->type_name("H");
-  app.add_option("--shading", f.shading, "gouraud | phong | flat")
+  app.add_option("--shading", f.shading, joined(keysOf(kShadingNames)))
       ->check(kNonEmpty)
-      ->check(CLI::IsMember({"gouraud", "phong", "flat"}));
+      ->check(CLI::IsMember(keysOf(kShadingNames)));
   app.add_option("--specular", f.specular, "blinn (half vector) | phong (reflection vector)")
       ->check(kNonEmpty)
-      ->check(CLI::IsMember({"blinn", "phong"}));
+      ->check(CLI::IsMember(keysOf(kSpecularModelNames)));
   app.add_option("--subdivisions", o.subdivisions, "Egg subdivisions N, even, 4-2048")
       ->transform(kSubdivisions);
   app.add_option("--samples", o.samples, "MSAA samples: 1 (off), 2, 4, 8 or 16 (default 4)")
@@ -110,16 +125,36 @@ void addCommon(CLI::App& app, CommonOptions& o, CommonFlags& f) {
       ->check(kNonEmpty)
       ->check(CLI::Validator(CLI::ExistingDirectory).description(""))
       ->type_name("DIR");
-  app.add_option("--terms", f.terms,
-                 "all | ambient | diffuse | specular: which part of the equation is drawn")
+  app.add_option("--terms", f.terms, joined(termNames()) + ": which part of the equation is drawn")
       ->check(kNonEmpty)
-      ->check(CLI::IsMember({"all", "ambient", "diffuse", "specular"}));
+      ->check(CLI::IsMember(termNames()));
+}
+
+// The comparison's options: view, render and probe (README "Command line").
+void addComparison(CLI::App& app, CommonOptions& o, CommonFlags& f) {
+  app.add_option("--layout", f.layout,
+                 joined(keysOf(kLayoutNames)) + ": one egg, two side by side, a wipe, or their difference")
+      ->check(kNonEmpty)
+      ->check(CLI::IsMember(keysOf(kLayoutNames)));
+  app.add_option("--left", f.left, joined(keysOf(kSideShadingNames)) + " (default gouraud)")
+      ->check(kNonEmpty)
+      ->check(CLI::IsMember(keysOf(kSideShadingNames)));
+  app.add_option("--right", f.right, joined(keysOf(kSideShadingNames)) + " (default phong)")
+      ->check(kNonEmpty)
+      ->check(CLI::IsMember(keysOf(kSideShadingNames)));
+  app.add_option("--diff-gain", o.diffGain, "The difference view's gain, 1-32 (default 4)")
+      ->transform(integerIn(kMinDiffGain, kMaxDiffGain))
+      ->type_name("G");
 }
 
 void finishCommon(CommonOptions& o, const CommonFlags& f) {
-  if (!f.shading.empty()) o.shading = kShadings.at(f.shading);
-  if (!f.specular.empty()) o.specular = kSpeculars.at(f.specular);
-  if (!f.terms.empty()) o.termMask = kTerms.at(f.terms);
+  // The validators above have accepted only the tables' names.
+  if (!f.shading.empty()) parseShading(f.shading, o.shading.emplace());
+  if (!f.specular.empty()) parseSpecularModel(f.specular, o.specular.emplace());
+  if (!f.terms.empty()) o.termMask = parseTerms(f.terms).value_or(kAllTerms);
+  if (!f.layout.empty()) parseLayout(f.layout, o.layout);
+  if (!f.left.empty()) parseSideShading(f.left, o.left);
+  if (!f.right.empty()) parseSideShading(f.right, o.right);
 }
 
 // CLI11's messages may span lines; the contract wants one. They quote what was typed (an
@@ -149,24 +184,38 @@ ParseResult parseCommandLine(int argc, char** argv) {
                " - Gouraud and Phong shading of the lab's Bezier egg, live and headless.\n"
                "Without a subcommand: the interactive viewer on the built-in default scene.",
                "eggshade"};
-  app.set_version_flag("--version", "eggshade " EGGSHADE_VERSION);
-  app.footer(std::string(kControlsHelp) + "\n\n" + kExitStatus +
-             "\nScene files and conventions: see README.md (eggshade scene prints the defaults).\n");
+  app.set_version_flag("--version", build_info::versionLine());
+  app.footer(controlsHelp() + "\n" + kExitStatus +
+             "\nScene files and conventions: see README.md (eggshade scene prints the defaults).\n" +
+             exampleScenesHelp() + "\n");
   app.require_subcommand(0, 1);
 
   Invocation inv;
   CommonFlags flags;
   CLI::App* view = app.add_subcommand("view", "The interactive viewer (window + panel)");
   addCommon(*view, inv.common, flags);
+  addComparison(*view, inv.common, flags);
+  view->add_option("--lesson", inv.lesson, "Start in lesson K (1-" + std::to_string(lessonCount()) + ")")
+      ->transform(integerIn(1, lessonCount()))
+      ->type_name("K");
+  view->add_option("--lang", inv.language, "The lessons' language: en | pl (default en)")
+      ->check(kNonEmpty)
+      ->check(CLI::IsMember({"en", "pl"}));
   view->add_option("--frames", inv.frames, "Draw K frames, then exit (with --screenshot)")
       ->transform(integerIn(1, 1000000));
+  view->add_option("--timings", inv.timings,
+                   "With --frames K: the full frame K times (scene included, as during an orbit); "
+                   "per-phase medians and p95 to FILE (JSON)")
+      ->check(kNonEmpty)
+      ->type_name("FILE");
   view->add_option("--screenshot", inv.screenshot, "After the frames, save the window's image to OUT.png")
       ->check(kNonEmpty)
       ->type_name("OUT.png");
-  view->footer(std::string(kControlsHelp) + "\n\n" + kExitStatus + "\n");
+  view->footer(controlsHelp() + "\n" + kExitStatus + "\n" + exampleScenesHelp() + "\n");
 
   CLI::App* render = app.add_subcommand("render", "Render the scene headless (EGL) into a PNG");
   addCommon(*render, inv.common, flags);
+  addComparison(*render, inv.common, flags);
   render->add_option("--output,-o", inv.output, "Output PNG (written atomically)")
       ->required()
       ->check(kNonEmpty)
@@ -182,6 +231,7 @@ ParseResult parseCommandLine(int argc, char** argv) {
   CLI::App* probe =
       app.add_subcommand("probe", "Explain one pixel of the render: the lighting terms there, as JSON");
   addCommon(*probe, inv.common, flags);
+  addComparison(*probe, inv.common, flags);
   probe->add_option("--x", inv.probeX, "Pixel column, from the left (0 to width-1)")
       ->required()
       ->transform(integerIn(0, kMaxImageSide - 1))
@@ -192,7 +242,8 @@ ParseResult parseCommandLine(int argc, char** argv) {
       ->type_name("Y");
 
   CLI::App* mesh = app.add_subcommand("mesh", "Write the egg mesh as a Wavefront OBJ file");
-  mesh->add_option("--subdivisions", inv.meshSubdivisions, "Egg subdivisions N, even, 4-2048 (default 64)")
+  mesh->add_option("--subdivisions", inv.meshSubdivisions,
+                   "Egg subdivisions N, even, 4-2048 (default " + std::to_string(Scene{}.subdivisions) + ")")
       ->transform(kSubdivisions);
   mesh->add_option("--output,-o", inv.output, "Output OBJ (written atomically)")
       ->required()
@@ -211,7 +262,7 @@ ParseResult parseCommandLine(int argc, char** argv) {
     for (CLI::App* sub : app.get_subcommands()) asked = sub;
     return {std::nullopt, printed(asked->help())};
   } catch (const CLI::CallForVersion&) {
-    return {std::nullopt, printed("eggshade " EGGSHADE_VERSION "\n")};
+    return {std::nullopt, printed(build_info::versionLine() + "\n")};
   } catch (const CLI::ParseError& e) {
     std::string where;
     for (CLI::App* sub : app.get_subcommands()) where = " " + sub->get_name();
@@ -239,13 +290,17 @@ ParseResult parseCommandLine(int argc, char** argv) {
     inv.command = Command::PrintScene;
   else
     inv.command = Command::View;
+  if (inv.command == Command::View && inv.timings && inv.frames == 0) {
+    std::cerr << "eggshade: error: --timings: needs --frames K, the frames to time (see eggshade view --help)\n";
+    return {std::nullopt, 2};
+  }
   if (inv.command == Command::View && inv.screenshot && inv.frames == 0) inv.frames = 1;
   return {inv, 0};
 }
 
 void applyOverrides(const CommonOptions& o, Scene& scene) {
   if (o.shading) scene.shading = *o.shading;
-  if (o.specular) scene.specular = *o.specular;
+  if (o.specular) scene.specularModel = *o.specular;
   if (o.subdivisions) scene.subdivisions = *o.subdivisions;
 }
 

@@ -1,10 +1,12 @@
-// The command line of CONTRACT 2, parsed into plain options (CLI11 does the parsing).
+// The command line (README "Command line"), parsed into plain options (CLI11 does the parsing).
 #pragma once
 
 #include <optional>
 #include <string>
 
+#include "core/frame_plan.hpp"
 #include "core/scene.hpp"
+#include "core/terms.hpp"
 
 namespace eggshade {
 
@@ -19,7 +21,11 @@ struct CommonOptions {
   std::optional<int> subdivisions;
   std::optional<int> samples;  // unset: 4, or fewer when the GL cannot
   std::optional<std::string> shaderDirectory;
-  int termMask = 7;  // TermMask bits
+  int termMask = kAllTerms;  // TermBits (--terms)
+  // The comparison (view, render, probe): layout, the two sides, the difference view's gain.
+  Layout layout = Layout::Single;
+  SideShading left = SideShading::Gouraud, right = SideShading::Phong;
+  int diffGain = kDefaultDiffGain;
 };
 
 struct Invocation {
@@ -28,8 +34,11 @@ struct Invocation {
   std::string output;                     // render, mesh
   int frames = 0;                         // bench (default 200), view (0: run until closed)
   std::optional<std::string> screenshot;  // view
-  int meshSubdivisions = 64;              // mesh
+  std::optional<std::string> timings;     // view: per-phase frame times, JSON
+  int meshSubdivisions = Scene{}.subdivisions;  // mesh
   int probeX = 0, probeY = 0;             // probe: the pixel, from the top-left
+  int lesson = 0;                         // view: the lesson to start in (1…), 0 none
+  std::string language = "en";            // view: the lessons' language, en or pl
 };
 
 // Outcome of parsing: either an invocation to run, or an exit code after printing help, the
@@ -40,7 +49,7 @@ struct ParseResult {
 };
 ParseResult parseCommandLine(int argc, char** argv);
 
-// Command-line options override the scene file (CONTRACT 2).
+// Command-line options override the scene file, which overrides the defaults.
 void applyOverrides(const CommonOptions& options, Scene& scene);
 
 }  // namespace eggshade

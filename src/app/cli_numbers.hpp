@@ -1,4 +1,4 @@
-// Integers on the command line: decimal only, as CONTRACT 2 says, whatever CLI11 would accept.
+// Integers on the command line: decimal only (README, "Robustness rules"), whatever CLI11 would accept.
 #pragma once
 
 #include <optional>

@@ -1,9 +1,8 @@
-// Input to scene changes, selection, dirty tracking and range enforcement for the viewer.
+// Input to scene changes, selection, the unsaved mark and the checks of typed values.
 #include "app/viewer_state.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <type_traits>
 #include <utility>
 #include <variant>
@@ -13,12 +12,6 @@
 
 namespace eggshade {
 namespace {
-
-std::string number(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", v);
-  return text;
-}
 
 std::string baseName(const std::string& path) {
   const std::size_t slash = path.find_last_of('/');
@@ -44,10 +37,9 @@ void ViewerState::handle(const InputEvent& event, bool mouseCaptured, bool keybo
           onScroll(e, mouseCaptured);
         else if constexpr (std::is_same_v<T, KeyEvent>)
           onKey(e, keyboardCaptured);
-        else if constexpr (std::is_same_v<T, ResizeEvent>)
-          redraw_ = true;
         else if constexpr (std::is_same_v<T, CloseEvent>)
           quit_ = true;
+        // A ResizeEvent changes nothing here: the loop reads the new sizes.
       },
       event);
 }
@@ -55,10 +47,60 @@ void ViewerState::handle(const InputEvent& event, bool mouseCaptured, bool keybo
 void ViewerState::setWindowSize(double width, double height) {
   windowWidth_ = std::max(1.0, width);
   windowHeight_ = std::max(1.0, height);
+  if (!sceneAreaSet_) sceneWidth_ = windowWidth_, sceneHeight_ = windowHeight_;
+  const bool small = windowWidth_ < controls::kPanelMinWindowWidth || windowHeight_ < controls::kPanelMinWindowHeight;
+  if (!small) panelExpanded_ = false;  // folded again next time the window gets small
+}
+
+ViewerState::PanelMode ViewerState::panelMode() const {
+  if (!view.panelVisible) return PanelMode::Hidden;
+  const bool small = windowWidth_ < controls::kPanelMinWindowWidth || windowHeight_ < controls::kPanelMinWindowHeight;
+  return small && !panelExpanded_ ? PanelMode::Bar : PanelMode::Whole;
+}
+
+void ViewerState::setSceneArea(double x, double y, double width, double height) {
+  sceneX_ = x, sceneY_ = y;
+  sceneWidth_ = std::max(1.0, width), sceneHeight_ = std::max(1.0, height);
+  sceneAreaSet_ = true;
 }
 
 bool ViewerState::overDivider(double x) const {
-  return view.compare && std::abs(x - dividerX()) <= controls::kDividerGrabPoints;
+  return view.layout == Layout::Wipe && std::abs(x - dividerX()) <= controls::kDividerGrabPoints;
+}
+
+int ViewerState::sideAt(double x) const {
+  if (view.layout == Layout::Side) {
+    if (x < sceneX_ || x >= sceneX_ + sceneWidth_) return -1;
+    return x < sceneX_ + sceneWidth_ / 2 ? 0 : 1;
+  }
+  if (view.layout == Layout::Wipe) {
+    if (x < sceneX_ || x >= sceneX_ + sceneWidth_) return -1;
+    return x < dividerX() ? 0 : 1;
+  }
+  return -1;
+}
+
+void ViewerState::setShading(Shading shading) {
+  if (!comparing()) {
+    scene.shading = shading;
+    return;
+  }
+  const int side = sideAt(lastX_);
+  if (side != 1) view.left = sideOf(shading);
+  if (side != 0) view.right = sideOf(shading);
+}
+
+void ViewerState::toggleLayout(Layout layout) {
+  if (layout == Layout::Difference) {
+    if (view.layout == Layout::Difference) {
+      view.layout = layoutBeforeDifference_;
+    } else {
+      layoutBeforeDifference_ = view.layout;
+      view.layout = Layout::Difference;
+    }
+    return;
+  }
+  view.layout = view.layout == layout ? Layout::Single : layout;
 }
 
 void ViewerState::onMouseButton(const MouseButtonEvent& e, bool captured) {
@@ -79,7 +121,6 @@ void ViewerState::onMouseButton(const MouseButtonEvent& e, bool captured) {
     // A probe click picks a point; it is not the start of an orbit.
     probeRequest_ = ProbeRequest{e.x, e.y};
     drag_ = Drag::Ignored;
-    redraw_ = true;
   } else if (e.button == MouseButton::Left && overDivider(e.x))
     drag_ = Drag::Divider;
   else if (e.button == MouseButton::Left)
@@ -101,8 +142,7 @@ void ViewerState::onCursor(const CursorEvent& e) {
       Camera& c = scene.camera;
       c.azimuth = wrapDegrees(c.azimuth - dx * controls::kOrbitDegreesPerPoint);
       c.elevation = std::clamp(c.elevation + dy * controls::kOrbitDegreesPerPoint,
-                               -limits::kCameraElevationMax, limits::kCameraElevationMax);
-      redraw_ = true;
+                               rules::kCameraElevation.min, rules::kCameraElevation.max);
       break;
     }
     case Drag::Light: {
@@ -110,13 +150,11 @@ void ViewerState::onCursor(const CursorEvent& e) {
       Light& l = scene.lights[static_cast<std::size_t>(selected_)];
       l.azimuth = wrapDegrees(l.azimuth + dx * controls::kLightDegreesPerPoint);
       l.elevation = std::clamp(l.elevation - dy * controls::kLightDegreesPerPoint,
-                               -limits::kLightElevationMax, limits::kLightElevationMax);
-      redraw_ = true;
+                               rules::kLightElevation.min, rules::kLightElevation.max);
       break;
     }
     case Drag::Divider:
-      view.split = std::clamp(e.x / windowWidth_, controls::kSplitMin, controls::kSplitMax);
-      redraw_ = true;
+      view.split = std::clamp((e.x - sceneX_) / sceneWidth_, controls::kSplitMin, controls::kSplitMax);
       break;
     case Drag::None:
     case Drag::Ignored: break;
@@ -132,9 +170,8 @@ void ViewerState::onScroll(const ScrollEvent& e, bool captured) {
     l.distance = std::clamp(l.distance * factor, controls::kLightDistanceMin, controls::kLightDistanceMax);
   } else {
     Camera& c = scene.camera;
-    c.distance = std::clamp(c.distance * factor, limits::kCameraDistanceMin, limits::kCameraDistanceMax);
+    c.distance = std::clamp(c.distance * factor, rules::kCameraDistance.min, rules::kCameraDistance.max);
   }
-  redraw_ = true;
 }
 
 void ViewerState::onKey(const KeyEvent& e, bool captured) {
@@ -166,30 +203,36 @@ void ViewerState::onKey(const KeyEvent& e, bool captured) {
     return;
   }
   switch (c) {
-    case 'g': scene.shading = Shading::Gouraud; break;
-    case 'p': scene.shading = Shading::Phong; break;
-    case 'f': scene.shading = Shading::Flat; break;
-    case 'c': view.compare = !view.compare; break;
+    case 'g': setShading(Shading::Gouraud); break;
+    case 'p': setShading(Shading::Phong); break;
+    case 'f': setShading(Shading::Flat); break;
+    case 'c': toggleLayout(Layout::Side); break;
+    case 'd': toggleLayout(Layout::Difference); break;
     case 'w': view.wireframe = !view.wireframe; break;
     case 'n': view.normals = !view.normals; break;
     case 'l': view.lightMarkers = !view.lightMarkers; break;
     case 'r': resetCamera(); break;
-    case 'h': view.panelVisible = !view.panelVisible; break;
+    case 'h':
+      // H opens a folded panel; otherwise it hides or shows it.
+      if (panelMode() == PanelMode::Bar)
+        expandPanel();
+      else
+        view.panelVisible = !view.panelVisible;
+      break;
     case 't': cycleTerms(); break;
     case 'v': view.normalsView = !view.normalsView; break;
     case 'o':
       view.panelVisible = true;
+      expandPanel();
       openFocusRequested_ = true;
       break;
     default: return;
   }
-  redraw_ = true;
 }
 
 void ViewerState::selectLight(int index) {
   if (index < 0 || index >= static_cast<int>(scene.lights.size())) return;
   selected_ = index;
-  redraw_ = true;  // the marker's rim and the panel's highlight move
 }
 
 bool ViewerState::addLight() {
@@ -200,34 +243,81 @@ bool ViewerState::addLight() {
   light.azimuth = wrapDegrees(-45 + 90.0 * index + (index >= 4 ? 45 : 0));
   scene.lights.push_back(light);
   selected_ = index;
-  redraw_ = true;
   return true;
 }
 
 void ViewerState::toggleSolo(int index) {
   if (index < 0 || index >= static_cast<int>(scene.lights.size())) return;
   view.solo = view.solo == index ? -1 : index;
-  redraw_ = true;
 }
 
-void ViewerState::cycleTerms() {
-  switch (view.terms) {
-    case terms::kAll: view.terms = terms::kAmbient; break;
-    case terms::kAmbient: view.terms = terms::kDiffuse; break;
-    case terms::kDiffuse: view.terms = terms::kSpecular; break;
-    default: view.terms = terms::kAll; break;
+void ViewerState::cycleTerms() { view.terms = nextTerms(view.terms); }
+
+FrameOptions ViewerState::frameOptions(int framebufferWidth, int framebufferHeight) const {
+  FrameOptions o;
+  o.terms = view.terms;
+  o.surface = view.normalsView ? SurfaceView::Normals : SurfaceView::Lit;
+  o.solo = view.solo;
+  o.layout = view.layout;
+  o.left = view.left;
+  o.right = view.right;
+  o.wipeSplit = view.split;
+  o.diffGain = view.diffGain;
+  if (sceneAreaSet_) {
+    // Window points to framebuffer pixels (a HiDPI framebuffer has more of them), rounded inwards.
+    const double sx = framebufferWidth / windowWidth_, sy = framebufferHeight / windowHeight_;
+    const int x0 = std::clamp(static_cast<int>(std::ceil(sceneX_ * sx)), 0, framebufferWidth);
+    const int y0 = std::clamp(static_cast<int>(std::ceil(sceneY_ * sy)), 0, framebufferHeight);
+    const int x1 = std::clamp(static_cast<int>(std::floor((sceneX_ + sceneWidth_) * sx)), x0, framebufferWidth);
+    const int y1 = std::clamp(static_cast<int>(std::floor((sceneY_ + sceneHeight_) * sy)), y0, framebufferHeight);
+    o.sceneArea = {x0, y0, x1 - x0, y1 - y0};
   }
-  redraw_ = true;
+  return o;
 }
 
-int ViewerState::splitPixel(int framebufferWidth) const {
-  if (framebufferWidth < 2) return framebufferWidth;
-  return std::clamp(static_cast<int>(std::lround(view.split * framebufferWidth)), 1, framebufferWidth - 1);
+bool ViewOptions::operator==(const ViewOptions& o) const {
+  return terms == o.terms && normalsView == o.normalsView && solo == o.solo && probeMode == o.probeMode &&
+         wireframe == o.wireframe && normals == o.normals && lightMarkers == o.lightMarkers &&
+         layout == o.layout && left == o.left && right == o.right && split == o.split &&
+         diffGain == o.diffGain && panelVisible == o.panelVisible && animateLights == o.animateLights &&
+         language == o.language;
 }
 
-Shading ViewerState::shadingAtPixel(int px, int framebufferWidth) const {
-  if (!view.compare) return scene.shading;
-  return px < splitPixel(framebufferWidth) ? view.compareLeft : view.compareRight;
+ViewerState::Snapshot ViewerState::snapshot() const {
+  return {scene, view, selected_, probe_, notice_, windowTitle(), lesson_, panelMode()};
+}
+
+void ViewerState::startLesson(int index) {
+  if (index < 0 || index >= lessonCount()) return;
+  if (lesson_ < 0) {
+    beforeLesson_ = scene;
+    viewBeforeLesson_ = view;
+  }
+  lesson_ = index;
+  Scene s = defaultScene();
+  ViewOptions v;
+  v.panelVisible = view.panelVisible;  // the student's own choices stay
+  v.language = view.language;
+  eggshade::lesson(index).setUp(s, v);
+  scene = std::move(s);
+  view = v;
+  selected_ = scene.lights.empty() ? -1 : 0;
+  probe_.reset();
+  drag_ = Drag::None;
+}
+
+void ViewerState::leaveLesson() {
+  if (lesson_ < 0) return;
+  const bool panel = view.panelVisible;
+  const Language language = view.language;
+  scene = beforeLesson_;
+  view = viewBeforeLesson_;
+  view.panelVisible = panel;
+  view.language = language;
+  lesson_ = -1;
+  selected_ = scene.lights.empty() ? -1 : std::min<int>(selected_, static_cast<int>(scene.lights.size()) - 1);
+  probe_.reset();
+  drag_ = Drag::None;
 }
 
 void ViewerState::removeLight(int index) {
@@ -241,29 +331,28 @@ void ViewerState::removeLight(int index) {
   const int count = static_cast<int>(scene.lights.size());
   if (selected_ >= count) selected_ = count - 1;
   if (drag_ == Drag::Light) drag_ = Drag::Ignored;
-  redraw_ = true;
 }
 
 void ViewerState::animate(double seconds) {
   if (!view.animateLights || seconds <= 0) return;
   for (Light& l : scene.lights)
     l.azimuth = wrapDegrees(l.azimuth + controls::kAnimationDegreesPerSecond * seconds);
-  redraw_ = true;
 }
 
 void ViewerState::resetCamera() {
   scene.camera = Camera{};
-  redraw_ = true;
 }
 
 void ViewerState::resetAll() {
+  const Language language = view.language;
   scene = defaultScene();
   view = ViewOptions{};
+  view.language = language;
+  lesson_ = -1;
   probe_.reset();
   probeRequest_.reset();
   selected_ = 0;
   drag_ = Drag::None;
-  redraw_ = true;
 }
 
 bool ViewerState::takeScreenshotRequest() { return std::exchange(screenshotRequested_, false); }
@@ -272,10 +361,10 @@ void ViewerState::setSaved(const std::string& path) {
   scenePath_ = path;
   saved_ = scene;
   addRecentFile(path);
-  redraw_ = true;
 }
 
 void ViewerState::loaded(Scene newScene, const std::string& path) {
+  lesson_ = -1;  // an opened file ends the lesson: the file's scene is what the user asked for
   scene = std::move(newScene);
   selected_ = scene.lights.empty() ? -1 : 0;
   // Another egg: the solo's light and the probed point belonged to the old scene.
@@ -290,7 +379,6 @@ std::optional<std::string> ViewerState::openFile(const std::string& path) {
   try {
     next = loadSceneFile(path);  // parsed and validated in full before anything is replaced
   } catch (const std::exception& e) {
-    redraw_ = true;  // the panel shows the message
     return std::string(e.what());
   }
   loaded(std::move(next), path);
@@ -298,8 +386,11 @@ std::optional<std::string> ViewerState::openFile(const std::string& path) {
 }
 
 std::string ViewerState::windowTitle() const {
-  return "eggshade - " + (scenePath_.empty() ? std::string("default scene") : baseName(scenePath_)) +
-         (unsaved() ? " *" : "");
+  std::string title = "eggshade - " + (scenePath_.empty() ? std::string("default scene") : baseName(scenePath_)) +
+                      (unsaved() ? " *" : "");
+  if (lesson_ >= 0)
+    title += " - lesson " + std::to_string(lesson_ + 1) + ": " + eggshade::lesson(lesson_).title.in(view.language);
+  return title;
 }
 
 void ViewerState::setRecentFiles(std::vector<std::string> files) {
@@ -314,16 +405,6 @@ void ViewerState::addRecentFile(const std::string& path) {
   if (recent_.size() > kMaxRecent) recent_.resize(kMaxRecent);
 }
 
-const char* termsName(int mask) {
-  switch (mask) {
-    case terms::kAll: return "all";
-    case terms::kAmbient: return "ambient";
-    case terms::kDiffuse: return "diffuse";
-    case terms::kSpecular: return "specular";
-    default: return "custom";
-  }
-}
-
 bool framebufferPixel(double x, double y, double windowWidth, double windowHeight, int framebufferWidth,
                       int framebufferHeight, int& px, int& py) {
   if (!(windowWidth > 0) || !(windowHeight > 0) || framebufferWidth <= 0 || framebufferHeight <= 0)
@@ -334,133 +415,11 @@ bool framebufferPixel(double x, double y, double windowWidth, double windowHeigh
   return true;
 }
 
-Scene soloScene(const Scene& scene, int solo) {
-  Scene copy = scene;
-  if (solo < 0 || solo >= static_cast<int>(copy.lights.size())) return copy;
-  for (int i = 0; i < static_cast<int>(copy.lights.size()); ++i)
-    if (i != solo) copy.lights[static_cast<std::size_t>(i)].enabled = false;
-  return copy;
-}
-
 double wrapDegrees(double degrees) {
   if (!std::isfinite(degrees)) return 0;
   double a = std::fmod(degrees + 180.0, 360.0);
   if (a < 0) a += 360.0;
   return a - 180.0;
-}
-
-std::optional<std::string> enforceFinite(const std::string& field, double& value, double fallback) {
-  if (std::isfinite(value)) return std::nullopt;
-  value = fallback;
-  return field + ": must be a finite number; set to " + number(fallback);
-}
-
-std::optional<std::string> enforceRange(const std::string& field, double& value, double lo, double hi) {
-  if (auto m = enforceFinite(field, value, lo)) return m;
-  if (value >= lo && value <= hi) return std::nullopt;
-  const double typed = value;
-  value = std::clamp(value, lo, hi);
-  return field + ": " + number(typed) + " is outside " + number(lo) + " to " + number(hi) + "; set to " +
-         number(value);
-}
-
-std::optional<std::string> enforceAtLeast(const std::string& field, double& value, double lo) {
-  if (auto m = enforceFinite(field, value, lo)) return m;
-  if (value >= lo) return std::nullopt;
-  const double typed = value;
-  value = lo;
-  return field + ": " + number(typed) + " is below the least allowed, " + number(lo) + "; set to " +
-         number(lo);
-}
-
-std::optional<std::string> enforceColour(const std::string& field, Colour& colour) {
-  bool changed = false, large = false;
-  for (int k = 0; k < 3; ++k) {
-    if (!std::isfinite(colour[k]) || colour[k] < 0) {
-      colour[k] = 0;
-      changed = true;
-    } else if (colour[k] > limits::kColourMax) {  // the scene file's limit: floats overflow beyond
-      colour[k] = limits::kColourMax;
-      changed = large = true;
-    }
-  }
-  if (!changed) return std::nullopt;
-  if (large) return field + ": colour components must be 0 to 1e6 (more overflows the renderer); set to 1e6";
-  return field + ": colour components must be finite and at least 0; negative ones set to 0";
-}
-
-std::optional<std::string> enforceSubdivisions(int& n) {
-  if (isValidSubdivisions(n)) return std::nullopt;
-  const int typed = n;
-  n = std::clamp(n, kMinSubdivisions, kMaxSubdivisions);
-  if (n % 2) ++n;
-  return "subdivisions: " + std::to_string(typed) + " is not an even number from " +
-         std::to_string(kMinSubdivisions) + " to " + std::to_string(kMaxSubdivisions) + "; set to " +
-         std::to_string(n);
-}
-
-std::optional<std::string> enforceAttenuation(const std::string& field, Attenuation& a,
-                                              const Attenuation& before) {
-  std::optional<std::string> message;
-  for (auto [name, value] : {std::pair{"constant", &a.constant}, std::pair{"linear", &a.linear},
-                             std::pair{"quadratic", &a.quadratic}})
-    if (auto m = enforceRange(field + "." + name, *value, 0, limits::kAttenuationMax)) message = m;
-  auto tooWeak = [](const Attenuation& x) {
-    return std::max({x.constant, x.linear, x.quadratic}) < limits::kAttenuationLargestMin;
-  };
-  if (tooWeak(a)) {
-    a = before;
-    if (tooWeak(a)) a.constant = 1;
-    message = field +
-              ": the coefficients cannot all be 0, nor all below 1e-12 (the light would be infinitely "
-              "bright); change undone";
-  }
-  return message;
-}
-
-std::vector<std::string> enforceScene(Scene& s) {
-  std::vector<std::string> messages;
-  auto keep = [&](std::optional<std::string> m) {
-    if (m) messages.push_back(*m);
-  };
-  keep(enforceSubdivisions(s.subdivisions));
-  keep(enforceColour("material.ambient", s.material.ambient));
-  keep(enforceColour("material.diffuse", s.material.diffuse));
-  keep(enforceColour("material.specular", s.material.specular));
-  keep(enforceColour("material.emission", s.material.emission));
-  keep(
-      enforceRange("material.shininess", s.material.shininess, limits::kShininessMin, limits::kShininessMax));
-  keep(enforceColour("ambient", s.ambient));
-  keep(enforceColour("background", s.background));
-  if (s.lights.size() > static_cast<std::size_t>(kMaxLights)) {
-    s.lights.resize(kMaxLights);
-    messages.push_back("lights: at most " + std::to_string(kMaxLights) + "; the others removed");
-  }
-  for (std::size_t i = 0; i < s.lights.size(); ++i) {
-    Light& l = s.lights[i];
-    const std::string f = "lights[" + std::to_string(i) + "]";
-    keep(enforceColour(f + ".ambient", l.ambient));
-    keep(enforceColour(f + ".diffuse", l.diffuse));
-    keep(enforceColour(f + ".specular", l.specular));
-    keep(enforceFinite(f + ".azimuth", l.azimuth, 0));
-    keep(
-        enforceRange(f + ".elevation", l.elevation, -limits::kLightElevationMax, limits::kLightElevationMax));
-    if (!(l.distance > 0) || !std::isfinite(l.distance)) {
-      l.distance = controls::kLightDistanceMin;
-      messages.push_back(f + ".distance: must be above 0; set to " + number(l.distance));
-    } else if (l.distance > limits::kLightDistanceMax) {
-      l.distance = limits::kLightDistanceMax;
-      messages.push_back(f + ".distance: must be at most 1e6; set to 1e6");
-    }
-    keep(enforceAttenuation(f + ".attenuation", l.attenuation, Attenuation{}));
-  }
-  Camera& c = s.camera;
-  keep(enforceFinite("camera.azimuth", c.azimuth, 0));
-  keep(enforceRange("camera.elevation", c.elevation, -limits::kCameraElevationMax,
-                    limits::kCameraElevationMax));
-  keep(enforceRange("camera.distance", c.distance, limits::kCameraDistanceMin, limits::kCameraDistanceMax));
-  keep(enforceRange("camera.fov", c.fov, limits::kFovMin, limits::kFovMax));
-  return messages;
 }
 
 }  // namespace eggshade

@@ -1,5 +1,5 @@
 // The viewer's state and its pure logic: input events to camera and light changes, view options,
-// the scene file's name and unsaved mark, redraw tracking. No GL, no GLFW: unit-tested alone.
+// the scene file's name and unsaved mark. No GL, no GLFW: unit-tested alone.
 #pragma once
 
 #include <glm/vec3.hpp>
@@ -8,7 +8,12 @@
 #include <utility>
 #include <vector>
 
+#include "app/lessons.hpp"
+#include "core/frame_plan.hpp"
 #include "core/scene.hpp"
+#include "app/typed_values.hpp"
+#include "core/scene_rules.hpp"
+#include "core/terms.hpp"
 #include "platform/input_events.hpp"
 
 namespace eggshade {
@@ -22,31 +27,29 @@ inline constexpr double kLightDistanceMin = 0.5, kLightDistanceMax = 1000;  // f
 inline constexpr double kDividerGrabPoints = 6;  // half-width of the split divider's handle
 inline constexpr double kSplitMin = 0.05, kSplitMax = 0.95;
 inline constexpr double kAnimationDegreesPerSecond = 30;  // "animate lights": one turn in 12 s
+// Below this window size (screen points) the panel folds to a narrow bar, so the egg keeps room.
+inline constexpr double kPanelMinWindowWidth = 720, kPanelMinWindowHeight = 420;
 }  // namespace controls
-
-// Which parts of the lighting equation are drawn: the same bits as the renderer's TermMask and
-// `--terms` (ambient includes emission and the global ambient).
-namespace terms {
-inline constexpr int kAmbient = 1, kDiffuse = 2, kSpecular = 4, kAll = 7;
-}  // namespace terms
-// "all", "ambient", "diffuse", "specular" (or "custom" for any other mask).
-const char* termsName(int mask);
 
 // What is shown besides the scene itself; not saved in scene files.
 struct ViewOptions {
-  int terms = terms::kAll;
+  int terms = kAllTerms;
   bool normalsView = false;  // the egg coloured by its shading normal (RGB = N*0.5+0.5)
   int solo = -1;             // index of the one light drawn, −1: all enabled lights
   bool probeMode = false;    // a plain left click probes (Ctrl+click always does)
   bool wireframe = false;
   bool normals = false;
   bool lightMarkers = true;
-  bool compare = false;  // split view: compareLeft | compareRight
-  Shading compareLeft = Shading::Gouraud;
-  Shading compareRight = Shading::Phong;
-  double split = 0.5;  // divider position, share of the width from the left
+  // The comparison (README "The viewer"): how the frame is laid out and what each side shows.
+  Layout layout = Layout::Single;
+  SideShading left = SideShading::Gouraud, right = SideShading::Phong;
+  double split = 0.5;  // the wipe's divider, a share of the scene area's width from its left
+  int diffGain = kDefaultDiffGain;
   bool panelVisible = true;
   bool animateLights = false;
+  Language language = Language::English;  // of the lessons
+  bool operator==(const ViewOptions& o) const;
+  bool operator!=(const ViewOptions& o) const { return !(*this == o); }
 };
 
 // A click that asks for the lighting probe, in window coordinates (screen points).
@@ -60,16 +63,18 @@ struct ProbeAnchor {
   glm::dvec3 position{0};  // on the mesh, world space
   glm::dvec3 normal{0};    // the shading normal found there at the pick
   double u = 0, v = 0;
+  // The region it was picked in: side by side, the same point shows in both eggs, and it is
+  // explained where it was picked.
+  std::size_t region = 0;
+  bool operator==(const ProbeAnchor& o) const {
+    return position == o.position && normal == o.normal && u == o.u && v == o.v && region == o.region;
+  }
 };
 
 // Window coordinates → the framebuffer pixel under them, counted from the top-left (a HiDPI
 // framebuffer has more pixels than the window has points). False outside the framebuffer.
 bool framebufferPixel(double x, double y, double windowWidth, double windowHeight, int framebufferWidth,
                       int framebufferHeight, int& px, int& py);
-
-// The scene as drawn: a copy in which every light but `solo` is disabled (solo < 0 or out of
-// range: the scene unchanged). The user's scene is never edited, so its unsaved mark stays.
-Scene soloScene(const Scene& scene, int solo);
 
 class ViewerState {
  public:
@@ -85,45 +90,61 @@ class ViewerState {
   void onCursor(const CursorEvent& e);
   void onScroll(const ScrollEvent& e, bool captured);
   void onKey(const KeyEvent& e, bool captured);
-  // Window size in screen coordinates, for the divider's position.
+  // Window size in screen coordinates.
   void setWindowSize(double width, double height);
+  // The part of the window (screen coordinates) where the egg is framed, beside the panel: the
+  // divider and the sides are placed in it. Until set, the whole window.
+  void setSceneArea(double x, double y, double width, double height);
   bool dragging() const { return drag_ != Drag::None && drag_ != Drag::Ignored; }
-  // True while the pointer is over (or dragging) the split divider: the cursor shape changes.
+  // The panel as shown: hidden (H), folded to a bar (a small window), or whole.
+  enum class PanelMode { Hidden, Bar, Whole };
+  PanelMode panelMode() const;
+  // The bar was clicked (or H pressed on it): the whole panel, even in a small window.
+  void expandPanel() { panelExpanded_ = true; }
+  // True while the pointer is over the wipe's divider: the cursor shape changes.
   bool overDivider(double x) const;
-  double dividerX() const { return view.split * windowWidth_; }
+  double dividerX() const { return sceneX_ + view.split * sceneWidth_; }
+  // Whether a comparison layout shows two sides (Side, Wipe, Difference).
+  bool comparing() const { return view.layout != Layout::Single; }
+  // The side of the comparison under window point x: 0 left, 1 right, −1 neither (outside the
+  // scene area, or the difference view, which shows one picture of both).
+  int sideAt(double x) const;
 
   // --- lights --------------------------------------------------------------------------------
   int selectedLight() const { return selected_; }  // −1 when there are no lights
   void selectLight(int index);
   bool addLight();  // false at kMaxLights
   void removeLight(int index);
-  // Shows only light `index` (again: all lights); ignored for a light that does not exist.
+  // Shows only light `index` (again: all lights); ignored for a light that does not exist. The
+  // solo is a view option: the frame draws the other lights off, the scene is not changed.
   void toggleSolo(int index);
-  // The scene the renderer draws: with the solo applied.
-  Scene drawnScene() const { return soloScene(scene, view.solo); }
 
   // --- view modes ----------------------------------------------------------------------------
   void cycleTerms();  // all → ambient → diffuse → specular → all
-  // The framebuffer column where the split view's right half starts (the renderer and the
-  // probe must agree on it).
-  int splitPixel(int framebufferWidth) const;
-  // The shading that framebuffer column shows: one of the split view's halves, or the scene's.
-  Shading shadingAtPixel(int px, int framebufferWidth) const;
+  // G, P, F: the scene's shading, or in a comparison the shading of the side under the pointer
+  // (both sides when it is over neither).
+  void setShading(Shading shading);
+  // C: side by side ↔ single; D: difference ↔ the layout before it.
+  void toggleLayout(Layout layout);
+  // What the frame plan needs from the view: terms, normals view, solo, the layout and its
+  // sides, the scene area (converted to the framebuffer's pixels).
+  FrameOptions frameOptions(int framebufferWidth, int framebufferHeight) const;
 
   // --- lighting probe ------------------------------------------------------------------------
   // The latest probe click since the last call (Ctrl+left click, or a left click in probe mode).
   std::optional<ProbeRequest> takeProbeRequest() { return std::exchange(probeRequest_, std::nullopt); }
   const std::optional<ProbeAnchor>& probe() const { return probe_; }
-  void setProbe(const ProbeAnchor& anchor) {
-    probe_ = anchor;
-    redraw_ = true;
-  }
-  void clearProbe() {
-    probe_.reset();
-    redraw_ = true;
-  }
+  void setProbe(const ProbeAnchor& anchor) { probe_ = anchor; }
+  void clearProbe() { probe_.reset(); }
   // O: the panel opens the Scene section with its path field focused.
   bool takeOpenFocusRequest() { return std::exchange(openFocusRequested_, false); }
+
+  // --- lessons ---------------------------------------------------------------------------------
+  // Starts lesson `index` (0-based): its scene and view replace the current ones, which come back
+  // when the lesson is left (starting another lesson keeps the scene from before the first).
+  void startLesson(int index);
+  void leaveLesson();
+  int lesson() const { return lesson_; }  // −1: none
 
   // Advances the light orbit by `seconds` when view.animateLights is on.
   void animate(double seconds);
@@ -132,22 +153,33 @@ class ViewerState {
   void resetCamera();
   void resetAll();  // the built-in default scene and view; the file name stays
   bool takeScreenshotRequest();
-  void requestScreenshot() {
-    screenshotRequested_ = true;
-    redraw_ = true;
-  }
+  void requestScreenshot() { screenshotRequested_ = true; }
   // Esc quits; with unsaved changes only a second Esc does (the first puts a notice up).
   bool quitRequested() const { return quit_; }
   void requestQuit() { quit_ = true; }
 
-  // --- redraw tracking: any change to what is drawn sets it; the loop clears it after drawing --
-  void markChanged() { redraw_ = true; }
-  bool needsRedraw() const { return redraw_ || view.animateLights; }
-  void clearRedraw() { redraw_ = false; }
+  // Everything of this state that what is on screen depends on: the loop draws again when it
+  // differs from what the last frame showed, so no edit has to remember to ask for a redraw.
+  struct Snapshot {
+    Scene scene;
+    ViewOptions view;
+    int selected;
+    std::optional<ProbeAnchor> probe;
+    std::string notice, title;
+    int lesson;
+    PanelMode panel;
+    bool operator==(const Snapshot& o) const {
+      return scene == o.scene && view == o.view && selected == o.selected && probe == o.probe &&
+             notice == o.notice && title == o.title && lesson == o.lesson && panel == o.panel;
+    }
+    bool operator!=(const Snapshot& o) const { return !(*this == o); }
+  };
+  Snapshot snapshot() const;
 
   // --- the scene file --------------------------------------------------------------------------
   const std::string& scenePath() const { return scenePath_; }
-  bool unsaved() const { return scene != saved_; }
+  // The user's own scene differs from the file's (in a lesson: the scene from before it).
+  bool unsaved() const { return (lesson_ >= 0 ? beforeLesson_ : scene) != saved_; }
   // After a successful load or save: `path` is now the scene's file and nothing is unsaved.
   void setSaved(const std::string& path);
   void loaded(Scene newScene, const std::string& path);
@@ -167,10 +199,7 @@ class ViewerState {
 
   // A line the panel shows until the next one (a value brought into range, a file error...).
   const std::string& notice() const { return notice_; }
-  void setNotice(std::string text) {
-    notice_ = std::move(text);
-    redraw_ = true;
-  }
+  void setNotice(std::string text) { notice_ = std::move(text); }
 
  private:
   enum class Drag { None, Orbit, Light, Divider, Ignored };
@@ -178,8 +207,14 @@ class ViewerState {
   MouseButton dragButton_ = MouseButton::Left;
   double lastX_ = 0, lastY_ = 0;
   double windowWidth_ = 1, windowHeight_ = 1;
+  double sceneX_ = 0, sceneY_ = 0, sceneWidth_ = 1, sceneHeight_ = 1;
+  bool sceneAreaSet_ = false;
+  bool panelExpanded_ = false;  // in a small window: the bar was opened
+  Layout layoutBeforeDifference_ = Layout::Single;
+  int lesson_ = -1;
+  Scene beforeLesson_;
+  ViewOptions viewBeforeLesson_;
   int selected_ = 0;
-  bool redraw_ = true;
   bool screenshotRequested_ = false;
   bool quit_ = false;
   bool quitWarned_ = false;  // the unsaved-changes notice of the first Esc was shown
@@ -191,22 +226,6 @@ class ViewerState {
   std::vector<std::string> recent_;
   std::string notice_;
 };
-
-// --- bringing edited values into the contract's ranges (CONTRACT 3, scene.hpp limits) ---------
-// Each returns a message saying what it changed, or nothing when the value was already allowed;
-// the panel shows the message, so a typed value is never clamped silently.
-std::optional<std::string> enforceRange(const std::string& field, double& value, double lo, double hi);
-std::optional<std::string> enforceAtLeast(const std::string& field, double& value, double lo);
-std::optional<std::string> enforceFinite(const std::string& field, double& value, double fallback);
-std::optional<std::string> enforceColour(const std::string& field, Colour& colour);
-// Even, 4–2048; an odd value is rounded up to the next even one.
-std::optional<std::string> enforceSubdivisions(int& n);
-// Coefficients 0 to 1e6 and not all below 1e-12 (README, "Robustness rules"): an edit that
-// makes them all zero (or that small) is undone (back to `before`).
-std::optional<std::string> enforceAttenuation(const std::string& field, Attenuation& value,
-                                              const Attenuation& before);
-// Every field of the scene, for a scene that did not come through the panel's widgets.
-std::vector<std::string> enforceScene(Scene& scene);
 
 // Wraps an angle into [−180, 180): azimuths are any angle, this keeps the sliders readable.
 double wrapDegrees(double degrees);

@@ -5,6 +5,8 @@
 #include <cassert>
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <glm/gtc/constants.hpp>
+#include <iterator>
 #include <system_error>
 #include <thread>
 #include <vector>
@@ -12,8 +14,7 @@
 namespace eggshade {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kCentreShift = 5.0;  // half the egg's height: centres it on the origin
+constexpr double kPi = glm::pi<double>();
 
 // r(u) = −90u⁵+225u⁴−270u³+180u²−45u: the signed radius (x = r cos πv, z = r sin πv).
 double radius(double u) { return (((-90.0 * u + 225.0) * u - 270.0) * u + 180.0) * u * u - 45.0 * u; }
@@ -43,7 +44,7 @@ bool isValidSubdivisions(long long n) { return n >= kMinSubdivisions && n <= kMa
 
 glm::dvec3 eggPosition(double u, double v) {
   const double r = radius(u);
-  return {r * std::cos(kPi * v), height(u) - kCentreShift, r * std::sin(kPi * v)};
+  return {r * std::cos(kPi * v), height(u) - kEggCentreShift, r * std::sin(kPi * v)};
 }
 
 glm::dvec3 eggReportCrossProduct(double u, double v) {
@@ -59,6 +60,14 @@ glm::dvec3 eggNormal(double u, double v) {
   return glm::normalize(outwardDirection(rowTerms(u), std::cos(kPi * v), std::sin(kPi * v)));
 }
 
+std::vector<glm::dvec3> eggSurfaceSamples(int grid) {
+  std::vector<glm::dvec3> points;
+  points.reserve(static_cast<std::size_t>(grid + 1) * grid);
+  for (int i = 0; i <= grid; ++i)
+    for (int j = 0; j < grid; ++j) points.push_back(eggPosition(double(i) / grid, double(j) / grid));
+  return points;
+}
+
 std::size_t eggVertexCount(int n) { return 2 + static_cast<std::size_t>(n - 2) * n; }
 std::size_t eggTriangleCount(int n) { return 2 * static_cast<std::size_t>(n) * (n - 2); }
 
@@ -72,8 +81,8 @@ namespace {
 
 // Runs rows(first, last) over the rows 0…n−1 in parallel slices when the mesh is large enough
 // for threads to pay: the generation is bound by its memory writes, and one core leaves
-// bandwidth unused (at N = 2048 two threads measured ~1.7x faster than one). Below that size a
-// thread costs more than the rows.
+// bandwidth unused (bench/results has the measurements). Below that size a thread costs more
+// than the rows.
 template <class Rows>
 void forRowSlices(int n, Rows rows) {
   const int count = n;  // rows 0…n−1
@@ -110,9 +119,9 @@ void buildEggMesh(int n, EggMesh& mesh) {
     return 2 + static_cast<std::uint32_t>(ring) * n;
   };
 
-  const float bottomY = static_cast<float>(-kCentreShift);
+  const float bottomY = static_cast<float>(-kEggCentreShift);
   mesh.vertices[kBottom] = {{0.0f, bottomY, 0.0f}, {0.0f, -1.0f, 0.0f}};
-  mesh.vertices[kTop] = {{0.0f, static_cast<float>(height(0.5) - kCentreShift), 0.0f}, {0.0f, 1.0f, 0.0f}};
+  mesh.vertices[kTop] = {{0.0f, static_cast<float>(height(0.5) - kEggCentreShift), 0.0f}, {0.0f, 1.0f, 0.0f}};
 
   std::vector<double> cosv(n), sinv(n);
   for (int j = 0; j < n; ++j) {
@@ -125,7 +134,7 @@ void buildEggMesh(int n, EggMesh& mesh) {
       if (i == half) continue;
       const RowTerms row = rowTerms(static_cast<double>(i) / n);
       EggVertex* out = &mesh.vertices[ringBase(i)];
-      const float y = static_cast<float>(row.y - kCentreShift);
+      const float y = static_cast<float>(row.y - kEggCentreShift);
       // |outwardDirection|² = y'²(cos² + sin²) + r'² = y'² + r'² whatever v is, so the row is
       // normalised with one square root instead of one per vertex (the hot loop at large N).
       const double inverseLength = 1.0 / std::sqrt(row.dydu * row.dydu + row.drdu * row.drdu);
@@ -190,6 +199,20 @@ void buildEggMesh(int n, EggMesh& mesh) {
   };
   assert(rowStart(n) == mesh.indices.size());
   forRowSlices(n, indexRows);
+}
+
+const EggMesh& EggMeshCache::get(int subdivisions) {
+  for (auto it = meshes_.begin(); it != meshes_.end(); ++it)
+    if (it->subdivisions == subdivisions) {
+      meshes_.splice(meshes_.begin(), meshes_, it);
+      return meshes_.front();
+    }
+  if (meshes_.size() >= kKept)
+    meshes_.splice(meshes_.begin(), meshes_, std::prev(meshes_.end()));  // its storage is reused
+  else
+    meshes_.emplace_front();
+  buildEggMesh(subdivisions, meshes_.front());
+  return meshes_.front();
 }
 
 }  // namespace eggshade

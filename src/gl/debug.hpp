@@ -32,4 +32,9 @@ class GlDebugMessenger {
 // True when the current context was created with the debug flag.
 bool isDebugContext();
 
+// EGGSHADE_GL_DEBUG=1 (any value but empty and 0) asks for a KHR_debug context whose messages go
+// to stderr (README "Command line"). A GL error fails the command in every run, debug context or
+// not (glGetError at the end of each; README, "Robustness rules").
+bool glDebugRequested();
+
 }  // namespace eggshade

@@ -1,5 +1,6 @@
-// Draws a Scene into a target it is given (a window's default framebuffer or an FBO). GL only:
-// it never touches the window system.
+// Draws a frame plan into a target it is given (a window's default framebuffer or an FBO). GL
+// only: it never touches the window system. It keeps no modes between frames: what a frame shows
+// is all in its FramePlan.
 #pragma once
 
 #include <cstddef>
@@ -9,32 +10,21 @@
 #include <utility>
 #include <vector>
 
+#include <array>
+#include <optional>
+
+#include "core/difference.hpp"
 #include "core/egg.hpp"
-#include "core/scene.hpp"
+#include "core/frame_plan.hpp"
+#include "gl/lighting_uniforms.hpp"
 #include "gl/lighting_variant.hpp"
 #include "gl/mesh_buffers.hpp"
+#include "gl/offscreen_target.hpp"
+#include "gl/pass_state.hpp"
 #include "gl/program.hpp"
 #include "gl/shader_library.hpp"
 
 namespace eggshade {
-
-struct FrameTarget {
-  GLuint framebuffer = 0;  // 0: the default framebuffer
-  int width = 0, height = 0;
-};
-
-// A rectangle of the target in GL's convention (pixels, origin at the bottom-left).
-struct PixelRect {
-  int x = 0, y = 0, width = 0, height = 0;
-};
-
-// Which parts of the equation are drawn (CONTRACT 2, --terms): ambient includes emission and the
-// global ambient term.
-enum TermMask : int { kAmbientTerm = 1, kDiffuseTerm = 2, kSpecularTerm = 4, kAllTerms = 7 };
-
-// What the egg's pixels show: the lit colour, or (a viewer's debug view) the shading normal as a
-// colour, RGB = N·0.5+0.5 (the interpolated normal; the facet's for Flat).
-enum class SurfaceView { Lit, Normals };
 
 // What to do when a combination first needed later does not compile from a --shaders directory:
 // fail (render, bench, probe: an image from other shaders than asked would be a lie), or draw
@@ -58,30 +48,56 @@ class Renderer {
   // drawn from the embedded sources instead; returned once, then an empty string.
   std::string takeFallbackLog() { return std::exchange(fallbackLog_, {}); }
 
-  void render(const Scene& scene, const FrameTarget& target);
-  // Draws the egg with `shading` inside `region` only (scissored), after clearing that region:
-  // the split comparison view calls this twice with the same scene.
-  void renderRegion(const Scene& scene, const FrameTarget& target, Shading shading, PixelRect region);
-
-  void setTermMask(int mask) { termMask_ = mask; }
-  void setSurfaceView(SurfaceView view) { surfaceView_ = view; }
-  // Regenerates and uploads the mesh when the scene's subdivisions differ from the current one.
-  void prepareMesh(int subdivisions);
-  const EggMesh& mesh() const { return mesh_; }
-  std::size_t triangleCount() const { return mesh_.triangleCount(); }
+  // Clears every region of `plan` to its background and draws the egg there with the meshes of
+  // its looks (taken from `meshes`, uploaded when not on the GPU yet). A reference region's image
+  // is drawn once for its inputs and then copied; a difference region's heat map likewise.
+  void draw(const FramePlan& plan, EggMeshCache& meshes, const FrameTarget& target);
+  // The numbers of the difference region last drawn (empty when none was).
+  const std::optional<DifferenceStats>& differenceStats() const { return differenceStats_; }
+  // Returns once the GL has finished everything asked of it (a benchmark's frame ends there).
+  static void finish();
   const ShaderLibrary& library() const { return source_; }
 
  private:
-  // Which program: the three shadings, and the normals view (Shading::Flat's facet normals or
-  // the interpolated ones; its variant is always the default one: it does no lighting).
-  enum class Kind { Gouraud, Phong, Flat, Normals };
+  // Which program: the three shadings, and the debug views (which do no lighting).
+  enum class Kind { Gouraud, Phong, Flat, Normals, Coverage };
   using ProgramKey = std::pair<Kind, LightingVariant>;
-  using ProgramCache = std::map<ProgramKey, Program>;
-  static Program build(const ShaderLibrary& library, const ProgramKey& key);
+  // A program with its uniforms located.
+  struct SurfaceProgram {
+    explicit SurfaceProgram(Program built);
+    Program program;
+    GLint viewProjection, facet;
+    LightingUniforms lighting;
+  };
+  using ProgramCache = std::map<ProgramKey, SurfaceProgram>;
+  static SurfaceProgram build(const ShaderLibrary& library, const ProgramKey& key);
   // The four kinds with the default scene's variant: what a --shaders directory is checked with.
   static std::vector<ProgramKey> defaultKeys();
-  const Program& program(const ProgramKey& key);
-  void draw(const Scene& scene, const FrameTarget& target, Shading shading);
+  const SurfaceProgram& program(const ProgramKey& key);
+
+  // The egg of `look` with `surface` in `region`, through the pass `state`.
+  void drawEgg(const FramePlan& plan, const ViewRegion& region, const EggLook& look, SurfaceView surface,
+               EggMeshCache& meshes, const FrameTarget& target, const PassState& state);
+  // An image kept from an earlier frame, pixel for pixel into the region's viewport.
+  void drawImage(GLuint texture, bool topRowFirst, const ViewRegion& region, const FrameTarget& target);
+  // What a kept image was made from: when it changes, the image is made again.
+  struct KeptImage {
+    ViewRegion region;  // with its viewport at (0, 0)
+    LightingInputs lighting;
+    Colour background{0};
+    int samples = 0;
+    std::optional<OffscreenTarget> target;  // where it was drawn
+    Texture heatMap;                        // difference regions: the heat map
+    DifferenceStats stats;
+    bool sameInputs(const KeptImage& o) const;
+  };
+  // The reference region's image, drawn again only when its inputs changed.
+  GLuint referenceImage(KeptImage& kept, const FramePlan& plan, const ViewRegion& region, EggMeshCache& meshes,
+                        int samples);
+  // The difference region's heat map, likewise.
+  GLuint differenceImage(KeptImage& kept, const FramePlan& plan, const ViewRegion& region, EggMeshCache& meshes,
+                         int samples);
+  MeshBuffers& buffersFor(const EggMesh& mesh);
 
   ShaderLibrary source_;    // the embedded sources or a directory, read again by reloadShaders()
   ShaderLibrary compiled_;  // the sources programs are built from: the last that compiled
@@ -90,14 +106,14 @@ class Renderer {
   std::size_t trianglesPerFlush_ = trianglesPerFlush();  // of the context current at construction
   ProgramCache programs_;
   std::string fallbackLog_;
-  EggMesh mesh_;
-  MeshBuffers buffers_;
-  int termMask_ = kAllTerms;
-  SurfaceView surfaceView_ = SurfaceView::Lit;
+  std::array<MeshBuffers, 2> buffers_;  // the scene's mesh and a reference's, on the GPU
+  std::size_t lastBuffers_ = 0;         // the one used last (the other is replaced first)
+  std::optional<Program> imageProgram_;
+  GLint imageAt_ = -1, imageOrigin_ = -1, imageTopRowFirst_ = -1;
+  VertexArray emptyArray_;  // core profile draws need a vertex array, even with no attributes
+  std::array<KeptImage, 2> kept_;  // per region index: the layouts have at most two regions
+  std::optional<DifferenceStats> differenceStats_;
 };
-
-// Sets the uniforms of shaders/lighting.glsl on `program` (in use) from the scene.
-void setLightingUniforms(const Program& program, const Scene& scene, const glm::dvec3& eye, int termMask);
 
 // GL_RENDERER and GL_VERSION of the current context, for reports.
 std::string glRendererString();

@@ -1,5 +1,5 @@
 // Textual includes with #line bookkeeping: the first line of every file must be #version or an
-// include target, and #version stays first in the resolved text.
+// include target, and #version stays first in the resolved text (rewritten for the dialect).
 #include "gl/shader_library.hpp"
 
 #include <algorithm>
@@ -45,13 +45,29 @@ void requireNoNul(const std::string& text, const std::string& path) {
                            ": contains a NUL byte (a shader file is text, which has none)");
 }
 
+// What the shipped files start with, and what it becomes in GLSL ES 3.00. ES has no default
+// float precision in fragment shaders; highp everywhere gives the desktop's 32-bit floats (and the
+// same precision in both stages, which ES requires of uniforms they share).
+constexpr const char* kCoreVersion = "#version 330 core";
+constexpr const char* kEsPrefix = "#version 300 es\nprecision highp float;\nprecision highp int;\n";
+
 }  // namespace
 
 ShaderLibrary::ShaderLibrary(std::map<std::string, std::string> files, std::string name)
     : directory_(std::move(name)),
       snapshot_(std::make_shared<const std::map<std::string, std::string>>(std::move(files))) {}
 
+ShaderLibrary ShaderLibrary::embeddedWith(std::map<std::string, std::string> files) {
+  ShaderLibrary library;
+  library.extra_ = std::make_shared<const std::map<std::string, std::string>>(std::move(files));
+  return library;
+}
+
 std::string ShaderLibrary::read(const std::string& name) const {
+  if (extra_) {
+    const auto found = extra_->find(name);
+    if (found != extra_->end()) return found->second;
+  }
   if (snapshot_) {
     const auto found = snapshot_->find(name);
     if (found == snapshot_->end())
@@ -115,6 +131,7 @@ ShaderLibrary ShaderLibrary::snapshot() const {
 }
 
 bool ShaderLibrary::has(const std::string& name) const {
+  if (extra_ && extra_->count(name)) return true;
   if (snapshot_) return snapshot_->count(name) > 0;
   if (directory_) return std::filesystem::is_regular_file(*directory_ + "/" + name);
   for (const ShaderFile& f : embeddedShaders())
@@ -167,12 +184,23 @@ void ShaderLibrary::append(const std::string& name, const std::string& defines, 
       out.text += "#line " + std::to_string(lineNumber + 1) + " " + std::to_string(fileNumber) + "\n";
       continue;
     }
-    out.text += line;
-    out.text += '\n';
+    const std::string trimmed = line.substr(std::min(line.size(), line.find_first_not_of(" \t")));
+    const bool isVersion = trimmed.rfind("#version", 0) == 0;
+    if (isVersion && dialect_ == GlslDialect::Es300) {
+      std::string version = trimmed;
+      while (!version.empty() && (version.back() == ' ' || version.back() == '\t' || version.back() == '\r'))
+        version.pop_back();
+      if (version != kCoreVersion)
+        throw std::runtime_error(shown(name) + ":" + std::to_string(lineNumber) + ": " + terminalSafe(version) +
+                                 ": only `" + kCoreVersion + "` sources can be compiled for WebGL 2 (GLSL ES 3.00)");
+      out.text += kEsPrefix;
+    } else {
+      out.text += line;
+      out.text += '\n';
+    }
     if (out.text.size() > kMaxResolvedBytes)
       throw std::runtime_error(shown(stack.front()) + ": more than 1 MiB of source with its #includes");
-    const std::string trimmed = line.substr(std::min(line.size(), line.find_first_not_of(" \t")));
-    if (trimmed.rfind("#version", 0) != 0) continue;
+    if (!isVersion) continue;
     out.text += defines;  // the file's own numbering starts after #version and the defines
     out.text += "#line " + std::to_string(lineNumber + 1) + " " + std::to_string(fileNumber) + "\n";
   }

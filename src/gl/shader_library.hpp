@@ -1,5 +1,6 @@
 // Where the GLSL sources come from: the copies embedded at build time, or a directory on disk
-// (--shaders DIR). Resolves our `#include "file"` lines, which GLSL 330 itself lacks.
+// (--shaders DIR). Resolves our `#include "file"` lines, which GLSL 330 itself lacks, and writes
+// the sources in the GLSL dialect of the context they are compiled for.
 #pragma once
 
 #include <map>
@@ -24,6 +25,14 @@ struct ResolvedSource {
   std::vector<std::string> files;
 };
 
+// The GLSL a context compiles. The files under shaders/ are written once, as `#version 330 core`
+// bodies that are also valid GLSL ES 3.00; for WebGL 2 only their first line differs (README,
+// "The browser").
+enum class GlslDialect {
+  Core330,  // desktop OpenGL 3.3 core: the files as they are
+  Es300,    // OpenGL ES 3.0 / WebGL 2: `#version 300 es` and highp default precisions instead
+};
+
 class ShaderLibrary {
  public:
   // Bounds on what a --shaders directory can make eggshade read and build (README, "Robustness
@@ -41,6 +50,17 @@ class ShaderLibrary {
   // Sources held in memory, name -> text, as a directory's snapshot is (tests, fuzzing); `name`
   // stands for the directory in messages.
   explicit ShaderLibrary(std::map<std::string, std::string> files, std::string name = "(in memory)");
+  // The embedded sources plus `files` (name → text), which come first: how a program that is
+  // not part of eggshade (a test's) includes the shipped lighting.glsl.
+  static ShaderLibrary embeddedWith(std::map<std::string, std::string> files);
+
+  // The same sources, resolved for `dialect` (snapshots keep it).
+  ShaderLibrary withDialect(GlslDialect dialect) const {
+    ShaderLibrary copy = *this;
+    copy.dialect_ = dialect;
+    return copy;
+  }
+  GlslDialect dialect() const { return dialect_; }
 
   bool fromDisk() const { return directory_.has_value(); }
   const std::optional<std::string>& directory() const { return directory_; }
@@ -56,7 +76,8 @@ class ShaderLibrary {
   // Whether `name` exists (on disk, in the snapshot, or embedded).
   bool has(const std::string& name) const;
   // Throws std::runtime_error naming the file when it is missing or holds a NUL byte, when an
-  // include is malformed, leaves the directory or recurses, or when the bounds above are passed.
+  // include is malformed, leaves the directory or recurses, when the bounds above are passed, or
+  // when its #version line is not `#version 330 core` and the dialect must replace it.
   // `defines` (whole lines) go right after the top file's #version, line numbers unchanged.
   ResolvedSource resolve(const std::string& name, const std::string& defines = {}) const;
 
@@ -65,7 +86,9 @@ class ShaderLibrary {
   void append(const std::string& name, const std::string& defines, ResolvedSource& out,
               std::vector<std::string>& stack) const;
   std::optional<std::string> directory_;
+  GlslDialect dialect_ = GlslDialect::Core330;
   std::shared_ptr<const std::map<std::string, std::string>> snapshot_;  // set by snapshot()
+  std::shared_ptr<const std::map<std::string, std::string>> extra_;     // set by embeddedWith()
 };
 
 }  // namespace eggshade

@@ -1,6 +1,6 @@
 #!/bin/bash
 # CLI test: every subcommand as a user or a script calls it, the exit codes and one-line errors
-# of CONTRACT 2, and atomic output (no file left behind by a failed run, none damaged).
+# of README "Command line", and atomic output (no file left behind by a failed run, none damaged).
 # Usage: test_cli.sh PATH/TO/eggshade
 set -u
 EGGSHADE=$1
@@ -65,7 +65,9 @@ expect_no_leftovers() {  # no output file and no temporary file in DIR
 
 # --- help and version
 expect_exit "--version" 0 "$EGGSHADE" --version
-[[ $out =~ ^eggshade\ [0-9]+\.[0-9]+\.[0-9]+$ ]] && pass || fail "--version printed: $out"
+# "eggshade 0.1.0 (commit 27ed164d4a8b, 2026-12-15)" from a clone, "eggshade 0.1.0" otherwise
+[[ $out =~ ^eggshade\ [0-9]+\.[0-9]+\.[0-9]+(\ \(commit\ [0-9a-f]{12},\ [0-9]{4}-[0-9]{2}-[0-9]{2}\))?$ ]] &&
+  pass || fail "--version printed: $out"
 expect_exit "--help" 0 "$EGGSHADE" --help
 for word in render bench mesh scene view "left drag" "Exit status"; do
   [[ $out == *"$word"* ]] && pass || fail "--help lacks '$word'"
@@ -75,7 +77,8 @@ for sub in view render bench probe mesh scene; do
   [[ $out == *"$sub"* ]] && pass || fail "$sub --help does not describe $sub"
 done
 expect_exit "render --help lists common options" 0 "$EGGSHADE" render --help
-for opt in --scene --width --height --shading --specular --subdivisions --samples --shaders --terms --output; do
+for opt in --scene --width --height --shading --specular --subdivisions --samples --shaders --terms --output \
+  --layout --left --right --diff-gain; do
   [[ $out == *"$opt"* ]] && pass || fail "render --help lacks $opt"
 done
 
@@ -104,8 +107,8 @@ expect_exit "mesh" 0 "$EGGSHADE" mesh --subdivisions 8 --output "$work/egg.obj"
 [[ $(grep -c '^v ' "$work/egg.obj") == 50 && $(grep -c '^vn ' "$work/egg.obj") == 50 && $(grep -c '^f ' "$work/egg.obj") == 96 ]] \
   && pass || fail "mesh: wrong counts in OBJ"
 grep -qE '^f [0-9]+//[0-9]+ [0-9]+//[0-9]+ [0-9]+//[0-9]+$' "$work/egg.obj" && pass || fail "mesh: faces not in a//a form"
-expect_exit "mesh default N" 0 "$EGGSHADE" mesh -o "$work/egg64.obj"
-[[ $(grep -c '^f ' "$work/egg64.obj") == $((2 * 64 * 62)) ]] && pass || fail "mesh: default subdivisions not 64"
+expect_exit "mesh default N" 0 "$EGGSHADE" mesh -o "$work/egg20.obj"
+[[ $(grep -c '^f ' "$work/egg20.obj") == $((2 * 20 * 18)) ]] && pass || fail "mesh: default subdivisions not 20 (the scene's default)"
 
 # --- bench: one JSON object with the contract's keys
 expect_exit "bench" 0 "$EGGSHADE" bench --frames 5 --width 160 --height 100 --shading gouraud --subdivisions 32
@@ -180,6 +183,34 @@ assert d["hit"] is True
 assert all(abs(p - e) <= 1 for p, e in zip(d["pixel"], d["expected_pixel"])), (d["pixel"], d["expected_pixel"])
 PY
 done
+# --- the comparison: layouts, sides, the difference's gain; probe on a side takes its shading
+cmp_opts=(--width 320 --height 200 --samples 1)
+expect_exit "render --layout side" 0 "$EGGSHADE" render "${cmp_opts[@]}" --layout side -o "$work/side.png"
+expect_exit "render single gouraud half" 0 "$EGGSHADE" render --width 160 --height 200 --samples 1 --shading gouraud -o "$work/half-g.png"
+expect_exit "render single phong half" 0 "$EGGSHADE" render --width 160 --height 200 --samples 1 --shading phong -o "$work/half-p.png"
+convert "$work/half-g.png" "$work/half-p.png" +append "$work/halves.png"
+[[ $(compare -metric AE -fuzz 0.5% "$work/side.png" "$work/halves.png" null: 2>&1) == 0 ]] && pass \
+  || fail "render --layout side is not the two halves' single renders side by side"
+expect_exit "render --layout wipe --left flat --right reference" 0 "$EGGSHADE" render "${cmp_opts[@]}" --layout wipe --left flat --right reference -o "$work/wipe.png"
+expect_exit "render --layout diff --diff-gain 32" 0 "$EGGSHADE" render "${cmp_opts[@]}" --layout diff --diff-gain 32 -o "$work/diff.png"
+[[ $(compare -metric AE "$work/diff.png" "$work/side.png" null: 2>&1) -gt 1000 ]] && pass || fail "--layout diff drew no heat map"
+expect_exit "--layout bogus" 2 "$EGGSHADE" render --layout split -o "$work/x.png"
+expect_one_error_line "--layout bogus" 'layout'
+expect_exit "--left bogus" 2 "$EGGSHADE" render --left toon -o "$work/x.png"
+expect_one_error_line "--left bogus" 'left'
+expect_exit "--diff-gain 33" 2 "$EGGSHADE" render --diff-gain 33 -o "$work/x.png"
+expect_one_error_line "--diff-gain 33" 'integer 1-32'
+expect_exit "--diff-gain 0" 2 "$EGGSHADE" render --diff-gain 0 -o "$work/x.png"
+for side in "60 100 gouraud" "250 100 phong"; do
+  set -- $side
+  expect_exit "probe --layout side at $1 $2" 0 "$EGGSHADE" probe "${cmp_opts[@]}" --layout side --x "$1" --y "$2"
+  python3 -c 'import json,sys; d=json.loads(sys.argv[1]); assert d["hit"] is True and d["shading"]==sys.argv[2], d' "$out" "$3" \
+    && pass || fail "probe on the side-by-side image at $1 $2: want $3, got $out"
+done
+expect_exit "view --lesson 7" 2 "$EGGSHADE" view --lesson 7
+expect_one_error_line "view --lesson 7" 'integer 1-6'
+expect_exit "view --lang de" 2 "$EGGSHADE" view --lang de
+expect_one_error_line "view --lang de" 'lang'
 
 # --- --shaders DIR: the same files from disk give the same image; a broken one fails with the log
 SHADERS=$(cd "$(dirname "$0")/../../shaders" && pwd)
@@ -239,10 +270,10 @@ cmp -s "$work/bounded/phong.frag" "$SHADERS/phong.frag" && pass || fail "--outpu
 expect_no_leftovers "--shaders bounds" "$work" "$work/x.png"
 
 # A GL error fails the command in every run, not only under EGGSHADE_GL_DEBUG (README,
-# "Robustness rules"): u_sceneAmbient declared a float makes the renderer's glUniform3fv fail.
+# "Robustness rules"): u_globalAmbient declared a float makes the renderer's glUniform3fv fail.
 cp -r "$SHADERS" "$work/glerror-shaders"
-sed -i 's/^uniform vec3 u_sceneAmbient;/uniform float u_sceneAmbient;/' "$work/glerror-shaders/lighting.glsl"
-grep -q 'uniform float u_sceneAmbient;' "$work/glerror-shaders/lighting.glsl" || fail "the GL-error shader edit did not apply"
+sed -i 's/^uniform vec3 u_globalAmbient;/uniform float u_globalAmbient;/' "$work/glerror-shaders/lighting.glsl"
+grep -q 'uniform float u_globalAmbient;' "$work/glerror-shaders/lighting.glsl" || fail "the GL-error shader edit did not apply"
 for sub in render probe bench; do
   case $sub in
     render) args=(-o "$work/glerror.png") ;;
@@ -251,7 +282,7 @@ for sub in render probe bench; do
   esac
   expect_exit "GL error in $sub without EGGSHADE_GL_DEBUG" 1 env -u EGGSHADE_GL_DEBUG "$EGGSHADE" "$sub" "${probe_opts[@]}" \
     --shaders "$work/glerror-shaders" "${args[@]}"
-  expect_one_error_line "GL error in $sub without EGGSHADE_GL_DEBUG" '^eggshade: error: GL error: .*u_sceneAmbient'
+  expect_one_error_line "GL error in $sub without EGGSHADE_GL_DEBUG" '^eggshade: error: GL error: .*u_globalAmbient'
   [[ -z $out ]] && pass || fail "GL error in $sub: printed $out"
 done
 [[ ! -e $work/glerror.png ]] && pass || fail "GL error in render: the image was written"
@@ -336,11 +367,21 @@ expect_exit "--subdivisions 0x10" 2 "$EGGSHADE" render --subdivisions 0x10 -o "$
 expect_exit "--frames 0x10" 2 "$EGGSHADE" bench --frames 0x10
 expect_exit "--x ' 5'" 2 "$EGGSHADE" probe --x ' 5' --y 5
 expect_exit "--samples 0x4" 2 "$EGGSHADE" render --samples 0x4 -o "$work/x.png"
-for option in --width --height --subdivisions --samples --scene --shading --specular --terms --shaders --output; do
+expect_exit "--diff-gain 0x10" 2 "$EGGSHADE" render --layout diff --diff-gain 0x10 -o "$work/x.png"
+expect_one_error_line "--diff-gain 0x10" '--diff-gain: must be an integer 1-32 \(got 0x10\)'
+expect_exit "--diff-gain 010" 0 "$EGGSHADE" render --layout diff --diff-gain 010 --width 64 --height 48 --samples 1 -o "$work/gain-octal.png"
+expect_exit "--diff-gain 10" 0 "$EGGSHADE" render --layout diff --diff-gain 10 --width 64 --height 48 --samples 1 -o "$work/gain-decimal.png"
+[[ $(compare -metric AE "$work/gain-octal.png" "$work/gain-decimal.png" null: 2>&1) == 0 ]] && pass || fail "--diff-gain 010 is not gain 10"
+rm -f "$work/gain-octal.png" "$work/gain-decimal.png"
+expect_exit "view --lesson 0x1" 2 "$EGGSHADE" view --lesson 0x1
+expect_one_error_line "view --lesson 0x1" '--lesson: must be an integer 1-6 \(got 0x1\)'
+for option in --width --height --subdivisions --samples --scene --shading --specular --terms --shaders --output \
+              --layout --left --right --diff-gain; do
   expect_exit "render $option ''" 2 "$EGGSHADE" render -o "$work/x.png" "$option" ''
   expect_one_error_line "render $option ''" "$option: must "
 done
-for args in "bench --frames" "probe --x" "probe --y" "mesh --subdivisions" "mesh --output" "view --frames" "view --screenshot"; do
+for args in "bench --frames" "probe --x" "probe --y" "mesh --subdivisions" "mesh --output" "view --frames" \
+            "view --screenshot" "view --timings" "view --lesson" "view --lang"; do
   set -- $args
   expect_exit "$args ''" 2 "$EGGSHADE" "$1" "$2" ''
   expect_one_error_line "$args ''" "$2: must "

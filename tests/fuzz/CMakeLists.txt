@@ -2,16 +2,16 @@
 # (with the corpus of malformed scenes and a few valid ones), the command line's numbers, and
 # the shader preprocessor against an in-memory directory (seeded with shaders/).
 add_executable(fuzz_scene fuzz_scene.cpp)
-add_executable(fuzz_cli fuzz_cli.cpp ${PROJECT_SOURCE_DIR}/src/app/cli.cpp ${PROJECT_SOURCE_DIR}/src/app/cli_numbers.cpp)
-# shader_library.cpp is compiled here, instrumented; the embedded shaders come from eggshade_core
-# (whose generated source only its own directory can build).
-add_executable(fuzz_shaders fuzz_shaders.cpp ${PROJECT_SOURCE_DIR}/src/gl/shader_library.cpp)
+add_executable(fuzz_cli fuzz_cli.cpp)
+add_executable(fuzz_shaders fuzz_shaders.cpp)
 foreach(target fuzz_scene fuzz_cli fuzz_shaders)
   target_compile_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_libraries(${target} PRIVATE eggshade_model)
 endforeach()
-target_link_libraries(fuzz_cli PRIVATE CLI11::CLI11)
-target_link_libraries(fuzz_shaders PRIVATE eggshade_core)
-# The model library itself is instrumented for coverage too.
-target_compile_options(eggshade_model PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
+target_link_libraries(fuzz_scene PRIVATE eggshade_core)
+target_link_libraries(fuzz_cli PRIVATE eggshade_app)       # parseCommandLine, parseDecimalInteger
+target_link_libraries(fuzz_shaders PRIVATE eggshade_gl)    # ShaderLibrary and the embedded shaders
+# The libraries the targets exercise are instrumented for coverage too.
+foreach(library eggshade_core eggshade_gl eggshade_app)
+  target_compile_options(${library} PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
+endforeach()

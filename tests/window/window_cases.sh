@@ -10,12 +10,15 @@ SHADERS_SRC=$(cd "$(dirname "$0")/../../shaders" && pwd)
 rm -rf "$WORK" && mkdir -p "$WORK/cwd" "$WORK/shots" "$WORK/config" "$WORK/home"
 SHOTS=$WORK/shots
 WIDTH=1000 HEIGHT=700
-# Where things are in a 1000x700 window with the default layout: the panel is at the left
-# (x 8..368), the egg in the middle (about x 375..625, y 180..520).
-EGG="380 170 240 360"      # X Y W H: the egg and a margin, clear of the panel
-SCENE="372 0 628 700"      # everything right of the panel (x 8..368)
 TIMEOUT=${EGGSHADE_WINDOW_TEST_TIMEOUT:-60}
 PID="" WID=""
+# Where things are: the viewer says where it drew the panel and the egg (EGGSHADE_LAYOUT_LOG,
+# README "Tests"), and read_layout turns that into the boxes the cases look at, all X Y W H in
+# window coordinates: EGG (the egg and a margin), EGGBOX (the egg's own box), SCENE (the window
+# right of the panel), PANEL (inside the panel's frame).
+LAYOUT=$WORK/layout.json
+EGG="" EGGBOX="" SCENE="" PANEL=""
+export EGGSHADE_LAYOUT_LOG=$LAYOUT
 
 fail() {
   echo "FAIL ($CASE): $*" >&2
@@ -23,6 +26,65 @@ fail() {
   echo "captures kept in $SHOTS" >&2
   [ -n "$PID" ] && kill "$PID" 2>/dev/null
   exit 1
+}
+
+where() { "$CHECK" layout "$LAYOUT" "$@"; }
+
+# Waits for the viewer's layout file and reads the boxes from it.
+read_layout() {
+  local deadline=$((SECONDS + TIMEOUT))
+  until [ -s "$LAYOUT" ] && EGGBOX=$(where egg) && SCENE=$(where free); do
+    [ $SECONDS -gt $deadline ] && fail "the viewer wrote no layout with an egg ($LAYOUT)"
+    sleep 0.2
+  done
+  EGG=$(where egg 10)
+  PANEL=$(where panel -4) || PANEL=""
+}
+
+# A point of the egg's box at fractions FX FY of its width and height (window coordinates); with
+# a third argument eggN, of region N's egg (the left one is egg0).
+egg_point() {
+  local x y w h box=$EGGBOX
+  [ -n "${3:-}" ] && box=$(where "$3")
+  read -r x y w h <<<"$box"
+  awk -v x="$x" -v y="$y" -v w="$w" -v h="$h" -v fx="$1" -v fy="$2" \
+    'BEGIN { printf "%d %d\n", x + fx * w, y + fy * h }'
+}
+
+# A point OFFSET points below the egg (kept inside the window), at fraction FX of its width.
+below_egg() {
+  local x y w h
+  read -r x y w h <<<"$EGGBOX"
+  awk -v x="$x" -v y="$y" -v w="$w" -v h="$h" -v fx="$1" -v d="$2" -v H=$HEIGHT \
+    'BEGIN { b = y + h + d; if (b > H - 10) b = H - 10; printf "%d %d\n", x + fx * w, b }'
+}
+
+# A point of the panel at OFFSET_X OFFSET_Y from its top-left corner.
+panel_point() {
+  local x y w h
+  read -r x y w h <<<"$(where panel)"
+  echo $((x + $1)) $((y + $2))
+}
+
+# The viewer has drawn the scene into a capture: the background in a free corner, and the egg
+# where the viewer last said it is, at least a third of its box lit. (The difference view shows a
+# heat map, black where the sides agree: nothing to check there but that the layout says so.)
+scene_drawn() {
+  local box x y w h cover
+  grep -q '"difference":true' "$LAYOUT" 2>/dev/null && return 0
+  [ "$("$CHECK" coverage "$1" 380 $((HEIGHT - 20)) 16 16)" -eq 0 ] || return 1
+  box=$(where egg 2>/dev/null) || return 1
+  read -r x y w h <<<"$box"
+  cover=$("$CHECK" coverage "$1" $box)
+  [ "$cover" -gt $((w * h / 3)) ]
+}
+
+# The non-background share of the panel's box in a capture is at least MIN (the panel shows).
+panel_shown() {
+  local x y w h cover
+  read -r x y w h <<<"$PANEL"
+  cover=$("$CHECK" coverage "$1" $PANEL)
+  awk -v c="$cover" -v a=$((w * h)) -v m="$2" 'BEGIN { exit !(c >= m * a) }'
 }
 
 # The X server answers (xvfb-run may hand over a display a moment before it accepts clients).
@@ -49,6 +111,7 @@ start_viewer() {
   done
   # No window manager runs under Xvfb: give the window the focus ourselves, as a click would.
   xdotool windowfocus --sync "$WID" 2>/dev/null || true
+  read_layout
   STABLE=$(wait_stable) || fail "the window never showed a stable image"
 }
 
@@ -76,9 +139,7 @@ wait_stable() {
     # The viewer's background in a free corner of the scene proves it has drawn: before the first
     # swap an X window shows whatever the server left there (white, under load), which is stable
     # too and would pass for an egg.
-    if "$CHECK" same "$prev" "$cur" 0 0 $WIDTH $HEIGHT 0 >/dev/null &&
-       [ "$("$CHECK" coverage "$cur" 380 $((HEIGHT - 20)) 16 16)" -eq 0 ] &&
-       [ "$("$CHECK" coverage "$cur" $EGG)" -gt 20000 ]; then
+    if "$CHECK" same "$prev" "$cur" 0 0 $WIDTH $HEIGHT 0 >/dev/null && scene_drawn "$cur"; then
       echo "$cur"
       return 0
     fi
@@ -161,10 +222,9 @@ case_opens() {
   read -r redx bluex < <("$CHECK" centroid "$first" $EGG)
   awk -v r="$redx" -v b="$bluex" 'BEGIN { exit !(r > 0 && b > 0 && r < b) }' ||
     fail "red light not left of blue light (red x $redx, blue x $bluex)"
-  # The panel: the ImGui window covers the top-left corner with its own (non-background) colours.
-  local panel
-  panel=$("$CHECK" coverage "$first" 10 30 330 400)
-  [ "$panel" -gt 45000 ] || fail "no panel at the top left ($panel non-background pixels)"
+  # The panel: the ImGui window covers its box with its own (non-background) colours.
+  [ -n "$PANEL" ] || fail "the viewer says it shows no panel"
+  panel_shown "$first" 0.3 || fail "no panel where the viewer says it is ($PANEL)"
   [ "$(xdotool getwindowname "$WID")" = "eggshade - default scene" ] ||
     fail "title is '$(xdotool getwindowname "$WID")'"
   # F12: the program's own screenshot is what the window shows (panel included, full size).
@@ -206,7 +266,7 @@ case_drag() {
   local start=$STABLE after_panel after_scene after_key
   # A drag that starts on the panel (on a label, not a widget) must leave the scene alone,
   # even though it ends over the scene.
-  drag 1 120 340 700 520
+  drag 1 $(panel_point 112 332) $(egg_point 1.3 1.0)
   after_panel=$(wait_stable) || fail "unstable after the panel drag"
   "$CHECK" same "$start" "$after_panel" $SCENE 0.0005 || fail "a drag starting on the panel moved the view"
   # ... and the shortcuts still work after a click on the panel.
@@ -215,7 +275,7 @@ case_drag() {
   key p
   after_panel=$(wait_changed "$after_key" 0.003) || fail "P ignored after a click on the panel"
   # A drag on the scene orbits the camera.
-  drag 1 700 300 820 360
+  drag 1 $(egg_point 0.5 0.4) $(egg_point 1.0 0.6)
   after_scene=$(wait_changed "$after_panel" 0.05) || fail "a left drag on the scene did not change the view"
   quit_viewer
 }
@@ -224,7 +284,7 @@ case_scroll() {
   start_viewer
   local start=$STABLE zoomed before after
   before=$("$CHECK" coverage "$start" $SCENE)
-  xdotool mousemove --window "$WID" 700 350
+  xdotool mousemove --window "$WID" $(egg_point 0.5 0.5)
   xdotool click --repeat 5 --delay 60 4   # wheel away from the user: zoom in
   zoomed=$(wait_changed "$start" 0.05 "$SCENE") || fail "scrolling did not change the view"
   after=$("$CHECK" coverage "$zoomed" $SCENE)
@@ -246,7 +306,8 @@ case_light_drag() {
   read -r red0 _ < <("$CHECK" centroid "$start" $EGG)
   key 1   # the red light (selected by default anyway)
   # Right drag to the right by 300 points: azimuth -45 -> about +75, the red light goes right.
-  drag 3 600 350 900 350
+  read -r cx cy <<<"$(egg_point 0.5 0.5)"
+  drag 3 "$cx" "$cy" $((cx + 300)) "$cy"
   moved=$(wait_changed "$start" 0.05) || fail "a right drag did not change the lighting"
   read -r red1 _ < <("$CHECK" centroid "$moved" $EGG)
   awk -v a="$red0" -v b="$red1" 'BEGIN { exit !(b > a + 40) }' ||
@@ -264,8 +325,9 @@ case_screenshot_option() {
   [ $rc -eq 0 ] || fail "view --frames 3 --screenshot exited with $rc"
   [ -f "$out" ] || fail "no screenshot written"
   [ "$("$CHECK" size "$out")" = "$WIDTH $HEIGHT" ] || fail "screenshot size $("$CHECK" size "$out"), want $WIDTH $HEIGHT"
+  read_layout  # the --frames run wrote its layout too
   [ "$("$CHECK" coverage "$out" $EGG)" -gt 40000 ] || fail "no egg in the screenshot"
-  [ "$("$CHECK" coverage "$out" 10 30 330 400)" -gt 45000 ] || fail "no panel in the screenshot"
+  panel_shown "$out" 0.3 || fail "no panel in the screenshot"
   [ -z "$(ls -A "$WORK/cwd")" ] || fail "files left in the working directory: $(ls "$WORK/cwd")"
   # The same window, captured by the X server while it runs: the screenshot is what it shows.
   start_viewer
@@ -279,14 +341,14 @@ case_screenshot_option() {
   [ "$(wc -l <"$WORK/stderr")" -eq 1 ] && grep -q '^eggshade: error: .*/nonexistent-dir/x.png' "$WORK/stderr" ||
     fail "unwritable --screenshot: want one error line naming the file, got: $(cat "$WORK/stderr")"
   # A GL error fails the session without EGGSHADE_GL_DEBUG too (README, "Robustness rules"):
-  # a --shaders lighting.glsl whose u_sceneAmbient is a float makes glUniform3fv fail.
+  # a --shaders lighting.glsl whose u_globalAmbient is a float makes glUniform3fv fail.
   cp -r "$SHADERS_SRC" "$WORK/glerror-shaders"
-  sed -i 's/^uniform vec3 u_sceneAmbient;/uniform float u_sceneAmbient;/' "$WORK/glerror-shaders/lighting.glsl"
+  sed -i 's/^uniform vec3 u_globalAmbient;/uniform float u_globalAmbient;/' "$WORK/glerror-shaders/lighting.glsl"
   (cd "$WORK/cwd" && env -u EGGSHADE_GL_DEBUG XDG_CONFIG_HOME="$WORK/config" HOME="$WORK/home" \
      timeout $TIMEOUT "$EGGSHADE" view --frames 1 --screenshot "$WORK/glerror.png" --shaders "$WORK/glerror-shaders" \
      2>"$WORK/stderr")
   rc=$?
-  [ $rc -eq 1 ] && grep -q '^eggshade: error: GL error during the session: .*u_sceneAmbient' "$WORK/stderr" ||
+  [ $rc -eq 1 ] && grep -q '^eggshade: error: GL error during the session: .*u_globalAmbient' "$WORK/stderr" ||
     fail "a GL error without EGGSHADE_GL_DEBUG: exit $rc, $(cat "$WORK/stderr")"
   # The recent-files list is read only when it is of the size 8 names can have: a 1 MB one is not
   # even opened (strace shows every open).
@@ -349,7 +411,7 @@ case_terms_solo_normals() {
   # (0, 0.26, 0.97), i.e. RGB about (128, 160, 251).
   key v
   cur=$(wait_changed "$all" 0.05) || fail "V did not change the egg"
-  read -r r g b < <("$CHECK" pixel "$cur" 500 350)
+  read -r r g b < <("$CHECK" pixel "$cur" $(egg_point 0.5 0.5))
   [ "$r" -ge 100 ] && [ "$r" -le 156 ] && [ "$g" -ge 130 ] && [ "$g" -le 190 ] && [ "$b" -ge 230 ] ||
     fail "normals view at the egg's middle: want about (128,160,251), got ($r,$g,$b)"
   key v
@@ -363,18 +425,25 @@ case_probe() {
   export EGGSHADE_PROBE_LOG=$log
   start_viewer --subdivisions 16
   # Phong: the colour written equals the breakdown's total within one 8-bit step.
-  for pt in "470 330" "520 400" "560 290" "430 450"; do
+  for pt in "0.38 0.44" "0.58 0.65" "0.74 0.32" "0.22 0.79"; do
+    # The Probe window opens at the right edge after the first probe and the egg is framed beside
+    # it: each point is taken from where the viewer says the egg is now.
+    wait_stable >/dev/null || fail "unstable before probing at $pt"
+    read_layout
+    pt=$(egg_point $pt)
     cp "$log" "$prev" 2>/dev/null || : >"$prev"
     probe_click $pt
     wait_file_changed "$log" "$prev" || fail "Ctrl+click at $pt wrote no probe"
     out=$("$CHECK" probe "$log" phong 1) || fail "Phong probe at $pt: pixel vs total (max step, expected step, mode): $out; $(cat "$log")"
   done
+  read_layout
   wait_stable >/dev/null || fail "unstable after probing"
   # The probe follows its point while the light moves: re-probed, new numbers, same (u, v).
   local u0 u1
   read -r _ _ _ u0 <<<"$out"
   cp "$log" "$prev"
-  drag 3 400 660 600 660  # below the egg, clear of the panel and the Probe window
+  read -r bx by <<<"$(below_egg 0.1 140)"  # below the egg, clear of the panel and the Probe window
+  drag 3 "$bx" "$by" $((bx + 200)) "$by"
   wait_file_changed "$log" "$prev" || fail "moving the light did not update the probe"
   wait_stable >/dev/null || fail "unstable after the light drag"
   out=$("$CHECK" probe "$log" phong 1) || fail "after the light moved: $out"
@@ -385,25 +454,26 @@ case_probe() {
   key g
   wait_stable >/dev/null || fail "unstable after G"
   cp "$log" "$prev"
-  probe_click 470 330
+  probe_click $(egg_point 0.38 0.44)
   wait_file_changed "$log" "$prev" || fail "Gouraud Ctrl+click wrote no probe"
   out=$("$CHECK" probe "$log" gouraud 255) || fail "Gouraud probe: $out"
   read -r _ expected _ <<<"$out"
   [ "$expected" -le 1 ] || fail "Gouraud: pixel differs from the interpolated vertex colours by $expected"
-  # Split view: the probe takes the shading of the half under the pointer (Gouraud | Phong).
+  # Side by side (C): the probe takes the shading of the egg under the pointer (Gouraud | Phong).
   key c
   wait_stable >/dev/null || fail "unstable after C"
+  read_layout
   cp "$log" "$prev"
-  probe_click 560 300
-  wait_file_changed "$log" "$prev" || fail "split view: no probe on the right half"
-  out=$("$CHECK" probe "$log" phong 1) || fail "split view, right half: want Phong within 1: $out"
+  probe_click $(egg_point 0.6 0.4 egg1)
+  wait_file_changed "$log" "$prev" || fail "side by side: no probe on the right egg"
+  out=$("$CHECK" probe "$log" phong 1) || fail "side by side, right egg: want Phong within 1: $out"
   cp "$log" "$prev"
-  probe_click 440 300
-  wait_file_changed "$log" "$prev" || fail "split view: no probe on the left half"
-  "$CHECK" probe "$log" gouraud 255 >/dev/null || fail "split view, left half: want Gouraud: $(cat "$log")"
+  probe_click $(egg_point 0.4 0.4 egg0)
+  wait_file_changed "$log" "$prev" || fail "side by side: no probe on the left egg"
+  "$CHECK" probe "$log" gouraud 255 >/dev/null || fail "side by side, left egg: want Gouraud: $(cat "$log")"
   # A probe click on the background ends the probe (and logs a miss).
   cp "$log" "$prev"
-  probe_click 390 670
+  probe_click $(below_egg 0.06 150)
   wait_file_changed "$log" "$prev" || fail "a background Ctrl+click wrote nothing"
   [ "$("$CHECK" probe "$log" phong 1)" = "no hit" ] || fail "background probe: $(cat "$log")"
   quit_viewer
@@ -414,7 +484,7 @@ case_probe() {
   start_viewer --subdivisions 16
   probe_click 470 330
   local deadline=$((SECONDS + TIMEOUT))
-  until grep -q '^eggshade: warning: EGGSHADE_PROBE_LOG: /nonexistent-dir/probe.json: .*no longer logged' "$WORK/stderr"; do
+  until grep -q '^eggshade: warning: EGGSHADE_PROBE_LOG: /nonexistent-dir/probe.json: .*the probe log is off' "$WORK/stderr"; do
     kill -0 "$PID" 2>/dev/null || fail "the viewer exited when the probe log could not be written"
     [ $SECONDS -gt $deadline ] && fail "no warning about the unwritable probe log"
     sleep 0.2
@@ -432,7 +502,9 @@ case_shader_watch() {
   cp -r "$SHADERS_SRC" "$dir"
   start_viewer --subdivisions 16 --shaders "$dir"
   local orig=$STABLE edited broken fixed redx bluex
-  local LOGAREA="10 30 350 160"  # the Shaders section at the top of the panel
+  local px py pw ph
+  read -r px py pw ph <<<"$PANEL"
+  local LOGAREA="$px $py $pw 130"  # the Shaders section at the top of the panel
   # An edit is picked up: red and blue swap sides.
   sed -i 's/lightingUnclamped(v_position, N, u_eye)/lightingUnclamped(v_position, N, u_eye).bgr/' "$dir/phong.frag"
   grep -q '\.bgr' "$dir/phong.frag" || fail "the test's edit did not apply"
@@ -455,7 +527,6 @@ case_shader_watch() {
 case_open_bad_scene() {
   printf '{"lights":[{"attenuation":{"linear":-1}}]}\n' >"$WORK/cwd/bad.json"
   printf '{"lights":[{"diffuse":[0,1,0]}]}\n' >"$WORK/cwd/good.json"
-  local PANEL="10 30 350 650"
   start_viewer
   local start=$STABLE focused failed opened
   # O opens the Scene section and focuses its path field (all selected: typing replaces it).
@@ -515,6 +586,101 @@ case_window_survival() {
   shaded=$now
   key t  # terms: ambient only, a large change
   now=$(wait_changed "$shaded" 0.05) || fail "T ignored after the focus came back"
+  quit_viewer
+}
+
+# The framing: the egg is centred in the area beside the panel and never drawn under it, at
+# 1280x800 and 900x600, zoomed in too.
+case_framing() {
+  local size
+  for size in "1280 800" "900 600"; do
+    read -r WIDTH HEIGHT <<<"$size"
+    rm -f "$LAYOUT"
+    start_viewer
+    local panel_right egg_left gap
+    read -r px _ pw _ <<<"$(where panel)"
+    read -r egg_left _ _ _ <<<"$(where egg)"
+    panel_right=$((px + pw))
+    [ "$egg_left" -ge "$panel_right" ] || fail "$size: the egg (from x $egg_left) reaches under the panel (to x $panel_right)"
+    # Zoomed in, the egg is larger than the area: it is cut at the area's edge, not drawn on.
+    xdotool mousemove --window "$WID" $(egg_point 0.5 0.5)
+    xdotool click --repeat 8 --delay 60 4
+    local zoomed
+    zoomed=$(wait_changed "$STABLE" 0.05 "$SCENE") || fail "$size: zooming did not change the view"
+    read -r sx _ _ _ <<<"$(where free)"
+    # The gap between the panel and the scene area shows no egg pixel (only the background).
+    gap=$("$CHECK" coverage "$zoomed" "$panel_right" 0 $((sx - panel_right > 2 ? sx - panel_right - 1 : 1)) "$HEIGHT")
+    [ "$gap" -eq 0 ] || fail "$size: zoomed in, $gap egg pixels between the panel and the scene area"
+    quit_viewer
+    WID=""
+  done
+}
+
+# C: two whole eggs of the same size, each with both lights' highlights; G over the left egg
+# changes the left egg only.
+case_side_by_side() {
+  WIDTH=1280 HEIGHT=800
+  start_viewer
+  key c
+  local side
+  side=$(wait_changed "$STABLE" 0.05 "$SCENE") || fail "C did not change the view"
+  read_layout
+  local e0 e1 x0 y0 w0 h0 x1 y1 w1 h1
+  e0=$(where egg0) && e1=$(where egg1) || fail "C: the viewer shows no two eggs: $(cat "$LAYOUT")"
+  read -r x0 y0 w0 h0 <<<"$e0"
+  read -r x1 y1 w1 h1 <<<"$e1"
+  [ $((w0 - w1)) -ge -1 ] && [ $((w0 - w1)) -le 1 ] && [ $((h0 - h1)) -ge -1 ] && [ $((h0 - h1)) -le 1 ] ||
+    fail "the two eggs differ in size: $e0 vs $e1"
+  [ $((x0 + w0)) -le "$x1" ] || [ $((y0 + h0)) -le "$y1" ] || fail "the two eggs overlap: $e0 and $e1"
+  local box red blue
+  for box in "$e0" "$e1"; do
+    read -r red blue < <("$CHECK" centroid "$side" $box)
+    awk -v r="$red" -v b="$blue" 'BEGIN { exit !(r > 0 && b > 0 && r < b) }' ||
+      fail "an egg ($box) without both lights, red left of blue (red x $red, blue x $blue)"
+    [ "$("$CHECK" highlights "$side" $box)" -gt 30 ] || fail "no highlight in the egg at $box"
+  done
+  xdotool mousemove --window "$WID" $(egg_point 0.5 0.5 egg0)
+  sleep 0.2
+  key f
+  local flat
+  flat=$(wait_changed "$side" 0.01 "$e0") || fail "F over the left egg did not change it"
+  "$CHECK" same "$side" "$flat" $e1 0.001 || fail "F over the left egg changed the right one"
+  [ "$(xdotool getwindowname "$WID")" = "eggshade - default scene" ] ||
+    fail "a side's shading marked the scene unsaved: $(xdotool getwindowname "$WID")"
+  quit_viewer
+}
+
+# D: the heat map of |left - right| and its numbers, against the difference of two `render` images.
+case_difference() {
+  start_viewer
+  key d
+  local heat
+  heat=$(wait_changed "$STABLE" 0.05 "$SCENE") || fail "D did not change the view"
+  read_layout
+  local ax ay aw ah
+  read -r ax ay aw ah <<<"$(python3 -c 'import json,sys; a=json.load(open(sys.argv[1]))["scene_area"]; print(*[round(v) for v in a])' "$LAYOUT")"
+  local r=(--width "$aw" --height "$ah" --samples 4)
+  "$EGGSHADE" render "${r[@]}" --shading gouraud -o "$WORK/left.png" &&
+    "$EGGSHADE" render "${r[@]}" --shading phong -o "$WORK/right.png" &&
+    printf '{"background":[0,0,0]}' >"$WORK/black.json" && printf '{"background":[1,1,1]}' >"$WORK/white.json" &&
+    "$EGGSHADE" render "${r[@]}" --scene "$WORK/black.json" -o "$WORK/on-black.png" &&
+    "$EGGSHADE" render "${r[@]}" --scene "$WORK/white.json" -o "$WORK/on-white.png" || fail "render failed"
+  "$CHECK" heat "$WORK/left.png" "$WORK/right.png" 4 $WIDTH $HEIGHT "$ax" "$ay" "$WORK/heat.png"
+  # The heat map shown is the documented scale of the two renders (overlays and labels aside:
+  # compared over the egg's box).
+  "$CHECK" same "$heat" "$WORK/heat.png" $EGGBOX 0.005 || fail "the heat map differs from |render left - render right|"
+  local expected shown
+  expected=$("$CHECK" diffstats "$WORK/left.png" "$WORK/right.png" "$WORK/on-black.png" "$WORK/on-white.png")
+  shown=$(python3 -c 'import json,sys; d=json.load(open(sys.argv[1]))["difference"]; print(d["egg_pixels"], d["mean"], d["max"], d["share_over_4"], d["share_over_16"])' "$LAYOUT")
+  python3 - "$expected" "$shown" <<'PY' || fail "the numbers shown ($shown) differ from the renders' ($expected)"
+import sys
+e = [float(v) for v in sys.argv[1].split()]
+s = [float(v) for v in sys.argv[2].split()]
+ok = abs(e[0] - s[0]) <= 0.005 * e[0] and abs(e[1] - s[1]) <= 0.05 and e[2] == s[2] \
+    and abs(e[3] - s[3]) <= 0.002 and abs(e[4] - s[4]) <= 0.002
+print("expected", e, "shown", s)
+sys.exit(0 if ok else 1)
+PY
   quit_viewer
 }
 

@@ -1,0 +1,39 @@
+# eggshade_app: the application. The command line and the headless commands, and the viewer: its
+# state logic (no GL, unit-tested alone), the panel, the probe tracker and the frame loop.
+add_library(eggshade_app STATIC
+  cli.cpp
+  cli_numbers.cpp
+  commands.cpp
+  controls.cpp
+  data_paths.cpp
+  ${EGGSHADE_BUILD_INFO_SOURCE}
+  error_curve.cpp
+  errors.cpp
+  lessons.cpp
+  page_options.cpp
+  probe_json.cpp
+  typed_values.cpp
+  viewer_presets.cpp
+  viewer_state.cpp
+)
+target_link_libraries(eggshade_app PUBLIC eggshade_core eggshade_gl eggshade_platform
+                      PRIVATE eggshade_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)
+if(EGGSHADE_HAVE_VIEWER)
+  target_sources(eggshade_app PRIVATE
+    frame_timings.cpp
+    layout_log.cpp
+    panel_comparison.cpp
+    panel_lights.cpp
+    panel_probe.cpp
+    panel_scene.cpp
+    panel_widgets.cpp
+    probe_tracker.cpp
+    scene_decorations.cpp
+    shader_watcher.cpp
+    viewer.cpp
+    viewer_config.cpp
+    viewer_panel.cpp)
+  target_link_libraries(eggshade_app PRIVATE imgui_backends)
+else()
+  target_sources(eggshade_app PRIVATE view_unavailable.cpp)
+endif()

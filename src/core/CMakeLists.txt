@@ -1,0 +1,29 @@
+# eggshade_core: geometry, the scene and its files, camera, lighting, frame plans, probe, images,
+# and the guards every input and output goes through (atomic files removed on signals, regular-file
+# inputs, terminal-safe text, checked stdout). Pure C++ (GLM, nlohmann/json, zlib and stb_image for
+# PNG files in png.cpp): no GL.
+add_library(eggshade_core STATIC
+  atomic_file.cpp
+  camera.cpp
+  difference.cpp
+  egg.cpp
+  file_input.cpp
+  frame_plan.cpp
+  image.cpp
+  png.cpp
+  lighting.cpp
+  obj_export.cpp
+  probe.cpp
+  raycast.cpp
+  scene.cpp
+  scene_json.cpp
+  scene_rules.cpp
+  signal_cleanup.cpp
+  standard_output.cpp
+  terminal_text.cpp
+  terms.cpp
+)
+target_include_directories(eggshade_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(eggshade_core PUBLIC glm::glm
+                      PRIVATE eggshade_warnings nlohmann_json::nlohmann_json stb::stb ZLIB::ZLIB Threads::Threads)
+target_compile_definitions(eggshade_core PUBLIC GLM_FORCE_XYZW_ONLY EGGSHADE_VERSION="${PROJECT_VERSION}")
