@@ -291,7 +291,8 @@ ParseResult parseCommandLine(int argc, char** argv) {
   else
     inv.command = Command::View;
   if (inv.command == Command::View && inv.timings && inv.frames == 0) {
-    std::cerr << "eggshade: error: --timings: needs --frames K, the frames to time (see eggshade view --help)\n";
+    std::cerr
+        << "eggshade: error: --timings: needs --frames K, the frames to time (see eggshade view --help)\n";
     return {std::nullopt, 2};
   }
   if (inv.command == Command::View && inv.screenshot && inv.frames == 0) inv.frames = 1;
