@@ -6,6 +6,7 @@ set(EGGSHADE_WEB_SITE ${CMAKE_BINARY_DIR}/.. CACHE PATH "Where the page's files 
 get_filename_component(EGGSHADE_WEB_SITE ${EGGSHADE_WEB_SITE} ABSOLUTE)
 
 include(${CMAKE_CURRENT_LIST_DIR}/EmbedShaders.cmake)
+include(${CMAKE_CURRENT_LIST_DIR}/BuildInfo.cmake)  # the version the command line's parser reports
 
 # Debian's Emscripten quirks, for every compile and link even when `cmake --build` is run by
 # hand: its JS optimiser needs Debian's node modules (acorn) on NODE_PATH, and emcc must run
@@ -58,10 +59,12 @@ set(web_link_options
   -sMINIFY_HTML=0  # Debian's emcc fails in minify_html at -O1 and above
   --shell-file ${PROJECT_SOURCE_DIR}/src/platform/browser_shell.html)
 
-# The page's parts but its entry point: the address's options (with the command line's parser)
-# and the browser platform.
+# The page's parts but its entry point: the address's options (with the command line's parser,
+# which also names the version and the example scenes' directory, none in the browser) and the
+# browser platform.
 add_library(eggshade_web_app STATIC ${PROJECT_SOURCE_DIR}/src/app/page_options.cpp ${PROJECT_SOURCE_DIR}/src/app/cli.cpp
             ${PROJECT_SOURCE_DIR}/src/app/cli_numbers.cpp ${PROJECT_SOURCE_DIR}/src/app/lessons.cpp
+            ${PROJECT_SOURCE_DIR}/src/app/data_paths.cpp ${EGGSHADE_BUILD_INFO_SOURCE}
             ${PROJECT_SOURCE_DIR}/src/app/controls.cpp ${PROJECT_SOURCE_DIR}/src/platform/browser_window.cpp)
 target_link_libraries(eggshade_web_app PUBLIC eggshade_web_core)
 
