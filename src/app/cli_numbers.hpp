@@ -1,4 +1,4 @@
-// Integers on the command line: decimal only (README, "Robustness rules"), whatever CLI11 would accept.
+// Integers on the command line: decimal only (README, "Robustness rules"), whatever CLI11 takes.
 #pragma once
 
 #include <optional>

@@ -31,7 +31,8 @@ inline constexpr double kColourMax = 1e6;
 inline constexpr double kAttenuationLargestMin = 1e-12;  // the largest of the three at least this
 
 inline constexpr NumberRule kColourComponent{
-    0, kColourMax, false, "a finite number >= 0 and at most 1e6 (more overflows the renderer's 32-bit floats)"};
+    0, kColourMax, false,
+    "a finite number >= 0 and at most 1e6 (more overflows the renderer's 32-bit floats)"};
 inline constexpr NumberRule kShininess{0, 128, false, "a number 0-128"};
 inline constexpr NumberRule kAngle{-kUnbounded, kUnbounded, false, "a finite angle in degrees"};
 inline constexpr NumberRule kLightElevation{-90, 90, false, "a number of degrees -90 to 90"};
@@ -40,8 +41,8 @@ inline constexpr NumberRule kLightDistance{
     0, 1e6, true, "a finite number > 0 and at most 1e6 (farther overflows the renderer's 32-bit floats)"};
 inline constexpr NumberRule kCameraDistance{1, 200, false, "a number 1-200"};
 inline constexpr NumberRule kFov{10, 120, false, "a number of degrees 10-120"};
-inline constexpr NumberRule kAttenuationCoefficient{0, 1e6, false,
-                                                     "a finite number >= 0 and at most 1e6 (the three not all zero)"};
+inline constexpr NumberRule kAttenuationCoefficient{
+    0, 1e6, false, "a finite number >= 0 and at most 1e6 (the three not all zero)"};
 
 inline constexpr const char* kColourAllowed = "three finite numbers >= 0 and at most 1e6, as [r, g, b]";
 inline constexpr const char* kSubdivisionsAllowed = "an even integer 4-2048";

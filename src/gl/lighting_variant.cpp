@@ -12,10 +12,9 @@ std::string LightingVariant::defines() const {
   // MAX_LIGHTS sizes the uniform array: the scene's limit, not a number written in the GLSL;
   // MIN_LIGHTING_DISTANCE is the attenuation's least d, as Attenuation::factor takes it.
   return "#define MAX_LIGHTS " + std::to_string(kMaxLights) + "\n#define MIN_LIGHTING_DISTANCE " +
-         formatNumber(kMinLightingDistance) + "\n#define LIGHT_COUNT " +
-         std::to_string(lightCount) + "\n#define SPECULAR_MODEL " + (phongSpecular ? "1" : "0") +
-         "\n#define TERM_MASK " + std::to_string(termMask) + "\n#define SRGB_OUTPUT " + (srgbOutput ? "1" : "0") +
-         "\n";
+         formatNumber(kMinLightingDistance) + "\n#define LIGHT_COUNT " + std::to_string(lightCount) +
+         "\n#define SPECULAR_MODEL " + (phongSpecular ? "1" : "0") + "\n#define TERM_MASK " +
+         std::to_string(termMask) + "\n#define SRGB_OUTPUT " + (srgbOutput ? "1" : "0") + "\n";
 }
 
 std::string LightingVariant::describe() const {

@@ -191,8 +191,9 @@ void ShaderLibrary::append(const std::string& name, const std::string& defines, 
       while (!version.empty() && (version.back() == ' ' || version.back() == '\t' || version.back() == '\r'))
         version.pop_back();
       if (version != kCoreVersion)
-        throw std::runtime_error(shown(name) + ":" + std::to_string(lineNumber) + ": " + terminalSafe(version) +
-                                 ": only `" + kCoreVersion + "` sources can be compiled for WebGL 2 (GLSL ES 3.00)");
+        throw std::runtime_error(shown(name) + ":" + std::to_string(lineNumber) + ": " +
+                                 terminalSafe(version) + ": only `" + kCoreVersion +
+                                 "` sources can be compiled for WebGL 2 (GLSL ES 3.00)");
       out.text += kEsPrefix;
     } else {
       out.text += line;

@@ -111,9 +111,8 @@ TEST(Lighting, EveryAcceptedExtremeGivesFiniteNumbers) {
     expectFinite(evaluateLighting(in, Q, {0, 1, 0}, eye), "light opposite the eye");
     expectFinite(evaluateLighting(in, Q, {0, 1, 0}, {0, 0, 25}), "the largest values");
     // A light at the point: its attenuation is that at the smallest distance, not infinite.
-    EXPECT_DOUBLE_EQ(
-        evaluateLighting(in, P, {0, 1, 0}, {0, 0, 25}).lights[0].attenuation,
-        1 / (rules::kAttenuationLargestMin * kMinLightingDistance * kMinLightingDistance));
+    EXPECT_DOUBLE_EQ(evaluateLighting(in, P, {0, 1, 0}, {0, 0, 25}).lights[0].attenuation,
+                     1 / (rules::kAttenuationLargestMin * kMinLightingDistance * kMinLightingDistance));
   }
 }
 
