@@ -60,11 +60,11 @@ set(web_link_options
   --shell-file ${PROJECT_SOURCE_DIR}/src/platform/browser_shell.html)
 
 # The page's parts but its entry point: the address's options (with the command line's parser,
-# which needs the version line and the data paths its help names)
+# which needs the version line and the data paths its help names, and its integer reader)
 # and the browser platform.
 add_library(eggshade_web_app STATIC ${PROJECT_SOURCE_DIR}/src/app/page_options.cpp ${PROJECT_SOURCE_DIR}/src/app/cli.cpp
-            ${EGGSHADE_BUILD_INFO_SOURCE} ${PROJECT_SOURCE_DIR}/src/app/data_paths.cpp
-            ${PROJECT_SOURCE_DIR}/src/app/lessons.cpp
+            ${PROJECT_SOURCE_DIR}/src/app/cli_numbers.cpp ${EGGSHADE_BUILD_INFO_SOURCE}
+            ${PROJECT_SOURCE_DIR}/src/app/data_paths.cpp ${PROJECT_SOURCE_DIR}/src/app/lessons.cpp
             ${PROJECT_SOURCE_DIR}/src/app/controls.cpp ${PROJECT_SOURCE_DIR}/src/platform/browser_window.cpp)
 target_link_libraries(eggshade_web_app PUBLIC eggshade_web_core)
 

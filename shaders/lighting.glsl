@@ -3,14 +3,23 @@
 // and tests/gl/test_glsl_lighting.cpp keeps them in step.
 
 // The light count, the specular model, the terms drawn and the sRGB encoding are compile-time
-// constants (#defines that src/gl/lighting_variant.cpp puts after #version), and so is the size
-// of the light array, the scene's limit: the renderer builds one program per combination in use.
+// constants (#defines that src/gl/lighting_variant.cpp puts after #version), and so are the size
+// of the light array, the scene's limit, and MIN_LIGHTING_DISTANCE, the least d the attenuation
+// uses (kMinLightingDistance in src/core/scene.hpp): the renderer builds one program per
+// combination in use.
 // With them the light loop has a constant bound and constant array indices, and no term is
 // decided per fragment, which is what a software rasteriser pays for most.
 // (One line: GLSL before 4.20 has no line continuation.)
-#if !defined(MAX_LIGHTS) || !defined(LIGHT_COUNT) || !defined(SPECULAR_MODEL) || !defined(TERM_MASK) || !defined(SRGB_OUTPUT)
+#if !defined(MAX_LIGHTS) || !defined(LIGHT_COUNT) || !defined(SPECULAR_MODEL) || !defined(TERM_MASK) || !defined(SRGB_OUTPUT) || !defined(MIN_LIGHTING_DISTANCE)
 #error lighting.glsl needs the LightingVariant defines of src/gl/lighting_variant.hpp
 #endif
+
+// v / |v|, or 0 for a zero vector (a light at the point, the eye at the point, L = -V), where
+// normalize() is undefined; the C++ twin's directionOf() does the same.
+vec3 directionOf(vec3 v) {
+    float len = length(v);
+    return len > 0.0 ? v / len : vec3(0.0);
+}
 
 struct Light {
     vec3 position;     // world space
@@ -40,16 +49,18 @@ vec3 lightingUnclamped(vec3 P, vec3 N, vec3 eye) {
     vec3 ambientSum = u_material.emission + u_globalAmbient * u_material.ambient;
     vec3 diffuseSum = vec3(0.0);
     vec3 specularSum = vec3(0.0);
-    vec3 V = normalize(eye - P);
+    vec3 V = directionOf(eye - P);
     for (int i = 0; i < LIGHT_COUNT; ++i) {
         vec3 toLight = u_lights[i].position - P;
-        float d = length(toLight);
-        vec3 L = toLight / d;
+        vec3 L = directionOf(toLight);
+        // With d at least MIN_LIGHTING_DISTANCE and the scene's ranges (src/core/scene_rules.hpp),
+        // every accepted value stays finite in float (README, "Robustness rules").
+        float d = max(length(toLight), MIN_LIGHTING_DISTANCE);
         vec3 k = u_lights[i].attenuation;
         float att = 1.0 / (k.x + k.y * d + k.z * d * d);
         float nDotL = dot(N, L);
 #if SPECULAR_MODEL == 0
-        float base = max(dot(N, normalize(L + V)), 0.0);
+        float base = max(dot(N, directionOf(L + V)), 0.0);
 #else
         float base = max(dot(reflect(-L, N), V), 0.0);
 #endif

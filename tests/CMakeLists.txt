@@ -14,6 +14,7 @@ add_executable(unit_tests
   unit/test_lighting.cpp
   unit/test_scene_json.cpp
   unit/test_terms_and_names.cpp
+  unit/test_terminal_text.cpp
 )
 target_link_libraries(unit_tests PRIVATE eggshade_core eggshade_warnings GTest::gtest_main)  # no GL
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60)
@@ -38,6 +39,7 @@ add_executable(image_tests
   gl/test_probe_and_terms.cpp
   gl/test_shader_reload.cpp
   gl/test_glsl_dialect.cpp
+  gl/test_shader_library.cpp
 )
 target_link_libraries(image_tests PRIVATE eggshade_test_support eggshade_app eggshade_warnings GTest::gtest_main)
 target_compile_definitions(image_tests PRIVATE EGGSHADE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
@@ -49,8 +51,9 @@ add_executable(soak_test gl/test_soak.cpp)
 target_link_libraries(soak_test PRIVATE eggshade_test_support eggshade_warnings GTest::gtest_main)
 gtest_discover_tests(soak_test DISCOVERY_TIMEOUT 60)
 
-# The browser page's address (src/app/page_options.cpp, with the command line's parser): CPU only.
-add_executable(page_options_tests unit/test_page_options.cpp)
+# The command line's parsers: the browser page's address (src/app/page_options.cpp, with the
+# command line's parser) and the decimal-only integers (src/app/cli_numbers.cpp). CPU only.
+add_executable(page_options_tests unit/test_page_options.cpp unit/test_cli_numbers.cpp)
 target_link_libraries(page_options_tests PRIVATE eggshade_app eggshade_warnings GTest::gtest_main)
 gtest_discover_tests(page_options_tests DISCOVERY_TIMEOUT 60)
 

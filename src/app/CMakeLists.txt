@@ -2,6 +2,7 @@
 # state logic (no GL, unit-tested alone), the panel, the probe tracker and the frame loop.
 add_library(eggshade_app STATIC
   cli.cpp
+  cli_numbers.cpp
   commands.cpp
   controls.cpp
   data_paths.cpp

@@ -10,10 +10,13 @@
 #include <vector>
 
 #include "app/build_info.hpp"
+#include "app/cli_numbers.hpp"
 #include "app/controls.hpp"
 #include "app/data_paths.hpp"
 #include "app/lessons.hpp"
 #include "core/egg.hpp"
+#include "core/standard_output.hpp"
+#include "core/terminal_text.hpp"
 #include "core/terms.hpp"
 
 namespace eggshade {
@@ -41,26 +44,44 @@ std::string joined(const std::vector<std::string>& words) {
 
 std::string controlsHelp() { return "Viewer controls:\n" + controlsText(2); }
 
-const CLI::Validator kSubdivisions(
-    [](std::string& value) -> std::string {
-      long long n = 0;
-      if (!CLI::detail::lexical_cast(value, n) || !isValidSubdivisions(n))
-        return "must be an even integer 4-2048 (got " + value + ")";
-      return {};
-    },
-    "EVEN 4-2048");
-
-// An integer in [min, max], with a message that says so (CLI11's Range prints doubles).
-CLI::Validator integerIn(long long min, long long max) {
+// Integer options are validated here, not by CLI11, whose conversion reads "064" as octal and
+// "0x40" as hex and skips leading spaces. A valid value is rewritten in canonical decimal before
+// CLI11 converts it (these validators are added with transform(), which may change the text;
+// check() would work on a copy), so that conversion can only agree. Every option, integer or
+// not, rejects an empty value.
+CLI::Validator decimal(long long min, long long max, bool even, const std::string& allowed) {
   return CLI::Validator(
-      [min, max](std::string& value) -> std::string {
-        long long n = 0;
-        if (!CLI::detail::lexical_cast(value, n) || n < min || n > max)
-          return "must be an integer " + std::to_string(min) + "-" + std::to_string(max) + " (got " + value +
+      [=](std::string& value) -> std::string {
+        const std::optional<long long> n = parseDecimalInteger(value);
+        if (!n || *n < min || *n > max || (even && *n % 2 != 0))
+          return "must be " + allowed + " (got " + (value.empty() ? "an empty value" : terminalSafe(value)) +
                  ")";
+        value = std::to_string(*n);
         return {};
       },
       "");  // the option's help text states the range
+}
+
+const CLI::Validator kSubdivisions =
+    decimal(kMinSubdivisions, kMaxSubdivisions, true, "an even integer 4-2048");
+
+// An integer in [min, max], with a message that says so (CLI11's Range prints doubles).
+CLI::Validator integerIn(long long min, long long max) {
+  return decimal(min, max, false, "an integer " + std::to_string(min) + "-" + std::to_string(max));
+}
+
+// One of a few integers (MSAA sample counts).
+CLI::Validator integerOneOf(std::vector<long long> values, const std::string& allowed) {
+  return CLI::Validator(
+      [=](std::string& value) -> std::string {
+        const std::optional<long long> n = parseDecimalInteger(value);
+        if (!n || std::find(values.begin(), values.end(), *n) == values.end())
+          return "must be " + allowed + " (got " + (value.empty() ? "an empty value" : terminalSafe(value)) +
+                 ")";
+        value = std::to_string(*n);
+        return {};
+      },
+      "");
 }
 
 // An output file named for what is written into it (README "Command line"): a PNG's name ends in
@@ -72,11 +93,14 @@ CLI::Validator outputEndingIn(const std::string& extension) {
             value.size() >= extension.size() ? value.substr(value.size() - extension.size()) : "";
         for (char& c : end) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
         if (end != extension || value.size() == extension.size() || value.back() == '/')
-          return "must be a file name ending in " + extension + " (got " + value + ")";
+          return "must be a file name ending in " + extension + " (got " + terminalSafe(value) + ")";
         return {};
       },
       "");
 }
+
+const CLI::Validator kNonEmpty(
+    [](std::string& value) -> std::string { return value.empty() ? "must not be empty" : ""; }, "");
 
 constexpr const char* kExitStatus = "Exit status: 0 success, 2 usage error, 1 any other failure.";
 
@@ -93,25 +117,32 @@ struct CommonFlags {
 };
 
 void addCommon(CLI::App& app, CommonOptions& o, CommonFlags& f) {
-  app.add_option("--scene", o.scenePath, "Scene file (JSON); default: the built-in scene")->type_name("FILE");
+  app.add_option("--scene", o.scenePath, "Scene file (JSON); default: the built-in scene")
+      ->check(kNonEmpty)
+      ->type_name("FILE");
   app.add_option("--width", o.width, "Image width in pixels, 1-16384 (default 1280)")
-      ->check(integerIn(1, kMaxImageSide))
+      ->transform(integerIn(1, kMaxImageSide))
       ->type_name("W");
   app.add_option("--height", o.height, "Image height in pixels, 1-16384 (default 800)")
-      ->check(integerIn(1, kMaxImageSide))
+      ->transform(integerIn(1, kMaxImageSide))
       ->type_name("H");
   app.add_option("--shading", f.shading, joined(keysOf(kShadingNames)))
+      ->check(kNonEmpty)
       ->check(CLI::IsMember(keysOf(kShadingNames)));
   app.add_option("--specular", f.specular, "blinn (half vector) | phong (reflection vector)")
+      ->check(kNonEmpty)
       ->check(CLI::IsMember(keysOf(kSpecularModelNames)));
-  app.add_option("--subdivisions", o.subdivisions, "Egg subdivisions N, even, 4-2048")->check(kSubdivisions);
+  app.add_option("--subdivisions", o.subdivisions, "Egg subdivisions N, even, 4-2048")
+      ->transform(kSubdivisions);
   app.add_option("--samples", o.samples, "MSAA samples: 1 (off), 2, 4, 8 or 16 (default 4)")
-      ->check(CLI::IsMember({1, 2, 4, 8, 16}));
+      ->transform(integerOneOf({1, 2, 4, 8, 16}, "1, 2, 4, 8 or 16"));
   app.add_option("--shaders", o.shaderDirectory,
                  "Read the GLSL files from DIR instead of the embedded copies")
+      ->check(kNonEmpty)
       ->check(CLI::Validator(CLI::ExistingDirectory).description(""))
       ->type_name("DIR");
   app.add_option("--terms", f.terms, joined(termNames()) + ": which part of the equation is drawn")
+      ->check(kNonEmpty)
       ->check(CLI::IsMember(termNames()));
 }
 
@@ -119,13 +150,16 @@ void addCommon(CLI::App& app, CommonOptions& o, CommonFlags& f) {
 void addComparison(CLI::App& app, CommonOptions& o, CommonFlags& f) {
   app.add_option("--layout", f.layout,
                  joined(keysOf(kLayoutNames)) + ": one egg, two side by side, a wipe, or their difference")
+      ->check(kNonEmpty)
       ->check(CLI::IsMember(keysOf(kLayoutNames)));
   app.add_option("--left", f.left, joined(keysOf(kSideShadingNames)) + " (default gouraud)")
+      ->check(kNonEmpty)
       ->check(CLI::IsMember(keysOf(kSideShadingNames)));
   app.add_option("--right", f.right, joined(keysOf(kSideShadingNames)) + " (default phong)")
+      ->check(kNonEmpty)
       ->check(CLI::IsMember(keysOf(kSideShadingNames)));
   app.add_option("--diff-gain", o.diffGain, "The difference view's gain, 1-32 (default 4)")
-      ->check(integerIn(kMinDiffGain, kMaxDiffGain))
+      ->transform(integerIn(kMinDiffGain, kMaxDiffGain))
       ->type_name("G");
 }
 
@@ -139,12 +173,24 @@ void finishCommon(CommonOptions& o, const CommonFlags& f) {
   if (!f.right.empty()) parseSideShading(f.right, o.right);
 }
 
-// CLI11's messages may span lines; the contract wants one.
+// CLI11's messages may span lines; the contract wants one. They quote what was typed (an
+// unknown flag, a value) unescaped, so the whole line goes through the terminal guard.
 std::string oneLine(std::string text) {
   for (char& c : text)
     if (c == '\n') c = ' ';
   while (!text.empty() && text.back() == ' ') text.pop_back();
-  return text;
+  return terminalSafe(text, kMessageLineBytes);
+}
+
+// Help and the version on stdout; exit 0, or 1 with one error line when the write fails.
+int printed(const std::string& text) {
+  try {
+    writeStandardOutput(text);
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "eggshade: error: " << e.what() << "\n";
+    return 1;
+  }
 }
 
 // "…: c b a" (CLI11's extras, last first) as "…: a b c", in the order of argv.
@@ -190,17 +236,20 @@ ParseResult parseCommandLine(int argc, char** argv) {
     addCommon(to, inv.common, flags);
     addComparison(to, inv.common, flags);
     to.add_option("--lesson", inv.lesson, "Start in lesson K (1-" + std::to_string(lessonCount()) + ")")
-        ->check(integerIn(1, lessonCount()))
+        ->transform(integerIn(1, lessonCount()))
         ->type_name("K");
     to.add_option("--lang", inv.language, "The lessons' language: en | pl (default en)")
+        ->check(kNonEmpty)
         ->check(CLI::IsMember({"en", "pl"}));
     to.add_option("--frames", inv.frames, "Draw K frames, then exit (with --screenshot)")
-        ->check(CLI::Range(1, 1000000));
+        ->transform(integerIn(1, 1000000));
     to.add_option("--timings", inv.timings,
                   "With --frames K: the full frame K times (scene included, as during an orbit); "
                   "per-phase medians and p95 to FILE (JSON)")
+        ->check(kNonEmpty)
         ->type_name("FILE");
     to.add_option("--screenshot", inv.screenshot, "After the frames, save the window's image to OUT.png")
+        ->check(kNonEmpty)
         ->check(outputEndingIn(".png"))
         ->type_name("OUT.png");
   };
@@ -214,6 +263,7 @@ ParseResult parseCommandLine(int argc, char** argv) {
   addComparison(*render, inv.common, flags);
   render->add_option("--output,-o", inv.output, "Output PNG (written atomically)")
       ->required()
+      ->check(kNonEmpty)
       ->check(outputEndingIn(".png"))
       ->type_name("OUT.png");
 
@@ -221,7 +271,8 @@ ParseResult parseCommandLine(int argc, char** argv) {
   addCommon(*bench, inv.common, flags);
   inv.frames = 0;
   int benchFrames = 200;
-  bench->add_option("--frames", benchFrames, "Frames to draw (default 200)")->check(CLI::Range(1, 1000000));
+  bench->add_option("--frames", benchFrames, "Frames to draw (default 200)")
+      ->transform(integerIn(1, 1000000));
 
   CLI::App* probe =
       app.add_subcommand("probe", "Explain one pixel of the render: the lighting terms there, as JSON");
@@ -229,19 +280,20 @@ ParseResult parseCommandLine(int argc, char** argv) {
   addComparison(*probe, inv.common, flags);
   probe->add_option("--x", inv.probeX, "Pixel column, from the left (0 to width-1)")
       ->required()
-      ->check(integerIn(0, kMaxImageSide - 1))
+      ->transform(integerIn(0, kMaxImageSide - 1))
       ->type_name("X");
   probe->add_option("--y", inv.probeY, "Pixel row, from the top (0 to height-1)")
       ->required()
-      ->check(integerIn(0, kMaxImageSide - 1))
+      ->transform(integerIn(0, kMaxImageSide - 1))
       ->type_name("Y");
 
   CLI::App* mesh = app.add_subcommand("mesh", "Write the egg mesh as a Wavefront OBJ file");
   mesh->add_option("--subdivisions", inv.meshSubdivisions,
                    "Egg subdivisions N, even, 4-2048 (default " + std::to_string(Scene{}.subdivisions) + ")")
-      ->check(kSubdivisions);
+      ->transform(kSubdivisions);
   mesh->add_option("--output,-o", inv.output, "Output OBJ (written atomically)")
       ->required()
+      ->check(kNonEmpty)
       ->check(outputEndingIn(".obj"))
       ->type_name("OUT.obj");
 
@@ -255,11 +307,9 @@ ParseResult parseCommandLine(int argc, char** argv) {
     // Help of the subcommand that was asked about, or of the whole program.
     CLI::App* asked = &app;
     for (CLI::App* sub : app.get_subcommands()) asked = sub;
-    std::cout << asked->help();
-    return {std::nullopt, 0};
+    return {std::nullopt, printed(asked->help())};
   } catch (const CLI::CallForVersion&) {
-    std::cout << build_info::versionLine() << "\n";
-    return {std::nullopt, 0};
+    return {std::nullopt, printed(build_info::versionLine() + "\n")};
   } catch (const CLI::ParseError& e) {
     std::string message = oneLine(e.what());
     // CLI11 lists unexpected arguments last to first: they are named in the order typed.

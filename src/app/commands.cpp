@@ -14,11 +14,14 @@
 #include "app/errors.hpp"
 #include "app/probe_json.hpp"
 #include "core/atomic_file.hpp"
+#include "core/file_input.hpp"
 #include "core/frame_plan.hpp"
 #include "core/image.hpp"
 #include "core/obj_export.hpp"
 #include "core/probe.hpp"
 #include "core/scene_json.hpp"
+#include "core/standard_output.hpp"
+#include "core/terminal_text.hpp"
 #include "gl/debug.hpp"
 #include "gl/offscreen_target.hpp"
 #include "gl/renderer.hpp"
@@ -65,11 +68,13 @@ class HeadlessSession {
   EggMeshCache& meshes() { return meshes_; }
   void draw(const FramePlan& plan) { renderer_->draw(plan, meshes_, target_->target()); }
   OffscreenTarget& target() { return *target_; }
-  // Throws when GL reported an error in a debug run.
+  // Throws when GL reported an error (glGetError, or KHR_debug where the driver has it), debug
+  // context or not: a command whose GL calls failed must not report success (README,
+  // "Robustness rules").
   void checkGl(const char* where) {
     messenger_->checkErrors(where);
     const std::vector<std::string> errors = messenger_->takeErrors();
-    if (!errors.empty() && glDebugRequested()) throw std::runtime_error("GL error: " + errors.front());
+    if (!errors.empty()) throw std::runtime_error("GL error: " + errors.front());
   }
 
  private:
@@ -94,8 +99,27 @@ int guarded(F body) {
 
 }  // namespace
 
+// An output never replaces one of the command's inputs (README, "Robustness rules"): the same
+// file by device and inode, as `cp` decides it, however the two are spelt (./, .., links).
+void refuseOutputOverInput(const std::string& output, const CommonOptions& options) {
+  if (options.scenePath && isSameFile(output, *options.scenePath))
+    throw std::runtime_error(
+        terminalSafe(output, kQuotedPathBytes) + ": is the scene file that --scene reads (" +
+        terminalSafe(*options.scenePath, kQuotedPathBytes) + "); an output never replaces an input");
+  if (!options.shaderDirectory) return;
+  // The files --shaders reads (those a snapshot takes), not every file that happens to be in DIR.
+  for (const std::string& name : ShaderLibrary(*options.shaderDirectory).snapshot().files()) {
+    const std::string input = *options.shaderDirectory + "/" + name;
+    if (isSameFile(output, input))
+      throw std::runtime_error(terminalSafe(output, kQuotedPathBytes) + ": is the shader file " +
+                               terminalSafe(input, kQuotedPathBytes) +
+                               " that --shaders reads; an output never replaces an input");
+  }
+}
+
 int runRender(const Invocation& inv) {
   return guarded([&] {
+    refuseOutputOverInput(inv.output, inv.common);
     const Scene scene = loadScene(inv.common);
     HeadlessSession session(inv.common);
     session.draw(session.plan(scene));
@@ -141,7 +165,7 @@ int runBench(const Invocation& inv) {
     out["ms_median"] = quantile(0.5);
     out["ms_p95"] = quantile(0.95);
     out["renderer"] = glRendererString();
-    std::cout << out.dump() << "\n";
+    writeStandardOutput(out.dump() + "\n");  // a failed write is an error (exit 1)
     return 0;
   });
 }
@@ -156,7 +180,7 @@ int runProbe(const Invocation& inv) {
     session.checkGl("probe");
     const std::uint8_t* px = image.pixel(inv.probeX, inv.probeY);
     const auto probe = probePixel(plan, session.meshes(), inv.probeX, inv.probeY);
-    std::cout << probeJson(plan, inv.probeX, inv.probeY, probe, {px[0], px[1], px[2]}) << "\n";
+    writeStandardOutput(probeJson(plan, inv.probeX, inv.probeY, probe, {px[0], px[1], px[2]}) + "\n");
     return 0;
   });
 }
@@ -169,8 +193,10 @@ int runMesh(const Invocation& inv) {
 }
 
 int runPrintScene() {
-  std::cout << sceneToJson(defaultScene());
-  return 0;
+  return guarded([] {
+    writeStandardOutput(sceneToJson(defaultScene()));
+    return 0;
+  });
 }
 
 }  // namespace eggshade

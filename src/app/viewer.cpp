@@ -169,7 +169,7 @@ class Viewer {
   void saveScreenshot(const FrameTarget& target, const std::string& path, bool fromCommandLine);
   // EGGSHADE_LAYOUT_LOG=FILE: where the panel and the egg are, written when it changes.
   void writeLayout(const FramePlan& plan, const Size& window);
-  // GL errors so far: reported once each; in a debug run they make the exit status 1.
+  // GL errors so far: in a debug run reported as they come; any makes the exit status 1.
   void checkGl(const char* where);
   // Between frames: a UI scale step asked for (Ctrl+= / Ctrl+- / Ctrl+0) rasterises the fonts again.
   void applyUiScaleRequest();
@@ -207,6 +207,7 @@ class Viewer {
   std::string title_;
   std::string layoutLogPath_, lastLayout_;
   bool glFailed_ = false;
+  std::string firstGlError_;
   std::optional<std::string> screenshotError_;
   std::future<void> commandLineScreenshot_;  // --screenshot: encoded and written off this thread
   Clock::time_point started_ = Clock::now();
@@ -324,6 +325,7 @@ void Viewer::checkGl(const char* where) {
   messenger_->checkErrors(where);
   for (const std::string& e : messenger_->takeErrors()) {
     if (debug_) reportError("GL error: " + e);
+    if (!glFailed_) firstGlError_ = e;
     glFailed_ = true;
   }
 }
@@ -345,7 +347,10 @@ void Viewer::drawScene(const FramePlan& plan) {
   if (std::string log = renderer_->takeFallbackLog(); !log.empty()) stats_.shaderLog = std::move(log);
   const Size win = window_.windowSize();
   probe_.update(state_, plan, meshes_, scene, win.width, win.height);
-  if (auto error = probe_.takeLogError()) state_.setNotice(*error);
+  if (auto error = probe_.takeLogError()) {  // said in the panel and on stderr; the viewer goes on
+    reportWarning(*error);
+    state_.setNotice(*error);
+  }
   timings_.lap("scene");
   const ViewOptions& view = state_.view;
   if (view.wireframe) overlays_->drawWireframe(plan, target, meshes_);
@@ -392,7 +397,9 @@ void Viewer::writeLayout(const FramePlan& plan, const Size& window) {
     writeFileAtomically(layoutLogPath_, json + "\n");
     lastLayout_ = std::move(json);
   } catch (const std::exception& e) {
-    state_.setNotice(std::string("EGGSHADE_LAYOUT_LOG: ") + e.what() + "; the layout log is off");
+    const std::string message = std::string("EGGSHADE_LAYOUT_LOG: ") + e.what() + "; the layout log is off";
+    reportWarning(message);
+    state_.setNotice(message);
     layoutLogPath_.clear();
   }
 }
@@ -548,7 +555,12 @@ int Viewer::run() {
     reportError(*screenshotError_);
     return 1;
   }
-  if (glFailed_ && debug_) return 1;
+  // A GL error during the session makes the exit status 1 in every run, said once at the end
+  // (in a debug run each was also reported as it came).
+  if (glFailed_) {
+    reportError("GL error during the session: " + firstGlError_);
+    return 1;
+  }
   return 0;
 }
 
@@ -556,6 +568,8 @@ int Viewer::run() {
 
 int runView(const Invocation& inv) {
   try {
+    if (inv.screenshot) refuseOutputOverInput(*inv.screenshot, inv.common);
+    if (inv.timings) refuseOutputOverInput(*inv.timings, inv.common);
     Scene scene = inv.common.scenePath ? loadSceneFile(*inv.common.scenePath) : defaultScene();
     applyOverrides(inv.common, scene);
     std::future<void> screenshot;

@@ -5,14 +5,22 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <iterator>
+#include <sstream>
 #include <string>
 
+#include "app/viewer_state.hpp"
 #include "core/atomic_file.hpp"
+#include "core/file_input.hpp"
 
 namespace eggshade {
 namespace {
+
+// The list holds ViewerState::kMaxRecent names: a file larger than that many PATH_MAX-long names
+// is not ours (or is damaged) and is not read at all (README, "Robustness rules"); it is
+// rewritten at the next change. A FIFO or a device there is not opened either.
+constexpr std::size_t kMaxRecentFileBytes = 64 * 1024;
+constexpr std::size_t kMaxSettingsFileBytes = 4 * 1024;
 
 // $XDG_CONFIG_HOME/eggshade, else ~/.config/eggshade; empty when neither can be found.
 std::string configDirectory() {
@@ -40,9 +48,15 @@ ViewerConfig::ViewerConfig() {
 std::vector<std::string> ViewerConfig::readRecentFiles() const {
   std::vector<std::string> files;
   if (recentPath_.empty()) return files;
-  std::ifstream in(recentPath_);
-  for (std::string line; std::getline(in, line);)
-    if (!line.empty() && line.front() == '/') files.push_back(line);
+  std::string text;
+  try {
+    text = readRegularFile(recentPath_, kMaxRecentFileBytes, "is larger than 64 KiB");
+  } catch (const FileInputError&) {
+    return files;  // missing, unreadable, not a regular file or too large: no recent files
+  }
+  std::istringstream in(text);
+  for (std::string line; files.size() < ViewerState::kMaxRecent && std::getline(in, line);)
+    if (!line.empty() && line.front() == '/') files.push_back(line);  // absolute names only
   return files;
 }
 
@@ -59,7 +73,14 @@ void ViewerConfig::writeRecentFiles(const std::vector<std::string>& files) const
 
 float ViewerConfig::readUiScale() const {
   if (settingsPath_.empty()) return 1.0f;
-  std::ifstream in(settingsPath_);
+  // Through the same bounded reader as the recent files: a FIFO or a huge file there is ignored.
+  std::string text;
+  try {
+    text = readRegularFile(settingsPath_, kMaxSettingsFileBytes, "is larger than 4 KiB");
+  } catch (const FileInputError&) {
+    return 1.0f;
+  }
+  std::istringstream in(text);
   for (std::string line; std::getline(in, line);) {
     const std::string key = "ui-scale=";
     if (line.compare(0, key.size(), key) != 0) continue;

@@ -1,10 +1,13 @@
 # eggshade_core: geometry, the scene and its files, camera, lighting, frame plans, probe, images,
-# atomic files. Pure C++ (GLM, nlohmann/json, zlib and stb_image for PNG files in png.cpp): no GL.
+# and the guards every input and output goes through (atomic files removed on signals, regular-file
+# inputs, terminal-safe text, checked stdout). Pure C++ (GLM, nlohmann/json, zlib and stb_image for
+# PNG files in png.cpp): no GL.
 add_library(eggshade_core STATIC
   atomic_file.cpp
   camera.cpp
   difference.cpp
   egg.cpp
+  file_input.cpp
   frame_plan.cpp
   image.cpp
   png.cpp
@@ -15,6 +18,9 @@ add_library(eggshade_core STATIC
   scene.cpp
   scene_json.cpp
   scene_rules.cpp
+  signal_cleanup.cpp
+  standard_output.cpp
+  terminal_text.cpp
   terms.cpp
 )
 target_include_directories(eggshade_core PUBLIC ${PROJECT_SOURCE_DIR}/src)

@@ -9,6 +9,17 @@
 #include "core/camera.hpp"
 
 namespace eggshade {
+namespace {
+
+// v / |v|, or 0 for a zero vector: a light exactly at the surface point (L), an eye there (V), or
+// a light exactly opposite the eye (L + V) has no direction, and normalize() would give NaN.
+// The GLSL twin does the same (shaders/lighting.glsl).
+glm::dvec3 directionOf(const glm::dvec3& v) {
+  const double length = glm::length(v);
+  return length > 0 ? v / length : glm::dvec3(0);
+}
+
+}  // namespace
 
 LightingInputs lightingInputs(const Scene& scene, int terms, int solo) {
   LightingInputs in;
@@ -34,18 +45,18 @@ LightingBreakdown evaluateLighting(const LightingInputs& in, const glm::dvec3& P
   out.emission = m.emission;
   out.globalAmbient = in.globalAmbient * m.ambient;
   Colour ambient = out.emission + out.globalAmbient, diffuse(0), specular(0);
-  const glm::dvec3 V = glm::normalize(eye - P);
+  const glm::dvec3 V = directionOf(eye - P);
   for (const LitLight& lit : in.lights) {
     const Light& light = lit.light;
     LightContribution c;
     c.index = lit.sceneIndex;
     const glm::dvec3 toLight = lit.position - P;
     c.distance = glm::length(toLight);
-    c.attenuation = light.attenuation.factor(c.distance);
-    c.toLight = toLight / c.distance;
+    c.attenuation = light.attenuation.factor(c.distance);  // d at least kMinLightingDistance
+    c.toLight = directionOf(toLight);
     c.nDotL = glm::dot(N, c.toLight);
     if (in.specularModel == SpecularModel::Blinn) {
-      c.specularVector = glm::normalize(c.toLight + V);
+      c.specularVector = directionOf(c.toLight + V);
       c.specularBase = std::max(glm::dot(N, c.specularVector), 0.0);
     } else {
       c.specularVector = glm::reflect(-c.toLight, N);

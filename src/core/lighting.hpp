@@ -44,11 +44,11 @@ LightingInputs lightingInputs(const Scene& scene, int terms = kAllTerms, int sol
 struct LightContribution {
   int index = 0;                 // the light's position in Scene::lights
   double distance = 0;           // surface point → light
-  double attenuation = 0;        // 1 / (kc + kl·d + kq·d²)
+  double attenuation = 0;        // 1 / (kc + kl·d + kq·d²), d at least kMinLightingDistance
   double nDotL = 0;              // unclamped N·L
   double specularBase = 0;       // N·H (blinn) or R·V (phong), clamped at 0
-  glm::dvec3 toLight{0};         // L, unit
-  glm::dvec3 specularVector{0};  // H (blinn) or R (phong), unit
+  glm::dvec3 toLight{0};         // L, unit (0 where the light is at the point)
+  glm::dvec3 specularVector{0};  // H (blinn) or R (phong), unit (H is 0 where L = -V)
   Colour ambient{0}, diffuse{0}, specular{0};
 };
 

@@ -12,7 +12,12 @@ namespace eggshade {
 enum class Shading { Gouraud, Phong, Flat };
 enum class SpecularModel { Blinn, Phong };  // half-vector N·H, or reflection R·V
 
-using Colour = glm::dvec3;  // linear RGB, each ≥ 0 (above 1 allowed)
+using Colour = glm::dvec3;  // linear RGB, each 0 to 1e6 (above 1 allowed; rules::kColourComponent)
+
+// The least distance d the attenuation uses (shaders/lighting.glsl gets it as
+// MIN_LIGHTING_DISTANCE): a light touching the surface (d → 0) with no constant term would be
+// infinitely bright, and the renderer's floats overflow long before (README, "Robustness rules").
+inline constexpr double kMinLightingDistance = 1e-3;
 
 struct Material {
   Colour ambient{1, 1, 1};
@@ -27,8 +32,10 @@ struct Attenuation {
   double constant = 1.0;
   double linear = 0.05;
   double quadratic = 0.001;
+  // 1 / (constant + linear·d + quadratic·d²), with d at least kMinLightingDistance.
   double factor(double distance) const {
-    return 1.0 / (constant + linear * distance + quadratic * distance * distance);
+    const double d = distance > kMinLightingDistance ? distance : kMinLightingDistance;
+    return 1.0 / (constant + linear * d + quadratic * d * d);
   }
   auto fields() const { return std::tie(constant, linear, quadratic); }
 };

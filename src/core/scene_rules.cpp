@@ -1,6 +1,7 @@
 // The rules' shared texts and checks.
 #include "core/scene_rules.hpp"
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 
 namespace eggshade {
@@ -8,7 +9,7 @@ namespace eggshade {
 bool isValidAttenuation(const Attenuation& a) {
   const NumberRule& rule = rules::kAttenuationCoefficient;
   return rule.allows(a.constant) && rule.allows(a.linear) && rule.allows(a.quadratic) &&
-         !(a.constant == 0 && a.linear == 0 && a.quadratic == 0);
+         std::max({a.constant, a.linear, a.quadratic}) >= rules::kAttenuationLargestMin;
 }
 
 namespace {

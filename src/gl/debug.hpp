@@ -33,7 +33,8 @@ class GlDebugMessenger {
 bool isDebugContext();
 
 // EGGSHADE_GL_DEBUG=1 (any value but empty and 0) asks for a KHR_debug context whose messages go
-// to stderr, and makes any GL error fail the command (README "Command line").
+// to stderr (README "Command line"). A GL error fails the command in every run, debug context or
+// not (glGetError at the end of each; README, "Robustness rules").
 bool glDebugRequested();
 
 }  // namespace eggshade

@@ -3,15 +3,18 @@
 
 #include <cassert>
 
+#include "core/scene_rules.hpp"
+
 namespace eggshade {
 
 std::string LightingVariant::defines() const {
   assert(lightCount >= 0 && lightCount <= kMaxLights && termMask >= 0 && termMask <= kAllTerms);
-  // MAX_LIGHTS sizes the uniform array: the scene's limit, not a number written in the GLSL.
-  return "#define MAX_LIGHTS " + std::to_string(kMaxLights) + "\n#define LIGHT_COUNT " +
-         std::to_string(lightCount) + "\n#define SPECULAR_MODEL " + (phongSpecular ? "1" : "0") +
-         "\n#define TERM_MASK " + std::to_string(termMask) + "\n#define SRGB_OUTPUT " + (srgbOutput ? "1" : "0") +
-         "\n";
+  // MAX_LIGHTS sizes the uniform array: the scene's limit, not a number written in the GLSL;
+  // MIN_LIGHTING_DISTANCE is the attenuation's least d, as Attenuation::factor takes it.
+  return "#define MAX_LIGHTS " + std::to_string(kMaxLights) + "\n#define MIN_LIGHTING_DISTANCE " +
+         formatNumber(kMinLightingDistance) + "\n#define LIGHT_COUNT " + std::to_string(lightCount) +
+         "\n#define SPECULAR_MODEL " + (phongSpecular ? "1" : "0") + "\n#define TERM_MASK " +
+         std::to_string(termMask) + "\n#define SRGB_OUTPUT " + (srgbOutput ? "1" : "0") + "\n";
 }
 
 std::string LightingVariant::describe() const {

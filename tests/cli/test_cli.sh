@@ -20,12 +20,42 @@ expect_exit() {
   out=$(cat "$work/out"); err=$(cat "$work/err")
   if [[ $got == "$rc" ]]; then pass; else fail "$name: exit $got, expected $rc; stderr: $err"; fi
 }
-# expect_one_error_line NAME PATTERN: stderr is exactly one line, "eggshade: error: ", matching PATTERN.
+# terminal_safe FILE: valid UTF-8, no control character but the final newline, no C1 control,
+# no bidirectional control or line separator, at most 4 KiB (README, "Robustness rules").
+terminal_safe() {
+  python3 - "$1" <<'PY'
+import sys
+data = open(sys.argv[1], 'rb').read()
+text = data.decode('utf-8')  # raises on invalid UTF-8
+body = text[:-1] if text.endswith('\n') else text
+bad = [c for c in body if ord(c) < 0x20 or 0x7f <= ord(c) <= 0x9f or c in '\u061c\u200e\u200f\u2028\u2029'
+       or 0x202a <= ord(c) <= 0x202e or 0x2066 <= ord(c) <= 0x2069]
+assert not bad, 'raw control characters: %r' % bad
+assert len(data) <= 4200, '%d bytes' % len(data)
+PY
+}
+# expect_one_error_line NAME PATTERN: stderr is exactly one line, "eggshade: error: ", matching
+# PATTERN, and safe to show on a terminal.
 expect_one_error_line() {
   local name=$1 pattern=$2
   local lines; lines=$(printf '%s' "$err" | grep -c '')
-  if [[ $lines == 1 && $err == "eggshade: error: "* && $err =~ $pattern ]]; then pass
-  else fail "$name: stderr should be one 'eggshade: error:' line matching /$pattern/, got: $err"; fi
+  if [[ $lines == 1 && $err == "eggshade: error: "* && $err =~ $pattern ]] && terminal_safe "$work/err" 2>/dev/null; then pass
+  else fail "$name: stderr should be one terminal-safe 'eggshade: error:' line matching /$pattern/, got: ${err:0:400}"; fi
+}
+# expect_first_error_line NAME PATTERN: the first line of stderr is the error matching PATTERN;
+# what follows it (which program it was compiled for, a compiler log) is terminal-safe too.
+expect_first_error_line() {
+  local name=$1 pattern=$2 first; first=$(head -n 1 "$work/err")
+  if [[ $first == "eggshade: error: "* && $first =~ $pattern ]] &&
+    python3 -c 'import sys; t = open(sys.argv[1], "rb").read().decode(); assert all(c == "\n" or ord(c) >= 32 and not 127 <= ord(c) <= 159 for c in t)' "$work/err" 2>/dev/null
+  then pass; else fail "$name: first stderr line should match /$pattern/, got: ${err:0:400}"; fi
+}
+# expect_one_error_line_containing NAME TEXT: as above, with TEXT as a literal part of the line.
+expect_one_error_line_containing() {
+  local name=$1 text=$2
+  local lines; lines=$(printf '%s' "$err" | grep -c '')
+  if [[ $lines == 1 && $err == "eggshade: error: "* && $err == *"$text"* ]] && terminal_safe "$work/err" 2>/dev/null; then pass
+  else fail "$name: stderr should be one terminal-safe 'eggshade: error:' line containing '$text', got: ${err:0:400}"; fi
 }
 expect_no_leftovers() {  # no output file and no temporary file in DIR
   local name=$1 dir=$2 file=$3
@@ -122,6 +152,37 @@ expect_exit "render --terms specular" 0 "$EGGSHADE" render "${probe_opts[@]}" --
 [[ $(compare -metric AE "$work/spec.png" "$work/probe.png" null: 2>&1) -gt 1000 ]] && pass || fail "--terms specular changed nothing"
 expect_exit "--terms bogus" 2 "$EGGSHADE" render --terms bogus -o "$work/x.png"
 
+# --- every accepted value gives finite numbers (README, "Robustness rules"): a light touching the
+# bottom pole with only a 1e-12 quadratic term made the GPU's floats overflow (inf * 0 = NaN,
+# pixel 31 where 255 was expected); and colours and distances at the ranges' ends.
+cat >"$work/pole.json" <<'JSON'
+{"shading": "gouraud", "egg": {"subdivisions": 16}, "camera": {"elevation": -60, "distance": 25},
+ "lights": [{"elevation": -90, "azimuth": 0, "distance": 5, "ambient": [0.1, 0.1, 0.1], "diffuse": [1, 0.5, 0.2],
+             "attenuation": {"constant": 0, "linear": 0, "quadratic": 1e-12}}]}
+JSON
+cat >"$work/edges.json" <<'JSON'
+{"material": {"diffuse": [1e6, 1e-6, 0], "specular": [1e6, 1e6, 1e6], "emission": [0, 0, 0.25], "shininess": 128},
+ "ambient": [0, 0, 0],
+ "lights": [{"distance": 1e6, "azimuth": 20, "ambient": [0, 0, 0], "diffuse": [1e6, 1e6, 0],
+             "attenuation": {"constant": 0, "linear": 0, "quadratic": 1e-12}},
+            {"distance": 1e-300, "ambient": [1e6, 0, 0], "attenuation": {"constant": 1e6, "linear": 1e6, "quadratic": 1e6}}]}
+JSON
+for spec in "pole.json gouraud 32 40" "pole.json gouraud 32 44" "pole.json phong 32 44" "edges.json phong 32 32" "edges.json gouraud 30 36"; do
+  set -- $spec
+  expect_exit "finite: $spec" 0 "$EGGSHADE" probe --scene "$work/$1" --shading "$2" --width 64 --height 64 --samples 1 --x "$3" --y "$4"
+  python3 - "$out" <<'PY' && pass || fail "finite: $spec: $out"
+import json, math, sys
+d = json.loads(sys.argv[1], parse_constant=lambda c: float("nan"))
+def numbers(v):
+    if isinstance(v, dict): return [x for w in v.values() for x in numbers(w)]
+    if isinstance(v, list): return [x for w in v for x in numbers(w)]
+    return [v] if isinstance(v, (int, float)) and not isinstance(v, bool) else []
+assert "null" not in sys.argv[1] and all(math.isfinite(x) for x in numbers(d)), "a non-finite number"
+assert d["hit"] is True
+# what the mode writes (Gouraud: the interpolated vertex colours) is what was drawn
+assert all(abs(p - e) <= 1 for p, e in zip(d["pixel"], d["expected_pixel"])), (d["pixel"], d["expected_pixel"])
+PY
+done
 # --- the comparison: layouts, sides, the difference's gain; probe on a side takes its shading
 cmp_opts=(--width 320 --height 200 --samples 1)
 expect_exit "render --layout side" 0 "$EGGSHADE" render "${cmp_opts[@]}" --layout side -o "$work/side.png"
@@ -162,6 +223,70 @@ expect_exit "render --shaders broken" 1 "$EGGSHADE" render "${probe_opts[@]}" --
   || fail "broken shader: first line should name the file: $err"
 [[ $err == *"lighting.glsl"* && $(printf '%s' "$err" | grep -c '') -ge 2 ]] && pass || fail "broken shader: no compiler log: $err"
 [[ ! -e $work/broken.png ]] && pass || fail "broken shader: output written"
+
+# --shaders DIR reads only the files programs use, each bounded (README, "Robustness rules").
+cp -r "$SHADERS" "$work/bounded"
+truncate -s 300M "$work/bounded/video.mp4"        # unrelated, large (sparse: no disk used)
+printf 'swap' >"$work/bounded/.phong.frag.swp" && chmod 000 "$work/bounded/.phong.frag.swp"
+mkfifo "$work/bounded/notes.glsl"                 # a FIFO that nobody writes
+if strace -o /dev/null -e trace=none true 2>/dev/null; then
+  # (LeakSanitizer cannot run under ptrace: off for this run of a sanitizer build.)
+  expect_exit "--shaders with unrelated files" 0 env ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0" \
+    strace -f -e trace=open,openat -o "$work/opens.txt" \
+    "$EGGSHADE" render "${probe_opts[@]}" --shaders "$work/bounded" -o "$work/bounded.png"
+  cmp -s "$work/bounded.png" "$work/probe.png" && pass || fail "--shaders with unrelated files: another image"
+  ! grep -q 'video.mp4\|phong.frag.swp\|notes.glsl' "$work/opens.txt" && pass \
+    || fail "--shaders opened files no program uses: $(grep -o '"[^"]*\(video.mp4\|swp\|notes.glsl\)"' "$work/opens.txt" | sort -u)"
+else
+  echo "SKIP: --shaders reads only what it needs: strace cannot trace here (ptrace not permitted)"
+fi
+rm -f "$work/bounded/video.mp4" "$work/bounded/.phong.frag.swp" "$work/bounded/notes.glsl"
+cp "$SHADERS/lighting.glsl" "$work/bounded/lighting.glsl" && head -c 300000 /dev/zero | tr '\0' '/' >>"$work/bounded/lighting.glsl"
+expect_exit "--shaders file over 256 KiB" 1 "$EGGSHADE" render "${probe_opts[@]}" --shaders "$work/bounded" -o "$work/x.png"
+expect_one_error_line "--shaders file over 256 KiB" 'lighting\.glsl: cannot read shader file: is larger than 256 KiB'
+{ cat "$SHADERS/lighting.glsl"; printf 'float hidden;\0 vec3 garbage(\n'; } >"$work/bounded/lighting.glsl"
+expect_exit "--shaders NUL byte" 1 "$EGGSHADE" render "${probe_opts[@]}" --shaders "$work/bounded" -o "$work/x.png"
+expect_one_error_line "--shaders NUL byte" "lighting\.glsl:$(($(grep -c '' "$SHADERS/lighting.glsl") + 1)): contains a NUL byte"
+# Tiny files, each including the next three times: 81 inclusions, more than the bound of 64
+# (unbounded, such a fan-out grows as a power of its width: 36 s and 5 GB for three files).
+{ cat "$SHADERS/lighting.glsl"; printf '#include "a.glsl"\n'; } >"$work/bounded/lighting.glsl"
+printf '#include "b.glsl"\n#include "b.glsl"\n#include "b.glsl"\n' >"$work/bounded/a.glsl"
+printf '#include "c.glsl"\n#include "c.glsl"\n#include "c.glsl"\n' >"$work/bounded/b.glsl"
+printf '#include "d.glsl"\n#include "d.glsl"\n#include "d.glsl"\n' >"$work/bounded/c.glsl"
+printf '#include "e.glsl"\n#include "e.glsl"\n#include "e.glsl"\n' >"$work/bounded/d.glsl"
+printf '// e\n' >"$work/bounded/e.glsl"
+expect_exit "--shaders include fan-out" 1 timeout 60 "$EGGSHADE" render "${probe_opts[@]}" --shaders "$work/bounded" -o "$work/x.png"
+expect_first_error_line "--shaders include fan-out" 'more than 64 #includes in one shader'
+printf '#include "a.glsl"\n' >"$work/bounded/c.glsl"
+expect_exit "--shaders include cycle" 1 timeout 60 "$EGGSHADE" render "${probe_opts[@]}" --shaders "$work/bounded" -o "$work/x.png"
+expect_first_error_line "--shaders include cycle" '#include cycle \(gouraud\.vert -> lighting\.glsl -> a\.glsl -> b\.glsl -> c\.glsl -> a\.glsl\)'
+{ cat "$SHADERS/lighting.glsl"; printf '#include "../../etc/passwd"\n'; } >"$work/bounded/lighting.glsl"
+expect_exit "--shaders include outside DIR" 1 "$EGGSHADE" render "${probe_opts[@]}" --shaders "$work/bounded" -o "$work/x.png"
+expect_one_error_line "--shaders include outside DIR" 'must name a file in the shader directory'
+cp "$SHADERS/lighting.glsl" "$work/bounded/lighting.glsl"
+ln -s phong.frag "$work/bounded/phong-frag.png"  # output names end in .png: through a link
+expect_exit "--output over a --shaders file" 1 "$EGGSHADE" render "${probe_opts[@]}" --shaders "$work/bounded" -o "$work/bounded/./phong-frag.png"
+expect_one_error_line "--output over a --shaders file" 'is the shader file .*phong\.frag that --shaders reads'
+cmp -s "$work/bounded/phong.frag" "$SHADERS/phong.frag" && pass || fail "--output over a --shaders file changed it"
+expect_no_leftovers "--shaders bounds" "$work" "$work/x.png"
+
+# A GL error fails the command in every run, not only under EGGSHADE_GL_DEBUG (README,
+# "Robustness rules"): u_globalAmbient declared a float makes the renderer's glUniform3fv fail.
+cp -r "$SHADERS" "$work/glerror-shaders"
+sed -i 's/^uniform vec3 u_globalAmbient;/uniform float u_globalAmbient;/' "$work/glerror-shaders/lighting.glsl"
+grep -q 'uniform float u_globalAmbient;' "$work/glerror-shaders/lighting.glsl" || fail "the GL-error shader edit did not apply"
+for sub in render probe bench; do
+  case $sub in
+    render) args=(-o "$work/glerror.png") ;;
+    probe) args=(--x 160 --y 100) ;;
+    bench) args=(--frames 2) ;;
+  esac
+  expect_exit "GL error in $sub without EGGSHADE_GL_DEBUG" 1 env -u EGGSHADE_GL_DEBUG "$EGGSHADE" "$sub" "${probe_opts[@]}" \
+    --shaders "$work/glerror-shaders" "${args[@]}"
+  expect_one_error_line "GL error in $sub without EGGSHADE_GL_DEBUG" '^eggshade: error: GL error: .*u_globalAmbient'
+  [[ -z $out ]] && pass || fail "GL error in $sub: printed $out"
+done
+[[ ! -e $work/glerror.png ]] && pass || fail "GL error in render: the image was written"
 
 # --- usage errors: exit 2, one line
 expect_exit "unknown flag" 2 "$EGGSHADE" render --bogus -o "$work/x.png"
@@ -241,6 +366,75 @@ if [[ $(id -u) != 0 ]]; then  # root ignores directory permissions
   expect_no_leftovers "read-only directory" "$work/ro" "$work/ro/x.png"
 fi
 [[ -z $(ls -A "$work" | grep -F '.tmp-') ]] && pass || fail "temporary files left: $(ls -A "$work")"
+
+# --- every write to stdout is checked: a full device or a closed stdout is exit 1, one line
+for args in "scene" "--help" "--version" "render --help" "probe --width 64 --height 64 --x 32 --y 32" \
+  "bench --frames 1 --width 16 --height 16 --subdivisions 8"; do
+  "$EGGSHADE" $args >/dev/full 2>"$work/err"
+  rc=$? err=$(cat "$work/err")
+  [[ $rc == 1 ]] && pass || fail "$args >/dev/full: exit $rc"
+  expect_one_error_line "$args >/dev/full" 'standard output: write failed: No space left on device'
+  "$EGGSHADE" $args >&- 2>"$work/err"
+  rc=$? err=$(cat "$work/err")
+  [[ $rc == 1 ]] && pass || fail "$args with stdout closed: exit $rc"
+  expect_one_error_line "$args with stdout closed" 'standard output: write failed: Bad file descriptor'
+done
+
+# --- integers are decimal only, and no option takes an empty value (README, "Robustness rules")
+expect_exit "--width 064" 0 "$EGGSHADE" render --width 064 --height 010 --samples 04 -o "$work/octal.png"
+[[ $(identify -format '%w %h' "$work/octal.png") == "64 10" ]] && pass || fail "--width 064 --height 010 is not 64x10: $(identify -format '%w %h' "$work/octal.png")"
+expect_exit "bench --frames 010" 0 "$EGGSHADE" bench --frames 010 --width 16 --height 16 --subdivisions 8
+python3 -c 'import json,sys; assert json.loads(sys.argv[1])["frames"] == 10' "$out" && pass || fail "bench --frames 010: $out"
+expect_exit "probe --x 160" 0 "$EGGSHADE" probe "${probe_opts[@]}" --x 160 --y 100
+decimal=$out
+expect_exit "probe --x 0160" 0 "$EGGSHADE" probe "${probe_opts[@]}" --x 0160 --y 0100
+[[ $out == "$decimal" ]] && pass || fail "probe --x 0160 --y 0100 is not the pixel (160, 100)"
+expect_exit "mesh --subdivisions 010" 0 "$EGGSHADE" mesh --subdivisions 010 -o "$work/octal.obj"
+[[ $(grep -c '^f ' "$work/octal.obj") == $((2 * 10 * 8)) ]] && pass || fail "mesh --subdivisions 010 is not N = 10"
+for value in 0x40 0X40 ' 64' '64 ' 6_4 1e2 64.0 ++64 99999999999999999999; do
+  expect_exit "--width '$value'" 2 "$EGGSHADE" render --width "$value" -o "$work/x.png"
+  expect_one_error_line "--width '$value'" '--width: must be an integer 1-16384'
+done
+expect_exit "--subdivisions 0x10" 2 "$EGGSHADE" render --subdivisions 0x10 -o "$work/x.png"
+expect_exit "--frames 0x10" 2 "$EGGSHADE" bench --frames 0x10
+expect_exit "--x ' 5'" 2 "$EGGSHADE" probe --x ' 5' --y 5
+expect_exit "--samples 0x4" 2 "$EGGSHADE" render --samples 0x4 -o "$work/x.png"
+expect_exit "--diff-gain 0x10" 2 "$EGGSHADE" render --layout diff --diff-gain 0x10 -o "$work/x.png"
+expect_one_error_line "--diff-gain 0x10" '--diff-gain: must be an integer 1-32 \(got 0x10\)'
+expect_exit "--diff-gain 010" 0 "$EGGSHADE" render --layout diff --diff-gain 010 --width 64 --height 48 --samples 1 -o "$work/gain-octal.png"
+expect_exit "--diff-gain 10" 0 "$EGGSHADE" render --layout diff --diff-gain 10 --width 64 --height 48 --samples 1 -o "$work/gain-decimal.png"
+[[ $(compare -metric AE "$work/gain-octal.png" "$work/gain-decimal.png" null: 2>&1) == 0 ]] && pass || fail "--diff-gain 010 is not gain 10"
+rm -f "$work/gain-octal.png" "$work/gain-decimal.png"
+expect_exit "view --lesson 0x1" 2 "$EGGSHADE" view --lesson 0x1
+expect_one_error_line "view --lesson 0x1" '--lesson: must be an integer 1-6 \(got 0x1\)'
+for option in --width --height --subdivisions --samples --scene --shading --specular --terms --shaders --output \
+              --layout --left --right --diff-gain; do
+  expect_exit "render $option ''" 2 "$EGGSHADE" render -o "$work/x.png" "$option" ''
+  expect_one_error_line "render $option ''" "$option: must "
+done
+for args in "bench --frames" "probe --x" "probe --y" "mesh --subdivisions" "mesh --output" "view --frames" \
+            "view --screenshot" "view --timings" "view --lesson" "view --lang"; do
+  set -- $args
+  expect_exit "$args ''" 2 "$EGGSHADE" "$1" "$2" ''
+  expect_one_error_line "$args ''" "$2: must "
+done
+expect_no_leftovers "integer and empty-value errors" "$work" "$work/x.png"
+
+# --- user text in messages is escaped and bounded (README, "Robustness rules")
+expect_exit "escape sequence in a value" 2 "$EGGSHADE" render --shading $'\e]0;owned\a' -o "$work/x.png"
+expect_one_error_line_containing "escape sequence in a value" '\x1b]0;owned\x07'
+expect_exit "newline in a number" 2 "$EGGSHADE" render --width $'12\neggshade: error: forged' -o "$work/x.png"
+expect_one_error_line_containing "newline in a number" '(got 12\neggshade: error: forged)'
+expect_exit "C1 control in a value" 2 "$EGGSHADE" render --terms $'\xc2\x9b31m' -o "$work/x.png"
+expect_one_error_line_containing "C1 control in a value" '\u009b31m'
+expect_exit "invalid UTF-8 in a value" 2 "$EGGSHADE" render --specular $'\xff\xfe' -o "$work/x.png"
+expect_one_error_line_containing "invalid UTF-8 in a value" '\xff\xfe'
+expect_exit "a 100 kB value" 2 "$EGGSHADE" render --subdivisions "$(head -c 100000 /dev/zero | tr '\0' 7)" -o "$work/x.png"
+expect_one_error_line "a 100 kB value" 'subdivisions.*777\.\.\.'
+expect_exit "escape sequence in a scene name" 1 "$EGGSHADE" render --scene "$work/"$'\e[2J.json' -o "$work/x.png"
+expect_one_error_line_containing "escape sequence in a scene name" "$work/\x1b[2J.json: (file): cannot be read"
+expect_exit "escape sequence in an output name" 1 "$EGGSHADE" mesh --subdivisions 4 -o "$work/none/"$'\e[2J.obj'
+expect_one_error_line_containing "escape sequence in an output name" "$work/none/\x1b[2J.obj"
 
 echo "cli: $passed passed, $failed failed"
 [[ $failed == 0 ]]

@@ -1,8 +1,17 @@
-# The scene parser's fuzz target; run by tools/check-deep for a bounded time, seeded with the
-# corpus of malformed scenes and a few valid ones.
+# The libFuzzer targets, run by tools/check-deep for a bounded time each, seeded: the scene parser
+# (with the corpus of malformed scenes and a few valid ones), the command line's numbers, and
+# the shader preprocessor against an in-memory directory (seeded with shaders/).
 add_executable(fuzz_scene fuzz_scene.cpp)
-target_compile_options(fuzz_scene PRIVATE -fsanitize=fuzzer,address,undefined)
-target_link_options(fuzz_scene PRIVATE -fsanitize=fuzzer,address,undefined)
-# The core library itself is instrumented for coverage too.
-target_compile_options(eggshade_core PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
+add_executable(fuzz_cli fuzz_cli.cpp)
+add_executable(fuzz_shaders fuzz_shaders.cpp)
+foreach(target fuzz_scene fuzz_cli fuzz_shaders)
+  target_compile_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+endforeach()
 target_link_libraries(fuzz_scene PRIVATE eggshade_core)
+target_link_libraries(fuzz_cli PRIVATE eggshade_app)       # parseCommandLine, parseDecimalInteger
+target_link_libraries(fuzz_shaders PRIVATE eggshade_gl)    # ShaderLibrary and the embedded shaders
+# The libraries the targets exercise are instrumented for coverage too.
+foreach(library eggshade_core eggshade_gl eggshade_app)
+  target_compile_options(${library} PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
+endforeach()

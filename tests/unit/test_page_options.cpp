@@ -122,8 +122,8 @@ TEST(PageOptions, ABadSceneGetsTheSceneParsersMessage) {
     expected = std::string("eggshade: error: ") + e.what();
   }
   EXPECT_EQ(expected,
-            "eggshade: error: #scene: lights[1].attenuation.linear: must be a finite number >= 0 "
-            "(the three not all zero) (got -1)");
+            "eggshade: error: #scene: lights[1].attenuation.linear: must be a finite number >= 0 and at "
+            "most 1e6 (the three not all zero) (got -1)");
   EXPECT_EQ(pageError("", "#scene=" + encodeBase64Url(json)), expected);
   EXPECT_NE(pageError("", "#scene=e30+").find("plain base64"), std::string::npos);
   EXPECT_NE(pageError("", "#scene=e").find("cannot be whole bytes"), std::string::npos);

@@ -143,8 +143,17 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{R"({"material": {"shininess": -1}})", "material.shininess", "0-128"},
         BadCase{R"({"material": {"diffuse": [1, 1]}})", "material.diffuse", "three finite numbers >= 0"},
         BadCase{R"({"material": {"diffuse": [1, -0.5, 1]}})", "material.diffuse[1]", ">= 0"},
-        BadCase{R"({"material": {"diffuse": [1, true, 1]}})", "material.diffuse[1]",
-                "a finite number >= 0 (got true)"},
+        BadCase{
+            R"({"material": {"diffuse": [1, true, 1]}})", "material.diffuse[1]",
+            "a finite number >= 0 and at most 1e6 (more overflows the renderer's 32-bit floats) (got true)"},
+        // The ranges that keep every accepted value finite in the renderer's floats.
+        BadCase{R"({"material": {"diffuse": [1e308, 1, 1]}})", "material.diffuse[0]", "at most 1e6"},
+        BadCase{R"({"ambient": [0, 0, 1000001]})", "ambient[2]", "at most 1e6"},
+        BadCase{R"({"lights": [{"distance": 1e308}]})", "lights[0].distance", "at most 1e6"},
+        BadCase{R"({"lights": [{"attenuation": {"constant": 1e7}}]})", "lights[0].attenuation.constant",
+                "at most 1e6"},
+        BadCase{R"({"lights": [{"attenuation": {"constant": 0, "linear": 5e-324, "quadratic": 0}}]})",
+                "lights[0].attenuation", "nor all below 1e-12"},
         BadCase{R"({"material": {"glossy": 1}})", "material.glossy", "allowed here: ambient"},
         BadCase{R"({"ambient": "grey"})", "ambient", "three finite numbers"},
         BadCase{R"({"lights": {}})", "lights", "array of 0 to 8 lights"},
@@ -164,6 +173,13 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{R"({"camera": {"distance": 201}})", "camera.distance", "1-200"},
         BadCase{R"({"camera": {"fov": 5}})", "camera.fov", "10-120"},
         BadCase{R"({"camera": {"azimuth": 1e999}})", "line 1, column 24", "finite doubles"},
+        // Located where the number is, not where its digits first appear (here in a string).
+        BadCase{"{\"shading\": \"1e400\",\n \"ambient\": [1e400, 0, 0]}", "line 2, column 14",
+                "finite doubles"},
+        BadCase{R"({"ambient": [0.2, 0.2, 1e-400]})", "line 1, column 24", "at least about 4.9e-324"},
+        BadCase{
+            R"({"ambient": [0.2, -0.0000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000001, 0]})",
+            "line 1, column 19", "which would silently become 0"},
         BadCase{R"({"background": [0, 0, NaN]})", "line 1, column 23", "invalid JSON"},
         BadCase{R"({"format": "other"})", "format", "\"eggshade-scene\""},
         BadCase{R"({"version": 2})", "version", "must be 1"},
@@ -179,6 +195,36 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"{\"shading\": \"ph\xffong\"}", "line 1, column 16", "invalid JSON"},
         BadCase{R"({"a": [[[[[[[[[[[[[[[[[[[[1]]]]]]]]]]]]]]]]]]]]})", "(top level)",
                 "nested more than 16"}));
+
+TEST(SceneJson, NumbersAtTheEdgesOfDoubleAreReadExactly) {
+  EXPECT_EQ(parseScene(R"({"camera": {"azimuth": 5e-324}})", "t.json").camera.azimuth, 5e-324);  // subnormal
+  EXPECT_EQ(parseScene(R"({"camera": {"azimuth": -0.0e-999}})", "t.json").camera.azimuth, 0.0);  // a zero
+  EXPECT_EQ(parseScene(R"({"camera": {"azimuth": 1.7976931348623157e308}})", "t.json").camera.azimuth,
+            1.7976931348623157e308);
+}
+
+TEST(SceneJson, TheEdgesOfTheRangesAreAccepted) {
+  const Scene s = parseScene(R"({"material": {"diffuse": [1e6, 0, 1e6], "emission": [1e6, 1e6, 1e6]},
+      "lights": [{"distance": 1e6, "attenuation": {"constant": 0, "linear": 0, "quadratic": 1e-12}},
+                 {"distance": 5e-324, "attenuation": {"constant": 1e6, "linear": 1e6, "quadratic": 1e6}}]})",
+                             "t.json");
+  EXPECT_EQ(s.material.diffuse, Colour(1e6, 0, 1e6));
+  EXPECT_EQ(s.lights[0].distance, 1e6);
+  EXPECT_EQ(s.lights[0].attenuation.quadratic, 1e-12);
+  EXPECT_EQ(s.lights[1].distance, 5e-324);
+}
+
+TEST(SceneJson, NothingAfterANulByteIsIgnored) {
+  // nlohmann's lexer takes a NUL for the end of the input; the scene reader must not.
+  const std::string text("{\"shading\": \"flat\"}\0{\"shading\": [", 32);
+  try {
+    parseScene(text, "nul.json");
+    FAIL() << "accepted a scene with a NUL byte";
+  } catch (const SceneError& e) {
+    EXPECT_EQ(e.field(), "line 1, column 20");
+    EXPECT_NE(std::string(e.what()).find("NUL byte"), std::string::npos) << e.what();
+  }
+}
 
 TEST(SceneJson, VeryDeepNestingIsRejectedWithoutExhaustingTheStack) {
   const std::string deep = "{\"a\": " + std::string(100000, '[') + std::string(100000, ']') + "}";

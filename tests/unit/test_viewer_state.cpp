@@ -1,12 +1,17 @@
 // The viewer's state logic without a window: input to camera and light changes, capture by the
 // panel, selection, what changes the picture (the loop redraws on a changed snapshot), the title's
 // unsaved mark and the checks of typed values; the teaching views (terms, solo, probe picks) and
-// Open of a bad file.
+// Open of a bad file or a FIFO.
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <future>
 #include <string>
 
 #include "app/viewer_presets.hpp"
@@ -593,6 +598,27 @@ TEST_F(ViewerStateTest, OpeningABadFileKeepsTheSceneAndSaysWhy) {
   std::remove(path.c_str());
 }
 
+TEST_F(ViewerStateTest, OpeningAFifoNeitherBlocksNorChangesTheScene) {
+  // open(2) of a FIFO blocks until a writer comes: the viewer's window would freeze (README,
+  // "Robustness rules"). It is refused before it is opened.
+  const std::string path = ::testing::TempDir() + "eggshade-open-fifo.json";
+  std::remove(path.c_str());
+  ASSERT_EQ(::mkfifo(path.c_str(), 0600), 0);
+  state.scene.camera.azimuth = 33;
+  const Scene before = state.scene;
+  auto opening = std::async(std::launch::async, [&] { return state.openFile(path); });
+  if (opening.wait_for(std::chrono::seconds(10)) != std::future_status::ready) {
+    ADD_FAILURE() << "Open of a FIFO blocked";
+    const int writer = ::open(path.c_str(), O_WRONLY | O_NONBLOCK);  // lets the reader go on
+    if (writer >= 0) ::close(writer);
+  }
+  const auto error = opening.get();
+  ASSERT_TRUE(error);
+  EXPECT_NE(error->find("is a FIFO (named pipe), not a regular file"), std::string::npos) << *error;
+  EXPECT_EQ(state.scene, before);
+  std::remove(path.c_str());
+}
+
 TEST(TypedValues, AreCheckedByTheScenesRulesAndRefusedWithTheirMessage) {
   double shininess = 300;
   auto m = acceptEdit("material.shininess", rules::kShininess, shininess, 20);
@@ -647,6 +673,35 @@ TEST(TypedValues, AllZeroOrNegativeAttenuationIsRefused) {
   Attenuation quadraticOnly{0, 0, 0.01};
   EXPECT_FALSE(acceptAttenuationEdit("lights[0].attenuation", quadraticOnly, before));
   EXPECT_EQ(quadraticOnly.quadratic, 0.01);
+}
+
+TEST(TypedValues, ValuesThatWouldOverflowTheRenderersFloatsAreRefused) {
+  // The scene file's rules (README, "Robustness rules"), applied to what the panel types.
+  Colour c{2e6, 0.5, 1e308};
+  const auto colour = acceptColourEdit("material.diffuse", c, Colour(1, 1, 1));
+  ASSERT_TRUE(colour);
+  EXPECT_EQ(c, Colour(1, 1, 1));
+  EXPECT_NE(colour->find("at most 1e6"), std::string::npos) << *colour;
+  Colour edge{1e6, 0, 1e6};
+  EXPECT_FALSE(acceptColourEdit("material.diffuse", edge, Colour(1, 1, 1)));
+  const Attenuation before{};
+  Attenuation weak{0, 5e-324, 1e-13};
+  const auto tooWeak = acceptAttenuationEdit("lights[0].attenuation", weak, before);
+  ASSERT_TRUE(tooWeak);
+  EXPECT_EQ(weak, before);
+  EXPECT_NE(tooWeak->find("nor all below 1e-12"), std::string::npos) << *tooWeak;
+  Attenuation weakest{0, 0, 1e-12};
+  EXPECT_FALSE(acceptAttenuationEdit("lights[0].attenuation", weakest, before));
+  Attenuation strong{1e7, 0, 0};
+  EXPECT_TRUE(acceptAttenuationEdit("lights[0].attenuation", strong, before));
+  EXPECT_EQ(strong, before);
+  double distance = 1e308;
+  const auto far = acceptEdit("lights[1].distance", rules::kLightDistance, distance, 10);
+  ASSERT_TRUE(far);
+  EXPECT_EQ(distance, 10);
+  EXPECT_NE(far->find("at most 1e6"), std::string::npos) << *far;
+  double farthest = 1e6;
+  EXPECT_FALSE(acceptEdit("lights[1].distance", rules::kLightDistance, farthest, 10));
 }
 
 TEST(MaterialPresets, AreValidSceneMaterialsAndStartWithTheReportsDefault) {
