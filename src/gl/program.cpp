@@ -43,6 +43,16 @@ Shader compile(GLenum stage, const ShaderLibrary& library, const std::string& fi
 
 }  // namespace
 
+std::string stageCompileError(const ShaderLibrary& library, const std::string& file, bool vertex,
+                              const std::string& defines) {
+  try {
+    compile(vertex ? GL_VERTEX_SHADER : GL_FRAGMENT_SHADER, library, file, defines);
+    return {};
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+}
+
 Program::Program(const ShaderLibrary& library, const std::string& vertexFile, const std::string& fragmentFile,
                  const std::string& label, const std::string& defines)
     : label_(label) {

@@ -39,4 +39,10 @@ class Program {
   std::vector<bool> claimed_;
 };
 
+// Compiles `file` of `library` alone as a vertex or fragment stage and discards it: the
+// compiler's error (as Program throws it) when it fails, empty when it compiles. For checking that
+// every shipped stage compiles for a context, whichever programs it has drawn with.
+std::string stageCompileError(const ShaderLibrary& library, const std::string& file, bool vertex,
+                              const std::string& defines = {});
+
 }  // namespace eggshade

@@ -47,7 +47,7 @@ Renderer::SurfaceProgram Renderer::build(const ShaderLibrary& library, const Pro
       std::string(fragmentFile(k)) + " program (" + (lit ? variant.describe() : "no lighting") + ")";
   try {
     return SurfaceProgram(
-        Program(ownFile ? library : ShaderLibrary(), vertex, fragmentFile(k), label, variant.defines()));
+        Program(ownFile ? library : library.embedded(), vertex, fragmentFile(k), label, variant.defines()));
   } catch (const std::exception& e) {
     throw std::runtime_error(std::string(e.what()) + "\n(compiled for " + label + ")");
   }
@@ -98,7 +98,7 @@ const Renderer::SurfaceProgram& Renderer::program(const ProgramKey& key) {
     // The embedded sources always compile (the tests say so): only a directory gets here.
     if (!compiled_.fromDisk() || fallback_ == ShaderFallback::Fail) throw;
     fallbackLog_ = std::string(e.what()) + "\n(the embedded shaders draw this combination instead)";
-    return programs_.emplace(key, build(ShaderLibrary(), key)).first->second;
+    return programs_.emplace(key, build(compiled_.embedded(), key)).first->second;
   }
 }
 
@@ -131,7 +131,7 @@ void Renderer::drawEgg(const FramePlan& plan, const ViewRegion& region, const Eg
 
 void Renderer::drawImage(GLuint texture, bool topRowFirst, const ViewRegion& region, const FrameTarget& target) {
   if (!imageProgram_) {
-    imageProgram_.emplace(ShaderLibrary(), "image.vert", "image.frag", "kept image program");
+    imageProgram_.emplace(compiled_.embedded(), "image.vert", "image.frag", "kept image program");
     imageAt_ = imageProgram_->location("u_image");
     imageOrigin_ = imageProgram_->location("u_origin");
     imageTopRowFirst_ = imageProgram_->location("u_topRowFirst");

@@ -50,6 +50,9 @@ class ShaderLibrary {
     return copy;
   }
   GlslDialect dialect() const { return dialect_; }
+  // The embedded sources in this library's dialect: what stands in when a --shaders directory's
+  // file is missing or broken (a plain ShaderLibrary() would be desktop GLSL in the browser).
+  ShaderLibrary embedded() const { return ShaderLibrary().withDialect(dialect_); }
 
   bool fromDisk() const { return directory_.has_value(); }
   const std::optional<std::string>& directory() const { return directory_; }
