@@ -201,6 +201,19 @@ void buildEggMesh(int n, EggMesh& mesh) {
   forRowSlices(n, indexRows);
 }
 
+std::vector<std::uint32_t> eggEdgeIndices(const EggMesh& mesh) {
+  // The mesh is closed and consistently wound: every edge is in two triangles, once as a → b and
+  // once as b → a. Keeping the direction with a < b lists each edge exactly once, without a set.
+  std::vector<std::uint32_t> edges;
+  edges.reserve(mesh.indices.size());  // 3F/2 edges of two indices
+  for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3)
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t a = mesh.indices[t + k], b = mesh.indices[t + (k + 1) % 3];
+      if (a < b) edges.insert(edges.end(), {a, b});
+    }
+  return edges;
+}
+
 const EggMesh& EggMeshCache::get(int subdivisions) {
   for (auto it = meshes_.begin(); it != meshes_.end(); ++it)
     if (it->subdivisions == subdivisions) {

@@ -50,6 +50,10 @@ struct EggMesh {
 std::size_t eggVertexCount(int n);
 std::size_t eggTriangleCount(int n);
 
+// Each edge of the mesh's triangles once, as pairs of vertex indices (for GL_LINES: the
+// wireframe, which WebGL 2 cannot draw with polygon modes). V + F − 2 edges: the mesh is closed.
+std::vector<std::uint32_t> eggEdgeIndices(const EggMesh& mesh);
+
 // Builds the closed mesh: one vertex per pole, the seam v = 1 sharing the vertices of v = 0 at
 // mirrored u, fans around the poles. Requires isValidSubdivisions(n).
 EggMesh buildEggMesh(int n);

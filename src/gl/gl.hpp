@@ -12,9 +12,9 @@
 namespace eggshade {
 
 #ifndef __EMSCRIPTEN__
-// What this GL has that WebGL 2 lacks (gl/webgl2.hpp says false): glPolygonMode and the polygon
-// offset of lines. Code that needs them tests this with `if constexpr`.
-inline constexpr bool kGlHasPolygonMode = true;
+// The #version line of this GL's GLSL, for programs not written in shaders/ (Dear ImGui's
+// backend compiles its own). gl/webgl2.hpp has WebGL 2's.
+inline constexpr const char* kGlslVersionLine = "#version 330";
 #endif
 
 using GlProcLoader = void (*(*)(const char*))();  // eglGetProcAddress / glfwGetProcAddress shape

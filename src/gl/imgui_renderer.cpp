@@ -9,7 +9,7 @@
 namespace eggshade {
 
 ImGuiRenderer::ImGuiRenderer() {
-  if (!ImGui_ImplOpenGL3_Init("#version 330"))
+  if (!ImGui_ImplOpenGL3_Init(kGlslVersionLine))
     throw std::runtime_error("Dear ImGui: the OpenGL 3 backend failed to start");
 }
 

@@ -2,6 +2,7 @@
 #include "gl/overlays.hpp"
 
 #include <cmath>
+#include <cstddef>
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <glm/gtc/constants.hpp>
@@ -49,7 +50,7 @@ Typed overlayProgram(const ShaderLibrary& library, const char* vertex, const cha
     } catch (const std::exception&) {
     }
   }
-  return Typed(Program(ShaderLibrary(), vertex, fragment, label));
+  return Typed(Program(library.embedded(), vertex, fragment, label));
 }
 
 }  // namespace
@@ -58,7 +59,9 @@ Overlays::LineProgram::LineProgram(Program built)
     : program(std::move(built)),
       viewProjection(program.location("u_viewProjection")),
       colour(program.location("u_colour")),
-      alpha(program.location("u_alpha")) {
+      alpha(program.location("u_alpha")),
+      eye(program.location("u_eye")),
+      towardsEye(program.location("u_towardsEye")) {
   program.checkEveryUniformIsSet();
 }
 
@@ -74,7 +77,11 @@ Overlays::SphereProgram::SphereProgram(Program built)
 
 Overlays::Overlays(const ShaderLibrary& library)
     : library_(library),
-      spheres_(overlayProgram<SphereProgram>(library, "overlay_marker.vert", "overlay_marker.frag", "light marker program")),
+      spheres_(overlayProgram<SphereProgram>(library, "overlay_marker.vert", "overlay_marker.frag",
+                                             "light marker program")),
+      wireArray_(makeVertexArray()),
+      wireVertices_(makeBuffer()),
+      wireEdges_(makeBuffer()),
       normalsArray_(makeVertexArray()),
       normalsBuffer_(makeBuffer()),
       sphereArray_(makeVertexArray()),
@@ -82,6 +89,13 @@ Overlays::Overlays(const ShaderLibrary& library)
       sphereIndices_(makeBuffer()),
       probeArray_(makeVertexArray()),
       probeBuffer_(makeBuffer()) {
+  glBindVertexArray(wireArray_.get());
+  glBindBuffer(GL_ARRAY_BUFFER, wireVertices_.get());
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, wireEdges_.get());  // recorded in the vertex array
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(EggVertex),
+                        reinterpret_cast<const void*>(offsetof(EggVertex, position)));
+
   glBindVertexArray(normalsArray_.get());
   glBindBuffer(GL_ARRAY_BUFFER, normalsBuffer_.get());
   glEnableVertexAttribArray(0);
@@ -107,6 +121,9 @@ Overlays::Overlays(const ShaderLibrary& library)
   glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3), nullptr);
   glBindVertexArray(0);
 
+  labelObject(GL_VERTEX_ARRAY, wireArray_.get(), "wireframe vertex array");
+  labelObject(GL_BUFFER, wireVertices_.get(), "wireframe vertices");
+  labelObject(GL_BUFFER, wireEdges_.get(), "wireframe edges");
   labelObject(GL_VERTEX_ARRAY, normalsArray_.get(), "normals vertex array");
   labelObject(GL_BUFFER, normalsBuffer_.get(), "normals lines");
   labelObject(GL_VERTEX_ARRAY, sphereArray_.get(), "light marker vertex array");
@@ -122,27 +139,40 @@ const Overlays::LineProgram& Overlays::lines() {
   return *lines_;
 }
 
+void Overlays::updateWireframe(const EggMesh& mesh) {
+  if (wireSubdivisions_ == mesh.subdivisions) return;
+  const std::vector<std::uint32_t> edges = eggEdgeIndices(mesh);
+  glBindVertexArray(wireArray_.get());
+  glBindBuffer(GL_ARRAY_BUFFER, wireVertices_.get());
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.vertices.size() * sizeof(EggVertex)),
+               mesh.vertices.data(), GL_STATIC_DRAW);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(edges.size() * sizeof(std::uint32_t)),
+               edges.data(), GL_STATIC_DRAW);
+  glBindVertexArray(0);
+  wireIndexCount_ = edges.size();
+  wireSubdivisions_ = mesh.subdivisions;
+}
+
 void Overlays::drawWireframe(const FramePlan& plan, const FrameTarget& target, EggMeshCache& meshes) {
   const LineProgram& lines = this->lines();
   PassState state;
   state.depthFunc = GL_LEQUAL;
   state.depthWrite = false;
-  state.cull = Cull::Back;  // only the edges of the visible side
-  // Lines lie on the surface they outline: pulled forward so the depth test keeps them.
-  state.pullLinesForward = true;
   state.alphaBlend = true;
-  state.wireframe = true;
   for (const ViewRegion& region : plan.regions) {
     if (!drawable(region) || region.look.reference || region.difference) continue;
-    const EggMesh& mesh = meshes.get(region.look.subdivisions);
-    if (wireMesh_.subdivisions() != mesh.subdivisions) wireMesh_.upload(mesh);
+    updateWireframe(meshes.get(region.look.subdivisions));
     applyPass(target, region.viewport, region.scissor, state);
     lines.program.use();
     setUniform(lines.viewProjection, viewProjectionMatrix(region));
     setUniform(lines.colour, glm::vec3(1.0f));
     setUniform(lines.alpha, 0.35f);
-    wireMesh_.draw();
+    setUniform(lines.eye, glm::vec3(region.camera.eye));
+    setUniform(lines.towardsEye, kWireTowardsEye);
+    glBindVertexArray(wireArray_.get());
+    glDrawElements(GL_LINES, static_cast<GLsizei>(wireIndexCount_), GL_UNSIGNED_INT, nullptr);
   }
+  glBindVertexArray(0);
 }
 
 void Overlays::updateNormals(const EggMesh& mesh) {
@@ -188,6 +218,8 @@ void Overlays::drawNormals(const FramePlan& plan, const FrameTarget& target, Egg
     setUniform(lines.viewProjection, viewProjectionMatrix(region));
     setUniform(lines.colour, glm::vec3(1.0f, 0.85f, 0.2f));
     setUniform(lines.alpha, 1.0f);
+    setUniform(lines.eye, glm::vec3(region.camera.eye));
+    setUniform(lines.towardsEye, 0.0f);
     glBindVertexArray(normalsArray_.get());
     glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(normalsVertexCount_));
   }
@@ -262,6 +294,8 @@ void Overlays::drawProbe(const FramePlan& plan, const FrameTarget& target, const
     lineProgram.program.use();
     setUniform(lineProgram.viewProjection, viewProjectionMatrix(region));
     setUniform(lineProgram.alpha, 1.0f);
+    setUniform(lineProgram.eye, eye);
+    setUniform(lineProgram.towardsEye, 0.0f);
     glBindVertexArray(probeArray_.get());
     for (std::size_t k = 0; k < arrows.size(); ++k) {
       setUniform(lineProgram.colour, arrows[k].colour);

@@ -12,7 +12,6 @@
 #include "core/egg.hpp"
 #include "core/frame_plan.hpp"
 #include "gl/lighting_uniforms.hpp"
-#include "gl/mesh_buffers.hpp"
 #include "gl/objects.hpp"
 #include "gl/pass_state.hpp"
 #include "gl/program.hpp"
@@ -54,13 +53,17 @@ class Overlays {
   static constexpr float kMarkerRadius = 0.3f;
   static constexpr float kProbeArrowLength = 2.5f;  // world units; the egg is 10 tall
   static constexpr float kProbeMarkerRadius = 0.12f;
+  // The wireframe's lines lie on the surface they outline: each point is moved this share of
+  // its distance towards the eye so that the depth test keeps the near side's edges (about two
+  // pixels' worth in depth at any zoom) and hides the far side's.
+  static constexpr float kWireTowardsEye = 0.002f;
 
  private:
   // The line program (wireframe, normals, arrows) and the sphere program (markers), located.
   struct LineProgram {
     explicit LineProgram(Program built);
     Program program;
-    GLint viewProjection, colour, alpha;
+    GLint viewProjection, colour, alpha, eye, towardsEye;
   };
   struct SphereProgram {
     explicit SphereProgram(Program built);
@@ -68,13 +71,19 @@ class Overlays {
     GLint viewProjection, eye, centre, radius, colour;
   };
   void updateNormals(const EggMesh& mesh);
+  void updateWireframe(const EggMesh& mesh);
   const LineProgram& lines();
   void drawSphere(const glm::vec3& centre, float radius, const glm::vec3& colour) const;
 
   ShaderLibrary library_;
   std::optional<LineProgram> lines_;
   SphereProgram spheres_;
-  MeshBuffers wireMesh_;  // a copy of the egg mesh, uploaded only while the wireframe is shown
+  // The wireframe: the mesh's vertices and each edge once, for GL_LINES (WebGL 2 has no polygon
+  // modes, and one way for both builds keeps them alike); uploaded only while it is shown.
+  VertexArray wireArray_;
+  Buffer wireVertices_, wireEdges_;
+  int wireSubdivisions_ = 0;
+  std::size_t wireIndexCount_ = 0;
   VertexArray normalsArray_;
   Buffer normalsBuffer_;
   int normalsSubdivisions_ = 0;

@@ -1,8 +1,6 @@
 // PassState → GL calls, every one every time (a few cheap state changes per draw).
 #include "gl/pass_state.hpp"
 
-#include <cassert>
-
 namespace eggshade {
 namespace {
 
@@ -34,18 +32,6 @@ void applyPass(const FrameTarget& target, const PixelRect& viewport, const Pixel
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   } else {
     glDisable(GL_BLEND);
-  }
-  if constexpr (kGlHasPolygonMode) {
-    if (state.pullLinesForward) {
-      glEnable(GL_POLYGON_OFFSET_LINE);
-      glPolygonOffset(-1.0f, -1.0f);
-    } else {
-      glDisable(GL_POLYGON_OFFSET_LINE);
-    }
-    glPolygonMode(GL_FRONT_AND_BACK, state.wireframe ? GL_LINE : GL_FILL);
-  } else {
-    // WebGL 2 (gl/gl.hpp): polygons are always filled; no pass there asks for lines yet.
-    assert(!state.wireframe && !state.pullLinesForward);
   }
   const GLboolean colour = state.colourWrite ? GL_TRUE : GL_FALSE;
   glColorMask(colour, colour, colour, colour);

@@ -24,19 +24,7 @@
 // Desktop GL's double-precision clear depth; ES has only the float one.
 inline void glClearDepth(double depth) { glClearDepthf(static_cast<float>(depth)); }
 
-// WebGL 2 has no polygon modes (the wireframe overlay needs another way: README, "The
-// browser"). Shared code tests kGlHasPolygonMode; these names only let it compile, and the
-// function stops the page if it is ever called.
-#ifndef GL_POLYGON_OFFSET_LINE
-#define GL_POLYGON_OFFSET_LINE 0x2A02
-#endif
-#ifndef GL_LINE
-#define GL_LINE 0x1B01
-#endif
-#ifndef GL_FILL
-#define GL_FILL 0x1B02
-#endif
 namespace eggshade {
-inline constexpr bool kGlHasPolygonMode = false;
-}
-inline void glPolygonMode(GLenum, GLenum) { std::abort(); }
+// GLSL ES 3.00, for programs not written in shaders/ (Dear ImGui's backend compiles its own).
+inline constexpr const char* kGlslVersionLine = "#version 300 es";
+}  // namespace eggshade

@@ -174,6 +174,29 @@ TEST_P(EggMeshTest, MeshIsClosedConsistentlyWoundAndHasNoDegenerateTriangles) {
   EXPECT_EQ(V - E + F, 2);
 }
 
+// The wireframe's lines: each edge of the triangles exactly once (no edge missing, none twice),
+// V + F − 2 of them.
+TEST_P(EggMeshTest, EdgeIndicesListEachTriangleEdgeOnce) {
+  const int n = GetParam();
+  const EggMesh mesh = buildEggMesh(n);
+  const std::vector<std::uint32_t> edges = eggEdgeIndices(mesh);
+  ASSERT_EQ(edges.size() % 2, 0u);
+  auto undirected = [](std::uint32_t a, std::uint32_t b) {
+    return (std::uint64_t(std::min(a, b)) << 32) | std::max(a, b);
+  };
+  std::vector<std::uint64_t> listed, fromTriangles;
+  for (std::size_t k = 0; k < edges.size(); k += 2) listed.push_back(undirected(edges[k], edges[k + 1]));
+  for (std::size_t t = 0; t < mesh.indices.size(); t += 3)
+    for (int k = 0; k < 3; ++k)
+      fromTriangles.push_back(undirected(mesh.indices[t + k], mesh.indices[t + (k + 1) % 3]));
+  std::sort(listed.begin(), listed.end());
+  std::sort(fromTriangles.begin(), fromTriangles.end());
+  fromTriangles.erase(std::unique(fromTriangles.begin(), fromTriangles.end()), fromTriangles.end());
+  EXPECT_EQ(std::adjacent_find(listed.begin(), listed.end()), listed.end()) << "an edge listed twice";
+  EXPECT_EQ(listed, fromTriangles);
+  EXPECT_EQ(listed.size(), mesh.vertices.size() + mesh.triangleCount() - 2);
+}
+
 TEST_P(EggMeshTest, TrianglesAreCounterClockwiseSeenFromOutside) {
   const int n = GetParam();
   const EggMesh mesh = buildEggMesh(n);
