@@ -12,13 +12,17 @@
 
 namespace eggshade {
 
-const char* const kPageParameters = "width, height, shading, specular, subdivisions, samples, terms, panel";
+const char* const kPageParameters =
+    "width, height, shading, specular, subdivisions, samples, terms, layout, left, right, diff-gain, lesson, "
+    "lang, panel";
 
 namespace {
 
-// The query parameters that are the command line's common options, under the same names.
-constexpr std::array<const char*, 7> kCommonOptions = {"width",        "height",  "shading", "specular",
-                                                       "subdivisions", "samples", "terms"};
+// The query parameters that are options of `eggshade view`, under the same names: the common
+// options, the comparison's, and the lessons'.
+constexpr std::array<const char*, 13> kViewOptions = {
+    "width",  "height", "shading", "specular",  "subdivisions", "samples", "terms",
+    "layout", "left",   "right",   "diff-gain", "lesson",       "lang"};
 
 int hexDigit(char c) {
   if (c >= '0' && c <= '9') return c - '0';
@@ -47,7 +51,7 @@ std::string percentDecode(std::string_view text, std::string_view what) {
 }
 
 // The command line's parser on `view` with these options; its one-line message on failure.
-CommonOptions parseAsCommandLine(const std::vector<std::string>& options) {
+Invocation parseAsCommandLine(const std::vector<std::string>& options) {
   std::vector<std::string> args = {"eggshade", "view"};
   args.insert(args.end(), options.begin(), options.end());
   std::vector<char*> argv;
@@ -69,7 +73,7 @@ CommonOptions parseAsCommandLine(const std::vector<std::string>& options) {
     while (!message.empty() && (message.back() == '\n' || message.back() == ' ')) message.pop_back();
     throw PageAddressError(message.empty() ? "the address's options were not accepted" : message);
   }
-  return parsed.invocation->common;
+  return *parsed.invocation;
 }
 
 }  // namespace
@@ -88,9 +92,9 @@ PageOptions parsePageAddress(const std::string& search, const std::string& hash)
     const std::string name = percentDecode(pair.substr(0, equals), "?" + std::string(pair.substr(0, equals)));
     const std::string value =
         equals == std::string_view::npos ? "" : percentDecode(pair.substr(equals + 1), "?" + name);
-    bool common = false;
-    for (const char* option : kCommonOptions) common = common || name == option;
-    if (common) {
+    bool viewOption = false;
+    for (const char* option : kViewOptions) viewOption = viewOption || name == option;
+    if (viewOption) {
       options.push_back("--" + name + "=" + value);  // one argument: a value is never taken for a flag
       page.widthGiven = page.widthGiven || name == "width";
       page.heightGiven = page.heightGiven || name == "height";
@@ -108,7 +112,10 @@ PageOptions parsePageAddress(const std::string& search, const std::string& hash)
                              "; and #scene= for a scene)");
     }
   }
-  page.common = parseAsCommandLine(options);
+  const Invocation view = parseAsCommandLine(options);
+  page.common = view.common;
+  page.lesson = view.lesson;
+  page.language = view.language;
 
   std::string_view fragment = hash;
   if (!fragment.empty() && fragment.front() == '#') fragment.remove_prefix(1);
@@ -130,6 +137,23 @@ PageOptions parsePageAddress(const std::string& search, const std::string& hash)
   }
   applyOverrides(page.common, page.scene);
   return page;
+}
+
+std::string pageLink(const std::string& page, const Scene& scene, const LinkView& view) {
+  const LinkView defaults;
+  std::string query;
+  auto add = [&](const char* name, const std::string& value) {
+    query += (query.empty() ? "?" : "&") + std::string(name) + "=" + value;  // the values need no escaping
+  };
+  // A mask that is none of the named choices cannot be written: the link then draws all terms.
+  if (view.termMask != defaults.termMask && parseTerms(termsName(view.termMask)))
+    add("terms", termsName(view.termMask));
+  if (view.layout != defaults.layout) add("layout", toString(view.layout));
+  if (view.left != defaults.left) add("left", toString(view.left));
+  if (view.right != defaults.right) add("right", toString(view.right));
+  if (view.diffGain != defaults.diffGain) add("diff-gain", std::to_string(view.diffGain));
+  if (view.language != defaults.language) add("lang", view.language);
+  return page + query + "#scene=" + encodeBase64Url(sceneToJson(scene));
 }
 
 namespace {

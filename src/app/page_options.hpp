@@ -21,10 +21,26 @@ class PageAddressError : public std::runtime_error {
 
 struct PageOptions {
   CommonOptions common;                          // as `eggshade view` would have parsed the same options
+  int lesson = 0;                                // ?lesson=K (1…), 0: none
+  std::string language = "en";                   // ?lang=en|pl, the lessons' language
   bool widthGiven = false, heightGiven = false;  // otherwise the canvas fills the window
-  bool panel = true;                             // ?panel=0|1 (phase 1 of the port has no panel)
+  bool panel = true;                             // ?panel=0|1
   Scene scene;  // the #scene (or the built-in default), with the options applied over it
 };
+
+// What a link carries besides the scene: how it is looked at (not part of scene files).
+struct LinkView {
+  int termMask = kAllTerms;
+  Layout layout = Layout::Single;
+  SideShading left = SideShading::Gouraud, right = SideShading::Phong;
+  int diffGain = kDefaultDiffGain;
+  std::string language = "en";
+};
+
+// A link that opens the page with `scene` and `view`: `page` (the page's address without query
+// or fragment), the view's values that differ from the defaults as query parameters, and
+// `#scene=` with the scene file's JSON in base64url. parsePageAddress() reads it back.
+std::string pageLink(const std::string& page, const Scene& scene, const LinkView& view);
 
 // `search` is location.search ("" or "?a=b&c=d"), `hash` is location.hash ("" or "#scene=…").
 // Throws PageAddressError.

@@ -93,7 +93,8 @@ TEST(PageOptions, BadValuesGetTheCommandLinesMessage) {
 TEST(PageOptions, OtherParametersAreRefusedWithWhatIsAllowed) {
   EXPECT_EQ(pageError("?colour=red"),
             "eggshade: error: ?colour: unknown parameter (allowed: width, height, shading, specular, "
-            "subdivisions, samples, terms, panel; and #scene= for a scene)");
+            "subdivisions, samples, terms, layout, left, right, diff-gain, lesson, lang, panel; and #scene= "
+            "for a scene)");
   EXPECT_EQ(pageError("?panel=2"), "eggshade: error: ?panel: must be 0 or 1 (got 2)");
   EXPECT_NE(pageError("?shaders=/tmp").find("cannot read a shader directory"), std::string::npos);
   EXPECT_NE(pageError("?scene=x").find("#scene="), std::string::npos);
@@ -127,6 +128,55 @@ TEST(PageOptions, ABadSceneGetsTheSceneParsersMessage) {
   EXPECT_EQ(pageError("", "#scene=" + encodeBase64Url(json)), expected);
   EXPECT_NE(pageError("", "#scene=e30+").find("plain base64"), std::string::npos);
   EXPECT_NE(pageError("", "#scene=e").find("cannot be whole bytes"), std::string::npos);
+}
+
+TEST(PageOptions, TheComparisonAndLessonsOptionsAreTheViewersOptions) {
+  const PageOptions page =
+      parsePageAddress("?layout=side&left=flat&right=reference&diff-gain=8&lesson=3&lang=pl", "");
+  EXPECT_EQ(page.common.layout, Layout::Side);
+  EXPECT_EQ(page.common.left, SideShading::Flat);
+  EXPECT_EQ(page.common.right, SideShading::Reference);
+  EXPECT_EQ(page.common.diffGain, 8);
+  EXPECT_EQ(page.lesson, 3);
+  EXPECT_EQ(page.language, "pl");
+  EXPECT_EQ(pageError("?layout=grid"), commandLineError({"view", "--layout", "grid"}));
+  EXPECT_EQ(pageError("?diff-gain=64"), commandLineError({"view", "--diff-gain", "64"}));
+  EXPECT_EQ(pageError("?lesson=9"), commandLineError({"view", "--lesson", "9"}));
+  EXPECT_EQ(pageError("?lang=de"), commandLineError({"view", "--lang", "de"}));
+}
+
+// The page's "copy link": the link's address gives back the scene and the view.
+TEST(PageLink, ALinkOpensTheSameSceneAndView) {
+  Scene scene = defaultScene();
+  scene.shading = Shading::Gouraud;
+  scene.subdivisions = 14;
+  scene.camera.azimuth = -33.25;
+  scene.lights[1].diffuse = {0.5, 1.5, 0.125};
+  LinkView view;
+  view.termMask = kSpecularTerm;
+  view.layout = Layout::Difference;
+  view.left = SideShading::Flat;
+  view.right = SideShading::Reference;
+  view.diffGain = 16;
+  view.language = "pl";
+  const std::string page = "http://127.0.0.1:8000/course/egg/";
+  const std::string link = pageLink(page, scene, view);
+  ASSERT_EQ(link.rfind(page, 0), 0u) << link;
+  const std::size_t hash = link.find('#');
+  ASSERT_NE(hash, std::string::npos);
+  const PageOptions opened =
+      parsePageAddress(link.substr(page.size(), hash - page.size()), link.substr(hash));
+  EXPECT_EQ(opened.scene, scene);
+  EXPECT_EQ(opened.common.termMask, kSpecularTerm);
+  EXPECT_EQ(opened.common.layout, Layout::Difference);
+  EXPECT_EQ(opened.common.left, SideShading::Flat);
+  EXPECT_EQ(opened.common.right, SideShading::Reference);
+  EXPECT_EQ(opened.common.diffGain, 16);
+  EXPECT_EQ(opened.language, "pl");
+  EXPECT_FALSE(opened.widthGiven || opened.heightGiven);  // the link fits the receiver's window
+  // Defaults leave the query out: the link is the page and the scene.
+  EXPECT_EQ(pageLink(page, defaultScene(), LinkView{}),
+            page + "#scene=" + encodeBase64Url(sceneToJson(defaultScene())));
 }
 
 TEST(Base64Url, Rfc4648VectorsAndTheUrlAlphabet) {
