@@ -20,9 +20,9 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
 set(CMAKE_C_FLAGS_RELEASE "-O2 -DNDEBUG")
 
 # Header-only Debian packages, seen through links: /usr/include itself must not be on the path
-# (its glibc headers would shadow Emscripten's libc). Dear ImGui's headers are for phase 2.
+# (its glibc headers would shadow Emscripten's libc). stb for stb_image_write (core/png_web.cpp).
 set(debian_headers ${CMAKE_BINARY_DIR}/debian-headers)
-foreach(dir glm nlohmann CLI imgui)
+foreach(dir glm nlohmann CLI imgui stb)
   if(NOT EXISTS /usr/include/${dir})
     message(FATAL_ERROR "eggshade web: /usr/include/${dir} is missing (run make deps)")
   endif()
@@ -40,16 +40,36 @@ target_include_directories(eggshade_web_flags SYSTEM INTERFACE ${debian_headers}
 target_include_directories(eggshade_web_flags INTERFACE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(eggshade_web_flags INTERFACE GLM_FORCE_XYZW_ONLY EGGSHADE_VERSION="${PROJECT_VERSION}")
 
-# src/core and src/gl as the desktop builds them, less what the browser cannot have or does not
-# use yet: PNG files (zlib), the GL loader and KHR_debug (gl/debug_webgl.cpp stands in for
-# gl/debug.cpp), and the viewer's parts, for phase 2 of the port: its overlays (the wireframe is
-# drawn with glPolygonMode) and ImGui's GL side. A new file there joins both builds by itself.
+# Dear ImGui for the panel: the core sources from Debian's source package (make deps:
+# tools/fetch-imgui-sources), the GLFW and OpenGL 3 backends as libimgui-dev ships them, the latter
+# for GLSL ES 3.00 (1.86 picks ES 2 on Emscripten unless told; gl/webgl2.hpp's kGlslVersionLine
+# initialises it with "#version 300 es"). With its test-engine hooks, which
+# platform/imgui_items.cpp implements: where the panel's widgets are, for scripts and the tests.
+set(EGGSHADE_IMGUI_SOURCES ${PROJECT_SOURCE_DIR}/.cache/imgui-1.86 CACHE PATH "Dear ImGui's core sources (make deps)")
+if(NOT EXISTS ${EGGSHADE_IMGUI_SOURCES}/imgui.cpp)
+  message(FATAL_ERROR "eggshade web: Dear ImGui's core sources are not in ${EGGSHADE_IMGUI_SOURCES} (run make deps)")
+endif()
+set(imgui_backends /usr/share/doc/libimgui-dev/examples/backends)
+add_library(eggshade_web_imgui STATIC
+  ${EGGSHADE_IMGUI_SOURCES}/imgui.cpp ${EGGSHADE_IMGUI_SOURCES}/imgui_draw.cpp
+  ${EGGSHADE_IMGUI_SOURCES}/imgui_tables.cpp ${EGGSHADE_IMGUI_SOURCES}/imgui_widgets.cpp
+  ${imgui_backends}/imgui_impl_glfw.cpp ${imgui_backends}/imgui_impl_opengl3.cpp
+  ${PROJECT_SOURCE_DIR}/src/platform/imgui_items.cpp)
+target_include_directories(eggshade_web_imgui SYSTEM PUBLIC ${debian_headers}/imgui ${debian_headers}/imgui/backends)
+target_include_directories(eggshade_web_imgui PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(eggshade_web_imgui SYSTEM PRIVATE ${debian_headers})
+target_compile_definitions(eggshade_web_imgui PUBLIC IMGUI_IMPL_OPENGL_ES3 IMGUI_ENABLE_TEST_ENGINE)
+target_compile_options(eggshade_web_imgui PRIVATE -fexceptions)
+
+# src/core and src/gl as the desktop builds them, less what the browser cannot have: PNG files
+# through zlib (core/png_web.cpp writes them with stb instead), the GL loader and KHR_debug
+# (gl/debug_webgl.cpp stands in for gl/debug.cpp). A new file there joins both builds by itself.
 file(GLOB web_core_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/core/*.cpp ${PROJECT_SOURCE_DIR}/src/gl/*.cpp)
-list(REMOVE_ITEM web_core_sources ${PROJECT_SOURCE_DIR}/src/core/png.cpp ${PROJECT_SOURCE_DIR}/src/gl/debug.cpp
-     ${PROJECT_SOURCE_DIR}/src/gl/overlays.cpp ${PROJECT_SOURCE_DIR}/src/gl/imgui_renderer.cpp)
+list(REMOVE_ITEM web_core_sources ${PROJECT_SOURCE_DIR}/src/core/png.cpp ${PROJECT_SOURCE_DIR}/src/gl/debug.cpp)
 eggshade_embed_shaders(eggshade_shaders_embedded ${PROJECT_SOURCE_DIR}/shaders)
 add_library(eggshade_web_core STATIC ${web_core_sources} ${eggshade_shaders_embedded})
-target_link_libraries(eggshade_web_core PUBLIC eggshade_web_flags)
+target_link_libraries(eggshade_web_core PUBLIC eggshade_web_flags eggshade_web_imgui)
+target_include_directories(eggshade_web_core SYSTEM PRIVATE ${debian_headers}/stb)
 
 set(web_link_options
   -sUSE_GLFW=3 -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2
@@ -58,11 +78,17 @@ set(web_link_options
   -sMINIFY_HTML=0  # Debian's emcc fails in minify_html at -O1 and above
   --shell-file ${PROJECT_SOURCE_DIR}/src/platform/browser_shell.html)
 
-# The page's parts but its entry point: the address's options (with the command line's parser)
-# and the browser platform.
-add_library(eggshade_web_app STATIC ${PROJECT_SOURCE_DIR}/src/app/page_options.cpp ${PROJECT_SOURCE_DIR}/src/app/cli.cpp
-            ${PROJECT_SOURCE_DIR}/src/app/lessons.cpp
-            ${PROJECT_SOURCE_DIR}/src/app/controls.cpp ${PROJECT_SOURCE_DIR}/src/platform/browser_window.cpp)
+# The viewer and the page's parts but its entry point: the app's viewer files as the desktop
+# builds them (src/app/CMakeLists.txt), the panel's Scene section for the browser instead of
+# panel_scene.cpp, the address's options; the GLFW window (Emscripten's GLFW), ImGui's platform
+# side and the page (platform/browser_page.cpp). Not the headless commands (EGL) nor the heap policy.
+set(web_app_sources cli.cpp controls.cpp error_curve.cpp errors.cpp layout_log.cpp lessons.cpp page_options.cpp
+    panel_comparison.cpp panel_lights.cpp panel_probe.cpp panel_scene_web.cpp panel_widgets.cpp probe_json.cpp
+    probe_tracker.cpp scene_decorations.cpp shader_watcher.cpp typed_values.cpp viewer.cpp viewer_config.cpp
+    viewer_panel.cpp viewer_presets.cpp viewer_state.cpp)
+list(TRANSFORM web_app_sources PREPEND ${PROJECT_SOURCE_DIR}/src/app/)
+add_library(eggshade_web_app STATIC ${web_app_sources} ${PROJECT_SOURCE_DIR}/src/platform/glfw_window.cpp
+            ${PROJECT_SOURCE_DIR}/src/platform/imgui_platform.cpp ${PROJECT_SOURCE_DIR}/src/platform/browser_page.cpp)
 target_link_libraries(eggshade_web_app PUBLIC eggshade_web_core)
 
 # The page, and a page variant for the tests. Each is an executable named NAME.html in DIR.
@@ -79,17 +105,3 @@ eggshade_web_page(eggshade_web index ${EGGSHADE_WEB_SITE} ${PROJECT_SOURCE_DIR}/
 # check that it fails with the compiler's message, i.e. that they would notice such a shader.
 eggshade_web_page(eggshade_web_glsl330 glsl330 ${CMAKE_BINARY_DIR}/test-pages
                   ${PROJECT_SOURCE_DIR}/tests/web/glsl330_dialect.cpp)
-
-# Dear ImGui for the page's panel (phase 2 of the port; not built by default yet): the core
-# sources from Debian's source package (make deps: tools/fetch-imgui-sources), the GLFW and
-# OpenGL 3 backends as libimgui-dev ships them, the latter for GLSL ES 3.00 (1.86 picks ES 2 on
-# Emscripten unless told; initialise it with "#version 300 es").
-set(EGGSHADE_IMGUI_SOURCES ${PROJECT_SOURCE_DIR}/.cache/imgui-1.86 CACHE PATH "Dear ImGui's core sources (make deps)")
-set(imgui_backends /usr/share/doc/libimgui-dev/examples/backends)
-add_library(eggshade_web_imgui STATIC EXCLUDE_FROM_ALL
-  ${EGGSHADE_IMGUI_SOURCES}/imgui.cpp ${EGGSHADE_IMGUI_SOURCES}/imgui_draw.cpp
-  ${EGGSHADE_IMGUI_SOURCES}/imgui_tables.cpp ${EGGSHADE_IMGUI_SOURCES}/imgui_widgets.cpp
-  ${imgui_backends}/imgui_impl_glfw.cpp ${imgui_backends}/imgui_impl_opengl3.cpp)
-target_include_directories(eggshade_web_imgui SYSTEM PUBLIC ${debian_headers}/imgui ${debian_headers}/imgui/backends)
-target_compile_definitions(eggshade_web_imgui PUBLIC IMGUI_IMPL_OPENGL_ES3)
-target_compile_options(eggshade_web_imgui PRIVATE -fexceptions)

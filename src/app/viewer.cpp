@@ -21,6 +21,7 @@
 #include "app/shader_watcher.hpp"
 #include "app/viewer_config.hpp"
 #include "app/viewer_panel.hpp"
+#include "app/viewer_session.hpp"
 #include "app/viewer_state.hpp"
 #include "core/atomic_file.hpp"
 #include "core/frame_plan.hpp"
@@ -33,6 +34,7 @@
 #include "gl/renderer.hpp"
 #include "platform/glfw_window.hpp"
 #include "platform/imgui_platform.hpp"
+#include "platform/user_files.hpp"
 
 namespace eggshade {
 namespace {
@@ -98,8 +100,24 @@ struct Picture {
 // the window, which owns the context.
 class Viewer {
  public:
-  Viewer(const Invocation& inv, Scene scene);
+  // `dialect`: the GLSL of the window's context (the browser's is GLSL ES 3.00).
+  Viewer(const Invocation& inv, Scene scene, GlslDialect dialect = GlslDialect::Core330);
   int run();
+  // run() in parts, for a loop the viewer does not own (the browser's: app/viewer_session.hpp).
+  // Two frames of the panel that are never shown (ImGui sizes new windows in their first frame).
+  void prepare();
+  // How the loop waits before the next step.
+  ViewerSession::Wait nextWait() const;
+  // One turn of the loop after its wait: input, shader reloads, and a frame when the picture
+  // changed (always with `drawAnyway`). False when the viewer is done: --frames K drawn, or quit.
+  bool step(bool drawAnyway = false);
+  // The exit status once the loop is over (a failed --screenshot, GL errors in a debug run).
+  int exitStatus();
+  ViewerState& state() { return state_; }
+  Size framebufferSize() const { return window_.framebufferSize(); }
+  long framesDrawn() const { return drawn_; }
+  bool hasEvents() const { return window_.hasEvents(); }
+  bool glFailed() const { return glFailed_; }
   // The --screenshot write still under way when run() returns (invalid when there is none).
   std::future<void> takeCommandLineScreenshot() { return std::move(commandLineScreenshot_); }
 
@@ -143,11 +161,13 @@ class Viewer {
   std::string title_;
   std::string layoutLogPath_, lastLayout_;
   bool glFailed_ = false;
+  long drawn_ = 0;              // frames drawn by step()
+  Clock::time_point lastStep_;  // when step() last drew (or found the window minimised)
   std::optional<std::string> screenshotError_;
   std::future<void> commandLineScreenshot_;  // --screenshot: encoded and written off this thread
 };
 
-Viewer::Viewer(const Invocation& inv, Scene scene)
+Viewer::Viewer(const Invocation& inv, Scene scene, GlslDialect dialect)
     : inv_(inv),
       debug_(glDebugRequested()),
       window_(windowOptions(inv, debug_)),
@@ -158,7 +178,8 @@ Viewer::Viewer(const Invocation& inv, Scene scene)
   if (!glVersion_) throw std::runtime_error("the window's context does not provide OpenGL 3.3 core");
   messenger_.emplace(debug_);
   const ShaderLibrary library =
-      inv.common.shaderDirectory ? ShaderLibrary(*inv.common.shaderDirectory) : ShaderLibrary();
+      (inv.common.shaderDirectory ? ShaderLibrary(*inv.common.shaderDirectory) : ShaderLibrary())
+          .withDialect(dialect);
   renderer_.emplace(library, ShaderFallback::Embedded);  // the viewer goes on with a broken file
   overlays_.emplace(library);
   state_.view.terms = inv.common.termMask;
@@ -272,7 +293,7 @@ void Viewer::saveScreenshot(const FrameTarget& target, const std::string& path, 
       return;
     }
     writePng(path, readFramebuffer(target));  // atomic: a failed write leaves no file
-    panel_->setScreenshotResult("screenshot saved: " + absolute(path), false);
+    panel_->setScreenshotResult("screenshot saved: " + handOverUserFile(absolute(path)), false);
   } catch (const std::exception& e) {
     if (fromCommandLine)
       screenshotError_ = e.what();
@@ -326,8 +347,7 @@ void Viewer::frame(bool fixedRun, bool lastFixedFrame, double seconds) {
   errorCurve_.step(*renderer_);
 }
 
-int Viewer::run() {
-  const bool fixedRun = inv_.frames > 0;
+void Viewer::prepare() {
   // Two frames of the panel that are never shown: ImGui sizes new windows during their first
   // frame, and even `--frames 1` must show the panel as a user sees it.
   for (int k = 0; k < 2; ++k) {
@@ -336,43 +356,51 @@ int Viewer::run() {
     panel_->build(state_, stats_, probe_.display());
     ImGui::EndFrame();
   }
-  int drawn = 0;
-  auto last = Clock::now();
-  while (!state_.quitRequested()) {
-    const Size fb = window_.framebufferSize();
-    const bool minimised = fb.width <= 0 || fb.height <= 0;
-    const bool typing = ImGui::GetIO().WantTextInput;
-    if (fixedRun || (!minimised && wantsFrame()))
-      window_.pollEvents();
-    else if (typing)
-      window_.waitEvents(shaders_.watching() ? ShaderWatcher::kPollSeconds : kCursorBlinkSeconds);
-    else if (shaders_.watching())
-      window_.waitEvents(ShaderWatcher::kPollSeconds);  // the shader directory is looked at while idle
-    else
-      window_.waitEvents();  // idle: no CPU until the next event
-    if (window_.closeRequested()) state_.requestQuit();
-    if (shaders_.changed()) {
-      // On failure the renderer keeps its last good programs; the log stays in the panel until a
-      // later edit compiles.
-      stats_.shaderLog = renderer_->reloadShaders();
-      ++shaderGeneration_;
-    }
-    if (window_.framebufferSize().width <= 0 || window_.framebufferSize().height <= 0) {
-      // Minimised: nothing to draw into. Close requests still count.
-      for (const InputEvent& e : window_.takeEvents())
-        if (std::holds_alternative<CloseEvent>(e)) state_.requestQuit();
-      last = Clock::now();
-      continue;
-    }
-    if (!fixedRun && !typing && !wantsFrame()) continue;  // woken to look at the shaders: nothing new
-    const auto now = Clock::now();
-    // After an idle wait the clock jumped; the animation continues from where it stopped.
-    const double seconds = std::min(0.1, std::chrono::duration<double>(now - last).count());
-    last = now;
-    frame(fixedRun, fixedRun && drawn + 1 == inv_.frames, seconds);
-    ++drawn;
-    if (fixedRun && drawn >= inv_.frames) break;
+  lastStep_ = Clock::now();
+}
+
+ViewerSession::Wait Viewer::nextWait() const {
+  using Wait = ViewerSession::Wait;
+  const Size fb = window_.framebufferSize();
+  const bool minimised = fb.width <= 0 || fb.height <= 0;
+  const bool typing = ImGui::GetIO().WantTextInput;
+  if (inv_.frames > 0 || (!minimised && wantsFrame())) return {Wait::Kind::None, 0};
+  if (typing)
+    return {Wait::Kind::Timeout, shaders_.watching() ? ShaderWatcher::kPollSeconds : kCursorBlinkSeconds};
+  // The shader directory is looked at while idle.
+  if (shaders_.watching()) return {Wait::Kind::Timeout, ShaderWatcher::kPollSeconds};
+  return {Wait::Kind::Event, 0};  // idle: no CPU until the next event
+}
+
+bool Viewer::step(bool drawAnyway) {
+  const bool fixedRun = inv_.frames > 0;
+  const bool typing = ImGui::GetIO().WantTextInput;
+  if (window_.closeRequested()) state_.requestQuit();
+  if (shaders_.changed()) {
+    // On failure the renderer keeps its last good programs; the log stays in the panel until a
+    // later edit compiles.
+    stats_.shaderLog = renderer_->reloadShaders();
+    ++shaderGeneration_;
   }
+  if (window_.framebufferSize().width <= 0 || window_.framebufferSize().height <= 0) {
+    // Minimised: nothing to draw into. Close requests still count.
+    for (const InputEvent& e : window_.takeEvents())
+      if (std::holds_alternative<CloseEvent>(e)) state_.requestQuit();
+    lastStep_ = Clock::now();
+    return true;
+  }
+  // Woken to look at the shaders: nothing new.
+  if (!drawAnyway && !fixedRun && !typing && !wantsFrame()) return true;
+  const auto now = Clock::now();
+  // After an idle wait the clock jumped; the animation continues from where it stopped.
+  const double seconds = std::min(0.1, std::chrono::duration<double>(now - lastStep_).count());
+  lastStep_ = now;
+  frame(fixedRun, fixedRun && drawn_ + 1 == inv_.frames, seconds);
+  ++drawn_;
+  return !(fixedRun && drawn_ >= inv_.frames);
+}
+
+int Viewer::exitStatus() {
   if (screenshotError_) {
     reportError(*screenshotError_);
     return 1;
@@ -381,7 +409,45 @@ int Viewer::run() {
   return 0;
 }
 
+int Viewer::run() {
+  prepare();
+  while (!state_.quitRequested()) {
+    const ViewerSession::Wait wait = nextWait();
+    if (wait.kind == ViewerSession::Wait::Kind::None)
+      window_.pollEvents();
+    else if (wait.kind == ViewerSession::Wait::Kind::Timeout)
+      window_.waitEvents(wait.seconds);
+    else
+      window_.waitEvents();
+    if (!step()) break;
+  }
+  return exitStatus();
+}
+
 }  // namespace
+
+class ViewerSession::Impl {
+ public:
+  Impl(Invocation invocation, Scene scene, GlslDialect dialect)
+      : inv(std::move(invocation)), viewer(inv, std::move(scene), dialect) {
+    viewer.prepare();
+  }
+  const Invocation inv;  // the viewer keeps a reference
+  Viewer viewer;
+};
+
+ViewerSession::ViewerSession(Invocation invocation, Scene scene, GlslDialect dialect)
+    : impl_(std::make_unique<Impl>(std::move(invocation), std::move(scene), dialect)) {}
+ViewerSession::~ViewerSession() = default;
+ViewerSession::Wait ViewerSession::nextWait() const { return impl_->viewer.nextWait(); }
+bool ViewerSession::hasEvents() const { return impl_->viewer.hasEvents(); }
+bool ViewerSession::step(bool drawAnyway) {
+  return impl_->viewer.step(drawAnyway) && !impl_->viewer.state().quitRequested();
+}
+ViewerState& ViewerSession::state() { return impl_->viewer.state(); }
+Size ViewerSession::framebufferSize() const { return impl_->viewer.framebufferSize(); }
+long ViewerSession::framesDrawn() const { return impl_->viewer.framesDrawn(); }
+bool ViewerSession::glFailed() const { return impl_->viewer.glFailed(); }
 
 int runView(const Invocation& inv) {
   try {

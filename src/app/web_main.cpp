@@ -1,26 +1,34 @@
-// eggshade in the browser (phase 1: the egg without the panel): the address's options, the
-// renderer drawing into an offscreen target copied to the canvas, G / P / F to switch shading.
-// The browser calls frame() once per display frame; nothing is drawn unless something changed.
-#include <GLFW/glfw3.h>
+// eggshade in the browser: the desktop viewer (app/viewer.cpp, through app/viewer_session.hpp)
+// on the page's canvas, stepped once per display frame by the browser instead of by a loop that
+// sleeps; the page's address as its options, its title as the ready signal, the user's files, and
+// hooks that scripts and the browser tests call (README, "The browser").
 #include <emscripten.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
-#include <memory>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "app/page_options.hpp"
+#include "app/viewer_session.hpp"
+#include "app/viewer_state.hpp"
 #include "core/egg.hpp"
 #include "core/frame_plan.hpp"
-#include "gl/debug.hpp"
+#include "core/scene_json.hpp"
+#include "gl/framebuffer_read.hpp"
 #include "gl/offscreen_target.hpp"
+#include "gl/program.hpp"
 #include "gl/renderer.hpp"
-#include "platform/browser_window.hpp"
+#include "platform/browser_page.hpp"
+#include "platform/imgui_items.hpp"
 
 namespace eggshade {
 
@@ -31,62 +39,63 @@ extern const GlslDialect kPageGlslDialect;
 
 namespace {
 
-constexpr int kDefaultSamples = 4;  // as `eggshade render`: 4, or the most the GL has
+constexpr int kDefaultSamples = 4;  // as `eggshade view`
+// Where the page's files live (in memory): the scene files the user gives, and what is written
+// for the user before it is downloaded. Their names are the files' own, as the viewer shows them.
+constexpr const char* kFilesDirectory = "/files";
 
 class WebPage {
  public:
-  explicit WebPage(PageOptions options) : options_(std::move(options)), scene_(options_.scene) {
-    const browser::PixelSize fitted = browser::windowPixelSize();
-    window_.emplace(options_.widthGiven ? options_.common.width : fitted.width,
-                    options_.heightGiven ? options_.common.height : fitted.height, "eggshade (loading)");
-    if (!loadGlFunctions(nullptr)) throw std::runtime_error("the canvas's context is not WebGL 2");
-    messenger_.emplace();
-    const FramebufferLimits limits = queryFramebufferLimits();
-    samples_ = options_.common.samples.value_or(std::min(kDefaultSamples, std::max(limits.maxSamples, 1)));
-    renderer_.emplace(ShaderLibrary().withDialect(kPageGlslDialect));
-    makeTarget();
-    window_->onKey([this](int key, int mods) { onKey(key, mods); });
-    window_->onWindowResize([this] { refit(); });
+  explicit WebPage(const PageOptions& options) : options_(options), session_(start(options_)) {
+    const Size size = session_.framebufferSize();
+    browser::resizeCanvas(size.width, size.height);  // the CSS size: one canvas pixel per device pixel
+    // The renderer's own checks of the size and the samples, with the command line's messages:
+    // the canvas would quietly be smaller than asked, and the browser chooses its MSAA itself.
+    static_cast<void>(OffscreenTarget(size.width, size.height, options_.common.samples.value_or(1)));
+    session_.state().view.panelVisible = options_.panel;
+    collectImGuiItems();  // for eggshade_panel_items()
+    browser::acceptUserFiles();
+    browser::onWindowResize([this] { refit(); });
   }
 
-  // One display frame: draws when something changed. False stops the loop (after an error).
+  // One display frame: what `eggshade view`'s loop does after its wait, when its wait would be over.
   bool frame() {
-    if (!failure_.empty()) throw std::runtime_error(failure_);
-    if (!dirty_ && framesToTime_ == 0) return true;
+    if (auto name = browser::takeOpenedFile()) open(*name);
+    const double now = emscripten_get_now();
+    const ViewerSession::Wait wait = session_.nextWait();
     const bool timed = framesToTime_ > 0;
-    const double start = emscripten_get_now();
-    FrameOptions view;
-    view.terms = options_.common.termMask;
-    const FramePlan plan = planFrame(scene_, view, target_->width(), target_->height());
-    renderer_->draw(plan, meshes_, target_->target());
-    target_->blitTo(0);
-    if (timed) {
+    const bool due =
+        timed || wait.kind == ViewerSession::Wait::Kind::None || session_.hasEvents() ||
+        (wait.kind == ViewerSession::Wait::Kind::Timeout && now - lastStep_ >= 1000 * wait.seconds);
+    if (!due) return true;
+    lastStep_ = now;
+    const long drawnBefore = session_.framesDrawn();
+    session_.step(timed);
+    if (timed && session_.framesDrawn() > drawnBefore) {
       // As `eggshade bench`, a frame's time includes its completion. WebGL's glFinish returns
       // before the GPU process has drawn; reading a pixel back waits for it.
-      std::uint8_t pixel[4];
-      glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
-      glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, pixel);
-      frameMs_.push_back(emscripten_get_now() - start);
+      int rgb[3];
+      const Size size = session_.framebufferSize();
+      readPixel(FrameTarget{0, size.width, size.height, 0}, 0, 0, rgb);
+      frameMs_.push_back(emscripten_get_now() - now);
       --framesToTime_;
     }
-    messenger_->checkErrors("frame");
-    const std::vector<std::string> errors = messenger_->takeErrors();
-    if (!errors.empty()) throw std::runtime_error("GL error: " + errors.front());
-    dirty_ = false;
-    ++framesDrawn_;
-    if (!ready_) {
+    if (session_.glFailed())
+      throw std::runtime_error("GL error in the viewer's frame (the console has glGetError()'s code)");
+    if (!ready_ && session_.framesDrawn() > 0) {
       ready_ = true;
       browser::showStatus("", false);
-      browser::setTitle("eggshade");  // what the browser tests wait for
+      browser::setTitle("eggshade");  // the contract's ready signal, which the browser tests wait for
     }
     return true;
   }
 
-  // The next `count` frames are drawn and timed (eggshade_time_frames).
+  // The next `count` frames are drawn whether or not anything changed, and timed.
   void timeFrames(int count) {
     frameMs_.clear();
     framesToTime_ = std::max(0, count);
   }
+
   std::string frameStats() {
     nlohmann::ordered_json out;
     std::vector<double> sorted = frameMs_;
@@ -96,66 +105,73 @@ class WebPage {
                             : sorted[std::min(sorted.size() - 1,
                                               static_cast<std::size_t>(q * (sorted.size() - 1) + 0.5))];
     };
-    out["drawn"] = framesDrawn_;  // since the page opened
+    const ViewerState& state = session_.state();
+    const Size size = session_.framebufferSize();
+    out["drawn"] = session_.framesDrawn();  // since the page opened
     out["frames"] = frameMs_.size();
     out["pending"] = framesToTime_;
-    out["width"] = target_->width();
-    out["height"] = target_->height();
-    out["samples"] = target_->samples();
-    out["subdivisions"] = scene_.subdivisions;
-    out["shading"] = toString(scene_.shading);
-    out["triangles"] = meshes_.get(scene_.subdivisions).triangleCount();
+    out["width"] = size.width;
+    out["height"] = size.height;
+    out["samples"] = options_.common.samples.value_or(kDefaultSamples);
+    out["subdivisions"] = state.scene.subdivisions;
+    out["shading"] = toString(state.scene.shading);
+    out["layout"] = toString(state.view.layout);
+    out["panel"] = state.view.panelVisible;
+    out["triangles"] = eggTriangleCount(state.scene.subdivisions);
     out["ms_median"] = quantile(0.5);
     out["ms_p95"] = quantile(0.95);
     out["renderer"] = glRendererString();
+    out["scene"] = nlohmann::ordered_json::parse(sceneToJson(state.scene));
+    out["scene_file"] = state.scenePath();
+    out["unsaved"] = state.unsaved();
+    out["notice"] = state.notice();
     return out.dump();
   }
 
  private:
-  void makeTarget() {
-    target_.reset();  // the old one's memory first
-    target_.emplace(window_->width(), window_->height(), samples_);
-    dirty_ = true;
+  // The viewer as `eggshade view` with the address's options would open it, on a canvas of the
+  // address's size or filling the window.
+  static ViewerSession start(const PageOptions& options) {
+    Invocation view;
+    view.command = Command::View;
+    view.common = options.common;
+    view.lesson = options.lesson;
+    view.language = options.language;
+    const browser::PixelSize fitted = browser::windowPixelSize();
+    if (!options.widthGiven) view.common.width = fitted.width;
+    if (!options.heightGiven) view.common.height = fitted.height;
+    return ViewerSession(std::move(view), options.scene, kPageGlslDialect);
   }
 
   // Without ?width / ?height the canvas follows the browser window.
   void refit() {
     if (options_.widthGiven && options_.heightGiven) return;
     const browser::PixelSize fitted = browser::windowPixelSize();
-    const int width = options_.widthGiven ? window_->width() : fitted.width;
-    const int height = options_.heightGiven ? window_->height() : fitted.height;
-    if (width == window_->width() && height == window_->height()) return;
-    try {
-      window_->resize(width, height);
-      makeTarget();
-    } catch (const std::exception& e) {
-      failure_ = e.what();  // reported by the next frame, as the frame loop's own errors are
-    }
+    const Size now = session_.framebufferSize();
+    const int width = options_.widthGiven ? now.width : fitted.width;
+    const int height = options_.heightGiven ? now.height : fitted.height;
+    if (width != now.width || height != now.height) browser::resizeCanvas(width, height);
   }
 
-  // The desktop viewer's shading keys (README, "The viewer").
-  void onKey(int key, int mods) {
-    if (mods & (GLFW_MOD_CONTROL | GLFW_MOD_ALT | GLFW_MOD_SUPER)) return;  // the browser's shortcuts
-    const Shading before = scene_.shading;
-    if (key == GLFW_KEY_G) scene_.shading = Shading::Gouraud;
-    if (key == GLFW_KEY_P) scene_.shading = Shading::Phong;
-    if (key == GLFW_KEY_F) scene_.shading = Shading::Flat;
-    dirty_ = dirty_ || scene_.shading != before;
+  // A scene file the user chose or dropped (written under its name in the working directory):
+  // opened as the viewer's Open does, its error (FILE: FIELD: …) shown where the panel says it,
+  // and under the canvas while the panel is hidden.
+  void open(const std::string& name) {
+    ViewerState& state = session_.state();
+    const std::optional<std::string> error = state.openFile(name);
+    std::remove(name.c_str());  // read whole: the page's memory need not keep it
+    state.setNotice(error ? *error : "opened " + name);
+    if (error && !state.view.panelVisible)
+      browser::showStatus("eggshade: error: " + *error, true);
+    else if (ready_)
+      browser::showStatus("", false);
   }
 
   PageOptions options_;
-  Scene scene_;
-  int samples_ = 1;
-  // Destroyed in reverse order: every GL object before the window and its context.
-  std::optional<browser::Window> window_;
-  std::optional<GlDebugMessenger> messenger_;
-  EggMeshCache meshes_;
-  std::optional<Renderer> renderer_;
-  std::optional<OffscreenTarget> target_;
-  bool dirty_ = true, ready_ = false;
-  std::string failure_;  // from an event handler, for the next frame to report
+  ViewerSession session_;
+  bool ready_ = false;
+  double lastStep_ = 0;
   int framesToTime_ = 0;
-  long framesDrawn_ = 0;
   std::vector<double> frameMs_;
 };
 
@@ -175,7 +191,7 @@ void fail(const std::string& text) {
 
 // For measuring from the browser's console or the DevTools protocol (make bench-web does): draws
 // the next `count` frames, each timed up to its completion (a pixel read back), like `eggshade
-// bench`; eggshade_frame_stats() then returns their median and p95 as JSON.
+// bench`; eggshade_frame_stats() then returns their median and p95 as JSON, with the page's state.
 extern "C" EMSCRIPTEN_KEEPALIVE void eggshade_time_frames(int count) {
   if (eggshade::page) eggshade::page->timeFrames(count);
 }
@@ -185,10 +201,18 @@ extern "C" EMSCRIPTEN_KEEPALIVE const char* eggshade_frame_stats() {
   return stats.c_str();
 }
 
+// The panel's widgets in the last frame drawn, with their labels and rectangles in canvas pixels
+// (platform/imgui_items.hpp): how a script or a test finds what to click.
+extern "C" EMSCRIPTEN_KEEPALIVE const char* eggshade_panel_items() {
+  static std::string items;
+  items = eggshade::page ? eggshade::imGuiItemsJson() : "[]";
+  return items.c_str();
+}
+
 // Compiles every shader stage under shaders/ (the embedded copies, in the page's dialect, with
 // the default scene's lighting defines) and returns {"stages":N,"failed":[{"file":…,"log":…}]}:
-// the page draws only the egg's programs, the browser tests check the others (the viewer's
-// overlays, the probe) compile for WebGL 2 too.
+// the browser tests check that every one compiles for WebGL 2, the ones the page has not drawn
+// with yet included.
 extern "C" EMSCRIPTEN_KEEPALIVE const char* eggshade_check_shaders() {
   using namespace eggshade;
   static std::string report;
@@ -205,26 +229,7 @@ extern "C" EMSCRIPTEN_KEEPALIVE const char* eggshade_check_shaders() {
     const bool fragment = name.size() > 5 && name.compare(name.size() - 5, 5, ".frag") == 0;
     if (!vertex && !fragment) continue;
     ++stages;
-    std::string log;
-    try {
-      const std::string text = library.resolve(name, defines).text;
-      const GLuint shader = glCreateShader(vertex ? GL_VERTEX_SHADER : GL_FRAGMENT_SHADER);
-      const char* source = text.c_str();
-      glShaderSource(shader, 1, &source, nullptr);
-      glCompileShader(shader);
-      GLint ok = GL_FALSE, length = 0;
-      glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-      glGetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
-      if (!ok) {
-        log.resize(static_cast<std::size_t>(std::max(length, 1)));
-        glGetShaderInfoLog(shader, length, nullptr, log.data());
-        log = log.c_str();
-        if (log.empty()) log = "compile error (no log)";
-      }
-      glDeleteShader(shader);
-    } catch (const std::exception& e) {
-      log = e.what();
-    }
+    const std::string log = stageCompileError(library, name, vertex, defines);
     if (!log.empty()) failed.push_back({{"file", name}, {"log", log}});
   }
   out["stages"] = stages;
@@ -236,8 +241,17 @@ extern "C" EMSCRIPTEN_KEEPALIVE const char* eggshade_check_shaders() {
 int main() {
   using namespace eggshade;
   try {
-    PageOptions options = parsePageAddress(browser::locationSearch(), browser::locationHash());
-    page = new WebPage(std::move(options));  // lives as long as the page
+    const PageOptions options = parsePageAddress(browser::locationSearch(), browser::locationHash());
+    // Emscripten's file system starts with a umask of 0777: every file written (a saved scene, a
+    // screenshot) would have no permissions, and reading it back for the download would fail.
+    umask(022);
+    std::filesystem::create_directories(kFilesDirectory);
+    if (chdir(kFilesDirectory) != 0)
+      throw std::runtime_error("the page's file system has no " + std::string(kFilesDirectory));
+    // Nothing is kept between visits: no configuration directory (ImGui's layout, recent files).
+    unsetenv("XDG_CONFIG_HOME");
+    unsetenv("HOME");
+    page = new WebPage(options);  // lives as long as the page
   } catch (const std::exception& e) {
     fail(e.what());
     return 0;

@@ -3,6 +3,7 @@
 add_library(eggshade_platform STATIC
   allocator_policy.cpp
   egl_context.cpp
+  user_files.cpp
 )
 target_include_directories(eggshade_platform PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(eggshade_platform PRIVATE eggshade_warnings EGL::EGL)

@@ -1,12 +1,18 @@
 // GLFW initialisation, window and context hints, and the callbacks that queue InputEvents.
 #include "platform/glfw_window.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cstring>
 #include <utility>
 
 #define GLFW_INCLUDE_NONE  // glad provides the GL declarations; GLFW must not include GL/gl.h
 #include <GLFW/glfw3.h>
+#ifdef __EMSCRIPTEN__
+// The browser build: Emscripten's GLFW (the 3.2 API) on the page's canvas, a WebGL 2 context
+// (README, "The browser").
+#include <emscripten.h>
+#endif
 
 namespace eggshade {
 namespace {
@@ -37,6 +43,14 @@ GlfwWindow::GlfwWindow(const WindowOptions& options) {
 
   auto hints = [&](int samples) {
     glfwDefaultWindowHints();
+#ifdef __EMSCRIPTEN__
+    // WebGL 2 by the link flags; the canvas's drawing buffer gets a depth buffer and, with
+    // samples, the browser's antialiasing (whose sample count the browser chooses).
+    glfwWindowHint(GLFW_SAMPLES, samples > 1 ? samples : 0);
+    glfwWindowHint(GLFW_DEPTH_BITS, 24);
+    glfwWindowHint(GLFW_STENCIL_BITS, 0);
+    glfwWindowHint(GLFW_ALPHA_BITS, 0);
+#else
     glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
@@ -45,6 +59,7 @@ GlfwWindow::GlfwWindow(const WindowOptions& options) {
     glfwWindowHint(GLFW_SAMPLES, samples > 1 ? samples : 0);
     glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);  // the requested size is in "standard" points
     glfwWindowHint(GLFW_SRGB_CAPABLE, GLFW_FALSE);     // the lab writes colours as computed
+#endif
   };
   // A display may not offer multisampled visuals (some X servers): fall back to none.
   for (int samples : {options.samples, 0}) {
@@ -55,13 +70,20 @@ GlfwWindow::GlfwWindow(const WindowOptions& options) {
     if (window_ || samples <= 1) break;
   }
   if (!window_) {
+#ifdef __EMSCRIPTEN__
+    const std::string message =
+        "this browser cannot make a WebGL 2 context (WebGL 2 may be off or unsupported)";
+#else
     const std::string message = withReason("cannot create a window with an OpenGL 3.3 core context");
+#endif
     glfwTerminate();
     throw std::runtime_error(message);
   }
   glfwSetWindowUserPointer(window_, this);
   glfwMakeContextCurrent(window_);
+#ifndef __EMSCRIPTEN__  // the browser presents once per display frame (requestAnimationFrame)
   glfwSwapInterval(options.vsync ? 1 : 0);
+#endif
 
   glfwSetMouseButtonCallback(window_, &onMouseButton);
   glfwSetCursorPosCallback(window_, &onCursor);
@@ -96,12 +118,23 @@ Size GlfwWindow::windowSize() const {
 }
 
 float GlfwWindow::contentScale() const {
+#ifdef __EMSCRIPTEN__
+  // The canvas is sized in device pixels (one per canvas pixel), so the panel scales by the ratio.
+  return std::max(1.0f, static_cast<float>(emscripten_get_device_pixel_ratio()));
+#else
   float x = 1, y = 1;
   glfwGetWindowContentScale(window_, &x, &y);
   return x > 0 ? x : 1.0f;
+#endif
 }
 
+#ifdef __EMSCRIPTEN__
+// The page's title is the page's own signal (`eggshade` once drawn, or the error line: README,
+// "The browser"); the scene's name and unsaved mark are in the panel's Scene section.
+void GlfwWindow::setTitle(const std::string&) {}
+#else
 void GlfwWindow::setTitle(const std::string& title) { glfwSetWindowTitle(window_, title.c_str()); }
+#endif
 void GlfwWindow::swapBuffers() { glfwSwapBuffers(window_); }
 void GlfwWindow::waitEvents() { glfwWaitEvents(); }
 void GlfwWindow::waitEvents(double seconds) { glfwWaitEventsTimeout(seconds); }
@@ -139,6 +172,21 @@ void GlfwWindow::onKey(GLFWwindow* w, int key, int scancode, int action, int mod
   KeyEvent e;
   e.repeat = action == GLFW_REPEAT;
   e.mods = modifiers(mods);
+#ifdef __EMSCRIPTEN__
+  // A page cannot close its tab: Esc does not quit there. Emscripten's GLFW has no key names,
+  // but its key codes are the browser's, which already follow the layout's letters.
+  (void)scancode;
+  e.key = Key::Other;
+  if (key == GLFW_KEY_F12) {
+    e.key = Key::F12;
+  } else if (key >= GLFW_KEY_A && key <= GLFW_KEY_Z) {
+    e.key = Key::Character;
+    e.character = static_cast<char>('a' + (key - GLFW_KEY_A));
+  } else if (key >= GLFW_KEY_0 && key <= GLFW_KEY_9) {
+    e.key = Key::Character;
+    e.character = static_cast<char>('0' + (key - GLFW_KEY_0));
+  }
+#else
   if (key == GLFW_KEY_ESCAPE) e.key = Key::Escape;
   else if (key == GLFW_KEY_F12) e.key = Key::F12;
   else {
@@ -157,6 +205,7 @@ void GlfwWindow::onKey(GLFWwindow* w, int key, int scancode, int action, int mod
       e.key = Key::Other;
     }
   }
+#endif
   from(w).events_.push_back(e);
 }
 

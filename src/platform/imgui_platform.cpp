@@ -9,7 +9,32 @@
 
 #include "platform/glfw_window.hpp"
 
+#ifdef __EMSCRIPTEN__
+#include <GLFW/glfw3.h>
+#include <emscripten/html5.h>
+#endif
+
 namespace eggshade {
+
+#ifdef __EMSCRIPTEN__
+namespace {
+
+// Emscripten's GLFW passes the browser's wheel deltas as they are: pixels (or lines, or pages),
+// positive downwards. Desktop GLFW gives steps, positive upwards, and so must the page, for the
+// panel's scrolling and the viewer's zoom alike: the wheel is taken from the browser here, with
+// its unit, and handed to ImGui's callback, which passes it on to the window's (GlfwWindow).
+EM_BOOL onWheel(int, const EmscriptenWheelEvent* event, void* window) {
+  // A notch: Chromium's 100 pixels, Firefox's three lines; a page (rare) is three notches.
+  double perStep = 100;
+  if (event->deltaMode == DOM_DELTA_LINE) perStep = 3;
+  if (event->deltaMode == DOM_DELTA_PAGE) perStep = 1.0 / 3;
+  ImGui_ImplGlfw_ScrollCallback(static_cast<GLFWwindow*>(window), -event->deltaX / perStep,
+                                -event->deltaY / perStep);
+  return EM_TRUE;  // the page neither scrolls nor zooms (Ctrl+wheel is the light's distance)
+}
+
+}  // namespace
+#endif
 
 ImGuiPlatform::ImGuiPlatform(GlfwWindow& window, std::string iniPath) : iniPath_(std::move(iniPath)) {
   IMGUI_CHECKVERSION();
@@ -43,15 +68,26 @@ ImGuiPlatform::ImGuiPlatform(GlfwWindow& window, std::string iniPath) : iniPath_
     ImGui::DestroyContext();
     throw std::runtime_error("Dear ImGui: the GLFW backend failed to start");
   }
+#ifdef __EMSCRIPTEN__
+  glfwSetScrollCallback(window.handle(), nullptr);  // onWheel instead (ImGui keeps the chain)
+  emscripten_set_wheel_callback("#canvas", window.handle(), true, &onWheel);
+#endif
 }
 
 ImGuiPlatform::~ImGuiPlatform() {
+#ifdef __EMSCRIPTEN__
+  emscripten_set_wheel_callback("#canvas", nullptr, true, nullptr);
+#endif
   ImGui_ImplGlfw_Shutdown();
   ImGui::DestroyContext();
 }
 
 void ImGuiPlatform::newFrame() {
   ImGui_ImplGlfw_NewFrame();
+  // ImGui asserts a positive DeltaTime; the backend's is the difference of two glfwGetTime()
+  // readings, which a coarse clock (a browser's) can make zero.
+  ImGuiIO& io = ImGui::GetIO();
+  io.DeltaTime = std::max(io.DeltaTime, 1e-4f);
   ImGui::NewFrame();
 }
 

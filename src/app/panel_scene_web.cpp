@@ -1,0 +1,86 @@
+// The panel's Scene section in the browser, where panel_scene.cpp's paths mean nothing: a scene
+// file is chosen on the user's disk (or dropped on the page; app/web_main.cpp opens it), saved as
+// a download, and shared as a link that carries it (#scene=). The browser build compiles this
+// file instead of panel_scene.cpp (cmake/Web.cmake).
+#include <imgui.h>
+
+#include <utility>
+
+#include "app/page_options.hpp"
+#include "app/panel_widgets.hpp"
+#include "app/viewer_panel.hpp"
+#include "core/scene_json.hpp"
+#include "platform/browser_page.hpp"
+#include "platform/user_files.hpp"
+
+namespace eggshade {
+
+using namespace panel;
+
+namespace {
+
+std::string baseName(const std::string& path) { return path.substr(path.find_last_of('/') + 1); }
+
+LinkView linkView(const ViewOptions& view) {
+  LinkView link;
+  link.termMask = view.terms;
+  link.layout = view.layout;
+  link.left = view.left;
+  link.right = view.right;
+  link.diffGain = view.diffGain;
+  link.language = view.language == Language::Polish ? "pl" : "en";
+  return link;
+}
+
+}  // namespace
+
+void ViewerPanel::saveScene(ViewerState& state, const std::string& path) {
+  try {
+    saveSceneFile(path, state.scene);  // into the page's memory, then handed over as a download
+    fileMessage_ = "saved to " + handOverUserFile(path);
+    state.setSaved(path);
+    fileFailed_ = false;
+  } catch (const std::exception& e) {
+    fileMessage_ = e.what();
+    fileFailed_ = true;
+  }
+}
+
+void ViewerPanel::setScreenshotResult(std::string text, bool failed) {
+  fileMessage_ = std::move(text);
+  fileFailed_ = failed;
+}
+
+void ViewerPanel::sceneSection(ViewerState& state, bool focusPath) {
+  // O: the file chooser at once (the key press lets the page open it).
+  if (focusPath) browser::chooseFile();
+  if (!ImGui::CollapsingHeader("Scene")) return;
+  const std::string name = state.scenePath().empty() ? "scene.json" : baseName(state.scenePath());
+  ImGui::TextWrapped("file: %s%s", state.scenePath().empty() ? "(built-in default)" : name.c_str(),
+                     state.unsaved() ? "  (unsaved changes)" : "");
+  if (ImGui::Button("open... (O)")) browser::chooseFile();
+  help("A scene file from your disk; or drop one on the page.");
+  ImGui::SameLine();
+  if (ImGui::Button("save")) saveScene(state, name);
+  help("Downloads the scene as a file (your browser's downloads).");
+  ImGui::SameLine();
+  if (ImGui::Button("screenshot (F12)")) state.requestScreenshot();
+  help("Downloads what the canvas shows, panel included, as a PNG.");
+  if (ImGui::Button("copy link")) {
+    browser::shareLink(pageLink(browser::pageAddress(), state.scene, linkView(state.view)));
+    fileMessage_ = "the link is under the page (and on the clipboard where the browser allows)";
+    fileFailed_ = false;
+  }
+  help(
+      "A link to this page that carries the scene (#scene=) and the comparison's view: whoever "
+      "opens it sees what you see.");
+  if (!fileMessage_.empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, fileFailed_ ? kErrorColour : kOkColour);
+    ImGui::TextWrapped("%s", fileMessage_.c_str());
+    ImGui::PopStyleColor();
+  }
+  if (ImGui::Button("reset all to defaults")) state.resetAll();
+  help("The built-in default scene and view.");
+}
+
+}  // namespace eggshade

@@ -1,0 +1,210 @@
+// The page through Emscripten's HTML5 API (sizes, the window's resize event) and small JavaScript
+// functions (the address, the status line, files in and out, the clipboard). The page's elements
+// are in platform/browser_shell.html. No `//` comments inside EM_JS: its code is one line.
+#include "platform/browser_page.hpp"
+
+#include <GLFW/glfw3.h>
+#include <emscripten.h>
+#include <emscripten/html5.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <deque>
+
+#include "platform/user_files.hpp"
+
+namespace eggshade::browser {
+namespace {
+
+// The EM_JS bodies are JavaScript, which clang-format would lay out as C++.
+// clang-format off
+// A JavaScript string as a malloc'ed C string (freed by the caller). 0: search, 1: hash, 2: the
+// address without them.
+EM_JS(char*, jsLocationPart, (int part), {
+  const where = window.location;
+  const text = part == 0 ? where.search : part == 1 ? where.hash : where.origin + where.pathname;
+  const size = lengthBytesUTF8(text) + 1;
+  const out = _malloc(size);
+  stringToUTF8(text, out, size);
+  return out;
+});
+
+EM_JS(void, jsShowStatus, (const char* text, int isError), {
+  const status = document.getElementById("status");
+  if (!status) return;
+  status.textContent = UTF8ToString(text);
+  status.className = isError ? "error" : "";
+  status.hidden = status.textContent.length == 0;
+});
+
+/* A file the user gives (chosen or dropped) is written to the working directory of the page's
+   file system under its base name, then announced to eggshade_file_given. */
+EM_JS(void, jsAcceptUserFiles, (), {
+  const give = function(file) {
+    let name = file.name.split("/").pop().split(String.fromCharCode(92)).pop();
+    if (!name || name == "." || name == "..") name = "scene.json";
+    file.arrayBuffer().then(function(bytes) {
+      FS.writeFile(name, new Uint8Array(bytes));
+      ccall("eggshade_file_given", null, ["string"], [name]);
+    }, function(error) { console.error("eggshade: error: " + name + ": cannot be read (" + error + ")"); });
+  };
+  const input = document.getElementById("scene-file");
+  if (input) input.addEventListener("change", function() {
+    if (input.files.length > 0) give(input.files[0]);
+    input.value = "";
+  });
+  const carriesFiles = function(event) {
+    return event.dataTransfer && Array.from(event.dataTransfer.types).includes("Files");
+  };
+  document.addEventListener("dragover", function(event) {
+    if (!carriesFiles(event)) return;
+    event.preventDefault();
+    event.dataTransfer.dropEffect = "copy";
+  });
+  document.addEventListener("drop", function(event) {
+    if (!carriesFiles(event) || event.dataTransfer.files.length == 0) return;
+    event.preventDefault();
+    give(event.dataTransfer.files[0]);
+  });
+});
+
+EM_JS(void, jsChooseFile, (), {
+  const input = document.getElementById("scene-file");
+  if (input) input.click();
+});
+
+EM_JS(void, jsDownload, (const char* path, const char* name, const char* type), {
+  const blob = new Blob([FS.readFile(UTF8ToString(path))], {type: UTF8ToString(type)});
+  const url = URL.createObjectURL(blob);
+  const link = document.createElement("a");
+  link.href = url;
+  link.download = UTF8ToString(name);
+  document.body.appendChild(link);
+  link.click();
+  link.remove();
+  setTimeout(function() { URL.revokeObjectURL(url); }, 60000);
+});
+
+EM_JS(void, jsShareLink, (const char* text), {
+  const link = UTF8ToString(text);
+  const box = document.getElementById("link");
+  const field = document.getElementById("link-text");
+  const note = document.getElementById("link-note");
+  if (!box || !field || !note) return;
+  field.value = link;
+  box.hidden = false;
+  const done = function(copied) {
+    note.textContent = copied ? "Link copied to the clipboard:" : "Copy this link (the browser did not allow the clipboard):";
+    box.dataset.copied = copied ? "1" : "0";
+    if (!copied) field.select();
+  };
+  box.dataset.copied = "";
+  note.textContent = "Copying the link…";
+  if (navigator.clipboard && navigator.clipboard.writeText)
+    navigator.clipboard.writeText(link).then(function() { done(true); }, function() { done(false); });
+  else
+    done(false);
+});
+
+// clang-format on
+
+std::string takeString(char* text) {
+  const std::string out = text ? text : "";
+  std::free(text);
+  return out;
+}
+
+std::deque<std::string>& givenFiles() {
+  static std::deque<std::string> files;
+  return files;
+}
+
+std::string baseName(const std::string& path) { return path.substr(path.find_last_of('/') + 1); }
+
+bool endsWith(const std::string& text, const std::string& end) {
+  return text.size() >= end.size() && text.compare(text.size() - end.size(), end.size(), end) == 0;
+}
+
+}  // namespace
+
+std::string locationSearch() { return takeString(jsLocationPart(0)); }
+std::string locationHash() { return takeString(jsLocationPart(1)); }
+std::string pageAddress() { return takeString(jsLocationPart(2)); }
+void setTitle(const std::string& title) { emscripten_set_window_title(title.c_str()); }
+void showStatus(const std::string& text, bool isError) { jsShowStatus(text.c_str(), isError ? 1 : 0); }
+
+PixelSize windowPixelSize() {
+  double cssWidth = 0, cssHeight = 0;
+  // The canvas's container fills the window (see the page's style sheet).
+  emscripten_get_element_css_size("#stage", &cssWidth, &cssHeight);
+  const double ratio = emscripten_get_device_pixel_ratio();
+  return {std::max(1, static_cast<int>(std::lround(cssWidth * ratio))),
+          std::max(1, static_cast<int>(std::lround(cssHeight * ratio)))};
+}
+
+void resizeCanvas(int width, int height) {
+  // Emscripten's GLFW has one window, the canvas's; it is the current context's.
+  if (GLFWwindow* window = glfwGetCurrentContext()) glfwSetWindowSize(window, width, height);
+  // After the drawing buffer: Emscripten's GLFW clears the CSS size when it sets it.
+  const double ratio = emscripten_get_device_pixel_ratio();
+  emscripten_set_element_css_size("#canvas", width / ratio, height / ratio);
+}
+
+void onWindowResize(std::function<void()> callback) {
+  static std::function<void()> current;  // the browser calls back long after this returns
+  current = std::move(callback);
+  emscripten_set_resize_callback(EMSCRIPTEN_EVENT_TARGET_WINDOW, nullptr, false,
+                                 [](int, const EmscriptenUiEvent*, void*) -> EM_BOOL {
+                                   if (current) current();
+                                   return false;
+                                 });
+}
+
+void runFrameLoop(std::function<bool()> frame) {
+  static std::function<bool()> current;  // the browser calls back long after this returns
+  current = std::move(frame);
+  emscripten_set_main_loop(
+      [] {
+        if (!current()) emscripten_cancel_main_loop();
+      },
+      0, false);  // 0: at the display's rate (requestAnimationFrame)
+}
+
+void acceptUserFiles() { jsAcceptUserFiles(); }
+void chooseFile() { jsChooseFile(); }
+
+std::optional<std::string> takeOpenedFile() {
+  if (givenFiles().empty()) return std::nullopt;
+  std::string name = std::move(givenFiles().front());
+  givenFiles().pop_front();
+  return name;
+}
+
+void download(const std::string& path) {
+  const char* type = endsWith(path, ".png")    ? "image/png"
+                     : endsWith(path, ".json") ? "application/json"
+                                               : "application/octet-stream";
+  jsDownload(path.c_str(), baseName(path).c_str(), type);
+  std::remove(path.c_str());  // the download has its own copy
+}
+
+void shareLink(const std::string& link) { jsShareLink(link.c_str()); }
+
+}  // namespace eggshade::browser
+
+namespace eggshade {
+
+// The browser's user files are downloads (platform/user_files.hpp).
+std::string handOverUserFile(const std::string& path) {
+  browser::download(path);
+  return "your downloads: " + browser::baseName(path);
+}
+
+}  // namespace eggshade
+
+// Called by the page's JavaScript (jsAcceptUserFiles) once a file the user gave is written.
+extern "C" EMSCRIPTEN_KEEPALIVE void eggshade_file_given(const char* name) {
+  eggshade::browser::givenFiles().emplace_back(name);
+}

@@ -1,0 +1,53 @@
+// The browser platform (Emscripten only), beside platform/glfw_window (whose Emscripten build is
+// the page's canvas): the page itself — its address, title and status line, the canvas's size in
+// device pixels, the frame loop the browser drives (requestAnimationFrame instead of a `while`
+// loop), and the user's files: chosen or dropped on the page, and downloads.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+
+namespace eggshade::browser {
+
+// location.search ("?…" or ""), location.hash ("#…" or ""), and the page's address without them.
+std::string locationSearch();
+std::string locationHash();
+std::string pageAddress();
+// document.title.
+void setTitle(const std::string& title);
+// The page's status line under the canvas: empty hides it; an error is shown as one.
+void showStatus(const std::string& text, bool isError);
+
+// The size the canvas would have filling the browser window, in device pixels.
+struct PixelSize {
+  int width = 0, height = 0;
+};
+PixelSize windowPixelSize();
+// Sets the canvas's drawing buffer (the GLFW window's size, which GLFW reports as a resize) to
+// `width`×`height` pixels and its CSS size to that divided by devicePixelRatio, so that one
+// canvas pixel is one device pixel.
+void resizeCanvas(int width, int height);
+// Calls `callback` when the browser window's size changes.
+void onWindowResize(std::function<void()> callback);
+
+// Calls `frame` once per display frame from now on; never returns to the caller's loop (the
+// browser owns it). `frame` returns false to stop.
+void runFrameLoop(std::function<bool()> frame);
+
+// --- the user's files (the page's own files are in memory, in the working directory) -------------
+// Installs the handlers of the page's file input and of files dropped on the page: a file the
+// user gives is written to the working directory under its own name (its base name), and then
+// reported by takeOpenedFile().
+void acceptUserFiles();
+// Opens the browser's file chooser for a scene file (needs a recent click or key press).
+void chooseFile();
+// The name of the next file the user gave, in the working directory; empty when none is waiting.
+std::optional<std::string> takeOpenedFile();
+// Offers the file at `path` as a download named after its base name, then removes it.
+void download(const std::string& path);
+// Puts `link` on the clipboard (where the browser allows it) and shows it under the canvas,
+// selectable, saying whether the copy worked.
+void shareLink(const std::string& link);
+
+}  // namespace eggshade::browser
