@@ -9,8 +9,9 @@ python3-websocket; nothing else.
 
 usage: browser_test.py CASE --site DIR --test-pages DIR --eggshade BIN --image-check BIN
                        --chromium BIN --work DIR
-CASE is a test (ready, matches_render, keys, scene_hash, bad_values, glsl330, shaders) or
-frame_time, a measurement (make bench-web), which asserts nothing.
+CASE is a test (ready, matches_render, keys, compare, panel, files, link, scene_hash, bad_values,
+glsl330, shaders), frame_time, a measurement (make bench-web), which asserts nothing, or figure,
+the README's picture of the page (docs/make-web-figure.sh).
 """
 import argparse
 import base64
@@ -108,6 +109,10 @@ class Browser:
         for domain in ('Page', 'Runtime', 'Log'):
             self.call(domain + '.enable')
         self.call('Emulation.setFocusEmulationEnabled', enabled=True)  # key events without a focused window
+        self.downloads = os.path.join(self.profile, 'downloads')
+        os.makedirs(self.downloads)
+        self.call('Browser.setDownloadBehavior', behavior='allow', downloadPath=self.downloads)
+        self.file_chooser = None  # the backend node of the last file input whose chooser opened
 
     def close(self):
         try:
@@ -139,9 +144,13 @@ class Browser:
             self.console.append((params['type'], text))
         elif method == 'Runtime.exceptionThrown':
             details = params['exceptionDetails']
-            self.console.append(('exception', details.get('exception', {}).get('description', details['text'])))
+            frames = details.get('stackTrace', {}).get('callFrames', [])
+            self.console.append(('exception', details.get('exception', {}).get('description', details['text']) +
+                                 ''.join(' at %s' % f['functionName'] for f in frames[:4])))
         elif method == 'Log.entryAdded':
             self.console.append((params['entry']['level'], params['entry']['text']))
+        elif method == 'Page.fileChooserOpened':
+            self.file_chooser = params['backendNodeId']
 
     def evaluate(self, expression, await_promise=False):
         result = self.call('Runtime.evaluate', expression=expression, returnByValue=True, awaitPromise=await_promise)
@@ -198,6 +207,75 @@ class Browser:
         common = {'key': key, 'code': 'Key' + key.upper(), 'windowsVirtualKeyCode': code, 'nativeVirtualKeyCode': code}
         self.call('Input.dispatchKeyEvent', type='keyDown', text=key, unmodifiedText=key, **common)
         self.call('Input.dispatchKeyEvent', type='keyUp', **common)
+
+    def mouse(self, kind, x, y, button='none', buttons=0, modifiers=0, **extra):
+        self.call('Input.dispatchMouseEvent', type=kind, x=x, y=y, button=button, buttons=buttons,
+                  modifiers=modifiers, clickCount=1 if kind in ('mousePressed', 'mouseReleased') else 0, **extra)
+
+    def click(self, x, y, modifiers=0):
+        """A real left click at (x, y) CSS pixels: the pointer moves there, presses, and releases
+        after a display frame (so that the viewer's frames see the press and then the release)."""
+        self.mouse('mouseMoved', x, y, modifiers=modifiers)
+        self.next_frames(1)
+        self.mouse('mousePressed', x, y, 'left', 1, modifiers)
+        self.next_frames(2)
+        self.mouse('mouseReleased', x, y, 'left', 0, modifiers)
+        self.next_frames(2)
+
+    def wheel(self, x, y, delta_y):
+        """A wheel notch (delta_y > 0: down, Chromium's 100 pixels a notch) with the pointer at (x, y)
+        first, as a user's: the panel scrolls only under the pointer."""
+        self.mouse('mouseMoved', x, y)
+        self.next_frames(1)
+        self.mouse('mouseWheel', x, y, deltaX=0, deltaY=delta_y)
+        self.next_frames(2)
+
+    def items(self):
+        """The panel's widgets in the last frame (eggshade_panel_items), in CSS pixels."""
+        ratio = self.evaluate('devicePixelRatio')
+        items = json.loads(self.evaluate('Module.ccall("eggshade_panel_items", "string", [], [])'))
+        for item in items:
+            for key in ('x', 'y', 'width', 'height'):
+                item[key] /= ratio
+        return items
+
+    def item(self, label):
+        found = [i for i in self.items() if i['label'] == label]
+        check(found, 'the panel has no %r (it has %s)' % (label, sorted({i['label'] for i in self.items()})))
+        return found[0]
+
+    def click_item(self, label, window='eggshade'):
+        """Clicks the panel's widget `label`, scrolling the panel (wheel events over it) until it
+        is in view. ImGui reports a widget scrolled out of view only when it is a header: one that
+        is not listed is looked for downwards, then upwards once the panel's end is reached."""
+        down, turned = True, False
+        for _ in range(80):
+            items = self.items()
+            found = [i for i in items if i['label'] == label]
+            if found and found[0]['visible']:
+                item = found[0]
+                self.click(item['x'] + min(item['width'] / 2, 40), item['y'] + item['height'] / 2)
+                return
+            shown = [i for i in items if i['window'] == window and i['visible']]
+            check(shown, 'the %s window shows no widget' % window)
+            if found:
+                down = found[0]['y'] > shown[0]['y']
+            # Three notches a step: less than the panel's height, so no widget is passed over unseen.
+            self.wheel(shown[0]['x'] + 20, shown[0]['y'] + 5, 300 if down else -300)
+            if not found and [(i['label'], i['y']) for i in self.items() if i['visible']] == \
+                    [(i['label'], i['y']) for i in items if i['visible']]:
+                check(not turned, 'the panel has no %r anywhere' % label)
+                down, turned = not down, True  # the end: the other way
+        raise Failure('%r did not scroll into view' % label)
+
+    def download(self, name, timeout=30):
+        """The path of the downloaded file `name` once complete."""
+        path = os.path.join(self.downloads, name)
+        deadline = time.time() + timeout
+        while not os.path.exists(path):
+            check(time.time() < deadline, 'no download %s (the downloads: %s)' % (name, os.listdir(self.downloads)))
+            time.sleep(0.1)
+        return path
 
     def problems(self):
         """Console errors and warnings (WebGL reports its errors as warnings)."""
@@ -272,9 +350,17 @@ class Session:
 
 
 def case_ready(s):
-    s.expect_ready('?width=640&height=400')
-    check(s.browser.evaluate('[canvas.width, canvas.height]') == [640, 400], 'the canvas is not 640x400')
+    # The whole viewer: the panel with its sections, beside the egg.
+    s.expect_ready('?width=1280&height=800')
+    check(s.browser.evaluate('[canvas.width, canvas.height]') == [1280, 800], 'the canvas is not 1280x800')
     check(s.browser.evaluate('document.getElementById("status").hidden'), 'the status line still shows')
+    labels = {i['label'] for i in s.browser.items() if i['window'] == 'eggshade'}
+    for section in ('Lessons', 'Shading', 'Comparison', 'Probe', 'Material', 'Lights', 'Camera', 'Scene', 'Stats'):
+        check(section in labels, 'the panel has no %s section (it has %s)' % (section, sorted(labels)))
+    s.browser.screenshot(s.path('ready-panel.png'), 1280, 800)
+    # Without the panel (?panel=0) the canvas shows the egg alone.
+    s.expect_ready('?width=640&height=400&panel=0')
+    check(s.browser.items() == [], 'the panel shows with ?panel=0: %s' % s.browser.items())
     renderer = s.browser.evaluate('(() => { const gl = document.createElement("canvas").getContext("webgl2");'
                                   ' const info = gl.getExtension("WEBGL_debug_renderer_info");'
                                   ' return gl.getParameter(info.UNMASKED_RENDERER_WEBGL); })()')
@@ -288,20 +374,33 @@ def case_ready(s):
 
 
 def case_matches_render(s):
+    # The panel hidden (?panel=0): the egg is framed in the whole canvas, as render frames it.
     for label, query, options in [('default', 'width=640&height=400', []),
                                   ('gouraud-n12', 'width=640&height=400&shading=gouraud&subdivisions=12',
                                    ['--shading', 'gouraud', '--subdivisions', '12']),
                                   ('specular-terms', 'width=480&height=300&terms=specular&specular=phong&samples=1',
                                    ['--terms', 'specular', '--specular', 'phong', '--samples', '1'])]:
         width, height = (640, 400) if 'width=640' in query else (480, 300)
-        s.expect_ready('?' + query)
+        s.expect_ready('?panel=0&' + query)
         actual = s.browser.screenshot(s.path(label + '-page.png'), width, height)
         reference = s.render(label + '-render.png', '--width', str(width), '--height', str(height), *options)
         s.expect_match(reference, actual, label)
 
 
+def wait_stats(s, what, done, timeout=10):
+    """Waits until done(stats) (the page's eggshade_frame_stats) after a new frame."""
+    deadline = time.time() + timeout
+    while True:
+        stats = s.browser.stats()
+        if done(stats):
+            s.browser.next_frames(2)
+            return stats
+        check(time.time() < deadline, '%s: the page did not change (%s)' % (what, stats))
+        time.sleep(0.05)
+
+
 def case_keys(s):
-    s.expect_ready('?width=640&height=400&subdivisions=12')
+    s.expect_ready('?panel=0&width=640&height=400&subdivisions=12')
     shots = {'phong': s.browser.screenshot(s.path('keys-start.png'), 640, 400)}
     for key, shading in [('g', 'gouraud'), ('f', 'flat'), ('p', 'phong')]:
         drawn = s.browser.stats()['drawn']
@@ -324,6 +423,189 @@ def case_keys(s):
     check(not s.browser.problems(), 'console errors or warnings: %s' % s.browser.problems())
 
 
+def case_compare(s):
+    # C: two eggs side by side, as `render --layout side` draws them; C again: one egg.
+    s.expect_ready('?panel=0&width=640&height=400')
+    one = s.browser.screenshot(s.path('compare-single.png'), 640, 400)
+    s.browser.press('c')
+    wait_stats(s, 'key C', lambda st: st['layout'] == 'side')
+    two = s.browser.screenshot(s.path('compare-side-page.png'), 640, 400)
+    reference = s.render('compare-side-render.png', '--width', '640', '--height', '400', '--layout', 'side')
+    s.expect_match(reference, two, 'key C (side by side)')
+    changed = s.compare(one, two, 'key C against one egg', threshold=16, diff=s.path('compare-vs-single-diff.png'))
+    print('key C: %.1f %% of the single egg changed by more than 16' % (100 * changed['share_over']))
+    check(changed['share_over'] >= MIN_SHARE_CHANGED, 'key C did not change the picture: %s' % changed)
+    s.browser.press('c')
+    wait_stats(s, 'key C again', lambda st: st['layout'] == 'single')
+    s.expect_match(s.render('compare-single-render.png', '--width', '640', '--height', '400'),
+                   s.browser.screenshot(s.path('compare-back-page.png'), 640, 400), 'key C again (one egg)')
+    check(not s.browser.problems(), 'console errors or warnings: %s' % s.browser.problems())
+
+
+def case_panel(s):
+    # The panel through real mouse events, as a user clicks it; each click must change the egg.
+    s.expect_ready('?width=1280&height=800&subdivisions=12')
+    shots = [s.browser.screenshot(s.path('panel-0-start.png'), 1280, 800)]
+
+    def changed_since(label):
+        shot = s.browser.screenshot(s.path('panel-%d-%s.png' % (len(shots), label.replace(' ', '-'))), 1280, 800)
+        d = s.compare(shots[-1], shot, label, threshold=16, diff=shot.replace('.png', '-diff.png'))
+        print('%s: %.1f %% of the egg changed by more than 16' % (label, 100 * d['share_over']))
+        check(d['share_over'] >= MIN_SHARE_CHANGED, '%s did not change the egg: %s' % (label, d))
+        shots.append(shot)
+
+    s.browser.click_item('Gouraud')  # the Shading section's radio button
+    wait_stats(s, 'the Gouraud radio button', lambda st: st['shading'] == 'gouraud')
+    changed_since('Gouraud radio')
+    s.browser.click_item('Comparison')  # a closed header opens
+    check(s.browser.item('Comparison')['open'], 'the Comparison header did not open')
+    s.browser.click_item('side by side (C)')
+    wait_stats(s, 'the side by side radio button', lambda st: st['layout'] == 'side')
+    changed_since('side by side radio')
+    s.browser.click_item('single view')
+    wait_stats(s, 'the single view radio button', lambda st: st['layout'] == 'single')
+    shots.append(s.browser.screenshot(s.path('panel-single-again.png'), 1280, 800))
+    # A lesson sets up its scene: 4, Gouraud's lost highlight, is a coarse Gouraud/Phong comparison.
+    lesson = next(i['label'] for i in s.browser.items() if i['label'].startswith('4. '))
+    s.browser.click_item(lesson)
+    wait_stats(s, 'lesson 4', lambda st: st['layout'] != 'single' or st['subdivisions'] != 12)
+    changed_since('lesson 4')
+    s.browser.click_item('leave the lesson (the scene before it comes back)')
+    wait_stats(s, 'leaving the lesson', lambda st: st['layout'] == 'single' and st['subdivisions'] == 12)
+    # A left drag over the egg orbits the camera; one over the panel does not.
+    before = s.browser.stats()['scene']['camera']
+    panel = s.browser.item('Shading')
+    s.browser.mouse('mouseMoved', panel['x'] + 150, panel['y'] + 60)
+    s.browser.mouse('mousePressed', panel['x'] + 150, panel['y'] + 60, 'left', 1)
+    s.browser.next_frames(2)
+    s.browser.mouse('mouseMoved', panel['x'] + 250, panel['y'] + 70, 'left', 1)
+    s.browser.mouse('mouseReleased', panel['x'] + 250, panel['y'] + 70, 'left', 0)
+    s.browser.next_frames(3)
+    check(s.browser.stats()['scene']['camera'] == before, 'a drag on the panel moved the camera')
+    s.browser.mouse('mouseMoved', 800, 400)
+    s.browser.mouse('mousePressed', 800, 400, 'left', 1)
+    s.browser.next_frames(2)
+    for x in range(810, 900, 10):
+        s.browser.mouse('mouseMoved', x, 400, 'left', 1)
+        s.browser.next_frames(1)
+    s.browser.mouse('mouseReleased', 900, 400, 'left', 0)
+    after = wait_stats(s, 'a left drag over the egg', lambda st: st['scene']['camera'] != before)['scene']['camera']
+    print('left drag over the egg: camera azimuth %s -> %s' % (before['azimuth'], after['azimuth']))
+    changed_since('left drag')
+    check(not s.browser.problems(), 'console errors or warnings: %s' % s.browser.problems())
+
+
+def case_files(s):
+    # Open through the panel's button and the browser's file chooser, as a user does.
+    s.browser.call('Page.setInterceptFileChooserDialog', enabled=True)
+    s.expect_ready('?width=1280&height=800')
+    scene_file = s.path('gold.json')
+    with open(scene_file, 'w') as f:
+        json.dump(SCENE, f)
+
+    def choose(path):
+        s.browser.file_chooser = None
+        if not s.browser.item('Scene')['open']:
+            s.browser.click_item('Scene')
+        s.browser.click_item('open... (O)')
+        deadline = time.time() + 10
+        while s.browser.file_chooser is None:
+            check(time.time() < deadline, 'the open... button opened no file chooser')
+            s.browser.evaluate('1')  # lets the protocol's events arrive
+            time.sleep(0.05)
+        s.browser.call('DOM.setFileInputFiles', files=[path], backendNodeId=s.browser.file_chooser)
+
+    choose(scene_file)
+    stats = wait_stats(s, 'opening gold.json', lambda st: st['scene_file'] == 'gold.json')
+    check(stats['notice'] == 'opened gold.json' and not stats['unsaved'], 'after the open: %s' % stats)
+    check(stats['scene']['material']['shininess'] == SCENE['material']['shininess'], 'not the file\'s scene: %s' % stats)
+    # A bad file: the command line's message (with the file's name), and the scene stays.
+    bad = s.path('bad-range.json')
+    with open(bad, 'w') as f:
+        json.dump({"camera": {"elevation": 95}}, f)
+    expected = s.command_line_error('render', '--scene', bad, '--output', s.path('never.png'))
+    choose(bad)
+    stats = wait_stats(s, 'opening bad-range.json', lambda st: st['notice'] != 'opened gold.json')
+    print('a bad file: %s' % stats['notice'])
+    check('eggshade: error: ' + stats['notice'] == expected.replace(bad, 'bad-range.json'),
+          'the panel says %r, the command line %r' % (stats['notice'], expected))
+    check(stats['scene_file'] == 'gold.json', 'the bad file replaced the scene: %s' % stats)
+    # Save: the scene as a download, which the command line reads back as the same scene.
+    s.browser.press('g')
+    wait_stats(s, 'key G', lambda st: st['unsaved'])
+    s.browser.click_item('save')
+    saved = s.browser.download('gold.json')
+    stats = wait_stats(s, 'save', lambda st: not st['unsaved'])
+    out = subprocess.run([s.args.eggshade, 'render', '--scene', saved, '--output', s.path('saved.png'),
+                          '--width', '64', '--height', '64'], capture_output=True, text=True)
+    check(out.returncode == 0, 'the saved scene does not render: %s' % out.stderr)
+    with open(saved) as f:
+        check(json.load(f) == stats['scene'], 'the download is not the page\'s scene')
+    check(stats['scene']['shading'] == 'gouraud', 'the saved scene lost the change')
+    # The screenshot: a PNG download of what the canvas shows, panel included.
+    s.browser.click_item('screenshot (F12)')
+    deadline = time.time() + 20
+    while not [n for n in os.listdir(s.browser.downloads) if n.startswith('eggshade-') and n.endswith('.png')]:
+        check(time.time() < deadline, 'no screenshot download: %s' % os.listdir(s.browser.downloads))
+        time.sleep(0.1)
+    time.sleep(0.5)
+    name = [n for n in os.listdir(s.browser.downloads) if n.startswith('eggshade-') and n.endswith('.png')][0]
+    shot = s.browser.screenshot(s.path('files-canvas.png'), 1280, 800)
+    d = s.compare(shot, s.browser.download(name), 'the screenshot download against the canvas', threshold=16,
+                  diff=s.path('files-screenshot-diff.png'))
+    print('screenshot download %s against the canvas: mean %.3f, over 16: %.3f %%' % (name, d['mean'], 100 * d['share_over']))
+    check(d['mean'] <= MAX_MEAN and d['share_over'] <= 0.01, 'the downloaded screenshot is not the canvas: %s' % d)
+    # A file dropped on the page opens the same way.
+    other = dict(SCENE, egg={"subdivisions": 30})
+    s.browser.evaluate('''(() => { const data = new DataTransfer();
+        data.items.add(new File([%s], "dropped.json", {type: "application/json"}));
+        canvas.dispatchEvent(new DragEvent("dragover", {dataTransfer: data, bubbles: true, cancelable: true}));
+        canvas.dispatchEvent(new DragEvent("drop", {dataTransfer: data, bubbles: true, cancelable: true})); })()'''
+                       % json.dumps(json.dumps(other)))
+    stats = wait_stats(s, 'a dropped file', lambda st: st['scene_file'] == 'dropped.json')
+    check(stats['subdivisions'] == 30, 'the dropped scene did not open: %s' % stats)
+    check(not s.browser.problems(), 'console errors or warnings: %s' % s.browser.problems())
+
+
+def case_link(s):
+    # "copy link": the link carries the scene and the view; opening it shows the same egg.
+    origin = s.base.rstrip('/')
+    s.browser.call('Browser.grantPermissions', origin=origin,
+                   permissions=['clipboardReadWrite', 'clipboardSanitizedWrite'])
+    s.expect_ready('?width=1280&height=800&subdivisions=14')
+    for key in ('g', 'c'):
+        s.browser.press(key)
+    stats = wait_stats(s, 'keys G and C', lambda st: st['layout'] == 'side')
+    if not s.browser.item('Scene')['open']:
+        s.browser.click_item('Scene')
+    s.browser.click_item('copy link')
+    deadline = time.time() + 10
+    while s.browser.evaluate('document.getElementById("link").dataset.copied') == '':
+        check(time.time() < deadline, 'the link box did not show')
+        time.sleep(0.1)
+    link = s.browser.evaluate('document.getElementById("link-text").value')
+    copied = s.browser.evaluate('document.getElementById("link").dataset.copied') == '1'
+    clipboard = s.browser.evaluate('navigator.clipboard.readText()', await_promise=True) if copied else None
+    print('copy link (%s): %s' % ('on the clipboard' if copied else 'the clipboard refused', link[:120] + '...'))
+    check(clipboard is None or clipboard == link, 'the clipboard has %r, the box %r' % (clipboard, link))
+    check(link.startswith(s.base) and '#scene=' in link and 'layout=side' in link, 'not a link to the page: %s' % link)
+    page, fragment = link.split('#', 1)
+    text = base64.urlsafe_b64decode(fragment[len('scene='):] + '=' * (-len(fragment[len('scene='):]) % 4)).decode()
+    check(json.loads(text) == stats['scene'], 'the link\'s scene is not the page\'s')
+    scene_file = s.path('link.json')
+    with open(scene_file, 'w') as f:
+        f.write(text)
+    # The link reproduces the scene: opened (panel off, a fixed size), the egg is render's.
+    query = page[len(s.base):]
+    s.expect_ready(query + ('&' if '?' in query else '?') + 'panel=0&width=640&height=400#' + fragment)
+    opened = s.browser.stats()
+    check(opened['layout'] == 'side' and opened['scene'] == stats['scene'], 'the link opened %s' % opened)
+    s.expect_match(s.render('link-render.png', '--scene', scene_file, '--width', '640', '--height', '400',
+                            '--layout', 'side'),
+                   s.browser.screenshot(s.path('link-page.png'), 640, 400), 'the link', 'gouraud')
+    check(not s.browser.problems(), 'console errors or warnings: %s' % s.browser.problems())
+
+
 SCENE = {"specular": "phong", "egg": {"subdivisions": 16},
          "material": {"ambient": [0.33, 0.22, 0.03], "diffuse": [0.78, 0.57, 0.11], "specular": [0.99, 0.94, 0.81],
                       "emission": [0.05, 0.02, 0], "shininess": 27.9},
@@ -340,12 +622,12 @@ def case_scene_hash(s):
     scene_file = s.path('scene.json')
     with open(scene_file, 'w') as f:
         json.dump(SCENE, f)
-    s.expect_ready('?width=480&height=300' + scene_hash(json.dumps(SCENE)))
+    s.expect_ready('?panel=0&width=480&height=300' + scene_hash(json.dumps(SCENE)))
     actual = s.browser.screenshot(s.path('scene-page.png'), 480, 300)
     s.expect_match(s.render('scene-render.png', '--scene', scene_file, '--width', '480', '--height', '300'),
                    actual, '#scene')
     # The query's options override the scene, as the command line's override the file.
-    s.expect_ready('?width=480&height=300&shading=flat' + scene_hash(json.dumps(SCENE)))
+    s.expect_ready('?panel=0&width=480&height=300&shading=flat' + scene_hash(json.dumps(SCENE)))
     actual = s.browser.screenshot(s.path('scene-flat-page.png'), 480, 300)
     s.expect_match(s.render('scene-flat-render.png', '--scene', scene_file, '--width', '480', '--height', '300',
                             '--shading', 'flat'), actual, '#scene + ?shading=flat', 'flat')
@@ -392,7 +674,7 @@ def case_glsl330(s):
     # The same page, its shaders left as desktop GLSL: it must fail, with the compiler's message.
     title = s.browser.open(s.base + 'test-pages/glsl330.html?width=64&height=64')
     print('glsl330 page: %s' % title)
-    check(title.startswith('eggshade: error: phong.vert: GLSL compile error'), 'not a compile error: %s' % title)
+    check(title.startswith('eggshade: error: ') and '.vert: GLSL compile error' in title, 'not a compile error: %s' % title)
     log = '\n'.join(text for _, text in s.browser.console)
     check('version' in log.lower(), 'the compiler log does not mention the version: %s' % log)
     print('compiler log:', [line for line in log.split('\n') if 'version' in line.lower()][0])
@@ -413,8 +695,9 @@ def case_frame_time(s):
     """Not a test: the page's frame time at the bench's default size, next to `eggshade bench`."""
     results = []
     # The bench's default size and scene (N = 64, 4x MSAA), then one thing changed at a time.
-    for query in ['width=1280&height=800', 'width=1280&height=800&shading=gouraud',
-                  'width=1280&height=800&samples=1', 'width=640&height=400']:
+    for query in ['panel=0&width=1280&height=800', 'panel=0&width=1280&height=800&shading=gouraud',
+                  'panel=0&width=1280&height=800&samples=1', 'panel=0&width=640&height=400',
+                  'width=1280&height=800']:
         s.expect_ready('?' + query)
         s.browser.next_frames(10)
         intervals = s.browser.evaluate('''new Promise(done => {
@@ -427,12 +710,19 @@ def case_frame_time(s):
         stats['raf_interval_ms_median'] = intervals[len(intervals) // 2]
         stats['raf_interval_ms_p95'] = intervals[int(0.95 * (len(intervals) - 1) + 0.5)]
         bench = subprocess.run([s.args.eggshade, 'bench', '--frames', '120'] +
-                               [p for kv in query.split('&') for p in ('--' + kv.split('=')[0], kv.split('=')[1])],
+                               [p for kv in query.split('&') if not kv.startswith('panel=')
+                                for p in ('--' + kv.split('=')[0], kv.split('=')[1])],
                                capture_output=True, text=True)
         results.append({'page': stats, 'eggshade_bench': json.loads(bench.stdout)})
     print(json.dumps(results, indent=1))
     with open(s.path('frame-time.json'), 'w') as f:
         json.dump(results, f, indent=1)
+
+
+def case_figure(s):
+    """Not a test: the README's picture of the page (docs/make-web-figure.sh copies it)."""
+    s.expect_ready('?width=1280&height=800&layout=side')
+    s.browser.screenshot(s.path('web-page.png'), 1280, 800)
 
 
 CASES = {name[len('case_'):]: f for name, f in globals().items() if name.startswith('case_')}
