@@ -36,6 +36,7 @@ endif()
 
 include(cmake/Dependencies.cmake)
 include(cmake/EmbedShaders.cmake)
+include(cmake/BuildInfo.cmake)  # version, commit, where the installed data lie: src/app's build_info.cpp
 
 # --- The layers, each a library of its own folder, depending one way: core <- gl <- app, and
 # platform <- app (docs/architecture.md) -------------------------------------------------------
@@ -57,3 +58,6 @@ option(EGGSHADE_BUILD_BENCH "Build the benchmarks (make bench; needs libbenchmar
 if(EGGSHADE_BUILD_BENCH AND EGGSHADE_BUILD_TESTS)
   add_subdirectory(bench)
 endif()
+
+# What `cmake --install` installs, and the Debian package of it (`make package`).
+include(cmake/Install.cmake)

@@ -6,6 +6,7 @@ set(EGGSHADE_WEB_SITE ${CMAKE_BINARY_DIR}/.. CACHE PATH "Where the page's files 
 get_filename_component(EGGSHADE_WEB_SITE ${EGGSHADE_WEB_SITE} ABSOLUTE)
 
 include(${CMAKE_CURRENT_LIST_DIR}/EmbedShaders.cmake)
+include(${CMAKE_CURRENT_LIST_DIR}/BuildInfo.cmake)  # the version line of cli.cpp (app/build_info.hpp)
 
 # Debian's Emscripten quirks, for every compile and link even when `cmake --build` is run by
 # hand: its JS optimiser needs Debian's node modules (acorn) on NODE_PATH, and emcc must run
@@ -76,18 +77,20 @@ set(web_link_options
   -sALLOW_MEMORY_GROWTH=1 -sENVIRONMENT=web
   -sEXPORTED_RUNTIME_METHODS=ccall  # for eggshade_frame_stats() and the other hooks of web_main.cpp
   -sMINIFY_HTML=0  # Debian's emcc fails in minify_html at -O1 and above
-  --shell-file ${PROJECT_SOURCE_DIR}/src/platform/browser_shell.html)
+  --shell-file ${PROJECT_SOURCE_DIR}/src/platform/browser_shell.html
+  # The example scenes, where app/data_paths.cpp looks for them (XDG_DATA_DIRS's default).
+  --embed-file ${PROJECT_SOURCE_DIR}/assets/scenes@/usr/share/eggshade/scenes)
 
 # The viewer and the page's parts but its entry point: the app's viewer files as the desktop
 # builds them (src/app/CMakeLists.txt), the panel's Scene section for the browser instead of
 # panel_scene.cpp, the address's options; the GLFW window (Emscripten's GLFW), ImGui's platform
 # side and the page (platform/browser_page.cpp). Not the headless commands (EGL) nor the heap policy.
-set(web_app_sources cli.cpp controls.cpp error_curve.cpp errors.cpp layout_log.cpp lessons.cpp page_options.cpp
+set(web_app_sources cli.cpp controls.cpp data_paths.cpp error_curve.cpp errors.cpp frame_timings.cpp layout_log.cpp lessons.cpp page_options.cpp
     panel_comparison.cpp panel_lights.cpp panel_probe.cpp panel_scene_web.cpp panel_widgets.cpp probe_json.cpp
     probe_tracker.cpp scene_decorations.cpp shader_watcher.cpp typed_values.cpp viewer.cpp viewer_config.cpp
     viewer_panel.cpp viewer_presets.cpp viewer_state.cpp)
 list(TRANSFORM web_app_sources PREPEND ${PROJECT_SOURCE_DIR}/src/app/)
-add_library(eggshade_web_app STATIC ${web_app_sources} ${PROJECT_SOURCE_DIR}/src/platform/glfw_window.cpp
+add_library(eggshade_web_app STATIC ${web_app_sources} ${EGGSHADE_BUILD_INFO_SOURCE} ${PROJECT_SOURCE_DIR}/src/platform/glfw_window.cpp
             ${PROJECT_SOURCE_DIR}/src/platform/imgui_platform.cpp ${PROJECT_SOURCE_DIR}/src/platform/browser_page.cpp)
 target_link_libraries(eggshade_web_app PUBLIC eggshade_web_core)
 

@@ -4,6 +4,8 @@ add_library(eggshade_app STATIC
   cli.cpp
   commands.cpp
   controls.cpp
+  data_paths.cpp
+  ${EGGSHADE_BUILD_INFO_SOURCE}
   error_curve.cpp
   errors.cpp
   lessons.cpp
@@ -17,6 +19,7 @@ target_link_libraries(eggshade_app PUBLIC eggshade_core eggshade_gl eggshade_pla
                       PRIVATE eggshade_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)
 if(EGGSHADE_HAVE_VIEWER)
   target_sources(eggshade_app PRIVATE
+    frame_timings.cpp
     layout_log.cpp
     panel_comparison.cpp
     panel_lights.cpp

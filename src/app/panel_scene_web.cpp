@@ -4,8 +4,10 @@
 // file instead of panel_scene.cpp (cmake/Web.cmake).
 #include <imgui.h>
 
+#include <filesystem>
 #include <utility>
 
+#include "app/data_paths.hpp"
 #include "app/page_options.hpp"
 #include "app/panel_widgets.hpp"
 #include "app/viewer_panel.hpp"
@@ -34,6 +36,16 @@ LinkView linkView(const ViewOptions& view) {
 
 }  // namespace
 
+void ViewerPanel::openScene(ViewerState& state, const std::string& path) {
+  if (auto error = state.openFile(path)) {
+    fileMessage_ = *error;  // one line: FILE: FIELD: what is allowed; the current scene stays
+    fileFailed_ = true;
+  } else {
+    fileMessage_ = "opened " + baseName(path);
+    fileFailed_ = false;
+  }
+}
+
 void ViewerPanel::saveScene(ViewerState& state, const std::string& path) {
   try {
     saveSceneFile(path, state.scene);  // into the page's memory, then handed over as a download
@@ -58,6 +70,14 @@ void ViewerPanel::sceneSection(ViewerState& state, bool focusPath) {
   const std::string name = state.scenePath().empty() ? "scene.json" : baseName(state.scenePath());
   ImGui::TextWrapped("file: %s%s", state.scenePath().empty() ? "(built-in default)" : name.c_str(),
                      state.unsaved() ? "  (unsaved changes)" : "");
+  // The example scenes are part of the page (cmake/Web.cmake embeds them); Save downloads a copy.
+  if (ImGui::BeginCombo("examples", nullptr, ImGuiComboFlags_NoPreview)) {
+    if (ImGui::IsWindowAppearing()) examples_ = exampleScenes();
+    if (examples_.empty()) ImGui::TextDisabled("no example scenes in this page");
+    for (const std::filesystem::path& f : examples_)
+      if (ImGui::Selectable(f.stem().string().c_str())) openScene(state, f.string());
+    ImGui::EndCombo();
+  }
   if (ImGui::Button("open... (O)")) browser::chooseFile();
   help("A scene file from your disk; or drop one on the page.");
   ImGui::SameLine();

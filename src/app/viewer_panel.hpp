@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <utility>
@@ -24,8 +25,8 @@ struct PanelStats {
   int framebufferWidth = 0, framebufferHeight = 0;
   int samples = 0;  // MSAA of the window, 0: off
   bool debugContext = false;
-  std::string shaderDirectory;  // --shaders DIR (watched), empty: the embedded shaders
-  std::string shaderLog;        // the last failed reload's compiler log; empty once it compiles
+  std::string shaderDirectory;                // --shaders DIR (watched), empty: the embedded shaders
+  std::string shaderLog;                      // the last failed reload's compiler log; empty once it compiles
   std::optional<DifferenceStats> difference;  // of the difference view, when it is shown
 };
 
@@ -76,6 +77,7 @@ class ViewerPanel {
   bool fileFailed_ = false;
   bool showFileMessage_ = false;
   bool recentChanged_ = false;
+  std::vector<std::filesystem::path> examples_;  // listed when the Examples combo opens
   std::optional<ScreenRect> panelRect_, probeRect_;
 };
 

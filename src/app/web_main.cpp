@@ -23,7 +23,7 @@
 #include "core/egg.hpp"
 #include "core/frame_plan.hpp"
 #include "core/scene_json.hpp"
-#include "gl/framebuffer_read.hpp"
+#include "gl/gl.hpp"
 #include "gl/offscreen_target.hpp"
 #include "gl/program.hpp"
 #include "gl/renderer.hpp"
@@ -74,9 +74,9 @@ class WebPage {
     if (timed && session_.framesDrawn() > drawnBefore) {
       // As `eggshade bench`, a frame's time includes its completion. WebGL's glFinish returns
       // before the GPU process has drawn; reading a pixel back waits for it.
-      int rgb[3];
-      const Size size = session_.framebufferSize();
-      readPixel(FrameTarget{0, size.width, size.height, 0}, 0, 0, rgb);
+      std::uint8_t pixel[4];
+      glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+      glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, pixel);
       frameMs_.push_back(emscripten_get_now() - now);
       --framesToTime_;
     }
