@@ -157,6 +157,14 @@ void OffscreenTarget::blitResolvedTo(GLuint framebuffer) {
   glDisable(GL_SCISSOR_TEST);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, resolveFramebuffer_.get());
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
+  // The destination is cleared before the copy covers it. A WebGL canvas (preserveDrawingBuffer
+  // false) is cleared lazily, by the browser, at the first clear, draw or read of each frame, and
+  // Chromium does not count a blit as one: the panel drawn after the blit would first clear the
+  // copied scene away (a black scene under the panel). A whole clear is cheap where the copy
+  // follows it (a software rasteriser marks its tiles).
+  glClearColor(0, 0, 0, 1);
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  glClear(GL_COLOR_BUFFER_BIT);
   glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
