@@ -47,13 +47,14 @@ target_compile_definitions(eggshade_web_flags INTERFACE GLM_FORCE_XYZW_ONLY EGGS
 # initialises it with "#version 300 es"). With its test-engine hooks, which
 # platform/imgui_items.cpp implements: where the panel's widgets are, for scripts and the tests.
 set(EGGSHADE_IMGUI_SOURCES ${PROJECT_SOURCE_DIR}/.cache/imgui-1.86 CACHE PATH "Dear ImGui's core sources (make deps)")
-if(NOT EXISTS ${EGGSHADE_IMGUI_SOURCES}/imgui.cpp)
+if(NOT EXISTS ${EGGSHADE_IMGUI_SOURCES}/imgui.cpp OR NOT EXISTS ${EGGSHADE_IMGUI_SOURCES}/imgui_stdlib.cpp)
   message(FATAL_ERROR "eggshade web: Dear ImGui's core sources are not in ${EGGSHADE_IMGUI_SOURCES} (run make deps)")
 endif()
 set(imgui_backends /usr/share/doc/libimgui-dev/examples/backends)
 add_library(eggshade_web_imgui STATIC
   ${EGGSHADE_IMGUI_SOURCES}/imgui.cpp ${EGGSHADE_IMGUI_SOURCES}/imgui_draw.cpp
   ${EGGSHADE_IMGUI_SOURCES}/imgui_tables.cpp ${EGGSHADE_IMGUI_SOURCES}/imgui_widgets.cpp
+  ${EGGSHADE_IMGUI_SOURCES}/imgui_stdlib.cpp
   ${imgui_backends}/imgui_impl_glfw.cpp ${imgui_backends}/imgui_impl_opengl3.cpp
   ${PROJECT_SOURCE_DIR}/src/platform/imgui_items.cpp)
 target_include_directories(eggshade_web_imgui SYSTEM PUBLIC ${debian_headers}/imgui ${debian_headers}/imgui/backends)
@@ -79,16 +80,21 @@ set(web_link_options
   -sMINIFY_HTML=0  # Debian's emcc fails in minify_html at -O1 and above
   --shell-file ${PROJECT_SOURCE_DIR}/src/platform/browser_shell.html
   # The example scenes, where app/data_paths.cpp looks for them (XDG_DATA_DIRS's default).
-  --embed-file ${PROJECT_SOURCE_DIR}/assets/scenes@/usr/share/eggshade/scenes)
+  "SHELL:--embed-file ${PROJECT_SOURCE_DIR}/assets/scenes@/usr/share/eggshade/scenes"
+  # The panel's fonts (fonts-dejavu-core), where platform/imgui_platform.cpp looks without fontconfig.
+  # SHELL: keeps each option with its file (CMake folds repeated options together otherwise).
+  "SHELL:--embed-file /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf@/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf"
+  "SHELL:--embed-file /usr/share/fonts/truetype/dejavu/DejaVuSansMono.ttf@/usr/share/fonts/truetype/dejavu/DejaVuSansMono.ttf")
 
 # The viewer and the page's parts but its entry point: the app's viewer files as the desktop
 # builds them (src/app/CMakeLists.txt), the panel's Scene section for the browser instead of
 # panel_scene.cpp, the address's options; the GLFW window (Emscripten's GLFW), ImGui's platform
 # side and the page (platform/browser_page.cpp). Not the headless commands (EGL) nor the heap policy.
-set(web_app_sources cli.cpp controls.cpp data_paths.cpp error_curve.cpp errors.cpp frame_timings.cpp layout_log.cpp lessons.cpp page_options.cpp
-    panel_comparison.cpp panel_lights.cpp panel_probe.cpp panel_scene_web.cpp panel_widgets.cpp probe_json.cpp
-    probe_tracker.cpp scene_decorations.cpp shader_watcher.cpp typed_values.cpp viewer.cpp viewer_config.cpp
-    viewer_panel.cpp viewer_presets.cpp viewer_state.cpp)
+set(web_app_sources cli.cpp controls.cpp data_paths.cpp error_curve.cpp errors.cpp file_browser.cpp frame_timings.cpp
+    layout_log.cpp lessons.cpp light_rigs.cpp page_options.cpp panel_comparison.cpp panel_dialogs.cpp panel_files.cpp
+    panel_lights.cpp panel_menu.cpp panel_probe.cpp panel_scene_web.cpp panel_toasts.cpp panel_widgets.cpp probe_json.cpp
+    probe_tracker.cpp scene_decorations.cpp shader_watcher.cpp toasts.cpp typed_values.cpp undo_history.cpp viewer.cpp
+    viewer_commands.cpp viewer_config.cpp viewer_panel.cpp viewer_presets.cpp viewer_state.cpp)
 list(TRANSFORM web_app_sources PREPEND ${PROJECT_SOURCE_DIR}/src/app/)
 add_library(eggshade_web_app STATIC ${web_app_sources} ${EGGSHADE_BUILD_INFO_SOURCE} ${PROJECT_SOURCE_DIR}/src/platform/glfw_window.cpp
             ${PROJECT_SOURCE_DIR}/src/platform/imgui_platform.cpp ${PROJECT_SOURCE_DIR}/src/platform/browser_page.cpp)

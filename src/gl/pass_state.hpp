@@ -28,7 +28,9 @@ struct PassState {
   bool depthWrite = true;
   Cull cull = Cull::Back;
   bool alphaBlend = false;   // source alpha over what is there
-  bool colourWrite = true;   // false: depth only
+  bool pullLinesForward = false;  // lines drawn on a surface win its depth test
+  bool wireframe = false;         // polygons drawn as their edges
+  bool colourWrite = true;        // false: depth only
 };
 
 // Binds the target, maps the viewport to `viewport` and limits drawing (and clearing) to
