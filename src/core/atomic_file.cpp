@@ -4,7 +4,7 @@
 
 #include <fcntl.h>
 #include <limits.h>
-#include <sys/random.h>
+#include <sys/random.h>  // getentropy
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -97,7 +97,8 @@ std::string temporaryName(const std::string& target) {
   }
   static constexpr char kLetters[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789";
   unsigned char random[kRandomLetters];
-  if (::getrandom(random, sizeof random, GRND_NONBLOCK) != static_cast<ssize_t>(sizeof random)) {
+  // getentropy (glibc, and Emscripten for the browser page) rather than Linux-only getrandom.
+  if (::getentropy(random, sizeof random) != 0) {
     const auto seed =
         static_cast<unsigned long long>(std::chrono::steady_clock::now().time_since_epoch().count()) ^
         static_cast<unsigned long long>(::getpid()) << 20;

@@ -2,7 +2,6 @@
 // less than a frame.
 #include "platform/imgui_platform.hpp"
 
-#include <fontconfig/fontconfig.h>
 #include <imgui.h>
 #include <imgui_impl_glfw.h>
 
@@ -16,6 +15,12 @@
 #include <GLFW/glfw3.h>
 
 #include "platform/glfw_window.hpp"
+
+#ifdef __EMSCRIPTEN__
+#include <emscripten/html5.h>
+#else
+#include <fontconfig/fontconfig.h>
+#endif
 
 namespace eggshade {
 namespace {
@@ -32,6 +37,11 @@ constexpr ImWchar kGlyphRanges[] = {0x0020, 0x017F, 0x0370, 0x03FF, 0x2013, 0x20
 // answers with something); empty otherwise.
 std::string fontconfigFile(const char* family) {
   std::string file;
+#ifdef __EMSCRIPTEN__
+  // The page has no fontconfig: cmake/Web.cmake embeds the fonts at Debian's paths instead.
+  static_cast<void>(family);
+  return file;
+#else
   FcConfig* config = FcInitLoadConfigAndFonts();
   if (!config) return file;
   FcPattern* pattern = FcNameParse(reinterpret_cast<const FcChar8*>(family));
@@ -51,6 +61,7 @@ std::string fontconfigFile(const char* family) {
   }
   FcConfigDestroy(config);
   return file;
+#endif
 }
 
 // fontconfig first, then where Debian's fonts-dejavu-core puts the file.
@@ -70,6 +81,23 @@ void applyStyle(float scale) {
   style.GrabRounding = 2;
   style.ScaleAllSizes(scale);
 }
+
+#ifdef __EMSCRIPTEN__
+
+// Emscripten's GLFW passes the browser's wheel deltas as they are: pixels (or lines, or pages),
+// positive downwards. Desktop GLFW gives steps, positive upwards, and so must the page, for the
+// panel's scrolling and the viewer's zoom alike: the wheel is taken from the browser here, with
+// its unit, and handed to ImGui's callback, which passes it on to the window's (GlfwWindow).
+EM_BOOL onWheel(int, const EmscriptenWheelEvent* event, void* window) {
+  // A notch: Chromium's 100 pixels, Firefox's three lines; a page (rare) is three notches.
+  double perStep = 100;
+  if (event->deltaMode == DOM_DELTA_LINE) perStep = 3;
+  if (event->deltaMode == DOM_DELTA_PAGE) perStep = 1.0 / 3;
+  ImGui_ImplGlfw_ScrollCallback(static_cast<GLFWwindow*>(window), -event->deltaX / perStep,
+                                -event->deltaY / perStep);
+  return EM_TRUE;  // the page neither scrolls nor zooms (Ctrl+wheel is the light's distance)
+}
+#endif
 
 }  // namespace
 
@@ -97,9 +125,16 @@ ImGuiPlatform::ImGuiPlatform(GlfwWindow& window, std::string iniPath, float user
     ImGui::DestroyContext();
     throw std::runtime_error("Dear ImGui: the GLFW backend failed to start");
   }
+#ifdef __EMSCRIPTEN__
+  glfwSetScrollCallback(window.handle(), nullptr);  // onWheel instead (ImGui keeps the chain)
+  emscripten_set_wheel_callback("#canvas", window.handle(), true, &onWheel);
+#endif
 }
 
 ImGuiPlatform::~ImGuiPlatform() {
+#ifdef __EMSCRIPTEN__
+  emscripten_set_wheel_callback("#canvas", nullptr, true, nullptr);
+#endif
   ImGui_ImplGlfw_Shutdown();
   ImGui::DestroyContext();
 }
@@ -154,6 +189,9 @@ void ImGuiPlatform::newFrame() {
   io.KeyShift = io.KeysDown[GLFW_KEY_LEFT_SHIFT] || io.KeysDown[GLFW_KEY_RIGHT_SHIFT];
   io.KeyAlt = io.KeysDown[GLFW_KEY_LEFT_ALT] || io.KeysDown[GLFW_KEY_RIGHT_ALT];
   ImGui_ImplGlfw_NewFrame();
+  // ImGui asserts a positive DeltaTime; the backend's is the difference of two glfwGetTime()
+  // readings, which a coarse clock (a browser's) can make zero.
+  io.DeltaTime = std::max(io.DeltaTime, 1e-4f);
   ImGui::NewFrame();
 }
 
