@@ -542,7 +542,10 @@ def case_files(s):
     with open(saved) as f:
         check(json.load(f) == stats['scene'], 'the download is not the page\'s scene')
     check(stats['scene']['shading'] == 'gouraud', 'the saved scene lost the change')
-    # The screenshot: a PNG download of what the canvas shows, panel included.
+    # The screenshot: a PNG download of what the canvas shows, panel included. Compared over the
+    # scene area (right of the panel's widgets) with the canvas captured before the click: after
+    # it the panel says "screenshot saved" and a toast shows, which the screenshot must not hold.
+    before = s.browser.screenshot(s.path('files-canvas-before.png'), 1280, 800)
     s.browser.click_item('screenshot (F12)')
     deadline = time.time() + 20
     while not [n for n in os.listdir(s.browser.downloads) if n.startswith('eggshade-') and n.endswith('.png')]:
@@ -550,8 +553,14 @@ def case_files(s):
         time.sleep(0.1)
     time.sleep(0.5)
     name = [n for n in os.listdir(s.browser.downloads) if n.startswith('eggshade-') and n.endswith('.png')][0]
-    shot = s.browser.screenshot(s.path('files-canvas.png'), 1280, 800)
-    d = s.compare(shot, s.browser.download(name), 'the screenshot download against the canvas', threshold=16,
+    s.browser.screenshot(s.path('files-canvas.png'), 1280, 800)  # for looking at
+    panel_right = int(max(i['x'] + i['width'] for i in s.browser.items() if i['window'] == 'eggshade')) + 8
+    scene_only = []
+    for image, out in ((before, 'files-canvas-scene.png'), (s.browser.download(name), 'files-download-scene.png')):
+        subprocess.run(['convert', image, '-crop', '%dx800+%d+0' % (1280 - panel_right, panel_right), '+repage',
+                        s.path(out)], check=True)
+        scene_only.append(s.path(out))
+    d = s.compare(scene_only[0], scene_only[1], 'the screenshot download against the canvas', threshold=16,
                   diff=s.path('files-screenshot-diff.png'))
     print('screenshot download %s against the canvas: mean %.3f, over 16: %.3f %%' % (name, d['mean'], 100 * d['share_over']))
     check(d['mean'] <= MAX_MEAN and d['share_over'] <= 0.01, 'the downloaded screenshot is not the canvas: %s' % d)
@@ -562,7 +571,7 @@ def case_files(s):
         canvas.dispatchEvent(new DragEvent("dragover", {dataTransfer: data, bubbles: true, cancelable: true}));
         canvas.dispatchEvent(new DragEvent("drop", {dataTransfer: data, bubbles: true, cancelable: true})); })()'''
                        % json.dumps(json.dumps(other)))
-    stats = wait_stats(s, 'a dropped file', lambda st: st['scene_file'] == 'dropped.json')
+    stats = wait_stats(s, 'a dropped file', lambda st: os.path.basename(st['scene_file']) == 'dropped.json')
     check(stats['subdivisions'] == 30, 'the dropped scene did not open: %s' % stats)
     check(not s.browser.problems(), 'console errors or warnings: %s' % s.browser.problems())
 
