@@ -40,6 +40,7 @@ if(EGGSHADE_HAVE_VIEWER)
     scene_decorations.cpp
     shader_watcher.cpp
     viewer.cpp
+    viewer_frame.cpp
     viewer_config.cpp
     viewer_panel.cpp)
   target_link_libraries(eggshade_app PRIVATE imgui_backends)

@@ -17,6 +17,7 @@ add_library(eggshade_core STATIC
   raycast.cpp
   scene.cpp
   scene_json.cpp
+  scene_json_syntax.cpp
   scene_rules.cpp
   signal_cleanup.cpp
   standard_output.cpp

@@ -1,0 +1,234 @@
+// A frame of `eggshade view` (app/viewer_loop.hpp): the scene drawn into its multisampled
+// offscreen target only when what it shows changed, resolved where it can have changed, copied to
+// the window, the decorations and the panel drawn over it; screenshots and the layout log.
+#include <imgui.h>
+
+#include <filesystem>
+
+#include "app/viewer_loop.hpp"
+
+namespace eggshade {
+namespace {
+
+namespace fs = std::filesystem;
+
+// eggshade-YYYYmmdd-HHMMSS.png in the working directory, with -2, -3… if taken.
+std::string screenshotName() {
+  const std::time_t now = std::time(nullptr);
+  std::tm local{};
+  localtime_r(&now, &local);
+  char stamp[32];
+  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", &local);
+  std::string name = std::string("eggshade-") + stamp + ".png";
+  for (int k = 2; fs::exists(name); ++k)
+    name = std::string("eggshade-") + stamp + "-" + std::to_string(k) + ".png";
+  return name;
+}
+
+std::string absolute(const std::string& path) {
+  std::error_code error;
+  const fs::path p = fs::absolute(path, error);
+  return error ? path : p.string();
+}
+
+// What of the scene's image can change while its regions and background stay: the egg (its
+// bounding sphere, the normals' lines included), the light markers (a selected one's rim
+// included) and the probe's arrows. Everything else is the background.
+PixelRect changingPixels(const FramePlan& plan, const std::optional<ProbeAnchor>& probe) {
+  PixelRect box;
+  for (const ViewRegion& r : plan.regions) {
+    box = unite(box, sphereBox(r, glm::dvec3(0), kEggBoundingRadius + Overlays::kNormalLength));
+    for (const LitLight& lit : plan.lighting.lights)
+      box = unite(box, sphereBox(r, lit.position, 1.4 * Overlays::kMarkerRadius));
+    if (probe) box = unite(box, sphereBox(r, probe->position, Overlays::kProbeArrowLength));
+  }
+  return box;
+}
+
+// Whether two plans' images differ only where changingPixels says: the same regions, layout and
+// background.
+bool sameBackground(const FramePlan& a, const FramePlan& b) {
+  if (a.width != b.width || a.height != b.height || a.background != b.background || a.layout != b.layout ||
+      a.regions.size() != b.regions.size())
+    return false;
+  for (std::size_t k = 0; k < a.regions.size(); ++k)
+    if (!(a.regions[k].scissor == b.regions[k].scissor) ||
+        !(a.regions[k].viewport == b.regions[k].viewport) ||
+        a.regions[k].difference != b.regions[k].difference)
+      return false;
+  return true;
+}
+
+}  // namespace
+
+OffscreenTarget& Viewer::sceneTarget(const Size& fb) {
+  if (!scene_ || scene_->width() != fb.width || scene_->height() != fb.height) {
+    scene_.reset();  // its memory goes before the new one's is asked for
+    scene_ = std::make_unique<OffscreenTarget>(fb.width, fb.height, sceneSamples_);
+    sceneDrawn_.reset();
+  }
+  return *scene_;
+}
+
+void Viewer::drawScene(const FramePlan& plan) {
+  OffscreenTarget& scene = *scene_;
+  const FrameTarget target = scene.target();
+  renderer_->draw(plan, meshes_, target);
+  // A combination first drawn after a --shaders edit that did not compile: shown like a reload's log.
+  if (std::string log = renderer_->takeFallbackLog(); !log.empty()) stats_.shaderLog = std::move(log);
+  const Size win = window_.windowSize();
+  probe_.update(state_, plan, meshes_, scene, win.width, win.height);
+  if (auto error = probe_.takeLogError()) {  // said in the panel and on stderr; the viewer goes on
+    reportWarning(*error);
+    state_.setNotice(*error);
+  }
+  timings_.lap("scene");
+  const ViewOptions& view = state_.view;
+  if (view.wireframe) overlays_->drawWireframe(plan, target, meshes_);
+  if (view.normals) overlays_->drawNormals(plan, target, meshes_);
+  if (view.lightMarkers) overlays_->drawLightMarkers(plan, target, state_.selectedLight());
+  if (probe_.display().active)
+    overlays_->drawProbe(plan, target, glm::vec3(state_.probe()->position), probe_.arrows(plan));
+  timings_.lap("overlays");
+  // Only the pixels that can have changed are resolved: on a software rasteriser a whole
+  // multisampled frame's resolve costs as much as drawing the egg.
+  const PixelRect changing = changingPixels(plan, state_.probe());
+  if (sceneDrawn_ && sameBackground(sceneDrawn_->plan, plan))
+    scene.resolve(unite(changing, resolvedLast_));
+  else
+    scene.resolve();
+  resolvedLast_ = changing;
+  timings_.lap("resolve");
+}
+
+void Viewer::writeLayout(const FramePlan& plan, const Size& window) {
+  if (layoutLogPath_.empty()) return;
+  ScreenLayout layout = screenLayout(plan, window.width, window.height);
+  layout.panel = panel_->panelRect();
+  layout.probeWindow = panel_->probeWindowRect();
+  layout.dialog = panel_->dialogRect();
+  layout.widgets = panel_->widgets();
+  for (const Toasts::Toast& t : state_.toasts.shown()) layout.toasts.push_back(t.text);
+  layout.overflow = panel_->overflow();
+  layout.uiScale = imguiPlatform_->userScale();
+  // The scene area: what the regions' viewports cover together.
+  int x0 = plan.width, y0 = plan.height, x1 = 0, y1 = 0;
+  for (const ViewRegion& r : plan.regions) {
+    x0 = std::min(x0, r.viewport.x), y0 = std::min(y0, r.viewport.y);
+    x1 = std::max(x1, r.viewport.x + r.viewport.width), y1 = std::max(y1, r.viewport.y + r.viewport.height);
+  }
+  if (x1 > x0 && y1 > y0) {
+    const double sx = double(window.width) / plan.width, sy = double(window.height) / plan.height;
+    layout.sceneArea = ScreenRect{x0 * sx, y0 * sy, (x1 - x0) * sx, (y1 - y0) * sy};
+  }
+  layout.difference = stats_.difference;
+  std::string json = layoutJson(layout);
+  if (json == lastLayout_) return;
+  try {
+    writeFileAtomically(layoutLogPath_, json + "\n");
+    lastLayout_ = std::move(json);
+  } catch (const std::exception& e) {
+    const std::string message = std::string("EGGSHADE_LAYOUT_LOG: ") + e.what() + "; the layout log is off";
+    reportWarning(message);
+    state_.setNotice(message);
+    layoutLogPath_.clear();
+  }
+}
+
+void Viewer::saveScreenshot(const FrameTarget& target, const std::string& path, bool fromCommandLine) {
+  try {
+    if (fromCommandLine) {
+      // The last frame of --frames K: the PNG is encoded and written while the window and the GL
+      // context are torn down (runView waits for it and reports its error).
+      commandLineScreenshot_ = std::async(std::launch::async, [image = readFramebuffer(target), path] {
+        writePng(path, image);  // atomic: a failed write leaves no file
+      });
+      return;
+    }
+    writePng(path, readFramebuffer(target));  // atomic: a failed write leaves no file
+    const std::string saved = "screenshot saved: " + handOverUserFile(absolute(path));
+    panel_->setScreenshotResult(saved, false);
+    state_.toasts.post(saved, ToastKind::Success);
+  } catch (const std::exception& e) {
+    if (fromCommandLine) {
+      screenshotError_ = e.what();
+    } else {
+      panel_->setScreenshotResult(e.what(), true);
+      state_.toasts.post(e.what(), ToastKind::Error);
+    }
+  }
+}
+
+void Viewer::frame(bool fixedRun, bool lastFixedFrame, double seconds) {
+  const auto start = Clock::now();
+  timings_.begin();
+  const Size fb = window_.framebufferSize(), win = window_.windowSize();
+  imguiRenderer_->newFrame();
+  imguiPlatform_->newFrame();
+  // Decided now, after NewFrame: ImGui has seen this frame's presses and pointer position.
+  const ImGuiIO& io = ImGui::GetIO();
+  const bool mouseCaptured = io.WantCaptureMouse;
+  state_.setWindowSize(win.width, win.height);
+  const std::vector<InputEvent> events = window_.takeEvents();
+  panel_->handleInput(state_, events);  // Esc and the keys go to the innermost popup first
+  if (auto request = state_.takeProbeRequest()) probe_.pick(*request);
+  state_.animate(seconds);
+  if (!mouseCaptured &&
+      (state_.overDivider(io.MousePos.x) || (state_.dragging() && state_.overDivider(state_.dividerX()))))
+    ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeEW);
+  panel_->build(state_, stats_, probe_.display());
+  placeSceneArea(win);
+  if (panel_->takeRecentChanged()) config_.writeRecentFiles(state_.recentFiles());
+  // A finished change (not a drag still under way, not a widget still held) is one undo step.
+  state_.commitChange(ImGui::IsAnyItemActive(), now());
+  const FramePlan plan = this->plan();
+  lastDrawn_ = picture(plan);  // what this frame shows; the probe's numbers below may add to it
+  timings_.lap("input and panel");
+
+  // The scene is drawn again only when what it shows changed (always in `--frames K`, which
+  // measures the frame of an orbit); otherwise its kept image is shown again.
+  sceneTarget(fb);
+  const ScenePicture scene{plan,
+                           state_.view.wireframe,
+                           state_.view.normals,
+                           state_.view.lightMarkers,
+                           state_.selectedLight(),
+                           state_.probe(),
+                           shaderGeneration_};
+  const bool drawn =
+      (fixedRun && !panelOnlyFrames_) || !sceneDrawn_ || !(*sceneDrawn_ == scene) || probe_.pending();
+  if (drawn) {
+    drawScene(plan);
+    stats_.difference = renderer_->differenceStats();
+    sceneDrawn_ = scene;
+    sceneDrawn_->probe = state_.probe();  // a pick in this frame is part of what was drawn
+  }
+  const FrameTarget window{0, fb.width, fb.height, 0};
+  scene_->blitResolvedTo(window.framebuffer);
+  timings_.lap("composite");
+  drawSceneDecorations(plan, state_, win.width, win.height, imguiPlatform_->uiScale(), stats_.difference);
+  imguiRenderer_->render(window);
+  timings_.lap("panel (ImGui)");
+  if (state_.takeScreenshotRequest()) saveScreenshot(window, screenshotName(), false);
+  if (fixedRun && lastFixedFrame && inv_.screenshot) saveScreenshot(window, *inv_.screenshot, true);
+  const std::string title = state_.windowTitle();
+  if (title != title_) window_.setTitle(title_ = title);
+  writeLayout(plan, win);
+  checkGl("the viewer's frame");
+  // The last frame of `--frames K` is not presented: the window closes right after it, so
+  // nobody could see it. The screenshot has its pixels.
+  if (!(fixedRun && lastFixedFrame)) {
+    window_.swapBuffers();
+    timings_.lap("swap");
+  }
+  timings_.end();
+  stats_.frameMs = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+  stats_.triangles = meshes_.get(plan.subdivisions).triangleCount();
+  stats_.framebufferWidth = fb.width;
+  stats_.framebufferHeight = fb.height;
+  settle_ = !events.empty() ? kSettleFrames : std::max(0, settle_ - 1);
+  // The error-against-N measurement: one image between frames, in the GL the frame used.
+  errorCurve_.step(*renderer_);
+}
+
+}  // namespace eggshade
