@@ -140,7 +140,7 @@ def markdown(r):
                 f"({', '.join(f'{t:.2f}' for t in v['startup_s_all'])}).")
         if "window_floor_s_median" in v:
             add(f"- The start-up floor, `eggshade_window_floor` (a bare GLFW program opening the same "
-                f"1280×800 GL 3.3 core window with 4× MSAA, clearing and reading it back, nothing "
+                f"1280×800 GL 3.3 core window with one sample, clearing and reading it back, nothing "
                 f"else), timed alternately with the viewer: median {v['window_floor_s_median']:.3f} s "
                 f"({', '.join(f'{t:.2f}' for t in v['window_floor_s_all'])}).")
         if "idle_cpu_percent" in v:

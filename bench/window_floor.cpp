@@ -1,6 +1,7 @@
 // The start-up floor of `eggshade view --frames 1 --screenshot`: what any GLFW program pays to
-// open the same window (1280x800, GL 3.3 core, 4x MSAA), clear it and read it back, and nothing
-// else: no shaders, no panel, no PNG. bench/run.py times it next to the viewer.
+// open the same window (1280x800, GL 3.3 core, one sample, as the viewer's window has since the scene is
+// drawn offscreen), clear it and read it back, and nothing else: no shaders, no panel, no PNG. bench/run.py
+// times it next to the viewer.
 //   eggshade_window_floor [--samples S]
 #include "gl/gl.hpp"  // glad first; GLFW then includes no GL header of its own
 #define GLFW_INCLUDE_NONE
@@ -15,7 +16,7 @@
 
 int main(int argc, char** argv) {
   eggshade::useReusingHeapPolicy();  // as the viewer's main does
-  int samples = 4;
+  int samples = 0;
   if (argc == 3 && std::string(argv[1]) == "--samples") samples = std::atoi(argv[2]);
   if (!glfwInit()) {
     std::fprintf(stderr, "eggshade_window_floor: no display\n");
