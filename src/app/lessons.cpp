@@ -31,7 +31,8 @@ const Lesson kLessons[] = {
      [](Scene& s, ViewOptions&) {
        s.subdivisions = 64;
        s.camera.distance = 18;
-     }},
+     },
+     "lab-report"},
     {{"Moving the observer and the lights", "Ruch obserwatora i świateł"},
      {"Drag with the left button to orbit the camera: the diffuse shading stays where it is on the "
       "egg, but the highlights slide across it, because the specular term depends on where you "
@@ -78,7 +79,8 @@ const Lesson kLessons[] = {
        v.layout = Layout::Side;
        v.left = SideShading::Gouraud;
        v.right = SideShading::Phong;
-     }},
+     },
+     "lost-highlight"},
     {{"Flat and Gouraud: Mach bands", "Flat i Gouraud: pasma Macha"},
      {"Flat shading gives each triangle one normal, so the egg shows its facets. Gouraud "
       "interpolates the colours across each triangle and the facets go, but where the slope of the "
@@ -127,6 +129,8 @@ const LessonWords kWords = {
     {"start", "zacznij"},
     {"Six short lessons, each setting up the egg and the view for one idea of the lab.",
      "Sześć krótkich lekcji; każda ustawia jajko i widok pod jedną myśl z laboratorium."},
+    {"Starts from the example scene %s (Scene, Examples).",
+     "Zaczyna od przykładowej sceny %s (Scene, Examples)."},
 };
 
 }  // namespace

@@ -23,8 +23,11 @@ struct LessonText {
 
 struct Lesson {
   LessonText title, body, tryThis;
-  // Sets up the lesson from the built-in defaults (the caller keeps what it wants of the view).
+  // Sets up the lesson from its starting scene (the caller keeps what it wants of the view).
   void (*setUp)(Scene& scene, ViewOptions& view);
+  // The example scene (assets/scenes, installed under share/eggshade/scenes) the lesson starts
+  // from, by name without .json; nullptr, or not found: the built-in defaults.
+  const char* exampleScene = nullptr;
 };
 
 int lessonCount();
@@ -33,7 +36,7 @@ const Lesson& lesson(int index);
 
 // The lesson section's own words.
 struct LessonWords {
-  LessonText section, step, previous, next, leave, tryThis, language, start, none;
+  LessonText section, step, previous, next, leave, tryThis, language, start, none, example;
 };
 const LessonWords& lessonWords();
 

@@ -53,7 +53,8 @@ void errorPlot(const std::vector<ErrorCurve::Point>& points, float scale) {
     char text[8];
     std::snprintf(text, sizeof text, "%d", n);
     draw->AddLine(ImVec2(x(n), top), ImVec2(x(n), bottom), IM_COL32(60, 60, 70, 255));
-    draw->AddText(ImVec2(x(n) - ImGui::CalcTextSize(text).x / 2, bottom + 2 * scale), IM_COL32(180, 180, 180, 255), text);
+    draw->AddText(ImVec2(x(n) - ImGui::CalcTextSize(text).x / 2, bottom + 2 * scale),
+                  IM_COL32(180, 180, 180, 255), text);
   }
   char axis[16];
   std::snprintf(axis, sizeof axis, "%.0f", peak);
@@ -77,10 +78,12 @@ void errorPlot(const std::vector<ErrorCurve::Point>& points, float scale) {
     const auto nearest = std::min_element(points.begin(), points.end(), [&](const auto& a, const auto& b) {
       return std::abs(x(a.subdivisions) - mx) < std::abs(x(b.subdivisions) - mx);
     });
-    ImGui::SetTooltip("N = %d\nGouraud: mean %.2f, max %d steps, %.1f %% over 16\nPhong:   mean %.2f, max %d steps, %.1f %% over 16",
-                      nearest->subdivisions, nearest->gouraud.mean, nearest->gouraud.max,
-                      100 * nearest->gouraud.shareOver16, nearest->phong.mean, nearest->phong.max,
-                      100 * nearest->phong.shareOver16);
+    ImGui::SetTooltip(
+        "N = %d\nGouraud: mean %.2f, max %d steps, %.1f %% over 16\nPhong:   mean %.2f, max %d steps, %.1f "
+        "%% over 16",
+        nearest->subdivisions, nearest->gouraud.mean, nearest->gouraud.max,
+        100 * nearest->gouraud.shareOver16, nearest->phong.mean, nearest->phong.max,
+        100 * nearest->phong.shareOver16);
   }
 }
 
@@ -110,18 +113,19 @@ void ViewerPanel::comparisonSection(ViewerState& state, const PanelStats& stats)
   ImGui::EndDisabled();
   if (v.layout == Layout::Wipe) {
     float split = static_cast<float>(v.split * 100);
-    if (ImGui::SliderFloat("divider", &split, float(controls::kSplitMin * 100), float(controls::kSplitMax * 100),
-                           "%.0f %%", ImGuiSliderFlags_AlwaysClamp | ImGuiSliderFlags_NoInput))
+    if (ImGui::SliderFloat("divider", &split, float(controls::kSplitMin * 100),
+                           float(controls::kSplitMax * 100), "%.0f %%",
+                           ImGuiSliderFlags_AlwaysClamp | ImGuiSliderFlags_NoInput))
       v.split = split / 100.0;
   }
   if (v.layout == Layout::Difference) {
     // The gains as a list (a slider's handle would cover its own "x4"); --diff-gain may have set
     // one between the powers of two, shown as it is.
-    char preview[8];
+    char preview[16];  // "x" and any int
     std::snprintf(preview, sizeof preview, "x%d", v.diffGain);
     if (ImGui::BeginCombo("gain", preview)) {
       for (int gain = kMinDiffGain; gain <= kMaxDiffGain; gain *= 2) {
-        char text[8];
+        char text[16];
         std::snprintf(text, sizeof text, "x%d", gain);
         if (ImGui::Selectable(text, gain == v.diffGain)) v.diffGain = gain;
       }
@@ -181,6 +185,11 @@ void ViewerPanel::lessonsSection(ViewerState& state) {
   ImGui::TextWrapped("%s", l.title.in(language));
   ImGui::PopStyleColor();
   ImGui::TextWrapped("%s", l.body.in(language));
+  if (l.exampleScene) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    ImGui::TextWrapped(words.example.in(language), l.exampleScene);
+    ImGui::PopStyleColor();
+  }
   ImGui::PushStyleColor(ImGuiCol_Text, kNoticeColour);
   ImGui::TextWrapped("%s %s", words.tryThis.in(language), l.tryThis.in(language));
   ImGui::PopStyleColor();

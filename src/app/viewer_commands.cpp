@@ -3,10 +3,15 @@
 // and their animation as a view state.
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <iterator>
+#include <string>
 #include <utility>
 
+#include "app/data_paths.hpp"
+#include "app/lessons.hpp"
 #include "app/viewer_state.hpp"
+#include "core/scene_json.hpp"
 
 namespace eggshade {
 
@@ -138,6 +143,27 @@ void ViewerState::afterHistoryJump(const Scene& s) {
   if (view.solo >= count) view.solo = -1;
 }
 
+namespace {
+
+// The lesson's example scene where it is installed (or in the build tree), else the defaults: a
+// missing or broken example never stops a lesson.
+Scene lessonStartingScene(const Lesson& lesson) {
+  if (lesson.exampleScene) {
+    const std::filesystem::path path =
+        exampleScenesDirectory() / (std::string(lesson.exampleScene) + ".json");
+    std::error_code error;
+    if (std::filesystem::is_regular_file(path, error)) {
+      try {
+        return loadSceneFile(path.string());
+      } catch (const std::exception&) {
+      }
+    }
+  }
+  return defaultScene();
+}
+
+}  // namespace
+
 void ViewerState::startLesson(int index) {
   if (index < 0 || index >= lessonCount()) return;
   if (lesson_ < 0) {
@@ -147,7 +173,7 @@ void ViewerState::startLesson(int index) {
     historyBeforeLesson_ = history_;
   }
   lesson_ = index;
-  Scene s = defaultScene();
+  Scene s = lessonStartingScene(eggshade::lesson(index));
   ViewOptions v;
   v.panelVisible = view.panelVisible;  // the student's own choices stay
   v.language = view.language;

@@ -23,7 +23,7 @@ void attach(GLuint framebuffer, GLuint colour, GLuint texture, GLuint depth, con
     throw std::runtime_error(std::string("the GL cannot make this offscreen framebuffer (") + label +
                              ", status 0x" +
                              [&] {
-                               char hex[8];
+                               char hex[16];
                                std::snprintf(hex, sizeof hex, "%04x", status);
                                return std::string(hex);
                              }() +

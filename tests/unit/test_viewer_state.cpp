@@ -14,6 +14,7 @@
 #include <future>
 #include <string>
 
+#include "app/data_paths.hpp"
 #include "app/viewer_presets.hpp"
 #include "app/viewer_state.hpp"
 #include "core/frame_plan.hpp"
@@ -531,6 +532,20 @@ TEST_F(ViewerStateTest, ASmallWindowFoldsThePanelToABarThatHOpens) {
   EXPECT_EQ(state.panelMode(), ViewerState::PanelMode::Bar) << "folded again the next time";
   state.expandPanel();  // a click on the bar
   EXPECT_EQ(state.panelMode(), ViewerState::PanelMode::Whole);
+}
+
+TEST_F(ViewerStateTest, ALessonStartsFromItsExampleScene) {
+  // The example scenes as the viewer finds them (app/data_paths.hpp): here the build tree's.
+  const std::filesystem::path file = exampleScenesDirectory() / "lost-highlight.json";
+  ASSERT_TRUE(std::filesystem::is_regular_file(file)) << file;
+  Scene expected = loadSceneFile(file.string());
+  expected.subdivisions = 8;  // what lesson 4 is about, on top of its example
+  state.startLesson(3);
+  EXPECT_EQ(state.scene, expected);
+  EXPECT_NE(state.scene.lights, defaultScene().lights);
+  EXPECT_EQ(state.view.layout, Layout::Side);
+  state.startLesson(1);  // a lesson without an example starts from the defaults
+  EXPECT_EQ(state.scene.lights, defaultScene().lights);
 }
 
 TEST_F(ViewerStateTest, ALessonSetsUpItsSceneAndLeavingItBringsTheOldOneBack) {
