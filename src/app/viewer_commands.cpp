@@ -83,7 +83,8 @@ void ViewerState::onCommandKey(const KeyEvent& e) {
 }
 
 void ViewerState::requestUiScale(int step) {
-  UiScaleRequest& r = uiScaleRequest_ ? *uiScaleRequest_ : uiScaleRequest_.emplace();
+  if (!uiScaleRequest_) uiScaleRequest_ = UiScaleRequest{};  // (clang 14 finds no emplace() for it)
+  UiScaleRequest& r = *uiScaleRequest_;
   if (step == 0)
     r = UiScaleRequest{true, 0};
   else
