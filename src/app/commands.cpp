@@ -32,7 +32,6 @@ namespace {
 
 constexpr int kDefaultSamples = 4;
 
-
 Scene loadScene(const CommonOptions& options) {
   Scene scene = options.scenePath ? loadSceneFile(*options.scenePath) : defaultScene();
   applyOverrides(options, scene);

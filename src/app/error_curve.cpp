@@ -52,7 +52,8 @@ void ErrorCurve::step(Renderer& renderer) {
         // The shading's error, not the outline's: only the pixels where both the coarse egg and
         // the reference are (a coarse outline lies inside the true one).
         Image both = draw(renderer, Shading::Phong, n, SurfaceView::Coverage);
-        for (std::size_t i = 0; i < both.rgba.size(); ++i) both.rgba[i] = std::min(both.rgba[i], mask_.rgba[i]);
+        for (std::size_t i = 0; i < both.rgba.size(); ++i)
+          both.rgba[i] = std::min(both.rgba[i], mask_.rgba[i]);
         Point p{n, {}, {}};
         differenceHeatMap(reference_, gouraud_, both, 1, p.gouraud);
         differenceHeatMap(reference_, phong_, both, 1, p.phong);

@@ -69,8 +69,10 @@ std::string layoutJson(const ScreenLayout& layout) {
   out["scene_area"] = layout.sceneArea ? toJson(*layout.sceneArea) : nlohmann::ordered_json();
   if (layout.difference) {
     const DifferenceStats& d = *layout.difference;
-    out["difference"] = {{"egg_pixels", d.eggPixels},  {"mean", d.mean},
-                         {"max", d.max},               {"share_over_4", d.shareOver4},
+    out["difference"] = {{"egg_pixels", d.eggPixels},
+                         {"mean", d.mean},
+                         {"max", d.max},
+                         {"share_over_4", d.shareOver4},
                          {"share_over_16", d.shareOver16}};
   } else {
     out["difference"] = nullptr;

@@ -33,7 +33,7 @@ struct ScreenLayout {
     std::optional<ScreenRect> egg;  // the egg's bounding box in it, when any of it shows
   };
   std::vector<Region> regions;
-  std::optional<ScreenRect> sceneArea;  // where the egg is framed, beside the panel
+  std::optional<ScreenRect> sceneArea;        // where the egg is framed, beside the panel
   std::optional<DifferenceStats> difference;  // the difference view's numbers, when shown
   // What the panel draws besides itself: a modal dialog (the unsaved-changes dialog, the file
   // browser), named widgets the tests click ("menu.file", "dialog.discard"...), the toasts'

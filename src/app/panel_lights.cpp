@@ -137,8 +137,8 @@ void ViewerPanel::lightEditor(ViewerState& state, int index) {
   slider("azimuth", f + ".azimuth", l.azimuth, -180, 180, "%.1f°", rules::kAngle, state);
   slider("elevation", f + ".elevation", l.elevation, rules::kLightElevation.min, rules::kLightElevation.max,
          "%.1f°", rules::kLightElevation, state);
-  slider("distance", f + ".distance", l.distance, controls::kLightDistanceMin, 100, "%.2f", rules::kLightDistance,
-         state, ImGuiSliderFlags_Logarithmic);
+  slider("distance", f + ".distance", l.distance, controls::kLightDistanceMin, 100, "%.2f",
+         rules::kLightDistance, state, ImGuiSliderFlags_Logarithmic);
   const Attenuation before = l.attenuation;
   bool edited = false;
   // Drags, not sliders: the coefficients have no upper bound, only >= 0.

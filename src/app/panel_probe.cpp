@@ -33,8 +33,9 @@ void ViewerPanel::probeWindow(ViewerState& state, const ProbeDisplay& probe) {
   // Its own window at the right, so the panel keeps its layout and the egg stays in view.
   const ImGuiViewport* viewport = ImGui::GetMainViewport();
   const float width = 360 * uiScale_;
-  ImGui::SetNextWindowPos(ImVec2(viewport->WorkPos.x + viewport->WorkSize.x - width - 8, viewport->WorkPos.y + 8),
-                          ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowPos(
+      ImVec2(viewport->WorkPos.x + viewport->WorkSize.x - width - 8, viewport->WorkPos.y + 8),
+      ImGuiCond_FirstUseEver);
   const float height = std::max(200.0f, std::min(viewport->WorkSize.y - 16, 640 * uiScale_));
   ImGui::SetNextWindowSize(ImVec2(width, height), ImGuiCond_FirstUseEver);
   if (lastProbeRect_) {
@@ -100,8 +101,8 @@ void ViewerPanel::probeDetails(const ProbeDisplay& probe) {
   if (probe.normalsView) {
     const glm::dvec3 n = glm::round((r.normal * 0.5 + 0.5) * 255.0);
     ImGui::Text("written   (%3d, %3d, %3d)", probe.pixel[0], probe.pixel[1], probe.pixel[2]);
-    ImGui::TextWrapped("normals view: the pixel shows N*0.5+0.5 = (%.0f, %.0f, %.0f), not the lighting", n.x, n.y,
-                       n.z);
+    ImGui::TextWrapped("normals view: the pixel shows N*0.5+0.5 = (%.0f, %.0f, %.0f), not the lighting", n.x,
+                       n.y, n.z);
     return;
   }
   const glm::dvec3 perPixel = glm::round(glm::clamp(r.lighting.total, 0.0, 1.0) * 255.0);
@@ -111,7 +112,8 @@ void ViewerPanel::probeDetails(const ProbeDisplay& probe) {
   int worst = 0;
   for (int k = 0; k < 3; ++k) worst = std::max(worst, std::abs(probe.pixel[k] - int(perPixel[k])));
   if (r.shading == Shading::Gouraud) {
-    ImGui::Text("vertices  (%3d, %3d, %3d) interpolated", probe.expected[0], probe.expected[1], probe.expected[2]);
+    ImGui::Text("vertices  (%3d, %3d, %3d) interpolated", probe.expected[0], probe.expected[1],
+                probe.expected[2]);
     ImGui::PushStyleColor(ImGuiCol_Text, kNoticeColour);
     ImGui::TextWrapped(
         "Gouraud writes the colours lit at the triangle's three vertices, clamped and "

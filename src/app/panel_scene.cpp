@@ -62,8 +62,8 @@ void ViewerPanel::sceneSection(ViewerState& state, bool focusPath) {
                      state.unsaved() ? "  (unsaved changes)" : "");
   if (focusPath) ImGui::SetKeyboardFocusHere();  // the path field: type a name, Enter opens it
   // AutoSelectAll: a path is usually replaced as a whole, and O then needs no Ctrl+A.
-  const bool enter =
-      ImGui::InputText("path", &path_, ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_AutoSelectAll);
+  const bool enter = ImGui::InputText(
+      "path", &path_, ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_AutoSelectAll);
   help("Type a path and press Enter to open it (O focuses this field).");
   if (enter) state.requestOpen(path_);
   if (ImGui::BeginCombo("recent", "open a recent file")) {

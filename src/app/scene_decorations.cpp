@@ -26,8 +26,8 @@ ImU32 lightColour(const Light& light) {
 // A label in a dark box, so that it reads over any egg.
 void label(ImDrawList* draw, ImVec2 at, const char* text, float pad) {
   const ImVec2 size = ImGui::CalcTextSize(text);
-  draw->AddRectFilled(ImVec2(at.x - pad, at.y - pad / 2), ImVec2(at.x + size.x + pad, at.y + size.y + pad / 2),
-                      IM_COL32(0, 0, 0, 150), pad);
+  draw->AddRectFilled(ImVec2(at.x - pad, at.y - pad / 2),
+                      ImVec2(at.x + size.x + pad, at.y + size.y + pad / 2), IM_COL32(0, 0, 0, 150), pad);
   draw->AddText(at, IM_COL32(240, 240, 240, 255), text);
 }
 
@@ -36,7 +36,8 @@ void label(ImDrawList* draw, ImVec2 at, const char* text, float pad) {
 void lightArrows(ImDrawList* draw, const FramePlan& plan, const ViewRegion& region, double sx, double sy,
                  float size) {
   const PixelRect& v = region.viewport;
-  const double left = std::max(v.x, region.scissor.x), right = std::min(v.x + v.width, region.scissor.x + region.scissor.width);
+  const double left = std::max(v.x, region.scissor.x),
+               right = std::min(v.x + v.width, region.scissor.x + region.scissor.width);
   const double top = v.y, bottom = v.y + v.height;
   if (right <= left) return;
   const double cx = (left + right) / 2, cy = (top + bottom) / 2;
@@ -77,7 +78,8 @@ void legend(ImDrawList* draw, const ViewRegion& region, double sx, double sy, fl
             const std::optional<DifferenceStats>& stats) {
   const PixelRect& v = region.viewport;
   const float barWidth = 14 * scale, barHeight = float(std::min(v.height * sy * 0.5, 260.0 * scale));
-  const float x = float((v.x + v.width) * sx) - barWidth - 70 * scale, y = float((v.y + v.height) * sy) - barHeight - 90 * scale;
+  const float x = float((v.x + v.width) * sx) - barWidth - 70 * scale,
+              y = float((v.y + v.height) * sy) - barHeight - 90 * scale;
   constexpr int kBands = 64;
   for (int k = 0; k < kBands; ++k) {
     const int h = 255 * (kBands - 1 - k) / (kBands - 1);
@@ -93,8 +95,10 @@ void legend(ImDrawList* draw, const ViewRegion& region, double sx, double sy, fl
     const float ty = y + barHeight * float(1 - k / 4.0);
     char text[32];
     std::snprintf(text, sizeof text, k == 4 ? ">= %.0f" : "%.0f", steps);
-    draw->AddLine(ImVec2(x + barWidth, ty), ImVec2(x + barWidth + 4 * scale, ty), IM_COL32(220, 220, 220, 255));
-    draw->AddText(ImVec2(x + barWidth + 6 * scale, ty - ImGui::GetFontSize() / 2), IM_COL32(230, 230, 230, 255), text);
+    draw->AddLine(ImVec2(x + barWidth, ty), ImVec2(x + barWidth + 4 * scale, ty),
+                  IM_COL32(220, 220, 220, 255));
+    draw->AddText(ImVec2(x + barWidth + 6 * scale, ty - ImGui::GetFontSize() / 2),
+                  IM_COL32(230, 230, 230, 255), text);
   }
   // The heading and the numbers end at the region's right edge, measured in the panel's font
   // (its width depends on the font and the UI scale): they stay beside the egg, not over it.
@@ -105,8 +109,9 @@ void legend(ImDrawList* draw, const ViewRegion& region, double sx, double sy, fl
   label(draw, ImVec2(right - headingSize.x, y - headingSize.y - 12 * scale), heading, 4 * scale);
   if (!stats) return;
   char lines[160];
-  std::snprintf(lines, sizeof lines, "mean %.2f  max %d steps\nover 4: %.1f %%  over 16: %.1f %%\nof %zu egg pixels",
-                stats->mean, stats->max, 100 * stats->shareOver4, 100 * stats->shareOver16, stats->eggPixels);
+  std::snprintf(lines, sizeof lines,
+                "mean %.2f  max %d steps\nover 4: %.1f %%  over 16: %.1f %%\nof %zu egg pixels", stats->mean,
+                stats->max, 100 * stats->shareOver4, 100 * stats->shareOver16, stats->eggPixels);
   label(draw, ImVec2(right - ImGui::CalcTextSize(lines).x, y + barHeight + 12 * scale), lines, 4 * scale);
 }
 
@@ -118,7 +123,8 @@ std::string regionLabel(const ViewRegion& region) {
 }
 
 void drawSceneDecorations(const FramePlan& plan, const ViewerState& state, double windowWidth,
-                          double windowHeight, float uiScale, const std::optional<DifferenceStats>& difference) {
+                          double windowHeight, float uiScale,
+                          const std::optional<DifferenceStats>& difference) {
   ImDrawList* draw = ImGui::GetBackgroundDrawList();
   const double sx = windowWidth / plan.width, sy = windowHeight / plan.height;  // pixels → points
   const float pad = 6 * uiScale;
@@ -129,9 +135,11 @@ void drawSceneDecorations(const FramePlan& plan, const ViewerState& state, doubl
     const std::string text = regionLabel(region);
     const ImVec2 size = ImGui::CalcTextSize(text.c_str());
     const double left = std::max(region.viewport.x, region.scissor.x);
-    const double right = std::min(region.viewport.x + region.viewport.width, region.scissor.x + region.scissor.width);
+    const double right =
+        std::min(region.viewport.x + region.viewport.width, region.scissor.x + region.scissor.width);
     const float x = plan.layout == Layout::Wipe
-                        ? (&region == &plan.regions.front() ? float(right * sx) - size.x - 3 * pad : float(left * sx) + 3 * pad)
+                        ? (&region == &plan.regions.front() ? float(right * sx) - size.x - 3 * pad
+                                                            : float(left * sx) + 3 * pad)
                         : float((left + right) / 2 * sx) - size.x / 2;
     label(draw, ImVec2(x, float(region.viewport.y * sy) + 2 * pad), text.c_str(), pad);
     if (region.difference) legend(draw, region, sx, sy, uiScale, difference);

@@ -13,7 +13,8 @@ namespace eggshade {
 
 // `windowWidth/Height` in screen points; the plan's pixels are the framebuffer's.
 void drawSceneDecorations(const FramePlan& plan, const ViewerState& state, double windowWidth,
-                          double windowHeight, float uiScale, const std::optional<DifferenceStats>& difference);
+                          double windowHeight, float uiScale,
+                          const std::optional<DifferenceStats>& difference);
 
 // The name a region is labelled with: "Gouraud", "Reference (Phong, N = 1024)", "Gouraud − Phong".
 std::string regionLabel(const ViewRegion& region);

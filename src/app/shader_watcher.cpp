@@ -24,7 +24,8 @@ ShaderWatcher::Stamps ShaderWatcher::stamp(const std::string& directory) {
 
 bool ShaderWatcher::changed() {
   if (!directory_ || Clock::now() < nextLook_) return false;
-  nextLook_ = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(kPollSeconds));
+  nextLook_ =
+      Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(kPollSeconds));
   Stamps now = stamp(*directory_);
   if (now == stamps_) return false;
   stamps_ = std::move(now);

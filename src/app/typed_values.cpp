@@ -29,7 +29,8 @@ std::optional<std::string> acceptEdit(const std::string& field, const NumberRule
   return refused(field, rule.allowed, formatValue(typed), formatValue(previous));
 }
 
-std::optional<std::string> acceptColourEdit(const std::string& field, Colour& colour, const Colour& previous) {
+std::optional<std::string> acceptColourEdit(const std::string& field, Colour& colour,
+                                            const Colour& previous) {
   for (int k = 0; k < 3; ++k)
     if (!rules::kColourComponent.allows(colour[k])) {
       const Colour typed = colour;
@@ -43,15 +44,18 @@ std::optional<std::string> acceptSubdivisionsEdit(int& n, int previous) {
   if (isValidSubdivisions(n)) return std::nullopt;
   const int typed = n;
   n = previous;
-  return refused("egg.subdivisions", rules::kSubdivisionsAllowed, std::to_string(typed), std::to_string(previous));
+  return refused("egg.subdivisions", rules::kSubdivisionsAllowed, std::to_string(typed),
+                 std::to_string(previous));
 }
 
 std::optional<std::string> acceptAttenuationEdit(const std::string& field, Attenuation& a,
                                                  const Attenuation& previous) {
-  const std::pair<const char*, double Attenuation::*> parts[] = {
-      {"constant", &Attenuation::constant}, {"linear", &Attenuation::linear}, {"quadratic", &Attenuation::quadratic}};
+  const std::pair<const char*, double Attenuation::*> parts[] = {{"constant", &Attenuation::constant},
+                                                                 {"linear", &Attenuation::linear},
+                                                                 {"quadratic", &Attenuation::quadratic}};
   for (const auto& [name, member] : parts)
-    if (auto message = acceptEdit(field + "." + name, rules::kAttenuationCoefficient, a.*member, previous.*member)) {
+    if (auto message =
+            acceptEdit(field + "." + name, rules::kAttenuationCoefficient, a.*member, previous.*member)) {
       a = previous;
       return message;
     }

@@ -112,7 +112,8 @@ void ViewerPanel::shadingSection(ViewerState& state) {
 
   int specular = static_cast<int>(s.specularModel);
   const char* speculars[std::size(kSpecularModelNames)];
-  for (std::size_t k = 0; k < std::size(kSpecularModelNames); ++k) speculars[k] = kSpecularModelNames[k].label;
+  for (std::size_t k = 0; k < std::size(kSpecularModelNames); ++k)
+    speculars[k] = kSpecularModelNames[k].label;
   if (ImGui::Combo("specular", &specular, speculars, int(std::size(speculars))))
     s.specularModel = static_cast<SpecularModel>(specular);
   int termIndex = 0;
@@ -210,8 +211,8 @@ void ViewerPanel::cameraSection(ViewerState& state) {
   slider("azimuth##camera", "camera.azimuth", c.azimuth, -180, 180, "%.1f°", rules::kAngle, state);
   slider("elevation##camera", "camera.elevation", c.elevation, rules::kCameraElevation.min,
          rules::kCameraElevation.max, "%.1f°", rules::kCameraElevation, state);
-  slider("distance##camera", "camera.distance", c.distance, rules::kCameraDistance.min, rules::kCameraDistance.max,
-         "%.2f", rules::kCameraDistance, state, ImGuiSliderFlags_Logarithmic);
+  slider("distance##camera", "camera.distance", c.distance, rules::kCameraDistance.min,
+         rules::kCameraDistance.max, "%.2f", rules::kCameraDistance, state, ImGuiSliderFlags_Logarithmic);
   slider("fov", "camera.fov", c.fov, rules::kFov.min, rules::kFov.max, "%.1f°", rules::kFov, state);
   if (ImGui::Button("reset camera (R)")) state.resetCamera();
 }

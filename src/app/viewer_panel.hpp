@@ -31,9 +31,9 @@ struct PanelStats {
   int framebufferWidth = 0, framebufferHeight = 0;
   int samples = 0;  // MSAA of the scene's offscreen target, 0: off
   bool debugContext = false;
-  std::string shaderDirectory;  // --shaders DIR (watched), empty: the embedded shaders
-  std::string shaderLog;        // the last failed reload's compiler log; empty once it compiles
-  std::string font;             // the panel's font file, or the built-in font
+  std::string shaderDirectory;                // --shaders DIR (watched), empty: the embedded shaders
+  std::string shaderLog;                      // the last failed reload's compiler log; empty once it compiles
+  std::string font;                           // the panel's font file, or the built-in font
   std::optional<DifferenceStats> difference;  // of the difference view, when it is shown
 };
 

@@ -59,13 +59,15 @@ void ViewerState::setWindowSize(double width, double height) {
   windowWidth_ = std::max(1.0, width);
   windowHeight_ = std::max(1.0, height);
   if (!sceneAreaSet_) sceneWidth_ = windowWidth_, sceneHeight_ = windowHeight_;
-  const bool small = windowWidth_ < controls::kPanelMinWindowWidth || windowHeight_ < controls::kPanelMinWindowHeight;
+  const bool small =
+      windowWidth_ < controls::kPanelMinWindowWidth || windowHeight_ < controls::kPanelMinWindowHeight;
   if (!small) panelExpanded_ = false;  // folded again next time the window gets small
 }
 
 ViewerState::PanelMode ViewerState::panelMode() const {
   if (!view.panelVisible) return PanelMode::Hidden;
-  const bool small = windowWidth_ < controls::kPanelMinWindowWidth || windowHeight_ < controls::kPanelMinWindowHeight;
+  const bool small =
+      windowWidth_ < controls::kPanelMinWindowWidth || windowHeight_ < controls::kPanelMinWindowHeight;
   return small && !panelExpanded_ ? PanelMode::Bar : PanelMode::Whole;
 }
 
@@ -287,8 +289,10 @@ FrameOptions ViewerState::frameOptions(int framebufferWidth, int framebufferHeig
     const double sx = framebufferWidth / windowWidth_, sy = framebufferHeight / windowHeight_;
     const int x0 = std::clamp(static_cast<int>(std::ceil(sceneX_ * sx)), 0, framebufferWidth);
     const int y0 = std::clamp(static_cast<int>(std::ceil(sceneY_ * sy)), 0, framebufferHeight);
-    const int x1 = std::clamp(static_cast<int>(std::floor((sceneX_ + sceneWidth_) * sx)), x0, framebufferWidth);
-    const int y1 = std::clamp(static_cast<int>(std::floor((sceneY_ + sceneHeight_) * sy)), y0, framebufferHeight);
+    const int x1 =
+        std::clamp(static_cast<int>(std::floor((sceneX_ + sceneWidth_) * sx)), x0, framebufferWidth);
+    const int y1 =
+        std::clamp(static_cast<int>(std::floor((sceneY_ + sceneHeight_) * sy)), y0, framebufferHeight);
     o.sceneArea = {x0, y0, x1 - x0, y1 - y0};
   }
   return o;
@@ -337,9 +341,7 @@ void ViewerState::animate(double seconds) {
   lightOrbit_ = wrapDegrees(lightOrbit_ + controls::kAnimationDegreesPerSecond * seconds);
 }
 
-void ViewerState::resetCamera() {
-  scene.camera = Camera{};
-}
+void ViewerState::resetCamera() { scene.camera = Camera{}; }
 
 void ViewerState::resetAll() {
   const Language language = view.language;
@@ -391,10 +393,12 @@ std::optional<std::string> ViewerState::openFile(const std::string& path) {
 }
 
 std::string ViewerState::windowTitle() const {
-  std::string title = "eggshade - " + (scenePath_.empty() ? std::string("default scene") : baseName(scenePath_)) +
+  std::string title = "eggshade - " +
+                      (scenePath_.empty() ? std::string("default scene") : baseName(scenePath_)) +
                       (unsaved() ? " *" : "");
   if (lesson_ >= 0)
-    title += " - lesson " + std::to_string(lesson_ + 1) + ": " + eggshade::lesson(lesson_).title.in(view.language);
+    title +=
+        " - lesson " + std::to_string(lesson_ + 1) + ": " + eggshade::lesson(lesson_).title.in(view.language);
   return title;
 }
 

@@ -160,7 +160,7 @@ class ViewerState {
   // --- commands ------------------------------------------------------------------------------
   void resetCamera();
   void resetLights();  // Shift+R: the report's red and blue lights
-  void resetAll();  // the built-in default scene and view; the file name stays
+  void resetAll();     // the built-in default scene and view; the file name stays
   bool takeScreenshotRequest();
   void requestScreenshot() { screenshotRequested_ = true; }
   // Esc (with no popup, menu or text edit open) and the window's close button ask requestClose():

@@ -12,7 +12,7 @@ struct Stop {
   int at;
   std::uint8_t r, g, b;
 };
-constexpr Stop kStops[] = {{0, 0, 0, 0},       {51, 40, 0, 120},  {102, 170, 0, 140},
+constexpr Stop kStops[] = {{0, 0, 0, 0},       {51, 40, 0, 120},   {102, 170, 0, 140},
                            {153, 240, 40, 40}, {204, 255, 180, 0}, {255, 255, 255, 255}};
 
 }  // namespace
@@ -24,7 +24,9 @@ std::array<std::uint8_t, 3> heatColour(int h) {
     if (h > hi.at) continue;
     const int span = hi.at - lo.at, t = h - lo.at;
     // Rounded to the nearest step, in integers, so that any reimplementation agrees exactly.
-    auto mix = [&](int a, int b) { return static_cast<std::uint8_t>((a * (span - t) + b * t + span / 2) / span); };
+    auto mix = [&](int a, int b) {
+      return static_cast<std::uint8_t>((a * (span - t) + b * t + span / 2) / span);
+    };
     return {mix(lo.r, hi.r), mix(lo.g, hi.g), mix(lo.b, hi.b)};
   }
   return {255, 255, 255};

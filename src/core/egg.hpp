@@ -2,8 +2,8 @@
 #pragma once
 
 #include <cstdint>
-#include <list>
 #include <glm/vec3.hpp>
+#include <list>
 #include <vector>
 
 namespace eggshade {

@@ -3,9 +3,8 @@
 #include "core/probe.hpp"
 
 #include <cmath>
-#include <limits>
-
 #include <glm/geometric.hpp>
+#include <limits>
 
 #include "core/camera.hpp"
 #include "core/raycast.hpp"
@@ -17,7 +16,8 @@ struct TriangleHit {
   double t, b1, b2;  // distance and barycentric weights of the second and third vertex
 };
 
-std::optional<TriangleHit> intersect(const Ray& ray, const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
+std::optional<TriangleHit> intersect(const Ray& ray, const glm::dvec3& a, const glm::dvec3& b,
+                                     const glm::dvec3& c) {
   const glm::dvec3 e1 = b - a, e2 = c - a;
   const glm::dvec3 p = glm::cross(ray.direction, e2);
   const double det = glm::dot(e1, p);
@@ -43,7 +43,8 @@ std::optional<ProbeResult> probePixel(const FramePlan& plan, EggMeshCache& meshe
   std::optional<TriangleHit> best;
   std::size_t bestTriangle = 0;
   for (std::size_t t = 0; t < mesh.triangleCount(); ++t) {
-    const glm::dvec3 a(mesh.vertices[mesh.indices[3 * t]].position), b(mesh.vertices[mesh.indices[3 * t + 1]].position),
+    const glm::dvec3 a(mesh.vertices[mesh.indices[3 * t]].position),
+        b(mesh.vertices[mesh.indices[3 * t + 1]].position),
         c(mesh.vertices[mesh.indices[3 * t + 2]].position);
     const auto hit = intersect(ray, a, b, c);
     if (hit && (!best || hit->t < best->t)) best = hit, bestTriangle = t;
@@ -61,9 +62,11 @@ std::optional<ProbeResult> probePixel(const FramePlan& plan, EggMeshCache& meshe
   r.shading = region->look.shading;
   r.position = ray.origin + best->t * ray.direction;
   if (r.shading == Shading::Flat) {
-    r.normal = glm::normalize(glm::cross(glm::dvec3(vb.position - va.position), glm::dvec3(vc.position - va.position)));
+    r.normal = glm::normalize(
+        glm::cross(glm::dvec3(vb.position - va.position), glm::dvec3(vc.position - va.position)));
   } else {
-    r.normal = glm::normalize(w0 * glm::dvec3(va.normal) + w1 * glm::dvec3(vb.normal) + w2 * glm::dvec3(vc.normal));
+    r.normal =
+        glm::normalize(w0 * glm::dvec3(va.normal) + w1 * glm::dvec3(vb.normal) + w2 * glm::dvec3(vc.normal));
   }
   eggParameters(r.position, r.u, r.v);
   r.surfaceNormal = eggNormal(r.u, r.v);

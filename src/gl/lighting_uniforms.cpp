@@ -16,18 +16,18 @@ struct SceneUniform {
 };
 const SceneUniform kSceneUniforms[] = {
     {"u_eye", [](GLint at, const LightingInputs&, const glm::dvec3& eye) { setUniform(at, glm::vec3(eye)); }},
-    {"u_material.ambient",
-     [](GLint at, const LightingInputs& in, const glm::dvec3&) { setUniform(at, glm::vec3(in.material.ambient)); }},
-    {"u_material.diffuse",
-     [](GLint at, const LightingInputs& in, const glm::dvec3&) { setUniform(at, glm::vec3(in.material.diffuse)); }},
-    {"u_material.specular",
-     [](GLint at, const LightingInputs& in, const glm::dvec3&) { setUniform(at, glm::vec3(in.material.specular)); }},
-    {"u_material.emission",
-     [](GLint at, const LightingInputs& in, const glm::dvec3&) { setUniform(at, glm::vec3(in.material.emission)); }},
-    {"u_material.shininess",
-     [](GLint at, const LightingInputs& in, const glm::dvec3&) { setUniform(at, float(in.material.shininess)); }},
-    {"u_globalAmbient",
-     [](GLint at, const LightingInputs& in, const glm::dvec3&) { setUniform(at, glm::vec3(in.globalAmbient)); }},
+    {"u_material.ambient", [](GLint at, const LightingInputs& in,
+                              const glm::dvec3&) { setUniform(at, glm::vec3(in.material.ambient)); }},
+    {"u_material.diffuse", [](GLint at, const LightingInputs& in,
+                              const glm::dvec3&) { setUniform(at, glm::vec3(in.material.diffuse)); }},
+    {"u_material.specular", [](GLint at, const LightingInputs& in,
+                               const glm::dvec3&) { setUniform(at, glm::vec3(in.material.specular)); }},
+    {"u_material.emission", [](GLint at, const LightingInputs& in,
+                               const glm::dvec3&) { setUniform(at, glm::vec3(in.material.emission)); }},
+    {"u_material.shininess", [](GLint at, const LightingInputs& in,
+                                const glm::dvec3&) { setUniform(at, float(in.material.shininess)); }},
+    {"u_globalAmbient", [](GLint at, const LightingInputs& in,
+                           const glm::dvec3&) { setUniform(at, glm::vec3(in.globalAmbient)); }},
 };
 
 // The members of each u_lights[i]: lighting.glsl's name, and the light's value for it.

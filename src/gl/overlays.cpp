@@ -43,7 +43,8 @@ bool drawable(const ViewRegion& region) { return !region.scissor.empty() && !reg
 // older there, and the overlays are not what is being taught: the embedded copies stand in.
 // Typed: the program with its uniforms located (a --shaders copy may also declare others).
 template <typename Typed>
-Typed overlayProgram(const ShaderLibrary& library, const char* vertex, const char* fragment, const char* label) {
+Typed overlayProgram(const ShaderLibrary& library, const char* vertex, const char* fragment,
+                     const char* label) {
   if (library.fromDisk() && library.has(vertex) && library.has(fragment)) {
     try {
       return Typed(Program(library, vertex, fragment, label));
@@ -135,7 +136,8 @@ Overlays::Overlays(const ShaderLibrary& library)
 
 const Overlays::LineProgram& Overlays::lines() {
   if (!lines_)
-    lines_.emplace(overlayProgram<LineProgram>(library_, "overlay_line.vert", "overlay_line.frag", "overlay line program"));
+    lines_.emplace(overlayProgram<LineProgram>(library_, "overlay_line.vert", "overlay_line.frag",
+                                               "overlay line program"));
   return *lines_;
 }
 

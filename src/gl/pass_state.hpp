@@ -27,7 +27,7 @@ struct PassState {
   GLenum depthFunc = GL_LESS;
   bool depthWrite = true;
   Cull cull = Cull::Back;
-  bool alphaBlend = false;   // source alpha over what is there
+  bool alphaBlend = false;        // source alpha over what is there
   bool pullLinesForward = false;  // lines drawn on a surface win its depth test
   bool wireframe = false;         // polygons drawn as their edges
   bool colourWrite = true;        // false: depth only

@@ -3,15 +3,14 @@
 // is all in its FramePlan.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <deque>
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <array>
-#include <optional>
 
 #include "core/difference.hpp"
 #include "core/egg.hpp"
@@ -92,11 +91,11 @@ class Renderer {
     bool sameInputs(const KeptImage& o) const;
   };
   // The reference region's image, drawn again only when its inputs changed.
-  GLuint referenceImage(KeptImage& kept, const FramePlan& plan, const ViewRegion& region, EggMeshCache& meshes,
-                        int samples);
+  GLuint referenceImage(KeptImage& kept, const FramePlan& plan, const ViewRegion& region,
+                        EggMeshCache& meshes, int samples);
   // The difference region's heat map, likewise.
-  GLuint differenceImage(KeptImage& kept, const FramePlan& plan, const ViewRegion& region, EggMeshCache& meshes,
-                         int samples);
+  GLuint differenceImage(KeptImage& kept, const FramePlan& plan, const ViewRegion& region,
+                         EggMeshCache& meshes, int samples);
   MeshBuffers& buffersFor(const EggMesh& mesh);
 
   ShaderLibrary source_;    // the embedded sources or a directory, read again by reloadShaders()
@@ -110,7 +109,7 @@ class Renderer {
   std::size_t lastBuffers_ = 0;         // the one used last (the other is replaced first)
   std::optional<Program> imageProgram_;
   GLint imageAt_ = -1, imageOrigin_ = -1, imageTopRowFirst_ = -1;
-  VertexArray emptyArray_;  // core profile draws need a vertex array, even with no attributes
+  VertexArray emptyArray_;         // core profile draws need a vertex array, even with no attributes
   std::array<KeptImage, 2> kept_;  // per region index: the layouts have at most two regions
   std::optional<DifferenceStats> differenceStats_;
 };

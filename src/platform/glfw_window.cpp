@@ -159,10 +159,14 @@ void (*GlfwWindow::getProcAddress(const char* name))() { return glfwGetProcAddre
 
 void GlfwWindow::onMouseButton(GLFWwindow* w, int button, int action, int mods) {
   MouseButtonEvent e;
-  if (button == GLFW_MOUSE_BUTTON_LEFT) e.button = MouseButton::Left;
-  else if (button == GLFW_MOUSE_BUTTON_RIGHT) e.button = MouseButton::Right;
-  else if (button == GLFW_MOUSE_BUTTON_MIDDLE) e.button = MouseButton::Middle;
-  else return;
+  if (button == GLFW_MOUSE_BUTTON_LEFT)
+    e.button = MouseButton::Left;
+  else if (button == GLFW_MOUSE_BUTTON_RIGHT)
+    e.button = MouseButton::Right;
+  else if (button == GLFW_MOUSE_BUTTON_MIDDLE)
+    e.button = MouseButton::Middle;
+  else
+    return;
   e.pressed = action == GLFW_PRESS;
   glfwGetCursorPos(w, &e.x, &e.y);
   e.mods = modifiers(mods);
@@ -175,8 +179,8 @@ void GlfwWindow::onScroll(GLFWwindow* w, double dx, double dy) {
   // GLFW passes no modifiers with scrolling; Ctrl+scroll needs the keyboard's state.
   const bool ctrl = glfwGetKey(w, GLFW_KEY_LEFT_CONTROL) == GLFW_PRESS ||
                     glfwGetKey(w, GLFW_KEY_RIGHT_CONTROL) == GLFW_PRESS;
-  const bool shift = glfwGetKey(w, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS ||
-                     glfwGetKey(w, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS;
+  const bool shift =
+      glfwGetKey(w, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS || glfwGetKey(w, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS;
   from(w).events_.push_back(ScrollEvent{dx, dy, Modifiers{ctrl, shift, false}});
 }
 
@@ -204,8 +208,10 @@ void GlfwWindow::onKey(GLFWwindow* w, int key, int scancode, int action, int mod
     e.character = c;
   }
 #else
-  if (key == GLFW_KEY_ESCAPE) e.key = Key::Escape;
-  else if (key == GLFW_KEY_F12) e.key = Key::F12;
+  if (key == GLFW_KEY_ESCAPE)
+    e.key = Key::Escape;
+  else if (key == GLFW_KEY_F12)
+    e.key = Key::F12;
   else {
     // The layout's character for the key, so shortcuts follow the printed key caps.
     const char* name = glfwGetKeyName(key, scancode);

@@ -21,8 +21,8 @@ class NoDisplayError : public std::runtime_error {
 struct WindowOptions {
   int width = 1280, height = 800;  // window size in screen coordinates
   std::string title = "eggshade";
-  int samples = 4;                 // MSAA of the default framebuffer; 0 or 1: off
-  bool debug = false;              // a KHR_debug context
+  int samples = 4;     // MSAA of the default framebuffer; 0 or 1: off
+  bool debug = false;  // a KHR_debug context
   bool vsync = true;
 };
 

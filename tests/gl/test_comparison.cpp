@@ -57,25 +57,30 @@ TEST_F(Comparison, SideBySideIsTwoSingleImagesOfTheHalvesShadings) {
       const Image side = draw(planFrame(scene, o, kWidth, kHeight), samples);
       const Image l = single(scene, left, kWidth / 2, kHeight, samples);
       const Image r = single(scene, right, kWidth / 2, kHeight, samples);
-      const std::string name = std::string(toString(left)) + "-" + toString(right) + "-" + std::to_string(samples);
+      const std::string name =
+          std::string(toString(left)) + "-" + toString(right) + "-" + std::to_string(samples);
       const int dl = largestDifference(crop(side, 0, kWidth / 2), l);
       const int dr = largestDifference(crop(side, kWidth / 2, kWidth / 2), r);
       std::printf("[%s] left half vs single: max %d, right half vs single: max %d\n", name.c_str(), dl, dr);
-      if (dl > 1) ADD_FAILURE() << name << " left: " << writeFailureImages(name + "-left", crop(side, 0, kWidth / 2), l);
+      if (dl > 1)
+        ADD_FAILURE() << name
+                      << " left: " << writeFailureImages(name + "-left", crop(side, 0, kWidth / 2), l);
       if (dr > 1)
-        ADD_FAILURE() << name << " right: " << writeFailureImages(name + "-right", crop(side, kWidth / 2, kWidth / 2), r);
+        ADD_FAILURE() << name << " right: "
+                      << writeFailureImages(name + "-right", crop(side, kWidth / 2, kWidth / 2), r);
     }
 }
 
 // The documented scale (README "The viewer", difference view), written again here.
 std::array<int, 3> documentedHeat(int h) {
-  const int stops[][4] = {{0, 0, 0, 0}, {51, 40, 0, 120}, {102, 170, 0, 140}, {153, 240, 40, 40}, {204, 255, 180, 0},
-                          {255, 255, 255, 255}};
+  const int stops[][4] = {{0, 0, 0, 0},       {51, 40, 0, 120},   {102, 170, 0, 140},
+                          {153, 240, 40, 40}, {204, 255, 180, 0}, {255, 255, 255, 255}};
   for (int k = 1; k < 6; ++k)
     if (h <= stops[k][0]) {
       const int span = stops[k][0] - stops[k - 1][0], t = h - stops[k - 1][0];
       std::array<int, 3> c;
-      for (int i = 0; i < 3; ++i) c[i] = (stops[k - 1][i + 1] * (span - t) + stops[k][i + 1] * t + span / 2) / span;
+      for (int i = 0; i < 3; ++i)
+        c[i] = (stops[k - 1][i + 1] * (span - t) + stops[k][i + 1] * t + span / 2) / span;
       return c;
     }
   return {255, 255, 255};
@@ -115,9 +120,10 @@ TEST_F(Comparison, TheDifferenceFollowsTheGainAndTheLegendExactly) {
         ++eggPixels, sum += d, max = std::max(max, d), over4 += d > 4, over16 += d > 16;
       }
     const std::string name = "difference-gain" + std::to_string(gain);
-    if (largestDifference(heat, expected) != 0) ADD_FAILURE() << name << ": " << writeFailureImages(name, heat, expected);
-    std::printf("[%s] %zu egg pixels, mean %.3f, max %d, over 4 %.4f, over 16 %.4f\n", name.c_str(), s.eggPixels,
-                s.mean, s.max, s.shareOver4, s.shareOver16);
+    if (largestDifference(heat, expected) != 0)
+      ADD_FAILURE() << name << ": " << writeFailureImages(name, heat, expected);
+    std::printf("[%s] %zu egg pixels, mean %.3f, max %d, over 4 %.4f, over 16 %.4f\n", name.c_str(),
+                s.eggPixels, s.mean, s.max, s.shareOver4, s.shareOver16);
     EXPECT_EQ(s.eggPixels, eggPixels);
     EXPECT_NEAR(s.mean, sum / eggPixels, 1e-9);
     EXPECT_EQ(s.max, max);

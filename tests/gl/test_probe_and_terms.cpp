@@ -42,7 +42,8 @@ TEST_F(ProbeAndTerms, PhongPixelsAreReproducedByTheProbeWithinOneStep) {
       if (!probe) continue;
       ++hits;
       for (int c = 0; c < 3; ++c)
-        EXPECT_NEAR(channel(image, x, y, c), probe->shaded[c] * 255, 1.0) << "pixel " << x << "," << y << " channel " << c;
+        EXPECT_NEAR(channel(image, x, y, c), probe->shaded[c] * 255, 1.0)
+            << "pixel " << x << "," << y << " channel " << c;
     }
     EXPECT_GE(hits, 30);
   }

@@ -73,8 +73,8 @@ TEST_F(Semantics, LightsOffLeavesOnlyEmissionAndGlobalAmbient) {
   scene.material.emission = {0.05, 0.0, 0.1};
   scene.globalAmbient = {0.2, 0.3, 0.4};
   scene.material.ambient = {1, 0.5, 0.25};
-  const glm::ivec3 expected =
-      glm::ivec3(glm::round(255.0 * (scene.material.emission + scene.globalAmbient * scene.material.ambient)));
+  const glm::ivec3 expected = glm::ivec3(
+      glm::round(255.0 * (scene.material.emission + scene.globalAmbient * scene.material.ambient)));
   const Image image = render(scene, kWidth, kHeight);
   const Image mask = coverage(scene, kWidth, kHeight, 1);
   std::size_t inside = 0, wrong = 0;

@@ -24,8 +24,9 @@ std::string readHarnessShader(const std::string& name) {
 
 ShaderLibrary withHarness(const ShaderLibrary& library) {
   // The lighting.glsl under test comes from `library`; a directory library is read into memory.
-  std::map<std::string, std::string> files = {{"glsl_lighting.vert", readHarnessShader("glsl_lighting.vert")},
-                                              {"glsl_lighting.frag", readHarnessShader("glsl_lighting.frag")}};
+  std::map<std::string, std::string> files = {
+      {"glsl_lighting.vert", readHarnessShader("glsl_lighting.vert")},
+      {"glsl_lighting.frag", readHarnessShader("glsl_lighting.frag")}};
   if (library.fromDisk()) files["lighting.glsl"] = library.resolve("lighting.glsl").text;
   return ShaderLibrary::embeddedWith(std::move(files));
 }
@@ -82,7 +83,8 @@ std::vector<glm::vec3> GlslLightingEvaluator::evaluate(const LightingInputs& inp
   Program& program = found->second;
   program.use();
   const LightingUniforms lighting(program);
-  const GLint targetWidth = program.location("u_targetWidth"), targetHeight = program.location("u_targetHeight");
+  const GLint targetWidth = program.location("u_targetWidth"),
+              targetHeight = program.location("u_targetHeight");
   program.checkEveryUniformIsSet();
   lighting.set(inputs, eye);
   setUniform(targetWidth, width);

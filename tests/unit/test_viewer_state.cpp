@@ -238,7 +238,7 @@ TEST_F(ViewerStateTest, ResetCameraRestoresTheDefaultCamera) {
 }
 
 TEST_F(ViewerStateTest, DividerDragMovesTheSplitNotTheCamera) {
-  state.view.layout = Layout::Wipe;  // the comparison with a divider
+  state.view.layout = Layout::Wipe;                                // the comparison with a divider
   state.handle(press(MouseButton::Left, 502, 300), false, false);  // within the grab width of 500
   state.handle(CursorEvent{750, 300}, false, false);
   state.handle(release(MouseButton::Left, 750, 300), false, false);
@@ -379,7 +379,8 @@ TEST_F(ViewerStateTest, ShiftDigitSolosALightAndAgainShowsAll) {
   EXPECT_EQ(state.view.solo, 0) << "another light's solo replaces it";
   state.handle(shifted('1'), false, false);
   EXPECT_EQ(state.view.solo, -1);
-  EXPECT_EQ(planFrame(state.scene, state.frameOptions(100, 100), 100, 100), planFrame(state.scene, {}, 100, 100));
+  EXPECT_EQ(planFrame(state.scene, state.frameOptions(100, 100), 100, 100),
+            planFrame(state.scene, {}, 100, 100));
   state.handle(shifted('5'), false, false);  // no fifth light
   EXPECT_EQ(state.view.solo, -1);
   state.handle(character('2'), false, false);  // without Shift: selection, as before

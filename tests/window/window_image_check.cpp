@@ -6,10 +6,9 @@
 #include <cstdlib>
 #include <exception>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
-
-#include <nlohmann/json.hpp>
 
 #include "core/image.hpp"
 
@@ -48,13 +47,14 @@ bool isBackground(const std::uint8_t* p) {
 
 // The difference view's colour scale as README "The viewer" documents it, written here again.
 void documentedHeat(int h, std::uint8_t out[3]) {
-  const int stops[][4] = {{0, 0, 0, 0}, {51, 40, 0, 120}, {102, 170, 0, 140}, {153, 240, 40, 40}, {204, 255, 180, 0},
-                          {255, 255, 255, 255}};
+  const int stops[][4] = {{0, 0, 0, 0},       {51, 40, 0, 120},   {102, 170, 0, 140},
+                          {153, 240, 40, 40}, {204, 255, 180, 0}, {255, 255, 255, 255}};
   for (int k = 1; k < 6; ++k)
     if (h <= stops[k][0]) {
       const int span = stops[k][0] - stops[k - 1][0], t = h - stops[k - 1][0];
       for (int i = 0; i < 3; ++i)
-        out[i] = static_cast<std::uint8_t>((stops[k - 1][i + 1] * (span - t) + stops[k][i + 1] * t + span / 2) / span);
+        out[i] = static_cast<std::uint8_t>(
+            (stops[k - 1][i + 1] * (span - t) + stops[k][i + 1] * t + span / 2) / span);
       return;
     }
 }
@@ -89,10 +89,12 @@ int usage() {
       "                          an array one element a line; exit 1 when missing or null)\n"
       "       window_image_check highlights A.png X Y W H               (prints near-white pixels: all\n"
       "                          channels 235 or more)\n"
-      "       window_image_check heat LEFT.png RIGHT.png GAIN W H X Y OUT.png (the heat map of |left - right|\n"
+      "       window_image_check heat LEFT.png RIGHT.png GAIN W H X Y OUT.png (the heat map of |left - "
+      "right|\n"
       "                          by the documented scale, placed at X Y in a W x H black image)\n"
       "       window_image_check diffstats LEFT.png RIGHT.png ON_BLACK.png ON_WHITE.png (prints egg pixels,\n"
-      "                          mean, max, share over 4 and over 16 of |left - right|; the egg's pixels are\n"
+      "                          mean, max, share over 4 and over 16 of |left - right|; the egg's pixels "
+      "are\n"
       "                          those more than half covered, from the egg drawn on black and on white)\n");
   return 2;
 }
@@ -113,8 +115,8 @@ int main(int argc, char** argv) {
       const Image a = crop(eggshade::readPng(argv[2]), r), b = crop(eggshade::readPng(argv[3]), r);
       const eggshade::ImageDifference d = eggshade::compareImages(a, b, 16);
       const double limit = std::atof(argv[8]);
-      std::printf("%s: share over 16 = %.5f (limit %.5f), mean = %.3f, max = %d\n", command.c_str(), d.shareOver,
-                  limit, d.meanDifference, d.maxDifference);
+      std::printf("%s: share over 16 = %.5f (limit %.5f), mean = %.3f, max = %d\n", command.c_str(),
+                  d.shareOver, limit, d.meanDifference, d.maxDifference);
       return command == "differ" ? (d.shareOver >= limit ? 0 : 1) : (d.shareOver <= limit ? 0 : 1);
     }
     if (command == "coverage" && argc == 7) {
@@ -178,7 +180,8 @@ int main(int argc, char** argv) {
         return usage();
       }
       if (x1 <= x0 || y1 <= y0) return 1;
-      const int left = std::max(0, int(std::floor(x0 - margin))), top = std::max(0, int(std::floor(y0 - margin)));
+      const int left = std::max(0, int(std::floor(x0 - margin))),
+                top = std::max(0, int(std::floor(y0 - margin)));
       const int right = std::min(int(width), int(std::ceil(x1 + margin)));
       const int bottom = std::min(int(height), int(std::ceil(y1 + margin)));
       std::printf("%d %d %d %d\n", left, top, right - left, bottom - top);
