@@ -39,6 +39,17 @@ char zoomCharacter(int key, const char* name) {
   return 0;
 }
 
+// The character a shortcut reads for a key: the layout's letter or digit for it (`name`, from
+// glfwGetKeyName; nullptr where there is none), else the key code's own letter or digit, else
+// '=', '-' or '+' for Ctrl+= / Ctrl+-; 0 for any other key.
+char shortcutCharacter(int key, const char* name) {
+  if (name && std::strlen(name) == 1 && std::isalnum(static_cast<unsigned char>(name[0])))
+    return static_cast<char>(std::tolower(static_cast<unsigned char>(name[0])));
+  if (key >= GLFW_KEY_A && key <= GLFW_KEY_Z) return static_cast<char>('a' + (key - GLFW_KEY_A));
+  if (key >= GLFW_KEY_0 && key <= GLFW_KEY_9) return static_cast<char>('0' + (key - GLFW_KEY_0));
+  return zoomCharacter(key, name);
+}
+
 std::string withReason(const std::string& what) {
   return lastGlfwError().empty() ? what : what + " (" + lastGlfwError() + ")";
 }
@@ -197,13 +208,7 @@ void GlfwWindow::onKey(GLFWwindow* w, int key, int scancode, int action, int mod
   e.key = Key::Other;
   if (key == GLFW_KEY_F12) {
     e.key = Key::F12;
-  } else if (key >= GLFW_KEY_A && key <= GLFW_KEY_Z) {
-    e.key = Key::Character;
-    e.character = static_cast<char>('a' + (key - GLFW_KEY_A));
-  } else if (key >= GLFW_KEY_0 && key <= GLFW_KEY_9) {
-    e.key = Key::Character;
-    e.character = static_cast<char>('0' + (key - GLFW_KEY_0));
-  } else if (const char c = zoomCharacter(key, nullptr)) {
+  } else if (const char c = shortcutCharacter(key, nullptr)) {
     e.key = Key::Character;
     e.character = c;
   }
@@ -214,17 +219,7 @@ void GlfwWindow::onKey(GLFWwindow* w, int key, int scancode, int action, int mod
     e.key = Key::F12;
   else {
     // The layout's character for the key, so shortcuts follow the printed key caps.
-    const char* name = glfwGetKeyName(key, scancode);
-    if (name && std::strlen(name) == 1 && std::isalnum(static_cast<unsigned char>(name[0]))) {
-      e.key = Key::Character;
-      e.character = static_cast<char>(std::tolower(static_cast<unsigned char>(name[0])));
-    } else if (key >= GLFW_KEY_A && key <= GLFW_KEY_Z) {
-      e.key = Key::Character;
-      e.character = static_cast<char>('a' + (key - GLFW_KEY_A));
-    } else if (key >= GLFW_KEY_0 && key <= GLFW_KEY_9) {
-      e.key = Key::Character;
-      e.character = static_cast<char>('0' + (key - GLFW_KEY_0));
-    } else if (const char c = zoomCharacter(key, name)) {
+    if (const char c = shortcutCharacter(key, glfwGetKeyName(key, scancode))) {
       e.key = Key::Character;
       e.character = c;
     } else {
