@@ -20,6 +20,8 @@ class OffscreenTarget {
   // Resolves multisampling (if any) into the colour texture of a sampleable target, whose row 0
   // is the image's bottom row (GL's order).
   GLuint resolveToTexture();
+  // The colour texture of a sampleable target as the last resolve left it.
+  GLuint colourTexture() const { return colourTexture_.get(); }
   // Resolves multisampling (if any) and copies the colour into `framebuffer` (0: the default
   // one), which must be at least as large: how the browser page shows its frame.
   void blitTo(GLuint framebuffer);

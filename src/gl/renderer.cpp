@@ -198,8 +198,9 @@ GLuint Renderer::referenceImage(KeptImage& kept, const FramePlan& plan, const Vi
     applyPass(into, size, size, PassState{});
     clearPass(plan.background);
     drawEgg(plan, kept.region, kept.region.look, kept.region.surface, meshes, into, PassState{});
+    kept.target->resolveToTexture();  // once per change, like the drawing: frames only sample it
   }
-  return kept.target->resolveToTexture();
+  return kept.target->colourTexture();
 }
 
 GLuint Renderer::differenceImage(KeptImage& kept, const FramePlan& plan, const ViewRegion& region,
