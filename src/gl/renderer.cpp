@@ -179,20 +179,30 @@ ViewRegion alone(const ViewRegion& region) {
 
 }  // namespace
 
-GLuint Renderer::referenceImage(KeptImage& kept, const FramePlan& plan, const ViewRegion& region,
-                                EggMeshCache& meshes, int samples) {
+Renderer::KeptImage Renderer::KeptImage::wantedFor(const FramePlan& plan, const ViewRegion& region,
+                                                   int samples) {
   KeptImage wanted;
   wanted.region = alone(region);
   wanted.lighting = plan.lighting;
   wanted.background = plan.background;
   wanted.samples = samples;
+  return wanted;
+}
+
+void Renderer::KeptImage::takeInputs(const KeptImage& wanted) {
+  region = wanted.region, lighting = wanted.lighting, background = wanted.background;
+  samples = wanted.samples;
+}
+
+GLuint Renderer::referenceImage(KeptImage& kept, const FramePlan& plan, const ViewRegion& region,
+                                EggMeshCache& meshes, int samples) {
+  const KeptImage wanted = KeptImage::wantedFor(plan, region, samples);
   if (!kept.sameInputs(wanted)) {
     const PixelRect& size = wanted.region.viewport;
     if (!kept.target || kept.target->width() != size.width || kept.target->height() != size.height ||
         kept.samples != samples || kept.heatMap)
       kept.target.emplace(size.width, size.height, samples, /*sampleable=*/true);
-    kept.region = wanted.region, kept.lighting = wanted.lighting, kept.background = wanted.background;
-    kept.samples = samples;
+    kept.takeInputs(wanted);
     kept.heatMap.reset();
     const FrameTarget into = kept.target->target();
     applyPass(into, size, size, PassState{});
@@ -205,18 +215,13 @@ GLuint Renderer::referenceImage(KeptImage& kept, const FramePlan& plan, const Vi
 
 GLuint Renderer::differenceImage(KeptImage& kept, const FramePlan& plan, const ViewRegion& region,
                                  EggMeshCache& meshes, int samples) {
-  KeptImage wanted;
-  wanted.region = alone(region);
-  wanted.lighting = plan.lighting;
-  wanted.background = plan.background;
-  wanted.samples = samples;
+  const KeptImage wanted = KeptImage::wantedFor(plan, region, samples);
   if (!kept.sameInputs(wanted) || !kept.heatMap) {
     const PixelRect& size = wanted.region.viewport;
     if (!kept.target || kept.target->width() != size.width || kept.target->height() != size.height ||
         kept.samples != samples)
       kept.target.emplace(size.width, size.height, samples);
-    kept.region = wanted.region, kept.lighting = wanted.lighting, kept.background = wanted.background;
-    kept.samples = samples;
+    kept.takeInputs(wanted);
     const FrameTarget into = kept.target->target();
     // Both sides as `render` would draw them at this size, and the egg's pixels on either side.
     auto image = [&](const EggLook& look, SurfaceView surface, const Colour& background) {

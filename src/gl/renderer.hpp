@@ -89,6 +89,9 @@ class Renderer {
     Texture heatMap;                        // difference regions: the heat map
     DifferenceStats stats;
     bool sameInputs(const KeptImage& o) const;
+    // What `region` of `plan` asks for (the region, lighting, background, samples; no image).
+    static KeptImage wantedFor(const FramePlan& plan, const ViewRegion& region, int samples);
+    void takeInputs(const KeptImage& wanted);  // once drawn for them
   };
   // The reference region's image, drawn again only when its inputs changed.
   GLuint referenceImage(KeptImage& kept, const FramePlan& plan, const ViewRegion& region,
