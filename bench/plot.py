@@ -157,9 +157,13 @@ def markdown(r):
         add(f"Each mode: (wall time of `--frames {long}` − wall time of `--frames {short}`) ÷ {long - short}, "
             f"so that start-up and exit cancel; {vf['rounds']} round(s) in alternating order, the median of "
             "the rounds. `headless` is `eggshade bench` (4× MSAA target, up to glFinish); the viewer's "
-            "modes are `eggshade view` under Xvfb (scene drawn 4× MSAA offscreen, resolved, copied to the "
-            "window, panel drawn, swapped); panel-only frames are `view` with EGGSHADE_BENCH_PANEL_ONLY=1 "
-            "(the scene drawn once, then its image reused as when only the panel changes).\n")
+            "modes are `eggshade view` under Xvfb (scene drawn 4× MSAA offscreen each frame, as in an orbit, "
+            "resolved where it can have changed; the window keeps its pixels and only the changed "
+            "rectangles get the scene and the panel again and are copied to the screen: README \"The "
+            "viewer's frame\"); panel-only frames are `view` with EGGSHADE_BENCH_PANEL_ONLY=1 (the scene "
+            "drawn once and its image reused, the pointer moved between two of the panel's boxes each "
+            "frame, so every frame draws a hover); \"whole frames\" are the same with EGGSHADE_PRESENT=swap "
+            "(every frame drawn whole and swapped, as on a GPU and as before the window kept its pixels).\n")
         modes = vf["modes"]
         head = modes["headless"]["ms_median"]
         add("| mode | command | ms a frame | ÷ headless | rounds (ms) |")
@@ -238,6 +242,8 @@ def targets(r, table):
                  "viewer", 0.3),
                 ("side by side ≤ 1.2 × single view", "side ÷ single", "viewer, side by side", "viewer", 1.2),
                 ("difference ≤ 1.2 × single view", "difference ÷ single", "viewer, difference", "viewer", 1.2)]:
+            if a not in m or b not in m:
+                continue
             q = ratio(m[a], m[b])
             out.append((name, f"{fmt(q, 2)} × ({m[a]:.1f} vs {m[b]:.1f} ms)", q <= limit))
     return out

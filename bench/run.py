@@ -271,6 +271,10 @@ VIEWER_FRAME_MODES = [
     ("viewer, panel-only frames", ["view"], {"EGGSHADE_BENCH_PANEL_ONLY": "1"}),
     ("headless, 1 sample", ["bench", "--samples", "1"], {}),
     ("viewer, 1 sample", ["view", "--samples", "1"], {}),
+    # The same viewer with every frame drawn whole and swapped (README "The viewer's frame"):
+    # what each frame cost before the window kept its pixels, and what a GPU's path does.
+    ("viewer, whole frames", ["view"], {"EGGSHADE_PRESENT": "swap"}),
+    ("viewer, panel-only, whole frames", ["view"], {"EGGSHADE_PRESENT": "swap", "EGGSHADE_BENCH_PANEL_ONLY": "1"}),
 ]
 
 

@@ -8,6 +8,7 @@ include(GoogleTest)
 
 add_executable(unit_tests
   unit/test_camera.cpp
+  unit/test_damage.cpp
   unit/test_egg.cpp
   unit/test_frame_plan.cpp
   unit/test_image.cpp
@@ -71,6 +72,10 @@ add_executable(viewer_state_tests unit/test_viewer_state.cpp unit/test_viewer_co
 target_link_libraries(viewer_state_tests PRIVATE eggshade_app eggshade_warnings GTest::gtest_main)
 gtest_discover_tests(viewer_state_tests DISCOVERY_TIMEOUT 60)
 if(EGGSHADE_HAVE_VIEWER)
+  # The panel's damage works on Dear ImGui's draw lists (CPU only).
+  add_executable(panel_damage_tests unit/test_panel_damage.cpp)
+  target_link_libraries(panel_damage_tests PRIVATE eggshade_app imgui_backends eggshade_warnings GTest::gtest_main)
+  gtest_discover_tests(panel_damage_tests DISCOVERY_TIMEOUT 60)
   add_subdirectory(window)
 else()
   # Not skipped quietly: a build without the viewer fails this test and says why.

@@ -28,6 +28,7 @@ if(EGGSHADE_HAVE_VIEWER)
     frame_timings.cpp
     layout_log.cpp
     panel_comparison.cpp
+    panel_damage.cpp
     panel_dialogs.cpp
     panel_files.cpp
     panel_lights.cpp

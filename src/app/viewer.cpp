@@ -25,6 +25,26 @@ WindowOptions windowOptions(const Invocation& inv, bool debug) {
   return o;
 }
 
+enum class PresentChoice { Auto, Regions, Swap };
+
+// EGGSHADE_PRESENT (README "The viewer's frame"): how the window shows its frames. Unset or
+// `auto`: the changed regions on a software rasteriser, a swap elsewhere.
+PresentChoice presentChoice(const char* value) {
+  if (!value || std::string(value) == "auto") return PresentChoice::Auto;
+  if (std::string(value) == "regions") return PresentChoice::Regions;
+  if (std::string(value) == "swap") return PresentChoice::Swap;
+  throw std::runtime_error("EGGSHADE_PRESENT: '" + terminalSafe(value) +
+                           "' is not one of auto, regions, swap");
+}
+
+// A rasteriser on the CPU pays for every pixel it writes: there the window keeps its pixels and a
+// frame redraws only what changed. A GPU keeps its swap chain (vsync, no tearing).
+bool softwareRasteriser(const std::string& renderer) {
+  for (const char* name : {"llvmpipe", "softpipe", "swrast", "SwiftShader"})
+    if (renderer.find(name) != std::string::npos) return true;
+  return false;
+}
+
 }  // namespace
 
 Viewer::Viewer(const Invocation& inv, Scene scene, GlslDialect dialect)
@@ -38,6 +58,10 @@ Viewer::Viewer(const Invocation& inv, Scene scene, GlslDialect dialect)
   // bench/run.py times panel-only frames (a hover, a section opened) as `--frames K` with this
   // set: the scene is drawn once and then reused, as when only the panel changes.
   if (const char* v = std::getenv("EGGSHADE_BENCH_PANEL_ONLY")) panelOnlyFrames_ = std::string(v) == "1";
+  const PresentChoice present = presentChoice(std::getenv("EGGSHADE_PRESENT"));
+  // The window tests set this: each frame drawn only where it changed is compared with the
+  // whole frame drawn offscreen (README "The viewer's frame").
+  if (const char* v = std::getenv("EGGSHADE_CHECK_DAMAGE")) damageCheck_.enabled = std::string(v) == "1";
   if (inv.timings) timings_.enable(*inv.timings);
   if (!glVersion_) throw std::runtime_error("the window's context does not provide OpenGL 3.3 core");
   // --samples as render checks it (README "Command line"): more than the GL can do is an error.
@@ -71,6 +95,9 @@ Viewer::Viewer(const Invocation& inv, Scene scene, GlslDialect dialect)
   if (shaders_.watching()) stats_.shaderDirectory = shaders_.directory();
   stats_.glRenderer = glRendererString();
   stats_.glVersion = glVersionString();
+  presentRegions_ = window_.canPresentRegions() &&
+                    (present == PresentChoice::Regions ||
+                     (present == PresentChoice::Auto && softwareRasteriser(stats_.glRenderer)));
   // The scene target's samples: --samples as asked (checked above), the default where the GL can.
   sceneSamples_ = inv.common.samples.value_or(std::min(kDefaultSamples, maxSamples));
   stats_.samples = sceneSamples_ > 1 ? sceneSamples_ : 0;
@@ -202,6 +229,7 @@ int Viewer::exitStatus() {
   timings_.write({{"framebuffer", std::to_string(fb.width) + "x" + std::to_string(fb.height)},
                   {"samples", std::to_string(sceneSamples_)},
                   {"layout", toString(state_.view.layout)},
+                  {"present", presentRegions_ ? "regions" : "swap"},
                   {"renderer", stats_.glRenderer}});
   if (screenshotError_) {
     reportError(*screenshotError_);
@@ -211,6 +239,10 @@ int Viewer::exitStatus() {
   // (in a debug run each was also reported as it came).
   if (glFailed_) {
     reportError("GL error during the session: " + firstGlError_);
+    return 1;
+  }
+  if (damageCheck_.failure) {
+    reportError("EGGSHADE_CHECK_DAMAGE: " + *damageCheck_.failure);
     return 1;
   }
   return 0;

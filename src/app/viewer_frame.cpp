@@ -33,16 +33,20 @@ std::string absolute(const std::string& path) {
 
 // What of the scene's image can change while its regions and background stay: the egg (its
 // bounding sphere, the normals' lines included), the light markers (a selected one's rim
-// included) and the probe's arrows. Everything else is the background.
-PixelRect changingPixels(const FramePlan& plan, const std::optional<ProbeAnchor>& probe) {
-  PixelRect box;
+// included) and the probe's arrows, each a box of its own (a light far from the egg would make
+// their common box most of the window). Everything else is the background.
+std::vector<PixelRect> changingPixels(const FramePlan& plan, const std::optional<ProbeAnchor>& probe) {
+  std::vector<PixelRect> boxes;
+  const auto add = [&](const PixelRect& box) {
+    if (!box.empty()) boxes.push_back(box);
+  };
   for (const ViewRegion& r : plan.regions) {
-    box = unite(box, sphereBox(r, glm::dvec3(0), kEggBoundingRadius + Overlays::kNormalLength));
+    add(sphereBox(r, glm::dvec3(0), kEggBoundingRadius + Overlays::kNormalLength));
     for (const LitLight& lit : plan.lighting.lights)
-      box = unite(box, sphereBox(r, lit.position, 1.4 * Overlays::kMarkerRadius));
-    if (probe) box = unite(box, sphereBox(r, probe->position, Overlays::kProbeArrowLength));
+      add(sphereBox(r, lit.position, 1.4 * Overlays::kMarkerRadius));
+    if (probe) add(sphereBox(r, probe->position, Overlays::kProbeArrowLength));
   }
-  return box;
+  return boxes;
 }
 
 // Whether two plans' images differ only where changingPixels says: the same regions, layout and
@@ -61,6 +65,17 @@ bool sameBackground(const FramePlan& a, const FramePlan& b) {
 
 }  // namespace
 
+std::optional<ImVec2> Viewer::benchPointer() const {
+  // EGGSHADE_BENCH_PANEL_ONLY=1: the pointer moves between two of the panel's boxes each frame,
+  // so every frame has a hover to draw, and the scene's image is reused.
+  if (!panelOnlyFrames_) return std::nullopt;
+  const auto& widgets = panel_->widgets();
+  const auto box = widgets.find(drawn_ % 2 ? "light rig" : "value:egg.subdivisions");
+  if (box == widgets.end()) return std::nullopt;
+  const ScreenRect& r = box->second;
+  return ImVec2(static_cast<float>(r.x + r.width / 2), static_cast<float>(r.y + r.height / 2));
+}
+
 OffscreenTarget& Viewer::sceneTarget(const Size& fb) {
   if (!scene_ || scene_->width() != fb.width || scene_->height() != fb.height) {
     scene_.reset();  // its memory goes before the new one's is asked for
@@ -70,7 +85,7 @@ OffscreenTarget& Viewer::sceneTarget(const Size& fb) {
   return *scene_;
 }
 
-void Viewer::drawScene(const FramePlan& plan) {
+void Viewer::drawScene(const FramePlan& plan, Damage& damage) {
   OffscreenTarget& scene = *scene_;
   const FrameTarget target = scene.target();
   renderer_->draw(plan, meshes_, target);
@@ -92,13 +107,83 @@ void Viewer::drawScene(const FramePlan& plan) {
   timings_.lap("overlays");
   // Only the pixels that can have changed are resolved: on a software rasteriser a whole
   // multisampled frame's resolve costs as much as drawing the egg.
-  const PixelRect changing = changingPixels(plan, state_.probe());
-  if (sceneDrawn_ && sameBackground(sceneDrawn_->plan, plan))
-    scene.resolve(unite(changing, resolvedLast_));
-  else
+  std::vector<PixelRect> changing = changingPixels(plan, state_.probe());
+  if (sceneDrawn_ && sameBackground(sceneDrawn_->plan, plan)) {
+    // Where things are now and where they were: the old places show the background again.
+    Damage changed(plan.width, plan.height);
+    for (const PixelRect& r : changing) changed.add(r);
+    for (const PixelRect& r : resolvedLast_) changed.add(r);
+    for (const PixelRect& r : changed.rects()) {
+      scene.resolve(r);
+      damage.add(r);
+    }
+  } else {
     scene.resolve();
-  resolvedLast_ = changing;
+    damage.addAll();
+  }
+  resolvedLast_ = std::move(changing);
   timings_.lap("resolve");
+}
+
+void Viewer::composite(const Damage& damage) {
+  const Size fb = window_.framebufferSize();
+  const FrameTarget window{0, fb.width, fb.height, 0};
+  if (damage.all()) {
+    scene_->blitResolvedTo(window.framebuffer);
+    timings_.lap("composite");
+    imguiRenderer_->draw(window);
+  } else {
+    // The rectangles do not overlap: each is the kept scene again and the panel's triangles
+    // scissored to it, which is what a whole frame would have there.
+    const std::vector<PixelRect> rects = damage.rects();
+    for (const PixelRect& r : rects) scene_->blitResolvedTo(window.framebuffer, r);
+    timings_.lap("composite");
+    for (const PixelRect& r : rects)
+      if (panelDamage_.touches(r)) imguiRenderer_->draw(window, &r);
+  }
+  timings_.lap("panel (ImGui)");
+}
+
+void Viewer::checkDamage(const Damage& damage) {
+  if (!damageCheck_.enabled || damage.all() || damageCheck_.failure) return;
+  // The window as this frame left it, then the same frame drawn whole over it (in the same
+  // framebuffer: another target's format may round a blend differently).
+  const Size fb = window_.framebufferSize();
+  const FrameTarget window{0, fb.width, fb.height, 0};
+  const Image shown = readFramebuffer(window);
+  scene_->blitResolvedTo(window.framebuffer);
+  imguiRenderer_->draw(window);
+  const Image whole = readFramebuffer(window);
+  for (int y = 0; y < fb.height; ++y)
+    for (int x = 0; x < fb.width; ++x) {
+      const std::size_t k = 4 * (static_cast<std::size_t>(y) * fb.width + x);
+      for (int c = 0; c < 3; ++c)
+        if (whole.rgba[k + c] != shown.rgba[k + c]) {
+          damageCheck_.failure = "frame " + std::to_string(drawn_ + 1) + ": the window's pixel (" +
+                                 std::to_string(x) + ", " + std::to_string(y) +
+                                 ") differs from the whole frame's";
+          reportError(*damageCheck_.failure);
+          return;
+        }
+    }
+}
+
+void Viewer::present(const Damage& damage, bool newSize) {
+  // Regions are copied in the size this frame was drawn at, which the driver's back buffer has
+  // only while the window keeps it: a frame at a new size, or one during which the window's size
+  // changed again, is swapped instead (the driver then takes the size again).
+  const Size now = window_.framebufferSize();
+  const bool sizeKept = now.width == windowDrawn_.width && now.height == windowDrawn_.height;
+  swappedLast_ = !presentRegions_ || newSize || !sizeKept;
+  if (swappedLast_) {
+    window_.swapBuffers();
+  } else if (showAll_) {
+    window_.presentRegions({PixelRect{0, 0, now.width, now.height}}, now.height);
+  } else if (!damage.empty()) {
+    window_.presentRegions(damage.rects(), now.height);
+  }
+  showAll_ = false;
+  timings_.lap("swap");
 }
 
 void Viewer::writeLayout(const FramePlan& plan, const Size& window) {
@@ -164,7 +249,7 @@ void Viewer::frame(bool fixedRun, bool lastFixedFrame, double seconds) {
   timings_.begin();
   const Size fb = window_.framebufferSize(), win = window_.windowSize();
   imguiRenderer_->newFrame();
-  imguiPlatform_->newFrame();
+  imguiPlatform_->newFrame(benchPointer());
   // Decided now, after NewFrame: ImGui has seen this frame's presses and pointer position.
   const ImGuiIO& io = ImGui::GetIO();
   const bool mouseCaptured = io.WantCaptureMouse;
@@ -197,18 +282,29 @@ void Viewer::frame(bool fixedRun, bool lastFixedFrame, double seconds) {
                            shaderGeneration_};
   const bool drawn =
       (fixedRun && !panelOnlyFrames_) || !sceneDrawn_ || !(*sceneDrawn_ == scene) || probe_.pending();
+  // What of the window this frame changes: all of it when it is swapped, at a new size, at the
+  // first frame and after any swap (a swapped back buffer's pixels are undefined).
+  Damage damage(fb.width, fb.height);
+  const bool newSize = windowDrawn_.width != fb.width || windowDrawn_.height != fb.height;
+  if (!presentRegions_ || newSize || swappedLast_) damage.addAll();
+  // Mesa's X11 drivers take the window's new size at a swap (a sub-buffer copy keeps the old
+  // one): one swap of the last frame before this one is drawn at the new size.
+  if (presentRegions_ && newSize && windowDrawn_.width > 0) window_.swapBuffers();
+  windowDrawn_ = fb;
+  for (const InputEvent& e : events)
+    if (std::holds_alternative<RefreshEvent>(e)) showAll_ = true;
   if (drawn) {
-    drawScene(plan);
+    drawScene(plan, damage);
     stats_.difference = renderer_->differenceStats();
     sceneDrawn_ = scene;
     sceneDrawn_->probe = state_.probe();  // a pick in this frame is part of what was drawn
   }
-  const FrameTarget window{0, fb.width, fb.height, 0};
-  scene_->blitResolvedTo(window.framebuffer);
-  timings_.lap("composite");
   drawSceneDecorations(plan, state_, win.width, win.height, imguiPlatform_->uiScale(), stats_.difference);
-  imguiRenderer_->render(window);
-  timings_.lap("panel (ImGui)");
+  ImDrawData& panel = imguiRenderer_->endFrame();
+  if (presentRegions_) panelDamage_.compare(panel, damage);
+  composite(damage);
+  checkDamage(damage);
+  const FrameTarget window{0, fb.width, fb.height, 0};
   if (state_.takeScreenshotRequest()) saveScreenshot(window, screenshotName(), false);
   if (fixedRun && lastFixedFrame && inv_.screenshot) saveScreenshot(window, *inv_.screenshot, true);
   const std::string title = state_.windowTitle();
@@ -217,10 +313,7 @@ void Viewer::frame(bool fixedRun, bool lastFixedFrame, double seconds) {
   checkGl("the viewer's frame");
   // The last frame of `--frames K` is not presented: the window closes right after it, so
   // nobody could see it. The screenshot has its pixels.
-  if (!(fixedRun && lastFixedFrame)) {
-    window_.swapBuffers();
-    timings_.lap("swap");
-  }
+  if (!(fixedRun && lastFixedFrame)) present(damage, newSize);
   timings_.end();
   stats_.frameMs = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
   stats_.triangles = meshes_.get(plan.subdivisions).triangleCount();

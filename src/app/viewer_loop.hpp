@@ -22,6 +22,7 @@
 #include "app/errors.hpp"
 #include "app/frame_timings.hpp"
 #include "app/layout_log.hpp"
+#include "app/panel_damage.hpp"
 #include "app/probe_tracker.hpp"
 #include "app/scene_decorations.hpp"
 #include "app/shader_watcher.hpp"
@@ -30,9 +31,11 @@
 #include "app/viewer_session.hpp"
 #include "app/viewer_state.hpp"
 #include "core/atomic_file.hpp"
+#include "core/damage.hpp"
 #include "core/frame_plan.hpp"
 #include "core/image.hpp"
 #include "core/scene_json.hpp"
+#include "core/terminal_text.hpp"
 #include "gl/debug.hpp"
 #include "gl/framebuffer_read.hpp"
 #include "gl/imgui_renderer.hpp"
@@ -123,7 +126,16 @@ class Viewer {
   void frame(bool fixedRun, bool lastFixedFrame, double seconds);
   // The scene (egg, probe, overlays) into the offscreen scene target, resolved where it can have
   // changed since the last scene drawn.
-  void drawScene(const FramePlan& plan);
+  // Where the panel-only benchmark puts the pointer this frame (none otherwise).
+  std::optional<ImVec2> benchPointer() const;
+  // Draws the scene into its target and adds to `damage` the window's pixels it changed.
+  void drawScene(const FramePlan& plan, Damage& damage);
+  // The scene's kept image and the panel into the window where `damage` says.
+  void composite(const Damage& damage);
+  // EGGSHADE_CHECK_DAMAGE=1: the window's image against the same frame drawn whole offscreen.
+  void checkDamage(const Damage& damage);
+  // Shows the frame: a swap, or the damaged regions (all of them after an expose).
+  void present(const Damage& damage, bool newSize);
   // The multisampled target of the framebuffer's size the scene is drawn into.
   OffscreenTarget& sceneTarget(const Size& framebuffer);
   void saveScreenshot(const FrameTarget& target, const std::string& path, bool fromCommandLine);
@@ -152,7 +164,18 @@ class Viewer {
   std::optional<ImGuiRenderer> imguiRenderer_;
   std::unique_ptr<OffscreenTarget> scene_;  // the scene's image, multisampled and resolved
   std::optional<ScenePicture> sceneDrawn_;  // what it shows
-  PixelRect resolvedLast_;                  // what changingPixels was for it
+  std::vector<PixelRect> resolvedLast_;     // what changingPixels was for it
+  // README "The viewer's frame": the window keeps its pixels (GLX_MESA_copy_sub_buffer) and a
+  // frame redraws and shows only what changed, or (false) every frame is whole and swapped.
+  bool presentRegions_ = false;
+  Size windowDrawn_;         // the size of the window's last frame (0 x 0: none yet)
+  bool showAll_ = false;     // the window was exposed: all of the kept frame to be shown again
+  bool swappedLast_ = true;  // the last frame was swapped: the back buffer's pixels are undefined
+  PanelDamage panelDamage_;
+  struct DamageCheck {
+    bool enabled = false;
+    std::optional<std::string> failure;  // the first frame that differed, and where
+  } damageCheck_;
   int sceneSamples_ = 0;
   bool panelOnlyFrames_ = false;  // EGGSHADE_BENCH_PANEL_ONLY=1
   FrameTimings timings_;

@@ -5,6 +5,7 @@
 add_library(eggshade_core STATIC
   atomic_file.cpp
   camera.cpp
+  damage.cpp
   difference.cpp
   egg.cpp
   file_input.cpp

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <glm/gtc/constants.hpp>
 #include <glm/trigonometric.hpp>
 
 #include "core/name_table.hpp"
@@ -158,28 +159,35 @@ PixelRect unite(const PixelRect& a, const PixelRect& b) {
 }
 
 PixelRect sphereBox(const ViewRegion& region, const glm::dvec3& centre, double radius) {
-  // The corners of the sphere's bounding cube, projected: their box holds the sphere's outline.
-  // A corner behind the camera: the sphere may cover anything the region shows.
+  // In view space the eye is at the origin looking down -z, and a perspective projection's x and
+  // y on screen depend on x / -z and y / -z only: the sphere's outline reaches furthest where a
+  // plane through the eye touches it, at the angles θ ± α (θ: the centre's, sin α = r / distance)
+  // in the planes of x and z, and of y and z. A sphere reaching behind the eye may cover
+  // anything the region shows.
   const PixelRect& v = region.viewport;
-  const glm::dmat4 toClip = region.camera.projection * region.camera.view;
-  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
-  bool behind = false;
-  for (int k = 0; k < 8; ++k) {
-    const glm::dvec3 corner = centre + radius * glm::dvec3(k & 1 ? 1 : -1, k & 2 ? 1 : -1, k & 4 ? 1 : -1);
-    const glm::dvec4 clip = toClip * glm::dvec4(corner, 1.0);
-    if (clip.w <= 1e-9) {
-      behind = true;
-      break;
-    }
-    const double px = v.x + (clip.x / clip.w * 0.5 + 0.5) * v.width;
-    const double py = v.y + (0.5 - clip.y / clip.w * 0.5) * v.height;
-    x0 = std::min(x0, px), y0 = std::min(y0, py), x1 = std::max(x1, px), y1 = std::max(y1, py);
+  const glm::dvec3 c = glm::dvec3(region.camera.view * glm::dvec4(centre, 1.0));
+  const glm::dmat4& p = region.camera.projection;
+  bool behind = -c.z - radius <= 1e-9;
+  double bounds[2][2] = {{0, 0}, {0, 0}};  // per axis: the least and greatest a / -z
+  for (int axis = 0; axis < 2 && !behind; ++axis) {
+    const double a = c[axis], depth = -c.z, distance = std::sqrt(a * a + depth * depth);
+    constexpr double kHalfPi = glm::half_pi<double>();
+    const double theta = std::atan2(a, depth), alpha = std::asin(std::min(1.0, radius / distance));
+    if (theta + alpha >= kHalfPi - 1e-9 || theta - alpha <= -kHalfPi + 1e-9) behind = true;
+    bounds[axis][0] = std::tan(theta - alpha), bounds[axis][1] = std::tan(theta + alpha);
   }
   // What the region shows: its viewport within its scissor.
   const int sx0 = std::max(v.x, region.scissor.x), sy0 = std::max(v.y, region.scissor.y);
   const int sx1 = std::min(v.x + v.width, region.scissor.x + region.scissor.width);
   const int sy1 = std::min(v.y + v.height, region.scissor.y + region.scissor.height);
   if (behind) return sx1 > sx0 && sy1 > sy0 ? PixelRect{sx0, sy0, sx1 - sx0, sy1 - sy0} : PixelRect{};
+  // NDC x = P[0][0] x / -z - P[2][0] (glm is column-major), y alike; y down on screen.
+  const double nx0 = p[0][0] * bounds[0][0] - p[2][0], nx1 = p[0][0] * bounds[0][1] - p[2][0];
+  const double ny0 = p[1][1] * bounds[1][0] - p[2][1], ny1 = p[1][1] * bounds[1][1] - p[2][1];
+  const double x0 = v.x + (std::min(nx0, nx1) * 0.5 + 0.5) * v.width;
+  const double x1 = v.x + (std::max(nx0, nx1) * 0.5 + 0.5) * v.width;
+  const double y0 = v.y + (0.5 - std::max(ny0, ny1) * 0.5) * v.height;
+  const double y1 = v.y + (0.5 - std::min(ny0, ny1) * 0.5) * v.height;
   // A pixel's worth of margin on each side for antialiasing and rounding.
   const int bx0 = std::max(sx0, static_cast<int>(std::floor(x0)) - 2);
   const int by0 = std::max(sy0, static_cast<int>(std::floor(y0)) - 2);

@@ -1,7 +1,10 @@
 // Dear ImGui's GL side: its OpenGL 3 backend drawing the panel's draw data into a target.
 #pragma once
 
+#include "core/frame_plan.hpp"
 #include "gl/pass_state.hpp"
+
+struct ImDrawData;
 
 namespace eggshade {
 
@@ -16,9 +19,11 @@ class ImGuiRenderer {
 
   // Before ImGui::NewFrame (the first one makes the font texture).
   void newFrame();
-  // Ends the frame (ImGui::Render) and draws it into `target`. The backend saves and restores
-  // the GL state it changes.
-  void render(const FrameTarget& target);
+  // Ends the frame (ImGui::Render): its draw data, which draw() draws.
+  ImDrawData& endFrame();
+  // Draws the frame's draw data into `target`, only within `clip` when given (framebuffer pixels
+  // from the top-left). The backend saves and restores the GL state it changes.
+  void draw(const FrameTarget& target, const PixelRect* clip = nullptr);
   // Uploads the font atlas again after the platform side rebuilt it (a new UI scale); between frames.
   void reloadFonts();
 };

@@ -169,4 +169,15 @@ void OffscreenTarget::blitResolvedTo(GLuint framebuffer) {
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
+void OffscreenTarget::blitResolvedTo(GLuint framebuffer, const PixelRect& rect) {
+  glDisable(GL_SCISSOR_TEST);
+  if (rect.empty()) return;
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, resolveFramebuffer_.get());
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
+  const int x0 = rect.x, x1 = rect.x + rect.width;
+  const int y0 = height_ - rect.y - rect.height, y1 = height_ - rect.y;  // GL counts rows from the bottom
+  glBlitFramebuffer(x0, y0, x1, y1, x0, y0, x1, y1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
 }  // namespace eggshade

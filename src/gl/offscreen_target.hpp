@@ -33,6 +33,8 @@ class OffscreenTarget {
   // The resolved colour as it is (no new resolve) into `framebuffer`: the viewer shows a kept
   // scene image this way when only its panel changed.
   void blitResolvedTo(GLuint framebuffer);
+  // The same for the pixels of `rect` only (from the top-left); the rest of `framebuffer` stays.
+  void blitResolvedTo(GLuint framebuffer, const PixelRect& rect);
   // One pixel (x, y from the top-left) of the resolved colour, as 8-bit RGB.
   std::array<int, 3> resolvedPixel(int x, int y);
   int width() const { return width_; }

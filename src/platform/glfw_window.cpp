@@ -2,6 +2,7 @@
 #include "platform/glfw_window.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cctype>
 #include <cstring>
 #include <utility>
@@ -104,6 +105,17 @@ GlfwWindow::GlfwWindow(const WindowOptions& options) {
   glfwMakeContextCurrent(window_);
 #ifndef __EMSCRIPTEN__  // the browser presents once per display frame (requestAnimationFrame)
   glfwSwapInterval(options.vsync ? 1 : 0);
+  // GLX only: GLFW's X11 build asks glXGetProcAddressARB, which knows GLX's own functions too.
+  // Elsewhere (EGL, Wayland) the extension string is not GLX's and this stays off.
+  if (glfwExtensionSupported("GLX_MESA_copy_sub_buffer")) {
+    using CurrentDisplay = void* (*)();
+    using CurrentDrawable = unsigned long (*)();
+    const auto display = reinterpret_cast<CurrentDisplay>(glfwGetProcAddress("glXGetCurrentDisplay"));
+    const auto drawable = reinterpret_cast<CurrentDrawable>(glfwGetProcAddress("glXGetCurrentDrawable"));
+    const auto copy = reinterpret_cast<CopySubBuffer>(glfwGetProcAddress("glXCopySubBufferMESA"));
+    if (display && drawable && copy && (display_ = display()) && (drawable_ = drawable()))
+      copySubBuffer_ = copy;
+  }
 #endif
 
   glfwSetMouseButtonCallback(window_, &onMouseButton);
@@ -158,6 +170,12 @@ void GlfwWindow::setTitle(const std::string&) {}
 void GlfwWindow::setTitle(const std::string& title) { glfwSetWindowTitle(window_, title.c_str()); }
 #endif
 void GlfwWindow::swapBuffers() { glfwSwapBuffers(window_); }
+
+void GlfwWindow::presentRegions(const std::vector<PixelRect>& rects, int height) {
+  assert(copySubBuffer_);
+  for (const PixelRect& r : rects)  // GLX counts rows from the bottom
+    copySubBuffer_(display_, drawable_, r.x, height - r.y - r.height, r.width, r.height);
+}
 void GlfwWindow::waitEvents() { glfwWaitEvents(); }
 void GlfwWindow::waitEvents(double seconds) { glfwWaitEventsTimeout(seconds); }
 void GlfwWindow::pollEvents() { glfwPollEvents(); }

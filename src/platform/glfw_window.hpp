@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/frame_plan.hpp"
 #include "platform/input_events.hpp"
 
 struct GLFWwindow;
@@ -48,6 +49,14 @@ class GlfwWindow {
 
   void setTitle(const std::string& title);
   void swapBuffers();
+  // Whether the window can show parts of its back buffer (GLX_MESA_copy_sub_buffer, which Mesa's
+  // X11 drivers have): the back buffer then keeps its pixels from frame to frame, as no swap
+  // exchanges it, and a frame need only redraw and present what changed.
+  bool canPresentRegions() const { return copySubBuffer_ != nullptr; }
+  // Shows the back buffer's `rects` (framebuffer pixels from the top-left, in a back buffer
+  // `height` pixels high, which must be the size the driver drew the frame at) in the window and
+  // leaves the back buffer as it is. Only where canPresentRegions().
+  void presentRegions(const std::vector<PixelRect>& rects, int height);
   // Sleeps until an event arrives (no CPU used while idle).
   void waitEvents();
   // Sleeps until an event arrives or `seconds` pass.
@@ -79,6 +88,11 @@ class GlfwWindow {
 
   GLFWwindow* window_ = nullptr;
   int samples_ = 0;
+  // glXCopySubBufferMESA and what it is called with (void*: the header stays free of Xlib's).
+  using CopySubBuffer = void (*)(void* display, unsigned long drawable, int x, int y, int width, int height);
+  CopySubBuffer copySubBuffer_ = nullptr;
+  void* display_ = nullptr;
+  unsigned long drawable_ = 0;
   std::vector<InputEvent> events_;
   std::vector<int> keyPresses_;
 };

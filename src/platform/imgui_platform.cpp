@@ -174,7 +174,7 @@ void ImGuiPlatform::buildFontsAndStyle() {
   if (!monospace_) monospace_ = io.Fonts->Fonts[0];
 }
 
-void ImGuiPlatform::newFrame() {
+void ImGuiPlatform::newFrame(const std::optional<ImVec2>& pointer) {
   // Dear ImGui 1.86 sees a key only if it is down when a frame starts: a key pressed and released
   // while the loop slept (a quick tap on a slow frame, xdotool) is held for this one frame.
   ImGuiIO& io = ImGui::GetIO();
@@ -192,6 +192,7 @@ void ImGuiPlatform::newFrame() {
   // ImGui asserts a positive DeltaTime; the backend's is the difference of two glfwGetTime()
   // readings, which a coarse clock (a browser's) can make zero.
   io.DeltaTime = std::max(io.DeltaTime, 1e-4f);
+  if (pointer) io.MousePos = *pointer;
   ImGui::NewFrame();
 }
 

@@ -4,6 +4,9 @@
 // the user's UI scale. Drawing the panel is the GL layer's (gl/imgui_renderer.hpp).
 #pragma once
 
+#include <imgui.h>
+
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,8 +27,9 @@ class ImGuiPlatform {
   ImGuiPlatform& operator=(const ImGuiPlatform&) = delete;
 
   // Reads the mouse, sizes and time, then ImGui::NewFrame() (which decides io.WantCaptureMouse /
-  // WantCaptureKeyboard for this frame). The renderer's newFrame() comes first.
-  void newFrame();
+  // WantCaptureKeyboard for this frame). The renderer's newFrame() comes first. `pointer`, when
+  // given, is where ImGui sees the mouse instead of where it is (the benchmark's hover).
+  void newFrame(const std::optional<ImVec2>& pointer = std::nullopt);
   // The factor applied to sizes and fonts: the monitor's content scale times the user's scale.
   float uiScale() const { return contentScale_ * userScale_; }
   float userScale() const { return userScale_; }

@@ -2,6 +2,10 @@
 // reads; the lights drawn (enabled, packed, solo applied) decided in one place.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <glm/gtc/constants.hpp>
+#include <glm/matrix.hpp>
+
 #include "core/frame_plan.hpp"
 #include "core/lighting.hpp"
 
@@ -121,6 +125,63 @@ TEST(FramePlan, RegionRaysGoThroughTheRegionsCamera) {
   const Ray centre = regionRay(plan.regions[0], 200, 150);
   // The pixel right of the centre: the ray points almost at the origin.
   EXPECT_NEAR(glm::length(glm::cross(centre.direction, glm::normalize(-centre.origin))), 0, 1e-2);
+}
+
+// The pixel a world point falls on through the region's camera.
+glm::dvec2 onScreen(const ViewRegion& r, const glm::dvec3& p) {
+  const glm::dvec4 clip = r.camera.projection * r.camera.view * glm::dvec4(p, 1.0);
+  return {r.viewport.x + (clip.x / clip.w * 0.5 + 0.5) * r.viewport.width,
+          r.viewport.y + (0.5 - clip.y / clip.w * 0.5) * r.viewport.height};
+}
+
+TEST(FramePlan, ASpheresBoxHoldsItsOutlineAndLittleMore) {
+  // Spheres near and far, centred and off to a side, seen from several cameras: every point of
+  // the surface lies in the box, and the box is at most the 2-pixel margin (and a pixel of
+  // rounding) larger than the points' own extent.
+  for (double camDistance : {12.0, 25.0, 60.0})
+    for (double azimuth : {0.0, 40.0, 135.0}) {
+      Scene scene = defaultScene();
+      scene.camera.distance = camDistance;
+      scene.camera.azimuth = azimuth;
+      const FramePlan plan = planFrame(scene, {}, 900, 600);
+      const ViewRegion& r = plan.regions[0];
+      for (const glm::dvec3& centre : {glm::dvec3(0), glm::dvec3(4, 2, -3), glm::dvec3(-6, -1, 2)})
+        for (double radius : {0.3, 5.5}) {
+          const PixelRect box = sphereBox(r, centre, radius);
+          double x0 = 1e9, y0 = 1e9, x1 = -1e9, y1 = -1e9;
+          for (int i = 0; i <= 90; ++i)
+            for (int j = 0; j < 180; ++j) {
+              const double polar = glm::pi<double>() * i / 90, around = 2 * glm::pi<double>() * j / 180;
+              const glm::dvec3 p =
+                  centre + radius * glm::dvec3(std::sin(polar) * std::cos(around), std::cos(polar),
+                                               std::sin(polar) * std::sin(around));
+              const glm::dvec2 s = onScreen(r, p);
+              x0 = std::min(x0, s.x), y0 = std::min(y0, s.y), x1 = std::max(x1, s.x), y1 = std::max(y1, s.y);
+            }
+          SCOPED_TRACE(testing::Message()
+                       << "camera " << camDistance << " at " << azimuth << ", radius " << radius);
+          // Clipped to the region, as the box is.
+          x0 = std::max(x0, 0.0), y0 = std::max(y0, 0.0), x1 = std::min(x1, 900.0), y1 = std::min(y1, 600.0);
+          if (x1 <= x0 || y1 <= y0) continue;
+          EXPECT_LE(box.x, x0);
+          EXPECT_LE(box.y, y0);
+          EXPECT_GE(box.x + box.width, x1);
+          EXPECT_GE(box.y + box.height, y1);
+          EXPECT_GE(box.x, std::max(0.0, x0 - 4));
+          EXPECT_GE(box.y, std::max(0.0, y0 - 4));
+          EXPECT_LE(box.x + box.width, std::min(900.0, x1 + 4));
+          EXPECT_LE(box.y + box.height, std::min(600.0, y1 + 4));
+        }
+    }
+}
+
+TEST(FramePlan, ASphereAroundTheEyeCoversTheRegion) {
+  Scene scene = defaultScene();
+  const FramePlan plan = planFrame(scene, {}, 320, 200);
+  const ViewRegion& r = plan.regions[0];
+  const glm::dvec3 eye = glm::dvec3(glm::inverse(r.camera.view) * glm::dvec4(0, 0, 0, 1));
+  EXPECT_EQ(sphereBox(r, eye, 1.0), (PixelRect{0, 0, 320, 200}));
+  EXPECT_EQ(sphereBox(r, eye + glm::dvec3(0.5, 0, 0), 1.0), (PixelRect{0, 0, 320, 200}));
 }
 
 TEST(LightingInputs, PackTheEnabledLightsInSceneOrder) {

@@ -103,7 +103,7 @@ start_viewer() {
   wait_display
   WID=""
   # A fresh config directory and HOME: the test also checks where the viewer writes.
-  (cd "${CWD:-$WORK/cwd}" && exec env XDG_CONFIG_HOME="$WORK/config" HOME="$WORK/home" EGGSHADE_GL_DEBUG=1 \
+  (cd "${CWD:-$WORK/cwd}" && exec env XDG_CONFIG_HOME="$WORK/config" HOME="$WORK/home" EGGSHADE_GL_DEBUG=1 EGGSHADE_CHECK_DAMAGE=1 \
      "$EGGSHADE" ${SUBCOMMAND-view} --width $WIDTH --height $HEIGHT "$@" 2>"$WORK/stderr") &
   PID=$!
   local deadline=$((SECONDS + TIMEOUT))
@@ -410,7 +410,7 @@ case_light_drag() {
 case_screenshot_option() {
   local out=$WORK/shots/frames.png
   wait_display
-  (cd "$WORK/cwd" && env XDG_CONFIG_HOME="$WORK/config" HOME="$WORK/home" EGGSHADE_GL_DEBUG=1 \
+  (cd "$WORK/cwd" && env XDG_CONFIG_HOME="$WORK/config" HOME="$WORK/home" EGGSHADE_GL_DEBUG=1 EGGSHADE_CHECK_DAMAGE=1 \
      timeout $TIMEOUT "$EGGSHADE" view --width $WIDTH --height $HEIGHT --frames 3 --screenshot "$out" \
      2>"$WORK/stderr")
   local rc=$?
@@ -454,7 +454,7 @@ case_screenshot_option() {
   # even opened (strace shows every open).
   mkdir -p "$WORK/config/eggshade"
   seq -f "/scenes/scene-%g.json" 100000 >"$WORK/config/eggshade/recent-scenes.txt"
-  (cd "$WORK/cwd" && env XDG_CONFIG_HOME="$WORK/config" HOME="$WORK/home" EGGSHADE_GL_DEBUG=1 \
+  (cd "$WORK/cwd" && env XDG_CONFIG_HOME="$WORK/config" HOME="$WORK/home" EGGSHADE_GL_DEBUG=1 EGGSHADE_CHECK_DAMAGE=1 \
      ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0" timeout $TIMEOUT strace -f -e trace=open,openat -o "$WORK/opens.txt" \
      "$EGGSHADE" view --frames 1 --screenshot "$WORK/recent.png" 2>"$WORK/stderr")
   rc=$?
