@@ -113,8 +113,16 @@ void Viewer::drawScene(const FramePlan& plan, Damage& damage) {
     Damage changed(plan.width, plan.height);
     for (const PixelRect& r : changing) changed.add(r);
     for (const PixelRect& r : resolvedLast_) changed.add(r);
+    // A frame drawn in parts takes these straight into the window (composite() copies the
+    // other rectangles from the resolved colour).
+    const bool straight = presentRegions_ && !damage.all();
     for (const PixelRect& r : changed.rects()) {
-      scene.resolve(r);
+      if (straight) {
+        scene.resolveInto(0, r);
+        resolvedIntoWindow_.push_back(r);
+      } else {
+        scene.resolve(r);
+      }
       damage.add(r);
     }
   } else {
@@ -136,12 +144,16 @@ void Viewer::composite(const Damage& damage) {
     // The rectangles do not overlap: each is the kept scene again and the panel's triangles
     // scissored to it, which is what a whole frame would have there.
     const std::vector<PixelRect> rects = damage.rects();
-    for (const PixelRect& r : rects) scene_->blitResolvedTo(window.framebuffer, r);
+    for (const PixelRect& r : rects)
+      if (std::none_of(resolvedIntoWindow_.begin(), resolvedIntoWindow_.end(),
+                       [&](const PixelRect& in) { return intersect(in, r) == r; }))
+        scene_->blitResolvedTo(window.framebuffer, r);
     timings_.lap("composite");
     for (const PixelRect& r : rects)
       if (panelDamage_.touches(r)) imguiRenderer_->draw(window, &r);
   }
   timings_.lap("panel (ImGui)");
+  resolvedIntoWindow_.clear();
 }
 
 void Viewer::checkDamage(const Damage& damage) {

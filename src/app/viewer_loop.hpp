@@ -162,9 +162,10 @@ class Viewer {
   ViewerConfig config_;
   std::optional<ImGuiPlatform> imguiPlatform_;
   std::optional<ImGuiRenderer> imguiRenderer_;
-  std::unique_ptr<OffscreenTarget> scene_;  // the scene's image, multisampled and resolved
-  std::optional<ScenePicture> sceneDrawn_;  // what it shows
-  std::vector<PixelRect> resolvedLast_;     // what changingPixels was for it
+  std::unique_ptr<OffscreenTarget> scene_;     // the scene's image, multisampled and resolved
+  std::optional<ScenePicture> sceneDrawn_;     // what it shows
+  std::vector<PixelRect> resolvedLast_;        // what changingPixels was for it
+  std::vector<PixelRect> resolvedIntoWindow_;  // this frame's scene boxes resolved into the window
   // README "The viewer's frame": the window keeps its pixels (GLX_MESA_copy_sub_buffer) and a
   // frame redraws and shows only what changed, or (false) every frame is whole and swapped.
   bool presentRegions_ = false;

@@ -105,6 +105,7 @@ OffscreenTarget::OffscreenTarget(int width, int height, int samples, bool sample
 void OffscreenTarget::resolve() {
   // A blit is clipped by the scissor test like a draw; the resolve and the copies cover the whole image.
   glDisable(GL_SCISSOR_TEST);
+  stale_.clear();
   if (!multisampled_) return;
   glBindFramebuffer(GL_READ_FRAMEBUFFER, msaaFramebuffer_.get());
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolveFramebuffer_.get());
@@ -123,12 +124,42 @@ void OffscreenTarget::resolve(const PixelRect& rect) {
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
+void OffscreenTarget::resolveInto(GLuint framebuffer, const PixelRect& rect) {
+  glDisable(GL_SCISSOR_TEST);
+  if (rect.empty()) return;
+  if (!multisampled_) {  // the resolved colour is what was drawn: a copy
+    blitResolvedTo(framebuffer, rect);
+    return;
+  }
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, msaaFramebuffer_.get());
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
+  const int x0 = rect.x, x1 = rect.x + rect.width;
+  const int y0 = height_ - rect.y - rect.height, y1 = height_ - rect.y;  // GL counts rows from the bottom
+  glBlitFramebuffer(x0, y0, x1, y1, x0, y0, x1, y1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  stale_.push_back(rect);
+}
+
+void OffscreenTarget::freshen(const PixelRect& rect) {
+  std::vector<PixelRect> stale = std::move(stale_);
+  stale_.clear();
+  for (const PixelRect& s : stale) {
+    const bool meets = s.x < rect.x + rect.width && rect.x < s.x + s.width && s.y < rect.y + rect.height &&
+                       rect.y < s.y + s.height;
+    if (meets)
+      resolve(s);
+    else
+      stale_.push_back(s);
+  }
+}
+
 GLuint OffscreenTarget::resolveToTexture() {
   resolve();
   return colourTexture_.get();
 }
 
 std::array<int, 3> OffscreenTarget::resolvedPixel(int x, int y) {
+  freshen(PixelRect{x, y, 1, 1});
   glBindFramebuffer(GL_READ_FRAMEBUFFER, resolveFramebuffer_.get());
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   std::uint8_t p[4] = {0, 0, 0, 0};
@@ -154,6 +185,7 @@ void OffscreenTarget::blitTo(GLuint framebuffer) {
 }
 
 void OffscreenTarget::blitResolvedTo(GLuint framebuffer) {
+  freshen(PixelRect{0, 0, width_, height_});
   glDisable(GL_SCISSOR_TEST);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, resolveFramebuffer_.get());
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
@@ -170,6 +202,7 @@ void OffscreenTarget::blitResolvedTo(GLuint framebuffer) {
 }
 
 void OffscreenTarget::blitResolvedTo(GLuint framebuffer, const PixelRect& rect) {
+  freshen(rect);
   glDisable(GL_SCISSOR_TEST);
   if (rect.empty()) return;
   glBindFramebuffer(GL_READ_FRAMEBUFFER, resolveFramebuffer_.get());

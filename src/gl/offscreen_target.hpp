@@ -2,6 +2,7 @@
 #pragma once
 
 #include <array>
+#include <vector>
 
 #include "core/image.hpp"
 #include "gl/objects.hpp"
@@ -30,6 +31,11 @@ class OffscreenTarget {
   void resolve();
   // Only the pixels of `rect` (from the top-left): what else the resolved colour holds stays.
   void resolve(const PixelRect& rect);
+  // The pixels of `rect` resolved straight into `framebuffer` (the viewer's window), not into
+  // the resolved colour: that rectangle of it is out of date until a read of the resolved colour
+  // over it (the two below, read(), resolvedPixel) resolves it first. One pass instead of a
+  // resolve and a copy, where nothing else reads the rectangle.
+  void resolveInto(GLuint framebuffer, const PixelRect& rect);
   // The resolved colour as it is (no new resolve) into `framebuffer`: the viewer shows a kept
   // scene image this way when only its panel changed.
   void blitResolvedTo(GLuint framebuffer);
@@ -50,6 +56,10 @@ class OffscreenTarget {
   Framebuffer msaaFramebuffer_, resolveFramebuffer_;
   Renderbuffer msaaColour_, msaaDepth_, colour_, depth_;
   Texture colourTexture_;  // instead of colour_ when sampleable
+  // The resolved colour's rectangles that resolveInto() left out of date.
+  std::vector<PixelRect> stale_;
+  // Resolves the out-of-date rectangles that meet `rect`.
+  void freshen(const PixelRect& rect);
 };
 
 // The limits that decide whether a W×H×S target can be made: checked before trying.
