@@ -262,12 +262,16 @@ void Renderer::draw(const FramePlan& plan, EggMeshCache& meshes, const FrameTarg
   // difference's heat map does): a software rasteriser clears a whole target by marking its tiles,
   // a scissored part by a pass over its samples (side by side and wipe paid two such passes).
   // The regions' scissors tile the target, so the pixels are the same.
-  const bool clearedWhole = std::none_of(plan.regions.begin(), plan.regions.end(),
-                                         [](const ViewRegion& r) { return r.difference; });
+  // Where every region is a difference (the difference layout), the whole clear is the heat of
+  // no difference instead.
+  const auto isDifference = [](const ViewRegion& r) { return r.difference; };
+  const bool allDifference = std::all_of(plan.regions.begin(), plan.regions.end(), isDifference);
+  const bool clearedWhole =
+      allDifference || std::none_of(plan.regions.begin(), plan.regions.end(), isDifference);
   if (clearedWhole) {
     const PixelRect whole{0, 0, target.width, target.height};
     applyPass(target, whole, whole, PassState{});
-    clearPass(plan.background);
+    clearPass(allDifference ? heatBackground() : plan.background);
   }
   for (std::size_t k = 0; k < plan.regions.size(); ++k) {
     const ViewRegion& region = plan.regions[k];
@@ -281,11 +285,17 @@ void Renderer::draw(const FramePlan& plan, EggMeshCache& meshes, const FrameTarg
     KeptImage& kept = kept_[std::min(k, kept_.size() - 1)];
     const GLuint image = region.difference ? differenceImage(kept, plan, region, meshes, target.samples)
                                            : referenceImage(kept, plan, region, meshes, target.samples);
-    if (region.difference) {
+    if (region.difference && !clearedWhole) {
       applyPass(target, region.viewport, region.scissor, PassState{});
       clearPass(heatBackground());
     }
-    drawImage(image, region.difference, region, target);
+    // Outside the egg's box the kept image is what the clear drew there: the scene's background
+    // (the reference) or the heat of no difference (both sides showed the background). Only the
+    // box is a pass over the image.
+    ViewRegion shown = region;
+    if (clearedWhole || region.difference)
+      shown.scissor = sphereBox(region, glm::dvec3(0), kEggBoundingRadius);
+    if (!shown.scissor.empty()) drawImage(image, region.difference, shown, target);
     PassState depthOnly;
     depthOnly.colourWrite = false;
     drawEgg(plan, region, {region.look.shading, plan.subdivisions, false}, SurfaceView::Lit, meshes, target,
