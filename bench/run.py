@@ -282,7 +282,7 @@ def viewer_frames_inside_xvfb(build, out_path, quick):
     """Runs under xvfb-run (see viewer_frames): times every mode of VIEWER_FRAME_MODES."""
     eggshade = build / "eggshade"
     short, long = (10, 50) if quick else (10, 110)
-    rounds = 1 if quick else 3
+    rounds = 1 if quick else 5  # a shared machine moves single rounds by ±30 %: the median of 5
     env = dict(os.environ)
     work = Path(tempfile.mkdtemp())
     env.update({"XDG_CONFIG_HOME": str(work / "config"), "HOME": str(work / "home")})

@@ -32,7 +32,7 @@ std::string absolute(const std::string& path) {
 }
 
 // What of the scene's image can change while its regions and background stay: the egg (its
-// bounding sphere, the normals' lines included), the light markers (a selected one's rim
+// bounding capsule, the normals' lines included), the light markers (a selected one's rim
 // included) and the probe's arrows, each a box of its own (a light far from the egg would make
 // their common box most of the window). Everything else is the background.
 std::vector<PixelRect> changingPixels(const FramePlan& plan, const std::optional<ProbeAnchor>& probe) {
@@ -41,7 +41,7 @@ std::vector<PixelRect> changingPixels(const FramePlan& plan, const std::optional
     if (!box.empty()) boxes.push_back(box);
   };
   for (const ViewRegion& r : plan.regions) {
-    add(sphereBox(r, glm::dvec3(0), kEggBoundingRadius + Overlays::kNormalLength));
+    add(eggBox(r, Overlays::kNormalLength));
     for (const LitLight& lit : plan.lighting.lights)
       add(sphereBox(r, lit.position, 1.4 * Overlays::kMarkerRadius));
     if (probe) add(sphereBox(r, probe->position, Overlays::kProbeArrowLength));

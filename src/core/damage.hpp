@@ -16,7 +16,7 @@ class Damage {
  public:
   // More rectangles than this are drawn as their bounding box: each one costs a pass of the
   // panel's triangles, however small it is.
-  static constexpr int kMaxRects = 4;
+  static constexpr int kMaxRects = 8;
   // Rectangles this close are merged: two passes over neighbours cost more than one over both.
   static constexpr int kMergeDistance = 32;
 

@@ -68,6 +68,27 @@ std::vector<glm::dvec3> eggSurfaceSamples(int grid) {
   return points;
 }
 
+EggCapsule eggBoundingCapsule(double margin) {
+  // From the surface's widest ring and its samples: a point at ring radius ρ and height y lies in
+  // the capsule when ρ <= r and |y| - h <= sqrt(r² - ρ²). The samples are 1/256 of the
+  // parameters apart: the surface between them bulges by far less than the 0.01 added. Fitted
+  // once (the viewer asks every frame).
+  static const EggCapsule fitted = [] {
+    const std::vector<glm::dvec3> samples = eggSurfaceSamples(256);
+    double widest = 0;
+    for (const glm::dvec3& p : samples) widest = std::max(widest, std::hypot(p.x, p.z));
+    EggCapsule c;
+    c.radius = widest + 0.01;
+    for (const glm::dvec3& p : samples) {
+      const double ring = std::hypot(p.x, p.z);
+      c.halfLength = std::max(c.halfLength, std::abs(p.y) - std::sqrt(c.radius * c.radius - ring * ring));
+    }
+    c.halfLength += 0.01;
+    return c;
+  }();
+  return {fitted.halfLength, fitted.radius + margin};
+}
+
 std::size_t eggVertexCount(int n) { return 2 + static_cast<std::size_t>(n - 2) * n; }
 std::size_t eggTriangleCount(int n) { return 2 * static_cast<std::size_t>(n) * (n - 2); }
 

@@ -33,6 +33,16 @@ glm::dvec3 eggNormal(double u, double v);
 // a light or a camera (nearest and farthest points, its outline on screen) to a fraction of a unit.
 std::vector<glm::dvec3> eggSurfaceSamples(int grid);
 
+// A capsule about the egg's axis (y): the points within `radius` of the segment from
+// (0, -halfLength, 0) to (0, halfLength, 0). The egg is 10 tall and ~7 wide, so the capsule's
+// outline on screen is much tighter than the bounding sphere's.
+struct EggCapsule {
+  double halfLength = 0, radius = 0;
+};
+// The capsule that holds the egg grown by `margin` (the normals' lines, say), and so every mesh
+// of it (the egg is convex: its triangles lie inside its surface).
+EggCapsule eggBoundingCapsule(double margin);
+
 struct EggVertex {
   glm::vec3 position;
   glm::vec3 normal;

@@ -7,6 +7,7 @@
 #include <glm/gtc/constants.hpp>
 #include <glm/trigonometric.hpp>
 
+#include "core/egg.hpp"
 #include "core/name_table.hpp"
 
 namespace eggshade {
@@ -156,6 +157,12 @@ PixelRect unite(const PixelRect& a, const PixelRect& b) {
   const int x0 = std::min(a.x, b.x), y0 = std::min(a.y, b.y);
   const int x1 = std::max(a.x + a.width, b.x + b.width), y1 = std::max(a.y + a.height, b.y + b.height);
   return {x0, y0, x1 - x0, y1 - y0};
+}
+
+PixelRect eggBox(const ViewRegion& region, double margin) {
+  const EggCapsule c = eggBoundingCapsule(margin);
+  return unite(sphereBox(region, glm::dvec3(0, -c.halfLength, 0), c.radius),
+               sphereBox(region, glm::dvec3(0, c.halfLength, 0), c.radius));
 }
 
 PixelRect sphereBox(const ViewRegion& region, const glm::dvec3& centre, double radius) {

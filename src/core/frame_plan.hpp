@@ -140,6 +140,9 @@ int wipeColumn(double split, const PixelRect& area);
 // The pixels of the target a sphere can cover seen through `region` (a box a little larger than
 // its outline), clipped to what the region shows; empty when none of it shows.
 PixelRect sphereBox(const ViewRegion& region, const glm::dvec3& centre, double radius);
+// The same for the egg: the box of its bounding capsule (eggBoundingCapsule(margin)), the union
+// of its two end spheres' boxes (a capsule is their convex hull, and so is its outline on screen).
+PixelRect eggBox(const ViewRegion& region, double margin);
 // The smallest rectangle holding both (an empty one adds nothing).
 PixelRect unite(const PixelRect& a, const PixelRect& b);
 

@@ -293,8 +293,7 @@ void Renderer::draw(const FramePlan& plan, EggMeshCache& meshes, const FrameTarg
     // (the reference) or the heat of no difference (both sides showed the background). Only the
     // box is a pass over the image.
     ViewRegion shown = region;
-    if (clearedWhole || region.difference)
-      shown.scissor = sphereBox(region, glm::dvec3(0), kEggBoundingRadius);
+    if (clearedWhole || region.difference) shown.scissor = eggBox(region, 0);
     if (!shown.scissor.empty()) drawImage(image, region.difference, shown, target);
     PassState depthOnly;
     depthOnly.colourWrite = false;

@@ -48,9 +48,9 @@ TEST(Damage, AMergedRectangleTakesInTheOnesItNowReaches) {
 
 TEST(Damage, ManyRectanglesBecomeTheirBox) {
   Damage d(1000, 1000);
-  for (int k = 0; k <= Damage::kMaxRects; ++k) d.add({k * 200, k * 150, 5, 5});
+  for (int k = 0; k <= Damage::kMaxRects; ++k) d.add({k * 100, k * 90, 5, 5});
   ASSERT_EQ(d.rects().size(), 1u);
-  EXPECT_EQ(d.rects()[0], (PixelRect{0, 0, Damage::kMaxRects * 200 + 5, Damage::kMaxRects * 150 + 5}));
+  EXPECT_EQ(d.rects()[0], (PixelRect{0, 0, Damage::kMaxRects * 100 + 5, Damage::kMaxRects * 90 + 5}));
 }
 
 TEST(Damage, RectanglesNeverOverlap) {

@@ -6,6 +6,7 @@
 #include <glm/gtc/constants.hpp>
 #include <glm/matrix.hpp>
 
+#include "core/egg.hpp"
 #include "core/frame_plan.hpp"
 #include "core/lighting.hpp"
 
@@ -172,6 +173,38 @@ TEST(FramePlan, ASpheresBoxHoldsItsOutlineAndLittleMore) {
           EXPECT_LE(box.x + box.width, std::min(900.0, x1 + 4));
           EXPECT_LE(box.y + box.height, std::min(600.0, y1 + 4));
         }
+    }
+}
+
+TEST(FramePlan, TheEggsCapsuleHoldsItAndItsBoxIsTighterThanTheSpheres) {
+  const EggCapsule c = eggBoundingCapsule(0);
+  // The surface, sampled more finely than the capsule was fitted, lies inside it.
+  for (const glm::dvec3& p : eggSurfaceSamples(300)) {
+    const double along = std::max(0.0, std::abs(p.y) - c.halfLength);
+    ASSERT_LE(std::hypot(std::hypot(p.x, p.z), along), c.radius) << p.x << " " << p.y << " " << p.z;
+  }
+  EXPECT_LT(c.radius, 4.0) << "the widest ring is about 3.5";
+  EXPECT_NEAR(eggBoundingCapsule(0.4).radius, c.radius + 0.4, 1e-12);
+  // Every projected surface point (and the normals' tips) falls in the box, from several cameras,
+  // and the box is well inside the bounding sphere's.
+  const std::vector<glm::dvec3> samples = eggSurfaceSamples(120);
+  for (double azimuth : {0.0, 60.0, 200.0})
+    for (double elevation : {-70.0, 0.0, 35.0}) {
+      Scene scene = defaultScene();
+      scene.camera.azimuth = azimuth;
+      scene.camera.elevation = elevation;
+      const FramePlan plan = planFrame(scene, {}, 900, 600);
+      const ViewRegion& r = plan.regions[0];
+      const PixelRect box = eggBox(r, 0.4), sphere = sphereBox(r, glm::dvec3(0), kEggBoundingRadius + 0.4);
+      for (std::size_t k = 0; k < samples.size(); ++k) {
+        const double u = double(k / 120) / 120, v = double(k % 120) / 120;
+        for (double out : {0.0, 0.4}) {
+          const glm::dvec2 s = onScreen(r, samples[k] + out * eggNormal(u, v));
+          ASSERT_TRUE(box.contains(static_cast<int>(s.x), static_cast<int>(s.y)))
+              << "azimuth " << azimuth << " elevation " << elevation;
+        }
+      }
+      EXPECT_LT(double(box.width) * box.height, 0.8 * double(sphere.width) * sphere.height);
     }
 }
 
