@@ -48,6 +48,17 @@ Renderbuffer storage(GLenum format, int samples, int width, int height, const ch
   return rb;
 }
 
+// Copies (or, from a multisampled framebuffer, resolves) the pixels of `rect` (from the top-left
+// of a target `height` pixels high) from `read` to the same place in `draw`.
+void blitRect(GLuint read, GLuint draw, const PixelRect& rect, int height) {
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, read);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, draw);
+  const int x0 = rect.x, x1 = rect.x + rect.width;
+  const int y0 = height - rect.y - rect.height, y1 = height - rect.y;  // GL counts rows from the bottom
+  glBlitFramebuffer(x0, y0, x1, y1, x0, y0, x1, y1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
 }  // namespace
 
 FramebufferLimits queryFramebufferLimits() {
@@ -116,12 +127,7 @@ void OffscreenTarget::resolve() {
 void OffscreenTarget::resolve(const PixelRect& rect) {
   glDisable(GL_SCISSOR_TEST);
   if (!multisampled_ || rect.empty()) return;
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, msaaFramebuffer_.get());
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolveFramebuffer_.get());
-  const int x0 = rect.x, x1 = rect.x + rect.width;
-  const int y0 = height_ - rect.y - rect.height, y1 = height_ - rect.y;  // GL counts rows from the bottom
-  glBlitFramebuffer(x0, y0, x1, y1, x0, y0, x1, y1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  blitRect(msaaFramebuffer_.get(), resolveFramebuffer_.get(), rect, height_);
 }
 
 void OffscreenTarget::resolveInto(GLuint framebuffer, const PixelRect& rect) {
@@ -131,12 +137,7 @@ void OffscreenTarget::resolveInto(GLuint framebuffer, const PixelRect& rect) {
     blitResolvedTo(framebuffer, rect);
     return;
   }
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, msaaFramebuffer_.get());
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
-  const int x0 = rect.x, x1 = rect.x + rect.width;
-  const int y0 = height_ - rect.y - rect.height, y1 = height_ - rect.y;  // GL counts rows from the bottom
-  glBlitFramebuffer(x0, y0, x1, y1, x0, y0, x1, y1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  blitRect(msaaFramebuffer_.get(), framebuffer, rect, height_);
   stale_.push_back(rect);
 }
 
@@ -205,12 +206,7 @@ void OffscreenTarget::blitResolvedTo(GLuint framebuffer, const PixelRect& rect) 
   freshen(rect);
   glDisable(GL_SCISSOR_TEST);
   if (rect.empty()) return;
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, resolveFramebuffer_.get());
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
-  const int x0 = rect.x, x1 = rect.x + rect.width;
-  const int y0 = height_ - rect.y - rect.height, y1 = height_ - rect.y;  // GL counts rows from the bottom
-  glBlitFramebuffer(x0, y0, x1, y1, x0, y0, x1, y1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  blitRect(resolveFramebuffer_.get(), framebuffer, rect, height_);
 }
 
 }  // namespace eggshade

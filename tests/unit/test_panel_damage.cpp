@@ -91,14 +91,25 @@ TEST(PanelDamage, ATriangleCountsOnlyWithinItsScissor) {
   EXPECT_EQ(d.rects()[0], (PixelRect{100, 100, 50, 20}));
 }
 
+// A Dear ImGui context of `width` x `height` with its font atlas built, for the tests that
+// make real draw data; gone with the object.
+struct ImGuiForTest {
+  ImGuiForTest(float width, float height) {
+    ImGui::CreateContext();
+    ImGuiIO& io = ImGui::GetIO();
+    io.IniFilename = nullptr;  // nothing written to the working directory
+    io.DisplaySize = ImVec2(width, height);
+    unsigned char* pixels = nullptr;
+    int w = 0, h = 0;
+    io.Fonts->GetTexDataAsRGBA32(&pixels, &w, &h);
+  }
+  ~ImGuiForTest() { ImGui::DestroyContext(); }
+  ImGuiForTest(const ImGuiForTest&) = delete;
+  ImGuiForTest& operator=(const ImGuiForTest&) = delete;
+};
+
 TEST(PanelDamage, TouchesOnlyWhereATriangleCanDraw) {
-  ImGui::CreateContext();
-  ImGuiIO& io = ImGui::GetIO();
-  io.IniFilename = nullptr;  // nothing written to the working directory
-  io.DisplaySize = ImVec2(400, 300);
-  unsigned char* pixels = nullptr;
-  int w = 0, h = 0;
-  io.Fonts->GetTexDataAsRGBA32(&pixels, &w, &h);
+  const ImGuiForTest context(400, 300);
   ImGui::NewFrame();
   ImGui::SetNextWindowPos(ImVec2(10, 10));
   ImGui::SetNextWindowSize(ImVec2(100, 80));
@@ -110,35 +121,10 @@ TEST(PanelDamage, TouchesOnlyWhereATriangleCanDraw) {
   damage.compare(*ImGui::GetDrawData(), d);
   EXPECT_TRUE(damage.touches({50, 50, 10, 10}));
   EXPECT_FALSE(damage.touches({200, 150, 50, 50}));
-  ImGui::DestroyContext();
 }
 
-TEST(PanelDamage, TheFirstFrameDamagesEverything) {
-  ImGui::CreateContext();
-  ImGuiIO& io = ImGui::GetIO();
-  io.IniFilename = nullptr;  // nothing written to the working directory
-  io.DisplaySize = ImVec2(320, 240);
-  unsigned char* pixels = nullptr;
-  int w = 0, h = 0;
-  io.Fonts->GetTexDataAsRGBA32(&pixels, &w, &h);
-  PanelDamage damage;
-  for (int frame = 0; frame < 6; ++frame) {
-    ImGui::NewFrame();
-    ImGui::Begin("w");
-    ImGui::Text("same text");
-    ImGui::End();
-    ImGui::Render();
-    Damage d(320, 240);
-    damage.compare(*ImGui::GetDrawData(), d);
-    // ImGui places and sizes a new window over its first frames: those differ, later ones not.
-    if (frame == 0) {
-      EXPECT_TRUE(d.all());
-    }
-    if (frame == 5) {
-      EXPECT_TRUE(d.empty());
-    }
-  }
-  damage.forget();
+// One frame of a window with the same text, compared by `damage`: what it damaged.
+Damage sameTextFrame(PanelDamage& damage) {
   ImGui::NewFrame();
   ImGui::Begin("w");
   ImGui::Text("same text");
@@ -146,8 +132,18 @@ TEST(PanelDamage, TheFirstFrameDamagesEverything) {
   ImGui::Render();
   Damage d(320, 240);
   damage.compare(*ImGui::GetDrawData(), d);
-  EXPECT_TRUE(d.all());
-  ImGui::DestroyContext();
+  return d;
+}
+
+TEST(PanelDamage, TheFirstFrameDamagesEverything) {
+  const ImGuiForTest context(320, 240);
+  PanelDamage damage;
+  EXPECT_TRUE(sameTextFrame(damage).all());
+  // ImGui places and sizes a new window over its first frames: those differ, later ones not.
+  for (int frame = 1; frame < 5; ++frame) sameTextFrame(damage);
+  EXPECT_TRUE(sameTextFrame(damage).empty());
+  damage.forget();
+  EXPECT_TRUE(sameTextFrame(damage).all());
 }
 
 }  // namespace
