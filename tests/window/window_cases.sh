@@ -433,6 +433,14 @@ case_screenshot_option() {
   [ "$(wc -l <"$WORK/stderr")" -eq 1 ] && grep -q '^eggshade: error: --samples 16 is more than this GL supports' "$WORK/stderr" ||
     fail "view --samples 16: want one line naming --samples, got: $(cat "$WORK/stderr")"
   [ ! -e "$WORK/shots/sixteen.png" ] || fail "view --samples 16 wrote a screenshot"
+  # An unknown EGGSHADE_PRESENT (README "The viewer's frame"): exit 1, one line naming it.
+  (cd "$WORK/cwd" && env XDG_CONFIG_HOME="$WORK/config" HOME="$WORK/home" EGGSHADE_PRESENT=flip \
+     timeout $TIMEOUT "$EGGSHADE" view --frames 1 --screenshot "$WORK/shots/flip.png" 2>"$WORK/stderr")
+  rc=$?
+  [ $rc -eq 1 ] && [ "$(wc -l <"$WORK/stderr")" -eq 1 ] &&
+    grep -q "^eggshade: error: EGGSHADE_PRESENT: 'flip' is not one of auto, regions, swap" "$WORK/stderr" ||
+    fail "EGGSHADE_PRESENT=flip: want exit 1 and one line naming it, got $rc: $(cat "$WORK/stderr")"
+  [ ! -e "$WORK/shots/flip.png" ] || fail "EGGSHADE_PRESENT=flip wrote a screenshot"
   # A failed write: exit 1, one error line, no file left behind.
   (cd "$WORK/cwd" && env XDG_CONFIG_HOME="$WORK/config" HOME="$WORK/home" \
      timeout $TIMEOUT "$EGGSHADE" view --frames 1 --screenshot /nonexistent-dir/x.png 2>"$WORK/stderr")
