@@ -20,20 +20,9 @@ expect_exit() {
   out=$(cat "$work/out"); err=$(cat "$work/err")
   if [[ $got == "$rc" ]]; then pass; else fail "$name: exit $got, expected $rc; stderr: $err"; fi
 }
-# terminal_safe FILE: valid UTF-8, no control character but the final newline, no C1 control,
-# no bidirectional control or line separator, at most 4 KiB (README, "Robustness rules").
-terminal_safe() {
-  python3 - "$1" <<'PY'
-import sys
-data = open(sys.argv[1], 'rb').read()
-text = data.decode('utf-8')  # raises on invalid UTF-8
-body = text[:-1] if text.endswith('\n') else text
-bad = [c for c in body if ord(c) < 0x20 or 0x7f <= ord(c) <= 0x9f or c in '\u061c\u200e\u200f\u2028\u2029'
-       or 0x202a <= ord(c) <= 0x202e or 0x2066 <= ord(c) <= 0x2069]
-assert not bad, 'raw control characters: %r' % bad
-assert len(data) <= 4200, '%d bytes' % len(data)
-PY
-}
+# terminal_safe FILE: what eggshade may print to a terminal (tests/support/terminal_safe.py).
+support=$(cd "$(dirname "$0")/../support" && pwd)
+terminal_safe() { python3 "$support/terminal_safe.py" "$1"; }
 # expect_one_error_line NAME PATTERN: stderr is exactly one line, "eggshade: error: ", matching
 # PATTERN, and safe to show on a terminal.
 expect_one_error_line() {
