@@ -14,13 +14,6 @@ bool near(const PixelRect& a, const PixelRect& b, int gap) {
 
 }  // namespace
 
-PixelRect intersect(const PixelRect& a, const PixelRect& b) {
-  const int x0 = std::max(a.x, b.x), y0 = std::max(a.y, b.y);
-  const int x1 = std::min(a.x + a.width, b.x + b.width), y1 = std::min(a.y + a.height, b.y + b.height);
-  if (x1 <= x0 || y1 <= y0) return {};
-  return {x0, y0, x1 - x0, y1 - y0};
-}
-
 void Damage::add(const PixelRect& rect) {
   PixelRect r = intersect(rect, PixelRect{0, 0, width_, height_});
   if (all_ || r.empty()) return;

@@ -9,9 +9,6 @@
 
 namespace eggshade {
 
-// The intersection of two rectangles (empty when they do not meet).
-PixelRect intersect(const PixelRect& a, const PixelRect& b);
-
 class Damage {
  public:
   // More rectangles than this are drawn as their bounding box: each one costs a pass of the

@@ -151,6 +151,13 @@ FramePlan planFrame(const Scene& scene, const FrameOptions& options, int width, 
   return plan;
 }
 
+PixelRect intersect(const PixelRect& a, const PixelRect& b) {
+  const int x0 = std::max(a.x, b.x), y0 = std::max(a.y, b.y);
+  const int x1 = std::min(a.x + a.width, b.x + b.width), y1 = std::min(a.y + a.height, b.y + b.height);
+  if (x1 <= x0 || y1 <= y0) return {};
+  return {x0, y0, x1 - x0, y1 - y0};
+}
+
 PixelRect unite(const PixelRect& a, const PixelRect& b) {
   if (a.empty()) return b;
   if (b.empty()) return a;
@@ -184,10 +191,8 @@ PixelRect sphereBox(const ViewRegion& region, const glm::dvec3& centre, double r
     bounds[axis][0] = std::tan(theta - alpha), bounds[axis][1] = std::tan(theta + alpha);
   }
   // What the region shows: its viewport within its scissor.
-  const int sx0 = std::max(v.x, region.scissor.x), sy0 = std::max(v.y, region.scissor.y);
-  const int sx1 = std::min(v.x + v.width, region.scissor.x + region.scissor.width);
-  const int sy1 = std::min(v.y + v.height, region.scissor.y + region.scissor.height);
-  if (behind) return sx1 > sx0 && sy1 > sy0 ? PixelRect{sx0, sy0, sx1 - sx0, sy1 - sy0} : PixelRect{};
+  const PixelRect shown = intersect(v, region.scissor);
+  if (behind) return shown;
   // NDC x = P[0][0] x / -z - P[2][0] (glm is column-major), y alike; y down on screen.
   const double nx0 = p[0][0] * bounds[0][0] - p[2][0], nx1 = p[0][0] * bounds[0][1] - p[2][0];
   const double ny0 = p[1][1] * bounds[1][0] - p[2][1], ny1 = p[1][1] * bounds[1][1] - p[2][1];
@@ -196,12 +201,9 @@ PixelRect sphereBox(const ViewRegion& region, const glm::dvec3& centre, double r
   const double y0 = v.y + (0.5 - std::max(ny0, ny1) * 0.5) * v.height;
   const double y1 = v.y + (0.5 - std::min(ny0, ny1) * 0.5) * v.height;
   // A pixel's worth of margin on each side for antialiasing and rounding.
-  const int bx0 = std::max(sx0, static_cast<int>(std::floor(x0)) - 2);
-  const int by0 = std::max(sy0, static_cast<int>(std::floor(y0)) - 2);
-  const int bx1 = std::min(sx1, static_cast<int>(std::ceil(x1)) + 2);
-  const int by1 = std::min(sy1, static_cast<int>(std::ceil(y1)) + 2);
-  if (bx1 <= bx0 || by1 <= by0) return {};
-  return {bx0, by0, bx1 - bx0, by1 - by0};
+  const int bx0 = static_cast<int>(std::floor(x0)) - 2, by0 = static_cast<int>(std::floor(y0)) - 2;
+  const int bx1 = static_cast<int>(std::ceil(x1)) + 2, by1 = static_cast<int>(std::ceil(y1)) + 2;
+  return intersect(shown, PixelRect{bx0, by0, bx1 - bx0, by1 - by0});
 }
 
 Ray regionRay(const ViewRegion& region, int x, int y) {

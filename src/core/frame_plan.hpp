@@ -143,6 +143,8 @@ PixelRect sphereBox(const ViewRegion& region, const glm::dvec3& centre, double r
 // The same for the egg: the box of its bounding capsule (eggBoundingCapsule(margin)), the union
 // of its two end spheres' boxes (a capsule is their convex hull, and so is its outline on screen).
 PixelRect eggBox(const ViewRegion& region, double margin);
+// The pixels both hold (empty when they do not meet).
+PixelRect intersect(const PixelRect& a, const PixelRect& b);
 // The smallest rectangle holding both (an empty one adds nothing).
 PixelRect unite(const PixelRect& a, const PixelRect& b);
 

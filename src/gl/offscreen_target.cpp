@@ -145,9 +145,7 @@ void OffscreenTarget::freshen(const PixelRect& rect) {
   std::vector<PixelRect> stale = std::move(stale_);
   stale_.clear();
   for (const PixelRect& s : stale) {
-    const bool meets = s.x < rect.x + rect.width && rect.x < s.x + s.width && s.y < rect.y + rect.height &&
-                       rect.y < s.y + s.height;
-    if (meets)
+    if (!intersect(s, rect).empty())
       resolve(s);
     else
       stale_.push_back(s);
