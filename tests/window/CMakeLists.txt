@@ -23,10 +23,24 @@ endif()
 add_test(NAME window_no_display
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_no_display.sh $<TARGET_FILE:eggshade>)
 
-foreach(case opens shading_keys drag scroll light_drag screenshot_option
-        terms_solo_normals probe shader_watch open_bad_scene window_survival framing side_by_side
-        difference escape_popups unsaved_dialog save_keys undo_orbit tab_focus no_subcommand
-        recent_elsewhere legible_panel typed_value)
+# Every case_NAME() function in window_cases.sh and cases/*.sh is the test window_NAME (the
+# names are written once, in the scripts).
+file(GLOB _window_case_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cases/*.sh)
+set(_window_cases "")
+foreach(file ${CMAKE_CURRENT_SOURCE_DIR}/window_cases.sh ${_window_case_files})
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${file})
+  file(STRINGS ${file} _lines REGEX "^case_[a-z0-9_]+\\(\\)")
+  foreach(line ${_lines})
+    string(REGEX REPLACE "^case_([a-z0-9_]+)\\(\\).*" "\\1" name "${line}")
+    list(APPEND _window_cases ${name})
+  endforeach()
+endforeach()
+list(LENGTH _window_cases _window_case_count)
+if(_window_case_count LESS 20)
+  message(FATAL_ERROR "eggshade: only ${_window_case_count} window cases found in tests/window")
+endif()
+
+foreach(case ${_window_cases})
   if(_tools_missing)
     add_test(NAME window_${case}
              COMMAND sh -c "echo 'missing ${_tools_missing} (run make deps)'; exit 1")

@@ -1028,5 +1028,14 @@ case_typed_value() {
   quit_viewer
 }
 
+# Cases of later features live in cases/*.sh, one file a topic (tests/window/CMakeLists.txt
+# finds every case_* function in this file and in those).
+for cases_file in "$(dirname "$0")"/cases/*.sh; do
+  [ -e "$cases_file" ] || continue
+  # shellcheck source=/dev/null
+  . "$cases_file"
+done
+
+declare -F "case_$CASE" >/dev/null || fail "no window test case '$CASE'"
 "case_$CASE"
 echo "ok ($CASE)"
