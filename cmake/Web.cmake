@@ -90,10 +90,10 @@ set(web_link_options
 # builds them (src/app/CMakeLists.txt), the panel's Scene section for the browser instead of
 # panel_scene.cpp, the address's options; the GLFW window (Emscripten's GLFW), ImGui's platform
 # side and the page (platform/browser_page.cpp). Not the headless commands (EGL) nor the heap policy.
-set(web_app_sources cli.cpp cli_numbers.cpp controls.cpp data_paths.cpp error_curve.cpp errors.cpp file_browser.cpp frame_timings.cpp
+set(web_app_sources cli.cpp cli_numbers.cpp controls.cpp data_paths.cpp dropped_files.cpp error_curve.cpp errors.cpp file_browser.cpp frame_timings.cpp
     layout_log.cpp lessons.cpp light_rigs.cpp page_options.cpp panel_comparison.cpp panel_damage.cpp panel_dialogs.cpp panel_files.cpp
-    panel_lights.cpp panel_menu.cpp panel_probe.cpp panel_scene_web.cpp panel_toasts.cpp panel_widgets.cpp probe_json.cpp
-    probe_tracker.cpp scene_decorations.cpp shader_watcher.cpp toasts.cpp typed_values.cpp undo_history.cpp viewer.cpp viewer_frame.cpp
+    panel_lights.cpp panel_menu.cpp panel_probe.cpp panel_scene_web.cpp panel_text.cpp panel_toasts.cpp panel_widgets.cpp probe_json.cpp
+    probe_tracker.cpp recent_files.cpp scene_decorations.cpp shader_watcher.cpp toasts.cpp typed_values.cpp undo_history.cpp viewer.cpp viewer_frame.cpp
     viewer_commands.cpp viewer_config.cpp viewer_panel.cpp viewer_presets.cpp viewer_state.cpp)
 list(TRANSFORM web_app_sources PREPEND ${PROJECT_SOURCE_DIR}/src/app/)
 add_library(eggshade_web_app STATIC ${web_app_sources} ${EGGSHADE_BUILD_INFO_SOURCE} ${PROJECT_SOURCE_DIR}/src/platform/glfw_window.cpp

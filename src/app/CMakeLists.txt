@@ -6,6 +6,7 @@ add_library(eggshade_app STATIC
   commands.cpp
   controls.cpp
   data_paths.cpp
+  dropped_files.cpp
   ${EGGSHADE_BUILD_INFO_SOURCE}
   error_curve.cpp
   errors.cpp
@@ -14,6 +15,7 @@ add_library(eggshade_app STATIC
   light_rigs.cpp
   page_options.cpp
   probe_json.cpp
+  recent_files.cpp
   toasts.cpp
   typed_values.cpp
   undo_history.cpp
@@ -35,6 +37,7 @@ if(EGGSHADE_HAVE_VIEWER)
     panel_menu.cpp
     panel_probe.cpp
     panel_scene.cpp
+    panel_text.cpp
     panel_toasts.cpp
     panel_widgets.cpp
     probe_tracker.cpp

@@ -92,7 +92,11 @@ CLI::Validator outputEndingIn(const std::string& extension) {
         std::string end =
             value.size() >= extension.size() ? value.substr(value.size() - extension.size()) : "";
         for (char& c : end) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-        if (end != extension || value.size() == extension.size() || value.back() == '/')
+        // The file's own name needs more than the extension: `.png` and `dir/.png` alike are a
+        // hidden file with no name, never what was meant (README, "Robustness rules").
+        const std::size_t slash = value.find_last_of('/');
+        const std::size_t nameLength = value.size() - (slash == std::string::npos ? 0 : slash + 1);
+        if (end != extension || nameLength <= extension.size())
           return "must be a file name ending in " + extension + " (got " + terminalSafe(value) + ")";
         return {};
       },

@@ -29,29 +29,45 @@ fs::path normalised(const fs::path& path) {
 
 }  // namespace
 
-std::vector<BrowserEntry> listSceneFolder(const std::string& folder, std::string& error) {
+std::vector<BrowserEntry> listSceneFolder(const std::string& folder, std::string& error,
+                                          std::size_t* omitted) {
   error.clear();
-  std::vector<BrowserEntry> entries;
+  if (omitted) *omitted = 0;
   std::error_code ec;
   fs::directory_iterator it(folder, fs::directory_options::skip_permission_denied, ec);
   if (ec) {
     error = folder + ": cannot be listed: " + ec.message();
-    return entries;
+    return {};
   }
-  for (const fs::directory_entry& entry : it) {
-    const std::string name = entry.path().filename().string();
+  struct Keyed {
+    std::string key;  // lower case: the order
+    BrowserEntry entry;
+  };
+  std::vector<Keyed> found;
+  std::size_t scanned = 0, unread = 0;
+  for (; it != fs::directory_iterator(); it.increment(ec)) {
+    if (ec) break;  // an entry that cannot be read ends the listing (what was read is shown)
+    if (++scanned > kMaxScannedNames) {
+      unread = 1;  // at least one more: the folder was not read to its end
+      break;
+    }
+    const std::string name = it->path().filename().string();
     if (name.empty() || name.front() == '.') continue;
     std::error_code typeError;
-    if (entry.is_directory(typeError))
-      entries.push_back({name, true});
+    if (it->is_directory(typeError))
+      found.push_back({lower(name), {name, true}});
     else if (isSceneFileName(name))
-      entries.push_back({name, false});
+      found.push_back({lower(name), {name, false}});
   }
-  std::sort(entries.begin(), entries.end(), [](const BrowserEntry& a, const BrowserEntry& b) {
-    if (a.folder != b.folder) return a.folder;
-    const std::string la = lower(a.name), lb = lower(b.name);
-    return la != lb ? la < lb : a.name < b.name;
+  std::sort(found.begin(), found.end(), [](const Keyed& a, const Keyed& b) {
+    if (a.entry.folder != b.entry.folder) return a.entry.folder;
+    return a.key != b.key ? a.key < b.key : a.entry.name < b.entry.name;
   });
+  const std::size_t kept = std::min(found.size(), kMaxListedEntries);
+  if (omitted) *omitted = found.size() - kept + unread;
+  std::vector<BrowserEntry> entries;
+  entries.reserve(kept);
+  for (std::size_t k = 0; k < kept; ++k) entries.push_back(std::move(found[k].entry));
   return entries;
 }
 
@@ -63,7 +79,7 @@ void FileBrowser::start(Mode mode, const std::string& folder, const std::string&
 }
 
 void FileBrowser::reload() {
-  entries_ = listSceneFolder(folder_, listError_);
+  entries_ = listSceneFolder(folder_, listError_, &omitted_);
   selected_ = -1;
 }
 
@@ -112,7 +128,9 @@ std::optional<std::string> FileBrowser::accept(bool selectedEntry) {
     return std::nullopt;
   }
   std::string chosen = path.string();
-  if (mode_ == Mode::Save && !path.has_extension()) chosen += ".json";
+  // ".json" alone is a name that is only an extension (refused by the panel), not "" + ".json".
+  if (mode_ == Mode::Save && !path.has_extension() && lower(path.filename().string()) != ".json")
+    chosen += ".json";
   return chosen;
 }
 

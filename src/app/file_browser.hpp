@@ -3,6 +3,7 @@
 // into). The panel draws it (panel_files.cpp).
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
@@ -15,10 +16,17 @@ struct BrowserEntry {
   bool operator==(const BrowserEntry& o) const { return name == o.name && folder == o.folder; }
 };
 
+// The most entries a listing keeps (and draws): past it the browser says how many are left out
+// and a name can still be typed. Reading stops after kMaxScannedNames names (a folder of millions).
+inline constexpr std::size_t kMaxListedEntries = 10000;
+inline constexpr std::size_t kMaxScannedNames = 200000;
+
 // The folders and the scene files (*.json, any case) of `folder`, folders first, each group in
-// case-insensitive order; hidden ones (".name") left out. A folder that cannot be read gives its
-// error in `error` and no entries.
-std::vector<BrowserEntry> listSceneFolder(const std::string& folder, std::string& error);
+// case-insensitive order (sorted once, here); hidden ones (".name") left out; at most
+// kMaxListedEntries, the number left out in `omitted` (0 when the folder was read whole). A folder
+// that cannot be read gives its error in `error` and no entries.
+std::vector<BrowserEntry> listSceneFolder(const std::string& folder, std::string& error,
+                                          std::size_t* omitted = nullptr);
 
 class FileBrowser {
  public:
@@ -29,6 +37,8 @@ class FileBrowser {
   const std::string& folder() const { return folder_; }
   const std::vector<BrowserEntry>& entries() const { return entries_; }
   const std::string& listError() const { return listError_; }
+  // Entries of the folder not listed (past kMaxListedEntries): the browser says so.
+  std::size_t omitted() const { return omitted_; }
   int selected() const { return selected_; }  // −1: none
   std::string name;  // the name field: a file name, or a path (absolute, or relative to the folder)
 
@@ -51,6 +61,7 @@ class FileBrowser {
   std::string folder_;
   std::vector<BrowserEntry> entries_;
   std::string listError_;
+  std::size_t omitted_ = 0;
   int selected_ = -1;
 };
 

@@ -5,7 +5,10 @@
 #include <imgui_stdlib.h>
 
 #include <algorithm>
+#include <cctype>
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <string>
 #include <utility>
@@ -13,6 +16,8 @@
 #include "app/data_paths.hpp"
 #include "app/panel_widgets.hpp"
 #include "app/viewer_panel.hpp"
+#include "core/scene_json.hpp"
+#include "core/terminal_text.hpp"
 
 namespace eggshade {
 
@@ -48,6 +53,34 @@ std::string startFolder(const std::string& scenePath) {
   return error ? std::string(".") : cwd.string();
 }
 
+// Why the browser's choice `path` cannot be opened (empty when it can): the scene reader's own
+// message (FILE: what is wrong), so a mistyped name or a broken file is said in the dialog.
+std::string openProblem(const std::string& path) {
+  try {
+    loadSceneFile(path);
+    return {};
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+}
+
+// Why a Save to `path` cannot be done for what the browser knows: a folder that is not there.
+// (A write that fails later is said by the save, as for Ctrl+S.)
+std::string saveProblem(const std::string& path) {
+  const std::string name = fs::path(path).filename().string();
+  std::string lowerName = name;
+  for (char& c : lowerName) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (lowerName == ".json")
+    return terminalSafe(path, kQuotedPathBytes) + ": a file name needs a name before .json";
+  const fs::path folder = fs::path(path).parent_path();
+  std::error_code error;
+  if (fs::is_directory(folder, error)) return {};
+  return terminalSafe(folder.string(), kQuotedPathBytes) + ": cannot save there: " +
+         (error                       ? error.message()
+          : fs::exists(folder, error) ? "not a directory"
+                                      : std::strerror(ENOENT));
+}
+
 }  // namespace
 
 void ViewerPanel::fileRequests(ViewerState& state) {
@@ -62,9 +95,12 @@ void ViewerPanel::fileRequests(ViewerState& state) {
   const std::string name = !save                       ? std::string()
                            : state.scenePath().empty() ? "scene.json"
                                                        : fs::path(state.scenePath()).filename().string();
-  browser_.start(save ? FileBrowser::Mode::Save : FileBrowser::Mode::Open, startFolder(state.scenePath()),
-                 name);
-  browserOpen_ = browserFocus_ = true;
+  // Where it was last used, as a desktop file chooser reopens; the first time, by the scene file.
+  std::error_code error;
+  const bool lastStill = !lastBrowserFolder_.empty() && fs::is_directory(lastBrowserFolder_, error);
+  browser_.start(save ? FileBrowser::Mode::Save : FileBrowser::Mode::Open,
+                 lastStill ? lastBrowserFolder_ : startFolder(state.scenePath()), name);
+  browserOpen_ = browserFocus_ = browserSelectName_ = true;  // a proposed name is replaced by typing
   browserError_.clear();
   overwrite_.clear();
 }
@@ -77,14 +113,16 @@ void ViewerPanel::recentMenu(ViewerState& state) {
     const bool exists = fs::is_regular_file(f, error);
     ImGui::PushID(k);
     // The name first (what one looks for), the folder after it, dimmed.
-    const std::string name = fs::path(f).filename().string();
-    if (ImGui::Selectable(name.c_str(), false, exists ? 0 : ImGuiSelectableFlags_Disabled))
+    // Drawn as plain text: a name with "##" in it is shown whole (README, "Robustness rules").
+    if (plainSelectable(fs::path(f).filename().string(), false, exists ? 0 : ImGuiSelectableFlags_Disabled))
       state.requestOpen(f);
     mark("recent." + std::to_string(k));
     if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
       ImGui::SetTooltip("%s%s", f.c_str(), exists ? "" : "\n(no longer there)");
     ImGui::SameLine();
-    ImGui::TextDisabled("%s", fs::path(f).parent_path().c_str());
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    ImGui::TextUnformatted(fs::path(f).parent_path().c_str());
+    ImGui::PopStyleColor();
     ImGui::PopID();
     ++k;
   }
@@ -120,7 +158,20 @@ void ViewerPanel::fileBrowser(ViewerState& state) {
     if (const char* home = std::getenv("HOME")) browser_.enter(home);
   sameLineIfFits(buttonWidth("Working folder"));
   if (ImGui::Button("Working folder")) browser_.enter(startFolder({}));
-  ImGui::TextWrapped("%s", browser_.folder().c_str());
+  sameLineIfFits(buttonWidth("Examples"));
+  const fs::path examples = exampleScenesDirectory();
+  ImGui::BeginDisabled(examples.empty());
+  if (ImGui::Button("Examples")) browser_.enter(examples.string());
+  ImGui::EndDisabled();
+  mark("browser.examples");
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+    ImGui::SetTooltip("%s", examples.empty() ? "no example scenes installed" : examples.c_str());
+  oneLineText(browser_.folder());
+  if (browser_.omitted() > 0) {  // a huge folder: said above the list, where it is seen
+    ImGui::TextDisabled("only the first %zu entries are listed (%zu more): type a name to open another",
+                        kMaxListedEntries, browser_.omitted());
+    mark("browser.omitted");
+  }
   // The list: folders first, then scene files. Up/Down select, Enter or a double-click opens.
   const int notes = (browserError_.empty() ? 0 : 2) + (overwrite_.empty() ? 0 : 3);  // lines below the name
   const float footer = ImGui::GetFrameHeightWithSpacing() + ImGui::GetTextLineHeightWithSpacing() * notes;
@@ -128,35 +179,55 @@ void ViewerPanel::fileBrowser(ViewerState& state) {
   if (!browser_.listError().empty()) refuse(browser_.listError());
   if (browser_.entries().empty() && browser_.listError().empty())
     ImGui::TextDisabled("no folders or scene files here");
-  for (int k = 0; k < static_cast<int>(browser_.entries().size()); ++k) {
-    const BrowserEntry& e = browser_.entries()[static_cast<std::size_t>(k)];
-    const std::string text = e.folder ? e.name + "/" : e.name;
-    ImGui::PushID(k);
-    if (ImGui::Selectable(text.c_str(), browser_.selected() == k, ImGuiSelectableFlags_AllowDoubleClick)) {
-      browser_.select(k);
-      if (ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) chosen = browser_.accept(true);
+  // Only the rows in view are drawn (ImGuiListClipper): a folder of 50,000 files costs what one
+  // of 20 does, idle or under the pointer. The selected row is drawn too when a key moved it, to
+  // scroll it into view.
+  ImGuiListClipper clipper;
+  clipper.Begin(static_cast<int>(browser_.entries().size()));
+  const bool scrollToSelected = std::exchange(browserScroll_, false) && browser_.selected() >= 0;
+  if (scrollToSelected) clipper.ForceDisplayRangeByIndices(browser_.selected(), browser_.selected() + 1);
+  while (clipper.Step()) {
+    for (int k = clipper.DisplayStart; k < clipper.DisplayEnd; ++k) {
+      const BrowserEntry& e = browser_.entries()[static_cast<std::size_t>(k)];
+      const std::string text = e.folder ? e.name + "/" : e.name;
+      ImGui::PushID(k);
+      if (plainSelectable(text, browser_.selected() == k, ImGuiSelectableFlags_AllowDoubleClick)) {
+        browser_.select(k);
+        if (ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) chosen = browser_.accept(true);
+      }
+      if (scrollToSelected && browser_.selected() == k) ImGui::SetScrollHereY();
+      mark("browser." + text);
+      ImGui::PopID();
     }
-    if (browser_.selected() == k && (keyPressed(ImGuiKey_UpArrow) || keyPressed(ImGuiKey_DownArrow)))
-      ImGui::SetScrollHereY();
-    mark("browser." + text);
-    ImGui::PopID();
   }
   ImGui::EndChild();
-  // The name: typed, or filled in by the selection. Enter chooses it.
+  // The name: typed, or filled in by the selection. Enter chooses it. Back in it after a refused
+  // name, the whole name is selected: typing replaces it.
   if (std::exchange(browserFocus_, false)) ImGui::SetKeyboardFocusHere();
   ImGui::SetNextItemWidth(-buttonWidth(saving ? "Save" : "Open") - buttonWidth("Cancel") -
                           ImGui::GetFontSize() * 4);
-  const bool typedEnter = ImGui::InputTextWithHint("name", saving ? "file name" : "a file name or path",
-                                                   &browser_.name, ImGuiInputTextFlags_EnterReturnsTrue);
+  // AutoSelectAll only then: a click into the field otherwise places the cursor, as usual.
+  const bool typedEnter = ImGui::InputTextWithHint(
+      "name", saving ? "file name" : "a file name or path", &browser_.name,
+      ImGuiInputTextFlags_EnterReturnsTrue | (browserSelectName_ ? ImGuiInputTextFlags_AutoSelectAll : 0));
+  mark("browser.name");
+  if (ImGui::IsItemActive()) {
+    browserSelectName_ = false;   // selected as it became active; edited freely from now on
+    mark("browser.name.active");  // the window tests type once it has the keyboard
+  }
   const bool typing = ImGui::IsItemActive();
   if (typedEnter) chosen = browser_.accept(false);
   if (!typing && !typedEnter) {
-    if (keyPressed(ImGuiKey_DownArrow)) browser_.moveSelection(+1);
-    if (keyPressed(ImGuiKey_UpArrow)) browser_.moveSelection(-1);
+    const int step = keyPressed(ImGuiKey_DownArrow) ? +1 : keyPressed(ImGuiKey_UpArrow) ? -1 : 0;
+    if (step != 0) {
+      browser_.moveSelection(step);
+      browserScroll_ = true;
+    }
     if (keyPressed(ImGuiKey_Backspace)) browser_.up();
     if (keyPressed(ImGuiKey_Enter) || keyPressed(ImGuiKey_KeyPadEnter)) chosen = browser_.accept(true);
   } else if (typing && (keyPressed(ImGuiKey_DownArrow) || keyPressed(ImGuiKey_UpArrow))) {
     browser_.moveSelection(keyPressed(ImGuiKey_DownArrow) ? +1 : -1);
+    browserScroll_ = true;
   }
   ImGui::SameLine();
   if (ImGui::Button(saving ? "Save" : "Open")) chosen = browser_.accept(false);
@@ -164,7 +235,20 @@ void ViewerPanel::fileBrowser(ViewerState& state) {
   ImGui::SameLine();
   if (ImGui::Button("Cancel")) cancel = true;
   mark("browser.cancel");
-  if (!browserError_.empty()) refuse(browserError_);
+  if (!browserError_.empty()) {
+    refuse(browserError_);
+    mark("browser.error");
+  }
+  // A name that cannot be opened or saved is said here, the dialog staying open to correct it
+  // (a mistyped name), rather than after it closed.
+  if (chosen) {
+    browserError_ = saving ? saveProblem(*chosen) : openProblem(*chosen);
+    if (!browserError_.empty()) {
+      chosen.reset();
+      overwrite_.clear();
+      browserFocus_ = browserSelectName_ = true;  // back in the name field, to correct it
+    }
+  }
   // Save over an existing file only when asked to.
   if (chosen && saving) {
     std::error_code error;
@@ -183,6 +267,7 @@ void ViewerPanel::fileBrowser(ViewerState& state) {
     if (ImGui::Button("Keep it")) overwrite_.clear();
   }
   overflow_["browser"] = contentOverflow();
+  if (cancel || chosen) lastBrowserFolder_ = browser_.folder();
   if (cancel) {
     browserOpen_ = false;
     ImGui::CloseCurrentPopup();

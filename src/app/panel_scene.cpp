@@ -57,9 +57,10 @@ void ViewerPanel::sceneSection(ViewerState& state, bool focusPath) {
   if (focusPath) ImGui::SetNextItemOpen(true);
   if (!ImGui::CollapsingHeader("Scene")) return;
   if (focusPath) ImGui::SetScrollHereY(0.2f);
-  ImGui::TextWrapped("file: %s%s",
-                     state.scenePath().empty() ? "(built-in default)" : state.scenePath().c_str(),
-                     state.unsaved() ? "  (unsaved changes)" : "");
+  // One line, cut in the middle when long: a wrapped path would move the widgets below it when
+  // the unsaved mark comes or goes, between the pointer's hover and its click.
+  oneLineText("file: " + (state.scenePath().empty() ? std::string("(built-in default)") : state.scenePath()) +
+              (state.unsaved() ? "  (unsaved changes)" : ""));
   if (focusPath) ImGui::SetKeyboardFocusHere();  // the path field: type a name, Enter opens it
   // AutoSelectAll: a path is usually replaced as a whole, and O then needs no Ctrl+A.
   const bool enter = ImGui::InputText(
@@ -76,8 +77,12 @@ void ViewerPanel::sceneSection(ViewerState& state, bool focusPath) {
   if (ImGui::BeginCombo("examples", nullptr, ImGuiComboFlags_NoPreview)) {
     if (ImGui::IsWindowAppearing()) examples_ = exampleScenes();  // read again at each opening
     if (examples_.empty()) ImGui::TextDisabled("no example scenes found (see man eggshade, FILES)");
-    for (const std::filesystem::path& f : examples_)
-      if (ImGui::Selectable(f.stem().string().c_str())) state.requestOpen(f.string());
+    int k = 0;
+    for (const std::filesystem::path& f : examples_) {
+      ImGui::PushID(k++);
+      if (plainSelectable(f.stem().string())) state.requestOpen(f.string());
+      ImGui::PopID();
+    }
     ImGui::EndCombo();
   }
   mark("examples");

@@ -49,6 +49,15 @@ std::string vec(const glm::dvec3& v, const char* format = "%6.3f");
 // A small square of colour `c` (clamped to 0-1) after the last item.
 void swatch(const char* id, const glm::dvec3& c);
 
+// panel_text.cpp: user text drawn as it is. A Selectable showing `text` whole, whatever it holds
+// (`##`, `###`, `%`): its ID is the caller's (ImGui::PushID around it).
+bool plainSelectable(const std::string& text, bool selected = false, ImGuiSelectableFlags flags = 0);
+// `text` cut in the middle ("/home/...long.../scene.json") to fit in `width` points.
+std::string middleCut(const std::string& text, float width);
+// `text` on one line, cut in the middle to the available width, whole in a tooltip: a long path
+// never wraps, so the widgets below it do not move when it changes.
+void oneLineText(const std::string& text);
+
 // Where the widgets of this frame put their value boxes, by scene field ("value:egg.subdivisions"):
 // the panel passes its map of named widgets (the layout log's), nullptr for none.
 void recordWidgetsIn(std::map<std::string, ScreenRect>* widgets);

@@ -85,9 +85,12 @@ Viewer::Viewer(const Invocation& inv, Scene scene, GlslDialect dialect)
   state_.setRecentFiles(config_.readRecentFiles());
   if (inv.common.scenePath) {  // opened: a recent file from now on, kept with its absolute path
     state_.addRecentFile(*inv.common.scenePath);
-    config_.writeRecentFiles(state_.recentFiles());
+    state_.setRecentFiles(config_.rememberRecentFile(state_.recentFiles().front(), state_.recentFiles()));
   }
   imguiPlatform_.emplace(window_, config_.imguiIniPath(), config_.readUiScale());
+  // A steady text cursor: a blinking one needs a frame twice a second while a field has the
+  // keyboard (the file browser's name field does whenever it is open), and idle must cost nothing.
+  ImGui::GetIO().ConfigInputTextCursorBlink = false;
   imguiRenderer_.emplace();
   panel_.emplace(imguiPlatform_->uiScale(), errorCurve_);
   panel_->setMonospaceFont(imguiPlatform_->monospaceFont());
@@ -120,10 +123,9 @@ void Viewer::applyUiScaleRequest() {
   settle_ = kSettleFrames;  // ImGui lays the windows out again at the new size
 }
 
-std::optional<double> Viewer::idleTimeout(bool typing) const {
+std::optional<double> Viewer::idleTimeout() const {
   std::optional<double> timeout;
   const auto sooner = [&](double seconds) { timeout = timeout ? std::min(*timeout, seconds) : seconds; };
-  if (typing) sooner(kCursorBlinkSeconds);
   if (shaders_.watching()) sooner(ShaderWatcher::kPollSeconds);  // the directory is looked at while idle
   if (const std::optional<double> expiry = state_.toasts.nextExpiry())
     sooner(std::max(0.0, *expiry - now()) + 0.01);
@@ -189,14 +191,12 @@ ViewerSession::Wait Viewer::nextWait() const {
   const Size fb = window_.framebufferSize();
   const bool minimised = fb.width <= 0 || fb.height <= 0;
   if (inv_.frames > 0 || (!minimised && wantsFrame())) return {Wait::Kind::None, 0};
-  if (const std::optional<double> timeout = idleTimeout(ImGui::GetIO().WantTextInput))
-    return {Wait::Kind::Timeout, *timeout};
+  if (const std::optional<double> timeout = idleTimeout()) return {Wait::Kind::Timeout, *timeout};
   return {Wait::Kind::Event, 0};  // idle: no CPU until the next event
 }
 
 bool Viewer::step(bool drawAnyway) {
   const bool fixedRun = inv_.frames > 0;
-  const bool typing = ImGui::GetIO().WantTextInput;
   applyUiScaleRequest();
   state_.toasts.update(now());  // one whose time is up is gone in the frame drawn now
   if (shaders_.changed()) {
@@ -213,7 +213,7 @@ bool Viewer::step(bool drawAnyway) {
     return true;
   }
   // Woken to look at the shaders: nothing new.
-  if (!drawAnyway && !fixedRun && !typing && !wantsFrame()) return true;
+  if (!drawAnyway && !fixedRun && !wantsFrame()) return true;
   const auto now = Clock::now();
   // After an idle wait the clock jumped; the animation continues from where it stopped.
   const double seconds = std::min(0.1, std::chrono::duration<double>(now - lastStep_).count());

@@ -7,8 +7,10 @@
 #include <iterator>
 #include <string>
 #include <utility>
+#include <variant>
 
 #include "app/data_paths.hpp"
+#include "app/dropped_files.hpp"
 #include "app/lessons.hpp"
 #include "app/viewer_state.hpp"
 #include "core/scene_json.hpp"
@@ -20,6 +22,16 @@ void ViewerState::requestClose() {
     dialog_ = PendingAction{PendingAction::Kind::Quit, {}};
   else
     quit_ = true;
+}
+
+void ViewerState::openDropped(const DropEvent& drop) {
+  const std::vector<std::string>& items = drop.uris.empty() ? drop.paths : drop.uris;
+  if (items.empty()) return;
+  const auto path = localPathFromDrop(items.front());
+  if (const auto* refusal = std::get_if<DropRefusal>(&path))
+    toasts.post(refusal->message, ToastKind::Error);
+  else
+    requestOpen(std::get<std::string>(path));
 }
 
 void ViewerState::requestOpen(const std::string& path) {

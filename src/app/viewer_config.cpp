@@ -9,6 +9,7 @@
 #include <sstream>
 #include <string>
 
+#include "app/recent_files.hpp"
 #include "app/viewer_state.hpp"
 #include "core/atomic_file.hpp"
 #include "core/file_input.hpp"
@@ -16,10 +17,6 @@
 namespace eggshade {
 namespace {
 
-// The list holds ViewerState::kMaxRecent names: a file larger than that many PATH_MAX-long names
-// is not ours (or is damaged) and is not read at all (README, "Robustness rules"); it is
-// rewritten at the next change. A FIFO or a device there is not opened either.
-constexpr std::size_t kMaxRecentFileBytes = 64 * 1024;
 constexpr std::size_t kMaxSettingsFileBytes = 4 * 1024;
 
 // $XDG_CONFIG_HOME/eggshade, else ~/.config/eggshade; empty when neither can be found.
@@ -46,34 +43,20 @@ ViewerConfig::ViewerConfig() {
 }
 
 std::vector<std::string> ViewerConfig::readRecentFiles() const {
-  std::vector<std::string> files;
-  if (recentPath_.empty()) return files;
-  std::string text;
-  try {
-    text = readRegularFile(recentPath_, kMaxRecentFileBytes, "is larger than 64 KiB");
-  } catch (const FileInputError&) {
-    return files;  // missing, unreadable, not a regular file or too large: no recent files
-  }
-  std::istringstream in(text);
-  for (std::string line; files.size() < ViewerState::kMaxRecent && std::getline(in, line);)
-    if (!line.empty() && line.front() == '/') files.push_back(line);  // absolute names only
-  return files;
+  return recentPath_.empty() ? std::vector<std::string>{}
+                             : readRecentFilesAt(recentPath_, ViewerState::kMaxRecent);
 }
 
-void ViewerConfig::writeRecentFiles(const std::vector<std::string>& files) const {
-  if (recentPath_.empty()) return;
-  std::string text;
-  for (const std::string& f : files) text += f + "\n";
-  try {
-    writeFileAtomically(recentPath_, text);
-  } catch (const std::exception&) {
-    // The list is a convenience: a read-only config directory must not disturb the viewer.
-  }
+std::vector<std::string> ViewerConfig::rememberRecentFile(const std::string& newest,
+                                                          const std::vector<std::string>& current) const {
+  if (recentPath_.empty()) return withNewest(newest, current, ViewerState::kMaxRecent);
+  return rememberRecentFileAt(recentPath_, newest, current, ViewerState::kMaxRecent);
 }
 
 float ViewerConfig::readUiScale() const {
   if (settingsPath_.empty()) return 1.0f;
-  // Through the same bounded reader as the recent files: a FIFO or a huge file there is ignored.
+  // Through the bounded reader, as the recent files (app/recent_files.cpp): a FIFO or a huge file there is
+  // ignored.
   std::string text;
   try {
     text = readRegularFile(settingsPath_, kMaxSettingsFileBytes, "is larger than 4 KiB");

@@ -19,8 +19,11 @@ class ViewerConfig {
   // Absolute paths only: a relative one (kept by an older version) named a file relative to
   // wherever that viewer was started, which is not known any more.
   std::vector<std::string> readRecentFiles() const;
-  // Best effort: a read-only configuration directory must not disturb the viewer.
-  void writeRecentFiles(const std::vector<std::string>& files) const;
+  // Puts `newest` first in the list on disk, merged with what another viewer wrote there since
+  // (app/recent_files.hpp), and returns the list to show. Best effort: a read-only configuration
+  // directory must not disturb the viewer.
+  std::vector<std::string> rememberRecentFile(const std::string& newest,
+                                              const std::vector<std::string>& current) const;
   // The UI scale setting (settings.txt, "ui-scale=1.5"); 1 when none is kept.
   float readUiScale() const;
   void writeUiScale(float scale) const;

@@ -275,7 +275,9 @@ void Viewer::frame(bool fixedRun, bool lastFixedFrame, double seconds) {
     ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeEW);
   panel_->build(state_, stats_, probe_.display());
   placeSceneArea(win);
-  if (panel_->takeRecentChanged()) config_.writeRecentFiles(state_.recentFiles());
+  // Opened or saved: that file first in the list on disk, merged with another viewer's additions.
+  if (panel_->takeRecentChanged() && !state_.recentFiles().empty())
+    state_.setRecentFiles(config_.rememberRecentFile(state_.recentFiles().front(), state_.recentFiles()));
   // A finished change (not a drag still under way, not a widget still held) is one undo step.
   state_.commitChange(ImGui::IsAnyItemActive(), now());
   const FramePlan plan = this->plan();

@@ -53,8 +53,6 @@ using Clock = std::chrono::steady_clock;
 // ImGui updates hover and active highlights from the state of the previous frame, so after an
 // input the panel is drawn a couple more times before the loop sleeps again.
 constexpr int kSettleFrames = 2;
-// While a text field is edited its cursor blinks: the loop wakes this often to draw it.
-constexpr double kCursorBlinkSeconds = 0.5;
 
 // What the scene's image depends on: when only the panel changes (a hover, a section opened,
 // typing), the frame shows the kept image again instead of drawing the scene.
@@ -145,9 +143,9 @@ class Viewer {
   void checkGl(const char* where);
   // Between frames: a UI scale step asked for (Ctrl+= / Ctrl+- / Ctrl+0) rasterises the fonts again.
   void applyUiScaleRequest();
-  // How long the loop may sleep while idle: the cursor's blink, the shader watch, the next toast
+  // How long the loop may sleep while idle: the shader watch, the next toast
   // to go; nullopt: until the next event.
-  std::optional<double> idleTimeout(bool typing) const;
+  std::optional<double> idleTimeout() const;
   double now() const { return std::chrono::duration<double>(Clock::now() - started_).count(); }
 
   const Invocation& inv_;

@@ -132,6 +132,9 @@ class ViewerPanel {
   ImFont* monospace_ = nullptr;
   FileBrowser browser_;
   bool browserOpen_ = false, browserFocus_ = false;
+  bool browserScroll_ = false;            // a key moved the selection: scroll it into view
+  bool browserSelectName_ = false;        // a name was refused: selected whole when the field is active
+  std::string lastBrowserFolder_;         // where the browser was last used: it reopens there
   std::string browserError_, overwrite_;  // overwrite_: the file a Save would replace, awaiting "Replace"
 };
 

@@ -17,8 +17,7 @@ class ViewerState;
 class ViewerSession {
  public:
   // How the loop waits before the next step: not at all (a frame is due), until the next input
-  // event (idle), or until an event or `seconds` (a text cursor blinks, a shader directory is
-  // watched).
+  // event (idle), or until an event or `seconds` (a shader directory is watched, a toast goes).
   struct Wait {
     enum class Kind { None, Event, Timeout };
     Kind kind = Kind::Event;

@@ -47,9 +47,8 @@ void ViewerState::handle(const InputEvent& event, bool mouseCaptured, bool keybo
           onKey(e, keyboardCaptured);
         else if constexpr (std::is_same_v<T, CloseEvent>)
           requestClose();  // the close button asks as Esc does
-        else if constexpr (std::is_same_v<T, DropEvent>) {
-          if (!e.paths.empty()) requestOpen(e.paths.front());  // a scene file dropped on the window
-        }
+        else if constexpr (std::is_same_v<T, DropEvent>)
+          openDropped(e);
         // A ResizeEvent changes nothing here: the loop reads the new sizes.
       },
       event);

@@ -196,6 +196,9 @@ class ViewerState {
   // Opens `path` (dropped on the window, a recent file, the file browser's choice): at once, or
   // through the dialog when there are unsaved changes.
   void requestOpen(const std::string& path);
+  // A file dropped on the window: the first item, if it names a local file (app/dropped_files.hpp),
+  // is opened as requestOpen() does; otherwise a toast says why not.
+  void openDropped(const DropEvent& drop);
   // What the panel is asked to do with files (it shows the outcome): Ctrl+S, Ctrl+Shift+S, Ctrl+O,
   // a requested open.
   struct FileRequest {

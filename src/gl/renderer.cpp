@@ -50,7 +50,11 @@ Renderer::SurfaceProgram Renderer::build(const ShaderLibrary& library, const Pro
     return SurfaceProgram(
         Program(ownFile ? library : library.embedded(), vertex, fragmentFile(k), label, variant.defines()));
   } catch (const std::exception& e) {
-    throw std::runtime_error(std::string(e.what()) + "\n(compiled for " + label + ")");
+    // Which program failed belongs to the error's one line; only a compiler's own log follows it.
+    const std::string what = e.what();
+    const std::size_t firstLineEnd = std::min(what.find('\n'), what.size());
+    throw std::runtime_error(what.substr(0, firstLineEnd) + " (compiled for " + label + ")" +
+                             what.substr(firstLineEnd));
   }
 }
 

@@ -3,6 +3,8 @@
 #include "gl/shader_library.hpp"
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <set>
 #include <sstream>
@@ -70,8 +72,14 @@ std::string ShaderLibrary::read(const std::string& name) const {
   }
   if (snapshot_) {
     const auto found = snapshot_->find(name);
-    if (found == snapshot_->end())
-      throw std::runtime_error(shown(*directory_ + "/" + name) + ": cannot read shader file");
+    if (found == snapshot_->end()) {
+      // One line with the reason, as every error (README, "Robustness rules").
+      std::string reason = std::strerror(ENOENT);
+      if (missingReasons_)
+        if (const auto known = missingReasons_->find(name); known != missingReasons_->end())
+          reason = known->second;
+      throw std::runtime_error(shown(*directory_ + "/" + name) + ": cannot read shader file: " + reason);
+    }
     requireNoNul(found->second, *directory_ + "/" + name);
     return found->second;
   }
@@ -102,9 +110,18 @@ ShaderLibrary ShaderLibrary::snapshot() const {
   // embedded shader, and what they include, transitively. An editor's swap file, a build
   // product or a 2 GB video in DIR is never read.
   auto files = std::make_shared<std::map<std::string, std::string>>();
+  auto missing = std::make_shared<std::map<std::string, std::string>>();
+  // Whether NAME is in the directory; when it is not for a reason other than its absence, the
+  // reason is kept for the error that a program needing it gives.
+  const auto present = [&](const std::string& name) {
+    std::error_code statError;
+    if (std::filesystem::exists(*directory_ + "/" + name, statError)) return true;
+    if (statError) (*missing)[name] = statError.message();
+    return false;
+  };
   std::vector<std::string> pending;
   for (const ShaderFile& f : embeddedShaders())
-    if (std::filesystem::exists(*directory_ + "/" + f.name, error)) pending.push_back(f.name);
+    if (present(f.name)) pending.push_back(f.name);
   std::set<std::string> queued(pending.begin(), pending.end());
   while (!pending.empty()) {
     const std::string name = pending.back();
@@ -115,7 +132,7 @@ ShaderLibrary ShaderLibrary::snapshot() const {
     for (std::string line; std::getline(lines, line);) {
       ++lineNumber;
       const std::optional<std::string> target = includeTarget(line, *directory_ + "/" + name, lineNumber);
-      if (!target || queued.count(*target) || !std::filesystem::exists(*directory_ + "/" + *target, error))
+      if (!target || queued.count(*target) || !present(*target))
         continue;  // a missing target is reported by resolve(), with the including file's name
       if (queued.size() >= kMaxShaderFiles)
         throw std::runtime_error(shown(*directory_) + ": the shaders include more than " +
@@ -127,6 +144,7 @@ ShaderLibrary ShaderLibrary::snapshot() const {
   }
   ShaderLibrary copy = *this;
   copy.snapshot_ = std::move(files);
+  copy.missingReasons_ = std::move(missing);
   return copy;
 }
 

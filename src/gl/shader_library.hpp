@@ -92,6 +92,9 @@ class ShaderLibrary {
   GlslDialect dialect_ = GlslDialect::Core330;
   std::shared_ptr<const std::map<std::string, std::string>> snapshot_;  // set by snapshot()
   std::shared_ptr<const std::map<std::string, std::string>> extra_;     // set by embeddedWith()
+  // Why a file the snapshot looked for is not in it, when that is not "No such file or
+  // directory" (a directory that cannot be searched, a name too long...).
+  std::shared_ptr<const std::map<std::string, std::string>> missingReasons_;
 };
 
 }  // namespace eggshade

@@ -1,5 +1,8 @@
 // GLFW initialisation, window and context hints, and the callbacks that queue InputEvents.
 #include "platform/glfw_window.hpp"
+#ifdef EGGSHADE_X11_DROP
+#include "platform/x11_drop.hpp"
+#endif
 
 #include <algorithm>
 #include <cassert>
@@ -261,6 +264,9 @@ void GlfwWindow::onDrop(GLFWwindow* w, int count, const char** paths) {
   DropEvent e;
   for (int k = 0; k < count; ++k)
     if (paths[k]) e.paths.emplace_back(paths[k]);
+#ifdef EGGSHADE_X11_DROP
+  e.uris = x11DroppedUris(w);
+#endif
   from(w).events_.push_back(std::move(e));
 }
 

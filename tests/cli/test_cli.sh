@@ -245,10 +245,20 @@ printf '#include "d.glsl"\n#include "d.glsl"\n#include "d.glsl"\n' >"$work/bound
 printf '#include "e.glsl"\n#include "e.glsl"\n#include "e.glsl"\n' >"$work/bounded/d.glsl"
 printf '// e\n' >"$work/bounded/e.glsl"
 expect_exit "--shaders include fan-out" 1 timeout 60 "$EGGSHADE" render "${probe_opts[@]}" --shaders "$work/bounded" -o "$work/x.png"
-expect_first_error_line "--shaders include fan-out" 'more than 64 #includes in one shader'
+# Every error is one line with its reason, the program it was compiled for on that line too.
+expect_one_error_line "--shaders include fan-out" 'more than 64 #includes in one shader \(compiled for '
 printf '#include "a.glsl"\n' >"$work/bounded/c.glsl"
 expect_exit "--shaders include cycle" 1 timeout 60 "$EGGSHADE" render "${probe_opts[@]}" --shaders "$work/bounded" -o "$work/x.png"
-expect_first_error_line "--shaders include cycle" '#include cycle \(gouraud\.vert -> lighting\.glsl -> a\.glsl -> b\.glsl -> c\.glsl -> a\.glsl\)'
+expect_one_error_line "--shaders include cycle" '#include cycle \(gouraud\.vert -> lighting\.glsl -> a\.glsl -> b\.glsl -> c\.glsl -> a\.glsl\) \(compiled for'
+# A missing file (included, or one a program needs): one line, with errno's text.
+{ cat "$SHADERS/lighting.glsl"; printf '#include "missing.glsl"\n'; } >"$work/bounded/lighting.glsl"
+expect_exit "--shaders missing include" 1 "$EGGSHADE" render "${probe_opts[@]}" --shaders "$work/bounded" -o "$work/x.png"
+expect_one_error_line "--shaders missing include" 'missing\.glsl: cannot read shader file: No such file or directory \(compiled for'
+cp "$SHADERS/lighting.glsl" "$work/bounded/lighting.glsl"
+mv "$work/bounded/phong.frag" "$work/bounded/phong.frag.away"
+expect_exit "--shaders missing program file" 1 "$EGGSHADE" render "${probe_opts[@]}" --shaders "$work/bounded" -o "$work/x.png"
+expect_one_error_line "--shaders missing program file" 'phong\.frag: cannot read shader file: No such file or directory \(compiled for phong\.frag program'
+mv "$work/bounded/phong.frag.away" "$work/bounded/phong.frag"
 { cat "$SHADERS/lighting.glsl"; printf '#include "../../etc/passwd"\n'; } >"$work/bounded/lighting.glsl"
 expect_exit "--shaders include outside DIR" 1 "$EGGSHADE" render "${probe_opts[@]}" --shaders "$work/bounded" -o "$work/x.png"
 expect_one_error_line "--shaders include outside DIR" 'must name a file in the shader directory'
@@ -309,6 +319,19 @@ expect_one_error_line "mesh -o x.png" '--output: .*\.obj'
 expect_exit "view --screenshot x.bmp" 2 "$EGGSHADE" view --frames 1 --screenshot "$work/x.bmp"
 expect_one_error_line "view --screenshot x.bmp" '--screenshot: .*\.png'
 expect_exit "render -o .png" 2 "$EGGSHADE" render -o .png
+# A name that is only an extension is refused in any folder and by every output option.
+mkdir -p "$work/outdir"
+expect_exit "render -o dir/.png" 2 "$EGGSHADE" render --width 16 --height 16 -o "$work/outdir/.png"
+expect_one_error_line "render -o dir/.png" '--output: must be a file name ending in \.png'
+expect_exit "render -o dir/.PNG" 2 "$EGGSHADE" render --width 16 --height 16 -o "$work/outdir/.PNG"
+expect_exit "mesh -o dir/.obj" 2 "$EGGSHADE" mesh -o "$work/outdir/.obj"
+expect_one_error_line "mesh -o dir/.obj" '--output: must be a file name ending in \.obj'
+expect_exit "mesh -o .obj" 2 "$EGGSHADE" mesh -o .obj
+expect_exit "view --screenshot dir/.png" 2 "$EGGSHADE" view --frames 1 --screenshot "$work/outdir/.png"
+expect_one_error_line "view --screenshot dir/.png" '--screenshot: must be a file name ending in \.png'
+expect_exit "render -o dir/a.png" 0 "$EGGSHADE" render --width 16 --height 16 -o "$work/outdir/a.png"
+[[ -z $(ls -A "$work/outdir" | grep -v '^a\.png$') ]] && pass || fail "an extension-only output left a file: $(ls -A "$work/outdir")"
+rm -rf "$work/outdir"
 expect_exit "render -o X.PNG" 0 "$EGGSHADE" render --width 16 --height 16 -o "$work/X.PNG"
 expect_no_leftovers "wrong output names" "$work" "$work/x.png"
 

@@ -342,13 +342,13 @@ TEST_F(ViewerCommandsTest, SaveInTheDialogSavesFirstAndQuitsOnceSaved) {
 }
 
 TEST_F(ViewerCommandsTest, ADroppedFileOpensAtOnceOrAfterTheDialog) {
-  state.handle(DropEvent{{"/tmp/dropped.json", "/tmp/other.json"}}, false, false);
+  state.handle(DropEvent{{"/tmp/dropped.json", "/tmp/other.json"}, {}}, false, false);
   auto request = state.takeFileRequest();
   ASSERT_TRUE(request);
   EXPECT_EQ(request->kind, ViewerState::FileRequest::Kind::Open);
   EXPECT_EQ(request->path, "/tmp/dropped.json");
   key(character('g'));
-  state.handle(DropEvent{{"/tmp/dropped.json"}}, false, false);
+  state.handle(DropEvent{{"/tmp/dropped.json"}, {}}, false, false);
   EXPECT_FALSE(state.takeFileRequest());
   ASSERT_TRUE(state.unsavedDialog());
   EXPECT_EQ(state.unsavedDialog()->kind, ViewerState::PendingAction::Kind::Open);
@@ -357,6 +357,24 @@ TEST_F(ViewerCommandsTest, ADroppedFileOpensAtOnceOrAfterTheDialog) {
   ASSERT_TRUE(request);
   EXPECT_EQ(request->path, "/tmp/dropped.json");
   EXPECT_FALSE(state.quitRequested());
+}
+
+TEST_F(ViewerCommandsTest, ADropThatIsNotALocalFileOpensNothingAndSaysWhy) {
+  // The drop's own URI list decides (GLFW's decoding would open ".../good" for good%00.json).
+  state.handle(DropEvent{{"/tmp/good"}, {"file:///tmp/good%00.json"}}, false, false);
+  EXPECT_FALSE(state.takeFileRequest());
+  ASSERT_FALSE(state.toasts.shown().empty());
+  EXPECT_NE(state.toasts.shown().back().text.find("%00"), std::string::npos);
+  state.handle(DropEvent{{"http:/example.com/a.json"}, {"http://example.com/a.json"}}, false, false);
+  EXPECT_FALSE(state.takeFileRequest());
+  EXPECT_NE(state.toasts.shown().back().text.find("http:"), std::string::npos);
+  // Without the list (another platform), GLFW's path must at least be absolute.
+  state.handle(DropEvent{{"http:/example.com/a.json"}, {}}, false, false);
+  EXPECT_FALSE(state.takeFileRequest());
+  state.handle(DropEvent{{"/tmp/ignored.json"}, {"file://localhost/tmp/with%20space.json"}}, false, false);
+  const auto request = state.takeFileRequest();
+  ASSERT_TRUE(request);
+  EXPECT_EQ(request->path, "/tmp/with space.json");
 }
 
 TEST_F(ViewerCommandsTest, FileAndScaleShortcuts) {
@@ -473,6 +491,24 @@ TEST_F(FileBrowserTest, ListsFoldersFirstThenSceneFiles) {
   EXPECT_EQ(entries, expected);
   listSceneFolder((root / "missing").string(), error);
   EXPECT_NE(error.find("cannot be listed"), std::string::npos);
+}
+
+TEST_F(FileBrowserTest, AHugeFolderIsListedUpToTheCapInOrder) {
+  const std::filesystem::path big = root / "big";
+  std::filesystem::create_directory(big);
+  const std::size_t files = kMaxListedEntries + 5;
+  for (std::size_t k = 0; k < files; ++k) std::ofstream(big / ("s" + std::to_string(100000 + k) + ".json"));
+  std::string error;
+  std::size_t omitted = 0;
+  const std::vector<BrowserEntry> entries = listSceneFolder(big.string(), error, &omitted);
+  ASSERT_EQ(entries.size(), kMaxListedEntries);
+  EXPECT_EQ(omitted, 5u);
+  // The first ones in order are kept (not the directory's own order).
+  EXPECT_EQ(entries.front().name, "s100000.json");
+  EXPECT_EQ(entries.back().name, "s" + std::to_string(100000 + kMaxListedEntries - 1) + ".json");
+  FileBrowser b;
+  b.start(FileBrowser::Mode::Open, big.string());
+  EXPECT_EQ(b.omitted(), 5u);
 }
 
 TEST_F(FileBrowserTest, KeysAndChoices) {

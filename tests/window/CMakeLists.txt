@@ -7,6 +7,9 @@ find_package(X11)
 if(X11_FOUND)
   add_executable(window_close window_close.cpp)
   target_link_libraries(window_close PRIVATE X11::X11 eggshade_warnings)
+  # A file manager's drop (XDND), which xdotool cannot make.
+  add_executable(xdnd_drop xdnd_drop.cpp)
+  target_link_libraries(xdnd_drop PRIVATE X11::X11 eggshade_warnings)
 endif()
 
 set(_tools_missing "")
