@@ -11,6 +11,8 @@ add_library(eggshade_app STATIC
   errors.cpp
   file_browser.cpp
   lessons.cpp
+  messages.cpp
+  messages_pl.cpp
   light_rigs.cpp
   page_options.cpp
   probe_json.cpp

@@ -14,6 +14,7 @@
 #include "app/controls.hpp"
 #include "app/data_paths.hpp"
 #include "app/lessons.hpp"
+#include "app/messages.hpp"
 #include "core/egg.hpp"
 #include "core/standard_output.hpp"
 #include "core/terminal_text.hpp"
@@ -238,9 +239,12 @@ ParseResult parseCommandLine(int argc, char** argv) {
     to.add_option("--lesson", inv.lesson, "Start in lesson K (1-" + std::to_string(lessonCount()) + ")")
         ->transform(integerIn(1, lessonCount()))
         ->type_name("K");
-    to.add_option("--lang", inv.language, "The lessons' language: en | pl (default en)")
+    std::vector<std::string> codes;
+    for (const LanguageInfo& l : kLanguages) codes.push_back(l.code);
+    to.add_option("--lang", inv.language,
+                  "The interface's language: " + languageCodes(" | ") + " (default " + kLanguages[0].code + ")")
         ->check(kNonEmpty)
-        ->check(CLI::IsMember({"en", "pl"}));
+        ->check(CLI::IsMember(codes));
     to.add_option("--frames", inv.frames, "Draw K frames, then exit (with --screenshot)")
         ->transform(integerIn(1, 1000000));
     to.add_option("--timings", inv.timings,

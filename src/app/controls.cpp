@@ -1,31 +1,99 @@
-// Lays the controls table out in aligned columns of plain text.
+// Looks keys up in the controls table and lays the table out as --help's text and the README's
+// Markdown.
 #include "app/controls.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cstring>
 #include <iterator>
+#include <vector>
+
+#include "app/messages.hpp"
 
 namespace eggshade {
+namespace {
 
-std::string controlsText(int columns) {
-  std::size_t inputWidth = 0, actionWidth = 0;
-  for (const Control& c : kControls) {
-    inputWidth = std::max(inputWidth, std::strlen(c.input));
-    actionWidth = std::max(actionWidth, std::strlen(c.action));
-  }
-  const std::size_t count = std::size(kControls), rows = (count + columns - 1) / columns;
+bool matches(const KeyChord& chord, const KeyEvent& e) {
+  if (chord.key == Key::Other || chord.key != e.key || e.mods.alt) return false;
+  if (chord.ctrl != e.mods.ctrl || chord.shift != e.mods.shift) return false;
+  if (chord.key != Key::Character) return true;
+  if (chord.digits) return e.character >= '1' && e.character <= '8';
+  return chord.character == e.character;
+}
+
+// Columns on a terminal: UTF-8 code points (→ and − are one each).
+std::size_t displayWidth(const std::string& text) {
+  return std::size_t(std::count_if(text.begin(), text.end(), [](char c) { return (c & 0xC0) != 0x80; }));
+}
+
+// The rows --help and the README list: those with an input.
+std::vector<const Control*> listed() {
+  std::vector<const Control*> rows;
+  for (const Control& c : kControls)
+    if (c.input) rows.push_back(&c);
+  return rows;
+}
+
+}  // namespace
+
+std::optional<KeyCommand> commandForKey(const KeyEvent& e) {
+  for (const Control& c : kControls)
+    for (const KeyChord& chord : c.keys)
+      if (matches(chord, e)) {
+        if (e.repeat && !c.repeats) return std::nullopt;  // holding a toggle key must not make it flicker
+        return KeyCommand{c.command, chord.digits ? e.character - '1' : -1};
+      }
+  return std::nullopt;
+}
+
+const Control& controlOf(Command command) {
+  const auto found = std::find_if(std::begin(kControls), std::end(kControls),
+                                  [&](const Control& c) { return c.command == command; });
+  assert(found != std::end(kControls) && "every command has a row in kControls");
+  return *found;
+}
+
+std::string withShortcut(const char* label, Command command) {
+  const Control& c = controlOf(command);
+  return std::string(tr(label)) + (c.input ? std::string(" (") + c.input + ")" : std::string());
+}
+
+std::string controlsText(int width) {
+  std::size_t inputWidth = 0;
+  for (const Control* c : listed()) inputWidth = std::max(inputWidth, displayWidth(std::string(c->input)));
+  const std::size_t indent = 2 + inputWidth + 2;
+  const std::size_t room = width > int(indent) + 20 ? std::size_t(width) - indent : 20;
   std::string text;
-  for (std::size_t row = 0; row < rows; ++row) {
-    std::string line = " ";
-    for (int column = 0; column < columns; ++column) {
-      const std::size_t k = row + rows * static_cast<std::size_t>(column);
-      if (k >= count) break;
-      const Control& c = kControls[k];
-      line += " " + std::string(c.input) + std::string(inputWidth - std::strlen(c.input) + 2, ' ') + c.action;
-      if (column + 1 < columns) line += std::string(actionWidth - std::strlen(c.action) + 1, ' ');
+  for (const Control* c : listed()) {
+    std::string line = "  " + std::string(c->input) + std::string(inputWidth - displayWidth(c->input) + 2, ' ');
+    // The action wrapped at spaces into what is left of the line, continued under itself.
+    std::string rest = c->action;
+    while (displayWidth(rest) > room) {
+      std::size_t cut = rest.rfind(' ', room);
+      if (cut == std::string::npos || cut == 0) cut = rest.find(' ');
+      if (cut == std::string::npos) break;
+      text += line + rest.substr(0, cut) + "\n";
+      rest = rest.substr(cut + 1);
+      line = std::string(indent, ' ');
     }
-    while (!line.empty() && line.back() == ' ') line.pop_back();
-    text += line + "\n";
+    text += line + rest + "\n";
+  }
+  return text;
+}
+
+std::string controlsMarkdown() {
+  // "|" inside a cell is escaped, as GitHub's tables want.
+  const auto cell = [](const char* text) {
+    std::string out;
+    for (const char* p = text; *p; ++p) out += *p == '|' ? std::string("\\|") : std::string(1, *p);
+    return out;
+  };
+  const std::vector<const Control*> rows = listed();
+  std::string text = "| input | action | input | action |\n|---|---|---|---|\n";
+  for (std::size_t k = 0; k < rows.size(); k += 2) {
+    text += "| " + cell(rows[k]->input) + " | " + cell(rows[k]->action) + " |";
+    if (k + 1 < rows.size()) text += " " + cell(rows[k + 1]->input) + " | " + cell(rows[k + 1]->action) + " |";
+    text += "\n";
   }
   return text;
 }

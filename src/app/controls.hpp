@@ -1,45 +1,145 @@
-// The viewer's mouse and keyboard controls as one table: the command line's --help, the panel's
-// Controls section and the README's table all show this list.
+// The viewer's controls as one table: every keyboard command with its shortcut, the mouse's
+// gestures, and where each command sits in the menus. The key handler (ViewerState::onKey), the
+// menus (panel_menu.cpp), the panel's "(W)" hints and Controls section, --help and the README's
+// key table (tested against it) all come from this list.
 #pragma once
 
+#include <optional>
 #include <string>
+
+#include "platform/input_events.hpp"
 
 namespace eggshade {
 
+// What a key or a menu item does (ViewerState::run does it).
+enum class Command {
+  None,  // a mouse gesture, or Esc (which the loop gives to the innermost popup first)
+  Open,
+  OpenRecent,
+  Save,
+  SaveAs,
+  Screenshot,
+  Quit,
+  Undo,
+  Redo,
+  ResetCamera,
+  ResetLights,
+  ResetAll,
+  Panel,
+  Gouraud,
+  Phong,
+  Flat,
+  NextTerms,
+  SideBySide,
+  Difference,
+  Wireframe,
+  Normals,
+  LightMarkers,
+  NormalsView,
+  AnimateLights,
+  SelectLight,  // 1-8: the light is the key's digit
+  SoloLight,    // Shift+1-8
+  FocusPath,
+  Bigger,
+  Smaller,
+  NormalSize,
+  ExpandAll,
+  CollapseAll,
+};
+
+enum class Menu { None, File, Edit, View };
+
+// A key that runs a command: a character (the layout's, lower case) or a named key, with the
+// modifiers it needs; Shift must match (R and Shift+R differ). '1' with `digits`: 1 to 8.
+struct KeyChord {
+  Key key = Key::Other;
+  char character = 0;
+  bool ctrl = false, shift = false;
+  bool digits = false;
+};
+
 struct Control {
-  const char* input;   // "left drag", "G / P / F"
-  const char* action;  // "orbit the camera"
+  const char* input;   // "Ctrl+Shift+Z, Ctrl+Y", "left drag": as the menus, --help and the README show it
+  const char* action;  // "redo", English (tr() in the panel)
+  Command command = Command::None;
+  Menu menu = Menu::None;
+  const char* label = nullptr;  // the menu item, English; nullptr: in no menu
+  KeyChord keys[2] = {};        // Key::Other: none
+  bool repeats = false;         // held down, it goes on (undo steps)
 };
 
 inline constexpr Control kControls[] = {
     {"left drag", "orbit the camera"},
-    {"scroll", "zoom"},
-    {"right drag", "move the selected light"},
-    {"ctrl+scroll", "the selected light's distance"},
-    {"1-8", "select a light"},
-    {"shift+1-8", "solo a light (again: all lights)"},
-    {"G / P / F", "Gouraud / Phong / Flat (comparing: the side under the pointer)"},
-    {"T", "terms: all/ambient/diffuse/specular"},
-    {"ctrl+click", "probe the lighting at a point"},
-    {"V", "normals as colours (N*0.5+0.5)"},
-    {"C", "side by side: two eggs, two shadings"},
-    {"D", "difference: |left - right| as a heat map"},
-    {"W", "wireframe overlay"},
-    {"N", "normals"},
-    {"L", "light markers"},
-    {"R / shift+R", "reset the camera / the lights"},
-    {"F12", "screenshot (PNG in the working directory)"},
-    {"O", "open a scene: focus the path field"},
-    {"H", "hide the panel (open it when folded)"},
-    {"ctrl+z", "undo (ctrl+shift+z, ctrl+y: redo)"},
-    {"ctrl+s", "save (ctrl+shift+s: save as)"},
-    {"ctrl+o", "open a scene file (file browser)"},
-    {"ctrl+= / ctrl+-", "UI scale (ctrl+0: 100 %)"},
-    {"drop a file", "open that scene file"},
-    {"Esc", "close a popup or menu, else quit (asks if unsaved)"},
+    {"scroll", "zoom (camera distance)"},
+    {"right drag", "move the selected light over its sphere"},
+    {"Ctrl+scroll", "the selected light's distance"},
+    {"Ctrl+click", "the lighting probe at that point"},
+    {"drop a file on the window", "open that scene file"},
+    {"Ctrl+O", "open a scene file (the file browser)", Command::Open, Menu::File, "Open...",
+     {{Key::Character, 'o', true}}},
+    {nullptr, "a recent file", Command::OpenRecent, Menu::File, "Open Recent"},
+    {"O", "Open: the Scene section's path field, focused", Command::FocusPath, Menu::File, "Open a path...",
+     {{Key::Character, 'o'}}},
+    {"Ctrl+S", "save (Save As when the scene has no file)", Command::Save, Menu::File, "Save",
+     {{Key::Character, 's', true}}},
+    {"Ctrl+Shift+S", "save as", Command::SaveAs, Menu::File, "Save As...", {{Key::Character, 's', true, true}}},
+    {"F12", "screenshot (eggshade-DATE-TIME.png in the working directory)", Command::Screenshot, Menu::File,
+     "Screenshot", {{Key::F12}}},
+    {"Ctrl+Q", "quit (asking first about unsaved changes)", Command::Quit, Menu::File, "Quit",
+     {{Key::Character, 'q', true}}},
+    {"Esc", "close the innermost popup, menu, edit or dialog (never quits)"},
+    {"Ctrl+Z", "undo", Command::Undo, Menu::Edit, "Undo", {{Key::Character, 'z', true}}, true},
+    {"Ctrl+Shift+Z, Ctrl+Y", "redo", Command::Redo, Menu::Edit, "Redo",
+     {{Key::Character, 'z', true, true}, {Key::Character, 'y', true}}, true},
+    {"R", "reset the camera", Command::ResetCamera, Menu::Edit, "Reset camera", {{Key::Character, 'r'}}},
+    {"Shift+R", "reset the lights", Command::ResetLights, Menu::Edit, "Reset lights",
+     {{Key::Character, 'r', false, true}}},
+    {nullptr, "the built-in default scene and view", Command::ResetAll, Menu::Edit, "Reset all to defaults"},
+    {"G", "Gouraud shading (comparing: the side under the pointer)", Command::Gouraud, Menu::View, "Gouraud",
+     {{Key::Character, 'g'}}},
+    {"P", "Phong shading (comparing: the side under the pointer)", Command::Phong, Menu::View, "Phong",
+     {{Key::Character, 'p'}}},
+    {"F", "Flat shading (comparing: the side under the pointer)", Command::Flat, Menu::View, "Flat",
+     {{Key::Character, 'f'}}},
+    {"T", "terms: all → ambient → diffuse → specular", Command::NextTerms, Menu::View, "Next terms",
+     {{Key::Character, 't'}}},
+    {"C", "side by side: two eggs, two shadings (again: one egg)", Command::SideBySide, Menu::View,
+     "Side by side", {{Key::Character, 'c'}}},
+    {"D", "difference: |left − right| as a heat map (again: back)", Command::Difference, Menu::View,
+     "Difference", {{Key::Character, 'd'}}},
+    {"W", "wireframe overlay", Command::Wireframe, Menu::View, "Wireframe", {{Key::Character, 'w'}}},
+    {"N", "normals", Command::Normals, Menu::View, "Normals", {{Key::Character, 'n'}}},
+    {"L", "light markers", Command::LightMarkers, Menu::View, "Light markers", {{Key::Character, 'l'}}},
+    {"V", "normals as colours (RGB = N·0.5+0.5)", Command::NormalsView, Menu::View, "Normals as colours",
+     {{Key::Character, 'v'}}},
+    {nullptr, "the lights orbit the egg", Command::AnimateLights, Menu::View, "Animate lights"},
+    {"1–8", "select a light", Command::SelectLight, Menu::View, "Select light",
+     {{Key::Character, '1', false, false, true}}},
+    {"Shift+1–8", "solo a light (again: all lights)", Command::SoloLight, Menu::View, "Solo light",
+     {{Key::Character, '1', false, true, true}}},
+    {"H", "hide the panel (open it when folded)", Command::Panel, Menu::View, "Panel", {{Key::Character, 'h'}}},
+    {"Ctrl+=", "UI scale bigger", Command::Bigger, Menu::View, "Bigger",
+     {{Key::Character, '=', true}, {Key::Character, '+', true}}},
+    {"Ctrl+-", "UI scale smaller", Command::Smaller, Menu::View, "Smaller", {{Key::Character, '-', true}}},
+    {"Ctrl+0", "UI scale 100 %", Command::NormalSize, Menu::View, "Normal size", {{Key::Character, '0', true}}},
+    {nullptr, "open every section of the panel", Command::ExpandAll, Menu::View, "Expand all sections"},
+    {nullptr, "close every section of the panel", Command::CollapseAll, Menu::View, "Collapse all sections"},
 };
 
-// The table as text: "  INPUT  ACTION" lines, `columns` entries side by side (2 for --help).
-std::string controlsText(int columns);
+// The command a key press runs, and for SelectLight / SoloLight the light (0-7); nullopt for none.
+struct KeyCommand {
+  Command command;
+  int light = -1;
+};
+std::optional<KeyCommand> commandForKey(const KeyEvent& e);
+// The row of `command` (every command has one).
+const Control& controlOf(Command command);
+// "wireframe (W)": a panel label with its shortcut, the label in the interface's language.
+std::string withShortcut(const char* label, Command command);
+
+// The table as text for --help: "  INPUT  ACTION" a line, the actions wrapped to `width` columns.
+std::string controlsText(int width);
+// The table as the README's Markdown: "| input | action | input | action |", two entries a row.
+std::string controlsMarkdown();
 
 }  // namespace eggshade

@@ -85,6 +85,7 @@ std::string layoutJson(const ScreenLayout& layout) {
   nlohmann::ordered_json overflow = nlohmann::ordered_json::object();
   for (const auto& [window, points] : layout.overflow) overflow[window] = points;
   out["overflow"] = overflow;
+  out["untranslated"] = layout.untranslated;
   out["ui_scale"] = layout.uiScale;
   return out.dump();
 }

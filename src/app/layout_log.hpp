@@ -44,6 +44,9 @@ struct ScreenLayout {
   std::vector<std::string> toasts;
   std::map<std::string, double> overflow;
   double uiScale = 1;
+  // The strings shown so far in a language that has no entry for them (app/messages.hpp): the
+  // window tests want none.
+  std::vector<std::string> untranslated;
 };
 
 // The regions of `plan` (framebuffer pixels) in window coordinates, with the egg's outline.

@@ -118,31 +118,9 @@ const Lesson kLessons[] = {
      }},
 };
 
-const LessonWords kWords = {
-    {"Lessons", "Lekcje"},
-    {"Lesson %d of %d", "Lekcja %d z %d"},
-    {"previous", "poprzednia"},
-    {"next", "następna"},
-    {"leave the lesson (the scene before it comes back)", "zakończ lekcję (wraca scena sprzed niej)"},
-    {"Try:", "Spróbuj:"},
-    {"language", "język"},
-    {"start", "zacznij"},
-    {"Six short lessons, each setting up the egg and the view for one idea of the lab.",
-     "Sześć krótkich lekcji; każda ustawia jajko i widok pod jedną myśl z laboratorium."},
-    {"Starts from the example scene %s (Scene, Examples).",
-     "Zaczyna od przykładowej sceny %s (Scene, Examples)."},
-};
-
 }  // namespace
-
-bool parseLanguage(const std::string& key, Language& out) {
-  if (key == "en") return out = Language::English, true;
-  if (key == "pl") return out = Language::Polish, true;
-  return false;
-}
 
 int lessonCount() { return static_cast<int>(std::size(kLessons)); }
 const Lesson& lesson(int index) { return kLessons[index]; }
-const LessonWords& lessonWords() { return kWords; }
 
 }  // namespace eggshade

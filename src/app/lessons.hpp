@@ -5,15 +5,12 @@
 
 #include <string>
 
+#include "app/messages.hpp"
 #include "core/scene.hpp"
 
 namespace eggshade {
 
 struct ViewOptions;
-
-enum class Language { English, Polish };
-// "en" or "pl"; false for anything else.
-bool parseLanguage(const std::string& key, Language& out);
 
 struct LessonText {
   const char* en;
@@ -33,11 +30,5 @@ struct Lesson {
 int lessonCount();
 // Lesson `index`, 0-based (the command line and the panel count from 1).
 const Lesson& lesson(int index);
-
-// The lesson section's own words.
-struct LessonWords {
-  LessonText section, step, previous, next, leave, tryThis, language, start, none, example;
-};
-const LessonWords& lessonWords();
 
 }  // namespace eggshade

@@ -28,8 +28,7 @@ const std::vector<LightRig>& lightRigs() {
        {defaultLight(0), defaultLight(1)}},
       {"white key and fill",
        "A white key light at the upper left and a dimmer fill at the right, without fall-off: a material's "
-       "own "
-       "colours.",
+       "own colours.",
        {white(1.0, 1.0, 0.05, -40, 35), white(0.4, 0.15, 0, 55, 10)}},
       {"three-point",
        "Key (upper left), fill (right, dim) and a rim light from behind at the right that outlines the egg; "

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "app/lessons.hpp"
+#include "app/messages.hpp"
 #include "app/panel_widgets.hpp"
 #include "app/viewer_panel.hpp"
 
@@ -22,10 +23,10 @@ bool sideCombo(const char* label, SideShading& side) {
   bool changed = false;
   const char* preview = "";
   for (const SideShadingName& n : kSideShadingNames)
-    if (n.side == side) preview = n.label;
-  if (ImGui::BeginCombo(label, preview)) {
+    if (n.side == side) preview = tr(n.label);
+  if (ImGui::BeginCombo(trId(label).c_str(), preview)) {
     for (const SideShadingName& n : kSideShadingNames)
-      if (ImGui::Selectable(n.label, n.side == side)) {
+      if (ImGui::Selectable(tr(n.label), n.side == side)) {
         changed = n.side != side;
         side = n.side;
       }
@@ -71,34 +72,36 @@ void errorPlot(const std::vector<ErrorCurve::Point>& points, float scale) {
     draw->AddCircleFilled(ImVec2(x(p.subdivisions), y(p.gouraud.mean)), 2.5f * scale, gouraudColour);
     draw->AddCircleFilled(ImVec2(x(p.subdivisions), y(p.phong.mean)), 2.5f * scale, phongColour);
   }
-  draw->AddText(ImVec2(right - 120 * scale, top + 2 * scale), gouraudColour, "Gouraud");
-  draw->AddText(ImVec2(right - 60 * scale, top + 2 * scale), phongColour, "Phong");
+  draw->AddText(ImVec2(right - 120 * scale, top + 2 * scale), gouraudColour, tr("Gouraud"));
+  draw->AddText(ImVec2(right - 60 * scale, top + 2 * scale), phongColour, tr("Phong"));
   if (ImGui::IsItemHovered() && !points.empty()) {
     const float mx = ImGui::GetIO().MousePos.x;
     const auto nearest = std::min_element(points.begin(), points.end(), [&](const auto& a, const auto& b) {
       return std::abs(x(a.subdivisions) - mx) < std::abs(x(b.subdivisions) - mx);
     });
-    ImGui::SetTooltip(
-        "N = %d\nGouraud: mean %.2f, max %d steps, %.1f %% over 16\nPhong:   mean %.2f, max %d steps, %.1f "
-        "%% over 16",
-        nearest->subdivisions, nearest->gouraud.mean, nearest->gouraud.max,
-        100 * nearest->gouraud.shareOver16, nearest->phong.mean, nearest->phong.max,
-        100 * nearest->phong.shareOver16);
+    const auto line = [](const char* name, const DifferenceStats& d) {
+      char text[160];
+      std::snprintf(text, sizeof text, tr("%s: mean %.2f, max %s, %.1f %% over 16"), name, d.mean,
+                    trCount(d.max, "%d step", "%d steps").c_str(), 100 * d.shareOver16);
+      return std::string(text);
+    };
+    ImGui::SetTooltip("N = %d\n%s\n%s", nearest->subdivisions, line(tr("Gouraud"), nearest->gouraud).c_str(),
+                      line(tr("Phong"), nearest->phong).c_str());
   }
 }
 
 }  // namespace
 
 void ViewerPanel::comparisonSection(ViewerState& state, const PanelStats& stats) {
-  if (!ImGui::CollapsingHeader("Comparison", state.comparing() ? ImGuiTreeNodeFlags_DefaultOpen : 0)) return;
+  if (!ImGui::CollapsingHeader(trId("Comparison").c_str(), state.comparing() ? ImGuiTreeNodeFlags_DefaultOpen : 0)) return;
   ViewOptions& v = state.view;
   int layout = static_cast<int>(v.layout);
   for (const LayoutName& n : kLayoutNames) {
     // Two a row where they fit (a large UI scale in a narrow panel: one a row).
     if (n.layout == Layout::Side || n.layout == Layout::Difference)
       sameLineIfFits(ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x +
-                     ImGui::CalcTextSize(n.label).x);
-    ImGui::RadioButton(n.label, &layout, int(n.layout));
+                     ImGui::CalcTextSize(tr(n.label)).x);
+    ImGui::RadioButton(tr(n.label), &layout, int(n.layout));
     mark(std::string("layout.") + n.label);
   }
   v.layout = static_cast<Layout>(layout);
@@ -112,18 +115,29 @@ void ViewerPanel::comparisonSection(ViewerState& state, const PanelStats& stats)
   sideCombo("right", v.right);
   ImGui::EndDisabled();
   if (v.layout == Layout::Wipe) {
+    // The percentage beside the slider, not on it: the handle would cover it.
     float split = static_cast<float>(v.split * 100);
-    if (ImGui::SliderFloat("divider", &split, float(controls::kSplitMin * 100),
-                           float(controls::kSplitMax * 100), "%.0f %%",
+    char percent[16];
+    std::snprintf(percent, sizeof percent, "%.0f %%", split);
+    const float spacing = ImGui::GetStyle().ItemInnerSpacing.x;
+    const float box = ImGui::CalcTextSize("100 %").x;
+    ImGui::SetNextItemWidth(std::max(1.0f, ImGui::CalcItemWidth() - box - spacing));
+    if (ImGui::SliderFloat("##divider", &split, float(controls::kSplitMin * 100),
+                           float(controls::kSplitMax * 100), "",
                            ImGuiSliderFlags_AlwaysClamp | ImGuiSliderFlags_NoInput))
       v.split = split / 100.0;
+    mark("divider");
+    ImGui::SameLine(0, spacing);
+    ImGui::TextUnformatted(percent);
+    ImGui::SameLine(0, spacing);
+    ImGui::TextUnformatted(tr("divider"));
   }
   if (v.layout == Layout::Difference) {
     // The gains as a list (a slider's handle would cover its own "x4"); --diff-gain may have set
     // one between the powers of two, shown as it is.
     char preview[16];  // "x" and any int
     std::snprintf(preview, sizeof preview, "x%d", v.diffGain);
-    if (ImGui::BeginCombo("gain", preview)) {
+    if (ImGui::BeginCombo(trId("gain").c_str(), preview)) {
       for (int gain = kMinDiffGain; gain <= kMaxDiffGain; gain *= 2) {
         char text[16];
         std::snprintf(text, sizeof text, "x%d", gain);
@@ -134,8 +148,8 @@ void ViewerPanel::comparisonSection(ViewerState& state, const PanelStats& stats)
     mark("gain");
     if (stats.difference) {
       const DifferenceStats& d = *stats.difference;
-      ImGui::TextWrapped("mean %.2f, max %d steps (8-bit)", d.mean, d.max);
-      ImGui::TextWrapped("over 4: %.1f %%, over 16: %.1f %% of %zu egg pixels", 100 * d.shareOver4,
+      ImGui::TextWrapped(tr("mean %.2f, max %s (8-bit)"), d.mean, trCount(d.max, "%d step", "%d steps").c_str());
+      ImGui::TextWrapped(tr("over 4: %.1f %%, over 16: %.1f %% of %zu egg pixels"), 100 * d.shareOver4,
                          100 * d.shareOver16, d.eggPixels);
     }
   }
@@ -144,7 +158,7 @@ void ViewerPanel::comparisonSection(ViewerState& state, const PanelStats& stats)
 
 void ViewerPanel::errorCurveSection(ViewerState& state) {
   ImGui::Separator();
-  if (ImGui::Button(errorCurve_.running() ? "measuring error against N..." : "error against N"))
+  if (ImGui::Button(errorCurve_.running() ? tr("measuring error against N...") : tr("error against N")))
     if (!errorCurve_.running()) errorCurve_.start(state.scene, state.view.terms, state.view.solo);
   help(
       "For this scene: the mean difference of Gouraud and of Phong from the reference (Phong at "
@@ -153,21 +167,17 @@ void ViewerPanel::errorCurveSection(ViewerState& state) {
   if (errorCurve_.running()) ImGui::ProgressBar(float(errorCurve_.progress()), ImVec2(-1, 0));
   if (errorCurve_.points().empty()) return;
   if (!errorCurve_.measured(state.scene, state.view.terms, state.view.solo))
-    ImGui::TextColored(kNoticeColour, "measured for the scene as it was: press the button again");
+    ImGui::TextColored(kNoticeColour, "%s", tr("measured for the scene as it was: press the button again"));
   errorPlot(errorCurve_.points(), uiScale_);
 }
 
 void ViewerPanel::lessonsSection(ViewerState& state) {
-  const LessonWords& words = lessonWords();
   const Language language = state.view.language;
-  if (!ImGui::CollapsingHeader(words.section.in(language), ImGuiTreeNodeFlags_DefaultOpen)) return;
-  int chosen = language == Language::Polish ? 1 : 0;
-  const char* languages[] = {"English", "polski"};
-  if (ImGui::Combo(words.language.in(language), &chosen, languages, 2))
-    state.view.language = chosen == 1 ? Language::Polish : Language::English;
+  if (!ImGui::CollapsingHeader(trId("Lessons").c_str(), ImGuiTreeNodeFlags_DefaultOpen)) return;
+  languageCombo(state.view.language);
   const int active = state.lesson();
   if (active < 0) {
-    ImGui::TextWrapped("%s", words.none.in(language));
+    ImGui::TextWrapped("%s", tr("Six short lessons, each setting up the egg and the view for one idea of the lab."));
     for (int k = 0; k < lessonCount(); ++k) {
       ImGui::PushID(k);
       char text[128];
@@ -179,7 +189,7 @@ void ViewerPanel::lessonsSection(ViewerState& state) {
   }
   const Lesson& l = lesson(active);
   char heading[128];
-  std::snprintf(heading, sizeof heading, words.step.in(language), active + 1, lessonCount());
+  std::snprintf(heading, sizeof heading, tr("Lesson %d of %d"), active + 1, lessonCount());
   ImGui::TextDisabled("%s", heading);
   ImGui::PushStyleColor(ImGuiCol_Text, kOkColour);
   ImGui::TextWrapped("%s", l.title.in(language));
@@ -187,20 +197,20 @@ void ViewerPanel::lessonsSection(ViewerState& state) {
   ImGui::TextWrapped("%s", l.body.in(language));
   if (l.exampleScene) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
-    ImGui::TextWrapped(words.example.in(language), l.exampleScene);
+    ImGui::TextWrapped(tr("Starts from the example scene %s (Scene, Examples)."), l.exampleScene);
     ImGui::PopStyleColor();
   }
   ImGui::PushStyleColor(ImGuiCol_Text, kNoticeColour);
-  ImGui::TextWrapped("%s %s", words.tryThis.in(language), l.tryThis.in(language));
+  ImGui::TextWrapped("%s %s", tr("Try:"), l.tryThis.in(language));
   ImGui::PopStyleColor();
   ImGui::BeginDisabled(active == 0);
-  if (ImGui::Button(words.previous.in(language))) state.startLesson(active - 1);
+  if (ImGui::Button(tr("previous"))) state.startLesson(active - 1);
   ImGui::EndDisabled();
-  sameLineIfFits(buttonWidth(words.next.in(language)));
+  sameLineIfFits(buttonWidth(tr("next")));
   ImGui::BeginDisabled(active + 1 >= lessonCount());
-  if (ImGui::Button(words.next.in(language))) state.startLesson(active + 1);
+  if (ImGui::Button(tr("next"))) state.startLesson(active + 1);
   ImGui::EndDisabled();
-  if (ImGui::Button(words.leave.in(language))) state.leaveLesson();
+  if (ImGui::Button(tr("leave the lesson (the scene before it comes back)"))) state.leaveLesson();
 }
 
 }  // namespace eggshade

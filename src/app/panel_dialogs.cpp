@@ -8,6 +8,7 @@
 #include <variant>
 #include <vector>
 
+#include "app/messages.hpp"
 #include "app/panel_widgets.hpp"
 #include "app/viewer_panel.hpp"
 
@@ -78,7 +79,7 @@ void ViewerPanel::unsavedDialog(ViewerState& state) {
       ImVec2(viewport->WorkPos.x + viewport->WorkSize.x / 2, viewport->WorkPos.y + viewport->WorkSize.y / 2),
       ImGuiCond_Always, ImVec2(0.5f, 0.5f));
   if (!ImGui::BeginPopupModal(
-          "Unsaved changes###unsaved", nullptr,
+          (std::string(tr("Unsaved changes")) + kUnsavedPopup).c_str(), nullptr,
           ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoMove))
     return;
   if (!pending) {  // answered with a key: the state has closed it
@@ -88,26 +89,26 @@ void ViewerPanel::unsavedDialog(ViewerState& state) {
   }
   const bool quitting = pending->kind == ViewerState::PendingAction::Kind::Quit;
   const std::string name = state.scenePath().empty()
-                               ? "The default scene"
+                               ? tr("The default scene")
                                : std::filesystem::path(state.scenePath()).filename().string();
   ImGui::PushTextWrapPos(ImGui::GetFontSize() * 28);
-  ImGui::TextWrapped("%s has unsaved changes.", name.c_str());  // "The default scene", "egg.json"
+  ImGui::TextWrapped(tr("%s has unsaved changes."), name.c_str());  // "The default scene", "egg.json"
   if (quitting)
-    ImGui::TextWrapped("Save them before quitting?");
+    ImGui::TextWrapped("%s", tr("Save them before quitting?"));
   else
-    ImGui::TextWrapped("Save them before opening %s?",
+    ImGui::TextWrapped(tr("Save them before opening %s?"),
                        std::filesystem::path(pending->path).filename().c_str());
   ImGui::PopTextWrapPos();
   ImGui::Spacing();
   using Answer = ViewerState::DialogAnswer;
-  if (ImGui::Button("Save (S)")) state.answerUnsavedDialog(Answer::Save);
+  if (ImGui::Button(tr("Save (S)"))) state.answerUnsavedDialog(Answer::Save);
   mark("dialog.save");
   ImGui::SameLine();
-  if (ImGui::Button(quitting ? "Quit without saving (D)" : "Open without saving (D)"))
+  if (ImGui::Button(quitting ? tr("Quit without saving (D)") : tr("Open without saving (D)")))
     state.answerUnsavedDialog(Answer::Discard);
   mark("dialog.discard");
   ImGui::SameLine();
-  if (ImGui::Button("Cancel (Esc)")) state.answerUnsavedDialog(Answer::Cancel);
+  if (ImGui::Button(tr("Cancel (Esc)"))) state.answerUnsavedDialog(Answer::Cancel);
   mark("dialog.cancel");
   dialogRect_ = ScreenRect{ImGui::GetWindowPos().x, ImGui::GetWindowPos().y, ImGui::GetWindowSize().x,
                            ImGui::GetWindowSize().y};

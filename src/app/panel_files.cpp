@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "app/data_paths.hpp"
+#include "app/messages.hpp"
 #include "app/panel_widgets.hpp"
 #include "app/viewer_panel.hpp"
 
@@ -70,7 +71,7 @@ void ViewerPanel::fileRequests(ViewerState& state) {
 }
 
 void ViewerPanel::recentMenu(ViewerState& state) {
-  if (state.recentFiles().empty()) ImGui::TextDisabled("no recent files");
+  if (state.recentFiles().empty()) ImGui::TextDisabled("%s", tr("no recent files"));
   int k = 0;
   for (const std::string& f : state.recentFiles()) {
     std::error_code error;
@@ -82,7 +83,7 @@ void ViewerPanel::recentMenu(ViewerState& state) {
       state.requestOpen(f);
     mark("recent." + std::to_string(k));
     if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
-      ImGui::SetTooltip("%s%s", f.c_str(), exists ? "" : "\n(no longer there)");
+      ImGui::SetTooltip("%s%s", f.c_str(), exists ? "" : tr("\n(no longer there)"));
     ImGui::SameLine();
     ImGui::TextDisabled("%s", fs::path(f).parent_path().c_str());
     ImGui::PopID();
@@ -100,7 +101,7 @@ void ViewerPanel::fileBrowser(ViewerState& state) {
   ImGui::SetNextWindowPos(
       ImVec2(viewport->WorkPos.x + viewport->WorkSize.x / 2, viewport->WorkPos.y + viewport->WorkSize.y / 2),
       ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
-  const std::string title = std::string(saving ? "Save scene as" : "Open scene") + kBrowserPopup;
+  const std::string title = std::string(saving ? tr("Save scene as") : tr("Open scene")) + kBrowserPopup;
   if (!ImGui::BeginPopupModal(title.c_str(), nullptr, ImGuiWindowFlags_NoSavedSettings)) return;
   if (!browserOpen_) {
     ImGui::CloseCurrentPopup();
@@ -113,13 +114,13 @@ void ViewerPanel::fileBrowser(ViewerState& state) {
   std::optional<std::string> chosen;
   bool cancel = false;
   // The folder, and ways out of it.
-  if (ImGui::Button("Up")) browser_.up();
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("the parent folder (Backspace)");
-  sameLineIfFits(buttonWidth("Home"));
-  if (ImGui::Button("Home"))
+  if (ImGui::Button(tr("Up"))) browser_.up();
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr("the parent folder (Backspace)"));
+  sameLineIfFits(buttonWidth(tr("Home")));
+  if (ImGui::Button(tr("Home")))
     if (const char* home = std::getenv("HOME")) browser_.enter(home);
-  sameLineIfFits(buttonWidth("Working folder"));
-  if (ImGui::Button("Working folder")) browser_.enter(startFolder({}));
+  sameLineIfFits(buttonWidth(tr("Working folder")));
+  if (ImGui::Button(tr("Working folder"))) browser_.enter(startFolder({}));
   ImGui::TextWrapped("%s", browser_.folder().c_str());
   // The list: folders first, then scene files. Up/Down select, Enter or a double-click opens.
   const int notes = (browserError_.empty() ? 0 : 2) + (overwrite_.empty() ? 0 : 3);  // lines below the name
@@ -127,7 +128,7 @@ void ViewerPanel::fileBrowser(ViewerState& state) {
   ImGui::BeginChild("entries", ImVec2(0, -footer), true);
   if (!browser_.listError().empty()) refuse(browser_.listError());
   if (browser_.entries().empty() && browser_.listError().empty())
-    ImGui::TextDisabled("no folders or scene files here");
+    ImGui::TextDisabled("%s", tr("no folders or scene files here"));
   for (int k = 0; k < static_cast<int>(browser_.entries().size()); ++k) {
     const BrowserEntry& e = browser_.entries()[static_cast<std::size_t>(k)];
     const std::string text = e.folder ? e.name + "/" : e.name;
@@ -144,9 +145,10 @@ void ViewerPanel::fileBrowser(ViewerState& state) {
   ImGui::EndChild();
   // The name: typed, or filled in by the selection. Enter chooses it.
   if (std::exchange(browserFocus_, false)) ImGui::SetKeyboardFocusHere();
-  ImGui::SetNextItemWidth(-buttonWidth(saving ? "Save" : "Open") - buttonWidth("Cancel") -
+  const char* accept = saving ? tr("Save") : tr("Open");
+  ImGui::SetNextItemWidth(-buttonWidth(accept) - buttonWidth(tr("Cancel")) -
                           ImGui::GetFontSize() * 4);
-  const bool typedEnter = ImGui::InputTextWithHint("name", saving ? "file name" : "a file name or path",
+  const bool typedEnter = ImGui::InputTextWithHint(trId("name").c_str(), saving ? tr("file name") : tr("a file name or path"),
                                                    &browser_.name, ImGuiInputTextFlags_EnterReturnsTrue);
   const bool typing = ImGui::IsItemActive();
   if (typedEnter) chosen = browser_.accept(false);
@@ -159,10 +161,10 @@ void ViewerPanel::fileBrowser(ViewerState& state) {
     browser_.moveSelection(keyPressed(ImGuiKey_DownArrow) ? +1 : -1);
   }
   ImGui::SameLine();
-  if (ImGui::Button(saving ? "Save" : "Open")) chosen = browser_.accept(false);
+  if (ImGui::Button(accept)) chosen = browser_.accept(false);
   mark("browser.accept");
   ImGui::SameLine();
-  if (ImGui::Button("Cancel")) cancel = true;
+  if (ImGui::Button(tr("Cancel"))) cancel = true;
   mark("browser.cancel");
   if (!browserError_.empty()) refuse(browserError_);
   // Save over an existing file only when asked to.
@@ -175,12 +177,12 @@ void ViewerPanel::fileBrowser(ViewerState& state) {
   }
   if (!overwrite_.empty()) {
     ImGui::PushStyleColor(ImGuiCol_Text, kNoticeColour);
-    ImGui::TextWrapped("%s exists: replace it?", fs::path(overwrite_).filename().c_str());
+    ImGui::TextWrapped(tr("%s exists: replace it?"), fs::path(overwrite_).filename().c_str());
     ImGui::PopStyleColor();
-    if (ImGui::Button("Replace")) chosen = overwrite_;
+    if (ImGui::Button(tr("Replace"))) chosen = overwrite_;
     mark("browser.replace");
     ImGui::SameLine();
-    if (ImGui::Button("Keep it")) overwrite_.clear();
+    if (ImGui::Button(tr("Keep it"))) overwrite_.clear();
   }
   overflow_["browser"] = contentOverflow();
   if (cancel) {

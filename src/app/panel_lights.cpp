@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "app/light_rigs.hpp"
+#include "app/messages.hpp"
 #include "app/panel_widgets.hpp"
 #include "app/viewer_panel.hpp"
 #include "core/camera.hpp"
@@ -43,7 +44,7 @@ void attenuationPlot(const Light& light) {
     top = std::max(top, values[k]);
   }
   char overlay[64];
-  std::snprintf(overlay, sizeof overlay, "attenuation, d = 0 to %.1f", range);
+  std::snprintf(overlay, sizeof overlay, tr("attenuation, d = 0 to %.1f"), range);
   ImGui::PlotLines("##attenuation", values, kSamples, 0, overlay, 0.0f, top * 1.05f,
                    ImVec2(0, ImGui::GetFontSize() * 4.5f));
   const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
@@ -57,10 +58,10 @@ void attenuationPlot(const Light& light) {
   ImGui::SameLine();
   ImGui::TextDisabled("(?)");
   if (ImGui::IsItemHovered())
-    ImGui::SetTooltip(
-        "1 / (constant + linear d + quadratic d^2) against the distance d.\n"
-        "Green: the egg's nearest point from this light; orange: its farthest.");
-  ImGui::TextWrapped("egg near %.2f: %.3f, far %.2f: %.3f", nearest, light.attenuation.factor(nearest),
+    ImGui::SetTooltip("%s",
+                      tr("1 / (constant + linear d + quadratic d^2) against the distance d.\n"
+                         "Green: the egg's nearest point from this light; orange: its farthest."));
+  ImGui::TextWrapped(tr("egg near %.2f: %.3f, far %.2f: %.3f"), nearest, light.attenuation.factor(nearest),
                      farthest, light.attenuation.factor(farthest));
 }
 
@@ -76,18 +77,17 @@ const char* lightColourName(const Light& l) {
 }  // namespace
 
 void ViewerPanel::lightsSection(ViewerState& state) {
-  if (!ImGui::CollapsingHeader("Lights", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  if (!ImGui::CollapsingHeader(trId("Lights").c_str(), ImGuiTreeNodeFlags_DefaultOpen)) return;
   Scene& s = state.scene;
   ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
-  ImGui::TextWrapped(
-      "1-8 select a light, Shift+1-8 solo it; right drag moves it, Ctrl+scroll changes "
-      "its distance");
+  ImGui::TextWrapped("%s", tr("1-8 select a light, Shift+1-8 solo it; right drag moves it, Ctrl+scroll changes "
+                              "its distance"));
   ImGui::PopStyleColor();
   if (state.view.solo >= 0) {
     ImGui::PushStyleColor(ImGuiCol_Text, kNoticeColour);
-    ImGui::TextWrapped("solo: light %d only, the others drawn off", state.view.solo + 1);
+    ImGui::TextWrapped(tr("solo: light %d only, the others drawn off"), state.view.solo + 1);
     ImGui::PopStyleColor();
-    if (ImGui::SmallButton("all lights")) state.toggleSolo(state.view.solo);
+    if (ImGui::SmallButton(tr("all lights"))) state.toggleSolo(state.view.solo);
   }
   int remove = -1;
   for (int i = 0; i < static_cast<int>(s.lights.size()); ++i) {
@@ -97,24 +97,25 @@ void ViewerPanel::lightsSection(ViewerState& state) {
     ImGuiTreeNodeFlags flags = ImGuiTreeNodeFlags_OpenOnArrow | ImGuiTreeNodeFlags_SpanAvailWidth;
     if (selected) flags |= ImGuiTreeNodeFlags_Selected;
     if (i < 2) flags |= ImGuiTreeNodeFlags_DefaultOpen;
-    const bool open = ImGui::TreeNodeEx("light", flags, "Light %d (%s)%s%s", i + 1, lightColourName(l),
-                                        l.enabled ? "" : ", off", selected ? ", selected" : "");
+    const bool open = ImGui::TreeNodeEx("light", flags, tr("Light %d (%s)%s%s"), i + 1, tr(lightColourName(l)),
+                                        l.enabled ? "" : tr(", off"), selected ? tr(", selected") : "");
     if (ImGui::IsItemClicked() && !ImGui::IsItemToggledOpen()) state.selectLight(i);
     if (open) {
-      ImGui::Checkbox("enabled", &s.lights[static_cast<std::size_t>(i)].enabled);
+      ImGui::Checkbox(trId("enabled").c_str(), &s.lights[static_cast<std::size_t>(i)].enabled);
       if (!selected) {
-        sameLineIfFits(buttonWidth("select"));
-        if (ImGui::SmallButton("select")) state.selectLight(i);
+        sameLineIfFits(buttonWidth(tr("select")));
+        if (ImGui::SmallButton(tr("select"))) state.selectLight(i);
       }
-      sameLineIfFits(buttonWidth("remove"));
-      if (ImGui::SmallButton("remove")) remove = i;
+      sameLineIfFits(buttonWidth(tr("remove")));
+      if (ImGui::SmallButton(tr("remove"))) remove = i;
       const bool solo = state.view.solo == i;
-      sameLineIfFits(buttonWidth(solo ? "solo (on)" : "solo"));
+      const char* soloLabel = solo ? tr("solo (on)") : tr("solo");
+      sameLineIfFits(buttonWidth(soloLabel));
       if (solo) ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_ButtonActive));
-      if (ImGui::SmallButton(solo ? "solo (on)" : "solo")) state.toggleSolo(i);
+      if (ImGui::SmallButton(soloLabel)) state.toggleSolo(i);
       if (solo) ImGui::PopStyleColor();
       if (ImGui::IsItemHovered())
-        ImGui::SetTooltip("Shift+%d: draw this light alone (the scene is not changed)", i + 1);
+        ImGui::SetTooltip(tr("Shift+%d: draw this light alone (the scene is not changed)"), i + 1);
       lightEditor(state, i);
       ImGui::TreePop();
     }
@@ -122,10 +123,10 @@ void ViewerPanel::lightsSection(ViewerState& state) {
   }
   if (remove >= 0) state.removeLight(remove);
   ImGui::BeginDisabled(static_cast<int>(s.lights.size()) >= kMaxLights);
-  if (ImGui::Button("add light")) state.addLight();
+  if (ImGui::Button(tr("add light"))) state.addLight();
   ImGui::EndDisabled();
   ImGui::SameLine();
-  ImGui::TextDisabled("%d of %d", static_cast<int>(s.lights.size()), kMaxLights);
+  ImGui::TextDisabled(tr("%d of %d"), static_cast<int>(s.lights.size()), kMaxLights);
 }
 
 void ViewerPanel::lightEditor(ViewerState& state, int index) {
@@ -152,7 +153,7 @@ void ViewerPanel::lightEditor(ViewerState& state, int index) {
   if (edited) refused = acceptAttenuationEdit(a, l.attenuation, before).value_or("");
   if (!refused.empty() && refused.rfind(a, 0) == 0) refuse(refused);
   // The egg is centred on the origin, so the light's distance is its distance to the centre.
-  ImGui::TextWrapped("attenuation at the egg's centre: %.4f", l.attenuation.factor(l.distance));
+  ImGui::TextWrapped(tr("attenuation at the egg's centre: %.4f"), l.attenuation.factor(l.distance));
   help(
       "1 / (constant + linear d + quadratic d^2), d = the light's distance to the egg's centre. "
       "Each surface point uses its own distance.");
@@ -162,15 +163,15 @@ void ViewerPanel::lightEditor(ViewerState& state, int index) {
 void ViewerPanel::lightRigCombo(ViewerState& state) {
   const LightRig* current = matchingRig(state.scene.lights);
   markNext("light rig", ImGui::CalcItemWidth());
-  if (ImGui::BeginCombo("light rig", current ? current->name : "custom")) {
+  if (ImGui::BeginCombo(trId("light rig").c_str(), current ? tr(current->name) : tr("custom"))) {
     for (const LightRig& rig : lightRigs()) {
-      if (ImGui::Selectable(rig.name, &rig == current)) {
+      if (ImGui::Selectable(tr(rig.name), &rig == current)) {
         state.scene.lights = rig.lights;  // one change: one undo step
-        state.nameChange(std::string("light rig: ") + rig.name);
+        state.nameChange(std::string(tr("light rig")) + ": " + tr(rig.name));
         if (state.selectedLight() >= static_cast<int>(rig.lights.size())) state.selectLight(0);
         if (state.view.solo >= static_cast<int>(rig.lights.size())) state.toggleSolo(state.view.solo);
       }
-      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", rig.description);
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr(rig.description));
     }
     ImGui::EndCombo();
   }

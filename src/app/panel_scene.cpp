@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "app/data_paths.hpp"
+#include "app/messages.hpp"
 #include "app/panel_widgets.hpp"
 #include "app/viewer_panel.hpp"
 #include "core/scene_json.hpp"
@@ -23,7 +24,7 @@ void ViewerPanel::openScene(ViewerState& state, const std::string& path) {
     state.toasts.post(*error, ToastKind::Error);
   } else {
     path_ = path;
-    fileMessage_ = "opened " + path;
+    fileMessage_ = std::string(tr("opened")) + " " + path;
     fileFailed_ = false;
     recentChanged_ = true;
     state.toasts.post(fileMessage_, ToastKind::Success);
@@ -33,7 +34,7 @@ void ViewerPanel::openScene(ViewerState& state, const std::string& path) {
 void ViewerPanel::saveScene(ViewerState& state, const std::string& path) {
   try {
     saveSceneFile(path, state.scene);  // atomic: a failed save leaves the old file intact
-    fileMessage_ = "saved " + path;
+    fileMessage_ = std::string(tr("saved")) + " " + path;
     fileFailed_ = false;
     recentChanged_ = true;
     path_ = path;
@@ -55,27 +56,27 @@ void ViewerPanel::setScreenshotResult(std::string text, bool failed) {
 
 void ViewerPanel::sceneSection(ViewerState& state, bool focusPath) {
   if (focusPath) ImGui::SetNextItemOpen(true);
-  if (!ImGui::CollapsingHeader("Scene")) return;
+  if (!ImGui::CollapsingHeader(trId("Scene").c_str())) return;
   if (focusPath) ImGui::SetScrollHereY(0.2f);
-  ImGui::TextWrapped("file: %s%s",
-                     state.scenePath().empty() ? "(built-in default)" : state.scenePath().c_str(),
-                     state.unsaved() ? "  (unsaved changes)" : "");
+  ImGui::TextWrapped(tr("file: %s%s"),
+                     state.scenePath().empty() ? tr("(built-in default)") : state.scenePath().c_str(),
+                     state.unsaved() ? tr("  (unsaved changes)") : "");
   if (focusPath) ImGui::SetKeyboardFocusHere();  // the path field: type a name, Enter opens it
   // AutoSelectAll: a path is usually replaced as a whole, and O then needs no Ctrl+A.
   const bool enter = ImGui::InputText(
-      "path", &path_, ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_AutoSelectAll);
+      trId("path").c_str(), &path_, ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_AutoSelectAll);
   help("Type a path and press Enter to open it (O focuses this field).");
   if (enter) state.requestOpen(path_);
-  if (ImGui::BeginCombo("recent", "open a recent file")) {
+  if (ImGui::BeginCombo(trId("recent").c_str(), tr("open a recent file"))) {
     recentMenu(state);  // one click opens
     ImGui::EndCombo();
   }
   mark("recent");
   // The example scenes open like any file (through the unsaved-changes dialog); Save then asks
   // where to write a copy rather than writing over the installed example (panel_files.cpp).
-  if (ImGui::BeginCombo("examples", nullptr, ImGuiComboFlags_NoPreview)) {
+  if (ImGui::BeginCombo(trId("examples").c_str(), nullptr, ImGuiComboFlags_NoPreview)) {
     if (ImGui::IsWindowAppearing()) examples_ = exampleScenes();  // read again at each opening
-    if (examples_.empty()) ImGui::TextDisabled("no example scenes found (see man eggshade, FILES)");
+    if (examples_.empty()) ImGui::TextDisabled("%s", tr("no example scenes found (see man eggshade, FILES)"));
     for (const std::filesystem::path& f : examples_)
       if (ImGui::Selectable(f.stem().string().c_str())) state.requestOpen(f.string());
     ImGui::EndCombo();
@@ -83,13 +84,13 @@ void ViewerPanel::sceneSection(ViewerState& state, bool focusPath) {
   mark("examples");
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", exampleScenesDirectory().string().c_str());
   using Kind = ViewerState::FileRequest::Kind;
-  if (ImGui::Button("Open...")) state.requestFile({Kind::Browse, {}});
-  sameLineIfFits(buttonWidth("Save"));
-  if (ImGui::Button("Save")) state.requestFile({state.scenePath().empty() ? Kind::SaveAs : Kind::Save, {}});
-  sameLineIfFits(buttonWidth("Save As..."));
-  if (ImGui::Button("Save As...")) state.requestFile({Kind::SaveAs, {}});
-  sameLineIfFits(buttonWidth("screenshot (F12)"));
-  if (ImGui::Button("screenshot (F12)")) state.requestScreenshot();
+  if (ImGui::Button(tr("Open..."))) state.requestFile({Kind::Browse, {}});
+  sameLineIfFits(buttonWidth(tr("Save")));
+  if (ImGui::Button(tr("Save"))) state.requestFile({state.scenePath().empty() ? Kind::SaveAs : Kind::Save, {}});
+  sameLineIfFits(buttonWidth(tr("Save As...")));
+  if (ImGui::Button(tr("Save As..."))) state.requestFile({Kind::SaveAs, {}});
+  sameLineIfFits(buttonWidth(tr("screenshot (F12)")));
+  if (ImGui::Button(tr("screenshot (F12)"))) state.requestScreenshot();
   if (!fileMessage_.empty()) {
     ImGui::PushStyleColor(ImGuiCol_Text, fileFailed_ ? kErrorColour : kOkColour);
     ImGui::TextWrapped("%s", fileMessage_.c_str());
@@ -97,9 +98,9 @@ void ViewerPanel::sceneSection(ViewerState& state, bool focusPath) {
     // A new outcome of Open or Save is scrolled into view: it may be an error to read.
     if (std::exchange(showFileMessage_, false)) ImGui::SetScrollHereY(1.0f);
   }
-  if (ImGui::Button("reset all to defaults")) {
+  if (ImGui::Button(tr("reset all to defaults"))) {
     state.resetAll();
-    state.nameChange("reset all");
+    state.nameChange(tr("reset all"));
   }
   help(
       "The built-in default scene and view; the file on disk is not touched until you save, and Ctrl+Z "

@@ -9,6 +9,7 @@
 
 #include "app/data_paths.hpp"
 #include "app/page_options.hpp"
+#include "app/messages.hpp"
 #include "app/panel_widgets.hpp"
 #include "app/viewer_panel.hpp"
 #include "core/scene_json.hpp"
@@ -30,7 +31,7 @@ LinkView linkView(const ViewOptions& view) {
   link.left = view.left;
   link.right = view.right;
   link.diffGain = view.diffGain;
-  link.language = view.language == Language::Polish ? "pl" : "en";
+  link.language = languageCode(view.language);
   return link;
 }
 
@@ -66,29 +67,29 @@ void ViewerPanel::setScreenshotResult(std::string text, bool failed) {
 void ViewerPanel::sceneSection(ViewerState& state, bool focusPath) {
   // O: the file chooser at once (the key press lets the page open it).
   if (focusPath) browser::chooseFile();
-  if (!ImGui::CollapsingHeader("Scene")) return;
+  if (!ImGui::CollapsingHeader(trId("Scene").c_str())) return;
   const std::string name = state.scenePath().empty() ? "scene.json" : baseName(state.scenePath());
-  ImGui::TextWrapped("file: %s%s", state.scenePath().empty() ? "(built-in default)" : name.c_str(),
-                     state.unsaved() ? "  (unsaved changes)" : "");
+  ImGui::TextWrapped(tr("file: %s%s"), state.scenePath().empty() ? tr("(built-in default)") : name.c_str(),
+                     state.unsaved() ? tr("  (unsaved changes)") : "");
   // The example scenes are part of the page (cmake/Web.cmake embeds them); Save downloads a copy.
-  if (ImGui::BeginCombo("examples", nullptr, ImGuiComboFlags_NoPreview)) {
+  if (ImGui::BeginCombo(trId("examples").c_str(), nullptr, ImGuiComboFlags_NoPreview)) {
     if (ImGui::IsWindowAppearing()) examples_ = exampleScenes();
-    if (examples_.empty()) ImGui::TextDisabled("no example scenes in this page");
+    if (examples_.empty()) ImGui::TextDisabled("%s", tr("no example scenes in this page"));
     for (const std::filesystem::path& f : examples_)
       if (ImGui::Selectable(f.stem().string().c_str())) openScene(state, f.string());
     ImGui::EndCombo();
   }
-  if (ImGui::Button("open... (O)")) browser::chooseFile();
+  if (ImGui::Button(tr("open... (O)"))) browser::chooseFile();
   help("A scene file from your disk; or drop one on the page.");
   ImGui::SameLine();
-  if (ImGui::Button("save")) saveScene(state, name);
+  if (ImGui::Button(tr("save"))) saveScene(state, name);
   help("Downloads the scene as a file (your browser's downloads).");
   ImGui::SameLine();
-  if (ImGui::Button("screenshot (F12)")) state.requestScreenshot();
+  if (ImGui::Button(tr("screenshot (F12)"))) state.requestScreenshot();
   help("Downloads what the canvas shows, panel included, as a PNG.");
-  if (ImGui::Button("copy link")) {
+  if (ImGui::Button(tr("copy link"))) {
     browser::shareLink(pageLink(browser::pageAddress(), state.scene, linkView(state.view)));
-    fileMessage_ = "the link is under the page (and on the clipboard where the browser allows)";
+    fileMessage_ = tr("the link is under the page (and on the clipboard where the browser allows)");
     fileFailed_ = false;
   }
   help(
@@ -99,7 +100,7 @@ void ViewerPanel::sceneSection(ViewerState& state, bool focusPath) {
     ImGui::TextWrapped("%s", fileMessage_.c_str());
     ImGui::PopStyleColor();
   }
-  if (ImGui::Button("reset all to defaults")) state.resetAll();
+  if (ImGui::Button(tr("reset all to defaults"))) state.resetAll();
   help("The built-in default scene and view.");
 }
 

@@ -14,6 +14,8 @@
 #include <limits>
 #include <optional>
 
+#include "app/messages.hpp"
+
 namespace eggshade::panel {
 namespace {
 
@@ -113,7 +115,7 @@ std::optional<std::string> entry(const char* label, const std::string& shown, fl
       label, &text, ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_AutoSelectAll | chars);
   const bool active = ImGui::IsItemActive();
   if (ImGui::IsItemHovered() && !active)
-    ImGui::SetTooltip("%sclick to type a value; Enter applies it, Esc cancels", note.c_str());
+    ImGui::SetTooltip("%s%s", note.c_str(), tr("click to type a value; Enter applies it, Esc cancels"));
   if (enter) {
     std::string committed = text;
     typing = {};
@@ -157,8 +159,9 @@ void showRefusal(ImGuiID id, float width) {
   ImGui::PopStyleColor();
 }
 
+// Labels are given in English and shown in the interface's language (app/messages.hpp).
 void label(const char* text) {
-  const std::string shown = visibleLabel(text);
+  const std::string shown = visibleLabel(tr(text));
   if (shown.empty()) return;
   ImGui::SameLine(0, ImGui::GetStyle().ItemInnerSpacing.x);
   ImGui::TextUnformatted(shown.c_str());
@@ -188,7 +191,7 @@ bool slider(const char* text, const std::string& field, double& value, double lo
   ImGui::SameLine(0, style.ItemInnerSpacing.x);
   // A typed value is kept exactly; the box shows it rounded, its tooltip in full.
   const std::string note =
-      roundToDecimals(value, decimalsOf(format)) != value ? "exactly " + formatValue(value) + "\n" : "";
+      roundToDecimals(value, decimalsOf(format)) != value ? std::string(tr("exactly")) + " " + formatValue(value) + "\n" : "";
   if (auto typed = entry("##value", formatted(format, value), box, ImGuiInputTextFlags_CharsScientific, note))
     edited = commitTyped(id, field, *typed, format, rule, value) || edited;
   record("value:" + field);
@@ -272,7 +275,7 @@ bool drag(const char* text, const std::string& field, double& value, double spee
     if ((ImGui::IsItemActivated() && ImGui::GetIO().KeyCtrl) ||
         (ImGui::IsItemHovered() && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)))
       startTyping(id, trimmed(formatted(format, value), suffixOf(format)));
-    if (ImGui::IsItemHovered() && !ImGui::IsItemActive()) ImGui::SetTooltip("drag, or double-click to type");
+    if (ImGui::IsItemHovered() && !ImGui::IsItemActive()) ImGui::SetTooltip("%s", tr("drag, or double-click to type"));
   }
   label(text);
   showRefusal(id, width);
@@ -313,7 +316,7 @@ bool colour(const char* text, const std::string& field, Colour& c, ViewerState&)
           (ImGui::IsItemHovered() && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)))
         startTyping(componentId, formatted("%.3f", c[k]));
       if (ImGui::IsItemHovered() && !ImGui::IsItemActive())
-        ImGui::SetTooltip("%s: drag, or double-click to type (0 and up, above 1 allowed)", kComponents[k]);
+        ImGui::SetTooltip("%s: %s", tr(kComponents[k]), tr("drag, or double-click to type (0 and up, above 1 allowed)"));
     }
     ImGui::SameLine(0, style.ItemInnerSpacing.x);
     ImGui::PopID();
@@ -321,7 +324,7 @@ bool colour(const char* text, const std::string& field, Colour& c, ViewerState&)
   const ImVec4 shown(float(std::min(c.x, 1.0)), float(std::min(c.y, 1.0)), float(std::min(c.z, 1.0)), 1.0f);
   if (ImGui::ColorButton("##swatch", shown, ImGuiColorEditFlags_NoTooltip, ImVec2(square, square)))
     ImGui::OpenPopup("picker");
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("pick a colour (0-1)");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr("pick a colour (0-1)"));
   if (ImGui::BeginPopup("picker")) {
     float f[3] = {shown.x, shown.y, shown.z};
     if (ImGui::ColorPicker3("##picker", f,
@@ -339,15 +342,25 @@ bool colour(const char* text, const std::string& field, Colour& c, ViewerState&)
   return edited;
 }
 
+void languageCombo(Language& language) {
+  const char* current = kLanguages[0].name;
+  for (const LanguageInfo& l : kLanguages)
+    if (l.language == language) current = l.name;
+  if (!ImGui::BeginCombo(trId("language").c_str(), current)) return;
+  for (const LanguageInfo& l : kLanguages)
+    if (ImGui::Selectable(l.name, l.language == language)) setLanguage(language = l.language);
+  ImGui::EndCombo();
+}
+
 bool shadingCombo(const char* label, Shading& shading) {
   bool changed = false;
-  if (ImGui::BeginCombo(label, [&] {
+  if (ImGui::BeginCombo(tr(label), [&] {
         for (const ShadingName& n : kShadingNames)
-          if (n.shading == shading) return n.label;
+          if (n.shading == shading) return tr(n.label);
         return "";
       }())) {
     for (const ShadingName& n : kShadingNames)
-      if (ImGui::Selectable(n.label, n.shading == shading)) {
+      if (ImGui::Selectable(tr(n.label), n.shading == shading)) {
         changed = n.shading != shading;
         shading = n.shading;
       } else if (n.shading == shading) {
@@ -379,7 +392,7 @@ void help(const char* text) {
   if (ImGui::IsItemHovered()) {
     ImGui::BeginTooltip();
     ImGui::PushTextWrapPos(ImGui::GetFontSize() * 30.0f);
-    ImGui::TextUnformatted(text);
+    ImGui::TextUnformatted(tr(text));
     ImGui::PopTextWrapPos();
     ImGui::EndTooltip();
   }

@@ -34,6 +34,8 @@ bool drag(const char* label, const std::string& field, double& value, double spe
 // A colour of the scene: three drags (components may exceed 1) and a swatch that opens a picker.
 bool colour(const char* label, const std::string& field, Colour& c, ViewerState& state);
 bool shadingCombo(const char* label, Shading& shading);
+// The interface's language (kLanguages), applied at once.
+void languageCombo(Language& language);
 // Shows `message` under the last widget as the refusal of a value edited there (drags that would
 // break a rule together, such as three zero attenuation coefficients).
 void refuse(const std::string& message);

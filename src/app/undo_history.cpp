@@ -1,7 +1,10 @@
 // The undo and redo lists, bounded, with merged wheel steps; and the names of changes.
 #include "app/undo_history.hpp"
 
+#include <cstdio>
 #include <utility>
+
+#include "app/messages.hpp"
 
 namespace eggshade {
 
@@ -50,25 +53,29 @@ std::optional<Scene> UndoHistory::redo() {
 
 std::string describeChange(const Scene& a, const Scene& b) {
   std::vector<std::string> parts;
-  if (a.shading != b.shading) parts.push_back("shading");
-  if (a.specularModel != b.specularModel) parts.push_back("specular model");
-  if (a.srgb != b.srgb) parts.push_back("sRGB output");
-  if (a.subdivisions != b.subdivisions) parts.push_back("subdivisions");
-  if (!(a.material == b.material)) parts.push_back("material");
-  if (a.globalAmbient != b.globalAmbient) parts.push_back("global ambient");
+  if (a.shading != b.shading) parts.push_back(tr("shading"));
+  if (a.specularModel != b.specularModel) parts.push_back(tr("specular model"));
+  if (a.srgb != b.srgb) parts.push_back(tr("sRGB output"));
+  if (a.subdivisions != b.subdivisions) parts.push_back(tr("subdivisions"));
+  if (!(a.material == b.material)) parts.push_back(tr("material"));
+  if (a.globalAmbient != b.globalAmbient) parts.push_back(tr("global ambient"));
   if (a.lights.size() != b.lights.size()) {
-    parts.push_back("lights");
+    parts.push_back(tr("lights"));
   } else {
     int changed = 0, last = 0;
     for (std::size_t i = 0; i < a.lights.size(); ++i)
       if (!(a.lights[i] == b.lights[i])) ++changed, last = static_cast<int>(i);
-    if (changed == 1) parts.push_back("light " + std::to_string(last + 1));
-    if (changed > 1) parts.push_back("lights");
+    if (changed == 1) {
+      char text[64];
+      std::snprintf(text, sizeof text, tr("light %d"), last + 1);
+      parts.push_back(text);
+    }
+    if (changed > 1) parts.push_back(tr("lights"));
   }
-  if (!(a.camera == b.camera)) parts.push_back("camera");
-  if (a.background != b.background) parts.push_back("background");
+  if (!(a.camera == b.camera)) parts.push_back(tr("camera"));
+  if (a.background != b.background) parts.push_back(tr("background"));
   if (parts.size() == 1) return parts.front();
-  return parts.empty() ? "nothing" : "scene";
+  return parts.empty() ? tr("nothing") : tr("scene");
 }
 
 }  // namespace eggshade

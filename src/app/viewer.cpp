@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstdlib>
 
+#include "app/messages.hpp"
 #include "app/viewer_loop.hpp"
 
 namespace eggshade {
@@ -81,6 +82,7 @@ Viewer::Viewer(const Invocation& inv, Scene scene, GlslDialect dialect)
   state_.view.right = inv.common.right;
   state_.view.diffGain = inv.common.diffGain;
   parseLanguage(inv.language, state_.view.language);
+  setLanguage(state_.view.language);
   if (inv.lesson > 0) state_.startLesson(inv.lesson - 1);
   state_.setRecentFiles(config_.readRecentFiles());
   if (inv.common.scenePath) {  // opened: a recent file from now on, kept with its absolute path
@@ -116,7 +118,7 @@ void Viewer::applyUiScaleRequest() {
     panel_->setMonospaceFont(imguiPlatform_->monospaceFont());
     config_.writeUiScale(scale);
   }
-  state_.toasts.post("UI scale " + std::to_string(static_cast<int>(scale * 100 + 0.5f)) + " %");
+  state_.toasts.post(std::string(tr("UI scale")) + " " + std::to_string(static_cast<int>(scale * 100 + 0.5f)) + " %");
   settle_ = kSettleFrames;  // ImGui lays the windows out again at the new size
 }
 

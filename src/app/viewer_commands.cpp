@@ -10,6 +10,7 @@
 
 #include "app/data_paths.hpp"
 #include "app/lessons.hpp"
+#include "app/messages.hpp"
 #include "app/viewer_state.hpp"
 #include "core/scene_json.hpp"
 
@@ -61,24 +62,73 @@ void ViewerState::onDialogKey(const KeyEvent& e) {
     answerUnsavedDialog(DialogAnswer::Discard);
 }
 
-void ViewerState::onCommandKey(const KeyEvent& e) {
+void ViewerState::run(Command command, int light) {
   using Kind = FileRequest::Kind;
-  switch (e.character) {
-    case 'z': e.mods.shift ? redo() : undo(); return;  // held down, it goes on stepping
-    case 'y': redo(); return;
-    default: break;
-  }
-  if (e.repeat) return;
-  switch (e.character) {
-    case 's':
-      fileRequest_ = FileRequest{e.mods.shift || scenePath_.empty() ? Kind::SaveAs : Kind::Save, {}};
+  switch (command) {
+    case Command::None:
+    case Command::OpenRecent:  // the menus' lists: the panel opens the chosen entry itself
+    case Command::ExpandAll:
+    case Command::CollapseAll: break;
+    case Command::Open: fileRequest_ = FileRequest{Kind::Browse, {}}; break;
+    case Command::Save: fileRequest_ = FileRequest{scenePath_.empty() ? Kind::SaveAs : Kind::Save, {}}; break;
+    case Command::SaveAs: fileRequest_ = FileRequest{Kind::SaveAs, {}}; break;
+    case Command::Screenshot: requestScreenshot(); break;
+    case Command::Quit: requestClose(); break;
+    case Command::Undo: undo(); break;
+    case Command::Redo: redo(); break;
+    case Command::ResetCamera: resetCamera(); break;
+    case Command::ResetLights: resetLights(); break;
+    case Command::ResetAll:
+      resetAll();
+      nameChange(tr("reset all"));
       break;
-    case 'o': fileRequest_ = FileRequest{Kind::Browse, {}}; break;
-    case '=':
-    case '+': requestUiScale(+1); break;
-    case '-': requestUiScale(-1); break;
-    case '0': requestUiScale(0); break;
-    default: break;
+    case Command::Panel:
+      // H opens a folded panel; otherwise it hides or shows it.
+      if (panelMode() == PanelMode::Bar)
+        expandPanel();
+      else
+        view.panelVisible = !view.panelVisible;
+      break;
+    case Command::Gouraud: setShading(Shading::Gouraud); break;
+    case Command::Phong: setShading(Shading::Phong); break;
+    case Command::Flat: setShading(Shading::Flat); break;
+    case Command::NextTerms: cycleTerms(); break;
+    case Command::SideBySide: toggleLayout(Layout::Side); break;
+    case Command::Difference: toggleLayout(Layout::Difference); break;
+    case Command::Wireframe: view.wireframe = !view.wireframe; break;
+    case Command::Normals: view.normals = !view.normals; break;
+    case Command::LightMarkers: view.lightMarkers = !view.lightMarkers; break;
+    case Command::NormalsView: view.normalsView = !view.normalsView; break;
+    case Command::AnimateLights: view.animateLights = !view.animateLights; break;
+    case Command::SelectLight: selectLight(light); break;
+    case Command::SoloLight:
+      if (light >= 0 && light < static_cast<int>(scene.lights.size())) toggleSolo(light);
+      break;
+    case Command::FocusPath:
+      view.panelVisible = true;
+      expandPanel();
+      openFocusRequested_ = true;
+      break;
+    case Command::Bigger: requestUiScale(+1); break;
+    case Command::Smaller: requestUiScale(-1); break;
+    case Command::NormalSize: requestUiScale(0); break;
+  }
+}
+
+std::optional<bool> ViewerState::isOn(Command command) const {
+  switch (command) {
+    case Command::Panel: return view.panelVisible;
+    case Command::Gouraud: return !comparing() && scene.shading == Shading::Gouraud;
+    case Command::Phong: return !comparing() && scene.shading == Shading::Phong;
+    case Command::Flat: return !comparing() && scene.shading == Shading::Flat;
+    case Command::SideBySide: return view.layout == Layout::Side;
+    case Command::Difference: return view.layout == Layout::Difference;
+    case Command::Wireframe: return view.wireframe;
+    case Command::Normals: return view.normals;
+    case Command::LightMarkers: return view.lightMarkers;
+    case Command::NormalsView: return view.normalsView;
+    case Command::AnimateLights: return view.animateLights;
+    default: return std::nullopt;
   }
 }
 
@@ -111,11 +161,11 @@ bool ViewerState::undo() {
   const std::string name = history_.undoName();
   const std::optional<Scene> before = history_.undo();
   if (!before) {
-    toasts.post("nothing to undo");
+    toasts.post(tr("nothing to undo"));
     return false;
   }
   afterHistoryJump(*before);
-  toasts.post("undo: " + name);
+  toasts.post(std::string(tr("undo:")) + " " + name);
   return true;
 }
 
@@ -125,11 +175,11 @@ bool ViewerState::redo() {
   const std::string name = history_.redoName();
   const std::optional<Scene> after = history_.redo();
   if (!after) {
-    toasts.post("nothing to redo");
+    toasts.post(tr("nothing to redo"));
     return false;
   }
   afterHistoryJump(*after);
-  toasts.post("redo: " + name);
+  toasts.post(std::string(tr("redo:")) + " " + name);
   return true;
 }
 
@@ -208,7 +258,7 @@ void ViewerState::leaveLesson() {
 
 void ViewerState::resetLights() {
   scene.lights = defaultScene().lights;
-  nameChange("reset lights");
+  nameChange(tr("reset lights"));
   if (selected_ >= static_cast<int>(scene.lights.size())) selected_ = 0;
   if (view.solo >= static_cast<int>(scene.lights.size())) view.solo = -1;
 }

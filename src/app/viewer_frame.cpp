@@ -5,6 +5,7 @@
 
 #include <filesystem>
 
+#include "app/messages.hpp"
 #include "app/viewer_loop.hpp"
 
 namespace eggshade {
@@ -205,6 +206,7 @@ void Viewer::writeLayout(const FramePlan& plan, const Size& window) {
   layout.probeWindow = panel_->probeWindowRect();
   layout.dialog = panel_->dialogRect();
   layout.widgets = panel_->widgets();
+  layout.untranslated = untranslated();
   for (const Toasts::Toast& t : state_.toasts.shown()) layout.toasts.push_back(t.text);
   layout.overflow = panel_->overflow();
   layout.uiScale = imguiPlatform_->userScale();
@@ -243,7 +245,7 @@ void Viewer::saveScreenshot(const FrameTarget& target, const std::string& path, 
       return;
     }
     writePng(path, readFramebuffer(target));  // atomic: a failed write leaves no file
-    const std::string saved = "screenshot saved: " + handOverUserFile(absolute(path));
+    const std::string saved = std::string(tr("screenshot saved:")) + " " + handOverUserFile(absolute(path));
     panel_->setScreenshotResult(saved, false);
     state_.toasts.post(saved, ToastKind::Success);
   } catch (const std::exception& e) {

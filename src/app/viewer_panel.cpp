@@ -9,6 +9,8 @@
 #include <cfloat>
 
 #include "app/controls.hpp"
+#include "app/messages.hpp"
+#include "app/messages.hpp"
 #include "app/panel_widgets.hpp"
 #include "app/viewer_presets.hpp"
 #include "core/egg.hpp"
@@ -25,6 +27,7 @@ ScreenRect currentWindowRect() {
 }  // namespace
 
 void ViewerPanel::build(ViewerState& state, const PanelStats& stats, const ProbeDisplay& probe) {
+  setLanguage(state.view.language);  // what tr() answers in, for this frame's panel and toasts
   lastProbeRect_ = probeRect_;
   panelRect_.reset();
   probeRect_.reset();
@@ -45,7 +48,7 @@ void ViewerPanel::build(ViewerState& state, const PanelStats& stats, const Probe
     panelRect_ = currentWindowRect();
     if (ImGui::ArrowButton("open the panel", ImGuiDir_Right)) state.expandPanel();
     mark("panel.bar");
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("the panel (H)");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr("the panel (H)"));
     if (ImGui::IsWindowHovered() && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) state.expandPanel();
     ImGui::End();
     probeWindow(state, probe);
@@ -93,7 +96,7 @@ void ViewerPanel::build(ViewerState& state, const PanelStats& stats, const Probe
 }
 
 void ViewerPanel::shadingSection(ViewerState& state) {
-  if (!ImGui::CollapsingHeader("Shading", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  if (!ImGui::CollapsingHeader(trId("Shading").c_str(), ImGuiTreeNodeFlags_DefaultOpen)) return;
   Scene& s = state.scene;
   int shading = static_cast<int>(s.shading);
   // In a comparison the sides have their own shadings (Comparison section), and G, P, F set
@@ -101,7 +104,7 @@ void ViewerPanel::shadingSection(ViewerState& state) {
   ImGui::BeginDisabled(state.comparing());
   for (const ShadingName& n : kShadingNames) {
     if (n.shading != kShadingNames[0].shading) ImGui::SameLine();
-    ImGui::RadioButton(n.name, &shading, int(n.shading));
+    ImGui::RadioButton(tr(n.name), &shading, int(n.shading));
   }
   ImGui::EndDisabled();
   help(
@@ -113,26 +116,26 @@ void ViewerPanel::shadingSection(ViewerState& state) {
   int specular = static_cast<int>(s.specularModel);
   const char* speculars[std::size(kSpecularModelNames)];
   for (std::size_t k = 0; k < std::size(kSpecularModelNames); ++k)
-    speculars[k] = kSpecularModelNames[k].label;
-  if (ImGui::Combo("specular", &specular, speculars, int(std::size(speculars))))
+    speculars[k] = tr(kSpecularModelNames[k].label);
+  if (ImGui::Combo(trId("specular").c_str(), &specular, speculars, int(std::size(speculars))))
     s.specularModel = static_cast<SpecularModel>(specular);
   int termIndex = 0;
   const char* termNames[std::size(kTermChoices)];
   for (std::size_t k = 0; k < std::size(kTermChoices); ++k) {
-    termNames[k] = kTermChoices[k].name;
+    termNames[k] = tr(kTermChoices[k].name);
     if (kTermChoices[k].mask == state.view.terms) termIndex = int(k);
   }
-  if (ImGui::Combo("terms (T)", &termIndex, termNames, int(std::size(termNames))))
+  if (ImGui::Combo(trId("terms (T)").c_str(), &termIndex, termNames, int(std::size(termNames))))
     state.view.terms = kTermChoices[termIndex].mask;
   help(
       "Which part of the equation is drawn, summed over the lights, in every shading mode: ambient "
       "(with emission and the global ambient), diffuse or specular. The three add up to all. A view "
       "option: not saved in the scene.");
-  ImGui::Checkbox("normals as colours (V)", &state.view.normalsView);
+  ImGui::Checkbox(trId("normals as colours (V)").c_str(), &state.view.normalsView);
   help(
       "Replaces the lighting by the shading normal as a colour, RGB = N*0.5+0.5 (+x red, +y green, "
       "+z blue): a wrong normal at a pole or along the seam shows as a jump in hue.");
-  ImGui::Checkbox("sRGB output", &s.srgb);
+  ImGui::Checkbox(trId("sRGB output").c_str(), &s.srgb);
   help(
       "Encodes the final colour with the sRGB curve, as GL_FRAMEBUFFER_SRGB does. Off, like the "
       "legacy pipeline of the lab.");
@@ -142,13 +145,13 @@ void ViewerPanel::shadingSection(ViewerState& state) {
   help(
       "The (u,v) square split into N x N steps; the mesh is rebuilt at once. Even, 4 to 2048 "
       "(click the number to type one, Enter applies it).");
-  ImGui::Checkbox("wireframe (W)", &state.view.wireframe);
+  ImGui::Checkbox(trId("wireframe (W)").c_str(), &state.view.wireframe);
   ImGui::SameLine();
-  ImGui::Checkbox("normals (N)", &state.view.normals);
-  ImGui::Checkbox("light markers (L)", &state.view.lightMarkers);
-  sameLineIfFits(ImGui::GetFrameHeight() + ImGui::CalcTextSize("animate lights").x +
+  ImGui::Checkbox(trId("normals (N)").c_str(), &state.view.normals);
+  ImGui::Checkbox(trId("light markers (L)").c_str(), &state.view.lightMarkers);
+  sameLineIfFits(ImGui::GetFrameHeight() + ImGui::CalcTextSize(tr("animate lights")).x +
                  4 * ImGui::GetStyle().ItemInnerSpacing.x);
-  ImGui::Checkbox("animate lights", &state.view.animateLights);
+  ImGui::Checkbox(trId("animate lights").c_str(), &state.view.animateLights);
   help(
       "The lights orbit the egg (the only time the viewer redraws without input). A view: the scene "
       "is not changed, and the lights are back where they were when it stops.");
@@ -158,16 +161,16 @@ void ViewerPanel::shadingSection(ViewerState& state) {
 
 void ViewerPanel::shadersSection(const PanelStats& stats) {
   if (stats.shaderDirectory.empty()) return;
-  if (!ImGui::CollapsingHeader("Shaders", ImGuiTreeNodeFlags_DefaultOpen)) return;
-  ImGui::TextWrapped("watching %s (checked 4 times a second)", stats.shaderDirectory.c_str());
+  if (!ImGui::CollapsingHeader(trId("Shaders").c_str(), ImGuiTreeNodeFlags_DefaultOpen)) return;
+  ImGui::TextWrapped(tr("watching %s (checked 4 times a second)"), stats.shaderDirectory.c_str());
   if (stats.shaderLog.empty()) {
     ImGui::PushStyleColor(ImGuiCol_Text, kOkColour);
-    ImGui::TextUnformatted("compiled: the programs in use are the files there");
+    ImGui::TextUnformatted(tr("compiled: the programs in use are the files there"));
     ImGui::PopStyleColor();
     return;
   }
   ImGui::PushStyleColor(ImGuiCol_Text, kErrorColour);
-  ImGui::TextWrapped("the last edit does not compile: the last good programs stay in use");
+  ImGui::TextWrapped("%s", tr("the last edit does not compile: the last good programs stay in use"));
   ImGui::PopStyleColor();
   // The log as the compiler wrote it, monospaced, its long lines wrapped (none is cut at the
   // panel's edge), scrollable.
@@ -181,17 +184,17 @@ void ViewerPanel::shadersSection(const PanelStats& stats) {
 }
 
 void ViewerPanel::materialSection(ViewerState& state) {
-  if (!ImGui::CollapsingHeader("Material", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  if (!ImGui::CollapsingHeader(trId("Material").c_str(), ImGuiTreeNodeFlags_DefaultOpen)) return;
   Material& m = state.scene.material;
   const auto& presets = materialPresets();
-  const char* current = "custom";
+  const char* current = tr("custom");
   for (const MaterialPreset& p : presets)
-    if (p.material == m) current = p.name;
-  if (ImGui::BeginCombo("preset", current)) {
+    if (p.material == m) current = tr(p.name);
+  if (ImGui::BeginCombo(trId("preset").c_str(), current)) {
     for (const MaterialPreset& p : presets)
-      if (ImGui::Selectable(p.name, current == p.name)) {
+      if (ImGui::Selectable(tr(p.name), current == tr(p.name))) {
         m = p.material;
-        state.nameChange(std::string("material: ") + p.name);
+        state.nameChange(std::string(tr("material")) + ": " + tr(p.name));
       }
     ImGui::EndCombo();
   }
@@ -206,7 +209,7 @@ void ViewerPanel::materialSection(ViewerState& state) {
 }
 
 void ViewerPanel::cameraSection(ViewerState& state) {
-  if (!ImGui::CollapsingHeader("Camera")) return;
+  if (!ImGui::CollapsingHeader(trId("Camera").c_str())) return;
   Camera& c = state.scene.camera;
   slider("azimuth##camera", "camera.azimuth", c.azimuth, -180, 180, "%.1f°", rules::kAngle, state);
   slider("elevation##camera", "camera.elevation", c.elevation, rules::kCameraElevation.min,
@@ -214,22 +217,22 @@ void ViewerPanel::cameraSection(ViewerState& state) {
   slider("distance##camera", "camera.distance", c.distance, rules::kCameraDistance.min,
          rules::kCameraDistance.max, "%.2f", rules::kCameraDistance, state, ImGuiSliderFlags_Logarithmic);
   slider("fov", "camera.fov", c.fov, rules::kFov.min, rules::kFov.max, "%.1f°", rules::kFov, state);
-  if (ImGui::Button("reset camera (R)")) state.resetCamera();
+  if (ImGui::Button(tr("reset camera (R)"))) state.resetCamera();
 }
 
 void ViewerPanel::statsSection(const PanelStats& stats) {
-  if (!ImGui::CollapsingHeader("Stats", ImGuiTreeNodeFlags_DefaultOpen)) return;
-  ImGui::TextWrapped("frame: %.2f ms (drawn only when something changes)", stats.frameMs);
-  ImGui::TextWrapped("triangles: %zu", stats.triangles);
-  ImGui::TextWrapped("framebuffer: %d x %d, MSAA %s", stats.framebufferWidth, stats.framebufferHeight,
-                     stats.samples > 1 ? std::to_string(stats.samples).c_str() : "off");
+  if (!ImGui::CollapsingHeader(trId("Stats").c_str(), ImGuiTreeNodeFlags_DefaultOpen)) return;
+  ImGui::TextWrapped(tr("frame: %.2f ms (drawn only when something changes)"), stats.frameMs);
+  ImGui::TextWrapped(tr("triangles: %zu"), stats.triangles);
+  ImGui::TextWrapped(tr("framebuffer: %d x %d, MSAA %s"), stats.framebufferWidth, stats.framebufferHeight,
+                     stats.samples > 1 ? std::to_string(stats.samples).c_str() : tr("off"));
   ImGui::TextWrapped("GL_RENDERER: %s", stats.glRenderer.c_str());
-  ImGui::TextWrapped("GL_VERSION: %s%s", stats.glVersion.c_str(), stats.debugContext ? " (debug)" : "");
-  if (!stats.font.empty()) ImGui::TextWrapped("font: %s", stats.font.c_str());
+  ImGui::TextWrapped("GL_VERSION: %s%s", stats.glVersion.c_str(), stats.debugContext ? tr(" (debug)") : "");
+  if (!stats.font.empty()) ImGui::TextWrapped(tr("font: %s"), stats.font.c_str());
 }
 
 void ViewerPanel::controlsSection() {
-  if (!ImGui::CollapsingHeader("Controls")) return;
+  if (!ImGui::CollapsingHeader(trId("Controls").c_str())) return;
   // Two columns, the actions wrapped in theirs: nothing is cut at the panel's edge.
   if (ImGui::BeginTable("controls", 2, ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_RowBg)) {
     ImGui::TableSetupColumn("input", ImGuiTableColumnFlags_WidthFixed);
@@ -243,7 +246,7 @@ void ViewerPanel::controlsSection() {
     }
     ImGui::EndTable();
   }
-  ImGui::TextWrapped("Click a slider's number (or Ctrl+click the slider) to type a value; Enter applies it.");
+  ImGui::TextWrapped("%s", tr("Click a slider's number (or Ctrl+click the slider) to type a value; Enter applies it."));
 }
 
 }  // namespace eggshade

@@ -201,54 +201,9 @@ void ViewerState::onScroll(const ScrollEvent& e, bool captured) {
 void ViewerState::onKey(const KeyEvent& e, bool captured) {
   if (captured) return;
   if (dialog_) return onDialogKey(e);  // the dialog takes every key until it is answered
-  if (e.key == Key::Escape) {
-    // The loop has already given Esc to an open popup, menu or text edit (the innermost first).
-    if (!e.repeat) requestClose();
-    return;
-  }
-  if (e.key == Key::F12) {
-    if (!e.repeat) requestScreenshot();
-    return;
-  }
-  if (e.key == Key::Character && e.mods.ctrl && !e.mods.alt) return onCommandKey(e);
-  if (e.key != Key::Character || e.mods.ctrl || e.mods.alt) return;
-  if (e.repeat) return;  // holding a toggle key must not make it flicker
-  const char c = e.character;
-  if (c >= '1' && c <= '8') {
-    const int index = c - '1';
-    if (index >= static_cast<int>(scene.lights.size())) return;
-    if (e.mods.shift)
-      toggleSolo(index);  // the key's own character: Shift+1 arrives as '1'
-    else
-      selectLight(index);
-    return;
-  }
-  switch (c) {
-    case 'g': setShading(Shading::Gouraud); break;
-    case 'p': setShading(Shading::Phong); break;
-    case 'f': setShading(Shading::Flat); break;
-    case 'c': toggleLayout(Layout::Side); break;
-    case 'd': toggleLayout(Layout::Difference); break;
-    case 'w': view.wireframe = !view.wireframe; break;
-    case 'n': view.normals = !view.normals; break;
-    case 'l': view.lightMarkers = !view.lightMarkers; break;
-    case 'r': e.mods.shift ? resetLights() : resetCamera(); break;
-    case 'h':
-      // H opens a folded panel; otherwise it hides or shows it.
-      if (panelMode() == PanelMode::Bar)
-        expandPanel();
-      else
-        view.panelVisible = !view.panelVisible;
-      break;
-    case 't': cycleTerms(); break;
-    case 'v': view.normalsView = !view.normalsView; break;
-    case 'o':
-      view.panelVisible = true;
-      expandPanel();
-      openFocusRequested_ = true;
-      break;
-    default: return;
-  }
+  // Esc reaches here only when nothing was open for the loop to close: it does nothing (it
+  // never quits; Ctrl+Q does). Every other key is the controls table's (app/controls.hpp).
+  if (const std::optional<KeyCommand> k = commandForKey(e)) run(k->command, k->light);
 }
 
 void ViewerState::selectLight(int index) {

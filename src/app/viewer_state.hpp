@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "app/controls.hpp"
 #include "app/lessons.hpp"
 #include "app/toasts.hpp"
 #include "app/typed_values.hpp"
@@ -158,13 +159,18 @@ class ViewerState {
   Scene drawnScene() const;
 
   // --- commands ------------------------------------------------------------------------------
+  // What a key or a menu item does (app/controls.hpp's table); `light` for SelectLight and
+  // SoloLight (0-based; one the scene lacks does nothing).
+  void run(Command command, int light = -1);
+  // Whether a command's toggle is on (the menus' check marks); nullopt for a plain command.
+  std::optional<bool> isOn(Command command) const;
   void resetCamera();
   void resetLights();  // Shift+R: the report's red and blue lights
   void resetAll();     // the built-in default scene and view; the file name stays
   bool takeScreenshotRequest();
   void requestScreenshot() { screenshotRequested_ = true; }
-  // Esc (with no popup, menu or text edit open) and the window's close button ask requestClose():
-  // it quits, or with unsaved changes opens the unsaved-changes dialog first.
+  // Ctrl+Q, File > Quit and the window's close button ask requestClose(): it quits, or with
+  // unsaved changes opens the unsaved-changes dialog first.
   bool quitRequested() const { return quit_; }
   void requestQuit() { quit_ = true; }
   void requestClose();
@@ -271,7 +277,6 @@ class ViewerState {
 
  private:
   enum class Drag { None, Orbit, Light, Divider, Ignored };
-  void onCommandKey(const KeyEvent& e);  // Ctrl+letter: files, undo, UI scale
   void onDialogKey(const KeyEvent& e);   // while the unsaved-changes dialog is open
   void perform(const PendingAction& action);
   void afterHistoryJump(const Scene& scene);

@@ -79,6 +79,10 @@ void applyStyle(float scale) {
   style.WindowRounding = 4;
   style.FrameRounding = 3;
   style.GrabRounding = 2;
+  // Menus, combo lists, tooltips and dialogs are opaque: the panel's text never shows through
+  // them (Dark's 0.94 lets it). Behind a modal dialog the window is dimmed, not washed out.
+  style.Colors[ImGuiCol_PopupBg].w = 1.0f;
+  style.Colors[ImGuiCol_ModalWindowDimBg] = ImVec4(0.0f, 0.0f, 0.0f, 0.55f);
   style.ScaleAllSizes(scale);
 }
 
