@@ -53,10 +53,15 @@ target_link_libraries(soak_test PRIVATE eggshade_test_support eggshade_warnings 
 gtest_discover_tests(soak_test DISCOVERY_TIMEOUT 60)
 
 # The command line's parsers: the browser page's address (src/app/page_options.cpp, with the
-# command line's parser), the decimal-only integers (src/app/cli_numbers.cpp) and the message
-# table (src/app/messages.hpp). CPU only.
-add_executable(page_options_tests unit/test_page_options.cpp unit/test_cli_numbers.cpp unit/test_messages.cpp)
+# command line's parser), the decimal-only integers (src/app/cli_numbers.cpp), the message
+# table (src/app/messages.hpp) and the controls table (src/app/controls.hpp). CPU only.
+add_executable(page_options_tests unit/test_page_options.cpp unit/test_cli_numbers.cpp unit/test_messages.cpp
+                                  unit/test_controls.cpp)
 target_link_libraries(page_options_tests PRIVATE eggshade_app eggshade_warnings GTest::gtest_main)
+target_compile_definitions(page_options_tests PRIVATE EGGSHADE_README="${PROJECT_SOURCE_DIR}/README.md")
+# The panel's code shows no literal words: every string goes through the message table.
+add_test(NAME panel_strings COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/support/panel_strings.py
+                                    ${PROJECT_SOURCE_DIR}/src/app)
 gtest_discover_tests(page_options_tests DISCOVERY_TIMEOUT 60)
 
 # The command line as users and scripts call it (exit codes, one-line errors, atomic output).

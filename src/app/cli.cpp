@@ -43,7 +43,7 @@ std::string joined(const std::vector<std::string>& words) {
   return text;
 }
 
-std::string controlsHelp() { return "Viewer controls:\n" + controlsText(2); }
+std::string controlsHelp() { return "Viewer controls:\n" + controlsText(80); }
 
 // Integer options are validated here, not by CLI11, whose conversion reads "064" as octal and
 // "0x40" as hex and skips leading spaces. A valid value is rewritten in canonical decimal before
@@ -241,8 +241,9 @@ ParseResult parseCommandLine(int argc, char** argv) {
         ->type_name("K");
     std::vector<std::string> codes;
     for (const LanguageInfo& l : kLanguages) codes.push_back(l.code);
-    to.add_option("--lang", inv.language,
-                  "The interface's language: " + languageCodes(" | ") + " (default " + kLanguages[0].code + ")")
+    to.add_option(
+          "--lang", inv.language,
+          "The interface's language: " + languageCodes(" | ") + " (default " + kLanguages[0].code + ")")
         ->check(kNonEmpty)
         ->check(CLI::IsMember(codes));
     to.add_option("--frames", inv.frames, "Draw K frames, then exit (with --screenshot)")

@@ -36,25 +36,25 @@ std::vector<const Control*> listed() {
 
 }  // namespace
 
-std::optional<KeyCommand> commandForKey(const KeyEvent& e) {
+std::optional<KeyAction> actionForKey(const KeyEvent& e) {
   for (const Control& c : kControls)
     for (const KeyChord& chord : c.keys)
       if (matches(chord, e)) {
         if (e.repeat && !c.repeats) return std::nullopt;  // holding a toggle key must not make it flicker
-        return KeyCommand{c.command, chord.digits ? e.character - '1' : -1};
+        return KeyAction{c.command, chord.digits ? e.character - '1' : -1};
       }
   return std::nullopt;
 }
 
-const Control& controlOf(Command command) {
+const Control& controlOf(Action action) {
   const auto found = std::find_if(std::begin(kControls), std::end(kControls),
-                                  [&](const Control& c) { return c.command == command; });
-  assert(found != std::end(kControls) && "every command has a row in kControls");
+                                  [&](const Control& c) { return c.command == action; });
+  assert(found != std::end(kControls) && "every action has a row in kControls");
   return *found;
 }
 
-std::string withShortcut(const char* label, Command command) {
-  const Control& c = controlOf(command);
+std::string withShortcut(const char* label, Action action) {
+  const Control& c = controlOf(action);
   return std::string(tr(label)) + (c.input ? std::string(" (") + c.input + ")" : std::string());
 }
 
@@ -65,7 +65,8 @@ std::string controlsText(int width) {
   const std::size_t room = width > int(indent) + 20 ? std::size_t(width) - indent : 20;
   std::string text;
   for (const Control* c : listed()) {
-    std::string line = "  " + std::string(c->input) + std::string(inputWidth - displayWidth(c->input) + 2, ' ');
+    std::string line =
+        "  " + std::string(c->input) + std::string(inputWidth - displayWidth(c->input) + 2, ' ');
     // The action wrapped at spaces into what is left of the line, continued under itself.
     std::string rest = c->action;
     while (displayWidth(rest) > room) {
@@ -92,7 +93,8 @@ std::string controlsMarkdown() {
   std::string text = "| input | action | input | action |\n|---|---|---|---|\n";
   for (std::size_t k = 0; k < rows.size(); k += 2) {
     text += "| " + cell(rows[k]->input) + " | " + cell(rows[k]->action) + " |";
-    if (k + 1 < rows.size()) text += " " + cell(rows[k + 1]->input) + " | " + cell(rows[k + 1]->action) + " |";
+    if (k + 1 < rows.size())
+      text += " " + cell(rows[k + 1]->input) + " | " + cell(rows[k + 1]->action) + " |";
     text += "\n";
   }
   return text;

@@ -81,7 +81,8 @@ std::string trCount(int count, const char* englishOne, const char* englishMany) 
   if (gLanguage == Language::Polish) {
     const PluralTranslation* entry = nullptr;
     for (const PluralTranslation& p : polishPlurals())
-      if (std::string_view(p.englishOne) == englishOne && std::string_view(p.englishMany) == englishMany) entry = &p;
+      if (std::string_view(p.englishOne) == englishOne && std::string_view(p.englishMany) == englishMany)
+        entry = &p;
     if (entry)
       format = polishForm(count, *entry);
     else

@@ -93,7 +93,9 @@ void errorPlot(const std::vector<ErrorCurve::Point>& points, float scale) {
 }  // namespace
 
 void ViewerPanel::comparisonSection(ViewerState& state, const PanelStats& stats) {
-  if (!ImGui::CollapsingHeader(trId("Comparison").c_str(), state.comparing() ? ImGuiTreeNodeFlags_DefaultOpen : 0)) return;
+  if (!ImGui::CollapsingHeader(trId("Comparison").c_str(),
+                               state.comparing() ? ImGuiTreeNodeFlags_DefaultOpen : 0))
+    return;
   ViewOptions& v = state.view;
   int layout = static_cast<int>(v.layout);
   for (const LayoutName& n : kLayoutNames) {
@@ -148,7 +150,8 @@ void ViewerPanel::comparisonSection(ViewerState& state, const PanelStats& stats)
     mark("gain");
     if (stats.difference) {
       const DifferenceStats& d = *stats.difference;
-      ImGui::TextWrapped(tr("mean %.2f, max %s (8-bit)"), d.mean, trCount(d.max, "%d step", "%d steps").c_str());
+      ImGui::TextWrapped(tr("mean %.2f, max %s (8-bit)"), d.mean,
+                         trCount(d.max, "%d step", "%d steps").c_str());
       ImGui::TextWrapped(tr("over 4: %.1f %%, over 16: %.1f %% of %zu egg pixels"), 100 * d.shareOver4,
                          100 * d.shareOver16, d.eggPixels);
     }
@@ -177,7 +180,8 @@ void ViewerPanel::lessonsSection(ViewerState& state) {
   languageCombo(state.view.language);
   const int active = state.lesson();
   if (active < 0) {
-    ImGui::TextWrapped("%s", tr("Six short lessons, each setting up the egg and the view for one idea of the lab."));
+    ImGui::TextWrapped(
+        "%s", tr("Six short lessons, each setting up the egg and the view for one idea of the lab."));
     for (int k = 0; k < lessonCount(); ++k) {
       ImGui::PushID(k);
       char text[128];

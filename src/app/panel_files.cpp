@@ -146,10 +146,10 @@ void ViewerPanel::fileBrowser(ViewerState& state) {
   // The name: typed, or filled in by the selection. Enter chooses it.
   if (std::exchange(browserFocus_, false)) ImGui::SetKeyboardFocusHere();
   const char* accept = saving ? tr("Save") : tr("Open");
-  ImGui::SetNextItemWidth(-buttonWidth(accept) - buttonWidth(tr("Cancel")) -
-                          ImGui::GetFontSize() * 4);
-  const bool typedEnter = ImGui::InputTextWithHint(trId("name").c_str(), saving ? tr("file name") : tr("a file name or path"),
-                                                   &browser_.name, ImGuiInputTextFlags_EnterReturnsTrue);
+  ImGui::SetNextItemWidth(-buttonWidth(accept) - buttonWidth(tr("Cancel")) - ImGui::GetFontSize() * 4);
+  const bool typedEnter =
+      ImGui::InputTextWithHint(trId("name").c_str(), saving ? tr("file name") : tr("a file name or path"),
+                               &browser_.name, ImGuiInputTextFlags_EnterReturnsTrue);
   const bool typing = ImGui::IsItemActive();
   if (typedEnter) chosen = browser_.accept(false);
   if (!typing && !typedEnter) {

@@ -10,6 +10,7 @@
 #include "app/light_rigs.hpp"
 #include "app/messages.hpp"
 #include "app/panel_widgets.hpp"
+#include "app/typed_values.hpp"
 #include "app/viewer_panel.hpp"
 #include "core/camera.hpp"
 #include "core/egg.hpp"
@@ -58,9 +59,8 @@ void attenuationPlot(const Light& light) {
   ImGui::SameLine();
   ImGui::TextDisabled("(?)");
   if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("%s",
-                      tr("1 / (constant + linear d + quadratic d^2) against the distance d.\n"
-                         "Green: the egg's nearest point from this light; orange: its farthest."));
+    ImGui::SetTooltip("%s", tr("1 / (constant + linear d + quadratic d^2) against the distance d.\n"
+                               "Green: the egg's nearest point from this light; orange: its farthest."));
   ImGui::TextWrapped(tr("egg near %.2f: %.3f, far %.2f: %.3f"), nearest, light.attenuation.factor(nearest),
                      farthest, light.attenuation.factor(farthest));
 }
@@ -80,8 +80,9 @@ void ViewerPanel::lightsSection(ViewerState& state) {
   if (!ImGui::CollapsingHeader(trId("Lights").c_str(), ImGuiTreeNodeFlags_DefaultOpen)) return;
   Scene& s = state.scene;
   ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
-  ImGui::TextWrapped("%s", tr("1-8 select a light, Shift+1-8 solo it; right drag moves it, Ctrl+scroll changes "
-                              "its distance"));
+  ImGui::TextWrapped("%s",
+                     tr("1-8 select a light, Shift+1-8 solo it; right drag moves it, Ctrl+scroll changes "
+                        "its distance"));
   ImGui::PopStyleColor();
   if (state.view.solo >= 0) {
     ImGui::PushStyleColor(ImGuiCol_Text, kNoticeColour);
@@ -97,8 +98,9 @@ void ViewerPanel::lightsSection(ViewerState& state) {
     ImGuiTreeNodeFlags flags = ImGuiTreeNodeFlags_OpenOnArrow | ImGuiTreeNodeFlags_SpanAvailWidth;
     if (selected) flags |= ImGuiTreeNodeFlags_Selected;
     if (i < 2) flags |= ImGuiTreeNodeFlags_DefaultOpen;
-    const bool open = ImGui::TreeNodeEx("light", flags, tr("Light %d (%s)%s%s"), i + 1, tr(lightColourName(l)),
-                                        l.enabled ? "" : tr(", off"), selected ? tr(", selected") : "");
+    const bool open =
+        ImGui::TreeNodeEx("light", flags, tr("Light %d (%s)%s%s"), i + 1, tr(lightColourName(l)),
+                          l.enabled ? "" : tr(", off"), selected ? tr(", selected") : "");
     if (ImGui::IsItemClicked() && !ImGui::IsItemToggledOpen()) state.selectLight(i);
     if (open) {
       ImGui::Checkbox(trId("enabled").c_str(), &s.lights[static_cast<std::size_t>(i)].enabled);
@@ -149,9 +151,9 @@ void ViewerPanel::lightEditor(ViewerState& state, int index) {
   edited |= drag("linear", a + ".linear", l.attenuation.linear, 0.001, 0, 2, "%.4f", rule);
   edited |= drag("quadratic", a + ".quadratic", l.attenuation.quadratic, 0.0001, 0, 0.5, "%.5f", rule);
   // Each coefficient may be 0, not all three: the refusal is said under them.
-  static std::string refused;
+  std::string& refused = attenuationRefusal_;
   if (edited) refused = acceptAttenuationEdit(a, l.attenuation, before).value_or("");
-  if (!refused.empty() && refused.rfind(a, 0) == 0) refuse(refused);
+  if (!refused.empty() && refused.rfind(a, 0) == 0) refuse(panelAttenuationRefusal());
   // The egg is centred on the origin, so the light's distance is its distance to the centre.
   ImGui::TextWrapped(tr("attenuation at the egg's centre: %.4f"), l.attenuation.factor(l.distance));
   help(

@@ -3,10 +3,13 @@
 // where (for the window tests).
 #include <imgui.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <string>
 
+#include "app/controls.hpp"
 #include "app/messages.hpp"
 #include "app/panel_widgets.hpp"
 #include "app/viewer_panel.hpp"
@@ -19,8 +22,40 @@ namespace {
 
 // The sections' headers, for View > Expand all (their open state is kept under their ids,
 // "###Shading" whatever the language: trId).
-constexpr const char* kSections[] = {"Shaders", "Lessons", "Shading", "Comparison", "Probe", "Material",
+constexpr const char* kSections[] = {"Shaders", "Lessons", "Shading", "Comparison", "Probe",   "Material",
                                      "Lights",  "Camera",  "Scene",   "Stats",      "Controls"};
+
+// The menu bar's menus: their items are the controls table's (app/controls.hpp).
+struct MenuTitle {
+  Menu menu;
+  const char* title;  // English (tr)
+  const char* name;   // the layout log's widget name
+};
+constexpr MenuTitle kMenus[] = {
+    {Menu::File, "File", "menu.file"}, {Menu::Edit, "Edit", "menu.edit"}, {Menu::View, "View", "menu.view"}};
+// Where a menu's groups begin.
+constexpr Action kSeparatedBefore[] = {
+    Action::Save,      Action::Screenshot,  Action::Quit,  Action::ResetCamera, Action::SideBySide,
+    Action::Wireframe, Action::SelectLight, Action::Panel, Action::Bigger,      Action::ExpandAll};
+
+// "Expand all sections" → "expand_all_sections", "Open..." → "open": the layout log's names.
+std::string markName(const char* label) {
+  std::string name;
+  for (const char* p = label; *p; ++p) {
+    if (*p == ' ')
+      name += '_';
+    else if (std::isalnum(static_cast<unsigned char>(*p)))
+      name += char(std::tolower(static_cast<unsigned char>(*p)));
+  }
+  return name;
+}
+
+// Where the next menu item will be drawn (a submenu's item: BeginMenu makes its popup the last
+// item when it is open).
+ScreenRect nextMenuItem() {
+  const ImVec2 at = ImGui::GetCursorScreenPos();
+  return {at.x, at.y, ImGui::GetContentRegionAvail().x, ImGui::GetFrameHeight()};
+}
 
 // Where the menu title `label` is about to be drawn in the menu bar: BeginMenu makes a popup
 // window the last item when it is open, so the rectangle is taken before.
@@ -58,71 +93,95 @@ void ViewerPanel::openAllSections(bool open) {
   openSections_.reset();
 }
 
+void ViewerPanel::menuItem(ViewerState& state, const Control& c) {
+  const std::string name = std::string("menu.") + markName(c.label);
+  const int lights = static_cast<int>(state.scene.lights.size());
+  switch (c.command) {
+    case Action::OpenRecent: {
+      const ScreenRect at = nextMenuItem();
+      if (ImGui::BeginMenu(tr(c.label), !state.recentFiles().empty())) {
+        recentMenu(state);
+        ImGui::EndMenu();
+      }
+      widgets_[name] = at;
+      return;
+    }
+    case Action::SelectLight:
+    case Action::SoloLight: {
+      // One item a light: "Light 2 (red)  2" or "Shift+2".
+      if (!ImGui::BeginMenu(tr(c.label), lights > 0)) return;
+      const bool solo = c.command == Action::SoloLight;
+      for (int i = 0; i < lights; ++i) {
+        char label[64], keys[24];
+        std::snprintf(label, sizeof label, tr("light %d"), i + 1);
+        std::snprintf(keys, sizeof keys, solo ? "Shift+%d" : "%d", i + 1);
+        const bool on = solo ? state.view.solo == i : state.selectedLight() == i;
+        if (ImGui::MenuItem(label, keys, on)) state.run(c.command, i);
+      }
+      ImGui::EndMenu();
+      return;
+    }
+    case Action::Undo:
+    case Action::Redo: {
+      // "Undo light 1": the menu names the step.
+      const UndoHistory& h = state.history();
+      const bool undo = c.command == Action::Undo, can = undo ? h.canUndo() : h.canRedo();
+      const std::string label = can ? std::string(tr(c.label)) + " " + (undo ? h.undoName() : h.redoName())
+                                    : std::string(tr(c.label));
+      if (ImGui::MenuItem(label.c_str(), c.input, false, can)) state.run(c.command);
+      break;
+    }
+    case Action::ExpandAll:
+    case Action::CollapseAll:
+      if (ImGui::MenuItem(tr(c.label), c.input)) openSections_ = c.command == Action::ExpandAll;
+      break;
+    default: {
+      const std::optional<bool> on = state.isOn(c.command);
+      if (ImGui::MenuItem(tr(c.label), c.input, on.value_or(false))) state.run(c.command);
+    }
+  }
+  mark(name);
+}
+
+void ViewerPanel::menuItems(ViewerState& state, Menu menu) {
+  for (const Control& c : kControls) {
+    if (c.menu != menu || !c.label) continue;
+    if (std::find(std::begin(kSeparatedBefore), std::end(kSeparatedBefore), c.command) !=
+        std::end(kSeparatedBefore))
+      ImGui::Separator();
+    if (c.command == Action::Bigger) {
+      char scale[48];
+      std::snprintf(scale, sizeof scale, tr("UI scale: %d %%"),
+                    static_cast<int>(std::lround(uiScale_ * 100)));
+      ImGui::TextDisabled("%s", scale);
+    }
+    menuItem(state, c);
+  }
+}
+
 void ViewerPanel::menuBar(ViewerState& state) {
   if (!ImGui::BeginMenuBar()) return;
-  using Kind = ViewerState::FileRequest::Kind;
-  ScreenRect title = nextMenuTitle(tr("File"));
-  if (ImGui::BeginMenu(tr("File"))) {
-    if (ImGui::MenuItem(tr("Open..."), "Ctrl+O")) state.requestFile({Kind::Browse, {}});
-    mark("menu.open");
-    const ScreenRect recent{ImGui::GetCursorScreenPos().x, ImGui::GetCursorScreenPos().y,
-                            ImGui::GetContentRegionAvail().x, ImGui::GetFrameHeight()};
-    if (ImGui::BeginMenu(tr("Open Recent"), !state.recentFiles().empty())) {
-      recentMenu(state);
+  for (const auto& [menu, title, name] : kMenus) {
+    const ScreenRect at = nextMenuTitle(tr(title));
+    if (ImGui::BeginMenu(tr(title))) {
+      // The open menu's own window: the tests check that nothing shows through it.
+      widgets_[std::string(name) + ".popup"] = {ImGui::GetWindowPos().x, ImGui::GetWindowPos().y,
+                                                ImGui::GetWindowSize().x, ImGui::GetWindowSize().y};
+      menuItems(state, menu);
+      if (menu == Menu::View) {
+        ImGui::Separator();
+        if (ImGui::BeginMenu(tr("Language"))) {
+          for (const LanguageInfo& l : kLanguages)
+            if (ImGui::MenuItem(l.name, nullptr, state.view.language == l.language))
+              setLanguage(state.view.language = l.language);
+          ImGui::EndMenu();
+        }
+        mark("menu.language");
+      }
       ImGui::EndMenu();
     }
-    widgets_["menu.recent"] = recent;
-    ImGui::Separator();
-    if (ImGui::MenuItem(tr("Save"), "Ctrl+S"))
-      state.requestFile({state.scenePath().empty() ? Kind::SaveAs : Kind::Save, {}});
-    if (ImGui::MenuItem(tr("Save As..."), "Ctrl+Shift+S")) state.requestFile({Kind::SaveAs, {}});
-    ImGui::Separator();
-    if (ImGui::MenuItem(tr("Screenshot"), "F12")) state.requestScreenshot();
-    ImGui::Separator();
-    if (ImGui::MenuItem(tr("Quit"), "Esc")) state.requestClose();
-    ImGui::EndMenu();
+    widgets_[name] = at;
   }
-  widgets_["menu.file"] = title;
-  title = nextMenuTitle(tr("Edit"));
-  if (ImGui::BeginMenu(tr("Edit"))) {
-    const UndoHistory& h = state.history();
-    const std::string undo = h.canUndo() ? std::string(tr("Undo")) + " " + h.undoName() : tr("Undo");
-    const std::string redo = h.canRedo() ? std::string(tr("Redo")) + " " + h.redoName() : tr("Redo");
-    if (ImGui::MenuItem(undo.c_str(), "Ctrl+Z", false, h.canUndo())) state.undo();
-    if (ImGui::MenuItem(redo.c_str(), "Ctrl+Shift+Z", false, h.canRedo())) state.redo();
-    ImGui::Separator();
-    if (ImGui::MenuItem(tr("Reset camera"), "R")) state.resetCamera();
-    if (ImGui::MenuItem(tr("Reset lights"), "Shift+R")) state.resetLights();
-    if (ImGui::MenuItem(tr("Reset all to defaults"))) {
-      state.resetAll();
-      state.nameChange(tr("reset all"));
-    }
-    ImGui::EndMenu();
-  }
-  widgets_["menu.edit"] = title;
-  title = nextMenuTitle(tr("View"));
-  if (ImGui::BeginMenu(tr("View"))) {
-    ViewOptions& v = state.view;
-    ImGui::MenuItem(tr("Panel"), "H", &v.panelVisible);
-    ImGui::MenuItem(tr("Wireframe"), "W", &v.wireframe);
-    ImGui::MenuItem(tr("Normals"), "N", &v.normals);
-    ImGui::MenuItem(tr("Light markers"), "L", &v.lightMarkers);
-    ImGui::MenuItem(tr("Normals as colours"), "V", &v.normalsView);
-    ImGui::MenuItem(tr("Animate lights"), nullptr, &v.animateLights);
-    ImGui::Separator();
-    char scale[48];
-    std::snprintf(scale, sizeof scale, tr("UI scale: %d %%"), static_cast<int>(std::lround(uiScale_ * 100)));
-    ImGui::TextDisabled("%s", scale);
-    if (ImGui::MenuItem(tr("Bigger"), "Ctrl+=")) state.requestUiScale(+1);
-    if (ImGui::MenuItem(tr("Smaller"), "Ctrl+-")) state.requestUiScale(-1);
-    if (ImGui::MenuItem(tr("Normal size"), "Ctrl+0")) state.requestUiScale(0);
-    ImGui::Separator();
-    if (ImGui::MenuItem(tr("Expand all sections"))) openSections_ = true;
-    mark("menu.expand_all");
-    if (ImGui::MenuItem(tr("Collapse all sections"))) openSections_ = false;
-    ImGui::EndMenu();
-  }
-  widgets_["menu.view"] = title;
   ImGui::EndMenuBar();
 }
 

@@ -95,15 +95,16 @@ void ViewerPanel::probeDetails(const ProbeDisplay& probe) {
   }
   ImGui::Separator();
   ImGui::Text(tr("emis+glob %s"), vec(r.lighting.emission + r.lighting.globalAmbient, "%5.3f").c_str());
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr("material emission + global ambient x material ambient"));
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("%s", tr("material emission + global ambient x material ambient"));
   ImGui::Text(tr("total     %s"), vec(r.lighting.total, "%5.3f").c_str());
   swatch("##total", r.lighting.total);
   if (!probe.visible) return;
   if (probe.normalsView) {
     const glm::dvec3 n = glm::round((r.normal * 0.5 + 0.5) * 255.0);
     ImGui::Text(tr("written   (%3d, %3d, %3d)"), probe.pixel[0], probe.pixel[1], probe.pixel[2]);
-    ImGui::TextWrapped(tr("normals view: the pixel shows N*0.5+0.5 = (%.0f, %.0f, %.0f), not the lighting"), n.x,
-                       n.y, n.z);
+    ImGui::TextWrapped(tr("normals view: the pixel shows N*0.5+0.5 = (%.0f, %.0f, %.0f), not the lighting"),
+                       n.x, n.y, n.z);
     return;
   }
   const glm::dvec3 perPixel = glm::round(glm::clamp(r.lighting.total, 0.0, 1.0) * 255.0);
@@ -116,11 +117,10 @@ void ViewerPanel::probeDetails(const ProbeDisplay& probe) {
     ImGui::Text(tr("vertices  (%3d, %3d, %3d) interpolated"), probe.expected[0], probe.expected[1],
                 probe.expected[2]);
     ImGui::PushStyleColor(ImGuiCol_Text, kNoticeColour);
-    ImGui::TextWrapped(
-        tr("Gouraud writes the colours lit at the triangle's three vertices, clamped and "
-           "interpolated, not the equation at this pixel: the per-pixel value is what Phong "
-           "would write here (%s apart)."),
-        trCount(worst, "%d step", "%d steps").c_str());
+    ImGui::TextWrapped(tr("Gouraud writes the colours lit at the triangle's three vertices, clamped and "
+                          "interpolated, not the equation at this pixel: the per-pixel value is what Phong "
+                          "would write here (%s apart)."),
+                       trCount(worst, "%d step", "%d steps").c_str());
     ImGui::PopStyleColor();
   } else {
     ImGui::PushStyleColor(ImGuiCol_Text, worst <= 1 ? kOkColour : kErrorColour);

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <utility>
 
+#include "app/controls.hpp"
 #include "app/data_paths.hpp"
 #include "app/messages.hpp"
 #include "app/panel_widgets.hpp"
@@ -86,11 +87,13 @@ void ViewerPanel::sceneSection(ViewerState& state, bool focusPath) {
   using Kind = ViewerState::FileRequest::Kind;
   if (ImGui::Button(tr("Open..."))) state.requestFile({Kind::Browse, {}});
   sameLineIfFits(buttonWidth(tr("Save")));
-  if (ImGui::Button(tr("Save"))) state.requestFile({state.scenePath().empty() ? Kind::SaveAs : Kind::Save, {}});
+  if (ImGui::Button(tr("Save")))
+    state.requestFile({state.scenePath().empty() ? Kind::SaveAs : Kind::Save, {}});
   sameLineIfFits(buttonWidth(tr("Save As...")));
   if (ImGui::Button(tr("Save As..."))) state.requestFile({Kind::SaveAs, {}});
-  sameLineIfFits(buttonWidth(tr("screenshot (F12)")));
-  if (ImGui::Button(tr("screenshot (F12)"))) state.requestScreenshot();
+  const std::string screenshot = withShortcut("screenshot", Action::Screenshot);
+  sameLineIfFits(buttonWidth(screenshot.c_str()));
+  if (ImGui::Button(screenshot.c_str())) state.requestScreenshot();
   if (!fileMessage_.empty()) {
     ImGui::PushStyleColor(ImGuiCol_Text, fileFailed_ ? kErrorColour : kOkColour);
     ImGui::TextWrapped("%s", fileMessage_.c_str());

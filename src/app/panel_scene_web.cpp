@@ -8,8 +8,8 @@
 #include <utility>
 
 #include "app/data_paths.hpp"
-#include "app/page_options.hpp"
 #include "app/messages.hpp"
+#include "app/page_options.hpp"
 #include "app/panel_widgets.hpp"
 #include "app/viewer_panel.hpp"
 #include "core/scene_json.hpp"

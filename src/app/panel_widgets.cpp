@@ -140,7 +140,7 @@ bool commitTyped(ImGuiID id, const std::string& field, const std::string& typed,
   else
     message = acceptEdit(field, rule, candidate, value);
   if (message) {
-    refusal = {id, *message};
+    refusal = {id, panelRefusal(rule, text, formatValue(value))};
     return false;
   }
   if (refusal.id == id) refusal = {};
@@ -190,8 +190,9 @@ bool slider(const char* text, const std::string& field, double& value, double lo
   if (ImGui::IsItemActivated() && ImGui::GetIO().KeyCtrl) startTyping(id, formatted(format, value));
   ImGui::SameLine(0, style.ItemInnerSpacing.x);
   // A typed value is kept exactly; the box shows it rounded, its tooltip in full.
-  const std::string note =
-      roundToDecimals(value, decimalsOf(format)) != value ? std::string(tr("exactly")) + " " + formatValue(value) + "\n" : "";
+  const std::string note = roundToDecimals(value, decimalsOf(format)) != value
+                               ? std::string(tr("exactly")) + " " + formatValue(value) + "\n"
+                               : "";
   if (auto typed = entry("##value", formatted(format, value), box, ImGuiInputTextFlags_CharsScientific, note))
     edited = commitTyped(id, field, *typed, format, rule, value) || edited;
   record("value:" + field);
@@ -239,7 +240,7 @@ bool subdivisionsSlider(const char* text, int& subdivisions) {
     else
       candidate = static_cast<int>(parsed), message = acceptSubdivisionsEdit(candidate, subdivisions);
     if (message) {
-      refusal = {id, *message};
+      refusal = {id, panelSubdivisionsRefusal(t, subdivisions)};
     } else {
       if (refusal.id == id) refusal = {};
       edited = edited || candidate != subdivisions;
@@ -275,7 +276,8 @@ bool drag(const char* text, const std::string& field, double& value, double spee
     if ((ImGui::IsItemActivated() && ImGui::GetIO().KeyCtrl) ||
         (ImGui::IsItemHovered() && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)))
       startTyping(id, trimmed(formatted(format, value), suffixOf(format)));
-    if (ImGui::IsItemHovered() && !ImGui::IsItemActive()) ImGui::SetTooltip("%s", tr("drag, or double-click to type"));
+    if (ImGui::IsItemHovered() && !ImGui::IsItemActive())
+      ImGui::SetTooltip("%s", tr("drag, or double-click to type"));
   }
   label(text);
   showRefusal(id, width);
@@ -316,7 +318,8 @@ bool colour(const char* text, const std::string& field, Colour& c, ViewerState&)
           (ImGui::IsItemHovered() && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)))
         startTyping(componentId, formatted("%.3f", c[k]));
       if (ImGui::IsItemHovered() && !ImGui::IsItemActive())
-        ImGui::SetTooltip("%s: %s", tr(kComponents[k]), tr("drag, or double-click to type (0 and up, above 1 allowed)"));
+        ImGui::SetTooltip("%s: %s", tr(kComponents[k]),
+                          tr("drag, or double-click to type (0 and up, above 1 allowed)"));
     }
     ImGui::SameLine(0, style.ItemInnerSpacing.x);
     ImGui::PopID();
@@ -371,6 +374,8 @@ bool shadingCombo(const char* label, Shading& shading) {
   return changed;
 }
 
+void forgetRefusals() { refusal = {}; }
+
 void refuse(const std::string& message) {
   ImGui::PushStyleColor(ImGuiCol_Text, kErrorColour);
   ImGui::TextWrapped("%s", message.c_str());
@@ -386,13 +391,14 @@ float buttonWidth(const char* text) {
   return ImGui::CalcTextSize(text, nullptr, true).x + 2 * ImGui::GetStyle().FramePadding.x;
 }
 
-void help(const char* text) {
+void help(const char* english) {
+  const char* text = tr(english);  // looked up even when not hovered: a missing entry is noticed
   sameLineIfFits(ImGui::CalcTextSize("(?)").x);
   ImGui::TextDisabled("(?)");
   if (ImGui::IsItemHovered()) {
     ImGui::BeginTooltip();
     ImGui::PushTextWrapPos(ImGui::GetFontSize() * 30.0f);
-    ImGui::TextUnformatted(tr(text));
+    ImGui::TextUnformatted(text);
     ImGui::PopTextWrapPos();
     ImGui::EndTooltip();
   }

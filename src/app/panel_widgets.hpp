@@ -39,6 +39,8 @@ void languageCombo(Language& language);
 // Shows `message` under the last widget as the refusal of a value edited there (drags that would
 // break a rule together, such as three zero attenuation coefficients).
 void refuse(const std::string& message);
+// Drops the refusal shown under a widget (the scene it was about was replaced).
+void forgetRefusals();
 
 // A "(?)" after the last item with `text` as its tooltip (on the next line when it does not fit).
 void help(const char* text);

@@ -10,11 +10,13 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec4.hpp>
 
+#include "app/messages.hpp"
+
 namespace eggshade {
 namespace {
 
 const char* lookName(const EggLook& look) {
-  return look.reference ? "Reference (Phong, N = 1024)" : displayName(look.shading);
+  return look.reference ? tr("Reference (Phong, N = 1024)") : tr(displayName(look.shading));
 }
 
 ImU32 lightColour(const Light& light) {
@@ -104,14 +106,15 @@ void legend(ImDrawList* draw, const ViewRegion& region, double sx, double sy, fl
   // (its width depends on the font and the UI scale): they stay beside the egg, not over it.
   const float right = float((v.x + v.width) * sx) - 8 * scale;
   char heading[64];
-  std::snprintf(heading, sizeof heading, "|left - right|\nsteps, gain x%d", region.gain);
+  std::snprintf(heading, sizeof heading, tr("|left - right|\nsteps, gain x%d"), region.gain);
   const ImVec2 headingSize = ImGui::CalcTextSize(heading);
   label(draw, ImVec2(right - headingSize.x, y - headingSize.y - 12 * scale), heading, 4 * scale);
   if (!stats) return;
-  char lines[160];
+  char lines[240];
   std::snprintf(lines, sizeof lines,
-                "mean %.2f  max %d steps\nover 4: %.1f %%  over 16: %.1f %%\nof %zu egg pixels", stats->mean,
-                stats->max, 100 * stats->shareOver4, 100 * stats->shareOver16, stats->eggPixels);
+                tr("mean %.2f  max %s\nover 4: %.1f %%  over 16: %.1f %%\nof %zu egg pixels"), stats->mean,
+                trCount(stats->max, "%d step", "%d steps").c_str(), 100 * stats->shareOver4,
+                100 * stats->shareOver16, stats->eggPixels);
   label(draw, ImVec2(right - ImGui::CalcTextSize(lines).x, y + barHeight + 12 * scale), lines, 4 * scale);
 }
 

@@ -19,4 +19,12 @@ std::optional<std::string> acceptSubdivisionsEdit(int& subdivisions, int previou
 std::optional<std::string> acceptAttenuationEdit(const std::string& field, Attenuation& attenuation,
                                                  const Attenuation& previous);
 
+// What the panel says under a widget that refused a typed value, in the interface's language
+// (app/messages.hpp): what was not taken, what to type instead and what stays, without the file
+// format's field names ("300 is not taken: type a number from 0 to 128; 20 stays").
+std::string panelRefusal(const NumberRule& rule, const std::string& typed, const std::string& kept);
+std::string panelSubdivisionsRefusal(const std::string& typed, int kept);
+// Three attenuation coefficients that may not be (all zero, or all tiny).
+std::string panelAttenuationRefusal();
+
 }  // namespace eggshade

@@ -118,7 +118,8 @@ void Viewer::applyUiScaleRequest() {
     panel_->setMonospaceFont(imguiPlatform_->monospaceFont());
     config_.writeUiScale(scale);
   }
-  state_.toasts.post(std::string(tr("UI scale")) + " " + std::to_string(static_cast<int>(scale * 100 + 0.5f)) + " %");
+  state_.toasts.post(std::string(tr("UI scale")) + " " +
+                     std::to_string(static_cast<int>(scale * 100 + 0.5f)) + " %");
   settle_ = kSettleFrames;  // ImGui lays the windows out again at the new size
 }
 

@@ -62,72 +62,72 @@ void ViewerState::onDialogKey(const KeyEvent& e) {
     answerUnsavedDialog(DialogAnswer::Discard);
 }
 
-void ViewerState::run(Command command, int light) {
+void ViewerState::run(Action action, int light) {
   using Kind = FileRequest::Kind;
-  switch (command) {
-    case Command::None:
-    case Command::OpenRecent:  // the menus' lists: the panel opens the chosen entry itself
-    case Command::ExpandAll:
-    case Command::CollapseAll: break;
-    case Command::Open: fileRequest_ = FileRequest{Kind::Browse, {}}; break;
-    case Command::Save: fileRequest_ = FileRequest{scenePath_.empty() ? Kind::SaveAs : Kind::Save, {}}; break;
-    case Command::SaveAs: fileRequest_ = FileRequest{Kind::SaveAs, {}}; break;
-    case Command::Screenshot: requestScreenshot(); break;
-    case Command::Quit: requestClose(); break;
-    case Command::Undo: undo(); break;
-    case Command::Redo: redo(); break;
-    case Command::ResetCamera: resetCamera(); break;
-    case Command::ResetLights: resetLights(); break;
-    case Command::ResetAll:
+  switch (action) {
+    case Action::None:
+    case Action::OpenRecent:  // the menus' lists: the panel opens the chosen entry itself
+    case Action::ExpandAll:
+    case Action::CollapseAll: break;
+    case Action::Open: fileRequest_ = FileRequest{Kind::Browse, {}}; break;
+    case Action::Save: fileRequest_ = FileRequest{scenePath_.empty() ? Kind::SaveAs : Kind::Save, {}}; break;
+    case Action::SaveAs: fileRequest_ = FileRequest{Kind::SaveAs, {}}; break;
+    case Action::Screenshot: requestScreenshot(); break;
+    case Action::Quit: requestClose(); break;
+    case Action::Undo: undo(); break;
+    case Action::Redo: redo(); break;
+    case Action::ResetCamera: resetCamera(); break;
+    case Action::ResetLights: resetLights(); break;
+    case Action::ResetAll:
       resetAll();
       nameChange(tr("reset all"));
       break;
-    case Command::Panel:
+    case Action::Panel:
       // H opens a folded panel; otherwise it hides or shows it.
       if (panelMode() == PanelMode::Bar)
         expandPanel();
       else
         view.panelVisible = !view.panelVisible;
       break;
-    case Command::Gouraud: setShading(Shading::Gouraud); break;
-    case Command::Phong: setShading(Shading::Phong); break;
-    case Command::Flat: setShading(Shading::Flat); break;
-    case Command::NextTerms: cycleTerms(); break;
-    case Command::SideBySide: toggleLayout(Layout::Side); break;
-    case Command::Difference: toggleLayout(Layout::Difference); break;
-    case Command::Wireframe: view.wireframe = !view.wireframe; break;
-    case Command::Normals: view.normals = !view.normals; break;
-    case Command::LightMarkers: view.lightMarkers = !view.lightMarkers; break;
-    case Command::NormalsView: view.normalsView = !view.normalsView; break;
-    case Command::AnimateLights: view.animateLights = !view.animateLights; break;
-    case Command::SelectLight: selectLight(light); break;
-    case Command::SoloLight:
+    case Action::Gouraud: setShading(Shading::Gouraud); break;
+    case Action::Phong: setShading(Shading::Phong); break;
+    case Action::Flat: setShading(Shading::Flat); break;
+    case Action::NextTerms: cycleTerms(); break;
+    case Action::SideBySide: toggleLayout(Layout::Side); break;
+    case Action::Difference: toggleLayout(Layout::Difference); break;
+    case Action::Wireframe: view.wireframe = !view.wireframe; break;
+    case Action::Normals: view.normals = !view.normals; break;
+    case Action::LightMarkers: view.lightMarkers = !view.lightMarkers; break;
+    case Action::NormalsView: view.normalsView = !view.normalsView; break;
+    case Action::AnimateLights: view.animateLights = !view.animateLights; break;
+    case Action::SelectLight: selectLight(light); break;
+    case Action::SoloLight:
       if (light >= 0 && light < static_cast<int>(scene.lights.size())) toggleSolo(light);
       break;
-    case Command::FocusPath:
+    case Action::FocusPath:
       view.panelVisible = true;
       expandPanel();
       openFocusRequested_ = true;
       break;
-    case Command::Bigger: requestUiScale(+1); break;
-    case Command::Smaller: requestUiScale(-1); break;
-    case Command::NormalSize: requestUiScale(0); break;
+    case Action::Bigger: requestUiScale(+1); break;
+    case Action::Smaller: requestUiScale(-1); break;
+    case Action::NormalSize: requestUiScale(0); break;
   }
 }
 
-std::optional<bool> ViewerState::isOn(Command command) const {
-  switch (command) {
-    case Command::Panel: return view.panelVisible;
-    case Command::Gouraud: return !comparing() && scene.shading == Shading::Gouraud;
-    case Command::Phong: return !comparing() && scene.shading == Shading::Phong;
-    case Command::Flat: return !comparing() && scene.shading == Shading::Flat;
-    case Command::SideBySide: return view.layout == Layout::Side;
-    case Command::Difference: return view.layout == Layout::Difference;
-    case Command::Wireframe: return view.wireframe;
-    case Command::Normals: return view.normals;
-    case Command::LightMarkers: return view.lightMarkers;
-    case Command::NormalsView: return view.normalsView;
-    case Command::AnimateLights: return view.animateLights;
+std::optional<bool> ViewerState::isOn(Action action) const {
+  switch (action) {
+    case Action::Panel: return view.panelVisible;
+    case Action::Gouraud: return !comparing() && scene.shading == Shading::Gouraud;
+    case Action::Phong: return !comparing() && scene.shading == Shading::Phong;
+    case Action::Flat: return !comparing() && scene.shading == Shading::Flat;
+    case Action::SideBySide: return view.layout == Layout::Side;
+    case Action::Difference: return view.layout == Layout::Difference;
+    case Action::Wireframe: return view.wireframe;
+    case Action::Normals: return view.normals;
+    case Action::LightMarkers: return view.lightMarkers;
+    case Action::NormalsView: return view.normalsView;
+    case Action::AnimateLights: return view.animateLights;
     default: return std::nullopt;
   }
 }

@@ -10,7 +10,6 @@
 
 #include "app/controls.hpp"
 #include "app/messages.hpp"
-#include "app/messages.hpp"
 #include "app/panel_widgets.hpp"
 #include "app/viewer_presets.hpp"
 #include "core/egg.hpp"
@@ -28,6 +27,13 @@ ScreenRect currentWindowRect() {
 
 void ViewerPanel::build(ViewerState& state, const PanelStats& stats, const ProbeDisplay& probe) {
   setLanguage(state.view.language);  // what tr() answers in, for this frame's panel and toasts
+  if (state.lesson() != refusalsLesson_ || state.scenePath() != refusalsPath_) {
+    // "got 5000; kept 20" is about a scene that is gone once a lesson or a file replaced it.
+    forgetRefusals();
+    attenuationRefusal_.clear();
+    refusalsLesson_ = state.lesson();
+    refusalsPath_ = state.scenePath();
+  }
   lastProbeRect_ = probeRect_;
   panelRect_.reset();
   probeRect_.reset();
@@ -48,7 +54,7 @@ void ViewerPanel::build(ViewerState& state, const PanelStats& stats, const Probe
     panelRect_ = currentWindowRect();
     if (ImGui::ArrowButton("open the panel", ImGuiDir_Right)) state.expandPanel();
     mark("panel.bar");
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr("the panel (H)"));
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", withShortcut("the panel", Action::Panel).c_str());
     if (ImGui::IsWindowHovered() && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) state.expandPanel();
     ImGui::End();
     probeWindow(state, probe);
@@ -125,13 +131,15 @@ void ViewerPanel::shadingSection(ViewerState& state) {
     termNames[k] = tr(kTermChoices[k].name);
     if (kTermChoices[k].mask == state.view.terms) termIndex = int(k);
   }
-  if (ImGui::Combo(trId("terms (T)").c_str(), &termIndex, termNames, int(std::size(termNames))))
+  if (ImGui::Combo((withShortcut("terms", Action::NextTerms) + "###terms").c_str(), &termIndex, termNames,
+                   int(std::size(termNames))))
     state.view.terms = kTermChoices[termIndex].mask;
   help(
       "Which part of the equation is drawn, summed over the lights, in every shading mode: ambient "
       "(with emission and the global ambient), diffuse or specular. The three add up to all. A view "
       "option: not saved in the scene.");
-  ImGui::Checkbox(trId("normals as colours (V)").c_str(), &state.view.normalsView);
+  ImGui::Checkbox((withShortcut("normals as colours", Action::NormalsView) + "###normals view").c_str(),
+                  &state.view.normalsView);
   help(
       "Replaces the lighting by the shading normal as a colour, RGB = N*0.5+0.5 (+x red, +y green, "
       "+z blue): a wrong normal at a pole or along the seam shows as a jump in hue.");
@@ -145,10 +153,12 @@ void ViewerPanel::shadingSection(ViewerState& state) {
   help(
       "The (u,v) square split into N x N steps; the mesh is rebuilt at once. Even, 4 to 2048 "
       "(click the number to type one, Enter applies it).");
-  ImGui::Checkbox(trId("wireframe (W)").c_str(), &state.view.wireframe);
+  ImGui::Checkbox((withShortcut("wireframe", Action::Wireframe) + "###wireframe").c_str(),
+                  &state.view.wireframe);
   ImGui::SameLine();
-  ImGui::Checkbox(trId("normals (N)").c_str(), &state.view.normals);
-  ImGui::Checkbox(trId("light markers (L)").c_str(), &state.view.lightMarkers);
+  ImGui::Checkbox((withShortcut("normals", Action::Normals) + "###normals").c_str(), &state.view.normals);
+  ImGui::Checkbox((withShortcut("light markers", Action::LightMarkers) + "###light markers").c_str(),
+                  &state.view.lightMarkers);
   sameLineIfFits(ImGui::GetFrameHeight() + ImGui::CalcTextSize(tr("animate lights")).x +
                  4 * ImGui::GetStyle().ItemInnerSpacing.x);
   ImGui::Checkbox(trId("animate lights").c_str(), &state.view.animateLights);
@@ -217,7 +227,7 @@ void ViewerPanel::cameraSection(ViewerState& state) {
   slider("distance##camera", "camera.distance", c.distance, rules::kCameraDistance.min,
          rules::kCameraDistance.max, "%.2f", rules::kCameraDistance, state, ImGuiSliderFlags_Logarithmic);
   slider("fov", "camera.fov", c.fov, rules::kFov.min, rules::kFov.max, "%.1f°", rules::kFov, state);
-  if (ImGui::Button(tr("reset camera (R)"))) state.resetCamera();
+  if (ImGui::Button(withShortcut("reset camera", Action::ResetCamera).c_str())) state.resetCamera();
 }
 
 void ViewerPanel::statsSection(const PanelStats& stats) {
@@ -238,15 +248,18 @@ void ViewerPanel::controlsSection() {
     ImGui::TableSetupColumn("input", ImGuiTableColumnFlags_WidthFixed);
     ImGui::TableSetupColumn("action", ImGuiTableColumnFlags_WidthStretch);
     for (const Control& c : kControls) {
+      if (!c.input) continue;  // a menu's item only
       ImGui::TableNextRow();
       ImGui::TableSetColumnIndex(0);
-      ImGui::TextUnformatted(c.input);
+      // Keys are keys in every language; the mouse's gestures are words.
+      ImGui::TextUnformatted(c.command == Action::None ? tr(c.input) : c.input);
       ImGui::TableSetColumnIndex(1);
-      ImGui::TextWrapped("%s", c.action);
+      ImGui::TextWrapped("%s", tr(c.action));
     }
     ImGui::EndTable();
   }
-  ImGui::TextWrapped("%s", tr("Click a slider's number (or Ctrl+click the slider) to type a value; Enter applies it."));
+  ImGui::TextWrapped(
+      "%s", tr("Click a slider's number (or Ctrl+click the slider) to type a value; Enter applies it."));
 }
 
 }  // namespace eggshade

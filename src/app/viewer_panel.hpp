@@ -100,6 +100,9 @@ class ViewerPanel {
   void recentMenu(ViewerState& state);
   // panel_menu.cpp, panel_dialogs.cpp, panel_toasts.cpp.
   void menuBar(ViewerState& state);
+  // The items of menu `menu` from the controls table (app/controls.hpp), each with its shortcut.
+  void menuItems(ViewerState& state, Menu menu);
+  void menuItem(ViewerState& state, const Control& control);
   void unsavedDialog(ViewerState& state);
   void toasts(const ViewerState& state);
   void lightRigCombo(ViewerState& state);
@@ -127,6 +130,10 @@ class ViewerPanel {
   std::map<std::string, double> overflow_;
   float resizeBy_ = 1;  // the UI scale changed by this factor: the windows follow once
   float lastPanelWidth_ = 0;
+  // The lesson and the file the widgets' refusals were said about: a new scene drops them.
+  int refusalsLesson_ = -1;
+  std::string refusalsPath_;
+  std::string attenuationRefusal_;  // the Lights section's (three coefficients at once)
   std::optional<ScreenRect> lastProbeRect_;
   std::optional<bool> openSections_;
   ImFont* monospace_ = nullptr;

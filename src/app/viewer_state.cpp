@@ -203,7 +203,7 @@ void ViewerState::onKey(const KeyEvent& e, bool captured) {
   if (dialog_) return onDialogKey(e);  // the dialog takes every key until it is answered
   // Esc reaches here only when nothing was open for the loop to close: it does nothing (it
   // never quits; Ctrl+Q does). Every other key is the controls table's (app/controls.hpp).
-  if (const std::optional<KeyCommand> k = commandForKey(e)) run(k->command, k->light);
+  if (const std::optional<KeyAction> k = actionForKey(e)) run(k->command, k->light);
 }
 
 void ViewerState::selectLight(int index) {

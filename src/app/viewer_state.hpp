@@ -161,9 +161,9 @@ class ViewerState {
   // --- commands ------------------------------------------------------------------------------
   // What a key or a menu item does (app/controls.hpp's table); `light` for SelectLight and
   // SoloLight (0-based; one the scene lacks does nothing).
-  void run(Command command, int light = -1);
+  void run(Action action, int light = -1);
   // Whether a command's toggle is on (the menus' check marks); nullopt for a plain command.
-  std::optional<bool> isOn(Command command) const;
+  std::optional<bool> isOn(Action action) const;
   void resetCamera();
   void resetLights();  // Shift+R: the report's red and blue lights
   void resetAll();     // the built-in default scene and view; the file name stays
@@ -277,7 +277,7 @@ class ViewerState {
 
  private:
   enum class Drag { None, Orbit, Light, Divider, Ignored };
-  void onDialogKey(const KeyEvent& e);   // while the unsaved-changes dialog is open
+  void onDialogKey(const KeyEvent& e);  // while the unsaved-changes dialog is open
   void perform(const PendingAction& action);
   void afterHistoryJump(const Scene& scene);
   Drag drag_ = Drag::None;

@@ -76,7 +76,8 @@ void ImGuiTestEngineHook_ItemInfo(ImGuiContext* context, ImGuiID id, const char*
   const auto rect = c.rects.find(id);
   if (!label || rect == c.rects.end()) return;
   eggshade::Item item;
-  item.label = std::string(label, ImGui::FindRenderedTextEnd(label));  // "Cieniowanie###Shading": the shown part
+  item.label =
+      std::string(label, ImGui::FindRenderedTextEnd(label));  // "Cieniowanie###Shading": the shown part
   const ImGuiWindow* window = context->CurrentWindow;
   item.window = window ? window->Name : "";
   item.rect = rect->second;

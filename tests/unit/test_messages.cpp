@@ -17,7 +17,8 @@ namespace {
 std::vector<std::string> conversions(const std::string& format) {
   static const std::regex conversion(R"(%[-+ #0]*\d*(?:\.\d+)?(?:z|l|ll|h)?[a-zA-Z%])");
   std::vector<std::string> found;
-  for (auto it = std::sregex_iterator(format.begin(), format.end(), conversion); it != std::sregex_iterator(); ++it)
+  for (auto it = std::sregex_iterator(format.begin(), format.end(), conversion); it != std::sregex_iterator();
+       ++it)
     found.push_back(it->str());
   return found;
 }
@@ -57,7 +58,8 @@ TEST_F(Messages, EveryPolishEntryIsComplete) {
     ASSERT_NE(t.polish, nullptr);
     EXPECT_FALSE(std::string(t.polish).empty());
     EXPECT_EQ(conversions(t.english), conversions(t.polish)) << t.polish;
-    for (long p : codePoints(t.polish)) EXPECT_TRUE(inPanelFont(p)) << "U+" << std::hex << p << " in " << t.polish;
+    for (long p : codePoints(t.polish))
+      EXPECT_TRUE(inPanelFont(p)) << "U+" << std::hex << p << " in " << t.polish;
   }
   for (const PluralTranslation& p : polishPlurals())
     for (const char* form : {p.one, p.few, p.many}) {
@@ -97,9 +99,9 @@ TEST_F(Messages, CountsInPolishPluralForms) {
   EXPECT_EQ(trCount(1, "%d step", "%d steps"), "1 step");
   EXPECT_EQ(trCount(2, "%d step", "%d steps"), "2 steps");
   setLanguage(Language::Polish);
-  const std::pair<int, const char*> expected[] = {{0, "0 kroków"},   {1, "1 krok"},     {2, "2 kroki"},
-                                                  {4, "4 kroki"},    {5, "5 kroków"},   {12, "12 kroków"},
-                                                  {14, "14 kroków"}, {22, "22 kroki"},  {25, "25 kroków"},
+  const std::pair<int, const char*> expected[] = {{0, "0 kroków"},    {1, "1 krok"},      {2, "2 kroki"},
+                                                  {4, "4 kroki"},     {5, "5 kroków"},    {12, "12 kroków"},
+                                                  {14, "14 kroków"},  {22, "22 kroki"},   {25, "25 kroków"},
                                                   {104, "104 kroki"}, {112, "112 kroków"}};
   for (const auto& [count, text] : expected) EXPECT_EQ(trCount(count, "%d step", "%d steps"), text);
 }

@@ -275,11 +275,12 @@ wait_toast() {
 }
 
 quit_viewer() {
-  # With unsaved changes Esc opens the unsaved-changes dialog, whose D quits without saving.
-  key Escape
+  # With unsaved changes Ctrl+Q opens the unsaved-changes dialog, whose D quits without saving.
+  # (Esc never quits: README "Esc and quitting".)
+  key ctrl+q
   local deadline=$((SECONDS + TIMEOUT))
   while kill -0 "$PID" 2>/dev/null; do
-    [ $SECONDS -gt $deadline ] && fail "Esc did not close the viewer"
+    [ $SECONDS -gt $deadline ] && fail "Ctrl+Q did not close the viewer"
     sleep 0.3
     if where dialog >/dev/null 2>&1 && kill -0 "$PID" 2>/dev/null; then key d; fi
   done
@@ -807,9 +808,9 @@ case_escape_popups() {
   "$CHECK" same "$start" "$closed" $SCENE 0 || fail "closing the combo changed the scene"
   # A menu open: the same.
   point_widget menu.view click
-  wait_widget menu.expand_all >/dev/null
+  wait_widget menu.expand_all_sections >/dev/null
   key Escape
-  wait_widget_gone menu.expand_all
+  wait_widget_gone menu.expand_all_sections
   sleep 0.5
   kill -0 "$PID" 2>/dev/null || fail "Esc with a menu open quit the viewer"
   # A text edit (the path field, O): Esc ends the edit first.
@@ -818,8 +819,11 @@ case_escape_popups() {
   key Escape
   sleep 1
   kill -0 "$PID" 2>/dev/null || fail "Esc in a text field quit the viewer"
-  # Nothing open and nothing unsaved: Esc quits at once.
+  # Nothing open: Esc does nothing; Ctrl+Q (nothing unsaved) quits at once.
   key Escape
+  sleep 1
+  kill -0 "$PID" 2>/dev/null || fail "Esc with nothing open quit the viewer"
+  key ctrl+q
   wait_exit
 }
 
@@ -832,11 +836,11 @@ case_unsaved_dialog() {
   key h  # the panel hidden: the dialog must show anyway
   hidden=$(wait_changed "$edited" 0.1 "$PANEL") || fail "H did not hide the panel"
   where panel >/dev/null && fail "the viewer says it still shows the panel"
-  key Escape
+  key ctrl+q
   # (wait_differ: a modal dialog dims the whole window, so the background is nowhere to be seen)
-  dialog=$(wait_differ "$hidden" 0.01 "0 0 $WIDTH $HEIGHT") || fail "Esc with unsaved changes showed nothing"
+  dialog=$(wait_differ "$hidden" 0.01 "0 0 $WIDTH $HEIGHT") || fail "Ctrl+Q with unsaved changes showed nothing"
   where dialog >/dev/null || fail "the viewer says it shows no dialog"
-  kill -0 "$PID" 2>/dev/null || fail "Esc with unsaved changes quit the viewer"
+  kill -0 "$PID" 2>/dev/null || fail "Ctrl+Q with unsaved changes quit the viewer"
   # Esc again is the dialog's Cancel: the dialog goes, the viewer stays, the scene is still unsaved.
   key Escape
   cancelled=$(wait_changed "$dialog" 0.01 "0 0 $WIDTH $HEIGHT") || fail "Esc did not close the dialog"
@@ -927,7 +931,7 @@ case_recent_elsewhere() {
   CWD=$WORK/cwd/b start_viewer
   local start=$STABLE
   point_widget menu.file click
-  point_widget menu.recent
+  point_widget menu.open_recent
   point_widget recent.0 click
   wait_title "eggshade - green.json"
   wait_changed "$start" 0.01 >/dev/null || fail "opening the recent file did not change the egg"
@@ -947,8 +951,8 @@ no_text_cut() {
 # a solo banner.
 show_everything() {
   point_widget menu.view click
-  point_widget menu.expand_all click
-  wait_widget_gone menu.expand_all
+  point_widget menu.expand_all_sections click
+  wait_widget_gone menu.expand_all_sections
   # The egg is framed beside the panel: where it is now, not where it was when the viewer started.
   wait_settled || fail "unstable after Expand all"
   read_layout

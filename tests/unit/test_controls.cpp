@@ -1,0 +1,100 @@
+// The controls table (src/app/controls.hpp) drives the keys, the menus, --help and the README: every
+// keyboard command is in a menu, the keys find their commands, and the README's table is the table.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <iterator>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include "app/controls.hpp"
+
+namespace eggshade {
+namespace {
+
+KeyEvent character(char c, bool ctrl = false, bool shift = false) {
+  KeyEvent e;
+  e.key = Key::Character;
+  e.character = c;
+  e.mods.ctrl = ctrl;
+  e.mods.shift = shift;
+  return e;
+}
+
+TEST(Controls, EveryKeyboardCommandIsInAMenuWithItsShortcut) {
+  std::set<Action> seen;
+  for (const Control& c : kControls) {
+    SCOPED_TRACE(c.action);
+    const bool keyed = c.keys[0].key != Key::Other;
+    if (c.command == Action::None) {
+      EXPECT_FALSE(keyed);
+      EXPECT_NE(c.input, nullptr);
+      continue;
+    }
+    EXPECT_TRUE(seen.insert(c.command).second) << "a command listed twice";
+    EXPECT_NE(c.menu, Menu::None);
+    EXPECT_NE(c.label, nullptr);
+    EXPECT_EQ(keyed, c.input != nullptr) << "a keyed command shows its keys; one without keys shows none";
+  }
+}
+
+TEST(Controls, KeysFindTheirCommands) {
+  const auto command = [](const KeyEvent& e) {
+    const std::optional<KeyAction> k = actionForKey(e);
+    return k ? k->command : Action::None;
+  };
+  EXPECT_EQ(command(character('g')), Action::Gouraud);
+  EXPECT_EQ(command(character('t')), Action::NextTerms);
+  EXPECT_EQ(command(character('r')), Action::ResetCamera);
+  EXPECT_EQ(command(character('r', false, true)), Action::ResetLights);
+  EXPECT_EQ(command(character('s', true)), Action::Save);
+  EXPECT_EQ(command(character('s', true, true)), Action::SaveAs);
+  EXPECT_EQ(command(character('z', true, true)), Action::Redo);
+  EXPECT_EQ(command(character('y', true)), Action::Redo);
+  EXPECT_EQ(command(character('q', true)), Action::Quit);
+  EXPECT_EQ(command(character('q')), Action::None);  // Q alone does not quit
+  EXPECT_EQ(command(character('+', true)), Action::Bigger);
+  KeyEvent f12;
+  f12.key = Key::F12;
+  EXPECT_EQ(command(f12), Action::Screenshot);
+  KeyEvent escape;
+  escape.key = Key::Escape;
+  EXPECT_EQ(command(escape), Action::None);  // Esc closes popups (the loop's), never quits
+  const std::optional<KeyAction> solo = actionForKey(character('3', false, true));
+  ASSERT_TRUE(solo);
+  EXPECT_EQ(solo->command, Action::SoloLight);
+  EXPECT_EQ(solo->light, 2);
+  EXPECT_FALSE(actionForKey(character('9')));
+  // Held down: undo goes on stepping, a toggle does not flicker.
+  KeyEvent held = character('z', true);
+  held.repeat = true;
+  EXPECT_TRUE(actionForKey(held));
+  held = character('w');
+  held.repeat = true;
+  EXPECT_FALSE(actionForKey(held));
+}
+
+TEST(Controls, HelpFitsEightyColumns) {
+  std::istringstream text(controlsText(80));
+  int lines = 0;
+  for (std::string line; std::getline(text, line); ++lines) {
+    std::size_t columns = 0;
+    for (char c : line) columns += (c & 0xC0) != 0x80;
+    EXPECT_LE(columns, 80u) << line;
+  }
+  EXPECT_GE(lines, int(std::size(kControls)) - 8);
+}
+
+TEST(Controls, TheReadmesKeyTableIsTheTable) {
+  std::ifstream in(EGGSHADE_README);
+  ASSERT_TRUE(in) << EGGSHADE_README;
+  const std::string readme((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string table = controlsMarkdown();
+  EXPECT_NE(readme.find(table), std::string::npos)
+      << "README.md's key table differs from src/app/controls.hpp; it should read:\n"
+      << table;
+}
+
+}  // namespace
+}  // namespace eggshade
