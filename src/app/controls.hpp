@@ -112,7 +112,7 @@ inline constexpr Control kControls[] = {
      Menu::File,
      "Quit",
      {{Key::Character, 'q', true}}},
-    {"Esc", "close the innermost popup, menu, edit, dialog or toast (never quits)"},
+    {"Esc", "close the innermost popup, menu, text edit, dialog or toast; never quits"},
     {"Ctrl+Z", "undo", Action::Undo, Menu::Edit, "Undo", {{Key::Character, 'z', true}}, true},
     {"Ctrl+Shift+Z, Ctrl+Y",
      "redo",

@@ -394,9 +394,9 @@ const std::vector<Translation>& polishTranslations() {
       {"screenshot (eggshade-DATE-TIME.png in the working directory)",
        "zrzut ekranu (eggshade-DATA-CZAS.png w katalogu roboczym)"},
       {"quit (asking first about unsaved changes)", "zakończ (najpierw pyta o niezapisane zmiany)"},
-      {"close the innermost popup, menu, edit, dialog or toast (never quits)",
-       "zamyka najbardziej wewnętrzne okienko, menu, edycję, dialog albo komunikat (nigdy nie kończy "
-       "programu)"},
+      {"close the innermost popup, menu, text edit, dialog or toast; never quits",
+       "zamyka najbardziej wewnętrzne okienko, menu, edycję tekstu, dialog albo komunikat; nigdy nie "
+       "kończy programu"},
       {"undo", "cofnij"},
       {"redo", "ponów"},
       {"reset the camera", "przywraca kamerę"},
