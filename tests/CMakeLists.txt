@@ -12,6 +12,7 @@ add_executable(unit_tests
   unit/test_egg.cpp
   unit/test_frame_plan.cpp
   unit/test_image.cpp
+  unit/test_light_markers.cpp
   unit/test_lighting.cpp
   unit/test_scene_json.cpp
   unit/test_terms_and_names.cpp

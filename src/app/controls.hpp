@@ -12,7 +12,7 @@ struct Control {
 };
 
 inline constexpr Control kControls[] = {
-    {"left drag", "orbit the camera"},
+    {"left drag", "orbit the camera (on a light's marker: move that light)"},
     {"scroll", "zoom"},
     {"right drag", "move the selected light"},
     {"ctrl+scroll", "the selected light's distance"},

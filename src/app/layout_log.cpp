@@ -86,6 +86,17 @@ std::string layoutJson(const ScreenLayout& layout) {
   for (const auto& [window, points] : layout.overflow) overflow[window] = points;
   out["overflow"] = overflow;
   out["ui_scale"] = layout.uiScale;
+  nlohmann::ordered_json markers = nlohmann::ordered_json::array(), arrows = nlohmann::ordered_json::array(),
+                         lights = nlohmann::ordered_json::array();
+  for (const ScreenLayout::Marker& m : layout.markers)
+    markers.push_back({{"light", m.light}, {"x", m.x}, {"y", m.y}});
+  for (const ScreenLayout::Arrow& a : layout.arrows)
+    arrows.push_back({{"light", a.light}, {"x", a.x}, {"y", a.y}, {"dx", a.dx}, {"dy", a.dy}});
+  for (const Light& l : layout.lights)
+    lights.push_back({{"azimuth", l.azimuth}, {"elevation", l.elevation}, {"distance", l.distance}});
+  out["markers"] = markers;
+  out["arrows"] = arrows;
+  out["lights"] = lights;
   return out.dump();
 }
 

@@ -44,6 +44,19 @@ struct ScreenLayout {
   std::vector<std::string> toasts;
   std::map<std::string, double> overflow;
   double uiScale = 1;
+  // The lights drawn: where their markers show (none when hidden) and the arrows at the views'
+  // edges for those that do not (a unit direction, y down), by the light's index in the scene.
+  struct Marker {
+    int light = 0;
+    double x = 0, y = 0;
+  };
+  struct Arrow {
+    int light = 0;
+    double x = 0, y = 0, dx = 0, dy = 0;
+  };
+  std::vector<Marker> markers;
+  std::vector<Arrow> arrows;
+  std::vector<Light> lights;  // the scene's, for their positions (azimuth, elevation, distance)
 };
 
 // The regions of `plan` (framebuffer pixels) in window coordinates, with the egg's outline.

@@ -10,6 +10,7 @@
 
 #include "app/panel_widgets.hpp"
 #include "app/viewer_panel.hpp"
+#include "platform/imgui_platform.hpp"
 
 namespace eggshade {
 
@@ -51,7 +52,8 @@ void ViewerPanel::closeInnermostPopup(ViewerState& state) {
   ImGui::ClosePopupToLevel(g.OpenPopupStack.Size - 1, true);
 }
 
-void ViewerPanel::handleInput(ViewerState& state, const std::vector<InputEvent>& events) {
+void ViewerPanel::handleInput(ViewerState& state, const std::vector<InputEvent>& events,
+                              const std::function<int(double, double)>& markerAt) {
   const ImGuiIO& io = ImGui::GetIO();
   // The keys are the panel's while a text is edited or a popup, menu or the file browser is
   // open; the unsaved-changes dialog is the state's own (it answers S, D and Esc).
@@ -64,6 +66,14 @@ void ViewerPanel::handleInput(ViewerState& state, const std::vector<InputEvent>&
     const auto* key = std::get_if<KeyEvent>(&e);
     if (key && key->key == Key::Escape && !key->repeat && popup && !io.WantTextInput) {
       closeInnermostPopup(state);
+      continue;
+    }
+    // A press belongs to the panel if the panel was where it happened (its windows as the last
+    // frame drew them), whatever the pointer's hover says now; else it may grab a light's marker.
+    const auto* press = std::get_if<MouseButtonEvent>(&e);
+    if (press && press->pressed) {
+      const bool panel = imGuiTakesPressAt(float(press->x), float(press->y));
+      state.handle(e, panel, keyboardCaptured, panel ? -1 : markerAt(press->x, press->y));
       continue;
     }
     state.handle(e, io.WantCaptureMouse, keyboardCaptured);

@@ -17,6 +17,8 @@ const char* lookName(const EggLook& look) {
   return look.reference ? "Reference (Phong, N = 1024)" : displayName(look.shading);
 }
 
+constexpr float kArrowPoints = 7;  // an arrow's size at UI scale 1
+
 ImU32 lightColour(const Light& light) {
   glm::dvec3 c = glm::clamp(light.diffuse, 0.0, 1.0);
   if (std::max({c.x, c.y, c.z}) < 0.05) c = glm::dvec3(0.5);
@@ -31,46 +33,15 @@ void label(ImDrawList* draw, ImVec2 at, const char* text, float pad) {
   draw->AddText(at, IM_COL32(240, 240, 240, 255), text);
 }
 
-// For each light drawn whose marker falls outside what the region shows: a triangle on the
-// region's edge, in the light's colour, pointing towards it.
-void lightArrows(ImDrawList* draw, const FramePlan& plan, const ViewRegion& region, double sx, double sy,
-                 float size) {
-  const PixelRect& v = region.viewport;
-  const double left = std::max(v.x, region.scissor.x),
-               right = std::min(v.x + v.width, region.scissor.x + region.scissor.width);
-  const double top = v.y, bottom = v.y + v.height;
-  if (right <= left) return;
-  const double cx = (left + right) / 2, cy = (top + bottom) / 2;
-  const glm::dmat4 toClip = region.camera.projection * region.camera.view;
-  for (const LitLight& lit : plan.lighting.lights) {
-    const glm::dvec4 clip = toClip * glm::dvec4(lit.position, 1.0);
-    double dx, dy;
-    if (clip.w > 1e-9) {
-      const double px = v.x + (clip.x / clip.w * 0.5 + 0.5) * v.width;
-      const double py = v.y + (0.5 - clip.y / clip.w * 0.5) * v.height;
-      if (px >= left && px < right && py >= top && py < bottom) continue;  // its marker shows
-      dx = px - cx, dy = py - cy;
-    } else {
-      // Behind the camera: the direction on screen is the projection's, reversed.
-      dx = -(clip.x), dy = clip.y;
-    }
-    const double length = std::hypot(dx, dy);
-    if (length < 1e-9) continue;
-    dx /= length, dy /= length;
-    // Where the ray from the centre leaves the region, a little inside it.
-    const double inset = size * 1.5;
-    const double tx = dx > 0 ? (right - inset - cx) / dx : dx < 0 ? (left + inset - cx) / dx : 1e300;
-    const double ty = dy > 0 ? (bottom - inset - cy) / dy : dy < 0 ? (top + inset - cy) / dy : 1e300;
-    const double t = std::max(0.0, std::min(tx, ty));
-    const ImVec2 tip(float((cx + t * dx) * sx), float((cy + t * dy) * sy));
-    const ImVec2 d{float(dx), float(dy)}, n{float(-dy), float(dx)};
-    // A long, narrow head reads as pointing, whichever way it points.
-    const ImVec2 back(tip.x - d.x * size * 2.4f, tip.y - d.y * size * 2.4f);
-    const ImVec2 a(back.x + n.x * size * 0.85f, back.y + n.y * size * 0.85f);
-    const ImVec2 b(back.x - n.x * size * 0.85f, back.y - n.y * size * 0.85f);
-    draw->AddTriangleFilled(tip, a, b, lightColour(lit.light));
-    draw->AddTriangle(tip, a, b, IM_COL32(255, 255, 255, 200), 1.0f);
-  }
+// An arrow's triangle at `tip` pointing along `d`, in the light's colour.
+void drawArrow(ImDrawList* draw, ImVec2 tip, ImVec2 d, ImU32 colour, float size) {
+  const ImVec2 n{-d.y, d.x};
+  // A long, narrow head reads as pointing, whichever way it points.
+  const ImVec2 back(tip.x - d.x * size * 2.4f, tip.y - d.y * size * 2.4f);
+  const ImVec2 a(back.x + n.x * size * 0.85f, back.y + n.y * size * 0.85f);
+  const ImVec2 b(back.x - n.x * size * 0.85f, back.y - n.y * size * 0.85f);
+  draw->AddTriangleFilled(tip, a, b, colour);
+  draw->AddTriangle(tip, a, b, IM_COL32(255, 255, 255, 200), 1.0f);
 }
 
 // The heat map's colour scale with its steps, and the numbers.
@@ -117,6 +88,26 @@ void legend(ImDrawList* draw, const ViewRegion& region, double sx, double sy, fl
 
 }  // namespace
 
+std::vector<LightArrow> lightArrows(const FramePlan& plan, double insetPixels) {
+  std::vector<LightArrow> arrows;
+  for (const ViewRegion& region : plan.regions) {
+    if (region.viewport.empty() || region.scissor.empty() || region.difference) continue;
+    // Regions through one viewport (a wipe's halves) are one view: a marker in either half shows,
+    // and the arrows are drawn once, at the view's edge.
+    const auto first = std::find_if(plan.regions.begin(), plan.regions.end(),
+                                    [&](const ViewRegion& r) { return r.viewport == region.viewport; });
+    if (&*first != &region) continue;
+    PixelRect shown;
+    for (const ViewRegion& r : plan.regions)
+      if (r.viewport == region.viewport) shown = unite(shown, intersect(r.viewport, r.scissor));
+    for (std::size_t k = 0; k < plan.lighting.lights.size(); ++k)
+      if (const auto a =
+              edgeArrow(region.camera, region.viewport, shown, plan.lighting.lights[k].position, insetPixels))
+        arrows.push_back({k, a->tip, a->direction});
+  }
+  return arrows;
+}
+
 std::string regionLabel(const ViewRegion& region) {
   if (region.difference) return std::string(lookName(region.look)) + " - " + lookName(region.compared);
   return lookName(region.look);
@@ -128,9 +119,15 @@ void drawSceneDecorations(const FramePlan& plan, const ViewerState& state, doubl
   ImDrawList* draw = ImGui::GetBackgroundDrawList();
   const double sx = windowWidth / plan.width, sy = windowHeight / plan.height;  // pixels → points
   const float pad = 6 * uiScale;
+  if (state.view.lightMarkers)
+    for (const LightArrow& arrow : lightArrows(plan, kArrowPoints * 1.5 * uiScale / sx)) {
+      const LitLight& lit = plan.lighting.lights[arrow.lit];
+      drawArrow(draw, ImVec2(float(arrow.tip.x * sx), float(arrow.tip.y * sy)),
+                ImVec2(float(arrow.direction.x), float(arrow.direction.y)), lightColour(lit.light),
+                kArrowPoints * uiScale);
+    }
   for (const ViewRegion& region : plan.regions) {
     if (region.viewport.empty() || region.scissor.empty()) continue;
-    if (state.view.lightMarkers && !region.difference) lightArrows(draw, plan, region, sx, sy, 7 * uiScale);
     if (plan.layout == Layout::Single) continue;
     const std::string text = regionLabel(region);
     const ImVec2 size = ImGui::CalcTextSize(text.c_str());

@@ -8,6 +8,7 @@
 #include "app/viewer_state.hpp"
 #include "core/difference.hpp"
 #include "core/frame_plan.hpp"
+#include "core/light_markers.hpp"
 
 namespace eggshade {
 
@@ -15,6 +16,14 @@ namespace eggshade {
 void drawSceneDecorations(const FramePlan& plan, const ViewerState& state, double windowWidth,
                           double windowHeight, float uiScale,
                           const std::optional<DifferenceStats>& difference);
+
+// The arrows at the views' edges for the lights whose markers do not show (pixels; `lit` indexes
+// plan.lighting.lights). A wipe's two halves are one view.
+struct LightArrow {
+  std::size_t lit = 0;
+  glm::dvec2 tip{0}, direction{0};
+};
+std::vector<LightArrow> lightArrows(const FramePlan& plan, double insetPixels);
 
 // The name a region is labelled with: "Gouraud", "Reference (Phong, N = 1024)", "Gouraud − Phong".
 std::string regionLabel(const ViewRegion& region);

@@ -137,17 +137,14 @@ FramePlan Viewer::plan() const {
 }
 
 void Viewer::placeSceneArea(const Size& window) {
-  // A little air between the panel and the egg's frame. The Probe window is docked when it stands
-  // in the right half (where it opens): the area ends before it. An area narrower than kMinWidth
-  // would show too little of the egg: the Probe window then floats over the scene, and without
-  // room even beside the panel the egg takes the whole window (the panel over it).
+  // A little air between the panel and the egg's frame. The Probe window floats over the scene:
+  // it opens under a click on the egg, and re-framing the egg then would move it from under the
+  // pointer. Without room beside the panel the egg takes the whole window (the panel over it).
   constexpr double kGap = 8, kMinWidth = 200;
-  double left = 0, right = window.width;
+  double left = 0;
   if (const auto& panel = panel_->panelRect()) left = panel->x + panel->width + kGap;
-  if (const auto& probe = panel_->probeWindowRect())
-    if (probe->x > window.width / 2 && probe->x - kGap - left >= kMinWidth) right = probe->x - kGap;
-  if (right - left < kMinWidth) left = 0, right = window.width;
-  state_.setSceneArea(left, 0, right - left, window.height);
+  if (window.width - left < kMinWidth) left = 0;
+  state_.setSceneArea(left, 0, window.width - left, window.height);
 }
 
 Picture Viewer::picture(const FramePlan& plan) const {

@@ -35,7 +35,8 @@ std::string absolute(const std::string& path) {
 // bounding capsule, the normals' lines included), the light markers (a selected one's rim
 // included) and the probe's arrows, each a box of its own (a light far from the egg would make
 // their common box most of the window). Everything else is the background.
-std::vector<PixelRect> changingPixels(const FramePlan& plan, const std::optional<ProbeAnchor>& probe) {
+std::vector<PixelRect> changingPixels(const FramePlan& plan, const std::optional<ProbeAnchor>& probe,
+                                      double markerPixels) {
   std::vector<PixelRect> boxes;
   const auto add = [&](const PixelRect& box) {
     if (!box.empty()) boxes.push_back(box);
@@ -43,7 +44,8 @@ std::vector<PixelRect> changingPixels(const FramePlan& plan, const std::optional
   for (const ViewRegion& r : plan.regions) {
     add(eggBox(r, Overlays::kNormalLength));
     for (const LitLight& lit : plan.lighting.lights)
-      add(sphereBox(r, lit.position, 1.4 * Overlays::kMarkerRadius));
+      if (const double radius = markerWorldRadius(r, lit.position, markerPixels); radius > 0)
+        add(sphereBox(r, lit.position, Overlays::kMarkerRimScale * radius));
     if (probe) add(sphereBox(r, probe->position, Overlays::kProbeArrowLength));
   }
   return boxes;
@@ -63,7 +65,38 @@ bool sameBackground(const FramePlan& a, const FramePlan& b) {
   return true;
 }
 
+// Where the first mouse press among `events` happened: ImGui is shown the pointer there.
+std::optional<ImVec2> firstPress(const std::vector<InputEvent>& events) {
+  for (const InputEvent& e : events)
+    if (const auto* press = std::get_if<MouseButtonEvent>(&e); press && press->pressed)
+      return ImVec2(static_cast<float>(press->x), static_cast<float>(press->y));
+  return std::nullopt;
+}
+
 }  // namespace
+
+double Viewer::markerPixels() const {
+  const Size fb = window_.framebufferSize(), win = window_.windowSize();
+  return kMarkerRadiusPoints * (win.width > 0 ? double(fb.width) / win.width : 1.0);
+}
+
+int Viewer::markerUnder(double x, double y) const {
+  if (!state_.view.lightMarkers || !sceneDrawn_) return -1;
+  const FramePlan& plan = sceneDrawn_->plan;  // the picture the user sees
+  const Size win = window_.windowSize();
+  const double sx = win.width > 0 ? double(plan.width) / win.width : 1.0,
+               sy = win.height > 0 ? double(plan.height) / win.height : 1.0;
+  return markerAt(plan, x * sx, y * sy, kMarkerGrabRadii * markerPixels());
+}
+
+void Viewer::updateHoveredMarker(bool mouseCaptured, const ImVec2& pointer) {
+  // The light being dragged stays lit; otherwise the marker under the pointer, if the panel
+  // does not have it.
+  if (const int dragged = state_.draggedLight(); dragged >= 0)
+    hoveredMarker_ = dragged;
+  else
+    hoveredMarker_ = mouseCaptured || state_.dragging() ? -1 : markerUnder(pointer.x, pointer.y);
+}
 
 std::optional<ImVec2> Viewer::benchPointer() const {
   // EGGSHADE_BENCH_PANEL_ONLY=1: the pointer moves between two of the panel's boxes each frame,
@@ -101,13 +134,14 @@ void Viewer::drawScene(const FramePlan& plan, Damage& damage) {
   const ViewOptions& view = state_.view;
   if (view.wireframe) overlays_->drawWireframe(plan, target, meshes_);
   if (view.normals) overlays_->drawNormals(plan, target, meshes_);
-  if (view.lightMarkers) overlays_->drawLightMarkers(plan, target, state_.selectedLight());
+  if (view.lightMarkers)
+    overlays_->drawLightMarkers(plan, target, state_.selectedLight(), hoveredMarker_, markerPixels());
   if (probe_.display().active)
     overlays_->drawProbe(plan, target, glm::vec3(state_.probe()->position), probe_.arrows(plan));
   timings_.lap("overlays");
   // Only the pixels that can have changed are resolved: on a software rasteriser a whole
   // multisampled frame's resolve costs as much as drawing the egg.
-  std::vector<PixelRect> changing = changingPixels(plan, state_.probe());
+  std::vector<PixelRect> changing = changingPixels(plan, state_.probe(), markerPixels());
   if (sceneDrawn_ && sameBackground(sceneDrawn_->plan, plan)) {
     // Where things are now and where they were: the old places show the background again.
     Damage changed(plan.width, plan.height);
@@ -219,6 +253,15 @@ void Viewer::writeLayout(const FramePlan& plan, const Size& window) {
     layout.sceneArea = ScreenRect{x0 * sx, y0 * sy, (x1 - x0) * sx, (y1 - y0) * sy};
   }
   layout.difference = stats_.difference;
+  layout.lights = state_.scene.lights;
+  if (state_.view.lightMarkers) {
+    const double sx = double(window.width) / plan.width, sy = double(window.height) / plan.height;
+    for (const MarkerSpot& m : markerSpots(plan))
+      layout.markers.push_back({m.light, m.centre.x * sx, m.centre.y * sy});
+    for (const LightArrow& a : lightArrows(plan, 0))
+      layout.arrows.push_back(
+          {plan.lighting.lights[a.lit].sceneIndex, a.tip.x * sx, a.tip.y * sy, a.direction.x, a.direction.y});
+  }
   std::string json = layoutJson(layout);
   if (json == lastLayout_) return;
   try {
@@ -260,19 +303,26 @@ void Viewer::frame(bool fixedRun, bool lastFixedFrame, double seconds) {
   const auto start = Clock::now();
   timings_.begin();
   const Size fb = window_.framebufferSize(), win = window_.windowSize();
+  // The input first: a press waiting in it is shown to ImGui where it happened, not where the
+  // pointer has moved since (README "Robustness rules": who owns a press).
+  const std::vector<InputEvent> events = window_.takeEvents();
   imguiRenderer_->newFrame();
-  imguiPlatform_->newFrame(benchPointer());
+  imguiPlatform_->newFrame(benchPointer() ? benchPointer() : firstPress(events));
   // Decided now, after NewFrame: ImGui has seen this frame's presses and pointer position.
   const ImGuiIO& io = ImGui::GetIO();
   const bool mouseCaptured = io.WantCaptureMouse;
   state_.setWindowSize(win.width, win.height);
-  const std::vector<InputEvent> events = window_.takeEvents();
-  panel_->handleInput(state_, events);  // Esc and the keys go to the innermost popup first
+  // Esc and the keys go to the innermost popup first; a press on a light's marker (in the last
+  // frame's picture) grabs that light.
+  panel_->handleInput(state_, events, [&](double x, double y) { return markerUnder(x, y); });
+  updateHoveredMarker(mouseCaptured, io.MousePos);
   if (auto request = state_.takeProbeRequest()) probe_.pick(*request);
   state_.animate(seconds);
   if (!mouseCaptured &&
       (state_.overDivider(io.MousePos.x) || (state_.dragging() && state_.overDivider(state_.dividerX()))))
     ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeEW);
+  else if (!mouseCaptured && hoveredMarker_ >= 0)
+    ImGui::SetMouseCursor(ImGuiMouseCursor_Hand);  // a marker can be grabbed
   panel_->build(state_, stats_, probe_.display());
   placeSceneArea(win);
   if (panel_->takeRecentChanged()) config_.writeRecentFiles(state_.recentFiles());
@@ -290,6 +340,7 @@ void Viewer::frame(bool fixedRun, bool lastFixedFrame, double seconds) {
                            state_.view.normals,
                            state_.view.lightMarkers,
                            state_.selectedLight(),
+                           hoveredMarker_,
                            state_.probe(),
                            shaderGeneration_};
   const bool drawn =

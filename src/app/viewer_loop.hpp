@@ -34,6 +34,7 @@
 #include "core/damage.hpp"
 #include "core/frame_plan.hpp"
 #include "core/image.hpp"
+#include "core/light_markers.hpp"
 #include "core/scene_json.hpp"
 #include "core/terminal_text.hpp"
 #include "gl/debug.hpp"
@@ -62,12 +63,13 @@ struct ScenePicture {
   FramePlan plan;
   bool wireframe, normals, lightMarkers;
   int selected;
+  int hoveredMarker;  // the light whose marker is highlighted (under the pointer, or dragged)
   std::optional<ProbeAnchor> probe;
   int shaderGeneration;
   bool operator==(const ScenePicture& o) const {
     return plan == o.plan && wireframe == o.wireframe && normals == o.normals &&
-           lightMarkers == o.lightMarkers && selected == o.selected && probe == o.probe &&
-           shaderGeneration == o.shaderGeneration;
+           lightMarkers == o.lightMarkers && selected == o.selected && hoveredMarker == o.hoveredMarker &&
+           probe == o.probe && shaderGeneration == o.shaderGeneration;
   }
 };
 
@@ -117,8 +119,7 @@ class Viewer {
  private:
   // The frame the state asks for at the window's current size.
   FramePlan plan() const;
-  // Where the egg is framed: the window beside the panel (and beside the Probe window when it
-  // stands at the right edge).
+  // Where the egg is framed: the window beside the panel (the Probe window floats over it).
   void placeSceneArea(const Size& window);
   Picture picture(const FramePlan& plan) const;
   // Whether a frame drawn now would differ from the last one (or input is still settling).
@@ -128,6 +129,12 @@ class Viewer {
   // changed since the last scene drawn.
   // Where the panel-only benchmark puts the pointer this frame (none otherwise).
   std::optional<ImVec2> benchPointer() const;
+  // A light marker's radius in framebuffer pixels (core/light_markers.hpp's points).
+  double markerPixels() const;
+  // The light whose marker the last scene drawn shows at window point (x, y); −1 for none.
+  int markerUnder(double x, double y) const;
+  // The marker to highlight this frame: the dragged light's, or the one under the pointer.
+  void updateHoveredMarker(bool mouseCaptured, const ImVec2& pointer);
   // Draws the scene into its target and adds to `damage` the window's pixels it changed.
   void drawScene(const FramePlan& plan, Damage& damage);
   // The scene's kept image and the panel into the window where `damage` says.
@@ -164,6 +171,7 @@ class Viewer {
   std::optional<ImGuiRenderer> imguiRenderer_;
   std::unique_ptr<OffscreenTarget> scene_;     // the scene's image, multisampled and resolved
   std::optional<ScenePicture> sceneDrawn_;     // what it shows
+  int hoveredMarker_ = -1;                     // the light whose marker is highlighted
   std::vector<PixelRect> resolvedLast_;        // what changingPixels was for it
   std::vector<PixelRect> resolvedIntoWindow_;  // this frame's scene boxes resolved into the window
   // README "The viewer's frame": the window keeps its pixels (GLX_MESA_copy_sub_buffer) and a

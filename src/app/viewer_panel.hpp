@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -56,8 +57,10 @@ class ViewerPanel {
   // Esc with a popup open: closes the innermost one (the file browser as its Cancel does).
   void closeInnermostPopup(ViewerState& state);
   // This frame's input (after ImGui::NewFrame): Esc to the innermost popup, the rest to the state
-  // unless the panel has the keyboard or the mouse.
-  void handleInput(ViewerState& state, const std::vector<InputEvent>& events);
+  // unless the panel has the keyboard or the mouse. `markerAt(x, y)`: the light whose marker is
+  // at window point (x, y), −1 for none (a left press there grabs it).
+  void handleInput(ViewerState& state, const std::vector<InputEvent>& events,
+                   const std::function<int(double, double)>& markerAt);
   // Where the last frame drew what the window tests click, by name ("menu.file", "recent.0",
   // "dialog.discard"...), and how far each window's content reached past its right edge.
   const std::map<std::string, ScreenRect>& widgets() const { return widgets_; }

@@ -33,12 +33,12 @@ ViewerState::ViewerState(Scene s, std::string path)
   selected_ = scene.lights.empty() ? -1 : 0;
 }
 
-void ViewerState::handle(const InputEvent& event, bool mouseCaptured, bool keyboardCaptured) {
+void ViewerState::handle(const InputEvent& event, bool mouseCaptured, bool keyboardCaptured, int marker) {
   std::visit(
       [&](const auto& e) {
         using T = std::decay_t<decltype(e)>;
         if constexpr (std::is_same_v<T, MouseButtonEvent>)
-          onMouseButton(e, mouseCaptured);
+          onMouseButton(e, mouseCaptured, marker);
         else if constexpr (std::is_same_v<T, CursorEvent>)
           onCursor(e);
         else if constexpr (std::is_same_v<T, ScrollEvent>)
@@ -116,7 +116,7 @@ void ViewerState::toggleLayout(Layout layout) {
   view.layout = view.layout == layout ? Layout::Single : layout;
 }
 
-void ViewerState::onMouseButton(const MouseButtonEvent& e, bool captured) {
+void ViewerState::onMouseButton(const MouseButtonEvent& e, bool captured, int marker) {
   if (!e.pressed) {
     // Any release ends the drag that its button started, wherever the pointer is now.
     if (drag_ != Drag::None && e.button == dragButton_) drag_ = Drag::None;
@@ -136,13 +136,16 @@ void ViewerState::onMouseButton(const MouseButtonEvent& e, bool captured) {
     drag_ = Drag::Ignored;
   } else if (e.button == MouseButton::Left && overDivider(e.x))
     drag_ = Drag::Divider;
-  else if (e.button == MouseButton::Left) {
-    drag_ = Drag::Orbit;
-    dragAzimuth_ = scene.camera.azimuth, dragElevation_ = scene.camera.elevation;
-  } else if (e.button == MouseButton::Right && selected_ >= 0) {
+  else if ((e.button == MouseButton::Left && marker >= 0 && marker < int(scene.lights.size())) ||
+           (e.button == MouseButton::Right && selected_ >= 0)) {
+    // A right drag moves the selected light; a left press on a light's marker grabs that one.
+    if (e.button == MouseButton::Left) selected_ = marker;
     drag_ = Drag::Light;
     const Light& l = scene.lights[static_cast<std::size_t>(selected_)];
     dragAzimuth_ = l.azimuth, dragElevation_ = l.elevation;
+  } else if (e.button == MouseButton::Left) {
+    drag_ = Drag::Orbit;
+    dragAzimuth_ = scene.camera.azimuth, dragElevation_ = scene.camera.elevation;
   } else
     drag_ = Drag::Ignored;
 }

@@ -88,9 +88,11 @@ class ViewerState {
   Scene scene;  // the one scene: the panel edits it, the renderer reads it
   ViewOptions view;
 
-  // --- input; `captured`: Dear ImGui wants the mouse (or keyboard) in the current frame -------
-  void handle(const InputEvent& event, bool mouseCaptured, bool keyboardCaptured);
-  void onMouseButton(const MouseButtonEvent& e, bool captured);
+  // --- input; `captured`: Dear ImGui has the mouse (for a press: the panel is where it was
+  // pressed) or the keyboard. `marker`: the light whose marker a press is on (−1: none); a left
+  // press there grabs that light, a left press elsewhere orbits.
+  void handle(const InputEvent& event, bool mouseCaptured, bool keyboardCaptured, int marker = -1);
+  void onMouseButton(const MouseButtonEvent& e, bool captured, int marker = -1);
   void onCursor(const CursorEvent& e);
   void onScroll(const ScrollEvent& e, bool captured);
   void onKey(const KeyEvent& e, bool captured);
@@ -100,6 +102,7 @@ class ViewerState {
   // divider and the sides are placed in it. Until set, the whole window.
   void setSceneArea(double x, double y, double width, double height);
   bool dragging() const { return drag_ != Drag::None && drag_ != Drag::Ignored; }
+  int draggedLight() const { return drag_ == Drag::Light ? selected_ : -1; }
   // The panel as shown: hidden (H), folded to a bar (a small window), or whole.
   enum class PanelMode { Hidden, Bar, Whole };
   PanelMode panelMode() const;

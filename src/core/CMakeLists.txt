@@ -12,6 +12,7 @@ add_library(eggshade_core STATIC
   frame_plan.cpp
   image.cpp
   png.cpp
+  light_markers.cpp
   lighting.cpp
   obj_export.cpp
   probe.cpp

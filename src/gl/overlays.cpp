@@ -8,6 +8,8 @@
 #include <glm/gtc/constants.hpp>
 #include <vector>
 
+#include "core/light_markers.hpp"
+
 namespace eggshade {
 namespace {
 
@@ -237,29 +239,38 @@ void Overlays::drawSphere(const glm::vec3& centre, float radius, const glm::vec3
   glBindVertexArray(0);
 }
 
-void Overlays::drawLightMarkers(const FramePlan& plan, const FrameTarget& target, int selected) {
+void Overlays::drawLightMarkers(const FramePlan& plan, const FrameTarget& target, int selected,
+                                int highlighted, double radiusPixels) {
   PassState outside, rim;
   rim.cull = Cull::Front;  // a larger sphere's inside: visible only around the marker's silhouette
   for (const ViewRegion& region : plan.regions) {
-    if (!drawable(region)) continue;
+    // A difference region shows the heat map of the egg alone: a marker there would read as a
+    // difference.
+    if (!drawable(region) || region.difference) continue;
     for (const LitLight& lit : plan.lighting.lights) {
       const glm::vec3 centre(lit.position);
+      // The same size on screen at any distance (core/light_markers.hpp).
+      const auto radius = static_cast<float>(markerWorldRadius(region, lit.position, radiusPixels));
+      if (radius <= 0) continue;  // behind the eye
       auto begin = [&](const PassState& state) {
         applyPass(target, region.viewport, region.scissor, state);
         spheres_.program.use();
         setUniform(spheres_.viewProjection, viewProjectionMatrix(region));
         setUniform(spheres_.eye, glm::vec3(region.camera.eye));
       };
-      if (lit.sceneIndex == selected) {
+      if (lit.sceneIndex == highlighted) {  // under the pointer, or being dragged: a wide yellow rim
         begin(rim);
-        drawSphere(centre, 1.4f * kMarkerRadius, glm::vec3(1.0f));
+        drawSphere(centre, kMarkerRimScale * radius, glm::vec3(1.0f, 0.85f, 0.2f));
+      } else if (lit.sceneIndex == selected) {
+        begin(rim);
+        drawSphere(centre, kMarkerSelectedScale * radius, glm::vec3(1.0f));
       }
       begin(outside);
       // Above-1 colours are allowed in scenes; a marker can only show the clamped colour, and a
       // black diffuse light would be invisible on the dark background, so it is drawn grey.
       glm::vec3 colour = glm::clamp(glm::vec3(lit.light.diffuse), 0.0f, 1.0f);
       if (glm::max(colour.x, glm::max(colour.y, colour.z)) < 0.05f) colour = glm::vec3(0.5f);
-      drawSphere(centre, kMarkerRadius, colour);
+      drawSphere(centre, radius, colour);
     }
   }
 }

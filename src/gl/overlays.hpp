@@ -38,9 +38,12 @@ class Overlays {
   // triangles are smaller than its pixels).
   void drawWireframe(const FramePlan& plan, const FrameTarget& target, EggMeshCache& meshes);
   void drawNormals(const FramePlan& plan, const FrameTarget& target, EggMeshCache& meshes);
-  // A small sphere in the diffuse colour of each light drawn; the light at scene index
-  // `selected` (−1 for none) gets a light rim around it.
-  void drawLightMarkers(const FramePlan& plan, const FrameTarget& target, int selected);
+  // A small sphere in the diffuse colour of each light drawn, `radiusPixels` in radius on screen
+  // whatever its distance, in every region but a difference one; the light at scene index
+  // `selected` (−1 for none) gets a white rim around it, the one at `highlighted` (under the
+  // pointer, or dragged) a wider yellow one.
+  void drawLightMarkers(const FramePlan& plan, const FrameTarget& target, int selected, int highlighted,
+                        double radiusPixels);
   // The lighting probe's marker: a small white sphere at `point` and an arrow per entry
   // (N, V, each light's L, H or R), depth-tested so a point turned away from the camera hides.
   void drawProbe(const FramePlan& plan, const FrameTarget& target, const glm::vec3& point,
@@ -50,7 +53,8 @@ class Overlays {
   // (denser lines would hide the surface).
   static constexpr int kMaxNormalGrid = 128;
   static constexpr float kNormalLength = 0.4f;
-  static constexpr float kMarkerRadius = 0.3f;
+  // A rim's radius in marker radii: the selected light's, the highlighted one's (the widest).
+  static constexpr float kMarkerSelectedScale = 1.4f, kMarkerRimScale = 1.7f;
   static constexpr float kProbeArrowLength = 2.5f;  // world units; the egg is 10 tall
   static constexpr float kProbeMarkerRadius = 0.12f;
   // The wireframe's lines lie on the surface they outline: each point is moved this share of

@@ -197,12 +197,22 @@ void GlfwWindow::onMouseButton(GLFWwindow* w, int button, int action, int mods) 
   else
     return;
   e.pressed = action == GLFW_PRESS;
-  glfwGetCursorPos(w, &e.x, &e.y);
+  // Where the pointer was at this event: the last motion before it. glfwGetCursorPos asks the X
+  // server where the pointer is now, which may be well past the press when events queue up.
+  GlfwWindow& window = from(w);
+  if (window.pointerKnown_)
+    e.x = window.pointerX_, e.y = window.pointerY_;
+  else
+    glfwGetCursorPos(w, &e.x, &e.y);
   e.mods = modifiers(mods);
-  from(w).events_.push_back(e);
+  window.events_.push_back(e);
 }
 
-void GlfwWindow::onCursor(GLFWwindow* w, double x, double y) { from(w).events_.push_back(CursorEvent{x, y}); }
+void GlfwWindow::onCursor(GLFWwindow* w, double x, double y) {
+  GlfwWindow& window = from(w);
+  window.pointerX_ = x, window.pointerY_ = y, window.pointerKnown_ = true;
+  window.events_.push_back(CursorEvent{x, y});
+}
 
 void GlfwWindow::onScroll(GLFWwindow* w, double dx, double dy) {
   // GLFW passes no modifiers with scrolling; Ctrl+scroll needs the keyboard's state.

@@ -94,6 +94,9 @@ class GlfwWindow {
   void* display_ = nullptr;
   unsigned long drawable_ = 0;
   std::vector<InputEvent> events_;
+  // The pointer as the last cursor event put it (in event order), for the position of a press.
+  double pointerX_ = 0, pointerY_ = 0;
+  bool pointerKnown_ = false;
   std::vector<int> keyPresses_;
 };
 

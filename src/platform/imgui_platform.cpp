@@ -4,6 +4,7 @@
 
 #include <imgui.h>
 #include <imgui_impl_glfw.h>
+#include <imgui_internal.h>  // the windows of the last frame and the popup stack (imGuiTakesPressAt)
 
 #include <algorithm>
 #include <cstring>
@@ -172,6 +173,25 @@ void ImGuiPlatform::buildFontsAndStyle() {
           ? io.Fonts->Fonts[0]  // the built-in font is monospaced itself
           : io.Fonts->AddFontFromFileTTF(mono.c_str(), kMonospacePixels * pixels, &config, kGlyphRanges);
   if (!monospace_) monospace_ = io.Fonts->Fonts[0];
+}
+
+bool imGuiTakesPressAt(float x, float y) {
+  const ImGuiContext& g = *ImGui::GetCurrentContext();
+  if (!g.OpenPopupStack.empty()) return true;
+  // As Dear ImGui's FindHoveredWindow, over the windows the last frame drew (NewFrame has moved
+  // their Active to WasActive), with its padding for windows resized from their edges.
+  const ImVec2 at(x, y);
+  for (int k = g.Windows.Size - 1; k >= 0; --k) {
+    const ImGuiWindow* window = g.Windows[k];
+    if (!window->WasActive || window->Hidden || (window->Flags & ImGuiWindowFlags_NoMouseInputs)) continue;
+    ImRect box(window->OuterRectClipped);
+    const bool fixed = window->Flags & (ImGuiWindowFlags_ChildWindow | ImGuiWindowFlags_NoResize |
+                                        ImGuiWindowFlags_AlwaysAutoResize);
+    box.Expand(fixed || !g.IO.ConfigWindowsResizeFromEdges ? g.Style.TouchExtraPadding
+                                                           : g.WindowsHoverPadding);
+    if (box.Contains(at)) return true;
+  }
+  return false;
 }
 
 void ImGuiPlatform::newFrame(const std::optional<ImVec2>& pointer) {

@@ -16,6 +16,13 @@ namespace eggshade {
 
 class GlfwWindow;
 
+// Whether Dear ImGui takes a mouse press at (x, y), window coordinates: one of the windows it
+// drew in the last frame is there (as ImGui finds the hovered window, tooltips aside), or a
+// popup or menu is open (a press outside it closes it). Decided from the press's own position,
+// never from a hover state older than the press: between two frames the pointer may have moved
+// onto the panel and off it again. After ImGui::NewFrame.
+bool imGuiTakesPressAt(float x, float y);
+
 class ImGuiPlatform {
  public:
   // Creates the ImGui context for `window` and installs the GLFW backend's callbacks (chained to
@@ -28,7 +35,9 @@ class ImGuiPlatform {
 
   // Reads the mouse, sizes and time, then ImGui::NewFrame() (which decides io.WantCaptureMouse /
   // WantCaptureKeyboard for this frame). The renderer's newFrame() comes first. `pointer`, when
-  // given, is where ImGui sees the mouse instead of where it is (the benchmark's hover).
+  // given, is where ImGui sees the mouse instead of where it is: the benchmark's hover, or where
+  // a press waiting in the queue happened (the pointer may have moved on before this frame, and
+  // ImGui must see the press where it was).
   void newFrame(const std::optional<ImVec2>& pointer = std::nullopt);
   // The factor applied to sizes and fonts: the monitor's content scale times the user's scale.
   float uiScale() const { return contentScale_ * userScale_; }

@@ -102,6 +102,29 @@ TEST_F(ViewerStateTest, ADragStartedOnTheSceneContinuesOverThePanel) {
   EXPECT_DOUBLE_EQ(state.scene.camera.azimuth, 400 * controls::kOrbitDegreesPerPoint);  // -(-400) points
 }
 
+TEST_F(ViewerStateTest, ALeftPressOnAMarkerMovesThatLightAndNotTheCamera) {
+  const Scene before = state.scene;
+  state.handle(press(MouseButton::Left, 500, 300), false, false, 1);  // on light 1's marker
+  EXPECT_EQ(state.draggedLight(), 1);
+  state.handle(CursorEvent{550, 280}, false, false);
+  state.handle(release(MouseButton::Left, 550, 280), false, false);
+  EXPECT_EQ(state.draggedLight(), -1);
+  EXPECT_EQ(state.selectedLight(), 1);  // the grabbed light is the selected one now
+  EXPECT_EQ(state.scene.camera.azimuth, before.camera.azimuth);
+  EXPECT_EQ(state.scene.camera.elevation, before.camera.elevation);
+  EXPECT_NEAR(state.scene.lights[1].azimuth, before.lights[1].azimuth + 50 * controls::kLightDegreesPerPoint,
+              1e-9);
+  EXPECT_NEAR(state.scene.lights[1].elevation,
+              before.lights[1].elevation + 20 * controls::kLightDegreesPerPoint, 1e-9);
+  EXPECT_EQ(state.scene.lights[0], before.lights[0]);
+  // A press on the panel over a marker is the panel's; a left press elsewhere orbits.
+  state.handle(press(MouseButton::Left, 500, 300), true, false, -1);
+  EXPECT_EQ(state.draggedLight(), -1);
+  state.handle(release(MouseButton::Left, 500, 300), true, false);
+  dragBy(MouseButton::Left, 10, 0);
+  EXPECT_NE(state.scene.camera.azimuth, before.camera.azimuth);
+}
+
 TEST_F(ViewerStateTest, MovesWithoutAPressChangeNothing) {
   state.handle(CursorEvent{10, 10}, false, false);
   state.handle(CursorEvent{900, 600}, false, false);
