@@ -136,15 +136,25 @@ FramePlan Viewer::plan() const {
   return planFrame(state_.drawnScene(), state_.frameOptions(width, height), width, height);
 }
 
-void Viewer::placeSceneArea(const Size& window) {
-  // A little air between the panel and the egg's frame. The Probe window floats over the scene:
-  // it opens under a click on the egg, and re-framing the egg then would move it from under the
-  // pointer. Without room beside the panel the egg takes the whole window (the panel over it).
+void Viewer::placeSceneArea(const Size& window, const ImVec2& pointer) {
+  // A little air between the panel and the egg's frame. The Probe window is docked when it stands
+  // in the right half (where it opens): the area ends before it. An area narrower than kMinWidth
+  // would show too little of the egg: the Probe window then floats over the scene, and without
+  // room even beside the panel the egg takes the whole window (the panel over it).
   constexpr double kGap = 8, kMinWidth = 200;
-  double left = 0;
+  double left = 0, right = window.width;
   if (const auto& panel = panel_->panelRect()) left = panel->x + panel->width + kGap;
-  if (window.width - left < kMinWidth) left = 0;
-  state_.setSceneArea(left, 0, window.width - left, window.height);
+  if (const auto& probe = panel_->probeWindowRect())
+    if (probe->x > window.width / 2 && probe->x - kGap - left >= kMinWidth) right = probe->x - kGap;
+  if (right - left < kMinWidth) left = 0, right = window.width;
+  // The Probe window opens (or closes) under a click on the egg: docking it then would move the
+  // egg from under the pointer. While the pointer is over the scene area the area keeps its right
+  // edge, the window floating over it; it docks once the pointer has left (for the panel, say).
+  if (sceneEdges_ && sceneEdges_->left == left && sceneEdges_->windowWidth == window.width &&
+      pointer.x >= left && pointer.x < sceneEdges_->right && pointer.y >= 0 && pointer.y < window.height)
+    right = sceneEdges_->right;
+  sceneEdges_ = SceneEdges{left, right, window.width};
+  state_.setSceneArea(left, 0, right - left, window.height);
 }
 
 Picture Viewer::picture(const FramePlan& plan) const {

@@ -324,7 +324,7 @@ void Viewer::frame(bool fixedRun, bool lastFixedFrame, double seconds) {
   else if (!mouseCaptured && hoveredMarker_ >= 0)
     ImGui::SetMouseCursor(ImGuiMouseCursor_Hand);  // a marker can be grabbed
   panel_->build(state_, stats_, probe_.display());
-  placeSceneArea(win);
+  placeSceneArea(win, io.MousePos);
   if (panel_->takeRecentChanged()) config_.writeRecentFiles(state_.recentFiles());
   // A finished change (not a drag still under way, not a widget still held) is one undo step.
   state_.commitChange(ImGui::IsAnyItemActive(), now());

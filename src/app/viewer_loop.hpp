@@ -119,8 +119,9 @@ class Viewer {
  private:
   // The frame the state asks for at the window's current size.
   FramePlan plan() const;
-  // Where the egg is framed: the window beside the panel (the Probe window floats over it).
-  void placeSceneArea(const Size& window);
+  // Where the egg is framed: the window beside the panel and beside a docked Probe window, which
+  // docks or undocks only while `pointer` is not over the scene (the egg never moves under it).
+  void placeSceneArea(const Size& window, const ImVec2& pointer);
   Picture picture(const FramePlan& plan) const;
   // Whether a frame drawn now would differ from the last one (or input is still settling).
   bool wantsFrame() const;
@@ -169,9 +170,14 @@ class Viewer {
   ViewerConfig config_;
   std::optional<ImGuiPlatform> imguiPlatform_;
   std::optional<ImGuiRenderer> imguiRenderer_;
-  std::unique_ptr<OffscreenTarget> scene_;     // the scene's image, multisampled and resolved
-  std::optional<ScenePicture> sceneDrawn_;     // what it shows
-  int hoveredMarker_ = -1;                     // the light whose marker is highlighted
+  std::unique_ptr<OffscreenTarget> scene_;  // the scene's image, multisampled and resolved
+  std::optional<ScenePicture> sceneDrawn_;  // what it shows
+  int hoveredMarker_ = -1;                  // the light whose marker is highlighted
+  struct SceneEdges {
+    double left, right;  // the scene area's, window coordinates
+    int windowWidth;
+  };
+  std::optional<SceneEdges> sceneEdges_;       // as placeSceneArea last set them
   std::vector<PixelRect> resolvedLast_;        // what changingPixels was for it
   std::vector<PixelRect> resolvedIntoWindow_;  // this frame's scene boxes resolved into the window
   // README "The viewer's frame": the window keeps its pixels (GLX_MESA_copy_sub_buffer) and a

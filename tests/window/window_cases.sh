@@ -535,7 +535,9 @@ case_probe() {
   # Phong: the colour written equals the breakdown's total within one 8-bit step.
   for pt in "0.38 0.44" "0.58 0.65" "0.74 0.32" "0.22 0.79"; do
     # The Probe window opens at the right edge after the first probe and the egg is framed beside
-    # it: each point is taken from where the viewer says the egg is now.
+    # it once the pointer leaves the scene (over the panel's title): each point is taken from where
+    # the viewer says the egg is now.
+    xdotool mousemove --window "$WID" $(panel_point 112 10)
     wait_stable >/dev/null || fail "unstable before probing at $pt"
     read_layout
     pt=$(egg_point $pt)

@@ -122,5 +122,14 @@ case_probe_keeps_egg() {
   wait_settled || fail "unstable after the probe opened"
   egg_after=$(where egg)
   [ "$egg_before" = "$egg_after" ] || fail "opening the Probe window moved the egg ($egg_before -> $egg_after)"
+  # Once the pointer is over the panel, the egg is framed beside the Probe window.
+  xdotool mousemove --window "$WID" $(panel_point 112 10)
+  local probe_x x y w h
+  probe_x=$("$CHECK" json "$LAYOUT" /probe_window/0)
+  deadline=$((SECONDS + TIMEOUT))
+  while read -r x y w h <<<"$(where egg)" && awk -v r=$((x + w)) -v p="$probe_x" 'BEGIN { exit !(r > p) }'; do
+    [ $SECONDS -gt $deadline ] && fail "the egg ($(where egg)) was not framed beside the Probe window (x $probe_x)"
+    sleep 0.2
+  done
   quit_viewer
 }
