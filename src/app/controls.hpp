@@ -69,7 +69,7 @@ struct Control {
 };
 
 inline constexpr Control kControls[] = {
-    {"left drag", "orbit the camera"},
+    {"left drag", "orbit the camera (on a light's marker: move that light)"},
     {"scroll", "zoom (camera distance)"},
     {"right drag", "move the selected light over its sphere"},
     {"Ctrl+scroll", "the selected light's distance"},
