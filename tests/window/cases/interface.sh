@@ -14,8 +14,10 @@ case_opaque_popups() {
   local box open_a open_b closed_a closed_b out
   # The File menu over the panel as it starts...
   point_widget menu.file click
-  box=$(inset $(wait_widget menu.file.popup) 1)
+  wait_widget menu.file.popup >/dev/null
+  # (A popup's first frame has no size yet: its box is read once the window is stable.)
   wait_settled || fail "unstable with the File menu open"
+  box=$(inset $(where w:menu.file.popup) 1)
   open_a=$(capture file-menu)
   key Escape
   wait_widget_gone menu.file.popup
@@ -31,8 +33,9 @@ case_opaque_popups() {
   "$CHECK" differ "$closed_a" "$closed_b" $box 0.005 >/dev/null ||
     fail "collapsing the sections changed nothing under the File menu ($box)"
   point_widget menu.file click
-  [ "$(inset $(wait_widget menu.file.popup) 1)" = "$box" ] || fail "the File menu moved"
+  wait_widget menu.file.popup >/dev/null
   wait_settled || fail "unstable with the File menu open again"
+  [ "$(inset $(where w:menu.file.popup) 1)" = "$box" ] || fail "the File menu moved"
   open_b=$(capture file-menu-collapsed)
   out=$(largest_difference "$open_a" "$open_b" $box)
   [ "$out" = 0 ] || fail "the panel's text shows through the File menu (pixels differ by up to $out over $box)"
