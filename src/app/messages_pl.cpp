@@ -152,9 +152,9 @@ const std::vector<Translation>& polishTranslations() {
        "Kliknij liczbę suwaka (albo Ctrl+klik na suwaku), aby wpisać wartość; Enter ją zatwierdza."},
       // Comparison.
       {"single view", "jeden widok"},
-      {"side by side (C)", "obok siebie (C)"},
+      {"side by side", "obok siebie"},
       {"wipe (a divider)", "kurtyna (przesuwany podział)"},
-      {"difference (D)", "różnica (D)"},
+      {"difference", "różnica"},
       {"Reference", "Odniesienie"},
       {"reference (Phong, N = 1024)", "odniesienie (Phong, N = 1024)"},
       {"left", "lewa"},

@@ -8,6 +8,7 @@
 #include <iterator>
 #include <string>
 
+#include "app/controls.hpp"
 #include "app/lessons.hpp"
 #include "app/messages.hpp"
 #include "app/panel_widgets.hpp"
@@ -33,6 +34,13 @@ bool sideCombo(const char* label, SideShading& side) {
     ImGui::EndCombo();
   }
   return changed;
+}
+
+// A layout's radio button: C and D show the controls table's keys (app/controls.hpp).
+std::string layoutLabel(const LayoutName& n) {
+  if (n.layout == Layout::Side) return withShortcut("side by side", Action::SideBySide);
+  if (n.layout == Layout::Difference) return withShortcut("difference", Action::Difference);
+  return tr(n.label);
 }
 
 // The two curves against N on a logarithmic axis, with a hover readout.
@@ -102,8 +110,8 @@ void ViewerPanel::comparisonSection(ViewerState& state, const PanelStats& stats)
     // Two a row where they fit (a large UI scale in a narrow panel: one a row).
     if (n.layout == Layout::Side || n.layout == Layout::Difference)
       sameLineIfFits(ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x +
-                     ImGui::CalcTextSize(tr(n.label)).x);
-    ImGui::RadioButton(tr(n.label), &layout, int(n.layout));
+                     ImGui::CalcTextSize(layoutLabel(n).c_str()).x);
+    ImGui::RadioButton(layoutLabel(n).c_str(), &layout, int(n.layout));
     mark(std::string("layout.") + n.label);
   }
   v.layout = static_cast<Layout>(layout);
