@@ -155,6 +155,7 @@ void showRefusal(ImGuiID id, float width) {
   ImGui::PushStyleColor(ImGuiCol_Text, kErrorColour);
   ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + width);
   ImGui::TextUnformatted(refusal.message.c_str());
+  record("refusal");  // where the layout log says a refusal shows
   ImGui::PopTextWrapPos();
   ImGui::PopStyleColor();
 }

@@ -75,3 +75,17 @@ case_polish_panel() {
   [ "$polish_title" != "$english_title" ] || fail "the Edit menu's title is the same in Polish and English"
   quit_viewer
 }
+
+case_refusal_forgotten() {
+  start_viewer
+  # A refused value says so under its widget...
+  point_widget value:egg.subdivisions click
+  xdotool mousemove --window "$WID" $((WIDTH - 20)) $((HEIGHT - 20))
+  xdotool type --delay 80 5000
+  key Return
+  wait_widget refusal >/dev/null
+  # ...about the scene it was typed into: a lesson's new scene drops it.
+  point_widget lesson.1 click
+  wait_widget_gone refusal
+  quit_viewer
+}
