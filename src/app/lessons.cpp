@@ -53,7 +53,7 @@ const Lesson kLessons[] = {
       "points on the curve.",
       "Światło punktowe słabnie z odległością jak 1 / (stały + liniowy·d + kwadratowy·d²). To białe "
       "światło ma duże współczynniki liniowy i kwadratowy: bliższa mu strona jajka jest jaśniejsza, "
-      "a wykres pod światłem w sekcji Lights zaznacza na krzywej najbliższy i najdalszy punkt "
+      "a wykres pod światłem w sekcji Światła zaznacza na krzywej najbliższy i najdalszy punkt "
       "jajka."},
      {"Ctrl+scroll moves the light away and back; change the three coefficients and watch the curve.",
       "Ctrl+kółko oddala i przybliża światło; zmieniaj trzy współczynniki i patrz na krzywą."},
@@ -72,8 +72,8 @@ const Lesson kLessons[] = {
       "rzadkiej siatce (N = 8) lewe jajko straciło odblaski."},
      {"Raise the subdivisions slider and watch them come back on the left; press D for the "
       "difference, and make one side the reference.",
-      "Zwiększaj podział suwakiem subdivisions i patrz, jak wracają po lewej; D pokazuje różnicę, a "
-      "jedna ze stron może być wzorcem (reference)."},
+      "Zwiększaj podział suwakiem podziały i patrz, jak wracają po lewej; D pokazuje różnicę, a "
+      "jedna ze stron może być odniesieniem (Odniesienie)."},
      [](Scene& s, ViewOptions& v) {
        s.subdivisions = 8;
        v.layout = Layout::Side;
@@ -81,11 +81,11 @@ const Lesson kLessons[] = {
        v.right = SideShading::Phong;
      },
      "lost-highlight"},
-    {{"Flat and Gouraud: Mach bands", "Flat i Gouraud: pasma Macha"},
+    {{"Flat and Gouraud: Mach bands", "Płaskie i Gouraud: pasma Macha"},
      {"Flat shading gives each triangle one normal, so the egg shows its facets. Gouraud "
       "interpolates the colours across each triangle and the facets go, but where the slope of the "
       "brightness changes at the edges the eye sees light and dark bands: Mach bands.",
-      "Cieniowanie płaskie (Flat) daje każdemu trójkątowi jedną normalną, więc widać ścianki. Gouraud "
+      "Cieniowanie płaskie (Płaskie, F) daje każdemu trójkątowi jedną normalną, więc widać ścianki. Gouraud "
       "interpoluje kolory wewnątrz trójkątów i ścianki znikają, ale tam, gdzie na krawędziach zmienia "
       "się nachylenie jasności, oko widzi jasne i ciemne pasma: pasma Macha."},
      {"Look along the edges on the right; press P with the pointer over an egg to give that side "
@@ -109,7 +109,7 @@ const Lesson kLessons[] = {
       "max(R·V, 0)^połysk z wektorem odbicia R Phonga. Przy tym samym połysku odblask Blinna jest "
       "szerszy; im większy połysk, tym mniejszy i ostrzejszy odblask."},
      {"Switch the specular model in the Shading section; drag the material's shininess from 5 to 128.",
-      "Przełącz model odbicia (specular) w sekcji Shading; przeciągnij połysk materiału (shininess) "
+      "Przełącz model odbicia (zwierciadlana) w sekcji Cieniowanie; przeciągnij połysk materiału "
       "od 5 do 128."},
      [](Scene& s, ViewOptions&) {
        s.subdivisions = 64;

@@ -427,7 +427,7 @@ const std::vector<Translation>& polishTranslations() {
       {"open every section of the panel", "otwiera wszystkie sekcje panelu"},
       {"close every section of the panel", "zamyka wszystkie sekcje panelu"},
       // Refusals of typed values (app/typed_values.cpp).
-      {"%s is not taken: %s; %s stays", "%s nie zostaje przyjęte: %s; zostaje %s"},
+      {"%s is not taken: %s; %s stays", "%s nie zostało przyjęte: %s; zostaje %s"},
       {"type a number from 0 to 1000000 (1 is full brightness)",
        "wpisz liczbę od 0 do 1000000 (1 to pełna jasność)"},
       {"type a number from 0 to 128", "wpisz liczbę od 0 do 128"},
