@@ -13,6 +13,7 @@ add_library(eggshade_app STATIC
   lessons.cpp
   messages.cpp
   messages_pl.cpp
+  messages_pl_controls.cpp
   light_rigs.cpp
   page_options.cpp
   probe_json.cpp

@@ -1,10 +1,15 @@
 // The interface in Polish: every English string the interface shows (app/messages.hpp's tr()),
 // with its Polish. A string added to the interface gets its line here (the tests fail without).
+#include "app/messages_pl.hpp"
+
 #include "app/messages.hpp"
 
 namespace eggshade {
 
-const std::vector<Translation>& polishTranslations() {
+namespace {
+
+// The panel's sections, dialogs, file browser and toasts.
+const std::vector<Translation>& polishPanelWords() {
   static const std::vector<Translation> table = {
       // Menus.
       {"File", "Plik"},
@@ -356,99 +361,6 @@ const std::vector<Translation>& polishTranslations() {
       {"redo:", "ponowiono:"},
       {"UI scale", "skala interfejsu"},
       {"screenshot saved:", "zrzut ekranu zapisany:"},
-      // The controls table (app/controls.hpp): menu items, panel labels with their keys, and the
-      // Controls section's rows.
-      {"Language", "Język"},
-      {"Open a path...", "Otwórz ścieżkę..."},
-      {"Next terms", "Następne składowe"},
-      {"Side by side", "Obok siebie"},
-      {"Difference", "Różnica"},
-      {"Select light", "Wybierz światło"},
-      {"Solo light", "Tylko jedno światło"},
-      {"terms", "składowe"},
-      {"normals as colours", "normalne jako kolory"},
-      {"wireframe", "siatka"},
-      {"normals", "normalne"},
-      {"light markers", "znaczniki świateł"},
-      {"reset camera", "przywróć kamerę"},
-      {"the panel", "panel"},
-      {"screenshot", "zrzut ekranu"},
-      {"left drag", "przeciąganie lewym"},
-      {"scroll", "kółko"},
-      {"right drag", "przeciąganie prawym"},
-      {"Ctrl+scroll", "Ctrl+kółko"},
-      {"Ctrl+click", "Ctrl+klik"},
-      {"drop a file", "upuść plik"},
-      {"Esc", "Esc"},
-      {"orbit the camera (on a light's marker: move that light)",
-       "obrót kamery (na znaczniku światła: przesuwa to światło)"},
-      {"zoom (camera distance)", "przybliżenie (odległość kamery)"},
-      {"move the selected light over its sphere", "przesuwa wybrane światło po jego sferze"},
-      {"the selected light's distance", "odległość wybranego światła"},
-      {"the lighting probe at that point", "sonda oświetlenia w tym punkcie"},
-      {"open that scene file (dropped on the window)", "otwiera ten plik sceny (upuszczony na okno)"},
-      {"open a scene file (the file browser)", "otwiera plik sceny (przeglądarka plików)"},
-      {"a recent file", "ostatni plik"},
-      {"Open: the Scene section's path field, focused", "Otwórz: pole ścieżki w sekcji Scena, z kursorem"},
-      {"save (Save As when the scene has no file)", "zapisz (Zapisz jako, gdy scena nie ma pliku)"},
-      {"save as", "zapisz jako"},
-      {"screenshot (eggshade-DATE-TIME.png in the working directory)",
-       "zrzut ekranu (eggshade-DATA-CZAS.png w katalogu roboczym)"},
-      {"quit (asking first about unsaved changes)", "zakończ (najpierw pyta o niezapisane zmiany)"},
-      {"close the innermost popup, menu, text edit, dialog or toast; never quits",
-       "zamyka najbardziej wewnętrzne okienko, menu, edycję tekstu, dialog albo komunikat; nigdy nie "
-       "kończy programu"},
-      {"undo", "cofnij"},
-      {"redo", "ponów"},
-      {"reset the camera", "przywraca kamerę"},
-      {"reset the lights", "przywraca światła"},
-      {"the built-in default scene and view", "wbudowana domyślna scena i widok"},
-      {"Gouraud shading (comparing: the side under the pointer)",
-       "cieniowanie Gourauda (w porównaniu: strona pod kursorem)"},
-      {"Phong shading (comparing: the side under the pointer)",
-       "cieniowanie Phonga (w porównaniu: strona pod kursorem)"},
-      {"Flat shading (comparing: the side under the pointer)",
-       "cieniowanie płaskie (w porównaniu: strona pod kursorem)"},
-      {"terms: all -> ambient -> diffuse -> specular",
-       "składowe: wszystkie → otoczenia → rozproszona → zwierciadlana"},
-      {"side by side: two eggs, two shadings (again: one egg)",
-       "obok siebie: dwa jajka, dwa cieniowania (ponownie: jedno jajko)"},
-      {"difference: |left - right| as a heat map (again: back)",
-       "różnica: |lewa − prawa| jako mapa cieplna (ponownie: powrót)"},
-      {"wireframe overlay", "nałożona siatka"},
-      {"normals as colours (RGB = N*0.5+0.5)", "normalne jako kolory (RGB = N·0.5+0.5)"},
-      {"the lights orbit the egg", "światła krążą wokół jajka"},
-      {"select a light", "wybiera światło"},
-      {"solo a light (again: all lights)", "tylko to światło (ponownie: wszystkie)"},
-      {"hide the panel (open it when folded)", "ukrywa panel (otwiera zwinięty)"},
-      {"UI scale bigger", "większa skala interfejsu"},
-      {"UI scale smaller", "mniejsza skala interfejsu"},
-      {"UI scale 100 %", "skala interfejsu 100 %"},
-      {"open every section of the panel", "otwiera wszystkie sekcje panelu"},
-      {"close every section of the panel", "zamyka wszystkie sekcje panelu"},
-      // Refusals of typed values (app/typed_values.cpp).
-      {"%s is not taken: %s; %s stays", "%s nie zostało przyjęte: %s; zostaje %s"},
-      {"type a number from 0 to 1000000 (1 is full brightness)",
-       "wpisz liczbę od 0 do 1000000 (1 to pełna jasność)"},
-      {"type a number from 0 to 128", "wpisz liczbę od 0 do 128"},
-      {"type an angle in degrees, such as 45 or -30", "wpisz kąt w stopniach, np. 45 albo -30"},
-      {"type an angle from -90 to 90 degrees", "wpisz kąt od -90 do 90 stopni"},
-      {"type an angle from -89 to 89 degrees", "wpisz kąt od -89 do 89 stopni"},
-      {"type a distance above 0 and at most 1000000", "wpisz odległość większą od 0 i najwyżej 1000000"},
-      {"type a distance from 1 to 200", "wpisz odległość od 1 do 200"},
-      {"type an angle from 10 to 120 degrees", "wpisz kąt od 10 do 120 stopni"},
-      {"type a number from 0 to 1000000", "wpisz liczbę od 0 do 1000000"},
-      {"type an even whole number from 4 to 2048, such as 64",
-       "wpisz parzystą liczbę całkowitą od 4 do 2048, np. 64"},
-      {"constant, linear and quadratic cannot all be 0 (nor all below 0.000000000001): make one "
-       "of them larger; the previous values stay",
-       "stały, liniowy i kwadratowy nie mogą być wszystkie równe 0 (ani wszystkie mniejsze od "
-       "0,000000000001): zwiększ jeden z nich; zostają poprzednie wartości"},
-      // The canvas: the eggs' labels and the difference view's legend.
-      {"Reference (Phong, N = 1024)", "Odniesienie (Phong, N = 1024)"},
-      {"|left - right|\nsteps, gain x%d", "|lewa - prawa|\nkroki, wzmocnienie x%d"},
-      {"mean %.2f  max %s\nover 4: %.1f %%  over 16: %.1f %%\nof %zu egg pixels",
-       "średnio %.2f  najwięcej %s\nponad 4: %.1f %%  ponad 16: %.1f %%\nz %zu pikseli jajka"},
       // The panel's widgets.
       {"click to type a value; Enter applies it, Esc cancels",
        "kliknij, aby wpisać wartość; Enter zatwierdza, Esc anuluje"},
@@ -461,6 +373,18 @@ const std::vector<Translation>& polishTranslations() {
        "przeciągnij albo kliknij dwukrotnie, aby wpisać (od 0 w górę, ponad 1 dozwolone)"},
       {"pick a colour (0-1)", "wybierz kolor (0-1)"},
   };
+  return table;
+}
+
+}  // namespace
+
+const std::vector<Translation>& polishTranslations() {
+  static const std::vector<Translation> table = [] {
+    std::vector<Translation> all = polishPanelWords();
+    const std::vector<Translation>& more = polishControlWords();
+    all.insert(all.end(), more.begin(), more.end());
+    return all;
+  }();
   return table;
 }
 
