@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <utility>
 
+#include "app/controls.hpp"
 #include "app/data_paths.hpp"
 #include "app/messages.hpp"
 #include "app/page_options.hpp"
@@ -85,7 +86,7 @@ void ViewerPanel::sceneSection(ViewerState& state, bool focusPath) {
   if (ImGui::Button(tr("save"))) saveScene(state, name);
   help("Downloads the scene as a file (your browser's downloads).");
   ImGui::SameLine();
-  if (ImGui::Button(tr("screenshot (F12)"))) state.requestScreenshot();
+  if (ImGui::Button(withShortcut("screenshot", Action::Screenshot).c_str())) state.requestScreenshot();
   help("Downloads what the canvas shows, panel included, as a PNG.");
   if (ImGui::Button(tr("copy link"))) {
     browser::shareLink(pageLink(browser::pageAddress(), state.scene, linkView(state.view)));

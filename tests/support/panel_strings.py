@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """The interface's strings go through the message table (src/app/messages.hpp): fails when panel
 code hands Dear ImGui a literal with words in it (a label, a text, a tooltip) instead of tr("..."),
-so that no English string is left in the Polish interface. Usage: panel_strings.py SRC_APP_DIR"""
+and when a tr("...") anywhere in the app has no Polish entry (also those shown only on hover, which
+the window test's Polish run cannot reach). Usage: panel_strings.py SRC_APP_DIR"""
 import pathlib
 import re
 import sys
@@ -28,6 +29,18 @@ def shown(literal):
     return re.search(r'[A-Za-z]{2,}', text) is not None
 
 
+# tr("..."), trId("..."), withShortcut("...", ...): one literal, on one line.
+TRANSLATED = re.compile(r'\b(?:tr|trId|withShortcut)\("((?:[^"\\]|\\.)*)"\s*[,)]')
+
+
+def polish_keys(root):
+    """The English keys of the Polish table, as the C++ literals are written."""
+    text = ''.join(p.read_text(encoding='utf-8') for p in sorted(root.glob('messages_pl*.cpp')))
+    # Adjacent literals ("a " "b") are one string in C++.
+    text = re.sub(r'"\s*\n\s*"', '', text)
+    return set(re.findall(r'\{"((?:[^"\\]|\\.)*)",', text))
+
+
 def main():
     root = pathlib.Path(sys.argv[1])
     files = sorted(root.glob('panel_*.cpp')) + [root / 'viewer_panel.cpp']
@@ -38,6 +51,15 @@ def main():
                 if shown(match.group(2)) and (match.group(1), match.group(2)) not in ALLOWED:
                     found.append('%s:%d: ImGui::%s("%s") shows a literal: write tr("...") and add its '
                                  'Polish to src/app/messages_pl.cpp' % (path, number, match.group(1), match.group(2)))
+    keys = polish_keys(root)
+    for path in sorted(root.glob('*.cpp')):
+        for number, line in enumerate(path.read_text(encoding='utf-8').splitlines(), 1):
+            for match in TRANSLATED.finditer(line):
+                english = match.group(1).split('##')[0]
+                if english and english not in keys:
+                    found.append('%s:%d: "%s" has no Polish entry in src/app/messages_pl*.cpp' % (path, number, english))
+    if len(keys) < 100:
+        found.append('only %d Polish entries found under %s' % (len(keys), root))
     if len(files) < 5:
         found.append('only %d panel files found under %s' % (len(files), root))
     for line in found:
