@@ -14,6 +14,7 @@
 #include <utility>
 
 #include "app/data_paths.hpp"
+#include "app/messages.hpp"
 #include "app/panel_widgets.hpp"
 #include "app/viewer_panel.hpp"
 #include "core/scene_json.hpp"
@@ -71,7 +72,7 @@ std::string saveProblem(const std::string& path) {
   std::string lowerName = name;
   for (char& c : lowerName) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   if (lowerName == ".json")
-    return terminalSafe(path, kQuotedPathBytes) + ": a file name needs a name before .json";
+    return terminalSafe(path, kQuotedPathBytes) + tr(": a file name needs a name before .json");
   const fs::path folder = fs::path(path).parent_path();
   std::error_code error;
   if (fs::is_directory(folder, error)) return {};
@@ -106,7 +107,7 @@ void ViewerPanel::fileRequests(ViewerState& state) {
 }
 
 void ViewerPanel::recentMenu(ViewerState& state) {
-  if (state.recentFiles().empty()) ImGui::TextDisabled("no recent files");
+  if (state.recentFiles().empty()) ImGui::TextDisabled("%s", tr("no recent files"));
   int k = 0;
   for (const std::string& f : state.recentFiles()) {
     std::error_code error;
@@ -118,7 +119,7 @@ void ViewerPanel::recentMenu(ViewerState& state) {
       state.requestOpen(f);
     mark("recent." + std::to_string(k));
     if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
-      ImGui::SetTooltip("%s%s", f.c_str(), exists ? "" : "\n(no longer there)");
+      ImGui::SetTooltip("%s%s", f.c_str(), exists ? "" : tr("\n(no longer there)"));
     ImGui::SameLine();
     ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
     ImGui::TextUnformatted(fs::path(f).parent_path().c_str());
@@ -138,7 +139,7 @@ void ViewerPanel::fileBrowser(ViewerState& state) {
   ImGui::SetNextWindowPos(
       ImVec2(viewport->WorkPos.x + viewport->WorkSize.x / 2, viewport->WorkPos.y + viewport->WorkSize.y / 2),
       ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
-  const std::string title = std::string(saving ? "Save scene as" : "Open scene") + kBrowserPopup;
+  const std::string title = std::string(saving ? tr("Save scene as") : tr("Open scene")) + kBrowserPopup;
   if (!ImGui::BeginPopupModal(title.c_str(), nullptr, ImGuiWindowFlags_NoSavedSettings)) return;
   if (!browserOpen_) {
     ImGui::CloseCurrentPopup();
@@ -151,24 +152,24 @@ void ViewerPanel::fileBrowser(ViewerState& state) {
   std::optional<std::string> chosen;
   bool cancel = false;
   // The folder, and ways out of it.
-  if (ImGui::Button("Up")) browser_.up();
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("the parent folder (Backspace)");
-  sameLineIfFits(buttonWidth("Home"));
-  if (ImGui::Button("Home"))
+  if (ImGui::Button(tr("Up"))) browser_.up();
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr("the parent folder (Backspace)"));
+  sameLineIfFits(buttonWidth(tr("Home")));
+  if (ImGui::Button(tr("Home")))
     if (const char* home = std::getenv("HOME")) browser_.enter(home);
-  sameLineIfFits(buttonWidth("Working folder"));
-  if (ImGui::Button("Working folder")) browser_.enter(startFolder({}));
-  sameLineIfFits(buttonWidth("Examples"));
+  sameLineIfFits(buttonWidth(tr("Working folder")));
+  if (ImGui::Button(tr("Working folder"))) browser_.enter(startFolder({}));
+  sameLineIfFits(buttonWidth(tr("Examples")));
   const fs::path examples = exampleScenesDirectory();
   ImGui::BeginDisabled(examples.empty());
-  if (ImGui::Button("Examples")) browser_.enter(examples.string());
+  if (ImGui::Button(tr("Examples"))) browser_.enter(examples.string());
   ImGui::EndDisabled();
   mark("browser.examples");
   if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
-    ImGui::SetTooltip("%s", examples.empty() ? "no example scenes installed" : examples.c_str());
+    ImGui::SetTooltip("%s", examples.empty() ? tr("no example scenes installed") : examples.c_str());
   oneLineText(browser_.folder());
   if (browser_.omitted() > 0) {  // a huge folder: said above the list, where it is seen
-    ImGui::TextDisabled("only the first %zu entries are listed (%zu more): type a name to open another",
+    ImGui::TextDisabled(tr("only the first %zu entries are listed (%zu more): type a name to open another"),
                         kMaxListedEntries, browser_.omitted());
     mark("browser.omitted");
   }
@@ -178,7 +179,7 @@ void ViewerPanel::fileBrowser(ViewerState& state) {
   ImGui::BeginChild("entries", ImVec2(0, -footer), true);
   if (!browser_.listError().empty()) refuse(browser_.listError());
   if (browser_.entries().empty() && browser_.listError().empty())
-    ImGui::TextDisabled("no folders or scene files here");
+    ImGui::TextDisabled("%s", tr("no folders or scene files here"));
   // Only the rows in view are drawn (ImGuiListClipper): a folder of 50,000 files costs what one
   // of 20 does, idle or under the pointer. The selected row is drawn too when a key moved it, to
   // scroll it into view.
@@ -204,11 +205,11 @@ void ViewerPanel::fileBrowser(ViewerState& state) {
   // The name: typed, or filled in by the selection. Enter chooses it. Back in it after a refused
   // name, the whole name is selected: typing replaces it.
   if (std::exchange(browserFocus_, false)) ImGui::SetKeyboardFocusHere();
-  ImGui::SetNextItemWidth(-buttonWidth(saving ? "Save" : "Open") - buttonWidth("Cancel") -
-                          ImGui::GetFontSize() * 4);
+  const char* accept = saving ? tr("Save") : tr("Open");
+  ImGui::SetNextItemWidth(-buttonWidth(accept) - buttonWidth(tr("Cancel")) - ImGui::GetFontSize() * 4);
   // AutoSelectAll only then: a click into the field otherwise places the cursor, as usual.
   const bool typedEnter = ImGui::InputTextWithHint(
-      "name", saving ? "file name" : "a file name or path", &browser_.name,
+      trId("name").c_str(), saving ? tr("file name") : tr("a file name or path"), &browser_.name,
       ImGuiInputTextFlags_EnterReturnsTrue | (browserSelectName_ ? ImGuiInputTextFlags_AutoSelectAll : 0));
   mark("browser.name");
   if (ImGui::IsItemActive()) {
@@ -230,10 +231,10 @@ void ViewerPanel::fileBrowser(ViewerState& state) {
     browserScroll_ = true;
   }
   ImGui::SameLine();
-  if (ImGui::Button(saving ? "Save" : "Open")) chosen = browser_.accept(false);
+  if (ImGui::Button(accept)) chosen = browser_.accept(false);
   mark("browser.accept");
   ImGui::SameLine();
-  if (ImGui::Button("Cancel")) cancel = true;
+  if (ImGui::Button(tr("Cancel"))) cancel = true;
   mark("browser.cancel");
   if (!browserError_.empty()) {
     refuse(browserError_);
@@ -259,12 +260,12 @@ void ViewerPanel::fileBrowser(ViewerState& state) {
   }
   if (!overwrite_.empty()) {
     ImGui::PushStyleColor(ImGuiCol_Text, kNoticeColour);
-    ImGui::TextWrapped("%s exists: replace it?", fs::path(overwrite_).filename().c_str());
+    ImGui::TextWrapped(tr("%s exists: replace it?"), fs::path(overwrite_).filename().c_str());
     ImGui::PopStyleColor();
-    if (ImGui::Button("Replace")) chosen = overwrite_;
+    if (ImGui::Button(tr("Replace"))) chosen = overwrite_;
     mark("browser.replace");
     ImGui::SameLine();
-    if (ImGui::Button("Keep it")) overwrite_.clear();
+    if (ImGui::Button(tr("Keep it"))) overwrite_.clear();
   }
   overflow_["browser"] = contentOverflow();
   if (cancel || chosen) lastBrowserFolder_ = browser_.folder();

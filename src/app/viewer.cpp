@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstdlib>
 
+#include "app/messages.hpp"
 #include "app/viewer_loop.hpp"
 
 namespace eggshade {
@@ -81,6 +82,7 @@ Viewer::Viewer(const Invocation& inv, Scene scene, GlslDialect dialect)
   state_.view.right = inv.common.right;
   state_.view.diffGain = inv.common.diffGain;
   parseLanguage(inv.language, state_.view.language);
+  setLanguage(state_.view.language);
   if (inv.lesson > 0) state_.startLesson(inv.lesson - 1);
   state_.setRecentFiles(config_.readRecentFiles());
   if (inv.common.scenePath) {  // opened: a recent file from now on, kept with its absolute path
@@ -119,7 +121,8 @@ void Viewer::applyUiScaleRequest() {
     panel_->setMonospaceFont(imguiPlatform_->monospaceFont());
     config_.writeUiScale(scale);
   }
-  state_.toasts.post("UI scale " + std::to_string(static_cast<int>(scale * 100 + 0.5f)) + " %");
+  state_.toasts.post(std::string(tr("UI scale")) + " " +
+                     std::to_string(static_cast<int>(scale * 100 + 0.5f)) + " %");
   settle_ = kSettleFrames;  // ImGui lays the windows out again at the new size
 }
 
@@ -138,7 +141,7 @@ FramePlan Viewer::plan() const {
   return planFrame(state_.drawnScene(), state_.frameOptions(width, height), width, height);
 }
 
-void Viewer::placeSceneArea(const Size& window) {
+void Viewer::placeSceneArea(const Size& window, const ImVec2& pointer) {
   // A little air between the panel and the egg's frame. The Probe window is docked when it stands
   // in the right half (where it opens): the area ends before it. An area narrower than kMinWidth
   // would show too little of the egg: the Probe window then floats over the scene, and without
@@ -149,6 +152,13 @@ void Viewer::placeSceneArea(const Size& window) {
   if (const auto& probe = panel_->probeWindowRect())
     if (probe->x > window.width / 2 && probe->x - kGap - left >= kMinWidth) right = probe->x - kGap;
   if (right - left < kMinWidth) left = 0, right = window.width;
+  // The Probe window opens (or closes) under a click on the egg: docking it then would move the
+  // egg from under the pointer. While the pointer is over the scene area the area keeps its right
+  // edge, the window floating over it; it docks once the pointer has left (for the panel, say).
+  if (sceneEdges_ && sceneEdges_->left == left && sceneEdges_->windowWidth == window.width &&
+      pointer.x >= left && pointer.x < sceneEdges_->right && pointer.y >= 0 && pointer.y < window.height)
+    right = sceneEdges_->right;
+  sceneEdges_ = SceneEdges{left, right, window.width};
   state_.setSceneArea(left, 0, right - left, window.height);
 }
 

@@ -12,6 +12,7 @@
 #include "app/data_paths.hpp"
 #include "app/dropped_files.hpp"
 #include "app/lessons.hpp"
+#include "app/messages.hpp"
 #include "app/viewer_state.hpp"
 #include "core/scene_json.hpp"
 
@@ -73,24 +74,73 @@ void ViewerState::onDialogKey(const KeyEvent& e) {
     answerUnsavedDialog(DialogAnswer::Discard);
 }
 
-void ViewerState::onCommandKey(const KeyEvent& e) {
+void ViewerState::run(Action action, int light) {
   using Kind = FileRequest::Kind;
-  switch (e.character) {
-    case 'z': e.mods.shift ? redo() : undo(); return;  // held down, it goes on stepping
-    case 'y': redo(); return;
-    default: break;
-  }
-  if (e.repeat) return;
-  switch (e.character) {
-    case 's':
-      fileRequest_ = FileRequest{e.mods.shift || scenePath_.empty() ? Kind::SaveAs : Kind::Save, {}};
+  switch (action) {
+    case Action::None:
+    case Action::OpenRecent:  // the menus' lists: the panel opens the chosen entry itself
+    case Action::ExpandAll:
+    case Action::CollapseAll: break;
+    case Action::Open: fileRequest_ = FileRequest{Kind::Browse, {}}; break;
+    case Action::Save: fileRequest_ = FileRequest{scenePath_.empty() ? Kind::SaveAs : Kind::Save, {}}; break;
+    case Action::SaveAs: fileRequest_ = FileRequest{Kind::SaveAs, {}}; break;
+    case Action::Screenshot: requestScreenshot(); break;
+    case Action::Quit: requestClose(); break;
+    case Action::Undo: undo(); break;
+    case Action::Redo: redo(); break;
+    case Action::ResetCamera: resetCamera(); break;
+    case Action::ResetLights: resetLights(); break;
+    case Action::ResetAll:
+      resetAll();
+      nameChange(tr("reset all"));
       break;
-    case 'o': fileRequest_ = FileRequest{Kind::Browse, {}}; break;
-    case '=':
-    case '+': requestUiScale(+1); break;
-    case '-': requestUiScale(-1); break;
-    case '0': requestUiScale(0); break;
-    default: break;
+    case Action::Panel:
+      // H opens a folded panel; otherwise it hides or shows it.
+      if (panelMode() == PanelMode::Bar)
+        expandPanel();
+      else
+        view.panelVisible = !view.panelVisible;
+      break;
+    case Action::Gouraud: setShading(Shading::Gouraud); break;
+    case Action::Phong: setShading(Shading::Phong); break;
+    case Action::Flat: setShading(Shading::Flat); break;
+    case Action::NextTerms: cycleTerms(); break;
+    case Action::SideBySide: toggleLayout(Layout::Side); break;
+    case Action::Difference: toggleLayout(Layout::Difference); break;
+    case Action::Wireframe: view.wireframe = !view.wireframe; break;
+    case Action::Normals: view.normals = !view.normals; break;
+    case Action::LightMarkers: view.lightMarkers = !view.lightMarkers; break;
+    case Action::NormalsView: view.normalsView = !view.normalsView; break;
+    case Action::AnimateLights: view.animateLights = !view.animateLights; break;
+    case Action::SelectLight: selectLight(light); break;
+    case Action::SoloLight:
+      if (light >= 0 && light < static_cast<int>(scene.lights.size())) toggleSolo(light);
+      break;
+    case Action::FocusPath:
+      view.panelVisible = true;
+      expandPanel();
+      openFocusRequested_ = true;
+      break;
+    case Action::Bigger: requestUiScale(+1); break;
+    case Action::Smaller: requestUiScale(-1); break;
+    case Action::NormalSize: requestUiScale(0); break;
+  }
+}
+
+std::optional<bool> ViewerState::isOn(Action action) const {
+  switch (action) {
+    case Action::Panel: return view.panelVisible;
+    case Action::Gouraud: return !comparing() && scene.shading == Shading::Gouraud;
+    case Action::Phong: return !comparing() && scene.shading == Shading::Phong;
+    case Action::Flat: return !comparing() && scene.shading == Shading::Flat;
+    case Action::SideBySide: return view.layout == Layout::Side;
+    case Action::Difference: return view.layout == Layout::Difference;
+    case Action::Wireframe: return view.wireframe;
+    case Action::Normals: return view.normals;
+    case Action::LightMarkers: return view.lightMarkers;
+    case Action::NormalsView: return view.normalsView;
+    case Action::AnimateLights: return view.animateLights;
+    default: return std::nullopt;
   }
 }
 
@@ -123,11 +173,11 @@ bool ViewerState::undo() {
   const std::string name = history_.undoName();
   const std::optional<Scene> before = history_.undo();
   if (!before) {
-    toasts.post("nothing to undo");
+    toasts.post(tr("nothing to undo"));
     return false;
   }
   afterHistoryJump(*before);
-  toasts.post("undo: " + name);
+  toasts.post(std::string(tr("undo:")) + " " + name);
   return true;
 }
 
@@ -137,11 +187,11 @@ bool ViewerState::redo() {
   const std::string name = history_.redoName();
   const std::optional<Scene> after = history_.redo();
   if (!after) {
-    toasts.post("nothing to redo");
+    toasts.post(tr("nothing to redo"));
     return false;
   }
   afterHistoryJump(*after);
-  toasts.post("redo: " + name);
+  toasts.post(std::string(tr("redo:")) + " " + name);
   return true;
 }
 
@@ -220,7 +270,7 @@ void ViewerState::leaveLesson() {
 
 void ViewerState::resetLights() {
   scene.lights = defaultScene().lights;
-  nameChange("reset lights");
+  nameChange(tr("reset lights"));
   if (selected_ >= static_cast<int>(scene.lights.size())) selected_ = 0;
   if (view.solo >= static_cast<int>(scene.lights.size())) view.solo = -1;
 }

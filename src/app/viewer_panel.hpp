@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -56,8 +57,10 @@ class ViewerPanel {
   // Esc with a popup open: closes the innermost one (the file browser as its Cancel does).
   void closeInnermostPopup(ViewerState& state);
   // This frame's input (after ImGui::NewFrame): Esc to the innermost popup, the rest to the state
-  // unless the panel has the keyboard or the mouse.
-  void handleInput(ViewerState& state, const std::vector<InputEvent>& events);
+  // unless the panel has the keyboard or the mouse. `markerAt(x, y)`: the light whose marker is
+  // at window point (x, y), −1 for none (a left press there grabs it).
+  void handleInput(ViewerState& state, const std::vector<InputEvent>& events,
+                   const std::function<int(double, double)>& markerAt);
   // Where the last frame drew what the window tests click, by name ("menu.file", "recent.0",
   // "dialog.discard"...), and how far each window's content reached past its right edge.
   const std::map<std::string, ScreenRect>& widgets() const { return widgets_; }
@@ -100,6 +103,9 @@ class ViewerPanel {
   void recentMenu(ViewerState& state);
   // panel_menu.cpp, panel_dialogs.cpp, panel_toasts.cpp.
   void menuBar(ViewerState& state);
+  // The items of menu `menu` from the controls table (app/controls.hpp), each with its shortcut.
+  void menuItems(ViewerState& state, Menu menu);
+  void menuItem(ViewerState& state, const Control& control);
   void unsavedDialog(ViewerState& state);
   void toasts(const ViewerState& state);
   void lightRigCombo(ViewerState& state);
@@ -127,6 +133,10 @@ class ViewerPanel {
   std::map<std::string, double> overflow_;
   float resizeBy_ = 1;  // the UI scale changed by this factor: the windows follow once
   float lastPanelWidth_ = 0;
+  // The lesson and the file the widgets' refusals were said about: a new scene drops them.
+  int refusalsLesson_ = -1;
+  std::string refusalsPath_;
+  std::string attenuationRefusal_;  // the Lights section's (three coefficients at once)
   std::optional<ScreenRect> lastProbeRect_;
   std::optional<bool> openSections_;
   ImFont* monospace_ = nullptr;

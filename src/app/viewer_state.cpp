@@ -33,12 +33,12 @@ ViewerState::ViewerState(Scene s, std::string path)
   selected_ = scene.lights.empty() ? -1 : 0;
 }
 
-void ViewerState::handle(const InputEvent& event, bool mouseCaptured, bool keyboardCaptured) {
+void ViewerState::handle(const InputEvent& event, bool mouseCaptured, bool keyboardCaptured, int marker) {
   std::visit(
       [&](const auto& e) {
         using T = std::decay_t<decltype(e)>;
         if constexpr (std::is_same_v<T, MouseButtonEvent>)
-          onMouseButton(e, mouseCaptured);
+          onMouseButton(e, mouseCaptured, marker);
         else if constexpr (std::is_same_v<T, CursorEvent>)
           onCursor(e);
         else if constexpr (std::is_same_v<T, ScrollEvent>)
@@ -46,7 +46,7 @@ void ViewerState::handle(const InputEvent& event, bool mouseCaptured, bool keybo
         else if constexpr (std::is_same_v<T, KeyEvent>)
           onKey(e, keyboardCaptured);
         else if constexpr (std::is_same_v<T, CloseEvent>)
-          requestClose();  // the close button asks as Esc does
+          requestClose();  // the close button asks as Ctrl+Q does
         else if constexpr (std::is_same_v<T, DropEvent>)
           openDropped(e);
         // A ResizeEvent changes nothing here: the loop reads the new sizes.
@@ -115,7 +115,7 @@ void ViewerState::toggleLayout(Layout layout) {
   view.layout = view.layout == layout ? Layout::Single : layout;
 }
 
-void ViewerState::onMouseButton(const MouseButtonEvent& e, bool captured) {
+void ViewerState::onMouseButton(const MouseButtonEvent& e, bool captured, int marker) {
   if (!e.pressed) {
     // Any release ends the drag that its button started, wherever the pointer is now.
     if (drag_ != Drag::None && e.button == dragButton_) drag_ = Drag::None;
@@ -135,13 +135,16 @@ void ViewerState::onMouseButton(const MouseButtonEvent& e, bool captured) {
     drag_ = Drag::Ignored;
   } else if (e.button == MouseButton::Left && overDivider(e.x))
     drag_ = Drag::Divider;
-  else if (e.button == MouseButton::Left) {
-    drag_ = Drag::Orbit;
-    dragAzimuth_ = scene.camera.azimuth, dragElevation_ = scene.camera.elevation;
-  } else if (e.button == MouseButton::Right && selected_ >= 0) {
+  else if ((e.button == MouseButton::Left && marker >= 0 && marker < int(scene.lights.size())) ||
+           (e.button == MouseButton::Right && selected_ >= 0)) {
+    // A right drag moves the selected light; a left press on a light's marker grabs that one.
+    if (e.button == MouseButton::Left) selected_ = marker;
     drag_ = Drag::Light;
     const Light& l = scene.lights[static_cast<std::size_t>(selected_)];
     dragAzimuth_ = l.azimuth, dragElevation_ = l.elevation;
+  } else if (e.button == MouseButton::Left) {
+    drag_ = Drag::Orbit;
+    dragAzimuth_ = scene.camera.azimuth, dragElevation_ = scene.camera.elevation;
   } else
     drag_ = Drag::Ignored;
 }
@@ -202,52 +205,13 @@ void ViewerState::onKey(const KeyEvent& e, bool captured) {
   if (dialog_) return onDialogKey(e);  // the dialog takes every key until it is answered
   if (e.key == Key::Escape) {
     // The loop has already given Esc to an open popup, menu or text edit (the innermost first).
-    if (!e.repeat) requestClose();
+    // What is left open are the toasts: Esc dismisses them. It never quits (README "Esc and
+    // quitting"): a student pressing it to get rid of a message must not lose the session.
+    if (!e.repeat) toasts.dismissAll();
     return;
   }
-  if (e.key == Key::F12) {
-    if (!e.repeat) requestScreenshot();
-    return;
-  }
-  if (e.key == Key::Character && e.mods.ctrl && !e.mods.alt) return onCommandKey(e);
-  if (e.key != Key::Character || e.mods.ctrl || e.mods.alt) return;
-  if (e.repeat) return;  // holding a toggle key must not make it flicker
-  const char c = e.character;
-  if (c >= '1' && c <= '8') {
-    const int index = c - '1';
-    if (index >= static_cast<int>(scene.lights.size())) return;
-    if (e.mods.shift)
-      toggleSolo(index);  // the key's own character: Shift+1 arrives as '1'
-    else
-      selectLight(index);
-    return;
-  }
-  switch (c) {
-    case 'g': setShading(Shading::Gouraud); break;
-    case 'p': setShading(Shading::Phong); break;
-    case 'f': setShading(Shading::Flat); break;
-    case 'c': toggleLayout(Layout::Side); break;
-    case 'd': toggleLayout(Layout::Difference); break;
-    case 'w': view.wireframe = !view.wireframe; break;
-    case 'n': view.normals = !view.normals; break;
-    case 'l': view.lightMarkers = !view.lightMarkers; break;
-    case 'r': e.mods.shift ? resetLights() : resetCamera(); break;
-    case 'h':
-      // H opens a folded panel; otherwise it hides or shows it.
-      if (panelMode() == PanelMode::Bar)
-        expandPanel();
-      else
-        view.panelVisible = !view.panelVisible;
-      break;
-    case 't': cycleTerms(); break;
-    case 'v': view.normalsView = !view.normalsView; break;
-    case 'o':
-      view.panelVisible = true;
-      expandPanel();
-      openFocusRequested_ = true;
-      break;
-    default: return;
-  }
+  // Every other key is the controls table's (app/controls.hpp).
+  if (const std::optional<KeyAction> k = actionForKey(e)) run(k->command, k->light);
 }
 
 void ViewerState::selectLight(int index) {

@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "app/controls.hpp"
 #include "app/lessons.hpp"
 #include "app/toasts.hpp"
 #include "app/typed_values.hpp"
@@ -88,9 +89,11 @@ class ViewerState {
   Scene scene;  // the one scene: the panel edits it, the renderer reads it
   ViewOptions view;
 
-  // --- input; `captured`: Dear ImGui wants the mouse (or keyboard) in the current frame -------
-  void handle(const InputEvent& event, bool mouseCaptured, bool keyboardCaptured);
-  void onMouseButton(const MouseButtonEvent& e, bool captured);
+  // --- input; `captured`: Dear ImGui has the mouse (for a press: the panel is where it was
+  // pressed) or the keyboard. `marker`: the light whose marker a press is on (−1: none); a left
+  // press there grabs that light, a left press elsewhere orbits.
+  void handle(const InputEvent& event, bool mouseCaptured, bool keyboardCaptured, int marker = -1);
+  void onMouseButton(const MouseButtonEvent& e, bool captured, int marker = -1);
   void onCursor(const CursorEvent& e);
   void onScroll(const ScrollEvent& e, bool captured);
   void onKey(const KeyEvent& e, bool captured);
@@ -100,6 +103,7 @@ class ViewerState {
   // divider and the sides are placed in it. Until set, the whole window.
   void setSceneArea(double x, double y, double width, double height);
   bool dragging() const { return drag_ != Drag::None && drag_ != Drag::Ignored; }
+  int draggedLight() const { return drag_ == Drag::Light ? selected_ : -1; }
   // The panel as shown: hidden (H), folded to a bar (a small window), or whole.
   enum class PanelMode { Hidden, Bar, Whole };
   PanelMode panelMode() const;
@@ -158,12 +162,17 @@ class ViewerState {
   Scene drawnScene() const;
 
   // --- commands ------------------------------------------------------------------------------
+  // What a key or a menu item does (app/controls.hpp's table); `light` for SelectLight and
+  // SoloLight (0-based; one the scene lacks does nothing).
+  void run(Action action, int light = -1);
+  // Whether a command's toggle is on (the menus' check marks); nullopt for a plain command.
+  std::optional<bool> isOn(Action action) const;
   void resetCamera();
   void resetLights();  // Shift+R: the report's red and blue lights
   void resetAll();     // the built-in default scene and view; the file name stays
   bool takeScreenshotRequest();
   void requestScreenshot() { screenshotRequested_ = true; }
-  // Esc (with no popup, menu or text edit open) and the window's close button ask requestClose():
+  // Ctrl+Q, File > Quit and the window's close button ask requestClose() (Esc never does):
   // it quits, or with unsaved changes opens the unsaved-changes dialog first.
   bool quitRequested() const { return quit_; }
   void requestQuit() { quit_ = true; }
@@ -274,8 +283,7 @@ class ViewerState {
 
  private:
   enum class Drag { None, Orbit, Light, Divider, Ignored };
-  void onCommandKey(const KeyEvent& e);  // Ctrl+letter: files, undo, UI scale
-  void onDialogKey(const KeyEvent& e);   // while the unsaved-changes dialog is open
+  void onDialogKey(const KeyEvent& e);  // while the unsaved-changes dialog is open
   void perform(const PendingAction& action);
   void afterHistoryJump(const Scene& scene);
   Drag drag_ = Drag::None;
