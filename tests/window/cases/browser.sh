@@ -25,8 +25,8 @@ settled_widget() {
 # View > Expand all: every section open (the Scene section is closed at first).
 expand_all() {
   point_widget menu.view click
-  point_widget menu.expand_all click
-  wait_widget_gone menu.expand_all
+  point_widget menu.expand_all_sections click
+  wait_widget_gone menu.expand_all_sections
 }
 
 # Opens the browser with Ctrl+O and waits until it is drawn and settled (its first frames laid
