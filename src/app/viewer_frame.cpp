@@ -80,13 +80,29 @@ double Viewer::markerPixels() const {
   return kMarkerRadiusPoints * (win.width > 0 ? double(fb.width) / win.width : 1.0);
 }
 
+glm::dvec2 Viewer::planPixel(const FramePlan& plan, double x, double y) const {
+  const Size win = window_.windowSize();
+  return {win.width > 0 ? x * plan.width / win.width : x, win.height > 0 ? y * plan.height / win.height : y};
+}
+
 int Viewer::markerUnder(double x, double y) const {
   if (!state_.view.lightMarkers || !sceneDrawn_) return -1;
   const FramePlan& plan = sceneDrawn_->plan;  // the picture the user sees
-  const Size win = window_.windowSize();
-  const double sx = win.width > 0 ? double(plan.width) / win.width : 1.0,
-               sy = win.height > 0 ? double(plan.height) / win.height : 1.0;
-  return markerAt(plan, x * sx, y * sy, kMarkerGrabRadii * markerPixels());
+  const glm::dvec2 at = planPixel(plan, x, y);
+  return markerAt(plan, at.x, at.y, kMarkerGrabRadii * markerPixels());
+}
+
+void Viewer::followGrabbedLight() {
+  const int light = state_.grabbedLight();
+  if (light < 0 || !sceneDrawn_) return;
+  // Through the camera of the picture the user sees (a light drag leaves the camera alone).
+  const FramePlan& plan = sceneDrawn_->plan;
+  const glm::dvec2 at = planPixel(plan, state_.pointerX(), state_.pointerY());
+  const ViewRegion* region = plan.regionAt(int(std::floor(at.x)), int(std::floor(at.y)));
+  if (!region) region = &plan.regions.front();
+  const glm::dvec2 angles =
+      lightAnglesUnder(*region, at.x, at.y, lightPosition(state_.scene.lights[std::size_t(light)]));
+  state_.placeGrabbedLight(angles.x, angles.y);
 }
 
 void Viewer::updateHoveredMarker(bool mouseCaptured, const ImVec2& pointer) {
@@ -315,6 +331,7 @@ void Viewer::frame(bool fixedRun, bool lastFixedFrame, double seconds) {
   // Esc and the keys go to the innermost popup first; a press on a light's marker (in the last
   // frame's picture) grabs that light.
   panel_->handleInput(state_, events, [&](double x, double y) { return markerUnder(x, y); });
+  followGrabbedLight();
   updateHoveredMarker(mouseCaptured, io.MousePos);
   if (auto request = state_.takeProbeRequest()) probe_.pick(*request);
   state_.animate(seconds);

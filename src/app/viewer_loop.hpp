@@ -132,8 +132,12 @@ class Viewer {
   std::optional<ImVec2> benchPointer() const;
   // A light marker's radius in framebuffer pixels (core/light_markers.hpp's points).
   double markerPixels() const;
+  // Window point (x, y) in `plan`'s pixels.
+  glm::dvec2 planPixel(const FramePlan& plan, double x, double y) const;
   // The light whose marker the last scene drawn shows at window point (x, y); −1 for none.
   int markerUnder(double x, double y) const;
+  // A grabbed marker's light moved over its sphere to where the pointer is.
+  void followGrabbedLight();
   // The marker to highlight this frame: the dragged light's, or the one under the pointer.
   void updateHoveredMarker(bool mouseCaptured, const ImVec2& pointer);
   // Draws the scene into its target and adds to `damage` the window's pixels it changed.

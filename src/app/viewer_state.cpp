@@ -141,6 +141,7 @@ void ViewerState::onMouseButton(const MouseButtonEvent& e, bool captured, int ma
     // A right drag moves the selected light; a left press on a light's marker grabs that one.
     if (e.button == MouseButton::Left) selected_ = marker;
     drag_ = Drag::Light;
+    grabbed_ = e.button == MouseButton::Left;
     const Light& l = scene.lights[static_cast<std::size_t>(selected_)];
     dragAzimuth_ = l.azimuth, dragElevation_ = l.elevation;
   } else if (e.button == MouseButton::Left) {
@@ -167,6 +168,7 @@ void ViewerState::onCursor(const CursorEvent& e) {
       break;
     }
     case Drag::Light: {
+      if (grabbed_) break;  // a grabbed marker: the loop puts the light under the pointer
       // The light follows the pointer on screen when it is in front of the camera.
       Light& l = scene.lights[static_cast<std::size_t>(selected_)];
       dragAzimuth_ = wrapDegrees(dragAzimuth_ + dx * controls::kLightDegreesPerPoint);
@@ -336,6 +338,14 @@ void ViewerState::removeLight(int index) {
   const int count = static_cast<int>(scene.lights.size());
   if (selected_ >= count) selected_ = count - 1;
   if (drag_ == Drag::Light) drag_ = Drag::Ignored;
+}
+
+void ViewerState::placeGrabbedLight(double azimuth, double elevation) {
+  if (grabbedLight() < 0) return;
+  Light& l = scene.lights[static_cast<std::size_t>(selected_)];
+  l.azimuth = roundToDecimals(wrapDegrees(azimuth), controls::kAngleDecimals);
+  l.elevation = roundToDecimals(std::clamp(elevation, rules::kLightElevation.min, rules::kLightElevation.max),
+                                controls::kAngleDecimals);
 }
 
 void ViewerState::animate(double seconds) {

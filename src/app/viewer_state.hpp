@@ -103,6 +103,12 @@ class ViewerState {
   void setSceneArea(double x, double y, double width, double height);
   bool dragging() const { return drag_ != Drag::None && drag_ != Drag::Ignored; }
   int draggedLight() const { return drag_ == Drag::Light ? selected_ : -1; }
+  // The light whose marker a left drag holds (−1: none): the loop puts it under the pointer (where
+  // the last cursor event was), through the camera, which this state does not know.
+  int grabbedLight() const { return grabbed_ ? draggedLight() : -1; }
+  double pointerX() const { return lastX_; }
+  double pointerY() const { return lastY_; }
+  void placeGrabbedLight(double azimuth, double elevation);
   // The panel as shown: hidden (H), folded to a bar (a small window), or whole.
   enum class PanelMode { Hidden, Bar, Whole };
   PanelMode panelMode() const;
@@ -283,6 +289,7 @@ class ViewerState {
   // (controls::kDragDecimals), and the rounding never accumulates.
   double dragAzimuth_ = 0, dragElevation_ = 0;
   MouseButton dragButton_ = MouseButton::Left;
+  bool grabbed_ = false;  // the light drag is a grabbed marker's
   double lastX_ = 0, lastY_ = 0;
   double windowWidth_ = 1, windowHeight_ = 1;
   double sceneX_ = 0, sceneY_ = 0, sceneWidth_ = 1, sceneHeight_ = 1;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <glm/mat4x4.hpp>
+#include <glm/trigonometric.hpp>
 #include <glm/vec4.hpp>
 
 #include "core/raycast.hpp"
@@ -73,6 +74,28 @@ int markerAt(const FramePlan& plan, double x, double y, double grabPixels) {
     if (d <= bestDistance) best = spot.light, bestDistance = d;
   }
   return best;
+}
+
+glm::dvec2 lightAnglesUnder(const ViewRegion& region, double x, double y, const glm::dvec3& light) {
+  const double distance = glm::length(light);
+  const PixelRect& v = region.viewport;
+  const Ray ray = pixelRay(region.camera, v.width, v.height, x - v.x - 0.5, y - v.y - 0.5);
+  // |o + t·d| = r with |d| = 1: t² + 2(o·d)t + |o|² − r² = 0; the closest approach is at t = −o·d.
+  const double b = glm::dot(ray.origin, ray.direction);
+  const double c = glm::dot(ray.origin, ray.origin) - distance * distance;
+  const double discriminant = b * b - c;
+  glm::dvec3 p;
+  if (discriminant >= 0) {
+    const double root = std::sqrt(discriminant);
+    // The light's side: nearer to the eye than the sphere's centre along the ray, or farther.
+    const bool nearSide = glm::dot(light - ray.origin, ray.direction) <= -b;
+    p = ray.origin + (nearSide ? -b - root : -b + root) * ray.direction;
+  } else {
+    p = ray.origin - b * ray.direction;  // nearest to the centre, outside the sphere
+    p *= distance / std::max(glm::length(p), 1e-12);
+  }
+  const double elevation = glm::degrees(std::asin(std::clamp(p.y / distance, -1.0, 1.0)));
+  return {glm::degrees(std::atan2(p.x, p.z)), elevation};
 }
 
 std::optional<EdgeArrow> edgeArrow(const ViewProjection& camera, const PixelRect& viewport,

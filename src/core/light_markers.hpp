@@ -39,6 +39,13 @@ std::vector<MarkerSpot> markerSpots(const FramePlan& plan);
 // The light whose marker is nearest to pixel (x, y) within `grabPixels`; −1 for none.
 int markerAt(const FramePlan& plan, double x, double y, double grabPixels);
 
+// Where a grabbed marker goes: the azimuth and elevation (degrees) of the light `distance` from
+// the origin that shows at pixel (x, y) of `region`, so that the marker stays under the pointer.
+// The pixel's ray meets the light's sphere on the eye's side or the far side, the one `light`
+// (its position now) is on; a ray that misses the sphere gives the point of its outline nearest
+// to the ray.
+glm::dvec2 lightAnglesUnder(const ViewRegion& region, double x, double y, const glm::dvec3& light);
+
 // The arrow pointing from a view's edge towards a light whose marker the view does not show.
 struct EdgeArrow {
   glm::dvec2 tip{0};        // pixels, `inset` inside the visible rectangle's edge

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 
+#include "core/camera.hpp"
 #include "core/light_markers.hpp"
 
 namespace eggshade {
@@ -84,6 +85,30 @@ TEST(LightMarkers, APressNearAMarkerPicksItsLight) {
   EXPECT_EQ(markerAt(plan, spot.centre.x + 3, spot.centre.y - 2, 10), spot.light);
   EXPECT_EQ(markerAt(plan, spot.centre.x + 30, spot.centre.y, 10), -1);
   EXPECT_EQ(markerAt(plan, kWidth / 2.0, kHeight / 2.0, 10), -1);  // the egg's middle
+}
+
+TEST(LightMarkers, AGrabbedMarkerGoesUnderThePointerOnItsSphere) {
+  Scene scene = defaultScene();
+  const FramePlan plan = planFrame(scene, {}, kWidth, kHeight);
+  const ViewRegion& r = plan.regions[0];
+  const glm::dvec3 light = lightPosition(scene.lights[0]);  // in front of the egg, upper left
+  const std::vector<MarkerSpot> spots = markerSpots(plan);
+  ASSERT_FALSE(spots.empty());
+  // At its own marker: its own angles.
+  const glm::dvec2 same = lightAnglesUnder(r, spots[0].centre.x, spots[0].centre.y, light);
+  EXPECT_NEAR(same.x, scene.lights[0].azimuth, 1e-6);
+  EXPECT_NEAR(same.y, scene.lights[0].elevation, 1e-6);
+  // 40 pixels to the right: a light at those angles shows there, at the same distance.
+  const glm::dvec2 moved = lightAnglesUnder(r, spots[0].centre.x + 40, spots[0].centre.y, light);
+  scene.lights[0].azimuth = moved.x, scene.lights[0].elevation = moved.y;
+  const std::vector<MarkerSpot> after = markerSpots(planFrame(scene, {}, kWidth, kHeight));
+  ASSERT_FALSE(after.empty());
+  EXPECT_NEAR(after[0].centre.x, spots[0].centre.x + 40, 1e-6);
+  EXPECT_NEAR(after[0].centre.y, spots[0].centre.y, 1e-6);
+  // Far outside the sphere's outline: on the outline, still at the light's distance.
+  const glm::dvec2 outside = lightAnglesUnder(r, 0, kHeight / 2.0, light);
+  EXPECT_LT(outside.x, -45);  // swung round to the left
+  EXPECT_TRUE(std::isfinite(outside.y));
 }
 
 TEST(LightMarkers, AMarkerBehindTheEggNeitherShowsNorIsPicked) {

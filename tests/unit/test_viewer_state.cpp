@@ -106,17 +106,20 @@ TEST_F(ViewerStateTest, ALeftPressOnAMarkerMovesThatLightAndNotTheCamera) {
   const Scene before = state.scene;
   state.handle(press(MouseButton::Left, 500, 300), false, false, 1);  // on light 1's marker
   EXPECT_EQ(state.draggedLight(), 1);
+  EXPECT_EQ(state.grabbedLight(), 1);
   state.handle(CursorEvent{550, 280}, false, false);
+  EXPECT_EQ(state.scene, before);  // the loop puts the light under the pointer, through the camera
+  EXPECT_EQ(state.pointerX(), 550);
+  state.placeGrabbedLight(400.04, 120);  // wrapped, clamped and rounded as a drag's values are
   state.handle(release(MouseButton::Left, 550, 280), false, false);
   EXPECT_EQ(state.draggedLight(), -1);
   EXPECT_EQ(state.selectedLight(), 1);  // the grabbed light is the selected one now
-  EXPECT_EQ(state.scene.camera.azimuth, before.camera.azimuth);
-  EXPECT_EQ(state.scene.camera.elevation, before.camera.elevation);
-  EXPECT_NEAR(state.scene.lights[1].azimuth, before.lights[1].azimuth + 50 * controls::kLightDegreesPerPoint,
-              1e-9);
-  EXPECT_NEAR(state.scene.lights[1].elevation,
-              before.lights[1].elevation + 20 * controls::kLightDegreesPerPoint, 1e-9);
+  EXPECT_EQ(state.scene.camera, before.camera);
+  EXPECT_DOUBLE_EQ(state.scene.lights[1].azimuth, 40);
+  EXPECT_DOUBLE_EQ(state.scene.lights[1].elevation, rules::kLightElevation.max);
   EXPECT_EQ(state.scene.lights[0], before.lights[0]);
+  state.placeGrabbedLight(0, 0);  // no drag: nothing
+  EXPECT_DOUBLE_EQ(state.scene.lights[1].azimuth, 40);
   // A press on the panel over a marker is the panel's; a left press elsewhere orbits.
   state.handle(press(MouseButton::Left, 500, 300), true, false, -1);
   EXPECT_EQ(state.draggedLight(), -1);

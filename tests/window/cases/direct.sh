@@ -64,14 +64,20 @@ case_marker_drag() {
   before=$(capture before-hover)
   xdotool mousemove --window "$WID" "$x" "$y"
   hover=$(wait_changed "$before" 0.05 "$((x - 12)) $((y - 12)) 24 24") || fail "the marker under the pointer did not highlight"
-  # A left drag from the marker moves that light (and only it), not the camera.
-  drag 1 "$x" "$y" $((x + 100)) $((y - 40))
+  # A left drag from the marker moves that light (and only it), not the camera, and the marker
+  # stays under the pointer.
+  drag 1 "$x" "$y" $((x + 200)) $((y - 60))
   wait_layout_changed /lights/0/azimuth "$az0" >/dev/null
   wait_settled || fail "unstable after the marker drag"
   az1=$(layout_value /lights/0/azimuth)
   awk -v a="$az0" -v b="$az1" 'BEGIN { exit !(b > a + 20) }' || fail "dragging light 0's marker right: azimuth $az0 -> $az1"
   [ "$(layout_value /lights/0/elevation)" != "$el0" ] || fail "dragging light 0's marker up left its elevation at $el0"
   [ "$(layout_value /lights/1/azimuth)" = "$other0" ] || fail "dragging light 0's marker moved light 1"
+  local mx my
+  mx=$(layout_value /markers/0/x) my=$(layout_value /markers/0/y)
+  awk -v mx="$mx" -v my="$my" -v x=$((x + 200)) -v y=$((y - 60)) \
+    'BEGIN { exit !((mx - x) ^ 2 + (my - y) ^ 2 < 4 * 4) }' ||
+    fail "the marker ($mx, $my) did not stay under the pointer ($((x + 200)), $((y - 60)))"
   # A left drag elsewhere still orbits, and moves no light.
   local lit
   lit=$(wait_stable) || fail "unstable after the marker drag"
