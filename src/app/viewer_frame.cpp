@@ -93,17 +93,14 @@ int Viewer::markerUnder(double x, double y) const {
   return markerAt(plan, at.x, at.y, kMarkerGrabRadii * markerPixels());
 }
 
-void Viewer::followGrabbedLight() {
-  const int light = state_.grabbedLight();
-  if (light < 0 || !sceneDrawn_) return;
+std::optional<glm::dvec2> Viewer::grabbedLightAngles(int light, double x, double y) const {
+  if (!sceneDrawn_ || light < 0 || light >= int(state_.scene.lights.size())) return std::nullopt;
   // Through the camera of the picture the user sees (a light drag leaves the camera alone).
   const FramePlan& plan = sceneDrawn_->plan;
-  const glm::dvec2 at = planPixel(plan, state_.pointerX(), state_.pointerY());
+  const glm::dvec2 at = planPixel(plan, x, y);
   const ViewRegion* region = plan.regionAt(int(std::floor(at.x)), int(std::floor(at.y)));
   if (!region) region = &plan.regions.front();
-  const glm::dvec2 angles =
-      lightAnglesUnder(*region, at.x, at.y, lightPosition(state_.scene.lights[std::size_t(light)]));
-  state_.placeGrabbedLight(angles.x, angles.y);
+  return lightAnglesUnder(*region, at.x, at.y, lightPosition(state_.scene.lights[std::size_t(light)]));
 }
 
 void Viewer::updateHoveredMarker(bool mouseCaptured, const ImVec2& pointer) {
@@ -332,8 +329,8 @@ void Viewer::frame(bool fixedRun, bool lastFixedFrame, double seconds) {
   state_.setWindowSize(win.width, win.height);
   // Esc and the keys go to the innermost popup first; a press on a light's marker (in the last
   // frame's picture) grabs that light.
+  state_.setMarkerPlacer([this](int light, double x, double y) { return grabbedLightAngles(light, x, y); });
   panel_->handleInput(state_, events, [&](double x, double y) { return markerUnder(x, y); });
-  followGrabbedLight();
   updateHoveredMarker(mouseCaptured, io.MousePos);
   if (auto request = state_.takeProbeRequest()) probe_.pick(*request);
   state_.animate(seconds);

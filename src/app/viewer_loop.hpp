@@ -136,8 +136,9 @@ class Viewer {
   glm::dvec2 planPixel(const FramePlan& plan, double x, double y) const;
   // The light whose marker the last scene drawn shows at window point (x, y); −1 for none.
   int markerUnder(double x, double y) const;
-  // A grabbed marker's light moved over its sphere to where the pointer is.
-  void followGrabbedLight();
+  // Where a grabbed marker's light goes for the pointer at window point (x, y): over its sphere,
+  // under the pointer (ViewerState::MarkerPlacer).
+  std::optional<glm::dvec2> grabbedLightAngles(int light, double x, double y) const;
   // The marker to highlight this frame: the dragged light's, or the one under the pointer.
   void updateHoveredMarker(bool mouseCaptured, const ImVec2& pointer);
   // Draws the scene into its target and adds to `damage` the window's pixels it changed.

@@ -168,12 +168,17 @@ void ViewerState::onCursor(const CursorEvent& e) {
       break;
     }
     case Drag::Light: {
-      if (grabbed_) break;  // a grabbed marker: the loop puts the light under the pointer
-      // The light follows the pointer on screen when it is in front of the camera.
       Light& l = scene.lights[static_cast<std::size_t>(selected_)];
-      dragAzimuth_ = wrapDegrees(dragAzimuth_ + dx * controls::kLightDegreesPerPoint);
-      dragElevation_ = std::clamp(dragElevation_ - dy * controls::kLightDegreesPerPoint,
-                                  rules::kLightElevation.min, rules::kLightElevation.max);
+      if (grabbed_) {  // a grabbed marker: where the placer (through the camera) says it shows here
+        const auto angles = markerPlacer_ ? markerPlacer_(selected_, e.x, e.y) : std::nullopt;
+        if (!angles) break;
+        dragAzimuth_ = angles->x, dragElevation_ = angles->y;
+      } else {  // the light follows the pointer on screen when it is in front of the camera
+        dragAzimuth_ += dx * controls::kLightDegreesPerPoint,
+            dragElevation_ -= dy * controls::kLightDegreesPerPoint;
+      }
+      dragAzimuth_ = wrapDegrees(dragAzimuth_);
+      dragElevation_ = std::clamp(dragElevation_, rules::kLightElevation.min, rules::kLightElevation.max);
       l.azimuth = roundToDecimals(dragAzimuth_, controls::kAngleDecimals);
       l.elevation = roundToDecimals(dragElevation_, controls::kAngleDecimals);
       break;
@@ -299,14 +304,6 @@ void ViewerState::removeLight(int index) {
   const int count = static_cast<int>(scene.lights.size());
   if (selected_ >= count) selected_ = count - 1;
   if (drag_ == Drag::Light) drag_ = Drag::Ignored;
-}
-
-void ViewerState::placeGrabbedLight(double azimuth, double elevation) {
-  if (grabbedLight() < 0) return;
-  Light& l = scene.lights[static_cast<std::size_t>(selected_)];
-  l.azimuth = roundToDecimals(wrapDegrees(azimuth), controls::kAngleDecimals);
-  l.elevation = roundToDecimals(std::clamp(elevation, rules::kLightElevation.min, rules::kLightElevation.max),
-                                controls::kAngleDecimals);
 }
 
 void ViewerState::animate(double seconds) {

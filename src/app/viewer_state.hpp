@@ -2,6 +2,8 @@
 // the scene file's name and unsaved mark. No GL, no GLFW: unit-tested alone.
 #pragma once
 
+#include <functional>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <optional>
 #include <string>
@@ -104,12 +106,12 @@ class ViewerState {
   void setSceneArea(double x, double y, double width, double height);
   bool dragging() const { return drag_ != Drag::None && drag_ != Drag::Ignored; }
   int draggedLight() const { return drag_ == Drag::Light ? selected_ : -1; }
-  // The light whose marker a left drag holds (−1: none): the loop puts it under the pointer (where
-  // the last cursor event was), through the camera, which this state does not know.
+  // The light whose marker a left drag holds (−1: none). At each pointer move the placer (given by
+  // the loop, which knows the camera) says at which azimuth and elevation (degrees) that light
+  // shows at window point (x, y); nothing: it stays.
   int grabbedLight() const { return grabbed_ ? draggedLight() : -1; }
-  double pointerX() const { return lastX_; }
-  double pointerY() const { return lastY_; }
-  void placeGrabbedLight(double azimuth, double elevation);
+  using MarkerPlacer = std::function<std::optional<glm::dvec2>(int light, double x, double y)>;
+  void setMarkerPlacer(MarkerPlacer placer) { markerPlacer_ = std::move(placer); }
   // The panel as shown: hidden (H), folded to a bar (a small window), or whole.
   enum class PanelMode { Hidden, Bar, Whole };
   PanelMode panelMode() const;
@@ -295,6 +297,7 @@ class ViewerState {
   double dragAzimuth_ = 0, dragElevation_ = 0;
   MouseButton dragButton_ = MouseButton::Left;
   bool grabbed_ = false;  // the light drag is a grabbed marker's
+  MarkerPlacer markerPlacer_;
   double lastX_ = 0, lastY_ = 0;
   double windowWidth_ = 1, windowHeight_ = 1;
   double sceneX_ = 0, sceneY_ = 0, sceneWidth_ = 1, sceneHeight_ = 1;

@@ -104,22 +104,28 @@ TEST_F(ViewerStateTest, ADragStartedOnTheSceneContinuesOverThePanel) {
 
 TEST_F(ViewerStateTest, ALeftPressOnAMarkerMovesThatLightAndNotTheCamera) {
   const Scene before = state.scene;
+  // The loop's placer says where the light shows for a pointer point; here: x and y as degrees.
+  state.setMarkerPlacer([](int light, double x, double y) -> std::optional<glm::dvec2> {
+    EXPECT_EQ(light, 1);
+    return glm::dvec2(x, y);
+  });
   state.handle(press(MouseButton::Left, 500, 300), false, false, 1);  // on light 1's marker
   EXPECT_EQ(state.draggedLight(), 1);
   EXPECT_EQ(state.grabbedLight(), 1);
-  state.handle(CursorEvent{550, 280}, false, false);
-  EXPECT_EQ(state.scene, before);  // the loop puts the light under the pointer, through the camera
-  EXPECT_EQ(state.pointerX(), 550);
-  state.placeGrabbedLight(400.04, 120);  // wrapped, clamped and rounded as a drag's values are
-  state.handle(release(MouseButton::Left, 550, 280), false, false);
+  EXPECT_EQ(state.scene, before);
+  state.handle(CursorEvent{400.04, 20}, false, false);
+  EXPECT_DOUBLE_EQ(state.scene.lights[1].azimuth, 40);  // wrapped and rounded as a drag's values are
+  EXPECT_DOUBLE_EQ(state.scene.lights[1].elevation, 20);
+  state.handle(CursorEvent{30, 120}, false, false);  // the last move before the release counts
+  state.handle(release(MouseButton::Left, 30, 120), false, false);
   EXPECT_EQ(state.draggedLight(), -1);
   EXPECT_EQ(state.selectedLight(), 1);  // the grabbed light is the selected one now
   EXPECT_EQ(state.scene.camera, before.camera);
-  EXPECT_DOUBLE_EQ(state.scene.lights[1].azimuth, 40);
-  EXPECT_DOUBLE_EQ(state.scene.lights[1].elevation, rules::kLightElevation.max);
+  EXPECT_DOUBLE_EQ(state.scene.lights[1].azimuth, 30);
+  EXPECT_DOUBLE_EQ(state.scene.lights[1].elevation, rules::kLightElevation.max);  // clamped
   EXPECT_EQ(state.scene.lights[0], before.lights[0]);
-  state.placeGrabbedLight(0, 0);  // no drag: nothing
-  EXPECT_DOUBLE_EQ(state.scene.lights[1].azimuth, 40);
+  state.handle(CursorEvent{10, 10}, false, false);  // no drag: nothing
+  EXPECT_DOUBLE_EQ(state.scene.lights[1].azimuth, 30);
   // A press on the panel over a marker is the panel's; a left press elsewhere orbits.
   state.handle(press(MouseButton::Left, 500, 300), true, false, -1);
   EXPECT_EQ(state.draggedLight(), -1);
