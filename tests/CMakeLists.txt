@@ -11,13 +11,15 @@ add_executable(unit_tests
   unit/test_damage.cpp
   unit/test_egg.cpp
   unit/test_frame_plan.cpp
+  unit/test_font_check.cpp
   unit/test_image.cpp
+  unit/test_json_text.cpp
   unit/test_lighting.cpp
   unit/test_scene_json.cpp
   unit/test_terms_and_names.cpp
   unit/test_terminal_text.cpp
 )
-target_link_libraries(unit_tests PRIVATE eggshade_core eggshade_warnings GTest::gtest_main)  # no GL
+target_link_libraries(unit_tests PRIVATE eggshade_core eggshade_warnings nlohmann_json::nlohmann_json GTest::gtest_main)  # no GL
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60)
 
 # Shared by the GL tests and the benchmarks: one debug GL context per test program, comparisons
@@ -68,7 +70,7 @@ add_test(NAME scene_corpus COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corpus/run_corpus
 add_test(NAME atomic_output COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/atomic/test_atomic_output.sh $<TARGET_FILE:eggshade>)
 
 # The viewer's state logic without a window (CPU only), then the real window under Xvfb.
-add_executable(viewer_state_tests unit/test_viewer_state.cpp unit/test_viewer_commands.cpp)
+add_executable(viewer_state_tests unit/test_viewer_state.cpp unit/test_viewer_commands.cpp unit/test_viewer_config.cpp)
 target_link_libraries(viewer_state_tests PRIVATE eggshade_app eggshade_warnings GTest::gtest_main)
 gtest_discover_tests(viewer_state_tests DISCOVERY_TIMEOUT 60)
 if(EGGSHADE_HAVE_VIEWER)

@@ -17,6 +17,7 @@
 #include "core/file_input.hpp"
 #include "core/frame_plan.hpp"
 #include "core/image.hpp"
+#include "core/json_text.hpp"
 #include "core/obj_export.hpp"
 #include "core/probe.hpp"
 #include "core/scene_json.hpp"
@@ -164,7 +165,7 @@ int runBench(const Invocation& inv) {
     out["ms_median"] = quantile(0.5);
     out["ms_p95"] = quantile(0.95);
     out["renderer"] = glRendererString();
-    writeStandardOutput(out.dump() + "\n");  // a failed write is an error (exit 1)
+    writeStandardOutput(jsonText(out) + "\n");  // a failed write is an error (exit 1)
     return 0;
   });
 }

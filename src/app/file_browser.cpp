@@ -38,7 +38,9 @@ std::vector<BrowserEntry> listSceneFolder(const std::string& folder, std::string
     error = folder + ": cannot be listed: " + ec.message();
     return entries;
   }
-  for (const fs::directory_entry& entry : it) {
+  // increment(ec), not a range-for: its operator++ throws when reading the folder fails midway.
+  for (const fs::directory_iterator end; !ec && it != end; it.increment(ec)) {
+    const fs::directory_entry& entry = *it;
     const std::string name = entry.path().filename().string();
     if (name.empty() || name.front() == '.') continue;
     std::error_code typeError;
@@ -47,6 +49,7 @@ std::vector<BrowserEntry> listSceneFolder(const std::string& folder, std::string
     else if (isSceneFileName(name))
       entries.push_back({name, false});
   }
+  if (ec) error = folder + ": cannot be listed: " + ec.message();  // what was read is shown
   std::sort(entries.begin(), entries.end(), [](const BrowserEntry& a, const BrowserEntry& b) {
     if (a.folder != b.folder) return a.folder;
     const std::string la = lower(a.name), lb = lower(b.name);

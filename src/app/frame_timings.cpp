@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/atomic_file.hpp"
+#include "core/json_text.hpp"
 #include "gl/renderer.hpp"
 
 namespace eggshade {
@@ -61,7 +62,7 @@ void FrameTimings::write(const std::map<std::string, std::string>& facts) const 
   }
   out["phases"] = phases;
   out["frame"] = summary(total_);
-  writeFileAtomically(path_, out.dump(1) + "\n");
+  writeFileAtomically(path_, jsonText(out, 1) + "\n");
 }
 
 }  // namespace eggshade

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/egg.hpp"
+#include "core/json_text.hpp"
 
 namespace eggshade {
 namespace {
@@ -86,7 +87,7 @@ std::string layoutJson(const ScreenLayout& layout) {
   for (const auto& [window, points] : layout.overflow) overflow[window] = points;
   out["overflow"] = overflow;
   out["ui_scale"] = layout.uiScale;
-  return out.dump();
+  return jsonText(out);
 }
 
 }  // namespace eggshade

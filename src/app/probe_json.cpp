@@ -4,6 +4,8 @@
 #include <glm/common.hpp>
 #include <nlohmann/json.hpp>
 
+#include "core/json_text.hpp"
+
 namespace eggshade {
 namespace {
 
@@ -54,7 +56,7 @@ std::string probeJson(const FramePlan& plan, int x, int y, const std::optional<P
   } else {
     out["pixel"] = pixel;
   }
-  return out.dump();
+  return jsonText(out);
 }
 
 }  // namespace eggshade

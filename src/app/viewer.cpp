@@ -7,6 +7,8 @@
 #include <cstdlib>
 
 #include "app/viewer_loop.hpp"
+#include "core/file_input.hpp"
+#include "core/font_check.hpp"
 
 namespace eggshade {
 namespace {
@@ -43,6 +45,25 @@ bool softwareRasteriser(const std::string& renderer) {
   for (const char* name : {"llvmpipe", "softpipe", "swrast", "SwiftShader"})
     if (renderer.find(name) != std::string::npos) return true;
   return false;
+}
+
+// DejaVu is under 1 MiB; a larger "font" is not one to rasterise at start.
+constexpr std::size_t kMaxFontBytes = 32 * 1024 * 1024;
+
+// The font at `path` through the bounded reader, if stb_truetype can read all of it safely
+// (core/font_check.hpp); otherwise empty, one warning, and the built-in font is used.
+std::string readCheckedFont(const std::string& path, std::string& problem) {
+  std::string bytes;
+  try {
+    bytes = readRegularFile(path, kMaxFontBytes, "is larger than 32 MiB");
+    if (const std::optional<std::string> damage = trueTypeFontProblem(bytes))
+      problem = "is damaged: " + *damage;
+  } catch (const FileInputError& e) {
+    problem = e.what();
+  }
+  if (problem.empty()) return bytes;
+  reportWarning(path + ": " + problem + "; the panel uses Dear ImGui's built-in font");
+  return {};
 }
 
 }  // namespace
@@ -87,7 +108,9 @@ Viewer::Viewer(const Invocation& inv, Scene scene, GlslDialect dialect)
     state_.addRecentFile(*inv.common.scenePath);
     config_.writeRecentFiles(state_.recentFiles());
   }
-  imguiPlatform_.emplace(window_, config_.imguiIniPath(), config_.readUiScale());
+  imguiPlatform_.emplace(window_, config_.readUiScale(), &readCheckedFont);
+  const std::string layout = config_.readImGuiLayout(ViewerPanel::kSavedWindows);
+  ImGui::LoadIniSettingsFromMemory(layout.data(), layout.size());
   imguiRenderer_.emplace();
   panel_.emplace(imguiPlatform_->uiScale(), errorCurve_);
   panel_->setMonospaceFont(imguiPlatform_->monospaceFont());
@@ -223,7 +246,15 @@ bool Viewer::step(bool drawAnyway) {
   return !(fixedRun && drawn_ >= inv_.frames);
 }
 
+void Viewer::keepImGuiLayout(bool now) {
+  ImGuiIO& io = ImGui::GetIO();
+  if (!now && !io.WantSaveIniSettings) return;
+  io.WantSaveIniSettings = false;
+  config_.writeImGuiLayout(ImGui::SaveIniSettingsToMemory(), ViewerPanel::kSavedWindows);
+}
+
 int Viewer::exitStatus() {
+  keepImGuiLayout(true);  // a window moved in the last seconds (ImGui waits io.IniSavingRate)
   // --timings FILE: written once the loop is over (nothing without the option).
   const Size fb = window_.framebufferSize();
   timings_.write({{"framebuffer", std::to_string(fb.width) + "x" + std::to_string(fb.height)},

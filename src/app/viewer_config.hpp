@@ -4,18 +4,29 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "app/viewer_state.hpp"  // kUiScales
 
 namespace eggshade {
 
+// imgui.ini's text with only the sections "[Window][NAME]" of the names in `known`: a window the
+// viewer does not have (an older version's, a hand-edited one) is dropped.
+std::string keepKnownWindows(std::string_view ini, const std::vector<std::string>& known);
+
 class ViewerConfig {
  public:
-  // Finds (and creates) the directory; when it cannot, nothing is kept and nothing fails.
+  // Finds the directory; it is created (mode 0700) only when a file is written, and when it
+  // cannot be, nothing is kept and nothing fails.
   ViewerConfig();
-  // imgui.ini's path, empty when nothing is kept.
-  const std::string& imguiIniPath() const { return iniPath_; }
+  // imgui.ini's text, only the sections of the `known` windows: read through the bounded reader
+  // (64 KiB), never by ImGui itself. A file there that cannot be read (a FIFO, too large) is one
+  // warning, and the layout is not kept this session.
+  std::string readImGuiLayout(const std::vector<std::string>& known);
+  // Writes ImGui's settings (SaveIniSettingsToMemory), only the `known` windows, atomically and
+  // only when they changed. Best effort, as the recent files.
+  void writeImGuiLayout(std::string_view ini, const std::vector<std::string>& known);
   // Absolute paths only: a relative one (kept by an older version) named a file relative to
   // wherever that viewer was started, which is not known any more.
   std::vector<std::string> readRecentFiles() const;
@@ -26,7 +37,11 @@ class ViewerConfig {
   void writeUiScale(float scale) const;
 
  private:
-  std::string directory_, iniPath_, recentPath_, settingsPath_;
+  // Makes the configuration home and eggshade's directory in it, never what holds them.
+  bool makeDirectory() const;
+
+  std::string configHome_, directory_, iniPath_, recentPath_, settingsPath_;
+  std::string lastIni_;  // imgui.ini as last read or written: an unchanged layout is not written
 };
 
 }  // namespace eggshade

@@ -4,6 +4,7 @@
 #include <imgui.h>
 
 #include <filesystem>
+#include <stdexcept>
 
 #include "app/viewer_loop.hpp"
 
@@ -12,7 +13,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// eggshade-YYYYmmdd-HHMMSS.png in the working directory, with -2, -3… if taken.
+// eggshade-YYYYmmdd-HHMMSS.png in the working directory, with -2, -3… if taken. A name that
+// cannot be looked at (a symbolic link loop, an unsearchable directory) is an error of this save,
+// which the caller's toast reports: the viewer goes on (README, "Robustness rules").
 std::string screenshotName() {
   const std::time_t now = std::time(nullptr);
   std::tm local{};
@@ -20,8 +23,10 @@ std::string screenshotName() {
   char stamp[32];
   std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", &local);
   std::string name = std::string("eggshade-") + stamp + ".png";
-  for (int k = 2; fs::exists(name); ++k)
+  std::error_code error;
+  for (int k = 2; fs::exists(name, error); ++k)
     name = std::string("eggshade-") + stamp + "-" + std::to_string(k) + ".png";
+  if (error) throw std::runtime_error(name + ": cannot be looked at: " + error.message());
   return name;
 }
 
@@ -232,8 +237,9 @@ void Viewer::writeLayout(const FramePlan& plan, const Size& window) {
   }
 }
 
-void Viewer::saveScreenshot(const FrameTarget& target, const std::string& path, bool fromCommandLine) {
+void Viewer::saveScreenshot(const FrameTarget& target, const std::string& chosenPath, bool fromCommandLine) {
   try {
+    const std::string path = chosenPath.empty() ? screenshotName() : chosenPath;
     if (fromCommandLine) {
       // The last frame of --frames K: the PNG is encoded and written while the window and the GL
       // context are torn down (runView waits for it and reports its error).
@@ -317,11 +323,12 @@ void Viewer::frame(bool fixedRun, bool lastFixedFrame, double seconds) {
   composite(damage);
   checkDamage(damage);
   const FrameTarget window{0, fb.width, fb.height, 0};
-  if (state_.takeScreenshotRequest()) saveScreenshot(window, screenshotName(), false);
+  if (state_.takeScreenshotRequest()) saveScreenshot(window, "", false);
   if (fixedRun && lastFixedFrame && inv_.screenshot) saveScreenshot(window, *inv_.screenshot, true);
   const std::string title = state_.windowTitle();
   if (title != title_) window_.setTitle(title_ = title);
   writeLayout(plan, win);
+  keepImGuiLayout(false);
   checkGl("the viewer's frame");
   // The last frame of `--frames K` is not presented: the window closes right after it, so
   // nobody could see it. The screenshot has its pixels.

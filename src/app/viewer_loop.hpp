@@ -115,6 +115,9 @@ class Viewer {
   std::future<void> takeCommandLineScreenshot() { return std::move(commandLineScreenshot_); }
 
  private:
+  // ImGui's windows' places and sizes into imgui.ini: when ImGui asks (WantSaveIniSettings), or
+  // `now` (at the end); ViewerConfig writes only a changed layout.
+  void keepImGuiLayout(bool now);
   // The frame the state asks for at the window's current size.
   FramePlan plan() const;
   // Where the egg is framed: the window beside the panel (and beside the Probe window when it
@@ -138,7 +141,8 @@ class Viewer {
   void present(const Damage& damage, bool newSize);
   // The multisampled target of the framebuffer's size the scene is drawn into.
   OffscreenTarget& sceneTarget(const Size& framebuffer);
-  void saveScreenshot(const FrameTarget& target, const std::string& path, bool fromCommandLine);
+  void saveScreenshot(const FrameTarget& target, const std::string& path,
+                      bool fromCommandLine);  // "": F12's name
   // EGGSHADE_LAYOUT_LOG=FILE: where the panel and the egg are, written when it changes.
   void writeLayout(const FramePlan& plan, const Size& window);
   // GL errors so far: in a debug run reported as they come; any makes the exit status 1.

@@ -39,6 +39,9 @@ struct PanelStats {
 
 class ViewerPanel {
  public:
+  // The windows whose places and sizes imgui.ini keeps (the panel, "eggshade", and the Probe
+  // window); the others are NoSavedSettings, and any other name in the file is dropped.
+  inline static const std::vector<std::string> kSavedWindows = {"eggshade", "Probe"};
   // `uiScale`: the monitor's content scale, for the panel's first size. `errorCurve`: the
   // measurement the Comparison section starts and plots.
   ViewerPanel(float uiScale, ErrorCurve& errorCurve) : uiScale_(uiScale), errorCurve_(errorCurve) {}

@@ -22,6 +22,7 @@
 #include "app/viewer_state.hpp"
 #include "core/egg.hpp"
 #include "core/frame_plan.hpp"
+#include "core/json_text.hpp"
 #include "core/scene_json.hpp"
 #include "gl/gl.hpp"
 #include "gl/offscreen_target.hpp"
@@ -125,7 +126,7 @@ class WebPage {
     out["scene_file"] = state.scenePath();
     out["unsaved"] = state.unsaved();
     out["notice"] = state.notice();
-    return out.dump();
+    return jsonText(out);
   }
 
  private:
@@ -205,7 +206,7 @@ extern "C" EMSCRIPTEN_KEEPALIVE const char* eggshade_frame_stats() {
 // (platform/imgui_items.hpp): how a script or a test finds what to click.
 extern "C" EMSCRIPTEN_KEEPALIVE const char* eggshade_panel_items() {
   static std::string items;
-  items = eggshade::page ? eggshade::imGuiItemsJson() : "[]";
+  items = eggshade::page ? eggshade::jsonText(eggshade::imGuiItemsJson()) : "[]";
   return items.c_str();
 }
 
@@ -234,7 +235,7 @@ extern "C" EMSCRIPTEN_KEEPALIVE const char* eggshade_check_shaders() {
   }
   out["stages"] = stages;
   out["failed"] = failed;
-  report = out.dump();
+  report = jsonText(out);
   return report.c_str();
 }
 
@@ -245,7 +246,8 @@ int main() {
     // Emscripten's file system starts with a umask of 0777: every file written (a saved scene, a
     // screenshot) would have no permissions, and reading it back for the download would fail.
     umask(022);
-    std::filesystem::create_directories(kFilesDirectory);
+    std::error_code ignored;  // chdir below says when the directory is not there
+    std::filesystem::create_directories(kFilesDirectory, ignored);
     if (chdir(kFilesDirectory) != 0)
       throw std::runtime_error("the page's file system has no " + std::string(kFilesDirectory));
     // Nothing is kept between visits: no configuration directory (ImGui's layout, recent files).

@@ -9,6 +9,7 @@ add_library(eggshade_core STATIC
   difference.cpp
   egg.cpp
   file_input.cpp
+  font_check.cpp
   frame_plan.cpp
   image.cpp
   png.cpp

@@ -133,7 +133,8 @@ ShaderLibrary ShaderLibrary::snapshot() const {
 bool ShaderLibrary::has(const std::string& name) const {
   if (extra_ && extra_->count(name)) return true;
   if (snapshot_) return snapshot_->count(name) > 0;
-  if (directory_) return std::filesystem::is_regular_file(*directory_ + "/" + name);
+  std::error_code error;  // a name that cannot be looked at is not there
+  if (directory_) return std::filesystem::is_regular_file(*directory_ + "/" + name, error);
   for (const ShaderFile& f : embeddedShaders())
     if (name == f.name) return true;
   return false;

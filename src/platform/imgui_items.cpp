@@ -47,7 +47,7 @@ void collectImGuiItems() {
   ImGui::AddContextHook(context, &hook);
 }
 
-std::string imGuiItemsJson() {
+nlohmann::ordered_json imGuiItemsJson() {
   // Called between frames: the frame last built is complete.
   nlohmann::ordered_json out = nlohmann::ordered_json::array();
   for (const Item& item : collected().items)
@@ -60,7 +60,7 @@ std::string imGuiItemsJson() {
                    {"visible", item.visible},
                    {"checked", (item.flags & ImGuiItemStatusFlags_Checked) != 0},
                    {"open", (item.flags & ImGuiItemStatusFlags_Opened) != 0}});
-  return out.dump();
+  return out;
 }
 
 }  // namespace eggshade

@@ -4,7 +4,7 @@
 // hooks collect them: the browser build's ImGui is compiled with IMGUI_ENABLE_TEST_ENGINE.
 #pragma once
 
-#include <string>
+#include <nlohmann/json.hpp>
 
 namespace eggshade {
 
@@ -15,6 +15,6 @@ void collectImGuiItems();
 // check boxes, headers, selectables. ImGui reports a widget scrolled out of its window only when
 // it is a header. `visible`: its full height and its left end inside its window; `checked` for
 // check boxes and selectables (ImGui 1.86 gives radio buttons no state), `open` for headers.
-std::string imGuiItemsJson();
+nlohmann::ordered_json imGuiItemsJson();  // the app writes it (core/json_text.hpp)
 
 }  // namespace eggshade

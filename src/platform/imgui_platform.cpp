@@ -101,12 +101,12 @@ EM_BOOL onWheel(int, const EmscriptenWheelEvent* event, void* window) {
 
 }  // namespace
 
-ImGuiPlatform::ImGuiPlatform(GlfwWindow& window, std::string iniPath, float userScale)
-    : window_(window), iniPath_(std::move(iniPath)), userScale_(userScale) {
+ImGuiPlatform::ImGuiPlatform(GlfwWindow& window, float userScale, const FontReader& readFont)
+    : window_(window), userScale_(userScale) {
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   ImGuiIO& io = ImGui::GetIO();
-  io.IniFilename = iniPath_.empty() ? nullptr : iniPath_.c_str();
+  io.IniFilename = nullptr;  // the app reads and writes the layout (bounded, atomic)
   io.LogFilename = nullptr;  // ImGui would otherwise write imgui_log.txt into the working directory
   // Only the title bar moves the panel, so dragging across its empty parts is simply ignored.
   io.ConfigWindowsMoveFromTitleBarOnly = true;
@@ -119,6 +119,10 @@ ImGuiPlatform::ImGuiPlatform(GlfwWindow& window, std::string iniPath, float user
   contentScale_ = std::clamp(window.contentScale() / pixelRatio_, 1.0f, 4.0f);
   textFontFile_ = findFont("DejaVu Sans", "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf");
   monospaceFontFile_ = findFont("DejaVu Sans Mono", "/usr/share/fonts/truetype/dejavu/DejaVuSansMono.ttf");
+  if (!textFontFile_.empty()) textFont_ = readFont(textFontFile_, fontProblem_);
+  std::string monospaceProblem;
+  if (!monospaceFontFile_.empty() && !textFont_.empty())
+    monospaceFont_ = readFont(monospaceFontFile_, monospaceProblem);
   buildFontsAndStyle();
 
   if (!ImGui_ImplGlfw_InitForOpenGL(window.handle(), true)) {
@@ -152,25 +156,27 @@ void ImGuiPlatform::buildFontsAndStyle() {
   // Rasterised at the real pixel size so text stays sharp, then drawn at the layout size.
   const float pixels = scale * pixelRatio_;
   io.FontGlobalScale = 1.0f / pixelRatio_;
-  const std::string& text = textFontFile_;
-  const std::string& mono = monospaceFontFile_;
   ImFontConfig config;
   config.OversampleH = 2;  // the atlas stays small at large scales; 2 is sharp enough for UI text
-  ImFont* textFont =
-      text.empty() ? nullptr
-                   : io.Fonts->AddFontFromFileTTF(text.c_str(), kTextPixels * pixels, &config, kGlyphRanges);
+  config.FontDataOwnedByAtlas = false;  // the bytes are textFont_ and monospaceFont_
+  const auto add = [&](std::string& bytes, float size) {
+    return io.Fonts->AddFontFromMemoryTTF(bytes.data(), static_cast<int>(bytes.size()), size, &config,
+                                          kGlyphRanges);
+  };
+  ImFont* textFont = textFont_.empty() ? nullptr : add(textFont_, kTextPixels * pixels);
   if (textFont) {
-    fontDescription_ = "DejaVu Sans (" + text + ")";
+    fontDescription_ = "DejaVu Sans (" + textFontFile_ + ")";
   } else {
     ImFontConfig builtIn;
     builtIn.SizePixels = kBuiltInPixels * pixels;
     io.Fonts->AddFontDefault(&builtIn);
-    fontDescription_ = "Dear ImGui's built-in font (DejaVu Sans not found: install fonts-dejavu-core)";
+    fontDescription_ = textFontFile_.empty()
+                           ? "Dear ImGui's built-in font (DejaVu Sans not found: install fonts-dejavu-core)"
+                           : "Dear ImGui's built-in font (" + textFontFile_ + " " + fontProblem_ + ")";
   }
-  monospace_ =
-      mono.empty() || !textFont
-          ? io.Fonts->Fonts[0]  // the built-in font is monospaced itself
-          : io.Fonts->AddFontFromFileTTF(mono.c_str(), kMonospacePixels * pixels, &config, kGlyphRanges);
+  // The built-in font is monospaced itself.
+  monospace_ = monospaceFont_.empty() || !textFont ? io.Fonts->Fonts[0]
+                                                   : add(monospaceFont_, kMonospacePixels * pixels);
   if (!monospace_) monospace_ = io.Fonts->Fonts[0];
 }
 

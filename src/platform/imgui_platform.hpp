@@ -6,6 +6,7 @@
 
 #include <imgui.h>
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -18,10 +19,16 @@ class GlfwWindow;
 
 class ImGuiPlatform {
  public:
+  // The bytes of the font file at `path` once checked, or empty with `problem` said: the app reads
+  // and checks fonts (stb_truetype, ImGui's rasteriser, trusts every offset in them).
+  using FontReader = std::function<std::string(const std::string& path, std::string& problem)>;
+
   // Creates the ImGui context for `window` and installs the GLFW backend's callbacks (chained to
-  // the window's own). `iniPath`: where ImGui keeps its layout; empty for nowhere. `userScale`:
-  // the UI scale setting (1 = the content scale alone).
-  ImGuiPlatform(GlfwWindow& window, std::string iniPath, float userScale = 1);
+  // the window's own). ImGui never touches a file itself (no imgui.ini, no log): the app gives it
+  // the layout (LoadIniSettingsFromMemory) and keeps it. `userScale`: the UI scale setting (1 =
+  // the content scale alone). DejaVu Sans is read through `readFont`; ImGui's built-in font
+  // is used when it is missing or `readFont` refuses it.
+  ImGuiPlatform(GlfwWindow& window, float userScale, const FontReader& readFont);
   ~ImGuiPlatform();
   ImGuiPlatform(const ImGuiPlatform&) = delete;
   ImGuiPlatform& operator=(const ImGuiPlatform&) = delete;
@@ -45,9 +52,10 @@ class ImGuiPlatform {
   void buildFontsAndStyle();
 
   GlfwWindow& window_;
-  std::string iniPath_;  // ImGui keeps a pointer to it for its lifetime
   float contentScale_ = 1, pixelRatio_ = 1, userScale_ = 1;
   std::string textFontFile_, monospaceFontFile_;  // found once; empty when missing
+  std::string textFont_, monospaceFont_;          // their checked bytes (the atlas points into them)
+  std::string fontProblem_;                       // why DejaVu Sans is not used, when it is not
   ImFont* monospace_ = nullptr;
   std::string fontDescription_;
   std::vector<int> forcedKeys_;  // held down for one frame after a press and release between frames

@@ -425,5 +425,18 @@ expect_one_error_line_containing "escape sequence in a scene name" "$work/\x1b[2
 expect_exit "escape sequence in an output name" 1 "$EGGSHADE" mesh --subdivisions 4 -o "$work/none/"$'\e[2J.obj'
 expect_one_error_line_containing "escape sequence in an output name" "$work/none/\x1b[2J.obj"
 
+# --- JSON is valid UTF-8 whatever a name holds; a scene name that is not UTF-8 ends nothing
+bad_name="$work/"$'\xff\xfe-scene.json'
+"$EGGSHADE" scene >"$bad_name"
+expect_exit "probe of a scene named in bytes that are not UTF-8" 0 "$EGGSHADE" probe "${probe_opts[@]}" \
+  --scene "$bad_name" --x 160 --y 100
+python3 -c 'import json, sys; json.loads(sys.argv[1].encode("utf-8", "surrogateescape").decode("utf-8"))' "$out" &&
+  pass || fail "probe of a non-UTF-8 scene name: not UTF-8 JSON: $out"
+expect_exit "bench of a scene named in bytes that are not UTF-8" 0 "$EGGSHADE" bench --frames 2 \
+  --width 64 --height 64 --scene "$bad_name"
+expect_exit "a missing scene named in bytes that are not UTF-8" 1 "$EGGSHADE" probe "${probe_opts[@]}" \
+  --scene "$work/"$'\xff-missing.json' --x 1 --y 1
+expect_one_error_line_containing "a missing scene named in bytes that are not UTF-8" '\xff-missing.json'
+
 echo "cli: $passed passed, $failed failed"
 [[ $failed == 0 ]]

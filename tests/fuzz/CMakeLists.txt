@@ -1,16 +1,20 @@
 # The libFuzzer targets, run by tools/check-deep for a bounded time each, seeded: the scene parser
 # (with the corpus of malformed scenes and a few valid ones), the command line's numbers, and
-# the shader preprocessor against an in-memory directory (seeded with shaders/).
+# the shader preprocessor against an in-memory directory (seeded with shaders/), and the font
+# check, each font it accepts rasterised by stb_truetype (seeded with tiny_font.py's font and
+# DejaVu Sans).
 add_executable(fuzz_scene fuzz_scene.cpp)
 add_executable(fuzz_cli fuzz_cli.cpp)
 add_executable(fuzz_shaders fuzz_shaders.cpp)
-foreach(target fuzz_scene fuzz_cli fuzz_shaders)
+add_executable(fuzz_font fuzz_font.cpp)
+foreach(target fuzz_scene fuzz_cli fuzz_shaders fuzz_font)
   target_compile_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
 endforeach()
 target_link_libraries(fuzz_scene PRIVATE eggshade_core)
 target_link_libraries(fuzz_cli PRIVATE eggshade_app)       # parseCommandLine, parseDecimalInteger
 target_link_libraries(fuzz_shaders PRIVATE eggshade_gl)    # ShaderLibrary and the embedded shaders
+target_link_libraries(fuzz_font PRIVATE eggshade_core stb::stb)  # trueTypeFontProblem, stb_truetype.h
 # The libraries the targets exercise are instrumented for coverage too.
 foreach(library eggshade_core eggshade_gl eggshade_app)
   target_compile_options(${library} PRIVATE -fsanitize=fuzzer-no-link,address,undefined)

@@ -98,12 +98,13 @@ wait_display() {
 }
 
 # start_viewer [ARGS]: `eggshade view --width W --height H ARGS` in $CWD (default $WORK/cwd);
-# SUBCOMMAND= (empty) starts it without `view`.
+# SUBCOMMAND= (empty) starts it without `view`; VIEWER_CONFIG and VIEWER_HOME replace its
+# XDG_CONFIG_HOME and HOME (an empty XDG_CONFIG_HOME counts as unset).
 start_viewer() {
   wait_display
   WID=""
   # A fresh config directory and HOME: the test also checks where the viewer writes.
-  (cd "${CWD:-$WORK/cwd}" && exec env XDG_CONFIG_HOME="$WORK/config" HOME="$WORK/home" EGGSHADE_GL_DEBUG=1 EGGSHADE_CHECK_DAMAGE=1 \
+  (cd "${CWD:-$WORK/cwd}" && exec env XDG_CONFIG_HOME="${VIEWER_CONFIG-$WORK/config}" HOME="${VIEWER_HOME-$WORK/home}" EGGSHADE_GL_DEBUG=1 EGGSHADE_CHECK_DAMAGE=1 \
      "$EGGSHADE" ${SUBCOMMAND-view} --width $WIDTH --height $HEIGHT "$@" 2>"$WORK/stderr") &
   PID=$!
   local deadline=$((SECONDS + TIMEOUT))

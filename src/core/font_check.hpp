@@ -1,0 +1,21 @@
+// Whether a TrueType font file is safe to hand to stb_truetype (Dear ImGui's rasteriser), which
+// trusts every offset it reads: a damaged file would make it read outside the data.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace eggshade {
+
+// What is wrong with the TrueType (glyf outlines) font in `bytes`, or nullopt when everything
+// stb_truetype reads lies inside the data and is consistent (README, "Robustness rules"): the
+// table directory; the tables cmap, head, hhea, hmtx, loca, glyf and maxp, each inside the file
+// and long enough for the glyph count maxp gives; the Unicode cmap subtables stb_truetype picks,
+// of a format it reads (0, 4, 6, 12, 13), with every glyph they give below that count; loca
+// ascending inside glyf; each glyph's outline (contour ends, flags and coordinates inside its
+// bytes; a composite's parts existing glyphs, without cycles, at most 8 deep); sizes that give a
+// finite scale. A collection (ttcf) or a CFF font is refused: the viewer uses DejaVu's TTFs.
+std::optional<std::string> trueTypeFontProblem(std::string_view bytes);
+
+}  // namespace eggshade
