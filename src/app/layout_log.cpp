@@ -86,6 +86,7 @@ std::string layoutJson(const ScreenLayout& layout) {
   nlohmann::ordered_json overflow = nlohmann::ordered_json::object();
   for (const auto& [window, points] : layout.overflow) overflow[window] = points;
   out["overflow"] = overflow;
+  out["untranslated"] = layout.untranslated;
   out["ui_scale"] = layout.uiScale;
   nlohmann::ordered_json markers = nlohmann::ordered_json::array(), arrows = nlohmann::ordered_json::array(),
                          lights = nlohmann::ordered_json::array();

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "app/messages.hpp"
 #include "app/viewer_loop.hpp"
 
 namespace eggshade {
@@ -244,6 +245,7 @@ void Viewer::writeLayout(const FramePlan& plan, const Size& window) {
   layout.probeWindow = panel_->probeWindowRect();
   layout.dialog = panel_->dialogRect();
   layout.widgets = panel_->widgets();
+  layout.untranslated = untranslated();
   for (const Toasts::Toast& t : state_.toasts.shown()) layout.toasts.push_back(t.text);
   layout.overflow = panel_->overflow();
   layout.uiScale = imguiPlatform_->userScale();
@@ -292,7 +294,7 @@ void Viewer::saveScreenshot(const FrameTarget& target, const std::string& chosen
       return;
     }
     writePng(path, readFramebuffer(target));  // atomic: a failed write leaves no file
-    const std::string saved = "screenshot saved: " + handOverUserFile(absolute(path));
+    const std::string saved = std::string(tr("screenshot saved:")) + " " + handOverUserFile(absolute(path));
     panel_->setScreenshotResult(saved, false);
     state_.toasts.post(saved, ToastKind::Success);
   } catch (const std::exception& e) {
