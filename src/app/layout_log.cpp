@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/egg.hpp"
+#include "core/json_text.hpp"
 
 namespace eggshade {
 namespace {
@@ -98,7 +99,7 @@ std::string layoutJson(const ScreenLayout& layout) {
   out["markers"] = markers;
   out["arrows"] = arrows;
   out["lights"] = lights;
-  return out.dump();
+  return jsonText(out);
 }
 
 }  // namespace eggshade
