@@ -45,8 +45,8 @@ std::vector<BrowserEntry> listSceneFolder(const std::string& folder, std::string
   };
   std::vector<Keyed> found;
   std::size_t scanned = 0, unread = 0;
-  for (; it != fs::directory_iterator(); it.increment(ec)) {
-    if (ec) break;  // an entry that cannot be read ends the listing (what was read is shown)
+  // increment(ec), not a range-for: its operator++ throws when reading the folder fails midway.
+  for (const fs::directory_iterator end; !ec && it != end; it.increment(ec)) {
     if (++scanned > kMaxScannedNames) {
       unread = 1;  // at least one more: the folder was not read to its end
       break;
@@ -59,6 +59,7 @@ std::vector<BrowserEntry> listSceneFolder(const std::string& folder, std::string
     else if (isSceneFileName(name))
       found.push_back({lower(name), {name, false}});
   }
+  if (ec) error = folder + ": cannot be listed: " + ec.message();  // what was read is shown
   std::sort(found.begin(), found.end(), [](const Keyed& a, const Keyed& b) {
     if (a.entry.folder != b.entry.folder) return a.entry.folder;
     return a.key != b.key ? a.key < b.key : a.entry.name < b.entry.name;

@@ -4,6 +4,7 @@
 #include <imgui.h>
 
 #include <filesystem>
+#include <stdexcept>
 
 #include "app/messages.hpp"
 #include "app/viewer_loop.hpp"
@@ -13,7 +14,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// eggshade-YYYYmmdd-HHMMSS.png in the working directory, with -2, -3… if taken.
+// eggshade-YYYYmmdd-HHMMSS.png in the working directory, with -2, -3… if taken. A name that
+// cannot be looked at (a symbolic link loop, an unsearchable directory) is an error of this save,
+// which the caller's toast reports: the viewer goes on (README, "Robustness rules").
 std::string screenshotName() {
   const std::time_t now = std::time(nullptr);
   std::tm local{};
@@ -21,8 +24,10 @@ std::string screenshotName() {
   char stamp[32];
   std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", &local);
   std::string name = std::string("eggshade-") + stamp + ".png";
-  for (int k = 2; fs::exists(name); ++k)
+  std::error_code error;
+  for (int k = 2; fs::exists(name, error); ++k)
     name = std::string("eggshade-") + stamp + "-" + std::to_string(k) + ".png";
+  if (error) throw std::runtime_error(name + ": cannot be looked at: " + error.message());
   return name;
 }
 
@@ -81,13 +86,26 @@ double Viewer::markerPixels() const {
   return kMarkerRadiusPoints * (win.width > 0 ? double(fb.width) / win.width : 1.0);
 }
 
+glm::dvec2 Viewer::planPixel(const FramePlan& plan, double x, double y) const {
+  const Size win = window_.windowSize();
+  return {win.width > 0 ? x * plan.width / win.width : x, win.height > 0 ? y * plan.height / win.height : y};
+}
+
 int Viewer::markerUnder(double x, double y) const {
   if (!state_.view.lightMarkers || !sceneDrawn_) return -1;
   const FramePlan& plan = sceneDrawn_->plan;  // the picture the user sees
-  const Size win = window_.windowSize();
-  const double sx = win.width > 0 ? double(plan.width) / win.width : 1.0,
-               sy = win.height > 0 ? double(plan.height) / win.height : 1.0;
-  return markerAt(plan, x * sx, y * sy, kMarkerGrabRadii * markerPixels());
+  const glm::dvec2 at = planPixel(plan, x, y);
+  return markerAt(plan, at.x, at.y, kMarkerGrabRadii * markerPixels());
+}
+
+std::optional<glm::dvec2> Viewer::grabbedLightAngles(int light, double x, double y) const {
+  if (!sceneDrawn_ || light < 0 || light >= int(state_.scene.lights.size())) return std::nullopt;
+  // Through the camera of the picture the user sees (a light drag leaves the camera alone).
+  const FramePlan& plan = sceneDrawn_->plan;
+  const glm::dvec2 at = planPixel(plan, x, y);
+  const ViewRegion* region = plan.regionAt(int(std::floor(at.x)), int(std::floor(at.y)));
+  if (!region) region = &plan.regions.front();
+  return lightAnglesUnder(*region, at.x, at.y, lightPosition(state_.scene.lights[std::size_t(light)]));
 }
 
 void Viewer::updateHoveredMarker(bool mouseCaptured, const ImVec2& pointer) {
@@ -277,8 +295,9 @@ void Viewer::writeLayout(const FramePlan& plan, const Size& window) {
   }
 }
 
-void Viewer::saveScreenshot(const FrameTarget& target, const std::string& path, bool fromCommandLine) {
+void Viewer::saveScreenshot(const FrameTarget& target, const std::string& chosenPath, bool fromCommandLine) {
   try {
+    const std::string path = chosenPath.empty() ? screenshotName() : chosenPath;
     if (fromCommandLine) {
       // The last frame of --frames K: the PNG is encoded and written while the window and the GL
       // context are torn down (runView waits for it and reports its error).
@@ -316,6 +335,7 @@ void Viewer::frame(bool fixedRun, bool lastFixedFrame, double seconds) {
   state_.setWindowSize(win.width, win.height);
   // Esc and the keys go to the innermost popup first; a press on a light's marker (in the last
   // frame's picture) grabs that light.
+  state_.setMarkerPlacer([this](int light, double x, double y) { return grabbedLightAngles(light, x, y); });
   panel_->handleInput(state_, events, [&](double x, double y) { return markerUnder(x, y); });
   updateHoveredMarker(mouseCaptured, io.MousePos);
   if (auto request = state_.takeProbeRequest()) probe_.pick(*request);
@@ -372,11 +392,12 @@ void Viewer::frame(bool fixedRun, bool lastFixedFrame, double seconds) {
   composite(damage);
   checkDamage(damage);
   const FrameTarget window{0, fb.width, fb.height, 0};
-  if (state_.takeScreenshotRequest()) saveScreenshot(window, screenshotName(), false);
+  if (state_.takeScreenshotRequest()) saveScreenshot(window, "", false);
   if (fixedRun && lastFixedFrame && inv_.screenshot) saveScreenshot(window, *inv_.screenshot, true);
   const std::string title = state_.windowTitle();
   if (title != title_) window_.setTitle(title_ = title);
   writeLayout(plan, win);
+  keepImGuiLayout(false);
   checkGl("the viewer's frame");
   // The last frame of `--frames K` is not presented: the window closes right after it, so
   // nobody could see it. The screenshot has its pixels.

@@ -115,6 +115,9 @@ class Viewer {
   std::future<void> takeCommandLineScreenshot() { return std::move(commandLineScreenshot_); }
 
  private:
+  // ImGui's windows' places and sizes into imgui.ini: when ImGui asks (WantSaveIniSettings), or
+  // `now` (at the end); ViewerConfig writes only a changed layout.
+  void keepImGuiLayout(bool now);
   // The frame the state asks for at the window's current size.
   FramePlan plan() const;
   // Where the egg is framed: the window beside the panel and beside a docked Probe window, which
@@ -130,8 +133,13 @@ class Viewer {
   std::optional<ImVec2> benchPointer() const;
   // A light marker's radius in framebuffer pixels (core/light_markers.hpp's points).
   double markerPixels() const;
+  // Window point (x, y) in `plan`'s pixels.
+  glm::dvec2 planPixel(const FramePlan& plan, double x, double y) const;
   // The light whose marker the last scene drawn shows at window point (x, y); −1 for none.
   int markerUnder(double x, double y) const;
+  // Where a grabbed marker's light goes for the pointer at window point (x, y): over its sphere,
+  // under the pointer (ViewerState::MarkerPlacer).
+  std::optional<glm::dvec2> grabbedLightAngles(int light, double x, double y) const;
   // The marker to highlight this frame: the dragged light's, or the one under the pointer.
   void updateHoveredMarker(bool mouseCaptured, const ImVec2& pointer);
   // Draws the scene into its target and adds to `damage` the window's pixels it changed.
@@ -144,7 +152,8 @@ class Viewer {
   void present(const Damage& damage, bool newSize);
   // The multisampled target of the framebuffer's size the scene is drawn into.
   OffscreenTarget& sceneTarget(const Size& framebuffer);
-  void saveScreenshot(const FrameTarget& target, const std::string& path, bool fromCommandLine);
+  void saveScreenshot(const FrameTarget& target, const std::string& path,
+                      bool fromCommandLine);  // "": F12's name
   // EGGSHADE_LAYOUT_LOG=FILE: where the panel and the egg are, written when it changes.
   void writeLayout(const FramePlan& plan, const Size& window);
   // GL errors so far: in a debug run reported as they come; any makes the exit status 1.

@@ -140,6 +140,7 @@ void ViewerState::onMouseButton(const MouseButtonEvent& e, bool captured, int ma
     // A right drag moves the selected light; a left press on a light's marker grabs that one.
     if (e.button == MouseButton::Left) selected_ = marker;
     drag_ = Drag::Light;
+    grabbed_ = e.button == MouseButton::Left;
     const Light& l = scene.lights[static_cast<std::size_t>(selected_)];
     dragAzimuth_ = l.azimuth, dragElevation_ = l.elevation;
   } else if (e.button == MouseButton::Left) {
@@ -166,11 +167,17 @@ void ViewerState::onCursor(const CursorEvent& e) {
       break;
     }
     case Drag::Light: {
-      // The light follows the pointer on screen when it is in front of the camera.
       Light& l = scene.lights[static_cast<std::size_t>(selected_)];
-      dragAzimuth_ = wrapDegrees(dragAzimuth_ + dx * controls::kLightDegreesPerPoint);
-      dragElevation_ = std::clamp(dragElevation_ - dy * controls::kLightDegreesPerPoint,
-                                  rules::kLightElevation.min, rules::kLightElevation.max);
+      if (grabbed_) {  // a grabbed marker: where the placer (through the camera) says it shows here
+        const auto angles = markerPlacer_ ? markerPlacer_(selected_, e.x, e.y) : std::nullopt;
+        if (!angles) break;
+        dragAzimuth_ = angles->x, dragElevation_ = angles->y;
+      } else {  // the light follows the pointer on screen when it is in front of the camera
+        dragAzimuth_ += dx * controls::kLightDegreesPerPoint,
+            dragElevation_ -= dy * controls::kLightDegreesPerPoint;
+      }
+      dragAzimuth_ = wrapDegrees(dragAzimuth_);
+      dragElevation_ = std::clamp(dragElevation_, rules::kLightElevation.min, rules::kLightElevation.max);
       l.azimuth = roundToDecimals(dragAzimuth_, controls::kAngleDecimals);
       l.elevation = roundToDecimals(dragElevation_, controls::kAngleDecimals);
       break;
