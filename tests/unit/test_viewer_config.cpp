@@ -46,7 +46,7 @@ TEST_F(ViewerConfigTest, AMissingHomeIsNeverCreated) {
   ::setenv("HOME", (root_ / "missing").c_str(), 1);
   ViewerConfig config;
   config.writeUiScale(1.5f);
-  config.writeRecentFiles({"/a.json"});
+  static_cast<void>(config.rememberRecentFile("/a.json", {}));
   EXPECT_FALSE(fs::exists(root_ / "missing"));
   EXPECT_EQ(config.readUiScale(), 1.0f);
 }
