@@ -35,6 +35,7 @@ add_executable(image_tests
   gl/test_comparison.cpp
   gl/test_fixed_function_parity.cpp
   gl/test_glsl_lighting.cpp
+  gl/test_lessons.cpp
   gl/test_phong_accuracy.cpp
   gl/test_semantics.cpp
   gl/test_probe_and_terms.cpp
@@ -68,7 +69,7 @@ add_test(NAME scene_corpus COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corpus/run_corpus
 add_test(NAME atomic_output COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/atomic/test_atomic_output.sh $<TARGET_FILE:eggshade>)
 
 # The viewer's state logic without a window (CPU only), then the real window under Xvfb.
-add_executable(viewer_state_tests unit/test_viewer_state.cpp unit/test_viewer_commands.cpp)
+add_executable(viewer_state_tests unit/test_viewer_state.cpp unit/test_viewer_commands.cpp unit/test_canvas_words.cpp)
 target_link_libraries(viewer_state_tests PRIVATE eggshade_app eggshade_warnings GTest::gtest_main)
 gtest_discover_tests(viewer_state_tests DISCOVERY_TIMEOUT 60)
 if(EGGSHADE_HAVE_VIEWER)

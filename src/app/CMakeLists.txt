@@ -1,6 +1,7 @@
 # eggshade_app: the application. The command line and the headless commands, and the viewer: its
 # state logic (no GL, unit-tested alone), the panel, the probe tracker and the frame loop.
 add_library(eggshade_app STATIC
+  canvas_words.cpp
   cli.cpp
   cli_numbers.cpp
   commands.cpp

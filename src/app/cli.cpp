@@ -102,6 +102,20 @@ CLI::Validator outputEndingIn(const std::string& extension) {
 const CLI::Validator kNonEmpty(
     [](std::string& value) -> std::string { return value.empty() ? "must not be empty" : ""; }, "");
 
+// A comparison side: a shading's key, optionally with "/" and a specular model's (the help text
+// and the message say so in words: the twelve spellings would not fit a line).
+const CLI::Validator kComparisonSide(
+    [](std::string& value) -> std::string {
+      ComparisonSide side;
+      if (parseComparisonSide(value, side)) return {};
+      std::string shadings;
+      for (const SideShadingName& n : kSideShadingNames)
+        shadings += (shadings.empty() ? "" : ", ") + std::string(n.key);
+      return "must be one of " + shadings + ", optionally followed by /blinn or /phong (got " +
+             (value.empty() ? "an empty value" : terminalSafe(value)) + ")";
+    },
+    "");
+
 constexpr const char* kExitStatus = "Exit status: 0 success, 2 usage error, 1 any other failure.";
 
 // Where the example scenes were found (data_paths.hpp), for the program's and the viewer's help.
@@ -147,17 +161,18 @@ void addCommon(CLI::App& app, CommonOptions& o, CommonFlags& f) {
 }
 
 // The comparison's options: view, render and probe (README "Command line").
-void addComparison(CLI::App& app, CommonOptions& o, CommonFlags& f) {
+// `layoutDefault` names the command's default layout for its help.
+void addComparison(CLI::App& app, CommonOptions& o, CommonFlags& f, const std::string& layoutDefault) {
   app.add_option("--layout", f.layout,
-                 joined(keysOf(kLayoutNames)) + ": one egg, two side by side, a wipe, or their difference")
+                 joined(keysOf(kLayoutNames)) +
+                     ": one egg, two side by side, a wipe, or their difference (default " + layoutDefault +
+                     ")")
       ->check(kNonEmpty)
       ->check(CLI::IsMember(keysOf(kLayoutNames)));
-  app.add_option("--left", f.left, joined(keysOf(kSideShadingNames)) + " (default gouraud)")
-      ->check(kNonEmpty)
-      ->check(CLI::IsMember(keysOf(kSideShadingNames)));
-  app.add_option("--right", f.right, joined(keysOf(kSideShadingNames)) + " (default phong)")
-      ->check(kNonEmpty)
-      ->check(CLI::IsMember(keysOf(kSideShadingNames)));
+  // A side is a shading, optionally with its own specular model: "phong/blinn".
+  const std::string sides = joined(keysOf(kSideShadingNames)) + ", optionally /blinn or /phong";
+  app.add_option("--left", f.left, sides + " (default gouraud)")->check(kComparisonSide)->type_name("SIDE");
+  app.add_option("--right", f.right, sides + " (default phong)")->check(kComparisonSide)->type_name("SIDE");
   app.add_option("--diff-gain", o.diffGain, "The difference view's gain, 1-32 (default 4)")
       ->transform(integerIn(kMinDiffGain, kMaxDiffGain))
       ->type_name("G");
@@ -169,8 +184,8 @@ void finishCommon(CommonOptions& o, const CommonFlags& f) {
   if (!f.specular.empty()) parseSpecularModel(f.specular, o.specular.emplace());
   if (!f.terms.empty()) o.termMask = parseTerms(f.terms).value_or(kAllTerms);
   if (!f.layout.empty()) parseLayout(f.layout, o.layout);
-  if (!f.left.empty()) parseSideShading(f.left, o.left);
-  if (!f.right.empty()) parseSideShading(f.right, o.right);
+  if (!f.left.empty()) parseComparisonSide(f.left, o.left);
+  if (!f.right.empty()) parseComparisonSide(f.right, o.right);
 }
 
 // CLI11's messages may span lines; the contract wants one. They quote what was typed (an
@@ -234,7 +249,7 @@ ParseResult parseCommandLine(int argc, char** argv) {
   // open the viewer (README "Command line").
   const auto addViewOptions = [&](CLI::App& to) {
     addCommon(to, inv.common, flags);
-    addComparison(to, inv.common, flags);
+    addComparison(to, inv.common, flags, "side");
     to.add_option("--lesson", inv.lesson, "Start in lesson K (1-" + std::to_string(lessonCount()) + ")")
         ->transform(integerIn(1, lessonCount()))
         ->type_name("K");
@@ -260,7 +275,7 @@ ParseResult parseCommandLine(int argc, char** argv) {
 
   CLI::App* render = app.add_subcommand("render", "Render the scene headless (EGL) into a PNG");
   addCommon(*render, inv.common, flags);
-  addComparison(*render, inv.common, flags);
+  addComparison(*render, inv.common, flags, "single");
   render->add_option("--output,-o", inv.output, "Output PNG (written atomically)")
       ->required()
       ->check(kNonEmpty)
@@ -277,7 +292,7 @@ ParseResult parseCommandLine(int argc, char** argv) {
   CLI::App* probe =
       app.add_subcommand("probe", "Explain one pixel of the render: the lighting terms there, as JSON");
   addCommon(*probe, inv.common, flags);
-  addComparison(*probe, inv.common, flags);
+  addComparison(*probe, inv.common, flags, "single");
   probe->add_option("--x", inv.probeX, "Pixel column, from the left (0 to width-1)")
       ->required()
       ->transform(integerIn(0, kMaxImageSide - 1))
@@ -350,6 +365,8 @@ ParseResult parseCommandLine(int argc, char** argv) {
     inv.command = Command::PrintScene;
   else
     inv.command = Command::View;
+  // The viewer opens on the lesson itself, Gouraud beside Phong; the headless commands draw one egg.
+  if (inv.command == Command::View && flags.layout.empty()) inv.common.layout = Layout::Side;
   if (inv.command == Command::View && inv.timings && inv.frames == 0) {
     std::cerr
         << "eggshade: error: --timings: needs --frames K, the frames to time (see eggshade view --help)\n";

@@ -23,8 +23,10 @@ struct CommonOptions {
   std::optional<std::string> shaderDirectory;
   int termMask = kAllTerms;  // TermBits (--terms)
   // The comparison (view, render, probe): layout, the two sides, the difference view's gain.
+  // The layout's default is the command's: side by side for `view` (and the page), one egg for
+  // render, probe and bench (README "Command line").
   Layout layout = Layout::Single;
-  SideShading left = SideShading::Gouraud, right = SideShading::Phong;
+  ComparisonSide left = SideShading::Gouraud, right = SideShading::Phong;
   int diffGain = kDefaultDiffGain;
 };
 

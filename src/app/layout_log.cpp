@@ -82,6 +82,9 @@ std::string layoutJson(const ScreenLayout& layout) {
   for (const auto& [name, rect] : layout.widgets) widgets[name] = toJson(rect);
   out["widgets"] = widgets;
   out["toasts"] = layout.toasts;
+  nlohmann::ordered_json texts = nlohmann::ordered_json::array();
+  for (const CanvasText& t : layout.canvasTexts) texts.push_back({{"text", t.text}, {"rect", toJson(t.rect)}});
+  out["canvas_texts"] = texts;
   nlohmann::ordered_json overflow = nlohmann::ordered_json::object();
   for (const auto& [window, points] : layout.overflow) overflow[window] = points;
   out["overflow"] = overflow;

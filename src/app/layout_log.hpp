@@ -22,6 +22,12 @@ struct ScreenRect {
   }
 };
 
+// A text the viewer wrote on the canvas, with its box (the label's backing included).
+struct CanvasText {
+  std::string text;
+  ScreenRect rect;
+};
+
 struct ScreenLayout {
   double windowWidth = 0, windowHeight = 0;
   int framebufferWidth = 0, framebufferHeight = 0;
@@ -44,6 +50,8 @@ struct ScreenLayout {
   std::vector<std::string> toasts;
   std::map<std::string, double> overflow;
   double uiScale = 1;
+  // The texts written on the canvas (the eggs' labels, the view's note, a lesson's title...).
+  std::vector<CanvasText> canvasTexts;
 };
 
 // The regions of `plan` (framebuffer pixels) in window coordinates, with the egg's outline.

@@ -18,6 +18,15 @@ Light whiteLight(double azimuth, double elevation, double distance) {
   return l;
 }
 
+// The report's red and blue lights at full strength on its white material clip a quarter of the
+// egg to 255, and a clipped patch shows no shading to learn from (tests/gl/test_lessons.cpp keeps
+// every lesson under 1 %): the lessons that show them take the lights' diffuse to 70 % and their
+// specular to half, and the material's ambient to 60 %.
+void withoutClipping(Scene& s) {
+  for (Light& l : s.lights) l.diffuse *= 0.7, l.specular *= 0.5;
+  s.material.ambient *= 0.6;
+}
+
 const Lesson kLessons[] = {
     {{"The three terms", "Trzy składowe oświetlenia"},
      {"The egg is lit by ambient, diffuse and specular light. Press T to see each term alone (the "
@@ -31,6 +40,7 @@ const Lesson kLessons[] = {
      [](Scene& s, ViewOptions&) {
        s.subdivisions = 64;
        s.camera.distance = 18;
+       withoutClipping(s);
      },
      "lab-report"},
     {{"Moving the observer and the lights", "Ruch obserwatora i świateł"},
@@ -41,9 +51,11 @@ const Lesson kLessons[] = {
       "ale odblaski się przesuwają, bo składowa zwierciadlana zależy od położenia obserwatora. "
       "Przeciągnij prawym przyciskiem, aby przesunąć wybrane światło: obie składowe idą za nim."},
      {"Select a light with 1 or 2, then drag with the right button; compare with a left drag.",
-      "Wybierz światło klawiszem 1 lub 2 i przeciągnij prawym przyciskiem; porównaj z lewym."},
+      "Wybierz światło klawiszem 1 lub 2 i przeciągnij prawym przyciskiem; porównaj z przeciąganiem lewym "
+      "przyciskiem."},
      [](Scene& s, ViewOptions& v) {
        s.subdivisions = 64;
+       withoutClipping(s);
        v.lightMarkers = true;
      }},
     {{"Attenuation with distance", "Tłumienie z odległością"},
@@ -66,14 +78,14 @@ const Lesson kLessons[] = {
     {{"Gouraud's lost highlight", "Zgubiony odblask Gourauda"},
      {"Gouraud evaluates the lighting only at the vertices and interpolates the colours, so a "
       "highlight that falls between vertices is lost; Phong interpolates the normal and lights every "
-      "pixel. On this coarse mesh (N = 8) the left egg has lost its highlights.",
+      "pixel. On this coarse mesh (N = 8) the Gouraud egg has lost its highlights.",
       "Gouraud liczy oświetlenie tylko w wierzchołkach i interpoluje kolory, więc odblask, który "
       "wypada między wierzchołkami, znika; Phong interpoluje normalną i oświetla każdy piksel. Na tej "
-      "rzadkiej siatce (N = 8) lewe jajko straciło odblaski."},
-     {"Raise the subdivisions slider and watch them come back on the left; press D for the "
+      "rzadkiej siatce (N = 8) jajko Gourauda straciło odblaski."},
+     {"Raise the subdivisions slider and watch them come back on the Gouraud egg; press D for the "
       "difference, and make one side the reference.",
-      "Zwiększaj podział suwakiem subdivisions i patrz, jak wracają po lewej; D pokazuje różnicę, a "
-      "jedna ze stron może być wzorcem (reference)."},
+      "Zwiększaj podział suwakiem subdivisions i patrz, jak wracają na jajku Gourauda; D pokazuje "
+      "różnicę, a jedna ze stron może być wzorcem (reference)."},
      [](Scene& s, ViewOptions& v) {
        s.subdivisions = 8;
        v.layout = Layout::Side;
@@ -88,13 +100,18 @@ const Lesson kLessons[] = {
       "Cieniowanie płaskie (Flat) daje każdemu trójkątowi jedną normalną, więc widać ścianki. Gouraud "
       "interpoluje kolory wewnątrz trójkątów i ścianki znikają, ale tam, gdzie na krawędziach zmienia "
       "się nachylenie jasności, oko widzi jasne i ciemne pasma: pasma Macha."},
-     {"Look along the edges on the right; press P with the pointer over an egg to give that side "
-      "Phong shading, which has none.",
-      "Przyjrzyj się krawędziom po prawej; P ze wskaźnikiem nad jajkiem daje tej stronie cieniowanie "
-      "Phonga, które ich nie ma."},
+     {"Look along the edges of the Gouraud egg; press P with the pointer over an egg to give that "
+      "side Phong shading, which has none.",
+      "Przyjrzyj się krawędziom jajka Gourauda; P ze wskaźnikiem nad jajkiem daje tej stronie "
+      "cieniowanie Phonga, które ich nie ma."},
      [](Scene& s, ViewOptions& v) {
        s.subdivisions = 12;
        s.lights = {whiteLight(-30, 25, 12)};
+       // Below full white, so that the brightest facets stay under 255: a clipped facet has no
+       // band to show.
+       s.lights[0].diffuse = {0.85, 0.85, 0.85};
+       s.material.ambient = {0.6, 0.6, 0.6};
+       s.material.diffuse = {0.8, 0.8, 0.8};
        s.material.shininess = 8;
        s.material.specular = {0.3, 0.3, 0.3};
        v.layout = Layout::Side;
@@ -103,18 +120,30 @@ const Lesson kLessons[] = {
      }},
     {{"Blinn and Phong specular, and shininess", "Odbicie Blinna i Phonga, połysk"},
      {"The specular term is max(N·H, 0)^shininess with Blinn's half vector H, or "
-      "max(R·V, 0)^shininess with Phong's reflection vector R. At the same shininess Blinn's "
-      "highlight is wider; the higher the shininess, the smaller and sharper the highlight.",
+      "max(R·V, 0)^shininess with Phong's reflection vector R. Both eggs are Phong-shaded, each lit "
+      "with one of the two models (its label says which): at the same shininess Blinn's highlight "
+      "is wider; the higher the shininess, the smaller and sharper both highlights.",
       "Składowa zwierciadlana to max(N·H, 0)^połysk z wektorem połówkowym H Blinna albo "
-      "max(R·V, 0)^połysk z wektorem odbicia R Phonga. Przy tym samym połysku odblask Blinna jest "
-      "szerszy; im większy połysk, tym mniejszy i ostrzejszy odblask."},
-     {"Switch the specular model in the Shading section; drag the material's shininess from 5 to 128.",
-      "Przełącz model odbicia (specular) w sekcji Shading; przeciągnij połysk materiału (shininess) "
-      "od 5 do 128."},
-     [](Scene& s, ViewOptions&) {
+      "max(R·V, 0)^połysk z wektorem odbicia R Phonga. Oba jajka są cieniowane metodą Phonga, każde "
+      "z innym modelem odbicia (mówi o tym jego podpis): przy tym samym połysku odblask Blinna jest "
+      "szerszy; im większy połysk, tym mniejsze i ostrzejsze oba odblaski."},
+     {"Drag the material's shininess from 5 to 128 and compare the two highlights; press D to see "
+      "where they differ.",
+      "Przeciągnij połysk materiału (shininess) od 5 do 128 i porównaj oba odblaski; D pokazuje, "
+      "gdzie się różnią."},
+     [](Scene& s, ViewOptions& v) {
        s.subdivisions = 64;
+       // A grey-blue material under a light below full white: the two highlights and the diffuse
+       // shading around them stay under 255, so neither egg is washed out.
        s.lights = {whiteLight(-25, 20, 10)};
+       s.lights[0].diffuse = s.lights[0].specular = {0.8, 0.8, 0.8};
+       s.material.ambient = {0.3, 0.3, 0.35};
+       s.material.diffuse = {0.45, 0.45, 0.55};
+       s.material.specular = {0.8, 0.8, 0.8};
        s.camera.distance = 18;
+       v.layout = Layout::Side;
+       v.left = {SideShading::Phong, SpecularModel::Blinn};
+       v.right = {SideShading::Phong, SpecularModel::Phong};
      }},
 };
 

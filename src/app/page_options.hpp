@@ -31,8 +31,8 @@ struct PageOptions {
 // What a link carries besides the scene: how it is looked at (not part of scene files).
 struct LinkView {
   int termMask = kAllTerms;
-  Layout layout = Layout::Single;
-  SideShading left = SideShading::Gouraud, right = SideShading::Phong;
+  Layout layout = Layout::Side;  // the page's default, as the viewer's
+  ComparisonSide left = SideShading::Gouraud, right = SideShading::Phong;
   int diffGain = kDefaultDiffGain;
   std::string language = "en";
 };

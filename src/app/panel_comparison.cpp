@@ -11,6 +11,7 @@
 #include "app/lessons.hpp"
 #include "app/panel_widgets.hpp"
 #include "app/viewer_panel.hpp"
+#include "core/name_table.hpp"
 
 namespace eggshade {
 
@@ -18,48 +19,75 @@ using namespace panel;
 
 namespace {
 
-bool sideCombo(const char* label, SideShading& side) {
-  bool changed = false;
+// A comparison side: its shading, and below it its specular model (the scene's, or its own: lesson
+// 6 compares Blinn's highlight with Phong's on two Phong-shaded eggs).
+void sideCombo(const char* label, ComparisonSide& side) {
   const char* preview = "";
   for (const SideShadingName& n : kSideShadingNames)
-    if (n.side == side) preview = n.label;
+    if (n.side == side.shading) preview = n.label;
   if (ImGui::BeginCombo(label, preview)) {
     for (const SideShadingName& n : kSideShadingNames)
-      if (ImGui::Selectable(n.label, n.side == side)) {
-        changed = n.side != side;
-        side = n.side;
-      }
+      if (ImGui::Selectable(n.label, n.side == side.shading)) side.shading = n.side;
     ImGui::EndCombo();
   }
-  return changed;
+  const std::string specularLabel = std::string(label) + " specular";
+  if (ImGui::BeginCombo(specularLabel.c_str(),
+                        side.specular
+                            ? rowOf(kSpecularModelNames, *side.specular, &SpecularModelName::model).label
+                            : "the scene's")) {
+    if (ImGui::Selectable("the scene's", !side.specular)) side.specular.reset();
+    for (const SpecularModelName& m : kSpecularModelNames)
+      if (ImGui::Selectable(m.label, side.specular == m.model)) side.specular = m.model;
+    ImGui::EndCombo();
+  }
 }
 
-// The two curves against N on a logarithmic axis, with a hover readout.
-void errorPlot(const std::vector<ErrorCurve::Point>& points, float scale) {
+// The two curves against N on a logarithmic axis, with labelled axes in their units, the scene's
+// own N marked, and a hover readout.
+void errorPlot(const std::vector<ErrorCurve::Point>& points, float scale, int currentSubdivisions) {
   const ImVec2 origin = ImGui::GetCursorScreenPos();
-  const float width = std::max(120.0f, ImGui::GetContentRegionAvail().x), height = 130 * scale;
+  const float font = ImGui::GetFontSize();
+  const float width = std::max(120.0f, ImGui::GetContentRegionAvail().x), height = 150 * scale + 2 * font;
   ImGui::InvisibleButton("error plot", ImVec2(width, height));
   ImDrawList* draw = ImGui::GetWindowDrawList();
+  const ImU32 axisColour = IM_COL32(180, 180, 180, 255);
   const float left = origin.x + 34 * scale, right = origin.x + width - 6 * scale;
-  const float top = origin.y + 6 * scale, bottom = origin.y + height - 18 * scale;
+  const float top = origin.y + font + 6 * scale, bottom = origin.y + height - 2 * font - 6 * scale;
+  // The y axis's name and unit above the plot (nothing of it sits on the curves).
+  draw->AddText(ImVec2(origin.x, origin.y), axisColour, "mean error (8-bit steps)");
   draw->AddRectFilled(ImVec2(left, top), ImVec2(right, bottom), IM_COL32(25, 25, 30, 255));
   double peak = 1;
   for (const auto& p : points) peak = std::max({peak, p.gouraud.mean, p.phong.mean});
-  const double lo = std::log2(double(ErrorCurve::kSubdivisions[0]));
-  const double hi = std::log2(double(ErrorCurve::kSubdivisions[std::size(ErrorCurve::kSubdivisions) - 1]));
-  auto x = [&](int n) { return float(left + (right - left) * (std::log2(double(n)) - lo) / (hi - lo)); };
+  const int first = ErrorCurve::kSubdivisions[0];
+  const int last = ErrorCurve::kSubdivisions[std::size(ErrorCurve::kSubdivisions) - 1];
+  const double lo = std::log2(double(first)), hi = std::log2(double(last));
+  auto x = [&](double n) { return float(left + (right - left) * (std::log2(n) - lo) / (hi - lo)); };
   auto y = [&](double v) { return float(bottom - (bottom - top) * v / peak); };
   for (int n : {4, 16, 64, 256}) {
     char text[8];
     std::snprintf(text, sizeof text, "%d", n);
     draw->AddLine(ImVec2(x(n), top), ImVec2(x(n), bottom), IM_COL32(60, 60, 70, 255));
-    draw->AddText(ImVec2(x(n) - ImGui::CalcTextSize(text).x / 2, bottom + 2 * scale),
-                  IM_COL32(180, 180, 180, 255), text);
+    // Each number under its line, kept inside the plot's width (the last one is not cut).
+    const float w = ImGui::CalcTextSize(text).x;
+    draw->AddText(ImVec2(std::clamp(x(n) - w / 2, origin.x, right - w), bottom + 2 * scale), axisColour,
+                  text);
   }
+  const char* xName = "subdivisions N (log scale)";
+  draw->AddText(ImVec2((left + right - ImGui::CalcTextSize(xName).x) / 2, bottom + 2 * scale + font),
+                axisColour, xName);
   char axis[16];
   std::snprintf(axis, sizeof axis, "%.0f", peak);
-  draw->AddText(ImVec2(origin.x, top), IM_COL32(180, 180, 180, 255), axis);
-  draw->AddText(ImVec2(origin.x, bottom - ImGui::GetFontSize()), IM_COL32(180, 180, 180, 255), "0");
+  draw->AddText(ImVec2(origin.x, top), axisColour, axis);
+  draw->AddText(ImVec2(origin.x, bottom - font), axisColour, "0");
+  // The scene's own N, where it lies on the axis.
+  const double current = std::clamp(double(currentSubdivisions), double(first), double(last));
+  draw->AddLine(ImVec2(x(current), top), ImVec2(x(current), bottom), IM_COL32(240, 240, 240, 200),
+                1.5f * scale);
+  char now[24];
+  std::snprintf(now, sizeof now, "N = %d", currentSubdivisions);
+  const float nowWidth = ImGui::CalcTextSize(now).x;
+  draw->AddText(ImVec2(std::clamp(x(current) + 3 * scale, left, right - nowWidth), bottom - font - 2 * scale),
+                IM_COL32(240, 240, 240, 255), now);
   const ImU32 gouraudColour = IM_COL32(255, 160, 60, 255), phongColour = IM_COL32(90, 200, 255, 255);
   for (std::size_t k = 1; k < points.size(); ++k) {
     draw->AddLine(ImVec2(x(points[k - 1].subdivisions), y(points[k - 1].gouraud.mean)),
@@ -71,8 +99,10 @@ void errorPlot(const std::vector<ErrorCurve::Point>& points, float scale) {
     draw->AddCircleFilled(ImVec2(x(p.subdivisions), y(p.gouraud.mean)), 2.5f * scale, gouraudColour);
     draw->AddCircleFilled(ImVec2(x(p.subdivisions), y(p.phong.mean)), 2.5f * scale, phongColour);
   }
-  draw->AddText(ImVec2(right - 120 * scale, top + 2 * scale), gouraudColour, "Gouraud");
-  draw->AddText(ImVec2(right - 60 * scale, top + 2 * scale), phongColour, "Phong");
+  const float phongWidth = ImGui::CalcTextSize("Phong").x, gap = 8 * scale;
+  draw->AddText(ImVec2(right - phongWidth - gap - ImGui::CalcTextSize("Gouraud").x - gap, top + 2 * scale),
+                gouraudColour, "Gouraud");
+  draw->AddText(ImVec2(right - phongWidth - gap, top + 2 * scale), phongColour, "Phong");
   if (ImGui::IsItemHovered() && !points.empty()) {
     const float mx = ImGui::GetIO().MousePos.x;
     const auto nearest = std::min_element(points.begin(), points.end(), [&](const auto& a, const auto& b) {
@@ -145,16 +175,25 @@ void ViewerPanel::comparisonSection(ViewerState& state, const PanelStats& stats)
 void ViewerPanel::errorCurveSection(ViewerState& state) {
   ImGui::Separator();
   if (ImGui::Button(errorCurve_.running() ? "measuring error against N..." : "error against N"))
-    if (!errorCurve_.running()) errorCurve_.start(state.scene, state.view.terms, state.view.solo);
+    if (!errorCurve_.running()) {
+      errorCurve_.start(state.scene, state.view.terms, state.view.solo);
+      scrollToErrorPlot_ = true;  // what the button starts is shown, not left below the fold
+    }
   help(
       "For this scene: the mean difference of Gouraud and of Phong from the reference (Phong at "
       "N = 1024), in 8-bit steps, for N = 4 to 256. Phong converges much faster. Measured in the "
       "background, one image between frames.");
   if (errorCurve_.running()) ImGui::ProgressBar(float(errorCurve_.progress()), ImVec2(-1, 0));
-  if (errorCurve_.points().empty()) return;
-  if (!errorCurve_.measured(state.scene, state.view.terms, state.view.solo))
-    ImGui::TextColored(kNoticeColour, "measured for the scene as it was: press the button again");
-  errorPlot(errorCurve_.points(), uiScale_);
+  if (!errorCurve_.points().empty()) {
+    if (!errorCurve_.measured(state.scene, state.view.terms, state.view.solo))
+      ImGui::TextColored(kNoticeColour, "measured for the scene as it was: press the button again");
+    errorPlot(errorCurve_.points(), uiScale_, state.scene.subdivisions);
+  }
+  // The panel scrolls so that the progress, then the finished plot, show whole at its bottom.
+  if (scrollToErrorPlot_) {
+    ImGui::SetScrollHereY(1.0f);
+    scrollToErrorPlot_ = errorCurve_.running();
+  }
 }
 
 void ViewerPanel::lessonsSection(ViewerState& state) {

@@ -42,9 +42,9 @@ void attenuationPlot(const Light& light) {
     values[k] = static_cast<float>(light.attenuation.factor(range * k / (kSamples - 1)));
     top = std::max(top, values[k]);
   }
-  char overlay[64];
-  std::snprintf(overlay, sizeof overlay, "attenuation, d = 0 to %.1f", range);
-  ImGui::PlotLines("##attenuation", values, kSamples, 0, overlay, 0.0f, top * 1.05f,
+  // The title above the plot, not over it: the curve starts at its top left.
+  ImGui::TextDisabled("attenuation factor (0 to %.2f) against distance", top);
+  ImGui::PlotLines("##attenuation", values, kSamples, 0, nullptr, 0.0f, top * 1.05f,
                    ImVec2(0, ImGui::GetFontSize() * 4.5f));
   const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
   const ImVec2 pad = ImGui::GetStyle().FramePadding;
@@ -54,12 +54,25 @@ void attenuationPlot(const Light& light) {
                 IM_COL32(90, 230, 90, 255), 2);
   draw->AddLine(ImVec2(xOf(farthest), lo.y + pad.y), ImVec2(xOf(farthest), hi.y - pad.y),
                 IM_COL32(255, 160, 50, 255), 2);
+  // The light's own distance from the egg's centre: the value the sliders set, marked.
+  const double centre = std::min(light.distance, range);
+  draw->AddLine(ImVec2(xOf(centre), lo.y + pad.y), ImVec2(xOf(centre), hi.y - pad.y),
+                IM_COL32(240, 240, 240, 200), 1);
+  // The distance axis under the plot, in scene units, its ends inside the frame.
+  char end[32];
+  std::snprintf(end, sizeof end, "d = %.1f", range);
+  const ImU32 axisColour = ImGui::GetColorU32(ImGuiCol_TextDisabled);
+  draw->AddText(ImVec2(lo.x, hi.y + 1), axisColour, "0");
+  draw->AddText(ImVec2(hi.x - ImGui::CalcTextSize(end).x, hi.y + 1), axisColour, end);
+  const char* unit = "distance (scene units)";
+  draw->AddText(ImVec2((lo.x + hi.x - ImGui::CalcTextSize(unit).x) / 2, hi.y + 1), axisColour, unit);
   ImGui::SameLine();
   ImGui::TextDisabled("(?)");
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip(
         "1 / (constant + linear d + quadratic d^2) against the distance d.\n"
-        "Green: the egg's nearest point from this light; orange: its farthest.");
+        "Green: the egg's nearest point from this light; orange: its farthest; white: the egg's centre.");
+  ImGui::Dummy(ImVec2(0, ImGui::GetFontSize()));  // the axis's line
   ImGui::TextWrapped("egg near %.2f: %.3f, far %.2f: %.3f", nearest, light.attenuation.factor(nearest),
                      farthest, light.attenuation.factor(farthest));
 }

@@ -16,7 +16,7 @@ std::string probeJson(const FramePlan& plan, int x, int y, const std::optional<P
   const nlohmann::ordered_json pixel = {px[0], px[1], px[2]};
   const ViewRegion* region = plan.regionAt(x, y);
   const Shading shading = probe ? probe->shading : region ? region->look.shading : Shading::Phong;
-  const bool blinn = plan.lighting.specularModel == SpecularModel::Blinn;
+  const bool blinn = (probe ? probe->specular : plan.lighting.specularModel) == SpecularModel::Blinn;
   nlohmann::ordered_json out;
   out["hit"] = probe.has_value();
   // Beyond the contract's keys, on hits and misses alike: how the pixel was drawn.

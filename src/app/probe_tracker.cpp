@@ -94,6 +94,7 @@ void ProbeTracker::update(ViewerState& state, const FramePlan& plan, EggMeshCach
     if (!hit || glm::length(hit->position - anchor.position) > kVisibleTolerance) continue;
     d.visible = true;
     d.result = *hit;
+    d.specular = hit->specular;
     d.x = px;
     d.y = py;
     d.pixel = pixelAt(scene, px, py);
@@ -111,6 +112,7 @@ void ProbeTracker::update(ViewerState& state, const FramePlan& plan, EggMeshCach
     r.surfaceNormal = eggNormal(anchor.u, anchor.v);
     r.eye = plan.regions.front().camera.eye;
     r.shading = state.scene.shading;
+    r.specular = plan.lighting.specularModel;
     r.lighting = evaluateLighting(plan.lighting, anchor.position, anchor.normal, r.eye);
     r.shaded = outputColour(plan.lighting, r.lighting.total);
   }

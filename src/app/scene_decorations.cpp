@@ -10,12 +10,10 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec4.hpp>
 
+#include "app/canvas_words.hpp"
+
 namespace eggshade {
 namespace {
-
-const char* lookName(const EggLook& look) {
-  return look.reference ? "Reference (Phong, N = 1024)" : displayName(look.shading);
-}
 
 ImU32 lightColour(const Light& light) {
   glm::dvec3 c = glm::clamp(light.diffuse, 0.0, 1.0);
@@ -117,22 +115,53 @@ void legend(ImDrawList* draw, const ViewRegion& region, double sx, double sy, fl
 
 }  // namespace
 
-std::string regionLabel(const ViewRegion& region) {
-  if (region.difference) return std::string(lookName(region.look)) + " - " + lookName(region.compared);
-  return lookName(region.look);
-}
-
-void drawSceneDecorations(const FramePlan& plan, const ViewerState& state, double windowWidth,
-                          double windowHeight, float uiScale,
-                          const std::optional<DifferenceStats>& difference) {
+std::vector<CanvasText> drawSceneDecorations(const FramePlan& plan, const ViewerState& state,
+                                              double windowWidth, double windowHeight, float uiScale,
+                                              const std::optional<DifferenceStats>& difference) {
   ImDrawList* draw = ImGui::GetBackgroundDrawList();
   const double sx = windowWidth / plan.width, sy = windowHeight / plan.height;  // pixels → points
-  const float pad = 6 * uiScale;
+  const float pad = 6 * uiScale, line = ImGui::GetFontSize() + 3 * pad;
+  const Language language = state.view.language;
+  std::vector<CanvasText> shown;
+  const auto put = [&](ImVec2 at, const std::string& text) {
+    label(draw, at, text.c_str(), pad);
+    const ImVec2 size = ImGui::CalcTextSize(text.c_str());
+    shown.push_back({text, {at.x - pad, at.y - pad / 2, size.x + 2 * pad, size.y + pad}});
+  };
+  // The scene area in points: what the regions' viewports cover together.
+  double areaLeft = windowWidth, areaTop = windowHeight, areaRight = 0, areaBottom = 0;
+  for (const ViewRegion& r : plan.regions) {
+    areaLeft = std::min(areaLeft, r.viewport.x * sx), areaTop = std::min(areaTop, r.viewport.y * sy);
+    areaRight = std::max(areaRight, (r.viewport.x + r.viewport.width) * sx);
+    areaBottom = std::max(areaBottom, (r.viewport.y + r.viewport.height) * sy);
+  }
+  const float middle = float(areaLeft + areaRight) / 2;
+  // The top line: with the panel hidden, how to bring it back (at the left); in a lesson, its
+  // title (in the middle, or under the hint when they would meet), which stays while the
+  // panel's text is scrolled away or hidden.
+  float labelsTop = float(areaTop) + 2 * pad;
+  float hintRight = -1e9f;
+  if (state.panelMode() == ViewerState::PanelMode::Hidden) {
+    const std::string hint = hiddenPanelHint(language);
+    put(ImVec2(2 * pad, 2 * pad), hint);
+    hintRight = 3 * pad + ImGui::CalcTextSize(hint.c_str()).x;
+  }
+  if (state.lesson() >= 0) {
+    const std::string caption = lessonCaption(state.lesson(), language);
+    float x = middle - ImGui::CalcTextSize(caption.c_str()).x / 2, y = labelsTop;
+    if (x < hintRight + 2 * pad) x = std::max(float(areaLeft) + 2 * pad, hintRight + 2 * pad);
+    if (x + ImGui::CalcTextSize(caption.c_str()).x > float(areaRight)) x = 2 * pad, y += line;
+    put(ImVec2(x, y), caption);
+    labelsTop = y + line;
+  } else if (hintRight > middle - 40 * uiScale) {
+    labelsTop += line;  // a narrow window: the eggs' labels under the hint
+  }
+  const bool withSpecular = specularModelsDiffer(plan);
   for (const ViewRegion& region : plan.regions) {
     if (region.viewport.empty() || region.scissor.empty()) continue;
     if (state.view.lightMarkers && !region.difference) lightArrows(draw, plan, region, sx, sy, 7 * uiScale);
-    if (plan.layout == Layout::Single) continue;
-    const std::string text = regionLabel(region);
+    // Every egg says what it shows, the single one too (README "The viewer").
+    const std::string text = regionLabel(region, language, withSpecular);
     const ImVec2 size = ImGui::CalcTextSize(text.c_str());
     const double left = std::max(region.viewport.x, region.scissor.x);
     const double right =
@@ -141,13 +170,21 @@ void drawSceneDecorations(const FramePlan& plan, const ViewerState& state, doubl
                         ? (&region == &plan.regions.front() ? float(right * sx) - size.x - 3 * pad
                                                             : float(left * sx) + 3 * pad)
                         : float((left + right) / 2 * sx) - size.x / 2;
-    label(draw, ImVec2(x, float(region.viewport.y * sy) + 2 * pad), text.c_str(), pad);
+    // The lower of two stacked eggs has its label at its own top.
+    const float y =
+        region.viewport.y * sy > areaTop + 1 ? float(region.viewport.y * sy) + 2 * pad : labelsTop;
+    put(ImVec2(x, y), text);
     if (region.difference) legend(draw, region, sx, sy, uiScale, difference);
   }
+  // What the view leaves out (T, solo, V): under the eggs, in the middle.
+  const std::string note = viewNote(state.view, language);
+  if (!note.empty())
+    put(ImVec2(middle - ImGui::CalcTextSize(note.c_str()).x / 2, float(areaBottom) - line), note);
   if (plan.layout == Layout::Wipe) {
     const float x = static_cast<float>(state.dividerX());
     draw->AddLine(ImVec2(x, 0), ImVec2(x, float(windowHeight)), IM_COL32(230, 230, 230, 200), 2.0f * uiScale);
   }
+  return shown;
 }
 
 }  // namespace eggshade

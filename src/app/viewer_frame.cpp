@@ -198,9 +198,11 @@ void Viewer::present(const Damage& damage, bool newSize) {
   timings_.lap("swap");
 }
 
-void Viewer::writeLayout(const FramePlan& plan, const Size& window) {
+void Viewer::writeLayout(const FramePlan& plan, const Size& window,
+                         const std::vector<CanvasText>& canvasTexts) {
   if (layoutLogPath_.empty()) return;
   ScreenLayout layout = screenLayout(plan, window.width, window.height);
+  layout.canvasTexts = canvasTexts;
   layout.panel = panel_->panelRect();
   layout.probeWindow = panel_->probeWindowRect();
   layout.dialog = panel_->dialogRect();
@@ -311,7 +313,8 @@ void Viewer::frame(bool fixedRun, bool lastFixedFrame, double seconds) {
     sceneDrawn_ = scene;
     sceneDrawn_->probe = state_.probe();  // a pick in this frame is part of what was drawn
   }
-  drawSceneDecorations(plan, state_, win.width, win.height, imguiPlatform_->uiScale(), stats_.difference);
+  const std::vector<CanvasText> canvasTexts =
+      drawSceneDecorations(plan, state_, win.width, win.height, imguiPlatform_->uiScale(), stats_.difference);
   ImDrawData& panel = imguiRenderer_->endFrame();
   if (presentRegions_) panelDamage_.compare(panel, damage);
   composite(damage);
@@ -321,7 +324,7 @@ void Viewer::frame(bool fixedRun, bool lastFixedFrame, double seconds) {
   if (fixedRun && lastFixedFrame && inv_.screenshot) saveScreenshot(window, *inv_.screenshot, true);
   const std::string title = state_.windowTitle();
   if (title != title_) window_.setTitle(title_ = title);
-  writeLayout(plan, win);
+  writeLayout(plan, win, canvasTexts);
   checkGl("the viewer's frame");
   // The last frame of `--frames K` is not presented: the window closes right after it, so
   // nobody could see it. The screenshot has its pixels.

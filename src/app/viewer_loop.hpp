@@ -140,7 +140,7 @@ class Viewer {
   OffscreenTarget& sceneTarget(const Size& framebuffer);
   void saveScreenshot(const FrameTarget& target, const std::string& path, bool fromCommandLine);
   // EGGSHADE_LAYOUT_LOG=FILE: where the panel and the egg are, written when it changes.
-  void writeLayout(const FramePlan& plan, const Size& window);
+  void writeLayout(const FramePlan& plan, const Size& window, const std::vector<CanvasText>& canvasTexts);
   // GL errors so far: in a debug run reported as they come; any makes the exit status 1.
   void checkGl(const char* where);
   // Between frames: a UI scale step asked for (Ctrl+= / Ctrl+- / Ctrl+0) rasterises the fonts again.

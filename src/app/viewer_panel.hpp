@@ -115,7 +115,8 @@ class ViewerPanel {
 
   float uiScale_;
   ErrorCurve& errorCurve_;
-  std::string path_;  // the Scene section's path field
+  bool scrollToErrorPlot_ = false;  // "error against N" pressed: the panel follows its progress and plot
+  std::string path_;                // the Scene section's path field
   bool pathInitialised_ = false;
   std::string fileMessage_;
   bool fileFailed_ = false;

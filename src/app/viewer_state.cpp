@@ -99,8 +99,9 @@ void ViewerState::setShading(Shading shading) {
     return;
   }
   const int side = sideAt(lastX_);
-  if (side != 1) view.left = sideOf(shading);
-  if (side != 0) view.right = sideOf(shading);
+  // A side keeps its own specular model (lesson 6 compares two).
+  if (side != 1) view.left.shading = sideOf(shading);
+  if (side != 0) view.right.shading = sideOf(shading);
 }
 
 void ViewerState::toggleLayout(Layout layout) {

@@ -46,7 +46,7 @@ struct ViewOptions {
   bool lightMarkers = true;
   // The comparison (README "The viewer"): how the frame is laid out and what each side shows.
   Layout layout = Layout::Single;
-  SideShading left = SideShading::Gouraud, right = SideShading::Phong;
+  ComparisonSide left = SideShading::Gouraud, right = SideShading::Phong;
   double split = 0.5;  // the wipe's divider, a share of the scene area's width from its left
   int diffGain = kDefaultDiffGain;
   bool panelVisible = true;

@@ -34,14 +34,40 @@ SideShading sideOf(Shading s) {
   return SideShading::Phong;
 }
 
-EggLook lookOf(SideShading side, int subdivisions) {
-  switch (side) {
-    case SideShading::Gouraud: return {Shading::Gouraud, subdivisions, false};
-    case SideShading::Phong: return {Shading::Phong, subdivisions, false};
-    case SideShading::Flat: return {Shading::Flat, subdivisions, false};
-    case SideShading::Reference: break;
+std::string toString(const ComparisonSide& side) {
+  return std::string(toString(side.shading)) +
+         (side.specular ? std::string("/") + toString(*side.specular) : "");
+}
+
+bool parseComparisonSide(const std::string& key, ComparisonSide& out) {
+  const std::size_t slash = key.find('/');
+  ComparisonSide side;
+  if (!parseSideShading(key.substr(0, slash), side.shading)) return false;
+  if (slash != std::string::npos && !parseSpecularModel(key.substr(slash + 1), side.specular.emplace()))
+    return false;
+  out = side;
+  return true;
+}
+
+std::vector<std::string> comparisonSideKeys() {
+  std::vector<std::string> keys;
+  for (const SideShadingName& shading : kSideShadingNames) {
+    keys.push_back(shading.key);
+    for (const SpecularModelName& model : kSpecularModelNames)
+      keys.push_back(std::string(shading.key) + "/" + model.key);
   }
-  return {Shading::Phong, kReferenceSubdivisions, true};
+  return keys;
+}
+
+EggLook lookOf(const ComparisonSide& side, const Scene& scene) {
+  EggLook look{Shading::Phong, scene.subdivisions, false, side.specular.value_or(scene.specularModel)};
+  switch (side.shading) {
+    case SideShading::Gouraud: look.shading = Shading::Gouraud; break;
+    case SideShading::Phong: break;
+    case SideShading::Flat: look.shading = Shading::Flat; break;
+    case SideShading::Reference: look.subdivisions = kReferenceSubdivisions, look.reference = true; break;
+  }
+  return look;
 }
 
 bool ViewRegion::operator==(const ViewRegion& o) const {
@@ -108,11 +134,11 @@ FramePlan planFrame(const Scene& scene, const FrameOptions& options, int width, 
     r.surface = options.surface;
     return r;
   };
-  const EggLook left = lookOf(options.left, scene.subdivisions),
-                right = lookOf(options.right, scene.subdivisions);
+  const EggLook left = lookOf(options.left, scene), right = lookOf(options.right, scene);
   switch (options.layout) {
     case Layout::Single:
-      plan.regions.push_back(region(whole, area, {scene.shading, scene.subdivisions, false}));
+      plan.regions.push_back(
+          region(whole, area, {scene.shading, scene.subdivisions, false, scene.specularModel}));
       break;
     case Layout::Side: {
       // Two whole eggs, one in each half of the scene area, each framed in its half. The halves

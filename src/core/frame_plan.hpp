@@ -4,6 +4,8 @@
 // builds one per frame and hands it to everything that draws or explains a pixel.
 #pragma once
 
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "core/camera.hpp"
@@ -66,6 +68,24 @@ bool parseLayout(const std::string&, Layout&);
 bool parseSideShading(const std::string&, SideShading&);
 SideShading sideOf(Shading);
 
+// One side of a comparison (`--left`, `--right`, README "Command line"): a shading, optionally
+// with its own specular model, written "phong/blinn"; without one the side uses the scene's.
+struct ComparisonSide {
+  SideShading shading = SideShading::Phong;
+  std::optional<SpecularModel> specular;
+  ComparisonSide(SideShading s = SideShading::Phong, std::optional<SpecularModel> m = std::nullopt)
+      : shading(s), specular(m) {}
+  bool operator==(const ComparisonSide& o) const { return shading == o.shading && specular == o.specular; }
+  bool operator!=(const ComparisonSide& o) const { return !(*this == o); }
+};
+// "gouraud", "phong/blinn".
+std::string toString(const ComparisonSide&);
+// A shading key, or a shading key, '/' and a specular model's key; false for anything else.
+bool parseComparisonSide(const std::string&, ComparisonSide&);
+// Every side a user can write, for help texts and completion: the shadings, each with and
+// without a specular model.
+std::vector<std::string> comparisonSideKeys();
+
 // The gain of the difference view: |left − right| in 8-bit steps times this, 1 to 32.
 inline constexpr int kMinDiffGain = 1, kMaxDiffGain = 32, kDefaultDiffGain = 4;
 
@@ -75,7 +95,7 @@ struct FrameOptions {
   SurfaceView surface = SurfaceView::Lit;
   int solo = -1;  // the one light drawn; −1: every enabled light
   Layout layout = Layout::Single;
-  SideShading left = SideShading::Gouraud, right = SideShading::Phong;  // Side, Wipe, Difference
+  ComparisonSide left = SideShading::Gouraud, right = SideShading::Phong;  // Side, Wipe, Difference
   double wipeSplit = 0.5;  // where the wipe's right part starts, a share of the scene area's width
   int diffGain = kDefaultDiffGain;
   // Where the egg is framed: the part of the target no panel covers. Empty: the whole target.
@@ -87,8 +107,11 @@ struct EggLook {
   Shading shading = Shading::Phong;
   int subdivisions = 0;
   bool reference = false;  // the ground truth: its image is drawn once per change and kept
+  // The specular model it is lit with: the scene's, or its comparison side's own.
+  SpecularModel specular = SpecularModel::Blinn;
   bool operator==(const EggLook& o) const {
-    return shading == o.shading && subdivisions == o.subdivisions && reference == o.reference;
+    return shading == o.shading && subdivisions == o.subdivisions && reference == o.reference &&
+           specular == o.specular;
   }
 };
 
@@ -131,8 +154,9 @@ FramePlan planFrame(const Scene& scene, const FrameOptions& options, int width, 
 bool sideBySideFits(const Camera& camera, const PixelRect& area);
 bool stackedFits(const Camera& camera, const PixelRect& area);
 
-// The look of a comparison side at the scene's subdivisions.
-EggLook lookOf(SideShading side, int subdivisions);
+// The look of a comparison side at the scene's subdivisions, lit with the side's specular model or
+// else the scene's.
+EggLook lookOf(const ComparisonSide& side, const Scene& scene);
 
 // The column where a wipe's right part starts in `area`: at least one column on each side.
 int wipeColumn(double split, const PixelRect& area);

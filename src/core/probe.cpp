@@ -55,8 +55,10 @@ std::optional<ProbeResult> probePixel(const FramePlan& plan, EggMeshCache& meshe
   const EggVertex& vb = mesh.vertices[mesh.indices[3 * bestTriangle + 1]];
   const EggVertex& vc = mesh.vertices[mesh.indices[3 * bestTriangle + 2]];
   const double w0 = 1 - best->b1 - best->b2, w1 = best->b1, w2 = best->b2;
-  const LightingInputs& lighting = plan.lighting;
+  LightingInputs lighting = plan.lighting;
+  lighting.specularModel = region->look.specular;  // a comparison side may have its own
   ProbeResult r;
+  r.specular = region->look.specular;
   r.triangle = bestTriangle;
   r.eye = region->camera.eye;
   r.shading = region->look.shading;

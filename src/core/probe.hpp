@@ -19,11 +19,12 @@ struct ProbeResult {
   glm::dvec3 surfaceNormal{0};       // the analytic normal at (u, v)
   glm::dvec3 eye{0};                 // the camera of the pixel's region
   Shading shading = Shading::Phong;  // of the pixel's region
-  std::size_t triangle = 0;          // index of the triangle hit
-  LightingBreakdown lighting;        // at position with normal, seen from the camera; its total is
-                                     // the selected terms before clamping
-  Colour shaded{0};                  // what the shading mode writes (0–1): per-pixel total for
-                                     // Phong and Flat, the interpolated clamped vertex colours for Gouraud
+  SpecularModel specular = SpecularModel::Blinn;  // the region's (a comparison side's own or the scene's)
+  std::size_t triangle = 0;                       // index of the triangle hit
+  LightingBreakdown lighting;  // at position with normal, seen from the camera; its total is
+                               // the selected terms before clamping
+  Colour shaded{0};            // what the shading mode writes (0–1): per-pixel total for
+                               // Phong and Flat, the interpolated clamped vertex colours for Gouraud
 };
 
 // The probe of pixel (x, y) from the top-left of the frame `plan` describes, with the mesh of

@@ -122,12 +122,15 @@ void Renderer::drawEgg(const FramePlan& plan, const ViewRegion& region, const Eg
                     : look.shading == Shading::Phong   ? Kind::Phong
                                                        : Kind::Flat;
   const bool lit = kind == Kind::Gouraud || kind == Kind::Phong || kind == Kind::Flat;
-  const SurfaceProgram& p = program({kind, lit ? lightingVariant(plan.lighting) : LightingVariant{}});
+  // A comparison side may have its own specular model (README "The comparison").
+  LightingInputs lighting = plan.lighting;
+  lighting.specularModel = look.specular;
+  const SurfaceProgram& p = program({kind, lit ? lightingVariant(lighting) : LightingVariant{}});
   p.program.use();
   const ViewProjection& vp = region.camera;
   setUniform(p.viewProjection, glm::mat4(vp.projection * vp.view));
   if (kind == Kind::Normals) setUniform(p.facet, look.shading == Shading::Flat ? 1 : 0);
-  if (lit) p.lighting.set(plan.lighting, vp.eye);
+  if (lit) p.lighting.set(lighting, vp.eye);
   buffers.draw(trianglesPerFlush_);
 }
 
@@ -297,8 +300,8 @@ void Renderer::draw(const FramePlan& plan, EggMeshCache& meshes, const FrameTarg
     if (!shown.scissor.empty()) drawImage(image, region.difference, shown, target);
     PassState depthOnly;
     depthOnly.colourWrite = false;
-    drawEgg(plan, region, {region.look.shading, plan.subdivisions, false}, SurfaceView::Lit, meshes, target,
-            depthOnly);
+    drawEgg(plan, region, {region.look.shading, plan.subdivisions, false, region.look.specular},
+            SurfaceView::Lit, meshes, target, depthOnly);
   }
 }
 

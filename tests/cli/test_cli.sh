@@ -180,6 +180,20 @@ expect_exit "render single phong half" 0 "$EGGSHADE" render --width 160 --height
 convert "$work/half-g.png" "$work/half-p.png" +append "$work/halves.png"
 [[ $(compare -metric AE -fuzz 0.5% "$work/side.png" "$work/halves.png" null: 2>&1) == 0 ]] && pass \
   || fail "render --layout side is not the two halves' single renders side by side"
+# A side with its own specular model (README "Command line"): phong/blinn beside phong/phong is the
+# single renders with --specular blinn and --specular phong side by side; probe names its vector.
+expect_exit "render --left phong/blinn --right phong/phong" 0 "$EGGSHADE" render "${cmp_opts[@]}" --layout side --left phong/blinn --right phong/phong -o "$work/side-specular.png"
+expect_exit "render single blinn half" 0 "$EGGSHADE" render --width 160 --height 200 --samples 1 --specular blinn -o "$work/half-b.png"
+expect_exit "render single phong-specular half" 0 "$EGGSHADE" render --width 160 --height 200 --samples 1 --specular phong -o "$work/half-r.png"
+convert "$work/half-b.png" "$work/half-r.png" +append "$work/halves-specular.png"
+[[ $(compare -metric AE -fuzz 0.5% "$work/side-specular.png" "$work/halves-specular.png" null: 2>&1) == 0 ]] && pass \
+  || fail "render --left phong/blinn --right phong/phong is not the single renders of the two specular models"
+[[ $(compare -metric AE "$work/half-b.png" "$work/half-r.png" null: 2>&1) -gt 100 ]] && pass || fail "the two specular models drew the same egg"
+out=$("$EGGSHADE" probe "${cmp_opts[@]}" --layout side --left phong/blinn --right phong/phong --x 250 --y 100)
+python3 -c 'import json,sys; d=json.loads(sys.argv[1]); assert d["hit"] and "r_dot_v" in d["lights"][0], d' "$out" \
+  && pass || fail "probe on the phong/phong side does not explain Phong's R.V: $out"
+expect_exit "--right phong/gouraud" 2 "$EGGSHADE" render --right phong/gouraud -o "$work/x.png"
+expect_one_error_line "--right phong/gouraud" 'optionally followed by /blinn or /phong'
 expect_exit "render --layout wipe --left flat --right reference" 0 "$EGGSHADE" render "${cmp_opts[@]}" --layout wipe --left flat --right reference -o "$work/wipe.png"
 expect_exit "render --layout diff --diff-gain 32" 0 "$EGGSHADE" render "${cmp_opts[@]}" --layout diff --diff-gain 32 -o "$work/diff.png"
 [[ $(compare -metric AE "$work/diff.png" "$work/side.png" null: 2>&1) -gt 1000 ]] && pass || fail "--layout diff drew no heat map"

@@ -22,10 +22,11 @@ class Comparison : public GlTest {
     renderer().draw(plan, meshes(), target.target());
     return target.read();
   }
-  Image single(Scene scene, SideShading side, int width, int height, int samples) {
-    const EggLook look = lookOf(side, scene.subdivisions);
+  Image single(Scene scene, const ComparisonSide& side, int width, int height, int samples) {
+    const EggLook look = lookOf(side, scene);
     scene.shading = look.shading;
     scene.subdivisions = look.subdivisions;
+    scene.specularModel = look.specular;
     return draw(planFrame(scene, {}, width, height), samples);
   }
 };
@@ -48,8 +49,13 @@ TEST_F(Comparison, SideBySideIsTwoSingleImagesOfTheHalvesShadings) {
   constexpr int kWidth = 640, kHeight = 400;
   const Scene scene = defaultScene();
   for (int samples : {1, 4})
-    for (auto [left, right] : {std::pair{SideShading::Gouraud, SideShading::Phong},
-                               std::pair{SideShading::Flat, SideShading::Reference}}) {
+    // A side with its own specular model (phong/blinn beside phong/phong, lesson 6) is the single
+    // image with that model.
+    for (auto [left, right] :
+         {std::pair<ComparisonSide, ComparisonSide>{SideShading::Gouraud, SideShading::Phong},
+          std::pair<ComparisonSide, ComparisonSide>{SideShading::Flat, SideShading::Reference},
+          std::pair<ComparisonSide, ComparisonSide>{{SideShading::Phong, SpecularModel::Blinn},
+                                                    {SideShading::Phong, SpecularModel::Phong}}}) {
       FrameOptions o;
       o.layout = Layout::Side;
       o.left = left;
@@ -57,8 +63,7 @@ TEST_F(Comparison, SideBySideIsTwoSingleImagesOfTheHalvesShadings) {
       const Image side = draw(planFrame(scene, o, kWidth, kHeight), samples);
       const Image l = single(scene, left, kWidth / 2, kHeight, samples);
       const Image r = single(scene, right, kWidth / 2, kHeight, samples);
-      const std::string name =
-          std::string(toString(left)) + "-" + toString(right) + "-" + std::to_string(samples);
+      const std::string name = toString(left) + "-" + toString(right) + "-" + std::to_string(samples);
       const int dl = largestDifference(crop(side, 0, kWidth / 2), l);
       const int dr = largestDifference(crop(side, kWidth / 2, kWidth / 2), r);
       std::printf("[%s] left half vs single: max %d, right half vs single: max %d\n", name.c_str(), dl, dr);

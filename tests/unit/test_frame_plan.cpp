@@ -108,6 +108,39 @@ TEST(FramePlan, LayoutAndSideNamesRoundTrip) {
   EXPECT_EQ(sideOf(Shading::Flat), SideShading::Flat);
 }
 
+// A comparison side: a shading, optionally "/" and its own specular model (README "Command line").
+TEST(FramePlan, ComparisonSidesNameAShadingAndOptionallyASpecularModel) {
+  ComparisonSide side;
+  ASSERT_TRUE(parseComparisonSide("phong/blinn", side));
+  EXPECT_EQ(side, ComparisonSide(SideShading::Phong, SpecularModel::Blinn));
+  ASSERT_TRUE(parseComparisonSide("reference/phong", side));
+  EXPECT_EQ(side, ComparisonSide(SideShading::Reference, SpecularModel::Phong));
+  ASSERT_TRUE(parseComparisonSide("gouraud", side));
+  EXPECT_EQ(side, ComparisonSide(SideShading::Gouraud));
+  for (const char* bad : {"phong/", "phong/gouraud", "/blinn", "blinn", "phong/blinn/phong", "Phong"})
+    EXPECT_FALSE(parseComparisonSide(bad, side)) << bad;
+  EXPECT_EQ(side, ComparisonSide(SideShading::Gouraud));  // a refused side leaves it
+  for (const std::string& key : comparisonSideKeys()) {
+    ASSERT_TRUE(parseComparisonSide(key, side)) << key;
+    EXPECT_EQ(toString(side), key);
+  }
+  EXPECT_EQ(comparisonSideKeys().size(), 12u);
+  // Without its own model a side is lit with the scene's; with one, with that.
+  Scene scene = defaultScene();
+  scene.specularModel = SpecularModel::Phong;
+  EXPECT_EQ(lookOf(SideShading::Gouraud, scene).specular, SpecularModel::Phong);
+  EXPECT_EQ(lookOf({SideShading::Phong, SpecularModel::Blinn}, scene).specular, SpecularModel::Blinn);
+  FrameOptions o;
+  o.layout = Layout::Side;
+  o.left = {SideShading::Phong, SpecularModel::Blinn};
+  o.right = {SideShading::Phong, SpecularModel::Phong};
+  const FramePlan plan = planFrame(scene, o, 640, 400);
+  ASSERT_EQ(plan.regions.size(), 2u);
+  EXPECT_EQ(plan.regions[0].look.specular, SpecularModel::Blinn);
+  EXPECT_EQ(plan.regions[1].look.specular, SpecularModel::Phong);
+  EXPECT_EQ(plan.regions[0].look.shading, Shading::Phong);
+}
+
 TEST(FramePlan, PlansCompareByWhatTheyShow) {
   const Scene scene = defaultScene();
   const FramePlan a = planFrame(scene, {}, 320, 200);

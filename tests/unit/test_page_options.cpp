@@ -145,6 +145,33 @@ TEST(PageOptions, TheComparisonAndLessonsOptionsAreTheViewersOptions) {
   EXPECT_EQ(pageError("?lang=de"), commandLineError({"view", "--lang", "de"}));
 }
 
+// What `eggshade ARGS...` parses into (the command line is accepted).
+Invocation invocationOf(std::vector<std::string> args) {
+  args.insert(args.begin(), "eggshade");
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  const ParseResult parsed = parseCommandLine(static_cast<int>(argv.size()), argv.data());
+  EXPECT_TRUE(parsed.invocation.has_value());
+  return parsed.invocation.value_or(Invocation{});
+}
+
+// The viewer and the page open side by side; the headless commands draw one egg (README
+// "Command line").
+TEST(PageOptions, TheViewerAndThePageStartSideBySide) {
+  EXPECT_EQ(parsePageAddress("", "").common.layout, Layout::Side);
+  EXPECT_EQ(parsePageAddress("?layout=single", "").common.layout, Layout::Single);
+  EXPECT_EQ(invocationOf({}).common.layout, Layout::Side);
+  EXPECT_EQ(invocationOf({"view"}).common.layout, Layout::Side);
+  EXPECT_EQ(invocationOf({"view", "--layout", "single"}).common.layout, Layout::Single);
+  EXPECT_EQ(invocationOf({"render", "-o", "x.png"}).common.layout, Layout::Single);
+  EXPECT_EQ(invocationOf({"probe", "--x", "1", "--y", "1"}).common.layout, Layout::Single);
+  // A link says single when the view shows one egg, and nothing for the default.
+  LinkView single;
+  single.layout = Layout::Single;
+  EXPECT_NE(pageLink("p", defaultScene(), single).find("?layout=single#"), std::string::npos);
+  EXPECT_EQ(pageLink("p", defaultScene(), LinkView{}).find("layout="), std::string::npos);
+}
+
 // The page's "copy link": the link's address gives back the scene and the view.
 TEST(PageLink, ALinkOpensTheSameSceneAndView) {
   Scene scene = defaultScene();

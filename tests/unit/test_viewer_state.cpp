@@ -545,8 +545,12 @@ TEST_F(ViewerStateTest, ALessonStartsFromItsExampleScene) {
   EXPECT_EQ(state.scene, expected);
   EXPECT_NE(state.scene.lights, defaultScene().lights);
   EXPECT_EQ(state.view.layout, Layout::Side);
-  state.startLesson(1);  // a lesson without an example starts from the defaults
-  EXPECT_EQ(state.scene.lights, defaultScene().lights);
+  state.startLesson(1);  // a lesson without an example starts from the defaults' lights (dimmed)
+  ASSERT_EQ(state.scene.lights.size(), defaultScene().lights.size());
+  for (std::size_t k = 0; k < state.scene.lights.size(); ++k) {
+    EXPECT_EQ(state.scene.lights[k].azimuth, defaultScene().lights[k].azimuth);
+    EXPECT_EQ(state.scene.lights[k].diffuse, 0.7 * defaultScene().lights[k].diffuse);
+  }
 }
 
 TEST_F(ViewerStateTest, ALessonSetsUpItsSceneAndLeavingItBringsTheOldOneBack) {

@@ -353,6 +353,8 @@ def case_ready(s):
     # The whole viewer: the panel with its sections, beside the egg.
     s.expect_ready('?width=1280&height=800')
     check(s.browser.evaluate('[canvas.width, canvas.height]') == [1280, 800], 'the canvas is not 1280x800')
+    # The page starts as the viewer does: Gouraud beside Phong (README "The browser").
+    check(s.browser.stats()['layout'] == 'side', 'the page does not start side by side: %s' % s.browser.stats())
     check(s.browser.evaluate('document.getElementById("status").hidden'), 'the status line still shows')
     labels = {i['label'] for i in s.browser.items() if i['window'] == 'eggshade'}
     for section in ('Lessons', 'Shading', 'Comparison', 'Probe', 'Material', 'Lights', 'Camera', 'Scene', 'Stats'):
@@ -374,14 +376,15 @@ def case_ready(s):
 
 
 def case_matches_render(s):
-    # The panel hidden (?panel=0): the egg is framed in the whole canvas, as render frames it.
+    # The panel hidden (?panel=0), one egg (?layout=single): the egg is framed in the whole canvas,
+    # as render frames it.
     for label, query, options in [('default', 'width=640&height=400', []),
                                   ('gouraud-n12', 'width=640&height=400&shading=gouraud&subdivisions=12',
                                    ['--shading', 'gouraud', '--subdivisions', '12']),
                                   ('specular-terms', 'width=480&height=300&terms=specular&specular=phong&samples=1',
                                    ['--terms', 'specular', '--specular', 'phong', '--samples', '1'])]:
         width, height = (640, 400) if 'width=640' in query else (480, 300)
-        s.expect_ready('?panel=0&' + query)
+        s.expect_ready('?panel=0&layout=single&' + query)
         actual = s.browser.screenshot(s.path(label + '-page.png'), width, height)
         reference = s.render(label + '-render.png', '--width', str(width), '--height', str(height), *options)
         s.expect_match(reference, actual, label)
@@ -400,7 +403,7 @@ def wait_stats(s, what, done, timeout=10):
 
 
 def case_keys(s):
-    s.expect_ready('?panel=0&width=640&height=400&subdivisions=12')
+    s.expect_ready('?panel=0&layout=single&width=640&height=400&subdivisions=12')
     shots = {'phong': s.browser.screenshot(s.path('keys-start.png'), 640, 400)}
     for key, shading in [('g', 'gouraud'), ('f', 'flat'), ('p', 'phong')]:
         drawn = s.browser.stats()['drawn']
@@ -424,27 +427,31 @@ def case_keys(s):
 
 
 def case_compare(s):
-    # C: two eggs side by side, as `render --layout side` draws them; C again: one egg.
+    # The page starts with two eggs side by side, as `render --layout side` draws them; C: one egg;
+    # C again: the two.
     s.expect_ready('?panel=0&width=640&height=400')
-    one = s.browser.screenshot(s.path('compare-single.png'), 640, 400)
-    s.browser.press('c')
-    wait_stats(s, 'key C', lambda st: st['layout'] == 'side')
+    check(s.browser.stats()['layout'] == 'side', 'the page does not start side by side: %s' % s.browser.stats())
     two = s.browser.screenshot(s.path('compare-side-page.png'), 640, 400)
     reference = s.render('compare-side-render.png', '--width', '640', '--height', '400', '--layout', 'side')
-    s.expect_match(reference, two, 'key C (side by side)')
-    changed = s.compare(one, two, 'key C against one egg', threshold=16, diff=s.path('compare-vs-single-diff.png'))
+    s.expect_match(reference, two, 'the start (side by side)')
+    s.browser.press('c')
+    wait_stats(s, 'key C', lambda st: st['layout'] == 'single')
+    one = s.browser.screenshot(s.path('compare-single.png'), 640, 400)
+    s.expect_match(s.render('compare-single-render.png', '--width', '640', '--height', '400'), one, 'key C (one egg)')
+    changed = s.compare(one, two, 'key C against two eggs', threshold=16, diff=s.path('compare-vs-single-diff.png'))
     print('key C: %.1f %% of the single egg changed by more than 16' % (100 * changed['share_over']))
     check(changed['share_over'] >= MIN_SHARE_CHANGED, 'key C did not change the picture: %s' % changed)
     s.browser.press('c')
-    wait_stats(s, 'key C again', lambda st: st['layout'] == 'single')
-    s.expect_match(s.render('compare-single-render.png', '--width', '640', '--height', '400'),
-                   s.browser.screenshot(s.path('compare-back-page.png'), 640, 400), 'key C again (one egg)')
+    wait_stats(s, 'key C again', lambda st: st['layout'] == 'side')
+    s.expect_match(reference, s.browser.screenshot(s.path('compare-back-page.png'), 640, 400),
+                   'key C again (side by side)')
     check(not s.browser.problems(), 'console errors or warnings: %s' % s.browser.problems())
 
 
 def case_panel(s):
     # The panel through real mouse events, as a user clicks it; each click must change the egg.
-    s.expect_ready('?width=1280&height=800&subdivisions=12')
+    # One egg: the Shading section's choice is the scene's (side by side it is greyed out).
+    s.expect_ready('?layout=single&width=1280&height=800&subdivisions=12')
     shots = [s.browser.screenshot(s.path('panel-0-start.png'), 1280, 800)]
 
     def changed_since(label):
@@ -581,7 +588,7 @@ def case_link(s):
     origin = s.base.rstrip('/')
     s.browser.call('Browser.grantPermissions', origin=origin,
                    permissions=['clipboardReadWrite', 'clipboardSanitizedWrite'])
-    s.expect_ready('?width=1280&height=800&subdivisions=14')
+    s.expect_ready('?layout=single&width=1280&height=800&subdivisions=14')
     for key in ('g', 'c'):
         s.browser.press(key)
     stats = wait_stats(s, 'keys G and C', lambda st: st['layout'] == 'side')
@@ -597,7 +604,8 @@ def case_link(s):
     clipboard = s.browser.evaluate('navigator.clipboard.readText()', await_promise=True) if copied else None
     print('copy link (%s): %s' % ('on the clipboard' if copied else 'the clipboard refused', link[:120] + '...'))
     check(clipboard is None or clipboard == link, 'the clipboard has %r, the box %r' % (clipboard, link))
-    check(link.startswith(s.base) and '#scene=' in link and 'layout=side' in link, 'not a link to the page: %s' % link)
+    # Side by side is the page's default: the link leaves it out, and opens side by side.
+    check(link.startswith(s.base) and '#scene=' in link and 'layout=' not in link, 'not a link to the page: %s' % link)
     page, fragment = link.split('#', 1)
     text = base64.urlsafe_b64decode(fragment[len('scene='):] + '=' * (-len(fragment[len('scene='):]) % 4)).decode()
     check(json.loads(text) == stats['scene'], 'the link\'s scene is not the page\'s')
@@ -631,12 +639,12 @@ def case_scene_hash(s):
     scene_file = s.path('scene.json')
     with open(scene_file, 'w') as f:
         json.dump(SCENE, f)
-    s.expect_ready('?panel=0&width=480&height=300' + scene_hash(json.dumps(SCENE)))
+    s.expect_ready('?panel=0&layout=single&width=480&height=300' + scene_hash(json.dumps(SCENE)))
     actual = s.browser.screenshot(s.path('scene-page.png'), 480, 300)
     s.expect_match(s.render('scene-render.png', '--scene', scene_file, '--width', '480', '--height', '300'),
                    actual, '#scene')
     # The query's options override the scene, as the command line's override the file.
-    s.expect_ready('?panel=0&width=480&height=300&shading=flat' + scene_hash(json.dumps(SCENE)))
+    s.expect_ready('?panel=0&layout=single&width=480&height=300&shading=flat' + scene_hash(json.dumps(SCENE)))
     actual = s.browser.screenshot(s.path('scene-flat-page.png'), 480, 300)
     s.expect_match(s.render('scene-flat-render.png', '--scene', scene_file, '--width', '480', '--height', '300',
                             '--shading', 'flat'), actual, '#scene + ?shading=flat', 'flat')
@@ -703,9 +711,10 @@ def case_shaders(s):
 def case_frame_time(s):
     """Not a test: the page's frame time at the bench's default size, next to `eggshade bench`."""
     results = []
-    # The bench's default size and scene (N = 64, 4x MSAA), then one thing changed at a time.
-    for query in ['panel=0&width=1280&height=800', 'panel=0&width=1280&height=800&shading=gouraud',
-                  'panel=0&width=1280&height=800&samples=1', 'panel=0&width=640&height=400',
+    # The bench's default size and scene (N = 64, 4x MSAA, one egg), then one thing changed at a time.
+    for query in ['panel=0&layout=single&width=1280&height=800',
+                  'panel=0&layout=single&width=1280&height=800&shading=gouraud',
+                  'panel=0&layout=single&width=1280&height=800&samples=1', 'panel=0&layout=single&width=640&height=400',
                   'width=1280&height=800']:
         s.expect_ready('?' + query)
         s.browser.next_frames(10)
@@ -719,7 +728,7 @@ def case_frame_time(s):
         stats['raf_interval_ms_median'] = intervals[len(intervals) // 2]
         stats['raf_interval_ms_p95'] = intervals[int(0.95 * (len(intervals) - 1) + 0.5)]
         bench = subprocess.run([s.args.eggshade, 'bench', '--frames', '120'] +
-                               [p for kv in query.split('&') if not kv.startswith('panel=')
+                               [p for kv in query.split('&') if not kv.startswith(('panel=', 'layout='))
                                 for p in ('--' + kv.split('=')[0], kv.split('=')[1])],
                                capture_output=True, text=True)
         results.append({'page': stats, 'eggshade_bench': json.loads(bench.stdout)})
@@ -729,8 +738,8 @@ def case_frame_time(s):
 
 
 def case_figure(s):
-    """Not a test: the README's picture of the page (docs/make-web-figure.sh copies it)."""
-    s.expect_ready('?width=1280&height=800&layout=side')
+    """Not a test: the README's picture of the page as it starts (docs/make-web-figure.sh copies it)."""
+    s.expect_ready('?width=1280&height=800')
     s.browser.screenshot(s.path('web-page.png'), 1280, 800)
 
 

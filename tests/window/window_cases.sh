@@ -303,7 +303,7 @@ wait_exit() {
 }
 
 case_opens() {
-  start_viewer
+  start_viewer --layout single
   local first=$STABLE
   # The egg: lit pixels in the middle, red on the left and blue on the right.
   local cover
@@ -340,7 +340,7 @@ case_opens() {
 
 case_shading_keys() {
   # A coarse mesh, as in the lab: Gouraud's highlights then differ clearly from Phong's.
-  start_viewer --subdivisions 16
+  start_viewer --layout single --subdivisions 16
   local phong=$STABLE gouraud back flat
   key g
   gouraud=$(wait_changed "$phong" 0.003) || fail "G did not change the egg"
@@ -354,7 +354,7 @@ case_shading_keys() {
 }
 
 case_drag() {
-  start_viewer --subdivisions 16
+  start_viewer --layout single --subdivisions 16
   local start=$STABLE after_panel after_scene after_key
   # A drag that starts on the panel (on a label, not a widget) must leave the scene alone,
   # even though it ends over the scene.
@@ -373,7 +373,7 @@ case_drag() {
 }
 
 case_scroll() {
-  start_viewer
+  start_viewer --layout single
   local start=$STABLE zoomed before after
   before=$("$CHECK" coverage "$start" $SCENE)
   xdotool mousemove --window "$WID" $(egg_point 0.5 0.5)
@@ -393,7 +393,7 @@ case_scroll() {
 }
 
 case_light_drag() {
-  start_viewer
+  start_viewer --layout single
   local start=$STABLE moved
   read -r red0 _ < <("$CHECK" centroid "$start" $EGG)
   key 1   # the red light (selected by default anyway)
@@ -411,7 +411,7 @@ case_screenshot_option() {
   local out=$WORK/shots/frames.png
   wait_display
   (cd "$WORK/cwd" && env XDG_CONFIG_HOME="$WORK/config" HOME="$WORK/home" EGGSHADE_GL_DEBUG=1 EGGSHADE_CHECK_DAMAGE=1 \
-     timeout $TIMEOUT "$EGGSHADE" view --width $WIDTH --height $HEIGHT --frames 3 --screenshot "$out" \
+     timeout $TIMEOUT "$EGGSHADE" view --layout single --width $WIDTH --height $HEIGHT --frames 3 --screenshot "$out" \
      2>"$WORK/stderr")
   local rc=$?
   [ $rc -eq 0 ] || fail "view --frames 3 --screenshot exited with $rc"
@@ -422,7 +422,7 @@ case_screenshot_option() {
   panel_shown "$out" 0.3 || fail "no panel in the screenshot"
   [ -z "$(ls -A "$WORK/cwd")" ] || fail "files left in the working directory: $(ls "$WORK/cwd")"
   # The same window, captured by the X server while it runs: the screenshot is what it shows.
-  start_viewer
+  start_viewer --layout single
   "$CHECK" same "$out" "$STABLE" 0 0 $WIDTH $HEIGHT 0.01 || fail "the --screenshot image differs from the window"
   quit_viewer
   # More samples than the GL has: exit 1, one line, as `render --samples` (README "Command line").
@@ -492,7 +492,7 @@ wait_file_changed() {
 }
 
 case_terms_solo_normals() {
-  start_viewer --subdivisions 16
+  start_viewer --layout single --subdivisions 16
   local all=$STABLE prev=$STABLE cur name
   # T cycles ambient, diffuse, specular, all: each a different egg, the last the first again.
   for name in ambient diffuse specular; do
@@ -531,7 +531,7 @@ case_terms_solo_normals() {
 case_probe() {
   local log=$WORK/probe.json prev=$WORK/probe-prev.json out pt
   export EGGSHADE_PROBE_LOG=$log
-  start_viewer --subdivisions 16
+  start_viewer --layout single --subdivisions 16
   # Phong: the colour written equals the breakdown's total within one 8-bit step.
   for pt in "0.38 0.44" "0.58 0.65" "0.74 0.32" "0.22 0.79"; do
     # The Probe window opens at the right edge after the first probe and the egg is framed beside
@@ -589,7 +589,7 @@ case_probe() {
   # to exit, losing unsaved work).
   export EGGSHADE_PROBE_LOG=/nonexistent-dir/probe.json
   WID=""  # a new viewer, a new window
-  start_viewer --subdivisions 16
+  start_viewer --layout single --subdivisions 16
   probe_click 470 330
   local deadline=$((SECONDS + TIMEOUT))
   until grep -q '^eggshade: warning: EGGSHADE_PROBE_LOG: /nonexistent-dir/probe.json: .*the probe log is off' "$WORK/stderr"; do
@@ -608,7 +608,7 @@ case_shader_watch() {
   local dir=$WORK/shaders
   ALLOWED_STDERR='^eggshade: GL debug \(type 0x824c, id [0-9]+, severity 0x[0-9a-f]+\): [0-9]+:[0-9]+\([0-9]+\): (error|warning)'
   cp -r "$SHADERS_SRC" "$dir"
-  start_viewer --subdivisions 16 --shaders "$dir"
+  start_viewer --layout single --subdivisions 16 --shaders "$dir"
   local orig=$STABLE edited broken fixed redx bluex
   local px py pw ph
   read -r px py pw ph <<<"$PANEL"
@@ -635,7 +635,7 @@ case_shader_watch() {
 case_open_bad_scene() {
   printf '{"lights":[{"attenuation":{"linear":-1}}]}\n' >"$WORK/cwd/bad.json"
   printf '{"lights":[{"diffuse":[0,1,0]}]}\n' >"$WORK/cwd/good.json"
-  start_viewer
+  start_viewer --layout single
   local start=$STABLE focused failed opened
   # O opens the Scene section and focuses its path field (all selected: typing replaces it).
   key o
@@ -670,7 +670,7 @@ case_open_bad_scene() {
 }
 
 case_window_survival() {
-  start_viewer
+  start_viewer --layout single
   local start=$STABLE now size root
   # Rapid resizes, down to tiny and up past the start, with no pause between them.
   for size in "400 300" "1200 780" "220 160" "640 480" "1000 300" "300 700" "1100 760" "$WIDTH $HEIGHT"; do
@@ -704,7 +704,7 @@ case_framing() {
   for size in "1280 800" "900 600"; do
     read -r WIDTH HEIGHT <<<"$size"
     rm -f "$LAYOUT"
-    start_viewer
+    start_viewer --layout single
     local panel_right egg_left gap
     read -r px _ pw _ <<<"$(where panel)"
     read -r egg_left _ _ _ <<<"$(where egg)"
@@ -728,7 +728,7 @@ case_framing() {
 # changes the left egg only.
 case_side_by_side() {
   WIDTH=1280 HEIGHT=800
-  start_viewer
+  start_viewer --layout single
   key c
   local side
   side=$(wait_changed "$STABLE" 0.05 "$SCENE") || fail "C did not change the view"
@@ -760,7 +760,7 @@ case_side_by_side() {
 
 # D: the heat map of |left - right| and its numbers, against the difference of two `render` images.
 case_difference() {
-  start_viewer
+  start_viewer --layout single
   key d
   local heat
   heat=$(wait_changed "$STABLE" 0.05 "$SCENE") || fail "D did not change the view"
@@ -796,7 +796,7 @@ PY
 # --- viewer polish (README "The viewer"): Esc, the unsaved-changes dialog, files, undo, focus ---
 
 case_escape_popups() {
-  start_viewer
+  start_viewer --layout single
   local start=$STABLE open closed
   # A combo's list open: Esc closes it, and only it.
   point_widget "light rig" click
@@ -824,7 +824,7 @@ case_escape_popups() {
 }
 
 case_unsaved_dialog() {
-  start_viewer --subdivisions 16
+  start_viewer --layout single --subdivisions 16
   local start=$STABLE edited hidden dialog cancelled
   key g
   wait_title "eggshade - default scene *"
@@ -853,7 +853,7 @@ case_unsaved_dialog() {
 
 case_save_keys() {
   "$EGGSHADE" scene >"$WORK/cwd/egg.json"
-  start_viewer --scene egg.json
+  start_viewer --layout single --scene egg.json
   [ "$(xdotool getwindowname "$WID")" = "eggshade - egg.json" ] || fail "title $(xdotool getwindowname "$WID")"
   key g
   wait_title "eggshade - egg.json *"
@@ -871,7 +871,7 @@ case_save_keys() {
 }
 
 case_undo_orbit() {
-  start_viewer --subdivisions 16
+  start_viewer --layout single --subdivisions 16
   local first=$STABLE orbited undone redone
   drag 1 $(egg_point 0.5 0.4) $(egg_point 1.0 0.7)
   orbited=$(wait_changed "$first" 0.05) || fail "the orbit did not change the view"
@@ -892,7 +892,7 @@ case_undo_orbit() {
 }
 
 case_tab_focus() {
-  start_viewer --subdivisions 16
+  start_viewer --layout single --subdivisions 16
   local start=$STABLE wire flat
   # The pointer over the scene: Tab must not reach into the panel, so W and F still work.
   xdotool mousemove --window "$WID" $(egg_point 1.2 0.5)
@@ -908,7 +908,7 @@ case_tab_focus() {
 
 case_no_subcommand() {
   printf '{"lights":[{"diffuse":[0,1,0]}]}\n' >"$WORK/cwd/green.json"
-  SUBCOMMAND="" start_viewer --scene green.json
+  SUBCOMMAND="" start_viewer --layout single --scene green.json
   [ "$(xdotool getwindowname "$WID")" = "eggshade - green.json" ] || fail "eggshade --scene F: title $(xdotool getwindowname "$WID")"
   local r g b
   read -r r g b < <("$CHECK" pixel "$STABLE" $(egg_point 0.35 0.45))
@@ -919,12 +919,12 @@ case_no_subcommand() {
 case_recent_elsewhere() {
   mkdir -p "$WORK/cwd/a" "$WORK/cwd/b"
   printf '{"lights":[{"diffuse":[0,1,0]}]}\n' >"$WORK/cwd/a/green.json"
-  CWD=$WORK/cwd/a start_viewer --scene green.json  # a path relative to where it was started
+  CWD=$WORK/cwd/a start_viewer --layout single --scene green.json  # a path relative to where it was started
   quit_viewer
   grep -qx "$WORK/cwd/a/green.json" "$WORK/config/eggshade/recent-scenes.txt" ||
     fail "the recent file is not kept as an absolute path: $(cat "$WORK/config/eggshade/recent-scenes.txt")"
   # From another working directory: File > Open Recent > the file, one click.
-  CWD=$WORK/cwd/b start_viewer
+  CWD=$WORK/cwd/b start_viewer --layout single
   local start=$STABLE
   point_widget menu.file click
   point_widget menu.recent
@@ -972,7 +972,7 @@ wait_ui_scale() {
 
 case_legible_panel() {
   WIDTH=1920 HEIGHT=1080
-  start_viewer --subdivisions 16
+  start_viewer --layout single --subdivisions 16
   show_everything
   key ctrl+equal
   key ctrl+equal
@@ -983,7 +983,7 @@ case_legible_panel() {
   grep -qx 'ui-scale=1.500000' "$WORK/config/eggshade/settings.txt" || fail "the UI scale is not kept in the config"
   quit_viewer
   # The next run starts at the scale kept; the smaller windows at 1.5, then all three at 1.
-  start_viewer --subdivisions 16
+  start_viewer --layout single --subdivisions 16
   wait_ui_scale 1.5
   show_everything
   local size scale
@@ -1007,7 +1007,7 @@ away_from_panel() {
 }
 
 case_typed_value() {
-  start_viewer
+  start_viewer --layout single
   local start=$STABLE typed applied refused
   # Typing into the subdivisions box changes nothing until Enter: no "1" before the "16".
   point_widget value:egg.subdivisions click

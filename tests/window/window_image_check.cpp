@@ -82,13 +82,14 @@ int usage() {
       "       window_image_check layout LAYOUT.json WHAT [MARGIN]        (prints X Y W H, whole pixels,\n"
       "                          grown by MARGIN and kept inside the window: WHAT is egg (all regions'),\n"
       "                          eggN (region N's), panel, probe_window, dialog, w:NAME (a widget the\n"
-      "                          viewer names, e.g. w:menu.file), or free (the window right of the\n"
-      "                          panel); exit 1 when it is not shown)\n"
+      "                          viewer names, e.g. w:menu.file), text:TEXT (a text on the canvas, e.g.\n"
+      "                          text:Gouraud), or free (the window right of the panel); exit 1 when\n"
+      "                          it is not shown)\n"
       "       window_image_check json FILE POINTER                      (prints the value at a JSON "
       "pointer,\n"
       "                          an array one element a line; exit 1 when missing or null)\n"
-      "       window_image_check highlights A.png X Y W H               (prints near-white pixels: all\n"
-      "                          channels 235 or more)\n"
+      "       window_image_check highlights A.png X Y W H [MIN]         (prints near-white pixels: all\n"
+      "                          channels MIN (default 235) or more)\n"
       "       window_image_check heat LEFT.png RIGHT.png GAIN W H X Y OUT.png (the heat map of |left - "
       "right|\n"
       "                          by the documented scale, placed at X Y in a W x H black image)\n"
@@ -172,6 +173,12 @@ int main(int argc, char** argv) {
         const auto& widgets = j.at("widgets");
         if (!widgets.contains(what.substr(2))) return 1;
         add(widgets.at(what.substr(2)));
+      } else if (what.rfind("text:", 0) == 0) {  // a text on the canvas: text:Gouraud
+        const auto& texts = j.at("canvas_texts");
+        const auto found = std::find_if(texts.begin(), texts.end(),
+                                        [&](const nlohmann::json& t) { return t.at("text") == what.substr(5); });
+        if (found == texts.end()) return 1;
+        add(found->at("rect"));
       } else if (what == "free") {
         const nlohmann::json& panel = j.at("panel");
         const double left = panel.is_null() ? 0 : panel.at(0).get<double>() + panel.at(2).get<double>() + 1;
@@ -204,11 +211,12 @@ int main(int argc, char** argv) {
         print(v);
       return 0;
     }
-    if (command == "highlights" && argc == 7) {
+    if (command == "highlights" && (argc == 7 || argc == 8)) {
       const Image a = crop(eggshade::readPng(argv[2]), region(argv, 3));
+      const int least = argc == 8 ? std::atoi(argv[7]) : 235;
       int count = 0;
       for (std::size_t k = 0; k < a.rgba.size(); k += 4)
-        count += a.rgba[k] >= 235 && a.rgba[k + 1] >= 235 && a.rgba[k + 2] >= 235;
+        count += a.rgba[k] >= least && a.rgba[k + 1] >= least && a.rgba[k + 2] >= least;
       std::printf("%d\n", count);
       return 0;
     }
