@@ -52,6 +52,19 @@ struct ScreenLayout {
   double uiScale = 1;
   // The texts written on the canvas (the eggs' labels, the view's note, a lesson's title...).
   std::vector<CanvasText> canvasTexts;
+  // The lights drawn: where their markers show (none when hidden) and the arrows at the views'
+  // edges for those that do not (a unit direction, y down), by the light's index in the scene.
+  struct Marker {
+    int light = 0;
+    double x = 0, y = 0;
+  };
+  struct Arrow {
+    int light = 0;
+    double x = 0, y = 0, dx = 0, dy = 0;
+  };
+  std::vector<Marker> markers;
+  std::vector<Arrow> arrows;
+  std::vector<Light> lights;  // the scene's, for their positions (azimuth, elevation, distance)
 };
 
 // The regions of `plan` (framebuffer pixels) in window coordinates, with the egg's outline.

@@ -12,6 +12,7 @@
 #include "app/viewer_state.hpp"
 #include "core/difference.hpp"
 #include "core/frame_plan.hpp"
+#include "core/light_markers.hpp"
 
 namespace eggshade {
 
@@ -19,7 +20,15 @@ namespace eggshade {
 // written on the canvas (app/canvas_words.hpp: the eggs' labels, the view's note, the lesson's
 // title, the hidden panel's hint), for the layout log.
 std::vector<CanvasText> drawSceneDecorations(const FramePlan& plan, const ViewerState& state,
-                                              double windowWidth, double windowHeight, float uiScale,
-                                              const std::optional<DifferenceStats>& difference);
+                                             double windowWidth, double windowHeight, float uiScale,
+                                             const std::optional<DifferenceStats>& difference);
+
+// The arrows at the views' edges for the lights whose markers do not show (pixels; `lit` indexes
+// plan.lighting.lights). A wipe's two halves are one view.
+struct LightArrow {
+  std::size_t lit = 0;
+  glm::dvec2 tip{0}, direction{0};
+};
+std::vector<LightArrow> lightArrows(const FramePlan& plan, double insetPixels);
 
 }  // namespace eggshade
