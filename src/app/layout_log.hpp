@@ -52,6 +52,9 @@ struct ScreenLayout {
   double uiScale = 1;
   // The texts written on the canvas (the eggs' labels, the view's note, a lesson's title...).
   std::vector<CanvasText> canvasTexts;
+  // The strings shown so far in a language that has no entry for them (app/messages.hpp): the
+  // window tests want none.
+  std::vector<std::string> untranslated;
   // The lights drawn: where their markers show (none when hidden) and the arrows at the views'
   // edges for those that do not (a unit direction, y down), by the light's index in the scene.
   struct Marker {

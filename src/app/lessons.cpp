@@ -65,7 +65,7 @@ const Lesson kLessons[] = {
       "points on the curve.",
       "Światło punktowe słabnie z odległością jak 1 / (stały + liniowy·d + kwadratowy·d²). To białe "
       "światło ma duże współczynniki liniowy i kwadratowy: bliższa mu strona jajka jest jaśniejsza, "
-      "a wykres pod światłem w sekcji Lights zaznacza na krzywej najbliższy i najdalszy punkt "
+      "a wykres pod światłem w sekcji Światła zaznacza na krzywej najbliższy i najdalszy punkt "
       "jajka."},
      {"Ctrl+scroll moves the light away and back; change the three coefficients and watch the curve.",
       "Ctrl+kółko oddala i przybliża światło; zmieniaj trzy współczynniki i patrz na krzywą."},
@@ -84,8 +84,8 @@ const Lesson kLessons[] = {
       "rzadkiej siatce (N = 8) jajko Gourauda straciło odblaski."},
      {"Raise the subdivisions slider and watch them come back on the Gouraud egg; press D for the "
       "difference, and make one side the reference.",
-      "Zwiększaj podział suwakiem subdivisions i patrz, jak wracają na jajku Gourauda; D pokazuje "
-      "różnicę, a jedna ze stron może być wzorcem (reference)."},
+      "Zwiększaj podział suwakiem podziały i patrz, jak wracają na jajku Gourauda; D pokazuje "
+      "różnicę, a jedna ze stron może być odniesieniem (Odniesienie)."},
      [](Scene& s, ViewOptions& v) {
        s.subdivisions = 8;
        v.layout = Layout::Side;
@@ -93,11 +93,11 @@ const Lesson kLessons[] = {
        v.right = SideShading::Phong;
      },
      "lost-highlight"},
-    {{"Flat and Gouraud: Mach bands", "Flat i Gouraud: pasma Macha"},
+    {{"Flat and Gouraud: Mach bands", "Płaskie i Gouraud: pasma Macha"},
      {"Flat shading gives each triangle one normal, so the egg shows its facets. Gouraud "
       "interpolates the colours across each triangle and the facets go, but where the slope of the "
       "brightness changes at the edges the eye sees light and dark bands: Mach bands.",
-      "Cieniowanie płaskie (Flat) daje każdemu trójkątowi jedną normalną, więc widać ścianki. Gouraud "
+      "Cieniowanie płaskie (Płaskie, F) daje każdemu trójkątowi jedną normalną, więc widać ścianki. Gouraud "
       "interpoluje kolory wewnątrz trójkątów i ścianki znikają, ale tam, gdzie na krawędziach zmienia "
       "się nachylenie jasności, oko widzi jasne i ciemne pasma: pasma Macha."},
      {"Look along the edges of the Gouraud egg; press P with the pointer over an egg to give that "
@@ -129,8 +129,8 @@ const Lesson kLessons[] = {
       "szerszy; im większy połysk, tym mniejsze i ostrzejsze oba odblaski."},
      {"Drag the material's shininess from 5 to 128 and compare the two highlights; press D to see "
       "where they differ.",
-      "Przeciągnij połysk materiału (shininess) od 5 do 128 i porównaj oba odblaski; D pokazuje, "
-      "gdzie się różnią."},
+      "Przeciągnij połysk materiału od 5 do 128 i porównaj oba odblaski; D pokazuje, gdzie się "
+      "różnią."},
      [](Scene& s, ViewOptions& v) {
        s.subdivisions = 64;
        // A grey-blue material under a light below full white: the two highlights and the diffuse
@@ -147,31 +147,9 @@ const Lesson kLessons[] = {
      }},
 };
 
-const LessonWords kWords = {
-    {"Lessons", "Lekcje"},
-    {"Lesson %d of %d", "Lekcja %d z %d"},
-    {"previous", "poprzednia"},
-    {"next", "następna"},
-    {"leave the lesson (the scene before it comes back)", "zakończ lekcję (wraca scena sprzed niej)"},
-    {"Try:", "Spróbuj:"},
-    {"language", "język"},
-    {"start", "zacznij"},
-    {"Six short lessons, each setting up the egg and the view for one idea of the lab.",
-     "Sześć krótkich lekcji; każda ustawia jajko i widok pod jedną myśl z laboratorium."},
-    {"Starts from the example scene %s (Scene, Examples).",
-     "Zaczyna od przykładowej sceny %s (Scene, Examples)."},
-};
-
 }  // namespace
-
-bool parseLanguage(const std::string& key, Language& out) {
-  if (key == "en") return out = Language::English, true;
-  if (key == "pl") return out = Language::Polish, true;
-  return false;
-}
 
 int lessonCount() { return static_cast<int>(std::size(kLessons)); }
 const Lesson& lesson(int index) { return kLessons[index]; }
-const LessonWords& lessonWords() { return kWords; }
 
 }  // namespace eggshade

@@ -11,6 +11,7 @@
 #include <glm/vec4.hpp>
 
 #include "app/canvas_words.hpp"
+#include "app/messages.hpp"
 
 namespace eggshade {
 namespace {
@@ -73,14 +74,15 @@ void legend(ImDrawList* draw, const ViewRegion& region, double sx, double sy, fl
   // (its width depends on the font and the UI scale): they stay beside the egg, not over it.
   const float right = float((v.x + v.width) * sx) - 8 * scale;
   char heading[64];
-  std::snprintf(heading, sizeof heading, "|left - right|\nsteps, gain x%d", region.gain);
+  std::snprintf(heading, sizeof heading, tr("|left - right|\nsteps, gain x%d"), region.gain);
   const ImVec2 headingSize = ImGui::CalcTextSize(heading);
   label(draw, ImVec2(right - headingSize.x, y - headingSize.y - 12 * scale), heading, 4 * scale);
   if (!stats) return;
-  char lines[160];
+  char lines[240];
   std::snprintf(lines, sizeof lines,
-                "mean %.2f  max %d steps\nover 4: %.1f %%  over 16: %.1f %%\nof %zu egg pixels", stats->mean,
-                stats->max, 100 * stats->shareOver4, 100 * stats->shareOver16, stats->eggPixels);
+                tr("mean %.2f  max %s\nover 4: %.1f %%  over 16: %.1f %%\nof %zu egg pixels"), stats->mean,
+                trCount(stats->max, "%d step", "%d steps").c_str(), 100 * stats->shareOver4,
+                100 * stats->shareOver16, stats->eggPixels);
   label(draw, ImVec2(right - ImGui::CalcTextSize(lines).x, y + barHeight + 12 * scale), lines, 4 * scale);
 }
 
@@ -112,7 +114,6 @@ std::vector<CanvasText> drawSceneDecorations(const FramePlan& plan, const Viewer
   ImDrawList* draw = ImGui::GetBackgroundDrawList();
   const double sx = windowWidth / plan.width, sy = windowHeight / plan.height;  // pixels → points
   const float pad = 6 * uiScale, line = ImGui::GetFontSize() + 3 * pad;
-  const Language language = state.view.language;
   std::vector<CanvasText> shown;
   const auto put = [&](ImVec2 at, const std::string& text) {
     label(draw, at, text.c_str(), pad);
@@ -133,12 +134,12 @@ std::vector<CanvasText> drawSceneDecorations(const FramePlan& plan, const Viewer
   float labelsTop = float(areaTop) + 2 * pad;
   float hintRight = -1e9f;
   if (state.panelMode() == ViewerState::PanelMode::Hidden) {
-    const std::string hint = hiddenPanelHint(language);
+    const std::string hint = hiddenPanelHint();
     put(ImVec2(2 * pad, 2 * pad), hint);
     hintRight = 3 * pad + ImGui::CalcTextSize(hint.c_str()).x;
   }
   if (state.lesson() >= 0) {
-    const std::string caption = lessonCaption(state.lesson(), language);
+    const std::string caption = lessonCaption(state.lesson());
     float x = middle - ImGui::CalcTextSize(caption.c_str()).x / 2, y = labelsTop;
     if (x < hintRight + 2 * pad) x = std::max(float(areaLeft) + 2 * pad, hintRight + 2 * pad);
     if (x + ImGui::CalcTextSize(caption.c_str()).x > float(areaRight)) x = 2 * pad, y += line;
@@ -158,7 +159,7 @@ std::vector<CanvasText> drawSceneDecorations(const FramePlan& plan, const Viewer
   for (const ViewRegion& region : plan.regions) {
     if (region.viewport.empty() || region.scissor.empty()) continue;
     // Every egg says what it shows, the single one too (README "The viewer").
-    const std::string text = regionLabel(region, language, withSpecular);
+    const std::string text = regionLabel(region, withSpecular);
     const ImVec2 size = ImGui::CalcTextSize(text.c_str());
     const double left = std::max(region.viewport.x, region.scissor.x);
     const double right =
@@ -174,7 +175,7 @@ std::vector<CanvasText> drawSceneDecorations(const FramePlan& plan, const Viewer
     if (region.difference) legend(draw, region, sx, sy, uiScale, difference);
   }
   // What the view leaves out (T, solo, V): under the eggs, in the middle.
-  const std::string note = viewNote(state.view, language);
+  const std::string note = viewNote(state.view);
   if (!note.empty())
     put(ImVec2(middle - ImGui::CalcTextSize(note.c_str()).x / 2, float(areaBottom) - line), note);
   if (plan.layout == Layout::Wipe) {
