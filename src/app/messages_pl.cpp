@@ -164,6 +164,9 @@ const std::vector<Translation>& polishPanelWords() {
       {"reference (Phong, N = 1024)", "odniesienie (Phong, N = 1024)"},
       {"left", "lewa"},
       {"right", "prawa"},
+      {"left specular", "lewa: odbicie"},
+      {"right specular", "prawa: odbicie"},
+      {"the scene's", "jak w scenie"},
       {"divider", "podział"},
       {"gain", "wzmocnienie"},
       {"mean %.2f, max %s (8-bit)", "średnio %.2f, najwięcej %s (8-bitowych)"},
@@ -172,6 +175,8 @@ const std::vector<Translation>& polishPanelWords() {
       {"%s: mean %.2f, max %s, %.1f %% over 16", "%s: średnio %.2f, najwięcej %s, %.1f %% ponad 16"},
       {"measuring error against N...", "mierzę błąd względem N..."},
       {"error against N", "błąd względem N"},
+      {"mean error (8-bit steps)", "średni błąd (kroki 8-bitowe)"},
+      {"subdivisions N (log scale)", "podziały N (skala logarytmiczna)"},
       {"measured for the scene as it was: press the button again",
        "zmierzone dla sceny sprzed zmian: naciśnij przycisk jeszcze raz"},
       {"Two eggs with the same camera and lights (C), one egg split by a divider you can drag "
@@ -199,11 +204,13 @@ const std::vector<Translation>& polishPanelWords() {
       {"Open without saving (D)", "Otwórz bez zapisu (D)"},
       {"Cancel (Esc)", "Anuluj (Esc)"},
       // Lights.
-      {"attenuation, d = 0 to %.1f", "tłumienie, d = 0 do %.1f"},
+      {"attenuation factor (0 to %.2f) against distance",
+       "współczynnik tłumienia (0 do %.2f) względem odległości"},
+      {"distance (scene units)", "odległość (jednostki sceny)"},
       {"1 / (constant + linear d + quadratic d^2) against the distance d.\n"
-       "Green: the egg's nearest point from this light; orange: its farthest.",
+       "Green: the egg's nearest point from this light; orange: its farthest; white: the egg's centre.",
        "1 / (stały + liniowy d + kwadratowy d^2) względem odległości d.\n"
-       "Zielony: najbliższy temu światłu punkt jajka; pomarańczowy: najdalszy."},
+       "Zielony: najbliższy temu światłu punkt jajka; pomarańczowy: najdalszy; biały: środek jajka."},
       {"egg near %.2f: %.3f, far %.2f: %.3f", "jajko blisko %.2f: %.3f, daleko %.2f: %.3f"},
       {"1-8 select a light, Shift+1-8 solo it; right drag moves it, Ctrl+scroll changes "
        "its distance",
