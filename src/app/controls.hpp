@@ -36,7 +36,8 @@ inline constexpr Control kControls[] = {
     {"ctrl+o", "open a scene file (file browser)"},
     {"ctrl+= / ctrl+-", "UI scale (ctrl+0: 100 %)"},
     {"drop a file", "open that scene file"},
-    {"Esc", "close a popup or menu, else quit (asks if unsaved)"},
+    {"Esc", "close the innermost popup, menu, edit or toast"},
+    {"ctrl+q", "quit (asks first about unsaved changes)"},
 };
 
 // The table as text: "  INPUT  ACTION" lines, `columns` entries side by side (2 for --help).

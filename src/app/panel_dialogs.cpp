@@ -60,10 +60,15 @@ void ViewerPanel::handleInput(ViewerState& state, const std::vector<InputEvent>&
       io.WantTextInput || popup || (io.WantCaptureKeyboard && !state.unsavedDialog());
   for (const InputEvent& e : events) {
     // Esc closes the innermost thing open first: a text edit (ImGui reverts it itself), then a
-    // popup or menu, then the dialog; only with nothing open does it ask to quit.
+    // popup or menu, then the dialog, then the toasts; it never quits.
     const auto* key = std::get_if<KeyEvent>(&e);
     if (key && key->key == Key::Escape && !key->repeat && popup && !io.WantTextInput) {
       closeInnermostPopup(state);
+      continue;
+    }
+    // The toasts come last, also while the panel has the keyboard (a widget was just clicked).
+    if (key && key->key == Key::Escape && !key->repeat && !io.WantTextInput && !state.unsavedDialog()) {
+      state.toasts.dismissAll();
       continue;
     }
     state.handle(e, io.WantCaptureMouse, keyboardCaptured);

@@ -78,7 +78,8 @@ void ViewerPanel::menuBar(ViewerState& state) {
     ImGui::Separator();
     if (ImGui::MenuItem("Screenshot", "F12")) state.requestScreenshot();
     ImGui::Separator();
-    if (ImGui::MenuItem("Quit", "Esc")) state.requestClose();
+    if (ImGui::MenuItem("Quit", "Ctrl+Q")) state.requestClose();
+    mark("menu.quit");
     ImGui::EndMenu();
   }
   widgets_["menu.file"] = title;

@@ -29,6 +29,8 @@ class Toasts {
   // Starts the new toasts' time at `now` and drops those whose time is up. True when the list
   // of toasts shown changed.
   bool update(double now);
+  // Esc with nothing else open: every toast goes at once.
+  void dismissAll() { toasts_.clear(); }
   // When the next toast goes (for the loop's wait), nullopt when none is shown.
   std::optional<double> nextExpiry() const;
   // Oldest first; at most kMaxShown.

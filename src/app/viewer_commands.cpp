@@ -74,6 +74,7 @@ void ViewerState::onCommandKey(const KeyEvent& e) {
       fileRequest_ = FileRequest{e.mods.shift || scenePath_.empty() ? Kind::SaveAs : Kind::Save, {}};
       break;
     case 'o': fileRequest_ = FileRequest{Kind::Browse, {}}; break;
+    case 'q': requestClose(); break;
     case '=':
     case '+': requestUiScale(+1); break;
     case '-': requestUiScale(-1); break;

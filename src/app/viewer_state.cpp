@@ -46,7 +46,7 @@ void ViewerState::handle(const InputEvent& event, bool mouseCaptured, bool keybo
         else if constexpr (std::is_same_v<T, KeyEvent>)
           onKey(e, keyboardCaptured);
         else if constexpr (std::is_same_v<T, CloseEvent>)
-          requestClose();  // the close button asks as Esc does
+          requestClose();  // the close button asks as Ctrl+Q does
         else if constexpr (std::is_same_v<T, DropEvent>) {
           if (!e.paths.empty()) requestOpen(e.paths.front());  // a scene file dropped on the window
         }
@@ -203,7 +203,9 @@ void ViewerState::onKey(const KeyEvent& e, bool captured) {
   if (dialog_) return onDialogKey(e);  // the dialog takes every key until it is answered
   if (e.key == Key::Escape) {
     // The loop has already given Esc to an open popup, menu or text edit (the innermost first).
-    if (!e.repeat) requestClose();
+    // What is left open are the toasts: Esc dismisses them. It never quits (README "Esc and
+    // quitting"): a student pressing it to get rid of a message must not lose the session.
+    if (!e.repeat) toasts.dismissAll();
     return;
   }
   if (e.key == Key::F12) {

@@ -163,7 +163,7 @@ class ViewerState {
   void resetAll();     // the built-in default scene and view; the file name stays
   bool takeScreenshotRequest();
   void requestScreenshot() { screenshotRequested_ = true; }
-  // Esc (with no popup, menu or text edit open) and the window's close button ask requestClose():
+  // Ctrl+Q, File > Quit and the window's close button ask requestClose() (Esc never does):
   // it quits, or with unsaved changes opens the unsaved-changes dialog first.
   bool quitRequested() const { return quit_; }
   void requestQuit() { quit_ = true; }

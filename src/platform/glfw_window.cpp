@@ -230,6 +230,7 @@ void GlfwWindow::onKey(GLFWwindow* w, int key, int scancode, int action, int mod
     e.key = Key::Character;
     e.character = c;
   }
+  if (e.key == Key::Character && e.character == 'q' && e.mods.ctrl) e.key = Key::Other;  // nor Ctrl+Q
 #else
   if (key == GLFW_KEY_ESCAPE)
     e.key = Key::Escape;

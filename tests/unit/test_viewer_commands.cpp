@@ -35,11 +35,7 @@ KeyEvent character(char c, bool ctrl = false, bool shift = false) {
   e.mods.shift = shift;
   return e;
 }
-KeyEvent escape() {
-  KeyEvent e;
-  e.key = Key::Escape;
-  return e;
-}
+KeyEvent quitKey() { return character('q', true); }  // Ctrl+Q
 
 class ViewerCommandsTest : public ::testing::Test {
  protected:
@@ -311,7 +307,7 @@ TEST_F(ViewerCommandsTest, TheCloseButtonQuitsACleanSceneAndAsksForAnUnsavedOne)
 
 TEST_F(ViewerCommandsTest, TheDialogTakesEveryKeyUntilAnswered) {
   key(character('g'));
-  key(escape());
+  key(quitKey());
   ASSERT_TRUE(state.unsavedDialog());
   key(character('f'));  // not a shading key now
   key(character('z', true));
@@ -321,7 +317,7 @@ TEST_F(ViewerCommandsTest, TheDialogTakesEveryKeyUntilAnswered) {
 
 TEST_F(ViewerCommandsTest, SaveInTheDialogSavesFirstAndQuitsOnceSaved) {
   key(character('g'));
-  key(escape());
+  key(quitKey());
   key(character('s'));  // Save: the scene has no file yet, so Save As
   EXPECT_FALSE(state.unsavedDialog());
   auto request = state.takeFileRequest();

@@ -198,7 +198,7 @@ TEST_F(ViewerStateTest, CtrlLettersAreNotShortcuts) {
   EXPECT_EQ(state.scene.shading, Shading::Phong);
 }
 
-TEST_F(ViewerStateTest, EscapeQuitsAndF12AsksForAScreenshot) {
+TEST_F(ViewerStateTest, EscapeNeverQuitsCtrlQDoesAndF12AsksForAScreenshot) {
   KeyEvent f12;
   f12.key = Key::F12;
   state.handle(f12, false, false);
@@ -207,25 +207,50 @@ TEST_F(ViewerStateTest, EscapeQuitsAndF12AsksForAScreenshot) {
   KeyEvent esc;
   esc.key = Key::Escape;
   state.handle(esc, false, false);
+  EXPECT_FALSE(state.quitRequested());
+  KeyEvent quit = character('q');
+  quit.mods.ctrl = true;
+  state.handle(quit, false, false);
   EXPECT_TRUE(state.quitRequested());
 }
 
-TEST_F(ViewerStateTest, EscapeWithUnsavedChangesOpensTheDialogAndASecondEscCancelsIt) {
-  state.handle(character('g'), false, false);  // an edit: the scene is now unsaved
-  ASSERT_TRUE(state.unsaved());
+TEST_F(ViewerStateTest, EscapeDismissesTheToastsAndNothingElse) {
+  state.toasts.post("eggshade: error: x.json: not found", ToastKind::Error);
+  state.toasts.update(0);
+  const ViewerState::Snapshot before = state.snapshot();
   KeyEvent esc;
   esc.key = Key::Escape;
   state.handle(esc, false, false);
+  EXPECT_TRUE(state.toasts.shown().empty());
+  EXPECT_FALSE(state.quitRequested());
+  ViewerState::Snapshot after = state.snapshot();
+  after.toasts = before.toasts;
+  EXPECT_TRUE(after == before);     // the view, the scene and the panel stay as they were
+  state.handle(esc, false, false);  // nothing open: nothing happens
+  EXPECT_FALSE(state.quitRequested());
+  EXPECT_FALSE(state.unsavedDialog());
+}
+
+TEST_F(ViewerStateTest, CtrlQWithUnsavedChangesOpensTheDialogAndEscCancelsIt) {
+  state.scene.material.shininess = 40;  // an edit: the scene is now unsaved
+  ASSERT_TRUE(state.unsaved());
+  KeyEvent quit = character('q');
+  quit.mods.ctrl = true;
+  state.handle(quit, false, false);
   EXPECT_FALSE(state.quitRequested());
   ASSERT_TRUE(state.unsavedDialog());
   EXPECT_EQ(state.unsavedDialog()->kind, ViewerState::PendingAction::Kind::Quit);
   EXPECT_TRUE(pictureChanged());  // the dialog is part of what is drawn
   // Esc is the dialog's Cancel: the innermost thing open closes first, nothing quits.
+  KeyEvent esc;
+  esc.key = Key::Escape;
   state.handle(esc, false, false);
   EXPECT_FALSE(state.unsavedDialog());
   EXPECT_FALSE(state.quitRequested());
+  state.handle(esc, false, false);  // and Esc again does not open it
+  EXPECT_FALSE(state.unsavedDialog());
   // D is "quit without saving".
-  state.handle(esc, false, false);
+  state.handle(quit, false, false);
   state.handle(character('d'), false, false);
   EXPECT_TRUE(state.quitRequested());
 }

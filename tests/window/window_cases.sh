@@ -275,11 +275,12 @@ wait_toast() {
 }
 
 quit_viewer() {
-  # With unsaved changes Esc opens the unsaved-changes dialog, whose D quits without saving.
-  key Escape
+  # With unsaved changes Ctrl+Q opens the unsaved-changes dialog, whose D quits without saving.
+  # (Esc never quits: README "Esc and quitting".)
+  key ctrl+q
   local deadline=$((SECONDS + TIMEOUT))
   while kill -0 "$PID" 2>/dev/null; do
-    [ $SECONDS -gt $deadline ] && fail "Esc did not close the viewer"
+    [ $SECONDS -gt $deadline ] && fail "Ctrl+Q did not close the viewer"
     sleep 0.3
     if where dialog >/dev/null 2>&1 && kill -0 "$PID" 2>/dev/null; then key d; fi
   done
@@ -818,8 +819,11 @@ case_escape_popups() {
   key Escape
   sleep 1
   kill -0 "$PID" 2>/dev/null || fail "Esc in a text field quit the viewer"
-  # Nothing open and nothing unsaved: Esc quits at once.
+  # Nothing open: Esc does nothing; Ctrl+Q (nothing unsaved) quits at once.
   key Escape
+  sleep 1
+  kill -0 "$PID" 2>/dev/null || fail "Esc with nothing open quit the viewer"
+  key ctrl+q
   wait_exit
 }
 
@@ -832,11 +836,11 @@ case_unsaved_dialog() {
   key h  # the panel hidden: the dialog must show anyway
   hidden=$(wait_changed "$edited" 0.1 "$PANEL") || fail "H did not hide the panel"
   where panel >/dev/null && fail "the viewer says it still shows the panel"
-  key Escape
+  key ctrl+q
   # (wait_differ: a modal dialog dims the whole window, so the background is nowhere to be seen)
-  dialog=$(wait_differ "$hidden" 0.01 "0 0 $WIDTH $HEIGHT") || fail "Esc with unsaved changes showed nothing"
+  dialog=$(wait_differ "$hidden" 0.01 "0 0 $WIDTH $HEIGHT") || fail "Ctrl+Q with unsaved changes showed nothing"
   where dialog >/dev/null || fail "the viewer says it shows no dialog"
-  kill -0 "$PID" 2>/dev/null || fail "Esc with unsaved changes quit the viewer"
+  kill -0 "$PID" 2>/dev/null || fail "Ctrl+Q with unsaved changes quit the viewer"
   # Esc again is the dialog's Cancel: the dialog goes, the viewer stays, the scene is still unsaved.
   key Escape
   cancelled=$(wait_changed "$dialog" 0.01 "0 0 $WIDTH $HEIGHT") || fail "Esc did not close the dialog"
