@@ -53,8 +53,9 @@ target_link_libraries(soak_test PRIVATE eggshade_test_support eggshade_warnings 
 gtest_discover_tests(soak_test DISCOVERY_TIMEOUT 60)
 
 # The command line's parsers: the browser page's address (src/app/page_options.cpp, with the
-# command line's parser) and the decimal-only integers (src/app/cli_numbers.cpp). CPU only.
-add_executable(page_options_tests unit/test_page_options.cpp unit/test_cli_numbers.cpp)
+# command line's parser), the decimal-only integers (src/app/cli_numbers.cpp), "did you mean" and
+# the help's wrapping (src/app/cli_text.cpp). CPU only.
+add_executable(page_options_tests unit/test_page_options.cpp unit/test_cli_numbers.cpp unit/test_cli_text.cpp)
 target_link_libraries(page_options_tests PRIVATE eggshade_app eggshade_warnings GTest::gtest_main)
 gtest_discover_tests(page_options_tests DISCOVERY_TIMEOUT 60)
 

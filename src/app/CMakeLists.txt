@@ -3,6 +3,7 @@
 add_library(eggshade_app STATIC
   cli.cpp
   cli_numbers.cpp
+  cli_text.cpp
   commands.cpp
   controls.cpp
   data_paths.cpp

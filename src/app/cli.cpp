@@ -11,6 +11,7 @@
 
 #include "app/build_info.hpp"
 #include "app/cli_numbers.hpp"
+#include "app/cli_text.hpp"
 #include "app/controls.hpp"
 #include "app/data_paths.hpp"
 #include "app/lessons.hpp"
@@ -42,7 +43,7 @@ std::string joined(const std::vector<std::string>& words) {
   return text;
 }
 
-std::string controlsHelp() { return "Viewer controls:\n" + controlsText(2); }
+std::string controlsHelp() { return "Viewer controls:\n" + controlsText(1); }
 
 // Integer options are validated here, not by CLI11, whose conversion reads "064" as octal and
 // "0x40" as hex and skips leading spaces. A valid value is rewritten in canonical decimal before
@@ -182,6 +183,52 @@ std::string oneLine(std::string text) {
   return terminalSafe(text, kMessageLineBytes);
 }
 
+std::vector<std::string> subcommandNames(const CLI::App& app) {
+  std::vector<std::string> names;
+  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
+    names.push_back(sub->get_name());
+  return names;
+}
+
+// Whether `option` of `app` takes `value` among its few choices (CLI11 shows them in the type
+// name, "TEXT:{gouraud,phong,flat}").
+bool takesValue(const CLI::App& app, const std::string& option, const std::string& value) {
+  const CLI::Option* o = app.get_option_no_throw(option);
+  if (!o || value.empty()) return false;
+  const std::string type = o->get_type_name();
+  const std::size_t open = type.find('{');
+  return open != std::string::npos &&
+         ("," + type.substr(open + 1, type.find('}') - open - 1) + ",").find("," + value + ",") !=
+             std::string::npos;
+}
+
+// "; did you mean --shading?" for the first unexpected option typed (`argv`) that is close to an
+// option of `app`; empty when none is. A value after it picks the option that takes it
+// ("--shade phong": --shading, not --shaders); else the closest, and the next when nearly as close.
+std::string suggestion(const CLI::App& app, int argc, char** argv) {
+  std::vector<std::string> names;
+  for (const CLI::Option* option : app.get_options())
+    for (const std::string& name : option->get_lnames()) names.push_back("--" + name);
+  for (int k = 1; k < argc; ++k) {
+    const std::string arg = argv[k];
+    const std::string word = arg.substr(0, arg.find('='));
+    if (word.rfind("--", 0) != 0 || app.get_option_no_throw(word)) continue;
+    const std::vector<std::string> close = closeNames(word, names);
+    if (close.empty()) continue;
+    const std::string value = arg.find('=') != std::string::npos ? arg.substr(arg.find('=') + 1)
+                              : k + 1 < argc                     ? std::string(argv[k + 1])
+                                                                 : std::string();
+    for (const std::string& name : close)
+      if (takesValue(app, name, value)) return "; did you mean " + name + "?";
+    // One edit is a typo of that name; two or more may be another option's too.
+    const std::size_t best = editDistance(word.substr(2), close.front().substr(2));
+    const bool alike =
+        close.size() > 1 && best >= 2 && editDistance(word.substr(2), close[1].substr(2)) <= best + 1;
+    return "; did you mean " + close.front() + (alike ? " or " + close[1] : "") + "?";
+  }
+  return {};
+}
+
 // Help and the version on stdout; exit 0, or 1 with one error line when the write fails.
 int printed(const std::string& text) {
   try {
@@ -191,27 +238,6 @@ int printed(const std::string& text) {
     std::cerr << "eggshade: error: " << e.what() << "\n";
     return 1;
   }
-}
-
-// "…: c b a" (CLI11's extras, last first) as "…: a b c", in the order of argv.
-std::string inTypedOrder(const std::string& message, int argc, char** argv) {
-  const std::size_t colon = message.rfind(": ");
-  if (colon == std::string::npos) return message;
-  std::vector<std::string> listed;
-  for (std::size_t at = colon + 2; at <= message.size();) {
-    const std::size_t space = std::min(message.find(' ', at), message.size());
-    if (space > at) listed.push_back(message.substr(at, space - at));
-    at = space + 1;
-  }
-  std::string ordered;
-  for (int k = 1; k < argc; ++k)
-    for (auto it = listed.begin(); it != listed.end(); ++it)
-      if (*it == argv[k]) {
-        ordered += (ordered.empty() ? "" : " ") + *it;
-        listed.erase(it);
-        break;
-      }
-  return listed.empty() ? message.substr(0, colon + 2) + ordered : message;
 }
 
 }  // namespace
@@ -230,6 +256,10 @@ ParseResult parseCommandLine(int argc, char** argv) {
 
   Invocation inv;
   CommonFlags flags;
+  // `eggshade FILE.json`: what a file manager's "Open with" and the desktop entry's %f run.
+  std::string sceneArgument;
+  app.add_option("file", sceneArgument, "A scene file to open in the viewer (the same as --scene FILE)")
+      ->type_name("FILE.json");
   // The viewer's options, for `view` and for the program itself: options without a subcommand
   // open the viewer (README "Command line").
   const auto addViewOptions = [&](CLI::App& to) {
@@ -307,15 +337,22 @@ ParseResult parseCommandLine(int argc, char** argv) {
     // Help of the subcommand that was asked about, or of the whole program.
     CLI::App* asked = &app;
     for (CLI::App* sub : app.get_subcommands()) asked = sub;
-    return {std::nullopt, printed(asked->help())};
+    return {std::nullopt, printed(wrapHelp(asked->help()))};
   } catch (const CLI::CallForVersion&) {
     return {std::nullopt, printed(build_info::versionLine() + "\n")};
   } catch (const CLI::ParseError& e) {
     std::string message = oneLine(e.what());
+    CLI::App* in = &app;
+    for (CLI::App* sub : app.get_subcommands()) in = sub;
+    const std::optional<std::string> mistyped =
+        argc > 1 && in == &app ? notASubcommand(argv[1], subcommandNames(app)) : std::nullopt;
     // CLI11 lists unexpected arguments last to first: they are named in the order typed.
-    if (dynamic_cast<const CLI::ExtrasError*>(&e)) message = inTypedOrder(message, argc, argv);
+    if (mistyped)
+      message = *mistyped;
+    else if (dynamic_cast<const CLI::ExtrasError*>(&e))
+      message = inTypedOrder(message, argc, argv) + suggestion(*in, argc, argv);
     std::string where;
-    for (CLI::App* sub : app.get_subcommands()) where = " " + sub->get_name();
+    if (in != &app) where = " " + in->get_name();
     std::cerr << "eggshade: error: " << message << " (see eggshade" << where << " --help)\n";
     return {std::nullopt, 2};
   }
@@ -330,6 +367,18 @@ ParseResult parseCommandLine(int argc, char** argv) {
                   << " ...) (see eggshade " << sub << " --help)\n";
         return {std::nullopt, 2};
       }
+  if (!sceneArgument.empty()) {
+    if (const std::optional<std::string> mistyped = notASubcommand(sceneArgument, subcommandNames(app))) {
+      std::cerr << "eggshade: error: " << *mistyped << " (see eggshade --help)\n";
+      return {std::nullopt, 2};
+    }
+    if (inv.common.scenePath) {
+      std::cerr << "eggshade: error: " << terminalSafe(sceneArgument)
+                << ": a scene file and --scene: give the scene once (see eggshade --help)\n";
+      return {std::nullopt, 2};
+    }
+    inv.common.scenePath = sceneArgument;
+  }
   finishCommon(inv.common, flags);
   if (probe->parsed() && (inv.probeX >= inv.common.width || inv.probeY >= inv.common.height)) {
     std::cerr << "eggshade: error: --x " << inv.probeX << " --y " << inv.probeY

@@ -173,6 +173,7 @@ void ViewerPanel::lessonsSection(ViewerState& state) {
       char text[128];
       std::snprintf(text, sizeof text, "%d. %s", k + 1, lesson(k).title.in(language));
       if (ImGui::Selectable(text)) state.startLesson(k);
+      mark("lesson." + std::to_string(k + 1));
       ImGui::PopID();
     }
     return;

@@ -96,7 +96,13 @@ void ViewerPanel::unsavedDialog(ViewerState& state) {
                                ? "The default scene"
                                : std::filesystem::path(state.scenePath()).filename().string();
   ImGui::PushTextWrapPos(ImGui::GetFontSize() * 28);
-  ImGui::TextWrapped("%s has unsaved changes.", name.c_str());  // "The default scene", "egg.json"
+  // In a lesson the question is about the user's own scene, not the lesson's (README "Your scene
+  // and the lessons"): Save writes that one.
+  if (state.lesson() >= 0)
+    ImGui::TextWrapped("Your own scene (%s, the one leaving the lesson brings back) has unsaved changes.",
+                       state.scenePath().empty() ? "the default scene" : name.c_str());
+  else
+    ImGui::TextWrapped("%s has unsaved changes.", name.c_str());  // "The default scene", "egg.json"
   if (quitting)
     ImGui::TextWrapped("Save them before quitting?");
   else

@@ -36,6 +36,15 @@ bool isExampleScene(const std::string& path) {
   return !error && folder == fs::weakly_canonical(examples, error) && !error;
 }
 
+// Whether `chosen` names the user's scene file `scenePath` (however either is spelled).
+bool isUserSceneFile(const std::string& chosen, const std::string& scenePath) {
+  if (scenePath.empty()) return false;
+  std::error_code error;
+  const fs::path a = fs::weakly_canonical(fs::absolute(chosen, error), error);
+  const fs::path b = fs::weakly_canonical(fs::absolute(scenePath, error), error);
+  return a == b;
+}
+
 // Where the browser starts: the scene file's folder (the working directory for an example
 // scene), else the working directory.
 std::string startFolder(const std::string& scenePath) {
@@ -55,11 +64,16 @@ void ViewerPanel::fileRequests(ViewerState& state) {
   const std::optional<ViewerState::FileRequest> request = state.takeFileRequest();
   if (!request) return;
   if (request->kind == Kind::Open) return openScene(state, request->path);
-  if (request->kind == Kind::Save && !state.scenePath().empty() && !isExampleScene(state.scenePath()))
-    return saveScene(state, state.scenePath());
-  // Save As, a Save of a scene with no file yet (or of an example scene), Open...: the browser.
+  browserSaves_ = request->target;
+  const bool copy = request->target == ViewerState::SaveTarget::LessonCopy;
+  if (request->kind == Kind::Save && !copy && !state.scenePath().empty() &&
+      !isExampleScene(state.scenePath()))
+    return saveScene(state, state.scenePath(), request->target);
+  // Save As, a Save of a scene with no file yet (or of an example scene), a lesson's copy (under
+  // a new name), Open...: the browser.
   const bool save = request->kind != Kind::Browse;
-  const std::string name = !save                       ? std::string()
+  const std::string name = !save  ? std::string()
+                           : copy ? "lesson-" + std::to_string(state.lesson() + 1) + ".json"
                            : state.scenePath().empty() ? "scene.json"
                                                        : fs::path(state.scenePath()).filename().string();
   browser_.start(save ? FileBrowser::Mode::Save : FileBrowser::Mode::Open, startFolder(state.scenePath()),
@@ -100,7 +114,13 @@ void ViewerPanel::fileBrowser(ViewerState& state) {
   ImGui::SetNextWindowPos(
       ImVec2(viewport->WorkPos.x + viewport->WorkSize.x / 2, viewport->WorkPos.y + viewport->WorkSize.y / 2),
       ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
-  const std::string title = std::string(saving ? "Save scene as" : "Open scene") + kBrowserPopup;
+  const bool copy = browserSaves_ == ViewerState::SaveTarget::LessonCopy;
+  const std::string title =
+      std::string(!saving               ? "Open scene"
+                  : copy                ? "Save a copy of the lesson's scene"
+                  : state.lesson() >= 0 ? "Save your own scene (the one before the lesson)"
+                                        : "Save scene as") +
+      kBrowserPopup;
   if (!ImGui::BeginPopupModal(title.c_str(), nullptr, ImGuiWindowFlags_NoSavedSettings)) return;
   if (!browserOpen_) {
     ImGui::CloseCurrentPopup();
@@ -165,6 +185,14 @@ void ViewerPanel::fileBrowser(ViewerState& state) {
   if (ImGui::Button("Cancel")) cancel = true;
   mark("browser.cancel");
   if (!browserError_.empty()) refuse(browserError_);
+  // A lesson's copy never goes over the user's own scene file (README "Your scene and the lessons").
+  if (chosen && saving && copy && isUserSceneFile(*chosen, state.scenePath())) {
+    browserError_ = fs::path(*chosen).filename().string() +
+                    " is your own scene (leaving the lesson brings it back): choose another name for the "
+                    "lesson's copy";
+    overwrite_.clear();
+    chosen.reset();
+  }
   // Save over an existing file only when asked to.
   if (chosen && saving) {
     std::error_code error;
@@ -191,7 +219,7 @@ void ViewerPanel::fileBrowser(ViewerState& state) {
     browserOpen_ = false;
     ImGui::CloseCurrentPopup();
     if (saving)
-      saveScene(state, *chosen);
+      saveScene(state, *chosen, browserSaves_);
     else
       state.requestOpen(*chosen);  // through the unsaved-changes dialog when needed
   }

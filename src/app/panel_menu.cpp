@@ -72,9 +72,10 @@ void ViewerPanel::menuBar(ViewerState& state) {
     }
     widgets_["menu.recent"] = recent;
     ImGui::Separator();
-    if (ImGui::MenuItem("Save", "Ctrl+S"))
-      state.requestFile({state.scenePath().empty() ? Kind::SaveAs : Kind::Save, {}});
-    if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) state.requestFile({Kind::SaveAs, {}});
+    // In a lesson: a copy of the lesson's scene, under a new name (README "Your scene and the lessons").
+    if (ImGui::MenuItem(state.lesson() >= 0 ? "Save a copy of the lesson..." : "Save", "Ctrl+S"))
+      state.requestSave(false);
+    if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) state.requestSave(true);
     ImGui::Separator();
     if (ImGui::MenuItem("Screenshot", "F12")) state.requestScreenshot();
     ImGui::Separator();

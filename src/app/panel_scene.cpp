@@ -30,14 +30,20 @@ void ViewerPanel::openScene(ViewerState& state, const std::string& path) {
   }
 }
 
-void ViewerPanel::saveScene(ViewerState& state, const std::string& path) {
+void ViewerPanel::saveScene(ViewerState& state, const std::string& path, ViewerState::SaveTarget target) {
+  const bool copy = target == ViewerState::SaveTarget::LessonCopy;
   try {
-    saveSceneFile(path, state.scene);  // atomic: a failed save leaves the old file intact
-    fileMessage_ = "saved " + path;
+    // Atomic: a failed save leaves the old file intact.
+    saveSceneFile(path, copy ? state.scene : state.userScene());
+    fileMessage_ = (copy ? "saved a copy of the lesson's scene: " : "saved ") + path;
     fileFailed_ = false;
     recentChanged_ = true;
-    path_ = path;
     state.toasts.post(fileMessage_, ToastKind::Success);
+    if (copy) {
+      state.savedLessonCopy(path);  // the user's scene and its file stay what they were
+      return;
+    }
+    path_ = path;
     state.setSaved(path);  // last: an action waiting for the save (quit, open) goes ahead
   } catch (const std::exception& e) {
     fileMessage_ = e.what();
@@ -84,10 +90,11 @@ void ViewerPanel::sceneSection(ViewerState& state, bool focusPath) {
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", exampleScenesDirectory().string().c_str());
   using Kind = ViewerState::FileRequest::Kind;
   if (ImGui::Button("Open...")) state.requestFile({Kind::Browse, {}});
-  sameLineIfFits(buttonWidth("Save"));
-  if (ImGui::Button("Save")) state.requestFile({state.scenePath().empty() ? Kind::SaveAs : Kind::Save, {}});
+  const char* save = state.lesson() >= 0 ? "Save a copy of the lesson..." : "Save";
+  sameLineIfFits(buttonWidth(save));
+  if (ImGui::Button(save)) state.requestSave(false);
   sameLineIfFits(buttonWidth("Save As..."));
-  if (ImGui::Button("Save As...")) state.requestFile({Kind::SaveAs, {}});
+  if (ImGui::Button("Save As...")) state.requestSave(true);
   sameLineIfFits(buttonWidth("screenshot (F12)"));
   if (ImGui::Button("screenshot (F12)")) state.requestScreenshot();
   if (!fileMessage_.empty()) {

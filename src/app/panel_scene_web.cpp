@@ -46,11 +46,13 @@ void ViewerPanel::openScene(ViewerState& state, const std::string& path) {
   }
 }
 
-void ViewerPanel::saveScene(ViewerState& state, const std::string& path) {
+void ViewerPanel::saveScene(ViewerState& state, const std::string& path, ViewerState::SaveTarget target) {
+  const bool copy = target == ViewerState::SaveTarget::LessonCopy;
   try {
-    saveSceneFile(path, state.scene);  // into the page's memory, then handed over as a download
+    // Into the page's memory, then handed over as a download.
+    saveSceneFile(path, copy ? state.scene : state.userScene());
     fileMessage_ = "saved to " + handOverUserFile(path);
-    state.setSaved(path);
+    if (!copy) state.setSaved(path);
     fileFailed_ = false;
   } catch (const std::exception& e) {
     fileMessage_ = e.what();
@@ -81,7 +83,9 @@ void ViewerPanel::sceneSection(ViewerState& state, bool focusPath) {
   if (ImGui::Button("open... (O)")) browser::chooseFile();
   help("A scene file from your disk; or drop one on the page.");
   ImGui::SameLine();
-  if (ImGui::Button("save")) saveScene(state, name);
+  if (ImGui::Button("save"))
+    saveScene(state, name,
+              state.lesson() >= 0 ? ViewerState::SaveTarget::LessonCopy : ViewerState::SaveTarget::UserScene);
   help("Downloads the scene as a file (your browser's downloads).");
   ImGui::SameLine();
   if (ImGui::Button("screenshot (F12)")) state.requestScreenshot();

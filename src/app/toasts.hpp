@@ -20,12 +20,16 @@ class Toasts {
   struct Toast {
     std::string text;
     ToastKind kind = ToastKind::Info;
-    double expires = -1;  // set by update(): the time the toast goes; −1 until then
+    double expires = -1;   // set by update(): the time the toast goes; −1 until then
+    bool lasting = false;  // stays until dismissed (Esc)
     bool operator==(const Toast& o) const { return text == o.text && kind == o.kind; }
   };
 
   // Shows `text` from the next update() on; the same text again restarts its time.
   void post(std::string text, ToastKind kind = ToastKind::Info);
+  // A toast that stays until Esc dismisses it: what a user started from a launcher must not miss
+  // (a scene file that could not be opened).
+  void postLasting(std::string text, ToastKind kind);
   // Starts the new toasts' time at `now` and drops those whose time is up. True when the list
   // of toasts shown changed.
   bool update(double now);

@@ -290,12 +290,27 @@ int runView(const Invocation& inv) {
   try {
     if (inv.screenshot) refuseOutputOverInput(*inv.screenshot, inv.common);
     if (inv.timings) refuseOutputOverInput(*inv.timings, inv.common);
-    Scene scene = inv.common.scenePath ? loadSceneFile(*inv.common.scenePath) : defaultScene();
+    // A scene file that cannot be opened: scripted use (--frames) fails; a person, perhaps started
+    // from a launcher or a file manager with no terminal to read, gets the viewer on the defaults
+    // with the error shown in it until dismissed (and on stderr too).
+    std::optional<std::string> sceneError;
+    Scene scene = defaultScene();
+    Invocation started = inv;
+    try {
+      if (inv.common.scenePath) scene = loadSceneFile(*inv.common.scenePath);
+    } catch (const std::exception& e) {
+      if (inv.frames > 0) throw;
+      reportError(e.what());
+      sceneError = std::string("eggshade: error: ") + e.what() +
+                   " - the built-in default scene is shown instead (Esc closes this)";
+      started.common.scenePath.reset();
+    }
     applyOverrides(inv.common, scene);
     std::future<void> screenshot;
     int status = 0;
     {
-      Viewer viewer(inv, std::move(scene));
+      Viewer viewer(started, std::move(scene));
+      if (sceneError) viewer.state().toasts.postLasting(*sceneError, ToastKind::Error);
       status = viewer.run();
       screenshot = viewer.takeCommandLineScreenshot();
     }  // the window and the GL context go while the screenshot is written

@@ -43,8 +43,10 @@ void ViewerState::answerUnsavedDialog(DialogAnswer answer) {
   switch (answer) {
     case DialogAnswer::Save:
       afterSave_ = action;  // setSaved() performs it; saveFailed() drops it
-      fileRequest_ =
-          FileRequest{scenePath_.empty() ? FileRequest::Kind::SaveAs : FileRequest::Kind::Save, {}};
+      // The user's own scene, in a lesson too: that is what the dialog asked about.
+      fileRequest_ = FileRequest{scenePath_.empty() ? FileRequest::Kind::SaveAs : FileRequest::Kind::Save,
+                                 {},
+                                 SaveTarget::UserScene};
       break;
     case DialogAnswer::Discard: perform(action); break;
     case DialogAnswer::Cancel: break;
@@ -61,6 +63,15 @@ void ViewerState::onDialogKey(const KeyEvent& e) {
     answerUnsavedDialog(DialogAnswer::Discard);
 }
 
+void ViewerState::requestSave(bool saveAs) {
+  using Kind = FileRequest::Kind;
+  if (lesson_ >= 0)
+    fileRequest_ = FileRequest{Kind::SaveAs, {}, SaveTarget::LessonCopy};
+  else
+    fileRequest_ =
+        FileRequest{saveAs || scenePath_.empty() ? Kind::SaveAs : Kind::Save, {}, SaveTarget::UserScene};
+}
+
 void ViewerState::onCommandKey(const KeyEvent& e) {
   using Kind = FileRequest::Kind;
   switch (e.character) {
@@ -70,9 +81,7 @@ void ViewerState::onCommandKey(const KeyEvent& e) {
   }
   if (e.repeat) return;
   switch (e.character) {
-    case 's':
-      fileRequest_ = FileRequest{e.mods.shift || scenePath_.empty() ? Kind::SaveAs : Kind::Save, {}};
-      break;
+    case 's': requestSave(e.mods.shift); break;
     case 'o': fileRequest_ = FileRequest{Kind::Browse, {}}; break;
     case 'q': requestClose(); break;
     case '=':

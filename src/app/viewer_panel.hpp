@@ -93,7 +93,7 @@ class ViewerPanel {
   void statsSection(const PanelStats& stats);
   void controlsSection();
   void openScene(ViewerState& state, const std::string& path);
-  void saveScene(ViewerState& state, const std::string& path);
+  void saveScene(ViewerState& state, const std::string& path, ViewerState::SaveTarget target);
   // panel_files.cpp: the state's file requests (Ctrl+S, Ctrl+O, a dropped file...) and the browser.
   void fileRequests(ViewerState& state);
   void fileBrowser(ViewerState& state);
@@ -132,6 +132,7 @@ class ViewerPanel {
   ImFont* monospace_ = nullptr;
   FileBrowser browser_;
   bool browserOpen_ = false, browserFocus_ = false;
+  ViewerState::SaveTarget browserSaves_ = ViewerState::SaveTarget::UserScene;  // what its Save writes
   std::string browserError_, overwrite_;  // overwrite_: the file a Save would replace, awaiting "Replace"
 };
 

@@ -361,9 +361,16 @@ void ViewerState::resetAll() {
 
 bool ViewerState::takeScreenshotRequest() { return std::exchange(screenshotRequested_, false); }
 
+bool ViewerState::sameWork(const Scene& a, const Scene& b) {
+  Scene viewless = a;
+  viewless.camera = b.camera;
+  viewless.shading = b.shading;
+  return viewless == b;
+}
+
 void ViewerState::setSaved(const std::string& path) {
   scenePath_ = path;
-  saved_ = scene;
+  saved_ = userScene();
   addRecentFile(path);
   // "Save" in the unsaved-changes dialog: what waited for the save goes ahead now.
   if (auto action = std::exchange(afterSave_, std::nullopt)) perform(*action);

@@ -198,12 +198,19 @@ class ViewerState {
   void requestOpen(const std::string& path);
   // What the panel is asked to do with files (it shows the outcome): Ctrl+S, Ctrl+Shift+S, Ctrl+O,
   // a requested open.
+  // What a save writes (README "Your scene and the lessons"): the user's own scene, or in a lesson a
+  // copy of the lesson's scene under a new name (never over the user's file).
+  enum class SaveTarget { UserScene, LessonCopy };
   struct FileRequest {
     enum class Kind { Save, SaveAs, Browse, Open } kind = Kind::Save;
     std::string path;  // Open
+    SaveTarget target = SaveTarget::UserScene;
   };
   std::optional<FileRequest> takeFileRequest() { return std::exchange(fileRequest_, std::nullopt); }
   void requestFile(FileRequest request) { fileRequest_ = std::move(request); }
+  // Ctrl+S / File > Save (`saveAs` false) and Ctrl+Shift+S / Save As (true): the user's scene
+  // (Save As when it has no file), or in a lesson a copy of the lesson's scene (always Save As).
+  void requestSave(bool saveAs);
   // A save (or Save As) failed or was cancelled: an action waiting for it does not happen.
   void saveFailed() { afterSave_.reset(); }
   // Ctrl+= / Ctrl+- / Ctrl+0: the UI scale steps asked for since the last call (+1 bigger, −1
@@ -245,10 +252,17 @@ class ViewerState {
 
   // --- the scene file --------------------------------------------------------------------------
   const std::string& scenePath() const { return scenePath_; }
-  // The user's own scene differs from the file's (in a lesson: the scene from before it).
-  bool unsaved() const { return (lesson_ >= 0 ? beforeLesson_ : scene) != saved_; }
-  // After a successful load or save: `path` is now the scene's file and nothing is unsaved.
+  // The user's own scene: in a lesson the one from before it, which leaving the lesson brings back.
+  // The scene file, the unsaved mark and the unsaved-changes dialog's Save are about this one.
+  const Scene& userScene() const { return lesson_ >= 0 ? beforeLesson_ : scene; }
+  // The user's scene differs from its file in what a user calls their work: the camera and the
+  // shading mode (G/P/F) are the view, saved with the scene but not marking it unsaved.
+  bool unsaved() const { return !sameWork(userScene(), saved_); }
+  static bool sameWork(const Scene& a, const Scene& b);
+  // After a successful load or save of the user's scene: `path` is now its file, nothing unsaved.
   void setSaved(const std::string& path);
+  // After a lesson's copy was saved to `path`: a recent file; the user's scene and file stay.
+  void savedLessonCopy(const std::string& path) { addRecentFile(path); }
   void loaded(Scene newScene, const std::string& path);
   // Opens a scene file: on success it replaces the scene (as loaded()); on failure the scene,
   // its file name and its unsaved mark stay as they were and the one-line error is returned

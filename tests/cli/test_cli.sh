@@ -71,6 +71,43 @@ for opt in --scene --width --height --shading --specular --subdivisions --sample
   [[ $out == *"$opt"* ]] && pass || fail "render --help lacks $opt"
 done
 
+# --help fits 80 columns: the program's and every subcommand's (README "Command line"), counted
+# in characters (Python's len of the decoded text), not bytes.
+for sub in "" view render bench probe mesh scene; do
+  expect_exit "${sub:-eggshade} --help" 0 "$EGGSHADE" $sub --help
+  wide=$(printf '%s\n' "$out" | python3 -c 'import sys
+for line in sys.stdin.read().splitlines():
+    if len(line) > 80: print(len(line), line)')
+  [[ -z $wide ]] && pass || fail "${sub:-eggshade} --help has lines over 80 columns: $wide"
+done
+
+# "Did you mean": a misspelled option or subcommand names the closest one, when one is close.
+expect_exit "--shade" 2 "$EGGSHADE" --shade phong
+expect_one_error_line "--shade" 'not expected: --shade; did you mean --shading\? \(see eggshade --help\)'
+expect_exit "render --widht" 2 "$EGGSHADE" render --widht 64 -o "$work/x.png"
+expect_one_error_line "render --widht" 'did you mean --width\? \(see eggshade render --help\)'
+expect_exit "--frobnicate" 2 "$EGGSHADE" --frobnicate
+expect_one_error_line "--frobnicate" 'not expected: --frobnicate \(see eggshade --help\)'
+expect_exit "rendr" 2 "$EGGSHADE" rendr --output "$work/x.png"
+expect_one_error_line "rendr" '^eggshade: error: rendr: no such subcommand or scene file; did you mean render\?'
+expect_exit "veiw" 2 "$EGGSHADE" veiw
+expect_one_error_line "veiw" 'veiw: no such subcommand or scene file; did you mean view\?'
+expect_exit "compile" 2 "$EGGSHADE" compile
+expect_one_error_line "compile" 'compile: no such subcommand or scene file \(subcommands: view \| render'
+[[ ! -e $work/x.png ]] && pass || fail "a usage error wrote x.png"
+
+# eggshade FILE.json is eggshade --scene FILE.json: a bad one with --frames (scripted) is exit 1
+# and the scene's one line; both a file and --scene is a usage error.
+printf '{"lights":[{"attenuation":{"linear":-1}}]}\n' >"$work/bad.json"
+expect_exit "FILE.json --frames, bad" 1 "$EGGSHADE" "$work/bad.json" --frames 1
+expect_one_error_line "FILE.json --frames, bad" "bad.json: lights\[0\]\.attenuation\.linear"
+expect_exit "missing FILE.json --frames" 1 "$EGGSHADE" "$work/missing.json" --frames 1
+expect_one_error_line "missing FILE.json --frames" "missing.json"
+expect_exit "view --scene bad --frames" 1 "$EGGSHADE" view --scene "$work/bad.json" --frames 1
+expect_one_error_line "view --scene bad --frames" "bad.json: lights\[0\]\.attenuation\.linear"
+expect_exit "FILE.json and --scene" 2 "$EGGSHADE" "$work/bad.json" --scene "$work/bad.json"
+expect_one_error_line "FILE.json and --scene" "give the scene once"
+
 # --- scene: the defaults, which load back
 expect_exit "scene" 0 "$EGGSHADE" scene
 printf '%s\n' "$out" >"$work/default.json"
@@ -314,8 +351,14 @@ expect_no_leftovers "wrong output names" "$work" "$work/x.png"
 
 # --- options without a subcommand are the viewer's (eggshade --scene F = eggshade view --scene F)
 printf '{"lights": [{"distance": 0}]}' >"$work/zero.json"
-expect_exit "eggshade --scene F" 1 env -u DISPLAY -u WAYLAND_DISPLAY "$EGGSHADE" --scene "$work/zero.json"
+expect_exit "eggshade --scene F" 1 env -u DISPLAY -u WAYLAND_DISPLAY "$EGGSHADE" --scene "$work/zero.json" --frames 1
 expect_one_error_line "eggshade --scene F" 'zero\.json: lights\[0\]\.distance'  # read as view reads it
+# Without --frames a person gets the viewer on the defaults with the error shown in it
+# (tests/window/cases/command_line.sh); with no display either, both are said, the scene's first.
+expect_exit "eggshade F, no display" 1 env -u DISPLAY -u WAYLAND_DISPLAY "$EGGSHADE" "$work/zero.json"
+expect_first_error_line "eggshade F, no display" 'zero\.json: lights\[0\]\.distance'
+[[ $(sed -n 2p "$work/err") == "eggshade: error: cannot open a window: no display server"* ]] && pass ||
+  fail "eggshade F, no display: the second line is not the display's: $err"
 expect_exit "eggshade --width --height" 1 env -u DISPLAY -u WAYLAND_DISPLAY "$EGGSHADE" --width 900 --height 600
 expect_one_error_line "eggshade --width --height" 'display.*eggshade render'  # the viewer, not a usage error
 expect_exit "eggshade --width 0" 2 "$EGGSHADE" --width 0

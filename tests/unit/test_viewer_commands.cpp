@@ -115,11 +115,13 @@ TEST_F(ViewerCommandsTest, UndoWaitsForADragToEnd) {
 }
 
 TEST_F(ViewerCommandsTest, TheUnsavedMarkFollowsTheHistory) {
-  key(character('g'));
+  state.scene.material.shininess = 30;
+  commit();
   EXPECT_TRUE(state.unsaved());
-  state.setSaved("/tmp/egg.json");  // saved as Gouraud
+  state.setSaved("/tmp/egg.json");  // saved with shininess 30
   EXPECT_FALSE(state.unsaved());
-  key(character('f'));
+  state.scene.material.shininess = 40;
+  commit();
   EXPECT_TRUE(state.unsaved());
   state.undo();  // back to what was saved: no mark
   EXPECT_FALSE(state.unsaved());
@@ -297,7 +299,7 @@ TEST_F(ViewerCommandsTest, TheCloseButtonQuitsACleanSceneAndAsksForAnUnsavedOne)
   state.handle(CloseEvent{}, false, false);
   EXPECT_TRUE(state.quitRequested());
   ViewerState edited(defaultScene());
-  edited.scene.shading = Shading::Flat;
+  edited.scene.material.shininess = 64;
   edited.handle(CloseEvent{}, false, false);
   EXPECT_FALSE(edited.quitRequested());
   ASSERT_TRUE(edited.unsavedDialog());
@@ -307,6 +309,7 @@ TEST_F(ViewerCommandsTest, TheCloseButtonQuitsACleanSceneAndAsksForAnUnsavedOne)
 
 TEST_F(ViewerCommandsTest, TheDialogTakesEveryKeyUntilAnswered) {
   key(character('g'));
+  state.scene.material.shininess = 64;  // the work: unsaved
   key(quitKey());
   ASSERT_TRUE(state.unsavedDialog());
   key(character('f'));  // not a shading key now
@@ -316,7 +319,7 @@ TEST_F(ViewerCommandsTest, TheDialogTakesEveryKeyUntilAnswered) {
 }
 
 TEST_F(ViewerCommandsTest, SaveInTheDialogSavesFirstAndQuitsOnceSaved) {
-  key(character('g'));
+  state.scene.material.shininess = 64;
   key(quitKey());
   key(character('s'));  // Save: the scene has no file yet, so Save As
   EXPECT_FALSE(state.unsavedDialog());
@@ -343,7 +346,7 @@ TEST_F(ViewerCommandsTest, ADroppedFileOpensAtOnceOrAfterTheDialog) {
   ASSERT_TRUE(request);
   EXPECT_EQ(request->kind, ViewerState::FileRequest::Kind::Open);
   EXPECT_EQ(request->path, "/tmp/dropped.json");
-  key(character('g'));
+  state.scene.material.shininess = 64;
   state.handle(DropEvent{{"/tmp/dropped.json"}}, false, false);
   EXPECT_FALSE(state.takeFileRequest());
   ASSERT_TRUE(state.unsavedDialog());
@@ -492,6 +495,87 @@ TEST_F(FileBrowserTest, KeysAndChoices) {
   save.name = "art";
   EXPECT_FALSE(save.accept());  // a folder's name: it is entered
   EXPECT_EQ(save.folder(), (root / "art").string());
+}
+
+TEST_F(ViewerCommandsTest, TheViewIsSavedAndUndoableButMarksNothingUnsaved) {
+  // README "What counts as unsaved": orbit, zoom, R and G/P/F are the view.
+  dragBy(MouseButton::Left, 80, 40);
+  state.handle(ScrollEvent{0, 2, {}}, false, false);
+  commit();
+  key(character('f'));
+  commit();
+  EXPECT_FALSE(state.scene.camera == defaultScene().camera);
+  EXPECT_EQ(state.scene.shading, Shading::Flat);
+  EXPECT_FALSE(state.unsaved());
+  EXPECT_EQ(state.windowTitle(), "eggshade - default scene");
+  EXPECT_TRUE(state.history().canUndo()) << "the view's changes are still undo steps";
+  key(quitKey());
+  EXPECT_TRUE(state.quitRequested()) << "an orbit then Ctrl+Q quits without the dialog";
+  // The scene itself does mark it: a light moved.
+  ViewerState edited(defaultScene());
+  edited.setWindowSize(1000, 700);
+  edited.handle(press(MouseButton::Right, 500, 300), false, false);
+  edited.handle(CursorEvent{560, 280}, false, false);
+  edited.handle(release(MouseButton::Right, 560, 280), false, false);
+  EXPECT_TRUE(edited.unsaved());
+  // What a save writes is the whole scene, the view included (the panel saves userScene()).
+  EXPECT_EQ(state.userScene().shading, Shading::Flat);
+  EXPECT_TRUE(state.userScene().camera == state.scene.camera);
+  EXPECT_TRUE(ViewerState::sameWork(state.scene, defaultScene()));
+  Scene other = defaultScene();
+  other.specularModel = SpecularModel::Phong;
+  EXPECT_FALSE(ViewerState::sameWork(other, defaultScene()));
+}
+
+TEST_F(ViewerCommandsTest, InALessonSaveIsACopyNeverTheUsersFile) {
+  using Kind = ViewerState::FileRequest::Kind;
+  using Target = ViewerState::SaveTarget;
+  ViewerState mine(defaultScene(), "/tmp/mine.json");
+  mine.handle(character('s', true), false, false);  // outside a lesson: the user's scene
+  auto request = mine.takeFileRequest();
+  ASSERT_TRUE(request);
+  EXPECT_EQ(request->kind, Kind::Save);
+  EXPECT_EQ(request->target, Target::UserScene);
+  mine.startLesson(3);
+  for (bool shift : {false, true}) {
+    mine.handle(character('s', true, shift), false, false);
+    request = mine.takeFileRequest();
+    ASSERT_TRUE(request);
+    EXPECT_EQ(request->kind, Kind::SaveAs) << "a new name, never the user's file";
+    EXPECT_EQ(request->target, Target::LessonCopy);
+  }
+  // Saving the copy leaves the user's scene, its file and its mark as they were.
+  mine.savedLessonCopy("/tmp/lesson-4.json");
+  EXPECT_EQ(mine.scenePath(), "/tmp/mine.json");
+  EXPECT_FALSE(mine.unsaved());
+  EXPECT_EQ(mine.recentFiles().front(), "/tmp/lesson-4.json");
+  mine.leaveLesson();
+  EXPECT_EQ(mine.scene, defaultScene());
+}
+
+TEST_F(ViewerCommandsTest, TheDialogInALessonIsAboutAndSavesTheUsersScene) {
+  ViewerState mine(defaultScene(), "/tmp/mine.json");
+  mine.scene.material.shininess = 77;  // the user's edit
+  mine.handle(character('f'), false, false);
+  const Scene edited = mine.scene;
+  mine.startLesson(0);
+  ASSERT_NE(mine.scene, edited);
+  EXPECT_EQ(mine.userScene(), edited);
+  EXPECT_TRUE(mine.unsaved());
+  mine.handle(character('q', true), false, false);
+  ASSERT_TRUE(mine.unsavedDialog());
+  mine.handle(character('s'), false, false);  // Save
+  const auto request = mine.takeFileRequest();
+  ASSERT_TRUE(request);
+  EXPECT_EQ(request->kind, ViewerState::FileRequest::Kind::Save);
+  EXPECT_EQ(request->target, ViewerState::SaveTarget::UserScene);
+  EXPECT_FALSE(mine.quitRequested());
+  mine.setSaved("/tmp/mine.json");  // the panel wrote userScene() there
+  EXPECT_TRUE(mine.quitRequested());
+  EXPECT_FALSE(mine.unsaved());
+  mine.leaveLesson();
+  EXPECT_EQ(mine.scene, edited);
+  EXPECT_FALSE(mine.unsaved()) << "what was saved is the user's scene, not the lesson's";
 }
 
 }  // namespace

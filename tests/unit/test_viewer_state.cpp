@@ -66,8 +66,9 @@ TEST_F(ViewerStateTest, LeftDragOrbitsTheCamera) {
   EXPECT_DOUBLE_EQ(state.scene.camera.distance, 25);
   EXPECT_EQ(state.scene.lights, defaultScene().lights);  // lights stay fixed in the world
   EXPECT_TRUE(pictureChanged());
-  EXPECT_TRUE(state.unsaved());
-  EXPECT_EQ(state.windowTitle(), "eggshade - default scene *");
+  // The view: saved with the scene, but no unsaved mark (README "What counts as unsaved").
+  EXPECT_FALSE(state.unsaved());
+  EXPECT_EQ(state.windowTitle(), "eggshade - default scene");
 }
 
 TEST_F(ViewerStateTest, OrbitElevationStaysInsideTheContractRange) {
@@ -314,15 +315,17 @@ TEST_F(ViewerStateTest, AnimationTurnsTheDrawnLightsOnlyWhenOnAndLeavesTheSceneA
 }
 
 TEST_F(ViewerStateTest, SavingClearsTheUnsavedMarkAndNamesTheFile) {
-  state.handle(character('g'), false, false);
+  state.scene.material.shininess = 40;
   EXPECT_TRUE(state.unsaved());
   state.setSaved("/tmp/some dir/egg.json");
   EXPECT_FALSE(state.unsaved());
   EXPECT_EQ(state.windowTitle(), "eggshade - egg.json");
   EXPECT_EQ(state.recentFiles().front(), "/tmp/some dir/egg.json");
-  state.handle(character('p'), false, false);
+  state.scene.material.shininess = 41;
   EXPECT_EQ(state.windowTitle(), "eggshade - egg.json *");
-  state.handle(character('g'), false, false);  // back to the saved state: nothing unsaved
+  state.scene.material.shininess = 40;  // back to the saved state: nothing unsaved
+  EXPECT_EQ(state.windowTitle(), "eggshade - egg.json");
+  state.handle(character('g'), false, false);  // the shading mode is the view
   EXPECT_EQ(state.windowTitle(), "eggshade - egg.json");
 }
 
@@ -575,7 +578,7 @@ TEST_F(ViewerStateTest, ALessonStartsFromItsExampleScene) {
 }
 
 TEST_F(ViewerStateTest, ALessonSetsUpItsSceneAndLeavingItBringsTheOldOneBack) {
-  state.scene.camera.azimuth = 33;  // the user's own edit
+  state.scene.material.shininess = 33;  // the user's own edit
   state.view.wireframe = true;
   const Scene mine = state.scene;
   state.startLesson(3);  // Gouraud's lost highlight
@@ -614,7 +617,7 @@ TEST_F(ViewerStateTest, OpeningABadFileKeepsTheSceneAndSaysWhy) {
     std::ofstream out(path);
     out << R"({"lights":[{"attenuation":{"linear":-1}}]})";
   }
-  state.scene.camera.azimuth = 33;  // an unsaved edit that must survive
+  state.scene.material.shininess = 33;  // an unsaved edit that must survive
   const Scene before = state.scene;
   const auto error = state.openFile(path);
   ASSERT_TRUE(error);

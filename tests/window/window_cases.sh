@@ -345,7 +345,8 @@ case_shading_keys() {
   local phong=$STABLE gouraud back flat
   key g
   gouraud=$(wait_changed "$phong" 0.003) || fail "G did not change the egg"
-  [ "$(xdotool getwindowname "$WID")" = "eggshade - default scene *" ] || fail "no unsaved mark after G"
+  # The shading mode is the view: saved with the scene, no unsaved mark (README "What counts as unsaved").
+  [ "$(xdotool getwindowname "$WID")" = "eggshade - default scene" ] || fail "G marked the scene unsaved"
   key p
   back=$(wait_changed "$gouraud" 0.003) || fail "P did not change the egg back"
   "$CHECK" same "$phong" "$back" $EGG 0.001 || fail "P did not restore the Phong image"
@@ -633,22 +634,30 @@ case_shader_watch() {
   quit_viewer
 }
 
+# open_by_path FROM NAME [MIN REGION]: opens NAME through the Scene section's path field (O, type,
+# Enter) from the capture FROM; prints the capture once REGION (the panel) differs by MIN.
+open_by_path() {
+  local from=$1 name=$2 min=${3:-0.002} region=${4:-$PANEL} focused typed answered rc
+  key o
+  focused=$(wait_differ "$from" 0.0005 "$PANEL") || fail "O did not focus the path field"
+  xdotool type --delay 40 "$name"
+  typed=$(wait_differ "$focused" 0.0005 "$PANEL") || fail "typing $name showed nothing"
+  # Dear ImGui 1.86 reads Enter as a key held during a frame: held until the panel answers.
+  xdotool keydown Return
+  answered=$(wait_differ "$typed" "$min" "$region")
+  rc=$?
+  xdotool keyup Return
+  [ $rc -eq 0 ] || fail "opening $name showed nothing"
+  echo "$answered"
+}
+
 case_open_bad_scene() {
   printf '{"lights":[{"attenuation":{"linear":-1}}]}\n' >"$WORK/cwd/bad.json"
   printf '{"lights":[{"diffuse":[0,1,0]}]}\n' >"$WORK/cwd/good.json"
   start_viewer
-  local start=$STABLE focused failed opened
+  local start=$STABLE failed opened
   # O opens the Scene section and focuses its path field (all selected: typing replaces it).
-  key o
-  focused=$(wait_differ "$start" 0.01 "$PANEL") || fail "O did not show the Scene section"
-  xdotool type --delay 40 bad.json
-  typed=$(wait_differ "$focused" 0.0005 "$PANEL") || fail "typing into the path field showed nothing"
-  # Dear ImGui 1.86 reads Enter as a key held during a frame: held until the panel answers.
-  xdotool keydown Return
-  failed=$(wait_differ "$typed" 0.002 "$PANEL")
-  local rc=$?
-  xdotool keyup Return
-  [ $rc -eq 0 ] || fail "opening bad.json showed nothing in the panel"
+  failed=$(open_by_path "$start" bad.json) || exit 1
   "$CHECK" same "$start" "$failed" $EGG 0.001 || fail "a failed Open changed the scene"
   [ "$(xdotool getwindowname "$WID")" = "eggshade - default scene" ] ||
     fail "a failed Open changed the title: $(xdotool getwindowname "$WID")"
@@ -656,15 +665,7 @@ case_open_bad_scene() {
   "$CHECK" differ "$start" "$failed" $PANEL 0.002 >/dev/null || fail "no message in the panel"
   # The same field opens a good file: the path works, so the bad file's refusal was the check.
   failed=$(wait_stable) || fail "unstable after the failed Open"  # the field is inactive again
-  key o
-  focused=$(wait_differ "$failed" 0.0005 "$PANEL") || fail "the second O did not focus the path field"
-  xdotool type --delay 40 good.json
-  typed=$(wait_differ "$focused" 0.0005 "$PANEL") || fail "typing good.json showed nothing"
-  xdotool keydown Return
-  opened=$(wait_differ "$typed" 0.05 "$EGG")
-  rc=$?
-  xdotool keyup Return
-  [ $rc -eq 0 ] || fail "opening good.json did not change the scene"
+  opened=$(open_by_path "$failed" good.json 0.05 "$EGG") || exit 1
   [ "$(xdotool getwindowname "$WID")" = "eggshade - good.json" ] ||
     fail "after opening good.json the title is $(xdotool getwindowname "$WID")"
   quit_viewer
@@ -830,9 +831,9 @@ case_escape_popups() {
 case_unsaved_dialog() {
   start_viewer --subdivisions 16
   local start=$STABLE edited hidden dialog cancelled
-  key g
+  drag 3 $(egg_point 0.3 0.5) $(egg_point 0.7 0.3)  # a light moved: the work, unsaved
   wait_title "eggshade - default scene *"
-  edited=$(wait_changed "$start" 0.003) || fail "G did not change the egg"
+  edited=$(wait_changed "$start" 0.003) || fail "the light drag did not change the egg"
   key h  # the panel hidden: the dialog must show anyway
   hidden=$(wait_changed "$edited" 0.1 "$PANEL") || fail "H did not hide the panel"
   where panel >/dev/null && fail "the viewer says it still shows the panel"
@@ -859,11 +860,13 @@ case_save_keys() {
   "$EGGSHADE" scene >"$WORK/cwd/egg.json"
   start_viewer --scene egg.json
   [ "$(xdotool getwindowname "$WID")" = "eggshade - egg.json" ] || fail "title $(xdotool getwindowname "$WID")"
-  key g
+  key g  # the view: no mark, but saved with the scene
+  drag 3 $(egg_point 0.3 0.5) $(egg_point 0.7 0.3)  # a light moved: the work
   wait_title "eggshade - egg.json *"
   key ctrl+s
   wait_title "eggshade - egg.json"
-  grep -q '"shading": "gouraud"' "$WORK/cwd/egg.json" || fail "Ctrl+S did not write the edit: $(head -5 "$WORK/cwd/egg.json")"
+  grep -q '"shading": "gouraud"' "$WORK/cwd/egg.json" || fail "Ctrl+S did not write the shading: $(head -5 "$WORK/cwd/egg.json")"
+  [ "$("$CHECK" json "$WORK/cwd/egg.json" /lights/0/azimuth)" != -45 ] || fail "Ctrl+S did not write the light's move"
   wait_toast "saved egg.json"
   # The unsaved mark follows undo and redo: back past the save, then forward to it.
   key ctrl+z
@@ -879,16 +882,16 @@ case_undo_orbit() {
   local first=$STABLE orbited undone redone
   drag 1 $(egg_point 0.5 0.4) $(egg_point 1.0 0.7)
   orbited=$(wait_changed "$first" 0.05) || fail "the orbit did not change the view"
-  wait_title "eggshade - default scene *"
+  # The view is an undo step but no unsaved mark (README "What counts as unsaved").
+  [ "$(xdotool getwindowname "$WID")" = "eggshade - default scene" ] || fail "the orbit marked the scene unsaved"
   key ctrl+z
-  wait_title "eggshade - default scene"
   wait_toast "undo: camera"
   wait_no_toasts
   undone=$(wait_stable) || fail "unstable after Ctrl+Z"
   # The same scene to the last bit: the same image, not one pixel differs.
   "$CHECK" same "$first" "$undone" $SCENE 0 || fail "Ctrl+Z after an orbit did not give back the first image"
   key ctrl+shift+z
-  wait_title "eggshade - default scene *"
+  wait_toast "redo: camera"
   wait_no_toasts
   redone=$(wait_stable) || fail "unstable after Ctrl+Shift+Z"
   "$CHECK" same "$orbited" "$redone" $SCENE 0 || fail "Ctrl+Shift+Z did not give back the orbit"

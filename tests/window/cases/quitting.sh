@@ -1,22 +1,5 @@
 # Window cases: Esc never quits, Ctrl+Q and File > Quit do (README "Esc and quitting").
 
-# Opens NAME through the Scene section's path field (O, type, Enter) from the capture FROM;
-# prints the capture once the panel answered.
-open_by_path() {
-  local from=$1 name=$2 focused typed answered rc
-  key o
-  focused=$(wait_differ "$from" 0.0005 "$PANEL") || fail "O did not focus the path field"
-  xdotool type --delay 40 "$name"
-  typed=$(wait_differ "$focused" 0.0005 "$PANEL") || fail "typing $name showed nothing"
-  # Dear ImGui 1.86 reads Enter as a key held during a frame: held until the panel answers.
-  xdotool keydown Return
-  answered=$(wait_differ "$typed" 0.002 "$PANEL")
-  rc=$?
-  xdotool keyup Return
-  [ $rc -eq 0 ] || fail "opening $name showed nothing in the panel"
-  echo "$answered"
-}
-
 case_escape_never_quits() {
   start_viewer
   local start=$STABLE after
