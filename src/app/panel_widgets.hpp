@@ -34,9 +34,13 @@ bool drag(const char* label, const std::string& field, double& value, double spe
 // A colour of the scene: three drags (components may exceed 1) and a swatch that opens a picker.
 bool colour(const char* label, const std::string& field, Colour& c, ViewerState& state);
 bool shadingCombo(const char* label, Shading& shading);
+// The interface's language (kLanguages), applied at once.
+void languageCombo(Language& language);
 // Shows `message` under the last widget as the refusal of a value edited there (drags that would
 // break a rule together, such as three zero attenuation coefficients).
 void refuse(const std::string& message);
+// Drops the refusal shown under a widget (the scene it was about was replaced).
+void forgetRefusals();
 
 // A "(?)" after the last item with `text` as its tooltip (on the next line when it does not fit).
 void help(const char* text);

@@ -811,9 +811,9 @@ case_escape_popups() {
   "$CHECK" same "$start" "$closed" $SCENE 0 || fail "closing the combo changed the scene"
   # A menu open: the same.
   point_widget menu.view click
-  wait_widget menu.expand_all >/dev/null
+  wait_widget menu.expand_all_sections >/dev/null
   key Escape
-  wait_widget_gone menu.expand_all
+  wait_widget_gone menu.expand_all_sections
   sleep 0.5
   kill -0 "$PID" 2>/dev/null || fail "Esc with a menu open quit the viewer"
   # A text edit (the path field, O): Esc ends the edit first.
@@ -936,7 +936,7 @@ case_recent_elsewhere() {
   CWD=$WORK/cwd/b start_viewer
   local start=$STABLE
   point_widget menu.file click
-  point_widget menu.recent
+  point_widget menu.open_recent
   point_widget recent.0 click
   wait_title "eggshade - green.json"
   wait_changed "$start" 0.01 >/dev/null || fail "opening the recent file did not change the egg"
@@ -956,8 +956,8 @@ no_text_cut() {
 # a solo banner.
 show_everything() {
   point_widget menu.view click
-  point_widget menu.expand_all click
-  wait_widget_gone menu.expand_all
+  point_widget menu.expand_all_sections click
+  wait_widget_gone menu.expand_all_sections
   # The egg is framed beside the panel: where it is now, not where it was when the viewer started.
   wait_settled || fail "unstable after Expand all"
   read_layout
