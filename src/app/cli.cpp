@@ -251,8 +251,7 @@ ParseResult parseCommandLine(int argc, char** argv) {
                "eggshade"};
   app.set_version_flag("--version", build_info::versionLine());
   app.footer(controlsHelp() + "\n" + kExitStatus +
-             "\nScene files and conventions: see README.md (eggshade scene prints the defaults).\n" +
-             exampleScenesHelp() + "\n");
+             "\nScene files and conventions: see README.md (eggshade scene prints the defaults).\n");
   app.require_subcommand(0, 1);
 
   Invocation inv;
@@ -291,7 +290,7 @@ ParseResult parseCommandLine(int argc, char** argv) {
   addViewOptions(app);
   CLI::App* view = app.add_subcommand("view", "The interactive viewer (window + panel)");
   addViewOptions(*view);
-  view->footer(controlsHelp() + "\n" + kExitStatus + "\n" + exampleScenesHelp() + "\n");
+  view->footer(controlsHelp() + "\n" + kExitStatus + "\n");
 
   CLI::App* render = app.add_subcommand("render", "Render the scene headless (EGL) into a PNG");
   addCommon(*render, inv.common, flags);
@@ -342,7 +341,10 @@ ParseResult parseCommandLine(int argc, char** argv) {
     // Help of the subcommand that was asked about, or of the whole program.
     CLI::App* asked = &app;
     for (CLI::App* sub : app.get_subcommands()) asked = sub;
-    return {std::nullopt, printed(wrapHelp(asked->help()))};
+    // Wrapped to 80 columns, but the example scenes' folder: a path is as long as it is, and it
+    // stays on the line that names it.
+    const bool viewer = asked == &app || asked == view;
+    return {std::nullopt, printed(wrapHelp(asked->help()) + (viewer ? exampleScenesHelp() + "\n" : ""))};
   } catch (const CLI::CallForVersion&) {
     return {std::nullopt, printed(build_info::versionLine() + "\n")};
   } catch (const CLI::ParseError& e) {

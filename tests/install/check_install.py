@@ -245,7 +245,8 @@ def check_completion(completion, helps, work):
     os.makedirs(os.path.join(files, "subdir"), exist_ok=True)
     for name in ("scene.json", "image.png", "mesh.obj", "notes.txt"):
         open(os.path.join(files, name), "w").close()
-    cases = [("eggshade ", set(top["subcommands"])), ("eggshade --", set(top["options"]))]
+    # A first word is a subcommand or a scene file to open (eggshade FILE.json), or a folder on the way.
+    cases = [("eggshade ", set(top["subcommands"]) | {"scene.json", "subdir"}), ("eggshade --", set(top["options"]))]
     for sub in top["subcommands"]:
         h = helps[sub]
         cases.append((f"eggshade {sub} --", set(h["options"])))
