@@ -3,7 +3,7 @@
 
 case_scene_argument() {
   printf '{"lights":[{"diffuse":[0,1,0]}]}\n' >"$WORK/cwd/green.json"
-  SUBCOMMAND="" start_viewer green.json
+  SUBCOMMAND="" start_viewer --layout single green.json
   [ "$(xdotool getwindowname "$WID")" = "eggshade - green.json" ] ||
     fail "eggshade FILE.json: title $(xdotool getwindowname "$WID")"
   local r g b
@@ -15,7 +15,7 @@ case_scene_argument() {
 case_bad_scene_argument() {
   printf '{"lights":[{"attenuation":{"linear":-1}}]}\n' >"$WORK/cwd/bad.json"
   # As a launcher or a file manager starts it: no --frames, no terminal to read.
-  SUBCOMMAND="" start_viewer "$WORK/cwd/bad.json"
+  SUBCOMMAND="" start_viewer --layout single "$WORK/cwd/bad.json"
   wait_toast "bad.json: lights[0].attenuation.linear"
   grep -q "^eggshade: error: .*bad.json: lights\[0\]\.attenuation\.linear" "$WORK/stderr" ||
     fail "the error is not on stderr: $(cat "$WORK/stderr")"

@@ -56,7 +56,7 @@ case_lesson_save_keeps_mine() {
 
 case_lesson_quit_saves_mine() {
   "$EGGSHADE" scene >"$WORK/cwd/mine.json"
-  start_viewer --scene mine.json
+  start_viewer --layout single --scene mine.json
   local start=$STABLE moved
   # The user's edit: F (the view, saved with it) and a light moved (the work: now unsaved).
   xdotool mousemove --window "$WID" $(egg_point 0.5 0.5)
@@ -87,7 +87,7 @@ case_lesson_quit_saves_mine() {
 }
 
 case_orbit_quits_without_dialog() {
-  start_viewer
+  start_viewer --layout single
   local start=$STABLE
   drag 1 $(egg_point 0.3 0.5) $(egg_point 0.7 0.6)
   wait_changed "$start" 0.01 >/dev/null || fail "the orbit did not change the view"

@@ -1,7 +1,7 @@
 # Window cases: Esc never quits, Ctrl+Q and File > Quit do (README "Esc and quitting").
 
 case_escape_never_quits() {
-  start_viewer
+  start_viewer --layout single
   local start=$STABLE after
   # An error toast, as a student meets one: Esc closes the toast and nothing else.
   open_by_path "$start" missing.json >/dev/null
