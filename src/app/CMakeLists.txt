@@ -4,6 +4,7 @@ add_library(eggshade_app STATIC
   canvas_words.cpp
   cli.cpp
   cli_numbers.cpp
+  cli_text.cpp
   commands.cpp
   controls.cpp
   data_paths.cpp

@@ -89,7 +89,7 @@ inline constexpr Control kControls[] = {
      "Open a path...",
      {{Key::Character, 'o'}}},
     {"Ctrl+S",
-     "save (Save As when the scene has no file)",
+     "save (Save As when the scene has no file; in a lesson, a copy of its scene)",
      Action::Save,
      Menu::File,
      "Save",

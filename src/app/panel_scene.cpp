@@ -34,14 +34,20 @@ void ViewerPanel::openScene(ViewerState& state, const std::string& path) {
   }
 }
 
-void ViewerPanel::saveScene(ViewerState& state, const std::string& path) {
+void ViewerPanel::saveScene(ViewerState& state, const std::string& path, ViewerState::SaveTarget target) {
+  const bool copy = target == ViewerState::SaveTarget::LessonCopy;
   try {
-    saveSceneFile(path, state.scene);  // atomic: a failed save leaves the old file intact
-    fileMessage_ = std::string(tr("saved")) + " " + path;
+    // Atomic: a failed save leaves the old file intact.
+    saveSceneFile(path, copy ? state.scene : state.userScene());
+    fileMessage_ = std::string(copy ? tr("saved a copy of the lesson's scene:") : tr("saved")) + " " + path;
     fileFailed_ = false;
     recentChanged_ = true;
-    path_ = path;
     state.toasts.post(fileMessage_, ToastKind::Success);
+    if (copy) {
+      state.savedLessonCopy(path);  // the user's scene and its file stay what they were
+      return;
+    }
+    path_ = path;
     state.setSaved(path);  // last: an action waiting for the save (quit, open) goes ahead
   } catch (const std::exception& e) {
     fileMessage_ = e.what();
@@ -97,11 +103,12 @@ void ViewerPanel::sceneSection(ViewerState& state, bool focusPath) {
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", exampleScenesDirectory().string().c_str());
   using Kind = ViewerState::FileRequest::Kind;
   if (ImGui::Button(tr("Open..."))) state.requestFile({Kind::Browse, {}});
-  sameLineIfFits(buttonWidth(tr("Save")));
-  if (ImGui::Button(tr("Save")))
-    state.requestFile({state.scenePath().empty() ? Kind::SaveAs : Kind::Save, {}});
+  // In a lesson Save is a copy of the lesson's scene (README "Your scene and the lessons").
+  const char* save = state.lesson() >= 0 ? tr("Save a copy of the lesson...") : tr("Save");
+  sameLineIfFits(buttonWidth(save));
+  if (ImGui::Button(save)) state.requestSave(false);
   sameLineIfFits(buttonWidth(tr("Save As...")));
-  if (ImGui::Button(tr("Save As..."))) state.requestFile({Kind::SaveAs, {}});
+  if (ImGui::Button(tr("Save As..."))) state.requestSave(true);
   const std::string screenshot = withShortcut("screenshot", Action::Screenshot);
   sameLineIfFits(buttonWidth(screenshot.c_str()));
   if (ImGui::Button(screenshot.c_str())) state.requestScreenshot();

@@ -48,11 +48,13 @@ void ViewerPanel::openScene(ViewerState& state, const std::string& path) {
   }
 }
 
-void ViewerPanel::saveScene(ViewerState& state, const std::string& path) {
+void ViewerPanel::saveScene(ViewerState& state, const std::string& path, ViewerState::SaveTarget target) {
+  const bool copy = target == ViewerState::SaveTarget::LessonCopy;
   try {
-    saveSceneFile(path, state.scene);  // into the page's memory, then handed over as a download
+    // Into the page's memory, then handed over as a download.
+    saveSceneFile(path, copy ? state.scene : state.userScene());
     fileMessage_ = "saved to " + handOverUserFile(path);
-    state.setSaved(path);
+    if (!copy) state.setSaved(path);
     fileFailed_ = false;
   } catch (const std::exception& e) {
     fileMessage_ = e.what();
@@ -83,7 +85,9 @@ void ViewerPanel::sceneSection(ViewerState& state, bool focusPath) {
   if (ImGui::Button(tr("open... (O)"))) browser::chooseFile();
   help("A scene file from your disk; or drop one on the page.");
   ImGui::SameLine();
-  if (ImGui::Button(tr("save"))) saveScene(state, name);
+  if (ImGui::Button(tr("save")))
+    saveScene(state, name,
+              state.lesson() >= 0 ? ViewerState::SaveTarget::LessonCopy : ViewerState::SaveTarget::UserScene);
   help("Downloads the scene as a file (your browser's downloads).");
   ImGui::SameLine();
   if (ImGui::Button(withShortcut("screenshot", Action::Screenshot).c_str())) state.requestScreenshot();

@@ -56,8 +56,10 @@ void ViewerState::answerUnsavedDialog(DialogAnswer answer) {
   switch (answer) {
     case DialogAnswer::Save:
       afterSave_ = action;  // setSaved() performs it; saveFailed() drops it
-      fileRequest_ =
-          FileRequest{scenePath_.empty() ? FileRequest::Kind::SaveAs : FileRequest::Kind::Save, {}};
+      // The user's own scene, in a lesson too: that is what the dialog asked about.
+      fileRequest_ = FileRequest{scenePath_.empty() ? FileRequest::Kind::SaveAs : FileRequest::Kind::Save,
+                                 {},
+                                 SaveTarget::UserScene};
       break;
     case DialogAnswer::Discard: perform(action); break;
     case DialogAnswer::Cancel: break;
@@ -74,6 +76,15 @@ void ViewerState::onDialogKey(const KeyEvent& e) {
     answerUnsavedDialog(DialogAnswer::Discard);
 }
 
+void ViewerState::requestSave(bool saveAs) {
+  using Kind = FileRequest::Kind;
+  if (lesson_ >= 0)
+    fileRequest_ = FileRequest{Kind::SaveAs, {}, SaveTarget::LessonCopy};
+  else
+    fileRequest_ =
+        FileRequest{saveAs || scenePath_.empty() ? Kind::SaveAs : Kind::Save, {}, SaveTarget::UserScene};
+}
+
 void ViewerState::run(Action action, int light) {
   using Kind = FileRequest::Kind;
   switch (action) {
@@ -82,8 +93,10 @@ void ViewerState::run(Action action, int light) {
     case Action::ExpandAll:
     case Action::CollapseAll: break;
     case Action::Open: fileRequest_ = FileRequest{Kind::Browse, {}}; break;
-    case Action::Save: fileRequest_ = FileRequest{scenePath_.empty() ? Kind::SaveAs : Kind::Save, {}}; break;
-    case Action::SaveAs: fileRequest_ = FileRequest{Kind::SaveAs, {}}; break;
+    case Action::Save:
+      requestSave(false);
+      break;  // in a lesson: a copy (README "Your scene and the lessons")
+    case Action::SaveAs: requestSave(true); break;
     case Action::Screenshot: requestScreenshot(); break;
     case Action::Quit: requestClose(); break;
     case Action::Undo: undo(); break;

@@ -99,7 +99,7 @@ class ViewerPanel {
   void statsSection(const PanelStats& stats);
   void controlsSection();
   void openScene(ViewerState& state, const std::string& path);
-  void saveScene(ViewerState& state, const std::string& path);
+  void saveScene(ViewerState& state, const std::string& path, ViewerState::SaveTarget target);
   // panel_files.cpp: the state's file requests (Ctrl+S, Ctrl+O, a dropped file...) and the browser.
   void fileRequests(ViewerState& state);
   void fileBrowser(ViewerState& state);
@@ -146,9 +146,10 @@ class ViewerPanel {
   ImFont* monospace_ = nullptr;
   FileBrowser browser_;
   bool browserOpen_ = false, browserFocus_ = false;
-  bool browserScroll_ = false;            // a key moved the selection: scroll it into view
-  bool browserSelectName_ = false;        // a name was refused: selected whole when the field is active
-  std::string lastBrowserFolder_;         // where the browser was last used: it reopens there
+  bool browserScroll_ = false;      // a key moved the selection: scroll it into view
+  bool browserSelectName_ = false;  // a name was refused: selected whole when the field is active
+  std::string lastBrowserFolder_;   // where the browser was last used: it reopens there
+  ViewerState::SaveTarget browserSaves_ = ViewerState::SaveTarget::UserScene;  // what its Save writes
   std::string browserError_, overwrite_;  // overwrite_: the file a Save would replace, awaiting "Replace"
 };
 
