@@ -90,7 +90,7 @@ set(web_link_options
 # builds them (src/app/CMakeLists.txt), the panel's Scene section for the browser instead of
 # panel_scene.cpp, the address's options; the GLFW window (Emscripten's GLFW), ImGui's platform
 # side and the page (platform/browser_page.cpp). Not the headless commands (EGL) nor the heap policy.
-set(web_app_sources canvas_words.cpp cli.cpp cli_numbers.cpp controls.cpp data_paths.cpp dropped_files.cpp error_curve.cpp errors.cpp
+set(web_app_sources canvas_words.cpp cli.cpp cli_numbers.cpp cli_text.cpp controls.cpp data_paths.cpp dropped_files.cpp error_curve.cpp errors.cpp
     file_browser.cpp frame_timings.cpp layout_log.cpp lessons.cpp light_rigs.cpp messages.cpp messages_pl.cpp messages_pl_controls.cpp page_options.cpp
     panel_comparison.cpp panel_damage.cpp panel_dialogs.cpp panel_files.cpp panel_lights.cpp panel_menu.cpp
     panel_probe.cpp panel_scene_web.cpp panel_text.cpp panel_toasts.cpp panel_widgets.cpp probe_json.cpp
