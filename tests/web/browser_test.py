@@ -505,7 +505,7 @@ def case_panel(s):
 def case_files(s):
     # Open through the panel's button and the browser's file chooser, as a user does.
     s.browser.call('Page.setInterceptFileChooserDialog', enabled=True)
-    s.expect_ready('?width=1280&height=800')
+    s.expect_ready('?width=1280&height=800&layout=single')  # G below sets the scene's own shading
     scene_file = s.path('gold.json')
     with open(scene_file, 'w') as f:
         json.dump(SCENE, f)
@@ -538,8 +538,12 @@ def case_files(s):
           'the panel says %r, the command line %r' % (stats['notice'], expected))
     check(stats['scene_file'] == 'gold.json', 'the bad file replaced the scene: %s' % stats)
     # Save: the scene as a download, which the command line reads back as the same scene.
+    # G changes the view's shading (saved with the scene, no unsaved mark: README "What counts
+    # as unsaved"); sRGB is an edit of the scene, which marks it.
     s.browser.press('g')
-    wait_stats(s, 'key G', lambda st: st['unsaved'])
+    wait_stats(s, 'key G', lambda st: st['scene']['shading'] == 'gouraud' and not st['unsaved'])
+    s.browser.click_item('sRGB output')
+    wait_stats(s, 'sRGB output', lambda st: st['unsaved'] and st['scene']['srgb'])
     s.browser.click_item('save')
     saved = s.browser.download('gold.json')
     stats = wait_stats(s, 'save', lambda st: not st['unsaved'])
@@ -548,7 +552,7 @@ def case_files(s):
     check(out.returncode == 0, 'the saved scene does not render: %s' % out.stderr)
     with open(saved) as f:
         check(json.load(f) == stats['scene'], 'the download is not the page\'s scene')
-    check(stats['scene']['shading'] == 'gouraud', 'the saved scene lost the change')
+    check(stats['scene']['shading'] == 'gouraud' and stats['scene']['srgb'], 'the saved scene lost the changes')
     # The screenshot: a PNG download of what the canvas shows, panel included. Compared over the
     # scene area (right of the panel's widgets) with the canvas captured before the click: after
     # it the panel says "screenshot saved" and a toast shows, which the screenshot must not hold.
