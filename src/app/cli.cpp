@@ -124,12 +124,13 @@ const CLI::Validator kComparisonSide(
 
 constexpr const char* kExitStatus = "Exit status: 0 success, 2 usage error, 1 any other failure.";
 
-// Where the example scenes were found (data_paths.hpp), for the program's and the viewer's help.
+// Where the example scenes were found (data_paths.hpp), for the program's and the viewer's help;
+// the path alone on its line, so that --help stays within 80 columns but for a long path.
 std::string exampleScenesHelp() {
   const std::string dir = exampleScenesDirectory().string();
-  return "Example scenes: " + (dir.empty()
-                                   ? std::string("none found (see FILES in man eggshade)")
-                                   : dir + " (open one with --scene, or in the viewer's Scene section)");
+  return "Example scenes: " +
+         (dir.empty() ? std::string("none found (see FILES in man eggshade)")
+                      : dir + "\n  (open one as eggshade FILE.json, or in the viewer's Scene section)");
 }
 
 struct CommonFlags {

@@ -335,7 +335,7 @@ def check_binary(prefix, build, work, source):
     check(r.stdout.strip() == built, f"installed --version {r.stdout.strip()!r} differs from the build's {built!r}")
     r = run([eggshade, "--help"], env=env)
     scenes = os.path.join(prefix, "share/eggshade/scenes")
-    check(r.returncode == 0 and f"Example scenes: {scenes} " in r.stdout,
+    check(r.returncode == 0 and f"Example scenes: {scenes}\n" in r.stdout,
           f"the installed --help does not name {scenes} as the examples: {r.stdout[-300:]}")
     # From an empty directory elsewhere: each example scene renders, nothing else is written.
     cwd = tempfile.mkdtemp(dir=work, prefix="cwd-")
@@ -358,12 +358,12 @@ def check_binary(prefix, build, work, source):
     os.makedirs(lone, exist_ok=True)
     shutil.copy(eggshade, lone)
     r = run([os.path.join(lone, "eggshade"), "--help"], env=dict(os.environ, XDG_DATA_DIRS=os.path.join(prefix, "share")))
-    check(f"Example scenes: {scenes} " in r.stdout, "a copied binary does not find the scenes through XDG_DATA_DIRS")
+    check(f"Example scenes: {scenes}\n" in r.stdout, "a copied binary does not find the scenes through XDG_DATA_DIRS")
     r = run([os.path.join(lone, "eggshade"), "--help"], env=env)
     check("Example scenes: none found" in r.stdout, "a copied binary without XDG_DATA_DIRS claims to find scenes")
     # The build tree's binary finds the source's examples through build/share/eggshade/scenes.
     r = run([os.path.join(build, "eggshade"), "--help"], env=env)
-    check(f"Example scenes: {os.path.join(build, 'share/eggshade/scenes')} " in r.stdout,
+    check(f"Example scenes: {os.path.join(build, 'share/eggshade/scenes')}\n" in r.stdout,
           "build/eggshade does not find the examples of the source tree")
 
 
