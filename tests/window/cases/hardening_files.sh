@@ -103,7 +103,9 @@ case_layout_log_not_utf8() {
   # Its name comes into the layout log with the toast of a save ("saved NAME").
   local name=$'\xff\xfe-scene.json'
   "$EGGSHADE" scene >"$WORK/cwd/$name" || fail "eggshade scene failed"
-  start_viewer --scene "$name"
+  # One egg: G then sets the scene's own shading, which the save writes (beside the Phong egg
+  # G would set only the side under the pointer).
+  start_viewer --layout single --scene "$name"
   key g
   key ctrl+s
   wait_toast 'saved \xff\xfe-scene.json'
