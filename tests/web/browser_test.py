@@ -489,6 +489,17 @@ def case_panel(s):
     s.browser.mouse('mouseReleased', panel['x'] + 250, panel['y'] + 70, 'left', 0)
     s.browser.next_frames(3)
     check(s.browser.stats()['scene']['camera'] == before, 'a drag on the panel moved the camera')
+    # The same with no frame between the move onto the panel, the press and the drag over the egg
+    # (README "Robustness rules", who owns a press): the last frame saw the pointer over the egg.
+    s.browser.mouse('mouseMoved', 800, 400)
+    s.browser.next_frames(2)
+    s.browser.mouse('mouseMoved', panel['x'] + 150, panel['y'] + 60)
+    s.browser.mouse('mousePressed', panel['x'] + 150, panel['y'] + 60, 'left', 1)
+    for x in (500, 700, 900):
+        s.browser.mouse('mouseMoved', x, 400, 'left', 1)
+    s.browser.mouse('mouseReleased', 900, 400, 'left', 0)
+    s.browser.next_frames(3)
+    check(s.browser.stats()['scene']['camera'] == before, 'a drag pressed on the panel at once moved the camera')
     s.browser.mouse('mouseMoved', 800, 400)
     s.browser.mouse('mousePressed', 800, 400, 'left', 1)
     s.browser.next_frames(2)
