@@ -110,6 +110,20 @@ const std::vector<Translation>& polishControlWords() {
       {"|left - right|\nsteps, gain x%d", "|lewa - prawa|\nkroki, wzmocnienie x%d"},
       {"mean %.2f  max %s\nover 4: %.1f %%  over 16: %.1f %%\nof %zu egg pixels",
        "średnio %.2f  najwięcej %s\nponad 4: %.1f %%  ponad 16: %.1f %%\nz %zu pikseli jajka"},
+      // A drop that is not a local file (app/dropped_files.cpp); {} is the dropped name's part.
+      {"dropped {}:", "upuszczony {}:"},
+      {"not a file on this computer (a relative name; drop a file from a file manager)",
+       "to nie plik na tym komputerze (nazwa względna; upuść plik z menedżera plików)"},
+      {"not a file on this computer ({}: addresses cannot be opened; download the file and drop it "
+       "from a file manager)",
+       "to nie plik na tym komputerze (adresów {}: nie można otworzyć; pobierz plik i upuść go z "
+       "menedżera plików)"},
+      {"a file on another computer (host {}); only local files can be opened",
+       "plik na innym komputerze (host {}); można otwierać tylko pliki lokalne"},
+      {"a file URI without an absolute path", "adres URI pliku bez ścieżki bezwzględnej"},
+      {"a malformed percent-escape (a % must be followed by two hex digits)",
+       "błędny kod procentowy (po % muszą następować dwie cyfry szesnastkowe)"},
+      {"%00 (a NUL byte) cannot be part of a file name", "%00 (bajt NUL) nie może być częścią nazwy pliku"},
   };
   return table;
 }

@@ -6,6 +6,7 @@
 #include <variant>
 
 #include "app/dropped_files.hpp"
+#include "app/messages.hpp"
 
 namespace eggshade {
 namespace {
@@ -53,6 +54,17 @@ TEST(DroppedFiles, WhatIsNotAFileOnThisComputerIsRefused) {
   // The message quotes the item terminal-safe, on one line.
   EXPECT_EQ(refusal("http://x/\x1b[2J\n.json").find('\n'), std::string::npos);
   EXPECT_EQ(refusal("http://x/\x1b[2J.json").find('\x1b'), std::string::npos);
+}
+
+TEST(DroppedFiles, TheRefusalSpeaksTheInterfacesLanguage) {
+  setLanguage(Language::Polish);
+  const std::string other = refusal("file://otherhost/scene.json");
+  const std::string http = refusal("http://example.com/scene.json");
+  setLanguage(Language::English);
+  EXPECT_EQ(
+      other.rfind("upuszczony file://otherhost/scene.json: plik na innym komputerze (host otherhost)", 0), 0u)
+      << other;
+  EXPECT_NE(http.find("adresów http: nie można otworzyć"), std::string::npos) << http;
 }
 
 }  // namespace eggshade
