@@ -8,19 +8,11 @@
 #include <sstream>
 #include <string>
 
+#include "../support/key_events.hpp"
 #include "app/controls.hpp"
 
 namespace eggshade {
 namespace {
-
-KeyEvent character(char c, bool ctrl = false, bool shift = false) {
-  KeyEvent e;
-  e.key = Key::Character;
-  e.character = c;
-  e.mods.ctrl = ctrl;
-  e.mods.shift = shift;
-  return e;
-}
 
 TEST(Controls, EveryKeyboardCommandIsInAMenuWithItsShortcut) {
   std::set<Action> seen;

@@ -12,6 +12,7 @@
 #include <regex>
 #include <string>
 
+#include "../support/key_events.hpp"
 #include "app/file_browser.hpp"
 #include "app/light_rigs.hpp"
 #include "app/toasts.hpp"
@@ -27,14 +28,6 @@ namespace {
 
 MouseButtonEvent press(MouseButton b, double x, double y) { return {b, true, x, y, {}}; }
 MouseButtonEvent release(MouseButton b, double x, double y) { return {b, false, x, y, {}}; }
-KeyEvent character(char c, bool ctrl = false, bool shift = false) {
-  KeyEvent e;
-  e.key = Key::Character;
-  e.character = c;
-  e.mods.ctrl = ctrl;
-  e.mods.shift = shift;
-  return e;
-}
 KeyEvent quitKey() { return character('q', true); }  // Ctrl+Q
 
 class ViewerCommandsTest : public ::testing::Test {
