@@ -16,6 +16,7 @@
 #include "app/data_paths.hpp"
 #include "app/lessons.hpp"
 #include "app/messages.hpp"
+#include "core/ascii_case.hpp"
 #include "core/egg.hpp"
 #include "core/standard_output.hpp"
 #include "core/terminal_text.hpp"
@@ -91,9 +92,8 @@ CLI::Validator integerOneOf(std::vector<long long> values, const std::string& al
 CLI::Validator outputEndingIn(const std::string& extension) {
   return CLI::Validator(
       [extension](std::string& value) -> std::string {
-        std::string end =
-            value.size() >= extension.size() ? value.substr(value.size() - extension.size()) : "";
-        for (char& c : end) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+        const std::string end = asciiLowercase(
+            value.size() >= extension.size() ? value.substr(value.size() - extension.size()) : "");
         // The file's own name needs more than the extension: `.png` and `dir/.png` alike are a
         // hidden file with no name, never what was meant (README, "Robustness rules").
         const std::size_t slash = value.find_last_of('/');

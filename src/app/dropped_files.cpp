@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "app/messages.hpp"
+#include "core/ascii_case.hpp"
 #include "core/terminal_text.hpp"
 
 namespace eggshade {
@@ -28,11 +29,6 @@ std::optional<std::string> schemeOf(const std::string& item) {
   return std::nullopt;
 }
 
-std::string lowerCase(std::string text) {
-  for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return text;
-}
-
 // tr(english) with its "{}" replaced by `value`: the value is a name from the drop, never a
 // printf format.
 std::string trWith(const char* english, const std::string& value) {
@@ -52,7 +48,7 @@ std::variant<std::string, DropRefusal> localPathFromDrop(const std::string& item
   const std::optional<std::string> scheme = schemeOf(item);
   if (!scheme)
     return refuse(tr("not a file on this computer (a relative name; drop a file from a file manager)"));
-  if (lowerCase(*scheme) != "file")
+  if (asciiLowercase(*scheme) != "file")
     return refuse(
         trWith("not a file on this computer ({}: addresses cannot be opened; download the file and "
                "drop it from a file manager)",
@@ -61,7 +57,7 @@ std::variant<std::string, DropRefusal> localPathFromDrop(const std::string& item
   if (rest.rfind("//", 0) == 0) {  // file://HOST/path: only this computer
     const std::size_t slash = rest.find('/', 2);
     const std::string host = rest.substr(2, slash == std::string::npos ? std::string::npos : slash - 2);
-    if (!host.empty() && lowerCase(host) != "localhost")
+    if (!host.empty() && asciiLowercase(host) != "localhost")
       return refuse(
           trWith("a file on another computer (host {}); only local files can be opened", terminalSafe(host)));
     rest = slash == std::string::npos ? std::string() : rest.substr(slash);

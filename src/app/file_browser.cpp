@@ -5,18 +5,15 @@
 #include <cctype>
 #include <filesystem>
 
+#include "core/ascii_case.hpp"
+
 namespace eggshade {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string lower(std::string text) {
-  for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return text;
-}
-
 bool isSceneFileName(const std::string& name) {
-  return name.size() > 5 && lower(name.substr(name.size() - 5)) == ".json";
+  return name.size() > 5 && asciiLowercase(name.substr(name.size() - 5)) == ".json";
 }
 
 fs::path normalised(const fs::path& path) {
@@ -55,9 +52,9 @@ std::vector<BrowserEntry> listSceneFolder(const std::string& folder, std::string
     if (name.empty() || name.front() == '.') continue;
     std::error_code typeError;
     if (it->is_directory(typeError))
-      found.push_back({lower(name), {name, true}});
+      found.push_back({asciiLowercase(name), {name, true}});
     else if (isSceneFileName(name))
-      found.push_back({lower(name), {name, false}});
+      found.push_back({asciiLowercase(name), {name, false}});
   }
   if (ec) error = folder + ": cannot be listed: " + ec.message();  // what was read is shown
   std::sort(found.begin(), found.end(), [](const Keyed& a, const Keyed& b) {
@@ -130,7 +127,7 @@ std::optional<std::string> FileBrowser::accept(bool selectedEntry) {
   }
   std::string chosen = path.string();
   // ".json" alone is a name that is only an extension (refused by the panel), not "" + ".json".
-  if (mode_ == Mode::Save && !path.has_extension() && lower(path.filename().string()) != ".json")
+  if (mode_ == Mode::Save && !path.has_extension() && asciiLowercase(path.filename().string()) != ".json")
     chosen += ".json";
   return chosen;
 }

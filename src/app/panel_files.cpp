@@ -17,6 +17,7 @@
 #include "app/messages.hpp"
 #include "app/panel_widgets.hpp"
 #include "app/viewer_panel.hpp"
+#include "core/ascii_case.hpp"
 #include "core/scene_json.hpp"
 #include "core/terminal_text.hpp"
 
@@ -78,9 +79,7 @@ std::string openProblem(const std::string& path) {
 // (A write that fails later is said by the save, as for Ctrl+S.)
 std::string saveProblem(const std::string& path) {
   const std::string name = fs::path(path).filename().string();
-  std::string lowerName = name;
-  for (char& c : lowerName) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (lowerName == ".json")
+  if (asciiLowercase(name) == ".json")
     return terminalSafe(path, kQuotedPathBytes) + tr(": a file name needs a name before .json");
   const fs::path folder = fs::path(path).parent_path();
   std::error_code error;
