@@ -5,7 +5,7 @@ BUILD_TYPE ?= RelWithDebInfo
 CMAKE_FLAGS ?=
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 
-# The browser build (README, "The browser"): Debian's Emscripten needs Debian's node modules on
+# The browser build (docs/browser.md): Debian's Emscripten needs Debian's node modules on
 # NODE_PATH and Debian's python3 (cmake/Web.cmake sets the same for every compile and link).
 WEB_DIR ?= build-web
 WEB_CMAKE_FLAGS ?=
@@ -64,7 +64,7 @@ bench: build bench-deps
 	bench/run.py --build $(BUILD_DIR) --out $(BENCH_OUT) $(BENCH_FLAGS)
 	bench/plot.py $(BENCH_OUT)
 
-# The Debian package (README "Install"): $(BUILD_DIR)/eggshade_VERSION_ARCH.deb, made by CPack
+# The Debian package (docs/install.md): $(BUILD_DIR)/eggshade_VERSION_ARCH.deb, made by CPack
 # from the install tree, then checked by lintian (an error fails). Earlier packages are removed
 # first, so that $(BUILD_DIR)/*.deb is the one just made.
 package: build package-deps

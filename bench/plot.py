@@ -159,8 +159,8 @@ def markdown(r):
             "the rounds. `headless` is `eggshade bench` (4× MSAA target, up to glFinish); the viewer's "
             "modes are `eggshade view` under Xvfb (scene drawn 4× MSAA offscreen each frame, as in an orbit, "
             "resolved where it can have changed; the window keeps its pixels and only the changed "
-            "rectangles get the scene and the panel again and are copied to the screen: README \"The "
-            "viewer's frame\"); panel-only frames are `view` with EGGSHADE_BENCH_PANEL_ONLY=1 (the scene "
+            "rectangles get the scene and the panel again and are copied to the screen: "
+            "docs/viewer.md \"The viewer's frame\"); panel-only frames are `view` with EGGSHADE_BENCH_PANEL_ONLY=1 (the scene "
             "drawn once and its image reused, the pointer moved between two of the panel's boxes each "
             "frame, so every frame draws a hover); \"whole frames\" are the same with EGGSHADE_PRESENT=swap "
             "(every frame drawn whole and swapped, as on a GPU and as before the window kept its pixels).\n")

@@ -258,7 +258,7 @@ echo "idle $a $b $ta $tb $(getconf CLK_TCK)"
     return report
 
 
-# The viewer's frame against the headless one (README "Performance"). Each mode is timed as the
+# The viewer's frame against the headless one (docs/performance.md). Each mode is timed as the
 # issue that asked for it did: (wall time of K_LONG frames - wall time of K_SHORT frames) over
 # the difference, so that start-up and exit cancel and every frame counts whole (no glFinish
 # between phases, which --timings adds). `eggshade bench` is timed the same way, beside the
@@ -271,7 +271,7 @@ VIEWER_FRAME_MODES = [
     ("viewer, panel-only frames", ["view"], {"EGGSHADE_BENCH_PANEL_ONLY": "1"}),
     ("headless, 1 sample", ["bench", "--samples", "1"], {}),
     ("viewer, 1 sample", ["view", "--samples", "1"], {}),
-    # The same viewer with every frame drawn whole and swapped (README "The viewer's frame"):
+    # The same viewer with every frame drawn whole and swapped (docs/viewer.md "The viewer's frame"):
     # what each frame cost before the window kept its pixels, and what a GPU's path does.
     ("viewer, whole frames", ["view"], {"EGGSHADE_PRESENT": "swap"}),
     ("viewer, panel-only, whole frames", ["view"], {"EGGSHADE_PRESENT": "swap", "EGGSHADE_BENCH_PANEL_ONLY": "1"}),

@@ -1,6 +1,6 @@
 # eggshade: what this build is and where its installed data lie, read once at configure time and
 # written into one generated source (src/app/build_info.cpp.in), so that a new commit recompiles
-# one file. README "Install" describes the result (eggshade --version, the package's version).
+# one file. docs/install.md describes the result (eggshade --version, the package's version).
 #
 # From a git clone: the commit (12 hex digits) and its date, and a package version
 # VERSION+gitYYYYMMDD.HHMMSS.COMMIT (UTC commit time, so versions of later commits sort later), or

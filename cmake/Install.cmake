@@ -1,4 +1,4 @@
-# eggshade: what `cmake --install build --prefix P` puts where (README "Install"), and the Debian
+# eggshade: what `cmake --install build --prefix P` puts where (docs/install.md), and the Debian
 # package that `make package` makes of the same tree (cmake/Package.cmake). The paths are
 # GNUInstallDirs' (bin, share, share/man, share/doc/eggshade under P); nothing is installed that
 # the program does not use or a desktop does not look for.
@@ -25,22 +25,34 @@ install(FILES "${CMAKE_BINARY_DIR}/eggshade.1" DESTINATION "${CMAKE_INSTALL_MAND
 install(FILES assets/bash-completion/eggshade
         DESTINATION "${CMAKE_INSTALL_DATADIR}/bash-completion/completions")
 
-# The documentation: the README with the figures it shows (so that it reads whole offline), the
-# licence, and the copyright file naming the licences of what the binary contains.
+# The documentation: the front page (README.md) and the manual's pages (docs/*.md) with the figures
+# they show, so that they read whole offline and their links between them hold (tests/docs checks
+# that a page links nothing else), the licence, and the copyright file naming the licences of what
+# the binary contains.
 install(FILES README.md LICENSE docs/copyright DESTINATION "${CMAKE_INSTALL_DOCDIR}")
-file(READ README.md _readme)
-# Markdown images, ![text](path.png); the brackets become <> first, as CMake's lists treat
-# square brackets specially.
-string(REPLACE "[" "<" _readme "${_readme}")
-string(REPLACE "]" ">" _readme "${_readme}")
-string(REGEX MATCHALL "!<[^>]*>\\([^)]+\\.png\\)" _figures "${_readme}")
-foreach(_figure IN LISTS _figures)
-  string(REGEX REPLACE "^.*\\((.*)\\)$" "\\1" _figure "${_figure}")
-  if(NOT _figure MATCHES "^[a-z]+:" AND EXISTS "${PROJECT_SOURCE_DIR}/${_figure}")
-    get_filename_component(_dir "${_figure}" DIRECTORY)
-    install(FILES "${_figure}" DESTINATION "${CMAKE_INSTALL_DOCDIR}/${_dir}")
-  endif()
+file(GLOB _doc_pages CONFIGURE_DEPENDS RELATIVE "${PROJECT_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}/docs/*.md")
+install(FILES ${_doc_pages} DESTINATION "${CMAKE_INSTALL_DOCDIR}/docs")
+foreach(_page IN ITEMS README.md ${_doc_pages})
+  file(READ "${_page}" _text)
+  get_filename_component(_page_dir "${PROJECT_SOURCE_DIR}/${_page}" DIRECTORY)
+  # Markdown images, ![text](path.png); the brackets become <> first, as CMake's lists treat
+  # square brackets specially.
+  string(REPLACE "[" "<" _text "${_text}")
+  string(REPLACE "]" ">" _text "${_text}")
+  string(REGEX MATCHALL "!<[^>]*>\\([^)]+\\.png\\)" _figures "${_text}")
+  foreach(_figure IN LISTS _figures)
+    string(REGEX REPLACE "^.*\\((.*)\\)$" "\\1" _figure "${_figure}")
+    if(_figure MATCHES "^[a-z]+:")
+      continue()
+    endif()
+    get_filename_component(_file "${_figure}" ABSOLUTE BASE_DIR "${_page_dir}")
+    file(RELATIVE_PATH _figure "${PROJECT_SOURCE_DIR}" "${_file}")
+    if(EXISTS "${_file}" AND NOT _figure MATCHES "^\\.\\.")
+      get_filename_component(_dir "${_figure}" DIRECTORY)
+      install(FILES "${_figure}" DESTINATION "${CMAKE_INSTALL_DOCDIR}/${_dir}")
+    endif()
+  endforeach()
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/${_page}")
 endforeach()
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/README.md")
 
 include(cmake/Package.cmake)

@@ -1,7 +1,7 @@
 # eggshade: the Debian package (`make package`: CPack's DEB generator over the install tree of
 # cmake/Install.cmake, under /usr). Its dependencies are computed from the binary's shared
 # libraries by dpkg-shlibdeps, plus what the binary loads at run time that dpkg-shlibdeps cannot
-# see; its version is EGGSHADE_PACKAGE_VERSION (cmake/BuildInfo.cmake). README "Install".
+# see; its version is EGGSHADE_PACKAGE_VERSION (cmake/BuildInfo.cmake). docs/install.md.
 set(EGGSHADE_PACKAGE_MAINTAINER "eggshade maintainers <maintainers@users.noreply.eggshade.example>"
     CACHE STRING "The Maintainer field of the Debian package (make package)")
 

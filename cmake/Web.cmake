@@ -1,4 +1,4 @@
-# The browser build (make web; README, "The browser"): the same core and renderer sources
+# The browser build (make web; docs/browser.md): the same core and renderer sources
 # compiled by Debian's Emscripten for WebGL 2, with the browser platform and the page's entry
 # point. Writes EGGSHADE_WEB_SITE (default: the parent of this build tree, build-web/) with
 # index.html, index.js and index.wasm, and test-pages/ in the build tree for the browser tests.

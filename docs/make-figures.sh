@@ -1,5 +1,5 @@
 #!/bin/bash
-# Regenerates the README's figures in assets/ with eggshade itself (headless, no display needed).
+# Regenerates the docs' figures in assets/ with eggshade itself (headless, no display needed).
 # Usage: docs/make-figures.sh [PATH/TO/eggshade]   (default: build/eggshade)
 set -euo pipefail
 cd "$(dirname "$0")/.."

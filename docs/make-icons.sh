@@ -11,7 +11,7 @@ eggshade=${1:-build/eggshade}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 out=assets/icons
-# The README's egg: the report's material, its red and blue lights; a narrow field of view and a
+# The front page's egg: the report's material, its red and blue lights; a narrow field of view and a
 # camera that frames the egg in the square.
 scene='"egg": {"subdivisions": 256}, "camera": {"azimuth": 0, "elevation": 12, "distance": 21.5, "fov": 30}'
 echo "{$scene, \"background\": [0, 0, 0]}" >"$tmp/black.json"

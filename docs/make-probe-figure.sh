@@ -1,5 +1,5 @@
 #!/bin/bash
-# Makes assets/probe.png, the README's screenshot of the lighting probe, with the viewer itself:
+# Makes assets/probe.png, docs/viewer.md's screenshot of the lighting probe, with the viewer itself:
 # a private Xvfb, a Ctrl+click on the egg driven by xdotool, and the viewer's own F12 screenshot.
 # Usage: docs/make-probe-figure.sh [PATH/TO/eggshade]   (default: build/eggshade; needs Xvfb, xdotool)
 set -euo pipefail

@@ -1,5 +1,5 @@
 #!/bin/bash
-# Makes assets/web-page.png, the README's screenshot of the page in the browser, with the browser
+# Makes assets/web-page.png, docs/browser.md's screenshot of the page in the browser, with the browser
 # test's driver (tests/web/browser_test.py figure): the page built by `make web`, served on
 # 127.0.0.1, in headless Chromium on SwiftShader, side by side with the panel at 1280x800.
 # Usage: docs/make-web-figure.sh   (needs `make build web` first)

@@ -1,4 +1,4 @@
-// The lighting equation (README "Conventions"), written once for the Gouraud, Phong and Flat
+// The lighting equation (docs/conventions.md), written once for the Gouraud, Phong and Flat
 // programs. Its twin in C++ is src/core/lighting.cpp; both read the same inputs (LightingInputs),
 // and tests/gl/test_glsl_lighting.cpp keeps them in step.
 
@@ -54,7 +54,7 @@ vec3 lightingUnclamped(vec3 P, vec3 N, vec3 eye) {
         vec3 toLight = u_lights[i].position - P;
         vec3 L = directionOf(toLight);
         // With d at least MIN_LIGHTING_DISTANCE and the scene's ranges (src/core/scene_rules.hpp),
-        // every accepted value stays finite in float (README, "Robustness rules").
+        // every accepted value stays finite in float (docs/robustness.md).
         float d = max(length(toLight), MIN_LIGHTING_DISTANCE);
         vec3 k = u_lights[i].attenuation;
         float att = 1.0 / (k.x + k.y * d + k.z * d * d);

@@ -63,11 +63,19 @@ gtest_discover_tests(soak_test DISCOVERY_TIMEOUT 60)
 add_executable(page_options_tests unit/test_page_options.cpp unit/test_cli_numbers.cpp unit/test_messages.cpp
                                   unit/test_controls.cpp unit/test_cli_text.cpp)
 target_link_libraries(page_options_tests PRIVATE eggshade_app eggshade_warnings GTest::gtest_main)
-target_compile_definitions(page_options_tests PRIVATE EGGSHADE_README="${PROJECT_SOURCE_DIR}/README.md")
+# The page whose key table must be the controls table (Controls.TheKeyTableOfTheDocsIsTheTable).
+target_compile_definitions(page_options_tests PRIVATE EGGSHADE_KEYS_PAGE="${PROJECT_SOURCE_DIR}/docs/viewer.md")
 # The panel's code shows no literal words: every string goes through the message table.
 add_test(NAME panel_strings COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/support/panel_strings.py
                                     ${PROJECT_SOURCE_DIR}/src/app)
 gtest_discover_tests(page_options_tests DISCOVERY_TIMEOUT 60)
+
+# The documentation: every link and anchor between README.md and docs/*.md resolves to what is
+# installed with them, every citation of a page and section in the tree names one that exists, and
+# the counts the prose states are the code's constants (tests/docs/check_docs.py). CPU only.
+add_test(NAME docs_links COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_docs.py ${PROJECT_SOURCE_DIR}
+                                 $<TARGET_FILE:eggshade>)
+set_tests_properties(docs_links PROPERTIES LABELS unit)
 
 # The command line as users and scripts call it (exit codes, one-line errors, atomic output).
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:eggshade>)
@@ -97,7 +105,7 @@ endif()
 
 add_subdirectory(web)  # the browser page (make web) in headless Chromium
 
-# The installed program: its data paths, and the tree of `cmake --install` (README "Install").
+# The installed program: its data paths, and the tree of `cmake --install` (docs/install.md).
 add_subdirectory(install)
 
 if(EGGSHADE_FUZZ)

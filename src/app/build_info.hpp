@@ -1,5 +1,5 @@
 // What this build of eggshade is (version, commit) and where its data lie from the binary.
-// The values are written at configure time by cmake/BuildInfo.cmake (README "Install").
+// The values are written at configure time by cmake/BuildInfo.cmake (docs/install.md).
 #pragma once
 
 #include <string>

@@ -1,5 +1,5 @@
 // What the viewer writes on the canvas itself, so that every view says what it shows without the
-// panel (README "The viewer"): each egg's label, the view's note (terms, solo, normals), the
+// panel (docs/viewer.md): each egg's label, the view's note (terms, solo, normals), the
 // lesson's title and the hint that brings a hidden panel back. In the interface's language
 // (app/messages.hpp).
 #pragma once

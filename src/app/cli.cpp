@@ -87,7 +87,7 @@ CLI::Validator integerOneOf(std::vector<long long> values, const std::string& al
       "");
 }
 
-// An output file named for what is written into it (README "Command line"): a PNG's name ends in
+// An output file named for what is written into it (docs/command-line.md): a PNG's name ends in
 // .png, an OBJ's in .obj (either case), so `-o x.jpg` never gets PNG bytes under a JPEG's name.
 CLI::Validator outputEndingIn(const std::string& extension) {
   return CLI::Validator(
@@ -95,7 +95,7 @@ CLI::Validator outputEndingIn(const std::string& extension) {
         const std::string end = asciiLowercase(
             value.size() >= extension.size() ? value.substr(value.size() - extension.size()) : "");
         // The file's own name needs more than the extension: `.png` and `dir/.png` alike are a
-        // hidden file with no name, never what was meant (README, "Robustness rules").
+        // hidden file with no name, never what was meant (docs/robustness.md).
         const std::size_t slash = value.find_last_of('/');
         const std::size_t nameLength = value.size() - (slash == std::string::npos ? 0 : slash + 1);
         if (end != extension || nameLength <= extension.size())
@@ -167,7 +167,7 @@ void addCommon(CLI::App& app, CommonOptions& o, CommonFlags& f) {
       ->check(CLI::IsMember(termNames()));
 }
 
-// The comparison's options: view, render and probe (README "Command line").
+// The comparison's options: view, render and probe (docs/command-line.md).
 // `layoutDefault` names the command's default layout for its help.
 void addComparison(CLI::App& app, CommonOptions& o, CommonFlags& f, const std::string& layoutDefault) {
   app.add_option("--layout", f.layout,
@@ -271,7 +271,8 @@ ParseResult parseCommandLine(int argc, char** argv) {
                "eggshade"};
   app.set_version_flag("--version", build_info::versionLine());
   app.footer(controlsHelp() + "\n" + kExitStatus +
-             "\nScene files and conventions: see README.md (eggshade scene prints the defaults).\n");
+             "\nScene files: docs/scene-files.md (eggshade scene prints the defaults).\n"
+             "Conventions (coordinates, the lighting equation): docs/conventions.md.\n");
   app.require_subcommand(0, 1);
 
   Invocation inv;
@@ -281,7 +282,7 @@ ParseResult parseCommandLine(int argc, char** argv) {
   app.add_option("file", sceneArgument, "A scene file to open in the viewer (the same as --scene FILE)")
       ->type_name("FILE.json");
   // The viewer's options, for `view` and for the program itself: options without a subcommand
-  // open the viewer (README "Command line").
+  // open the viewer (docs/command-line.md).
   const auto addViewOptions = [&](CLI::App& to) {
     addCommon(to, inv.common, flags);
     addComparison(to, inv.common, flags, "side");

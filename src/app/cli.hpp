@@ -1,4 +1,4 @@
-// The command line (README "Command line"), parsed into plain options (CLI11 does the parsing).
+// The command line (docs/command-line.md), parsed into plain options (CLI11 does the parsing).
 #pragma once
 
 #include <optional>
@@ -24,7 +24,7 @@ struct CommonOptions {
   int termMask = kAllTerms;  // TermBits (--terms)
   // The comparison (view, render, probe): layout, the two sides, the difference view's gain.
   // The layout's default is the command's: side by side for `view` (and the page), one egg for
-  // render, probe and bench (README "Command line").
+  // render, probe and bench (docs/command-line.md).
   Layout layout = Layout::Single;
   ComparisonSide left = SideShading::Gouraud, right = SideShading::Phong;
   int diffGain = kDefaultDiffGain;

@@ -1,5 +1,5 @@
 // The command line's text for people: the closest name to a misspelled option or subcommand
-// ("did you mean"), and the help wrapped to a terminal's 80 columns (README "Command line").
+// ("did you mean"), and the help wrapped to a terminal's 80 columns (docs/command-line.md).
 #pragma once
 
 #include <cstddef>

@@ -69,7 +69,7 @@ class HeadlessSession {
   void draw(const FramePlan& plan) { renderer_->draw(plan, meshes_, target_->target()); }
   OffscreenTarget& target() { return *target_; }
   // Throws when GL reported an error (glGetError, or KHR_debug where the driver has it), debug
-  // context or not: a command whose GL calls failed must not report success (README,
+  // context or not: a command whose GL calls failed must not report success (docs/robustness.md,
   // "Robustness rules").
   void checkGl(const char* where) {
     messenger_->checkErrors(where);
@@ -99,7 +99,7 @@ int guarded(F body) {
 
 }  // namespace
 
-// An output never replaces one of the command's inputs (README, "Robustness rules"): the same
+// An output never replaces one of the command's inputs (docs/robustness.md): the same
 // file by device and inode, as `cp` decides it, however the two are spelt (./, .., links).
 void refuseOutputOverInput(const std::string& output, const CommonOptions& options) {
   if (options.scenePath && isSameFile(output, *options.scenePath))

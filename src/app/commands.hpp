@@ -12,7 +12,7 @@ int runMesh(const Invocation& invocation);
 int runPrintScene();
 int runView(const Invocation& invocation);
 
-// Throws when `output` is the same file as one of the inputs the options name (README,
+// Throws when `output` is the same file as one of the inputs the options name (docs/robustness.md,
 // "Robustness rules"): the scene file, and the --shaders files read.
 void refuseOutputOverInput(const std::string& output, const CommonOptions& options);
 

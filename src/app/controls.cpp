@@ -1,4 +1,4 @@
-// Looks keys up in the controls table and lays the table out as --help's text and the README's
+// Looks keys up in the controls table and lays the table out as --help's text and docs/viewer.md's
 // Markdown.
 #include "app/controls.hpp"
 
@@ -26,7 +26,7 @@ std::size_t displayWidth(const std::string& text) {
   return std::size_t(std::count_if(text.begin(), text.end(), [](char c) { return (c & 0xC0) != 0x80; }));
 }
 
-// The rows --help and the README list: those with an input.
+// The rows --help and docs/viewer.md list: those with an input.
 std::vector<const Control*> listed() {
   std::vector<const Control*> rows;
   for (const Control& c : kControls)

@@ -1,7 +1,7 @@
 // The viewer's controls as one table: every keyboard command with its shortcut, the mouse's
 // gestures, and where each command sits in the menus. The key handler (ViewerState::onKey), the
-// menus (panel_menu.cpp), the panel's "(W)" hints and Controls section, --help and the README's
-// key table (tested against it) all come from this list.
+// menus (panel_menu.cpp), the panel's "(W)" hints and Controls section, --help and the
+// key table of docs/viewer.md (tested against it) all come from this list.
 #pragma once
 
 #include <optional>
@@ -59,7 +59,7 @@ struct KeyChord {
 };
 
 struct Control {
-  const char* input;   // "Ctrl+Shift+Z, Ctrl+Y", "left drag": as the menus, --help and the README show it
+  const char* input;   // "Ctrl+Shift+Z, Ctrl+Y", "left drag": as the menus, --help and docs/viewer.md show it
   const char* action;  // "redo", English (tr() in the panel)
   Action command = Action::None;
   Menu menu = Menu::None;
@@ -223,7 +223,7 @@ std::string withShortcut(const char* label, Action action);
 
 // The table as text for --help: "  INPUT  ACTION" a line, the actions wrapped to `width` columns.
 std::string controlsText(int width);
-// The table as the README's Markdown: "| input | action | input | action |", two entries a row.
+// The table as docs/viewer.md's Markdown: "| input | action | input | action |", two entries a row.
 std::string controlsMarkdown();
 
 }  // namespace eggshade

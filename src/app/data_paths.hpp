@@ -1,5 +1,5 @@
 // Where eggshade's installed data are: the one answer to "where are the example scenes", for the
-// command line's help, the viewer's Examples list and whatever else opens them (README "Install").
+// command line's help, the viewer's Examples list and whatever else opens them (docs/install.md).
 #pragma once
 
 #include <filesystem>

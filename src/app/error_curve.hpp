@@ -1,4 +1,4 @@
-// "Error against N" (README "The viewer", comparison): for the current scene, Gouraud's and
+// "Error against N" (docs/viewer.md, comparison): for the current scene, Gouraud's and
 // Phong's mean difference from the reference (Phong at N = 1024) for N = 4 to 256, over the
 // pixels where both eggs are (the shading's error, not the outline's), measured one image at a
 // time between the viewer's frames, so that the window never freezes.

@@ -1,4 +1,4 @@
-// The error line of README "Command line" (exit status and messages).
+// The error line of docs/command-line.md (exit status and messages).
 #include "app/errors.hpp"
 
 #include <iostream>
@@ -11,7 +11,7 @@ namespace eggshade {
 void reportError(const std::string& text) {
   // Every piece of user text in a message was escaped where it was quoted; the lines are guarded
   // once more as a whole (an idempotent pass), so nothing raw reaches the terminal whatever its
-  // source (README, "Robustness rules").
+  // source (docs/robustness.md).
   const std::size_t newline = text.find('\n');
   std::cerr << "eggshade: error: "
             << terminalSafe(std::string_view(text).substr(0, newline), kMessageLineBytes) << "\n";

@@ -1,4 +1,4 @@
-// `eggshade view --frames K --timings FILE` (README "Performance"): where the viewer's frame
+// `eggshade view --frames K --timings FILE` (docs/performance.md): where the viewer's frame
 // goes, by phase, measured up to each phase's completion, written as JSON when the run ends.
 #pragma once
 

@@ -1,4 +1,4 @@
-// The guided lessons (README "Lessons"): short steps that reproduce the report's experiments and
+// The guided lessons (docs/viewer.md "Lessons"): short steps that reproduce the report's experiments and
 // the classic lessons of local illumination, each setting up the scene and the view, in English
 // and in Polish (the report's language).
 #pragma once

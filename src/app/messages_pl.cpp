@@ -197,7 +197,7 @@ const std::vector<Translation>& polishPanelWords() {
       {"Unsaved changes", "Niezapisane zmiany"},
       {"The default scene", "Domyślna scena"},
       {"%s has unsaved changes.", "%s ma niezapisane zmiany."},
-      // Your scene and the lessons (README): the dialog, the browser and Save in a lesson.
+      // Your scene and the lessons (docs/viewer.md): the dialog, the browser and Save in a lesson.
       {"Your own scene (%s, the one leaving the lesson brings back) has unsaved changes.",
        "Twoja własna scena (%s, ta, do której wraca się po wyjściu z lekcji) ma niezapisane zmiany."},
       {"the default scene", "domyślna scena"},

@@ -1,4 +1,4 @@
-// The browser page's settings from its address (README, "The browser"): query parameters that
+// The browser page's settings from its address (docs/browser.md): query parameters that
 // mirror the command line's common options, checked by the command line's own parser, and
 // `#scene=` followed by a scene file in base64url. Pure C++, so the desktop tests cover it.
 #pragma once
@@ -51,7 +51,7 @@ PageOptions parsePageAddress(const std::string& search, const std::string& hash)
 std::string encodeBase64Url(std::string_view bytes);
 std::string decodeBase64Url(std::string_view text);
 
-// The names of the query parameters the page understands, for messages and the README.
+// The names of the query parameters the page understands, for messages and docs/browser.md.
 extern const char* const kPageParameters;
 
 }  // namespace eggshade

@@ -1,5 +1,5 @@
 // Where Dear ImGui's drawing of this frame differs from the last frame's: the panel is redrawn
-// only there when the window keeps its pixels (README "The viewer's frame").
+// only there when the window keeps its pixels (docs/viewer.md "The viewer's frame").
 #pragma once
 
 #include <imgui.h>

@@ -107,8 +107,8 @@ void ViewerPanel::unsavedDialog(ViewerState& state) {
                                ? tr("The default scene")
                                : std::filesystem::path(state.scenePath()).filename().string();
   ImGui::PushTextWrapPos(ImGui::GetFontSize() * 28);
-  // In a lesson the question is about the user's own scene, not the lesson's (README "Your scene
-  // and the lessons"): Save writes that one.
+  // In a lesson the question is about the user's own scene, not the lesson's (docs/viewer.md
+  // "Your scene and the lessons"): Save writes that one.
   if (state.lesson() >= 0)
     ImGui::TextWrapped(tr("Your own scene (%s, the one leaving the lesson brings back) has unsaved changes."),
                        state.scenePath().empty() ? tr("the default scene") : name.c_str());

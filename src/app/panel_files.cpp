@@ -127,7 +127,7 @@ void ViewerPanel::recentMenu(ViewerState& state) {
     const bool exists = fs::is_regular_file(f, error);
     ImGui::PushID(k);
     // The name first (what one looks for), the folder after it, dimmed.
-    // Drawn as plain text: a name with "##" in it is shown whole (README, "Robustness rules").
+    // Drawn as plain text: a name with "##" in it is shown whole (docs/robustness.md).
     if (plainSelectable(fs::path(f).filename().string(), false, exists ? 0 : ImGuiSelectableFlags_Disabled))
       state.requestOpen(f);
     mark("recent." + std::to_string(k));
@@ -269,7 +269,7 @@ void ViewerPanel::fileBrowser(ViewerState& state) {
       browserFocus_ = browserSelectName_ = true;  // back in the name field, to correct it
     }
   }
-  // A lesson's copy never goes over the user's own scene file (README "Your scene and the lessons").
+  // A lesson's copy never goes over the user's own scene file (docs/viewer.md "Your scene and the lessons").
   if (chosen && saving && copy && isUserSceneFile(*chosen, state.scenePath())) {
     browserError_ = fs::path(*chosen).filename().string() + " " +
                     tr("is your own scene (leaving the lesson brings it back): choose another name for the "

@@ -1,5 +1,5 @@
 // The panel's menu bar (File, Edit, View: every command with its shortcut, so they can be found
-// without the README), the UI scale's effect on the windows, and the names of what was drawn
+// without the docs), the UI scale's effect on the windows, and the names of what was drawn
 // where (for the window tests).
 #include <imgui.h>
 

@@ -103,7 +103,7 @@ void ViewerPanel::sceneSection(ViewerState& state, bool focusPath) {
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", exampleScenesDirectory().string().c_str());
   using Kind = ViewerState::FileRequest::Kind;
   if (ImGui::Button(tr("Open..."))) state.requestFile({Kind::Browse, {}});
-  // In a lesson Save is a copy of the lesson's scene (README "Your scene and the lessons").
+  // In a lesson Save is a copy of the lesson's scene (docs/viewer.md "Your scene and the lessons").
   const char* save = state.lesson() >= 0 ? tr("Save a copy of the lesson...") : tr("Save");
   sameLineIfFits(buttonWidth(save));
   if (ImGui::Button(save)) state.requestSave(false);

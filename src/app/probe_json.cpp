@@ -1,4 +1,4 @@
-// ProbeResult → the JSON keys of the contract and the extra keys the README lists.
+// ProbeResult → the JSON keys of the contract and the extra keys docs/command-line.md lists.
 #include "app/probe_json.hpp"
 
 #include <glm/common.hpp>

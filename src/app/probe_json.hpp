@@ -1,4 +1,4 @@
-// The probe's JSON (README "Command line", `eggshade probe`): printed by the command, written by
+// The probe's JSON (docs/command-line.md, `eggshade probe`): printed by the command, written by
 // the viewer's EGGSHADE_PROBE_LOG.
 #pragma once
 

@@ -158,7 +158,7 @@ std::vector<CanvasText> drawSceneDecorations(const FramePlan& plan, const Viewer
     }
   for (const ViewRegion& region : plan.regions) {
     if (region.viewport.empty() || region.scissor.empty()) continue;
-    // Every egg says what it shows, the single one too (README "The viewer").
+    // Every egg says what it shows, the single one too (docs/viewer.md).
     const std::string text = regionLabel(region, withSpecular);
     const ImVec2 size = ImGui::CalcTextSize(text.c_str());
     const double left = std::max(region.viewport.x, region.scissor.x);

@@ -1,5 +1,5 @@
 // `--shaders DIR` in the viewer: looks at the directory a few times a second and says when a
-// file there changed (README "Teaching tools", shader watch).
+// file there changed (docs/viewer.md "Teaching tools", shader watch).
 #pragma once
 
 #include <chrono>

@@ -1,4 +1,4 @@
-// Undo and redo of the scene (README "The viewer"): a bounded list of steps, each the scene before
+// Undo and redo of the scene (docs/viewer.md): a bounded list of steps, each the scene before
 // and after one finished change (a drag, a typed value, a preset, a rig...). View options are not
 // steps: they are not part of the scene and its file.
 #pragma once

@@ -30,7 +30,7 @@ WindowOptions windowOptions(const Invocation& inv, bool debug) {
 
 enum class PresentChoice { Auto, Regions, Swap };
 
-// EGGSHADE_PRESENT (README "The viewer's frame"): how the window shows its frames. Unset or
+// EGGSHADE_PRESENT (docs/viewer.md "The viewer's frame"): how the window shows its frames. Unset or
 // `auto`: the changed regions on a software rasteriser, a swap elsewhere.
 PresentChoice presentChoice(const char* value) {
   if (!value || std::string(value) == "auto") return PresentChoice::Auto;
@@ -82,11 +82,11 @@ Viewer::Viewer(const Invocation& inv, Scene scene, GlslDialect dialect)
   if (const char* v = std::getenv("EGGSHADE_BENCH_PANEL_ONLY")) panelOnlyFrames_ = std::string(v) == "1";
   const PresentChoice present = presentChoice(std::getenv("EGGSHADE_PRESENT"));
   // The window tests set this: each frame drawn only where it changed is compared with the
-  // whole frame drawn offscreen (README "The viewer's frame").
+  // whole frame drawn offscreen (docs/viewer.md "The viewer's frame").
   if (const char* v = std::getenv("EGGSHADE_CHECK_DAMAGE")) damageCheck_.enabled = std::string(v) == "1";
   if (inv.timings) timings_.enable(*inv.timings);
   if (!glVersion_) throw std::runtime_error("the window's context does not provide OpenGL 3.3 core");
-  // --samples as render checks it (README "Command line"): more than the GL can do is an error.
+  // --samples as render checks it (docs/command-line.md): more than the GL can do is an error.
   const int maxSamples = std::max(queryFramebufferLimits().maxSamples, 1);
   if (inv.common.samples && *inv.common.samples > maxSamples)
     throw std::runtime_error("--samples " + std::to_string(*inv.common.samples) +

@@ -95,7 +95,7 @@ void ViewerState::run(Action action, int light) {
     case Action::Open: fileRequest_ = FileRequest{Kind::Browse, {}}; break;
     case Action::Save:
       requestSave(false);
-      break;  // in a lesson: a copy (README "Your scene and the lessons")
+      break;  // in a lesson: a copy (docs/viewer.md "Your scene and the lessons")
     case Action::SaveAs: requestSave(true); break;
     case Action::Screenshot: requestScreenshot(); break;
     case Action::Quit: requestClose(); break;

@@ -116,7 +116,7 @@ std::vector<std::string> ViewerConfig::readRecentFiles() const {
 
 std::vector<std::string> ViewerConfig::rememberRecentFile(const std::string& newest,
                                                           const std::vector<std::string>& current) const {
-  // The directory is made only now, when something must be written (README, "Robustness rules").
+  // The directory is made only now, when something must be written (docs/robustness.md).
   if (recentPath_.empty() || !makeDirectory()) return withNewest(newest, current, ViewerState::kMaxRecent);
   return rememberRecentFileAt(recentPath_, newest, current, ViewerState::kMaxRecent);
 }

@@ -16,7 +16,7 @@ namespace fs = std::filesystem;
 
 // eggshade-YYYYmmdd-HHMMSS.png in the working directory, with -2, -3… if taken. A name that
 // cannot be looked at (a symbolic link loop, an unsearchable directory) is an error of this save,
-// which the caller's toast reports: the viewer goes on (README, "Robustness rules").
+// which the caller's toast reports: the viewer goes on (docs/robustness.md).
 std::string screenshotName() {
   const std::time_t now = std::time(nullptr);
   std::tm local{};
@@ -327,7 +327,7 @@ void Viewer::frame(bool fixedRun, bool lastFixedFrame, double seconds) {
   timings_.begin();
   const Size fb = window_.framebufferSize(), win = window_.windowSize();
   // The input first: a press waiting in it is shown to ImGui where it happened, not where the
-  // pointer has moved since (README "Robustness rules": who owns a press).
+  // pointer has moved since (docs/robustness.md: who owns a press).
   const std::vector<InputEvent> events = window_.takeEvents();
   imguiRenderer_->newFrame();
   imguiPlatform_->newFrame(benchPointer() ? benchPointer() : firstPress(events));

@@ -1,4 +1,4 @@
-// The viewer's frame loop as one class, split over two files (README "Layout"): viewer.cpp owns
+// The viewer's frame loop as one class, split over two files (docs/development.md "Layout"): viewer.cpp owns
 // its construction, the loop and the session the browser steps; viewer_frame.cpp draws a frame
 // (the scene into its offscreen target, the composite, the panel, screenshots, the layout log).
 // Internal to src/app: nothing outside the viewer's two files includes it.
@@ -187,7 +187,7 @@ class Viewer {
   std::optional<SceneEdges> sceneEdges_;       // as placeSceneArea last set them
   std::vector<PixelRect> resolvedLast_;        // what changingPixels was for it
   std::vector<PixelRect> resolvedIntoWindow_;  // this frame's scene boxes resolved into the window
-  // README "The viewer's frame": the window keeps its pixels (GLX_MESA_copy_sub_buffer) and a
+  // docs/viewer.md "The viewer's frame": the window keeps its pixels (GLX_MESA_copy_sub_buffer) and a
   // frame redraws and shows only what changed, or (false) every frame is whole and swapped.
   bool presentRegions_ = false;
   Size windowDrawn_;         // the size of the window's last frame (0 x 0: none yet)

@@ -213,8 +213,8 @@ void ViewerState::onKey(const KeyEvent& e, bool captured) {
   if (dialog_) return onDialogKey(e);  // the dialog takes every key until it is answered
   if (e.key == Key::Escape) {
     // The loop has already given Esc to an open popup, menu or text edit (the innermost first).
-    // What is left open are the toasts: Esc dismisses them. It never quits (README "Esc and
-    // quitting"): a student pressing it to get rid of a message must not lose the session.
+    // What is left open are the toasts: Esc dismisses them. It never quits (docs/viewer.md
+    // "Esc and quitting"): a student pressing it to get rid of a message must not lose the session.
     if (!e.repeat) toasts.dismissAll();
     return;
   }

@@ -32,7 +32,7 @@ inline constexpr double kLightDistanceMin = 0.5, kLightDistanceMax = 1000;  // f
 inline constexpr double kDividerGrabPoints = 6;  // half-width of the split divider's handle
 inline constexpr double kSplitMin = 0.05, kSplitMax = 0.95;
 inline constexpr double kAnimationDegreesPerSecond = 30;  // "animate lights": one turn in 12 s
-// What the panel's sliders show, and so what a mouse drag or the wheel stores (README "The viewer").
+// What the panel's sliders show, and so what a mouse drag or the wheel stores (docs/viewer.md).
 inline constexpr int kAngleDecimals = 1, kDistanceDecimals = 2, kColourDecimals = 3;
 // Below this window size (screen points) the panel folds to a narrow bar, so the egg keeps room.
 inline constexpr double kPanelMinWindowWidth = 720, kPanelMinWindowHeight = 420;
@@ -47,7 +47,7 @@ struct ViewOptions {
   bool wireframe = false;
   bool normals = false;
   bool lightMarkers = true;
-  // The comparison (README "The viewer"): how the frame is laid out and what each side shows.
+  // The comparison (docs/viewer.md): how the frame is laid out and what each side shows.
   Layout layout = Layout::Single;
   ComparisonSide left = SideShading::Gouraud, right = SideShading::Phong;
   double split = 0.5;  // the wipe's divider, a share of the scene area's width from its left
@@ -218,7 +218,7 @@ class ViewerState {
   void openDropped(const DropEvent& drop);
   // What the panel is asked to do with files (it shows the outcome): Ctrl+S, Ctrl+Shift+S, Ctrl+O,
   // a requested open.
-  // What a save writes (README "Your scene and the lessons"): the user's own scene, or in a lesson a
+  // What a save writes (docs/viewer.md "Your scene and the lessons"): the user's own scene, or in a lesson a
   // copy of the lesson's scene under a new name (never over the user's file).
   enum class SaveTarget { UserScene, LessonCopy };
   struct FileRequest {
@@ -346,7 +346,7 @@ class ViewerState {
 
 // Wraps an angle into [−180, 180): azimuths are any angle, this keeps the sliders readable.
 double wrapDegrees(double degrees);
-// The UI scale settings Ctrl+= and Ctrl+- step through (README "The viewer"), 75 % to 300 %.
+// The UI scale settings Ctrl+= and Ctrl+- step through (docs/viewer.md), 75 % to 300 %.
 inline constexpr float kUiScales[] = {0.75f, 0.875f, 1.0f, 1.25f, 1.5f, 1.75f, 2.0f, 2.5f, 3.0f};
 // The setting `step` steps from `current` (+1 bigger, −1 smaller, 0: back to 1), kept in range.
 float steppedUiScale(float current, int step);

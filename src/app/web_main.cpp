@@ -1,7 +1,7 @@
 // eggshade in the browser: the desktop viewer (app/viewer.cpp, through app/viewer_session.hpp)
 // on the page's canvas, stepped once per display frame by the browser instead of by a loop that
 // sleeps; the page's address as its options, its title as the ready signal, the user's files, and
-// hooks that scripts and the browser tests call (README, "The browser").
+// hooks that scripts and the browser tests call (docs/browser.md).
 #include <emscripten.h>
 #include <sys/stat.h>
 #include <unistd.h>

@@ -1,5 +1,5 @@
 // Temporary file + fsync + rename: the POSIX recipe for an all-or-nothing file replacement, with
-// the rules of README "Robustness rules" for what already is at the path.
+// the rules of docs/robustness.md for what already is at the path.
 #include "core/atomic_file.hpp"
 
 #include <fcntl.h>
@@ -163,8 +163,8 @@ void writeFileAtomically(const std::string& path, std::string_view bytes) {
   }
   const std::string target = followSymlinks(path);  // a link is followed: its target is replaced
 
-  // The temporary file is covered by the signal handler before it exists (README, "Robustness
-  // rules"): SIGINT, SIGTERM, SIGHUP or SIGXFSZ from here on leaves nothing behind.
+  // The temporary file is covered by the signal handler before it exists (docs/robustness.md):
+  // SIGINT, SIGTERM, SIGHUP or SIGXFSZ from here on leaves nothing behind.
   std::optional<TemporaryFileGuard> guard;
   std::string temporary;
   int fd = -1;

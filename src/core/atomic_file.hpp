@@ -9,7 +9,7 @@ namespace eggshade {
 // Writes `bytes` to a temporary file beside `path` (same directory, so the rename cannot cross
 // file systems), flushes and fsyncs it, renames it over `path` and fsyncs the directory. On any
 // failure the temporary file is removed, `path` is untouched, and std::runtime_error says
-// "PATH: what failed: strerror". What is already at `path` decides (README, "Robustness rules"):
+// "PATH: what failed: strerror". What is already at `path` decides (docs/robustness.md):
 // a regular file is replaced keeping its permission bits and, where allowed, its owner, unless
 // it has other hard links (refused); a symbolic link is followed and its target replaced; a
 // character device or a FIFO is written in place (no rename, so not atomic); anything else (a

@@ -1,4 +1,4 @@
-// Camera and light placement maths (README "Conventions"): spherical positions, view and projection.
+// Camera and light placement maths (docs/conventions.md): spherical positions, view and projection.
 #pragma once
 
 #include <glm/mat4x4.hpp>

@@ -1,6 +1,6 @@
 // What of a window's image a frame changes: a few rectangles, or all of it. The viewer redraws
-// and presents only these where the window keeps its pixels between frames (README "The
-// viewer's frame").
+// and presents only these where the window keeps its pixels between frames (docs/viewer.md
+// "The viewer's frame").
 #pragma once
 
 #include <vector>

@@ -1,4 +1,4 @@
-// The difference view (README "The viewer", comparison): |left − right| per pixel as a heat map
+// The difference view (docs/viewer.md, comparison): |left − right| per pixel as a heat map
 // with a gain, and the numbers beside it. Pure image arithmetic, so the view, `render --layout
 // diff` and the tests compute the same thing.
 #pragma once

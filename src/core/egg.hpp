@@ -8,14 +8,14 @@
 
 namespace eggshade {
 
-// The egg's size (README "Conventions"): the report's y spans 0 to 10; the surface is moved down
+// The egg's size (docs/conventions.md): the report's y spans 0 to 10; the surface is moved down
 // by half of that so that it is centred on the origin, and a sphere of this radius about the
 // origin holds all of it (the poles are 5 away, the widest ring about 3.5).
 inline constexpr double kEggHeight = 10.0;
 inline constexpr double kEggCentreShift = kEggHeight / 2;
 inline constexpr double kEggBoundingRadius = 5.5;
 
-// Limits of the `subdivisions` parameter (README "Scene files"): even so that u = 1/2, the top
+// Limits of the `subdivisions` parameter (docs/scene-files.md): even so that u = 1/2, the top
 // pole, is a grid row.
 inline constexpr int kMinSubdivisions = 4;
 inline constexpr int kMaxSubdivisions = 2048;

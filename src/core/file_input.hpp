@@ -20,7 +20,7 @@ class FileInputError : public std::runtime_error {
   Kind kind_;
 };
 
-// The whole of the regular file at `path`, at most `maxBytes` of it (README, "Robustness rules"):
+// The whole of the regular file at `path`, at most `maxBytes` of it (docs/robustness.md):
 // what stat() finds there is checked before the file is opened, so a FIFO, a device or a socket
 // is refused without being opened (opening a FIFO blocks until a writer comes; opening a device
 // can act on it); the open itself is non-blocking and checked again with fstat(), for a path

@@ -9,7 +9,7 @@
 namespace eggshade {
 
 // What is wrong with the TrueType (glyf outlines) font in `bytes`, or nullopt when everything
-// stb_truetype reads lies inside the data and is consistent (README, "Robustness rules"): the
+// stb_truetype reads lies inside the data and is consistent (docs/robustness.md): the
 // table directory; the tables cmap, head, hhea, hmtx, loca, glyf and maxp, each inside the file
 // and long enough for the glyph count maxp gives; the Unicode cmap subtables stb_truetype picks,
 // of a format it reads (0, 4, 6, 12, 13), with every glyph they give below that count; loca

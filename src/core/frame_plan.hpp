@@ -30,7 +30,7 @@ struct PixelRect {
   }
 };
 
-// How a frame is laid out (README "The viewer", comparison; `--layout`).
+// How a frame is laid out (docs/viewer.md, comparison; `--layout`).
 enum class Layout { Single, Side, Wipe, Difference };
 // What one side of a comparison shows: a shading of the scene's mesh, or the reference: Phong on
 // a mesh fine enough to be the ground truth (kReferenceSubdivisions).
@@ -68,7 +68,7 @@ bool parseLayout(const std::string&, Layout&);
 bool parseSideShading(const std::string&, SideShading&);
 SideShading sideOf(Shading);
 
-// One side of a comparison (`--left`, `--right`, README "Command line"): a shading, optionally
+// One side of a comparison (`--left`, `--right`, docs/command-line.md): a shading, optionally
 // with its own specular model, written "phong/blinn"; without one the side uses the scene's.
 struct ComparisonSide {
   SideShading shading = SideShading::Phong;

@@ -1,6 +1,6 @@
 // JSON text for diagnostics (the layout log, the probe log, `probe`, `bench`, --timings) that
 // cannot fail on what a string holds: nlohmann's dump() throws type_error 316 on a string that is
-// not UTF-8, as a file name may be (README, "Robustness rules").
+// not UTF-8, as a file name may be (docs/robustness.md).
 #pragma once
 
 #include <limits>

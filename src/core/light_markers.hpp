@@ -1,6 +1,6 @@
 // Where the lights' markers are on screen, which one is under the pointer, how big a marker is in
-// the world, and the arrow at a region's edge for a light whose marker is out of view (README "The
-// viewer"). Pure geometry over a FramePlan, in the target's pixels from the top-left.
+// the world, and the arrow at a region's edge for a light whose marker is out of view (docs/viewer.md).
+// Pure geometry over a FramePlan, in the target's pixels from the top-left.
 #pragma once
 
 #include <cstddef>

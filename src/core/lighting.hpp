@@ -1,4 +1,4 @@
-// The lighting equation (README "Conventions") in C++ (GLM): the reference the shaders are tested
+// The lighting equation (docs/conventions.md) in C++ (GLM): the reference the shaders are tested
 // against. Its twin in GLSL is shaders/lighting.glsl; both read the same LightingInputs, and
 // tests/gl/test_glsl_lighting.cpp keeps the two in step.
 #pragma once
@@ -14,7 +14,7 @@ namespace eggshade {
 // A light the equation uses: one of the scene's enabled lights, with its world-space position.
 struct LitLight {
   int sceneIndex = 0;      // position in Scene::lights, for labels
-  glm::dvec3 position{0};  // world space (README "Conventions")
+  glm::dvec3 position{0};  // world space (docs/conventions.md)
   Light light;             // colours and attenuation
   bool operator==(const LitLight& o) const {
     return sceneIndex == o.sceneIndex && position == o.position && light == o.light;

@@ -1,4 +1,4 @@
-// Wavefront OBJ export of the egg mesh (`eggshade mesh`, README "Command line").
+// Wavefront OBJ export of the egg mesh (`eggshade mesh`, docs/command-line.md).
 #pragma once
 
 #include <string>

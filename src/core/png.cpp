@@ -33,7 +33,7 @@ void appendChunk(std::string& out, const char (&type)[5], const std::string& dat
 // PNG written here rather than by stb_image_write: with zlib at a fast level and the "Up" filter
 // (each row minus the row above: the egg's smooth shading and flat background turn into runs of
 // small values) a frame is encoded several times faster than by stb, and the file is smaller
-// (README "Performance"). Rows are filtered and deflated one at a time, so the only buffers as
+// (docs/performance.md). Rows are filtered and deflated one at a time, so the only buffers as
 // large as the output are the compressed bytes themselves: on a virtual machine every fresh page
 // costs a fault, and the screenshot is part of the viewer's start-up.
 std::string encodePng(const Image& image) {

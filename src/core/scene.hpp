@@ -16,7 +16,7 @@ using Colour = glm::dvec3;  // linear RGB, each 0 to 1e6 (above 1 allowed; rules
 
 // The least distance d the attenuation uses (shaders/lighting.glsl gets it as
 // MIN_LIGHTING_DISTANCE): a light touching the surface (d → 0) with no constant term would be
-// infinitely bright, and the renderer's floats overflow long before (README, "Robustness rules").
+// infinitely bright, and the renderer's floats overflow long before (docs/robustness.md).
 inline constexpr double kMinLightingDistance = 1e-3;
 
 struct Material {
@@ -40,7 +40,7 @@ struct Attenuation {
   auto fields() const { return std::tie(constant, linear, quadratic); }
 };
 
-// A point light. Its position is given on a sphere about the origin (README "Conventions":
+// A point light. Its position is given on a sphere about the origin (docs/conventions.md:
 // azimuth 0, elevation 0 is on +z) and is fixed in world space.
 struct Light {
   bool enabled = true;
@@ -69,7 +69,7 @@ struct Scene {
   Shading shading = Shading::Phong;
   SpecularModel specularModel = SpecularModel::Blinn;  // the file's "specular"
   bool srgb = false;
-  // Coarse enough that Gouraud's lost highlights show at first sight (README "Scene files").
+  // Coarse enough that Gouraud's lost highlights show at first sight (docs/scene-files.md).
   int subdivisions = 20;
   Material material;
   Colour globalAmbient{0.2, 0.2, 0.2};  // the file's "ambient": lights every point, with no light
@@ -101,7 +101,7 @@ inline constexpr int kMaxLights = 8;
 
 // Default light i: the report's red light (even i) or blue light (odd i).
 Light defaultLight(int index);
-// The built-in default scene (README "Scene files").
+// The built-in default scene (docs/scene-files.md).
 Scene defaultScene();
 
 // The names of the shadings and specular models: `key` in scene files, on the command line and

@@ -201,7 +201,7 @@ Scene parseScene(std::string_view text, const std::string& sourceName) {
 
 Scene loadSceneFile(const std::string& path) {
   // Not a regular file (a FIFO, a device, a socket): refused before it is opened, so Open in the
-  // viewer or --scene never blocks (README, "Robustness rules").
+  // viewer or --scene never blocks (docs/robustness.md).
   std::string text;
   try {
     text = readRegularFile(path, kMaxSceneFileBytes, "is larger than 1 MiB, the most a scene file may be");

@@ -1,4 +1,4 @@
-// Scene files (README "Scene files"): strict parsing and validation with precise messages, and writing.
+// Scene files (docs/scene-files.md): strict parsing and validation with precise messages, and writing.
 #pragma once
 
 #include <stdexcept>

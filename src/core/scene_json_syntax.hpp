@@ -1,4 +1,4 @@
-// The scene file's JSON syntax (README "Scene files"): the text to a document in linear time,
+// The scene file's JSON syntax (docs/scene-files.md): the text to a document in linear time,
 // with the problems a document cannot show afterwards found while parsing.
 #pragma once
 

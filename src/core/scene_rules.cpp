@@ -28,7 +28,7 @@ std::string mustBe(const std::string& allowed, const std::string& got) {
   return "must be " + allowed + " (got " + got + ")";
 }
 
-// x + 0.0 turns −0 into +0 (IEEE: −0 + +0 = +0): a file never says "-0.0" (README "Scene files").
+// x + 0.0 turns −0 into +0 (IEEE: −0 + +0 = +0): a file never says "-0.0" (docs/scene-files.md).
 std::string formatNumber(double x) { return nlohmann::json(x + 0.0).dump(); }
 
 // From formatNumber rather than std::to_chars, which Emscripten's libc++ (the browser build's)

@@ -1,5 +1,5 @@
-// The allowed values of every field of a scene and the words that say them (README "Scene
-// files"): one set of rules for the scene-file reader, the command line and the panel, so a
+// The allowed values of every field of a scene and the words that say them (docs/scene-files.md):
+// one set of rules for the scene-file reader, the command line and the panel, so a
 // value is refused with the same message wherever it was typed.
 #pragma once
 
@@ -23,8 +23,8 @@ struct NumberRule {
 namespace rules {
 inline constexpr double kUnbounded = std::numeric_limits<double>::infinity();
 
-// What keeps every accepted scene finite in the renderer's 32-bit floats (README, "Robustness
-// rules"): with colours at most 1e6, the attenuation at most 1 / (1e-12 · 1e-3²) = 1e18 (d is at
+// What keeps every accepted scene finite in the renderer's 32-bit floats (docs/robustness.md):
+// with colours at most 1e6, the attenuation at most 1 / (1e-12 · 1e-3²) = 1e18 (d is at
 // least kMinLightingDistance, src/core/scene.hpp), and each term at most 1e18 · 1e6 · 1e6 = 1e30,
 // the sum of 8 lights stays far below FLT_MAX (3.4e38); a light at most 1e6 away keeps d² finite.
 inline constexpr double kColourMax = 1e6;

@@ -6,7 +6,7 @@
 namespace eggshade {
 
 // A temporary file's name, removed by the signal handler if one of those signals arrives while
-// the guard lives (README, "Robustness rules"). The handler is async-signal-safe: it only calls
+// the guard lives (docs/robustness.md). The handler is async-signal-safe: it only calls
 // unlink() on names kept in static storage, then restores the default action and re-raises the
 // signal, so the process still ends as that signal says (exit status 128 + N in a shell). The
 // handlers are installed at the first guard, and only for signals whose action is the default:

@@ -8,7 +8,7 @@ namespace eggshade {
 // Writes all of `text` to file descriptor 1, or throws std::runtime_error("standard output:
 // write failed: REASON"): a full disk or /dev/full, a closed stdout (EBADF), a pipe whose
 // reader left while SIGPIPE is ignored (EPIPE; with SIGPIPE's default the process just ends,
-// as every Unix filter does). README, "Robustness rules". Unbuffered: one call, one write(2)
+// as every Unix filter does). docs/robustness.md. Unbuffered: one call, one write(2)
 // (or a few, for a pipe that takes it in parts), so nothing waits in a buffer for an exit that
 // could no longer report it.
 void writeStandardOutput(std::string_view text);

@@ -12,7 +12,7 @@ inline constexpr std::size_t kQuotedValueBytes = 64;    // keys, values, command
 inline constexpr std::size_t kQuotedPathBytes = 512;    // file and directory names
 inline constexpr std::size_t kMessageLineBytes = 4096;  // a whole message line, the last guard
 
-// `text` as it may be shown on a terminal (README, "Robustness rules"): printable ASCII and
+// `text` as it may be shown on a terminal (docs/robustness.md): printable ASCII and
 // valid UTF-8 stay as they are; control characters (C0, DEL, C1), the Unicode line and paragraph
 // separators and the bidirectional controls are written as \n, \r, \t, \xHH (C0 and DEL) or
 // \uHHHH; each byte that is not part of valid UTF-8 (overlong, surrogate, beyond U+10FFFF,

@@ -33,8 +33,8 @@ class GlDebugMessenger {
 bool isDebugContext();
 
 // EGGSHADE_GL_DEBUG=1 (any value but empty and 0) asks for a KHR_debug context whose messages go
-// to stderr (README "Command line"). A GL error fails the command in every run, debug context or
-// not (glGetError at the end of each; README, "Robustness rules").
+// to stderr (docs/command-line.md). A GL error fails the command in every run, debug context or
+// not (glGetError at the end of each; docs/robustness.md).
 bool glDebugRequested();
 
 }  // namespace eggshade

@@ -2,7 +2,7 @@
 #pragma once
 
 // The browser build (Emscripten, WebGL 2) has no loader: its GL is Emscripten's GLES 3.0
-// binding. This is the renderer's only platform switch (README, "The browser").
+// binding. This is the renderer's only platform switch (docs/browser.md).
 #ifdef __EMSCRIPTEN__
 #include "gl/webgl2.hpp"
 #else

@@ -29,7 +29,7 @@ class MeshBuffers {
 // How many triangles a large draw should send between glFlush calls on the current context: 0
 // (one draw) on a GPU. On Mesa's software rasterisers a flush hands the triangles binned so far
 // to the rasteriser threads while the main thread goes on transforming and binning the rest, so
-// the two overlap instead of taking turns (README "Performance" has what that bought). Smaller
+// the two overlap instead of taking turns (docs/performance.md has what that bought). Smaller
 // chunks cost more per-scene overhead than they overlap.
 std::size_t trianglesPerFlush();
 

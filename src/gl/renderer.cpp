@@ -126,7 +126,7 @@ void Renderer::drawEgg(const FramePlan& plan, const ViewRegion& region, const Eg
                     : look.shading == Shading::Phong   ? Kind::Phong
                                                        : Kind::Flat;
   const bool lit = kind == Kind::Gouraud || kind == Kind::Phong || kind == Kind::Flat;
-  // A comparison side may have its own specular model (README "The comparison").
+  // A comparison side may have its own specular model (docs/viewer.md "The comparison").
   LightingInputs lighting = plan.lighting;
   lighting.specularModel = look.specular;
   const SurfaceProgram& p = program({kind, lit ? lightingVariant(lighting) : LightingVariant{}});

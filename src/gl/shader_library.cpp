@@ -73,7 +73,7 @@ std::string ShaderLibrary::read(const std::string& name) const {
   if (snapshot_) {
     const auto found = snapshot_->find(name);
     if (found == snapshot_->end()) {
-      // One line with the reason, as every error (README, "Robustness rules").
+      // One line with the reason, as every error (docs/robustness.md).
       std::string reason = std::strerror(ENOENT);
       if (missingReasons_)
         if (const auto known = missingReasons_->find(name); known != missingReasons_->end())
@@ -106,7 +106,7 @@ ShaderLibrary ShaderLibrary::snapshot() const {
   if (!std::filesystem::is_directory(*directory_, error))
     throw std::runtime_error(shown(*directory_) + ": cannot list the shader directory: " +
                              (error ? error.message() : "not a directory"));
-  // Only the files a program can use (README, "Robustness rules"): those with the name of an
+  // Only the files a program can use (docs/robustness.md): those with the name of an
   // embedded shader, and what they include, transitively. An editor's swap file, a build
   // product or a 2 GB video in DIR is never read.
   auto files = std::make_shared<std::map<std::string, std::string>>();

@@ -26,7 +26,7 @@ struct ResolvedSource {
 };
 
 // The GLSL a context compiles. The files under shaders/ are written once, as `#version 330 core`
-// bodies that are also valid GLSL ES 3.00; for WebGL 2 only their first line differs (README,
+// bodies that are also valid GLSL ES 3.00; for WebGL 2 only their first line differs (docs/browser.md,
 // "The browser").
 enum class GlslDialect {
   Core330,  // desktop OpenGL 3.3 core: the files as they are
@@ -35,8 +35,8 @@ enum class GlslDialect {
 
 class ShaderLibrary {
  public:
-  // Bounds on what a --shaders directory can make eggshade read and build (README, "Robustness
-  // rules"): every file is read whole before anything is compiled, so each is bounded.
+  // Bounds on what a --shaders directory can make eggshade read and build (docs/robustness.md):
+  // every file is read whole before anything is compiled, so each is bounded.
   static constexpr std::size_t kMaxShaderFileBytes = 256 * 1024;  // the embedded ones are < 8 KiB
   static constexpr std::size_t kMaxShaderFiles = 64;              // in one snapshot
   static constexpr std::size_t kMaxIncludes = 64;                 // inclusions in one resolve()

@@ -14,7 +14,7 @@
 #include <GLFW/glfw3.h>
 #ifdef __EMSCRIPTEN__
 // The browser build: Emscripten's GLFW (the 3.2 API) on the page's canvas, a WebGL 2 context
-// (README, "The browser").
+// (docs/browser.md).
 #include <emscripten.h>
 #endif
 
@@ -166,7 +166,7 @@ float GlfwWindow::contentScale() const {
 }
 
 #ifdef __EMSCRIPTEN__
-// The page's title is the page's own signal (`eggshade` once drawn, or the error line: README,
+// The page's title is the page's own signal (`eggshade` once drawn, or the error line: docs/browser.md,
 // "The browser"); the scene's name and unsaved mark are in the panel's Scene section.
 void GlfwWindow::setTitle(const std::string&) {}
 #else

@@ -2,7 +2,7 @@
 # Atomic output: an existing file survives a write that fails for lack of space (a small tmpfs)
 # or a process killed mid-write; the rename is all-or-nothing. Every output of eggshade (PNG,
 # OBJ, and the viewer's scene saves) goes through the same writer, writeFileAtomically().
-# Then what is at the path (README, "Robustness rules"): devices and FIFOs written in place,
+# Then what is at the path (docs/robustness.md): devices and FIFOs written in place,
 # never replaced; sockets and directories refused; links followed; mode and owner kept; hard
 # links and inputs never replaced; names up to NAME_MAX; and temporary files removed when
 # SIGINT, SIGTERM, SIGHUP or SIGXFSZ ends the write, the signal then ending the process.

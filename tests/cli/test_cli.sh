@@ -1,6 +1,6 @@
 #!/bin/bash
 # CLI test: every subcommand as a user or a script calls it, the exit codes and one-line errors
-# of README "Command line", and atomic output (no file left behind by a failed run, none damaged).
+# of docs/command-line.md, and atomic output (no file left behind by a failed run, none damaged).
 # Usage: test_cli.sh PATH/TO/eggshade
 set -u
 EGGSHADE=$1
@@ -71,7 +71,7 @@ for opt in --scene --width --height --shading --specular --subdivisions --sample
   [[ $out == *"$opt"* ]] && pass || fail "render --help lacks $opt"
 done
 
-# --help fits 80 columns: the program's and every subcommand's (README "Command line"), counted
+# --help fits 80 columns: the program's and every subcommand's (docs/command-line.md), counted
 # in characters (Python's len of the decoded text), not bytes; but the example scenes' line,
 # whose folder's path is as long as it is.
 for sub in "" view render bench probe mesh scene; do
@@ -179,7 +179,7 @@ expect_exit "render --terms specular" 0 "$EGGSHADE" render "${probe_opts[@]}" --
 [[ $(compare -metric AE "$work/spec.png" "$work/probe.png" null: 2>&1) -gt 1000 ]] && pass || fail "--terms specular changed nothing"
 expect_exit "--terms bogus" 2 "$EGGSHADE" render --terms bogus -o "$work/x.png"
 
-# --- every accepted value gives finite numbers (README, "Robustness rules"): a light touching the
+# --- every accepted value gives finite numbers (docs/robustness.md): a light touching the
 # bottom pole with only a 1e-12 quadratic term made the GPU's floats overflow (inf * 0 = NaN,
 # pixel 31 where 255 was expected); and colours and distances at the ranges' ends.
 cat >"$work/pole.json" <<'JSON'
@@ -218,7 +218,7 @@ expect_exit "render single phong half" 0 "$EGGSHADE" render --width 160 --height
 convert "$work/half-g.png" "$work/half-p.png" +append "$work/halves.png"
 [[ $(compare -metric AE -fuzz 0.5% "$work/side.png" "$work/halves.png" null: 2>&1) == 0 ]] && pass \
   || fail "render --layout side is not the two halves' single renders side by side"
-# A side with its own specular model (README "Command line"): phong/blinn beside phong/phong is the
+# A side with its own specular model (docs/command-line.md): phong/blinn beside phong/phong is the
 # single renders with --specular blinn and --specular phong side by side; probe names its vector.
 expect_exit "render --left phong/blinn --right phong/phong" 0 "$EGGSHADE" render "${cmp_opts[@]}" --layout side --left phong/blinn --right phong/phong -o "$work/side-specular.png"
 expect_exit "render single blinn half" 0 "$EGGSHADE" render --width 160 --height 200 --samples 1 --specular blinn -o "$work/half-b.png"
@@ -265,7 +265,7 @@ expect_exit "render --shaders broken" 1 "$EGGSHADE" render "${probe_opts[@]}" --
 [[ $err == *"lighting.glsl"* && $(printf '%s' "$err" | grep -c '') -ge 2 ]] && pass || fail "broken shader: no compiler log: $err"
 [[ ! -e $work/broken.png ]] && pass || fail "broken shader: output written"
 
-# --shaders DIR reads only the files programs use, each bounded (README, "Robustness rules").
+# --shaders DIR reads only the files programs use, each bounded (docs/robustness.md).
 cp -r "$SHADERS" "$work/bounded"
 truncate -s 300M "$work/bounded/video.mp4"        # unrelated, large (sparse: no disk used)
 printf 'swap' >"$work/bounded/.phong.frag.swp" && chmod 000 "$work/bounded/.phong.frag.swp"
@@ -321,7 +321,7 @@ expect_one_error_line "--output over a --shaders file" 'is the shader file .*pho
 cmp -s "$work/bounded/phong.frag" "$SHADERS/phong.frag" && pass || fail "--output over a --shaders file changed it"
 expect_no_leftovers "--shaders bounds" "$work" "$work/x.png"
 
-# A GL error fails the command in every run, not only under EGGSHADE_GL_DEBUG (README,
+# A GL error fails the command in every run, not only under EGGSHADE_GL_DEBUG (docs/robustness.md,
 # "Robustness rules"): u_globalAmbient declared a float makes the renderer's glUniform3fv fail.
 cp -r "$SHADERS" "$work/glerror-shaders"
 sed -i 's/^uniform vec3 u_globalAmbient;/uniform float u_globalAmbient;/' "$work/glerror-shaders/lighting.glsl"
@@ -450,7 +450,7 @@ for args in "scene" "--help" "--version" "render --help" "probe --width 64 --hei
   expect_one_error_line "$args with stdout closed" 'standard output: write failed: Bad file descriptor'
 done
 
-# --- integers are decimal only, and no option takes an empty value (README, "Robustness rules")
+# --- integers are decimal only, and no option takes an empty value (docs/robustness.md)
 expect_exit "--width 064" 0 "$EGGSHADE" render --width 064 --height 010 --samples 04 -o "$work/octal.png"
 [[ $(identify -format '%w %h' "$work/octal.png") == "64 10" ]] && pass || fail "--width 064 --height 010 is not 64x10: $(identify -format '%w %h' "$work/octal.png")"
 expect_exit "bench --frames 010" 0 "$EGGSHADE" bench --frames 010 --width 16 --height 16 --subdivisions 8
@@ -490,7 +490,7 @@ for args in "bench --frames" "probe --x" "probe --y" "mesh --subdivisions" "mesh
 done
 expect_no_leftovers "integer and empty-value errors" "$work" "$work/x.png"
 
-# --- user text in messages is escaped and bounded (README, "Robustness rules")
+# --- user text in messages is escaped and bounded (docs/robustness.md)
 expect_exit "escape sequence in a value" 2 "$EGGSHADE" render --shading $'\e]0;owned\a' -o "$work/x.png"
 expect_one_error_line_containing "escape sequence in a value" '\x1b]0;owned\x07'
 expect_exit "newline in a number" 2 "$EGGSHADE" render --width $'12\neggshade: error: forged' -o "$work/x.png"

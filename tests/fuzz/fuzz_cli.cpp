@@ -1,4 +1,4 @@
-// libFuzzer target for the command line's numbers (README, "Robustness rules"): any text is an
+// libFuzzer target for the command line's numbers (docs/robustness.md): any text is an
 // integer to parseDecimalInteger() exactly when it is an optional sign and ASCII digits within
 // long long, with the value a reference reader gives; and through parseCommandLine() a --width,
 // --height, --frames or --x value is accepted exactly when it is such an integer in range, with

@@ -1,6 +1,6 @@
 // libFuzzer target for the shader preprocessor (#include with #line bookkeeping) against an
 // in-memory directory: whatever the files say, resolve() either gives a source within the bounds
-// (README, "Robustness rules": at most 64 inclusions, 1 MiB) or throws a one-line, terminal-safe
+// (docs/robustness.md: at most 64 inclusions, 1 MiB) or throws a one-line, terminal-safe
 // message; it never hangs or grows without bound. Input: files as "=== NAME\n" then the text up
 // to the next "\n=== " (texts may hold any byte, NUL included); the first file is resolved.
 #include <cstdint>

@@ -76,7 +76,7 @@ TEST_F(Comparison, SideBySideIsTwoSingleImagesOfTheHalvesShadings) {
     }
 }
 
-// The documented scale (README "The viewer", difference view), written again here.
+// The documented scale (docs/viewer.md, difference view), written again here.
 std::array<int, 3> documentedHeat(int h) {
   const int stops[][4] = {{0, 0, 0, 0},       {51, 40, 0, 120},   {102, 170, 0, 140},
                           {153, 240, 40, 40}, {204, 255, 180, 0}, {255, 255, 255, 255}};

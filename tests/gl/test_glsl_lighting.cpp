@@ -102,7 +102,7 @@ TEST_F(GlslLighting, AgreesWithTheCppEquationOnRandomScenesAndPoints) {
   }
 }
 
-// The ranges' edges (README, "Robustness rules"): colours at 1e6, the weakest and the strongest
+// The ranges' edges (docs/robustness.md): colours at 1e6, the weakest and the strongest
 // attenuation a scene accepts, lights 1e6 away, and a light on the surface itself (at the bottom
 // pole, which is a sample). Every result is finite on both sides, and the two agree. The lights
 // lie on the axes at distances floats hold exactly, so that both sides light from the same

@@ -1,7 +1,7 @@
 // Every lesson's picture keeps its colours: under 1 % of the egg's pixels reach 255 in any channel
 // (a highlight or a diffuse patch clipped to white teaches nothing: lesson 6 used to clip 16 %).
 // Each lesson is started as the viewer starts it (its example scene, its view) and drawn headless
-// as the viewer frames it, at the window sizes the README's figures use.
+// as the viewer frames it, at the window sizes the docs' figures use.
 #include <cstdio>
 #include <string>
 

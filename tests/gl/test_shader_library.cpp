@@ -1,5 +1,5 @@
 // The shader preprocessor (#include with #line bookkeeping) on in-memory directories, and its
-// bounds: what a --shaders directory can make eggshade read and build (README, "Robustness rules").
+// bounds: what a --shaders directory can make eggshade read and build (docs/robustness.md).
 #include <gtest/gtest.h>
 
 #include <filesystem>

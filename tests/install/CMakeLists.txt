@@ -1,4 +1,4 @@
-# The installed program (README "Install"): where it finds its data, and the tree that
+# The installed program (docs/install.md): where it finds its data, and the tree that
 # `cmake --install` makes, checked file by file against the program's own --help.
 add_executable(data_paths_tests test_data_paths.cpp)
 target_link_libraries(data_paths_tests PRIVATE eggshade_app eggshade_warnings GTest::gtest_main)

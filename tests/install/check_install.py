@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The install tree (README "Install"): `cmake --install` into a temporary prefix, then checks.
+"""The install tree (docs/install.md): `cmake --install` into a temporary prefix, then checks.
 
 - the tree holds exactly the files it should, with the right modes, and the binary no RPATH;
 - the binary runs when the tree is moved elsewhere, from any directory, finds its example scenes
@@ -283,9 +283,20 @@ def png_info(path):
     return width, height, head[25]
 
 
-def readme_figures(source):
-    text = open(os.path.join(source, "README.md"), encoding="utf-8").read()
-    return sorted(set(p for p in re.findall(r"!\[[^\]]*\]\(([^)]+\.png)\)", text) if ":" not in p))
+def doc_pages(source):
+    """The manual's pages beside the front page (docs/*.md), as the install puts them."""
+    return sorted("docs/" + n for n in os.listdir(os.path.join(source, "docs")) if n.endswith(".md"))
+
+
+def doc_figures(source):
+    """The figures README.md and the manual's pages show, relative to the source tree."""
+    figures = set()
+    for page in ["README.md"] + doc_pages(source):
+        text = open(os.path.join(source, page), encoding="utf-8").read()
+        for p in re.findall(r"!\[[^\]]*\]\(([^)]+\.png)\)", text):
+            if ":" not in p:
+                figures.add(os.path.normpath(os.path.join(os.path.dirname(page), p)))
+    return sorted(figures)
 
 
 def expected_tree(source):
@@ -297,7 +308,7 @@ def expected_tree(source):
     for name in sorted(os.listdir(os.path.join(source, "assets/scenes"))):
         if name.endswith(".json"):
             files["share/eggshade/scenes/" + name] = 0o644
-    for name in ["README.md", "LICENSE", "copyright"] + readme_figures(source):
+    for name in ["README.md", "LICENSE", "copyright"] + doc_pages(source) + doc_figures(source):
         files["share/doc/eggshade/" + name] = 0o644
     return files
 

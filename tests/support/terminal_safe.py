@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""terminal_safe.py FILE: exit 0 when FILE is what eggshade may print to a terminal (README,
+"""terminal_safe.py FILE: exit 0 when FILE is what eggshade may print to a terminal (docs/robustness.md,
 "Robustness rules"): valid UTF-8, no control character but the final newline, no C1 control, no
 bidirectional control or line separator, at most 4 KiB. Otherwise an assertion says why.
 Used by tests/cli/test_cli.sh and tests/corpus/run_corpus.sh."""

@@ -1,4 +1,4 @@
-// Camera and light placement: the spherical convention of README "Conventions" and the pixel rays.
+// Camera and light placement: the spherical convention of docs/conventions.md and the pixel rays.
 #include <gtest/gtest.h>
 
 #include <glm/geometric.hpp>

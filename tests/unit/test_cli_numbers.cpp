@@ -1,4 +1,4 @@
-// Command-line integers: decimal only (README, "Robustness rules"), nothing CLI11 would guess.
+// Command-line integers: decimal only (docs/robustness.md), nothing CLI11 would guess.
 #include <gtest/gtest.h>
 
 #include <climits>

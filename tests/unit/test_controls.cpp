@@ -1,5 +1,5 @@
-// The controls table (src/app/controls.hpp) drives the keys, the menus, --help and the README: every
-// keyboard command is in a menu, the keys find their commands, and the README's table is the table.
+// The controls table (src/app/controls.hpp) drives the keys, the menus, --help and the docs: every
+// keyboard command is in a menu, the keys find their commands, and docs/viewer.md's table is the table.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -78,13 +78,13 @@ TEST(Controls, HelpFitsEightyColumns) {
   EXPECT_GE(lines, int(std::size(kControls)) - 8);
 }
 
-TEST(Controls, TheReadmesKeyTableIsTheTable) {
-  std::ifstream in(EGGSHADE_README);
-  ASSERT_TRUE(in) << EGGSHADE_README;
-  const std::string readme((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+TEST(Controls, TheKeyTableOfTheDocsIsTheTable) {
+  std::ifstream in(EGGSHADE_KEYS_PAGE);
+  ASSERT_TRUE(in) << EGGSHADE_KEYS_PAGE;
+  const std::string page((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const std::string table = controlsMarkdown();
-  EXPECT_NE(readme.find(table), std::string::npos)
-      << "README.md's key table differs from src/app/controls.hpp; it should read:\n"
+  EXPECT_NE(page.find(table), std::string::npos)
+      << EGGSHADE_KEYS_PAGE << "'s key table differs from src/app/controls.hpp; it should read:\n"
       << table;
 }
 

@@ -108,7 +108,7 @@ TEST(FramePlan, LayoutAndSideNamesRoundTrip) {
   EXPECT_EQ(sideOf(Shading::Flat), SideShading::Flat);
 }
 
-// A comparison side: a shading, optionally "/" and its own specular model (README "Command line").
+// A comparison side: a shading, optionally "/" and its own specular model (docs/command-line.md).
 TEST(FramePlan, ComparisonSidesNameAShadingAndOptionallyASpecularModel) {
   ComparisonSide side;
   ASSERT_TRUE(parseComparisonSide("phong/blinn", side));

@@ -73,7 +73,7 @@ TEST(Lighting, DisabledLightsContributeNothing) {
   EXPECT_NEAR(b.total.x, 0.01 + 0.2, 1e-12);
 }
 
-// Every value the scene reader accepts gives finite numbers (README, "Robustness rules"): the
+// Every value the scene reader accepts gives finite numbers (docs/robustness.md): the
 // largest colours, the weakest attenuation, the farthest light, and the degenerate geometry of a
 // light or the eye exactly at the point, or a light exactly opposite the eye.
 bool finite(const glm::dvec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }

@@ -155,7 +155,7 @@ Invocation invocationOf(std::vector<std::string> args) {
   return parsed.invocation.value_or(Invocation{});
 }
 
-// The viewer and the page open side by side; the headless commands draw one egg (README
+// The viewer and the page open side by side; the headless commands draw one egg (docs/command-line.md
 // "Command line").
 TEST(PageOptions, TheViewerAndThePageStartSideBySide) {
   EXPECT_EQ(parsePageAddress("", "").common.layout, Layout::Side);

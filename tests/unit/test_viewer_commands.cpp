@@ -527,7 +527,7 @@ TEST_F(FileBrowserTest, KeysAndChoices) {
 }
 
 TEST_F(ViewerCommandsTest, TheViewIsSavedAndUndoableButMarksNothingUnsaved) {
-  // README "What counts as unsaved": orbit, zoom, R and G/P/F are the view.
+  // docs/viewer.md "What counts as unsaved": orbit, zoom, R and G/P/F are the view.
   dragBy(MouseButton::Left, 80, 40);
   state.handle(ScrollEvent{0, 2, {}}, false, false);
   commit();

@@ -66,7 +66,7 @@ TEST_F(ViewerStateTest, LeftDragOrbitsTheCamera) {
   EXPECT_DOUBLE_EQ(state.scene.camera.distance, 25);
   EXPECT_EQ(state.scene.lights, defaultScene().lights);  // lights stay fixed in the world
   EXPECT_TRUE(pictureChanged());
-  // The view: saved with the scene, but no unsaved mark (README "What counts as unsaved").
+  // The view: saved with the scene, but no unsaved mark (docs/viewer.md "What counts as unsaved").
   EXPECT_FALSE(state.unsaved());
   EXPECT_EQ(state.windowTitle(), "eggshade - default scene");
 }
@@ -679,7 +679,7 @@ TEST_F(ViewerStateTest, OpeningABadFileKeepsTheSceneAndSaysWhy) {
 }
 
 TEST_F(ViewerStateTest, OpeningAFifoNeitherBlocksNorChangesTheScene) {
-  // open(2) of a FIFO blocks until a writer comes: the viewer's window would freeze (README,
+  // open(2) of a FIFO blocks until a writer comes: the viewer's window would freeze (docs/robustness.md,
   // "Robustness rules"). It is refused before it is opened.
   const std::string path = ::testing::TempDir() + "eggshade-open-fifo.json";
   std::remove(path.c_str());
@@ -756,7 +756,7 @@ TEST(TypedValues, AllZeroOrNegativeAttenuationIsRefused) {
 }
 
 TEST(TypedValues, ValuesThatWouldOverflowTheRenderersFloatsAreRefused) {
-  // The scene file's rules (README, "Robustness rules"), applied to what the panel types.
+  // The scene file's rules (docs/robustness.md), applied to what the panel types.
   Colour c{2e6, 0.5, 1e308};
   const auto colour = acceptColourEdit("material.diffuse", c, Colour(1, 1, 1));
   ASSERT_TRUE(colour);

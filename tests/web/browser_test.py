@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""The browser tests of eggshade's web page (README, "The browser"; tests/web/CMakeLists.txt).
+"""The browser tests of eggshade's web page (docs/browser.md; tests/web/CMakeLists.txt).
 
 Headless Chromium renders WebGL 2 on SwiftShader (software Vulkan under ANGLE); the tests drive it
 through the DevTools protocol: they serve the page on 127.0.0.1, wait for its title, read its
@@ -11,7 +11,7 @@ usage: browser_test.py CASE --site DIR --test-pages DIR --eggshade BIN --image-c
                        --chromium BIN --work DIR
 CASE is a test (ready, matches_render, keys, compare, panel, files, link, scene_hash, bad_values,
 glsl330, shaders), frame_time, a measurement (make bench-web), which asserts nothing, or figure,
-the README's picture of the page (docs/make-web-figure.sh).
+docs/browser.md's picture of the page (docs/make-web-figure.sh).
 """
 import argparse
 import base64
@@ -353,7 +353,7 @@ def case_ready(s):
     # The whole viewer: the panel with its sections, beside the egg.
     s.expect_ready('?width=1280&height=800')
     check(s.browser.evaluate('[canvas.width, canvas.height]') == [1280, 800], 'the canvas is not 1280x800')
-    # The page starts as the viewer does: Gouraud beside Phong (README "The browser").
+    # The page starts as the viewer does: Gouraud beside Phong (docs/browser.md).
     check(s.browser.stats()['layout'] == 'side', 'the page does not start side by side: %s' % s.browser.stats())
     check(s.browser.evaluate('document.getElementById("status").hidden'), 'the status line still shows')
     labels = {i['label'] for i in s.browser.items() if i['window'] == 'eggshade'}
@@ -490,7 +490,7 @@ def case_panel(s):
     s.browser.next_frames(3)
     check(s.browser.stats()['scene']['camera'] == before, 'a drag on the panel moved the camera')
     # The same with no frame between the move onto the panel, the press and the drag over the egg
-    # (README "Robustness rules", who owns a press): the last frame saw the pointer over the egg.
+    # (docs/robustness.md, who owns a press): the last frame saw the pointer over the egg.
     s.browser.mouse('mouseMoved', 800, 400)
     s.browser.next_frames(2)
     s.browser.mouse('mouseMoved', panel['x'] + 150, panel['y'] + 60)
@@ -549,8 +549,8 @@ def case_files(s):
           'the panel says %r, the command line %r' % (stats['notice'], expected))
     check(stats['scene_file'] == 'gold.json', 'the bad file replaced the scene: %s' % stats)
     # Save: the scene as a download, which the command line reads back as the same scene.
-    # G changes the view's shading (saved with the scene, no unsaved mark: README "What counts
-    # as unsaved"); sRGB is an edit of the scene, which marks it.
+    # G changes the view's shading (saved with the scene, no unsaved mark: docs/viewer.md
+    # "What counts as unsaved"); sRGB is an edit of the scene, which marks it.
     s.browser.press('g')
     wait_stats(s, 'key G', lambda st: st['scene']['shading'] == 'gouraud' and not st['unsaved'])
     s.browser.click_item('sRGB output')
@@ -753,7 +753,7 @@ def case_frame_time(s):
 
 
 def case_figure(s):
-    """Not a test: the README's picture of the page as it starts (docs/make-web-figure.sh copies it)."""
+    """Not a test: docs/browser.md's picture of the page as it starts (docs/make-web-figure.sh copies it)."""
     s.expect_ready('?width=1280&height=800')
     s.browser.screenshot(s.path('web-page.png'), 1280, 800)
 

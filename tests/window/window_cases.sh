@@ -14,7 +14,7 @@ WIDTH=1000 HEIGHT=700
 TIMEOUT=${EGGSHADE_WINDOW_TEST_TIMEOUT:-60}
 PID="" WID=""
 # Where things are: the viewer says where it drew the panel and the egg (EGGSHADE_LAYOUT_LOG,
-# README "Tests"), and read_layout turns that into the boxes the cases look at, all X Y W H in
+# docs/development.md "Tests"), and read_layout turns that into the boxes the cases look at, all X Y W H in
 # window coordinates: EGG (the egg and a margin), EGGBOX (the egg's own box), SCENE (the window
 # right of the panel), PANEL (inside the panel's frame).
 LAYOUT=$WORK/layout.json
@@ -277,7 +277,7 @@ wait_toast() {
 
 quit_viewer() {
   # With unsaved changes Ctrl+Q opens the unsaved-changes dialog, whose D quits without saving.
-  # (Esc never quits: README "Esc and quitting".)
+  # (Esc never quits: docs/viewer.md "Esc and quitting".)
   key ctrl+q
   local deadline=$((SECONDS + TIMEOUT))
   while kill -0 "$PID" 2>/dev/null; do
@@ -346,7 +346,7 @@ case_shading_keys() {
   local phong=$STABLE gouraud back flat
   key g
   gouraud=$(wait_changed "$phong" 0.003) || fail "G did not change the egg"
-  # The shading mode is the view: saved with the scene, no unsaved mark (README "What counts as unsaved").
+  # The shading mode is the view: saved with the scene, no unsaved mark (docs/viewer.md "What counts as unsaved").
   [ "$(xdotool getwindowname "$WID")" = "eggshade - default scene" ] || fail "G marked the scene unsaved"
   key p
   back=$(wait_changed "$gouraud" 0.003) || fail "P did not change the egg back"
@@ -428,7 +428,7 @@ case_screenshot_option() {
   start_viewer --layout single
   "$CHECK" same "$out" "$STABLE" 0 0 $WIDTH $HEIGHT 0.01 || fail "the --screenshot image differs from the window"
   quit_viewer
-  # More samples than the GL has: exit 1, one line, as `render --samples` (README "Command line").
+  # More samples than the GL has: exit 1, one line, as `render --samples` (docs/command-line.md).
   (cd "$WORK/cwd" && env XDG_CONFIG_HOME="$WORK/config" HOME="$WORK/home" \
      timeout $TIMEOUT "$EGGSHADE" view --samples 16 --frames 1 --screenshot "$WORK/shots/sixteen.png" 2>"$WORK/stderr")
   rc=$?
@@ -436,7 +436,7 @@ case_screenshot_option() {
   [ "$(wc -l <"$WORK/stderr")" -eq 1 ] && grep -q '^eggshade: error: --samples 16 is more than this GL supports' "$WORK/stderr" ||
     fail "view --samples 16: want one line naming --samples, got: $(cat "$WORK/stderr")"
   [ ! -e "$WORK/shots/sixteen.png" ] || fail "view --samples 16 wrote a screenshot"
-  # An unknown EGGSHADE_PRESENT (README "The viewer's frame"): exit 1, one line naming it.
+  # An unknown EGGSHADE_PRESENT (docs/viewer.md "The viewer's frame"): exit 1, one line naming it.
   (cd "$WORK/cwd" && env XDG_CONFIG_HOME="$WORK/config" HOME="$WORK/home" EGGSHADE_PRESENT=flip \
      timeout $TIMEOUT "$EGGSHADE" view --frames 1 --screenshot "$WORK/shots/flip.png" 2>"$WORK/stderr")
   rc=$?
@@ -451,7 +451,7 @@ case_screenshot_option() {
   [ $rc -eq 1 ] || fail "unwritable --screenshot exited with $rc, want 1"
   [ "$(wc -l <"$WORK/stderr")" -eq 1 ] && grep -q '^eggshade: error: .*/nonexistent-dir/x.png' "$WORK/stderr" ||
     fail "unwritable --screenshot: want one error line naming the file, got: $(cat "$WORK/stderr")"
-  # A GL error fails the session without EGGSHADE_GL_DEBUG too (README, "Robustness rules"):
+  # A GL error fails the session without EGGSHADE_GL_DEBUG too (docs/robustness.md):
   # a --shaders lighting.glsl whose u_globalAmbient is a float makes glUniform3fv fail.
   cp -r "$SHADERS_SRC" "$WORK/glerror-shaders"
   sed -i 's/^uniform vec3 u_globalAmbient;/uniform float u_globalAmbient;/' "$WORK/glerror-shaders/lighting.glsl"
@@ -798,7 +798,7 @@ PY
 }
 
 
-# --- viewer polish (README "The viewer"): Esc, the unsaved-changes dialog, files, undo, focus ---
+# --- viewer polish (docs/viewer.md): Esc, the unsaved-changes dialog, files, undo, focus ---
 
 case_escape_popups() {
   start_viewer --layout single
@@ -885,7 +885,7 @@ case_undo_orbit() {
   local first=$STABLE orbited undone redone
   drag 1 $(egg_point 0.5 0.4) $(egg_point 1.0 0.7)
   orbited=$(wait_changed "$first" 0.05) || fail "the orbit did not change the view"
-  # The view is an undo step but no unsaved mark (README "What counts as unsaved").
+  # The view is an undo step but no unsaved mark (docs/viewer.md "What counts as unsaved").
   [ "$(xdotool getwindowname "$WID")" = "eggshade - default scene" ] || fail "the orbit marked the scene unsaved"
   key ctrl+z
   wait_toast "undo: camera"

@@ -45,7 +45,7 @@ bool isBackground(const std::uint8_t* p) {
   return true;
 }
 
-// The difference view's colour scale as README "The viewer" documents it, written here again.
+// The difference view's colour scale as docs/viewer.md documents it, written here again.
 void documentedHeat(int h, std::uint8_t out[3]) {
   const int stops[][4] = {{0, 0, 0, 0},       {51, 40, 0, 120},   {102, 170, 0, 140},
                           {153, 240, 40, 40}, {204, 255, 180, 0}, {255, 255, 255, 255}};
@@ -175,8 +175,9 @@ int main(int argc, char** argv) {
         add(widgets.at(what.substr(2)));
       } else if (what.rfind("text:", 0) == 0) {  // a text on the canvas: text:Gouraud
         const auto& texts = j.at("canvas_texts");
-        const auto found = std::find_if(texts.begin(), texts.end(),
-                                        [&](const nlohmann::json& t) { return t.at("text") == what.substr(5); });
+        const auto found = std::find_if(texts.begin(), texts.end(), [&](const nlohmann::json& t) {
+          return t.at("text") == what.substr(5);
+        });
         if (found == texts.end()) return 1;
         add(found->at("rect"));
       } else if (what == "free") {

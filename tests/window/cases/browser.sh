@@ -116,7 +116,7 @@ case_browser_large_folder_idle() {
   open_browser
   local first
   first=$(wait_widget "browser.scene-00001.json") || exit 1
-  # The listing is capped (README, "Robustness rules"), and says so above the list.
+  # The listing is capped (docs/robustness.md), and says so above the list.
   wait_widget browser.omitted >/dev/null
   xdotool mousemove --window "$WID" 5 $((HEIGHT - 5))  # away from the dialog
   wait_cpu_quiet

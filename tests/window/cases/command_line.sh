@@ -1,4 +1,4 @@
-# Window cases: the command line as a person types it (README "Command line"): `eggshade FILE.json`,
+# Window cases: the command line as a person types it (docs/command-line.md): `eggshade FILE.json`,
 # and a scene file that cannot be opened shown in the window, not only on stderr.
 
 case_scene_argument() {

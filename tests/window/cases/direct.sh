@@ -1,4 +1,4 @@
-# Window cases of direct manipulation and overlays (README "The viewer"): who owns a press, a
+# Window cases of direct manipulation and overlays (docs/viewer.md): who owns a press, a
 # light's marker grabbed with the left button, the arrows for lights out of view, the Probe window
 # that does not move the egg. Sourced by window_cases.sh (its helpers).
 
@@ -24,7 +24,7 @@ wait_layout_changed() {
 
 # A drag with no pause at all between the move, the press, the steps and the release: xdotool's
 # events reach the viewer before it draws a frame, so the owner of the press can only come from
-# the press's own position (README "Robustness rules").
+# the press's own position (docs/robustness.md).
 quick_drag() {  # X0 Y0 X1 Y1
   xdotool mousemove --window "$WID" "$1" "$2" mousedown 1 \
     mousemove --window "$WID" $(((3 * $1 + $3) / 4)) $(((3 * $2 + $4) / 4)) \

@@ -1,5 +1,5 @@
 # Window cases: the user's scene and a lesson are different documents, and the view does not mark
-# the scene unsaved (README "Your scene and the lessons", "What counts as unsaved").
+# the scene unsaved (docs/viewer.md "Your scene and the lessons", "What counts as unsaved").
 
 # Waits until the window's title contains TEXT.
 wait_title_has() {

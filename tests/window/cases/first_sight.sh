@@ -1,4 +1,4 @@
-# Window cases: what a student sees at first sight (README "The viewer"): Gouraud beside Phong,
+# Window cases: what a student sees at first sight (docs/viewer.md): Gouraud beside Phong,
 # each egg labelled on the canvas; one egg labelled with its shading; the view's note for T and
 # solo; the hint that brings a hidden panel back.
 

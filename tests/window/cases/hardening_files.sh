@@ -1,4 +1,4 @@
-# Window tests: the viewer's own files (README "Robustness rules"): F12 where the name cannot be
+# Window tests: the viewer's own files (docs/robustness.md): F12 where the name cannot be
 # looked at, a damaged font, imgui.ini that is a FIFO or huge, names that are not UTF-8 in the
 # layout log, a missing HOME.
 

@@ -1,4 +1,4 @@
-# Window cases: Esc never quits, Ctrl+Q and File > Quit do (README "Esc and quitting").
+# Window cases: Esc never quits, Ctrl+Q and File > Quit do (docs/viewer.md "Esc and quitting").
 
 case_escape_never_quits() {
   start_viewer --layout single
