@@ -8,7 +8,7 @@
 - Every citation of a page in the tree's code and scripts names a page that exists and, where it
   quotes a section (`docs/robustness.md "Outputs"`, `README "Install"`), a heading of that page.
 - The counts the prose states (the lights, the subdivisions, the lessons, the difference gain, a
-  light's distance) are the code's constants: a constant changed without its page fails here.
+  light's distance, the scene corpus, the fuzz targets) are the code's constants: a constant changed without its page fails here.
 Exit 1 with one line per problem. EGGSHADE, when given, is asked for what only the program knows
 (`view --help`: the lessons).
 """
@@ -175,6 +175,9 @@ max_subdivisions = constant("src/core/egg.hpp", r"kMaxSubdivisions = (\d+);")
 max_gain = constant("src/core/frame_plan.hpp", r"kMaxDiffGain = (\d+)")
 min_gain = constant("src/core/frame_plan.hpp", r"kMinDiffGain = (\d+)")
 max_light_distance = constant("src/core/scene_rules.hpp", r"kLightDistance\{\s*0,\s*([0-9.e+]+),")
+corpus = str(len(os.listdir(os.path.join(SOURCE, "tests/corpus/scenes"))))
+fuzz_targets = constant("tools/check-deep", r"--target ((?:fuzz_\w+ ?)+)")
+fuzz_targets = str(len(fuzz_targets.split())) if fuzz_targets else None
 lessons = None
 if EGGSHADE:
     help_text = subprocess.run([EGGSHADE, "view", "--help"], capture_output=True, text=True).stdout
@@ -196,6 +199,8 @@ CLAIMS = [
     ("the difference's gain", r"times the gain \(×(\d+) to ×(\d+)\)", [min_gain, max_gain]),
     ("a light's distance", r"`lights\[i\]\.distance` \| > 0 and at most ([0-9.e+]+)", [max_light_distance]),
     ("a light's distance", r"a light at most ([0-9.e+]+) away", [max_light_distance]),
+    ("the scene corpus (tests/corpus/scenes)", r"(\d+) malformed or hostile scene files", [corpus]),
+    ("the fuzz targets (tools/check-deep)", r"runs (\w+) libFuzzer targets", [fuzz_targets]),
 ]
 if EGGSHADE:
     CLAIMS += [("the lessons", r"--lesson K \(1-(\d+)\)", [lessons]),
