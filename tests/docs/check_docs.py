@@ -5,6 +5,8 @@
   repository, an #anchor is a heading of the page it points to (GitHub's anchors), and the
   target is something the install puts beside the pages (a page, a figure, LICENSE), so that
   the installed documentation reads whole offline (cmake/Install.cmake).
+- Every file or folder of the repository that a page names in a code span (`src/core/egg.hpp`,
+  `src/platform/browser_page.*`) exists, so the pages follow a move.
 - Every citation of a page in the tree's code and scripts names a page that exists and, where it
   quotes a section (`docs/robustness.md "Outputs"`, `README "Install"`), a heading of that page.
 - The counts the prose states (the lights, the subdivisions, the lessons, the difference gain, a
@@ -114,6 +116,24 @@ for page in PAGES:
                     fail(f"{where}: {resolved} has no heading with the anchor #{anchor}")
         if re.search(r"\]\([^)]*$", line) and not LINK.search(line):
             fail(f"{page}:{number}: a link broken over two lines")
+
+# --- the repository's paths the pages name in code spans exist -------------------------------------
+TREE_PATH = re.compile(r"(?:src|tests|tools|cmake|bench|docs|assets|shaders|third_party)/[A-Za-z0-9_./*+-]*")
+for page in PAGES:
+    fenced = False
+    for number, line in enumerate(TEXTS[page].split("\n"), 1):
+        if line.lstrip().startswith("```"):
+            fenced = not fenced
+            continue
+        spans = re.findall(r"`([^`\n]+)`", line) if not fenced else []
+        for span in spans:
+            for word in span.split():
+                m = TREE_PATH.fullmatch(word.rstrip(".,:;)"))
+                if not m or "{" in word:
+                    continue
+                named = os.path.join(SOURCE, m.group(0))
+                if not glob.glob(named) and not glob.glob(named + ".*"):  # a module: its .hpp, .cpp
+                    fail(f"{page}:{number}: names {m.group(0)}, which is not in the tree")
 
 # --- citations of the pages in the tree ----------------------------------------------------------
 CITED = re.compile(r"\b(README(?:\.md)?|docs/[a-z0-9-]+\.md)\b(?:,)?(?: +\"([^\"\n]+)\")?")
