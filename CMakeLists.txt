@@ -47,7 +47,7 @@ add_subdirectory(src/app)
 
 # The executable: one file that glues the layers together.
 add_executable(eggshade src/main.cpp)
-target_link_libraries(eggshade PRIVATE eggshade_app eggshade_warnings)
+target_link_libraries(eggshade PRIVATE eggshade_app_commands eggshade_warnings)
 
 if(EGGSHADE_BUILD_TESTS)
   enable_testing()

@@ -1,5 +1,5 @@
 # eggshade: what this build is and where its installed data lie, read once at configure time and
-# written into one generated source (src/app/build_info.cpp.in), so that a new commit recompiles
+# written into one generated source (src/app/state/build_info.cpp.in), so that a new commit recompiles
 # one file. README "Install" describes the result (eggshade --version, the package's version).
 #
 # From a git clone: the commit (12 hex digits) and its date, and a package version
@@ -77,7 +77,7 @@ else()
 endif()
 
 # Where the data lie relative to the installed binary (bin/ -> share/eggshade), so that an
-# installed tree can be moved as a whole: src/app/data_paths.cpp looks there first.
+# installed tree can be moved as a whole: src/app/state/data_paths.cpp looks there first.
 file(RELATIVE_PATH EGGSHADE_DATA_DIR_FROM_BINARY "/prefix/${CMAKE_INSTALL_BINDIR}"
      "/prefix/${CMAKE_INSTALL_DATADIR}/eggshade")
 if(IS_ABSOLUTE "${CMAKE_INSTALL_BINDIR}" OR IS_ABSOLUTE "${CMAKE_INSTALL_DATADIR}")
@@ -90,6 +90,6 @@ endif()
 file(MAKE_DIRECTORY "${CMAKE_BINARY_DIR}/share/eggshade")
 file(CREATE_LINK "${PROJECT_SOURCE_DIR}/assets/scenes" "${CMAKE_BINARY_DIR}/share/eggshade/scenes" SYMBOLIC)
 
-# Compiled into eggshade_app (src/app/CMakeLists.txt), beside src/app/build_info.hpp.
+# Compiled into eggshade_app_state (src/app/state/CMakeLists.txt), beside src/app/state/build_info.hpp.
 set(EGGSHADE_BUILD_INFO_SOURCE "${CMAKE_BINARY_DIR}/generated/build_info.cpp")
-configure_file("${PROJECT_SOURCE_DIR}/src/app/build_info.cpp.in" "${EGGSHADE_BUILD_INFO_SOURCE}" @ONLY)
+configure_file("${PROJECT_SOURCE_DIR}/src/app/state/build_info.cpp.in" "${EGGSHADE_BUILD_INFO_SOURCE}" @ONLY)

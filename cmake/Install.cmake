@@ -7,7 +7,7 @@ include(GNUInstallDirs)
 # The program: self-contained, the shaders are embedded (cmake/EmbedShaders.cmake).
 install(TARGETS eggshade RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 
-# The example scenes, where src/app/data_paths.cpp looks for them beside the binary.
+# The example scenes, where src/app/state/data_paths.cpp looks for them beside the binary.
 install(DIRECTORY assets/scenes/ DESTINATION "${CMAKE_INSTALL_DATADIR}/eggshade/scenes"
         FILES_MATCHING PATTERN "*.json")
 

@@ -6,7 +6,7 @@ set(EGGSHADE_WEB_SITE ${CMAKE_BINARY_DIR}/.. CACHE PATH "Where the page's files 
 get_filename_component(EGGSHADE_WEB_SITE ${EGGSHADE_WEB_SITE} ABSOLUTE)
 
 include(${CMAKE_CURRENT_LIST_DIR}/EmbedShaders.cmake)
-include(${CMAKE_CURRENT_LIST_DIR}/BuildInfo.cmake)  # the version line of cli.cpp (app/build_info.hpp)
+include(${CMAKE_CURRENT_LIST_DIR}/BuildInfo.cmake)  # the version line of cli.cpp (app/state/build_info.hpp)
 
 # Debian's Emscripten quirks, for every compile and link even when `cmake --build` is run by
 # hand: its JS optimiser needs Debian's node modules (acorn) on NODE_PATH, and emcc must run
@@ -79,7 +79,7 @@ set(web_link_options
   -sEXPORTED_RUNTIME_METHODS=ccall  # for eggshade_frame_stats() and the other hooks of web_main.cpp
   -sMINIFY_HTML=0  # Debian's emcc fails in minify_html at -O1 and above
   --shell-file ${PROJECT_SOURCE_DIR}/src/platform/browser_shell.html
-  # The example scenes, where app/data_paths.cpp looks for them (XDG_DATA_DIRS's default).
+  # The example scenes, where app/state/data_paths.cpp looks for them (XDG_DATA_DIRS's default).
   "SHELL:--embed-file ${PROJECT_SOURCE_DIR}/assets/scenes@/usr/share/eggshade/scenes"
   # The panel's fonts (fonts-dejavu-core), where platform/imgui_platform.cpp looks without fontconfig.
   # SHELL: keeps each option with its file (CMake folds repeated options together otherwise).
@@ -90,12 +90,17 @@ set(web_link_options
 # builds them (src/app/CMakeLists.txt), the panel's Scene section for the browser instead of
 # panel_scene.cpp, the address's options; the GLFW window (Emscripten's GLFW), ImGui's platform
 # side and the page (platform/browser_page.cpp). Not the headless commands (EGL) nor the heap policy.
-set(web_app_sources canvas_words.cpp cli.cpp cli_numbers.cpp cli_text.cpp controls.cpp data_paths.cpp dropped_files.cpp error_curve.cpp errors.cpp
-    file_browser.cpp frame_timings.cpp layout_log.cpp lessons.cpp light_rigs.cpp messages.cpp messages_pl.cpp messages_pl_controls.cpp page_options.cpp
-    panel_comparison.cpp panel_damage.cpp panel_dialogs.cpp panel_files.cpp panel_lights.cpp panel_menu.cpp
-    panel_probe.cpp panel_scene_web.cpp panel_text.cpp panel_toasts.cpp panel_widgets.cpp probe_json.cpp
-    probe_tracker.cpp recent_files.cpp scene_decorations.cpp shader_watcher.cpp toasts.cpp typed_values.cpp undo_history.cpp viewer.cpp viewer_frame.cpp
-    viewer_commands.cpp viewer_config.cpp viewer_panel.cpp viewer_presets.cpp viewer_state.cpp)
+set(web_app_sources state/canvas_words.cpp cli/cli.cpp cli/cli_numbers.cpp cli/cli_text.cpp state/controls.cpp
+    state/data_paths.cpp state/dropped_files.cpp state/error_curve.cpp state/errors.cpp
+    state/file_browser.cpp loop/frame_timings.cpp state/layout_log.cpp state/lessons.cpp
+    state/light_rigs.cpp state/messages.cpp state/messages_pl.cpp state/messages_pl_controls.cpp
+    cli/page_options.cpp panel/panel_comparison.cpp panel/panel_damage.cpp panel/panel_dialogs.cpp
+    panel/panel_files.cpp panel/panel_lights.cpp panel/panel_menu.cpp panel/panel_probe.cpp
+    web/panel_scene_web.cpp panel/panel_text.cpp panel/panel_toasts.cpp panel/panel_widgets.cpp
+    cli/probe_json.cpp loop/probe_tracker.cpp state/recent_files.cpp panel/scene_decorations.cpp
+    state/shader_watcher.cpp state/toasts.cpp state/typed_values.cpp state/undo_history.cpp
+    loop/viewer.cpp loop/viewer_frame.cpp state/viewer_commands.cpp state/viewer_config.cpp
+    panel/viewer_panel.cpp state/viewer_presets.cpp state/viewer_state.cpp)
 list(TRANSFORM web_app_sources PREPEND ${PROJECT_SOURCE_DIR}/src/app/)
 add_library(eggshade_web_app STATIC ${web_app_sources} ${EGGSHADE_BUILD_INFO_SOURCE} ${PROJECT_SOURCE_DIR}/src/platform/glfw_window.cpp
             ${PROJECT_SOURCE_DIR}/src/platform/imgui_platform.cpp ${PROJECT_SOURCE_DIR}/src/platform/browser_page.cpp)
@@ -103,14 +108,14 @@ target_link_libraries(eggshade_web_app PUBLIC eggshade_web_core)
 
 # The page, and a page variant for the tests. Each is an executable named NAME.html in DIR.
 function(eggshade_web_page target name dir dialect_source)
-  add_executable(${target} ${PROJECT_SOURCE_DIR}/src/app/web_main.cpp ${dialect_source})
+  add_executable(${target} ${PROJECT_SOURCE_DIR}/src/app/web/web_main.cpp ${dialect_source})
   target_link_libraries(${target} PRIVATE eggshade_web_app)
   target_link_options(${target} PRIVATE ${web_link_options})
   set_target_properties(${target} PROPERTIES OUTPUT_NAME ${name} SUFFIX .html RUNTIME_OUTPUT_DIRECTORY ${dir}
                         LINK_DEPENDS ${PROJECT_SOURCE_DIR}/src/platform/browser_shell.html)
 endfunction()
 
-eggshade_web_page(eggshade_web index ${EGGSHADE_WEB_SITE} ${PROJECT_SOURCE_DIR}/src/app/web_page_dialect.cpp)
+eggshade_web_page(eggshade_web index ${EGGSHADE_WEB_SITE} ${PROJECT_SOURCE_DIR}/src/app/web/web_page_dialect.cpp)
 # The same page with the shaders left as desktop GLSL (#version 330 core): the browser tests
 # check that it fails with the compiler's message, i.e. that they would notice such a shader.
 eggshade_web_page(eggshade_web_glsl330 glsl330 ${CMAKE_BINARY_DIR}/test-pages

@@ -1,6 +1,6 @@
 // eggshade's entry point: parse the command line, run the chosen command.
-#include "app/cli.hpp"
-#include "app/commands.hpp"
+#include "app/cli/cli.hpp"
+#include "app/commands/commands.hpp"
 #include "core/standard_output.hpp"
 #include "platform/allocator_policy.hpp"
 

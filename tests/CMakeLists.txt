@@ -46,7 +46,7 @@ add_executable(image_tests
   gl/test_glsl_dialect.cpp
   gl/test_shader_library.cpp
 )
-target_link_libraries(image_tests PRIVATE eggshade_test_support eggshade_app eggshade_warnings GTest::gtest_main)
+target_link_libraries(image_tests PRIVATE eggshade_test_support eggshade_app_state eggshade_warnings GTest::gtest_main)
 target_compile_definitions(image_tests PRIVATE EGGSHADE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
 gtest_discover_tests(image_tests DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "EGGSHADE_TEST_FAILURES=${CMAKE_BINARY_DIR}/test-failures")
@@ -56,13 +56,13 @@ add_executable(soak_test gl/test_soak.cpp)
 target_link_libraries(soak_test PRIVATE eggshade_test_support eggshade_warnings GTest::gtest_main)
 gtest_discover_tests(soak_test DISCOVERY_TIMEOUT 60)
 
-# The command line's parsers: the browser page's address (src/app/page_options.cpp, with the
-# command line's parser), the decimal-only integers (src/app/cli_numbers.cpp), the message
-# table (src/app/messages.hpp), the controls table (src/app/controls.hpp), "did you mean" and the
-# help's wrapping (src/app/cli_text.cpp). CPU only.
+# The command line's parsers: the browser page's address (src/app/cli/page_options.cpp, with the
+# command line's parser), the decimal-only integers (src/app/cli/cli_numbers.cpp), the message
+# table (src/app/state/messages.hpp), the controls table (src/app/state/controls.hpp), "did you mean" and the
+# help's wrapping (src/app/cli/cli_text.cpp). CPU only.
 add_executable(page_options_tests unit/test_page_options.cpp unit/test_cli_numbers.cpp unit/test_messages.cpp
                                   unit/test_controls.cpp unit/test_cli_text.cpp)
-target_link_libraries(page_options_tests PRIVATE eggshade_app eggshade_warnings GTest::gtest_main)
+target_link_libraries(page_options_tests PRIVATE eggshade_app_cli eggshade_warnings GTest::gtest_main)
 target_compile_definitions(page_options_tests PRIVATE EGGSHADE_README="${PROJECT_SOURCE_DIR}/README.md")
 # The panel's code shows no literal words: every string goes through the message table.
 add_test(NAME panel_strings COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/support/panel_strings.py
@@ -81,12 +81,12 @@ add_test(NAME atomic_output COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/atomic/test_atom
 # The viewer's state logic without a window (CPU only), then the real window under Xvfb.
 add_executable(viewer_state_tests unit/test_viewer_state.cpp unit/test_viewer_commands.cpp unit/test_viewer_config.cpp
                unit/test_canvas_words.cpp unit/test_recent_files.cpp unit/test_dropped_files.cpp)
-target_link_libraries(viewer_state_tests PRIVATE eggshade_app eggshade_warnings GTest::gtest_main)
+target_link_libraries(viewer_state_tests PRIVATE eggshade_app_state eggshade_warnings GTest::gtest_main)
 gtest_discover_tests(viewer_state_tests DISCOVERY_TIMEOUT 60)
 if(EGGSHADE_HAVE_VIEWER)
   # The panel's damage works on Dear ImGui's draw lists (CPU only).
   add_executable(panel_damage_tests unit/test_panel_damage.cpp)
-  target_link_libraries(panel_damage_tests PRIVATE eggshade_app imgui_backends eggshade_warnings GTest::gtest_main)
+  target_link_libraries(panel_damage_tests PRIVATE eggshade_app_panel eggshade_warnings GTest::gtest_main)
   gtest_discover_tests(panel_damage_tests DISCOVERY_TIMEOUT 60)
   add_subdirectory(window)
 else()

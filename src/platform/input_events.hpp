@@ -46,7 +46,7 @@ struct CloseEvent {};
 // The window's contents were damaged (uncovered, say) and must be drawn again.
 struct RefreshEvent {};
 // Files dropped onto the window, in the order the system gives them: the drop's own text/uri-list
-// lines where the platform can read them (X11), else the paths GLFW decoded (app/dropped_files.hpp
+// lines where the platform can read them (X11), else the paths GLFW decoded (app/state/dropped_files.hpp
 // decides what may be opened).
 struct DropEvent {
   std::vector<std::string> paths;

@@ -13,11 +13,11 @@ foreach(target fuzz_scene fuzz_cli fuzz_shaders fuzz_font fuzz_recent)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
 endforeach()
 target_link_libraries(fuzz_scene PRIVATE eggshade_core)
-target_link_libraries(fuzz_cli PRIVATE eggshade_app)       # parseCommandLine, parseDecimalInteger
+target_link_libraries(fuzz_cli PRIVATE eggshade_app_cli)     # parseCommandLine, parseDecimalInteger
 target_link_libraries(fuzz_shaders PRIVATE eggshade_gl)    # ShaderLibrary and the embedded shaders
 target_link_libraries(fuzz_font PRIVATE eggshade_core stb::stb)  # trueTypeFontProblem, stb_truetype.h
-target_link_libraries(fuzz_recent PRIVATE eggshade_app)    # parseRecentFiles, formatRecentFiles
+target_link_libraries(fuzz_recent PRIVATE eggshade_app_state)  # parseRecentFiles, formatRecentFiles
 # The libraries the targets exercise are instrumented for coverage too.
-foreach(library eggshade_core eggshade_gl eggshade_app)
+foreach(library eggshade_core eggshade_gl eggshade_app_state eggshade_app_cli)
   target_compile_options(${library} PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
 endforeach()

@@ -16,8 +16,8 @@
 #include <string>
 #include <vector>
 
-#include "app/cli.hpp"
-#include "app/cli_numbers.hpp"
+#include "app/cli/cli.hpp"
+#include "app/cli/cli_numbers.hpp"
 
 namespace {
 

@@ -1,4 +1,4 @@
-// libFuzzer target for the recent-files list's reader (app/recent_files.hpp): any bytes parse to
+// libFuzzer target for the recent-files list's reader (app/state/recent_files.hpp): any bytes parse to
 // at most kMax names, each absolute, NUL-free and distinct, and writing them back and reading
 // that gives the same names (the list is stable under a save). Independently, the input split at
 // NUL bytes into names (each made absolute) must survive formatting and parsing unchanged: any
@@ -11,7 +11,7 @@
 #include <string_view>
 #include <vector>
 
-#include "app/recent_files.hpp"
+#include "app/state/recent_files.hpp"
 
 namespace {
 

@@ -7,7 +7,7 @@
 #include <array>
 #include <cstdlib>
 
-#include "app/error_curve.hpp"
+#include "app/state/error_curve.hpp"
 #include "core/difference.hpp"
 #include "gl/offscreen_target.hpp"
 #include "support/gl_test.hpp"
@@ -158,7 +158,12 @@ TEST_F(Comparison, TheReferenceIsConverged) {
 TEST_F(Comparison, ErrorAgainstNShowsPhongConvergingFaster) {
   ErrorCurve curve;
   curve.start(defaultScene(), kAllTerms, -1);
-  while (curve.running()) curve.step(renderer());
+  OffscreenTarget target(ErrorCurve::kWidth, ErrorCurve::kHeight, ErrorCurve::kSamples);
+  const ErrorCurve::DrawImage drawImage = [&](const FramePlan& plan, EggMeshCache& curveMeshes) {
+    renderer().draw(plan, curveMeshes, target.target());
+    return target.read();
+  };
+  while (curve.running()) curve.step(drawImage);
   const auto& points = curve.points();
   ASSERT_EQ(points.size(), std::size(ErrorCurve::kSubdivisions));
   for (const auto& p : points) {

@@ -5,8 +5,8 @@
 #include <cstdio>
 #include <string>
 
-#include "app/lessons.hpp"
-#include "app/viewer_state.hpp"
+#include "app/state/lessons.hpp"
+#include "app/state/viewer_state.hpp"
 #include "gl/offscreen_target.hpp"
 #include "support/gl_test.hpp"
 

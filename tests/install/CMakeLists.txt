@@ -1,7 +1,7 @@
 # The installed program (README "Install"): where it finds its data, and the tree that
 # `cmake --install` makes, checked file by file against the program's own --help.
 add_executable(data_paths_tests test_data_paths.cpp)
-target_link_libraries(data_paths_tests PRIVATE eggshade_app eggshade_warnings GTest::gtest_main)
+target_link_libraries(data_paths_tests PRIVATE eggshade_app_state eggshade_warnings GTest::gtest_main)
 target_compile_definitions(data_paths_tests PRIVATE EGGSHADE_BUILD_DIR="${CMAKE_BINARY_DIR}")
 gtest_discover_tests(data_paths_tests DISCOVERY_TIMEOUT 60)
 

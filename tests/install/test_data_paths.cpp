@@ -1,12 +1,12 @@
-// Where the example scenes are found (src/app/data_paths.hpp): beside an installed binary under
+// Where the example scenes are found (src/app/state/data_paths.hpp): beside an installed binary under
 // any prefix, in the build tree, through XDG_DATA_DIRS, in that order; and which files list.
 #include <gtest/gtest.h>
 
 #include <fstream>
 #include <string>
 
-#include "app/build_info.hpp"
-#include "app/data_paths.hpp"
+#include "app/state/build_info.hpp"
+#include "app/state/data_paths.hpp"
 
 namespace eggshade {
 namespace {

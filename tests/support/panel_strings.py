@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The interface's strings go through the message table (src/app/messages.hpp): fails when panel
+"""The interface's strings go through the message table (src/app/state/messages.hpp): fails when panel
 code hands Dear ImGui a literal with words in it (a label, a text, a tooltip) instead of tr("..."),
 and when a tr("...") anywhere in the app has no Polish entry (also those shown only on hover, which
 the window test's Polish run cannot reach). Usage: panel_strings.py SRC_APP_DIR"""
@@ -35,7 +35,7 @@ TRANSLATED = re.compile(r'\b(?:tr|trId|withShortcut)\("((?:[^"\\]|\\.)*)"\s*[,)]
 
 def polish_keys(root):
     """The English keys of the Polish table, as the C++ literals are written."""
-    text = ''.join(p.read_text(encoding='utf-8') for p in sorted(root.glob('messages_pl*.cpp')))
+    text = ''.join(p.read_text(encoding='utf-8') for p in sorted(root.glob('state/messages_pl*.cpp')))
     # Adjacent literals ("a " "b") are one string in C++.
     text = re.sub(r'"\s*\n\s*"', '', text)
     return set(re.findall(r'\{"((?:[^"\\]|\\.)*)",', text))
@@ -43,16 +43,16 @@ def polish_keys(root):
 
 def main():
     root = pathlib.Path(sys.argv[1])
-    files = sorted(root.glob('panel_*.cpp')) + [root / 'viewer_panel.cpp']
+    files = sorted(root.glob('*/panel_*.cpp')) + [root / 'panel' / 'viewer_panel.cpp']
     found = []
     for path in files:
         for number, line in enumerate(path.read_text(encoding='utf-8').splitlines(), 1):
             for match in LITERAL.finditer(line):
                 if shown(match.group(2)) and (match.group(1), match.group(2)) not in ALLOWED:
                     found.append('%s:%d: ImGui::%s("%s") shows a literal: write tr("...") and add its '
-                                 'Polish to src/app/messages_pl.cpp' % (path, number, match.group(1), match.group(2)))
+                                 'Polish to src/app/state/messages_pl.cpp' % (path, number, match.group(1), match.group(2)))
     keys = polish_keys(root)
-    for path in sorted(root.glob('*.cpp')):
+    for path in sorted(root.rglob('*.cpp')):
         for number, line in enumerate(path.read_text(encoding='utf-8').splitlines(), 1):
             for match in TRANSLATED.finditer(line):
                 english = match.group(1).split('##')[0]

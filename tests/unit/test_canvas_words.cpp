@@ -1,4 +1,4 @@
-// What the viewer writes on the canvas (app/canvas_words.hpp) and the lessons' words about it:
+// What the viewer writes on the canvas (app/state/canvas_words.hpp) and the lessons' words about it:
 // every view says what it shows, in English and in Polish, and no lesson names an egg by a side
 // that a stacked layout does not have.
 #include <gtest/gtest.h>
@@ -6,10 +6,10 @@
 #include <regex>
 #include <string>
 
-#include "app/canvas_words.hpp"
-#include "app/lessons.hpp"
-#include "app/messages.hpp"
-#include "app/viewer_state.hpp"
+#include "app/state/canvas_words.hpp"
+#include "app/state/lessons.hpp"
+#include "app/state/messages.hpp"
+#include "app/state/viewer_state.hpp"
 
 namespace eggshade {
 namespace {

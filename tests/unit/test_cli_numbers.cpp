@@ -3,7 +3,7 @@
 
 #include <climits>
 
-#include "app/cli_numbers.hpp"
+#include "app/cli/cli_numbers.hpp"
 
 namespace eggshade {
 namespace {

@@ -5,7 +5,7 @@
 #include <sstream>
 #include <string>
 
-#include "app/cli_text.hpp"
+#include "app/cli/cli_text.hpp"
 
 namespace eggshade {
 namespace {

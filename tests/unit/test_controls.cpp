@@ -1,4 +1,4 @@
-// The controls table (src/app/controls.hpp) drives the keys, the menus, --help and the README: every
+// The controls table (src/app/state/controls.hpp) drives the keys, the menus, --help and the README: every
 // keyboard command is in a menu, the keys find their commands, and the README's table is the table.
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 #include <string>
 
 #include "../support/key_events.hpp"
-#include "app/controls.hpp"
+#include "app/state/controls.hpp"
 
 namespace eggshade {
 namespace {
@@ -84,7 +84,7 @@ TEST(Controls, TheReadmesKeyTableIsTheTable) {
   const std::string readme((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const std::string table = controlsMarkdown();
   EXPECT_NE(readme.find(table), std::string::npos)
-      << "README.md's key table differs from src/app/controls.hpp; it should read:\n"
+      << "README.md's key table differs from src/app/state/controls.hpp; it should read:\n"
       << table;
 }
 

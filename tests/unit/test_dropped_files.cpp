@@ -1,12 +1,12 @@
-// What a dropped item may open (app/dropped_files.hpp): local file URIs and plain paths, decoded
+// What a dropped item may open (app/state/dropped_files.hpp): local file URIs and plain paths, decoded
 // strictly; other schemes, other hosts, relative names, %00 and malformed escapes refused.
 #include <gtest/gtest.h>
 
 #include <string>
 #include <variant>
 
-#include "app/dropped_files.hpp"
-#include "app/messages.hpp"
+#include "app/state/dropped_files.hpp"
+#include "app/state/messages.hpp"
 
 namespace eggshade {
 namespace {

@@ -1,4 +1,4 @@
-// The message table (src/app/messages.hpp): every Polish entry is usable (its format matches the
+// The message table (src/app/state/messages.hpp): every Polish entry is usable (its format matches the
 // English, its letters are in the panel's font), lookups, ImGui ids and Polish plural forms.
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "app/messages.hpp"
+#include "app/state/messages.hpp"
 
 namespace eggshade {
 namespace {

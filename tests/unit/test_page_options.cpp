@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "app/cli.hpp"
-#include "app/page_options.hpp"
+#include "app/cli/cli.hpp"
+#include "app/cli/page_options.hpp"
 #include "core/scene_json.hpp"
 
 namespace eggshade {

@@ -1,7 +1,7 @@
 // PanelDamage: the panel is redrawn where its triangles changed, and only there.
 #include <gtest/gtest.h>
 
-#include "app/panel_damage.hpp"
+#include "app/panel/panel_damage.hpp"
 
 namespace eggshade {
 namespace {

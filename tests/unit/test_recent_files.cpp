@@ -1,4 +1,4 @@
-// The recent-files list's format and update (app/recent_files.hpp): any file name round-trips, an
+// The recent-files list's format and update (app/state/recent_files.hpp): any file name round-trips, an
 // old list is still read, a damaged line is skipped, and two viewers saving in turn keep both files.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "app/recent_files.hpp"
+#include "app/state/recent_files.hpp"
 
 namespace eggshade {
 namespace {

@@ -13,11 +13,11 @@
 #include <string>
 
 #include "../support/key_events.hpp"
-#include "app/file_browser.hpp"
-#include "app/light_rigs.hpp"
-#include "app/toasts.hpp"
-#include "app/undo_history.hpp"
-#include "app/viewer_state.hpp"
+#include "app/state/file_browser.hpp"
+#include "app/state/light_rigs.hpp"
+#include "app/state/toasts.hpp"
+#include "app/state/undo_history.hpp"
+#include "app/state/viewer_state.hpp"
 #include "core/egg.hpp"
 #include "core/obj_export.hpp"
 #include "core/scene_json.hpp"

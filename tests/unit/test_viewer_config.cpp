@@ -1,4 +1,4 @@
-// The viewer's configuration directory (app/viewer_config.hpp): where it is, that it is made only
+// The viewer's configuration directory (app/state/viewer_config.hpp): where it is, that it is made only
 // to write (never a missing HOME, mode 0700), and imgui.ini through the input and output rules.
 #include <gtest/gtest.h>
 #include <sys/stat.h>
@@ -9,7 +9,7 @@
 #include <fstream>
 #include <string>
 
-#include "app/viewer_config.hpp"
+#include "app/state/viewer_config.hpp"
 
 namespace eggshade {
 namespace {

@@ -14,9 +14,9 @@
 #include <future>
 #include <string>
 
-#include "app/data_paths.hpp"
-#include "app/viewer_presets.hpp"
-#include "app/viewer_state.hpp"
+#include "app/state/data_paths.hpp"
+#include "app/state/viewer_presets.hpp"
+#include "app/state/viewer_state.hpp"
 #include "core/frame_plan.hpp"
 #include "core/scene_json.hpp"
 
@@ -596,7 +596,7 @@ TEST_F(ViewerStateTest, ASmallWindowFoldsThePanelToABarThatHOpens) {
 }
 
 TEST_F(ViewerStateTest, ALessonStartsFromItsExampleScene) {
-  // The example scenes as the viewer finds them (app/data_paths.hpp): here the build tree's.
+  // The example scenes as the viewer finds them (app/state/data_paths.hpp): here the build tree's.
   const std::filesystem::path file = exampleScenesDirectory() / "lost-highlight.json";
   ASSERT_TRUE(std::filesystem::is_regular_file(file)) << file;
   Scene expected = loadSceneFile(file.string());

@@ -64,7 +64,7 @@ case_polish_panel() {
   cp "$(capture polish)" "$WORK/polish.png"
   "$CHECK" json "$LAYOUT" /untranslated >/dev/null || fail "the layout log lists no untranslated strings"
   missing=$("$CHECK" json "$LAYOUT" /untranslated)
-  [ -z "$missing" ] || fail "shown in English in the Polish panel (no entry in src/app/messages_pl.cpp): $missing"
+  [ -z "$missing" ] || fail "shown in English in the Polish panel (no entry in src/app/state/messages_pl.cpp): $missing"
   # The menus' titles are Polish on screen: the File menu is "Plik", wider than "File" is not enough
   # to tell, so the layout's title box is compared with English's in a second run below.
   local polish_title english_title

@@ -1,0 +1,12 @@
+# eggshade_app_commands: the subcommands main.cpp runs, each returning the exit status: render,
+# bench, probe and mesh in a headless EGL context, view through the loop (or, in a build without
+# the viewer, a message saying what is missing).
+add_library(eggshade_app_commands STATIC commands.cpp)
+target_link_libraries(eggshade_app_commands PUBLIC eggshade_app_cli
+                      PRIVATE eggshade_gl eggshade_platform eggshade_warnings nlohmann_json::nlohmann_json)
+if(EGGSHADE_HAVE_VIEWER)
+  target_sources(eggshade_app_commands PRIVATE view_command.cpp)
+  target_link_libraries(eggshade_app_commands PRIVATE eggshade_app_loop)
+else()
+  target_sources(eggshade_app_commands PRIVATE view_unavailable.cpp)
+endif()

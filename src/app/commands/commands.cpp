@@ -1,0 +1,202 @@
+// Headless commands: a context, the renderer and an offscreen target, in that order of lifetime.
+#include "app/commands/commands.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <vector>
+
+#include "app/cli/probe_json.hpp"
+#include "app/state/errors.hpp"
+#include "core/atomic_file.hpp"
+#include "core/file_input.hpp"
+#include "core/frame_plan.hpp"
+#include "core/image.hpp"
+#include "core/json_text.hpp"
+#include "core/obj_export.hpp"
+#include "core/probe.hpp"
+#include "core/scene_json.hpp"
+#include "core/standard_output.hpp"
+#include "core/terminal_text.hpp"
+#include "gl/debug.hpp"
+#include "gl/offscreen_target.hpp"
+#include "gl/renderer.hpp"
+#include "platform/egl_context.hpp"
+
+namespace eggshade {
+namespace {
+
+constexpr int kDefaultSamples = 4;
+
+Scene loadScene(const CommonOptions& options) {
+  Scene scene = options.scenePath ? loadSceneFile(*options.scenePath) : defaultScene();
+  applyOverrides(options, scene);
+  return scene;
+}
+
+// Everything a headless command needs; members are destroyed in reverse order, so every GL
+// object goes before the context.
+class HeadlessSession {
+ public:
+  explicit HeadlessSession(const CommonOptions& options)
+      : options_(options), context_(HeadlessOptions{glDebugRequested(), false}) {
+    if (!loadGlFunctions(&HeadlessContext::getProcAddress))
+      throw std::runtime_error("the headless EGL context does not provide OpenGL 3.3 core");
+    messenger_.emplace(glDebugRequested());
+    const FramebufferLimits limits = queryFramebufferLimits();
+    const int samples = options.samples.value_or(std::min(kDefaultSamples, std::max(limits.maxSamples, 1)));
+    renderer_.emplace(options.shaderDirectory ? ShaderLibrary(*options.shaderDirectory) : ShaderLibrary());
+    target_.emplace(options.width, options.height, samples);
+  }
+
+  // The frame the command line asks for: the whole image, with --terms and the comparison's
+  // --layout, --left, --right and --diff-gain.
+  FramePlan plan(const Scene& scene) const {
+    FrameOptions frame;
+    frame.terms = options_.termMask;
+    frame.layout = options_.layout;
+    frame.left = options_.left;
+    frame.right = options_.right;
+    frame.diffGain = options_.diffGain;
+    return planFrame(scene, frame, options_.width, options_.height);
+  }
+  EggMeshCache& meshes() { return meshes_; }
+  void draw(const FramePlan& plan) { renderer_->draw(plan, meshes_, target_->target()); }
+  OffscreenTarget& target() { return *target_; }
+  // Throws when GL reported an error (glGetError, or KHR_debug where the driver has it), debug
+  // context or not: a command whose GL calls failed must not report success (README,
+  // "Robustness rules").
+  void checkGl(const char* where) {
+    messenger_->checkErrors(where);
+    const std::vector<std::string> errors = messenger_->takeErrors();
+    if (!errors.empty()) throw std::runtime_error("GL error: " + errors.front());
+  }
+
+ private:
+  const CommonOptions& options_;
+  HeadlessContext context_;
+  std::optional<GlDebugMessenger> messenger_;
+  EggMeshCache meshes_;
+  std::optional<Renderer> renderer_;
+  std::optional<OffscreenTarget> target_;
+};
+
+// Runs `body`, turning the user-facing failures into one error line and exit 1.
+template <typename F>
+int guarded(F body) {
+  try {
+    return body();
+  } catch (const std::exception& e) {
+    reportError(e.what());
+    return 1;
+  }
+}
+
+}  // namespace
+
+// An output never replaces one of the command's inputs (README, "Robustness rules"): the same
+// file by device and inode, as `cp` decides it, however the two are spelt (./, .., links).
+void refuseOutputOverInput(const std::string& output, const CommonOptions& options) {
+  if (options.scenePath && isSameFile(output, *options.scenePath))
+    throw std::runtime_error(
+        terminalSafe(output, kQuotedPathBytes) + ": is the scene file that --scene reads (" +
+        terminalSafe(*options.scenePath, kQuotedPathBytes) + "); an output never replaces an input");
+  if (!options.shaderDirectory) return;
+  // The files --shaders reads (those a snapshot takes), not every file that happens to be in DIR.
+  for (const std::string& name : ShaderLibrary(*options.shaderDirectory).snapshot().files()) {
+    const std::string input = *options.shaderDirectory + "/" + name;
+    if (isSameFile(output, input))
+      throw std::runtime_error(terminalSafe(output, kQuotedPathBytes) + ": is the shader file " +
+                               terminalSafe(input, kQuotedPathBytes) +
+                               " that --shaders reads; an output never replaces an input");
+  }
+}
+
+int runRender(const Invocation& inv) {
+  return guarded([&] {
+    refuseOutputOverInput(inv.output, inv.common);
+    const Scene scene = loadScene(inv.common);
+    HeadlessSession session(inv.common);
+    session.draw(session.plan(scene));
+    const Image image = session.target().read();
+    session.checkGl("render");
+    writePng(inv.output, image);
+    return 0;
+  });
+}
+
+int runBench(const Invocation& inv) {
+  return guarded([&] {
+    const Scene scene = loadScene(inv.common);
+    HeadlessSession session(inv.common);
+    const FramePlan plan = session.plan(scene);
+    // One untimed frame first: the mesh is made and uploaded (not a frame's cost), and llvmpipe
+    // compiles each program's code at its first draw, a one-off cost that would otherwise show
+    // as the p95.
+    session.draw(plan);
+    Renderer::finish();
+    std::vector<double> ms;
+    ms.reserve(static_cast<std::size_t>(inv.frames));
+    for (int k = 0; k < inv.frames; ++k) {
+      const auto start = std::chrono::steady_clock::now();
+      session.draw(plan);
+      Renderer::finish();  // a frame's time includes its completion, not only its submission
+      ms.push_back(
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    }
+    session.checkGl("bench");
+    std::vector<double> sorted = ms;
+    std::sort(sorted.begin(), sorted.end());
+    auto quantile = [&](double q) {
+      return sorted[std::min(sorted.size() - 1, static_cast<std::size_t>(q * (sorted.size() - 1) + 0.5))];
+    };
+    nlohmann::ordered_json out;
+    out["frames"] = inv.frames;
+    out["width"] = inv.common.width;
+    out["height"] = inv.common.height;
+    out["subdivisions"] = scene.subdivisions;
+    out["shading"] = toString(scene.shading);
+    out["triangles"] = session.meshes().get(plan.subdivisions).triangleCount();
+    out["ms_median"] = quantile(0.5);
+    out["ms_p95"] = quantile(0.95);
+    out["renderer"] = glRendererString();
+    writeStandardOutput(jsonText(out) + "\n");  // a failed write is an error (exit 1)
+    return 0;
+  });
+}
+
+int runProbe(const Invocation& inv) {
+  return guarded([&] {
+    const Scene scene = loadScene(inv.common);
+    HeadlessSession session(inv.common);
+    const FramePlan plan = session.plan(scene);
+    session.draw(plan);
+    const Image image = session.target().read();
+    session.checkGl("probe");
+    const std::uint8_t* px = image.pixel(inv.probeX, inv.probeY);
+    const auto probe = probePixel(plan, session.meshes(), inv.probeX, inv.probeY);
+    writeStandardOutput(probeJson(plan, inv.probeX, inv.probeY, probe, {px[0], px[1], px[2]}) + "\n");
+    return 0;
+  });
+}
+
+int runMesh(const Invocation& inv) {
+  return guarded([&] {
+    writeFileAtomically(inv.output, meshToObj(buildEggMesh(inv.meshSubdivisions)));
+    return 0;
+  });
+}
+
+int runPrintScene() {
+  return guarded([] {
+    writeStandardOutput(sceneToJson(defaultScene()));
+    return 0;
+  });
+}
+
+}  // namespace eggshade

@@ -1,0 +1,68 @@
+// Timers with a GL finish at each lap, and the statistics written as JSON.
+#include "app/loop/frame_timings.hpp"
+
+#include <algorithm>
+#include <nlohmann/json.hpp>
+
+#include "core/atomic_file.hpp"
+#include "core/json_text.hpp"
+#include "gl/renderer.hpp"
+
+namespace eggshade {
+namespace {
+
+// Median and 95th percentile of all but the first value.
+nlohmann::ordered_json summary(std::vector<double> values) {
+  if (values.size() > 1) values.erase(values.begin());
+  std::sort(values.begin(), values.end());
+  auto at = [&](double q) {
+    return values.empty() ? 0.0
+                          : values[std::min(values.size() - 1, std::size_t(q * (values.size() - 1) + 0.5))];
+  };
+  return {{"median_ms", at(0.5)}, {"p95_ms", at(0.95)}, {"frames", values.size()}};
+}
+
+}  // namespace
+
+void FrameTimings::begin() {
+  if (!enabled()) return;
+  Renderer::finish();  // nothing of the last frame is left to count against this one
+  frameStart_ = lapStart_ = Clock::now();
+}
+
+void FrameTimings::lap(const char* name) {
+  if (!enabled()) return;
+  Renderer::finish();
+  const Clock::time_point now = Clock::now();
+  if (!ms_.count(name)) order_.push_back(name);
+  auto& phase = ms_[name];
+  // A phase a frame skipped (the last frame's swap) counts as 0 there, so the columns line up.
+  phase.resize(total_.size(), 0.0);
+  phase.push_back(std::chrono::duration<double, std::milli>(now - lapStart_).count());
+  lapStart_ = now;
+}
+
+void FrameTimings::end() {
+  if (!enabled()) return;
+  total_.push_back(std::chrono::duration<double, std::milli>(Clock::now() - frameStart_).count());
+}
+
+void FrameTimings::write(const std::map<std::string, std::string>& facts) const {
+  if (!enabled()) return;
+  nlohmann::ordered_json out;
+  for (const auto& [key, value] : facts) out[key] = value;
+  out["frames_drawn"] = total_.size();
+  nlohmann::ordered_json phases = nlohmann::ordered_json::array();
+  for (const std::string& name : order_) {
+    std::vector<double> values = ms_.at(name);
+    values.resize(total_.size(), 0.0);
+    nlohmann::ordered_json phase = summary(values);
+    phase["name"] = name;
+    phases.push_back(phase);
+  }
+  out["phases"] = phases;
+  out["frame"] = summary(total_);
+  writeFileAtomically(path_, jsonText(out, 1) + "\n");
+}
+
+}  // namespace eggshade

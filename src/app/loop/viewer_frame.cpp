@@ -1,0 +1,425 @@
+// A frame of `eggshade view` (app/loop/viewer_loop.hpp): the scene drawn into its multisampled
+// offscreen target only when what it shows changed, resolved where it can have changed, copied to
+// the window, the decorations and the panel drawn over it; screenshots and the layout log.
+#include <imgui.h>
+
+#include <filesystem>
+#include <stdexcept>
+
+#include "app/loop/viewer_loop.hpp"
+#include "app/state/messages.hpp"
+
+namespace eggshade {
+namespace {
+
+namespace fs = std::filesystem;
+
+// eggshade-YYYYmmdd-HHMMSS.png in the working directory, with -2, -3… if taken. A name that
+// cannot be looked at (a symbolic link loop, an unsearchable directory) is an error of this save,
+// which the caller's toast reports: the viewer goes on (README, "Robustness rules").
+std::string screenshotName() {
+  const std::time_t now = std::time(nullptr);
+  std::tm local{};
+  localtime_r(&now, &local);
+  char stamp[32];
+  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", &local);
+  std::string name = std::string("eggshade-") + stamp + ".png";
+  std::error_code error;
+  for (int k = 2; fs::exists(name, error); ++k)
+    name = std::string("eggshade-") + stamp + "-" + std::to_string(k) + ".png";
+  if (error) throw std::runtime_error(name + ": cannot be looked at: " + error.message());
+  return name;
+}
+
+std::string absolute(const std::string& path) {
+  std::error_code error;
+  const fs::path p = fs::absolute(path, error);
+  return error ? path : p.string();
+}
+
+// What of the scene's image can change while its regions and background stay: the egg (its
+// bounding capsule, the normals' lines included), the light markers (a selected one's rim
+// included) and the probe's arrows, each a box of its own (a light far from the egg would make
+// their common box most of the window). Everything else is the background.
+std::vector<PixelRect> changingPixels(const FramePlan& plan, const std::optional<ProbeAnchor>& probe,
+                                      double markerPixels) {
+  std::vector<PixelRect> boxes;
+  const auto add = [&](const PixelRect& box) {
+    if (!box.empty()) boxes.push_back(box);
+  };
+  for (const ViewRegion& r : plan.regions) {
+    add(eggBox(r, Overlays::kNormalLength));
+    for (const LitLight& lit : plan.lighting.lights)
+      if (const double radius = markerWorldRadius(r, lit.position, markerPixels); radius > 0)
+        add(sphereBox(r, lit.position, Overlays::kMarkerRimScale * radius));
+    if (probe) add(sphereBox(r, probe->position, Overlays::kProbeArrowLength));
+  }
+  return boxes;
+}
+
+// Whether two plans' images differ only where changingPixels says: the same regions, layout and
+// background.
+bool sameBackground(const FramePlan& a, const FramePlan& b) {
+  if (a.width != b.width || a.height != b.height || a.background != b.background || a.layout != b.layout ||
+      a.regions.size() != b.regions.size())
+    return false;
+  for (std::size_t k = 0; k < a.regions.size(); ++k)
+    if (!(a.regions[k].scissor == b.regions[k].scissor) ||
+        !(a.regions[k].viewport == b.regions[k].viewport) ||
+        a.regions[k].difference != b.regions[k].difference)
+      return false;
+  return true;
+}
+
+// Where the first mouse press among `events` happened: ImGui is shown the pointer there.
+std::optional<ImVec2> firstPress(const std::vector<InputEvent>& events) {
+  for (const InputEvent& e : events)
+    if (const auto* press = std::get_if<MouseButtonEvent>(&e); press && press->pressed)
+      return ImVec2(static_cast<float>(press->x), static_cast<float>(press->y));
+  return std::nullopt;
+}
+
+}  // namespace
+
+double Viewer::markerPixels() const {
+  const Size fb = window_.framebufferSize(), win = window_.windowSize();
+  return kMarkerRadiusPoints * (win.width > 0 ? double(fb.width) / win.width : 1.0);
+}
+
+glm::dvec2 Viewer::planPixel(const FramePlan& plan, double x, double y) const {
+  const Size win = window_.windowSize();
+  return {win.width > 0 ? x * plan.width / win.width : x, win.height > 0 ? y * plan.height / win.height : y};
+}
+
+int Viewer::markerUnder(double x, double y) const {
+  if (!state_.view.lightMarkers || !sceneDrawn_) return -1;
+  const FramePlan& plan = sceneDrawn_->plan;  // the picture the user sees
+  const glm::dvec2 at = planPixel(plan, x, y);
+  return markerAt(plan, at.x, at.y, kMarkerGrabRadii * markerPixels());
+}
+
+std::optional<glm::dvec2> Viewer::grabbedLightAngles(int light, double x, double y) const {
+  if (!sceneDrawn_ || light < 0 || light >= int(state_.scene.lights.size())) return std::nullopt;
+  // Through the camera of the picture the user sees (a light drag leaves the camera alone).
+  const FramePlan& plan = sceneDrawn_->plan;
+  const glm::dvec2 at = planPixel(plan, x, y);
+  const ViewRegion* region = plan.regionAt(int(std::floor(at.x)), int(std::floor(at.y)));
+  if (!region) region = &plan.regions.front();
+  return lightAnglesUnder(*region, at.x, at.y, lightPosition(state_.scene.lights[std::size_t(light)]));
+}
+
+void Viewer::updateHoveredMarker(bool mouseCaptured, const ImVec2& pointer) {
+  // The light being dragged stays lit; otherwise the marker under the pointer, if the panel
+  // does not have it.
+  if (const int dragged = state_.draggedLight(); dragged >= 0)
+    hoveredMarker_ = dragged;
+  else
+    hoveredMarker_ = mouseCaptured || state_.dragging() ? -1 : markerUnder(pointer.x, pointer.y);
+}
+
+std::optional<ImVec2> Viewer::benchPointer() const {
+  // EGGSHADE_BENCH_PANEL_ONLY=1: the pointer moves between two of the panel's boxes each frame,
+  // so every frame has a hover to draw, and the scene's image is reused.
+  if (!panelOnlyFrames_) return std::nullopt;
+  const auto& widgets = panel_->widgets();
+  const auto box = widgets.find(drawn_ % 2 ? "light rig" : "value:egg.subdivisions");
+  if (box == widgets.end()) return std::nullopt;
+  const ScreenRect& r = box->second;
+  return ImVec2(static_cast<float>(r.x + r.width / 2), static_cast<float>(r.y + r.height / 2));
+}
+
+OffscreenTarget& Viewer::sceneTarget(const Size& fb) {
+  if (!scene_ || scene_->width() != fb.width || scene_->height() != fb.height) {
+    scene_.reset();  // its memory goes before the new one's is asked for
+    scene_ = std::make_unique<OffscreenTarget>(fb.width, fb.height, sceneSamples_);
+    sceneDrawn_.reset();
+  }
+  return *scene_;
+}
+
+void Viewer::drawScene(const FramePlan& plan, Damage& damage) {
+  OffscreenTarget& scene = *scene_;
+  const FrameTarget target = scene.target();
+  renderer_->draw(plan, meshes_, target);
+  // A combination first drawn after a --shaders edit that did not compile: shown like a reload's log.
+  if (std::string log = renderer_->takeFallbackLog(); !log.empty()) stats_.shaderLog = std::move(log);
+  const Size win = window_.windowSize();
+  probe_.update(state_, plan, meshes_, scene, win.width, win.height);
+  if (auto error = probe_.takeLogError()) {  // said in the panel and on stderr; the viewer goes on
+    reportWarning(*error);
+    state_.setNotice(*error);
+  }
+  timings_.lap("scene");
+  const ViewOptions& view = state_.view;
+  if (view.wireframe) overlays_->drawWireframe(plan, target, meshes_);
+  if (view.normals) overlays_->drawNormals(plan, target, meshes_);
+  if (view.lightMarkers)
+    overlays_->drawLightMarkers(plan, target, state_.selectedLight(), hoveredMarker_, markerPixels());
+  if (probe_.display().active)
+    overlays_->drawProbe(plan, target, glm::vec3(state_.probe()->position), probe_.arrows(plan));
+  timings_.lap("overlays");
+  // Only the pixels that can have changed are resolved: on a software rasteriser a whole
+  // multisampled frame's resolve costs as much as drawing the egg.
+  std::vector<PixelRect> changing = changingPixels(plan, state_.probe(), markerPixels());
+  if (sceneDrawn_ && sameBackground(sceneDrawn_->plan, plan)) {
+    // Where things are now and where they were: the old places show the background again.
+    Damage changed(plan.width, plan.height);
+    for (const PixelRect& r : changing) changed.add(r);
+    for (const PixelRect& r : resolvedLast_) changed.add(r);
+    // A frame drawn in parts takes these straight into the window (composite() copies the
+    // other rectangles from the resolved colour).
+    const bool straight = presentRegions_ && !damage.all();
+    for (const PixelRect& r : changed.rects()) {
+      if (straight) {
+        scene.resolveInto(0, r);
+        resolvedIntoWindow_.push_back(r);
+      } else {
+        scene.resolve(r);
+      }
+      damage.add(r);
+    }
+  } else {
+    scene.resolve();
+    damage.addAll();
+  }
+  resolvedLast_ = std::move(changing);
+  timings_.lap("resolve");
+}
+
+void Viewer::composite(const Damage& damage) {
+  const Size fb = window_.framebufferSize();
+  const FrameTarget window{0, fb.width, fb.height, 0};
+  if (damage.all()) {
+    scene_->blitResolvedTo(window.framebuffer);
+    timings_.lap("composite");
+    imguiRenderer_->draw(window);
+  } else {
+    // The rectangles do not overlap: each is the kept scene again and the panel's triangles
+    // scissored to it, which is what a whole frame would have there.
+    const std::vector<PixelRect> rects = damage.rects();
+    for (const PixelRect& r : rects)
+      if (std::none_of(resolvedIntoWindow_.begin(), resolvedIntoWindow_.end(),
+                       [&](const PixelRect& in) { return intersect(in, r) == r; }))
+        scene_->blitResolvedTo(window.framebuffer, r);
+    timings_.lap("composite");
+    for (const PixelRect& r : rects)
+      if (panelDamage_.touches(r)) imguiRenderer_->draw(window, &r);
+  }
+  timings_.lap("panel (ImGui)");
+  resolvedIntoWindow_.clear();
+}
+
+void Viewer::checkDamage(const Damage& damage) {
+  if (!damageCheck_.enabled || damage.all() || damageCheck_.failure) return;
+  // The window as this frame left it, then the same frame drawn whole over it (in the same
+  // framebuffer: another target's format may round a blend differently).
+  const Size fb = window_.framebufferSize();
+  const FrameTarget window{0, fb.width, fb.height, 0};
+  const Image shown = readFramebuffer(window);
+  scene_->blitResolvedTo(window.framebuffer);
+  imguiRenderer_->draw(window);
+  const Image whole = readFramebuffer(window);
+  for (int y = 0; y < fb.height; ++y)
+    for (int x = 0; x < fb.width; ++x) {
+      const std::size_t k = 4 * (static_cast<std::size_t>(y) * fb.width + x);
+      for (int c = 0; c < 3; ++c)
+        if (whole.rgba[k + c] != shown.rgba[k + c]) {
+          damageCheck_.failure = "frame " + std::to_string(drawn_ + 1) + ": the window's pixel (" +
+                                 std::to_string(x) + ", " + std::to_string(y) +
+                                 ") differs from the whole frame's";
+          reportError(*damageCheck_.failure);
+          return;
+        }
+    }
+}
+
+void Viewer::present(const Damage& damage, bool newSize) {
+  // Regions are copied in the size this frame was drawn at, which the driver's back buffer has
+  // only while the window keeps it: a frame at a new size, or one during which the window's size
+  // changed again, is swapped instead (the driver then takes the size again).
+  const Size now = window_.framebufferSize();
+  const bool sizeKept = now.width == windowDrawn_.width && now.height == windowDrawn_.height;
+  swappedLast_ = !presentRegions_ || newSize || !sizeKept;
+  if (swappedLast_) {
+    window_.swapBuffers();
+  } else if (showAll_) {
+    window_.presentRegions({PixelRect{0, 0, now.width, now.height}}, now.height);
+  } else if (!damage.empty()) {
+    window_.presentRegions(damage.rects(), now.height);
+  }
+  showAll_ = false;
+  timings_.lap("swap");
+}
+
+void Viewer::writeLayout(const FramePlan& plan, const Size& window,
+                         const std::vector<CanvasText>& canvasTexts) {
+  if (layoutLogPath_.empty()) return;
+  ScreenLayout layout = screenLayout(plan, window.width, window.height);
+  layout.canvasTexts = canvasTexts;
+  layout.panel = panel_->panelRect();
+  layout.probeWindow = panel_->probeWindowRect();
+  layout.dialog = panel_->dialogRect();
+  layout.widgets = panel_->widgets();
+  layout.untranslated = untranslated();
+  for (const Toasts::Toast& t : state_.toasts.shown()) layout.toasts.push_back(t.text);
+  layout.overflow = panel_->overflow();
+  layout.uiScale = imguiPlatform_->userScale();
+  // The scene area: what the regions' viewports cover together.
+  int x0 = plan.width, y0 = plan.height, x1 = 0, y1 = 0;
+  for (const ViewRegion& r : plan.regions) {
+    x0 = std::min(x0, r.viewport.x), y0 = std::min(y0, r.viewport.y);
+    x1 = std::max(x1, r.viewport.x + r.viewport.width), y1 = std::max(y1, r.viewport.y + r.viewport.height);
+  }
+  if (x1 > x0 && y1 > y0) {
+    const double sx = double(window.width) / plan.width, sy = double(window.height) / plan.height;
+    layout.sceneArea = ScreenRect{x0 * sx, y0 * sy, (x1 - x0) * sx, (y1 - y0) * sy};
+  }
+  layout.difference = stats_.difference;
+  layout.lights = state_.scene.lights;
+  if (state_.view.lightMarkers) {
+    const double sx = double(window.width) / plan.width, sy = double(window.height) / plan.height;
+    for (const MarkerSpot& m : markerSpots(plan))
+      layout.markers.push_back({m.light, m.centre.x * sx, m.centre.y * sy});
+    for (const LightArrow& a : lightArrows(plan, 0))
+      layout.arrows.push_back(
+          {plan.lighting.lights[a.lit].sceneIndex, a.tip.x * sx, a.tip.y * sy, a.direction.x, a.direction.y});
+  }
+  std::string json = layoutJson(layout);
+  if (json == lastLayout_) return;
+  try {
+    writeFileAtomically(layoutLogPath_, json + "\n");
+    lastLayout_ = std::move(json);
+  } catch (const std::exception& e) {
+    const std::string message = std::string("EGGSHADE_LAYOUT_LOG: ") + e.what() + "; the layout log is off";
+    reportWarning(message);
+    state_.setNotice(message);
+    layoutLogPath_.clear();
+  }
+}
+
+void Viewer::saveScreenshot(const FrameTarget& target, const std::string& chosenPath, bool fromCommandLine) {
+  try {
+    const std::string path = chosenPath.empty() ? screenshotName() : chosenPath;
+    if (fromCommandLine) {
+      // The last frame of --frames K: the PNG is encoded and written while the window and the GL
+      // context are torn down (runView waits for it and reports its error).
+      commandLineScreenshot_ = std::async(std::launch::async, [image = readFramebuffer(target), path] {
+        writePng(path, image);  // atomic: a failed write leaves no file
+      });
+      return;
+    }
+    writePng(path, readFramebuffer(target));  // atomic: a failed write leaves no file
+    const std::string saved = std::string(tr("screenshot saved:")) + " " + handOverUserFile(absolute(path));
+    panel_->setScreenshotResult(saved, false);
+    state_.toasts.post(saved, ToastKind::Success);
+  } catch (const std::exception& e) {
+    if (fromCommandLine) {
+      screenshotError_ = e.what();
+    } else {
+      panel_->setScreenshotResult(e.what(), true);
+      state_.toasts.post(e.what(), ToastKind::Error);
+    }
+  }
+}
+
+void Viewer::frame(bool fixedRun, bool lastFixedFrame, double seconds) {
+  const auto start = Clock::now();
+  timings_.begin();
+  const Size fb = window_.framebufferSize(), win = window_.windowSize();
+  // The input first: a press waiting in it is shown to ImGui where it happened, not where the
+  // pointer has moved since (README "Robustness rules": who owns a press).
+  const std::vector<InputEvent> events = window_.takeEvents();
+  imguiRenderer_->newFrame();
+  imguiPlatform_->newFrame(benchPointer() ? benchPointer() : firstPress(events));
+  // Decided now, after NewFrame: ImGui has seen this frame's presses and pointer position.
+  const ImGuiIO& io = ImGui::GetIO();
+  const bool mouseCaptured = io.WantCaptureMouse;
+  state_.setWindowSize(win.width, win.height);
+  // Esc and the keys go to the innermost popup first; a press on a light's marker (in the last
+  // frame's picture) grabs that light.
+  state_.setMarkerPlacer([this](int light, double x, double y) { return grabbedLightAngles(light, x, y); });
+  panel_->handleInput(state_, events, [&](double x, double y) { return markerUnder(x, y); });
+  updateHoveredMarker(mouseCaptured, io.MousePos);
+  if (auto request = state_.takeProbeRequest()) probe_.pick(*request);
+  state_.animate(seconds);
+  if (!mouseCaptured &&
+      (state_.overDivider(io.MousePos.x) || (state_.dragging() && state_.overDivider(state_.dividerX()))))
+    ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeEW);
+  else if (!mouseCaptured && hoveredMarker_ >= 0)
+    ImGui::SetMouseCursor(ImGuiMouseCursor_Hand);  // a marker can be grabbed
+  panel_->build(state_, stats_, probe_.display());
+  placeSceneArea(win, io.MousePos);
+  // Opened or saved: that file first in the list on disk, merged with another viewer's additions.
+  if (panel_->takeRecentChanged() && !state_.recentFiles().empty())
+    state_.setRecentFiles(config_.rememberRecentFile(state_.recentFiles().front(), state_.recentFiles()));
+  // A finished change (not a drag still under way, not a widget still held) is one undo step.
+  state_.commitChange(ImGui::IsAnyItemActive(), now());
+  const FramePlan plan = this->plan();
+  lastDrawn_ = picture(plan);  // what this frame shows; the probe's numbers below may add to it
+  timings_.lap("input and panel");
+
+  // The scene is drawn again only when what it shows changed (always in `--frames K`, which
+  // measures the frame of an orbit); otherwise its kept image is shown again.
+  sceneTarget(fb);
+  const ScenePicture scene{plan,
+                           state_.view.wireframe,
+                           state_.view.normals,
+                           state_.view.lightMarkers,
+                           state_.selectedLight(),
+                           hoveredMarker_,
+                           state_.probe(),
+                           shaderGeneration_};
+  const bool drawn =
+      (fixedRun && !panelOnlyFrames_) || !sceneDrawn_ || !(*sceneDrawn_ == scene) || probe_.pending();
+  // What of the window this frame changes: all of it when it is swapped, at a new size, at the
+  // first frame and after any swap (a swapped back buffer's pixels are undefined).
+  Damage damage(fb.width, fb.height);
+  const bool newSize = windowDrawn_.width != fb.width || windowDrawn_.height != fb.height;
+  if (!presentRegions_ || newSize || swappedLast_) damage.addAll();
+  // Mesa's X11 drivers take the window's new size at a swap (a sub-buffer copy keeps the old
+  // one): one swap of the last frame before this one is drawn at the new size.
+  if (presentRegions_ && newSize && windowDrawn_.width > 0) window_.swapBuffers();
+  windowDrawn_ = fb;
+  for (const InputEvent& e : events)
+    if (std::holds_alternative<RefreshEvent>(e)) showAll_ = true;
+  if (drawn) {
+    drawScene(plan, damage);
+    stats_.difference = renderer_->differenceStats();
+    sceneDrawn_ = scene;
+    sceneDrawn_->probe = state_.probe();  // a pick in this frame is part of what was drawn
+  }
+  const std::vector<CanvasText> canvasTexts =
+      drawSceneDecorations(plan, state_, win.width, win.height, imguiPlatform_->uiScale(), stats_.difference);
+  ImDrawData& panel = imguiRenderer_->endFrame();
+  if (presentRegions_) panelDamage_.compare(panel, damage);
+  composite(damage);
+  checkDamage(damage);
+  const FrameTarget window{0, fb.width, fb.height, 0};
+  if (state_.takeScreenshotRequest()) saveScreenshot(window, "", false);
+  if (fixedRun && lastFixedFrame && inv_.screenshot) saveScreenshot(window, *inv_.screenshot, true);
+  const std::string title = state_.windowTitle();
+  if (title != title_) window_.setTitle(title_ = title);
+  writeLayout(plan, win, canvasTexts);
+  keepImGuiLayout(false);
+  checkGl("the viewer's frame");
+  // The last frame of `--frames K` is not presented: the window closes right after it, so
+  // nobody could see it. The screenshot has its pixels.
+  if (!(fixedRun && lastFixedFrame)) present(damage, newSize);
+  timings_.end();
+  stats_.frameMs = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+  stats_.triangles = meshes_.get(plan.subdivisions).triangleCount();
+  stats_.framebufferWidth = fb.width;
+  stats_.framebufferHeight = fb.height;
+  settle_ = !events.empty() ? kSettleFrames : std::max(0, settle_ - 1);
+  // The error-against-N measurement: one image between frames, in the GL the frame used. Its
+  // target lives while a measurement runs: the images' memory is not kept between measurements.
+  errorCurve_.step([this](const FramePlan& curvePlan, EggMeshCache& curveMeshes) {
+    if (!errorCurveTarget_)
+      errorCurveTarget_.emplace(ErrorCurve::kWidth, ErrorCurve::kHeight, ErrorCurve::kSamples);
+    renderer_->draw(curvePlan, curveMeshes, errorCurveTarget_->target());
+    return errorCurveTarget_->read();
+  });
+  if (!errorCurve_.running()) errorCurveTarget_.reset();
+}
+
+}  // namespace eggshade

@@ -1,0 +1,223 @@
+// The viewer's frame loop as one class, split over two files (README "Layout"): viewer.cpp owns
+// its construction, the loop and the session the browser steps; viewer_frame.cpp draws a frame
+// (the scene into its offscreen target, the composite, the panel, screenshots, the layout log).
+// Internal to the viewer: only its two files and `eggshade view` (app/commands/view_command.cpp) include it.
+#pragma once
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <ctime>
+#include <filesystem>
+#include <future>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/loop/frame_timings.hpp"
+#include "app/loop/probe_tracker.hpp"
+#include "app/loop/viewer_session.hpp"
+#include "app/panel/panel_damage.hpp"
+#include "app/panel/scene_decorations.hpp"
+#include "app/panel/viewer_panel.hpp"
+#include "app/state/error_curve.hpp"
+#include "app/state/errors.hpp"
+#include "app/state/layout_log.hpp"
+#include "app/state/shader_watcher.hpp"
+#include "app/state/viewer_config.hpp"
+#include "app/state/viewer_state.hpp"
+#include "core/atomic_file.hpp"
+#include "core/damage.hpp"
+#include "core/frame_plan.hpp"
+#include "core/image.hpp"
+#include "core/light_markers.hpp"
+#include "core/scene_json.hpp"
+#include "core/terminal_text.hpp"
+#include "gl/debug.hpp"
+#include "gl/framebuffer_read.hpp"
+#include "gl/imgui_renderer.hpp"
+#include "gl/offscreen_target.hpp"
+#include "gl/overlays.hpp"
+#include "gl/renderer.hpp"
+#include "platform/glfw_window.hpp"
+#include "platform/imgui_platform.hpp"
+#include "platform/user_files.hpp"
+
+namespace eggshade {
+
+using Clock = std::chrono::steady_clock;
+
+// ImGui updates hover and active highlights from the state of the previous frame, so after an
+// input the panel is drawn a couple more times before the loop sleeps again.
+constexpr int kSettleFrames = 2;
+
+// What the scene's image depends on: when only the panel changes (a hover, a section opened,
+// typing), the frame shows the kept image again instead of drawing the scene.
+struct ScenePicture {
+  FramePlan plan;
+  bool wireframe, normals, lightMarkers;
+  int selected;
+  int hoveredMarker;  // the light whose marker is highlighted (under the pointer, or dragged)
+  std::optional<ProbeAnchor> probe;
+  int shaderGeneration;
+  bool operator==(const ScenePicture& o) const {
+    return plan == o.plan && wireframe == o.wireframe && normals == o.normals &&
+           lightMarkers == o.lightMarkers && selected == o.selected && hoveredMarker == o.hoveredMarker &&
+           probe == o.probe && shaderGeneration == o.shaderGeneration;
+  }
+};
+
+// Everything a frame's pixels depend on: the loop draws when this differs from the last frame's.
+struct Picture {
+  ViewerState::Snapshot state;
+  FramePlan plan;
+  Size window;
+  int shaderGeneration = 0;
+  std::string probe, shaderLog, fileMessage;
+  std::optional<DifferenceStats> difference;
+  std::size_t errorPoints = 0;
+  bool operator==(const Picture& o) const {
+    return state == o.state && plan == o.plan && window.width == o.window.width &&
+           window.height == o.window.height && shaderGeneration == o.shaderGeneration && probe == o.probe &&
+           shaderLog == o.shaderLog && fileMessage == o.fileMessage && difference == o.difference &&
+           errorPoints == o.errorPoints;
+  }
+  bool operator!=(const Picture& o) const { return !(*this == o); }
+};
+
+// Members are destroyed in reverse order: the panel's backends and every GL object go before
+// the window, which owns the context.
+class Viewer {
+ public:
+  // `dialect`: the GLSL of the window's context (the browser's is GLSL ES 3.00).
+  Viewer(const Invocation& inv, Scene scene, GlslDialect dialect = GlslDialect::Core330);
+  int run();
+  // run() in parts, for a loop the viewer does not own (the browser's: app/loop/viewer_session.hpp).
+  // Two frames of the panel that are never shown (ImGui sizes new windows in their first frame).
+  void prepare();
+  // How the loop waits before the next step.
+  ViewerSession::Wait nextWait() const;
+  // One turn of the loop after its wait: input, shader reloads, and a frame when the picture
+  // changed (always with `drawAnyway`). False when the viewer is done: --frames K drawn, or quit.
+  bool step(bool drawAnyway = false);
+  // The exit status once the loop is over (a failed --screenshot, GL errors in a debug run).
+  int exitStatus();
+  ViewerState& state() { return state_; }
+  Size framebufferSize() const { return window_.framebufferSize(); }
+  long framesDrawn() const { return drawn_; }
+  bool hasEvents() const { return window_.hasEvents(); }
+  bool glFailed() const { return glFailed_; }
+  // The --screenshot write still under way when run() returns (invalid when there is none).
+  std::future<void> takeCommandLineScreenshot() { return std::move(commandLineScreenshot_); }
+
+ private:
+  // ImGui's windows' places and sizes into imgui.ini: when ImGui asks (WantSaveIniSettings), or
+  // `now` (at the end); ViewerConfig writes only a changed layout.
+  void keepImGuiLayout(bool now);
+  // The frame the state asks for at the window's current size.
+  FramePlan plan() const;
+  // Where the egg is framed: the window beside the panel and beside a docked Probe window, which
+  // docks or undocks only while `pointer` is not over the scene (the egg never moves under it).
+  void placeSceneArea(const Size& window, const ImVec2& pointer);
+  Picture picture(const FramePlan& plan) const;
+  // Whether a frame drawn now would differ from the last one (or input is still settling).
+  bool wantsFrame() const;
+  void frame(bool fixedRun, bool lastFixedFrame, double seconds);
+  // The scene (egg, probe, overlays) into the offscreen scene target, resolved where it can have
+  // changed since the last scene drawn.
+  // Where the panel-only benchmark puts the pointer this frame (none otherwise).
+  std::optional<ImVec2> benchPointer() const;
+  // A light marker's radius in framebuffer pixels (core/light_markers.hpp's points).
+  double markerPixels() const;
+  // Window point (x, y) in `plan`'s pixels.
+  glm::dvec2 planPixel(const FramePlan& plan, double x, double y) const;
+  // The light whose marker the last scene drawn shows at window point (x, y); −1 for none.
+  int markerUnder(double x, double y) const;
+  // Where a grabbed marker's light goes for the pointer at window point (x, y): over its sphere,
+  // under the pointer (ViewerState::MarkerPlacer).
+  std::optional<glm::dvec2> grabbedLightAngles(int light, double x, double y) const;
+  // The marker to highlight this frame: the dragged light's, or the one under the pointer.
+  void updateHoveredMarker(bool mouseCaptured, const ImVec2& pointer);
+  // Draws the scene into its target and adds to `damage` the window's pixels it changed.
+  void drawScene(const FramePlan& plan, Damage& damage);
+  // The scene's kept image and the panel into the window where `damage` says.
+  void composite(const Damage& damage);
+  // EGGSHADE_CHECK_DAMAGE=1: the window's image against the same frame drawn whole offscreen.
+  void checkDamage(const Damage& damage);
+  // Shows the frame: a swap, or the damaged regions (all of them after an expose).
+  void present(const Damage& damage, bool newSize);
+  // The multisampled target of the framebuffer's size the scene is drawn into.
+  OffscreenTarget& sceneTarget(const Size& framebuffer);
+  void saveScreenshot(const FrameTarget& target, const std::string& path,
+                      bool fromCommandLine);  // "": F12's name
+  // EGGSHADE_LAYOUT_LOG=FILE: where the panel and the egg are, written when it changes.
+  void writeLayout(const FramePlan& plan, const Size& window, const std::vector<CanvasText>& canvasTexts);
+  // GL errors so far: in a debug run reported as they come; any makes the exit status 1.
+  void checkGl(const char* where);
+  // Between frames: a UI scale step asked for (Ctrl+= / Ctrl+- / Ctrl+0) rasterises the fonts again.
+  void applyUiScaleRequest();
+  // How long the loop may sleep while idle: the shader watch, the next toast
+  // to go; nullopt: until the next event.
+  std::optional<double> idleTimeout() const;
+  double now() const { return std::chrono::duration<double>(Clock::now() - started_).count(); }
+
+  const Invocation& inv_;
+  bool debug_;
+  GlfwWindow window_;
+  int glVersion_;
+  ViewerState state_;
+  std::optional<GlDebugMessenger> messenger_;
+  EggMeshCache meshes_;  // the one CPU mesh of the renderer, the probe and the overlays
+  std::optional<Renderer> renderer_;
+  std::optional<Overlays> overlays_;
+  ViewerConfig config_;
+  std::optional<ImGuiPlatform> imguiPlatform_;
+  std::optional<ImGuiRenderer> imguiRenderer_;
+  std::unique_ptr<OffscreenTarget> scene_;  // the scene's image, multisampled and resolved
+  std::optional<ScenePicture> sceneDrawn_;  // what it shows
+  int hoveredMarker_ = -1;                  // the light whose marker is highlighted
+  struct SceneEdges {
+    double left, right;  // the scene area's, window coordinates
+    int windowWidth;
+  };
+  std::optional<SceneEdges> sceneEdges_;       // as placeSceneArea last set them
+  std::vector<PixelRect> resolvedLast_;        // what changingPixels was for it
+  std::vector<PixelRect> resolvedIntoWindow_;  // this frame's scene boxes resolved into the window
+  // README "The viewer's frame": the window keeps its pixels (GLX_MESA_copy_sub_buffer) and a
+  // frame redraws and shows only what changed, or (false) every frame is whole and swapped.
+  bool presentRegions_ = false;
+  Size windowDrawn_;         // the size of the window's last frame (0 x 0: none yet)
+  bool showAll_ = false;     // the window was exposed: all of the kept frame to be shown again
+  bool swappedLast_ = true;  // the last frame was swapped: the back buffer's pixels are undefined
+  PanelDamage panelDamage_;
+  struct DamageCheck {
+    bool enabled = false;
+    std::optional<std::string> failure;  // the first frame that differed, and where
+  } damageCheck_;
+  int sceneSamples_ = 0;
+  bool panelOnlyFrames_ = false;  // EGGSHADE_BENCH_PANEL_ONLY=1
+  FrameTimings timings_;
+  std::optional<ViewerPanel> panel_;
+  PanelStats stats_;
+  ShaderWatcher shaders_;
+  int shaderGeneration_ = 0;  // counts reloads: the programs changed, so the picture did
+  ProbeTracker probe_;
+  ErrorCurve errorCurve_;
+  std::optional<OffscreenTarget> errorCurveTarget_;  // while errorCurve_ runs: its images are drawn there
+  Picture lastDrawn_;
+  int settle_ = kSettleFrames;
+  std::string title_;
+  std::string layoutLogPath_, lastLayout_;
+  bool glFailed_ = false;
+  std::string firstGlError_;
+  long drawn_ = 0;              // frames drawn by step()
+  Clock::time_point lastStep_;  // when step() last drew (or found the window minimised)
+  std::optional<std::string> screenshotError_;
+  std::future<void> commandLineScreenshot_;  // --screenshot: encoded and written off this thread
+  Clock::time_point started_ = Clock::now();
+};
+
+}  // namespace eggshade

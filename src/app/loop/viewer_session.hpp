@@ -1,0 +1,51 @@
+// The viewer driven one step at a time by a loop it does not own: the browser calls step() from
+// requestAnimationFrame (app/web/web_main.cpp), where `eggshade view` runs the same steps in a loop
+// of its own that sleeps between events (app/loop/viewer.cpp).
+#pragma once
+
+#include <memory>
+
+#include "app/cli/cli.hpp"
+#include "core/scene.hpp"
+#include "gl/shader_library.hpp"
+#include "platform/glfw_window.hpp"
+
+namespace eggshade {
+
+class ViewerState;
+
+class ViewerSession {
+ public:
+  // How the loop waits before the next step: not at all (a frame is due), until the next input
+  // event (idle), or until an event or `seconds` (a shader directory is watched, a toast goes).
+  struct Wait {
+    enum class Kind { None, Event, Timeout };
+    Kind kind = Kind::Event;
+    double seconds = 0;
+  };
+
+  // Opens the window, makes the renderer, the overlays and the panel, and lays the panel out.
+  // Throws std::runtime_error (one line) as `eggshade view` would fail. `dialect`: the GLSL of
+  // the window's context.
+  ViewerSession(Invocation invocation, Scene scene, GlslDialect dialect);
+  ~ViewerSession();
+  ViewerSession(const ViewerSession&) = delete;
+  ViewerSession& operator=(const ViewerSession&) = delete;
+
+  Wait nextWait() const;
+  bool hasEvents() const;  // input arrived since the last step
+  // Input, then a frame when the picture changed (always with `drawAnyway`). False once the
+  // viewer is done (it was asked to quit).
+  bool step(bool drawAnyway = false);
+
+  ViewerState& state();
+  Size framebufferSize() const;
+  long framesDrawn() const;
+  bool glFailed() const;  // glGetError() found an error in a frame (reported on stderr)
+
+ private:
+  class Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace eggshade

@@ -1,0 +1,60 @@
+// "Error against N" (README "The viewer", comparison): for the current scene, Gouraud's and
+// Phong's mean difference from the reference (Phong at N = 1024) for N = 4 to 256, over the
+// pixels where both eggs are (the shading's error, not the outline's), measured one image at a
+// time between the viewer's frames, so that the window never freezes.
+#pragma once
+
+#include <functional>
+#include <vector>
+
+#include "core/difference.hpp"
+#include "core/egg.hpp"
+#include "core/frame_plan.hpp"
+#include "core/image.hpp"
+#include "core/scene.hpp"
+
+namespace eggshade {
+
+class ErrorCurve {
+ public:
+  // The subdivisions measured, and the size of the images compared (the egg fills them).
+  static constexpr int kSubdivisions[] = {4, 6, 8, 12, 16, 24, 32, 48, 64, 96, 128, 192, 256};
+  static constexpr int kWidth = 320, kHeight = 320, kSamples = 4;
+
+  struct Point {
+    int subdivisions;
+    DifferenceStats gouraud, phong;  // against the reference
+  };
+
+  // Draws `plan` into an image of kWidth × kHeight with kSamples and reads it back: the loop's
+  // renderer does it, so that the measurement itself needs no GL (and the panel can hold it).
+  using DrawImage = std::function<Image(const FramePlan& plan, EggMeshCache& meshes)>;
+
+  // Starts measuring `scene` with the view's terms and solo (a measurement under way is dropped).
+  void start(const Scene& scene, int terms, int solo);
+  bool running() const { return running_; }
+  // Draws and compares one image with `drawImage` (its GL context current); call between frames.
+  void step(const DrawImage& drawImage);
+  // 0 to 1.
+  double progress() const;
+  const std::vector<Point>& points() const { return points_; }
+  // Whether `scene` (with terms and solo) is what was measured: the curve belongs to that scene.
+  bool measured(const Scene& scene, int terms, int solo) const;
+  bool empty() const { return points_.empty() && !running_; }
+
+ private:
+  Image draw(const DrawImage& drawImage, Shading shading, int subdivisions, SurfaceView surface);
+  // Step 0 draws the reference and its outline; each N takes three: Gouraud, Phong, its outline.
+  static constexpr std::size_t kStepsPerSubdivisions = 3;
+  static std::size_t totalSteps();
+
+  Scene scene_;
+  int terms_ = kAllTerms, solo_ = -1;
+  bool running_ = false;
+  std::size_t step_ = 0;
+  EggMeshCache meshes_;
+  Image reference_, mask_, gouraud_, phong_;
+  std::vector<Point> points_;
+};
+
+}  // namespace eggshade

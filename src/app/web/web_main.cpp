@@ -1,0 +1,270 @@
+// eggshade in the browser: the desktop viewer (app/loop/viewer.cpp, through app/loop/viewer_session.hpp)
+// on the page's canvas, stepped once per display frame by the browser instead of by a loop that
+// sleeps; the page's address as its options, its title as the ready signal, the user's files, and
+// hooks that scripts and the browser tests call (README, "The browser").
+#include <emscripten.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/cli/page_options.hpp"
+#include "app/loop/viewer_session.hpp"
+#include "app/state/viewer_state.hpp"
+#include "core/egg.hpp"
+#include "core/frame_plan.hpp"
+#include "core/json_text.hpp"
+#include "core/scene_json.hpp"
+#include "gl/gl.hpp"
+#include "gl/offscreen_target.hpp"
+#include "gl/program.hpp"
+#include "gl/renderer.hpp"
+#include "platform/browser_page.hpp"
+#include "platform/imgui_items.hpp"
+
+namespace eggshade {
+
+// The page's GLSL, WebGL 2's (src/app/web/web_page_dialect.cpp). The test page
+// test-pages/glsl330.html links tests/web/glsl330_dialect.cpp instead, which says Core330: the
+// browser tests check that it fails, i.e. that they would notice desktop GLSL in the page.
+extern const GlslDialect kPageGlslDialect;
+
+namespace {
+
+constexpr int kDefaultSamples = 4;  // as `eggshade view`
+// Where the page's files live (in memory): the scene files the user gives, and what is written
+// for the user before it is downloaded. Their names are the files' own, as the viewer shows them.
+constexpr const char* kFilesDirectory = "/files";
+
+class WebPage {
+ public:
+  explicit WebPage(const PageOptions& options) : options_(options), session_(start(options_)) {
+    const Size size = session_.framebufferSize();
+    browser::resizeCanvas(size.width, size.height);  // the CSS size: one canvas pixel per device pixel
+    // The renderer's own checks of the size and the samples, with the command line's messages:
+    // the canvas would quietly be smaller than asked, and the browser chooses its MSAA itself.
+    static_cast<void>(OffscreenTarget(size.width, size.height, options_.common.samples.value_or(1)));
+    session_.state().view.panelVisible = options_.panel;
+    collectImGuiItems();  // for eggshade_panel_items()
+    browser::acceptUserFiles();
+    browser::onWindowResize([this] { refit(); });
+  }
+
+  // One display frame: what `eggshade view`'s loop does after its wait, when its wait would be over.
+  bool frame() {
+    if (auto name = browser::takeOpenedFile()) open(*name);
+    const double now = emscripten_get_now();
+    const ViewerSession::Wait wait = session_.nextWait();
+    const bool timed = framesToTime_ > 0;
+    const bool due =
+        timed || wait.kind == ViewerSession::Wait::Kind::None || session_.hasEvents() ||
+        (wait.kind == ViewerSession::Wait::Kind::Timeout && now - lastStep_ >= 1000 * wait.seconds);
+    if (!due) return true;
+    lastStep_ = now;
+    const long drawnBefore = session_.framesDrawn();
+    session_.step(timed);
+    if (timed && session_.framesDrawn() > drawnBefore) {
+      // As `eggshade bench`, a frame's time includes its completion. WebGL's glFinish returns
+      // before the GPU process has drawn; reading a pixel back waits for it.
+      std::uint8_t pixel[4];
+      glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+      glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, pixel);
+      frameMs_.push_back(emscripten_get_now() - now);
+      --framesToTime_;
+    }
+    if (session_.glFailed())
+      throw std::runtime_error("GL error in the viewer's frame (the console has glGetError()'s code)");
+    if (!ready_ && session_.framesDrawn() > 0) {
+      ready_ = true;
+      browser::showStatus("", false);
+      browser::setTitle("eggshade");  // the contract's ready signal, which the browser tests wait for
+    }
+    return true;
+  }
+
+  // The next `count` frames are drawn whether or not anything changed, and timed.
+  void timeFrames(int count) {
+    frameMs_.clear();
+    framesToTime_ = std::max(0, count);
+  }
+
+  std::string frameStats() {
+    nlohmann::ordered_json out;
+    std::vector<double> sorted = frameMs_;
+    std::sort(sorted.begin(), sorted.end());
+    auto quantile = [&](double q) {
+      return sorted.empty() ? 0.0
+                            : sorted[std::min(sorted.size() - 1,
+                                              static_cast<std::size_t>(q * (sorted.size() - 1) + 0.5))];
+    };
+    const ViewerState& state = session_.state();
+    const Size size = session_.framebufferSize();
+    out["drawn"] = session_.framesDrawn();  // since the page opened
+    out["frames"] = frameMs_.size();
+    out["pending"] = framesToTime_;
+    out["width"] = size.width;
+    out["height"] = size.height;
+    out["samples"] = options_.common.samples.value_or(kDefaultSamples);
+    out["subdivisions"] = state.scene.subdivisions;
+    out["shading"] = toString(state.scene.shading);
+    out["layout"] = toString(state.view.layout);
+    out["panel"] = state.view.panelVisible;
+    out["triangles"] = eggTriangleCount(state.scene.subdivisions);
+    out["ms_median"] = quantile(0.5);
+    out["ms_p95"] = quantile(0.95);
+    out["renderer"] = glRendererString();
+    out["scene"] = nlohmann::ordered_json::parse(sceneToJson(state.scene));
+    out["scene_file"] = state.scenePath();
+    out["unsaved"] = state.unsaved();
+    out["notice"] = state.notice();
+    return jsonText(out);
+  }
+
+ private:
+  // The viewer as `eggshade view` with the address's options would open it, on a canvas of the
+  // address's size or filling the window.
+  static ViewerSession start(const PageOptions& options) {
+    Invocation view;
+    view.command = Command::View;
+    view.common = options.common;
+    view.lesson = options.lesson;
+    view.language = options.language;
+    const browser::PixelSize fitted = browser::windowPixelSize();
+    if (!options.widthGiven) view.common.width = fitted.width;
+    if (!options.heightGiven) view.common.height = fitted.height;
+    return ViewerSession(std::move(view), options.scene, kPageGlslDialect);
+  }
+
+  // Without ?width / ?height the canvas follows the browser window.
+  void refit() {
+    if (options_.widthGiven && options_.heightGiven) return;
+    const browser::PixelSize fitted = browser::windowPixelSize();
+    const Size now = session_.framebufferSize();
+    const int width = options_.widthGiven ? now.width : fitted.width;
+    const int height = options_.heightGiven ? now.height : fitted.height;
+    if (width != now.width || height != now.height) browser::resizeCanvas(width, height);
+  }
+
+  // A scene file the user chose or dropped (written under its name in the working directory):
+  // opened as the viewer's Open does, its error (FILE: FIELD: …) shown where the panel says it,
+  // and under the canvas while the panel is hidden.
+  void open(const std::string& name) {
+    ViewerState& state = session_.state();
+    const std::optional<std::string> error = state.openFile(name);
+    std::remove(name.c_str());  // read whole: the page's memory need not keep it
+    state.setNotice(error ? *error : "opened " + name);
+    if (error && !state.view.panelVisible)
+      browser::showStatus("eggshade: error: " + *error, true);
+    else if (ready_)
+      browser::showStatus("", false);
+  }
+
+  PageOptions options_;
+  ViewerSession session_;
+  bool ready_ = false;
+  double lastStep_ = 0;
+  int framesToTime_ = 0;
+  std::vector<double> frameMs_;
+};
+
+WebPage* page = nullptr;
+
+// The command line's "eggshade: error: …" line, as the page's title, its status line and stderr
+// (the browser's console).
+void fail(const std::string& text) {
+  const std::string line = "eggshade: error: " + text.substr(0, text.find('\n'));
+  browser::setTitle(line);
+  browser::showStatus(line, true);
+  std::fprintf(stderr, "eggshade: error: %s\n", text.c_str());
+}
+
+}  // namespace
+}  // namespace eggshade
+
+// For measuring from the browser's console or the DevTools protocol (make bench-web does): draws
+// the next `count` frames, each timed up to its completion (a pixel read back), like `eggshade
+// bench`; eggshade_frame_stats() then returns their median and p95 as JSON, with the page's state.
+extern "C" EMSCRIPTEN_KEEPALIVE void eggshade_time_frames(int count) {
+  if (eggshade::page) eggshade::page->timeFrames(count);
+}
+extern "C" EMSCRIPTEN_KEEPALIVE const char* eggshade_frame_stats() {
+  static std::string stats;
+  stats = eggshade::page ? eggshade::page->frameStats() : "{}";
+  return stats.c_str();
+}
+
+// The panel's widgets in the last frame drawn, with their labels and rectangles in canvas pixels
+// (platform/imgui_items.hpp): how a script or a test finds what to click.
+extern "C" EMSCRIPTEN_KEEPALIVE const char* eggshade_panel_items() {
+  static std::string items;
+  items = eggshade::page ? eggshade::jsonText(eggshade::imGuiItemsJson()) : "[]";
+  return items.c_str();
+}
+
+// Compiles every shader stage under shaders/ (the embedded copies, in the page's dialect, with
+// the default scene's lighting defines) and returns {"stages":N,"failed":[{"file":…,"log":…}]}:
+// the browser tests check that every one compiles for WebGL 2, the ones the page has not drawn
+// with yet included.
+extern "C" EMSCRIPTEN_KEEPALIVE const char* eggshade_check_shaders() {
+  using namespace eggshade;
+  static std::string report;
+  nlohmann::ordered_json out;
+  if (!page) return "{\"error\":\"the page did not start\"}";
+  const ShaderLibrary library = ShaderLibrary().withDialect(kPageGlslDialect);
+  const std::string defines =
+      lightingVariant(planFrame(defaultScene(), FrameOptions{}, 1, 1).lighting).defines();
+  nlohmann::ordered_json failed = nlohmann::ordered_json::array();
+  int stages = 0;
+  for (const ShaderFile& file : embeddedShaders()) {
+    const std::string name = file.name;
+    const bool vertex = name.size() > 5 && name.compare(name.size() - 5, 5, ".vert") == 0;
+    const bool fragment = name.size() > 5 && name.compare(name.size() - 5, 5, ".frag") == 0;
+    if (!vertex && !fragment) continue;
+    ++stages;
+    const std::string log = stageCompileError(library, name, vertex, defines);
+    if (!log.empty()) failed.push_back({{"file", name}, {"log", log}});
+  }
+  out["stages"] = stages;
+  out["failed"] = failed;
+  report = jsonText(out);
+  return report.c_str();
+}
+
+int main() {
+  using namespace eggshade;
+  try {
+    const PageOptions options = parsePageAddress(browser::locationSearch(), browser::locationHash());
+    // Emscripten's file system starts with a umask of 0777: every file written (a saved scene, a
+    // screenshot) would have no permissions, and reading it back for the download would fail.
+    umask(022);
+    std::error_code ignored;  // chdir below says when the directory is not there
+    std::filesystem::create_directories(kFilesDirectory, ignored);
+    if (chdir(kFilesDirectory) != 0)
+      throw std::runtime_error("the page's file system has no " + std::string(kFilesDirectory));
+    // Nothing is kept between visits: no configuration directory (ImGui's layout, recent files).
+    unsetenv("XDG_CONFIG_HOME");
+    unsetenv("HOME");
+    page = new WebPage(options);  // lives as long as the page
+  } catch (const std::exception& e) {
+    fail(e.what());
+    return 0;
+  }
+  browser::runFrameLoop([] {
+    try {
+      return page->frame();
+    } catch (const std::exception& e) {
+      fail(e.what());
+      return false;
+    }
+  });
+  return 0;
+}
