@@ -57,7 +57,7 @@ def main():
             for match in TRANSLATED.finditer(line):
                 english = match.group(1).split('##')[0]
                 if english and english not in keys:
-                    found.append('%s:%d: "%s" has no Polish entry in src/app/messages_pl*.cpp' % (path, number, english))
+                    found.append('%s:%d: "%s" has no Polish entry in src/app/state/messages_pl*.cpp' % (path, number, english))
     if len(keys) < 100:
         found.append('only %d Polish entries found under %s' % (len(keys), root))
     if len(files) < 5:
