@@ -19,6 +19,7 @@ struct ViewProjection {
   glm::dmat4 view;        // world → eye
   glm::dmat4 projection;  // eye → clip
   glm::dvec3 eye;         // camera position in world space
+  bool operator==(const ViewProjection&) const = default;
 };
 ViewProjection viewProjection(const Camera& camera, int width, int height);
 

@@ -17,10 +17,7 @@ struct DifferenceStats {
   int max = 0;                // the largest difference there
   double shareOver4 = 0;      // share of them whose difference is more than 4 steps
   double shareOver16 = 0;     // ... more than 16 steps
-  bool operator==(const DifferenceStats& o) const {
-    return eggPixels == o.eggPixels && mean == o.mean && max == o.max && shareOver4 == o.shareOver4 &&
-           shareOver16 == o.shareOver16;
-  }
+  bool operator==(const DifferenceStats&) const = default;
 };
 
 // The legend's colour of heat h (0–255): black, then blue, magenta, red, yellow, to white, linear

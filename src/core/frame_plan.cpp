@@ -26,12 +26,9 @@ bool parseSideShading(const std::string& key, SideShading& out) {
 }
 
 SideShading sideOf(Shading s) {
-  switch (s) {
-    case Shading::Gouraud: return SideShading::Gouraud;
-    case Shading::Flat: return SideShading::Flat;
-    case Shading::Phong: break;
-  }
-  return SideShading::Phong;
+  for (const SideShadingName& row : kSideShadingNames)
+    if (row.shading == s && row.side != SideShading::Reference) return row.side;
+  return SideShading::Phong;  // unreachable: every shading is a side
 }
 
 std::string toString(const ComparisonSide& side) {
@@ -60,25 +57,10 @@ std::vector<std::string> comparisonSideKeys() {
 }
 
 EggLook lookOf(const ComparisonSide& side, const Scene& scene) {
-  EggLook look{Shading::Phong, scene.subdivisions, false, side.specular.value_or(scene.specularModel)};
-  switch (side.shading) {
-    case SideShading::Gouraud: look.shading = Shading::Gouraud; break;
-    case SideShading::Phong: break;
-    case SideShading::Flat: look.shading = Shading::Flat; break;
-    case SideShading::Reference: look.subdivisions = kReferenceSubdivisions, look.reference = true; break;
-  }
-  return look;
-}
-
-bool ViewRegion::operator==(const ViewRegion& o) const {
-  return scissor == o.scissor && viewport == o.viewport && camera.view == o.camera.view &&
-         camera.projection == o.camera.projection && camera.eye == o.camera.eye && look == o.look &&
-         surface == o.surface && difference == o.difference && compared == o.compared && gain == o.gain;
-}
-
-bool FramePlan::operator==(const FramePlan& o) const {
-  return width == o.width && height == o.height && subdivisions == o.subdivisions &&
-         background == o.background && lighting == o.lighting && regions == o.regions && layout == o.layout;
+  const bool reference = side.shading == SideShading::Reference;
+  return {rowOf(kSideShadingNames, side.shading, &SideShadingName::side).shading,
+          reference ? kReferenceSubdivisions : scene.subdivisions, reference,
+          side.specular.value_or(scene.specularModel)};
 }
 
 const ViewRegion* FramePlan::regionAt(int x, int y) const {
@@ -120,8 +102,9 @@ FramePlan planFrame(const Scene& scene, const FrameOptions& options, int width, 
   plan.height = height;
   plan.subdivisions = scene.subdivisions;
   plan.background = scene.background;
-  plan.lighting = lightingInputs(scene, options.terms, options.solo);
-  plan.layout = options.layout;
+  const ComparisonOptions& comparison = options.comparison;
+  plan.lighting = lightingInputs(scene, comparison.terms, options.solo);
+  plan.layout = comparison.layout;
   const PixelRect whole{0, 0, width, height};
   const PixelRect area = options.sceneArea.empty() ? whole : options.sceneArea;
   // A region framing the egg in `viewport`, owning `scissor`.
@@ -134,8 +117,8 @@ FramePlan planFrame(const Scene& scene, const FrameOptions& options, int width, 
     r.surface = options.surface;
     return r;
   };
-  const EggLook left = lookOf(options.left, scene), right = lookOf(options.right, scene);
-  switch (options.layout) {
+  const EggLook left = lookOf(comparison.left, scene), right = lookOf(comparison.right, scene);
+  switch (comparison.layout) {
     case Layout::Single:
       plan.regions.push_back(
           region(whole, area, {scene.shading, scene.subdivisions, false, scene.specularModel}));
@@ -169,7 +152,7 @@ FramePlan planFrame(const Scene& scene, const FrameOptions& options, int width, 
       ViewRegion r = region(whole, area, left);
       r.difference = true;
       r.compared = right;
-      r.gain = std::clamp(options.diffGain, kMinDiffGain, kMaxDiffGain);
+      r.gain = std::clamp(comparison.diffGain, kMinDiffGain, kMaxDiffGain);
       plan.regions.push_back(r);
       break;
     }

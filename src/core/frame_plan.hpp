@@ -10,6 +10,7 @@
 
 #include "core/camera.hpp"
 #include "core/lighting.hpp"
+#include "core/name_table.hpp"
 #include "core/scene.hpp"
 #include "core/terms.hpp"
 
@@ -25,9 +26,7 @@ struct PixelRect {
   int x = 0, y = 0, width = 0, height = 0;
   bool contains(int px, int py) const { return px >= x && px < x + width && py >= y && py < y + height; }
   bool empty() const { return width <= 0 || height <= 0; }
-  bool operator==(const PixelRect& o) const {
-    return x == o.x && y == o.y && width == o.width && height == o.height;
-  }
+  bool operator==(const PixelRect&) const = default;
 };
 
 // How a frame is laid out (docs/viewer.md, comparison; `--layout`).
@@ -49,17 +48,24 @@ inline constexpr LayoutName kLayoutNames[] = {
     {Layout::Wipe, "wipe", "wipe (a divider)"},
     {Layout::Difference, "diff", "difference (D)"},
 };
+// A side draws with `shading`: the scene's shadings under their own names (kShadingNames), and
+// the reference, Phong on its own mesh.
 struct SideShadingName {
   SideShading side;
+  Shading shading;
   const char* key;
   const char* name;
   const char* label;
 };
+constexpr SideShadingName shadingSide(SideShading side, Shading shading) {
+  const ShadingName& row = rowOf(kShadingNames, shading, &ShadingName::shading);
+  return {side, shading, row.key, row.name, row.label};
+}
 inline constexpr SideShadingName kSideShadingNames[] = {
-    {SideShading::Gouraud, "gouraud", "Gouraud", "Gouraud (per vertex)"},
-    {SideShading::Phong, "phong", "Phong", "Phong (per fragment)"},
-    {SideShading::Flat, "flat", "Flat", "Flat (per face)"},
-    {SideShading::Reference, "reference", "Reference", "reference (Phong, N = 1024)"},
+    shadingSide(SideShading::Gouraud, Shading::Gouraud),
+    shadingSide(SideShading::Phong, Shading::Phong),
+    shadingSide(SideShading::Flat, Shading::Flat),
+    {SideShading::Reference, Shading::Phong, "reference", "Reference", "reference (Phong, N = 1024)"},
 };
 const char* toString(Layout);
 const char* toString(SideShading);
@@ -75,8 +81,7 @@ struct ComparisonSide {
   std::optional<SpecularModel> specular;
   ComparisonSide(SideShading s = SideShading::Phong, std::optional<SpecularModel> m = std::nullopt)
       : shading(s), specular(m) {}
-  bool operator==(const ComparisonSide& o) const { return shading == o.shading && specular == o.specular; }
-  bool operator!=(const ComparisonSide& o) const { return !(*this == o); }
+  bool operator==(const ComparisonSide&) const = default;
 };
 // "gouraud", "phong/blinn".
 std::string toString(const ComparisonSide&);
@@ -89,15 +94,25 @@ std::vector<std::string> comparisonSideKeys();
 // The gain of the difference view: |left − right| in 8-bit steps times this, 1 to 32.
 inline constexpr int kMinDiffGain = 1, kMaxDiffGain = 32, kDefaultDiffGain = 4;
 
-// What the view asks for beyond the scene (not saved in scene files).
-struct FrameOptions {
+// The comparison's view options: which terms are drawn, the layout, its two sides and the
+// difference view's gain (docs/viewer.md "The comparison"; --terms, --layout, --left, --right, --diff-gain on
+// the command line, the page's query parameters of the same names). The one struct that the
+// command line parses them into, the viewer's view options and a page link hold, and the frame
+// plan reads. Not saved in scene files.
+struct ComparisonOptions {
   int terms = kAllTerms;  // TermBits drawn
-  SurfaceView surface = SurfaceView::Lit;
-  int solo = -1;  // the one light drawn; −1: every enabled light
   Layout layout = Layout::Single;
   ComparisonSide left = SideShading::Gouraud, right = SideShading::Phong;  // Side, Wipe, Difference
-  double wipeSplit = 0.5;  // where the wipe's right part starts, a share of the scene area's width
   int diffGain = kDefaultDiffGain;
+  bool operator==(const ComparisonOptions&) const = default;
+};
+
+// What the view asks for beyond the scene (not saved in scene files).
+struct FrameOptions {
+  ComparisonOptions comparison;
+  SurfaceView surface = SurfaceView::Lit;
+  int solo = -1;           // the one light drawn; −1: every enabled light
+  double wipeSplit = 0.5;  // where the wipe's right part starts, a share of the scene area's width
   // Where the egg is framed: the part of the target no panel covers. Empty: the whole target.
   PixelRect sceneArea;
 };
@@ -109,10 +124,7 @@ struct EggLook {
   bool reference = false;  // the ground truth: its image is drawn once per change and kept
   // The specular model it is lit with: the scene's, or its comparison side's own.
   SpecularModel specular = SpecularModel::Blinn;
-  bool operator==(const EggLook& o) const {
-    return shading == o.shading && subdivisions == o.subdivisions && reference == o.reference &&
-           specular == o.specular;
-  }
+  bool operator==(const EggLook&) const = default;
 };
 
 // A part of the target: cleared, then the egg drawn into it with its own look through its own
@@ -128,7 +140,7 @@ struct ViewRegion {
   int gain = kDefaultDiffGain;
   // The egg can show at (x, y): inside both the scissor and the viewport.
   bool shows(int x, int y) const { return scissor.contains(x, y) && viewport.contains(x, y); }
-  bool operator==(const ViewRegion& o) const;
+  bool operator==(const ViewRegion&) const = default;
 };
 
 struct FramePlan {
@@ -139,10 +151,10 @@ struct FramePlan {
   std::vector<ViewRegion> regions;
   Layout layout = Layout::Single;
 
-  // The region owning pixel (x, y) from the top-left; nullptr outside every region.
+  // The region owning pixel (x, y) from the top-left; nullptr outside every region. Every
+  // question of which region lies under the pointer is answered here, from the plan drawn.
   const ViewRegion* regionAt(int x, int y) const;
-  bool operator==(const FramePlan& o) const;
-  bool operator!=(const FramePlan& o) const { return !(*this == o); }
+  bool operator==(const FramePlan&) const = default;
 };
 
 // The plan of a width×height target showing `scene` as `options` ask.

@@ -29,9 +29,7 @@ struct MarkerSpot {
   int light = -1;          // the scene's index
   std::size_t region = 0;  // in plan.regions
   glm::dvec2 centre{0};    // pixels from the target's top-left
-  bool operator==(const MarkerSpot& o) const {
-    return light == o.light && region == o.region && centre == o.centre;
-  }
+  bool operator==(const MarkerSpot&) const = default;
 };
 // Every marker that shows, region by region (difference regions show none: their heat map is the
 // egg's alone).

@@ -16,9 +16,7 @@ struct LitLight {
   int sceneIndex = 0;      // position in Scene::lights, for labels
   glm::dvec3 position{0};  // world space (docs/conventions.md)
   Light light;             // colours and attenuation
-  bool operator==(const LitLight& o) const {
-    return sceneIndex == o.sceneIndex && position == o.position && light == o.light;
-  }
+  bool operator==(const LitLight&) const = default;
 };
 
 // Everything the equation reads, exactly as both twins read it: the C++ evaluateLighting below
@@ -30,10 +28,7 @@ struct LightingInputs {
   SpecularModel specularModel = SpecularModel::Blinn;
   int terms = kAllTerms;  // TermBits: the parts of the equation in the result
   bool srgb = false;      // the output encoding (after clamping)
-  bool operator==(const LightingInputs& o) const {
-    return lights == o.lights && material == o.material && globalAmbient == o.globalAmbient &&
-           specularModel == o.specularModel && terms == o.terms && srgb == o.srgb;
-  }
+  bool operator==(const LightingInputs&) const = default;
 };
 
 // The scene's enabled lights packed first, in scene order; with `solo` naming a light, only that

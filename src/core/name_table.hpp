@@ -9,7 +9,7 @@ namespace eggshade {
 // The row whose `member` equals `value`; the first row when none does (every enumerator has a
 // row, so that is unreachable).
 template <typename Table, typename Value, typename Row>
-const Row& rowOf(const Table& table, Value value, Value Row::*member) {
+constexpr const Row& rowOf(const Table& table, Value value, Value Row::*member) {
   for (const Row& row : table)
     if (row.*member == value) return row;
   return table[0];
@@ -17,7 +17,7 @@ const Row& rowOf(const Table& table, Value value, Value Row::*member) {
 
 // The row whose key is `key`, or nullptr.
 template <typename Table>
-const auto* rowWithKey(const Table& table, std::string_view key) {
+constexpr const auto* rowWithKey(const Table& table, std::string_view key) {
   for (const auto& row : table)
     if (key == row.key) return &row;
   return static_cast<decltype(&table[0])>(nullptr);

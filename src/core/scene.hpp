@@ -4,7 +4,6 @@
 
 #include <glm/vec3.hpp>
 #include <string>
-#include <tuple>
 #include <vector>
 
 namespace eggshade {
@@ -25,7 +24,7 @@ struct Material {
   Colour specular{1, 1, 1};
   Colour emission{0, 0, 0};
   double shininess = 20;
-  auto fields() const { return std::tie(ambient, diffuse, specular, emission, shininess); }
+  bool operator==(const Material&) const = default;
 };
 
 struct Attenuation {
@@ -37,7 +36,7 @@ struct Attenuation {
     const double d = distance > kMinLightingDistance ? distance : kMinLightingDistance;
     return 1.0 / (constant + linear * d + quadratic * d * d);
   }
-  auto fields() const { return std::tie(constant, linear, quadratic); }
+  bool operator==(const Attenuation&) const = default;
 };
 
 // A point light. Its position is given on a sphere about the origin (docs/conventions.md:
@@ -51,9 +50,7 @@ struct Light {
   double elevation = 30;  // degrees
   double distance = 10;   // from the origin
   Attenuation attenuation;
-  auto fields() const {
-    return std::tie(enabled, ambient, diffuse, specular, azimuth, elevation, distance, attenuation);
-  }
+  bool operator==(const Light&) const = default;
 };
 
 struct Camera {
@@ -61,7 +58,7 @@ struct Camera {
   double elevation = 15;  // degrees
   double distance = 25;   // from the origin
   double fov = 45;        // vertical, degrees
-  auto fields() const { return std::tie(azimuth, elevation, distance, fov); }
+  bool operator==(const Camera&) const = default;
 };
 
 // The ranges of every value are in core/scene_rules.hpp.
@@ -76,24 +73,10 @@ struct Scene {
   std::vector<Light> lights;            // 0…kMaxLights
   Camera camera;
   Colour background{0.08, 0.08, 0.1};
-  auto fields() const {
-    return std::tie(shading, specularModel, srgb, subdivisions, material, globalAmbient, lights, camera,
-                    background);
-  }
-
-  bool operator==(const Scene&) const;
-  bool operator!=(const Scene& other) const { return !(*this == other); }
+  // Exact, field by field (a saved scene loads back equal); defaulted, so a new field is compared
+  // without being listed again, here and in the members' own comparisons.
+  bool operator==(const Scene&) const = default;
 };
-
-// Exact comparisons (a saved scene loads back equal), each over the fields listed in the struct's
-// fields() — the one place a new field is added to. Declared here, once, for every user: a
-// private copy per file would make std::vector<Light>'s comparison differ between files (an ODR
-// violation that AddressSanitizer caught as endless recursion).
-inline bool operator==(const Material& a, const Material& b) { return a.fields() == b.fields(); }
-inline bool operator==(const Attenuation& a, const Attenuation& b) { return a.fields() == b.fields(); }
-inline bool operator==(const Light& a, const Light& b) { return a.fields() == b.fields(); }
-inline bool operator==(const Camera& a, const Camera& b) { return a.fields() == b.fields(); }
-inline bool Scene::operator==(const Scene& o) const { return fields() == o.fields(); }
 
 // The most lights a scene may have: the scene files, the panel and the shaders' light array
 // (src/gl/lighting_variant.cpp puts it into the GLSL) all take it from here.

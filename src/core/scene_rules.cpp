@@ -2,7 +2,12 @@
 #include "core/scene_rules.hpp"
 
 #include <algorithm>
-#include <nlohmann/json.hpp>
+#include <array>
+#include <cmath>
+// nlohmann's number formatter alone, not the JSON library: std::to_chars for a double, which
+// would do, is missing from Emscripten 3.1.6's libc++ (the page's build), and this is the text
+// the scene files have always had (Grisu2's digits, ".0" on whole numbers, printf's exponents).
+#include <nlohmann/detail/conversions/to_chars.hpp>
 
 namespace eggshade {
 
@@ -29,10 +34,15 @@ std::string mustBe(const std::string& allowed, const std::string& got) {
 }
 
 // x + 0.0 turns −0 into +0 (IEEE: −0 + +0 = +0): a file never says "-0.0" (docs/scene-files.md).
-std::string formatNumber(double x) { return nlohmann::json(x + 0.0).dump(); }
+// Infinities and NaN, which no rule allows, read "null", as a JSON writer would put them.
+std::string formatNumber(double x) {
+  if (!std::isfinite(x)) return "null";
+  std::array<char, 64> text{};
+  char* const begin = text.data();
+  return std::string(begin, nlohmann::detail::to_chars(begin, begin + text.size(), x + 0.0));
+}
 
-// From formatNumber rather than std::to_chars, which Emscripten's libc++ (the browser build's)
-// lacks for floating point: the same digits in both builds.
+// From formatNumber, so that both builds write the same digits.
 std::string formatValue(double x) {
   std::string text = formatNumber(x);
   if (text.size() > 2 && text.compare(text.size() - 2, 2, ".0") == 0) text.resize(text.size() - 2);

@@ -29,6 +29,7 @@ struct WindowOptions {
 
 struct Size {
   int width = 0, height = 0;
+  bool operator==(const Size&) const = default;
 };
 
 class GlfwWindow {

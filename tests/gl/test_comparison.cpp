@@ -57,9 +57,9 @@ TEST_F(Comparison, SideBySideIsTwoSingleImagesOfTheHalvesShadings) {
           std::pair<ComparisonSide, ComparisonSide>{{SideShading::Phong, SpecularModel::Blinn},
                                                     {SideShading::Phong, SpecularModel::Phong}}}) {
       FrameOptions o;
-      o.layout = Layout::Side;
-      o.left = left;
-      o.right = right;
+      o.comparison.layout = Layout::Side;
+      o.comparison.left = left;
+      o.comparison.right = right;
       const Image side = draw(planFrame(scene, o, kWidth, kHeight), samples);
       const Image l = single(scene, left, kWidth / 2, kHeight, samples);
       const Image r = single(scene, right, kWidth / 2, kHeight, samples);
@@ -97,8 +97,8 @@ TEST_F(Comparison, TheDifferenceFollowsTheGainAndTheLegendExactly) {
   scene.subdivisions = 12;
   for (int gain : {1, 4, 32}) {
     FrameOptions o;
-    o.layout = Layout::Difference;
-    o.diffGain = gain;
+    o.comparison.layout = Layout::Difference;
+    o.comparison.diffGain = gain;
     const Image heat = draw(planFrame(scene, o, kWidth, kHeight), 1);
     ASSERT_TRUE(renderer().differenceStats()) << "a difference frame has numbers";
     const DifferenceStats s = *renderer().differenceStats();

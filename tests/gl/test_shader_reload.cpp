@@ -16,7 +16,7 @@ class ShaderReload : public GlTest {
   Image draw(Renderer& r, const Scene& scene, int terms = kAllTerms) {
     OffscreenTarget target(160, 120, 1);
     FrameOptions options;
-    options.terms = terms;
+    options.comparison.terms = terms;
     const FramePlan plan = planFrame(scene, options, 160, 120);
     r.draw(plan, meshes(), target.target());
     return target.read();

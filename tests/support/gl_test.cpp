@@ -68,7 +68,7 @@ EggMeshCache& GlTest::meshes() { return environment->meshes; }
 
 Image GlTest::render(const Scene& scene, int width, int height, int termMask) {
   FrameOptions options;
-  options.terms = termMask;
+  options.comparison.terms = termMask;
   return render(planFrame(scene, options, width, height));
 }
 

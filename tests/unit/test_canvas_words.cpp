@@ -23,14 +23,14 @@ class CanvasWords : public ::testing::Test {
 TEST_F(CanvasWords, EveryViewSaysWhatItShows) {
   ViewOptions view;
   EXPECT_EQ(viewNote(view), "");
-  view.terms = kSpecularTerm;
+  view.comparison.terms = kSpecularTerm;
   EXPECT_EQ(viewNote(view), "specular only");
-  view.terms = kAmbientTerm | kDiffuseTerm;
+  view.comparison.terms = kAmbientTerm | kDiffuseTerm;
   EXPECT_EQ(viewNote(view), "some terms only");
-  view.terms = kAllTerms;
+  view.comparison.terms = kAllTerms;
   view.solo = 1;
   EXPECT_EQ(viewNote(view), "light 2 alone");
-  view.terms = kDiffuseTerm;
+  view.comparison.terms = kDiffuseTerm;
   EXPECT_EQ(viewNote(view), "diffuse only, light 2 alone");
   const std::string hint = hiddenPanelHint();
   EXPECT_EQ(lessonCaption(5), std::string("Lesson 6: ") + lesson(5).title.en);
@@ -51,13 +51,13 @@ TEST_F(CanvasWords, EggsAreLabelledByTheirShadingAndWhereTheyDifferTheirSpecular
   const FramePlan single = planFrame(scene, o, 640, 400);
   EXPECT_FALSE(specularModelsDiffer(single));
   EXPECT_EQ(regionLabel(single.regions[0], false), "Phong");
-  o.layout = Layout::Side;
-  o.left = {SideShading::Phong, SpecularModel::Blinn};
-  o.right = {SideShading::Phong, SpecularModel::Phong};
+  o.comparison.layout = Layout::Side;
+  o.comparison.left = {SideShading::Phong, SpecularModel::Blinn};
+  o.comparison.right = {SideShading::Phong, SpecularModel::Phong};
   const FramePlan side = planFrame(scene, o, 640, 400);
   ASSERT_TRUE(specularModelsDiffer(side));
   EXPECT_EQ(regionLabel(side.regions[0], true), "Phong, Blinn specular");
-  o.layout = Layout::Difference;
+  o.comparison.layout = Layout::Difference;
   const FramePlan difference = planFrame(scene, o, 640, 400);
   EXPECT_TRUE(specularModelsDiffer(difference));
   EXPECT_EQ(regionLabel(difference.regions[0], true), "Phong, Blinn specular - Phong, Phong specular");
@@ -87,16 +87,16 @@ TEST_F(CanvasWords, NoLessonNamesAnEggByItsSide) {
 TEST_F(CanvasWords, LessonSixShowsBothHighlightsAtOnce) {
   ViewerState state(defaultScene());
   state.startLesson(5);
-  EXPECT_EQ(state.view.layout, Layout::Side);
-  EXPECT_EQ(state.view.left, ComparisonSide(SideShading::Phong, SpecularModel::Blinn));
-  EXPECT_EQ(state.view.right, ComparisonSide(SideShading::Phong, SpecularModel::Phong));
+  EXPECT_EQ(state.view.comparison.layout, Layout::Side);
+  EXPECT_EQ(state.view.comparison.left, ComparisonSide(SideShading::Phong, SpecularModel::Blinn));
+  EXPECT_EQ(state.view.comparison.right, ComparisonSide(SideShading::Phong, SpecularModel::Phong));
   // P over an egg keeps its specular model.
   state.setWindowSize(1280, 800);
   state.setSceneArea(0, 0, 1280, 800);
   state.onCursor({300, 400});
   state.setShading(Shading::Gouraud);
-  EXPECT_EQ(state.view.left, ComparisonSide(SideShading::Gouraud, SpecularModel::Blinn));
-  EXPECT_EQ(state.view.right, ComparisonSide(SideShading::Phong, SpecularModel::Phong));
+  EXPECT_EQ(state.view.comparison.left, ComparisonSide(SideShading::Gouraud, SpecularModel::Blinn));
+  EXPECT_EQ(state.view.comparison.right, ComparisonSide(SideShading::Phong, SpecularModel::Phong));
 }
 
 }  // namespace

@@ -33,9 +33,9 @@ TEST(FramePlan, ASingleViewIsOneRegionOverTheWholeTarget) {
 
 TEST(FramePlan, AWipeSplitsTheTargetWithOneCamera) {
   FrameOptions o;
-  o.layout = Layout::Wipe;
-  o.left = SideShading::Flat;
-  o.right = SideShading::Gouraud;
+  o.comparison.layout = Layout::Wipe;
+  o.comparison.left = SideShading::Flat;
+  o.comparison.right = SideShading::Gouraud;
   o.wipeSplit = 0.25;
   const FramePlan plan = planFrame(defaultScene(), o, 2000, 100);
   ASSERT_EQ(plan.regions.size(), 2u);
@@ -53,8 +53,8 @@ TEST(FramePlan, AWipeSplitsTheTargetWithOneCamera) {
 
 TEST(FramePlan, SideBySideFramesAWholeEggInEachHalfOfTheSceneArea) {
   FrameOptions o;
-  o.layout = Layout::Side;
-  o.right = SideShading::Reference;
+  o.comparison.layout = Layout::Side;
+  o.comparison.right = SideShading::Reference;
   o.sceneArea = {400, 0, 1200, 800};  // beside a 400-pixel panel
   const Scene scene = defaultScene();
   const FramePlan plan = planFrame(scene, o, 1600, 800);
@@ -77,12 +77,49 @@ TEST(FramePlan, SideBySideFramesAWholeEggInEachHalfOfTheSceneArea) {
   EXPECT_TRUE(left.shows(700, 400));
 }
 
+// A tall, narrow area (a window standing on end): the egg fits across the width of a half height,
+// not across half the width, so the halves stand one above the other, and the region under a
+// pixel is the upper or the lower one whatever its x.
+TEST(FramePlan, SideBySideInATallAreaStacksTheHalvesAndRegionAtFollowsThem) {
+  FrameOptions o;
+  o.comparison.layout = Layout::Side;
+  o.comparison.left = SideShading::Flat;
+  o.comparison.right = SideShading::Gouraud;
+  o.sceneArea = {100, 0, 600, 1200};  // beside a 100-pixel panel
+  const Scene scene = defaultScene();
+  ASSERT_FALSE(sideBySideFits(scene.camera, o.sceneArea));
+  ASSERT_TRUE(stackedFits(scene.camera, o.sceneArea));
+  const FramePlan plan = planFrame(scene, o, 700, 1200);
+  ASSERT_EQ(plan.regions.size(), 2u);
+  const ViewRegion &upper = plan.regions[0], &lower = plan.regions[1];
+  EXPECT_EQ(upper.viewport, (PixelRect{100, 0, 600, 600}));
+  EXPECT_EQ(lower.viewport, (PixelRect{100, 600, 600, 600}));
+  EXPECT_EQ(upper.scissor, (PixelRect{0, 0, 700, 600})) << "the upper region owns what is above the middle";
+  EXPECT_EQ(lower.scissor, (PixelRect{0, 600, 700, 600}));
+  EXPECT_EQ(upper.camera.projection, viewProjection(scene.camera, 600, 600).projection);
+  // Left of the middle column and right of it, in each half: the half decides, not x.
+  EXPECT_EQ(plan.regionAt(200, 300), &upper);
+  EXPECT_EQ(plan.regionAt(650, 300), &upper);
+  EXPECT_EQ(plan.regionAt(200, 900), &lower);
+  EXPECT_EQ(plan.regionAt(650, 900), &lower);
+  EXPECT_EQ(plan.regionAt(400, 599), &upper);
+  EXPECT_EQ(plan.regionAt(400, 600), &lower);
+  EXPECT_EQ(plan.regionAt(650, 900)->look.shading, Shading::Gouraud);
+  EXPECT_EQ(plan.regionAt(200, 300)->look.shading, Shading::Flat);
+  EXPECT_FALSE(upper.shows(50, 300)) << "nothing of the egg under the panel";
+  // The same area a little wider than tall is side by side again.
+  o.sceneArea = {100, 0, 1000, 800};
+  const FramePlan wide = planFrame(scene, o, 1100, 800);
+  EXPECT_EQ(wide.regionAt(650, 700), &wide.regions[1]);
+  EXPECT_EQ(wide.regionAt(550, 700), &wide.regions[0]);
+}
+
 TEST(FramePlan, TheDifferenceIsOneRegionComparingTwoLooks) {
   FrameOptions o;
-  o.layout = Layout::Difference;
-  o.left = SideShading::Gouraud;
-  o.right = SideShading::Reference;
-  o.diffGain = 99;  // kept in range: the command line and the panel only give 1-32
+  o.comparison.layout = Layout::Difference;
+  o.comparison.left = SideShading::Gouraud;
+  o.comparison.right = SideShading::Reference;
+  o.comparison.diffGain = 99;  // kept in range: the command line and the panel only give 1-32
   const FramePlan plan = planFrame(defaultScene(), o, 640, 400);
   ASSERT_EQ(plan.regions.size(), 1u);
   EXPECT_TRUE(plan.regions[0].difference);
@@ -105,7 +142,16 @@ TEST(FramePlan, LayoutAndSideNamesRoundTrip) {
   }
   Layout unused;
   EXPECT_FALSE(parseLayout("split", unused));
+  // The sides that are the scene's shadings have that shading's names, written once.
+  for (const ShadingName& n : kShadingNames) {
+    const SideShading side = sideOf(n.shading);
+    EXPECT_STREQ(toString(side), n.key);
+    EXPECT_STREQ(displayName(side), n.name);
+    EXPECT_EQ(lookOf(side, defaultScene()).shading, n.shading);
+    EXPECT_FALSE(lookOf(side, defaultScene()).reference);
+  }
   EXPECT_EQ(sideOf(Shading::Flat), SideShading::Flat);
+  EXPECT_EQ(lookOf(SideShading::Reference, defaultScene()).shading, Shading::Phong);
 }
 
 // A comparison side: a shading, optionally "/" and its own specular model (docs/command-line.md).
@@ -131,9 +177,9 @@ TEST(FramePlan, ComparisonSidesNameAShadingAndOptionallyASpecularModel) {
   EXPECT_EQ(lookOf(SideShading::Gouraud, scene).specular, SpecularModel::Phong);
   EXPECT_EQ(lookOf({SideShading::Phong, SpecularModel::Blinn}, scene).specular, SpecularModel::Blinn);
   FrameOptions o;
-  o.layout = Layout::Side;
-  o.left = {SideShading::Phong, SpecularModel::Blinn};
-  o.right = {SideShading::Phong, SpecularModel::Phong};
+  o.comparison.layout = Layout::Side;
+  o.comparison.left = {SideShading::Phong, SpecularModel::Blinn};
+  o.comparison.right = {SideShading::Phong, SpecularModel::Phong};
   const FramePlan plan = planFrame(scene, o, 640, 400);
   ASSERT_EQ(plan.regions.size(), 2u);
   EXPECT_EQ(plan.regions[0].look.specular, SpecularModel::Blinn);
@@ -149,7 +195,7 @@ TEST(FramePlan, PlansCompareByWhatTheyShow) {
   moved.lights[1].azimuth += 1;
   EXPECT_NE(a, planFrame(moved, {}, 320, 200));
   FrameOptions terms;
-  terms.terms = kDiffuseTerm;
+  terms.comparison.terms = kDiffuseTerm;
   EXPECT_NE(a, planFrame(scene, terms, 320, 200));
   EXPECT_NE(a, planFrame(scene, {}, 321, 200));
 }

@@ -60,7 +60,7 @@ TEST(LightMarkers, AnArrowForALightBehindTheEyePointsToItsSide) {
 
 TEST(LightMarkers, AWipeShowsTheMarkersOfBothHalvesWithoutArrows) {
   FrameOptions o;
-  o.layout = Layout::Wipe;
+  o.comparison.layout = Layout::Wipe;
   Scene scene = defaultScene();
   const FramePlan plan = planFrame(scene, o, kWidth, kHeight);
   ASSERT_EQ(plan.regions.size(), 2u);

@@ -2,6 +2,7 @@
 // #scene= carries a scene file in base64url with the scene parser's messages.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -47,7 +48,7 @@ TEST(PageOptions, AnEmptyAddressIsTheDefaultSceneFittedToTheWindow) {
     EXPECT_FALSE(page.widthGiven);
     EXPECT_FALSE(page.heightGiven);
     EXPECT_TRUE(page.panel);
-    EXPECT_EQ(page.common.termMask, 7);
+    EXPECT_EQ(page.common.comparison.terms, 7);
     EXPECT_FALSE(page.common.samples.has_value());
   }
 }
@@ -63,7 +64,7 @@ TEST(PageOptions, QueryParametersAreTheCommonOptions) {
   EXPECT_EQ(page.common.height, 400);
   EXPECT_TRUE(page.widthGiven && page.heightGiven);
   EXPECT_EQ(page.common.samples, 2);
-  EXPECT_EQ(page.common.termMask, 4);
+  EXPECT_EQ(page.common.comparison.terms, 4);
   EXPECT_FALSE(page.panel);
   // Percent-encoding and '+' are decoded as browsers write them.
   EXPECT_EQ(parsePageAddress("?shading=gour%61ud", "").scene.shading, Shading::Gouraud);
@@ -88,6 +89,40 @@ TEST(PageOptions, BadValuesGetTheCommandLinesMessage) {
   }
   // A value that looks like a flag stays a value.
   EXPECT_EQ(pageError("?width=--help"), commandLineError({"view", "--width=--help"}));
+}
+
+// The page's parameters and `eggshade view`'s options, kept in step: each view-option parameter is
+// an option of `view` (it is handed to its parser), and each option of `view` is a parameter or
+// one the page has no use for; a new option of `view` fails here until it is one or the other.
+TEST(PageOptions, TheParametersAreTheOptionsOfViewThePageCanUse) {
+  std::vector<std::string> args = {"eggshade", "view", "--help"};
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  std::ostringstream help;
+  std::streambuf* const saved = std::cout.rdbuf(help.rdbuf());
+  const ParseResult parsed = parseCommandLine(static_cast<int>(argv.size()), argv.data());
+  std::cout.rdbuf(saved);
+  ASSERT_FALSE(parsed.invocation.has_value());
+  std::vector<std::string> options;  // "  --name ..." lines of the help's Options section
+  std::istringstream lines(help.str());
+  for (std::string line; std::getline(lines, line) && line.rfind("Viewer controls", 0) != 0;) {
+    const std::size_t dashes = line.find("--");
+    if (line.rfind("  ", 0) != 0 || dashes == std::string::npos || line.find_first_not_of(" -h,") < dashes)
+      continue;
+    options.push_back(line.substr(dashes + 2, line.find_first_of(" =", dashes) - dashes - 2));
+  }
+  ASSERT_GT(options.size(), 10u) << help.str();
+  const std::vector<std::string> notOnThePage = {"help",   "scene",   "shaders",
+                                                 "frames", "timings", "screenshot"};
+  for (const std::string& option : options) {
+    bool parameter = false;
+    for (const PageParameter& p : kPageParameters)
+      parameter = parameter || (option == p.name && p.viewOption);
+    const bool unused = std::find(notOnThePage.begin(), notOnThePage.end(), option) != notOnThePage.end();
+    EXPECT_NE(parameter, unused) << "--" << option;
+  }
+  for (const PageParameter& p : kPageParameters)
+    EXPECT_EQ(std::find(options.begin(), options.end(), p.name) != options.end(), p.viewOption) << p.name;
 }
 
 TEST(PageOptions, OtherParametersAreRefusedWithWhatIsAllowed) {
@@ -133,10 +168,10 @@ TEST(PageOptions, ABadSceneGetsTheSceneParsersMessage) {
 TEST(PageOptions, TheComparisonAndLessonsOptionsAreTheViewersOptions) {
   const PageOptions page =
       parsePageAddress("?layout=side&left=flat&right=reference&diff-gain=8&lesson=3&lang=pl", "");
-  EXPECT_EQ(page.common.layout, Layout::Side);
-  EXPECT_EQ(page.common.left, SideShading::Flat);
-  EXPECT_EQ(page.common.right, SideShading::Reference);
-  EXPECT_EQ(page.common.diffGain, 8);
+  EXPECT_EQ(page.common.comparison.layout, Layout::Side);
+  EXPECT_EQ(page.common.comparison.left, SideShading::Flat);
+  EXPECT_EQ(page.common.comparison.right, SideShading::Reference);
+  EXPECT_EQ(page.common.comparison.diffGain, 8);
   EXPECT_EQ(page.lesson, 3);
   EXPECT_EQ(page.language, "pl");
   EXPECT_EQ(pageError("?layout=grid"), commandLineError({"view", "--layout", "grid"}));
@@ -158,16 +193,16 @@ Invocation invocationOf(std::vector<std::string> args) {
 // The viewer and the page open side by side; the headless commands draw one egg (docs/command-line.md
 // "Command line").
 TEST(PageOptions, TheViewerAndThePageStartSideBySide) {
-  EXPECT_EQ(parsePageAddress("", "").common.layout, Layout::Side);
-  EXPECT_EQ(parsePageAddress("?layout=single", "").common.layout, Layout::Single);
-  EXPECT_EQ(invocationOf({}).common.layout, Layout::Side);
-  EXPECT_EQ(invocationOf({"view"}).common.layout, Layout::Side);
-  EXPECT_EQ(invocationOf({"view", "--layout", "single"}).common.layout, Layout::Single);
-  EXPECT_EQ(invocationOf({"render", "-o", "x.png"}).common.layout, Layout::Single);
-  EXPECT_EQ(invocationOf({"probe", "--x", "1", "--y", "1"}).common.layout, Layout::Single);
+  EXPECT_EQ(parsePageAddress("", "").common.comparison.layout, Layout::Side);
+  EXPECT_EQ(parsePageAddress("?layout=single", "").common.comparison.layout, Layout::Single);
+  EXPECT_EQ(invocationOf({}).common.comparison.layout, Layout::Side);
+  EXPECT_EQ(invocationOf({"view"}).common.comparison.layout, Layout::Side);
+  EXPECT_EQ(invocationOf({"view", "--layout", "single"}).common.comparison.layout, Layout::Single);
+  EXPECT_EQ(invocationOf({"render", "-o", "x.png"}).common.comparison.layout, Layout::Single);
+  EXPECT_EQ(invocationOf({"probe", "--x", "1", "--y", "1"}).common.comparison.layout, Layout::Single);
   // A link says single when the view shows one egg, and nothing for the default.
   LinkView single;
-  single.layout = Layout::Single;
+  single.comparison.layout = Layout::Single;
   EXPECT_NE(pageLink("p", defaultScene(), single).find("?layout=single#"), std::string::npos);
   EXPECT_EQ(pageLink("p", defaultScene(), LinkView{}).find("layout="), std::string::npos);
 }
@@ -180,11 +215,11 @@ TEST(PageLink, ALinkOpensTheSameSceneAndView) {
   scene.camera.azimuth = -33.25;
   scene.lights[1].diffuse = {0.5, 1.5, 0.125};
   LinkView view;
-  view.termMask = kSpecularTerm;
-  view.layout = Layout::Difference;
-  view.left = SideShading::Flat;
-  view.right = SideShading::Reference;
-  view.diffGain = 16;
+  view.comparison.terms = kSpecularTerm;
+  view.comparison.layout = Layout::Difference;
+  view.comparison.left = SideShading::Flat;
+  view.comparison.right = SideShading::Reference;
+  view.comparison.diffGain = 16;
   view.language = "pl";
   const std::string page = "http://127.0.0.1:8000/course/egg/";
   const std::string link = pageLink(page, scene, view);
@@ -195,10 +230,10 @@ TEST(PageLink, ALinkOpensTheSameSceneAndView) {
       parsePageAddress(link.substr(page.size(), hash - page.size()), link.substr(hash));
   EXPECT_EQ(opened.scene, scene);
   EXPECT_EQ(opened.common.termMask, kSpecularTerm);
-  EXPECT_EQ(opened.common.layout, Layout::Difference);
-  EXPECT_EQ(opened.common.left, SideShading::Flat);
-  EXPECT_EQ(opened.common.right, SideShading::Reference);
-  EXPECT_EQ(opened.common.diffGain, 16);
+  EXPECT_EQ(opened.common.comparison.layout, Layout::Difference);
+  EXPECT_EQ(opened.common.comparison.left, SideShading::Flat);
+  EXPECT_EQ(opened.common.comparison.right, SideShading::Reference);
+  EXPECT_EQ(opened.common.comparison.diffGain, 16);
   EXPECT_EQ(opened.language, "pl");
   EXPECT_FALSE(opened.widthGiven || opened.heightGiven);  // the link fits the receiver's window
   // Defaults leave the query out: the link is the page and the scene.

@@ -2,11 +2,17 @@
 #include <gtest/gtest.h>
 
 #include <cctype>
+#include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <random>
 
 #include "core/scene_json.hpp"
+#include "core/scene_rules.hpp"
 
 namespace eggshade {
 namespace {
@@ -201,6 +207,48 @@ TEST(SceneJson, NumbersAtTheEdgesOfDoubleAreReadExactly) {
   EXPECT_EQ(parseScene(R"({"camera": {"azimuth": -0.0e-999}})", "t.json").camera.azimuth, 0.0);  // a zero
   EXPECT_EQ(parseScene(R"({"camera": {"azimuth": 1.7976931348623157e308}})", "t.json").camera.azimuth,
             1.7976931348623157e308);
+}
+
+// formatNumber writes what nlohmann's dump() wrote before it used the formatter alone: the scene
+// files' and the messages' numbers stay byte for byte the same.
+TEST(SceneJson, NumbersAreWrittenAsTheJsonLibraryWritesThem) {
+  std::vector<double> values = {0.0,
+                                -0.0,
+                                1.0,
+                                -13.0,
+                                20.0,
+                                0.1,
+                                0.3,
+                                1e-3,
+                                1e-4,
+                                1e-5,
+                                123456789012345.0,
+                                1234567890123456.0,
+                                1e15,
+                                1e16,
+                                1e21,
+                                1e-300,
+                                5e-324,
+                                2.5,
+                                1e6,
+                                0.05,
+                                0.001,
+                                27.9,
+                                1.0 / 3,
+                                std::numeric_limits<double>::max(),
+                                std::numeric_limits<double>::min()};
+  std::mt19937_64 random(23);
+  for (int k = 0; k < 20000; ++k) {
+    double x = 0;
+    const std::uint64_t bits = random();
+    std::memcpy(&x, &bits, sizeof x);  // every exponent, every mantissa
+    if (std::isfinite(x)) values.push_back(x);
+    values.push_back(std::ldexp(double(random() % 100000), -int(random() % 40)));  // short decimals
+  }
+  for (const double x : values) ASSERT_EQ(formatNumber(x), nlohmann::json(x + 0.0).dump()) << x;
+  EXPECT_EQ(formatNumber(-0.0), "0.0");
+  EXPECT_EQ(formatValue(20.0), "20");
+  EXPECT_EQ(formatNumber(std::numeric_limits<double>::infinity()), "null");
 }
 
 TEST(SceneJson, TheEdgesOfTheRangesAreAccepted) {

@@ -198,7 +198,7 @@ TEST_F(ViewerStateTest, ShortcutsChangeShadingAndToggles) {
   state.handle(character('p'), false, false);
   EXPECT_EQ(state.scene.shading, Shading::Phong);
   for (char c : {'c', 'w', 'n', 'l', 'h'}) state.handle(character(c), false, false);
-  EXPECT_EQ(state.view.layout, Layout::Side);
+  EXPECT_EQ(state.view.comparison.layout, Layout::Side);
   EXPECT_TRUE(state.view.wireframe);
   EXPECT_TRUE(state.view.normals);
   EXPECT_FALSE(state.view.lightMarkers);
@@ -296,7 +296,7 @@ TEST_F(ViewerStateTest, ResetCameraRestoresTheDefaultCamera) {
 }
 
 TEST_F(ViewerStateTest, DividerDragMovesTheSplitNotTheCamera) {
-  state.view.layout = Layout::Wipe;                                // the comparison with a divider
+  state.view.comparison.layout = Layout::Wipe;                     // the comparison with a divider
   state.handle(press(MouseButton::Left, 502, 300), false, false);  // within the grab width of 500
   state.handle(CursorEvent{750, 300}, false, false);
   state.handle(release(MouseButton::Left, 750, 300), false, false);
@@ -401,12 +401,12 @@ MouseButtonEvent ctrlPress(double x, double y) {
 }
 
 TEST_F(ViewerStateTest, TCyclesTheTermsThroughAllFour) {
-  EXPECT_EQ(state.view.terms, kAllTerms);
+  EXPECT_EQ(state.view.comparison.terms, kAllTerms);
   const int expected[] = {kAmbientTerm, kDiffuseTerm, kSpecularTerm, kAllTerms};
   for (int mask : expected) {
     start = state.snapshot();
     state.handle(character('t'), false, false);
-    EXPECT_EQ(state.view.terms, mask);
+    EXPECT_EQ(state.view.comparison.terms, mask);
     EXPECT_TRUE(pictureChanged());
   }
   EXPECT_STREQ(termsName(kDiffuseTerm), "diffuse");
@@ -524,7 +524,7 @@ TEST_F(ViewerStateTest, TheProbeUsesTheShadingOfTheHalfUnderIt) {
   };
   state.scene.shading = Shading::Flat;
   EXPECT_EQ(shadingAt(10), Shading::Flat);
-  state.view.layout = Layout::Wipe;
+  state.view.comparison.layout = Layout::Wipe;
   state.view.split = 0.25;
   EXPECT_EQ(shadingAt(499), Shading::Gouraud);
   EXPECT_EQ(shadingAt(500), Shading::Phong);
@@ -535,40 +535,70 @@ TEST_F(ViewerStateTest, TheProbeUsesTheShadingOfTheHalfUnderIt) {
 
 TEST_F(ViewerStateTest, CAndDSwitchTheLayoutsAndBack) {
   state.handle(character('c'), false, false);
-  EXPECT_EQ(state.view.layout, Layout::Side);
+  EXPECT_EQ(state.view.comparison.layout, Layout::Side);
   state.handle(character('d'), false, false);
-  EXPECT_EQ(state.view.layout, Layout::Difference);
+  EXPECT_EQ(state.view.comparison.layout, Layout::Difference);
   state.handle(character('d'), false, false);
-  EXPECT_EQ(state.view.layout, Layout::Side) << "D again: back to the layout before it";
+  EXPECT_EQ(state.view.comparison.layout, Layout::Side) << "D again: back to the layout before it";
   state.handle(character('c'), false, false);
-  EXPECT_EQ(state.view.layout, Layout::Single);
+  EXPECT_EQ(state.view.comparison.layout, Layout::Single);
   EXPECT_FALSE(state.unsaved()) << "layouts are view options";
 }
 
 TEST_F(ViewerStateTest, InAComparisonGPFSetTheSideUnderThePointer) {
   state.setSceneArea(400, 0, 600, 700);  // beside a panel: halves 400-700 and 700-1000
-  state.view.layout = Layout::Side;
+  state.view.comparison.layout = Layout::Side;
   state.handle(CursorEvent{500, 300}, false, false);  // over the left egg
   state.handle(character('f'), false, false);
-  EXPECT_EQ(state.view.left, SideShading::Flat);
-  EXPECT_EQ(state.view.right, SideShading::Phong);
+  EXPECT_EQ(state.view.comparison.left, SideShading::Flat);
+  EXPECT_EQ(state.view.comparison.right, SideShading::Phong);
   EXPECT_EQ(state.scene.shading, Shading::Phong) << "the scene's own shading is not changed unseen";
   EXPECT_FALSE(state.unsaved());
   state.handle(CursorEvent{900, 300}, false, false);  // over the right egg
   state.handle(character('g'), false, false);
-  EXPECT_EQ(state.view.left, SideShading::Flat);
-  EXPECT_EQ(state.view.right, SideShading::Gouraud);
+  EXPECT_EQ(state.view.comparison.left, SideShading::Flat);
+  EXPECT_EQ(state.view.comparison.right, SideShading::Gouraud);
   state.handle(CursorEvent{100, 300}, false, false);  // over the panel: both sides
   state.handle(character('p'), false, false);
-  EXPECT_EQ(state.view.left, SideShading::Phong);
-  EXPECT_EQ(state.view.right, SideShading::Phong);
+  EXPECT_EQ(state.view.comparison.left, SideShading::Phong);
+  EXPECT_EQ(state.view.comparison.right, SideShading::Phong);
   // In a wipe the divider decides.
-  state.view.layout = Layout::Wipe;
+  state.view.comparison.layout = Layout::Wipe;
   state.view.split = 0.25;  // at x = 550
   state.handle(CursorEvent{560, 300}, false, false);
   state.handle(character('g'), false, false);
-  EXPECT_EQ(state.view.left, SideShading::Phong);
-  EXPECT_EQ(state.view.right, SideShading::Gouraud);
+  EXPECT_EQ(state.view.comparison.left, SideShading::Phong);
+  EXPECT_EQ(state.view.comparison.right, SideShading::Gouraud);
+}
+
+// A tall window: side by side stacks the halves (core/frame_plan.cpp), and the egg under the
+// pointer is the upper or the lower one, whatever the pointer's x.
+TEST_F(ViewerStateTest, InATallWindowGPFSetTheEggUnderThePointerAboveOrBelow) {
+  state.setWindowSize(760, 1040);
+  state.setFramebufferSize(1520, 2080);   // a 2x screen
+  state.setSceneArea(384, 0, 376, 1040);  // beside the panel
+  state.view.comparison.layout = Layout::Side;
+  const FramePlan plan = planFrame(state.scene, state.frameOptions(1520, 2080), 1520, 2080);
+  ASSERT_EQ(plan.regions.size(), 2u);
+  ASSERT_EQ(plan.regions[1].viewport, (PixelRect{768, 1040, 752, 1040})) << "the halves one above the other";
+  state.handle(CursorEvent{450, 800}, false, false);  // the lower egg, left of the area's middle
+  state.handle(character('f'), false, false);
+  EXPECT_EQ(state.view.comparison.left, SideShading::Gouraud);
+  EXPECT_EQ(state.view.comparison.right, SideShading::Flat);
+  state.handle(CursorEvent{700, 200}, false, false);  // the upper egg, right of the middle
+  state.handle(character('p'), false, false);
+  EXPECT_EQ(state.view.comparison.left, SideShading::Phong);
+  EXPECT_EQ(state.view.comparison.right, SideShading::Flat);
+  state.handle(CursorEvent{100, 500}, false, false);  // over the panel: both
+  state.handle(character('g'), false, false);
+  EXPECT_EQ(state.view.comparison.left, SideShading::Gouraud);
+  EXPECT_EQ(state.view.comparison.right, SideShading::Gouraud);
+  // The difference view is one picture of both sides.
+  state.view.comparison.layout = Layout::Difference;
+  state.handle(CursorEvent{450, 800}, false, false);
+  state.handle(character('f'), false, false);
+  EXPECT_EQ(state.view.comparison.left, SideShading::Flat);
+  EXPECT_EQ(state.view.comparison.right, SideShading::Flat);
 }
 
 TEST_F(ViewerStateTest, TheSceneAreaGoesToTheFrameInFramebufferPixels) {
@@ -604,7 +634,7 @@ TEST_F(ViewerStateTest, ALessonStartsFromItsExampleScene) {
   state.startLesson(3);
   EXPECT_EQ(state.scene, expected);
   EXPECT_NE(state.scene.lights, defaultScene().lights);
-  EXPECT_EQ(state.view.layout, Layout::Side);
+  EXPECT_EQ(state.view.comparison.layout, Layout::Side);
   state.startLesson(1);  // a lesson without an example starts from the defaults' lights (dimmed)
   ASSERT_EQ(state.scene.lights.size(), defaultScene().lights.size());
   for (std::size_t k = 0; k < state.scene.lights.size(); ++k) {
@@ -620,7 +650,7 @@ TEST_F(ViewerStateTest, ALessonSetsUpItsSceneAndLeavingItBringsTheOldOneBack) {
   state.startLesson(3);  // Gouraud's lost highlight
   EXPECT_EQ(state.lesson(), 3);
   EXPECT_EQ(state.scene.subdivisions, 8);
-  EXPECT_EQ(state.view.layout, Layout::Side);
+  EXPECT_EQ(state.view.comparison.layout, Layout::Side);
   EXPECT_FALSE(state.view.wireframe);
   EXPECT_NE(state.windowTitle().find("lesson 4"), std::string::npos) << state.windowTitle();
   state.startLesson(4);  // another lesson keeps the scene from before the first
@@ -629,7 +659,7 @@ TEST_F(ViewerStateTest, ALessonSetsUpItsSceneAndLeavingItBringsTheOldOneBack) {
   EXPECT_EQ(state.lesson(), -1);
   EXPECT_EQ(state.scene, mine);
   EXPECT_TRUE(state.view.wireframe);
-  EXPECT_EQ(state.view.layout, Layout::Single);
+  EXPECT_EQ(state.view.comparison.layout, Layout::Single);
   EXPECT_TRUE(state.unsaved()) << "the user's own edit is still unsaved";
   for (int k = 0; k < lessonCount(); ++k) {
     state.startLesson(k);

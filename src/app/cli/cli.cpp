@@ -180,7 +180,7 @@ void addComparison(CLI::App& app, CommonOptions& o, CommonFlags& f, const std::s
   const std::string sides = joined(keysOf(kSideShadingNames)) + ", optionally /blinn or /phong";
   app.add_option("--left", f.left, sides + " (default gouraud)")->check(kComparisonSide)->type_name("SIDE");
   app.add_option("--right", f.right, sides + " (default phong)")->check(kComparisonSide)->type_name("SIDE");
-  app.add_option("--diff-gain", o.diffGain, "The difference view's gain, 1-32 (default 4)")
+  app.add_option("--diff-gain", o.comparison.diffGain, "The difference view's gain, 1-32 (default 4)")
       ->transform(integerIn(kMinDiffGain, kMaxDiffGain))
       ->type_name("G");
 }
@@ -189,10 +189,11 @@ void finishCommon(CommonOptions& o, const CommonFlags& f) {
   // The validators above have accepted only the tables' names.
   if (!f.shading.empty()) parseShading(f.shading, o.shading.emplace());
   if (!f.specular.empty()) parseSpecularModel(f.specular, o.specular.emplace());
-  if (!f.terms.empty()) o.termMask = parseTerms(f.terms).value_or(kAllTerms);
-  if (!f.layout.empty()) parseLayout(f.layout, o.layout);
-  if (!f.left.empty()) parseComparisonSide(f.left, o.left);
-  if (!f.right.empty()) parseComparisonSide(f.right, o.right);
+  ComparisonOptions& c = o.comparison;
+  if (!f.terms.empty()) c.terms = parseTerms(f.terms).value_or(kAllTerms);
+  if (!f.layout.empty()) parseLayout(f.layout, c.layout);
+  if (!f.left.empty()) parseComparisonSide(f.left, c.left);
+  if (!f.right.empty()) parseComparisonSide(f.right, c.right);
 }
 
 // CLI11's messages may span lines; the contract wants one. They quote what was typed (an
@@ -428,7 +429,7 @@ ParseResult parseCommandLine(int argc, char** argv) {
   else
     inv.command = Command::View;
   // The viewer opens on the lesson itself, Gouraud beside Phong; the headless commands draw one egg.
-  if (inv.command == Command::View && flags.layout.empty()) inv.common.layout = Layout::Side;
+  if (inv.command == Command::View && flags.layout.empty()) inv.common.comparison.layout = kViewLayout;
   if (inv.command == Command::View && inv.timings && inv.frames == 0) {
     std::cerr
         << "eggshade: error: --timings: needs --frames K, the frames to time (see eggshade view --help)\n";

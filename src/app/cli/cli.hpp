@@ -19,16 +19,18 @@ struct CommonOptions {
   std::optional<Shading> shading;
   std::optional<SpecularModel> specular;
   std::optional<int> subdivisions;
-  std::optional<int> samples;  // unset: 4, or fewer when the GL cannot
+  std::optional<int> samples;  // unset: kDefaultSamples, or fewer when the GL cannot
   std::optional<std::string> shaderDirectory;
-  int termMask = kAllTerms;  // TermBits (--terms)
-  // The comparison (view, render, probe): layout, the two sides, the difference view's gain.
-  // The layout's default is the command's: side by side for `view` (and the page), one egg for
+  // --terms and the comparison (view, render, probe): --layout, --left, --right, --diff-gain.
+  // The layout's default is the command's: kViewLayout for `view` (and the page), one egg for
   // render, probe and bench (docs/command-line.md).
-  Layout layout = Layout::Single;
-  ComparisonSide left = SideShading::Gouraud, right = SideShading::Phong;
-  int diffGain = kDefaultDiffGain;
+  ComparisonOptions comparison;
 };
+
+// The scene's multisampling without --samples (where the GL allows as many).
+inline constexpr int kDefaultSamples = 4;
+// The layout `eggshade view` and the page open in without --layout: Gouraud beside Phong.
+inline constexpr Layout kViewLayout = Layout::Side;
 
 struct Invocation {
   Command command = Command::View;

@@ -12,17 +12,13 @@
 
 namespace eggshade {
 
-const char* const kPageParameters =
-    "width, height, shading, specular, subdivisions, samples, terms, layout, left, right, diff-gain, lesson, "
-    "lang, panel";
+std::string pageParameterNames() {
+  std::string names;
+  for (const PageParameter& p : kPageParameters) names += (names.empty() ? "" : ", ") + std::string(p.name);
+  return names;
+}
 
 namespace {
-
-// The query parameters that are options of `eggshade view`, under the same names: the common
-// options, the comparison's, and the lessons'.
-constexpr std::array<const char*, 13> kViewOptions = {
-    "width",  "height", "shading", "specular",  "subdivisions", "samples", "terms",
-    "layout", "left",   "right",   "diff-gain", "lesson",       "lang"};
 
 int hexDigit(char c) {
   if (c >= '0' && c <= '9') return c - '0';
@@ -92,9 +88,10 @@ PageOptions parsePageAddress(const std::string& search, const std::string& hash)
     const std::string name = percentDecode(pair.substr(0, equals), "?" + std::string(pair.substr(0, equals)));
     const std::string value =
         equals == std::string_view::npos ? "" : percentDecode(pair.substr(equals + 1), "?" + name);
-    bool viewOption = false;
-    for (const char* option : kViewOptions) viewOption = viewOption || name == option;
-    if (viewOption) {
+    const PageParameter* parameter = nullptr;
+    for (const PageParameter& p : kPageParameters)
+      if (name == p.name) parameter = &p;
+    if (parameter && parameter->viewOption) {
       options.push_back("--" + name + "=" + value);  // one argument: a value is never taken for a flag
       page.widthGiven = page.widthGiven || name == "width";
       page.heightGiven = page.heightGiven || name == "height";
@@ -108,7 +105,7 @@ PageOptions parsePageAddress(const std::string& search, const std::string& hash)
       throw PageAddressError(
           "?scene: a scene goes after # as #scene= and the scene file's JSON in base64url");
     } else {
-      throw PageAddressError("?" + name + ": unknown parameter (allowed: " + kPageParameters +
+      throw PageAddressError("?" + name + ": unknown parameter (allowed: " + pageParameterNames() +
                              "; and #scene= for a scene)");
     }
   }
@@ -140,19 +137,18 @@ PageOptions parsePageAddress(const std::string& search, const std::string& hash)
 }
 
 std::string pageLink(const std::string& page, const Scene& scene, const LinkView& view) {
-  const LinkView defaults;
+  const ComparisonOptions defaults = LinkView{}.comparison, &c = view.comparison;
   std::string query;
   auto add = [&](const char* name, const std::string& value) {
     query += (query.empty() ? "?" : "&") + std::string(name) + "=" + value;  // the values need no escaping
   };
   // A mask that is none of the named choices cannot be written: the link then draws all terms.
-  if (view.termMask != defaults.termMask && parseTerms(termsName(view.termMask)))
-    add("terms", termsName(view.termMask));
-  if (view.layout != defaults.layout) add("layout", toString(view.layout));
-  if (view.left != defaults.left) add("left", toString(view.left));
-  if (view.right != defaults.right) add("right", toString(view.right));
-  if (view.diffGain != defaults.diffGain) add("diff-gain", std::to_string(view.diffGain));
-  if (view.language != defaults.language) add("lang", view.language);
+  if (c.terms != defaults.terms && parseTerms(termsName(c.terms))) add("terms", termsName(c.terms));
+  if (c.layout != defaults.layout) add("layout", toString(c.layout));
+  if (c.left != defaults.left) add("left", toString(c.left));
+  if (c.right != defaults.right) add("right", toString(c.right));
+  if (c.diffGain != defaults.diffGain) add("diff-gain", std::to_string(c.diffGain));
+  if (view.language != LinkView{}.language) add("lang", view.language);
   return page + query + "#scene=" + encodeBase64Url(sceneToJson(scene));
 }
 

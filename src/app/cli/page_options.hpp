@@ -30,10 +30,7 @@ struct PageOptions {
 
 // What a link carries besides the scene: how it is looked at (not part of scene files).
 struct LinkView {
-  int termMask = kAllTerms;
-  Layout layout = Layout::Side;  // the page's default, as the viewer's
-  ComparisonSide left = SideShading::Gouraud, right = SideShading::Phong;
-  int diffGain = kDefaultDiffGain;
+  ComparisonOptions comparison = {kAllTerms, kViewLayout};  // the page's defaults, as the viewer's
   std::string language = "en";
 };
 
@@ -51,7 +48,18 @@ PageOptions parsePageAddress(const std::string& search, const std::string& hash)
 std::string encodeBase64Url(std::string_view bytes);
 std::string decodeBase64Url(std::string_view text);
 
-// The names of the query parameters the page understands, for messages and docs/browser.md.
-extern const char* const kPageParameters;
+// The query parameters the page understands (docs/browser.md): the options of `eggshade
+// view` under the same names, handed to its parser (the common options, the comparison's and the
+// lessons'), and the page's own.
+struct PageParameter {
+  const char* name;
+  bool viewOption;  // `--name=value` for the command line's parser
+};
+inline constexpr PageParameter kPageParameters[] = {
+    {"width", true},     {"height", true}, {"shading", true}, {"specular", true}, {"subdivisions", true},
+    {"samples", true},   {"terms", true},  {"layout", true},  {"left", true},     {"right", true},
+    {"diff-gain", true}, {"lesson", true}, {"lang", true},    {"panel", false}};
+// Their names, for messages: "width, height, …, panel".
+std::string pageParameterNames();
 
 }  // namespace eggshade

@@ -31,8 +31,6 @@
 namespace eggshade {
 namespace {
 
-constexpr int kDefaultSamples = 4;
-
 Scene loadScene(const CommonOptions& options) {
   Scene scene = options.scenePath ? loadSceneFile(*options.scenePath) : defaultScene();
   applyOverrides(options, scene);
@@ -58,11 +56,7 @@ class HeadlessSession {
   // --layout, --left, --right and --diff-gain.
   FramePlan plan(const Scene& scene) const {
     FrameOptions frame;
-    frame.terms = options_.termMask;
-    frame.layout = options_.layout;
-    frame.left = options_.left;
-    frame.right = options_.right;
-    frame.diffGain = options_.diffGain;
+    frame.comparison = options_.comparison;
     return planFrame(scene, frame, options_.width, options_.height);
   }
   EggMeshCache& meshes() { return meshes_; }

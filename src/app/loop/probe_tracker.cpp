@@ -48,23 +48,30 @@ void ProbeTracker::log(const std::string& json) {
   }
 }
 
-void ProbeTracker::update(ViewerState& state, const FramePlan& plan, EggMeshCache& meshes,
-                          OffscreenTarget& scene, double windowWidth, double windowHeight) {
-  const FrameTarget target = scene.target();
-  if (const std::optional<ProbeRequest> request = std::exchange(pending_, std::nullopt)) {
-    int px = 0, py = 0;
-    if (framebufferPixel(request->x, request->y, windowWidth, windowHeight, target.width, target.height, px,
-                         py)) {
-      if (const auto hit = probePixel(plan, meshes, px, py)) {
-        const ViewRegion* picked = plan.regionAt(px, py);
-        state.setProbe({hit->position, hit->normal, hit->u, hit->v,
-                        static_cast<std::size_t>(picked - plan.regions.data())});
-      } else {
-        state.clearProbe();  // a probe click on the background ends the probe
-        signature_ = probeJson(plan, px, py, std::nullopt, pixelAt(scene, px, py));
-        log(signature_);
-      }
-    }
+void ProbeTracker::pick(ViewerState& state, const ProbeRequest& request, const FramePlan& plan,
+                        EggMeshCache& meshes, double windowWidth, double windowHeight) {
+  picked_ = true;
+  int px = 0, py = 0;
+  // The plan is drawn into a target of its size (the framebuffer's).
+  if (!framebufferPixel(request.x, request.y, windowWidth, windowHeight, plan.width, plan.height, px, py))
+    return;
+  if (const auto hit = probePixel(plan, meshes, px, py)) {
+    const ViewRegion* picked = plan.regionAt(px, py);
+    state.setProbe(
+        {hit->position, hit->normal, hit->u, hit->v, static_cast<std::size_t>(picked - plan.regions.data())});
+  } else {
+    state.clearProbe();  // a probe click on the background ends the probe
+    backgroundPick_ = {px, py};
+  }
+}
+
+void ProbeTracker::update(const ViewerState& state, const FramePlan& plan, EggMeshCache& meshes,
+                          OffscreenTarget& scene) {
+  picked_ = false;
+  if (const auto background = std::exchange(backgroundPick_, std::nullopt)) {
+    const auto [px, py] = *background;
+    signature_ = probeJson(plan, px, py, std::nullopt, pixelAt(scene, px, py));
+    log(signature_);
   }
   if (!state.probe()) {
     display_ = ProbeDisplay{};

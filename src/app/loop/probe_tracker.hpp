@@ -24,28 +24,34 @@ class ProbeTracker {
   // probe` (a debugging and testing hook; a file that cannot be written is reported once).
   ProbeTracker();
 
-  // After the scene is drawn into `scene` and before anything is drawn over it: a pending pick
-  // (window coordinates) becomes the state's probe point (or ends it, on the background), then
-  // the kept point is explained at the pixel that shows it now, with the colour read there (the
-  // scene is resolved for that when a pixel is read).
-  void update(ViewerState& state, const FramePlan& plan, EggMeshCache& meshes, OffscreenTarget& scene,
-              double windowWidth, double windowHeight);
-  void pick(const ProbeRequest& request) { pending_ = request; }
-  // A pick waits for the next scene drawn (the point is found in it).
-  bool pending() const { return pending_.has_value(); }
+  // A probe click (window coordinates) becomes the state's probe point, found in `plan`, the
+  // frame about to be drawn; a click on the background ends the probe. The loop calls it before
+  // the frame's picture is recorded and its scene drawn: the frame shows the new point, and
+  // nothing is written into the state while drawing.
+  void pick(ViewerState& state, const ProbeRequest& request, const FramePlan& plan, EggMeshCache& meshes,
+            double windowWidth, double windowHeight);
+  // After the scene is drawn into `scene` and before anything is drawn over it: the kept point
+  // explained at the pixel that shows it now, with the colour read there (the scene is resolved
+  // for that when a pixel is read), and a click on the background logged with its pixel.
+  void update(const ViewerState& state, const FramePlan& plan, EggMeshCache& meshes, OffscreenTarget& scene);
+  // A pick waits for the scene drawn in its frame, whose pixels it reads.
+  bool pending() const { return picked_; }
   const ProbeDisplay& display() const { return display_; }
   // The arrows of the marker: N, V, then each light's L (in its colour) and H or R.
   std::vector<ProbeArrow> arrows(const FramePlan& plan) const;
   // The JSON of the last result, "hidden …" while the point is out of view: what the panel
   // shows changes with it.
   const std::string& signature() const { return signature_; }
-  // A failure to write the log, once, for the panel's notice.
+  // A failure to write the log, once, for the panel's notice: the loop takes it before the next
+  // frame's picture is recorded.
+  bool hasLogError() const { return logError_.has_value(); }
   std::optional<std::string> takeLogError() { return std::exchange(logError_, std::nullopt); }
 
  private:
   void log(const std::string& json);
 
-  std::optional<ProbeRequest> pending_;
+  bool picked_ = false;
+  std::optional<std::array<int, 2>> backgroundPick_;  // the pixel of a click on the background
   ProbeDisplay display_;
   std::string signature_;
   std::string logPath_;

@@ -14,8 +14,6 @@
 namespace eggshade {
 namespace {
 
-constexpr int kDefaultSamples = 4;
-
 WindowOptions windowOptions(const Invocation& inv, bool debug) {
   WindowOptions o;
   o.width = inv.common.width;
@@ -97,11 +95,7 @@ Viewer::Viewer(const Invocation& inv, Scene scene, GlslDialect dialect)
           .withDialect(dialect);
   renderer_.emplace(library, ShaderFallback::Embedded);  // the viewer goes on with a broken file
   overlays_.emplace(library);
-  state_.view.terms = inv.common.termMask;
-  state_.view.layout = inv.common.layout;
-  state_.view.left = inv.common.left;
-  state_.view.right = inv.common.right;
-  state_.view.diffGain = inv.common.diffGain;
+  state_.view.comparison = inv.common.comparison;
   parseLanguage(inv.language, state_.view.language);
   setLanguage(state_.view.language);
   if (inv.lesson > 0) state_.startLesson(inv.lesson - 1);
@@ -195,7 +189,7 @@ Picture Viewer::picture(const FramePlan& plan) const {
 
 bool Viewer::wantsFrame() const {
   return window_.hasEvents() || settle_ > 0 || state_.view.animateLights || errorCurve_.running() ||
-         picture(plan()) != lastDrawn_;
+         probe_.hasLogError() || picture(plan()) != lastDrawn_;
 }
 
 void Viewer::checkGl(const char* where) {
@@ -269,7 +263,7 @@ int Viewer::exitStatus() {
   const Size fb = window_.framebufferSize();
   timings_.write({{"framebuffer", std::to_string(fb.width) + "x" + std::to_string(fb.height)},
                   {"samples", std::to_string(sceneSamples_)},
-                  {"layout", toString(state_.view.layout)},
+                  {"layout", toString(state_.view.comparison.layout)},
                   {"present", presentRegions_ ? "regions" : "swap"},
                   {"renderer", stats_.glRenderer}});
   if (screenshotError_) {

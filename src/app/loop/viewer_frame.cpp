@@ -143,12 +143,7 @@ void Viewer::drawScene(const FramePlan& plan, Damage& damage) {
   renderer_->draw(plan, meshes_, target);
   // A combination first drawn after a --shaders edit that did not compile: shown like a reload's log.
   if (std::string log = renderer_->takeFallbackLog(); !log.empty()) stats_.shaderLog = std::move(log);
-  const Size win = window_.windowSize();
-  probe_.update(state_, plan, meshes_, scene, win.width, win.height);
-  if (auto error = probe_.takeLogError()) {  // said in the panel and on stderr; the viewer goes on
-    reportWarning(*error);
-    state_.setNotice(*error);
-  }
+  probe_.update(state_, plan, meshes_, scene);
   timings_.lap("scene");
   const ViewOptions& view = state_.view;
   if (view.wireframe) overlays_->drawWireframe(plan, target, meshes_);
@@ -335,12 +330,19 @@ void Viewer::frame(bool fixedRun, bool lastFixedFrame, double seconds) {
   const ImGuiIO& io = ImGui::GetIO();
   const bool mouseCaptured = io.WantCaptureMouse;
   state_.setWindowSize(win.width, win.height);
+  state_.setFramebufferSize(fb.width, fb.height);
+  // A probe log that could not be written (by the last frame's probe): said in the panel and on
+  // stderr; the viewer goes on.
+  if (auto error = probe_.takeLogError()) {
+    reportWarning(*error);
+    state_.setNotice(*error);
+  }
   // Esc and the keys go to the innermost popup first; a press on a light's marker (in the last
   // frame's picture) grabs that light.
   state_.setMarkerPlacer([this](int light, double x, double y) { return grabbedLightAngles(light, x, y); });
   panel_->handleInput(state_, events, [&](double x, double y) { return markerUnder(x, y); });
   updateHoveredMarker(mouseCaptured, io.MousePos);
-  if (auto request = state_.takeProbeRequest()) probe_.pick(*request);
+  const std::optional<ProbeRequest> probeRequest = state_.takeProbeRequest();
   state_.animate(seconds);
   if (!mouseCaptured &&
       (state_.overDivider(io.MousePos.x) || (state_.dragging() && state_.overDivider(state_.dividerX()))))
@@ -355,7 +357,11 @@ void Viewer::frame(bool fixedRun, bool lastFixedFrame, double seconds) {
   // A finished change (not a drag still under way, not a widget still held) is one undo step.
   state_.commitChange(ImGui::IsAnyItemActive(), now());
   const FramePlan plan = this->plan();
-  lastDrawn_ = picture(plan);  // what this frame shows; the probe's numbers below may add to it
+  // A probe click picks its point in the plan now, before the picture is recorded: this frame
+  // draws it. (The Probe window's numbers are read from the scene drawn below: the next frame
+  // shows them, as their signature is part of the picture.)
+  if (probeRequest) probe_.pick(state_, *probeRequest, plan, meshes_, win.width, win.height);
+  lastDrawn_ = picture(plan);
   timings_.lap("input and panel");
 
   // The scene is drawn again only when what it shows changed (always in `--frames K`, which
@@ -386,7 +392,6 @@ void Viewer::frame(bool fixedRun, bool lastFixedFrame, double seconds) {
     drawScene(plan, damage);
     stats_.difference = renderer_->differenceStats();
     sceneDrawn_ = scene;
-    sceneDrawn_->probe = state_.probe();  // a pick in this frame is part of what was drawn
   }
   const std::vector<CanvasText> canvasTexts =
       drawSceneDecorations(plan, state_, win.width, win.height, imguiPlatform_->uiScale(), stats_.difference);

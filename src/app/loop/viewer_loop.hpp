@@ -63,11 +63,7 @@ struct ScenePicture {
   int hoveredMarker;  // the light whose marker is highlighted (under the pointer, or dragged)
   std::optional<ProbeAnchor> probe;
   int shaderGeneration;
-  bool operator==(const ScenePicture& o) const {
-    return plan == o.plan && wireframe == o.wireframe && normals == o.normals &&
-           lightMarkers == o.lightMarkers && selected == o.selected && hoveredMarker == o.hoveredMarker &&
-           probe == o.probe && shaderGeneration == o.shaderGeneration;
-  }
+  bool operator==(const ScenePicture&) const = default;
 };
 
 // Everything a frame's pixels depend on: the loop draws when this differs from the last frame's.
@@ -79,13 +75,7 @@ struct Picture {
   std::string probe, shaderLog, fileMessage;
   std::optional<DifferenceStats> difference;
   std::size_t errorPoints = 0;
-  bool operator==(const Picture& o) const {
-    return state == o.state && plan == o.plan && window.width == o.window.width &&
-           window.height == o.window.height && shaderGeneration == o.shaderGeneration && probe == o.probe &&
-           shaderLog == o.shaderLog && fileMessage == o.fileMessage && difference == o.difference &&
-           errorPoints == o.errorPoints;
-  }
-  bool operator!=(const Picture& o) const { return !(*this == o); }
+  bool operator==(const Picture&) const = default;
 };
 
 // Members are destroyed in reverse order: the panel's backends and every GL object go before

@@ -137,7 +137,7 @@ void ViewerPanel::comparisonSection(ViewerState& state, const PanelStats& stats)
                                state.comparing() ? ImGuiTreeNodeFlags_DefaultOpen : 0))
     return;
   ViewOptions& v = state.view;
-  int layout = static_cast<int>(v.layout);
+  int layout = static_cast<int>(v.comparison.layout);
   for (const LayoutName& n : kLayoutNames) {
     // Two a row where they fit (a large UI scale in a narrow panel: one a row).
     if (n.layout == Layout::Side || n.layout == Layout::Difference)
@@ -146,17 +146,17 @@ void ViewerPanel::comparisonSection(ViewerState& state, const PanelStats& stats)
     ImGui::RadioButton(layoutLabel(n).c_str(), &layout, int(n.layout));
     mark(std::string("layout.") + n.label);
   }
-  v.layout = static_cast<Layout>(layout);
+  v.comparison.layout = static_cast<Layout>(layout);
   help(
       "Two eggs with the same camera and lights (C), one egg split by a divider you can drag "
       "(wipe), or |left - right| per pixel as a heat map (D). Reference: Phong on a mesh of "
       "N = 1024, fine enough to be the ground truth: with it on one side the difference is the "
       "other side's error.");
   ImGui::BeginDisabled(!state.comparing());
-  sideCombo("left", v.left);
-  sideCombo("right", v.right);
+  sideCombo("left", v.comparison.left);
+  sideCombo("right", v.comparison.right);
   ImGui::EndDisabled();
-  if (v.layout == Layout::Wipe) {
+  if (v.comparison.layout == Layout::Wipe) {
     // The percentage beside the slider, not on it: the handle would cover it.
     float split = static_cast<float>(v.split * 100);
     char percent[16];
@@ -174,16 +174,16 @@ void ViewerPanel::comparisonSection(ViewerState& state, const PanelStats& stats)
     ImGui::SameLine(0, spacing);
     ImGui::TextUnformatted(tr("divider"));
   }
-  if (v.layout == Layout::Difference) {
+  if (v.comparison.layout == Layout::Difference) {
     // The gains as a list (a slider's handle would cover its own "x4"); --diff-gain may have set
     // one between the powers of two, shown as it is.
     char preview[16];  // "x" and any int
-    std::snprintf(preview, sizeof preview, "x%d", v.diffGain);
+    std::snprintf(preview, sizeof preview, "x%d", v.comparison.diffGain);
     if (ImGui::BeginCombo(trId("gain").c_str(), preview)) {
       for (int gain = kMinDiffGain; gain <= kMaxDiffGain; gain *= 2) {
         char text[16];
         std::snprintf(text, sizeof text, "x%d", gain);
-        if (ImGui::Selectable(text, gain == v.diffGain)) v.diffGain = gain;
+        if (ImGui::Selectable(text, gain == v.comparison.diffGain)) v.comparison.diffGain = gain;
       }
       ImGui::EndCombo();
     }
@@ -203,7 +203,7 @@ void ViewerPanel::errorCurveSection(ViewerState& state) {
   ImGui::Separator();
   if (ImGui::Button(errorCurve_.running() ? tr("measuring error against N...") : tr("error against N")))
     if (!errorCurve_.running()) {
-      errorCurve_.start(state.scene, state.view.terms, state.view.solo);
+      errorCurve_.start(state.scene, state.view.comparison.terms, state.view.solo);
       scrollToErrorPlot_ = true;  // what the button starts is shown, not left below the fold
     }
   help(
@@ -212,7 +212,7 @@ void ViewerPanel::errorCurveSection(ViewerState& state) {
       "background, one image between frames.");
   if (errorCurve_.running()) ImGui::ProgressBar(float(errorCurve_.progress()), ImVec2(-1, 0));
   if (!errorCurve_.points().empty()) {
-    if (!errorCurve_.measured(state.scene, state.view.terms, state.view.solo))
+    if (!errorCurve_.measured(state.scene, state.view.comparison.terms, state.view.solo))
       ImGui::TextColored(kNoticeColour, "%s", tr("measured for the scene as it was: press the button again"));
     errorPlot(errorCurve_.points(), uiScale_, state.scene.subdivisions);
   }

@@ -129,11 +129,11 @@ void ViewerPanel::shadingSection(ViewerState& state) {
   const char* termNames[std::size(kTermChoices)];
   for (std::size_t k = 0; k < std::size(kTermChoices); ++k) {
     termNames[k] = tr(kTermChoices[k].name);
-    if (kTermChoices[k].mask == state.view.terms) termIndex = int(k);
+    if (kTermChoices[k].mask == state.view.comparison.terms) termIndex = int(k);
   }
   if (ImGui::Combo((withShortcut("terms", Action::NextTerms) + "###terms").c_str(), &termIndex, termNames,
                    int(std::size(termNames))))
-    state.view.terms = kTermChoices[termIndex].mask;
+    state.view.comparison.terms = kTermChoices[termIndex].mask;
   help(
       "Which part of the equation is drawn, summed over the lights, in every shading mode: ambient "
       "(with emission and the global ambient), diffuse or specular. The three add up to all. A view "

@@ -45,11 +45,11 @@ std::string viewNote(const ViewOptions& view) {
   const auto add = [&](const std::string& part) { note += (note.empty() ? "" : ", ") + part; };
   if (view.normalsView) {
     add(tr("normals as colours (RGB = N/2 + 1/2)"));
-  } else if (view.terms != kAllTerms) {
-    add(tr(view.terms == kAmbientTerm    ? "ambient only"
-           : view.terms == kDiffuseTerm  ? "diffuse only"
-           : view.terms == kSpecularTerm ? "specular only"
-                                         : "some terms only"));
+  } else if (view.comparison.terms != kAllTerms) {
+    add(tr(view.comparison.terms == kAmbientTerm    ? "ambient only"
+           : view.comparison.terms == kDiffuseTerm  ? "diffuse only"
+           : view.comparison.terms == kSpecularTerm ? "specular only"
+                                                    : "some terms only"));
   }
   if (view.solo >= 0) add(formatted(tr("light %d alone"), view.solo + 1));
   return note;

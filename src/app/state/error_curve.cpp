@@ -29,7 +29,7 @@ Image ErrorCurve::draw(const DrawImage& drawImage, Shading shading, int subdivis
   s.subdivisions = subdivisions;
   if (surface == SurfaceView::Coverage) s.background = Colour(0);
   FrameOptions options;
-  options.terms = terms_;
+  options.comparison.terms = terms_;
   options.solo = solo_;
   options.surface = surface;
   return drawImage(planFrame(s, options, kWidth, kHeight), meshes_);

@@ -13,7 +13,7 @@ namespace eggshade {
 struct BrowserEntry {
   std::string name;  // the file or folder name, without the folder
   bool folder = false;
-  bool operator==(const BrowserEntry& o) const { return name == o.name && folder == o.folder; }
+  bool operator==(const BrowserEntry&) const = default;
 };
 
 // The most entries a listing keeps (and draws): past it the browser says how many are left out

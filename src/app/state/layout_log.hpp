@@ -17,9 +17,7 @@ namespace eggshade {
 // A rectangle in window coordinates (screen points, from the top-left).
 struct ScreenRect {
   double x = 0, y = 0, width = 0, height = 0;
-  bool operator==(const ScreenRect& o) const {
-    return x == o.x && y == o.y && width == o.width && height == o.height;
-  }
+  bool operator==(const ScreenRect&) const = default;
 };
 
 // A text the viewer wrote on the canvas, with its box (the label's backing included).

@@ -88,9 +88,9 @@ const Lesson kLessons[] = {
       "różnicę, a jedna ze stron może być odniesieniem (Odniesienie)."},
      [](Scene& s, ViewOptions& v) {
        s.subdivisions = 8;
-       v.layout = Layout::Side;
-       v.left = SideShading::Gouraud;
-       v.right = SideShading::Phong;
+       v.comparison.layout = Layout::Side;
+       v.comparison.left = SideShading::Gouraud;
+       v.comparison.right = SideShading::Phong;
      },
      "lost-highlight"},
     {{"Flat and Gouraud: Mach bands", "Płaskie i Gouraud: pasma Macha"},
@@ -114,9 +114,9 @@ const Lesson kLessons[] = {
        s.material.diffuse = {0.8, 0.8, 0.8};
        s.material.shininess = 8;
        s.material.specular = {0.3, 0.3, 0.3};
-       v.layout = Layout::Side;
-       v.left = SideShading::Flat;
-       v.right = SideShading::Gouraud;
+       v.comparison.layout = Layout::Side;
+       v.comparison.left = SideShading::Flat;
+       v.comparison.right = SideShading::Gouraud;
      }},
     {{"Blinn and Phong specular, and shininess", "Odbicie Blinna i Phonga, połysk"},
      {"The specular term is max(N·H, 0)^shininess with Blinn's half vector H, or "
@@ -141,9 +141,9 @@ const Lesson kLessons[] = {
        s.material.diffuse = {0.45, 0.45, 0.55};
        s.material.specular = {0.8, 0.8, 0.8};
        s.camera.distance = 18;
-       v.layout = Layout::Side;
-       v.left = {SideShading::Phong, SpecularModel::Blinn};
-       v.right = {SideShading::Phong, SpecularModel::Phong};
+       v.comparison.layout = Layout::Side;
+       v.comparison.left = {SideShading::Phong, SpecularModel::Blinn};
+       v.comparison.right = {SideShading::Phong, SpecularModel::Phong};
      }},
 };
 

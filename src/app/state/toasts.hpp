@@ -22,6 +22,7 @@ class Toasts {
     ToastKind kind = ToastKind::Info;
     double expires = -1;   // set by update(): the time the toast goes; −1 until then
     bool lasting = false;  // stays until dismissed (Esc)
+    // What shows: the text and its kind (when it goes changes nothing on screen).
     bool operator==(const Toast& o) const { return text == o.text && kind == o.kind; }
   };
 
@@ -39,7 +40,7 @@ class Toasts {
   std::optional<double> nextExpiry() const;
   // Oldest first; at most kMaxShown.
   const std::vector<Toast>& shown() const { return toasts_; }
-  bool operator==(const Toasts& o) const { return toasts_ == o.toasts_; }
+  bool operator==(const Toasts&) const = default;
 
  private:
   std::vector<Toast> toasts_;

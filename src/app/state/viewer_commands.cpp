@@ -146,8 +146,8 @@ std::optional<bool> ViewerState::isOn(Action action) const {
     case Action::Gouraud: return !comparing() && scene.shading == Shading::Gouraud;
     case Action::Phong: return !comparing() && scene.shading == Shading::Phong;
     case Action::Flat: return !comparing() && scene.shading == Shading::Flat;
-    case Action::SideBySide: return view.layout == Layout::Side;
-    case Action::Difference: return view.layout == Layout::Difference;
+    case Action::SideBySide: return view.comparison.layout == Layout::Side;
+    case Action::Difference: return view.comparison.layout == Layout::Difference;
     case Action::Wireframe: return view.wireframe;
     case Action::Normals: return view.normals;
     case Action::LightMarkers: return view.lightMarkers;

@@ -77,19 +77,20 @@ void ViewerState::setSceneArea(double x, double y, double width, double height) 
 }
 
 bool ViewerState::overDivider(double x) const {
-  return view.layout == Layout::Wipe && std::abs(x - dividerX()) <= controls::kDividerGrabPoints;
+  return view.comparison.layout == Layout::Wipe && std::abs(x - dividerX()) <= controls::kDividerGrabPoints;
 }
 
-int ViewerState::sideAt(double x) const {
-  if (view.layout == Layout::Side) {
-    if (x < sceneX_ || x >= sceneX_ + sceneWidth_) return -1;
-    return x < sceneX_ + sceneWidth_ / 2 ? 0 : 1;
-  }
-  if (view.layout == Layout::Wipe) {
-    if (x < sceneX_ || x >= sceneX_ + sceneWidth_) return -1;
-    return x < dividerX() ? 0 : 1;
-  }
-  return -1;
+int ViewerState::sideAt(double x, double y) const {
+  const int width = framebufferWidth_ > 0 ? framebufferWidth_ : static_cast<int>(std::lround(windowWidth_));
+  const int height =
+      framebufferHeight_ > 0 ? framebufferHeight_ : static_cast<int>(std::lround(windowHeight_));
+  int px = 0, py = 0;
+  if (!comparing() || !framebufferPixel(x, y, windowWidth_, windowHeight_, width, height, px, py)) return -1;
+  // The plan the frame draws with this state: where each egg is, whatever the layout decided.
+  const FramePlan plan = planFrame(drawnScene(), frameOptions(width, height), width, height);
+  const ViewRegion* region = plan.regionAt(px, py);
+  if (plan.regions.size() != 2 || !region || !region->shows(px, py)) return -1;
+  return static_cast<int>(region - plan.regions.data());
 }
 
 void ViewerState::setShading(Shading shading) {
@@ -97,23 +98,23 @@ void ViewerState::setShading(Shading shading) {
     scene.shading = shading;
     return;
   }
-  const int side = sideAt(lastX_);
+  const int side = sideAt(lastX_, lastY_);
   // A side keeps its own specular model (lesson 6 compares two).
-  if (side != 1) view.left.shading = sideOf(shading);
-  if (side != 0) view.right.shading = sideOf(shading);
+  if (side != 1) view.comparison.left.shading = sideOf(shading);
+  if (side != 0) view.comparison.right.shading = sideOf(shading);
 }
 
 void ViewerState::toggleLayout(Layout layout) {
   if (layout == Layout::Difference) {
-    if (view.layout == Layout::Difference) {
-      view.layout = layoutBeforeDifference_;
+    if (view.comparison.layout == Layout::Difference) {
+      view.comparison.layout = layoutBeforeDifference_;
     } else {
-      layoutBeforeDifference_ = view.layout;
-      view.layout = Layout::Difference;
+      layoutBeforeDifference_ = view.comparison.layout;
+      view.comparison.layout = Layout::Difference;
     }
     return;
   }
-  view.layout = view.layout == layout ? Layout::Single : layout;
+  view.comparison.layout = view.comparison.layout == layout ? Layout::Single : layout;
 }
 
 void ViewerState::onMouseButton(const MouseButtonEvent& e, bool captured, int marker) {
@@ -243,18 +244,14 @@ void ViewerState::toggleSolo(int index) {
   view.solo = view.solo == index ? -1 : index;
 }
 
-void ViewerState::cycleTerms() { view.terms = nextTerms(view.terms); }
+void ViewerState::cycleTerms() { view.comparison.terms = nextTerms(view.comparison.terms); }
 
 FrameOptions ViewerState::frameOptions(int framebufferWidth, int framebufferHeight) const {
   FrameOptions o;
-  o.terms = view.terms;
+  o.comparison = view.comparison;
   o.surface = view.normalsView ? SurfaceView::Normals : SurfaceView::Lit;
   o.solo = view.solo;
-  o.layout = view.layout;
-  o.left = view.left;
-  o.right = view.right;
   o.wipeSplit = view.split;
-  o.diffGain = view.diffGain;
   if (sceneAreaSet_) {
     // Window points to framebuffer pixels (a HiDPI framebuffer has more of them), rounded inwards.
     const double sx = framebufferWidth / windowWidth_, sy = framebufferHeight / windowHeight_;
@@ -267,14 +264,6 @@ FrameOptions ViewerState::frameOptions(int framebufferWidth, int framebufferHeig
     o.sceneArea = {x0, y0, x1 - x0, y1 - y0};
   }
   return o;
-}
-
-bool ViewOptions::operator==(const ViewOptions& o) const {
-  return terms == o.terms && normalsView == o.normalsView && solo == o.solo && probeMode == o.probeMode &&
-         wireframe == o.wireframe && normals == o.normals && lightMarkers == o.lightMarkers &&
-         layout == o.layout && left == o.left && right == o.right && split == o.split &&
-         diffGain == o.diffGain && panelVisible == o.panelVisible && animateLights == o.animateLights &&
-         language == o.language;
 }
 
 ViewerState::Snapshot ViewerState::snapshot() const {

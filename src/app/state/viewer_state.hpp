@@ -40,23 +40,19 @@ inline constexpr double kPanelMinWindowWidth = 720, kPanelMinWindowHeight = 420;
 
 // What is shown besides the scene itself; not saved in scene files.
 struct ViewOptions {
-  int terms = kAllTerms;
+  // Terms, layout, sides, gain (docs/viewer.md "The comparison"): from the command line, then edited.
+  ComparisonOptions comparison;
   bool normalsView = false;  // the egg coloured by its shading normal (RGB = N*0.5+0.5)
   int solo = -1;             // index of the one light drawn, −1: all enabled lights
   bool probeMode = false;    // a plain left click probes (Ctrl+click always does)
   bool wireframe = false;
   bool normals = false;
   bool lightMarkers = true;
-  // The comparison (docs/viewer.md): how the frame is laid out and what each side shows.
-  Layout layout = Layout::Single;
-  ComparisonSide left = SideShading::Gouraud, right = SideShading::Phong;
   double split = 0.5;  // the wipe's divider, a share of the scene area's width from its left
-  int diffGain = kDefaultDiffGain;
   bool panelVisible = true;
   bool animateLights = false;
   Language language = Language::English;  // of the lessons
-  bool operator==(const ViewOptions& o) const;
-  bool operator!=(const ViewOptions& o) const { return !(*this == o); }
+  bool operator==(const ViewOptions&) const = default;
 };
 
 // A click that asks for the lighting probe, in window coordinates (screen points).
@@ -73,9 +69,7 @@ struct ProbeAnchor {
   // The region it was picked in: side by side, the same point shows in both eggs, and it is
   // explained where it was picked.
   std::size_t region = 0;
-  bool operator==(const ProbeAnchor& o) const {
-    return position == o.position && normal == o.normal && u == o.u && v == o.v && region == o.region;
-  }
+  bool operator==(const ProbeAnchor&) const = default;
 };
 
 // Window coordinates → the framebuffer pixel under them, counted from the top-left (a HiDPI
@@ -99,8 +93,10 @@ class ViewerState {
   void onCursor(const CursorEvent& e);
   void onScroll(const ScrollEvent& e, bool captured);
   void onKey(const KeyEvent& e, bool captured);
-  // Window size in screen coordinates.
+  // Window size in screen coordinates, and the framebuffer's in pixels (more of them on a HiDPI
+  // screen; until given, one pixel a point).
   void setWindowSize(double width, double height);
+  void setFramebufferSize(int width, int height) { framebufferWidth_ = width, framebufferHeight_ = height; }
   // The part of the window (screen coordinates) where the egg is framed, beside the panel: the
   // divider and the sides are placed in it. Until set, the whole window.
   void setSceneArea(double x, double y, double width, double height);
@@ -121,10 +117,12 @@ class ViewerState {
   bool overDivider(double x) const;
   double dividerX() const { return sceneX_ + view.split * sceneWidth_; }
   // Whether a comparison layout shows two sides (Side, Wipe, Difference).
-  bool comparing() const { return view.layout != Layout::Single; }
-  // The side of the comparison under window point x: 0 left, 1 right, −1 neither (outside the
-  // scene area, or the difference view, which shows one picture of both).
-  int sideAt(double x) const;
+  bool comparing() const { return view.comparison.layout != Layout::Single; }
+  // The side of the comparison under window point (x, y): 0 the left (or upper) egg, 1 the right
+  // (or lower) one, −1 neither (outside both eggs' frames, as over the panel, or the difference
+  // view, which shows one picture of both). The frame's plan says (FramePlan::regionAt): side by
+  // side in a tall area stacks the halves.
+  int sideAt(double x, double y) const;
 
   // --- lights --------------------------------------------------------------------------------
   int selectedLight() const { return selected_; }  // −1 when there are no lights
@@ -203,7 +201,7 @@ class ViewerState {
   struct PendingAction {
     enum class Kind { Quit, Open } kind = Kind::Quit;
     std::string path;  // Open
-    bool operator==(const PendingAction& o) const { return kind == o.kind && path == o.path; }
+    bool operator==(const PendingAction&) const = default;
   };
   enum class DialogAnswer { Save, Discard, Cancel };
   const std::optional<PendingAction>& unsavedDialog() const { return dialog_; }
@@ -260,13 +258,7 @@ class ViewerState {
     std::size_t undoSteps = 0, redoSteps = 0;
     Toasts toasts;
     double lightOrbit = 0;
-    bool operator==(const Snapshot& o) const {
-      return scene == o.scene && view == o.view && selected == o.selected && probe == o.probe &&
-             notice == o.notice && title == o.title && lesson == o.lesson && panel == o.panel &&
-             dialog == o.dialog && undoSteps == o.undoSteps && redoSteps == o.redoSteps &&
-             toasts == o.toasts && lightOrbit == o.lightOrbit;
-    }
-    bool operator!=(const Snapshot& o) const { return !(*this == o); }
+    bool operator==(const Snapshot&) const = default;
   };
   Snapshot snapshot() const;
 
@@ -317,6 +309,7 @@ class ViewerState {
   MarkerPlacer markerPlacer_;
   double lastX_ = 0, lastY_ = 0;
   double windowWidth_ = 1, windowHeight_ = 1;
+  int framebufferWidth_ = 0, framebufferHeight_ = 0;  // 0: as the window, a pixel a point
   double sceneX_ = 0, sceneY_ = 0, sceneWidth_ = 1, sceneHeight_ = 1;
   bool sceneAreaSet_ = false;
   bool panelExpanded_ = false;  // in a small window: the bar was opened

@@ -25,16 +25,7 @@ namespace {
 
 std::string baseName(const std::string& path) { return path.substr(path.find_last_of('/') + 1); }
 
-LinkView linkView(const ViewOptions& view) {
-  LinkView link;
-  link.termMask = view.terms;
-  link.layout = view.layout;
-  link.left = view.left;
-  link.right = view.right;
-  link.diffGain = view.diffGain;
-  link.language = languageCode(view.language);
-  return link;
-}
+LinkView linkView(const ViewOptions& view) { return {view.comparison, languageCode(view.language)}; }
 
 }  // namespace
 

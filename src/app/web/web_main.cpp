@@ -40,7 +40,6 @@ extern const GlslDialect kPageGlslDialect;
 
 namespace {
 
-constexpr int kDefaultSamples = 4;  // as `eggshade view`
 // Where the page's files live (in memory): the scene files the user gives, and what is written
 // for the user before it is downloaded. Their names are the files' own, as the viewer shows them.
 constexpr const char* kFilesDirectory = "/files";
@@ -116,7 +115,7 @@ class WebPage {
     out["samples"] = options_.common.samples.value_or(kDefaultSamples);
     out["subdivisions"] = state.scene.subdivisions;
     out["shading"] = toString(state.scene.shading);
-    out["layout"] = toString(state.view.layout);
+    out["layout"] = toString(state.view.comparison.layout);
     out["panel"] = state.view.panelVisible;
     out["triangles"] = eggTriangleCount(state.scene.subdivisions);
     out["ms_median"] = quantile(0.5);
