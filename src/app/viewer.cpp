@@ -4,6 +4,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 
 #include "app/messages.hpp"
@@ -67,6 +68,23 @@ std::string readCheckedFont(const std::string& path, std::string& problem) {
   return {};
 }
 
+// Whether the checked font can be rasterised as ImGui is about to (core/font_check.hpp); the
+// warning says which size fails, since another UI scale may work.
+std::optional<std::string> checkFontRaster(const std::string& path, const std::string& bytes,
+                                           float pixelHeight, int oversampleH, int oversampleV,
+                                           const ImWchar* ranges) {
+  FontRaster raster{pixelHeight, oversampleH, oversampleV, {}};
+  for (const ImWchar* range = ranges; range[0] != 0; range += 2)
+    raster.codepoints.emplace_back(range[0], range[1]);
+  std::optional<std::string> problem = trueTypeRasterProblem(bytes, raster);
+  if (!problem) return std::nullopt;
+  char size[32];
+  std::snprintf(size, sizeof size, "%.0f px", double(pixelHeight));
+  *problem = std::string("cannot be drawn at ") + size + ": " + *problem;
+  reportWarning(path + " " + *problem + "; the panel uses Dear ImGui's built-in font at this size");
+  return problem;
+}
+
 }  // namespace
 
 Viewer::Viewer(const Invocation& inv, Scene scene, GlslDialect dialect)
@@ -110,7 +128,7 @@ Viewer::Viewer(const Invocation& inv, Scene scene, GlslDialect dialect)
     state_.addRecentFile(*inv.common.scenePath);
     state_.setRecentFiles(config_.rememberRecentFile(state_.recentFiles().front(), state_.recentFiles()));
   }
-  imguiPlatform_.emplace(window_, config_.readUiScale(), &readCheckedFont);
+  imguiPlatform_.emplace(window_, config_.readUiScale(), &readCheckedFont, &checkFontRaster);
   const std::string layout = config_.readImGuiLayout(ViewerPanel::kSavedWindows);
   ImGui::LoadIniSettingsFromMemory(layout.data(), layout.size());
   // A steady text cursor: a blinking one needs a frame twice a second while a field has the

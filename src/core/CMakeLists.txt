@@ -10,6 +10,7 @@ add_library(eggshade_core STATIC
   egg.cpp
   file_input.cpp
   font_check.cpp
+  font_raster.cpp
   frame_plan.cpp
   image.cpp
   png.cpp

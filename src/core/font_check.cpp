@@ -147,6 +147,9 @@ class FontCheck {
         if (std::abs(font_.s16(at + 2 + 2 * k)) > 16 * height_)
           throw Problem{"glyph " + std::to_string(g) + "'s box is far larger than the font's height"};
       info.box = {font_.s16(at + 2), font_.s16(at + 4), font_.s16(at + 6), font_.s16(at + 8)};
+      // Dear ImGui packs a rectangle of the box's size into its atlas: a negative one crashes it.
+      if (info.box.x1 < info.box.x0 || info.box.y1 < info.box.y0)
+        throw Problem{"glyph " + std::to_string(g) + "'s box ends before it starts"};
       const std::int16_t contours = font_.s16(at);
       if (contours > 0) simpleGlyph(g, at, end, contours);
       if (contours == -1) compositeGlyph(g, at + 10, end, level);

@@ -106,8 +106,9 @@ EM_BOOL onWheel(int, const EmscriptenWheelEvent* event, void* window) {
 
 }  // namespace
 
-ImGuiPlatform::ImGuiPlatform(GlfwWindow& window, float userScale, const FontReader& readFont)
-    : window_(window), userScale_(userScale) {
+ImGuiPlatform::ImGuiPlatform(GlfwWindow& window, float userScale, const FontReader& readFont,
+                             FontRasterCheck checkRaster)
+    : window_(window), userScale_(userScale), checkRaster_(std::move(checkRaster)) {
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   ImGuiIO& io = ImGui::GetIO();
@@ -164,11 +165,20 @@ void ImGuiPlatform::buildFontsAndStyle() {
   ImFontConfig config;
   config.OversampleH = 2;  // the atlas stays small at large scales; 2 is sharp enough for UI text
   config.FontDataOwnedByAtlas = false;  // the bytes are textFont_ and monospaceFont_
-  const auto add = [&](std::string& bytes, float size) {
+  // A font is handed to ImGui only at a size where every glyph rasterises (checkRaster_).
+  const auto add = [&](const std::string& path, std::string& bytes, float size,
+                       std::string& problem) -> ImFont* {
+    if (bytes.empty()) return nullptr;
+    if (std::optional<std::string> failed =
+            checkRaster_(path, bytes, size, config.OversampleH, config.OversampleV, kGlyphRanges)) {
+      problem = *failed;
+      return nullptr;
+    }
     return io.Fonts->AddFontFromMemoryTTF(bytes.data(), static_cast<int>(bytes.size()), size, &config,
                                           kGlyphRanges);
   };
-  ImFont* textFont = textFont_.empty() ? nullptr : add(textFont_, kTextPixels * pixels);
+  std::string problem = fontProblem_;
+  ImFont* textFont = add(textFontFile_, textFont_, kTextPixels * pixels, problem);
   if (textFont) {
     fontDescription_ = "DejaVu Sans (" + textFontFile_ + ")";
   } else {
@@ -177,11 +187,12 @@ void ImGuiPlatform::buildFontsAndStyle() {
     io.Fonts->AddFontDefault(&builtIn);
     fontDescription_ = textFontFile_.empty()
                            ? "Dear ImGui's built-in font (DejaVu Sans not found: install fonts-dejavu-core)"
-                           : "Dear ImGui's built-in font (" + textFontFile_ + " " + fontProblem_ + ")";
+                           : "Dear ImGui's built-in font (" + textFontFile_ + " " + problem + ")";
   }
   // The built-in font is monospaced itself.
-  monospace_ = monospaceFont_.empty() || !textFont ? io.Fonts->Fonts[0]
-                                                   : add(monospaceFont_, kMonospacePixels * pixels);
+  std::string monospaceProblem;
+  monospace_ = textFont ? add(monospaceFontFile_, monospaceFont_, kMonospacePixels * pixels, monospaceProblem)
+                        : nullptr;
   if (!monospace_) monospace_ = io.Fonts->Fonts[0];
 }
 

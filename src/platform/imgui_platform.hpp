@@ -29,13 +29,19 @@ class ImGuiPlatform {
   // The bytes of the font file at `path` once checked, or empty with `problem` said: the app reads
   // and checks fonts (stb_truetype, ImGui's rasteriser, trusts every offset in them).
   using FontReader = std::function<std::string(const std::string& path, std::string& problem)>;
+  // Why the checked font `bytes` (read from `path`) cannot be rasterised at `pixelHeight` with this
+  // oversampling over the characters `ranges` (ImGui's zero-ended pairs), or nullopt: asked before each atlas
+  // is built, at each UI scale; the built-in font stands in at a size that fails.
+  using FontRasterCheck = std::function<std::optional<std::string>(
+      const std::string& path, const std::string& bytes, float pixelHeight, int oversampleH, int oversampleV,
+      const ImWchar* ranges)>;
 
   // Creates the ImGui context for `window` and installs the GLFW backend's callbacks (chained to
   // the window's own). ImGui never touches a file itself (no imgui.ini, no log): the app gives it
   // the layout (LoadIniSettingsFromMemory) and keeps it. `userScale`: the UI scale setting (1 =
   // the content scale alone). DejaVu Sans is read through `readFont`; ImGui's built-in font
-  // is used when it is missing or `readFont` refuses it.
-  ImGuiPlatform(GlfwWindow& window, float userScale, const FontReader& readFont);
+  // is used when it is missing or `readFont` refuses it, or at a size `checkRaster` refuses.
+  ImGuiPlatform(GlfwWindow& window, float userScale, const FontReader& readFont, FontRasterCheck checkRaster);
   ~ImGuiPlatform();
   ImGuiPlatform(const ImGuiPlatform&) = delete;
   ImGuiPlatform& operator=(const ImGuiPlatform&) = delete;
@@ -65,6 +71,7 @@ class ImGuiPlatform {
   std::string textFontFile_, monospaceFontFile_;  // found once; empty when missing
   std::string textFont_, monospaceFont_;          // their checked bytes (the atlas points into them)
   std::string fontProblem_;                       // why DejaVu Sans is not used, when it is not
+  FontRasterCheck checkRaster_;
   ImFont* monospace_ = nullptr;
   std::string fontDescription_;
   std::vector<int> forcedKeys_;  // held down for one frame after a press and release between frames

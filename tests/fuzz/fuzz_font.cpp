@@ -1,6 +1,10 @@
-// libFuzzer target: the font check (core/font_check.hpp) on any bytes, and every font it accepts
-// rasterised by stb_truetype as Dear ImGui does (the viewer's glyph ranges, at the viewer's size):
-// an out-of-bounds read there (AddressSanitizer) or a failed stb assertion is a hole in the check.
+// libFuzzer target: the font checks (core/font_check.hpp) on any bytes, as the viewer makes them
+// (the structure, then every glyph rasterised at the panel's size by stb_truetype's own code,
+// instrumented here), and every font they accept then built into an atlas by Debian's Dear ImGui
+// and libstb, whose assertions are on: an out-of-bounds read (AddressSanitizer) or an abort there
+// is a hole in the checks.
+#include <imgui.h>
+
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
@@ -9,40 +13,33 @@
 
 #include "core/font_check.hpp"
 
-#define STBTT_assert(x)     \
-  do {                      \
-    if (!(x)) std::abort(); \
-  } while (0)
-#define STB_TRUETYPE_IMPLEMENTATION
-#define STBTT_STATIC
-#include <stb_truetype.h>
+namespace {
+
+// The viewer's characters (platform/imgui_platform.cpp's kGlyphRanges) and the rest of the BMP's
+// start, where a damaged map is as likely to point.
+constexpr ImWchar kRanges[] = {0x20,   0x17F,  0x370,  0x3FF,  0x2013, 0x2026, 0x2190, 0x2193,
+                               0x2212, 0x2212, 0x2264, 0x2265, 0xFFFD, 0xFFFF, 0};
+constexpr float kPixels = 15.0f * 2;  // the panel's text at UI scale 2
+constexpr int kOversampleH = 2, kOversampleV = 1;
+
+}  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  if (eggshade::trueTypeFontProblem(std::string_view(reinterpret_cast<const char*>(data), size))) return 0;
-  // A copy of exactly `size` bytes: a read past the end is caught.
+  const std::string_view bytes(reinterpret_cast<const char*>(data), size);
+  if (eggshade::trueTypeFontProblem(bytes)) return 0;
+  eggshade::FontRaster raster{kPixels, kOversampleH, kOversampleV, {}};
+  for (const ImWchar* range = kRanges; range[0] != 0; range += 2)
+    raster.codepoints.emplace_back(range[0], range[1]);
+  if (eggshade::trueTypeRasterProblem(bytes, raster)) return 0;
+  // A copy of exactly `size` bytes, as the viewer hands ImGui its own copy.
   std::vector<unsigned char> font(data, data + size);
-  stbtt_fontinfo info;
-  if (stbtt_GetFontOffsetForIndex(font.data(), 0) != 0 || !stbtt_InitFont(&info, font.data(), 0))
+  ImFontAtlas atlas;
+  ImFontConfig config;
+  config.OversampleH = kOversampleH;
+  config.OversampleV = kOversampleV;
+  config.FontDataOwnedByAtlas = false;
+  if (!atlas.AddFontFromMemoryTTF(font.data(), static_cast<int>(font.size()), kPixels, &config, kRanges) ||
+      !atlas.Build())
     std::abort();
-  const float scale = stbtt_ScaleForPixelHeight(&info, 15.0f * 2);  // the panel's text at UI scale 2
-  int ascent = 0, descent = 0, gap = 0;
-  stbtt_GetFontVMetrics(&info, &ascent, &descent, &gap);
-  // The viewer's ranges (platform/imgui_platform.cpp's kGlyphRanges) and the rest of the BMP's
-  // start, where a damaged map is as likely to point.
-  static const int kRanges[][2] = {{0x20, 0x17F},    {0x370, 0x3FF},   {0x2013, 0x2026}, {0x2190, 0x2193},
-                                   {0x2212, 0x2212}, {0x2264, 0x2265}, {0xFFFD, 0xFFFF}};
-  std::vector<unsigned char> bitmap;
-  for (const auto& range : kRanges)
-    for (int c = range[0]; c <= range[1]; ++c) {
-      const int glyph = stbtt_FindGlyphIndex(&info, c);
-      if (glyph == 0) continue;
-      int advance = 0, bearing = 0, x0 = 0, y0 = 0, x1 = 0, y1 = 0;
-      stbtt_GetGlyphHMetrics(&info, glyph, &advance, &bearing);
-      stbtt_GetGlyphBitmapBoxSubpixel(&info, glyph, scale * 2, scale, 0, 0, &x0, &y0, &x1, &y1);
-      const int w = x1 - x0, h = y1 - y0;
-      if (w <= 0 || h <= 0) continue;
-      bitmap.assign(static_cast<std::size_t>(w) * h, 0);
-      stbtt_MakeGlyphBitmapSubpixel(&info, bitmap.data(), w, h, w, scale * 2, scale, 0, 0, glyph);
-    }
   return 0;
 }

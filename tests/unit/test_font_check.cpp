@@ -1,5 +1,6 @@
 // The TrueType check (core/font_check.hpp) on the real DejaVu fonts and on damaged copies of them:
-// truncated, emptied, fields bent to what a bit flip makes, garbage.
+// truncated, emptied, fields bent to what a bit flip makes, garbage; and the rasterising check
+// (trueTypeRasterProblem) on the real fonts and on outlines stb_truetype asserts on.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -108,6 +109,80 @@ TEST(FontCheck, RefusesFieldsABitFlipBends) {
   EXPECT_NE(bent(hhea + 4, descent), std::nullopt);  // ascent = descent: a zero height (scale ∞)
   EXPECT_NE(bent(hhea + 34, 0), std::nullopt);       // numberOfHMetrics
   EXPECT_NE(bent(loca + 8, 0xffff), std::nullopt);   // a glyph's offset far out (or descending)
+}
+
+// Where glyph `g`'s outline starts (from loca, in either format).
+std::size_t glyphAt(const std::string& font, unsigned g) {
+  const std::size_t head = tableAt(font, "head"), loca = tableAt(font, "loca"), glyf = tableAt(font, "glyf");
+  const bool longOffsets = font.at(head + 51) != 0;
+  const auto u16 = [&](std::size_t at) {
+    return unsigned(static_cast<unsigned char>(font.at(at))) << 8 |
+           static_cast<unsigned char>(font.at(at + 1));
+  };
+  return glyf + (longOffsets ? u32(font, loca + 4 * g) : 2 * u16(loca + 2 * g));
+}
+
+TEST(FontCheck, RefusesAGlyphBoxThatEndsBeforeItStarts) {
+  // Dear ImGui packs a rectangle of the box's size into its atlas: a negative width crashed it
+  // (found by fuzz_font). xMax at xMin - 1, then yMax at yMin - 1.
+  REQUIRE_DEJAVU();
+  const std::string font = dejaVu();
+  const std::size_t glyph = glyphAt(font, 36);  // "A"
+  for (const std::size_t field : {std::size_t(2), std::size_t(4)}) {
+    std::string copy = font;
+    const unsigned start = unsigned(static_cast<unsigned char>(copy[glyph + field])) << 8 |
+                           static_cast<unsigned char>(copy[glyph + field + 1]);
+    put16(copy, glyph + field + 4, (start - 1) & 0xffff);
+    EXPECT_EQ(trueTypeFontProblem(copy), "glyph 36's box ends before it starts") << "field " << field;
+  }
+}
+
+// The panel's characters (platform/imgui_platform.cpp) at ImGui's oversampling there.
+FontRaster panelRaster(float pixels) {
+  return {pixels,
+          2,
+          1,
+          {{0x20, 0x17F},
+           {0x370, 0x3FF},
+           {0x2013, 0x2026},
+           {0x2190, 0x2193},
+           {0x2212, 0x2212},
+           {0x2264, 0x2265}}};
+}
+
+TEST(FontRaster, DrawsTheInstalledDejaVuFontsAtThePanelsSizes) {
+  REQUIRE_DEJAVU();
+  for (const char* name : {"DejaVuSans.ttf", "DejaVuSansMono.ttf"}) {
+    const std::string font = readFile(std::string("/usr/share/fonts/truetype/dejavu/") + name);
+    ASSERT_EQ(trueTypeFontProblem(font), std::nullopt) << name;
+    // 15 px text and 14 px monospace, at the UI scales 0.75 to 3 on a display scale up to 2.
+    for (const float pixels : {10.5f, 13.0f, 15.0f, 18.75f, 22.5f, 30.0f, 45.0f, 90.0f})
+      EXPECT_EQ(trueTypeRasterProblem(font, panelRaster(pixels)), std::nullopt) << name << " at " << pixels;
+  }
+}
+
+TEST(FontRaster, AnAssertionOfStbTruetypeIsARefusal) {
+  // Every composite glyph told to place its first part by matching points, which stb_truetype
+  // asserts it does not do (STBTT_assert(0), an abort with Debian's libstb). The structural check
+  // refuses that itself; the rasterising check, asked anyway, says so instead of ending.
+  REQUIRE_DEJAVU();
+  std::string font = dejaVu();
+  const std::size_t maxp = tableAt(font, "maxp");
+  const unsigned glyphs =
+      unsigned(static_cast<unsigned char>(font[maxp + 4])) << 8 | static_cast<unsigned char>(font[maxp + 5]);
+  int composites = 0;
+  for (unsigned g = 0; g < glyphs; ++g) {
+    const std::size_t at = glyphAt(font, g), next = glyphAt(font, g + 1);
+    if (next - at >= 14 && font[at] == '\xff' && font[at + 1] == '\xff') {
+      font[at + 11] = static_cast<char>(font[at + 11] & ~2);  // ARGS_ARE_XY_VALUES off
+      ++composites;
+    }
+  }
+  ASSERT_GT(composites, 0);
+  EXPECT_EQ(trueTypeFontProblem(font).value_or("").find("matching points") != std::string::npos, true);
+  const std::optional<std::string> problem = trueTypeRasterProblem(font, panelRaster(15.0f));
+  ASSERT_TRUE(problem.has_value());
+  EXPECT_NE(problem->find("fails stb_truetype's check 0"), std::string::npos) << *problem;
 }
 
 TEST(FontCheck, NeverReadsOutsideRandomlyFlippedCopies) {
