@@ -7,7 +7,7 @@
 #include <array>
 #include <cstdlib>
 
-#include "app/error_curve.hpp"
+#include "app/state/error_curve.hpp"
 #include "core/difference.hpp"
 #include "gl/offscreen_target.hpp"
 #include "support/gl_test.hpp"
@@ -76,7 +76,7 @@ TEST_F(Comparison, SideBySideIsTwoSingleImagesOfTheHalvesShadings) {
     }
 }
 
-// The documented scale (README "The viewer", difference view), written again here.
+// The documented scale (docs/viewer.md, difference view), written again here.
 std::array<int, 3> documentedHeat(int h) {
   const int stops[][4] = {{0, 0, 0, 0},       {51, 40, 0, 120},   {102, 170, 0, 140},
                           {153, 240, 40, 40}, {204, 255, 180, 0}, {255, 255, 255, 255}};
@@ -158,7 +158,12 @@ TEST_F(Comparison, TheReferenceIsConverged) {
 TEST_F(Comparison, ErrorAgainstNShowsPhongConvergingFaster) {
   ErrorCurve curve;
   curve.start(defaultScene(), kAllTerms, -1);
-  while (curve.running()) curve.step(renderer());
+  OffscreenTarget target(ErrorCurve::kWidth, ErrorCurve::kHeight, ErrorCurve::kSamples);
+  const ErrorCurve::DrawImage drawImage = [&](const FramePlan& plan, EggMeshCache& curveMeshes) {
+    renderer().draw(plan, curveMeshes, target.target());
+    return target.read();
+  };
+  while (curve.running()) curve.step(drawImage);
   const auto& points = curve.points();
   ASSERT_EQ(points.size(), std::size(ErrorCurve::kSubdivisions));
   for (const auto& p : points) {

@@ -1,9 +1,9 @@
-// Command-line integers: decimal only (README, "Robustness rules"), nothing CLI11 would guess.
+// Command-line integers: decimal only (docs/robustness.md), nothing CLI11 would guess.
 #include <gtest/gtest.h>
 
 #include <climits>
 
-#include "app/cli_numbers.hpp"
+#include "app/cli/cli_numbers.hpp"
 
 namespace eggshade {
 namespace {

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "app/cli.hpp"
-#include "app/page_options.hpp"
+#include "app/cli/cli.hpp"
+#include "app/cli/page_options.hpp"
 #include "core/scene_json.hpp"
 
 namespace eggshade {
@@ -155,7 +155,7 @@ Invocation invocationOf(std::vector<std::string> args) {
   return parsed.invocation.value_or(Invocation{});
 }
 
-// The viewer and the page open side by side; the headless commands draw one egg (README
+// The viewer and the page open side by side; the headless commands draw one egg (docs/command-line.md
 // "Command line").
 TEST(PageOptions, TheViewerAndThePageStartSideBySide) {
   EXPECT_EQ(parsePageAddress("", "").common.layout, Layout::Side);
