@@ -1,6 +1,6 @@
 // A checked font rasterised as Dear ImGui's atlas builder will rasterise it, with stb_truetype's
 // own code: Debian's libstb keeps its assertions, and one that fails ends the viewer, so here
-// each assertion becomes a refusal instead (README "Robustness rules", fonts).
+// each assertion becomes a refusal instead (docs/robustness.md).
 #include <cstdint>
 #include <cstdio>
 #include <memory>
