@@ -1,8 +1,11 @@
 // The browser page's address: query parameters give the command line's values and messages,
 // #scene= carries a scene file in base64url with the scene parser's messages.
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <fstream>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -98,20 +101,28 @@ TEST(PageOptions, TheParametersAreTheOptionsOfViewThePageCanUse) {
   std::vector<std::string> args = {"eggshade", "view", "--help"};
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
-  std::ostringstream help;
-  std::streambuf* const saved = std::cout.rdbuf(help.rdbuf());
+  // The help is written to file descriptor 1 itself (core/standard_output.hpp): into a file here.
+  const std::string path = testing::TempDir() + "view-help.txt";
+  const int file = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+  ASSERT_GE(file, 0);
+  const int savedOutput = ::dup(1);
+  ::dup2(file, 1);
   const ParseResult parsed = parseCommandLine(static_cast<int>(argv.size()), argv.data());
-  std::cout.rdbuf(saved);
+  ::dup2(savedOutput, 1);
+  ::close(savedOutput);
+  ::close(file);
   ASSERT_FALSE(parsed.invocation.has_value());
+  std::ifstream help(path);
   std::vector<std::string> options;  // "  --name ..." lines of the help's Options section
-  std::istringstream lines(help.str());
+  std::stringstream lines;
+  lines << help.rdbuf();
   for (std::string line; std::getline(lines, line) && line.rfind("Viewer controls", 0) != 0;) {
     const std::size_t dashes = line.find("--");
     if (line.rfind("  ", 0) != 0 || dashes == std::string::npos || line.find_first_not_of(" -h,") < dashes)
       continue;
     options.push_back(line.substr(dashes + 2, line.find_first_of(" =", dashes) - dashes - 2));
   }
-  ASSERT_GT(options.size(), 10u) << help.str();
+  ASSERT_GT(options.size(), 10u) << lines.str();
   const std::vector<std::string> notOnThePage = {"help",   "scene",   "shaders",
                                                  "frames", "timings", "screenshot"};
   for (const std::string& option : options) {
@@ -229,7 +240,7 @@ TEST(PageLink, ALinkOpensTheSameSceneAndView) {
   const PageOptions opened =
       parsePageAddress(link.substr(page.size(), hash - page.size()), link.substr(hash));
   EXPECT_EQ(opened.scene, scene);
-  EXPECT_EQ(opened.common.termMask, kSpecularTerm);
+  EXPECT_EQ(opened.common.comparison.terms, kSpecularTerm);
   EXPECT_EQ(opened.common.comparison.layout, Layout::Difference);
   EXPECT_EQ(opened.common.comparison.left, SideShading::Flat);
   EXPECT_EQ(opened.common.comparison.right, SideShading::Reference);
