@@ -87,13 +87,13 @@ set(web_link_options
   "SHELL:--embed-file /usr/share/fonts/truetype/dejavu/DejaVuSansMono.ttf@/usr/share/fonts/truetype/dejavu/DejaVuSansMono.ttf")
 
 # The viewer and the page's parts but its entry point: the app's viewer files as the desktop
-# builds them (src/app/CMakeLists.txt), the panel's Scene section for the browser instead of
-# panel_scene.cpp, the address's options; the GLFW window (Emscripten's GLFW), ImGui's platform
+# builds them (src/app/CMakeLists.txt), the page's files (page_files.cpp) for the Scene section,
+# the address's options; the GLFW window (Emscripten's GLFW), ImGui's platform
 # side and the page (platform/browser_page.cpp). Not the headless commands (EGL) nor the heap policy.
 set(web_app_sources canvas_words.cpp cli.cpp cli_numbers.cpp cli_text.cpp controls.cpp data_paths.cpp dropped_files.cpp error_curve.cpp errors.cpp
-    file_browser.cpp frame_timings.cpp layout_log.cpp lessons.cpp light_rigs.cpp messages.cpp messages_pl.cpp messages_pl_controls.cpp page_options.cpp
+    file_actions.cpp file_browser.cpp frame_timings.cpp layout_log.cpp lessons.cpp light_rigs.cpp messages.cpp messages_pl.cpp messages_pl_controls.cpp page_files.cpp page_options.cpp
     panel_comparison.cpp panel_damage.cpp panel_dialogs.cpp panel_files.cpp panel_lights.cpp panel_menu.cpp
-    panel_probe.cpp panel_scene_web.cpp panel_text.cpp panel_toasts.cpp panel_widgets.cpp probe_json.cpp
+    panel_probe.cpp panel_scene.cpp panel_text.cpp panel_toasts.cpp panel_widgets.cpp probe_json.cpp
     probe_tracker.cpp recent_files.cpp scene_decorations.cpp shader_watcher.cpp toasts.cpp typed_values.cpp undo_history.cpp viewer.cpp viewer_frame.cpp
     viewer_commands.cpp viewer_config.cpp viewer_panel.cpp viewer_presets.cpp viewer_state.cpp)
 list(TRANSFORM web_app_sources PREPEND ${PROJECT_SOURCE_DIR}/src/app/)

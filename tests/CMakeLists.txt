@@ -79,7 +79,8 @@ add_test(NAME scene_corpus COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corpus/run_corpus
 add_test(NAME atomic_output COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/atomic/test_atomic_output.sh $<TARGET_FILE:eggshade>)
 
 # The viewer's state logic without a window (CPU only), then the real window under Xvfb.
-add_executable(viewer_state_tests unit/test_viewer_state.cpp unit/test_viewer_commands.cpp unit/test_viewer_config.cpp
+add_executable(viewer_state_tests unit/test_viewer_state.cpp unit/test_viewer_commands.cpp unit/test_file_actions.cpp
+               unit/test_viewer_config.cpp
                unit/test_canvas_words.cpp unit/test_recent_files.cpp unit/test_dropped_files.cpp)
 target_link_libraries(viewer_state_tests PRIVATE eggshade_app eggshade_warnings GTest::gtest_main)
 gtest_discover_tests(viewer_state_tests DISCOVERY_TIMEOUT 60)

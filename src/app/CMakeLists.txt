@@ -12,6 +12,7 @@ add_library(eggshade_app STATIC
   ${EGGSHADE_BUILD_INFO_SOURCE}
   error_curve.cpp
   errors.cpp
+  file_actions.cpp
   file_browser.cpp
   lessons.cpp
   messages.cpp

@@ -18,6 +18,7 @@
 #include "app/messages.hpp"
 #include "core/ascii_case.hpp"
 #include "core/egg.hpp"
+#include "core/scene_rules.hpp"
 #include "core/standard_output.hpp"
 #include "core/terminal_text.hpp"
 #include "core/terms.hpp"
@@ -66,7 +67,10 @@ CLI::Validator decimal(long long min, long long max, bool even, const std::strin
 }
 
 const CLI::Validator kSubdivisions =
-    decimal(kMinSubdivisions, kMaxSubdivisions, true, "an even integer 4-2048");
+    decimal(kMinSubdivisions, kMaxSubdivisions, true, rules::kSubdivisionsAllowed);
+// "4-2048", for the options' help.
+const std::string kSubdivisionsRange =
+    std::to_string(kMinSubdivisions) + "-" + std::to_string(kMaxSubdivisions);
 
 // An integer in [min, max], with a message that says so (CLI11's Range prints doubles).
 CLI::Validator integerIn(long long min, long long max) {
@@ -153,7 +157,7 @@ void addCommon(CLI::App& app, CommonOptions& o, CommonFlags& f) {
   app.add_option("--specular", f.specular, "blinn (half vector) | phong (reflection vector)")
       ->check(kNonEmpty)
       ->check(CLI::IsMember(keysOf(kSpecularModelNames)));
-  app.add_option("--subdivisions", o.subdivisions, "Egg subdivisions N, even, 4-2048")
+  app.add_option("--subdivisions", o.subdivisions, "Egg subdivisions N, even, " + kSubdivisionsRange)
       ->transform(kSubdivisions);
   app.add_option("--samples", o.samples, "MSAA samples: 1 (off), 2, 4, 8 or 16 (default 4)")
       ->transform(integerOneOf({1, 2, 4, 8, 16}, "1, 2, 4, 8 or 16"));
@@ -343,7 +347,8 @@ ParseResult parseCommandLine(int argc, char** argv) {
 
   CLI::App* mesh = app.add_subcommand("mesh", "Write the egg mesh as a Wavefront OBJ file");
   mesh->add_option("--subdivisions", inv.meshSubdivisions,
-                   "Egg subdivisions N, even, 4-2048 (default " + std::to_string(Scene{}.subdivisions) + ")")
+                   "Egg subdivisions N, even, " + kSubdivisionsRange + " (default " +
+                       std::to_string(Scene{}.subdivisions) + ")")
       ->transform(kSubdivisions);
   mesh->add_option("--output,-o", inv.output, "Output OBJ (written atomically)")
       ->required()

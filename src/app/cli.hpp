@@ -4,6 +4,7 @@
 #include <optional>
 #include <string>
 
+#include "app/messages.hpp"
 #include "core/frame_plan.hpp"
 #include "core/scene.hpp"
 #include "core/terms.hpp"
@@ -40,7 +41,7 @@ struct Invocation {
   int meshSubdivisions = Scene{}.subdivisions;  // mesh
   int probeX = 0, probeY = 0;                   // probe: the pixel, from the top-left
   int lesson = 0;                               // view: the lesson to start in (1…), 0 none
-  std::string language = "en";                  // view: the lessons' language, en or pl
+  std::string language = kLanguages[0].code;    // view: --lang, one of kLanguages' codes
 };
 
 // Outcome of parsing: either an invocation to run, or an exit code after printing help, the

@@ -6,6 +6,8 @@
 #include <cassert>
 #include <cstring>
 #include <iterator>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "app/messages.hpp"
@@ -17,7 +19,7 @@ bool matches(const KeyChord& chord, const KeyEvent& e) {
   if (chord.key == Key::Other || chord.key != e.key || e.mods.alt) return false;
   if (chord.ctrl != e.mods.ctrl || chord.shift != e.mods.shift) return false;
   if (chord.key != Key::Character) return true;
-  if (chord.digits) return e.character >= '1' && e.character <= '8';
+  if (chord.digits) return e.character >= '1' && e.character < '1' + kMaxLights;
   return chord.character == e.character;
 }
 
@@ -26,11 +28,15 @@ std::size_t displayWidth(const std::string& text) {
   return std::size_t(std::count_if(text.begin(), text.end(), [](char c) { return (c & 0xC0) != 0x80; }));
 }
 
-// The rows --help and the README list: those with an input.
-std::vector<const Control*> listed() {
-  std::vector<const Control*> rows;
+// The rows --help and the README list, with their inputs: those that have one.
+struct Listed {
+  std::string input;
+  const Control* control;
+};
+std::vector<Listed> listed() {
+  std::vector<Listed> rows;
   for (const Control& c : kControls)
-    if (c.input) rows.push_back(&c);
+    if (std::string input = inputText(c); !input.empty()) rows.push_back({std::move(input), &c});
   return rows;
 }
 
@@ -53,22 +59,41 @@ const Control& controlOf(Action action) {
   return *found;
 }
 
+std::string keyText(const KeyChord& chord, int digit) {
+  std::string text = std::string(chord.ctrl ? "Ctrl+" : "") + (chord.shift ? "Shift+" : "");
+  if (chord.key == Key::F12) return text + "F12";
+  if (chord.key == Key::Escape) return text + "Esc";
+  if (chord.digits) return text + (digit > 0 ? std::to_string(digit) : "1-" + std::to_string(kMaxLights));
+  const char c = chord.character;
+  return text + (c >= 'a' && c <= 'z' ? char(c - 'a' + 'A') : c);
+}
+
+std::string inputText(const Control& control) {
+  if (control.gesture) return control.gesture;
+  std::string text;
+  for (const KeyChord& chord : control.keys)
+    if (chord.key != Key::Other && !chord.alias) text += (text.empty() ? "" : ", ") + keyText(chord);
+  return text;
+}
+
+std::string keysOf(Action action) { return inputText(controlOf(action)); }
+
 std::string withShortcut(const char* label, Action action) {
-  const Control& c = controlOf(action);
-  return std::string(tr(label)) + (c.input ? std::string(" (") + c.input + ")" : std::string());
+  const std::string keys = keysOf(action);
+  return std::string(tr(label)) + (keys.empty() ? std::string() : " (" + keys + ")");
 }
 
 std::string controlsText(int width) {
+  const std::vector<Listed> rows = listed();
   std::size_t inputWidth = 0;
-  for (const Control* c : listed()) inputWidth = std::max(inputWidth, displayWidth(std::string(c->input)));
+  for (const Listed& row : rows) inputWidth = std::max(inputWidth, displayWidth(row.input));
   const std::size_t indent = 2 + inputWidth + 2;
   const std::size_t room = width > int(indent) + 20 ? std::size_t(width) - indent : 20;
   std::string text;
-  for (const Control* c : listed()) {
-    std::string line =
-        "  " + std::string(c->input) + std::string(inputWidth - displayWidth(c->input) + 2, ' ');
+  for (const Listed& row : rows) {
+    std::string line = "  " + row.input + std::string(inputWidth - displayWidth(row.input) + 2, ' ');
     // The action wrapped at spaces into what is left of the line, continued under itself.
-    std::string rest = c->action;
+    std::string rest = row.control->action;
     while (displayWidth(rest) > room) {
       std::size_t cut = rest.rfind(' ', room);
       if (cut == std::string::npos || cut == 0) cut = rest.find(' ');
@@ -84,17 +109,17 @@ std::string controlsText(int width) {
 
 std::string controlsMarkdown() {
   // "|" inside a cell is escaped, as GitHub's tables want.
-  const auto cell = [](const char* text) {
+  const auto cell = [](const std::string& text) {
     std::string out;
-    for (const char* p = text; *p; ++p) out += *p == '|' ? std::string("\\|") : std::string(1, *p);
+    for (const char c : text) out += c == '|' ? std::string("\\|") : std::string(1, c);
     return out;
   };
-  const std::vector<const Control*> rows = listed();
+  const std::vector<Listed> rows = listed();
   std::string text = "| input | action | input | action |\n|---|---|---|---|\n";
   for (std::size_t k = 0; k < rows.size(); k += 2) {
-    text += "| " + cell(rows[k]->input) + " | " + cell(rows[k]->action) + " |";
+    text += "| " + cell(rows[k].input) + " | " + cell(rows[k].control->action) + " |";
     if (k + 1 < rows.size())
-      text += " " + cell(rows[k + 1]->input) + " | " + cell(rows[k + 1]->action) + " |";
+      text += " " + cell(rows[k + 1].input) + " | " + cell(rows[k + 1].control->action) + " |";
     text += "\n";
   }
   return text;

@@ -1,12 +1,14 @@
-// The viewer's controls as one table: every keyboard command with its shortcut, the mouse's
-// gestures, and where each command sits in the menus. The key handler (ViewerState::onKey), the
-// menus (panel_menu.cpp), the panel's "(W)" hints and Controls section, --help and the README's
-// key table (tested against it) all come from this list.
+// The viewer's controls as one table, the keymap: every keyboard command with its keys, the
+// mouse's gestures, and where each command sits in the menus. The key handler (actionForKey), the
+// menus' items and shortcuts (panel_menu.cpp), the panel's "(W)" labels and key hints and its
+// Controls section, --help and the README's key table (tested against it) all come from this
+// list: a key's text is made from its chord (keysText), never written beside it.
 #pragma once
 
 #include <optional>
 #include <string>
 
+#include "core/scene.hpp"
 #include "platform/input_events.hpp"
 
 namespace eggshade {
@@ -37,8 +39,8 @@ enum class Action {
   LightMarkers,
   NormalsView,
   AnimateLights,
-  SelectLight,  // 1-8: the light is the key's digit
-  SoloLight,    // Shift+1-8
+  SelectLight,  // 1 to kMaxLights: the light is the key's digit
+  SoloLight,    // Shift and the digit
   FocusPath,
   Bigger,
   Smaller,
@@ -50,16 +52,21 @@ enum class Action {
 enum class Menu { None, File, Edit, View };
 
 // A key that runs a command: a character (the layout's, lower case) or a named key, with the
-// modifiers it needs; Shift must match (R and Shift+R differ). '1' with `digits`: 1 to 8.
+// modifiers it needs; Shift must match (R and Shift+R differ). '1' with `digits`: 1 to kMaxLights.
+// `alias`: a second key for the same command that is not shown (Ctrl++ beside Ctrl+=).
 struct KeyChord {
   Key key = Key::Other;
   char character = 0;
   bool ctrl = false, shift = false;
   bool digits = false;
+  bool alias = false;
 };
+static_assert(kMaxLights <= 9, "a light is selected by one digit key");
 
 struct Control {
-  const char* input;   // "Ctrl+Shift+Z, Ctrl+Y", "left drag": as the menus, --help and the README show it
+  // A mouse gesture, or a key that runs no command of the table ("left drag", "Esc"), English
+  // (tr() in the panel); nullptr for a command, whose keys say themselves (keysText).
+  const char* gesture;
   const char* action;  // "redo", English (tr() in the panel)
   Action command = Action::None;
   Menu menu = Menu::None;
@@ -75,137 +82,127 @@ inline constexpr Control kControls[] = {
     {"Ctrl+scroll", "the selected light's distance"},
     {"Ctrl+click", "the lighting probe at that point"},
     {"drop a file", "open that scene file (dropped on the window)"},
-    {"Ctrl+O",
+    {nullptr,
      "open a scene file (the file browser)",
      Action::Open,
      Menu::File,
      "Open...",
      {{Key::Character, 'o', true}}},
     {nullptr, "a recent file", Action::OpenRecent, Menu::File, "Open Recent"},
-    {"O",
+    {nullptr,
      "Open: the Scene section's path field, focused",
      Action::FocusPath,
      Menu::File,
      "Open a path...",
      {{Key::Character, 'o'}}},
-    {"Ctrl+S",
+    {nullptr,
      "save (Save As when the scene has no file; in a lesson, a copy of its scene)",
      Action::Save,
      Menu::File,
      "Save",
      {{Key::Character, 's', true}}},
-    {"Ctrl+Shift+S",
-     "save as",
-     Action::SaveAs,
-     Menu::File,
-     "Save As...",
-     {{Key::Character, 's', true, true}}},
-    {"F12",
+    {nullptr, "save as", Action::SaveAs, Menu::File, "Save As...", {{Key::Character, 's', true, true}}},
+    {nullptr,
      "screenshot (eggshade-DATE-TIME.png in the working directory)",
      Action::Screenshot,
      Menu::File,
      "Screenshot",
      {{Key::F12}}},
-    {"Ctrl+Q",
+    {nullptr,
      "quit (asking first about unsaved changes)",
      Action::Quit,
      Menu::File,
      "Quit",
      {{Key::Character, 'q', true}}},
     {"Esc", "close the innermost popup, menu, text edit, dialog or toast; never quits"},
-    {"Ctrl+Z", "undo", Action::Undo, Menu::Edit, "Undo", {{Key::Character, 'z', true}}, true},
-    {"Ctrl+Shift+Z, Ctrl+Y",
+    {nullptr, "undo", Action::Undo, Menu::Edit, "Undo", {{Key::Character, 'z', true}}, true},
+    {nullptr,
      "redo",
      Action::Redo,
      Menu::Edit,
      "Redo",
      {{Key::Character, 'z', true, true}, {Key::Character, 'y', true}},
      true},
-    {"R", "reset the camera", Action::ResetCamera, Menu::Edit, "Reset camera", {{Key::Character, 'r'}}},
-    {"Shift+R",
+    {nullptr, "reset the camera", Action::ResetCamera, Menu::Edit, "Reset camera", {{Key::Character, 'r'}}},
+    {nullptr,
      "reset the lights",
      Action::ResetLights,
      Menu::Edit,
      "Reset lights",
      {{Key::Character, 'r', false, true}}},
     {nullptr, "the built-in default scene and view", Action::ResetAll, Menu::Edit, "Reset all to defaults"},
-    {"G",
+    {nullptr,
      "Gouraud shading (comparing: the side under the pointer)",
      Action::Gouraud,
      Menu::View,
      "Gouraud",
      {{Key::Character, 'g'}}},
-    {"P",
+    {nullptr,
      "Phong shading (comparing: the side under the pointer)",
      Action::Phong,
      Menu::View,
      "Phong",
      {{Key::Character, 'p'}}},
-    {"F",
+    {nullptr,
      "Flat shading (comparing: the side under the pointer)",
      Action::Flat,
      Menu::View,
      "Flat",
      {{Key::Character, 'f'}}},
-    {"T",
+    {nullptr,
      "terms: all -> ambient -> diffuse -> specular",
      Action::NextTerms,
      Menu::View,
      "Next terms",
      {{Key::Character, 't'}}},
-    {"C",
+    {nullptr,
      "side by side: two eggs, two shadings (again: one egg)",
      Action::SideBySide,
      Menu::View,
      "Side by side",
      {{Key::Character, 'c'}}},
-    {"D",
+    {nullptr,
      "difference: |left - right| as a heat map (again: back)",
      Action::Difference,
      Menu::View,
      "Difference",
      {{Key::Character, 'd'}}},
-    {"W", "wireframe overlay", Action::Wireframe, Menu::View, "Wireframe", {{Key::Character, 'w'}}},
-    {"N", "normals", Action::Normals, Menu::View, "Normals", {{Key::Character, 'n'}}},
-    {"L", "light markers", Action::LightMarkers, Menu::View, "Light markers", {{Key::Character, 'l'}}},
-    {"V",
+    {nullptr, "wireframe overlay", Action::Wireframe, Menu::View, "Wireframe", {{Key::Character, 'w'}}},
+    {nullptr, "normals", Action::Normals, Menu::View, "Normals", {{Key::Character, 'n'}}},
+    {nullptr, "light markers", Action::LightMarkers, Menu::View, "Light markers", {{Key::Character, 'l'}}},
+    {nullptr,
      "normals as colours (RGB = N*0.5+0.5)",
      Action::NormalsView,
      Menu::View,
      "Normals as colours",
      {{Key::Character, 'v'}}},
     {nullptr, "the lights orbit the egg", Action::AnimateLights, Menu::View, "Animate lights"},
-    {"1-8",
+    {nullptr,
      "select a light",
      Action::SelectLight,
      Menu::View,
      "Select light",
      {{Key::Character, '1', false, false, true}}},
-    {"Shift+1-8",
+    {nullptr,
      "solo a light (again: all lights)",
      Action::SoloLight,
      Menu::View,
      "Solo light",
      {{Key::Character, '1', false, true, true}}},
-    {"H",
+    {nullptr,
      "hide the panel (open it when folded)",
      Action::Panel,
      Menu::View,
      "Panel",
      {{Key::Character, 'h'}}},
-    {"Ctrl+=",
+    {nullptr,
      "UI scale bigger",
      Action::Bigger,
      Menu::View,
      "Bigger",
-     {{Key::Character, '=', true}, {Key::Character, '+', true}}},
-    {"Ctrl+-", "UI scale smaller", Action::Smaller, Menu::View, "Smaller", {{Key::Character, '-', true}}},
-    {"Ctrl+0",
-     "UI scale 100 %",
-     Action::NormalSize,
-     Menu::View,
-     "Normal size",
-     {{Key::Character, '0', true}}},
+     {{Key::Character, '=', true}, {Key::Character, '+', true, false, false, true}}},
+    {nullptr, "UI scale smaller", Action::Smaller, Menu::View, "Smaller", {{Key::Character, '-', true}}},
+    {nullptr, "UI scale 100 %", Action::NormalSize, Menu::View, "Normal size", {{Key::Character, '0', true}}},
     {nullptr, "open every section of the panel", Action::ExpandAll, Menu::View, "Expand all sections"},
     {nullptr, "close every section of the panel", Action::CollapseAll, Menu::View, "Collapse all sections"},
 };
@@ -218,6 +215,15 @@ struct KeyAction {
 std::optional<KeyAction> actionForKey(const KeyEvent& e);
 // The row of `action` (every action has one).
 const Control& controlOf(Action action);
+// A chord as the menus show it: "Ctrl+Shift+Z", "F12", "W"; for a digits chord "1-8", or with
+// `digit` (1 to kMaxLights) that digit's key ("Shift+3").
+std::string keyText(const KeyChord& chord, int digit = 0);
+// The control's input as the menus, --help, the README and the panel show it: its shown chords
+// ("Ctrl+Shift+Z, Ctrl+Y"), or its gesture ("left drag", untranslated); empty for a command that
+// has no keys (a menu's item only).
+std::string inputText(const Control& control);
+// The keys of `action`'s row ("1-8" for SelectLight), for the panel's hints.
+std::string keysOf(Action action);
 // "wireframe (W)": a panel label with its shortcut, the label in the interface's language.
 std::string withShortcut(const char* label, Action action);
 

@@ -7,6 +7,7 @@
 #include <optional>
 #include <vector>
 
+#include "app/error_measurement.hpp"
 #include "core/difference.hpp"
 #include "core/egg.hpp"
 #include "core/frame_plan.hpp"
@@ -16,27 +17,21 @@
 
 namespace eggshade {
 
-class ErrorCurve {
+class ErrorCurve final : public ErrorMeasurement {
  public:
-  // The subdivisions measured, and the size of the images compared (the egg fills them).
-  static constexpr int kSubdivisions[] = {4, 6, 8, 12, 16, 24, 32, 48, 64, 96, 128, 192, 256};
+  // The subdivisions measured (app/error_measurement.hpp), and the size of the images compared
+  // (the egg fills them).
+  static constexpr const auto& kSubdivisions = kErrorCurveSubdivisions;
   static constexpr int kWidth = 320, kHeight = 320, kSamples = 4;
+  using Point = ErrorCurvePoint;
 
-  struct Point {
-    int subdivisions;
-    DifferenceStats gouraud, phong;  // against the reference
-  };
-
-  // Starts measuring `scene` with the view's terms and solo (a measurement under way is dropped).
-  void start(const Scene& scene, int terms, int solo);
-  bool running() const { return running_; }
+  void start(const Scene& scene, int terms, int solo) override;
+  bool running() const override { return running_; }
   // Draws and compares one image with `renderer` (its context current); call between frames.
   void step(Renderer& renderer);
-  // 0 to 1.
-  double progress() const;
-  const std::vector<Point>& points() const { return points_; }
-  // Whether `scene` (with terms and solo) is what was measured: the curve belongs to that scene.
-  bool measured(const Scene& scene, int terms, int solo) const;
+  double progress() const override;
+  const std::vector<Point>& points() const override { return points_; }
+  bool measured(const Scene& scene, int terms, int solo) const override;
   bool empty() const { return points_.empty() && !running_; }
 
  private:

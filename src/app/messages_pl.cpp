@@ -57,8 +57,6 @@ const std::vector<Translation>& polishPanelWords() {
       {"leave the lesson (the scene before it comes back)", "zakończ lekcję (wraca scena sprzed niej)"},
       {"Try:", "Spróbuj:"},
       {"language", "język"},
-      {"Six short lessons, each setting up the egg and the view for one idea of the lab.",
-       "Sześć krótkich lekcji; każda ustawia jajko i widok pod jedną myśl z laboratorium."},
       {"Starts from the example scene %s (Scene, Examples).",
        "Zaczyna od przykładowej sceny %s (Scena, Przykłady)."},
       // Shading.
@@ -79,12 +77,12 @@ const std::vector<Translation>& polishPanelWords() {
       {"animate lights", "animuj światła"},
       {"background", "tło"},
       {"global ambient", "globalne otoczenie"},
-      {"G / P / F. Gouraud: the equation at the vertices, colours interpolated. Phong: normals "
-       "interpolated, the equation per pixel. Flat: one normal per triangle. In a comparison G, P "
-       "and F set the side under the pointer (both sides when it is over neither).",
-       "G / P / F. Gouraud: równanie w wierzchołkach, kolory interpolowane. Phong: normalne "
+      {"%s / %s / %s. Gouraud: the equation at the vertices, colours interpolated. Phong: normals "
+       "interpolated, the equation per pixel. Flat: one normal per triangle. In a comparison %s, %s "
+       "and %s set the side under the pointer (both sides when it is over neither).",
+       "%s / %s / %s. Gouraud: równanie w wierzchołkach, kolory interpolowane. Phong: normalne "
        "interpolowane, równanie w każdym pikselu. Płaskie: jedna normalna na trójkąt. W porównaniu "
-       "G, P i F ustawiają stronę pod kursorem (obie, gdy kursor nie jest nad żadną)."},
+       "%s, %s i %s ustawiają stronę pod kursorem (obie, gdy kursor nie jest nad żadną)."},
       {"Which part of the equation is drawn, summed over the lights, in every shading mode: ambient "
        "(with emission and the global ambient), diffuse or specular. The three add up to all. A view "
        "option: not saved in the scene.",
@@ -99,10 +97,10 @@ const std::vector<Translation>& polishPanelWords() {
        "legacy pipeline of the lab.",
        "Koduje końcowy kolor krzywą sRGB, jak GL_FRAMEBUFFER_SRGB. Wyłączone, jak w starym potoku "
        "z laboratorium."},
-      {"The (u,v) square split into N x N steps; the mesh is rebuilt at once. Even, 4 to 2048 "
+      {"The (u,v) square split into N x N steps; the mesh is rebuilt at once. Even, %d to %d "
        "(click the number to type one, Enter applies it).",
        "Kwadrat (u,v) podzielony na N x N kroków; siatka jest od razu budowana na nowo. Parzysta, "
-       "od 4 do 2048 (kliknij liczbę, aby ją wpisać; Enter zatwierdza)."},
+       "od %d do %d (kliknij liczbę, aby ją wpisać; Enter zatwierdza)."},
       {"The lights orbit the egg (the only time the viewer redraws without input). A view: the scene "
        "is not changed, and the lights are back where they were when it stops.",
        "Światła krążą wokół jajka (tylko wtedy przeglądarka rysuje bez działań użytkownika). Widok: "
@@ -179,19 +177,19 @@ const std::vector<Translation>& polishPanelWords() {
       {"subdivisions N (log scale)", "podziały N (skala logarytmiczna)"},
       {"measured for the scene as it was: press the button again",
        "zmierzone dla sceny sprzed zmian: naciśnij przycisk jeszcze raz"},
-      {"Two eggs with the same camera and lights (C), one egg split by a divider you can drag "
-       "(wipe), or |left - right| per pixel as a heat map (D). Reference: Phong on a mesh of "
-       "N = 1024, fine enough to be the ground truth: with it on one side the difference is the "
+      {"Two eggs with the same camera and lights (%s), one egg split by a divider you can drag "
+       "(wipe), or |left - right| per pixel as a heat map (%s). Reference: Phong on a mesh of "
+       "N = %d, fine enough to be the ground truth: with it on one side the difference is the "
        "other side's error.",
-       "Dwa jajka z tą samą kamerą i światłami (C), jedno jajko przedzielone przesuwanym podziałem "
-       "(kurtyna) albo |lewa - prawa| w każdym pikselu jako mapa cieplna (D). Odniesienie: Phong na "
-       "siatce N = 1024, dość gęstej, by być wzorcem: gdy jest po jednej stronie, różnica jest "
+       "Dwa jajka z tą samą kamerą i światłami (%s), jedno jajko przedzielone przesuwanym podziałem "
+       "(kurtyna) albo |lewa - prawa| w każdym pikselu jako mapa cieplna (%s). Odniesienie: Phong na "
+       "siatce N = %d, dość gęstej, by być wzorcem: gdy jest po jednej stronie, różnica jest "
        "błędem drugiej strony."},
       {"For this scene: the mean difference of Gouraud and of Phong from the reference (Phong at "
-       "N = 1024), in 8-bit steps, for N = 4 to 256. Phong converges much faster. Measured in the "
+       "N = %d), in 8-bit steps, for N = %d to %d. Phong converges much faster. Measured in the "
        "background, one image between frames.",
-       "Dla tej sceny: średnia różnica Gourauda i Phonga od odniesienia (Phong przy N = 1024), w "
-       "krokach 8-bitowych, dla N od 4 do 256. Phong zbiega dużo szybciej. Mierzone w tle, jeden "
+       "Dla tej sceny: średnia różnica Gourauda i Phonga od odniesienia (Phong przy N = %d), w "
+       "krokach 8-bitowych, dla N od %d do %d. Phong zbiega dużo szybciej. Mierzone w tle, jeden "
        "obraz między klatkami."},
       // The unsaved-changes dialog.
       {"Unsaved changes", "Niezapisane zmiany"},
@@ -224,9 +222,8 @@ const std::vector<Translation>& polishPanelWords() {
        "1 / (stały + liniowy d + kwadratowy d^2) względem odległości d.\n"
        "Zielony: najbliższy temu światłu punkt jajka; pomarańczowy: najdalszy; biały: środek jajka."},
       {"egg near %.2f: %.3f, far %.2f: %.3f", "jajko blisko %.2f: %.3f, daleko %.2f: %.3f"},
-      {"1-8 select a light, Shift+1-8 solo it; right drag moves it, Ctrl+scroll changes "
-       "its distance",
-       "1-8 wybiera światło, Shift+1-8 zostawia tylko je; przeciąganie prawym przyciskiem je "
+      {"%s select a light, %s solo it; right drag moves it, Ctrl+scroll changes its distance",
+       "%s wybiera światło, %s zostawia tylko je; przeciąganie prawym przyciskiem je "
        "przesuwa, Ctrl+kółko zmienia jego odległość"},
       {"solo: light %d only, the others drawn off", "solo: tylko światło %d, pozostałe wyłączone w widoku"},
       {"all lights", "wszystkie światła"},
@@ -240,8 +237,8 @@ const std::vector<Translation>& polishPanelWords() {
       {"remove", "usuń"},
       {"solo", "solo"},
       {"solo (on)", "solo (wł.)"},
-      {"Shift+%d: draw this light alone (the scene is not changed)",
-       "Shift+%d: rysuj tylko to światło (scena się nie zmienia)"},
+      {"%s: draw this light alone (the scene is not changed)",
+       "%s: rysuj tylko to światło (scena się nie zmienia)"},
       {"add light", "dodaj światło"},
       {"%d of %d", "%d z %d"},
       {"constant", "stały"},
@@ -272,9 +269,9 @@ const std::vector<Translation>& polishPanelWords() {
        "Jedno białe światło z lewej u góry, bez tłumienia, jak GL_LIGHT0 w klasycznym programie "
        "OpenGL."},
       {"Replaces every light. Judge a material under white light; the report's red and blue show the "
-       "equation's sum over the lights. Ctrl+Z takes it back.",
+       "equation's sum over the lights. %s takes it back.",
        "Zastępuje wszystkie światła. Materiał oceniaj w białym świetle; czerwone i niebieskie z "
-       "raportu pokazują sumę równania po światłach. Ctrl+Z cofa zmianę."},
+       "raportu pokazują sumę równania po światłach. %s cofa zmianę."},
       // Probe.
       {"probe mode: a click picks", "tryb sondy: kliknięcie wybiera"},
       {"clear", "wyczyść"},
@@ -314,20 +311,19 @@ const std::vector<Translation>& polishPanelWords() {
       {"(built-in default)", "(wbudowana domyślna)"},
       {"  (unsaved changes)", "  (niezapisane zmiany)"},
       {"path", "ścieżka"},
-      {"Type a path and press Enter to open it (O focuses this field).",
-       "Wpisz ścieżkę i naciśnij Enter, aby ją otworzyć (O przenosi tu kursor)."},
+      {"Type a path and press Enter to open it (%s focuses this field).",
+       "Wpisz ścieżkę i naciśnij Enter, aby ją otworzyć (%s przenosi tu kursor)."},
       {"recent", "ostatnie"},
       {"open a recent file", "otwórz ostatni plik"},
       {"examples", "przykłady"},
       {"no example scenes found (see man eggshade, FILES)",
        "nie znaleziono przykładowych scen (zob. man eggshade, FILES)"},
       {"reset all to defaults", "przywróć wszystko do domyślnych"},
-      {"The built-in default scene and view; the file on disk is not touched until you save, and Ctrl+Z "
+      {"The built-in default scene and view; the file on disk is not touched until you save, and %s "
        "takes the reset back.",
-       "Wbudowana domyślna scena i widok; plik na dysku zmienia się dopiero przy zapisie, a Ctrl+Z "
+       "Wbudowana domyślna scena i widok; plik na dysku zmienia się dopiero przy zapisie, a %s "
        "cofa przywrócenie."},
       {"no example scenes in this page", "ta strona nie ma przykładowych scen"},
-      {"open... (O)", "otwórz... (O)"},
       {"A scene file from your disk; or drop one on the page.",
        "Plik sceny z dysku; albo upuść go na stronę."},
       {"save", "zapisz"},
@@ -419,6 +415,11 @@ const std::vector<PluralTranslation>& polishPlurals() {
       {"%d step", "%d steps", "%d krok", "%d kroki", "%d kroków"},
       {"%d light", "%d lights", "%d światło", "%d światła", "%d świateł"},
       {"%d triangle", "%d triangles", "%d trójkąt", "%d trójkąty", "%d trójkątów"},
+      {"%d short lesson, setting up the egg and the view for one idea of the lab.",
+       "%d short lessons, each setting up the egg and the view for one idea of the lab.",
+       "%d krótka lekcja; ustawia jajko i widok pod jedną myśl z laboratorium.",
+       "%d krótkie lekcje; każda ustawia jajko i widok pod jedną myśl z laboratorium.",
+       "%d krótkich lekcji; każda ustawia jajko i widok pod jedną myśl z laboratorium."},
   };
   return table;
 }

@@ -89,8 +89,8 @@ const std::vector<Translation>& polishControlWords() {
       {"type a distance from 1 to 200", "wpisz odległość od 1 do 200"},
       {"type an angle from 10 to 120 degrees", "wpisz kąt od 10 do 120 stopni"},
       {"type a number from 0 to 1000000", "wpisz liczbę od 0 do 1000000"},
-      {"type an even whole number from 4 to 2048, such as 64",
-       "wpisz parzystą liczbę całkowitą od 4 do 2048, np. 64"},
+      {"type an even whole number from %d to %d, such as 64",
+       "wpisz parzystą liczbę całkowitą od %d do %d, np. 64"},
       {"constant, linear and quadratic cannot all be 0 (nor all below 0.000000000001): make one "
        "of them larger; the previous values stay",
        "stały, liniowy i kwadratowy nie mogą być wszystkie równe 0 (ani wszystkie mniejsze od "

@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "app/cli.hpp"
+#include "app/messages.hpp"
 #include "core/scene.hpp"
 
 namespace eggshade {
@@ -22,7 +23,7 @@ class PageAddressError : public std::runtime_error {
 struct PageOptions {
   CommonOptions common;                          // as `eggshade view` would have parsed the same options
   int lesson = 0;                                // ?lesson=K (1…), 0: none
-  std::string language = "en";                   // ?lang=en|pl, the lessons' language
+  std::string language = kLanguages[0].code;     // ?lang=, one of kLanguages' codes
   bool widthGiven = false, heightGiven = false;  // otherwise the canvas fills the window
   bool panel = true;                             // ?panel=0|1
   Scene scene;  // the #scene (or the built-in default), with the options applied over it
@@ -34,7 +35,7 @@ struct LinkView {
   Layout layout = Layout::Side;  // the page's default, as the viewer's
   ComparisonSide left = SideShading::Gouraud, right = SideShading::Phong;
   int diffGain = kDefaultDiffGain;
-  std::string language = "en";
+  std::string language = kLanguages[0].code;
 };
 
 // A link that opens the page with `scene` and `view`: `page` (the page's address without query

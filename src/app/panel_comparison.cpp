@@ -53,7 +53,7 @@ std::string layoutLabel(const LayoutName& n) {
 
 // The two curves against N on a logarithmic axis, with labelled axes in their units, the scene's
 // own N marked, and a hover readout.
-void errorPlot(const std::vector<ErrorCurve::Point>& points, float scale, int currentSubdivisions) {
+void errorPlot(const std::vector<ErrorCurvePoint>& points, float scale, int currentSubdivisions) {
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   const float font = ImGui::GetFontSize();
   const float width = std::max(120.0f, ImGui::GetContentRegionAvail().x), height = 150 * scale + 2 * font;
@@ -67,8 +67,7 @@ void errorPlot(const std::vector<ErrorCurve::Point>& points, float scale, int cu
   draw->AddRectFilled(ImVec2(left, top), ImVec2(right, bottom), IM_COL32(25, 25, 30, 255));
   double peak = 1;
   for (const auto& p : points) peak = std::max({peak, p.gouraud.mean, p.phong.mean});
-  const int first = ErrorCurve::kSubdivisions[0];
-  const int last = ErrorCurve::kSubdivisions[std::size(ErrorCurve::kSubdivisions) - 1];
+  const int first = kErrorCurveFirst, last = kErrorCurveLast;
   const double lo = std::log2(double(first)), hi = std::log2(double(last));
   auto x = [&](double n) { return float(left + (right - left) * (std::log2(n) - lo) / (hi - lo)); };
   auto y = [&](double v) { return float(bottom - (bottom - top) * v / peak); };
@@ -133,9 +132,6 @@ void errorPlot(const std::vector<ErrorCurve::Point>& points, float scale, int cu
 }  // namespace
 
 void ViewerPanel::comparisonSection(ViewerState& state, const PanelStats& stats) {
-  if (!ImGui::CollapsingHeader(trId("Comparison").c_str(),
-                               state.comparing() ? ImGuiTreeNodeFlags_DefaultOpen : 0))
-    return;
   ViewOptions& v = state.view;
   int layout = static_cast<int>(v.layout);
   for (const LayoutName& n : kLayoutNames) {
@@ -147,11 +143,12 @@ void ViewerPanel::comparisonSection(ViewerState& state, const PanelStats& stats)
     mark(std::string("layout.") + n.label);
   }
   v.layout = static_cast<Layout>(layout);
-  help(
-      "Two eggs with the same camera and lights (C), one egg split by a divider you can drag "
-      "(wipe), or |left - right| per pixel as a heat map (D). Reference: Phong on a mesh of "
-      "N = 1024, fine enough to be the ground truth: with it on one side the difference is the "
-      "other side's error.");
+  helpText(formatted(
+      tr("Two eggs with the same camera and lights (%s), one egg split by a divider you can drag "
+         "(wipe), or |left - right| per pixel as a heat map (%s). Reference: Phong on a mesh of "
+         "N = %d, fine enough to be the ground truth: with it on one side the difference is the "
+         "other side's error."),
+      keysOf(Action::SideBySide).c_str(), keysOf(Action::Difference).c_str(), kReferenceSubdivisions));
   ImGui::BeginDisabled(!state.comparing());
   sideCombo("left", v.left);
   sideCombo("right", v.right);
@@ -206,10 +203,11 @@ void ViewerPanel::errorCurveSection(ViewerState& state) {
       errorCurve_.start(state.scene, state.view.terms, state.view.solo);
       scrollToErrorPlot_ = true;  // what the button starts is shown, not left below the fold
     }
-  help(
-      "For this scene: the mean difference of Gouraud and of Phong from the reference (Phong at "
-      "N = 1024), in 8-bit steps, for N = 4 to 256. Phong converges much faster. Measured in the "
-      "background, one image between frames.");
+  helpText(
+      formatted(tr("For this scene: the mean difference of Gouraud and of Phong from the reference (Phong at "
+                   "N = %d), in 8-bit steps, for N = %d to %d. Phong converges much faster. Measured in "
+                   "the background, one image between frames."),
+                kReferenceSubdivisions, kErrorCurveFirst, kErrorCurveLast));
   if (errorCurve_.running()) ImGui::ProgressBar(float(errorCurve_.progress()), ImVec2(-1, 0));
   if (!errorCurve_.points().empty()) {
     if (!errorCurve_.measured(state.scene, state.view.terms, state.view.solo))
@@ -225,12 +223,14 @@ void ViewerPanel::errorCurveSection(ViewerState& state) {
 
 void ViewerPanel::lessonsSection(ViewerState& state) {
   const Language language = state.view.language;
-  if (!ImGui::CollapsingHeader(trId("Lessons").c_str(), ImGuiTreeNodeFlags_DefaultOpen)) return;
   languageCombo(state.view.language);
   const int active = state.lesson();
   if (active < 0) {
     ImGui::TextWrapped(
-        "%s", tr("Six short lessons, each setting up the egg and the view for one idea of the lab."));
+        "%s",
+        trCount(lessonCount(), "%d short lesson, setting up the egg and the view for one idea of the lab.",
+                "%d short lessons, each setting up the egg and the view for one idea of the lab.")
+            .c_str());
     for (int k = 0; k < lessonCount(); ++k) {
       ImGui::PushID(k);
       char text[128];

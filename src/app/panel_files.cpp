@@ -14,6 +14,7 @@
 #include <utility>
 
 #include "app/data_paths.hpp"
+#include "app/file_actions.hpp"
 #include "app/messages.hpp"
 #include "app/panel_widgets.hpp"
 #include "app/viewer_panel.hpp"
@@ -97,6 +98,11 @@ void ViewerPanel::fileRequests(ViewerState& state) {
   const std::optional<ViewerState::FileRequest> request = state.takeFileRequest();
   if (!request) return;
   if (request->kind == Kind::Open) return openScene(state, request->path);
+  if (!files_.paths()) {
+    // The page: the browser's chooser opens a file, a save is a download under the scene's name.
+    if (request->kind == Kind::Browse) return files_.chooseFileToOpen();
+    return saveScene(state, proposedSaveName(state, request->target), request->target);
+  }
   browserSaves_ = request->target;
   const bool copy = request->target == ViewerState::SaveTarget::LessonCopy;
   if (request->kind == Kind::Save && !copy && !state.scenePath().empty() &&
@@ -105,10 +111,7 @@ void ViewerPanel::fileRequests(ViewerState& state) {
   // Save As, a Save of a scene with no file yet (or of an example scene), a lesson's copy (under
   // a new name), Open...: the browser.
   const bool save = request->kind != Kind::Browse;
-  const std::string name = !save  ? std::string()
-                           : copy ? "lesson-" + std::to_string(state.lesson() + 1) + ".json"
-                           : state.scenePath().empty() ? "scene.json"
-                                                       : fs::path(state.scenePath()).filename().string();
+  const std::string name = save ? proposedSaveName(state, request->target) : std::string();
   // Where it was last used, as a desktop file chooser reopens; the first time, by the scene file.
   std::error_code error;
   const bool lastStill = !lastBrowserFolder_.empty() && fs::is_directory(lastBrowserFolder_, error);

@@ -7,6 +7,7 @@
 #include <glm/geometric.hpp>
 #include <vector>
 
+#include "app/file_actions.hpp"
 #include "app/light_rigs.hpp"
 #include "app/messages.hpp"
 #include "app/panel_widgets.hpp"
@@ -91,12 +92,13 @@ const char* lightColourName(const Light& l) {
 }  // namespace
 
 void ViewerPanel::lightsSection(ViewerState& state) {
-  if (!ImGui::CollapsingHeader(trId("Lights").c_str(), ImGuiTreeNodeFlags_DefaultOpen)) return;
   Scene& s = state.scene;
   ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
-  ImGui::TextWrapped("%s",
-                     tr("1-8 select a light, Shift+1-8 solo it; right drag moves it, Ctrl+scroll changes "
-                        "its distance"));
+  ImGui::TextWrapped(
+      "%s",
+      formatted(tr("%s select a light, %s solo it; right drag moves it, Ctrl+scroll changes its distance"),
+                keysOf(Action::SelectLight).c_str(), keysOf(Action::SoloLight).c_str())
+          .c_str());
   ImGui::PopStyleColor();
   if (state.view.solo >= 0) {
     ImGui::PushStyleColor(ImGuiCol_Text, kNoticeColour);
@@ -131,7 +133,8 @@ void ViewerPanel::lightsSection(ViewerState& state) {
       if (ImGui::SmallButton(soloLabel)) state.toggleSolo(i);
       if (solo) ImGui::PopStyleColor();
       if (ImGui::IsItemHovered())
-        ImGui::SetTooltip(tr("Shift+%d: draw this light alone (the scene is not changed)"), i + 1);
+        ImGui::SetTooltip(tr("%s: draw this light alone (the scene is not changed)"),
+                          keyText(controlOf(Action::SoloLight).keys[0], i + 1).c_str());
       lightEditor(state, i);
       ImGui::TreePop();
     }
@@ -148,14 +151,15 @@ void ViewerPanel::lightsSection(ViewerState& state) {
 void ViewerPanel::lightEditor(ViewerState& state, int index) {
   Light& l = state.scene.lights[static_cast<std::size_t>(index)];
   const std::string f = "lights[" + std::to_string(index) + "]";
-  colour("ambient", f + ".ambient", l.ambient, state);
-  colour("diffuse", f + ".diffuse", l.diffuse, state);
-  colour("specular", f + ".specular", l.specular, state);
-  slider("azimuth", f + ".azimuth", l.azimuth, -180, 180, "%.1f°", rules::kAngle, state);
+  colour("ambient", f + ".ambient", l.ambient);
+  colour("diffuse", f + ".diffuse", l.diffuse);
+  colour("specular", f + ".specular", l.specular);
+  slider("azimuth", f + ".azimuth", l.azimuth, -180, 180, "%.1f°", rules::kAngle);
   slider("elevation", f + ".elevation", l.elevation, rules::kLightElevation.min, rules::kLightElevation.max,
-         "%.1f°", rules::kLightElevation, state);
-  slider("distance", f + ".distance", l.distance, controls::kLightDistanceMin, 100, "%.2f",
-         rules::kLightDistance, state, ImGuiSliderFlags_Logarithmic);
+         "%.1f°", rules::kLightElevation);
+  // The slider spans what a drag and Ctrl+scroll allow; a typed value may go up to the rule's 1e6.
+  slider("distance", f + ".distance", l.distance, controls::kLightDistanceMin, controls::kLightDistanceMax,
+         "%.2f", rules::kLightDistance, ImGuiSliderFlags_Logarithmic);
   const Attenuation before = l.attenuation;
   bool edited = false;
   // Drags, not sliders: the coefficients have no upper bound, only >= 0.
@@ -181,19 +185,14 @@ void ViewerPanel::lightRigCombo(ViewerState& state) {
   markNext("light rig", ImGui::CalcItemWidth());
   if (ImGui::BeginCombo(trId("light rig").c_str(), current ? tr(current->name) : tr("custom"))) {
     for (const LightRig& rig : lightRigs()) {
-      if (ImGui::Selectable(tr(rig.name), &rig == current)) {
-        state.scene.lights = rig.lights;  // one change: one undo step
-        state.nameChange(std::string(tr("light rig")) + ": " + tr(rig.name));
-        if (state.selectedLight() >= static_cast<int>(rig.lights.size())) state.selectLight(0);
-        if (state.view.solo >= static_cast<int>(rig.lights.size())) state.toggleSolo(state.view.solo);
-      }
+      if (ImGui::Selectable(tr(rig.name), &rig == current)) applyLightRig(state, rig);
       if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tr(rig.description));
     }
     ImGui::EndCombo();
   }
-  help(
-      "Replaces every light. Judge a material under white light; the report's red and blue show the "
-      "equation's sum over the lights. Ctrl+Z takes it back.");
+  helpText(formatted(tr("Replaces every light. Judge a material under white light; the report's red and blue "
+                        "show the equation's sum over the lights. %s takes it back."),
+                     keysOf(Action::Undo).c_str()));
 }
 
 }  // namespace eggshade

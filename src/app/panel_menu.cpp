@@ -20,11 +20,6 @@ using namespace panel;
 
 namespace {
 
-// The sections' headers, for View > Expand all (their open state is kept under their ids,
-// "###Shading" whatever the language: trId).
-constexpr const char* kSections[] = {"Shaders", "Lessons", "Shading", "Comparison", "Probe",   "Material",
-                                     "Lights",  "Camera",  "Scene",   "Stats",      "Controls"};
-
 // The menu bar's menus: their items are the controls table's (app/controls.hpp).
 struct MenuTitle {
   Menu menu;
@@ -84,7 +79,9 @@ void ViewerPanel::setUiScale(float uiScale) {
 
 void ViewerPanel::openAllSections(bool open) {
   ImGuiStorage* storage = ImGui::GetStateStorage();
-  for (const char* section : kSections) storage->SetInt(ImGui::GetID(trId(section).c_str()), open ? 1 : 0);
+  // A header's open state is kept under its id, "###Shading" whatever the language (trId).
+  for (const Section& section : sections())
+    storage->SetInt(ImGui::GetID(trId(section.title).c_str()), open ? 1 : 0);
   for (int i = 0; i < kMaxLights; ++i) {
     ImGui::PushID(i);
     storage->SetInt(ImGui::GetID("light"), open ? 1 : 0);
@@ -112,11 +109,11 @@ void ViewerPanel::menuItem(ViewerState& state, const Control& c) {
       if (!ImGui::BeginMenu(tr(c.label), lights > 0)) return;
       const bool solo = c.command == Action::SoloLight;
       for (int i = 0; i < lights; ++i) {
-        char label[64], keys[24];
+        char label[64];
         std::snprintf(label, sizeof label, tr("light %d"), i + 1);
-        std::snprintf(keys, sizeof keys, solo ? "Shift+%d" : "%d", i + 1);
+        const std::string keys = keyText(c.keys[0], i + 1);  // "2", "Shift+2"
         const bool on = solo ? state.view.solo == i : state.selectedLight() == i;
-        if (ImGui::MenuItem(label, keys, on)) state.run(c.command, i);
+        if (ImGui::MenuItem(label, keys.c_str(), on)) state.run(c.command, i);
       }
       ImGui::EndMenu();
       return;
@@ -128,16 +125,18 @@ void ViewerPanel::menuItem(ViewerState& state, const Control& c) {
       const bool undo = c.command == Action::Undo, can = undo ? h.canUndo() : h.canRedo();
       const std::string label = can ? std::string(tr(c.label)) + " " + (undo ? h.undoName() : h.redoName())
                                     : std::string(tr(c.label));
-      if (ImGui::MenuItem(label.c_str(), c.input, false, can)) state.run(c.command);
+      if (ImGui::MenuItem(label.c_str(), inputText(c).c_str(), false, can)) state.run(c.command);
       break;
     }
     case Action::ExpandAll:
     case Action::CollapseAll:
-      if (ImGui::MenuItem(tr(c.label), c.input)) openSections_ = c.command == Action::ExpandAll;
+      if (ImGui::MenuItem(tr(c.label), nullptr)) openSections_ = c.command == Action::ExpandAll;
       break;
     default: {
       const std::optional<bool> on = state.isOn(c.command);
-      if (ImGui::MenuItem(tr(c.label), c.input, on.value_or(false))) state.run(c.command);
+      const std::string keys = inputText(c);
+      if (ImGui::MenuItem(tr(c.label), keys.empty() ? nullptr : keys.c_str(), on.value_or(false)))
+        state.run(c.command);
     }
   }
   mark(name);

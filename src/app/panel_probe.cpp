@@ -17,7 +17,6 @@ namespace eggshade {
 using namespace panel;
 
 void ViewerPanel::probeSection(ViewerState& state, const ProbeDisplay& probe) {
-  if (!ImGui::CollapsingHeader(trId("Probe").c_str(), ImGuiTreeNodeFlags_DefaultOpen)) return;
   ImGui::Checkbox(trId("probe mode: a click picks").c_str(), &state.view.probeMode);
   if (state.probe()) {
     ImGui::SameLine();

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdarg>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -15,6 +16,8 @@
 #include <optional>
 
 #include "app/messages.hpp"
+#include "app/viewer_state.hpp"  // roundToDecimals, controls::kColourDecimals
+#include "core/egg.hpp"
 
 namespace eggshade::panel {
 namespace {
@@ -171,7 +174,7 @@ void label(const char* text) {
 }  // namespace
 
 bool slider(const char* text, const std::string& field, double& value, double lo, double hi,
-            const char* format, const NumberRule& rule, ViewerState&, ImGuiSliderFlags flags) {
+            const char* format, const NumberRule& rule, ImGuiSliderFlags flags) {
   ImGui::PushID(text);
   const ImGuiID id = ImGui::GetID("##value");
   const ImGuiStyle& style = ImGui::GetStyle();
@@ -213,7 +216,7 @@ bool subdivisionsSlider(const char* text, int& subdivisions) {
   bool edited = false;
   ImGui::BeginGroup();
   int n = subdivisions;
-  const int lo = 4, hi = 2048;
+  const int lo = kMinSubdivisions, hi = kMaxSubdivisions;
   ImGui::SetNextItemWidth(std::max(1.0f, total - box - style.ItemInnerSpacing.x));
   if (ImGui::SliderScalar("##bar", ImGuiDataType_S32, &n, &lo, &hi, "",
                           ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_NoInput) &&
@@ -287,7 +290,7 @@ bool drag(const char* text, const std::string& field, double& value, double spee
   return edited;
 }
 
-bool colour(const char* text, const std::string& field, Colour& c, ViewerState&) {
+bool colour(const char* text, const std::string& field, Colour& c) {
   ImGui::PushID(text);
   const ImGuiID id = ImGui::GetID("##colour");
   const ImGuiStyle& style = ImGui::GetStyle();
@@ -393,7 +396,23 @@ float buttonWidth(const char* text) {
 }
 
 void help(const char* english) {
-  const char* text = tr(english);  // looked up even when not hovered: a missing entry is noticed
+  helpText(tr(english));  // looked up even when not hovered: a missing entry is noticed
+}
+
+std::string formatted(const char* format, ...) {
+  va_list args, again;
+  va_start(args, format);
+  va_copy(again, args);
+  std::string text(std::size_t(std::max(0, std::vsnprintf(nullptr, 0, format, args))) + 1, '\0');
+  std::vsnprintf(text.data(), text.size(), format, again);
+  va_end(again);
+  va_end(args);
+  text.pop_back();
+  return text;
+}
+
+void helpText(const std::string& shown) {
+  const char* text = shown.c_str();
   sameLineIfFits(ImGui::CalcTextSize("(?)").x);
   ImGui::TextDisabled("(?)");
   if (ImGui::IsItemHovered()) {

@@ -12,7 +12,9 @@
 #include <string>
 
 #include "app/layout_log.hpp"
-#include "app/viewer_state.hpp"
+#include "app/messages.hpp"
+#include "core/scene.hpp"
+#include "core/scene_rules.hpp"
 
 namespace eggshade::panel {
 
@@ -24,15 +26,15 @@ inline const ImVec4 kOkColour(0.5f, 0.9f, 0.5f, 1.0f);
 // (`format`, e.g. "%.1f°") that a click (or Ctrl+click on the slider) turns into a text entry. A
 // typed value may leave the slider's range; it is checked against `rule`. True when edited.
 bool slider(const char* label, const std::string& field, double& value, double lo, double hi,
-            const char* format, const NumberRule& rule, ViewerState& state, ImGuiSliderFlags flags = 0);
+            const char* format, const NumberRule& rule, ImGuiSliderFlags flags = 0);
 // The egg's subdivisions: a logarithmic slider that snaps to even values, a typed value checked
-// against the scene's rule (an even integer 4-2048).
+// against the scene's rule (an even integer kMinSubdivisions to kMaxSubdivisions).
 bool subdivisionsSlider(const char* label, int& subdivisions);
 // A drag over a value ≥ `lo` (the attenuation coefficients): double-click or Ctrl+click to type.
 bool drag(const char* label, const std::string& field, double& value, double speed, double lo, double hi,
           const char* format, const NumberRule& rule);
 // A colour of the scene: three drags (components may exceed 1) and a swatch that opens a picker.
-bool colour(const char* label, const std::string& field, Colour& c, ViewerState& state);
+bool colour(const char* label, const std::string& field, Colour& c);
 bool shadingCombo(const char* label, Shading& shading);
 // The interface's language (kLanguages), applied at once.
 void languageCombo(Language& language);
@@ -42,8 +44,13 @@ void refuse(const std::string& message);
 // Drops the refusal shown under a widget (the scene it was about was replaced).
 void forgetRefusals();
 
-// A "(?)" after the last item with `text` as its tooltip (on the next line when it does not fit).
+// A "(?)" after the last item with `text` as its tooltip (on the next line when it does not fit):
+// help() translates it, helpText() shows text already in the interface's language.
 void help(const char* text);
+void helpText(const std::string& text);
+// printf into a string: a translated format with the numbers of the code's constants put in
+// (tr("N = %d to %d"), kMinSubdivisions, kMaxSubdivisions), so that no count is written twice.
+std::string formatted(const char* format, ...) __attribute__((format(printf, 1, 2)));
 // ImGui::SameLine() when an item `width` wide still fits on the current line; else a new line.
 void sameLineIfFits(float width);
 // The width of a button labelled `label`.

@@ -82,21 +82,25 @@ const char* typeInstead(const NumberRule& rule) {
   return rule.allowed;
 }
 
+// `instead`: in the interface's language already.
 std::string notTaken(const std::string& typed, const char* instead, const std::string& kept) {
   char text[320];
   std::snprintf(text, sizeof text, tr("%s is not taken: %s; %s stays"),
-                typed.empty() ? "\"\"" : typed.c_str(), tr(instead), kept.c_str());
+                typed.empty() ? "\"\"" : typed.c_str(), instead, kept.c_str());
   return text;
 }
 
 }  // namespace
 
 std::string panelRefusal(const NumberRule& rule, const std::string& typed, const std::string& kept) {
-  return notTaken(typed, typeInstead(rule), kept);
+  return notTaken(typed, tr(typeInstead(rule)), kept);
 }
 
 std::string panelSubdivisionsRefusal(const std::string& typed, int kept) {
-  return notTaken(typed, "type an even whole number from 4 to 2048, such as 64", std::to_string(kept));
+  char instead[128];
+  std::snprintf(instead, sizeof instead, tr("type an even whole number from %d to %d, such as 64"),
+                kMinSubdivisions, kMaxSubdivisions);
+  return notTaken(typed, instead, std::to_string(kept));
 }
 
 std::string panelAttenuationRefusal() {

@@ -69,8 +69,9 @@ std::string readCheckedFont(const std::string& path, std::string& problem) {
 
 }  // namespace
 
-Viewer::Viewer(const Invocation& inv, Scene scene, GlslDialect dialect)
+Viewer::Viewer(const Invocation& inv, Scene scene, GlslDialect dialect, std::unique_ptr<FileActions> files)
     : inv_(inv),
+      files_(files ? std::move(files) : std::make_unique<DiskFiles>()),
       debug_(glDebugRequested()),
       window_(windowOptions(inv, debug_)),
       glVersion_(loadGlFunctions(&GlfwWindow::getProcAddress)),
@@ -117,7 +118,7 @@ Viewer::Viewer(const Invocation& inv, Scene scene, GlslDialect dialect)
   // keyboard (the file browser's name field does whenever it is open), and idle must cost nothing.
   ImGui::GetIO().ConfigInputTextCursorBlink = false;
   imguiRenderer_.emplace();
-  panel_.emplace(imguiPlatform_->uiScale(), errorCurve_);
+  panel_.emplace(imguiPlatform_->uiScale(), errorCurve_, *files_);
   panel_->setMonospaceFont(imguiPlatform_->monospaceFont());
   stats_.font = imguiPlatform_->fontDescription();
   if (shaders_.watching()) stats_.shaderDirectory = shaders_.directory();
@@ -306,16 +307,17 @@ int Viewer::run() {
 
 class ViewerSession::Impl {
  public:
-  Impl(Invocation invocation, Scene scene, GlslDialect dialect)
-      : inv(std::move(invocation)), viewer(inv, std::move(scene), dialect) {
+  Impl(Invocation invocation, Scene scene, GlslDialect dialect, std::unique_ptr<FileActions> files)
+      : inv(std::move(invocation)), viewer(inv, std::move(scene), dialect, std::move(files)) {
     viewer.prepare();
   }
   const Invocation inv;  // the viewer keeps a reference
   Viewer viewer;
 };
 
-ViewerSession::ViewerSession(Invocation invocation, Scene scene, GlslDialect dialect)
-    : impl_(std::make_unique<Impl>(std::move(invocation), std::move(scene), dialect)) {}
+ViewerSession::ViewerSession(Invocation invocation, Scene scene, GlslDialect dialect,
+                             std::unique_ptr<FileActions> files)
+    : impl_(std::make_unique<Impl>(std::move(invocation), std::move(scene), dialect, std::move(files))) {}
 ViewerSession::~ViewerSession() = default;
 ViewerSession::Wait ViewerSession::nextWait() const { return impl_->viewer.nextWait(); }
 bool ViewerSession::hasEvents() const { return impl_->viewer.hasEvents(); }

@@ -103,10 +103,7 @@ void ViewerState::run(Action action, int light) {
     case Action::Redo: redo(); break;
     case Action::ResetCamera: resetCamera(); break;
     case Action::ResetLights: resetLights(); break;
-    case Action::ResetAll:
-      resetAll();
-      nameChange(tr("reset all"));
-      break;
+    case Action::ResetAll: resetAll(); break;
     case Action::Panel:
       // H opens a folded panel; otherwise it hides or shows it.
       if (panelMode() == PanelMode::Bar)

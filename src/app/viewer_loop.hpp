@@ -93,8 +93,10 @@ struct Picture {
 // the window, which owns the context.
 class Viewer {
  public:
-  // `dialect`: the GLSL of the window's context (the browser's is GLSL ES 3.00).
-  Viewer(const Invocation& inv, Scene scene, GlslDialect dialect = GlslDialect::Core330);
+  // `dialect`: the GLSL of the window's context (the browser's is GLSL ES 3.00). `files`: what
+  // opening and saving a scene file mean (nullptr: the desktop's files, DiskFiles).
+  Viewer(const Invocation& inv, Scene scene, GlslDialect dialect = GlslDialect::Core330,
+         std::unique_ptr<FileActions> files = nullptr);
   int run();
   // run() in parts, for a loop the viewer does not own (the browser's: app/viewer_session.hpp).
   // Two frames of the panel that are never shown (ImGui sizes new windows in their first frame).
@@ -166,6 +168,7 @@ class Viewer {
   double now() const { return std::chrono::duration<double>(Clock::now() - started_).count(); }
 
   const Invocation& inv_;
+  std::unique_ptr<FileActions> files_;  // before the panel, which holds it
   bool debug_;
   GlfwWindow window_;
   int glVersion_;

@@ -9,6 +9,7 @@
 #include <cfloat>
 
 #include "app/controls.hpp"
+#include "app/file_actions.hpp"
 #include "app/messages.hpp"
 #include "app/panel_widgets.hpp"
 #include "app/viewer_presets.hpp"
@@ -24,6 +25,30 @@ ScreenRect currentWindowRect() {
   return {pos.x, pos.y, size.x, size.y};
 }
 }  // namespace
+
+const std::vector<ViewerPanel::Section>& ViewerPanel::sections() {
+  using Frame = const PanelFrame&;
+  constexpr auto opened = [](Frame) { return true; };
+  constexpr auto closed = [](Frame) { return false; };
+  static const std::vector<Section> table = {
+      // First while --shaders is watched: a compiler log must be seen.
+      {"Shaders", [](ViewerPanel& p, Frame f) { p.shadersSection(f.stats); }, opened,
+       [](Frame f) { return !f.stats.shaderDirectory.empty(); }, nullptr},
+      {"Lessons", [](ViewerPanel& p, Frame f) { p.lessonsSection(f.state); }, opened, nullptr, nullptr},
+      {"Shading", [](ViewerPanel& p, Frame f) { p.shadingSection(f.state); }, opened, nullptr, nullptr},
+      {"Comparison", [](ViewerPanel& p, Frame f) { p.comparisonSection(f.state, f.stats); },
+       [](Frame f) { return f.state.comparing(); }, nullptr, nullptr},
+      {"Probe", [](ViewerPanel& p, Frame f) { p.probeSection(f.state, f.probe); }, opened, nullptr, nullptr},
+      {"Material", [](ViewerPanel& p, Frame f) { p.materialSection(f.state); }, opened, nullptr, nullptr},
+      {"Lights", [](ViewerPanel& p, Frame f) { p.lightsSection(f.state); }, opened, nullptr, nullptr},
+      {"Camera", [](ViewerPanel& p, Frame f) { p.cameraSection(f.state); }, closed, nullptr, nullptr},
+      {"Scene", [](ViewerPanel& p, Frame f) { p.sceneSection(f); }, closed, nullptr,
+       [](Frame f) { return f.focusPath; }},
+      {"Stats", [](ViewerPanel& p, Frame f) { p.statsSection(f.stats); }, opened, nullptr, nullptr},
+      {"Controls", [](ViewerPanel& p, Frame) { p.controlsSection(); }, closed, nullptr, nullptr},
+  };
+  return table;
+}
 
 void ViewerPanel::build(ViewerState& state, const PanelStats& stats, const ProbeDisplay& probe) {
   setLanguage(state.view.language);  // what tr() answers in, for this frame's panel and toasts
@@ -81,18 +106,20 @@ void ViewerPanel::build(ViewerState& state, const PanelStats& stats, const Probe
   if (openSections_) openAllSections(*openSections_);
   // Widgets fill the panel's width but leave room for their labels on the right.
   ImGui::PushItemWidth(-ImGui::GetFontSize() * 8.5f);
-  const bool focusPath = state.takeOpenFocusRequest();
-  shadersSection(stats);  // first while --shaders is watched: a compiler log must be seen
-  lessonsSection(state);
-  shadingSection(state);
-  comparisonSection(state, stats);
-  probeSection(state, probe);
-  materialSection(state);
-  lightsSection(state);
-  cameraSection(state);
-  sceneSection(state, focusPath);
-  statsSection(stats);
-  controlsSection();
+  bool focusPath = state.takeOpenFocusRequest();
+  if (focusPath && !files_.paths()) {
+    files_.chooseFileToOpen();  // O in the page: the browser's file chooser at once (no path field)
+    focusPath = false;
+  }
+  const PanelFrame frame{state, stats, probe, focusPath};
+  for (const Section& section : sections()) {
+    if (section.shown && !section.shown(frame)) continue;
+    if (section.opensNow && section.opensNow(frame)) ImGui::SetNextItemOpen(true);
+    if (!ImGui::CollapsingHeader(trId(section.title).c_str(),
+                                 section.startsOpen(frame) ? ImGuiTreeNodeFlags_DefaultOpen : 0))
+      continue;
+    section.body(*this, frame);
+  }
   ImGui::PopItemWidth();
   overflow_["panel"] = std::max(double(contentOverflow()), panelRect_->x + panelRect_->width -
                                                                (viewport->WorkPos.x + viewport->WorkSize.x));
@@ -102,7 +129,6 @@ void ViewerPanel::build(ViewerState& state, const PanelStats& stats, const Probe
 }
 
 void ViewerPanel::shadingSection(ViewerState& state) {
-  if (!ImGui::CollapsingHeader(trId("Shading").c_str(), ImGuiTreeNodeFlags_DefaultOpen)) return;
   Scene& s = state.scene;
   int shading = static_cast<int>(s.shading);
   // In a comparison the sides have their own shadings (Comparison section), and G, P, F set
@@ -113,10 +139,12 @@ void ViewerPanel::shadingSection(ViewerState& state) {
     ImGui::RadioButton(tr(n.name), &shading, int(n.shading));
   }
   ImGui::EndDisabled();
-  help(
-      "G / P / F. Gouraud: the equation at the vertices, colours interpolated. Phong: normals "
-      "interpolated, the equation per pixel. Flat: one normal per triangle. In a comparison G, P "
-      "and F set the side under the pointer (both sides when it is over neither).");
+  const std::string g = keysOf(Action::Gouraud), p = keysOf(Action::Phong), f = keysOf(Action::Flat);
+  helpText(formatted(tr("%s / %s / %s. Gouraud: the equation at the vertices, colours interpolated. Phong: "
+                        "normals interpolated, the equation per pixel. Flat: one normal per triangle. In a "
+                        "comparison %s, %s and %s set the side under the pointer (both sides when it is over "
+                        "neither)."),
+                     g.c_str(), p.c_str(), f.c_str(), g.c_str(), p.c_str(), f.c_str()));
   s.shading = static_cast<Shading>(shading);
 
   int specular = static_cast<int>(s.specularModel);
@@ -150,9 +178,10 @@ void ViewerPanel::shadingSection(ViewerState& state) {
 
   // Dragging snaps to the even values the mesh needs; a typed odd value is refused.
   subdivisionsSlider("subdivisions", s.subdivisions);
-  help(
-      "The (u,v) square split into N x N steps; the mesh is rebuilt at once. Even, 4 to 2048 "
-      "(click the number to type one, Enter applies it).");
+  helpText(
+      formatted(tr("The (u,v) square split into N x N steps; the mesh is rebuilt at once. Even, %d to %d "
+                   "(click the number to type one, Enter applies it)."),
+                kMinSubdivisions, kMaxSubdivisions));
   ImGui::Checkbox((withShortcut("wireframe", Action::Wireframe) + "###wireframe").c_str(),
                   &state.view.wireframe);
   ImGui::SameLine();
@@ -165,13 +194,11 @@ void ViewerPanel::shadingSection(ViewerState& state) {
   help(
       "The lights orbit the egg (the only time the viewer redraws without input). A view: the scene "
       "is not changed, and the lights are back where they were when it stops.");
-  colour("background", "background", s.background, state);
-  colour("global ambient", "ambient", s.globalAmbient, state);
+  colour("background", "background", s.background);
+  colour("global ambient", "ambient", s.globalAmbient);
 }
 
 void ViewerPanel::shadersSection(const PanelStats& stats) {
-  if (stats.shaderDirectory.empty()) return;
-  if (!ImGui::CollapsingHeader(trId("Shaders").c_str(), ImGuiTreeNodeFlags_DefaultOpen)) return;
   ImGui::TextWrapped(tr("watching %s (checked 4 times a second)"), stats.shaderDirectory.c_str());
   if (stats.shaderLog.empty()) {
     ImGui::PushStyleColor(ImGuiCol_Text, kOkColour);
@@ -194,7 +221,6 @@ void ViewerPanel::shadersSection(const PanelStats& stats) {
 }
 
 void ViewerPanel::materialSection(ViewerState& state) {
-  if (!ImGui::CollapsingHeader(trId("Material").c_str(), ImGuiTreeNodeFlags_DefaultOpen)) return;
   Material& m = state.scene.material;
   const auto& presets = materialPresets();
   const char* current = tr("custom");
@@ -202,36 +228,31 @@ void ViewerPanel::materialSection(ViewerState& state) {
     if (p.material == m) current = tr(p.name);
   if (ImGui::BeginCombo(trId("preset").c_str(), current)) {
     for (const MaterialPreset& p : presets)
-      if (ImGui::Selectable(tr(p.name), current == tr(p.name))) {
-        m = p.material;
-        state.nameChange(std::string(tr("material")) + ": " + tr(p.name));
-      }
+      if (ImGui::Selectable(tr(p.name), current == tr(p.name))) applyMaterialPreset(state, p);
     ImGui::EndCombo();
   }
   help(kMaterialPresetSource);
   lightRigCombo(state);
-  colour("ambient", "material.ambient", m.ambient, state);
-  colour("diffuse", "material.diffuse", m.diffuse, state);
-  colour("specular", "material.specular", m.specular, state);
-  colour("emission", "material.emission", m.emission, state);
+  colour("ambient", "material.ambient", m.ambient);
+  colour("diffuse", "material.diffuse", m.diffuse);
+  colour("specular", "material.specular", m.specular);
+  colour("emission", "material.emission", m.emission);
   slider("shininess", "material.shininess", m.shininess, rules::kShininess.min, rules::kShininess.max, "%.1f",
-         rules::kShininess, state);
+         rules::kShininess);
 }
 
 void ViewerPanel::cameraSection(ViewerState& state) {
-  if (!ImGui::CollapsingHeader(trId("Camera").c_str())) return;
   Camera& c = state.scene.camera;
-  slider("azimuth##camera", "camera.azimuth", c.azimuth, -180, 180, "%.1f°", rules::kAngle, state);
+  slider("azimuth##camera", "camera.azimuth", c.azimuth, -180, 180, "%.1f°", rules::kAngle);
   slider("elevation##camera", "camera.elevation", c.elevation, rules::kCameraElevation.min,
-         rules::kCameraElevation.max, "%.1f°", rules::kCameraElevation, state);
+         rules::kCameraElevation.max, "%.1f°", rules::kCameraElevation);
   slider("distance##camera", "camera.distance", c.distance, rules::kCameraDistance.min,
-         rules::kCameraDistance.max, "%.2f", rules::kCameraDistance, state, ImGuiSliderFlags_Logarithmic);
-  slider("fov", "camera.fov", c.fov, rules::kFov.min, rules::kFov.max, "%.1f°", rules::kFov, state);
+         rules::kCameraDistance.max, "%.2f", rules::kCameraDistance, ImGuiSliderFlags_Logarithmic);
+  slider("fov", "camera.fov", c.fov, rules::kFov.min, rules::kFov.max, "%.1f°", rules::kFov);
   if (ImGui::Button(withShortcut("reset camera", Action::ResetCamera).c_str())) state.resetCamera();
 }
 
 void ViewerPanel::statsSection(const PanelStats& stats) {
-  if (!ImGui::CollapsingHeader(trId("Stats").c_str(), ImGuiTreeNodeFlags_DefaultOpen)) return;
   ImGui::TextWrapped(tr("frame: %.2f ms (drawn only when something changes)"), stats.frameMs);
   ImGui::TextWrapped(tr("triangles: %zu"), stats.triangles);
   ImGui::TextWrapped(tr("framebuffer: %d x %d, MSAA %s"), stats.framebufferWidth, stats.framebufferHeight,
@@ -242,17 +263,17 @@ void ViewerPanel::statsSection(const PanelStats& stats) {
 }
 
 void ViewerPanel::controlsSection() {
-  if (!ImGui::CollapsingHeader(trId("Controls").c_str())) return;
   // Two columns, the actions wrapped in theirs: nothing is cut at the panel's edge.
   if (ImGui::BeginTable("controls", 2, ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_RowBg)) {
     ImGui::TableSetupColumn("input", ImGuiTableColumnFlags_WidthFixed);
     ImGui::TableSetupColumn("action", ImGuiTableColumnFlags_WidthStretch);
     for (const Control& c : kControls) {
-      if (!c.input) continue;  // a menu's item only
+      const std::string keys = inputText(c);
+      if (keys.empty()) continue;  // a menu's item only
       ImGui::TableNextRow();
       ImGui::TableSetColumnIndex(0);
       // Keys are keys in every language; the mouse's gestures are words.
-      ImGui::TextUnformatted(c.command == Action::None ? tr(c.input) : c.input);
+      ImGui::TextUnformatted(c.gesture ? tr(c.gesture) : keys.c_str());
       ImGui::TableSetColumnIndex(1);
       ImGui::TextWrapped("%s", tr(c.action));
     }

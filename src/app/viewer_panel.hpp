@@ -1,8 +1,9 @@
-// The Dear ImGui panel: edits the one Scene and the view options of a ViewerState live. Its
-// sections are spread over viewer_panel.cpp (layout, shading, material, camera, stats),
-// panel_lights.cpp, panel_probe.cpp and panel_scene.cpp; its menu bar is panel_menu.cpp, the
-// unsaved-changes dialog panel_dialogs.cpp, the file browser panel_files.cpp and the toasts
-// panel_toasts.cpp.
+// The Dear ImGui panel: edits the one Scene and the view options of a ViewerState live, and asks
+// the state and the document's commands (app/file_actions.hpp) for the rest; it holds no GL
+// object. Its sections are one table (sections(), viewer_panel.cpp), drawn by functions in
+// viewer_panel.cpp (shading, material, camera, stats), panel_comparison.cpp, panel_lights.cpp,
+// panel_probe.cpp and panel_scene.cpp; its menu bar is panel_menu.cpp, the unsaved-changes
+// dialog panel_dialogs.cpp, the file browser panel_files.cpp and the toasts panel_toasts.cpp.
 #pragma once
 
 #include <cstddef>
@@ -14,7 +15,8 @@
 #include <utility>
 #include <vector>
 
-#include "app/error_curve.hpp"
+#include "app/error_measurement.hpp"
+#include "app/file_actions.hpp"
 #include "app/file_browser.hpp"
 #include "app/layout_log.hpp"
 #include "app/probe_tracker.hpp"
@@ -44,15 +46,17 @@ class ViewerPanel {
   // window); the others are NoSavedSettings, and any other name in the file is dropped.
   inline static const std::vector<std::string> kSavedWindows = {"eggshade", "Probe"};
   // `uiScale`: the monitor's content scale, for the panel's first size. `errorCurve`: the
-  // measurement the Comparison section starts and plots.
-  ViewerPanel(float uiScale, ErrorCurve& errorCurve) : uiScale_(uiScale), errorCurve_(errorCurve) {}
+  // measurement the Comparison section starts and plots. `files`: what opening and saving a
+  // scene file mean where the viewer runs (the desktop's files, the page's).
+  ViewerPanel(float uiScale, ErrorMeasurement& errorCurve, FileActions& files)
+      : uiScale_(uiScale), errorCurve_(errorCurve), files_(files) {}
   // A new UI scale (Ctrl+= / Ctrl+-): the panel and the Probe window are resized to match.
   void setUiScale(float uiScale);
   // The font for logs and columns of numbers (it changes with the UI scale).
   void setMonospaceFont(ImFont* font) { monospace_ = font; }
 
-  // Builds this frame's panel (between ImGui::NewFrame and Render). Opening and saving scene
-  // files happens here; their errors show in the panel.
+  // Builds this frame's panel (between ImGui::NewFrame and Render). The file commands asked for
+  // (app/file_actions.hpp) are carried out here; their outcome shows in the panel.
   void build(ViewerState& state, const PanelStats& stats, const ProbeDisplay& probe);
   // Whether a popup, menu or the file browser is open (the unsaved-changes dialog aside, which
   // the state answers): Esc then closes the innermost one, and the scene ignores the keys.
@@ -83,6 +87,23 @@ class ViewerPanel {
   const std::optional<ScreenRect>& probeWindowRect() const { return probeRect_; }
 
  private:
+  // What a section is drawn from in this frame.
+  struct PanelFrame {
+    ViewerState& state;
+    const PanelStats& stats;
+    const ProbeDisplay& probe;
+    bool focusPath;  // O: the Scene section opens with its path field focused
+  };
+  // The panel's sections, in the order drawn: the one list of them (build() draws it, View >
+  // Expand all opens it). A new section is a row here and its function.
+  struct Section {
+    const char* title;  // English; its header's id is "###title" in every language (trId)
+    void (*body)(ViewerPanel& panel, const PanelFrame& frame);
+    bool (*startsOpen)(const PanelFrame& frame);  // open the first time (ImGui keeps it after)
+    bool (*shown)(const PanelFrame& frame);       // nullptr: always
+    bool (*opensNow)(const PanelFrame& frame);    // nullptr: never forced open
+  };
+  static const std::vector<Section>& sections();
   void shadingSection(ViewerState& state);
   void shadersSection(const PanelStats& stats);
   void probeSection(ViewerState& state, const ProbeDisplay& probe);
@@ -95,9 +116,10 @@ class ViewerPanel {
   void lightsSection(ViewerState& state);
   void lightEditor(ViewerState& state, int index);
   void cameraSection(ViewerState& state);
-  void sceneSection(ViewerState& state, bool focusPath);
+  void sceneSection(const PanelFrame& frame);
   void statsSection(const PanelStats& stats);
   void controlsSection();
+  void showFileOutcome(const FileOutcome& outcome);
   void openScene(ViewerState& state, const std::string& path);
   void saveScene(ViewerState& state, const std::string& path, ViewerState::SaveTarget target);
   // panel_files.cpp: the state's file requests (Ctrl+S, Ctrl+O, a dropped file...) and the browser.
@@ -123,7 +145,8 @@ class ViewerPanel {
   void endFrame(ViewerState& state);
 
   float uiScale_;
-  ErrorCurve& errorCurve_;
+  ErrorMeasurement& errorCurve_;
+  FileActions& files_;
   bool scrollToErrorPlot_ = false;  // "error against N" pressed: the panel follows its progress and plot
   std::string path_;                // the Scene section's path field
   bool pathInitialised_ = false;

@@ -12,6 +12,7 @@
 
 namespace eggshade {
 
+class FileActions;
 class ViewerState;
 
 class ViewerSession {
@@ -26,8 +27,8 @@ class ViewerSession {
 
   // Opens the window, makes the renderer, the overlays and the panel, and lays the panel out.
   // Throws std::runtime_error (one line) as `eggshade view` would fail. `dialect`: the GLSL of
-  // the window's context.
-  ViewerSession(Invocation invocation, Scene scene, GlslDialect dialect);
+  // the window's context. `files`: what opening and saving a scene file mean there (the page's).
+  ViewerSession(Invocation invocation, Scene scene, GlslDialect dialect, std::unique_ptr<FileActions> files);
   ~ViewerSession();
   ViewerSession(const ViewerSession&) = delete;
   ViewerSession& operator=(const ViewerSession&) = delete;

@@ -8,6 +8,7 @@
 #include <utility>
 #include <variant>
 
+#include "app/messages.hpp"
 #include "core/egg.hpp"
 #include "core/scene_json.hpp"
 
@@ -326,6 +327,7 @@ void ViewerState::resetAll() {
   probeRequest_.reset();
   selected_ = 0;
   drag_ = Drag::None;
+  nameChange(tr("reset all"));  // Edit > Undo says what it takes back, wherever the reset was asked
 }
 
 bool ViewerState::takeScreenshotRequest() { return std::exchange(screenshotRequested_, false); }

@@ -177,7 +177,7 @@ class ViewerState {
   std::optional<bool> isOn(Action action) const;
   void resetCamera();
   void resetLights();  // Shift+R: the report's red and blue lights
-  void resetAll();     // the built-in default scene and view; the file name stays
+  void resetAll();     // the built-in default scene and view, one undo step "reset all"; the file name stays
   bool takeScreenshotRequest();
   void requestScreenshot() { screenshotRequested_ = true; }
   // Ctrl+Q, File > Quit and the window's close button ask requestClose() (Esc never does):

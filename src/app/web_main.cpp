@@ -12,11 +12,13 @@
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "app/page_files.hpp"
 #include "app/page_options.hpp"
 #include "app/viewer_session.hpp"
 #include "app/viewer_state.hpp"
@@ -126,6 +128,12 @@ class WebPage {
     out["scene_file"] = state.scenePath();
     out["unsaved"] = state.unsaved();
     out["notice"] = state.notice();
+    // What the panel's menus and dialog say: the step Edit > Undo takes back, whether the
+    // unsaved-changes dialog is asking, and the toasts shown.
+    out["undo"] = state.history().canUndo() ? state.history().undoName() : "";
+    out["dialog"] = state.unsavedDialog().has_value();
+    out["toasts"] = nlohmann::ordered_json::array();
+    for (const Toasts::Toast& toast : state.toasts.shown()) out["toasts"].push_back(toast.text);
     return jsonText(out);
   }
 
@@ -141,7 +149,7 @@ class WebPage {
     const browser::PixelSize fitted = browser::windowPixelSize();
     if (!options.widthGiven) view.common.width = fitted.width;
     if (!options.heightGiven) view.common.height = fitted.height;
-    return ViewerSession(std::move(view), options.scene, kPageGlslDialect);
+    return ViewerSession(std::move(view), options.scene, kPageGlslDialect, std::make_unique<PageFiles>());
   }
 
   // Without ?width / ?height the canvas follows the browser window.

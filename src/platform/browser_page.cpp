@@ -199,7 +199,7 @@ namespace eggshade {
 // The browser's user files are downloads (platform/user_files.hpp).
 std::string handOverUserFile(const std::string& path) {
   browser::download(path);
-  return "your downloads: " + browser::baseName(path);
+  return browser::baseName(path) + " (your downloads)";
 }
 
 }  // namespace eggshade

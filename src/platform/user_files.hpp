@@ -8,7 +8,7 @@
 namespace eggshade {
 
 // Hands the complete file at `path` over to the user. Returns where they find it, for a message:
-// the path itself on the desktop, "your downloads: NAME" in the browser.
+// the path itself on the desktop, "NAME (your downloads)" in the browser.
 std::string handOverUserFile(const std::string& path);
 
 }  // namespace eggshade

@@ -53,11 +53,13 @@ def main():
                                  'Polish to src/app/messages_pl.cpp' % (path, number, match.group(1), match.group(2)))
     keys = polish_keys(root)
     for path in sorted(root.glob('*.cpp')):
-        for number, line in enumerate(path.read_text(encoding='utf-8').splitlines(), 1):
-            for match in TRANSLATED.finditer(line):
-                english = match.group(1).split('##')[0]
-                if english and english not in keys:
-                    found.append('%s:%d: "%s" has no Polish entry in src/app/messages_pl*.cpp' % (path, number, english))
+        # Adjacent literals ("a " "b", on two lines) are one string, as in polish_keys().
+        text = re.sub(r'"\s*\n\s*"', '', path.read_text(encoding='utf-8'))
+        for match in TRANSLATED.finditer(text):
+            english = match.group(1).split('##')[0]
+            if english and english not in keys:
+                number = text.count('\n', 0, match.start()) + 1
+                found.append('%s:%d: "%s" has no Polish entry in src/app/messages_pl*.cpp' % (path, number, english))
     if len(keys) < 100:
         found.append('only %d Polish entries found under %s' % (len(keys), root))
     if len(files) < 5:

@@ -21,13 +21,14 @@ TEST(Controls, EveryKeyboardCommandIsInAMenuWithItsShortcut) {
     const bool keyed = c.keys[0].key != Key::Other;
     if (c.command == Action::None) {
       EXPECT_FALSE(keyed);
-      EXPECT_NE(c.input, nullptr);
+      EXPECT_NE(c.gesture, nullptr);
       continue;
     }
     EXPECT_TRUE(seen.insert(c.command).second) << "a command listed twice";
     EXPECT_NE(c.menu, Menu::None);
     EXPECT_NE(c.label, nullptr);
-    EXPECT_EQ(keyed, c.input != nullptr) << "a keyed command shows its keys; one without keys shows none";
+    EXPECT_EQ(c.gesture, nullptr) << "a command's keys say themselves";
+    EXPECT_EQ(keyed, !inputText(c).empty()) << "a keyed command shows its keys; one without keys shows none";
   }
 }
 
@@ -65,6 +66,29 @@ TEST(Controls, KeysFindTheirCommands) {
   held = character('w');
   held.repeat = true;
   EXPECT_FALSE(actionForKey(held));
+}
+
+TEST(Controls, TheShownKeysAreMadeFromTheChords) {
+  EXPECT_EQ(keysOf(Action::Redo), "Ctrl+Shift+Z, Ctrl+Y");
+  EXPECT_EQ(keysOf(Action::Screenshot), "F12");
+  EXPECT_EQ(keysOf(Action::ResetLights), "Shift+R");
+  EXPECT_EQ(keysOf(Action::Bigger), "Ctrl+=");  // Ctrl++ works too, not shown
+  EXPECT_EQ(keysOf(Action::SelectLight), "1-" + std::to_string(kMaxLights));
+  EXPECT_EQ(keysOf(Action::SoloLight), "Shift+1-" + std::to_string(kMaxLights));
+  EXPECT_EQ(keysOf(Action::ResetAll), "");  // a menu's item only
+  EXPECT_EQ(keyText(controlOf(Action::SoloLight).keys[0], 3), "Shift+3");
+  EXPECT_EQ(inputText(kControls[0]), "left drag");
+  EXPECT_EQ(withShortcut("wireframe", Action::Wireframe), "wireframe (W)");
+  // Every light has its key, and no key past the last light.
+  for (int light = 0; light < kMaxLights; ++light) {
+    const std::optional<KeyAction> k = actionForKey(character(char('1' + light)));
+    ASSERT_TRUE(k) << light;
+    EXPECT_EQ(k->command, Action::SelectLight);
+    EXPECT_EQ(k->light, light);
+  }
+  if (kMaxLights < 9) {
+    EXPECT_FALSE(actionForKey(character(char('1' + kMaxLights))));
+  }
 }
 
 TEST(Controls, HelpFitsEightyColumns) {

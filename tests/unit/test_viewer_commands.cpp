@@ -166,19 +166,6 @@ TEST_F(ViewerCommandsTest, ViewOptionsAndTheAnimationAreNotSteps) {
   EXPECT_FALSE(state.unsaved());
 }
 
-TEST_F(ViewerCommandsTest, ARigIsOneNamedStep) {
-  const LightRig& threePoint = lightRigs()[2];
-  state.scene.lights = threePoint.lights;
-  state.nameChange(std::string("light rig: ") + threePoint.name);
-  commit();
-  EXPECT_EQ(state.history().undoCount(), 1u);
-  EXPECT_EQ(state.history().undoName(), "light rig: three-point");
-  EXPECT_EQ(matchingRig(state.scene.lights), &threePoint);
-  state.undo();
-  EXPECT_EQ(state.scene.lights, defaultScene().lights);
-  EXPECT_EQ(matchingRig(state.scene.lights), &lightRigs()[0]);  // the report's red and blue
-}
-
 TEST_F(ViewerCommandsTest, ALessonHasItsOwnHistoryAndLeavingItGivesTheUsersBack) {
   dragBy(MouseButton::Left, 80, 0);  // the user's own step
   const Scene mine = state.scene;

@@ -525,7 +525,7 @@ def case_files(s):
         s.browser.file_chooser = None
         if not s.browser.item('Scene')['open']:
             s.browser.click_item('Scene')
-        s.browser.click_item('open... (O)')
+        s.browser.click_item('Open...')
         deadline = time.time() + 10
         while s.browser.file_chooser is None:
             check(time.time() < deadline, 'the open... button opened no file chooser')
@@ -555,7 +555,7 @@ def case_files(s):
     wait_stats(s, 'key G', lambda st: st['scene']['shading'] == 'gouraud' and not st['unsaved'])
     s.browser.click_item('sRGB output')
     wait_stats(s, 'sRGB output', lambda st: st['unsaved'] and st['scene']['srgb'])
-    s.browser.click_item('save')
+    s.browser.click_item('Save')
     saved = s.browser.download('gold.json')
     stats = wait_stats(s, 'save', lambda st: not st['unsaved'])
     out = subprocess.run([s.args.eggshade, 'render', '--scene', saved, '--output', s.path('saved.png'),
@@ -595,6 +595,35 @@ def case_files(s):
                        % json.dumps(json.dumps(other)))
     stats = wait_stats(s, 'a dropped file', lambda st: os.path.basename(st['scene_file']) == 'dropped.json')
     check(stats['subdivisions'] == 30, 'the dropped scene did not open: %s' % stats)
+    check(not s.browser.problems(), 'console errors or warnings: %s' % s.browser.problems())
+
+
+def case_examples(s):
+    # The page's Examples open a scene as the viewer's do: over unsaved changes the unsaved-changes
+    # dialog asks first, the open is said in a toast, and "reset all" is one undo step by that name.
+    s.expect_ready('?width=1280&height=800&layout=single')
+    s.browser.click_item('sRGB output')
+    wait_stats(s, 'sRGB output', lambda st: st['unsaved'] and st['scene']['srgb'])
+    if not s.browser.item('Scene')['open']:
+        s.browser.click_item('Scene')
+    s.browser.click_item('examples')
+    s.browser.next_frames(2)
+    # The combo's rows (drawn as plain text: no labels), sorted by name as assets/scenes is.
+    scenes = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..', 'assets', 'scenes')
+    names = sorted(n[:-len('.json')] for n in os.listdir(scenes) if n.endswith('.json'))
+    rows = [i for i in s.browser.items() if i['window'].startswith('##Combo') and i['visible']]
+    check(len(rows) == len(names), 'the examples list shows %d rows for %s' % (len(rows), names))
+    row = rows[names.index('gold')]
+    s.browser.click(row['x'] + 10, row['y'] + row['height'] / 2)
+    stats = wait_stats(s, 'the unsaved-changes dialog', lambda st: st['dialog'])
+    check(stats['scene']['srgb'] and stats['scene_file'] == '', 'the example opened before the dialog: %s' % stats)
+    s.browser.click_item('Open without saving (D)', window='Unsaved changes###unsaved')
+    stats = wait_stats(s, 'opening gold.json, said in a toast',
+                       lambda st: os.path.basename(st['scene_file']) == 'gold.json' and 'opened gold.json' in st['toasts'])
+    check(not stats['unsaved'] and not stats['scene']['srgb'], 'not the example\'s scene: %s' % stats)
+    s.browser.click_item('reset all to defaults')
+    stats = wait_stats(s, 'reset all', lambda st: st['scene_file'] and st['undo'] == 'reset all')
+    check(stats['scene']['material']['shininess'] == 20, 'not the default scene after reset all: %s' % stats)
     check(not s.browser.problems(), 'console errors or warnings: %s' % s.browser.problems())
 
 
