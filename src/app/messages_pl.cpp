@@ -106,7 +106,7 @@ const std::vector<Translation>& polishPanelWords() {
        "Światła krążą wokół jajka (tylko wtedy przeglądarka rysuje bez działań użytkownika). Widok: "
        "scena się nie zmienia, a po zatrzymaniu światła wracają na swoje miejsca."},
       // Shaders.
-      {"watching %s (checked 4 times a second)", "obserwuję %s (sprawdzane 4 razy na sekundę)"},
+      {"watching %s (checked %d times a second)", "obserwuję %s (sprawdzane %d razy na sekundę)"},
       {"compiled: the programs in use are the files there",
        "skompilowane: używane programy pochodzą z tych plików"},
       {"the last edit does not compile: the last good programs stay in use",

@@ -12,6 +12,7 @@
 #include "app/file_actions.hpp"
 #include "app/messages.hpp"
 #include "app/panel_widgets.hpp"
+#include "app/shader_watcher.hpp"
 #include "app/viewer_presets.hpp"
 #include "core/egg.hpp"
 
@@ -199,7 +200,8 @@ void ViewerPanel::shadingSection(ViewerState& state) {
 }
 
 void ViewerPanel::shadersSection(const PanelStats& stats) {
-  ImGui::TextWrapped(tr("watching %s (checked 4 times a second)"), stats.shaderDirectory.c_str());
+  ImGui::TextWrapped(tr("watching %s (checked %d times a second)"), stats.shaderDirectory.c_str(),
+                     static_cast<int>(1 / ShaderWatcher::kPollSeconds + 0.5));
   if (stats.shaderLog.empty()) {
     ImGui::PushStyleColor(ImGuiCol_Text, kOkColour);
     ImGui::TextUnformatted(tr("compiled: the programs in use are the files there"));
