@@ -11,10 +11,10 @@
 #include <string>
 #include <vector>
 
-#include "app/file_actions.hpp"
-#include "app/light_rigs.hpp"
-#include "app/viewer_presets.hpp"
-#include "app/viewer_state.hpp"
+#include "app/state/file_actions.hpp"
+#include "app/state/light_rigs.hpp"
+#include "app/state/viewer_presets.hpp"
+#include "app/state/viewer_state.hpp"
 #include "core/scene_json.hpp"
 
 namespace eggshade {
