@@ -87,7 +87,7 @@ void ViewerPanel::sceneSection(const PanelFrame& frame) {
     ImGui::SetTooltip("%s", exampleScenesDirectory().string().c_str());
   if (ImGui::Button(tr("Open..."))) state.run(Action::Open);
   if (!files_.paths()) help("A scene file from your disk; or drop one on the page.");
-  // In a lesson Save is a copy of the lesson's scene (README "Your scene and the lessons").
+  // In a lesson Save is a copy of the lesson's scene (docs/viewer.md "Your scene and the lessons").
   const char* save = state.lesson() >= 0 ? tr("Save a copy of the lesson...") : tr("Save");
   sameLineIfFits(buttonWidth(save));
   if (ImGui::Button(save)) state.requestSave(false);

@@ -1,4 +1,4 @@
-// Looks keys up in the controls table and lays the table out as --help's text and the README's
+// Looks keys up in the controls table and lays the table out as --help's text and docs/viewer.md's
 // Markdown.
 #include "app/state/controls.hpp"
 
@@ -28,7 +28,7 @@ std::size_t displayWidth(const std::string& text) {
   return std::size_t(std::count_if(text.begin(), text.end(), [](char c) { return (c & 0xC0) != 0x80; }));
 }
 
-// The rows --help and the README list, with their inputs: those that have one.
+// The rows --help and docs/viewer.md list, with their inputs: those that have one.
 struct Listed {
   std::string input;
   const Control* control;

@@ -1,8 +1,8 @@
 // The viewer's controls as one table, the keymap: every keyboard command with its keys, the
 // mouse's gestures, and where each command sits in the menus. The key handler (actionForKey), the
 // menus' items and shortcuts (panel_menu.cpp), the panel's "(W)" labels and key hints and its
-// Controls section, --help and the README's key table (tested against it) all come from this
-// list: a key's text is made from its chord (keysText), never written beside it.
+// Controls section, --help and the key table of docs/viewer.md (tested against it) all come from this
+// list: a key's text is made from its chord (inputText), never written beside it.
 #pragma once
 
 #include <optional>
@@ -65,7 +65,7 @@ static_assert(kMaxLights <= 9, "a light is selected by one digit key");
 
 struct Control {
   // A mouse gesture, or a key that runs no command of the table ("left drag", "Esc"), English
-  // (tr() in the panel); nullptr for a command, whose keys say themselves (keysText).
+  // (tr() in the panel); nullptr for a command, whose keys say themselves (inputText).
   const char* gesture;
   const char* action;  // "redo", English (tr() in the panel)
   Action command = Action::None;
@@ -218,7 +218,7 @@ const Control& controlOf(Action action);
 // A chord as the menus show it: "Ctrl+Shift+Z", "F12", "W"; for a digits chord "1-8", or with
 // `digit` (1 to kMaxLights) that digit's key ("Shift+3").
 std::string keyText(const KeyChord& chord, int digit = 0);
-// The control's input as the menus, --help, the README and the panel show it: its shown chords
+// The control's input as the menus, --help, docs/viewer.md and the panel show it: its shown chords
 // ("Ctrl+Shift+Z, Ctrl+Y"), or its gesture ("left drag", untranslated); empty for a command that
 // has no keys (a menu's item only).
 std::string inputText(const Control& control);
@@ -229,7 +229,7 @@ std::string withShortcut(const char* label, Action action);
 
 // The table as text for --help: "  INPUT  ACTION" a line, the actions wrapped to `width` columns.
 std::string controlsText(int width);
-// The table as the README's Markdown: "| input | action | input | action |", two entries a row.
+// The table as docs/viewer.md's Markdown: "| input | action | input | action |", two entries a row.
 std::string controlsMarkdown();
 
 }  // namespace eggshade
