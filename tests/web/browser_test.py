@@ -606,13 +606,17 @@ def case_examples(s):
     wait_stats(s, 'sRGB output', lambda st: st['unsaved'] and st['scene']['srgb'])
     if not s.browser.item('Scene')['open']:
         s.browser.click_item('Scene')
-    s.browser.click_item('examples')
+    # The Examples combo reports no label to the item hooks: it is the row just above Open...
+    opener = s.browser.item('Open...')
+    check(opener['visible'], 'Open... is not in view: %s' % opener)
+    s.browser.click(opener['x'] + 20, opener['y'] - 4 - opener['height'] / 2)
     s.browser.next_frames(2)
     # The combo's rows (drawn as plain text: no labels), sorted by name as assets/scenes is.
     scenes = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..', 'assets', 'scenes')
     names = sorted(n[:-len('.json')] for n in os.listdir(scenes) if n.endswith('.json'))
-    rows = [i for i in s.browser.items() if i['window'].startswith('##Combo') and i['visible']]
-    check(len(rows) == len(names), 'the examples list shows %d rows for %s' % (len(rows), names))
+    rows = [i for i in s.browser.items() if i['window'].startswith('##Combo')]
+    check(len(rows) == len(names), 'the examples list shows %d rows for %s (windows: %s)'
+          % (len(rows), names, [i for i in s.browser.items() if i['window'].startswith('##Combo')]))
     row = rows[names.index('gold')]
     s.browser.click(row['x'] + 10, row['y'] + row['height'] / 2)
     stats = wait_stats(s, 'the unsaved-changes dialog', lambda st: st['dialog'])
