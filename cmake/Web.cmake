@@ -87,16 +87,16 @@ set(web_link_options
   "SHELL:--embed-file /usr/share/fonts/truetype/dejavu/DejaVuSansMono.ttf@/usr/share/fonts/truetype/dejavu/DejaVuSansMono.ttf")
 
 # The viewer and the page's parts but its entry point: the app's viewer files as the desktop
-# builds them (src/app/CMakeLists.txt), the panel's Scene section for the browser instead of
-# panel_scene.cpp, the address's options; the GLFW window (Emscripten's GLFW), ImGui's platform
+# builds them (src/app/*/CMakeLists.txt), the page's files (web/page_files.cpp) for the Scene
+# section, the address's options; the GLFW window (Emscripten's GLFW), ImGui's platform
 # side and the page (platform/browser_page.cpp). Not the headless commands (EGL) nor the heap policy.
 set(web_app_sources state/canvas_words.cpp cli/cli.cpp cli/cli_numbers.cpp cli/cli_text.cpp state/controls.cpp
     state/data_paths.cpp state/dropped_files.cpp state/error_curve.cpp state/errors.cpp
-    state/file_browser.cpp loop/frame_timings.cpp state/layout_log.cpp state/lessons.cpp
+    state/file_actions.cpp state/file_browser.cpp loop/frame_timings.cpp state/layout_log.cpp state/lessons.cpp
     state/light_rigs.cpp state/messages.cpp state/messages_pl.cpp state/messages_pl_controls.cpp
-    cli/page_options.cpp panel/panel_comparison.cpp panel/panel_damage.cpp panel/panel_dialogs.cpp
+    cli/page_options.cpp web/page_files.cpp panel/panel_comparison.cpp panel/panel_damage.cpp panel/panel_dialogs.cpp
     panel/panel_files.cpp panel/panel_lights.cpp panel/panel_menu.cpp panel/panel_probe.cpp
-    web/panel_scene_web.cpp panel/panel_text.cpp panel/panel_toasts.cpp panel/panel_widgets.cpp
+    panel/panel_scene.cpp panel/panel_text.cpp panel/panel_toasts.cpp panel/panel_widgets.cpp
     cli/probe_json.cpp loop/probe_tracker.cpp state/recent_files.cpp panel/scene_decorations.cpp
     state/shader_watcher.cpp state/toasts.cpp state/typed_values.cpp state/undo_history.cpp
     loop/viewer.cpp loop/viewer_frame.cpp state/viewer_commands.cpp state/viewer_config.cpp
