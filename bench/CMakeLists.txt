@@ -29,5 +29,5 @@ target_link_libraries(eggshade_image_error PRIVATE eggshade_core eggshade_warnin
 # The viewer's start-up floor: a bare GLFW window like the viewer's (only with the viewer).
 if(EGGSHADE_HAVE_VIEWER)
   add_executable(eggshade_window_floor window_floor.cpp)
-  target_link_libraries(eggshade_window_floor PRIVATE eggshade_gl eggshade_platform eggshade_warnings glfw)
+  target_link_libraries(eggshade_window_floor PRIVATE eggshade_gl glad_gl eggshade_platform eggshade_warnings glfw)
 endif()

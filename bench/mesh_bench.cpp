@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/egg.hpp"
+#include "gl/loader.hpp"
 #include "gl/mesh_buffers.hpp"
 #include "gl/renderer.hpp"
 #include "platform/egl_context.hpp"

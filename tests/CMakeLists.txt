@@ -29,7 +29,8 @@ gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60)
 add_library(eggshade_test_support STATIC support/gl_test.cpp support/fixed_function.cpp
             support/fixed_function_lighting.cpp support/glsl_lighting.cpp support/legacy_target.cpp)
 target_include_directories(eggshade_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(eggshade_test_support PUBLIC eggshade_gl eggshade_platform GTest::gtest OpenGL::OpenGL
+# glad_gl: the GL tests call GL themselves (eggshade_gl keeps its GL headers to itself).
+target_link_libraries(eggshade_test_support PUBLIC eggshade_gl glad_gl eggshade_platform GTest::gtest OpenGL::OpenGL
                       OpenGL::EGL PRIVATE eggshade_warnings)
 target_compile_definitions(eggshade_test_support PRIVATE
   EGGSHADE_TEST_SUPPORT_SHADERS="${CMAKE_CURRENT_SOURCE_DIR}/support/shaders")

@@ -24,6 +24,7 @@
 #include "core/standard_output.hpp"
 #include "core/terminal_text.hpp"
 #include "gl/debug.hpp"
+#include "gl/loader.hpp"
 #include "gl/offscreen_target.hpp"
 #include "gl/renderer.hpp"
 #include "platform/egl_context.hpp"

@@ -11,9 +11,9 @@
 #include "core/egg.hpp"
 #include "core/frame_plan.hpp"
 #include "core/probe.hpp"
+#include "gl/frame_target.hpp"
 #include "gl/offscreen_target.hpp"
 #include "gl/overlays.hpp"
-#include "gl/pass_state.hpp"
 
 namespace eggshade {
 

@@ -40,6 +40,7 @@
 #include "gl/debug.hpp"
 #include "gl/framebuffer_read.hpp"
 #include "gl/imgui_renderer.hpp"
+#include "gl/loader.hpp"
 #include "gl/offscreen_target.hpp"
 #include "gl/overlays.hpp"
 #include "gl/renderer.hpp"

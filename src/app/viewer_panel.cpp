@@ -1,6 +1,7 @@
-// The panel's layout and its smaller sections. Widgets edit float copies of the scene's doubles
-// and write back only on an edit, so an untouched value is never rounded; every typed value goes
-// through the scene's rules (panel_widgets).
+// The panel's layout and its smaller sections. Widgets edit the scene's doubles themselves
+// (ImGuiDataType_Double; only the colour picker, which ImGui has for floats alone, works on a
+// float copy) and write back only on an edit, so an untouched value is never rounded; every typed
+// value goes through the scene's rules (panel_widgets).
 #include "app/viewer_panel.hpp"
 
 #include <imgui.h>

@@ -310,7 +310,7 @@ class ViewerState {
   void afterHistoryJump(const Scene& scene);
   Drag drag_ = Drag::None;
   // A drag's angles before rounding: the scene gets them rounded to what the sliders show
-  // (controls::kDragDecimals), and the rounding never accumulates.
+  // (controls::kAngleDecimals), and the rounding never accumulates.
   double dragAzimuth_ = 0, dragElevation_ = 0;
   MouseButton dragButton_ = MouseButton::Left;
   bool grabbed_ = false;  // the light drag is a grabbed marker's

@@ -7,7 +7,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -24,10 +23,12 @@
 #include "core/frame_plan.hpp"
 #include "core/json_text.hpp"
 #include "core/scene_json.hpp"
-#include "gl/gl.hpp"
+#include "gl/frame_target.hpp"
+#include "gl/lighting_variant.hpp"
 #include "gl/offscreen_target.hpp"
 #include "gl/program.hpp"
 #include "gl/renderer.hpp"
+#include "gl/shader_library.hpp"
 #include "platform/browser_page.hpp"
 #include "platform/imgui_items.hpp"
 
@@ -74,10 +75,8 @@ class WebPage {
     session_.step(timed);
     if (timed && session_.framesDrawn() > drawnBefore) {
       // As `eggshade bench`, a frame's time includes its completion. WebGL's glFinish returns
-      // before the GPU process has drawn; reading a pixel back waits for it.
-      std::uint8_t pixel[4];
-      glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
-      glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, pixel);
+      // before the GPU process has drawn; reading a pixel of the canvas back waits for it.
+      Renderer::finishByReadBack(FrameTarget{});
       frameMs_.push_back(emscripten_get_now() - now);
       --framesToTime_;
     }

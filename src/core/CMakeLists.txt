@@ -12,6 +12,7 @@ add_library(eggshade_core STATIC
   font_check.cpp
   frame_plan.cpp
   image.cpp
+  pixel_rect.cpp
   png.cpp
   light_markers.cpp
   lighting.cpp

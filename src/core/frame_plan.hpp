@@ -10,6 +10,7 @@
 
 #include "core/camera.hpp"
 #include "core/lighting.hpp"
+#include "core/pixel_rect.hpp"
 #include "core/scene.hpp"
 #include "core/terms.hpp"
 
@@ -19,16 +20,6 @@ namespace eggshade {
 // RGB = N·0.5+0.5 (the interpolated normal; the facet's for Flat), or the egg's coverage alone
 // (white on black: which pixels are the egg's, for the difference view's statistics).
 enum class SurfaceView { Lit, Normals, Coverage };
-
-// A rectangle of a target in pixels, from its top-left corner (as images and windows count).
-struct PixelRect {
-  int x = 0, y = 0, width = 0, height = 0;
-  bool contains(int px, int py) const { return px >= x && px < x + width && py >= y && py < y + height; }
-  bool empty() const { return width <= 0 || height <= 0; }
-  bool operator==(const PixelRect& o) const {
-    return x == o.x && y == o.y && width == o.width && height == o.height;
-  }
-};
 
 // How a frame is laid out (README "The viewer", comparison; `--layout`).
 enum class Layout { Single, Side, Wipe, Difference };
@@ -167,10 +158,6 @@ PixelRect sphereBox(const ViewRegion& region, const glm::dvec3& centre, double r
 // The same for the egg: the box of its bounding capsule (eggBoundingCapsule(margin)), the union
 // of its two end spheres' boxes (a capsule is their convex hull, and so is its outline on screen).
 PixelRect eggBox(const ViewRegion& region, double margin);
-// The pixels both hold (empty when they do not meet).
-PixelRect intersect(const PixelRect& a, const PixelRect& b);
-// The smallest rectangle holding both (an empty one adds nothing).
-PixelRect unite(const PixelRect& a, const PixelRect& b);
 
 // The ray through the centre of pixel (x, y) of the target, through the region's camera.
 Ray regionRay(const ViewRegion& region, int x, int y);

@@ -1,5 +1,10 @@
 # eggshade_gl: the renderer. GL only (the glad loader): programs and the shaders embedded from
 # shaders/, RAII GL objects, pass state, mesh buffers, targets, overlays, and ImGui's GL side.
+# glad is linked PRIVATE: a target using eggshade_gl does not get the GL headers, so the headers
+# it may include (renderer, overlays, offscreen_target, framebuffer_read, imgui_renderer, debug,
+# shader_library, program, objects, frame_target) must be free of them, and code above gl/ that
+# includes gl/gl.hpp (directly or through pass_state, lighting_uniforms) does not compile. The GL
+# tests and benchmarks, which call GL themselves, link glad_gl on their own.
 eggshade_embed_shaders(eggshade_shaders_embedded ${PROJECT_SOURCE_DIR}/shaders)
 add_library(eggshade_gl STATIC
   debug.cpp
@@ -7,6 +12,7 @@ add_library(eggshade_gl STATIC
   lighting_uniforms.cpp
   lighting_variant.cpp
   mesh_buffers.cpp
+  objects.cpp
   offscreen_target.cpp
   overlays.cpp
   pass_state.cpp
@@ -15,7 +21,7 @@ add_library(eggshade_gl STATIC
   shader_library.cpp
   ${eggshade_shaders_embedded}
 )
-target_link_libraries(eggshade_gl PUBLIC eggshade_core glad_gl PRIVATE eggshade_warnings)
+target_link_libraries(eggshade_gl PUBLIC eggshade_core PRIVATE glad_gl eggshade_warnings)
 if(EGGSHADE_HAVE_VIEWER)
   target_sources(eggshade_gl PRIVATE imgui_renderer.cpp)
   target_link_libraries(eggshade_gl PRIVATE imgui_backends)

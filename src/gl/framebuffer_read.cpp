@@ -1,6 +1,8 @@
 // glReadPixels with tight packing, rows flipped to the image's top-first order.
 #include "gl/framebuffer_read.hpp"
 
+#include "gl/gl.hpp"
+
 namespace eggshade {
 
 Image readFramebuffer(const FrameTarget& target) {

@@ -2,7 +2,7 @@
 #pragma once
 
 #include "core/image.hpp"
-#include "gl/pass_state.hpp"
+#include "gl/frame_target.hpp"
 
 namespace eggshade {
 

@@ -1,4 +1,5 @@
-// The one place the GL loader is included; the renderer layer includes this, nothing else does.
+// The one place the GL loader is included; src/gl (and the GL tests) include this, nothing else
+// does: eggshade_gl links glad privately, so code above it cannot (src/gl/CMakeLists.txt).
 #pragma once
 
 // The browser build (Emscripten, WebGL 2) has no loader: its GL is Emscripten's GLES 3.0
@@ -9,6 +10,8 @@
 #include <glad/gl.h>
 #endif
 
+#include "gl/loader.hpp"
+
 namespace eggshade {
 
 #ifndef __EMSCRIPTEN__
@@ -16,12 +19,5 @@ namespace eggshade {
 // backend compiles its own). gl/webgl2.hpp has WebGL 2's.
 inline constexpr const char* kGlslVersionLine = "#version 330";
 #endif
-
-using GlProcLoader = void (*(*)(const char*))();  // eglGetProcAddress / glfwGetProcAddress shape
-
-// Loads the GL 3.3 core entry points for the current context. Returns the GL version as
-// major*10+minor, or 0 when the context cannot provide GL 3.3. (In the browser: 30 when the
-// current context is WebGL 2, whatever `loader` is.)
-int loadGlFunctions(GlProcLoader loader);
 
 }  // namespace eggshade

@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "gl/gl.hpp"
+
 namespace eggshade {
 
 ImGuiRenderer::ImGuiRenderer() {

@@ -1,8 +1,8 @@
 // Dear ImGui's GL side: its OpenGL 3 backend drawing the panel's draw data into a target.
 #pragma once
 
-#include "core/frame_plan.hpp"
-#include "gl/pass_state.hpp"
+#include "core/pixel_rect.hpp"
+#include "gl/frame_target.hpp"
 
 struct ImDrawData;
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/lighting.hpp"
+#include "gl/gl.hpp"
 #include "gl/program.hpp"
 
 namespace eggshade {

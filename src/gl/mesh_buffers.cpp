@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <string>
 
+#include "gl/gl.hpp"
+
 namespace eggshade {
 
 MeshBuffers::MeshBuffers()

@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "gl/gl.hpp"
+
 namespace eggshade {
 namespace {
 
@@ -130,7 +132,7 @@ void OffscreenTarget::resolve(const PixelRect& rect) {
   blitRect(msaaFramebuffer_.get(), resolveFramebuffer_.get(), rect, height_);
 }
 
-void OffscreenTarget::resolveInto(GLuint framebuffer, const PixelRect& rect) {
+void OffscreenTarget::resolveInto(unsigned framebuffer, const PixelRect& rect) {
   glDisable(GL_SCISSOR_TEST);
   if (rect.empty()) return;
   if (!multisampled_) {  // the resolved colour is what was drawn: a copy
@@ -152,7 +154,7 @@ void OffscreenTarget::freshen(const PixelRect& rect) {
   }
 }
 
-GLuint OffscreenTarget::resolveToTexture() {
+unsigned OffscreenTarget::resolveToTexture() {
   resolve();
   return colourTexture_.get();
 }
@@ -178,12 +180,12 @@ Image OffscreenTarget::read() {
   return image;
 }
 
-void OffscreenTarget::blitTo(GLuint framebuffer) {
+void OffscreenTarget::blitTo(unsigned framebuffer) {
   resolve();
   blitResolvedTo(framebuffer);
 }
 
-void OffscreenTarget::blitResolvedTo(GLuint framebuffer) {
+void OffscreenTarget::blitResolvedTo(unsigned framebuffer) {
   freshen(PixelRect{0, 0, width_, height_});
   glDisable(GL_SCISSOR_TEST);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, resolveFramebuffer_.get());
@@ -200,7 +202,7 @@ void OffscreenTarget::blitResolvedTo(GLuint framebuffer) {
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
-void OffscreenTarget::blitResolvedTo(GLuint framebuffer, const PixelRect& rect) {
+void OffscreenTarget::blitResolvedTo(unsigned framebuffer, const PixelRect& rect) {
   freshen(rect);
   glDisable(GL_SCISSOR_TEST);
   if (rect.empty()) return;

@@ -1,12 +1,14 @@
-// An offscreen framebuffer (optionally multisampled) with read-back into an Image.
+// An offscreen framebuffer (optionally multisampled) with read-back into an Image. Free of GL
+// headers: framebuffers and textures are passed by their GL names (unsigned; 0: the window's).
 #pragma once
 
 #include <array>
 #include <vector>
 
 #include "core/image.hpp"
+#include "core/pixel_rect.hpp"
+#include "gl/frame_target.hpp"
 #include "gl/objects.hpp"
-#include "gl/pass_state.hpp"
 
 namespace eggshade {
 
@@ -20,12 +22,12 @@ class OffscreenTarget {
   Image read();
   // Resolves multisampling (if any) into the colour texture of a sampleable target, whose row 0
   // is the image's bottom row (GL's order).
-  GLuint resolveToTexture();
+  unsigned resolveToTexture();
   // The colour texture of a sampleable target as the last resolve left it.
-  GLuint colourTexture() const { return colourTexture_.get(); }
+  unsigned colourTexture() const { return colourTexture_.get(); }
   // Resolves multisampling (if any) and copies the colour into `framebuffer` (0: the default
   // one), which must be at least as large: how the browser page shows its frame.
-  void blitTo(GLuint framebuffer);
+  void blitTo(unsigned framebuffer);
   // Multisampled: the samples into the resolved colour (and the scissor test off). What was
   // drawn since the last resolve is then in the resolved colour, which the two below read.
   void resolve();
@@ -35,12 +37,12 @@ class OffscreenTarget {
   // the resolved colour: that rectangle of it is out of date until a read of the resolved colour
   // over it (the two below, read(), resolvedPixel) resolves it first. One pass instead of a
   // resolve and a copy, where nothing else reads the rectangle.
-  void resolveInto(GLuint framebuffer, const PixelRect& rect);
+  void resolveInto(unsigned framebuffer, const PixelRect& rect);
   // The resolved colour as it is (no new resolve) into `framebuffer`: the viewer shows a kept
   // scene image this way when only its panel changed.
-  void blitResolvedTo(GLuint framebuffer);
+  void blitResolvedTo(unsigned framebuffer);
   // The same for the pixels of `rect` only (from the top-left); the rest of `framebuffer` stays.
-  void blitResolvedTo(GLuint framebuffer, const PixelRect& rect);
+  void blitResolvedTo(unsigned framebuffer, const PixelRect& rect);
   // One pixel (x, y from the top-left) of the resolved colour, as 8-bit RGB.
   std::array<int, 3> resolvedPixel(int x, int y);
   int width() const { return width_; }
@@ -48,7 +50,7 @@ class OffscreenTarget {
   int samples() const { return samples_; }
 
  private:
-  GLuint drawFramebuffer() const {
+  unsigned drawFramebuffer() const {
     return multisampled_ ? msaaFramebuffer_.get() : resolveFramebuffer_.get();
   }
   int width_, height_, samples_;

@@ -6,9 +6,15 @@
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <glm/gtc/constants.hpp>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "core/light_markers.hpp"
+#include "gl/lighting_uniforms.hpp"
+#include "gl/objects.hpp"
+#include "gl/pass_state.hpp"
+#include "gl/program.hpp"
 
 namespace eggshade {
 namespace {
@@ -58,7 +64,55 @@ Typed overlayProgram(const ShaderLibrary& library, const char* vertex, const cha
 
 }  // namespace
 
-Overlays::LineProgram::LineProgram(Program built)
+// What the overlays keep between frames; its members are the overlays' own, so they are all
+// public to them.
+class Overlays::Impl {
+ public:
+  explicit Impl(const ShaderLibrary& library);
+  void drawWireframe(const FramePlan& plan, const FrameTarget& target, EggMeshCache& meshes);
+  void drawNormals(const FramePlan& plan, const FrameTarget& target, EggMeshCache& meshes);
+  void drawLightMarkers(const FramePlan& plan, const FrameTarget& target, int selected, int highlighted,
+                        double radiusPixels);
+  void drawProbe(const FramePlan& plan, const FrameTarget& target, const glm::vec3& point,
+                 const std::vector<ProbeArrow>& arrows);
+
+  // The line program (wireframe, normals, arrows) and the sphere program (markers), located.
+  struct LineProgram {
+    explicit LineProgram(Program built);
+    Program program;
+    GLint viewProjection, colour, alpha, eye, towardsEye;
+  };
+  struct SphereProgram {
+    explicit SphereProgram(Program built);
+    Program program;
+    GLint viewProjection, eye, centre, radius, colour;
+  };
+  void updateNormals(const EggMesh& mesh);
+  void updateWireframe(const EggMesh& mesh);
+  const LineProgram& lines();
+  void drawSphere(const glm::vec3& centre, float radius, const glm::vec3& colour) const;
+
+  ShaderLibrary library_;
+  std::optional<LineProgram> lines_;
+  SphereProgram spheres_;
+  // The wireframe: the mesh's vertices and each edge once, for GL_LINES (WebGL 2 has no polygon
+  // modes, and one way for both builds keeps them alike); uploaded only while it is shown.
+  VertexArray wireArray_;
+  Buffer wireVertices_, wireEdges_;
+  int wireSubdivisions_ = 0;
+  std::size_t wireIndexCount_ = 0;
+  VertexArray normalsArray_;
+  Buffer normalsBuffer_;
+  int normalsSubdivisions_ = 0;
+  std::size_t normalsVertexCount_ = 0;
+  VertexArray sphereArray_;
+  Buffer sphereVertices_, sphereIndices_;
+  std::size_t sphereIndexCount_ = 0;
+  VertexArray probeArray_;
+  Buffer probeBuffer_;  // the arrows' segments, rewritten at each draw (a few dozen vertices)
+};
+
+Overlays::Impl::LineProgram::LineProgram(Program built)
     : program(std::move(built)),
       viewProjection(program.location("u_viewProjection")),
       colour(program.location("u_colour")),
@@ -68,7 +122,7 @@ Overlays::LineProgram::LineProgram(Program built)
   program.checkEveryUniformIsSet();
 }
 
-Overlays::SphereProgram::SphereProgram(Program built)
+Overlays::Impl::SphereProgram::SphereProgram(Program built)
     : program(std::move(built)),
       viewProjection(program.location("u_viewProjection")),
       eye(program.location("u_eye")),
@@ -78,7 +132,7 @@ Overlays::SphereProgram::SphereProgram(Program built)
   program.checkEveryUniformIsSet();
 }
 
-Overlays::Overlays(const ShaderLibrary& library)
+Overlays::Impl::Impl(const ShaderLibrary& library)
     : library_(library),
       spheres_(overlayProgram<SphereProgram>(library, "overlay_marker.vert", "overlay_marker.frag",
                                              "light marker program")),
@@ -136,14 +190,14 @@ Overlays::Overlays(const ShaderLibrary& library)
   labelObject(GL_BUFFER, probeBuffer_.get(), "probe arrows");
 }
 
-const Overlays::LineProgram& Overlays::lines() {
+const Overlays::Impl::LineProgram& Overlays::Impl::lines() {
   if (!lines_)
     lines_.emplace(overlayProgram<LineProgram>(library_, "overlay_line.vert", "overlay_line.frag",
                                                "overlay line program"));
   return *lines_;
 }
 
-void Overlays::updateWireframe(const EggMesh& mesh) {
+void Overlays::Impl::updateWireframe(const EggMesh& mesh) {
   if (wireSubdivisions_ == mesh.subdivisions) return;
   const std::vector<std::uint32_t> edges = eggEdgeIndices(mesh);
   glBindVertexArray(wireArray_.get());
@@ -157,7 +211,7 @@ void Overlays::updateWireframe(const EggMesh& mesh) {
   wireSubdivisions_ = mesh.subdivisions;
 }
 
-void Overlays::drawWireframe(const FramePlan& plan, const FrameTarget& target, EggMeshCache& meshes) {
+void Overlays::Impl::drawWireframe(const FramePlan& plan, const FrameTarget& target, EggMeshCache& meshes) {
   const LineProgram& lines = this->lines();
   PassState state;
   state.depthFunc = GL_LEQUAL;
@@ -179,7 +233,7 @@ void Overlays::drawWireframe(const FramePlan& plan, const FrameTarget& target, E
   glBindVertexArray(0);
 }
 
-void Overlays::updateNormals(const EggMesh& mesh) {
+void Overlays::Impl::updateNormals(const EggMesh& mesh) {
   if (normalsSubdivisions_ == mesh.subdivisions) return;
   std::vector<glm::vec3> lines;
   auto segment = [&](const glm::vec3& p, const glm::vec3& n) {
@@ -210,7 +264,7 @@ void Overlays::updateNormals(const EggMesh& mesh) {
   normalsSubdivisions_ = mesh.subdivisions;
 }
 
-void Overlays::drawNormals(const FramePlan& plan, const FrameTarget& target, EggMeshCache& meshes) {
+void Overlays::Impl::drawNormals(const FramePlan& plan, const FrameTarget& target, EggMeshCache& meshes) {
   const LineProgram& lines = this->lines();
   PassState state;
   state.depthFunc = GL_LEQUAL;
@@ -230,7 +284,7 @@ void Overlays::drawNormals(const FramePlan& plan, const FrameTarget& target, Egg
   glBindVertexArray(0);
 }
 
-void Overlays::drawSphere(const glm::vec3& centre, float radius, const glm::vec3& colour) const {
+void Overlays::Impl::drawSphere(const glm::vec3& centre, float radius, const glm::vec3& colour) const {
   setUniform(spheres_.centre, centre);
   setUniform(spheres_.radius, radius);
   setUniform(spheres_.colour, colour);
@@ -239,8 +293,8 @@ void Overlays::drawSphere(const glm::vec3& centre, float radius, const glm::vec3
   glBindVertexArray(0);
 }
 
-void Overlays::drawLightMarkers(const FramePlan& plan, const FrameTarget& target, int selected,
-                                int highlighted, double radiusPixels) {
+void Overlays::Impl::drawLightMarkers(const FramePlan& plan, const FrameTarget& target, int selected,
+                                      int highlighted, double radiusPixels) {
   PassState outside, rim;
   rim.cull = Cull::Front;  // a larger sphere's inside: visible only around the marker's silhouette
   for (const ViewRegion& region : plan.regions) {
@@ -275,8 +329,8 @@ void Overlays::drawLightMarkers(const FramePlan& plan, const FrameTarget& target
   }
 }
 
-void Overlays::drawProbe(const FramePlan& plan, const FrameTarget& target, const glm::vec3& point,
-                         const std::vector<ProbeArrow>& arrows) {
+void Overlays::Impl::drawProbe(const FramePlan& plan, const FrameTarget& target, const glm::vec3& point,
+                               const std::vector<ProbeArrow>& arrows) {
   PassState state;
   state.depthFunc = GL_LEQUAL;
   for (const ViewRegion& region : plan.regions) {
@@ -321,6 +375,26 @@ void Overlays::drawProbe(const FramePlan& plan, const FrameTarget& target, const
     setUniform(spheres_.eye, eye);
     drawSphere(point, kProbeMarkerRadius, glm::vec3(1.0f));
   }
+}
+
+Overlays::Overlays(const ShaderLibrary& library) : impl_(std::make_unique<Impl>(library)) {}
+Overlays::~Overlays() = default;
+Overlays::Overlays(Overlays&&) noexcept = default;
+Overlays& Overlays::operator=(Overlays&&) noexcept = default;
+
+void Overlays::drawWireframe(const FramePlan& plan, const FrameTarget& target, EggMeshCache& meshes) {
+  impl_->drawWireframe(plan, target, meshes);
+}
+void Overlays::drawNormals(const FramePlan& plan, const FrameTarget& target, EggMeshCache& meshes) {
+  impl_->drawNormals(plan, target, meshes);
+}
+void Overlays::drawLightMarkers(const FramePlan& plan, const FrameTarget& target, int selected,
+                                int highlighted, double radiusPixels) {
+  impl_->drawLightMarkers(plan, target, selected, highlighted, radiusPixels);
+}
+void Overlays::drawProbe(const FramePlan& plan, const FrameTarget& target, const glm::vec3& point,
+                         const std::vector<ProbeArrow>& arrows) {
+  impl_->drawProbe(plan, target, point, arrows);
 }
 
 }  // namespace eggshade

@@ -1,20 +1,16 @@
 // What the viewer draws over the egg: light markers, the wireframe, the normals and the probe's
 // arrows. GL only, into a target it is given, in every region of the frame plan the egg was drawn
-// with, through each region's camera.
+// with, through each region's camera. Free of GL headers (its GL objects are behind a pointer to
+// its implementation), so that the app can hold and call it without seeing GL.
 #pragma once
 
-#include <cstddef>
 #include <glm/vec3.hpp>
-#include <optional>
-#include <string>
+#include <memory>
 #include <vector>
 
 #include "core/egg.hpp"
 #include "core/frame_plan.hpp"
-#include "gl/lighting_uniforms.hpp"
-#include "gl/objects.hpp"
-#include "gl/pass_state.hpp"
-#include "gl/program.hpp"
+#include "gl/frame_target.hpp"
 #include "gl/shader_library.hpp"
 
 namespace eggshade {
@@ -31,6 +27,9 @@ class Overlays {
   // normals, probe arrows) when first drawn, which keeps a compile out of start-up. A program
   // that does not compile from a --shaders directory is taken from the embedded sources.
   explicit Overlays(const ShaderLibrary& library);
+  ~Overlays();  // needs the GL context it was made in, still current
+  Overlays(Overlays&&) noexcept;
+  Overlays& operator=(Overlays&&) noexcept;
 
   // Each draws with depth testing against what the renderer left in the depth buffer, so hidden
   // parts stay hidden. The wireframe and the normals are those of each region's own mesh (from
@@ -63,40 +62,9 @@ class Overlays {
   static constexpr float kWireTowardsEye = 0.002f;
 
  private:
-  // The line program (wireframe, normals, arrows) and the sphere program (markers), located.
-  struct LineProgram {
-    explicit LineProgram(Program built);
-    Program program;
-    GLint viewProjection, colour, alpha, eye, towardsEye;
-  };
-  struct SphereProgram {
-    explicit SphereProgram(Program built);
-    Program program;
-    GLint viewProjection, eye, centre, radius, colour;
-  };
-  void updateNormals(const EggMesh& mesh);
-  void updateWireframe(const EggMesh& mesh);
-  const LineProgram& lines();
-  void drawSphere(const glm::vec3& centre, float radius, const glm::vec3& colour) const;
-
-  ShaderLibrary library_;
-  std::optional<LineProgram> lines_;
-  SphereProgram spheres_;
-  // The wireframe: the mesh's vertices and each edge once, for GL_LINES (WebGL 2 has no polygon
-  // modes, and one way for both builds keeps them alike); uploaded only while it is shown.
-  VertexArray wireArray_;
-  Buffer wireVertices_, wireEdges_;
-  int wireSubdivisions_ = 0;
-  std::size_t wireIndexCount_ = 0;
-  VertexArray normalsArray_;
-  Buffer normalsBuffer_;
-  int normalsSubdivisions_ = 0;
-  std::size_t normalsVertexCount_ = 0;
-  VertexArray sphereArray_;
-  Buffer sphereVertices_, sphereIndices_;
-  std::size_t sphereIndexCount_ = 0;
-  VertexArray probeArray_;
-  Buffer probeBuffer_;  // the arrows' segments, rewritten at each draw (a few dozen vertices)
+  // The programs and the overlays' buffers: GL objects the app never sees (gl/overlays.cpp).
+  class Impl;
+  std::unique_ptr<Impl> impl_;
 };
 
 }  // namespace eggshade

@@ -5,20 +5,14 @@
 // none restores anything afterwards. What applyPass does not cover is bound by the draw itself:
 // its program, vertex array and uniforms. Front faces are counter-clockwise (the egg and the
 // marker spheres are built so). Dear ImGui's renderer saves and restores the state it changes.
+// Internal to src/gl (it needs GL's headers): what a target is, the app sees in gl/frame_target.hpp.
 #pragma once
 
 #include "core/frame_plan.hpp"
+#include "gl/frame_target.hpp"
 #include "gl/gl.hpp"
 
 namespace eggshade {
-
-// What a pass draws into: a framebuffer (0: the window's) of a size in pixels, with its MSAA
-// samples (0 or 1: none).
-struct FrameTarget {
-  GLuint framebuffer = 0;
-  int width = 0, height = 0;
-  int samples = 0;
-};
 
 enum class Cull { None, Back, Front };
 
@@ -27,10 +21,8 @@ struct PassState {
   GLenum depthFunc = GL_LESS;
   bool depthWrite = true;
   Cull cull = Cull::Back;
-  bool alphaBlend = false;        // source alpha over what is there
-  bool pullLinesForward = false;  // lines drawn on a surface win its depth test
-  bool wireframe = false;         // polygons drawn as their edges
-  bool colourWrite = true;        // false: depth only
+  bool alphaBlend = false;  // source alpha over what is there
+  bool colourWrite = true;  // false: depth only
 };
 
 // Binds the target, maps the viewport to `viewport` and limits drawing (and clearing) to

@@ -2,10 +2,15 @@
 #include "gl/program.hpp"
 
 #include <stdexcept>
+#include <type_traits>
 
 #include "gl/debug.hpp"
+#include "gl/gl.hpp"
 
 namespace eggshade {
+
+static_assert(std::is_same_v<GLint, int>, "gl/program.hpp returns uniform locations as int");
+
 namespace {
 
 std::string infoLog(GLuint object, bool isProgram) {
@@ -90,7 +95,9 @@ Program::Program(const ShaderLibrary& library, const std::string& vertexFile, co
   claimed_.assign(activeUniforms_.size(), false);
 }
 
-GLint Program::location(const char* uniform) {
+void Program::use() const { glUseProgram(name_.get()); }
+
+int Program::location(const char* uniform) {
   for (std::size_t k = 0; k < activeUniforms_.size(); ++k)
     if (activeUniforms_[k] == uniform) claimed_[k] = true;
   return glGetUniformLocation(name_.get(), uniform);

@@ -1,5 +1,6 @@
 // A linked GLSL program built from a vertex and a fragment file of a ShaderLibrary, and the
-// locations of its uniforms, each resolved once by the typed uniform sets of its users.
+// locations of its uniforms, each resolved once by the typed uniform sets of its users. Free of GL
+// headers: a location is a GLint (int), a program's name a GLuint (unsigned); gl/program.cpp checks.
 #pragma once
 
 #include <string>
@@ -19,14 +20,14 @@ class Program {
   Program(Program&&) = default;
   Program& operator=(Program&&) = default;
 
-  void use() const { glUseProgram(name_.get()); }
-  GLuint name() const { return name_.get(); }
+  void use() const;  // glUseProgram
+  unsigned name() const { return name_.get(); }
   const std::string& label() const { return label_; }
 
   // The location of `uniform`, which the caller will set: −1 when the program has no active
   // uniform of that name (declared but unused, which GL then ignores when set). Call it once
   // per uniform, when the program is made: the typed uniform sets (gl/uniforms.hpp) do.
-  GLint location(const char* uniform);
+  int location(const char* uniform);
   // After every location was asked for: an active uniform nobody asked for would stay at its
   // default, silently; in a debug context (the tests, EGGSHADE_GL_DEBUG) that throws
   // std::runtime_error naming it.

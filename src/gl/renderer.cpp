@@ -2,11 +2,24 @@
 #include "gl/renderer.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cassert>
+#include <cstddef>
+#include <cstdint>
+#include <deque>
+#include <map>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "gl/debug.hpp"
+#include "gl/lighting_uniforms.hpp"
+#include "gl/lighting_variant.hpp"
+#include "gl/mesh_buffers.hpp"
+#include "gl/offscreen_target.hpp"
+#include "gl/pass_state.hpp"
+#include "gl/program.hpp"
 
 namespace eggshade {
 namespace {
@@ -28,7 +41,74 @@ LightingVariant defaultVariant() { return lightingVariant(lightingInputs(default
 
 }  // namespace
 
-Renderer::SurfaceProgram::SurfaceProgram(Program built)
+// Everything the renderer keeps between frames; its members are the renderer's own, so they are
+// all public to it.
+class Renderer::Impl {
+ public:
+  Impl(ShaderLibrary library, ShaderFallback fallback);
+  std::string reloadShaders();
+  void draw(const FramePlan& plan, EggMeshCache& meshes, const FrameTarget& target);
+
+  // Which program: the three shadings, and the debug views (which do no lighting).
+  enum class Kind { Gouraud, Phong, Flat, Normals, Coverage };
+  using ProgramKey = std::pair<Kind, LightingVariant>;
+  // A program with its uniforms located.
+  struct SurfaceProgram {
+    explicit SurfaceProgram(Program built);
+    Program program;
+    GLint viewProjection, facet;
+    LightingUniforms lighting;
+  };
+  using ProgramCache = std::map<ProgramKey, SurfaceProgram>;
+  static SurfaceProgram build(const ShaderLibrary& library, const ProgramKey& key);
+  // The four kinds with the default scene's variant: what a --shaders directory is checked with.
+  static std::vector<ProgramKey> defaultKeys();
+  const SurfaceProgram& program(const ProgramKey& key);
+
+  // The egg of `look` with `surface` in `region`, through the pass `state`.
+  void drawEgg(const FramePlan& plan, const ViewRegion& region, const EggLook& look, SurfaceView surface,
+               EggMeshCache& meshes, const FrameTarget& target, const PassState& state);
+  // An image kept from an earlier frame, pixel for pixel into the region's viewport.
+  void drawImage(GLuint texture, bool topRowFirst, const ViewRegion& region, const FrameTarget& target);
+  // What a kept image was made from: when it changes, the image is made again.
+  struct KeptImage {
+    ViewRegion region;  // with its viewport at (0, 0)
+    LightingInputs lighting;
+    Colour background{0};
+    int samples = 0;
+    std::optional<OffscreenTarget> target;  // where it was drawn
+    Texture heatMap;                        // difference regions: the heat map
+    DifferenceStats stats;
+    bool sameInputs(const KeptImage& o) const;
+    // What `region` of `plan` asks for (the region, lighting, background, samples; no image).
+    static KeptImage wantedFor(const FramePlan& plan, const ViewRegion& region, int samples);
+    void takeInputs(const KeptImage& wanted);  // once drawn for them
+  };
+  // The reference region's image, drawn again only when its inputs changed.
+  GLuint referenceImage(KeptImage& kept, const FramePlan& plan, const ViewRegion& region,
+                        EggMeshCache& meshes, int samples);
+  // The difference region's heat map, likewise.
+  GLuint differenceImage(KeptImage& kept, const FramePlan& plan, const ViewRegion& region,
+                         EggMeshCache& meshes, int samples);
+  MeshBuffers& buffersFor(const EggMesh& mesh);
+
+  ShaderLibrary source_;    // the embedded sources or a directory, read again by reloadShaders()
+  ShaderLibrary compiled_;  // the sources programs are built from: the last that compiled
+  ShaderFallback fallback_;
+  std::deque<ProgramKey> recent_;  // the last combinations drawn, newest first: what a reload checks
+  std::size_t trianglesPerFlush_ = trianglesPerFlush();  // of the context current at construction
+  ProgramCache programs_;
+  std::string fallbackLog_;
+  std::array<MeshBuffers, 2> buffers_;  // the scene's mesh and a reference's, on the GPU
+  std::size_t lastBuffers_ = 0;         // the one used last (the other is replaced first)
+  std::optional<Program> imageProgram_;
+  GLint imageAt_ = -1, imageOrigin_ = -1, imageTopRowFirst_ = -1;
+  VertexArray emptyArray_;         // core profile draws need a vertex array, even with no attributes
+  std::array<KeptImage, 2> kept_;  // per region index: the layouts have at most two regions
+  std::optional<DifferenceStats> differenceStats_;
+};
+
+Renderer::Impl::SurfaceProgram::SurfaceProgram(Program built)
     : program(std::move(built)),
       viewProjection(program.location("u_viewProjection")),
       facet(program.location("u_facet")),
@@ -36,7 +116,7 @@ Renderer::SurfaceProgram::SurfaceProgram(Program built)
   program.checkEveryUniformIsSet();
 }
 
-Renderer::SurfaceProgram Renderer::build(const ShaderLibrary& library, const ProgramKey& key) {
+Renderer::Impl::SurfaceProgram Renderer::Impl::build(const ShaderLibrary& library, const ProgramKey& key) {
   const auto [kind, variant] = key;
   const int k = static_cast<int>(kind);
   const char* vertex = kind == Kind::Gouraud ? "gouraud.vert" : "phong.vert";
@@ -58,7 +138,7 @@ Renderer::SurfaceProgram Renderer::build(const ShaderLibrary& library, const Pro
   }
 }
 
-std::vector<Renderer::ProgramKey> Renderer::defaultKeys() {
+std::vector<Renderer::Impl::ProgramKey> Renderer::Impl::defaultKeys() {
   std::vector<ProgramKey> keys;
   for (Kind kind : {Kind::Gouraud, Kind::Phong, Kind::Flat, Kind::Normals})
     keys.emplace_back(kind, kind == Kind::Normals ? LightingVariant{} : defaultVariant());
@@ -66,13 +146,13 @@ std::vector<Renderer::ProgramKey> Renderer::defaultKeys() {
   return keys;
 }
 
-Renderer::Renderer(ShaderLibrary library, ShaderFallback fallback)
+Renderer::Impl::Impl(ShaderLibrary library, ShaderFallback fallback)
     : source_(std::move(library)), compiled_(source_.snapshot()), fallback_(fallback) {
   if (!source_.fromDisk()) return;  // the embedded sources are checked by the tests
   for (const ProgramKey& key : defaultKeys()) programs_.emplace(key, build(compiled_, key));
 }
 
-std::string Renderer::reloadShaders() {
+std::string Renderer::Impl::reloadShaders() {
   try {
     const ShaderLibrary sources = source_.snapshot();
     ProgramCache rebuilt;
@@ -87,7 +167,7 @@ std::string Renderer::reloadShaders() {
   }
 }
 
-const Renderer::SurfaceProgram& Renderer::program(const ProgramKey& key) {
+const Renderer::Impl::SurfaceProgram& Renderer::Impl::program(const ProgramKey& key) {
   constexpr std::size_t kRecent = 4;  // a wipe draws two; a few more for switching back
   const auto seen = std::find(recent_.begin(), recent_.end(), key);
   if (seen != recent_.begin()) {
@@ -107,7 +187,7 @@ const Renderer::SurfaceProgram& Renderer::program(const ProgramKey& key) {
   }
 }
 
-MeshBuffers& Renderer::buffersFor(const EggMesh& mesh) {
+MeshBuffers& Renderer::Impl::buffersFor(const EggMesh& mesh) {
   for (std::size_t k = 0; k < buffers_.size(); ++k)
     if (buffers_[k].subdivisions() == mesh.subdivisions) return buffers_[lastBuffers_ = k];
   lastBuffers_ = (lastBuffers_ + 1) % buffers_.size();  // the one not used last
@@ -115,9 +195,9 @@ MeshBuffers& Renderer::buffersFor(const EggMesh& mesh) {
   return buffers_[lastBuffers_];
 }
 
-void Renderer::drawEgg(const FramePlan& plan, const ViewRegion& region, const EggLook& look,
-                       SurfaceView surface, EggMeshCache& meshes, const FrameTarget& target,
-                       const PassState& state) {
+void Renderer::Impl::drawEgg(const FramePlan& plan, const ViewRegion& region, const EggLook& look,
+                             SurfaceView surface, EggMeshCache& meshes, const FrameTarget& target,
+                             const PassState& state) {
   MeshBuffers& buffers = buffersFor(meshes.get(look.subdivisions));
   applyPass(target, region.viewport, region.scissor, state);
   const Kind kind = surface == SurfaceView::Normals    ? Kind::Normals
@@ -138,8 +218,8 @@ void Renderer::drawEgg(const FramePlan& plan, const ViewRegion& region, const Eg
   buffers.draw(trianglesPerFlush_);
 }
 
-void Renderer::drawImage(GLuint texture, bool topRowFirst, const ViewRegion& region,
-                         const FrameTarget& target) {
+void Renderer::Impl::drawImage(GLuint texture, bool topRowFirst, const ViewRegion& region,
+                               const FrameTarget& target) {
   if (!imageProgram_) {
     imageProgram_.emplace(compiled_.embedded(), "image.vert", "image.frag", "kept image program");
     imageAt_ = imageProgram_->location("u_image");
@@ -169,7 +249,7 @@ void Renderer::drawImage(GLuint texture, bool topRowFirst, const ViewRegion& reg
   glBindTexture(GL_TEXTURE_2D, 0);
 }
 
-bool Renderer::KeptImage::sameInputs(const KeptImage& o) const {
+bool Renderer::Impl::KeptImage::sameInputs(const KeptImage& o) const {
   return target && region == o.region && lighting == o.lighting && background == o.background &&
          samples == o.samples;
 }
@@ -186,8 +266,8 @@ ViewRegion alone(const ViewRegion& region) {
 
 }  // namespace
 
-Renderer::KeptImage Renderer::KeptImage::wantedFor(const FramePlan& plan, const ViewRegion& region,
-                                                   int samples) {
+Renderer::Impl::KeptImage Renderer::Impl::KeptImage::wantedFor(const FramePlan& plan,
+                                                               const ViewRegion& region, int samples) {
   KeptImage wanted;
   wanted.region = alone(region);
   wanted.lighting = plan.lighting;
@@ -196,13 +276,13 @@ Renderer::KeptImage Renderer::KeptImage::wantedFor(const FramePlan& plan, const 
   return wanted;
 }
 
-void Renderer::KeptImage::takeInputs(const KeptImage& wanted) {
+void Renderer::Impl::KeptImage::takeInputs(const KeptImage& wanted) {
   region = wanted.region, lighting = wanted.lighting, background = wanted.background;
   samples = wanted.samples;
 }
 
-GLuint Renderer::referenceImage(KeptImage& kept, const FramePlan& plan, const ViewRegion& region,
-                                EggMeshCache& meshes, int samples) {
+GLuint Renderer::Impl::referenceImage(KeptImage& kept, const FramePlan& plan, const ViewRegion& region,
+                                      EggMeshCache& meshes, int samples) {
   const KeptImage wanted = KeptImage::wantedFor(plan, region, samples);
   if (!kept.sameInputs(wanted)) {
     const PixelRect& size = wanted.region.viewport;
@@ -220,8 +300,8 @@ GLuint Renderer::referenceImage(KeptImage& kept, const FramePlan& plan, const Vi
   return kept.target->colourTexture();
 }
 
-GLuint Renderer::differenceImage(KeptImage& kept, const FramePlan& plan, const ViewRegion& region,
-                                 EggMeshCache& meshes, int samples) {
+GLuint Renderer::Impl::differenceImage(KeptImage& kept, const FramePlan& plan, const ViewRegion& region,
+                                       EggMeshCache& meshes, int samples) {
   const KeptImage wanted = KeptImage::wantedFor(plan, region, samples);
   if (!kept.sameInputs(wanted) || !kept.heatMap) {
     const PixelRect& size = wanted.region.viewport;
@@ -262,7 +342,7 @@ GLuint Renderer::differenceImage(KeptImage& kept, const FramePlan& plan, const V
   return kept.heatMap.get();
 }
 
-void Renderer::draw(const FramePlan& plan, EggMeshCache& meshes, const FrameTarget& target) {
+void Renderer::Impl::draw(const FramePlan& plan, EggMeshCache& meshes, const FrameTarget& target) {
   assert(target.width == plan.width && target.height == plan.height);
   differenceStats_.reset();
   // One clear of the whole target when no region has a background of its own (only the
@@ -309,7 +389,27 @@ void Renderer::draw(const FramePlan& plan, EggMeshCache& meshes, const FrameTarg
   }
 }
 
+Renderer::Renderer(ShaderLibrary library, ShaderFallback fallback)
+    : impl_(std::make_unique<Impl>(std::move(library), fallback)) {}
+Renderer::~Renderer() = default;
+Renderer::Renderer(Renderer&&) noexcept = default;
+Renderer& Renderer::operator=(Renderer&&) noexcept = default;
+
+std::string Renderer::reloadShaders() { return impl_->reloadShaders(); }
+std::string Renderer::takeFallbackLog() { return std::exchange(impl_->fallbackLog_, {}); }
+void Renderer::draw(const FramePlan& plan, EggMeshCache& meshes, const FrameTarget& target) {
+  impl_->draw(plan, meshes, target);
+}
+const std::optional<DifferenceStats>& Renderer::differenceStats() const { return impl_->differenceStats_; }
+const ShaderLibrary& Renderer::library() const { return impl_->source_; }
+
 void Renderer::finish() { glFinish(); }
+
+void Renderer::finishByReadBack(const FrameTarget& target) {
+  std::uint8_t pixel[4];
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, target.framebuffer);
+  glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, pixel);
+}
 
 std::string glRendererString() {
   const GLubyte* s = glGetString(GL_RENDERER);

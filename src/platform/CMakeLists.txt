@@ -1,12 +1,13 @@
 # eggshade_platform: contexts and windows. The headless EGL context, the process's heap policy,
-# and (with GLFW and Dear ImGui) the window, its input events and ImGui's platform side.
+# and (with GLFW and Dear ImGui) the window, its input events and ImGui's platform side. It uses
+# core's plain values (core/pixel_rect.hpp) and nothing of gl/ (no GL call, no GL header).
 add_library(eggshade_platform STATIC
   allocator_policy.cpp
   egl_context.cpp
   user_files.cpp
 )
 target_include_directories(eggshade_platform PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(eggshade_platform PRIVATE eggshade_warnings EGL::EGL)
+target_link_libraries(eggshade_platform PUBLIC eggshade_core PRIVATE eggshade_warnings EGL::EGL)
 if(EGGSHADE_HAVE_VIEWER)
   target_sources(eggshade_platform PRIVATE glfw_window.cpp imgui_platform.cpp)
   target_link_libraries(eggshade_platform PRIVATE imgui_backends glfw PkgConfig::FONTCONFIG)

@@ -3,6 +3,7 @@
 // are in platform/browser_shell.html. No `//` comments inside EM_JS: its code is one line.
 #include "platform/browser_page.hpp"
 
+#define GLFW_INCLUDE_NONE  // no GL here: GLFW must not include the GL headers
 #include <GLFW/glfw3.h>
 #include <emscripten.h>
 #include <emscripten/html5.h>

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "core/frame_plan.hpp"
+#include "core/pixel_rect.hpp"
 #include "platform/input_events.hpp"
 
 struct GLFWwindow;

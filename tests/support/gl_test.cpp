@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <optional>
 
+#include "gl/loader.hpp"
 #include "gl/offscreen_target.hpp"
 
 namespace eggshade::testing {
