@@ -2,7 +2,7 @@
 cmake_minimum_required(VERSION 3.25)
 project(eggshade VERSION 0.1.0 LANGUAGES C CXX)
 
-set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
@@ -47,7 +47,7 @@ add_subdirectory(src/app)
 
 # The executable: one file that glues the layers together.
 add_executable(eggshade src/main.cpp)
-target_link_libraries(eggshade PRIVATE eggshade_app eggshade_warnings)
+target_link_libraries(eggshade PRIVATE eggshade_app_commands eggshade_warnings)
 
 if(EGGSHADE_BUILD_TESTS)
   enable_testing()

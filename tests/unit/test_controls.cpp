@@ -1,4 +1,4 @@
-// The controls table (src/app/controls.hpp) drives the keys, the menus, --help and the docs: every
+// The controls table (src/app/state/controls.hpp) drives the keys, the menus, --help and the docs: every
 // keyboard command is in a menu, the keys find their commands, and docs/viewer.md's table is the table.
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 #include <string>
 
 #include "../support/key_events.hpp"
-#include "app/controls.hpp"
+#include "app/state/controls.hpp"
 
 namespace eggshade {
 namespace {
@@ -84,7 +84,7 @@ TEST(Controls, TheKeyTableOfTheDocsIsTheTable) {
   const std::string page((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const std::string table = controlsMarkdown();
   EXPECT_NE(page.find(table), std::string::npos)
-      << EGGSHADE_KEYS_PAGE << "'s key table differs from src/app/controls.hpp; it should read:\n"
+      << EGGSHADE_KEYS_PAGE << "'s key table differs from src/app/state/controls.hpp; it should read:\n"
       << table;
 }
 
