@@ -1,7 +1,8 @@
 // The viewer's controls as one table: every keyboard command with its shortcut, the mouse's
 // gestures, and where each command sits in the menus. The key handler (ViewerState::onKey), the
-// menus (panel_menu.cpp), the panel's "(W)" hints and Controls section, --help and the
-// key table of docs/viewer.md (tested against it) all come from this list.
+// menus (panel_menu.cpp), the panel's "(W)" hints and Controls section and --help come from this
+// list. The key table of docs/viewer.md is written by hand: tests/unit/test_controls.cpp fails
+// when it differs from controlsMarkdown().
 #pragma once
 
 #include <optional>
