@@ -8,6 +8,7 @@ add_library(eggshade_app_state STATIC
   ${EGGSHADE_BUILD_INFO_SOURCE}
   error_curve.cpp
   errors.cpp
+  file_actions.cpp
   file_browser.cpp
   layout_log.cpp
   lessons.cpp
