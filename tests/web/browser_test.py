@@ -567,6 +567,8 @@ def case_files(s):
     # The screenshot: a PNG download of what the canvas shows, panel included. Compared over the
     # scene area (right of the panel's widgets) with the canvas captured before the click: after
     # it the panel says "screenshot saved" and a toast shows, which the screenshot must not hold.
+    # The save's own toast ("saved ...") first goes: it would fade while both images are taken.
+    wait_stats(s, "the save's toast gone", lambda st: not st['toasts'], timeout=20)
     before = s.browser.screenshot(s.path('files-canvas-before.png'), 1280, 800)
     s.browser.click_item('screenshot (F12)')
     deadline = time.time() + 20
