@@ -29,6 +29,21 @@ endif()
 # libFuzzer target for the scene parser (needs clang): tests/fuzz.
 option(EGGSHADE_FUZZ "Build the libFuzzer target fuzz_scene (configure with CXX=clang++)" OFF)
 
+# Who sees a library's headers: what links it, alone. Each library puts its own folder (or single
+# headers of another, named here) on the include path of what links it, through a root of links
+# in the build tree, never all of src/: a file that includes a folder its library does not link
+# fails to compile (docs/architecture.md, "Layers and rooms"; tests/support/check_layers.py checks
+# the includes against the same rules).
+function(eggshade_publish_headers target)
+  set(root ${CMAKE_BINARY_DIR}/include-roots/${target})
+  foreach(path ${ARGN})
+    get_filename_component(parent ${root}/${path} DIRECTORY)
+    file(MAKE_DIRECTORY ${parent})
+    file(CREATE_LINK ${PROJECT_SOURCE_DIR}/src/${path} ${root}/${path} SYMBOLIC)
+  endforeach()
+  target_include_directories(${target} PUBLIC ${root})
+endfunction()
+
 if(EMSCRIPTEN)  # the browser build (make web): all of it is in cmake/Web.cmake
   include(cmake/Web.cmake)
   return()
@@ -47,7 +62,7 @@ add_subdirectory(src/app)
 
 # The executable: one file that glues the layers together.
 add_executable(eggshade src/main.cpp)
-target_link_libraries(eggshade PRIVATE eggshade_app_commands eggshade_warnings)
+target_link_libraries(eggshade PRIVATE eggshade_app_commands eggshade_platform eggshade_warnings)
 
 if(EGGSHADE_BUILD_TESTS)
   enable_testing()

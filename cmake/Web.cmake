@@ -86,30 +86,31 @@ set(web_link_options
   "SHELL:--embed-file /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf@/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf"
   "SHELL:--embed-file /usr/share/fonts/truetype/dejavu/DejaVuSansMono.ttf@/usr/share/fonts/truetype/dejavu/DejaVuSansMono.ttf")
 
-# The viewer and the page's parts but its entry point: the app's viewer files as the desktop
-# builds them (src/app/CMakeLists.txt), the panel's Scene section for the browser instead of
-# panel_scene.cpp, the address's options; the GLFW window (Emscripten's GLFW), ImGui's platform
-# side and the page (platform/browser_page.cpp). Not the headless commands (EGL) nor the heap policy.
-set(web_app_sources state/canvas_words.cpp cli/cli.cpp cli/cli_numbers.cpp cli/cli_text.cpp state/controls.cpp
-    state/data_paths.cpp state/dropped_files.cpp state/error_curve.cpp state/errors.cpp
-    state/file_browser.cpp loop/frame_timings.cpp state/layout_log.cpp state/lessons.cpp
-    state/light_rigs.cpp state/messages.cpp state/messages_pl.cpp state/messages_pl_controls.cpp
-    cli/page_options.cpp panel/panel_comparison.cpp panel/panel_damage.cpp panel/panel_dialogs.cpp
-    panel/panel_files.cpp panel/panel_lights.cpp panel/panel_menu.cpp panel/panel_probe.cpp
-    web/panel_scene_web.cpp panel/panel_text.cpp panel/panel_toasts.cpp panel/panel_widgets.cpp
-    cli/probe_json.cpp loop/probe_tracker.cpp state/recent_files.cpp panel/scene_decorations.cpp
-    state/shader_watcher.cpp state/toasts.cpp state/typed_values.cpp state/undo_history.cpp
-    loop/viewer.cpp loop/viewer_frame.cpp state/viewer_commands.cpp state/viewer_config.cpp
-    panel/viewer_panel.cpp state/viewer_presets.cpp state/viewer_state.cpp)
-list(TRANSFORM web_app_sources PREPEND ${PROJECT_SOURCE_DIR}/src/app/)
-add_library(eggshade_web_app STATIC ${web_app_sources} ${EGGSHADE_BUILD_INFO_SOURCE} ${PROJECT_SOURCE_DIR}/src/platform/glfw_window.cpp
+# The platform as the page has it: the GLFW window (Emscripten's GLFW), ImGui's platform side and
+# the page itself (platform/browser_page.cpp). Not the headless EGL context nor the heap policy.
+add_library(eggshade_web_platform STATIC ${PROJECT_SOURCE_DIR}/src/platform/glfw_window.cpp
             ${PROJECT_SOURCE_DIR}/src/platform/imgui_platform.cpp ${PROJECT_SOURCE_DIR}/src/platform/browser_page.cpp)
-target_link_libraries(eggshade_web_app PUBLIC eggshade_web_core)
+target_link_libraries(eggshade_web_platform PUBLIC eggshade_web_core)
+
+# The app's rooms are built from their own CMakeLists.txt, as on the desktop (src/app/CMakeLists.txt),
+# so that a file added to a room joins both builds: here the names the rooms link stand for the
+# page's libraries (core and gl are one library here; CLI11's and nlohmann/json's headers are
+# on eggshade_web_flags's path). The commands room has no place in a page (src/app/CMakeLists.txt
+# leaves it out); the web room adds the page's Scene section to the panel.
+add_library(eggshade_core ALIAS eggshade_web_core)
+add_library(eggshade_gl ALIAS eggshade_web_core)
+add_library(eggshade_platform ALIAS eggshade_web_platform)
+add_library(imgui_backends ALIAS eggshade_web_imgui)
+add_library(PkgConfig::IMGUI ALIAS eggshade_web_imgui)
+add_library(CLI11::CLI11 INTERFACE IMPORTED)
+add_library(nlohmann_json::nlohmann_json INTERFACE IMPORTED)
+set(EGGSHADE_HAVE_VIEWER ON)
+add_subdirectory(${PROJECT_SOURCE_DIR}/src/app ${CMAKE_BINARY_DIR}/app)
 
 # The page, and a page variant for the tests. Each is an executable named NAME.html in DIR.
 function(eggshade_web_page target name dir dialect_source)
   add_executable(${target} ${PROJECT_SOURCE_DIR}/src/app/web/web_main.cpp ${dialect_source})
-  target_link_libraries(${target} PRIVATE eggshade_web_app)
+  target_link_libraries(${target} PRIVATE eggshade_app_loop eggshade_web_platform)
   target_link_options(${target} PRIVATE ${web_link_options})
   set_target_properties(${target} PROPERTIES OUTPUT_NAME ${name} SUFFIX .html RUNTIME_OUTPUT_DIRECTORY ${dir}
                         LINK_DEPENDS ${PROJECT_SOURCE_DIR}/src/platform/browser_shell.html)

@@ -1,12 +1,15 @@
-# Tests, in folders by what they need (docs/architecture.md, "Tests"):
-#   unit/    CPU only: geometry, scene files, camera, lighting, frame plans, images, viewer state
-#   gl/      a headless GL context (EGL, llvmpipe here): image tests against oracles, soak
-#   window/  the real viewer under Xvfb;  cli/, corpus/, atomic/: the installed command's behaviour
-#   web/     the browser page (make web) in headless Chromium
+# Tests, in folders by what they need (docs/architecture.md, "Tests"), each test labelled so:
+#   unit/    CPU only (label unit): one executable per library it tests, core_tests, state_tests,
+#            cli_tests, panel_tests
+#   gl/      a headless GL context (EGL, llvmpipe here; label gl): image tests against oracles,
+#            soak; cli/, corpus/, atomic/, install/: the installed command's behaviour (it renders)
+#   window/  the real viewer under Xvfb (label window)
+#   web/     the browser page (make web) in headless Chromium (label web)
+# `labels` checks that every test has exactly one of the four.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_executable(unit_tests
+add_executable(core_tests
   unit/test_camera.cpp
   unit/test_damage.cpp
   unit/test_egg.cpp
@@ -16,12 +19,13 @@ add_executable(unit_tests
   unit/test_json_text.cpp
   unit/test_light_markers.cpp
   unit/test_lighting.cpp
+  unit/test_rounding.cpp
   unit/test_scene_json.cpp
   unit/test_terms_and_names.cpp
   unit/test_terminal_text.cpp
 )
-target_link_libraries(unit_tests PRIVATE eggshade_core eggshade_warnings nlohmann_json::nlohmann_json GTest::gtest_main)  # no GL
-gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60)
+target_link_libraries(core_tests PRIVATE eggshade_core eggshade_warnings nlohmann_json::nlohmann_json GTest::gtest_main)  # no GL
+gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 # Shared by the GL tests and the benchmarks: one debug GL context per test program, comparisons
 # that write images on failure, Mesa's fixed-function pipeline as an independent oracle, and a
@@ -49,26 +53,29 @@ add_executable(image_tests
 target_link_libraries(image_tests PRIVATE eggshade_test_support eggshade_app_state eggshade_warnings GTest::gtest_main)
 target_compile_definitions(image_tests PRIVATE EGGSHADE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
 gtest_discover_tests(image_tests DISCOVERY_TIMEOUT 60
-  PROPERTIES ENVIRONMENT "EGGSHADE_TEST_FAILURES=${CMAKE_BINARY_DIR}/test-failures")
+  PROPERTIES ENVIRONMENT "EGGSHADE_TEST_FAILURES=${CMAKE_BINARY_DIR}/test-failures" LABELS gl)
 
 # Long run: thousands of changing frames, memory and GL object counts stable (a few seconds).
 add_executable(soak_test gl/test_soak.cpp)
 target_link_libraries(soak_test PRIVATE eggshade_test_support eggshade_warnings GTest::gtest_main)
-gtest_discover_tests(soak_test DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(soak_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gl)
 
-# The command line's parsers: the browser page's address (src/app/cli/page_options.cpp, with the
-# command line's parser), the decimal-only integers (src/app/cli/cli_numbers.cpp), the message
-# table (src/app/state/messages.hpp), the controls table (src/app/state/controls.hpp), "did you mean" and the
-# help's wrapping (src/app/cli/cli_text.cpp). CPU only.
-add_executable(page_options_tests unit/test_page_options.cpp unit/test_cli_numbers.cpp unit/test_messages.cpp
-                                  unit/test_controls.cpp unit/test_cli_text.cpp)
-target_link_libraries(page_options_tests PRIVATE eggshade_app_cli eggshade_warnings GTest::gtest_main)
-# The page whose key table must be the controls table (Controls.TheKeyTableOfTheDocsIsTheTable).
-target_compile_definitions(page_options_tests PRIVATE EGGSHADE_KEYS_PAGE="${PROJECT_SOURCE_DIR}/docs/viewer.md")
+# The command line's parsers (app/cli): the browser page's address (page_options.cpp, with the
+# command line's parser), the decimal-only integers (cli_numbers.cpp), "did you mean" and the
+# help's wrapping (cli_text.cpp). CPU only.
+add_executable(cli_tests unit/test_page_options.cpp unit/test_cli_numbers.cpp unit/test_cli_text.cpp)
+target_link_libraries(cli_tests PRIVATE eggshade_app_cli eggshade_warnings GTest::gtest_main)
+gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 # The panel's code shows no literal words: every string goes through the message table.
 add_test(NAME panel_strings COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/support/panel_strings.py
                                     ${PROJECT_SOURCE_DIR}/src/app)
-gtest_discover_tests(page_options_tests DISCOVERY_TIMEOUT 60)
+# Every #include of src/ keeps the layer rules of docs/architecture.md "Layers and rooms"
+# (eggshade's folders and the third-party libraries), with no include cycle.
+add_test(NAME layers COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/support/check_layers.py ${PROJECT_SOURCE_DIR})
+# Every test has exactly one of the labels unit, gl, window, web (what it needs to run).
+add_test(NAME labels COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/support/check_labels.py ${CMAKE_CTEST_COMMAND}
+                             ${CMAKE_BINARY_DIR})
+set_tests_properties(panel_strings layers labels PROPERTIES LABELS unit)
 
 # The documentation: every link and anchor between README.md and docs/*.md resolves to what is
 # installed with them, every citation of a page and section in the tree names one that exists, and
@@ -85,22 +92,31 @@ add_test(NAME scene_corpus COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corpus/run_corpus
 
 # Atomic output under a full disk, a killed process and a read-only directory.
 add_test(NAME atomic_output COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/atomic/test_atomic_output.sh $<TARGET_FILE:eggshade>)
+# They run `eggshade render` and the other commands: a headless GL context.
+set_tests_properties(cli scene_corpus atomic_output PROPERTIES LABELS gl)
 
-# The viewer's state logic without a window (CPU only), then the real window under Xvfb.
-add_executable(viewer_state_tests unit/test_viewer_state.cpp unit/test_viewer_commands.cpp unit/test_viewer_config.cpp
-               unit/test_canvas_words.cpp unit/test_recent_files.cpp unit/test_dropped_files.cpp)
-target_link_libraries(viewer_state_tests PRIVATE eggshade_app_state eggshade_warnings GTest::gtest_main)
-gtest_discover_tests(viewer_state_tests DISCOVERY_TIMEOUT 60)
+# The viewer's state without a window (app/state, CPU only): its input and commands, undo, the
+# config and recent files, the words on the canvas, drops, toasts, rigs, the file browser, the
+# message table and the controls table (with the docs' key table); then the window under Xvfb.
+add_executable(state_tests unit/test_viewer_state.cpp unit/test_viewer_commands.cpp unit/test_viewer_config.cpp
+               unit/test_canvas_words.cpp unit/test_recent_files.cpp unit/test_dropped_files.cpp
+               unit/test_toasts.cpp unit/test_undo_history.cpp unit/test_light_rigs.cpp unit/test_file_browser.cpp
+               unit/test_messages.cpp unit/test_controls.cpp)
+target_link_libraries(state_tests PRIVATE eggshade_app_state eggshade_warnings GTest::gtest_main)
+# The page whose key table must be the controls table (Controls.TheKeyTableOfTheDocsIsTheTable).
+target_compile_definitions(state_tests PRIVATE EGGSHADE_KEYS_PAGE="${PROJECT_SOURCE_DIR}/docs/viewer.md")
+gtest_discover_tests(state_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 if(EGGSHADE_HAVE_VIEWER)
-  # The panel's damage works on Dear ImGui's draw lists (CPU only).
-  add_executable(panel_damage_tests unit/test_panel_damage.cpp)
-  target_link_libraries(panel_damage_tests PRIVATE eggshade_app_panel eggshade_warnings GTest::gtest_main)
-  gtest_discover_tests(panel_damage_tests DISCOVERY_TIMEOUT 60)
+  # The panel (app/panel): its damage works on Dear ImGui's draw lists (CPU only).
+  add_executable(panel_tests unit/test_panel_damage.cpp)
+  target_link_libraries(panel_tests PRIVATE eggshade_app_panel eggshade_warnings GTest::gtest_main)
+  gtest_discover_tests(panel_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
   add_subdirectory(window)
 else()
   # Not skipped quietly: a build without the viewer fails this test and says why.
   add_test(NAME window_viewer_built
            COMMAND sh -c "echo 'eggshade was built without the viewer (run make deps)'; exit 1")
+  set_tests_properties(window_viewer_built PROPERTIES LABELS window)
 endif()
 
 add_subdirectory(web)  # the browser page (make web) in headless Chromium

@@ -5,11 +5,16 @@
 #   panel     Dear ImGui: the panel's sections and widgets, what is drawn over the scene
 #   loop      the window's viewer: GL, GLFW and ImGui together, one frame at a time
 #   commands  the subcommands main.cpp runs: render, bench, probe, mesh (EGL), view (the loop)
-#   web       the browser page's glue (Emscripten only: cmake/Web.cmake builds it)
+#   web       the browser page's glue (Emscripten only)
+# The page's build (cmake/Web.cmake) adds this folder too: the same rooms, the same lists.
 add_subdirectory(state)
 add_subdirectory(cli)
 if(EGGSHADE_HAVE_VIEWER)
   add_subdirectory(panel)
   add_subdirectory(loop)
 endif()
-add_subdirectory(commands)
+if(EMSCRIPTEN)
+  add_subdirectory(web)
+else()
+  add_subdirectory(commands)
+endif()

@@ -27,7 +27,7 @@ add_library(eggshade_core STATIC
   terminal_text.cpp
   terms.cpp
 )
-target_include_directories(eggshade_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
+eggshade_publish_headers(eggshade_core core)
 target_link_libraries(eggshade_core PUBLIC glm::glm
                       PRIVATE eggshade_warnings nlohmann_json::nlohmann_json stb::stb ZLIB::ZLIB Threads::Threads)
 target_compile_definitions(eggshade_core PUBLIC GLM_FORCE_XYZW_ONLY EGGSHADE_VERSION="${PROJECT_VERSION}")

@@ -15,6 +15,7 @@ add_library(eggshade_gl STATIC
   shader_library.cpp
   ${eggshade_shaders_embedded}
 )
+eggshade_publish_headers(eggshade_gl gl)
 target_link_libraries(eggshade_gl PUBLIC eggshade_core glad_gl PRIVATE eggshade_warnings)
 if(EGGSHADE_HAVE_VIEWER)
   target_sources(eggshade_gl PRIVATE imgui_renderer.cpp)

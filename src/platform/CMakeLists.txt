@@ -5,8 +5,8 @@ add_library(eggshade_platform STATIC
   egl_context.cpp
   user_files.cpp
 )
-target_include_directories(eggshade_platform PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(eggshade_platform PRIVATE eggshade_warnings EGL::EGL)
+eggshade_publish_headers(eggshade_platform platform)
+target_link_libraries(eggshade_platform PUBLIC eggshade_core PRIVATE eggshade_warnings EGL::EGL)
 if(EGGSHADE_HAVE_VIEWER)
   target_sources(eggshade_platform PRIVATE glfw_window.cpp imgui_platform.cpp)
   target_link_libraries(eggshade_platform PRIVATE imgui_backends glfw PkgConfig::FONTCONFIG)

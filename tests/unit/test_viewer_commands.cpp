@@ -1,25 +1,19 @@
 // The viewer's commands without a window: undo and redo (a drag is one step, the unsaved mark
-// follows the history, a bounded list, wheel steps merged, a lesson's own history), light rigs,
-// the unsaved-changes dialog for quitting, closing and opening, the file shortcuts, values from a
-// drag rounded to what the sliders show (and no -0 in scene or OBJ files), the UI scale steps,
-// toasts and the file browser.
+// follows the history, a bounded list, wheel steps merged, a lesson's own history), applying a
+// light rig, the unsaved-changes dialog for quitting, closing and opening, the file shortcuts,
+// values from a drag rounded to what the sliders show, the UI scale steps. The toasts, the undo
+// history's names, the rigs and the file browser have their own files.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
-#include <filesystem>
-#include <fstream>
-#include <regex>
 #include <string>
 
 #include "../support/key_events.hpp"
-#include "app/state/file_browser.hpp"
 #include "app/state/light_rigs.hpp"
 #include "app/state/toasts.hpp"
 #include "app/state/undo_history.hpp"
 #include "app/state/viewer_state.hpp"
 #include "core/egg.hpp"
-#include "core/obj_export.hpp"
 #include "core/scene_json.hpp"
 #include "core/scene_rules.hpp"
 
@@ -269,25 +263,6 @@ TEST_F(ViewerCommandsTest, AnOrbitAndTheWheelStoreWhatTheirSlidersShow) {
   EXPECT_EQ(json.find("9999999"), std::string::npos) << json;
 }
 
-TEST(Rounding, NearestDecimalAndNoNegativeZero) {
-  EXPECT_EQ(roundToDecimals(-13.000000000000114, 1), -13.0);
-  EXPECT_EQ(roundToDecimals(0.1234, 3), 0.123);
-  EXPECT_EQ(formatNumber(roundToDecimals(0.30000000000000004, 1)), "0.3");
-  EXPECT_FALSE(std::signbit(roundToDecimals(-0.04, 1)));
-  EXPECT_EQ(formatNumber(-0.0), "0.0");
-  EXPECT_EQ(formatValue(-0.0), "0");
-  Scene s = defaultScene();
-  s.camera.azimuth = -0.0;
-  s.lights[0].ambient = Colour(-0.0, 0, 0);
-  EXPECT_EQ(sceneToJson(s).find("-0"), std::string::npos);
-}
-
-TEST(Rounding, ObjFilesHaveNoNegativeZero) {
-  const std::string obj = meshToObj(buildEggMesh(8));
-  EXPECT_FALSE(std::regex_search(obj, std::regex("(^|\\s)-0(\\s|$)"))) << "an OBJ component is written as -0";
-  EXPECT_NE(obj.find(" 0 "), std::string::npos);  // the zeros are there, without a sign
-}
-
 TEST_F(ViewerCommandsTest, TheCloseButtonQuitsACleanSceneAndAsksForAnUnsavedOne) {
   state.handle(CloseEvent{}, false, false);
   EXPECT_TRUE(state.quitRequested());
@@ -405,125 +380,6 @@ TEST(UiScale, StepsThroughTheSettings) {
   EXPECT_EQ(steppedUiScale(0.75f, -1), 0.75f);
   EXPECT_EQ(steppedUiScale(3.0f, +1), 3.0f);
   EXPECT_EQ(steppedUiScale(2.5f, 0), 1.0f);
-}
-
-TEST(Toasts, ComeAndGoInTime) {
-  Toasts t;
-  t.post("saved a.json", ToastKind::Success);
-  EXPECT_EQ(t.shown().size(), 1u);
-  EXPECT_FALSE(t.nextExpiry());  // its time starts at the next update
-  t.update(100);
-  EXPECT_DOUBLE_EQ(*t.nextExpiry(), 100 + Toasts::kInfoSeconds);
-  t.post("cannot read b.json", ToastKind::Error);
-  t.update(101);
-  EXPECT_FALSE(t.update(102));
-  EXPECT_TRUE(t.update(100 + Toasts::kInfoSeconds));  // the first one goes
-  ASSERT_EQ(t.shown().size(), 1u);
-  EXPECT_EQ(t.shown()[0].kind, ToastKind::Error);  // errors stay longer
-  t.post("cannot read b.json", ToastKind::Error);  // the same again: once, with a new time
-  t.update(105);
-  EXPECT_EQ(t.shown().size(), 1u);
-  EXPECT_DOUBLE_EQ(*t.nextExpiry(), 105 + Toasts::kErrorSeconds);
-  for (int k = 0; k < 10; ++k) t.post("n" + std::to_string(k));
-  EXPECT_EQ(t.shown().size(), Toasts::kMaxShown);
-  EXPECT_EQ(t.shown().back().text, "n9");
-}
-
-TEST(UndoHistory, NamesTheChange) {
-  Scene a = defaultScene(), b = a;
-  b.lights[1].diffuse = Colour(0, 1, 0);
-  EXPECT_EQ(describeChange(a, b), "light 2");
-  b.camera.fov = 30;
-  EXPECT_EQ(describeChange(a, b), "scene");
-  Scene c = a;
-  c.lights.pop_back();
-  EXPECT_EQ(describeChange(a, c), "lights");
-  c = a;
-  c.subdivisions = 8;
-  EXPECT_EQ(describeChange(a, c), "subdivisions");
-}
-
-TEST(LightRigs, AreValidScenesAndStartWithTheReports) {
-  ASSERT_EQ(lightRigs().size(), 4u);
-  EXPECT_EQ(lightRigs()[0].lights, defaultScene().lights);
-  for (const LightRig& rig : lightRigs()) {
-    Scene s = defaultScene();
-    s.lights = rig.lights;
-    // Every value within the scene file's rules: the rig saves and loads back the same.
-    EXPECT_EQ(parseScene(sceneToJson(s), rig.name), s) << rig.name;
-    EXPECT_EQ(matchingRig(rig.lights), &rig);
-  }
-  for (std::size_t k = 1; k < lightRigs().size(); ++k)
-    for (const Light& l : lightRigs()[k].lights)
-      EXPECT_TRUE(l.diffuse.x == l.diffuse.y && l.diffuse.y == l.diffuse.z)
-          << lightRigs()[k].name << ": white";
-}
-
-class FileBrowserTest : public ::testing::Test {
- protected:
-  FileBrowserTest() {
-    root = std::filesystem::temp_directory_path() / ("eggshade-browser-" + std::to_string(::getpid()));
-    std::filesystem::remove_all(root);
-    std::filesystem::create_directories(root / "Scenes");
-    std::filesystem::create_directories(root / "art");
-    std::filesystem::create_directories(root / ".hidden");
-    for (const char* f : {"b.json", "A.JSON", "notes.txt", ".secret.json", "Scenes/inner.json"})
-      std::ofstream(root / f) << "{}";
-  }
-  ~FileBrowserTest() override { std::filesystem::remove_all(root); }
-  std::filesystem::path root;
-};
-
-TEST_F(FileBrowserTest, ListsFoldersFirstThenSceneFiles) {
-  std::string error;
-  const std::vector<BrowserEntry> entries = listSceneFolder(root.string(), error);
-  EXPECT_TRUE(error.empty());
-  const std::vector<BrowserEntry> expected = {
-      {"art", true}, {"Scenes", true}, {"A.JSON", false}, {"b.json", false}};
-  EXPECT_EQ(entries, expected);
-  listSceneFolder((root / "missing").string(), error);
-  EXPECT_NE(error.find("cannot be listed"), std::string::npos);
-}
-
-TEST_F(FileBrowserTest, AHugeFolderIsListedUpToTheCapInOrder) {
-  const std::filesystem::path big = root / "big";
-  std::filesystem::create_directory(big);
-  const std::size_t files = kMaxListedEntries + 5;
-  for (std::size_t k = 0; k < files; ++k) std::ofstream(big / ("s" + std::to_string(100000 + k) + ".json"));
-  std::string error;
-  std::size_t omitted = 0;
-  const std::vector<BrowserEntry> entries = listSceneFolder(big.string(), error, &omitted);
-  ASSERT_EQ(entries.size(), kMaxListedEntries);
-  EXPECT_EQ(omitted, 5u);
-  // The first ones in order are kept (not the directory's own order).
-  EXPECT_EQ(entries.front().name, "s100000.json");
-  EXPECT_EQ(entries.back().name, "s" + std::to_string(100000 + kMaxListedEntries - 1) + ".json");
-  FileBrowser b;
-  b.start(FileBrowser::Mode::Open, big.string());
-  EXPECT_EQ(b.omitted(), 5u);
-}
-
-TEST_F(FileBrowserTest, KeysAndChoices) {
-  FileBrowser b;
-  b.start(FileBrowser::Mode::Open, root.string());
-  b.moveSelection(+1);           // art/
-  b.moveSelection(+1);           // Scenes/
-  EXPECT_FALSE(b.accept(true));  // a folder is entered, nothing chosen
-  EXPECT_EQ(b.folder(), (root / "Scenes").string());
-  b.moveSelection(+1);
-  EXPECT_EQ(b.name, "inner.json");
-  EXPECT_EQ(b.accept(), (root / "Scenes" / "inner.json").string());
-  b.up();
-  EXPECT_EQ(b.folder(), root.string());
-  b.name = "Scenes/../b.json";  // a typed path, relative to the folder
-  EXPECT_EQ(b.accept(), (root / "b.json").string());
-  FileBrowser save;
-  save.start(FileBrowser::Mode::Save, root.string(), "scene.json");
-  save.name = "new";
-  EXPECT_EQ(save.accept(), (root / "new.json").string());  // a scene file's extension added
-  save.name = "art";
-  EXPECT_FALSE(save.accept());  // a folder's name: it is entered
-  EXPECT_EQ(save.folder(), (root / "art").string());
 }
 
 TEST_F(ViewerCommandsTest, TheViewIsSavedAndUndoableButMarksNothingUnsaved) {

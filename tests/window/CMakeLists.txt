@@ -25,6 +25,7 @@ endif()
 
 add_test(NAME window_no_display
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_no_display.sh $<TARGET_FILE:eggshade>)
+set_tests_properties(window_no_display PROPERTIES LABELS window)
 
 # Every case_NAME() function in window_cases.sh and cases/*.sh is the test window_NAME (the
 # names are written once, in the scripts).

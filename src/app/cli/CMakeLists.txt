@@ -7,5 +7,6 @@ add_library(eggshade_app_cli STATIC
   page_options.cpp
   probe_json.cpp
 )
+eggshade_publish_headers(eggshade_app_cli app/cli)
 target_link_libraries(eggshade_app_cli PUBLIC eggshade_app_state
                       PRIVATE eggshade_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -2,6 +2,7 @@
 # bench, probe and mesh in a headless EGL context, view through the loop (or, in a build without
 # the viewer, a message saying what is missing).
 add_library(eggshade_app_commands STATIC commands.cpp)
+eggshade_publish_headers(eggshade_app_commands app/commands)
 target_link_libraries(eggshade_app_commands PUBLIC eggshade_app_cli
                       PRIVATE eggshade_gl eggshade_platform eggshade_warnings nlohmann_json::nlohmann_json)
 if(EGGSHADE_HAVE_VIEWER)

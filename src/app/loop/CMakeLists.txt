@@ -6,5 +6,6 @@ add_library(eggshade_app_loop STATIC
   viewer.cpp
   viewer_frame.cpp
 )
+eggshade_publish_headers(eggshade_app_loop app/loop)
 target_link_libraries(eggshade_app_loop PUBLIC eggshade_app_panel eggshade_app_cli eggshade_gl eggshade_platform
                       PRIVATE eggshade_warnings imgui_backends nlohmann_json::nlohmann_json)

@@ -8,12 +8,15 @@ add_library(eggshade_app_panel STATIC
   panel_lights.cpp
   panel_menu.cpp
   panel_probe.cpp
-  panel_scene.cpp
   panel_text.cpp
   panel_toasts.cpp
   panel_widgets.cpp
   scene_decorations.cpp
   viewer_panel.cpp
 )
+eggshade_publish_headers(eggshade_app_panel app/panel)
 target_link_libraries(eggshade_app_panel PUBLIC eggshade_app_state PkgConfig::IMGUI
                       PRIVATE eggshade_platform eggshade_warnings)
+if(NOT EMSCRIPTEN)
+  target_sources(eggshade_app_panel PRIVATE panel_scene.cpp)  # the page's is app/web/panel_scene_web.cpp
+endif()

@@ -25,4 +25,5 @@ add_library(eggshade_app_state STATIC
   viewer_presets.cpp
   viewer_state.cpp
 )
+eggshade_publish_headers(eggshade_app_state app/state platform/input_events.hpp)
 target_link_libraries(eggshade_app_state PUBLIC eggshade_core PRIVATE eggshade_warnings nlohmann_json::nlohmann_json)
