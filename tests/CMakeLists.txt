@@ -19,7 +19,7 @@ add_executable(core_tests
   unit/test_json_text.cpp
   unit/test_light_markers.cpp
   unit/test_lighting.cpp
-  unit/test_rounding.cpp
+  unit/test_obj_export.cpp
   unit/test_scene_json.cpp
   unit/test_terms_and_names.cpp
   unit/test_terminal_text.cpp

@@ -263,6 +263,19 @@ TEST_F(ViewerCommandsTest, AnOrbitAndTheWheelStoreWhatTheirSlidersShow) {
   EXPECT_EQ(json.find("9999999"), std::string::npos) << json;
 }
 
+TEST(Rounding, NearestDecimalAndNoNegativeZero) {
+  EXPECT_EQ(roundToDecimals(-13.000000000000114, 1), -13.0);
+  EXPECT_EQ(roundToDecimals(0.1234, 3), 0.123);
+  EXPECT_EQ(formatNumber(roundToDecimals(0.30000000000000004, 1)), "0.3");
+  EXPECT_FALSE(std::signbit(roundToDecimals(-0.04, 1)));
+  EXPECT_EQ(formatNumber(-0.0), "0.0");
+  EXPECT_EQ(formatValue(-0.0), "0");
+  Scene s = defaultScene();
+  s.camera.azimuth = -0.0;
+  s.lights[0].ambient = Colour(-0.0, 0, 0);
+  EXPECT_EQ(sceneToJson(s).find("-0"), std::string::npos);
+}
+
 TEST_F(ViewerCommandsTest, TheCloseButtonQuitsACleanSceneAndAsksForAnUnsavedOne) {
   state.handle(CloseEvent{}, false, false);
   EXPECT_TRUE(state.quitRequested());
