@@ -15,5 +15,6 @@ add_library(eggshade_app_panel STATIC
   scene_decorations.cpp
   viewer_panel.cpp
 )
+eggshade_publish_headers(eggshade_app_panel app/panel)
 target_link_libraries(eggshade_app_panel PUBLIC eggshade_app_state PkgConfig::IMGUI
                       PRIVATE eggshade_platform eggshade_warnings)
