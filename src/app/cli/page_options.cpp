@@ -8,6 +8,7 @@
 #include <sstream>
 #include <vector>
 
+#include "core/ascii_case.hpp"
 #include "core/scene_json.hpp"
 
 namespace eggshade {
@@ -19,13 +20,6 @@ std::string pageParameterNames() {
 }
 
 namespace {
-
-int hexDigit(char c) {
-  if (c >= '0' && c <= '9') return c - '0';
-  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
-  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
-  return -1;
-}
 
 // application/x-www-form-urlencoded, as browsers write query strings: '+' is a space.
 std::string percentDecode(std::string_view text, std::string_view what) {

@@ -11,13 +11,6 @@
 namespace eggshade {
 namespace {
 
-int hexDigit(char c) {
-  if (c >= '0' && c <= '9') return c - '0';
-  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
-  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
-  return -1;
-}
-
 // RFC 3986's scheme: a letter, then letters, digits, '+', '-', '.', then ':'.
 std::optional<std::string> schemeOf(const std::string& item) {
   if (item.empty() || !std::isalpha(static_cast<unsigned char>(item[0]))) return std::nullopt;
