@@ -2,6 +2,7 @@
 // the rules' texts.
 #include <gtest/gtest.h>
 
+#include "core/egg.hpp"
 #include "core/scene.hpp"
 #include "core/scene_rules.hpp"
 #include "core/terms.hpp"
@@ -54,6 +55,35 @@ TEST(SceneRules, BoundsAndTheirWords) {
   EXPECT_FALSE(isValidAttenuation({0, 0, 0}));
   EXPECT_FALSE(isValidAttenuation({-1, 1, 0}));
   EXPECT_EQ(mustBe(rules::kFov.allowed, "200"), "must be a number of degrees 10-120 (got 200)");
+}
+
+// The rules' words are written by hand (they are constexpr text); each names the bounds its
+// rule holds, so a bound changed in one place alone fails here.
+TEST(SceneRules, TheWordsNameTheBoundsTheRulesHold) {
+  const auto range = [](double min, double max) { return formatValue(min) + "-" + formatValue(max); };
+  const auto says = [](const char* allowed, const std::string& words) {
+    return std::string(allowed).find(words) != std::string::npos;
+  };
+  EXPECT_TRUE(says(rules::kShininess.allowed, range(rules::kShininess.min, rules::kShininess.max)));
+  EXPECT_TRUE(
+      says(rules::kCameraDistance.allowed, range(rules::kCameraDistance.min, rules::kCameraDistance.max)));
+  EXPECT_TRUE(says(rules::kFov.allowed, range(rules::kFov.min, rules::kFov.max)));
+  EXPECT_TRUE(says(rules::kLightElevation.allowed, formatValue(rules::kLightElevation.min) + " to " +
+                                                       formatValue(rules::kLightElevation.max)));
+  EXPECT_TRUE(says(rules::kCameraElevation.allowed, formatValue(rules::kCameraElevation.min) + " to " +
+                                                        formatValue(rules::kCameraElevation.max)));
+  EXPECT_TRUE(says(rules::kSubdivisionsAllowed, range(kMinSubdivisions, kMaxSubdivisions)));
+  EXPECT_TRUE(says(rules::kLightsAllowed, "0 to " + std::to_string(kMaxLights) + " lights"));
+  // 1e6 as its words write it, and each rule of the colours and distances bounded by it.
+  EXPECT_EQ(rules::kColourMax, 1e6);
+  for (const NumberRule& rule :
+       {rules::kColourComponent, rules::kLightDistance, rules::kAttenuationCoefficient}) {
+    EXPECT_EQ(rule.max, rules::kColourMax);
+    EXPECT_TRUE(says(rule.allowed, "at most 1e6")) << rule.allowed;
+  }
+  EXPECT_TRUE(says(rules::kColourAllowed, "at most 1e6"));
+  EXPECT_TRUE(says(rules::kAttenuationNotAllZero, "1e-12"));
+  EXPECT_EQ(rules::kAttenuationLargestMin, 1e-12);
 }
 
 }  // namespace

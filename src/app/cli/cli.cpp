@@ -68,7 +68,8 @@ CLI::Validator decimal(long long min, long long max, bool even, const std::strin
 
 const CLI::Validator kSubdivisions =
     decimal(kMinSubdivisions, kMaxSubdivisions, true, rules::kSubdivisionsAllowed);
-// "4-2048", for the options' help.
+// The range in the options' help, from the same constants as the rule's words
+// (SceneRules.TheWordsNameTheBoundsTheRulesHold).
 const std::string kSubdivisionsRange =
     std::to_string(kMinSubdivisions) + "-" + std::to_string(kMaxSubdivisions);
 
@@ -228,31 +229,15 @@ bool takesValue(const CLI::App& app, const std::string& option, const std::strin
              std::string::npos;
 }
 
-// "; did you mean --shading?" for the first unexpected option typed (`argv`) that is close to an
-// option of `app`; empty when none is. A value after it picks the option that takes it
-// ("--shade phong": --shading, not --shaders); else the closest, and the next when nearly as close.
+// "; did you mean --shading?" for an unexpected option typed (app/cli/cli_text.hpp).
 std::string suggestion(const CLI::App& app, int argc, char** argv) {
   std::vector<std::string> names;
   for (const CLI::Option* option : app.get_options())
     for (const std::string& name : option->get_lnames()) names.push_back("--" + name);
-  for (int k = 1; k < argc; ++k) {
-    const std::string arg = argv[k];
-    const std::string word = arg.substr(0, arg.find('='));
-    if (word.rfind("--", 0) != 0 || app.get_option_no_throw(word)) continue;
-    const std::vector<std::string> close = closeNames(word, names);
-    if (close.empty()) continue;
-    const std::string value = arg.find('=') != std::string::npos ? arg.substr(arg.find('=') + 1)
-                              : k + 1 < argc                     ? std::string(argv[k + 1])
-                                                                 : std::string();
-    for (const std::string& name : close)
-      if (takesValue(app, name, value)) return "; did you mean " + name + "?";
-    // One edit is a typo of that name; two or more may be another option's too.
-    const std::size_t best = editDistance(word.substr(2), close.front().substr(2));
-    const bool alike =
-        close.size() > 1 && best >= 2 && editDistance(word.substr(2), close[1].substr(2)) <= best + 1;
-    return "; did you mean " + close.front() + (alike ? " or " + close[1] : "") + "?";
-  }
-  return {};
+  const auto takes = [&](const std::string& name, const std::string& value) {
+    return takesValue(app, name, value);
+  };
+  return optionSuggestion(names, takes, argc, argv);
 }
 
 // Help and the version on stdout; exit 0, or 1 with one error line when the write fails.

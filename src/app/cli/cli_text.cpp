@@ -1,5 +1,5 @@
-// Edit distance and the closest name for "did you mean", a mistyped subcommand, CLI11's list of
-// unexpected arguments in the order typed, and the help's wrapping to 80 columns.
+// Edit distance and the closest name for "did you mean" (a subcommand's, an option's), CLI11's
+// list of unexpected arguments in the order typed, and the help's wrapping to 80 columns.
 #include "app/cli/cli_text.hpp"
 
 #include <algorithm>
@@ -144,6 +144,30 @@ std::string wrapHelp(const std::string& text, std::size_t columns) {
   }
   if (!text.empty() && text.back() != '\n' && !out.empty()) out.pop_back();
   return out;
+}
+
+std::string optionSuggestion(const std::vector<std::string>& options,
+                             const std::function<bool(const std::string&, const std::string&)>& takes,
+                             int argc, char** argv) {
+  for (int k = 1; k < argc; ++k) {
+    const std::string arg = argv[k];
+    const std::string word = arg.substr(0, arg.find('='));
+    if (word.rfind("--", 0) != 0 || std::find(options.begin(), options.end(), word) != options.end())
+      continue;
+    const std::vector<std::string> close = closeNames(word, options);
+    if (close.empty()) continue;
+    const std::string value = arg.find('=') != std::string::npos ? arg.substr(arg.find('=') + 1)
+                              : k + 1 < argc                     ? std::string(argv[k + 1])
+                                                                 : std::string();
+    for (const std::string& name : close)
+      if (takes(name, value)) return "; did you mean " + name + "?";
+    // One edit is a typo of that name; two or more may be another option's too.
+    const std::size_t best = editDistance(word.substr(2), close.front().substr(2));
+    const bool alike =
+        close.size() > 1 && best >= 2 && editDistance(word.substr(2), close[1].substr(2)) <= best + 1;
+    return "; did you mean " + close.front() + (alike ? " or " + close[1] : "") + "?";
+  }
+  return {};
 }
 
 }  // namespace eggshade

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -18,6 +19,14 @@ std::size_t editDistance(const std::string& a, const std::string& b);
 std::optional<std::string> closestName(const std::string& typed, const std::vector<std::string>& candidates);
 // Every candidate that is close by that rule, the closest first (ties in the candidates' order).
 std::vector<std::string> closeNames(const std::string& typed, const std::vector<std::string>& candidates);
+
+// "; did you mean --shading?" for the first option typed (`argv`) that is not one of `options`
+// (their "--" names) but close to one; empty when none is. A value after it picks the option
+// that takes it (`takes(option, value)`: "--shade phong" is --shading, not --shaders); else the
+// closest, and the next when nearly as close.
+std::string optionSuggestion(const std::vector<std::string>& options,
+                             const std::function<bool(const std::string&, const std::string&)>& takes,
+                             int argc, char** argv);
 
 // A first argument that is neither a subcommand nor a scene file but looks like a word typed as
 // a subcommand ("eggshade rendr"): no dot, no slash, no such file. The usage error's text then
