@@ -79,6 +79,12 @@ TEST(Controls, TheShownKeysAreMadeFromTheChords) {
   EXPECT_EQ(keyText(controlOf(Action::SoloLight).keys[0], 3), "Shift+3");
   EXPECT_EQ(inputText(kControls[0]), "left drag");
   EXPECT_EQ(withShortcut("wireframe", Action::Wireframe), "wireframe (W)");
+  // The unsaved-changes dialog's buttons say the keys it answers.
+  EXPECT_EQ(withKey("Save", kDialogKeys.save), "Save (S)");
+  EXPECT_EQ(withKey("Open without saving", kDialogKeys.discard), "Open without saving (D)");
+  EXPECT_EQ(withKey("Cancel", kDialogKeys.cancel), "Cancel (Esc)");
+  EXPECT_TRUE(pressed(kDialogKeys.save, character('s')));
+  EXPECT_FALSE(pressed(kDialogKeys.save, character('s', true)));  // Ctrl+S is Save, not the dialog's S
   // Every light has its key, and no key past the last light.
   for (int light = 0; light < kMaxLights; ++light) {
     const std::optional<KeyAction> k = actionForKey(character(char('1' + light)));

@@ -10,6 +10,7 @@
 
 #include "app/panel/panel_widgets.hpp"
 #include "app/panel/viewer_panel.hpp"
+#include "app/state/controls.hpp"
 #include "app/state/messages.hpp"
 #include "platform/imgui_platform.hpp"
 
@@ -122,14 +123,15 @@ void ViewerPanel::unsavedDialog(ViewerState& state) {
   ImGui::PopTextWrapPos();
   ImGui::Spacing();
   using Answer = ViewerState::DialogAnswer;
-  if (ImGui::Button(tr("Save (S)"))) state.answerUnsavedDialog(Answer::Save);
+  if (ImGui::Button(withKey("Save", kDialogKeys.save).c_str())) state.answerUnsavedDialog(Answer::Save);
   mark("dialog.save");
   ImGui::SameLine();
-  if (ImGui::Button(quitting ? tr("Quit without saving (D)") : tr("Open without saving (D)")))
+  const char* discard = quitting ? "Quit without saving" : "Open without saving";
+  if (ImGui::Button(withKey(discard, kDialogKeys.discard).c_str()))
     state.answerUnsavedDialog(Answer::Discard);
   mark("dialog.discard");
   ImGui::SameLine();
-  if (ImGui::Button(tr("Cancel (Esc)"))) state.answerUnsavedDialog(Answer::Cancel);
+  if (ImGui::Button(withKey("Cancel", kDialogKeys.cancel).c_str())) state.answerUnsavedDialog(Answer::Cancel);
   mark("dialog.cancel");
   dialogRect_ = ScreenRect{ImGui::GetWindowPos().x, ImGui::GetWindowPos().y, ImGui::GetWindowSize().x,
                            ImGui::GetWindowSize().y};

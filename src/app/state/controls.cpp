@@ -15,14 +15,6 @@
 namespace eggshade {
 namespace {
 
-bool matches(const KeyChord& chord, const KeyEvent& e) {
-  if (chord.key == Key::Other || chord.key != e.key || e.mods.alt) return false;
-  if (chord.ctrl != e.mods.ctrl || chord.shift != e.mods.shift) return false;
-  if (chord.key != Key::Character) return true;
-  if (chord.digits) return e.character >= '1' && e.character < '1' + kMaxLights;
-  return chord.character == e.character;
-}
-
 // Columns on a terminal: UTF-8 code points (→ and − are one each).
 std::size_t displayWidth(const std::string& text) {
   return std::size_t(std::count_if(text.begin(), text.end(), [](char c) { return (c & 0xC0) != 0x80; }));
@@ -42,10 +34,18 @@ std::vector<Listed> listed() {
 
 }  // namespace
 
+bool pressed(const KeyChord& chord, const KeyEvent& e) {
+  if (chord.key == Key::Other || chord.key != e.key || e.mods.alt) return false;
+  if (chord.ctrl != e.mods.ctrl || chord.shift != e.mods.shift) return false;
+  if (chord.key != Key::Character) return true;
+  if (chord.digits) return e.character >= '1' && e.character < '1' + kMaxLights;
+  return chord.character == e.character;
+}
+
 std::optional<KeyAction> actionForKey(const KeyEvent& e) {
   for (const Control& c : kControls)
     for (const KeyChord& chord : c.keys)
-      if (matches(chord, e)) {
+      if (pressed(chord, e)) {
         if (e.repeat && !c.repeats) return std::nullopt;  // holding a toggle key must not make it flicker
         return KeyAction{c.command, chord.digits ? e.character - '1' : -1};
       }
@@ -81,6 +81,10 @@ std::string keysOf(Action action) { return inputText(controlOf(action)); }
 std::string withShortcut(const char* label, Action action) {
   const std::string keys = keysOf(action);
   return std::string(tr(label)) + (keys.empty() ? std::string() : " (" + keys + ")");
+}
+
+std::string withKey(const char* label, const KeyChord& chord) {
+  return std::string(tr(label)) + " (" + keyText(chord) + ")";
 }
 
 std::string controlsText(int width) {

@@ -227,6 +227,19 @@ std::string keysOf(Action action);
 // "wireframe (W)": a panel label with its shortcut, the label in the interface's language.
 std::string withShortcut(const char* label, Action action);
 
+// The unsaved-changes dialog's own keys: while it asks it takes every key (ViewerState::onDialogKey
+// answers these, and nothing else runs), and its buttons' hints are made from them (withKey).
+struct DialogKeys {
+  KeyChord save{Key::Character, 's'};
+  KeyChord discard{Key::Character, 'd'};
+  KeyChord cancel{Key::Escape};
+};
+inline constexpr DialogKeys kDialogKeys{};
+// Whether the press `e` is `chord` (the modifiers as the chord says, Alt never).
+bool pressed(const KeyChord& chord, const KeyEvent& e);
+// "Save (S)": a label, in the interface's language, with its key.
+std::string withKey(const char* label, const KeyChord& chord);
+
 // The table as text for --help: "  INPUT  ACTION" a line, the actions wrapped to `width` columns.
 std::string controlsText(int width);
 // The table as docs/viewer.md's Markdown: "| input | action | input | action |", two entries a row.

@@ -209,10 +209,8 @@ const std::vector<Translation>& polishPanelWords() {
        "zamiast niej pokazano wbudowaną domyślną scenę (Esc zamyka ten komunikat)"},
       {"Save them before quitting?", "Zapisać je przed wyjściem?"},
       {"Save them before opening %s?", "Zapisać je przed otwarciem %s?"},
-      {"Save (S)", "Zapisz (S)"},
-      {"Quit without saving (D)", "Zakończ bez zapisu (D)"},
-      {"Open without saving (D)", "Otwórz bez zapisu (D)"},
-      {"Cancel (Esc)", "Anuluj (Esc)"},
+      {"Quit without saving", "Zakończ bez zapisu"},
+      {"Open without saving", "Otwórz bez zapisu"},
       // Lights.
       {"attenuation factor (0 to %.2f) against distance",
        "współczynnik tłumienia (0 do %.2f) względem odległości"},

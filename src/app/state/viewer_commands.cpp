@@ -68,11 +68,11 @@ void ViewerState::answerUnsavedDialog(DialogAnswer answer) {
 
 void ViewerState::onDialogKey(const KeyEvent& e) {
   if (e.repeat) return;
-  if (e.key == Key::Escape)
+  if (pressed(kDialogKeys.cancel, e))
     answerUnsavedDialog(DialogAnswer::Cancel);
-  else if (e.key == Key::Character && !e.mods.ctrl && !e.mods.alt && e.character == 's')
+  else if (pressed(kDialogKeys.save, e))
     answerUnsavedDialog(DialogAnswer::Save);
-  else if (e.key == Key::Character && !e.mods.ctrl && !e.mods.alt && e.character == 'd')
+  else if (pressed(kDialogKeys.discard, e))
     answerUnsavedDialog(DialogAnswer::Discard);
 }
 
