@@ -535,7 +535,7 @@ def case_files(s):
 
     choose(scene_file)
     stats = wait_stats(s, 'opening gold.json', lambda st: st['scene_file'] == 'gold.json')
-    check(stats['notice'] == 'opened gold.json' and not stats['unsaved'], 'after the open: %s' % stats)
+    check('opened gold.json' in stats['toasts'] and not stats['unsaved'], 'after the open: %s' % stats)
     check(stats['scene']['material']['shininess'] == SCENE['material']['shininess'], 'not the file\'s scene: %s' % stats)
     # A bad file: the command line's message (with the file's name), and the scene stays.
     bad = s.path('bad-range.json')
@@ -543,10 +543,11 @@ def case_files(s):
         json.dump({"camera": {"elevation": 95}}, f)
     expected = s.command_line_error('render', '--scene', bad, '--output', s.path('never.png'))
     choose(bad)
-    stats = wait_stats(s, 'opening bad-range.json', lambda st: st['notice'] != 'opened gold.json')
-    print('a bad file: %s' % stats['notice'])
-    check('eggshade: error: ' + stats['notice'] == expected.replace(bad, 'bad-range.json'),
-          'the panel says %r, the command line %r' % (stats['notice'], expected))
+    stats = wait_stats(s, 'opening bad-range.json', lambda st: any('bad-range.json' in t for t in st['toasts']))
+    said = [t for t in stats['toasts'] if 'bad-range.json' in t][0]
+    print('a bad file: %s' % said)
+    check('eggshade: error: ' + said == expected.replace(bad, 'bad-range.json'),
+          'the page says %r, the command line %r' % (said, expected))
     check(stats['scene_file'] == 'gold.json', 'the bad file replaced the scene: %s' % stats)
     # Save: the scene as a download, which the command line reads back as the same scene.
     # G changes the view's shading (saved with the scene, no unsaved mark: docs/viewer.md
@@ -555,6 +556,14 @@ def case_files(s):
     wait_stats(s, 'key G', lambda st: st['scene']['shading'] == 'gouraud' and not st['unsaved'])
     s.browser.click_item('sRGB output')
     wait_stats(s, 'sRGB output', lambda st: st['unsaved'] and st['scene']['srgb'])
+    # Over unsaved changes a chosen file waits for the unsaved-changes dialog, as the viewer's
+    # Open does; Cancel keeps the scene and its changes.
+    choose(scene_file)
+    stats = wait_stats(s, 'the unsaved-changes dialog for a chosen file', lambda st: st['dialog'])
+    check(stats['scene']['srgb'] and stats['unsaved'], 'the chosen file opened before the dialog: %s' % stats)
+    s.browser.click_item('Cancel (Esc)', window='Unsaved changes###unsaved')
+    stats = wait_stats(s, 'the dialog cancelled', lambda st: not st['dialog'])
+    check(stats['scene']['srgb'] and stats['unsaved'], 'Cancel lost the changes: %s' % stats)
     s.browser.click_item('Save')
     saved = s.browser.download('gold.json')
     stats = wait_stats(s, 'save', lambda st: not st['unsaved'])

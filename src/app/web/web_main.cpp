@@ -161,18 +161,10 @@ class WebPage {
   }
 
   // A scene file the user chose or dropped (written under its name in the working directory):
-  // opened as the viewer's Open does, its error (FILE: FIELD: …) shown where the panel says it,
-  // and under the canvas while the panel is hidden.
-  void open(const std::string& name) {
-    ViewerState& state = session_.state();
-    const std::optional<std::string> error = state.openFile(name);
-    std::remove(name.c_str());  // read whole: the page's memory need not keep it
-    state.setNotice(error ? *error : "opened " + name);
-    if (error && !state.view.panelVisible)
-      browser::showStatus("eggshade: error: " + *error, true);
-    else if (ready_)
-      browser::showStatus("", false);
-  }
+  // opened as the viewer's Open does, through the unsaved-changes dialog when the scene has
+  // unsaved changes; the outcome is the panel's (its Scene section and a toast, which shows with
+  // the panel hidden too). The file stays until the next one of that name: the dialog may wait.
+  void open(const std::string& name) { session_.state().requestOpen(name); }
 
   PageOptions options_;
   ViewerSession session_;
