@@ -7,7 +7,9 @@ lines), so the page and this check cannot disagree. Fails, one line each, when
 - a file includes a third-party library (GL, EGL, GLFW, Dear ImGui, the browser, CLI11, X11,
   fontconfig) that its folder may not use;
 - the rules have a cycle between folders, or the files' includes have a cycle between files;
-- a folder of src/ holding code is in no rule (a new room must say what it may use).
+- a folder of src/ holding code is in no rule (a new room must say what it may use);
+- a file of src/ or shaders/ is longer than MAX_LINES (docs/development.md: a longer file is
+  two files, split by what its parts are about).
 The build holds the eggshade part too (each library's headers are on the include path of what
 links it alone: eggshade_publish_headers in CMakeLists.txt); this check also covers the
 third-party headers on the system's path and the cycles, which no include path can refuse.
@@ -31,6 +33,7 @@ LIBRARIES = {
     "X11": re.compile(r"^X11/"),
     "fontconfig": re.compile(r"^fontconfig/"),
 }
+MAX_LINES = 450
 INCLUDE = re.compile(r'^\s*#\s*include\s*([<"])([^>"]+)[>"]')
 
 
@@ -110,11 +113,14 @@ def main():
         rel = os.path.relpath(path, SRC)
         folder = folder_of(path)
         includes = []
+        number = 0
         for number, line in enumerate(open(path, encoding="utf-8"), 1):
             match = INCLUDE.match(line)
             if match:
                 includes.append((number, match.group(1), match.group(2)))
         files[rel] = (folder, includes)
+        if number > MAX_LINES:
+            problems.append("src/%s: %d lines, more than %d" % (rel, number, MAX_LINES))
     for rel, (folder, includes) in sorted(files.items()):
         if folder not in table:
             problems.append("src/%s: its folder %s is in no rule of %s" % (rel, folder, PAGE))
@@ -145,6 +151,12 @@ def main():
     found = cycle(graph)
     if found:
         problems.append("an include cycle between files: " + " -> ".join(found))
+    for root, _, names in os.walk(os.path.join(SOURCE, "shaders")):
+        for name in sorted(names):
+            path = os.path.join(root, name)
+            count = sum(1 for _ in open(path, encoding="utf-8"))
+            if count > MAX_LINES:
+                problems.append("%s: %d lines, more than %d" % (os.path.relpath(path, SOURCE), count, MAX_LINES))
     for problem in problems:
         print(problem)
     return 1 if problems else 0
