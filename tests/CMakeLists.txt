@@ -99,7 +99,8 @@ set_tests_properties(cli scene_corpus atomic_output PROPERTIES LABELS gl)
 # The viewer's state without a window (app/state, CPU only): its input and commands, undo, the
 # config and recent files, the words on the canvas, drops, toasts, rigs, the file browser, the
 # message table and the controls table (with the docs' key table); then the window under Xvfb.
-add_executable(state_tests unit/test_viewer_state.cpp unit/test_viewer_commands.cpp unit/test_file_actions.cpp
+add_executable(state_tests unit/test_viewer_state.cpp unit/test_viewer_views.cpp unit/test_viewer_files.cpp
+               unit/test_viewer_commands.cpp unit/test_file_actions.cpp
                unit/test_viewer_config.cpp
                unit/test_canvas_words.cpp unit/test_recent_files.cpp unit/test_dropped_files.cpp
                unit/test_toasts.cpp unit/test_undo_history.cpp unit/test_light_rigs.cpp unit/test_file_browser.cpp

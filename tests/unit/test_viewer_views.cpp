@@ -1,0 +1,241 @@
+// The viewer's state's teaching views without a window: the terms (T), solo (Shift+digit), the
+// normals view, the probe's picks and its point, and the comparison's layouts and sides (which egg
+// G, P and F change, side by side and stacked).
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "app/state/viewer_state.hpp"
+#include "core/frame_plan.hpp"
+#include "viewer_state_fixture.hpp"
+
+namespace eggshade {
+namespace {
+
+TEST_F(ViewerStateTest, TCyclesTheTermsThroughAllFour) {
+  EXPECT_EQ(state.view.comparison.terms, kAllTerms);
+  const int expected[] = {kAmbientTerm, kDiffuseTerm, kSpecularTerm, kAllTerms};
+  for (int mask : expected) {
+    start = state.snapshot();
+    state.handle(character('t'), false, false);
+    EXPECT_EQ(state.view.comparison.terms, mask);
+    EXPECT_TRUE(pictureChanged());
+  }
+  EXPECT_STREQ(termsName(kDiffuseTerm), "diffuse");
+  EXPECT_STREQ(termsName(kAllTerms), "all");
+  EXPECT_STREQ(termsName(3), "custom");
+  EXPECT_EQ(state.scene, defaultScene()) << "terms are a view option, not part of the scene";
+  EXPECT_FALSE(state.unsaved());
+}
+
+TEST_F(ViewerStateTest, VTogglesTheNormalsViewWithoutTouchingTheScene) {
+  state.handle(character('v'), false, false);
+  EXPECT_TRUE(state.view.normalsView);
+  state.handle(character('v'), false, false);
+  EXPECT_FALSE(state.view.normalsView);
+  EXPECT_FALSE(state.unsaved());
+}
+
+TEST_F(ViewerStateTest, ShiftDigitSolosALightAndAgainShowsAll) {
+  state.handle(shifted('2'), false, false);
+  EXPECT_EQ(state.view.solo, 1);
+  EXPECT_EQ(state.selectedLight(), 0) << "solo is not selection";
+  const FramePlan drawn = planFrame(state.scene, state.frameOptions(100, 100), 100, 100);
+  ASSERT_EQ(drawn.lighting.lights.size(), 1u) << "the other light is drawn off";
+  EXPECT_EQ(drawn.lighting.lights[0].sceneIndex, 1);
+  // The user's scene is untouched: no unsaved mark, the other light still on.
+  EXPECT_TRUE(state.scene.lights[0].enabled);
+  EXPECT_FALSE(state.unsaved());
+  EXPECT_EQ(state.windowTitle(), "eggshade - default scene");
+  state.handle(shifted('1'), false, false);
+  EXPECT_EQ(state.view.solo, 0) << "another light's solo replaces it";
+  state.handle(shifted('1'), false, false);
+  EXPECT_EQ(state.view.solo, -1);
+  EXPECT_EQ(planFrame(state.scene, state.frameOptions(100, 100), 100, 100),
+            planFrame(state.scene, {}, 100, 100));
+  state.handle(shifted('5'), false, false);  // no fifth light
+  EXPECT_EQ(state.view.solo, -1);
+  state.handle(character('2'), false, false);  // without Shift: selection, as before
+  EXPECT_EQ(state.selectedLight(), 1);
+  EXPECT_EQ(state.view.solo, -1);
+}
+
+TEST_F(ViewerStateTest, SoloFollowsItsLightWhenLightsAreRemoved) {
+  state.addLight();  // three lights
+  state.toggleSolo(2);
+  state.removeLight(0);
+  EXPECT_EQ(state.view.solo, 1) << "the soloed light moved down one place";
+  state.removeLight(1);
+  EXPECT_EQ(state.view.solo, -1) << "its light is gone";
+  state.toggleSolo(0);
+  state.loaded(defaultScene(), "x.json");
+  EXPECT_EQ(state.view.solo, -1) << "a loaded scene starts with all its lights";
+}
+
+TEST_F(ViewerStateTest, CtrlClickAsksForAProbeAndDoesNotOrbit) {
+  const Camera before = state.scene.camera;
+  state.handle(ctrlPress(420, 310), false, false);
+  state.handle(CursorEvent{500, 400}, false, false);
+  state.handle(release(MouseButton::Left, 500, 400), false, false);
+  EXPECT_EQ(state.scene.camera, before);
+  const auto request = state.takeProbeRequest();
+  ASSERT_TRUE(request);
+  EXPECT_EQ(request->x, 420);
+  EXPECT_EQ(request->y, 310);
+  EXPECT_FALSE(state.takeProbeRequest()) << "taken once";
+  // A plain click orbits and probes nothing, unless probe mode is on.
+  state.handle(press(MouseButton::Left, 420, 310), false, false);
+  state.handle(release(MouseButton::Left, 420, 310), false, false);
+  EXPECT_FALSE(state.takeProbeRequest());
+  state.view.probeMode = true;
+  state.handle(press(MouseButton::Left, 430, 320), false, false);
+  state.handle(release(MouseButton::Left, 430, 320), false, false);
+  EXPECT_TRUE(state.takeProbeRequest());
+}
+
+TEST_F(ViewerStateTest, AProbeClickOnThePanelIsThePanels) {
+  state.handle(ctrlPress(100, 100), true, false);
+  EXPECT_FALSE(state.takeProbeRequest());
+}
+
+TEST_F(ViewerStateTest, TheProbedPointIsViewStateAndEndsWithTheScene) {
+  state.setProbe({glm::dvec3(1, 2, 3), glm::dvec3(0, 0, 1), 0.25, 0.5});
+  ASSERT_TRUE(state.probe());
+  EXPECT_FALSE(state.unsaved());
+  // Moving the camera or a light keeps the point: the panel re-probes it.
+  dragBy(MouseButton::Left, 50, 0);
+  dragBy(MouseButton::Right, 50, 0);
+  ASSERT_TRUE(state.probe());
+  EXPECT_EQ(state.probe()->position, glm::dvec3(1, 2, 3));
+  state.loaded(defaultScene(), "other.json");
+  EXPECT_FALSE(state.probe());
+  state.setProbe({});
+  state.resetAll();
+  EXPECT_FALSE(state.probe());
+}
+
+TEST(FramebufferPixel, ScalesWindowPointsToHiDpiPixels) {
+  int x = -1, y = -1;
+  ASSERT_TRUE(framebufferPixel(10.6, 20.2, 1000, 700, 1000, 700, x, y));
+  EXPECT_EQ(x, 10);
+  EXPECT_EQ(y, 20);
+  ASSERT_TRUE(framebufferPixel(10.6, 20.2, 1000, 700, 2000, 1400, x, y));  // a 2x screen
+  EXPECT_EQ(x, 21);
+  EXPECT_EQ(y, 40);
+  ASSERT_TRUE(framebufferPixel(999.99, 699.99, 1000, 700, 2000, 1400, x, y));
+  EXPECT_EQ(x, 1999);
+  EXPECT_EQ(y, 1399);
+  EXPECT_FALSE(framebufferPixel(-1, 5, 1000, 700, 1000, 700, x, y));
+  EXPECT_FALSE(framebufferPixel(5, 700, 1000, 700, 1000, 700, x, y));
+  EXPECT_FALSE(framebufferPixel(5, 5, 1000, 700, 0, 0, x, y)) << "minimised";
+}
+
+TEST_F(ViewerStateTest, TheProbeUsesTheShadingOfTheHalfUnderIt) {
+  auto shadingAt = [&](int x) {
+    return planFrame(state.scene, state.frameOptions(2000, 10), 2000, 10).regionAt(x, 5)->look.shading;
+  };
+  state.scene.shading = Shading::Flat;
+  EXPECT_EQ(shadingAt(10), Shading::Flat);
+  state.view.comparison.layout = Layout::Wipe;
+  state.view.split = 0.25;
+  EXPECT_EQ(shadingAt(499), Shading::Gouraud);
+  EXPECT_EQ(shadingAt(500), Shading::Phong);
+  state.view.split = 0.0;  // never an empty half
+  EXPECT_EQ(shadingAt(0), Shading::Gouraud);
+  EXPECT_EQ(shadingAt(1), Shading::Phong);
+}
+
+TEST_F(ViewerStateTest, CAndDSwitchTheLayoutsAndBack) {
+  state.handle(character('c'), false, false);
+  EXPECT_EQ(state.view.comparison.layout, Layout::Side);
+  state.handle(character('d'), false, false);
+  EXPECT_EQ(state.view.comparison.layout, Layout::Difference);
+  state.handle(character('d'), false, false);
+  EXPECT_EQ(state.view.comparison.layout, Layout::Side) << "D again: back to the layout before it";
+  state.handle(character('c'), false, false);
+  EXPECT_EQ(state.view.comparison.layout, Layout::Single);
+  EXPECT_FALSE(state.unsaved()) << "layouts are view options";
+}
+
+TEST_F(ViewerStateTest, InAComparisonGPFSetTheSideUnderThePointer) {
+  state.setSceneArea(400, 0, 600, 700);  // beside a panel: halves 400-700 and 700-1000
+  state.view.comparison.layout = Layout::Side;
+  state.handle(CursorEvent{500, 300}, false, false);  // over the left egg
+  state.handle(character('f'), false, false);
+  EXPECT_EQ(state.view.comparison.left, SideShading::Flat);
+  EXPECT_EQ(state.view.comparison.right, SideShading::Phong);
+  EXPECT_EQ(state.scene.shading, Shading::Phong) << "the scene's own shading is not changed unseen";
+  EXPECT_FALSE(state.unsaved());
+  state.handle(CursorEvent{900, 300}, false, false);  // over the right egg
+  state.handle(character('g'), false, false);
+  EXPECT_EQ(state.view.comparison.left, SideShading::Flat);
+  EXPECT_EQ(state.view.comparison.right, SideShading::Gouraud);
+  state.handle(CursorEvent{100, 300}, false, false);  // over the panel: both sides
+  state.handle(character('p'), false, false);
+  EXPECT_EQ(state.view.comparison.left, SideShading::Phong);
+  EXPECT_EQ(state.view.comparison.right, SideShading::Phong);
+  // In a wipe the divider decides.
+  state.view.comparison.layout = Layout::Wipe;
+  state.view.split = 0.25;  // at x = 550
+  state.handle(CursorEvent{560, 300}, false, false);
+  state.handle(character('g'), false, false);
+  EXPECT_EQ(state.view.comparison.left, SideShading::Phong);
+  EXPECT_EQ(state.view.comparison.right, SideShading::Gouraud);
+}
+
+// A tall window: side by side stacks the halves (core/frame_plan.cpp), and the egg under the
+// pointer is the upper or the lower one, whatever the pointer's x.
+TEST_F(ViewerStateTest, InATallWindowGPFSetTheEggUnderThePointerAboveOrBelow) {
+  state.setWindowSize(760, 1040);
+  state.setFramebufferSize(1520, 2080);   // a 2x screen
+  state.setSceneArea(384, 0, 376, 1040);  // beside the panel
+  state.view.comparison.layout = Layout::Side;
+  const FramePlan plan = planFrame(state.scene, state.frameOptions(1520, 2080), 1520, 2080);
+  ASSERT_EQ(plan.regions.size(), 2u);
+  ASSERT_EQ(plan.regions[1].viewport, (PixelRect{768, 1040, 752, 1040})) << "the halves one above the other";
+  state.handle(CursorEvent{450, 800}, false, false);  // the lower egg, left of the area's middle
+  state.handle(character('f'), false, false);
+  EXPECT_EQ(state.view.comparison.left, SideShading::Gouraud);
+  EXPECT_EQ(state.view.comparison.right, SideShading::Flat);
+  state.handle(CursorEvent{700, 200}, false, false);  // the upper egg, right of the middle
+  state.handle(character('p'), false, false);
+  EXPECT_EQ(state.view.comparison.left, SideShading::Phong);
+  EXPECT_EQ(state.view.comparison.right, SideShading::Flat);
+  state.handle(CursorEvent{100, 500}, false, false);  // over the panel: both
+  state.handle(character('g'), false, false);
+  EXPECT_EQ(state.view.comparison.left, SideShading::Gouraud);
+  EXPECT_EQ(state.view.comparison.right, SideShading::Gouraud);
+  // The difference view is one picture of both sides.
+  state.view.comparison.layout = Layout::Difference;
+  state.handle(CursorEvent{450, 800}, false, false);
+  state.handle(character('f'), false, false);
+  EXPECT_EQ(state.view.comparison.left, SideShading::Flat);
+  EXPECT_EQ(state.view.comparison.right, SideShading::Flat);
+}
+
+TEST_F(ViewerStateTest, TheSceneAreaGoesToTheFrameInFramebufferPixels) {
+  state.setSceneArea(376, 0, 624, 700);
+  const FrameOptions o = state.frameOptions(2000, 1400);  // a 2x screen
+  EXPECT_EQ(o.sceneArea, (PixelRect{752, 0, 1248, 1400}));
+  EXPECT_DOUBLE_EQ(state.dividerX(), 376 + 0.5 * 624);
+}
+
+TEST_F(ViewerStateTest, ASmallWindowFoldsThePanelToABarThatHOpens) {
+  EXPECT_EQ(state.panelMode(), ViewerState::PanelMode::Whole);
+  state.setWindowSize(640, 480);
+  EXPECT_EQ(state.panelMode(), ViewerState::PanelMode::Bar);
+  state.handle(character('h'), false, false);
+  EXPECT_EQ(state.panelMode(), ViewerState::PanelMode::Whole) << "H opens the bar";
+  state.handle(character('h'), false, false);
+  EXPECT_EQ(state.panelMode(), ViewerState::PanelMode::Hidden);
+  state.handle(character('h'), false, false);
+  EXPECT_EQ(state.panelMode(), ViewerState::PanelMode::Whole) << "opened stays open while small";
+  state.setWindowSize(1000, 700);
+  state.setWindowSize(640, 480);
+  EXPECT_EQ(state.panelMode(), ViewerState::PanelMode::Bar) << "folded again the next time";
+  state.expandPanel();  // a click on the bar
+  EXPECT_EQ(state.panelMode(), ViewerState::PanelMode::Whole);
+}
+
+}  // namespace
+}  // namespace eggshade
