@@ -63,17 +63,26 @@ class WebPage {
 
   // One display frame: what `eggshade view`'s loop does after its wait, when its wait would be over.
   bool frame() {
-    if (auto name = browser::takeOpenedFile()) open(*name);
+    // A chosen or dropped file is a request the panel carries out in its next frame (as a drop
+    // on the desktop's window, which is an input event there): that frame is due at once, and
+    // two more after it, as after input, for Dear ImGui to lay out what the open changed in the
+    // panel (its Scene section's line; the panel's scrolling follows a frame later).
+    if (const std::optional<std::string> opened = browser::takeOpenedFile()) {
+      open(*opened);
+      framesAfterOpen_ = 3;
+    }
+    const bool opening = framesAfterOpen_ > 0;
     const double now = emscripten_get_now();
     const ViewerSession::Wait wait = session_.nextWait();
     const bool timed = framesToTime_ > 0;
     const bool due =
-        timed || wait.kind == ViewerSession::Wait::Kind::None || session_.hasEvents() ||
+        timed || opening || wait.kind == ViewerSession::Wait::Kind::None || session_.hasEvents() ||
         (wait.kind == ViewerSession::Wait::Kind::Timeout && now - lastStep_ >= 1000 * wait.seconds);
     if (!due) return true;
     lastStep_ = now;
     const long drawnBefore = session_.framesDrawn();
-    session_.step(timed);
+    session_.step(timed || opening);
+    if (opening) --framesAfterOpen_;
     if (timed && session_.framesDrawn() > drawnBefore) {
       // As `eggshade bench`, a frame's time includes its completion. WebGL's glFinish returns
       // before the GPU process has drawn; reading a pixel of the canvas back waits for it.
@@ -171,6 +180,7 @@ class WebPage {
   bool ready_ = false;
   double lastStep_ = 0;
   int framesToTime_ = 0;
+  int framesAfterOpen_ = 0;  // frames still drawn for a file just chosen or dropped
   std::vector<double> frameMs_;
 };
 
