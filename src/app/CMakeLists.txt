@@ -4,7 +4,7 @@
 #   cli       the command line's words and numbers (CLI11), the probe's JSON
 #   panel     Dear ImGui: the panel's sections and widgets, what is drawn over the scene
 #   loop      the window's viewer: GL, GLFW and ImGui together, one frame at a time
-#   commands  the subcommands main.cpp runs: render, bench, probe, mesh (EGL), view (the loop)
+#   commands  the subcommands main.cpp runs: render, bench, probe (EGL), mesh, scene, view (the loop)
 #   web       the browser page's glue (Emscripten only)
 # The page's build (cmake/Web.cmake) adds this folder too: the same rooms, the same lists.
 add_subdirectory(state)

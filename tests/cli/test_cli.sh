@@ -248,8 +248,11 @@ for side in "60 100 gouraud" "250 100 phong"; do
   python3 -c 'import json,sys; d=json.loads(sys.argv[1]); assert d["hit"] is True and d["shading"]==sys.argv[2], d' "$out" "$3" \
     && pass || fail "probe on the side-by-side image at $1 $2: want $3, got $out"
 done
-expect_exit "view --lesson 7" 2 "$EGGSHADE" view --lesson 7
-expect_one_error_line "view --lesson 7" 'integer 1-6'
+# The lessons' count as the program says it (src/app/state/lessons.cpp's table), never written here.
+lessons=$("$EGGSHADE" view --help | sed -n 's/.*--lesson K .*(1-\([0-9]*\)).*/\1/p')
+[[ $lessons =~ ^[0-9]+$ ]] && pass || fail "view --help states no lesson range"
+expect_exit "view --lesson $((lessons + 1))" 2 "$EGGSHADE" view --lesson $((lessons + 1))
+expect_one_error_line "view --lesson $((lessons + 1))" "integer 1-$lessons"
 expect_exit "view --lang de" 2 "$EGGSHADE" view --lang de
 expect_one_error_line "view --lang de" 'lang'
 
@@ -476,7 +479,7 @@ expect_exit "--diff-gain 10" 0 "$EGGSHADE" render --layout diff --diff-gain 10 -
 [[ $(compare -metric AE "$work/gain-octal.png" "$work/gain-decimal.png" null: 2>&1) == 0 ]] && pass || fail "--diff-gain 010 is not gain 10"
 rm -f "$work/gain-octal.png" "$work/gain-decimal.png"
 expect_exit "view --lesson 0x1" 2 "$EGGSHADE" view --lesson 0x1
-expect_one_error_line "view --lesson 0x1" '--lesson: must be an integer 1-6 \(got 0x1\)'
+expect_one_error_line "view --lesson 0x1" "--lesson: must be an integer 1-$lessons \\(got 0x1\\)"
 for option in --width --height --subdivisions --samples --scene --shading --specular --terms --shaders --output \
               --layout --left --right --diff-gain; do
   expect_exit "render $option ''" 2 "$EGGSHADE" render -o "$work/x.png" "$option" ''

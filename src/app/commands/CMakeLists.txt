@@ -1,6 +1,6 @@
 # eggshade_app_commands: the subcommands main.cpp runs, each returning the exit status: render,
-# bench, probe and mesh in a headless EGL context, view through the loop (or, in a build without
-# the viewer, a message saying what is missing).
+# bench and probe in a headless EGL context, mesh and scene without GL, view through the loop (or,
+# in a build without the viewer, a message saying what is missing).
 add_library(eggshade_app_commands STATIC commands.cpp)
 eggshade_publish_headers(eggshade_app_commands app/commands)
 target_link_libraries(eggshade_app_commands PUBLIC eggshade_app_cli
