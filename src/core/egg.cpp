@@ -60,6 +60,49 @@ glm::dvec3 eggNormal(double u, double v) {
   return glm::normalize(outwardDirection(rowTerms(u), std::cos(kPi * v), std::sin(kPi * v)));
 }
 
+namespace {
+
+// The u ∈ [0, 1/2] of the ring at height y (clamped to the egg's, −shift to shift). y + shift =
+// 160·q² with q = u(1−u) ∈ [0, 1/4], and u is the root in [0, 1/2] of u² − u + q = 0:
+// u = (1 − √(1 − 4q))/2, written as 2q/(1 + √d) with d = 1 − 4q = (shift − y)/(2·shift)/(1 + 4q)
+// (as 16q² = (y + shift)/(2·shift)), so that neither pole loses digits to a difference of
+// near-equal numbers. shaders/egg.glsl computes the same, in float.
+double lowerU(double y) {
+  y = std::clamp(y, -kEggCentreShift, kEggCentreShift);
+  const double q = std::sqrt((y + kEggCentreShift) / 160.0);
+  const double d = (kEggCentreShift - y) / (2 * kEggCentreShift) / (1.0 + 4.0 * q);
+  return 2.0 * q / (1.0 + std::sqrt(d));
+}
+
+}  // namespace
+
+double eggRingRadius(double y) { return std::abs(radius(lowerU(y))); }
+
+void eggParameters(const glm::dvec3& point, double& u, double& v) {
+  const double lower = lowerU(point.y);
+  // On the axis (a pole: any v is the same point, with the normal ±y), v = 0, as egg.glsl says,
+  // whose atan(0, 0) is undefined (and atan2 of −0 would be π here).
+  if (point.x == 0 && point.z == 0) {
+    u = 1.0 - lower, v = 0;
+    return;
+  }
+  // x = r cos πv, z = r sin πv with v ∈ [0, 1): r > 0 (u > 1/2) covers z >= 0, r < 0 covers z <= 0.
+  if (point.z > 0 || (point.z == 0 && point.x > 0)) {
+    u = 1.0 - lower;
+    v = std::atan2(point.z, point.x) / kPi;
+  } else {
+    u = lower;
+    v = std::atan2(-point.z, -point.x) / kPi;
+  }
+  v = std::clamp(v, 0.0, 1.0);
+}
+
+glm::dvec3 eggNormalAt(const glm::dvec3& point) {
+  double u = 0, v = 0;
+  eggParameters(point, u, v);
+  return eggNormal(u, v);
+}
+
 std::vector<glm::dvec3> eggSurfaceSamples(int grid) {
   std::vector<glm::dvec3> points;
   points.reserve(static_cast<std::size_t>(grid + 1) * grid);

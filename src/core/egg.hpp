@@ -29,6 +29,17 @@ glm::dvec3 eggReportCrossProduct(double u, double v);
 // The unit outward normal. Exact (0,-1,0) at u = 0 and 1 and (0,1,0) at u = 1/2.
 glm::dvec3 eggNormal(double u, double v);
 
+// The (u, v) of the surface point at the height of `point` and at its angle about the axis
+// (y): for a point on the surface its own parameters, the inverse of eggPosition on both halves
+// and across the seam (u < 1/2 lies at z <= 0, u > 1/2 at z >= 0). A point of a mesh triangle
+// (inside the surface) gets the surface's point beside it; on the axis, v = 0.
+void eggParameters(const glm::dvec3& point, double& u, double& v);
+// eggNormal at eggParameters(point): the `analytic` shading's normal at a point of the mesh
+// (docs/conventions.md "The analytic normal"). Its GLSL twin is shaders/egg.glsl's eggNormalAt.
+glm::dvec3 eggNormalAt(const glm::dvec3& point);
+// The distance from the axis of the surface's ring at height y (0 beyond the poles' heights).
+double eggRingRadius(double y);
+
 // Points of the analytic egg on a (grid+1)×grid lattice of (u, v): for the egg's extent seen from
 // a light or a camera (nearest and farthest points, its outline on screen) to a fraction of a unit.
 std::vector<glm::dvec3> eggSurfaceSamples(int grid);

@@ -5,44 +5,20 @@
 #include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
-#include <glm/gtc/constants.hpp>
 
 #include "core/egg.hpp"
 
 namespace eggshade {
 namespace {
 
-constexpr double kPi = glm::pi<double>();
-
-// The u ∈ [0, 1/2] whose height is h: y = 160·(u(1−u))², so u(1−u) = sqrt(h/160).
-double lowerU(double h) {
-  const double q = std::sqrt(std::clamp(h, 0.0, kEggHeight) / 160.0);  // u(1−u) ∈ [0, 1/4]
-  return 0.5 * (1.0 - std::sqrt(std::max(0.0, 1.0 - 4.0 * q)));
-}
-
 // Distance from the axis minus the profile radius at the point's height (negative inside).
 double insideMeasure(const glm::dvec3& p) {
   const double h = p.y + kEggCentreShift;
   if (h < 0.0 || h > kEggHeight) return 1.0;
-  const double u = lowerU(h);
-  const double profile = std::abs(eggPosition(u, 0.0).x);
-  return std::hypot(p.x, p.z) - profile;
+  return std::hypot(p.x, p.z) - eggRingRadius(p.y);
 }
 
 }  // namespace
-
-void eggParameters(const glm::dvec3& p, double& u, double& v) {
-  // x = r cos πv, z = r sin πv with v ∈ [0,1]: r > 0 (u > 1/2) covers z ≥ 0, r < 0 covers z ≤ 0.
-  const double ul = lowerU(p.y + kEggCentreShift);
-  if (p.z > 0 || (p.z == 0 && p.x >= 0)) {
-    u = 1.0 - ul;
-    v = std::atan2(p.z, p.x) / kPi;
-  } else {
-    u = ul;
-    v = std::atan2(-p.z, -p.x) / kPi;
-  }
-  v = std::clamp(v, 0.0, 1.0);
-}
 
 std::optional<SurfaceHit> intersectEgg(const Ray& ray) {
   // Clip the ray to the egg's bounding sphere.

@@ -18,7 +18,4 @@ struct SurfaceHit {
 // The first intersection of the ray with the egg, to about 1e-9 in t.
 std::optional<SurfaceHit> intersectEgg(const Ray& ray);
 
-// The (u, v) of a point on the surface (the inverse of eggPosition, both halves and the seam).
-void eggParameters(const glm::dvec3& surfacePoint, double& u, double& v);
-
 }  // namespace eggshade

@@ -3,7 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <glm/geometric.hpp>
+#include <random>
 #include <tuple>
 #include <vector>
 
@@ -92,6 +94,55 @@ TEST(EggSurface, SeamJoinsVOneToVZeroAtMirroredU) {
     EXPECT_LT(glm::length(eggPosition(u, 1.0) - eggPosition(1 - u, 0.0)), 1e-12);
     EXPECT_LT(glm::length(eggNormal(u, 1.0) - eggNormal(1 - u, 0.0)), 1e-12);
   }
+}
+
+// The analytic shading's (u, v) at a point (eggParameters) inverts eggPosition: at random (u, v),
+// half of them within 1e-9 to 1e-2 of a pole or on the seam, the point's parameters give the
+// same point and normal back.
+TEST(EggSurface, ParametersOfAPointInvertThePositionEverywhere) {
+  std::mt19937 rng(24);
+  std::uniform_real_distribution<double> unit(0, 1), exponent(-9, -2);
+  double worstPosition = 0, worstNormal = 0;
+  for (int k = 0; k < 10000; ++k) {
+    double u = unit(rng), v = unit(rng);
+    if (k % 2) {
+      const double pole = 0.5 * static_cast<int>(unit(rng) * 3), offset = std::pow(10.0, exponent(rng));
+      u = pole == 0 ? offset : pole == 1 ? 1 - offset : pole + (unit(rng) < 0.5 ? -offset : offset);
+    }
+    if (k % 7 == 0) v = k % 14 == 0 ? 0.0 : 1.0;
+    const glm::dvec3 p = eggPosition(u, v);
+    double uu = 0, vv = 0;
+    eggParameters(p, uu, vv);
+    ASSERT_TRUE(uu >= 0 && uu <= 1 && vv >= 0 && vv <= 1) << u << ", " << v;
+    worstPosition = std::max(worstPosition, glm::length(eggPosition(uu, vv) - p));
+    worstNormal = std::max(worstNormal, glm::length(eggNormalAt(p) - eggNormal(u, v)));
+  }
+  // Near a pole u comes from a height 160u² above it, and eggPosition's own height has an error
+  // of about 4e-14 near u = 1 (its Horner form sums terms of 160 to (1-u)²): u is known to about
+  // 1.5e-8 there, the ring's radius (45u) to 7e-7 and the normal (tilted by about 7u) to 1.1e-7
+  // (measured 5.2e-7 and 8.2e-8); away from the poles both to 1e-12.
+  std::printf("largest position error %.2g, normal error %.2g\n", worstPosition, worstNormal);
+  EXPECT_LT(worstPosition, 1e-6);
+  EXPECT_LT(worstNormal, 2e-7);
+}
+
+TEST(EggSurface, TheNormalAtAPointIsExactAtThePolesAndContinuousAcrossTheSeam) {
+  EXPECT_EQ(eggNormalAt({0, -5, 0}), glm::dvec3(0, -1, 0));
+  EXPECT_EQ(eggNormalAt({-0.0, -5, 0}), glm::dvec3(0, -1, 0));
+  EXPECT_EQ(eggNormalAt({0, 5, 0}), glm::dvec3(0, 1, 0));
+  // The seam's plane z = 0: a point just either side of it has nearly the same normal, whichever
+  // half and v its parameters have; inside the surface (a mesh triangle's points) too.
+  for (double u : {0.05, 0.2, 0.45, 0.55, 0.8, 0.95})
+    for (double scale : {1.0, 0.95}) {
+      const glm::dvec3 p = eggPosition(u, 0.0) * glm::dvec3(scale, 1, 1);
+      const glm::dvec3 above = eggNormalAt(p + glm::dvec3(0, 0, 1e-9)),
+                       below = eggNormalAt(p - glm::dvec3(0, 0, 1e-9));
+      EXPECT_LT(glm::length(above - below), 1e-8) << u;
+      EXPECT_LT(glm::length(eggNormalAt(p) - eggNormal(u, 0.0)), 1e-12) << u;
+    }
+  // A point inside the surface gets the normal of the surface at its height and angle.
+  const glm::dvec3 surface = eggPosition(0.3, 0.4);
+  EXPECT_LT(glm::length(eggNormalAt(surface * glm::dvec3(0.9, 1, 0.9)) - eggNormal(0.3, 0.4)), 1e-12);
 }
 
 class EggMeshTest : public ::testing::TestWithParam<int> {};
