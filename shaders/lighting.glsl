@@ -1,6 +1,6 @@
-// The lighting equation (docs/conventions.md), written once for the Gouraud, Phong and Flat
-// programs. Its twin in C++ is src/core/lighting.cpp; both read the same inputs (LightingInputs),
-// and tests/gl/test_glsl_lighting.cpp keeps them in step.
+// The lighting equation (docs/conventions.md), written once for the Gouraud, Phong, Flat and
+// Analytic programs. Its twin in C++ is src/core/lighting.cpp; both read the same inputs
+// (LightingInputs), and tests/gl/test_glsl_lighting.cpp keeps them in step.
 
 // The light count, the specular model, the terms drawn and the sRGB encoding are compile-time
 // constants (#defines that src/gl/lighting_variant.cpp puts after #version), and so are the size

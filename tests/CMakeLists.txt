@@ -42,6 +42,7 @@ target_compile_definitions(eggshade_test_support PRIVATE
 add_executable(image_tests
   gl/test_comparison.cpp
   gl/test_fixed_function_parity.cpp
+  gl/test_glsl_egg.cpp
   gl/test_glsl_lighting.cpp
   gl/test_lessons.cpp
   gl/test_phong_accuracy.cpp

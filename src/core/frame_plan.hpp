@@ -18,15 +18,15 @@
 namespace eggshade {
 
 // What the egg's pixels show: the lit colour, or a debug view: the shading normal as a colour,
-// RGB = N·0.5+0.5 (the interpolated normal; the facet's for Flat), or the egg's coverage alone
-// (white on black: which pixels are the egg's, for the difference view's statistics).
+// RGB = N·0.5+0.5 (the interpolated normal; the facet's for Flat, the surface's for Analytic), or the egg's
+// coverage alone (white on black: which pixels are the egg's, for the difference view's statistics).
 enum class SurfaceView { Lit, Normals, Coverage };
 
 // How a frame is laid out (docs/viewer.md, comparison; `--layout`).
 enum class Layout { Single, Side, Wipe, Difference };
 // What one side of a comparison shows: a shading of the scene's mesh, or the reference: Phong on
 // a mesh fine enough to be the ground truth (kReferenceSubdivisions).
-enum class SideShading { Gouraud, Phong, Flat, Reference };
+enum class SideShading { Gouraud, Phong, Flat, Analytic, Reference };
 inline constexpr int kReferenceSubdivisions = 1024;
 
 // Names: `key` on the command line and in files, `name` for labels, `label` for the panel.
@@ -58,6 +58,7 @@ inline constexpr SideShadingName kSideShadingNames[] = {
     shadingSide(SideShading::Gouraud, Shading::Gouraud),
     shadingSide(SideShading::Phong, Shading::Phong),
     shadingSide(SideShading::Flat, Shading::Flat),
+    shadingSide(SideShading::Analytic, Shading::Analytic),
     {SideShading::Reference, Shading::Phong, "reference", "Reference", "reference (Phong, N = 1024)"},
 };
 const char* toString(Layout);

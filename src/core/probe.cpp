@@ -66,6 +66,8 @@ std::optional<ProbeResult> probePixel(const FramePlan& plan, EggMeshCache& meshe
   if (r.shading == Shading::Flat) {
     r.normal = glm::normalize(
         glm::cross(glm::dvec3(vb.position - va.position), glm::dvec3(vc.position - va.position)));
+  } else if (r.shading == Shading::Analytic) {
+    r.normal = eggNormalAt(r.position);  // as analytic.frag: from the point, not the vertices
   } else {
     r.normal =
         glm::normalize(w0 * glm::dvec3(va.normal) + w1 * glm::dvec3(vb.normal) + w2 * glm::dvec3(vc.normal));

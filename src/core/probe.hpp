@@ -15,7 +15,8 @@ struct ProbeResult {
   double u = 0, v = 0;               // the analytic parameters of the point (eggParameters)
   glm::dvec3 position{0};            // on the mesh triangle, world space
   glm::dvec3 normal{0};              // the normal the shading uses: interpolated and renormalised
-                                     // (Phong, Gouraud) or the triangle's own (Flat)
+                                     // (Phong, Gouraud), the triangle's own (Flat) or the
+                                     // surface's at the point (Analytic: eggNormalAt)
   glm::dvec3 surfaceNormal{0};       // the analytic normal at (u, v)
   glm::dvec3 eye{0};                 // the camera of the pixel's region
   Shading shading = Shading::Phong;  // of the pixel's region

@@ -8,7 +8,9 @@
 
 namespace eggshade {
 
-enum class Shading { Gouraud, Phong, Flat };
+// Analytic: Phong with the egg's own normal at each fragment's point (eggNormalAt) instead of
+// the interpolated vertex normal.
+enum class Shading { Gouraud, Phong, Flat, Analytic };
 enum class SpecularModel { Blinn, Phong };  // half-vector N·H, or reflection R·V
 
 using Colour = glm::dvec3;  // linear RGB, each 0 to 1e6 (above 1 allowed; rules::kColourComponent)
@@ -99,6 +101,7 @@ inline constexpr ShadingName kShadingNames[] = {
     {Shading::Gouraud, "gouraud", "Gouraud", "Gouraud (per vertex)"},
     {Shading::Phong, "phong", "Phong", "Phong (per fragment)"},
     {Shading::Flat, "flat", "Flat", "Flat (per face)"},
+    {Shading::Analytic, "analytic", "Analytic", "Analytic (exact normal)"},
 };
 struct SpecularModelName {
   SpecularModel model;

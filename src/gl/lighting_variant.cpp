@@ -1,8 +1,9 @@
-// LightingInputs → lighting.glsl's compile-time constants.
+// LightingInputs → lighting.glsl's compile-time constants (and egg.glsl's one).
 #include "gl/lighting_variant.hpp"
 
 #include <cassert>
 
+#include "core/egg.hpp"
 #include "core/scene_rules.hpp"
 
 namespace eggshade {
@@ -10,11 +11,14 @@ namespace eggshade {
 std::string LightingVariant::defines() const {
   assert(lightCount >= 0 && lightCount <= kMaxLights && termMask >= 0 && termMask <= kAllTerms);
   // MAX_LIGHTS sizes the uniform array: the scene's limit, not a number written in the GLSL;
-  // MIN_LIGHTING_DISTANCE is the attenuation's least d, as Attenuation::factor takes it.
+  // MIN_LIGHTING_DISTANCE is the attenuation's least d, as Attenuation::factor takes it;
+  // EGG_CENTRE_SHIFT is how far egg.glsl's surface is moved down (formatNumber writes "5.0": a
+  // float literal, which GLSL ES needs, having no implicit conversions).
   return "#define MAX_LIGHTS " + std::to_string(kMaxLights) + "\n#define MIN_LIGHTING_DISTANCE " +
-         formatNumber(kMinLightingDistance) + "\n#define LIGHT_COUNT " + std::to_string(lightCount) +
-         "\n#define SPECULAR_MODEL " + (phongSpecular ? "1" : "0") + "\n#define TERM_MASK " +
-         std::to_string(termMask) + "\n#define SRGB_OUTPUT " + (srgbOutput ? "1" : "0") + "\n";
+         formatNumber(kMinLightingDistance) + "\n#define EGG_CENTRE_SHIFT " + formatNumber(kEggCentreShift) +
+         "\n#define LIGHT_COUNT " + std::to_string(lightCount) + "\n#define SPECULAR_MODEL " +
+         (phongSpecular ? "1" : "0") + "\n#define TERM_MASK " + std::to_string(termMask) +
+         "\n#define SRGB_OUTPUT " + (srgbOutput ? "1" : "0") + "\n";
 }
 
 std::string LightingVariant::describe() const {

@@ -17,8 +17,8 @@ struct LightingVariant {
   int termMask = kAllTerms;    // TermBits
   bool srgbOutput = false;
 
-  // "#define MAX_LIGHTS 8\n#define MIN_LIGHTING_DISTANCE 0.001\n#define LIGHT_COUNT 2\n..." for the
-  // lines after #version.
+  // "#define MAX_LIGHTS 8\n#define MIN_LIGHTING_DISTANCE 0.001\n#define EGG_CENTRE_SHIFT 5.0\n
+  // #define LIGHT_COUNT 2\n..." for the lines after #version.
   std::string defines() const;
   // "2 lights, Blinn, terms 7, linear output": which combination, for labels and error messages.
   std::string describe() const;

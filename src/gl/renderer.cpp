@@ -25,8 +25,8 @@ namespace eggshade {
 namespace {
 
 const char* fragmentFile(int kind) {
-  static const char* const files[] = {"gouraud.frag", "phong.frag", "flat.frag", "normals.frag",
-                                      "coverage.frag"};
+  static const char* const files[] = {"gouraud.frag",  "phong.frag",   "flat.frag",
+                                      "analytic.frag", "normals.frag", "coverage.frag"};
   return files[kind];
 }
 
@@ -49,14 +49,15 @@ class Renderer::Impl {
   std::string reloadShaders();
   void draw(const FramePlan& plan, EggMeshCache& meshes, const FrameTarget& target);
 
-  // Which program: the three shadings, and the debug views (which do no lighting).
-  enum class Kind { Gouraud, Phong, Flat, Normals, Coverage };
+  // Which program: the four shadings, and the debug views (which do no lighting).
+  enum class Kind { Gouraud, Phong, Flat, Analytic, Normals, Coverage };
+  static bool isLit(Kind kind) { return kind != Kind::Normals && kind != Kind::Coverage; }
   using ProgramKey = std::pair<Kind, LightingVariant>;
   // A program with its uniforms located.
   struct SurfaceProgram {
     explicit SurfaceProgram(Program built);
     Program program;
-    GLint viewProjection, facet;
+    GLint viewProjection, facet, analytic;
     LightingUniforms lighting;
   };
   using ProgramCache = std::map<ProgramKey, SurfaceProgram>;
@@ -112,6 +113,7 @@ Renderer::Impl::SurfaceProgram::SurfaceProgram(Program built)
     : program(std::move(built)),
       viewProjection(program.location("u_viewProjection")),
       facet(program.location("u_facet")),
+      analytic(program.location("u_analytic")),
       lighting(program) {
   program.checkEveryUniformIsSet();
 }
@@ -120,10 +122,11 @@ Renderer::Impl::SurfaceProgram Renderer::Impl::build(const ShaderLibrary& librar
   const auto [kind, variant] = key;
   const int k = static_cast<int>(kind);
   const char* vertex = kind == Kind::Gouraud ? "gouraud.vert" : "phong.vert";
-  // A --shaders directory copied before a debug view existed lacks its file: that view then uses
-  // the embedded copy rather than making the lesson's shaders unusable.
-  const bool lit = kind == Kind::Gouraud || kind == Kind::Phong || kind == Kind::Flat;
-  const bool ownFile = lit || library.has(fragmentFile(k));
+  // A --shaders directory copied before a debug view or the analytic shading existed lacks its
+  // file: that program then uses the embedded copy rather than making the lesson's shaders
+  // unusable (docs/viewer.md "Teaching tools", the shader watch).
+  const bool lit = isLit(kind);
+  const bool ownFile = (lit && kind != Kind::Analytic) || library.has(fragmentFile(k));
   const std::string label =
       std::string(fragmentFile(k)) + " program (" + (lit ? variant.describe() : "no lighting") + ")";
   try {
@@ -140,7 +143,7 @@ Renderer::Impl::SurfaceProgram Renderer::Impl::build(const ShaderLibrary& librar
 
 std::vector<Renderer::Impl::ProgramKey> Renderer::Impl::defaultKeys() {
   std::vector<ProgramKey> keys;
-  for (Kind kind : {Kind::Gouraud, Kind::Phong, Kind::Flat, Kind::Normals})
+  for (Kind kind : {Kind::Gouraud, Kind::Phong, Kind::Flat, Kind::Analytic, Kind::Normals})
     keys.emplace_back(kind, kind == Kind::Normals ? LightingVariant{} : defaultVariant());
   // Coverage is not checked here: it has no file of the lesson's to check.
   return keys;
@@ -204,8 +207,9 @@ void Renderer::Impl::drawEgg(const FramePlan& plan, const ViewRegion& region, co
                     : surface == SurfaceView::Coverage ? Kind::Coverage
                     : look.shading == Shading::Gouraud ? Kind::Gouraud
                     : look.shading == Shading::Phong   ? Kind::Phong
-                                                       : Kind::Flat;
-  const bool lit = kind == Kind::Gouraud || kind == Kind::Phong || kind == Kind::Flat;
+                    : look.shading == Shading::Flat    ? Kind::Flat
+                                                       : Kind::Analytic;
+  const bool lit = isLit(kind);
   // A comparison side may have its own specular model (docs/viewer.md "The comparison").
   LightingInputs lighting = plan.lighting;
   lighting.specularModel = look.specular;
@@ -213,7 +217,10 @@ void Renderer::Impl::drawEgg(const FramePlan& plan, const ViewRegion& region, co
   p.program.use();
   const ViewProjection& vp = region.camera;
   setUniform(p.viewProjection, glm::mat4(vp.projection * vp.view));
-  if (kind == Kind::Normals) setUniform(p.facet, look.shading == Shading::Flat ? 1 : 0);
+  if (kind == Kind::Normals) {
+    setUniform(p.facet, look.shading == Shading::Flat ? 1 : 0);
+    setUniform(p.analytic, look.shading == Shading::Analytic ? 1 : 0);
+  }
   if (lit) p.lighting.set(lighting, vp.eye);
   buffers.draw(trianglesPerFlush_);
 }

@@ -238,7 +238,7 @@ expect_exit "render --layout diff --diff-gain 32" 0 "$EGGSHADE" render "${cmp_op
 expect_exit "--layout bogus" 2 "$EGGSHADE" render --layout split -o "$work/x.png"
 expect_one_error_line "--layout bogus" 'layout'
 expect_exit "--left bogus" 2 "$EGGSHADE" render --left toon -o "$work/x.png"
-expect_one_error_line "--left bogus" 'left'
+expect_one_error_line "--left bogus" 'left: must be one of gouraud, phong, flat, analytic, reference, optionally'
 expect_exit "--diff-gain 33" 2 "$EGGSHADE" render --diff-gain 33 -o "$work/x.png"
 expect_one_error_line "--diff-gain 33" 'integer 1-32'
 expect_exit "--diff-gain 0" 2 "$EGGSHADE" render --diff-gain 0 -o "$work/x.png"
@@ -358,7 +358,8 @@ expect_exit "--subdivisions 4096" 2 "$EGGSHADE" mesh --subdivisions 4096 -o "$wo
 expect_exit "--samples 3" 2 "$EGGSHADE" render --samples 3 -o "$work/x.png"
 expect_exit "--samples 64" 2 "$EGGSHADE" render --samples 64 -o "$work/x.png"
 expect_exit "--shading toon" 2 "$EGGSHADE" render --shading toon -o "$work/x.png"
-expect_one_error_line "--shading toon" 'shading'
+expect_one_error_line "--shading toon" 'shading: toon not in \{gouraud,phong,flat,analytic\}'
+expect_exit "--shading analytic" 0 "$EGGSHADE" render --width 64 --height 48 --shading analytic --samples 1 -o "$work/analytic.png"
 expect_exit "--specular cook" 2 "$EGGSHADE" render --specular cook -o "$work/x.png"
 expect_exit "render without --output" 2 "$EGGSHADE" render
 expect_one_error_line "render without --output" 'output'

@@ -2,8 +2,13 @@
 // Mesa's fixed-function Gouraud at N = 1024, where triangles are smaller than a pixel so that
 // per-vertex lighting is per-pixel lighting of the true surface — and against Gouraud at the same
 // N. Then the report's own argument: a highlight in the middle of coarse triangles, which
-// Gouraud loses and Phong keeps.
+// Gouraud loses and Phong keeps. Last the analytic shading (Phong with the egg's exact normal at
+// each fragment's point) on a coarse mesh against the comparison's reference (Phong at N = 1024)
+// and against Phong on the same mesh: it removes one of Phong's two errors there, the
+// interpolated normals', so over the egg's interior (both meshes' silhouettes eroded by two
+// pixels) it must be closer to the reference than Phong, mean of the largest channel difference.
 #include <algorithm>
+#include <cstdio>
 
 #include "support/gl_test.hpp"
 
@@ -109,6 +114,64 @@ TEST_F(PhongAccuracy, CoarseMeshHighlightIsLostByGouraudAndKeptByPhong) {
   EXPECT_GE(truthPeak, 250) << "the scene should have a saturated highlight";
   EXPECT_GE(phongPeak, truthPeak - 8) << writeFailureImages("highlight_phong", phong, truth);
   EXPECT_LE(gouraudPeak, truthPeak - 60) << writeFailureImages("highlight_gouraud", gouraud, truth);
+}
+
+// `scene` drawn as the comparison side `side` draws it (its shading, mesh and specular model).
+Scene asSide(Scene scene, SideShading side) {
+  const EggLook look = lookOf(side, scene);
+  scene.shading = look.shading;
+  scene.subdivisions = look.subdivisions;
+  scene.specularModel = look.specular;
+  return scene;
+}
+
+class AnalyticAccuracy : public GlTest {
+ protected:
+  struct Errors {
+    ImageDifference analytic, phong;
+  };
+  Errors measure(const std::string& name, Scene scene, int n) {
+    scene.subdivisions = n;
+    const Scene reference = asSide(scene, SideShading::Reference);
+    const Scene analytic = asSide(scene, SideShading::Analytic), phong = asSide(scene, SideShading::Phong);
+    const Image truth = render(reference, kWidth, kHeight);
+    const Image mask =
+        intersect(coverage(analytic, kWidth, kHeight, 2), coverage(reference, kWidth, kHeight, 2));
+    const Image a = render(analytic, kWidth, kHeight), p = render(phong, kWidth, kHeight);
+    const Errors e{compareImages(a, truth, 16, &mask), compareImages(p, truth, 16, &mask)};
+    std::printf(
+        "[%s N=%d] against the reference over %zu pixels: analytic mean %.3f max %d over16 %.3f%% | "
+        "Phong mean %.3f max %d over16 %.3f%%\n",
+        name.c_str(), n, e.analytic.comparedPixels, e.analytic.meanDifference, e.analytic.maxDifference,
+        100 * e.analytic.shareOver, e.phong.meanDifference, e.phong.maxDifference, 100 * e.phong.shareOver);
+    EXPECT_GT(e.analytic.comparedPixels, 10000u) << "the egg's interior should fill much of the image";
+    if (!(e.analytic.meanDifference < e.phong.meanDifference))
+      ADD_FAILURE() << name << " N=" << n
+                    << ": the analytic normal is not closer to the reference than Phong; "
+                    << writeFailureImages(name + "_analytic", a, truth) << "; "
+                    << writeFailureImages(name + "_phong", p, truth);
+    return e;
+  }
+};
+
+TEST_F(AnalyticAccuracy, CloserToTheReferenceThanPhongOnACoarseMesh) {
+  measure("analytic_default", defaultScene(), 8);
+  measure("analytic_shiny", shinyScene(), 8);
+  measure("analytic_default", defaultScene(), 16);
+}
+
+// Where the exact normal cannot help: the reference's own mesh is fine enough that the analytic
+// normal and the interpolated one are the same to within a step.
+TEST_F(AnalyticAccuracy, EqualsPhongOnTheReferenceMesh) {
+  Scene scene = defaultScene();
+  scene.subdivisions = kReferenceSubdivisions;
+  const Scene analytic = asSide(scene, SideShading::Analytic), phong = asSide(scene, SideShading::Phong);
+  const Image mask = coverage(analytic, kWidth, kHeight, 2);
+  const ImageDifference d =
+      compareImages(render(analytic, kWidth, kHeight), render(phong, kWidth, kHeight), 1, &mask);
+  std::printf("[N=%d] analytic against Phong: mean %.3f max %d\n", kReferenceSubdivisions, d.meanDifference,
+              d.maxDifference);
+  EXPECT_LE(d.maxDifference, 1);
 }
 
 }  // namespace

@@ -49,8 +49,8 @@ TEST_F(ProbeAndTerms, PhongPixelsAreReproducedByTheProbeWithinOneStep) {
   }
 }
 
-TEST_F(ProbeAndTerms, GouraudAndFlatPixelsAreExplainedToo) {
-  for (Shading shading : {Shading::Gouraud, Shading::Flat}) {
+TEST_F(ProbeAndTerms, GouraudFlatAndAnalyticPixelsAreExplainedToo) {
+  for (Shading shading : {Shading::Gouraud, Shading::Flat, Shading::Analytic}) {
     Scene scene = defaultScene();
     scene.subdivisions = 12;
     scene.shading = shading;
@@ -82,6 +82,14 @@ TEST_F(ProbeAndTerms, ProbeNormalApproachesTheAnalyticNormal) {
     EXPECT_LT(glm::length(probe->normal - probe->surfaceNormal), 1e-3) << x << "," << y;
     EXPECT_LT(glm::length(probe->position - eggPosition(probe->u, probe->v)), 1e-3);
   }
+  // The analytic shading's normal is the surface's at the point, on any mesh.
+  scene.subdivisions = 8;
+  scene.shading = Shading::Analytic;
+  const FramePlan coarse = planFrame(scene, {}, kWidth, kHeight);
+  const auto probe = probePixel(coarse, meshes(), 160, 120);
+  ASSERT_TRUE(probe.has_value());
+  EXPECT_EQ(probe->normal, probe->surfaceNormal);
+  EXPECT_EQ(probe->normal, eggNormalAt(probe->position));
   EXPECT_FALSE(probePixel(plan, meshes(), 2, 2).has_value());
 }
 
@@ -93,7 +101,7 @@ TEST_F(ProbeAndTerms, AmbientPlusDiffusePlusSpecularEqualsAll) {
     l.specular = {0.3, 0.3, 0.3};
   }
   scene.globalAmbient = {0.1, 0.1, 0.1};
-  for (Shading shading : {Shading::Gouraud, Shading::Phong, Shading::Flat}) {
+  for (Shading shading : {Shading::Gouraud, Shading::Phong, Shading::Flat, Shading::Analytic}) {
     scene.shading = shading;
     const Image all = render(scene, kWidth, kHeight, kAllTerms);
     const Image a = render(scene, kWidth, kHeight, kAmbientTerm);

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <fstream>
+#include <iterator>
 #include <random>
 
 #include "gl/gl.hpp"
@@ -51,7 +52,9 @@ TEST_F(Soak, ThousandsOfChangingFramesLeakNothing) {
   long residentAfterWarmUp = 0;
   int objectsAfterWarmUp = 0;
   for (int frame = 0; frame < kFrames; ++frame) {
-    scene.shading = static_cast<Shading>(frame % 3);
+    // Each shading for kMaxLights frames in turn, so that with the light counts and specular
+    // models below every combination this loop makes is drawn within its first 32 frames.
+    scene.shading = kShadingNames[(frame / kMaxLights) % std::size(kShadingNames)].shading;
     scene.specularModel = frame % 2 ? SpecularModel::Phong : SpecularModel::Blinn;
     scene.subdivisions = 4 + 2 * static_cast<int>(unit(rng) * 126);  // 4…254: a new mesh nearly every frame
     scene.material.shininess = 128 * unit(rng);

@@ -1,4 +1,5 @@
-// One GL_POINTS draw into an RGBA32F framebuffer, one pixel per sample.
+// One GL_POINTS draw into an RGBA32F framebuffer, one pixel per sample: the lighting equation's
+// and the egg's GLSL.
 #include "glsl_lighting.hpp"
 
 #include <cassert>
@@ -38,6 +39,37 @@ GlslLightingEvaluator::GlslLightingEvaluator(const ShaderLibrary& library) : lib
 std::vector<glm::vec3> GlslLightingEvaluator::evaluate(const LightingInputs& inputs,
                                                        const std::vector<SurfaceSample>& samples,
                                                        const glm::dvec3& eye) {
+  LightingVariant variant = lightingVariant(inputs);
+  variant.srgbOutput = false;  // lightingUnclamped is before the output encoding
+  auto found = programs_.find(variant);
+  if (found == programs_.end())
+    found = programs_
+                .emplace(variant, Program(library_, "glsl_lighting.vert", "glsl_lighting.frag",
+                                          "GLSL lighting harness program", variant.defines()))
+                .first;
+  Program& program = found->second;
+  program.use();
+  const LightingUniforms lighting(program);
+  lighting.set(inputs, eye);
+  return drawSamplePoints(program, samples);
+}
+
+GlslEggEvaluator::GlslEggEvaluator()
+    : program_(ShaderLibrary::embeddedWith({{"glsl_egg.vert", readHarnessShader("glsl_egg.vert")},
+                                            {"glsl_lighting.frag", readHarnessShader("glsl_lighting.frag")}}),
+               "glsl_egg.vert", "glsl_lighting.frag", "GLSL egg harness program",
+               LightingVariant{}.defines()) {}
+
+std::vector<glm::vec3> GlslEggEvaluator::evaluate(EggFunction function,
+                                                  const std::vector<glm::vec3>& inputs) {
+  std::vector<SurfaceSample> samples(inputs.size());
+  for (std::size_t k = 0; k < inputs.size(); ++k) samples[k].position = inputs[k];
+  program_.use();
+  setUniform(program_.location("u_function"), static_cast<int>(function));
+  return drawSamplePoints(program_, samples);
+}
+
+std::vector<glm::vec3> drawSamplePoints(Program& program, const std::vector<SurfaceSample>& samples) {
   assert(!samples.empty());
   const int width = 256, height = static_cast<int>((samples.size() + width - 1) / width);
   Texture colour = makeTexture();
@@ -45,11 +77,11 @@ std::vector<glm::vec3> GlslLightingEvaluator::evaluate(const LightingInputs& inp
   glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, width, height, 0, GL_RGBA, GL_FLOAT, nullptr);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
   glBindTexture(GL_TEXTURE_2D, 0);
-  labelObject(GL_TEXTURE, colour.get(), "GLSL lighting results");
+  labelObject(GL_TEXTURE, colour.get(), "GLSL harness results");
   Framebuffer framebuffer = makeFramebuffer();
   glBindFramebuffer(GL_FRAMEBUFFER, framebuffer.get());
   glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, colour.get(), 0);
-  labelObject(GL_FRAMEBUFFER, framebuffer.get(), "GLSL lighting harness");
+  labelObject(GL_FRAMEBUFFER, framebuffer.get(), "GLSL harness target");
 
   Buffer vertices = makeBuffer();
   VertexArray vertexArray = makeVertexArray();
@@ -57,8 +89,8 @@ std::vector<glm::vec3> GlslLightingEvaluator::evaluate(const LightingInputs& inp
   glBindBuffer(GL_ARRAY_BUFFER, vertices.get());
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(samples.size() * sizeof(SurfaceSample)),
                samples.data(), GL_STREAM_DRAW);
-  labelObject(GL_BUFFER, vertices.get(), "GLSL lighting samples");
-  labelObject(GL_VERTEX_ARRAY, vertexArray.get(), "GLSL lighting vertex array");
+  labelObject(GL_BUFFER, vertices.get(), "GLSL harness samples");
+  labelObject(GL_VERTEX_ARRAY, vertexArray.get(), "GLSL harness vertex array");
   glEnableVertexAttribArray(0);
   glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(SurfaceSample), nullptr);
   glEnableVertexAttribArray(1);
@@ -72,23 +104,10 @@ std::vector<glm::vec3> GlslLightingEvaluator::evaluate(const LightingInputs& inp
   glDisable(GL_BLEND);
   glClearColor(0, 0, 0, 0);
   glClear(GL_COLOR_BUFFER_BIT);
-  LightingVariant variant = lightingVariant(inputs);
-  variant.srgbOutput = false;  // lightingUnclamped is before the output encoding
-  auto found = programs_.find(variant);
-  if (found == programs_.end())
-    found = programs_
-                .emplace(variant, Program(library_, "glsl_lighting.vert", "glsl_lighting.frag",
-                                          "GLSL lighting harness program", variant.defines()))
-                .first;
-  Program& program = found->second;
   program.use();
-  const LightingUniforms lighting(program);
-  const GLint targetWidth = program.location("u_targetWidth"),
-              targetHeight = program.location("u_targetHeight");
+  setUniform(program.location("u_targetWidth"), width);
+  setUniform(program.location("u_targetHeight"), height);
   program.checkEveryUniformIsSet();
-  lighting.set(inputs, eye);
-  setUniform(targetWidth, width);
-  setUniform(targetHeight, height);
   glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(samples.size()));
   glUseProgram(0);
   glBindVertexArray(0);

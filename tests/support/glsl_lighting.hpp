@@ -1,5 +1,6 @@
-// A test harness for the GLSL twin of the lighting equation: runs shaders/lighting.glsl on the
-// GPU at chosen points and reads the unclamped result back, without rasterising the egg.
+// A test harness for the GLSL twins of the C++: runs shaders/lighting.glsl (the lighting
+// equation) or shaders/egg.glsl (the egg's analytic normal) on the GPU at chosen inputs and reads
+// the float results back, without rasterising the egg.
 #pragma once
 
 #include <glm/vec3.hpp>
@@ -31,5 +32,28 @@ class GlslLightingEvaluator {
   ShaderLibrary library_;
   std::map<LightingVariant, Program> programs_;
 };
+
+// Which function of egg.glsl GlslEggEvaluator runs on each input (the numbers of
+// tests/support/shaders/glsl_egg.vert's u_function).
+enum class EggFunction {
+  Normal = 0,      // eggNormal(input.xy as (u, v))
+  NormalAt = 1,    // eggNormalAt(input as a point)
+  Parameters = 2,  // eggParameters(input as a point), as (u, v, 0)
+};
+
+class GlslEggEvaluator {
+ public:
+  // The embedded egg.glsl, the harness's glsl_egg.vert and glsl_lighting.frag.
+  GlslEggEvaluator();
+  std::vector<glm::vec3> evaluate(EggFunction function, const std::vector<glm::vec3>& inputs);
+
+ private:
+  Program program_;
+};
+
+// Draws one point per sample (attributes 0 and 1: position and normal) with `program`, whose
+// vertex stage puts point k at pixel (k mod u_targetWidth, k / u_targetWidth) of a float target
+// (it sets those two uniforms; the program's others are set already), and reads the results back.
+std::vector<glm::vec3> drawSamplePoints(Program& program, const std::vector<SurfaceSample>& samples);
 
 }  // namespace eggshade::testing

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <glm/gtc/constants.hpp>
 #include <glm/matrix.hpp>
+#include <iterator>
 
 #include "core/egg.hpp"
 #include "core/frame_plan.hpp"
@@ -151,6 +152,7 @@ TEST(FramePlan, LayoutAndSideNamesRoundTrip) {
     EXPECT_FALSE(lookOf(side, defaultScene()).reference);
   }
   EXPECT_EQ(sideOf(Shading::Flat), SideShading::Flat);
+  EXPECT_EQ(sideOf(Shading::Analytic), SideShading::Analytic);
   EXPECT_EQ(lookOf(SideShading::Reference, defaultScene()).shading, Shading::Phong);
 }
 
@@ -161,6 +163,8 @@ TEST(FramePlan, ComparisonSidesNameAShadingAndOptionallyASpecularModel) {
   EXPECT_EQ(side, ComparisonSide(SideShading::Phong, SpecularModel::Blinn));
   ASSERT_TRUE(parseComparisonSide("reference/phong", side));
   EXPECT_EQ(side, ComparisonSide(SideShading::Reference, SpecularModel::Phong));
+  ASSERT_TRUE(parseComparisonSide("analytic/phong", side));
+  EXPECT_EQ(side, ComparisonSide(SideShading::Analytic, SpecularModel::Phong));
   ASSERT_TRUE(parseComparisonSide("gouraud", side));
   EXPECT_EQ(side, ComparisonSide(SideShading::Gouraud));
   for (const char* bad : {"phong/", "phong/gouraud", "/blinn", "blinn", "phong/blinn/phong", "Phong"})
@@ -170,7 +174,7 @@ TEST(FramePlan, ComparisonSidesNameAShadingAndOptionallyASpecularModel) {
     ASSERT_TRUE(parseComparisonSide(key, side)) << key;
     EXPECT_EQ(toString(side), key);
   }
-  EXPECT_EQ(comparisonSideKeys().size(), 12u);
+  EXPECT_EQ(comparisonSideKeys().size(), 3 * std::size(kSideShadingNames));  // alone, /blinn, /phong
   // Without its own model a side is lit with the scene's; with one, with that.
   Scene scene = defaultScene();
   scene.specularModel = SpecularModel::Phong;

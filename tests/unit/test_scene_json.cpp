@@ -94,6 +94,17 @@ TEST(SceneJson, RoundTripIsExact) {
   EXPECT_EQ(parseScene(sceneToJson(none), "none.json"), none);
 }
 
+TEST(SceneJson, EveryShadingIsReadAndWrittenByItsKey) {
+  for (const ShadingName& n : kShadingNames) {
+    Scene s = defaultScene();
+    s.shading = n.shading;
+    const std::string text = sceneToJson(s);
+    EXPECT_NE(text.find(std::string("\"shading\": \"") + n.key + "\""), std::string::npos) << text;
+    EXPECT_EQ(parseScene(text, "round.json"), s) << n.key;
+  }
+  EXPECT_EQ(parseScene(R"({"shading": "analytic"})", "a.json").shading, Shading::Analytic);
+}
+
 TEST(SceneJson, SaveAndLoadAFile) {
   const std::string path = testing::TempDir() + "/eggshade_save_test.json";
   Scene s = defaultScene();
@@ -136,7 +147,7 @@ TEST_P(BadScene, IsRejectedWithFieldAndAllowedRange) {
 INSTANTIATE_TEST_SUITE_P(
     Cases, BadScene,
     ::testing::Values(
-        BadCase{R"({"shading": "toon"})", "shading", "\"gouraud\", \"phong\", \"flat\""},
+        BadCase{R"({"shading": "toon"})", "shading", "\"gouraud\", \"phong\", \"flat\", \"analytic\""},
         BadCase{R"({"shading": 1})", "shading", "\"gouraud\""},
         BadCase{R"({"specular": "cook"})", "specular", "\"blinn\", \"phong\""},
         BadCase{R"({"srgb": 1})", "srgb", "true or false"},

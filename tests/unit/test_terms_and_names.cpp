@@ -39,7 +39,7 @@ TEST(Names, ShadingsAndSpecularModelsRoundTrip) {
   }
   Shading s = Shading::Phong;
   EXPECT_FALSE(parseShading("Phong", s)) << "keys are lower case";
-  EXPECT_EQ(shadingsAllowed(), "one of \"gouraud\", \"phong\", \"flat\"");
+  EXPECT_EQ(shadingsAllowed(), "one of \"gouraud\", \"phong\", \"flat\", \"analytic\"");
   EXPECT_EQ(specularModelsAllowed(), "one of \"blinn\", \"phong\"");
 }
 
