@@ -156,6 +156,8 @@ TEST_F(ViewerStateTest, ShortcutsChangeShadingAndToggles) {
   EXPECT_TRUE(pictureChanged());
   state.handle(character('f'), false, false);
   EXPECT_EQ(state.scene.shading, Shading::Flat);
+  state.handle(character('a'), false, false);
+  EXPECT_EQ(state.scene.shading, Shading::Analytic);
   state.handle(character('p'), false, false);
   EXPECT_EQ(state.scene.shading, Shading::Phong);
   for (char c : {'c', 'w', 'n', 'l', 'h'}) state.handle(character(c), false, false);

@@ -157,7 +157,7 @@ TEST_F(ViewerStateTest, CAndDSwitchTheLayoutsAndBack) {
   EXPECT_FALSE(state.unsaved()) << "layouts are view options";
 }
 
-TEST_F(ViewerStateTest, InAComparisonGPFSetTheSideUnderThePointer) {
+TEST_F(ViewerStateTest, InAComparisonGPFASetTheSideUnderThePointer) {
   state.setSceneArea(400, 0, 600, 700);  // beside a panel: halves 400-700 and 700-1000
   state.view.comparison.layout = Layout::Side;
   state.handle(CursorEvent{500, 300}, false, false);  // over the left egg
@@ -170,6 +170,9 @@ TEST_F(ViewerStateTest, InAComparisonGPFSetTheSideUnderThePointer) {
   state.handle(character('g'), false, false);
   EXPECT_EQ(state.view.comparison.left, SideShading::Flat);
   EXPECT_EQ(state.view.comparison.right, SideShading::Gouraud);
+  state.handle(character('a'), false, false);  // still over the right egg
+  EXPECT_EQ(state.view.comparison.left, SideShading::Flat);
+  EXPECT_EQ(state.view.comparison.right, SideShading::Analytic);
   state.handle(CursorEvent{100, 300}, false, false);  // over the panel: both sides
   state.handle(character('p'), false, false);
   EXPECT_EQ(state.view.comparison.left, SideShading::Phong);

@@ -405,7 +405,7 @@ def wait_stats(s, what, done, timeout=10):
 def case_keys(s):
     s.expect_ready('?panel=0&layout=single&width=640&height=400&subdivisions=12')
     shots = {'phong': s.browser.screenshot(s.path('keys-start.png'), 640, 400)}
-    for key, shading in [('g', 'gouraud'), ('f', 'flat'), ('p', 'phong')]:
+    for key, shading in [('g', 'gouraud'), ('f', 'flat'), ('a', 'analytic'), ('p', 'phong')]:
         drawn = s.browser.stats()['drawn']
         s.browser.press(key)
         deadline = time.time() + 10
@@ -416,7 +416,9 @@ def case_keys(s):
         reference = s.render('keys-%s-render.png' % shading, '--width', '640', '--height', '400',
                              '--subdivisions', '12', '--shading', shading)
         s.expect_match(reference, shot, 'key %s' % key.upper(), shading)
-        if shading != 'phong':
+        # Analytic is Phong with the exact normal: at N = 12 it differs from Phong only a little
+        # (what the analytic shading is for), so only its match with `render` is asked.
+        if shading not in ('phong', 'analytic'):
             changed = s.compare(shots['phong'], shot, 'key %s against the start' % key.upper(), threshold=16,
                                 diff=s.path('keys-%s-vs-start-diff.png' % shading))
             print('key %s: %.1f %% of the interior changed by more than 16 from the start (Phong)'

@@ -133,20 +133,25 @@ void ViewerPanel::build(ViewerState& state, const PanelStats& stats, const Probe
 void ViewerPanel::shadingSection(ViewerState& state) {
   Scene& s = state.scene;
   int shading = static_cast<int>(s.shading);
-  // In a comparison the sides have their own shadings (Comparison section), and G, P, F set
+  // In a comparison the sides have their own shadings (Comparison section), and G, P, F, A set
   // those: the scene's own is shown greyed, so nothing changes it unseen.
   ImGui::BeginDisabled(state.comparing());
   for (const ShadingName& n : kShadingNames) {
-    if (n.shading != kShadingNames[0].shading) ImGui::SameLine();
+    // Four in a row do not fit a narrow panel in Polish: the next one wraps when it would not fit.
+    if (n.shading != kShadingNames[0].shading)
+      sameLineIfFits(ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x +
+                     ImGui::CalcTextSize(tr(n.name)).x);
     ImGui::RadioButton(tr(n.name), &shading, int(n.shading));
   }
   ImGui::EndDisabled();
-  const std::string g = keysOf(Action::Gouraud), p = keysOf(Action::Phong), f = keysOf(Action::Flat);
-  helpText(formatted(tr("%s / %s / %s. Gouraud: the equation at the vertices, colours interpolated. Phong: "
-                        "normals interpolated, the equation per pixel. Flat: one normal per triangle. In a "
-                        "comparison %s, %s and %s set the side under the pointer (both sides when it is over "
-                        "neither)."),
-                     g.c_str(), p.c_str(), f.c_str(), g.c_str(), p.c_str(), f.c_str()));
+  const std::string g = keysOf(Action::Gouraud), p = keysOf(Action::Phong), f = keysOf(Action::Flat),
+                    a = keysOf(Action::Analytic);
+  helpText(formatted(tr("%s / %s / %s / %s. Gouraud: the equation at the vertices, colours interpolated. "
+                        "Phong: normals interpolated, the equation per pixel. Flat: one normal per triangle. "
+                        "Analytic: Phong with the egg's exact normal at each pixel, so what is left of the "
+                        "error is the flat facets'. In a comparison %s, %s, %s and %s set the side under the "
+                        "pointer (both sides when it is over neither)."),
+                     g.c_str(), p.c_str(), f.c_str(), a.c_str(), g.c_str(), p.c_str(), f.c_str(), a.c_str()));
   s.shading = static_cast<Shading>(shading);
 
   int specular = static_cast<int>(s.specularModel);

@@ -63,9 +63,11 @@ const std::vector<Translation>& polishPanelWords() {
       {"Gouraud", "Gouraud"},
       {"Phong", "Phong"},
       {"Flat", "Płaskie"},
+      {"Analytic", "Analityczne"},
       {"Gouraud (per vertex)", "Gouraud (w wierzchołkach)"},
       {"Phong (per fragment)", "Phong (na piksel)"},
       {"Flat (per face)", "Płaskie (na ścianę)"},
+      {"Analytic (exact normal)", "Analityczne (dokładna normalna)"},
       {"Blinn (half vector N.H)", "Blinn (wektor połówkowy N.H)"},
       {"Phong (reflection R.V)", "Phong (odbicie R.V)"},
       {"specular", "zwierciadlana"},
@@ -77,12 +79,14 @@ const std::vector<Translation>& polishPanelWords() {
       {"animate lights", "animuj światła"},
       {"background", "tło"},
       {"global ambient", "globalne otoczenie"},
-      {"%s / %s / %s. Gouraud: the equation at the vertices, colours interpolated. Phong: normals "
-       "interpolated, the equation per pixel. Flat: one normal per triangle. In a comparison %s, %s "
-       "and %s set the side under the pointer (both sides when it is over neither).",
-       "%s / %s / %s. Gouraud: równanie w wierzchołkach, kolory interpolowane. Phong: normalne "
-       "interpolowane, równanie w każdym pikselu. Płaskie: jedna normalna na trójkąt. W porównaniu "
-       "%s, %s i %s ustawiają stronę pod kursorem (obie, gdy kursor nie jest nad żadną)."},
+      {"%s / %s / %s / %s. Gouraud: the equation at the vertices, colours interpolated. Phong: normals "
+       "interpolated, the equation per pixel. Flat: one normal per triangle. Analytic: Phong with the egg's "
+       "exact normal at each pixel, so what is left of the error is the flat facets'. In a comparison %s, "
+       "%s, %s and %s set the side under the pointer (both sides when it is over neither).",
+       "%s / %s / %s / %s. Gouraud: równanie w wierzchołkach, kolory interpolowane. Phong: normalne "
+       "interpolowane, równanie w każdym pikselu. Płaskie: jedna normalna na trójkąt. Analityczne: Phong "
+       "z dokładną normalną jajka w każdym pikselu, więc z błędu zostają tylko płaskie ścianki. W "
+       "porównaniu %s, %s, %s i %s ustawiają stronę pod kursorem (obie, gdy kursor nie jest nad żadną)."},
       {"Which part of the equation is drawn, summed over the lights, in every shading mode: ambient "
        "(with emission and the global ambient), diffuse or specular. The three add up to all. A view "
        "option: not saved in the scene.",

@@ -60,6 +60,8 @@ const std::vector<Translation>& polishControlWords() {
        "cieniowanie Phonga (w porównaniu: strona pod kursorem)"},
       {"Flat shading (comparing: the side under the pointer)",
        "cieniowanie płaskie (w porównaniu: strona pod kursorem)"},
+      {"Analytic shading, the exact normal (comparing: the side under the pointer)",
+       "cieniowanie analityczne, dokładna normalna (w porównaniu: strona pod kursorem)"},
       {"terms: all -> ambient -> diffuse -> specular",
        "składowe: wszystkie → otoczenia → rozproszona → zwierciadlana"},
       {"side by side: two eggs, two shadings (again: one egg)",

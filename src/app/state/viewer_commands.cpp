@@ -114,6 +114,7 @@ void ViewerState::run(Action action, int light) {
     case Action::Gouraud: setShading(Shading::Gouraud); break;
     case Action::Phong: setShading(Shading::Phong); break;
     case Action::Flat: setShading(Shading::Flat); break;
+    case Action::Analytic: setShading(Shading::Analytic); break;
     case Action::NextTerms: cycleTerms(); break;
     case Action::SideBySide: toggleLayout(Layout::Side); break;
     case Action::Difference: toggleLayout(Layout::Difference); break;
@@ -143,6 +144,7 @@ std::optional<bool> ViewerState::isOn(Action action) const {
     case Action::Gouraud: return !comparing() && scene.shading == Shading::Gouraud;
     case Action::Phong: return !comparing() && scene.shading == Shading::Phong;
     case Action::Flat: return !comparing() && scene.shading == Shading::Flat;
+    case Action::Analytic: return !comparing() && scene.shading == Shading::Analytic;
     case Action::SideBySide: return view.comparison.layout == Layout::Side;
     case Action::Difference: return view.comparison.layout == Layout::Difference;
     case Action::Wireframe: return view.wireframe;
