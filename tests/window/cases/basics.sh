@@ -40,7 +40,7 @@ case_opens() {
 case_shading_keys() {
   # A coarse mesh, as in the lab: Gouraud's highlights then differ clearly from Phong's.
   start_viewer --layout single --subdivisions 16
-  local phong=$STABLE gouraud back flat
+  local phong=$STABLE gouraud back flat analytic
   key g
   gouraud=$(wait_changed "$phong" 0.003) || fail "G did not change the egg"
   # The shading mode is the view: saved with the scene, no unsaved mark (docs/viewer.md "What counts as unsaved").
@@ -50,6 +50,11 @@ case_shading_keys() {
   "$CHECK" same "$phong" "$back" $EGG 0.001 || fail "P did not restore the Phong image"
   key f
   flat=$(wait_changed "$back" 0.01) || fail "F did not change the egg"
+  # A: the exact normal, smooth again: the facets gone, within 16 steps of Phong's image almost
+  # everywhere at N = 16 (image tests: both within 16 of the reference there).
+  key a
+  analytic=$(wait_changed "$flat" 0.01) || fail "A did not change the flat egg"
+  "$CHECK" same "$phong" "$analytic" $EGG 0.002 || fail "A's egg is not smooth like Phong's"
   quit_viewer
 }
 
