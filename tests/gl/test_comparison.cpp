@@ -155,7 +155,7 @@ TEST_F(Comparison, TheReferenceIsConverged) {
   EXPECT_GT(d.comparedPixels, 20000u);
 }
 
-TEST_F(Comparison, ErrorAgainstNShowsPhongConvergingFaster) {
+TEST_F(Comparison, ErrorAgainstNShowsPhongConvergingFasterAndAnalyticBelowIt) {
   ErrorCurve curve;
   curve.start(defaultScene(), kAllTerms, -1);
   OffscreenTarget target(ErrorCurve::kWidth, ErrorCurve::kHeight, ErrorCurve::kSamples);
@@ -167,10 +167,17 @@ TEST_F(Comparison, ErrorAgainstNShowsPhongConvergingFaster) {
   const auto& points = curve.points();
   ASSERT_EQ(points.size(), std::size(ErrorCurve::kSubdivisions));
   for (const auto& p : points) {
-    std::printf("[error] N = %4d: Gouraud mean %6.3f (%.3f over 16), Phong mean %6.3f (%.3f over 16)\n",
-                p.subdivisions, p.gouraud.mean, p.gouraud.shareOver16, p.phong.mean, p.phong.shareOver16);
+    std::printf(
+        "[error] N = %4d: Gouraud mean %6.3f (%.3f over 16), Phong mean %6.3f (%.3f over 16), "
+        "analytic mean %6.3f (%.3f over 16)\n",
+        p.subdivisions, p.gouraud.mean, p.gouraud.shareOver16, p.phong.mean, p.phong.shareOver16,
+        p.analytic.mean, p.analytic.shareOver16);
     if (p.subdivisions >= 8) {
       EXPECT_LT(p.phong.mean, p.gouraud.mean) << "N = " << p.subdivisions;
+    }
+    // The exact normal leaves only the facets' error: below Phong's where there is one to speak of.
+    if (p.subdivisions <= 64) {
+      EXPECT_LT(p.analytic.mean, p.phong.mean) << "N = " << p.subdivisions;
     }
   }
   EXPECT_LT(points.back().phong.mean, 0.5) << "at N = 256 Phong is within half a step of the reference";

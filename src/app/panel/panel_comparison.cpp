@@ -51,8 +51,20 @@ std::string layoutLabel(const LayoutName& n) {
   return tr(n.label);
 }
 
-// The two curves against N on a logarithmic axis, with labelled axes in their units, the scene's
-// own N marked, and a hover readout.
+// A curve of the plot: a shading's error against N, in its colour, named in the legend.
+struct ErrorCurveLine {
+  const char* name;
+  ImU32 colour;
+  DifferenceStats ErrorCurvePoint::*stats;
+};
+constexpr ErrorCurveLine kErrorCurveLines[] = {
+    {"Gouraud", IM_COL32(255, 160, 60, 255), &ErrorCurvePoint::gouraud},
+    {"Phong", IM_COL32(90, 200, 255, 255), &ErrorCurvePoint::phong},
+    {"Analytic", IM_COL32(130, 230, 110, 255), &ErrorCurvePoint::analytic},
+};
+
+// The three curves against N on a logarithmic axis, with labelled axes in their units, the
+// scene's own N marked, and a hover readout.
 void errorPlot(const std::vector<ErrorCurvePoint>& points, float scale, int currentSubdivisions) {
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   const float font = ImGui::GetFontSize();
@@ -66,7 +78,8 @@ void errorPlot(const std::vector<ErrorCurvePoint>& points, float scale, int curr
   draw->AddText(ImVec2(origin.x, origin.y), axisColour, tr("mean error (8-bit steps)"));
   draw->AddRectFilled(ImVec2(left, top), ImVec2(right, bottom), IM_COL32(25, 25, 30, 255));
   double peak = 1;
-  for (const auto& p : points) peak = std::max({peak, p.gouraud.mean, p.phong.mean});
+  for (const auto& p : points)
+    for (const ErrorCurveLine& line : kErrorCurveLines) peak = std::max(peak, (p.*line.stats).mean);
   const int first = kErrorCurveFirst, last = kErrorCurveLast;
   const double lo = std::log2(double(first)), hi = std::log2(double(last));
   auto x = [&](double n) { return float(left + (right - left) * (std::log2(n) - lo) / (hi - lo)); };
@@ -96,36 +109,36 @@ void errorPlot(const std::vector<ErrorCurvePoint>& points, float scale, int curr
   const float nowWidth = ImGui::CalcTextSize(now).x;
   draw->AddText(ImVec2(std::clamp(x(current) + 3 * scale, left, right - nowWidth), bottom - font - 2 * scale),
                 IM_COL32(240, 240, 240, 255), now);
-  const ImU32 gouraudColour = IM_COL32(255, 160, 60, 255), phongColour = IM_COL32(90, 200, 255, 255);
-  for (std::size_t k = 1; k < points.size(); ++k) {
-    draw->AddLine(ImVec2(x(points[k - 1].subdivisions), y(points[k - 1].gouraud.mean)),
-                  ImVec2(x(points[k].subdivisions), y(points[k].gouraud.mean)), gouraudColour, 2 * scale);
-    draw->AddLine(ImVec2(x(points[k - 1].subdivisions), y(points[k - 1].phong.mean)),
-                  ImVec2(x(points[k].subdivisions), y(points[k].phong.mean)), phongColour, 2 * scale);
+  const auto at = [&](const ErrorCurvePoint& p, const ErrorCurveLine& line) {
+    return ImVec2(x(p.subdivisions), y((p.*line.stats).mean));
+  };
+  for (const ErrorCurveLine& line : kErrorCurveLines) {
+    for (std::size_t k = 1; k < points.size(); ++k)
+      draw->AddLine(at(points[k - 1], line), at(points[k], line), line.colour, 2 * scale);
+    for (const auto& p : points) draw->AddCircleFilled(at(p, line), 2.5f * scale, line.colour);
   }
-  for (const auto& p : points) {
-    draw->AddCircleFilled(ImVec2(x(p.subdivisions), y(p.gouraud.mean)), 2.5f * scale, gouraudColour);
-    draw->AddCircleFilled(ImVec2(x(p.subdivisions), y(p.phong.mean)), 2.5f * scale, phongColour);
+  // The legend in the plot's top right corner, the last curve's name rightmost.
+  const float gap = 8 * scale;
+  float legend = right;
+  for (auto line = std::rbegin(kErrorCurveLines); line != std::rend(kErrorCurveLines); ++line) {
+    const char* name = tr(line->name);
+    legend -= ImGui::CalcTextSize(name).x + gap;
+    draw->AddText(ImVec2(legend, top + 2 * scale), line->colour, name);
   }
-  const char* gouraud = tr("Gouraud");
-  const char* phong = tr("Phong");
-  const float phongWidth = ImGui::CalcTextSize(phong).x, gap = 8 * scale;
-  draw->AddText(ImVec2(right - phongWidth - gap - ImGui::CalcTextSize(gouraud).x - gap, top + 2 * scale),
-                gouraudColour, gouraud);
-  draw->AddText(ImVec2(right - phongWidth - gap, top + 2 * scale), phongColour, phong);
   if (ImGui::IsItemHovered() && !points.empty()) {
     const float mx = ImGui::GetIO().MousePos.x;
     const auto nearest = std::min_element(points.begin(), points.end(), [&](const auto& a, const auto& b) {
       return std::abs(x(a.subdivisions) - mx) < std::abs(x(b.subdivisions) - mx);
     });
-    const auto line = [](const char* name, const DifferenceStats& d) {
+    std::string readout = "N = " + std::to_string(nearest->subdivisions);
+    for (const ErrorCurveLine& line : kErrorCurveLines) {
+      const DifferenceStats& d = (*nearest).*line.stats;
       char text[160];
-      std::snprintf(text, sizeof text, tr("%s: mean %.2f, max %s, %.1f %% over 16"), name, d.mean,
+      std::snprintf(text, sizeof text, tr("%s: mean %.2f, max %s, %.1f %% over 16"), tr(line.name), d.mean,
                     trCount(d.max, "%d step", "%d steps").c_str(), 100 * d.shareOver16);
-      return std::string(text);
-    };
-    ImGui::SetTooltip("N = %d\n%s\n%s", nearest->subdivisions, line(tr("Gouraud"), nearest->gouraud).c_str(),
-                      line(tr("Phong"), nearest->phong).c_str());
+      readout += std::string("\n") + text;
+    }
+    ImGui::SetTooltip("%s", readout.c_str());
   }
 }
 
@@ -203,11 +216,11 @@ void ViewerPanel::errorCurveSection(ViewerState& state) {
       errorCurve_.start(state.scene, state.view.comparison.terms, state.view.solo);
       scrollToErrorPlot_ = true;  // what the button starts is shown, not left below the fold
     }
-  helpText(
-      formatted(tr("For this scene: the mean difference of Gouraud and of Phong from the reference (Phong at "
-                   "N = %d), in 8-bit steps, for N = %d to %d. Phong converges much faster. Measured in "
-                   "the background, one image between frames."),
-                kReferenceSubdivisions, kErrorCurveFirst, kErrorCurveLast));
+  helpText(formatted(tr("For this scene: the mean difference of Gouraud, of Phong and of Analytic from the "
+                        "reference (Phong at N = %d), in 8-bit steps, for N = %d to %d. Phong converges much "
+                        "faster; what is left of Analytic's error is the flat facets'. Measured in the "
+                        "background, one image between frames."),
+                     kReferenceSubdivisions, kErrorCurveFirst, kErrorCurveLast));
   if (errorCurve_.running()) ImGui::ProgressBar(float(errorCurve_.progress()), ImVec2(-1, 0));
   if (!errorCurve_.points().empty()) {
     if (!errorCurve_.measured(state.scene, state.view.comparison.terms, state.view.solo))

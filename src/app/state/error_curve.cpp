@@ -1,4 +1,4 @@
-// One image per step: the reference, then Gouraud and Phong at each N, compared as the
+// One image per step: the reference, then Gouraud, Phong and analytic at each N, compared as the
 // difference view compares.
 #include "app/state/error_curve.hpp"
 
@@ -46,15 +46,17 @@ void ErrorCurve::step(const DrawImage& drawImage) {
     switch ((step_ - 1) % kStepsPerSubdivisions) {
       case 0: gouraud_ = draw(drawImage, Shading::Gouraud, n, SurfaceView::Lit); break;
       case 1: phong_ = draw(drawImage, Shading::Phong, n, SurfaceView::Lit); break;
+      case 2: analytic_ = draw(drawImage, Shading::Analytic, n, SurfaceView::Lit); break;
       default: {
         // The shading's error, not the outline's: only the pixels where both the coarse egg and
         // the reference are (a coarse outline lies inside the true one).
         Image both = draw(drawImage, Shading::Phong, n, SurfaceView::Coverage);
         for (std::size_t i = 0; i < both.rgba.size(); ++i)
           both.rgba[i] = std::min(both.rgba[i], mask_.rgba[i]);
-        Point p{n, {}, {}};
+        Point p{n, {}, {}, {}};
         differenceHeatMap(reference_, gouraud_, both, 1, p.gouraud);
         differenceHeatMap(reference_, phong_, both, 1, p.phong);
+        differenceHeatMap(reference_, analytic_, both, 1, p.analytic);
         points_.push_back(p);
       }
     }

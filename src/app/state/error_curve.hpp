@@ -1,5 +1,5 @@
-// "Error against N" (docs/viewer.md, comparison): for the current scene, Gouraud's and
-// Phong's mean difference from the reference (Phong at N = 1024) for N = 4 to 256, over the
+// "Error against N" (docs/viewer.md, comparison): for the current scene, Gouraud's, Phong's and
+// the analytic shading's mean difference from the reference (Phong at N = 1024) for N = 4 to 256, over the
 // pixels where both eggs are (the shading's error, not the outline's), measured one image at a
 // time between the viewer's frames, so that the window never freezes.
 #pragma once
@@ -39,8 +39,9 @@ class ErrorCurve final : public ErrorMeasurement {
 
  private:
   Image draw(const DrawImage& drawImage, Shading shading, int subdivisions, SurfaceView surface);
-  // Step 0 draws the reference and its outline; each N takes three: Gouraud, Phong, its outline.
-  static constexpr std::size_t kStepsPerSubdivisions = 3;
+  // Step 0 draws the reference and its outline; each N takes four: Gouraud, Phong, analytic, its
+  // outline.
+  static constexpr std::size_t kStepsPerSubdivisions = 4;
   static std::size_t totalSteps();
 
   Scene scene_;
@@ -48,7 +49,7 @@ class ErrorCurve final : public ErrorMeasurement {
   bool running_ = false;
   std::size_t step_ = 0;
   EggMeshCache meshes_;
-  Image reference_, mask_, gouraud_, phong_;
+  Image reference_, mask_, gouraud_, phong_, analytic_;
   std::vector<Point> points_;
 };
 

@@ -18,7 +18,7 @@ inline constexpr int kErrorCurveLast = kErrorCurveSubdivisions[std::size(kErrorC
 
 struct ErrorCurvePoint {
   int subdivisions;
-  DifferenceStats gouraud, phong;  // against the reference
+  DifferenceStats gouraud, phong, analytic;  // against the reference
 };
 
 class ErrorMeasurement {

@@ -189,12 +189,13 @@ const std::vector<Translation>& polishPanelWords() {
        "(kurtyna) albo |lewa - prawa| w każdym pikselu jako mapa cieplna (%s). Odniesienie: Phong na "
        "siatce N = %d, dość gęstej, by być wzorcem: gdy jest po jednej stronie, różnica jest "
        "błędem drugiej strony."},
-      {"For this scene: the mean difference of Gouraud and of Phong from the reference (Phong at "
-       "N = %d), in 8-bit steps, for N = %d to %d. Phong converges much faster. Measured in the "
-       "background, one image between frames.",
-       "Dla tej sceny: średnia różnica Gourauda i Phonga od odniesienia (Phong przy N = %d), w "
-       "krokach 8-bitowych, dla N od %d do %d. Phong zbiega dużo szybciej. Mierzone w tle, jeden "
-       "obraz między klatkami."},
+      {"For this scene: the mean difference of Gouraud, of Phong and of Analytic from the reference "
+       "(Phong at N = %d), in 8-bit steps, for N = %d to %d. Phong converges much faster; what is left "
+       "of Analytic's error is the flat facets'. Measured in the background, one image between frames.",
+       "Dla tej sceny: średnia różnica Gourauda, Phonga i cieniowania analitycznego od odniesienia "
+       "(Phong przy N = %d), w krokach 8-bitowych, dla N od %d do %d. Phong zbiega dużo szybciej; z "
+       "błędu analitycznego zostają tylko płaskie ścianki. Mierzone w tle, jeden obraz między "
+       "klatkami."},
       // The unsaved-changes dialog.
       {"Unsaved changes", "Niezapisane zmiany"},
       {"The default scene", "Domyślna scena"},
