@@ -145,6 +145,26 @@ const Lesson kLessons[] = {
        v.comparison.left = {SideShading::Phong, SpecularModel::Blinn};
        v.comparison.right = {SideShading::Phong, SpecularModel::Phong};
      }},
+    {{"The exact normal: what remains", "Dokładna normalna: co zostaje"},
+     {"On a coarse mesh Phong has two errors: its normals are interpolated between the vertices, and "
+      "its triangles are flat. The analytic shading (A) lights each pixel with the egg's exact normal, "
+      "so it has only the second: beside the reference (Phong at N = 1024) its highlight is in place, "
+      "and what still differs is the facets' points and the polygon of the outline.",
+      "Na rzadkiej siatce Phong ma dwa błędy: normalne są interpolowane między wierzchołkami, a "
+      "trójkąty są płaskie. Cieniowanie analityczne (A) oświetla każdy piksel dokładną normalną "
+      "jajka, więc ma tylko drugi: obok odniesienia (Phong przy N = 1024) jego odblask jest na "
+      "miejscu, a różnią się jeszcze punkty ścianek i wielokąt konturu."},
+     {"Press D for the difference from the reference, then P with the pointer over the analytic egg "
+      "to see how much more Phong misses; raise the subdivisions and watch the rest go.",
+      "D pokazuje różnicę od odniesienia, a P ze wskaźnikiem nad jajkiem analitycznym pokazuje, ile "
+      "więcej traci Phong; zwiększaj podziały i patrz, jak znika reszta."},
+     [](Scene& s, ViewOptions& v) {
+       s.subdivisions = 8;
+       withoutClipping(s);
+       v.comparison.layout = Layout::Side;
+       v.comparison.left = SideShading::Analytic;
+       v.comparison.right = SideShading::Reference;
+     }},
 };
 
 }  // namespace
