@@ -66,7 +66,8 @@ namespace {
 // 160·q² with q = u(1−u) ∈ [0, 1/4], and u is the root in [0, 1/2] of u² − u + q = 0:
 // u = (1 − √(1 − 4q))/2, written as 2q/(1 + √d) with d = 1 − 4q = (shift − y)/(2·shift)/(1 + 4q)
 // (as 16q² = (y + shift)/(2·shift)), so that neither pole loses digits to a difference of
-// near-equal numbers. shaders/egg.glsl computes the same, in float.
+// near-equal numbers. For the inside tests of the ray cast (eggRingRadius); the analytic
+// normal's point is found along the ray from the centre instead (centralU).
 double lowerU(double y) {
   y = std::clamp(y, -kEggCentreShift, kEggCentreShift);
   const double q = std::sqrt((y + kEggCentreShift) / 160.0);
@@ -74,18 +75,32 @@ double lowerU(double y) {
   return 2.0 * q / (1.0 + std::sqrt(d));
 }
 
+// The u ∈ [0, 1/2] of the meridian's point (|r(u)|, y(u) − shift) on the ray from the egg's
+// centre through (ring, y), a point `ring` from the axis: the cross product of the two directions
+// goes from −5·ring at u = 0 to +5·ring at u = 1/2 and changes sign once (the egg is convex about
+// its centre), so halving [0, 1/2] finds it. shaders/egg.glsl halves kEggCentralBisections times,
+// float's precision; here the halving goes on to double's, where the middle is an end.
+double centralU(double ring, double y) {
+  double lo = 0, hi = 0.5;
+  for (double mid = 0.25; mid > lo && mid < hi; mid = 0.5 * (lo + hi)) {
+    const double cross = (height(mid) - kEggCentreShift) * ring + radius(mid) * y;  // −|r| = r here
+    (cross < 0 ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
 }  // namespace
 
 double eggRingRadius(double y) { return std::abs(radius(lowerU(y))); }
 
 void eggParameters(const glm::dvec3& point, double& u, double& v) {
-  const double lower = lowerU(point.y);
   // On the axis (a pole: any v is the same point, with the normal ±y), v = 0, as egg.glsl says,
   // whose atan(0, 0) is undefined (and atan2 of −0 would be π here).
   if (point.x == 0 && point.z == 0) {
-    u = 1.0 - lower, v = 0;
+    u = point.y > 0 ? 0.5 : 1.0, v = 0;
     return;
   }
+  const double lower = centralU(std::hypot(point.x, point.z), point.y);
   // x = r cos πv, z = r sin πv with v ∈ [0, 1): r > 0 (u > 1/2) covers z >= 0, r < 0 covers z <= 0.
   if (point.z > 0 || (point.z == 0 && point.x > 0)) {
     u = 1.0 - lower;

@@ -29,11 +29,14 @@ glm::dvec3 eggReportCrossProduct(double u, double v);
 // The unit outward normal. Exact (0,-1,0) at u = 0 and 1 and (0,1,0) at u = 1/2.
 glm::dvec3 eggNormal(double u, double v);
 
-// The (u, v) of the surface point at the height of `point` and at its angle about the axis
-// (y): for a point on the surface its own parameters, the inverse of eggPosition on both halves
-// and across the seam (u < 1/2 lies at z <= 0, u > 1/2 at z >= 0). A point of a mesh triangle
-// (inside the surface) gets the surface's point beside it; on the axis, v = 0.
+// The (u, v) of the surface point on the ray from the egg's centre (the origin) through `point`:
+// for a point on the surface its own parameters, the inverse of eggPosition on both halves and
+// across the seam (u < 1/2 lies at z <= 0, u > 1/2 at z >= 0). A point of a mesh triangle (inside
+// the surface) gets the surface's point beside it; on the axis, a pole with v = 0. u is found by
+// halving [0, 1/2] to double's precision (docs/conventions.md "The analytic normal").
 void eggParameters(const glm::dvec3& point, double& u, double& v);
+// How often shaders/egg.glsl halves it (EGG_BISECTIONS): to float's precision, u within 3e-8.
+inline constexpr int kEggCentralBisections = 24;
 // eggNormal at eggParameters(point): the `analytic` shading's normal at a point of the mesh
 // (docs/conventions.md "The analytic normal"). Its GLSL twin is shaders/egg.glsl's eggNormalAt.
 glm::dvec3 eggNormalAt(const glm::dvec3& point);

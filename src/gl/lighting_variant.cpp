@@ -13,12 +13,14 @@ std::string LightingVariant::defines() const {
   // MAX_LIGHTS sizes the uniform array: the scene's limit, not a number written in the GLSL;
   // MIN_LIGHTING_DISTANCE is the attenuation's least d, as Attenuation::factor takes it;
   // EGG_CENTRE_SHIFT is how far egg.glsl's surface is moved down (formatNumber writes "5.0": a
-  // float literal, which GLSL ES needs, having no implicit conversions).
+  // float literal, which GLSL ES needs, having no implicit conversions), EGG_BISECTIONS how many
+  // halvings its eggParameters takes, as core's does.
   return "#define MAX_LIGHTS " + std::to_string(kMaxLights) + "\n#define MIN_LIGHTING_DISTANCE " +
          formatNumber(kMinLightingDistance) + "\n#define EGG_CENTRE_SHIFT " + formatNumber(kEggCentreShift) +
-         "\n#define LIGHT_COUNT " + std::to_string(lightCount) + "\n#define SPECULAR_MODEL " +
-         (phongSpecular ? "1" : "0") + "\n#define TERM_MASK " + std::to_string(termMask) +
-         "\n#define SRGB_OUTPUT " + (srgbOutput ? "1" : "0") + "\n";
+         "\n#define EGG_BISECTIONS " + std::to_string(kEggCentralBisections) + "\n#define LIGHT_COUNT " +
+         std::to_string(lightCount) + "\n#define SPECULAR_MODEL " + (phongSpecular ? "1" : "0") +
+         "\n#define TERM_MASK " + std::to_string(termMask) + "\n#define SRGB_OUTPUT " +
+         (srgbOutput ? "1" : "0") + "\n";
 }
 
 std::string LightingVariant::describe() const {

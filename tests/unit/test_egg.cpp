@@ -117,13 +117,11 @@ TEST(EggSurface, ParametersOfAPointInvertThePositionEverywhere) {
     worstPosition = std::max(worstPosition, glm::length(eggPosition(uu, vv) - p));
     worstNormal = std::max(worstNormal, glm::length(eggNormalAt(p) - eggNormal(u, v)));
   }
-  // Near a pole u comes from a height 160u² above it, and eggPosition's own height has an error
-  // of about 4e-14 near u = 1 (its Horner form sums terms of 160 to (1-u)²): u is known to about
-  // 1.5e-8 there, the ring's radius (45u) to 7e-7 and the normal (tilted by about 7u) to 1.1e-7
-  // (measured 5.2e-7 and 8.2e-8); away from the poles both to 1e-12.
+  // The ray from the centre meets the surface at a good angle everywhere (measured 5.7e-14 and
+  // 1.3e-14, the poles included).
   std::printf("largest position error %.2g, normal error %.2g\n", worstPosition, worstNormal);
-  EXPECT_LT(worstPosition, 1e-6);
-  EXPECT_LT(worstNormal, 2e-7);
+  EXPECT_LT(worstPosition, 1e-12);
+  EXPECT_LT(worstNormal, 1e-12);
 }
 
 TEST(EggSurface, TheNormalAtAPointIsExactAtThePolesAndContinuousAcrossTheSeam) {
@@ -134,15 +132,19 @@ TEST(EggSurface, TheNormalAtAPointIsExactAtThePolesAndContinuousAcrossTheSeam) {
   // half and v its parameters have; inside the surface (a mesh triangle's points) too.
   for (double u : {0.05, 0.2, 0.45, 0.55, 0.8, 0.95})
     for (double scale : {1.0, 0.95}) {
-      const glm::dvec3 p = eggPosition(u, 0.0) * glm::dvec3(scale, 1, 1);
+      const glm::dvec3 p = eggPosition(u, 0.0) * scale;  // on the ray from the centre
       const glm::dvec3 above = eggNormalAt(p + glm::dvec3(0, 0, 1e-9)),
                        below = eggNormalAt(p - glm::dvec3(0, 0, 1e-9));
       EXPECT_LT(glm::length(above - below), 1e-8) << u;
       EXPECT_LT(glm::length(eggNormalAt(p) - eggNormal(u, 0.0)), 1e-12) << u;
     }
-  // A point inside the surface gets the normal of the surface at its height and angle.
-  const glm::dvec3 surface = eggPosition(0.3, 0.4);
-  EXPECT_LT(glm::length(eggNormalAt(surface * glm::dvec3(0.9, 1, 0.9)) - eggNormal(0.3, 0.4)), 1e-12);
+  // A point inside the surface gets the normal of the surface where the ray from the centre
+  // through it comes out, near the poles too (where the surface point at its height would not do:
+  // docs/conventions.md "The analytic normal").
+  for (double u : {1e-6, 0.01, 0.3, 0.499, 0.7, 1 - 1e-4}) {
+    const glm::dvec3 surface = eggPosition(u, 0.4);
+    EXPECT_LT(glm::length(eggNormalAt(surface * 0.9) - eggNormal(u, 0.4)), 1e-12) << u;
+  }
 }
 
 class EggMeshTest : public ::testing::TestWithParam<int> {};
