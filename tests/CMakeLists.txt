@@ -19,6 +19,7 @@ add_executable(core_tests
   unit/test_json_text.cpp
   unit/test_light_markers.cpp
   unit/test_lighting.cpp
+  unit/test_lobe.cpp
   unit/test_obj_export.cpp
   unit/test_scene_json.cpp
   unit/test_terms_and_names.cpp

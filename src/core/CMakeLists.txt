@@ -17,6 +17,7 @@ add_library(eggshade_core STATIC
   png.cpp
   light_markers.cpp
   lighting.cpp
+  lobe.cpp
   obj_export.cpp
   probe.cpp
   raycast.cpp

@@ -38,6 +38,12 @@ LightingInputs lightingInputs(const Scene& scene, int terms, int solo) {
   return in;
 }
 
+double specularFactor(const LightContribution& c, double shininess) {
+  if (c.nDotL <= 0) return 0;
+  // GL defines x^0 = 1 even for x = 0 (GLSL's pow leaves it undefined, so the shader special-cases it).
+  return shininess == 0 ? 1.0 : std::pow(c.specularBase, shininess);
+}
+
 LightingBreakdown evaluateLighting(const LightingInputs& in, const glm::dvec3& P, const glm::dvec3& N,
                                    const glm::dvec3& eye) {
   const Material& m = in.material;
@@ -62,12 +68,9 @@ LightingBreakdown evaluateLighting(const LightingInputs& in, const glm::dvec3& P
       c.specularVector = glm::reflect(-c.toLight, N);
       c.specularBase = std::max(glm::dot(c.specularVector, V), 0.0);
     }
-    // GL defines x^0 = 1 even for x = 0 (GLSL's pow leaves it undefined, so the shader special-cases it).
-    const double spec = m.shininess == 0 ? 1.0 : std::pow(c.specularBase, m.shininess);
-    const bool facing = c.nDotL > 0;
     c.ambient = c.attenuation * light.ambient * m.ambient;
     c.diffuse = c.attenuation * std::max(c.nDotL, 0.0) * light.diffuse * m.diffuse;
-    c.specular = facing ? c.attenuation * spec * light.specular * m.specular : Colour(0);
+    c.specular = c.attenuation * specularFactor(c, m.shininess) * light.specular * m.specular;
     ambient += c.ambient;
     diffuse += c.diffuse;
     specular += c.specular;

@@ -54,6 +54,11 @@ struct LightingBreakdown {
   Colour total{0};                        // the sum of the selected terms, before clamping
 };
 
+// The specular factor of a light's contribution, before its colours and attenuation:
+// specularBase^shininess (x^0 = 1 for every x, as GL defines it), and 0 where the light is behind
+// the surface (N·L <= 0). The one definition evaluateLighting and the lobe (core/lobe) use.
+double specularFactor(const LightContribution& contribution, double shininess);
+
 // P: surface point, N: unit normal, eye: camera position, all in world space.
 LightingBreakdown evaluateLighting(const LightingInputs& inputs, const glm::dvec3& P, const glm::dvec3& N,
                                    const glm::dvec3& eye);

@@ -60,6 +60,7 @@ std::optional<ProbeResult> probePixel(const FramePlan& plan, EggMeshCache& meshe
   ProbeResult r;
   r.specular = region->look.specular;
   r.triangle = bestTriangle;
+  r.subdivisions = region->look.subdivisions;
   r.eye = region->camera.eye;
   r.shading = region->look.shading;
   r.position = ray.origin + best->t * ray.direction;

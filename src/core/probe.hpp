@@ -21,6 +21,7 @@ struct ProbeResult {
   Shading shading = Shading::Phong;  // of the pixel's region
   SpecularModel specular = SpecularModel::Blinn;  // the region's (a comparison side's own or the scene's)
   std::size_t triangle = 0;                       // index of the triangle hit
+  int subdivisions = 0;                           // of the mesh it is a triangle of
   LightingBreakdown lighting;  // at position with normal, seen from the camera; its total is
                                // the selected terms before clamping
   Colour shaded{0};            // what the shading mode writes (0–1): per-pixel total for

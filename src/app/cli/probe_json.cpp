@@ -11,10 +11,27 @@ namespace {
 
 nlohmann::ordered_json toJson(const glm::dvec3& v) { return {v.x, v.y, v.z}; }
 
+// The lobe's numbers (docs/command-line.md "The lobe"): degrees, and factors from 0 to 1.
+nlohmann::ordered_json lobeJson(const SpecularLobe& lobe) {
+  nlohmann::ordered_json out;
+  out["light"] = lobe.light;
+  out["incidence_deg"] = lobe.incidence;
+  out["angles_deg"] = lobe.angles;
+  out["phong"] = lobe.phong;
+  out["blinn"] = lobe.blinn;
+  out["diffuse"] = lobe.diffuse;
+  out["view_deg"] = lobe.viewAngle;
+  out["at_view"] = {{"phong", lobe.phongAtView}, {"blinn", lobe.blinnAtView}};
+  nlohmann::ordered_json corners = nlohmann::ordered_json::array();
+  for (const LobeCorner& c : lobe.corners) corners.push_back({{"angle_deg", c.angle}, {"phong", c.phong}, {"blinn", c.blinn}});
+  out["vertex_samples"] = corners;
+  return out;
+}
+
 }  // namespace
 
 std::string probeJson(const FramePlan& plan, int x, int y, const std::optional<ProbeResult>& probe,
-                      const std::array<int, 3>& px) {
+                      const std::array<int, 3>& px, const std::optional<SpecularLobe>& lobe) {
   const nlohmann::ordered_json pixel = {px[0], px[1], px[2]};
   const ViewRegion* region = plan.regionAt(x, y);
   const Shading shading = probe ? probe->shading : region ? region->look.shading : Shading::Phong;
@@ -53,6 +70,7 @@ std::string probeJson(const FramePlan& plan, int x, int y, const std::optional<P
     out["surface_normal"] = toJson(probe->surfaceNormal);
     out["emission"] = toJson(probe->lighting.emission);
     out["global_ambient"] = toJson(probe->lighting.globalAmbient);
+    if (lobe) out["lobe"] = lobeJson(*lobe);
   } else {
     out["pixel"] = pixel;
   }

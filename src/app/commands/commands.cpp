@@ -175,7 +175,8 @@ int runProbe(const Invocation& inv) {
     session.checkGl("probe");
     const std::uint8_t* px = image.pixel(inv.probeX, inv.probeY);
     const auto probe = probePixel(plan, session.meshes(), inv.probeX, inv.probeY);
-    writeStandardOutput(probeJson(plan, inv.probeX, inv.probeY, probe, {px[0], px[1], px[2]}) + "\n");
+    const auto lobe = probe ? probeLobe(*probe, session.meshes(), plan.lighting) : std::nullopt;
+    writeStandardOutput(probeJson(plan, inv.probeX, inv.probeY, probe, {px[0], px[1], px[2]}, lobe) + "\n");
     return 0;
   });
 }

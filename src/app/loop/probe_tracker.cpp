@@ -65,6 +65,20 @@ void ProbeTracker::pick(ViewerState& state, const ProbeRequest& request, const F
   }
 }
 
+namespace {
+
+// The lobe the Probe window plots: of the selected light when it lights the point, else of the
+// light brightest in specular there.
+std::optional<SpecularLobe> lobeOf(const ViewerState& state, const FramePlan& plan, EggMeshCache& meshes,
+                                   const ProbeResult& hit) {
+  for (std::size_t k = 0; k < hit.lighting.lights.size(); ++k)
+    if (hit.lighting.lights[k].index == state.selectedLight() && hit.lighting.lights[k].nDotL > 0)
+      return specularLobe(hit, meshes.get(hit.subdivisions), plan.lighting, k);
+  return probeLobe(hit, meshes, plan.lighting);
+}
+
+}  // namespace
+
 void ProbeTracker::update(const ViewerState& state, const FramePlan& plan, EggMeshCache& meshes,
                           OffscreenTarget& scene) {
   picked_ = false;
@@ -107,6 +121,7 @@ void ProbeTracker::update(const ViewerState& state, const FramePlan& plan, EggMe
     d.pixel = pixelAt(scene, px, py);
     const glm::dvec3 expected = glm::round(hit->shaded * 255.0);
     d.expected = {int(expected.x), int(expected.y), int(expected.z)};
+    d.lobe = lobeOf(state, plan, meshes, *hit);
     break;
   }
   if (!d.visible) {

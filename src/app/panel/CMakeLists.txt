@@ -6,6 +6,7 @@ add_library(eggshade_app_panel STATIC
   panel_dialogs.cpp
   panel_files.cpp
   panel_lights.cpp
+  panel_lobe.cpp
   panel_menu.cpp
   panel_probe.cpp
   panel_scene.cpp

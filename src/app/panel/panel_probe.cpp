@@ -112,6 +112,7 @@ void ViewerPanel::probeDetails(const ProbeDisplay& probe) {
   swatch("##pixel", glm::dvec3(probe.pixel[0], probe.pixel[1], probe.pixel[2]) / 255.0);
   int worst = 0;
   for (int k = 0; k < 3; ++k) worst = std::max(worst, std::abs(probe.pixel[k] - int(perPixel[k])));
+  if (probe.lobe) lobePlots(*probe.lobe, probe.specular);
   if (r.shading == Shading::Gouraud) {
     ImGui::Text(tr("vertices  (%3d, %3d, %3d) interpolated"), probe.expected[0], probe.expected[1],
                 probe.expected[2]);

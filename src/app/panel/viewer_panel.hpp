@@ -109,6 +109,7 @@ class ViewerPanel {
   void probeSection(ViewerState& state, const ProbeDisplay& probe);
   void probeWindow(ViewerState& state, const ProbeDisplay& probe);
   void probeDetails(const ProbeDisplay& probe);
+  void lobePlots(const SpecularLobe& lobe, SpecularModel model);  // panel_lobe.cpp
   void comparisonSection(ViewerState& state, const PanelStats& stats);
   void errorCurveSection(ViewerState& state);
   void lessonsSection(ViewerState& state);

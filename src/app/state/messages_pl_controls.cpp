@@ -1,5 +1,6 @@
 // The interface in Polish, second part: the controls table's rows and menu items
-// (app/state/controls.hpp), the refusals of typed values and the canvas's labels and legend.
+// (app/state/controls.hpp), the refusals of typed values, the canvas's labels and legend, and
+// the Probe window's lobe.
 #include "app/state/messages_pl.hpp"
 
 namespace eggshade {
@@ -124,6 +125,12 @@ const std::vector<Translation>& polishControlWords() {
       {"a malformed percent-escape (a % must be followed by two hex digits)",
        "błędny kod procentowy (po % muszą następować dwie cyfry szesnastkowe)"},
       {"%00 (a NUL byte) cannot be part of a file name", "%00 (bajt NUL) nie może być częścią nazwy pliku"},
+      // The Probe window's lobe (app/panel/panel_lobe.cpp).
+      {"specular lobe of light %d, in the plane of N and L", "płat odbicia światła %d, w płaszczyźnie N i L"},
+      {"V %+.1f deg from the mirror direction", "V %+.1f° od kierunku lustrzanego"},
+      {"o: the triangle's corners, as Gouraud lit them", "o: wierzchołki trójkąta, tak jak oświetlił je Gouraud"},
+      {"Gouraud interpolates what its corners got: a highlight between them is lost",
+       "Gouraud interpoluje to, co dostały wierzchołki: odblask między nimi ginie"},
   };
   return table;
 }

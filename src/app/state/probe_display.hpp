@@ -3,7 +3,9 @@
 #pragma once
 
 #include <array>
+#include <optional>
 
+#include "core/lobe.hpp"
 #include "core/probe.hpp"
 #include "core/scene.hpp"
 #include "core/terms.hpp"
@@ -22,6 +24,9 @@ struct ProbeDisplay {
   int terms = kAllTerms;
   bool normalsView = false;  // the pixel shows the normal as a colour, not the lighting
   bool wipe = false;         // the pixel lies in one part of a wipe
+  // The specular lobe at the point (core/lobe) of the selected light when it is lit, else of the
+  // light brightest in specular there; only while the point is visible (it needs its triangle).
+  std::optional<SpecularLobe> lobe;
 };
 
 }  // namespace eggshade
