@@ -29,8 +29,8 @@ def shown(literal):
     return re.search(r'[A-Za-z]{2,}', text) is not None
 
 
-# tr("..."), trId("..."), withShortcut("...", ...): one literal, on one line.
-TRANSLATED = re.compile(r'\b(?:tr|trId|withShortcut)\("((?:[^"\\]|\\.)*)"\s*[,)]')
+# tr("..."), trId("..."), withShortcut("...", ...), withKey("...", ...): one literal, on one line.
+TRANSLATED = re.compile(r'\b(?:tr|trId|withShortcut|withKey)\("((?:[^"\\]|\\.)*)"\s*[,)]')
 
 
 def polish_keys(root):

@@ -126,9 +126,9 @@ void ViewerPanel::unsavedDialog(ViewerState& state) {
   if (ImGui::Button(withKey("Save", kDialogKeys.save).c_str())) state.answerUnsavedDialog(Answer::Save);
   mark("dialog.save");
   ImGui::SameLine();
-  const char* discard = quitting ? "Quit without saving" : "Open without saving";
-  if (ImGui::Button(withKey(discard, kDialogKeys.discard).c_str()))
-    state.answerUnsavedDialog(Answer::Discard);
+  const std::string discard = quitting ? withKey("Quit without saving", kDialogKeys.discard)
+                                       : withKey("Open without saving", kDialogKeys.discard);
+  if (ImGui::Button(discard.c_str())) state.answerUnsavedDialog(Answer::Discard);
   mark("dialog.discard");
   ImGui::SameLine();
   if (ImGui::Button(withKey("Cancel", kDialogKeys.cancel).c_str())) state.answerUnsavedDialog(Answer::Cancel);
