@@ -21,7 +21,8 @@ LightingInputs oneLight(const LightingInputs& inputs, std::size_t light, Specula
 }
 
 // The specular factor of the one light of `inputs` at P with normal N, seen from `eye`.
-double factorAt(const LightingInputs& inputs, const glm::dvec3& P, const glm::dvec3& N, const glm::dvec3& eye) {
+double factorAt(const LightingInputs& inputs, const glm::dvec3& P, const glm::dvec3& N,
+                const glm::dvec3& eye) {
   const LightingBreakdown b = evaluateLighting(inputs, P, N, eye);
   return specularFactor(b.lights.front(), inputs.material.shininess);
 }
@@ -45,10 +46,10 @@ std::optional<SpecularLobe> specularLobe(const ProbeResult& probe, const EggMesh
   glm::dvec3 across = glm::cross(N, L);
   if (glm::length(across) < 1e-9) across = glm::cross(N, V);
   const glm::dvec3 planeNormal = glm::length(across) < 1e-9 ? anyPerpendicular(N) : glm::normalize(across);
-  // In the plane, perpendicular to R, pointing away from N: a positive angle turns R towards
-  // the horizon (at normal incidence either way is the same).
-  glm::dvec3 away = glm::cross(planeNormal, R);
-  if (glm::dot(away, N) > 0) away = -away;
+  // In the plane, perpendicular to N, on the mirror direction's side: a positive angle turns N
+  // towards R (at normal incidence either way is the same).
+  glm::dvec3 towardsR = glm::cross(planeNormal, N);
+  if (glm::dot(towardsR, R) < 0) towardsR = -towardsR;
   const auto turned = [&](const glm::dvec3& from, const glm::dvec3& side, double degrees) {
     const double a = degrees / kDegrees;
     return from * std::cos(a) + side * std::sin(a);
@@ -59,17 +60,17 @@ std::optional<SpecularLobe> specularLobe(const ProbeResult& probe, const EggMesh
   SpecularLobe lobe;
   lobe.light = inputs.lights[light].sceneIndex;
   lobe.incidence = std::acos(std::clamp(glm::dot(N, L), -1.0, 1.0)) * kDegrees;
-  const glm::dvec3 sideOfN = glm::cross(planeNormal, N);  // N turned in the same plane
   for (int k = 0; k < kLobeSamples; ++k) {
     const double angle = -90.0 + k * kLobeStepDegrees;
-    const glm::dvec3 eye = P + turned(R, away, angle);  // the equation reads the direction only
+    const glm::dvec3 direction = turned(N, towardsR, angle);
+    const glm::dvec3 eye = P + direction;  // the equation reads the direction only
     lobe.angles.push_back(angle);
     lobe.phong.push_back(factorAt(phong, P, N, eye));
     lobe.blinn.push_back(factorAt(blinn, P, N, eye));
-    lobe.diffuse.push_back(std::max(glm::dot(N, turned(N, sideOfN, angle)), 0.0));
+    lobe.diffuse.push_back(std::max(glm::dot(N, direction), 0.0));
   }
   const glm::dvec3 inPlane = V - planeNormal * glm::dot(V, planeNormal);
-  lobe.viewAngle = std::atan2(glm::dot(inPlane, away), glm::dot(inPlane, R)) * kDegrees;
+  lobe.viewAngle = std::atan2(glm::dot(inPlane, towardsR), glm::dot(inPlane, N)) * kDegrees;
   lobe.phongAtView = factorAt(phong, P, N, probe.eye);
   lobe.blinnAtView = factorAt(blinn, P, N, probe.eye);
   // The corners as the Gouraud program lights them: each its own position, normal and R.
@@ -80,7 +81,7 @@ std::optional<SpecularLobe> specularLobe(const ProbeResult& probe, const EggMesh
     const glm::dvec3 Rk = glm::reflect(-Lk, Nk), Vk = glm::normalize(probe.eye - Pk);
     const double apart = std::acos(std::clamp(glm::dot(Rk, Vk), -1.0, 1.0)) * kDegrees;
     LobeCorner c;
-    c.angle = glm::dot(Vk, Nk) < glm::dot(Rk, Nk) ? apart : -apart;  // away from Nk: positive
+    c.fromMirror = glm::dot(Vk, Nk) < glm::dot(Rk, Nk) ? apart : -apart;  // away from Nk: positive
     c.phong = factorAt(phong, Pk, Nk, probe.eye);
     c.blinn = factorAt(blinn, Pk, Nk, probe.eye);
     lobe.corners.push_back(c);
@@ -88,7 +89,8 @@ std::optional<SpecularLobe> specularLobe(const ProbeResult& probe, const EggMesh
   return lobe;
 }
 
-std::optional<SpecularLobe> probeLobe(const ProbeResult& probe, EggMeshCache& meshes, const LightingInputs& inputs) {
+std::optional<SpecularLobe> probeLobe(const ProbeResult& probe, EggMeshCache& meshes,
+                                      const LightingInputs& inputs) {
   const std::optional<std::size_t> light = brightestSpecularLight(probe);
   if (!light) return std::nullopt;
   return specularLobe(probe, meshes.get(probe.subdivisions), inputs, *light);
@@ -99,7 +101,7 @@ std::optional<std::size_t> brightestSpecularLight(const ProbeResult& probe) {
   double largest = 0;
   for (std::size_t k = 0; k < probe.lighting.lights.size(); ++k) {
     const Colour& s = probe.lighting.lights[k].specular;
-    const double share = s.r + s.g + s.b;
+    const double share = s.x + s.y + s.z;
     if (!best || share > largest) best = k, largest = share;
   }
   return best;

@@ -15,26 +15,29 @@
 
 namespace eggshade {
 
-// The lobe's angles: every kLobeStepDegrees from -90 to 90 degrees.
+// The lobe's angles: every kLobeStepDegrees from -90 to 90 degrees (the horizon on both sides).
 inline constexpr int kLobeStepDegrees = 1;
 inline constexpr int kLobeSamples = 180 / kLobeStepDegrees + 1;
 
 // A corner of the triangle under the point, lit as the Gouraud program lit it.
 struct LobeCorner {
-  double angle = 0;             // its view direction's angle from its own mirror direction, degrees
+  // Its view direction's angle from its own mirror direction, degrees, positive away from its
+  // normal (farther from it than its R is).
+  double fromMirror = 0;
   double phong = 0, blinn = 0;  // the specular factor there, per model
 };
 
 struct SpecularLobe {
-  int light = 0;         // the light's index in the scene
-  double incidence = 0;  // L's angle from N, degrees
-  // Degrees from the mirror direction R, in the plane of N and L, positive away from N (towards
-  // the horizon): the lobe is the factor for a view direction at each angle.
+  int light = 0;  // the light's index in the scene
+  // L's angle from N, degrees: L lies at -incidence in the plot's angles, R at +incidence.
+  double incidence = 0;
+  // Directions in the plane of N and L above the surface, degrees from N, positive on the mirror
+  // direction's side: the lobe is the factor for a view from each of them.
   std::vector<double> angles;
   std::vector<double> phong;    // max(R·V, 0)^shininess (0 where the light is behind the surface)
   std::vector<double> blinn;    // max(N·H, 0)^shininess
-  std::vector<double> diffuse;  // max(N·D, 0) for a light in the direction at each angle from N
-  double viewAngle = 0;         // the camera's direction from R, projected into the plane, degrees
+  std::vector<double> diffuse;  // max(N·D, 0): the diffuse cosine for a light in each direction
+  double viewAngle = 0;         // the camera's direction, projected into the plane, degrees from N
   double phongAtView = 0, blinnAtView = 0;  // the factors for the camera's own direction
   std::vector<LobeCorner> corners;          // the three corners of the probed triangle
 };
@@ -49,6 +52,7 @@ std::optional<SpecularLobe> specularLobe(const ProbeResult& probe, const EggMesh
 std::optional<std::size_t> brightestSpecularLight(const ProbeResult& probe);
 // The lobe the probe shows by default: of the light brightest in specular at the point, on the
 // mesh the probe hit (from `meshes`, the frame's), lit by the frame's `inputs`.
-std::optional<SpecularLobe> probeLobe(const ProbeResult& probe, EggMeshCache& meshes, const LightingInputs& inputs);
+std::optional<SpecularLobe> probeLobe(const ProbeResult& probe, EggMeshCache& meshes,
+                                      const LightingInputs& inputs);
 
 }  // namespace eggshade

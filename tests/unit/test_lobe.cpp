@@ -1,7 +1,8 @@
 // The specular lobe at a probed point (core/lobe): its factors are the equation's at those view
-// directions (Phong's max(R·V, 0)^n is cos(angle)^n, Blinn's max(N·H, 0)^n is cos(angle / 2)^n
-// for a view turned in the plane of N and L), both peak at the mirror direction, the view's own
-// values are the probe's, and on a coarse mesh the highlight falls between the corners Gouraud lit.
+// directions (for a view at angle a from N in the plane of N and L, with L at -i and R at +i:
+// Phong's max(R·V, 0)^n is max(cos(a - i), 0)^n and Blinn's max(N·H, 0)^n is cos((a - i) / 2)^n),
+// both peak at the mirror direction, the view's own values are the probe's, and on a coarse mesh
+// the highlight falls between the corners Gouraud lit.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -38,15 +39,15 @@ TEST(SpecularLobe, TheFactorsAreTheEquationsForAViewTurnedInThePlaneOfNAndL) {
   Probed p = probeAt(scene, kWidth / 2, kHeight / 2);
   ASSERT_TRUE(p.probe);
   for (std::size_t light = 0; light < p.plan.lighting.lights.size(); ++light) {
-    const std::optional<SpecularLobe> lobe = specularLobe(*p.probe, p.meshes.get(p.probe->subdivisions),
-                                                          p.plan.lighting, light);
+    const std::optional<SpecularLobe> lobe =
+        specularLobe(*p.probe, p.meshes.get(p.probe->subdivisions), p.plan.lighting, light);
     ASSERT_TRUE(lobe);
     ASSERT_EQ(lobe->angles.size(), std::size_t(kLobeSamples));
     const bool lit = p.probe->lighting.lights[light].nDotL > 0;
     for (std::size_t k = 0; k < lobe->angles.size(); ++k) {
-      const double a = lobe->angles[k] * kRadians;
-      const double phong = lit ? std::pow(std::max(std::cos(a), 0.0), 30) : 0;
-      const double blinn = lit ? std::pow(std::cos(a / 2), 30) : 0;
+      const double a = lobe->angles[k] * kRadians, fromMirror = a - lobe->incidence * kRadians;
+      const double phong = lit ? std::pow(std::max(std::cos(fromMirror), 0.0), 30) : 0;
+      const double blinn = lit ? std::pow(std::cos(fromMirror / 2), 30) : 0;
       EXPECT_NEAR(lobe->phong[k], phong, 1e-9) << "light " << light << " at " << lobe->angles[k];
       EXPECT_NEAR(lobe->blinn[k], blinn, 1e-9) << "light " << light << " at " << lobe->angles[k];
       EXPECT_NEAR(lobe->diffuse[k], std::max(std::cos(a), 0.0), 1e-12);
@@ -67,11 +68,13 @@ TEST(SpecularLobe, BothModelsPeakAtTheMirrorDirectionAndBlinnsIsTheWider) {
   const auto peak = [](const std::vector<double>& values) {
     return std::max_element(values.begin(), values.end()) - values.begin();
   };
-  const std::size_t mirror = std::find(lobe->angles.begin(), lobe->angles.end(), 0.0) - lobe->angles.begin();
+  // The sample nearest the mirror direction R, at the incidence on the other side of N from L.
+  const std::size_t mirror = std::size_t(std::lround((lobe->incidence + 90) / kLobeStepDegrees));
   ASSERT_LT(mirror, lobe->angles.size());
+  EXPECT_LE(std::abs(lobe->angles[mirror] - lobe->incidence), 0.5 * kLobeStepDegrees);
   EXPECT_EQ(peak(lobe->phong), std::ptrdiff_t(mirror));
   EXPECT_EQ(peak(lobe->blinn), std::ptrdiff_t(mirror));
-  EXPECT_NEAR(lobe->phong[mirror], 1.0, 1e-12);
+  EXPECT_GT(lobe->phong[mirror], std::pow(std::cos(0.5 * kLobeStepDegrees * kRadians), 20) - 1e-12);
   for (std::size_t k = 0; k < lobe->angles.size(); ++k) EXPECT_GE(lobe->blinn[k], lobe->phong[k] - 1e-12);
 }
 
@@ -93,9 +96,10 @@ TEST(SpecularLobe, OnACoarseMeshTheHighlightFallsBetweenTheCornersGouraudLit) {
   ASSERT_TRUE(best);
   EXPECT_GT(best->blinnAtView, 0.9);
   for (const LobeCorner& c : best->corners) {
-    EXPECT_LT(c.blinn, 0.5 * best->blinnAtView) << "a corner at " << c.angle << " degrees from its mirror";
+    EXPECT_LT(c.blinn, 0.5 * best->blinnAtView)
+        << "a corner at " << c.fromMirror << " degrees from its mirror";
     // Each corner's factor is its angle's on the lobe (Phong's: cos(angle)^n).
-    EXPECT_NEAR(c.phong, std::pow(std::max(std::cos(c.angle * kRadians), 0.0), 100), 1e-9);
+    EXPECT_NEAR(c.phong, std::pow(std::max(std::cos(c.fromMirror * kRadians), 0.0), 100), 1e-9);
   }
 }
 
@@ -106,7 +110,7 @@ TEST(SpecularLobe, TheDefaultLightIsTheBrightestInSpecular) {
   ASSERT_TRUE(light);
   for (const LightContribution& c : p.probe->lighting.lights) {
     const Colour& s = p.probe->lighting.lights[*light].specular;
-    EXPECT_GE(s.r + s.g + s.b, c.specular.r + c.specular.g + c.specular.b);
+    EXPECT_GE(s.x + s.y + s.z, c.specular.x + c.specular.y + c.specular.z);
   }
 }
 

@@ -23,7 +23,8 @@ nlohmann::ordered_json lobeJson(const SpecularLobe& lobe) {
   out["view_deg"] = lobe.viewAngle;
   out["at_view"] = {{"phong", lobe.phongAtView}, {"blinn", lobe.blinnAtView}};
   nlohmann::ordered_json corners = nlohmann::ordered_json::array();
-  for (const LobeCorner& c : lobe.corners) corners.push_back({{"angle_deg", c.angle}, {"phong", c.phong}, {"blinn", c.blinn}});
+  for (const LobeCorner& c : lobe.corners)
+    corners.push_back({{"from_mirror_deg", c.fromMirror}, {"phong", c.phong}, {"blinn", c.blinn}});
   out["vertex_samples"] = corners;
   return out;
 }

@@ -15,6 +15,7 @@ namespace eggshade {
 // One JSON object for pixel (x, y) of the frame `plan` describes: `probe` empty for the
 // background, `pixel` the 8-bit colour read there, `lobe` the specular lobe there ("lobe").
 std::string probeJson(const FramePlan& plan, int x, int y, const std::optional<ProbeResult>& probe,
-                      const std::array<int, 3>& pixel, const std::optional<SpecularLobe>& lobe = std::nullopt);
+                      const std::array<int, 3>& pixel,
+                      const std::optional<SpecularLobe>& lobe = std::nullopt);
 
 }  // namespace eggshade

@@ -21,20 +21,20 @@ const ImU32 kViewColour = IM_COL32(90, 255, 90, 255);
 const ImU32 kAxisColour = IM_COL32(255, 255, 255, 110);
 const ImU32 kCornerColour = IM_COL32(255, 80, 255, 255);
 
-// A point of a polar plot whose origin is `o` and whose up is N: `degrees` from N (positive to
+// A point of a polar plot whose origin is `o` and whose up is N: `degrees` from N (positive on
 // the mirror direction's side, as the lobe's angles are), `radius` in pixels.
 ImVec2 polar(const ImVec2& o, double degrees, double radius) {
   const double a = degrees * kRadians;
   return ImVec2(o.x + float(radius * std::sin(a)), o.y - float(radius * std::cos(a)));
 }
 
-// The lobe's curve of `values` (one per lobe angle, each from R, so at incidence + angle from N).
+// The lobe's curve of `values`, one per lobe angle.
 void curve(ImDrawList* draw, const ImVec2& o, const SpecularLobe& lobe, const std::vector<double>& values,
-           double offset, float radius, ImU32 colour, float thickness) {
+           float radius, ImU32 colour, float thickness) {
   std::vector<ImVec2> points;
   points.push_back(o);
   for (std::size_t k = 0; k < lobe.angles.size(); ++k)
-    points.push_back(polar(o, offset + lobe.angles[k], radius * values[k]));
+    points.push_back(polar(o, lobe.angles[k], radius * values[k]));
   points.push_back(o);
   draw->AddPolyline(points.data(), int(points.size()), colour, 0, thickness);
 }
@@ -43,7 +43,7 @@ void curve(ImDrawList* draw, const ImVec2& o, const SpecularLobe& lobe, const st
 
 void ViewerPanel::lobePlots(const SpecularLobe& lobe, SpecularModel model) {
   ImGui::Separator();
-  ImGui::Text(tr("specular lobe of light %d, in the plane of N and L"), lobe.light + 1);
+  ImGui::TextWrapped(tr("specular lobe of light %d, in the plane of N and L"), lobe.light + 1);
   const float width = ImGui::GetContentRegionAvail().x;
   const float side = std::max(60.0f, std::min(width * 0.62f, 240 * uiScale_));
   const float radius = side * 0.46f;
@@ -56,17 +56,18 @@ void ViewerPanel::lobePlots(const SpecularLobe& lobe, SpecularModel model) {
   draw->AddLine(o, polar(o, 0, radius), kAxisColour, 1.5f);
   draw->AddLine(o, polar(o, -lobe.incidence, radius), IM_COL32(255, 255, 120, 200), 1.5f);
   draw->AddLine(o, polar(o, lobe.incidence, radius), IM_COL32(255, 120, 255, 160));
-  curve(draw, o, lobe, lobe.phong, lobe.incidence, radius, kPhongColour, model == SpecularModel::Phong ? 2.5f : 1.2f);
-  curve(draw, o, lobe, lobe.blinn, lobe.incidence, radius, kBlinnColour, model == SpecularModel::Blinn ? 2.5f : 1.2f);
+  curve(draw, o, lobe, lobe.phong, radius, kPhongColour, model == SpecularModel::Phong ? 2.5f : 1.2f);
+  curve(draw, o, lobe, lobe.blinn, radius, kBlinnColour, model == SpecularModel::Blinn ? 2.5f : 1.2f);
   // The camera's direction and its value on each curve.
-  const double view = lobe.incidence + lobe.viewAngle;
+  const double view = lobe.viewAngle;
   draw->AddLine(o, polar(o, view, radius * 1.05), kViewColour, 1.5f);
   draw->AddCircleFilled(polar(o, view, radius * lobe.phongAtView), 3.5f * uiScale_, kPhongColour);
   draw->AddCircleFilled(polar(o, view, radius * lobe.blinnAtView), 3.5f * uiScale_, kBlinnColour);
   // What Gouraud sampled: each corner's factor at its view's angle from its own mirror direction.
   for (const LobeCorner& c : lobe.corners) {
     const double value = model == SpecularModel::Blinn ? c.blinn : c.phong;
-    draw->AddCircle(polar(o, lobe.incidence + c.angle, radius * value), 4.0f * uiScale_, kCornerColour, 0, 2);
+    draw->AddCircle(polar(o, lobe.incidence + c.fromMirror, radius * value), 4.0f * uiScale_, kCornerColour,
+                    0, 2);
   }
   // The diffuse cosine lobe beside it, smaller, about N.
   const float small = radius * 0.45f;
@@ -81,10 +82,12 @@ void ViewerPanel::lobePlots(const SpecularLobe& lobe, SpecularModel model) {
   ImGui::TextColored(ImColor(kPhongColour), "%s %.3f", "Phong R.V", lobe.phongAtView);  // formulas
   ImGui::SameLine();
   ImGui::TextColored(ImColor(kBlinnColour), "%s %.3f", "Blinn N.H", lobe.blinnAtView);
-  ImGui::TextColored(ImColor(kViewColour), tr("V %+.1f deg from the mirror direction"), lobe.viewAngle);
+  ImGui::TextColored(ImColor(kViewColour), tr("V %+.1f deg from the mirror direction"),
+                     lobe.viewAngle - lobe.incidence);
   ImGui::TextColored(ImColor(kCornerColour), "%s", tr("o: the triangle's corners, as Gouraud lit them"));
   if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("%s", tr("Gouraud interpolates what its corners got: a highlight between them is lost"));
+    ImGui::SetTooltip("%s",
+                      tr("Gouraud interpolates what its corners got: a highlight between them is lost"));
 }
 
 }  // namespace eggshade
