@@ -74,6 +74,8 @@ int usage() {
       "       window_image_check same A.png B.png X Y W H MAX_SHARE     (exit 0: share <= MAX_SHARE)\n"
       "       window_image_check coverage A.png X Y W H                 (prints non-background pixels)\n"
       "       window_image_check centroid A.png X Y W H                 (prints red and blue x centroids)\n"
+      "       window_image_check colour A.png R G B X Y W H             (prints the pixels within 12 of\n"
+      "                          R G B in each channel)\n"
       "       window_image_check pixel A.png X Y                        (prints R G B)\n"
       "       window_image_check probe PROBE.json SHADING MAX_STEPS     (exit 0: a hit in SHADING whose\n"
       "                          written pixel is within MAX_STEPS of round(clamp(total)*255) in\n"
@@ -125,6 +127,20 @@ int main(int argc, char** argv) {
       long count = 0;
       for (int y = 0; y < a.height; ++y)
         for (int x = 0; x < a.width; ++x) count += !isBackground(a.pixel(x, y));
+      std::printf("%ld\n", count);
+      return 0;
+    }
+    if (command == "colour" && argc == 10) {
+      // Pixels within 12 of (R, G, B) in every channel, in the region: a plot's curve of that colour.
+      const Image a = crop(eggshade::readPng(argv[2]), region(argv, 6));
+      const int want[3] = {std::atoi(argv[3]), std::atoi(argv[4]), std::atoi(argv[5])};
+      long count = 0;
+      for (int y = 0; y < a.height; ++y)
+        for (int x = 0; x < a.width; ++x) {
+          const std::uint8_t* p = a.pixel(x, y);
+          count += std::abs(p[0] - want[0]) <= 12 && std::abs(p[1] - want[1]) <= 12 &&
+                   std::abs(p[2] - want[2]) <= 12;
+        }
       std::printf("%ld\n", count);
       return 0;
     }

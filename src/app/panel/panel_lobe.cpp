@@ -49,6 +49,7 @@ void ViewerPanel::lobePlots(const SpecularLobe& lobe, SpecularModel model) {
   const float radius = side * 0.46f;
   const ImVec2 corner = ImGui::GetCursorScreenPos();
   ImGui::Dummy(ImVec2(width, side * 0.6f));
+  mark("probe.lobe");  // where the plots are, for the window tests' layout log
   ImDrawList* draw = ImGui::GetWindowDrawList();
   // The specular plot: N up, the surface along its bottom edge, L to the left and R to the right.
   const ImVec2 o(corner.x + side / 2, corner.y + side * 0.56f);
