@@ -1,4 +1,4 @@
-// The specular lobe at a probed point (docs/viewer.md "The lobe at the probe"): one light's
+// The specular lobe at a probed point (docs/viewer.md, the Probe window): one light's
 // specular factor against the direction of view turned in the plane of N and L, for both models
 // at the material's shininess, the diffuse cosine for contrast, and what Gouraud sampled at the
 // three corners of the triangle under the point. Plain numbers, for the Probe window's plots and

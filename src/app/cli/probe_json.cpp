@@ -11,7 +11,7 @@ namespace {
 
 nlohmann::ordered_json toJson(const glm::dvec3& v) { return {v.x, v.y, v.z}; }
 
-// The lobe's numbers (docs/command-line.md "The lobe"): degrees, and factors from 0 to 1.
+// The lobe's numbers (docs/command-line.md, probe's lobe object): degrees, and factors from 0 to 1.
 nlohmann::ordered_json lobeJson(const SpecularLobe& lobe) {
   nlohmann::ordered_json out;
   out["light"] = lobe.light;
