@@ -80,12 +80,16 @@ void ViewerPanel::lobePlots(const SpecularLobe& lobe, SpecularModel model) {
     draw->AddLine(d, polar(d, -lobe.incidence, small * 1.1), IM_COL32(255, 255, 120, 200), 1.5f);
     draw->AddLine(ImVec2(d.x - small, d.y), ImVec2(d.x + small, d.y), kAxisColour);
   }
-  ImGui::TextColored(ImColor(kPhongColour), "%s %.3f", "Phong R.V", lobe.phongAtView);  // formulas
-  ImGui::SameLine();
-  ImGui::TextColored(ImColor(kBlinnColour), "%s %.3f", "Blinn N.H", lobe.blinnAtView);
-  ImGui::TextColored(ImColor(kViewColour), tr("V %+.1f deg from the mirror direction"),
-                     lobe.viewAngle - lobe.incidence);
-  ImGui::TextColored(ImColor(kCornerColour), "%s", tr("o: the triangle's corners, as Gouraud lit them"));
+  // Wrapped, each line its colour: at a large UI scale the window is narrower than the words.
+  const auto line = [](ImU32 colour, const char* format, auto... values) {
+    ImGui::PushStyleColor(ImGuiCol_Text, colour);
+    ImGui::TextWrapped(format, values...);
+    ImGui::PopStyleColor();
+  };
+  line(kPhongColour, "%s %.3f", "Phong R.V", lobe.phongAtView);  // formulas, in every language
+  line(kBlinnColour, "%s %.3f", "Blinn N.H", lobe.blinnAtView);
+  line(kViewColour, tr("V %+.1f deg from the mirror direction"), lobe.viewAngle - lobe.incidence);
+  line(kCornerColour, "%s", tr("o: the triangle's corners, as Gouraud lit them"));
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("%s",
                       tr("Gouraud interpolates what its corners got: a highlight between them is lost"));
