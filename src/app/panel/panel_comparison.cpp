@@ -236,6 +236,7 @@ void ViewerPanel::errorCurveSection(ViewerState& state) {
 
 void ViewerPanel::lessonsSection(ViewerState& state) {
   const Language language = state.view.language;
+  markNext("language", ImGui::CalcItemWidth());
   languageCombo(state.view.language);
   const int active = state.lesson();
   if (active < 0) {

@@ -4,9 +4,10 @@
 case_escape_popups() {
   start_viewer --layout single
   local start=$STABLE open closed
-  # A combo's list open: Esc closes it, and only it.
-  point_widget "light rig" click
-  open=$(wait_changed "$start" 0.002 "$PANEL") || fail "clicking the light rig combo showed no list"
+  # A combo's list open: Esc closes it, and only it. The language's, at the panel's top: in a
+  # 700-pixel window the Material section's combos are below the panel's fold.
+  point_widget language click
+  open=$(wait_changed "$start" 0.002 "$PANEL") || fail "clicking the language combo showed no list"
   key Escape
   closed=$(wait_changed "$open" 0.002 "$PANEL") || fail "Esc did not close the combo's list"
   kill -0 "$PID" 2>/dev/null || fail "Esc with a combo open quit the viewer"
