@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
     case Command::Render: return runRender(invocation);
     case Command::Bench: return runBench(invocation);
     case Command::Probe: return runProbe(invocation);
+    case Command::Slice: return runSlice(invocation);
     case Command::Mesh: return runMesh(invocation);
     case Command::PrintScene: return runPrintScene();
     case Command::View: return runView(invocation);

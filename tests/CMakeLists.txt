@@ -22,6 +22,7 @@ add_executable(core_tests
   unit/test_lobe.cpp
   unit/test_obj_export.cpp
   unit/test_scene_json.cpp
+  unit/test_slice.cpp
   unit/test_terms_and_names.cpp
   unit/test_terminal_text.cpp
 )
@@ -52,6 +53,7 @@ add_executable(image_tests
   gl/test_shader_reload.cpp
   gl/test_glsl_dialect.cpp
   gl/test_shader_library.cpp
+  gl/test_slice.cpp
 )
 target_link_libraries(image_tests PRIVATE eggshade_test_support eggshade_app_state eggshade_warnings GTest::gtest_main)
 target_compile_definitions(image_tests PRIVATE EGGSHADE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")

@@ -26,6 +26,8 @@ add_library(eggshade_core STATIC
   scene_json_syntax.cpp
   scene_rules.cpp
   signal_cleanup.cpp
+  slice.cpp
+  slice_plot.cpp
   standard_output.cpp
   terminal_text.cpp
   terms.cpp

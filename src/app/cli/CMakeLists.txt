@@ -3,9 +3,11 @@
 add_library(eggshade_app_cli STATIC
   cli.cpp
   cli_numbers.cpp
+  cli_options.cpp
   cli_text.cpp
   page_options.cpp
   probe_json.cpp
+  slice_json.cpp
 )
 eggshade_publish_headers(eggshade_app_cli app/cli)
 target_link_libraries(eggshade_app_cli PUBLIC eggshade_app_state

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "app/cli/cli_numbers.hpp"
+#include "app/cli/cli_options.hpp"
 #include "app/cli/cli_text.hpp"
 #include "app/state/build_info.hpp"
 #include "app/state/controls.hpp"
@@ -19,6 +19,7 @@
 #include "core/ascii_case.hpp"
 #include "core/egg.hpp"
 #include "core/scene_rules.hpp"
+#include "core/slice.hpp"
 #include "core/standard_output.hpp"
 #include "core/terminal_text.hpp"
 #include "core/terms.hpp"
@@ -26,106 +27,9 @@
 namespace eggshade {
 namespace {
 
-constexpr int kMaxImageSide = 16384;
-
-// The names of the choices, from their tables.
-template <typename Names>
-std::vector<std::string> keysOf(const Names& names) {
-  std::vector<std::string> keys;
-  for (const auto& n : names) keys.push_back(n.key);
-  return keys;
-}
-std::vector<std::string> termNames() {
-  std::vector<std::string> names;
-  for (const TermChoice& choice : kTermChoices) names.push_back(choice.name);
-  return names;
-}
-std::string joined(const std::vector<std::string>& words) {
-  std::string text;
-  for (const std::string& w : words) text += (text.empty() ? "" : " | ") + w;
-  return text;
-}
+using namespace cli_options;
 
 std::string controlsHelp() { return "Viewer controls:\n" + controlsText(80); }
-
-// Integer options are validated here, not by CLI11, whose conversion reads "064" as octal and
-// "0x40" as hex and skips leading spaces. A valid value is rewritten in canonical decimal before
-// CLI11 converts it (these validators are added with transform(), which may change the text;
-// check() would work on a copy), so that conversion can only agree. Every option, integer or
-// not, rejects an empty value.
-CLI::Validator decimal(long long min, long long max, bool even, const std::string& allowed) {
-  return CLI::Validator(
-      [=](std::string& value) -> std::string {
-        const std::optional<long long> n = parseDecimalInteger(value);
-        if (!n || *n < min || *n > max || (even && *n % 2 != 0))
-          return "must be " + allowed + " (got " + (value.empty() ? "an empty value" : terminalSafe(value)) +
-                 ")";
-        value = std::to_string(*n);
-        return {};
-      },
-      "");  // the option's help text states the range
-}
-
-const CLI::Validator kSubdivisions =
-    decimal(kMinSubdivisions, kMaxSubdivisions, true, rules::kSubdivisionsAllowed);
-// The range in the options' help, from the same constants as the rule's words
-// (SceneRules.TheWordsNameTheBoundsTheRulesHold).
-const std::string kSubdivisionsRange =
-    std::to_string(kMinSubdivisions) + "-" + std::to_string(kMaxSubdivisions);
-
-// An integer in [min, max], with a message that says so (CLI11's Range prints doubles).
-CLI::Validator integerIn(long long min, long long max) {
-  return decimal(min, max, false, "an integer " + std::to_string(min) + "-" + std::to_string(max));
-}
-
-// One of a few integers (MSAA sample counts).
-CLI::Validator integerOneOf(std::vector<long long> values, const std::string& allowed) {
-  return CLI::Validator(
-      [=](std::string& value) -> std::string {
-        const std::optional<long long> n = parseDecimalInteger(value);
-        if (!n || std::find(values.begin(), values.end(), *n) == values.end())
-          return "must be " + allowed + " (got " + (value.empty() ? "an empty value" : terminalSafe(value)) +
-                 ")";
-        value = std::to_string(*n);
-        return {};
-      },
-      "");
-}
-
-// An output file named for what is written into it (docs/command-line.md): a PNG's name ends in
-// .png, an OBJ's in .obj (either case), so `-o x.jpg` never gets PNG bytes under a JPEG's name.
-CLI::Validator outputEndingIn(const std::string& extension) {
-  return CLI::Validator(
-      [extension](std::string& value) -> std::string {
-        const std::string end = asciiLowercase(
-            value.size() >= extension.size() ? value.substr(value.size() - extension.size()) : "");
-        // The file's own name needs more than the extension: `.png` and `dir/.png` alike are a
-        // hidden file with no name, never what was meant (docs/robustness.md).
-        const std::size_t slash = value.find_last_of('/');
-        const std::size_t nameLength = value.size() - (slash == std::string::npos ? 0 : slash + 1);
-        if (end != extension || nameLength <= extension.size())
-          return "must be a file name ending in " + extension + " (got " + terminalSafe(value) + ")";
-        return {};
-      },
-      "");
-}
-
-const CLI::Validator kNonEmpty(
-    [](std::string& value) -> std::string { return value.empty() ? "must not be empty" : ""; }, "");
-
-// A comparison side: a shading's key, optionally with "/" and a specular model's (the help text
-// and the message say so in words: the twelve spellings would not fit a line).
-const CLI::Validator kComparisonSide(
-    [](std::string& value) -> std::string {
-      ComparisonSide side;
-      if (parseComparisonSide(value, side)) return {};
-      std::string shadings;
-      for (const SideShadingName& n : kSideShadingNames)
-        shadings += (shadings.empty() ? "" : ", ") + std::string(n.key);
-      return "must be one of " + shadings + ", optionally followed by /blinn or /phong (got " +
-             (value.empty() ? "an empty value" : terminalSafe(value)) + ")";
-    },
-    "");
 
 constexpr const char* kExitStatus = "Exit status: 0 success, 2 usage error, 1 any other failure.";
 
@@ -136,69 +40,6 @@ std::string exampleScenesHelp() {
   return "Example scenes: " +
          (dir.empty() ? std::string("none found (see FILES in man eggshade)")
                       : dir + "\n  (open one as eggshade FILE.json, or in the viewer's Scene section)");
-}
-
-struct CommonFlags {
-  std::string shading, specular, terms, layout, left, right;
-};
-
-void addCommon(CLI::App& app, CommonOptions& o, CommonFlags& f) {
-  app.add_option("--scene", o.scenePath, "Scene file (JSON); default: the built-in scene")
-      ->check(kNonEmpty)
-      ->type_name("FILE");
-  app.add_option("--width", o.width, "Image width in pixels, 1-16384 (default 1280)")
-      ->transform(integerIn(1, kMaxImageSide))
-      ->type_name("W");
-  app.add_option("--height", o.height, "Image height in pixels, 1-16384 (default 800)")
-      ->transform(integerIn(1, kMaxImageSide))
-      ->type_name("H");
-  app.add_option("--shading", f.shading, joined(keysOf(kShadingNames)))
-      ->check(kNonEmpty)
-      ->check(CLI::IsMember(keysOf(kShadingNames)));
-  app.add_option("--specular", f.specular, "blinn (half vector) | phong (reflection vector)")
-      ->check(kNonEmpty)
-      ->check(CLI::IsMember(keysOf(kSpecularModelNames)));
-  app.add_option("--subdivisions", o.subdivisions, "Egg subdivisions N, even, " + kSubdivisionsRange)
-      ->transform(kSubdivisions);
-  app.add_option("--samples", o.samples, "MSAA samples: 1 (off), 2, 4, 8 or 16 (default 4)")
-      ->transform(integerOneOf({1, 2, 4, 8, 16}, "1, 2, 4, 8 or 16"));
-  app.add_option("--shaders", o.shaderDirectory,
-                 "Read the GLSL files from DIR instead of the embedded copies")
-      ->check(kNonEmpty)
-      ->check(CLI::Validator(CLI::ExistingDirectory).description(""))
-      ->type_name("DIR");
-  app.add_option("--terms", f.terms, joined(termNames()) + ": which part of the equation is drawn")
-      ->check(kNonEmpty)
-      ->check(CLI::IsMember(termNames()));
-}
-
-// The comparison's options: view, render and probe (docs/command-line.md).
-// `layoutDefault` names the command's default layout for its help.
-void addComparison(CLI::App& app, CommonOptions& o, CommonFlags& f, const std::string& layoutDefault) {
-  app.add_option("--layout", f.layout,
-                 joined(keysOf(kLayoutNames)) +
-                     ": one egg, two side by side, a wipe, or their difference (default " + layoutDefault +
-                     ")")
-      ->check(kNonEmpty)
-      ->check(CLI::IsMember(keysOf(kLayoutNames)));
-  // A side is a shading, optionally with its own specular model: "phong/blinn".
-  const std::string sides = joined(keysOf(kSideShadingNames)) + ", optionally /blinn or /phong";
-  app.add_option("--left", f.left, sides + " (default gouraud)")->check(kComparisonSide)->type_name("SIDE");
-  app.add_option("--right", f.right, sides + " (default phong)")->check(kComparisonSide)->type_name("SIDE");
-  app.add_option("--diff-gain", o.comparison.diffGain, "The difference view's gain, 1-32 (default 4)")
-      ->transform(integerIn(kMinDiffGain, kMaxDiffGain))
-      ->type_name("G");
-}
-
-void finishCommon(CommonOptions& o, const CommonFlags& f) {
-  // The validators above have accepted only the tables' names.
-  if (!f.shading.empty()) parseShading(f.shading, o.shading.emplace());
-  if (!f.specular.empty()) parseSpecularModel(f.specular, o.specular.emplace());
-  ComparisonOptions& c = o.comparison;
-  if (!f.terms.empty()) c.terms = parseTerms(f.terms).value_or(kAllTerms);
-  if (!f.layout.empty()) parseLayout(f.layout, c.layout);
-  if (!f.left.empty()) parseComparisonSide(f.left, c.left);
-  if (!f.right.empty()) parseComparisonSide(f.right, c.right);
 }
 
 // CLI11's messages may span lines; the contract wants one. They quote what was typed (an
@@ -332,6 +173,29 @@ ParseResult parseCommandLine(int argc, char** argv) {
       ->transform(integerIn(0, kMaxImageSide - 1))
       ->type_name("Y");
 
+  CLI::App* slice = app.add_subcommand("slice",
+                                       "The shaded values along a line for both sides and the reference, and "
+                                       "the mesh edges it crosses, as JSON");
+  addCommon(*slice, inv.common, flags);
+  addSides(*slice, flags);
+  std::string sliceFrom, sliceTo;
+  slice
+      ->add_option(
+          "--from", sliceFrom,
+          "The line's start, a pixel from the top-left (default: the row of the brightest highlight)")
+      ->check(kPixelPoint)
+      ->type_name("X,Y");
+  slice->add_option("--to", sliceTo, "The line's end (with --from)")->check(kPixelPoint)->type_name("X,Y");
+  slice
+      ->add_option("--channel", inv.sliceChannel,
+                   joined(keysOf(kSliceChannelNames)) + ": what the plot shows (default luminance)")
+      ->check(kNonEmpty)
+      ->check(CLI::IsMember(keysOf(kSliceChannelNames)));
+  slice->add_option("--output,-o", inv.output, "Also draw the plot into this PNG (written atomically)")
+      ->check(kNonEmpty)
+      ->check(outputEndingIn(".png"))
+      ->type_name("OUT.png");
+
   CLI::App* mesh = app.add_subcommand("mesh", "Write the egg mesh as a Wavefront OBJ file");
   mesh->add_option("--subdivisions", inv.meshSubdivisions,
                    "Egg subdivisions N, even, " + kSubdivisionsRange + " (default " +
@@ -345,7 +209,8 @@ ParseResult parseCommandLine(int argc, char** argv) {
 
   CLI::App* scene = app.add_subcommand("scene", "Print the default scene file (JSON) to stdout");
   // Subcommands inherit the program's footer; only the viewer's help needs its controls.
-  for (CLI::App* sub : {render, bench, probe, mesh, scene}) sub->footer(std::string(kExitStatus) + "\n");
+  for (CLI::App* sub : {render, bench, probe, slice, mesh, scene})
+    sub->footer(std::string(kExitStatus) + "\n");
 
   try {
     app.parse(argc, argv);
@@ -406,12 +271,32 @@ ParseResult parseCommandLine(int argc, char** argv) {
               << ") (see eggshade probe --help)\n";
     return {std::nullopt, 2};
   }
+  if (slice->parsed()) {
+    if (sliceFrom.empty() != sliceTo.empty()) {
+      std::cerr << "eggshade: error: " << (sliceFrom.empty() ? "--to" : "--from")
+                << ": the line needs both --from and --to, or neither (the row of the brightest highlight) "
+                   "(see eggshade slice --help)\n";
+      return {std::nullopt, 2};
+    }
+    if (!sliceFrom.empty())
+      inv.sliceFrom = parsePixelPoint(sliceFrom), inv.sliceTo = parsePixelPoint(sliceTo);
+    for (const auto& [name, point] : {std::pair{"--from", inv.sliceFrom}, std::pair{"--to", inv.sliceTo}})
+      if (point && (point->x >= inv.common.width || point->y >= inv.common.height)) {
+        std::cerr << "eggshade: error: " << name << " " << point->x << "," << point->y
+                  << ": the pixel must lie in the " << inv.common.width << "x" << inv.common.height
+                  << " image (x 0-" << inv.common.width - 1 << ", y 0-" << inv.common.height - 1
+                  << ") (see eggshade slice --help)\n";
+        return {std::nullopt, 2};
+      }
+  }
   if (render->parsed())
     inv.command = Command::Render;
   else if (bench->parsed())
     inv.command = Command::Bench, inv.frames = benchFrames;
   else if (probe->parsed())
     inv.command = Command::Probe;
+  else if (slice->parsed())
+    inv.command = Command::Slice;
   else if (mesh->parsed())
     inv.command = Command::Mesh;
   else if (app.got_subcommand("scene"))

@@ -11,7 +11,13 @@
 
 namespace eggshade {
 
-enum class Command { View, Render, Bench, Probe, Mesh, PrintScene };
+enum class Command { View, Render, Bench, Probe, Slice, Mesh, PrintScene };
+
+// A pixel of an image, from the top-left.
+struct PixelPoint {
+  int x = 0, y = 0;
+  bool operator==(const PixelPoint&) const = default;
+};
 
 // Options every rendering command shares; unset ones leave the scene file's value.
 struct CommonOptions {
@@ -36,14 +42,18 @@ inline constexpr Layout kViewLayout = Layout::Side;
 struct Invocation {
   Command command = Command::View;
   CommonOptions common;
-  std::string output;                           // render, mesh
+  std::string output;                           // render, mesh; slice: the plot (optional)
   int frames = 0;                               // bench (default 200), view (0: run until closed)
   std::optional<std::string> screenshot;        // view
   std::optional<std::string> timings;           // view: per-phase frame times, JSON
   int meshSubdivisions = Scene{}.subdivisions;  // mesh
   int probeX = 0, probeY = 0;                   // probe: the pixel, from the top-left
-  int lesson = 0;                               // view: the lesson to start in (1…), 0 none
-  std::string language = kLanguages[0].code;    // view: --lang, one of kLanguages' codes
+  // slice: the line (unset: the row of the reference's brightest pixel, across the image) and
+  // the plot's channel (a key of kSliceChannelNames)
+  std::optional<PixelPoint> sliceFrom, sliceTo;
+  std::string sliceChannel = "luminance";
+  int lesson = 0;                             // view: the lesson to start in (1…), 0 none
+  std::string language = kLanguages[0].code;  // view: --lang, one of kLanguages' codes
 };
 
 // Outcome of parsing: either an invocation to run, or an exit code after printing help, the

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "app/cli/probe_json.hpp"
+#include "app/cli/slice_json.hpp"
 #include "app/state/errors.hpp"
 #include "core/atomic_file.hpp"
 #include "core/file_input.hpp"
@@ -27,6 +28,7 @@
 #include "gl/loader.hpp"
 #include "gl/offscreen_target.hpp"
 #include "gl/renderer.hpp"
+#include "gl/slice_drawing.hpp"
 #include "platform/egl_context.hpp"
 
 namespace eggshade {
@@ -62,6 +64,8 @@ class HeadlessSession {
   }
   EggMeshCache& meshes() { return meshes_; }
   void draw(const FramePlan& plan) { renderer_->draw(plan, meshes_, target_->target()); }
+  Renderer& renderer() { return *renderer_; }
+  int samples() const { return target_->target().samples; }
   OffscreenTarget& target() { return *target_; }
   // Throws when GL reported an error (glGetError, or KHR_debug where the driver has it), debug
   // context or not: a command whose GL calls failed must not report success (docs/robustness.md,
@@ -177,6 +181,42 @@ int runProbe(const Invocation& inv) {
     const auto probe = probePixel(plan, session.meshes(), inv.probeX, inv.probeY);
     const auto lobe = probe ? probeLobe(*probe, session.meshes(), plan.lighting) : std::nullopt;
     writeStandardOutput(probeJson(plan, inv.probeX, inv.probeY, probe, {px[0], px[1], px[2]}, lobe) + "\n");
+    return 0;
+  });
+}
+
+int runSlice(const Invocation& inv) {
+  return guarded([&] {
+    if (!inv.output.empty()) refuseOutputOverInput(inv.output, inv.common);
+    const Scene scene = loadScene(inv.common);
+    HeadlessSession session(inv.common);
+    // Each curve is its look drawn alone over the whole image (a single view's camera).
+    FrameOptions single;
+    single.comparison.terms = inv.common.comparison.terms;
+    const FramePlan plan = planFrame(scene, single, inv.common.width, inv.common.height);
+    const ViewRegion& region = plan.regions.front();
+    const SliceLooks looks{lookOf(inv.common.comparison.left, scene),
+                           lookOf(inv.common.comparison.right, scene),
+                           lookOf(ComparisonSide(SideShading::Reference), scene)};
+    SliceLine line;
+    if (inv.sliceFrom) {
+      line = {glm::dvec2(inv.sliceFrom->x, inv.sliceFrom->y), glm::dvec2(inv.sliceTo->x, inv.sliceTo->y)};
+    } else {
+      // The default: across the image through the reference's brightest pixel.
+      session.renderer().draw(regionAlone(plan, region, looks.reference), session.meshes(),
+                              session.target().target());
+      line = horizontalSlice(inv.common.width, brightestRow(session.target().read()));
+    }
+    const IntensitySlice slice =
+        drawSlice(session.renderer(), session.meshes(), plan, region, looks, line, session.samples());
+    session.checkGl("slice");
+    SliceChannel channel = SliceChannel::Luminance;
+    for (const SliceChannelName& n : kSliceChannelNames)
+      if (inv.sliceChannel == n.key) channel = n.channel;
+    if (!inv.output.empty())
+      writePng(inv.output, plotSlice(slice, channel, kSlicePlotWidth, kSlicePlotHeight));
+    writeStandardOutput(
+        sliceJson(slice, toString(inv.common.comparison.left), toString(inv.common.comparison.right)) + "\n");
     return 0;
   });
 }

@@ -8,6 +8,7 @@ namespace eggshade {
 int runRender(const Invocation& invocation);
 int runBench(const Invocation& invocation);
 int runProbe(const Invocation& invocation);
+int runSlice(const Invocation& invocation);
 int runMesh(const Invocation& invocation);
 int runPrintScene();
 int runView(const Invocation& invocation);
