@@ -91,6 +91,8 @@ set_tests_properties(docs_links PROPERTIES LABELS unit)
 
 # The command line as users and scripts call it (exit codes, one-line errors, atomic output).
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:eggshade>)
+# `eggshade slice`: its JSON, its plot, its usage errors.
+add_test(NAME cli_slice COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_slice_cli.sh $<TARGET_FILE:eggshade>)
 
 # Malformed and hostile scene files: exit 1 and one precise line each, no crash, no output.
 add_test(NAME scene_corpus COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corpus/run_corpus.sh $<TARGET_FILE:eggshade>)
@@ -98,7 +100,7 @@ add_test(NAME scene_corpus COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corpus/run_corpus
 # Atomic output under a full disk, a killed process and a read-only directory.
 add_test(NAME atomic_output COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/atomic/test_atomic_output.sh $<TARGET_FILE:eggshade>)
 # They run `eggshade render` and the other commands: a headless GL context.
-set_tests_properties(cli scene_corpus atomic_output PROPERTIES LABELS gl)
+set_tests_properties(cli cli_slice scene_corpus atomic_output PROPERTIES LABELS gl)
 
 # The viewer's state without a window (app/state, CPU only): its input and commands, undo, the
 # config and recent files, the words on the canvas, drops, toasts, rigs, the file browser, the

@@ -61,7 +61,7 @@ expect_exit "--help" 0 "$EGGSHADE" --help
 for word in render bench mesh scene view "left drag" "Exit status"; do
   [[ $out == *"$word"* ]] && pass || fail "--help lacks '$word'"
 done
-for sub in view render bench probe mesh scene; do
+for sub in view render bench probe slice mesh scene; do
   expect_exit "$sub --help" 0 "$EGGSHADE" "$sub" --help
   [[ $out == *"$sub"* ]] && pass || fail "$sub --help does not describe $sub"
 done
@@ -74,7 +74,7 @@ done
 # --help fits 80 columns: the program's and every subcommand's (docs/command-line.md), counted
 # in characters (Python's len of the decoded text), not bytes; but the example scenes' line,
 # whose folder's path is as long as it is.
-for sub in "" view render bench probe mesh scene; do
+for sub in "" view render bench probe slice mesh scene; do
   expect_exit "${sub:-eggshade} --help" 0 "$EGGSHADE" $sub --help
   wide=$(printf '%s\n' "$out" | python3 -c 'import sys
 for line in sys.stdin.read().splitlines():
@@ -329,10 +329,11 @@ expect_no_leftovers "--shaders bounds" "$work" "$work/x.png"
 cp -r "$SHADERS" "$work/glerror-shaders"
 sed -i 's/^uniform vec3 u_globalAmbient;/uniform float u_globalAmbient;/' "$work/glerror-shaders/lighting.glsl"
 grep -q 'uniform float u_globalAmbient;' "$work/glerror-shaders/lighting.glsl" || fail "the GL-error shader edit did not apply"
-for sub in render probe bench; do
+for sub in render probe slice bench; do
   case $sub in
     render) args=(-o "$work/glerror.png") ;;
     probe) args=(--x 160 --y 100) ;;
+    slice) args=(--from 0,100 --to 319,100) ;;
     bench) args=(--frames 2) ;;
   esac
   expect_exit "GL error in $sub without EGGSHADE_GL_DEBUG" 1 env -u EGGSHADE_GL_DEBUG "$EGGSHADE" "$sub" "${probe_opts[@]}" \

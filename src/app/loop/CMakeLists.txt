@@ -3,6 +3,7 @@
 add_library(eggshade_app_loop STATIC
   frame_timings.cpp
   probe_tracker.cpp
+  slice_tracker.cpp
   viewer.cpp
   viewer_frame.cpp
 )

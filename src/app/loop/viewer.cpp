@@ -199,16 +199,17 @@ void Viewer::placeSceneArea(const Size& window, const ImVec2& pointer) {
 }
 
 Picture Viewer::picture(const FramePlan& plan) const {
-  return {state_.snapshot(),          plan,
-          window_.windowSize(),       shaderGeneration_,
-          probe_.signature(),         stats_.shaderLog,
-          panel_->fileMessage(),      stats_.difference,
-          errorCurve_.points().size()};
+  return {state_.snapshot(),           plan,
+          window_.windowSize(),        shaderGeneration_,
+          probe_.signature(),          stats_.shaderLog,
+          panel_->fileMessage(),       stats_.difference,
+          errorCurve_.points().size(), slice_.display().generation};
 }
 
 bool Viewer::wantsFrame() const {
   return window_.hasEvents() || settle_ > 0 || state_.view.animateLights || errorCurve_.running() ||
-         probe_.hasLogError() || picture(plan()) != lastDrawn_;
+         probe_.hasLogError() || picture(plan()) != lastDrawn_ ||
+         slice_.stale(state_, plan(), probe_.display(), shaderGeneration_);
 }
 
 void Viewer::checkGl(const char* where) {
@@ -226,7 +227,7 @@ void Viewer::prepare() {
   for (int k = 0; k < 2; ++k) {
     imguiRenderer_->newFrame();
     imguiPlatform_->newFrame();
-    panel_->build(state_, stats_, probe_.display());
+    panel_->build(state_, stats_, probe_.display(), slice_.display());
     ImGui::EndFrame();
   }
   lastStep_ = Clock::now();

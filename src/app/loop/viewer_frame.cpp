@@ -349,7 +349,7 @@ void Viewer::frame(bool fixedRun, bool lastFixedFrame, double seconds) {
     ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeEW);
   else if (!mouseCaptured && hoveredMarker_ >= 0)
     ImGui::SetMouseCursor(ImGuiMouseCursor_Hand);  // a marker can be grabbed
-  panel_->build(state_, stats_, probe_.display());
+  panel_->build(state_, stats_, probe_.display(), slice_.display());
   placeSceneArea(win, io.MousePos);
   // Opened or saved: that file first in the list on disk, merged with another viewer's additions.
   if (panel_->takeRecentChanged() && !state_.recentFiles().empty())
@@ -395,6 +395,8 @@ void Viewer::frame(bool fixedRun, bool lastFixedFrame, double seconds) {
   }
   const std::vector<CanvasText> canvasTexts =
       drawSceneDecorations(plan, state_, win.width, win.height, imguiPlatform_->uiScale(), stats_.difference);
+  if (state_.view.slice)
+    drawSliceLine(slice_.display(), win.width, win.height, fb.width, fb.height, imguiPlatform_->uiScale());
   ImDrawData& panel = imguiRenderer_->endFrame();
   if (presentRegions_) panelDamage_.compare(panel, damage);
   composite(damage);
@@ -425,6 +427,12 @@ void Viewer::frame(bool fixedRun, bool lastFixedFrame, double seconds) {
     return errorCurveTarget_->read();
   });
   if (!errorCurve_.running()) errorCurveTarget_.reset();
+  // The slice of what this frame showed, in its GL: the next frame's panel draws it. That frame
+  // is drawn whole: after the slice's offscreen draws and reads, Mesa's GLX window (llvmpipe
+  // under Xvfb) was seen not to keep the last frame's pixels in its back buffer, which drawing
+  // only the changed rectangles relies on (the panel was lost; EGGSHADE_CHECK_DAMAGE caught it).
+  if (slice_.update(state_, plan, meshes_, *renderer_, sceneSamples_, probe_.display(), shaderGeneration_))
+    swappedLast_ = true;
 }
 
 }  // namespace eggshade

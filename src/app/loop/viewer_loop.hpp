@@ -19,6 +19,7 @@
 
 #include "app/loop/frame_timings.hpp"
 #include "app/loop/probe_tracker.hpp"
+#include "app/loop/slice_tracker.hpp"
 #include "app/loop/viewer_session.hpp"
 #include "app/panel/panel_damage.hpp"
 #include "app/panel/scene_decorations.hpp"
@@ -76,6 +77,7 @@ struct Picture {
   std::string probe, shaderLog, fileMessage;
   std::optional<DifferenceStats> difference;
   std::size_t errorPoints = 0;
+  std::size_t slices = 0;  // the slice computed last (SliceDisplay::generation)
   bool operator==(const Picture&) const = default;
 };
 
@@ -199,6 +201,7 @@ class Viewer {
   ShaderWatcher shaders_;
   int shaderGeneration_ = 0;  // counts reloads: the programs changed, so the picture did
   ProbeTracker probe_;
+  SliceTracker slice_;
   ErrorCurve errorCurve_;
   std::optional<OffscreenTarget> errorCurveTarget_;  // while errorCurve_ runs: its images are drawn there
   Picture lastDrawn_;

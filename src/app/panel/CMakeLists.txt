@@ -9,6 +9,7 @@ add_library(eggshade_app_panel STATIC
   panel_lobe.cpp
   panel_menu.cpp
   panel_probe.cpp
+  panel_slice.cpp
   panel_scene.cpp
   panel_text.cpp
   panel_toasts.cpp

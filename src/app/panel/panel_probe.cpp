@@ -26,6 +26,11 @@ void ViewerPanel::probeSection(ViewerState& state, const ProbeDisplay& probe) {
     ImGui::TextDisabled("%s", tr("Ctrl+click the egg to explain a pixel"));
   else
     ImGui::TextDisabled("%s", tr("the numbers are in the Probe window"));
+  // The intensity slice (panel_slice.cpp): through the probed point until a line is drawn.
+  ImGui::Checkbox(trId("intensity slice").c_str(), &state.view.slice);
+  mark("slice.show");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("%s", tr("the shaded values along a line: Shift+drag on the egg draws it"));
 }
 
 void ViewerPanel::probeWindow(ViewerState& state, const ProbeDisplay& probe) {

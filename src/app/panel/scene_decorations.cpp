@@ -185,4 +185,30 @@ std::vector<CanvasText> drawSceneDecorations(const FramePlan& plan, const Viewer
   return shown;
 }
 
+// The intensity slice's line over every egg, a tick where it crosses an edge of the mesh.
+void drawSliceLine(const SliceDisplay& slice, double windowWidth, double windowHeight, int framebufferWidth,
+                   int framebufferHeight, float uiScale) {
+  if (!slice.ready) return;
+  ImDrawList* draw = ImGui::GetBackgroundDrawList();
+  const glm::dvec2 d = slice.slice.line.to - slice.slice.line.from;
+  const double length = std::max(std::hypot(d.x, d.y), 1e-9);
+  const glm::dvec2 across(-d.y / length, d.x / length);
+  const float tick = 4 * uiScale;
+  const double sx = windowWidth / framebufferWidth, sy = windowHeight / framebufferHeight;  // pixels → points
+  const auto toWindow = [&](const PixelRect& v, const glm::dvec2& at) {
+    return ImVec2(float((v.x + at.x + 0.5) * sx), float((v.y + at.y + 0.5) * sy));
+  };
+  for (const PixelRect& viewport : slice.viewports) {
+    const ImVec2 a = toWindow(viewport, slice.slice.line.from), b = toWindow(viewport, slice.slice.line.to);
+    draw->AddLine(a, b, IM_COL32(0, 0, 0, 160), 3.5f * uiScale);
+    draw->AddLine(a, b, IM_COL32(255, 255, 90, 230), 1.5f * uiScale);
+    for (const SliceCrossing& c : slice.slice.crossings) {
+      const ImVec2 p = toWindow(viewport, c.at);
+      draw->AddLine(ImVec2(p.x - float(across.x) * tick, p.y - float(across.y) * tick),
+                    ImVec2(p.x + float(across.x) * tick, p.y + float(across.y) * tick),
+                    IM_COL32(255, 255, 90, 230), 1.5f);
+    }
+  }
+}
+
 }  // namespace eggshade

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "app/state/layout_log.hpp"
+#include "app/state/slice_display.hpp"
 #include "app/state/viewer_state.hpp"
 #include "core/difference.hpp"
 #include "core/frame_plan.hpp"
@@ -19,6 +20,11 @@ namespace eggshade {
 // `windowWidth/Height` in screen points; the plan's pixels are the framebuffer's. Returns the texts
 // written on the canvas (app/state/canvas_words.hpp: the eggs' labels, the view's note, the lesson's
 // title, the hidden panel's hint), for the layout log.
+// The intensity slice's line (app/state/slice_display.hpp) over every egg, in the background
+// draw list as the labels are: framebuffer pixels to window points at the two sizes' ratio.
+void drawSliceLine(const SliceDisplay& slice, double windowWidth, double windowHeight, int framebufferWidth,
+                   int framebufferHeight, float uiScale);
+
 std::vector<CanvasText> drawSceneDecorations(const FramePlan& plan, const ViewerState& state,
                                              double windowWidth, double windowHeight, float uiScale,
                                              const std::optional<DifferenceStats>& difference);

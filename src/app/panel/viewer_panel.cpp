@@ -52,7 +52,8 @@ const std::vector<ViewerPanel::Section>& ViewerPanel::sections() {
   return table;
 }
 
-void ViewerPanel::build(ViewerState& state, const PanelStats& stats, const ProbeDisplay& probe) {
+void ViewerPanel::build(ViewerState& state, const PanelStats& stats, const ProbeDisplay& probe,
+                        const SliceDisplay& slice) {
   setLanguage(state.view.language);  // what tr() answers in, for this frame's panel and toasts
   if (state.lesson() != refusalsLesson_ || state.scenePath() != refusalsPath_) {
     // "got 5000; kept 20" is about a scene that is gone once a lesson or a file replaced it.
@@ -85,6 +86,7 @@ void ViewerPanel::build(ViewerState& state, const PanelStats& stats, const Probe
     if (ImGui::IsWindowHovered() && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) state.expandPanel();
     ImGui::End();
     probeWindow(state, probe);
+    sliceWindow(state, slice);
     return endFrame(state);
   }
   if (!pathInitialised_) {
@@ -127,6 +129,7 @@ void ViewerPanel::build(ViewerState& state, const PanelStats& stats, const Probe
                                                                (viewport->WorkPos.x + viewport->WorkSize.x));
   ImGui::End();
   probeWindow(state, probe);
+  sliceWindow(state, slice);
   endFrame(state);
 }
 

@@ -15,11 +15,12 @@
 #include <utility>
 #include <vector>
 
-#include "app/state/probe_display.hpp"
 #include "app/state/error_measurement.hpp"
 #include "app/state/file_actions.hpp"
 #include "app/state/file_browser.hpp"
 #include "app/state/layout_log.hpp"
+#include "app/state/probe_display.hpp"
+#include "app/state/slice_display.hpp"
 #include "app/state/viewer_state.hpp"
 
 struct ImFont;
@@ -57,7 +58,8 @@ class ViewerPanel {
 
   // Builds this frame's panel (between ImGui::NewFrame and Render). The file commands asked for
   // (app/file_actions.hpp) are carried out here; their outcome shows in the panel.
-  void build(ViewerState& state, const PanelStats& stats, const ProbeDisplay& probe);
+  void build(ViewerState& state, const PanelStats& stats, const ProbeDisplay& probe,
+             const SliceDisplay& slice);
   // Whether a popup, menu or the file browser is open (the unsaved-changes dialog aside, which
   // the state answers): Esc then closes the innermost one, and the scene ignores the keys.
   bool popupOpen() const;
@@ -109,7 +111,8 @@ class ViewerPanel {
   void probeSection(ViewerState& state, const ProbeDisplay& probe);
   void probeWindow(ViewerState& state, const ProbeDisplay& probe);
   void probeDetails(const ProbeDisplay& probe);
-  void lobePlots(const SpecularLobe& lobe, SpecularModel model);  // panel_lobe.cpp
+  void lobePlots(const SpecularLobe& lobe, SpecularModel model);    // panel_lobe.cpp
+  void sliceWindow(ViewerState& state, const SliceDisplay& slice);  // panel_slice.cpp
   void comparisonSection(ViewerState& state, const PanelStats& stats);
   void errorCurveSection(ViewerState& state);
   void lessonsSection(ViewerState& state);

@@ -18,6 +18,7 @@ add_library(eggshade_app_state STATIC
   messages_pl_controls.cpp
   recent_files.cpp
   shader_watcher.cpp
+  slice_anchor.cpp
   toasts.cpp
   typed_values.cpp
   undo_history.cpp

@@ -82,6 +82,7 @@ inline constexpr Control kControls[] = {
     {"right drag", "move the selected light over its sphere"},
     {"Ctrl+scroll", "the selected light's distance"},
     {"Ctrl+click", "the lighting probe at that point"},
+    {"Shift+drag", "the intensity slice's line (on the egg)"},
     {"drop a file", "open that scene file (dropped on the window)"},
     {nullptr,
      "open a scene file (the file browser)",

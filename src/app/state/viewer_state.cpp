@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
 #include <type_traits>
 #include <utility>
 #include <variant>
@@ -81,17 +83,34 @@ bool ViewerState::overDivider(double x) const {
   return view.comparison.layout == Layout::Wipe && std::abs(x - dividerX()) <= controls::kDividerGrabPoints;
 }
 
-int ViewerState::sideAt(double x, double y) const {
+bool ViewerState::framebufferPoint(double x, double y, FramePlan& plan, int& px, int& py) const {
   const int width = framebufferWidth_ > 0 ? framebufferWidth_ : static_cast<int>(std::lround(windowWidth_));
   const int height =
       framebufferHeight_ > 0 ? framebufferHeight_ : static_cast<int>(std::lround(windowHeight_));
-  int px = 0, py = 0;
-  if (!comparing() || !framebufferPixel(x, y, windowWidth_, windowHeight_, width, height, px, py)) return -1;
+  if (!framebufferPixel(x, y, windowWidth_, windowHeight_, width, height, px, py)) return false;
   // The plan the frame draws with this state: where each egg is, whatever the layout decided.
-  const FramePlan plan = planFrame(drawnScene(), frameOptions(width, height), width, height);
+  plan = planFrame(drawnScene(), frameOptions(width, height), width, height);
+  return true;
+}
+
+int ViewerState::sideAt(double x, double y) const {
+  FramePlan plan;
+  int px = 0, py = 0;
+  if (!comparing() || !framebufferPoint(x, y, plan, px, py)) return -1;
   const ViewRegion* region = plan.regionAt(px, py);
   if (plan.regions.size() != 2 || !region || !region->shows(px, py)) return -1;
   return static_cast<int>(region - plan.regions.data());
+}
+
+// The end of the slice's line being drawn follows the pointer, kept inside its egg's viewport.
+void ViewerState::moveSliceEnd(double x, double y) {
+  FramePlan plan;
+  int px = 0, py = 0;
+  if (!sliceLine_ || !framebufferPoint(x, y, plan, px, py) || sliceLine_->region >= plan.regions.size())
+    return;
+  const PixelRect& v = plan.regions[sliceLine_->region].viewport;
+  if (v.width <= 0 || v.height <= 0) return;
+  sliceLine_->to = glm::clamp(glm::dvec2((px - v.x + 0.5) / v.width, (py - v.y + 0.5) / v.height), 0.0, 1.0);
 }
 
 void ViewerState::setShading(Shading shading) {
@@ -121,7 +140,12 @@ void ViewerState::toggleLayout(Layout layout) {
 void ViewerState::onMouseButton(const MouseButtonEvent& e, bool captured, int marker) {
   if (!e.pressed) {
     // Any release ends the drag that its button started, wherever the pointer is now.
-    if (drag_ != Drag::None && e.button == dragButton_) drag_ = Drag::None;
+    if (drag_ != Drag::None && e.button == dragButton_) {
+      // A click without a drag: the row through the point, across its egg's view.
+      if (drag_ == Drag::Slice && sliceLine_ && glm::length(sliceLine_->to - sliceLine_->from) < 1e-3)
+        sliceLine_->from.x = 0, sliceLine_->to.x = 1;
+      drag_ = Drag::None;
+    }
     return;
   }
   if (drag_ != Drag::None) return;  // a second button during a drag changes nothing
@@ -132,7 +156,22 @@ void ViewerState::onMouseButton(const MouseButtonEvent& e, bool captured, int ma
   // pointer later leaves the panel.
   if (captured)
     drag_ = Drag::Ignored;
-  else if (e.button == MouseButton::Left && (e.mods.ctrl || view.probeMode) && !overDivider(e.x)) {
+  else if (e.button == MouseButton::Left && (e.mods.shift || view.sliceTool) && !e.mods.ctrl &&
+           !overDivider(e.x)) {
+    // The slice's line starts on the egg under the press (elsewhere the press does nothing).
+    FramePlan plan;
+    int px = 0, py = 0;
+    std::size_t region = 0;
+    const auto share =
+        framebufferPoint(e.x, e.y, plan, px, py) ? viewportShare(plan, px, py, region) : std::nullopt;
+    if (share) {
+      sliceLine_ = SliceAnchor{*share, *share, region};
+      view.slice = true;
+      drag_ = Drag::Slice;
+    } else {
+      drag_ = Drag::Ignored;
+    }
+  } else if (e.button == MouseButton::Left && (e.mods.ctrl || view.probeMode) && !overDivider(e.x)) {
     // A probe click picks a point; it is not the start of an orbit.
     probeRequest_ = ProbeRequest{e.x, e.y};
     drag_ = Drag::Ignored;
@@ -188,6 +227,7 @@ void ViewerState::onCursor(const CursorEvent& e) {
     case Drag::Divider:
       view.split = std::clamp((e.x - sceneX_) / sceneWidth_, controls::kSplitMin, controls::kSplitMax);
       break;
+    case Drag::Slice: moveSliceEnd(e.x, e.y); break;
     case Drag::None:
     case Drag::Ignored: break;
   }
@@ -272,6 +312,7 @@ ViewerState::Snapshot ViewerState::snapshot() const {
           view,
           selected_,
           probe_,
+          sliceLine_,
           notice_,
           windowTitle(),
           lesson_,

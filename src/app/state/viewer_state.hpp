@@ -12,6 +12,7 @@
 
 #include "app/state/controls.hpp"
 #include "app/state/lessons.hpp"
+#include "app/state/slice_anchor.hpp"
 #include "app/state/toasts.hpp"
 #include "app/state/typed_values.hpp"
 #include "app/state/undo_history.hpp"
@@ -45,6 +46,11 @@ struct ViewOptions {
   bool normalsView = false;  // the egg coloured by its shading normal (RGB = N*0.5+0.5)
   int solo = -1;             // index of the one light drawn, −1: all enabled lights
   bool probeMode = false;    // a plain left click probes (Ctrl+click always does)
+  // The intensity slice (docs/viewer.md "The slice"): its window and line shown; a plain left
+  // drag draws the line (Shift+drag always does); what its plot shows.
+  bool slice = false;
+  bool sliceTool = false;
+  SliceChannel sliceChannel = SliceChannel::Luminance;
   bool wireframe = false;
   bool normals = false;
   bool lightMarkers = true;
@@ -150,6 +156,11 @@ class ViewerState {
   const std::optional<ProbeAnchor>& probe() const { return probe_; }
   void setProbe(const ProbeAnchor& anchor) { probe_ = anchor; }
   void clearProbe() { probe_.reset(); }
+  // --- the intensity slice ----------------------------------------------------------------------
+  // The line drawn (Shift+drag, or a drag with the slice tool); none: the default line, through
+  // the probed point or the brightest highlight.
+  const std::optional<SliceAnchor>& sliceLine() const { return sliceLine_; }
+  void clearSliceLine() { sliceLine_.reset(); }
   // O: the panel opens the Scene section with its path field focused.
   bool takeOpenFocusRequest() { return std::exchange(openFocusRequested_, false); }
 
@@ -250,6 +261,7 @@ class ViewerState {
     ViewOptions view;
     int selected;
     std::optional<ProbeAnchor> probe;
+    std::optional<SliceAnchor> slice;
     std::string notice, title;
     int lesson;
     PanelMode panel;
@@ -296,7 +308,10 @@ class ViewerState {
   void setNotice(std::string text);
 
  private:
-  enum class Drag { None, Orbit, Light, Divider, Ignored };
+  enum class Drag { None, Orbit, Light, Divider, Slice, Ignored };
+  // The plan the frame draws with this state and the framebuffer pixel under window point (x, y).
+  bool framebufferPoint(double x, double y, FramePlan& plan, int& px, int& py) const;
+  void moveSliceEnd(double x, double y);
   void onDialogKey(const KeyEvent& e);  // while the unsaved-changes dialog is open
   void perform(const PendingAction& action);
   void afterHistoryJump(const Scene& scene);
@@ -324,6 +339,7 @@ class ViewerState {
   bool openFocusRequested_ = false;
   std::optional<ProbeRequest> probeRequest_;
   std::optional<ProbeAnchor> probe_;
+  std::optional<SliceAnchor> sliceLine_;
   std::string scenePath_;
   Scene saved_;
   std::vector<std::string> recent_;

@@ -1,0 +1,49 @@
+// The intensity slice in the viewer: computed again after a frame whose plan, line or probe
+// changed, in the frame's GL, with the frame's renderer (gl/slice_drawing.hpp).
+#pragma once
+
+#include <chrono>
+#include <optional>
+
+#include "app/state/probe_display.hpp"
+#include "app/state/slice_display.hpp"
+#include "app/state/viewer_state.hpp"
+#include "core/egg.hpp"
+#include "core/frame_plan.hpp"
+#include "gl/renderer.hpp"
+
+namespace eggshade {
+
+class SliceTracker {
+ public:
+  // After a frame drawn with `plan`: the slice again when it is shown and what it shows changed.
+  // While a drag goes on (the camera, a light, the line) at most every kDragInterval, so that
+  // three more images a frame do not slow the drag down on a software rasteriser.
+  // True when it computed one.
+  bool update(const ViewerState& state, const FramePlan& plan, EggMeshCache& meshes, Renderer& renderer,
+              int samples, const ProbeDisplay& probe, int shaderGeneration);
+  // Shown, and what it shows changed since it was computed: the loop draws another frame.
+  bool stale(const ViewerState& state, const FramePlan& plan, const ProbeDisplay& probe,
+             int shaderGeneration) const;
+  const SliceDisplay& display() const { return display_; }
+
+  static constexpr std::chrono::milliseconds kDragInterval{250};
+
+ private:
+  struct Inputs {
+    FramePlan plan;
+    std::optional<SliceAnchor> line;
+    bool probeVisible = false;
+    int probeX = 0, probeY = 0;
+    int shaderGeneration = 0;
+    bool operator==(const Inputs&) const = default;
+  };
+  static Inputs inputsOf(const ViewerState& state, const FramePlan& plan, const ProbeDisplay& probe,
+                         int shaderGeneration);
+
+  std::optional<Inputs> computed_;
+  std::chrono::steady_clock::time_point last_{};
+  SliceDisplay display_;
+};
+
+}  // namespace eggshade
