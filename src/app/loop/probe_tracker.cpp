@@ -67,12 +67,18 @@ void ProbeTracker::pick(ViewerState& state, const ProbeRequest& request, const F
 
 namespace {
 
-// The lobe the Probe window plots: of the selected light when it lights the point, else of the
-// light brightest in specular there.
+// The lobe the Probe window plots: of the light chosen in it when the point has that light
+// (enabled, not left out by solo); else of the selected light when it lights the point, else of
+// the light brightest in specular there. A chosen light need not light the point: its lobe is
+// then empty, which is what that light does there.
 std::optional<SpecularLobe> lobeOf(const ViewerState& state, const FramePlan& plan, EggMeshCache& meshes,
                                    const ProbeResult& hit) {
-  for (std::size_t k = 0; k < hit.lighting.lights.size(); ++k)
-    if (hit.lighting.lights[k].index == state.selectedLight() && hit.lighting.lights[k].nDotL > 0)
+  const std::vector<LightContribution>& lights = hit.lighting.lights;
+  for (std::size_t k = 0; k < lights.size(); ++k)
+    if (lights[k].index == state.view.lobeLight)
+      return specularLobe(hit, meshes.get(hit.subdivisions), plan.lighting, k);
+  for (std::size_t k = 0; k < lights.size(); ++k)
+    if (lights[k].index == state.selectedLight() && lights[k].nDotL > 0)
       return specularLobe(hit, meshes.get(hit.subdivisions), plan.lighting, k);
   return probeLobe(hit, meshes, plan.lighting);
 }

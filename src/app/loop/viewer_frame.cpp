@@ -374,6 +374,7 @@ void Viewer::frame(bool fixedRun, bool lastFixedFrame, double seconds) {
                            state_.selectedLight(),
                            hoveredMarker_,
                            state_.probe(),
+                           state_.view.lobeLight,
                            shaderGeneration_};
   const bool drawn =
       (fixedRun && !panelOnlyFrames_) || !sceneDrawn_ || !(*sceneDrawn_ == scene) || probe_.pending();

@@ -63,6 +63,7 @@ struct ScenePicture {
   int selected;
   int hoveredMarker;  // the light whose marker is highlighted (under the pointer, or dragged)
   std::optional<ProbeAnchor> probe;
+  int lobeLight;  // the Probe window's lobe is found as the scene is drawn (ProbeTracker::update)
   int shaderGeneration;
   bool operator==(const ScenePicture&) const = default;
 };

@@ -6,11 +6,16 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <string>
 
+#include "app/panel/panel_widgets.hpp"
 #include "app/panel/viewer_panel.hpp"
 #include "app/state/messages.hpp"
 
 namespace eggshade {
+
+using namespace panel;
+
 namespace {
 
 constexpr double kRadians = std::numbers::pi / 180;
@@ -39,11 +44,52 @@ void curve(ImDrawList* draw, const ImVec2& o, const SpecularLobe& lobe, const st
   draw->AddPolyline(points.data(), int(points.size()), colour, 0, thickness);
 }
 
+// A radio button's width, for sameLineIfFits.
+float radioWidth(const char* label) {
+  return ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x +
+         ImGui::CalcTextSize(label, nullptr, true).x;
+}
+
 }  // namespace
 
-void ViewerPanel::lobePlots(const SpecularLobe& lobe, SpecularModel model) {
+// Which light the lobe is of: "auto" (the selected light when it lights the point, else the
+// brightest highlight; the light it took in brackets) or one of the lights the point has, by
+// number as the Lights section names them. Marked for the window tests' layout log:
+// probe.lobe.auto, probe.lobe.light.K.
+void ViewerPanel::lobeLightChooser(ViewerState& state, const ProbeDisplay& probe) {
+  int& chosen = state.view.lobeLight;
+  ImGui::TextUnformatted(tr("of light:"));
+  std::string label = tr("auto");
+  if (chosen < 0) label += " (" + std::to_string(probe.lobe->light + 1) + ")";
+  label += "###lobe.auto";  // one id whatever the brackets say
+  sameLineIfFits(radioWidth(label.c_str()));
+  if (ImGui::RadioButton(label.c_str(), chosen < 0)) chosen = -1;
+  mark("probe.lobe.auto");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("%s", tr("the selected light when it lights the point, else the brightest highlight"));
+  bool present = false;
+  for (const LightContribution& c : probe.result.lighting.lights) {
+    label = std::to_string(c.index + 1) + "##lobe";
+    sameLineIfFits(radioWidth(label.c_str()));
+    if (ImGui::RadioButton(label.c_str(), chosen == c.index)) chosen = c.index;
+    mark("probe.lobe.light." + std::to_string(c.index + 1));
+    present = present || chosen == c.index;
+  }
+  // A chosen light that is off (or left out by solo) stays chosen, and is plotted again when it
+  // comes back; meanwhile the plot is auto's, and says so.
+  if (chosen >= 0 && !present)
+    ImGui::TextColored(kNoticeColour, tr("light %d is off: the lobe shown is auto's"), chosen + 1);
+  else if (probe.lobe->incidence >= 90)
+    ImGui::TextColored(kNoticeColour, tr("light %d is behind the surface here: no lobe"),
+                       probe.lobe->light + 1);
+}
+
+void ViewerPanel::lobePlots(ViewerState& state, const ProbeDisplay& probe) {
+  const SpecularLobe& lobe = *probe.lobe;
+  const SpecularModel model = probe.specular;
   ImGui::Separator();
-  ImGui::TextWrapped(tr("specular lobe of light %d, in the plane of N and L"), lobe.light + 1);
+  ImGui::TextWrapped("%s", tr("specular lobe in the plane of N and L"));
+  lobeLightChooser(state, probe);
   const float width = ImGui::GetContentRegionAvail().x;
   const float side = std::max(60.0f, std::min(width * 0.62f, 240 * uiScale_));
   const float radius = side * 0.46f;

@@ -59,14 +59,14 @@ void ViewerPanel::probeWindow(ViewerState& state, const ProbeDisplay& probe) {
   probeRect_ = ScreenRect{pos.x, pos.y, size.x, size.y};
   // Columns of numbers: a monospaced font lines them up.
   if (monospace_) ImGui::PushFont(monospace_);
-  probeDetails(probe);
+  probeDetails(state, probe);
   if (monospace_) ImGui::PopFont();
   overflow_["probe_window"] =
       std::max(contentOverflow(), pos.x + size.x - (viewport->WorkPos.x + viewport->WorkSize.x));
   ImGui::End();
 }
 
-void ViewerPanel::probeDetails(const ProbeDisplay& probe) {
+void ViewerPanel::probeDetails(ViewerState& state, const ProbeDisplay& probe) {
   const ProbeResult& r = probe.result;
   const bool blinn = probe.specular == SpecularModel::Blinn;
   if (probe.visible)
@@ -112,7 +112,7 @@ void ViewerPanel::probeDetails(const ProbeDisplay& probe) {
   swatch("##pixel", glm::dvec3(probe.pixel[0], probe.pixel[1], probe.pixel[2]) / 255.0);
   int worst = 0;
   for (int k = 0; k < 3; ++k) worst = std::max(worst, std::abs(probe.pixel[k] - int(perPixel[k])));
-  if (probe.lobe) lobePlots(*probe.lobe, probe.specular);
+  if (probe.lobe) lobePlots(state, probe);
   if (r.shading == Shading::Gouraud) {
     ImGui::Text(tr("vertices  (%3d, %3d, %3d) interpolated"), probe.expected[0], probe.expected[1],
                 probe.expected[2]);

@@ -15,11 +15,11 @@
 #include <utility>
 #include <vector>
 
-#include "app/state/probe_display.hpp"
 #include "app/state/error_measurement.hpp"
 #include "app/state/file_actions.hpp"
 #include "app/state/file_browser.hpp"
 #include "app/state/layout_log.hpp"
+#include "app/state/probe_display.hpp"
 #include "app/state/viewer_state.hpp"
 
 struct ImFont;
@@ -108,8 +108,10 @@ class ViewerPanel {
   void shadersSection(const PanelStats& stats);
   void probeSection(ViewerState& state, const ProbeDisplay& probe);
   void probeWindow(ViewerState& state, const ProbeDisplay& probe);
-  void probeDetails(const ProbeDisplay& probe);
-  void lobePlots(const SpecularLobe& lobe, SpecularModel model);  // panel_lobe.cpp
+  void probeDetails(ViewerState& state, const ProbeDisplay& probe);
+  // panel_lobe.cpp: the lobe's light chooser and its plots.
+  void lobeLightChooser(ViewerState& state, const ProbeDisplay& probe);
+  void lobePlots(ViewerState& state, const ProbeDisplay& probe);
   void comparisonSection(ViewerState& state, const PanelStats& stats);
   void errorCurveSection(ViewerState& state);
   void lessonsSection(ViewerState& state);

@@ -128,11 +128,19 @@ const std::vector<Translation>& polishControlWords() {
        "błędny kod procentowy (po % muszą następować dwie cyfry szesnastkowe)"},
       {"%00 (a NUL byte) cannot be part of a file name", "%00 (bajt NUL) nie może być częścią nazwy pliku"},
       // The Probe window's lobe (app/panel/panel_lobe.cpp).
-      {"specular lobe of light %d, in the plane of N and L", "płat odbicia światła %d, w płaszczyźnie N i L"},
+      {"specular lobe in the plane of N and L", "płat odbicia w płaszczyźnie N i L"},
       {"V %+.1f deg from the mirror direction", "V %+.1f° od kierunku lustrzanego"},
-      {"o: the triangle's corners, as Gouraud lit them", "o: wierzchołki trójkąta, tak jak oświetlił je Gouraud"},
+      {"o: the triangle's corners, as Gouraud lit them",
+       "o: wierzchołki trójkąta, tak jak oświetlił je Gouraud"},
       {"Gouraud interpolates what its corners got: a highlight between them is lost",
        "Gouraud interpoluje to, co dostały wierzchołki: odblask między nimi ginie"},
+      {"of light:", "światła:"},
+      {"auto", "auto"},
+      {"the selected light when it lights the point, else the brightest highlight",
+       "zaznaczone światło, gdy oświetla punkt, a w przeciwnym razie najjaśniejszy odblask"},
+      {"light %d is off: the lobe shown is auto's",
+       "światło %d jest wyłączone: płat jest wybrany jak dla auto"},
+      {"light %d is behind the surface here: no lobe", "światło %d jest tu za powierzchnią: brak płata"},
   };
   return table;
 }

@@ -24,8 +24,9 @@ struct ProbeDisplay {
   int terms = kAllTerms;
   bool normalsView = false;  // the pixel shows the normal as a colour, not the lighting
   bool wipe = false;         // the pixel lies in one part of a wipe
-  // The specular lobe at the point (core/lobe) of the selected light when it is lit, else of the
-  // light brightest in specular there; only while the point is visible (it needs its triangle).
+  // The specular lobe at the point (core/lobe) of the light chosen in the Probe window
+  // (ViewOptions::lobeLight), else of the selected light when it is lit, else of the light
+  // brightest in specular there; only while the point is visible (it needs its triangle).
   std::optional<SpecularLobe> lobe;
 };
 

@@ -45,6 +45,9 @@ struct ViewOptions {
   bool normalsView = false;  // the egg coloured by its shading normal (RGB = N*0.5+0.5)
   int solo = -1;             // index of the one light drawn, −1: all enabled lights
   bool probeMode = false;    // a plain left click probes (Ctrl+click always does)
+  // The scene's light whose specular lobe the Probe window plots (its chooser), −1: the selected
+  // light when it lights the point, else the one brightest in specular there.
+  int lobeLight = -1;
   bool wireframe = false;
   bool normals = false;
   bool lightMarkers = true;

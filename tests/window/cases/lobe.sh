@@ -1,5 +1,5 @@
 # Window tests of the specular lobe in the Probe window (app/panel/panel_lobe.cpp): the plots are
-# drawn for the probed point, and follow the light selected.
+# drawn for the probed point, follow the light selected, and show the light chosen in the window.
 
 case_probe_lobe() {
   start_viewer --layout single
@@ -22,5 +22,20 @@ case_probe_lobe() {
   second=$(wait_differ "$first" 0.01 "$lx $ly $lw $lh") || fail "selecting light 2 left the lobe as it was"
   n=$("$CHECK" colour "$second" 90 200 255 "$lx" "$ly" "$lw" "$lh")
   [ "$n" -ge 20 ] || fail "light 2's lobe shows $n pixels of Blinn's colour"
+  # The Probe window's chooser: light 1 chosen while light 2 is selected plots light 1's lobe again;
+  # auto goes back to the selected light's.
+  wait_settled || fail "unstable after selecting light 2"
+  second=$(capture lobe-light2)
+  point_widget probe.lobe.light.1 click
+  wait_differ "$second" 0.01 "$lx $ly $lw $lh" >/dev/null || fail "choosing light 1 left light 2's lobe"
+  wait_settled || fail "unstable after choosing light 1"
+  "$CHECK" same "$first" "$(capture lobe-chosen1)" $lx $ly $lw $lh 0.002 ||
+    fail "light 1 chosen in the Probe window does not plot light 1's lobe"
+  point_widget probe.lobe.auto click
+  xdotool mousemove --window "$WID" "$ex" "$ey"  # the pointer off auto: its tooltip covers the plot
+  wait_differ "$first" 0.01 "$lx $ly $lw $lh" >/dev/null || fail "auto did not go back to the selected light's lobe"
+  wait_settled || fail "unstable after choosing auto"
+  "$CHECK" same "$second" "$(capture lobe-auto)" $lx $ly $lw $lh 0.002 ||
+    fail "auto does not plot the selected light's (2) lobe"
   quit_viewer
 }
