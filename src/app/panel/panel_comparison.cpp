@@ -216,16 +216,21 @@ void ViewerPanel::errorCurveSection(ViewerState& state) {
       errorCurve_.start(state.scene, state.view.comparison.terms, state.view.solo);
       scrollToErrorPlot_ = true;  // what the button starts is shown, not left below the fold
     }
+  mark("error.button");  // the window tests' layout log: error.button, error.progress, error.plot
   helpText(formatted(tr("For this scene: the mean difference of Gouraud, of Phong and of Analytic from the "
                         "reference (Phong at N = %d), in 8-bit steps, for N = %d to %d. Phong converges much "
                         "faster; what is left of Analytic's error is the flat facets'. Measured in the "
                         "background, one image between frames."),
                      kReferenceSubdivisions, kErrorCurveFirst, kErrorCurveLast));
-  if (errorCurve_.running()) ImGui::ProgressBar(float(errorCurve_.progress()), ImVec2(-1, 0));
+  if (errorCurve_.running()) {
+    ImGui::ProgressBar(float(errorCurve_.progress()), ImVec2(-1, 0));
+    mark("error.progress");
+  }
   if (!errorCurve_.points().empty()) {
     if (!errorCurve_.measured(state.scene, state.view.comparison.terms, state.view.solo))
       ImGui::TextColored(kNoticeColour, "%s", tr("measured for the scene as it was: press the button again"));
     errorPlot(errorCurve_.points(), uiScale_, state.scene.subdivisions);
+    mark("error.plot");
   }
   // The panel scrolls so that the progress, then the finished plot, show whole at its bottom.
   if (scrollToErrorPlot_) {
