@@ -10,7 +10,7 @@ python3-websocket; nothing else.
 usage: browser_test.py CASE --site DIR --test-pages DIR --eggshade BIN --image-check BIN
                        --chromium BIN --work DIR
 CASE is a test (ready, matches_render, keys, compare, panel, files, link, scene_hash, bad_values,
-glsl330, shaders), frame_time, a measurement (make bench-web), which asserts nothing, or figure,
+glsl330, shaders, analytic_side, lobe), frame_time, a measurement (make bench-web), which asserts nothing, or figure,
 docs/browser.md's picture of the page (docs/make-web-figure.sh).
 """
 import argparse
@@ -767,6 +767,91 @@ def case_shaders(s):
           % (report['stages'], len(files), report['failed']))
     check(report['stages'] == len(files) > 0, 'the page checked %d stages, shaders/ has %d' % (report['stages'], len(files)))
     check(not report['failed'], 'shaders that WebGL 2 refuses: %s' % report['failed'])
+
+
+def case_analytic_side(s):
+    # The analytic shading (the egg's exact normal per fragment, from its position) as a side,
+    # beside the reference, at N = 8 where it differs most from Phong: `render`'s image.
+    query = 'panel=0&width=640&height=400&subdivisions=8&left=analytic&right=reference'
+    s.expect_ready('?' + query)
+    shot = s.browser.screenshot(s.path('analytic-side-page.png'), 640, 400)
+    reference = s.render('analytic-side-render.png', '--width', '640', '--height', '400', '--subdivisions', '8',
+                         '--layout', 'side', '--left', 'analytic', '--right', 'reference')
+    s.expect_match(reference, shot, 'analytic | reference at N = 8', 'analytic')
+    check(not s.browser.problems(), 'console errors or warnings: %s' % s.browser.problems())
+
+
+# The lobe plot's colours (app/panel/panel_lobe.cpp): Phong's curve, Blinn's, Gouraud's corners.
+LOBE_COLOURS = [((255, 160, 60), 'Phong'), ((90, 200, 255), 'Blinn'), ((255, 80, 255), 'the corners')]
+
+
+def probe_items(s):
+    return [i for i in s.browser.items() if i['window'].startswith('Probe')]
+
+
+def wait_probe_item(s, what, found, timeout=20):
+    """Waits until the Probe window has an item for which found(item); returns it."""
+    deadline = time.time() + timeout
+    while True:
+        items = [i for i in probe_items(s) if found(i)]
+        if items:
+            s.browser.next_frames(2)
+            return items[0]
+        check(time.time() < deadline, '%s: not in the Probe window (it has %s)'
+              % (what, [i['label'] for i in probe_items(s)]))
+        time.sleep(0.1)
+
+
+def colour_pixels(s, image, colour, box):
+    run = subprocess.run([s.args.image_check, 'colour', image, *map(str, colour), *map(str, box)],
+                         capture_output=True, text=True)
+    check(run.returncode == 0, 'web_image_check colour: %s%s' % (run.stdout, run.stderr))
+    return json.loads(run.stdout)['pixels']
+
+
+def box_difference(s, a, b, box):
+    run = subprocess.run([s.args.image_check, 'differ', a, b, *map(str, box)], capture_output=True, text=True)
+    check(run.returncode == 0, 'web_image_check differ: %s%s' % (run.stdout, run.stderr))
+    return json.loads(run.stdout)['share']
+
+
+def case_lobe(s):
+    # The probe in the page (probe mode, then a plain click on the egg): the Probe window shows the
+    # specular lobe's plot under its light chooser, "auto (K)" naming the light it took.
+    s.expect_ready('?layout=single&width=1280&height=800')
+    s.browser.click_item('probe mode: a click picks')
+    s.browser.click(850, 330)  # the egg, right of the panel
+    auto = wait_probe_item(s, 'the lobe chooser after a probe click', lambda i: i['label'].startswith('auto ('))
+    taken = auto['label'][len('auto ('):-1]
+    other = '2' if taken == '1' else '1'
+    left = min(i['x'] for i in probe_items(s))
+    # The plot lies under the chooser's row, the window's width (less its margins) across.
+    box = [int(left), int(auto['y'] + auto['height']), 340, 140]
+    first = s.browser.screenshot(s.path('lobe-auto1.png'), 1280, 800)
+    for colour, name in LOBE_COLOURS:
+        n = colour_pixels(s, first, colour, box)
+        print('lobe of light %s: %d pixels of %s\'s colour' % (taken, n, name))
+        check(n >= 20, 'the lobe plot shows %d pixels of %s\'s colour (box %s, %s)' % (n, name, box, first))
+    # The other light chosen in the window: its lobe, another plot; auto no longer says which it took.
+    s.browser.click(*centre(wait_probe_item(s, 'the chooser\'s light ' + other, lambda i: i['label'] == other)))
+    wait_probe_item(s, 'auto after choosing light ' + other, lambda i: i['label'] == 'auto')
+    second = s.browser.screenshot(s.path('lobe-light2.png'), 1280, 800)
+    changed = box_difference(s, first, second, box)
+    print('light %s chosen: %.1f %% of the plot changed' % (other, 100 * changed))
+    check(changed >= 0.01, 'choosing light %s left the lobe plot as it was (%.4f of it changed)' % (other, changed))
+    check(colour_pixels(s, second, LOBE_COLOURS[1][0], box) >= 20, 'light %s\'s lobe shows no Blinn curve' % other)
+    # Auto again: the first light's plot as at first.
+    s.browser.click(*centre(wait_probe_item(s, 'auto', lambda i: i['label'] == 'auto')))
+    wait_probe_item(s, 'auto again', lambda i: i['label'] == auto['label'])
+    s.browser.mouse('mouseMoved', 600, 780)  # off the radio button: its tooltip would cover the plot
+    s.browser.next_frames(3)
+    again = box_difference(s, first, s.browser.screenshot(s.path('lobe-auto1-again.png'), 1280, 800), box)
+    check(again <= 0.002, 'auto does not plot light %s\'s lobe again (%.4f of the plot differs)' % (taken, again))
+    check(not s.browser.problems(), 'console errors or warnings: %s' % s.browser.problems())
+
+
+def centre(item):
+    return item['x'] + min(item['width'] / 2, 10), item['y'] + item['height'] / 2
 
 
 def case_frame_time(s):

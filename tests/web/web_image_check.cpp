@@ -1,5 +1,6 @@
 // Image statistics for the browser tests: a page's screenshot against `eggshade render` over the
-// egg's interior, and whether two screenshots differ there. Prints one JSON object.
+// egg's interior, and whether two screenshots differ there; in a box of a screenshot, how many
+// pixels have a plot's colour, and how many differ from another screenshot's. Prints one JSON object.
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -58,20 +59,70 @@ Image interiorMask(const Image& reference, int erode, int steps) {
   return mask;
 }
 
+// The box X Y W H (argv[first..first+3]) of `image`, kept inside it.
+struct Box {
+  int x0, y0, x1, y1;
+};
+Box boxOf(const Image& image, char** argv, int first) {
+  const int x = std::atoi(argv[first]), y = std::atoi(argv[first + 1]);
+  return {std::clamp(x, 0, image.width), std::clamp(y, 0, image.height),
+          std::clamp(x + std::atoi(argv[first + 2]), 0, image.width),
+          std::clamp(y + std::atoi(argv[first + 3]), 0, image.height)};
+}
+
+// In the box: the pixels within 12 of (R, G, B) in every channel (a plot's curve of that colour),
+// or, given `other`, those whose largest channel differs from other's by more than 16.
+long countInBox(const Image& image, const Box& box, const int* colour, const Image* other) {
+  long count = 0;
+  for (int y = box.y0; y < box.y1; ++y)
+    for (int x = box.x0; x < box.x1; ++x) {
+      const std::uint8_t* p = image.pixel(x, y);
+      if (other) {
+        count += largestChannelDifference(p, other->pixel(x, y)) > 16;
+        continue;
+      }
+      bool near = true;
+      for (int c = 0; c < 3; ++c) near = near && std::abs(int(p[c]) - colour[c]) <= 12;
+      count += near;
+    }
+  return count;
+}
+
 int usage() {
-  std::fprintf(stderr,
-               "usage: web_image_check compare REFERENCE.png ACTUAL.png ERODE STEPS THRESHOLD [DIFF.png]\n"
-               "         statistics over REFERENCE's egg interior (eroded by ERODE pixels, and without the\n"
-               "         pixels next to steps over STEPS if STEPS > 0): mean and max of the largest channel\n"
-               "         difference, share of pixels over THRESHOLD; DIFF: |a-b| x8\n");
+  std::fprintf(
+      stderr,
+      "usage: web_image_check compare REFERENCE.png ACTUAL.png ERODE STEPS THRESHOLD [DIFF.png]\n"
+      "         statistics over REFERENCE's egg interior (eroded by ERODE pixels, and without the\n"
+      "         pixels next to steps over STEPS if STEPS > 0): mean and max of the largest channel\n"
+      "         difference, share of pixels over THRESHOLD; DIFF: |a-b| x8\n"
+      "       web_image_check colour IMAGE.png R G B X Y W H\n"
+      "         {\"pixels\": the pixels of the box within 12 of (R, G, B)}\n"
+      "       web_image_check differ A.png B.png X Y W H\n"
+      "         {\"pixels\": the pixels of the box differing by more than 16, \"share\": of the box}\n");
   return 2;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 7 || std::string(argv[1]) != "compare") return usage();
+  const std::string command = argc > 1 ? argv[1] : "";
   try {
+    if (command == "colour" && argc == 10) {
+      const Image image = eggshade::readPng(argv[2]);
+      const int colour[3] = {std::atoi(argv[3]), std::atoi(argv[4]), std::atoi(argv[5])};
+      std::printf("{\"pixels\":%ld}\n", countInBox(image, boxOf(image, argv, 6), colour, nullptr));
+      return 0;
+    }
+    if (command == "differ" && argc == 8) {
+      const Image a = eggshade::readPng(argv[2]), b = eggshade::readPng(argv[3]);
+      if (a.width != b.width || a.height != b.height) return usage();
+      const Box box = boxOf(a, argv, 4);
+      const long pixels = countInBox(a, box, nullptr, &b);
+      const long area = std::max(1L, long(box.x1 - box.x0) * (box.y1 - box.y0));
+      std::printf("{\"pixels\":%ld,\"share\":%.6f}\n", pixels, double(pixels) / area);
+      return 0;
+    }
+    if (argc < 7 || command != "compare") return usage();
     const Image reference = eggshade::readPng(argv[2]), actual = eggshade::readPng(argv[3]);
     if (reference.width != actual.width || reference.height != actual.height) {
       std::printf("{\"error\":\"sizes differ: %dx%d and %dx%d\"}\n", reference.width, reference.height,
