@@ -15,8 +15,9 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 MODES = ["gouraud", "phong", "legacy", "floor"]
-LABELS = {"gouraud": "Gouraud", "phong": "Phong", "legacy": "legacy (glLight + glBegin/glEnd)",
+LABELS = {"gouraud": "Gouraud", "phong": "Phong", "analytic": "Analytic", "legacy": "legacy (glLight + glBegin/glEnd)",
           "floor": "floor (constant colour)"}
+ERROR_SHADINGS = ["gouraud", "phong", "analytic"]  # the image error's curves, those measured
 
 
 def frame_table(frames):
@@ -71,7 +72,7 @@ def markdown(r):
         "report does; eggshade draws 2N(N−2) indexed triangles from buffers uploaded once, "
         "back faces culled. Both into the same 4× MSAA 1280×800 target.\n")
 
-    variants = [f for f in r["frames"] if f["mode"] not in MODES]
+    variants = [f for f in r["frames"] if f["mode"] not in MODES + ["analytic"]]
     if variants:
         base = {mode: table.get((mode, 64), {}) for mode in MODES}
         add("### Where Phong's time goes at N = 64 (profiling variants, same run)\n")
@@ -86,6 +87,20 @@ def markdown(r):
         add("\nphong-unlit: Phong's vertex stage and interpolation, the normal renormalised, no "
             "lighting at all. phong-no-pow: the shipped equation (compiled for the scene's 2 lights, "
             "Blinn, all terms) with pow(N·H, shininess) replaced by N·H.\n")
+
+    analytic = {n: table[("analytic", n)] for n in ns if ("analytic", n) in table}
+    if analytic:
+        add("### What the exact normal costs (Analytic, same run)\n")
+        add("Analytic is Phong with the egg's own normal found per fragment from its position "
+            "(docs/conventions.md): its frame against Phong's.\n")
+        add("| N | Analytic ms | Phong ms | Analytic ÷ Phong | CPU ms: Analytic / Phong |")
+        add("|---:|---:|---:|---:|---|")
+        for n, a in analytic.items():
+            p = table.get(("phong", n), {})
+            add(f"| {n} | {fmt(a['ms_median'])} | {fmt(p.get('ms_median'))} | "
+                f"{fmt(ratio(a['ms_median'], p.get('ms_median')), 2)} | "
+                f"{fmt(a.get('cpu_ms_per_frame'), 0)} / {fmt(p.get('cpu_ms_per_frame'), 0)} |")
+        add("")
 
     # --- Mesh ----------------------------------------------------------------------------------
     mesh = r["mesh"]
@@ -119,13 +134,20 @@ def markdown(r):
     add("Inside the silhouette both images share (2 pixels along each outline left out: the "
         "coarse egg's polygonal outline is the same for both modes); mean of the per-pixel max "
         "channel difference in 8-bit steps, and the share of pixels off by more than 16.\n")
-    add("| N | triangles | Gouraud mean | Gouraud > 16 | Gouraud max | Phong mean | Phong > 16 | Phong max |")
-    add("|---:|---:|---:|---:|---:|---:|---:|---:|")
+    if "machine" in err:
+        add(f"Measured again on {err['machine']['date']} (`bench/run.py --only-image-error`: renders, "
+            "whatever the machine's load), with Analytic: Phong with the egg's exact normal per fragment, "
+            "so that Phong's error splits into the interpolated normals' (Phong − Analytic) and the flat "
+            "facets' (Analytic).\n")
     by = {(row["shading"], row["subdivisions"]): row for row in err["rows"]}
+    shadings = [s for s in ERROR_SHADINGS if any(row["shading"] == s for row in err["rows"])]
+    add("| N | triangles | " + " | ".join(f"{LABELS[s]} mean | {LABELS[s]} > 16 | {LABELS[s]} max"
+                                         for s in shadings) + " |")
+    add("|---:|---:|" + "---:|---:|---:|" * len(shadings))
     for n in sorted({row["subdivisions"] for row in err["rows"]}):
-        g, p = by[("gouraud", n)], by[("phong", n)]
-        add(f"| {n} | {2 * n * (n - 2)} | {g['mean']:.2f} | {100 * g['share_over_16']:.2f} % | {g['max']} | "
-            f"{p['mean']:.2f} | {100 * p['share_over_16']:.2f} % | {p['max']} |")
+        cells = [by[(s, n)] for s in shadings]
+        add(f"| {n} | {2 * n * (n - 2)} | " + " | ".join(
+            f"{c['mean']:.2f} | {100 * c['share_over_16']:.2f} % | {c['max']}" for c in cells) + " |")
     add("")
 
     # --- Viewer --------------------------------------------------------------------------------
@@ -258,12 +280,20 @@ def gnuplot(out, r):
             f.write(f"{n} " + " ".join(fmt(table.get((m, n), {}).get("ms_median"), 3).replace("–", "NaN")
                                        for m in MODES) + "\n")
     errors = out / "image-error.dat"
-    by = {(row["shading"], row["subdivisions"]): row for row in r["image_error"]["rows"]}
+    rows = r["image_error"]["rows"]
+    by = {(row["shading"], row["subdivisions"]): row for row in rows}
+    shadings = [s for s in ERROR_SHADINGS if any(row["shading"] == s for row in rows)]
     with errors.open("w") as f:
-        f.write("# N gouraud_mean phong_mean gouraud_share_over_16_percent phong_share_percent\n")
-        for n in sorted({row["subdivisions"] for row in r["image_error"]["rows"]}):
-            g, p = by[("gouraud", n)], by[("phong", n)]
-            f.write(f"{n} {g['mean']} {p['mean']} {100 * g['share_over_16']} {100 * p['share_over_16']}\n")
+        f.write("# N " + " ".join(f"{s}_mean" for s in shadings) + " " +
+                " ".join(f"{s}_share_over_16_percent" for s in shadings) + "\n")
+        for n in sorted({row["subdivisions"] for row in rows}):
+            cells = [by[(s, n)] for s in shadings]
+            f.write(f"{n} " + " ".join(str(c["mean"]) for c in cells) + " " +
+                    " ".join(str(100 * c["share_over_16"]) for c in cells) + "\n")
+    points = {"gouraud": 7, "phong": 5, "analytic": 9}
+    error_curves = ", \\\n     ".join(
+        f"'{errors if k == 0 else ''}' using 1:{k + 2} with linespoints lw 2 pt {points[s]} title '{LABELS[s]}'"
+        for k, s in enumerate(shadings))
     machine = f"{r['machine']['renderer']}, {r['machine']['cores']} cores".replace('"', "'")
     script = f"""
 set terminal pngcairo size 900,560 enhanced font 'Sans,11'
@@ -286,8 +316,7 @@ set ylabel 'mean error (8-bit steps)'
 set key top right
 set xtics (8, 16, 32, 64, 128, 256, 512)
 set xrange [6:700]
-plot '{errors}' using 1:2 with linespoints lw 2 pt 7 title 'Gouraud', \\
-     '' using 1:3 with linespoints lw 2 pt 5 title 'Phong'
+plot {error_curves}
 """
     subprocess.run(["gnuplot"], input=script, text=True, check=True)
 

@@ -1,12 +1,12 @@
 #!/usr/bin/env python3
 """Runs eggshade's benchmarks and writes OUT/results.json (bench/plot.py turns it into tables and
-plots): mesh generation against memset/memcpy (Google Benchmark), frame times of Gouraud and
-Phong (`eggshade bench`) against the legacy pipeline and the rasteriser floor
+plots): mesh generation against memset/memcpy (Google Benchmark), frame times of Gouraud,
+Phong and Analytic (`eggshade bench`) against the legacy pipeline and the rasteriser floor
 (eggshade_frame_bench) at 1280x800, image error against a high-N ground truth, and, when the
 viewer is built, its start-up, idle CPU and interactive frame under Xvfb next to the headless
 frame, timed in the same run.
 
-Usage: bench/run.py [--build DIR] [--out DIR] [--quick]
+Usage: bench/run.py [--build DIR] [--out DIR] [--quick] [--only-viewer-frames | --only-image-error]
 Standard library only. Takes about 6-8 minutes on 2 cores (--quick: about 3).
 """
 
@@ -107,6 +107,8 @@ def frame_benchmarks(build, frames, rounds, shader_variants):
         runs = [("floor", [frame_bench, "--mode", "floor"]),
                 ("phong", [eggshade, "bench", "--shading", "phong"]),
                 ("gouraud", [eggshade, "bench", "--shading", "gouraud"]),
+                # Phong with the egg's exact normal per fragment: what the normal's search costs.
+                ("analytic", [eggshade, "bench", "--shading", "analytic"]),
                 ("legacy", [frame_bench, "--mode", "legacy"])]
         if n == 64:
             for name, directory in shader_variants.items():
@@ -162,7 +164,7 @@ def shader_variants(work):
 
 def image_error(build, out):
     log(f"image error against Phong at N = {TRUTH_N}")
-    images = build / "bench-images"  # 21 renders: kept for looking at, not beside the results
+    images = build / "bench-images"  # 31 renders: kept for looking at, not beside the results
     images.mkdir(exist_ok=True)
     eggshade = build / "eggshade"
 
@@ -174,7 +176,8 @@ def image_error(build, out):
 
     truth = render("phong", TRUTH_N)
     rows = []
-    for shading in ("gouraud", "phong"):
+    # Analytic: Phong with the exact normal, so that what is left of its error is the facets'.
+    for shading in ("gouraud", "phong", "analytic"):
         paths = [render(shading, n) for n in ERROR_NS]
         output = subprocess.run([build / "bench/eggshade_image_error", truth] + paths, check=True,
                                 capture_output=True, text=True).stdout
@@ -342,19 +345,24 @@ def main():
     parser.add_argument("--viewer-frames-into", help=argparse.SUPPRESS)  # run by viewer_frames
     parser.add_argument("--only-viewer-frames", action="store_true",
                         help="measure only the viewer's frame against the headless one")
+    parser.add_argument("--only-image-error", action="store_true",
+                        help="measure only the image error (renders: no timing, the machine's load does not matter)")
     args = parser.parse_args()
     build, out = Path(args.build).resolve(), Path(args.out).resolve()
     if args.viewer_frames_into:
         viewer_frames_inside_xvfb(build, args.viewer_frames_into, args.quick)
         return
-    if args.only_viewer_frames:
-        out.mkdir(parents=True, exist_ok=True)
-        previous = json.loads((out / "results.json").read_text())
-        previous["viewer_frames"] = viewer_frames(build, out, args.quick)
-        previous["viewer_frames"]["machine"] = machine()
-        (out / "results.json").write_text(json.dumps(previous, indent=1, default=str) + "\n")
-        log(f"updated {out / 'results.json'}")
-        return
+    # One part measured again into the results of the last whole run, its own machine and date with it.
+    for only, part, measure in [(args.only_viewer_frames, "viewer_frames", viewer_frames),
+                                (args.only_image_error, "image_error", lambda b, o, q: image_error(b, o))]:
+        if only:
+            out.mkdir(parents=True, exist_ok=True)
+            previous = json.loads((out / "results.json").read_text())
+            previous[part] = measure(build, out, args.quick)
+            previous[part]["machine"] = machine()
+            (out / "results.json").write_text(json.dumps(previous, indent=1, default=str) + "\n")
+            log(f"updated {out / 'results.json'}")
+            return
     for tool in ("eggshade", "bench/eggshade_mesh_bench", "bench/eggshade_frame_bench",
                  "bench/eggshade_image_error"):
         if not (build / tool).exists():
