@@ -23,3 +23,16 @@ for t in diffuse specular all; do
 done
 convert "$tmp/terms-diffuse.png" "$tmp/terms-specular.png" "$tmp/terms-all.png" +append -strip assets/terms.png
 echo "wrote assets/terms.png"
+
+# The exact normal (README.md): at N = 8, close up, Phong (left) and Analytic (right), Phong with
+# the egg's exact normal per pixel, and under each its difference from the reference (Phong at
+# N = 1024) as `render --layout diff` draws it.
+echo '{"camera": {"distance": 14}, "egg": {"subdivisions": 8}}' >"$tmp/coarse.json"
+for s in phong analytic; do
+  "$eggshade" render --scene "$tmp/coarse.json" --shading "$s" --width 400 --height 420 --output "$tmp/$s.png"
+  "$eggshade" render --scene "$tmp/coarse.json" --layout diff --left "$s" --right reference --width 400 \
+    --height 420 --output "$tmp/$s-diff.png"
+done
+convert \( "$tmp/phong.png" "$tmp/analytic.png" +append \) \( "$tmp/phong-diff.png" "$tmp/analytic-diff.png" +append \) \
+  -append -strip assets/analytic.png
+echo "wrote assets/analytic.png"

@@ -319,8 +319,8 @@ ParseResult parseCommandLine(int argc, char** argv) {
   bench->add_option("--frames", benchFrames, "Frames to draw (default 200)")
       ->transform(integerIn(1, 1000000));
 
-  CLI::App* probe =
-      app.add_subcommand("probe", "Explain one pixel of the render: the lighting terms there, as JSON");
+  CLI::App* probe = app.add_subcommand(
+      "probe", "Explain one pixel of the render: the lighting terms and the specular lobe there, as JSON");
   addCommon(*probe, inv.common, flags);
   addComparison(*probe, inv.common, flags, "single");
   probe->add_option("--x", inv.probeX, "Pixel column, from the left (0 to width-1)")
