@@ -134,7 +134,7 @@ const std::vector<Translation>& polishControlWords() {
        "o: wierzchołki trójkąta, tak jak oświetlił je Gouraud"},
       {"Gouraud interpolates what its corners got: a highlight between them is lost",
        "Gouraud interpoluje to, co dostały wierzchołki: odblask między nimi ginie"},
-      {"of light:", "światła:"},
+      {"of light:", "światło:"},
       {"auto", "auto"},
       {"the selected light when it lights the point, else the brightest highlight",
        "zaznaczone światło, gdy oświetla punkt, a w przeciwnym razie najjaśniejszy odblask"},
