@@ -39,8 +39,14 @@ case_error_curve_analytic() {
     tries=$((tries + 1))
   done
   point_widget error.button click
-  wait_widget error.progress >/dev/null
-  wait_widget_gone error.progress
+  # Measured in the background, one image between frames: done when the plot shows and the
+  # progress bar has gone (which a fast machine may show for a moment only). Many renders on a
+  # loaded machine: three times the usual wait.
+  local deadline=$((SECONDS + 3 * TIMEOUT))
+  until where w:error.plot >/dev/null && ! where w:error.progress >/dev/null; do
+    [ $SECONDS -gt $deadline ] && fail "the error-against-N measurement did not finish in $((3 * TIMEOUT)) s"
+    sleep 0.3
+  done
   wait_settled || fail "unstable after the measurement"
   read -r x y w h <<<"$(wait_widget error.plot)"
   local shot
