@@ -1,6 +1,7 @@
 // The Probe window's plots of the specular lobe at the probed point (core/lobe): a polar plot of
 // both models' factor against the view's direction in the plane of N and L, the camera's
 // direction and its values marked, the corners Gouraud lit; and the diffuse cosine beside it.
+// Above them, the chooser of the light they are drawn for.
 #include <imgui.h>
 
 #include <algorithm>
