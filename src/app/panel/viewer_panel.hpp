@@ -110,8 +110,10 @@ class ViewerPanel {
   void shadersSection(const PanelStats& stats);
   void probeSection(ViewerState& state, const ProbeDisplay& probe);
   void probeWindow(ViewerState& state, const ProbeDisplay& probe);
-  void probeDetails(const ProbeDisplay& probe);
-  void lobePlots(const SpecularLobe& lobe, SpecularModel model);    // panel_lobe.cpp
+  void probeDetails(ViewerState& state, const ProbeDisplay& probe);
+  // panel_lobe.cpp: the lobe's light chooser and its plots.
+  void lobeLightChooser(ViewerState& state, const ProbeDisplay& probe);
+  void lobePlots(ViewerState& state, const ProbeDisplay& probe);
   void sliceWindow(ViewerState& state, const SliceDisplay& slice);  // panel_slice.cpp
   void comparisonSection(ViewerState& state, const PanelStats& stats);
   void errorCurveSection(ViewerState& state);

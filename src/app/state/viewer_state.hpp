@@ -51,6 +51,9 @@ struct ViewOptions {
   bool slice = false;
   bool sliceTool = false;
   SliceChannel sliceChannel = SliceChannel::Luminance;
+  // The scene's light whose specular lobe the Probe window plots (its chooser), −1: the selected
+  // light when it lights the point, else the one brightest in specular there.
+  int lobeLight = -1;
   bool wireframe = false;
   bool normals = false;
   bool lightMarkers = true;
