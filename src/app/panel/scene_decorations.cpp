@@ -200,8 +200,8 @@ void drawSliceLine(const SliceDisplay& slice, double windowWidth, double windowH
   };
   for (const PixelRect& viewport : slice.viewports) {
     const ImVec2 a = toWindow(viewport, slice.slice.line.from), b = toWindow(viewport, slice.slice.line.to);
-    draw->AddLine(a, b, IM_COL32(0, 0, 0, 160), 3.5f * uiScale);
-    draw->AddLine(a, b, IM_COL32(255, 255, 90, 230), 1.5f * uiScale);
+    draw->AddLine(a, b, IM_COL32(0, 0, 0, 160), 4.5f * uiScale);
+    draw->AddLine(a, b, IM_COL32(255, 255, 90, 255), 2.0f * uiScale);
     for (const SliceCrossing& c : slice.slice.crossings) {
       const ImVec2 p = toWindow(viewport, c.at);
       draw->AddLine(ImVec2(p.x - float(across.x) * tick, p.y - float(across.y) * tick),
