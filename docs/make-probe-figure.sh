@@ -1,7 +1,8 @@
 #!/bin/bash
-# Makes assets/probe.png, docs/viewer.md's screenshot of the lighting probe, and assets/lobe.png,
-# README.md's figure of the specular lobe at the probe, with the viewer itself: a private Xvfb, a
-# Ctrl+click on the egg driven by xdotool, and the viewer's own F12 screenshot.
+# Makes assets/probe.png, docs/viewer.md's screenshot of the lighting probe, assets/lobe.png,
+# README.md's figure of the specular lobe at the probe, and assets/slice.png, its figure of the
+# intensity slice, with the viewer itself: a private Xvfb, a Ctrl+click (or a Shift+drag) on the
+# egg driven by xdotool, and the viewer's own F12 screenshot.
 # Usage: docs/make-probe-figure.sh [PATH/TO/eggshade]   (default: build/eggshade; needs Xvfb, xdotool)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -38,11 +39,17 @@ screenshot() {
   cp "$(ls "$tmp/run/cwd"/eggshade-*.png | head -1)" "$1"
 }
 
-# probe SCENE.json FX FY [VIEW OPTIONS]: the viewer on SCENE, probed at fractions FX FY of the
-# egg's box (the first region's); leaves it running, its window in $wid.
-probe() {
-  local scene=$1 fx=$2 fy=$3
-  shift 3
+# egg_point FX FY: the point at fractions FX FY of the first region's egg box (window points).
+egg_point() {
+  layout "int(d['regions'][0]['egg'][0] + $1 * d['regions'][0]['egg'][2]), \
+int(d['regions'][0]['egg'][1] + $2 * d['regions'][0]['egg'][3])"
+}
+
+# start SCENE.json [VIEW OPTIONS]: the viewer on SCENE, once it has drawn; leaves it running, its
+# window in $wid.
+start() {
+  local scene=$1
+  shift
   rm -rf "$tmp/run" && mkdir -p "$tmp/run/cwd" "$tmp/run/config"
   (cd "$tmp/run/cwd" && exec env XDG_CONFIG_HOME="$tmp/run/config" EGGSHADE_PROBE_LOG="$tmp/run/probe.json" \
      EGGSHADE_LAYOUT_LOG="$tmp/run/layout.json" \
@@ -57,9 +64,15 @@ probe() {
   xdotool windowfocus --sync "$wid" 2>/dev/null || true
   sleep 2  # the first frames (llvmpipe)
   until [ -s "$tmp/run/layout.json" ]; do sleep 0.2; done
-  # The point, from where the viewer says the egg is.
-  read -r px py < <(layout "int(d['regions'][0]['egg'][0] + $fx * d['regions'][0]['egg'][2]), \
-int(d['regions'][0]['egg'][1] + $fy * d['regions'][0]['egg'][3])")
+}
+
+# probe SCENE.json FX FY [VIEW OPTIONS]: the viewer on SCENE, probed at fractions FX FY of the
+# egg's box (the first region's); leaves it running.
+probe() {
+  local scene=$1 fx=$2 fy=$3
+  shift 3
+  start "$scene" "$@"
+  read -r px py < <(egg_point "$fx" "$fy")
   xdotool mousemove --window "$wid" "$px" "$py"
   sleep 0.2
   xdotool keydown ctrl click 1 keyup ctrl
@@ -96,4 +109,22 @@ min($wy + $wh - 4, int(d['widgets']['probe.lobe'][1] + d['widgets']['probe.lobe'
 convert "$tmp/lobe-window.png" -crop "$((ww - 16))x$((bottom - top))+$((wx + 4))+$top" +repage -strip \
   "$root/assets/lobe.png"
 echo "wrote assets/lobe.png ($(head -c 60 "$tmp/run/probe.json")...)"
+quit
+
+# 3. The slice: Gouraud beside Phong at N = 8, a Shift+drag across the left egg through the two
+# highlights' row; the whole window: the line on both eggs, the Slice window's plot.
+echo '{"egg": {"subdivisions": 8}}' >"$tmp/slice.json"
+start "$tmp/slice.json"
+read -r x0 y0 < <(egg_point 0.03 0.4)
+read -r x1 y1 < <(egg_point 0.97 0.4)
+xdotool mousemove --window "$wid" "$x0" "$y0" keydown shift mousedown 1
+for k in 1 2 3 4 5 6 7 8 9 10; do
+  xdotool mousemove --window "$wid" $((x0 + (x1 - x0) * k / 10)) "$y0"
+  sleep 0.05
+done
+xdotool mouseup 1 keyup shift
+until [ -n "$(layout "d['widgets'].get('slice.plot', '')")" ]; do sleep 0.2; done
+sleep 2  # the slice is computed after the frame that showed the line
+screenshot "$root/assets/slice.png"
+echo "wrote assets/slice.png"
 quit

@@ -785,21 +785,29 @@ def case_analytic_side(s):
 LOBE_COLOURS = [((255, 160, 60), 'Phong'), ((90, 200, 255), 'Blinn'), ((255, 80, 255), 'the corners')]
 
 
+def window_items(s, window):
+    return [i for i in s.browser.items() if i['window'].startswith(window)]
+
+
 def probe_items(s):
-    return [i for i in s.browser.items() if i['window'].startswith('Probe')]
+    return window_items(s, 'Probe')
 
 
-def wait_probe_item(s, what, found, timeout=20):
-    """Waits until the Probe window has an item for which found(item); returns it."""
+def wait_window_item(s, window, what, found, timeout=20):
+    """Waits until the window has an item for which found(item); returns it."""
     deadline = time.time() + timeout
     while True:
-        items = [i for i in probe_items(s) if found(i)]
+        items = [i for i in window_items(s, window) if found(i)]
         if items:
             s.browser.next_frames(2)
             return items[0]
-        check(time.time() < deadline, '%s: not in the Probe window (it has %s)'
-              % (what, [i['label'] for i in probe_items(s)]))
+        check(time.time() < deadline, '%s: not in the %s window (it has %s)'
+              % (what, window, [i['label'] for i in window_items(s, window)]))
         time.sleep(0.1)
+
+
+def wait_probe_item(s, what, found, timeout=20):
+    return wait_window_item(s, 'Probe', what, found, timeout)
 
 
 def colour_pixels(s, image, colour, box):
@@ -847,6 +855,53 @@ def case_lobe(s):
     s.browser.next_frames(3)
     again = box_difference(s, first, s.browser.screenshot(s.path('lobe-auto1-again.png'), 1280, 800), box)
     check(again <= 0.002, 'auto does not plot light %s\'s lobe again (%.4f of the plot differs)' % (taken, again))
+    check(not s.browser.problems(), 'console errors or warnings: %s' % s.browser.problems())
+
+
+SLICE_COLOURS = [((255, 150, 40), 'the left side'), ((70, 170, 255), 'the right side'),
+                 ((235, 235, 235), 'the reference')]
+
+
+def case_slice(s):
+    # The intensity slice in the page (docs/viewer.md "The slice"): its checkbox in the Probe
+    # section opens the Slice window on the default line (the row of the reference's brightest
+    # pixel) with the three curves; with the slice tool a plain drag (a finger's, on a phone)
+    # draws another line: another plot, and the line over the egg.
+    s.expect_ready('?width=1280&height=800&subdivisions=8')
+    s.browser.click_item('intensity slice')
+    tool = wait_window_item(s, 'Slice', 'the slice tool', lambda i: i['label'] == 'slice tool', timeout=40)
+    left = min(i['x'] for i in window_items(s, 'Slice'))
+    box = [int(left), int(tool['y'] + tool['height']) + 6, 380, 140]
+    s.browser.mouse('mouseMoved', 600, 780)
+    s.browser.next_frames(3)
+    first = s.browser.screenshot(s.path('slice-default.png'), 1280, 800)
+    for colour, name in SLICE_COLOURS:
+        n = colour_pixels(s, first, colour, box)
+        print('the default slice: %d pixels of %s\'s colour' % (n, name))
+        check(n >= 40, 'the slice plot shows %d pixels of %s\'s colour (box %s, %s)' % (n, name, box, first))
+    s.browser.click(*centre(tool))
+    s.browser.next_frames(2)
+    # A plain drag across the left egg, low down.
+    x0, x1, y = 470, 720, 520
+    s.browser.mouse('mouseMoved', x0, y)
+    s.browser.next_frames(1)
+    s.browser.mouse('mousePressed', x0, y, 'left', 1)
+    for k in range(1, 11):
+        s.browser.mouse('mouseMoved', x0 + (x1 - x0) * k / 10, y, 'left', 1)
+        s.browser.next_frames(1)
+    s.browser.mouse('mouseReleased', x1, y, 'left', 0)
+    s.browser.mouse('mouseMoved', 600, 780)
+    deadline = time.time() + 40
+    while True:
+        s.browser.next_frames(3)
+        drawn = s.browser.screenshot(s.path('slice-drawn.png'), 1280, 800)
+        changed = box_difference(s, first, drawn, box)
+        if changed >= 0.02 or time.time() > deadline:
+            break
+    print('the drawn line: %.1f %% of the plot changed' % (100 * changed))
+    check(changed >= 0.02, 'a drag with the slice tool left the plot as it was (%.4f of it changed)' % changed)
+    line = colour_pixels(s, drawn, (255, 255, 90), [x0, y - 8, x1 - x0, 16])
+    check(line >= 60, 'the drawn line shows %d yellow pixels over the egg' % line)
     check(not s.browser.problems(), 'console errors or warnings: %s' % s.browser.problems())
 
 

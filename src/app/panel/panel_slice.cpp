@@ -62,7 +62,7 @@ void ViewerPanel::sliceWindow(ViewerState& state, const SliceDisplay& slice) {
   const float plotWidth = std::max(80.0f, ImGui::GetContentRegionAvail().x);
   const float plotHeight =
       std::max(60.0f, std::min(plotWidth * 0.5f,
-                               ImGui::GetContentRegionAvail().y - 4 * ImGui::GetTextLineHeightWithSpacing()));
+                               ImGui::GetContentRegionAvail().y - 6 * ImGui::GetTextLineHeightWithSpacing()));
   const ImVec2 corner = ImGui::GetCursorScreenPos();
   ImGui::Dummy(ImVec2(plotWidth, plotHeight));
   mark("slice.plot");
