@@ -1,4 +1,4 @@
-// The intensity slice (docs/viewer.md "The slice", `eggshade slice` in docs/command-line.md):
+// The intensity slice (docs/viewer.md "Teaching tools", `eggshade slice` in docs/command-line.md):
 // the shaded values along a line across one view, for the comparison's two sides and the
 // reference, and where the line crosses the mesh's edges, with the vertex colours Gouraud
 // interpolates there. Plain numbers: the window's and the page's Slice plot and the command's

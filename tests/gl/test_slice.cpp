@@ -1,4 +1,4 @@
-// The intensity slice against what it claims (docs/viewer.md, "The slice"): a Gouraud curve is
+// The intensity slice against what it claims (docs/viewer.md, "Teaching tools"): a Gouraud curve is
 // straight between the reported crossings and passes through their colours; a Phong curve at
 // N = 64 follows the reference. Drawn by the renderer and sampled as the window and the command
 // sample it (gl/slice_drawing.hpp).

@@ -863,7 +863,7 @@ SLICE_COLOURS = [((255, 150, 40), 'the left side'), ((70, 170, 255), 'the right 
 
 
 def case_slice(s):
-    # The intensity slice in the page (docs/viewer.md "The slice"): its checkbox in the Probe
+    # The intensity slice in the page (docs/viewer.md "Teaching tools"): its checkbox in the Probe
     # section opens the Slice window on the default line (the row of the reference's brightest
     # pixel) with the three curves; with the slice tool a plain drag (a finger's, on a phone)
     # draws another line: another plot, and the line over the egg.

@@ -1,4 +1,4 @@
-// The Slice window (docs/viewer.md, "The slice"): the shaded values along the line for both sides
+// The Slice window (docs/viewer.md, "Teaching tools"): the shaded values along the line for both sides
 // and the reference, the mesh's edges marked where the line crosses them; and the line itself
 // drawn over every egg, with a tick at each crossing.
 #include <imgui.h>

@@ -1,4 +1,4 @@
-// The intensity slice's line as the viewer keeps it (docs/viewer.md, "The slice"): in shares of
+// The intensity slice's line as the viewer keeps it (docs/viewer.md, "Teaching tools"): in shares of
 // the viewport of the egg it was drawn on, so that it stays on the same part of the egg when the
 // window is resized, and shows on both eggs side by side.
 #pragma once

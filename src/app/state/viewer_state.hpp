@@ -46,7 +46,7 @@ struct ViewOptions {
   bool normalsView = false;  // the egg coloured by its shading normal (RGB = N*0.5+0.5)
   int solo = -1;             // index of the one light drawn, −1: all enabled lights
   bool probeMode = false;    // a plain left click probes (Ctrl+click always does)
-  // The intensity slice (docs/viewer.md "The slice"): its window and line shown; a plain left
+  // The intensity slice (docs/viewer.md "Teaching tools"): its window and line shown; a plain left
   // drag draws the line (Shift+drag always does); what its plot shows.
   bool slice = false;
   bool sliceTool = false;

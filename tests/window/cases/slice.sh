@@ -1,4 +1,4 @@
-# Window tests of the intensity slice (app/panel/panel_slice.cpp, docs/viewer.md "The slice"): a
+# Window tests of the intensity slice (app/panel/panel_slice.cpp, docs/viewer.md "Teaching tools"): a
 # Shift+drag across an egg draws the line on both eggs and the Slice window's plot of the two
 # sides and the reference; a Shift+click elsewhere gives another line and another plot.
 
