@@ -2,24 +2,7 @@
 # CLI test: every subcommand as a user or a script calls it, the exit codes and one-line errors
 # of docs/command-line.md, and atomic output (no file left behind by a failed run, none damaged).
 # Usage: test_cli.sh PATH/TO/eggshade
-set -u
-EGGSHADE=$1
-export EGGSHADE_GL_DEBUG=1  # a debug context: any GL error fails the command
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-passed=0 failed=0
-
-pass() { passed=$((passed + 1)); }
-fail() { failed=$((failed + 1)); echo "FAIL: $*"; }
-
-# expect_exit NAME RC CMD... : runs CMD, keeps its stdout/stderr in $out/$err.
-expect_exit() {
-  local name=$1 rc=$2; shift 2
-  "$@" >"$work/out" 2>"$work/err"
-  local got=$?
-  out=$(cat "$work/out"); err=$(cat "$work/err")
-  if [[ $got == "$rc" ]]; then pass; else fail "$name: exit $got, expected $rc; stderr: $err"; fi
-}
+source "$(dirname "$0")/cli_helpers.sh"
 # terminal_safe FILE: what eggshade may print to a terminal (tests/support/terminal_safe.py).
 support=$(cd "$(dirname "$0")/../support" && pwd)
 terminal_safe() { python3 "$support/terminal_safe.py" "$1"; }

@@ -4,21 +4,7 @@
 # curve named as --left and --right spell it), the plot, and the usage errors: one line, exit 2,
 # no file written.
 # Usage: test_slice_cli.sh PATH/TO/eggshade
-set -u
-EGGSHADE=$1
-export EGGSHADE_GL_DEBUG=1  # a debug context: any GL error fails the command
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-passed=0 failed=0
-pass() { passed=$((passed + 1)); }
-fail() { failed=$((failed + 1)); echo "FAIL: $*"; }
-expect_exit() {
-  local name=$1 rc=$2; shift 2
-  "$@" >"$work/out" 2>"$work/err"
-  local got=$?
-  out=$(cat "$work/out"); err=$(cat "$work/err")
-  if [[ $got == "$rc" ]]; then pass; else fail "$name: exit $got, expected $rc; stderr: $err"; fi
-}
+source "$(dirname "$0")/cli_helpers.sh"
 # One "eggshade: error:" line matching PATTERN, nothing on stdout.
 expect_usage_error() {
   local name=$1 pattern=$2; shift 2

@@ -44,17 +44,24 @@ TEST(SliceSamples, BetweenCentresTheValueIsInterpolated) {
   EXPECT_EQ(sampleCoverage(coverage, sliceSamples({{0, 0}, {2, 1}}))[1], false);  // (1, 0.5) reads (1, 0) too
 }
 
-class SliceCrossings : public ::testing::TestWithParam<int> {};
+// The default scene at N = GetParam() in a 320×240 view, its plan and mesh.
+class SliceCrossings : public ::testing::TestWithParam<int> {
+ protected:
+  void SetUp() override {
+    Scene scene = defaultScene();
+    scene.subdivisions = GetParam();
+    plan = planFrame(scene, {}, 320, 240);
+  }
+  FramePlan plan;
+  EggMeshCache meshes;
+  const EggMesh& mesh() { return meshes.get(GetParam()); }
+};
 
 // Along the row through the egg's middle and a slanted line, every pair of neighbouring pixel
 // centres whose probed triangles differ has a crossing between them, and no crossing lies
 // between two centres on one triangle.
 TEST_P(SliceCrossings, AreWhereTheTriangleUnderTheLineChanges) {
-  Scene scene = defaultScene();
-  scene.subdivisions = GetParam();
-  const FramePlan plan = planFrame(scene, {}, 320, 240);
-  EggMeshCache meshes;
-  const EggMesh& mesh = meshes.get(scene.subdivisions);
+  const EggMesh& mesh = this->mesh();
   for (const SliceLine& line : {SliceLine{{0, 120}, {319, 120}}, SliceLine{{60, 20}, {260, 220}}}) {
     const auto crossings = sliceCrossings(plan.regions.front(), mesh, plan.lighting, line);
     const auto samples = sliceSamples(line);
@@ -85,11 +92,7 @@ TEST_P(SliceCrossings, AreWhereTheTriangleUnderTheLineChanges) {
 
 // Each crossing lies on its edge where it says, and its colour is its vertices' interpolated.
 TEST_P(SliceCrossings, LieOnTheirEdgesWithTheInterpolatedColour) {
-  Scene scene = defaultScene();
-  scene.subdivisions = GetParam();
-  const FramePlan plan = planFrame(scene, {}, 320, 240);
-  EggMeshCache meshes;
-  const EggMesh& mesh = meshes.get(scene.subdivisions);
+  const EggMesh& mesh = this->mesh();
   const ViewRegion& region = plan.regions.front();
   for (const SliceCrossing& c : sliceCrossings(region, mesh, plan.lighting, {{0, 110}, {319, 130}})) {
     ASSERT_GE(c.along, 0.0);

@@ -240,5 +240,52 @@ TEST_F(ViewerStateTest, ASmallWindowFoldsThePanelToABarThatHOpens) {
   EXPECT_EQ(state.panelMode(), ViewerState::PanelMode::Whole);
 }
 
+// The intensity slice's line (docs/viewer.md "Teaching tools"): a Shift+drag draws it in shares of
+// the view it starts in, never orbits and changes nothing saved; a Shift+click is the row through
+// the point; with the slice tool a plain drag draws it.
+TEST_F(ViewerStateTest, ShiftDragDrawsTheSliceLineAndDoesNotOrbit) {
+  const Camera before = state.scene.camera;
+  MouseButtonEvent down = press(MouseButton::Left, 460, 350);
+  down.mods.shift = true;
+  state.handle(down, false, false);
+  state.handle(CursorEvent{500, 355}, false, false);
+  state.handle(CursorEvent{620, 360}, false, false);
+  state.handle(release(MouseButton::Left, 620, 360), false, false);
+  EXPECT_EQ(state.scene.camera, before);
+  ASSERT_TRUE(state.sliceLine());
+  EXPECT_TRUE(state.view.slice);
+  EXPECT_NEAR(state.sliceLine()->from.x, 460.5 / 1000, 1e-9);
+  EXPECT_NEAR(state.sliceLine()->from.y, 350.5 / 700, 1e-9);
+  EXPECT_NEAR(state.sliceLine()->to.x, 620.5 / 1000, 1e-9);
+  EXPECT_NEAR(state.sliceLine()->to.y, 360.5 / 700, 1e-9);
+  EXPECT_FALSE(state.unsaved());
+  EXPECT_TRUE(pictureChanged());
+  // In the view's pixels, ends at pixel centres.
+  const SliceLine line = lineInViewport(*state.sliceLine(), {0, 0, 1000, 700});
+  EXPECT_EQ(line, (SliceLine{{460, 350}, {620, 360}}));
+
+  down.x = 300, down.y = 400;
+  state.handle(down, false, false);
+  state.handle(release(MouseButton::Left, 300, 400), false, false);
+  ASSERT_TRUE(state.sliceLine());
+  EXPECT_EQ(state.sliceLine()->from, glm::dvec2(0, 400.5 / 700));
+  EXPECT_EQ(state.sliceLine()->to, glm::dvec2(1, 400.5 / 700));
+
+  // A plain drag orbits, until the slice tool is on.
+  state.clearSliceLine();
+  dragBy(MouseButton::Left, 40, 0);
+  EXPECT_FALSE(state.sliceLine());
+  EXPECT_NE(state.scene.camera, before);
+  const Camera orbited = state.scene.camera;
+  state.view.sliceTool = true;
+  dragBy(MouseButton::Left, 40, 0);
+  EXPECT_TRUE(state.sliceLine());
+  EXPECT_EQ(state.scene.camera, orbited);
+  // Pressed on the panel, nothing.
+  state.clearSliceLine();
+  dragBy(MouseButton::Left, 40, 0, true);
+  EXPECT_FALSE(state.sliceLine());
+}
+
 }  // namespace
 }  // namespace eggshade

@@ -16,7 +16,7 @@ namespace {
 ImU32 colourOf(const Rgb8& c, int alpha = 255) { return IM_COL32(c[0], c[1], c[2], alpha); }
 
 const char* lookName(const EggLook& look) {
-  if (look.reference) return "reference";
+  if (look.reference) return "Reference";
   return rowOf(kShadingNames, look.shading, &ShadingName::shading).name;
 }
 
@@ -105,8 +105,10 @@ void ViewerPanel::sliceWindow(ViewerState& state, const SliceDisplay& slice) {
     const std::size_t k = static_cast<std::size_t>(std::lround(t * double(s.samples.size() - 1)));
     draw->AddLine(ImVec2(xOf(s.samples[k].t), corner.y), ImVec2(xOf(s.samples[k].t), corner.y + plotHeight),
                   IM_COL32(255, 255, 255, 120));
-    ImGui::SetTooltip(tr("pixel (%d, %d): left %.1f, right %.1f, reference %.1f"), s.samples[k].pixel.x,
-                      s.samples[k].pixel.y, channelValueOfSteps(s.left.values[k], shown),
+    // The framebuffer's pixel, as the probe counts them: the sample's in its view, moved by the view.
+    const PixelRect& view = slice.viewports.at(slice.region);
+    ImGui::SetTooltip(tr("pixel (%d, %d): left %.1f, right %.1f, reference %.1f"), view.x + s.samples[k].pixel.x,
+                      view.y + s.samples[k].pixel.y, channelValueOfSteps(s.left.values[k], shown),
                       channelValueOfSteps(s.right.values[k], shown),
                       channelValueOfSteps(s.reference.values[k], shown));
   }
