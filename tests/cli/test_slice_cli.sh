@@ -18,7 +18,7 @@ expect_exit "slice default" 0 "$EGGSHADE" slice "${opts[@]}" -o "$work/plot.png"
 python3 - "$out" <<'PY' && pass || fail "slice default: $out"
 import json, sys
 d = json.loads(sys.argv[1])
-assert (d["width"], d["height"], d["subdivisions"]) == (320, 200, 8), d
+assert (d["layout"], d["region"], d["view"], d["subdivisions"]) == ("single", 0, [0, 0, 320, 200], 8), d
 assert d["from"][1] == d["to"][1] and d["from"][0] == 0 and d["to"][0] == 319, "a row across the image"
 n = len(d["t"])
 assert n == 320 and len(d["pixels"]) == n and d["t"][0] == 0 and d["t"][-1] == 1
@@ -55,8 +55,22 @@ for bad in "1,2,3" "0x1,2" " 1,2" "1;2" "-1,2" "1," "16384,0"; do
 done
 expect_usage_error "--channel bogus" '--channel' "$EGGSHADE" slice "${opts[@]}" --channel alpha
 expect_usage_error "--output .jpg" 'must be a file name ending in .png' "$EGGSHADE" slice "${opts[@]}" -o "$work/x.jpg"
-# Each curve is drawn alone over the whole image: a layout means nothing here, and says so.
-expect_usage_error "--layout" 'not expected: --layout' "$EGGSHADE" slice "${opts[@]}" --layout side
+# A layout: the line lies in the image `render` would make; the egg's view it starts in is sliced
+# with that view's shadings, and the JSON speaks of the image's pixels.
+expect_exit "slice --layout side" 0 "$EGGSHADE" slice "${opts[@]}" --layout side --left flat --from 170,100 --to 310,100
+python3 - "$out" <<'PY' && pass || fail "slice --layout side: $out"
+import json, sys
+d = json.loads(sys.argv[1])
+assert d["layout"] == "side" and d["region"] == 1 and d["view"] == [160, 0, 160, 200], d["view"]
+assert d["from"] == [170, 100] and d["pixels"][0] == [170, 100] and d["pixels"][-1] == [310, 100]
+assert d["left"]["shading"] == "flat" and d["right"]["shading"] == "phong"
+assert all(160 <= c["at"][0] <= 310 for c in d["crossings"])
+PY
+expect_usage_error "a line across both eggs" \
+  '--from 10,100 --to 310,100: the line must lie in one egg.s view of the side layout \(the one it starts in: x 0-159, y 0-199\)' \
+  "$EGGSHADE" slice "${opts[@]}" --layout side --from 10,100 --to 310,100
+expect_exit "slice --layout diff" 0 "$EGGSHADE" slice "${opts[@]}" --layout diff --right flat
+[[ $out == *'"layout":"diff"'* && $out == *'"shading":"flat"'* ]] && pass || fail "slice --layout diff: ${out:0:200}"
 expect_exit "a missing scene" 1 "$EGGSHADE" slice "${opts[@]}" --scene "$work/none.json" -o "$work/none.png"
 [[ ! -e $work/none.png ]] && pass || fail "a failed slice left its plot behind"
 expect_exit "--output over the scene" 1 "$EGGSHADE" slice "${opts[@]}" --scene "$work/s.png" -o "$work/s.png"

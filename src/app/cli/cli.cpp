@@ -177,7 +177,7 @@ ParseResult parseCommandLine(int argc, char** argv) {
                                        "The shaded values along a line for both sides and the reference, and "
                                        "the mesh edges it crosses, as JSON");
   addCommon(*slice, inv.common, flags);
-  addSides(*slice, flags);
+  addComparison(*slice, inv.common, flags, "single");
   std::string sliceFrom, sliceTo;
   slice
       ->add_option(

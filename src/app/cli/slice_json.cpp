@@ -28,15 +28,19 @@ nlohmann::ordered_json curveJson(const SliceCurve& curve, const std::string& sid
 
 }  // namespace
 
-std::string sliceJson(const IntensitySlice& slice, const std::string& leftName,
+std::string sliceJson(const IntensitySlice& slice, const SliceSource& source, const std::string& leftName,
                       const std::string& rightName) {
+  const glm::dvec2 origin(source.viewport.x, source.viewport.y);
+  const auto at = [&](const glm::dvec2& p) { return nlohmann::ordered_json{p.x + origin.x, p.y + origin.y}; };
   nlohmann::ordered_json out;
-  out["width"] = slice.width;
-  out["height"] = slice.height;
-  out["from"] = {slice.line.from.x, slice.line.from.y};
-  out["to"] = {slice.line.to.x, slice.line.to.y};
+  out["layout"] = source.layout;
+  out["region"] = source.region;
+  out["view"] = {source.viewport.x, source.viewport.y, source.viewport.width, source.viewport.height};
+  out["from"] = at(slice.line.from);
+  out["to"] = at(slice.line.to);
   nlohmann::ordered_json t = nlohmann::ordered_json::array(), pixels = nlohmann::ordered_json::array();
-  for (const SliceSample& s : slice.samples) t.push_back(s.t), pixels.push_back({s.pixel.x, s.pixel.y});
+  for (const SliceSample& s : slice.samples)
+    t.push_back(s.t), pixels.push_back({s.pixel.x + source.viewport.x, s.pixel.y + source.viewport.y});
   out["t"] = t;
   out["pixels"] = pixels;
   out["left"] = curveJson(slice.left, leftName);
@@ -47,7 +51,7 @@ std::string sliceJson(const IntensitySlice& slice, const std::string& leftName,
   for (const SliceCrossing& c : slice.crossings) {
     nlohmann::ordered_json j;
     j["t"] = c.t;
-    j["at"] = {c.at.x, c.at.y};
+    j["at"] = at(c.at);
     j["silhouette"] = c.silhouette;
     j["vertices"] = {c.vertices[0], c.vertices[1]};
     j["vertex_colours"] = {steps(c.vertexColours[0]), steps(c.vertexColours[1])};

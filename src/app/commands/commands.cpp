@@ -190,22 +190,45 @@ int runSlice(const Invocation& inv) {
     if (!inv.output.empty()) refuseOutputOverInput(inv.output, inv.common);
     const Scene scene = loadScene(inv.common);
     HeadlessSession session(inv.common);
-    // Each curve is its look drawn alone over the whole image (a single view's camera).
-    FrameOptions single;
-    single.comparison.terms = inv.common.comparison.terms;
-    const FramePlan plan = planFrame(scene, single, inv.common.width, inv.common.height);
-    const ViewRegion& region = plan.regions.front();
-    const SliceLooks looks{lookOf(inv.common.comparison.left, scene),
-                           lookOf(inv.common.comparison.right, scene),
-                           lookOf(ComparisonSide(SideShading::Reference), scene)};
+    // The line lies in the image `render` makes with the same options (docs/command-line.md):
+    // the egg's view it starts in is sliced, each look drawn alone through that view's camera.
+    const FramePlan plan = session.plan(scene);
+    std::size_t index = 0;
+    if (inv.sliceFrom) {
+      const ViewRegion* r = plan.regionAt(inv.sliceFrom->x, inv.sliceFrom->y);
+      const auto inView = [&](const PixelPoint& p) { return r && r->viewport.contains(p.x, p.y); };
+      if (!inView(*inv.sliceFrom) || !inView(*inv.sliceTo)) {
+        const std::string view = r ? std::to_string(r->viewport.x) + "-" +
+                                         std::to_string(r->viewport.x + r->viewport.width - 1) + ", y " +
+                                         std::to_string(r->viewport.y) + "-" +
+                                         std::to_string(r->viewport.y + r->viewport.height - 1)
+                                   : std::string("none");
+        reportError("--from " + std::to_string(inv.sliceFrom->x) + "," + std::to_string(inv.sliceFrom->y) +
+                    " --to " + std::to_string(inv.sliceTo->x) + "," + std::to_string(inv.sliceTo->y) +
+                    ": the line must lie in one egg's view of the " + toString(plan.layout) +
+                    " layout (the one it starts in: x " + view + ") (see eggshade slice --help)");
+        return 2;
+      }
+      index = static_cast<std::size_t>(r - plan.regions.data());
+    }
+    const ViewRegion& region = plan.regions[index];
+    // Side by side and the wipe: their two sides; the difference: the two it compares; one egg:
+    // --left and --right.
+    SliceLooks looks{lookOf(inv.common.comparison.left, scene), lookOf(inv.common.comparison.right, scene),
+                     lookOf(ComparisonSide(SideShading::Reference), scene)};
+    if (plan.regions.size() == 2) looks.left = plan.regions[0].look, looks.right = plan.regions[1].look;
+    if (region.difference) looks.left = region.look, looks.right = region.compared;
+    const glm::dvec2 origin(region.viewport.x, region.viewport.y);
     SliceLine line;
     if (inv.sliceFrom) {
-      line = {glm::dvec2(inv.sliceFrom->x, inv.sliceFrom->y), glm::dvec2(inv.sliceTo->x, inv.sliceTo->y)};
+      line = {glm::dvec2(inv.sliceFrom->x, inv.sliceFrom->y) - origin,
+              glm::dvec2(inv.sliceTo->x, inv.sliceTo->y) - origin};
     } else {
-      // The default: across the image through the reference's brightest pixel.
+      // The default: across the view through the reference's brightest pixel.
+      OffscreenTarget reference(region.viewport.width, region.viewport.height, session.samples());
       session.renderer().draw(regionAlone(plan, region, looks.reference), session.meshes(),
-                              session.target().target());
-      line = horizontalSlice(inv.common.width, brightestRow(session.target().read()));
+                              reference.target());
+      line = horizontalSlice(region.viewport.width, brightestRow(reference.read()));
     }
     const IntensitySlice slice =
         drawSlice(session.renderer(), session.meshes(), plan, region, looks, line, session.samples());
@@ -215,8 +238,10 @@ int runSlice(const Invocation& inv) {
       if (inv.sliceChannel == n.key) channel = n.channel;
     if (!inv.output.empty())
       writePng(inv.output, plotSlice(slice, channel, kSlicePlotWidth, kSlicePlotHeight));
-    writeStandardOutput(
-        sliceJson(slice, toString(inv.common.comparison.left), toString(inv.common.comparison.right)) + "\n");
+    writeStandardOutput(sliceJson(slice, {toString(plan.layout), index, region.viewport},
+                                  toString(inv.common.comparison.left),
+                                  toString(inv.common.comparison.right)) +
+                        "\n");
     return 0;
   });
 }

@@ -107,10 +107,10 @@ void ViewerPanel::sliceWindow(ViewerState& state, const SliceDisplay& slice) {
                   IM_COL32(255, 255, 255, 120));
     // The framebuffer's pixel, as the probe counts them: the sample's in its view, moved by the view.
     const PixelRect& view = slice.viewports.at(slice.region);
-    ImGui::SetTooltip(tr("pixel (%d, %d): left %.1f, right %.1f, reference %.1f"), view.x + s.samples[k].pixel.x,
-                      view.y + s.samples[k].pixel.y, channelValueOfSteps(s.left.values[k], shown),
-                      channelValueOfSteps(s.right.values[k], shown),
-                      channelValueOfSteps(s.reference.values[k], shown));
+    ImGui::SetTooltip(
+        tr("pixel (%d, %d): left %.1f, right %.1f, reference %.1f"), view.x + s.samples[k].pixel.x,
+        view.y + s.samples[k].pixel.y, channelValueOfSteps(s.left.values[k], shown),
+        channelValueOfSteps(s.right.values[k], shown), channelValueOfSteps(s.reference.values[k], shown));
   }
   const auto line = [](const Rgb8& colour, const char* format, auto... values) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImGui::ColorConvertU32ToFloat4(colourOf(colour)));
