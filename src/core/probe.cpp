@@ -35,6 +35,12 @@ std::optional<TriangleHit> intersect(const Ray& ray, const glm::dvec3& a, const 
 
 }  // namespace
 
+Colour gouraudVertexColour(const LightingInputs& inputs, const EggVertex& vertex, const glm::dvec3& eye) {
+  const LightingBreakdown at =
+      evaluateLighting(inputs, glm::dvec3(vertex.position), glm::normalize(glm::dvec3(vertex.normal)), eye);
+  return glm::clamp(at.total, 0.0, 1.0);
+}
+
 std::optional<ProbeResult> probePixel(const FramePlan& plan, EggMeshCache& meshes, int x, int y) {
   const ViewRegion* region = plan.regionAt(x, y);
   if (!region || !region->shows(x, y)) return std::nullopt;
@@ -81,11 +87,7 @@ std::optional<ProbeResult> probePixel(const FramePlan& plan, EggMeshCache& meshe
     Colour shaded(0);
     const EggVertex* corners[3] = {&va, &vb, &vc};
     const double weights[3] = {w0, w1, w2};
-    for (int k = 0; k < 3; ++k) {
-      const LightingBreakdown at = evaluateLighting(lighting, glm::dvec3(corners[k]->position),
-                                                    glm::normalize(glm::dvec3(corners[k]->normal)), r.eye);
-      shaded += weights[k] * glm::clamp(at.total, 0.0, 1.0);
-    }
+    for (int k = 0; k < 3; ++k) shaded += weights[k] * gouraudVertexColour(lighting, *corners[k], r.eye);
     r.shaded = outputColour(lighting, shaded);
   } else {
     r.shaded = outputColour(lighting, r.lighting.total);

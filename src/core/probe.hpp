@@ -29,6 +29,11 @@ struct ProbeResult {
                                // Phong and Flat, the interpolated clamped vertex colours for Gouraud
 };
 
+// What the Gouraud program computes at `vertex` seen from `eye`: the equation lit there with its
+// normal, clamped to [0, 1] (the rasteriser interpolates this; the output transfer comes after).
+// The probe's Gouraud colour and the slice's crossings are made of it.
+Colour gouraudVertexColour(const LightingInputs& inputs, const EggVertex& vertex, const glm::dvec3& eye);
+
 // The probe of pixel (x, y) from the top-left of the frame `plan` describes, with the mesh of
 // the look of the region there (from `meshes`, the meshes the frame was drawn with). Empty when
 // the pixel shows background. A difference region is explained with its left look.

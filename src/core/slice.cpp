@@ -8,6 +8,8 @@
 #include <glm/geometric.hpp>
 #include <limits>
 
+#include "core/probe.hpp"
+
 namespace eggshade {
 
 std::vector<SliceSample> sliceSamples(const SliceLine& line) {
@@ -32,6 +34,12 @@ namespace {
 bool inside(const Image& image, const glm::ivec2& p) {
   return p.x >= 0 && p.y >= 0 && p.x < image.width && p.y < image.height;
 }
+
+// Two places along the line closer than this (a share of its length) are one: the end of one
+// triangle's stretch and the start of its neighbour's, computed from the shared edge by each
+// triangle in its own order, differ in the last bits; one tolerance for cutting the line and for
+// matching a stretch's ends, so that no sliver of "no egg" opens between neighbours.
+constexpr double kSameT = 1e-9;
 
 // A vertex of the mesh in the view: pixel coordinates (centres at integers), the clip w (the
 // depth that perspective-correct interpolation divides by) and NDC z (for which is nearer).
@@ -80,13 +88,9 @@ std::optional<Stretch> stretchOver(const glm::dvec2 (&corner)[3], double orienta
     if (rate > 0 && t > s.enter) s.enter = t, s.enterEdge = k;
     if (rate < 0 && t < s.leave) s.leave = t, s.leaveEdge = k;
   }
-  if (s.leave - s.enter <= 1e-12) return std::nullopt;
+  if (s.leave - s.enter <= kSameT) return std::nullopt;
   return s;
 }
-
-}  // namespace
-
-namespace {
 
 // The pixels a sample reads and their weights: the four centres around it (fewer where it lies
 // on a centre's row or column; a weight of 0 is left out).
@@ -126,7 +130,7 @@ std::vector<bool> sampleCoverage(const Image& coverage, const std::vector<SliceS
   for (const SliceSample& s : samples) {
     bool all = true;
     forReadPixels(s, [&](const glm::ivec2& p, double) {
-      all = all && inside(coverage, p) && coverage.pixel(p.x, p.y)[0] != 0;
+      all = all && inside(coverage, p) && coverage.pixel(p.x, p.y)[0] == 255;
     });
     covered.push_back(all);
   }
@@ -172,7 +176,7 @@ std::vector<SliceCrossing> sliceCrossings(const ViewRegion& region, const EggMes
   std::vector<double> cuts{0.0, 1.0};
   for (const Stretch& s : stretches) cuts.push_back(s.enter), cuts.push_back(s.leave);
   std::sort(cuts.begin(), cuts.end());
-  cuts.erase(std::unique(cuts.begin(), cuts.end(), [](double a, double b) { return b - a < 1e-12; }),
+  cuts.erase(std::unique(cuts.begin(), cuts.end(), [](double a, double b) { return b - a < kSameT; }),
              cuts.end());
   struct Run {
     double from, to;
@@ -196,10 +200,7 @@ std::vector<SliceCrossing> sliceCrossings(const ViewRegion& region, const EggMes
 
   // Lit as the Gouraud program lights a vertex: the clamped total, interpolated, then output.
   auto litVertex = [&](std::uint32_t index) {
-    const EggVertex& v = mesh.vertices[index];
-    const LightingBreakdown at = evaluateLighting(lighting, glm::dvec3(v.position),
-                                                  glm::normalize(glm::dvec3(v.normal)), region.camera.eye);
-    return glm::clamp(at.total, 0.0, 1.0);
+    return gouraudVertexColour(lighting, mesh.vertices[index], region.camera.eye);
   };
   std::vector<SliceCrossing> crossings;
   auto cross = [&](const Stretch& s, int edge, double t, bool silhouette) {
@@ -227,13 +228,13 @@ std::vector<SliceCrossing> sliceCrossings(const ViewRegion& region, const EggMes
     const Run* after = k + 1 < runs.size() ? &runs[k + 1] : nullptr;
     // The run's start: the edge it entered through, where that is where it starts showing (not
     // where a nearer triangle stopped hiding it, which is that triangle's edge, counted there).
-    const bool enteredHere = std::abs(run.stretch->enter - run.from) < 1e-9;
+    const bool enteredHere = std::abs(run.stretch->enter - run.from) < kSameT;
     if (!before || !before->stretch) {
       if (enteredHere) cross(*run.stretch, run.stretch->enterEdge, run.from, true);
-    } else if (enteredHere && std::abs(before->stretch->leave - run.from) >= 1e-9) {
+    } else if (enteredHere && std::abs(before->stretch->leave - run.from) >= kSameT) {
       cross(*run.stretch, run.stretch->enterEdge, run.from, false);  // it comes out in front
     }
-    const bool leftHere = std::abs(run.stretch->leave - run.to) < 1e-9;
+    const bool leftHere = std::abs(run.stretch->leave - run.to) < kSameT;
     if (leftHere) cross(*run.stretch, run.stretch->leaveEdge, run.to, !after || !after->stretch);
   }
   return crossings;
@@ -264,16 +265,20 @@ SliceLine horizontalSlice(int width, int y) {
 
 double luminance(const glm::dvec3& c) { return 0.2126 * c.x + 0.7152 * c.y + 0.0722 * c.z; }
 
-int brightestRow(const Image& image) {
+int brightestRow(const Image& image, const Image& coverage) {
   double best = -1;
-  int row = image.height / 2;
-  for (int y = 0; y < image.height; ++y)
-    for (int x = 0; x < image.width; ++x) {
+  int first = -1, last = -1;
+  for (int y = 0; y < image.height && y < coverage.height; ++y)
+    for (int x = 0; x < image.width && x < coverage.width; ++x) {
+      if (coverage.pixel(x, y)[0] != 255) continue;
       const std::uint8_t* p = image.pixel(x, y);
       const double l = luminance(glm::dvec3(p[0], p[1], p[2]));
-      if (l > best) best = l, row = y;
+      if (l > best)
+        best = l, first = last = y;
+      else if (l == best)
+        last = y;
     }
-  return row;
+  return first < 0 ? image.height / 2 : (first + last) / 2;
 }
 
 }  // namespace eggshade

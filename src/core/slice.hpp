@@ -67,8 +67,9 @@ struct IntensitySlice {
 std::vector<SliceSample> sliceSamples(const SliceLine& line);
 // `image`'s RGB at each sample, interpolated (above); a pixel outside the image reads black.
 std::vector<glm::dvec3> sampleImage(const Image& image, const std::vector<SliceSample>& samples);
-// Whether every pixel each sample reads is the egg's in a coverage image (SurfaceView::Coverage:
-// any non-zero red).
+// Whether every pixel each sample reads is wholly the egg's in a coverage image
+// (SurfaceView::Coverage, white on black: red 255; a multisampled outline pixel the egg covers in
+// part is less, and its colour is mixed with the background's).
 std::vector<bool> sampleCoverage(const Image& coverage, const std::vector<SliceSample>& samples);
 
 // The edges of `mesh` the line crosses where they show in `region` (the line in the target's
@@ -85,8 +86,10 @@ FramePlan regionAlone(const FramePlan& plan, const ViewRegion& region, const Egg
 
 // The default line: the row through `y`, across the whole width.
 SliceLine horizontalSlice(int width, int y);
-// The row of the brightest pixel of `image` (by luminance, the first of equals, top to bottom).
-int brightestRow(const Image& image);
+// The row of the brightest pixel of `image` the egg covers wholly in `coverage` (by luminance;
+// where a highlight saturates, the middle of the rows that reach the maximum); the middle row when
+// the egg covers none.
+int brightestRow(const Image& image, const Image& coverage);
 // Rec. 709 luma of RGB in 8-bit steps.
 double luminance(const glm::dvec3& steps);
 
@@ -112,10 +115,11 @@ inline constexpr Rgb8 kSliceLeftColour{255, 150, 40}, kSliceRightColour{70, 170,
     kSliceReferenceColour{235, 235, 235}, kSliceEdgeColour{120, 120, 120};
 
 // The plot of `slice` as an image (`eggshade slice --output`, docs/command-line.md): the value of
-// `channel` against the position along the line, 0–255 bottom to top, grid lines every 32 steps;
+// `channel` against the position along the line, 0–255 bottom to top, grid lines every 64 steps;
 // the reference, the left and the right curves (gaps where the egg does not cover the sample);
 // a vertical mark where the line crosses an edge (darker: the silhouette), with a dot at the
-// colour Gouraud draws there; a legend of the three colours in the top-left corner.
+// colour Gouraud draws there (not at the silhouette); a legend of the three colours in the
+// top-left corner. The window's plot follows the same rules (app/panel/panel_slice.cpp).
 Image plotSlice(const IntensitySlice& slice, SliceChannel channel, int width, int height);
 // The size `eggshade slice --output` draws it at.
 inline constexpr int kSlicePlotWidth = 800, kSlicePlotHeight = 400;

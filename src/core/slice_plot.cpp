@@ -65,9 +65,9 @@ Image plotSlice(const IntensitySlice& slice, SliceChannel channel, int width, in
   const double left = 12, right = width - 12.0, top = 12, bottom = height - 12.0;
   auto xOf = [&](double t) { return left + t * (right - left); };
   auto yOf = [&](double value) { return bottom - value / 255.0 * (bottom - top); };
-  for (int step = 0; step <= 256; step += 32) {
+  for (int step = 0; step <= 256; step += 64) {
     const double y = yOf(std::min(step, 255));
-    const std::uint8_t grey = step == 0 || step == 256 ? 90 : 50;
+    const std::uint8_t grey = step == 0 || step == 256 ? 90 : 50;  // 0 and 255 brighter
     canvas.line(left, y, right, y, 0, {grey, grey, grey});
   }
   for (const SliceCrossing& c : slice.crossings) {
@@ -88,7 +88,7 @@ Image plotSlice(const IntensitySlice& slice, SliceChannel channel, int width, in
   curve(slice.right, kSliceRightColour, 1.0);
   curve(slice.left, kSliceLeftColour, 1.0);
   for (const SliceCrossing& c : slice.crossings)
-    canvas.disc(xOf(c.t), yOf(channelValue(c.colour, channel)), 2.5, kSliceEdgeColour);
+    if (!c.silhouette) canvas.disc(xOf(c.t), yOf(channelValue(c.colour, channel)), 2.5, kSliceEdgeColour);
   // The legend: left, right, reference.
   const Rgb8 legend[3] = {kSliceLeftColour, kSliceRightColour, kSliceReferenceColour};
   for (int k = 0; k < 3; ++k) canvas.fill(18 + 22 * k, 18, 34 + 22 * k, 24, legend[k]);

@@ -53,7 +53,7 @@ expect_usage_error "--to outside" '--to 320,10: the pixel must lie in the 320x20
 for bad in "1,2,3" "0x1,2" " 1,2" "1;2" "-1,2" "1," "16384,0"; do
   expect_usage_error "--from '$bad'" 'must be X,Y: two integers 0-16383' "$EGGSHADE" slice "${opts[@]}" --from "$bad" --to 1,1
 done
-expect_usage_error "--channel bogus" '--channel' "$EGGSHADE" slice "${opts[@]}" --channel alpha
+expect_usage_error "--channel bogus" '--channel: alpha not in \{luminance,red,green,blue\}' "$EGGSHADE" slice "${opts[@]}" --channel alpha
 expect_usage_error "--output .jpg" 'must be a file name ending in .png' "$EGGSHADE" slice "${opts[@]}" -o "$work/x.jpg"
 # A layout: the line lies in the image `render` would make; the egg's view it starts in is sliced
 # with that view's shadings, and the JSON speaks of the image's pixels.

@@ -13,11 +13,13 @@ constexpr int kWidth = 400, kHeight = 300;
 
 class IntensitySliceTest : public GlTest {
  protected:
-  IntensitySlice slice(const Scene& scene, const SliceLine& line) {
+  IntensitySlice slice(const Scene& scene, const SliceLine& line, int samples = 1) {
     const FramePlan plan = planFrame(scene, {}, kWidth, kHeight);
-    const SliceLooks looks{lookOf(SideShading::Gouraud, scene), lookOf(SideShading::Phong, scene),
-                           lookOf(SideShading::Reference, scene)};
-    return drawSlice(renderer(), meshes(), plan, plan.regions.front(), looks, line, 1);
+    const SliceLooks looks =
+        sliceLooks(plan, 0, lookOf(SideShading::Gouraud, scene), lookOf(SideShading::Phong, scene));
+    const SliceImages images =
+        drawSliceImages(renderer(), meshes(), plan, plan.regions.front(), looks, samples);
+    return sliceOf(images, plan, plan.regions.front(), meshes(), line);
   }
 };
 
@@ -109,27 +111,30 @@ TEST_F(IntensitySliceTest, GouraudPassesThroughTheCrossingsColours) {
 }
 
 // Phong at N = 64 against the reference along the same lines: within 2 steps wherever both
-// images show the egg and the sample is 3 pixels or more from the silhouette.
+// images show the egg wholly and the sample is 3 pixels or more from the silhouette; with 4x
+// multisampling too (the viewer's and the command's default: an outline pixel the egg covers in
+// part mixes in the background, and is not on the egg).
 TEST_F(IntensitySliceTest, PhongFollowsTheReferenceAtN64) {
   Scene scene = defaultScene();
   scene.subdivisions = 64;
-  for (const TestLine& test : kLines) {
-    const IntensitySlice s = slice(scene, test.line);
-    const double pixel = 1.0 / (s.samples.size() - 1);
-    int checked = 0;
-    double worst = 0;
-    for (std::size_t k = 0; k < s.samples.size(); ++k) {
-      bool nearSilhouette = false;
-      for (const SliceCrossing& c : s.crossings)
-        nearSilhouette |= c.silhouette && std::abs(c.t - s.samples[k].t) < 3 * pixel;
-      if (nearSilhouette || !s.right.onEgg[k] || !s.reference.onEgg[k]) continue;
-      ++checked;
-      for (int ch = 0; ch < 3; ++ch)
-        worst = std::max(worst, std::abs(s.right.values[k][ch] - s.reference.values[k][ch]));
+  for (const TestLine& test : kLines)
+    for (int samples : {1, 4}) {
+      const IntensitySlice s = slice(scene, test.line, samples);
+      const double pixel = 1.0 / (s.samples.size() - 1);
+      int checked = 0;
+      double worst = 0;
+      for (std::size_t k = 0; k < s.samples.size(); ++k) {
+        bool nearSilhouette = false;
+        for (const SliceCrossing& c : s.crossings)
+          nearSilhouette |= c.silhouette && std::abs(c.t - s.samples[k].t) < 3 * pixel;
+        if (nearSilhouette || !s.right.onEgg[k] || !s.reference.onEgg[k]) continue;
+        ++checked;
+        for (int ch = 0; ch < 3; ++ch)
+          worst = std::max(worst, std::abs(s.right.values[k][ch] - s.reference.values[k][ch]));
+      }
+      EXPECT_GT(checked, 50);
+      EXPECT_LE(worst, 2.0) << samples << " samples";
     }
-    EXPECT_GT(checked, 50);
-    EXPECT_LE(worst, 2.0);
-  }
 }
 
 // Gouraud at N = 8 misses the highlight's peak the reference has on the row through it (the
@@ -138,9 +143,10 @@ TEST_F(IntensitySliceTest, GouraudMissesThePeakAtN8) {
   Scene scene = defaultScene();
   scene.subdivisions = 8;
   const FramePlan plan = planFrame(scene, {}, kWidth, kHeight);
-  const Image referenceImage =
-      render(regionAlone(plan, plan.regions.front(), lookOf(SideShading::Reference, scene)));
-  const IntensitySlice s = slice(scene, horizontalSlice(kWidth, brightestRow(referenceImage)));
+  const SliceLooks looks =
+      sliceLooks(plan, 0, lookOf(SideShading::Gouraud, scene), lookOf(SideShading::Phong, scene));
+  const SliceImages images = drawSliceImages(renderer(), meshes(), plan, plan.regions.front(), looks, 1);
+  const IntensitySlice s = sliceOf(images, plan, plan.regions.front(), meshes(), defaultSliceLine(images));
   double gouraud = 0, reference = 0;
   for (std::size_t k = 0; k < s.samples.size(); ++k) {
     gouraud = std::max(gouraud, luminance(s.left.values[k]));

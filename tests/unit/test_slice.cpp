@@ -32,7 +32,7 @@ TEST(SliceSamples, OutsideTheImageReadsBlack) {
 }
 
 // Between pixel centres a value is interpolated: half-way between a row of 0 and one of 100.
-TEST(SliceSamples, BetweenCentresTheValueIsInterpolated) {
+TEST(SliceSamples, BetweenCentresTheValueIsInterpolatedAndOnlyWholeCoverageIsTheEggs) {
   Image image(3, 2);
   for (int x = 0; x < 3; ++x) image.pixel(x, 1)[0] = 100;
   const auto values = sampleImage(image, sliceSamples({{0, 0}, {2, 1}}));
@@ -42,6 +42,8 @@ TEST(SliceSamples, BetweenCentresTheValueIsInterpolated) {
   coverage.pixel(1, 1)[0] = 255;
   EXPECT_EQ(sampleCoverage(coverage, sliceSamples({{1, 0}, {1, 1}})), (std::vector<bool>{false, true}));
   EXPECT_EQ(sampleCoverage(coverage, sliceSamples({{0, 0}, {2, 1}}))[1], false);  // (1, 0.5) reads (1, 0) too
+  coverage.pixel(1, 1)[0] = 254;  // a multisampled outline pixel: partly the background's
+  EXPECT_EQ(sampleCoverage(coverage, sliceSamples({{1, 1}, {1, 1}})), (std::vector<bool>{false}));
 }
 
 // The default scene at N = GetParam() in a 320×240 view, its plan and mesh.
@@ -114,11 +116,21 @@ TEST_P(SliceCrossings, LieOnTheirEdgesWithTheInterpolatedColour) {
 
 INSTANTIATE_TEST_SUITE_P(Subdivisions, SliceCrossings, ::testing::Values(8, 16, 64));
 
+// The default line's row: the brightest pixel the egg covers wholly, the background and a pixel
+// it covers in part left out; where a highlight saturates, the middle of its rows.
 TEST(SliceDefaults, TheBrightestRowAndChannels) {
-  Image image(3, 4);
-  image.pixel(1, 2)[1] = 255;  // green weighs most in luminance
-  image.pixel(2, 1)[0] = 255;
-  EXPECT_EQ(brightestRow(image), 2);
+  Image image(3, 6), coverage(3, 6);
+  for (int y = 1; y < 6; ++y)
+    for (int x = 0; x < 3; ++x) coverage.pixel(x, y)[0] = 255;
+  coverage.pixel(0, 1)[0] = 128;  // an outline pixel the egg covers in part
+  image.pixel(1, 0)[0] = 250;     // the background (a light one), not the egg's
+  image.pixel(0, 1)[0] = 250;     // in part the egg's
+  image.pixel(1, 2)[1] = 200;     // green weighs most in luminance
+  image.pixel(2, 3)[0] = 220;
+  EXPECT_EQ(brightestRow(image, coverage), 2);
+  image.pixel(0, 3)[1] = image.pixel(0, 5)[1] = 255;  // saturated over rows 3 to 5
+  EXPECT_EQ(brightestRow(image, coverage), 4);
+  EXPECT_EQ(brightestRow(image, Image(3, 6)), 3);  // no egg: the middle row
   EXPECT_EQ(horizontalSlice(3, 2), (SliceLine{{0, 2}, {2, 2}}));
   EXPECT_DOUBLE_EQ(channelValueOfSteps({10, 20, 30}, SliceChannel::Blue), 30);
   EXPECT_NEAR(channelValueOfSteps(glm::dvec3(255), SliceChannel::Luminance), 255, 1e-9);

@@ -287,5 +287,31 @@ TEST_F(ViewerStateTest, ShiftDragDrawsTheSliceLineAndDoesNotOrbit) {
   EXPECT_FALSE(state.sliceLine());
 }
 
+// A line drawn on the right egg stays on it when the window's size changes (it is kept in shares
+// of that egg's view), and is shown on the one egg left when the layout becomes a single view.
+TEST_F(ViewerStateTest, TheSliceLineFollowsItsEggThroughResizesAndLayouts) {
+  state.view.comparison.layout = Layout::Side;
+  MouseButtonEvent down = press(MouseButton::Left, 750, 350);
+  down.mods.shift = true;
+  state.handle(down, false, false);
+  state.handle(CursorEvent{900, 350}, false, false);
+  state.handle(release(MouseButton::Left, 900, 350), false, false);
+  ASSERT_TRUE(state.sliceLine());
+  EXPECT_EQ(state.sliceLine()->region, 1u);
+  const auto planOf = [&](int w, int h) {
+    return planFrame(state.drawnScene(), state.frameOptions(w, h), w, h);
+  };
+  const FramePlan before = planOf(1000, 700);
+  const SliceLine first = lineInViewport(*state.sliceLine(), before.regions[1].viewport);
+  state.setWindowSize(2000, 1400);
+  const FramePlan bigger = planOf(2000, 1400);
+  const SliceLine doubled = lineInViewport(*state.sliceLine(), bigger.regions[1].viewport);
+  EXPECT_NEAR(doubled.from.x, 2 * first.from.x, 1.0);
+  EXPECT_NEAR(doubled.to.x, 2 * first.to.x, 1.0);
+  EXPECT_EQ(sliceRegion(bigger, state.sliceLine()), 1u);
+  state.view.comparison.layout = Layout::Single;
+  EXPECT_EQ(sliceRegion(planOf(2000, 1400), state.sliceLine()), 0u);
+}
+
 }  // namespace
 }  // namespace eggshade

@@ -48,7 +48,7 @@ struct Invocation {
   std::optional<std::string> timings;           // view: per-phase frame times, JSON
   int meshSubdivisions = Scene{}.subdivisions;  // mesh
   int probeX = 0, probeY = 0;                   // probe: the pixel, from the top-left
-  // slice: the line (unset: the row of the reference's brightest pixel, across the image) and
+  // slice: the line (unset: the row of the reference's brightest pixel, across the first view) and
   // the plot's channel (a key of kSliceChannelNames)
   std::optional<PixelPoint> sliceFrom, sliceTo;
   std::string sliceChannel = "luminance";

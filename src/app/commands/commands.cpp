@@ -212,26 +212,16 @@ int runSlice(const Invocation& inv) {
       index = static_cast<std::size_t>(r - plan.regions.data());
     }
     const ViewRegion& region = plan.regions[index];
-    // Side by side and the wipe: their two sides; the difference: the two it compares; one egg:
-    // --left and --right.
-    SliceLooks looks{lookOf(inv.common.comparison.left, scene), lookOf(inv.common.comparison.right, scene),
-                     lookOf(ComparisonSide(SideShading::Reference), scene)};
-    if (plan.regions.size() == 2) looks.left = plan.regions[0].look, looks.right = plan.regions[1].look;
-    if (region.difference) looks.left = region.look, looks.right = region.compared;
+    // One egg: --left beside --right (side by side, the wipe, the difference: the layout's own).
+    const SliceLooks looks = sliceLooks(plan, index, lookOf(inv.common.comparison.left, scene),
+                                        lookOf(inv.common.comparison.right, scene));
+    const SliceImages images =
+        drawSliceImages(session.renderer(), session.meshes(), plan, region, looks, session.samples());
     const glm::dvec2 origin(region.viewport.x, region.viewport.y);
-    SliceLine line;
-    if (inv.sliceFrom) {
-      line = {glm::dvec2(inv.sliceFrom->x, inv.sliceFrom->y) - origin,
-              glm::dvec2(inv.sliceTo->x, inv.sliceTo->y) - origin};
-    } else {
-      // The default: across the view through the reference's brightest pixel.
-      OffscreenTarget reference(region.viewport.width, region.viewport.height, session.samples());
-      session.renderer().draw(regionAlone(plan, region, looks.reference), session.meshes(),
-                              reference.target());
-      line = horizontalSlice(region.viewport.width, brightestRow(reference.read()));
-    }
-    const IntensitySlice slice =
-        drawSlice(session.renderer(), session.meshes(), plan, region, looks, line, session.samples());
+    const SliceLine line = inv.sliceFrom ? SliceLine{glm::dvec2(inv.sliceFrom->x, inv.sliceFrom->y) - origin,
+                                                     glm::dvec2(inv.sliceTo->x, inv.sliceTo->y) - origin}
+                                         : defaultSliceLine(images);
+    const IntensitySlice slice = sliceOf(images, plan, region, session.meshes(), line);
     session.checkGl("slice");
     SliceChannel channel = SliceChannel::Luminance;
     for (const SliceChannelName& n : kSliceChannelNames)

@@ -1,9 +1,8 @@
-// Which line, which looks: the state's line or the default one, the frame's two sides (or its
-// one look beside Phong) and the reference.
+// Which line, which looks: the state's line or the default one, the frame's two sides (one egg:
+// beside the other of Gouraud and Phong) and the reference.
 #include "app/loop/slice_tracker.hpp"
 
-#include "gl/offscreen_target.hpp"
-#include "gl/slice_drawing.hpp"
+#include <algorithm>
 
 namespace eggshade {
 
@@ -21,13 +20,16 @@ bool SliceTracker::update(const ViewerState& state, const FramePlan& plan, EggMe
                           Renderer& renderer, int samples, const ProbeDisplay& probe, int shaderGeneration) {
   if (!state.view.slice || plan.regions.empty()) {
     computed_.reset();
+    kept_.reset();
     display_.ready = false;
     return false;
   }
   const Inputs inputs = inputsOf(state, plan, probe, shaderGeneration);
   if (computed_ && *computed_ == inputs) return false;
   const auto now = std::chrono::steady_clock::now();
-  if (state.dragging() && display_.ready && now - last_ < kDragInterval) return false;
+  if (display_.ready && now - last_ < kInterval) return false;
+  computed_ = inputs;  // what this update answers, a slice or none: the loop does not ask again
+  last_ = now;
 
   std::size_t index = sliceRegion(plan, state.sliceLine());
   // The default line: the row through the probed pixel, in its egg's view; else through the
@@ -36,38 +38,41 @@ bool SliceTracker::update(const ViewerState& state, const FramePlan& plan, EggMe
     if (const ViewRegion* r = plan.regionAt(probe.x, probe.y))
       index = static_cast<std::size_t>(r - plan.regions.data());
   const ViewRegion& region = plan.regions[index];
-  if (region.viewport.width <= 0 || region.viewport.height <= 0) return false;
-  // A comparison's two sides; a single view's look beside the other shading of Gouraud and Phong.
-  SliceLooks looks;
-  if (plan.regions.size() == 2) {
-    looks.left = plan.regions[0].look, looks.right = plan.regions[1].look;
-  } else if (region.difference) {
-    looks.left = region.look, looks.right = region.compared;
-  } else {
-    looks.left = looks.right = region.look;
-    (region.look.shading == Shading::Gouraud ? looks.right : looks.left).shading =
-        region.look.shading == Shading::Gouraud ? Shading::Phong : Shading::Gouraud;
+  if (region.viewport.width <= 0 || region.viewport.height <= 0) {
+    display_.ready = false;
+    return false;
   }
-  looks.reference = {Shading::Phong, kReferenceSubdivisions, true, region.look.specular};
+  // One egg: its look beside the other of Gouraud and Phong (Gouraud beside anything else).
+  EggLook left = region.look, right = region.look;
+  if (region.look.shading == Shading::Gouraud)
+    right.shading = Shading::Phong;
+  else
+    left.shading = Shading::Gouraud;
+  const SliceLooks looks = sliceLooks(plan, index, left, right);
+  if (!kept_ || !(kept_->plan == plan) || kept_->region != index ||
+      kept_->shaderGeneration != shaderGeneration || !(kept_->images.looks == looks)) {
+    kept_.reset();  // its memory goes before the new images' is asked for
+    kept_ = KeptImages{plan, index, shaderGeneration,
+                       drawSliceImages(renderer, meshes, plan, region, looks, samples)};
+  }
   SliceLine line;
-  if (const auto& anchor = state.sliceLine()) {
+  if (const auto& anchor = state.sliceLine())
     line = lineInViewport(*anchor, region.viewport);
-  } else if (inputs.probeVisible) {
+  else if (inputs.probeVisible)
     line = horizontalSlice(region.viewport.width, probe.y - region.viewport.y);
-  } else {
-    OffscreenTarget target(region.viewport.width, region.viewport.height, samples);
-    renderer.draw(regionAlone(plan, region, looks.reference), meshes, target.target());
-    line = horizontalSlice(region.viewport.width, brightestRow(target.read()));
-  }
-  display_.slice = drawSlice(renderer, meshes, plan, region, looks, line, samples);
+  else
+    line = defaultSliceLine(kept_->images);
+  display_.slice = sliceOf(kept_->images, plan, region, meshes, line);
   display_.region = index;
   display_.viewports.clear();
-  for (const ViewRegion& r : plan.regions) display_.viewports.push_back(r.viewport);
+  // Every egg's view the line shows on, once each (a wipe's two parts share one).
+  for (const ViewRegion& r : plan.regions)
+    if (std::find(display_.viewports.begin(), display_.viewports.end(), r.viewport) ==
+        display_.viewports.end())
+      display_.viewports.push_back(r.viewport);
   display_.drawnLine = state.sliceLine().has_value();
   display_.ready = true;
   ++display_.generation;
-  computed_ = inputs;
-  last_ = now;
   return true;
 }
 

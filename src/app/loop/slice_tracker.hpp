@@ -11,14 +11,16 @@
 #include "core/egg.hpp"
 #include "core/frame_plan.hpp"
 #include "gl/renderer.hpp"
+#include "gl/slice_drawing.hpp"
 
 namespace eggshade {
 
 class SliceTracker {
  public:
-  // After a frame drawn with `plan`: the slice again when it is shown and what it shows changed.
-  // While a drag goes on (the camera, a light, the line) at most every kDragInterval, so that
-  // three more images a frame do not slow the drag down on a software rasteriser.
+  // After a frame drawn with `plan`: the slice again when it is shown and what it shows changed,
+  // at most every kInterval (a drag of the camera or a light, animated lights): six more images
+  // a frame would slow the frame rate down on a software rasteriser. The images are kept while
+  // the plan stays: a new line across them is only read.
   // True when it computed one.
   bool update(const ViewerState& state, const FramePlan& plan, EggMeshCache& meshes, Renderer& renderer,
               int samples, const ProbeDisplay& probe, int shaderGeneration);
@@ -27,7 +29,7 @@ class SliceTracker {
              int shaderGeneration) const;
   const SliceDisplay& display() const { return display_; }
 
-  static constexpr std::chrono::milliseconds kDragInterval{250};
+  static constexpr std::chrono::milliseconds kInterval{250};
 
  private:
   struct Inputs {
@@ -41,6 +43,14 @@ class SliceTracker {
   static Inputs inputsOf(const ViewerState& state, const FramePlan& plan, const ProbeDisplay& probe,
                          int shaderGeneration);
 
+  // The images of the region sliced, and what they were drawn from.
+  struct KeptImages {
+    FramePlan plan;
+    std::size_t region = 0;
+    int shaderGeneration = 0;
+    SliceImages images;
+  };
+  std::optional<KeptImages> kept_;
   std::optional<Inputs> computed_;
   std::chrono::steady_clock::time_point last_{};
   SliceDisplay display_;

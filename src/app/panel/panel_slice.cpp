@@ -71,7 +71,7 @@ void ViewerPanel::sliceWindow(ViewerState& state, const SliceDisplay& slice) {
   draw->AddRectFilled(corner, ImVec2(corner.x + plotWidth, corner.y + plotHeight), IM_COL32(24, 24, 28, 255));
   const auto xOf = [&](double t) { return corner.x + float(t) * plotWidth; };
   const auto yOf = [&](double value) { return corner.y + plotHeight - float(value / 255.0) * plotHeight; };
-  for (int step = 0; step <= 256; step += 64)
+  for (int step = 0; step <= 256; step += 64)  // as the command's plot (core/slice_plot.cpp)
     draw->AddLine(ImVec2(corner.x, yOf(std::min(step, 255))),
                   ImVec2(corner.x + plotWidth, yOf(std::min(step, 255))), IM_COL32(255, 255, 255, 40));
   for (const SliceCrossing& c : s.crossings)

@@ -20,14 +20,14 @@ namespace eggshade {
 // `windowWidth/Height` in screen points; the plan's pixels are the framebuffer's. Returns the texts
 // written on the canvas (app/state/canvas_words.hpp: the eggs' labels, the view's note, the lesson's
 // title, the hidden panel's hint), for the layout log.
+std::vector<CanvasText> drawSceneDecorations(const FramePlan& plan, const ViewerState& state,
+                                             double windowWidth, double windowHeight, float uiScale,
+                                             const std::optional<DifferenceStats>& difference);
+
 // The intensity slice's line (app/state/slice_display.hpp) over every egg, in the background
 // draw list as the labels are: framebuffer pixels to window points at the two sizes' ratio.
 void drawSliceLine(const SliceDisplay& slice, double windowWidth, double windowHeight, int framebufferWidth,
                    int framebufferHeight, float uiScale);
-
-std::vector<CanvasText> drawSceneDecorations(const FramePlan& plan, const ViewerState& state,
-                                             double windowWidth, double windowHeight, float uiScale,
-                                             const std::optional<DifferenceStats>& difference);
 
 // The arrows at the views' edges for the lights whose markers do not show (pixels; `lit` indexes
 // plan.lighting.lights). A wipe's two halves are one view.
