@@ -32,7 +32,11 @@ case_probe_lobe() {
   "$CHECK" same "$first" "$(capture lobe-chosen1)" $lx $ly $lw $lh 0.002 ||
     fail "light 1 chosen in the Probe window does not plot light 1's lobe"
   point_widget probe.lobe.auto click
-  xdotool mousemove --window "$WID" "$ex" "$ey"  # the pointer off auto: its tooltip covers the plot
+  # The pointer leaves auto (its tooltip covers the plot) only once the click's frames are drawn:
+  # Dear ImGui takes a release as a click only over the button, and a slow frame (the sanitized
+  # viewer's) would otherwise see the release and the move away together.
+  wait_settled || fail "unstable after clicking auto"
+  xdotool mousemove --window "$WID" "$ex" "$ey"
   wait_differ "$first" 0.01 "$lx $ly $lw $lh" >/dev/null || fail "auto did not go back to the selected light's lobe"
   wait_settled || fail "unstable after choosing auto"
   "$CHECK" same "$second" "$(capture lobe-auto)" $lx $ly $lw $lh 0.002 ||
