@@ -179,7 +179,14 @@ class Browser:
     def wait_title(self, what, done, condition=''):
         deadline = time.time() + READY_TIMEOUT_S
         while True:
-            title = self.evaluate('%sdocument.readyState == "complete" ? document.title : null' % condition)
+            try:
+                title = self.evaluate('%sdocument.readyState == "complete" ? document.title : null' % condition)
+            except Failure as e:
+                # The page loads itself again (a new #scene, a navigation): an evaluation the old
+                # document had begun is dropped with this error; the new document answers the next.
+                if 'Inspected target navigated or closed' not in str(e):
+                    raise
+                title = None
             if title is not None and done(title):
                 return title
             check(time.time() < deadline, '%s: no title after %d s (title %r, console %s)'
