@@ -63,7 +63,7 @@ bool SliceTracker::update(const ViewerState& state, const FramePlan& plan, EggMe
   else
     line = defaultSliceLine(kept_->images);
   display_.slice = sliceOf(kept_->images, plan, region, meshes, line);
-  display_.region = index;
+  display_.view = region.viewport;
   display_.viewports.clear();
   // Every egg's view the line shows on, once each (a wipe's two parts share one).
   for (const ViewRegion& r : plan.regions)

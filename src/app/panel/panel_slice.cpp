@@ -106,7 +106,7 @@ void ViewerPanel::sliceWindow(ViewerState& state, const SliceDisplay& slice) {
     draw->AddLine(ImVec2(xOf(s.samples[k].t), corner.y), ImVec2(xOf(s.samples[k].t), corner.y + plotHeight),
                   IM_COL32(255, 255, 255, 120));
     // The framebuffer's pixel, as the probe counts them: the sample's in its view, moved by the view.
-    const PixelRect& view = slice.viewports.at(slice.region);
+    const PixelRect& view = slice.view;
     ImGui::SetTooltip(
         tr("pixel (%d, %d): left %.1f, right %.1f, reference %.1f"), view.x + s.samples[k].pixel.x,
         view.y + s.samples[k].pixel.y, channelValueOfSteps(s.left.values[k], shown),

@@ -11,9 +11,9 @@
 namespace eggshade {
 
 struct SliceDisplay {
-  bool ready = false;      // `slice` holds a slice of the frame shown (or one a moment old while dragging)
-  IntensitySlice slice;    // its line in the viewport of region `region`
-  std::size_t region = 0;  // of the frame's plan
+  bool ready = false;    // `slice` holds a slice of the frame shown (or one a moment old while dragging)
+  IntensitySlice slice;  // its line in `view`, from its top-left
+  PixelRect view;        // the viewport of the region sliced (framebuffer pixels): `slice`'s pixels are its
   std::vector<PixelRect> viewports;  // every egg's viewport (framebuffer pixels): the line shows on each
   bool drawnLine = false;            // the user's line (else the default: through the probe or the highlight)
   std::size_t generation = 0;        // counts the slices computed: the panel's picture changes with it
