@@ -35,11 +35,14 @@ serve-web: web
 	@echo "eggshade in the browser: http://127.0.0.1:$(WEB_PORT)/  (Ctrl+C stops the server)"
 	/usr/bin/python3 -m http.server $(WEB_PORT) --bind 127.0.0.1 --directory $(WEB_DIR)
 
-# The page's frame time in headless Chromium next to `eggshade bench` (a measurement, not a test).
-bench-web: build web
+# The page's frames in headless Chromium next to `eggshade bench` (a measurement, not a test):
+# $(BENCH_OUT)/web-frames.json, and its table in $(BENCH_OUT)/results.md.
+bench-web: build web bench-deps
 	/usr/bin/python3 tests/web/browser_test.py frame_time --site $(WEB_DIR) --test-pages $(WEB_DIR)/cmake/test-pages \
 	  --eggshade $(BUILD_DIR)/eggshade --image-check $(BUILD_DIR)/tests/web/web_image_check \
 	  --chromium chromium --work $(BUILD_DIR)/bench-web
+	cp $(BUILD_DIR)/bench-web/web-frames.json $(BENCH_OUT)/web-frames.json
+	bench/plot.py $(BENCH_OUT)
 
 run: build
 	$(BUILD_DIR)/eggshade

@@ -33,7 +33,7 @@ def ratio(a, b):
     return None if a is None or b in (None, 0) else a / b
 
 
-def markdown(r):
+def markdown(r, out):
     m, lines = r["machine"], []
     add = lines.append
     add("# eggshade benchmarks\n")
@@ -192,7 +192,8 @@ def markdown(r):
         add("|---|---|---:|---:|---|")
         for name, m in modes.items():
             base = modes["headless, 1 sample"]["ms_median"] if "1 sample" in name else head
-            add(f"| {name} | `{m['command']}` | {m['ms_median']:.1f} | {ratio(m['ms_median'], base):.2f} | "
+            command = " ".join([f"{k}={v}" for k, v in m.get("env", {}).items()] + [m["command"]])
+            add(f"| {name} | `{command}` | {m['ms_median']:.1f} | {ratio(m['ms_median'], base):.2f} | "
                 f"{', '.join(f'{x:.1f}' for x in m['ms_rounds'])} |")
         add("")
         add("Where the viewer's frame goes (`view --frames K --timings FILE`: medians in ms; a glFinish "
@@ -210,6 +211,8 @@ def markdown(r):
             add(f"| {mode} | " + " | ".join(f"{by.get(n, 0):.1f}" for n in names) +
                 f" | {t['frame']['median_ms']:.1f} |")
         add("")
+        progressive_section(add, vf)
+    web_section(add, out)
 
     # --- Targets -------------------------------------------------------------------------------
     add("## Targets (issues 5 and 14)\n")
@@ -219,6 +222,50 @@ def markdown(r):
         add(f"| {name} | {measured} | {'met' if ok else ('–' if ok is None else '**missed**')} |")
     add("")
     return "\n".join(lines)
+
+
+def progressive_section(add, vf):
+    """The orbits' interactive frames against the same orbits drawn full (docs/performance.md)."""
+    orbits = [(name, t) for name, t in vf["phases"].items() if "orbit" in name and "kinds" in t]
+    if not orbits:
+        return
+    add("### Progressive frames: an orbit's frames\n")
+    add("An orbit (EGGSHADE_BENCH_INTERACTIVE=1: the camera a degree further each frame, the frames "
+        "interactive as in a drag) with progressive frames, and the same orbit with `--progressive off` "
+        "(every frame full: what the refined frame after a drag costs). The ms are the table's above "
+        "(no glFinish between phases); the qualities drawn are from the same run with `--timings`.\n")
+    add("| mode | ms a frame | frames by kind (timed run) | interactive qualities |")
+    add("|---|---:|---|---|")
+    for name, t in orbits:
+        kinds = ", ".join(f"{k} {v['frames']}" for k, v in t["kinds"].items() if v["frames"])
+        qualities = "; ".join(f"{q}: {n}" for q, n in t["kinds"]["interactive"].get("qualities", {}).items())
+        add(f"| {name} | {vf['modes'][name]['ms_median']:.1f} | {kinds} | {qualities or '– (all full)'} |")
+    add("")
+
+
+def web_section(add, out):
+    """`make bench-web`'s page frames (bench/results/web-frames.json), when it has been run."""
+    path = Path(out) / "web-frames.json"
+    if not path.exists():
+        return
+    web = json.loads(path.read_text())
+    add("## The page (`make bench-web`)\n")
+    add(f"Headless Chromium on SwiftShader, {web.get('when', '')}; each row's frames timed up to their "
+        "completion (a pixel read back). `eggshade bench` is the desktop's headless frame of the same "
+        "size and scene on llvmpipe, in the same run.\n")
+    add("| page | frames | ms median | ms p95 | by kind | `eggshade bench` ms |")
+    add("|---|---|---:|---:|---|---:|")
+    for row in web["rows"]:
+        p = row["page"]
+        kinds = ", ".join(f"{k} {v['frames']} ({v['ms_median']:.0f} ms)" for k, v in p.get("kinds", {}).items()
+                          if v["frames"])
+        bench = row.get("eggshade_bench", {}).get("ms_median")
+        add(f"| `{row['query']}` | {row['frames']} | {p['ms_median']:.1f} | {p['ms_p95']:.1f} | {kinds} | "
+            f"{'–' if bench is None else f'{bench:.1f}'} |")
+    if "refined_ms" in web:
+        add(f"\nAfter the orbit's last interactive frame the refined frame was drawn "
+            f"{web['refined_ms']:.0f} ms after it (the release's next frame, and the frame itself).")
+    add("")
 
 
 def targets(r, table):
@@ -263,11 +310,18 @@ def targets(r, table):
                 ("panel-only frame ≤ 0.3 × scene frame", "panel-only ÷ viewer", "viewer, panel-only frames",
                  "viewer", 0.3),
                 ("side by side ≤ 1.2 × single view", "side ÷ single", "viewer, side by side", "viewer", 1.2),
-                ("difference ≤ 1.2 × single view", "difference ÷ single", "viewer, difference", "viewer", 1.2)]:
+                ("difference ≤ 1.2 × single view", "difference ÷ single", "viewer, difference", "viewer", 1.2),
+                ("N = 20: an orbit's interactive frame ≤ its full frame", "interactive ÷ full",
+                 "viewer, orbit, interactive", "viewer, orbit, full frames", 1.1)]:
             if a not in m or b not in m:
                 continue
             q = ratio(m[a], m[b])
             out.append((name, f"{fmt(q, 2)} × ({m[a]:.1f} vs {m[b]:.1f} ms)", q <= limit))
+        interactive = m.get("viewer, N = 1024, orbit, interactive")
+        if interactive is not None:
+            full = m.get("viewer, N = 1024, orbit, full frames")
+            out.append(("N = 1024: an orbit's frame ≤ 33 ms (progressive frames)",
+                        f"{interactive:.1f} ms (full frames: {fmt(full)} ms)", interactive <= 33))
     return out
 
 
@@ -328,7 +382,7 @@ def main():
     args = parser.parse_args()
     out = Path(args.out).resolve()
     r = json.loads((out / "results.json").read_text())
-    text = markdown(r)
+    text = markdown(r, out)
     (out / "results.md").write_text(text)
     print(text)
     if not args.no_plots:

@@ -278,6 +278,15 @@ VIEWER_FRAME_MODES = [
     # what each frame cost before the window kept its pixels, and what a GPU's path does.
     ("viewer, whole frames", ["view"], {"EGGSHADE_PRESENT": "swap"}),
     ("viewer, panel-only, whole frames", ["view"], {"EGGSHADE_PRESENT": "swap", "EGGSHADE_BENCH_PANEL_ONLY": "1"}),
+    # Progressive frames (docs/performance.md "Progressive frames"): an orbit, the camera a degree
+    # further each frame, its frames interactive as in a drag (EGGSHADE_BENCH_INTERACTIVE=1), against
+    # the same orbit drawn full every frame (--progressive off: what the refined frame costs). N = 1024's
+    # full frames are slow: fewer of them.
+    ("viewer, orbit, interactive", ["view"], {"EGGSHADE_BENCH_INTERACTIVE": "1"}),
+    ("viewer, orbit, full frames", ["view", "--progressive", "off"], {"EGGSHADE_BENCH_INTERACTIVE": "1"}),
+    ("viewer, N = 1024, orbit, interactive", ["view", "--subdivisions", "1024"], {"EGGSHADE_BENCH_INTERACTIVE": "1"}),
+    ("viewer, N = 1024, orbit, full frames", ["view", "--subdivisions", "1024", "--progressive", "off"],
+     {"EGGSHADE_BENCH_INTERACTIVE": "1"}, (3, 13)),
 ]
 
 
@@ -296,25 +305,34 @@ def viewer_frames_inside_xvfb(build, out_path, quick):
                        stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, env={**env, **extra_env})
         return time.monotonic() - start
 
-    per_mode = {name: [] for name, _, _ in VIEWER_FRAME_MODES}
+    def frames(mode):  # a mode's own (short, long), or the default
+        return mode[3] if len(mode) > 3 else (short, long)
+
+    per_mode = {mode[0]: [] for mode in VIEWER_FRAME_MODES}
     for r in range(rounds):
         modes = VIEWER_FRAME_MODES if r % 2 == 0 else VIEWER_FRAME_MODES[::-1]
-        for name, args, extra_env in modes:
+        for mode in modes:
+            name, args, extra_env = mode[:3]
+            k_short, k_long = frames(mode)
             log(f"viewer frame: {name}, round {r + 1}/{rounds}")
-            a = wall(args, extra_env, short)
-            b = wall(args, extra_env, long)
-            per_mode[name].append(1000 * (b - a) / (long - short))
+            a = wall(args, extra_env, k_short)
+            b = wall(args, extra_env, k_long)
+            per_mode[name].append(1000 * (b - a) / (k_long - k_short))
     result = {"frames": [short, long], "rounds": rounds, "modes": {}}
-    for name, args, _ in VIEWER_FRAME_MODES:
+    for mode in VIEWER_FRAME_MODES:
+        name, args = mode[:2]
         result["modes"][name] = {"command": "eggshade " + " ".join(args), "ms_median":
-                                 statistics.median(per_mode[name]), "ms_rounds": per_mode[name]}
-    # The phases (view --timings: a glFinish after each, so their sum exceeds the frame above).
+                                 statistics.median(per_mode[name]), "ms_rounds": per_mode[name],
+                                 "frames": list(frames(mode)), "env": mode[2]}
+    # The phases (view --timings: a glFinish after each, so their sum exceeds the frame above), and
+    # the kinds of frames drawn (an orbit's interactive ones: at which qualities).
     result["phases"] = {}
-    for name, args, extra_env in VIEWER_FRAME_MODES:
+    for mode in VIEWER_FRAME_MODES:
+        name, args, extra_env = mode[:3]
         if args[0] != "view":
             continue
         path = work / "timings.json"
-        subprocess.run([eggshade] + args + ["--frames", str(long), "--timings", str(path)], check=True,
+        subprocess.run([eggshade] + args + ["--frames", str(frames(mode)[1]), "--timings", str(path)], check=True,
                        stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, env={**env, **extra_env})
         result["phases"][name] = json.loads(path.read_text())
     shutil.rmtree(work)

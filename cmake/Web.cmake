@@ -76,7 +76,9 @@ target_include_directories(eggshade_web_core SYSTEM PRIVATE ${debian_headers}/st
 set(web_link_options
   -sUSE_GLFW=3 -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2
   -sALLOW_MEMORY_GROWTH=1 -sENVIRONMENT=web
-  -sEXPORTED_RUNTIME_METHODS=ccall  # for eggshade_frame_stats() and the other hooks of web_main.cpp
+  # ccall: for eggshade_frame_stats() and the other hooks of web_main.cpp; ENV: the browser tests'
+  # environment (window.eggshadeTestEnvironment in the shell)
+  -sEXPORTED_RUNTIME_METHODS=ccall,ENV
   -sMINIFY_HTML=0  # Debian's emcc fails in minify_html at -O1 and above
   --shell-file ${PROJECT_SOURCE_DIR}/src/platform/browser_shell.html
   # The example scenes, where app/state/data_paths.cpp looks for them (XDG_DATA_DIRS's default).

@@ -21,6 +21,7 @@ add_executable(core_tests
   unit/test_lighting.cpp
   unit/test_lobe.cpp
   unit/test_obj_export.cpp
+  unit/test_progressive.cpp
   unit/test_scene_json.cpp
   unit/test_slice.cpp
   unit/test_terms_and_names.cpp

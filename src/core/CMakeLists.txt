@@ -20,6 +20,7 @@ add_library(eggshade_core STATIC
   lobe.cpp
   obj_export.cpp
   probe.cpp
+  progressive.cpp
   raycast.cpp
   scene.cpp
   scene_json.cpp

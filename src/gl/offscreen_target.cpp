@@ -209,4 +209,14 @@ void OffscreenTarget::blitResolvedTo(unsigned framebuffer, const PixelRect& rect
   blitRect(resolveFramebuffer_.get(), framebuffer, rect, height_);
 }
 
+void OffscreenTarget::blitScaledInto(OffscreenTarget& into) {
+  resolve();
+  into.stale_.clear();  // all of its resolved colour is written
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, resolveFramebuffer_.get());
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, into.resolveFramebuffer_.get());
+  glBlitFramebuffer(0, 0, width_, height_, 0, 0, into.width_, into.height_, GL_COLOR_BUFFER_BIT,
+                    width_ == into.width_ && height_ == into.height_ ? GL_NEAREST : GL_LINEAR);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
 }  // namespace eggshade

@@ -109,6 +109,33 @@ EM_JS(void, jsShareLink, (const char* text), {
     done(false);
 });
 
+/* Emscripten's GLFW asks the canvas for its context with attributes of its own: this adds
+   preserveDrawingBuffer to them, so that a frame can redraw only what changed. */
+EM_JS(void, jsKeepCanvasPixels, (), {
+  const canvas = Module["canvas"];
+  if (!canvas || canvas.eggshadeKeepsPixels) return;
+  const getContext = canvas.getContext.bind(canvas);
+  canvas.getContext = function (type, attributes) {
+    return getContext(type, Object.assign({}, attributes, {preserveDrawingBuffer: true}));
+  };
+  canvas.eggshadeKeepsPixels = true;
+});
+
+EM_JS(int, jsCanvasKeepsPixels, (), {
+  const gl = Module["ctx"];
+  const attributes = gl && gl.getContextAttributes();
+  return attributes && attributes.preserveDrawingBuffer ? 1 : 0;
+});
+
+EM_JS(char*, jsUnmaskedRenderer, (), {
+  const gl = Module["ctx"];
+  const info = gl && gl.getExtension("WEBGL_debug_renderer_info");
+  const text = info ? String(gl.getParameter(info.UNMASKED_RENDERER_WEBGL) || "") : "";
+  const size = lengthBytesUTF8(text) + 1;
+  const out = _malloc(size);
+  stringToUTF8(text, out, size);
+  return out;
+});
 // clang-format on
 
 std::string takeString(char* text) {
@@ -131,6 +158,9 @@ bool endsWith(const std::string& text, const std::string& end) {
 }  // namespace
 
 std::string locationSearch() { return takeString(jsLocationPart(0)); }
+void keepCanvasPixels() { jsKeepCanvasPixels(); }
+bool canvasKeepsPixels() { return jsCanvasKeepsPixels() != 0; }
+std::string unmaskedRenderer() { return takeString(jsUnmaskedRenderer()); }
 std::string locationHash() { return takeString(jsLocationPart(1)); }
 std::string pageAddress() { return takeString(jsLocationPart(2)); }
 void setTitle(const std::string& title) { emscripten_set_window_title(title.c_str()); }

@@ -50,4 +50,12 @@ void download(const std::string& path);
 // selectable, saying whether the copy worked.
 void shareLink(const std::string& link);
 
+// The canvas's WebGL context is to keep its drawing buffer between frames (preserveDrawingBuffer):
+// called before the context is made; canvasKeepsPixels() then says whether the browser agreed.
+void keepCanvasPixels();
+bool canvasKeepsPixels();
+// The GPU the browser draws with (WEBGL_debug_renderer_info's unmasked renderer: a WebGL
+// context's own GL_RENDERER says only "WebKit WebGL"); "" where the browser does not say.
+std::string unmaskedRenderer();
+
 }  // namespace eggshade::browser

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cctype>
+#include <cstdlib>
 #include <cstring>
 #include <utility>
 
@@ -16,6 +17,8 @@
 // The browser build: Emscripten's GLFW (the 3.2 API) on the page's canvas, a WebGL 2 context
 // (docs/browser.md).
 #include <emscripten.h>
+
+#include "platform/browser_page.hpp"
 #endif
 
 namespace eggshade {
@@ -86,6 +89,9 @@ GlfwWindow::GlfwWindow(const WindowOptions& options) {
     glfwWindowHint(GLFW_SRGB_CAPABLE, GLFW_FALSE);     // the lab writes colours as computed
 #endif
   };
+#ifdef __EMSCRIPTEN__
+  browser::keepCanvasPixels();  // a frame may then redraw only what changed (docs/browser.md)
+#endif
   // A display may not offer multisampled visuals (some X servers): fall back to none.
   for (int samples : {options.samples, 0}) {
     hints(samples);
@@ -106,7 +112,9 @@ GlfwWindow::GlfwWindow(const WindowOptions& options) {
   }
   glfwSetWindowUserPointer(window_, this);
   glfwMakeContextCurrent(window_);
-#ifndef __EMSCRIPTEN__  // the browser presents once per display frame (requestAnimationFrame)
+#ifdef __EMSCRIPTEN__
+  keepsDrawingBuffer_ = browser::canvasKeepsPixels();
+#else  // the browser presents once per display frame (requestAnimationFrame)
   glfwSwapInterval(options.vsync ? 1 : 0);
   // GLX only: GLFW's X11 build asks glXGetProcAddressARB, which knows GLX's own functions too.
   // Elsewhere (EGL, Wayland) the extension string is not GLX's and this stays off.
@@ -174,11 +182,20 @@ void GlfwWindow::setTitle(const std::string& title) { glfwSetWindowTitle(window_
 #endif
 void GlfwWindow::swapBuffers() { glfwSwapBuffers(window_); }
 
+#ifdef __EMSCRIPTEN__
+// The browser composites the canvas as it is once the frame's task returns: nothing to copy.
+void GlfwWindow::presentRegions(const std::vector<PixelRect>&, int) { assert(keepsDrawingBuffer_); }
+
+std::string GlfwWindow::unmaskedRenderer() const { return browser::unmaskedRenderer(); }
+#else
 void GlfwWindow::presentRegions(const std::vector<PixelRect>& rects, int height) {
   assert(copySubBuffer_);
   for (const PixelRect& r : rects)  // GLX counts rows from the bottom
     copySubBuffer_(display_, drawable_, r.x, height - r.y - r.height, r.width, r.height);
 }
+
+std::string GlfwWindow::unmaskedRenderer() const { return ""; }
+#endif
 void GlfwWindow::waitEvents() { glfwWaitEvents(); }
 void GlfwWindow::waitEvents(double seconds) { glfwWaitEventsTimeout(seconds); }
 void GlfwWindow::pollEvents() { glfwPollEvents(); }

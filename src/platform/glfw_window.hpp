@@ -53,11 +53,16 @@ class GlfwWindow {
   // Whether the window can show parts of its back buffer (GLX_MESA_copy_sub_buffer, which Mesa's
   // X11 drivers have): the back buffer then keeps its pixels from frame to frame, as no swap
   // exchanges it, and a frame need only redraw and present what changed.
-  bool canPresentRegions() const { return copySubBuffer_ != nullptr; }
+  // In the page: the canvas's WebGL context keeps its drawing buffer (preserveDrawingBuffer), and
+  // the browser shows the canvas as the frame left it.
+  bool canPresentRegions() const { return copySubBuffer_ != nullptr || keepsDrawingBuffer_; }
   // Shows the back buffer's `rects` (framebuffer pixels from the top-left, in a back buffer
   // `height` pixels high, which must be the size the driver drew the frame at) in the window and
   // leaves the back buffer as it is. Only where canPresentRegions().
   void presentRegions(const std::vector<PixelRect>& rects, int height);
+  // The page: the GPU the browser draws with (WEBGL_debug_renderer_info's unmasked renderer: a
+  // WebGL context's own GL_RENDERER says only "WebKit WebGL"); "" where not known, and on the desktop.
+  std::string unmaskedRenderer() const;
   // Sleeps until an event arrives (no CPU used while idle).
   void waitEvents();
   // Sleeps until an event arrives or `seconds` pass.
@@ -92,8 +97,11 @@ class GlfwWindow {
   // glXCopySubBufferMESA and what it is called with (void*: the header stays free of Xlib's).
   using CopySubBuffer = void (*)(void* display, unsigned long drawable, int x, int y, int width, int height);
   CopySubBuffer copySubBuffer_ = nullptr;
+  bool keepsDrawingBuffer_ = false;
+#ifndef __EMSCRIPTEN__
   void* display_ = nullptr;
   unsigned long drawable_ = 0;
+#endif
   std::vector<InputEvent> events_;
   // The pointer as the last cursor event put it (in event order), for the position of a press.
   double pointerX_ = 0, pointerY_ = 0;

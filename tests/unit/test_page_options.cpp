@@ -139,7 +139,9 @@ TEST(PageOptions, TheParametersAreTheOptionsOfViewThePageCanUse) {
 TEST(PageOptions, OtherParametersAreRefusedWithWhatIsAllowed) {
   EXPECT_EQ(pageError("?colour=red"),
             "eggshade: error: ?colour: unknown parameter (allowed: width, height, shading, specular, "
-            "subdivisions, samples, terms, layout, left, right, diff-gain, lesson, lang, panel; and #scene= "
+            "subdivisions, samples, terms, layout, left, right, diff-gain, lesson, lang, progressive, "
+            "frame-budget, "
+            "panel; and #scene= "
             "for a scene)");
   EXPECT_EQ(pageError("?panel=2"), "eggshade: error: ?panel: must be 0 or 1 (got 2)");
   EXPECT_NE(pageError("?shaders=/tmp").find("cannot read a shader directory"), std::string::npos);
@@ -189,6 +191,16 @@ TEST(PageOptions, TheComparisonAndLessonsOptionsAreTheViewersOptions) {
   EXPECT_EQ(pageError("?diff-gain=64"), commandLineError({"view", "--diff-gain", "64"}));
   EXPECT_EQ(pageError("?lesson=9"), commandLineError({"view", "--lesson", "9"}));
   EXPECT_EQ(pageError("?lang=de"), commandLineError({"view", "--lang", "de"}));
+}
+
+TEST(PageOptions, ProgressiveFramesAreTheViewersOptionsWithZeroAndOne) {
+  EXPECT_TRUE(parsePageAddress("", "").progressive.enabled);
+  EXPECT_FALSE(parsePageAddress("?progressive=0", "").progressive.enabled);
+  EXPECT_TRUE(parsePageAddress("?progressive=1&frame-budget=50", "").progressive.enabled);
+  EXPECT_EQ(parsePageAddress("?frame-budget=50", "").progressive.budgetMs, 50);
+  EXPECT_FALSE(parsePageAddress("?progressive=off", "").progressive.enabled);
+  EXPECT_EQ(pageError("?progressive=2"), commandLineError({"view", "--progressive", "2"}));
+  EXPECT_EQ(pageError("?frame-budget=1"), commandLineError({"view", "--frame-budget", "1"}));
 }
 
 // What `eggshade ARGS...` parses into (the command line is accepted).

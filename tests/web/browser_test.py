@@ -10,7 +10,7 @@ python3-websocket; nothing else.
 usage: browser_test.py CASE --site DIR --test-pages DIR --eggshade BIN --image-check BIN
                        --chromium BIN --work DIR
 CASE is a test (ready, matches_render, keys, compare, panel, files, link, scene_hash, bad_values,
-glsl330, shaders, analytic_side, lobe), frame_time, a measurement (make bench-web), which asserts nothing, or figure,
+glsl330, shaders, analytic_side, lobe, slice, progressive), frame_time, a measurement (make bench-web), which asserts nothing, or figure,
 docs/browser.md's picture of the page (docs/make-web-figure.sh).
 """
 import argparse
@@ -912,37 +912,98 @@ def case_slice(s):
     check(not s.browser.problems(), 'console errors or warnings: %s' % s.browser.problems())
 
 
+def case_progressive(s):
+    """Progressive frames in the page (docs/performance.md "Progressive frames"): a drag's frames
+    are drawn reduced, the one after the release is full, and it is the image a fresh page draws of
+    the same scene, bit for bit, and `render`'s within the page tests' tolerance. The page keeps
+    its pixels between frames (preserveDrawingBuffer), which the damage check verifies each frame."""
+    s.browser.call('Page.addScriptToEvaluateOnNewDocument',
+                   source='window.eggshadeTestEnvironment = {EGGSHADE_CHECK_DAMAGE: "1"};')
+    # A budget no frame on SwiftShader meets: the drag is reduced whatever the machine's load.
+    query = '?panel=0&layout=single&width=640&height=400&subdivisions=24&frame-budget=5'
+    s.expect_ready(query)
+    x, y = 320, 200
+    s.browser.mouse('mouseMoved', x, y)
+    s.browser.next_frames(2)
+    s.browser.mouse('mousePressed', x, y, button='left', buttons=1)
+    s.browser.next_frames(2)
+    seen = []
+    for k in range(1, 13):
+        s.browser.mouse('mouseMoved', x + 8 * k, y + 3 * k, button='left', buttons=1)
+        s.browser.next_frames(1)
+        seen.append(s.browser.stats()['last_frame'])
+    print('during the drag:', seen)
+    reduced = [f for f in seen if f['kind'] == 'interactive']
+    check(len(reduced) >= 3 and all(f['scene_scale'] <= 1 and not f['scene_full'] for f in reduced),
+          'the drag\'s frames were not reduced: %s' % seen)
+    s.browser.mouse('mouseReleased', x + 96, y + 36, button='left', buttons=0)
+    stats = wait_stats(s, 'the release', lambda st: st['last_frame']['scene_full'])
+    check(not s.browser.problems(), 'console errors or warnings (the damage check says so): %s'
+          % s.browser.problems())
+    refined = s.browser.screenshot(s.path('progressive-refined.png'), 640, 400)
+    scene = stats['scene']
+    check(scene['camera']['azimuth'] != 0, 'the drag did not orbit the camera: %s' % scene['camera'])
+    # The same scene in a fresh page: its first frame is full.
+    s.expect_ready(query + scene_hash(json.dumps(scene)))
+    fresh = s.browser.screenshot(s.path('progressive-fresh.png'), 640, 400)
+    run = subprocess.run([s.args.image_check, 'identical', refined, fresh], capture_output=True, text=True)
+    check(run.returncode == 0, 'web_image_check: %s%s' % (run.stdout, run.stderr))
+    same = json.loads(run.stdout)
+    print('refined against a fresh page of the same scene: %s' % same)
+    check(same['pixels'] == 0, 'the refined frame differs from the page\'s full frame: %s (%s, %s)'
+          % (same, refined, fresh))
+    scene_file = s.path('progressive.json')
+    with open(scene_file, 'w') as f:
+        json.dump(scene, f)
+    s.expect_match(s.render('progressive-render.png', '--scene', scene_file, '--width', '640', '--height', '400'),
+                   refined, 'the refined frame')
+    check(not s.browser.problems(), 'console errors or warnings: %s' % s.browser.problems())
+
+
 def centre(item):
     return item['x'] + min(item['width'] / 2, 10), item['y'] + item['height'] / 2
 
 
 def case_frame_time(s):
-    """Not a test: the page's frame time at the bench's default size, next to `eggshade bench`."""
-    results = []
-    # The bench's default size and scene (N = 64, 4x MSAA, one egg), then one thing changed at a time.
-    for query in ['panel=0&layout=single&width=1280&height=800',
-                  'panel=0&layout=single&width=1280&height=800&shading=gouraud',
-                  'panel=0&layout=single&width=1280&height=800&samples=1', 'panel=0&layout=single&width=640&height=400',
-                  'width=1280&height=800']:
+    """Not a test: the page's frames (make bench-web writes bench/results/web-frames.json): at
+    1280x800 with the panel, an orbit's interactive frames (progressive frames), the same orbit
+    drawn full every frame, a hover on the panel, and how soon after the orbit's last frame the
+    refined one is drawn; without the panel, one egg, next to `eggshade bench`."""
+    rows = []
+    # (query, what the timed frames do: 1 an orbit dragged, 2 the orbit drawn full, 3 a hover)
+    for query, frames, label in [('width=1280&height=800', 1, 'orbit, interactive'),
+                                 ('width=1280&height=800', 2, 'orbit, full frames'),
+                                 ('width=1280&height=800', 3, 'hover (panel-only)'),
+                                 ('panel=0&layout=single&width=1280&height=800', 2, 'orbit, full frames')]:
         s.expect_ready('?' + query)
         s.browser.next_frames(10)
-        intervals = s.browser.evaluate('''new Promise(done => {
-            const times = []; Module.ccall("eggshade_time_frames", null, ["number"], [120]);
-            const step = t => { times.push(t); if (JSON.parse(Module.ccall("eggshade_frame_stats", "string", [], []))
-                .pending > 0) requestAnimationFrame(step); else done(times.slice(1).map((x, i) => x - times[i])); };
-            requestAnimationFrame(step); })''', await_promise=True)
+        count = 60
+        s.browser.evaluate('Module.ccall("eggshade_time_frames", null, ["number", "number"], [%d, %d])' % (count, frames))
+        deadline = time.time() + 300
+        while s.browser.stats()['pending'] > 0:
+            check(time.time() < deadline, 'the timed frames did not end')
+            time.sleep(0.2)
         stats = s.browser.stats()
-        intervals.sort()
-        stats['raf_interval_ms_median'] = intervals[len(intervals) // 2]
-        stats['raf_interval_ms_p95'] = intervals[int(0.95 * (len(intervals) - 1) + 0.5)]
-        bench = subprocess.run([s.args.eggshade, 'bench', '--frames', '120'] +
-                               [p for kv in query.split('&') if not kv.startswith(('panel=', 'layout='))
-                                for p in ('--' + kv.split('=')[0], kv.split('=')[1])],
-                               capture_output=True, text=True)
-        results.append({'page': stats, 'eggshade_bench': json.loads(bench.stdout)})
-    print(json.dumps(results, indent=1))
-    with open(s.path('frame-time.json'), 'w') as f:
-        json.dump(results, f, indent=1)
+        row = {'query': query + ' (' + label + ')', 'frames': label, 'page': stats}
+        if frames == 1:
+            # The orbit has stopped (its last timed frame drawn): the refined frame follows.
+            row['refined_ms'] = s.browser.evaluate('''new Promise(done => { const t0 = performance.now();
+                const step = () => JSON.parse(Module.ccall("eggshade_frame_stats", "string", [], [])).last_frame
+                    .scene_full ? done(performance.now() - t0) : requestAnimationFrame(step);
+                requestAnimationFrame(step); })''', await_promise=True)
+        if query.startswith('panel=0'):
+            bench = subprocess.run([s.args.eggshade, 'bench', '--frames', '60', '--width', '1280', '--height', '800'],
+                                   capture_output=True, text=True)
+            row['eggshade_bench'] = json.loads(bench.stdout)
+        rows.append(row)
+    refined = [r['refined_ms'] for r in rows if 'refined_ms' in r]
+    result = {'when': time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime()), 'load_average': os.getloadavg(),
+              'rows': rows}
+    if refined:
+        result['refined_ms'] = refined[0]
+    print(json.dumps(result, indent=1))
+    with open(s.path('web-frames.json'), 'w') as f:
+        json.dump(result, f, indent=1)
 
 
 def case_figure(s):

@@ -97,6 +97,8 @@ int usage() {
       "         difference, share of pixels over THRESHOLD; DIFF: |a-b| x8\n"
       "       web_image_check colour IMAGE.png R G B X Y W H\n"
       "         {\"pixels\": the pixels of the box within 12 of (R, G, B)}\n"
+      "       web_image_check identical A.png B.png\n"
+      "         {\"pixels\": the pixels differing at all, \"max\": the largest channel difference}\n"
       "       web_image_check differ A.png B.png X Y W H\n"
       "         {\"pixels\": the pixels of the box differing by more than 16, \"share\": of the box}\n");
   return 2;
@@ -111,6 +113,14 @@ int main(int argc, char** argv) {
       const Image image = eggshade::readPng(argv[2]);
       const int colour[3] = {std::atoi(argv[3]), std::atoi(argv[4]), std::atoi(argv[5])};
       std::printf("{\"pixels\":%ld}\n", countInBox(image, boxOf(image, argv, 6), colour, nullptr));
+      return 0;
+    }
+    if (command == "identical" && argc == 4) {
+      const Image a = eggshade::readPng(argv[2]), b = eggshade::readPng(argv[3]);
+      if (a.width != b.width || a.height != b.height) return usage();
+      const eggshade::ImageDifference d = eggshade::compareImages(a, b, 0);
+      std::printf("{\"pixels\":%ld,\"max\":%d}\n", long(d.shareOver * a.width * a.height + 0.5),
+                  d.maxDifference);
       return 0;
     }
     if (command == "differ" && argc == 8) {

@@ -72,6 +72,10 @@ int usage() {
       "       window_image_check differ A.png B.png X Y W H MIN_SHARE   (exit 0: share of pixels\n"
       "                          differing by more than 16 in the region >= MIN_SHARE)\n"
       "       window_image_check same A.png B.png X Y W H MAX_SHARE     (exit 0: share <= MAX_SHARE)\n"
+      "       window_image_check identical A.png AX AY B.png BX BY W H [MAX_STEP MAX_SHARE] (exit 0:\n"
+      "                          A's W x H pixels at AX AY equal B's at BX BY in every channel, or\n"
+      "                          differ by at most MAX_STEP on at most MAX_SHARE of them; prints the\n"
+      "                          share differing and the largest difference)\n"
       "       window_image_check coverage A.png X Y W H                 (prints non-background pixels)\n"
       "       window_image_check centroid A.png X Y W H                 (prints red and blue x centroids)\n"
       "       window_image_check colour A.png R G B X Y W H             (prints the pixels within 12 of\n"
@@ -121,6 +125,18 @@ int main(int argc, char** argv) {
       std::printf("%s: share over 16 = %.5f (limit %.5f), mean = %.3f, max = %d\n", command.c_str(),
                   d.shareOver, limit, d.meanDifference, d.maxDifference);
       return command == "differ" ? (d.shareOver >= limit ? 0 : 1) : (d.shareOver <= limit ? 0 : 1);
+    }
+    if (command == "identical" && (argc == 10 || argc == 12)) {
+      const Image a = crop(eggshade::readPng(argv[2]),
+                           {std::atoi(argv[3]), std::atoi(argv[4]), std::atoi(argv[8]), std::atoi(argv[9])});
+      const Image b = crop(eggshade::readPng(argv[5]),
+                           {std::atoi(argv[6]), std::atoi(argv[7]), std::atoi(argv[8]), std::atoi(argv[9])});
+      const eggshade::ImageDifference d = eggshade::compareImages(a, b, 0);
+      std::printf("identical: %.5f of the pixels differ, mean = %.3f, max = %d\n", d.shareOver,
+                  d.meanDifference, d.maxDifference);
+      const int maxStep = argc == 12 ? std::atoi(argv[10]) : 0;
+      const double maxShare = argc == 12 ? std::atof(argv[11]) : 0.0;
+      return d.maxDifference <= maxStep && d.shareOver <= maxShare ? 0 : 1;
     }
     if (command == "coverage" && argc == 7) {
       const Image a = crop(eggshade::readPng(argv[2]), region(argv, 3));

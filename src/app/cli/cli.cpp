@@ -108,6 +108,7 @@ ParseResult parseCommandLine(int argc, char** argv) {
 
   Invocation inv;
   CommonFlags flags;
+  std::string progressiveFlag = "on";
   // `eggshade FILE.json`: what a file manager's "Open with" and the desktop entry's %f run.
   std::string sceneArgument;
   app.add_option("file", sceneArgument, "A scene file to open in the viewer (the same as --scene FILE)")
@@ -129,9 +130,18 @@ ParseResult parseCommandLine(int argc, char** argv) {
         ->check(CLI::IsMember(codes));
     to.add_option("--frames", inv.frames, "Draw K frames, then exit (with --screenshot)")
         ->transform(integerIn(1, 1000000));
+    to.add_option("--progressive", progressiveFlag,
+                  "on (default): while dragging, cheaper frames where a full one costs more than "
+                  "--frame-budget, the full frame when the input rests; off: every frame full")
+        ->check(CLI::IsMember({"on", "off"}))
+        ->type_name("on|off");
+    to.add_option("--frame-budget", inv.progressive.budgetMs,
+                  "An interactive frame's goal in ms (5-1000, default 33)")
+        ->transform(integerIn(5, 1000))
+        ->type_name("MS");
     to.add_option("--timings", inv.timings,
-                  "With --frames K: the full frame K times (scene included, as during an orbit); "
-                  "per-phase medians and p95 to FILE (JSON)")
+                  "Per-phase medians and p95 to FILE (JSON) at exit, full, interactive and refined "
+                  "frames apart; with --frames K the full frame K times (as during an orbit)")
         ->check(kNonEmpty)
         ->type_name("FILE");
     to.add_option("--screenshot", inv.screenshot, "After the frames, save the window's image to OUT.png")
@@ -305,11 +315,7 @@ ParseResult parseCommandLine(int argc, char** argv) {
     inv.command = Command::View;
   // The viewer opens on the lesson itself, Gouraud beside Phong; the headless commands draw one egg.
   if (inv.command == Command::View && flags.layout.empty()) inv.common.comparison.layout = kViewLayout;
-  if (inv.command == Command::View && inv.timings && inv.frames == 0) {
-    std::cerr
-        << "eggshade: error: --timings: needs --frames K, the frames to time (see eggshade view --help)\n";
-    return {std::nullopt, 2};
-  }
+  inv.progressive.enabled = progressiveFlag == "on";
   if (inv.command == Command::View && inv.screenshot && inv.frames == 0) inv.frames = 1;
   return {inv, 0};
 }

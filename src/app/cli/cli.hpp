@@ -6,6 +6,7 @@
 
 #include "app/state/messages.hpp"
 #include "core/frame_plan.hpp"
+#include "core/progressive.hpp"
 #include "core/scene.hpp"
 #include "core/terms.hpp"
 
@@ -46,6 +47,7 @@ struct Invocation {
   int frames = 0;                               // bench (default 200), view (0: run until closed)
   std::optional<std::string> screenshot;        // view
   std::optional<std::string> timings;           // view: per-phase frame times, JSON
+  ProgressiveSettings progressive;              // view: --progressive, --frame-budget
   int meshSubdivisions = Scene{}.subdivisions;  // mesh
   int probeX = 0, probeY = 0;                   // probe: the pixel, from the top-left
   // slice: the line (unset: the row of the reference's brightest pixel, across the first view) and

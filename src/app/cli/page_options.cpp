@@ -86,7 +86,12 @@ PageOptions parsePageAddress(const std::string& search, const std::string& hash)
     for (const PageParameter& p : kPageParameters)
       if (name == p.name) parameter = &p;
     if (parameter && parameter->viewOption) {
-      options.push_back("--" + name + "=" + value);  // one argument: a value is never taken for a flag
+      // ?progressive=0|1, as ?panel: the command line's off|on.
+      const std::string given = name != "progressive" ? value
+                                : value == "0"        ? "off"
+                                : value == "1"        ? "on"
+                                                      : value;
+      options.push_back("--" + name + "=" + given);  // one argument: a value is never taken for a flag
       page.widthGiven = page.widthGiven || name == "width";
       page.heightGiven = page.heightGiven || name == "height";
     } else if (name == "panel") {
@@ -107,6 +112,7 @@ PageOptions parsePageAddress(const std::string& search, const std::string& hash)
   page.common = view.common;
   page.lesson = view.lesson;
   page.language = view.language;
+  page.progressive = view.progressive;
 
   std::string_view fragment = hash;
   if (!fragment.empty() && fragment.front() == '#') fragment.remove_prefix(1);

@@ -26,6 +26,7 @@ struct PageOptions {
   std::string language = kLanguages[0].code;     // ?lang=, one of kLanguages' codes
   bool widthGiven = false, heightGiven = false;  // otherwise the canvas fills the window
   bool panel = true;                             // ?panel=0|1
+  ProgressiveSettings progressive;               // ?progressive=0|1, ?frame-budget=MS
   Scene scene;  // the #scene (or the built-in default), with the options applied over it
 };
 
@@ -57,9 +58,10 @@ struct PageParameter {
   bool viewOption;  // `--name=value` for the command line's parser
 };
 inline constexpr PageParameter kPageParameters[] = {
-    {"width", true},     {"height", true}, {"shading", true}, {"specular", true}, {"subdivisions", true},
-    {"samples", true},   {"terms", true},  {"layout", true},  {"left", true},     {"right", true},
-    {"diff-gain", true}, {"lesson", true}, {"lang", true},    {"panel", false}};
+    {"width", true},        {"height", true},      {"shading", true},      {"specular", true},
+    {"subdivisions", true}, {"samples", true},     {"terms", true},        {"layout", true},
+    {"left", true},         {"right", true},       {"diff-gain", true},    {"lesson", true},
+    {"lang", true},         {"progressive", true}, {"frame-budget", true}, {"panel", false}};
 // Their names, for messages: "width, height, …, panel".
 std::string pageParameterNames();
 

@@ -6,6 +6,8 @@ add_library(eggshade_app_loop STATIC
   slice_tracker.cpp
   viewer.cpp
   viewer_frame.cpp
+  viewer_outputs.cpp
+  viewer_progressive.cpp
 )
 eggshade_publish_headers(eggshade_app_loop app/loop)
 target_link_libraries(eggshade_app_loop PUBLIC eggshade_app_panel eggshade_app_cli eggshade_gl eggshade_platform

@@ -11,9 +11,9 @@
 namespace eggshade {
 namespace {
 
-// Median and 95th percentile of all but the first value.
-nlohmann::ordered_json summary(std::vector<double> values) {
-  if (values.size() > 1) values.erase(values.begin());
+// Median and 95th percentile of all but the first value (`dropFirst`), or of all.
+nlohmann::ordered_json summary(std::vector<double> values, bool dropFirst = true) {
+  if (dropFirst && values.size() > 1) values.erase(values.begin());
   std::sort(values.begin(), values.end());
   auto at = [&](double q) {
     return values.empty() ? 0.0
@@ -45,6 +45,14 @@ void FrameTimings::lap(const char* name) {
 void FrameTimings::end() {
   if (!enabled()) return;
   total_.push_back(std::chrono::duration<double, std::milli>(Clock::now() - frameStart_).count());
+  kinds_.push_back(kind_.empty() ? "full" : kind_);
+  details_.push_back(detail_);
+  kind_.clear(), detail_.clear();
+}
+
+void FrameTimings::tag(const std::string& kind, const std::string& detail) {
+  kind_ = kind;
+  detail_ = detail;
 }
 
 void FrameTimings::write(const std::map<std::string, std::string>& facts) const {
@@ -62,6 +70,22 @@ void FrameTimings::write(const std::map<std::string, std::string>& facts) const 
   }
   out["phases"] = phases;
   out["frame"] = summary(total_);
+  // Each kind's frames apart (the first frame of the run left out, as above): an interactive
+  // frame's time against the refined one's is what progressive frames are for.
+  nlohmann::ordered_json kinds = nlohmann::ordered_json::object();
+  for (const char* kind : {"full", "interactive", "refined", "panel-only"}) {
+    std::vector<double> values;
+    std::map<std::string, int> qualities;
+    for (std::size_t k = 1; k < total_.size(); ++k)
+      if (kinds_[k] == kind) {
+        values.push_back(total_[k]);
+        if (!details_[k].empty()) ++qualities[details_[k]];
+      }
+    nlohmann::ordered_json entry = summary(values, false);
+    if (!qualities.empty()) entry["qualities"] = qualities;
+    kinds[kind] = entry;
+  }
+  out["kinds"] = kinds;
   writeFileAtomically(path_, jsonText(out, 1) + "\n");
 }
 

@@ -1,4 +1,4 @@
-// `eggshade view --frames K --timings FILE` (docs/performance.md): where the viewer's frame
+// `eggshade view --timings FILE` (docs/performance.md): where the viewer's frame
 // goes, by phase, measured up to each phase's completion, written as JSON when the run ends.
 #pragma once
 
@@ -19,6 +19,9 @@ class FrameTimings {
   // the phase asked of it, so the time is the phase's own, not the next one's.
   void lap(const char* name);
   void end();
+  // This frame's kind (docs/performance.md): full, interactive (with its quality in `detail`),
+  // refined or panel-only; the JSON summarises each kind's frames apart.
+  void tag(const std::string& kind, const std::string& detail = "");
   // The medians and 95th percentiles of each phase and of the whole frame over the frames after
   // the first (which compiles programs and fills caches), as one JSON object; written
   // atomically. `facts` are added as they are (size, samples, renderer).
@@ -31,6 +34,8 @@ class FrameTimings {
   std::vector<std::string> order_;                 // the phases in the order they ran
   std::map<std::string, std::vector<double>> ms_;  // per phase, one entry a frame
   std::vector<double> total_;
+  std::string kind_, detail_;                 // this frame's, until end()
+  std::vector<std::string> kinds_, details_;  // one a frame
 };
 
 }  // namespace eggshade

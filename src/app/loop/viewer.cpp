@@ -96,7 +96,12 @@ Viewer::Viewer(const Invocation& inv, Scene scene, GlslDialect dialect, std::uni
   if (const char* path = std::getenv("EGGSHADE_LAYOUT_LOG")) layoutLogPath_ = path;
   // bench/run.py times panel-only frames (a hover, a section opened) as `--frames K` with this
   // set: the scene is drawn once and then reused, as when only the panel changes.
-  if (const char* v = std::getenv("EGGSHADE_BENCH_PANEL_ONLY")) panelOnlyFrames_ = std::string(v) == "1";
+  // EGGSHADE_BENCH_INTERACTIVE=1: an orbit's interactive frames (docs/performance.md).
+  if (const char* v = std::getenv("EGGSHADE_BENCH_PANEL_ONLY"); v && std::string(v) == "1")
+    bench_ = ViewerSession::BenchFrames::PanelOnly;
+  if (const char* v = std::getenv("EGGSHADE_BENCH_INTERACTIVE"); v && std::string(v) == "1")
+    bench_ = ViewerSession::BenchFrames::Orbit;
+  progressive_ = ProgressiveFrames(inv.progressive);
   const PresentChoice present = presentChoice(std::getenv("EGGSHADE_PRESENT"));
   // The window tests set this: each frame drawn only where it changed is compared with the
   // whole frame drawn offscreen (docs/viewer.md "The viewer's frame").
@@ -135,6 +140,9 @@ Viewer::Viewer(const Invocation& inv, Scene scene, GlslDialect dialect, std::uni
   stats_.font = imguiPlatform_->fontDescription();
   if (shaders_.watching()) stats_.shaderDirectory = shaders_.directory();
   stats_.glRenderer = glRendererString();
+  // The page's WebGL says "WebKit WebGL": which GPU (or SwiftShader) draws, when the browser says.
+  if (const std::string unmasked = window_.unmaskedRenderer(); !unmasked.empty())
+    stats_.glRenderer += " (" + unmasked + ")";
   stats_.glVersion = glVersionString();
   presentRegions_ = window_.canPresentRegions() &&
                     (present == PresentChoice::Regions ||
@@ -166,6 +174,9 @@ std::optional<double> Viewer::idleTimeout() const {
   std::optional<double> timeout;
   const auto sooner = [&](double seconds) { timeout = timeout ? std::min(*timeout, seconds) : seconds; };
   if (shaders_.watching()) sooner(ShaderWatcher::kPollSeconds);  // the directory is looked at while idle
+  if (sceneDrawn_)  // a reduced image is refined once the input has rested
+    if (const std::optional<double> refine = progressive_.secondsToRefine(now(), drawnQuality_))
+      sooner(*refine + 0.005);
   if (const std::optional<double> expiry = state_.toasts.nextExpiry())
     sooner(std::max(0.0, *expiry - now()) + 0.01);
   return timeout;
@@ -209,7 +220,8 @@ Picture Viewer::picture(const FramePlan& plan) const {
 bool Viewer::wantsFrame() const {
   return window_.hasEvents() || settle_ > 0 || state_.view.animateLights || errorCurve_.running() ||
          probe_.hasLogError() || picture(plan()) != lastDrawn_ ||
-         slice_.stale(state_, plan(), probe_.display(), shaderGeneration_);
+         (sceneDrawn_ && progressive_.refineDue(frameInput(false, nullptr), drawnQuality_)) ||
+         (drawnQuality_.full() && slice_.stale(state_, plan(), probe_.display(), shaderGeneration_));
 }
 
 void Viewer::checkGl(const char* where) {
@@ -341,5 +353,7 @@ ViewerState& ViewerSession::state() { return impl_->viewer.state(); }
 Size ViewerSession::framebufferSize() const { return impl_->viewer.framebufferSize(); }
 long ViewerSession::framesDrawn() const { return impl_->viewer.framesDrawn(); }
 bool ViewerSession::glFailed() const { return impl_->viewer.glFailed(); }
+void ViewerSession::setBenchFrames(BenchFrames frames) { impl_->viewer.setBenchFrames(frames); }
+ViewerSession::FrameReport ViewerSession::lastFrame() const { return impl_->viewer.lastFrame(); }
 
 }  // namespace eggshade

@@ -1,9 +1,9 @@
 // A frame of `eggshade view` (app/loop/viewer_loop.hpp): the scene drawn into its multisampled
 // offscreen target only when what it shows changed, resolved where it can have changed, copied to
-// the window, the decorations and the panel drawn over it; screenshots and the layout log.
+// the window, the decorations and the panel drawn over it.
 #include <imgui.h>
 
-#include <filesystem>
+#include <cmath>
 #include <stdexcept>
 
 #include "app/loop/viewer_loop.hpp"
@@ -11,31 +11,6 @@
 
 namespace eggshade {
 namespace {
-
-namespace fs = std::filesystem;
-
-// eggshade-YYYYmmdd-HHMMSS.png in the working directory, with -2, -3… if taken. A name that
-// cannot be looked at (a symbolic link loop, an unsearchable directory) is an error of this save,
-// which the caller's toast reports: the viewer goes on (docs/robustness.md).
-std::string screenshotName() {
-  const std::time_t now = std::time(nullptr);
-  std::tm local{};
-  localtime_r(&now, &local);
-  char stamp[32];
-  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", &local);
-  std::string name = std::string("eggshade-") + stamp + ".png";
-  std::error_code error;
-  for (int k = 2; fs::exists(name, error); ++k)
-    name = std::string("eggshade-") + stamp + "-" + std::to_string(k) + ".png";
-  if (error) throw std::runtime_error(name + ": cannot be looked at: " + error.message());
-  return name;
-}
-
-std::string absolute(const std::string& path) {
-  std::error_code error;
-  const fs::path p = fs::absolute(path, error);
-  return error ? path : p.string();
-}
 
 // What of the scene's image can change while its regions and background stay: the egg (its
 // bounding capsule, the normals' lines included), the light markers (a selected one's rim
@@ -120,7 +95,7 @@ void Viewer::updateHoveredMarker(bool mouseCaptured, const ImVec2& pointer) {
 std::optional<ImVec2> Viewer::benchPointer() const {
   // EGGSHADE_BENCH_PANEL_ONLY=1: the pointer moves between two of the panel's boxes each frame,
   // so every frame has a hover to draw, and the scene's image is reused.
-  if (!panelOnlyFrames_) return std::nullopt;
+  if (bench_ != ViewerSession::BenchFrames::PanelOnly) return std::nullopt;
   const auto& widgets = panel_->widgets();
   const auto box = widgets.find(drawn_ % 2 ? "light rig" : "value:egg.subdivisions");
   if (box == widgets.end()) return std::nullopt;
@@ -156,7 +131,8 @@ void Viewer::drawScene(const FramePlan& plan, Damage& damage) {
   // Only the pixels that can have changed are resolved: on a software rasteriser a whole
   // multisampled frame's resolve costs as much as drawing the egg.
   std::vector<PixelRect> changing = changingPixels(plan, state_.probe(), markerPixels());
-  if (sceneDrawn_ && sameBackground(sceneDrawn_->plan, plan)) {
+  // After a reduced image (a progressive frame) all of the resolved colour is drawn again.
+  if (sceneDrawn_ && drawnQuality_.full() && sameBackground(sceneDrawn_->plan, plan)) {
     // Where things are now and where they were: the old places show the background again.
     Damage changed(plan.width, plan.height);
     for (const PixelRect& r : changing) changed.add(r);
@@ -246,77 +222,6 @@ void Viewer::present(const Damage& damage, bool newSize) {
   timings_.lap("swap");
 }
 
-void Viewer::writeLayout(const FramePlan& plan, const Size& window,
-                         const std::vector<CanvasText>& canvasTexts) {
-  if (layoutLogPath_.empty()) return;
-  ScreenLayout layout = screenLayout(plan, window.width, window.height);
-  layout.canvasTexts = canvasTexts;
-  layout.panel = panel_->panelRect();
-  layout.probeWindow = panel_->probeWindowRect();
-  layout.dialog = panel_->dialogRect();
-  layout.widgets = panel_->widgets();
-  layout.untranslated = untranslated();
-  for (const Toasts::Toast& t : state_.toasts.shown()) layout.toasts.push_back(t.text);
-  layout.overflow = panel_->overflow();
-  layout.uiScale = imguiPlatform_->userScale();
-  // The scene area: what the regions' viewports cover together.
-  int x0 = plan.width, y0 = plan.height, x1 = 0, y1 = 0;
-  for (const ViewRegion& r : plan.regions) {
-    x0 = std::min(x0, r.viewport.x), y0 = std::min(y0, r.viewport.y);
-    x1 = std::max(x1, r.viewport.x + r.viewport.width), y1 = std::max(y1, r.viewport.y + r.viewport.height);
-  }
-  if (x1 > x0 && y1 > y0) {
-    const double sx = double(window.width) / plan.width, sy = double(window.height) / plan.height;
-    layout.sceneArea = ScreenRect{x0 * sx, y0 * sy, (x1 - x0) * sx, (y1 - y0) * sy};
-  }
-  layout.difference = stats_.difference;
-  layout.lights = state_.scene.lights;
-  if (state_.view.lightMarkers) {
-    const double sx = double(window.width) / plan.width, sy = double(window.height) / plan.height;
-    for (const MarkerSpot& m : markerSpots(plan))
-      layout.markers.push_back({m.light, m.centre.x * sx, m.centre.y * sy});
-    for (const LightArrow& a : lightArrows(plan, 0))
-      layout.arrows.push_back(
-          {plan.lighting.lights[a.lit].sceneIndex, a.tip.x * sx, a.tip.y * sy, a.direction.x, a.direction.y});
-  }
-  std::string json = layoutJson(layout);
-  if (json == lastLayout_) return;
-  try {
-    writeFileAtomically(layoutLogPath_, json + "\n");
-    lastLayout_ = std::move(json);
-  } catch (const std::exception& e) {
-    const std::string message = std::string("EGGSHADE_LAYOUT_LOG: ") + e.what() + "; the layout log is off";
-    reportWarning(message);
-    state_.setNotice(message);
-    layoutLogPath_.clear();
-  }
-}
-
-void Viewer::saveScreenshot(const FrameTarget& target, const std::string& chosenPath, bool fromCommandLine) {
-  try {
-    const std::string path = chosenPath.empty() ? screenshotName() : chosenPath;
-    if (fromCommandLine) {
-      // The last frame of --frames K: the PNG is encoded and written while the window and the GL
-      // context are torn down (runView waits for it and reports its error).
-      commandLineScreenshot_ = std::async(std::launch::async, [image = readFramebuffer(target), path] {
-        writePng(path, image);  // atomic: a failed write leaves no file
-      });
-      return;
-    }
-    writePng(path, readFramebuffer(target));  // atomic: a failed write leaves no file
-    const std::string saved = std::string(tr("screenshot saved:")) + " " + handOverUserFile(absolute(path));
-    panel_->setScreenshotResult(saved, false);
-    state_.toasts.post(saved, ToastKind::Success);
-  } catch (const std::exception& e) {
-    if (fromCommandLine) {
-      screenshotError_ = e.what();
-    } else {
-      panel_->setScreenshotResult(e.what(), true);
-      state_.toasts.post(e.what(), ToastKind::Error);
-    }
-  }
-}
-
 void Viewer::frame(bool fixedRun, bool lastFixedFrame, double seconds) {
   const auto start = Clock::now();
   timings_.begin();
@@ -344,6 +249,9 @@ void Viewer::frame(bool fixedRun, bool lastFixedFrame, double seconds) {
   updateHoveredMarker(mouseCaptured, io.MousePos);
   const std::optional<ProbeRequest> probeRequest = state_.takeProbeRequest();
   state_.animate(seconds);
+  // A benchmark's orbit (bench/run.py, make bench-web): the camera a degree further each frame.
+  if (bench_ == ViewerSession::BenchFrames::Orbit || bench_ == ViewerSession::BenchFrames::OrbitFull)
+    state_.scene.camera.azimuth = std::fmod(state_.scene.camera.azimuth + 1.0, 360.0);
   if (!mouseCaptured &&
       (state_.overDivider(io.MousePos.x) || (state_.dragging() && state_.overDivider(state_.dividerX()))))
     ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeEW);
@@ -376,8 +284,14 @@ void Viewer::frame(bool fixedRun, bool lastFixedFrame, double seconds) {
                            state_.probe(),
                            state_.view.lobeLight,
                            shaderGeneration_};
-  const bool drawn =
-      (fixedRun && !panelOnlyFrames_) || !sceneDrawn_ || !(*sceneDrawn_ == scene) || probe_.pending();
+  const bool changed = (fixedRun && bench_ != ViewerSession::BenchFrames::PanelOnly) || !sceneDrawn_ ||
+                       !(*sceneDrawn_ == scene) || probe_.pending();
+  // At full quality, or reduced while the input streams and a full frame costs too much; a kept
+  // reduced image is refined once the input rests (docs/performance.md "Progressive frames").
+  std::optional<FrameQuality> quality = progressive_.choose(
+      frameInput(changed, &events), sceneDrawn_ ? std::optional(drawnQuality_) : std::nullopt);
+  if (quality && probe_.pending()) quality = FrameQuality{};  // the probe reads the full image
+  const bool drawn = quality.has_value();
   // What of the window this frame changes: all of it when it is swapped, at a new size, at the
   // first frame and after any swap (a swapped back buffer's pixels are undefined).
   Damage damage(fb.width, fb.height);
@@ -390,10 +304,16 @@ void Viewer::frame(bool fixedRun, bool lastFixedFrame, double seconds) {
   for (const InputEvent& e : events)
     if (std::holds_alternative<RefreshEvent>(e)) showAll_ = true;
   if (drawn) {
-    drawScene(plan, damage);
-    stats_.difference = renderer_->differenceStats();
+    if (quality->full()) {
+      drawScene(plan, damage);
+      stats_.difference = renderer_->differenceStats();  // from full images only
+    } else {
+      drawReducedScene(*quality, damage);
+    }
     sceneDrawn_ = scene;
   }
+  tagFrame(quality);
+  if (drawn) drawnQuality_ = *quality;
   const std::vector<CanvasText> canvasTexts =
       drawSceneDecorations(plan, state_, win.width, win.height, imguiPlatform_->uiScale(), stats_.difference);
   if (state_.view.slice)
@@ -401,7 +321,10 @@ void Viewer::frame(bool fixedRun, bool lastFixedFrame, double seconds) {
   ImDrawData& panel = imguiRenderer_->endFrame();
   if (presentRegions_) panelDamage_.compare(panel, damage);
   composite(damage);
+  const auto checkStart = Clock::now();
   checkDamage(damage);
+  // The check's reads are the tests', not the frame's: left out of the cost progressive frames go by.
+  const double checkMs = std::chrono::duration<double, std::milli>(Clock::now() - checkStart).count();
   const FrameTarget window{0, fb.width, fb.height, 0};
   if (state_.takeScreenshotRequest()) saveScreenshot(window, "", false);
   if (fixedRun && lastFixedFrame && inv_.screenshot) saveScreenshot(window, *inv_.screenshot, true);
@@ -419,6 +342,15 @@ void Viewer::frame(bool fixedRun, bool lastFixedFrame, double seconds) {
   stats_.framebufferWidth = fb.width;
   stats_.framebufferHeight = fb.height;
   settle_ = !events.empty() ? kSettleFrames : std::max(0, settle_ - 1);
+#ifdef __EMSCRIPTEN__
+  // WebGL returns before the browser's GPU process has drawn, and the cost progressive frames go
+  // by is the drawing's: a pixel read back waits for it (as the page's frame stats do).
+  if (drawn && progressive_.ladder().settings().enabled) {
+    Renderer::finishByReadBack(FrameTarget{});
+    stats_.frameMs = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+  }
+#endif
+  if (drawn && drawn_ > 0) progressive_.measured(*quality, stats_.frameMs - checkMs);  // the first compiles
   // The error-against-N measurement: one image between frames, in the GL the frame used. Its
   // target lives while a measurement runs: the images' memory is not kept between measurements.
   errorCurve_.step([this](const FramePlan& curvePlan, EggMeshCache& curveMeshes) {
@@ -432,7 +364,8 @@ void Viewer::frame(bool fixedRun, bool lastFixedFrame, double seconds) {
   // is drawn whole: after the slice's offscreen draws and reads, Mesa's GLX window (llvmpipe
   // under Xvfb) was seen not to keep the last frame's pixels in its back buffer, which drawing
   // only the changed rectangles relies on (the panel was lost; EGGSHADE_CHECK_DAMAGE caught it).
-  if (slice_.update(state_, plan, meshes_, *renderer_, sceneSamples_, probe_.display(), shaderGeneration_))
+  if (drawnQuality_.full() &&
+      slice_.update(state_, plan, meshes_, *renderer_, sceneSamples_, probe_.display(), shaderGeneration_))
     swappedLast_ = true;
 }
 

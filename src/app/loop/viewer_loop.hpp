@@ -1,7 +1,8 @@
-// The viewer's frame loop as one class, split over two files (docs/development.md "Layout"): viewer.cpp owns
-// its construction, the loop and the session the browser steps; viewer_frame.cpp draws a frame
-// (the scene into its offscreen target, the composite, the panel, screenshots, the layout log).
-// Internal to the viewer: only its two files and `eggshade view` (app/commands/view_command.cpp) include it.
+// The viewer's frame loop as one class, split over four files (docs/development.md "Layout"): viewer.cpp
+// owns its construction, the loop and the session the browser steps; viewer_frame.cpp draws a frame
+// (the scene into its offscreen target, the composite, the panel); viewer_outputs.cpp its screenshots
+// and layout log; viewer_progressive.cpp the progressive frames' reduced images (docs/performance.md).
+// Internal to the viewer: only its files and `eggshade view` (app/commands/view_command.cpp) include it.
 #pragma once
 
 #include <imgui.h>
@@ -35,6 +36,7 @@
 #include "core/frame_plan.hpp"
 #include "core/image.hpp"
 #include "core/light_markers.hpp"
+#include "core/progressive.hpp"
 #include "core/scene_json.hpp"
 #include "core/terminal_text.hpp"
 #include "gl/debug.hpp"
@@ -106,6 +108,8 @@ class Viewer {
   long framesDrawn() const { return drawn_; }
   bool hasEvents() const { return window_.hasEvents(); }
   bool glFailed() const { return glFailed_; }
+  void setBenchFrames(ViewerSession::BenchFrames frames) { bench_ = frames; }
+  const ViewerSession::FrameReport& lastFrame() const { return lastFrame_; }
   // The --screenshot write still under way when run() returns (invalid when there is none).
   std::future<void> takeCommandLineScreenshot() { return std::move(commandLineScreenshot_); }
 
@@ -139,6 +143,14 @@ class Viewer {
   void updateHoveredMarker(bool mouseCaptured, const ImVec2& pointer);
   // Draws the scene into its target and adds to `damage` the window's pixels it changed.
   void drawScene(const FramePlan& plan, Damage& damage);
+  // What this frame's input is, for the progressive frames' choice (`sceneChanged`: the scene's
+  // image must change); `events`: this frame's (nullptr between frames: none).
+  FrameInput frameInput(bool sceneChanged, const std::vector<InputEvent>* events) const;
+  // The scene at a reduced `quality` (docs/performance.md "Progressive frames"): drawn into the
+  // small target, scaled over the scene's resolved colour; `damage` gets the regions it covers.
+  void drawReducedScene(const FrameQuality& quality, Damage& damage);
+  // The frame's kind, for --timings and lastFrame(): full, interactive, refined or panel-only.
+  void tagFrame(const std::optional<FrameQuality>& quality);
   // The scene's kept image and the panel into the window where `damage` says.
   void composite(const Damage& damage);
   // EGGSHADE_CHECK_DAMAGE=1: the window's image against the same frame drawn whole offscreen.
@@ -175,7 +187,11 @@ class Viewer {
   std::optional<ImGuiRenderer> imguiRenderer_;
   std::unique_ptr<OffscreenTarget> scene_;  // the scene's image, multisampled and resolved
   std::optional<ScenePicture> sceneDrawn_;  // what it shows
-  int hoveredMarker_ = -1;                  // the light whose marker is highlighted
+  FrameQuality drawnQuality_;               // and at which quality (full, or a progressive frame's)
+  ProgressiveFrames progressive_;
+  std::unique_ptr<OffscreenTarget> reduced_;  // a progressive frame's reduced image (one sample)
+  ViewerSession::FrameReport lastFrame_;      // what the last frame was (tagFrame)
+  int hoveredMarker_ = -1;                    // the light whose marker is highlighted
   struct SceneEdges {
     double left, right;  // the scene area's, window coordinates
     int windowWidth;
@@ -195,7 +211,8 @@ class Viewer {
     std::optional<std::string> failure;  // the first frame that differed, and where
   } damageCheck_;
   int sceneSamples_ = 0;
-  bool panelOnlyFrames_ = false;  // EGGSHADE_BENCH_PANEL_ONLY=1
+  // EGGSHADE_BENCH_PANEL_ONLY=1, EGGSHADE_BENCH_INTERACTIVE=1, or the page's frame timing
+  ViewerSession::BenchFrames bench_ = ViewerSession::BenchFrames::None;
   FrameTimings timings_;
   std::optional<ViewerPanel> panel_;
   PanelStats stats_;

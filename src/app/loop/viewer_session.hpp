@@ -4,6 +4,7 @@
 #pragma once
 
 #include <memory>
+#include <string>
 
 #include "app/cli/cli.hpp"
 #include "core/scene.hpp"
@@ -38,6 +39,21 @@ class ViewerSession {
   // Input, then a frame when the picture changed (always with `drawAnyway`). False once the
   // viewer is done (it was asked to quit).
   bool step(bool drawAnyway = false);
+
+  // What a benchmark's frames do (bench/run.py, make bench-web; docs/performance.md): nothing
+  // more; an orbit, the camera turned a degree a frame, its frames interactive as in a drag; the
+  // same orbit drawn full every frame; or a hover, the pointer moved between two of the panel's
+  // boxes each frame.
+  enum class BenchFrames { None, Orbit, OrbitFull, PanelOnly };
+  void setBenchFrames(BenchFrames frames);
+  // The last frame drawn: full, interactive, refined or panel-only; and the scene's image it
+  // shows: full, or reduced to `sceneScale` of the canvas's pixels.
+  struct FrameReport {
+    std::string kind = "none";
+    bool sceneFull = true;
+    double sceneScale = 1;
+  };
+  FrameReport lastFrame() const;
 
   ViewerState& state();
   Size framebufferSize() const;

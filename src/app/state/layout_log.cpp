@@ -103,6 +103,11 @@ std::string layoutJson(const ScreenLayout& layout) {
   out["markers"] = markers;
   out["arrows"] = arrows;
   out["lights"] = lights;
+  out["camera"] = {{"azimuth", layout.camera.azimuth},
+                   {"elevation", layout.camera.elevation},
+                   {"distance", layout.camera.distance},
+                   {"fov", layout.camera.fov}};
+  out["scene_quality"] = {{"full", layout.sceneFull}, {"scale", layout.sceneScale}};
   return jsonText(out);
 }
 

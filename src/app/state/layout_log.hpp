@@ -66,6 +66,11 @@ struct ScreenLayout {
   std::vector<Marker> markers;
   std::vector<Arrow> arrows;
   std::vector<Light> lights;  // the scene's, for their positions (azimuth, elevation, distance)
+  Camera camera;              // the scene's: a test renders what the window shows
+  // The quality the scene's image shown was drawn at: 1 and multisampled when full, less in a
+  // progressive frame (docs/performance.md "Progressive frames").
+  double sceneScale = 1;
+  bool sceneFull = true;
 };
 
 // The regions of `plan` (framebuffer pixels) in window coordinates, with the egg's outline.

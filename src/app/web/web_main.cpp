@@ -88,7 +88,8 @@ class WebPage {
       // before the GPU process has drawn; reading a pixel of the canvas back waits for it.
       Renderer::finishByReadBack(FrameTarget{});
       frameMs_.push_back(emscripten_get_now() - now);
-      --framesToTime_;
+      frameKinds_.push_back(session_.lastFrame().kind);
+      if (--framesToTime_ == 0) session_.setBenchFrames(ViewerSession::BenchFrames::None);
     }
     if (session_.glFailed())
       throw std::runtime_error("GL error in the viewer's frame (the console has glGetError()'s code)");
@@ -100,10 +101,19 @@ class WebPage {
     return true;
   }
 
-  // The next `count` frames are drawn whether or not anything changed, and timed.
-  void timeFrames(int count) {
+  // The next `count` frames are drawn whether or not anything changed, and timed; `frames` says
+  // what they do (ViewerSession::BenchFrames: 0 nothing more, 1 an orbit dragged, 2 the orbit drawn
+  // full, 3 a hover on the panel).
+  void timeFrames(int count, int frames) {
     frameMs_.clear();
+    frameKinds_.clear();
     framesToTime_ = std::max(0, count);
+    using Bench = ViewerSession::BenchFrames;
+    const Bench bench = frames == 1   ? Bench::Orbit
+                        : frames == 2 ? Bench::OrbitFull
+                        : frames == 3 ? Bench::PanelOnly
+                                      : Bench::None;
+    session_.setBenchFrames(framesToTime_ > 0 ? bench : Bench::None);
   }
 
   std::string frameStats() {
@@ -130,6 +140,24 @@ class WebPage {
     out["triangles"] = eggTriangleCount(state.scene.subdivisions);
     out["ms_median"] = quantile(0.5);
     out["ms_p95"] = quantile(0.95);
+    // The timed frames by kind: interactive (reduced while the input streams), refined, full,
+    // panel-only (docs/performance.md "Progressive frames").
+    nlohmann::ordered_json kinds = nlohmann::ordered_json::object();
+    for (const char* kind : {"full", "interactive", "refined", "panel-only"}) {
+      std::vector<double> ms;
+      for (std::size_t k = 0; k < frameMs_.size(); ++k)
+        if (frameKinds_[k] == kind) ms.push_back(frameMs_[k]);
+      std::sort(ms.begin(), ms.end());
+      kinds[kind] = {
+          {"frames", ms.size()},
+          {"ms_median", ms.empty() ? 0.0 : ms[ms.size() / 2]},
+          {"ms_p95",
+           ms.empty() ? 0.0 : ms[std::min(ms.size() - 1, std::size_t(0.95 * (ms.size() - 1) + 0.5))]}};
+    }
+    out["kinds"] = kinds;
+    const ViewerSession::FrameReport last = session_.lastFrame();
+    out["last_frame"] = {
+        {"kind", last.kind}, {"scene_full", last.sceneFull}, {"scene_scale", last.sceneScale}};
     out["renderer"] = glRendererString();
     out["scene"] = nlohmann::ordered_json::parse(sceneToJson(state.scene));
     out["scene_file"] = state.scenePath();
@@ -153,6 +181,7 @@ class WebPage {
     view.common = options.common;
     view.lesson = options.lesson;
     view.language = options.language;
+    view.progressive = options.progressive;
     const browser::PixelSize fitted = browser::windowPixelSize();
     if (!options.widthGiven) view.common.width = fitted.width;
     if (!options.heightGiven) view.common.height = fitted.height;
@@ -182,6 +211,7 @@ class WebPage {
   int framesToTime_ = 0;
   int framesAfterOpen_ = 0;  // frames still drawn for a file just chosen or dropped
   std::vector<double> frameMs_;
+  std::vector<std::string> frameKinds_;  // each timed frame's (ViewerSession::FrameReport::kind)
 };
 
 WebPage* page = nullptr;
@@ -200,9 +230,11 @@ void fail(const std::string& text) {
 
 // For measuring from the browser's console or the DevTools protocol (make bench-web does): draws
 // the next `count` frames, each timed up to its completion (a pixel read back), like `eggshade
-// bench`; eggshade_frame_stats() then returns their median and p95 as JSON, with the page's state.
-extern "C" EMSCRIPTEN_KEEPALIVE void eggshade_time_frames(int count) {
-  if (eggshade::page) eggshade::page->timeFrames(count);
+// bench` (`frames`: what they do, 0 nothing more, 1 an orbit dragged, 2 the orbit drawn full, 3
+// a hover on the panel); eggshade_frame_stats() then returns their median and p95 as JSON, with the page's
+// state.
+extern "C" EMSCRIPTEN_KEEPALIVE void eggshade_time_frames(int count, int frames) {
+  if (eggshade::page) eggshade::page->timeFrames(count, frames);
 }
 extern "C" EMSCRIPTEN_KEEPALIVE const char* eggshade_frame_stats() {
   static std::string stats;

@@ -1,0 +1,85 @@
+// Progressive frames in the viewer (docs/performance.md "Progressive frames"): while the input
+// streams, the scene drawn at a reduced quality into a small one-sample target and scaled over the
+// scene's image; the choice of quality is core/progressive's, from the frames' measured cost.
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "app/loop/viewer_loop.hpp"
+
+namespace eggshade {
+
+FrameInput Viewer::frameInput(bool sceneChanged, const std::vector<InputEvent>* events) const {
+  FrameInput input;
+  input.now = now();
+  input.sceneChanged = sceneChanged;
+  input.dragging = state_.dragging() || bench_ == ViewerSession::BenchFrames::Orbit;
+  input.animating = state_.view.animateLights;
+  input.itemActive = ImGui::GetCurrentContext() && ImGui::IsAnyItemActive();
+  if (events)
+    input.scrolled = std::any_of(events->begin(), events->end(),
+                                 [](const InputEvent& e) { return std::holds_alternative<ScrollEvent>(e); });
+  return input;
+}
+
+void Viewer::drawReducedScene(const FrameQuality& quality, Damage& damage) {
+  const int width = scene_->width(), height = scene_->height();
+  const int w = scaledPixels(width, quality.scale), h = scaledPixels(height, quality.scale);
+  if (!reduced_ || reduced_->width() != w || reduced_->height() != h) {
+    reduced_.reset();  // its memory goes before the new one's is asked for
+    reduced_ = std::make_unique<OffscreenTarget>(w, h, 1);
+  }
+  // The same scene and layout planned for the smaller target, at the quality's mesh.
+  FramePlan plan = planFrame(state_.drawnScene(), state_.frameOptions(w, h), w, h);
+  capSubdivisions(plan, quality);
+  const FrameTarget target = reduced_->target();
+  renderer_->draw(plan, meshes_, target);
+  timings_.lap("scene");
+  const ViewOptions& view = state_.view;
+  const double markers = markerPixels() * w / width;
+  if (view.wireframe) overlays_->drawWireframe(plan, target, meshes_);
+  if (view.normals) overlays_->drawNormals(plan, target, meshes_);
+  if (view.lightMarkers)
+    overlays_->drawLightMarkers(plan, target, state_.selectedLight(), hoveredMarker_, markers);
+  if (probe_.display().active)
+    overlays_->drawProbe(plan, target, glm::vec3(state_.probe()->position), probe_.arrows(plan));
+  timings_.lap("overlays");
+  reduced_->blitScaledInto(*scene_);
+  // What the scaled image can change: the regions, and the pixels around their edges that the
+  // bilinear filter blends with the outside (two reduced pixels).
+  const int margin = static_cast<int>(std::ceil(2.0 * width / w));
+  for (const ViewRegion& region : plan.regions) {
+    const double sx = double(width) / w, sy = double(height) / h;
+    const int x0 = static_cast<int>(std::floor(region.scissor.x * sx)) - margin;
+    const int y0 = static_cast<int>(std::floor(region.scissor.y * sy)) - margin;
+    const int x1 = static_cast<int>(std::ceil((region.scissor.x + region.scissor.width) * sx)) + margin;
+    const int y1 = static_cast<int>(std::ceil((region.scissor.y + region.scissor.height) * sy)) + margin;
+    damage.add(intersect(PixelRect{x0, y0, x1 - x0, y1 - y0}, PixelRect{0, 0, width, height}));
+  }
+  resolvedLast_.clear();  // the next full frame resolves all of it (Viewer::drawScene)
+  timings_.lap("resolve");
+}
+
+void Viewer::tagFrame(const std::optional<FrameQuality>& quality) {
+  const FrameQuality shown = quality ? *quality : drawnQuality_;
+  lastFrame_.sceneFull = shown.full();
+  lastFrame_.sceneScale = shown.scale;
+  lastFrame_.kind = !quality               ? "panel-only"
+                    : !quality->full()     ? "interactive"
+                    : drawnQuality_.full() ? "full"
+                                           : "refined";
+  if (!timings_.enabled()) return;
+  std::string detail;
+  if (quality && !quality->full()) {
+    char text[96];
+    std::snprintf(text, sizeof text, "scale %.3f, %d sample(s), N at most %d", quality->scale,
+                  quality->multisampled ? sceneSamples_ : 1, quality->subdivisionCap);
+    detail = text;
+  }
+  timings_.tag(lastFrame_.kind, detail);
+}
+
+}  // namespace eggshade

@@ -1,0 +1,105 @@
+// The ladder of progressive frames' qualities and how measured costs move along it.
+#include "core/progressive.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+
+namespace eggshade {
+namespace {
+
+// Each rung below the first halves the pixels of the one above it (a quarter of the width and
+// height at the last): cost on a software rasteriser goes with the pixels shaded.
+constexpr std::array<double, ProgressiveQuality::kLevels> kScales{1.0, 1.0, 0.7071, 0.5, 0.3536, 0.25};
+
+// A rung that was too slow is not tried again for this many interactive frames.
+constexpr int kHoldOffFrames = 30;
+// A rung is left for the finer one above it when it costs less than this share of the budget: the
+// rung above costs about twice as much (its pixels), and must still fit.
+constexpr double kStepUpShare = 0.45;
+
+int levelOf(const FrameQuality& quality) {
+  for (int level = 0; level < ProgressiveQuality::kLevels; ++level)
+    if (ProgressiveQuality::rung(level) == quality) return level;
+  assert(!"a quality that is no rung of the ladder");
+  return 0;
+}
+
+}  // namespace
+
+int drawnSubdivisions(const FrameQuality& quality, int subdivisions) {
+  return quality.subdivisionCap > 0 ? std::min(subdivisions, quality.subdivisionCap) : subdivisions;
+}
+
+void capSubdivisions(FramePlan& plan, const FrameQuality& quality) {
+  plan.subdivisions = drawnSubdivisions(quality, plan.subdivisions);
+  for (ViewRegion& region : plan.regions) {
+    region.look.subdivisions = drawnSubdivisions(quality, region.look.subdivisions);
+    region.compared.subdivisions = drawnSubdivisions(quality, region.compared.subdivisions);
+  }
+}
+
+int scaledPixels(int pixels, double scale) {
+  return std::max(1, static_cast<int>(std::lround(pixels * scale)));
+}
+
+FrameQuality ProgressiveQuality::rung(int level) {
+  assert(level >= 0 && level < kLevels);
+  if (level == 0) return {};
+  return {kScales[std::size_t(level)], false, kCoarsestInteractiveSubdivisions};
+}
+
+void ProgressiveQuality::measured(const FrameQuality& quality, double ms) {
+  if (!settings_.enabled) return;
+  const int level = levelOf(quality);
+  if (level == 0) {
+    // A full frame (refined, or interactive while full frames fit): whether they fit decides.
+    if (ms <= settings_.budgetMs) {
+      level_ = 0;
+    } else {
+      level_ = std::max(level_, 1);
+      holdOff_[0] = kHoldOffFrames;
+    }
+    return;
+  }
+  for (int& frames : holdOff_) frames = std::max(0, frames - 1);
+  if (ms > settings_.budgetMs) {
+    holdOff_[std::size_t(level)] = kHoldOffFrames;
+    level_ = std::min(level + 1, kLevels - 1);
+  } else if (ms < kStepUpShare * settings_.budgetMs && level > 0 && holdOff_[std::size_t(level - 1)] == 0) {
+    level_ = level - 1;
+  } else {
+    level_ = level;
+  }
+}
+
+bool ProgressiveFrames::streaming(const FrameInput& input) const {
+  const double rest = ladder_.settings().restSeconds;
+  return input.dragging || input.animating || input.scrolled || input.now - lastScroll_ < rest ||
+         (input.itemActive && input.now - lastActiveChange_ < rest);
+}
+
+std::optional<FrameQuality> ProgressiveFrames::choose(const FrameInput& input,
+                                                      const std::optional<FrameQuality>& kept) {
+  if (input.scrolled) lastScroll_ = input.now;
+  const bool stream = streaming(input);
+  if (!kept || input.sceneChanged) {
+    lastChange_ = input.now;
+    // A held widget's change starts a stream only from its second change.
+    lastActiveChange_ = input.itemActive ? input.now : kLongAgo;
+    return kept && stream ? ladder_.interactive() : FrameQuality{};
+  }
+  if (refineDue(input, *kept)) return FrameQuality{};
+  return std::nullopt;
+}
+
+bool ProgressiveFrames::refineDue(const FrameInput& input, const FrameQuality& kept) const {
+  return !kept.full() && (!streaming(input) || input.now - lastChange_ >= ladder_.settings().restSeconds);
+}
+
+std::optional<double> ProgressiveFrames::secondsToRefine(double now, const FrameQuality& kept) const {
+  if (kept.full()) return std::nullopt;
+  return std::max(0.0, lastChange_ + ladder_.settings().restSeconds - now);
+}
+
+}  // namespace eggshade
