@@ -933,25 +933,37 @@ def case_progressive(s):
         s.browser.next_frames(1)
         seen.append(s.browser.stats()['last_frame'])
     print('during the drag:', seen)
-    reduced = [f for f in seen if f['kind'] == 'interactive']
-    check(len(reduced) >= 3 and all(f['scene_scale'] <= 1 and not f['scene_full'] for f in reduced),
+    # (The last frame before each look may be one of the settling frames after an input, which
+    # show the kept image: what it shows is the drag's last image.)
+    reduced = [f for f in seen if not f['scene_full']]
+    check(len(reduced) >= 3 and all(f['scene_scale'] < 1 or f['level'] == 1 for f in reduced),
           'the drag\'s frames were not reduced: %s' % seen)
     s.browser.mouse('mouseReleased', x + 96, y + 36, button='left', buttons=0)
     stats = wait_stats(s, 'the release', lambda st: st['last_frame']['scene_full'])
     check(not s.browser.problems(), 'console errors or warnings (the damage check says so): %s'
           % s.browser.problems())
+    refined_before = s.browser.screenshot(s.path('progressive-refined-markers.png'), 640, 400)
+    # The light markers hidden (`render` draws none; the orbit brought one over the egg): L, a
+    # single change, is drawn full at once.
+    s.browser.press('l')
+    wait_stats(s, 'key L', lambda st: st['drawn'] > stats['drawn'] and st['last_frame']['scene_full'])
     refined = s.browser.screenshot(s.path('progressive-refined.png'), 640, 400)
     scene = stats['scene']
     check(scene['camera']['azimuth'] != 0, 'the drag did not orbit the camera: %s' % scene['camera'])
     # The same scene in a fresh page: its first frame is full.
     s.expect_ready(query + scene_hash(json.dumps(scene)))
+    fresh_markers = s.browser.screenshot(s.path('progressive-fresh-markers.png'), 640, 400)
+    drawn = s.browser.stats()['drawn']
+    s.browser.press('l')
+    wait_stats(s, 'key L', lambda st: st['drawn'] > drawn)
     fresh = s.browser.screenshot(s.path('progressive-fresh.png'), 640, 400)
-    run = subprocess.run([s.args.image_check, 'identical', refined, fresh], capture_output=True, text=True)
-    check(run.returncode == 0, 'web_image_check: %s%s' % (run.stdout, run.stderr))
-    same = json.loads(run.stdout)
-    print('refined against a fresh page of the same scene: %s' % same)
-    check(same['pixels'] == 0, 'the refined frame differs from the page\'s full frame: %s (%s, %s)'
-          % (same, refined, fresh))
+    for label, a, b in [('with the markers', refined_before, fresh_markers), ('without', refined, fresh)]:
+        run = subprocess.run([s.args.image_check, 'identical', a, b], capture_output=True, text=True)
+        check(run.returncode == 0, 'web_image_check: %s%s' % (run.stdout, run.stderr))
+        same = json.loads(run.stdout)
+        print('refined against a fresh page of the same scene, %s: %s' % (label, same))
+        check(same['pixels'] == 0, 'the refined frame differs from the page\'s full frame (%s): %s (%s, %s)'
+              % (label, same, a, b))
     scene_file = s.path('progressive.json')
     with open(scene_file, 'w') as f:
         json.dump(scene, f)

@@ -46,6 +46,16 @@ bool sameBackground(const FramePlan& a, const FramePlan& b) {
   return true;
 }
 
+// Whether a frame in parts may resolve its boxes straight into the window. WebGL 2 (OpenGL ES
+// 3.0) blits from a multisampled framebuffer only into one of the same format, and the page's
+// canvas is RGB8 where the scene's target is RGBA8: there the boxes are resolved into the
+// target's resolved colour and copied from it (composite()).
+#ifdef __EMSCRIPTEN__
+constexpr bool kResolveIntoWindow = false;
+#else
+constexpr bool kResolveIntoWindow = true;
+#endif
+
 // Where the first mouse press among `events` happened: ImGui is shown the pointer there.
 std::optional<ImVec2> firstPress(const std::vector<InputEvent>& events) {
   for (const InputEvent& e : events)
@@ -139,7 +149,7 @@ void Viewer::drawScene(const FramePlan& plan, Damage& damage) {
     for (const PixelRect& r : resolvedLast_) changed.add(r);
     // A frame drawn in parts takes these straight into the window (composite() copies the
     // other rectangles from the resolved colour).
-    const bool straight = presentRegions_ && !damage.all();
+    const bool straight = kResolveIntoWindow && presentRegions_ && !damage.all();
     for (const PixelRect& r : changed.rects()) {
       if (straight) {
         scene.resolveInto(0, r);
@@ -342,15 +352,23 @@ void Viewer::frame(bool fixedRun, bool lastFixedFrame, double seconds) {
   stats_.framebufferWidth = fb.width;
   stats_.framebufferHeight = fb.height;
   settle_ = !events.empty() ? kSettleFrames : std::max(0, settle_ - 1);
+  // The cost progressive frames go by: the frame's own time (llvmpipe and the X server have drawn
+  // it by the present), less the damage check's reads, which are the tests'.
+  double costMs = stats_.frameMs - checkMs;
 #ifdef __EMSCRIPTEN__
-  // WebGL returns before the browser's GPU process has drawn, and the cost progressive frames go
-  // by is the drawing's: a pixel read back waits for it (as the page's frame stats do).
-  if (drawn && progressive_.ladder().settings().enabled) {
-    Renderer::finishByReadBack(FrameTarget{});
-    stats_.frameMs = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-  }
+  // WebGL returns before the browser's GPU process has drawn. Where frames follow each other (a
+  // drag: one each display frame) the browser paces requestAnimationFrame by that drawing, so the
+  // time since the last frame began is the cost. (A pixel read back would wait for it too, but it
+  // stalls the pipeline each frame and Chromium warns about it on the console.)
+  if (const double since = std::chrono::duration<double, std::milli>(start - lastFrameStart_).count();
+      since < 250)
+    costMs = std::max(costMs, since);
 #endif
-  if (drawn && drawn_ > 0) progressive_.measured(*quality, stats_.frameMs - checkMs);  // the first compiles
+  lastFrameStart_ = start;
+  if (drawn && drawn_ > 0) {  // the first frame compiles the programs: no measure of a frame
+    progressive_.measured(*quality, lastFrame_.costMs = costMs);
+    lastFrame_.level = progressive_.ladder().level();
+  }
   // The error-against-N measurement: one image between frames, in the GL the frame used. Its
   // target lives while a measurement runs: the images' memory is not kept between measurements.
   errorCurve_.step([this](const FramePlan& curvePlan, EggMeshCache& curveMeshes) {

@@ -228,8 +228,9 @@ class Viewer {
   std::string layoutLogPath_, lastLayout_;
   bool glFailed_ = false;
   std::string firstGlError_;
-  long drawn_ = 0;              // frames drawn by step()
-  Clock::time_point lastStep_;  // when step() last drew (or found the window minimised)
+  long drawn_ = 0;                    // frames drawn by step()
+  Clock::time_point lastStep_;        // when step() last drew (or found the window minimised)
+  Clock::time_point lastFrameStart_;  // when the last frame began (the page's cost: viewer_frame.cpp)
   std::optional<std::string> screenshotError_;
   std::future<void> commandLineScreenshot_;  // --screenshot: encoded and written off this thread
   Clock::time_point started_ = Clock::now();

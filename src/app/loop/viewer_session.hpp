@@ -52,6 +52,8 @@ class ViewerSession {
     std::string kind = "none";
     bool sceneFull = true;
     double sceneScale = 1;
+    double costMs = 0;  // the last frame that drew the scene, as progressive frames measured it
+    int level = 0;      // the rung of the progressive frames' ladder (0: full)
   };
   FrameReport lastFrame() const;
 

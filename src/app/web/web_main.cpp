@@ -156,8 +156,11 @@ class WebPage {
     }
     out["kinds"] = kinds;
     const ViewerSession::FrameReport last = session_.lastFrame();
-    out["last_frame"] = {
-        {"kind", last.kind}, {"scene_full", last.sceneFull}, {"scene_scale", last.sceneScale}};
+    out["last_frame"] = {{"kind", last.kind},
+                         {"scene_full", last.sceneFull},
+                         {"scene_scale", last.sceneScale},
+                         {"cost_ms", last.costMs},
+                         {"level", last.level}};
     out["renderer"] = glRendererString();
     out["scene"] = nlohmann::ordered_json::parse(sceneToJson(state.scene));
     out["scene_file"] = state.scenePath();
