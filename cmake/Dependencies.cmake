@@ -6,12 +6,15 @@ find_package(nlohmann_json 3.10 REQUIRED CONFIG)  # nlohmann-json3-dev
 find_package(CLI11 REQUIRED CONFIG)               # libcli11-dev
 find_package(OpenGL REQUIRED COMPONENTS EGL OpenGL) # libegl-dev, libopengl-dev (GLVND)
 find_package(ZLIB REQUIRED)                       # zlib1g-dev
+find_package(GIF 5 REQUIRED)                      # libgif-dev: animated GIFs (core/gif.cpp)
 find_package(Threads REQUIRED)                    # the mesh is generated on all cores at large N
 
 # stb (libstb-dev): stb_image (PNG reading) is compiled into libstb, only headers are ours to
 # include. PNG writing uses zlib (zlib1g-dev) directly: see src/core/png.cpp for why.
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 add_library(stb::stb ALIAS PkgConfig::STB)
+# libimagequant-dev: the GIF frames' palettes and dithering (core/gif.cpp).
+pkg_check_modules(IMAGEQUANT REQUIRED IMPORTED_TARGET imagequant)
 add_library(EGL::EGL ALIAS OpenGL::EGL)
 
 # glad 2 (python3-glad): the GL 3.3 core loader plus the extensions we use, generated offline

@@ -10,6 +10,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_executable(core_tests
+  unit/test_animation.cpp
   unit/test_camera.cpp
   unit/test_damage.cpp
   unit/test_egg.cpp
@@ -26,7 +27,8 @@ add_executable(core_tests
   unit/test_terms_and_names.cpp
   unit/test_terminal_text.cpp
 )
-target_link_libraries(core_tests PRIVATE eggshade_core eggshade_warnings nlohmann_json::nlohmann_json GTest::gtest_main)  # no GL
+target_link_libraries(core_tests PRIVATE eggshade_core eggshade_warnings nlohmann_json::nlohmann_json GTest::gtest_main
+                      GIF::GIF)  # no GL; giflib's decoder reads the GIFs back
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 # Shared by the GL tests and the benchmarks: one debug GL context per test program, comparisons
@@ -91,6 +93,8 @@ set_tests_properties(docs_links PROPERTIES LABELS unit)
 
 # The command line as users and scripts call it (exit codes, one-line errors, atomic output).
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:eggshade>)
+# `eggshade render --animate`: GIF and APNG files read back, their frames against `render`.
+add_test(NAME cli_animate COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_animate_cli.sh $<TARGET_FILE:eggshade>)
 # `eggshade slice`: its JSON, its plot, its usage errors.
 add_test(NAME cli_slice COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_slice_cli.sh $<TARGET_FILE:eggshade>)
 
@@ -100,7 +104,7 @@ add_test(NAME scene_corpus COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corpus/run_corpus
 # Atomic output under a full disk, a killed process and a read-only directory.
 add_test(NAME atomic_output COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/atomic/test_atomic_output.sh $<TARGET_FILE:eggshade>)
 # They run `eggshade render` and the other commands: a headless GL context.
-set_tests_properties(cli cli_slice scene_corpus atomic_output PROPERTIES LABELS gl)
+set_tests_properties(cli cli_slice cli_animate scene_corpus atomic_output PROPERTIES LABELS gl)
 
 # The viewer's state without a window (app/state, CPU only): its input and commands, undo, the
 # config and recent files, the words on the canvas, drops, toasts, rigs, the file browser, the

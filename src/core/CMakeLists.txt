@@ -1,8 +1,10 @@
 # eggshade_core: geometry, the scene and its files, camera, lighting, frame plans, probe, images,
 # and the guards every input and output goes through (atomic files removed on signals, regular-file
 # inputs, terminal-safe text, checked stdout). Pure C++ (GLM, nlohmann/json, zlib and stb_image for
-# PNG files in png.cpp): no GL.
+# PNG files in png.cpp, libimagequant and giflib for the animations' GIFs in gif.cpp): no GL.
 add_library(eggshade_core STATIC
+  animation.cpp
+  apng.cpp
   atomic_file.cpp
   camera.cpp
   damage.cpp
@@ -12,6 +14,7 @@ add_library(eggshade_core STATIC
   font_check.cpp
   font_raster.cpp
   frame_plan.cpp
+  gif.cpp
   image.cpp
   pixel_rect.cpp
   png.cpp
@@ -34,5 +37,6 @@ add_library(eggshade_core STATIC
 )
 eggshade_publish_headers(eggshade_core core)
 target_link_libraries(eggshade_core PUBLIC glm::glm
-                      PRIVATE eggshade_warnings nlohmann_json::nlohmann_json stb::stb ZLIB::ZLIB Threads::Threads)
+                      PRIVATE eggshade_warnings nlohmann_json::nlohmann_json stb::stb ZLIB::ZLIB GIF::GIF
+                      PkgConfig::IMAGEQUANT Threads::Threads)
 target_compile_definitions(eggshade_core PUBLIC GLM_FORCE_XYZW_ONLY EGGSHADE_VERSION="${PROJECT_VERSION}")

@@ -9,16 +9,20 @@
 
 #include "core/atomic_file.hpp"
 #include "core/image.hpp"
+#include "core/png_chunks.hpp"
 
 namespace eggshade {
 
-namespace {
+namespace png {
 
 void appendBigEndian32(std::string& out, std::uint32_t value) {
   for (int shift = 24; shift >= 0; shift -= 8) out.push_back(static_cast<char>((value >> shift) & 0xFF));
 }
+void appendBigEndian16(std::string& out, std::uint16_t value) {
+  out.push_back(static_cast<char>(value >> 8));
+  out.push_back(static_cast<char>(value & 0xFF));
+}
 
-// One PNG chunk: length, type, data, and the CRC of type and data.
 void appendChunk(std::string& out, const char (&type)[5], const std::string& data) {
   appendBigEndian32(out, static_cast<std::uint32_t>(data.size()));
   const std::size_t typeAt = out.size();
@@ -28,7 +32,19 @@ void appendChunk(std::string& out, const char (&type)[5], const std::string& dat
   appendBigEndian32(out, static_cast<std::uint32_t>(crc32(0L, crcStart, static_cast<uInt>(4 + data.size()))));
 }
 
-}  // namespace
+bool isOpaque(const Image& image) {
+  for (std::size_t k = 3; k < image.rgba.size(); k += 4)
+    if (image.rgba[k] != 255) return false;
+  return true;
+}
+
+std::string headerData(int width, int height, bool opaque) {
+  std::string header;
+  appendBigEndian32(header, static_cast<std::uint32_t>(width));
+  appendBigEndian32(header, static_cast<std::uint32_t>(height));
+  header += {8, static_cast<char>(opaque ? 2 : 6), 0, 0, 0};  // 8 bits, RGB or RGBA, deflate, no interlace
+  return header;
+}
 
 // PNG written here rather than by stb_image_write: with zlib at a fast level and the "Up" filter
 // (each row minus the row above: the egg's smooth shading and flat background turn into runs of
@@ -36,11 +52,9 @@ void appendChunk(std::string& out, const char (&type)[5], const std::string& dat
 // (docs/performance.md). Rows are filtered and deflated one at a time, so the only buffers as
 // large as the output are the compressed bytes themselves: on a virtual machine every fresh page
 // costs a fault, and the screenshot is part of the viewer's start-up.
-std::string encodePng(const Image& image) {
+std::string deflateRows(const Image& image, bool opaque) {
   assert(image.rgba.size() == static_cast<std::size_t>(image.width) * image.height * 4);
-  bool opaque = true;
-  for (std::size_t k = 3; k < image.rgba.size() && opaque; k += 4) opaque = image.rgba[k] == 255;
-  const std::size_t channels = opaque ? 3 : 4;  // RGB when alpha says nothing
+  const std::size_t channels = opaque ? 3 : 4;
   const std::size_t width = static_cast<std::size_t>(image.width);
 
   z_stream zlib{};
@@ -78,16 +92,20 @@ std::string encodePng(const Image& image) {
     deflateSome(row.data(), row.size(), Z_NO_FLUSH);
   }
   deflateSome(nullptr, 0, Z_FINISH);
+  return compressed;
+}
 
-  std::string header;
-  appendBigEndian32(header, static_cast<std::uint32_t>(image.width));
-  appendBigEndian32(header, static_cast<std::uint32_t>(image.height));
-  header += {8, static_cast<char>(opaque ? 2 : 6), 0, 0, 0};  // 8 bits, RGB or RGBA, deflate, no interlace
-  std::string out("\x89PNG\r\n\x1a\n", 8);
+}  // namespace png
+
+std::string encodePng(const Image& image) {
+  const bool opaque = png::isOpaque(image);  // RGB when alpha says nothing
+  const std::string compressed = png::deflateRows(image, opaque);
+  const std::string header = png::headerData(image.width, image.height, opaque);
+  std::string out(png::kSignature);
   out.reserve(out.size() + 3 * 12 + header.size() + compressed.size());
-  appendChunk(out, "IHDR", header);
-  appendChunk(out, "IDAT", compressed);
-  appendChunk(out, "IEND", {});
+  png::appendChunk(out, "IHDR", header);
+  png::appendChunk(out, "IDAT", compressed);
+  png::appendChunk(out, "IEND", {});
   return out;
 }
 

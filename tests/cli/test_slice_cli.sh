@@ -5,13 +5,6 @@
 # no file written.
 # Usage: test_slice_cli.sh PATH/TO/eggshade
 source "$(dirname "$0")/cli_helpers.sh"
-# One "eggshade: error:" line matching PATTERN, nothing on stdout.
-expect_usage_error() {
-  local name=$1 pattern=$2; shift 2
-  expect_exit "$name" 2 "$@"
-  if [[ $(printf '%s' "$err" | grep -c '') == 1 && $err == "eggshade: error: "* && $err =~ $pattern && -z $out ]]; then pass
-  else fail "$name: want one error line matching /$pattern/, got: ${err:0:300} / stdout ${out:0:100}"; fi
-}
 opts=(--width 320 --height 200 --samples 1 --subdivisions 8)
 
 expect_exit "slice default" 0 "$EGGSHADE" slice "${opts[@]}" -o "$work/plot.png"

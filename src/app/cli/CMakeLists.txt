@@ -2,6 +2,7 @@
 # in the same terms, the probe's JSON. No GL, no Dear ImGui.
 add_library(eggshade_app_cli STATIC
   cli.cpp
+  cli_animation.cpp
   cli_numbers.cpp
   cli_options.cpp
   cli_text.cpp

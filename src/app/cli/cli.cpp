@@ -147,11 +147,15 @@ ParseResult parseCommandLine(int argc, char** argv) {
   CLI::App* render = app.add_subcommand("render", "Render the scene headless (EGL) into a PNG");
   addCommon(*render, inv.common, flags);
   addComparison(*render, inv.common, flags, "single");
-  render->add_option("--output,-o", inv.output, "Output PNG (written atomically)")
+  render
+      ->add_option("--output,-o", inv.output,
+                   "Output PNG, or with --animate GIF or APNG (written atomically)")
       ->required()
       ->check(kNonEmpty)
-      ->check(outputEndingIn(".png"))
+      ->check(outputEndingIn({".png", ".gif"}, ".png (or .gif with --animate)"))
       ->type_name("OUT.png");
+  AnimationFlags animation;
+  addAnimation(*render, animation);
 
   CLI::App* bench = app.add_subcommand("bench", "Time K headless frames; prints one JSON object");
   addCommon(*bench, inv.common, flags);
@@ -288,6 +292,12 @@ ParseResult parseCommandLine(int argc, char** argv) {
                   << ") (see eggshade slice --help)\n";
         return {std::nullopt, 2};
       }
+  }
+  if (render->parsed()) {
+    if (const std::optional<std::string> error = finishAnimation(animation, inv)) {
+      std::cerr << "eggshade: error: " << *error << " (see eggshade render --help)\n";
+      return {std::nullopt, 2};
+    }
   }
   if (render->parsed())
     inv.command = Command::Render;

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "app/state/messages.hpp"
+#include "core/animation.hpp"
 #include "core/frame_plan.hpp"
 #include "core/scene.hpp"
 #include "core/terms.hpp"
@@ -39,10 +40,18 @@ inline constexpr int kDefaultSamples = 4;
 // The layout `eggshade view` and the page open in without --layout: Gouraud beside Phong.
 inline constexpr Layout kViewLayout = Layout::Side;
 
+// `render --animate`: what moves, over how many frames, how fast (docs/command-line.md, "Animations").
+struct AnimationRequest {
+  AnimationKind kind = AnimationKind::Turntable;
+  int frames = 0;
+  int fps = kDefaultAnimationFps;
+};
+
 struct Invocation {
   Command command = Command::View;
   CommonOptions common;
   std::string output;                           // render, mesh; slice: the plot (optional)
+  std::optional<AnimationRequest> animation;    // render --animate: output is a .gif or an APNG
   int frames = 0;                               // bench (default 200), view (0: run until closed)
   std::optional<std::string> screenshot;        // view
   std::optional<std::string> timings;           // view: per-phase frame times, JSON

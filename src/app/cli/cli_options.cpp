@@ -88,18 +88,20 @@ CLI::Validator integerIn(long long min, long long max) {
 
 // An output file named for what is written into it (docs/command-line.md): a PNG's name ends in
 // .png, an OBJ's in .obj (either case), so `-o x.jpg` never gets PNG bytes under a JPEG's name.
-CLI::Validator outputEndingIn(const std::string& extension) {
+CLI::Validator outputEndingIn(const std::string& extension) { return outputEndingIn({extension}, extension); }
+
+CLI::Validator outputEndingIn(const std::vector<std::string>& extensions, const std::string& allowed) {
   return CLI::Validator(
-      [extension](std::string& value) -> std::string {
-        const std::string end = asciiLowercase(
-            value.size() >= extension.size() ? value.substr(value.size() - extension.size()) : "");
+      [extensions, allowed](std::string& value) -> std::string {
         // The file's own name needs more than the extension: `.png` and `dir/.png` alike are a
         // hidden file with no name, never what was meant (docs/robustness.md).
         const std::size_t slash = value.find_last_of('/');
         const std::size_t nameLength = value.size() - (slash == std::string::npos ? 0 : slash + 1);
-        if (end != extension || nameLength <= extension.size())
-          return "must be a file name ending in " + extension + " (got " + terminalSafe(value) + ")";
-        return {};
+        for (const std::string& extension : extensions)
+          if (nameLength > extension.size() &&
+              asciiLowercase(value.substr(value.size() - extension.size())) == extension)
+            return {};
+        return "must be a file name ending in " + allowed + " (got " + terminalSafe(value) + ")";
       },
       "");
 }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,8 @@ std::string joined(const std::vector<std::string>& words);
 CLI::Validator integerIn(long long min, long long max);
 // An output file named for what is written into it: its name ends in `extension` (any case).
 CLI::Validator outputEndingIn(const std::string& extension);
+// ... or in one of `extensions`, which `allowed` names in the message (".png or .gif").
+CLI::Validator outputEndingIn(const std::vector<std::string>& extensions, const std::string& allowed);
 extern const CLI::Validator kNonEmpty;
 extern const CLI::Validator kSubdivisions;
 extern const std::string kSubdivisionsRange;
@@ -46,5 +49,14 @@ void addSides(CLI::App& app, CommonFlags& f);
 // --layout (`layoutDefault` names the command's default for its help), the sides, --diff-gain.
 void addComparison(CLI::App& app, CommonOptions& o, CommonFlags& f, const std::string& layoutDefault);
 void finishCommon(CommonOptions& o, const CommonFlags& f);
+
+// `render --animate KIND --frames K --fps F` (cli_animation.cpp): the options, and after the
+// parse the animation they ask for, or the usage error's line (without "eggshade: error: ").
+struct AnimationFlags {
+  std::string kind;
+  int frames = 0, fps = 0;  // 0: not given
+};
+void addAnimation(CLI::App& render, AnimationFlags& f);
+std::optional<std::string> finishAnimation(const AnimationFlags& f, Invocation& inv);
 
 }  // namespace eggshade::cli_options

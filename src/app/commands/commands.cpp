@@ -13,6 +13,7 @@
 
 #include "app/cli/probe_json.hpp"
 #include "app/cli/slice_json.hpp"
+#include "app/commands/headless_session.hpp"
 #include "app/state/errors.hpp"
 #include "core/atomic_file.hpp"
 #include "core/file_input.hpp"
@@ -24,79 +25,11 @@
 #include "core/scene_json.hpp"
 #include "core/standard_output.hpp"
 #include "core/terminal_text.hpp"
-#include "gl/debug.hpp"
-#include "gl/loader.hpp"
 #include "gl/offscreen_target.hpp"
 #include "gl/renderer.hpp"
 #include "gl/slice_drawing.hpp"
-#include "platform/egl_context.hpp"
 
 namespace eggshade {
-namespace {
-
-Scene loadScene(const CommonOptions& options) {
-  Scene scene = options.scenePath ? loadSceneFile(*options.scenePath) : defaultScene();
-  applyOverrides(options, scene);
-  return scene;
-}
-
-// Everything a headless command needs; members are destroyed in reverse order, so every GL
-// object goes before the context.
-class HeadlessSession {
- public:
-  explicit HeadlessSession(const CommonOptions& options)
-      : options_(options), context_(HeadlessOptions{glDebugRequested(), false}) {
-    if (!loadGlFunctions(&HeadlessContext::getProcAddress))
-      throw std::runtime_error("the headless EGL context does not provide OpenGL 3.3 core");
-    messenger_.emplace(glDebugRequested());
-    const FramebufferLimits limits = queryFramebufferLimits();
-    const int samples = options.samples.value_or(std::min(kDefaultSamples, std::max(limits.maxSamples, 1)));
-    renderer_.emplace(options.shaderDirectory ? ShaderLibrary(*options.shaderDirectory) : ShaderLibrary());
-    target_.emplace(options.width, options.height, samples);
-  }
-
-  // The frame the command line asks for: the whole image, with --terms and the comparison's
-  // --layout, --left, --right and --diff-gain.
-  FramePlan plan(const Scene& scene) const {
-    FrameOptions frame;
-    frame.comparison = options_.comparison;
-    return planFrame(scene, frame, options_.width, options_.height);
-  }
-  EggMeshCache& meshes() { return meshes_; }
-  void draw(const FramePlan& plan) { renderer_->draw(plan, meshes_, target_->target()); }
-  Renderer& renderer() { return *renderer_; }
-  int samples() const { return target_->target().samples; }
-  OffscreenTarget& target() { return *target_; }
-  // Throws when GL reported an error (glGetError, or KHR_debug where the driver has it), debug
-  // context or not: a command whose GL calls failed must not report success (docs/robustness.md,
-  // "Robustness rules").
-  void checkGl(const char* where) {
-    messenger_->checkErrors(where);
-    const std::vector<std::string> errors = messenger_->takeErrors();
-    if (!errors.empty()) throw std::runtime_error("GL error: " + errors.front());
-  }
-
- private:
-  const CommonOptions& options_;
-  HeadlessContext context_;
-  std::optional<GlDebugMessenger> messenger_;
-  EggMeshCache meshes_;
-  std::optional<Renderer> renderer_;
-  std::optional<OffscreenTarget> target_;
-};
-
-// Runs `body`, turning the user-facing failures into one error line and exit 1.
-template <typename F>
-int guarded(F body) {
-  try {
-    return body();
-  } catch (const std::exception& e) {
-    reportError(e.what());
-    return 1;
-  }
-}
-
-}  // namespace
 
 // An output never replaces one of the command's inputs (docs/robustness.md): the same
 // file by device and inode, as `cp` decides it, however the two are spelt (./, .., links).
@@ -117,6 +50,7 @@ void refuseOutputOverInput(const std::string& output, const CommonOptions& optio
 }
 
 int runRender(const Invocation& inv) {
+  if (inv.animation) return runRenderAnimation(inv);
   return guarded([&] {
     refuseOutputOverInput(inv.output, inv.common);
     const Scene scene = loadScene(inv.common);

@@ -6,6 +6,8 @@
 namespace eggshade {
 
 int runRender(const Invocation& invocation);
+// render --animate (animation_command.cpp): the frames into a GIF or an APNG.
+int runRenderAnimation(const Invocation& invocation);
 int runBench(const Invocation& invocation);
 int runProbe(const Invocation& invocation);
 int runSlice(const Invocation& invocation);
