@@ -93,6 +93,9 @@ expect_usage_error "an animation into .jpg" '--output: must be a file name endin
 expect_usage_error "an animation without --output" '--output.* is required' "$EGGSHADE" "${a[@]}" --animate lights --frames 4
 expect_usage_error "--animate spin" '--animate: spin not in \{turntable,lights,subdivisions\}' \
   "$EGGSHADE" "${a[@]}" --animate spin --frames 4 -o "$work/u.gif"
+expect_usage_error "--subdivisions with the subdivisions animation" \
+  '^eggshade: error: --subdivisions 8: the subdivisions animation sets N itself \(4-64 and back\)' \
+  "$EGGSHADE" "${a[@]}" --subdivisions 8 --animate subdivisions --frames 4 -o "$work/u.gif"
 for bad in 1 721 0x10 ""; do
   expect_usage_error "--frames '$bad'" '--frames: must be an integer 2-720' "$EGGSHADE" "${a[@]}" --animate lights --frames "$bad" -o "$work/u.gif"
 done

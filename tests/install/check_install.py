@@ -243,7 +243,7 @@ def check_completion(completion, helps, work):
     top = helps[""]
     files = os.path.join(work, "completion-files")
     os.makedirs(os.path.join(files, "subdir"), exist_ok=True)
-    for name in ("scene.json", "image.png", "mesh.obj", "notes.txt"):
+    for name in ("scene.json", "image.png", "loop.gif", "mesh.obj", "notes.txt"):
         open(os.path.join(files, name), "w").close()
     # A first word is a subcommand or a scene file to open (eggshade FILE.json), or a folder on the way.
     cases = [("eggshade ", set(top["subcommands"]) | {"scene.json", "subdir"}), ("eggshade --", set(top["options"]))]
@@ -256,7 +256,9 @@ def check_completion(completion, helps, work):
     dirs = {"subdir"}
     if "--scene" in helps["render"]["options"]:
         cases.append(("eggshade render --scene ", {"scene.json"} | dirs))
-    cases += [("eggshade render --output ", {"image.png"} | dirs), ("eggshade render -o ", {"image.png"} | dirs),
+    # render writes a PNG, or with --animate a GIF or an APNG
+    cases += [("eggshade render --output ", {"image.png", "loop.gif"} | dirs),
+              ("eggshade render -o ", {"image.png", "loop.gif"} | dirs), ("eggshade slice -o ", {"image.png"} | dirs),
               ("eggshade view --screenshot ", {"image.png"} | dirs), ("eggshade mesh --output ", {"mesh.obj"} | dirs),
               ("eggshade view --shaders ", dirs), ("eggshade re", {"render"}),
               ("eggshade render --shad", {"--shading", "--shaders"})]

@@ -144,7 +144,8 @@ ParseResult parseCommandLine(int argc, char** argv) {
   addViewOptions(*view);
   view->footer(controlsHelp() + "\n" + kExitStatus + "\n");
 
-  CLI::App* render = app.add_subcommand("render", "Render the scene headless (EGL) into a PNG");
+  CLI::App* render = app.add_subcommand(
+      "render", "Render the scene headless (EGL) into a PNG, or an animation into a GIF or APNG");
   addCommon(*render, inv.common, flags);
   addComparison(*render, inv.common, flags, "single");
   render

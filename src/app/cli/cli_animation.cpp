@@ -28,7 +28,7 @@ void addAnimation(CLI::App& render, AnimationFlags& f) {
       .add_option("--fps", f.fps,
                   "With --animate: frames per second, " + std::to_string(kMinAnimationFps) + "-" +
                       std::to_string(kMaxAnimationFps) + " (default " + std::to_string(kDefaultAnimationFps) +
-                      "; a GIF's delay is in 1/100 s)")
+                      "); a GIF's delays are in 1/100 s")
       ->transform(integerIn(kMinAnimationFps, kMaxAnimationFps))
       ->type_name("F");
 }
@@ -47,6 +47,10 @@ std::optional<std::string> finishAnimation(const AnimationFlags& f, Invocation& 
   if (f.frames == 0)
     return "--animate " + f.kind + ": needs --frames K, the frames of one loop (" +
            std::to_string(kMinAnimationFrames) + "-" + std::to_string(kMaxAnimationFrames) + ")";
+  if (f.kind == "subdivisions" && inv.common.subdivisions)
+    return "--subdivisions " + std::to_string(*inv.common.subdivisions) +
+           ": the subdivisions animation sets N itself (" + std::to_string(kAnimationMinSubdivisions) + "-" +
+           std::to_string(kAnimationMaxSubdivisions) + " and back); leave --subdivisions out";
   AnimationRequest& animation = inv.animation.emplace();
   animation.kind = rowWithKey(kAnimationKindNames, f.kind)->kind;  // the validator took a key
   animation.frames = f.frames;
