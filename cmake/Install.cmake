@@ -35,11 +35,11 @@ install(FILES ${_doc_pages} DESTINATION "${CMAKE_INSTALL_DOCDIR}/docs")
 foreach(_page IN ITEMS README.md ${_doc_pages})
   file(READ "${_page}" _text)
   get_filename_component(_page_dir "${PROJECT_SOURCE_DIR}/${_page}" DIRECTORY)
-  # Markdown images, ![text](path.png); the brackets become <> first, as CMake's lists treat
+  # Markdown images, ![text](path.png) (or .gif); the brackets become <> first, as CMake's lists treat
   # square brackets specially.
   string(REPLACE "[" "<" _text "${_text}")
   string(REPLACE "]" ">" _text "${_text}")
-  string(REGEX MATCHALL "!<[^>]*>\\([^)]+\\.png\\)" _figures "${_text}")
+  string(REGEX MATCHALL "!<[^>]*>\\([^)]+\\.(png|gif)\\)" _figures "${_text}")
   foreach(_figure IN LISTS _figures)
     string(REGEX REPLACE "^.*\\((.*)\\)$" "\\1" _figure "${_figure}")
     if(_figure MATCHES "^[a-z]+:")

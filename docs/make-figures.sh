@@ -36,3 +36,10 @@ done
 convert \( "$tmp/phong.png" "$tmp/analytic.png" +append \) \( "$tmp/phong-diff.png" "$tmp/analytic-diff.png" +append \) \
   -append -strip assets/analytic.png
 echo "wrote assets/analytic.png"
+
+# The animation (README.md): Gouraud beside Phong at N = 12, close up, the camera orbiting once
+# in 30 frames at 10 fps, as `render --animate turntable` writes it (small, for the front page).
+echo '{"camera": {"distance": 15}, "egg": {"subdivisions": 12}}' >"$tmp/turntable.json"
+"$eggshade" render --scene "$tmp/turntable.json" --width 320 --height 180 --layout side \
+  --animate turntable --frames 30 --fps 10 --output assets/turntable.gif
+echo "wrote assets/turntable.gif"

@@ -107,7 +107,7 @@ for page in PAGES:
             if not os.path.exists(full):
                 fail(f"{where}: no such file {resolved}")
                 continue
-            if not (resolved in TEXTS or resolved in INSTALLED_EXTRA or re.search(r"\.(png|svg|jpg)$", resolved)):
+            if not (resolved in TEXTS or resolved in INSTALLED_EXTRA or re.search(r"\.(png|gif|svg|jpg)$", resolved)):
                 fail(f"{where}: {resolved} is not installed with the docs (name it as `code`, or link a page)")
             if anchor:
                 if resolved not in TEXTS:

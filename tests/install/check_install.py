@@ -295,7 +295,7 @@ def doc_figures(source):
     figures = set()
     for page in ["README.md"] + doc_pages(source):
         text = open(os.path.join(source, page), encoding="utf-8").read()
-        for p in re.findall(r"!\[[^\]]*\]\(([^)]+\.png)\)", text):
+        for p in re.findall(r"!\[[^\]]*\]\(([^)]+\.(?:png|gif))\)", text):
             if ":" not in p:
                 figures.add(os.path.normpath(os.path.join(os.path.dirname(page), p)))
     return sorted(figures)
