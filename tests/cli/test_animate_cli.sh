@@ -90,6 +90,8 @@ expect_usage_error "--fps without --animate" '^eggshade: error: --fps: is for an
 expect_usage_error "a GIF without --animate" '--output .*u.gif: a GIF is written only for an animation' "$EGGSHADE" "${a[@]}" -o "$work/u.gif"
 expect_usage_error "an animation into .jpg" '--output: must be a file name ending in \.png \(or \.gif with --animate\)' \
   "$EGGSHADE" "${a[@]}" --animate lights --frames 4 -o "$work/u.jpg"
+expect_usage_error "an animation into dir/.gif" '--output: must be a file name ending in \.png \(or \.gif with --animate\) \(got .*/\.gif\)' \
+  "$EGGSHADE" "${a[@]}" --animate lights --frames 4 -o "$work/.gif"
 expect_usage_error "an animation without --output" '--output.* is required' "$EGGSHADE" "${a[@]}" --animate lights --frames 4
 expect_usage_error "--animate spin" '--animate: spin not in \{turntable,lights,subdivisions\}' \
   "$EGGSHADE" "${a[@]}" --animate spin --frames 4 -o "$work/u.gif"
