@@ -18,6 +18,7 @@ void deleteRenderbuffer(unsigned name) { glDeleteRenderbuffers(1, &name); }
 void deleteShader(unsigned name) { glDeleteShader(name); }
 void deleteProgram(unsigned name) { glDeleteProgram(name); }
 void deleteTexture(unsigned name) { glDeleteTextures(1, &name); }
+void deleteQuery(unsigned name) { glDeleteQueries(1, &name); }
 }  // namespace detail
 
 namespace {
@@ -36,5 +37,6 @@ VertexArray makeVertexArray() { return generate<VertexArray>(glGenVertexArrays);
 Framebuffer makeFramebuffer() { return generate<Framebuffer>(glGenFramebuffers); }
 Renderbuffer makeRenderbuffer() { return generate<Renderbuffer>(glGenRenderbuffers); }
 Texture makeTexture() { return generate<Texture>(glGenTextures); }
+Query makeQuery() { return generate<Query>(glGenQueries); }
 
 }  // namespace eggshade

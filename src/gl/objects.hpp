@@ -49,6 +49,7 @@ void deleteRenderbuffer(unsigned name);
 void deleteShader(unsigned name);
 void deleteProgram(unsigned name);
 void deleteTexture(unsigned name);
+void deleteQuery(unsigned name);
 }  // namespace detail
 
 using Buffer = GlName<detail::deleteBuffer>;
@@ -58,6 +59,7 @@ using Renderbuffer = GlName<detail::deleteRenderbuffer>;
 using Shader = GlName<detail::deleteShader>;
 using ProgramName = GlName<detail::deleteProgram>;
 using Texture = GlName<detail::deleteTexture>;
+using Query = GlName<detail::deleteQuery>;
 
 // A new name from glGen*, handed to its owner.
 Buffer makeBuffer();
@@ -65,5 +67,6 @@ VertexArray makeVertexArray();
 Framebuffer makeFramebuffer();
 Renderbuffer makeRenderbuffer();
 Texture makeTexture();
+Query makeQuery();
 
 }  // namespace eggshade

@@ -471,11 +471,17 @@ for option in --width --height --subdivisions --samples --scene --shading --spec
   expect_one_error_line "render $option ''" "$option: must "
 done
 for args in "bench --frames" "probe --x" "probe --y" "mesh --subdivisions" "mesh --output" "view --frames" \
-            "view --screenshot" "view --timings" "view --lesson" "view --lang"; do
+            "view --screenshot" "view --timings" "view --lesson" "view --lang" "view --progressive" \
+            "view --frame-budget"; do
   set -- $args
   expect_exit "$args ''" 2 "$EGGSHADE" "$1" "$2" ''
   expect_one_error_line "$args ''" "$2: must "
 done
+# Progressive frames' options (docs/performance.md "Progressive frames").
+expect_exit "view --progressive maybe" 2 "$EGGSHADE" view --progressive maybe
+expect_one_error_line "view --progressive maybe" '--progressive: maybe not in \{on,off\}'
+expect_exit "view --frame-budget 4" 2 "$EGGSHADE" view --frame-budget 4
+expect_one_error_line "view --frame-budget 4" '--frame-budget: must be an integer 5-1000 \(got 4\)'
 expect_no_leftovers "integer and empty-value errors" "$work" "$work/x.png"
 
 # --- user text in messages is escaped and bounded (docs/robustness.md)

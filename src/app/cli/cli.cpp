@@ -133,6 +133,7 @@ ParseResult parseCommandLine(int argc, char** argv) {
     to.add_option("--progressive", progressiveFlag,
                   "on (default): while dragging, cheaper frames where a full one costs more than "
                   "--frame-budget, the full frame when the input rests; off: every frame full")
+        ->check(kNonEmpty)
         ->check(CLI::IsMember({"on", "off"}))
         ->type_name("on|off");
     to.add_option("--frame-budget", inv.progressive.budgetMs,

@@ -24,9 +24,28 @@ nlohmann::ordered_json summary(std::vector<double> values, bool dropFirst = true
 
 }  // namespace
 
+void FrameTimings::enable(std::string path) {
+  *this = FrameTimings();
+  enabled_ = true;
+  path_ = std::move(path);
+  if (GpuPhaseTimer::available()) gpu_.emplace();
+}
+
+void FrameTimings::collectGpu() {
+  if (!gpu_) return;
+  for (const GpuPhaseTimer::Result& r : gpu_->collect()) {
+    std::vector<double>& phase = gpuMs_[r.name];
+    // One entry a frame, as for the wall times: a frame whose result never came counts as none.
+    if (r.frame >= 0) phase.resize(std::max(phase.size(), std::size_t(r.frame)), -1.0);
+    phase.push_back(r.ms);
+  }
+}
+
 void FrameTimings::begin() {
   if (!enabled()) return;
   Renderer::finish();  // nothing of the last frame is left to count against this one
+  collectGpu();
+  if (gpu_) gpu_->begin();
   frameStart_ = lapStart_ = Clock::now();
 }
 
@@ -39,11 +58,13 @@ void FrameTimings::lap(const char* name) {
   // A phase a frame skipped (the last frame's swap) counts as 0 there, so the columns line up.
   phase.resize(total_.size(), 0.0);
   phase.push_back(std::chrono::duration<double, std::milli>(now - lapStart_).count());
+  if (gpu_) gpu_->lap(name, long(total_.size()));
   lapStart_ = now;
 }
 
 void FrameTimings::end() {
   if (!enabled()) return;
+  if (gpu_) gpu_->end();
   total_.push_back(std::chrono::duration<double, std::milli>(Clock::now() - frameStart_).count());
   kinds_.push_back(kind_.empty() ? "full" : kind_);
   details_.push_back(detail_);
@@ -55,8 +76,15 @@ void FrameTimings::tag(const std::string& kind, const std::string& detail) {
   detail_ = detail;
 }
 
-void FrameTimings::write(const std::map<std::string, std::string>& facts) const {
-  if (!enabled()) return;
+void FrameTimings::write(const std::map<std::string, std::string>& facts) {
+  if (!enabled() || path_.empty()) return;
+  writeFileAtomically(path_, json(facts) + "\n");
+}
+
+std::string FrameTimings::json(const std::map<std::string, std::string>& facts) {
+  if (!enabled()) return "{}";
+  Renderer::finish();
+  collectGpu();
   nlohmann::ordered_json out;
   for (const auto& [key, value] : facts) out[key] = value;
   out["frames_drawn"] = total_.size();
@@ -66,9 +94,19 @@ void FrameTimings::write(const std::map<std::string, std::string>& facts) const 
     values.resize(total_.size(), 0.0);
     nlohmann::ordered_json phase = summary(values);
     phase["name"] = name;
+    // The GPU's own time of the phase (frames whose result came; the first left out as above).
+    if (const auto gpu = gpuMs_.find(name); gpu != gpuMs_.end()) {
+      std::vector<double> arrived;
+      for (std::size_t k = 1; k < gpu->second.size(); ++k)
+        if (gpu->second[k] >= 0) arrived.push_back(gpu->second[k]);
+      const nlohmann::ordered_json g = summary(arrived, false);
+      phase["gpu_median_ms"] = g["median_ms"];
+      phase["gpu_p95_ms"] = g["p95_ms"];
+    }
     phases.push_back(phase);
   }
   out["phases"] = phases;
+  out["gpu_timer"] = gpu_ ? "GL_TIME_ELAPSED" : "none";
   out["frame"] = summary(total_);
   // Each kind's frames apart (the first frame of the run left out, as above): an interactive
   // frame's time against the refined one's is what progressive frames are for.
@@ -86,7 +124,7 @@ void FrameTimings::write(const std::map<std::string, std::string>& facts) const 
     kinds[kind] = entry;
   }
   out["kinds"] = kinds;
-  writeFileAtomically(path_, jsonText(out, 1) + "\n");
+  return jsonText(out, 1);
 }
 
 }  // namespace eggshade

@@ -289,15 +289,19 @@ void Viewer::keepImGuiLayout(bool now) {
   config_.writeImGuiLayout(ImGui::SaveIniSettingsToMemory(), ViewerPanel::kSavedWindows);
 }
 
+std::map<std::string, std::string> Viewer::timingFacts() const {
+  const Size fb = window_.framebufferSize();
+  return {{"framebuffer", std::to_string(fb.width) + "x" + std::to_string(fb.height)},
+          {"samples", std::to_string(sceneSamples_)},
+          {"layout", toString(state_.view.comparison.layout)},
+          {"present", presentRegions_ ? "regions" : "swap"},
+          {"renderer", stats_.glRenderer}};
+}
+
 int Viewer::exitStatus() {
   keepImGuiLayout(true);  // a window moved in the last seconds (ImGui waits io.IniSavingRate)
   // --timings FILE: written once the loop is over (nothing without the option).
-  const Size fb = window_.framebufferSize();
-  timings_.write({{"framebuffer", std::to_string(fb.width) + "x" + std::to_string(fb.height)},
-                  {"samples", std::to_string(sceneSamples_)},
-                  {"layout", toString(state_.view.comparison.layout)},
-                  {"present", presentRegions_ ? "regions" : "swap"},
-                  {"renderer", stats_.glRenderer}});
+  timings_.write(timingFacts());
   if (screenshotError_) {
     reportError(*screenshotError_);
     return 1;
@@ -355,5 +359,7 @@ long ViewerSession::framesDrawn() const { return impl_->viewer.framesDrawn(); }
 bool ViewerSession::glFailed() const { return impl_->viewer.glFailed(); }
 void ViewerSession::setBenchFrames(BenchFrames frames) { impl_->viewer.setBenchFrames(frames); }
 ViewerSession::FrameReport ViewerSession::lastFrame() const { return impl_->viewer.lastFrame(); }
+void ViewerSession::startPhaseTimings() { impl_->viewer.startPhaseTimings(); }
+std::string ViewerSession::phaseTimings() { return impl_->viewer.phaseTimings(); }
 
 }  // namespace eggshade

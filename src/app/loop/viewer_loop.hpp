@@ -13,6 +13,7 @@
 #include <ctime>
 #include <filesystem>
 #include <future>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -110,6 +111,8 @@ class Viewer {
   bool glFailed() const { return glFailed_; }
   void setBenchFrames(ViewerSession::BenchFrames frames) { bench_ = frames; }
   const ViewerSession::FrameReport& lastFrame() const { return lastFrame_; }
+  void startPhaseTimings() { timings_.enable(""); }
+  std::string phaseTimings() { return timings_.json(timingFacts()); }
   // The --screenshot write still under way when run() returns (invalid when there is none).
   std::future<void> takeCommandLineScreenshot() { return std::move(commandLineScreenshot_); }
 
@@ -163,6 +166,8 @@ class Viewer {
                       bool fromCommandLine);  // "": F12's name
   // EGGSHADE_LAYOUT_LOG=FILE: where the panel and the egg are, written when it changes.
   void writeLayout(const FramePlan& plan, const Size& window, const std::vector<CanvasText>& canvasTexts);
+  // What --timings writes besides the times: the framebuffer, samples, layout, present, renderer.
+  std::map<std::string, std::string> timingFacts() const;
   // GL errors so far: in a debug run reported as they come; any makes the exit status 1.
   void checkGl(const char* where);
   // Between frames: a UI scale step asked for (Ctrl+= / Ctrl+- / Ctrl+0) rasterises the fonts again.

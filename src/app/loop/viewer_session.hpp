@@ -56,6 +56,10 @@ class ViewerSession {
     int level = 0;      // the rung of the progressive frames' ladder (0: full)
   };
   FrameReport lastFrame() const;
+  // The page's phase timings (as `view --timings` writes them, GPU times included where WebGL has
+  // timer queries), from now on; phaseTimings() returns them as JSON.
+  void startPhaseTimings();
+  std::string phaseTimings();
 
   ViewerState& state();
   Size framebufferSize() const;

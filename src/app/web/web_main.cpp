@@ -114,6 +114,7 @@ class WebPage {
                         : frames == 3 ? Bench::PanelOnly
                                       : Bench::None;
     session_.setBenchFrames(framesToTime_ > 0 ? bench : Bench::None);
+    session_.startPhaseTimings();  // each phase's time, the GPU's too (frameStats' "phases")
   }
 
   std::string frameStats() {
@@ -155,6 +156,7 @@ class WebPage {
            ms.empty() ? 0.0 : ms[std::min(ms.size() - 1, std::size_t(0.95 * (ms.size() - 1) + 0.5))]}};
     }
     out["kinds"] = kinds;
+    if (!frameMs_.empty()) out["phases"] = nlohmann::ordered_json::parse(session_.phaseTimings());
     const ViewerSession::FrameReport last = session_.lastFrame();
     out["last_frame"] = {{"kind", last.kind},
                          {"scene_full", last.sceneFull},
