@@ -53,9 +53,12 @@ void ProgressiveQuality::measured(const FrameQuality& quality, double ms) {
   if (!settings_.enabled) return;
   const int level = levelOf(quality);
   if (level == 0) {
-    // A full frame (refined, or interactive while full frames fit): whether they fit decides.
-    if (ms <= settings_.budgetMs) {
+    // A full frame (refined, or interactive while full frames fit): whether they fit decides,
+    // unless reduced frames were just found to cost as much.
+    fullMs_ = ms;
+    if (ms <= settings_.budgetMs || noGainFrames_ > 0) {
       level_ = 0;
+      noGainFrames_ = std::max(0, noGainFrames_ - 1);
     } else {
       level_ = std::max(level_, 1);
       holdOff_[0] = kHoldOffFrames;
@@ -63,7 +66,12 @@ void ProgressiveQuality::measured(const FrameQuality& quality, double ms) {
     return;
   }
   for (int& frames : holdOff_) frames = std::max(0, frames - 1);
-  if (ms > settings_.budgetMs) {
+  if (fullMs_ && ms >= *fullMs_) {
+    // Reduced, and no cheaper than the full frame (what a frame costs whatever its pixels: the
+    // panel, the copy to the window): the full frames come back, for a while.
+    level_ = 0;
+    noGainFrames_ = kHoldOffFrames;
+  } else if (ms > settings_.budgetMs) {
     holdOff_[std::size_t(level)] = kHoldOffFrames;
     level_ = std::min(level + 1, kLevels - 1);
   } else if (ms < kStepUpShare * settings_.budgetMs && level > 0 && holdOff_[std::size_t(level - 1)] == 0) {

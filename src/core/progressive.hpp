@@ -59,6 +59,8 @@ class ProgressiveQuality {
  private:
   ProgressiveSettings settings_;
   int level_ = 0;
+  std::optional<double> fullMs_;  // the last full frame's cost
+  int noGainFrames_ = 0;          // full frames left before reduced ones are tried again
   // Frames left before a rung found too slow is tried again (no flicker between two rungs).
   std::array<int, kLevels> holdOff_{};
 };

@@ -209,13 +209,21 @@ void OffscreenTarget::blitResolvedTo(unsigned framebuffer, const PixelRect& rect
   blitRect(resolveFramebuffer_.get(), framebuffer, rect, height_);
 }
 
-void OffscreenTarget::blitScaledInto(OffscreenTarget& into) {
+void OffscreenTarget::blitScaledInto(OffscreenTarget& into, const std::vector<PixelRect>& rects) {
   resolve();
-  into.stale_.clear();  // all of its resolved colour is written
+  for (const PixelRect& r : rects) into.freshen(r);  // the rest of each rectangle stays right
   glBindFramebuffer(GL_READ_FRAMEBUFFER, resolveFramebuffer_.get());
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, into.resolveFramebuffer_.get());
-  glBlitFramebuffer(0, 0, width_, height_, 0, 0, into.width_, into.height_, GL_COLOR_BUFFER_BIT,
-                    width_ == into.width_ && height_ == into.height_ ? GL_NEAREST : GL_LINEAR);
+  // The whole image's blit, scissored to each rectangle (a blit honours the scissor test): the
+  // rectangles meet without seams.
+  glEnable(GL_SCISSOR_TEST);
+  for (const PixelRect& r : rects) {
+    if (r.empty()) continue;
+    glScissor(r.x, into.height_ - r.y - r.height, r.width, r.height);
+    glBlitFramebuffer(0, 0, width_, height_, 0, 0, into.width_, into.height_, GL_COLOR_BUFFER_BIT,
+                      width_ == into.width_ && height_ == into.height_ ? GL_NEAREST : GL_LINEAR);
+  }
+  glDisable(GL_SCISSOR_TEST);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 

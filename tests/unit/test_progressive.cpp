@@ -86,6 +86,18 @@ TEST(Progressive, CheapOneSampleFramesGoBackToFullOnesAfterTheHoldOff) {
   EXPECT_GE(frames, 20);
 }
 
+TEST(Progressive, ReducedFramesThatCostAsMuchAsFullOnesGiveWayToThemForAWhile) {
+  ProgressiveQuality q;
+  q.measured(FrameQuality{}, 40.0);  // over the budget
+  ASSERT_EQ(q.level(), 1);
+  q.measured(q.interactive(), 41.0);  // no cheaper: the full frame is as good a deal
+  EXPECT_EQ(q.level(), 0);
+  int frames = 0;
+  while (q.level() == 0 && frames < 100) q.measured(q.interactive(), 40.0), ++frames;
+  EXPECT_GE(frames, 20);  // then reduced frames are tried again
+  EXPECT_EQ(q.level(), 1);
+}
+
 TEST(Progressive, OffMeansFullFramesWhateverTheyCost) {
   ProgressiveQuality q(ProgressiveSettings{false, 33, 0.15});
   q.measured(FrameQuality{}, 300.0);

@@ -933,6 +933,8 @@ def case_progressive(s):
         s.browser.next_frames(1)
         seen.append(s.browser.stats()['last_frame'])
     print('during the drag:', seen)
+    # SwiftShader: the canvas keeps its pixels and frames redraw only what changed.
+    check(all(f['present'] == 'regions' for f in seen), 'the page does not present regions: %s' % seen[-1])
     # (The last frame before each look may be one of the settling frames after an input, which
     # show the kept image: what it shows is the drag's last image.)
     reduced = [f for f in seen if not f['scene_full']]

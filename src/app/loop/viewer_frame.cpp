@@ -12,40 +12,6 @@
 namespace eggshade {
 namespace {
 
-// What of the scene's image can change while its regions and background stay: the egg (its
-// bounding capsule, the normals' lines included), the light markers (a selected one's rim
-// included) and the probe's arrows, each a box of its own (a light far from the egg would make
-// their common box most of the window). Everything else is the background.
-std::vector<PixelRect> changingPixels(const FramePlan& plan, const std::optional<ProbeAnchor>& probe,
-                                      double markerPixels) {
-  std::vector<PixelRect> boxes;
-  const auto add = [&](const PixelRect& box) {
-    if (!box.empty()) boxes.push_back(box);
-  };
-  for (const ViewRegion& r : plan.regions) {
-    add(eggBox(r, Overlays::kNormalLength));
-    for (const LitLight& lit : plan.lighting.lights)
-      if (const double radius = markerWorldRadius(r, lit.position, markerPixels); radius > 0)
-        add(sphereBox(r, lit.position, Overlays::kMarkerRimScale * radius));
-    if (probe) add(sphereBox(r, probe->position, Overlays::kProbeArrowLength));
-  }
-  return boxes;
-}
-
-// Whether two plans' images differ only where changingPixels says: the same regions, layout and
-// background.
-bool sameBackground(const FramePlan& a, const FramePlan& b) {
-  if (a.width != b.width || a.height != b.height || a.background != b.background || a.layout != b.layout ||
-      a.regions.size() != b.regions.size())
-    return false;
-  for (std::size_t k = 0; k < a.regions.size(); ++k)
-    if (!(a.regions[k].scissor == b.regions[k].scissor) ||
-        !(a.regions[k].viewport == b.regions[k].viewport) ||
-        a.regions[k].difference != b.regions[k].difference)
-      return false;
-  return true;
-}
-
 // Whether a frame in parts may resolve its boxes straight into the window. WebGL 2 (OpenGL ES
 // 3.0) blits from a multisampled framebuffer only into one of the same format, and the page's
 // canvas is RGB8 where the scene's target is RGBA8: there the boxes are resolved into the
@@ -65,6 +31,34 @@ std::optional<ImVec2> firstPress(const std::vector<InputEvent>& events) {
 }
 
 }  // namespace
+
+std::vector<PixelRect> Viewer::changingPixels(const FramePlan& plan, const std::optional<ProbeAnchor>& probe,
+                                              double markerPixels) {
+  std::vector<PixelRect> boxes;
+  const auto add = [&](const PixelRect& box) {
+    if (!box.empty()) boxes.push_back(box);
+  };
+  for (const ViewRegion& r : plan.regions) {
+    add(eggBox(r, Overlays::kNormalLength));
+    for (const LitLight& lit : plan.lighting.lights)
+      if (const double radius = markerWorldRadius(r, lit.position, markerPixels); radius > 0)
+        add(sphereBox(r, lit.position, Overlays::kMarkerRimScale * radius));
+    if (probe) add(sphereBox(r, probe->position, Overlays::kProbeArrowLength));
+  }
+  return boxes;
+}
+
+bool Viewer::sameBackground(const FramePlan& a, const FramePlan& b) {
+  if (a.width != b.width || a.height != b.height || a.background != b.background || a.layout != b.layout ||
+      a.regions.size() != b.regions.size())
+    return false;
+  for (std::size_t k = 0; k < a.regions.size(); ++k)
+    if (!(a.regions[k].scissor == b.regions[k].scissor) ||
+        !(a.regions[k].viewport == b.regions[k].viewport) ||
+        a.regions[k].difference != b.regions[k].difference)
+      return false;
+  return true;
+}
 
 double Viewer::markerPixels() const {
   const Size fb = window_.framebufferSize(), win = window_.windowSize();
@@ -318,7 +312,7 @@ void Viewer::frame(bool fixedRun, bool lastFixedFrame, double seconds) {
       drawScene(plan, damage);
       stats_.difference = renderer_->differenceStats();  // from full images only
     } else {
-      drawReducedScene(*quality, damage);
+      drawReducedScene(*quality, plan, damage);
     }
     sceneDrawn_ = scene;
   }

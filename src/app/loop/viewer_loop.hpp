@@ -146,12 +146,21 @@ class Viewer {
   void updateHoveredMarker(bool mouseCaptured, const ImVec2& pointer);
   // Draws the scene into its target and adds to `damage` the window's pixels it changed.
   void drawScene(const FramePlan& plan, Damage& damage);
+  // What of the scene's image can change while its regions and background stay: the egg (its
+  // bounding capsule, the normals' lines included), the light markers (a selected one's rim
+  // included) and the probe's arrows, each a box of its own (a light far from the egg would make
+  // their common box most of the window). Everything else is the background.
+  static std::vector<PixelRect> changingPixels(const FramePlan& plan, const std::optional<ProbeAnchor>& probe,
+                                               double markerPixels);
+  // Whether two plans' images differ only where changingPixels says: the same regions, layout and
+  // background.
+  static bool sameBackground(const FramePlan& a, const FramePlan& b);
   // What this frame's input is, for the progressive frames' choice (`sceneChanged`: the scene's
   // image must change); `events`: this frame's (nullptr between frames: none).
   FrameInput frameInput(bool sceneChanged, const std::vector<InputEvent>* events) const;
   // The scene at a reduced `quality` (docs/performance.md "Progressive frames"): drawn into the
   // small target, scaled over the scene's resolved colour; `damage` gets the regions it covers.
-  void drawReducedScene(const FrameQuality& quality, Damage& damage);
+  void drawReducedScene(const FrameQuality& quality, const FramePlan& fullPlan, Damage& damage);
   // The frame's kind, for --timings and lastFrame(): full, interactive, refined or panel-only.
   void tagFrame(const std::optional<FrameQuality>& quality);
   // The scene's kept image and the panel into the window where `damage` says.

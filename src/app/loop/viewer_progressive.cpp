@@ -25,7 +25,7 @@ FrameInput Viewer::frameInput(bool sceneChanged, const std::vector<InputEvent>* 
   return input;
 }
 
-void Viewer::drawReducedScene(const FrameQuality& quality, Damage& damage) {
+void Viewer::drawReducedScene(const FrameQuality& quality, const FramePlan& fullPlan, Damage& damage) {
   const int width = scene_->width(), height = scene_->height();
   const int w = scaledPixels(width, quality.scale), h = scaledPixels(height, quality.scale);
   if (!reduced_ || reduced_->width() != w || reduced_->height() != h) {
@@ -47,25 +47,30 @@ void Viewer::drawReducedScene(const FrameQuality& quality, Damage& damage) {
   if (probe_.display().active)
     overlays_->drawProbe(plan, target, glm::vec3(state_.probe()->position), probe_.arrows(plan));
   timings_.lap("overlays");
-  reduced_->blitScaledInto(*scene_);
-  // What the scaled image can change: the regions, and the pixels around their edges that the
-  // bilinear filter blends with the outside (two reduced pixels).
+  // What the scaled image can change, as in a full frame: where the egg, the markers and the probe
+  // are and were (everything when the background changed), grown by the bilinear filter's reach
+  // (two reduced pixels). Only there is it scaled over the scene's image and shown.
   const int margin = static_cast<int>(std::ceil(2.0 * width / w));
-  for (const ViewRegion& region : plan.regions) {
-    const double sx = double(width) / w, sy = double(height) / h;
-    const int x0 = static_cast<int>(std::floor(region.scissor.x * sx)) - margin;
-    const int y0 = static_cast<int>(std::floor(region.scissor.y * sy)) - margin;
-    const int x1 = static_cast<int>(std::ceil((region.scissor.x + region.scissor.width) * sx)) + margin;
-    const int y1 = static_cast<int>(std::ceil((region.scissor.y + region.scissor.height) * sy)) + margin;
-    damage.add(intersect(PixelRect{x0, y0, x1 - x0, y1 - y0}, PixelRect{0, 0, width, height}));
+  const std::vector<PixelRect> changing = changingPixels(fullPlan, state_.probe(), markerPixels());
+  Damage changed(width, height);
+  if (sceneDrawn_ && sameBackground(sceneDrawn_->plan, fullPlan)) {
+    const std::vector<PixelRect>& before = resolvedLast_;
+    for (const std::vector<PixelRect>* boxes : {&changing, &before})
+      for (const PixelRect& r : *boxes)
+        changed.add(PixelRect{r.x - margin, r.y - margin, r.width + 2 * margin, r.height + 2 * margin});
+  } else {
+    changed.addAll();
   }
-  resolvedLast_.clear();  // the next full frame resolves all of it (Viewer::drawScene)
+  reduced_->blitScaledInto(*scene_, changed.rects());
+  for (const PixelRect& r : changed.rects()) damage.add(r);
+  resolvedLast_ = changing;  // where the next frame finds them (a full one resolves all: drawScene)
   timings_.lap("resolve");
 }
 
 void Viewer::tagFrame(const std::optional<FrameQuality>& quality) {
   const FrameQuality shown = quality ? *quality : drawnQuality_;
   lastFrame_.sceneFull = shown.full();
+  lastFrame_.regions = presentRegions_;
   lastFrame_.sceneScale = shown.scale;
   lastFrame_.kind = !quality               ? "panel-only"
                     : !quality->full()     ? "interactive"

@@ -52,8 +52,9 @@ class ViewerSession {
     std::string kind = "none";
     bool sceneFull = true;
     double sceneScale = 1;
-    double costMs = 0;  // the last frame that drew the scene, as progressive frames measured it
-    int level = 0;      // the rung of the progressive frames' ladder (0: full)
+    double costMs = 0;     // the last frame that drew the scene, as progressive frames measured it
+    int level = 0;         // the rung of the progressive frames' ladder (0: full)
+    bool regions = false;  // frames redraw only what changed (the window or canvas keeps its pixels)
   };
   FrameReport lastFrame() const;
   // The page's phase timings (as `view --timings` writes them, GPU times included where WebGL has

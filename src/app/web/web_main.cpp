@@ -162,7 +162,8 @@ class WebPage {
                          {"scene_full", last.sceneFull},
                          {"scene_scale", last.sceneScale},
                          {"cost_ms", last.costMs},
-                         {"level", last.level}};
+                         {"level", last.level},
+                         {"present", last.regions ? "regions" : "swap"}};
     out["renderer"] = glRendererString();
     out["scene"] = nlohmann::ordered_json::parse(sceneToJson(state.scene));
     out["scene_file"] = state.scenePath();
