@@ -14,6 +14,8 @@ constexpr std::array<double, ProgressiveQuality::kLevels> kScales{1.0, 1.0, 0.70
 
 // A rung that was too slow is not tried again for this many interactive frames.
 constexpr int kHoldOffFrames = 30;
+// Reduced frames that cost as much as the full one this many times in a row give way to it.
+constexpr int kNoGainFrames = 3;
 // A rung is left for the finer one above it when it costs less than this share of the budget: the
 // rung above costs about twice as much (its pixels), and must still fit.
 constexpr double kStepUpShare = 0.45;
@@ -66,15 +68,21 @@ void ProgressiveQuality::measured(const FrameQuality& quality, double ms) {
     return;
   }
   for (int& frames : holdOff_) frames = std::max(0, frames - 1);
-  if (fullMs_ && ms >= *fullMs_) {
-    // Reduced, and no cheaper than the full frame (what a frame costs whatever its pixels: the
-    // panel, the copy to the window): the full frames come back, for a while.
+  costlyReduced_ = fullMs_ && ms >= *fullMs_ ? costlyReduced_ + 1 : 0;
+  if (costlyReduced_ >= kNoGainFrames) {
+    // Reduced, and no cheaper than the full frame, frame after frame (what a frame costs
+    // whatever its pixels: the panel, the copy to the window): the full frames come back, for a
+    // while. (Several frames: one measure can be off, as the page's are.)
     level_ = 0;
     noGainFrames_ = kHoldOffFrames;
+    costlyReduced_ = 0;
   } else if (ms > settings_.budgetMs) {
     holdOff_[std::size_t(level)] = kHoldOffFrames;
     level_ = std::min(level + 1, kLevels - 1);
-  } else if (ms < kStepUpShare * settings_.budgetMs && level > 0 && holdOff_[std::size_t(level - 1)] == 0) {
+  } else if (ms < kStepUpShare * settings_.budgetMs && level > 0 && holdOff_[std::size_t(level - 1)] == 0 &&
+             (level > 1 || !fullMs_ || *fullMs_ <= settings_.budgetMs)) {
+    // Up a rung; to the full frame only if the last one measured fit (a full frame at N = 1024
+    // costs twenty rungs at one sample: the next refine measures it again).
     level_ = level - 1;
   } else {
     level_ = level;

@@ -61,6 +61,7 @@ class ProgressiveQuality {
   int level_ = 0;
   std::optional<double> fullMs_;  // the last full frame's cost
   int noGainFrames_ = 0;          // full frames left before reduced ones are tried again
+  int costlyReduced_ = 0;         // reduced frames in a row that cost as much as the full one
   // Frames left before a rung found too slow is tried again (no flicker between two rungs).
   std::array<int, kLevels> holdOff_{};
 };

@@ -76,21 +76,24 @@ TEST(Progressive, AFullFrameThatFitsAgainEndsTheReducedFrames) {
   EXPECT_TRUE(q.interactive().full());
 }
 
-TEST(Progressive, CheapOneSampleFramesGoBackToFullOnesAfterTheHoldOff) {
+TEST(Progressive, CheapOneSampleFramesStayUntilAFullFrameFitsAgain) {
   ProgressiveQuality q;
-  q.measured(FrameQuality{}, 40.0);  // a full frame just over the budget (a first frame's compile)
+  q.measured(FrameQuality{}, 300.0);  // a full frame at N = 1024
   ASSERT_EQ(q.level(), 1);
-  int frames = 0;
-  while (q.level() == 1 && frames < 100) q.measured(q.interactive(), 5.0), ++frames;
+  for (int k = 0; k < 100; ++k) q.measured(q.interactive(), 5.0);  // one sample, N = 128: cheap
+  EXPECT_EQ(q.level(), 1);  // never a 300 ms frame in the middle of a drag
+  q.measured(FrameQuality{}, 10.0);  // the refine after it, of a cheaper scene
   EXPECT_EQ(q.level(), 0);
-  EXPECT_GE(frames, 20);
 }
 
 TEST(Progressive, ReducedFramesThatCostAsMuchAsFullOnesGiveWayToThemForAWhile) {
   ProgressiveQuality q;
   q.measured(FrameQuality{}, 40.0);  // over the budget
   ASSERT_EQ(q.level(), 1);
-  q.measured(q.interactive(), 41.0);  // no cheaper: the full frame is as good a deal
+  q.measured(q.interactive(), 41.0);  // no cheaper: the full frame is as good a deal...
+  q.measured(q.interactive(), 41.0);
+  EXPECT_GT(q.level(), 1);  // too slow: down the ladder (one measure, or two, can be off)
+  q.measured(q.interactive(), 41.0);  // ...three frames in a row
   EXPECT_EQ(q.level(), 0);
   int frames = 0;
   while (q.level() == 0 && frames < 100) q.measured(q.interactive(), 40.0), ++frames;

@@ -919,8 +919,10 @@ def case_progressive(s):
     its pixels between frames (preserveDrawingBuffer), which the damage check verifies each frame."""
     s.browser.call('Page.addScriptToEvaluateOnNewDocument',
                    source='window.eggshadeTestEnvironment = {EGGSHADE_CHECK_DAMAGE: "1"};')
-    # A budget no frame on SwiftShader meets: the drag is reduced whatever the machine's load.
-    query = '?panel=0&layout=single&width=640&height=400&subdivisions=24&frame-budget=5'
+    # N = 1024 (two million triangles: SwiftShader's full frame takes far longer than a display
+    # frame, its reduced one at N = 128 much less) and a budget no frame meets: the drag is reduced
+    # whatever the machine's load.
+    query = '?panel=0&layout=single&width=640&height=400&subdivisions=1024&frame-budget=5'
     s.expect_ready(query)
     x, y = 320, 200
     s.browser.mouse('mouseMoved', x, y)

@@ -228,6 +228,7 @@ void Viewer::present(const Damage& damage, bool newSize) {
 
 void Viewer::frame(bool fixedRun, bool lastFixedFrame, double seconds) {
   const auto start = Clock::now();
+  measurePreviousFrame(start);
   timings_.begin();
   const Size fb = window_.framebufferSize(), win = window_.windowSize();
   // The input first: a press waiting in it is shown to ImGui where it happened, not where the
@@ -346,23 +347,7 @@ void Viewer::frame(bool fixedRun, bool lastFixedFrame, double seconds) {
   stats_.framebufferWidth = fb.width;
   stats_.framebufferHeight = fb.height;
   settle_ = !events.empty() ? kSettleFrames : std::max(0, settle_ - 1);
-  // The cost progressive frames go by: the frame's own time (llvmpipe and the X server have drawn
-  // it by the present), less the damage check's reads, which are the tests'.
-  double costMs = stats_.frameMs - checkMs;
-#ifdef __EMSCRIPTEN__
-  // WebGL returns before the browser's GPU process has drawn. Where frames follow each other (a
-  // drag: one each display frame) the browser paces requestAnimationFrame by that drawing, so the
-  // time since the last frame began is the cost. (A pixel read back would wait for it too, but it
-  // stalls the pipeline each frame and Chromium warns about it on the console.)
-  if (const double since = std::chrono::duration<double, std::milli>(start - lastFrameStart_).count();
-      since < 250)
-    costMs = std::max(costMs, since);
-#endif
-  lastFrameStart_ = start;
-  if (drawn && drawn_ > 0) {  // the first frame compiles the programs: no measure of a frame
-    progressive_.measured(*quality, lastFrame_.costMs = costMs);
-    lastFrame_.level = progressive_.ladder().level();
-  }
+  measureFrame(start, drawn ? quality : std::nullopt, checkMs);
   // The error-against-N measurement: one image between frames, in the GL the frame used. Its
   // target lives while a measurement runs: the images' memory is not kept between measurements.
   errorCurve_.step([this](const FramePlan& curvePlan, EggMeshCache& curveMeshes) {

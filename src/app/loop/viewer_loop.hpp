@@ -42,6 +42,7 @@
 #include "core/terminal_text.hpp"
 #include "gl/debug.hpp"
 #include "gl/framebuffer_read.hpp"
+#include "gl/gpu_fence.hpp"
 #include "gl/imgui_renderer.hpp"
 #include "gl/loader.hpp"
 #include "gl/offscreen_target.hpp"
@@ -161,6 +162,16 @@ class Viewer {
   // The scene at a reduced `quality` (docs/performance.md "Progressive frames"): drawn into the
   // small target, scaled over the scene's resolved colour; `damage` gets the regions it covers.
   void drawReducedScene(const FrameQuality& quality, const FramePlan& fullPlan, Damage& damage);
+  // A frame's cost for the progressive frames' ladder (`drawnAt`: the quality it drew the scene at,
+  // none when it did not; `checkMs`: the damage check's time, the tests', left out). On the
+  // desktop the frame's own time, input to present; in the page the time until the GL has drawn
+  // it, which a later frame learns (measurePreviousFrame()).
+  void measureFrame(Clock::time_point start, const std::optional<FrameQuality>& drawnAt, double checkMs);
+  void measurePreviousFrame(Clock::time_point start);
+  // The page: a frame's fence is not passed yet. The loop keeps stepping (frames with nothing new
+  // cost next to nothing) so that no sleep becomes part of the measured cost.
+  bool awaitingFrameCost() const;
+  void recordCost(const FrameQuality& quality, double ms);
   // The frame's kind, for --timings and lastFrame(): full, interactive, refined or panel-only.
   void tagFrame(const std::optional<FrameQuality>& quality);
   // The scene's kept image and the panel into the window where `damage` says.
@@ -242,9 +253,16 @@ class Viewer {
   std::string layoutLogPath_, lastLayout_;
   bool glFailed_ = false;
   std::string firstGlError_;
-  long drawn_ = 0;                    // frames drawn by step()
-  Clock::time_point lastStep_;        // when step() last drew (or found the window minimised)
-  Clock::time_point lastFrameStart_;  // when the last frame began (the page's cost: viewer_frame.cpp)
+  long drawn_ = 0;              // frames drawn by step()
+  Clock::time_point lastStep_;  // when step() last drew (or found the window minimised)
+#ifdef __EMSCRIPTEN__
+  // The page's frame whose cost a fence will tell (measurePreviousFrame): when it began, at which
+  // quality, how long its damage check took.
+  GpuFence frameFence_;
+  Clock::time_point awaitedFrameStart_;
+  std::optional<FrameQuality> awaitingCost_;
+  double awaitedCheckMs_ = 0;
+#endif
   std::optional<std::string> screenshotError_;
   std::future<void> commandLineScreenshot_;  // --screenshot: encoded and written off this thread
   Clock::time_point started_ = Clock::now();

@@ -67,6 +67,50 @@ void Viewer::drawReducedScene(const FrameQuality& quality, const FramePlan& full
   timings_.lap("resolve");
 }
 
+void Viewer::recordCost(const FrameQuality& quality, double ms) {
+  progressive_.measured(quality, lastFrame_.costMs = ms);
+  lastFrame_.level = progressive_.ladder().level();
+}
+
+void Viewer::measureFrame(Clock::time_point start, const std::optional<FrameQuality>& drawnAt,
+                          double checkMs) {
+  const bool measured = drawnAt && drawn_ > 0;  // the first frame compiles the programs: not a measure
+#ifdef __EMSCRIPTEN__
+  // WebGL returns before the browser's GPU process has drawn the frame: its cost is the time
+  // until a fence set after it is passed, which the next frames ask without waiting (a pixel read
+  // back would wait too, but it stalls the pipeline every frame and Chromium warns about it). One
+  // frame measured at a time; the next is measured once it is.
+  if (measured && !frameFence_.pending()) {
+    frameFence_.set();
+    awaitingCost_ = drawnAt;
+    awaitedFrameStart_ = start;
+    awaitedCheckMs_ = checkMs;
+  }
+#else
+  static_cast<void>(start);
+  if (measured) recordCost(*drawnAt, stats_.frameMs - checkMs);  // llvmpipe has drawn it by the present
+#endif
+}
+
+bool Viewer::awaitingFrameCost() const {
+#ifdef __EMSCRIPTEN__
+  return frameFence_.pending();
+#else
+  return false;
+#endif
+}
+
+void Viewer::measurePreviousFrame(Clock::time_point start) {
+#ifdef __EMSCRIPTEN__
+  if (!frameFence_.pending() || !frameFence_.passed()) return;
+  frameFence_.clear();
+  const double ms = std::chrono::duration<double, std::milli>(start - awaitedFrameStart_).count();
+  recordCost(*awaitingCost_, ms - awaitedCheckMs_);
+#else
+  static_cast<void>(start);
+#endif
+}
+
 void Viewer::tagFrame(const std::optional<FrameQuality>& quality) {
   const FrameQuality shown = quality ? *quality : drawnQuality_;
   lastFrame_.sceneFull = shown.full();
