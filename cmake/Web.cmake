@@ -91,8 +91,11 @@ set(web_link_options
 
 # The platform as the page has it: the GLFW window (Emscripten's GLFW), ImGui's platform side and
 # the page itself (platform/browser_page.cpp). Not the headless EGL context nor the heap policy.
-add_library(eggshade_web_platform STATIC ${PROJECT_SOURCE_DIR}/src/platform/glfw_window.cpp
-            ${PROJECT_SOURCE_DIR}/src/platform/imgui_platform.cpp ${PROJECT_SOURCE_DIR}/src/platform/browser_page.cpp)
+add_library(
+  eggshade_web_platform STATIC
+  ${PROJECT_SOURCE_DIR}/src/platform/glfw_window.cpp ${PROJECT_SOURCE_DIR}/src/platform/glfw_fullscreen.cpp
+  ${PROJECT_SOURCE_DIR}/src/platform/imgui_platform.cpp ${PROJECT_SOURCE_DIR}/src/platform/browser_page.cpp
+  ${PROJECT_SOURCE_DIR}/src/platform/browser_fullscreen.cpp)
 target_link_libraries(eggshade_web_platform PUBLIC eggshade_web_core)
 
 # The app's rooms are built from their own CMakeLists.txt, as on the desktop (src/app/CMakeLists.txt),

@@ -54,6 +54,20 @@ char shortcutCharacter(int key, const char* name) {
   return zoomCharacter(key, name);
 }
 
+// The named keys of presentation mode (platform/input_events.hpp), Key::Other for the rest.
+Key presentationKey(int key) {
+  switch (key) {
+    case GLFW_KEY_F11: return Key::F11;
+    case GLFW_KEY_PAGE_DOWN: return Key::PageDown;
+    case GLFW_KEY_PAGE_UP: return Key::PageUp;
+    case GLFW_KEY_HOME: return Key::Home;
+    case GLFW_KEY_END: return Key::End;
+    case GLFW_KEY_SPACE: return Key::Space;
+    case GLFW_KEY_BACKSPACE: return Key::Backspace;
+    default: return Key::Other;
+  }
+}
+
 std::string withReason(const std::string& what) {
   return lastGlfwError().empty() ? what : what + " (" + lastGlfwError() + ")";
 }
@@ -239,6 +253,8 @@ void GlfwWindow::onKey(GLFWwindow* w, int key, int scancode, int action, int mod
   e.key = Key::Other;
   if (key == GLFW_KEY_F12) {
     e.key = Key::F12;
+  } else if (presentationKey(key) != Key::Other) {
+    e.key = presentationKey(key);
   } else if (const char c = shortcutCharacter(key, nullptr)) {
     e.key = Key::Character;
     e.character = c;
@@ -249,6 +265,8 @@ void GlfwWindow::onKey(GLFWwindow* w, int key, int scancode, int action, int mod
     e.key = Key::Escape;
   else if (key == GLFW_KEY_F12)
     e.key = Key::F12;
+  else if (presentationKey(key) != Key::Other)
+    e.key = presentationKey(key);
   else {
     // The layout's character for the key, so shortcuts follow the printed key caps.
     if (const char c = shortcutCharacter(key, glfwGetKeyName(key, scancode))) {

@@ -2,6 +2,7 @@
 // The header is free of GLFW and GL headers so the app layer sees neither.
 #pragma once
 
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -49,6 +50,19 @@ class GlfwWindow {
   int samples() const { return samples_; }  // what was granted
 
   void setTitle(const std::string& title);
+  // Presentation mode (platform/glfw_fullscreen.cpp): fullscreen at the video mode of the monitor
+  // under the window's centre, or back to the place and size the window had before. In the
+  // browser, the page's Fullscreen API, which needs a recent key press or click.
+  void setFullscreen(bool on);
+  bool fullscreen() const;
+  // The monitor the window is on (the one under its centre, or the one it fills): its video
+  // mode's size in pixels and its physical size in millimetres (0 where unknown, as under Xvfb
+  // or in a browser).
+  struct Monitor {
+    int width = 0, height = 0;
+    int widthMm = 0, heightMm = 0;
+  };
+  std::optional<Monitor> monitor() const;
   void swapBuffers();
   // Whether the window can show parts of its back buffer (GLX_MESA_copy_sub_buffer, which Mesa's
   // X11 drivers have): the back buffer then keeps its pixels from frame to frame, as no swap
@@ -99,6 +113,10 @@ class GlfwWindow {
   double pointerX_ = 0, pointerY_ = 0;
   bool pointerKnown_ = false;
   std::vector<int> keyPresses_;
+  struct Placement {
+    int x = 0, y = 0, width = 0, height = 0;
+  };
+  std::optional<Placement> windowed_;  // where the window was before it went fullscreen
 };
 
 }  // namespace eggshade

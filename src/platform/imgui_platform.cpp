@@ -26,8 +26,8 @@
 namespace eggshade {
 namespace {
 
-// Sizes in layout pixels at scale 1: DejaVu Sans at 15 px reads like a desktop's 10 pt UI text.
-constexpr float kTextPixels = 15.0f, kMonospacePixels = 14.0f, kBuiltInPixels = 13.0f;
+// Sizes in layout pixels at scale 1 (the text's: ImGuiPlatform::kTextPixels).
+constexpr float kTextPixels = ImGuiPlatform::kTextPixels, kMonospacePixels = 14.0f, kBuiltInPixels = 13.0f;
 
 // Latin-1 and Latin Extended-A (Polish: ą ć ę ł ń ó ś ź ż), Greek, and the punctuation, arrows
 // and maths signs the panel writes (– — ‘ ’ “ ” • … ← → ↑ ↓ − ≤ ≥).

@@ -26,6 +26,9 @@ bool imGuiTakesPressAt(float x, float y);
 
 class ImGuiPlatform {
  public:
+  // The panel's text height in layout pixels at scale 1: DejaVu Sans at 15 px reads like a
+  // desktop's 10 pt UI text.
+  static constexpr float kTextPixels = 15.0f;
   // The bytes of the font file at `path` once checked, or empty with `problem` said: the app reads
   // and checks fonts (stb_truetype, ImGui's rasteriser, trusts every offset in them).
   using FontReader = std::function<std::string(const std::string& path, std::string& problem)>;

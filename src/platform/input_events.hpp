@@ -11,8 +11,9 @@ enum class MouseButton { Left, Right, Middle };
 
 // Keys the viewer's shortcuts use; printable keys arrive as `Character` with the character the
 // keyboard layout gives (so G is G on an AZERTY keyboard too), lower case; '=' and '-' (and the
-// keypad's '+' and '-') arrive as characters too, for Ctrl+= / Ctrl+-.
-enum class Key { Character, Escape, F12, Other };
+// keypad's '+' and '-') arrive as characters too, for Ctrl+= / Ctrl+-. The named keys besides are
+// those of presentation mode (F11, and what a presentation clicker sends: PgDn, PgUp...).
+enum class Key { Character, Escape, F12, F11, PageDown, PageUp, Home, End, Space, Backspace, Other };
 
 struct Modifiers {
   bool ctrl = false, shift = false, alt = false;

@@ -20,6 +20,28 @@ class Lessons : public GlTest {
     renderer().draw(plan, meshes(), target.target());
     return target.read();
   }
+
+  // The share of the egg's pixels at 255 in a channel, as `state` draws at width x height (a
+  // failure's images written as `name`).
+  void expectUnclipped(const ViewerState& state, int width, int height, const std::string& name) {
+    FrameOptions options = state.frameOptions(width, height);
+    const Image lit = draw(planFrame(state.scene, options, width, height));
+    options.surface = SurfaceView::Coverage;  // white where the egg is
+    const Image egg = draw(planFrame(state.scene, options, width, height));
+    long eggPixels = 0, clipped = 0;
+    for (std::size_t p = 0; p < lit.rgba.size(); p += 4) {
+      if (egg.rgba[p] < 128) continue;
+      ++eggPixels;
+      clipped += lit.rgba[p] == 255 || lit.rgba[p + 1] == 255 || lit.rgba[p + 2] == 255;
+    }
+    const double share = eggPixels ? double(clipped) / eggPixels : 1;
+    std::printf("[%s at %dx%d] %ld of %ld egg pixels at 255 in a channel (%.2f %%)\n", name.c_str(), width,
+                height, clipped, eggPixels, 100 * share);
+    EXPECT_GT(eggPixels, 10000) << name << " shows no egg";
+    if (share >= 0.01)
+      ADD_FAILURE() << name << " at " << width << "x" << height << ": " << 100 * share
+                    << " % of the egg clipped; " << writeFailureImages(name, lit, egg);
+  }
 };
 
 TEST_F(Lessons, NoLessonWashesOutTheEgg) {
@@ -28,24 +50,22 @@ TEST_F(Lessons, NoLessonWashesOutTheEgg) {
       ViewerState state(defaultScene());
       state.startLesson(k);
       state.setWindowSize(width, height);
-      FrameOptions options = state.frameOptions(width, height);
-      const Image lit = draw(planFrame(state.scene, options, width, height));
-      options.surface = SurfaceView::Coverage;  // white where the egg is
-      const Image egg = draw(planFrame(state.scene, options, width, height));
-      long eggPixels = 0, clipped = 0;
-      for (std::size_t p = 0; p < lit.rgba.size(); p += 4) {
-        if (egg.rgba[p] < 128) continue;
-        ++eggPixels;
-        clipped += lit.rgba[p] == 255 || lit.rgba[p + 1] == 255 || lit.rgba[p + 2] == 255;
-      }
-      const double share = eggPixels ? double(clipped) / eggPixels : 1;
-      std::printf("[lesson %d at %dx%d] %ld of %ld egg pixels at 255 in a channel (%.2f %%)\n", k + 1, width,
-                  height, clipped, eggPixels, 100 * share);
-      EXPECT_GT(eggPixels, 10000) << "lesson " << k + 1 << " shows no egg";
-      if (share >= 0.01)
-        ADD_FAILURE() << "lesson " << k + 1 << " at " << width << "x" << height << ": " << 100 * share
-                      << " % of the egg clipped; "
-                      << writeFailureImages("lesson-" + std::to_string(k + 1), lit, egg);
+      expectUnclipped(state, width, height, "lesson-" + std::to_string(k + 1));
+    }
+}
+
+// The steps of presentation mode too (docs/viewer.md "Presentation mode"), at one size: a step's
+// lights, material and N are its lesson's with a change. The difference view is a heat map, not
+// a lit egg: those steps are left out.
+TEST_F(Lessons, NoStepWashesOutTheEgg) {
+  for (int k = 0; k < lessonCount(); ++k)
+    for (int step = 0; step < static_cast<int>(lessonSteps(k).size()); ++step) {
+      ViewerState state(defaultScene());
+      state.goToStep(k, step);
+      state.setWindowSize(1280, 800);
+      if (state.view.comparison.layout == Layout::Difference) continue;
+      expectUnclipped(state, 1280, 800,
+                      "lesson-" + std::to_string(k + 1) + "-step-" + std::to_string(step + 1));
     }
 }
 

@@ -435,6 +435,41 @@ def case_keys(s):
     check(not s.browser.problems(), 'console errors or warnings: %s' % s.browser.problems())
 
 
+def press_named(browser, key, code):
+    """A real press of a named key (F11, PageDown...): keyDown (rawKeyDown, no text) and keyUp,
+    with its Windows key code, which Emscripten's GLFW reads."""
+    common = {'key': key, 'code': key, 'windowsVirtualKeyCode': code, 'nativeVirtualKeyCode': code}
+    browser.call('Input.dispatchKeyEvent', type='rawKeyDown', **common)
+    browser.call('Input.dispatchKeyEvent', type='keyUp', **common)
+
+
+def case_presentation(s):
+    """F11 asks the Fullscreen API on the key press (the page's whole document goes fullscreen),
+    presentation mode is on, PgDn goes to the next lesson step, F11 again leaves both."""
+    s.expect_ready('?layout=single&width=640&height=400&subdivisions=12')
+
+    def wait_for(what, done, timeout=10):
+        deadline = time.time() + timeout
+        while not done():
+            check(time.time() < deadline, 'the page never %s (stats %s, fullscreen element %s)'
+                  % (what, s.browser.stats(), s.browser.evaluate('String(document.fullscreenElement)')))
+            time.sleep(0.05)
+
+    press_named(s.browser, 'F11', 122)
+    wait_for('went fullscreen', lambda: s.browser.evaluate('document.fullscreenElement === document.documentElement'))
+    wait_for('started presenting', lambda: s.browser.stats()['presenting'])
+    press_named(s.browser, 'PageDown', 34)  # outside a lesson: lesson 1, its first step
+    wait_for('started lesson 1', lambda: (s.browser.stats()['lesson'], s.browser.stats()['step']) == (0, 0))
+    press_named(s.browser, 'PageDown', 34)
+    wait_for('went to the next step', lambda: (s.browser.stats()['lesson'], s.browser.stats()['step']) == (0, 1))
+    press_named(s.browser, 'PageUp', 33)
+    wait_for('went back a step', lambda: s.browser.stats()['step'] == 0)
+    press_named(s.browser, 'F11', 122)
+    wait_for('left fullscreen', lambda: s.browser.evaluate('document.fullscreenElement === null'))
+    wait_for('stopped presenting', lambda: not s.browser.stats()['presenting'])
+    check(not s.browser.problems(), 'console errors or warnings: %s' % s.browser.problems())
+
+
 def case_compare(s):
     # The page starts with two eggs side by side, as `render --layout side` draws them; C: one egg;
     # C again: the two.

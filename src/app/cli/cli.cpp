@@ -120,6 +120,8 @@ ParseResult parseCommandLine(int argc, char** argv) {
     to.add_option("--lesson", inv.lesson, "Start in lesson K (1-" + std::to_string(lessonCount()) + ")")
         ->transform(integerIn(1, lessonCount()))
         ->type_name("K");
+    to.add_flag("--present", inv.present,
+                "Start in presentation mode (F11): fullscreen, large type, the step's caption");
     std::vector<std::string> codes;
     for (const LanguageInfo& l : kLanguages) codes.push_back(l.code);
     to.add_option(

@@ -62,6 +62,7 @@ struct Invocation {
   std::optional<PixelPoint> sliceFrom, sliceTo;
   std::string sliceChannel = "luminance";
   int lesson = 0;                             // view: the lesson to start in (1…), 0 none
+  bool present = false;                       // view: --present, presentation mode from the start
   std::string language = kLanguages[0].code;  // view: --lang, one of kLanguages' codes
 };
 

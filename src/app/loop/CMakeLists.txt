@@ -6,6 +6,7 @@ add_library(eggshade_app_loop STATIC
   slice_tracker.cpp
   viewer.cpp
   viewer_frame.cpp
+  viewer_presentation.cpp
 )
 eggshade_publish_headers(eggshade_app_loop app/loop)
 target_link_libraries(eggshade_app_loop PUBLIC eggshade_app_panel eggshade_app_cli eggshade_gl eggshade_platform

@@ -118,6 +118,7 @@ Viewer::Viewer(const Invocation& inv, Scene scene, GlslDialect dialect, std::uni
   parseLanguage(inv.language, state_.view.language);
   setLanguage(state_.view.language);
   if (inv.lesson > 0) state_.startLesson(inv.lesson - 1);
+  if (inv.present) state_.setPresenting(true);  // the window goes fullscreen before the first frame
   state_.setRecentFiles(config_.readRecentFiles());
   if (inv.common.scenePath) {  // opened: a recent file from now on, kept with its absolute path
     state_.addRecentFile(*inv.common.scenePath);
@@ -151,11 +152,8 @@ void Viewer::applyUiScaleRequest() {
   const float from = request->reset ? 1.0f : imguiPlatform_->userScale();
   const float scale = request->steps == 0 ? from : steppedUiScale(from, request->steps);
   if (scale != imguiPlatform_->userScale()) {
-    imguiPlatform_->setUserScale(scale);
-    imguiRenderer_->reloadFonts();
-    panel_->setUiScale(imguiPlatform_->uiScale());
-    panel_->setMonospaceFont(imguiPlatform_->monospaceFont());
-    config_.writeUiScale(scale);
+    useUiScale(scale);
+    keepUiScale(scale);
   }
   state_.toasts.post(std::string(tr("UI scale")) + " " +
                      std::to_string(static_cast<int>(scale * 100 + 0.5f)) + " %");
@@ -195,7 +193,9 @@ void Viewer::placeSceneArea(const Size& window, const ImVec2& pointer) {
       pointer.x >= left && pointer.x < sceneEdges_->right && pointer.y >= 0 && pointer.y < window.height)
     right = sceneEdges_->right;
   sceneEdges_ = SceneEdges{left, right, window.width};
-  state_.setSceneArea(left, 0, right - left, window.height);
+  // Presenting, the lesson step's caption has a band of its own under the egg.
+  const double caption = stepCaptionHeight(state_, right - left, imguiPlatform_->uiScale());
+  state_.setSceneArea(left, 0, right - left, std::max(1.0, window.height - caption));
 }
 
 Picture Viewer::picture(const FramePlan& plan) const {
@@ -207,7 +207,7 @@ Picture Viewer::picture(const FramePlan& plan) const {
 }
 
 bool Viewer::wantsFrame() const {
-  return window_.hasEvents() || settle_ > 0 || state_.view.animateLights || errorCurve_.running() ||
+  return window_.hasEvents() || settle_ > 0 || state_.animating() || errorCurve_.running() ||
          probe_.hasLogError() || picture(plan()) != lastDrawn_ ||
          slice_.stale(state_, plan(), probe_.display(), shaderGeneration_);
 }
@@ -244,6 +244,7 @@ ViewerSession::Wait Viewer::nextWait() const {
 
 bool Viewer::step(bool drawAnyway) {
   const bool fixedRun = inv_.frames > 0;
+  applyPresentation();
   applyUiScaleRequest();
   state_.toasts.update(now());  // one whose time is up is gone in the frame drawn now
   if (shaders_.changed()) {

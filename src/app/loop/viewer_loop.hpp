@@ -155,6 +155,14 @@ class Viewer {
   void checkGl(const char* where);
   // Between frames: a UI scale step asked for (Ctrl+= / Ctrl+- / Ctrl+0) rasterises the fonts again.
   void applyUiScaleRequest();
+  // Presentation mode (app/loop/viewer_presentation.cpp): between frames, the window fullscreen or
+  // back and the presentation's UI scale or the usual one, as the state asks; a fullscreen the
+  // browser or the window manager ended ends presentation mode too.
+  void applyPresentation();
+  // The fonts rasterised again at UI scale setting `scale`, and what depends on them.
+  void useUiScale(float scale);
+  // Ctrl+= / Ctrl+- chose `scale`: kept as the usual setting, or presenting as presentation mode's.
+  void keepUiScale(float scale);
   // How long the loop may sleep while idle: the shader watch, the next toast
   // to go; nullopt: until the next event.
   std::optional<double> idleTimeout() const;
@@ -216,6 +224,11 @@ class Viewer {
   std::optional<std::string> screenshotError_;
   std::future<void> commandLineScreenshot_;  // --screenshot: encoded and written off this thread
   Clock::time_point started_ = Clock::now();
+  struct Presentation {
+    bool on = false;          // what the window and the UI scale were last set for
+    bool fullscreen = false;  // the window was seen fullscreen since
+    float usualScale = 1;     // the UI scale setting to go back to
+  } presentation_;
 };
 
 }  // namespace eggshade

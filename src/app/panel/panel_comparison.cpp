@@ -276,6 +276,15 @@ void ViewerPanel::lessonsSection(ViewerState& state) {
   ImGui::PushStyleColor(ImGuiCol_Text, kNoticeColour);
   ImGui::TextWrapped("%s %s", tr("Try:"), l.tryThis.in(language));
   ImGui::PopStyleColor();
+  // The step PgDn and PgUp go through (presentation mode's caption: docs/viewer.md).
+  const std::vector<LessonStep>& steps = lessonSteps(active);
+  const LessonStep& step = steps[static_cast<std::size_t>(state.step())];
+  char stepLine[128];
+  std::snprintf(stepLine, sizeof stepLine, tr("Step %d of %d (%s, %s):"), state.step() + 1,
+                static_cast<int>(steps.size()), keyText(controlOf(Action::PreviousStep).keys[0]).c_str(),
+                keyText(controlOf(Action::NextStep).keys[0]).c_str());
+  ImGui::TextDisabled("%s", stepLine);
+  ImGui::TextWrapped("%s: %s", step.title.in(language), step.text.in(language));
   ImGui::BeginDisabled(active == 0);
   if (ImGui::Button(tr("previous"))) state.startLesson(active - 1);
   ImGui::EndDisabled();

@@ -64,15 +64,16 @@ void ViewerPanel::handleInput(ViewerState& state, const std::vector<InputEvent>&
       io.WantTextInput || popup || (io.WantCaptureKeyboard && !state.unsavedDialog());
   for (const InputEvent& e : events) {
     // Esc closes the innermost thing open first: a text edit (ImGui reverts it itself), then a
-    // popup or menu, then the dialog, then the toasts; it never quits.
+    // popup or menu, then the dialog, then the toasts, then presentation mode; it never quits.
     const auto* key = std::get_if<KeyEvent>(&e);
     if (key && key->key == Key::Escape && !key->repeat && popup && !io.WantTextInput) {
       closeInnermostPopup(state);
       continue;
     }
-    // The toasts come last, also while the panel has the keyboard (a widget was just clicked).
+    // The toasts come last, also while the panel has the keyboard (a widget was just clicked),
+    // and after them presentation mode, the outermost of all.
     if (key && key->key == Key::Escape && !key->repeat && !io.WantTextInput && !state.unsavedDialog()) {
-      state.toasts.dismissAll();
+      state.escapeOutermost();
       continue;
     }
     // A press belongs to the panel if the panel was where it happened (its windows as the last

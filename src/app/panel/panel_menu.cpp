@@ -29,9 +29,10 @@ struct MenuTitle {
 constexpr MenuTitle kMenus[] = {
     {Menu::File, "File", "menu.file"}, {Menu::Edit, "Edit", "menu.edit"}, {Menu::View, "View", "menu.view"}};
 // Where a menu's groups begin.
-constexpr Action kSeparatedBefore[] = {
-    Action::Save,      Action::Screenshot,  Action::Quit,  Action::ResetCamera, Action::SideBySide,
-    Action::Wireframe, Action::SelectLight, Action::Panel, Action::Bigger,      Action::ExpandAll};
+constexpr Action kSeparatedBefore[] = {Action::Save,        Action::Screenshot,  Action::Quit,
+                                       Action::ResetCamera, Action::SideBySide,  Action::Wireframe,
+                                       Action::SelectLight, Action::Panel,       Action::Bigger,
+                                       Action::ExpandAll,   Action::Presentation};
 
 // "Expand all sections" → "expand_all_sections", "Open..." → "open": the layout log's names.
 std::string markName(const char* label) {

@@ -4,6 +4,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <cstdio>
 #include <glm/common.hpp>
@@ -31,6 +32,64 @@ void label(ImDrawList* draw, ImVec2 at, const char* text, float pad) {
                       ImVec2(at.x + size.x + pad, at.y + size.y + pad / 2), IM_COL32(0, 0, 0, 150), pad);
   draw->AddText(at, IM_COL32(240, 240, 240, 255), text);
 }
+
+// A label in `size`-pixel type, wrapped at `wrap` points: presentation mode's caption. Returns
+// its box as the layout log has the canvas's texts.
+ScreenRect largeLabel(ImDrawList* draw, ImVec2 at, const std::string& text, float pad, float size,
+                      float wrap) {
+  ImFont* font = ImGui::GetFont();
+  const ImVec2 extent = font->CalcTextSizeA(size, FLT_MAX, wrap, text.c_str());
+  draw->AddRectFilled(ImVec2(at.x - pad, at.y - pad / 2),
+                      ImVec2(at.x + extent.x + pad, at.y + extent.y + pad / 2), IM_COL32(0, 0, 0, 170), pad);
+  draw->AddText(font, size, at, IM_COL32(250, 250, 250, 255), text.c_str(), nullptr, wrap);
+  return {at.x - pad, at.y - pad / 2, extent.x + 2 * pad, extent.y + pad};
+}
+
+// Presentation mode's caption's title and line, their type sizes and their wrapped extents.
+struct StepCaption {
+  std::string title, text;
+  float titleSize = 0, textSize = 0, wrap = 0;
+  ImVec2 titleExtent, textExtent;
+};
+StepCaption stepCaptionFor(const ViewerState& state, float width, float pad) {
+  const LessonStep& step = lessonSteps(state.lesson())[static_cast<std::size_t>(state.step())];
+  const Language language = currentLanguage();
+  StepCaption c{step.title.in(language),
+                step.text.in(language),
+                ImGui::GetFontSize() * 1.6f,
+                ImGui::GetFontSize() * 1.15f,
+                std::max(100.0f, width - 8 * pad),
+                {},
+                {}};
+  ImFont* font = ImGui::GetFont();
+  c.titleExtent = font->CalcTextSizeA(c.titleSize, FLT_MAX, c.wrap, c.title.c_str());
+  c.textExtent = font->CalcTextSizeA(c.textSize, FLT_MAX, c.wrap, c.text.c_str());
+  return c;
+}
+
+// The caption (docs/viewer.md "Presentation mode"): the lesson step's title in large type and
+// its line of text, in the middle of `left`..`right`, ending at `bottom`.
+void stepCaption(ImDrawList* draw, const ViewerState& state, float left, float right, float bottom, float pad,
+                 std::vector<CanvasText>& shown) {
+  const StepCaption c = stepCaptionFor(state, right - left, pad);
+  const float middle = (left + right) / 2;
+  const float textTop = bottom - c.textExtent.y - pad, titleTop = textTop - c.titleExtent.y - 2 * pad;
+  shown.push_back({c.title, largeLabel(draw, ImVec2(middle - c.titleExtent.x / 2, titleTop), c.title, pad,
+                                       c.titleSize, c.wrap)});
+  shown.push_back({c.text, largeLabel(draw, ImVec2(middle - c.textExtent.x / 2, textTop), c.text, pad,
+                                      c.textSize, c.wrap)});
+}
+
+}  // namespace
+
+float stepCaptionHeight(const ViewerState& state, double width, float uiScale) {
+  if (!state.presenting() || state.step() < 0) return 0;
+  const float pad = 6 * uiScale;
+  const StepCaption c = stepCaptionFor(state, float(width), pad);
+  return c.titleExtent.y + c.textExtent.y + 5 * pad;
+}
+
+namespace {
 
 // An arrow's triangle at `tip` pointing along `d`, in the light's colour.
 void drawArrow(ImDrawList* draw, ImVec2 tip, ImVec2 d, ImU32 colour, float size) {
@@ -178,6 +237,9 @@ std::vector<CanvasText> drawSceneDecorations(const FramePlan& plan, const Viewer
   const std::string note = viewNote(state.view);
   if (!note.empty())
     put(ImVec2(middle - ImGui::CalcTextSize(note.c_str()).x / 2, float(areaBottom) - line), note);
+  // Under the scene area, in the band the loop keeps for it (stepCaptionHeight).
+  if (state.presenting() && state.step() >= 0)
+    stepCaption(draw, state, float(areaLeft), float(areaRight), float(windowHeight) - pad, pad, shown);
   if (plan.layout == Layout::Wipe) {
     const float x = static_cast<float>(state.dividerX());
     draw->AddLine(ImVec2(x, 0), ImVec2(x, float(windowHeight)), IM_COL32(230, 230, 230, 200), 2.0f * uiScale);

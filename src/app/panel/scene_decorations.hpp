@@ -24,6 +24,11 @@ std::vector<CanvasText> drawSceneDecorations(const FramePlan& plan, const Viewer
                                              double windowWidth, double windowHeight, float uiScale,
                                              const std::optional<DifferenceStats>& difference);
 
+// The height (screen points) of presentation mode's caption under the scene area, for a scene
+// area `width` points wide: the loop keeps that band free of the egg; 0 when there is none (not
+// presenting, or not in a lesson). Within a frame (it measures with the panel's font).
+float stepCaptionHeight(const ViewerState& state, double width, float uiScale);
+
 // The intensity slice's line (app/state/slice_display.hpp) over every egg, in the background
 // draw list as the labels are: framebuffer pixels to window points at the two sizes' ratio.
 void drawSliceLine(const SliceDisplay& slice, double windowWidth, double windowHeight, int framebufferWidth,

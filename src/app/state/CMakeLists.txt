@@ -11,11 +11,13 @@ add_library(eggshade_app_state STATIC
   file_actions.cpp
   file_browser.cpp
   layout_log.cpp
+  lesson_steps.cpp
   lessons.cpp
   light_rigs.cpp
   messages.cpp
   messages_pl.cpp
   messages_pl_controls.cpp
+  presentation.cpp
   recent_files.cpp
   shader_watcher.cpp
   slice_anchor.cpp

@@ -42,10 +42,10 @@ bool pressed(const KeyChord& chord, const KeyEvent& e) {
   return chord.character == e.character;
 }
 
-std::optional<KeyAction> actionForKey(const KeyEvent& e) {
+std::optional<KeyAction> actionForKey(const KeyEvent& e, bool presenting) {
   for (const Control& c : kControls)
     for (const KeyChord& chord : c.keys)
-      if (pressed(chord, e)) {
+      if (pressed(chord, e) && (presenting || !chord.presenting)) {
         if (e.repeat && !c.repeats) return std::nullopt;  // holding a toggle key must not make it flicker
         return KeyAction{c.command, chord.digits ? e.character - '1' : -1};
       }
@@ -61,8 +61,19 @@ const Control& controlOf(Action action) {
 
 std::string keyText(const KeyChord& chord, int digit) {
   std::string text = std::string(chord.ctrl ? "Ctrl+" : "") + (chord.shift ? "Shift+" : "");
-  if (chord.key == Key::F12) return text + "F12";
-  if (chord.key == Key::Escape) return text + "Esc";
+  switch (chord.key) {
+    case Key::F12: return text + "F12";
+    case Key::F11: return text + "F11";
+    case Key::Escape: return text + "Esc";
+    case Key::PageDown: return text + "PgDn";
+    case Key::PageUp: return text + "PgUp";
+    case Key::Home: return text + "Home";
+    case Key::End: return text + "End";
+    case Key::Space: return text + "Space";
+    case Key::Backspace: return text + "Backspace";
+    case Key::Character:
+    case Key::Other: break;
+  }
   if (chord.digits) return text + (digit > 0 ? std::to_string(digit) : "1-" + std::to_string(kMaxLights));
   const char c = chord.character;
   return text + (c >= 'a' && c <= 'z' ? char(c - 'a' + 'A') : c);

@@ -48,6 +48,11 @@ enum class Action {
   NormalSize,
   ExpandAll,
   CollapseAll,
+  Presentation,  // F11: presentation mode (docs/viewer.md "Presentation mode")
+  NextStep,      // the lessons' steps, all lessons one after the other
+  PreviousStep,
+  FirstStep,
+  LastStep,
 };
 
 enum class Menu { None, File, Edit, View };
@@ -55,13 +60,22 @@ enum class Menu { None, File, Edit, View };
 // A key that runs a command: a character (the layout's, lower case) or a named key, with the
 // modifiers it needs; Shift must match (R and Shift+R differ). '1' with `digits`: 1 to kMaxLights.
 // `alias`: a second key for the same command that is not shown (Ctrl++ beside Ctrl+=).
+// `presenting`: the key works in presentation mode only (Space, Backspace: elsewhere they are too
+// easily pressed by accident, and Backspace is the file browser's "up").
 struct KeyChord {
   Key key = Key::Other;
   char character = 0;
   bool ctrl = false, shift = false;
   bool digits = false;
   bool alias = false;
+  bool presenting = false;
 };
+// A key of presentation mode only.
+constexpr KeyChord whilePresenting(Key key) {
+  KeyChord chord{key};
+  chord.presenting = true;
+  return chord;
+}
 static_assert(kMaxLights <= 9, "a light is selected by one digit key");
 
 struct Control {
@@ -213,6 +227,31 @@ inline constexpr Control kControls[] = {
     {nullptr, "UI scale 100 %", Action::NormalSize, Menu::View, "Normal size", {{Key::Character, '0', true}}},
     {nullptr, "open every section of the panel", Action::ExpandAll, Menu::View, "Expand all sections"},
     {nullptr, "close every section of the panel", Action::CollapseAll, Menu::View, "Collapse all sections"},
+    {nullptr,
+     "presentation mode: full screen, large type, the lesson step's caption (again: back)",
+     Action::Presentation,
+     Menu::View,
+     "Presentation",
+     {{Key::F11}}},
+    {nullptr,
+     "the next step of the lessons (Space: presenting only)",
+     Action::NextStep,
+     Menu::View,
+     "Next step",
+     {{Key::PageDown}, whilePresenting(Key::Space)}},
+    {nullptr,
+     "the previous step (Backspace: presenting only)",
+     Action::PreviousStep,
+     Menu::View,
+     "Previous step",
+     {{Key::PageUp}, whilePresenting(Key::Backspace)}},
+    {nullptr,
+     "the first step of the first lesson",
+     Action::FirstStep,
+     Menu::View,
+     "First step",
+     {{Key::Home}}},
+    {nullptr, "the last step of the last lesson", Action::LastStep, Menu::View, "Last step", {{Key::End}}},
 };
 
 // The command a key press runs, and for SelectLight / SoloLight the light (0-7); nullopt for none.
@@ -220,7 +259,8 @@ struct KeyAction {
   Action command;
   int light = -1;
 };
-std::optional<KeyAction> actionForKey(const KeyEvent& e);
+// `presenting`: in presentation mode, where the keys marked `presenting` work too.
+std::optional<KeyAction> actionForKey(const KeyEvent& e, bool presenting = false);
 // The row of `action` (every action has one).
 const Control& controlOf(Action action);
 // A chord as the menus show it: "Ctrl+Shift+Z", "F12", "W"; for a digits chord "1-8", or with

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "app/state/messages.hpp"
 #include "core/scene.hpp"
@@ -18,6 +19,19 @@ struct LessonText {
   const char* in(Language language) const { return language == Language::Polish ? pl : en; }
 };
 
+// One step of a lesson (docs/viewer.md "Presentation mode"): a title and one line of text, the
+// caption presentation mode writes on the canvas, and what the step changes of the lesson's scene
+// and view (the camera, the layout, the terms, an animation). Each step starts from the lesson's
+// own set-up, so that PgUp shows the step before exactly as it was.
+struct LessonStep {
+  LessonText title, text;
+  void (*setUp)(Scene& scene, ViewOptions& view) = nullptr;  // nullptr: the lesson as it is
+  // N grows from this to the step's subdivisions over `growSeconds` (a view: the scene keeps its
+  // N); 0: no growth.
+  int growFrom = 0;
+  double growSeconds = 0;
+};
+
 struct Lesson {
   LessonText title, body, tryThis;
   // Sets up the lesson from its starting scene (the caller keeps what it wants of the view).
@@ -30,5 +44,7 @@ struct Lesson {
 int lessonCount();
 // Lesson `index`, 0-based (the command line and the panel count from 1).
 const Lesson& lesson(int index);
+// The steps of lesson `index` (2 to 4 each, app/state/lesson_steps.cpp).
+const std::vector<LessonStep>& lessonSteps(int index);
 
 }  // namespace eggshade

@@ -135,6 +135,11 @@ void ViewerState::run(Action action, int light) {
     case Action::Bigger: requestUiScale(+1); break;
     case Action::Smaller: requestUiScale(-1); break;
     case Action::NormalSize: requestUiScale(0); break;
+    case Action::Presentation: setPresenting(!presenting_); break;
+    case Action::NextStep: nextStep(); break;
+    case Action::PreviousStep: previousStep(); break;
+    case Action::FirstStep: firstStep(); break;
+    case Action::LastStep: lastStep(); break;
   }
 }
 
@@ -152,6 +157,7 @@ std::optional<bool> ViewerState::isOn(Action action) const {
     case Action::LightMarkers: return view.lightMarkers;
     case Action::NormalsView: return view.normalsView;
     case Action::AnimateLights: return view.animateLights;
+    case Action::Presentation: return presenting_;
     default: return std::nullopt;
   }
 }
@@ -248,6 +254,8 @@ void ViewerState::startLesson(int index) {
     historyBeforeLesson_ = history_;
   }
   lesson_ = index;
+  step_ = 0;
+  growth_.reset();
   Scene s = lessonStartingScene(eggshade::lesson(index));
   ViewOptions v;
   v.panelVisible = view.panelVisible;  // the student's own choices stay
@@ -272,6 +280,7 @@ void ViewerState::leaveLesson() {
   view.panelVisible = panel;
   view.language = language;
   lesson_ = -1;
+  growth_.reset();
   if (historyBeforeLesson_) history_ = *std::exchange(historyBeforeLesson_, std::nullopt);
   changeName_.clear();
   scrolled_ = false;
@@ -291,6 +300,7 @@ Scene ViewerState::drawnScene() const {
   Scene drawn = scene;
   if (view.animateLights)
     for (Light& l : drawn.lights) l.azimuth = wrapDegrees(l.azimuth + lightOrbit_);
+  if (growth_ && scene.subdivisions == growth_->to) drawn.subdivisions = grownSubdivisions();
   return drawn;
 }
 

@@ -121,37 +121,47 @@ std::vector<std::string> ViewerConfig::rememberRecentFile(const std::string& new
   return rememberRecentFileAt(recentPath_, newest, current, ViewerState::kMaxRecent);
 }
 
-float ViewerConfig::readUiScale() const {
-  if (settingsPath_.empty()) return 1.0f;
+std::optional<float> ViewerConfig::readScale(const std::string& key) const {
+  if (settingsPath_.empty()) return std::nullopt;
   // Through the bounded reader, as the recent files (app/state/recent_files.cpp): a FIFO or a huge file there
   // is ignored.
   std::string text;
   try {
     text = readRegularFile(settingsPath_, kMaxSettingsFileBytes, "is larger than 4 KiB");
   } catch (const FileInputError&) {
-    return 1.0f;
+    return std::nullopt;
   }
   std::istringstream in(text);
   for (std::string line; std::getline(in, line);) {
-    const std::string key = "ui-scale=";
-    if (line.compare(0, key.size(), key) != 0) continue;
+    if (line.compare(0, key.size() + 1, key + "=") != 0) continue;
     try {
-      const float scale = std::stof(line.substr(key.size()));
+      const float scale = std::stof(line.substr(key.size() + 1));
       for (float allowed : kUiScales)
-        if (scale == allowed) return scale;  // a hand-edited odd value falls back to 100 %
+        if (scale == allowed) return scale;  // a hand-edited odd value is not used
     } catch (const std::exception&) {
     }
   }
-  return 1.0f;
+  return std::nullopt;
 }
 
-void ViewerConfig::writeUiScale(float scale) const {
+void ViewerConfig::writeScale(const std::string& key, float scale) const {
   if (settingsPath_.empty()) return;
+  // The other setting is kept as it is.
+  std::string text = key + "=" + std::to_string(scale) + "\n";
+  for (const char* other : {"ui-scale", "presentation-scale"})
+    if (key != other)
+      if (const std::optional<float> kept = readScale(other))
+        text += std::string(other) + "=" + std::to_string(*kept) + "\n";
   try {
-    if (makeDirectory()) writeFileAtomically(settingsPath_, "ui-scale=" + std::to_string(scale) + "\n");
+    if (makeDirectory()) writeFileAtomically(settingsPath_, text);
   } catch (const std::exception&) {
     // As the recent files: a convenience that a read-only directory must not turn into a failure.
   }
 }
+
+float ViewerConfig::readUiScale() const { return readScale("ui-scale").value_or(1.0f); }
+void ViewerConfig::writeUiScale(float scale) const { writeScale("ui-scale", scale); }
+std::optional<float> ViewerConfig::readPresentationScale() const { return readScale("presentation-scale"); }
+void ViewerConfig::writePresentationScale(float scale) const { writeScale("presentation-scale", scale); }
 
 }  // namespace eggshade

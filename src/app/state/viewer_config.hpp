@@ -3,6 +3,7 @@
 // is known.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -38,10 +39,18 @@ class ViewerConfig {
   // The UI scale setting (settings.txt, "ui-scale=1.5"); 1 when none is kept.
   float readUiScale() const;
   void writeUiScale(float scale) const;
+  // Presentation mode's UI scale as the user last set it there (Ctrl+= / Ctrl+-,
+  // "presentation-scale=2"); nullopt when none is kept (the monitor's size decides).
+  std::optional<float> readPresentationScale() const;
+  void writePresentationScale(float scale) const;
 
  private:
   // Makes the configuration home and eggshade's directory in it, never what holds them.
   bool makeDirectory() const;
+  // A setting of settings.txt that is one of kUiScales ("KEY=VALUE"), and writing one while
+  // keeping the others.
+  std::optional<float> readScale(const std::string& key) const;
+  void writeScale(const std::string& key, float scale) const;
 
   std::string configHome_, directory_, iniPath_, recentPath_, settingsPath_;
   std::string lastIni_;  // imgui.ini as last read or written: an unchanged layout is not written

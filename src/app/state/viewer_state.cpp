@@ -70,7 +70,8 @@ ViewerState::PanelMode ViewerState::panelMode() const {
   if (!view.panelVisible) return PanelMode::Hidden;
   const bool small =
       windowWidth_ < controls::kPanelMinWindowWidth || windowHeight_ < controls::kPanelMinWindowHeight;
-  return small && !panelExpanded_ ? PanelMode::Bar : PanelMode::Whole;
+  // Presenting, the panel is its bar until opened (a click on it, or H).
+  return (small || presenting_) && !panelExpanded_ ? PanelMode::Bar : PanelMode::Whole;
 }
 
 void ViewerState::setSceneArea(double x, double y, double width, double height) {
@@ -257,11 +258,11 @@ void ViewerState::onKey(const KeyEvent& e, bool captured) {
     // The loop has already given Esc to an open popup, menu or text edit (the innermost first).
     // What is left open are the toasts: Esc dismisses them. It never quits (docs/viewer.md
     // "Esc and quitting"): a student pressing it to get rid of a message must not lose the session.
-    if (!e.repeat) toasts.dismissAll();
+    if (!e.repeat) escapeOutermost();
     return;
   }
   // Every other key is the controls table's (app/state/controls.hpp).
-  if (const std::optional<KeyAction> k = actionForKey(e)) run(k->command, k->light);
+  if (const std::optional<KeyAction> k = actionForKey(e, presenting_)) run(k->command, k->light);
 }
 
 void ViewerState::selectLight(int index) {
@@ -321,7 +322,9 @@ ViewerState::Snapshot ViewerState::snapshot() const {
           history_.undoCount(),
           history_.redoCount(),
           toasts,
-          view.animateLights ? lightOrbit_ : 0.0};
+          view.animateLights ? lightOrbit_ : 0.0,
+          presenting_,
+          step()};
 }
 
 void ViewerState::removeLight(int index) {
@@ -338,6 +341,7 @@ void ViewerState::removeLight(int index) {
 }
 
 void ViewerState::animate(double seconds) {
+  advanceGrowth(seconds);
   if (!view.animateLights) lightOrbit_ = 0;  // stopped: the lights are back where they were
   if (!view.animateLights || seconds <= 0) return;
   lightOrbit_ = wrapDegrees(lightOrbit_ + controls::kAnimationDegreesPerSecond * seconds);

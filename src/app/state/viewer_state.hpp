@@ -175,6 +175,28 @@ class ViewerState {
   void leaveLesson();
   int lesson() const { return lesson_; }  // −1: none
 
+  // --- presentation mode and the lessons' steps (docs/viewer.md "Presentation mode") ----------
+  // F11: the loop makes the window fullscreen and the type large; the panel folds to its bar (a
+  // click on it or H opens it) and the canvas shows the lesson step's caption.
+  bool presenting() const { return presenting_; }
+  void setPresenting(bool on);
+  int step() const { return lesson_ >= 0 ? step_ : -1; }  // the lesson's step, 0-based; −1: none
+  // Lesson `lessonIndex` at step `stepIndex`: the lesson's scene and view with the step's changes
+  // (its own undo history, as startLesson).
+  void goToStep(int lessonIndex, int stepIndex);
+  // PgDn (Space), PgUp (Backspace), Home, End: the steps of all the lessons as one sequence, from
+  // lesson 1's first to the last lesson's last; outside a lesson PgDn starts lesson 1 and PgUp
+  // does nothing. At either end they stay (a toast says so).
+  void nextStep();
+  void previousStep();
+  void firstStep();
+  void lastStep();
+  // Esc with nothing else open (no popup, menu, edit or dialog): the toasts go, or with none
+  // shown presentation mode ends (docs/viewer.md "Esc and quitting"). Never quits.
+  void escapeOutermost();
+  // The lights orbit, or the step's N grows: the loop draws on without input.
+  bool animating() const { return view.animateLights || growth_.has_value(); }
+
   // Advances the light orbit by `seconds` when view.animateLights is on. The orbit is a view
   // state: the scene's lights stay where they are (nothing unsaved) and come back when it stops.
   void animate(double seconds);
@@ -273,6 +295,8 @@ class ViewerState {
     std::size_t undoSteps = 0, redoSteps = 0;
     Toasts toasts;
     double lightOrbit = 0;
+    bool presenting = false;
+    int step = -1;
     bool operator==(const Snapshot&) const = default;
   };
   Snapshot snapshot() const;
@@ -318,6 +342,8 @@ class ViewerState {
   void onDialogKey(const KeyEvent& e);  // while the unsaved-changes dialog is open
   void perform(const PendingAction& action);
   void afterHistoryJump(const Scene& scene);
+  void advanceGrowth(double seconds);  // the step's N growing (app/state/presentation.cpp)
+  int grownSubdivisions() const;       // the N it has reached: an even number
   Drag drag_ = Drag::None;
   // A drag's angles before rounding: the scene gets them rounded to what the sliders show
   // (controls::kAngleDecimals), and the rounding never accumulates.
@@ -354,6 +380,14 @@ class ViewerState {
   std::optional<FileRequest> fileRequest_;
   std::optional<UiScaleRequest> uiScaleRequest_;
   double lightOrbit_ = 0;  // degrees the animation has turned the lights (a view state)
+  bool presenting_ = false;
+  int step_ = 0;  // in a lesson
+  // A step's N growing from `from` to the scene's subdivisions (a view: the drawn scene's N).
+  struct Growth {
+    int from = 4, to = 64;
+    double seconds = 1, elapsed = 0;
+  };
+  std::optional<Growth> growth_;
 };
 
 // Wraps an angle into [−180, 180): azimuths are any angle, this keeps the sliders readable.
@@ -362,6 +396,13 @@ double wrapDegrees(double degrees);
 inline constexpr float kUiScales[] = {0.75f, 0.875f, 1.0f, 1.25f, 1.5f, 1.75f, 2.0f, 2.5f, 3.0f};
 // The setting `step` steps from `current` (+1 bigger, −1 smaller, 0: back to 1), kept in range.
 float steppedUiScale(float current, int step);
+// The UI scale setting presentation mode starts at on a monitor `heightPixels` high (its video
+// mode) and `heightMm` tall (0: unknown, as under Xvfb), for text `textPixels` high at scale 1 and
+// content scale `contentScale` (docs/viewer.md "Presentation mode"): text about 1/60 of the
+// screen's height (18 pixels at 1080 lines: the rule where the size is unknown), at least 4.5 mm
+// where the size is known (a small screen is looked at from as far), at most 1/30 of the height;
+// the nearest of kUiScales, at least 100 %.
+float presentationUiScale(int heightPixels, int heightMm, float contentScale, float textPixels);
 
 // `value` rounded to `decimals` places, as the nearest double to that decimal (so a scene file
 // says 12.3, not 12.300000000000011), never −0.

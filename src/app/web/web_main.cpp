@@ -31,6 +31,7 @@
 #include "gl/program.hpp"
 #include "gl/renderer.hpp"
 #include "gl/shader_library.hpp"
+#include "platform/browser_fullscreen.hpp"
 #include "platform/browser_page.hpp"
 #include "platform/imgui_items.hpp"
 
@@ -58,6 +59,7 @@ class WebPage {
     session_.state().view.panelVisible = options_.panel;
     collectImGuiItems();  // for eggshade_panel_items()
     browser::acceptUserFiles();
+    browser::guardPresentationKeys();  // F11 is presentation mode's, not the browser's own
     browser::onWindowResize([this] { refit(); });
   }
 
@@ -127,6 +129,9 @@ class WebPage {
     out["shading"] = toString(state.scene.shading);
     out["layout"] = toString(state.view.comparison.layout);
     out["panel"] = state.view.panelVisible;
+    out["presenting"] = state.presenting();  // presentation mode, its lesson and step (0-based; -1: none)
+    out["lesson"] = state.lesson();
+    out["step"] = state.step();
     out["triangles"] = eggTriangleCount(state.scene.subdivisions);
     out["ms_median"] = quantile(0.5);
     out["ms_p95"] = quantile(0.95);
