@@ -224,7 +224,7 @@ CLAIMS = [
 ]
 if EGGSHADE:
     CLAIMS += [("the lessons", r"--lesson K \(1-(\d+)\)", [lessons]),
-               ("the lessons", r"has (\w+) short steps", [lessons])]
+               ("the lessons", r"has (\w+) short lessons", [lessons])]
 # The manual page states the same counts; its groff escapes read as the characters they print.
 MAN = "docs/eggshade.1.in"
 COUNTED = dict(TEXTS)

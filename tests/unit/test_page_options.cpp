@@ -123,8 +123,9 @@ TEST(PageOptions, TheParametersAreTheOptionsOfViewThePageCanUse) {
     options.push_back(line.substr(dashes + 2, line.find_first_of(" =", dashes) - dashes - 2));
   }
   ASSERT_GT(options.size(), 10u) << lines.str();
-  const std::vector<std::string> notOnThePage = {"help",   "scene",   "shaders",
-                                                 "frames", "timings", "screenshot"};
+  // --present neither: a browser grants fullscreen only on a key press or a click (F11 in the page).
+  const std::vector<std::string> notOnThePage = {"help",    "scene",      "shaders", "frames",
+                                                 "timings", "screenshot", "present"};
   for (const std::string& option : options) {
     bool parameter = false;
     for (const PageParameter& p : kPageParameters)
