@@ -2,6 +2,7 @@
 # screen's size (run_window_test.sh's Xvfb screen, 1920x1080) with large type and the panel folded
 # to its bar, F11 again gives the old size back, View > Presentation and Esc do the same; --present
 # starts fullscreen and PgDn goes through every step of every lesson with its caption on the canvas.
+# (wait_canvas_text is first_sight.sh's.)
 
 SCREEN_W=1920 SCREEN_H=1080
 
@@ -14,34 +15,48 @@ wait_window_size() {
   done
 }
 
-# Waits until the canvas shows TEXT (the layout log's canvas texts).
-wait_caption() {
-  local deadline=$((SECONDS + TIMEOUT))
-  until where "text:$1" >/dev/null; do
-    [ $SECONDS -gt $deadline ] && fail "no caption '$1' on the canvas (it says: $("$CHECK" json "$LAYOUT" /canvas_texts | tr '\n' ' '))"
-    sleep 0.2
-  done
-}
-
 # The UI scale the layout log reports is above 100 % (presenting) or exactly 1 (not).
 ui_scale_is() {
   awk -v s="$("$CHECK" json "$LAYOUT" /ui_scale)" -v want="$1" \
     'BEGIN { exit !(want == "large" ? s > 1.01 : (s > 0.99 && s < 1.01)) }'
 }
 
-# F11 and back, then the View menu's item and Esc.
+# The window's position on the screen, "X Y".
+window_position() { xdotool getwindowgeometry --shell "$WID" | awk -F= '/^X=/ { x = $2 } /^Y=/ { y = $2 } END { print x, y }'; }
+
+# F11 and back (the old size and place), Ctrl+= while presenting kept for the next presentation,
+# then the View menu's item and Esc.
 case_presentation_fullscreen() {
   WIDTH=1000 HEIGHT=700
   start_viewer
   wait_window_size $WIDTH $HEIGHT
+  xdotool windowmove --sync "$WID" 130 90
+  local before presented
+  before=$(window_position)
   key F11
   wait_window_size $SCREEN_W $SCREEN_H
+  [ "$(window_position)" = "0 0" ] || fail "fullscreen, the window is at $(window_position), not 0 0"
   wait_widget panel.bar >/dev/null
   ui_scale_is large || fail "presenting, the UI scale is $("$CHECK" json "$LAYOUT" /ui_scale), not larger"
+  presented=$("$CHECK" json "$LAYOUT" /ui_scale)
+  key ctrl+equal
+  local deadline=$((SECONDS + TIMEOUT))
+  while [ "$("$CHECK" json "$LAYOUT" /ui_scale)" = "$presented" ]; do
+    [ $SECONDS -gt $deadline ] && fail "Ctrl+= did not change presentation mode's UI scale ($presented)"
+    sleep 0.2
+  done
+  presented=$("$CHECK" json "$LAYOUT" /ui_scale)
   key F11
   wait_window_size $WIDTH $HEIGHT
   wait_widget_gone panel.bar
   ui_scale_is normal || fail "back from presenting, the UI scale is $("$CHECK" json "$LAYOUT" /ui_scale)"
+  [ "$(window_position)" = "$before" ] || fail "back from presenting, the window is at $(window_position), not $before"
+  key F11
+  wait_window_size $SCREEN_W $SCREEN_H
+  [ "$("$CHECK" json "$LAYOUT" /ui_scale)" = "$presented" ] ||
+    fail "the next presentation's UI scale is $("$CHECK" json "$LAYOUT" /ui_scale), not the $presented chosen"
+  key F11
+  wait_window_size $WIDTH $HEIGHT
   # The menu item does the same; Esc (with nothing else open) ends presentation mode, never quits.
   point_widget menu.view click
   point_widget menu.presentation click
@@ -69,7 +84,7 @@ case_presentation_steps() {
     "Blinn beside Phong" "Shininess 100" "The light moves"
     "Analytic beside the reference" "Phong beside the reference" "What is left"
   )
-  wait_caption "${titles[0]}"
+  wait_canvas_text "${titles[0]}"
   local shot box bright k
   shot=$(capture first-step) || fail "no capture"
   box=$(where "text:${titles[0]}")
@@ -77,16 +92,16 @@ case_presentation_steps() {
   [ "$bright" -gt 40 ] || fail "the caption '${titles[0]}' at $box shows no letters ($bright light pixels)"
   for ((k = 1; k < ${#titles[@]}; ++k)); do
     key Next  # PgDn
-    wait_caption "${titles[k]}"
+    wait_canvas_text "${titles[k]}"
   done
   key Next  # at the end it stays
   wait_toast "the last step of the last lesson"
   where "text:${titles[${#titles[@]} - 1]}" >/dev/null || fail "PgDn at the end left the last step"
   key Home
-  wait_caption "${titles[0]}"
+  wait_canvas_text "${titles[0]}"
   key End
-  wait_caption "${titles[${#titles[@]} - 1]}"
+  wait_canvas_text "${titles[${#titles[@]} - 1]}"
   key Prior  # PgUp
-  wait_caption "${titles[${#titles[@]} - 2]}"
+  wait_canvas_text "${titles[${#titles[@]} - 2]}"
   quit_viewer
 }
