@@ -53,6 +53,19 @@ TEST(LessonSteps, EachLessonHasTwoToFourStepsWithBothLanguages) {
   }
 }
 
+TEST(PresentationKeys, TheTableShowsThemAndSpaceWorksOnlyWhilePresenting) {
+  EXPECT_EQ(keysOf(Action::Presentation), "F11");
+  EXPECT_EQ(keysOf(Action::NextStep), "PgDn, Space");
+  EXPECT_EQ(keysOf(Action::PreviousStep), "PgUp, Backspace");
+  EXPECT_EQ(keysOf(Action::FirstStep), "Home");
+  EXPECT_EQ(keysOf(Action::LastStep), "End");
+  EXPECT_FALSE(actionForKey(named(Key::Space)));
+  EXPECT_FALSE(actionForKey(named(Key::Backspace)));
+  EXPECT_EQ(actionForKey(named(Key::Space), true)->command, Action::NextStep);
+  EXPECT_EQ(actionForKey(named(Key::PageDown))->command, Action::NextStep);
+  EXPECT_EQ(actionForKey(named(Key::F11))->command, Action::Presentation);
+}
+
 TEST_F(PresentationTest, PageDownGoesThroughEveryStepInOrderAndStaysAtTheEnd) {
   for (const auto& expected : everyStep()) {
     press(Key::PageDown);

@@ -35,9 +35,9 @@ const std::vector<LessonStep> kSteps[] = {
       {"Two lights, red and blue, and the camera in front of the egg.",
        "Dwa światła, czerwone i niebieskie, i kamera przed jajkiem."}},
      {{"The observer moves", "Obserwator się przesuwa"},
-      {"The camera has moved: the diffuse shading stays, the highlights slide.",
-       "Kamera się przesunęła: cieniowanie rozproszone zostaje, odblaski się przesuwają."},
-      [](Scene& s, ViewOptions&) { s.camera.azimuth = 60; }},
+      {"The camera has moved up: the diffuse shading stays, the highlights slide.",
+       "Kamera przesunęła się w górę: cieniowanie rozproszone zostaje, odblaski się przesuwają."},
+      [](Scene& s, ViewOptions&) { s.camera.elevation = 50; }},
      {{"The lights move", "Światła się przesuwają"},
       {"The lights orbit the egg: the diffuse and the specular terms both follow them.",
        "Światła krążą wokół jajka: za nimi idą obie składowe, rozproszona i zwierciadlana."},
@@ -51,9 +51,12 @@ const std::vector<LessonStep> kSteps[] = {
        "Z dwa razy większej odległości światło jest dużo słabsze i bardziej równe na całym jajku."},
       [](Scene& s, ViewOptions&) { s.lights[0].distance = 18; }},
      {{"Without the quadratic term", "Bez składnika kwadratowego"},
-      {"With the linear term alone the light fades more slowly with distance.",
-       "Z samym składnikiem liniowym światło słabnie wolniej z odległością."},
-      [](Scene& s, ViewOptions&) { s.lights[0].attenuation.quadratic = 0; }}},
+      {"As far, with the linear term alone: the light fades much less with distance.",
+       "Tak samo daleko, z samym składnikiem liniowym: światło słabnie dużo mniej z odległością."},
+      [](Scene& s, ViewOptions&) {
+        s.lights[0].distance = 18;
+        s.lights[0].attenuation.quadratic = 0;
+      }}},
     // 4 Gouraud's lost highlight.
     {{{"N = 8: the highlight is lost", "N = 8: odblask znika"},
       {"On a coarse mesh the Gouraud egg misses the highlights that Phong shows.",
