@@ -27,7 +27,7 @@ namespace eggshade {
 namespace {
 
 // Sizes in layout pixels at scale 1 (the text's: ImGuiPlatform::kTextPixels).
-constexpr float kTextPixels = ImGuiPlatform::kTextPixels, kMonospacePixels = 14.0f, kBuiltInPixels = 13.0f;
+constexpr float kMonospacePixels = 14.0f, kBuiltInPixels = 13.0f;
 
 // Latin-1 and Latin Extended-A (Polish: ą ć ę ł ń ó ś ź ż), Greek, and the punctuation, arrows
 // and maths signs the panel writes (– — ‘ ’ “ ” • … ← → ↑ ↓ − ≤ ≥).
