@@ -455,7 +455,12 @@ def case_presentation(s):
                   % (what, s.browser.stats(), s.browser.evaluate('String(document.fullscreenElement)')))
             time.sleep(0.05)
 
+    # The page keeps the browser's own F11 from toggling its fullscreen too: a listener added after
+    # the page's sees the keydown's default prevented.
+    s.browser.evaluate("window.addEventListener('keydown', e => { if (e.key == 'F11')"
+                       " window.f11Prevented = e.defaultPrevented; })")
     press_named(s.browser, 'F11', 122)
+    wait_for('prevented the browser\'s F11', lambda: s.browser.evaluate('window.f11Prevented === true'))
     wait_for('went fullscreen', lambda: s.browser.evaluate('document.fullscreenElement === document.documentElement'))
     wait_for('started presenting', lambda: s.browser.stats()['presenting'])
     press_named(s.browser, 'PageDown', 34)  # outside a lesson: lesson 1, its first step

@@ -69,7 +69,7 @@ case_presentation_fullscreen() {
 }
 
 # --present, then PgDn from lesson 1 through every step of every lesson, each step's title on the
-# canvas; End and Home go to the last and the first step.
+# canvas; Home and End go to the first and the last step, Space and Backspace step as well.
 case_presentation_steps() {
   WIDTH=1000 HEIGHT=700
   start_viewer --present --lesson 1
@@ -98,6 +98,10 @@ case_presentation_steps() {
   wait_toast "the last step of the last lesson"
   where "text:${titles[${#titles[@]} - 1]}" >/dev/null || fail "PgDn at the end left the last step"
   key Home
+  wait_canvas_text "${titles[0]}"
+  key space  # presenting, Space and Backspace step too
+  wait_canvas_text "${titles[1]}"
+  key BackSpace
   wait_canvas_text "${titles[0]}"
   key End
   wait_canvas_text "${titles[${#titles[@]} - 1]}"
