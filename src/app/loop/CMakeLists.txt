@@ -7,6 +7,7 @@ add_library(eggshade_app_loop STATIC
   viewer.cpp
   viewer_frame.cpp
   viewer_outputs.cpp
+  viewer_presentation.cpp
   viewer_progressive.cpp
 )
 eggshade_publish_headers(eggshade_app_loop app/loop)

@@ -17,7 +17,7 @@ FrameInput Viewer::frameInput(bool sceneChanged, const std::vector<InputEvent>* 
   input.now = now();
   input.sceneChanged = sceneChanged;
   input.dragging = state_.dragging() || bench_ == ViewerSession::BenchFrames::Orbit;
-  input.animating = state_.view.animateLights;
+  input.animating = state_.animating();
   input.itemActive = ImGui::GetCurrentContext() && ImGui::IsAnyItemActive();
   if (events)
     input.scrolled = std::any_of(events->begin(), events->end(),
