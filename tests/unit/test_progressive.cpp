@@ -81,7 +81,7 @@ TEST(Progressive, CheapOneSampleFramesStayUntilAFullFrameFitsAgain) {
   q.measured(FrameQuality{}, 300.0);  // a full frame at N = 1024
   ASSERT_EQ(q.level(), 1);
   for (int k = 0; k < 100; ++k) q.measured(q.interactive(), 5.0);  // one sample, N = 128: cheap
-  EXPECT_EQ(q.level(), 1);  // never a 300 ms frame in the middle of a drag
+  EXPECT_EQ(q.level(), 1);           // never a 300 ms frame in the middle of a drag
   q.measured(FrameQuality{}, 10.0);  // the refine after it, of a cheaper scene
   EXPECT_EQ(q.level(), 0);
 }
@@ -92,7 +92,7 @@ TEST(Progressive, ReducedFramesThatCostAsMuchAsFullOnesGiveWayToThemForAWhile) {
   ASSERT_EQ(q.level(), 1);
   q.measured(q.interactive(), 41.0);  // no cheaper: the full frame is as good a deal...
   q.measured(q.interactive(), 41.0);
-  EXPECT_GT(q.level(), 1);  // too slow: down the ladder (one measure, or two, can be off)
+  EXPECT_GT(q.level(), 1);            // too slow: down the ladder (one measure, or two, can be off)
   q.measured(q.interactive(), 41.0);  // ...three frames in a row
   EXPECT_EQ(q.level(), 0);
   int frames = 0;
