@@ -209,21 +209,28 @@ void OffscreenTarget::blitResolvedTo(unsigned framebuffer, const PixelRect& rect
   blitRect(resolveFramebuffer_.get(), framebuffer, rect, height_);
 }
 
-void OffscreenTarget::blitScaledInto(OffscreenTarget& into, const std::vector<PixelRect>& rects) {
+void OffscreenTarget::blitScaledTo(unsigned framebuffer, int width, int height,
+                                   const std::vector<PixelRect>* rects) {
   resolve();
-  for (const PixelRect& r : rects) into.freshen(r);  // the rest of each rectangle stays right
   glBindFramebuffer(GL_READ_FRAMEBUFFER, resolveFramebuffer_.get());
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, into.resolveFramebuffer_.get());
-  // The whole image's blit, scissored to each rectangle (a blit honours the scissor test): the
-  // rectangles meet without seams.
-  glEnable(GL_SCISSOR_TEST);
-  for (const PixelRect& r : rects) {
-    if (r.empty()) continue;
-    glScissor(r.x, into.height_ - r.y - r.height, r.width, r.height);
-    glBlitFramebuffer(0, 0, width_, height_, 0, 0, into.width_, into.height_, GL_COLOR_BUFFER_BIT,
-                      width_ == into.width_ && height_ == into.height_ ? GL_NEAREST : GL_LINEAR);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
+  const GLenum filter = width_ == width && height_ == height ? GL_NEAREST : GL_LINEAR;
+  if (!rects) {
+    // Cleared first, as blitResolvedTo() says why (a WebGL canvas's lazy clear).
+    glClearColor(0, 0, 0, 1);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glBlitFramebuffer(0, 0, width_, height_, 0, 0, width, height, GL_COLOR_BUFFER_BIT, filter);
+  } else {
+    // The whole image's blit, scissored to each rectangle (a blit honours the scissor test).
+    glEnable(GL_SCISSOR_TEST);
+    for (const PixelRect& r : *rects) {
+      if (r.empty()) continue;
+      glScissor(r.x, height - r.y - r.height, r.width, r.height);
+      glBlitFramebuffer(0, 0, width_, height_, 0, 0, width, height, GL_COLOR_BUFFER_BIT, filter);
+    }
+    glDisable(GL_SCISSOR_TEST);
   }
-  glDisable(GL_SCISSOR_TEST);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 

@@ -43,10 +43,12 @@ class OffscreenTarget {
   void blitResolvedTo(unsigned framebuffer);
   // The same for the pixels of `rect` only (from the top-left); the rest of `framebuffer` stays.
   void blitResolvedTo(unsigned framebuffer, const PixelRect& rect);
-  // This image resolved and scaled (bilinear) over the resolved colour of `into`, only within
-  // `rects` (pixels from the top-left; the mapping is the whole image's): a progressive frame's
-  // reduced image shown at the window's size (docs/performance.md "Progressive frames").
-  void blitScaledInto(OffscreenTarget& into, const std::vector<PixelRect>& rects);
+  // This image resolved and scaled (bilinear) over the whole of `framebuffer` (0: the default
+  // one), width×height, or only within `rects` (pixels from the top-left; the mapping is the
+  // whole image's, so the rectangles meet without seams): a progressive frame's reduced image
+  // shown at the window's size (docs/performance.md "Progressive frames").
+  void blitScaledTo(unsigned framebuffer, int width, int height,
+                    const std::vector<PixelRect>* rects = nullptr);
   // One pixel (x, y from the top-left) of the resolved colour, as 8-bit RGB.
   std::array<int, 3> resolvedPixel(int x, int y);
   int width() const { return width_; }

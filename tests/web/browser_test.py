@@ -1031,15 +1031,20 @@ def case_frame_time(s):
                                  ('width=1280&height=800', 2, 'orbit, full frames'),
                                  ('width=1280&height=800', 3, 'hover (panel-only)'),
                                  ('panel=0&layout=single&width=1280&height=800', 2, 'orbit, full frames')]:
-        s.expect_ready('?' + query)
-        s.browser.next_frames(10)
-        count = 60
-        s.browser.evaluate('Module.ccall("eggshade_time_frames", null, ["number", "number"], [%d, %d])' % (count, frames))
-        deadline = time.time() + 300
-        while s.browser.stats()['pending'] > 0:
-            check(time.time() < deadline, 'the timed frames did not end')
-            time.sleep(0.2)
-        stats = s.browser.stats()
+        def timed(phases):
+            s.expect_ready('?' + query)
+            s.browser.next_frames(10)
+            s.browser.evaluate('Module.ccall("eggshade_time_frames", null, ["number", "number", "number"], [60, %d, %d])'
+                               % (frames, phases))
+            deadline = time.time() + 300
+            while s.browser.stats()['pending'] > 0:
+                check(time.time() < deadline, 'the timed frames did not end')
+                time.sleep(0.2)
+            return s.browser.stats()
+        # The phases (a glFinish after each) in a run of their own: the frame times are without.
+        phases = timed(1).get('phases')
+        stats = timed(0)
+        stats['phases'] = phases
         row = {'query': query + ' (' + label + ')', 'frames': label, 'page': stats}
         if frames == 1:
             # The orbit has stopped (its last timed frame drawn): the refined frame follows.

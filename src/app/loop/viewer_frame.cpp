@@ -118,6 +118,7 @@ OffscreenTarget& Viewer::sceneTarget(const Size& fb) {
 
 void Viewer::drawScene(const FramePlan& plan, Damage& damage) {
   OffscreenTarget& scene = *scene_;
+  keptReduced_ = false;
   const FrameTarget target = scene.target();
   renderer_->draw(plan, meshes_, target);
   // A combination first drawn after a --shaders edit that did not compile: shown like a reload's log.
@@ -161,11 +162,24 @@ void Viewer::drawScene(const FramePlan& plan, Damage& damage) {
   timings_.lap("resolve");
 }
 
+void Viewer::showKept(unsigned framebuffer, const PixelRect* rect) {
+  if (!keptReduced_) {
+    if (rect)
+      scene_->blitResolvedTo(framebuffer, *rect);
+    else
+      scene_->blitResolvedTo(framebuffer);
+    return;
+  }
+  // A progressive frame's image, scaled straight into the window: one pass, not a copy of a copy.
+  const std::vector<PixelRect> rects{rect ? *rect : PixelRect{}};
+  reduced_->blitScaledTo(framebuffer, scene_->width(), scene_->height(), rect ? &rects : nullptr);
+}
+
 void Viewer::composite(const Damage& damage) {
   const Size fb = window_.framebufferSize();
   const FrameTarget window{0, fb.width, fb.height, 0};
   if (damage.all()) {
-    scene_->blitResolvedTo(window.framebuffer);
+    showKept(window.framebuffer, nullptr);
     timings_.lap("composite");
     imguiRenderer_->draw(window);
   } else {
@@ -175,7 +189,7 @@ void Viewer::composite(const Damage& damage) {
     for (const PixelRect& r : rects)
       if (std::none_of(resolvedIntoWindow_.begin(), resolvedIntoWindow_.end(),
                        [&](const PixelRect& in) { return intersect(in, r) == r; }))
-        scene_->blitResolvedTo(window.framebuffer, r);
+        showKept(window.framebuffer, &r);
     timings_.lap("composite");
     for (const PixelRect& r : rects)
       if (panelDamage_.touches(r)) imguiRenderer_->draw(window, &r);
@@ -191,7 +205,7 @@ void Viewer::checkDamage(const Damage& damage) {
   const Size fb = window_.framebufferSize();
   const FrameTarget window{0, fb.width, fb.height, 0};
   const Image shown = readFramebuffer(window);
-  scene_->blitResolvedTo(window.framebuffer);
+  showKept(window.framebuffer, nullptr);
   imguiRenderer_->draw(window);
   const Image whole = readFramebuffer(window);
   for (int y = 0; y < fb.height; ++y)

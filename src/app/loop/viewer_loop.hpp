@@ -174,6 +174,9 @@ class Viewer {
   void recordCost(const FrameQuality& quality, double ms);
   // The frame's kind, for --timings and lastFrame(): full, interactive, refined or panel-only.
   void tagFrame(const std::optional<FrameQuality>& quality);
+  // The kept scene image into `framebuffer` (the window), all of it or `rect`: the scene's
+  // resolved colour, or a progressive frame's reduced image scaled up.
+  void showKept(unsigned framebuffer, const PixelRect* rect);
   // The scene's kept image and the panel into the window where `damage` says.
   void composite(const Damage& damage);
   // EGGSHADE_CHECK_DAMAGE=1: the window's image against the same frame drawn whole offscreen.
@@ -223,6 +226,7 @@ class Viewer {
   FrameQuality drawnQuality_;               // and at which quality (full, or a progressive frame's)
   ProgressiveFrames progressive_;
   std::unique_ptr<OffscreenTarget> reduced_;  // a progressive frame's reduced image (one sample)
+  bool keptReduced_ = false;                  // the image shown is reduced_'s, scaled (showKept)
   ViewerSession::FrameReport lastFrame_;      // what the last frame was (tagFrame)
   int hoveredMarker_ = -1;                    // the light whose marker is highlighted
   struct SceneEdges {

@@ -49,7 +49,7 @@ void Viewer::drawReducedScene(const FrameQuality& quality, const FramePlan& full
   timings_.lap("overlays");
   // What the scaled image can change, as in a full frame: where the egg, the markers and the probe
   // are and were (everything when the background changed), grown by the bilinear filter's reach
-  // (two reduced pixels). Only there is it scaled over the scene's image and shown.
+  // (two reduced pixels). Only there is it shown (the kept image is now the reduced one: keptImage).
   const int margin = static_cast<int>(std::ceil(2.0 * width / w));
   const std::vector<PixelRect> changing = changingPixels(fullPlan, state_.probe(), markerPixels());
   Damage changed(width, height);
@@ -61,7 +61,7 @@ void Viewer::drawReducedScene(const FrameQuality& quality, const FramePlan& full
   } else {
     changed.addAll();
   }
-  reduced_->blitScaledInto(*scene_, changed.rects());
+  keptReduced_ = true;
   for (const PixelRect& r : changed.rects()) damage.add(r);
   resolvedLast_ = changing;  // where the next frame finds them (a full one resolves all: drawScene)
   timings_.lap("resolve");

@@ -106,7 +106,7 @@ class WebPage {
   // The next `count` frames are drawn whether or not anything changed, and timed; `frames` says
   // what they do (ViewerSession::BenchFrames: 0 nothing more, 1 an orbit dragged, 2 the orbit drawn
   // full, 3 a hover on the panel).
-  void timeFrames(int count, int frames) {
+  void timeFrames(int count, int frames, bool phases) {
     frameMs_.clear();
     frameKinds_.clear();
     framesToTime_ = std::max(0, count);
@@ -116,7 +116,10 @@ class WebPage {
                         : frames == 3 ? Bench::PanelOnly
                                       : Bench::None;
     session_.setBenchFrames(framesToTime_ > 0 ? bench : Bench::None);
-    session_.startPhaseTimings();  // each phase's time, the GPU's too (frameStats' "phases")
+    // Each phase's time, the GPU's too (frameStats' "phases"): a glFinish after each phase, which
+    // makes the frames slower (the frame times are measured without).
+    if (phases) session_.startPhaseTimings();
+    phases_ = phases;
   }
 
   std::string frameStats() {
@@ -161,7 +164,7 @@ class WebPage {
            ms.empty() ? 0.0 : ms[std::min(ms.size() - 1, std::size_t(0.95 * (ms.size() - 1) + 0.5))]}};
     }
     out["kinds"] = kinds;
-    if (!frameMs_.empty()) out["phases"] = nlohmann::ordered_json::parse(session_.phaseTimings());
+    if (!frameMs_.empty() && phases_) out["phases"] = nlohmann::ordered_json::parse(session_.phaseTimings());
     const ViewerSession::FrameReport last = session_.lastFrame();
     out["last_frame"] = {{"kind", last.kind},
                          {"scene_full", last.sceneFull},
@@ -223,6 +226,7 @@ class WebPage {
   int framesAfterOpen_ = 0;  // frames still drawn for a file just chosen or dropped
   std::vector<double> frameMs_;
   std::vector<std::string> frameKinds_;  // each timed frame's (ViewerSession::FrameReport::kind)
+  bool phases_ = false;                  // the timed frames' phases are timed too
 };
 
 WebPage* page = nullptr;
@@ -242,10 +246,10 @@ void fail(const std::string& text) {
 // For measuring from the browser's console or the DevTools protocol (make bench-web does): draws
 // the next `count` frames, each timed up to its completion (a pixel read back), like `eggshade
 // bench` (`frames`: what they do, 0 nothing more, 1 an orbit dragged, 2 the orbit drawn full, 3
-// a hover on the panel); eggshade_frame_stats() then returns their median and p95 as JSON, with the page's
-// state.
-extern "C" EMSCRIPTEN_KEEPALIVE void eggshade_time_frames(int count, int frames) {
-  if (eggshade::page) eggshade::page->timeFrames(count, frames);
+// a hover on the panel; `phases`: each phase timed too, GPU included); eggshade_frame_stats() then returns
+// their median and p95 as JSON, with the page's state.
+extern "C" EMSCRIPTEN_KEEPALIVE void eggshade_time_frames(int count, int frames, int phases) {
+  if (eggshade::page) eggshade::page->timeFrames(count, frames, phases != 0);
 }
 extern "C" EMSCRIPTEN_KEEPALIVE const char* eggshade_frame_stats() {
   static std::string stats;
