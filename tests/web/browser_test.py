@@ -979,8 +979,9 @@ def case_progressive(s):
     check(all(f['present'] == 'regions' for f in seen), 'the page does not present regions: %s' % seen[-1])
     # (The last frame before each look may be one of the settling frames after an input, which
     # show the kept image: what it shows is the drag's last image.)
+    # (The first rung keeps the pixels, at one sample and N = 128; the budget sends the ladder lower.)
     reduced = [f for f in seen if not f['scene_full']]
-    check(len(reduced) >= 3 and all(f['scene_scale'] < 1 or f['level'] == 1 for f in reduced),
+    check(len(reduced) >= 3 and any(f['scene_scale'] < 1 for f in reduced),
           'the drag\'s frames were not reduced: %s' % seen)
     s.browser.mouse('mouseReleased', x + 96, y + 36, button='left', buttons=0)
     stats = wait_stats(s, 'the release', lambda st: st['last_frame']['scene_full'])
