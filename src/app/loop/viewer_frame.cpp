@@ -116,6 +116,16 @@ OffscreenTarget& Viewer::sceneTarget(const Size& fb) {
   return *scene_;
 }
 
+void Viewer::drawOverlays(const FramePlan& plan, const FrameTarget& target, double markerPixels) {
+  const ViewOptions& view = state_.view;
+  if (view.wireframe) overlays_->drawWireframe(plan, target, meshes_);
+  if (view.normals) overlays_->drawNormals(plan, target, meshes_);
+  if (view.lightMarkers)
+    overlays_->drawLightMarkers(plan, target, state_.selectedLight(), hoveredMarker_, markerPixels);
+  if (probe_.display().active)
+    overlays_->drawProbe(plan, target, glm::vec3(state_.probe()->position), probe_.arrows(plan));
+}
+
 void Viewer::drawScene(const FramePlan& plan, Damage& damage) {
   OffscreenTarget& scene = *scene_;
   keptReduced_ = false;
@@ -125,13 +135,7 @@ void Viewer::drawScene(const FramePlan& plan, Damage& damage) {
   if (std::string log = renderer_->takeFallbackLog(); !log.empty()) stats_.shaderLog = std::move(log);
   probe_.update(state_, plan, meshes_, scene);
   timings_.lap("scene");
-  const ViewOptions& view = state_.view;
-  if (view.wireframe) overlays_->drawWireframe(plan, target, meshes_);
-  if (view.normals) overlays_->drawNormals(plan, target, meshes_);
-  if (view.lightMarkers)
-    overlays_->drawLightMarkers(plan, target, state_.selectedLight(), hoveredMarker_, markerPixels());
-  if (probe_.display().active)
-    overlays_->drawProbe(plan, target, glm::vec3(state_.probe()->position), probe_.arrows(plan));
+  drawOverlays(plan, target, markerPixels());
   timings_.lap("overlays");
   // Only the pixels that can have changed are resolved: on a software rasteriser a whole
   // multisampled frame's resolve costs as much as drawing the egg.

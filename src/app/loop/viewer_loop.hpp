@@ -174,6 +174,9 @@ class Viewer {
   void recordCost(const FrameQuality& quality, double ms);
   // The frame's kind, for --timings and lastFrame(): full, interactive, refined or panel-only.
   void tagFrame(const std::optional<FrameQuality>& quality);
+  // The wireframe, the normals, the light markers (`markerPixels` their radius in `plan`'s pixels)
+  // and the probe's arrows, as the view asks, over the scene drawn into `target`.
+  void drawOverlays(const FramePlan& plan, const FrameTarget& target, double markerPixels);
   // The kept scene image into `framebuffer` (the window), all of it or `rect`: the scene's
   // resolved colour, or a progressive frame's reduced image scaled up.
   void showKept(unsigned framebuffer, const PixelRect* rect);

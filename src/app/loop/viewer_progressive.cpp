@@ -38,14 +38,7 @@ void Viewer::drawReducedScene(const FrameQuality& quality, const FramePlan& full
   const FrameTarget target = reduced_->target();
   renderer_->draw(plan, meshes_, target);
   timings_.lap("scene");
-  const ViewOptions& view = state_.view;
-  const double markers = markerPixels() * w / width;
-  if (view.wireframe) overlays_->drawWireframe(plan, target, meshes_);
-  if (view.normals) overlays_->drawNormals(plan, target, meshes_);
-  if (view.lightMarkers)
-    overlays_->drawLightMarkers(plan, target, state_.selectedLight(), hoveredMarker_, markers);
-  if (probe_.display().active)
-    overlays_->drawProbe(plan, target, glm::vec3(state_.probe()->position), probe_.arrows(plan));
+  drawOverlays(plan, target, markerPixels() * w / width);
   timings_.lap("overlays");
   // What the scaled image can change, as in a full frame: where the egg, the markers and the probe
   // are and were (everything when the background changed), grown by the bilinear filter's reach
