@@ -121,9 +121,10 @@ target_link_libraries(state_tests PRIVATE eggshade_app_state eggshade_warnings G
 target_compile_definitions(state_tests PRIVATE EGGSHADE_KEYS_PAGE="${PROJECT_SOURCE_DIR}/docs/viewer.md")
 gtest_discover_tests(state_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 if(EGGSHADE_HAVE_VIEWER)
-  # The panel (app/panel): its damage works on Dear ImGui's draw lists (CPU only).
-  add_executable(panel_tests unit/test_panel_damage.cpp)
-  target_link_libraries(panel_tests PRIVATE eggshade_app_panel eggshade_warnings GTest::gtest_main)
+  # The panel (app/panel): its damage works on Dear ImGui's draw lists, its field focus on
+  # Dear ImGui frames without drawing them; and the pointer the platform shows ImGui (CPU only).
+  add_executable(panel_tests unit/test_panel_damage.cpp unit/test_field_focus.cpp unit/test_imgui_pointer.cpp)
+  target_link_libraries(panel_tests PRIVATE eggshade_app_panel eggshade_platform eggshade_warnings GTest::gtest_main)
   gtest_discover_tests(panel_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
   add_subdirectory(window)
 else()

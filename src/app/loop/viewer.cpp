@@ -218,8 +218,9 @@ Picture Viewer::picture(const FramePlan& plan) const {
 }
 
 bool Viewer::wantsFrame() const {
-  return window_.hasEvents() || settle_ > 0 || awaitingFrameCost() || state_.animating() ||
-         errorCurve_.running() || probe_.hasLogError() || picture(plan()) != lastDrawn_ ||
+  return window_.hasEvents() || settle_ > 0 || imguiPointer_.pending() || awaitingFrameCost() ||
+         state_.animating() || errorCurve_.running() || probe_.hasLogError() ||
+         picture(plan()) != lastDrawn_ ||
          (sceneDrawn_ && progressive_.refineDue(frameInput(false, nullptr), drawnQuality_)) ||
          (drawnQuality_.full() && slice_.stale(state_, plan(), probe_.display(), shaderGeneration_));
 }

@@ -22,14 +22,6 @@ constexpr bool kResolveIntoWindow = false;
 constexpr bool kResolveIntoWindow = true;
 #endif
 
-// Where the first mouse press among `events` happened: ImGui is shown the pointer there.
-std::optional<ImVec2> firstPress(const std::vector<InputEvent>& events) {
-  for (const InputEvent& e : events)
-    if (const auto* press = std::get_if<MouseButtonEvent>(&e); press && press->pressed)
-      return ImVec2(static_cast<float>(press->x), static_cast<float>(press->y));
-  return std::nullopt;
-}
-
 }  // namespace
 
 std::vector<PixelRect> Viewer::changingPixels(const FramePlan& plan, const std::optional<ProbeAnchor>& probe,
@@ -249,11 +241,12 @@ void Viewer::frame(bool fixedRun, bool lastFixedFrame, double seconds) {
   measurePreviousFrame(start);
   timings_.begin();
   const Size fb = window_.framebufferSize(), win = window_.windowSize();
-  // The input first: a press waiting in it is shown to ImGui where it happened, not where the
-  // pointer has moved since (docs/robustness.md: who owns a press).
+  // The input first: a press or a release waiting in it is shown to ImGui where it happened, not
+  // where the pointer has moved since (docs/robustness.md: who owns a press).
   const std::vector<InputEvent> events = window_.takeEvents();
   imguiRenderer_->newFrame();
-  imguiPlatform_->newFrame(benchPointer() ? benchPointer() : firstPress(events));
+  const std::optional<ImVec2> atButtons = imguiPointer_.next(events);
+  imguiPlatform_->newFrame(benchPointer() ? benchPointer() : atButtons);
   // Decided now, after NewFrame: ImGui has seen this frame's presses and pointer position.
   const ImGuiIO& io = ImGui::GetIO();
   const bool mouseCaptured = io.WantCaptureMouse;

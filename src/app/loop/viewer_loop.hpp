@@ -50,6 +50,7 @@
 #include "gl/renderer.hpp"
 #include "platform/glfw_window.hpp"
 #include "platform/imgui_platform.hpp"
+#include "platform/imgui_pointer.hpp"
 #include "platform/user_files.hpp"
 
 namespace eggshade {
@@ -223,6 +224,7 @@ class Viewer {
   std::optional<Overlays> overlays_;
   ViewerConfig config_;
   std::optional<ImGuiPlatform> imguiPlatform_;
+  ImGuiPointer imguiPointer_;  // the pointer ImGui is shown: at the frame's button events
   std::optional<ImGuiRenderer> imguiRenderer_;
   std::unique_ptr<OffscreenTarget> scene_;  // the scene's image, multisampled and resolved
   std::optional<ScenePicture> sceneDrawn_;  // what it shows

@@ -2,6 +2,7 @@
 # browser, the words and marks drawn over the scene, the damage of ImGui's draw lists. No GL.
 add_library(eggshade_app_panel STATIC
   panel_comparison.cpp
+  field_focus.cpp
   panel_damage.cpp
   panel_dialogs.cpp
   panel_files.cpp

@@ -117,7 +117,8 @@ void ViewerPanel::fileRequests(ViewerState& state) {
   const bool lastStill = !lastBrowserFolder_.empty() && fs::is_directory(lastBrowserFolder_, error);
   browser_.start(save ? FileBrowser::Mode::Save : FileBrowser::Mode::Open,
                  lastStill ? lastBrowserFolder_ : startFolder(state.scenePath()), name);
-  browserOpen_ = browserFocus_ = browserSelectName_ = true;  // a proposed name is replaced by typing
+  browserOpen_ = browserSelectName_ = true;
+  browserFocus_.ask();  // a proposed name is replaced by typing
   browserError_.clear();
   overwrite_.clear();
 }
@@ -226,7 +227,7 @@ void ViewerPanel::fileBrowser(ViewerState& state) {
   ImGui::EndChild();
   // The name: typed, or filled in by the selection. Enter chooses it. Back in it after a refused
   // name, the whole name is selected: typing replaces it.
-  if (std::exchange(browserFocus_, false)) ImGui::SetKeyboardFocusHere();
+  browserFocus_.beforeField();
   const char* accept = saving ? tr("Save") : tr("Open");
   ImGui::SetNextItemWidth(-buttonWidth(accept) - buttonWidth(tr("Cancel")) - ImGui::GetFontSize() * 4);
   // AutoSelectAll only then: a click into the field otherwise places the cursor, as usual.
@@ -234,6 +235,7 @@ void ViewerPanel::fileBrowser(ViewerState& state) {
       trId("name").c_str(), saving ? tr("file name") : tr("a file name or path"), &browser_.name,
       ImGuiInputTextFlags_EnterReturnsTrue | (browserSelectName_ ? ImGuiInputTextFlags_AutoSelectAll : 0));
   mark("browser.name");
+  browserFocus_.afterField();
   if (ImGui::IsItemActive()) {
     browserSelectName_ = false;   // selected as it became active; edited freely from now on
     mark("browser.name.active");  // the window tests type once it has the keyboard
@@ -269,7 +271,8 @@ void ViewerPanel::fileBrowser(ViewerState& state) {
     if (!browserError_.empty()) {
       chosen.reset();
       overwrite_.clear();
-      browserFocus_ = browserSelectName_ = true;  // back in the name field, to correct it
+      browserSelectName_ = true;
+      browserFocus_.ask();  // back in the name field, to correct it
     }
   }
   // A lesson's copy never goes over the user's own scene file (docs/viewer.md "Your scene and the lessons").

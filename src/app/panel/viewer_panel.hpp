@@ -15,6 +15,7 @@
 #include <utility>
 #include <vector>
 
+#include "app/panel/field_focus.hpp"
 #include "app/state/error_measurement.hpp"
 #include "app/state/file_actions.hpp"
 #include "app/state/file_browser.hpp"
@@ -174,7 +175,8 @@ class ViewerPanel {
   std::optional<bool> openSections_;
   ImFont* monospace_ = nullptr;
   FileBrowser browser_;
-  bool browserOpen_ = false, browserFocus_ = false;
+  bool browserOpen_ = false;
+  panel::FieldFocus browserFocus_;  // the name field, when the browser opens or refuses a name
   bool browserScroll_ = false;      // a key moved the selection: scroll it into view
   bool browserSelectName_ = false;  // a name was refused: selected whole when the field is active
   std::string lastBrowserFolder_;   // where the browser was last used: it reopens there

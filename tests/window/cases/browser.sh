@@ -1,6 +1,7 @@
 # Window tests of the in-window file browser (Ctrl+O, Save As): user text shown whole, a huge
-# folder costing nothing while idle, a mistyped name said inside the dialog, the Examples place,
-# reopening where it was last used; and the Scene section's path on one line.
+# folder costing nothing while idle, a mistyped name said inside the dialog, Cancel taking a click
+# however it lands, the Examples place, reopening where it was last used; and the Scene section's
+# path on one line.
 
 # The viewer's CPU time so far (user + system), in clock ticks, from /proc/PID/stat: fields 14
 # and 15 after the ")" that ends the command name (which may itself hold spaces).
@@ -174,6 +175,26 @@ case_browser_mistyped_name() {
   wait_widget_gone browser.accept
   [ -z "$(ls -A "$WORK/cwd" | grep -v '^good.json$')" ] || fail "files written: $(ls -A "$WORK/cwd")"
   "$CHECK" json "$LAYOUT" /toasts | grep -q saved && fail "a save happened: $("$CHECK" json "$LAYOUT" /toasts)"
+  quit_viewer
+}
+
+# Enter on a refused name and a click on Cancel in one frame, as on a slow one (the viewer is
+# stopped while they are sent): the dialog closes, nothing is written. (A click in the frame
+# where the name field gets the keyboard back is FieldFocus's, tests/unit/test_field_focus.cpp.)
+case_browser_enter_and_cancel_in_one_frame() {
+  start_viewer
+  local x y w h
+  key ctrl+shift+s
+  wait_widget browser.name.active >/dev/null
+  xdotool type --delay 40 .json
+  wait_settled || fail "the window never settled"
+  read -r x y w h <<<"$(wait_widget browser.cancel)"
+  kill -STOP "$PID"
+  key Return
+  xdotool mousemove --window "$WID" $((x + w / 2)) $((y + h / 2)) click 1
+  kill -CONT "$PID"
+  wait_widget_gone browser.accept
+  [ -z "$(ls -A "$WORK/cwd")" ] || fail "files written: $(ls -A "$WORK/cwd")"
   quit_viewer
 }
 
