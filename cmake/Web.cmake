@@ -97,7 +97,7 @@ add_library(
   eggshade_web_platform STATIC
   ${PROJECT_SOURCE_DIR}/src/platform/glfw_window.cpp ${PROJECT_SOURCE_DIR}/src/platform/glfw_fullscreen.cpp
   ${PROJECT_SOURCE_DIR}/src/platform/imgui_platform.cpp ${PROJECT_SOURCE_DIR}/src/platform/browser_page.cpp
-  ${PROJECT_SOURCE_DIR}/src/platform/browser_fullscreen.cpp)
+  ${PROJECT_SOURCE_DIR}/src/platform/browser_fullscreen.cpp ${PROJECT_SOURCE_DIR}/src/platform/imgui_pointer.cpp)
 target_link_libraries(eggshade_web_platform PUBLIC eggshade_web_core)
 
 # The app's rooms are built from their own CMakeLists.txt, as on the desktop (src/app/CMakeLists.txt),
