@@ -93,11 +93,12 @@ set(web_link_options
 
 # The platform as the page has it: the GLFW window (Emscripten's GLFW), ImGui's platform side and
 # the page itself (platform/browser_page.cpp). Not the headless EGL context nor the heap policy.
+# The window side's list is the desktop's own (src/platform/window_sources.cmake).
+include(${PROJECT_SOURCE_DIR}/src/platform/window_sources.cmake)
+list(TRANSFORM EGGSHADE_PLATFORM_WINDOW_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/src/platform/)
 add_library(
-  eggshade_web_platform STATIC
-  ${PROJECT_SOURCE_DIR}/src/platform/glfw_window.cpp ${PROJECT_SOURCE_DIR}/src/platform/glfw_fullscreen.cpp
-  ${PROJECT_SOURCE_DIR}/src/platform/imgui_platform.cpp ${PROJECT_SOURCE_DIR}/src/platform/browser_page.cpp
-  ${PROJECT_SOURCE_DIR}/src/platform/browser_fullscreen.cpp ${PROJECT_SOURCE_DIR}/src/platform/imgui_pointer.cpp)
+  eggshade_web_platform STATIC ${EGGSHADE_PLATFORM_WINDOW_SOURCES}
+  ${PROJECT_SOURCE_DIR}/src/platform/browser_page.cpp ${PROJECT_SOURCE_DIR}/src/platform/browser_fullscreen.cpp)
 target_link_libraries(eggshade_web_platform PUBLIC eggshade_web_core)
 
 # The app's rooms are built from their own CMakeLists.txt, as on the desktop (src/app/CMakeLists.txt),

@@ -9,7 +9,8 @@ add_library(eggshade_platform STATIC
 eggshade_publish_headers(eggshade_platform platform)
 target_link_libraries(eggshade_platform PUBLIC eggshade_core PRIVATE eggshade_warnings EGL::EGL)
 if(EGGSHADE_HAVE_VIEWER)
-  target_sources(eggshade_platform PRIVATE glfw_window.cpp glfw_fullscreen.cpp imgui_platform.cpp imgui_pointer.cpp)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/window_sources.cmake)
+  target_sources(eggshade_platform PRIVATE ${EGGSHADE_PLATFORM_WINDOW_SOURCES})
   target_link_libraries(eggshade_platform PRIVATE imgui_backends glfw PkgConfig::FONTCONFIG)
   # A drop's raw text/uri-list on X11 (x11_drop.hpp): GLFW's own decoding is too loose to trust.
   find_package(X11)
