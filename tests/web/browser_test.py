@@ -432,6 +432,15 @@ def case_keys(s):
                   % (key.upper(), 100 * changed['share_over']))
             check(changed['share_over'] >= MIN_SHARE_CHANGED, 'key %s did not change the egg enough: %s'
                   % (key.upper(), changed))
+    # Back at Phong: that frame was drawn in parts (the egg's and the markers' boxes) over the
+    # kept pixels, the first one whole; they are the same image, bit for bit (the page resolves the
+    # whole multisampled image: docs/performance.md "Progressive frames").
+    run = subprocess.run([s.args.image_check, 'identical', shots['phong'], shot], capture_output=True, text=True)
+    check(run.returncode == 0, 'web_image_check: %s%s' % (run.stdout, run.stderr))
+    same = json.loads(run.stdout)
+    print('Phong again, drawn in parts, against the first frame, drawn whole: %s' % same)
+    check(same['pixels'] == 0, 'the frame drawn in parts differs from the one drawn whole: %s (%s, %s)'
+          % (same, shots['phong'], shot))
     check(not s.browser.problems(), 'console errors or warnings: %s' % s.browser.problems())
 
 

@@ -16,10 +16,17 @@ namespace {
 // 3.0) blits from a multisampled framebuffer only into one of the same format, and the page's
 // canvas is RGB8 where the scene's target is RGBA8: there the boxes are resolved into the
 // target's resolved colour and copied from it (composite()).
+// In the page a frame in parts still resolves the whole image: Chromium's WebGL (ANGLE) resolves
+// a blit of the whole multisampled image in one pass (1.8 ms at 1280×800 on SwiftShader) and any
+// smaller rectangle with a shader, ten times slower per pixel and rounded differently (±1 a
+// channel), so resolved boxes would neither be cheaper than the whole beyond a tenth of it nor
+// equal to the whole frame's pixels (docs/performance.md "Progressive frames").
 #ifdef __EMSCRIPTEN__
 constexpr bool kResolveIntoWindow = false;
+constexpr bool kResolveWhole = true;
 #else
 constexpr bool kResolveIntoWindow = true;
+constexpr bool kResolveWhole = false;
 #endif
 
 }  // namespace
@@ -145,11 +152,12 @@ void Viewer::drawScene(const FramePlan& plan, Damage& damage) {
       if (straight) {
         scene.resolveInto(0, r);
         resolvedIntoWindow_.push_back(r);
-      } else {
+      } else if (!kResolveWhole) {
         scene.resolve(r);
       }
       damage.add(r);
     }
+    if (kResolveWhole) scene.resolve();
   } else {
     scene.resolve();
     damage.addAll();
