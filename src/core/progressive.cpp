@@ -109,13 +109,23 @@ std::optional<FrameQuality> ProgressiveFrames::choose(const FrameInput& input,
   return std::nullopt;
 }
 
+double ProgressiveFrames::heldRest() const {
+  return std::max(ladder_.settings().restSeconds, ladder_.fullMs().value_or(0.0) / 1000);
+}
+
 bool ProgressiveFrames::refineDue(const FrameInput& input, const FrameQuality& kept) const {
-  return !kept.full() && (!streaming(input) || input.now - lastChange_ >= ladder_.settings().restSeconds);
+  return !kept.full() && (!streaming(input) || input.now - lastChange_ >= heldRest());
 }
 
 std::optional<double> ProgressiveFrames::secondsToRefine(double now, const FrameQuality& kept) const {
   if (kept.full()) return std::nullopt;
-  return std::max(0.0, lastChange_ + ladder_.settings().restSeconds - now);
+  double seconds = std::max(0.0, lastChange_ + heldRest() - now);
+  // A wheel burst or a slider's stream ends sooner, after the plain rest (the loop then asks
+  // refineDue() with the input it has: a drag still held waits on).
+  const double rest = ladder_.settings().restSeconds;
+  for (const double end : {lastScroll_ + rest, lastActiveChange_ + rest})
+    if (end > now) seconds = std::min(seconds, end - now);
+  return seconds;
 }
 
 }  // namespace eggshade

@@ -53,6 +53,8 @@ class ProgressiveQuality {
   // The quality the next interactive frame is drawn at.
   FrameQuality interactive() const { return rung(settings_.enabled ? level_ : 0); }
   int level() const { return settings_.enabled ? level_ : 0; }
+  // The last full frame's measured cost (ms); none measured yet: nullopt.
+  std::optional<double> fullMs() const { return fullMs_; }
   // A frame of `quality` took `ms` (the whole frame, input to present): the ladder moves.
   void measured(const FrameQuality& quality, double ms);
 
@@ -79,8 +81,11 @@ struct FrameInput {
 // When a frame is interactive, when the kept reduced image is refined. A change is interactive
 // when it comes in a stream: a drag, a wheel burst, an animation, a slider held and moved again;
 // a single change (a click on a radio button) is drawn full at once, never blurred first. The
-// reduced image is refined as soon as the stream ends (the button released) or once the input
-// has rested `restSeconds` (the pointer held still in a drag, the wheel stopped).
+// reduced image is refined as soon as the stream ends (the button released, the wheel at rest
+// `restSeconds`) or once the input of a stream still held has rested `restSeconds`, or as long as
+// a full frame takes if that is longer: a refine cannot be cut short (the frame is the GL's), and
+// a drag that paused for 0.15 s must not then be frozen for the seconds a two-million-triangle
+// frame costs a software rasteriser.
 class ProgressiveFrames {
  public:
   explicit ProgressiveFrames(ProgressiveSettings settings = {}) : ladder_(settings) {}
@@ -97,6 +102,8 @@ class ProgressiveFrames {
 
  private:
   bool streaming(const FrameInput& input) const;
+  // How long a held stream's input rests before its image is refined (seconds).
+  double heldRest() const;
   ProgressiveQuality ladder_;
   static constexpr double kLongAgo = -1e9;
   double lastChange_ = kLongAgo, lastScroll_ = kLongAgo, lastActiveChange_ = kLongAgo;

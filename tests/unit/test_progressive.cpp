@@ -144,7 +144,8 @@ TEST(ProgressiveFrames, ADragIsReducedAndRefinedWhenReleased) {
   // Still held, the pointer moved a moment ago: no refine yet.
   EXPECT_EQ(frames.choose({0.05, false, true, false, false, false}, *moving), std::nullopt);
   EXPECT_FALSE(frames.refineDue({0.05, false, true, false, false, false}, *moving));
-  EXPECT_NEAR(*frames.secondsToRefine(0.05, *moving), 0.10, 1e-9);
+  // (held: as long as the slow scene's full frame takes, 0.3 s: see below)
+  EXPECT_NEAR(*frames.secondsToRefine(0.05, *moving), 0.25, 1e-9);
   // Released: refined in the next frame.
   EXPECT_TRUE(frames.refineDue({0.06, false, false, false, false, false}, *moving));
   EXPECT_EQ(frames.choose({0.06, false, false, false, false, false}, *moving), FrameQuality{});
@@ -152,10 +153,35 @@ TEST(ProgressiveFrames, ADragIsReducedAndRefinedWhenReleased) {
 }
 
 TEST(ProgressiveFrames, APointerHeldStillInADragIsRefinedAfterTheRest) {
-  ProgressiveFrames frames = slowScene();
+  ProgressiveFrames frames;
+  frames.measured(FrameQuality{}, 100.0);  // a full frame under the rest (150 ms) but over the budget
   const FrameQuality moving = *frames.choose({0.0, true, true, false, false, false}, FrameQuality{});
+  EXPECT_FALSE(moving.full());
   EXPECT_EQ(frames.choose({0.149, false, true, false, false, false}, moving), std::nullopt);
   EXPECT_EQ(frames.choose({0.15, false, true, false, false, false}, moving), FrameQuality{});
+}
+
+TEST(ProgressiveFrames, AHeldDragRestsAsLongAsAFullFrameTakesBeforeItIsRefined) {
+  // A full frame of 20 s (N = 1024 on SwiftShader): a pause of a second mid-drag does not freeze
+  // the drag for 20 s; the release refines at once.
+  ProgressiveFrames frames;
+  frames.measured(FrameQuality{}, 20000.0);
+  const FrameQuality moving = *frames.choose({0.0, true, true, false, false, false}, FrameQuality{});
+  EXPECT_FALSE(moving.full());
+  EXPECT_EQ(frames.choose({1.0, false, true, false, false, false}, moving), std::nullopt);
+  EXPECT_NEAR(*frames.secondsToRefine(1.0, moving), 19.0, 1e-9);
+  EXPECT_EQ(frames.choose({20.0, false, true, false, false, false}, moving), FrameQuality{});
+  EXPECT_EQ(frames.choose({1.0, false, false, false, false, false}, moving), FrameQuality{});
+}
+
+TEST(ProgressiveFrames, AWheelBurstOnASlowSceneIsRefinedAfterThePlainRest) {
+  ProgressiveFrames frames;
+  frames.measured(FrameQuality{}, 20000.0);
+  const FrameQuality first = *frames.choose({0.0, true, false, false, true, false}, FrameQuality{});
+  EXPECT_FALSE(first.full());
+  // The loop wakes when the wheel's stream ends, not after a full frame's time.
+  EXPECT_NEAR(*frames.secondsToRefine(0.05, first), 0.10, 1e-9);
+  EXPECT_EQ(frames.choose({0.15, false, false, false, false, false}, first), FrameQuality{});
 }
 
 TEST(ProgressiveFrames, AWheelBurstIsReducedUntilTheWheelRests) {
