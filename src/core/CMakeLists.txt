@@ -24,6 +24,7 @@ add_library(eggshade_core STATIC
   obj_export.cpp
   probe.cpp
   progressive.cpp
+  raw_deflate.cpp
   raycast.cpp
   scene.cpp
   scene_json.cpp

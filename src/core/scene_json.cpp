@@ -2,7 +2,9 @@
 #include "core/scene_json.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
+#include <cstdint>
 #include <initializer_list>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -262,6 +264,100 @@ std::string sceneToJson(const Scene& s) {
 
 void saveSceneFile(const std::string& path, const Scene& scene) {
   writeFileAtomically(path, sceneToJson(scene));
+}
+
+}  // namespace eggshade
+
+namespace eggshade {
+namespace {
+
+// `value`'s members that differ from `base`'s: objects member by member, anything else whole.
+nlohmann::ordered_json changedMembers(const nlohmann::ordered_json& value,
+                                      const nlohmann::ordered_json& base) {
+  nlohmann::ordered_json out = nlohmann::ordered_json::object();
+  for (auto it = value.begin(); it != value.end(); ++it) {
+    const auto before = base.find(it.key());
+    if (before != base.end() && *before == it.value()) continue;
+    if (it->is_object() && before != base.end() && before->is_object()) {
+      nlohmann::ordered_json inner = changedMembers(*it, *before);
+      if (!inner.empty()) out[it.key()] = std::move(inner);
+    } else {
+      out[it.key()] = *it;
+    }
+  }
+  return out;
+}
+
+// Whole numbers written as integers ("64", not "64.0"): the same value, shorter.
+void wholeNumbersAsIntegers(nlohmann::ordered_json& value) {
+  if (value.is_structured()) {
+    for (nlohmann::ordered_json& member : value) wholeNumbersAsIntegers(member);
+  } else if (value.is_number_float()) {
+    const double number = value.get<double>();
+    if (std::abs(number) < 1e15 && number == std::floor(number)) value = static_cast<std::int64_t>(number);
+  }
+}
+
+// Members of `patch` put over `target`'s: objects member by member, anything else replaced.
+void mergeMembers(nlohmann::ordered_json& target, const nlohmann::ordered_json& patch) {
+  for (auto it = patch.begin(); it != patch.end(); ++it) {
+    auto at = target.find(it.key());
+    if (at != target.end() && at->is_object() && it->is_object())
+      mergeMembers(*at, *it);
+    else
+      target[it.key()] = *it;
+  }
+}
+
+// Light i of `base`'s, or where it has none, default light i mod 2 (docs/scene-files.md).
+const nlohmann::ordered_json& baseLight(const nlohmann::ordered_json& base,
+                                        const nlohmann::ordered_json& defaults, std::size_t i) {
+  return i < base["lights"].size() ? base["lights"][i] : defaults[i % defaults.size()];
+}
+
+}  // namespace
+
+std::string compactSceneJson(const Scene& scene, const Scene& base) {
+  using nlohmann::ordered_json;
+  const ordered_json value = ordered_json::parse(sceneToJson(scene));
+  const ordered_json before = ordered_json::parse(sceneToJson(base));
+  const ordered_json defaults = ordered_json::parse(sceneToJson(defaultScene()))["lights"];
+  assert(defaults.size() == 2);
+  ordered_json out = changedMembers(value, before);
+  // `lights`, when written, lists every light, each as its changes from the base's light i.
+  if (out.contains("lights")) {
+    ordered_json lights = ordered_json::array();
+    for (std::size_t i = 0; i < value["lights"].size(); ++i)
+      lights.push_back(changedMembers(value["lights"][i], baseLight(before, defaults, i)));
+    out["lights"] = std::move(lights);
+  }
+  wholeNumbersAsIntegers(out);
+  return out.dump();
+}
+
+std::string expandSceneJson(std::string_view compact, const Scene& base) {
+  using nlohmann::ordered_json;
+  const ordered_json patch = ordered_json::parse(compact, nullptr, false);
+  // Not JSON, or not shaped as changes: as it is, for the scene parser to say what is wrong.
+  if (patch.is_discarded() || !patch.is_object()) return std::string(compact);
+  ordered_json full = ordered_json::parse(sceneToJson(base));
+  const ordered_json defaults = ordered_json::parse(sceneToJson(defaultScene()))["lights"];
+  for (auto it = patch.begin(); it != patch.end(); ++it) {
+    if (it.key() != "lights") {
+      mergeMembers(full, ordered_json{{it.key(), *it}});
+      continue;
+    }
+    if (!it->is_array()) return std::string(compact);
+    ordered_json lights = ordered_json::array();
+    for (std::size_t i = 0; i < it->size(); ++i) {
+      if (!(*it)[i].is_object()) return std::string(compact);
+      ordered_json light = baseLight(full, defaults, i);
+      mergeMembers(light, (*it)[i]);
+      lights.push_back(std::move(light));
+    }
+    full["lights"] = std::move(lights);
+  }
+  return full.dump();
 }
 
 }  // namespace eggshade

@@ -31,6 +31,15 @@ Scene loadSceneFile(const std::string& path);
 // The scene as a scene file: every field written, numbers in shortest round-trip form, so that
 // parseScene(sceneToJson(s)) == s.
 std::string sceneToJson(const Scene& scene);
+// Only what differs from `base` (the built-in default scene, or a lesson's), as compact JSON (no
+// spaces; a light as its changes from the base's light i, or default light i mod 2 where the base
+// has none): expandSceneJson() with the same base makes it whole again. A link's form; with the
+// default scene as the base, parseScene() reads it as it is.
+std::string compactSceneJson(const Scene& scene, const Scene& base = defaultScene());
+// `compact` put over `base`, as a whole scene file's JSON for parseScene(); `compact` as it is where
+// it is not changes of that shape (not JSON, not an object, lights not a list of objects), for
+// parseScene() to say what is wrong.
+std::string expandSceneJson(std::string_view compact, const Scene& base);
 // Writes atomically (see atomic_file.hpp). Throws std::runtime_error naming the file.
 void saveSceneFile(const std::string& path, const Scene& scene);
 

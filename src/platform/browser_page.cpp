@@ -40,6 +40,44 @@ EM_JS(void, jsShowStatus, (const char* text, int isError), {
   status.hidden = status.textContent.length == 0;
 });
 
+EM_JS(void, jsOfferDefaults, (const char* address), {
+  const status = document.getElementById("status");
+  if (!status) return;
+  const link = document.createElement("a");
+  link.id = "defaults";
+  link.href = UTF8ToString(address);
+  link.textContent = "open with the defaults";
+  status.appendChild(document.createTextNode(" "));
+  status.appendChild(link);
+});
+
+EM_JS(void, jsShowShareButton, (const char* label), {
+  const button = document.getElementById("share");
+  if (!button) return;
+  button.textContent = UTF8ToString(label);
+  button.hidden = false;
+});
+
+EM_JS(void, jsWarnOnConsole, (const char* text), { console.warn(UTF8ToString(text)); });
+
+EM_JS(void, jsReplaceAddress, (const char* address), {
+  const next = UTF8ToString(address);
+  if (next != window.location.href) history.replaceState(history.state, "", next);
+});
+
+/* The browser asks only where the page had a user's gesture, and shows its own words. */
+EM_JS(void, jsAskBeforeLeaving, (int ask), {
+  if (!window.eggshadeLeaveGuard) {
+    window.eggshadeLeaveGuard = function(event) {
+      if (!window.eggshadeUnsaved) return;
+      event.preventDefault();
+      event.returnValue = "";
+    };
+    window.addEventListener("beforeunload", window.eggshadeLeaveGuard);
+  }
+  window.eggshadeUnsaved = ask != 0;
+});
+
 /* A file the user gives (chosen or dropped) is written to the working directory of the page's
    file system under its base name, then announced to eggshade_file_given. */
 EM_JS(void, jsAcceptUserFiles, (), {
@@ -222,6 +260,16 @@ void download(const std::string& path) {
 }
 
 void shareLink(const std::string& link) { jsShareLink(link.c_str()); }
+
+void offerDefaults(const std::string& address) { jsOfferDefaults(address.c_str()); }
+
+void showShareButton(const std::string& label) { jsShowShareButton(label.c_str()); }
+
+void warnOnConsole(const std::string& text) { jsWarnOnConsole(text.c_str()); }
+
+void replaceAddress(const std::string& address) { jsReplaceAddress(address.c_str()); }
+
+void askBeforeLeaving(bool ask) { jsAskBeforeLeaving(ask ? 1 : 0); }
 
 }  // namespace eggshade::browser
 

@@ -19,6 +19,17 @@ void setTitle(const std::string& title);
 // The page's status line under the canvas: empty hides it; an error is shown as one.
 void showStatus(const std::string& text, bool isError);
 
+// Under an error in the status line: a link to `address` (the page with no options), "open with
+// the defaults".
+void offerDefaults(const std::string& address);
+// One warning on the browser's console (console.warn).
+void warnOnConsole(const std::string& text);
+// The address bar shows `address` from now on, without a new history entry or a reload
+// (history.replaceState): a reload opens what the address says.
+void replaceAddress(const std::string& address);
+// Whether leaving the page (closing, reloading, following a link) asks first (beforeunload).
+void askBeforeLeaving(bool ask);
+
 // The size the canvas would have filling the browser window, in device pixels.
 struct PixelSize {
   int width = 0, height = 0;
@@ -46,6 +57,9 @@ void chooseFile();
 std::optional<std::string> takeOpenedFile();
 // Offers the file at `path` as a download named after its base name, then removes it.
 void download(const std::string& path);
+// Shows the button over the canvas's corner that copies a link (it calls eggshade_copy_link),
+// reachable whatever the panel shows, labelled `label`.
+void showShareButton(const std::string& label);
 // Puts `link` on the clipboard (where the browser allows it) and shows it under the canvas,
 // selectable, saying whether the copy worked.
 void shareLink(const std::string& link);

@@ -1,5 +1,6 @@
-// The browser page's address: query parameters give the command line's values and messages,
-// #scene= carries a scene file in base64url with the scene parser's messages.
+// The browser page's address: query parameters give the command line's values and messages
+// (worded for the page), #scene= carries a scene file in base64url and #scenez= the same
+// compressed, with the scene parser's messages; what is not the page's is ignored.
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -13,6 +14,8 @@
 
 #include "app/cli/cli.hpp"
 #include "app/cli/page_options.hpp"
+#include "app/state/lessons.hpp"
+#include "core/raw_deflate.hpp"
 #include "core/scene_json.hpp"
 
 namespace eggshade {
@@ -31,6 +34,11 @@ std::string commandLineError(std::vector<std::string> args) {
   std::string line = errors.str();
   if (!line.empty() && line.back() == '\n') line.pop_back();
   return line;
+}
+
+// The command line's message for `args` as the page words it, with the prefix.
+std::string pageWorded(std::vector<std::string> args) {
+  return "eggshade: error: " + pageWording(commandLineError(std::move(args)).substr(17));
 }
 
 // The page's message for an address, with the prefix the page's title puts before it.
@@ -73,25 +81,47 @@ TEST(PageOptions, QueryParametersAreTheCommonOptions) {
   EXPECT_EQ(parsePageAddress("?shading=gour%61ud", "").scene.shading, Shading::Gouraud);
 }
 
-TEST(PageOptions, BadValuesGetTheCommandLinesMessage) {
+TEST(PageOptions, BadValuesGetTheCommandLinesMessageWordedForThePage) {
   struct Case {
     std::string search;
     std::vector<std::string> args;
+    std::string page;  // what the page says
   };
-  const std::vector<Case> cases = {{"?subdivisions=13", {"view", "--subdivisions", "13"}},
-                                   {"?width=0", {"view", "--width", "0"}},
-                                   {"?height=99999", {"view", "--height", "99999"}},
-                                   {"?width=12abc", {"view", "--width", "12abc"}},
-                                   {"?shading=toon", {"view", "--shading", "toon"}},
-                                   {"?samples=3", {"view", "--samples", "3"}},
-                                   {"?terms=glow", {"view", "--terms", "glow"}}};
+  const std::vector<Case> cases = {
+      {"?subdivisions=13",
+       {"view", "--subdivisions", "13"},
+       "?subdivisions: must be an even integer 4-2048 (got 13)"},
+      {"?width=0", {"view", "--width", "0"}, "?width: must be an integer 1-16384 (got 0)"},
+      {"?height=99999", {"view", "--height", "99999"}, "?height: must be an integer 1-16384 (got 99999)"},
+      {"?width=12abc", {"view", "--width", "12abc"}, "?width: must be an integer 1-16384 (got 12abc)"},
+      {"?shading=toon",
+       {"view", "--shading", "toon"},
+       "?shading: toon is not one of gouraud, phong, flat, analytic"},
+      {"?samples=3", {"view", "--samples", "3"}, "?samples: must be 1, 2, 4, 8 or 16 (got 3)"},
+      {"?terms=glow",
+       {"view", "--terms", "glow"},
+       "?terms: glow is not one of all, ambient, diffuse, specular"},
+      // A value with a space at an end (a link cut in a mail), and no value: quoted, and said.
+      {"?subdivisions=12%20",
+       {"view", "--subdivisions", "12 "},
+       "?subdivisions: must be an even integer 4-2048 (got \"12 \")"},
+      {"?shading=phong+",
+       {"view", "--shading", "phong "},
+       "?shading: \"phong \" is not one of gouraud, phong, flat, analytic"},
+      {"?shading=", {"view", "--shading="}, "?shading: no value (one of gouraud, phong, flat, analytic)"},
+      {"?subdivisions", {"view", "--subdivisions="}, "?subdivisions: no value"}};
   for (const Case& c : cases) {
-    const std::string expected = commandLineError(c.args);
-    ASSERT_EQ(expected.rfind("eggshade: error: ", 0), 0u) << expected;
-    EXPECT_EQ(pageError(c.search), expected) << c.search;
+    const std::string command = commandLineError(c.args);
+    ASSERT_EQ(command.rfind("eggshade: error: ", 0), 0u) << command;
+    EXPECT_EQ(pageError(c.search), "eggshade: error: " + c.page) << c.search;
+    // The same message underneath: only the wording is the page's.
+    EXPECT_EQ(pageWording(command.substr(17)), c.page) << command;
   }
+  // The viewer's own checks of an option, before its first frame, as the page words them.
+  EXPECT_EQ(pageWording("--samples 8 is more than this GL supports (at most 4)"),
+            "?samples=8 is more than this GL supports (at most 4)");
   // A value that looks like a flag stays a value.
-  EXPECT_EQ(pageError("?width=--help"), commandLineError({"view", "--width=--help"}));
+  EXPECT_EQ(pageError("?width=--help"), "eggshade: error: ?width: must be an integer 1-16384 (got --help)");
 }
 
 // The page's parameters and `eggshade view`'s options, kept in step: each view-option parameter is
@@ -137,18 +167,25 @@ TEST(PageOptions, TheParametersAreTheOptionsOfViewThePageCanUse) {
     EXPECT_EQ(std::find(options.begin(), options.end(), p.name) != options.end(), p.viewOption) << p.name;
 }
 
-TEST(PageOptions, OtherParametersAreRefusedWithWhatIsAllowed) {
-  EXPECT_EQ(pageError("?colour=red"),
-            "eggshade: error: ?colour: unknown parameter (allowed: width, height, shading, specular, "
-            "subdivisions, samples, terms, layout, left, right, diff-gain, lesson, lang, progressive, "
-            "frame-budget, "
-            "panel; and #scene= "
-            "for a scene)");
+TEST(PageOptions, ParametersAndFragmentsNotThePagesAreIgnoredWithOneLine) {
+  // A link through a mail or a social site, to an anchor: the defaults, and one line for the console.
+  const PageOptions page = parsePageAddress("?utm_source=x&fbclid=y&shading=flat", "#top");
+  EXPECT_EQ(page.scene.shading, Shading::Flat);
+  EXPECT_FALSE(page.sceneGiven);
+  EXPECT_EQ(
+      page.ignored,
+      "eggshade: ignored ?utm_source, ?fbclid, #top (not #scene= or #scenez=); the page takes ?width, "
+      "height, shading, specular, subdivisions, samples, terms, layout, left, right, diff-gain, lesson, "
+      "lang, progressive, frame-budget, panel and #scene= or #scenez=");
+  EXPECT_EQ(page.given, std::vector<std::string>{"shading"});
+  EXPECT_EQ(parsePageAddress("?width=64", "").ignored, "");
+  EXPECT_NE(parsePageAddress("?shaders=/tmp", "").ignored.find("cannot read a shader directory"),
+            std::string::npos);
+  EXPECT_NE(parsePageAddress("?scene=x", "").ignored.find("#scene="), std::string::npos);
+  // The page's own parameters still say what they take.
   EXPECT_EQ(pageError("?panel=2"), "eggshade: error: ?panel: must be 0 or 1 (got 2)");
-  EXPECT_NE(pageError("?shaders=/tmp").find("cannot read a shader directory"), std::string::npos);
-  EXPECT_NE(pageError("?scene=x").find("#scene="), std::string::npos);
+  EXPECT_EQ(pageError("?panel="), "eggshade: error: ?panel: must be 0 or 1 (got no value)");
   EXPECT_NE(pageError("?shading=gour%6").find("malformed percent-encoding"), std::string::npos);
-  EXPECT_NE(pageError("", "#camera=1").find("unknown"), std::string::npos);
 }
 
 TEST(PageOptions, SceneInTheHashLoadsAndTheQueryOverridesIt) {
@@ -188,10 +225,10 @@ TEST(PageOptions, TheComparisonAndLessonsOptionsAreTheViewersOptions) {
   EXPECT_EQ(page.common.comparison.diffGain, 8);
   EXPECT_EQ(page.lesson, 3);
   EXPECT_EQ(page.language, "pl");
-  EXPECT_EQ(pageError("?layout=grid"), commandLineError({"view", "--layout", "grid"}));
-  EXPECT_EQ(pageError("?diff-gain=64"), commandLineError({"view", "--diff-gain", "64"}));
-  EXPECT_EQ(pageError("?lesson=9"), commandLineError({"view", "--lesson", "9"}));
-  EXPECT_EQ(pageError("?lang=de"), commandLineError({"view", "--lang", "de"}));
+  EXPECT_EQ(pageError("?layout=grid"), pageWorded({"view", "--layout", "grid"}));
+  EXPECT_EQ(pageError("?diff-gain=64"), pageWorded({"view", "--diff-gain", "64"}));
+  EXPECT_EQ(pageError("?lesson=9"), pageWorded({"view", "--lesson", "9"}));
+  EXPECT_EQ(pageError("?lang=de"), "eggshade: error: ?lang: de is not one of en, pl");
 }
 
 TEST(PageOptions, ProgressiveFramesAreTheViewersOptionsWithZeroAndOne) {
@@ -200,8 +237,8 @@ TEST(PageOptions, ProgressiveFramesAreTheViewersOptionsWithZeroAndOne) {
   EXPECT_TRUE(parsePageAddress("?progressive=1&frame-budget=50", "").progressive.enabled);
   EXPECT_EQ(parsePageAddress("?frame-budget=50", "").progressive.budgetMs, 50);
   EXPECT_FALSE(parsePageAddress("?progressive=off", "").progressive.enabled);
-  EXPECT_EQ(pageError("?progressive=2"), commandLineError({"view", "--progressive", "2"}));
-  EXPECT_EQ(pageError("?frame-budget=1"), commandLineError({"view", "--frame-budget", "1"}));
+  EXPECT_EQ(pageError("?progressive=2"), "eggshade: error: ?progressive: must be 0 or 1 (got 2)");
+  EXPECT_EQ(pageError("?frame-budget=1"), pageWorded({"view", "--frame-budget", "1"}));
 }
 
 // What `eggshade ARGS...` parses into (the command line is accepted).
@@ -260,9 +297,110 @@ TEST(PageLink, ALinkOpensTheSameSceneAndView) {
   EXPECT_EQ(opened.common.comparison.diffGain, 16);
   EXPECT_EQ(opened.language, "pl");
   EXPECT_FALSE(opened.widthGiven || opened.heightGiven);  // the link fits the receiver's window
-  // Defaults leave the query out: the link is the page and the scene.
+  // Defaults leave the query out: the link is the page and an empty scene (every field the default's).
   EXPECT_EQ(pageLink(page, defaultScene(), LinkView{}),
-            page + "#scene=" + encodeBase64Url(sceneToJson(defaultScene())));
+            page + "#scenez=" + encodeBase64Url(deflateRaw("{}")));
+}
+
+TEST(PageLink, TheSceneIsWhatDiffersFromTheDefaultsCompressed) {
+  Scene scene = defaultScene();
+  scene.camera.azimuth = 30;
+  scene.lights[1].enabled = false;
+  scene.material.shininess = 64;
+  EXPECT_EQ(compactSceneJson(scene),
+            R"({"material":{"shininess":64},"lights":[{},{"enabled":false}],"camera":{"azimuth":30}})");
+  EXPECT_EQ(parseScene(compactSceneJson(scene), "test"), scene);
+  // Three lights: the third as its changes from default light 0 (i mod 2).
+  scene.lights.push_back(defaultLight(0));
+  scene.lights[2].azimuth = 90;
+  EXPECT_EQ(parseScene(compactSceneJson(scene), "test"), scene);
+  scene.lights.clear();
+  EXPECT_EQ(parseScene(compactSceneJson(scene), "test"), scene);
+  // The link is short: lesson 4 with a turned camera, counted from the lesson's own scene.
+  Scene turned = lessonScene(3);
+  turned.camera.azimuth = -31.5;
+  turned.camera.elevation = 22.25;
+  LinkView view;
+  view.lesson = 4;
+  view.baseScene = lessonScene(3);
+  const std::string link = pageLink("https://example.org/eggshade/", turned, view);
+  EXPECT_LT(link.size(), 120u) << link;  // the address 29, the lesson 9, the scene ~70
+  const std::size_t hash = link.find('#');
+  const PageOptions opened = parsePageAddress(link.substr(29, hash - 29), link.substr(hash));
+  EXPECT_EQ(opened.scene, turned);
+  EXPECT_EQ(opened.lesson, 4);
+  EXPECT_TRUE(opened.sceneGiven);
+}
+
+TEST(PageLink, ChangesFromABaseSceneComeBackWhole) {
+  Scene base = defaultScene();
+  base.lights.resize(1);
+  base.lights[0].azimuth = 10;
+  base.subdivisions = 8;
+  Scene scene = base;
+  scene.camera.distance = 30;
+  EXPECT_EQ(compactSceneJson(scene, base), R"({"camera":{"distance":30}})");
+  EXPECT_EQ(parseScene(expandSceneJson(compactSceneJson(scene, base), base), "test"), scene);
+  // A light more than the base has: its changes from default light i mod 2.
+  scene.lights.push_back(defaultLight(1));
+  scene.lights[1].elevation = -10;
+  EXPECT_EQ(compactSceneJson(scene, base), R"({"lights":[{},{"elevation":-10}],"camera":{"distance":30}})");
+  EXPECT_EQ(parseScene(expandSceneJson(compactSceneJson(scene, base), base), "test"), scene);
+  scene.lights.clear();
+  EXPECT_EQ(parseScene(expandSceneJson(compactSceneJson(scene, base), base), "test"), scene);
+  // What is not changes of that shape is left as it is, for the parser to say what is wrong.
+  for (const char* text : {"[1]", "{\"lights\":3}", "{\"lights\":[2]}", "{"})
+    EXPECT_EQ(expandSceneJson(text, base), text);
+  // An unknown member stays, and the parser names it.
+  EXPECT_THROW(parseScene(expandSceneJson(R"({"camera":{"zoom":2}})", base), "test"), SceneError);
+}
+
+TEST(PageLink, ABadCompressedSceneSaysWhatIsWrong) {
+  EXPECT_NE(pageError("", "#scenez=" + encodeBase64Url("not deflate")).find("#scenez: not raw DEFLATE data"),
+            std::string::npos);
+  // A few bytes that would decompress to more than a scene file may have: refused, not allocated.
+  const std::string huge = deflateRaw(std::string(kMaxLinkSceneBytes + 1, ' '));
+  EXPECT_LT(huge.size(), 16000u);
+  EXPECT_NE(pageError("", "#scenez=" + encodeBase64Url(huge)).find("bytes once decompressed"),
+            std::string::npos);
+  // The scene parser's own message, naming #scenez.
+  EXPECT_EQ(pageError("", "#scenez=" + encodeBase64Url(deflateRaw(R"({"camera":{"fov":5}})"))),
+            "eggshade: error: #scenez: camera.fov: must be a number of degrees 10-120 (got 5)");
+}
+
+TEST(PageLink, ALessonsLinkWritesTheViewsChangesFromTheLessonsOwn) {
+  LinkView view;
+  view.lesson = 4;
+  view.baseline.left = SideShading::Analytic;
+  view.comparison = view.baseline;
+  const std::string same = pageLink("p", defaultScene(), view);
+  EXPECT_EQ(same.substr(0, same.find('#')), "p?lesson=4");
+  view.comparison.layout = Layout::Wipe;
+  const std::string wipe = pageLink("p", defaultScene(), view);
+  EXPECT_EQ(wipe.substr(0, wipe.find('#')), "p?lesson=4&layout=wipe");
+  // Opened: only what the address gave goes over the lesson's own view.
+  const PageOptions opened = parsePageAddress("?lesson=4&layout=wipe", "");
+  ComparisonOptions lessons = view.baseline;
+  applyGivenComparison(opened, lessons);
+  EXPECT_EQ(lessons.layout, Layout::Wipe);
+  EXPECT_EQ(lessons.left, SideShading::Analytic);
+}
+
+TEST(PageLink, TheFollowedAddressKeepsThePagesOwnParameters) {
+  EXPECT_EQ(pageOwnParameters("?width=640&shading=flat&panel=0&utm_source=x&frame-budget=5"),
+            "width=640&panel=0&frame-budget=5");
+  EXPECT_EQ(pageOwnParameters(""), "");
+  const std::string address = pageLink("p", defaultScene(), LinkView{}, "width=640");
+  EXPECT_EQ(address.substr(0, address.find('#')), "p?width=640");
+}
+
+TEST(RawDeflate, RoundTripsAndRefusesWhatIsNot) {
+  for (const std::string& text :
+       {std::string(), std::string("{}"), std::string(5000, 'a'), sceneToJson(defaultScene())})
+    EXPECT_EQ(inflateRaw(deflateRaw(text), text.size() + 1), text);
+  EXPECT_THROW(inflateRaw(deflateRaw(std::string(100, 'x')), 99), std::invalid_argument);
+  EXPECT_EQ(inflateRaw(deflateRaw(std::string(100, 'x')), 100), std::string(100, 'x'));
+  EXPECT_THROW(inflateRaw("\xff\xff\xff", 100), std::invalid_argument);
 }
 
 TEST(Base64Url, Rfc4648VectorsAndTheUrlAlphabet) {

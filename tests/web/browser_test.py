@@ -9,7 +9,7 @@ python3-websocket; nothing else.
 
 usage: browser_test.py CASE --site DIR --test-pages DIR --eggshade BIN --image-check BIN
                        --chromium BIN --work DIR
-CASE is a test (ready, matches_render, keys, compare, panel, files, link, scene_hash, bad_values,
+CASE is a test (ready, matches_render, keys, compare, panel, files, link, address, scene_hash, bad_values,
 glsl330, shaders, analytic_side, lobe, slice, progressive), frame_time, a measurement (make bench-web), which asserts nothing, or figure,
 docs/browser.md's picture of the page (docs/make-web-figure.sh).
 """
@@ -26,6 +26,7 @@ import tempfile
 import threading
 import time
 import urllib.request
+import zlib
 
 import websocket
 
@@ -113,6 +114,7 @@ class Browser:
         os.makedirs(self.downloads)
         self.call('Browser.setDownloadBehavior', behavior='allow', downloadPath=self.downloads)
         self.file_chooser = None  # the backend node of the last file input whose chooser opened
+        self.dialogs = []  # the types of the JavaScript dialogs the pages opened (beforeunload…)
 
     def close(self):
         try:
@@ -151,6 +153,12 @@ class Browser:
             self.console.append((params['entry']['level'], params['entry']['text']))
         elif method == 'Page.fileChooserOpened':
             self.file_chooser = params['backendNodeId']
+        elif method == 'Page.javascriptDialogOpening':
+            # A page with unsaved edits asks before it is left (beforeunload): the tests leave it.
+            # Answered without waiting for the reply, which may come inside another call's loop.
+            self.dialogs.append(params['type'])
+            self.socket.send(json.dumps({'id': 10 ** 9 + len(self.dialogs), 'method': 'Page.handleJavaScriptDialog',
+                                         'params': {'accept': True}}))
 
     def evaluate(self, expression, await_promise=False):
         result = self.call('Runtime.evaluate', expression=expression, returnByValue=True, awaitPromise=await_promise)
@@ -351,7 +359,8 @@ class Session:
         title = self.browser.open(self.base + url)
         print('%s -> %s' % (url, title))
         check(title == expected, '%s: title %r, expected the command line\'s %r' % (url, title, expected))
-        status = self.browser.evaluate('document.getElementById("status").textContent')
+        # (The status line's first text; a link to the defaults may follow it.)
+        status = self.browser.evaluate('document.getElementById("status").firstChild.nodeValue')
         check(status == expected, '%s: the page shows %r' % (url, status))
         check(any(expected in text for _, text in self.browser.console), '%s: %r is not on the console' % (url, expected))
 
@@ -722,10 +731,10 @@ def case_link(s):
     print('copy link (%s): %s' % ('on the clipboard' if copied else 'the clipboard refused', link[:120] + '...'))
     check(clipboard is None or clipboard == link, 'the clipboard has %r, the box %r' % (clipboard, link))
     # Side by side is the page's default: the link leaves it out, and opens side by side.
-    check(link.startswith(s.base) and '#scene=' in link and 'layout=' not in link, 'not a link to the page: %s' % link)
+    check(link.startswith(s.base) and '#scenez=' in link and 'layout=' not in link, 'not a link to the page: %s' % link)
     page, fragment = link.split('#', 1)
-    text = base64.urlsafe_b64decode(fragment[len('scene='):] + '=' * (-len(fragment[len('scene='):]) % 4)).decode()
-    check(json.loads(text) == stats['scene'], 'the link\'s scene is not the page\'s')
+    text = link_scene(fragment)
+    print('the link\'s scene (what differs from the defaults): %s' % text)
     scene_file = s.path('link.json')
     with open(scene_file, 'w') as f:
         f.write(text)
@@ -740,12 +749,104 @@ def case_link(s):
     check(not s.browser.problems(), 'console errors or warnings: %s' % s.browser.problems())
 
 
+def case_address(s):
+    """Links that survive the real world (docs/browser.md "Links"): what the page does not know is
+    ignored with one warning; "copy link" in a lesson makes a short #scenez= link that reopens the
+    lesson with the same scene, view and image; the address follows the state, so that opening it
+    again (a reload) keeps it; unsaved edits show in the title and leaving asks first."""
+    def wait_for(what, done, timeout=10):
+        deadline = time.time() + timeout
+        while not done():
+            check(time.time() < deadline, 'the page never %s (stats %s)' % (what, s.browser.stats()))
+            time.sleep(0.05)
+
+    # A course link through a mail or a social site, to an anchor: the defaults, one warning.
+    title = s.browser.open(s.base + '?utm_source=x&fbclid=y#top')
+    check(title == 'eggshade', 'the page failed: %s' % title)
+    warnings = s.browser.problems()
+    print('the console: %s' % warnings)
+    check(len(warnings) == 1 and warnings[0][1].startswith('eggshade: ignored ?utm_source, ?fbclid, #top'),
+          'not one warning naming what was ignored: %s' % warnings)
+    defaults = json.loads(subprocess.run([s.args.eggshade, 'scene'], capture_output=True, text=True, check=True).stdout)
+    check(s.browser.stats()['scene'] == defaults, 'the page did not open the defaults: %s' % s.browser.stats()['scene'])
+
+    # Lesson 4, the camera turned by a drag over the eggs.
+    origin = s.base.rstrip('/')
+    s.browser.call('Browser.grantPermissions', origin=origin,
+                   permissions=['clipboardReadWrite', 'clipboardSanitizedWrite'])
+    s.expect_ready('?lesson=4&width=1280&height=800')
+    before = s.browser.stats()
+    check(before['lesson'] == 3, 'the page did not open lesson 4: %s' % before['lesson'])
+    s.browser.mouse('mouseMoved', 800, 400)
+    s.browser.mouse('mousePressed', 800, 400, 'left', 1)
+    s.browser.next_frames(2)
+    for x in range(810, 880, 10):
+        s.browser.mouse('mouseMoved', x, 400 + (x - 800) // 4, 'left', 1)
+        s.browser.next_frames(1)
+    s.browser.mouse('mouseReleased', 880, 420, 'left', 0)
+    stats = wait_stats(s, 'a drag over the eggs', lambda st: st['scene']['camera'] != before['scene']['camera'])
+    # The address follows, half a second after the last change, keeping the page's own parameters.
+    wait_for('showed the state in its address', lambda: '#scenez=' in s.browser.evaluate('location.href'))
+    followed = s.browser.evaluate('location.href')
+    print('the address: %s' % followed)
+    check('?width=1280&height=800&lesson=4' in followed, 'the address lost the page\'s parameters: %s' % followed)
+    # "copy link" by the button over the canvas's corner (reachable whatever the panel shows): short,
+    # the lesson and the scene; no size (the link fits the receiver's window).
+    share = s.browser.evaluate('(() => { const b = document.getElementById("share"); const r = '
+                               'b.getBoundingClientRect(); return [b.hidden, b.textContent, r.x + r.width / 2, '
+                               'r.y + r.height / 2]; })()')
+    check(not share[0] and share[1] == 'copy link', 'no "copy link" button over the canvas: %s' % share)
+    s.browser.click(share[2], share[3])
+    wait_for('showed the link', lambda: s.browser.evaluate('document.getElementById("link").dataset.copied') != '')
+    link = s.browser.evaluate('document.getElementById("link-text").value')
+    print('copy link in lesson 4, %d characters: %s' % (len(link), link))
+    check(len(link) <= 300, 'the link is %d characters long (at most 300)' % len(link))
+    check(link.startswith(s.base + '?lesson=4#scenez='), 'not a link to lesson 4 with its scene: %s' % link)
+    page, fragment = link.split('#', 1)
+    scene_file = s.path('address-link.json')
+    with open(scene_file, 'w') as f:
+        f.write(link_scene(fragment))
+    # Opened: lesson 4, the same scene and view; the image is render's of that scene and view.
+    s.expect_ready(page[len(s.base):] + '&panel=0&width=640&height=400#' + fragment)
+    opened = s.browser.stats()
+    for key in ('lesson', 'scene', 'layout', 'left', 'right'):
+        check(opened[key] == stats[key], 'the link opened %s %s, not %s' % (key, opened[key], stats[key]))
+    s.expect_match(s.render('address-render.png', '--scene', scene_file, '--width', '640', '--height', '400',
+                            '--layout', stats['layout'], '--left', stats['left'], '--right', stats['right']),
+                   s.browser.screenshot(s.path('address-page.png'), 640, 400), 'the lesson\'s link', 'gouraud')
+    # The followed address opened again (what a reload does): the same lesson and scene.
+    s.expect_ready(followed[len(s.base):])
+    again = s.browser.stats()
+    check((again['lesson'], again['scene']) == (stats['lesson'], stats['scene']),
+          'the followed address opened lesson %s with %s' % (again['lesson'], again['scene']))
+
+    # Unsaved edits: the title says so, and leaving the page asks first (beforeunload).
+    s.expect_ready('?panel=0&layout=single&width=640&height=400')
+    s.browser.press('g')  # one egg: G is the scene's shading
+    wait_for('said it has unsaved edits', lambda: s.browser.evaluate('document.title') == 'eggshade *')
+    prevented = s.browser.evaluate('(() => { const e = new Event("beforeunload", {cancelable: true}); '
+                                   'window.dispatchEvent(e); return e.defaultPrevented; })()')
+    check(prevented, 'leaving the page with unsaved edits does not ask')
+    s.expect_ready('?panel=0&width=640&height=400')
+    print('dialogs the pages opened: %s' % s.browser.dialogs)
+    check(s.browser.dialogs == ['beforeunload'], 'leaving with unsaved edits did not ask: %s' % s.browser.dialogs)
+    check(s.browser.evaluate('document.title') == 'eggshade', 'a fresh page says it has unsaved edits')
+    check(not s.browser.problems(), 'console errors or warnings: %s' % s.browser.problems())
+
+
 SCENE = {"specular": "phong", "egg": {"subdivisions": 16},
          "material": {"ambient": [0.33, 0.22, 0.03], "diffuse": [0.78, 0.57, 0.11], "specular": [0.99, 0.94, 0.81],
                       "emission": [0.05, 0.02, 0], "shininess": 27.9},
          "lights": [{"enabled": False}, {"diffuse": [1, 1, 1], "azimuth": 120, "elevation": -20, "distance": 14},
                     {"diffuse": [0, 0.6, 0.2], "azimuth": -60}],
          "camera": {"azimuth": 30, "elevation": -10, "distance": 18, "fov": 40}, "background": [0.2, 0.2, 0.25]}
+
+
+def link_scene(fragment):
+    """The scene JSON of a `scenez=…` fragment: base64url, raw DEFLATE (RFC 1951)."""
+    check(fragment.startswith('scenez='), 'not a #scenez= fragment: %s' % fragment[:40])
+    data = fragment[len('scenez='):]
+    return zlib.decompress(base64.urlsafe_b64decode(data + '=' * (-len(data) % 4)), -15).decode()
 
 
 def scene_hash(scene_text):
@@ -778,11 +879,21 @@ def case_scene_hash(s):
 
 
 def case_bad_values(s):
-    for query, args in [('?subdivisions=13', ['view', '--subdivisions', '13']),
-                        ('?width=0&height=400', ['view', '--width', '0', '--height', '400']),
-                        ('?shading=toon', ['view', '--shading', 'toon']),
-                        ('?terms=glow', ['view', '--terms', 'glow'])]:
-        s.expect_error(query, s.command_line_error(*args))
+    # The command line's messages, worded for a page (docs/browser.md "The page's address").
+    for query, expected in [('?subdivisions=13', '?subdivisions: must be an even integer 4-2048 (got 13)'),
+                            ('?width=0&height=400', '?width: must be an integer 1-16384 (got 0)'),
+                            ('?shading=toon', '?shading: toon is not one of gouraud, phong, flat, analytic'),
+                            ('?terms=glow', '?terms: glow is not one of all, ambient, diffuse, specular'),
+                            ('?subdivisions=12%20', '?subdivisions: must be an even integer 4-2048 (got "12 ")'),
+                            ('?shading=', '?shading: no value (one of gouraud, phong, flat, analytic)')]:
+        s.expect_error(query, 'eggshade: error: ' + expected)
+    # Under the error, a link opens the page with the defaults.
+    defaults = s.browser.evaluate('(() => { const a = document.getElementById("defaults"); '
+                                  'return a ? [a.textContent, a.href] : null; })()')
+    check(defaults == ['open with the defaults', s.base], 'no link to the defaults under the error: %s' % defaults)
+    s.browser.evaluate('document.getElementById("defaults").click()')
+    s.browser.wait_title('the defaults', lambda title: title == 'eggshade', 'location.search == "" && ')
+    check(s.browser.stats()['scene']['shading'] == 'phong', 'the defaults link did not open the defaults')
     # A scene with a bad value, and one that is not JSON: the scene parser's line, "#scene" for the file.
     for name, text in [('bad-value.json', json.dumps({"lights": [{}, {"attenuation": {"linear": -1}}]})),
                        ('bad-syntax.json', '{"camera": {"fov": 45,}}'),
@@ -796,12 +907,10 @@ def case_bad_values(s):
         check(not os.path.exists(s.path('never.png')), 'a failed render left its output')
     # Beyond what the GL can do: the renderer's own check, as `eggshade render` reports it on llvmpipe
     # (both have GL_MAX_SAMPLES 4).
-    s.expect_error('?width=64&height=64&samples=8',
-                   s.command_line_error('render', '--samples', '8', '--width', '64', '--height', '64',
-                                        '--output', s.path('never.png')))
-    # What only the page has.
-    title = s.browser.open(s.base + '?colour=red')
-    check(title.startswith('eggshade: error: ?colour: unknown parameter (allowed: width, height,'), title)
+    expected = s.command_line_error('render', '--samples', '8', '--width', '64', '--height', '64',
+                                    '--output', s.path('never.png'))
+    check(expected.startswith('eggshade: error: --samples 8 '), expected)
+    s.expect_error('?width=64&height=64&samples=8', expected.replace('--samples 8 ', '?samples=8 '))
 
 
 def case_glsl330(s):

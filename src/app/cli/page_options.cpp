@@ -3,12 +3,15 @@
 // comes from base64url JSON through the scene file parser.
 #include "app/cli/page_options.hpp"
 
+#include <algorithm>
 #include <array>
 #include <iostream>
 #include <sstream>
 #include <vector>
 
+#include "app/state/lessons.hpp"
 #include "core/ascii_case.hpp"
+#include "core/raw_deflate.hpp"
 #include "core/scene_json.hpp"
 
 namespace eggshade {
@@ -68,9 +71,52 @@ Invocation parseAsCommandLine(const std::vector<std::string>& options) {
 
 }  // namespace
 
+std::string pageWording(const std::string& commandLineMessage) {
+  std::string text = commandLineMessage;
+  const std::string help = " (see eggshade view --help)";
+  if (const std::size_t at = text.rfind(help); at != std::string::npos && at + help.size() == text.size())
+    text.erase(at);
+  if (text.rfind("--", 0) == 0) {
+    text.replace(0, 2, "?");
+    // "--samples 8 is more than …": the parameter as the address writes it, ?samples=8.
+    const std::size_t space = text.find(' '), colon = text.find(':');
+    if (space != std::string::npos && space < colon) text[space] = '=';
+  }
+  const std::size_t colon = text.find(": ");
+  if (colon == std::string::npos) return text;
+  const std::string name = text.substr(0, colon + 2);
+  std::string detail = text.substr(colon + 2);
+  const auto quoted = [](const std::string& value) {
+    const bool plain = !value.empty() && value.front() != ' ' && value.back() != ' ';
+    return plain ? value : "\"" + value + "\"";
+  };
+  // CLI11's "1 required TEXT:{a,b} missing" (an empty ?name=): no value, and what it may be.
+  if (detail.rfind("1 required ", 0) == 0 && detail.size() > 8 &&
+      detail.compare(detail.size() - 8, 8, " missing") == 0) {
+    const std::size_t open = detail.find('{'), close = detail.rfind('}');
+    std::string choices =
+        open != std::string::npos && close > open ? detail.substr(open + 1, close - open - 1) : "";
+    for (std::size_t k = 0; (k = choices.find(',', k)) != std::string::npos; k += 2)
+      choices.replace(k, 1, ", ");
+    return name + "no value" + (choices.empty() ? "" : " (one of " + choices + ")");
+  }
+  // CLI11's "VALUE not in {a,b}".
+  if (const std::size_t notIn = detail.rfind(" not in {");
+      notIn != std::string::npos && detail.back() == '}') {
+    std::string choices = detail.substr(notIn + 9, detail.size() - notIn - 10);
+    for (std::size_t k = 0; (k = choices.find(',', k)) != std::string::npos; k += 2)
+      choices.replace(k, 1, ", ");
+    return name + quoted(detail.substr(0, notIn)) + " is not one of " + choices;
+  }
+  // The project's own "must be … (got VALUE)".
+  if (const std::size_t got = detail.rfind(" (got "); got != std::string::npos && detail.back() == ')')
+    detail = detail.substr(0, got) + " (got " + quoted(detail.substr(got + 6, detail.size() - got - 7)) + ")";
+  return name + detail;
+}
+
 PageOptions parsePageAddress(const std::string& search, const std::string& hash) {
   PageOptions page;
-  std::vector<std::string> options;
+  std::vector<std::string> options, ignored;
   std::string_view query = search;
   if (!query.empty() && query.front() == '?') query.remove_prefix(1);
   while (!query.empty()) {
@@ -85,7 +131,20 @@ PageOptions parsePageAddress(const std::string& search, const std::string& hash)
     const PageParameter* parameter = nullptr;
     for (const PageParameter& p : kPageParameters)
       if (name == p.name) parameter = &p;
-    if (parameter && parameter->viewOption) {
+    if (!parameter) {
+      // Not the page's: a mail or social site's tracking (utm_source, fbclid), or a mistake;
+      // the page opens all the same and the console says what it ignored.
+      ignored.push_back("?" + name +
+                        (name == "scene"     ? " (a scene goes after #, as #scene=)"
+                         : name == "shaders" ? " (the browser cannot read a shader directory)"
+                                             : ""));
+      continue;
+    }
+    page.given.push_back(name);
+    if (name == "progressive" && value != "0" && value != "1" && value != "on" && value != "off") {
+      throw PageAddressError("?progressive: must be 0 or 1 (got " + (value.empty() ? "no value" : value) +
+                             ")");
+    } else if (parameter->viewOption) {
       // ?progressive=0|1, as ?panel: the command line's off|on.
       const std::string given = name != "progressive" ? value
                                 : value == "0"        ? "off"
@@ -95,20 +154,17 @@ PageOptions parsePageAddress(const std::string& search, const std::string& hash)
       page.widthGiven = page.widthGiven || name == "width";
       page.heightGiven = page.heightGiven || name == "height";
     } else if (name == "panel") {
-      if (value != "0" && value != "1") throw PageAddressError("?panel: must be 0 or 1 (got " + value + ")");
+      if (value != "0" && value != "1")
+        throw PageAddressError("?panel: must be 0 or 1 (got " + (value.empty() ? "no value" : value) + ")");
       page.panel = value == "1";
-    } else if (name == "shaders") {
-      throw PageAddressError(
-          "?shaders: the browser cannot read a shader directory (the embedded shaders are used)");
-    } else if (name == "scene") {
-      throw PageAddressError(
-          "?scene: a scene goes after # as #scene= and the scene file's JSON in base64url");
-    } else {
-      throw PageAddressError("?" + name + ": unknown parameter (allowed: " + pageParameterNames() +
-                             "; and #scene= for a scene)");
     }
   }
-  const Invocation view = parseAsCommandLine(options);
+  Invocation view;
+  try {
+    view = parseAsCommandLine(options);
+  } catch (const PageAddressError& e) {
+    throw PageAddressError(pageWording(e.what()));
+  }
   page.common = view.common;
   page.lesson = view.lesson;
   page.language = view.language;
@@ -116,32 +172,69 @@ PageOptions parsePageAddress(const std::string& search, const std::string& hash)
 
   std::string_view fragment = hash;
   if (!fragment.empty() && fragment.front() == '#') fragment.remove_prefix(1);
-  constexpr std::string_view kScene = "scene=";
-  if (fragment.empty()) {
-    page.scene = defaultScene();
-  } else if (fragment.rfind(kScene, 0) == 0) {
+  page.scene = defaultScene();
+  constexpr std::string_view kScene = "scene=", kSceneZ = "scenez=";
+  const bool compressed = fragment.rfind(kSceneZ, 0) == 0;
+  if (compressed || fragment.rfind(kScene, 0) == 0) {
+    const std::string source = compressed ? "#scenez" : "#scene";
     std::string json;
     try {
-      json = decodeBase64Url(fragment.substr(kScene.size()));
+      json = decodeBase64Url(fragment.substr((compressed ? kSceneZ : kScene).size()));
+      // The changes from the default scene, or in a lesson from the lesson's.
+      if (compressed)
+        json = expandSceneJson(inflateRaw(json, kMaxLinkSceneBytes),
+                               page.lesson > 0 ? lessonScene(page.lesson - 1) : defaultScene());
     } catch (const std::invalid_argument& e) {
-      throw PageAddressError(std::string("#scene: ") + e.what());
+      throw PageAddressError(source + ": " + e.what());
     }
-    page.scene = parseScene(json, "#scene");  // a SceneError's one line, as for a file
-  } else {
+    page.scene = parseScene(json, source);  // a SceneError's one line, as for a file
+    page.sceneGiven = true;
+  } else if (!fragment.empty()) {
     const std::string shown(fragment.substr(0, std::min<std::size_t>(fragment.size(), 20)));
-    throw PageAddressError("#" + shown + (fragment.size() > 20 ? "…" : "") +
-                           ": unknown (after # the address takes scene= and a scene in base64url)");
+    ignored.push_back("#" + shown + (fragment.size() > 20 ? "…" : "") + " (not #scene= or #scenez=)");
   }
+  for (const std::string& what : ignored)
+    page.ignored += (page.ignored.empty() ? "eggshade: ignored " : ", ") + what;
+  if (!page.ignored.empty())
+    page.ignored += "; the page takes ?" + pageParameterNames() + " and #scene= or #scenez=";
   applyOverrides(page.common, page.scene);
   return page;
 }
 
-std::string pageLink(const std::string& page, const Scene& scene, const LinkView& view) {
-  const ComparisonOptions defaults = LinkView{}.comparison, &c = view.comparison;
-  std::string query;
+void applyGivenComparison(const PageOptions& page, ComparisonOptions& comparison) {
+  const ComparisonOptions& from = page.common.comparison;
+  for (const std::string& name : page.given) {
+    if (name == "terms") comparison.terms = from.terms;
+    if (name == "layout") comparison.layout = from.layout;
+    if (name == "left") comparison.left = from.left;
+    if (name == "right") comparison.right = from.right;
+    if (name == "diff-gain") comparison.diffGain = from.diffGain;
+  }
+}
+
+std::string pageOwnParameters(std::string_view search) {
+  constexpr std::string_view kOwn[] = {"width", "height", "samples", "panel", "progressive", "frame-budget"};
+  std::string kept;
+  if (!search.empty() && search.front() == '?') search.remove_prefix(1);
+  while (!search.empty()) {
+    const std::size_t end = std::min(search.find('&'), search.size());
+    const std::string_view pair = search.substr(0, end);
+    search.remove_prefix(std::min(end + 1, search.size()));
+    const std::string_view name = pair.substr(0, pair.find('='));
+    if (std::find(std::begin(kOwn), std::end(kOwn), name) != std::end(kOwn))
+      kept += (kept.empty() ? "" : "&") + std::string(pair);
+  }
+  return kept;
+}
+
+std::string pageLink(const std::string& page, const Scene& scene, const LinkView& view,
+                     const std::string& ownParameters) {
+  const ComparisonOptions &defaults = view.baseline, &c = view.comparison;
+  std::string query = ownParameters.empty() ? "" : "?" + ownParameters;
   auto add = [&](const char* name, const std::string& value) {
     query += (query.empty() ? "?" : "&") + std::string(name) + "=" + value;  // the values need no escaping
   };
+  if (view.lesson > 0) add("lesson", std::to_string(view.lesson));
   // A mask that is none of the named choices cannot be written: the link then draws all terms.
   if (c.terms != defaults.terms && parseTerms(termsName(c.terms))) add("terms", termsName(c.terms));
   if (c.layout != defaults.layout) add("layout", toString(c.layout));
@@ -149,7 +242,7 @@ std::string pageLink(const std::string& page, const Scene& scene, const LinkView
   if (c.right != defaults.right) add("right", toString(c.right));
   if (c.diffGain != defaults.diffGain) add("diff-gain", std::to_string(c.diffGain));
   if (view.language != LinkView{}.language) add("lang", view.language);
-  return page + query + "#scene=" + encodeBase64Url(sceneToJson(scene));
+  return page + query + "#scenez=" + encodeBase64Url(deflateRaw(compactSceneJson(scene, view.baseScene)));
 }
 
 namespace {

@@ -44,6 +44,9 @@ struct Lesson {
 int lessonCount();
 // Lesson `index`, 0-based (the command line and the panel count from 1).
 const Lesson& lesson(int index);
+// Lesson `index`'s scene and view as the lesson starts them (its example scene set up), what a
+// link in the lesson counts its changes from (app/state/viewer_commands.cpp).
+Scene lessonScene(int index, ViewOptions* view = nullptr);
 // The steps of lesson `index` (2 to 4 each, app/state/lesson_steps.cpp).
 const std::vector<LessonStep>& lessonSteps(int index);
 

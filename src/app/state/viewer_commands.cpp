@@ -245,6 +245,15 @@ Scene lessonStartingScene(const Lesson& lesson) {
 
 }  // namespace
 
+Scene lessonScene(int index, ViewOptions* view) {
+  Scene s = lessonStartingScene(eggshade::lesson(index));
+  ViewOptions v;
+  if (view) v = *view;
+  eggshade::lesson(index).setUp(s, v);
+  if (view) *view = v;
+  return s;
+}
+
 void ViewerState::startLesson(int index) {
   if (index < 0 || index >= lessonCount()) return;
   if (lesson_ < 0) {
@@ -256,11 +265,10 @@ void ViewerState::startLesson(int index) {
   lesson_ = index;
   step_ = 0;
   growth_.reset();
-  Scene s = lessonStartingScene(eggshade::lesson(index));
   ViewOptions v;
   v.panelVisible = view.panelVisible;  // the student's own choices stay
   v.language = view.language;
-  eggshade::lesson(index).setUp(s, v);
+  Scene s = lessonScene(index, &v);
   scene = std::move(s);
   view = v;
   history_.reset(scene);  // the lesson's own steps: undo never leaves it for the user's scene
@@ -269,6 +277,20 @@ void ViewerState::startLesson(int index) {
   selected_ = scene.lights.empty() ? -1 : 0;
   probe_.reset();
   drag_ = Drag::None;
+}
+
+ComparisonOptions ViewerState::lessonComparison() const {
+  if (lesson_ < 0) return ViewOptions{}.comparison;  // none open: the viewer's own
+  ViewOptions v;
+  lessonScene(lesson_, &v);
+  return v.comparison;
+}
+
+void ViewerState::adoptLessonScene(const Scene& lessonScene) {
+  if (lesson_ < 0) return;
+  scene = lessonScene;
+  history_.reset(scene);
+  selected_ = scene.lights.empty() ? -1 : 0;
 }
 
 void ViewerState::leaveLesson() {

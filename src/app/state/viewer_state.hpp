@@ -174,6 +174,10 @@ class ViewerState {
   void startLesson(int index);
   void leaveLesson();
   int lesson() const { return lesson_; }  // −1: none
+  // The open lesson's comparison as the lesson starts it (what a link writes its changes from).
+  ComparisonOptions lessonComparison() const;
+  // In a lesson, `lessonScene` is its scene from now on, where its undo starts (a link's scene).
+  void adoptLessonScene(const Scene& lessonScene);
 
   // --- presentation mode and the lessons' steps (docs/viewer.md "Presentation mode") ----------
   // F11: the loop makes the window fullscreen and the type large; the panel folds to its bar (a

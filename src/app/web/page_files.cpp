@@ -2,6 +2,7 @@
 #include "app/web/page_files.hpp"
 
 #include "app/cli/page_options.hpp"
+#include "app/state/lessons.hpp"
 #include "app/state/messages.hpp"
 #include "core/scene_json.hpp"
 #include "platform/browser_page.hpp"
@@ -20,10 +21,24 @@ std::string PageFiles::shownName(const std::string& path) const {
 
 void PageFiles::chooseFileToOpen() { browser::chooseFile(); }
 
+LinkView linkView(const ViewerState& state) {
+  LinkView link;
+  link.comparison = state.view.comparison;
+  link.language = languageCode(state.view.language);
+  if (state.lesson() >= 0) {
+    link.lesson = state.lesson() + 1;
+    link.baseline = state.lessonComparison();
+    link.baseScene = lessonScene(state.lesson());
+  }
+  return link;
+}
+
+void sharePageLink(const ViewerState& state) {
+  browser::shareLink(pageLink(browser::pageAddress(), state.scene, linkView(state)));
+}
+
 std::string PageFiles::share(const ViewerState& state) {
-  const ViewOptions& view = state.view;
-  const LinkView link{view.comparison, languageCode(view.language)};
-  browser::shareLink(pageLink(browser::pageAddress(), state.scene, link));
+  sharePageLink(state);
   return tr("the link is under the page (and on the clipboard where the browser allows)");
 }
 

@@ -19,6 +19,7 @@
 
 #include "app/cli/page_options.hpp"
 #include "app/loop/viewer_session.hpp"
+#include "app/state/messages.hpp"
 #include "app/state/viewer_state.hpp"
 #include "app/web/page_files.hpp"
 #include "core/egg.hpp"
@@ -56,6 +57,13 @@ class WebPage {
     // The renderer's own checks of the size and the samples, with the command line's messages:
     // the canvas would quietly be smaller than asked, and the browser chooses its MSAA itself.
     static_cast<void>(OffscreenTarget(size.width, size.height, options_.common.samples.value_or(1)));
+    // A lesson's link: the lesson opens with the link's scene and the view's changes over its own.
+    ViewerState& state = session_.state();
+    if (options_.lesson > 0) {
+      if (options_.sceneGiven) state.adoptLessonScene(options_.scene);
+      applyGivenComparison(options_, state.view.comparison);
+    }
+    followed_ = followedState(state);
     session_.state().view.panelVisible = options_.panel;
     collectImGuiItems();  // for eggshade_panel_items()
     browser::acceptUserFiles();
@@ -80,6 +88,7 @@ class WebPage {
     const bool due =
         timed || opening || wait.kind == ViewerSession::Wait::Kind::None || session_.hasEvents() ||
         (wait.kind == ViewerSession::Wait::Kind::Timeout && now - lastStep_ >= 1000 * wait.seconds);
+    followState(now);
     if (!due) return true;
     lastStep_ = now;
     const long drawnBefore = session_.framesDrawn();
@@ -99,9 +108,48 @@ class WebPage {
       ready_ = true;
       browser::showStatus("", false);
       browser::setTitle("eggshade");  // the contract's ready signal, which the browser tests wait for
+      browser::showShareButton(tr("copy link"));
     }
     return true;
   }
+
+  // The address follows the scene, the lesson and the view, half a second after the last change
+  // (history.replaceState: a reload opens what the user had; docs/browser.md "Links"); the
+  // title and leaving the page say when the scene has unsaved edits, as the desktop's quit does.
+  void followState(double now) {
+    const ViewerState& state = session_.state();
+    if (!ready_) return;
+    const bool unsaved = state.unsaved();
+    if (unsaved != titledUnsaved_) {
+      titledUnsaved_ = unsaved;
+      browser::setTitle(unsaved ? "eggshade *" : "eggshade");
+      browser::askBeforeLeaving(unsaved);
+    }
+    FollowedState current = followedState(state);
+    if (!(current == followed_)) {
+      followed_ = std::move(current);
+      changedAt_ = now;
+    }
+    if (changedAt_ && now - *changedAt_ >= kFollowDelayMs) {
+      changedAt_.reset();
+      browser::replaceAddress(pageLink(browser::pageAddress(), state.scene, linkView(state),
+                                       pageOwnParameters(browser::locationSearch())));
+    }
+  }
+
+  // What the address says of the state.
+  struct FollowedState {
+    Scene scene;
+    ComparisonOptions comparison;
+    Language language = Language::English;
+    int lesson = -1;
+    bool operator==(const FollowedState&) const = default;
+  };
+  static FollowedState followedState(const ViewerState& state) {
+    return {state.scene, state.view.comparison, state.view.language, state.lesson()};
+  }
+
+  void copyLink() { sharePageLink(session_.state()); }
 
   // The next `count` frames are drawn whether or not anything changed, and timed; `frames` says
   // what they do (ViewerSession::BenchFrames: 0 nothing more, 1 an orbit dragged, 2 the orbit drawn
@@ -142,6 +190,8 @@ class WebPage {
     out["subdivisions"] = state.scene.subdivisions;
     out["shading"] = toString(state.scene.shading);
     out["layout"] = toString(state.view.comparison.layout);
+    out["left"] = toString(state.view.comparison.left);
+    out["right"] = toString(state.view.comparison.right);
     out["panel"] = state.view.panelVisible;
     out["presenting"] = state.presenting();  // presentation mode, its lesson and step (0-based; -1: none)
     out["lesson"] = state.lesson();
@@ -221,6 +271,10 @@ class WebPage {
   PageOptions options_;
   ViewerSession session_;
   bool ready_ = false;
+  static constexpr double kFollowDelayMs = 500;
+  FollowedState followed_;
+  std::optional<double> changedAt_;  // when the state last changed and the address does not say so yet
+  bool titledUnsaved_ = false;
   double lastStep_ = 0;
   int framesToTime_ = 0;
   int framesAfterOpen_ = 0;  // frames still drawn for a file just chosen or dropped
@@ -233,10 +287,12 @@ WebPage* page = nullptr;
 
 // The command line's "eggshade: error: …" line, as the page's title, its status line and stderr
 // (the browser's console).
-void fail(const std::string& text) {
+// `offerDefaults`: the address was at fault; a link under the error opens the page without it.
+void fail(const std::string& text, bool offerDefaults) {
   const std::string line = "eggshade: error: " + text.substr(0, text.find('\n'));
   browser::setTitle(line);
   browser::showStatus(line, true);
+  if (offerDefaults) browser::offerDefaults(browser::pageAddress());
   std::fprintf(stderr, "eggshade: error: %s\n", text.c_str());
 }
 
@@ -250,6 +306,10 @@ void fail(const std::string& text) {
 // their median and p95 as JSON, with the page's state.
 extern "C" EMSCRIPTEN_KEEPALIVE void eggshade_time_frames(int count, int frames, int phases) {
   if (eggshade::page) eggshade::page->timeFrames(count, frames, phases != 0);
+}
+// The canvas's "copy link" button (platform/browser_shell.html).
+extern "C" EMSCRIPTEN_KEEPALIVE void eggshade_copy_link() {
+  if (eggshade::page) eggshade::page->copyLink();
 }
 extern "C" EMSCRIPTEN_KEEPALIVE const char* eggshade_frame_stats() {
   static std::string stats;
@@ -298,6 +358,7 @@ int main() {
   using namespace eggshade;
   try {
     const PageOptions options = parsePageAddress(browser::locationSearch(), browser::locationHash());
+    if (!options.ignored.empty()) browser::warnOnConsole(options.ignored);
     // Emscripten's file system starts with a umask of 0777: every file written (a saved scene, a
     // screenshot) would have no permissions, and reading it back for the download would fail.
     umask(022);
@@ -310,14 +371,15 @@ int main() {
     unsetenv("HOME");
     page = new WebPage(options);  // lives as long as the page
   } catch (const std::exception& e) {
-    fail(e.what());
+    fail(pageWording(e.what()),
+         true);  // before the first frame: the address's options, or the GL's limits on them
     return 0;
   }
   browser::runFrameLoop([] {
     try {
       return page->frame();
     } catch (const std::exception& e) {
-      fail(e.what());
+      fail(e.what(), false);
       return false;
     }
   });
