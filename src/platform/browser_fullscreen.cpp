@@ -36,6 +36,18 @@ EM_JS(void, jsGuardPresentationKeys, (), {
     if (event.key == "F11" || !typing) event.preventDefault();
   }, true);
 });
+
+EM_JS(void, jsGuardShortcutKeys, (const char* chords), {
+  const guarded = UTF8ToString(chords).split(" ");
+  window.addEventListener("keydown", function(event) {
+    const target = event.target;
+    if (target && (target.tagName == "INPUT" || target.tagName == "TEXTAREA")) return;
+    const key = event.key.toLowerCase();
+    const letter = key.length == 1 && key >= "a" && key <= "z";
+    const chord = (event.ctrlKey ? "ctrl+" : "") + (event.shiftKey && letter ? "shift+" : "") + key;
+    if (guarded.indexOf(chord) >= 0) event.preventDefault();
+  }, true);
+});
 // clang-format on
 
 }  // namespace
@@ -45,5 +57,6 @@ void exitFullscreen() { jsExitFullscreen(); }
 bool isFullscreen() { return jsIsFullscreen() != 0; }
 ScreenSize screenPixelSize() { return {jsScreenSize(0), jsScreenSize(1)}; }
 void guardPresentationKeys() { jsGuardPresentationKeys(); }
+void guardShortcutKeys(const std::string& chords) { jsGuardShortcutKeys(chords.c_str()); }
 
 }  // namespace eggshade::browser

@@ -2,6 +2,8 @@
 // browser is the whole page in the browser's Fullscreen API, asked for on the user's key press.
 #pragma once
 
+#include <string>
+
 namespace eggshade::browser {
 
 // Asks the browser to show the page fullscreen (document.documentElement.requestFullscreen). The
@@ -22,5 +24,11 @@ ScreenSize screenPixelSize();
 // fields. The viewer still gets them. Not Space: stopping its keydown would stop the character
 // that Dear ImGui's text fields type (Emscripten's GLFW reads it from the keypress).
 void guardPresentationKeys();
+
+// Keeps the browser from acting on the viewer's shortcuts `chords` itself (its Save page, Open
+// file, zoom, developer tools) outside the page's text fields; the viewer still gets them.
+// `chords`: space-separated, each "ctrl+" (Ctrl held), "shift+" (for a letter, Shift held) and
+// KeyboardEvent.key in lower case: "ctrl+s ctrl+shift+s ctrl+= f12".
+void guardShortcutKeys(const std::string& chords);
 
 }  // namespace eggshade::browser

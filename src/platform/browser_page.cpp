@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <deque>
+#include <sstream>
 
 #include "platform/user_files.hpp"
 
@@ -136,6 +137,15 @@ EM_JS(char*, jsUnmaskedRenderer, (), {
   stringToUTF8(text, out, size);
   return out;
 });
+
+/* navigator.languages one a line (or navigator.language where a browser has no list). */
+EM_JS(char*, jsLanguages, (), {
+  const text = (navigator.languages && navigator.languages.length ? navigator.languages : [navigator.language || ""]).join("\n");
+  const size = lengthBytesUTF8(text) + 1;
+  const out = _malloc(size);
+  stringToUTF8(text, out, size);
+  return out;
+});
 // clang-format on
 
 std::string takeString(char* text) {
@@ -163,6 +173,15 @@ bool canvasKeepsPixels() { return jsCanvasKeepsPixels() != 0; }
 std::string unmaskedRenderer() { return takeString(jsUnmaskedRenderer()); }
 std::string locationHash() { return takeString(jsLocationPart(1)); }
 std::string pageAddress() { return takeString(jsLocationPart(2)); }
+
+std::vector<std::string> languages() {
+  std::vector<std::string> tags;
+  std::istringstream lines(takeString(jsLanguages()));
+  for (std::string tag; std::getline(lines, tag);)
+    if (!tag.empty()) tags.push_back(tag);
+  return tags;
+}
+
 void setTitle(const std::string& title) { emscripten_set_window_title(title.c_str()); }
 void showStatus(const std::string& text, bool isError) { jsShowStatus(text.c_str(), isError ? 1 : 0); }
 

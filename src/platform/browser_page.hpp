@@ -7,6 +7,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace eggshade::browser {
 
@@ -14,6 +15,8 @@ namespace eggshade::browser {
 std::string locationSearch();
 std::string locationHash();
 std::string pageAddress();
+// The browser's languages, the user's first (navigator.languages: "pl-PL", "en-US", ...).
+std::vector<std::string> languages();
 // document.title.
 void setTitle(const std::string& title);
 // The page's status line under the canvas: empty hides it; an error is shown as one.

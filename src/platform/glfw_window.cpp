@@ -264,35 +264,30 @@ void GlfwWindow::onKey(GLFWwindow* w, int key, int scancode, int action, int mod
   e.repeat = action == GLFW_REPEAT;
   e.mods = modifiers(mods);
 #ifdef __EMSCRIPTEN__
-  // A page cannot close its tab: Esc does not quit there. Emscripten's GLFW has no key names,
-  // but its key codes are the browser's, which already follow the layout's letters.
+  // Emscripten's GLFW has no key names, but its key codes are the browser's, which already follow
+  // the layout's letters.
   (void)scancode;
-  e.key = Key::Other;
-  if (key == GLFW_KEY_F12) {
-    e.key = Key::F12;
-  } else if (presentationKey(key) != Key::Other) {
-    e.key = presentationKey(key);
-  } else if (const char c = shortcutCharacter(key, nullptr)) {
-    e.key = Key::Character;
-    e.character = c;
-  }
-  if (e.key == Key::Character && e.character == 'q' && e.mods.ctrl) e.key = Key::Other;  // nor Ctrl+Q
+  const char* keyName = nullptr;
 #else
+  const char* keyName = glfwGetKeyName(key, scancode);
+#endif
+  // Esc closes the innermost popup, dialog or toast, in the page too; it never quits.
   if (key == GLFW_KEY_ESCAPE)
     e.key = Key::Escape;
   else if (key == GLFW_KEY_F12)
     e.key = Key::F12;
   else if (presentationKey(key) != Key::Other)
     e.key = presentationKey(key);
-  else {
+  else if (const char c = shortcutCharacter(key, keyName)) {
     // The layout's character for the key, so shortcuts follow the printed key caps.
-    if (const char c = shortcutCharacter(key, glfwGetKeyName(key, scancode))) {
-      e.key = Key::Character;
-      e.character = c;
-    } else {
-      e.key = Key::Other;
-    }
+    e.key = Key::Character;
+    e.character = c;
+  } else {
+    e.key = Key::Other;
   }
+#ifdef __EMSCRIPTEN__
+  if (e.key == Key::Character && e.character == 'q' && e.mods.ctrl)
+    e.key = Key::Other;  // a page cannot close its tab
 #endif
   from(w).events_.push_back(e);
 }

@@ -33,6 +33,7 @@ class FakeFiles final : public FileActions {
   }
   bool paths() const override { return false; }
   void chooseFileToOpen() override { ++chooserOpened; }
+  bool quits() const override { return false; }
   bool canShare() const override { return true; }
   std::string share(const ViewerState&) override { return "shared"; }
   bool fail = false;

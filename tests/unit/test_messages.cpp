@@ -117,5 +117,17 @@ TEST_F(Messages, OneLanguageList) {
   EXPECT_EQ(languageCodes(" | "), "en | pl");
 }
 
+// The page's language when the address names none: the first of the browser's that the
+// interface speaks (docs/browser.md).
+TEST(Messages, FirstSpokenLanguageIsTheBrowsersFirstThatTheInterfaceSpeaks) {
+  EXPECT_EQ(firstSpokenLanguage({"pl-PL", "en-US"}), Language::Polish);
+  EXPECT_EQ(firstSpokenLanguage({"PL"}), Language::Polish);
+  EXPECT_EQ(firstSpokenLanguage({"de-DE", "pl", "en"}), Language::Polish);
+  EXPECT_EQ(firstSpokenLanguage({"en-GB", "pl-PL"}), Language::English);
+  EXPECT_EQ(firstSpokenLanguage({"de", "fr-FR"}), std::nullopt);
+  EXPECT_EQ(firstSpokenLanguage({}), std::nullopt);
+  EXPECT_EQ(firstSpokenLanguage({"plx", ""}), std::nullopt);  // a primary subtag, not a prefix
+}
+
 }  // namespace
 }  // namespace eggshade

@@ -188,6 +188,8 @@ TEST(PageOptions, TheComparisonAndLessonsOptionsAreTheViewersOptions) {
   EXPECT_EQ(page.common.comparison.diffGain, 8);
   EXPECT_EQ(page.lesson, 3);
   EXPECT_EQ(page.language, "pl");
+  EXPECT_TRUE(page.languageGiven);  // the browser's language does not override it
+  EXPECT_FALSE(parsePageAddress("?layout=side", "").languageGiven);
   EXPECT_EQ(pageError("?layout=grid"), commandLineError({"view", "--layout", "grid"}));
   EXPECT_EQ(pageError("?diff-gain=64"), commandLineError({"view", "--diff-gain", "64"}));
   EXPECT_EQ(pageError("?lesson=9"), commandLineError({"view", "--lesson", "9"}));

@@ -9,7 +9,8 @@ python3-websocket; nothing else.
 
 usage: browser_test.py CASE --site DIR --test-pages DIR --eggshade BIN --image-check BIN
                        --chromium BIN --work DIR
-CASE is a test (ready, matches_render, keys, compare, panel, files, link, scene_hash, bad_values,
+CASE is a test (ready, matches_render, keys, compare, panel, files, page_shortcuts, page_menus,
+page_language, link, scene_hash, bad_values,
 glsl330, shaders, analytic_side, lobe, slice, progressive), frame_time, a measurement (make bench-web), which asserts nothing, or figure,
 docs/browser.md's picture of the page (docs/make-web-figure.sh).
 """
@@ -113,6 +114,7 @@ class Browser:
         os.makedirs(self.downloads)
         self.call('Browser.setDownloadBehavior', behavior='allow', downloadPath=self.downloads)
         self.file_chooser = None  # the backend node of the last file input whose chooser opened
+        self.downloads_begun = []  # the suggested name of each download the page began
 
     def close(self):
         try:
@@ -151,6 +153,8 @@ class Browser:
             self.console.append((params['entry']['level'], params['entry']['text']))
         elif method == 'Page.fileChooserOpened':
             self.file_chooser = params['backendNodeId']
+        elif method == 'Page.downloadWillBegin':
+            self.downloads_begun.append(params['suggestedFilename'])
 
     def evaluate(self, expression, await_promise=False):
         result = self.call('Runtime.evaluate', expression=expression, returnByValue=True, awaitPromise=await_promise)
@@ -665,6 +669,176 @@ def case_files(s):
     stats = wait_stats(s, 'a dropped file', lambda st: os.path.basename(st['scene_file']) == 'dropped.json')
     check(stats['subdivisions'] == 30, 'the dropped scene did not open: %s' % stats)
     check(not s.browser.problems(), 'console errors or warnings: %s' % s.browser.problems())
+
+
+MODIFIER_KEYS = {'ctrl': ('Control', 'ControlLeft', 17, 2), 'shift': ('Shift', 'ShiftLeft', 16, 8)}
+
+
+def press_chord(browser, key, code, key_code, *modifiers):
+    """A real press of `key` with `modifiers` ('ctrl', 'shift') held, as a user's: they go down
+    first (Emscripten's GLFW reads them from its own key state), then the key, then all come up.
+    rawKeyDown: no text, as a chord types none."""
+    held = [MODIFIER_KEYS[m] for m in modifiers]
+    bits = sum(m[3] for m in held)
+
+    def send(kind, name, name_code, vk):
+        browser.call('Input.dispatchKeyEvent', type=kind, key=name, code=name_code, windowsVirtualKeyCode=vk,
+                     nativeVirtualKeyCode=vk, modifiers=bits if kind == 'rawKeyDown' or name == key else 0)
+    for name, name_code, vk, _ in held:
+        send('rawKeyDown', name, name_code, vk)
+    send('rawKeyDown', key, code, key_code)
+    send('keyUp', key, code, key_code)
+    for name, name_code, vk, _ in reversed(held):
+        send('keyUp', name, name_code, vk)
+
+
+def wait_for(s, what, done, timeout=10):
+    deadline = time.time() + timeout
+    while not done():
+        check(time.time() < deadline, 'the page never %s (stats %s)' % (what, s.browser.stats()))
+        s.browser.evaluate('1')  # lets the protocol's events arrive
+        time.sleep(0.05)
+
+
+def watch_prevented(s):
+    """A keydown listener added after the page's: what it saw of each key's defaultPrevented."""
+    s.browser.evaluate("window.prevented = {}; window.addEventListener('keydown', e => { window.prevented["
+                       "(e.ctrlKey ? 'Ctrl+' : '') + (e.shiftKey ? 'Shift+' : '') + e.key] = e.defaultPrevented; })")
+
+
+def downloads_since(s, count, what, timeout=20):
+    """The suggested names of the downloads the page began (Page.downloadWillBegin) after the
+    first `count`, once there are some."""
+    wait_for(s, 'began a download on ' + what, lambda: len(s.browser.downloads_begun) > count, timeout)
+    return s.browser.downloads_begun[count:]
+
+
+def only_the_panel(s, what):
+    """No dialog, popup or in-canvas file browser is open: every widget is the panel's."""
+    windows = {i['window'] for i in s.browser.items()}
+    check(windows == {'eggshade'} and not s.browser.stats()['dialog'], '%s: a window opened: %s' % (what, windows))
+
+
+def case_page_shortcuts(s):
+    """The viewer's shortcuts that a browser binds too are the page's alone: the browser sees
+    their keydown's default prevented (it would save the page, open a file, zoom, open DevTools),
+    and they do what the viewer's do: Ctrl+S and Ctrl+Shift+S download the scene at once, Ctrl+O
+    opens the browser's file chooser, F12 downloads a screenshot, Ctrl+= / Ctrl+- / Ctrl+0 scale
+    the panel."""
+    s.browser.call('Page.setInterceptFileChooserDialog', enabled=True)
+    s.expect_ready('?width=1280&height=800&layout=single')
+    watch_prevented(s)
+    for modifiers, shown in ((('ctrl',), 'Ctrl+s'), (('ctrl', 'shift'), 'Ctrl+Shift+S')):
+        began = len(s.browser.downloads_begun)
+        press_chord(s.browser, shown[-1], 'KeyS', 83, *modifiers)
+        got = downloads_since(s, began, shown)
+        print('%s: downloaded %s' % (shown, got))
+        check(got == ['scene.json'], '%s downloaded %s, not the scene as scene.json' % (shown, got))
+        only_the_panel(s, shown)
+    with open(s.browser.download('scene.json')) as f:
+        check(json.load(f) == s.browser.stats()['scene'], 'the download is not the page\'s scene')
+    s.browser.file_chooser = None
+    press_chord(s.browser, 'o', 'KeyO', 79, 'ctrl')
+    wait_for(s, 'opened the browser\'s file chooser on Ctrl+O', lambda: s.browser.file_chooser is not None)
+    only_the_panel(s, 'Ctrl+O')
+    scene_file = s.path('shortcut-gold.json')
+    with open(scene_file, 'w') as f:
+        json.dump(SCENE, f)
+    s.browser.call('DOM.setFileInputFiles', files=[scene_file], backendNodeId=s.browser.file_chooser)
+    wait_stats(s, 'opening the chosen file', lambda st: st['scene_file'] == 'shortcut-gold.json')
+    began = len(s.browser.downloads_begun)
+    press_named(s.browser, 'F12', 123)
+    got = downloads_since(s, began, 'F12')
+    check(all(n.startswith('eggshade-') and n.endswith('.png') for n in got), 'F12 downloaded %s' % got)
+    # The UI scale: the Shading header grows with Ctrl+=, shrinks with Ctrl+- (twice: below its
+    # size at 100 %), and Ctrl+0 brings that size back.
+    start = s.browser.item('Shading')['height']
+    for shown, key, code, key_code, compare in (('Ctrl+=', '=', 'Equal', 187, lambda h: h > start),
+                                                ('Ctrl+-', '-', 'Minus', 189, lambda h: h == start),
+                                                ('Ctrl+-', '-', 'Minus', 189, lambda h: h < start),
+                                                ('Ctrl+0', '0', 'Digit0', 48, lambda h: h == start)):
+        press_chord(s.browser, key, code, key_code, 'ctrl')
+        wait_for(s, 'scaled the panel on ' + shown, lambda: compare(s.browser.item('Shading')['height']))
+    prevented = s.browser.evaluate('window.prevented')
+    print('defaultPrevented as a later listener saw it: %s' % prevented)
+    for shown in ('Ctrl+s', 'Ctrl+Shift+S', 'Ctrl+o', 'F12', 'Ctrl+=', 'Ctrl+-', 'Ctrl+0'):
+        check(prevented.get(shown) is True, '%s reached the browser: defaultPrevented %s' % (shown, prevented.get(shown)))
+    # A key the viewer does not bind with Ctrl stays the browser's.
+    press_chord(s.browser, 'j', 'KeyJ', 74, 'ctrl')
+    check(s.browser.evaluate('window.prevented["Ctrl+j"]') is False, 'Ctrl+J, not the viewer\'s, was prevented')
+    check(not s.browser.problems(), 'console errors or warnings: %s' % s.browser.problems())
+
+
+def case_page_menus(s):
+    """The page's File menu has what a page can do: Open... opens the browser's file chooser; no
+    Open Recent, no Open a path..., no Quit. Esc closes the menu, and the unsaved-changes dialog as
+    its Cancel (Esc) says; with nothing open it never stops the page."""
+    s.browser.call('Page.setInterceptFileChooserDialog', enabled=True)
+    s.expect_ready('?width=1280&height=800&layout=single')
+
+    def menu_items():
+        return [i['label'] for i in s.browser.items() if i['window'] != 'eggshade']
+
+    s.browser.click_item('File')
+    wait_for(s, 'opened the File menu', lambda: menu_items())
+    items = menu_items()
+    print('the page\'s File menu: %s' % items)
+    for label in ('Open...', 'Save', 'Save As...', 'Screenshot'):
+        check(label in items, 'the File menu has no %r: %s' % (label, items))
+    for label in ('Open Recent', 'Open a path...', 'Quit'):
+        check(label not in items, 'the page\'s File menu has %r: %s' % (label, items))
+    press_named(s.browser, 'Escape', 27)
+    wait_for(s, 'closed the File menu on Esc', lambda: not menu_items())
+    # File > Open...: the browser's chooser, no window in the canvas.
+    s.browser.click_item('File')
+    wait_for(s, 'opened the File menu again', lambda: 'Open...' in menu_items())
+    s.browser.file_chooser = None
+    item = [i for i in s.browser.items() if i['label'] == 'Open...' and i['window'] != 'eggshade'][0]
+    s.browser.click(item['x'] + 20, item['y'] + item['height'] / 2)
+    wait_for(s, 'opened the browser\'s file chooser from File > Open...', lambda: s.browser.file_chooser is not None)
+    only_the_panel(s, 'File > Open...')
+    # Over an unsaved edit a chosen file asks first; Esc is the dialog's Cancel.
+    s.browser.click_item('sRGB output')
+    wait_stats(s, 'sRGB output', lambda st: st['unsaved'] and st['scene']['srgb'])
+    scene_file = s.path('menus-gold.json')
+    with open(scene_file, 'w') as f:
+        json.dump(SCENE, f)
+    s.browser.call('DOM.setFileInputFiles', files=[scene_file], backendNodeId=s.browser.file_chooser)
+    wait_stats(s, 'the unsaved-changes dialog', lambda st: st['dialog'])
+    press_named(s.browser, 'Escape', 27)
+    stats = wait_stats(s, 'the dialog closed on Esc', lambda st: not st['dialog'])
+    check(stats['scene']['srgb'] and stats['unsaved'] and stats['scene_file'] == '', 'Esc lost the changes: %s' % stats)
+    # Esc with nothing open: the page goes on (a key still works).
+    press_named(s.browser, 'Escape', 27)
+    s.browser.next_frames(3)
+    check(s.browser.evaluate('document.title') == 'eggshade', 'Esc changed the page: %s' % s.browser.evaluate('document.title'))
+    s.browser.press('g')
+    wait_stats(s, 'key G after Esc', lambda st: st['scene']['shading'] == 'gouraud')
+    check(not s.browser.problems(), 'console errors or warnings: %s' % s.browser.problems())
+
+
+def case_page_language(s):
+    """?lang=pl is the Polish interface; with no lang the page speaks the browser's language where
+    it can (navigator.languages, which Emulation.setUserAgentOverride's acceptLanguage sets)."""
+    def shading_header():
+        return [i['label'] for i in s.browser.items() if i['label'] in ('Shading', 'Cieniowanie')]
+
+    s.expect_ready('?width=1280&height=800')
+    check(shading_header() == ['Shading'], 'an English browser\'s page: %s' % shading_header())
+    s.expect_ready('?width=1280&height=800&lang=pl')
+    check(shading_header() == ['Cieniowanie'], '?lang=pl is not Polish: %s' % shading_header())
+    agent = s.browser.call('Browser.getVersion')['userAgent']
+    s.browser.call('Emulation.setUserAgentOverride', userAgent=agent, acceptLanguage='pl-PL,pl,en-US')
+    s.expect_ready('?width=1280&height=800')
+    languages = s.browser.evaluate('navigator.languages')
+    print('navigator.languages: %s' % languages)
+    check(languages[0] == 'pl-PL', 'the override did not reach navigator.languages: %s' % languages)
+    check(shading_header() == ['Cieniowanie'], 'a Polish browser\'s page is not Polish: %s' % shading_header())
+    s.expect_ready('?width=1280&height=800&lang=en')
+    check(shading_header() == ['Shading'], '?lang=en in a Polish browser is not English: %s' % shading_header())
+    s.browser.call('Emulation.setUserAgentOverride', userAgent=agent, acceptLanguage='de-DE,de')
+    s.expect_ready('?width=1280&height=800')
+    check(shading_header() == ['Shading'], 'a German browser\'s page is not English: %s' % shading_header())
 
 
 def case_examples(s):

@@ -94,6 +94,7 @@ PageOptions parsePageAddress(const std::string& search, const std::string& hash)
       options.push_back("--" + name + "=" + given);  // one argument: a value is never taken for a flag
       page.widthGiven = page.widthGiven || name == "width";
       page.heightGiven = page.heightGiven || name == "height";
+      page.languageGiven = page.languageGiven || name == "lang";
     } else if (name == "panel") {
       if (value != "0" && value != "1") throw PageAddressError("?panel: must be 0 or 1 (got " + value + ")");
       page.panel = value == "1";

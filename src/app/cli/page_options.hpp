@@ -24,6 +24,7 @@ struct PageOptions {
   CommonOptions common;                          // as `eggshade view` would have parsed the same options
   int lesson = 0;                                // ?lesson=K (1…), 0: none
   std::string language = kLanguages[0].code;     // ?lang=, one of kLanguages' codes
+  bool languageGiven = false;                    // otherwise the page may take the browser's
   bool widthGiven = false, heightGiven = false;  // otherwise the canvas fills the window
   bool panel = true;                             // ?panel=0|1
   ProgressiveSettings progressive;               // ?progressive=0|1, ?frame-budget=MS

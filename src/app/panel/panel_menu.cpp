@@ -143,9 +143,15 @@ void ViewerPanel::menuItem(ViewerState& state, const Control& c) {
   mark(name);
 }
 
+bool ViewerPanel::offered(Action action) const {
+  if (action == Action::OpenRecent || action == Action::FocusPath) return files_.paths();
+  if (action == Action::Quit) return files_.quits();
+  return true;
+}
+
 void ViewerPanel::menuItems(ViewerState& state, Menu menu) {
   for (const Control& c : kControls) {
-    if (c.menu != menu || !c.label) continue;
+    if (c.menu != menu || !c.label || !offered(c.command)) continue;
     if (std::find(std::begin(kSeparatedBefore), std::end(kSeparatedBefore), c.command) !=
         std::end(kSeparatedBefore))
       ImGui::Separator();

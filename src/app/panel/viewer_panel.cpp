@@ -280,7 +280,7 @@ void ViewerPanel::controlsSection() {
     ImGui::TableSetupColumn("action", ImGuiTableColumnFlags_WidthStretch);
     for (const Control& c : kControls) {
       const std::string keys = inputText(c);
-      if (keys.empty()) continue;  // a menu's item only
+      if (keys.empty() || !offered(c.command)) continue;  // a menu's item only, or not here
       ImGui::TableNextRow();
       ImGui::TableSetColumnIndex(0);
       // Keys are keys in every language; the mouse's gestures are words.

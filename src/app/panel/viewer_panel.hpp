@@ -137,6 +137,9 @@ class ViewerPanel {
   void menuBar(ViewerState& state);
   // The items of menu `menu` from the controls table (app/state/controls.hpp), each with its shortcut.
   void menuItems(ViewerState& state, Menu menu);
+  // Whether the command `action` is offered where the viewer runs (a menu item, a key in the
+  // Controls section): the page has no recent files, no typed paths and no Quit (FileActions).
+  bool offered(Action action) const;
   void menuItem(ViewerState& state, const Control& control);
   void unsavedDialog(ViewerState& state);
   void toasts(const ViewerState& state);

@@ -30,6 +30,9 @@ class FileActions {
   virtual bool paths() const = 0;
   // Where paths() is false: asks the browser's own chooser for a scene file to open.
   virtual void chooseFileToOpen() = 0;
+  // Whether the viewer is a program that quits (File > Quit, Ctrl+Q): not the page, whose tab
+  // only the browser closes.
+  virtual bool quits() const = 0;
   // A link that carries the scene and the view (the page's "copy link"): whether there is one,
   // and sharing it, which returns what to tell the user.
   virtual bool canShare() const = 0;
@@ -43,6 +46,7 @@ class DiskFiles final : public FileActions {
   std::string shownName(const std::string& path) const override { return path; }
   bool paths() const override { return true; }
   void chooseFileToOpen() override {}  // the panel's file browser does it
+  bool quits() const override { return true; }
   bool canShare() const override { return false; }
   std::string share(const ViewerState&) override { return {}; }
 };

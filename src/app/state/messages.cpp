@@ -1,6 +1,7 @@
 // Looks the interface's English strings up in the current language's table.
 #include "app/state/messages.hpp"
 
+#include <cctype>
 #include <cstdio>
 #include <set>
 #include <string_view>
@@ -39,6 +40,16 @@ bool parseLanguage(const std::string& code, Language& out) {
   for (const LanguageInfo& l : kLanguages)
     if (code == l.code) return out = l.language, true;
   return false;
+}
+
+std::optional<Language> firstSpokenLanguage(const std::vector<std::string>& tags) {
+  for (const std::string& tag : tags) {
+    std::string primary = tag.substr(0, tag.find_first_of("-_"));
+    for (char& c : primary) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    Language language;
+    if (parseLanguage(primary, language)) return language;
+  }
+  return std::nullopt;
 }
 
 const char* languageCode(Language language) {

@@ -2,6 +2,7 @@
 // toast or the canvas shows text (add its Polish to app/state/messages_pl.cpp); English is the key.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,9 @@ inline constexpr LanguageInfo kLanguages[] = {{Language::English, "en", "English
 // "en" or "pl" (kLanguages' codes); false for anything else.
 bool parseLanguage(const std::string& code, Language& out);
 const char* languageCode(Language language);
+// The first of a browser's languages (navigator.languages: "pl-PL", "en-US", ...) that the
+// interface speaks, by its primary subtag, case aside; nullopt when it speaks none of them.
+std::optional<Language> firstSpokenLanguage(const std::vector<std::string>& tags);
 // "en | pl", for --help and error messages.
 std::string languageCodes(const char* separator);
 

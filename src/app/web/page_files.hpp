@@ -15,6 +15,7 @@ class PageFiles final : public FileActions {
   std::string shownName(const std::string& path) const override;
   bool paths() const override { return false; }
   void chooseFileToOpen() override;
+  bool quits() const override { return false; }
   bool canShare() const override { return true; }
   std::string share(const ViewerState& state) override;
 };

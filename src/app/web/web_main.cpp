@@ -19,8 +19,10 @@
 
 #include "app/cli/page_options.hpp"
 #include "app/loop/viewer_session.hpp"
+#include "app/state/messages.hpp"
 #include "app/state/viewer_state.hpp"
 #include "app/web/page_files.hpp"
+#include "app/web/page_keys.hpp"
 #include "core/egg.hpp"
 #include "core/frame_plan.hpp"
 #include "core/json_text.hpp"
@@ -60,6 +62,8 @@ class WebPage {
     collectImGuiItems();  // for eggshade_panel_items()
     browser::acceptUserFiles();
     browser::guardPresentationKeys();  // F11 is presentation mode's, not the browser's own
+    // Nor are Ctrl+S, Ctrl+O, Ctrl+= and F12 the browser's (its Save page, zoom, DevTools).
+    browser::guardShortcutKeys(pageShortcutChords());
     browser::onWindowResize([this] { refit(); });
   }
 
@@ -297,7 +301,11 @@ extern "C" EMSCRIPTEN_KEEPALIVE const char* eggshade_check_shaders() {
 int main() {
   using namespace eggshade;
   try {
-    const PageOptions options = parsePageAddress(browser::locationSearch(), browser::locationHash());
+    PageOptions options = parsePageAddress(browser::locationSearch(), browser::locationHash());
+    // No ?lang=: the browser's language, where the interface speaks it (docs/browser.md).
+    if (const std::optional<Language> spoken = firstSpokenLanguage(browser::languages());
+        spoken && !options.languageGiven)
+      options.language = languageCode(*spoken);
     // Emscripten's file system starts with a umask of 0777: every file written (a saved scene, a
     // screenshot) would have no permissions, and reading it back for the download would fail.
     umask(022);
