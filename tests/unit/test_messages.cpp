@@ -119,7 +119,7 @@ TEST_F(Messages, OneLanguageList) {
 
 // The page's language when the address names none: the first of the browser's that the
 // interface speaks (docs/browser.md).
-TEST(Messages, FirstSpokenLanguageIsTheBrowsersFirstThatTheInterfaceSpeaks) {
+TEST(BrowserLanguages, TheFirstThatTheInterfaceSpeaksIsChosen) {
   EXPECT_EQ(firstSpokenLanguage({"pl-PL", "en-US"}), Language::Polish);
   EXPECT_EQ(firstSpokenLanguage({"PL"}), Language::Polish);
   EXPECT_EQ(firstSpokenLanguage({"de-DE", "pl", "en"}), Language::Polish);
