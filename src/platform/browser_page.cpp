@@ -138,6 +138,20 @@ EM_JS(char*, jsUnmaskedRenderer, (), {
   return out;
 });
 
+EM_JS(void, jsWatchContextLoss, (), {
+  Module["canvas"].addEventListener("webglcontextlost", function(event) { event.preventDefault(); }, false);
+});
+
+EM_JS(int, jsContextLost, (), { return Module["ctx"] && Module["ctx"].isContextLost() ? 1 : 0; });
+
+EM_JS(void, jsForgetGlObjects, (), {
+  ["buffers", "programs", "framebuffers", "renderbuffers", "textures", "shaders", "vaos", "queries", "samplers",
+   "transformFeedbacks", "syncs", "timerQueriesEXT"].forEach(function(name) {
+    const table = GL[name];
+    if (table) for (let i = 0; i < table.length; ++i) table[i] = null;
+  });
+});
+
 /* navigator.languages one a line (or navigator.language where a browser has no list). */
 EM_JS(char*, jsLanguages, (), {
   const text = (navigator.languages && navigator.languages.length ? navigator.languages : [navigator.language || ""]).join("\n");
@@ -170,6 +184,9 @@ bool endsWith(const std::string& text, const std::string& end) {
 std::string locationSearch() { return takeString(jsLocationPart(0)); }
 void keepCanvasPixels() { jsKeepCanvasPixels(); }
 bool canvasKeepsPixels() { return jsCanvasKeepsPixels() != 0; }
+void watchContextLoss() { jsWatchContextLoss(); }
+bool contextLost() { return jsContextLost() != 0; }
+void forgetGlObjects() { jsForgetGlObjects(); }
 std::string unmaskedRenderer() { return takeString(jsUnmaskedRenderer()); }
 std::string locationHash() { return takeString(jsLocationPart(1)); }
 std::string pageAddress() { return takeString(jsLocationPart(2)); }

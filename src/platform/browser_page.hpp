@@ -57,6 +57,14 @@ void shareLink(const std::string& link);
 // called before the context is made; canvasKeepsPixels() then says whether the browser agreed.
 void keepCanvasPixels();
 bool canvasKeepsPixels();
+// A lost WebGL context (the GPU process reset, the tab's context reclaimed) is to be restored
+// by the browser: watchContextLoss() asks for that (webglcontextlost's default prevented), and
+// contextLost() says whether the canvas's context is lost now. Once it is back, every GL object
+// made before is gone: forgetGlObjects() drops Emscripten's names for them, so that deleting
+// them (the old renderer's destructors) does nothing, before everything is made again.
+void watchContextLoss();
+bool contextLost();
+void forgetGlObjects();
 // The GPU the browser draws with (WEBGL_debug_renderer_info's unmasked renderer: a WebGL
 // context's own GL_RENDERER says only "WebKit WebGL"); "" where the browser does not say.
 std::string unmaskedRenderer();

@@ -10,7 +10,7 @@ python3-websocket; nothing else.
 usage: browser_test.py CASE --site DIR --test-pages DIR --eggshade BIN --image-check BIN
                        --chromium BIN --work DIR
 CASE is a test (ready, matches_render, keys, compare, panel, files, page_shortcuts, page_menus,
-page_language, link, scene_hash, bad_values,
+page_language, context_loss, link, scene_hash, bad_values,
 glsl330, shaders, analytic_side, lobe, slice, progressive), frame_time, a measurement (make bench-web), which asserts nothing, or figure,
 docs/browser.md's picture of the page (docs/make-web-figure.sh).
 """
@@ -839,6 +839,51 @@ def case_page_language(s):
     s.browser.call('Emulation.setUserAgentOverride', userAgent=agent, acceptLanguage='de-DE,de')
     s.expect_ready('?width=1280&height=800')
     check(shading_header() == ['Shading'], 'a German browser\'s page is not English: %s' % shading_header())
+
+
+def case_context_loss(s):
+    """A lost WebGL context (WEBGL_lose_context, as a GPU reset or a reclaimed tab) comes back:
+    the page asks the browser to restore it, makes every GL object again and draws the same image,
+    with the scene and view the user had (G: Gouraud, before the loss); it goes on working."""
+    s.expect_ready('?panel=0&layout=single&width=640&height=400&subdivisions=12')
+    s.browser.press('g')
+    wait_stats(s, 'key G', lambda st: st['shading'] == 'gouraud')
+    before = s.browser.screenshot(s.path('context-before.png'), 640, 400)
+    s.browser.evaluate("window.loseContext = Module.ctx.getExtension('WEBGL_lose_context'); loseContext.loseContext()")
+    wait_for(s, 'lost its context', lambda: s.browser.evaluate('Module.ctx.isContextLost()'))
+    s.browser.next_frames(5)  # the page's frames go on, drawing nothing
+    check(s.browser.evaluate('document.title') == 'eggshade', 'the lost context stopped the page: %s'
+          % s.browser.evaluate('document.title'))
+    s.browser.evaluate('loseContext.restoreContext()')
+    wait_for(s, 'got its context back', lambda: not s.browser.evaluate('Module.ctx.isContextLost()'))
+    wait_for(s, 'drew again after the restore',
+             lambda: any('made again' in text for _, text in s.browser.console) and s.browser.stats()['drawn'] > 0)
+    check(s.browser.evaluate('document.title') == 'eggshade', 'the restored page failed: %s'
+          % s.browser.evaluate('document.title'))
+    stats = s.browser.stats()
+    check(stats['shading'] == 'gouraud' and stats['layout'] == 'single', 'the scene or view did not carry over: %s' % stats)
+    after = s.browser.screenshot(s.path('context-after.png'), 640, 400)
+    run = subprocess.run([s.args.image_check, 'identical', before, after], capture_output=True, text=True)
+    check(run.returncode == 0, 'web_image_check: %s%s' % (run.stdout, run.stderr))
+    same = json.loads(run.stdout)
+    print('after the context came back, against before the loss: %s' % same)
+    check(same['pixels'] == 0, 'the restored page draws another image: %s (%s, %s)' % (same, before, after))
+    reference = s.render('context-render.png', '--width', '640', '--height', '400', '--subdivisions', '12',
+                         '--shading', 'gouraud')
+    s.expect_match(reference, after, 'after the restore', 'gouraud')  # the egg, not an empty canvas
+    s.browser.press('p')
+    wait_stats(s, 'key P after the restore', lambda st: st['shading'] == 'phong')
+    check(not s.browser.problems(), 'console errors or warnings: %s' % s.browser.problems())
+    # With the panel: it is drawn again (Dear ImGui's renderer made again) and answers a click.
+    s.expect_ready('?layout=single&width=1280&height=800&subdivisions=12')
+    s.browser.evaluate("window.loseContext = Module.ctx.getExtension('WEBGL_lose_context'); loseContext.loseContext()")
+    wait_for(s, 'lost its context (with the panel)', lambda: s.browser.evaluate('Module.ctx.isContextLost()'))
+    s.browser.evaluate('loseContext.restoreContext()')
+    wait_for(s, 'drew the panel again', lambda: not s.browser.evaluate('Module.ctx.isContextLost()') and
+             any('made again' in text for _, text in s.browser.console) and s.browser.items())
+    s.browser.click_item('Gouraud')
+    wait_stats(s, 'the Gouraud radio button after the restore', lambda st: st['shading'] == 'gouraud')
+    check(not s.browser.problems(), 'console errors or warnings (with the panel): %s' % s.browser.problems())
 
 
 def case_examples(s):

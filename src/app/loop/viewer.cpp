@@ -339,10 +339,13 @@ int Viewer::run() {
 class ViewerSession::Impl {
  public:
   Impl(Invocation invocation, Scene scene, GlslDialect dialect, std::unique_ptr<FileActions> files)
-      : inv(std::move(invocation)), viewer(inv, std::move(scene), dialect, std::move(files)) {
+      : inv(std::move(invocation)),
+        glsl(dialect),
+        viewer(inv, std::move(scene), dialect, std::move(files)) {
     viewer.prepare();
   }
-  const Invocation inv;  // the viewer keeps a reference
+  const Invocation inv;    // the viewer keeps a reference
+  const GlslDialect glsl;  // the window's, for restart()
   Viewer viewer;
 };
 
@@ -350,6 +353,15 @@ ViewerSession::ViewerSession(Invocation invocation, Scene scene, GlslDialect dia
                              std::unique_ptr<FileActions> files)
     : impl_(std::make_unique<Impl>(std::move(invocation), std::move(scene), dialect, std::move(files))) {}
 ViewerSession::~ViewerSession() = default;
+void ViewerSession::restart(std::unique_ptr<FileActions> files) {
+  Invocation inv = impl_->inv;
+  Scene scene = impl_->viewer.state().scene;
+  const ViewOptions view = impl_->viewer.state().view;
+  const GlslDialect dialect = impl_->glsl;
+  impl_.reset();  // the old window and GL objects first: the canvas has one context
+  impl_ = std::make_unique<Impl>(std::move(inv), std::move(scene), dialect, std::move(files));
+  impl_->viewer.state().view = view;
+}
 ViewerSession::Wait ViewerSession::nextWait() const { return impl_->viewer.nextWait(); }
 bool ViewerSession::hasEvents() const { return impl_->viewer.hasEvents(); }
 bool ViewerSession::step(bool drawAnyway) {

@@ -34,6 +34,11 @@ class ViewerSession {
   ViewerSession(const ViewerSession&) = delete;
   ViewerSession& operator=(const ViewerSession&) = delete;
 
+  // A new viewer (window, renderer, overlays, panel: every GL object made again) over this one's
+  // scene and view, for a GL context that was lost and is back (the page's). `files` as above.
+  // The undo history, the scene's file and a lesson in progress do not carry over.
+  void restart(std::unique_ptr<FileActions> files);
+
   Wait nextWait() const;
   bool hasEvents() const;  // input arrived since the last step
   // Input, then a frame when the picture changed (always with `drawAnyway`). False once the

@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "app/cli/page_options.hpp"
@@ -61,6 +62,7 @@ class WebPage {
     session_.state().view.panelVisible = options_.panel;
     collectImGuiItems();  // for eggshade_panel_items()
     browser::acceptUserFiles();
+    browser::watchContextLoss();
     browser::guardPresentationKeys();  // F11 is presentation mode's, not the browser's own
     // Nor are Ctrl+S, Ctrl+O, Ctrl+= and F12 the browser's (its Save page, zoom, DevTools).
     browser::guardShortcutKeys(pageShortcutChords());
@@ -73,6 +75,11 @@ class WebPage {
     // on the desktop's window, which is an input event there): that frame is due at once, and
     // two more after it, as after input, for Dear ImGui to lay out what the open changed in the
     // panel (its Scene section's line; the panel's scrolling follows a frame later).
+    if (browser::contextLost()) {  // nothing to draw with until the browser gives it back
+      contextWasLost_ = true;
+      return true;
+    }
+    if (std::exchange(contextWasLost_, false)) restartAfterContextLoss();
     if (const std::optional<std::string> opened = browser::takeOpenedFile()) {
       open(*opened);
       framesAfterOpen_ = 3;
@@ -96,6 +103,10 @@ class WebPage {
       frameMs_.push_back(emscripten_get_now() - now);
       frameKinds_.push_back(session_.lastFrame().kind);
       if (--framesToTime_ == 0) session_.setBenchFrames(ViewerSession::BenchFrames::None);
+    }
+    if (session_.glFailed() && browser::contextLost()) {
+      contextWasLost_ = true;  // not the viewer's error: the context went while the frame drew
+      return true;
     }
     if (session_.glFailed())
       throw std::runtime_error("GL error in the viewer's frame (the console has glGetError()'s code)");
@@ -191,6 +202,15 @@ class WebPage {
   }
 
  private:
+  // The GL context is back after a loss (webglcontextlost): every GL object of the old one is
+  // gone, so the viewer is made again over the same scene and view, and draws its frame.
+  void restartAfterContextLoss() {
+    browser::forgetGlObjects();  // deleting the old objects is then a no-op, not a WebGL error
+    session_.restart(std::make_unique<PageFiles>());
+    collectImGuiItems();  // the new ImGui context's
+    std::printf("eggshade: the WebGL context was lost and is back: the viewer was made again\n");
+  }
+
   // The viewer as `eggshade view` with the address's options would open it, on a canvas of the
   // address's size or filling the window.
   static ViewerSession start(const PageOptions& options) {
@@ -227,7 +247,8 @@ class WebPage {
   bool ready_ = false;
   double lastStep_ = 0;
   int framesToTime_ = 0;
-  int framesAfterOpen_ = 0;  // frames still drawn for a file just chosen or dropped
+  int framesAfterOpen_ = 0;      // frames still drawn for a file just chosen or dropped
+  bool contextWasLost_ = false;  // the GL context was lost: it is made again when it is back
   std::vector<double> frameMs_;
   std::vector<std::string> frameKinds_;  // each timed frame's (ViewerSession::FrameReport::kind)
   bool phases_ = false;                  // the timed frames' phases are timed too
