@@ -339,9 +339,7 @@ int Viewer::run() {
 class ViewerSession::Impl {
  public:
   Impl(Invocation invocation, Scene scene, GlslDialect dialect, std::unique_ptr<FileActions> files)
-      : inv(std::move(invocation)),
-        glsl(dialect),
-        viewer(inv, std::move(scene), dialect, std::move(files)) {
+      : inv(std::move(invocation)), glsl(dialect), viewer(inv, std::move(scene), dialect, std::move(files)) {
     viewer.prepare();
   }
   const Invocation inv;    // the viewer keeps a reference
