@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <deque>
+#include <sstream>
 
 #include "platform/user_files.hpp"
 
@@ -174,6 +175,29 @@ EM_JS(char*, jsUnmaskedRenderer, (), {
   stringToUTF8(text, out, size);
   return out;
 });
+
+EM_JS(void, jsWatchContextLoss, (), {
+  Module["canvas"].addEventListener("webglcontextlost", function(event) { event.preventDefault(); }, false);
+});
+
+EM_JS(int, jsContextLost, (), { return Module["ctx"] && Module["ctx"].isContextLost() ? 1 : 0; });
+
+EM_JS(void, jsForgetGlObjects, (), {
+  ["buffers", "programs", "framebuffers", "renderbuffers", "textures", "shaders", "vaos", "queries", "samplers",
+   "transformFeedbacks", "syncs", "timerQueriesEXT"].forEach(function(name) {
+    const table = GL[name];
+    if (table) for (let i = 0; i < table.length; ++i) table[i] = null;
+  });
+});
+
+/* navigator.languages one a line (or navigator.language where a browser has no list). */
+EM_JS(char*, jsLanguages, (), {
+  const text = (navigator.languages && navigator.languages.length ? navigator.languages : [navigator.language || ""]).join("\n");
+  const size = lengthBytesUTF8(text) + 1;
+  const out = _malloc(size);
+  stringToUTF8(text, out, size);
+  return out;
+});
 // clang-format on
 
 std::string takeString(char* text) {
@@ -198,9 +222,21 @@ bool endsWith(const std::string& text, const std::string& end) {
 std::string locationSearch() { return takeString(jsLocationPart(0)); }
 void keepCanvasPixels() { jsKeepCanvasPixels(); }
 bool canvasKeepsPixels() { return jsCanvasKeepsPixels() != 0; }
+void watchContextLoss() { jsWatchContextLoss(); }
+bool contextLost() { return jsContextLost() != 0; }
+void forgetGlObjects() { jsForgetGlObjects(); }
 std::string unmaskedRenderer() { return takeString(jsUnmaskedRenderer()); }
 std::string locationHash() { return takeString(jsLocationPart(1)); }
 std::string pageAddress() { return takeString(jsLocationPart(2)); }
+
+std::vector<std::string> languages() {
+  std::vector<std::string> tags;
+  std::istringstream lines(takeString(jsLanguages()));
+  for (std::string tag; std::getline(lines, tag);)
+    if (!tag.empty()) tags.push_back(tag);
+  return tags;
+}
+
 void setTitle(const std::string& title) { emscripten_set_window_title(title.c_str()); }
 void showStatus(const std::string& text, bool isError) { jsShowStatus(text.c_str(), isError ? 1 : 0); }
 
