@@ -820,7 +820,8 @@ def case_page_menus(s):
     # Esc with nothing open: the page goes on (a key still works).
     press_named(s.browser, 'Escape', 27)
     s.browser.next_frames(3)
-    check(s.browser.evaluate('document.title') == 'eggshade', 'Esc changed the page: %s' % s.browser.evaluate('document.title'))
+    # (The title says the scene has unsaved edits, which it has: docs/browser.md "Links".)
+    check(s.browser.evaluate('document.title') == 'eggshade *', 'Esc changed the page: %s' % s.browser.evaluate('document.title'))
     s.browser.press('g')
     wait_stats(s, 'key G after Esc', lambda st: st['scene']['shading'] == 'gouraud')
     check(not s.browser.problems(), 'console errors or warnings: %s' % s.browser.problems())
@@ -1022,9 +1023,13 @@ def case_address(s):
     check(len(link) <= 300, 'the link is %d characters long (at most 300)' % len(link))
     check(link.startswith(s.base + '?lesson=4#scenez='), 'not a link to lesson 4 with its scene: %s' % link)
     page, fragment = link.split('#', 1)
-    scene_file = s.path('address-link.json')
+    # The scene's changes from lesson 4's own: the camera, and no more.
+    changes = json.loads(link_scene(fragment))
+    print('the link\'s scene, its changes from the lesson\'s: %s' % changes)
+    check(list(changes) == ['camera'], 'the link carries more than the camera\'s change: %s' % changes)
+    scene_file = s.path('address-scene.json')
     with open(scene_file, 'w') as f:
-        f.write(link_scene(fragment))
+        json.dump(stats['scene'], f)
     # Opened: lesson 4, the same scene and view; the image is render's of that scene and view.
     s.expect_ready(page[len(s.base):] + '&panel=0&width=640&height=400#' + fragment)
     opened = s.browser.stats()
@@ -1040,8 +1045,8 @@ def case_address(s):
           'the followed address opened lesson %s with %s' % (again['lesson'], again['scene']))
 
     # Unsaved edits: the title says so, and leaving the page asks first (beforeunload).
-    s.expect_ready('?panel=0&layout=single&width=640&height=400')
-    s.browser.press('g')  # one egg: G is the scene's shading
+    s.expect_ready('?layout=single&width=1280&height=800')
+    s.browser.click_item('sRGB output')  # the scene's (a shading key is the view's: not unsaved)
     wait_for('said it has unsaved edits', lambda: s.browser.evaluate('document.title') == 'eggshade *')
     prevented = s.browser.evaluate('(() => { const e = new Event("beforeunload", {cancelable: true}); '
                                    'window.dispatchEvent(e); return e.defaultPrevented; })()')
