@@ -31,9 +31,10 @@ web: deps
 	$(EMSCRIPTEN_ENV) emcmake cmake -S . -B $(WEB_DIR)/cmake -DCMAKE_BUILD_TYPE=Release $(WEB_CMAKE_FLAGS)
 	$(EMSCRIPTEN_ENV) cmake --build $(WEB_DIR)/cmake -j $(JOBS)
 
+# Each file as its precompressed .br or .gz copy when the browser takes it (tools/web_server.py).
 serve-web: web
 	@echo "eggshade in the browser: http://127.0.0.1:$(WEB_PORT)/  (Ctrl+C stops the server)"
-	/usr/bin/python3 -m http.server $(WEB_PORT) --bind 127.0.0.1 --directory $(WEB_DIR)
+	/usr/bin/python3 tools/web_server.py --port $(WEB_PORT) $(WEB_DIR)
 
 # The page's frames in headless Chromium next to `eggshade bench` (a measurement, not a test):
 # $(BENCH_OUT)/web-frames.json, and its table in $(BENCH_OUT)/results.md.

@@ -7,6 +7,8 @@ get_filename_component(EGGSHADE_WEB_SITE ${EGGSHADE_WEB_SITE} ABSOLUTE)
 
 include(${CMAKE_CURRENT_LIST_DIR}/EmbedShaders.cmake)
 include(${CMAKE_CURRENT_LIST_DIR}/BuildInfo.cmake)  # the version line of cli.cpp (app/state/build_info.hpp)
+include(${CMAKE_CURRENT_LIST_DIR}/FontSubset.cmake)
+eggshade_page_fonts(eggshade_web_fonts ${CMAKE_BINARY_DIR}/page-fonts page_fonts)
 
 # Debian's Emscripten quirks, for every compile and link even when `cmake --build` is run by
 # hand: its JS optimiser needs Debian's node modules (acorn) on NODE_PATH, and emcc must run
@@ -86,10 +88,11 @@ set(web_link_options
   --shell-file ${PROJECT_SOURCE_DIR}/src/platform/browser_shell.html
   # The example scenes, where app/state/data_paths.cpp looks for them (XDG_DATA_DIRS's default).
   "SHELL:--embed-file ${PROJECT_SOURCE_DIR}/assets/scenes@/usr/share/eggshade/scenes"
-  # The panel's fonts (fonts-dejavu-core), where platform/imgui_platform.cpp looks without fontconfig.
-  # SHELL: keeps each option with its file (CMake folds repeated options together otherwise).
-  "SHELL:--embed-file /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf@/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf"
-  "SHELL:--embed-file /usr/share/fonts/truetype/dejavu/DejaVuSansMono.ttf@/usr/share/fonts/truetype/dejavu/DejaVuSansMono.ttf")
+  # The panel's fonts, subsets of fonts-dejavu-core's (cmake/FontSubset.cmake), where
+  # platform/imgui_platform.cpp looks in the page. SHELL: keeps each option with its file (CMake
+  # folds repeated options together otherwise).
+  "SHELL:--embed-file ${CMAKE_BINARY_DIR}/page-fonts/DejaVuSans.ttf@/usr/share/eggshade/fonts/DejaVuSans.ttf"
+  "SHELL:--embed-file ${CMAKE_BINARY_DIR}/page-fonts/DejaVuSansMono.ttf@/usr/share/eggshade/fonts/DejaVuSansMono.ttf")
 
 # The platform as the page has it: the GLFW window (Emscripten's GLFW), ImGui's platform side and
 # the page itself (platform/browser_page.cpp). Not the headless EGL context nor the heap policy.
@@ -122,7 +125,12 @@ function(eggshade_web_page target name dir dialect_source)
   target_link_libraries(${target} PRIVATE eggshade_app_loop eggshade_app_web eggshade_web_platform)
   target_link_options(${target} PRIVATE ${web_link_options})
   set_target_properties(${target} PROPERTIES OUTPUT_NAME ${name} SUFFIX .html RUNTIME_OUTPUT_DIRECTORY ${dir}
-                        LINK_DEPENDS ${PROJECT_SOURCE_DIR}/src/platform/browser_shell.html)
+                        LINK_DEPENDS "${PROJECT_SOURCE_DIR}/src/platform/browser_shell.html;${page_fonts}")
+  add_dependencies(${target} eggshade_web_fonts)
+  # The .wasm's size into the page for its progress bar, and the .gz and .br copies that
+  # `make serve-web` sends (tools/finish-page).
+  add_custom_command(TARGET ${target} POST_BUILD
+                     COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/finish-page ${dir}/${name}.html VERBATIM)
 endfunction()
 
 eggshade_web_page(eggshade_web index ${EGGSHADE_WEB_SITE} ${PROJECT_SOURCE_DIR}/src/app/web/web_page_dialect.cpp)

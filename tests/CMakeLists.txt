@@ -83,7 +83,13 @@ add_test(NAME layers COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/support/check_l
 # Every test has exactly one of the labels unit, gl, window, web (what it needs to run).
 add_test(NAME labels COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/support/check_labels.py ${CMAKE_CTEST_COMMAND}
                              ${CMAKE_BINARY_DIR})
-set_tests_properties(panel_strings layers labels PROPERTIES LABELS unit)
+# The page's font subsets (cmake/FontSubset.cmake, built here as in the page) hold every character
+# that the interface's strings and the example scenes use.
+include(${PROJECT_SOURCE_DIR}/cmake/FontSubset.cmake)
+eggshade_page_fonts(page_fonts ${CMAKE_CURRENT_BINARY_DIR}/page-fonts page_font_files)
+add_test(NAME page_glyphs COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/support/page_glyphs.py
+                                  ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/assets/scenes ${page_font_files})
+set_tests_properties(panel_strings layers labels page_glyphs PROPERTIES LABELS unit)
 
 # The documentation: every link and anchor between README.md and docs/*.md resolves to what is
 # installed with them, every citation of a page and section in the tree names one that exists, and

@@ -39,7 +39,7 @@ constexpr ImWchar kGlyphRanges[] = {0x0020, 0x017F, 0x0370, 0x03FF, 0x2013, 0x20
 std::string fontconfigFile(const char* family) {
   std::string file;
 #ifdef __EMSCRIPTEN__
-  // The page has no fontconfig: cmake/Web.cmake embeds the fonts at Debian's paths instead.
+  // The page has no fontconfig: cmake/Web.cmake embeds the fonts in EGGSHADE_FONT_DIR instead.
   static_cast<void>(family);
   return file;
 #else
@@ -65,7 +65,14 @@ std::string fontconfigFile(const char* family) {
 #endif
 }
 
-// fontconfig first, then where Debian's fonts-dejavu-core puts the file.
+#ifdef __EMSCRIPTEN__
+// The page embeds subsets of the fonts here (cmake/FontSubset.cmake, assets/fonts/page-glyphs.txt).
+#define EGGSHADE_FONT_DIR "/usr/share/eggshade/fonts/"
+#else
+#define EGGSHADE_FONT_DIR "/usr/share/fonts/truetype/dejavu/"  // Debian's fonts-dejavu-core
+#endif
+
+// fontconfig first, then the file in EGGSHADE_FONT_DIR.
 std::string findFont(const char* family, const char* debianPath) {
   std::string file = fontconfigFile(family);
   std::error_code error;
@@ -123,8 +130,8 @@ ImGuiPlatform::ImGuiPlatform(GlfwWindow& window, float userScale, const FontRead
   const Size fb = window.framebufferSize(), win = window.windowSize();
   pixelRatio_ = win.width > 0 ? std::max(1.0f, float(fb.width) / float(win.width)) : 1.0f;
   contentScale_ = std::clamp(window.contentScale() / pixelRatio_, 1.0f, 4.0f);
-  textFontFile_ = findFont("DejaVu Sans", "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf");
-  monospaceFontFile_ = findFont("DejaVu Sans Mono", "/usr/share/fonts/truetype/dejavu/DejaVuSansMono.ttf");
+  textFontFile_ = findFont("DejaVu Sans", EGGSHADE_FONT_DIR "DejaVuSans.ttf");
+  monospaceFontFile_ = findFont("DejaVu Sans Mono", EGGSHADE_FONT_DIR "DejaVuSansMono.ttf");
   if (!textFontFile_.empty()) textFont_ = readFont(textFontFile_, fontProblem_);
   std::string monospaceProblem;
   if (!monospaceFontFile_.empty() && !textFont_.empty())

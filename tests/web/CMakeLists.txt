@@ -10,7 +10,7 @@ target_link_libraries(web_image_check PRIVATE eggshade_core eggshade_warnings)
 find_program(EGGSHADE_CHROMIUM chromium)
 set(_browser_test /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/browser_test.py)
 foreach(case ready matches_render keys compare panel files examples link scene_hash bad_values glsl330 shaders
-             analytic_side lobe slice presentation progressive)
+             analytic_side lobe slice presentation progressive weight)
   if(NOT EGGSHADE_CHROMIUM)
     add_test(NAME web_${case} COMMAND sh -c "echo 'chromium is missing (run make deps)'; exit 1")
   else()

@@ -10,7 +10,7 @@ python3-websocket; nothing else.
 usage: browser_test.py CASE --site DIR --test-pages DIR --eggshade BIN --image-check BIN
                        --chromium BIN --work DIR
 CASE is a test (ready, matches_render, keys, compare, panel, files, link, scene_hash, bad_values,
-glsl330, shaders, analytic_side, lobe, slice, progressive), frame_time, a measurement (make bench-web), which asserts nothing, or figure,
+glsl330, shaders, analytic_side, lobe, slice, progressive, weight), frame_time, a measurement (make bench-web), which asserts nothing, or figure,
 docs/browser.md's picture of the page (docs/make-web-figure.sh).
 """
 import argparse
@@ -29,6 +29,9 @@ import urllib.request
 
 import websocket
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..', 'tools'))
+from web_server import PrecompressedHandler  # noqa: E402 (make serve-web's server: tools/web_server.py)
+
 # Tolerances of a page's egg against `eggshade render` (llvmpipe) over the egg's interior,
 # the silhouette eroded by 2 pixels: both evaluate the same GLSL in 32-bit floats, so only
 # rounding differs. Differences in 8-bit steps, the largest channel's per pixel.
@@ -41,6 +44,7 @@ MAX_SHARE_OVER = 0.001
 MIN_SHARE_CHANGED = 0.05
 FLAT_EDGE_STEP = 8    # Flat: pixels next to a step over 8 in the reference are facet edges
 READY_TIMEOUT_S = 60
+PAGE_BUDGET_BYTES = 1000000  # a cold load's whole transfer (issue 22: 1.0 MB compressed)
 
 
 class Failure(Exception):
@@ -54,8 +58,8 @@ def check(condition, message):
 
 # --- The page's files on 127.0.0.1 ------------------------------------------------------------
 
-class SiteHandler(http.server.SimpleHTTPRequestHandler):
-    """build-web/ at /, the build tree's test pages at /test-pages/."""
+class SiteHandler(PrecompressedHandler):
+    """build-web/ at /, the build tree's test pages at /test-pages/, sent as make serve-web sends them."""
     site = test_pages = None
 
     def translate_path(self, path):
@@ -113,6 +117,7 @@ class Browser:
         os.makedirs(self.downloads)
         self.call('Browser.setDownloadBehavior', behavior='allow', downloadPath=self.downloads)
         self.file_chooser = None  # the backend node of the last file input whose chooser opened
+        self.network = []  # (method, params) of the Network events, once Network.enable is called
 
     def close(self):
         try:
@@ -149,6 +154,8 @@ class Browser:
                                  ''.join(' at %s' % f['functionName'] for f in frames[:4])))
         elif method == 'Log.entryAdded':
             self.console.append((params['entry']['level'], params['entry']['text']))
+        elif method.startswith('Network.'):
+            self.network.append((method, params))
         elif method == 'Page.fileChooserOpened':
             self.file_chooser = params['backendNodeId']
 
@@ -1075,6 +1082,77 @@ def case_frame_time(s):
     print(json.dumps(result, indent=1))
     with open(s.path('web-frames.json'), 'w') as f:
         json.dump(result, f, indent=1)
+
+
+def case_weight(s):
+    """Light to load (docs/browser.md "Weight and loading"): a cold load at 1280x800, the cache
+    disabled and the files sent as make serve-web sends them, transfers at most PAGE_BUDGET_BYTES (DevTools' encoded
+    lengths, headers included), the .wasm compressed and as application/wasm; the loading bar
+    counted the .wasm's bytes up to its size; the page is ready with the panel. Prints the time to
+    the first frame (a measurement: not asserted), of this load and of a second one, as cold, in the
+    browser now running (the first navigation of a fresh Chromium starts its renderer first). From a
+    file:// URL the page says to serve it."""
+    b = s.browser
+    b.call('Network.enable')
+    b.call('Network.setCacheDisabled', cacheDisabled=True)
+    # The first frame's time (the title becomes "eggshade" then) and the loading bar's texts.
+    b.call('Page.addScriptToEvaluateOnNewDocument', source='''
+        window.eggshadeLoad = {firstFrameMs: null, instantiatedMs: null, progress: []};
+        new MutationObserver(() => {
+          if (document.title === 'eggshade' && eggshadeLoad.firstFrameMs === null)
+            eggshadeLoad.firstFrameMs = performance.now();
+          const text = document.getElementById('progress-text');
+          if (text && text.textContent && eggshadeLoad.progress.slice(-1)[0] !== text.textContent) {
+            eggshadeLoad.progress.push(text.textContent);
+            if (text.textContent === 'starting…') eggshadeLoad.instantiatedMs = performance.now();
+          }
+        }).observe(document, {subtree: true, childList: true, characterData: true});''')
+    b.network = []
+    s.expect_ready('?width=1280&height=800')
+    first_frame_ms, instantiated_ms = b.evaluate('[eggshadeLoad.firstFrameMs, eggshadeLoad.instantiatedMs]')
+    responses = {p['requestId']: p['response'] for m, p in b.network if m == 'Network.responseReceived'}
+    deadline = time.time() + 10
+    while True:
+        finished = {p['requestId']: p['encodedDataLength'] for m, p in b.network if m == 'Network.loadingFinished'}
+        if set(responses) <= set(finished):
+            break
+        check(time.time() < deadline, 'requests not finished: %s'
+              % [responses[r]['url'] for r in responses if r not in finished])
+        b.evaluate('1')  # takes the events that arrived meanwhile
+    for request, response in sorted(responses.items(), key=lambda item: item[1]['url']):
+        encoding = {k.lower(): v for k, v in response['headers'].items()}.get('content-encoding', '-')
+        print('%-40s %-24s %-6s %8d bytes' % (response['url'][-40:], response['mimeType'], encoding, finished[request]))
+    total = sum(finished[r] for r in responses)
+    print('a cold load: %d requests, %d bytes transferred (budget %d); the .wasm compiled after %.0f ms, the first '
+          'frame after %.0f ms (load average %.2f)' % (len(responses), total, PAGE_BUDGET_BYTES, instantiated_ms,
+                                                      first_frame_ms, os.getloadavg()[0]))
+    check(total <= PAGE_BUDGET_BYTES, 'a cold load transferred %d bytes, over the budget of %d' % (total, PAGE_BUDGET_BYTES))
+    wasm = [r for r in responses.values() if r['url'].endswith('.wasm')]
+    check(len(wasm) == 1, 'the page fetched %d .wasm files' % len(wasm))
+    check(wasm[0]['mimeType'] == 'application/wasm', 'the .wasm came as %s' % wasm[0]['mimeType'])
+    encoding = {k.lower(): v for k, v in wasm[0]['headers'].items()}.get('content-encoding')
+    check(encoding in ('br', 'gzip'), 'the .wasm came uncompressed: %s' % wasm[0]['headers'])
+    # The bar: the .wasm's size as tools/finish-page wrote it into the page, counted up to that size.
+    wasm_bytes = os.path.getsize(os.path.join(s.args.site, 'index.wasm'))
+    page = open(os.path.join(s.args.site, 'index.html'), encoding='utf-8').read()
+    check('data-wasm-bytes="%d"' % wasm_bytes in page, "index.html does not give the .wasm's %d bytes" % wasm_bytes)
+    progress = b.evaluate('eggshadeLoad.progress')
+    whole = '%.1f / %.1f MB' % (wasm_bytes / 1048576, wasm_bytes / 1048576)
+    check(progress and progress[0].startswith('0.0 / ') and whole in progress,
+          'the loading bar did not count up to %r: %s' % (whole, progress))
+    print('the loading bar: %s' % progress)
+    b.network = []
+    s.expect_ready('?width=1280&height=800')
+    print('again, cold, the browser running: %d bytes transferred; the .wasm compiled after %.0f ms, the first '
+          'frame after %.0f ms (load average %.2f)'
+          % (sum(p['encodedDataLength'] for m, p in b.network if m == 'Network.loadingFinished'),
+             *b.evaluate('[eggshadeLoad.instantiatedMs, eggshadeLoad.firstFrameMs]'), os.getloadavg()[0]))
+    # From a file:// URL: at once the one-line error that says how to serve the page.
+    title = b.open('file://' + os.path.abspath(os.path.join(s.args.site, 'index.html')))
+    print('file:// ->', title)
+    check(title.startswith('eggshade: error:') and 'make serve-web' in title and 'http://' in title,
+          'a file:// load shows %r' % title)
+    check(b.evaluate('document.getElementById("status").textContent') == title, 'the status line differs from the title')
 
 
 def case_figure(s):
