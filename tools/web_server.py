@@ -16,13 +16,17 @@ ENCODINGS = (('br', '.br'), ('gzip', '.gz'))
 
 
 def accepted_encodings(header):
-    """The codings an Accept-Encoding header accepts (a q=0 refuses one)."""
+    """The codings an Accept-Encoding header accepts (q=0, or a q that is no number, refuses one)."""
     accepted = set()
     for part in (header or '').split(','):
         token, _, parameters = part.strip().partition(';')
         quality = parameters.strip()
-        if quality.startswith('q=') and float(quality[2:] or 0) == 0:
-            continue
+        if quality.startswith('q='):
+            try:
+                if float(quality[2:]) <= 0:
+                    continue
+            except ValueError:
+                continue
         accepted.add(token.strip().lower())
     return accepted
 

@@ -7,6 +7,11 @@ set(EGGSHADE_WEB_DIR ${PROJECT_SOURCE_DIR}/build-web CACHE PATH "The browser bui
 add_executable(web_image_check web_image_check.cpp)
 target_link_libraries(web_image_check PRIVATE eggshade_core eggshade_warnings)
 
+# make serve-web's server (tools/web_server.py), which the browser tests serve with: its choice of
+# the precompressed copies and its headers, without a browser (CPU only).
+add_test(NAME web_server COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/web_server_test.py)
+set_tests_properties(web_server PROPERTIES LABELS unit)
+
 find_program(EGGSHADE_CHROMIUM chromium)
 set(_browser_test /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/browser_test.py)
 foreach(case ready matches_render keys compare panel files examples link scene_hash bad_values glsl330 shaders
