@@ -128,9 +128,14 @@ function(eggshade_web_page target name dir dialect_source)
                         LINK_DEPENDS "${PROJECT_SOURCE_DIR}/src/platform/browser_shell.html;${page_fonts}")
   add_dependencies(${target} eggshade_web_fonts)
   # The .wasm's size into the page for its progress bar, and the .gz and .br copies that
-  # `make serve-web` sends (tools/finish-page).
+  # `make serve-web` sends (tools/finish-page); the tests' pages need no copies (brotli is slow).
+  set(copies)
+  if(NOT dir STREQUAL EGGSHADE_WEB_SITE)
+    set(copies --no-copies)
+  endif()
   add_custom_command(TARGET ${target} POST_BUILD
-                     COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/finish-page ${dir}/${name}.html VERBATIM)
+                     COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/finish-page ${copies} ${dir}/${name}.html
+                     VERBATIM)
 endfunction()
 
 eggshade_web_page(eggshade_web index ${EGGSHADE_WEB_SITE} ${PROJECT_SOURCE_DIR}/src/app/web/web_page_dialect.cpp)
