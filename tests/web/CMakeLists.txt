@@ -7,11 +7,16 @@ set(EGGSHADE_WEB_DIR ${PROJECT_SOURCE_DIR}/build-web CACHE PATH "The browser bui
 add_executable(web_image_check web_image_check.cpp)
 target_link_libraries(web_image_check PRIVATE eggshade_core eggshade_warnings)
 
+# make serve-web's server (tools/web_server.py), which the browser tests serve with: its choice of
+# the precompressed copies and its headers, without a browser (CPU only).
+add_test(NAME web_server COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/web_server_test.py)
+set_tests_properties(web_server PROPERTIES LABELS unit)
+
 find_program(EGGSHADE_CHROMIUM chromium)
 set(_browser_test /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/browser_test.py)
 foreach(case ready matches_render keys compare panel files examples link address scene_hash bad_values glsl330 shaders
              analytic_side lobe slice presentation progressive
-             page_shortcuts page_menus page_language context_loss)
+             page_shortcuts page_menus page_language context_loss weight)
   if(NOT EGGSHADE_CHROMIUM)
     add_test(NAME web_${case} COMMAND sh -c "echo 'chromium is missing (run make deps)'; exit 1")
   else()
