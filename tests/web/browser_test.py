@@ -148,6 +148,8 @@ class Browser:
 
     def event(self, message):
         method, params = message.get('method'), message.get('params', {})
+        if method is None:
+            return  # the reply to a call nobody waits for (a dialog's answer)
         if method == 'Runtime.consoleAPICalled':
             text = ' '.join(str(a.get('value', a.get('description', ''))) for a in params.get('args', []))
             self.console.append((params['type'], text))
