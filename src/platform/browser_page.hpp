@@ -54,6 +54,10 @@ void runFrameLoop(std::function<bool()> frame);
 // user gives is written to the working directory under its own name (its base name), and then
 // reported by takeOpenedFile().
 void acceptUserFiles();
+// Touch on the canvas as the viewer's mouse (Emscripten's GLFW ignores touch): one finger is the
+// left button (a tap clicks, a drag orbits or drags a light), two fingers pinching are the wheel
+// (the camera's distance). The browser's own panning and zooming of the page are kept off it.
+void acceptTouch();
 // Opens the browser's file chooser for a scene file (needs a recent click or key press).
 void chooseFile();
 // The name of the next file the user gave, in the working directory; empty when none is waiting.
@@ -63,6 +67,9 @@ void download(const std::string& path);
 // Shows the button over the canvas's corner that copies a link (it calls eggshade_copy_link),
 // reachable whatever the panel shows, labelled `label`.
 void showShareButton(const std::string& label);
+// Shows the button beside it that does what H does to the panel (it calls eggshade_toggle_panel):
+// a touch screen has no H, and a hidden panel has nothing on the canvas to bring it back.
+void showPanelButton(const std::string& label);
 // Puts `link` on the clipboard (where the browser allows it) and shows it under the canvas,
 // selectable, saying whether the copy worked.
 void shareLink(const std::string& link);

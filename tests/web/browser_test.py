@@ -10,7 +10,7 @@ python3-websocket; nothing else.
 usage: browser_test.py CASE --site DIR --test-pages DIR --eggshade BIN --image-check BIN
                        --chromium BIN --work DIR
 CASE is a test (ready, matches_render, keys, compare, panel, files, page_shortcuts, page_menus,
-page_language, context_loss, link, address, scene_hash, bad_values,
+page_language, context_loss, link, address, phone, scene_hash, bad_values,
 glsl330, shaders, analytic_side, lobe, slice, progressive, weight), frame_time, a measurement (make bench-web), which asserts nothing, or figure,
 docs/browser.md's picture of the page (docs/make-web-figure.sh).
 """
@@ -1065,6 +1065,77 @@ def case_address(s):
     check(s.browser.dialogs == ['beforeunload'], 'leaving with unsaved edits did not ask: %s' % s.browser.dialogs)
     check(s.browser.evaluate('document.title') == 'eggshade', 'a fresh page says it has unsaved edits')
     check(not s.browser.problems(), 'console errors or warnings: %s' % s.browser.problems())
+
+
+def case_phone(s):
+    """A phone, 390x844 CSS pixels at a device pixel ratio of 3 (docs/browser.md "Phones and
+    touch"): the canvas is sharp (one canvas pixel per device pixel), the panel, decided in CSS
+    pixels, is folded to its bar, so the eggs show; the button over the canvas opens and closes it;
+    a tap on a radio button selects it at the first tap."""
+    s.browser.call('Emulation.setDeviceMetricsOverride', width=390, height=844, deviceScaleFactor=3, mobile=True)
+    s.browser.call('Emulation.setTouchEmulationEnabled', enabled=True, maxTouchPoints=5)
+    try:
+        s.expect_ready('?lang=en')
+        stats = s.browser.stats()
+        check((stats['width'], stats['height']) == (1170, 2532), 'the canvas is not in device pixels: %s' % stats)
+        check(stats['panel_mode'] == 'bar', 'the panel covers the phone\'s screen: %s' % stats['panel_mode'])
+        shot = s.browser.screenshot(s.path('phone.png'), 390, 844)  # in device pixels: 1170x2532
+        # The eggs, stacked: each egg's middle band, right of the panel's bar, is mostly egg.
+        for label, y in (('the upper egg', 500), ('the lower egg', 1800)):
+            box = [460, y, 370, 200]
+            background = colour_pixels(s, shot, (20, 20, 26), box)
+            print('phone, %s: %d of %d pixels are the background' % (label, background, box[2] * box[3]))
+            check(background < 0.2 * box[2] * box[3], '%s does not show on the phone (%d background pixels)'
+                  % (label, background))
+        button = s.browser.evaluate('(() => { const b = document.getElementById("panel-button"); const r = '
+                                    'b.getBoundingClientRect(); return [b.hidden, r.x + r.width / 2, r.y + r.height / 2]; })()')
+        check(not button[0], 'no panel button over the canvas')
+
+        def tap(x, y):
+            for kind, points in (('touchStart', [{'x': x, 'y': y}]), ('touchEnd', [])):
+                s.browser.call('Input.dispatchTouchEvent', type=kind, touchPoints=points)
+
+        for expected in ('whole', 'hidden', 'whole'):
+            tap(button[1], button[2])
+            wait_stats(s, 'the panel button (%s)' % expected, lambda st: st['panel_mode'] == expected)
+        s.browser.screenshot(s.path('phone-panel.png'), 390, 844)
+        # A tap on a radio button selects it, at the first tap.
+        radio = [i for i in s.browser.items() if i['label'] == 'single view' and i['visible']]
+        check(radio, 'no "single view" radio button in the open panel')
+        item = radio[0]
+        tap(item['x'] + 8, item['y'] + item['height'] / 2)
+        wait_stats(s, 'the tap on "single view"', lambda st: st['layout'] == 'single')
+        # The panel closed by its button: one finger dragged across the egg orbits the camera.
+        tap(button[1], button[2])
+        wait_stats(s, 'the panel button (hidden)', lambda st: st['panel_mode'] == 'hidden')
+        camera = s.browser.stats()['scene']['camera']
+        s.browser.call('Input.dispatchTouchEvent', type='touchStart', touchPoints=[{'x': 150, 'y': 420}])
+        for k in range(1, 9):
+            s.browser.call('Input.dispatchTouchEvent', type='touchMove', touchPoints=[{'x': 150 + 10 * k, 'y': 420}])
+            s.browser.next_frames(1)
+        s.browser.call('Input.dispatchTouchEvent', type='touchEnd', touchPoints=[])
+        orbited = wait_stats(s, 'a one-finger drag', lambda st: st['scene']['camera']['azimuth'] != camera['azimuth'])
+        print('a one-finger drag: azimuth %s -> %s' % (camera['azimuth'], orbited['scene']['camera']['azimuth']))
+        # Two fingers spread apart: nearer (the wheel's zoom).
+        distance = orbited['scene']['camera']['distance']
+        s.browser.call('Input.dispatchTouchEvent', type='touchStart',
+                       touchPoints=[{'x': 195, 'y': 380, 'id': 1}, {'x': 195, 'y': 460, 'id': 2}])
+        for k in range(1, 7):
+            s.browser.call('Input.dispatchTouchEvent', type='touchMove',
+                           touchPoints=[{'x': 195, 'y': 380 - 12 * k, 'id': 1}, {'x': 195, 'y': 460 + 12 * k, 'id': 2}])
+            s.browser.next_frames(1)
+        s.browser.call('Input.dispatchTouchEvent', type='touchEnd', touchPoints=[])
+        pinched = wait_stats(s, 'a pinch', lambda st: st['scene']['camera']['distance'] < distance)
+        print('a pinch apart: distance %s -> %s' % (distance, pinched['scene']['camera']['distance']))
+        # The fingers 80 -> 224 CSS pixels apart (2.8x): the camera about 2.8x nearer, by whole notches.
+        ratio = distance / pinched['scene']['camera']['distance']
+        check(2.0 <= ratio <= 3.6, 'a pinch to 2.8x brought the camera %.2fx nearer' % ratio)
+        check(pinched['scene']['camera']['azimuth'] == orbited['scene']['camera']['azimuth'],
+              'the pinch also orbited the camera')
+        check(not s.browser.problems(), 'console errors or warnings: %s' % s.browser.problems())
+    finally:
+        s.browser.call('Emulation.clearDeviceMetricsOverride')
+        s.browser.call('Emulation.setTouchEmulationEnabled', enabled=False)
 
 
 SCENE = {"specular": "phong", "egg": {"subdivisions": 16},

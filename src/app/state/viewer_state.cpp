@@ -61,15 +61,17 @@ void ViewerState::setWindowSize(double width, double height) {
   windowWidth_ = std::max(1.0, width);
   windowHeight_ = std::max(1.0, height);
   if (!sceneAreaSet_) sceneWidth_ = windowWidth_, sceneHeight_ = windowHeight_;
-  const bool small =
-      windowWidth_ < controls::kPanelMinWindowWidth || windowHeight_ < controls::kPanelMinWindowHeight;
-  if (!small) panelExpanded_ = false;  // folded again next time the window gets small
+  if (!smallWindow()) panelExpanded_ = false;  // folded again next time the window gets small
+}
+
+bool ViewerState::smallWindow() const {
+  return windowWidth_ / uiScale_ < controls::kPanelMinWindowWidth ||
+         windowHeight_ / uiScale_ < controls::kPanelMinWindowHeight;
 }
 
 ViewerState::PanelMode ViewerState::panelMode() const {
   if (!view.panelVisible) return PanelMode::Hidden;
-  const bool small =
-      windowWidth_ < controls::kPanelMinWindowWidth || windowHeight_ < controls::kPanelMinWindowHeight;
+  const bool small = smallWindow();
   // Presenting, the panel is its bar until opened (a click on it, or H).
   return (small || presenting_) && !panelExpanded_ ? PanelMode::Bar : PanelMode::Whole;
 }

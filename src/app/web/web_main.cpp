@@ -69,6 +69,7 @@ class WebPage {
     session_.state().view.panelVisible = options_.panel;
     collectImGuiItems();  // for eggshade_panel_items()
     browser::acceptUserFiles();
+    browser::acceptTouch();
     browser::watchContextLoss();
     browser::guardPresentationKeys();  // F11 is presentation mode's, not the browser's own
     // Nor are Ctrl+S, Ctrl+O, Ctrl+= and F12 the browser's (its Save page, zoom, DevTools).
@@ -123,6 +124,7 @@ class WebPage {
       browser::showStatus("", false);
       browser::setTitle("eggshade");  // the contract's ready signal, which the browser tests wait for
       browser::showShareButton(tr("copy link"));
+      browser::showPanelButton(tr("Panel"));
     }
     return true;
   }
@@ -164,6 +166,12 @@ class WebPage {
   }
 
   void copyLink() { sharePageLink(session_.state()); }
+  // The canvas's panel button: what H does (a folded panel opens, a whole one hides, a hidden
+  // one shows), for a touch screen, which has no H.
+  void togglePanel() {
+    session_.state().run(Action::Panel);
+    framesAfterOpen_ = 3;  // drawn at once, as a chosen file is, with the frames ImGui lays out in
+  }
 
   // The next `count` frames are drawn whether or not anything changed, and timed; `frames` says
   // what they do (ViewerSession::BenchFrames: 0 nothing more, 1 an orbit dragged, 2 the orbit drawn
@@ -207,6 +215,9 @@ class WebPage {
     out["left"] = toString(state.view.comparison.left);
     out["right"] = toString(state.view.comparison.right);
     out["panel"] = state.view.panelVisible;
+    out["panel_mode"] = state.panelMode() == ViewerState::PanelMode::Whole ? "whole"
+                        : state.panelMode() == ViewerState::PanelMode::Bar ? "bar"
+                                                                           : "hidden";
     out["presenting"] = state.presenting();  // presentation mode, its lesson and step (0-based; -1: none)
     out["lesson"] = state.lesson();
     out["step"] = state.step();
@@ -330,6 +341,10 @@ void fail(const std::string& text, bool offerDefaults) {
 // their median and p95 as JSON, with the page's state.
 extern "C" EMSCRIPTEN_KEEPALIVE void eggshade_time_frames(int count, int frames, int phases) {
   if (eggshade::page) eggshade::page->timeFrames(count, frames, phases != 0);
+}
+// The canvas's panel button (platform/browser_shell.html).
+extern "C" EMSCRIPTEN_KEEPALIVE void eggshade_toggle_panel() {
+  if (eggshade::page) eggshade::page->togglePanel();
 }
 // The canvas's "copy link" button (platform/browser_shell.html).
 extern "C" EMSCRIPTEN_KEEPALIVE void eggshade_copy_link() {
