@@ -58,6 +58,8 @@ class ImGuiPlatform {
   // The factor applied to sizes and fonts: the monitor's content scale times the user's scale.
   float uiScale() const { return contentScale_ * userScale_; }
   float userScale() const { return userScale_; }
+  // The screen's own part of it (the monitor's content scale; a page's devicePixelRatio).
+  float screenScale() const { return contentScale_; }
   // A new UI scale setting: the fonts are rasterised again and the style scaled. Only between
   // frames; the GL side then has to upload the new font texture (ImGuiRenderer::reloadFonts).
   void setUserScale(float userScale);

@@ -242,15 +242,15 @@ TEST_F(ViewerStateTest, ASmallWindowFoldsThePanelToABarThatHOpens) {
 
 TEST_F(ViewerStateTest, SmallIsDecidedInThePanelsUnits) {
   // A phone: 390×844 CSS pixels at a device pixel ratio of 3 are 1170×2532 canvas pixels.
-  state.setUiScale(3);
+  state.setScreenScale(3);
   state.setWindowSize(1170, 2532);
   EXPECT_EQ(state.panelMode(), ViewerState::PanelMode::Bar);
   // A desktop window of the same pixels at 1×: room for the whole panel.
-  state.setUiScale(1);
+  state.setScreenScale(1);
   state.setWindowSize(1170, 2532);
   EXPECT_EQ(state.panelMode(), ViewerState::PanelMode::Whole);
   // A large window at a 2× screen: still large.
-  state.setUiScale(2);
+  state.setScreenScale(2);
   state.setWindowSize(2560, 1600);
   EXPECT_EQ(state.panelMode(), ViewerState::PanelMode::Whole);
 }

@@ -1068,8 +1068,8 @@ def case_address(s):
 
 
 def case_phone(s):
-    """A phone, 390x844 CSS pixels at a device pixel ratio of 3 (docs/browser.md "Phones and
-    touch"): the canvas is sharp (one canvas pixel per device pixel), the panel, decided in CSS
+    """A phone, 390x844 CSS pixels at a device pixel ratio of 3
+    (docs/browser.md "Phones and touch"): the canvas is sharp (one canvas pixel per device pixel), the panel, decided in CSS
     pixels, is folded to its bar, so the eggs show; the button over the canvas opens and closes it;
     a tap on a radio button selects it at the first tap."""
     s.browser.call('Emulation.setDeviceMetricsOverride', width=390, height=844, deviceScaleFactor=3, mobile=True)

@@ -258,7 +258,7 @@ void Viewer::frame(bool fixedRun, bool lastFixedFrame, double seconds) {
   // Decided now, after NewFrame: ImGui has seen this frame's presses and pointer position.
   const ImGuiIO& io = ImGui::GetIO();
   const bool mouseCaptured = io.WantCaptureMouse;
-  state_.setUiScale(imguiPlatform_->uiScale());
+  state_.setScreenScale(imguiPlatform_->screenScale());
   state_.setWindowSize(win.width, win.height);
   state_.setFramebufferSize(fb.width, fb.height);
   // A probe log that could not be written (by the last frame's probe): said in the panel and on

@@ -64,11 +64,6 @@ void ViewerState::setWindowSize(double width, double height) {
   if (!smallWindow()) panelExpanded_ = false;  // folded again next time the window gets small
 }
 
-bool ViewerState::smallWindow() const {
-  return windowWidth_ / uiScale_ < controls::kPanelMinWindowWidth ||
-         windowHeight_ / uiScale_ < controls::kPanelMinWindowHeight;
-}
-
 ViewerState::PanelMode ViewerState::panelMode() const {
   if (!view.panelVisible) return PanelMode::Hidden;
   const bool small = smallWindow();

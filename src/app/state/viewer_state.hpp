@@ -106,10 +106,11 @@ class ViewerState {
   // Window size in screen coordinates, and the framebuffer's in pixels (more of them on a HiDPI
   // screen; until given, one pixel a point).
   void setWindowSize(double width, double height);
-  // The panel's scale (the screen's content scale, a page's devicePixelRatio, times the user's):
-  // whether the window is too small for the whole panel is decided in its units, so a phone's
-  // 1170×2532 pixels at 3× are the 390×844 they look.
-  void setUiScale(double scale) { uiScale_ = std::max(scale, 0.25); }
+  // The screen's scale (the monitor's content scale, a page's devicePixelRatio): whether the
+  // window is too small for the whole panel is decided in its units, so a phone's 1170×2532
+  // pixels at 3× are the 390×844 they look. (The user's own UI scale does not fold the panel: a
+  // larger panel in the same window is what was asked for.)
+  void setScreenScale(double scale) { screenScale_ = std::max(scale, 0.25); }
   void setFramebufferSize(int width, int height) { framebufferWidth_ = width, framebufferHeight_ = height; }
   // The part of the window (screen coordinates) where the egg is framed, beside the panel: the
   // divider and the sides are placed in it. Until set, the whole window.
@@ -362,8 +363,12 @@ class ViewerState {
   MarkerPlacer markerPlacer_;
   double lastX_ = 0, lastY_ = 0;
   double windowWidth_ = 1, windowHeight_ = 1;
-  double uiScale_ = 1;
-  bool smallWindow() const;                           // too small for the whole panel (in the panel's units)
+  double screenScale_ = 1;
+  // Too small for the whole panel (in the panel's units).
+  bool smallWindow() const {
+    return windowWidth_ / screenScale_ < controls::kPanelMinWindowWidth ||
+           windowHeight_ / screenScale_ < controls::kPanelMinWindowHeight;
+  }
   int framebufferWidth_ = 0, framebufferHeight_ = 0;  // 0: as the window, a pixel a point
   double sceneX_ = 0, sceneY_ = 0, sceneWidth_ = 1, sceneHeight_ = 1;
   bool sceneAreaSet_ = false;
