@@ -43,6 +43,18 @@ std::string percentDecode(std::string_view text, std::string_view what) {
   return out;
 }
 
+// The `name=value` pairs of a query ("?a=1&&b=2": "a=1", "b=2"), as written.
+std::vector<std::string_view> queryPairs(std::string_view query) {
+  std::vector<std::string_view> pairs;
+  if (!query.empty() && query.front() == '?') query.remove_prefix(1);
+  while (!query.empty()) {
+    const std::size_t end = std::min(query.find('&'), query.size());
+    if (end > 0) pairs.push_back(query.substr(0, end));
+    query.remove_prefix(std::min(end + 1, query.size()));
+  }
+  return pairs;
+}
+
 // The command line's parser on `view` with these options; its one-line message on failure.
 Invocation parseAsCommandLine(const std::vector<std::string>& options) {
   std::vector<std::string> args = {"eggshade", "view"};
@@ -90,23 +102,25 @@ std::string pageWording(const std::string& commandLineMessage) {
     const bool plain = !value.empty() && value.front() != ' ' && value.back() != ' ';
     return plain ? value : "\"" + value + "\"";
   };
+  // CLI11's "a,b,c" as a sentence writes it: "a, b, c".
+  const auto listed = [](std::string choices) {
+    for (std::size_t k = 0; (k = choices.find(',', k)) != std::string::npos; k += 2)
+      choices.replace(k, 1, ", ");
+    return choices;
+  };
   // CLI11's "1 required TEXT:{a,b} missing" (an empty ?name=): no value, and what it may be.
   if (detail.rfind("1 required ", 0) == 0 && detail.size() > 8 &&
       detail.compare(detail.size() - 8, 8, " missing") == 0) {
     const std::size_t open = detail.find('{'), close = detail.rfind('}');
-    std::string choices =
-        open != std::string::npos && close > open ? detail.substr(open + 1, close - open - 1) : "";
-    for (std::size_t k = 0; (k = choices.find(',', k)) != std::string::npos; k += 2)
-      choices.replace(k, 1, ", ");
+    const std::string choices =
+        open != std::string::npos && close > open ? listed(detail.substr(open + 1, close - open - 1)) : "";
     return name + "no value" + (choices.empty() ? "" : " (one of " + choices + ")");
   }
   // CLI11's "VALUE not in {a,b}".
   if (const std::size_t notIn = detail.rfind(" not in {");
       notIn != std::string::npos && detail.back() == '}') {
-    std::string choices = detail.substr(notIn + 9, detail.size() - notIn - 10);
-    for (std::size_t k = 0; (k = choices.find(',', k)) != std::string::npos; k += 2)
-      choices.replace(k, 1, ", ");
-    return name + quoted(detail.substr(0, notIn)) + " is not one of " + choices;
+    return name + quoted(detail.substr(0, notIn)) + " is not one of " +
+           listed(detail.substr(notIn + 9, detail.size() - notIn - 10));
   }
   // The project's own "must be … (got VALUE)".
   if (const std::size_t got = detail.rfind(" (got "); got != std::string::npos && detail.back() == ')')
@@ -117,13 +131,7 @@ std::string pageWording(const std::string& commandLineMessage) {
 PageOptions parsePageAddress(const std::string& search, const std::string& hash) {
   PageOptions page;
   std::vector<std::string> options, ignored;
-  std::string_view query = search;
-  if (!query.empty() && query.front() == '?') query.remove_prefix(1);
-  while (!query.empty()) {
-    const std::size_t end = std::min(query.find('&'), query.size());
-    const std::string_view pair = query.substr(0, end);
-    query.remove_prefix(std::min(end + 1, query.size()));
-    if (pair.empty()) continue;  // "?a=1&&b=2"
+  for (const std::string_view pair : queryPairs(search)) {
     const std::size_t equals = pair.find('=');
     const std::string name = percentDecode(pair.substr(0, equals), "?" + std::string(pair.substr(0, equals)));
     const std::string value =
@@ -216,11 +224,7 @@ void applyGivenComparison(const PageOptions& page, ComparisonOptions& comparison
 std::string pageOwnParameters(std::string_view search) {
   constexpr std::string_view kOwn[] = {"width", "height", "samples", "panel", "progressive", "frame-budget"};
   std::string kept;
-  if (!search.empty() && search.front() == '?') search.remove_prefix(1);
-  while (!search.empty()) {
-    const std::size_t end = std::min(search.find('&'), search.size());
-    const std::string_view pair = search.substr(0, end);
-    search.remove_prefix(std::min(end + 1, search.size()));
+  for (const std::string_view pair : queryPairs(search)) {
     const std::string_view name = pair.substr(0, pair.find('='));
     if (std::find(std::begin(kOwn), std::end(kOwn), name) != std::end(kOwn))
       kept += (kept.empty() ? "" : "&") + std::string(pair);

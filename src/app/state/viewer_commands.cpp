@@ -279,13 +279,6 @@ void ViewerState::startLesson(int index) {
   drag_ = Drag::None;
 }
 
-ComparisonOptions ViewerState::lessonComparison() const {
-  if (lesson_ < 0) return ViewOptions{}.comparison;  // none open: the viewer's own
-  ViewOptions v;
-  lessonScene(lesson_, &v);
-  return v.comparison;
-}
-
 void ViewerState::adoptLessonScene(const Scene& lessonScene) {
   if (lesson_ < 0) return;
   scene = lessonScene;

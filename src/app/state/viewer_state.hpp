@@ -180,8 +180,6 @@ class ViewerState {
   void startLesson(int index);
   void leaveLesson();
   int lesson() const { return lesson_; }  // −1: none
-  // The open lesson's comparison as the lesson starts it (what a link writes its changes from).
-  ComparisonOptions lessonComparison() const;
   // In a lesson, `lessonScene` is its scene from now on, where its undo starts (a link's scene).
   void adoptLessonScene(const Scene& lessonScene);
 

@@ -27,8 +27,9 @@ LinkView linkView(const ViewerState& state) {
   link.language = languageCode(state.view.language);
   if (state.lesson() >= 0) {
     link.lesson = state.lesson() + 1;
-    link.baseline = state.lessonComparison();
-    link.baseScene = lessonScene(state.lesson());
+    ViewOptions lessonView;  // the lesson's scene and view as it starts them: one read of its example
+    link.baseScene = lessonScene(state.lesson(), &lessonView);
+    link.baseline = lessonView.comparison;
   }
   return link;
 }
