@@ -19,4 +19,28 @@ for _ in $(seq 1 300); do
   sleep 0.1
 done
 [ -s "$numberfile" ] || { echo "FAIL: Xvfb reported no display in 30 s"; exit 1; }
-DISPLAY=":$(head -1 "$numberfile")" bash "$here/window_cases.sh" "$@"
+# The case runs in a process group of its own, traced into $work.x/trace (each line with the
+# case's seconds), under a watchdog: one that runs past CASE_LIMIT seconds (less than ctest's
+# TIMEOUT of 300) is stopped with what it was doing said (the trace's last lines and every process
+# of the group, with the kernel function each waits in), where a ctest timeout says nothing.
+limit=${EGGSHADE_WINDOW_CASE_LIMIT:-270}
+: >"$work.x/trace"
+DISPLAY=":$(head -1 "$numberfile")" EGGSHADE_CASE_TRACE="$work.x/trace" setsid --wait bash "$here/window_cases.sh" "$@" &
+case_pid=$!
+for _ in $(seq 1 $((limit * 5))); do
+  kill -0 $case_pid 2>/dev/null || break
+  sleep 0.2
+done
+if kill -0 $case_pid 2>/dev/null; then
+  echo "FAIL ($1): the case ran past ${limit} s; its last steps:"
+  tail -n 25 "$work.x/trace"
+  echo "--- its processes:"
+  ps -o pid,etime,stat,wchan:24,args -g $case_pid
+  [ -s "$work/stderr" ] && { echo "--- viewer stderr:"; tail -n 20 "$work/stderr"; }
+  kill -TERM -- -$case_pid 2>/dev/null
+  sleep 1
+  kill -KILL -- -$case_pid 2>/dev/null
+  wait $case_pid 2>/dev/null
+  exit 1
+fi
+wait $case_pid

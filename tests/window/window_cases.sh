@@ -4,6 +4,13 @@
 # Waits poll for a condition (a changed or a stable image) instead of sleeping a fixed time, so
 # a slow machine (2 cores, llvmpipe) only makes the tests slower, not flaky.
 set -u -o pipefail
+# run_window_test.sh's trace: where the case was when its watchdog stopped it.
+if [ -n "${EGGSHADE_CASE_TRACE:-}" ]; then
+  exec 19>>"$EGGSHADE_CASE_TRACE"
+  BASH_XTRACEFD=19
+  PS4='+ ${SECONDS}s '
+  set -x
+fi
 
 CASE=$1 EGGSHADE=$2 CHECK=$3 WORK=$4
 CLOSE=$(dirname "$CHECK")/window_close  # the window manager's close button (WM_DELETE_WINDOW)
@@ -128,7 +135,8 @@ capture() {
   local out deadline=$((SECONDS + TIMEOUT))
   # Names sort in capture order (captures run in subshells, so no counter survives).
   out="$SHOTS/$(date +%s%N)-${1:-capture}.png"
-  until import -window "$WID" "PNG24:$out" 2>/dev/null; do
+  # `timeout`: one capture that hangs (the X server busy) is retried, not waited on for ever.
+  until timeout 20 import -window "$WID" "PNG24:$out" 2>/dev/null; do
     [ $SECONDS -gt $deadline ] && return 1
     sleep 0.2
   done

@@ -49,16 +49,17 @@ case_window_survival() {
   "$CHECK" same "$start" "$now" 0 0 $WIDTH $HEIGHT 0.01 || fail "after the resizes the window differs from the start"
   # Minimise and restore. Xvfb runs no window manager, so xdotool windowminimize (a request to
   # the WM) is a no-op here; unmapping the window is what iconifying does to it in X.
+  # (Each --sync wait is bounded: xdotool's own gives up after 15 s, `timeout` after 30.)
   xdotool windowminimize "$WID" 2>/dev/null || true
-  xdotool windowunmap --sync "$WID"
-  xdotool windowmap --sync "$WID"
-  xdotool windowfocus --sync "$WID" 2>/dev/null || true
+  timeout 30 xdotool windowunmap --sync "$WID" || fail "xdotool windowunmap --sync did not return"
+  timeout 30 xdotool windowmap --sync "$WID" || fail "xdotool windowmap --sync did not return"
+  timeout 30 xdotool windowfocus --sync "$WID" 2>/dev/null || true
   now=$(wait_stable) || fail "no stable image after unmap/map"
   kill -0 "$PID" 2>/dev/null || fail "the viewer died on unmap/map"
   # Focus lost (to the root window) and regained: input works again.
   root=$(xdotool search --maxdepth 0 --name '' | head -1)
-  xdotool windowfocus "$root" 2>/dev/null || true
-  xdotool windowfocus --sync "$WID" 2>/dev/null || true
+  timeout 30 xdotool windowfocus "$root" 2>/dev/null || true
+  timeout 30 xdotool windowfocus --sync "$WID" 2>/dev/null || true
   local shaded
   shaded=$now
   key t  # terms: ambient only, a large change
