@@ -101,7 +101,8 @@ include(${PROJECT_SOURCE_DIR}/src/platform/window_sources.cmake)
 list(TRANSFORM EGGSHADE_PLATFORM_WINDOW_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/src/platform/)
 add_library(
   eggshade_web_platform STATIC ${EGGSHADE_PLATFORM_WINDOW_SOURCES}
-  ${PROJECT_SOURCE_DIR}/src/platform/browser_page.cpp ${PROJECT_SOURCE_DIR}/src/platform/browser_fullscreen.cpp)
+  ${PROJECT_SOURCE_DIR}/src/platform/browser_page.cpp ${PROJECT_SOURCE_DIR}/src/platform/browser_fullscreen.cpp
+  ${PROJECT_SOURCE_DIR}/src/platform/browser_touch.cpp)
 target_link_libraries(eggshade_web_platform PUBLIC eggshade_web_core)
 
 # The app's rooms are built from their own CMakeLists.txt, as on the desktop (src/app/CMakeLists.txt),

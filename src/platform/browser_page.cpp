@@ -59,6 +59,18 @@ EM_JS(void, jsShowCanvasButton, (const char* id, const char* label), {
   button.hidden = false;
 });
 
+EM_JS(void, jsLiftCanvasButtons, (int aboveSheet), {
+  const buttons = document.getElementById("canvas-buttons");
+  if (!buttons) return;
+  if (!aboveSheet) {
+    buttons.style.bottom = "";
+    return;
+  }
+  /* The sheet is the canvas's bottom half (the canvas may be smaller than the window). */
+  const r = Module["canvas"].getBoundingClientRect();
+  buttons.style.bottom = Math.round(window.innerHeight - (r.top + r.height / 2) + 8) + "px";
+});
+
 EM_JS(void, jsWarnOnConsole, (const char* text), { console.warn(UTF8ToString(text)); });
 
 EM_JS(void, jsReplaceAddress, (const char* address), {
@@ -79,68 +91,6 @@ EM_JS(void, jsAskBeforeLeaving, (int ask), {
   window.eggshadeUnsaved = ask != 0;
 });
 
-/* Each touch is turned into the mouse events GLFW listens for, on the canvas, at the finger (one
-   finger) or at the middle of two: their distance's change as wheel notches, one per ninth of it,
-   so that the camera's distance follows the fingers' (the viewer's notch is ×0.9, docs/viewer.md). */
-EM_JS(void, jsAcceptTouch, (), {
-  const canvas = Module["canvas"];
-  let pinch = null, fingers = 0, pressing = false;
-  const mouse = function(type, x, y, buttons) {
-    canvas.dispatchEvent(new MouseEvent(type, {clientX: x, clientY: y, screenX: x, screenY: y, button: 0,
-                                               buttons: buttons, bubbles: true, cancelable: true, view: window}));
-  };
-  const middle = function(touches) {
-    const a = touches[0], b = touches[1];
-    return {x: (a.clientX + b.clientX) / 2, y: (a.clientY + b.clientY) / 2,
-            d: Math.hypot(a.clientX - b.clientX, a.clientY - b.clientY)};
-  };
-  const onTouch = function(event) {
-    if (event.target != canvas) return;
-    /* GLFW's own touch listeners (on the canvas) take a touch for a press where the mouse last
-       was: they never see it. */
-    event.stopImmediatePropagation();
-    event.preventDefault();
-    const touches = event.touches, first = event.changedTouches[0];
-    if (event.type == "touchstart" && touches.length == 1) {
-      /* The pointer is shown where the finger is a frame before the press, as a mouse's would be
-         (the panel's widgets are hovered first). */
-      fingers = 1;
-      const x = first.clientX, y = first.clientY;
-      mouse("mousemove", x, y, 0);
-      pressing = true;
-      requestAnimationFrame(function() { pressing = false; mouse("mousedown", x, y, 1); });
-    } else if (touches.length == 2) {
-      if (fingers == 1) mouse("mouseup", first.clientX, first.clientY, 0);
-      fingers = 2;
-      const now = middle(touches);
-      if (pinch && event.type == "touchmove" && pinch.d > 0) {
-        const steps = Math.log(now.d / pinch.d) / Math.log(1 / 0.9);
-        if (Math.abs(steps) >= 1) {
-          canvas.dispatchEvent(new WheelEvent("wheel", {clientX: now.x, clientY: now.y, deltaMode: 0,
-                                                        deltaY: -100 * Math.trunc(steps), bubbles: true,
-                                                        cancelable: true, view: window}));
-          pinch = {x: now.x, y: now.y, d: pinch.d * Math.pow(1 / 0.9, Math.trunc(steps))};  /* the rest carried */
-        }
-      } else {
-        pinch = now;
-      }
-    } else if (event.type == "touchmove" && fingers == 1 && !pressing) {
-      mouse("mousemove", first.clientX, first.clientY, 1);
-    } else if (event.type == "touchend" || event.type == "touchcancel") {
-      /* A tap's press and release come between two display frames; the viewer's frame sees the
-         buttons' state, so the release waits two frames: the press is seen first, as a click's. */
-      const x = first.clientX, y = first.clientY;
-      if (fingers == 1 && touches.length == 0)
-        requestAnimationFrame(function() { requestAnimationFrame(function() {
-          requestAnimationFrame(function() { mouse("mouseup", x, y, 0); }); }); });
-      if (touches.length == 0) { fingers = 0; pinch = null; }
-    }
-  };
-  ["touchstart", "touchmove", "touchend", "touchcancel"].forEach(function(type) {
-    window.addEventListener(type, onTouch, {passive: false, capture: true});
-  });
-  canvas.style.touchAction = "none";
-});
 
 /* A file the user gives (chosen or dropped) is written to the working directory of the page's
    file system under its base name, then announced to eggshade_file_given. */
@@ -190,21 +140,26 @@ EM_JS(void, jsDownload, (const char* path, const char* name, const char* type), 
   setTimeout(function() { URL.revokeObjectURL(url); }, 60000);
 });
 
-EM_JS(void, jsShareLink, (const char* text), {
+EM_JS(void, jsShareLink, (const char* text, const char* copyingText, const char* copiedText,
+                         const char* notCopiedText, const char* closeText), {
   const link = UTF8ToString(text);
   const box = document.getElementById("link");
   const field = document.getElementById("link-text");
   const note = document.getElementById("link-note");
+  const close = document.getElementById("link-close");
   if (!box || !field || !note) return;
+  const copying = UTF8ToString(copyingText), copiedNote = UTF8ToString(copiedText);
+  const notCopiedNote = UTF8ToString(notCopiedText);
+  if (close) close.textContent = UTF8ToString(closeText);
   field.value = link;
   box.hidden = false;
   const done = function(copied) {
-    note.textContent = copied ? "Link copied to the clipboard:" : "Copy this link (the browser did not allow the clipboard):";
+    note.textContent = copied ? copiedNote : notCopiedNote;
     box.dataset.copied = copied ? "1" : "0";
     if (!copied) field.select();
   };
   box.dataset.copied = "";
-  note.textContent = "Copying the link…";
+  note.textContent = copying;
   if (navigator.clipboard && navigator.clipboard.writeText)
     navigator.clipboard.writeText(link).then(function() { done(true); }, function() { done(false); });
   else
@@ -358,11 +313,14 @@ void download(const std::string& path) {
   std::remove(path.c_str());  // the download has its own copy
 }
 
-void shareLink(const std::string& link) { jsShareLink(link.c_str()); }
+void shareLink(const std::string& link, const LinkBoxWords& words) {
+  jsShareLink(link.c_str(), words.copying.c_str(), words.copied.c_str(), words.notCopied.c_str(),
+              words.close.c_str());
+}
+
+void liftCanvasButtons(bool aboveSheet) { jsLiftCanvasButtons(aboveSheet ? 1 : 0); }
 
 void offerDefaults(const std::string& address) { jsOfferDefaults(address.c_str()); }
-
-void acceptTouch() { jsAcceptTouch(); }
 
 void showShareButton(const std::string& label) { jsShowCanvasButton("share", label.c_str()); }
 

@@ -23,7 +23,7 @@ void setTitle(const std::string& title);
 void showStatus(const std::string& text, bool isError);
 
 // Under an error in the status line: a link to `address` (the page with no options), "open with
-// the defaults".
+// the defaults" (in English, as the error line is: docs/command-line.md's one-line errors).
 void offerDefaults(const std::string& address);
 // One warning on the browser's console (console.warn).
 void warnOnConsole(const std::string& text);
@@ -55,8 +55,9 @@ void runFrameLoop(std::function<bool()> frame);
 // reported by takeOpenedFile().
 void acceptUserFiles();
 // Touch on the canvas as the viewer's mouse (Emscripten's GLFW ignores touch): one finger is the
-// left button (a tap clicks, a drag orbits or drags a light), two fingers pinching are the wheel
-// (the camera's distance). The browser's own panning and zooming of the page are kept off it.
+// left button (a tap clicks, a drag orbits or drags a light); two fingers pinching are the wheel
+// (the camera's distance), two fingers sliding together the right button (the selected light
+// moves). The browser's own panning and zooming of the page are kept off it.
 void acceptTouch();
 // Opens the browser's file chooser for a scene file (needs a recent click or key press).
 void chooseFile();
@@ -71,8 +72,14 @@ void showShareButton(const std::string& label);
 // a touch screen has no H, and a hidden panel has nothing on the canvas to bring it back.
 void showPanelButton(const std::string& label);
 // Puts `link` on the clipboard (where the browser allows it) and shows it under the canvas,
-// selectable, saying whether the copy worked.
-void shareLink(const std::string& link);
+// selectable, saying whether the copy worked, in `words` (the interface's language).
+struct LinkBoxWords {
+  std::string copying, copied, notCopied, close;
+};
+void shareLink(const std::string& link, const LinkBoxWords& words);
+// The canvas's buttons stand above a phone's panel sheet (the canvas's bottom half) while it is
+// open, and in the canvas's bottom right corner otherwise.
+void liftCanvasButtons(bool aboveSheet);
 
 // The canvas's WebGL context is to keep its drawing buffer between frames (preserveDrawingBuffer):
 // called before the context is made; canvasKeepsPixels() then says whether the browser agreed.

@@ -141,6 +141,9 @@ TEST_F(PresentationTest, PresentingFoldsThePanelToItsBarAndEscLeavesLast) {
   EXPECT_EQ(state.panelMode(), ViewerState::PanelMode::Bar);
   state.run(Action::Panel);  // H opens the bar
   EXPECT_EQ(state.panelMode(), ViewerState::PanelMode::Whole);
+  state.run(Action::Panel);  // and folds it again
+  EXPECT_EQ(state.panelMode(), ViewerState::PanelMode::Bar);
+  state.run(Action::Panel);
   // Esc: the toasts first, then presentation mode; never a quit.
   state.toasts.post("a message");
   press(Key::Escape);

@@ -230,9 +230,14 @@ TEST_F(ViewerStateTest, ASmallWindowFoldsThePanelToABarThatHOpens) {
   state.handle(character('h'), false, false);
   EXPECT_EQ(state.panelMode(), ViewerState::PanelMode::Whole) << "H opens the bar";
   state.handle(character('h'), false, false);
-  EXPECT_EQ(state.panelMode(), ViewerState::PanelMode::Hidden);
+  EXPECT_EQ(state.panelMode(), ViewerState::PanelMode::Bar) << "H folds it again";
   state.handle(character('h'), false, false);
+  state.setWindowSize(600, 400);
   EXPECT_EQ(state.panelMode(), ViewerState::PanelMode::Whole) << "opened stays open while small";
+  // Hidden by ?panel=0 (the page) or the View menu's Panel: H shows the panel as it was.
+  state.view.panelVisible = false;
+  state.handle(character('h'), false, false);
+  EXPECT_EQ(state.panelMode(), ViewerState::PanelMode::Whole);
   state.setWindowSize(1000, 700);
   state.setWindowSize(640, 480);
   EXPECT_EQ(state.panelMode(), ViewerState::PanelMode::Bar) << "folded again the next time";
@@ -252,6 +257,24 @@ TEST_F(ViewerStateTest, SmallIsDecidedInThePanelsUnits) {
   // A large window at a 2× screen: still large.
   state.setScreenScale(2);
   state.setWindowSize(2560, 1600);
+  EXPECT_EQ(state.panelMode(), ViewerState::PanelMode::Whole);
+}
+
+TEST_F(ViewerStateTest, APortraitPhoneOpensThePanelAsASheetThatHFoldsAgain) {
+  state.setScreenScale(3);
+  state.setWindowSize(1170, 2532);  // upright
+  ASSERT_EQ(state.panelMode(), ViewerState::PanelMode::Bar);
+  state.run(Action::Panel);  // the page's Panel button, or H
+  EXPECT_EQ(state.panelMode(), ViewerState::PanelMode::Sheet);
+  state.setWindowSize(2532, 1170);  // turned on its side: small, wider than tall
+  EXPECT_EQ(state.panelMode(), ViewerState::PanelMode::Whole);
+  state.setWindowSize(1170, 2532);
+  EXPECT_EQ(state.panelMode(), ViewerState::PanelMode::Sheet);
+  state.run(Action::Panel);
+  EXPECT_EQ(state.panelMode(), ViewerState::PanelMode::Bar);
+  // A tablet upright (768×1024 CSS pixels at 2×) has room for the whole panel beside the eggs.
+  state.setScreenScale(2);
+  state.setWindowSize(1536, 2048);
   EXPECT_EQ(state.panelMode(), ViewerState::PanelMode::Whole);
 }
 

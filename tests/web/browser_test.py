@@ -842,10 +842,36 @@ def case_page_language(s):
     def shading_header():
         return [i['label'] for i in s.browser.items() if i['label'] in ('Shading', 'Cieniowanie')]
 
+    # The shell's loading line, as the page showed it before the program ran (it is gone once
+    # the first frame is drawn).
+    s.browser.call('Page.addScriptToEvaluateOnNewDocument', source="""
+        document.addEventListener('DOMContentLoaded', () => {
+          window.eggshadeLoadingText = document.getElementById('loading').textContent; });""")
+
+    def loading_text():
+        return s.browser.evaluate('window.eggshadeLoadingText')
+
+    def link_box_words():
+        """The link box's note and close button after copy link (the clipboard may refuse)."""
+        s.browser.evaluate("document.getElementById('share').click()")
+        wait_for(s, 'the link box', lambda: s.browser.evaluate(
+            "document.getElementById('link').dataset.copied !== ''"))
+        return s.browser.evaluate("[document.getElementById('link-note').textContent, "
+                                  "document.getElementById('link-close').textContent]")
+
     s.expect_ready('?width=1280&height=800')
     check(shading_header() == ['Shading'], 'an English browser\'s page: %s' % shading_header())
+    check(loading_text() == 'Loading eggshade…', 'an English browser\'s loading line: %r' % loading_text())
+    note, close = link_box_words()
+    check(note.startswith(('Link copied', 'Copy this link')) and close == 'close',
+          'the English link box: %r, %r' % (note, close))
     s.expect_ready('?width=1280&height=800&lang=pl')
     check(shading_header() == ['Cieniowanie'], '?lang=pl is not Polish: %s' % shading_header())
+    check(loading_text() == 'Wczytywanie eggshade…', '?lang=pl\'s loading line: %r' % loading_text())
+    note, close = link_box_words()
+    print('?lang=pl: the link box says %r, its button %r' % (note, close))
+    check(note.startswith(('Odnośnik skopiowany', 'Skopiuj ten odnośnik')) and close == 'zamknij',
+          'the link box under ?lang=pl is not Polish: %r, %r' % (note, close))
     agent = s.browser.call('Browser.getVersion')['userAgent']
     s.browser.call('Emulation.setUserAgentOverride', userAgent=agent, acceptLanguage='pl-PL,pl,en-US')
     s.expect_ready('?width=1280&height=800')
@@ -853,6 +879,7 @@ def case_page_language(s):
     print('navigator.languages: %s' % languages)
     check(languages[0] == 'pl-PL', 'the override did not reach navigator.languages: %s' % languages)
     check(shading_header() == ['Cieniowanie'], 'a Polish browser\'s page is not Polish: %s' % shading_header())
+    check(loading_text() == 'Wczytywanie eggshade…', 'a Polish browser\'s loading line: %r' % loading_text())
     s.expect_ready('?width=1280&height=800&lang=en')
     check(shading_header() == ['Shading'], '?lang=en in a Polish browser is not English: %s' % shading_header())
     s.browser.call('Emulation.setUserAgentOverride', userAgent=agent, acceptLanguage='de-DE,de')
@@ -863,7 +890,8 @@ def case_page_language(s):
 def case_context_loss(s):
     """A lost WebGL context (WEBGL_lose_context, as a GPU reset or a reclaimed tab) comes back:
     the page asks the browser to restore it, makes every GL object again and draws the same image,
-    with the scene and view the user had (G: Gouraud, before the loss); it goes on working."""
+    with the scene and view the user had (G: Gouraud, before the loss), the lesson and the undo
+    history; it goes on working."""
     s.expect_ready('?panel=0&layout=single&width=640&height=400&subdivisions=12')
     s.browser.press('g')
     wait_stats(s, 'key G', lambda st: st['shading'] == 'gouraud')
@@ -893,13 +921,27 @@ def case_context_loss(s):
     s.browser.press('p')
     wait_stats(s, 'key P after the restore', lambda st: st['shading'] == 'phong')
     check(not s.browser.problems(), 'console errors or warnings: %s' % s.browser.problems())
-    # With the panel: it is drawn again (Dear ImGui's renderer made again) and answers a click.
-    s.expect_ready('?layout=single&width=1280&height=800&subdivisions=12')
+    # With the panel, in a lesson, with an edit: the panel is drawn again (Dear ImGui's renderer
+    # made again) and answers a click; the lesson, its step, the unsaved edit and the undo history
+    # carry over (Ctrl+Z after the restore takes back the edit made before the loss).
+    s.expect_ready('?layout=single&width=1280&height=800&subdivisions=12&lesson=2')
+    start = s.browser.stats()
+    s.browser.press('g')
+    wait_stats(s, 'key G in lesson 2', lambda st: st['shading'] == 'gouraud' and st['undo'])
+    edited = s.browser.stats()
     s.browser.evaluate("window.loseContext = Module.ctx.getExtension('WEBGL_lose_context'); loseContext.loseContext()")
     wait_for(s, 'lost its context (with the panel)', lambda: s.browser.evaluate('Module.ctx.isContextLost()'))
     s.browser.evaluate('loseContext.restoreContext()')
+    # (Making the viewer again builds the panel's font atlas and compiles every program anew:
+    # seconds on SwiftShader under load.)
     wait_for(s, 'drew the panel again', lambda: not s.browser.evaluate('Module.ctx.isContextLost()') and
-             any('made again' in text for _, text in s.browser.console) and s.browser.items())
+             any('made again' in text for _, text in s.browser.console) and s.browser.items(), timeout=30)
+    restored = s.browser.stats()
+    for key in ('lesson', 'step', 'unsaved', 'undo', 'shading', 'scene'):
+        check(restored[key] == edited[key], 'the restore lost the %s: %r before, %r after' % (key, edited[key], restored[key]))
+    check(restored['lesson'] == 1, 'lesson 2 is not open: %s' % restored['lesson'])
+    press_chord(s.browser, 'z', 'KeyZ', 90, 'ctrl')
+    wait_stats(s, 'Ctrl+Z after the restore', lambda st: st['shading'] == start['shading'] and not st['undo'])
     s.browser.click_item('Gouraud')
     wait_stats(s, 'the Gouraud radio button after the restore', lambda st: st['shading'] == 'gouraud')
     check(not s.browser.problems(), 'console errors or warnings (with the panel): %s' % s.browser.problems())
@@ -1070,10 +1112,16 @@ def case_address(s):
 def case_phone(s):
     """A phone, 390x844 CSS pixels at a device pixel ratio of 3
     (docs/browser.md "Phones and touch"): the canvas is sharp (one canvas pixel per device pixel), the panel, decided in CSS
-    pixels, is folded to its bar, so the eggs show; the button over the canvas opens and closes it;
-    a tap on a radio button selects it at the first tap."""
+    pixels, is folded to its bar, so the eggs show; the button over the canvas opens it as a sheet
+    over the bottom half (the eggs above it, the buttons too) and folds it again, as a tap on the
+    sheet's title bar does; a tap on a radio button selects it at the first tap; one finger orbits
+    or, on a light's marker, moves that light; two fingers pinch to zoom or slide to move the
+    selected light."""
     s.browser.call('Emulation.setDeviceMetricsOverride', width=390, height=844, deviceScaleFactor=3, mobile=True)
     s.browser.call('Emulation.setTouchEmulationEnabled', enabled=True, maxTouchPoints=5)
+    # The layout log (docs/development.md "Tests") in the page's file system: where the markers are.
+    s.browser.call('Page.addScriptToEvaluateOnNewDocument',
+                   source='window.eggshadeTestEnvironment = {EGGSHADE_LAYOUT_LOG: "/tmp/layout.json"};')
     try:
         s.expect_ready('?lang=en')
         stats = s.browser.stats()
@@ -1087,27 +1135,70 @@ def case_phone(s):
             print('phone, %s: %d of %d pixels are the background' % (label, background, box[2] * box[3]))
             check(background < 0.2 * box[2] * box[3], '%s does not show on the phone (%d background pixels)'
                   % (label, background))
-        button = s.browser.evaluate('(() => { const b = document.getElementById("panel-button"); const r = '
-                                    'b.getBoundingClientRect(); return [b.hidden, r.x + r.width / 2, r.y + r.height / 2]; })()')
-        check(not button[0], 'no panel button over the canvas')
-
         def tap(x, y):
             for kind, points in (('touchStart', [{'x': x, 'y': y}]), ('touchEnd', [])):
                 s.browser.call('Input.dispatchTouchEvent', type=kind, touchPoints=points)
 
-        for expected in ('whole', 'hidden', 'whole'):
-            tap(button[1], button[2])
+        def button_box():
+            return s.browser.evaluate('(() => { const r = document.getElementById("panel-button")'
+                                      '.getBoundingClientRect(); return [r.x, r.y, r.width, r.height]; })()')
+
+        # The button opens the panel as a sheet over the bottom half and folds it again.
+        for expected in ('sheet', 'bar', 'sheet'):
+            x, y, w, h = button_box()
+            tap(x + w / 2, y + h / 2)
             wait_stats(s, 'the panel button (%s)' % expected, lambda st: st['panel_mode'] == expected)
-        s.browser.screenshot(s.path('phone-panel.png'), 390, 844)
-        # A tap on a radio button selects it, at the first tap.
-        radio = [i for i in s.browser.items() if i['label'] == 'single view' and i['visible']]
-        check(radio, 'no "single view" radio button in the open panel')
+        s.browser.next_frames(3)
+        sheet = s.browser.screenshot(s.path('phone-sheet.png'), 390, 844)
+        # The sheet: every widget of the panel in the bottom half; the eggs above it, both still
+        # there (each egg's middle band mostly egg); the buttons above the sheet, not over it.
+        shown = [i for i in s.browser.items() if i['visible'] and i['height'] > 0]
+        check(shown and min(i['y'] for i in shown) >= 844 / 2 - 1,
+              'the sheet reaches above the bottom half: %s' % (min(((i['y'], i['label']) for i in shown), default=None),))
+        above = [0, 100, 1170, 1100]  # device pixels: the canvas's top half, below the labels
+        lit = above[2] * above[3] - colour_pixels(s, sheet, (20, 20, 26), above)
+        print('phone, the sheet open: %d egg pixels above it' % lit)
+        check(lit > 0.15 * 1170 * 1100, 'the eggs do not show above the sheet (%d pixels)' % lit)
+        x, y, w, h = button_box()
+        check(y + h <= 844 / 2, 'the canvas buttons cover the sheet: %s' % [x, y, w, h])
+        # A finger dragged up over the sheet's text scrolls it (the Comparison section's radio
+        # buttons are further down); then a tap on a radio button selects it, at the first tap.
+        def radio_shown():
+            return [i for i in s.browser.items() if i['label'] == 'single view' and i['visible']
+                    and 844 / 2 + 60 < i['y'] < 800]
+
+        def on_no_widget():
+            """A point of the sheet's lower part that no widget covers (text, or space between)."""
+            items = [i for i in s.browser.items() if i['visible']]
+            for y in range(790, 600, -6):
+                for x in range(40, 360, 20):
+                    if not any(i['x'] - 4 <= x <= i['x'] + i['width'] + 4 and i['y'] - 4 <= y <= i['y'] + i['height'] + 4
+                               for i in items):
+                        return x, y
+            raise Failure('no point of the sheet is free of widgets')
+
+        for _ in range(8):
+            if radio_shown():
+                break
+            x, y = on_no_widget()
+            s.browser.call('Input.dispatchTouchEvent', type='touchStart', touchPoints=[{'x': x, 'y': y}])
+            s.browser.next_frames(2)
+            for k in range(1, 9):
+                s.browser.call('Input.dispatchTouchEvent', type='touchMove', touchPoints=[{'x': x, 'y': y - 25 * k}])
+                s.browser.next_frames(1)
+            s.browser.call('Input.dispatchTouchEvent', type='touchEnd', touchPoints=[])
+            s.browser.next_frames(5)
+        s.browser.screenshot(s.path('phone-sheet-scrolled.png'), 390, 844)
+        radio = radio_shown()
+        check(radio, 'no "single view" radio button in the sheet after scrolling it with a finger')
+        check(s.browser.stats()['scene']['camera'] == stats['scene']['camera'], 'scrolling the sheet orbited the camera')
         item = radio[0]
         tap(item['x'] + 8, item['y'] + item['height'] / 2)
         wait_stats(s, 'the tap on "single view"', lambda st: st['layout'] == 'single')
-        # The panel closed by its button: one finger dragged across the egg orbits the camera.
-        tap(button[1], button[2])
-        wait_stats(s, 'the panel button (hidden)', lambda st: st['panel_mode'] == 'hidden')
+        # A tap on the sheet's title bar folds it.
+        tap(100, 844 / 2 + 6)
+        wait_stats(s, 'a tap on the sheet\'s title bar', lambda st: st['panel_mode'] == 'bar')
+        # The panel folded: one finger dragged across the egg orbits the camera.
         camera = s.browser.stats()['scene']['camera']
         s.browser.call('Input.dispatchTouchEvent', type='touchStart', touchPoints=[{'x': 150, 'y': 420}])
         for k in range(1, 9):
@@ -1132,6 +1223,89 @@ def case_phone(s):
         check(2.0 <= ratio <= 3.6, 'a pinch to 2.8x brought the camera %.2fx nearer' % ratio)
         check(pinched['scene']['camera']['azimuth'] == orbited['scene']['camera']['azimuth'],
               'the pinch also orbited the camera')
+        lights = [light.get('azimuth') for light in pinched['scene']['lights']]
+        check(lights == [light.get('azimuth') for light in orbited['scene']['lights']], 'the pinch moved a light')
+        # Two fingers sliding together, side by side: the selected light (the first) moves over its
+        # sphere, as a right drag moves it; the camera stays.
+        s.browser.call('Input.dispatchTouchEvent', type='touchStart',
+                       touchPoints=[{'x': 150, 'y': 300, 'id': 1}, {'x': 230, 'y': 300, 'id': 2}])
+        for k in range(1, 9):
+            s.browser.call('Input.dispatchTouchEvent', type='touchMove',
+                           touchPoints=[{'x': 150 + 8 * k, 'y': 300, 'id': 1}, {'x': 230 + 8 * k, 'y': 300, 'id': 2}])
+            s.browser.next_frames(1)
+        s.browser.call('Input.dispatchTouchEvent', type='touchEnd', touchPoints=[])
+        slid = wait_stats(s, 'two fingers sliding', lambda st: st['scene']['lights'][0] != pinched['scene']['lights'][0])
+        print('two fingers sliding: light 1 %s -> %s' % (pinched['scene']['lights'][0], slid['scene']['lights'][0]))
+        check(slid['scene']['camera'] == pinched['scene']['camera'], 'two fingers sliding moved the camera: %s -> %s'
+              % (pinched['scene']['camera'], slid['scene']['camera']))
+        check(slid['scene']['lights'][1] == pinched['scene']['lights'][1], 'two fingers sliding moved the second light')
+        # Two fingers pinched together: farther (the phone's narrow view then shows the lights).
+        s.browser.call('Input.dispatchTouchEvent', type='touchStart',
+                       touchPoints=[{'x': 195, 'y': 200, 'id': 1}, {'x': 195, 'y': 440, 'id': 2}])
+        for k in range(1, 11):
+            s.browser.call('Input.dispatchTouchEvent', type='touchMove',
+                           touchPoints=[{'x': 195, 'y': 200 + 11 * k, 'id': 1}, {'x': 195, 'y': 440 - 11 * k, 'id': 2}])
+            s.browser.next_frames(1)
+        s.browser.call('Input.dispatchTouchEvent', type='touchEnd', touchPoints=[])
+        far = wait_stats(s, 'a pinch together', lambda st: st['scene']['camera']['distance'] > 4 * slid['scene']['camera']['distance'])
+        print('a pinch together: distance %s -> %s' % (slid['scene']['camera']['distance'], far['scene']['camera']['distance']))
+        check(far['scene']['lights'] == slid['scene']['lights'], 'the pinch together moved a light')
+        slid = far
+        # One finger on a light's marker (the page's layout log says where it is drawn, in canvas
+        # pixels): that light follows the finger, the camera stays.
+        s.browser.next_frames(3)
+        layout = json.loads(s.browser.evaluate("Module.ccall('eggshade_layout', 'string', [], [])"))
+        markers = [m for m in layout['markers'] if m['light'] == 1]
+        check(markers, 'the blue light\'s marker is not on the canvas: %s' % layout['markers'])
+        mx, my = markers[0]['x'] / 3, markers[0]['y'] / 3
+        s.browser.call('Input.dispatchTouchEvent', type='touchStart', touchPoints=[{'x': mx, 'y': my}])
+        s.browser.next_frames(2)
+        for k in range(1, 7):
+            s.browser.call('Input.dispatchTouchEvent', type='touchMove', touchPoints=[{'x': mx - 6 * k, 'y': my + 4 * k}])
+            s.browser.next_frames(1)
+        s.browser.call('Input.dispatchTouchEvent', type='touchEnd', touchPoints=[])
+        dragged = wait_stats(s, 'a finger on the blue marker', lambda st: st['scene']['lights'][1] != slid['scene']['lights'][1])
+        print('a finger on the blue marker: light 2 %s -> %s' % (slid['scene']['lights'][1], dragged['scene']['lights'][1]))
+        check(dragged['scene']['camera'] == slid['scene']['camera'], 'the marker drag orbited the camera')
+        check(dragged['scene']['lights'][0] == slid['scene']['lights'][0], 'the marker drag moved the red light')
+        check(not s.browser.problems(), 'console errors or warnings: %s' % s.browser.problems())
+    finally:
+        s.browser.call('Emulation.clearDeviceMetricsOverride')
+        s.browser.call('Emulation.setTouchEmulationEnabled', enabled=False)
+
+
+def case_turned(s):
+    """A phone on its side and a tablet either way up (docs/browser.md "Phones and touch"): the
+    phone at 844x390 (3x) folds the panel to its bar and the Panel button opens it at the left,
+    the eggs beside it, not under it; a tablet at 1024x768 and 768x1024 (2x) has room for the
+    whole panel beside the eggs at once. The canvas is sharp each time."""
+    s.browser.call('Emulation.setTouchEmulationEnabled', enabled=True, maxTouchPoints=5)
+    try:
+        for width, height, scale, opens in ((844, 390, 3, True), (1024, 768, 2, False), (768, 1024, 2, False)):
+            name = '%dx%d' % (width, height)
+            s.browser.call('Emulation.setDeviceMetricsOverride', width=width, height=height,
+                           deviceScaleFactor=scale, mobile=True)
+            s.expect_ready('?lang=en')
+            stats = s.browser.stats()
+            check((stats['width'], stats['height']) == (width * scale, height * scale),
+                  '%s: the canvas is not in device pixels: %s' % (name, stats))
+            check(stats['panel_mode'] == ('bar' if opens else 'whole'), '%s: the panel is %s' % (name, stats['panel_mode']))
+            if opens:
+                x, y, w, h = s.browser.evaluate('(() => { const r = document.getElementById("panel-button")'
+                                                '.getBoundingClientRect(); return [r.x, r.y, r.width, r.height]; })()')
+                for kind, points in (('touchStart', [{'x': x + w / 2, 'y': y + h / 2}]), ('touchEnd', [])):
+                    s.browser.call('Input.dispatchTouchEvent', type=kind, touchPoints=points)
+                wait_stats(s, '%s: the panel button' % name, lambda st: st['panel_mode'] == 'whole')
+                s.browser.next_frames(3)
+            shot = s.browser.screenshot(s.path('turned-%s.png' % name), width, height)
+            # The panel's right edge (its widgets, in CSS pixels), and the eggs right of it.
+            panel_right = max(i['x'] + i['width'] for i in s.browser.items() if i['visible'])
+            check(panel_right < width * 0.6, '%s: the panel reaches x %d of %d' % (name, panel_right, width))
+            area = [int((panel_right + 8) * scale), int(height * 0.25 * scale),
+                    int((width - panel_right - 16) * scale), int(height * 0.5 * scale)]
+            lit = area[2] * area[3] - colour_pixels(s, shot, (20, 20, 26), area)
+            print('%s: the panel ends at x %d CSS px; %d of %d pixels beside it are egg' % (name, panel_right, lit, area[2] * area[3]))
+            check(lit > 0.12 * area[2] * area[3], '%s: the eggs do not show beside the panel (%d pixels)' % (name, lit))
         check(not s.browser.problems(), 'console errors or warnings: %s' % s.browser.problems())
     finally:
         s.browser.call('Emulation.clearDeviceMetricsOverride')
@@ -1517,13 +1691,34 @@ def case_weight(s):
     s.expect_ready('?width=1280&height=800')
     first_frame_ms, instantiated_ms = b.evaluate('[eggshadeLoad.firstFrameMs, eggshadeLoad.instantiatedMs]')
     responses = {p['requestId']: p['response'] for m, p in b.network if m == 'Network.responseReceived'}
+    wasm_bytes = os.path.getsize(os.path.join(s.args.site, 'index.wasm'))
+
+    def transferred(request):
+        """The bytes `request` took on the wire, headers included (loadingFinished's count); for a
+        .wasm that Chromium marks cancelled once every byte had come (net::ERR_ABORTED under load:
+        the page had compiled it and ran), its response's headers and its Content-Length (its
+        dataReceived events' encoded counts lag behind the data). None while it is not over."""
+        for m, p in b.network:
+            if p.get('requestId') != request:
+                continue
+            if m == 'Network.loadingFinished':
+                return p['encodedDataLength']
+            if m == 'Network.loadingFailed':
+                decoded = sum(q.get('dataLength', 0) for n, q in b.network
+                              if n == 'Network.dataReceived' and q.get('requestId') == request)
+                check(p.get('canceled') and responses[request]['url'].endswith('.wasm') and decoded == wasm_bytes,
+                      '%s failed: %s (%d of its bytes came)' % (responses[request]['url'], p, decoded))
+                print('(%s: cancelled after all %d bytes came: %s)' % (responses[request]['url'][-30:], decoded, p.get('errorText')))
+                headers = {k.lower(): v for k, v in responses[request]['headers'].items()}
+                return responses[request]['encodedDataLength'] + int(headers['content-length'])
+        return None
+
     deadline = time.time() + 10
     while True:
-        finished = {p['requestId']: p['encodedDataLength'] for m, p in b.network if m == 'Network.loadingFinished'}
-        if set(responses) <= set(finished):
+        finished = {r: transferred(r) for r in responses}
+        if all(n is not None for n in finished.values()):
             break
-        check(time.time() < deadline, 'requests not finished: %s'
-              % [responses[r]['url'] for r in responses if r not in finished])
+        check(time.time() < deadline, 'requests not finished: %s' % [responses[r]['url'] for r in responses if finished[r] is None])
         b.evaluate('1')  # takes the events that arrived meanwhile
     for request, response in sorted(responses.items(), key=lambda item: item[1]['url']):
         encoding = {k.lower(): v for k, v in response['headers'].items()}.get('content-encoding', '-')
@@ -1539,7 +1734,6 @@ def case_weight(s):
     encoding = {k.lower(): v for k, v in wasm[0]['headers'].items()}.get('content-encoding')
     check(encoding in ('br', 'gzip'), 'the .wasm came uncompressed: %s' % wasm[0]['headers'])
     # The bar: the .wasm's size as tools/finish-page wrote it into the page, counted up to that size.
-    wasm_bytes = os.path.getsize(os.path.join(s.args.site, 'index.wasm'))
     page = open(os.path.join(s.args.site, 'index.html'), encoding='utf-8').read()
     check('data-wasm-bytes="%d"' % wasm_bytes in page, "index.html does not give the .wasm's %d bytes" % wasm_bytes)
     progress = b.evaluate('eggshadeLoad.progress')

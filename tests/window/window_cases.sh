@@ -32,7 +32,7 @@ fail() {
   echo "FAIL ($CASE): $*" >&2
   [ -s "$WORK/stderr" ] && { echo "--- viewer stderr:" >&2; tail -20 "$WORK/stderr" >&2; }
   # The window as it was when the case gave up, beside the captures the case took.
-  [ -n "$WID" ] && import -window "$WID" "PNG24:$SHOTS/$(date +%s%N)-at-failure.png" 2>/dev/null
+  [ -n "$WID" ] && timeout 20 import -window "$WID" "PNG24:$SHOTS/$(date +%s%N)-at-failure.png" 2>/dev/null
   echo "captures kept in $SHOTS" >&2
   [ -n "$PID" ] && kill "$PID" 2>/dev/null
   exit 1

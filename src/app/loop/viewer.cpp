@@ -192,8 +192,13 @@ void Viewer::placeSceneArea(const Size& window, const ImVec2& pointer) {
   // would show too little of the egg: the Probe window then floats over the scene, and without
   // room even beside the panel the egg takes the whole window (the panel over it).
   constexpr double kGap = 8, kMinWidth = 200;
-  double left = 0, right = window.width;
-  if (const auto& panel = panel_->panelRect()) left = panel->x + panel->width + kGap;
+  double left = 0, right = window.width, bottom = window.height;
+  if (const auto& panel = panel_->panelRect()) {
+    if (state_.panelMode() == ViewerState::PanelMode::Sheet)
+      bottom = std::max(1.0, panel->y - kGap);  // a phone's sheet: the eggs above it
+    else
+      left = panel->x + panel->width + kGap;
+  }
   if (const auto& probe = panel_->probeWindowRect())
     if (probe->x > window.width / 2 && probe->x - kGap - left >= kMinWidth) right = probe->x - kGap;
   if (right - left < kMinWidth) left = 0, right = window.width;
@@ -206,7 +211,7 @@ void Viewer::placeSceneArea(const Size& window, const ImVec2& pointer) {
   sceneEdges_ = SceneEdges{left, right, window.width};
   // Presenting, the lesson step's caption has a band of its own under the egg.
   const double caption = stepCaptionHeight(state_, right - left, imguiPlatform_->uiScale());
-  state_.setSceneArea(left, 0, right - left, std::max(1.0, window.height - caption));
+  state_.setSceneArea(left, 0, right - left, std::max(1.0, bottom - caption));
 }
 
 Picture Viewer::picture(const FramePlan& plan) const {
@@ -353,12 +358,16 @@ ViewerSession::ViewerSession(Invocation invocation, Scene scene, GlslDialect dia
 ViewerSession::~ViewerSession() = default;
 void ViewerSession::restart(std::unique_ptr<FileActions> files) {
   Invocation inv = impl_->inv;
-  Scene scene = impl_->viewer.state().scene;
-  const ViewOptions view = impl_->viewer.state().view;
+  // The whole state carries over (scene, view, undo history, the scene's file, a lesson in
+  // progress): only GL objects were lost. Its marker placer points into the old viewer; the new
+  // one sets its own before the next frame's input.
+  ViewerState kept = std::move(impl_->viewer.state());
+  kept.setMarkerPlacer(nullptr);
+  Scene scene = kept.scene;
   const GlslDialect dialect = impl_->glsl;
   impl_.reset();  // the old window and GL objects first: the canvas has one context
   impl_ = std::make_unique<Impl>(std::move(inv), std::move(scene), dialect, std::move(files));
-  impl_->viewer.state().view = view;
+  impl_->viewer.state() = std::move(kept);
 }
 ViewerSession::Wait ViewerSession::nextWait() const { return impl_->viewer.nextWait(); }
 bool ViewerSession::hasEvents() const { return impl_->viewer.hasEvents(); }

@@ -35,8 +35,8 @@ class ViewerSession {
   ViewerSession& operator=(const ViewerSession&) = delete;
 
   // A new viewer (window, renderer, overlays, panel: every GL object made again) over this one's
-  // scene and view, for a GL context that was lost and is back (the page's). `files` as above.
-  // The undo history, the scene's file and a lesson in progress do not carry over.
+  // state, for a GL context that was lost and is back (the page's). `files` as above. The
+  // scene, the view, the undo history, the scene's file and a lesson in progress carry over.
   void restart(std::unique_ptr<FileActions> files);
 
   Wait nextWait() const;

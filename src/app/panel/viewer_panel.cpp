@@ -5,9 +5,11 @@
 #include "app/panel/viewer_panel.hpp"
 
 #include <imgui.h>
+#include <imgui_internal.h>  // the active item: the window's own move handle (scrollByDrag)
 
 #include <algorithm>
 #include <cfloat>
+#include <cmath>
 
 #include "app/panel/panel_widgets.hpp"
 #include "app/state/controls.hpp"
@@ -94,18 +96,39 @@ void ViewerPanel::build(ViewerState& state, const PanelStats& stats, const Probe
     pathInitialised_ = true;
   }
   const ImGuiViewport* viewport = ImGui::GetMainViewport();
-  ImGui::SetNextWindowPos(ImVec2(viewport->WorkPos.x + 8, viewport->WorkPos.y + 8), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(360 * uiScale_, std::max(200.0f, viewport->WorkSize.y - 16)),
-                           ImGuiCond_FirstUseEver);
-  // A sidebar as tall as the window, whatever size imgui.ini kept from an earlier (bigger)
-  // window: its scroll bar then reaches every section, and it grows back with the window.
-  const float height = std::max(120.0f, viewport->WorkSize.y - 16);
-  ImGui::SetNextWindowSizeConstraints(ImVec2(200 * uiScale_, height), ImVec2(FLT_MAX, height));
-  if (resizeBy_ != 1 && lastPanelWidth_ > 0)
-    ImGui::SetNextWindowSize(ImVec2(lastPanelWidth_ * resizeBy_, height), ImGuiCond_Always);
-  ImGui::Begin("eggshade", nullptr, ImGuiWindowFlags_MenuBar);
+  const bool sheet = mode == ViewerState::PanelMode::Sheet;
+  bool open = true;
+  if (sheet) {
+    // A phone held upright: the bottom half, the whole width; its title bar folds it again.
+    const float top = std::floor(viewport->WorkSize.y / 2);
+    ImGui::SetNextWindowPos(ImVec2(viewport->WorkPos.x, viewport->WorkPos.y + top), ImGuiCond_Always);
+    ImGui::SetNextWindowSize(ImVec2(viewport->WorkSize.x, viewport->WorkSize.y - top), ImGuiCond_Always);
+    ImGui::Begin("eggshade", &open,
+                 ImGuiWindowFlags_MenuBar | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
+                     ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings);
+  } else {
+    // Back from a sheet (the phone turned on its side), the sidebar's own place again.
+    const ImGuiCond place = wasSheet_ ? ImGuiCond_Always : ImGuiCond_FirstUseEver;
+    ImGui::SetNextWindowPos(ImVec2(viewport->WorkPos.x + 8, viewport->WorkPos.y + 8), place);
+    ImGui::SetNextWindowSize(ImVec2(360 * uiScale_, std::max(200.0f, viewport->WorkSize.y - 16)), place);
+    // A sidebar as tall as the window, whatever size imgui.ini kept from an earlier (bigger)
+    // window: its scroll bar then reaches every section, and it grows back with the window.
+    const float height = std::max(120.0f, viewport->WorkSize.y - 16);
+    ImGui::SetNextWindowSizeConstraints(ImVec2(200 * uiScale_, height), ImVec2(FLT_MAX, height));
+    if (resizeBy_ != 1 && lastPanelWidth_ > 0)
+      ImGui::SetNextWindowSize(ImVec2(lastPanelWidth_ * resizeBy_, height), ImGuiCond_Always);
+    ImGui::Begin("eggshade", nullptr, ImGuiWindowFlags_MenuBar);
+  }
+  wasSheet_ = sheet;
   panelRect_ = currentWindowRect();
-  lastPanelWidth_ = float(panelRect_->width);  // the width a new UI scale starts from (not the bar's)
+  if (sheet) {
+    // Right after Begin the last item is the window's title bar: a tap there, or on its close
+    // button, folds the sheet.
+    mark("panel.sheet");
+    if (!open || (ImGui::IsItemHovered() && ImGui::IsMouseClicked(ImGuiMouseButton_Left))) state.foldPanel();
+  } else {
+    lastPanelWidth_ = float(panelRect_->width);  // the width a new UI scale starts from (not the bar's)
+  }
   menuBar(state);
   if (openSections_) openAllSections(*openSections_);
   // Widgets fill the panel's width but leave room for their labels on the right.
@@ -125,12 +148,25 @@ void ViewerPanel::build(ViewerState& state, const PanelStats& stats, const Probe
     section.body(*this, frame);
   }
   ImGui::PopItemWidth();
+  if (sheet) scrollByDrag();
   overflow_["panel"] = std::max(double(contentOverflow()), panelRect_->x + panelRect_->width -
                                                                (viewport->WorkPos.x + viewport->WorkSize.x));
   ImGui::End();
   probeWindow(state, probe);
   sliceWindow(state, slice);
   endFrame(state);
+}
+
+// A finger (or the mouse) pressed on the sheet where nothing takes it (text, the space between
+// widgets) and dragged scrolls it, as a phone's pages scroll: Dear ImGui scrolls a window only by
+// the wheel and its scroll bar, which is thin under a finger. A drag that began elsewhere (an
+// orbit over the eggs) and a widget's own drag (a slider) do not.
+void ViewerPanel::scrollByDrag() {
+  // A press on a window's empty space makes its move handle the active item (even with NoMove,
+  // imgui.cpp's StartMouseMovingWindow): so the press was here, on no widget.
+  if (ImGui::GetActiveID() == ImGui::GetCurrentWindow()->MoveId &&
+      ImGui::IsMouseDragging(ImGuiMouseButton_Left, 0))
+    ImGui::SetScrollY(ImGui::GetScrollY() - ImGui::GetIO().MouseDelta.y);
 }
 
 void ViewerPanel::shadingSection(ViewerState& state) {

@@ -147,6 +147,7 @@ class ViewerPanel {
   // Sets every section of the panel open (or closed) in the next frame: View > Expand all.
   void openAllSections(bool open);
   // Records where the last item was drawn under `name` (widgets()).
+  void scrollByDrag();  // the sheet's: docs/browser.md "Phones and touch"
   void mark(const std::string& name);
   // Records where the next item, `width` wide and a frame high, will be drawn (a combo: once open,
   // its popup is the last item).
@@ -170,6 +171,7 @@ class ViewerPanel {
   std::map<std::string, double> overflow_;
   float resizeBy_ = 1;  // the UI scale changed by this factor: the windows follow once
   float lastPanelWidth_ = 0;
+  bool wasSheet_ = false;  // the last frame's panel was a phone's sheet (ViewerState::PanelMode)
   // The lesson and the file the widgets' refusals were said about: a new scene drops them.
   int refusalsLesson_ = -1;
   std::string refusalsPath_;

@@ -212,7 +212,7 @@ inline constexpr Control kControls[] = {
      "Solo light",
      {{Key::Character, '1', false, true, true}}},
     {nullptr,
-     "hide the panel (open it when folded)",
+     "hide the panel (open it when folded, fold it again when opened)",
      Action::Panel,
      Menu::View,
      "Panel",

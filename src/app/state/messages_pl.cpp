@@ -335,6 +335,12 @@ const std::vector<Translation>& polishPanelWords() {
       {"Downloads what the canvas shows, panel included, as a PNG.",
        "Pobiera to, co widać na płótnie, razem z panelem, jako PNG."},
       {"copy link", "kopiuj odnośnik"},
+      // The page's link box and its error line's link (platform/browser_page.cpp).
+      {"Copying the link…", "Kopiowanie odnośnika…"},
+      {"Link copied to the clipboard:", "Odnośnik skopiowany do schowka:"},
+      {"Copy this link (the browser did not allow the clipboard):",
+       "Skopiuj ten odnośnik (przeglądarka nie pozwoliła na schowek):"},
+      {"close", "zamknij"},
       {"the link is under the page (and on the clipboard where the browser allows)",
        "odnośnik jest pod stroną (i w schowku, jeśli przeglądarka pozwala)"},
       {"A link to this page that carries the scene (#scene=) and the comparison's view: whoever "

@@ -105,9 +105,12 @@ void ViewerState::run(Action action, int light) {
     case Action::ResetLights: resetLights(); break;
     case Action::ResetAll: resetAll(); break;
     case Action::Panel:
-      // H opens a folded panel; otherwise it hides or shows it.
+      // H opens a folded panel and folds an opened one again (a small window's, or presenting:
+      // the bar is what gives the eggs the room there); otherwise it hides or shows the panel.
       if (panelMode() == PanelMode::Bar)
         expandPanel();
+      else if (view.panelVisible && panelExpanded_ && (smallWindow() || presenting_))
+        foldPanel();
       else
         view.panelVisible = !view.panelVisible;
       break;
@@ -338,6 +341,16 @@ float steppedUiScale(float current, int step) {
     if (std::abs(kUiScales[k] - current) < std::abs(kUiScales[at] - current)) at = k;
   at = std::clamp(at + step, 0, count - 1);
   return kUiScales[at];
+}
+
+const char* ViewerState::panelModeName(PanelMode mode) {
+  switch (mode) {
+    case PanelMode::Hidden: return "hidden";
+    case PanelMode::Bar: return "bar";
+    case PanelMode::Whole: return "whole";
+    case PanelMode::Sheet: return "sheet";
+  }
+  return "hidden";
 }
 
 }  // namespace eggshade

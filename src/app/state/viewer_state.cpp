@@ -68,7 +68,8 @@ ViewerState::PanelMode ViewerState::panelMode() const {
   if (!view.panelVisible) return PanelMode::Hidden;
   const bool small = smallWindow();
   // Presenting, the panel is its bar until opened (a click on it, or H).
-  return (small || presenting_) && !panelExpanded_ ? PanelMode::Bar : PanelMode::Whole;
+  if ((small || presenting_) && !panelExpanded_) return PanelMode::Bar;
+  return small && windowHeight_ > windowWidth_ ? PanelMode::Sheet : PanelMode::Whole;
 }
 
 void ViewerState::setSceneArea(double x, double y, double width, double height) {

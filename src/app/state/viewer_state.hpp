@@ -123,11 +123,16 @@ class ViewerState {
   int grabbedLight() const { return grabbed_ ? draggedLight() : -1; }
   using MarkerPlacer = std::function<std::optional<glm::dvec2>(int light, double x, double y)>;
   void setMarkerPlacer(MarkerPlacer placer) { markerPlacer_ = std::move(placer); }
-  // The panel as shown: hidden (H), folded to a bar (a small window), or whole.
-  enum class PanelMode { Hidden, Bar, Whole };
+  // The panel as shown: hidden (H), folded to a bar (a small window, presenting), whole, or
+  // opened from its bar in a small window taller than wide (a phone held upright): a sheet over
+  // the bottom half, the eggs above it (docs/browser.md "Phones and touch").
+  enum class PanelMode { Hidden, Bar, Whole, Sheet };
   PanelMode panelMode() const;
+  static const char* panelModeName(PanelMode mode);  // "hidden", "bar", "whole", "sheet"
   // The bar was clicked (or H pressed on it): the whole panel, even in a small window.
   void expandPanel() { panelExpanded_ = true; }
+  // The opened bar folded again (H, the sheet's title bar, the page's Panel button).
+  void foldPanel() { panelExpanded_ = false; }
   // True while the pointer is over the wipe's divider: the cursor shape changes.
   bool overDivider(double x) const;
   double dividerX() const { return sceneX_ + view.split * sceneWidth_; }

@@ -35,7 +35,9 @@ LinkView linkView(const ViewerState& state) {
 }
 
 void sharePageLink(const ViewerState& state) {
-  browser::shareLink(pageLink(browser::pageAddress(), state.scene, linkView(state)));
+  browser::shareLink(pageLink(browser::pageAddress(), state.scene, linkView(state)),
+                     {tr("Copying the link…"), tr("Link copied to the clipboard:"),
+                      tr("Copy this link (the browser did not allow the clipboard):"), tr("close")});
 }
 
 std::string PageFiles::share(const ViewerState& state) {

@@ -25,6 +25,7 @@
 #include "app/web/page_files.hpp"
 #include "app/web/page_keys.hpp"
 #include "core/egg.hpp"
+#include "core/file_input.hpp"
 #include "core/frame_plan.hpp"
 #include "core/json_text.hpp"
 #include "core/scene_json.hpp"
@@ -135,6 +136,11 @@ class WebPage {
   void followState(double now) {
     const ViewerState& state = session_.state();
     if (!ready_) return;
+    // A phone's panel sheet covers the canvas's bottom half: the buttons stand above it.
+    if (const bool sheet = state.panelMode() == ViewerState::PanelMode::Sheet; sheet != buttonsAboveSheet_) {
+      buttonsAboveSheet_ = sheet;
+      browser::liftCanvasButtons(sheet);
+    }
     const bool unsaved = state.unsaved();
     if (unsaved != titledUnsaved_) {
       titledUnsaved_ = unsaved;
@@ -215,9 +221,7 @@ class WebPage {
     out["left"] = toString(state.view.comparison.left);
     out["right"] = toString(state.view.comparison.right);
     out["panel"] = state.view.panelVisible;
-    out["panel_mode"] = state.panelMode() == ViewerState::PanelMode::Whole ? "whole"
-                        : state.panelMode() == ViewerState::PanelMode::Bar ? "bar"
-                                                                           : "hidden";
+    out["panel_mode"] = ViewerState::panelModeName(state.panelMode());
     out["presenting"] = state.presenting();  // presentation mode, its lesson and step (0-based; -1: none)
     out["lesson"] = state.lesson();
     out["step"] = state.step();
@@ -309,6 +313,7 @@ class WebPage {
   FollowedState followed_;
   std::optional<double> changedAt_;  // when the state last changed and the address does not say so yet
   bool titledUnsaved_ = false;
+  bool buttonsAboveSheet_ = false;  // the canvas's buttons stand above the panel's sheet
   double lastStep_ = 0;
   int framesToTime_ = 0;
   int framesAfterOpen_ = 0;      // frames still drawn for a file just chosen or dropped
@@ -362,6 +367,20 @@ extern "C" EMSCRIPTEN_KEEPALIVE const char* eggshade_panel_items() {
   static std::string items;
   items = eggshade::page ? eggshade::jsonText(eggshade::imGuiItemsJson()) : "[]";
   return items.c_str();
+}
+
+// The layout log the viewer writes where EGGSHADE_LAYOUT_LOG says (docs/development.md "Tests"),
+// as the last frame left it, in the page's file system: where a test finds the light markers.
+// Empty when the variable is not set or nothing was written yet.
+extern "C" EMSCRIPTEN_KEEPALIVE const char* eggshade_layout() {
+  static std::string text;
+  text.clear();
+  if (const char* path = std::getenv("EGGSHADE_LAYOUT_LOG")) try {
+      text = eggshade::readRegularFile(path, 1 << 20, "the layout log is over 1 MiB");
+    } catch (const std::exception&) {
+      // not written yet: empty
+    }
+  return text.c_str();
 }
 
 // Compiles every shader stage under shaders/ (the embedded copies, in the page's dialect, with
