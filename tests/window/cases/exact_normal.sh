@@ -38,6 +38,9 @@ case_error_curve_analytic() {
     read -r x y w h <<<"$(wait_widget error.button)"
     tries=$((tries + 1))
   done
+  # The last notch's scroll drawn (a slow frame may still move the button after the log said
+  # where it was): the click then lands on it.
+  wait_settled || fail "the panel did not settle after scrolling"
   point_widget error.button click
   # Measured in the background, one image between frames: done when the plot shows and the
   # progress bar has gone (which a fast machine may show for a moment only). Many renders on a

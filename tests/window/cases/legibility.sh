@@ -90,6 +90,9 @@ case_typed_value() {
   away_from_panel
   xdotool type --delay 80 15
   key Return
+  # The refusal itself (the layout log's "refusal"), not the typed "15": until Enter is taken the
+  # field is still being edited, and its keys (a Ctrl+Q, below) are the field's.
+  wait_widget refusal >/dev/null
   refused=$(wait_differ "$applied" 0.002 "$PANEL") || fail "no refusal shown for 15"
   "$CHECK" same "$applied" "$refused" $EGG 0 || fail "an odd N changed the mesh"
   quit_viewer
