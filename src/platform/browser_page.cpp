@@ -91,7 +91,6 @@ EM_JS(void, jsAskBeforeLeaving, (int ask), {
   window.eggshadeUnsaved = ask != 0;
 });
 
-
 /* A file the user gives (chosen or dropped) is written to the working directory of the page's
    file system under its base name, then announced to eggshade_file_given. */
 EM_JS(void, jsAcceptUserFiles, (), {

@@ -1109,6 +1109,38 @@ def case_address(s):
     check(not s.browser.problems(), 'console errors or warnings: %s' % s.browser.problems())
 
 
+def touch_tap(s, x, y):
+    """One finger down and up at (x, y) CSS pixels (Input.dispatchTouchEvent)."""
+    for kind, points in (('touchStart', [{'x': x, 'y': y}]), ('touchEnd', [])):
+        s.browser.call('Input.dispatchTouchEvent', type=kind, touchPoints=points)
+
+
+def touch_drag(s, fingers, steps, settle=0):
+    """Fingers down at their starts, each moved by its step (dx, dy) `steps` times a display frame
+    apart, then lifted: `fingers` is [((x, y), (dx, dy)), ...] in CSS pixels. `settle`: frames
+    between the touch and the first move (the page presses a frame after the touch)."""
+    def points(k):
+        at = [{'x': x + k * dx, 'y': y + k * dy} for (x, y), (dx, dy) in fingers]
+        if len(at) > 1:
+            for n, point in enumerate(at):
+                point['id'] = n + 1
+        return at
+
+    s.browser.call('Input.dispatchTouchEvent', type='touchStart', touchPoints=points(0))
+    if settle:
+        s.browser.next_frames(settle)
+    for k in range(1, steps + 1):
+        s.browser.call('Input.dispatchTouchEvent', type='touchMove', touchPoints=points(k))
+        s.browser.next_frames(1)
+    s.browser.call('Input.dispatchTouchEvent', type='touchEnd', touchPoints=[])
+
+
+def panel_button_box(s):
+    """The canvas's Panel button: x, y, width, height in CSS pixels."""
+    return s.browser.evaluate('(() => { const r = document.getElementById("panel-button")'
+                              '.getBoundingClientRect(); return [r.x, r.y, r.width, r.height]; })()')
+
+
 def case_phone(s):
     """A phone, 390x844 CSS pixels at a device pixel ratio of 3
     (docs/browser.md "Phones and touch"): the canvas is sharp (one canvas pixel per device pixel), the panel, decided in CSS
@@ -1135,18 +1167,10 @@ def case_phone(s):
             print('phone, %s: %d of %d pixels are the background' % (label, background, box[2] * box[3]))
             check(background < 0.2 * box[2] * box[3], '%s does not show on the phone (%d background pixels)'
                   % (label, background))
-        def tap(x, y):
-            for kind, points in (('touchStart', [{'x': x, 'y': y}]), ('touchEnd', [])):
-                s.browser.call('Input.dispatchTouchEvent', type=kind, touchPoints=points)
-
-        def button_box():
-            return s.browser.evaluate('(() => { const r = document.getElementById("panel-button")'
-                                      '.getBoundingClientRect(); return [r.x, r.y, r.width, r.height]; })()')
-
         # The button opens the panel as a sheet over the bottom half and folds it again.
         for expected in ('sheet', 'bar', 'sheet'):
-            x, y, w, h = button_box()
-            tap(x + w / 2, y + h / 2)
+            x, y, w, h = panel_button_box(s)
+            touch_tap(s, x + w / 2, y + h / 2)
             wait_stats(s, 'the panel button (%s)' % expected, lambda st: st['panel_mode'] == expected)
         s.browser.next_frames(3)
         sheet = s.browser.screenshot(s.path('phone-sheet.png'), 390, 844)
@@ -1159,8 +1183,19 @@ def case_phone(s):
         lit = above[2] * above[3] - colour_pixels(s, sheet, (20, 20, 26), above)
         print('phone, the sheet open: %d egg pixels above it' % lit)
         check(lit > 0.15 * 1170 * 1100, 'the eggs do not show above the sheet (%d pixels)' % lit)
-        x, y, w, h = button_box()
+        x, y, w, h = panel_button_box(s)
         check(y + h <= 844 / 2, 'the canvas buttons cover the sheet: %s' % [x, y, w, h])
+        # A shorter window (the browser's bar shown) moves the sheet's top: the buttons follow.
+        s.browser.call('Emulation.setDeviceMetricsOverride', width=390, height=700, deviceScaleFactor=3, mobile=True)
+        wait_stats(s, 'the sheet in a 390x700 window', lambda st: st['height'] == 2100 and st['panel_mode'] == 'sheet')
+        x, y, w, h = panel_button_box(s)
+        check(700 / 2 - 80 <= y + h <= 700 / 2, 'at 390x700 the canvas buttons are not just above the sheet: %s'
+              % [x, y, w, h])
+        s.browser.call('Emulation.setDeviceMetricsOverride', width=390, height=844, deviceScaleFactor=3, mobile=True)
+        wait_stats(s, 'the sheet back at 390x844', lambda st: st['height'] == 2532)
+        x, y, w, h = panel_button_box(s)
+        check(y + h <= 844 / 2 and y + h >= 844 / 2 - 80, 'back at 390x844 the buttons are not above the sheet: %s'
+              % [x, y, w, h])
         # A finger dragged up over the sheet's text scrolls it (the Comparison section's radio
         # buttons are further down); then a tap on a radio button selects it, at the first tap.
         def radio_shown():
@@ -1181,41 +1216,26 @@ def case_phone(s):
             if radio_shown():
                 break
             x, y = on_no_widget()
-            s.browser.call('Input.dispatchTouchEvent', type='touchStart', touchPoints=[{'x': x, 'y': y}])
-            s.browser.next_frames(2)
-            for k in range(1, 9):
-                s.browser.call('Input.dispatchTouchEvent', type='touchMove', touchPoints=[{'x': x, 'y': y - 25 * k}])
-                s.browser.next_frames(1)
-            s.browser.call('Input.dispatchTouchEvent', type='touchEnd', touchPoints=[])
+            touch_drag(s, [((x, y), (0, -25))], 8, settle=2)
             s.browser.next_frames(5)
         s.browser.screenshot(s.path('phone-sheet-scrolled.png'), 390, 844)
         radio = radio_shown()
         check(radio, 'no "single view" radio button in the sheet after scrolling it with a finger')
         check(s.browser.stats()['scene']['camera'] == stats['scene']['camera'], 'scrolling the sheet orbited the camera')
         item = radio[0]
-        tap(item['x'] + 8, item['y'] + item['height'] / 2)
+        touch_tap(s, item['x'] + 8, item['y'] + item['height'] / 2)
         wait_stats(s, 'the tap on "single view"', lambda st: st['layout'] == 'single')
         # A tap on the sheet's title bar folds it.
-        tap(100, 844 / 2 + 6)
+        touch_tap(s, 100, 844 / 2 + 6)
         wait_stats(s, 'a tap on the sheet\'s title bar', lambda st: st['panel_mode'] == 'bar')
         # The panel folded: one finger dragged across the egg orbits the camera.
         camera = s.browser.stats()['scene']['camera']
-        s.browser.call('Input.dispatchTouchEvent', type='touchStart', touchPoints=[{'x': 150, 'y': 420}])
-        for k in range(1, 9):
-            s.browser.call('Input.dispatchTouchEvent', type='touchMove', touchPoints=[{'x': 150 + 10 * k, 'y': 420}])
-            s.browser.next_frames(1)
-        s.browser.call('Input.dispatchTouchEvent', type='touchEnd', touchPoints=[])
+        touch_drag(s, [((150, 420), (10, 0))], 8)
         orbited = wait_stats(s, 'a one-finger drag', lambda st: st['scene']['camera']['azimuth'] != camera['azimuth'])
         print('a one-finger drag: azimuth %s -> %s' % (camera['azimuth'], orbited['scene']['camera']['azimuth']))
         # Two fingers spread apart: nearer (the wheel's zoom).
         distance = orbited['scene']['camera']['distance']
-        s.browser.call('Input.dispatchTouchEvent', type='touchStart',
-                       touchPoints=[{'x': 195, 'y': 380, 'id': 1}, {'x': 195, 'y': 460, 'id': 2}])
-        for k in range(1, 7):
-            s.browser.call('Input.dispatchTouchEvent', type='touchMove',
-                           touchPoints=[{'x': 195, 'y': 380 - 12 * k, 'id': 1}, {'x': 195, 'y': 460 + 12 * k, 'id': 2}])
-            s.browser.next_frames(1)
-        s.browser.call('Input.dispatchTouchEvent', type='touchEnd', touchPoints=[])
+        touch_drag(s, [((195, 380), (0, -12)), ((195, 460), (0, 12))], 6)
         pinched = wait_stats(s, 'a pinch', lambda st: st['scene']['camera']['distance'] < distance)
         print('a pinch apart: distance %s -> %s' % (distance, pinched['scene']['camera']['distance']))
         # The fingers 80 -> 224 CSS pixels apart (2.8x): the camera about 2.8x nearer, by whole notches.
@@ -1227,26 +1247,14 @@ def case_phone(s):
         check(lights == [light.get('azimuth') for light in orbited['scene']['lights']], 'the pinch moved a light')
         # Two fingers sliding together, side by side: the selected light (the first) moves over its
         # sphere, as a right drag moves it; the camera stays.
-        s.browser.call('Input.dispatchTouchEvent', type='touchStart',
-                       touchPoints=[{'x': 150, 'y': 300, 'id': 1}, {'x': 230, 'y': 300, 'id': 2}])
-        for k in range(1, 9):
-            s.browser.call('Input.dispatchTouchEvent', type='touchMove',
-                           touchPoints=[{'x': 150 + 8 * k, 'y': 300, 'id': 1}, {'x': 230 + 8 * k, 'y': 300, 'id': 2}])
-            s.browser.next_frames(1)
-        s.browser.call('Input.dispatchTouchEvent', type='touchEnd', touchPoints=[])
+        touch_drag(s, [((150, 300), (8, 0)), ((230, 300), (8, 0))], 8)
         slid = wait_stats(s, 'two fingers sliding', lambda st: st['scene']['lights'][0] != pinched['scene']['lights'][0])
         print('two fingers sliding: light 1 %s -> %s' % (pinched['scene']['lights'][0], slid['scene']['lights'][0]))
         check(slid['scene']['camera'] == pinched['scene']['camera'], 'two fingers sliding moved the camera: %s -> %s'
               % (pinched['scene']['camera'], slid['scene']['camera']))
         check(slid['scene']['lights'][1] == pinched['scene']['lights'][1], 'two fingers sliding moved the second light')
         # Two fingers pinched together: farther (the phone's narrow view then shows the lights).
-        s.browser.call('Input.dispatchTouchEvent', type='touchStart',
-                       touchPoints=[{'x': 195, 'y': 200, 'id': 1}, {'x': 195, 'y': 440, 'id': 2}])
-        for k in range(1, 11):
-            s.browser.call('Input.dispatchTouchEvent', type='touchMove',
-                           touchPoints=[{'x': 195, 'y': 200 + 11 * k, 'id': 1}, {'x': 195, 'y': 440 - 11 * k, 'id': 2}])
-            s.browser.next_frames(1)
-        s.browser.call('Input.dispatchTouchEvent', type='touchEnd', touchPoints=[])
+        touch_drag(s, [((195, 200), (0, 11)), ((195, 440), (0, -11))], 10)
         far = wait_stats(s, 'a pinch together', lambda st: st['scene']['camera']['distance'] > 4 * slid['scene']['camera']['distance'])
         print('a pinch together: distance %s -> %s' % (slid['scene']['camera']['distance'], far['scene']['camera']['distance']))
         check(far['scene']['lights'] == slid['scene']['lights'], 'the pinch together moved a light')
@@ -1258,12 +1266,7 @@ def case_phone(s):
         markers = [m for m in layout['markers'] if m['light'] == 1]
         check(markers, 'the blue light\'s marker is not on the canvas: %s' % layout['markers'])
         mx, my = markers[0]['x'] / 3, markers[0]['y'] / 3
-        s.browser.call('Input.dispatchTouchEvent', type='touchStart', touchPoints=[{'x': mx, 'y': my}])
-        s.browser.next_frames(2)
-        for k in range(1, 7):
-            s.browser.call('Input.dispatchTouchEvent', type='touchMove', touchPoints=[{'x': mx - 6 * k, 'y': my + 4 * k}])
-            s.browser.next_frames(1)
-        s.browser.call('Input.dispatchTouchEvent', type='touchEnd', touchPoints=[])
+        touch_drag(s, [((mx, my), (-6, 4))], 6, settle=2)
         dragged = wait_stats(s, 'a finger on the blue marker', lambda st: st['scene']['lights'][1] != slid['scene']['lights'][1])
         print('a finger on the blue marker: light 2 %s -> %s' % (slid['scene']['lights'][1], dragged['scene']['lights'][1]))
         check(dragged['scene']['camera'] == slid['scene']['camera'], 'the marker drag orbited the camera')
@@ -1291,10 +1294,8 @@ def case_turned(s):
                   '%s: the canvas is not in device pixels: %s' % (name, stats))
             check(stats['panel_mode'] == ('bar' if opens else 'whole'), '%s: the panel is %s' % (name, stats['panel_mode']))
             if opens:
-                x, y, w, h = s.browser.evaluate('(() => { const r = document.getElementById("panel-button")'
-                                                '.getBoundingClientRect(); return [r.x, r.y, r.width, r.height]; })()')
-                for kind, points in (('touchStart', [{'x': x + w / 2, 'y': y + h / 2}]), ('touchEnd', [])):
-                    s.browser.call('Input.dispatchTouchEvent', type=kind, touchPoints=points)
+                x, y, w, h = panel_button_box(s)
+                touch_tap(s, x + w / 2, y + h / 2)
                 wait_stats(s, '%s: the panel button' % name, lambda st: st['panel_mode'] == 'whole')
                 s.browser.next_frames(3)
             shot = s.browser.screenshot(s.path('turned-%s.png' % name), width, height)

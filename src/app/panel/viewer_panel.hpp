@@ -146,8 +146,8 @@ class ViewerPanel {
   void lightRigCombo(ViewerState& state);
   // Sets every section of the panel open (or closed) in the next frame: View > Expand all.
   void openAllSections(bool open);
-  // Records where the last item was drawn under `name` (widgets()).
   void scrollByDrag();  // the sheet's: docs/browser.md "Phones and touch"
+  // Records where the last item was drawn under `name` (widgets()).
   void mark(const std::string& name);
   // Records where the next item, `width` wide and a frame high, will be drawn (a combo: once open,
   // its popup is the last item).

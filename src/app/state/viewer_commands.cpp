@@ -109,7 +109,7 @@ void ViewerState::run(Action action, int light) {
       // the bar is what gives the eggs the room there); otherwise it hides or shows the panel.
       if (panelMode() == PanelMode::Bar)
         expandPanel();
-      else if (view.panelVisible && panelExpanded_ && (smallWindow() || presenting_))
+      else if (view.panelVisible && panelExpanded_ && panelFolds())
         foldPanel();
       else
         view.panelVisible = !view.panelVisible;

@@ -66,10 +66,9 @@ void ViewerState::setWindowSize(double width, double height) {
 
 ViewerState::PanelMode ViewerState::panelMode() const {
   if (!view.panelVisible) return PanelMode::Hidden;
-  const bool small = smallWindow();
-  // Presenting, the panel is its bar until opened (a click on it, or H).
-  if ((small || presenting_) && !panelExpanded_) return PanelMode::Bar;
-  return small && windowHeight_ > windowWidth_ ? PanelMode::Sheet : PanelMode::Whole;
+  // Presenting too, the panel is its bar until opened (a click on it, or H).
+  if (panelFolds() && !panelExpanded_) return PanelMode::Bar;
+  return smallWindow() && windowHeight_ > windowWidth_ ? PanelMode::Sheet : PanelMode::Whole;
 }
 
 void ViewerState::setSceneArea(double x, double y, double width, double height) {

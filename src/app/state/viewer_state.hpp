@@ -372,6 +372,8 @@ class ViewerState {
     return windowWidth_ / screenScale_ < controls::kPanelMinWindowWidth ||
            windowHeight_ / screenScale_ < controls::kPanelMinWindowHeight;
   }
+  // The panel is its bar until opened (a small window, presenting), and H folds it again.
+  bool panelFolds() const { return smallWindow() || presenting_; }
   int framebufferWidth_ = 0, framebufferHeight_ = 0;  // 0: as the window, a pixel a point
   double sceneX_ = 0, sceneY_ = 0, sceneWidth_ = 1, sceneHeight_ = 1;
   bool sceneAreaSet_ = false;

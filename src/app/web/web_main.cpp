@@ -172,8 +172,8 @@ class WebPage {
   }
 
   void copyLink() { sharePageLink(session_.state()); }
-  // The canvas's panel button: what H does (a folded panel opens, a whole one hides, a hidden
-  // one shows), for a touch screen, which has no H.
+  // The canvas's panel button: what H does (a folded panel opens, an opened one folds again in a
+  // small window, a whole one hides, a hidden one shows), for a touch screen, which has no H.
   void togglePanel() {
     session_.state().run(Action::Panel);
     framesAfterOpen_ = 3;  // drawn at once, as a chosen file is, with the frames ImGui lays out in
