@@ -1,5 +1,5 @@
 // The lighting equation (docs/conventions.md), written once for the Gouraud, Phong, Flat and
-// Analytic programs. Its twin in C++ is src/core/lighting.cpp; both read the same inputs
+// Analytic programs; each light's terms are equation.glsl's (what a user's equation replaces). Its twin in C++ is src/core/lighting.cpp; both read the same inputs
 // (LightingInputs), and tests/gl/test_glsl_lighting.cpp keeps them in step.
 
 // The light count, the specular model, the terms drawn and the sRGB encoding are compile-time
@@ -44,6 +44,15 @@ uniform vec3 u_eye;  // the camera, world space: what the programs pass as `eye`
 // SPECULAR_MODEL 0: Blinn (N·H), 1: Phong (R·V). TERM_MASK: 1 ambient (with emission and the
 // global ambient), 2 diffuse, 4 specular. SRGB_OUTPUT 1: encodeOutput applies sRGB's curve.
 
+// What one light adds at a point, before its attenuation (equation.glsl writes it).
+struct LightTerms {
+    vec3 ambient;
+    vec3 diffuse;
+    vec3 specular;
+};
+
+#include "equation.glsl"
+
 // The colour at world-space point P with unit normal N seen from `eye`, before clamping.
 vec3 lightingUnclamped(vec3 P, vec3 N, vec3 eye) {
     vec3 ambientSum = u_material.emission + u_globalAmbient * u_material.ambient;
@@ -52,25 +61,15 @@ vec3 lightingUnclamped(vec3 P, vec3 N, vec3 eye) {
     vec3 V = directionOf(eye - P);
     for (int i = 0; i < LIGHT_COUNT; ++i) {
         vec3 toLight = u_lights[i].position - P;
-        vec3 L = directionOf(toLight);
         // With d at least MIN_LIGHTING_DISTANCE and the scene's ranges (src/core/scene_rules.hpp),
         // every accepted value stays finite in float (docs/robustness.md).
         float d = max(length(toLight), MIN_LIGHTING_DISTANCE);
         vec3 k = u_lights[i].attenuation;
         float att = 1.0 / (k.x + k.y * d + k.z * d * d);
-        float nDotL = dot(N, L);
-#if SPECULAR_MODEL == 0
-        float base = max(dot(N, directionOf(L + V)), 0.0);
-#else
-        float base = max(dot(reflect(-L, N), V), 0.0);
-#endif
-        // GL defines x^0 = 1; GLSL leaves pow(0, 0) undefined, so shininess 0 is special (a
-        // uniform, not a #define: the shininess slider reaches 0 and must not recompile).
-        float spec = u_material.shininess == 0.0 ? 1.0 : pow(base, u_material.shininess);
-        ambientSum += att * u_lights[i].ambient * u_material.ambient;
-        diffuseSum += att * max(nDotL, 0.0) * u_lights[i].diffuse * u_material.diffuse;
-        if (nDotL > 0.0)
-            specularSum += att * spec * u_lights[i].specular * u_material.specular;
+        LightTerms terms = lightTerms(N, directionOf(toLight), V, u_lights[i], u_material);
+        ambientSum += att * terms.ambient;
+        diffuseSum += att * terms.diffuse;
+        specularSum += att * terms.specular;
     }
     vec3 colour = vec3(0.0);
 #if (TERM_MASK & 1) != 0

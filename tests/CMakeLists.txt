@@ -14,6 +14,7 @@ add_executable(core_tests
   unit/test_camera.cpp
   unit/test_damage.cpp
   unit/test_egg.cpp
+  unit/test_equation.cpp
   unit/test_frame_plan.cpp
   unit/test_font_check.cpp
   unit/test_image.cpp
@@ -54,6 +55,7 @@ add_executable(image_tests
   gl/test_semantics.cpp
   gl/test_probe_and_terms.cpp
   gl/test_shader_reload.cpp
+  gl/test_equation.cpp
   gl/test_glsl_dialect.cpp
   gl/test_shader_library.cpp
   gl/test_slice.cpp

@@ -10,6 +10,7 @@ add_library(eggshade_core STATIC
   damage.cpp
   difference.cpp
   egg.cpp
+  equation.cpp
   file_input.cpp
   font_check.cpp
   font_raster.cpp

@@ -27,7 +27,8 @@ bool parseSideShading(const std::string& key, SideShading& out) {
 
 SideShading sideOf(Shading s) {
   for (const SideShadingName& row : kSideShadingNames)
-    if (row.shading == s && row.side != SideShading::Reference) return row.side;
+    if (row.shading == s && row.side != SideShading::Reference && row.side != SideShading::Custom)
+      return row.side;
   return SideShading::Phong;  // unreachable: every shading is a side
 }
 
@@ -60,7 +61,8 @@ EggLook lookOf(const ComparisonSide& side, const Scene& scene) {
   const bool reference = side.shading == SideShading::Reference;
   return {rowOf(kSideShadingNames, side.shading, &SideShadingName::side).shading,
           reference ? kReferenceSubdivisions : scene.subdivisions, reference,
-          side.specular.value_or(scene.specularModel)};
+          side.specular.value_or(scene.specularModel),
+          side.shading == SideShading::Custom && !scene.equation.empty()};
 }
 
 const ViewRegion* FramePlan::regionAt(int x, int y) const {
@@ -120,8 +122,10 @@ FramePlan planFrame(const Scene& scene, const FrameOptions& options, int width, 
   const EggLook left = lookOf(comparison.left, scene), right = lookOf(comparison.right, scene);
   switch (comparison.layout) {
     case Layout::Single:
+      // The scene's own equation draws the single view in every shading (docs/equation.md).
       plan.regions.push_back(
-          region(whole, area, {scene.shading, scene.subdivisions, false, scene.specularModel}));
+          region(whole, area,
+                 {scene.shading, scene.subdivisions, false, scene.specularModel, !scene.equation.empty()}));
       break;
     case Layout::Side: {
       // Two whole eggs, one in each half of the scene area, each framed in its half. The halves
@@ -157,6 +161,12 @@ FramePlan planFrame(const Scene& scene, const FrameOptions& options, int width, 
       break;
     }
   }
+  bool ownEquation = false;
+  for (ViewRegion& r : plan.regions) {
+    if (options.equationSuspended) r.look.ownEquation = r.compared.ownEquation = false;
+    ownEquation = ownEquation || r.look.ownEquation || (r.difference && r.compared.ownEquation);
+  }
+  if (ownEquation) plan.equation = scene.equation;
   return plan;
 }
 

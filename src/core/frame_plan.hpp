@@ -25,8 +25,9 @@ enum class SurfaceView { Lit, Normals, Coverage };
 // How a frame is laid out (docs/viewer.md, comparison; `--layout`).
 enum class Layout { Single, Side, Wipe, Difference };
 // What one side of a comparison shows: a shading of the scene's mesh, or the reference: Phong on
-// a mesh fine enough to be the ground truth (kReferenceSubdivisions).
-enum class SideShading { Gouraud, Phong, Flat, Analytic, Reference };
+// a mesh fine enough to be the ground truth (kReferenceSubdivisions), or the user's own equation
+// per fragment (the scene's UserEquation, docs/equation.md; the shipped one while there is none).
+enum class SideShading { Gouraud, Phong, Flat, Analytic, Reference, Custom };
 inline constexpr int kReferenceSubdivisions = 1024;
 
 // Names: `key` on the command line and in files, `name` for labels, `label` for the panel.
@@ -60,6 +61,7 @@ inline constexpr SideShadingName kSideShadingNames[] = {
     shadingSide(SideShading::Flat, Shading::Flat),
     shadingSide(SideShading::Analytic, Shading::Analytic),
     {SideShading::Reference, Shading::Phong, "reference", "Reference", "reference (Phong, N = 1024)"},
+    {SideShading::Custom, Shading::Phong, "custom", "Your equation", "custom (your equation, per fragment)"},
 };
 const char* toString(Layout);
 const char* toString(SideShading);
@@ -109,6 +111,9 @@ struct FrameOptions {
   double wipeSplit = 0.5;  // where the wipe's right part starts, a share of the scene area's width
   // Where the egg is framed: the part of the target no panel covers. Empty: the whole target.
   PixelRect sceneArea;
+  // The scene's own equation is not drawn (the shipped one is, everywhere): the viewer's guard
+  // against an equation whose frames take too long (docs/equation.md "The watchdog").
+  bool equationSuspended = false;
 };
 
 // What one egg image is made of.
@@ -118,6 +123,8 @@ struct EggLook {
   bool reference = false;  // the ground truth: its image is drawn once per change and kept
   // The specular model it is lit with: the scene's, or its comparison side's own.
   SpecularModel specular = SpecularModel::Blinn;
+  // Lit with the scene's own equation (the plan's `equation`) instead of the shipped one.
+  bool ownEquation = false;
   bool operator==(const EggLook&) const = default;
 };
 
@@ -144,6 +151,8 @@ struct FramePlan {
   LightingInputs lighting;  // the same for every region (solo and terms applied)
   std::vector<ViewRegion> regions;
   Layout layout = Layout::Single;
+  // The scene's own equation, when a region's look is lit with it (empty otherwise).
+  UserEquation equation;
 
   // The region owning pixel (x, y) from the top-left; nullptr outside every region. Every
   // question of which region lies under the pointer is answered here, from the plan drawn.
@@ -161,7 +170,7 @@ bool sideBySideFits(const Camera& camera, const PixelRect& area);
 bool stackedFits(const Camera& camera, const PixelRect& area);
 
 // The look of a comparison side at the scene's subdivisions, lit with the side's specular model or
-// else the scene's.
+// else the scene's; `custom` with the scene's own equation when it has one.
 EggLook lookOf(const ComparisonSide& side, const Scene& scene);
 
 // The column where a wipe's right part starts in `area`: at least one column on each side.

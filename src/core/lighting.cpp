@@ -68,9 +68,10 @@ LightingBreakdown evaluateLighting(const LightingInputs& in, const glm::dvec3& P
       c.specularVector = glm::reflect(-c.toLight, N);
       c.specularBase = std::max(glm::dot(c.specularVector, V), 0.0);
     }
-    c.ambient = c.attenuation * light.ambient * m.ambient;
-    c.diffuse = c.attenuation * std::max(c.nDotL, 0.0) * light.diffuse * m.diffuse;
-    c.specular = c.attenuation * specularFactor(c, m.shininess) * light.specular * m.specular;
+    // Grouped as the shaders do: the light's terms (shaders/equation.glsl), then its attenuation.
+    c.ambient = c.attenuation * (light.ambient * m.ambient);
+    c.diffuse = c.attenuation * (std::max(c.nDotL, 0.0) * light.diffuse * m.diffuse);
+    c.specular = c.attenuation * (specularFactor(c, m.shininess) * light.specular * m.specular);
     ambient += c.ambient;
     diffuse += c.diffuse;
     specular += c.specular;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <glm/vec3.hpp>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -63,6 +64,16 @@ struct Camera {
   bool operator==(const Camera&) const = default;
 };
 
+// The user's own lighting equation (docs/equation.md; core/equation.hpp checks it): the GLSL of
+// the lightTerms() function and the uniforms it declares as sliders. An empty source is none:
+// the shipped equation (shaders/equation.glsl) draws.
+struct UserEquation {
+  std::string source;
+  std::map<std::string, double> values;  // a declared parameter's value, by its name
+  bool empty() const { return source.empty(); }
+  bool operator==(const UserEquation&) const = default;
+};
+
 // The ranges of every value are in core/scene_rules.hpp.
 struct Scene {
   Shading shading = Shading::Phong;
@@ -75,6 +86,7 @@ struct Scene {
   std::vector<Light> lights;            // 0…kMaxLights
   Camera camera;
   Colour background{0.08, 0.08, 0.1};
+  UserEquation equation;  // the file's "equation"; none by default
   // Exact, field by field (a saved scene loads back equal); defaulted, so a new field is compared
   // without being listed again, here and in the members' own comparisons.
   bool operator==(const Scene&) const = default;

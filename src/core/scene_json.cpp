@@ -8,10 +8,12 @@
 #include <initializer_list>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <utility>
 #include <vector>
 
 #include "core/atomic_file.hpp"
 #include "core/egg.hpp"
+#include "core/equation.hpp"
 #include "core/file_input.hpp"
 #include "core/scene_json_syntax.hpp"
 #include "core/scene_rules.hpp"
@@ -138,11 +140,48 @@ void readCamera(const Reader& r, const json& j, const std::string& path, Camera&
   optional(j, path, "fov", [&](const json& v, const std::string& p) { c.fov = r.number(v, p, rules::kFov); });
 }
 
+// "equation": {"source": GLSL, "parameters": {name: value}}; the source checked as the panel and
+// --equation check it (core/equation.hpp), each value within its slider's range. Whether it
+// compiles is the renderer's to say, when it draws (docs/equation.md).
+UserEquation readEquation(const Reader& r, const json& j, const std::string& path) {
+  r.requireObject(j, path, {"source", "parameters"});
+  UserEquation equation;
+  const std::string sourcePath = Reader::join(path, "source");
+  if (!j.contains("source")) r.fail(sourcePath, "missing (the GLSL text of the equation's lightTerms())");
+  equation.source = r.string(j.at("source"), sourcePath, "a string (the GLSL text of lightTerms())");
+  const EquationCheck check = checkEquation(equation.source);
+  if (!check.problems.empty()) r.fail(sourcePath, describe(check.problems.front()));
+  optional(j, path, "parameters", [&](const json& values, const std::string& p) {
+    if (!values.is_object())
+      r.fail(p, mustBe("an object of the declared parameters' values", describe(values)));
+    for (const auto& item : values.items()) {
+      const std::string at = Reader::join(p, item.key());
+      const EquationParameter* declared = nullptr;
+      for (const EquationParameter& parameter : check.parameters)
+        if (parameter.name == item.key()) declared = &parameter;
+      if (!declared) {
+        std::string names;
+        for (const EquationParameter& parameter : check.parameters)
+          names += (names.empty() ? "" : ", ") + parameter.name;
+        r.fail(at, "the equation declares no such parameter (declared: " + (names.empty() ? "none" : names) +
+                       ")");
+      }
+      const json& v = item.value();
+      if (!v.is_number() || !(v.get<double>() >= declared->min && v.get<double>() <= declared->max))
+        r.fail(at, mustBe("a number " + formatNumber(declared->min) + " to " + formatNumber(declared->max) +
+                              " (its slider, line " + std::to_string(declared->line) + ")",
+                          describe(v)));
+      equation.values[item.key()] = v.get<double>();
+    }
+  });
+  return equation;
+}
+
 Scene readScene(const Reader& r, const json& j) {
   Scene s = defaultScene();
   r.requireObject(j, "",
                   {"format", "version", "shading", "specular", "srgb", "egg", "material", "ambient", "lights",
-                   "camera", "background"});
+                   "camera", "background", "equation"});
   optional(j, "", "format", [&](const json& v, const std::string& p) {
     if (r.string(v, p, "\"eggshade-scene\"") != "eggshade-scene")
       r.fail(p, "must be \"eggshade-scene\" (got " + describe(v) + ")");
@@ -185,6 +224,8 @@ Scene readScene(const Reader& r, const json& j) {
   });
   optional(j, "", "camera", [&](const json& v, const std::string& p) { readCamera(r, v, p, s.camera); });
   optional(j, "", "background", [&](const json& v, const std::string& p) { s.background = r.colour(v, p); });
+  optional(j, "", "equation",
+           [&](const json& v, const std::string& p) { s.equation = readEquation(r, v, p); });
   return s;
 }
 
@@ -257,8 +298,21 @@ std::string sceneToJson(const Scene& s) {
     << ", \"elevation\": " << formatNumber(s.camera.elevation)
     << ", \"distance\": " << formatNumber(s.camera.distance) << ", \"fov\": " << formatNumber(s.camera.fov)
     << " },\n"
-    << "  \"background\": " << colour(s.background) << "\n"
-    << "}\n";
+    << "  \"background\": " << colour(s.background);
+  if (!s.equation.empty()) {
+    // Text that is not UTF-8 (from a --equation file) is saved with U+FFFD in its place.
+    o << ",\n  \"equation\": {\n    \"source\": "
+      << json(s.equation.source).dump(-1, ' ', false, json::error_handler_t::replace);
+    if (!s.equation.values.empty()) {
+      o << ",\n    \"parameters\": {";
+      const char* separator = " ";
+      for (const auto& [name, value] : s.equation.values)
+        o << std::exchange(separator, ", ") << json(name).dump() << ": " << formatNumber(value);
+      o << " }";
+    }
+    o << "\n  }";
+  }
+  o << "\n}\n";
   return o.str();
 }
 

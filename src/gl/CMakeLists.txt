@@ -20,6 +20,7 @@ add_library(eggshade_gl STATIC
   pass_state.cpp
   program.cpp
   renderer.cpp
+  renderer_programs.cpp
   shader_library.cpp
   slice_drawing.cpp
   ${eggshade_shaders_embedded}

@@ -39,8 +39,9 @@ Shader compile(GLenum stage, const ShaderLibrary& library, const std::string& fi
     for (std::size_t k = 0; k < source.files.size(); ++k)
       files += (k ? ", " : "") + std::to_string(k) + " = " + source.files[k];
     const std::string where = library.fromDisk() ? *library.directory() + "/" + file : file;
-    throw std::runtime_error(where + ": GLSL compile error (source numbers: " + files + "):\n" +
-                             infoLog(shader.get(), false));
+    const std::string log = infoLog(shader.get(), false);
+    throw GlslCompileError(where + ": GLSL compile error (source numbers: " + files + "):\n" + log,
+                           source.files, log);
   }
   labelObject(GL_SHADER, shader.get(), file.c_str());
   return shader;

@@ -3,6 +3,7 @@
 // headers: a location is a GLint (int), a program's name a GLuint (unsigned); gl/program.cpp checks.
 #pragma once
 
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -10,6 +11,16 @@
 #include "gl/shader_library.hpp"
 
 namespace eggshade {
+
+// A stage that did not compile: the message as before, and what a caller maps back to lines
+// (the user's equation, docs/equation.md): the compiler's own log and the file behind each
+// GLSL source-string number.
+struct GlslCompileError : std::runtime_error {
+  GlslCompileError(const std::string& message, std::vector<std::string> sourceFiles, std::string compilerLog)
+      : std::runtime_error(message), files(std::move(sourceFiles)), log(std::move(compilerLog)) {}
+  std::vector<std::string> files;
+  std::string log;
+};
 
 class Program {
  public:

@@ -14,21 +14,10 @@
 #include <vector>
 
 #include "gl/debug.hpp"
-#include "gl/lighting_uniforms.hpp"
-#include "gl/lighting_variant.hpp"
-#include "gl/mesh_buffers.hpp"
-#include "gl/offscreen_target.hpp"
-#include "gl/pass_state.hpp"
-#include "gl/program.hpp"
+#include "gl/renderer_impl.hpp"
 
 namespace eggshade {
 namespace {
-
-const char* fragmentFile(int kind) {
-  static const char* const files[] = {"gouraud.frag",  "phong.frag",   "flat.frag",
-                                      "analytic.frag", "normals.frag", "coverage.frag"};
-  return files[kind];
-}
 
 // The background of a difference region: the heat of no difference.
 Colour heatBackground() {
@@ -36,159 +25,7 @@ Colour heatBackground() {
   return Colour(zero[0], zero[1], zero[2]) / 255.0;
 }
 
-// The variant the default scene draws with: what a --shaders directory is checked against.
-LightingVariant defaultVariant() { return lightingVariant(lightingInputs(defaultScene())); }
-
 }  // namespace
-
-// Everything the renderer keeps between frames; its members are the renderer's own, so they are
-// all public to it.
-class Renderer::Impl {
- public:
-  Impl(ShaderLibrary library, ShaderFallback fallback);
-  std::string reloadShaders();
-  void draw(const FramePlan& plan, EggMeshCache& meshes, const FrameTarget& target);
-
-  // Which program: the four shadings, and the debug views (which do no lighting).
-  enum class Kind { Gouraud, Phong, Flat, Analytic, Normals, Coverage };
-  static bool isLit(Kind kind) { return kind != Kind::Normals && kind != Kind::Coverage; }
-  using ProgramKey = std::pair<Kind, LightingVariant>;
-  // A program with its uniforms located.
-  struct SurfaceProgram {
-    explicit SurfaceProgram(Program built);
-    Program program;
-    GLint viewProjection, facet, analytic;
-    LightingUniforms lighting;
-  };
-  using ProgramCache = std::map<ProgramKey, SurfaceProgram>;
-  static SurfaceProgram build(const ShaderLibrary& library, const ProgramKey& key);
-  // The four kinds with the default scene's variant: what a --shaders directory is checked with.
-  static std::vector<ProgramKey> defaultKeys();
-  const SurfaceProgram& program(const ProgramKey& key);
-
-  // The egg of `look` with `surface` in `region`, through the pass `state`.
-  void drawEgg(const FramePlan& plan, const ViewRegion& region, const EggLook& look, SurfaceView surface,
-               EggMeshCache& meshes, const FrameTarget& target, const PassState& state);
-  // An image kept from an earlier frame, pixel for pixel into the region's viewport.
-  void drawImage(GLuint texture, bool topRowFirst, const ViewRegion& region, const FrameTarget& target);
-  // What a kept image was made from: when it changes, the image is made again.
-  struct KeptImage {
-    ViewRegion region;  // with its viewport at (0, 0)
-    LightingInputs lighting;
-    Colour background{0};
-    int samples = 0;
-    std::optional<OffscreenTarget> target;  // where it was drawn
-    Texture heatMap;                        // difference regions: the heat map
-    DifferenceStats stats;
-    bool sameInputs(const KeptImage& o) const;
-    // What `region` of `plan` asks for (the region, lighting, background, samples; no image).
-    static KeptImage wantedFor(const FramePlan& plan, const ViewRegion& region, int samples);
-    void takeInputs(const KeptImage& wanted);  // once drawn for them
-  };
-  // The reference region's image, drawn again only when its inputs changed.
-  GLuint referenceImage(KeptImage& kept, const FramePlan& plan, const ViewRegion& region,
-                        EggMeshCache& meshes, int samples);
-  // The difference region's heat map, likewise.
-  GLuint differenceImage(KeptImage& kept, const FramePlan& plan, const ViewRegion& region,
-                         EggMeshCache& meshes, int samples);
-  MeshBuffers& buffersFor(const EggMesh& mesh);
-
-  ShaderLibrary source_;    // the embedded sources or a directory, read again by reloadShaders()
-  ShaderLibrary compiled_;  // the sources programs are built from: the last that compiled
-  ShaderFallback fallback_;
-  std::deque<ProgramKey> recent_;  // the last combinations drawn, newest first: what a reload checks
-  std::size_t trianglesPerFlush_ = trianglesPerFlush();  // of the context current at construction
-  ProgramCache programs_;
-  std::string fallbackLog_;
-  std::array<MeshBuffers, 2> buffers_;  // the scene's mesh and a reference's, on the GPU
-  std::size_t lastBuffers_ = 0;         // the one used last (the other is replaced first)
-  std::optional<Program> imageProgram_;
-  GLint imageAt_ = -1, imageOrigin_ = -1, imageTopRowFirst_ = -1;
-  VertexArray emptyArray_;         // core profile draws need a vertex array, even with no attributes
-  std::array<KeptImage, 2> kept_;  // per region index: the layouts have at most two regions
-  std::optional<DifferenceStats> differenceStats_;
-};
-
-Renderer::Impl::SurfaceProgram::SurfaceProgram(Program built)
-    : program(std::move(built)),
-      viewProjection(program.location("u_viewProjection")),
-      facet(program.location("u_facet")),
-      analytic(program.location("u_analytic")),
-      lighting(program) {
-  program.checkEveryUniformIsSet();
-}
-
-Renderer::Impl::SurfaceProgram Renderer::Impl::build(const ShaderLibrary& library, const ProgramKey& key) {
-  const auto [kind, variant] = key;
-  const int k = static_cast<int>(kind);
-  const char* vertex = kind == Kind::Gouraud ? "gouraud.vert" : "phong.vert";
-  // A --shaders directory copied before a debug view or the analytic shading existed lacks its
-  // file: that program then uses the embedded copy rather than making the lesson's shaders
-  // unusable (docs/viewer.md "Teaching tools", the shader watch).
-  const bool lit = isLit(kind);
-  const bool ownFile = (lit && kind != Kind::Analytic) || library.has(fragmentFile(k));
-  const std::string label =
-      std::string(fragmentFile(k)) + " program (" + (lit ? variant.describe() : "no lighting") + ")";
-  try {
-    return SurfaceProgram(
-        Program(ownFile ? library : library.embedded(), vertex, fragmentFile(k), label, variant.defines()));
-  } catch (const std::exception& e) {
-    // Which program failed belongs to the error's one line; only a compiler's own log follows it.
-    const std::string what = e.what();
-    const std::size_t firstLineEnd = std::min(what.find('\n'), what.size());
-    throw std::runtime_error(what.substr(0, firstLineEnd) + " (compiled for " + label + ")" +
-                             what.substr(firstLineEnd));
-  }
-}
-
-std::vector<Renderer::Impl::ProgramKey> Renderer::Impl::defaultKeys() {
-  std::vector<ProgramKey> keys;
-  for (Kind kind : {Kind::Gouraud, Kind::Phong, Kind::Flat, Kind::Analytic, Kind::Normals})
-    keys.emplace_back(kind, kind == Kind::Normals ? LightingVariant{} : defaultVariant());
-  // Coverage is not checked here: it has no file of the lesson's to check.
-  return keys;
-}
-
-Renderer::Impl::Impl(ShaderLibrary library, ShaderFallback fallback)
-    : source_(std::move(library)), compiled_(source_.snapshot()), fallback_(fallback) {
-  if (!source_.fromDisk()) return;  // the embedded sources are checked by the tests
-  for (const ProgramKey& key : defaultKeys()) programs_.emplace(key, build(compiled_, key));
-}
-
-std::string Renderer::Impl::reloadShaders() {
-  try {
-    const ShaderLibrary sources = source_.snapshot();
-    ProgramCache rebuilt;
-    for (const ProgramKey& key : defaultKeys()) rebuilt.emplace(key, build(sources, key));
-    for (const ProgramKey& key : recent_)
-      if (!rebuilt.count(key)) rebuilt.emplace(key, build(sources, key));
-    compiled_ = sources;
-    programs_ = std::move(rebuilt);
-    return {};
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-}
-
-const Renderer::Impl::SurfaceProgram& Renderer::Impl::program(const ProgramKey& key) {
-  constexpr std::size_t kRecent = 4;  // a wipe draws two; a few more for switching back
-  const auto seen = std::find(recent_.begin(), recent_.end(), key);
-  if (seen != recent_.begin()) {
-    if (seen != recent_.end()) recent_.erase(seen);
-    recent_.push_front(key);
-    if (recent_.size() > kRecent) recent_.pop_back();
-  }
-  auto found = programs_.find(key);
-  if (found != programs_.end()) return found->second;
-  try {
-    return programs_.emplace(key, build(compiled_, key)).first->second;
-  } catch (const std::exception& e) {
-    // The embedded sources always compile (the tests say so): only a directory gets here.
-    if (!compiled_.fromDisk() || fallback_ == ShaderFallback::Fail) throw;
-    fallbackLog_ = std::string(e.what()) + "\n(the embedded shaders draw this combination instead)";
-    return programs_.emplace(key, build(compiled_.embedded(), key)).first->second;
-  }
-}
 
 MeshBuffers& Renderer::Impl::buffersFor(const EggMesh& mesh) {
   for (std::size_t k = 0; k < buffers_.size(); ++k)
@@ -213,7 +50,9 @@ void Renderer::Impl::drawEgg(const FramePlan& plan, const ViewRegion& region, co
   // A comparison side may have its own specular model (docs/viewer.md "The comparison").
   LightingInputs lighting = plan.lighting;
   lighting.specularModel = look.specular;
-  const SurfaceProgram& p = program({kind, lit ? lightingVariant(lighting) : LightingVariant{}});
+  const bool own = lit && look.ownEquation;
+  if (own) useEquation(plan.equation.source);
+  const SurfaceProgram& p = program({kind, lit ? lightingVariant(lighting) : LightingVariant{}, own});
   p.program.use();
   const ViewProjection& vp = region.camera;
   setUniform(p.viewProjection, glm::mat4(vp.projection * vp.view));
@@ -222,6 +61,9 @@ void Renderer::Impl::drawEgg(const FramePlan& plan, const ViewRegion& region, co
     setUniform(p.analytic, look.shading == Shading::Analytic ? 1 : 0);
   }
   if (lit) p.lighting.set(lighting, vp.eye);
+  // The own equation's parameters (none on a shipped program, or one drawing in its place).
+  for (std::size_t k = 0; k < p.parameters.size() && k < ownParameters_.size(); ++k)
+    setUniform(p.parameters[k], static_cast<float>(parameterValue(plan.equation, ownParameters_[k])));
   buffers.draw(trianglesPerFlush_);
 }
 
@@ -257,8 +99,8 @@ void Renderer::Impl::drawImage(GLuint texture, bool topRowFirst, const ViewRegio
 }
 
 bool Renderer::Impl::KeptImage::sameInputs(const KeptImage& o) const {
-  return target && region == o.region && lighting == o.lighting && background == o.background &&
-         samples == o.samples;
+  return target && region == o.region && lighting == o.lighting && equation == o.equation &&
+         background == o.background && samples == o.samples;
 }
 
 namespace {
@@ -278,13 +120,15 @@ Renderer::Impl::KeptImage Renderer::Impl::KeptImage::wantedFor(const FramePlan& 
   KeptImage wanted;
   wanted.region = alone(region);
   wanted.lighting = plan.lighting;
+  wanted.equation = plan.equation;
   wanted.background = plan.background;
   wanted.samples = samples;
   return wanted;
 }
 
 void Renderer::Impl::KeptImage::takeInputs(const KeptImage& wanted) {
-  region = wanted.region, lighting = wanted.lighting, background = wanted.background;
+  region = wanted.region, lighting = wanted.lighting, equation = wanted.equation;
+  background = wanted.background;
   samples = wanted.samples;
 }
 
@@ -403,6 +247,10 @@ Renderer::Renderer(Renderer&&) noexcept = default;
 Renderer& Renderer::operator=(Renderer&&) noexcept = default;
 
 std::string Renderer::reloadShaders() { return impl_->reloadShaders(); }
+std::vector<EquationProblem> Renderer::compileEquation(const std::string& source,
+                                                       const LightingInputs& lighting) {
+  return impl_->compileEquation(source, lighting);
+}
 std::string Renderer::takeFallbackLog() { return std::exchange(impl_->fallbackLog_, {}); }
 void Renderer::draw(const FramePlan& plan, EggMeshCache& meshes, const FrameTarget& target) {
   impl_->draw(plan, meshes, target);

@@ -7,9 +7,11 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "core/difference.hpp"
 #include "core/egg.hpp"
+#include "core/equation.hpp"
 #include "core/frame_plan.hpp"
 #include "gl/frame_target.hpp"
 #include "gl/shader_library.hpp"
@@ -37,6 +39,13 @@ class Renderer {
   // everything stays as it was, the last good sources included, and the compiler's log is
   // returned; on success an empty string.
   std::string reloadShaders();
+  // Compiles `source` as the scene's own equation (docs/equation.md) into every lit shading at
+  // once, for the variant `lighting` needs, after core/equation.hpp's checks. On success the
+  // programs are kept for the frames that draw it and nothing is returned; on failure the
+  // problems, at their lines of `source` where the compiler says so, and the programs that drew
+  // before stay. A frame drawing an equation not compiled here compiles it then (ShaderFallback
+  // decides what a failure does: the shipped equation draws in the viewer, with the log).
+  std::vector<EquationProblem> compileEquation(const std::string& source, const LightingInputs& lighting);
   // ShaderFallback::Embedded: the log of a combination that did not compile from disk and is
   // drawn from the embedded sources instead; returned once, then an empty string.
   std::string takeFallbackLog();

@@ -65,6 +65,14 @@ ShaderLibrary ShaderLibrary::embeddedWith(std::map<std::string, std::string> fil
   return library;
 }
 
+ShaderLibrary ShaderLibrary::withFile(const std::string& name, const std::string& text) const {
+  ShaderLibrary copy = *this;
+  auto files = extra_ ? *extra_ : std::map<std::string, std::string>();
+  files[name] = text;
+  copy.extra_ = std::make_shared<const std::map<std::string, std::string>>(std::move(files));
+  return copy;
+}
+
 std::string ShaderLibrary::read(const std::string& name) const {
   if (extra_) {
     const auto found = extra_->find(name);

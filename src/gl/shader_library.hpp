@@ -54,6 +54,10 @@ class ShaderLibrary {
   // not part of eggshade (a test's) includes the shipped lighting.glsl.
   static ShaderLibrary embeddedWith(std::map<std::string, std::string> files);
 
+  // The text of file `name` as it is, without resolving its includes (throws as resolve()).
+  std::string text(const std::string& name) const { return read(name); }
+  // The same sources with `name` holding `text` instead (the user's equation.glsl).
+  ShaderLibrary withFile(const std::string& name, const std::string& text) const;
   // The same sources, resolved for `dialect` (snapshots keep it).
   ShaderLibrary withDialect(GlslDialect dialect) const {
     ShaderLibrary copy = *this;

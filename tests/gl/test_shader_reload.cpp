@@ -48,9 +48,9 @@ TEST_F(ShaderReload, BrokenFileKeepsTheLastGoodProgramAndFixingItRecovers) {
 
   // A real edit (the diffuse term doubled) takes effect on reload; restoring the file recovers.
   std::string brighter = original;
-  const std::string term = "diffuseSum += att * max(nDotL, 0.0)";
+  const std::string term = "diffuseSum += att * terms.diffuse";
   ASSERT_NE(brighter.find(term), std::string::npos);
-  brighter.replace(brighter.find(term), term.size(), "diffuseSum += 2.0 * att * max(nDotL, 0.0)");
+  brighter.replace(brighter.find(term), term.size(), "diffuseSum += 2.0 * att * terms.diffuse");
   std::ofstream(lighting, std::ios::trunc) << brighter;
   EXPECT_EQ(fromDisk.reloadShaders(), "");
   EXPECT_GT(compareImages(draw(fromDisk, scene), good, 16).shareOver, 0.01)

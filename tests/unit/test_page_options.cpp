@@ -154,8 +154,9 @@ TEST(PageOptions, TheParametersAreTheOptionsOfViewThePageCanUse) {
   }
   ASSERT_GT(options.size(), 10u) << lines.str();
   // --present neither: a browser grants fullscreen only on a key press or a click (F11 in the page).
+  // --equation is a file too: the page's link carries the equation in its scene (#scenez=).
   const std::vector<std::string> notOnThePage = {"help",    "scene",      "shaders", "frames",
-                                                 "timings", "screenshot", "present"};
+                                                 "timings", "screenshot", "present", "equation"};
   for (const std::string& option : options) {
     bool parameter = false;
     for (const PageParameter& p : kPageParameters)

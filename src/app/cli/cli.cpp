@@ -18,6 +18,7 @@
 #include "app/state/messages.hpp"
 #include "core/ascii_case.hpp"
 #include "core/egg.hpp"
+#include "core/equation.hpp"
 #include "core/scene_rules.hpp"
 #include "core/slice.hpp"
 #include "core/standard_output.hpp"
@@ -121,6 +122,7 @@ ParseResult parseCommandLine(int argc, char** argv) {
     to.add_option("--lesson", inv.lesson, "Start in lesson K (1-" + std::to_string(lessonCount()) + ")")
         ->transform(integerIn(1, lessonCount()))
         ->type_name("K");
+    addEquation(to, inv.common);
     to.add_flag("--present", inv.present,
                 "Start in presentation mode (F11): fullscreen, large type, the step's caption");
     std::vector<std::string> codes;
@@ -161,6 +163,7 @@ ParseResult parseCommandLine(int argc, char** argv) {
       "render", "Render the scene headless (EGL) into a PNG, or an animation into a GIF or APNG");
   addCommon(*render, inv.common, flags);
   addComparison(*render, inv.common, flags, "single");
+  addEquation(*render, inv.common);
   render
       ->add_option("--output,-o", inv.output,
                    "Output PNG, or with --animate GIF or APNG (written atomically)")
@@ -332,6 +335,17 @@ ParseResult parseCommandLine(int argc, char** argv) {
   inv.progressive.enabled = progressiveFlag == "on";
   if (inv.command == Command::View && inv.screenshot && inv.frames == 0) inv.frames = 1;
   return {inv, 0};
+}
+
+void applyEquationOption(const CommonOptions& o, Scene& scene) {
+  if (o.equationPath) scene.equation = equationFromFile(*o.equationPath, scene.equation);
+  const ComparisonOptions& c = o.comparison;
+  const bool custom = c.layout != Layout::Single &&
+                      (c.left.shading == SideShading::Custom || c.right.shading == SideShading::Custom);
+  if (custom && scene.equation.empty())
+    throw std::runtime_error(std::string(c.left.shading == SideShading::Custom ? "--left" : "--right") +
+                             ": custom draws your equation, and there is none (give --equation FILE.glsl, "
+                             "or a scene file with an \"equation\")");
 }
 
 void applyOverrides(const CommonOptions& o, Scene& scene) {

@@ -30,6 +30,7 @@ struct CommonOptions {
   std::optional<int> subdivisions;
   std::optional<int> samples;  // unset: kDefaultSamples, or fewer when the GL cannot
   std::optional<std::string> shaderDirectory;
+  std::optional<std::string> equationPath;  // view, render: --equation FILE.glsl
   // --terms and the comparison (view, render, probe): --layout, --left, --right, --diff-gain.
   // The layout's default is the command's: kViewLayout for `view` (and the page), one egg for
   // render, probe and bench (docs/command-line.md).
@@ -78,5 +79,8 @@ ParseResult parseCommandLine(int argc, char** argv);
 
 // Command-line options override the scene file, which overrides the defaults.
 void applyOverrides(const CommonOptions& options, Scene& scene);
+// --equation FILE.glsl read into `scene` (throws naming the file and line, core/equation.hpp),
+// and a comparison side `custom` refused when the scene then has no equation to draw.
+void applyEquationOption(const CommonOptions& options, Scene& scene);
 
 }  // namespace eggshade

@@ -159,6 +159,14 @@ void addComparison(CLI::App& app, CommonOptions& o, CommonFlags& f, const std::s
       ->type_name("G");
 }
 
+void addEquation(CLI::App& app, CommonOptions& o) {
+  app.add_option("--equation", o.equationPath,
+                 "Your own lighting equation: GLSL of lightTerms() (docs/equation.md), drawn in every "
+                 "shading and by the side custom")
+      ->check(kNonEmpty)
+      ->type_name("FILE.glsl");
+}
+
 void finishCommon(CommonOptions& o, const CommonFlags& f) {
   // The validators above have accepted only the tables' names.
   if (!f.shading.empty()) parseShading(f.shading, o.shading.emplace());

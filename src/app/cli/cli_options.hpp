@@ -49,6 +49,8 @@ void addSides(CLI::App& app, CommonFlags& f);
 // --layout (`layoutDefault` names the command's default for its help), the sides, --diff-gain.
 void addComparison(CLI::App& app, CommonOptions& o, CommonFlags& f, const std::string& layoutDefault);
 void finishCommon(CommonOptions& o, const CommonFlags& f);
+// --equation FILE.glsl (view, render): the user's lighting equation (docs/equation.md).
+void addEquation(CLI::App& app, CommonOptions& o);
 
 // `render --animate KIND --frames K --fps F` (cli_animation.cpp): the options, and after the
 // parse the animation they ask for, or the usage error's line (without "eggshade: error: ").

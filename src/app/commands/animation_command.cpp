@@ -16,6 +16,7 @@ int runRenderAnimation(const Invocation& inv) {
     const AnimationFormat format = animationFormatOf(inv.output).value_or(AnimationFormat::Apng);
     const Scene scene = loadScene(inv.common);
     HeadlessSession session(inv.common);
+    session.compileEquation(scene);
     const std::unique_ptr<AnimationEncoder> encoder =
         makeAnimationEncoder(format, animation.frames, animation.fps);
     for (int k = 0; k < animation.frames; ++k) {

@@ -55,6 +55,7 @@ int runRender(const Invocation& inv) {
     refuseOutputOverInput(inv.output, inv.common);
     const Scene scene = loadScene(inv.common);
     HeadlessSession session(inv.common);
+    session.compileEquation(scene);
     session.draw(session.plan(scene));
     const Image image = session.target().read();
     session.checkGl("render");

@@ -23,6 +23,7 @@ namespace eggshade {
 inline Scene loadScene(const CommonOptions& options) {
   Scene scene = options.scenePath ? loadSceneFile(*options.scenePath) : defaultScene();
   applyOverrides(options, scene);
+  applyEquationOption(options, scene);
   return scene;
 }
 
@@ -47,6 +48,17 @@ class HeadlessSession {
     FrameOptions frame;
     frame.comparison = options_.comparison;
     return planFrame(scene, frame, options_.width, options_.height);
+  }
+  // The scene's own equation compiled before anything is drawn with it: its errors are the
+  // command's one line, at their line of the file they came from (--equation or the scene's).
+  void compileEquation(const Scene& scene) {
+    if (scene.equation.empty()) return;
+    const std::vector<EquationProblem> problems =
+        renderer_->compileEquation(scene.equation.source, plan(scene).lighting);
+    if (problems.empty()) return;
+    const std::string origin =
+        options_.equationPath ? *options_.equationPath : options_.scenePath.value_or("scene") + " (equation)";
+    throw std::runtime_error(describeIn(origin, problems.front()) + " (GLSL, docs/equation.md)");
   }
   EggMeshCache& meshes() { return meshes_; }
   void draw(const FramePlan& plan) { renderer_->draw(plan, meshes_, target_->target()); }

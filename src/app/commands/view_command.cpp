@@ -36,6 +36,7 @@ int runView(const Invocation& inv) {
       started.common.scenePath.reset();
     }
     applyOverrides(inv.common, scene);
+    applyEquationOption(inv.common, scene);  // a bad --equation file is a command-line mistake
     std::future<void> screenshot;
     int status = 0;
     {

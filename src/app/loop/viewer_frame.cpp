@@ -129,7 +129,12 @@ void Viewer::drawScene(const FramePlan& plan, Damage& damage) {
   OffscreenTarget& scene = *scene_;
   keptReduced_ = false;
   const FrameTarget target = scene.target();
+  const auto drawStart = Clock::now();
   renderer_->draw(plan, meshes_, target);
+  if (!plan.equation.empty()) {
+    Renderer::finish();  // what the user's equation costs, not only its submission: the watchdog's
+    watchEquation(plan, std::chrono::duration<double>(Clock::now() - drawStart).count());
+  }
   // A combination first drawn after a --shaders edit that did not compile: shown like a reload's log.
   if (std::string log = renderer_->takeFallbackLog(); !log.empty()) stats_.shaderLog = std::move(log);
   probe_.update(state_, plan, meshes_, scene);
@@ -283,6 +288,7 @@ void Viewer::frame(bool fixedRun, bool lastFixedFrame, double seconds) {
   else if (!mouseCaptured && hoveredMarker_ >= 0)
     ImGui::SetMouseCursor(ImGuiMouseCursor_Hand);  // a marker can be grabbed
   panel_->build(state_, stats_, probe_.display(), slice_.display());
+  serviceEquation();  // a compile the panel asked for, before the frame is planned
   placeSceneArea(win, io.MousePos);
   // Opened or saved: that file first in the list on disk, merged with another viewer's additions.
   if (panel_->takeRecentChanged() && !state_.recentFiles().empty())

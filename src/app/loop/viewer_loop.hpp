@@ -146,6 +146,10 @@ class Viewer {
   std::optional<glm::dvec2> grabbedLightAngles(int light, double x, double y) const;
   // The marker to highlight this frame: the dragged light's, or the one under the pointer.
   void updateHoveredMarker(bool mouseCaptured, const ImVec2& pointer);
+  // viewer_equation.cpp: the panel's compile request and a scene's equation that came another
+  // way, compiled before the frame is planned; the watchdog after a frame drew the equation.
+  void serviceEquation();
+  void watchEquation(const FramePlan& plan, double seconds);
   // Draws the scene into its target and adds to `damage` the window's pixels it changed.
   void drawScene(const FramePlan& plan, Damage& damage);
   // What of the scene's image can change while its regions and background stay: the egg (its

@@ -42,6 +42,9 @@ const std::vector<ViewerPanel::Section>& ViewerPanel::sections() {
       {"Shading", [](ViewerPanel& p, Frame f) { p.shadingSection(f.state); }, opened, nullptr, nullptr},
       {"Comparison", [](ViewerPanel& p, Frame f) { p.comparisonSection(f.state, f.stats); },
        [](Frame f) { return f.state.comparing(); }, nullptr, nullptr},
+      // Open from the start where the scene brings an equation (--equation, a scene file's).
+      {"Your equation", [](ViewerPanel& p, Frame f) { p.equationSection(f.state); },
+       [](Frame f) { return !f.state.scene.equation.empty(); }, nullptr, nullptr},
       {"Probe", [](ViewerPanel& p, Frame f) { p.probeSection(f.state, f.probe); }, opened, nullptr, nullptr},
       {"Material", [](ViewerPanel& p, Frame f) { p.materialSection(f.state); }, opened, nullptr, nullptr},
       {"Lights", [](ViewerPanel& p, Frame f) { p.lightsSection(f.state); }, opened, nullptr, nullptr},
@@ -143,8 +146,11 @@ void ViewerPanel::build(ViewerState& state, const PanelStats& stats, const Probe
     if (section.shown && !section.shown(frame)) continue;
     if (section.opensNow && section.opensNow(frame)) ImGui::SetNextItemOpen(true);
     if (!ImGui::CollapsingHeader(trId(section.title).c_str(),
-                                 section.startsOpen(frame) ? ImGuiTreeNodeFlags_DefaultOpen : 0))
+                                 section.startsOpen(frame) ? ImGuiTreeNodeFlags_DefaultOpen : 0)) {
+      mark(std::string("section.") + section.title);
       continue;
+    }
+    mark(std::string("section.") + section.title);
     section.body(*this, frame);
   }
   ImGui::PopItemWidth();

@@ -123,6 +123,8 @@ class ViewerPanel {
   void lightsSection(ViewerState& state);
   void lightEditor(ViewerState& state, int index);
   void cameraSection(ViewerState& state);
+  void equationSection(ViewerState& state);  // panel_equation.cpp
+  void equationEditor(ViewerState& state);
   void sceneSection(const PanelFrame& frame);
   void statsSection(const PanelStats& stats);
   void controlsSection();
@@ -179,6 +181,7 @@ class ViewerPanel {
   std::optional<ScreenRect> lastProbeRect_;
   std::optional<bool> openSections_;
   ImFont* monospace_ = nullptr;
+  bool equationFocus_ = false;  // Ctrl+Enter compiled: the editor takes the keyboard back
   FileBrowser browser_;
   bool browserOpen_ = false;
   panel::FieldFocus browserFocus_;  // the name field, when the browser opens or refuses a name

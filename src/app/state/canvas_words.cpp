@@ -20,6 +20,7 @@ std::string formatted(const char* format, int number, const char* text = "") {
 
 std::string lookLabel(const EggLook& look, bool withSpecular) {
   std::string label = look.reference ? tr("Reference (Phong, N = 1024)") : tr(displayName(look.shading));
+  if (look.ownEquation) label += std::string(", ") + tr("your equation");
   if (withSpecular)
     label +=
         std::string(", ") + tr(look.specular == SpecularModel::Blinn ? "Blinn specular" : "Phong specular");

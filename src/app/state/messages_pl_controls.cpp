@@ -178,6 +178,36 @@ const std::vector<Translation>& polishControlWords() {
       {"light %d is off: the lobe shown is auto's",
        "światło %d jest wyłączone: płat jest wybrany jak dla auto"},
       {"light %d is behind the surface here: no lobe", "światło %d jest tu za powierzchnią: brak płata"},
+      // The Your equation section (app/panel/panel_equation.cpp) and its side.
+      {"Your equation", "Twoje równanie"},
+      {"custom (your equation, per fragment)", "custom (twoje równanie, na fragment)"},
+      {"The lighting equation per light: lightTerms() turns N, L, V, the light and the material into "
+       "its ambient, diffuse and specular terms (docs/equation.md). Edit it and press Ctrl+Enter: it "
+       "is compiled into the Gouraud, Phong, Flat and Analytic programs at once. Compiler errors show "
+       "at their lines and the last good equation keeps drawing. A line `uniform float k; // slider "
+       "0 1 0.5` gives k a slider.",
+       "Równanie oświetlenia dla jednego światła: lightTerms() zamienia N, L, V, światło i materiał na "
+       "jego składowe otoczenia, rozproszenia i odbicia (docs/equation.md). Zmień je i naciśnij "
+       "Ctrl+Enter: zostanie skompilowane naraz do programów Gourauda, Phonga, płaskiego i "
+       "analitycznego. Błędy kompilatora widać przy ich wierszach, a ostatnie dobre równanie rysuje "
+       "dalej. Wiersz `uniform float k; // slider 0 1 0.5` daje suwak dla k."},
+      {"drawing: the shipped equation", "rysuje: równanie wbudowane"},
+      {"drawing: the shipped one (yours took too long; compile again)",
+       "rysuje: wbudowane (twoje trwało za długo; skompiluj ponownie)"},
+      {"drawing: yours, in the single view and the side custom",
+       "rysuje: twoje, w pojedynczym widoku i po stronie custom"},
+      {"Compile (Ctrl+Enter)", "Kompiluj (Ctrl+Enter)"},
+      {"Compare with the shipped", "Porównaj z wbudowanym"},
+      {"Back to the shipped equation", "Wróć do wbudowanego równania"},
+      {"the shipped equation", "wbudowane równanie"},
+      {"Start from the shipped text", "Zacznij od wbudowanego tekstu"},
+      {"your equation", "twoje równanie"},
+      {"Your equation compiled: it draws the single view and the side custom.",
+       "Twoje równanie skompilowane: rysuje pojedynczy widok i stronę custom."},
+      {"A frame with your equation took %.1f s: the shipped equation draws instead. Compile again "
+       "(Ctrl+Enter) to try yours.",
+       "Klatka z twoim równaniem trwała %.1f s: zamiast niego rysuje wbudowane. Skompiluj ponownie "
+       "(Ctrl+Enter), by spróbować swojego."},
   };
   return table;
 }

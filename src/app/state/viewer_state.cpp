@@ -291,6 +291,7 @@ FrameOptions ViewerState::frameOptions(int framebufferWidth, int framebufferHeig
   o.surface = view.normalsView ? SurfaceView::Normals : SurfaceView::Lit;
   o.solo = view.solo;
   o.wipeSplit = view.split;
+  o.equationSuspended = equation.suspended;
   if (sceneAreaSet_) {
     // Window points to framebuffer pixels (a HiDPI framebuffer has more of them), rounded inwards.
     const double sx = framebufferWidth / windowWidth_, sy = framebufferHeight / windowHeight_;
@@ -321,7 +322,8 @@ ViewerState::Snapshot ViewerState::snapshot() const {
           toasts,
           view.animateLights ? lightOrbit_ : 0.0,
           presenting_,
-          step()};
+          step(),
+          equation};
 }
 
 void ViewerState::removeLight(int index) {

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "app/state/controls.hpp"
+#include "app/state/equation_editor.hpp"
 #include "app/state/lessons.hpp"
 #include "app/state/slice_anchor.hpp"
 #include "app/state/toasts.hpp"
@@ -291,6 +292,8 @@ class ViewerState {
 
   // Notifications in the window's corner (app/state/toasts.hpp).
   Toasts toasts;
+  // The Your equation section's draft, problems and watchdog (app/state/equation_editor.hpp).
+  EquationEditor equation;
 
   // Everything of this state that what is on screen depends on: the loop draws again when it
   // differs from what the last frame showed, so no edit has to remember to ask for a redraw.
@@ -310,6 +313,7 @@ class ViewerState {
     double lightOrbit = 0;
     bool presenting = false;
     int step = -1;
+    EquationEditor equation;
     bool operator==(const Snapshot&) const = default;
   };
   Snapshot snapshot() const;
