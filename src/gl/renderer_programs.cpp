@@ -20,15 +20,18 @@ const char* Renderer::Impl::fragmentFile(Kind kind) {
 namespace {
 
 constexpr const char* kEquationFile = "equation.glsl";
+// The user's equation's lines are numbered from here in its programs (ShaderLibrary::withFile):
+// no shipped file is this long, so a line at or past it in a log is the equation's.
+constexpr int kEquationFirstLine = 100001;
 
 // The variant the default scene draws with: what a --shaders directory is checked against.
 LightingVariant defaultVariant() { return lightingVariant(lightingInputs(defaultScene())); }
 
-// A compiler's log as problems of the equation: a line of equation.glsl at its line, any other
-// file's (lighting.glsl calling a lightTerms() that is not there) as a whole-text problem naming
-// it. Mesa writes "0:12(5): error: …", ANGLE (WebGL) "ERROR: 0:12: …"; the number before the
-// colon is the GLSL source-string number, which ShaderLibrary::resolve's #line directives make
-// the index of the file in `files`.
+// A compiler's log as problems of the equation: a line of equation.glsl at its line (numbered
+// from kEquationFirstLine), any other file's (lighting.glsl calling a lightTerms() that is not
+// there) as a whole-text problem naming it. Mesa writes "0:12(5): error: …", ANGLE (WebGL)
+// "ERROR: 0:12: …"; the number before the colon is the GLSL source-string number, which
+// ShaderLibrary::resolve's #line directives make the index of the file in `files`.
 std::vector<EquationProblem> problemsFromLog(const GlslCompileError& error) {
   static const std::regex entry(R"(^\s*(?:ERROR:\s*)?(\d+):(\d+)(?:\(\d+\))?:\s*(?:error:\s*)?(.*)$)");
   std::vector<EquationProblem> problems;
@@ -46,8 +49,8 @@ std::vector<EquationProblem> problemsFromLog(const GlslCompileError& error) {
     }
     const std::size_t file = std::stoul(m[1].str());
     const int at = std::stoi(m[2].str());
-    if (file < error.files.size() && error.files[file] == kEquationFile)
-      problems.push_back({at, m[3].str()});
+    if (at >= kEquationFirstLine)
+      problems.push_back({at - kEquationFirstLine + 1, m[3].str()});
     else
       problems.push_back(
           {0, (file < error.files.size() ? error.files[file] : "?") + ":" + m[2].str() + ": " + m[3].str()});
@@ -86,7 +89,7 @@ Renderer::Impl::SurfaceProgram Renderer::Impl::build(const ShaderLibrary& librar
     return what.substr(0, firstLineEnd) + " (compiled for " + label + ")" + what.substr(firstLineEnd);
   };
   ShaderLibrary from = ownFile ? library : library.embedded();
-  if (own && !ownFile) from = from.withFile(kEquationFile, library.text(kEquationFile));
+  if (own && !ownFile) from = from.withFile(kEquationFile, library.text(kEquationFile), kEquationFirstLine);
   try {
     return SurfaceProgram(Program(from, vertex, fragmentFile(kind), label, variant.defines()),
                           own ? parameters : std::vector<EquationParameter>{});
@@ -112,7 +115,7 @@ Renderer::Impl::Impl(ShaderLibrary library, ShaderFallback fallback)
 }
 
 ShaderLibrary Renderer::Impl::ownLibrary(const ShaderLibrary& base) const {
-  return base.withFile(kEquationFile, ownSource_);
+  return base.withFile(kEquationFile, ownSource_, kEquationFirstLine);
 }
 
 std::string Renderer::Impl::reloadShaders() {
@@ -150,7 +153,7 @@ std::vector<EquationProblem> Renderer::Impl::compileEquation(const std::string& 
   if (!check.problems.empty()) return check.problems;
   // Every lit shading at once, so that switching between them after a good compile never fails.
   const LightingVariant variant = lightingVariant(lighting);
-  const ShaderLibrary library = compiled_.withFile(kEquationFile, source);
+  const ShaderLibrary library = compiled_.withFile(kEquationFile, source, kEquationFirstLine);
   ProgramCache built;
   try {
     for (Kind kind : {Kind::Phong, Kind::Gouraud, Kind::Flat, Kind::Analytic})

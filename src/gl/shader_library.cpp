@@ -65,12 +65,21 @@ ShaderLibrary ShaderLibrary::embeddedWith(std::map<std::string, std::string> fil
   return library;
 }
 
-ShaderLibrary ShaderLibrary::withFile(const std::string& name, const std::string& text) const {
+ShaderLibrary ShaderLibrary::withFile(const std::string& name, const std::string& text, int firstLine) const {
   ShaderLibrary copy = *this;
   auto files = extra_ ? *extra_ : std::map<std::string, std::string>();
   files[name] = text;
   copy.extra_ = std::make_shared<const std::map<std::string, std::string>>(std::move(files));
+  auto bases = firstLines_ ? *firstLines_ : std::map<std::string, int>();
+  bases[name] = firstLine;
+  copy.firstLines_ = std::make_shared<const std::map<std::string, int>>(std::move(bases));
   return copy;
+}
+
+int ShaderLibrary::firstLine(const std::string& name) const {
+  if (!firstLines_) return 1;
+  const auto found = firstLines_->find(name);
+  return found == firstLines_->end() ? 1 : found->second;
 }
 
 std::string ShaderLibrary::read(const std::string& name) const {
@@ -203,12 +212,14 @@ void ShaderLibrary::append(const std::string& name, const std::string& defines, 
   std::istringstream lines(read(name));
   std::string line;
   int lineNumber = 0;
+  const int base = firstLine(name);
   while (std::getline(lines, line)) {
     ++lineNumber;
     if (const std::optional<std::string> target = includeTarget(line, where, lineNumber)) {
-      out.text += "#line 1 " + std::to_string(out.files.size()) + "\n";
+      out.text +=
+          "#line " + std::to_string(firstLine(*target)) + " " + std::to_string(out.files.size()) + "\n";
       append(*target, {}, out, stack);
-      out.text += "#line " + std::to_string(lineNumber + 1) + " " + std::to_string(fileNumber) + "\n";
+      out.text += "#line " + std::to_string(lineNumber + base) + " " + std::to_string(fileNumber) + "\n";
       continue;
     }
     const std::string trimmed = line.substr(std::min(line.size(), line.find_first_not_of(" \t")));
@@ -230,7 +241,7 @@ void ShaderLibrary::append(const std::string& name, const std::string& defines, 
       throw std::runtime_error(shown(stack.front()) + ": more than 1 MiB of source with its #includes");
     if (!isVersion) continue;
     out.text += defines;  // the file's own numbering starts after #version and the defines
-    out.text += "#line " + std::to_string(lineNumber + 1) + " " + std::to_string(fileNumber) + "\n";
+    out.text += "#line " + std::to_string(lineNumber + base) + " " + std::to_string(fileNumber) + "\n";
   }
   stack.pop_back();
 }

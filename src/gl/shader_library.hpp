@@ -56,8 +56,11 @@ class ShaderLibrary {
 
   // The text of file `name` as it is, without resolving its includes (throws as resolve()).
   std::string text(const std::string& name) const { return read(name); }
-  // The same sources with `name` holding `text` instead (the user's equation.glsl).
-  ShaderLibrary withFile(const std::string& name, const std::string& text) const;
+  // The same sources with `name` holding `text` instead (the user's equation.glsl), its lines
+  // numbered from `firstLine` in the #line directives: a number no other file reaches tells its
+  // lines apart in a compiler's log even where the compiler gets the source-string number wrong
+  // (Mesa's, for an error found after parsing, names string 0).
+  ShaderLibrary withFile(const std::string& name, const std::string& text, int firstLine = 1) const;
   // The same sources, resolved for `dialect` (snapshots keep it).
   ShaderLibrary withDialect(GlslDialect dialect) const {
     ShaderLibrary copy = *this;
@@ -96,6 +99,8 @@ class ShaderLibrary {
   GlslDialect dialect_ = GlslDialect::Core330;
   std::shared_ptr<const std::map<std::string, std::string>> snapshot_;  // set by snapshot()
   std::shared_ptr<const std::map<std::string, std::string>> extra_;     // set by embeddedWith()
+  std::shared_ptr<const std::map<std::string, int>> firstLines_;        // set by withFile()
+  int firstLine(const std::string& name) const;
   // Why a file the snapshot looked for is not in it, when that is not "No such file or
   // directory" (a directory that cannot be searched, a name too long...).
   std::shared_ptr<const std::map<std::string, std::string>> missingReasons_;

@@ -38,7 +38,9 @@ void ViewerPanel::equationEditor(ViewerState& state) {
   // it scroll with it (Dear ImGui's multiline box has no gutter of its own).
   const float boxHeight = (lines + 1) * lineHeight + style.FramePadding.y * 2;
   const float shown = std::min(boxHeight, kEditorLines * lineHeight + style.FramePadding.y * 2) + 2;
-  ImGui::BeginChild("equation editor", ImVec2(0, shown), true, ImGuiWindowFlags_HorizontalScrollbar);
+  // No horizontal scrolling of the child, which would take the numbers away: a long line scrolls
+  // inside the text box, which follows its cursor.
+  ImGui::BeginChild("equation editor", ImVec2(0, shown), true);
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   ImGui::SetCursorPosX(ImGui::GetCursorPosX() + gutter);
   if (equationFocus_) ImGui::SetKeyboardFocusHere();
@@ -48,7 +50,7 @@ void ViewerPanel::equationEditor(ViewerState& state) {
   const std::string before = editor.draft;
   const bool escape = ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape));
   int cursor = -1;
-  const float width = std::max(ImGui::GetContentRegionAvail().x, ImGui::CalcTextSize("x").x * 72);
+  const float width = ImGui::GetContentRegionAvail().x;
   const bool ctrlEnter = ImGui::InputTextMultiline(
       "##equation", &editor.draft, ImVec2(width, boxHeight),
       ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_CallbackAlways,
@@ -58,7 +60,6 @@ void ViewerPanel::equationEditor(ViewerState& state) {
       },
       &cursor);
   const bool active = ImGui::IsItemActive();
-  mark("equation.editor");
   if (escape && editor.draft != before) editor.draft = before;
   if (ctrlEnter) {
     editor.compileRequested = true;
@@ -74,8 +75,12 @@ void ViewerPanel::equationEditor(ViewerState& state) {
   std::set<int> wrong;
   for (const EquationProblem& problem : editor.problems) wrong.insert(problem.line);
   ImDrawList* draw = ImGui::GetWindowDrawList();
+  const float textLeft = origin.x + gutter, textWidth = width;
   for (int line = 1; line <= lines; ++line) {
     const ImVec2 at(origin.x, origin.y + style.FramePadding.y + (line - 1) * lineHeight);
+    // Where each line of the text is, for the window tests' clicks (the first screenfuls).
+    if (line <= 2 * kEditorLines)
+      widgets_["equation.line." + std::to_string(line)] = {textLeft, at.y, textWidth, lineHeight};
     const std::string number = std::to_string(line);
     const ImU32 colour =
         ImGui::GetColorU32(wrong.count(line) ? kErrorColour : style.Colors[ImGuiCol_TextDisabled]);
@@ -83,6 +88,7 @@ void ViewerPanel::equationEditor(ViewerState& state) {
                   colour, number.c_str());
   }
   ImGui::EndChild();
+  mark("equation.editor");
   if (monospace_) ImGui::PopFont();
 }
 
@@ -107,8 +113,8 @@ void ViewerPanel::equationSection(ViewerState& state) {
     ImGui::PushStyleColor(ImGuiCol_Text, kErrorColour);
     ImGui::TextWrapped("%s", describe(problem).c_str());
     ImGui::PopStyleColor();
+    mark("equation.problem." + std::to_string(problem.line));  // the window tests read the line
   }
-  if (!editor.problems.empty()) mark("equation.problems");
   if (ImGui::Button(trId("Compile (Ctrl+Enter)").c_str())) editor.compileRequested = true;
   mark("equation.compile");
   ImGui::SameLine();
@@ -130,6 +136,7 @@ void ViewerPanel::equationSection(ViewerState& state) {
   if (editor.draft != editor.shipped) {
     sameLineIfFits(buttonWidth(tr("Start from the shipped text")));
     if (ImGui::Button(trId("Start from the shipped text").c_str())) editor.draft = editor.shipped;
+    mark("equation.start");
   }
   // The parameters the drawn equation declares, each a slider of the scene's value.
   for (const EquationParameter& p : checkEquation(equation.source).parameters) {
