@@ -1425,6 +1425,81 @@ def case_analytic_side(s):
     check(not s.browser.problems(), 'console errors or warnings: %s' % s.browser.problems())
 
 
+# A wrapped diffuse term with a slider (docs/equation.md): wrap 0 is Lambert's.
+WRAP_EQUATION = """uniform float wrap; // slider 0 1 0.5
+// Wrapped diffuse: the light reaches past the terminator by `wrap`.
+LightTerms lightTerms(vec3 N, vec3 L, vec3 V, Light light, Material material) {
+    LightTerms terms;
+    terms.ambient = light.ambient * material.ambient;
+    terms.diffuse = max((dot(N, L) + wrap) / (1.0 + wrap), 0.0) * light.diffuse * material.diffuse;
+    terms.specular = vec3(0.0);
+    return terms;
+}
+"""
+
+
+def press_slash(browser):
+    """A real press of the slash key, which types '/' (its key code is 191, not the character's)."""
+    common = {'key': '/', 'code': 'Slash', 'windowsVirtualKeyCode': 191, 'nativeVirtualKeyCode': 191}
+    browser.call('Input.dispatchKeyEvent', type='keyDown', text='/', unmodifiedText='/', **common)
+    browser.call('Input.dispatchKeyEvent', type='keyUp', **common)
+
+
+def case_equation(s):
+    """Your equation in the page (docs/equation.md): a link's scene brings one, drawn as `render`
+    draws it (GLSL ES through ANGLE, the same text); its section's editor shows a compiler error at
+    its line with the last good picture kept, and compiles the fix with Ctrl+Enter."""
+    scene = {'equation': {'source': WRAP_EQUATION, 'parameters': {'wrap': 0.25}}}
+    scene_file = s.path('equation.json')
+    with open(scene_file, 'w') as f:
+        json.dump(scene, f)
+    s.expect_ready('?panel=0&width=640&height=400&left=phong&right=custom' + scene_hash(json.dumps(scene)))
+    shot = s.browser.screenshot(s.path('equation-page.png'), 640, 400)
+    reference = s.render('equation-render.png', '--scene', scene_file, '--width', '640', '--height', '400',
+                         '--layout', 'side', '--left', 'phong', '--right', 'custom')
+    s.expect_match(reference, shot, 'phong | custom (your equation)')
+    # The editor, in a page with the panel and the layout log (docs/development.md "Tests").
+    s.browser.call('Page.addScriptToEvaluateOnNewDocument',
+                   source='window.eggshadeTestEnvironment = {EGGSHADE_LAYOUT_LOG: "/tmp/layout.json"};')
+    s.expect_ready('?width=1280&height=800&left=phong&right=custom' + scene_hash(json.dumps(scene)))
+    check(s.browser.item('Your equation')['open'], 'the scene has an equation, and its section is closed')
+
+    def layout():
+        s.browser.next_frames(2)
+        return json.loads(s.browser.evaluate("Module.ccall('eggshade_layout', 'string', [], [])"))
+    s.browser.click_item('Compile (Ctrl+Enter)')  # scrolls the panel to the section
+    deadline = time.time() + 10
+    while 'equation.line.6' not in layout()['widgets']:
+        check(time.time() < deadline, 'the editor is not drawn: %s' % sorted(layout()['widgets']))
+    widgets = layout()['widgets']
+    ratio = s.browser.evaluate('devicePixelRatio')
+    x, y, w, h = widgets['equation.line.6']
+    before = s.browser.screenshot(s.path('equation-before.png'), 1280, 800)
+    s.browser.click((x + w / 2) / ratio, (y + h / 2) / ratio)
+    press_named(s.browser, 'End', 35)
+    s.browser.next_frames(2)
+    press_slash(s.browser)  # line 6 ends in `;/`: a syntax error there
+    s.browser.next_frames(2)
+    s.browser.screenshot(s.path('equation-typed.png'), 1280, 800)
+    press_chord(s.browser, 'Enter', 'Enter', 13, 'ctrl')
+    deadline = time.time() + 10
+    while 'equation.problem.6' not in layout()['widgets']:
+        check(time.time() < deadline, 'no problem at line 6 after Ctrl+Enter: %s' % sorted(layout()['widgets']))
+    broken = s.browser.screenshot(s.path('equation-broken.png'), 1280, 800)
+    egg = layout()['regions'][1]['egg']
+    box = [int(egg[0]), int(egg[1]), int(egg[2]), int(egg[3])]
+    check(box_difference(s, before, broken, box) == 0, 'the last good equation did not keep drawing')
+    press_slash(s.browser)  # `;//`: a comment
+    s.browser.next_frames(2)
+    press_chord(s.browser, 'Enter', 'Enter', 13, 'ctrl')
+    deadline = time.time() + 10
+    while 'equation.problem.6' in layout()['widgets']:
+        check(time.time() < deadline, 'the fixed equation still shows its problem')
+    fixed = s.browser.screenshot(s.path('equation-fixed.png'), 1280, 800)
+    check(box_difference(s, before, fixed, box) == 0, 'the fixed equation draws another picture')
+    check(';//' in s.browser.stats()['scene']['equation']['source'], 'the compiled text is not the scene\'s')
+
+
 # The lobe plot's colours (app/panel/panel_lobe.cpp): Phong's curve, Blinn's, Gouraud's corners.
 LOBE_COLOURS = [((255, 160, 60), 'Phong'), ((90, 200, 255), 'Blinn'), ((255, 80, 255), 'the corners')]
 
