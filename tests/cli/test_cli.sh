@@ -221,7 +221,7 @@ expect_exit "render --layout diff --diff-gain 32" 0 "$EGGSHADE" render "${cmp_op
 expect_exit "--layout bogus" 2 "$EGGSHADE" render --layout split -o "$work/x.png"
 expect_one_error_line "--layout bogus" 'layout'
 expect_exit "--left bogus" 2 "$EGGSHADE" render --left toon -o "$work/x.png"
-expect_one_error_line "--left bogus" 'left: must be one of gouraud, phong, flat, analytic, reference, optionally'
+expect_one_error_line "--left bogus" 'left: must be one of gouraud, phong, flat, analytic, reference, custom, optionally'
 expect_exit "--diff-gain 33" 2 "$EGGSHADE" render --diff-gain 33 -o "$work/x.png"
 expect_one_error_line "--diff-gain 33" 'integer 1-32'
 expect_exit "--diff-gain 0" 2 "$EGGSHADE" render --diff-gain 0 -o "$work/x.png"
@@ -512,6 +512,35 @@ expect_exit "bench of a scene named in bytes that are not UTF-8" 0 "$EGGSHADE" b
 expect_exit "a missing scene named in bytes that are not UTF-8" 1 "$EGGSHADE" probe "${probe_opts[@]}" \
   --scene "$work/"$'\xff-missing.json' --x 1 --y 1
 expect_one_error_line_containing "a missing scene named in bytes that are not UTF-8" '\xff-missing.json'
+
+# --- --equation FILE.glsl (docs/equation.md): the shipped text as one's own is the shipped image
+# byte for byte; a mistake is one line at its line of the file, with nothing written; a scene
+# file keeps the equation.
+cp "$SHADERS/equation.glsl" "$work/same.glsl"
+expect_exit "render --equation (the shipped text)" 0 "$EGGSHADE" render "${probe_opts[@]}" --equation "$work/same.glsl" -o "$work/same.png"
+cmp -s "$work/same.png" "$work/probe.png" && pass || fail "--equation with the shipped text rendered another image"
+expect_exit "side by side phong | custom" 0 "$EGGSHADE" render "${probe_opts[@]}" --equation "$work/same.glsl" --layout diff --left phong --right custom -o "$work/same-diff.png"
+expect_exit "the same, without custom" 0 "$EGGSHADE" render "${probe_opts[@]}" --layout diff --left phong --right phong -o "$work/phong-diff.png"
+cmp -s "$work/same-diff.png" "$work/phong-diff.png" && pass || fail "the shipped text as custom differs from phong"
+sed 's/max(nDotL, 0.0)/max(nDotL 0.0)/' "$SHADERS/equation.glsl" >"$work/broken.glsl"
+line=$(grep -n 'max(nDotL 0.0)' "$work/broken.glsl" | cut -d: -f1)
+expect_exit "render --equation with a syntax error" 1 "$EGGSHADE" render "${probe_opts[@]}" --equation "$work/broken.glsl" -o "$work/eq-broken.png"
+# The test's debug context (EGGSHADE_GL_DEBUG) reports the compiler's log as well: left out here.
+grep -v '^eggshade: GL debug' "$work/err" >"$work/err.own"; mv "$work/err.own" "$work/err"; err=$(cat "$work/err")
+expect_one_error_line "a syntax error" "broken.glsl:$line: syntax error"
+expect_no_leftovers "a syntax error" "$work" eq-broken.png
+printf 'uniform float k;\n' >"$work/noslider.glsl"
+expect_exit "a uniform without a slider" 1 "$EGGSHADE" render --equation "$work/noslider.glsl" -o "$work/x.png"
+expect_one_error_line "a uniform without a slider" 'noslider.glsl:1: `k` needs a slider comment'
+expect_exit "a missing equation file" 1 "$EGGSHADE" render --equation "$work/missing.glsl" -o "$work/x.png"
+expect_one_error_line "a missing equation file" 'missing.glsl: '
+expect_exit "--right custom without an equation" 1 "$EGGSHADE" render --layout side --right custom -o "$work/x.png"
+expect_one_error_line "--right custom without an equation" 'custom draws your equation, and there is none'
+expect_exit "view --equation with a mistake" 1 "$EGGSHADE" view --equation "$work/noslider.glsl"
+expect_one_error_line "view --equation with a mistake" 'noslider.glsl:1: '
+printf '{"equation": {"source": "uniform float k; // slider 0 1 0.5\\n", "parameters": {"k": 3}}}' >"$work/eq-scene.json"
+expect_exit "a scene's parameter out of its range" 1 "$EGGSHADE" render --scene "$work/eq-scene.json" -o "$work/x.png"
+expect_one_error_line "a scene's parameter out of its range" 'equation.parameters.k: must be a number 0.0 to 1.0'
 
 echo "cli: $passed passed, $failed failed"
 [[ $failed == 0 ]]
