@@ -4,6 +4,7 @@
 # PNG files in png.cpp, libimagequant and giflib for the animations' GIFs in gif.cpp): no GL.
 add_library(eggshade_core STATIC
   animation.cpp
+  animation_export.cpp
   apng.cpp
   atomic_file.cpp
   camera.cpp

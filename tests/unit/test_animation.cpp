@@ -1,7 +1,8 @@
 // The exported animations (core/animation.hpp, core/animation_file.hpp): each kind's frames loop
 // without a jump, the subdivisions' documented sequence, the file names and GIF delays; a GIF read
 // back by giflib's decoder has its frames, delay and loop, and its dithering keeps a smooth
-// gradient's local mean (no bands); an APNG's default image, read by stb_image, is frame 0.
+// gradient's local mean (no bands); an APNG's default image, read by stb_image, is frame 0; the
+// export's stepper (core/animation_export.hpp) asks for the frames in order and writes the file.
 #include <gif_lib.h>
 #include <gtest/gtest.h>
 
@@ -9,9 +10,14 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <random>
+#include <string>
+#include <vector>
 
 #include "core/animation.hpp"
+#include "core/animation_export.hpp"
 #include "core/animation_file.hpp"
 #include "core/atomic_file.hpp"
 #include "core/image.hpp"
@@ -77,6 +83,12 @@ Image gradient(int w, int h, int shift) {
       p[2] = static_cast<std::uint8_t>(64 + shift + (x - y) / 2), p[3] = 255;
     }
   return image;
+}
+
+// The bytes of the file `path`.
+std::string readFileBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 struct DecodedGif {
@@ -181,6 +193,29 @@ TEST(AnimationFile, AnApngsDefaultImageIsFrameZeroExactly) {
   const Image back = readPng(path);  // stb_image: a PNG decoder that skips APNG's chunks
   std::remove(path.c_str());
   EXPECT_EQ(back.rgba, first.rgba);
+}
+
+// The stepper both `render --animate` and the viewer's export go through: it asks for each
+// frame's scene in order, and writes the encoded file once every frame is in.
+TEST(AnimationExport, AsksForEachFramesSceneAndWritesTheFileAtTheEnd) {
+  Scene scene = defaultScene();
+  scene.camera.azimuth = 10;
+  AnimationExport exported(scene, AnimationKind::Turntable, 3, 20, AnimationFormat::Gif);
+  std::vector<double> azimuths;
+  while (!exported.complete()) {
+    azimuths.push_back(exported.nextScene().camera.azimuth);
+    exported.addFrame(gradient(32, 16, 8 * exported.framesAdded()));
+  }
+  EXPECT_EQ(exported.framesAdded(), 3);
+  EXPECT_EQ(azimuths, (std::vector<double>{10, 130, 250}));
+  const std::string path = (std::filesystem::path(::testing::TempDir()) / "eggshade-export.gif").string();
+  std::remove(path.c_str());
+  exported.write(path);
+  const DecodedGif gif = decodeGif(readFileBytes(path));
+  std::remove(path.c_str());
+  ASSERT_EQ(gif.frames.size(), 3u);
+  EXPECT_EQ(gif.frames[0].width, 32);
+  EXPECT_EQ(gif.delays, (std::vector<int>{5, 5, 5}));
 }
 
 }  // namespace

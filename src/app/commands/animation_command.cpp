@@ -1,10 +1,12 @@
 // `eggshade render --animate`: K frames drawn headless as `render` draws one, each through the
-// scene core/animation.hpp makes of it, encoded as they come, and written atomically at the end.
+// scene core/animation_export.hpp asks for, encoded as they come, and written atomically at the
+// end (the viewer's File > Export animation goes through the same AnimationExport).
+#include <utility>
+
 #include "app/commands/commands.hpp"
 #include "app/commands/headless_session.hpp"
 #include "core/animation.hpp"
-#include "core/animation_file.hpp"
-#include "core/atomic_file.hpp"
+#include "core/animation_export.hpp"
 
 namespace eggshade {
 
@@ -14,16 +16,15 @@ int runRenderAnimation(const Invocation& inv) {
     const AnimationRequest& animation = *inv.animation;
     // The parser took only a .gif or a .png with --animate (docs/command-line.md, "Animations").
     const AnimationFormat format = animationFormatOf(inv.output).value_or(AnimationFormat::Apng);
-    const Scene scene = loadScene(inv.common);
+    Scene scene = loadScene(inv.common);  // a bad scene file is said before the GL starts
     HeadlessSession session(inv.common);
-    const std::unique_ptr<AnimationEncoder> encoder =
-        makeAnimationEncoder(format, animation.frames, animation.fps);
-    for (int k = 0; k < animation.frames; ++k) {
-      session.draw(session.plan(animationFrame(scene, animation.kind, k, animation.frames)));
-      encoder->addFrame(session.target().read());
+    AnimationExport exported(std::move(scene), animation.kind, animation.frames, animation.fps, format);
+    while (!exported.complete()) {
+      session.draw(session.plan(exported.nextScene()));
+      exported.addFrame(session.target().read());
       session.checkGl("render --animate");  // a failed frame stops the export, with nothing written
     }
-    writeFileAtomically(inv.output, encoder->finish());
+    exported.write(inv.output);
     return 0;
   });
 }
