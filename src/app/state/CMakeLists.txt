@@ -1,6 +1,7 @@
 # eggshade_app_state: the viewer's state and the document, plain C++ and GLM over core: no GL,
 # no Dear ImGui, no window, no browser (unit-tested alone).
 add_library(eggshade_app_state STATIC
+  animation_export.cpp
   canvas_words.cpp
   controls.cpp
   data_paths.cpp
@@ -17,6 +18,7 @@ add_library(eggshade_app_state STATIC
   messages.cpp
   messages_pl.cpp
   messages_pl_controls.cpp
+  messages_pl_export.cpp
   presentation.cpp
   recent_files.cpp
   shader_watcher.cpp

@@ -12,8 +12,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
-bool isSceneFileName(const std::string& name) {
-  return name.size() > 5 && asciiLowercase(name.substr(name.size() - 5)) == ".json";
+bool endsIn(const std::string& name, const std::string& extension) {
+  return name.size() > extension.size() &&
+         asciiLowercase(name.substr(name.size() - extension.size())) == extension;
+}
+
+bool isListedFileName(const std::string& name, BrowserFiles files) {
+  if (files == BrowserFiles::Animations) return endsIn(name, ".gif") || endsIn(name, ".png");
+  return endsIn(name, ".json");
 }
 
 fs::path normalised(const fs::path& path) {
@@ -26,8 +32,8 @@ fs::path normalised(const fs::path& path) {
 
 }  // namespace
 
-std::vector<BrowserEntry> listSceneFolder(const std::string& folder, std::string& error,
-                                          std::size_t* omitted) {
+std::vector<BrowserEntry> listSceneFolder(const std::string& folder, std::string& error, std::size_t* omitted,
+                                          BrowserFiles files) {
   error.clear();
   if (omitted) *omitted = 0;
   std::error_code ec;
@@ -53,7 +59,7 @@ std::vector<BrowserEntry> listSceneFolder(const std::string& folder, std::string
     std::error_code typeError;
     if (it->is_directory(typeError))
       found.push_back({asciiLowercase(name), {name, true}});
-    else if (isSceneFileName(name))
+    else if (isListedFileName(name, files))
       found.push_back({asciiLowercase(name), {name, false}});
   }
   if (ec) error = folder + ": cannot be listed: " + ec.message();  // what was read is shown
@@ -69,15 +75,17 @@ std::vector<BrowserEntry> listSceneFolder(const std::string& folder, std::string
   return entries;
 }
 
-void FileBrowser::start(Mode mode, const std::string& folder, const std::string& initialName) {
+void FileBrowser::start(Mode mode, const std::string& folder, const std::string& initialName,
+                        BrowserFiles files) {
   mode_ = mode;
+  files_ = files;
   name = initialName;
   folder_ = normalised(folder.empty() ? "." : folder).string();
   reload();
 }
 
 void FileBrowser::reload() {
-  entries_ = listSceneFolder(folder_, listError_, &omitted_);
+  entries_ = listSceneFolder(folder_, listError_, &omitted_, files_);
   selected_ = -1;
 }
 
@@ -127,8 +135,9 @@ std::optional<std::string> FileBrowser::accept(bool selectedEntry) {
   }
   std::string chosen = path.string();
   // ".json" alone is a name that is only an extension (refused by the panel), not "" + ".json".
-  if (mode_ == Mode::Save && !path.has_extension() && asciiLowercase(path.filename().string()) != ".json")
-    chosen += ".json";
+  const std::string extension = files_ == BrowserFiles::Animations ? ".gif" : ".json";
+  if (mode_ == Mode::Save && !path.has_extension() && asciiLowercase(path.filename().string()) != extension)
+    chosen += extension;
   return chosen;
 }
 

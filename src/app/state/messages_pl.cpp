@@ -2,6 +2,8 @@
 // with its Polish. A string added to the interface gets its line here (the tests fail without).
 #include "app/state/messages_pl.hpp"
 
+#include <initializer_list>
+
 #include "app/state/messages.hpp"
 
 namespace eggshade {
@@ -412,8 +414,8 @@ const std::vector<Translation>& polishPanelWords() {
 const std::vector<Translation>& polishTranslations() {
   static const std::vector<Translation> table = [] {
     std::vector<Translation> all = polishPanelWords();
-    const std::vector<Translation>& more = polishControlWords();
-    all.insert(all.end(), more.begin(), more.end());
+    for (const std::vector<Translation>* more : {&polishControlWords(), &polishExportWords()})
+      all.insert(all.end(), more->begin(), more->end());
     return all;
   }();
   return table;
@@ -423,6 +425,7 @@ const std::vector<PluralTranslation>& polishPlurals() {
   static const std::vector<PluralTranslation> table = {
       {"%d step", "%d steps", "%d krok", "%d kroki", "%d kroków"},
       {"%d light", "%d lights", "%d światło", "%d światła", "%d świateł"},
+      {"%d frame", "%d frames", "%d klatka", "%d klatki", "%d klatek"},
       {"%d triangle", "%d triangles", "%d trójkąt", "%d trójkąty", "%d trójkątów"},
       {"%d short lesson, setting up the egg and the view for one idea of the lab.",
        "%d short lessons, each setting up the egg and the view for one idea of the lab.",

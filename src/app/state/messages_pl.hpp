@@ -9,5 +9,7 @@ namespace eggshade {
 
 // The controls table's words, the refusals and the canvas (app/state/messages_pl_controls.cpp).
 const std::vector<Translation>& polishControlWords();
+// File > Export animation's dialog, refusals and outcome (app/state/messages_pl_export.cpp).
+const std::vector<Translation>& polishExportWords();
 
 }  // namespace eggshade
