@@ -5,6 +5,7 @@ add_library(eggshade_app_loop STATIC
   probe_tracker.cpp
   slice_tracker.cpp
   viewer.cpp
+  viewer_export.cpp
   viewer_frame.cpp
   viewer_outputs.cpp
   viewer_presentation.cpp

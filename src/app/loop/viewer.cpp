@@ -136,7 +136,7 @@ Viewer::Viewer(const Invocation& inv, Scene scene, GlslDialect dialect, std::uni
   // keyboard (the file browser's name field does whenever it is open), and idle must cost nothing.
   ImGui::GetIO().ConfigInputTextCursorBlink = false;
   imguiRenderer_.emplace();
-  panel_.emplace(imguiPlatform_->uiScale(), errorCurve_, *files_);
+  panel_.emplace(imguiPlatform_->uiScale(), errorCurve_, *files_, animationExport_);
   panel_->setMonospaceFont(imguiPlatform_->monospaceFont());
   stats_.font = imguiPlatform_->fontDescription();
   if (shaders_.watching()) stats_.shaderDirectory = shaders_.directory();
@@ -224,7 +224,7 @@ Picture Viewer::picture(const FramePlan& plan) const {
 
 bool Viewer::wantsFrame() const {
   return window_.hasEvents() || settle_ > 0 || imguiPointer_.pending() || awaitingFrameCost() ||
-         state_.animating() || errorCurve_.running() || probe_.hasLogError() ||
+         state_.animating() || errorCurve_.running() || animationExport_.running() || probe_.hasLogError() ||
          picture(plan()) != lastDrawn_ ||
          (sceneDrawn_ && progressive_.refineDue(frameInput(false, nullptr), drawnQuality_)) ||
          (drawnQuality_.full() && slice_.stale(state_, plan(), probe_.display(), shaderGeneration_));

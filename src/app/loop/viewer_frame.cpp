@@ -377,6 +377,7 @@ void Viewer::frame(bool fixedRun, bool lastFixedFrame, double seconds) {
     return errorCurveTarget_->read();
   });
   if (!errorCurve_.running()) errorCurveTarget_.reset();
+  stepAnimationExport();  // File > Export animation: a few of its frames (viewer_export.cpp)
   // The slice of what this frame showed, in its GL: the next frame's panel draws it. That frame
   // is drawn whole: after the slice's offscreen draws and reads, Mesa's GLX window (llvmpipe
   // under Xvfb) was seen not to keep the last frame's pixels in its back buffer, which drawing

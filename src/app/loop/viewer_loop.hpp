@@ -1,7 +1,8 @@
-// The viewer's frame loop as one class, split over four files (docs/development.md "Layout"): viewer.cpp
+// The viewer's frame loop as one class, split over six files (docs/development.md "Layout"): viewer.cpp
 // owns its construction, the loop and the session the browser steps; viewer_frame.cpp draws a frame
 // (the scene into its offscreen target, the composite, the panel); viewer_outputs.cpp its screenshots
-// and layout log; viewer_progressive.cpp the progressive frames' reduced images (docs/performance.md).
+// and layout log; viewer_progressive.cpp the progressive frames' reduced images (docs/performance.md);
+// viewer_presentation.cpp presentation mode's window; viewer_export.cpp File > Export animation's frames.
 // Internal to the viewer: only its files and `eggshade view` (app/commands/view_command.cpp) include it.
 #pragma once
 
@@ -26,12 +27,14 @@
 #include "app/panel/panel_damage.hpp"
 #include "app/panel/scene_decorations.hpp"
 #include "app/panel/viewer_panel.hpp"
+#include "app/state/animation_export.hpp"
 #include "app/state/error_curve.hpp"
 #include "app/state/errors.hpp"
 #include "app/state/layout_log.hpp"
 #include "app/state/shader_watcher.hpp"
 #include "app/state/viewer_config.hpp"
 #include "app/state/viewer_state.hpp"
+#include "core/animation_export.hpp"
 #include "core/atomic_file.hpp"
 #include "core/damage.hpp"
 #include "core/frame_plan.hpp"
@@ -195,6 +198,9 @@ class Viewer {
   void writeLayout(const FramePlan& plan, const Size& window, const std::vector<CanvasText>& canvasTexts);
   // What --timings writes besides the times: the framebuffer, samples, layout, present, renderer.
   std::map<std::string, std::string> timingFacts() const;
+  // File > Export animation: between frames, a few of its frames drawn and encoded; the file
+  // written once the last is (viewer_export.cpp).
+  void stepAnimationExport();
   // GL errors so far: in a debug run reported as they come; any makes the exit status 1.
   void checkGl(const char* where);
   // Between frames: a UI scale step asked for (Ctrl+= / Ctrl+- / Ctrl+0) rasterises the fonts again.
@@ -256,6 +262,7 @@ class Viewer {
   // EGGSHADE_BENCH_PANEL_ONLY=1, EGGSHADE_BENCH_INTERACTIVE=1, or the page's frame timing
   ViewerSession::BenchFrames bench_ = ViewerSession::BenchFrames::None;
   FrameTimings timings_;
+  AnimationExportJob animationExport_;  // File > Export animation: before the panel, which holds it
   std::optional<ViewerPanel> panel_;
   PanelStats stats_;
   ShaderWatcher shaders_;
@@ -264,6 +271,12 @@ class Viewer {
   SliceTracker slice_;
   ErrorCurve errorCurve_;
   std::optional<OffscreenTarget> errorCurveTarget_;  // while errorCurve_ runs: its images are drawn there
+#ifndef __EMSCRIPTEN__
+  std::optional<AnimationExport> exporting_;     // the export's encoder while animationExport_ runs
+  int exportingGeneration_ = 0;                  // which of animationExport_'s orders it is
+  std::optional<OffscreenTarget> exportTarget_;  // its frames are drawn there, at the export's size
+  EggMeshCache exportMeshes_;                    // its meshes (subdivisions steps N every frame)
+#endif
   Picture lastDrawn_;
   int settle_ = kSettleFrames;
   std::string title_;

@@ -5,6 +5,7 @@ add_library(eggshade_app_panel STATIC
   field_focus.cpp
   panel_damage.cpp
   panel_dialogs.cpp
+  panel_export.cpp
   panel_files.cpp
   panel_lights.cpp
   panel_lobe.cpp

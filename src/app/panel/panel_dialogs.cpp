@@ -21,7 +21,8 @@ using namespace panel;
 namespace {
 
 constexpr const char* kUnsavedPopup = "###unsaved";
-constexpr const char* kBrowserPopup = "###file browser";  // panel_files.cpp opens it
+constexpr const char* kBrowserPopup = "###file browser";     // panel_files.cpp opens it
+constexpr const char* kExportPopup = "###export animation";  // panel_export.cpp opens it
 
 // A dialog's popup id. The dialogs are opened outside every window, in ImGui's implicit one, and
 // that is the current window whenever this is asked (after NewFrame, before the panel is built).
@@ -49,8 +50,12 @@ void ViewerPanel::closeInnermostPopup(ViewerState& state) {
   }
   if (innermost == dialogId(kBrowserPopup)) {
     browserOpen_ = false;
-    if (browser_.mode() == FileBrowser::Mode::Save) state.saveFailed();  // as its Cancel button
+    if (browser_.files() == BrowserFiles::Animations)
+      exportOpen_ = true;  // as its Cancel button: back to the export dialog
+    else if (browser_.mode() == FileBrowser::Mode::Save)
+      state.saveFailed();  // as its Cancel button
   }
+  if (innermost == dialogId(kExportPopup)) closeExportDialog();  // an export under way is cancelled
   ImGui::ClosePopupToLevel(g.OpenPopupStack.Size - 1, true);
 }
 
@@ -146,6 +151,7 @@ void ViewerPanel::endFrame(ViewerState& state) {
   fileRequests(state);
   unsavedDialog(state);
   fileBrowser(state);
+  exportDialog(state);
   toasts(state);
   // ImGui's convention is that the keyboard goes to the window last clicked. With the pointer
   // over the scene and nothing being edited, the scene has it: Tab must not reach into the panel

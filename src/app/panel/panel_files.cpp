@@ -15,6 +15,7 @@
 
 #include "app/panel/panel_widgets.hpp"
 #include "app/panel/viewer_panel.hpp"
+#include "app/state/animation_export.hpp"
 #include "app/state/data_paths.hpp"
 #include "app/state/file_actions.hpp"
 #include "app/state/messages.hpp"
@@ -76,19 +77,31 @@ std::string openProblem(const std::string& path) {
   }
 }
 
-// Why a Save to `path` cannot be done for what the browser knows: a folder that is not there.
+// Why nothing can be saved as `path` for what the browser knows: a folder that is not there.
 // (A write that fails later is said by the save, as for Ctrl+S.)
+std::string folderProblem(const std::string& path) {
+  const fs::path folder = fs::path(path).parent_path();
+  std::error_code error;
+  if (fs::is_directory(folder, error)) return {};
+  return terminalSafe(folder.string(), kQuotedPathBytes) + tr(": cannot save there: ") +
+         (error                       ? error.message()
+          : fs::exists(folder, error) ? tr("not a directory")
+                                      : std::strerror(ENOENT));
+}
+
+// Why a Save to `path` cannot be done: a name that is only ".json", or its folder.
 std::string saveProblem(const std::string& path) {
   const std::string name = fs::path(path).filename().string();
   if (asciiLowercase(name) == ".json")
     return terminalSafe(path, kQuotedPathBytes) + tr(": a file name needs a name before .json");
-  const fs::path folder = fs::path(path).parent_path();
-  std::error_code error;
-  if (fs::is_directory(folder, error)) return {};
-  return terminalSafe(folder.string(), kQuotedPathBytes) + ": cannot save there: " +
-         (error                       ? error.message()
-          : fs::exists(folder, error) ? "not a directory"
-                                      : std::strerror(ENOENT));
+  return folderProblem(path);
+}
+
+// Why the export's file cannot be `path` (panel_export.cpp): its name (the extension decides the
+// format, app/state/animation_export.hpp), then its folder, said inside the browser as a Save's are.
+std::string exportFileProblem(const std::string& path) {
+  if (std::optional<std::string> problem = animationFileProblem(path)) return *problem;
+  return folderProblem(path);
 }
 
 }  // namespace
@@ -156,9 +169,12 @@ void ViewerPanel::fileBrowser(ViewerState& state) {
   ImGui::SetNextWindowPos(
       ImVec2(viewport->WorkPos.x + viewport->WorkSize.x / 2, viewport->WorkPos.y + viewport->WorkSize.y / 2),
       ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
-  const bool copy = browserSaves_ == ViewerState::SaveTarget::LessonCopy;
+  // Exporting an animation (panel_export.cpp): the browser names its file, then the dialog is back.
+  const bool animation = browser_.files() == BrowserFiles::Animations;
+  const bool copy = !animation && browserSaves_ == ViewerState::SaveTarget::LessonCopy;
   const std::string title =
       std::string(!saving               ? tr("Open scene")
+                  : animation           ? tr("Export the animation to")
                   : copy                ? tr("Save a copy of the lesson's scene")
                   : state.lesson() >= 0 ? tr("Save your own scene (the one before the lesson)")
                                         : tr("Save scene as")) +
@@ -267,7 +283,9 @@ void ViewerPanel::fileBrowser(ViewerState& state) {
   // A name that cannot be opened or saved is said here, the dialog staying open to correct it
   // (a mistyped name), rather than after it closed.
   if (chosen) {
-    browserError_ = saving ? saveProblem(*chosen) : openProblem(*chosen);
+    browserError_ = animation ? exportFileProblem(*chosen)
+                    : saving  ? saveProblem(*chosen)
+                              : openProblem(*chosen);
     if (!browserError_.empty()) {
       chosen.reset();
       overwrite_.clear();
@@ -305,11 +323,17 @@ void ViewerPanel::fileBrowser(ViewerState& state) {
   if (cancel) {
     browserOpen_ = false;
     ImGui::CloseCurrentPopup();
-    if (saving) state.saveFailed();  // a quit waiting for this Save As does not happen
+    if (animation)
+      exportOpen_ = true;  // back to the export dialog, its file as it was
+    else if (saving)
+      state.saveFailed();  // a quit waiting for this Save As does not happen
   } else if (chosen) {
     browserOpen_ = false;
     ImGui::CloseCurrentPopup();
-    if (saving)
+    if (animation) {
+      exportSettings_.path = *chosen;
+      openExportDialog();
+    } else if (saving)
       saveScene(state, *chosen, browserSaves_);
     else
       state.requestOpen(*chosen);  // through the unsaved-changes dialog when needed

@@ -133,6 +133,9 @@ void ViewerPanel::menuItem(ViewerState& state, const Control& c) {
     case Action::CollapseAll:
       if (ImGui::MenuItem(tr(c.label), nullptr)) openSections_ = c.command == Action::ExpandAll;
       break;
+    case Action::ExportAnimation:
+      if (ImGui::MenuItem(tr(c.label), nullptr)) openExportDialog();
+      break;
     default: {
       const std::optional<bool> on = state.isOn(c.command);
       const std::string keys = inputText(c);
@@ -146,6 +149,9 @@ void ViewerPanel::menuItem(ViewerState& state, const Control& c) {
 bool ViewerPanel::offered(Action action) const {
   if (action == Action::OpenRecent || action == Action::FocusPath) return files_.paths();
   if (action == Action::Quit) return files_.quits();
+  // The animation encoders are the desktop's (core/animation_export.hpp): the page has files
+  // without paths, and no export yet (docs/browser.md).
+  if (action == Action::ExportAnimation) return files_.paths();
   return true;
 }
 

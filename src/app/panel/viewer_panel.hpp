@@ -3,7 +3,8 @@
 // object. Its sections are one table (sections(), viewer_panel.cpp), drawn by functions in
 // viewer_panel.cpp (shading, material, camera, stats), panel_comparison.cpp, panel_lights.cpp,
 // panel_probe.cpp and panel_scene.cpp; its menu bar is panel_menu.cpp, the unsaved-changes
-// dialog panel_dialogs.cpp, the file browser panel_files.cpp and the toasts panel_toasts.cpp.
+// dialog panel_dialogs.cpp, the file browser panel_files.cpp, the export dialog panel_export.cpp
+// and the toasts panel_toasts.cpp.
 #pragma once
 
 #include <cstddef>
@@ -16,6 +17,7 @@
 #include <vector>
 
 #include "app/panel/field_focus.hpp"
+#include "app/state/animation_export.hpp"
 #include "app/state/error_measurement.hpp"
 #include "app/state/file_actions.hpp"
 #include "app/state/file_browser.hpp"
@@ -50,8 +52,10 @@ class ViewerPanel {
   // `uiScale`: the monitor's content scale, for the panel's first size. `errorCurve`: the
   // measurement the Comparison section starts and plots. `files`: what opening and saving a
   // scene file mean where the viewer runs (the desktop's files, the page's).
-  ViewerPanel(float uiScale, ErrorMeasurement& errorCurve, FileActions& files)
-      : uiScale_(uiScale), errorCurve_(errorCurve), files_(files) {}
+  // `animationExport`: the export File > Export animation starts and the loop draws.
+  ViewerPanel(float uiScale, ErrorMeasurement& errorCurve, FileActions& files,
+              AnimationExportJob& animationExport)
+      : uiScale_(uiScale), errorCurve_(errorCurve), files_(files), animationExport_(animationExport) {}
   // A new UI scale (Ctrl+= / Ctrl+-): the panel and the Probe window are resized to match.
   void setUiScale(float uiScale);
   // The font for logs and columns of numbers (it changes with the UI scale).
@@ -133,6 +137,11 @@ class ViewerPanel {
   void fileRequests(ViewerState& state);
   void fileBrowser(ViewerState& state);
   void recentMenu(ViewerState& state);
+  // panel_export.cpp: File > Export animation's dialog; its file is named in the browser.
+  void openExportDialog();
+  void chooseExportFile();
+  void closeExportDialog();
+  void exportDialog(ViewerState& state);
   // panel_menu.cpp, panel_dialogs.cpp, panel_toasts.cpp.
   void menuBar(ViewerState& state);
   // The items of menu `menu` from the controls table (app/state/controls.hpp), each with its shortcut.
@@ -187,6 +196,10 @@ class ViewerPanel {
   std::string lastBrowserFolder_;   // where the browser was last used: it reopens there
   ViewerState::SaveTarget browserSaves_ = ViewerState::SaveTarget::UserScene;  // what its Save writes
   std::string browserError_, overwrite_;  // overwrite_: the file a Save would replace, awaiting "Replace"
+  AnimationExportJob& animationExport_;
+  AnimationExportSettings exportSettings_;  // the dialog's choices, kept between its openings
+  bool exportOpen_ = false;                 // the dialog is shown (not while the browser names its file)
+  std::string exportError_;                 // why Export was refused, under its buttons
 };
 
 }  // namespace eggshade

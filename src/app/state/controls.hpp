@@ -21,6 +21,7 @@ enum class Action {
   Save,
   SaveAs,
   Screenshot,
+  ExportAnimation,  // File > Export animation...: its dialog (the panel opens it)
   Quit,
   Undo,
   Redo,
@@ -124,6 +125,8 @@ inline constexpr Control kControls[] = {
      Menu::File,
      "Screenshot",
      {{Key::F12}}},
+    {nullptr, "export an animation: a GIF or APNG of the camera orbiting, the lights sweeping or N growing",
+     Action::ExportAnimation, Menu::File, "Export animation..."},
     {nullptr,
      "quit (asking first about unsaved changes)",
      Action::Quit,

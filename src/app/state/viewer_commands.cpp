@@ -91,7 +91,8 @@ void ViewerState::run(Action action, int light) {
     case Action::None:
     case Action::OpenRecent:  // the menus' lists: the panel opens the chosen entry itself
     case Action::ExpandAll:
-    case Action::CollapseAll: break;
+    case Action::CollapseAll:
+    case Action::ExportAnimation: break;  // the panel's own: View > Expand all, the export dialog
     case Action::Open: fileRequest_ = FileRequest{Kind::Browse, {}}; break;
     case Action::Save:
       requestSave(false);
