@@ -3,9 +3,11 @@
 // viewer's renderer into an offscreen target of the export's size and handed to the same
 // AnimationExport `render --animate` uses (core/animation_export.hpp), so the window stays
 // responsive and its progress bar moves. The desktop's alone: the page has no encoders.
+#include <algorithm>
 #include <chrono>
 #include <exception>
 #include <string>
+#include <utility>
 
 #include "app/loop/viewer_loop.hpp"
 #include "app/state/messages.hpp"

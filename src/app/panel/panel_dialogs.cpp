@@ -1,5 +1,6 @@
 // The unsaved-changes dialog (quitting, or opening another file, with changes not saved), Esc's
-// innermost-first rule for popups, and the keyboard focus between the panel and the scene.
+// innermost-first rule for popups, the keyboard focus between the panel and the scene, and where
+// the dialogs stand.
 #include <imgui.h>
 #include <imgui_internal.h>  // the popup stack: which popup is the innermost
 
@@ -32,6 +33,18 @@ ImGuiID dialogId(const char* name) {
 }
 
 }  // namespace
+
+void panel::centreNextWindow(ImGuiCond cond) {
+  const ImGuiViewport* viewport = ImGui::GetMainViewport();
+  ImGui::SetNextWindowPos(
+      ImVec2(viewport->WorkPos.x + viewport->WorkSize.x / 2, viewport->WorkPos.y + viewport->WorkSize.y / 2),
+      cond, ImVec2(0.5f, 0.5f));
+}
+
+ScreenRect panel::currentWindowRect() {
+  const ImVec2 at = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
+  return {at.x, at.y, size.x, size.y};
+}
 
 bool ViewerPanel::popupOpen() const {
   const ImGuiContext& g = *ImGui::GetCurrentContext();
@@ -96,10 +109,7 @@ void ViewerPanel::handleInput(ViewerState& state, const std::vector<InputEvent>&
 void ViewerPanel::unsavedDialog(ViewerState& state) {
   const std::optional<ViewerState::PendingAction>& pending = state.unsavedDialog();
   if (pending && !ImGui::IsPopupOpen(kUnsavedPopup)) ImGui::OpenPopup(kUnsavedPopup);
-  const ImGuiViewport* viewport = ImGui::GetMainViewport();
-  ImGui::SetNextWindowPos(
-      ImVec2(viewport->WorkPos.x + viewport->WorkSize.x / 2, viewport->WorkPos.y + viewport->WorkSize.y / 2),
-      ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+  centreNextWindow(ImGuiCond_Always);
   if (!ImGui::BeginPopupModal(
           (std::string(tr("Unsaved changes")) + kUnsavedPopup).c_str(), nullptr,
           ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoMove))
@@ -139,8 +149,7 @@ void ViewerPanel::unsavedDialog(ViewerState& state) {
   ImGui::SameLine();
   if (ImGui::Button(withKey("Cancel", kDialogKeys.cancel).c_str())) state.answerUnsavedDialog(Answer::Cancel);
   mark("dialog.cancel");
-  dialogRect_ = ScreenRect{ImGui::GetWindowPos().x, ImGui::GetWindowPos().y, ImGui::GetWindowSize().x,
-                           ImGui::GetWindowSize().y};
+  dialogRect_ = currentWindowRect();
   widgets_["dialog"] = *dialogRect_;
   overflow_["dialog"] = contentOverflow();
   ImGui::EndPopup();

@@ -97,9 +97,7 @@ void ViewerPanel::closeExportDialog() {
 void ViewerPanel::exportDialog(ViewerState& state) {
   if (exportOpen_ && !ImGui::IsPopupOpen(kExportPopup)) ImGui::OpenPopup(kExportPopup);
   const ImGuiViewport* viewport = ImGui::GetMainViewport();
-  ImGui::SetNextWindowPos(
-      ImVec2(viewport->WorkPos.x + viewport->WorkSize.x / 2, viewport->WorkPos.y + viewport->WorkSize.y / 2),
-      ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+  centreNextWindow(ImGuiCond_Appearing);
   // A fixed width, the height fitting the content: the lines below wrap (or, a path, are cut in
   // the middle) at the dialog's edge instead of widening it.
   ImGui::SetNextWindowSize(ImVec2(std::min(viewport->WorkSize.x - 32, ImGui::GetFontSize() * 34), 0));
@@ -110,8 +108,7 @@ void ViewerPanel::exportDialog(ViewerState& state) {
     ImGui::EndPopup();
     return;
   }
-  dialogRect_ = ScreenRect{ImGui::GetWindowPos().x, ImGui::GetWindowPos().y, ImGui::GetWindowSize().x,
-                           ImGui::GetWindowSize().y};
+  dialogRect_ = currentWindowRect();
   widgets_["export"] = *dialogRect_;
   const bool running = animationExport_.running();
   AnimationExportSettings& s = exportSettings_;

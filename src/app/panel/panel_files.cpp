@@ -166,9 +166,7 @@ void ViewerPanel::fileBrowser(ViewerState& state) {
   const ImVec2 size(std::min(viewport->WorkSize.x - 32, 640 * uiScale_),
                     std::min(viewport->WorkSize.y - 32, 480 * uiScale_));
   ImGui::SetNextWindowSize(size, ImGuiCond_Appearing);
-  ImGui::SetNextWindowPos(
-      ImVec2(viewport->WorkPos.x + viewport->WorkSize.x / 2, viewport->WorkPos.y + viewport->WorkSize.y / 2),
-      ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+  centreNextWindow(ImGuiCond_Appearing);
   // Exporting an animation (panel_export.cpp): the browser names its file, then the dialog is back.
   const bool animation = browser_.files() == BrowserFiles::Animations;
   const bool copy = !animation && browserSaves_ == ViewerState::SaveTarget::LessonCopy;
@@ -185,8 +183,7 @@ void ViewerPanel::fileBrowser(ViewerState& state) {
     ImGui::EndPopup();
     return;
   }
-  dialogRect_ = ScreenRect{ImGui::GetWindowPos().x, ImGui::GetWindowPos().y, ImGui::GetWindowSize().x,
-                           ImGui::GetWindowSize().y};
+  dialogRect_ = currentWindowRect();
   widgets_["browser"] = *dialogRect_;
   std::optional<std::string> chosen;
   bool cancel = false;

@@ -177,8 +177,7 @@ void ViewerPanel::menuBar(ViewerState& state) {
     const ScreenRect at = nextMenuTitle(tr(title));
     if (ImGui::BeginMenu(tr(title))) {
       // The open menu's own window: the tests check that nothing shows through it.
-      widgets_[std::string(name) + ".popup"] = {ImGui::GetWindowPos().x, ImGui::GetWindowPos().y,
-                                                ImGui::GetWindowSize().x, ImGui::GetWindowSize().y};
+      widgets_[std::string(name) + ".popup"] = currentWindowRect();
       menuItems(state, menu);
       if (menu == Menu::View) {
         ImGui::Separator();

@@ -73,6 +73,12 @@ void oneLineText(const std::string& text);
 // the panel passes its map of named widgets (the layout log's), nullptr for none.
 void recordWidgetsIn(std::map<std::string, ScreenRect>* widgets);
 
+// panel_dialogs.cpp: where the dialogs stand. The next window (a dialog) centred in the main
+// viewport's work area under `cond` (ImGuiCond_Appearing: where it opens; Always: kept there).
+void centreNextWindow(ImGuiCond cond);
+// Where the current window is, in window coordinates: the layout log's box of a dialog.
+ScreenRect currentWindowRect();
+
 // How far the current window's content reached past its right edge in this frame, in points
 // (0: nothing was cut): the layout log reports it, the window tests want 0.
 float contentOverflow();

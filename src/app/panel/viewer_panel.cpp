@@ -23,13 +23,6 @@ namespace eggshade {
 
 using namespace panel;
 
-namespace {
-ScreenRect currentWindowRect() {
-  const ImVec2 pos = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
-  return {pos.x, pos.y, size.x, size.y};
-}
-}  // namespace
-
 const std::vector<ViewerPanel::Section>& ViewerPanel::sections() {
   using Frame = const PanelFrame&;
   constexpr auto opened = [](Frame) { return true; };
