@@ -789,7 +789,8 @@ def case_page_shortcuts(s):
 
 def case_page_menus(s):
     """The page's File menu has what a page can do: Open... opens the browser's file chooser; no
-    Open Recent, no Open a path..., no Quit. Esc closes the menu, and the unsaved-changes dialog as
+    Open Recent, no Open a path..., no Quit, no Export animation... (the page's build has no
+    animation encoders yet: docs/browser.md). Esc closes the menu, and the unsaved-changes dialog as
     its Cancel (Esc) says; with nothing open it never stops the page."""
     s.browser.call('Page.setInterceptFileChooserDialog', enabled=True)
     s.expect_ready('?width=1280&height=800&layout=single')
@@ -803,7 +804,7 @@ def case_page_menus(s):
     print('the page\'s File menu: %s' % items)
     for label in ('Open...', 'Save', 'Save As...', 'Screenshot'):
         check(label in items, 'the File menu has no %r: %s' % (label, items))
-    for label in ('Open Recent', 'Open a path...', 'Quit'):
+    for label in ('Open Recent', 'Open a path...', 'Quit', 'Export animation...'):
         check(label not in items, 'the page\'s File menu has %r: %s' % (label, items))
     press_named(s.browser, 'Escape', 27)
     wait_for(s, 'closed the File menu on Esc', lambda: not menu_items())
