@@ -215,7 +215,8 @@ void ViewerPanel::fileBrowser(ViewerState& state) {
   ImGui::BeginChild("entries", ImVec2(0, -footer), true);
   if (!browser_.listError().empty()) refuse(browser_.listError());
   if (browser_.entries().empty() && browser_.listError().empty())
-    ImGui::TextDisabled("%s", tr("no folders or scene files here"));
+    ImGui::TextDisabled(
+        "%s", animation ? tr("no folders or animation files here") : tr("no folders or scene files here"));
   // Only the rows in view are drawn (ImGuiListClipper): a folder of 50,000 files costs what one
   // of 20 does, idle or under the pointer. The selected row is drawn too when a key moved it, to
   // scroll it into view.

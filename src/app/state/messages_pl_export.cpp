@@ -11,6 +11,7 @@ const std::vector<Translation>& polishExportWords() {
        "eksport animacji: GIF lub APNG z kamerą krążącą wokół jajka, światłami w ruchu albo rosnącym N"},
       {"Export animation", "Eksport animacji"},
       {"Export the animation to", "Eksportuj animację do"},
+      {"no folders or animation files here", "brak tu folderów i plików animacji"},
       {"animation", "animacja"},
       {"turntable: the camera orbits once", "obrót: kamera okrąża jajko raz"},
       {"lights: the lights sweep 45 degrees each way",

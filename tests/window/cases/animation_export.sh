@@ -1,10 +1,10 @@
-# Window cases of File > Export animation (docs/viewer.md "Exporting an animation"): the dialog,
-# its file named in the file browser (a name whose extension is no animation's refused there, in
-# one line), a 16-frame side by side turntable GIF read back by tests/cli/animation_files.py (16
-# frames, the size and delay asked for, looping; frame 0 is `eggshade render` of the same camera
-# and layout within the quantiser's error, as tests/cli/test_animate_cli.sh holds the command
-# line's), and a long export's progress bar in the Polish interface, which Esc and Cancel each
-# cancel leaving no file.
+# Window cases of File > Export animation (docs/viewer.md "Exporting an animation"): the dialog
+# (a setting out of its range refused in one line, nothing started), its file named in the file
+# browser (a name whose extension is no animation's refused there, in one line), a 16-frame side
+# by side turntable GIF read back by tests/cli/animation_files.py (16 frames, the size and delay
+# asked for, looping; frame 0 is `eggshade render` of the same camera and layout within the
+# quantiser's error, as tests/cli/test_animate_cli.sh holds the command line's), and a long
+# export's progress bar in the Polish interface, which Esc and Cancel each cancel leaving no file.
 
 ANIMATION_READER=$(cd "$(dirname "$0")/../cli" && pwd)/animation_files.py
 
@@ -27,15 +27,21 @@ export_number() {
   sleep 0.4
 }
 
-# Choose file...: waits until the browser is drawn and settled with its name field active (it
-# opens so; clicked into when the focus was not taken), and selects the name there: typing
-# replaces it.
+# Choose file...: waits until the browser is drawn and settled with its name field active, and
+# selects the name there: typing replaces it. The browser opens with the field active, but about
+# one opening in eight from the dialog's button does not take the keyboard (FieldFocus leaves it
+# to the click under way): the field is then clicked into, as a user would.
 choose_export_file() {
   point_widget export.choose click
   wait_widget browser.accept >/dev/null
   wait_settled || fail "the window never settled with the browser open"
-  where w:browser.name.active >/dev/null || point_widget browser.name click
-  wait_widget browser.name.active >/dev/null
+  local tries=0
+  until where w:browser.name.active >/dev/null; do
+    [ $tries -ge 5 ] && fail "the browser's name field never took the keyboard, clicked $tries times"
+    point_widget browser.name click
+    sleep 0.5
+    tries=$((tries + 1))
+  done
   key ctrl+a
   sleep 0.3
 }
@@ -53,6 +59,11 @@ export_file() {
 case_export_animation_gif() {
   start_viewer --layout side
   open_export_dialog
+  # A setting out of its range: one line under the buttons, nothing started.
+  export_number export.frames 1
+  point_widget export.start click
+  wait_widget export.error >/dev/null
+  where w:export.progress >/dev/null && fail "an export of 1 frame started"
   export_number export.frames 16
   export_number export.fps 20
   export_number export.width 160
