@@ -3,8 +3,9 @@
 # browser (a name whose extension is no animation's refused there, in one line), a 16-frame side
 # by side turntable GIF read back by tests/cli/animation_files.py (16 frames, the size and delay
 # asked for, looping; frame 0 is `eggshade render` of the same camera and layout within the
-# quantiser's error, as tests/cli/test_animate_cli.sh holds the command line's), and a long
-# export's progress bar in the Polish interface, which Esc and Cancel each cancel leaving no file.
+# quantiser's error, as tests/cli/test_animate_cli.sh holds the command line's) and the same as an
+# APNG (frame 0 render's exactly), and a long export's progress bar in the Polish interface, which
+# Esc and Cancel each cancel leaving no file.
 
 ANIMATION_READER=$(cd "$(dirname "$0")/../cli" && pwd)/animation_files.py
 
@@ -101,6 +102,19 @@ PY
   d=$(python3 "$ANIMATION_READER" compare "$WORK/cwd/turn.gif" 8 "$WORK/frame0.png")
   python3 -c 'import json, sys; assert json.loads(sys.argv[1])["max"] > 50' "$d" ||
     fail "frame 8 of turn.gif looks like frame 0: $d"
+  # The same as an APNG (the name's extension decides): lossless, so frame 0 is render's exactly.
+  export_file turn.png
+  point_widget export.start click
+  wait_toast "turn.png (16 frames)"
+  info=$(python3 "$ANIMATION_READER" info "$WORK/cwd/turn.png") || fail "cannot read turn.png"
+  python3 - "$info" <<'PY' || fail "turn.png is not the 16-frame 160x120 APNG at 20 fps asked for: $info"
+import json, sys
+d = json.loads(sys.argv[1])
+assert (d["format"], d["width"], d["height"], d["frames"], d["loop"]) == ("apng", 160, 120, 16, 0), d
+assert d["delays"] == [1 / 20] * 16, d["delays"]
+PY
+  d=$(python3 "$ANIMATION_READER" compare "$WORK/cwd/turn.png" 0 "$WORK/frame0.png")
+  [[ $d == '{"max": 0, "mean": 0.0,'* ]] || fail "frame 0 of turn.png is not render's image exactly: $d"
   point_widget export.cancel click  # Close
   wait_widget_gone export.start
   quit_viewer
