@@ -6,6 +6,7 @@ add_library(eggshade_app_loop STATIC
   slice_tracker.cpp
   viewer.cpp
   viewer_equation.cpp
+  viewer_export.cpp
   viewer_frame.cpp
   viewer_outputs.cpp
   viewer_presentation.cpp

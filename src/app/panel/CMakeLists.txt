@@ -6,6 +6,7 @@ add_library(eggshade_app_panel STATIC
   panel_damage.cpp
   panel_dialogs.cpp
   panel_equation.cpp
+  panel_export.cpp
   panel_files.cpp
   panel_lights.cpp
   panel_lobe.cpp
