@@ -66,13 +66,13 @@ target_compile_definitions(eggshade_web_imgui PUBLIC IMGUI_IMPL_OPENGL_ES3 IMGUI
 target_compile_options(eggshade_web_imgui PRIVATE -fexceptions)
 
 # src/core and src/gl as the desktop builds them, less what the browser cannot have: PNG files
-# through zlib (core/png_web.cpp writes them with stb instead), the animation files (zlib,
-# libimagequant, giflib, and core/animation_export.cpp over them: `render --animate` and the
-# viewer's File > Export animation are the desktop's), the GL loader and KHR_debug
-# (gl/debug_webgl.cpp stands in for gl/debug.cpp). A new file there joins both builds by itself.
+# through zlib (core/png_web.cpp writes them, and the chunks of apng.cpp's animated PNGs, with stb
+# instead), GIF files (libimagequant and giflib: core/gif_web.cpp refuses them), the GL loader
+# and KHR_debug (gl/debug_webgl.cpp stands in for gl/debug.cpp). A new file there joins both
+# builds by itself; the *_web.cpp files are the page's alone (src/core/CMakeLists.txt lists the
+# desktop's).
 file(GLOB web_core_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/core/*.cpp ${PROJECT_SOURCE_DIR}/src/gl/*.cpp)
 list(REMOVE_ITEM web_core_sources ${PROJECT_SOURCE_DIR}/src/core/png.cpp ${PROJECT_SOURCE_DIR}/src/gl/debug.cpp
-     ${PROJECT_SOURCE_DIR}/src/core/apng.cpp ${PROJECT_SOURCE_DIR}/src/core/animation_export.cpp
      ${PROJECT_SOURCE_DIR}/src/core/gif.cpp)
 eggshade_embed_shaders(eggshade_shaders_embedded ${PROJECT_SOURCE_DIR}/shaders)
 add_library(eggshade_web_core STATIC ${web_core_sources} ${eggshade_shaders_embedded})

@@ -1,7 +1,8 @@
 // An animation exported one frame at a time (docs/command-line.md "Animations", docs/viewer.md
 // "Exporting an animation"): the scene of each frame to draw, the drawn frames encoded as they
 // come, and the file written atomically at the end. `render --animate` draws all the frames in
-// one loop; the viewer draws a few between its own frames. Desktop only, like the encoders.
+// one loop; the viewer draws a few between its own frames. The page has it too, with APNG alone
+// (core/gif_web.cpp).
 #pragma once
 
 #include <memory>

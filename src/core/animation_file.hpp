@@ -1,7 +1,8 @@
 // Animated image files for `render --animate` (docs/command-line.md, "Animations"): APNG,
 // lossless (apng.cpp, zlib), and GIF, each frame quantised to its own 256 colours by
 // libimagequant with dithering and written by giflib (gif.cpp). Frames are encoded as they come,
-// so only the file's bytes are held, never all the frames. Not in the browser's build.
+// so only the file's bytes are held, never all the frames. The browser's build has the APNG one
+// (core/png_web.cpp deflates it) and no GIFs (core/gif_web.cpp).
 #pragma once
 
 #include <memory>

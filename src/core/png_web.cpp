@@ -1,12 +1,19 @@
 // PNG files in the browser build, which has no zlib (Debian's Emscripten has no ports): written by
 // stb_image_write from libstb-dev's header, which carries its implementation. The browser build
-// compiles this file instead of png.cpp (cmake/Web.cmake); nothing there reads PNG files.
+// compiles this file instead of png.cpp (cmake/Web.cmake); nothing there reads PNG files. The
+// chunks apng.cpp writes an animated PNG with (core/png_chunks.hpp) are here too, deflated by
+// stb's zlib compressor, so the page's File > Export animation writes APNG files.
+#include <array>
 #include <cassert>
+#include <cstdint>
+#include <cstdlib>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "core/atomic_file.hpp"
 #include "core/image.hpp"
+#include "core/png_chunks.hpp"
 
 #define STB_IMAGE_WRITE_IMPLEMENTATION
 #define STBI_WRITE_NO_STDIO  // written through writeFileAtomically, as png.cpp does
@@ -41,5 +48,80 @@ std::string encodePng(const Image& image) {
 }
 
 void writePng(const std::string& path, const Image& image) { writeFileAtomically(path, encodePng(image)); }
+
+namespace png {
+
+void appendBigEndian32(std::string& out, std::uint32_t value) {
+  for (int shift = 24; shift >= 0; shift -= 8) out.push_back(static_cast<char>((value >> shift) & 0xFF));
+}
+void appendBigEndian16(std::string& out, std::uint16_t value) {
+  out.push_back(static_cast<char>(value >> 8));
+  out.push_back(static_cast<char>(value & 0xFF));
+}
+
+// PNG's CRC-32 (ISO 3309, the polynomial 0xEDB88320 reflected), as zlib's crc32 computes it.
+std::uint32_t crc32Of(const char* bytes, std::size_t size) {
+  static const std::array<std::uint32_t, 256> table = [] {
+    std::array<std::uint32_t, 256> t{};
+    for (std::uint32_t n = 0; n < 256; ++n) {
+      std::uint32_t c = n;
+      for (int k = 0; k < 8; ++k) c = c & 1 ? 0xEDB88320u ^ (c >> 1) : c >> 1;
+      t[n] = c;
+    }
+    return t;
+  }();
+  std::uint32_t c = 0xFFFFFFFFu;
+  for (std::size_t k = 0; k < size; ++k)
+    c = table[(c ^ static_cast<std::uint8_t>(bytes[k])) & 0xFF] ^ (c >> 8);
+  return c ^ 0xFFFFFFFFu;
+}
+
+void appendChunk(std::string& out, const char (&type)[5], const std::string& data) {
+  appendBigEndian32(out, static_cast<std::uint32_t>(data.size()));
+  const std::size_t typeAt = out.size();
+  out.append(type, 4);
+  out += data;
+  appendBigEndian32(out, crc32Of(out.data() + typeAt, 4 + data.size()));
+}
+
+bool isOpaque(const Image& image) {
+  for (std::size_t k = 3; k < image.rgba.size(); k += 4)
+    if (image.rgba[k] != 255) return false;
+  return true;
+}
+
+std::string headerData(int width, int height, bool opaque) {
+  std::string header;
+  appendBigEndian32(header, static_cast<std::uint32_t>(width));
+  appendBigEndian32(header, static_cast<std::uint32_t>(height));
+  header += {8, static_cast<char>(opaque ? 2 : 6), 0, 0, 0};  // 8 bits, RGB or RGBA, deflate, no interlace
+  return header;
+}
+
+// The rows filtered with "Up" as png.cpp filters them, then one zlib stream from stb.
+std::string deflateRows(const Image& image, bool opaque) {
+  assert(image.rgba.size() == static_cast<std::size_t>(image.width) * image.height * 4);
+  const std::size_t channels = opaque ? 3 : 4, width = static_cast<std::size_t>(image.width);
+  const std::size_t stride = 1 + width * channels;
+  std::vector<unsigned char> rows(stride * static_cast<std::size_t>(image.height));
+  for (std::size_t y = 0; y < static_cast<std::size_t>(image.height); ++y) {
+    unsigned char* row = rows.data() + y * stride;
+    row[0] = 2;  // Up; the first row's "above" is zeros
+    for (std::size_t x = 0; x < width; ++x)
+      for (std::size_t c = 0; c < channels; ++c) {
+        const std::uint8_t here = image.rgba[(y * width + x) * 4 + c];
+        const std::uint8_t above = y ? image.rgba[((y - 1) * width + x) * 4 + c] : 0;
+        row[1 + x * channels + c] = static_cast<unsigned char>(here - above);
+      }
+  }
+  int size = 0;
+  unsigned char* compressed = stbi_zlib_compress(rows.data(), static_cast<int>(rows.size()), &size, 8);
+  if (!compressed) throw std::runtime_error("PNG encoding failed (stb_image_write)");
+  std::string out(reinterpret_cast<const char*>(compressed), static_cast<std::size_t>(size));
+  STBIW_FREE(compressed);
+  return out;
+}
+
+}  // namespace png
 
 }  // namespace eggshade

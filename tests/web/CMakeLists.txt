@@ -15,7 +15,7 @@ set_tests_properties(web_server PROPERTIES LABELS unit)
 find_program(EGGSHADE_CHROMIUM chromium)
 set(_browser_test /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/browser_test.py)
 foreach(case ready matches_render keys compare panel files examples link address phone turned scene_hash bad_values glsl330 shaders
-             analytic_side lobe slice presentation progressive equation
+             analytic_side lobe slice presentation progressive equation export
              page_shortcuts page_menus page_language context_loss weight)
   if(NOT EGGSHADE_CHROMIUM)
     add_test(NAME web_${case} COMMAND sh -c "echo 'chromium is missing (run make deps)'; exit 1")

@@ -788,10 +788,10 @@ def case_page_shortcuts(s):
 
 
 def case_page_menus(s):
-    """The page's File menu has what a page can do: Open... opens the browser's file chooser; no
-    Open Recent, no Open a path..., no Quit, no Export animation... (the page's build has no
-    animation encoders yet: docs/browser.md). Esc closes the menu, and the unsaved-changes dialog as
-    its Cancel (Esc) says; with nothing open it never stops the page."""
+    """The page's File menu has what a page can do: Open... opens the browser's file chooser,
+    Export animation... its dialog (web_export); no Open Recent, no Open a path..., no Quit. Esc
+    closes the menu, and the unsaved-changes dialog as its Cancel (Esc) says; with nothing open it
+    never stops the page."""
     s.browser.call('Page.setInterceptFileChooserDialog', enabled=True)
     s.expect_ready('?width=1280&height=800&layout=single')
 
@@ -802,9 +802,9 @@ def case_page_menus(s):
     wait_for(s, 'opened the File menu', lambda: menu_items())
     items = menu_items()
     print('the page\'s File menu: %s' % items)
-    for label in ('Open...', 'Save', 'Save As...', 'Screenshot'):
+    for label in ('Open...', 'Save', 'Save As...', 'Screenshot', 'Export animation...'):
         check(label in items, 'the File menu has no %r: %s' % (label, items))
-    for label in ('Open Recent', 'Open a path...', 'Quit', 'Export animation...'):
+    for label in ('Open Recent', 'Open a path...', 'Quit'):
         check(label not in items, 'the page\'s File menu has %r: %s' % (label, items))
     press_named(s.browser, 'Escape', 27)
     wait_for(s, 'closed the File menu on Esc', lambda: not menu_items())
@@ -1423,6 +1423,93 @@ def case_analytic_side(s):
     reference = s.render('analytic-side-render.png', '--width', '640', '--height', '400', '--subdivisions', '8',
                          '--layout', 'side', '--left', 'analytic', '--right', 'reference')
     s.expect_match(reference, shot, 'analytic | reference at N = 8', 'analytic')
+    check(not s.browser.problems(), 'console errors or warnings: %s' % s.browser.problems())
+
+
+def apng_frames(path):
+    """(frame count from acTL, [(delay numerator, denominator) of each fcTL], width, height)."""
+    with open(path, 'rb') as f:
+        data = f.read()
+    check(data[:8] == b'\x89PNG\r\n\x1a\n', '%s is not a PNG' % path)
+    at, frames, delays, size = 8, None, [], None
+    while at < len(data):
+        length = int.from_bytes(data[at:at + 4], 'big')
+        kind, body = data[at + 4:at + 8], data[at + 8:at + 8 + length]
+        check(zlib.crc32(data[at + 4:at + 8 + length]) == int.from_bytes(data[at + 8 + length:at + 12 + length], 'big'),
+              '%s: the %s chunk\'s CRC is wrong' % (path, kind))
+        if kind == b'IHDR':
+            size = (int.from_bytes(body[0:4], 'big'), int.from_bytes(body[4:8], 'big'))
+        elif kind == b'acTL':
+            frames = int.from_bytes(body[0:4], 'big')
+        elif kind == b'fcTL':
+            delays.append((int.from_bytes(body[20:22], 'big'), int.from_bytes(body[22:24], 'big')))
+        at += 12 + length
+    return frames, delays, size
+
+
+def case_export(s):
+    """File > Export animation... in the page (docs/browser.md): the same dialog, the file a
+    download, an animated PNG whose frame 0 is `render`'s image of the same camera (within the
+    page's renderer's tolerance); a .gif name is refused in one line, naming what the page writes."""
+    s.browser.call('Page.addScriptToEvaluateOnNewDocument',
+                   source='window.eggshadeTestEnvironment = {EGGSHADE_LAYOUT_LOG: "/tmp/layout.json"};')
+    s.expect_ready('?width=1280&height=800&layout=side&subdivisions=12')
+    ratio = s.browser.evaluate('devicePixelRatio')
+
+    def widgets():
+        s.browser.next_frames(2)
+        return json.loads(s.browser.evaluate("Module.ccall('eggshade_layout', 'string', [], [])"))['widgets']
+    s.browser.click_item('File')
+    wait_for(s, 'opened the File menu', lambda: [i for i in s.browser.items() if i['label'] == 'Export animation...'])
+    item = [i for i in s.browser.items() if i['label'] == 'Export animation...'][0]
+    s.browser.click(item['x'] + 20, item['y'] + item['height'] / 2)
+    wait_for(s, 'opened the export dialog', lambda: 'export.name' in widgets())
+
+    def type_into(name, text):
+        """Selects the field's text and types `text` over it (each character a real key press)."""
+        x, y, w, h = widgets()[name]
+        s.browser.click((x + min(w / 2, 30)) / ratio, (y + h / 2) / ratio)
+        press_chord(s.browser, 'a', 'KeyA', 65, 'ctrl')
+        s.browser.next_frames(2)  # Ctrl up before the first character: else it is a chord too
+        for ch in text:
+            code, vk = ('Period', 190) if ch == '.' else ('Digit' + ch, ord(ch)) if ch.isdigit() else \
+                ('Key' + ch.upper(), ord(ch.upper()))
+            common = {'key': ch, 'code': code, 'windowsVirtualKeyCode': vk, 'nativeVirtualKeyCode': vk}
+            s.browser.call('Input.dispatchKeyEvent', type='keyDown', text=ch, unmodifiedText=ch, **common)
+            s.browser.call('Input.dispatchKeyEvent', type='keyUp', **common)
+            s.browser.next_frames(1)
+        press_named(s.browser, 'Tab', 9)
+        s.browser.next_frames(2)
+
+    def press_export():
+        x, y, w, h = widgets()['export.start']
+        s.browser.click((x + w / 2) / ratio, (y + h / 2) / ratio)
+    type_into('export.frames', '16')
+    type_into('export.width', '320')
+    type_into('export.height', '200')
+    # A GIF name first: refused in one line, nothing downloaded.
+    type_into('export.name', 'turn.gif')
+    count = len(s.browser.downloads_begun)
+    press_export()
+    wait_for(s, 'refused a .gif name', lambda: 'export.error' in widgets())
+    check(len(s.browser.downloads_begun) == count, 'a .gif name began a download')
+    type_into('export.name', 'turn.png')
+    s.browser.screenshot(s.path('export-dialog.png'), 1280, 800)
+    press_export()
+    try:
+        names = downloads_since(s, count, 'Export', timeout=60)
+    finally:
+        s.browser.screenshot(s.path('export-after.png'), 1280, 800)
+    check(names == ['turn.png'], 'the downloads: %s' % names)
+    path = s.browser.download('turn.png', timeout=60)
+    frames, delays, size = apng_frames(path)
+    print('the page\'s APNG: %s frames, %s, delays %s' % (frames, size, delays[:2]))
+    check(frames == 16 and len(delays) == 16, '%s frames (%d fcTL), want 16' % (frames, len(delays)))
+    check(size == (320, 200), 'the APNG is %s, want 320x200' % (size,))
+    check(all(d == delays[0] for d in delays) and delays[0][0] * 25 == delays[0][1], 'delays %s, want 1/25 s' % delays[:3])
+    reference = s.render('export-render.png', '--width', '320', '--height', '200', '--subdivisions', '12',
+                         '--layout', 'side')
+    s.expect_match(reference, path, 'the page\'s APNG frame 0 against render', 'gouraud')
     check(not s.browser.problems(), 'console errors or warnings: %s' % s.browser.problems())
 
 

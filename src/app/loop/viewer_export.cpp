@@ -2,7 +2,8 @@
 // as many of the export's frames as fit in a short budget (at least one), each drawn with the
 // viewer's renderer into an offscreen target of the export's size and handed to the same
 // AnimationExport `render --animate` uses (core/animation_export.hpp), so the window stays
-// responsive and its progress bar moves. The desktop's alone: the page has no encoders.
+// responsive and its progress bar moves. In the page the file is then a download (APNG only:
+// core/gif_web.cpp).
 #include <algorithm>
 #include <chrono>
 #include <exception>
@@ -11,12 +12,10 @@
 
 #include "app/loop/viewer_loop.hpp"
 #include "app/state/messages.hpp"
+#include "platform/user_files.hpp"
 
 namespace eggshade {
 
-#ifdef __EMSCRIPTEN__
-void Viewer::stepAnimationExport() {}  // File > Export animation is not offered in the page
-#else
 void Viewer::stepAnimationExport() {
   const std::optional<AnimationExportJob::Order>& order = animationExport_.order();
   if (!order) {  // none, or cancelled: the frames drawn so far and their target are dropped
@@ -49,7 +48,8 @@ void Viewer::stepAnimationExport() {
     animationExport_.progressed(exporting_->framesAdded());
     if (!exporting_->complete()) return;
     exporting_->write(settings.path);
-    FileOutcome saved{std::string(tr("animation saved:")) + " " + settings.path + " (" +
+    // Where the user finds it: the path, or in the page the download (platform/user_files.hpp).
+    FileOutcome saved{std::string(tr("animation saved:")) + " " + handOverUserFile(settings.path) + " (" +
                       trCount(settings.frames, "%d frame", "%d frames") + ")"};
     state_.toasts.post(saved.message, ToastKind::Success);
     animationExport_.finished(std::move(saved));
@@ -64,6 +64,4 @@ void Viewer::stepAnimationExport() {
   // height to them a frame later: two more frames, as after an input.
   settle_ = kSettleFrames;
 }
-#endif
-
 }  // namespace eggshade

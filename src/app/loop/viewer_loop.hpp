@@ -275,12 +275,10 @@ class Viewer {
   SliceTracker slice_;
   ErrorCurve errorCurve_;
   std::optional<OffscreenTarget> errorCurveTarget_;  // while errorCurve_ runs: its images are drawn there
-#ifndef __EMSCRIPTEN__
-  std::optional<AnimationExport> exporting_;     // the export's encoder while animationExport_ runs
-  int exportingGeneration_ = 0;                  // which of animationExport_'s orders it is
-  std::optional<OffscreenTarget> exportTarget_;  // its frames are drawn there, at the export's size
-  EggMeshCache exportMeshes_;                    // its meshes (subdivisions steps N every frame)
-#endif
+  std::optional<AnimationExport> exporting_;         // the export's encoder while animationExport_ runs
+  int exportingGeneration_ = 0;                      // which of animationExport_'s orders it is
+  std::optional<OffscreenTarget> exportTarget_;      // its frames are drawn there, at the export's size
+  EggMeshCache exportMeshes_;                        // its meshes (subdivisions steps N every frame)
   Picture lastDrawn_;
   int settle_ = kSettleFrames;
   std::string title_;

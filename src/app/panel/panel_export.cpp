@@ -2,6 +2,7 @@
 // `render --animate` (kind, frames, frames per second, size; the layout on screen), the file
 // chosen in the file browser, and while the loop draws the frames a progress bar with Cancel.
 #include <imgui.h>
+#include <imgui_stdlib.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -133,11 +134,22 @@ void ViewerPanel::exportDialog(ViewerState& state) {
   numberField("height", "export.height", s.height, field, widgets_);
   ImGui::TextUnformatted(
       (std::string(tr("layout (as on screen):")) + " " + layoutText(state.view.comparison)).c_str());
-  // The file: chosen in the browser; its extension decides the format.
-  oneLineText(s.path.empty() ? std::string(tr("no file chosen yet")) : s.path);
-  mark("export.path");
-  if (ImGui::Button(tr("Choose file..."))) chooseExportFile();
-  mark("export.choose");
+  if (files_.paths()) {
+    // The file: chosen in the browser; its extension decides the format.
+    oneLineText(s.path.empty() ? std::string(tr("no file chosen yet")) : s.path);
+    mark("export.path");
+    if (ImGui::Button(tr("Choose file..."))) chooseExportFile();
+    mark("export.choose");
+  } else {
+    // The page: a download of this name, an animated PNG (core/gif_web.cpp: no GIFs there).
+    if (s.path.empty()) s.path = fs::path(proposedAnimationName(s.kind)).replace_extension(".png").string();
+    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 20);
+    ImGui::InputText(trId("download's name").c_str(), &s.path);
+    mark("export.name");
+    help(
+        "The animation is downloaded under this name, as an animated PNG (.png, lossless); GIF files are "
+        "the desktop eggshade's.");
+  }
   ImGui::EndDisabled();
   ImGui::Separator();
   if (running) {
@@ -150,7 +162,12 @@ void ViewerPanel::exportDialog(ViewerState& state) {
   ImGui::BeginDisabled(running);
   if (ImGui::Button(tr("Export"))) {
     const FrameOptions view = state.frameOptions(s.width, s.height);
-    const std::optional<std::string> refused = animationExport_.start(state.drawnScene(), view, s);
+    std::optional<std::string> refused;
+    if (!files_.paths() && animationFormatOf(s.path) == AnimationFormat::Gif)
+      refused =
+          s.path + tr(": the page writes animated PNG files (.png); GIF files are the desktop eggshade's");
+    else
+      refused = animationExport_.start(state.drawnScene(), view, s);
     exportError_ = refused.value_or(std::string());
   }
   mark("export.start");

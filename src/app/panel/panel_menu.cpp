@@ -149,9 +149,6 @@ void ViewerPanel::menuItem(ViewerState& state, const Control& c) {
 bool ViewerPanel::offered(Action action) const {
   if (action == Action::OpenRecent || action == Action::FocusPath) return files_.paths();
   if (action == Action::Quit) return files_.quits();
-  // The animation encoders are the desktop's (core/animation_export.hpp): the page has files
-  // without paths, and no export yet (docs/browser.md).
-  if (action == Action::ExportAnimation) return files_.paths();
   return true;
 }
 

@@ -40,6 +40,14 @@ const std::vector<Translation>& polishExportWords() {
       {"frames per second: %d is outside %d-%d", "klatki na sekundę: %d jest poza zakresem %d-%d"},
       {"width: %d is outside %d-%d pixels", "szerokość: %d jest poza zakresem %d-%d pikseli"},
       {"height: %d is outside %d-%d pixels", "wysokość: %d jest poza zakresem %d-%d pikseli"},
+      // The page's (no file browser there: a download).
+      {"download's name", "nazwa pobieranego pliku"},
+      {"The animation is downloaded under this name, as an animated PNG (.png, lossless); GIF files are "
+       "the desktop eggshade's.",
+       "Animacja zostanie pobrana pod tą nazwą jako animowany PNG (.png, bezstratnie); pliki GIF "
+       "zapisuje eggshade na komputerze."},
+      {": the page writes animated PNG files (.png); GIF files are the desktop eggshade's",
+       ": strona zapisuje animowane pliki PNG (.png); pliki GIF zapisuje eggshade na komputerze"},
   };
   return table;
 }
