@@ -124,7 +124,7 @@ add_executable(state_tests unit/test_viewer_state.cpp unit/test_viewer_views.cpp
                unit/test_canvas_words.cpp unit/test_recent_files.cpp unit/test_dropped_files.cpp
                unit/test_toasts.cpp unit/test_undo_history.cpp unit/test_light_rigs.cpp unit/test_file_browser.cpp
                unit/test_messages.cpp unit/test_controls.cpp unit/test_presentation.cpp
-               unit/test_animation_export.cpp)
+               unit/test_animation_export.cpp unit/test_equation_editor.cpp)
 target_link_libraries(state_tests PRIVATE eggshade_app_state eggshade_warnings GTest::gtest_main)
 # The page whose key table must be the controls table (Controls.TheKeyTableOfTheDocsIsTheTable).
 target_compile_definitions(state_tests PRIVATE EGGSHADE_KEYS_PAGE="${PROJECT_SOURCE_DIR}/docs/viewer.md")

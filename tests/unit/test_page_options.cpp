@@ -305,6 +305,27 @@ TEST(PageLink, ALinkOpensTheSameSceneAndView) {
             page + "#scenez=" + encodeBase64Url(deflateRaw("{}")));
 }
 
+TEST(PageLink, CarriesTheScenesOwnEquationAndItsValues) {
+  Scene scene = defaultScene();
+  scene.equation.source =
+      "uniform float wrap; // slider 0 1 0.5\n"
+      "LightTerms lightTerms(vec3 N, vec3 L, vec3 V, Light light, Material material) {\n"
+      "    LightTerms terms;\n    terms.ambient = vec3(0.0);\n    terms.diffuse = vec3(wrap);\n"
+      "    terms.specular = vec3(0.0);\n    return terms;\n}\n";
+  scene.equation.values["wrap"] = 0.25;
+  LinkView view;
+  view.comparison.right = SideShading::Custom;
+  const std::string page = "http://127.0.0.1:8000/";
+  const std::string link = pageLink(page, scene, view);
+  const std::size_t hash = link.find('#');
+  ASSERT_NE(hash, std::string::npos);
+  const PageOptions opened =
+      parsePageAddress(link.substr(page.size(), hash - page.size()), link.substr(hash));
+  EXPECT_EQ(opened.scene.equation, scene.equation);
+  EXPECT_EQ(opened.common.comparison.right, SideShading::Custom);
+  EXPECT_LT(link.size(), 600u) << "compressed, the equation is a few hundred characters: " << link;
+}
+
 TEST(PageLink, TheSceneIsWhatDiffersFromTheDefaultsCompressed) {
   Scene scene = defaultScene();
   scene.camera.azimuth = 30;

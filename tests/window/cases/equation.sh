@@ -88,3 +88,29 @@ GLSL
   [ "${pixels%.*}" -gt 1000 ] || fail "the difference covers only $pixels egg pixels"
   quit_viewer
 }
+
+# The watchdog: an equation whose frame takes seconds (a long loop per fragment: GL cannot stop it)
+# is switched off after that frame, with a lasting notice, and the shipped equation draws.
+case_equation_watchdog() {
+  cat >"$WORK/slow.glsl" <<'GLSL'
+// A deliberately slow equation: a long loop per light and fragment.
+LightTerms lightTerms(vec3 N, vec3 L, vec3 V, Light light, Material material) {
+    LightTerms terms;
+    float x = dot(N, L);
+    for (int i = 0; i < 40000; ++i) x = fract(sin(x * 12.9898 + float(i)) * 43758.5453);
+    terms.ambient = light.ambient * material.ambient;
+    terms.diffuse = max(dot(N, L), 0.0) * light.diffuse * material.diffuse * (0.999 + 0.001 * x);
+    terms.specular = vec3(0.0);
+    return terms;
+}
+GLSL
+  start_viewer --equation "$WORK/slow.glsl" --layout single --samples 1
+  wait_toast "the shipped equation draws instead"
+  local deadline=$((SECONDS + TIMEOUT)) texts
+  until texts=$("$CHECK" json "$LAYOUT" /canvas_texts) && [ -n "$texts" ] && ! grep -q "your equation" <<<"$texts"; do
+    [ $SECONDS -gt $deadline ] && fail "the egg is still labelled with your equation: $texts"
+    sleep 0.2
+  done
+  grep -q "Phong" <<<"$texts" || fail "the egg's label: $texts"
+  quit_viewer
+}
