@@ -20,6 +20,7 @@ add_library(eggshade_core STATIC
   image.cpp
   pixel_rect.cpp
   png.cpp
+  png_chunks.cpp
   light_markers.cpp
   lighting.cpp
   lobe.cpp

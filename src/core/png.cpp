@@ -15,37 +15,6 @@ namespace eggshade {
 
 namespace png {
 
-void appendBigEndian32(std::string& out, std::uint32_t value) {
-  for (int shift = 24; shift >= 0; shift -= 8) out.push_back(static_cast<char>((value >> shift) & 0xFF));
-}
-void appendBigEndian16(std::string& out, std::uint16_t value) {
-  out.push_back(static_cast<char>(value >> 8));
-  out.push_back(static_cast<char>(value & 0xFF));
-}
-
-void appendChunk(std::string& out, const char (&type)[5], const std::string& data) {
-  appendBigEndian32(out, static_cast<std::uint32_t>(data.size()));
-  const std::size_t typeAt = out.size();
-  out.append(type, 4);
-  out += data;
-  const auto* crcStart = reinterpret_cast<const Bytef*>(out.data() + typeAt);
-  appendBigEndian32(out, static_cast<std::uint32_t>(crc32(0L, crcStart, static_cast<uInt>(4 + data.size()))));
-}
-
-bool isOpaque(const Image& image) {
-  for (std::size_t k = 3; k < image.rgba.size(); k += 4)
-    if (image.rgba[k] != 255) return false;
-  return true;
-}
-
-std::string headerData(int width, int height, bool opaque) {
-  std::string header;
-  appendBigEndian32(header, static_cast<std::uint32_t>(width));
-  appendBigEndian32(header, static_cast<std::uint32_t>(height));
-  header += {8, static_cast<char>(opaque ? 2 : 6), 0, 0, 0};  // 8 bits, RGB or RGBA, deflate, no interlace
-  return header;
-}
-
 // PNG written here rather than by stb_image_write: with zlib at a fast level and the "Up" filter
 // (each row minus the row above: the egg's smooth shading and flat background turn into runs of
 // small values) a frame is encoded several times faster than by stb, and the file is smaller

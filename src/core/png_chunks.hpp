@@ -1,5 +1,6 @@
 // The parts of a PNG file that png.cpp writes and apng.cpp reuses for an animated PNG: chunks,
-// the header, the image's rows filtered and deflated (zlib; neither is in the browser's build).
+// the header, the image's rows filtered and deflated. png_chunks.cpp writes the first three in both
+// builds; deflateRows is png.cpp's (zlib) on the desktop, png_web.cpp's (stb) in the page.
 #pragma once
 
 #include <cstdint>

@@ -40,8 +40,7 @@ Shader compile(GLenum stage, const ShaderLibrary& library, const std::string& fi
       files += (k ? ", " : "") + std::to_string(k) + " = " + source.files[k];
     const std::string where = library.fromDisk() ? *library.directory() + "/" + file : file;
     const std::string log = infoLog(shader.get(), false);
-    throw GlslCompileError(where + ": GLSL compile error (source numbers: " + files + "):\n" + log,
-                           source.files, log);
+    throw GlslCompileError(where + ": GLSL compile error (source numbers: " + files + "):\n" + log, log);
   }
   labelObject(GL_SHADER, shader.get(), file.c_str());
   return shader;

@@ -12,13 +12,11 @@
 
 namespace eggshade {
 
-// A stage that did not compile: the message as before, and what a caller maps back to lines
-// (the user's equation, docs/equation.md): the compiler's own log and the file behind each
-// GLSL source-string number.
+// A stage that did not compile: the message as before, and the compiler's own log, which a
+// caller maps back to lines (the user's equation, docs/equation.md).
 struct GlslCompileError : std::runtime_error {
-  GlslCompileError(const std::string& message, std::vector<std::string> sourceFiles, std::string compilerLog)
-      : std::runtime_error(message), files(std::move(sourceFiles)), log(std::move(compilerLog)) {}
-  std::vector<std::string> files;
+  GlslCompileError(const std::string& message, std::string compilerLog)
+      : std::runtime_error(message), log(std::move(compilerLog)) {}
   std::string log;
 };
 

@@ -27,11 +27,11 @@ constexpr int kEquationFirstLine = 100001;
 // The variant the default scene draws with: what a --shaders directory is checked against.
 LightingVariant defaultVariant() { return lightingVariant(lightingInputs(defaultScene())); }
 
-// A compiler's log as problems of the equation: a line of equation.glsl at its line (numbered
-// from kEquationFirstLine), any other file's (lighting.glsl calling a lightTerms() that is not
-// there) as a whole-text problem naming it. Mesa writes "0:12(5): error: …", ANGLE (WebGL)
-// "ERROR: 0:12: …"; the number before the colon is the GLSL source-string number, which
-// ShaderLibrary::resolve's #line directives make the index of the file in `files`.
+// A compiler's log as problems of the equation: a line numbered from kEquationFirstLine is the
+// equation's own, at its line; any other is the shipped code's around it (lighting.glsl calling
+// a lightTerms() that is not there), a whole-text problem. Mesa writes "0:12(5): error: …",
+// ANGLE (WebGL) "ERROR: 0:12: …". The number before the colon, the GLSL source-string number,
+// is not trusted: Mesa gives 0 for an error found after parsing, whatever the #line said.
 std::vector<EquationProblem> problemsFromLog(const GlslCompileError& error) {
   static const std::regex entry(R"(^\s*(?:ERROR:\s*)?(\d+):(\d+)(?:\(\d+\))?:\s*(?:error:\s*)?(.*)$)");
   std::vector<EquationProblem> problems;
@@ -47,13 +47,11 @@ std::vector<EquationProblem> problemsFromLog(const GlslCompileError& error) {
       problems.push_back({0, line});
       continue;
     }
-    const std::size_t file = std::stoul(m[1].str());
     const int at = std::stoi(m[2].str());
     if (at >= kEquationFirstLine)
       problems.push_back({at - kEquationFirstLine + 1, m[3].str()});
     else
-      problems.push_back(
-          {0, (file < error.files.size() ? error.files[file] : "?") + ":" + m[2].str() + ": " + m[3].str()});
+      problems.push_back({0, "in the shipped shaders that call it: " + m[3].str()});
   }
   if (problems.empty()) problems.push_back({0, error.what()});
   return problems;
@@ -94,7 +92,7 @@ Renderer::Impl::SurfaceProgram Renderer::Impl::build(const ShaderLibrary& librar
     return SurfaceProgram(Program(from, vertex, fragmentFile(kind), label, variant.defines()),
                           own ? parameters : std::vector<EquationParameter>{});
   } catch (const GlslCompileError& e) {
-    throw GlslCompileError(named(e.what()), e.files, e.log);
+    throw GlslCompileError(named(e.what()), e.log);
   } catch (const std::exception& e) {
     throw std::runtime_error(named(e.what()));
   }

@@ -326,6 +326,28 @@ TEST(PageLink, CarriesTheScenesOwnEquationAndItsValues) {
   EXPECT_LT(link.size(), 600u) << "compressed, the equation is a few hundred characters: " << link;
 }
 
+TEST(PageLink, AnEquationTooLongForALinkIsLeftOutOfTheSharedOne) {
+  Scene scene = defaultScene();
+  scene.equation.source = "// a short one\n";
+  EXPECT_FALSE(sharedLink("p", scene, LinkView{}).equationLeftOut);
+  // Comments that do not compress: about 16 KiB of pseudo-random digits.
+  std::string noise = "// ";
+  unsigned x = 12345;
+  while (noise.size() < 15000) {
+    x = x * 1103515245u + 12345u;
+    noise += static_cast<char>('0' + (x >> 16) % 10);
+    if (noise.size() % 70 == 0) noise += "\n// ";
+  }
+  scene.equation.source = noise + "\n";
+  ASSERT_GT(pageLink("p", scene, LinkView{}).size(), kMaxEquationLinkChars);
+  const SharedLink shared = sharedLink("p", scene, LinkView{});
+  EXPECT_TRUE(shared.equationLeftOut);
+  EXPECT_LE(shared.link.size(), kMaxEquationLinkChars);
+  Scene without = scene;
+  without.equation = {};
+  EXPECT_EQ(shared.link, pageLink("p", without, LinkView{}));
+}
+
 TEST(PageLink, TheSceneIsWhatDiffersFromTheDefaultsCompressed) {
   Scene scene = defaultScene();
   scene.camera.azimuth = 30;

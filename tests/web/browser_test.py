@@ -956,8 +956,14 @@ def case_examples(s):
     wait_stats(s, 'sRGB output', lambda st: st['unsaved'] and st['scene']['srgb'])
     if not s.browser.item('Scene')['open']:
         s.browser.click_item('Scene')
-    # The Examples combo reports no label to the item hooks: it is the row just above Open...
-    opener = s.browser.item('Open...')
+    # The Examples combo reports no label to the item hooks: it is the row just above Open...,
+    # which a notch of the wheel brings into view where the open section ends below the fold.
+    for _ in range(10):
+        opener = s.browser.item('Open...')
+        if opener['visible'] and opener['y'] + opener['height'] < 790:
+            break
+        header = s.browser.item('Scene')
+        s.browser.wheel(header['x'] + 20, max(header['y'], 40) + 5, 100)
     check(opener['visible'], 'Open... is not in view: %s' % opener)
     s.browser.click(opener['x'] + 20, opener['y'] - 4 - opener['height'] / 2)
     s.browser.next_frames(2)
@@ -1513,17 +1519,9 @@ def case_export(s):
     check(not s.browser.problems(), 'console errors or warnings: %s' % s.browser.problems())
 
 
-# A wrapped diffuse term with a slider (docs/equation.md): wrap 0 is Lambert's.
-WRAP_EQUATION = """uniform float wrap; // slider 0 1 0.5
-// Wrapped diffuse: the light reaches past the terminator by `wrap`.
-LightTerms lightTerms(vec3 N, vec3 L, vec3 V, Light light, Material material) {
-    LightTerms terms;
-    terms.ambient = light.ambient * material.ambient;
-    terms.diffuse = max((dot(N, L) + wrap) / (1.0 + wrap), 0.0) * light.diffuse * material.diffuse;
-    terms.specular = vec3(0.0);
-    return terms;
-}
-"""
+# A wrapped diffuse term with a slider (docs/equation.md): wrap 0 is Lambert's (the window test's too).
+with open(os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'corpus', 'equations', 'wrap.glsl')) as f:
+    WRAP_EQUATION = f.read()
 
 
 def press_slash(browser):

@@ -232,6 +232,14 @@ std::string pageOwnParameters(std::string_view search) {
   return kept;
 }
 
+SharedLink sharedLink(const std::string& page, const Scene& scene, const LinkView& view) {
+  SharedLink shared{pageLink(page, scene, view)};
+  if (scene.equation.empty() || shared.link.size() <= kMaxEquationLinkChars) return shared;
+  Scene without = scene;
+  without.equation = {};
+  return {pageLink(page, without, view), true};
+}
+
 std::string pageLink(const std::string& page, const Scene& scene, const LinkView& view,
                      const std::string& ownParameters) {
   const ComparisonOptions &defaults = view.baseline, &c = view.comparison;

@@ -66,6 +66,18 @@ struct LinkView {
 std::string pageLink(const std::string& page, const Scene& scene, const LinkView& view,
                      const std::string& ownParameters = "");
 
+// The longest link "copy link" makes with the scene's own equation in it
+// (docs/equation.md "In the page"): mail and chat programs cut longer ones, so a longer link
+// leaves the equation out.
+inline constexpr std::size_t kMaxEquationLinkChars = 8000;
+// pageLink() of `scene`, and whether it left the scene's equation out to stay within
+// kMaxEquationLinkChars (the link then opens the scene with the shipped equation).
+struct SharedLink {
+  std::string link;
+  bool equationLeftOut = false;
+};
+SharedLink sharedLink(const std::string& page, const Scene& scene, const LinkView& view);
+
 // The parameters of `search` that are the page's and not the scene's or the view's, as written
 // (width, height, samples, panel, progressive, frame-budget), joined by '&'.
 std::string pageOwnParameters(std::string_view search);

@@ -68,6 +68,7 @@ int runBench(const Invocation& inv) {
   return guarded([&] {
     const Scene scene = loadScene(inv.common);
     HeadlessSession session(inv.common);
+    session.compileEquation(scene);  // a scene file's equation: its errors at its lines
     const FramePlan plan = session.plan(scene);
     // One untimed frame first: the mesh is made and uploaded (not a frame's cost), and llvmpipe
     // compiles each program's code at its first draw, a one-off cost that would otherwise show
@@ -108,6 +109,7 @@ int runProbe(const Invocation& inv) {
   return guarded([&] {
     const Scene scene = loadScene(inv.common);
     HeadlessSession session(inv.common);
+    session.compileEquation(scene);  // a scene file's equation: its errors at its lines
     const FramePlan plan = session.plan(scene);
     session.draw(plan);
     const Image image = session.target().read();
@@ -125,6 +127,7 @@ int runSlice(const Invocation& inv) {
     if (!inv.output.empty()) refuseOutputOverInput(inv.output, inv.common);
     const Scene scene = loadScene(inv.common);
     HeadlessSession session(inv.common);
+    session.compileEquation(scene);  // a scene file's equation: its errors at its lines
     // The line lies in the image `render` makes with the same options (docs/command-line.md):
     // the egg's view it starts in is sliced, each look drawn alone through that view's camera.
     const FramePlan plan = session.plan(scene);

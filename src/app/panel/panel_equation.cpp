@@ -117,7 +117,7 @@ void ViewerPanel::equationSection(ViewerState& state) {
   }
   if (ImGui::Button(trId("Compile (Ctrl+Enter)").c_str())) editor.compileRequested = true;
   mark("equation.compile");
-  ImGui::SameLine();
+  sameLineIfFits(buttonWidth(tr("Compare with the shipped")));
   if (ImGui::Button(trId("Compare with the shipped").c_str())) {
     ComparisonOptions& c = state.view.comparison;
     c.layout = Layout::Side;

@@ -202,6 +202,8 @@ const std::vector<Translation>& polishControlWords() {
       {"the shipped equation", "wbudowane równanie"},
       {"Start from the shipped text", "Zacznij od wbudowanego tekstu"},
       {"your equation", "twoje równanie"},
+      {"(without your equation, too long for a link: save the scene as a file to share it)",
+       "(bez twojego równania, za długiego na odnośnik: zapisz scenę do pliku, by się nią podzielić)"},
       {"Your equation compiled: it draws the single view and the side custom.",
        "Twoje równanie skompilowane: rysuje pojedynczy widok i stronę custom."},
       {"A frame with your equation took %.1f s: the shipped equation draws instead. Compile again "

@@ -35,9 +35,16 @@ LinkView linkView(const ViewerState& state) {
 }
 
 void sharePageLink(const ViewerState& state) {
-  browser::shareLink(pageLink(browser::pageAddress(), state.scene, linkView(state)),
-                     {tr("Copying the link…"), tr("Link copied to the clipboard:"),
-                      tr("Copy this link (the browser did not allow the clipboard):"), tr("close")});
+  const SharedLink shared = sharedLink(browser::pageAddress(), state.scene, linkView(state));
+  // Too long with the equation in it: said in the link box, with what to do instead.
+  const std::string leftOut =
+      shared.equationLeftOut
+          ? std::string(" ") + tr("(without your equation, too long for a link: save the scene "
+                                  "as a file to share it)")
+          : "";
+  browser::shareLink(
+      shared.link, {tr("Copying the link…"), tr("Link copied to the clipboard:") + leftOut,
+                    tr("Copy this link (the browser did not allow the clipboard):") + leftOut, tr("close")});
 }
 
 std::string PageFiles::share(const ViewerState& state) {

@@ -32,17 +32,8 @@ ctrl_enter() {
 case_equation_editor() {
   # The test's debug context (EGGSHADE_GL_DEBUG) also reports the compiler's errors on stderr.
   ALLOWED_STDERR='^eggshade: GL debug \(type 0x824c, id [0-9]+, severity 0x[0-9a-f]+\): [0-9]+:[0-9]+\([0-9]+\): (error|warning)'
-  cat >"$WORK/wrap.glsl" <<'GLSL'
-uniform float wrap; // slider 0 1 0.5
-// Wrapped diffuse: the light reaches past the terminator by `wrap`.
-LightTerms lightTerms(vec3 N, vec3 L, vec3 V, Light light, Material material) {
-    LightTerms terms;
-    terms.ambient = light.ambient * material.ambient;
-    terms.diffuse = max((dot(N, L) + wrap) / (1.0 + wrap), 0.0) * light.diffuse * material.diffuse;
-    terms.specular = vec3(0.0);
-    return terms;
-}
-GLSL
+  # A wrapped diffuse term with a slider (tests/corpus/equations, shared with the browser's test).
+  cp "$SHADERS_SRC/../tests/corpus/equations/wrap.glsl" "$WORK/wrap.glsl"
   start_viewer --equation "$WORK/wrap.glsl" --layout side --left phong --right custom --subdivisions 16
   local yours first slid broken fixed x y w h
   scroll_to_widget equation.parameter.wrap
