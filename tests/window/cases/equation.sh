@@ -23,9 +23,9 @@ scroll_to_widget() {
 # each frame, and a press and release within one frame is not seen with Ctrl down.
 ctrl_enter() {
   xdotool keydown ctrl
-  sleep 0.2
+  sleep 0.5
   xdotool key Return
-  sleep 0.2
+  sleep 0.5
   xdotool keyup ctrl
 }
 
@@ -46,19 +46,22 @@ case_equation_editor() {
   "$CHECK" same "$first" "$slid" $(where egg0) 0.001 || fail "the slider changed the shipped egg too"
   # A slash typed at the end of line 6, compiled with Ctrl+Enter: a syntax error at line 6. (Typed
   # characters only, and End: a key that a slow frame sees held may repeat, which they survive.)
+  # A second between the steps: each lands in a frame of its own even in the sanitized build.
   point_widget equation.line.6 click
-  sleep 0.3
+  sleep 1
   key End
-  sleep 0.3
+  sleep 1
   xdotool type --delay 50 "/"
+  sleep 1
   ctrl_enter
   wait_widget equation.problem.6 >/dev/null
   broken=$(wait_stable) || fail "no stable image with the error shown"
   "$CHECK" same "$slid" "$broken" $yours 0.001 || fail "the last good equation did not keep drawing"
   # Fixed: a second slash makes the first a comment; compiled, the error goes and the picture is
   # the same.
-  sleep 0.3
+  sleep 1
   xdotool type --delay 50 "/"
+  sleep 1
   ctrl_enter
   wait_widget_gone equation.problem.6
   fixed=$(wait_stable) || fail "no stable image after the fix"
@@ -66,8 +69,10 @@ case_equation_editor() {
   # The shipped text as one's own, compiled: the difference view against Phong is exactly zero.
   key Escape
   point_widget equation.start click
+  wait_widget_gone equation.start  # shown only while the draft is not the shipped text
+  wait_no_toasts  # the fix's "compiled" gone: the next one is this compile's
   point_widget equation.compile click
-  sleep 0.5
+  wait_toast "Your equation compiled"
   key d
   local deadline=$((SECONDS + TIMEOUT)) max=""
   until max=$("$CHECK" json "$LAYOUT" /difference/max 2>/dev/null) && [ "$max" = 0 ] &&
