@@ -194,10 +194,18 @@ EM_JS(char*, jsUnmaskedRenderer, (), {
 });
 
 EM_JS(void, jsWatchContextLoss, (), {
-  Module["canvas"].addEventListener("webglcontextlost", function(event) { event.preventDefault(); }, false);
+  Module["eggshadeLosses"] = Module["eggshadeLossesSeen"] = 0;
+  Module["canvas"].addEventListener("webglcontextlost", function(event) {
+    event.preventDefault();
+    Module["eggshadeLosses"]++;  // counted: a restoration before the next frame is still a loss
+  }, false);
 });
 
-EM_JS(int, jsContextLost, (), { return Module["ctx"] && Module["ctx"].isContextLost() ? 1 : 0; });
+EM_JS(int, jsContextLost, (), {
+  const missed = Module["eggshadeLosses"] != Module["eggshadeLossesSeen"];
+  Module["eggshadeLossesSeen"] = Module["eggshadeLosses"];
+  return missed || (Module["ctx"] && Module["ctx"].isContextLost()) ? 1 : 0;
+});
 
 EM_JS(void, jsForgetGlObjects, (), {
   ["buffers", "programs", "framebuffers", "renderbuffers", "textures", "shaders", "vaos", "queries", "samplers",

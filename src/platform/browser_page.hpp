@@ -87,7 +87,9 @@ void keepCanvasPixels();
 bool canvasKeepsPixels();
 // A lost WebGL context (the GPU process reset, the tab's context reclaimed) is to be restored
 // by the browser: watchContextLoss() asks for that (webglcontextlost's default prevented), and
-// contextLost() says whether the canvas's context is lost now. Once it is back, every GL object
+// contextLost() says whether the canvas's context is lost now, or was lost since the last call
+// (a loss and its restoration between two of the page's frames: the objects are gone all the
+// same, and the page has to make them again). Once it is back, every GL object
 // made before is gone: forgetGlObjects() drops Emscripten's names for them, so that deleting
 // them (the old renderer's destructors) does nothing, before everything is made again.
 void watchContextLoss();

@@ -935,8 +935,17 @@ def case_context_loss(s):
     s.browser.evaluate('loseContext.restoreContext()')
     # (Making the viewer again builds the panel's font atlas and compiles every program anew:
     # seconds on SwiftShader under load.)
-    wait_for(s, 'drew the panel again', lambda: not s.browser.evaluate('Module.ctx.isContextLost()') and
-             any('made again' in text for _, text in s.browser.console) and s.browser.items(), timeout=30)
+    made_again = sum('made again' in text for _, text in s.browser.console)
+    try:
+        wait_for(s, 'drew the panel again', lambda: not s.browser.evaluate('Module.ctx.isContextLost()') and
+                 sum('made again' in text for _, text in s.browser.console) > made_again and s.browser.items(),
+                 timeout=30)
+    except Failure:
+        print('the console: %s; lost: %s; title: %s; items: %d' % (
+            s.browser.console[-8:], s.browser.evaluate('Module.ctx.isContextLost()'),
+            s.browser.evaluate('document.title'), len(s.browser.items())))
+        s.browser.screenshot(s.path('context-panel-failed.png'), 1280, 800)
+        raise
     restored = s.browser.stats()
     for key in ('lesson', 'step', 'unsaved', 'undo', 'shading', 'scene'):
         check(restored[key] == edited[key], 'the restore lost the %s: %r before, %r after' % (key, edited[key], restored[key]))
