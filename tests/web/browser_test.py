@@ -1540,6 +1540,20 @@ def press_slash(browser):
     browser.call('Input.dispatchKeyEvent', type='keyUp', **common)
 
 
+def ctrl_enter_held(browser):
+    """Ctrl+Enter with Ctrl held over a few display frames, as a hand holds it: on a slow frame a
+    chord sent all at once can reach the viewer with Ctrl already up (Enter then types a newline)."""
+    ctrl = {'key': 'Control', 'code': 'ControlLeft', 'windowsVirtualKeyCode': 17, 'nativeVirtualKeyCode': 17}
+    enter = {'key': 'Enter', 'code': 'Enter', 'windowsVirtualKeyCode': 13, 'nativeVirtualKeyCode': 13}
+    browser.call('Input.dispatchKeyEvent', type='rawKeyDown', modifiers=2, **ctrl)
+    browser.next_frames(3)
+    browser.call('Input.dispatchKeyEvent', type='rawKeyDown', modifiers=2, **enter)
+    browser.next_frames(3)
+    browser.call('Input.dispatchKeyEvent', type='keyUp', modifiers=2, **enter)
+    browser.next_frames(3)
+    browser.call('Input.dispatchKeyEvent', type='keyUp', **ctrl)
+
+
 def case_equation(s):
     """Your equation in the page (docs/equation.md): a link's scene brings one, drawn as `render`
     draws it (GLSL ES through ANGLE, the same text); its section's editor shows a compiler error at
@@ -1576,7 +1590,7 @@ def case_equation(s):
     press_slash(s.browser)  # line 6 ends in `;/`: a syntax error there
     s.browser.next_frames(2)
     s.browser.screenshot(s.path('equation-typed.png'), 1280, 800)
-    press_chord(s.browser, 'Enter', 'Enter', 13, 'ctrl')
+    ctrl_enter_held(s.browser)
     deadline = time.time() + 10
     while 'equation.problem.6' not in layout()['widgets']:
         check(time.time() < deadline, 'no problem at line 6 after Ctrl+Enter: %s' % sorted(layout()['widgets']))
@@ -1586,7 +1600,7 @@ def case_equation(s):
     check(box_difference(s, before, broken, box) == 0, 'the last good equation did not keep drawing')
     press_slash(s.browser)  # `;//`: a comment
     s.browser.next_frames(2)
-    press_chord(s.browser, 'Enter', 'Enter', 13, 'ctrl')
+    ctrl_enter_held(s.browser)
     deadline = time.time() + 10
     while 'equation.problem.6' in layout()['widgets']:
         check(time.time() < deadline, 'the fixed equation still shows its problem')
