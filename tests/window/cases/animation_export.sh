@@ -43,7 +43,13 @@ choose_export_file() {
     sleep 0.5
     tries=$((tries + 1))
   done
-  key ctrl+a
+  # Ctrl held over frames: a chord sent at once can reach a slow frame with Ctrl already up, and
+  # the name then is typed after the one proposed instead of over it (the fresh Debian check).
+  xdotool keydown ctrl
+  sleep 0.3
+  xdotool key a
+  sleep 0.3
+  xdotool keyup ctrl
   sleep 0.3
 }
 
